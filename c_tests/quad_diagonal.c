@@ -1,0 +1,106 @@
+/* quad_diagonal: which diagonal splits a quad. Smooth quads with only v0 red (the other vertices dark blue): Mesa's
+ * llvmpipe splits GL_QUADS, GL_QUAD_STRIP and GL_POLYGON from the first vertex, (v0,v1,v2)+(v0,v2,v3), so the red
+ * fades over the whole quad; a v1-v3 split would confine it to one triangle. Each quad is drawn with v0 at each of
+ * the four corners, in both windings, and as a quad strip and a polygon; the quads are not parallelograms, so the two
+ * splits differ visibly. Flat-shaded versions pin the provoking vertex of each half.
+ * softgl-test: max-diff=1 coverage=0 */
+#include "common.h"
+
+#define W 64
+#define H 64
+
+/* Corners counter-clockwise, slightly irregular. */
+static const GLfloat corner[4][2] = {{6.13f, 5.37f}, {57.71f, 9.29f}, {52.43f, 58.61f}, {9.87f, 50.19f}};
+
+static void vtx(int i, int red)
+{
+    if (red)
+        glColor3f(1.0f, 0.0f, 0.0f);
+    else
+        glColor3f(0.0f, 0.0f, 0.4f);
+    glVertex2fv(corner[i]);
+}
+
+int main(int argc, char **argv)
+{
+    char name[64];
+    int start, i;
+
+    sg_init(argc, argv);
+    sg_make_context(W, H);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, W, 0, H, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+
+    for (start = 0; start < 4; start++) {
+        /* counter-clockwise from corner `start` */
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(GL_QUADS);
+        for (i = 0; i < 4; i++)
+            vtx((start + i) % 4, i == 0);
+        glEnd();
+        snprintf(name, sizeof name, "quads_ccw_v0_%d", start);
+        sg_snapshot(name, W, H);
+
+        /* clockwise from corner `start` */
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(GL_QUADS);
+        for (i = 0; i < 4; i++)
+            vtx((start + 4 - i) % 4, i == 0);
+        glEnd();
+        snprintf(name, sizeof name, "quads_cw_v0_%d", start);
+        sg_snapshot(name, W, H);
+    }
+
+    /* Quad strip: vertex order v0, v1, v3, v2 of the quad (0,1,2,3). */
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUAD_STRIP);
+    vtx(0, 1);
+    vtx(1, 0);
+    vtx(3, 0);
+    vtx(2, 0);
+    glEnd();
+    sg_snapshot("quad_strip", W, H);
+
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_POLYGON);
+    for (i = 0; i < 4; i++)
+        vtx(i, i == 0);
+    glEnd();
+    sg_snapshot("polygon4", W, H);
+
+    /* Polygon starting at corner 1, red there. */
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_POLYGON);
+    for (i = 0; i < 4; i++)
+        vtx((i + 1) % 4, i == 0);
+    glEnd();
+    sg_snapshot("polygon4_v0_1", W, H);
+
+    /* Only v2 red: the split from v0 keeps the v0-v2 diagonal as a shared edge. */
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (i = 0; i < 4; i++)
+        vtx(i, i == 2);
+    glEnd();
+    sg_snapshot("quads_v2_red", W, H);
+
+    /* Flat: the quad takes its 4th vertex's colour (whole quad red); a polygon takes its first vertex. */
+    glShadeModel(GL_FLAT);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (i = 0; i < 4; i++)
+        vtx(i, i == 3);
+    glEnd();
+    sg_snapshot("quads_flat_v3_red", W, H);
+
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_POLYGON);
+    for (i = 0; i < 4; i++)
+        vtx(i, i == 0);
+    glEnd();
+    sg_snapshot("polygon_flat_v0_red", W, H);
+    return 0;
+}

@@ -1,0 +1,723 @@
+//! The safe API: one method per GL command, each checking its arguments the way GL 1.5 and Mesa do and recording
+//! GL's sticky error. The C entry points in `ffi/` decode pointers and enums and call these same methods.
+//!
+//! Error rules (GL 1.5 §2.5, Mesa's behaviour): a command that fails changes nothing; the first error sticks until
+//! `get_error`; between `begin` and `end` only the vertex-attribute commands run, and every other command records
+//! GL_INVALID_OPERATION without effect while the primitive continues.
+
+use crate::enums::*;
+use crate::error::GlError;
+use crate::framebuffer::Framebuffer;
+use crate::pipeline::{self, Scratch, Vertex};
+use crate::plan::Plan;
+use crate::state::*;
+use glam::{Mat4, Vec3, Vec4};
+
+/// What a context is created with (OSMesaCreateContextExt's buffers).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ContextConfig {
+    /// Depth buffer bits: 0, 16, 24 or 32 (requests are rounded up as OSMesa does: 1..=16 → 16, 17..=24 → 24).
+    pub depth_bits: u32,
+}
+
+impl Default for ContextConfig {
+    fn default() -> Self {
+        ContextConfig { depth_bits: 24 }
+    }
+}
+
+/// Independent primitives are drawn in batches of at most this many vertices (a multiple of 1, 2, 3 and 4), so
+/// that a long glBegin(GL_TRIANGLES) does not hold every vertex until glEnd.
+const BATCH: usize = 3 * 4 * 512;
+
+/// A GL rendering context: all GL state, the framebuffer, and the sticky error.
+///
+/// A `Context` is `Send` (it may move to another thread) but not shared between threads: every command takes
+/// `&mut self`.
+#[derive(Debug)]
+pub struct Context {
+    pub(crate) state: State,
+    plan: Option<Plan>,
+    pub(crate) fb: Framebuffer,
+    error: Option<GlError>,
+    begin: Option<Primitive>,
+    verts: Vec<Vertex>,
+    /// Whether `resize` has run once (the first sets the viewport).
+    sized: bool,
+    scratch: Scratch,
+}
+
+impl Context {
+    /// A context with no framebuffer yet (0x0); `resize` gives it one, as OSMesaMakeCurrent does.
+    pub fn new(config: ContextConfig) -> Context {
+        let depth_bits = match config.depth_bits {
+            0 => 0,
+            1..=16 => 16,
+            17..=24 => 24,
+            _ => 32,
+        };
+        Context {
+            state: State::new(0, 0),
+            plan: None,
+            fb: Framebuffer::new(0, 0, depth_bits),
+            error: None,
+            begin: None,
+            verts: Vec::new(),
+            sized: false,
+            scratch: Scratch::default(),
+        }
+    }
+
+    /// A context with a `width` x `height` framebuffer, viewport and scissor covering it.
+    pub fn with_size(config: ContextConfig, width: usize, height: usize) -> Context {
+        let mut c = Context::new(config);
+        c.resize(width, height);
+        c
+    }
+
+    /// Gives the framebuffer a new size. The first call also sets the viewport and scissor box to the whole
+    /// buffer, as Mesa does at a context's first MakeCurrent.
+    pub fn resize(&mut self, width: usize, height: usize) {
+        self.fb.resize(width, height);
+        if !self.sized {
+            self.sized = true;
+            let (w, h) = (width as i32, height as i32);
+            self.state.viewport = Viewport {
+                x: 0,
+                y: 0,
+                width: w,
+                height: h,
+            };
+            self.state.scissor = Scissor {
+                x: 0,
+                y: 0,
+                width: w,
+                height: h,
+            };
+        }
+        self.plan = None;
+    }
+
+    /// The framebuffer.
+    pub fn framebuffer(&self) -> &Framebuffer {
+        &self.fb
+    }
+
+    /// The raw state (what glGet reports).
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// Whether a glBegin is open.
+    pub fn in_begin(&self) -> bool {
+        self.begin.is_some()
+    }
+
+    // ----- error machinery -------------------------------------------------------------------------------------
+
+    /// Records `r`'s error if no error is pending, and returns `r`.
+    fn record<T>(&mut self, r: Result<T, GlError>) -> Result<T, GlError> {
+        if let Err(e) = r {
+            self.error.get_or_insert(e);
+        }
+        r
+    }
+
+    /// Records an error from outside the core (a caught panic at the C boundary, say).
+    pub fn record_error(&mut self, e: GlError) {
+        self.error.get_or_insert(e);
+    }
+
+    /// Runs a command that is illegal between glBegin and glEnd, marking the plan stale when it succeeds.
+    fn command<T>(
+        &mut self,
+        f: impl FnOnce(&mut Self) -> Result<T, GlError>,
+    ) -> Result<T, GlError> {
+        let r = if self.begin.is_some() {
+            Err(GlError::InvalidOperation)
+        } else {
+            f(self)
+        };
+        if r.is_ok() {
+            self.plan = None;
+        }
+        self.record(r)
+    }
+
+    /// Runs a query (illegal between glBegin and glEnd; changes no state).
+    fn query<T>(&mut self, f: impl FnOnce(&Self) -> Result<T, GlError>) -> Result<T, GlError> {
+        let r = if self.begin.is_some() {
+            Err(GlError::InvalidOperation)
+        } else {
+            f(self)
+        };
+        self.record(r)
+    }
+
+    /// glGetError: returns and clears the pending error.
+    ///
+    /// Between glBegin and glEnd it returns `None` and records GL_INVALID_OPERATION, which the next call after
+    /// glEnd reports (Mesa's behaviour).
+    pub fn get_error(&mut self) -> Option<GlError> {
+        if self.begin.is_some() {
+            self.record_error(GlError::InvalidOperation);
+            return None;
+        }
+        self.error.take()
+    }
+
+    // ----- matrices (GL 1.5 §2.11.2) ----------------------------------------------------------------------------
+
+    /// glMatrixMode.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn matrix_mode(&mut self, mode: MatrixMode) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.matrices.mode = mode;
+            Ok(())
+        })
+    }
+
+    fn edit_matrix(&mut self, f: impl FnOnce(&mut Mat4)) -> Result<(), GlError> {
+        self.command(|c| {
+            f(c.state.matrices.current().top_mut());
+            Ok(())
+        })
+    }
+
+    /// glLoadIdentity.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn load_identity(&mut self) -> Result<(), GlError> {
+        self.edit_matrix(|m| *m = Mat4::IDENTITY)
+    }
+
+    /// glLoadMatrix: replaces the current matrix with `m` (column-major).
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn load_matrix(&mut self, m: Mat4) -> Result<(), GlError> {
+        self.edit_matrix(|cur| *cur = m)
+    }
+
+    /// glMultMatrix: current = current · m.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn mult_matrix(&mut self, m: Mat4) -> Result<(), GlError> {
+        self.edit_matrix(|cur| *cur = matrix::mul(cur, &m))
+    }
+
+    /// glPushMatrix.
+    ///
+    /// # Errors
+    /// GL_STACK_OVERFLOW when the current stack is full; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn push_matrix(&mut self) -> Result<(), GlError> {
+        self.command(|c| c.state.matrices.current().push())
+    }
+
+    /// glPopMatrix.
+    ///
+    /// # Errors
+    /// GL_STACK_UNDERFLOW when the current stack holds one matrix; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn pop_matrix(&mut self) -> Result<(), GlError> {
+        self.command(|c| c.state.matrices.current().pop())
+    }
+
+    /// glTranslate.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn translate(&mut self, v: Vec3) -> Result<(), GlError> {
+        self.edit_matrix(|m| matrix::translate(m, v.x, v.y, v.z))
+    }
+
+    /// glScale.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn scale(&mut self, v: Vec3) -> Result<(), GlError> {
+        self.edit_matrix(|m| matrix::scale(m, v.x, v.y, v.z))
+    }
+
+    /// glRotate: `angle` degrees about `axis`.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn rotate(&mut self, angle: f32, axis: Vec3) -> Result<(), GlError> {
+        self.edit_matrix(|m| {
+            if angle != 0.0 {
+                *m = matrix::mul(m, &matrix::rotate(angle, axis.x, axis.y, axis.z));
+            }
+        })
+    }
+
+    /// glOrtho. The arguments are cast to f32 before they are checked, as Mesa does.
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE when left == right, bottom == top or near == far (after the cast);
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> Result<(), GlError> {
+        let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
+        self.command(|c| {
+            if l == r || b == t || n == f {
+                return Err(GlError::InvalidValue);
+            }
+            let m = c.state.matrices.current().top_mut();
+            *m = matrix::mul(m, &matrix::ortho(l, r, b, t, n, f));
+            Ok(())
+        })
+    }
+
+    /// glFrustum. The arguments are cast to f32 before they are checked, as Mesa does.
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE when near <= 0, far <= 0, left == right, bottom == top or near == far (after the cast);
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn frustum(
+        &mut self,
+        l: f64,
+        r: f64,
+        b: f64,
+        t: f64,
+        n: f64,
+        f: f64,
+    ) -> Result<(), GlError> {
+        let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
+        self.command(|c| {
+            if n <= 0.0 || f <= 0.0 || n == f || l == r || t == b {
+                return Err(GlError::InvalidValue);
+            }
+            let m = c.state.matrices.current().top_mut();
+            *m = matrix::mul(m, &matrix::frustum(l, r, b, t, n, f));
+            Ok(())
+        })
+    }
+
+    // ----- viewport and depth range (GL 1.5 §2.11.1) -------------------------------------------------------------
+
+    /// glViewport: position clamped to [-32768, 32767], size to GL_MAX_VIEWPORT_DIMS.
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE for a negative width or height; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.viewport = Viewport::new(x, y, width, height)?;
+            Ok(())
+        })
+    }
+
+    /// glDepthRange: both values clamped to [0, 1]; NaN is stored as 0, as in Mesa.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn depth_range(&mut self, near: f64, far: f64) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.depth_range = [clamp01(near), clamp01(far)];
+            Ok(())
+        })
+    }
+
+    /// glScissor.
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE for a negative width or height; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) -> Result<(), GlError> {
+        self.command(|c| {
+            if width < 0 || height < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            c.state.scissor = Scissor {
+                x,
+                y,
+                width,
+                height,
+            };
+            Ok(())
+        })
+    }
+
+    // ----- primitives (GL 1.5 §2.6) -----------------------------------------------------------------------------
+
+    /// glBegin.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION when a glBegin is already open (the open primitive continues).
+    pub fn begin(&mut self, mode: Primitive) -> Result<(), GlError> {
+        if self.begin.is_some() {
+            return self.record(Err(GlError::InvalidOperation));
+        }
+        self.begin = Some(mode);
+        self.verts.clear();
+        Ok(())
+    }
+
+    /// glEnd: draws the primitive. Vertices that do not complete a primitive are dropped without error.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION without an open glBegin.
+    pub fn end(&mut self) -> Result<(), GlError> {
+        let Some(mode) = self.begin.take() else {
+            return self.record(Err(GlError::InvalidOperation));
+        };
+        self.draw(mode);
+        self.verts.clear();
+        Ok(())
+    }
+
+    fn draw(&mut self, mode: Primitive) {
+        if self.verts.is_empty() {
+            return;
+        }
+        let plan = match &self.plan {
+            Some(p) => p,
+            None => self.plan.insert(Plan::build(&self.state, &self.fb)),
+        };
+        pipeline::draw(plan, &mut self.fb, mode, &self.verts, &mut self.scratch);
+    }
+
+    /// glVertex: a vertex with the current colour and normal. Outside glBegin/glEnd it does nothing (as Mesa).
+    pub fn vertex(&mut self, object: Vec4) {
+        let Some(mode) = self.begin else { return };
+        let cur = &self.state.current;
+        self.verts.push(Vertex {
+            object,
+            color: cur.color,
+            normal: cur.normal,
+        });
+        if self.verts.len() >= BATCH
+            && matches!(
+                mode,
+                Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads
+            )
+        {
+            self.draw(mode);
+            self.verts.clear();
+        }
+    }
+
+    /// glColor: sets the current colour (stored unclamped).
+    pub fn color(&mut self, c: Vec4) {
+        self.state.current.color = c;
+    }
+
+    /// glNormal: sets the current normal (stored as given, not normalized).
+    pub fn normal(&mut self, n: Vec3) {
+        self.state.current.normal = n;
+    }
+
+    // ----- framebuffer operations (GL 1.5 §4.2) ------------------------------------------------------------------
+
+    /// glClear: clears the colour buffer (GL_COLOR_BUFFER_BIT) and/or the depth buffer (GL_DEPTH_BUFFER_BIT)
+    /// inside the scissor box when it is enabled, honouring glColorMask and glDepthMask. Stencil and accumulation
+    /// bits are accepted and do nothing, since softgl has neither buffer yet.
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE for bits other than the four buffer bits; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn clear(&mut self, mask: u32) -> Result<(), GlError> {
+        let all =
+            GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        self.query(|_| {
+            if mask & !all != 0 {
+                Err(GlError::InvalidValue)
+            } else {
+                Ok(())
+            }
+        })?;
+        let s = &self.state;
+        let (w, h) = (self.fb.width() as i32, self.fb.height() as i32);
+        let mut rect = [0, 0, w, h];
+        if s.enables.scissor_test {
+            let sc = s.scissor;
+            rect = [
+                sc.x.max(0),
+                sc.y.max(0),
+                sc.x.saturating_add(sc.width).min(w),
+                sc.y.saturating_add(sc.height).min(h),
+            ];
+        }
+        if rect[0] >= rect[2] || rect[1] >= rect[3] {
+            return Ok(());
+        }
+        let rect = rect.map(|v| v as usize);
+        let color = (mask & GL_COLOR_BUFFER_BIT != 0)
+            .then(|| (pipeline::fragment::to_unorm8(s.clear_color), s.color_mask));
+        let max = self.fb.depth_max();
+        let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && s.depth_mask)
+            .then(|| pipeline::fragment::depth_to_fixed(s.clear_depth as f32, max));
+        self.fb.clear(rect, color, depth);
+        Ok(())
+    }
+
+    /// glClearColor: each component clamped to [0, 1] (NaN becomes 0).
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn clear_color(&mut self, c: Vec4) -> Result<(), GlError> {
+        self.command(|ctx| {
+            ctx.state.clear_color =
+                Vec4::from_array(c.to_array().map(|v| clamp01(v as f64) as f32));
+            Ok(())
+        })
+    }
+
+    /// glClearDepth, clamped to [0, 1].
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn clear_depth(&mut self, d: f64) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.clear_depth = clamp01(d);
+            Ok(())
+        })
+    }
+
+    // ----- enables and raster state -------------------------------------------------------------------------------
+
+    /// glEnable / glDisable.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn set_enabled(&mut self, cap: Capability, on: bool) -> Result<(), GlError> {
+        self.command(|c| {
+            *c.state.enables.flag_mut(cap) = on;
+            Ok(())
+        })
+    }
+
+    /// glIsEnabled.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn is_enabled(&mut self, cap: Capability) -> Result<bool, GlError> {
+        self.query(|c| Ok(c.state.enables.get(cap)))
+    }
+
+    /// glDepthFunc.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn depth_func(&mut self, f: CompareFunc) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.depth_func = f;
+            Ok(())
+        })
+    }
+
+    /// glDepthMask.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn depth_mask(&mut self, write: bool) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.depth_mask = write;
+            Ok(())
+        })
+    }
+
+    /// glColorMask.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn color_mask(&mut self, mask: [bool; 4]) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.color_mask = mask;
+            Ok(())
+        })
+    }
+
+    /// glCullFace.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn cull_face(&mut self, face: Face) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.cull_face = face;
+            Ok(())
+        })
+    }
+
+    /// glFrontFace.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn front_face(&mut self, dir: FrontFace) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.front_face = dir;
+            Ok(())
+        })
+    }
+
+    /// glShadeModel.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd (even when the mode is unchanged).
+    pub fn shade_model(&mut self, m: ShadeModel) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.shade_model = m;
+            Ok(())
+        })
+    }
+
+    /// glPolygonMode.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn polygon_mode(&mut self, face: Face, mode: PolygonMode) -> Result<(), GlError> {
+        self.command(|c| {
+            if face != Face::Back {
+                c.state.polygon_mode[0] = mode;
+            }
+            if face != Face::Front {
+                c.state.polygon_mode[1] = mode;
+            }
+            Ok(())
+        })
+    }
+
+    /// glPointSize.
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE when size <= 0; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn point_size(&mut self, size: f32) -> Result<(), GlError> {
+        self.command(|c| {
+            if size <= 0.0 {
+                return Err(GlError::InvalidValue);
+            }
+            c.state.point_size = size;
+            Ok(())
+        })
+    }
+
+    /// glLineWidth.
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE when width <= 0; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn line_width(&mut self, width: f32) -> Result<(), GlError> {
+        self.command(|c| {
+            if width <= 0.0 {
+                return Err(GlError::InvalidValue);
+            }
+            c.state.line_width = width;
+            Ok(())
+        })
+    }
+
+    /// glHint.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn hint(&mut self, target: HintTarget, mode: HintMode) -> Result<(), GlError> {
+        self.command(|c| {
+            *c.state.hints.get_mut(target) = mode;
+            Ok(())
+        })
+    }
+
+    /// glPixelStore for the pack (`pack` true) or unpack parameters.
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for an unknown pname; GL_INVALID_VALUE for a negative value or an alignment other than
+    /// 1, 2, 4, 8; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn pixel_store(&mut self, pname: u32, value: i32) -> Result<(), GlError> {
+        self.command(|c| {
+            let (store, which) = match pname {
+                GL_PACK_ALIGNMENT | GL_PACK_ROW_LENGTH | GL_PACK_SKIP_PIXELS
+                | GL_PACK_SKIP_ROWS | GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST => {
+                    (&mut c.state.pack, pname - 0x0D00)
+                }
+                GL_UNPACK_ALIGNMENT
+                | GL_UNPACK_ROW_LENGTH
+                | GL_UNPACK_SKIP_PIXELS
+                | GL_UNPACK_SKIP_ROWS
+                | GL_UNPACK_SWAP_BYTES
+                | GL_UNPACK_LSB_FIRST => (&mut c.state.unpack, pname - 0x0CF0),
+                _ => return Err(GlError::InvalidEnum),
+            };
+            // `which` is the pname's offset within its group: 0 swap, 1 lsb, 2 row length, 3 skip rows,
+            // 4 skip pixels, 5 alignment.
+            match which {
+                0 => store.swap_bytes = value != 0,
+                1 => store.lsb_first = value != 0,
+                5 if matches!(value, 1 | 2 | 4 | 8) => store.alignment = value,
+                5 => return Err(GlError::InvalidValue),
+                _ if value < 0 => return Err(GlError::InvalidValue),
+                2 => store.row_length = value,
+                3 => store.skip_rows = value,
+                _ => store.skip_pixels = value,
+            }
+            Ok(())
+        })
+    }
+
+    /// glFlush / glFinish: softgl renders synchronously, so there is nothing left to do in the core; the C layer
+    /// copies the colour buffer to the caller's buffer.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn finish(&mut self) -> Result<(), GlError> {
+        self.query(|_| Ok(()))
+    }
+
+    /// glReadPixels into `out`, laid out by the pack parameters (`pack_size` gives the bytes needed).
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE for a negative size; GL_INVALID_ENUM for an unknown format or type; GL_INVALID_OPERATION
+    /// for GL_DEPTH_COMPONENT without a depth buffer, or between glBegin and glEnd. GL_INVALID_VALUE also when
+    /// `out` is shorter than `pack_size` says (a caller bug the C API cannot see).
+    #[allow(clippy::too_many_arguments)]
+    pub fn read_pixels(
+        &mut self,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        format: u32,
+        ty: u32,
+        out: &mut [u8],
+    ) -> Result<(), GlError> {
+        self.query(|c| {
+            let layout =
+                crate::readback::PackLayout::new(&c.state.pack, width, height, format, ty)?;
+            if format == GL_DEPTH_COMPONENT && c.fb.depth_bits() == 0 {
+                return Err(GlError::InvalidOperation);
+            }
+            if out.len() < layout.size() {
+                return Err(GlError::InvalidValue);
+            }
+            crate::readback::read(&c.fb, &layout, x, y, out);
+            Ok(())
+        })
+    }
+
+    /// The bytes glReadPixels writes for these arguments under the current pack parameters.
+    ///
+    /// # Errors
+    /// As `read_pixels` for the size, format and type.
+    pub fn pack_size(
+        &self,
+        width: i32,
+        height: i32,
+        format: u32,
+        ty: u32,
+    ) -> Result<usize, GlError> {
+        crate::readback::PackLayout::new(&self.state.pack, width, height, format, ty)
+            .map(|l| l.size())
+    }
+
+    /// glGet*: the value of `pname`, with the kind that tells how glGetBooleanv / Integerv / Floatv / Doublev
+    /// convert it.
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for an unknown pname; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn get(&mut self, pname: u32) -> Result<crate::query::Value, GlError> {
+        self.query(|c| crate::query::get(c, pname))
+    }
+}
+
+/// Clamps to [0, 1], mapping NaN to 0 (Mesa's CLAMP on glDepthRange, glClearColor and glClearDepth).
+pub(crate) fn clamp01(v: f64) -> f64 {
+    if v > 0.0 { v.min(1.0) } else { 0.0 }
+}

@@ -1,0 +1,199 @@
+//! The C boundary: OSMesa contexts, the per-thread current context, and the helpers every `extern "C"` entry
+//! point uses to reach the core safely.
+//!
+//! Rules every entry point follows (DESIGN.md): with no current context the call does nothing and returns a
+//! default; commands that are illegal between glBegin and glEnd check that before decoding anything; enums are
+//! decoded with `TryFrom<u32>` (failure: GL_INVALID_ENUM); null pointers give GL_INVALID_VALUE; a panic never
+//! crosses the boundary (it is caught and recorded as GL_OUT_OF_MEMORY).
+//!
+//! Contexts are boxed and registered in a global table, so that a pointer the caller passes in is used only if it
+//! names a live context, and a context is current in at most one thread at a time.
+
+#![allow(unsafe_code)]
+
+pub mod gl;
+pub mod glu;
+pub mod osmesa;
+pub mod procs;
+pub mod types;
+
+use crate::context::Context;
+use crate::error::GlError;
+use crate::framebuffer::ColorLayout;
+use std::cell::Cell;
+use std::collections::HashMap;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Mutex;
+use std::thread::ThreadId;
+
+/// The caller's colour buffer bound by OSMesaMakeCurrent.
+#[derive(Debug)]
+pub struct UserBuffer {
+    pub ptr: *mut u8,
+    pub width: usize,
+    pub height: usize,
+}
+
+/// An OSMesa context: the core context plus what the C API binds to it.
+#[derive(Debug)]
+pub struct OsContext {
+    pub ctx: Context,
+    /// The OSMesa format given at creation (OSMESA_RGBA, ...).
+    pub format: u32,
+    pub layout: Option<ColorLayout>,
+    pub buffer: Option<UserBuffer>,
+    /// OSMESA_ROW_LENGTH in pixels (0: the buffer width).
+    pub row_length: usize,
+    /// OSMESA_Y_UP.
+    pub y_up: bool,
+    /// The copy OSMesaGetDepthBuffer hands out; valid until the next call.
+    pub depth_snapshot: Vec<u8>,
+}
+
+impl OsContext {
+    /// Row pitch of the bound buffer in pixels.
+    pub fn pitch(&self) -> usize {
+        match &self.buffer {
+            Some(b) if self.row_length > b.width => self.row_length,
+            Some(b) => b.width,
+            None => 0,
+        }
+    }
+
+    /// Copies the rendered image into the caller's buffer (glFlush, glFinish, unbinding).
+    pub fn flush_to_user(&mut self) {
+        let (Some(b), Some(layout)) = (&self.buffer, self.layout) else {
+            return;
+        };
+        let pitch = self.pitch();
+        let len = pitch * b.height * layout.bytes_per_pixel();
+        // SAFETY: OSMesaMakeCurrent's contract: the caller's buffer holds at least pitch x height pixels of the
+        // format and stays valid while it is bound. The pitch only grows past the width by OSMESA_ROW_LENGTH,
+        // which the caller sets knowing its buffer.
+        let dst = unsafe { std::slice::from_raw_parts_mut(b.ptr, len) };
+        self.ctx
+            .framebuffer()
+            .write_to(dst, layout, pitch, self.y_up);
+    }
+}
+
+/// Live contexts (by address) and the thread each is current in.
+static REGISTRY: Mutex<Option<HashMap<usize, Option<ThreadId>>>> = Mutex::new(None);
+
+/// Runs `f` on the registry table.
+pub fn registry<R>(f: impl FnOnce(&mut HashMap<usize, Option<ThreadId>>) -> R) -> R {
+    let mut guard = REGISTRY.lock().unwrap_or_else(|p| p.into_inner());
+    f(guard.get_or_insert_with(HashMap::new))
+}
+
+/// Releases this thread's current context when the thread exits.
+struct Current(Cell<*mut OsContext>);
+
+impl Drop for Current {
+    fn drop(&mut self) {
+        let p = self.0.get();
+        if !p.is_null() {
+            registry(|r| {
+                if let Some(owner) = r.get_mut(&(p as usize)) {
+                    *owner = None;
+                }
+            });
+        }
+    }
+}
+
+thread_local! {
+    static CURRENT: Current = const { Current(Cell::new(std::ptr::null_mut())) };
+}
+
+/// This thread's current context pointer (null if none).
+pub fn current_ptr() -> *mut OsContext {
+    CURRENT
+        .try_with(|c| c.0.get())
+        .unwrap_or(std::ptr::null_mut())
+}
+
+/// Sets this thread's current context pointer.
+pub fn set_current_ptr(p: *mut OsContext) {
+    let _ = CURRENT.try_with(|c| c.0.set(p));
+}
+
+/// Runs `f` on the current OSMesa context, catching panics; returns `R::default()` without a context.
+pub fn with_current<R: Default>(f: impl FnOnce(&mut OsContext) -> R) -> R {
+    let p = current_ptr();
+    if p.is_null() {
+        return R::default();
+    }
+    // SAFETY: the pointer is registered (current pointers are removed before a context is freed) and current
+    // only on this thread, so no other reference to it exists while this call runs.
+    let os = unsafe { &mut *p };
+    match catch_unwind(AssertUnwindSafe(|| f(os))) {
+        Ok(r) => r,
+        Err(_) => {
+            // SAFETY: as above; the closure's borrow ended with the unwind.
+            let os = unsafe { &mut *p };
+            os.ctx.record_error(GlError::OutOfMemory);
+            R::default()
+        }
+    }
+}
+
+/// Runs a GL command on the current context, recording the error it returns.
+pub fn gl<R: Default>(f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R {
+    with_current(|os| match f(&mut os.ctx) {
+        Ok(r) => r,
+        Err(e) => {
+            os.ctx.record_error(e);
+            R::default()
+        }
+    })
+}
+
+/// Runs a GL command that is illegal between glBegin and glEnd: that is checked before its arguments.
+pub fn cmd<R: Default>(f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R {
+    gl(|c| {
+        if c.in_begin() {
+            Err(GlError::InvalidOperation)
+        } else {
+            f(c)
+        }
+    })
+}
+
+/// Decodes a GLenum into a typed enum (GL_INVALID_ENUM on failure).
+pub fn dec<T: TryFrom<u32, Error = GlError>>(v: u32) -> Result<T, GlError> {
+    T::try_from(v)
+}
+
+/// Reads `N` values from a caller pointer; GL_INVALID_VALUE when it is null.
+///
+/// # Safety
+/// `p` must be null or point to `N` readable values.
+pub unsafe fn read_array<T: Copy + Default, const N: usize>(
+    p: *const T,
+) -> Result<[T; N], GlError> {
+    if p.is_null() {
+        return Err(GlError::InvalidValue);
+    }
+    let mut out = [T::default(); N];
+    for (i, o) in out.iter_mut().enumerate() {
+        // SAFETY: the caller guarantees N readable values.
+        *o = unsafe { p.add(i).read_unaligned() };
+    }
+    Ok(out)
+}
+
+/// Writes `values` to a caller pointer; GL_INVALID_VALUE when it is null.
+///
+/// # Safety
+/// `p` must be null or point to room for every value of the iterator.
+pub unsafe fn write_values<T>(p: *mut T, values: impl Iterator<Item = T>) -> Result<(), GlError> {
+    if p.is_null() {
+        return Err(GlError::InvalidValue);
+    }
+    for (i, v) in values.enumerate() {
+        // SAFETY: the caller guarantees room for all values.
+        unsafe { p.add(i).write_unaligned(v) };
+    }
+    Ok(())
+}

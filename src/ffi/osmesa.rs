@@ -1,0 +1,459 @@
+//! The OSMesa API (Mesa's `<GL/osmesa.h>`, same names, signatures and values): off-screen contexts that render
+//! into a buffer the caller owns.
+//!
+//! softgl renders into its own buffers and copies the image into the caller's buffer on glFlush and glFinish, as
+//! Mesa 22's OSMesa does (and when the context is unbound from that buffer).
+
+// The constants exist for the generated header; Rust code uses only some of them.
+#![allow(non_snake_case, non_camel_case_types, dead_code)]
+
+use super::types::*;
+use super::{OsContext, UserBuffer, current_ptr, registry, set_current_ptr, with_current};
+use crate::context::{Context, ContextConfig};
+use crate::enums::*;
+use crate::framebuffer::ColorLayout;
+use crate::state::MAX_FRAMEBUFFER_DIM;
+use libc::{c_char, c_int, c_void};
+use std::ffi::CStr;
+
+pub const OSMESA_MAJOR_VERSION: u32 = 11;
+pub const OSMESA_MINOR_VERSION: u32 = 2;
+pub const OSMESA_PATCH_VERSION: u32 = 0;
+pub const OSMESA_COLOR_INDEX: u32 = GL_COLOR_INDEX;
+pub const OSMESA_RGBA: u32 = GL_RGBA;
+pub const OSMESA_BGRA: u32 = 0x1;
+pub const OSMESA_ARGB: u32 = 0x2;
+pub const OSMESA_RGB: u32 = GL_RGB;
+pub const OSMESA_BGR: u32 = 0x4;
+pub const OSMESA_RGB_565: u32 = 0x5;
+pub const OSMESA_ROW_LENGTH: u32 = 0x10;
+pub const OSMESA_Y_UP: u32 = 0x11;
+pub const OSMESA_WIDTH: u32 = 0x20;
+pub const OSMESA_HEIGHT: u32 = 0x21;
+pub const OSMESA_FORMAT: u32 = 0x22;
+pub const OSMESA_TYPE: u32 = 0x23;
+pub const OSMESA_MAX_WIDTH: u32 = 0x24;
+pub const OSMESA_MAX_HEIGHT: u32 = 0x25;
+pub const OSMESA_DEPTH_BITS: u32 = 0x30;
+pub const OSMESA_STENCIL_BITS: u32 = 0x31;
+pub const OSMESA_ACCUM_BITS: u32 = 0x32;
+pub const OSMESA_PROFILE: u32 = 0x33;
+pub const OSMESA_CORE_PROFILE: u32 = 0x34;
+pub const OSMESA_COMPAT_PROFILE: u32 = 0x35;
+pub const OSMESA_CONTEXT_MAJOR_VERSION: u32 = 0x36;
+pub const OSMESA_CONTEXT_MINOR_VERSION: u32 = 0x37;
+
+/// The opaque context type of `<GL/osmesa.h>` (never constructed: handles point at an `OsContext`).
+pub struct osmesa_context {
+    _private: [u8; 0],
+}
+
+/// A handle to an OSMesa context.
+pub type OSMesaContext = *mut osmesa_context;
+
+/// A function pointer returned by OSMesaGetProcAddress.
+pub type OSMESAproc = Option<unsafe extern "C" fn()>;
+
+fn layout_of(format: u32) -> Option<ColorLayout> {
+    Some(match format {
+        OSMESA_RGBA => ColorLayout::Rgba,
+        OSMESA_BGRA => ColorLayout::Bgra,
+        OSMESA_ARGB => ColorLayout::Argb,
+        OSMESA_RGB => ColorLayout::Rgb,
+        OSMESA_BGR => ColorLayout::Bgr,
+        OSMESA_RGB_565 => ColorLayout::Rgb565,
+        _ => return None,
+    })
+}
+
+/// Creates a context; NULL for an unknown format or out-of-range bit counts.
+fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> OSMesaContext {
+    let r = std::panic::catch_unwind(|| {
+        layout_of(format)?;
+        if !(0..=32).contains(&depth) || !(0..=8).contains(&stencil) || !(0..=64).contains(&accum) {
+            return None;
+        }
+        // Stencil and accumulation sizes are accepted; softgl has neither buffer yet (CONFORMANCE.md).
+        let ctx = Context::new(ContextConfig {
+            depth_bits: depth as u32,
+        });
+        let os = Box::new(OsContext {
+            ctx,
+            format,
+            layout: None,
+            buffer: None,
+            row_length: 0,
+            y_up: true,
+            depth_snapshot: Vec::new(),
+        });
+        let p = Box::into_raw(os);
+        registry(|r| r.insert(p as usize, None));
+        Some(p as OSMesaContext)
+    });
+    r.ok().flatten().unwrap_or(std::ptr::null_mut())
+}
+
+/// Creates an RGBA-mode context with a 24-bit depth buffer (as Mesa: 24 depth, 8 stencil, no accumulation).
+/// `sharelist` is ignored (softgl has no shared objects yet). Returns NULL for an unknown format.
+///
+/// See <https://docs.mesa3d.org/osmesa.html>.
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
+    let _ = sharelist;
+    create(format, 24, 8, 0)
+}
+
+/// Creates a context with the given buffer sizes: depthBits 0 (none), 1-16 (16), 17-24 (24) or up to 32 (32).
+/// Stencil and accumulation bits are accepted and recorded; softgl does not implement those buffers yet.
+/// Returns NULL for an unknown format or a negative or too large size.
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaCreateContextExt(
+    format: GLenum,
+    depthBits: GLint,
+    stencilBits: GLint,
+    accumBits: GLint,
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
+    let _ = sharelist;
+    create(format, depthBits, stencilBits, accumBits)
+}
+
+/// Creates a context from a zero-terminated list of (attribute, value) pairs: OSMESA_FORMAT, OSMESA_DEPTH_BITS,
+/// OSMESA_STENCIL_BITS, OSMESA_ACCUM_BITS, OSMESA_PROFILE (OSMESA_COMPAT_PROFILE; a core profile gives NULL, since
+/// softgl is a GL 1.x compatibility implementation), OSMESA_CONTEXT_MAJOR_VERSION / _MINOR_VERSION (accepted).
+/// Returns NULL for a null list, an unknown attribute or value.
+///
+/// # Safety
+/// `attribList` must be null or a zero-terminated array of pairs.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaCreateContextAttribs(
+    attribList: *const c_int,
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
+    let _ = sharelist;
+    if attribList.is_null() {
+        return std::ptr::null_mut();
+    }
+    let (mut format, mut depth, mut stencil, mut accum) = (OSMESA_RGBA, 24, 8, 0);
+    let mut i = 0;
+    loop {
+        // SAFETY: the list is zero-terminated pairs by contract; we stop at the terminator.
+        let key = unsafe { *attribList.add(i) } as u32;
+        if key == 0 {
+            break;
+        }
+        // SAFETY: as above, a value follows every key.
+        let val = unsafe { *attribList.add(i + 1) };
+        match key {
+            OSMESA_FORMAT => format = val as u32,
+            OSMESA_DEPTH_BITS => depth = val,
+            OSMESA_STENCIL_BITS => stencil = val,
+            OSMESA_ACCUM_BITS => accum = val,
+            OSMESA_PROFILE if val as u32 == OSMESA_COMPAT_PROFILE => {}
+            OSMESA_CONTEXT_MAJOR_VERSION | OSMESA_CONTEXT_MINOR_VERSION => {}
+            _ => return std::ptr::null_mut(),
+        }
+        i += 2;
+        if i > 1024 {
+            return std::ptr::null_mut();
+        }
+    }
+    create(format, depth, stencil, accum)
+}
+
+/// Destroys a context. If it is current in this thread, no context is current afterwards. A pointer that names no
+/// live context, or a context current in another thread, is left alone (documented no-op).
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
+    let p = ctx as *mut OsContext;
+    let me = std::thread::current().id();
+    let ok = registry(|r| match r.get(&(p as usize)) {
+        Some(None) => r.remove(&(p as usize)).is_some(),
+        Some(Some(t)) if *t == me => r.remove(&(p as usize)).is_some(),
+        _ => false,
+    });
+    if !ok {
+        return;
+    }
+    if current_ptr() == p {
+        set_current_ptr(std::ptr::null_mut());
+    }
+    // SAFETY: the pointer came from Box::into_raw in `create` and was just removed from the registry, so this is
+    // the only place that frees it and no thread has it current.
+    drop(unsafe { Box::from_raw(p) });
+}
+
+/// Binds `ctx` to the caller's buffer of `width` x `height` pixels of the context's format and makes it current
+/// in this thread. `type` must be GL_UNSIGNED_BYTE (GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565). The buffer must
+/// hold max(width, OSMESA_ROW_LENGTH) x height pixels and stay valid while bound; softgl writes it on glFlush /
+/// glFinish. Returns GL_FALSE (binding nothing) for a null context or buffer, a size outside 1..=16384, an
+/// unsupported type, OSMESA_BGR, or a context current in another thread.
+///
+/// With a null `buffer` and a null `ctx` it releases this thread's current context and returns GL_TRUE.
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaMakeCurrent(
+    ctx: OSMesaContext,
+    buffer: *mut c_void,
+    r#type: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) -> GLboolean {
+    let p = ctx as *mut OsContext;
+    let me = std::thread::current().id();
+    if p.is_null() && buffer.is_null() {
+        release_current(me);
+        return GL_TRUE as GLboolean;
+    }
+    if p.is_null()
+        || buffer.is_null()
+        || width < 1
+        || height < 1
+        || width > MAX_FRAMEBUFFER_DIM
+        || height > MAX_FRAMEBUFFER_DIM
+    {
+        return GL_FALSE as GLboolean;
+    }
+    // Claim the context for this thread.
+    let claimed = registry(|r| match r.get_mut(&(p as usize)) {
+        Some(owner) if owner.is_none() || *owner == Some(me) => {
+            *owner = Some(me);
+            true
+        }
+        _ => false,
+    });
+    if !claimed {
+        return GL_FALSE as GLboolean;
+    }
+    // SAFETY: registered and now owned by this thread.
+    let os = unsafe { &mut *p };
+    let layout = layout_of(os.format);
+    let type_ok = match os.format {
+        OSMESA_RGB_565 => r#type == GL_UNSIGNED_SHORT_5_6_5,
+        OSMESA_BGR => false,
+        _ => r#type == GL_UNSIGNED_BYTE,
+    };
+    if !type_ok || layout.is_none() {
+        if current_ptr() != p {
+            registry(|r| r.insert(p as usize, None));
+        }
+        return GL_FALSE as GLboolean;
+    }
+    let old = current_ptr();
+    if old != p {
+        release_current(me);
+    } else {
+        os.flush_to_user();
+    }
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        os.layout = layout;
+        os.buffer = Some(UserBuffer {
+            ptr: buffer as *mut u8,
+            width: width as usize,
+            height: height as usize,
+        });
+        os.ctx.resize(width as usize, height as usize);
+    }));
+    if r.is_err() {
+        os.buffer = None;
+        registry(|r| r.insert(p as usize, None));
+        return GL_FALSE as GLboolean;
+    }
+    set_current_ptr(p);
+    GL_TRUE as GLboolean
+}
+
+/// Flushes and releases this thread's current context, if any.
+fn release_current(me: std::thread::ThreadId) {
+    let old = current_ptr();
+    if old.is_null() {
+        return;
+    }
+    with_current(|os| os.flush_to_user());
+    registry(|r| {
+        if let Some(owner) = r.get_mut(&(old as usize)) {
+            if *owner == Some(me) {
+                *owner = None;
+            }
+        }
+    });
+    set_current_ptr(std::ptr::null_mut());
+}
+
+/// The context current in this thread, or NULL.
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
+    current_ptr() as OSMesaContext
+}
+
+/// Sets OSMESA_ROW_LENGTH (pixels between rows of the caller's buffer; 0 means the width) or OSMESA_Y_UP (non-zero:
+/// row 0 is the bottom, the default) for the current context. Other names and negative lengths are ignored.
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
+    with_current(|os| match pname as u32 {
+        OSMESA_ROW_LENGTH if value >= 0 => os.row_length = value as usize,
+        OSMESA_Y_UP => os.y_up = value != 0,
+        _ => {}
+    })
+}
+
+/// Reads OSMESA_WIDTH, _HEIGHT, _FORMAT, _TYPE, _ROW_LENGTH, _Y_UP, _MAX_WIDTH, _MAX_HEIGHT of the current
+/// context into `*value`. Unknown names and a null `value` leave it untouched.
+///
+/// # Safety
+/// `value` must be null or point to a writable GLint.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
+    if value.is_null() {
+        return;
+    }
+    let v: Option<i32> = with_current(|os| {
+        let (w, h) = os
+            .buffer
+            .as_ref()
+            .map_or((0, 0), |b| (b.width as i32, b.height as i32));
+        Some(match pname as u32 {
+            OSMESA_WIDTH => w,
+            OSMESA_HEIGHT => h,
+            OSMESA_FORMAT => os.format as i32,
+            OSMESA_TYPE if os.format == OSMESA_RGB_565 => GL_UNSIGNED_SHORT_5_6_5 as i32,
+            OSMESA_TYPE => GL_UNSIGNED_BYTE as i32,
+            OSMESA_ROW_LENGTH => os.row_length as i32,
+            OSMESA_Y_UP => os.y_up as i32,
+            OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT => MAX_FRAMEBUFFER_DIM,
+            _ => return None,
+        })
+    });
+    if let Some(v) = v {
+        // SAFETY: checked non-null; the caller provides a GLint.
+        unsafe { *value = v };
+    }
+}
+
+/// Hands out a copy of the depth buffer (bottom row first): its size, bytes per value (2 for 16-bit, 4 for 24-
+/// and 32-bit; 24-bit values sit in the low 24 bits), and a pointer valid until the next call or the context's
+/// destruction. Returns GL_FALSE and zeros when `c` is not a live context with a depth buffer.
+///
+/// # Safety
+/// The four pointers must be null or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetDepthBuffer(
+    c: OSMesaContext,
+    width: *mut GLint,
+    height: *mut GLint,
+    bytesPerValue: *mut GLint,
+    buffer: *mut *mut c_void,
+) -> GLboolean {
+    let (mut w, mut h, mut bpv, mut ptr) = (0, 0, 0, std::ptr::null_mut());
+    let p = c as *mut OsContext;
+    let me = std::thread::current().id();
+    let usable = registry(|r| {
+        matches!(r.get(&(p as usize)), Some(None)) || r.get(&(p as usize)) == Some(&Some(me))
+    });
+    if usable {
+        // SAFETY: registered and not current in another thread.
+        let os = unsafe { &mut *p };
+        let fb = os.ctx.framebuffer();
+        if fb.depth_bits() > 0 && fb.width() > 0 {
+            let bytes = if fb.depth_bits() == 16 { 2 } else { 4 };
+            let snap: Vec<u8> = if bytes == 2 {
+                fb.depth
+                    .iter()
+                    .flat_map(|&d| (d as u16).to_ne_bytes())
+                    .collect()
+            } else {
+                fb.depth.iter().flat_map(|&d| d.to_ne_bytes()).collect()
+            };
+            os.depth_snapshot = snap;
+            w = fb.width() as i32;
+            h = fb.height() as i32;
+            bpv = bytes;
+            ptr = os.depth_snapshot.as_mut_ptr() as *mut c_void;
+        }
+    }
+    // SAFETY: each pointer is checked for null; the caller provides writable storage.
+    unsafe {
+        if !width.is_null() {
+            *width = w;
+        }
+        if !height.is_null() {
+            *height = h;
+        }
+        if !bytesPerValue.is_null() {
+            *bytesPerValue = bpv;
+        }
+        if !buffer.is_null() {
+            *buffer = ptr;
+        }
+    }
+    if ptr.is_null() {
+        GL_FALSE as GLboolean
+    } else {
+        GL_TRUE as GLboolean
+    }
+}
+
+/// Returns the caller's buffer bound to `c`, its size and the context's format. GL_FALSE and zeros when `c` is
+/// not a live context bound to a buffer.
+///
+/// # Safety
+/// The four pointers must be null or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetColorBuffer(
+    c: OSMesaContext,
+    width: *mut GLint,
+    height: *mut GLint,
+    format: *mut GLint,
+    buffer: *mut *mut c_void,
+) -> GLboolean {
+    let (mut w, mut h, mut f, mut ptr) = (0, 0, 0, std::ptr::null_mut());
+    let p = c as *mut OsContext;
+    let me = std::thread::current().id();
+    let usable = registry(|r| {
+        matches!(r.get(&(p as usize)), Some(None)) || r.get(&(p as usize)) == Some(&Some(me))
+    });
+    if usable {
+        // SAFETY: registered and not current in another thread.
+        let os = unsafe { &*p };
+        if let Some(b) = &os.buffer {
+            w = b.width as i32;
+            h = b.height as i32;
+            f = os.format as i32;
+            ptr = b.ptr as *mut c_void;
+        }
+    }
+    // SAFETY: each pointer is checked for null; the caller provides writable storage.
+    unsafe {
+        if !width.is_null() {
+            *width = w;
+        }
+        if !height.is_null() {
+            *height = h;
+        }
+        if !format.is_null() {
+            *format = f;
+        }
+        if !buffer.is_null() {
+            *buffer = ptr;
+        }
+    }
+    if ptr.is_null() {
+        GL_FALSE as GLboolean
+    } else {
+        GL_TRUE as GLboolean
+    }
+}
+
+/// The address of an exported gl*, glu* or OSMesa* function by name, or NULL.
+///
+/// # Safety
+/// `funcName` must be null or a NUL-terminated string.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetProcAddress(funcName: *const c_char) -> OSMESAproc {
+    if funcName.is_null() {
+        return None;
+    }
+    // SAFETY: NUL-terminated by contract.
+    let name = unsafe { CStr::from_ptr(funcName) };
+    let name = name.to_str().ok()?;
+    super::procs::lookup(name)
+}

@@ -1,0 +1,197 @@
+//! The framebuffer (GL 1.5 §4): an RGBA8 colour buffer and a depth buffer of 16, 24 or 32 bits, bottom row first.
+//!
+//! softgl renders into its own buffers, as OSMesa does, and copies the colour buffer into the caller's buffer on
+//! glFlush / glFinish (`write_to`). Colour is kept as 8-bit RGBA whatever the caller's layout, since every layout
+//! softgl accepts has 8 bits per channel.
+
+/// The caller's pixel layout for a colour buffer (OSMesa formats with GL_UNSIGNED_BYTE).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColorLayout {
+    /// R, G, B, A bytes.
+    Rgba,
+    /// B, G, R, A bytes.
+    Bgra,
+    /// A, R, G, B bytes.
+    Argb,
+    /// R, G, B bytes.
+    Rgb,
+    /// B, G, R bytes.
+    Bgr,
+    /// 16-bit 5-6-5 packed RGB, native byte order.
+    Rgb565,
+}
+
+impl ColorLayout {
+    /// Bytes per pixel.
+    pub fn bytes_per_pixel(self) -> usize {
+        match self {
+            ColorLayout::Rgba | ColorLayout::Bgra | ColorLayout::Argb => 4,
+            ColorLayout::Rgb | ColorLayout::Bgr => 3,
+            ColorLayout::Rgb565 => 2,
+        }
+    }
+
+    /// Writes one RGBA pixel in this layout into `out` (which holds `bytes_per_pixel()` bytes).
+    #[inline]
+    pub fn store(self, rgba: [u8; 4], out: &mut [u8]) {
+        let [r, g, b, a] = rgba;
+        match self {
+            ColorLayout::Rgba => out.copy_from_slice(&[r, g, b, a]),
+            ColorLayout::Bgra => out.copy_from_slice(&[b, g, r, a]),
+            ColorLayout::Argb => out.copy_from_slice(&[a, r, g, b]),
+            ColorLayout::Rgb => out.copy_from_slice(&[r, g, b]),
+            ColorLayout::Bgr => out.copy_from_slice(&[b, g, r]),
+            ColorLayout::Rgb565 => {
+                let v = ((r as u16 >> 3) << 11) | ((g as u16 >> 2) << 5) | (b as u16 >> 3);
+                out.copy_from_slice(&v.to_ne_bytes());
+            }
+        }
+    }
+}
+
+/// Colour and depth storage for one context.
+#[derive(Clone, Debug)]
+pub struct Framebuffer {
+    width: usize,
+    height: usize,
+    /// RGBA8 pixels, row 0 at the bottom.
+    pub color: Vec<[u8; 4]>,
+    /// Depth values in [0, depth_max()], row 0 at the bottom; empty when there is no depth buffer.
+    pub depth: Vec<u32>,
+    depth_bits: u32,
+}
+
+impl Framebuffer {
+    /// A framebuffer of `width` x `height` with `depth_bits` (0, 16, 24 or 32) of depth, all zero.
+    pub fn new(width: usize, height: usize, depth_bits: u32) -> Self {
+        let n = width * height;
+        Framebuffer {
+            width,
+            height,
+            color: vec![[0; 4]; n],
+            depth: if depth_bits > 0 {
+                vec![0; n]
+            } else {
+                Vec::new()
+            },
+            depth_bits,
+        }
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Height in pixels.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// Bits of depth: 0 (none), 16, 24 or 32.
+    pub fn depth_bits(&self) -> u32 {
+        self.depth_bits
+    }
+
+    /// The largest depth value, 2^bits - 1 (0 without a depth buffer).
+    pub fn depth_max(&self) -> u32 {
+        match self.depth_bits {
+            0 => 0,
+            32 => u32::MAX,
+            b => (1u32 << b) - 1,
+        }
+    }
+
+    /// Resizes to `width` x `height`; contents become undefined (zero), as after a resize in Mesa.
+    pub fn resize(&mut self, width: usize, height: usize) {
+        if width != self.width || height != self.height {
+            *self = Framebuffer::new(width, height, self.depth_bits);
+        }
+    }
+
+    /// Clears the pixels of `rect` (x0, y0, x1, y1; exclusive ends): colour channels where `mask` is set, and
+    /// the depth to `depth` when given.
+    pub fn clear(
+        &mut self,
+        rect: [usize; 4],
+        color: Option<([u8; 4], [bool; 4])>,
+        depth: Option<u32>,
+    ) {
+        let [x0, y0, x1, y1] = rect;
+        for y in y0..y1 {
+            let row = y * self.width;
+            if let Some((c, mask)) = color {
+                for px in &mut self.color[row + x0..row + x1] {
+                    for ch in 0..4 {
+                        if mask[ch] {
+                            px[ch] = c[ch];
+                        }
+                    }
+                }
+            }
+            if let (Some(d), false) = (depth, self.depth.is_empty()) {
+                self.depth[row + x0..row + x1].fill(d);
+            }
+        }
+    }
+
+    /// Copies the colour buffer into `dst` in `layout`, with rows `row_length` pixels apart; row 0 of `dst` is the
+    /// bottom row when `y_up`, the top row otherwise.
+    ///
+    /// Does nothing if `dst` is too small for the copy.
+    pub fn write_to(&self, dst: &mut [u8], layout: ColorLayout, row_length: usize, y_up: bool) {
+        let bpp = layout.bytes_per_pixel();
+        let row_length = row_length.max(self.width);
+        if self.height == 0 || dst.len() < ((self.height - 1) * row_length + self.width) * bpp {
+            return;
+        }
+        for y in 0..self.height {
+            let dst_row = if y_up { y } else { self.height - 1 - y };
+            let out = &mut dst[dst_row * row_length * bpp..];
+            let src = &self.color[y * self.width..(y + 1) * self.width];
+            for (x, px) in src.iter().enumerate() {
+                layout.store(*px, &mut out[x * bpp..(x + 1) * bpp]);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clear_respects_mask_and_rect() {
+        let mut fb = Framebuffer::new(4, 3, 24);
+        fb.clear([0, 0, 4, 3], Some(([10, 20, 30, 40], [true; 4])), Some(7));
+        fb.clear(
+            [1, 1, 3, 2],
+            Some(([99, 99, 99, 99], [false, true, false, true])),
+            None,
+        );
+        assert_eq!(fb.color[0], [10, 20, 30, 40]);
+        assert_eq!(fb.color[4 + 1], [10, 99, 30, 99]);
+        assert_eq!(fb.color[4 + 3], [10, 20, 30, 40]);
+        assert!(fb.depth.iter().all(|&d| d == 7));
+        assert_eq!(fb.depth_max(), 0xFF_FFFF);
+    }
+
+    #[test]
+    fn write_to_flips_and_converts() {
+        let mut fb = Framebuffer::new(2, 2, 0);
+        fb.color = vec![
+            [1, 2, 3, 4],
+            [5, 6, 7, 8],
+            [9, 10, 11, 12],
+            [13, 14, 15, 16],
+        ];
+        let mut out = vec![0u8; 3 * 3 * 2];
+        fb.write_to(&mut out, ColorLayout::Bgr, 3, false);
+        // Top row (y = 1) first.
+        assert_eq!(&out[0..6], &[11, 10, 9, 15, 14, 13]);
+        assert_eq!(&out[9..15], &[3, 2, 1, 7, 6, 5]);
+        let mut small = vec![0u8; 5];
+        fb.write_to(&mut small, ColorLayout::Rgba, 2, true);
+        assert_eq!(small, vec![0u8; 5]);
+    }
+}

@@ -1,0 +1,50 @@
+//! softgl: a software OpenGL 1.x with OSMesa's C ABI and a safe Rust API over the same core.
+//!
+//! The C library (`libsoftgl.so`) exports the standard `gl*`, `glu*` and `OSMesa*` symbols, so a program written
+//! for Mesa's OSMesa (removed from Mesa in 25.1) builds and runs against it unchanged. Rust code uses
+//! [`Context`] directly.
+//!
+//! ```
+//! use softgl::{Context, ContextConfig, Primitive};
+//! use glam::{Vec3, Vec4};
+//!
+//! let mut ctx = Context::with_size(ContextConfig::default(), 32, 32);
+//! ctx.clear_color(Vec4::new(0.0, 0.0, 0.0, 1.0)).unwrap();
+//! ctx.clear(softgl::enums::GL_COLOR_BUFFER_BIT).unwrap();
+//! ctx.begin(Primitive::Triangles).unwrap();
+//! ctx.color(Vec4::new(1.0, 0.0, 0.0, 1.0));
+//! for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (0.0, 1.0)] {
+//!     ctx.vertex(Vec4::new(x, y, 0.0, 1.0));
+//! }
+//! ctx.end().unwrap();
+//! // The pixel at the centre (row 16, column 16; row 0 is the bottom) is red.
+//! assert_eq!(ctx.framebuffer().color[16 * 32 + 16], [255, 0, 0, 255]);
+//! # let _ = Vec3::ZERO;
+//! ```
+
+#![deny(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod context;
+pub mod enums;
+pub mod error;
+pub mod framebuffer;
+pub mod glu;
+pub mod pipeline;
+pub mod plan;
+pub mod query;
+pub mod readback;
+pub mod state;
+
+mod ffi;
+
+/// GL_VERSION: the GL version softgl targets, then its own version (CONFORMANCE.md lists what of GL 1.1 is
+/// still missing).
+pub const VERSION_STRING: &std::ffi::CStr = c"1.1 softgl 0.1.0";
+
+pub use context::{Context, ContextConfig};
+pub use error::GlError;
+pub use state::{
+    Capability, CompareFunc, Face, FrontFace, HintMode, HintTarget, MatrixMode, PolygonMode,
+    Primitive, ShadeModel,
+};

@@ -1,0 +1,227 @@
+//! The fixed-function pipeline, one file per stage in the order GL 1.5 chapters 2-4 give them:
+//!
+//! ```text
+//! vertex ─▶ transform ─▶ assembly ─▶ clip ─▶ viewport ─▶ setup ─▶ rasterize ─▶ fragment
+//! ```
+//!
+//! `draw` runs one batch (the vertices of one glBegin/glEnd, or a slice of a long one) through every stage.
+//! Lighting (GL 1.5 §2.14) will sit between transform and assembly.
+
+pub mod assembly;
+pub mod clip;
+pub mod fragment;
+pub mod rasterize;
+pub mod setup;
+pub mod transform;
+pub mod vertex;
+pub mod viewport;
+
+use crate::framebuffer::Framebuffer;
+use crate::plan::{Cull, Plan};
+use crate::state::{PolygonMode, Primitive};
+use assembly::Prim;
+use clip::ClipVertex;
+use glam::Vec4;
+use viewport::WindowVertex;
+
+pub use vertex::Vertex;
+
+/// Bits of sub-pixel precision of window coordinates (GL_SUBPIXEL_BITS), as llvmpipe.
+pub const SUBPIXEL_BITS: u32 = 8;
+/// The largest point size and line width (GL_ALIASED_POINT_SIZE_RANGE's upper end), as llvmpipe.
+pub const MAX_POINT_LINE_SIZE: f32 = 255.0;
+
+/// Reusable buffers, so that a batch allocates nothing once they have grown.
+#[derive(Debug, Default)]
+pub struct Scratch {
+    clip: Vec<ClipVertex>,
+    prims: Vec<Prim>,
+    clipped: Vec<(u32, bool)>,
+    tmp: Vec<(u32, bool)>,
+}
+
+/// Draws `verts` as `mode` into `fb`.
+pub fn draw(plan: &Plan, fb: &mut Framebuffer, mode: Primitive, verts: &[Vertex], s: &mut Scratch) {
+    if plan.bounds[0] >= plan.bounds[2] || plan.bounds[1] >= plan.bounds[3] {
+        return;
+    }
+    transform::run(plan, verts, &mut s.clip);
+    s.prims.clear();
+    assembly::assemble(mode, verts.len(), &mut s.prims);
+    let base = verts.len();
+    for i in 0..s.prims.len() {
+        match s.prims[i] {
+            Prim::Point(v) => point(plan, fb, &s.clip[v as usize]),
+            Prim::Line(v, provoking) => line(plan, fb, s, v, provoking),
+            Prim::Triangle(v, provoking, edges) => {
+                triangle(plan, fb, s, v, provoking, edges);
+                // Drop the vertices the clipper made for this triangle.
+                s.clip.truncate(base);
+            }
+        }
+    }
+}
+
+fn point(plan: &Plan, fb: &mut Framebuffer, v: &ClipVertex) {
+    if clip::point_inside(v) {
+        let w = viewport::to_window(plan, v);
+        if let Some(s) = setup::point(&w, plan.point_size, plan.bounds) {
+            rasterize::fill(plan, fb, &s);
+        }
+    }
+}
+
+fn draw_line(
+    plan: &Plan,
+    fb: &mut Framebuffer,
+    a: &WindowVertex,
+    b: &WindowVertex,
+    flat: Option<Vec4>,
+) {
+    if let Some(s) = setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat) {
+        rasterize::fill(plan, fb, &s);
+    }
+}
+
+fn line(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 2], provoking: u32) {
+    let (a, b) = (s.clip[v[0] as usize], s.clip[v[1] as usize]);
+    let (ca, cb) = (clip::outcode(a.clip), clip::outcode(b.clip));
+    let Some((na, nb)) = clip::clip_line(a, b) else {
+        return;
+    };
+    let to_win = |v: &ClipVertex, clipped: bool| {
+        if clipped {
+            viewport::to_window_clipped(plan, v)
+        } else {
+            viewport::to_window(plan, v)
+        }
+    };
+    let (wa, wb) = (to_win(&na, ca != 0), to_win(&nb, cb != 0));
+    let flat = plan.flat.then(|| s.clip[provoking as usize].color);
+    draw_line(plan, fb, &wa, &wb, flat);
+}
+
+/// Clips, culls and rasterizes one triangle of the batch.
+fn triangle(
+    plan: &Plan,
+    fb: &mut Framebuffer,
+    s: &mut Scratch,
+    v: [u32; 3],
+    provoking: u32,
+    edges: u8,
+) {
+    if plan.cull == Cull::All {
+        return;
+    }
+    let flat = plan.flat.then(|| s.clip[provoking as usize].color);
+    let codes = v.map(|i| clip::outcode(s.clip[i as usize].clip));
+    if codes[0] | codes[1] | codes[2] == 0 {
+        let w = v.map(|i| viewport::to_window(plan, &s.clip[i as usize]));
+        clipped_triangle(plan, fb, [&w[0], &w[1], &w[2]], edges, flat);
+        return;
+    }
+    if codes[0] & codes[1] & codes[2] != 0 || v.iter().any(|&i| s.clip[i as usize].clip.is_nan()) {
+        return;
+    }
+    let input = [
+        (v[0], edges & 1 != 0),
+        (v[1], edges & 2 != 0),
+        (v[2], edges & 4 != 0),
+    ];
+    let mask = codes[0] | codes[1] | codes[2];
+    if !clip::clip_polygon(&mut s.clip, &input, mask, &mut s.clipped, &mut s.tmp) {
+        return;
+    }
+    // Emit the clipped polygon as a fan around its first vertex: (p[k−1], p[k], p[0]).
+    let n = s.clipped.len();
+    for k in 2..n {
+        let idx = [s.clipped[k - 1], s.clipped[k], s.clipped[0]];
+        let w = idx.map(|(i, _)| {
+            let cv = &s.clip[i as usize];
+            if v.contains(&i) {
+                viewport::to_window(plan, cv)
+            } else {
+                viewport::to_window_clipped(plan, cv)
+            }
+        });
+        // Edge flags of (a, b, c): a→b is a piece of the polygon's boundary; b→c only for the last triangle,
+        // c→a only for the first.
+        let mut e = if idx[0].1 { 1 } else { 0 };
+        if k == n - 1 && idx[1].1 {
+            e |= 2;
+        }
+        if k == 2 && idx[2].1 {
+            e |= 4;
+        }
+        clipped_triangle(plan, fb, [&w[0], &w[1], &w[2]], e, flat);
+    }
+}
+
+/// Culls and rasterizes a triangle that lies inside the view volume, in the polygon mode of its face.
+fn clipped_triangle(
+    plan: &Plan,
+    fb: &mut Framebuffer,
+    w: [&WindowVertex; 3],
+    edges: u8,
+    flat: Option<Vec4>,
+) {
+    let unfilled = plan.polygon_mode != [PolygonMode::Fill; 2];
+    if !unfilled {
+        let Some(snapped) = setup::snap_triangle(w) else {
+            return;
+        };
+        if snapped.area == 0 {
+            return;
+        }
+        // area > 0: counter-clockwise in GL's window coordinates.
+        let front = (snapped.area > 0) == plan.ccw_is_front;
+        if (plan.cull == Cull::Front && front) || (plan.cull == Cull::Back && !front) {
+            return;
+        }
+        if let Some(s) = setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat) {
+            rasterize::fill(plan, fb, &s);
+        }
+        return;
+    }
+    let area = viewport::signed_area(w[0], w[1], w[2]);
+    if area == 0.0 || area.is_nan() {
+        return;
+    }
+    let front = (area > 0.0) == plan.ccw_is_front;
+    if (plan.cull == Cull::Front && front) || (plan.cull == Cull::Back && !front) {
+        return;
+    }
+    match plan.polygon_mode[if front { 0 } else { 1 }] {
+        PolygonMode::Fill => {
+            let Some(snapped) = setup::snap_triangle(w) else {
+                return;
+            };
+            if snapped.area != 0 {
+                if let Some(s) = setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat) {
+                    rasterize::fill(plan, fb, &s);
+                }
+            }
+        }
+        PolygonMode::Line => {
+            // Edges in llvmpipe's order: v2→v0, v0→v1, v1→v2.
+            for (k, a, b) in [(2usize, 2usize, 0usize), (0, 0, 1), (1, 1, 2)] {
+                if edges & (1 << k) != 0 {
+                    draw_line(plan, fb, w[a], w[b], flat);
+                }
+            }
+        }
+        PolygonMode::Point => {
+            for k in 0..3 {
+                if edges & (1 << k) != 0 {
+                    let mut p = *w[k];
+                    if let Some(c) = flat {
+                        p.color = c;
+                    }
+                    if let Some(s) = setup::point(&p, plan.point_size, plan.bounds) {
+                        rasterize::fill(plan, fb, &s);
+                    }
+                }
+            }
+        }
+    }
+}

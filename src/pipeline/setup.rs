@@ -1,0 +1,540 @@
+//! Primitive setup (GL 1.5 §3.3-3.5): edge functions in fixed point and attribute planes, as llvmpipe computes
+//! them, so that coverage and interpolated values match it bit for bit.
+//!
+//! Coordinates are llvmpipe's window coordinates (y down, see `viewport`). Positions are snapped to 1/256 pixel
+//! (SUBPIXEL_BITS = 8, round half to even) after moving the origin to the centre of pixel (0, 0), so that pixel
+//! (i, j) samples at (256·i, 256·j). A pixel is inside an edge when its edge function is positive; edges that own
+//! the pixel centres lying exactly on them get +1 (GL's rule as llvmpipe applies it: left edges and bottom edges,
+//! in GL's y-up terms, own them; right and top edges do not).
+//!
+//! Attributes are planes a(i, j) = fma(dady, j, fma(dadx, i, a00)) over pixel indices, set up in f32 from the
+//! unsnapped positions; colours are interpolated perspective-correctly (c/w and 1/w are planes, c = (c/w)·(1/(1/w)))
+//! unless the perspective hint is GL_FASTEST; depth is linear in window space.
+//!
+//! Lines and points are set up as convex quads that go through the same edge test. Lines follow GL's diamond-exit
+//! rule (§3.4.1) as llvmpipe approximates it, with wide lines as parallelograms offset along the minor axis
+//! (§3.4.2); points are squares of the rounded size (§3.3).
+
+use super::SUBPIXEL_BITS;
+use super::viewport::WindowVertex;
+use glam::Vec4;
+
+const ONE: i64 = 1 << SUBPIXEL_BITS;
+const ONE_F: f32 = ONE as f32;
+
+/// An edge function E(i, j) = dx·i + dy·j + c over pixel indices; the pixel is inside when E > 0.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct Edge {
+    /// E(i+1, j) − E(i, j).
+    pub dx: i64,
+    /// E(i, j+1) − E(i, j).
+    pub dy: i64,
+    /// E(0, 0), with +1 folded in for edges that own the pixels lying exactly on them.
+    pub c: i64,
+}
+
+/// A linear function of pixel indices: value(i, j) = fma(dady, j, fma(dadx, i, a00)).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Plane {
+    /// Value at pixel (0, 0).
+    pub a00: f32,
+    /// Change per pixel in x.
+    pub dadx: f32,
+    /// Change per pixel in y.
+    pub dady: f32,
+}
+
+impl Plane {
+    /// A constant.
+    pub fn constant(v: f32) -> Plane {
+        Plane {
+            a00: v,
+            dadx: 0.0,
+            dady: 0.0,
+        }
+    }
+
+    /// The value at pixel (i, j).
+    #[inline]
+    pub fn at(&self, i: f32, j: f32) -> f32 {
+        self.dady.mul_add(j, self.dadx.mul_add(i, self.a00))
+    }
+}
+
+/// Everything the rasterizer needs for one convex primitive.
+#[derive(Clone, Debug, Default)]
+pub struct Setup {
+    /// The edges (3 for triangles, 4 for line and point quads).
+    pub edges: [Edge; 4],
+    /// How many of `edges` are used.
+    pub n_edges: usize,
+    /// Candidate pixels [x0, y0, x1, y1), already inside the plan's bounds.
+    pub bbox: [i32; 4],
+    /// Window z.
+    pub z: Plane,
+    /// 1/w when colours are interpolated perspective-correctly (their planes then hold colour·(1/w)).
+    pub oow: Option<Plane>,
+    /// R, G, B, A.
+    pub color: [Plane; 4],
+}
+
+/// Snaps a window coordinate to fixed point with pixel centres at integers (round half to even).
+/// Non-finite or huge values give None.
+#[inline]
+fn snap(v: f32) -> Option<i64> {
+    let f = ((v - 0.5) * ONE_F).round_ties_even();
+    if f.is_finite() && f.abs() < (1u64 << 40) as f32 {
+        Some(f as i64)
+    } else {
+        None
+    }
+}
+
+/// Round half away from zero to an integer (gallium's iround), None when not finite or huge.
+#[inline]
+fn iround(v: f32) -> Option<i64> {
+    let r = v.round();
+    if r.is_finite() && r.abs() < (1u64 << 40) as f32 {
+        Some(r as i64)
+    } else {
+        None
+    }
+}
+
+/// Edge functions of the polygon `p` (fixed point), whose interior is on the positive side of each edge
+/// k → k+1.
+fn edges_of(p: &[(i64, i64)], out: &mut [Edge; 4]) {
+    let n = p.len();
+    for k in 0..n {
+        let (a, b) = (p[k], p[(k + 1) % n]);
+        let da = a.1 - b.1; // dcdx in llvmpipe's terms
+        let db = a.0 - b.0; // dcdy
+        let mut c = da * a.0 - db * a.1;
+        if da < 0 || (da == 0 && db < 0) {
+            c += 1;
+        }
+        out[k] = Edge {
+            dx: -da * ONE,
+            dy: db * ONE,
+            c,
+        };
+    }
+}
+
+/// The candidate pixel range of fixed-point points `p`, intersected with `bounds` (llvmpipe's rounding, which
+/// agrees with the edge rule at the extremes).
+fn bbox_of(p: &[(i64, i64)], bounds: [i32; 4]) -> Option<[i32; 4]> {
+    let (mut x0, mut y0, mut x1, mut y1) = (i64::MAX, i64::MAX, i64::MIN, i64::MIN);
+    for &(x, y) in p {
+        x0 = x0.min(x);
+        y0 = y0.min(y);
+        x1 = x1.max(x);
+        y1 = y1.max(y);
+    }
+    let b = [
+        ((x0 + ONE - 1) >> SUBPIXEL_BITS).max(bounds[0] as i64),
+        ((y0 + ONE) >> SUBPIXEL_BITS).max(bounds[1] as i64),
+        ((x1 + ONE - 1) >> SUBPIXEL_BITS).min(bounds[2] as i64),
+        ((y1 + ONE) >> SUBPIXEL_BITS).min(bounds[3] as i64),
+    ];
+    if b[0] >= b[2] || b[1] >= b[3] {
+        return None;
+    }
+    Some(b.map(|v| v as i32))
+}
+
+/// The result of snapping a triangle: fixed-point positions and twice the signed area (> 0: counter-clockwise
+/// in GL's window coordinates).
+pub struct Snapped {
+    p: [(i64, i64); 3],
+    /// Twice the signed fixed-point area.
+    pub area: i64,
+}
+
+/// Snaps a triangle's positions. None for non-finite positions.
+pub fn snap_triangle(v: [&WindowVertex; 3]) -> Option<Snapped> {
+    let mut p = [(0i64, 0i64); 3];
+    for k in 0..3 {
+        p[k] = (snap(v[k].window.x)?, snap(v[k].window.y)?);
+    }
+    let area = (p[0].0 - p[1].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[0].1 - p[1].1);
+    Some(Snapped { p, area })
+}
+
+/// Planes for attributes of a triangle (a[0] at v0, ...), set up as llvmpipe's setup code does.
+struct TriPlanes {
+    x0c: f32,
+    y0c: f32,
+    dy20o: f32,
+    dy01o: f32,
+    dx20o: f32,
+    dx01o: f32,
+}
+
+impl TriPlanes {
+    fn new(v: [&WindowVertex; 3]) -> TriPlanes {
+        let (p0, p1, p2) = (v[0].window, v[1].window, v[2].window);
+        let dx01 = p0.x - p1.x;
+        let dy01 = p0.y - p1.y;
+        let dx20 = p2.x - p0.x;
+        let dy20 = p2.y - p0.y;
+        let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+        TriPlanes {
+            x0c: p0.x - 0.5,
+            y0c: p0.y - 0.5,
+            dy20o: dy20 * ooa,
+            dy01o: dy01 * ooa,
+            dx20o: dx20 * ooa,
+            dx01o: dx01 * ooa,
+        }
+    }
+
+    fn plane(&self, a: [f32; 3]) -> Plane {
+        let da01 = a[0] - a[1];
+        let da20 = a[2] - a[0];
+        let dadx = da01 * self.dy20o - da20 * self.dy01o;
+        let dady = da20 * self.dx01o - da01 * self.dx20o;
+        Plane {
+            a00: a[0] - (dadx * self.x0c + dady * self.y0c),
+            dadx,
+            dady,
+        }
+    }
+}
+
+/// Sets up a filled triangle from its snapped positions; None when it covers no candidate pixel. `flat` gives
+/// the constant colour of flat shading.
+pub fn triangle(
+    s: &Snapped,
+    v: [&WindowVertex; 3],
+    bounds: [i32; 4],
+    perspective: bool,
+    flat: Option<Vec4>,
+) -> Option<Setup> {
+    let (mut p, mut v) = (s.p, v);
+    if s.area < 0 {
+        p.swap(0, 1);
+        v.swap(0, 1);
+    }
+    let bbox = bbox_of(&p, bounds)?;
+    let mut edges = [Edge::default(); 4];
+    edges_of(&p, &mut edges);
+    let tp = TriPlanes::new(v);
+    let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
+    let (oow, color) = match flat {
+        Some(c) => (None, c.to_array().map(Plane::constant)),
+        None if perspective => {
+            let w = [v[0].oow, v[1].oow, v[2].oow];
+            let c = [v[0].color * w[0], v[1].color * w[1], v[2].color * w[2]];
+            (
+                Some(tp.plane(w)),
+                [0, 1, 2, 3].map(|i| tp.plane([c[0][i], c[1][i], c[2][i]])),
+            )
+        }
+        None => {
+            let c = [v[0].color, v[1].color, v[2].color];
+            (
+                None,
+                [0, 1, 2, 3].map(|i| tp.plane([c[0][i], c[1][i], c[2][i]])),
+            )
+        }
+    };
+    Some(Setup {
+        edges,
+        n_edges: 3,
+        bbox,
+        z,
+        oow,
+        color,
+    })
+}
+
+#[inline]
+fn nonneg(t: f32) -> bool {
+    t >= 0.0
+}
+
+#[inline]
+fn frac(t: f32) -> f32 {
+    t - t.floor()
+}
+
+/// Sets up a line segment from `a` to `b` of `width` pixels (rounded to a whole number, at least 1), with the
+/// diamond-exit endpoint rules; None when it has no length or covers no candidate pixel.
+pub fn line(
+    a: &WindowVertex,
+    b: &WindowVertex,
+    width: f32,
+    bounds: [i32; 4],
+    perspective: bool,
+    flat: Option<Vec4>,
+) -> Option<Setup> {
+    let (x1, y1, x2, y2) = (a.window.x, a.window.y, b.window.x, b.window.y);
+    let dx = x1 - x2;
+    let dy = y1 - y2;
+    let len2 = dx * dx + dy * dy;
+    if len2 == 0.0 || !len2.is_finite() {
+        return None;
+    }
+    let fw = iround(width.max(1.0))? * ONE;
+    let half = fw / 2;
+    let x1d = x1 - x1.floor() - 0.5;
+    let y1d = y1 - y1.floor() - 0.5;
+    let x2d = x2 - x2.floor() - 0.5;
+    let mut y2d = y2 - y2.floor() - 0.5;
+    let (mut xo, mut yo, mut xe, mut ye) = (0.0f32, 0.0f32, 0.0f32, 0.0f32);
+    let (mut ax, mut ay, mut bx, mut by) = (x1, y1, x2, y2);
+    let x_major = dx.abs() >= dy.abs();
+    let corners: [(i64, i64); 4];
+    if x_major {
+        let m = dy / dx;
+        if y2d == -0.5 && dy < 0.0 {
+            y2d = 0.5;
+        }
+        let ds = if x1d.abs() + y1d.abs() < 0.5 {
+            true
+        } else if nonneg(x1d) == nonneg(-dx) {
+            false
+        } else if nonneg(-y1d) != nonneg(dy) {
+            true
+        } else {
+            let yi = frac(y1) + x1d * m;
+            yi < 1.0 && yi > 0.0
+        };
+        let de = if x2d.abs() + y2d.abs() < 0.5 {
+            false
+        } else if nonneg(x2d) != nonneg(-dx) {
+            false
+        } else if nonneg(-y2d) == nonneg(dy) {
+            true
+        } else {
+            let yi = frac(y2) + x2d * m;
+            yi < 1.0 && yi > 0.0
+        };
+        let ws = nonneg(-x1d) != nonneg(dx);
+        let we = nonneg(x2d) == nonneg(-dx) || x2d == 0.0;
+        if dx < 0.0 {
+            (ax, ay, bx, by) = (x2, y2, x1, y1);
+            if ws != ds {
+                xe = -x1d - 0.5;
+                ye = xe * m;
+            }
+            if we != de {
+                xo = -x2d - 0.5;
+                yo = xo * m;
+            }
+        } else {
+            if ws != ds {
+                xo = -x1d + 0.5;
+                yo = xo * m;
+            }
+            if we != de {
+                xe = -x2d + 0.5;
+                ye = xe * m;
+            }
+        }
+        let p0x = iround(ONE_F * (ax + xo - 0.5))?;
+        let p1x = iround(ONE_F * (bx + xe - 0.5))?;
+        let p0y = iround(ONE_F * (ay + yo - 0.5))?;
+        let p1y = iround(ONE_F * (by + ye - 0.5))?;
+        corners = [
+            (p0x, p0y - half),
+            (p1x, p1y - half),
+            (p1x, p1y + half),
+            (p0x, p0y + half),
+        ];
+    } else {
+        let m = dx / dy;
+        let mut x2d = x2d;
+        if x2d == -0.5 && dx < 0.0 {
+            x2d = 0.5;
+        }
+        let ds = if x1d.abs() + y1d.abs() < 0.5 {
+            true
+        } else if nonneg(-y1d) == nonneg(dy) {
+            false
+        } else if nonneg(x1d) != nonneg(-dx) {
+            true
+        } else {
+            let xi = frac(x1) + y1d * m;
+            xi < 1.0 && xi > 0.0
+        };
+        let de = if x2d.abs() + y2d.abs() < 0.5 {
+            false
+        } else if nonneg(-y2d) != nonneg(dy) {
+            false
+        } else if nonneg(x2d) == nonneg(-dx) {
+            true
+        } else {
+            let xi = frac(x2) + y2d * m;
+            xi < 1.0 && xi >= 0.0
+        };
+        let ws = nonneg(y1d) == nonneg(dy);
+        let we = nonneg(-y2d) == nonneg(dy) || y2d == 0.0;
+        if dy > 0.0 {
+            (ax, ay, bx, by) = (x2, y2, x1, y1);
+            if ws != ds {
+                ye = -y1d + 0.5;
+                xe = ye * m;
+            }
+            if we != de {
+                yo = -y2d + 0.5;
+                xo = yo * m;
+            }
+        } else {
+            if ws != ds {
+                yo = -y1d - 0.5;
+                xo = yo * m;
+            }
+            if we != de {
+                ye = -y2d - 0.5;
+                xe = ye * m;
+            }
+        }
+        let p0x = iround(ONE_F * (ax + xo - 0.5))?;
+        let p1x = iround(ONE_F * (bx + xe - 0.5))?;
+        let p0y = iround(ONE_F * (ay + yo - 0.5))?;
+        let p1y = iround(ONE_F * (by + ye - 0.5))?;
+        corners = [
+            (p0x - half, p0y),
+            (p1x - half, p1y),
+            (p1x + half, p1y),
+            (p0x + half, p0y),
+        ];
+    }
+    let bbox = bbox_of(&corners, bounds)?;
+    let mut edges = [Edge::default(); 4];
+    edges_of(&corners, &mut edges);
+
+    // Attributes vary along the major axis only: d/dx = Δa/Δx for x-major lines (written as llvmpipe does).
+    let ooa = 1.0 / len2;
+    let (kx, ky) = if x_major {
+        let m = dy / dx;
+        (dx * (1.0 + m * m), 0.0)
+    } else {
+        let m = dx / dy;
+        (0.0, dy * (1.0 + m * m))
+    };
+    let plane = |a1: f32, a2: f32| {
+        let da = a1 - a2;
+        let dadx = (da * kx) * ooa;
+        let dady = (da * ky) * ooa;
+        Plane {
+            a00: a1 - (dadx * (x1 - 0.5) + dady * (y1 - 0.5)),
+            dadx,
+            dady,
+        }
+    };
+    let z = plane(a.window.z, b.window.z);
+    let (oow, color) = match flat {
+        Some(c) => (None, c.to_array().map(Plane::constant)),
+        None if perspective => {
+            let (ca, cb) = (a.color * a.oow, b.color * b.oow);
+            (
+                Some(plane(a.oow, b.oow)),
+                [0, 1, 2, 3].map(|i| plane(ca[i], cb[i])),
+            )
+        }
+        None => (None, [0, 1, 2, 3].map(|i| plane(a.color[i], b.color[i]))),
+    };
+    Some(Setup {
+        edges,
+        n_edges: 4,
+        bbox,
+        z,
+        oow,
+        color,
+    })
+}
+
+/// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
+/// to the nearest whole number, halves down, at least 1).
+pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4]) -> Option<Setup> {
+    let w = ((iround(size * ONE_F)? + 127) >> SUBPIXEL_BITS).max(1);
+    let x = iround(v.window.x * ONE_F)?;
+    let y = iround(v.window.y * ONE_F)? - 1;
+    let start = |c: i64| {
+        if w % 2 == 1 {
+            (c >> SUBPIXEL_BITS) - (w - 1) / 2
+        } else {
+            ((c + ONE / 2) >> SUBPIXEL_BITS) - w / 2
+        }
+    };
+    let (x0, y0) = (start(x), start(y));
+    let b = [
+        x0.max(bounds[0] as i64),
+        y0.max(bounds[1] as i64),
+        (x0 + w).min(bounds[2] as i64),
+        (y0 + w).min(bounds[3] as i64),
+    ];
+    if b[0] >= b[2] || b[1] >= b[3] {
+        return None;
+    }
+    Some(Setup {
+        edges: [Edge::default(); 4],
+        n_edges: 0,
+        bbox: b.map(|v| v as i32),
+        z: Plane::constant(v.window.z),
+        oow: None,
+        color: v.color.to_array().map(Plane::constant),
+    })
+}
+
+/// The colour at pixel (i, j).
+#[inline]
+pub fn color_at(s: &Setup, i: f32, j: f32) -> Vec4 {
+    let c = Vec4::new(
+        s.color[0].at(i, j),
+        s.color[1].at(i, j),
+        s.color[2].at(i, j),
+        s.color[3].at(i, j),
+    );
+    match &s.oow {
+        Some(w) => c * (1.0 / w.at(i, j)),
+        None => c,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec3;
+
+    fn wv(x: f32, y: f32) -> WindowVertex {
+        WindowVertex {
+            window: Vec3::new(x, y, 0.5),
+            oow: 1.0,
+            color: Vec4::new(x / 10.0, y / 10.0, 0.0, 1.0),
+        }
+    }
+
+    #[test]
+    fn planes_reproduce_vertex_values() {
+        let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
+        let s = snap_triangle([&a, &b, &c]).unwrap();
+        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None).unwrap();
+        for v in [a, b, c] {
+            // Pixel index i samples at window x = i + 0.5.
+            let col = color_at(&t, v.window.x - 0.5, v.window.y - 0.5);
+            assert!((col - v.color).abs().max_element() < 1e-5);
+        }
+    }
+
+    #[test]
+    fn degenerate_and_nan_triangles_are_dropped() {
+        let (a, b, c) = (wv(1.0, 1.0), wv(2.0, 2.0), wv(3.0, 3.0));
+        assert_eq!(snap_triangle([&a, &b, &c]).unwrap().area, 0);
+        let n = wv(f32::NAN, 1.0);
+        assert!(snap_triangle([&a, &b, &n]).is_none());
+    }
+
+    #[test]
+    fn point_sizes_round_like_llvmpipe() {
+        let v = wv(5.0, 5.0);
+        assert_eq!(point(&v, 1.0, [0, 0, 16, 16]).unwrap().bbox, [5, 4, 6, 5]);
+        assert_eq!(point(&v, 2.0, [0, 0, 16, 16]).unwrap().bbox, [4, 4, 6, 6]);
+        // 2.5 rounds down to 2, 3 is odd-sized around the centre pixel.
+        assert_eq!(point(&v, 2.5, [0, 0, 16, 16]).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 3.0, [0, 0, 16, 16]).unwrap().bbox, [4, 3, 7, 6]);
+    }
+}

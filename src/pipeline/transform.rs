@@ -1,0 +1,58 @@
+//! Coordinate transformation (GL 1.5 §2.11): object → clip coordinates, and the colour each vertex carries on.
+//!
+//! Without lighting, clip = (P · MV) · object with the product taken once per batch in f32, as Mesa's fixed-function
+//! vertex program does. The colour is the current colour clamped to [0, 1] (§2.14.6, colour clamping), with NaN
+//! becoming 0 as Mesa's clamp does.
+
+use super::clip::ClipVertex;
+use super::vertex::Vertex;
+use crate::plan::Plan;
+use glam::{Mat4, Vec4};
+
+/// Clamps each component to [0, 1]; NaN becomes 0 (`max` drops NaN).
+#[inline]
+pub fn clamp_color(c: Vec4) -> Vec4 {
+    Vec4::new(
+        c.x.max(0.0).min(1.0),
+        c.y.max(0.0).min(1.0),
+        c.z.max(0.0).min(1.0),
+        c.w.max(0.0).min(1.0),
+    )
+}
+
+/// `m · v` with each row summed left to right (x, y, z, w), as a DP4 in Mesa's vertex program.
+#[inline]
+pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
+    let (c0, c1, c2, c3) = (m.x_axis, m.y_axis, m.z_axis, m.w_axis);
+    Vec4::new(
+        c0.x * v.x + c1.x * v.y + c2.x * v.z + c3.x * v.w,
+        c0.y * v.x + c1.y * v.y + c2.y * v.z + c3.y * v.w,
+        c0.z * v.x + c1.z * v.y + c2.z * v.z + c3.z * v.w,
+        c0.w * v.x + c1.w * v.y + c2.w * v.z + c3.w * v.w,
+    )
+}
+
+/// Transforms `verts` into `out` (cleared first): clip position and clamped colour.
+pub fn run(plan: &Plan, verts: &[Vertex], out: &mut Vec<ClipVertex>) {
+    out.clear();
+    out.extend(verts.iter().map(|v| ClipVertex {
+        clip: transform_point(&plan.mvp, v.object),
+        color: clamp_color(v.color),
+    }));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn transform_matches_glam_and_clamp_drops_nan() {
+        let m = Mat4::from_cols_array(&[
+            1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0, 16.0,
+        ]);
+        let v = Vec4::new(1.0, -2.0, 0.5, 1.0);
+        assert_eq!(transform_point(&m, v), m * v);
+        let c = clamp_color(Vec4::new(f32::NAN, 2.0, -1.0, 0.25));
+        assert_eq!(c, Vec4::new(0.0, 1.0, 0.0, 0.25));
+    }
+}

@@ -1,0 +1,66 @@
+//! The perspective division and viewport transformation (GL 1.5 §2.11.1): clip → window coordinates.
+//!
+//! Window coordinates here are llvmpipe's: y runs downwards from the top row of the framebuffer (OSMesa renders
+//! window-system buffers upside down and flips when copying out), so y_win = FBH − y_GL. The transform is the one
+//! llvmpipe's vertex shader applies, in f32 with one reciprocal of w and fused multiply-adds:
+//! x = fma(x_c·(1/w), w/2, x_vp + w/2), y = fma(y_c·(1/w), −h/2, FBH − (y_vp + h/2)),
+//! z = fma(z_c·(1/w), (f−n)/2, n + (f−n)/2). Vertices the clipper made use separate multiplies and adds, as
+//! gallium's C clipper does.
+
+use super::clip::ClipVertex;
+use crate::plan::Plan;
+use glam::{Vec3, Vec4};
+
+/// A vertex in window coordinates, ready for setup.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindowVertex {
+    /// Window x, y (pixels; y downwards from the top of the framebuffer) and z (in the depth range).
+    pub window: Vec3,
+    /// 1 / w_c.
+    pub oow: f32,
+    /// Colour in [0, 1].
+    pub color: Vec4,
+}
+
+/// Divides by w and applies the viewport, as the vertex shader does (fused multiply-adds).
+#[inline]
+pub fn to_window(plan: &Plan, v: &ClipVertex) -> WindowVertex {
+    let oow = 1.0 / v.clip.w;
+    let (s, t) = (plan.vp_scale, plan.vp_translate);
+    let window = Vec3::new(
+        (v.clip.x * oow).mul_add(s.x, t.x),
+        (v.clip.y * oow).mul_add(s.y, t.y),
+        (v.clip.z * oow).mul_add(s.z, t.z),
+    );
+    WindowVertex {
+        window,
+        oow,
+        color: v.color,
+    }
+}
+
+/// Divides by w and applies the viewport with separate multiplies and adds, as gallium's clipper does for the
+/// vertices it makes.
+#[inline]
+pub fn to_window_clipped(plan: &Plan, v: &ClipVertex) -> WindowVertex {
+    let oow = 1.0 / v.clip.w;
+    let (s, t) = (plan.vp_scale, plan.vp_translate);
+    let window = Vec3::new(
+        v.clip.x * oow * s.x + t.x,
+        v.clip.y * oow * s.y + t.y,
+        v.clip.z * oow * s.z + t.z,
+    );
+    WindowVertex {
+        window,
+        oow,
+        color: v.color,
+    }
+}
+
+/// Twice the signed area of a window-space triangle, positive when it is counter-clockwise in GL's window
+/// coordinates (y up), i.e. clockwise in these y-down coordinates.
+#[inline]
+pub fn signed_area(a: &WindowVertex, b: &WindowVertex, c: &WindowVertex) -> f32 {
+    let (a, b, c) = (a.window, b.window, c.window);
+    (a.x - b.x) * (c.y - a.y) - (c.x - a.x) * (a.y - b.y)
+}

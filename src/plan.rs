@@ -1,0 +1,143 @@
+//! Derived state: what the pipeline reads, rebuilt from the raw state by `Plan::build` when a dirty bit says so.
+//!
+//! Stages read only this, never raw GL enums, so that each per-state choice is made once per batch.
+
+use crate::framebuffer::Framebuffer;
+use crate::state::{
+    CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix,
+};
+use glam::{Mat4, Vec3};
+
+/// Which faces are discarded before rasterization.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cull {
+    /// GL_CULL_FACE disabled.
+    None,
+    /// Front faces culled.
+    Front,
+    /// Back faces culled.
+    Back,
+    /// GL_FRONT_AND_BACK: all polygons culled (points and lines still drawn).
+    All,
+}
+
+/// The depth stage: what the fragment stage does with depth.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DepthPlan {
+    /// The comparison when the depth test is enabled and a depth buffer exists; None skips the test (and the
+    /// depth write, GL 1.5 §4.1.5).
+    pub func: Option<CompareFunc>,
+    /// Whether passing fragments write depth (glDepthMask and the test enabled).
+    pub write: bool,
+    /// 2^bits - 1 of the depth buffer.
+    pub max: u32,
+}
+
+/// Everything the pipeline needs, derived from `State` and the framebuffer size.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    /// clip = mvp · object, with mvp = P · MV computed in f32 (Mesa's _ModelProjectMatrix).
+    pub mvp: Mat4,
+    /// Window x, y, z = ndc · `vp_scale` + `vp_translate` (GL 1.5 §2.11.1) in llvmpipe's y-down window
+    /// coordinates: scale = (w/2, −h/2, (f−n)/2), translate = (x + w/2, FBH − (y + h/2), n + (f−n)/2), in f32.
+    pub vp_scale: Vec3,
+    /// See `vp_scale`.
+    pub vp_translate: Vec3,
+    /// The pixel rectangle fragments may be written to: the framebuffer ∩ the scissor box (when enabled), as
+    /// [x0, y0, x1, y1) in y-down pixel rows. (Clipping keeps triangles inside the viewport; wide lines and points
+    /// may reach past it, as in Mesa.)
+    pub bounds: [i32; 4],
+    /// Face culling, resolved against glFrontFace.
+    pub cull: Cull,
+    /// Whether a counter-clockwise window-space polygon is front-facing.
+    pub ccw_is_front: bool,
+    /// glPolygonMode for [front, back].
+    pub polygon_mode: [PolygonMode; 2],
+    /// Flat shading: every fragment takes the provoking vertex's colour.
+    pub flat: bool,
+    /// Perspective-correct colour interpolation (false only for GL_PERSPECTIVE_CORRECTION_HINT = GL_FASTEST).
+    pub perspective: bool,
+    /// Depth test and write.
+    pub depth: DepthPlan,
+    /// glColorMask; `None` when all four channels are written (the fast path).
+    pub color_mask: Option<[bool; 4]>,
+    /// Whether any colour channel is written.
+    pub color_write: bool,
+    /// glPointSize (setup rounds it as llvmpipe does).
+    pub point_size: f32,
+    /// glLineWidth (setup rounds it to whole pixels).
+    pub line_width: f32,
+}
+
+impl Plan {
+    /// Derives the plan from `state` for drawing into `fb`.
+    pub fn build(state: &State, fb: &Framebuffer) -> Plan {
+        let m = &state.matrices;
+        let mvp = matrix::mul(m.projection.top(), m.modelview.top());
+        let vp = state.viewport;
+        let (n, f) = (state.depth_range[0] as f32, state.depth_range[1] as f32);
+        let half_w = vp.width as f32 * 0.5;
+        let half_h = vp.height as f32 * 0.5;
+        let half_d = (f - n) * 0.5;
+        let fb_h = fb.height() as f32;
+        let vp_scale = Vec3::new(half_w, -half_h, half_d);
+        let vp_translate = Vec3::new(
+            vp.x as f32 + half_w,
+            fb_h - (vp.y as f32 + half_h),
+            n + half_d,
+        );
+
+        // The framebuffer, cut to the scissor box, in y-down rows.
+        let (w, h) = (fb.width() as i32, fb.height() as i32);
+        let mut bounds = [0, 0, w, h];
+        if state.enables.scissor_test {
+            let s = state.scissor;
+            let top = h.saturating_sub(s.y.saturating_add(s.height));
+            bounds = [
+                s.x.max(0),
+                top.max(0),
+                s.x.saturating_add(s.width).min(w),
+                h.saturating_sub(s.y).min(h),
+            ];
+        }
+
+        let cull = if !state.enables.cull_face {
+            Cull::None
+        } else {
+            match state.cull_face {
+                Face::Front => Cull::Front,
+                Face::Back => Cull::Back,
+                Face::FrontAndBack => Cull::All,
+            }
+        };
+
+        let has_depth = fb.depth_bits() > 0;
+        let depth_on = state.enables.depth_test && has_depth;
+        let depth = DepthPlan {
+            func: if depth_on {
+                Some(state.depth_func)
+            } else {
+                None
+            },
+            write: depth_on && state.depth_mask,
+            max: fb.depth_max(),
+        };
+        let mask = state.color_mask;
+        Plan {
+            mvp,
+            vp_scale,
+            vp_translate,
+            bounds,
+            cull,
+            ccw_is_front: state.front_face == FrontFace::CounterClockwise,
+            polygon_mode: state.polygon_mode,
+            flat: state.shade_model == ShadeModel::Flat,
+            perspective: state.hints.perspective_correction != HintMode::Fastest,
+            depth,
+            color_mask: if mask == [true; 4] { None } else { Some(mask) },
+            color_write: mask.iter().any(|&b| b),
+            point_size: state.point_size,
+            line_width: state.line_width,
+        }
+    }
+}

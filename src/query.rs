@@ -1,0 +1,203 @@
+//! glGet (GL 1.5 §6.1.2): every piece of state a GL 1.x program may ask for, with GL's conversion rules for
+//! glGetBooleanv, glGetIntegerv, glGetFloatv and glGetDoublev.
+
+use crate::context::Context;
+use crate::enums::*;
+use crate::error::GlError;
+use crate::state::{MatrixMode, matrix};
+
+/// How a value converts between the four glGet types.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// A boolean: 0 or 1.
+    Bool,
+    /// An integer or enum.
+    Int,
+    /// A float; to integer it rounds half away from zero (Mesa's IROUND).
+    Float,
+    /// A normalized value (colour, depth range); to integer it maps [-1, 1] linearly onto the integer range
+    /// (Mesa's FLOAT_TO_INT: trunc(v * (2^31 - 1))).
+    Normalized,
+}
+
+/// A queried value: up to 16 numbers of one kind.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Value {
+    /// The conversion kind.
+    pub kind: Kind,
+    data: [f64; 16],
+    len: usize,
+}
+
+impl Value {
+    fn new(kind: Kind, v: &[f64]) -> Value {
+        let mut data = [0.0; 16];
+        data[..v.len()].copy_from_slice(v);
+        Value {
+            kind,
+            data,
+            len: v.len(),
+        }
+    }
+
+    /// The numbers as stored.
+    pub fn raw(&self) -> &[f64] {
+        &self.data[..self.len]
+    }
+
+    /// As glGetBooleanv: non-zero is true.
+    pub fn booleans(&self) -> impl Iterator<Item = bool> + '_ {
+        self.raw().iter().map(|&v| v != 0.0)
+    }
+
+    /// As glGetIntegerv.
+    pub fn integers(&self) -> impl Iterator<Item = i32> + '_ {
+        self.raw().iter().map(move |&v| match self.kind {
+            Kind::Bool | Kind::Int => v as i32,
+            Kind::Float => {
+                let f = v as f32;
+                (if f >= 0.0 { f + 0.5 } else { f - 0.5 }) as i32
+            }
+            Kind::Normalized => (v * 2147483647.0) as i32,
+        })
+    }
+
+    /// As glGetFloatv.
+    pub fn floats(&self) -> impl Iterator<Item = f32> + '_ {
+        self.raw().iter().map(|&v| v as f32)
+    }
+
+    /// As glGetDoublev.
+    pub fn doubles(&self) -> impl Iterator<Item = f64> + '_ {
+        self.raw().iter().copied()
+    }
+}
+
+fn b(v: bool) -> f64 {
+    if v { 1.0 } else { 0.0 }
+}
+
+/// The value of `pname` in `c`.
+pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
+    use Kind::*;
+    let s = c.state();
+    let fb = c.framebuffer();
+    let int = |v: &[f64]| Ok(Value::new(Int, v));
+    let float = |v: &[f64]| Ok(Value::new(Float, v));
+    let boolean = |v: bool| Ok(Value::new(Bool, &[b(v)]));
+    let mat = |mode: MatrixMode| {
+        let m: Vec<f64> = s
+            .matrices
+            .stack(mode)
+            .top()
+            .to_cols_array()
+            .iter()
+            .map(|&v| v as f64)
+            .collect();
+        Ok(Value::new(Float, &m))
+    };
+    let e = |v: u32| v as f64;
+    match pname {
+        GL_MATRIX_MODE => int(&[e(s.matrices.mode.into())]),
+        GL_MODELVIEW_MATRIX => mat(MatrixMode::ModelView),
+        GL_PROJECTION_MATRIX => mat(MatrixMode::Projection),
+        GL_TEXTURE_MATRIX => mat(MatrixMode::Texture),
+        GL_MODELVIEW_STACK_DEPTH => int(&[s.matrices.modelview.depth() as f64]),
+        GL_PROJECTION_STACK_DEPTH => int(&[s.matrices.projection.depth() as f64]),
+        GL_TEXTURE_STACK_DEPTH => int(&[s.matrices.texture.depth() as f64]),
+        GL_MAX_MODELVIEW_STACK_DEPTH => int(&[matrix::MAX_MODELVIEW_DEPTH as f64]),
+        GL_MAX_PROJECTION_STACK_DEPTH => int(&[matrix::MAX_PROJECTION_DEPTH as f64]),
+        GL_MAX_TEXTURE_STACK_DEPTH => int(&[matrix::MAX_TEXTURE_DEPTH as f64]),
+        GL_VIEWPORT => {
+            let v = s.viewport;
+            int(&[v.x as f64, v.y as f64, v.width as f64, v.height as f64])
+        }
+        GL_MAX_VIEWPORT_DIMS => int(&[16384.0, 16384.0]),
+        GL_DEPTH_RANGE => Ok(Value::new(Normalized, &s.depth_range)),
+        GL_SCISSOR_BOX => {
+            let v = s.scissor;
+            int(&[v.x as f64, v.y as f64, v.width as f64, v.height as f64])
+        }
+        GL_COLOR_CLEAR_VALUE => Ok(Value::new(
+            Normalized,
+            &s.clear_color.to_array().map(|v| v as f64),
+        )),
+        GL_DEPTH_CLEAR_VALUE => Ok(Value::new(Normalized, &[s.clear_depth])),
+        GL_DEPTH_TEST => boolean(s.enables.depth_test),
+        GL_CULL_FACE => boolean(s.enables.cull_face),
+        GL_NORMALIZE => boolean(s.enables.normalize),
+        GL_RESCALE_NORMAL => boolean(s.enables.rescale_normal),
+        GL_DITHER => boolean(s.enables.dither),
+        GL_SCISSOR_TEST => boolean(s.enables.scissor_test),
+        GL_DEPTH_FUNC => int(&[e(s.depth_func.into())]),
+        GL_DEPTH_WRITEMASK => boolean(s.depth_mask),
+        GL_COLOR_WRITEMASK => Ok(Value::new(Bool, &s.color_mask.map(b))),
+        GL_CULL_FACE_MODE => int(&[e(s.cull_face.into())]),
+        GL_FRONT_FACE => int(&[e(s.front_face.into())]),
+        GL_SHADE_MODEL => int(&[e(s.shade_model.into())]),
+        GL_POLYGON_MODE => int(&[e(s.polygon_mode[0].into()), e(s.polygon_mode[1].into())]),
+        GL_POINT_SIZE => float(&[s.point_size as f64]),
+        GL_LINE_WIDTH => float(&[s.line_width as f64]),
+        GL_POINT_SIZE_RANGE
+        | GL_LINE_WIDTH_RANGE
+        | GL_ALIASED_POINT_SIZE_RANGE
+        | GL_ALIASED_LINE_WIDTH_RANGE => float(&[1.0, crate::pipeline::MAX_POINT_LINE_SIZE as f64]),
+        GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => float(&[0.1f32 as f64]),
+        GL_PERSPECTIVE_CORRECTION_HINT => int(&[e(s.hints.perspective_correction.into())]),
+        GL_POINT_SMOOTH_HINT => int(&[e(s.hints.point_smooth.into())]),
+        GL_LINE_SMOOTH_HINT => int(&[e(s.hints.line_smooth.into())]),
+        GL_POLYGON_SMOOTH_HINT => int(&[e(s.hints.polygon_smooth.into())]),
+        GL_FOG_HINT => int(&[e(s.hints.fog.into())]),
+        GL_CURRENT_COLOR => Ok(Value::new(
+            Normalized,
+            &s.current.color.to_array().map(|v| v as f64),
+        )),
+        GL_CURRENT_NORMAL => float(&s.current.normal.to_array().map(|v| v as f64)),
+        GL_PACK_ALIGNMENT => int(&[s.pack.alignment as f64]),
+        GL_PACK_ROW_LENGTH => int(&[s.pack.row_length as f64]),
+        GL_PACK_SKIP_PIXELS => int(&[s.pack.skip_pixels as f64]),
+        GL_PACK_SKIP_ROWS => int(&[s.pack.skip_rows as f64]),
+        GL_PACK_SWAP_BYTES => boolean(s.pack.swap_bytes),
+        GL_PACK_LSB_FIRST => boolean(s.pack.lsb_first),
+        GL_UNPACK_ALIGNMENT => int(&[s.unpack.alignment as f64]),
+        GL_UNPACK_ROW_LENGTH => int(&[s.unpack.row_length as f64]),
+        GL_UNPACK_SKIP_PIXELS => int(&[s.unpack.skip_pixels as f64]),
+        GL_UNPACK_SKIP_ROWS => int(&[s.unpack.skip_rows as f64]),
+        GL_UNPACK_SWAP_BYTES => boolean(s.unpack.swap_bytes),
+        GL_UNPACK_LSB_FIRST => boolean(s.unpack.lsb_first),
+        GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(&[8.0]),
+        GL_DEPTH_BITS => int(&[fb.depth_bits() as f64]),
+        GL_SUBPIXEL_BITS => int(&[crate::pipeline::SUBPIXEL_BITS as f64]),
+        GL_RGBA_MODE => boolean(true),
+        GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => boolean(false),
+        _ => Err(GlError::InvalidEnum),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::context::ContextConfig;
+
+    #[test]
+    fn conversions_follow_mesa() {
+        let v = Value::new(Kind::Normalized, &[0.5, 1.0, -1.0, 0.0]);
+        assert_eq!(
+            v.integers().collect::<Vec<_>>(),
+            vec![1073741823, 2147483647, -2147483647, 0]
+        );
+        let v = Value::new(Kind::Float, &[12.5, -12.5, 0.49]);
+        assert_eq!(v.integers().collect::<Vec<_>>(), vec![13, -13, 0]);
+        assert_eq!(v.booleans().collect::<Vec<_>>(), vec![true, true, true]);
+    }
+
+    #[test]
+    fn viewport_follows_first_size() {
+        let mut c = Context::with_size(ContextConfig::default(), 40, 30);
+        let v = c.get(GL_VIEWPORT).unwrap();
+        assert_eq!(v.integers().collect::<Vec<_>>(), vec![0, 0, 40, 30]);
+        assert_eq!(c.get(0xFFFF), Err(GlError::InvalidEnum));
+        assert_eq!(c.get_error(), Some(GlError::InvalidEnum));
+        assert_eq!(c.get_error(), None);
+    }
+}

@@ -1,0 +1,201 @@
+//! glReadPixels (GL 1.5 §4.3.2): reading the colour or depth buffer into client memory under the pack parameters.
+//!
+//! Pixels outside the framebuffer are left untouched in the destination, as Mesa leaves them.
+
+use crate::enums::*;
+use crate::error::GlError;
+use crate::framebuffer::Framebuffer;
+use crate::state::PixelStore;
+
+/// Where each pixel of a glReadPixels goes in client memory.
+#[derive(Clone, Copy, Debug)]
+pub struct PackLayout {
+    width: usize,
+    height: usize,
+    format: u32,
+    ty: u32,
+    components: usize,
+    component_bytes: usize,
+    /// Bytes from one row to the next.
+    stride: usize,
+    /// Byte offset of the first pixel (skip rows and pixels).
+    offset: usize,
+    swap: bool,
+}
+
+fn components(format: u32) -> Option<usize> {
+    Some(match format {
+        GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_LUMINANCE | GL_DEPTH_COMPONENT => 1,
+        GL_LUMINANCE_ALPHA => 2,
+        GL_RGB | GL_BGR => 3,
+        GL_RGBA | GL_BGRA => 4,
+        _ => return None,
+    })
+}
+
+fn type_bytes(ty: u32) -> Option<usize> {
+    Some(match ty {
+        GL_UNSIGNED_BYTE | GL_BYTE => 1,
+        GL_UNSIGNED_SHORT | GL_SHORT => 2,
+        GL_UNSIGNED_INT | GL_INT | GL_FLOAT => 4,
+        _ => return None,
+    })
+}
+
+impl PackLayout {
+    /// The layout of a `width` x `height` read of `format` / `ty` under `pack`.
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE for a negative size; GL_INVALID_ENUM for an unknown format or type (GL_COLOR_INDEX and
+    /// GL_STENCIL_INDEX are not readable in an RGBA context without stencil: GL_INVALID_OPERATION).
+    pub fn new(
+        pack: &PixelStore,
+        width: i32,
+        height: i32,
+        format: u32,
+        ty: u32,
+    ) -> Result<Self, GlError> {
+        if width < 0 || height < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        if matches!(format, GL_COLOR_INDEX | GL_STENCIL_INDEX) {
+            return Err(GlError::InvalidOperation);
+        }
+        let components = components(format).ok_or(GlError::InvalidEnum)?;
+        let component_bytes = type_bytes(ty).ok_or(GlError::InvalidEnum)?;
+        let (w, h) = (width as usize, height as usize);
+        let row_pixels = if pack.row_length > 0 {
+            pack.row_length as usize
+        } else {
+            w
+        };
+        let row_bytes = row_pixels * components * component_bytes;
+        let align = pack.alignment as usize;
+        let stride = if component_bytes >= align {
+            row_bytes
+        } else {
+            row_bytes.div_ceil(align) * align
+        };
+        let offset = pack.skip_rows as usize * stride
+            + pack.skip_pixels as usize * components * component_bytes;
+        Ok(PackLayout {
+            width: w,
+            height: h,
+            format,
+            ty,
+            components,
+            component_bytes,
+            stride,
+            offset,
+            swap: pack.swap_bytes,
+        })
+    }
+
+    /// The bytes the read touches, from the start of the client buffer to the last byte written.
+    pub fn size(&self) -> usize {
+        if self.width == 0 || self.height == 0 {
+            return 0;
+        }
+        self.offset
+            + (self.height - 1) * self.stride
+            + self.width * self.components * self.component_bytes
+    }
+}
+
+/// Stores normalized values `v` (each in [0, 1]) as `ty` into `out` (GL 1.5 Table 4.7's conversions; the
+/// signed types take the unsigned value shifted right by one, as Mesa converts unsigned to signed).
+fn store(v: &[f32], ty: u32, swap: bool, out: &mut [u8]) {
+    let n = type_bytes(ty).unwrap_or(1);
+    for (i, &f) in v.iter().enumerate() {
+        let unorm = |max: f64| (f as f64 * max).round() as u32;
+        let bits: u32 = match ty {
+            GL_UNSIGNED_BYTE => unorm(255.0),
+            GL_BYTE => unorm(255.0) >> 1,
+            GL_UNSIGNED_SHORT => unorm(65535.0),
+            GL_SHORT => unorm(65535.0) >> 1,
+            GL_UNSIGNED_INT => unorm(4294967295.0),
+            GL_INT => unorm(4294967295.0) >> 1,
+            _ => f.to_bits(),
+        };
+        let o = &mut out[i * n..(i + 1) * n];
+        match n {
+            1 => o[0] = bits as u8,
+            2 => o.copy_from_slice(&(bits as u16).to_ne_bytes()),
+            _ => o.copy_from_slice(&bits.to_ne_bytes()),
+        }
+        if swap {
+            o.reverse();
+        }
+    }
+}
+
+/// Reads the rectangle at (x, y) of `layout`'s size from `fb` into `out` (`out.len() >= layout.size()`).
+pub fn read(fb: &Framebuffer, layout: &PackLayout, x: i32, y: i32, out: &mut [u8]) {
+    let pixel_bytes = layout.components * layout.component_bytes;
+    let depth_scale = 1.0 / fb.depth_max().max(1) as f64;
+    let mut vals = [0.0f32; 4];
+    for row in 0..layout.height {
+        let fy = y as i64 + row as i64;
+        if fy < 0 || fy >= fb.height() as i64 {
+            continue;
+        }
+        for col in 0..layout.width {
+            let fx = x as i64 + col as i64;
+            if fx < 0 || fx >= fb.width() as i64 {
+                continue;
+            }
+            let i = fy as usize * fb.width() + fx as usize;
+            let dst = layout.offset + row * layout.stride + col * pixel_bytes;
+            let dst = &mut out[dst..dst + pixel_bytes];
+            if layout.format == GL_DEPTH_COMPONENT {
+                vals[0] = (fb.depth[i] as f64 * depth_scale) as f32;
+            } else {
+                let [r, g, b, a] = fb.color[i].map(|c| c as f32 / 255.0);
+                let n = match layout.format {
+                    GL_RED => {
+                        vals[0] = r;
+                        1
+                    }
+                    GL_GREEN => {
+                        vals[0] = g;
+                        1
+                    }
+                    GL_BLUE => {
+                        vals[0] = b;
+                        1
+                    }
+                    GL_ALPHA => {
+                        vals[0] = a;
+                        1
+                    }
+                    GL_LUMINANCE => {
+                        vals[0] = (r + g + b).min(1.0);
+                        1
+                    }
+                    GL_LUMINANCE_ALPHA => {
+                        vals[..2].copy_from_slice(&[(r + g + b).min(1.0), a]);
+                        2
+                    }
+                    GL_RGB => {
+                        vals[..3].copy_from_slice(&[r, g, b]);
+                        3
+                    }
+                    GL_BGR => {
+                        vals[..3].copy_from_slice(&[b, g, r]);
+                        3
+                    }
+                    GL_BGRA => {
+                        vals = [b, g, r, a];
+                        4
+                    }
+                    _ => {
+                        vals = [r, g, b, a];
+                        4
+                    }
+                };
+                debug_assert_eq!(n, layout.components);
+            }
+            store(&vals[..layout.components], layout.ty, layout.swap, dst);
+        }
+    }
+}

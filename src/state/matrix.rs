@@ -1,0 +1,317 @@
+//! The three matrix stacks (GL 1.5 §2.11.2): MODELVIEW (32 deep), PROJECTION (32) and TEXTURE (10), as in Mesa.
+//!
+//! Matrices are f32 and column-major, as GL stores them. Every product is a full 4x4 float multiply in the order
+//! Mesa uses, so that an inf entry spreads NaN to the entries it touches exactly as Mesa's does.
+
+use crate::error::{GlError, gl_enum};
+use glam::Mat4;
+
+gl_enum! {
+    /// The target of matrix commands (glMatrixMode).
+    MatrixMode {
+        /// GL_MODELVIEW
+        ModelView = crate::enums::GL_MODELVIEW,
+        /// GL_PROJECTION
+        Projection = crate::enums::GL_PROJECTION,
+        /// GL_TEXTURE
+        Texture = crate::enums::GL_TEXTURE,
+    }
+}
+
+/// Maximum depth of the modelview stack (GL_MAX_MODELVIEW_STACK_DEPTH).
+pub const MAX_MODELVIEW_DEPTH: usize = 32;
+/// Maximum depth of the projection stack (GL_MAX_PROJECTION_STACK_DEPTH).
+pub const MAX_PROJECTION_DEPTH: usize = 32;
+/// Maximum depth of the texture stack (GL_MAX_TEXTURE_STACK_DEPTH).
+pub const MAX_TEXTURE_DEPTH: usize = 10;
+
+/// One matrix stack. Never empty: the top is the current matrix.
+#[derive(Clone, Debug)]
+pub struct MatrixStack {
+    entries: Vec<Mat4>,
+    max: usize,
+}
+
+impl MatrixStack {
+    fn new(max: usize) -> Self {
+        MatrixStack {
+            entries: vec![Mat4::IDENTITY],
+            max,
+        }
+    }
+
+    /// The current (top) matrix.
+    pub fn top(&self) -> &Mat4 {
+        self.entries.last().expect("a matrix stack is never empty")
+    }
+
+    /// The current matrix, for changing it.
+    pub fn top_mut(&mut self) -> &mut Mat4 {
+        self.entries
+            .last_mut()
+            .expect("a matrix stack is never empty")
+    }
+
+    /// Number of matrices on the stack (GL_*_STACK_DEPTH), at least 1.
+    pub fn depth(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// The deepest this stack can be.
+    pub fn max_depth(&self) -> usize {
+        self.max
+    }
+
+    /// glPushMatrix.
+    ///
+    /// # Errors
+    /// GL_STACK_OVERFLOW when the stack is full; the stack is unchanged.
+    pub fn push(&mut self) -> Result<(), GlError> {
+        if self.entries.len() >= self.max {
+            return Err(GlError::StackOverflow);
+        }
+        let top = *self.top();
+        self.entries.push(top);
+        Ok(())
+    }
+
+    /// glPopMatrix.
+    ///
+    /// # Errors
+    /// GL_STACK_UNDERFLOW when only one matrix is left; the stack is unchanged.
+    pub fn pop(&mut self) -> Result<(), GlError> {
+        if self.entries.len() <= 1 {
+            return Err(GlError::StackUnderflow);
+        }
+        self.entries.pop();
+        Ok(())
+    }
+}
+
+/// The matrix stacks and the current matrix mode.
+#[derive(Clone, Debug)]
+pub struct Matrices {
+    /// GL_MATRIX_MODE.
+    pub mode: MatrixMode,
+    /// The modelview stack.
+    pub modelview: MatrixStack,
+    /// The projection stack.
+    pub projection: MatrixStack,
+    /// The texture stack (kept for glGet and the stack rules; texturing comes later).
+    pub texture: MatrixStack,
+}
+
+impl Default for Matrices {
+    fn default() -> Self {
+        Matrices {
+            mode: MatrixMode::ModelView,
+            modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH),
+            projection: MatrixStack::new(MAX_PROJECTION_DEPTH),
+            texture: MatrixStack::new(MAX_TEXTURE_DEPTH),
+        }
+    }
+}
+
+impl Matrices {
+    /// The stack selected by glMatrixMode.
+    pub fn current(&mut self) -> &mut MatrixStack {
+        match self.mode {
+            MatrixMode::ModelView => &mut self.modelview,
+            MatrixMode::Projection => &mut self.projection,
+            MatrixMode::Texture => &mut self.texture,
+        }
+    }
+
+    /// The stack for `mode`.
+    pub fn stack(&self, mode: MatrixMode) -> &MatrixStack {
+        match mode {
+            MatrixMode::ModelView => &self.modelview,
+            MatrixMode::Projection => &self.projection,
+            MatrixMode::Texture => &self.texture,
+        }
+    }
+}
+
+/// A column-major 4x4 product `a * b` in f32, each entry summed left to right as Mesa's matmul4 does.
+pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
+    let a = a.to_cols_array();
+    let b = b.to_cols_array();
+    let mut p = [0.0f32; 16];
+    for i in 0..4 {
+        for j in 0..4 {
+            // Element (row i, column j) lives at [j * 4 + i].
+            p[j * 4 + i] = a[i] * b[j * 4]
+                + a[4 + i] * b[j * 4 + 1]
+                + a[8 + i] * b[j * 4 + 2]
+                + a[12 + i] * b[j * 4 + 3];
+        }
+    }
+    Mat4::from_cols_array(&p)
+}
+
+/// The matrix of glOrtho (GL 1.5 §2.11.2), built in f32 from arguments already cast to f32.
+pub fn ortho(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> Mat4 {
+    let mut m = [0.0f32; 16];
+    m[0] = 2.0 / (r - l);
+    m[12] = -(r + l) / (r - l);
+    m[5] = 2.0 / (t - b);
+    m[13] = -(t + b) / (t - b);
+    m[10] = -2.0 / (f - n);
+    m[14] = -(f + n) / (f - n);
+    m[15] = 1.0;
+    Mat4::from_cols_array(&m)
+}
+
+/// The matrix of glFrustum (GL 1.5 §2.11.2), built in f32 from arguments already cast to f32.
+pub fn frustum(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> Mat4 {
+    let mut m = [0.0f32; 16];
+    m[0] = (2.0 * n) / (r - l);
+    m[8] = (r + l) / (r - l);
+    m[5] = (2.0 * n) / (t - b);
+    m[9] = (t + b) / (t - b);
+    m[10] = -(f + n) / (f - n);
+    m[14] = -(2.0 * f * n) / (f - n);
+    m[11] = -1.0;
+    Mat4::from_cols_array(&m)
+}
+
+/// The matrix of glRotate (GL 1.5 §2.11.2): `angle` degrees about (x, y, z).
+///
+/// Sine and cosine are taken in f64 and rounded to f32, as Mesa does. Rotations about a coordinate axis are built
+/// exactly (no normalisation error), and an axis shorter than 1e-4 gives the identity, both as in Mesa.
+pub fn rotate(angle: f32, x: f32, y: f32, z: f32) -> Mat4 {
+    let rad = angle as f64 * std::f64::consts::PI / 180.0;
+    let s = rad.sin() as f32;
+    let c = rad.cos() as f32;
+    let mut m = Mat4::IDENTITY.to_cols_array();
+    // Element (row i, column j) at [j * 4 + i].
+    let at = |i: usize, j: usize| j * 4 + i;
+    if x == 0.0 && y == 0.0 && z != 0.0 {
+        let s = if z < 0.0 { -s } else { s };
+        m[at(0, 0)] = c;
+        m[at(1, 1)] = c;
+        m[at(0, 1)] = -s;
+        m[at(1, 0)] = s;
+    } else if x == 0.0 && z == 0.0 && y != 0.0 {
+        let s = if y < 0.0 { -s } else { s };
+        m[at(0, 0)] = c;
+        m[at(2, 2)] = c;
+        m[at(0, 2)] = s;
+        m[at(2, 0)] = -s;
+    } else if y == 0.0 && z == 0.0 && x != 0.0 {
+        let s = if x < 0.0 { -s } else { s };
+        m[at(1, 1)] = c;
+        m[at(2, 2)] = c;
+        m[at(1, 2)] = -s;
+        m[at(2, 1)] = s;
+    } else {
+        let mag = (x * x + y * y + z * z).sqrt();
+        if mag <= 1.0e-4 {
+            return Mat4::IDENTITY;
+        }
+        let (x, y, z) = (x / mag, y / mag, z / mag);
+        let one_c = 1.0 - c;
+        let (xx, yy, zz) = (x * x, y * y, z * z);
+        let (xy, yz, zx) = (x * y, y * z, z * x);
+        let (xs, ys, zs) = (x * s, y * s, z * s);
+        m[at(0, 0)] = (one_c * xx) + c;
+        m[at(0, 1)] = (one_c * xy) - zs;
+        m[at(0, 2)] = (one_c * zx) + ys;
+        m[at(1, 0)] = (one_c * xy) + zs;
+        m[at(1, 1)] = (one_c * yy) + c;
+        m[at(1, 2)] = (one_c * yz) - xs;
+        m[at(2, 0)] = (one_c * zx) - ys;
+        m[at(2, 1)] = (one_c * yz) + xs;
+        m[at(2, 2)] = (one_c * zz) + c;
+    }
+    Mat4::from_cols_array(&m)
+}
+
+/// glTranslate applied to `m` in place: only the last column changes, as in Mesa (m · T without a full multiply).
+pub fn translate(m: &mut Mat4, x: f32, y: f32, z: f32) {
+    let mut a = m.to_cols_array();
+    for i in 0..4 {
+        a[12 + i] = a[i] * x + a[4 + i] * y + a[8 + i] * z + a[12 + i];
+    }
+    *m = Mat4::from_cols_array(&a);
+}
+
+/// glScale applied to `m` in place: columns 0..2 scale, as in Mesa (m · S without a full multiply).
+pub fn scale(m: &mut Mat4, x: f32, y: f32, z: f32) {
+    let mut a = m.to_cols_array();
+    for i in 0..4 {
+        a[i] *= x;
+        a[4 + i] *= y;
+        a[8 + i] *= z;
+    }
+    *m = Mat4::from_cols_array(&a);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec4;
+
+    #[test]
+    fn push_pop_limits() {
+        let mut m = Matrices::default();
+        for _ in 0..31 {
+            m.current().push().unwrap();
+        }
+        assert_eq!(m.modelview.depth(), 32);
+        assert_eq!(m.current().push(), Err(GlError::StackOverflow));
+        for _ in 0..31 {
+            m.current().pop().unwrap();
+        }
+        assert_eq!(m.current().pop(), Err(GlError::StackUnderflow));
+        m.mode = MatrixMode::Texture;
+        for _ in 0..9 {
+            m.current().push().unwrap();
+        }
+        assert_eq!(m.current().push(), Err(GlError::StackOverflow));
+    }
+
+    #[test]
+    fn ortho_maps_box_to_cube() {
+        let o = ortho(-2.0, 6.0, -1.0, 3.0, 1.0, 11.0);
+        let p = o * Vec4::new(6.0, 3.0, -11.0, 1.0);
+        assert!((p - Vec4::new(1.0, 1.0, 1.0, 1.0)).abs().max_element() < 1e-6);
+        let p = o * Vec4::new(-2.0, -1.0, -1.0, 1.0);
+        assert!((p - Vec4::new(-1.0, -1.0, -1.0, 1.0)).abs().max_element() < 1e-6);
+    }
+
+    #[test]
+    fn frustum_near_corner_maps_to_minus_one() {
+        let f = frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+        let p = f * Vec4::new(-1.0, -1.0, -1.0, 1.0);
+        let ndc = p / p.w;
+        assert!((ndc - Vec4::new(-1.0, -1.0, -1.0, 1.0)).abs().max_element() < 1e-6);
+        let p = f * Vec4::new(10.0, 10.0, -10.0, 1.0);
+        assert!(
+            (p / p.w - Vec4::new(1.0, 1.0, 1.0, 1.0))
+                .abs()
+                .max_element()
+                < 1e-6
+        );
+    }
+
+    #[test]
+    fn rotate_z_90_is_exact_and_translate_scale_match_products() {
+        let r = rotate(90.0, 0.0, 0.0, 1.0);
+        let p = r * Vec4::new(1.0, 0.0, 0.0, 1.0);
+        assert!((p.x).abs() < 1e-7 && p.y == 1.0);
+        let mut m = Mat4::from_cols_array(&[
+            1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0, 16.0,
+        ]);
+        let full = mul(&m, &Mat4::from_translation(glam::Vec3::new(1.0, 2.0, 3.0)));
+        translate(&mut m, 1.0, 2.0, 3.0);
+        assert_eq!(m, full);
+        let full = mul(&m, &Mat4::from_scale(glam::Vec3::new(2.0, 3.0, 4.0)));
+        scale(&mut m, 2.0, 3.0, 4.0);
+        assert_eq!(m, full);
+        // A general axis: 120 degrees about (1,1,1) permutes the axes.
+        let r = rotate(120.0, 1.0, 1.0, 1.0);
+        let p = r * Vec4::new(1.0, 0.0, 0.0, 1.0);
+        assert!((p - Vec4::new(0.0, 1.0, 0.0, 1.0)).abs().max_element() < 1e-6);
+    }
+}

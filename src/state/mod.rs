@@ -1,0 +1,439 @@
+//! Raw GL state: exactly what glGet returns. Entry points in `context.rs` validate arguments and write here;
+//! `plan.rs` derives what the pipeline reads.
+
+pub mod matrix;
+
+use crate::enums::*;
+use crate::error::gl_enum;
+use glam::{Vec3, Vec4};
+
+pub use matrix::{Matrices, MatrixMode};
+
+gl_enum! {
+    /// The primitive of glBegin (GL 1.5 §2.6.1).
+    Primitive {
+        /// GL_POINTS
+        Points = GL_POINTS,
+        /// GL_LINES
+        Lines = GL_LINES,
+        /// GL_LINE_LOOP
+        LineLoop = GL_LINE_LOOP,
+        /// GL_LINE_STRIP
+        LineStrip = GL_LINE_STRIP,
+        /// GL_TRIANGLES
+        Triangles = GL_TRIANGLES,
+        /// GL_TRIANGLE_STRIP
+        TriangleStrip = GL_TRIANGLE_STRIP,
+        /// GL_TRIANGLE_FAN
+        TriangleFan = GL_TRIANGLE_FAN,
+        /// GL_QUADS
+        Quads = GL_QUADS,
+        /// GL_QUAD_STRIP
+        QuadStrip = GL_QUAD_STRIP,
+        /// GL_POLYGON
+        Polygon = GL_POLYGON,
+    }
+}
+
+gl_enum! {
+    /// A depth comparison (glDepthFunc).
+    CompareFunc {
+        /// GL_NEVER
+        Never = GL_NEVER,
+        /// GL_LESS
+        Less = GL_LESS,
+        /// GL_EQUAL
+        Equal = GL_EQUAL,
+        /// GL_LEQUAL
+        LessEqual = GL_LEQUAL,
+        /// GL_GREATER
+        Greater = GL_GREATER,
+        /// GL_NOTEQUAL
+        NotEqual = GL_NOTEQUAL,
+        /// GL_GEQUAL
+        GreaterEqual = GL_GEQUAL,
+        /// GL_ALWAYS
+        Always = GL_ALWAYS,
+    }
+}
+
+impl CompareFunc {
+    /// Whether a fragment with depth `incoming` passes against the stored depth `stored`.
+    #[inline]
+    pub fn passes(self, incoming: u32, stored: u32) -> bool {
+        match self {
+            CompareFunc::Never => false,
+            CompareFunc::Less => incoming < stored,
+            CompareFunc::Equal => incoming == stored,
+            CompareFunc::LessEqual => incoming <= stored,
+            CompareFunc::Greater => incoming > stored,
+            CompareFunc::NotEqual => incoming != stored,
+            CompareFunc::GreaterEqual => incoming >= stored,
+            CompareFunc::Always => true,
+        }
+    }
+}
+
+gl_enum! {
+    /// A polygon face selector (glCullFace, glPolygonMode, glMaterial).
+    Face {
+        /// GL_FRONT
+        Front = GL_FRONT,
+        /// GL_BACK
+        Back = GL_BACK,
+        /// GL_FRONT_AND_BACK
+        FrontAndBack = GL_FRONT_AND_BACK,
+    }
+}
+
+gl_enum! {
+    /// The winding that makes a polygon front-facing (glFrontFace).
+    FrontFace {
+        /// GL_CW
+        Clockwise = GL_CW,
+        /// GL_CCW
+        CounterClockwise = GL_CCW,
+    }
+}
+
+gl_enum! {
+    /// glShadeModel.
+    ShadeModel {
+        /// GL_FLAT: the provoking vertex's colour for the whole primitive.
+        Flat = GL_FLAT,
+        /// GL_SMOOTH: colours interpolated across the primitive.
+        Smooth = GL_SMOOTH,
+    }
+}
+
+gl_enum! {
+    /// How polygons are rasterized (glPolygonMode).
+    PolygonMode {
+        /// GL_POINT: the vertices as points.
+        Point = GL_POINT,
+        /// GL_LINE: the boundary edges as lines.
+        Line = GL_LINE,
+        /// GL_FILL: the interior.
+        Fill = GL_FILL,
+    }
+}
+
+gl_enum! {
+    /// The target of glHint.
+    HintTarget {
+        /// GL_PERSPECTIVE_CORRECTION_HINT
+        PerspectiveCorrection = GL_PERSPECTIVE_CORRECTION_HINT,
+        /// GL_POINT_SMOOTH_HINT
+        PointSmooth = GL_POINT_SMOOTH_HINT,
+        /// GL_LINE_SMOOTH_HINT
+        LineSmooth = GL_LINE_SMOOTH_HINT,
+        /// GL_POLYGON_SMOOTH_HINT
+        PolygonSmooth = GL_POLYGON_SMOOTH_HINT,
+        /// GL_FOG_HINT
+        Fog = GL_FOG_HINT,
+    }
+}
+
+gl_enum! {
+    /// The value of a hint.
+    HintMode {
+        /// GL_FASTEST
+        Fastest = GL_FASTEST,
+        /// GL_NICEST
+        Nicest = GL_NICEST,
+        /// GL_DONT_CARE
+        DontCare = GL_DONT_CARE,
+    }
+}
+
+gl_enum! {
+    /// A capability of glEnable / glDisable / glIsEnabled that softgl keeps.
+    Capability {
+        /// GL_DEPTH_TEST
+        DepthTest = GL_DEPTH_TEST,
+        /// GL_CULL_FACE
+        CullFace = GL_CULL_FACE,
+        /// GL_NORMALIZE (stored; used by lighting)
+        Normalize = GL_NORMALIZE,
+        /// GL_RESCALE_NORMAL (stored; used by lighting)
+        RescaleNormal = GL_RESCALE_NORMAL,
+        /// GL_DITHER (stored; softgl never dithers, as Mesa's llvmpipe)
+        Dither = GL_DITHER,
+        /// GL_SCISSOR_TEST
+        ScissorTest = GL_SCISSOR_TEST,
+    }
+}
+
+/// The viewport (glViewport), already clamped as Mesa clamps it.
+///
+/// # Guarantees
+/// `-32768 <= x, y <= 32767` and `0 <= width, height <= 16384`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Viewport {
+    /// Left edge in window pixels.
+    pub x: i32,
+    /// Bottom edge in window pixels.
+    pub y: i32,
+    /// Width in pixels.
+    pub width: i32,
+    /// Height in pixels.
+    pub height: i32,
+}
+
+/// GL_MAX_VIEWPORT_DIMS (both dimensions).
+pub const MAX_VIEWPORT_DIM: i32 = 16384;
+/// The largest window size a context accepts (OSMesa's MAX_WIDTH / MAX_HEIGHT).
+pub const MAX_FRAMEBUFFER_DIM: i32 = 16384;
+
+impl Viewport {
+    /// A viewport clamped by Mesa's rules: position to [-32768, 32767], size to [0, 16384].
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE when `width` or `height` is negative.
+    pub fn new(x: i32, y: i32, width: i32, height: i32) -> Result<Self, crate::GlError> {
+        if width < 0 || height < 0 {
+            return Err(crate::GlError::InvalidValue);
+        }
+        Ok(Viewport {
+            x: x.clamp(-32768, 32767),
+            y: y.clamp(-32768, 32767),
+            width: width.min(MAX_VIEWPORT_DIM),
+            height: height.min(MAX_VIEWPORT_DIM),
+        })
+    }
+}
+
+/// Pixel storage modes of glPixelStore for one direction (pack or unpack).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PixelStore {
+    /// GL_*_ALIGNMENT: 1, 2, 4 or 8.
+    pub alignment: i32,
+    /// GL_*_ROW_LENGTH: 0 means the image width.
+    pub row_length: i32,
+    /// GL_*_SKIP_PIXELS.
+    pub skip_pixels: i32,
+    /// GL_*_SKIP_ROWS.
+    pub skip_rows: i32,
+    /// GL_*_SWAP_BYTES.
+    pub swap_bytes: bool,
+    /// GL_*_LSB_FIRST.
+    pub lsb_first: bool,
+}
+
+impl Default for PixelStore {
+    fn default() -> Self {
+        PixelStore {
+            alignment: 4,
+            row_length: 0,
+            skip_pixels: 0,
+            skip_rows: 0,
+            swap_bytes: false,
+            lsb_first: false,
+        }
+    }
+}
+
+/// The scissor box (glScissor).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Scissor {
+    /// Left edge.
+    pub x: i32,
+    /// Bottom edge.
+    pub y: i32,
+    /// Width.
+    pub width: i32,
+    /// Height.
+    pub height: i32,
+}
+
+/// Enabled capabilities.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Enables {
+    /// GL_DEPTH_TEST
+    pub depth_test: bool,
+    /// GL_CULL_FACE
+    pub cull_face: bool,
+    /// GL_NORMALIZE
+    pub normalize: bool,
+    /// GL_RESCALE_NORMAL
+    pub rescale_normal: bool,
+    /// GL_DITHER (default on)
+    pub dither: bool,
+    /// GL_SCISSOR_TEST
+    pub scissor_test: bool,
+}
+
+impl Default for Enables {
+    fn default() -> Self {
+        Enables {
+            depth_test: false,
+            cull_face: false,
+            normalize: false,
+            rescale_normal: false,
+            dither: true,
+            scissor_test: false,
+        }
+    }
+}
+
+impl Enables {
+    /// The flag for `cap`.
+    pub fn flag_mut(&mut self, cap: Capability) -> &mut bool {
+        match cap {
+            Capability::DepthTest => &mut self.depth_test,
+            Capability::CullFace => &mut self.cull_face,
+            Capability::Normalize => &mut self.normalize,
+            Capability::RescaleNormal => &mut self.rescale_normal,
+            Capability::Dither => &mut self.dither,
+            Capability::ScissorTest => &mut self.scissor_test,
+        }
+    }
+
+    /// Whether `cap` is enabled.
+    pub fn get(&self, cap: Capability) -> bool {
+        let mut copy = *self;
+        *copy.flag_mut(cap)
+    }
+}
+
+/// Hints (glHint). softgl reads only the perspective-correction hint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Hints {
+    /// GL_PERSPECTIVE_CORRECTION_HINT
+    pub perspective_correction: HintMode,
+    /// GL_POINT_SMOOTH_HINT
+    pub point_smooth: HintMode,
+    /// GL_LINE_SMOOTH_HINT
+    pub line_smooth: HintMode,
+    /// GL_POLYGON_SMOOTH_HINT
+    pub polygon_smooth: HintMode,
+    /// GL_FOG_HINT
+    pub fog: HintMode,
+}
+
+impl Default for Hints {
+    fn default() -> Self {
+        let d = HintMode::DontCare;
+        Hints {
+            perspective_correction: d,
+            point_smooth: d,
+            line_smooth: d,
+            polygon_smooth: d,
+            fog: d,
+        }
+    }
+}
+
+impl Hints {
+    /// The hint for `target`.
+    pub fn get_mut(&mut self, target: HintTarget) -> &mut HintMode {
+        match target {
+            HintTarget::PerspectiveCorrection => &mut self.perspective_correction,
+            HintTarget::PointSmooth => &mut self.point_smooth,
+            HintTarget::LineSmooth => &mut self.line_smooth,
+            HintTarget::PolygonSmooth => &mut self.polygon_smooth,
+            HintTarget::Fog => &mut self.fog,
+        }
+    }
+}
+
+/// The current vertex attributes (GL 1.5 §2.7).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Current {
+    /// GL_CURRENT_COLOR, unclamped as given.
+    pub color: Vec4,
+    /// GL_CURRENT_NORMAL, unnormalized as given.
+    pub normal: Vec3,
+}
+
+impl Default for Current {
+    fn default() -> Self {
+        Current {
+            color: Vec4::ONE,
+            normal: Vec3::Z,
+        }
+    }
+}
+
+/// All raw state of a context that glGet can return.
+#[derive(Clone, Debug)]
+pub struct State {
+    /// Matrix stacks and mode.
+    pub matrices: Matrices,
+    /// glViewport.
+    pub viewport: Viewport,
+    /// glDepthRange, clamped to [0, 1] (NaN stored as 0).
+    pub depth_range: [f64; 2],
+    /// glScissor.
+    pub scissor: Scissor,
+    /// glClearColor, clamped to [0, 1].
+    pub clear_color: Vec4,
+    /// glClearDepth, clamped to [0, 1].
+    pub clear_depth: f64,
+    /// glEnable flags.
+    pub enables: Enables,
+    /// glDepthFunc.
+    pub depth_func: CompareFunc,
+    /// glDepthMask.
+    pub depth_mask: bool,
+    /// glColorMask (r, g, b, a).
+    pub color_mask: [bool; 4],
+    /// glCullFace.
+    pub cull_face: Face,
+    /// glFrontFace.
+    pub front_face: FrontFace,
+    /// glShadeModel.
+    pub shade_model: ShadeModel,
+    /// glPolygonMode, [front, back].
+    pub polygon_mode: [PolygonMode; 2],
+    /// glPointSize.
+    pub point_size: f32,
+    /// glLineWidth.
+    pub line_width: f32,
+    /// glHint.
+    pub hints: Hints,
+    /// Current vertex attributes.
+    pub current: Current,
+    /// glPixelStore pack modes.
+    pub pack: PixelStore,
+    /// glPixelStore unpack modes.
+    pub unpack: PixelStore,
+}
+
+impl State {
+    /// The initial state for a window of `width` x `height` (viewport and scissor cover it).
+    pub fn new(width: i32, height: i32) -> Self {
+        State {
+            matrices: Matrices::default(),
+            viewport: Viewport {
+                x: 0,
+                y: 0,
+                width,
+                height,
+            },
+            depth_range: [0.0, 1.0],
+            scissor: Scissor {
+                x: 0,
+                y: 0,
+                width,
+                height,
+            },
+            clear_color: Vec4::ZERO,
+            clear_depth: 1.0,
+            enables: Enables::default(),
+            depth_func: CompareFunc::Less,
+            depth_mask: true,
+            color_mask: [true; 4],
+            cull_face: Face::Back,
+            front_face: FrontFace::CounterClockwise,
+            shade_model: ShadeModel::Smooth,
+            polygon_mode: [PolygonMode::Fill; 2],
+            point_size: 1.0,
+            line_width: 1.0,
+            hints: Hints::default(),
+            current: Current::default(),
+            pack: PixelStore::default(),
+            unpack: PixelStore::default(),
+        }
+    }
+}

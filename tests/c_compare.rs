@@ -1,0 +1,768 @@
+//! The C comparison suite: every `c_tests/*.c` program is compiled twice, against softgl (`libsoftgl.so` and the
+//! headers in `include/`) and against the system's Mesa OSMesa + GLU, run with a fresh output directory each, and the
+//! files the two runs wrote are compared.
+//!
+//! * Images (`*.pam`, binary PAM P7 RGBA 8-bit, top row first) must have the same size; a pixel is "only-one" when
+//!   it equals the clear colour (the most frequent colour of the OSMesa image) on exactly one side. The test passes
+//!   when the largest per-channel difference over the other pixels is at most `max-diff` and the only-one count is at
+//!   most `coverage`, both declared in the program by a comment line `softgl-test: max-diff=N coverage=M`
+//!   (defaults 1 and 0).
+//! * Text (`*.txt`) must match exactly, line by line.
+//! * The softgl side must exit 0 within 60 s; a crash, a timeout or a non-zero exit fails the program.
+//!
+//! Environment:
+//! * `SOFTGL_CTEST=substring` runs only the programs whose name contains it.
+//! * `SOFTGL_CTEST_SELF=1` builds both sides against OSMesa, to validate the runner and the programs (every program
+//!   must then pass, which also shows that each is deterministic).
+//! * `CC` overrides the C compiler (default `cc`).
+//!
+//! A failing image writes `target/c_tests/failures/NAME_IMAGE.png`: OSMesa | difference (amplified) | softgl.
+
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::fmt::Write as _;
+use std::fs;
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+const TIMEOUT: Duration = Duration::from_secs(60);
+const WORKERS: usize = 2;
+const INSTALL_HINT: &str = "OSMesa not found: run `sudo apt-get install libosmesa6-dev libglu1-mesa-dev` \
+                            (README's test command does it for you)";
+
+/// The two builds of each program.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Side {
+    Softgl,
+    Osmesa,
+}
+
+impl Side {
+    fn dir_name(self) -> &'static str {
+        match self {
+            Side::Softgl => "softgl",
+            Side::Osmesa => "osmesa",
+        }
+    }
+}
+
+/// Where things are, found once.
+struct Env {
+    cc: String,
+    crate_dir: PathBuf,
+    /// target/<profile>: the C binaries and outputs go under its c_tests/.
+    profile_dir: PathBuf,
+    /// The directory holding libsoftgl.so (target/<profile>/deps, see find_env).
+    lib_dir: PathBuf,
+    /// target/, which holds c_tests/failures.
+    target_dir: PathBuf,
+    self_mode: bool,
+}
+
+/// Tolerance declared in a program's source.
+#[derive(Clone, Copy, Debug)]
+struct Tolerance {
+    max_diff: u32,
+    coverage: u64,
+}
+
+/// What comparing one program's outputs found.
+#[derive(Default)]
+struct Outcome {
+    /// Build or run problems (compile error, crash, timeout, non-zero exit, missing files).
+    problems: Vec<String>,
+    /// Per-image results: (image name, stats, pass).
+    images: Vec<(String, ImageStats, bool)>,
+    /// Text files that matched / differed (with the printed diff).
+    text_ok: usize,
+    text_diffs: Vec<(String, String)>,
+}
+
+impl Outcome {
+    fn passed(&self) -> bool {
+        self.problems.is_empty()
+            && self.text_diffs.is_empty()
+            && self.images.iter().all(|(_, _, ok)| *ok)
+    }
+}
+
+#[derive(Clone, Copy, Default, Debug)]
+struct ImageStats {
+    pixels: u64,
+    max_diff: u32,
+    over1: u64,
+    only_one: u64,
+}
+
+#[test]
+fn c_programs_match_osmesa() {
+    let env = find_env();
+    let programs = list_programs(&env.crate_dir.join("c_tests"));
+    assert!(
+        !programs.is_empty(),
+        "no c_tests/*.c programs found in {}",
+        env.crate_dir.display()
+    );
+
+    let filter = std::env::var("SOFTGL_CTEST").unwrap_or_default();
+    let programs: Vec<PathBuf> = programs
+        .into_iter()
+        .filter(|p| filter.is_empty() || stem(p).contains(&filter))
+        .collect();
+    assert!(
+        !programs.is_empty(),
+        "SOFTGL_CTEST={filter:?} matches no program in c_tests/"
+    );
+
+    if env.self_mode {
+        println!("SOFTGL_CTEST_SELF=1: both sides are built against OSMesa");
+    }
+    let results: Mutex<BTreeMap<String, Outcome>> = Mutex::new(BTreeMap::new());
+    let next = AtomicUsize::new(0);
+    std::thread::scope(|s| {
+        for _ in 0..WORKERS.min(programs.len()) {
+            s.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::SeqCst);
+                    let Some(src) = programs.get(i) else { break };
+                    let outcome = run_program(&env, src);
+                    let line = summary_line(&stem(src), &outcome);
+                    println!("{line}");
+                    results.lock().unwrap().insert(stem(src), outcome);
+                }
+            });
+        }
+    });
+
+    let results = results.into_inner().unwrap();
+    let mut failed = Vec::new();
+    let mut report = String::new();
+    for (name, outcome) in &results {
+        if outcome.passed() {
+            continue;
+        }
+        failed.push(name.clone());
+        let _ = writeln!(report, "---- {name} ----");
+        for p in &outcome.problems {
+            let _ = writeln!(report, "{p}");
+        }
+        for (file, diff) in &outcome.text_diffs {
+            let _ = writeln!(report, "text {file} differs (- osmesa, + softgl):\n{diff}");
+        }
+        for (image, st, ok) in &outcome.images {
+            if !ok {
+                let _ = writeln!(
+                    report,
+                    "image {image}: max={} over1={:.2}% only-one={} (see {})",
+                    st.max_diff,
+                    percent(st.over1, st.pixels),
+                    st.only_one,
+                    failure_png(&env, name, image).display()
+                );
+            }
+        }
+    }
+    println!(
+        "\n{} programs, {} passed, {} failed",
+        results.len(),
+        results.len() - failed.len(),
+        failed.len()
+    );
+    if !failed.is_empty() {
+        println!("\n{report}");
+    }
+    assert!(failed.is_empty(), "c_tests failing: {}", failed.join(", "));
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Environment
+
+fn find_env() -> Env {
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
+    let crate_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let self_mode = std::env::var("SOFTGL_CTEST_SELF")
+        .map(|v| v == "1")
+        .unwrap_or(false);
+
+    // target/<profile>/deps/c_compare-HASH -> target/<profile>
+    let exe = std::env::current_exe().expect("current_exe");
+    let deps_dir = exe
+        .parent()
+        .expect("test executable has no parent directory")
+        .to_path_buf();
+    let profile_dir = deps_dir
+        .parent()
+        .expect("test executable is not in target/<profile>/deps")
+        .to_path_buf();
+    let target_dir = profile_dir.parent().unwrap_or(&profile_dir).to_path_buf();
+
+    match Command::new(&cc)
+        .arg("--version")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+    {
+        Ok(s) if s.success() => {}
+        _ => panic!(
+            "C compiler `{cc}` not found: install one (e.g. `sudo apt-get install gcc`) or set CC"
+        ),
+    }
+    check_osmesa(&cc, &profile_dir);
+
+    // `cargo test` builds the cdylib for the integration test into target/<profile>/deps/ and does not copy it up to
+    // target/<profile>/ (only `cargo build` does that, so a copy there may be stale). Use the one in deps/.
+    let lib_dir = [deps_dir.clone(), profile_dir.clone()]
+        .into_iter()
+        .find(|d| d.join("libsoftgl.so").exists())
+        .unwrap_or_else(|| deps_dir.clone());
+    if !self_mode {
+        assert!(
+            lib_dir.join("libsoftgl.so").exists(),
+            "libsoftgl.so not found in {} or {}: Cargo.toml must keep crate-type = [\"cdylib\", \"rlib\"]",
+            deps_dir.display(),
+            profile_dir.display()
+        );
+    }
+    Env {
+        cc,
+        crate_dir,
+        profile_dir,
+        lib_dir,
+        target_dir,
+        self_mode,
+    }
+}
+
+/// Fails with the install hint unless the OSMesa and GLU headers and libraries are usable.
+fn check_osmesa(cc: &str, profile_dir: &Path) {
+    let header = Path::new("/usr/include/GL/osmesa.h");
+    assert!(
+        header.exists(),
+        "{INSTALL_HINT}\n({} is missing)",
+        header.display()
+    );
+    let dir = profile_dir.join("c_tests").join("probe");
+    fs::create_dir_all(&dir).expect("create probe dir");
+    let src = dir.join("osmesa_probe.c");
+    fs::write(
+        &src,
+        "#include <GL/osmesa.h>\n#include <GL/glu.h>\n\
+         int main(void) { return OSMesaGetCurrentContext() != 0 || gluErrorString(0) == 0; }\n",
+    )
+    .expect("write probe");
+    let out = Command::new(cc)
+        .arg(&src)
+        .arg("-o")
+        .arg(dir.join("osmesa_probe"))
+        .args(["-lOSMesa", "-lGLU", "-lm"])
+        .output()
+        .expect("run cc");
+    assert!(
+        out.status.success(),
+        "{INSTALL_HINT}\n(link test failed: {})",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+fn list_programs(dir: &Path) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", dir.display()))
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "c"))
+        .collect();
+    v.sort();
+    v
+}
+
+fn stem(p: &Path) -> String {
+    p.file_stem().unwrap().to_string_lossy().into_owned()
+}
+
+/// Reads `softgl-test: max-diff=N coverage=M` from the source.
+fn tolerance(src: &Path) -> Tolerance {
+    let text = fs::read_to_string(src).unwrap_or_default();
+    let mut t = Tolerance {
+        max_diff: 1,
+        coverage: 0,
+    };
+    if let Some(line) = text.lines().find(|l| l.contains("softgl-test:")) {
+        let rest = &line[line.find("softgl-test:").unwrap() + "softgl-test:".len()..];
+        for word in rest.split_whitespace() {
+            if let Some(v) = word.strip_prefix("max-diff=") {
+                t.max_diff = v
+                    .parse()
+                    .unwrap_or_else(|_| panic!("{}: bad max-diff {v:?}", src.display()));
+            } else if let Some(v) = word.strip_prefix("coverage=") {
+                t.coverage = v
+                    .parse()
+                    .unwrap_or_else(|_| panic!("{}: bad coverage {v:?}", src.display()));
+            }
+        }
+    }
+    t
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Build and run
+
+fn compile(env: &Env, src: &Path, side: Side) -> Result<PathBuf, String> {
+    let name = stem(src);
+    let bin_dir = env.profile_dir.join("c_tests").join(side.dir_name());
+    fs::create_dir_all(&bin_dir).map_err(|e| format!("create {}: {e}", bin_dir.display()))?;
+    let bin = bin_dir.join(&name);
+    let _ = fs::remove_file(&bin);
+    let c_tests = env.crate_dir.join("c_tests");
+    let mut cmd = Command::new(&env.cc);
+    cmd.args(["-O1", "-std=c99", "-pthread"]);
+    if side == Side::Softgl && !env.self_mode {
+        let lib_dir = &env.lib_dir;
+        cmd.arg(format!("-I{}", env.crate_dir.join("include").display()))
+            .arg(format!("-I{}", c_tests.display()))
+            .arg(src)
+            .arg("-o")
+            .arg(&bin)
+            .arg(format!("-L{}", lib_dir.display()))
+            .arg("-lsoftgl")
+            .arg(format!("-Wl,-rpath,{}", lib_dir.display()))
+            .arg("-lm");
+    } else {
+        cmd.arg(format!("-I{}", c_tests.display()))
+            .arg(src)
+            .arg("-o")
+            .arg(&bin)
+            .args(["-lOSMesa", "-lGLU", "-lm"]);
+    }
+    let out = cmd
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", env.cc))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{} build failed:\n{}{}",
+            side.dir_name(),
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(bin)
+}
+
+/// Runs `bin OUT_DIR` with a fresh OUT_DIR, killing it after TIMEOUT. Returns the output directory.
+fn run(env: &Env, bin: &Path, name: &str, side: Side) -> Result<PathBuf, String> {
+    let base = env
+        .profile_dir
+        .join("c_tests")
+        .join("out")
+        .join(side.dir_name());
+    let out_dir = base.join(name);
+    let _ = fs::remove_dir_all(&out_dir);
+    fs::create_dir_all(&out_dir).map_err(|e| format!("create {}: {e}", out_dir.display()))?;
+    let log_dir = base.join("logs");
+    fs::create_dir_all(&log_dir).map_err(|e| format!("create {}: {e}", log_dir.display()))?;
+    let stdout_path = log_dir.join(format!("{name}.stdout"));
+    let stderr_path = log_dir.join(format!("{name}.stderr"));
+    let stdout = fs::File::create(&stdout_path).map_err(|e| e.to_string())?;
+    let stderr = fs::File::create(&stderr_path).map_err(|e| e.to_string())?;
+
+    let mut child = Command::new(bin)
+        .arg(&out_dir)
+        .stdin(Stdio::null())
+        .stdout(stdout)
+        .stderr(stderr)
+        .spawn()
+        .map_err(|e| format!("{} run failed to start: {e}", side.dir_name()))?;
+    let start = Instant::now();
+    let status = loop {
+        match child.try_wait() {
+            Ok(Some(status)) => break status,
+            Ok(None) if start.elapsed() > TIMEOUT => {
+                let _ = child.kill();
+                let _ = child.wait();
+                return Err(format!(
+                    "{} run timed out after {} s",
+                    side.dir_name(),
+                    TIMEOUT.as_secs()
+                ));
+            }
+            Ok(None) => std::thread::sleep(Duration::from_millis(5)),
+            Err(e) => return Err(format!("{} run: wait failed: {e}", side.dir_name())),
+        }
+    };
+    if !status.success() {
+        let err = fs::read_to_string(&stderr_path).unwrap_or_default();
+        let tail: Vec<&str> = err.lines().rev().take(20).collect();
+        let tail: Vec<&str> = tail.into_iter().rev().collect();
+        return Err(format!(
+            "{} run failed ({}):\n{}",
+            side.dir_name(),
+            describe_status(&status),
+            tail.join("\n")
+        ));
+    }
+    Ok(out_dir)
+}
+
+fn describe_status(status: &std::process::ExitStatus) -> String {
+    #[cfg(unix)]
+    {
+        use std::os::unix::process::ExitStatusExt;
+        if let Some(sig) = status.signal() {
+            return format!("killed by signal {sig}");
+        }
+    }
+    match status.code() {
+        Some(c) => format!("exit status {c}"),
+        None => "unknown exit status".to_string(),
+    }
+}
+
+fn run_program(env: &Env, src: &Path) -> Outcome {
+    let name = stem(src);
+    let tol = tolerance(src);
+    let mut outcome = Outcome::default();
+
+    let osmesa_bin = compile(env, src, Side::Osmesa);
+    let softgl_bin = compile(env, src, Side::Softgl);
+    let (osmesa_bin, softgl_bin) = match (osmesa_bin, softgl_bin) {
+        (Ok(a), Ok(b)) => (a, b),
+        (a, b) => {
+            outcome.problems.extend(a.err());
+            outcome.problems.extend(b.err());
+            return outcome;
+        }
+    };
+    let osmesa_out = run(env, &osmesa_bin, &name, Side::Osmesa);
+    let softgl_out = run(env, &softgl_bin, &name, Side::Softgl);
+    let (osmesa_out, softgl_out) = match (osmesa_out, softgl_out) {
+        (Ok(a), Ok(b)) => (a, b),
+        (a, b) => {
+            outcome.problems.extend(a.err());
+            outcome.problems.extend(b.err());
+            return outcome;
+        }
+    };
+    compare_dirs(env, &name, tol, &osmesa_out, &softgl_out, &mut outcome);
+    outcome
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Comparison
+
+fn file_names(dir: &Path) -> BTreeSet<String> {
+    fs::read_dir(dir)
+        .map(|rd| {
+            rd.filter_map(|e| e.ok())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+fn compare_dirs(
+    env: &Env,
+    name: &str,
+    tol: Tolerance,
+    osmesa: &Path,
+    softgl: &Path,
+    outcome: &mut Outcome,
+) {
+    let a = file_names(osmesa);
+    let b = file_names(softgl);
+    if a.is_empty() {
+        outcome
+            .problems
+            .push("the OSMesa run wrote no output file".to_string());
+    }
+    for f in a.difference(&b) {
+        outcome
+            .problems
+            .push(format!("{f}: written by OSMesa, missing from softgl"));
+    }
+    for f in b.difference(&a) {
+        outcome
+            .problems
+            .push(format!("{f}: written by softgl, not by OSMesa"));
+    }
+    for f in a.intersection(&b) {
+        let (pa, pb) = (osmesa.join(f), softgl.join(f));
+        if f.ends_with(".pam") {
+            let image = f.trim_end_matches(".pam");
+            match (read_pam(&pa), read_pam(&pb)) {
+                (Ok(ia), Ok(ib)) => {
+                    if (ia.w, ia.h) != (ib.w, ib.h) {
+                        outcome.problems.push(format!(
+                            "{f}: size {}x{} (OSMesa) vs {}x{} (softgl)",
+                            ia.w, ia.h, ib.w, ib.h
+                        ));
+                        continue;
+                    }
+                    let (st, diff) = compare_images(&ia, &ib);
+                    let ok = st.max_diff <= tol.max_diff && st.only_one <= tol.coverage;
+                    if !ok {
+                        if let Err(e) = write_failure_png(env, name, image, &ia, &ib, &diff) {
+                            outcome
+                                .problems
+                                .push(format!("{f}: cannot write failure image: {e}"));
+                        }
+                    }
+                    outcome.images.push((image.to_string(), st, ok));
+                }
+                (ra, rb) => {
+                    if let Err(e) = ra {
+                        outcome.problems.push(format!("{f} (OSMesa): {e}"));
+                    }
+                    if let Err(e) = rb {
+                        outcome.problems.push(format!("{f} (softgl): {e}"));
+                    }
+                }
+            }
+        } else {
+            let ta = fs::read(&pa).unwrap_or_default();
+            let tb = fs::read(&pb).unwrap_or_default();
+            if ta == tb {
+                outcome.text_ok += 1;
+            } else {
+                let diff = line_diff(&String::from_utf8_lossy(&ta), &String::from_utf8_lossy(&tb));
+                outcome.text_diffs.push((f.clone(), diff));
+            }
+        }
+    }
+}
+
+struct Image {
+    w: usize,
+    h: usize,
+    /// RGBA, top row first.
+    px: Vec<u8>,
+}
+
+fn read_pam(path: &Path) -> Result<Image, String> {
+    let data = fs::read(path).map_err(|e| e.to_string())?;
+    let end = data
+        .windows(7)
+        .position(|w| w == b"ENDHDR\n")
+        .ok_or_else(|| "not a PAM file (no ENDHDR)".to_string())?;
+    let header = String::from_utf8_lossy(&data[..end]);
+    let mut fields: HashMap<&str, &str> = HashMap::new();
+    let mut lines = header.lines();
+    if lines.next() != Some("P7") {
+        return Err("not a PAM file (no P7)".to_string());
+    }
+    for line in lines {
+        if let Some((k, v)) = line.split_once(' ') {
+            fields.insert(k, v.trim());
+        }
+    }
+    let num = |k: &str| -> Result<usize, String> {
+        fields
+            .get(k)
+            .and_then(|v| v.parse().ok())
+            .ok_or_else(|| format!("PAM header lacks {k}"))
+    };
+    let (w, h, depth, maxval) = (num("WIDTH")?, num("HEIGHT")?, num("DEPTH")?, num("MAXVAL")?);
+    if depth != 4 || maxval != 255 {
+        return Err(format!(
+            "PAM must be RGBA 8-bit, got DEPTH {depth} MAXVAL {maxval}"
+        ));
+    }
+    let px = data[end + 7..].to_vec();
+    if px.len() != w * h * 4 {
+        return Err(format!(
+            "PAM {}x{} has {} data bytes, expected {}",
+            w,
+            h,
+            px.len(),
+            w * h * 4
+        ));
+    }
+    Ok(Image { w, h, px })
+}
+
+/// Returns the statistics and the per-pixel (max channel difference, only-one) list.
+fn compare_images(a: &Image, b: &Image) -> (ImageStats, Vec<(u8, bool)>) {
+    // The clear colour: the most frequent colour of the OSMesa image.
+    let mut counts: HashMap<[u8; 4], u64> = HashMap::new();
+    for p in a.px.chunks_exact(4) {
+        *counts.entry([p[0], p[1], p[2], p[3]]).or_default() += 1;
+    }
+    let clear = counts
+        .into_iter()
+        .max_by_key(|(c, n)| (*n, std::cmp::Reverse(*c)))
+        .map(|(c, _)| c)
+        .unwrap_or([0; 4]);
+
+    let mut st = ImageStats {
+        pixels: (a.w * a.h) as u64,
+        ..Default::default()
+    };
+    let mut per_pixel = Vec::with_capacity(a.w * a.h);
+    for (pa, pb) in a.px.chunks_exact(4).zip(b.px.chunks_exact(4)) {
+        let d = (0..4).map(|i| pa[i].abs_diff(pb[i])).max().unwrap();
+        let only_one = (pa == clear) != (pb == clear);
+        if only_one {
+            st.only_one += 1;
+        } else {
+            st.max_diff = st.max_diff.max(d as u32);
+        }
+        if d > 1 {
+            st.over1 += 1;
+        }
+        per_pixel.push((d, only_one));
+    }
+    (st, per_pixel)
+}
+
+fn failure_png(env: &Env, name: &str, image: &str) -> PathBuf {
+    env.target_dir
+        .join("c_tests")
+        .join("failures")
+        .join(format!("{name}_{image}.png"))
+}
+
+/// Writes OSMesa | difference | softgl side by side, scaled up so that small images are readable.
+/// The colour panels drop alpha (shown opaque). In the middle panel a pixel is black when equal, grey-to-white for a
+/// difference (any nonzero difference is at least 96), and magenta when it is covered by only one side.
+fn write_failure_png(
+    env: &Env,
+    name: &str,
+    image: &str,
+    a: &Image,
+    b: &Image,
+    diff: &[(u8, bool)],
+) -> Result<(), String> {
+    let path = failure_png(env, name, image);
+    fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
+    let scale = (256 / a.w.max(a.h).max(1)).clamp(1, 4);
+    let gap = 4;
+    let (w, h) = (a.w * scale, a.h * scale);
+    let total_w = 3 * w + 2 * gap;
+    let mut out = vec![64u8; total_w * h * 3];
+    for y in 0..h {
+        for x in 0..w {
+            let i = (y / scale) * a.w + x / scale;
+            let (d, only_one) = diff[i];
+            let mid = if only_one {
+                [255, 0, 255]
+            } else if d == 0 {
+                [0, 0, 0]
+            } else {
+                let v = (96 + d as u32 * 8).min(255) as u8;
+                [v, v, v]
+            };
+            let panels: [[u8; 3]; 3] = [
+                [a.px[i * 4], a.px[i * 4 + 1], a.px[i * 4 + 2]],
+                mid,
+                [b.px[i * 4], b.px[i * 4 + 1], b.px[i * 4 + 2]],
+            ];
+            for (k, rgb) in panels.iter().enumerate() {
+                let o = (y * total_w + k * (w + gap) + x) * 3;
+                out[o..o + 3].copy_from_slice(rgb);
+            }
+        }
+    }
+    let file = fs::File::create(&path).map_err(|e| e.to_string())?;
+    let mut enc = png::Encoder::new(BufWriter::new(file), total_w as u32, h as u32);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    let mut writer = enc.write_header().map_err(|e| e.to_string())?;
+    writer.write_image_data(&out).map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+/// A line-by-line diff (longest common subsequence), with line numbers, cut after 60 lines.
+fn line_diff(a: &str, b: &str) -> String {
+    let la: Vec<&str> = a.lines().collect();
+    let lb: Vec<&str> = b.lines().collect();
+    let (n, m) = (la.len(), lb.len());
+    let mut out = String::new();
+    let mut shown = 0;
+    let mut push = |out: &mut String, s: String| {
+        if shown < 60 {
+            out.push_str(&s);
+            out.push('\n');
+        } else if shown == 60 {
+            out.push_str("  ...\n");
+        }
+        shown += 1;
+    };
+    if n * m > 4_000_000 {
+        // Too large for the table: compare position by position.
+        for i in 0..n.max(m) {
+            let (x, y) = (la.get(i), lb.get(i));
+            if x != y {
+                if let Some(x) = x {
+                    push(&mut out, format!("-{:5}: {x}", i + 1));
+                }
+                if let Some(y) = y {
+                    push(&mut out, format!("+{:5}: {y}", i + 1));
+                }
+            }
+        }
+        return out;
+    }
+    let mut lcs = vec![vec![0u32; m + 1]; n + 1];
+    for i in (0..n).rev() {
+        for j in (0..m).rev() {
+            lcs[i][j] = if la[i] == lb[j] {
+                lcs[i + 1][j + 1] + 1
+            } else {
+                lcs[i + 1][j].max(lcs[i][j + 1])
+            };
+        }
+    }
+    let (mut i, mut j) = (0, 0);
+    while i < n || j < m {
+        if i < n && j < m && la[i] == lb[j] {
+            i += 1;
+            j += 1;
+        } else if j < m && (i == n || lcs[i][j + 1] >= lcs[i + 1][j]) {
+            push(&mut out, format!("+{:5}: {}", j + 1, lb[j]));
+            j += 1;
+        } else {
+            push(&mut out, format!("-{:5}: {}", i + 1, la[i]));
+            i += 1;
+        }
+    }
+    out
+}
+
+fn percent(n: u64, total: u64) -> f64 {
+    if total == 0 {
+        0.0
+    } else {
+        100.0 * n as f64 / total as f64
+    }
+}
+
+fn summary_line(name: &str, o: &Outcome) -> String {
+    let verdict = if o.passed() { "PASS" } else { "FAIL" };
+    let mut parts = Vec::new();
+    if !o.images.is_empty() {
+        let mut total = ImageStats::default();
+        for (_, st, _) in &o.images {
+            total.pixels += st.pixels;
+            total.max_diff = total.max_diff.max(st.max_diff);
+            total.over1 += st.over1;
+            total.only_one += st.only_one;
+        }
+        parts.push(format!(
+            "max={:<3} over1={:.2}%  only-one={}",
+            total.max_diff,
+            percent(total.over1, total.pixels),
+            total.only_one
+        ));
+    }
+    if o.text_ok + o.text_diffs.len() > 0 {
+        parts.push(if o.text_diffs.is_empty() {
+            "text ok".to_string()
+        } else {
+            "text DIFFERS".to_string()
+        });
+    }
+    if !o.problems.is_empty() {
+        parts.push(o.problems[0].lines().next().unwrap_or("").to_string());
+    }
+    format!("{name:<22} {:<48} {verdict}", parts.join("  "))
+}
