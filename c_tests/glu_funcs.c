@@ -20,6 +20,15 @@ static void error_string(const char *label, GLenum code)
     sg_text(OUT, "gluErrorString(%s) = %s\n", label, s ? (const char *)s : "NULL");
 }
 
+/* %.6f, with "-0.000000" (a round-trip error of either sign) printed as "0.000000" */
+static const char *f6(char *buf, double v)
+{
+    snprintf(buf, 32, "%.6f", v);
+    if (strcmp(buf, "-0.000000") == 0)
+        strcpy(buf, "0.000000");
+    return buf;
+}
+
 static void scene(void)
 {
     glClear(GL_COLOR_BUFFER_BIT);
@@ -37,6 +46,11 @@ int main(int argc, char **argv)
 {
     GLdouble model[16], proj[16];
     GLint vp[4];
+    /* column-major, like glLoadMatrixd */
+    static const GLdouble model_m[16] = {0.8, 0.36, -0.48, 0.0, -0.28, 0.96, 0.0, 0.0,
+                                         0.55, 0.2, 0.81, 0.0, 0.5, -1.25, -6.0, 1.0};
+    static const GLdouble proj_m[16] = {1.6, 0.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0,
+                                        0.05, -0.1, -1.04, -1.0, 0.0, 0.0, -2.04, 0.0};
     static const GLdouble objs[4][3] = {{0.0, 0.0, 0.0}, {1.25, -0.5, -2.0}, {-3.1, 2.7, 1.9}, {0.3, 0.2, -7.5}};
     int i;
 
@@ -67,26 +81,25 @@ int main(int argc, char **argv)
     gluLookAt(0.0, 10.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -3.0);
     print_matrix("gluLookAt(0,10,0, 0,0,0, 0,0,-3)", GL_MODELVIEW_MATRIX);
 
-    /* gluProject / gluUnProject with a perspective projection and a general modelview */
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    gluPerspective(50.0, 1.25, 1.0, 50.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    gluLookAt(2.0, 1.5, 6.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
-    glRotatef(20.0f, 0.0f, 1.0f, 0.0f);
-    glViewport(10, 20, 200, 160);
-    glGetDoublev(GL_MODELVIEW_MATRIX, model);
-    glGetDoublev(GL_PROJECTION_MATRIX, proj);
-    glGetIntegerv(GL_VIEWPORT, vp);
+    /* gluProject / gluUnProject with fixed double matrices (a perspective projection and a general modelview with
+     * rotation, scale and translation), so that only GLU's own double arithmetic is compared. */
+    for (i = 0; i < 16; i++) {
+        model[i] = model_m[i];
+        proj[i] = proj_m[i];
+    }
+    vp[0] = 10;
+    vp[1] = 20;
+    vp[2] = 200;
+    vp[3] = 160;
     for (i = 0; i < 4; i++) {
         GLdouble wx = -777, wy = -777, wz = -777, ox = -777, oy = -777, oz = -777;
         GLint r1 = gluProject(objs[i][0], objs[i][1], objs[i][2], model, proj, vp, &wx, &wy, &wz);
         GLint r2;
+        char b1[32], b2[32], b3[32];
         sg_text(OUT, "gluProject(%g,%g,%g) = %d: %.9g %.9g %.9g\n", objs[i][0], objs[i][1], objs[i][2], (int)r1, wx,
                 wy, wz);
         r2 = gluUnProject(wx, wy, wz, model, proj, vp, &ox, &oy, &oz);
-        sg_text(OUT, "  gluUnProject back = %d: %.6f %.6f %.6f\n", (int)r2, ox, oy, oz);
+        sg_text(OUT, "  gluUnProject back = %d: %s %s %s\n", (int)r2, f6(b1, ox), f6(b2, oy), f6(b3, oz));
     }
     {
         GLdouble ox = -777, oy = -777, oz = -777;

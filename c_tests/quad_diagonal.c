@@ -3,6 +3,9 @@
  * fades over the whole quad; a v1-v3 split would confine it to one triangle. Each quad is drawn with v0 at each of
  * the four corners, in both windings, and as a quad strip and a polygon; the quads are not parallelograms, so the two
  * splits differ visibly. Flat-shaded versions pin the provoking vertex of each half.
+ * When the polygon mode of either face is not GL_FILL, llvmpipe goes through Mesa's draw pipeline, which splits a
+ * filled GL_QUADS quad along v1-v3 instead ((v0,v1,v3)+(v1,v2,v3)); quad strips and polygons still split from the
+ * first vertex. The *_back_line images pin that (front faces filled, back faces in GL_LINE mode).
  * softgl-test: max-diff=1 coverage=0 */
 #include "common.h"
 
@@ -86,6 +89,48 @@ int main(int argc, char **argv)
         vtx(i, i == 2);
     glEnd();
     sg_snapshot("quads_v2_red", W, H);
+
+    /* Back faces in GL_LINE mode, front faces filled: the (front-facing) filled quad splits along v1-v3. */
+    glPolygonMode(GL_BACK, GL_LINE);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (i = 0; i < 4; i++)
+        vtx(i, i == 0);
+    glEnd();
+    sg_snapshot("quads_back_line", W, H);
+
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (i = 0; i < 4; i++)
+        vtx((i + 1) % 4, i == 0);
+    glEnd();
+    sg_snapshot("quads_v0_1_back_line", W, H);
+
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUAD_STRIP);
+    vtx(0, 1);
+    vtx(1, 0);
+    vtx(3, 0);
+    vtx(2, 0);
+    glEnd();
+    sg_snapshot("quad_strip_back_line", W, H);
+
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_POLYGON);
+    for (i = 0; i < 4; i++)
+        vtx(i, i == 0);
+    glEnd();
+    sg_snapshot("polygon_back_line", W, H);
+
+    glShadeModel(GL_FLAT);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (i = 0; i < 4; i++)
+        vtx(i, i == 3);
+    glEnd();
+    sg_snapshot("quads_flat_v3_red_back_line", W, H);
+    glShadeModel(GL_SMOOTH);
+    glPolygonMode(GL_BACK, GL_FILL);
 
     /* Flat: the quad takes its 4th vertex's colour (whole quad red); a polygon takes its first vertex. */
     glShadeModel(GL_FLAT);

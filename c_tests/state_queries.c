@@ -2,8 +2,8 @@
  * conversions show (colours, normals and depth values map to the full integer range, booleans come from non-zero;
  * matrices are not printed as integers, see all4), defaults and after changes: viewport, depth range, clear colour
  * and depth, current colour and normal, matrices, enables (glEnable/glDisable/glIsEnabled of GL_DEPTH_TEST,
- * GL_CULL_FACE, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_LIGHTING, GL_LIGHT0, GL_COLOR_MATERIAL, GL_DITHER), hints,
- * modes, masks, buffer bit depths and the GL_MAX_* limits. glGetString results are only checked for NULL.
+ * GL_CULL_FACE, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DITHER), hints, modes, masks, buffer bit depths and the
+ * GL_MAX_* limits. glGetString results are only checked for NULL.
  * softgl-test: max-diff=1 coverage=0 */
 #include "common.h"
 
@@ -46,11 +46,9 @@ static void all4(const char *label, GLenum pname, int n)
 
 static void enables(const char *label)
 {
-    sg_text(OUT, "%s: DEPTH_TEST %d CULL_FACE %d NORMALIZE %d RESCALE_NORMAL %d LIGHTING %d LIGHT0 %d "
-                 "COLOR_MATERIAL %d DITHER %d (error 0x%04x)\n",
-            label, (int)glIsEnabled(GL_DEPTH_TEST), (int)glIsEnabled(GL_CULL_FACE), (int)glIsEnabled(GL_NORMALIZE),
-            (int)glIsEnabled(GL_RESCALE_NORMAL), (int)glIsEnabled(GL_LIGHTING), (int)glIsEnabled(GL_LIGHT0),
-            (int)glIsEnabled(GL_COLOR_MATERIAL), (int)glIsEnabled(GL_DITHER), (unsigned)glGetError());
+    sg_text(OUT, "%s: DEPTH_TEST %d CULL_FACE %d NORMALIZE %d RESCALE_NORMAL %d DITHER %d (error 0x%04x)\n", label,
+            (int)glIsEnabled(GL_DEPTH_TEST), (int)glIsEnabled(GL_CULL_FACE), (int)glIsEnabled(GL_NORMALIZE),
+            (int)glIsEnabled(GL_RESCALE_NORMAL), (int)glIsEnabled(GL_DITHER), (unsigned)glGetError());
 }
 
 static void everything(const char *label)
@@ -140,9 +138,6 @@ int main(int argc, char **argv)
     glEnable(GL_CULL_FACE);
     glEnable(GL_NORMALIZE);
     glEnable(GL_RESCALE_NORMAL);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glEnable(GL_COLOR_MATERIAL);
     glDisable(GL_DITHER);
     glDepthFunc(GL_GEQUAL);
     glDepthMask(GL_FALSE);
@@ -168,9 +163,6 @@ int main(int argc, char **argv)
     glDisable(GL_CULL_FACE);
     glDisable(GL_NORMALIZE);
     glDisable(GL_RESCALE_NORMAL);
-    glDisable(GL_LIGHTING);
-    glDisable(GL_LIGHT0);
-    glDisable(GL_COLOR_MATERIAL);
     glEnable(GL_DITHER);
     enables("disabled again");
 

@@ -315,7 +315,7 @@ impl Context {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_range(&mut self, near: f64, far: f64) -> Result<(), GlError> {
         self.command(|c| {
-            c.state.depth_range = [clamp01(near), clamp01(far)];
+            c.state.depth_range = [clamp01(near) as f32, clamp01(far) as f32];
             Ok(())
         })
     }

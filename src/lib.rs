@@ -30,6 +30,7 @@ pub mod enums;
 pub mod error;
 pub mod framebuffer;
 pub mod glu;
+pub mod image;
 pub mod pipeline;
 pub mod plan;
 pub mod query;

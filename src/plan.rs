@@ -75,7 +75,7 @@ impl Plan {
         let m = &state.matrices;
         let mvp = matrix::mul(m.projection.top(), m.modelview.top());
         let vp = state.viewport;
-        let (n, f) = (state.depth_range[0] as f32, state.depth_range[1] as f32);
+        let [n, f] = state.depth_range;
         let half_w = vp.width as f32 * 0.5;
         let half_h = vp.height as f32 * 0.5;
         let half_d = (f - n) * 0.5;

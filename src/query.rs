@@ -113,7 +113,7 @@ pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
             int(&[v.x as f64, v.y as f64, v.width as f64, v.height as f64])
         }
         GL_MAX_VIEWPORT_DIMS => int(&[16384.0, 16384.0]),
-        GL_DEPTH_RANGE => Ok(Value::new(Normalized, &s.depth_range)),
+        GL_DEPTH_RANGE => Ok(Value::new(Normalized, &s.depth_range.map(|v| v as f64))),
         GL_SCISSOR_BOX => {
             let v = s.scissor;
             int(&[v.x as f64, v.y as f64, v.width as f64, v.height as f64])
@@ -152,7 +152,10 @@ pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
             Normalized,
             &s.current.color.to_array().map(|v| v as f64),
         )),
-        GL_CURRENT_NORMAL => float(&s.current.normal.to_array().map(|v| v as f64)),
+        GL_CURRENT_NORMAL => Ok(Value::new(
+            Normalized,
+            &s.current.normal.to_array().map(|v| v as f64),
+        )),
         GL_PACK_ALIGNMENT => int(&[s.pack.alignment as f64]),
         GL_PACK_ROW_LENGTH => int(&[s.pack.row_length as f64]),
         GL_PACK_SKIP_PIXELS => int(&[s.pack.skip_pixels as f64]),
@@ -165,6 +168,7 @@ pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
         GL_UNPACK_SKIP_ROWS => int(&[s.unpack.skip_rows as f64]),
         GL_UNPACK_SWAP_BYTES => boolean(s.unpack.swap_bytes),
         GL_UNPACK_LSB_FIRST => boolean(s.unpack.lsb_first),
+        GL_MAX_LIGHTS => int(&[8.0]),
         GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(&[8.0]),
         GL_DEPTH_BITS => int(&[fb.depth_bits() as f64]),
         GL_SUBPIXEL_BITS => int(&[crate::pipeline::SUBPIXEL_BITS as f64]),

@@ -339,11 +339,22 @@ fn compile(env: &Env, src: &Path, side: Side) -> Result<PathBuf, String> {
         .output()
         .map_err(|e| format!("cannot run {}: {e}", env.cc))?;
     if !out.status.success() {
-        return Err(format!(
-            "{} build failed:\n{}{}",
-            side.dir_name(),
+        let text = format!(
+            "{}{}",
             String::from_utf8_lossy(&out.stdout),
             String::from_utf8_lossy(&out.stderr)
+        );
+        let lines: Vec<&str> = text.lines().collect();
+        let shown = lines.len().min(40);
+        let more = if lines.len() > shown {
+            format!("\n... ({} more lines)", lines.len() - shown)
+        } else {
+            String::new()
+        };
+        return Err(format!(
+            "{} build failed:\n{}{more}",
+            side.dir_name(),
+            lines[..shown].join("\n")
         ));
     }
     Ok(bin)
@@ -717,12 +728,12 @@ fn line_diff(a: &str, b: &str) -> String {
         if i < n && j < m && la[i] == lb[j] {
             i += 1;
             j += 1;
-        } else if j < m && (i == n || lcs[i][j + 1] >= lcs[i + 1][j]) {
-            push(&mut out, format!("+{:5}: {}", j + 1, lb[j]));
-            j += 1;
-        } else {
+        } else if i < n && (j == m || lcs[i + 1][j] >= lcs[i][j + 1]) {
             push(&mut out, format!("-{:5}: {}", i + 1, la[i]));
             i += 1;
+        } else {
+            push(&mut out, format!("+{:5}: {}", j + 1, lb[j]));
+            j += 1;
         }
     }
     out

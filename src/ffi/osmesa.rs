@@ -270,10 +270,10 @@ fn release_current(me: std::thread::ThreadId) {
     }
     with_current(|os| os.flush_to_user());
     registry(|r| {
-        if let Some(owner) = r.get_mut(&(old as usize)) {
-            if *owner == Some(me) {
-                *owner = None;
-            }
+        if let Some(owner) = r.get_mut(&(old as usize))
+            && *owner == Some(me)
+        {
+            *owner = None;
         }
     });
     set_current_ptr(std::ptr::null_mut());

@@ -4,6 +4,7 @@
 //! Colour conversion is Mesa's: rint(clamp(c, 0, 1)·255) in f32, ties to even, NaN to 0. Depth is window z clamped
 //! to [0, 1], scaled to the buffer's range in f32 and rounded to nearest even, as llvmpipe stores it.
 
+use super::saturate;
 use super::setup::{self, Setup};
 use crate::framebuffer::Framebuffer;
 use crate::plan::Plan;
@@ -13,14 +14,14 @@ use glam::Vec4;
 #[inline]
 pub fn to_unorm8(c: Vec4) -> [u8; 4] {
     c.to_array()
-        .map(|v| (v.max(0.0).min(1.0) * 255.0).round_ties_even() as u8)
+        .map(|v| (saturate(v) * 255.0).round_ties_even() as u8)
 }
 
 /// Converts a depth to a buffer value in [0, max]: clamp to [0, 1], scale, round half to even (NaN → 0).
 /// In f32 for 16- and 24-bit buffers, as llvmpipe; in f64 for 32 bits, which f32 cannot hold.
 #[inline]
 pub fn depth_to_fixed(z: f32, max: u32) -> u32 {
-    let z = z.max(0.0).min(1.0);
+    let z = saturate(z);
     if max <= 0xFF_FFFF {
         (z * max as f32).round_ties_even() as u32
     } else {

@@ -31,6 +31,13 @@ pub const SUBPIXEL_BITS: u32 = 8;
 /// The largest point size and line width (GL_ALIASED_POINT_SIZE_RANGE's upper end), as llvmpipe.
 pub const MAX_POINT_LINE_SIZE: f32 = 255.0;
 
+/// Clamps to [0, 1] with NaN becoming 0, as Mesa's saturate does (`f32::clamp` would keep NaN).
+#[inline]
+#[allow(clippy::manual_clamp)]
+pub fn saturate(v: f32) -> f32 {
+    v.max(0.0).min(1.0)
+}
+
 /// Reusable buffers, so that a batch allocates nothing once they have grown.
 #[derive(Debug, Default)]
 pub struct Scratch {
@@ -196,10 +203,11 @@ fn clipped_triangle(
             let Some(snapped) = setup::snap_triangle(w) else {
                 return;
             };
-            if snapped.area != 0 {
-                if let Some(s) = setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat) {
-                    rasterize::fill(plan, fb, &s);
-                }
+            if snapped.area == 0 {
+                return;
+            }
+            if let Some(s) = setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat) {
+                rasterize::fill(plan, fb, &s);
             }
         }
         PolygonMode::Line => {
@@ -211,9 +219,9 @@ fn clipped_triangle(
             }
         }
         PolygonMode::Point => {
-            for k in 0..3 {
+            for (k, &v) in w.iter().enumerate() {
                 if edges & (1 << k) != 0 {
-                    let mut p = *w[k];
+                    let mut p = *v;
                     if let Some(c) = flat {
                         p.color = c;
                     }

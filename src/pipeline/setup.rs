@@ -301,9 +301,7 @@ pub fn line(
             let yi = frac(y1) + x1d * m;
             yi < 1.0 && yi > 0.0
         };
-        let de = if x2d.abs() + y2d.abs() < 0.5 {
-            false
-        } else if nonneg(x2d) != nonneg(-dx) {
+        let de = if x2d.abs() + y2d.abs() < 0.5 || nonneg(x2d) != nonneg(-dx) {
             false
         } else if nonneg(-y2d) == nonneg(dy) {
             true
@@ -359,15 +357,13 @@ pub fn line(
             let xi = frac(x1) + y1d * m;
             xi < 1.0 && xi > 0.0
         };
-        let de = if x2d.abs() + y2d.abs() < 0.5 {
-            false
-        } else if nonneg(-y2d) != nonneg(dy) {
+        let de = if x2d.abs() + y2d.abs() < 0.5 || nonneg(-y2d) != nonneg(dy) {
             false
         } else if nonneg(x2d) == nonneg(-dx) {
             true
         } else {
             let xi = frac(x2) + y2d * m;
-            xi < 1.0 && xi >= 0.0
+            (0.0..1.0).contains(&xi)
         };
         let ws = nonneg(y1d) == nonneg(dy);
         let we = nonneg(-y2d) == nonneg(dy) || y2d == 0.0;

@@ -5,6 +5,7 @@
 //! becoming 0 as Mesa's clamp does.
 
 use super::clip::ClipVertex;
+use super::saturate;
 use super::vertex::Vertex;
 use crate::plan::Plan;
 use glam::{Mat4, Vec4};
@@ -12,12 +13,7 @@ use glam::{Mat4, Vec4};
 /// Clamps each component to [0, 1]; NaN becomes 0 (`max` drops NaN).
 #[inline]
 pub fn clamp_color(c: Vec4) -> Vec4 {
-    Vec4::new(
-        c.x.max(0.0).min(1.0),
-        c.y.max(0.0).min(1.0),
-        c.z.max(0.0).min(1.0),
-        c.w.max(0.0).min(1.0),
-    )
+    Vec4::new(saturate(c.x), saturate(c.y), saturate(c.z), saturate(c.w))
 }
 
 /// `m · v` with each row summed left to right (x, y, z, w), as a DP4 in Mesa's vertex program.

@@ -177,12 +177,12 @@ pub fn frustum(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> Mat4 {
 
 /// The matrix of glRotate (GL 1.5 §2.11.2): `angle` degrees about (x, y, z).
 ///
-/// Sine and cosine are taken in f64 and rounded to f32, as Mesa does. Rotations about a coordinate axis are built
-/// exactly (no normalisation error), and an axis shorter than 1e-4 gives the identity, both as in Mesa.
+/// The angle is converted to radians and its sine and cosine taken in f32, as Mesa does (so cos 90° is
+/// −4.37e−8, not 0). Rotations about a coordinate axis are built without normalising the axis, and an axis
+/// shorter than 1e-4 gives the identity, both as in Mesa.
 pub fn rotate(angle: f32, x: f32, y: f32, z: f32) -> Mat4 {
-    let rad = angle as f64 * std::f64::consts::PI / 180.0;
-    let s = rad.sin() as f32;
-    let c = rad.cos() as f32;
+    let rad = angle * (std::f64::consts::PI / 180.0) as f32;
+    let (s, c) = (rad.sin(), rad.cos());
     let mut m = Mat4::IDENTITY.to_cols_array();
     // Element (row i, column j) at [j * 4 + i].
     let at = |i: usize, j: usize| j * 4 + i;
@@ -231,7 +231,8 @@ pub fn rotate(angle: f32, x: f32, y: f32, z: f32) -> Mat4 {
 pub fn translate(m: &mut Mat4, x: f32, y: f32, z: f32) {
     let mut a = m.to_cols_array();
     for i in 0..4 {
-        a[12 + i] = a[i] * x + a[4 + i] * y + a[8 + i] * z + a[12 + i];
+        // (x·m0 + y·m4 + z·m8) + m12: the same sum as Mesa's, since the last addition commutes.
+        a[12 + i] += a[i] * x + a[4 + i] * y + a[8 + i] * z;
     }
     *m = Mat4::from_cols_array(&a);
 }

@@ -362,8 +362,8 @@ pub struct State {
     pub matrices: Matrices,
     /// glViewport.
     pub viewport: Viewport,
-    /// glDepthRange, clamped to [0, 1] (NaN stored as 0).
-    pub depth_range: [f64; 2],
+    /// glDepthRange, clamped to [0, 1] (NaN stored as 0) and kept in f32, as Mesa keeps it.
+    pub depth_range: [f32; 2],
     /// glScissor.
     pub scissor: Scissor,
     /// glClearColor, clamped to [0, 1].

@@ -1,0 +1,164 @@
+//! The main job: renders the figures of `examples/c/scenes.c` through softgl's C ABI into `gallery/*.png`, plus a
+//! contact sheet. When Mesa's OSMesa is installed, the same program is built against it too, and each figure gets
+//! a three-panel comparison (OSMesa | difference | softgl) and a line of figures.
+//!
+//! Run: `cargo run --release --example gallery`
+
+use softgl::image::Image;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+fn lib_dir() -> PathBuf {
+    // target/<profile>/examples/gallery → target/<profile> (cargo puts libsoftgl.so there or in deps/).
+    let exe = std::env::current_exe().expect("current_exe");
+    let profile = exe
+        .parent()
+        .and_then(Path::parent)
+        .expect("example binary sits in target/<profile>/examples");
+    [profile.to_path_buf(), profile.join("deps")]
+        .into_iter()
+        .find(|d| d.join("libsoftgl.so").exists())
+        .unwrap_or_else(|| panic!("libsoftgl.so not found under {}", profile.display()))
+}
+
+fn cc() -> String {
+    std::env::var("CC").unwrap_or_else(|_| "cc".into())
+}
+
+fn compile(src: &Path, out: &Path, args: &[String]) -> Result<(), String> {
+    let o = Command::new(cc())
+        .args(["-O2", "-std=c99"])
+        .arg(src)
+        .arg("-o")
+        .arg(out)
+        .args(args)
+        .output()
+        .map_err(|e| {
+            format!(
+                "cannot run {}: {e} (install a C compiler, e.g. apt-get install gcc)",
+                cc()
+            )
+        })?;
+    if o.status.success() {
+        Ok(())
+    } else {
+        Err(String::from_utf8_lossy(&o.stderr).into_owned())
+    }
+}
+
+fn run(bin: &Path, dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    let o = Command::new(bin)
+        .arg(dir)
+        .output()
+        .map_err(|e| e.to_string())?;
+    if o.status.success() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} failed: {}",
+            bin.display(),
+            String::from_utf8_lossy(&o.stderr)
+        ))
+    }
+}
+
+fn main() {
+    let start = Instant::now();
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let out = root.join("gallery");
+    let work = root.join("target").join("gallery");
+    std::fs::create_dir_all(&out).expect("create gallery/");
+    std::fs::create_dir_all(&work).expect("create target/gallery/");
+    let src = root.join("examples/c/scenes.c");
+    let lib = lib_dir();
+
+    let softgl_bin = work.join("scenes_softgl");
+    let args = vec![
+        format!("-I{}", root.join("include").display()),
+        format!("-L{}", lib.display()),
+        "-lsoftgl".into(),
+        format!("-Wl,-rpath,{}", lib.display()),
+        "-lm".into(),
+    ];
+    if let Err(e) = compile(&src, &softgl_bin, &args) {
+        eprintln!("gallery: building scenes.c against softgl failed:\n{e}");
+        std::process::exit(1);
+    }
+    let osmesa_bin = work.join("scenes_osmesa");
+    let osmesa = compile(
+        &src,
+        &osmesa_bin,
+        &["-lOSMesa".into(), "-lGLU".into(), "-lm".into()],
+    )
+    .is_ok();
+    if !osmesa {
+        println!(
+            "gallery: OSMesa not found (apt-get install libosmesa6-dev libglu1-mesa-dev), rendering softgl only"
+        );
+    }
+    let (sdir, odir) = (work.join("softgl"), work.join("osmesa"));
+    if let Err(e) = run(&softgl_bin, &sdir) {
+        eprintln!("gallery: {e}");
+        std::process::exit(1);
+    }
+    if osmesa
+        && let Err(e) = run(&osmesa_bin, &odir)
+    {
+        eprintln!("gallery: {e}");
+        std::process::exit(1);
+    }
+
+    let mut names: Vec<String> = std::fs::read_dir(&sdir)
+        .expect("read renders")
+        .filter_map(|e| {
+            e.ok()?
+                .file_name()
+                .into_string()
+                .ok()?
+                .strip_suffix(".pam")
+                .map(str::to_string)
+        })
+        .collect();
+    names.sort();
+    let mut sheet = Vec::new();
+    for name in &names {
+        let img = Image::read_pam(&sdir.join(format!("{name}.pam"))).expect("read render");
+        let png = out.join(format!("{name}.png"));
+        img.write_png(&png).expect("write png");
+        let mut line = format!("{name:<18} {}", png.display());
+        if osmesa {
+            let reference =
+                Image::read_pam(&odir.join(format!("{name}.pam"))).expect("read OSMesa render");
+            match reference.diff(&img) {
+                Some(d) => {
+                    line += &format!(
+                        "  vs OSMesa: max {} LSB, {:.2}% over 1 LSB, {} pixels covered by one side only, PSNR {:.1} dB",
+                        d.max,
+                        d.over1 * 100.0,
+                        d.only_one,
+                        d.psnr
+                    );
+                    reference
+                        .three_panel(&img)
+                        .write_png(&out.join(format!("{name}_vs_osmesa.png")))
+                        .expect("png");
+                }
+                None => line += "  vs OSMesa: sizes differ",
+            }
+        }
+        println!("{line}");
+        sheet.push(img);
+    }
+    let contact = out.join("contact_sheet.png");
+    Image::contact_sheet(&sheet, 2, 8)
+        .write_png(&contact)
+        .expect("write contact sheet");
+    println!(
+        "contact sheet: {}  ({} figures in {:.1} s)",
+        contact.display(),
+        names.len(),
+        start.elapsed().as_secs_f64()
+    );
+}

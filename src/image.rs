@@ -1,0 +1,255 @@
+//! Images read back from a context or written by a C program: RGBA8 pixels, top row first, with PAM and PNG
+//! files and the comparison figures the tests and the gallery print (max channel difference, share of pixels
+//! over 1 LSB, pixels covered by only one side) and their three-panel picture.
+
+use std::io::Write;
+use std::path::Path;
+
+/// An RGBA8 image, top row first.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Image {
+    /// Width in pixels.
+    pub width: usize,
+    /// Height in pixels.
+    pub height: usize,
+    /// `width * height * 4` bytes, rows top to bottom.
+    pub rgba: Vec<u8>,
+}
+
+/// How two images differ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Diff {
+    /// The largest difference of any channel of any pixel.
+    pub max: u8,
+    /// Share (0..=1) of pixels with some channel more than 1 apart.
+    pub over1: f64,
+    /// Pixels that equal the background colour in one image and not in the other.
+    pub only_one: usize,
+    /// Peak signal-to-noise ratio in dB over the RGB channels (infinite when identical).
+    pub psnr: f64,
+}
+
+impl Image {
+    /// The framebuffer of a context (GL rows bottom first) as an image (top row first).
+    pub fn from_framebuffer(fb: &crate::framebuffer::Framebuffer) -> Image {
+        let (w, h) = (fb.width(), fb.height());
+        let mut rgba = Vec::with_capacity(w * h * 4);
+        for y in (0..h).rev() {
+            for px in &fb.color[y * w..(y + 1) * w] {
+                rgba.extend_from_slice(px);
+            }
+        }
+        Image {
+            width: w,
+            height: h,
+            rgba,
+        }
+    }
+
+    /// The pixel at column `x`, row `y` (from the top).
+    pub fn pixel(&self, x: usize, y: usize) -> [u8; 4] {
+        let i = (y * self.width + x) * 4;
+        [
+            self.rgba[i],
+            self.rgba[i + 1],
+            self.rgba[i + 2],
+            self.rgba[i + 3],
+        ]
+    }
+
+    /// Parses a binary PAM (P7, 8-bit, DEPTH 4 or 3).
+    pub fn from_pam(data: &[u8]) -> Result<Image, String> {
+        let end = data
+            .windows(7)
+            .position(|w| w == b"ENDHDR\n")
+            .ok_or("PAM: no ENDHDR")?;
+        let header = std::str::from_utf8(&data[..end]).map_err(|_| "PAM: header is not text")?;
+        let (mut w, mut h, mut depth) = (0usize, 0usize, 0usize);
+        for line in header.lines() {
+            let mut it = line.split_whitespace();
+            match (it.next(), it.next()) {
+                (Some("WIDTH"), Some(v)) => w = v.parse().map_err(|_| "PAM: bad WIDTH")?,
+                (Some("HEIGHT"), Some(v)) => h = v.parse().map_err(|_| "PAM: bad HEIGHT")?,
+                (Some("DEPTH"), Some(v)) => depth = v.parse().map_err(|_| "PAM: bad DEPTH")?,
+                _ => {}
+            }
+        }
+        let body = &data[end + 7..];
+        if !(depth == 3 || depth == 4) || body.len() < w * h * depth {
+            return Err(format!("PAM: unsupported depth {depth} or short data"));
+        }
+        let rgba = if depth == 4 {
+            body[..w * h * 4].to_vec()
+        } else {
+            body[..w * h * 3]
+                .chunks(3)
+                .flat_map(|p| [p[0], p[1], p[2], 255])
+                .collect()
+        };
+        Ok(Image {
+            width: w,
+            height: h,
+            rgba,
+        })
+    }
+
+    /// Reads a PAM file.
+    pub fn read_pam(path: &Path) -> Result<Image, String> {
+        let data = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        Image::from_pam(&data).map_err(|e| format!("{}: {e}", path.display()))
+    }
+
+    /// Writes a PNG file (RGBA8).
+    pub fn write_png(&self, path: &Path) -> Result<(), String> {
+        let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+        let file = std::fs::File::create(path).map_err(|e| err(&e))?;
+        let mut enc = png::Encoder::new(
+            std::io::BufWriter::new(file),
+            self.width as u32,
+            self.height as u32,
+        );
+        enc.set_color(png::ColorType::Rgba);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut writer = enc.write_header().map_err(|e| err(&e))?;
+        writer.write_image_data(&self.rgba).map_err(|e| err(&e))?;
+        writer.finish().map_err(|e| err(&e))?;
+        Ok(())
+    }
+
+    /// Writes a binary PAM file.
+    pub fn write_pam(&self, path: &Path) -> Result<(), String> {
+        let mut f = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        write!(
+            f,
+            "P7\nWIDTH {}\nHEIGHT {}\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n",
+            self.width, self.height
+        )
+        .and_then(|_| f.write_all(&self.rgba))
+        .map_err(|e| format!("{}: {e}", path.display()))
+    }
+
+    /// The most frequent colour (taken as the background when counting coverage).
+    pub fn most_common(&self) -> [u8; 4] {
+        let mut counts = std::collections::HashMap::new();
+        for p in self.rgba.chunks(4) {
+            *counts.entry([p[0], p[1], p[2], p[3]]).or_insert(0usize) += 1;
+        }
+        counts
+            .into_iter()
+            .max_by_key(|&(c, n)| (n, c))
+            .map_or([0; 4], |(c, _)| c)
+    }
+
+    /// Compares `self` (the reference) with `other` of the same size; the background is `self`'s most common
+    /// colour. None when the sizes differ.
+    pub fn diff(&self, other: &Image) -> Option<Diff> {
+        if self.width != other.width || self.height != other.height {
+            return None;
+        }
+        let bg = self.most_common();
+        let (mut max, mut over1, mut only_one, mut sq) = (0u8, 0usize, 0usize, 0f64);
+        for (a, b) in self.rgba.chunks(4).zip(other.rgba.chunks(4)) {
+            let d = (0..4).map(|k| a[k].abs_diff(b[k])).max().unwrap_or(0);
+            max = max.max(d);
+            over1 += (d > 1) as usize;
+            only_one += ((a == bg) != (b == bg)) as usize;
+            sq += (0..3)
+                .map(|k| (a[k] as f64 - b[k] as f64).powi(2))
+                .sum::<f64>();
+        }
+        let n = (self.width * self.height).max(1);
+        let mse = sq / (3 * n) as f64;
+        let psnr = if mse == 0.0 {
+            f64::INFINITY
+        } else {
+            10.0 * (255.0f64 * 255.0 / mse).log10()
+        };
+        Some(Diff {
+            max,
+            over1: over1 as f64 / n as f64,
+            only_one,
+            psnr,
+        })
+    }
+
+    /// Three panels side by side: `self` | the difference (any non-zero difference shown at least at 64, scaled
+    /// ×8, in red over a dimmed copy of `self`) | `other`. Both images must have the same size.
+    pub fn three_panel(&self, other: &Image) -> Image {
+        let (w, h) = (self.width, self.height);
+        let gap = 4;
+        let tw = 3 * w + 2 * gap;
+        let mut out = Image {
+            width: tw,
+            height: h,
+            rgba: vec![255; tw * h * 4],
+        };
+        for y in 0..h {
+            for x in 0..w {
+                let (a, b) = (self.pixel(x, y), other.pixel(x, y));
+                let d = (0..4).map(|k| a[k].abs_diff(b[k])).max().unwrap_or(0);
+                let diff = if d == 0 {
+                    [a[0] / 4, a[1] / 4, a[2] / 4, 255]
+                } else {
+                    [(d as u32 * 8).clamp(64, 255) as u8, 0, 0, 255]
+                };
+                for (panel, px) in [(0, a), (1, diff), (2, b)] {
+                    let i = (y * tw + panel * (w + gap) + x) * 4;
+                    out.rgba[i..i + 4].copy_from_slice(&px);
+                }
+            }
+        }
+        out
+    }
+
+    /// Images laid out in a grid of `columns`, each cell the size of the largest image, `gap` pixels apart.
+    pub fn contact_sheet(images: &[Image], columns: usize, gap: usize) -> Image {
+        let cw = images.iter().map(|i| i.width).max().unwrap_or(0);
+        let ch = images.iter().map(|i| i.height).max().unwrap_or(0);
+        let cols = columns.max(1).min(images.len().max(1));
+        let rows = images.len().div_ceil(cols);
+        let (tw, th) = (cols * cw + (cols + 1) * gap, rows * ch + (rows + 1) * gap);
+        let mut out = Image {
+            width: tw,
+            height: th,
+            rgba: vec![255; tw * th * 4],
+        };
+        for (k, img) in images.iter().enumerate() {
+            let (ox, oy) = (gap + (k % cols) * (cw + gap), gap + (k / cols) * (ch + gap));
+            for y in 0..img.height {
+                let src = &img.rgba[y * img.width * 4..(y + 1) * img.width * 4];
+                let i = ((oy + y) * tw + ox) * 4;
+                out.rgba[i..i + src.len()].copy_from_slice(src);
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pam_round_trip_and_diff() {
+        let a = Image {
+            width: 2,
+            height: 1,
+            rgba: vec![0, 0, 0, 255, 10, 20, 30, 255],
+        };
+        let dir = std::env::temp_dir().join(format!("softgl-image-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("a.pam");
+        a.write_pam(&p).unwrap();
+        assert_eq!(Image::read_pam(&p).unwrap(), a);
+        let mut b = a.clone();
+        b.rgba[4] = 13;
+        let d = a.diff(&b).unwrap();
+        assert_eq!((d.max, d.over1, d.only_one), (3, 1.0 / 3.0, 0));
+        b.rgba[0] = 1;
+        assert_eq!(a.diff(&b).unwrap().only_one, 1);
+        assert!(a.diff(&a).unwrap().psnr.is_infinite());
+        assert_eq!(a.three_panel(&b).width, 3 * 3 + 8);
+        a.write_png(&dir.join("a.png")).unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
