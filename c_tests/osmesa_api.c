@@ -19,6 +19,9 @@ typedef void (*vertex2f_fn)(GLfloat, GLfloat);
 typedef GLenum (*get_error_fn)(void);
 typedef OSMesaContext (*get_current_fn)(void);
 
+/* OSMesaGetProcAddress cast to a typed pointer (through void (*)(void), which matches any function type). */
+#define PROC(type, name) ((type)(void (*)(void))OSMesaGetProcAddress(name))
+
 static void proc(const char *name)
 {
     sg_text(OUT, "OSMesaGetProcAddress(\"%s\") is %s\n", name, OSMesaGetProcAddress(name) ? "non-NULL" : "NULL");
@@ -58,14 +61,14 @@ int main(int argc, char **argv)
     proc("fooBar");
     proc("");
 
-    p_clear_color = (clear_color_fn)OSMesaGetProcAddress("glClearColor");
-    p_clear = (clear_fn)OSMesaGetProcAddress("glClear");
-    p_begin = (begin_fn)OSMesaGetProcAddress("glBegin");
-    p_end = (end_fn)OSMesaGetProcAddress("glEnd");
-    p_color3f = (color3f_fn)OSMesaGetProcAddress("glColor3f");
-    p_vertex2f = (vertex2f_fn)OSMesaGetProcAddress("glVertex2f");
-    p_get_error = (get_error_fn)OSMesaGetProcAddress("glGetError");
-    p_get_current = (get_current_fn)OSMesaGetProcAddress("OSMesaGetCurrentContext");
+    p_clear_color = PROC(clear_color_fn, "glClearColor");
+    p_clear = PROC(clear_fn, "glClear");
+    p_begin = PROC(begin_fn, "glBegin");
+    p_end = PROC(end_fn, "glEnd");
+    p_color3f = PROC(color3f_fn, "glColor3f");
+    p_vertex2f = PROC(vertex2f_fn, "glVertex2f");
+    p_get_error = PROC(get_error_fn, "glGetError");
+    p_get_current = PROC(get_current_fn, "OSMesaGetCurrentContext");
     if (!p_clear_color || !p_clear || !p_begin || !p_end || !p_color3f || !p_vertex2f || !p_get_error ||
         !p_get_current)
         sg_fail("OSMesaGetProcAddress returned NULL for a GL function");

@@ -232,9 +232,9 @@ mod tests {
     #[test]
     fn pam_round_trip_and_diff() {
         let a = Image {
-            width: 2,
+            width: 3,
             height: 1,
-            rgba: vec![0, 0, 0, 255, 10, 20, 30, 255],
+            rgba: vec![0, 0, 0, 255, 10, 20, 30, 255, 0, 0, 0, 255],
         };
         let dir = std::env::temp_dir().join(format!("softgl-image-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();

@@ -120,6 +120,7 @@ fn c_programs_match_osmesa() {
     if env.self_mode {
         println!("SOFTGL_CTEST_SELF=1: both sides are built against OSMesa");
     }
+    remove_old_failure_images(&env, &programs, filter.is_empty());
     let results: Mutex<BTreeMap<String, Outcome>> = Mutex::new(BTreeMap::new());
     let next = AtomicUsize::new(0);
     std::thread::scope(|s| {
@@ -623,6 +624,20 @@ fn compare_images(a: &Image, b: &Image) -> (ImageStats, Vec<(u8, bool)>) {
         per_pixel.push((d, only_one));
     }
     (st, per_pixel)
+}
+
+/// Deletes the failure images of the programs about to run (all of them when no filter is set), so that the folder
+/// only ever shows the failures of the latest run.
+fn remove_old_failure_images(env: &Env, programs: &[PathBuf], all: bool) {
+    let dir = env.target_dir.join("c_tests").join("failures");
+    let Ok(entries) = fs::read_dir(&dir) else { return };
+    let names: Vec<String> = programs.iter().map(|p| format!("{}_", stem(p))).collect();
+    for e in entries.filter_map(|e| e.ok()) {
+        let file = e.file_name().to_string_lossy().into_owned();
+        if file.ends_with(".png") && (all || names.iter().any(|n| file.starts_with(n.as_str()))) {
+            let _ = fs::remove_file(e.path());
+        }
+    }
 }
 
 fn failure_png(env: &Env, name: &str, image: &str) -> PathBuf {
