@@ -70,41 +70,16 @@ fn generate(out: &str, sources: &[&str], guard: &str, includes: &[&str], preambl
     bindings.write(&mut text);
     let path = Path::new(out);
     if std::fs::read(path).ok().as_deref() != Some(&text[..]) {
-        std::fs::create_dir_all(path.parent().expect("header path has a parent"))
-            .expect("create include/GL");
+        std::fs::create_dir_all(path.parent().expect("header path has a parent")).expect("create include/GL");
         std::fs::write(path, &text).expect("write header");
     }
 }
 
 fn main() {
-    for f in [
-        "build.rs",
-        "src/enums.rs",
-        "src/ffi/gl.rs",
-        "src/ffi/glu.rs",
-        "src/ffi/osmesa.rs",
-    ] {
+    for f in ["build.rs", "src/enums.rs", "src/ffi/gl.rs", "src/ffi/glu.rs", "src/ffi/osmesa.rs"] {
         println!("cargo:rerun-if-changed={f}");
     }
-    generate(
-        "include/GL/gl.h",
-        &["src/enums.rs", "src/ffi/gl.rs"],
-        "__gl_h_",
-        &[],
-        Some(GL_PREAMBLE),
-    );
-    generate(
-        "include/GL/glu.h",
-        &["src/ffi/glu.rs"],
-        "__glu_h__",
-        &["GL/gl.h"],
-        None,
-    );
-    generate(
-        "include/GL/osmesa.h",
-        &["src/ffi/osmesa.rs"],
-        "OSMESA_H",
-        &["GL/gl.h"],
-        None,
-    );
+    generate("include/GL/gl.h", &["src/enums.rs", "src/ffi/gl.rs"], "__gl_h_", &[], Some(GL_PREAMBLE));
+    generate("include/GL/glu.h", &["src/ffi/glu.rs"], "__glu_h__", &["GL/gl.h"], None);
+    generate("include/GL/osmesa.h", &["src/ffi/osmesa.rs"], "OSMESA_H", &["GL/gl.h"], None);
 }

@@ -12,10 +12,7 @@ use std::time::Instant;
 fn lib_dir() -> PathBuf {
     // target/<profile>/examples/gallery → target/<profile> (cargo puts libsoftgl.so there or in deps/).
     let exe = std::env::current_exe().expect("current_exe");
-    let profile = exe
-        .parent()
-        .and_then(Path::parent)
-        .expect("example binary sits in target/<profile>/examples");
+    let profile = exe.parent().and_then(Path::parent).expect("example binary sits in target/<profile>/examples");
     [profile.to_path_buf(), profile.join("deps")]
         .into_iter()
         .find(|d| d.join("libsoftgl.so").exists())
@@ -34,33 +31,17 @@ fn compile(src: &Path, out: &Path, args: &[String]) -> Result<(), String> {
         .arg(out)
         .args(args)
         .output()
-        .map_err(|e| {
-            format!(
-                "cannot run {}: {e} (install a C compiler, e.g. apt-get install gcc)",
-                cc()
-            )
-        })?;
-    if o.status.success() {
-        Ok(())
-    } else {
-        Err(String::from_utf8_lossy(&o.stderr).into_owned())
-    }
+        .map_err(|e| format!("cannot run {}: {e} (install a C compiler, e.g. apt-get install gcc)", cc()))?;
+    if o.status.success() { Ok(()) } else { Err(String::from_utf8_lossy(&o.stderr).into_owned()) }
 }
 
 fn run(bin: &Path, dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
-    let o = Command::new(bin)
-        .arg(dir)
-        .output()
-        .map_err(|e| e.to_string())?;
+    let o = Command::new(bin).arg(dir).output().map_err(|e| e.to_string())?;
     if o.status.success() {
         Ok(())
     } else {
-        Err(format!(
-            "{} failed: {}",
-            bin.display(),
-            String::from_utf8_lossy(&o.stderr)
-        ))
+        Err(format!("{} failed: {}", bin.display(), String::from_utf8_lossy(&o.stderr)))
     }
 }
 
@@ -87,39 +68,23 @@ fn main() {
         std::process::exit(1);
     }
     let osmesa_bin = work.join("scenes_osmesa");
-    let osmesa = compile(
-        &src,
-        &osmesa_bin,
-        &["-lOSMesa".into(), "-lGLU".into(), "-lm".into()],
-    )
-    .is_ok();
+    let osmesa = compile(&src, &osmesa_bin, &["-lOSMesa".into(), "-lGLU".into(), "-lm".into()]).is_ok();
     if !osmesa {
-        println!(
-            "gallery: OSMesa not found (apt-get install libosmesa6-dev libglu1-mesa-dev), rendering softgl only"
-        );
+        println!("gallery: OSMesa not found (apt-get install libosmesa6-dev libglu1-mesa-dev), rendering softgl only");
     }
     let (sdir, odir) = (work.join("softgl"), work.join("osmesa"));
     if let Err(e) = run(&softgl_bin, &sdir) {
         eprintln!("gallery: {e}");
         std::process::exit(1);
     }
-    if osmesa
-        && let Err(e) = run(&osmesa_bin, &odir)
-    {
+    if osmesa && let Err(e) = run(&osmesa_bin, &odir) {
         eprintln!("gallery: {e}");
         std::process::exit(1);
     }
 
     let mut names: Vec<String> = std::fs::read_dir(&sdir)
         .expect("read renders")
-        .filter_map(|e| {
-            e.ok()?
-                .file_name()
-                .into_string()
-                .ok()?
-                .strip_suffix(".pam")
-                .map(str::to_string)
-        })
+        .filter_map(|e| e.ok()?.file_name().into_string().ok()?.strip_suffix(".pam").map(str::to_string))
         .collect();
     names.sort();
     let mut sheet = Vec::new();
@@ -129,8 +94,7 @@ fn main() {
         img.write_png(&png).expect("write png");
         let mut line = format!("{name:<18} {}", png.display());
         if osmesa {
-            let reference =
-                Image::read_pam(&odir.join(format!("{name}.pam"))).expect("read OSMesa render");
+            let reference = Image::read_pam(&odir.join(format!("{name}.pam"))).expect("read OSMesa render");
             match reference.diff(&img) {
                 Some(d) => {
                     line += &format!(
@@ -140,10 +104,7 @@ fn main() {
                         d.only_one,
                         d.psnr
                     );
-                    reference
-                        .three_panel(&img)
-                        .write_png(&out.join(format!("{name}_vs_osmesa.png")))
-                        .expect("png");
+                    reference.three_panel(&img).write_png(&out.join(format!("{name}_vs_osmesa.png"))).expect("png");
                 }
                 None => line += "  vs OSMesa: sizes differ",
             }
@@ -152,9 +113,7 @@ fn main() {
         sheet.push(img);
     }
     let contact = out.join("contact_sheet.png");
-    Image::contact_sheet(&sheet, 2, 8)
-        .write_png(&contact)
-        .expect("write contact sheet");
+    Image::contact_sheet(&sheet, 2, 8).write_png(&contact).expect("write contact sheet");
     println!(
         "contact sheet: {}  ({} figures in {:.1} s)",
         contact.display(),

@@ -69,33 +69,32 @@ impl Context {
     }
 
     /// A context with a `width` x `height` framebuffer, viewport and scissor covering it.
+    ///
+    /// # Panics
+    /// When the framebuffer cannot be allocated.
     pub fn with_size(config: ContextConfig, width: usize, height: usize) -> Context {
         let mut c = Context::new(config);
-        c.resize(width, height);
+        c.resize(width, height).expect("framebuffer allocation");
         c
     }
 
     /// Gives the framebuffer a new size. The first call also sets the viewport and scissor box to the whole
     /// buffer, as Mesa does at a context's first MakeCurrent.
-    pub fn resize(&mut self, width: usize, height: usize) {
-        self.fb.resize(width, height);
+    ///
+    /// # Errors
+    /// GL_OUT_OF_MEMORY when the buffers cannot be allocated; the context keeps its old framebuffer.
+    pub fn resize(&mut self, width: usize, height: usize) -> Result<(), GlError> {
+        if !self.fb.resize(width, height) {
+            return Err(GlError::OutOfMemory);
+        }
         if !self.sized {
             self.sized = true;
             let (w, h) = (width as i32, height as i32);
-            self.state.viewport = Viewport {
-                x: 0,
-                y: 0,
-                width: w,
-                height: h,
-            };
-            self.state.scissor = Scissor {
-                x: 0,
-                y: 0,
-                width: w,
-                height: h,
-            };
+            self.state.viewport = Viewport { x: 0, y: 0, width: w, height: h };
+            self.state.scissor = Scissor { x: 0, y: 0, width: w, height: h };
         }
         self.plan = None;
+        Ok(())
     }
 
     /// The framebuffer.
@@ -129,15 +128,8 @@ impl Context {
     }
 
     /// Runs a command that is illegal between glBegin and glEnd, marking the plan stale when it succeeds.
-    fn command<T>(
-        &mut self,
-        f: impl FnOnce(&mut Self) -> Result<T, GlError>,
-    ) -> Result<T, GlError> {
-        let r = if self.begin.is_some() {
-            Err(GlError::InvalidOperation)
-        } else {
-            f(self)
-        };
+    fn command<T>(&mut self, f: impl FnOnce(&mut Self) -> Result<T, GlError>) -> Result<T, GlError> {
+        let r = if self.begin.is_some() { Err(GlError::InvalidOperation) } else { f(self) };
         if r.is_ok() {
             self.plan = None;
         }
@@ -146,11 +138,7 @@ impl Context {
 
     /// Runs a query (illegal between glBegin and glEnd; changes no state).
     fn query<T>(&mut self, f: impl FnOnce(&Self) -> Result<T, GlError>) -> Result<T, GlError> {
-        let r = if self.begin.is_some() {
-            Err(GlError::InvalidOperation)
-        } else {
-            f(self)
-        };
+        let r = if self.begin.is_some() { Err(GlError::InvalidOperation) } else { f(self) };
         self.record(r)
     }
 
@@ -276,15 +264,7 @@ impl Context {
     /// # Errors
     /// GL_INVALID_VALUE when near <= 0, far <= 0, left == right, bottom == top or near == far (after the cast);
     /// GL_INVALID_OPERATION between glBegin and glEnd.
-    pub fn frustum(
-        &mut self,
-        l: f64,
-        r: f64,
-        b: f64,
-        t: f64,
-        n: f64,
-        f: f64,
-    ) -> Result<(), GlError> {
+    pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> Result<(), GlError> {
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
         self.command(|c| {
             if n <= 0.0 || f <= 0.0 || n == f || l == r || t == b {
@@ -329,12 +309,7 @@ impl Context {
             if width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
             }
-            c.state.scissor = Scissor {
-                x,
-                y,
-                width,
-                height,
-            };
+            c.state.scissor = Scissor { x, y, width, height };
             Ok(())
         })
     }
@@ -382,16 +357,9 @@ impl Context {
     pub fn vertex(&mut self, object: Vec4) {
         let Some(mode) = self.begin else { return };
         let cur = &self.state.current;
-        self.verts.push(Vertex {
-            object,
-            color: cur.color,
-            normal: cur.normal,
-        });
+        self.verts.push(Vertex { object, color: cur.color, normal: cur.normal });
         if self.verts.len() >= BATCH
-            && matches!(
-                mode,
-                Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads
-            )
+            && matches!(mode, Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads)
         {
             self.draw(mode);
             self.verts.clear();
@@ -417,33 +385,22 @@ impl Context {
     /// # Errors
     /// GL_INVALID_VALUE for bits other than the four buffer bits; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn clear(&mut self, mask: u32) -> Result<(), GlError> {
-        let all =
-            GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
-        self.query(|_| {
-            if mask & !all != 0 {
-                Err(GlError::InvalidValue)
-            } else {
-                Ok(())
-            }
-        })?;
+        let all = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        self.query(|_| if mask & !all != 0 { Err(GlError::InvalidValue) } else { Ok(()) })?;
         let s = &self.state;
         let (w, h) = (self.fb.width() as i32, self.fb.height() as i32);
         let mut rect = [0, 0, w, h];
         if s.enables.scissor_test {
             let sc = s.scissor;
-            rect = [
-                sc.x.max(0),
-                sc.y.max(0),
-                sc.x.saturating_add(sc.width).min(w),
-                sc.y.saturating_add(sc.height).min(h),
-            ];
+            rect =
+                [sc.x.max(0), sc.y.max(0), sc.x.saturating_add(sc.width).min(w), sc.y.saturating_add(sc.height).min(h)];
         }
         if rect[0] >= rect[2] || rect[1] >= rect[3] {
             return Ok(());
         }
         let rect = rect.map(|v| v as usize);
-        let color = (mask & GL_COLOR_BUFFER_BIT != 0)
-            .then(|| (pipeline::fragment::to_unorm8(s.clear_color), s.color_mask));
+        let color =
+            (mask & GL_COLOR_BUFFER_BIT != 0).then(|| (pipeline::fragment::to_unorm8(s.clear_color), s.color_mask));
         let max = self.fb.depth_max();
         let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && s.depth_mask)
             .then(|| pipeline::fragment::depth_to_fixed(s.clear_depth as f32, max));
@@ -457,8 +414,7 @@ impl Context {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn clear_color(&mut self, c: Vec4) -> Result<(), GlError> {
         self.command(|ctx| {
-            ctx.state.clear_color =
-                Vec4::from_array(c.to_array().map(|v| clamp01(v as f64) as f32));
+            ctx.state.clear_color = Vec4::from_array(c.to_array().map(|v| clamp01(v as f64) as f32));
             Ok(())
         })
     }
@@ -624,10 +580,8 @@ impl Context {
     pub fn pixel_store(&mut self, pname: u32, value: i32) -> Result<(), GlError> {
         self.command(|c| {
             let (store, which) = match pname {
-                GL_PACK_ALIGNMENT | GL_PACK_ROW_LENGTH | GL_PACK_SKIP_PIXELS
-                | GL_PACK_SKIP_ROWS | GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST => {
-                    (&mut c.state.pack, pname - 0x0D00)
-                }
+                GL_PACK_ALIGNMENT | GL_PACK_ROW_LENGTH | GL_PACK_SKIP_PIXELS | GL_PACK_SKIP_ROWS
+                | GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST => (&mut c.state.pack, pname - 0x0D00),
                 GL_UNPACK_ALIGNMENT
                 | GL_UNPACK_ROW_LENGTH
                 | GL_UNPACK_SKIP_PIXELS
@@ -679,8 +633,7 @@ impl Context {
         out: &mut [u8],
     ) -> Result<(), GlError> {
         self.query(|c| {
-            let layout =
-                crate::readback::PackLayout::new(&c.state.pack, width, height, format, ty)?;
+            let layout = crate::readback::PackLayout::new(&c.state.pack, width, height, format, ty)?;
             if format == GL_DEPTH_COMPONENT && c.fb.depth_bits() == 0 {
                 return Err(GlError::InvalidOperation);
             }
@@ -696,15 +649,8 @@ impl Context {
     ///
     /// # Errors
     /// As `read_pixels` for the size, format and type.
-    pub fn pack_size(
-        &self,
-        width: i32,
-        height: i32,
-        format: u32,
-        ty: u32,
-    ) -> Result<usize, GlError> {
-        crate::readback::PackLayout::new(&self.state.pack, width, height, format, ty)
-            .map(|l| l.size())
+    pub fn pack_size(&self, width: i32, height: i32, format: u32, ty: u32) -> Result<usize, GlError> {
+        crate::readback::PackLayout::new(&self.state.pack, width, height, format, ty).map(|l| l.size())
     }
 
     /// glGet*: the value of `pname`, with the kind that tells how glGetBooleanv / Integerv / Floatv / Doublev

@@ -63,19 +63,25 @@ pub struct Framebuffer {
 
 impl Framebuffer {
     /// A framebuffer of `width` x `height` with `depth_bits` (0, 16, 24 or 32) of depth, all zero.
+    ///
+    /// # Panics
+    /// When the memory cannot be had; `try_new` reports that instead.
     pub fn new(width: usize, height: usize, depth_bits: u32) -> Self {
-        let n = width * height;
-        Framebuffer {
-            width,
-            height,
-            color: vec![[0; 4]; n],
-            depth: if depth_bits > 0 {
-                vec![0; n]
-            } else {
-                Vec::new()
-            },
-            depth_bits,
+        Self::try_new(width, height, depth_bits).expect("framebuffer allocation")
+    }
+
+    /// As `new`, but None when the buffers cannot be allocated (GL_OUT_OF_MEMORY for the caller).
+    pub fn try_new(width: usize, height: usize, depth_bits: u32) -> Option<Self> {
+        let n = width.checked_mul(height)?;
+        let mut color = Vec::new();
+        color.try_reserve_exact(n).ok()?;
+        color.resize(n, [0; 4]);
+        let mut depth = Vec::new();
+        if depth_bits > 0 {
+            depth.try_reserve_exact(n).ok()?;
+            depth.resize(n, 0);
         }
+        Some(Framebuffer { width, height, color, depth, depth_bits })
     }
 
     /// Width in pixels.
@@ -102,21 +108,21 @@ impl Framebuffer {
         }
     }
 
-    /// Resizes to `width` x `height`; contents become undefined (zero), as after a resize in Mesa.
-    pub fn resize(&mut self, width: usize, height: usize) {
+    /// Resizes to `width` x `height`; contents become undefined (zero), as after a resize in Mesa. Returns false
+    /// (leaving the buffer as it was) when the memory cannot be had.
+    pub fn resize(&mut self, width: usize, height: usize) -> bool {
         if width != self.width || height != self.height {
-            *self = Framebuffer::new(width, height, self.depth_bits);
+            match Framebuffer::try_new(width, height, self.depth_bits) {
+                Some(fb) => *self = fb,
+                None => return false,
+            }
         }
+        true
     }
 
     /// Clears the pixels of `rect` (x0, y0, x1, y1; exclusive ends): colour channels where `mask` is set, and
     /// the depth to `depth` when given.
-    pub fn clear(
-        &mut self,
-        rect: [usize; 4],
-        color: Option<([u8; 4], [bool; 4])>,
-        depth: Option<u32>,
-    ) {
+    pub fn clear(&mut self, rect: [usize; 4], color: Option<([u8; 4], [bool; 4])>, depth: Option<u32>) {
         let [x0, y0, x1, y1] = rect;
         for y in y0..y1 {
             let row = y * self.width;
@@ -164,11 +170,7 @@ mod tests {
     fn clear_respects_mask_and_rect() {
         let mut fb = Framebuffer::new(4, 3, 24);
         fb.clear([0, 0, 4, 3], Some(([10, 20, 30, 40], [true; 4])), Some(7));
-        fb.clear(
-            [1, 1, 3, 2],
-            Some(([99, 99, 99, 99], [false, true, false, true])),
-            None,
-        );
+        fb.clear([1, 1, 3, 2], Some(([99, 99, 99, 99], [false, true, false, true])), None);
         assert_eq!(fb.color[0], [10, 20, 30, 40]);
         assert_eq!(fb.color[4 + 1], [10, 99, 30, 99]);
         assert_eq!(fb.color[4 + 3], [10, 20, 30, 40]);
@@ -179,12 +181,7 @@ mod tests {
     #[test]
     fn write_to_flips_and_converts() {
         let mut fb = Framebuffer::new(2, 2, 0);
-        fb.color = vec![
-            [1, 2, 3, 4],
-            [5, 6, 7, 8],
-            [9, 10, 11, 12],
-            [13, 14, 15, 16],
-        ];
+        fb.color = vec![[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [13, 14, 15, 16]];
         let mut out = vec![0u8; 3 * 3 * 2];
         fb.write_to(&mut out, ColorLayout::Bgr, 3, false);
         // Top row (y = 1) first.

@@ -14,13 +14,7 @@ use glam::{DMat4, Mat4, Vec3};
 ///
 /// # Errors
 /// The error of the glMultMatrix it issues (GL_INVALID_OPERATION between glBegin and glEnd).
-pub fn perspective(
-    ctx: &mut Context,
-    fovy: f64,
-    aspect: f64,
-    near: f64,
-    far: f64,
-) -> Result<(), GlError> {
+pub fn perspective(ctx: &mut Context, fovy: f64, aspect: f64, near: f64, far: f64) -> Result<(), GlError> {
     let radians = fovy / 2.0 * std::f64::consts::PI / 180.0;
     let delta_z = far - near;
     let sine = radians.sin();
@@ -45,20 +39,12 @@ pub fn dmat_to_f32(m: &[f64; 16]) -> Mat4 {
 /// Normalizes in f32, leaving a zero vector as it is (Mesa GLU's normalize returns early when the length is 0).
 fn normalize_f32(v: Vec3) -> Vec3 {
     let r = (v.x * v.x + v.y * v.y + v.z * v.z).sqrt();
-    if r == 0.0 {
-        v
-    } else {
-        Vec3::new(v.x / r, v.y / r, v.z / r)
-    }
+    if r == 0.0 { v } else { Vec3::new(v.x / r, v.y / r, v.z / r) }
 }
 
 /// The f32 cross product in Mesa GLU's order of operations.
 fn cross_f32(a: Vec3, b: Vec3) -> Vec3 {
-    Vec3::new(
-        a.y * b.z - a.z * b.y,
-        a.z * b.x - a.x * b.z,
-        a.x * b.y - a.y * b.x,
-    )
+    Vec3::new(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x)
 }
 
 /// gluLookAt: multiplies the current matrix by a viewing transform from `eye` towards `center` with `up`.
@@ -68,17 +54,8 @@ fn cross_f32(a: Vec3, b: Vec3) -> Vec3 {
 ///
 /// # Errors
 /// The error of the glMultMatrix / glTranslate it issues.
-pub fn look_at(
-    ctx: &mut Context,
-    eye: [f64; 3],
-    center: [f64; 3],
-    up: [f64; 3],
-) -> Result<(), GlError> {
-    let f = Vec3::new(
-        (center[0] - eye[0]) as f32,
-        (center[1] - eye[1]) as f32,
-        (center[2] - eye[2]) as f32,
-    );
+pub fn look_at(ctx: &mut Context, eye: [f64; 3], center: [f64; 3], up: [f64; 3]) -> Result<(), GlError> {
+    let f = Vec3::new((center[0] - eye[0]) as f32, (center[1] - eye[1]) as f32, (center[2] - eye[2]) as f32);
     let up = Vec3::new(up[0] as f32, up[1] as f32, up[2] as f32);
     let forward = normalize_f32(f);
     let side = normalize_f32(cross_f32(forward, up));
@@ -98,13 +75,7 @@ pub fn look_at(
 ///
 /// # Errors
 /// As glOrtho.
-pub fn ortho_2d(
-    ctx: &mut Context,
-    left: f64,
-    right: f64,
-    bottom: f64,
-    top: f64,
-) -> Result<(), GlError> {
+pub fn ortho_2d(ctx: &mut Context, left: f64, right: f64, bottom: f64, top: f64) -> Result<(), GlError> {
     ctx.ortho(left, right, bottom, top, -1.0, 1.0)
 }
 
@@ -113,14 +84,7 @@ pub fn ortho_2d(
 ///
 /// # Errors
 /// The error of the glTranslate / glScale it issues.
-pub fn pick_matrix(
-    ctx: &mut Context,
-    x: f64,
-    y: f64,
-    dx: f64,
-    dy: f64,
-    viewport: [i32; 4],
-) -> Result<(), GlError> {
+pub fn pick_matrix(ctx: &mut Context, x: f64, y: f64, dx: f64, dy: f64, viewport: [i32; 4]) -> Result<(), GlError> {
     if dx <= 0.0 || dy <= 0.0 {
         return Ok(());
     }
@@ -145,12 +109,7 @@ fn mul_vec(m: &[f64; 16], v: [f64; 4]) -> [f64; 4] {
 /// gluProject: window coordinates of an object point. None (GLU_FALSE) when the clip w is exactly 0.
 ///
 /// No sign check: points behind the eye come back mirrored, as in Mesa. glDepthRange is not applied.
-pub fn project(
-    obj: [f64; 3],
-    model: &[f64; 16],
-    proj: &[f64; 16],
-    viewport: [i32; 4],
-) -> Option<[f64; 3]> {
+pub fn project(obj: [f64; 3], model: &[f64; 16], proj: &[f64; 16], viewport: [i32; 4]) -> Option<[f64; 3]> {
     let eye = mul_vec(model, [obj[0], obj[1], obj[2], 1.0]);
     let clip = mul_vec(proj, eye);
     if clip[3] == 0.0 {
@@ -158,11 +117,7 @@ pub fn project(
     }
     let n = [clip[0] / clip[3], clip[1] / clip[3], clip[2] / clip[3]];
     let vp = viewport.map(|v| v as f64);
-    Some([
-        (n[0] * 0.5 + 0.5) * vp[2] + vp[0],
-        (n[1] * 0.5 + 0.5) * vp[3] + vp[1],
-        n[2] * 0.5 + 0.5,
-    ])
+    Some([(n[0] * 0.5 + 0.5) * vp[2] + vp[0], (n[1] * 0.5 + 0.5) * vp[3] + vp[1], n[2] * 0.5 + 0.5])
 }
 
 /// The inverse of a column-major 4x4 by cofactors; None when the determinant is exactly 0.
@@ -177,21 +132,11 @@ pub fn invert(m: &[f64; 16]) -> Option<[f64; 16]> {
 
 /// gluUnProject: object coordinates of a window point. None (GLU_FALSE) when P·M is singular or the result's w
 /// is exactly 0.
-pub fn unproject(
-    win: [f64; 3],
-    model: &[f64; 16],
-    proj: &[f64; 16],
-    viewport: [i32; 4],
-) -> Option<[f64; 3]> {
+pub fn unproject(win: [f64; 3], model: &[f64; 16], proj: &[f64; 16], viewport: [i32; 4]) -> Option<[f64; 3]> {
     let pm = DMat4::from_cols_array(proj) * DMat4::from_cols_array(model);
     let inv = invert(&pm.to_cols_array())?;
     let vp = viewport.map(|v| v as f64);
-    let v = [
-        (win[0] - vp[0]) / vp[2] * 2.0 - 1.0,
-        (win[1] - vp[1]) / vp[3] * 2.0 - 1.0,
-        win[2] * 2.0 - 1.0,
-        1.0,
-    ];
+    let v = [(win[0] - vp[0]) / vp[2] * 2.0 - 1.0, (win[1] - vp[1]) / vp[3] * 2.0 - 1.0, win[2] * 2.0 - 1.0, 1.0];
     let out = mul_vec(&inv, v);
     if out[3] == 0.0 {
         return None;
@@ -250,9 +195,7 @@ mod tests {
         let vp = [0, 0, 100, 50];
         let w = project([0.3, -0.2, 1.0], &model, &proj, vp).unwrap();
         let o = unproject(w, &model, &proj, vp).unwrap();
-        assert!(
-            (o[0] - 0.3).abs() < 1e-12 && (o[1] + 0.2).abs() < 1e-12 && (o[2] - 1.0).abs() < 1e-12
-        );
+        assert!((o[0] - 0.3).abs() < 1e-12 && (o[1] + 0.2).abs() < 1e-12 && (o[2] - 1.0).abs() < 1e-12);
         // w == 0 and a singular matrix give GLU_FALSE.
         let mut zero_w = ident();
         zero_w[15] = 0.0;

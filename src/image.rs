@@ -39,30 +39,18 @@ impl Image {
                 rgba.extend_from_slice(px);
             }
         }
-        Image {
-            width: w,
-            height: h,
-            rgba,
-        }
+        Image { width: w, height: h, rgba }
     }
 
     /// The pixel at column `x`, row `y` (from the top).
     pub fn pixel(&self, x: usize, y: usize) -> [u8; 4] {
         let i = (y * self.width + x) * 4;
-        [
-            self.rgba[i],
-            self.rgba[i + 1],
-            self.rgba[i + 2],
-            self.rgba[i + 3],
-        ]
+        [self.rgba[i], self.rgba[i + 1], self.rgba[i + 2], self.rgba[i + 3]]
     }
 
     /// Parses a binary PAM (P7, 8-bit, DEPTH 4 or 3).
     pub fn from_pam(data: &[u8]) -> Result<Image, String> {
-        let end = data
-            .windows(7)
-            .position(|w| w == b"ENDHDR\n")
-            .ok_or("PAM: no ENDHDR")?;
+        let end = data.windows(7).position(|w| w == b"ENDHDR\n").ok_or("PAM: no ENDHDR")?;
         let header = std::str::from_utf8(&data[..end]).map_err(|_| "PAM: header is not text")?;
         let (mut w, mut h, mut depth) = (0usize, 0usize, 0usize);
         for line in header.lines() {
@@ -81,16 +69,9 @@ impl Image {
         let rgba = if depth == 4 {
             body[..w * h * 4].to_vec()
         } else {
-            body[..w * h * 3]
-                .chunks(3)
-                .flat_map(|p| [p[0], p[1], p[2], 255])
-                .collect()
+            body[..w * h * 3].chunks(3).flat_map(|p| [p[0], p[1], p[2], 255]).collect()
         };
-        Ok(Image {
-            width: w,
-            height: h,
-            rgba,
-        })
+        Ok(Image { width: w, height: h, rgba })
     }
 
     /// Reads a PAM file.
@@ -103,11 +84,7 @@ impl Image {
     pub fn write_png(&self, path: &Path) -> Result<(), String> {
         let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
         let file = std::fs::File::create(path).map_err(|e| err(&e))?;
-        let mut enc = png::Encoder::new(
-            std::io::BufWriter::new(file),
-            self.width as u32,
-            self.height as u32,
-        );
+        let mut enc = png::Encoder::new(std::io::BufWriter::new(file), self.width as u32, self.height as u32);
         enc.set_color(png::ColorType::Rgba);
         enc.set_depth(png::BitDepth::Eight);
         let mut writer = enc.write_header().map_err(|e| err(&e))?;
@@ -119,13 +96,9 @@ impl Image {
     /// Writes a binary PAM file.
     pub fn write_pam(&self, path: &Path) -> Result<(), String> {
         let mut f = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        write!(
-            f,
-            "P7\nWIDTH {}\nHEIGHT {}\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n",
-            self.width, self.height
-        )
-        .and_then(|_| f.write_all(&self.rgba))
-        .map_err(|e| format!("{}: {e}", path.display()))
+        write!(f, "P7\nWIDTH {}\nHEIGHT {}\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n", self.width, self.height)
+            .and_then(|_| f.write_all(&self.rgba))
+            .map_err(|e| format!("{}: {e}", path.display()))
     }
 
     /// The most frequent colour (taken as the background when counting coverage).
@@ -134,10 +107,7 @@ impl Image {
         for p in self.rgba.chunks(4) {
             *counts.entry([p[0], p[1], p[2], p[3]]).or_insert(0usize) += 1;
         }
-        counts
-            .into_iter()
-            .max_by_key(|&(c, n)| (n, c))
-            .map_or([0; 4], |(c, _)| c)
+        counts.into_iter().max_by_key(|&(c, n)| (n, c)).map_or([0; 4], |(c, _)| c)
     }
 
     /// Compares `self` (the reference) with `other` of the same size; the background is `self`'s most common
@@ -153,23 +123,12 @@ impl Image {
             max = max.max(d);
             over1 += (d > 1) as usize;
             only_one += ((a == bg) != (b == bg)) as usize;
-            sq += (0..3)
-                .map(|k| (a[k] as f64 - b[k] as f64).powi(2))
-                .sum::<f64>();
+            sq += (0..3).map(|k| (a[k] as f64 - b[k] as f64).powi(2)).sum::<f64>();
         }
         let n = (self.width * self.height).max(1);
         let mse = sq / (3 * n) as f64;
-        let psnr = if mse == 0.0 {
-            f64::INFINITY
-        } else {
-            10.0 * (255.0f64 * 255.0 / mse).log10()
-        };
-        Some(Diff {
-            max,
-            over1: over1 as f64 / n as f64,
-            only_one,
-            psnr,
-        })
+        let psnr = if mse == 0.0 { f64::INFINITY } else { 10.0 * (255.0f64 * 255.0 / mse).log10() };
+        Some(Diff { max, over1: over1 as f64 / n as f64, only_one, psnr })
     }
 
     /// Three panels side by side: `self` | the difference (any non-zero difference shown at least at 64, scaled
@@ -178,11 +137,7 @@ impl Image {
         let (w, h) = (self.width, self.height);
         let gap = 4;
         let tw = 3 * w + 2 * gap;
-        let mut out = Image {
-            width: tw,
-            height: h,
-            rgba: vec![255; tw * h * 4],
-        };
+        let mut out = Image { width: tw, height: h, rgba: vec![255; tw * h * 4] };
         for y in 0..h {
             for x in 0..w {
                 let (a, b) = (self.pixel(x, y), other.pixel(x, y));
@@ -208,11 +163,7 @@ impl Image {
         let cols = columns.max(1).min(images.len().max(1));
         let rows = images.len().div_ceil(cols);
         let (tw, th) = (cols * cw + (cols + 1) * gap, rows * ch + (rows + 1) * gap);
-        let mut out = Image {
-            width: tw,
-            height: th,
-            rgba: vec![255; tw * th * 4],
-        };
+        let mut out = Image { width: tw, height: th, rgba: vec![255; tw * th * 4] };
         for (k, img) in images.iter().enumerate() {
             let (ox, oy) = (gap + (k % cols) * (cw + gap), gap + (k / cols) * (ch + gap));
             for y in 0..img.height {
@@ -231,11 +182,7 @@ mod tests {
 
     #[test]
     fn pam_round_trip_and_diff() {
-        let a = Image {
-            width: 3,
-            height: 1,
-            rgba: vec![0, 0, 0, 255, 10, 20, 30, 255, 0, 0, 0, 255],
-        };
+        let a = Image { width: 3, height: 1, rgba: vec![0, 0, 0, 255, 10, 20, 30, 255, 0, 0, 0, 255] };
         let dir = std::env::temp_dir().join(format!("softgl-image-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let p = dir.join("a.pam");

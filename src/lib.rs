@@ -37,7 +37,8 @@ pub mod query;
 pub mod readback;
 pub mod state;
 
-mod ffi;
+/// The C ABI (`gl*`, `glu*`, `OSMesa*`), also callable from Rust (as `unsafe` calls with C's contracts).
+pub mod ffi;
 
 /// GL_VERSION: the GL version softgl targets, then its own version (CONFORMANCE.md lists what of GL 1.1 is
 /// still missing).
@@ -46,6 +47,5 @@ pub const VERSION_STRING: &std::ffi::CStr = c"1.1 softgl 0.1.0";
 pub use context::{Context, ContextConfig};
 pub use error::GlError;
 pub use state::{
-    Capability, CompareFunc, Face, FrontFace, HintMode, HintTarget, MatrixMode, PolygonMode,
-    Primitive, ShadeModel,
+    Capability, CompareFunc, Face, FrontFace, HintMode, HintTarget, MatrixMode, PolygonMode, Primitive, ShadeModel,
 };

@@ -3,9 +3,7 @@
 //! Stages read only this, never raw GL enums, so that each per-state choice is made once per batch.
 
 use crate::framebuffer::Framebuffer;
-use crate::state::{
-    CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix,
-};
+use crate::state::{CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 use glam::{Mat4, Vec3};
 
 /// Which faces are discarded before rasterization.
@@ -81,11 +79,7 @@ impl Plan {
         let half_d = (f - n) * 0.5;
         let fb_h = fb.height() as f32;
         let vp_scale = Vec3::new(half_w, -half_h, half_d);
-        let vp_translate = Vec3::new(
-            vp.x as f32 + half_w,
-            fb_h - (vp.y as f32 + half_h),
-            n + half_d,
-        );
+        let vp_translate = Vec3::new(vp.x as f32 + half_w, fb_h - (vp.y as f32 + half_h), n + half_d);
 
         // The framebuffer, cut to the scissor box, in y-down rows.
         let (w, h) = (fb.width() as i32, fb.height() as i32);
@@ -93,12 +87,7 @@ impl Plan {
         if state.enables.scissor_test {
             let s = state.scissor;
             let top = h.saturating_sub(s.y.saturating_add(s.height));
-            bounds = [
-                s.x.max(0),
-                top.max(0),
-                s.x.saturating_add(s.width).min(w),
-                h.saturating_sub(s.y).min(h),
-            ];
+            bounds = [s.x.max(0), top.max(0), s.x.saturating_add(s.width).min(w), h.saturating_sub(s.y).min(h)];
         }
 
         let cull = if !state.enables.cull_face {
@@ -114,11 +103,7 @@ impl Plan {
         let has_depth = fb.depth_bits() > 0;
         let depth_on = state.enables.depth_test && has_depth;
         let depth = DepthPlan {
-            func: if depth_on {
-                Some(state.depth_func)
-            } else {
-                None
-            },
+            func: if depth_on { Some(state.depth_func) } else { None },
             write: depth_on && state.depth_mask,
             max: fb.depth_max(),
         };

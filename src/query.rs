@@ -33,11 +33,7 @@ impl Value {
     fn new(kind: Kind, v: &[f64]) -> Value {
         let mut data = [0.0; 16];
         data[..v.len()].copy_from_slice(v);
-        Value {
-            kind,
-            data,
-            len: v.len(),
-        }
+        Value { kind, data, len: v.len() }
     }
 
     /// The numbers as stored.
@@ -86,14 +82,7 @@ pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
     let float = |v: &[f64]| Ok(Value::new(Float, v));
     let boolean = |v: bool| Ok(Value::new(Bool, &[b(v)]));
     let mat = |mode: MatrixMode| {
-        let m: Vec<f64> = s
-            .matrices
-            .stack(mode)
-            .top()
-            .to_cols_array()
-            .iter()
-            .map(|&v| v as f64)
-            .collect();
+        let m: Vec<f64> = s.matrices.stack(mode).top().to_cols_array().iter().map(|&v| v as f64).collect();
         Ok(Value::new(Float, &m))
     };
     let e = |v: u32| v as f64;
@@ -118,10 +107,7 @@ pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
             let v = s.scissor;
             int(&[v.x as f64, v.y as f64, v.width as f64, v.height as f64])
         }
-        GL_COLOR_CLEAR_VALUE => Ok(Value::new(
-            Normalized,
-            &s.clear_color.to_array().map(|v| v as f64),
-        )),
+        GL_COLOR_CLEAR_VALUE => Ok(Value::new(Normalized, &s.clear_color.to_array().map(|v| v as f64))),
         GL_DEPTH_CLEAR_VALUE => Ok(Value::new(Normalized, &[s.clear_depth])),
         GL_DEPTH_TEST => boolean(s.enables.depth_test),
         GL_CULL_FACE => boolean(s.enables.cull_face),
@@ -138,24 +124,17 @@ pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
         GL_POLYGON_MODE => int(&[e(s.polygon_mode[0].into()), e(s.polygon_mode[1].into())]),
         GL_POINT_SIZE => float(&[s.point_size as f64]),
         GL_LINE_WIDTH => float(&[s.line_width as f64]),
-        GL_POINT_SIZE_RANGE
-        | GL_LINE_WIDTH_RANGE
-        | GL_ALIASED_POINT_SIZE_RANGE
-        | GL_ALIASED_LINE_WIDTH_RANGE => float(&[1.0, crate::pipeline::MAX_POINT_LINE_SIZE as f64]),
+        GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE | GL_ALIASED_POINT_SIZE_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => {
+            float(&[1.0, crate::pipeline::MAX_POINT_LINE_SIZE as f64])
+        }
         GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => float(&[0.1f32 as f64]),
         GL_PERSPECTIVE_CORRECTION_HINT => int(&[e(s.hints.perspective_correction.into())]),
         GL_POINT_SMOOTH_HINT => int(&[e(s.hints.point_smooth.into())]),
         GL_LINE_SMOOTH_HINT => int(&[e(s.hints.line_smooth.into())]),
         GL_POLYGON_SMOOTH_HINT => int(&[e(s.hints.polygon_smooth.into())]),
         GL_FOG_HINT => int(&[e(s.hints.fog.into())]),
-        GL_CURRENT_COLOR => Ok(Value::new(
-            Normalized,
-            &s.current.color.to_array().map(|v| v as f64),
-        )),
-        GL_CURRENT_NORMAL => Ok(Value::new(
-            Normalized,
-            &s.current.normal.to_array().map(|v| v as f64),
-        )),
+        GL_CURRENT_COLOR => Ok(Value::new(Normalized, &s.current.color.to_array().map(|v| v as f64))),
+        GL_CURRENT_NORMAL => Ok(Value::new(Normalized, &s.current.normal.to_array().map(|v| v as f64))),
         GL_PACK_ALIGNMENT => int(&[s.pack.alignment as f64]),
         GL_PACK_ROW_LENGTH => int(&[s.pack.row_length as f64]),
         GL_PACK_SKIP_PIXELS => int(&[s.pack.skip_pixels as f64]),
@@ -186,10 +165,7 @@ mod tests {
     #[test]
     fn conversions_follow_mesa() {
         let v = Value::new(Kind::Normalized, &[0.5, 1.0, -1.0, 0.0]);
-        assert_eq!(
-            v.integers().collect::<Vec<_>>(),
-            vec![1073741823, 2147483647, -2147483647, 0]
-        );
+        assert_eq!(v.integers().collect::<Vec<_>>(), vec![1073741823, 2147483647, -2147483647, 0]);
         let v = Value::new(Kind::Float, &[12.5, -12.5, 0.49]);
         assert_eq!(v.integers().collect::<Vec<_>>(), vec![13, -13, 0]);
         assert_eq!(v.booleans().collect::<Vec<_>>(), vec![true, true, true]);

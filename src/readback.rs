@@ -48,13 +48,7 @@ impl PackLayout {
     /// # Errors
     /// GL_INVALID_VALUE for a negative size; GL_INVALID_ENUM for an unknown format or type (GL_COLOR_INDEX and
     /// GL_STENCIL_INDEX are not readable in an RGBA context without stencil: GL_INVALID_OPERATION).
-    pub fn new(
-        pack: &PixelStore,
-        width: i32,
-        height: i32,
-        format: u32,
-        ty: u32,
-    ) -> Result<Self, GlError> {
+    pub fn new(pack: &PixelStore, width: i32, height: i32, format: u32, ty: u32) -> Result<Self, GlError> {
         if width < 0 || height < 0 {
             return Err(GlError::InvalidValue);
         }
@@ -64,20 +58,25 @@ impl PackLayout {
         let components = components(format).ok_or(GlError::InvalidEnum)?;
         let component_bytes = type_bytes(ty).ok_or(GlError::InvalidEnum)?;
         let (w, h) = (width as usize, height as usize);
-        let row_pixels = if pack.row_length > 0 {
-            pack.row_length as usize
-        } else {
-            w
-        };
-        let row_bytes = row_pixels * components * component_bytes;
+        let row_pixels = if pack.row_length > 0 { pack.row_length as usize } else { w };
+        let pixel_bytes = components * component_bytes;
         let align = pack.alignment as usize;
-        let stride = if component_bytes >= align {
-            row_bytes
-        } else {
-            row_bytes.div_ceil(align) * align
-        };
-        let offset = pack.skip_rows as usize * stride
-            + pack.skip_pixels as usize * components * component_bytes;
+        // Sizes past what an address space holds cannot describe a real buffer: GL_INVALID_VALUE.
+        let too_big = GlError::InvalidValue;
+        let row_bytes = row_pixels.checked_mul(pixel_bytes).ok_or(too_big)?;
+        let stride = if component_bytes >= align { row_bytes } else { row_bytes.div_ceil(align) * align };
+        let offset = (pack.skip_rows as usize)
+            .checked_mul(stride)
+            .and_then(|o| o.checked_add(pack.skip_pixels as usize * pixel_bytes))
+            .ok_or(too_big)?;
+        let end = h
+            .saturating_sub(1)
+            .checked_mul(stride)
+            .and_then(|e| e.checked_add(offset))
+            .and_then(|e| e.checked_add(w * pixel_bytes))
+            .filter(|&e| e <= isize::MAX as usize)
+            .ok_or(too_big)?;
+        let _ = end;
         Ok(PackLayout {
             width: w,
             height: h,
@@ -96,9 +95,7 @@ impl PackLayout {
         if self.width == 0 || self.height == 0 {
             return 0;
         }
-        self.offset
-            + (self.height - 1) * self.stride
-            + self.width * self.components * self.component_bytes
+        self.offset + (self.height - 1) * self.stride + self.width * self.components * self.component_bytes
     }
 }
 

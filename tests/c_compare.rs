@@ -83,9 +83,7 @@ struct Outcome {
 
 impl Outcome {
     fn passed(&self) -> bool {
-        self.problems.is_empty()
-            && self.text_diffs.is_empty()
-            && self.images.iter().all(|(_, _, ok)| *ok)
+        self.problems.is_empty() && self.text_diffs.is_empty() && self.images.iter().all(|(_, _, ok)| *ok)
     }
 }
 
@@ -101,21 +99,12 @@ struct ImageStats {
 fn c_programs_match_osmesa() {
     let env = find_env();
     let programs = list_programs(&env.crate_dir.join("c_tests"));
-    assert!(
-        !programs.is_empty(),
-        "no c_tests/*.c programs found in {}",
-        env.crate_dir.display()
-    );
+    assert!(!programs.is_empty(), "no c_tests/*.c programs found in {}", env.crate_dir.display());
 
     let filter = std::env::var("SOFTGL_CTEST").unwrap_or_default();
-    let programs: Vec<PathBuf> = programs
-        .into_iter()
-        .filter(|p| filter.is_empty() || stem(p).contains(&filter))
-        .collect();
-    assert!(
-        !programs.is_empty(),
-        "SOFTGL_CTEST={filter:?} matches no program in c_tests/"
-    );
+    let programs: Vec<PathBuf> =
+        programs.into_iter().filter(|p| filter.is_empty() || stem(p).contains(&filter)).collect();
+    assert!(!programs.is_empty(), "SOFTGL_CTEST={filter:?} matches no program in c_tests/");
 
     if env.self_mode {
         println!("SOFTGL_CTEST_SELF=1: both sides are built against OSMesa");
@@ -166,12 +155,7 @@ fn c_programs_match_osmesa() {
             }
         }
     }
-    println!(
-        "\n{} programs, {} passed, {} failed",
-        results.len(),
-        results.len() - failed.len(),
-        failed.len()
-    );
+    println!("\n{} programs, {} passed, {} failed", results.len(), results.len() - failed.len(), failed.len());
     if !failed.is_empty() {
         println!("\n{report}");
     }
@@ -184,32 +168,17 @@ fn c_programs_match_osmesa() {
 fn find_env() -> Env {
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
     let crate_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let self_mode = std::env::var("SOFTGL_CTEST_SELF")
-        .map(|v| v == "1")
-        .unwrap_or(false);
+    let self_mode = std::env::var("SOFTGL_CTEST_SELF").map(|v| v == "1").unwrap_or(false);
 
     // target/<profile>/deps/c_compare-HASH -> target/<profile>
     let exe = std::env::current_exe().expect("current_exe");
-    let deps_dir = exe
-        .parent()
-        .expect("test executable has no parent directory")
-        .to_path_buf();
-    let profile_dir = deps_dir
-        .parent()
-        .expect("test executable is not in target/<profile>/deps")
-        .to_path_buf();
+    let deps_dir = exe.parent().expect("test executable has no parent directory").to_path_buf();
+    let profile_dir = deps_dir.parent().expect("test executable is not in target/<profile>/deps").to_path_buf();
     let target_dir = profile_dir.parent().unwrap_or(&profile_dir).to_path_buf();
 
-    match Command::new(&cc)
-        .arg("--version")
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .status()
-    {
+    match Command::new(&cc).arg("--version").stdout(Stdio::null()).stderr(Stdio::null()).status() {
         Ok(s) if s.success() => {}
-        _ => panic!(
-            "C compiler `{cc}` not found: install one (e.g. `sudo apt-get install gcc`) or set CC"
-        ),
+        _ => panic!("C compiler `{cc}` not found: install one (e.g. `sudo apt-get install gcc`) or set CC"),
     }
     check_osmesa(&cc, &profile_dir);
 
@@ -227,24 +196,13 @@ fn find_env() -> Env {
             profile_dir.display()
         );
     }
-    Env {
-        cc,
-        crate_dir,
-        profile_dir,
-        lib_dir,
-        target_dir,
-        self_mode,
-    }
+    Env { cc, crate_dir, profile_dir, lib_dir, target_dir, self_mode }
 }
 
 /// Fails with the install hint unless the OSMesa and GLU headers and libraries are usable.
 fn check_osmesa(cc: &str, profile_dir: &Path) {
     let header = Path::new("/usr/include/GL/osmesa.h");
-    assert!(
-        header.exists(),
-        "{INSTALL_HINT}\n({} is missing)",
-        header.display()
-    );
+    assert!(header.exists(), "{INSTALL_HINT}\n({} is missing)", header.display());
     let dir = profile_dir.join("c_tests").join("probe");
     fs::create_dir_all(&dir).expect("create probe dir");
     let src = dir.join("osmesa_probe.c");
@@ -261,11 +219,7 @@ fn check_osmesa(cc: &str, profile_dir: &Path) {
         .args(["-lOSMesa", "-lGLU", "-lm"])
         .output()
         .expect("run cc");
-    assert!(
-        out.status.success(),
-        "{INSTALL_HINT}\n(link test failed: {})",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.status.success(), "{INSTALL_HINT}\n(link test failed: {})", String::from_utf8_lossy(&out.stderr));
 }
 
 fn list_programs(dir: &Path) -> Vec<PathBuf> {
@@ -285,21 +239,14 @@ fn stem(p: &Path) -> String {
 /// Reads `softgl-test: max-diff=N coverage=M` from the source.
 fn tolerance(src: &Path) -> Tolerance {
     let text = fs::read_to_string(src).unwrap_or_default();
-    let mut t = Tolerance {
-        max_diff: 1,
-        coverage: 0,
-    };
+    let mut t = Tolerance { max_diff: 1, coverage: 0 };
     if let Some(line) = text.lines().find(|l| l.contains("softgl-test:")) {
         let rest = &line[line.find("softgl-test:").unwrap() + "softgl-test:".len()..];
         for word in rest.split_whitespace() {
             if let Some(v) = word.strip_prefix("max-diff=") {
-                t.max_diff = v
-                    .parse()
-                    .unwrap_or_else(|_| panic!("{}: bad max-diff {v:?}", src.display()));
+                t.max_diff = v.parse().unwrap_or_else(|_| panic!("{}: bad max-diff {v:?}", src.display()));
             } else if let Some(v) = word.strip_prefix("coverage=") {
-                t.coverage = v
-                    .parse()
-                    .unwrap_or_else(|_| panic!("{}: bad coverage {v:?}", src.display()));
+                t.coverage = v.parse().unwrap_or_else(|_| panic!("{}: bad coverage {v:?}", src.display()));
             }
         }
     }
@@ -330,44 +277,23 @@ fn compile(env: &Env, src: &Path, side: Side) -> Result<PathBuf, String> {
             .arg(format!("-Wl,-rpath,{}", lib_dir.display()))
             .arg("-lm");
     } else {
-        cmd.arg(format!("-I{}", c_tests.display()))
-            .arg(src)
-            .arg("-o")
-            .arg(&bin)
-            .args(["-lOSMesa", "-lGLU", "-lm"]);
+        cmd.arg(format!("-I{}", c_tests.display())).arg(src).arg("-o").arg(&bin).args(["-lOSMesa", "-lGLU", "-lm"]);
     }
-    let out = cmd
-        .output()
-        .map_err(|e| format!("cannot run {}: {e}", env.cc))?;
+    let out = cmd.output().map_err(|e| format!("cannot run {}: {e}", env.cc))?;
     if !out.status.success() {
-        let text = format!(
-            "{}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
         let lines: Vec<&str> = text.lines().collect();
         let shown = lines.len().min(40);
-        let more = if lines.len() > shown {
-            format!("\n... ({} more lines)", lines.len() - shown)
-        } else {
-            String::new()
-        };
-        return Err(format!(
-            "{} build failed:\n{}{more}",
-            side.dir_name(),
-            lines[..shown].join("\n")
-        ));
+        let more =
+            if lines.len() > shown { format!("\n... ({} more lines)", lines.len() - shown) } else { String::new() };
+        return Err(format!("{} build failed:\n{}{more}", side.dir_name(), lines[..shown].join("\n")));
     }
     Ok(bin)
 }
 
 /// Runs `bin OUT_DIR` with a fresh OUT_DIR, killing it after TIMEOUT. Returns the output directory.
 fn run(env: &Env, bin: &Path, name: &str, side: Side) -> Result<PathBuf, String> {
-    let base = env
-        .profile_dir
-        .join("c_tests")
-        .join("out")
-        .join(side.dir_name());
+    let base = env.profile_dir.join("c_tests").join("out").join(side.dir_name());
     let out_dir = base.join(name);
     let _ = fs::remove_dir_all(&out_dir);
     fs::create_dir_all(&out_dir).map_err(|e| format!("create {}: {e}", out_dir.display()))?;
@@ -392,11 +318,7 @@ fn run(env: &Env, bin: &Path, name: &str, side: Side) -> Result<PathBuf, String>
             Ok(None) if start.elapsed() > TIMEOUT => {
                 let _ = child.kill();
                 let _ = child.wait();
-                return Err(format!(
-                    "{} run timed out after {} s",
-                    side.dir_name(),
-                    TIMEOUT.as_secs()
-                ));
+                return Err(format!("{} run timed out after {} s", side.dir_name(), TIMEOUT.as_secs()));
             }
             Ok(None) => std::thread::sleep(Duration::from_millis(5)),
             Err(e) => return Err(format!("{} run: wait failed: {e}", side.dir_name())),
@@ -406,12 +328,7 @@ fn run(env: &Env, bin: &Path, name: &str, side: Side) -> Result<PathBuf, String>
         let err = fs::read_to_string(&stderr_path).unwrap_or_default();
         let tail: Vec<&str> = err.lines().rev().take(20).collect();
         let tail: Vec<&str> = tail.into_iter().rev().collect();
-        return Err(format!(
-            "{} run failed ({}):\n{}",
-            side.dir_name(),
-            describe_status(&status),
-            tail.join("\n")
-        ));
+        return Err(format!("{} run failed ({}):\n{}", side.dir_name(), describe_status(&status), tail.join("\n")));
     }
     Ok(out_dir)
 }
@@ -464,38 +381,21 @@ fn run_program(env: &Env, src: &Path) -> Outcome {
 
 fn file_names(dir: &Path) -> BTreeSet<String> {
     fs::read_dir(dir)
-        .map(|rd| {
-            rd.filter_map(|e| e.ok())
-                .map(|e| e.file_name().to_string_lossy().into_owned())
-                .collect()
-        })
+        .map(|rd| rd.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).collect())
         .unwrap_or_default()
 }
 
-fn compare_dirs(
-    env: &Env,
-    name: &str,
-    tol: Tolerance,
-    osmesa: &Path,
-    softgl: &Path,
-    outcome: &mut Outcome,
-) {
+fn compare_dirs(env: &Env, name: &str, tol: Tolerance, osmesa: &Path, softgl: &Path, outcome: &mut Outcome) {
     let a = file_names(osmesa);
     let b = file_names(softgl);
     if a.is_empty() {
-        outcome
-            .problems
-            .push("the OSMesa run wrote no output file".to_string());
+        outcome.problems.push("the OSMesa run wrote no output file".to_string());
     }
     for f in a.difference(&b) {
-        outcome
-            .problems
-            .push(format!("{f}: written by OSMesa, missing from softgl"));
+        outcome.problems.push(format!("{f}: written by OSMesa, missing from softgl"));
     }
     for f in b.difference(&a) {
-        outcome
-            .problems
-            .push(format!("{f}: written by softgl, not by OSMesa"));
+        outcome.problems.push(format!("{f}: written by softgl, not by OSMesa"));
     }
     for f in a.intersection(&b) {
         let (pa, pb) = (osmesa.join(f), softgl.join(f));
@@ -504,20 +404,15 @@ fn compare_dirs(
             match (read_pam(&pa), read_pam(&pb)) {
                 (Ok(ia), Ok(ib)) => {
                     if (ia.w, ia.h) != (ib.w, ib.h) {
-                        outcome.problems.push(format!(
-                            "{f}: size {}x{} (OSMesa) vs {}x{} (softgl)",
-                            ia.w, ia.h, ib.w, ib.h
-                        ));
+                        outcome
+                            .problems
+                            .push(format!("{f}: size {}x{} (OSMesa) vs {}x{} (softgl)", ia.w, ia.h, ib.w, ib.h));
                         continue;
                     }
                     let (st, diff) = compare_images(&ia, &ib);
                     let ok = st.max_diff <= tol.max_diff && st.only_one <= tol.coverage;
-                    if !ok {
-                        if let Err(e) = write_failure_png(env, name, image, &ia, &ib, &diff) {
-                            outcome
-                                .problems
-                                .push(format!("{f}: cannot write failure image: {e}"));
-                        }
+                    if !ok && let Err(e) = write_failure_png(env, name, image, &ia, &ib, &diff) {
+                        outcome.problems.push(format!("{f}: cannot write failure image: {e}"));
                     }
                     outcome.images.push((image.to_string(), st, ok));
                 }
@@ -552,10 +447,7 @@ struct Image {
 
 fn read_pam(path: &Path) -> Result<Image, String> {
     let data = fs::read(path).map_err(|e| e.to_string())?;
-    let end = data
-        .windows(7)
-        .position(|w| w == b"ENDHDR\n")
-        .ok_or_else(|| "not a PAM file (no ENDHDR)".to_string())?;
+    let end = data.windows(7).position(|w| w == b"ENDHDR\n").ok_or_else(|| "not a PAM file (no ENDHDR)".to_string())?;
     let header = String::from_utf8_lossy(&data[..end]);
     let mut fields: HashMap<&str, &str> = HashMap::new();
     let mut lines = header.lines();
@@ -568,26 +460,15 @@ fn read_pam(path: &Path) -> Result<Image, String> {
         }
     }
     let num = |k: &str| -> Result<usize, String> {
-        fields
-            .get(k)
-            .and_then(|v| v.parse().ok())
-            .ok_or_else(|| format!("PAM header lacks {k}"))
+        fields.get(k).and_then(|v| v.parse().ok()).ok_or_else(|| format!("PAM header lacks {k}"))
     };
     let (w, h, depth, maxval) = (num("WIDTH")?, num("HEIGHT")?, num("DEPTH")?, num("MAXVAL")?);
     if depth != 4 || maxval != 255 {
-        return Err(format!(
-            "PAM must be RGBA 8-bit, got DEPTH {depth} MAXVAL {maxval}"
-        ));
+        return Err(format!("PAM must be RGBA 8-bit, got DEPTH {depth} MAXVAL {maxval}"));
     }
     let px = data[end + 7..].to_vec();
     if px.len() != w * h * 4 {
-        return Err(format!(
-            "PAM {}x{} has {} data bytes, expected {}",
-            w,
-            h,
-            px.len(),
-            w * h * 4
-        ));
+        return Err(format!("PAM {}x{} has {} data bytes, expected {}", w, h, px.len(), w * h * 4));
     }
     Ok(Image { w, h, px })
 }
@@ -599,16 +480,9 @@ fn compare_images(a: &Image, b: &Image) -> (ImageStats, Vec<(u8, bool)>) {
     for p in a.px.chunks_exact(4) {
         *counts.entry([p[0], p[1], p[2], p[3]]).or_default() += 1;
     }
-    let clear = counts
-        .into_iter()
-        .max_by_key(|(c, n)| (*n, std::cmp::Reverse(*c)))
-        .map(|(c, _)| c)
-        .unwrap_or([0; 4]);
+    let clear = counts.into_iter().max_by_key(|(c, n)| (*n, std::cmp::Reverse(*c))).map(|(c, _)| c).unwrap_or([0; 4]);
 
-    let mut st = ImageStats {
-        pixels: (a.w * a.h) as u64,
-        ..Default::default()
-    };
+    let mut st = ImageStats { pixels: (a.w * a.h) as u64, ..Default::default() };
     let mut per_pixel = Vec::with_capacity(a.w * a.h);
     for (pa, pb) in a.px.chunks_exact(4).zip(b.px.chunks_exact(4)) {
         let d = (0..4).map(|i| pa[i].abs_diff(pb[i])).max().unwrap();
@@ -630,7 +504,9 @@ fn compare_images(a: &Image, b: &Image) -> (ImageStats, Vec<(u8, bool)>) {
 /// only ever shows the failures of the latest run.
 fn remove_old_failure_images(env: &Env, programs: &[PathBuf], all: bool) {
     let dir = env.target_dir.join("c_tests").join("failures");
-    let Ok(entries) = fs::read_dir(&dir) else { return };
+    let Ok(entries) = fs::read_dir(&dir) else {
+        return;
+    };
     let names: Vec<String> = programs.iter().map(|p| format!("{}_", stem(p))).collect();
     for e in entries.filter_map(|e| e.ok()) {
         let file = e.file_name().to_string_lossy().into_owned();
@@ -641,10 +517,7 @@ fn remove_old_failure_images(env: &Env, programs: &[PathBuf], all: bool) {
 }
 
 fn failure_png(env: &Env, name: &str, image: &str) -> PathBuf {
-    env.target_dir
-        .join("c_tests")
-        .join("failures")
-        .join(format!("{name}_{image}.png"))
+    env.target_dir.join("c_tests").join("failures").join(format!("{name}_{image}.png"))
 }
 
 /// Writes OSMesa | difference | softgl side by side, scaled up so that small images are readable.
@@ -677,11 +550,8 @@ fn write_failure_png(
                 let v = (96 + d as u32 * 8).min(255) as u8;
                 [v, v, v]
             };
-            let panels: [[u8; 3]; 3] = [
-                [a.px[i * 4], a.px[i * 4 + 1], a.px[i * 4 + 2]],
-                mid,
-                [b.px[i * 4], b.px[i * 4 + 1], b.px[i * 4 + 2]],
-            ];
+            let panels: [[u8; 3]; 3] =
+                [[a.px[i * 4], a.px[i * 4 + 1], a.px[i * 4 + 2]], mid, [b.px[i * 4], b.px[i * 4 + 1], b.px[i * 4 + 2]]];
             for (k, rgb) in panels.iter().enumerate() {
                 let o = (y * total_w + k * (w + gap) + x) * 3;
                 out[o..o + 3].copy_from_slice(rgb);
@@ -731,11 +601,7 @@ fn line_diff(a: &str, b: &str) -> String {
     let mut lcs = vec![vec![0u32; m + 1]; n + 1];
     for i in (0..n).rev() {
         for j in (0..m).rev() {
-            lcs[i][j] = if la[i] == lb[j] {
-                lcs[i + 1][j + 1] + 1
-            } else {
-                lcs[i + 1][j].max(lcs[i][j + 1])
-            };
+            lcs[i][j] = if la[i] == lb[j] { lcs[i + 1][j + 1] + 1 } else { lcs[i + 1][j].max(lcs[i][j + 1]) };
         }
     }
     let (mut i, mut j) = (0, 0);
@@ -755,11 +621,7 @@ fn line_diff(a: &str, b: &str) -> String {
 }
 
 fn percent(n: u64, total: u64) -> f64 {
-    if total == 0 {
-        0.0
-    } else {
-        100.0 * n as f64 / total as f64
-    }
+    if total == 0 { 0.0 } else { 100.0 * n as f64 / total as f64 }
 }
 
 fn summary_line(name: &str, o: &Outcome) -> String {
@@ -781,11 +643,7 @@ fn summary_line(name: &str, o: &Outcome) -> String {
         ));
     }
     if o.text_ok + o.text_diffs.len() > 0 {
-        parts.push(if o.text_diffs.is_empty() {
-            "text ok".to_string()
-        } else {
-            "text DIFFERS".to_string()
-        });
+        parts.push(if o.text_diffs.is_empty() { "text ok".to_string() } else { "text DIFFERS".to_string() });
     }
     if !o.problems.is_empty() {
         parts.push(o.problems[0].lines().next().unwrap_or("").to_string());

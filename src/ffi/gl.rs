@@ -424,12 +424,7 @@ pub unsafe extern "C" fn glVertex4sv(v: *const GLshort) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLshort, 4>(v) }?;
-        c.vertex(Vec4::new(
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            v[3] as f32,
-        ));
+        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         Ok(())
     })
 }
@@ -454,12 +449,7 @@ pub unsafe extern "C" fn glVertex4iv(v: *const GLint) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLint, 4>(v) }?;
-        c.vertex(Vec4::new(
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            v[3] as f32,
-        ));
+        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         Ok(())
     })
 }
@@ -509,12 +499,7 @@ pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLdouble, 4>(v) }?;
-        c.vertex(Vec4::new(
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            v[3] as f32,
-        ));
+        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         Ok(())
     })
 }
@@ -525,12 +510,7 @@ pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
     gl(|c| {
-        c.color(Vec4::new(
-            byte_to_float(red),
-            byte_to_float(green),
-            byte_to_float(blue),
-            1.0,
-        ));
+        c.color(Vec4::new(byte_to_float(red), byte_to_float(green), byte_to_float(blue), 1.0));
         Ok(())
     })
 }
@@ -544,12 +524,7 @@ pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLbyte, 3>(v) }?;
-        c.color(Vec4::new(
-            byte_to_float(v[0]),
-            byte_to_float(v[1]),
-            byte_to_float(v[2]),
-            1.0,
-        ));
+        c.color(Vec4::new(byte_to_float(v[0]), byte_to_float(v[1]), byte_to_float(v[2]), 1.0));
         Ok(())
     })
 }
@@ -560,12 +535,7 @@ pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3s(red: GLshort, green: GLshort, blue: GLshort) {
     gl(|c| {
-        c.color(Vec4::new(
-            short_to_float(red),
-            short_to_float(green),
-            short_to_float(blue),
-            1.0,
-        ));
+        c.color(Vec4::new(short_to_float(red), short_to_float(green), short_to_float(blue), 1.0));
         Ok(())
     })
 }
@@ -579,12 +549,7 @@ pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLshort, 3>(v) }?;
-        c.color(Vec4::new(
-            short_to_float(v[0]),
-            short_to_float(v[1]),
-            short_to_float(v[2]),
-            1.0,
-        ));
+        c.color(Vec4::new(short_to_float(v[0]), short_to_float(v[1]), short_to_float(v[2]), 1.0));
         Ok(())
     })
 }
@@ -595,12 +560,7 @@ pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3i(red: GLint, green: GLint, blue: GLint) {
     gl(|c| {
-        c.color(Vec4::new(
-            int_to_float(red),
-            int_to_float(green),
-            int_to_float(blue),
-            1.0,
-        ));
+        c.color(Vec4::new(int_to_float(red), int_to_float(green), int_to_float(blue), 1.0));
         Ok(())
     })
 }
@@ -614,12 +574,7 @@ pub unsafe extern "C" fn glColor3iv(v: *const GLint) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLint, 3>(v) }?;
-        c.color(Vec4::new(
-            int_to_float(v[0]),
-            int_to_float(v[1]),
-            int_to_float(v[2]),
-            1.0,
-        ));
+        c.color(Vec4::new(int_to_float(v[0]), int_to_float(v[1]), int_to_float(v[2]), 1.0));
         Ok(())
     })
 }
@@ -680,12 +635,7 @@ pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
     gl(|c| {
-        c.color(Vec4::new(
-            ubyte_to_float(red),
-            ubyte_to_float(green),
-            ubyte_to_float(blue),
-            1.0,
-        ));
+        c.color(Vec4::new(ubyte_to_float(red), ubyte_to_float(green), ubyte_to_float(blue), 1.0));
         Ok(())
     })
 }
@@ -699,12 +649,7 @@ pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLubyte, 3>(v) }?;
-        c.color(Vec4::new(
-            ubyte_to_float(v[0]),
-            ubyte_to_float(v[1]),
-            ubyte_to_float(v[2]),
-            1.0,
-        ));
+        c.color(Vec4::new(ubyte_to_float(v[0]), ubyte_to_float(v[1]), ubyte_to_float(v[2]), 1.0));
         Ok(())
     })
 }
@@ -715,12 +660,7 @@ pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3us(red: GLushort, green: GLushort, blue: GLushort) {
     gl(|c| {
-        c.color(Vec4::new(
-            ushort_to_float(red),
-            ushort_to_float(green),
-            ushort_to_float(blue),
-            1.0,
-        ));
+        c.color(Vec4::new(ushort_to_float(red), ushort_to_float(green), ushort_to_float(blue), 1.0));
         Ok(())
     })
 }
@@ -734,12 +674,7 @@ pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLushort, 3>(v) }?;
-        c.color(Vec4::new(
-            ushort_to_float(v[0]),
-            ushort_to_float(v[1]),
-            ushort_to_float(v[2]),
-            1.0,
-        ));
+        c.color(Vec4::new(ushort_to_float(v[0]), ushort_to_float(v[1]), ushort_to_float(v[2]), 1.0));
         Ok(())
     })
 }
@@ -750,12 +685,7 @@ pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
     gl(|c| {
-        c.color(Vec4::new(
-            uint_to_float(red),
-            uint_to_float(green),
-            uint_to_float(blue),
-            1.0,
-        ));
+        c.color(Vec4::new(uint_to_float(red), uint_to_float(green), uint_to_float(blue), 1.0));
         Ok(())
     })
 }
@@ -769,12 +699,7 @@ pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLuint, 3>(v) }?;
-        c.color(Vec4::new(
-            uint_to_float(v[0]),
-            uint_to_float(v[1]),
-            uint_to_float(v[2]),
-            1.0,
-        ));
+        c.color(Vec4::new(uint_to_float(v[0]), uint_to_float(v[1]), uint_to_float(v[2]), 1.0));
         Ok(())
     })
 }
@@ -785,12 +710,7 @@ pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4b(red: GLbyte, green: GLbyte, blue: GLbyte, alpha: GLbyte) {
     gl(|c| {
-        c.color(Vec4::new(
-            byte_to_float(red),
-            byte_to_float(green),
-            byte_to_float(blue),
-            byte_to_float(alpha),
-        ));
+        c.color(Vec4::new(byte_to_float(red), byte_to_float(green), byte_to_float(blue), byte_to_float(alpha)));
         Ok(())
     })
 }
@@ -804,12 +724,7 @@ pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLbyte, 4>(v) }?;
-        c.color(Vec4::new(
-            byte_to_float(v[0]),
-            byte_to_float(v[1]),
-            byte_to_float(v[2]),
-            byte_to_float(v[3]),
-        ));
+        c.color(Vec4::new(byte_to_float(v[0]), byte_to_float(v[1]), byte_to_float(v[2]), byte_to_float(v[3])));
         Ok(())
     })
 }
@@ -820,12 +735,7 @@ pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4s(red: GLshort, green: GLshort, blue: GLshort, alpha: GLshort) {
     gl(|c| {
-        c.color(Vec4::new(
-            short_to_float(red),
-            short_to_float(green),
-            short_to_float(blue),
-            short_to_float(alpha),
-        ));
+        c.color(Vec4::new(short_to_float(red), short_to_float(green), short_to_float(blue), short_to_float(alpha)));
         Ok(())
     })
 }
@@ -839,12 +749,7 @@ pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLshort, 4>(v) }?;
-        c.color(Vec4::new(
-            short_to_float(v[0]),
-            short_to_float(v[1]),
-            short_to_float(v[2]),
-            short_to_float(v[3]),
-        ));
+        c.color(Vec4::new(short_to_float(v[0]), short_to_float(v[1]), short_to_float(v[2]), short_to_float(v[3])));
         Ok(())
     })
 }
@@ -855,12 +760,7 @@ pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4i(red: GLint, green: GLint, blue: GLint, alpha: GLint) {
     gl(|c| {
-        c.color(Vec4::new(
-            int_to_float(red),
-            int_to_float(green),
-            int_to_float(blue),
-            int_to_float(alpha),
-        ));
+        c.color(Vec4::new(int_to_float(red), int_to_float(green), int_to_float(blue), int_to_float(alpha)));
         Ok(())
     })
 }
@@ -874,12 +774,7 @@ pub unsafe extern "C" fn glColor4iv(v: *const GLint) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLint, 4>(v) }?;
-        c.color(Vec4::new(
-            int_to_float(v[0]),
-            int_to_float(v[1]),
-            int_to_float(v[2]),
-            int_to_float(v[3]),
-        ));
+        c.color(Vec4::new(int_to_float(v[0]), int_to_float(v[1]), int_to_float(v[2]), int_to_float(v[3])));
         Ok(())
     })
 }
@@ -915,12 +810,7 @@ pub unsafe extern "C" fn glColor4fv(v: *const GLfloat) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4d(red: GLdouble, green: GLdouble, blue: GLdouble, alpha: GLdouble) {
     gl(|c| {
-        c.color(Vec4::new(
-            red as f32,
-            green as f32,
-            blue as f32,
-            alpha as f32,
-        ));
+        c.color(Vec4::new(red as f32, green as f32, blue as f32, alpha as f32));
         Ok(())
     })
 }
@@ -934,12 +824,7 @@ pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLdouble, 4>(v) }?;
-        c.color(Vec4::new(
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            v[3] as f32,
-        ));
+        c.color(Vec4::new(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         Ok(())
     })
 }
@@ -950,12 +835,7 @@ pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4ub(red: GLubyte, green: GLubyte, blue: GLubyte, alpha: GLubyte) {
     gl(|c| {
-        c.color(Vec4::new(
-            ubyte_to_float(red),
-            ubyte_to_float(green),
-            ubyte_to_float(blue),
-            ubyte_to_float(alpha),
-        ));
+        c.color(Vec4::new(ubyte_to_float(red), ubyte_to_float(green), ubyte_to_float(blue), ubyte_to_float(alpha)));
         Ok(())
     })
 }
@@ -969,12 +849,7 @@ pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLubyte, 4>(v) }?;
-        c.color(Vec4::new(
-            ubyte_to_float(v[0]),
-            ubyte_to_float(v[1]),
-            ubyte_to_float(v[2]),
-            ubyte_to_float(v[3]),
-        ));
+        c.color(Vec4::new(ubyte_to_float(v[0]), ubyte_to_float(v[1]), ubyte_to_float(v[2]), ubyte_to_float(v[3])));
         Ok(())
     })
 }
@@ -985,12 +860,7 @@ pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4us(red: GLushort, green: GLushort, blue: GLushort, alpha: GLushort) {
     gl(|c| {
-        c.color(Vec4::new(
-            ushort_to_float(red),
-            ushort_to_float(green),
-            ushort_to_float(blue),
-            ushort_to_float(alpha),
-        ));
+        c.color(Vec4::new(ushort_to_float(red), ushort_to_float(green), ushort_to_float(blue), ushort_to_float(alpha)));
         Ok(())
     })
 }
@@ -1004,12 +874,7 @@ pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLushort, 4>(v) }?;
-        c.color(Vec4::new(
-            ushort_to_float(v[0]),
-            ushort_to_float(v[1]),
-            ushort_to_float(v[2]),
-            ushort_to_float(v[3]),
-        ));
+        c.color(Vec4::new(ushort_to_float(v[0]), ushort_to_float(v[1]), ushort_to_float(v[2]), ushort_to_float(v[3])));
         Ok(())
     })
 }
@@ -1020,12 +885,7 @@ pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4ui(red: GLuint, green: GLuint, blue: GLuint, alpha: GLuint) {
     gl(|c| {
-        c.color(Vec4::new(
-            uint_to_float(red),
-            uint_to_float(green),
-            uint_to_float(blue),
-            uint_to_float(alpha),
-        ));
+        c.color(Vec4::new(uint_to_float(red), uint_to_float(green), uint_to_float(blue), uint_to_float(alpha)));
         Ok(())
     })
 }
@@ -1039,12 +899,7 @@ pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLuint, 4>(v) }?;
-        c.color(Vec4::new(
-            uint_to_float(v[0]),
-            uint_to_float(v[1]),
-            uint_to_float(v[2]),
-            uint_to_float(v[3]),
-        ));
+        c.color(Vec4::new(uint_to_float(v[0]), uint_to_float(v[1]), uint_to_float(v[2]), uint_to_float(v[3])));
         Ok(())
     })
 }
@@ -1055,11 +910,7 @@ pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3b(nx: GLbyte, ny: GLbyte, nz: GLbyte) {
     gl(|c| {
-        c.normal(Vec3::new(
-            byte_to_float(nx),
-            byte_to_float(ny),
-            byte_to_float(nz),
-        ));
+        c.normal(Vec3::new(byte_to_float(nx), byte_to_float(ny), byte_to_float(nz)));
         Ok(())
     })
 }
@@ -1073,11 +924,7 @@ pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLbyte, 3>(v) }?;
-        c.normal(Vec3::new(
-            byte_to_float(v[0]),
-            byte_to_float(v[1]),
-            byte_to_float(v[2]),
-        ));
+        c.normal(Vec3::new(byte_to_float(v[0]), byte_to_float(v[1]), byte_to_float(v[2])));
         Ok(())
     })
 }
@@ -1088,11 +935,7 @@ pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3s(nx: GLshort, ny: GLshort, nz: GLshort) {
     gl(|c| {
-        c.normal(Vec3::new(
-            short_to_float(nx),
-            short_to_float(ny),
-            short_to_float(nz),
-        ));
+        c.normal(Vec3::new(short_to_float(nx), short_to_float(ny), short_to_float(nz)));
         Ok(())
     })
 }
@@ -1106,11 +949,7 @@ pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLshort, 3>(v) }?;
-        c.normal(Vec3::new(
-            short_to_float(v[0]),
-            short_to_float(v[1]),
-            short_to_float(v[2]),
-        ));
+        c.normal(Vec3::new(short_to_float(v[0]), short_to_float(v[1]), short_to_float(v[2])));
         Ok(())
     })
 }
@@ -1121,11 +960,7 @@ pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3i(nx: GLint, ny: GLint, nz: GLint) {
     gl(|c| {
-        c.normal(Vec3::new(
-            int_to_float(nx),
-            int_to_float(ny),
-            int_to_float(nz),
-        ));
+        c.normal(Vec3::new(int_to_float(nx), int_to_float(ny), int_to_float(nz)));
         Ok(())
     })
 }
@@ -1139,11 +974,7 @@ pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLint, 3>(v) }?;
-        c.normal(Vec3::new(
-            int_to_float(v[0]),
-            int_to_float(v[1]),
-            int_to_float(v[2]),
-        ));
+        c.normal(Vec3::new(int_to_float(v[0]), int_to_float(v[1]), int_to_float(v[2])));
         Ok(())
     })
 }
@@ -1326,11 +1157,7 @@ pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelStore.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
-    let v = if param.is_nan() {
-        0
-    } else {
-        param.round() as i32
-    };
+    let v = if param.is_nan() { 0 } else { param.round() as i32 };
     cmd(|c| c.pixel_store(pname, v))
 }
 

@@ -21,12 +21,7 @@ pub const GLU_INVALID_OPERATION: u32 = 100904;
 /// far == near, sin(fovy/2) == 0 or aspect == 0 (as Mesa's GLU).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluPerspective.xml>.
 #[unsafe(no_mangle)]
-pub extern "C" fn gluPerspective(
-    fovy: GLdouble,
-    aspect: GLdouble,
-    zNear: GLdouble,
-    zFar: GLdouble,
-) {
+pub extern "C" fn gluPerspective(fovy: GLdouble, aspect: GLdouble, zNear: GLdouble, zFar: GLdouble) {
     gl(|c| glu::perspective(c, fovy, aspect, zNear, zFar))
 }
 
@@ -45,14 +40,7 @@ pub extern "C" fn gluLookAt(
     upY: GLdouble,
     upZ: GLdouble,
 ) {
-    gl(|c| {
-        glu::look_at(
-            c,
-            [eyeX, eyeY, eyeZ],
-            [centerX, centerY, centerZ],
-            [upX, upY, upZ],
-        )
-    })
+    gl(|c| glu::look_at(c, [eyeX, eyeY, eyeZ], [centerX, centerY, centerZ], [upX, upY, upZ]))
 }
 
 /// gluOrtho2D: glOrtho(left, right, bottom, top, −1, 1).
@@ -65,13 +53,7 @@ pub extern "C" fn gluOrtho2D(left: GLdouble, right: GLdouble, bottom: GLdouble, 
 /// gluPickMatrix: `viewport` holds 4 integers; no effect when deltaX <= 0, deltaY <= 0 or `viewport` is null.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluPickMatrix.xml>.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn gluPickMatrix(
-    x: GLdouble,
-    y: GLdouble,
-    delX: GLdouble,
-    delY: GLdouble,
-    viewport: *mut GLint,
-) {
+pub unsafe extern "C" fn gluPickMatrix(x: GLdouble, y: GLdouble, delX: GLdouble, delY: GLdouble, viewport: *mut GLint) {
     // SAFETY: the caller provides 4 integers or null.
     let Ok(vp) = (unsafe { read_array::<i32, 4>(viewport) }) else {
         return;
@@ -89,13 +71,7 @@ unsafe fn read_inputs(
     view: *const GLint,
 ) -> Option<([f64; 16], [f64; 16], [i32; 4])> {
     // SAFETY: as the function's contract.
-    unsafe {
-        Some((
-            read_array(model).ok()?,
-            read_array(proj).ok()?,
-            read_array(view).ok()?,
-        ))
-    }
+    unsafe { Some((read_array(model).ok()?, read_array(proj).ok()?, read_array(view).ok()?)) }
 }
 
 /// Writes three doubles through the output pointers, each checked for null.

@@ -10,6 +10,8 @@
 //! names a live context, and a context is current in at most one thread at a time.
 
 #![allow(unsafe_code)]
+// The C names and constants are documented by the GL, GLU and OSMesa headers and the links on each function.
+#![allow(missing_docs)]
 
 pub mod gl;
 pub mod glu;
@@ -71,9 +73,7 @@ impl OsContext {
         // format and stays valid while it is bound. The pitch only grows past the width by OSMESA_ROW_LENGTH,
         // which the caller sets knowing its buffer.
         let dst = unsafe { std::slice::from_raw_parts_mut(b.ptr, len) };
-        self.ctx
-            .framebuffer()
-            .write_to(dst, layout, pitch, self.y_up);
+        self.ctx.framebuffer().write_to(dst, layout, pitch, self.y_up);
     }
 }
 
@@ -108,9 +108,7 @@ thread_local! {
 
 /// This thread's current context pointer (null if none).
 pub fn current_ptr() -> *mut OsContext {
-    CURRENT
-        .try_with(|c| c.0.get())
-        .unwrap_or(std::ptr::null_mut())
+    CURRENT.try_with(|c| c.0.get()).unwrap_or(std::ptr::null_mut())
 }
 
 /// Sets this thread's current context pointer.
@@ -151,13 +149,7 @@ pub fn gl<R: Default>(f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R {
 
 /// Runs a GL command that is illegal between glBegin and glEnd: that is checked before its arguments.
 pub fn cmd<R: Default>(f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R {
-    gl(|c| {
-        if c.in_begin() {
-            Err(GlError::InvalidOperation)
-        } else {
-            f(c)
-        }
-    })
+    gl(|c| if c.in_begin() { Err(GlError::InvalidOperation) } else { f(c) })
 }
 
 /// Decodes a GLenum into a typed enum (GL_INVALID_ENUM on failure).
@@ -169,9 +161,7 @@ pub fn dec<T: TryFrom<u32, Error = GlError>>(v: u32) -> Result<T, GlError> {
 ///
 /// # Safety
 /// `p` must be null or point to `N` readable values.
-pub unsafe fn read_array<T: Copy + Default, const N: usize>(
-    p: *const T,
-) -> Result<[T; N], GlError> {
+pub unsafe fn read_array<T: Copy + Default, const N: usize>(p: *const T) -> Result<[T; N], GlError> {
     if p.is_null() {
         return Err(GlError::InvalidValue);
     }

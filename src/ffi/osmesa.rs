@@ -74,9 +74,7 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> OSMesaContext {
             return None;
         }
         // Stencil and accumulation sizes are accepted; softgl has neither buffer yet (CONFORMANCE.md).
-        let ctx = Context::new(ContextConfig {
-            depth_bits: depth as u32,
-        });
+        let ctx = Context::new(ContextConfig { depth_bits: depth as u32 });
         let os = Box::new(OsContext {
             ctx,
             format,
@@ -244,17 +242,16 @@ pub extern "C" fn OSMesaMakeCurrent(
     } else {
         os.flush_to_user();
     }
-    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+    let resized =
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| os.ctx.resize(width as usize, height as usize)));
+    if resized.is_ok_and(|r| r.is_ok()) {
         os.layout = layout;
-        os.buffer = Some(UserBuffer {
-            ptr: buffer as *mut u8,
-            width: width as usize,
-            height: height as usize,
-        });
-        os.ctx.resize(width as usize, height as usize);
-    }));
-    if r.is_err() {
+        os.buffer = Some(UserBuffer { ptr: buffer as *mut u8, width: width as usize, height: height as usize });
+    } else {
         os.buffer = None;
+        if current_ptr() == p {
+            set_current_ptr(std::ptr::null_mut());
+        }
         registry(|r| r.insert(p as usize, None));
         return GL_FALSE as GLboolean;
     }
@@ -307,10 +304,7 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
         return;
     }
     let v: Option<i32> = with_current(|os| {
-        let (w, h) = os
-            .buffer
-            .as_ref()
-            .map_or((0, 0), |b| (b.width as i32, b.height as i32));
+        let (w, h) = os.buffer.as_ref().map_or((0, 0), |b| (b.width as i32, b.height as i32));
         Some(match pname as u32 {
             OSMESA_WIDTH => w,
             OSMESA_HEIGHT => h,
@@ -346,9 +340,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     let (mut w, mut h, mut bpv, mut ptr) = (0, 0, 0, std::ptr::null_mut());
     let p = c as *mut OsContext;
     let me = std::thread::current().id();
-    let usable = registry(|r| {
-        matches!(r.get(&(p as usize)), Some(None)) || r.get(&(p as usize)) == Some(&Some(me))
-    });
+    let usable = registry(|r| matches!(r.get(&(p as usize)), Some(None)) || r.get(&(p as usize)) == Some(&Some(me)));
     if usable {
         // SAFETY: registered and not current in another thread.
         let os = unsafe { &mut *p };
@@ -356,10 +348,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         if fb.depth_bits() > 0 && fb.width() > 0 {
             let bytes = if fb.depth_bits() == 16 { 2 } else { 4 };
             let snap: Vec<u8> = if bytes == 2 {
-                fb.depth
-                    .iter()
-                    .flat_map(|&d| (d as u16).to_ne_bytes())
-                    .collect()
+                fb.depth.iter().flat_map(|&d| (d as u16).to_ne_bytes()).collect()
             } else {
                 fb.depth.iter().flat_map(|&d| d.to_ne_bytes()).collect()
             };
@@ -385,11 +374,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
             *buffer = ptr;
         }
     }
-    if ptr.is_null() {
-        GL_FALSE as GLboolean
-    } else {
-        GL_TRUE as GLboolean
-    }
+    if ptr.is_null() { GL_FALSE as GLboolean } else { GL_TRUE as GLboolean }
 }
 
 /// Returns the caller's buffer bound to `c`, its size and the context's format. GL_FALSE and zeros when `c` is
@@ -408,9 +393,7 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
     let (mut w, mut h, mut f, mut ptr) = (0, 0, 0, std::ptr::null_mut());
     let p = c as *mut OsContext;
     let me = std::thread::current().id();
-    let usable = registry(|r| {
-        matches!(r.get(&(p as usize)), Some(None)) || r.get(&(p as usize)) == Some(&Some(me))
-    });
+    let usable = registry(|r| matches!(r.get(&(p as usize)), Some(None)) || r.get(&(p as usize)) == Some(&Some(me)));
     if usable {
         // SAFETY: registered and not current in another thread.
         let os = unsafe { &*p };
@@ -436,11 +419,7 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
             *buffer = ptr;
         }
     }
-    if ptr.is_null() {
-        GL_FALSE as GLboolean
-    } else {
-        GL_TRUE as GLboolean
-    }
+    if ptr.is_null() { GL_FALSE as GLboolean } else { GL_TRUE as GLboolean }
 }
 
 /// The address of an exported gl*, glu* or OSMesa* function by name, or NULL.

@@ -153,11 +153,7 @@ mod tests {
     #[test]
     fn every_export_is_listed() {
         let mut missing = Vec::new();
-        for src in [
-            include_str!("gl.rs"),
-            include_str!("glu.rs"),
-            include_str!("osmesa.rs"),
-        ] {
+        for src in [include_str!("gl.rs"), include_str!("glu.rs"), include_str!("osmesa.rs")] {
             for line in src.lines() {
                 let Some(rest) = line.split("extern \"C\" fn ").nth(1) else {
                     continue;
@@ -165,19 +161,13 @@ mod tests {
                 if !line.starts_with("pub ") {
                     continue;
                 }
-                let name: String = rest
-                    .chars()
-                    .take_while(|c| c.is_alphanumeric() || *c == '_')
-                    .collect();
+                let name: String = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
                 if super::lookup(&name).is_none() {
                     missing.push(name);
                 }
             }
         }
-        assert!(
-            missing.is_empty(),
-            "not in OSMesaGetProcAddress's table: {missing:?}"
-        );
+        assert!(missing.is_empty(), "not in OSMesaGetProcAddress's table: {missing:?}");
         assert!(super::lookup("glNoSuchFunction").is_none());
     }
 }

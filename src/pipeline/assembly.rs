@@ -29,9 +29,7 @@ pub fn assemble(mode: Primitive, n: usize, out: &mut Vec<Prim>) {
     let n = n as u32;
     match mode {
         Primitive::Points => out.extend((0..n).map(Prim::Point)),
-        Primitive::Lines => {
-            out.extend((0..n / 2).map(|i| Prim::Line([2 * i, 2 * i + 1], 2 * i + 1)))
-        }
+        Primitive::Lines => out.extend((0..n / 2).map(|i| Prim::Line([2 * i, 2 * i + 1], 2 * i + 1))),
         Primitive::LineStrip | Primitive::LineLoop => {
             if n < 2 {
                 return;
@@ -41,23 +39,19 @@ pub fn assemble(mode: Primitive, n: usize, out: &mut Vec<Prim>) {
                 out.push(Prim::Line([n - 1, 0], 0));
             }
         }
-        Primitive::Triangles => out.extend(
-            (0..n / 3).map(|i| Prim::Triangle([3 * i, 3 * i + 1, 3 * i + 2], 3 * i + 2, ALL_EDGES)),
-        ),
+        Primitive::Triangles => {
+            out.extend((0..n / 3).map(|i| Prim::Triangle([3 * i, 3 * i + 1, 3 * i + 2], 3 * i + 2, ALL_EDGES)))
+        }
         Primitive::TriangleStrip => {
             // Odd triangles swap their first two vertices to keep the strip's winding (§2.6.1).
             out.extend((0..n.saturating_sub(2)).map(|i| {
-                let v = if i % 2 == 0 {
-                    [i, i + 1, i + 2]
-                } else {
-                    [i + 1, i, i + 2]
-                };
+                let v = if i % 2 == 0 { [i, i + 1, i + 2] } else { [i + 1, i, i + 2] };
                 Prim::Triangle(v, i + 2, ALL_EDGES)
             }))
         }
-        Primitive::TriangleFan => out.extend(
-            (1..n.saturating_sub(1)).map(|i| Prim::Triangle([0, i, i + 1], i + 1, ALL_EDGES)),
-        ),
+        Primitive::TriangleFan => {
+            out.extend((1..n.saturating_sub(1)).map(|i| Prim::Triangle([0, i, i + 1], i + 1, ALL_EDGES)))
+        }
         Primitive::Quads => {
             for q in 0..n / 4 {
                 let b = 4 * q;
@@ -108,18 +102,9 @@ mod tests {
     #[test]
     fn provoking_vertices_follow_the_spec() {
         assert_eq!(run(Primitive::Triangles, 7).len(), 2);
-        assert_eq!(
-            run(Primitive::Triangles, 6)[1],
-            Prim::Triangle([3, 4, 5], 5, ALL_EDGES)
-        );
-        assert_eq!(
-            run(Primitive::TriangleStrip, 4)[1],
-            Prim::Triangle([2, 1, 3], 3, ALL_EDGES)
-        );
-        assert_eq!(
-            run(Primitive::TriangleFan, 4)[1],
-            Prim::Triangle([0, 2, 3], 3, ALL_EDGES)
-        );
+        assert_eq!(run(Primitive::Triangles, 6)[1], Prim::Triangle([3, 4, 5], 5, ALL_EDGES));
+        assert_eq!(run(Primitive::TriangleStrip, 4)[1], Prim::Triangle([2, 1, 3], 3, ALL_EDGES));
+        assert_eq!(run(Primitive::TriangleFan, 4)[1], Prim::Triangle([0, 2, 3], 3, ALL_EDGES));
         let q = run(Primitive::Quads, 9);
         assert_eq!(q.len(), 4);
         assert_eq!(q[2], Prim::Triangle([4, 5, 6], 7, 0b011));

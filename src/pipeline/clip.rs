@@ -30,23 +30,13 @@ impl ClipVertex {
 /// Signed distances of `c` to the six clip planes; inside when ≥ 0.
 #[inline]
 fn distances(c: Vec4) -> [f32; 6] {
-    [
-        c.w - c.x,
-        c.x + c.w,
-        c.w - c.y,
-        c.y + c.w,
-        c.z + c.w,
-        c.w - c.z,
-    ]
+    [c.w - c.x, c.x + c.w, c.w - c.y, c.y + c.w, c.z + c.w, c.w - c.z]
 }
 
 /// A bit per plane that `c` is outside of.
 #[inline]
 pub fn outcode(c: Vec4) -> u8 {
-    distances(c)
-        .iter()
-        .enumerate()
-        .fold(0, |m, (i, &d)| if d >= 0.0 { m } else { m | (1 << i) })
+    distances(c).iter().enumerate().fold(0, |m, (i, &d)| if d >= 0.0 { m } else { m | (1 << i) })
 }
 
 /// Whether a point primitive survives clipping: inside all six planes.
@@ -85,11 +75,7 @@ pub fn clip_polygon(
             }
             if in_i != in_j {
                 // From the outside vertex towards the inside one: out + t·(in − out), t = d_out / (d_out − d_in).
-                let new = if in_i {
-                    vj.lerp(&vi, dj / (dj - di))
-                } else {
-                    vi.lerp(&vj, di / (di - dj))
-                };
+                let new = if in_i { vj.lerp(&vi, dj / (dj - di)) } else { vi.lerp(&vj, di / (di - dj)) };
                 verts.push(new);
                 let idx = (verts.len() - 1) as u32;
                 // Leaving: the next edge runs along the clip plane. Entering: the rest of the original edge.
@@ -138,28 +124,15 @@ mod tests {
     use super::*;
 
     fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
-        ClipVertex {
-            clip: Vec4::new(x, y, z, w),
-            color: Vec4::ONE,
-        }
+        ClipVertex { clip: Vec4::new(x, y, z, w), color: Vec4::ONE }
     }
 
     #[test]
     fn near_plane_cuts_triangle_into_quad() {
-        let mut verts = vec![
-            v(0.0, 0.0, -2.0, 1.0),
-            v(0.5, 0.0, 0.0, 1.0),
-            v(0.0, 0.5, 0.0, 1.0),
-        ];
+        let mut verts = vec![v(0.0, 0.0, -2.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.5, 0.0, 1.0)];
         let (mut out, mut tmp) = (Vec::new(), Vec::new());
         let mask = verts.iter().fold(0, |m, v| m | outcode(v.clip));
-        assert!(clip_polygon(
-            &mut verts,
-            &[(0, true), (1, true), (2, true)],
-            mask,
-            &mut out,
-            &mut tmp
-        ));
+        assert!(clip_polygon(&mut verts, &[(0, true), (1, true), (2, true)], mask, &mut out, &mut tmp));
         assert_eq!(out.len(), 4);
         for &(i, _) in &out {
             let c = verts[i as usize].clip;
@@ -171,19 +144,9 @@ mod tests {
 
     #[test]
     fn behind_the_eye_is_dropped_and_lines_clip() {
-        let mut verts = vec![
-            v(0.0, 0.0, 0.0, -1.0),
-            v(1.0, 0.0, 0.0, -1.0),
-            v(0.0, 1.0, 0.0, -1.0),
-        ];
+        let mut verts = vec![v(0.0, 0.0, 0.0, -1.0), v(1.0, 0.0, 0.0, -1.0), v(0.0, 1.0, 0.0, -1.0)];
         let (mut out, mut tmp) = (Vec::new(), Vec::new());
-        assert!(!clip_polygon(
-            &mut verts,
-            &[(0, true), (1, true), (2, true)],
-            0x3F,
-            &mut out,
-            &mut tmp
-        ));
+        assert!(!clip_polygon(&mut verts, &[(0, true), (1, true), (2, true)], 0x3F, &mut out, &mut tmp));
         let (a, b) = clip_line(v(-3.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0)).unwrap();
         assert!((a.clip.x + 1.0).abs() < 1e-6 && b.clip.x == 0.5);
         assert!(clip_line(v(2.0, 0.0, 0.0, 1.0), v(3.0, 0.0, 0.0, 1.0)).is_none());

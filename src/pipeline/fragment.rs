@@ -13,8 +13,7 @@ use glam::Vec4;
 /// Converts a colour to bytes: rint(clamp(c, 0, 1) · 255), NaN → 0.
 #[inline]
 pub fn to_unorm8(c: Vec4) -> [u8; 4] {
-    c.to_array()
-        .map(|v| (saturate(v) * 255.0).round_ties_even() as u8)
+    c.to_array().map(|v| (saturate(v) * 255.0).round_ties_even() as u8)
 }
 
 /// Converts a depth to a buffer value in [0, max]: clamp to [0, 1], scale, round half to even (NaN → 0).
@@ -67,10 +66,7 @@ mod tests {
     #[test]
     fn conversion_rounds_half_to_even() {
         // 0.5 * 255 = 127.5 → 128 (even); NaN → 0; out of range clamps.
-        assert_eq!(
-            to_unorm8(Vec4::new(0.5, f32::NAN, 2.0, -1.0)),
-            [128, 0, 255, 0]
-        );
+        assert_eq!(to_unorm8(Vec4::new(0.5, f32::NAN, 2.0, -1.0)), [128, 0, 255, 0]);
         assert_eq!(to_unorm8(Vec4::splat(1.5 / 255.0)), [2; 4]);
         assert_eq!(to_unorm8(Vec4::splat(2.5 / 255.0)), [2; 4]);
         assert_eq!(depth_to_fixed(1.0, 0xFF_FFFF), 0xFF_FFFF);

@@ -78,13 +78,7 @@ fn point(plan: &Plan, fb: &mut Framebuffer, v: &ClipVertex) {
     }
 }
 
-fn draw_line(
-    plan: &Plan,
-    fb: &mut Framebuffer,
-    a: &WindowVertex,
-    b: &WindowVertex,
-    flat: Option<Vec4>,
-) {
+fn draw_line(plan: &Plan, fb: &mut Framebuffer, a: &WindowVertex, b: &WindowVertex, flat: Option<Vec4>) {
     if let Some(s) = setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat) {
         rasterize::fill(plan, fb, &s);
     }
@@ -97,11 +91,7 @@ fn line(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 2], provoki
         return;
     };
     let to_win = |v: &ClipVertex, clipped: bool| {
-        if clipped {
-            viewport::to_window_clipped(plan, v)
-        } else {
-            viewport::to_window(plan, v)
-        }
+        if clipped { viewport::to_window_clipped(plan, v) } else { viewport::to_window(plan, v) }
     };
     let (wa, wb) = (to_win(&na, ca != 0), to_win(&nb, cb != 0));
     let flat = plan.flat.then(|| s.clip[provoking as usize].color);
@@ -109,14 +99,7 @@ fn line(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 2], provoki
 }
 
 /// Clips, culls and rasterizes one triangle of the batch.
-fn triangle(
-    plan: &Plan,
-    fb: &mut Framebuffer,
-    s: &mut Scratch,
-    v: [u32; 3],
-    provoking: u32,
-    edges: u8,
-) {
+fn triangle(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 3], provoking: u32, edges: u8) {
     if plan.cull == Cull::All {
         return;
     }
@@ -130,11 +113,7 @@ fn triangle(
     if codes[0] & codes[1] & codes[2] != 0 || v.iter().any(|&i| s.clip[i as usize].clip.is_nan()) {
         return;
     }
-    let input = [
-        (v[0], edges & 1 != 0),
-        (v[1], edges & 2 != 0),
-        (v[2], edges & 4 != 0),
-    ];
+    let input = [(v[0], edges & 1 != 0), (v[1], edges & 2 != 0), (v[2], edges & 4 != 0)];
     let mask = codes[0] | codes[1] | codes[2];
     if !clip::clip_polygon(&mut s.clip, &input, mask, &mut s.clipped, &mut s.tmp) {
         return;
@@ -145,11 +124,7 @@ fn triangle(
         let idx = [s.clipped[k - 1], s.clipped[k], s.clipped[0]];
         let w = idx.map(|(i, _)| {
             let cv = &s.clip[i as usize];
-            if v.contains(&i) {
-                viewport::to_window(plan, cv)
-            } else {
-                viewport::to_window_clipped(plan, cv)
-            }
+            if v.contains(&i) { viewport::to_window(plan, cv) } else { viewport::to_window_clipped(plan, cv) }
         });
         // Edge flags of (a, b, c): a→b is a piece of the polygon's boundary; b→c only for the last triangle,
         // c→a only for the first.
@@ -165,13 +140,7 @@ fn triangle(
 }
 
 /// Culls and rasterizes a triangle that lies inside the view volume, in the polygon mode of its face.
-fn clipped_triangle(
-    plan: &Plan,
-    fb: &mut Framebuffer,
-    w: [&WindowVertex; 3],
-    edges: u8,
-    flat: Option<Vec4>,
-) {
+fn clipped_triangle(plan: &Plan, fb: &mut Framebuffer, w: [&WindowVertex; 3], edges: u8, flat: Option<Vec4>) {
     let unfilled = plan.polygon_mode != [PolygonMode::Fill; 2];
     if !unfilled {
         let Some(snapped) = setup::snap_triangle(w) else {

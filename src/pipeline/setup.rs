@@ -47,11 +47,7 @@ pub struct Plane {
 impl Plane {
     /// A constant.
     pub fn constant(v: f32) -> Plane {
-        Plane {
-            a00: v,
-            dadx: 0.0,
-            dady: 0.0,
-        }
+        Plane { a00: v, dadx: 0.0, dady: 0.0 }
     }
 
     /// The value at pixel (i, j).
@@ -78,27 +74,23 @@ pub struct Setup {
     pub color: [Plane; 4],
 }
 
+/// Fixed-point coordinates stay below 2^30 in magnitude (4 million pixels), so that edge functions cannot
+/// overflow i64. Clipping keeps every real primitive far inside this.
+const LIMIT: f32 = (1u64 << 30) as f32;
+
 /// Snaps a window coordinate to fixed point with pixel centres at integers (round half to even).
 /// Non-finite or huge values give None.
 #[inline]
 fn snap(v: f32) -> Option<i64> {
     let f = ((v - 0.5) * ONE_F).round_ties_even();
-    if f.is_finite() && f.abs() < (1u64 << 40) as f32 {
-        Some(f as i64)
-    } else {
-        None
-    }
+    if f.abs() < LIMIT { Some(f as i64) } else { None }
 }
 
 /// Round half away from zero to an integer (gallium's iround), None when not finite or huge.
 #[inline]
 fn iround(v: f32) -> Option<i64> {
     let r = v.round();
-    if r.is_finite() && r.abs() < (1u64 << 40) as f32 {
-        Some(r as i64)
-    } else {
-        None
-    }
+    if r.abs() < LIMIT { Some(r as i64) } else { None }
 }
 
 /// Edge functions of the polygon `p` (fixed point), whose interior is on the positive side of each edge
@@ -113,11 +105,7 @@ fn edges_of(p: &[(i64, i64)], out: &mut [Edge; 4]) {
         if da < 0 || (da == 0 && db < 0) {
             c += 1;
         }
-        out[k] = Edge {
-            dx: -da * ONE,
-            dy: db * ONE,
-            c,
-        };
+        out[k] = Edge { dx: -da * ONE, dy: db * ONE, c };
     }
 }
 
@@ -194,11 +182,7 @@ impl TriPlanes {
         let da20 = a[2] - a[0];
         let dadx = da01 * self.dy20o - da20 * self.dy01o;
         let dady = da20 * self.dx01o - da01 * self.dx20o;
-        Plane {
-            a00: a[0] - (dadx * self.x0c + dady * self.y0c),
-            dadx,
-            dady,
-        }
+        Plane { a00: a[0] - (dadx * self.x0c + dady * self.y0c), dadx, dady }
     }
 }
 
@@ -226,27 +210,14 @@ pub fn triangle(
         None if perspective => {
             let w = [v[0].oow, v[1].oow, v[2].oow];
             let c = [v[0].color * w[0], v[1].color * w[1], v[2].color * w[2]];
-            (
-                Some(tp.plane(w)),
-                [0, 1, 2, 3].map(|i| tp.plane([c[0][i], c[1][i], c[2][i]])),
-            )
+            (Some(tp.plane(w)), [0, 1, 2, 3].map(|i| tp.plane([c[0][i], c[1][i], c[2][i]])))
         }
         None => {
             let c = [v[0].color, v[1].color, v[2].color];
-            (
-                None,
-                [0, 1, 2, 3].map(|i| tp.plane([c[0][i], c[1][i], c[2][i]])),
-            )
+            (None, [0, 1, 2, 3].map(|i| tp.plane([c[0][i], c[1][i], c[2][i]])))
         }
     };
-    Some(Setup {
-        edges,
-        n_edges: 3,
-        bbox,
-        z,
-        oow,
-        color,
-    })
+    Some(Setup { edges, n_edges: 3, bbox, z, oow, color })
 }
 
 #[inline]
@@ -276,7 +247,7 @@ pub fn line(
     if len2 == 0.0 || !len2.is_finite() {
         return None;
     }
-    let fw = iround(width.max(1.0))? * ONE;
+    let fw = iround(width.clamp(1.0, super::MAX_POINT_LINE_SIZE))? * ONE;
     let half = fw / 2;
     let x1d = x1 - x1.floor() - 0.5;
     let y1d = y1 - y1.floor() - 0.5;
@@ -335,12 +306,7 @@ pub fn line(
         let p1x = iround(ONE_F * (bx + xe - 0.5))?;
         let p0y = iround(ONE_F * (ay + yo - 0.5))?;
         let p1y = iround(ONE_F * (by + ye - 0.5))?;
-        corners = [
-            (p0x, p0y - half),
-            (p1x, p1y - half),
-            (p1x, p1y + half),
-            (p0x, p0y + half),
-        ];
+        corners = [(p0x, p0y - half), (p1x, p1y - half), (p1x, p1y + half), (p0x, p0y + half)];
     } else {
         let m = dx / dy;
         let mut x2d = x2d;
@@ -391,12 +357,7 @@ pub fn line(
         let p1x = iround(ONE_F * (bx + xe - 0.5))?;
         let p0y = iround(ONE_F * (ay + yo - 0.5))?;
         let p1y = iround(ONE_F * (by + ye - 0.5))?;
-        corners = [
-            (p0x - half, p0y),
-            (p1x - half, p1y),
-            (p1x + half, p1y),
-            (p0x + half, p0y),
-        ];
+        corners = [(p0x - half, p0y), (p1x - half, p1y), (p1x + half, p1y), (p0x + half, p0y)];
     }
     let bbox = bbox_of(&corners, bounds)?;
     let mut edges = [Edge::default(); 4];
@@ -415,46 +376,29 @@ pub fn line(
         let da = a1 - a2;
         let dadx = (da * kx) * ooa;
         let dady = (da * ky) * ooa;
-        Plane {
-            a00: a1 - (dadx * (x1 - 0.5) + dady * (y1 - 0.5)),
-            dadx,
-            dady,
-        }
+        Plane { a00: a1 - (dadx * (x1 - 0.5) + dady * (y1 - 0.5)), dadx, dady }
     };
     let z = plane(a.window.z, b.window.z);
     let (oow, color) = match flat {
         Some(c) => (None, c.to_array().map(Plane::constant)),
         None if perspective => {
             let (ca, cb) = (a.color * a.oow, b.color * b.oow);
-            (
-                Some(plane(a.oow, b.oow)),
-                [0, 1, 2, 3].map(|i| plane(ca[i], cb[i])),
-            )
+            (Some(plane(a.oow, b.oow)), [0, 1, 2, 3].map(|i| plane(ca[i], cb[i])))
         }
         None => (None, [0, 1, 2, 3].map(|i| plane(a.color[i], b.color[i]))),
     };
-    Some(Setup {
-        edges,
-        n_edges: 4,
-        bbox,
-        z,
-        oow,
-        color,
-    })
+    Some(Setup { edges, n_edges: 4, bbox, z, oow, color })
 }
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
 /// to the nearest whole number, halves down, at least 1).
 pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4]) -> Option<Setup> {
+    let size = size.min(super::MAX_POINT_LINE_SIZE);
     let w = ((iround(size * ONE_F)? + 127) >> SUBPIXEL_BITS).max(1);
     let x = iround(v.window.x * ONE_F)?;
     let y = iround(v.window.y * ONE_F)? - 1;
     let start = |c: i64| {
-        if w % 2 == 1 {
-            (c >> SUBPIXEL_BITS) - (w - 1) / 2
-        } else {
-            ((c + ONE / 2) >> SUBPIXEL_BITS) - w / 2
-        }
+        if w % 2 == 1 { (c >> SUBPIXEL_BITS) - (w - 1) / 2 } else { ((c + ONE / 2) >> SUBPIXEL_BITS) - w / 2 }
     };
     let (x0, y0) = (start(x), start(y));
     let b = [
@@ -479,12 +423,7 @@ pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4]) -> Option<Setup> {
 /// The colour at pixel (i, j).
 #[inline]
 pub fn color_at(s: &Setup, i: f32, j: f32) -> Vec4 {
-    let c = Vec4::new(
-        s.color[0].at(i, j),
-        s.color[1].at(i, j),
-        s.color[2].at(i, j),
-        s.color[3].at(i, j),
-    );
+    let c = Vec4::new(s.color[0].at(i, j), s.color[1].at(i, j), s.color[2].at(i, j), s.color[3].at(i, j));
     match &s.oow {
         Some(w) => c * (1.0 / w.at(i, j)),
         None => c,
@@ -497,11 +436,7 @@ mod tests {
     use glam::Vec3;
 
     fn wv(x: f32, y: f32) -> WindowVertex {
-        WindowVertex {
-            window: Vec3::new(x, y, 0.5),
-            oow: 1.0,
-            color: Vec4::new(x / 10.0, y / 10.0, 0.0, 1.0),
-        }
+        WindowVertex { window: Vec3::new(x, y, 0.5), oow: 1.0, color: Vec4::new(x / 10.0, y / 10.0, 0.0, 1.0) }
     }
 
     #[test]

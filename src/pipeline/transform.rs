@@ -31,10 +31,9 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
 /// Transforms `verts` into `out` (cleared first): clip position and clamped colour.
 pub fn run(plan: &Plan, verts: &[Vertex], out: &mut Vec<ClipVertex>) {
     out.clear();
-    out.extend(verts.iter().map(|v| ClipVertex {
-        clip: transform_point(&plan.mvp, v.object),
-        color: clamp_color(v.color),
-    }));
+    out.extend(
+        verts.iter().map(|v| ClipVertex { clip: transform_point(&plan.mvp, v.object), color: clamp_color(v.color) }),
+    );
 }
 
 #[cfg(test)]

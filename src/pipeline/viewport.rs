@@ -32,11 +32,7 @@ pub fn to_window(plan: &Plan, v: &ClipVertex) -> WindowVertex {
         (v.clip.y * oow).mul_add(s.y, t.y),
         (v.clip.z * oow).mul_add(s.z, t.z),
     );
-    WindowVertex {
-        window,
-        oow,
-        color: v.color,
-    }
+    WindowVertex { window, oow, color: v.color }
 }
 
 /// Divides by w and applies the viewport with separate multiplies and adds, as gallium's clipper does for the
@@ -45,16 +41,8 @@ pub fn to_window(plan: &Plan, v: &ClipVertex) -> WindowVertex {
 pub fn to_window_clipped(plan: &Plan, v: &ClipVertex) -> WindowVertex {
     let oow = 1.0 / v.clip.w;
     let (s, t) = (plan.vp_scale, plan.vp_translate);
-    let window = Vec3::new(
-        v.clip.x * oow * s.x + t.x,
-        v.clip.y * oow * s.y + t.y,
-        v.clip.z * oow * s.z + t.z,
-    );
-    WindowVertex {
-        window,
-        oow,
-        color: v.color,
-    }
+    let window = Vec3::new(v.clip.x * oow * s.x + t.x, v.clip.y * oow * s.y + t.y, v.clip.z * oow * s.z + t.z);
+    WindowVertex { window, oow, color: v.color }
 }
 
 /// Twice the signed area of a window-space triangle, positive when it is counter-clockwise in GL's window

@@ -34,10 +34,7 @@ pub struct MatrixStack {
 
 impl MatrixStack {
     fn new(max: usize) -> Self {
-        MatrixStack {
-            entries: vec![Mat4::IDENTITY],
-            max,
-        }
+        MatrixStack { entries: vec![Mat4::IDENTITY], max }
     }
 
     /// The current (top) matrix.
@@ -47,9 +44,7 @@ impl MatrixStack {
 
     /// The current matrix, for changing it.
     pub fn top_mut(&mut self) -> &mut Mat4 {
-        self.entries
-            .last_mut()
-            .expect("a matrix stack is never empty")
+        self.entries.last_mut().expect("a matrix stack is never empty")
     }
 
     /// Number of matrices on the stack (GL_*_STACK_DEPTH), at least 1.
@@ -140,10 +135,8 @@ pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     for i in 0..4 {
         for j in 0..4 {
             // Element (row i, column j) lives at [j * 4 + i].
-            p[j * 4 + i] = a[i] * b[j * 4]
-                + a[4 + i] * b[j * 4 + 1]
-                + a[8 + i] * b[j * 4 + 2]
-                + a[12 + i] * b[j * 4 + 3];
+            p[j * 4 + i] =
+                a[i] * b[j * 4] + a[4 + i] * b[j * 4 + 1] + a[8 + i] * b[j * 4 + 2] + a[12 + i] * b[j * 4 + 3];
         }
     }
     Mat4::from_cols_array(&p)
@@ -288,12 +281,7 @@ mod tests {
         let ndc = p / p.w;
         assert!((ndc - Vec4::new(-1.0, -1.0, -1.0, 1.0)).abs().max_element() < 1e-6);
         let p = f * Vec4::new(10.0, 10.0, -10.0, 1.0);
-        assert!(
-            (p / p.w - Vec4::new(1.0, 1.0, 1.0, 1.0))
-                .abs()
-                .max_element()
-                < 1e-6
-        );
+        assert!((p / p.w - Vec4::new(1.0, 1.0, 1.0, 1.0)).abs().max_element() < 1e-6);
     }
 
     #[test]

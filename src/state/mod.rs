@@ -222,14 +222,7 @@ pub struct PixelStore {
 
 impl Default for PixelStore {
     fn default() -> Self {
-        PixelStore {
-            alignment: 4,
-            row_length: 0,
-            skip_pixels: 0,
-            skip_rows: 0,
-            swap_bytes: false,
-            lsb_first: false,
-        }
+        PixelStore { alignment: 4, row_length: 0, skip_pixels: 0, skip_rows: 0, swap_bytes: false, lsb_first: false }
     }
 }
 
@@ -314,13 +307,7 @@ pub struct Hints {
 impl Default for Hints {
     fn default() -> Self {
         let d = HintMode::DontCare;
-        Hints {
-            perspective_correction: d,
-            point_smooth: d,
-            line_smooth: d,
-            polygon_smooth: d,
-            fog: d,
-        }
+        Hints { perspective_correction: d, point_smooth: d, line_smooth: d, polygon_smooth: d, fog: d }
     }
 }
 
@@ -348,10 +335,7 @@ pub struct Current {
 
 impl Default for Current {
     fn default() -> Self {
-        Current {
-            color: Vec4::ONE,
-            normal: Vec3::Z,
-        }
+        Current { color: Vec4::ONE, normal: Vec3::Z }
     }
 }
 
@@ -405,19 +389,9 @@ impl State {
     pub fn new(width: i32, height: i32) -> Self {
         State {
             matrices: Matrices::default(),
-            viewport: Viewport {
-                x: 0,
-                y: 0,
-                width,
-                height,
-            },
+            viewport: Viewport { x: 0, y: 0, width, height },
             depth_range: [0.0, 1.0],
-            scissor: Scissor {
-                x: 0,
-                y: 0,
-                width,
-                height,
-            },
+            scissor: Scissor { x: 0, y: 0, width, height },
             clear_color: Vec4::ZERO,
             clear_depth: 1.0,
             enables: Enables::default(),
