@@ -1,7 +1,9 @@
 //! Primitive assembly (GL 1.5 §2.6.1): the vertices of a glBegin/glEnd become points, lines and triangles.
 //!
 //! Decomposition follows llvmpipe, the reference: quads, quad strips and polygons are split into triangles that
-//! share the primitive's first vertex ((v0,v1,v2) + (v0,v2,v3) for a quad). Each primitive names its provoking
+//! share the primitive's first vertex ((v0,v1,v2) + (v0,v2,v3) for a quad), except that quads go through
+//! gallium's draw pipeline, which splits them along v1-v3 ((v0,v1,v3) + (v1,v2,v3)), when the batch needs
+//! clipping or a polygon mode is not GL_FILL (`Split::Pipeline`), as observed with Mesa 22.3. Each primitive names its provoking
 //! vertex for flat shading (§2.14.7): the last vertex of a line or triangle, the 4th vertex of a quad, the last of
 //! each quad-strip quad (2i+3 in 0-based terms), and the first vertex of a polygon, whose triangles are (v_i, v_i+1, v0). A line loop's closing segment
 //! takes v0. Edge flags mark which triangle edges lie on the boundary of the original polygon, so that
@@ -21,11 +23,20 @@ pub enum Prim {
     Triangle([u32; 3], u32, u8),
 }
 
+/// How quads are split into triangles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Split {
+    /// llvmpipe's own path: (v0,v1,v2) + (v0,v2,v3).
+    Direct,
+    /// gallium's draw pipeline (clipping or unfilled polygons): (v0,v1,v3) + (v1,v2,v3).
+    Pipeline,
+}
+
 /// All three edges are boundary edges.
 const ALL_EDGES: u8 = 0b111;
 
-/// Appends the primitives of `n` vertices drawn as `mode` to `out`.
-pub fn assemble(mode: Primitive, n: usize, out: &mut Vec<Prim>) {
+/// Appends the primitives of `n` vertices drawn as `mode` to `out`, quads split as `split` says.
+pub fn assemble(mode: Primitive, n: usize, split: Split, out: &mut Vec<Prim>) {
     let n = n as u32;
     match mode {
         Primitive::Points => out.extend((0..n).map(Prim::Point)),
@@ -55,9 +66,15 @@ pub fn assemble(mode: Primitive, n: usize, out: &mut Vec<Prim>) {
         Primitive::Quads => {
             for q in 0..n / 4 {
                 let b = 4 * q;
-                // (v0,v1,v2): edges v0v1, v1v2 are boundary; (v0,v2,v3): edges v2v3, v3v0.
-                out.push(Prim::Triangle([b, b + 1, b + 2], b + 3, 0b011));
-                out.push(Prim::Triangle([b, b + 2, b + 3], b + 3, 0b110));
+                if split == Split::Direct {
+                    // (v0,v1,v2): edges v0v1, v1v2 are boundary; (v0,v2,v3): edges v2v3, v3v0.
+                    out.push(Prim::Triangle([b, b + 1, b + 2], b + 3, 0b011));
+                    out.push(Prim::Triangle([b, b + 2, b + 3], b + 3, 0b110));
+                } else {
+                    // (v0,v1,v3): edges v0v1, v3v0 are boundary; (v1,v2,v3): edges v1v2, v2v3.
+                    out.push(Prim::Triangle([b, b + 1, b + 3], b + 3, 0b101));
+                    out.push(Prim::Triangle([b + 1, b + 2, b + 3], b + 3, 0b011));
+                }
             }
         }
         Primitive::QuadStrip => {
@@ -95,7 +112,7 @@ mod tests {
 
     fn run(mode: Primitive, n: usize) -> Vec<Prim> {
         let mut v = Vec::new();
-        assemble(mode, n, &mut v);
+        assemble(mode, n, Split::Direct, &mut v);
         v
     }
 
@@ -108,6 +125,9 @@ mod tests {
         let q = run(Primitive::Quads, 9);
         assert_eq!(q.len(), 4);
         assert_eq!(q[2], Prim::Triangle([4, 5, 6], 7, 0b011));
+        let mut p = Vec::new();
+        assemble(Primitive::Quads, 4, Split::Pipeline, &mut p);
+        assert_eq!(p, vec![Prim::Triangle([0, 1, 3], 3, 0b101), Prim::Triangle([1, 2, 3], 3, 0b011)]);
         let qs = run(Primitive::QuadStrip, 6);
         assert_eq!(qs[2], Prim::Triangle([2, 3, 5], 5, 0b011));
         assert_eq!(qs[3], Prim::Triangle([2, 5, 4], 5, 0b110));

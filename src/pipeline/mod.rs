@@ -54,7 +54,14 @@ pub fn draw(plan: &Plan, fb: &mut Framebuffer, mode: Primitive, verts: &[Vertex]
     }
     transform::run(plan, verts, &mut s.clip);
     s.prims.clear();
-    assembly::assemble(mode, verts.len(), &mut s.prims);
+    let split = if mode == Primitive::Quads
+        && (plan.polygon_mode != [PolygonMode::Fill; 2] || s.clip.iter().any(|v| clip::outcode(v.clip) != 0))
+    {
+        assembly::Split::Pipeline
+    } else {
+        assembly::Split::Direct
+    };
+    assembly::assemble(mode, verts.len(), split, &mut s.prims);
     let base = verts.len();
     for i in 0..s.prims.len() {
         match s.prims[i] {
