@@ -1,5 +1,7 @@
-/* osmesa_formats: the same scene rendered into OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB and OSMESA_RGB buffers
- * (GL_UNSIGNED_BYTE). Each user buffer is converted to RGBA for the image (RGB gets alpha 255), and glReadPixels
+/* osmesa_formats: the same scene rendered into OSMESA_RGBA, OSMESA_BGRA and OSMESA_ARGB buffers
+ * (GL_UNSIGNED_BYTE). (OSMESA_RGB is checked by tests/formats.rs instead: Mesa 22.3's llvmpipe renders RGB
+ * buffers corrupt, in vertical stripes, even through glReadPixels; see CONFORMANCE.md.)
+ * Each user buffer is converted to RGBA for the image, and glReadPixels
  * (GL_RGBA) of each context is saved too: it must not depend on the buffer format. The scene has translucent vertex
  * alphas and a clear alpha of 0.6 so that the alpha channel position is visible. OSMesaGetColorBuffer's format and
  * OSMesaGetIntegerv(OSMESA_FORMAT) are printed.
@@ -39,14 +41,14 @@ static void scene(void)
 
 int main(int argc, char **argv)
 {
-    static const GLenum formats[4] = {OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB, OSMESA_RGB};
-    static const char *names[4] = {"rgba", "bgra", "argb", "rgb"};
+    static const GLenum formats[3] = {OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB};
+    static const char *names[3] = {"rgba", "bgra", "argb"};
     static unsigned char buf[W * H * 4];
     static unsigned char img[W * H * 4];
     int f, i;
 
     sg_init(argc, argv);
-    for (f = 0; f < 4; f++) {
+    for (f = 0; f < 3; f++) {
         char n[64];
         GLint w = -1, h = -1, fmt = -1, ifmt = -1;
         void *p = NULL;
@@ -62,21 +64,13 @@ int main(int argc, char **argv)
         sg_text("formats", "%s: OSMesaGetColorBuffer %dx%d format 0x%04x user buffer %s; OSMESA_FORMAT 0x%04x\n",
                 names[f], w, h, (unsigned)fmt, p == (void *)buf ? "yes" : "no", (unsigned)ifmt);
         for (i = 0; i < W * H; i++) {
-            const unsigned char *s = formats[f] == OSMESA_RGB ? buf + 3 * i : buf + 4 * i;
+            const unsigned char *s = buf + 4 * i;
             unsigned char *d = img + 4 * i;
             switch (formats[f]) {
             case OSMESA_RGBA: d[0] = s[0]; d[1] = s[1]; d[2] = s[2]; d[3] = s[3]; break;
             case OSMESA_BGRA: d[0] = s[2]; d[1] = s[1]; d[2] = s[0]; d[3] = s[3]; break;
             case OSMESA_ARGB: d[0] = s[1]; d[1] = s[2]; d[2] = s[3]; d[3] = s[0]; break;
-            default:          d[0] = s[0]; d[1] = s[1]; d[2] = s[2]; d[3] = 255; break;
             }
-        }
-        if (formats[f] == OSMESA_RGB) {
-            int untouched = 1;
-            for (i = W * H * 3; i < W * H * 4; i++)
-                if (buf[i] != 0x33)
-                    untouched = 0;
-            sg_text("formats", "rgb: bytes past 3*W*H untouched: %s\n", untouched ? "yes" : "no");
         }
         snprintf(n, sizeof n, "buffer_%s", names[f]);
         sg_write_image_ex(n, W, H, img, 0, 0);

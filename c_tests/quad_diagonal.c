@@ -5,7 +5,9 @@
  * splits differ visibly. Flat-shaded versions pin the provoking vertex of each half.
  * When the polygon mode of either face is not GL_FILL, llvmpipe goes through Mesa's draw pipeline, which splits a
  * filled GL_QUADS quad along v1-v3 instead ((v0,v1,v3)+(v1,v2,v3)); quad strips and polygons still split from the
- * first vertex. The *_back_line images pin that (front faces filled, back faces in GL_LINE mode).
+ * first vertex. The *_back_line images pin that (front faces filled, back faces in GL_LINE mode). The draw
+ * pipeline, and so the v1-v3 split, is also used when any vertex of the glBegin/glEnd batch lies outside the clip
+ * volume: the *_clipped images show a quad crossing the left plane and one crossing the near plane.
  * softgl-test: max-diff=1 coverage=0 */
 #include "common.h"
 
@@ -131,6 +133,37 @@ int main(int argc, char **argv)
     sg_snapshot("quads_flat_v3_red_back_line", W, H);
     glShadeModel(GL_SMOOTH);
     glPolygonMode(GL_BACK, GL_FILL);
+
+    /* A quad with v0 beyond the left edge of the window (x = -9.3): clipped, so split along v1-v3. */
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    glColor3f(1.0f, 0.0f, 0.0f);
+    glVertex2f(-9.31f, 5.37f);
+    vtx(1, 0);
+    vtx(2, 0);
+    vtx(3, 0);
+    glEnd();
+    sg_snapshot("quads_clipped_left", W, H);
+
+    /* A perspective quad whose v0 is in front of the near plane. */
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glLoadIdentity();
+    gluPerspective(60.0, 1.0, 1.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    glColor3f(1.0f, 0.0f, 0.0f);
+    glVertex3f(-0.83f, -0.71f, -0.53f);
+    glColor3f(0.0f, 0.0f, 0.4f);
+    glVertex3f(1.37f, -1.19f, -3.11f);
+    glVertex3f(1.29f, 1.43f, -3.07f);
+    glVertex3f(-1.21f, 1.17f, -2.93f);
+    glEnd();
+    sg_snapshot("quads_clipped_near", W, H);
+    glMatrixMode(GL_PROJECTION);
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
 
     /* Flat: the quad takes its 4th vertex's colour (whole quad red); a polygon takes its first vertex. */
     glShadeModel(GL_FLAT);

@@ -1,6 +1,8 @@
 /* viewing: a gluPerspective + gluLookAt scene of four overlapping, interpenetrating coloured cubes with the depth
  * test on (GL_LEQUAL), from two eye positions; the resulting matrices are printed. Each cube face has per-vertex
- * colours, so both depth resolution and perspective-correct colour interpolation are visible.
+ * colours, so both depth resolution and perspective-correct colour interpolation are visible. In view3_wide the
+ * green cube crosses the bottom of the viewport, so (see quad_diagonal) Mesa draws its quads through the draw
+ * pipeline, split along v1-v3; the other cubes stay inside and split from v0.
  * softgl-test: max-diff=1 coverage=0 */
 #include "common.h"
 

@@ -55,7 +55,7 @@ fn without_a_context_every_call_is_a_no_op() {
     let mut px = [9u8; 16];
     unsafe { glReadPixels(0, 0, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px.as_mut_ptr().cast()) };
     assert_eq!(px, [9; 16]);
-    unsafe { OSMesaPixelStore(OSMESA_Y_UP as i32, 0) };
+    OSMesaPixelStore(OSMESA_Y_UP as i32, 0);
     let mut out = 5;
     unsafe { OSMesaGetIntegerv(OSMESA_WIDTH as i32, &mut out) };
     assert_eq!(out, 5);

@@ -87,7 +87,8 @@ OSMesaContext OSMesaCreateContext(GLenum format,
                                   OSMesaContext sharelist);
 
 /**
- * Creates a context with the given buffer sizes: depthBits 0 (none), 1-16 (16), 17-24 (24) or up to 32 (32).
+ * Creates a context with the given buffer sizes: depthBits below 16 give no depth buffer, 16-23 a 16-bit one,
+ * 24-32 a 24-bit one (as Mesa's OSMesa).
  * Stencil and accumulation bits are accepted and recorded; softgl does not implement those buffers yet.
  * Returns NULL for an unknown format or a negative or too large size.
  */

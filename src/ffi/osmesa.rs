@@ -73,8 +73,14 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> OSMesaContext {
         if !(0..=32).contains(&depth) || !(0..=8).contains(&stencil) || !(0..=64).contains(&accum) {
             return None;
         }
-        // Stencil and accumulation sizes are accepted; softgl has neither buffer yet (CONFORMANCE.md).
-        let ctx = Context::new(ContextConfig { depth_bits: depth as u32 });
+        // Depth as Mesa's OSMesa chooses it: at least 24 bits → 24, 16 to 23 → 16, fewer → none. Stencil and
+        // accumulation sizes are accepted; softgl has neither buffer yet (CONFORMANCE.md).
+        let depth_bits = match depth {
+            24.. => 24,
+            16..=23 => 16,
+            _ => 0,
+        };
+        let ctx = Context::new(ContextConfig { depth_bits });
         let os = Box::new(OsContext {
             ctx,
             format,
@@ -101,7 +107,8 @@ pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) 
     create(format, 24, 8, 0)
 }
 
-/// Creates a context with the given buffer sizes: depthBits 0 (none), 1-16 (16), 17-24 (24) or up to 32 (32).
+/// Creates a context with the given buffer sizes: depthBits below 16 give no depth buffer, 16-23 a 16-bit one,
+/// 24-32 a 24-bit one (as Mesa's OSMesa).
 /// Stencil and accumulation bits are accepted and recorded; softgl does not implement those buffers yet.
 /// Returns NULL for an unknown format or a negative or too large size.
 #[unsafe(no_mangle)]
