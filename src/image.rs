@@ -63,7 +63,7 @@ impl Image {
             }
         }
         let body = &data[end + 7..];
-        if !(depth == 3 || depth == 4) || body.len() < w * h * depth {
+        if !(depth == 3 || depth == 4) || body.len() != w * h * depth {
             return Err(format!("PAM: unsupported depth {depth} or short data"));
         }
         let rgba = if depth == 4 {
@@ -101,55 +101,79 @@ impl Image {
             .map_err(|e| format!("{}: {e}", path.display()))
     }
 
-    /// The most frequent colour (taken as the background when counting coverage).
+    /// The most frequent colour (taken as the background when counting coverage; ties go to the smallest).
     pub fn most_common(&self) -> [u8; 4] {
         let mut counts = std::collections::HashMap::new();
         for p in self.rgba.chunks(4) {
             *counts.entry([p[0], p[1], p[2], p[3]]).or_insert(0usize) += 1;
         }
-        counts.into_iter().max_by_key(|&(c, n)| (n, c)).map_or([0; 4], |(c, _)| c)
+        counts.into_iter().max_by_key(|&(c, n)| (n, std::cmp::Reverse(c))).map_or([0; 4], |(c, _)| c)
     }
 
-    /// Compares `self` (the reference) with `other` of the same size; the background is `self`'s most common
-    /// colour. None when the sizes differ.
+    /// Per pixel: the largest channel difference, and whether exactly one side shows the background (`self`'s
+    /// most common colour) there. Both images must have the same size.
+    fn pixel_diffs(&self, other: &Image) -> Vec<(u8, bool)> {
+        let bg = self.most_common();
+        self.rgba
+            .chunks(4)
+            .zip(other.rgba.chunks(4))
+            .map(|(a, b)| ((0..4).map(|k| a[k].abs_diff(b[k])).max().unwrap_or(0), (a == bg) != (b == bg)))
+            .collect()
+    }
+
+    /// Compares `self` (the reference) with `other` of the same size; None when the sizes differ. Pixels covered by
+    /// one side only are counted apart and left out of `max`.
     pub fn diff(&self, other: &Image) -> Option<Diff> {
         if self.width != other.width || self.height != other.height {
             return None;
         }
-        let bg = self.most_common();
-        let (mut max, mut over1, mut only_one, mut sq) = (0u8, 0usize, 0usize, 0f64);
-        for (a, b) in self.rgba.chunks(4).zip(other.rgba.chunks(4)) {
-            let d = (0..4).map(|k| a[k].abs_diff(b[k])).max().unwrap_or(0);
-            max = max.max(d);
+        let (mut max, mut over1, mut only_one) = (0u8, 0usize, 0usize);
+        for (d, one) in self.pixel_diffs(other) {
+            if one {
+                only_one += 1;
+            } else {
+                max = max.max(d);
+            }
             over1 += (d > 1) as usize;
-            only_one += ((a == bg) != (b == bg)) as usize;
-            sq += (0..3).map(|k| (a[k] as f64 - b[k] as f64).powi(2)).sum::<f64>();
         }
+        let sq: f64 = self
+            .rgba
+            .chunks(4)
+            .zip(other.rgba.chunks(4))
+            .map(|(a, b)| (0..3).map(|k| (a[k] as f64 - b[k] as f64).powi(2)).sum::<f64>())
+            .sum();
         let n = (self.width * self.height).max(1);
         let mse = sq / (3 * n) as f64;
         let psnr = if mse == 0.0 { f64::INFINITY } else { 10.0 * (255.0f64 * 255.0 / mse).log10() };
         Some(Diff { max, over1: over1 as f64 / n as f64, only_one, psnr })
     }
 
-    /// Three panels side by side: `self` | the difference (any non-zero difference shown at least at 64, scaled
-    /// ×8, in red over a dimmed copy of `self`) | `other`. Both images must have the same size.
+    /// Three panels side by side, enlarged so that small images are readable: `self` | the difference | `other`,
+    /// colours shown opaque. In the middle panel an equal pixel is black, a difference grey to white (any non-zero
+    /// difference at least 96), and a pixel covered by one side only magenta. Both images must have the same size.
     pub fn three_panel(&self, other: &Image) -> Image {
-        let (w, h) = (self.width, self.height);
+        let scale = (256 / self.width.max(self.height).max(1)).clamp(1, 4);
         let gap = 4;
+        let (w, h) = (self.width * scale, self.height * scale);
         let tw = 3 * w + 2 * gap;
-        let mut out = Image { width: tw, height: h, rgba: vec![255; tw * h * 4] };
+        let mut out = Image { width: tw, height: h, rgba: [64, 64, 64, 255].repeat(tw * h) };
+        let diffs = self.pixel_diffs(other);
         for y in 0..h {
             for x in 0..w {
-                let (a, b) = (self.pixel(x, y), other.pixel(x, y));
-                let d = (0..4).map(|k| a[k].abs_diff(b[k])).max().unwrap_or(0);
-                let diff = if d == 0 {
-                    [a[0] / 4, a[1] / 4, a[2] / 4, 255]
+                let i = (y / scale) * self.width + x / scale;
+                let (d, one) = diffs[i];
+                let mid = if one {
+                    [255, 0, 255, 255]
+                } else if d == 0 {
+                    [0, 0, 0, 255]
                 } else {
-                    [(d as u32 * 8).clamp(64, 255) as u8, 0, 0, 255]
+                    let v = (96 + d as u32 * 8).min(255) as u8;
+                    [v, v, v, 255]
                 };
-                for (panel, px) in [(0, a), (1, diff), (2, b)] {
-                    let i = (y * tw + panel * (w + gap) + x) * 4;
-                    out.rgba[i..i + 4].copy_from_slice(&px);
+                let opaque = |img: &Image| [img.rgba[i * 4], img.rgba[i * 4 + 1], img.rgba[i * 4 + 2], 255];
+                for (panel, px) in [(0, opaque(self)), (1, mid), (2, opaque(other))] {
+                    let o = (y * tw + panel * (w + gap) + x) * 4;
+                    out.rgba[o..o + 4].copy_from_slice(&px);
                 }
             }
         }
@@ -195,7 +219,7 @@ mod tests {
         b.rgba[0] = 1;
         assert_eq!(a.diff(&b).unwrap().only_one, 1);
         assert!(a.diff(&a).unwrap().psnr.is_infinite());
-        assert_eq!(a.three_panel(&b).width, 3 * 3 + 8);
+        assert_eq!(a.three_panel(&b).width, 3 * 3 * 4 + 8);
         a.write_png(&dir.join("a.png")).unwrap();
         std::fs::remove_dir_all(&dir).unwrap();
     }

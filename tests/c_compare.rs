@@ -18,10 +18,10 @@
 //!
 //! A failing image writes `target/c_tests/failures/NAME_IMAGE.png`: OSMesa | difference (amplified) | softgl.
 
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use softgl::image::Image;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 use std::fs;
-use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::Mutex;
@@ -401,18 +401,31 @@ fn compare_dirs(env: &Env, name: &str, tol: Tolerance, osmesa: &Path, softgl: &P
         let (pa, pb) = (osmesa.join(f), softgl.join(f));
         if f.ends_with(".pam") {
             let image = f.trim_end_matches(".pam");
-            match (read_pam(&pa), read_pam(&pb)) {
+            match (Image::read_pam(&pa), Image::read_pam(&pb)) {
                 (Ok(ia), Ok(ib)) => {
-                    if (ia.w, ia.h) != (ib.w, ib.h) {
-                        outcome
-                            .problems
-                            .push(format!("{f}: size {}x{} (OSMesa) vs {}x{} (softgl)", ia.w, ia.h, ib.w, ib.h));
+                    let Some(d) = ia.diff(&ib) else {
+                        outcome.problems.push(format!(
+                            "{f}: size {}x{} (OSMesa) vs {}x{} (softgl)",
+                            ia.width, ia.height, ib.width, ib.height
+                        ));
                         continue;
-                    }
-                    let (st, diff) = compare_images(&ia, &ib);
+                    };
+                    let pixels = (ia.width * ia.height) as u64;
+                    let st = ImageStats {
+                        pixels,
+                        max_diff: d.max as u32,
+                        over1: (d.over1 * pixels as f64).round() as u64,
+                        only_one: d.only_one as u64,
+                    };
                     let ok = st.max_diff <= tol.max_diff && st.only_one <= tol.coverage;
-                    if !ok && let Err(e) = write_failure_png(env, name, image, &ia, &ib, &diff) {
-                        outcome.problems.push(format!("{f}: cannot write failure image: {e}"));
+                    if !ok {
+                        let path = failure_png(env, name, image);
+                        let written = fs::create_dir_all(path.parent().unwrap())
+                            .map_err(|e| e.to_string())
+                            .and_then(|_| ia.three_panel(&ib).write_png(&path));
+                        if let Err(e) = written {
+                            outcome.problems.push(format!("{f}: cannot write failure image: {e}"));
+                        }
                     }
                     outcome.images.push((image.to_string(), st, ok));
                 }
@@ -438,68 +451,6 @@ fn compare_dirs(env: &Env, name: &str, tol: Tolerance, osmesa: &Path, softgl: &P
     }
 }
 
-struct Image {
-    w: usize,
-    h: usize,
-    /// RGBA, top row first.
-    px: Vec<u8>,
-}
-
-fn read_pam(path: &Path) -> Result<Image, String> {
-    let data = fs::read(path).map_err(|e| e.to_string())?;
-    let end = data.windows(7).position(|w| w == b"ENDHDR\n").ok_or_else(|| "not a PAM file (no ENDHDR)".to_string())?;
-    let header = String::from_utf8_lossy(&data[..end]);
-    let mut fields: HashMap<&str, &str> = HashMap::new();
-    let mut lines = header.lines();
-    if lines.next() != Some("P7") {
-        return Err("not a PAM file (no P7)".to_string());
-    }
-    for line in lines {
-        if let Some((k, v)) = line.split_once(' ') {
-            fields.insert(k, v.trim());
-        }
-    }
-    let num = |k: &str| -> Result<usize, String> {
-        fields.get(k).and_then(|v| v.parse().ok()).ok_or_else(|| format!("PAM header lacks {k}"))
-    };
-    let (w, h, depth, maxval) = (num("WIDTH")?, num("HEIGHT")?, num("DEPTH")?, num("MAXVAL")?);
-    if depth != 4 || maxval != 255 {
-        return Err(format!("PAM must be RGBA 8-bit, got DEPTH {depth} MAXVAL {maxval}"));
-    }
-    let px = data[end + 7..].to_vec();
-    if px.len() != w * h * 4 {
-        return Err(format!("PAM {}x{} has {} data bytes, expected {}", w, h, px.len(), w * h * 4));
-    }
-    Ok(Image { w, h, px })
-}
-
-/// Returns the statistics and the per-pixel (max channel difference, only-one) list.
-fn compare_images(a: &Image, b: &Image) -> (ImageStats, Vec<(u8, bool)>) {
-    // The clear colour: the most frequent colour of the OSMesa image.
-    let mut counts: HashMap<[u8; 4], u64> = HashMap::new();
-    for p in a.px.chunks_exact(4) {
-        *counts.entry([p[0], p[1], p[2], p[3]]).or_default() += 1;
-    }
-    let clear = counts.into_iter().max_by_key(|(c, n)| (*n, std::cmp::Reverse(*c))).map(|(c, _)| c).unwrap_or([0; 4]);
-
-    let mut st = ImageStats { pixels: (a.w * a.h) as u64, ..Default::default() };
-    let mut per_pixel = Vec::with_capacity(a.w * a.h);
-    for (pa, pb) in a.px.chunks_exact(4).zip(b.px.chunks_exact(4)) {
-        let d = (0..4).map(|i| pa[i].abs_diff(pb[i])).max().unwrap();
-        let only_one = (pa == clear) != (pb == clear);
-        if only_one {
-            st.only_one += 1;
-        } else {
-            st.max_diff = st.max_diff.max(d as u32);
-        }
-        if d > 1 {
-            st.over1 += 1;
-        }
-        per_pixel.push((d, only_one));
-    }
-    (st, per_pixel)
-}
-
 /// Deletes the failure images of the programs about to run (all of them when no filter is set), so that the folder
 /// only ever shows the failures of the latest run.
 fn remove_old_failure_images(env: &Env, programs: &[PathBuf], all: bool) {
@@ -518,53 +469,6 @@ fn remove_old_failure_images(env: &Env, programs: &[PathBuf], all: bool) {
 
 fn failure_png(env: &Env, name: &str, image: &str) -> PathBuf {
     env.target_dir.join("c_tests").join("failures").join(format!("{name}_{image}.png"))
-}
-
-/// Writes OSMesa | difference | softgl side by side, scaled up so that small images are readable.
-/// The colour panels drop alpha (shown opaque). In the middle panel a pixel is black when equal, grey-to-white for a
-/// difference (any nonzero difference is at least 96), and magenta when it is covered by only one side.
-fn write_failure_png(
-    env: &Env,
-    name: &str,
-    image: &str,
-    a: &Image,
-    b: &Image,
-    diff: &[(u8, bool)],
-) -> Result<(), String> {
-    let path = failure_png(env, name, image);
-    fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
-    let scale = (256 / a.w.max(a.h).max(1)).clamp(1, 4);
-    let gap = 4;
-    let (w, h) = (a.w * scale, a.h * scale);
-    let total_w = 3 * w + 2 * gap;
-    let mut out = vec![64u8; total_w * h * 3];
-    for y in 0..h {
-        for x in 0..w {
-            let i = (y / scale) * a.w + x / scale;
-            let (d, only_one) = diff[i];
-            let mid = if only_one {
-                [255, 0, 255]
-            } else if d == 0 {
-                [0, 0, 0]
-            } else {
-                let v = (96 + d as u32 * 8).min(255) as u8;
-                [v, v, v]
-            };
-            let panels: [[u8; 3]; 3] =
-                [[a.px[i * 4], a.px[i * 4 + 1], a.px[i * 4 + 2]], mid, [b.px[i * 4], b.px[i * 4 + 1], b.px[i * 4 + 2]]];
-            for (k, rgb) in panels.iter().enumerate() {
-                let o = (y * total_w + k * (w + gap) + x) * 3;
-                out[o..o + 3].copy_from_slice(rgb);
-            }
-        }
-    }
-    let file = fs::File::create(&path).map_err(|e| e.to_string())?;
-    let mut enc = png::Encoder::new(BufWriter::new(file), total_w as u32, h as u32);
-    enc.set_color(png::ColorType::Rgb);
-    enc.set_depth(png::BitDepth::Eight);
-    let mut writer = enc.write_header().map_err(|e| e.to_string())?;
-    writer.write_image_data(&out).map_err(|e| e.to_string())?;
-    Ok(())
 }
 
 /// A line-by-line diff (longest common subsequence), with line numbers, cut after 60 lines.
