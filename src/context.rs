@@ -8,8 +8,12 @@
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::Framebuffer;
-use crate::pipeline::{self, Scratch, Vertex};
+use crate::pipeline::lighting::MaterialEvent;
+use crate::pipeline::{self, Batch, Scratch, Vertex};
 use crate::plan::Plan;
+use crate::state::lighting::{
+    ColorMaterialMode, LightModelParam, LightParam, MAX_LIGHTS, Material, MaterialParam, faces,
+};
 use crate::state::*;
 use glam::{Mat4, Vec3, Vec4};
 
@@ -42,6 +46,10 @@ pub struct Context {
     error: Option<GlError>,
     begin: Option<Primitive>,
     verts: Vec<Vertex>,
+    /// The materials at the first vertex of `verts`.
+    batch_materials: [Material; 2],
+    /// glMaterial calls between the vertices of `verts`.
+    events: Vec<MaterialEvent>,
     /// Whether `resize` has run once (the first sets the viewport).
     sized: bool,
     scratch: Scratch,
@@ -63,6 +71,8 @@ impl Context {
             error: None,
             begin: None,
             verts: Vec::new(),
+            batch_materials: [Material::default(); 2],
+            events: Vec::new(),
             sized: false,
             scratch: Scratch::default(),
         }
@@ -325,7 +335,7 @@ impl Context {
             return self.record(Err(GlError::InvalidOperation));
         }
         self.begin = Some(mode);
-        self.verts.clear();
+        self.start_batch();
         Ok(())
     }
 
@@ -338,8 +348,15 @@ impl Context {
             return self.record(Err(GlError::InvalidOperation));
         };
         self.draw(mode);
-        self.verts.clear();
+        self.start_batch();
         Ok(())
+    }
+
+    /// Empties the vertex batch; the next one starts with the current materials.
+    fn start_batch(&mut self) {
+        self.verts.clear();
+        self.events.clear();
+        self.batch_materials = self.state.lighting.materials;
     }
 
     fn draw(&mut self, mode: Primitive) {
@@ -350,7 +367,8 @@ impl Context {
             Some(p) => p,
             None => self.plan.insert(Plan::build(&self.state, &self.fb)),
         };
-        pipeline::draw(plan, &mut self.fb, mode, &self.verts, &mut self.scratch);
+        let batch = Batch { mode, verts: &self.verts, materials: &self.batch_materials, events: &self.events };
+        pipeline::draw(plan, &mut self.fb, batch, &mut self.scratch);
     }
 
     /// glVertex: a vertex with the current colour and normal. Outside glBegin/glEnd it does nothing (as Mesa).
@@ -362,13 +380,18 @@ impl Context {
             && matches!(mode, Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads)
         {
             self.draw(mode);
-            self.verts.clear();
+            self.start_batch();
         }
     }
 
-    /// glColor: sets the current colour (stored unclamped).
+    /// glColor: sets the current colour (stored unclamped). With GL_COLOR_MATERIAL enabled the tracked material
+    /// attributes follow it.
     pub fn color(&mut self, c: Vec4) {
         self.state.current.color = c;
+        let l = &mut self.state.lighting;
+        if l.color_material.enabled {
+            l.color_material.track(c, &mut l.materials);
+        }
     }
 
     /// glNormal: sets the current normal (stored as given, not normalized).
@@ -438,7 +461,12 @@ impl Context {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn set_enabled(&mut self, cap: Capability, on: bool) -> Result<(), GlError> {
         self.command(|c| {
-            *c.state.enables.flag_mut(cap) = on;
+            *c.state.enable_flag(cap) = on;
+            // Enabling colour material copies the current colour into the tracked attributes at once.
+            if cap == Capability::ColorMaterial && on {
+                let l = &mut c.state.lighting;
+                l.color_material.track(c.state.current.color, &mut l.materials);
+            }
             Ok(())
         })
     }
@@ -448,7 +476,7 @@ impl Context {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn is_enabled(&mut self, cap: Capability) -> Result<bool, GlError> {
-        self.query(|c| Ok(c.state.enables.get(cap)))
+        self.query(|c| Ok(c.state.is_enabled(cap)))
     }
 
     /// glDepthFunc.
@@ -651,6 +679,107 @@ impl Context {
     /// As `read_pixels` for the size, format and type.
     pub fn pack_size(&self, width: i32, height: i32, format: u32, ty: u32) -> Result<usize, GlError> {
         crate::readback::PackLayout::new(&self.state.pack, width, height, format, ty).map(|l| l.size())
+    }
+
+    // ----- lighting (GL 1.5 §2.14) -------------------------------------------------------------------------------
+
+    /// glLight: sets a parameter of light `light` (0-based). Positions are transformed by the current modelview
+    /// (w included), spot directions by its upper 3×3, and stored in eye coordinates.
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for a light ≥ GL_MAX_LIGHTS; GL_INVALID_OPERATION between glBegin and glEnd. (Range errors
+    /// come from `LightParam::decode`.)
+    pub fn light(&mut self, light: usize, param: LightParam) -> Result<(), GlError> {
+        self.command(|c| {
+            if light >= MAX_LIGHTS {
+                return Err(GlError::InvalidEnum);
+            }
+            let mv = *c.state.matrices.modelview.top();
+            let l = &mut c.state.lighting.lights[light];
+            match param {
+                LightParam::Ambient(v) => l.ambient = v,
+                LightParam::Diffuse(v) => l.diffuse = v,
+                LightParam::Specular(v) => l.specular = v,
+                LightParam::Position(p) => l.position = pipeline::transform::transform_point(&mv, p),
+                LightParam::SpotDirection(d) => {
+                    l.spot_direction = pipeline::transform::transform_point(&mv, d.extend(0.0)).truncate()
+                }
+                LightParam::SpotExponent(e) => l.spot_exponent = e,
+                LightParam::SpotCutoff(e) => l.spot_cutoff = e,
+                LightParam::ConstantAttenuation(k) => l.attenuation[0] = k,
+                LightParam::LinearAttenuation(k) => l.attenuation[1] = k,
+                LightParam::QuadraticAttenuation(k) => l.attenuation[2] = k,
+            }
+            Ok(())
+        })
+    }
+
+    /// glMaterial: sets a material attribute of `face`. Allowed between glBegin and glEnd, where it takes effect
+    /// from the next vertex. An attribute that GL_COLOR_MATERIAL currently tracks is left alone, as Mesa does.
+    pub fn material(&mut self, face: Face, param: MaterialParam) {
+        let l = &mut self.state.lighting;
+        let mut which = faces(face);
+        for (f, w) in which.iter_mut().enumerate() {
+            if *w && l.color_material.overrides(f, &param) {
+                *w = false;
+            }
+            if *w {
+                param.apply(&mut l.materials[f]);
+            }
+        }
+        if self.begin.is_some() && which != [false; 2] {
+            self.events.push(MaterialEvent { at: self.verts.len() as u32, faces: which, param });
+        }
+    }
+
+    /// glLightModel.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn light_model(&mut self, param: LightModelParam) -> Result<(), GlError> {
+        self.command(|c| {
+            let m = &mut c.state.lighting.model;
+            match param {
+                LightModelParam::Ambient(v) => m.ambient = v,
+                LightModelParam::LocalViewer(b) => m.local_viewer = b,
+                LightModelParam::TwoSide(b) => m.two_side = b,
+                LightModelParam::SeparateSpecular(b) => m.separate_specular = b,
+            }
+            Ok(())
+        })
+    }
+
+    /// glColorMaterial: which faces and attribute follow the current colour. While GL_COLOR_MATERIAL is enabled
+    /// the newly tracked attributes take the current colour at once.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn color_material(&mut self, face: Face, mode: ColorMaterialMode) -> Result<(), GlError> {
+        self.command(|c| {
+            let l = &mut c.state.lighting;
+            l.color_material.face = face;
+            l.color_material.mode = mode;
+            if l.color_material.enabled {
+                l.color_material.track(c.state.current.color, &mut l.materials);
+            }
+            Ok(())
+        })
+    }
+
+    /// glGetLight: the value of `pname` for light `light` (position and spot direction in eye coordinates).
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for a bad light or pname; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn get_light(&mut self, light: usize, pname: u32) -> Result<crate::query::Value, GlError> {
+        self.query(|c| crate::query::light(c, light, pname))
+    }
+
+    /// glGetMaterial: the value of `pname` for `face` (GL_FRONT or GL_BACK).
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for GL_FRONT_AND_BACK or a bad pname; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn get_material(&mut self, face: Face, pname: u32) -> Result<crate::query::Value, GlError> {
+        self.query(|c| crate::query::material(c, face, pname))
     }
 
     /// glGet*: the value of `pname`, with the kind that tells how glGetBooleanv / Integerv / Floatv / Doublev

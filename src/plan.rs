@@ -3,6 +3,7 @@
 //! Stages read only this, never raw GL enums, so that each per-state choice is made once per batch.
 
 use crate::framebuffer::Framebuffer;
+use crate::pipeline::lighting::LightPlan;
 use crate::state::{CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 use glam::{Mat4, Vec3};
 
@@ -65,6 +66,15 @@ pub struct Plan {
     pub point_size: f32,
     /// glLineWidth (setup rounds it to whole pixels).
     pub line_width: f32,
+    /// Lighting, when GL_LIGHTING is enabled.
+    pub lighting: Option<LightPlan>,
+    /// Back faces take the back colours (two-sided lighting that can see back faces).
+    pub two_side: bool,
+    /// The secondary colour is interpolated and added per fragment (lit with GL_SEPARATE_SPECULAR_COLOR).
+    pub separate_specular: bool,
+    /// Gallium's draw pipeline handles the primitives (an unfilled polygon mode, or two-sided lighting), which
+    /// splits quads along v1-v3.
+    pub draw_pipeline: bool,
 }
 
 impl Plan {
@@ -108,6 +118,11 @@ impl Plan {
             max: fb.depth_max(),
         };
         let mask = state.color_mask;
+        let lighting = LightPlan::build(state);
+        // Mesa turns two-sided lighting off when back faces are culled.
+        let two_side = lighting.as_ref().is_some_and(|l| l.two_side) && !matches!(cull, Cull::Back | Cull::All);
+        let separate_specular = lighting.as_ref().is_some_and(|l| l.separate_specular);
+        let unfilled = state.polygon_mode != [PolygonMode::Fill; 2];
         Plan {
             mvp,
             vp_scale,
@@ -123,6 +138,10 @@ impl Plan {
             color_write: mask.iter().any(|&b| b),
             point_size: state.point_size,
             line_width: state.line_width,
+            lighting,
+            two_side,
+            separate_specular,
+            draw_pipeline: unfilled || two_side,
         }
     }
 }

@@ -4,7 +4,8 @@
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
-use crate::state::{MatrixMode, matrix};
+use crate::state::lighting::MAX_LIGHTS;
+use crate::state::{Face, MatrixMode, matrix};
 
 /// How a value converts between the four glGet types.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -18,6 +19,8 @@ pub enum Kind {
     /// A normalized value (colour, depth range); to integer it maps [-1, 1] linearly onto the integer range
     /// (Mesa's FLOAT_TO_INT: trunc(v * (2^31 - 1))).
     Normalized,
+    /// A float that glGetLightiv converts to integer by truncation, as Mesa's C cast does.
+    Truncated,
 }
 
 /// A queried value: up to 16 numbers of one kind.
@@ -55,6 +58,7 @@ impl Value {
                 (if f >= 0.0 { f + 0.5 } else { f - 0.5 }) as i32
             }
             Kind::Normalized => (v * 2147483647.0) as i32,
+            Kind::Truncated => v as f32 as i32,
         })
     }
 
@@ -147,12 +151,63 @@ pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
         GL_UNPACK_SKIP_ROWS => int(&[s.unpack.skip_rows as f64]),
         GL_UNPACK_SWAP_BYTES => boolean(s.unpack.swap_bytes),
         GL_UNPACK_LSB_FIRST => boolean(s.unpack.lsb_first),
-        GL_MAX_LIGHTS => int(&[8.0]),
+        GL_MAX_LIGHTS => int(&[MAX_LIGHTS as f64]),
+        GL_LIGHTING => boolean(s.lighting.enabled),
+        GL_LIGHT0..=GL_LIGHT7 => boolean(s.lighting.lights[(pname - GL_LIGHT0) as usize].enabled),
+        GL_COLOR_MATERIAL => boolean(s.lighting.color_material.enabled),
+        GL_COLOR_MATERIAL_FACE => int(&[e(s.lighting.color_material.face.into())]),
+        GL_COLOR_MATERIAL_PARAMETER => int(&[e(s.lighting.color_material.mode.into())]),
+        GL_LIGHT_MODEL_AMBIENT => Ok(Value::new(Normalized, &s.lighting.model.ambient.to_array().map(|v| v as f64))),
+        GL_LIGHT_MODEL_LOCAL_VIEWER => boolean(s.lighting.model.local_viewer),
+        GL_LIGHT_MODEL_TWO_SIDE => boolean(s.lighting.model.two_side),
+        GL_LIGHT_MODEL_COLOR_CONTROL => {
+            int(&[e(if s.lighting.model.separate_specular { GL_SEPARATE_SPECULAR_COLOR } else { GL_SINGLE_COLOR })])
+        }
         GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(&[8.0]),
         GL_DEPTH_BITS => int(&[fb.depth_bits() as f64]),
         GL_SUBPIXEL_BITS => int(&[crate::pipeline::SUBPIXEL_BITS as f64]),
         GL_RGBA_MODE => boolean(true),
         GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => boolean(false),
+        _ => Err(GlError::InvalidEnum),
+    }
+}
+
+/// glGetLight's value of `pname` for light `light`.
+pub(crate) fn light(c: &Context, light: usize, pname: u32) -> Result<Value, GlError> {
+    use Kind::*;
+    let l = c.state().lighting.lights.get(light).ok_or(GlError::InvalidEnum)?;
+    let color = |v: glam::Vec4| Ok(Value::new(Normalized, &v.to_array().map(|x| x as f64)));
+    let t = |v: &[f32]| Ok(Value::new(Truncated, &v.iter().map(|&x| x as f64).collect::<Vec<_>>()));
+    match pname {
+        GL_AMBIENT => color(l.ambient),
+        GL_DIFFUSE => color(l.diffuse),
+        GL_SPECULAR => color(l.specular),
+        GL_POSITION => t(&l.position.to_array()),
+        GL_SPOT_DIRECTION => t(&l.spot_direction.to_array()),
+        GL_SPOT_EXPONENT => t(&[l.spot_exponent]),
+        GL_SPOT_CUTOFF => t(&[l.spot_cutoff]),
+        GL_CONSTANT_ATTENUATION => t(&[l.attenuation[0]]),
+        GL_LINEAR_ATTENUATION => t(&[l.attenuation[1]]),
+        GL_QUADRATIC_ATTENUATION => t(&[l.attenuation[2]]),
+        _ => Err(GlError::InvalidEnum),
+    }
+}
+
+/// glGetMaterial's value of `pname` for `face`.
+pub(crate) fn material(c: &Context, face: Face, pname: u32) -> Result<Value, GlError> {
+    use Kind::*;
+    let m = match face {
+        Face::Front => &c.state().lighting.materials[0],
+        Face::Back => &c.state().lighting.materials[1],
+        Face::FrontAndBack => return Err(GlError::InvalidEnum),
+    };
+    let color = |v: glam::Vec4| Ok(Value::new(Normalized, &v.to_array().map(|x| x as f64)));
+    match pname {
+        GL_AMBIENT => color(m.ambient),
+        GL_DIFFUSE => color(m.diffuse),
+        GL_SPECULAR => color(m.specular),
+        GL_EMISSION => color(m.emission),
+        GL_SHININESS => Ok(Value::new(Float, &[m.shininess as f64])),
         _ => Err(GlError::InvalidEnum),
     }
 }

@@ -2400,6 +2400,143 @@ void glReadPixels(GLint x,
                   GLenum type,
                   void *pixels);
 
+/**
+ * glLightfv: `params` holds 4 values (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION), 3 (GL_SPOT_DIRECTION)
+ * or 1. The position is transformed by the current modelview, the spot direction by its upper 3×3. Errors as
+ * Mesa: the light is checked first (GL_INVALID_ENUM), then the pname, then the range (GL_INVALID_VALUE).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
+ */
+GLAPI
+void glLightfv(GLenum light,
+               GLenum pname,
+               const GLfloat *params);
+
+/**
+ * glLightiv: as glLightfv; colours map (2c+1)/(2³²−1), other values convert directly.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
+ */
+GLAPI void glLightiv(GLenum light, GLenum pname, const GLint *params);
+
+/**
+ * glLightf: as glLightfv with (param, 0, 0, 0). Like Mesa, a vector pname is accepted and stores that vector.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
+ */
+GLAPI
+void glLightf(GLenum light,
+              GLenum pname,
+              GLfloat param);
+
+/**
+ * glLighti: as glLightiv with (param, 0, 0, 0).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
+ */
+GLAPI void glLighti(GLenum light, GLenum pname, GLint param);
+
+/**
+ * glGetLightfv: `params` must have room for the pname's values (4, 3 or 1). Position and spot direction are
+ * returned in eye coordinates.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetLight.xml>.
+ */
+GLAPI
+void glGetLightfv(GLenum light,
+                  GLenum pname,
+                  GLfloat *params);
+
+/**
+ * glGetLightiv: colours map [−1, 1] to the integer range; other values truncate, as Mesa's cast.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetLight.xml>.
+ */
+GLAPI void glGetLightiv(GLenum light, GLenum pname, GLint *params);
+
+/**
+ * glMaterialfv: face GL_FRONT, GL_BACK or GL_FRONT_AND_BACK; 4 values for colours, 1 for GL_SHININESS (in
+ * [0, 128]). Allowed between glBegin and glEnd. Attributes tracked by GL_COLOR_MATERIAL are left alone.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
+ */
+GLAPI
+void glMaterialfv(GLenum face,
+                  GLenum pname,
+                  const GLfloat *params);
+
+/**
+ * glMaterialiv: as glMaterialfv; colours map (2c+1)/(2³²−1).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
+ */
+GLAPI void glMaterialiv(GLenum face, GLenum pname, const GLint *params);
+
+/**
+ * glMaterialf: GL_SHININESS only (a vector pname gives GL_INVALID_ENUM; Mesa reads past the scalar there).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
+ */
+GLAPI
+void glMaterialf(GLenum face,
+                 GLenum pname,
+                 GLfloat param);
+
+/**
+ * glMateriali: as glMaterialf.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
+ */
+GLAPI void glMateriali(GLenum face, GLenum pname, GLint param);
+
+/**
+ * glGetMaterialfv: face GL_FRONT or GL_BACK (GL_FRONT_AND_BACK gives GL_INVALID_ENUM); `params` must have room
+ * for 4 values (1 for GL_SHININESS).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMaterial.xml>.
+ */
+GLAPI
+void glGetMaterialfv(GLenum face,
+                     GLenum pname,
+                     GLfloat *params);
+
+/**
+ * glGetMaterialiv: colours map [−1, 1] to the integer range; the shininess rounds half away from zero.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMaterial.xml>.
+ */
+GLAPI
+void glGetMaterialiv(GLenum face,
+                     GLenum pname,
+                     GLint *params);
+
+/**
+ * glLightModelfv: GL_LIGHT_MODEL_AMBIENT (4 values), GL_LIGHT_MODEL_LOCAL_VIEWER and GL_LIGHT_MODEL_TWO_SIDE
+ * (non-zero is true, NaN included), GL_LIGHT_MODEL_COLOR_CONTROL (GL_SINGLE_COLOR or
+ * GL_SEPARATE_SPECULAR_COLOR, else GL_INVALID_ENUM).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
+ */
+GLAPI
+void glLightModelfv(GLenum pname,
+                    const GLfloat *params);
+
+/**
+ * glLightModeliv: as glLightModelfv; the ambient colour maps (2c+1)/(2³²−1).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
+ */
+GLAPI void glLightModeliv(GLenum pname, const GLint *params);
+
+/**
+ * glLightModelf: as glLightModelfv with (param, 0, 0, 0) (GL_LIGHT_MODEL_AMBIENT is accepted, as in Mesa).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
+ */
+GLAPI
+void glLightModelf(GLenum pname,
+                   GLfloat param);
+
+/**
+ * glLightModeli: as glLightModeliv with (param, 0, 0, 0).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
+ */
+GLAPI void glLightModeli(GLenum pname, GLint param);
+
+/**
+ * glColorMaterial: face GL_FRONT, GL_BACK or GL_FRONT_AND_BACK; mode GL_EMISSION, GL_AMBIENT, GL_DIFFUSE,
+ * GL_SPECULAR or GL_AMBIENT_AND_DIFFUSE.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorMaterial.xml>.
+ */
+GLAPI
+void glColorMaterial(GLenum face,
+                     GLenum mode);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

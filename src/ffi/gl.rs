@@ -8,6 +8,7 @@ use super::{cmd, dec, gl, read_array, with_current, write_values};
 use crate::enums::*;
 use crate::error::GlError;
 use crate::glu::dmat_to_f32;
+use crate::state::lighting::{LightModelParam, LightParam, MAX_LIGHTS, MaterialParam};
 use glam::{Mat4, Vec3, Vec4};
 use libc::c_void;
 
@@ -1278,4 +1279,229 @@ pub unsafe extern "C" fn glReadPixels(
         let out = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, size) };
         c.read_pixels(x, y, width, height, format, r#type, out)
     })
+}
+
+// ----- lighting -------------------------------------------------------------------------------------------------
+
+/// The 0-based light of a GL_LIGHTi enum (GL_INVALID_ENUM past GL_MAX_LIGHTS).
+fn light_index(light: GLenum) -> Result<usize, GlError> {
+    let i = light.wrapping_sub(GL_LIGHT0) as usize;
+    if i < MAX_LIGHTS { Ok(i) } else { Err(GlError::InvalidEnum) }
+}
+
+/// Reads the `count(pname)` values of a light, material or light-model pname, converting with `conv`.
+///
+/// # Safety
+/// `p` must be null or hold as many values as the pname takes.
+unsafe fn read_params<T: Copy>(
+    count: Option<usize>,
+    p: *const T,
+    conv: impl Fn(T, usize) -> f32,
+) -> Result<[f32; 4], GlError> {
+    let n = count.ok_or(GlError::InvalidEnum)?;
+    if p.is_null() {
+        return Err(GlError::InvalidValue);
+    }
+    let mut v = [0.0f32; 4];
+    for (i, o) in v.iter_mut().enumerate().take(n) {
+        // SAFETY: the caller provides `n` values.
+        *o = conv(unsafe { p.add(i).read_unaligned() }, n);
+    }
+    Ok(v)
+}
+
+/// Integer light and material parameters: colours (4 values) map as GL 1.5 Table 2.9, the rest convert directly.
+fn int_param(colour: bool) -> impl Fn(GLint, usize) -> f32 {
+    move |v, _| if colour { int_to_float(v) } else { v as f32 }
+}
+
+/// glLightfv: `params` holds 4 values (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION), 3 (GL_SPOT_DIRECTION)
+/// or 1. The position is transformed by the current modelview, the spot direction by its upper 3×3. Errors as
+/// Mesa: the light is checked first (GL_INVALID_ENUM), then the pname, then the range (GL_INVALID_VALUE).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const GLfloat) {
+    cmd(|c| {
+        let l = light_index(light)?;
+        // SAFETY: the caller provides the pname's values.
+        let v = unsafe { read_params(LightParam::count(pname), params, |x, _| x) }?;
+        c.light(l, LightParam::decode(pname, &v)?)
+    })
+}
+
+/// glLightiv: as glLightfv; colours map (2c+1)/(2³²−1), other values convert directly.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const GLint) {
+    cmd(|c| {
+        let l = light_index(light)?;
+        let colour = matches!(pname, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR);
+        // SAFETY: the caller provides the pname's values.
+        let v = unsafe { read_params(LightParam::count(pname), params, int_param(colour)) }?;
+        c.light(l, LightParam::decode(pname, &v)?)
+    })
+}
+
+/// glLightf: as glLightfv with (param, 0, 0, 0). Like Mesa, a vector pname is accepted and stores that vector.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
+    let v = [param, 0.0, 0.0, 0.0];
+    // SAFETY: `v` holds 4 values, as many as any pname reads.
+    unsafe { glLightfv(light, pname, v.as_ptr()) }
+}
+
+/// glLighti: as glLightiv with (param, 0, 0, 0).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
+    let v = [param, 0, 0, 0];
+    // SAFETY: `v` holds 4 values, as many as any pname reads.
+    unsafe { glLightiv(light, pname, v.as_ptr()) }
+}
+
+/// glGetLightfv: `params` must have room for the pname's values (4, 3 or 1). Position and spot direction are
+/// returned in eye coordinates.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetLight.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetLightfv(light: GLenum, pname: GLenum, params: *mut GLfloat) {
+    cmd(|c| {
+        let v = c.get_light(light_index(light)?, pname)?;
+        // SAFETY: the caller provides room for the value or null.
+        unsafe { write_values(params, v.floats()) }
+    })
+}
+
+/// glGetLightiv: colours map [−1, 1] to the integer range; other values truncate, as Mesa's cast.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetLight.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut GLint) {
+    cmd(|c| {
+        let v = c.get_light(light_index(light)?, pname)?;
+        // SAFETY: the caller provides room for the value or null.
+        unsafe { write_values(params, v.integers()) }
+    })
+}
+
+/// glMaterialfv: face GL_FRONT, GL_BACK or GL_FRONT_AND_BACK; 4 values for colours, 1 for GL_SHININESS (in
+/// [0, 128]). Allowed between glBegin and glEnd. Attributes tracked by GL_COLOR_MATERIAL are left alone.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
+    gl(|c| {
+        let face = dec(face)?;
+        // SAFETY: the caller provides the pname's values.
+        let v = unsafe { read_params(MaterialParam::count(pname), params, |x, _| x) }?;
+        c.material(face, MaterialParam::decode(pname, &v)?);
+        Ok(())
+    })
+}
+
+/// glMaterialiv: as glMaterialfv; colours map (2c+1)/(2³²−1).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
+    gl(|c| {
+        let face = dec(face)?;
+        let colour = pname != GL_SHININESS;
+        // SAFETY: the caller provides the pname's values.
+        let v = unsafe { read_params(MaterialParam::count(pname), params, int_param(colour)) }?;
+        c.material(face, MaterialParam::decode(pname, &v)?);
+        Ok(())
+    })
+}
+
+/// glMaterialf: GL_SHININESS only (a vector pname gives GL_INVALID_ENUM; Mesa reads past the scalar there).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
+    gl(|c| {
+        let face = dec(face)?;
+        if pname != GL_SHININESS {
+            return Err(GlError::InvalidEnum);
+        }
+        c.material(face, MaterialParam::decode(pname, &[param])?);
+        Ok(())
+    })
+}
+
+/// glMateriali: as glMaterialf.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
+    glMaterialf(face, pname, param as f32)
+}
+
+/// glGetMaterialfv: face GL_FRONT or GL_BACK (GL_FRONT_AND_BACK gives GL_INVALID_ENUM); `params` must have room
+/// for 4 values (1 for GL_SHININESS).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMaterial.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *mut GLfloat) {
+    cmd(|c| {
+        let v = c.get_material(dec(face)?, pname)?;
+        // SAFETY: the caller provides room for the value or null.
+        unsafe { write_values(params, v.floats()) }
+    })
+}
+
+/// glGetMaterialiv: colours map [−1, 1] to the integer range; the shininess rounds half away from zero.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMaterial.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *mut GLint) {
+    cmd(|c| {
+        let v = c.get_material(dec(face)?, pname)?;
+        // SAFETY: the caller provides room for the value or null.
+        unsafe { write_values(params, v.integers()) }
+    })
+}
+
+/// glLightModelfv: GL_LIGHT_MODEL_AMBIENT (4 values), GL_LIGHT_MODEL_LOCAL_VIEWER and GL_LIGHT_MODEL_TWO_SIDE
+/// (non-zero is true, NaN included), GL_LIGHT_MODEL_COLOR_CONTROL (GL_SINGLE_COLOR or
+/// GL_SEPARATE_SPECULAR_COLOR, else GL_INVALID_ENUM).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
+    cmd(|c| {
+        // SAFETY: the caller provides the pname's values.
+        let v = unsafe { read_params(LightModelParam::count(pname), params, |x, _| x) }?;
+        c.light_model(LightModelParam::decode(pname, &v)?)
+    })
+}
+
+/// glLightModeliv: as glLightModelfv; the ambient colour maps (2c+1)/(2³²−1).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
+    cmd(|c| {
+        let colour = pname == GL_LIGHT_MODEL_AMBIENT;
+        // SAFETY: the caller provides the pname's values.
+        let v = unsafe { read_params(LightModelParam::count(pname), params, int_param(colour)) }?;
+        c.light_model(LightModelParam::decode(pname, &v)?)
+    })
+}
+
+/// glLightModelf: as glLightModelfv with (param, 0, 0, 0) (GL_LIGHT_MODEL_AMBIENT is accepted, as in Mesa).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
+    let v = [param, 0.0, 0.0, 0.0];
+    // SAFETY: `v` holds 4 values.
+    unsafe { glLightModelfv(pname, v.as_ptr()) }
+}
+
+/// glLightModeli: as glLightModeliv with (param, 0, 0, 0).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
+    let v = [param, 0, 0, 0];
+    // SAFETY: `v` holds 4 values.
+    unsafe { glLightModeliv(pname, v.as_ptr()) }
+}
+
+/// glColorMaterial: face GL_FRONT, GL_BACK or GL_FRONT_AND_BACK; mode GL_EMISSION, GL_AMBIENT, GL_DIFFUSE,
+/// GL_SPECULAR or GL_AMBIENT_AND_DIFFUSE.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorMaterial.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
+    cmd(|c| c.color_material(dec(face)?, dec(mode)?))
 }

@@ -8,21 +8,31 @@
 
 use glam::Vec4;
 
-/// A vertex after transformation: clip coordinates and the attributes that are interpolated.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A vertex after transformation and lighting: clip coordinates and the attributes that are interpolated.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct ClipVertex {
     /// Clip coordinates (x, y, z, w).
     pub clip: Vec4,
-    /// Primary colour, already clamped to [0, 1].
+    /// Front primary colour, clamped to [0, 1].
     pub color: Vec4,
+    /// Front secondary colour (separate specular; alpha 0), clamped.
+    pub spec: Vec4,
+    /// Back primary colour (two-sided lighting; else the front one).
+    pub back_color: Vec4,
+    /// Back secondary colour.
+    pub back_spec: Vec4,
 }
 
 impl ClipVertex {
     /// `self + t·(other − self)`, for position and attributes.
     fn lerp(&self, other: &ClipVertex, t: f32) -> ClipVertex {
+        let mix = |a: Vec4, b: Vec4| a + (b - a) * t;
         ClipVertex {
-            clip: self.clip + (other.clip - self.clip) * t,
-            color: self.color + (other.color - self.color) * t,
+            clip: mix(self.clip, other.clip),
+            color: mix(self.color, other.color),
+            spec: mix(self.spec, other.spec),
+            back_color: mix(self.back_color, other.back_color),
+            back_spec: mix(self.back_spec, other.back_spec),
         }
     }
 }
@@ -124,7 +134,7 @@ mod tests {
     use super::*;
 
     fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
-        ClipVertex { clip: Vec4::new(x, y, z, w), color: Vec4::ONE }
+        ClipVertex { clip: Vec4::new(x, y, z, w), color: Vec4::ONE, ..Default::default() }
     }
 
     #[test]

@@ -4,12 +4,13 @@
 //! vertex ─▶ transform ─▶ assembly ─▶ clip ─▶ viewport ─▶ setup ─▶ rasterize ─▶ fragment
 //! ```
 //!
-//! `draw` runs one batch (the vertices of one glBegin/glEnd, or a slice of a long one) through every stage.
-//! Lighting (GL 1.5 §2.14) will sit between transform and assembly.
+//! `draw` runs one batch (the vertices of one glBegin/glEnd, or a slice of a long one) through every stage, with
+//! lighting (GL 1.5 §2.14) between transform and assembly when it is enabled.
 
 pub mod assembly;
 pub mod clip;
 pub mod fragment;
+pub mod lighting;
 pub mod rasterize;
 pub mod setup;
 pub mod transform;
@@ -18,10 +19,11 @@ pub mod viewport;
 
 use crate::framebuffer::Framebuffer;
 use crate::plan::{Cull, Plan};
+use crate::state::lighting::Material;
 use crate::state::{PolygonMode, Primitive};
 use assembly::Prim;
 use clip::ClipVertex;
-use glam::Vec4;
+use setup::FlatColors;
 use viewport::WindowVertex;
 
 pub use vertex::Vertex;
@@ -47,15 +49,31 @@ pub struct Scratch {
     tmp: Vec<(u32, bool)>,
 }
 
-/// Draws `verts` as `mode` into `fb`.
-pub fn draw(plan: &Plan, fb: &mut Framebuffer, mode: Primitive, verts: &[Vertex], s: &mut Scratch) {
+/// One batch of vertices and what lighting needs to know about it.
+#[derive(Clone, Copy, Debug)]
+pub struct Batch<'a> {
+    /// The primitive.
+    pub mode: Primitive,
+    /// The vertices.
+    pub verts: &'a [Vertex],
+    /// The [front, back] materials at the batch's first vertex.
+    pub materials: &'a [Material; 2],
+    /// glMaterial calls made between its vertices.
+    pub events: &'a [lighting::MaterialEvent],
+}
+
+/// Draws a batch into `fb`.
+pub fn draw(plan: &Plan, fb: &mut Framebuffer, batch: Batch, s: &mut Scratch) {
+    let (mode, verts) = (batch.mode, batch.verts);
     if plan.bounds[0] >= plan.bounds[2] || plan.bounds[1] >= plan.bounds[3] {
         return;
     }
     transform::run(plan, verts, &mut s.clip);
+    if let Some(lp) = &plan.lighting {
+        lighting::run(lp, verts, batch.materials, batch.events, &mut s.clip);
+    }
     s.prims.clear();
-    let split = if mode == Primitive::Quads
-        && (plan.polygon_mode != [PolygonMode::Fill; 2] || s.clip.iter().any(|v| clip::outcode(v.clip) != 0))
+    let split = if mode == Primitive::Quads && (plan.draw_pipeline || s.clip.iter().any(|v| clip::outcode(v.clip) != 0))
     {
         assembly::Split::Pipeline
     } else {
@@ -78,17 +96,25 @@ pub fn draw(plan: &Plan, fb: &mut Framebuffer, mode: Primitive, verts: &[Vertex]
 
 fn point(plan: &Plan, fb: &mut Framebuffer, v: &ClipVertex) {
     if clip::point_inside(v) {
-        let w = viewport::to_window(plan, v);
-        if let Some(s) = setup::point(&w, plan.point_size, plan.bounds) {
-            rasterize::fill(plan, fb, &s);
-        }
+        draw_point(plan, fb, &viewport::to_window(plan, v));
     }
 }
 
-fn draw_line(plan: &Plan, fb: &mut Framebuffer, a: &WindowVertex, b: &WindowVertex, flat: Option<Vec4>) {
-    if let Some(s) = setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat) {
+fn draw_point(plan: &Plan, fb: &mut Framebuffer, w: &WindowVertex) {
+    if let Some(s) = setup::point(w, plan.point_size, plan.bounds, plan.separate_specular) {
         rasterize::fill(plan, fb, &s);
     }
+}
+
+fn draw_line(plan: &Plan, fb: &mut Framebuffer, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
+    if let Some(s) = setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, plan.separate_specular) {
+        rasterize::fill(plan, fb, &s);
+    }
+}
+
+/// The flat-shading colours of the provoking vertex `p` for a front or back face.
+fn flat_colors(plan: &Plan, p: &ClipVertex, back: bool) -> Option<FlatColors> {
+    plan.flat.then_some(if back { (p.back_color, p.back_spec) } else { (p.color, p.spec) })
 }
 
 fn line(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 2], provoking: u32) {
@@ -101,8 +127,8 @@ fn line(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 2], provoki
         if clipped { viewport::to_window_clipped(plan, v) } else { viewport::to_window(plan, v) }
     };
     let (wa, wb) = (to_win(&na, ca != 0), to_win(&nb, cb != 0));
-    let flat = plan.flat.then(|| s.clip[provoking as usize].color);
-    draw_line(plan, fb, &wa, &wb, flat);
+    // Lines always take the front colours (GL 1.5 §2.14.1).
+    draw_line(plan, fb, &wa, &wb, flat_colors(plan, &s.clip[provoking as usize], false));
 }
 
 /// Clips, culls and rasterizes one triangle of the batch.
@@ -110,11 +136,11 @@ fn triangle(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 3], pro
     if plan.cull == Cull::All {
         return;
     }
-    let flat = plan.flat.then(|| s.clip[provoking as usize].color);
+    let provoking = s.clip[provoking as usize];
     let codes = v.map(|i| clip::outcode(s.clip[i as usize].clip));
     if codes[0] | codes[1] | codes[2] == 0 {
         let w = v.map(|i| viewport::to_window(plan, &s.clip[i as usize]));
-        clipped_triangle(plan, fb, [&w[0], &w[1], &w[2]], edges, flat);
+        clipped_triangle(plan, fb, [&w[0], &w[1], &w[2]], edges, &provoking);
         return;
     }
     if codes[0] & codes[1] & codes[2] != 0 || v.iter().any(|&i| s.clip[i as usize].clip.is_nan()) {
@@ -142,47 +168,46 @@ fn triangle(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 3], pro
         if k == 2 && idx[2].1 {
             e |= 4;
         }
-        clipped_triangle(plan, fb, [&w[0], &w[1], &w[2]], e, flat);
+        clipped_triangle(plan, fb, [&w[0], &w[1], &w[2]], e, &provoking);
     }
 }
 
-/// Culls and rasterizes a triangle that lies inside the view volume, in the polygon mode of its face.
-fn clipped_triangle(plan: &Plan, fb: &mut Framebuffer, w: [&WindowVertex; 3], edges: u8, flat: Option<Vec4>) {
+/// Culls and rasterizes a triangle that lies inside the view volume, in the polygon mode and with the colours of
+/// its face; `provoking` gives the flat-shading colours.
+fn clipped_triangle(plan: &Plan, fb: &mut Framebuffer, w: [&WindowVertex; 3], edges: u8, provoking: &ClipVertex) {
     let unfilled = plan.polygon_mode != [PolygonMode::Fill; 2];
-    if !unfilled {
-        let Some(snapped) = setup::snap_triangle(w) else {
-            return;
-        };
-        if snapped.area == 0 {
-            return;
+    let snapped = if unfilled { None } else { Some(setup::snap_triangle(w)) };
+    // Facing from the window-space area (GL 1.5 eq. 2.6): the snapped one when filling, as llvmpipe's setup
+    // does, the float one for unfilled polygons, as gallium's draw pipeline does. Positive: counter-clockwise.
+    let ccw = match &snapped {
+        Some(Some(s)) if s.area != 0 => s.area > 0,
+        Some(_) => return,
+        None => {
+            let area = viewport::signed_area(w[0], w[1], w[2]);
+            if area == 0.0 || area.is_nan() {
+                return;
+            }
+            area > 0.0
         }
-        // area > 0: counter-clockwise in GL's window coordinates.
-        let front = (snapped.area > 0) == plan.ccw_is_front;
-        if (plan.cull == Cull::Front && front) || (plan.cull == Cull::Back && !front) {
-            return;
-        }
-        if let Some(s) = setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat) {
-            rasterize::fill(plan, fb, &s);
-        }
-        return;
-    }
-    let area = viewport::signed_area(w[0], w[1], w[2]);
-    if area == 0.0 || area.is_nan() {
-        return;
-    }
-    let front = (area > 0.0) == plan.ccw_is_front;
+    };
+    let front = ccw == plan.ccw_is_front;
     if (plan.cull == Cull::Front && front) || (plan.cull == Cull::Back && !front) {
         return;
     }
+    let back = !front && plan.two_side;
+    let flat = flat_colors(plan, provoking, back);
+    let faced: [WindowVertex; 3] = w.map(|v| if back { v.back() } else { *v });
+    let w = [&faced[0], &faced[1], &faced[2]];
     match plan.polygon_mode[if front { 0 } else { 1 }] {
         PolygonMode::Fill => {
-            let Some(snapped) = setup::snap_triangle(w) else {
-                return;
+            let snapped = match snapped {
+                Some(Some(s)) => s,
+                _ => match setup::snap_triangle(w) {
+                    Some(s) if s.area != 0 => s,
+                    _ => return,
+                },
             };
-            if snapped.area == 0 {
-                return;
-            }
-            if let Some(s) = setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat) {
+            if let Some(s) = setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat, plan.separate_specular) {
                 rasterize::fill(plan, fb, &s);
             }
         }
@@ -198,12 +223,10 @@ fn clipped_triangle(plan: &Plan, fb: &mut Framebuffer, w: [&WindowVertex; 3], ed
             for (k, &v) in w.iter().enumerate() {
                 if edges & (1 << k) != 0 {
                     let mut p = *v;
-                    if let Some(c) = flat {
-                        p.color = c;
+                    if let Some((c, sc)) = flat {
+                        (p.color, p.spec) = (c, sc);
                     }
-                    if let Some(s) = setup::point(&p, plan.point_size, plan.bounds) {
-                        rasterize::fill(plan, fb, &s);
-                    }
+                    draw_point(plan, fb, &p);
                 }
             }
         }

@@ -72,6 +72,32 @@ pub struct Setup {
     pub oow: Option<Plane>,
     /// R, G, B, A.
     pub color: [Plane; 4],
+    /// R, G, B of the secondary colour, added per fragment (GL_SEPARATE_SPECULAR_COLOR).
+    pub spec: Option<[Plane; 3]>,
+}
+
+/// The constant colours of a flat-shaded primitive: primary and secondary.
+pub type FlatColors = (Vec4, Vec4);
+
+/// Attribute planes of a primitive from a plane-fitting function over (value at v0, at v1, at v2…).
+fn color_planes<const N: usize>(
+    v: [&WindowVertex; N],
+    perspective: bool,
+    flat: Option<FlatColors>,
+    separate: bool,
+    plane: impl Fn([f32; N]) -> Plane,
+) -> (Option<Plane>, [Plane; 4], Option<[Plane; 3]>) {
+    if let Some((c, sc)) = flat {
+        let spec = separate.then(|| [0, 1, 2].map(|i| Plane::constant(sc[i])));
+        return (None, c.to_array().map(Plane::constant), spec);
+    }
+    let w: [f32; N] = std::array::from_fn(|k| if perspective { v[k].oow } else { 1.0 });
+    let fit = |get: &dyn Fn(&WindowVertex) -> Vec4, i: usize| {
+        plane(std::array::from_fn(|k| if perspective { get(v[k])[i] * w[k] } else { get(v[k])[i] }))
+    };
+    let color = [0, 1, 2, 3].map(|i| fit(&|x| x.color, i));
+    let spec = separate.then(|| [0, 1, 2].map(|i| fit(&|x| x.spec, i)));
+    (perspective.then(|| plane(w)), color, spec)
 }
 
 /// Fixed-point coordinates stay below 2^30 in magnitude (4 million pixels), so that edge functions cannot
@@ -193,7 +219,8 @@ pub fn triangle(
     v: [&WindowVertex; 3],
     bounds: [i32; 4],
     perspective: bool,
-    flat: Option<Vec4>,
+    flat: Option<FlatColors>,
+    separate: bool,
 ) -> Option<Setup> {
     let (mut p, mut v) = (s.p, v);
     if s.area < 0 {
@@ -205,19 +232,8 @@ pub fn triangle(
     edges_of(&p, &mut edges);
     let tp = TriPlanes::new(v);
     let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
-    let (oow, color) = match flat {
-        Some(c) => (None, c.to_array().map(Plane::constant)),
-        None if perspective => {
-            let w = [v[0].oow, v[1].oow, v[2].oow];
-            let c = [v[0].color * w[0], v[1].color * w[1], v[2].color * w[2]];
-            (Some(tp.plane(w)), [0, 1, 2, 3].map(|i| tp.plane([c[0][i], c[1][i], c[2][i]])))
-        }
-        None => {
-            let c = [v[0].color, v[1].color, v[2].color];
-            (None, [0, 1, 2, 3].map(|i| tp.plane([c[0][i], c[1][i], c[2][i]])))
-        }
-    };
-    Some(Setup { edges, n_edges: 3, bbox, z, oow, color })
+    let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
+    Some(Setup { edges, n_edges: 3, bbox, z, oow, color, spec })
 }
 
 #[inline]
@@ -238,7 +254,8 @@ pub fn line(
     width: f32,
     bounds: [i32; 4],
     perspective: bool,
-    flat: Option<Vec4>,
+    flat: Option<FlatColors>,
+    separate: bool,
 ) -> Option<Setup> {
     let (x1, y1, x2, y2) = (a.window.x, a.window.y, b.window.x, b.window.y);
     let dx = x1 - x2;
@@ -379,20 +396,13 @@ pub fn line(
         Plane { a00: a1 - (dadx * (x1 - 0.5) + dady * (y1 - 0.5)), dadx, dady }
     };
     let z = plane(a.window.z, b.window.z);
-    let (oow, color) = match flat {
-        Some(c) => (None, c.to_array().map(Plane::constant)),
-        None if perspective => {
-            let (ca, cb) = (a.color * a.oow, b.color * b.oow);
-            (Some(plane(a.oow, b.oow)), [0, 1, 2, 3].map(|i| plane(ca[i], cb[i])))
-        }
-        None => (None, [0, 1, 2, 3].map(|i| plane(a.color[i], b.color[i]))),
-    };
-    Some(Setup { edges, n_edges: 4, bbox, z, oow, color })
+    let (oow, color, spec) = color_planes([a, b], perspective, flat, separate, |v| plane(v[0], v[1]));
+    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec })
 }
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
 /// to the nearest whole number, halves down, at least 1).
-pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4]) -> Option<Setup> {
+pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4], separate: bool) -> Option<Setup> {
     let size = size.min(super::MAX_POINT_LINE_SIZE);
     let w = ((iround(size * ONE_F)? + 127) >> SUBPIXEL_BITS).max(1);
     let x = iround(v.window.x * ONE_F)?;
@@ -417,17 +427,27 @@ pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4]) -> Option<Setup> {
         z: Plane::constant(v.window.z),
         oow: None,
         color: v.color.to_array().map(Plane::constant),
+        spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.spec[i]))),
     })
 }
 
-/// The colour at pixel (i, j).
+/// The colour at pixel (i, j): the primary colour, plus the secondary one when it is separate (the colour sum
+/// of GL 1.5 §3.9, clamped later by the conversion to bytes).
 #[inline]
 pub fn color_at(s: &Setup, i: f32, j: f32) -> Vec4 {
-    let c = Vec4::new(s.color[0].at(i, j), s.color[1].at(i, j), s.color[2].at(i, j), s.color[3].at(i, j));
-    match &s.oow {
-        Some(w) => c * (1.0 / w.at(i, j)),
-        None => c,
+    let mut c = Vec4::new(s.color[0].at(i, j), s.color[1].at(i, j), s.color[2].at(i, j), s.color[3].at(i, j));
+    let oow = s.oow.as_ref().map(|w| 1.0 / w.at(i, j));
+    if let Some(w) = oow {
+        c *= w;
     }
+    if let Some(sp) = &s.spec {
+        let mut sc = Vec4::new(sp[0].at(i, j), sp[1].at(i, j), sp[2].at(i, j), 0.0);
+        if let Some(w) = oow {
+            sc *= w;
+        }
+        c += sc;
+    }
+    c
 }
 
 #[cfg(test)]
@@ -436,14 +456,22 @@ mod tests {
     use glam::Vec3;
 
     fn wv(x: f32, y: f32) -> WindowVertex {
-        WindowVertex { window: Vec3::new(x, y, 0.5), oow: 1.0, color: Vec4::new(x / 10.0, y / 10.0, 0.0, 1.0) }
+        let color = Vec4::new(x / 10.0, y / 10.0, 0.0, 1.0);
+        WindowVertex {
+            window: Vec3::new(x, y, 0.5),
+            oow: 1.0,
+            color,
+            spec: Vec4::ZERO,
+            back_color: color,
+            back_spec: Vec4::ZERO,
+        }
     }
 
     #[test]
     fn planes_reproduce_vertex_values() {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
-        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None).unwrap();
+        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false).unwrap();
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
             let col = color_at(&t, v.window.x - 0.5, v.window.y - 0.5);
@@ -462,10 +490,10 @@ mod tests {
     #[test]
     fn point_sizes_round_like_llvmpipe() {
         let v = wv(5.0, 5.0);
-        assert_eq!(point(&v, 1.0, [0, 0, 16, 16]).unwrap().bbox, [5, 4, 6, 5]);
-        assert_eq!(point(&v, 2.0, [0, 0, 16, 16]).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false).unwrap().bbox, [5, 4, 6, 5]);
+        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false).unwrap().bbox, [4, 4, 6, 6]);
         // 2.5 rounds down to 2, 3 is odd-sized around the centre pixel.
-        assert_eq!(point(&v, 2.5, [0, 0, 16, 16]).unwrap().bbox, [4, 4, 6, 6]);
-        assert_eq!(point(&v, 3.0, [0, 0, 16, 16]).unwrap().bbox, [4, 3, 7, 6]);
+        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false).unwrap().bbox, [4, 3, 7, 6]);
     }
 }

@@ -28,12 +28,20 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
     )
 }
 
-/// Transforms `verts` into `out` (cleared first): clip position and clamped colour.
+/// Transforms `verts` into `out` (cleared first): clip position and the clamped current colour as front and back
+/// colour (lighting, when enabled, overwrites the colours).
 pub fn run(plan: &Plan, verts: &[Vertex], out: &mut Vec<ClipVertex>) {
     out.clear();
-    out.extend(
-        verts.iter().map(|v| ClipVertex { clip: transform_point(&plan.mvp, v.object), color: clamp_color(v.color) }),
-    );
+    out.extend(verts.iter().map(|v| {
+        let color = clamp_color(v.color);
+        ClipVertex {
+            clip: transform_point(&plan.mvp, v.object),
+            color,
+            back_color: color,
+            spec: Vec4::ZERO,
+            back_spec: Vec4::ZERO,
+        }
+    }));
 }
 
 #[cfg(test)]

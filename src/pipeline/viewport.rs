@@ -18,8 +18,22 @@ pub struct WindowVertex {
     pub window: Vec3,
     /// 1 / w_c.
     pub oow: f32,
-    /// Colour in [0, 1].
+    /// Primary colour in [0, 1] (the front one; `face` swaps in the back colours).
     pub color: Vec4,
+    /// Secondary colour (separate specular).
+    pub spec: Vec4,
+    /// Back primary colour.
+    pub back_color: Vec4,
+    /// Back secondary colour.
+    pub back_spec: Vec4,
+}
+
+impl WindowVertex {
+    /// The vertex with the colours of a back face in place of the front ones.
+    #[inline]
+    pub fn back(&self) -> WindowVertex {
+        WindowVertex { color: self.back_color, spec: self.back_spec, ..*self }
+    }
 }
 
 /// Divides by w and applies the viewport, as the vertex shader does (fused multiply-adds).
@@ -32,7 +46,7 @@ pub fn to_window(plan: &Plan, v: &ClipVertex) -> WindowVertex {
         (v.clip.y * oow).mul_add(s.y, t.y),
         (v.clip.z * oow).mul_add(s.z, t.z),
     );
-    WindowVertex { window, oow, color: v.color }
+    WindowVertex { window, oow, color: v.color, spec: v.spec, back_color: v.back_color, back_spec: v.back_spec }
 }
 
 /// Divides by w and applies the viewport with separate multiplies and adds, as gallium's clipper does for the
@@ -42,7 +56,7 @@ pub fn to_window_clipped(plan: &Plan, v: &ClipVertex) -> WindowVertex {
     let oow = 1.0 / v.clip.w;
     let (s, t) = (plan.vp_scale, plan.vp_translate);
     let window = Vec3::new(v.clip.x * oow * s.x + t.x, v.clip.y * oow * s.y + t.y, v.clip.z * oow * s.z + t.z);
-    WindowVertex { window, oow, color: v.color }
+    WindowVertex { window, oow, color: v.color, spec: v.spec, back_color: v.back_color, back_spec: v.back_spec }
 }
 
 /// Twice the signed area of a window-space triangle, positive when it is counter-clockwise in GL's window

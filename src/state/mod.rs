@@ -1,12 +1,14 @@
 //! Raw GL state: exactly what glGet returns. Entry points in `context.rs` validate arguments and write here;
 //! `plan.rs` derives what the pipeline reads.
 
+pub mod lighting;
 pub mod matrix;
 
 use crate::enums::*;
 use crate::error::gl_enum;
 use glam::{Vec3, Vec4};
 
+pub use lighting::Lighting;
 pub use matrix::{Matrices, MatrixMode};
 
 gl_enum! {
@@ -146,21 +148,62 @@ gl_enum! {
     }
 }
 
-gl_enum! {
-    /// A capability of glEnable / glDisable / glIsEnabled that softgl keeps.
-    Capability {
-        /// GL_DEPTH_TEST
-        DepthTest = GL_DEPTH_TEST,
-        /// GL_CULL_FACE
-        CullFace = GL_CULL_FACE,
-        /// GL_NORMALIZE (stored; used by lighting)
-        Normalize = GL_NORMALIZE,
-        /// GL_RESCALE_NORMAL (stored; used by lighting)
-        RescaleNormal = GL_RESCALE_NORMAL,
-        /// GL_DITHER (stored; softgl never dithers, as Mesa's llvmpipe)
-        Dither = GL_DITHER,
-        /// GL_SCISSOR_TEST
-        ScissorTest = GL_SCISSOR_TEST,
+/// A capability of glEnable / glDisable / glIsEnabled that softgl keeps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Capability {
+    /// GL_DEPTH_TEST
+    DepthTest,
+    /// GL_CULL_FACE
+    CullFace,
+    /// GL_NORMALIZE
+    Normalize,
+    /// GL_RESCALE_NORMAL
+    RescaleNormal,
+    /// GL_DITHER (stored; softgl never dithers, as Mesa's llvmpipe)
+    Dither,
+    /// GL_SCISSOR_TEST
+    ScissorTest,
+    /// GL_LIGHTING
+    Lighting,
+    /// GL_LIGHT0 + i, i < GL_MAX_LIGHTS
+    Light(u8),
+    /// GL_COLOR_MATERIAL
+    ColorMaterial,
+}
+
+impl TryFrom<u32> for Capability {
+    type Error = crate::GlError;
+    fn try_from(v: u32) -> Result<Self, Self::Error> {
+        Ok(match v {
+            GL_DEPTH_TEST => Capability::DepthTest,
+            GL_CULL_FACE => Capability::CullFace,
+            GL_NORMALIZE => Capability::Normalize,
+            GL_RESCALE_NORMAL => Capability::RescaleNormal,
+            GL_DITHER => Capability::Dither,
+            GL_SCISSOR_TEST => Capability::ScissorTest,
+            GL_LIGHTING => Capability::Lighting,
+            GL_COLOR_MATERIAL => Capability::ColorMaterial,
+            l if (GL_LIGHT0..GL_LIGHT0 + lighting::MAX_LIGHTS as u32).contains(&l) => {
+                Capability::Light((l - GL_LIGHT0) as u8)
+            }
+            _ => return Err(crate::GlError::InvalidEnum),
+        })
+    }
+}
+
+impl From<Capability> for u32 {
+    fn from(c: Capability) -> u32 {
+        match c {
+            Capability::DepthTest => GL_DEPTH_TEST,
+            Capability::CullFace => GL_CULL_FACE,
+            Capability::Normalize => GL_NORMALIZE,
+            Capability::RescaleNormal => GL_RESCALE_NORMAL,
+            Capability::Dither => GL_DITHER,
+            Capability::ScissorTest => GL_SCISSOR_TEST,
+            Capability::Lighting => GL_LIGHTING,
+            Capability::Light(i) => GL_LIGHT0 + i as u32,
+            Capability::ColorMaterial => GL_COLOR_MATERIAL,
+        }
     }
 }
 
@@ -269,26 +312,6 @@ impl Default for Enables {
     }
 }
 
-impl Enables {
-    /// The flag for `cap`.
-    pub fn flag_mut(&mut self, cap: Capability) -> &mut bool {
-        match cap {
-            Capability::DepthTest => &mut self.depth_test,
-            Capability::CullFace => &mut self.cull_face,
-            Capability::Normalize => &mut self.normalize,
-            Capability::RescaleNormal => &mut self.rescale_normal,
-            Capability::Dither => &mut self.dither,
-            Capability::ScissorTest => &mut self.scissor_test,
-        }
-    }
-
-    /// Whether `cap` is enabled.
-    pub fn get(&self, cap: Capability) -> bool {
-        let mut copy = *self;
-        *copy.flag_mut(cap)
-    }
-}
-
 /// Hints (glHint). softgl reads only the perspective-correction hint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Hints {
@@ -382,6 +405,8 @@ pub struct State {
     pub pack: PixelStore,
     /// glPixelStore unpack modes.
     pub unpack: PixelStore,
+    /// Lights, light model, materials, colour material.
+    pub lighting: Lighting,
 }
 
 impl State {
@@ -408,6 +433,39 @@ impl State {
             current: Current::default(),
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
+            lighting: Lighting::default(),
+        }
+    }
+
+    /// The flag behind `cap`.
+    pub fn enable_flag(&mut self, cap: Capability) -> &mut bool {
+        let e = &mut self.enables;
+        match cap {
+            Capability::DepthTest => &mut e.depth_test,
+            Capability::CullFace => &mut e.cull_face,
+            Capability::Normalize => &mut e.normalize,
+            Capability::RescaleNormal => &mut e.rescale_normal,
+            Capability::Dither => &mut e.dither,
+            Capability::ScissorTest => &mut e.scissor_test,
+            Capability::Lighting => &mut self.lighting.enabled,
+            Capability::Light(i) => &mut self.lighting.lights[i as usize].enabled,
+            Capability::ColorMaterial => &mut self.lighting.color_material.enabled,
+        }
+    }
+
+    /// Whether `cap` is enabled.
+    pub fn is_enabled(&self, cap: Capability) -> bool {
+        let e = &self.enables;
+        match cap {
+            Capability::DepthTest => e.depth_test,
+            Capability::CullFace => e.cull_face,
+            Capability::Normalize => e.normalize,
+            Capability::RescaleNormal => e.rescale_normal,
+            Capability::Dither => e.dither,
+            Capability::ScissorTest => e.scissor_test,
+            Capability::Lighting => self.lighting.enabled,
+            Capability::Light(i) => self.lighting.lights[i as usize].enabled,
+            Capability::ColorMaterial => self.lighting.color_material.enabled,
         }
     }
 }

@@ -1,0 +1,182 @@
+/* light_point: one positional (point) light alone, w = 1, default attenuation (1,0,0), no spot. The direction to the
+ * light changes per vertex, so a flat plane facing the viewer shows a bright spot under the light that falls off
+ * with n.l. Images: a sphere lit from a near point on the upper right, a sphere with the light close in front (the
+ * lit area is smaller than a hemisphere), a plane with the light above its centre, a plane with a coloured light
+ * low and to the left (grazing) with a specular highlight, and a light placed between two spheres. A few plane pixels
+ * are printed.
+ * softgl-test: max-diff=1 coverage=0 */
+#include "common.h"
+#include <math.h>
+
+#define PI 3.14159265358979323846
+
+static SG_UNUSED void sphere_vertex(double lat, double lon, double r)
+{
+    GLfloat n[3];
+    n[0] = (GLfloat)(cos(lat) * sin(lon));
+    n[1] = (GLfloat)sin(lat);
+    n[2] = (GLfloat)(cos(lat) * cos(lon));
+    glNormal3fv(n);
+    glVertex3f((GLfloat)(r * n[0]), (GLfloat)(r * n[1]), (GLfloat)(r * n[2]));
+}
+
+/* A sphere of radius r at the origin: unit normals, one triangle strip per stack, CCW seen from outside. */
+static SG_UNUSED void sphere(double r, int slices, int stacks)
+{
+    int i, j;
+    for (j = 0; j < stacks; j++) {
+        double a0 = PI * j / stacks - PI / 2, a1 = PI * (j + 1) / stacks - PI / 2;
+        glBegin(GL_TRIANGLE_STRIP);
+        for (i = 0; i <= slices; i++) {
+            double p = 2 * PI * i / slices;
+            sphere_vertex(a1, p, r);
+            sphere_vertex(a0, p, r);
+        }
+        glEnd();
+    }
+}
+
+/* An n x n grid of triangle strips in z = 0 from (x0,y0) to (x1,y1), CCW seen from +z. dome = 0: the current normal
+ * is used; otherwise each vertex gets the unit normal normalize(dome*x, dome*y, 1). */
+static SG_UNUSED void grid(double x0, double y0, double x1, double y1, int n, double dome)
+{
+    int i, j, k;
+    for (j = 0; j < n; j++) {
+        glBegin(GL_TRIANGLE_STRIP);
+        for (i = 0; i <= n; i++) {
+            double x = x0 + (x1 - x0) * i / n;
+            for (k = 1; k >= 0; k--) {
+                double y = y0 + (y1 - y0) * (j + k) / n;
+                if (dome != 0.0) {
+                    double nx = dome * x, ny = dome * y, len = sqrt(nx * nx + ny * ny + 1.0);
+                    glNormal3f((GLfloat)(nx / len), (GLfloat)(ny / len), (GLfloat)(1.0 / len));
+                }
+                glVertex3f((GLfloat)x, (GLfloat)y, 0.0f);
+            }
+        }
+        glEnd();
+    }
+}
+
+static SG_UNUSED void mat4(GLenum face, GLenum pname, GLfloat r, GLfloat g, GLfloat b, GLfloat a)
+{
+    GLfloat v[4];
+    v[0] = r;
+    v[1] = g;
+    v[2] = b;
+    v[3] = a;
+    glMaterialfv(face, pname, v);
+}
+
+static SG_UNUSED void light4(GLenum l, GLenum pname, GLfloat x, GLfloat y, GLfloat z, GLfloat w)
+{
+    GLfloat v[4];
+    v[0] = x;
+    v[1] = y;
+    v[2] = z;
+    v[3] = w;
+    glLightfv(l, pname, v);
+}
+
+/* Appends "LABEL (x,y): r g b a" with the framebuffer value at pixel (x,y) to DIR/FILE.txt. */
+static SG_UNUSED void print_pixel(const char *file, const char *label, int x, int y)
+{
+    GLubyte p[4] = {0, 0, 0, 0};
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    sg_text(file, "%s (%d,%d): %d %d %d %d\n", label, x, y, p[0], p[1], p[2], p[3]);
+}
+
+/* Prints glGetLightfv(l, pname) (n values). Unwritten slots print as -777. */
+static SG_UNUSED void print_light(const char *file, const char *label, GLenum l, GLenum pname, int n)
+{
+    GLfloat v[4] = {-777.0f, -777.0f, -777.0f, -777.0f};
+    glGetLightfv(l, pname, v);
+    sg_floats(file, label, v, n);
+}
+
+/* Prints glGetMaterialfv(face, pname) (n values). Unwritten slots print as -777. */
+static SG_UNUSED void print_material(const char *file, const char *label, GLenum face, GLenum pname, int n)
+{
+    GLfloat v[4] = {-777.0f, -777.0f, -777.0f, -777.0f};
+    glGetMaterialfv(face, pname, v);
+    sg_floats(file, label, v, n);
+}
+
+/* Makes a w x h context with glOrtho(l, r, b, t, -10, 10), identity modelview, depth test and lighting on. */
+static SG_UNUSED void setup_ortho(int w, int h, double l, double r, double b, double t)
+{
+    sg_make_context(w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(l, r, b, t, -10, 10);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+}
+
+static SG_UNUSED void clear(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+int main(int argc, char **argv)
+{
+    sg_init(argc, argv);
+    setup_ortho(64, 64, -1.23, 1.19, -1.21, 1.17);
+    glClearColor(0.1f, 0.1f, 0.3f, 1.0f);
+    glEnable(GL_LIGHT0);
+
+    /* a sphere, the light at (1.3, 1.1, 1.7) */
+    light4(GL_LIGHT0, GL_POSITION, 1.3f, 1.1f, 1.7f, 1.0f);
+    clear();
+    sphere(1.0, 40, 20);
+    sg_snapshot("sphere_upper_right", 64, 64);
+
+    /* the light close in front of the sphere: only a cap faces it */
+    light4(GL_LIGHT0, GL_POSITION, -0.21f, 0.17f, 1.63f, 1.0f);
+    mat4(GL_FRONT, GL_SPECULAR, 0.7f, 0.7f, 0.7f, 1.0f);
+    glMaterialf(GL_FRONT, GL_SHININESS, 16.0f);
+    clear();
+    sphere(1.0, 40, 20);
+    sg_snapshot("sphere_near_front", 64, 64);
+
+    /* a plane facing +z, the light 0.6 above a point near its centre */
+    mat4(GL_FRONT, GL_SPECULAR, 0.0f, 0.0f, 0.0f, 1.0f);
+    light4(GL_LIGHT0, GL_POSITION, 0.113f, -0.071f, 0.6f, 1.0f);
+    clear();
+    glNormal3f(0.0f, 0.0f, 1.0f);
+    grid(-1.03, -0.97, 0.99, 1.01, 40, 0.0);
+    sg_snapshot("plane_light_above", 64, 64);
+    print_pixel("pixels", "plane_light_above", 35, 31);
+    print_pixel("pixels", "plane_light_above", 12, 50);
+    print_pixel("pixels", "plane_light_above", 55, 9);
+
+    /* a coloured light low and to the left, with specular */
+    light4(GL_LIGHT0, GL_POSITION, -1.4f, 0.3f, 0.35f, 1.0f);
+    light4(GL_LIGHT0, GL_DIFFUSE, 1.0f, 0.8f, 0.3f, 1.0f);
+    light4(GL_LIGHT0, GL_SPECULAR, 0.6f, 0.8f, 1.0f, 1.0f);
+    mat4(GL_FRONT, GL_SPECULAR, 1.0f, 1.0f, 1.0f, 1.0f);
+    glMaterialf(GL_FRONT, GL_SHININESS, 8.0f);
+    clear();
+    glNormal3f(0.0f, 0.0f, 1.0f);
+    grid(-1.03, -0.97, 0.99, 1.01, 40, 0.0);
+    sg_snapshot("plane_grazing_coloured", 64, 64);
+    print_pixel("pixels", "plane_grazing_coloured", 8, 40);
+    print_pixel("pixels", "plane_grazing_coloured", 50, 20);
+
+    /* the light between two spheres: their facing sides are lit */
+    light4(GL_LIGHT0, GL_POSITION, 0.02f, 0.31f, 0.4f, 1.0f);
+    light4(GL_LIGHT0, GL_DIFFUSE, 1.0f, 1.0f, 1.0f, 1.0f);
+    clear();
+    glPushMatrix();
+    glTranslatef(-0.62f, 0.0f, 0.0f);
+    sphere(0.5, 32, 16);
+    glPopMatrix();
+    glPushMatrix();
+    glTranslatef(0.64f, 0.03f, 0.0f);
+    sphere(0.5, 32, 16);
+    glPopMatrix();
+    sg_snapshot("two_spheres_light_between", 64, 64);
+    return 0;
+}

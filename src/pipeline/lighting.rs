@@ -1,0 +1,448 @@
+//! Lighting (GL 1.5 §2.14.1): the colour of each vertex from its eye-space position and normal, the lights, the
+//! light model and the current material.
+//!
+//! ```text
+//! c_pri = e_cm + a_cm·a_cs + Σ_i att_i·spot_i·[a_cm·a_cli + (n⊙VP̂_i)·d_cm·d_cli + f_i·(n⊙ĥ_i)^s_rm·s_cm·s_cli]
+//! ```
+//! with the specular term moved to c_sec under GL_SEPARATE_SPECULAR_COLOR, both clamped to [0, 1], alpha = the
+//! diffuse alpha. u⊙v = max(u·v, 0); NaN becomes 0 there, as in Mesa. Mesa's deviations that softgl copies: the
+//! spot cone test is strict (lit only when −VP̂·ŝ > cos(cutoff)) and cos(cutoff) is clamped to ≥ 0; 0⁰ = 1 for a
+//! shininess of exactly 0. Where Mesa is unstable or wrong softgl follows the spec: the vertex position is divided
+//! by its w, and the light position by its w.
+//!
+//! `LightPlan::build` (called from `Plan::build`) does the per-state work once: enabled lights in eye space, unit
+//! directions and half vectors of directional lights, cos(cutoff), which of two paths runs. Light × material
+//! products are formed once per material change (`Products`), not per vertex. The `Infinite` path serves scenes
+//! whose lights are all directional without spot, seen by an infinite viewer: it needs no eye position and reads
+//! precomputed VP̂ and ĥ. The `General` path follows the equation line by line; `tests` check that the two agree
+//! bit for bit.
+
+use super::clip::ClipVertex;
+use super::saturate;
+use super::transform::transform_point;
+use super::vertex::Vertex;
+use crate::state::State;
+use crate::state::lighting::{ColorMaterial, MAX_LIGHTS, Material, MaterialParam};
+use glam::{Mat3, Mat4, Vec3, Vec4};
+
+/// Which evaluation of the equation runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Path {
+    /// Every light directional with cutoff 180, infinite viewer: VP̂ and ĥ are constants per light.
+    Infinite,
+    /// Anything else: positional lights, attenuation, spots, a local viewer.
+    General,
+}
+
+/// An enabled light, as lighting needs it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlanLight {
+    /// a_cli, d_cli, s_cli (RGB; light alphas do not matter).
+    pub ambient: Vec3,
+    /// See `ambient`.
+    pub diffuse: Vec3,
+    /// See `ambient`.
+    pub specular: Vec3,
+    /// Eye-space position; w = 0 for a directional light.
+    pub position: Vec4,
+    /// For a directional light: VP̂ = normalize(position.xyz).
+    pub direction: Vec3,
+    /// For a directional light: ĥ = normalize(VP̂ + (0, 0, 1)) (used by the infinite viewer).
+    pub half: Vec3,
+    /// Unit spot direction ŝ, cos(cutoff) clamped to ≥ 0 and the exponent, when cutoff ≠ 180.
+    pub spot: Option<(Vec3, f32, f32)>,
+    /// (k0, k1, k2) when the light is positional and they are not (1, 0, 0).
+    pub attenuation: Option<[f32; 3]>,
+}
+
+/// The derived lighting state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LightPlan {
+    /// The modelview, for eye positions.
+    pub modelview: Mat4,
+    /// n_eye = normal_matrix · n: the transpose of the inverse of the modelview's upper 3×3 (GL 1.5 eq. 2.?).
+    pub normal_matrix: Mat3,
+    /// GL_RESCALE_NORMAL's factor 1/‖third row of M_u⁻¹‖, or 1.
+    pub rescale: f32,
+    /// GL_NORMALIZE.
+    pub normalize: bool,
+    /// The enabled lights, in order.
+    pub lights: Vec<PlanLight>,
+    /// a_cs.
+    pub scene_ambient: Vec3,
+    /// GL_LIGHT_MODEL_LOCAL_VIEWER.
+    pub local_viewer: bool,
+    /// Back colours are computed (GL_LIGHT_MODEL_TWO_SIDE).
+    pub two_side: bool,
+    /// GL_SEPARATE_SPECULAR_COLOR.
+    pub separate_specular: bool,
+    /// Colour material, when enabled.
+    pub color_material: Option<ColorMaterial>,
+    /// The evaluation path.
+    pub path: Path,
+}
+
+/// Normalizes as Mesa's vertex program does: v · (1/√(v·v)).
+#[inline]
+fn normalize(v: Vec3) -> Vec3 {
+    v * (1.0 / v.dot(v).sqrt())
+}
+
+impl LightPlan {
+    /// The plan for `state`, or None when lighting is disabled.
+    pub fn build(state: &State) -> Option<LightPlan> {
+        let l = &state.lighting;
+        if !l.enabled {
+            return None;
+        }
+        let mv = *state.matrices.modelview.top();
+        let upper = Mat3::from_mat4(mv);
+        let inverse = upper.inverse();
+        // Row vector n · M_u⁻¹ is the column vector (M_u⁻¹)ᵀ · n.
+        let normal_matrix = inverse.transpose();
+        let rescale = if state.enables.rescale_normal {
+            // The third row of M_u⁻¹: (m31, m32, m33).
+            let row = inverse.row(2);
+            1.0 / row.dot(row).sqrt()
+        } else {
+            1.0
+        };
+        let lights: Vec<PlanLight> = l
+            .lights
+            .iter()
+            .filter(|li| li.enabled)
+            .map(|li| {
+                let directional = li.position.w == 0.0;
+                let direction = normalize(li.position.truncate());
+                let spot = (li.spot_cutoff != 180.0).then(|| {
+                    let cos = ((li.spot_cutoff as f64).to_radians().cos() as f32).max(0.0);
+                    (normalize(li.spot_direction), cos, li.spot_exponent)
+                });
+                PlanLight {
+                    ambient: li.ambient.truncate(),
+                    diffuse: li.diffuse.truncate(),
+                    specular: li.specular.truncate(),
+                    position: li.position,
+                    direction,
+                    half: normalize(direction + Vec3::Z),
+                    spot,
+                    attenuation: (!directional && li.attenuation != [1.0, 0.0, 0.0]).then_some(li.attenuation),
+                }
+            })
+            .collect();
+        let infinite = !l.model.local_viewer && lights.iter().all(|li| li.position.w == 0.0 && li.spot.is_none());
+        Some(LightPlan {
+            modelview: mv,
+            normal_matrix,
+            rescale,
+            normalize: state.enables.normalize,
+            lights,
+            scene_ambient: l.model.ambient.truncate(),
+            local_viewer: l.model.local_viewer,
+            two_side: l.model.two_side,
+            separate_specular: l.model.separate_specular,
+            color_material: l.color_material.enabled.then_some(l.color_material),
+            path: if infinite { Path::Infinite } else { Path::General },
+        })
+    }
+}
+
+/// A material change inside glBegin/glEnd: from vertex `at` on, `param` applies to the faces marked.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MaterialEvent {
+    /// Index of the first vertex it applies to.
+    pub at: u32,
+    /// [front, back].
+    pub faces: [bool; 2],
+    /// The attribute.
+    pub param: MaterialParam,
+}
+
+/// Light × material products for one face, formed once per material change.
+#[derive(Clone, Copy, Debug)]
+struct Products {
+    /// e_cm + a_cm·a_cs.
+    base: Vec3,
+    /// Alpha of d_cm.
+    alpha: f32,
+    /// s_rm.
+    shininess: f32,
+    /// Per light: a_cm·a_cli, d_cm·d_cli, s_cm·s_cli.
+    terms: [(Vec3, Vec3, Vec3); MAX_LIGHTS],
+}
+
+impl Products {
+    fn new(plan: &LightPlan, m: &Material) -> Products {
+        let (a, d, s) = (m.ambient.truncate(), m.diffuse.truncate(), m.specular.truncate());
+        let mut terms = [(Vec3::ZERO, Vec3::ZERO, Vec3::ZERO); MAX_LIGHTS];
+        for (t, l) in terms.iter_mut().zip(&plan.lights) {
+            *t = (a * l.ambient, d * l.diffuse, s * l.specular);
+        }
+        Products {
+            base: m.emission.truncate() + a * plan.scene_ambient,
+            alpha: m.diffuse.w,
+            shininess: m.shininess,
+            terms,
+        }
+    }
+}
+
+/// The lit colours of one face: primary (RGBA) and secondary (RGB, alpha 0), both clamped.
+#[inline]
+fn shade(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> (Vec4, Vec4) {
+    let mut pri = p.base;
+    let mut sec = Vec3::ZERO;
+    let viewer = if plan.local_viewer { normalize(-eye) } else { Vec3::Z };
+    for (l, &(amb, dif, spe)) in plan.lights.iter().zip(&p.terms) {
+        let (vp, mut factor) = if l.position.w == 0.0 {
+            (l.direction, 1.0)
+        } else {
+            let to_light = l.position.truncate() / l.position.w - eye;
+            let d2 = to_light.dot(to_light);
+            let inv = 1.0 / d2.sqrt();
+            let att = match l.attenuation {
+                Some([k0, k1, k2]) => {
+                    let d = d2 * inv;
+                    1.0 / (k0 + k1 * d + k2 * d2)
+                }
+                None => 1.0,
+            };
+            (to_light * inv, att)
+        };
+        if let Some((dir, cos_cutoff, exponent)) = l.spot {
+            let s = (-vp).dot(dir);
+            // Mesa's strict test; a NaN fails it.
+            if s.partial_cmp(&cos_cutoff) != Some(std::cmp::Ordering::Greater) {
+                continue;
+            }
+            factor *= s.powf(exponent);
+        }
+        let ndotl = n.dot(vp);
+        let mut term = amb + dif * ndotl.max(0.0);
+        if ndotl > 0.0 {
+            let h = normalize(vp + viewer);
+            let spec = if p.shininess == 0.0 { 1.0 } else { n.dot(h).max(0.0).powf(p.shininess) };
+            if plan.separate_specular {
+                sec += spe * (spec * factor);
+            } else {
+                term += spe * spec;
+            }
+        }
+        pri += term * factor;
+    }
+    (
+        Vec4::new(saturate(pri.x), saturate(pri.y), saturate(pri.z), saturate(p.alpha)),
+        Vec4::new(saturate(sec.x), saturate(sec.y), saturate(sec.z), 0.0),
+    )
+}
+
+/// The same as `shade` for the `Infinite` path: constant VP̂ and ĥ, no eye position.
+#[inline]
+fn shade_infinite(plan: &LightPlan, p: &Products, n: Vec3) -> (Vec4, Vec4) {
+    let mut pri = p.base;
+    let mut sec = Vec3::ZERO;
+    for (l, &(amb, dif, spe)) in plan.lights.iter().zip(&p.terms) {
+        let ndotl = n.dot(l.direction);
+        let mut term = amb + dif * ndotl.max(0.0);
+        if ndotl > 0.0 {
+            let spec = if p.shininess == 0.0 { 1.0 } else { n.dot(l.half).max(0.0).powf(p.shininess) };
+            if plan.separate_specular {
+                sec += spe * spec;
+            } else {
+                term += spe * spec;
+            }
+        }
+        pri += term;
+    }
+    (
+        Vec4::new(saturate(pri.x), saturate(pri.y), saturate(pri.z), saturate(p.alpha)),
+        Vec4::new(saturate(sec.x), saturate(sec.y), saturate(sec.z), 0.0),
+    )
+}
+
+/// The eye-space normal of `n`: transformed, rescaled, normalized as the state says.
+#[inline]
+fn eye_normal(plan: &LightPlan, n: Vec3) -> Vec3 {
+    let mut e = plan.normal_matrix * n;
+    if plan.rescale != 1.0 {
+        e *= plan.rescale;
+    }
+    if plan.normalize { normalize(e) } else { e }
+}
+
+/// Lights the batch: writes the front (and, two-sided, back) colours of `out[i]` for `verts[i]`, starting from
+/// `materials` and applying `events` at their vertices.
+pub fn run(
+    plan: &LightPlan,
+    verts: &[Vertex],
+    materials: &[Material; 2],
+    events: &[MaterialEvent],
+    out: &mut [ClipVertex],
+) {
+    let mut mats = *materials;
+    let mut next_event = 0;
+    let sides = if plan.two_side { 2 } else { 1 };
+    let mut products = [Products::new(plan, &mats[0]), Products::new(plan, &mats[1])];
+    // The colour the products were formed with, when colour material tracks it.
+    let mut tracked: Option<Vec4> = None;
+    for (i, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
+        let mut changed = false;
+        while next_event < events.len() && events[next_event].at as usize <= i {
+            let e = &events[next_event];
+            for (m, &on) in mats.iter_mut().zip(&e.faces) {
+                if on {
+                    e.param.apply(m);
+                }
+            }
+            next_event += 1;
+            changed = true;
+        }
+        if let Some(cm) = &plan.color_material
+            && tracked != Some(v.color)
+        {
+            cm.track(v.color, &mut mats);
+            tracked = Some(v.color);
+            changed = true;
+        }
+        if changed {
+            for f in 0..sides {
+                products[f] = Products::new(plan, &mats[f]);
+            }
+        }
+        let n = eye_normal(plan, v.normal);
+        match plan.path {
+            Path::Infinite => {
+                (o.color, o.spec) = shade_infinite(plan, &products[0], n);
+                if sides == 2 {
+                    (o.back_color, o.back_spec) = shade_infinite(plan, &products[1], -n);
+                }
+            }
+            Path::General => {
+                let e = transform_point(&plan.modelview, v.object);
+                let eye = e.truncate() / e.w;
+                (o.color, o.spec) = shade(plan, &products[0], n, eye);
+                if sides == 2 {
+                    (o.back_color, o.back_spec) = shade(plan, &products[1], -n, eye);
+                }
+            }
+        }
+        if sides == 1 {
+            o.back_color = o.color;
+            o.back_spec = o.spec;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::lighting::Light;
+
+    /// A small deterministic generator (xorshift) for random inputs.
+    struct Rng(u64);
+    impl Rng {
+        fn f(&mut self) -> f32 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 40) as f32 / (1u64 << 24) as f32
+        }
+        fn v3(&mut self) -> Vec3 {
+            Vec3::new(self.f() * 2.0 - 1.0, self.f() * 2.0 - 1.0, self.f() * 2.0 - 1.0)
+        }
+        fn c(&mut self) -> Vec4 {
+            Vec4::new(self.f(), self.f(), self.f(), self.f())
+        }
+    }
+
+    fn random_state(rng: &mut Rng, lights: usize) -> State {
+        let mut s = State::new(16, 16);
+        s.lighting.enabled = true;
+        s.enables.normalize = rng.f() > 0.5;
+        s.lighting.model.separate_specular = rng.f() > 0.5;
+        s.lighting.model.two_side = rng.f() > 0.5;
+        s.lighting.model.ambient = rng.c();
+        for i in 0..lights {
+            let mut l = Light::default_for(i);
+            l.enabled = true;
+            l.ambient = rng.c() * 0.3;
+            l.diffuse = rng.c();
+            l.specular = rng.c();
+            l.position = rng.v3().extend(0.0);
+            s.lighting.lights[i] = l;
+        }
+        for m in &mut s.lighting.materials {
+            m.ambient = rng.c();
+            m.diffuse = rng.c();
+            m.specular = rng.c();
+            m.emission = rng.c() * 0.2;
+            m.shininess = (rng.f() * 128.0).floor();
+        }
+        s
+    }
+
+    /// The `Infinite` path gives the same bits as the `General` path on random directional scenes.
+    #[test]
+    fn infinite_path_matches_general_path() {
+        let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+        for round in 0..200 {
+            let s = random_state(&mut rng, 1 + round % MAX_LIGHTS);
+            let fast = LightPlan::build(&s).unwrap();
+            assert_eq!(fast.path, Path::Infinite);
+            let general = LightPlan { path: Path::General, ..fast.clone() };
+            let verts: Vec<Vertex> =
+                (0..16).map(|_| Vertex { object: rng.v3().extend(1.0), color: rng.c(), normal: rng.v3() }).collect();
+            let blank = ClipVertex::default();
+            let (mut a, mut b) = (vec![blank; verts.len()], vec![blank; verts.len()]);
+            run(&fast, &verts, &s.lighting.materials, &[], &mut a);
+            run(&general, &verts, &s.lighting.materials, &[], &mut b);
+            assert_eq!(a, b, "round {round}");
+        }
+    }
+
+    #[test]
+    fn a_unit_normal_facing_a_white_light_gets_diffuse_plus_ambient() {
+        let mut s = State::new(4, 4);
+        s.lighting.enabled = true;
+        s.lighting.lights[0].enabled = true;
+        let plan = LightPlan::build(&s).unwrap();
+        let v = [Vertex { object: Vec4::new(0.0, 0.0, -1.0, 1.0), color: Vec4::ONE, normal: Vec3::Z }];
+        let mut out = [ClipVertex::default()];
+        run(&plan, &v, &s.lighting.materials, &[], &mut out);
+        // 0.2·0.2 (scene ambient) + 0.8 (diffuse); specular is black by default.
+        let want = 0.2f32 * 0.2 + 0.8;
+        assert!((out[0].color - Vec4::new(want, want, want, 1.0)).abs().max_element() < 1e-6);
+        // A zero normal leaves only the ambient, with or without GL_NORMALIZE.
+        for normalize in [false, true] {
+            s.enables.normalize = normalize;
+            let plan = LightPlan::build(&s).unwrap();
+            let v = [Vertex { normal: Vec3::ZERO, ..v[0] }];
+            run(&plan, &v, &s.lighting.materials, &[], &mut out);
+            assert!((out[0].color.x - 0.04).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn spot_cone_is_strict_and_attenuation_scales_everything() {
+        let mut s = State::new(4, 4);
+        s.lighting.enabled = true;
+        let l = &mut s.lighting.lights[0];
+        l.enabled = true;
+        l.position = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        l.spot_cutoff = 0.0;
+        let plan = LightPlan::build(&s).unwrap();
+        assert_eq!(plan.path, Path::General);
+        let v = [Vertex { object: Vec4::new(0.0, 0.0, -2.0, 1.0), color: Vec4::ONE, normal: Vec3::Z }];
+        let mut out = [ClipVertex::default()];
+        run(&plan, &v, &s.lighting.materials, &[], &mut out);
+        // Cutoff 0 never lights, even on the axis: ambient only.
+        assert!((out[0].color.x - 0.04).abs() < 1e-6);
+        let l = &mut s.lighting.lights[0];
+        l.spot_cutoff = 180.0;
+        l.attenuation = [0.0, 0.0, 1.0];
+        let plan = LightPlan::build(&s).unwrap();
+        run(&plan, &v, &s.lighting.materials, &[], &mut out);
+        // Distance 2: everything from the light scaled by 1/4.
+        assert!((out[0].color.x - (0.04 + 0.8 / 4.0)).abs() < 1e-6);
+    }
+}
