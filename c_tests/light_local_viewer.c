@@ -158,8 +158,8 @@ int main(int argc, char **argv)
     glEnable(GL_LIGHT0);
     glClearColor(0.1f, 0.1f, 0.3f, 1.0f);
     mat4(GL_FRONT, GL_DIFFUSE, 0.35f, 0.3f, 0.6f, 1.0f);
-    mat4(GL_FRONT, GL_SPECULAR, 1.0f, 1.0f, 1.0f, 1.0f);
-    glMaterialf(GL_FRONT, GL_SHININESS, 40.0f);
+    mat4(GL_FRONT, GL_SPECULAR, 0.6f, 0.6f, 0.6f, 1.0f);
+    glMaterialf(GL_FRONT, GL_SHININESS, 80.0f);
     light4(GL_LIGHT0, GL_POSITION, 0.12f, 0.16f, 1.0f, 0.0f);
 
     glGetBooleanv(GL_LIGHT_MODEL_LOCAL_VIEWER, &b);

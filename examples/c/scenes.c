@@ -178,6 +178,157 @@ static void primitives(void)
     save("primitives");
 }
 
+/* A unit sphere of `slices` x `stacks` quads with per-vertex normals. */
+static void sphere(int slices, int stacks)
+{
+    int i, j;
+    for (j = 0; j < stacks; j++) {
+        float t0 = 3.14159265f * (float)j / (float)stacks - 1.5707963f;
+        float t1 = 3.14159265f * (float)(j + 1) / (float)stacks - 1.5707963f;
+        glBegin(GL_QUAD_STRIP);
+        for (i = 0; i <= slices; i++) {
+            float p = 6.2831853f * (float)i / (float)slices;
+            float x0 = cosf(t0) * cosf(p), y0 = sinf(t0), z0 = cosf(t0) * sinf(p);
+            float x1 = cosf(t1) * cosf(p), y1 = sinf(t1), z1 = cosf(t1) * sinf(p);
+            glNormal3f(x1, y1, z1);
+            glVertex3f(x1, y1, z1);
+            glNormal3f(x0, y0, z0);
+            glVertex3f(x0, y0, z0);
+        }
+        glEnd();
+    }
+}
+
+/* A row of lit spheres, sphere k given material (ambient a[k], diffuse d[k], specular s[k], shininess n[k]). */
+static void sphere_row(const char *name, int count, const float *a, const float *d, const float *s, const float *n)
+{
+    static const GLfloat light_pos[4] = {-1.0f, 1.0f, 1.5f, 0.0f};
+    static const GLfloat white[4] = {1, 1, 1, 1};
+    int k;
+    begin_frame();
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    /* Spheres 2.2 apart in a viewport of the same aspect as the ortho box (count : 1). */
+    glOrtho(-1.1, 2.2 * (double)count - 1.1, -1.1, 1.1, -5.0, 5.0);
+    glViewport(0, H / 2 - W / (count * 2), W, W / count);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_NORMALIZE);
+    glLightfv(GL_LIGHT0, GL_POSITION, light_pos);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    glLightfv(GL_LIGHT0, GL_AMBIENT, white);
+    {
+        GLfloat none[4] = {0, 0, 0, 1};
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, none);
+    }
+    for (k = 0; k < count; k++) {
+        GLfloat amb[4] = {a[k], a[k], a[k], 1}, dif[4] = {d[k], d[k] * 0.6f, d[k] * 0.3f, 1};
+        GLfloat spe[4] = {s[k], s[k], s[k], 1};
+        glMaterialfv(GL_FRONT, GL_AMBIENT, amb);
+        glMaterialfv(GL_FRONT, GL_DIFFUSE, dif);
+        glMaterialfv(GL_FRONT, GL_SPECULAR, spe);
+        glMaterialf(GL_FRONT, GL_SHININESS, n[k]);
+        glPushMatrix();
+        glTranslatef(2.2f * (float)k, 0.0f, 0.0f);
+        glScalef(0.9f, 0.9f, 0.9f);
+        sphere(32, 16);
+        glPopMatrix();
+    }
+    glDisable(GL_LIGHTING);
+    glDisable(GL_NORMALIZE);
+    {
+        GLfloat def[4] = {0.2f, 0.2f, 0.2f, 1}, black[4] = {0, 0, 0, 1};
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, def);
+        glLightfv(GL_LIGHT0, GL_AMBIENT, black);
+    }
+    glViewport(0, 0, W, H);
+    save(name);
+}
+
+static void lecture_spheres(void)
+{
+    static const float zero[6] = {0, 0, 0, 0, 0, 0};
+    static const float diffuse[6] = {0.0f, 0.2f, 0.4f, 0.6f, 0.8f, 1.0f};
+    static const float ambient[5] = {0.0f, 0.1f, 0.3f, 0.5f, 0.7f};
+    static const float small_diffuse[5] = {0.04f, 0.04f, 0.04f, 0.04f, 0.04f};
+    static const float spec[6] = {0.8f, 0.8f, 0.8f, 0.8f, 0.8f, 0.8f};
+    static const float shine[6] = {5.0f, 10.0f, 30.0f, 60.0f, 100.0f, 128.0f};
+    static const float half[6] = {0.5f, 0.5f, 0.5f, 0.5f, 0.5f, 0.5f};
+    sphere_row("diffuse_coefficients", 6, zero, diffuse, zero, zero);
+    sphere_row("ambient_coefficients", 5, ambient, small_diffuse, zero, zero);
+    sphere_row("shininess", 6, zero, half, spec, shine);
+}
+
+/* 540 cubes (6 x 9 x 10) in perspective, drawn four ways. */
+static void cubes540(const char *name, int style)
+{
+    static const GLfloat light_pos[4] = {0.4f, 0.8f, 1.0f, 0.0f};
+    static const GLfloat spec[4] = {0.9f, 0.9f, 0.9f, 1.0f};
+    static const GLfloat grey[4] = {0.6f, 0.65f, 0.8f, 1.0f};
+    static const GLfloat n[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {0, 1, 0}, {1, 0, 0}, {-1, 0, 0}};
+    static const GLfloat v[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                    {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+    static const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+    int x, y, z, i, k;
+    begin_frame();
+    if (style == 0)
+        glDisable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(45.0, (double)W / H, 1.0, 60.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    gluLookAt(24.0, 19.0, 37.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0);
+    if (style >= 2) {
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        glLightfv(GL_LIGHT0, GL_POSITION, light_pos);
+        glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, grey);
+        if (style == 3) {
+            glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
+            glMaterialf(GL_FRONT, GL_SHININESS, 40.0f);
+        }
+    }
+    glShadeModel(style == 2 ? GL_FLAT : GL_SMOOTH);
+    if (style == 0)
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    for (x = 0; x < 6; x++)
+        for (y = 0; y < 9; y++)
+            for (z = 0; z < 10; z++) {
+                glPushMatrix();
+                glTranslatef(2.2f * ((float)x - 2.5f), 2.2f * ((float)y - 4.0f), 2.2f * ((float)z - 4.5f));
+                glScalef(0.7f, 0.7f, 0.7f);
+                glBegin(GL_QUADS);
+                for (i = 0; i < 6; i++) {
+                    if (style < 2)
+                        glColor3f(0.3f + 0.1f * (float)i, 0.9f - 0.1f * (float)i, 0.5f + 0.08f * (float)x);
+                    for (k = 0; k < 4; k++) {
+                        const GLfloat *p = v[f[i][k]];
+                        /* smooth: the corner's averaged normal; flat: the face normal */
+                        if (style == 3)
+                            glNormal3f(p[0] * 0.577f, p[1] * 0.577f, p[2] * 0.577f);
+                        else
+                            glNormal3fv(n[i]);
+                        glVertex3fv(p);
+                    }
+                }
+                glEnd();
+                glPopMatrix();
+            }
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_LIGHTING);
+    glShadeModel(GL_SMOOTH);
+    {
+        GLfloat black[4] = {0, 0, 0, 1};
+        glMaterialfv(GL_FRONT, GL_SPECULAR, black);
+        glMaterialf(GL_FRONT, GL_SHININESS, 0.0f);
+    }
+    save(name);
+}
+
 int main(int argc, char **argv)
 {
     OSMesaContext ctx;
@@ -189,6 +340,11 @@ int main(int argc, char **argv)
     vanishing_points();
     cad_views();
     primitives();
+    lecture_spheres();
+    cubes540("cubes540_1_wireframe", 0);
+    cubes540("cubes540_2_hidden_surfaces", 1);
+    cubes540("cubes540_3_flat", 2);
+    cubes540("cubes540_4_gouraud_specular", 3);
     OSMesaDestroyContext(ctx);
     return 0;
 }
