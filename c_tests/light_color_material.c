@@ -1,0 +1,271 @@
+/* light_color_material: every glColorMaterial mode (EMISSION, AMBIENT, DIFFUSE, SPECULAR, AMBIENT_AND_DIFFUSE) with
+ * every face (FRONT, BACK, FRONT_AND_BACK), per-vertex colours. Two-sided lighting is on; each image has a
+ * front-facing patch on the left and a back-facing patch (CW, normals toward the viewer after the flip) on the right,
+ * both with a dome normal field, colour gradients and varying alpha, so the image shows which face's material
+ * follows the colour. The base materials differ per face. After each glEnable(GL_COLOR_MATERIAL) the tracked
+ * material of both faces is printed (it equals the current colour), and again after drawing (the last vertex
+ * colour). Also: glMaterial on a tracked attribute is ignored while COLOR_MATERIAL is on, the material keeps the
+ * colour after glDisable, colours outside [0,1] are stored unclamped, and COLOR_MATERIAL_FACE/PARAMETER read back.
+ * (glMaterial is never issued right before glEnable(GL_COLOR_MATERIAL); a glColor comes in between.)
+ * softgl-test: max-diff=1 coverage=0 */
+#include "common.h"
+#include <math.h>
+
+#define PI 3.14159265358979323846
+
+static SG_UNUSED void sphere_vertex(double lat, double lon, double r)
+{
+    GLfloat n[3];
+    n[0] = (GLfloat)(cos(lat) * sin(lon));
+    n[1] = (GLfloat)sin(lat);
+    n[2] = (GLfloat)(cos(lat) * cos(lon));
+    glNormal3fv(n);
+    glVertex3f((GLfloat)(r * n[0]), (GLfloat)(r * n[1]), (GLfloat)(r * n[2]));
+}
+
+/* A sphere of radius r at the origin: unit normals, one triangle strip per stack, CCW seen from outside. */
+static SG_UNUSED void sphere(double r, int slices, int stacks)
+{
+    int i, j;
+    for (j = 0; j < stacks; j++) {
+        double a0 = PI * j / stacks - PI / 2, a1 = PI * (j + 1) / stacks - PI / 2;
+        glBegin(GL_TRIANGLE_STRIP);
+        for (i = 0; i <= slices; i++) {
+            double p = 2 * PI * i / slices;
+            sphere_vertex(a1, p, r);
+            sphere_vertex(a0, p, r);
+        }
+        glEnd();
+    }
+}
+
+/* An n x n grid of triangle strips in z = 0 from (x0,y0) to (x1,y1), CCW seen from +z. dome = 0: the current normal
+ * is used; otherwise each vertex gets the unit normal normalize(dome*x, dome*y, 1). */
+static SG_UNUSED void grid(double x0, double y0, double x1, double y1, int n, double dome)
+{
+    int i, j, k;
+    for (j = 0; j < n; j++) {
+        glBegin(GL_TRIANGLE_STRIP);
+        for (i = 0; i <= n; i++) {
+            double x = x0 + (x1 - x0) * i / n;
+            for (k = 1; k >= 0; k--) {
+                double y = y0 + (y1 - y0) * (j + k) / n;
+                if (dome != 0.0) {
+                    double nx = dome * x, ny = dome * y, len = sqrt(nx * nx + ny * ny + 1.0);
+                    glNormal3f((GLfloat)(nx / len), (GLfloat)(ny / len), (GLfloat)(1.0 / len));
+                }
+                glVertex3f((GLfloat)x, (GLfloat)y, 0.0f);
+            }
+        }
+        glEnd();
+    }
+}
+
+static SG_UNUSED void mat4(GLenum face, GLenum pname, GLfloat r, GLfloat g, GLfloat b, GLfloat a)
+{
+    GLfloat v[4];
+    v[0] = r;
+    v[1] = g;
+    v[2] = b;
+    v[3] = a;
+    glMaterialfv(face, pname, v);
+}
+
+static SG_UNUSED void light4(GLenum l, GLenum pname, GLfloat x, GLfloat y, GLfloat z, GLfloat w)
+{
+    GLfloat v[4];
+    v[0] = x;
+    v[1] = y;
+    v[2] = z;
+    v[3] = w;
+    glLightfv(l, pname, v);
+}
+
+/* Appends "LABEL (x,y): r g b a" with the framebuffer value at pixel (x,y) to DIR/FILE.txt. */
+static SG_UNUSED void print_pixel(const char *file, const char *label, int x, int y)
+{
+    GLubyte p[4] = {0, 0, 0, 0};
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    sg_text(file, "%s (%d,%d): %d %d %d %d\n", label, x, y, p[0], p[1], p[2], p[3]);
+}
+
+/* Prints glGetLightfv(l, pname) (n values). Unwritten slots print as -777. */
+static SG_UNUSED void print_light(const char *file, const char *label, GLenum l, GLenum pname, int n)
+{
+    GLfloat v[4] = {-777.0f, -777.0f, -777.0f, -777.0f};
+    glGetLightfv(l, pname, v);
+    sg_floats(file, label, v, n);
+}
+
+/* Prints glGetMaterialfv(face, pname) (n values). Unwritten slots print as -777. */
+static SG_UNUSED void print_material(const char *file, const char *label, GLenum face, GLenum pname, int n)
+{
+    GLfloat v[4] = {-777.0f, -777.0f, -777.0f, -777.0f};
+    glGetMaterialfv(face, pname, v);
+    sg_floats(file, label, v, n);
+}
+
+/* Makes a w x h context with glOrtho(l, r, b, t, -10, 10), identity modelview, depth test and lighting on. */
+static SG_UNUSED void setup_ortho(int w, int h, double l, double r, double b, double t)
+{
+    sg_make_context(w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(l, r, b, t, -10, 10);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+}
+
+static SG_UNUSED void clear(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+#define OUT "color_material"
+
+static void vertex_colour(double u, double v)
+{
+    glColor4f((GLfloat)(0.15 + 0.85 * u), (GLfloat)(0.9 - 0.7 * v), (GLfloat)(0.3 + 0.5 * u * v),
+              (GLfloat)(0.4 + 0.6 * v));
+}
+
+/* A patch from x0 to x1 (y in [-0.97, 1.01]); back = 1: wound CW with normals toward -z, so that with two-sided
+ * lighting the flipped normal faces the viewer. */
+static void patch(double x0, double x1, int back)
+{
+    const int nx = 10, ny = 20;
+    int i, j, k;
+    for (j = 0; j < ny; j++) {
+        glBegin(GL_TRIANGLE_STRIP);
+        for (i = 0; i <= nx; i++) {
+            double u = (double)i / nx, x = x0 + (x1 - x0) * u, xc = x - 0.5 * (x0 + x1);
+            for (k = 0; k < 2; k++) {
+                int jj = back ? j + k : j + 1 - k;
+                double v = (double)jj / ny, y = -0.97 + 1.98 * v;
+                double nx_ = 1.4 * xc, ny_ = 0.9 * y, len = sqrt(nx_ * nx_ + ny_ * ny_ + 1.0);
+                GLfloat s = back ? -1.0f : 1.0f;
+                vertex_colour(u, v);
+                glNormal3f(s * (GLfloat)(nx_ / len), s * (GLfloat)(ny_ / len), s * (GLfloat)(1.0 / len));
+                glVertex3f((GLfloat)x, (GLfloat)y, 0.0f);
+            }
+        }
+        glEnd();
+    }
+}
+
+static void base_materials(void)
+{
+    mat4(GL_FRONT, GL_AMBIENT, 0.1f, 0.1f, 0.1f, 1.0f);
+    mat4(GL_FRONT, GL_DIFFUSE, 0.3f, 0.3f, 0.3f, 1.0f);
+    mat4(GL_FRONT, GL_SPECULAR, 0.2f, 0.2f, 0.2f, 1.0f);
+    mat4(GL_FRONT, GL_EMISSION, 0.0f, 0.0f, 0.0f, 1.0f);
+    glMaterialf(GL_FRONT, GL_SHININESS, 20.0f);
+    mat4(GL_BACK, GL_AMBIENT, 0.0f, 0.1f, 0.2f, 1.0f);
+    mat4(GL_BACK, GL_DIFFUSE, 0.1f, 0.2f, 0.5f, 1.0f);
+    mat4(GL_BACK, GL_SPECULAR, 0.5f, 0.2f, 0.2f, 1.0f);
+    mat4(GL_BACK, GL_EMISSION, 0.0f, 0.0f, 0.05f, 1.0f);
+    glMaterialf(GL_BACK, GL_SHININESS, 8.0f);
+}
+
+static void print_tracked(const char *when, GLenum mode)
+{
+    char label[128];
+    GLenum pn[2];
+    int n = 1, k;
+    pn[0] = mode;
+    if (mode == GL_AMBIENT_AND_DIFFUSE) {
+        pn[0] = GL_AMBIENT;
+        pn[1] = GL_DIFFUSE;
+        n = 2;
+    }
+    for (k = 0; k < n; k++) {
+        snprintf(label, sizeof label, "  %s front 0x%04x", when, (unsigned)pn[k]);
+        print_material(OUT, label, GL_FRONT, pn[k], 4);
+        snprintf(label, sizeof label, "  %s back  0x%04x", when, (unsigned)pn[k]);
+        print_material(OUT, label, GL_BACK, pn[k], 4);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    static const GLenum modes[5] = {GL_EMISSION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_AMBIENT_AND_DIFFUSE};
+    static const char *mode_names[5] = {"emission", "ambient", "diffuse", "specular", "ambient_and_diffuse"};
+    static const GLenum faces[3] = {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK};
+    static const char *face_names[3] = {"front", "back", "front_and_back"};
+    GLint iv[2];
+    GLfloat scene_ambient[4] = {0.4f, 0.4f, 0.4f, 1.0f};
+    char name[96];
+    int m, f;
+
+    sg_init(argc, argv);
+    setup_ortho(64, 64, -1.23, 1.19, -1.21, 1.17);
+    glClearColor(0.1f, 0.1f, 0.3f, 1.0f);
+    glEnable(GL_LIGHT0);
+    light4(GL_LIGHT0, GL_POSITION, 0.2f, 0.3f, 1.0f, 0.0f);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, scene_ambient);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+
+    iv[0] = iv[1] = -777;
+    glGetIntegerv(GL_COLOR_MATERIAL_FACE, &iv[0]);
+    glGetIntegerv(GL_COLOR_MATERIAL_PARAMETER, &iv[1]);
+    sg_text(OUT, "defaults: face 0x%04x parameter 0x%04x enabled %d\n", (unsigned)iv[0], (unsigned)iv[1],
+            (int)glIsEnabled(GL_COLOR_MATERIAL));
+
+    /* reference: no colour material */
+    base_materials();
+    clear();
+    patch(-1.03, -0.05, 0);
+    patch(0.07, 0.99, 1);
+    sg_snapshot("no_color_material", 64, 64);
+
+    for (m = 0; m < 5; m++) {
+        for (f = 0; f < 3; f++) {
+            base_materials();
+            glColor4f(0.9f, 0.6f, 0.3f, 0.8f);
+            glColorMaterial(faces[f], modes[m]);
+            glEnable(GL_COLOR_MATERIAL);
+            iv[0] = iv[1] = -777;
+            glGetIntegerv(GL_COLOR_MATERIAL_FACE, &iv[0]);
+            glGetIntegerv(GL_COLOR_MATERIAL_PARAMETER, &iv[1]);
+            snprintf(name, sizeof name, "%s_%s", mode_names[m], face_names[f]);
+            sg_text(OUT, "%s: face 0x%04x parameter 0x%04x\n", name, (unsigned)iv[0], (unsigned)iv[1]);
+            print_tracked("after enable", modes[m]);
+            clear();
+            patch(-1.03, -0.05, 0);
+            patch(0.07, 0.99, 1);
+            sg_snapshot(name, 64, 64);
+            print_tracked("after drawing", modes[m]);
+            glDisable(GL_COLOR_MATERIAL);
+        }
+    }
+
+    /* glMaterial on a tracked attribute is ignored while COLOR_MATERIAL is on */
+    base_materials();
+    glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    print_material(OUT, "tracked diffuse after enable", GL_FRONT, GL_DIFFUSE, 4);
+    mat4(GL_FRONT, GL_DIFFUSE, 0.1f, 0.2f, 0.3f, 1.0f);
+    print_material(OUT, "after glMaterial(FRONT, DIFFUSE) while tracked", GL_FRONT, GL_DIFFUSE, 4);
+    mat4(GL_FRONT, GL_SPECULAR, 0.7f, 0.6f, 0.5f, 1.0f);
+    print_material(OUT, "untracked specular set while enabled", GL_FRONT, GL_SPECULAR, 4);
+    glColor4f(2.0f, -1.0f, 0.5f, 1.0f);
+    print_material(OUT, "after glColor4f(2,-1,0.5,1) front", GL_FRONT, GL_DIFFUSE, 4);
+    print_material(OUT, "after glColor4f(2,-1,0.5,1) back", GL_BACK, GL_DIFFUSE, 4);
+    clear();
+    patch(-1.03, -0.05, 0);
+    patch(0.07, 0.99, 1);
+    glColor4f(0.6f, 0.7f, 0.8f, 1.0f);
+    glDisable(GL_COLOR_MATERIAL);
+    print_material(OUT, "after glDisable (last colour kept)", GL_FRONT, GL_DIFFUSE, 4);
+    glColor4f(0.0f, 0.0f, 0.0f, 1.0f);
+    print_material(OUT, "glColor after glDisable (no effect)", GL_FRONT, GL_DIFFUSE, 4);
+    /* the material now stays fixed: the patches are drawn with one diffuse colour */
+    clear();
+    patch(-1.03, -0.05, 0);
+    patch(0.07, 0.99, 1);
+    sg_snapshot("after_disable_material_kept", 64, 64);
+    return 0;
+}
