@@ -44,19 +44,52 @@ pub fn fill(plan: &Plan, fb: &mut Framebuffer, s: &Setup) {
     }
 }
 
-fn fill_tile(plan: &Plan, fb: &mut Framebuffer, s: &Setup, edges: &[Edge], r: [i32; 4]) {
-    let mut row = [0i64; 4];
-    let n = edges.len();
-    for j in r[1]..r[3] {
-        for (k, e) in edges.iter().enumerate() {
-            row[k] = eval(e, r[0], j);
+/// The pixels [lo, hi) of row `j` inside all `edges`, within [x0, x1).
+#[inline]
+fn row_span(edges: &[Edge], j: i32, x0: i32, x1: i32) -> (i32, i32) {
+    let (mut lo, mut hi) = (x0 as i64, x1 as i64);
+    for e in edges {
+        // E(i) = dx·i + b > 0.
+        let b = e.dy * j as i64 + e.c;
+        match e.dx.signum() {
+            1 => lo = lo.max((-b).div_euclid(e.dx) + 1),
+            -1 => hi = hi.min(-((-b).div_euclid(-e.dx))),
+            _ if b <= 0 => return (0, 0),
+            _ => {}
         }
-        for i in r[0]..r[2] {
-            if row[..n].iter().all(|&v| v > 0) {
-                fragment::shade(plan, fb, s, i, j);
-            }
-            for (k, e) in edges.iter().enumerate() {
-                row[k] += e.dx;
+    }
+    if lo >= hi { (0, 0) } else { (lo as i32, hi as i32) }
+}
+
+fn fill_tile(plan: &Plan, fb: &mut Framebuffer, s: &Setup, edges: &[Edge], r: [i32; 4]) {
+    for j in r[1]..r[3] {
+        let (lo, hi) = row_span(edges, j, r[0], r[2]);
+        if lo < hi {
+            fragment::span(plan, fb, s, j, lo, hi);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The span solver agrees with testing every pixel.
+    #[test]
+    fn spans_match_per_pixel_tests() {
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((seed >> 33) as i64 % 2001) - 1000
+        };
+        for _ in 0..2000 {
+            let edges: Vec<Edge> = (0..3).map(|_| Edge { dx: next(), dy: next(), c: next() * 50 }).collect();
+            for j in -5..5 {
+                let (lo, hi) = row_span(&edges, j, -20, 20);
+                for i in -20..20 {
+                    let inside = edges.iter().all(|e| eval(e, i, j) > 0);
+                    assert_eq!(inside, i >= lo && i < hi, "edges {edges:?} row {j} pixel {i}");
+                }
             }
         }
     }

@@ -51,7 +51,7 @@ impl Plane {
     }
 
     /// The value at pixel (i, j).
-    #[inline]
+    #[inline(always)]
     pub fn at(&self, i: f32, j: f32) -> f32 {
         self.dady.mul_add(j, self.dadx.mul_add(i, self.a00))
     }
@@ -433,7 +433,7 @@ pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4], separate: bool) -> O
 
 /// The colour at pixel (i, j): the primary colour, plus the secondary one when it is separate (the colour sum
 /// of GL 1.5 §3.9, clamped later by the conversion to bytes).
-#[inline]
+#[inline(always)]
 pub fn color_at(s: &Setup, i: f32, j: f32) -> Vec4 {
     let mut c = Vec4::new(s.color[0].at(i, j), s.color[1].at(i, j), s.color[2].at(i, j), s.color[3].at(i, j));
     let oow = s.oow.as_ref().map(|w| 1.0 / w.at(i, j));
