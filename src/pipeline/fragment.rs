@@ -5,38 +5,50 @@
 //! to [0, 1], scaled to the buffer's range in f32 and rounded to nearest even, as llvmpipe stores it.
 
 use super::saturate;
-use super::setup::{self, Setup};
+use super::setup::Setup;
 use crate::framebuffer::Framebuffer;
 use crate::plan::Plan;
 use glam::Vec4;
 
-/// Rounds to the nearest integer, ties to even, for |v| < 2^51, by the float addition of 1.5·2^52 (so that it
-/// costs two additions on every x86-64, where `round_ties_even` on f32 is a library call without SSE4.1).
+/// rint(clamp(v, 0, 1) · 255) with the product in f32, NaN → 0: after adding 2^23 the rounded value sits in the
+/// low mantissa bits, which needs no float-to-integer conversion (so it vectorizes).
 #[inline(always)]
-fn rne(v: f32) -> f64 {
-    const MAGIC: f64 = 6755399441055744.0;
-    (v as f64 + MAGIC) - MAGIC
+fn unorm8(v: f32) -> u8 {
+    ((saturate(v) * 255.0 + 8388608.0).to_bits() & 0xFF) as u8
 }
 
 /// Converts a colour to bytes: rint(clamp(c, 0, 1) · 255) with the product in f32, NaN → 0.
 #[inline(always)]
 pub fn to_unorm8(c: Vec4) -> [u8; 4] {
-    c.to_array().map(|v| rne(saturate(v) * 255.0) as u8)
+    c.to_array().map(unorm8)
 }
 
 /// Converts a depth to a buffer value in [0, max]: clamp to [0, 1], scale, round half to even (NaN → 0).
 /// In f32 for 16- and 24-bit buffers, as llvmpipe; in f64 for 32 bits, which f32 cannot hold.
 #[inline(always)]
 pub fn depth_to_fixed(z: f32, max: u32) -> u32 {
-    let z = saturate(z);
-    if max <= 0xFF_FFFF { rne(z * max as f32) as u32 } else { (z as f64 * max as f64).round_ties_even() as u32 }
+    if max <= 0xFF_FFFF { depth_f32(z, max as f32) } else { (saturate(z) as f64 * max as f64).round_ties_even() as u32 }
 }
+
+/// rint(clamp(z, 0, 1) · max) for max < 2^24: below 2^23, adding and subtracting 2^23 rounds to the nearest
+/// integer, ties to even, in f32 arithmetic; at or above 2^23 every f32 is already an integer. (A select and a
+/// conversion of an exact integer, where `round_ties_even` would be a library call without SSE4.1.)
+#[inline(always)]
+fn depth_f32(z: f32, max: f32) -> u32 {
+    const MAGIC: f32 = 8388608.0;
+    let v = saturate(z) * max;
+    let r = if v < MAGIC { (v + MAGIC) - MAGIC } else { v };
+    r as i32 as u32
+}
+
+/// Pixels shaded together: one AVX register of f32 lanes.
+const LANES: usize = 8;
 
 /// Processes the fragments of pixels [i0, i1) of row `j` (y down from the top row).
 #[inline]
 pub fn span(plan: &Plan, fb: &mut Framebuffer, s: &Setup, j: i32, i0: i32, i1: i32) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("fma") {
+    if std::arch::is_x86_feature_detected!("fma") && std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU supports FMA, checked just above; `span_fma` is `span_body` compiled with it, so that
         // `mul_add` becomes one instruction instead of a call to libm's fmaf. Results are identical (fused either
         // way); only the speed differs.
@@ -50,45 +62,100 @@ pub fn span(plan: &Plan, fb: &mut Framebuffer, s: &Setup, j: i32, i0: i32, i1: i
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "fma")]
+#[target_feature(enable = "avx2,fma")]
 fn span_fma(plan: &Plan, fb: &mut Framebuffer, s: &Setup, j: i32, i0: i32, i1: i32) {
     span_body(plan, fb, s, j, i0, i1)
 }
 
+/// The fragments of one span, `LANES` pixels at a time: every lane computes exactly the scalar formulas (the
+/// planes' fused multiply-adds, the divide by 1/w, the conversions), so the result does not depend on how the
+/// compiler vectorizes it.
 #[inline(always)]
 fn span_body(plan: &Plan, fb: &mut Framebuffer, s: &Setup, j: i32, i0: i32, i1: i32) {
     let width = fb.width();
     let row = (fb.height() - 1 - j as usize) * width;
     let fj = j as f32;
     let depth = plan.depth;
-    for i in i0..i1 {
-        let idx = row + i as usize;
-        let fi = i as f32;
+    let mut i = i0;
+    while i < i1 {
+        let n = ((i1 - i) as usize).min(LANES);
+        let base = row + i as usize;
+        let fi: [f32; LANES] = std::array::from_fn(|k| (i + k as i32) as f32);
+        let mut live = [true; LANES];
         if let Some(func) = depth.func {
-            let z = depth_to_fixed(s.z.at(fi, fj), depth.max);
-            if !func.passes(z, fb.depth[idx]) {
-                continue;
+            let z: [u32; LANES] = if depth.max <= 0xFF_FFFF {
+                let max = depth.max as f32;
+                std::array::from_fn(|k| depth_f32(s.z.at(fi[k], fj), max))
+            } else {
+                std::array::from_fn(|k| depth_to_fixed(s.z.at(fi[k], fj), depth.max))
+            };
+            let stored = &mut fb.depth[base..base + n];
+            for k in 0..n {
+                live[k] = func.passes(z[k], stored[k]);
             }
             if depth.write {
-                fb.depth[idx] = z;
+                for k in 0..n {
+                    if live[k] {
+                        stored[k] = z[k];
+                    }
+                }
+            }
+            if !live[..n].contains(&true) {
+                i += LANES as i32;
+                continue;
             }
         }
-        if !plan.color_write {
-            continue;
-        }
-        let c = to_unorm8(setup::color_at(s, fi, fj));
-        let px = &mut fb.color[idx];
-        match plan.color_mask {
-            None => *px = c,
-            Some(m) => {
-                for k in 0..4 {
-                    if m[k] {
-                        px[k] = c[k];
+        if plan.color_write {
+            let c = colors(s, &fi, fj);
+            let out = &mut fb.color[base..base + n];
+            for k in 0..n {
+                if !live[k] {
+                    continue;
+                }
+                match plan.color_mask {
+                    None => out[k] = c[k],
+                    Some(m) => {
+                        for ch in 0..4 {
+                            if m[ch] {
+                                out[k][ch] = c[k][ch];
+                            }
+                        }
                     }
                 }
             }
         }
+        i += LANES as i32;
     }
+}
+
+/// The bytes of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and `to_unorm8`, lane by lane.
+#[inline(always)]
+fn colors(s: &Setup, fi: &[f32; LANES], fj: f32) -> [[u8; 4]; LANES] {
+    let w: [f32; LANES] = match &s.oow {
+        Some(p) => std::array::from_fn(|k| 1.0 / p.at(fi[k], fj)),
+        None => [1.0; LANES],
+    };
+    let persp = s.oow.is_some();
+    let mut out = [[0u8; 4]; LANES];
+    for ch in 0..4 {
+        let p = &s.color[ch];
+        let mut v: [f32; LANES] = std::array::from_fn(|k| p.at(fi[k], fj));
+        if persp {
+            for k in 0..LANES {
+                v[k] *= w[k];
+            }
+        }
+        if let (Some(sp), true) = (&s.spec, ch < 3) {
+            for k in 0..LANES {
+                let sv = sp[ch].at(fi[k], fj);
+                v[k] += if persp { sv * w[k] } else { sv };
+            }
+        }
+        for k in 0..LANES {
+            out[k][ch] = unorm8(v[k]);
+        }
+    }
+    out
 }
 
 #[cfg(test)]
@@ -104,5 +171,23 @@ mod tests {
         assert_eq!(depth_to_fixed(1.0, 0xFF_FFFF), 0xFF_FFFF);
         assert_eq!(depth_to_fixed(f32::NAN, 0xFF_FFFF), 0);
         assert_eq!(depth_to_fixed(0.5, 0xFFFF_FFFF), 0x8000_0000);
+    }
+
+    /// The bit tricks equal rint(clamp(v)·max) computed the plain way, on a dense sweep of [−0.1, 1.1].
+    #[test]
+    fn bit_tricks_equal_plain_rounding() {
+        for k in 0..=2_000_000u32 {
+            let v = -0.1 + 1.2 * (k as f32 / 2_000_000.0);
+            let plain = |max: f32| (v.clamp(0.0, 1.0) * max).round_ties_even() as u32;
+            assert_eq!(unorm8(v) as u32, plain(255.0), "unorm8({v})");
+            assert_eq!(depth_f32(v, 16777215.0), plain(16777215.0), "depth24({v})");
+            assert_eq!(depth_f32(v, 65535.0), plain(65535.0), "depth16({v})");
+        }
+        // Every f32 in [0.5, 1] near the top of the 24-bit range, where f32 spacing is at most one unit.
+        let mut v = 0.9999f32;
+        while v <= 1.0 {
+            assert_eq!(depth_f32(v, 16777215.0), (v * 16777215.0).round_ties_even() as u32);
+            v = f32::from_bits(v.to_bits() + 1);
+        }
     }
 }
