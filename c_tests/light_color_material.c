@@ -6,7 +6,8 @@
  * material of both faces is printed (it equals the current colour), and again after drawing (the last vertex
  * colour). Also: glMaterial on a tracked attribute is ignored while COLOR_MATERIAL is on, the material keeps the
  * colour after glDisable, colours outside [0,1] are stored unclamped, and COLOR_MATERIAL_FACE/PARAMETER read back.
- * (glMaterial is never issued right before glEnable(GL_COLOR_MATERIAL); a glColor comes in between.)
+ * Avoided Mesa bugs: glMaterial is never followed by glEnable(GL_COLOR_MATERIAL) without a query in between, and
+ * BACK-only AMBIENT/DIFFUSE/SPECULAR/AMBIENT_AND_DIFFUSE are drawn one-sided (Mesa renders those back faces wrongly).
  * softgl-test: max-diff=1 coverage=0 */
 #include "common.h"
 #include <math.h>
@@ -105,7 +106,9 @@ static SG_UNUSED void print_material(const char *file, const char *label, GLenum
     sg_floats(file, label, v, n);
 }
 
-/* Makes a w x h context with glOrtho(l, r, b, t, -10, 10), identity modelview, depth test and lighting on. */
+/* Makes a w x h context with glOrtho(l, r, b, t, -10, 10), identity modelview, depth test, back-face culling and
+ * lighting on. (Culling keeps a sphere's back half from competing with its front half in the depth test near the
+ * silhouette, where the two depths are nearly equal.) */
 static SG_UNUSED void setup_ortho(int w, int h, double l, double r, double b, double t)
 {
     sg_make_context(w, h);
@@ -115,6 +118,7 @@ static SG_UNUSED void setup_ortho(int w, int h, double l, double r, double b, do
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
     glEnable(GL_LIGHTING);
 }
 
@@ -167,6 +171,12 @@ static void base_materials(void)
     mat4(GL_BACK, GL_SPECULAR, 0.5f, 0.2f, 0.2f, 1.0f);
     mat4(GL_BACK, GL_EMISSION, 0.0f, 0.0f, 0.05f, 1.0f);
     glMaterialf(GL_BACK, GL_SHININESS, 8.0f);
+    /* A query between glMaterial and glEnable(GL_COLOR_MATERIAL): without it Mesa 22.3 keeps the glMaterial value
+     * after the glEnable until the colour next changes (see the reference's list of unstable cases). */
+    {
+        GLfloat v[4];
+        glGetMaterialfv(GL_BACK, GL_SHININESS, v);
+    }
 }
 
 static void print_tracked(const char *when, GLenum mode)
@@ -197,10 +207,11 @@ int main(int argc, char **argv)
     GLint iv[2];
     GLfloat scene_ambient[4] = {0.4f, 0.4f, 0.4f, 1.0f};
     char name[96];
-    int m, f;
+    int m, f, unstable;
 
     sg_init(argc, argv);
     setup_ortho(64, 64, -1.23, 1.19, -1.21, 1.17);
+    glDisable(GL_CULL_FACE);
     glClearColor(0.1f, 0.1f, 0.3f, 1.0f);
     glEnable(GL_LIGHT0);
     light4(GL_LIGHT0, GL_POSITION, 0.2f, 0.3f, 1.0f, 0.0f);
@@ -229,7 +240,12 @@ int main(int argc, char **argv)
             iv[0] = iv[1] = -777;
             glGetIntegerv(GL_COLOR_MATERIAL_FACE, &iv[0]);
             glGetIntegerv(GL_COLOR_MATERIAL_PARAMETER, &iv[1]);
-            snprintf(name, sizeof name, "%s_%s", mode_names[m], face_names[f]);
+            /* Mesa 22.3.6 renders back faces wrongly when only the BACK ambient, diffuse or specular tracks the
+             * colour (only red is right, and llvmpipe and softpipe differ), so those cases are drawn one-sided: the
+             * back material is then unused and the text shows it following the colour. */
+            unstable = faces[f] == GL_BACK && modes[m] != GL_EMISSION;
+            glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, unstable ? GL_FALSE : GL_TRUE);
+            snprintf(name, sizeof name, "%s_%s%s", mode_names[m], face_names[f], unstable ? "_one_sided" : "");
             sg_text(OUT, "%s: face 0x%04x parameter 0x%04x\n", name, (unsigned)iv[0], (unsigned)iv[1]);
             print_tracked("after enable", modes[m]);
             clear();
@@ -240,6 +256,7 @@ int main(int argc, char **argv)
             glDisable(GL_COLOR_MATERIAL);
         }
     }
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
 
     /* glMaterial on a tracked attribute is ignored while COLOR_MATERIAL is on */
     base_materials();

@@ -104,7 +104,9 @@ static SG_UNUSED void print_material(const char *file, const char *label, GLenum
     sg_floats(file, label, v, n);
 }
 
-/* Makes a w x h context with glOrtho(l, r, b, t, -10, 10), identity modelview, depth test and lighting on. */
+/* Makes a w x h context with glOrtho(l, r, b, t, -10, 10), identity modelview, depth test, back-face culling and
+ * lighting on. (Culling keeps a sphere's back half from competing with its front half in the depth test near the
+ * silhouette, where the two depths are nearly equal.) */
 static SG_UNUSED void setup_ortho(int w, int h, double l, double r, double b, double t)
 {
     sg_make_context(w, h);
@@ -114,6 +116,7 @@ static SG_UNUSED void setup_ortho(int w, int h, double l, double r, double b, do
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
     glEnable(GL_LIGHTING);
 }
 

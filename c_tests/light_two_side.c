@@ -4,7 +4,8 @@
  * (outward) normal. Also two-sided with GL_CULL_FACE culling back faces (outside only) and front faces (inside
  * only), with glFrontFace(GL_CW) (the roles swap), with a point light on the cylinder's axis (two-sided: the inside
  * is lit; one-sided: nothing facing the light), and a twisted ribbon that turns its back to the viewer halfway,
- * two- and one-sided. GL_LIGHT_MODEL_TWO_SIDE is printed.
+ * two- and one-sided. The cylinder is drawn without the depth test, far wall (back faces) first, so that no depth
+ * ties decide what shows where the walls fold at the silhouette. GL_LIGHT_MODEL_TWO_SIDE is printed.
  * softgl-test: max-diff=1 coverage=0 */
 #include "common.h"
 #include <math.h>
@@ -103,7 +104,9 @@ static SG_UNUSED void print_material(const char *file, const char *label, GLenum
     sg_floats(file, label, v, n);
 }
 
-/* Makes a w x h context with glOrtho(l, r, b, t, -10, 10), identity modelview, depth test and lighting on. */
+/* Makes a w x h context with glOrtho(l, r, b, t, -10, 10), identity modelview, depth test, back-face culling and
+ * lighting on. (Culling keeps a sphere's back half from competing with its front half in the depth test near the
+ * silhouette, where the two depths are nearly equal.) */
 static SG_UNUSED void setup_ortho(int w, int h, double l, double r, double b, double t)
 {
     sg_make_context(w, h);
@@ -113,6 +116,7 @@ static SG_UNUSED void setup_ortho(int w, int h, double l, double r, double b, do
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
     glEnable(GL_LIGHTING);
 }
 
@@ -155,16 +159,34 @@ static void ribbon(int seg)
     glEnd();
 }
 
+/* Draws the cylinder without the depth test, in two passes: the back faces (the far wall's inside) first, then the
+ * front faces (the near wall's outside) over them. This is the correct visibility for this view and avoids depth
+ * ties where the walls fold over at the silhouette. passes: 1 = back faces only, 2 = front faces only, 3 = both. */
+static void draw_cylinder_passes(const char *name, int passes)
+{
+    int p;
+    clear();
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    for (p = 0; p < 2; p++) {
+        if (!(passes & (1 << p)))
+            continue;
+        glCullFace(p == 0 ? GL_FRONT : GL_BACK);
+        glPushMatrix();
+        glTranslatef(0.013f, -0.12f, 0.0f);
+        glRotatef(38.0f, 1.0f, 0.0f, 0.0f);
+        glRotatef(11.0f, 0.0f, 1.0f, 0.0f);
+        cylinder(0.8, 0.55, 48);
+        glPopMatrix();
+    }
+    glDisable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    sg_snapshot(name, W, H);
+}
+
 static void draw_cylinder(const char *name)
 {
-    clear();
-    glPushMatrix();
-    glTranslatef(0.013f, -0.12f, 0.0f);
-    glRotatef(38.0f, 1.0f, 0.0f, 0.0f);
-    glRotatef(11.0f, 0.0f, 1.0f, 0.0f);
-    cylinder(0.8, 0.55, 48);
-    glPopMatrix();
-    sg_snapshot(name, W, H);
+    draw_cylinder_passes(name, 3);
 }
 
 static void draw_ribbon(const char *name)
@@ -183,6 +205,7 @@ int main(int argc, char **argv)
 
     sg_init(argc, argv);
     setup_ortho(W, H, -1.23, 1.19, -1.21, 1.17);
+    glDisable(GL_CULL_FACE);
     glClearColor(0.1f, 0.1f, 0.3f, 1.0f);
     glEnable(GL_LIGHT0);
     light4(GL_LIGHT0, GL_POSITION, 0.2f, 0.5f, 1.0f, 0.0f);
@@ -209,15 +232,26 @@ int main(int argc, char **argv)
     draw_cylinder("cylinder_two_side");
     draw_ribbon("ribbon_two_side");
 
+    draw_cylinder_passes("cylinder_two_side_cull_back", 2);
+    draw_cylinder_passes("cylinder_two_side_cull_front", 1);
+
+    /* GL_CW: the outside is now the back. The pass order is reversed too, since "front" now means the far wall. */
+    glFrontFace(GL_CW);
+    clear();
+    glDisable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
-    draw_cylinder("cylinder_two_side_cull_back");
+    glPushMatrix();
+    glTranslatef(0.013f, -0.12f, 0.0f);
+    glRotatef(38.0f, 1.0f, 0.0f, 0.0f);
+    glRotatef(11.0f, 0.0f, 1.0f, 0.0f);
+    cylinder(0.8, 0.55, 48);
     glCullFace(GL_FRONT);
-    draw_cylinder("cylinder_two_side_cull_front");
+    cylinder(0.8, 0.55, 48);
+    glPopMatrix();
     glDisable(GL_CULL_FACE);
-
-    glFrontFace(GL_CW);
-    draw_cylinder("cylinder_two_side_front_face_cw");
+    glCullFace(GL_BACK);
+    sg_snapshot("cylinder_two_side_front_face_cw", W, H);
     glFrontFace(GL_CCW);
 
     /* a point light on the axis, inside the cylinder, set under the cylinder's modelview */

@@ -704,8 +704,10 @@ impl Context {
                 LightParam::SpotDirection(d) => {
                     l.spot_direction = pipeline::transform::transform_point(&mv, d.extend(0.0)).truncate()
                 }
-                LightParam::SpotExponent(e) => l.spot_exponent = e,
-                LightParam::SpotCutoff(e) => l.spot_cutoff = e,
+                // Mesa keeps the old value when the new one compares equal, so −0 over +0 stays +0.
+                LightParam::SpotExponent(e) if e != l.spot_exponent => l.spot_exponent = e,
+                LightParam::SpotCutoff(e) if e != l.spot_cutoff => l.spot_cutoff = e,
+                LightParam::SpotExponent(_) | LightParam::SpotCutoff(_) => {}
                 LightParam::ConstantAttenuation(k) => l.attenuation[0] = k,
                 LightParam::LinearAttenuation(k) => l.attenuation[1] = k,
                 LightParam::QuadraticAttenuation(k) => l.attenuation[2] = k,

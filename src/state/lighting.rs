@@ -369,11 +369,12 @@ impl LightModelParam {
             GL_LIGHT_MODEL_AMBIENT => LightModelParam::Ambient(Vec4::new(v[0], v[1], v[2], v[3])),
             GL_LIGHT_MODEL_LOCAL_VIEWER => LightModelParam::LocalViewer(v[0] != 0.0),
             GL_LIGHT_MODEL_TWO_SIDE => LightModelParam::TwoSide(v[0] != 0.0),
-            GL_LIGHT_MODEL_COLOR_CONTROL => match v[0] as u32 {
-                GL_SINGLE_COLOR => LightModelParam::SeparateSpecular(false),
-                GL_SEPARATE_SPECULAR_COLOR => LightModelParam::SeparateSpecular(true),
-                _ => return Err(GlError::InvalidEnum),
-            },
+            // The value is compared exactly, as Mesa does (33273.5 is not GL_SINGLE_COLOR).
+            GL_LIGHT_MODEL_COLOR_CONTROL if v[0] == GL_SINGLE_COLOR as f32 => LightModelParam::SeparateSpecular(false),
+            GL_LIGHT_MODEL_COLOR_CONTROL if v[0] == GL_SEPARATE_SPECULAR_COLOR as f32 => {
+                LightModelParam::SeparateSpecular(true)
+            }
+            GL_LIGHT_MODEL_COLOR_CONTROL => return Err(GlError::InvalidEnum),
             _ => return Err(GlError::InvalidEnum),
         })
     }
