@@ -94,6 +94,7 @@ impl Context {
     /// # Errors
     /// GL_OUT_OF_MEMORY when the buffers cannot be allocated; the context keeps its old framebuffer.
     pub fn resize(&mut self, width: usize, height: usize) -> Result<(), GlError> {
+        self.flush_raster();
         if !self.fb.resize(width, height) {
             return Err(GlError::OutOfMemory);
         }
@@ -107,9 +108,16 @@ impl Context {
         Ok(())
     }
 
-    /// The framebuffer.
-    pub fn framebuffer(&self) -> &Framebuffer {
+    /// The framebuffer, with every primitive drawn so far rasterized into it.
+    pub fn framebuffer(&mut self) -> &Framebuffer {
+        self.flush_raster();
         &self.fb
+    }
+
+    /// Rasterizes the primitives waiting in the bins (softgl defers rasterization to draw many primitives in
+    /// parallel).
+    pub fn flush_raster(&mut self) {
+        self.scratch.bins.flush(&mut self.fb);
     }
 
     /// The raw state (what glGet reports).
@@ -368,7 +376,10 @@ impl Context {
             None => self.plan.insert(Plan::build(&self.state, &self.fb)),
         };
         let batch = Batch { mode, verts: &self.verts, materials: &self.batch_materials, events: &self.events };
-        pipeline::draw(plan, &mut self.fb, batch, &mut self.scratch);
+        pipeline::draw(plan, batch, &mut self.scratch);
+        if self.scratch.bins.full() {
+            self.flush_raster();
+        }
     }
 
     /// glVertex: a vertex with the current colour and normal. Outside glBegin/glEnd it does nothing (as Mesa).
@@ -410,6 +421,7 @@ impl Context {
     pub fn clear(&mut self, mask: u32) -> Result<(), GlError> {
         let all = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         self.query(|_| if mask & !all != 0 { Err(GlError::InvalidValue) } else { Ok(()) })?;
+        self.flush_raster();
         let s = &self.state;
         let (w, h) = (self.fb.width() as i32, self.fb.height() as i32);
         let mut rect = [0, 0, w, h];
@@ -660,6 +672,9 @@ impl Context {
         ty: u32,
         out: &mut [u8],
     ) -> Result<(), GlError> {
+        if self.begin.is_none() {
+            self.flush_raster();
+        }
         self.query(|c| {
             let layout = crate::readback::PackLayout::new(&c.state.pack, width, height, format, ty)?;
             if format == GL_DEPTH_COMPONENT && c.fb.depth_bits() == 0 {

@@ -94,6 +94,11 @@ impl Framebuffer {
         self.height
     }
 
+    /// The colour and depth pixels, for the rasterizer to split into bands.
+    pub fn planes_mut(&mut self) -> (&mut [[u8; 4]], &mut [u32]) {
+        (&mut self.color, &mut self.depth)
+    }
+
     /// Bits of depth: 0 (none), 16, 24 or 32.
     pub fn depth_bits(&self) -> u32 {
         self.depth_bits

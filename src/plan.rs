@@ -3,6 +3,7 @@
 //! Stages read only this, never raw GL enums, so that each per-state choice is made once per batch.
 
 use crate::framebuffer::Framebuffer;
+use crate::pipeline::fragment::FragState;
 use crate::pipeline::lighting::LightPlan;
 use crate::state::{CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 use glam::{Mat4, Vec3};
@@ -56,12 +57,8 @@ pub struct Plan {
     pub flat: bool,
     /// Perspective-correct colour interpolation (false only for GL_PERSPECTIVE_CORRECTION_HINT = GL_FASTEST).
     pub perspective: bool,
-    /// Depth test and write.
-    pub depth: DepthPlan,
-    /// glColorMask; `None` when all four channels are written (the fast path).
-    pub color_mask: Option<[bool; 4]>,
-    /// Whether any colour channel is written.
-    pub color_write: bool,
+    /// The per-fragment state: depth test and write, colour mask.
+    pub frag: FragState,
     /// glPointSize (setup rounds it as llvmpipe does).
     pub point_size: f32,
     /// glLineWidth (setup rounds it to whole pixels).
@@ -133,9 +130,11 @@ impl Plan {
             polygon_mode: state.polygon_mode,
             flat: state.shade_model == ShadeModel::Flat,
             perspective: state.hints.perspective_correction != HintMode::Fastest,
-            depth,
-            color_mask: if mask == [true; 4] { None } else { Some(mask) },
-            color_write: mask.iter().any(|&b| b),
+            frag: FragState {
+                depth,
+                color_mask: if mask == [true; 4] { None } else { Some(mask) },
+                color_write: mask.iter().any(|&b| b),
+            },
             point_size: state.point_size,
             line_width: state.line_width,
             lighting,

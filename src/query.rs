@@ -81,7 +81,7 @@ fn b(v: bool) -> f64 {
 pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
     use Kind::*;
     let s = c.state();
-    let fb = c.framebuffer();
+    let fb = &c.fb;
     let int = |v: &[f64]| Ok(Value::new(Int, v));
     let float = |v: &[f64]| Ok(Value::new(Float, v));
     let boolean = |v: bool| Ok(Value::new(Bool, &[b(v)]));

@@ -6,9 +6,42 @@
 
 use super::saturate;
 use super::setup::Setup;
-use crate::framebuffer::Framebuffer;
-use crate::plan::Plan;
+use crate::plan::DepthPlan;
 use glam::Vec4;
+
+/// What the fragment stage does with a primitive's fragments: the per-fragment state in force when it was drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FragState {
+    /// Depth test and write.
+    pub depth: DepthPlan,
+    /// glColorMask; None when all four channels are written.
+    pub color_mask: Option<[bool; 4]>,
+    /// Whether any colour channel is written.
+    pub color_write: bool,
+}
+
+/// A horizontal band of the framebuffer, rows [j0, j1) in y-down terms, that one thread owns while it
+/// rasterizes: its colour and depth pixels (memory keeps GL's bottom-up row order, so row j1 − 1 comes first).
+pub struct Band<'a> {
+    /// RGBA pixels of the band.
+    pub color: &'a mut [[u8; 4]],
+    /// Depth values of the band (empty without a depth buffer).
+    pub depth: &'a mut [u32],
+    /// Framebuffer width.
+    pub width: usize,
+    /// First row (y down).
+    pub j0: i32,
+    /// One past the last row.
+    pub j1: i32,
+}
+
+impl Band<'_> {
+    /// Index of pixel (0, j) in the band's slices.
+    #[inline(always)]
+    fn row(&self, j: i32) -> usize {
+        (self.j1 - 1 - j) as usize * self.width
+    }
+}
 
 /// rint(clamp(v, 0, 1) · 255) with the product in f32, NaN → 0: after adding 2^23 the rounded value sits in the
 /// low mantissa bits, which needs no float-to-integer conversion (so it vectorizes).
@@ -44,9 +77,9 @@ fn depth_f32(z: f32, max: f32) -> u32 {
 /// Pixels shaded together: one AVX register of f32 lanes.
 const LANES: usize = 8;
 
-/// Processes the fragments of pixels [i0, i1) of row `j` (y down from the top row).
+/// Processes the fragments of pixels [i0, i1) of row `j` (y down from the top row; inside the band).
 #[inline]
-pub fn span(plan: &Plan, fb: &mut Framebuffer, s: &Setup, j: i32, i0: i32, i1: i32) {
+pub fn span(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("fma") && std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU supports FMA, checked just above; `span_fma` is `span_body` compiled with it, so that
@@ -54,26 +87,25 @@ pub fn span(plan: &Plan, fb: &mut Framebuffer, s: &Setup, j: i32, i0: i32, i1: i
         // way); only the speed differs.
         #[allow(unsafe_code)]
         unsafe {
-            span_fma(plan, fb, s, j, i0, i1)
+            span_fma(f, fb, s, j, i0, i1)
         };
         return;
     }
-    span_body(plan, fb, s, j, i0, i1)
+    span_body(f, fb, s, j, i0, i1)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn span_fma(plan: &Plan, fb: &mut Framebuffer, s: &Setup, j: i32, i0: i32, i1: i32) {
-    span_body(plan, fb, s, j, i0, i1)
+fn span_fma(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
+    span_body(f, fb, s, j, i0, i1)
 }
 
 /// The fragments of one span, `LANES` pixels at a time: every lane computes exactly the scalar formulas (the
 /// planes' fused multiply-adds, the divide by 1/w, the conversions), so the result does not depend on how the
 /// compiler vectorizes it.
 #[inline(always)]
-fn span_body(plan: &Plan, fb: &mut Framebuffer, s: &Setup, j: i32, i0: i32, i1: i32) {
-    let width = fb.width();
-    let row = (fb.height() - 1 - j as usize) * width;
+fn span_body(plan: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
+    let row = fb.row(j);
     let fj = j as f32;
     let depth = plan.depth;
     let mut i = i0;
@@ -128,26 +160,33 @@ fn span_body(plan: &Plan, fb: &mut Framebuffer, s: &Setup, j: i32, i0: i32, i1: 
     }
 }
 
-/// The bytes of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and `to_unorm8`, lane by lane.
+/// The bytes of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and `to_unorm8`, lane by lane
+/// (plain loops over arrays, which the compiler turns into vector instructions).
 #[inline(always)]
 fn colors(s: &Setup, fi: &[f32; LANES], fj: f32) -> [[u8; 4]; LANES] {
-    let w: [f32; LANES] = match &s.oow {
-        Some(p) => std::array::from_fn(|k| 1.0 / p.at(fi[k], fj)),
-        None => [1.0; LANES],
-    };
+    let mut w = [1.0f32; LANES];
+    if let Some(p) = &s.oow {
+        for k in 0..LANES {
+            w[k] = 1.0 / p.at(fi[k], fj);
+        }
+    }
     let persp = s.oow.is_some();
     let mut out = [[0u8; 4]; LANES];
     for ch in 0..4 {
-        let p = &s.color[ch];
-        let mut v: [f32; LANES] = std::array::from_fn(|k| p.at(fi[k], fj));
+        let p = s.color[ch];
+        let mut v = [0.0f32; LANES];
+        for k in 0..LANES {
+            v[k] = p.at(fi[k], fj);
+        }
         if persp {
             for k in 0..LANES {
                 v[k] *= w[k];
             }
         }
         if let (Some(sp), true) = (&s.spec, ch < 3) {
+            let sp = sp[ch];
             for k in 0..LANES {
-                let sv = sp[ch].at(fi[k], fj);
+                let sv = sp.at(fi[k], fj);
                 v[k] += if persp { sv * w[k] } else { sv };
             }
         }

@@ -17,7 +17,6 @@ pub mod transform;
 pub mod vertex;
 pub mod viewport;
 
-use crate::framebuffer::Framebuffer;
 use crate::plan::{Cull, Plan};
 use crate::state::lighting::Material;
 use crate::state::{PolygonMode, Primitive};
@@ -33,16 +32,21 @@ pub const SUBPIXEL_BITS: u32 = 8;
 /// The largest point size and line width (GL_ALIASED_POINT_SIZE_RANGE's upper end), as llvmpipe.
 pub const MAX_POINT_LINE_SIZE: f32 = 255.0;
 
-/// Clamps to [0, 1] with NaN becoming 0, as Mesa's saturate does (`f32::clamp` would keep NaN).
-#[inline]
-#[allow(clippy::manual_clamp)]
+/// Clamps to [0, 1] with NaN becoming 0, as Mesa's saturate does (`f32::clamp` would keep NaN). Written with
+/// comparisons rather than `max`/`min` (IEEE maxNum, which x86 has no vector instruction for) so that it
+/// vectorizes.
+#[inline(always)]
 pub fn saturate(v: f32) -> f32 {
-    v.max(0.0).min(1.0)
+    let v = if v > 0.0 { v } else { 0.0 };
+    if v < 1.0 { v } else { 1.0 }
 }
 
-/// Reusable buffers, so that a batch allocates nothing once they have grown.
+/// Reusable buffers, so that a batch allocates nothing once they have grown, and the primitives waiting for
+/// rasterization.
 #[derive(Debug, Default)]
 pub struct Scratch {
+    /// Set-up primitives not yet rasterized.
+    pub bins: rasterize::Bins,
     clip: Vec<ClipVertex>,
     prims: Vec<Prim>,
     clipped: Vec<(u32, bool)>,
@@ -62,8 +66,8 @@ pub struct Batch<'a> {
     pub events: &'a [lighting::MaterialEvent],
 }
 
-/// Draws a batch into `fb`.
-pub fn draw(plan: &Plan, fb: &mut Framebuffer, batch: Batch, s: &mut Scratch) {
+/// Draws a batch: its primitives go to `s.bins`, to be rasterized by `Bins::flush`.
+pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
     let (mode, verts) = (batch.mode, batch.verts);
     if plan.bounds[0] >= plan.bounds[2] || plan.bounds[1] >= plan.bounds[3] {
         return;
@@ -83,10 +87,10 @@ pub fn draw(plan: &Plan, fb: &mut Framebuffer, batch: Batch, s: &mut Scratch) {
     let base = verts.len();
     for i in 0..s.prims.len() {
         match s.prims[i] {
-            Prim::Point(v) => point(plan, fb, &s.clip[v as usize]),
-            Prim::Line(v, provoking) => line(plan, fb, s, v, provoking),
+            Prim::Point(v) => point(plan, &mut s.bins, &s.clip[v as usize]),
+            Prim::Line(v, provoking) => line(plan, s, v, provoking),
             Prim::Triangle(v, provoking, edges) => {
-                triangle(plan, fb, s, v, provoking, edges);
+                triangle(plan, s, v, provoking, edges);
                 // Drop the vertices the clipper made for this triangle.
                 s.clip.truncate(base);
             }
@@ -94,21 +98,21 @@ pub fn draw(plan: &Plan, fb: &mut Framebuffer, batch: Batch, s: &mut Scratch) {
     }
 }
 
-fn point(plan: &Plan, fb: &mut Framebuffer, v: &ClipVertex) {
+fn point(plan: &Plan, bins: &mut rasterize::Bins, v: &ClipVertex) {
     if clip::point_inside(v) {
-        draw_point(plan, fb, &viewport::to_window(plan, v));
+        draw_point(plan, bins, &viewport::to_window(plan, v));
     }
 }
 
-fn draw_point(plan: &Plan, fb: &mut Framebuffer, w: &WindowVertex) {
+fn draw_point(plan: &Plan, bins: &mut rasterize::Bins, w: &WindowVertex) {
     if let Some(s) = setup::point(w, plan.point_size, plan.bounds, plan.separate_specular) {
-        rasterize::fill(plan, fb, &s);
+        bins.push(s, plan.frag);
     }
 }
 
-fn draw_line(plan: &Plan, fb: &mut Framebuffer, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
+fn draw_line(plan: &Plan, bins: &mut rasterize::Bins, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
     if let Some(s) = setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, plan.separate_specular) {
-        rasterize::fill(plan, fb, &s);
+        bins.push(s, plan.frag);
     }
 }
 
@@ -117,7 +121,7 @@ fn flat_colors(plan: &Plan, p: &ClipVertex, back: bool) -> Option<FlatColors> {
     plan.flat.then_some(if back { (p.back_color, p.back_spec) } else { (p.color, p.spec) })
 }
 
-fn line(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 2], provoking: u32) {
+fn line(plan: &Plan, s: &mut Scratch, v: [u32; 2], provoking: u32) {
     let (a, b) = (s.clip[v[0] as usize], s.clip[v[1] as usize]);
     let (ca, cb) = (clip::outcode(a.clip), clip::outcode(b.clip));
     let Some((na, nb)) = clip::clip_line(a, b) else {
@@ -128,11 +132,11 @@ fn line(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 2], provoki
     };
     let (wa, wb) = (to_win(&na, ca != 0), to_win(&nb, cb != 0));
     // Lines always take the front colours (GL 1.5 §2.14.1).
-    draw_line(plan, fb, &wa, &wb, flat_colors(plan, &s.clip[provoking as usize], false));
+    draw_line(plan, &mut s.bins, &wa, &wb, flat_colors(plan, &s.clip[provoking as usize], false));
 }
 
 /// Clips, culls and rasterizes one triangle of the batch.
-fn triangle(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 3], provoking: u32, edges: u8) {
+fn triangle(plan: &Plan, s: &mut Scratch, v: [u32; 3], provoking: u32, edges: u8) {
     if plan.cull == Cull::All {
         return;
     }
@@ -140,7 +144,7 @@ fn triangle(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 3], pro
     let codes = v.map(|i| clip::outcode(s.clip[i as usize].clip));
     if codes[0] | codes[1] | codes[2] == 0 {
         let w = v.map(|i| viewport::to_window(plan, &s.clip[i as usize]));
-        clipped_triangle(plan, fb, [&w[0], &w[1], &w[2]], edges, &provoking);
+        clipped_triangle(plan, &mut s.bins, [&w[0], &w[1], &w[2]], edges, &provoking);
         return;
     }
     if codes[0] & codes[1] & codes[2] != 0 || v.iter().any(|&i| s.clip[i as usize].clip.is_nan()) {
@@ -168,13 +172,13 @@ fn triangle(plan: &Plan, fb: &mut Framebuffer, s: &mut Scratch, v: [u32; 3], pro
         if k == 2 && idx[2].1 {
             e |= 4;
         }
-        clipped_triangle(plan, fb, [&w[0], &w[1], &w[2]], e, &provoking);
+        clipped_triangle(plan, &mut s.bins, [&w[0], &w[1], &w[2]], e, &provoking);
     }
 }
 
 /// Culls and rasterizes a triangle that lies inside the view volume, in the polygon mode and with the colours of
 /// its face; `provoking` gives the flat-shading colours.
-fn clipped_triangle(plan: &Plan, fb: &mut Framebuffer, w: [&WindowVertex; 3], edges: u8, provoking: &ClipVertex) {
+fn clipped_triangle(plan: &Plan, bins: &mut rasterize::Bins, w: [&WindowVertex; 3], edges: u8, provoking: &ClipVertex) {
     let unfilled = plan.polygon_mode != [PolygonMode::Fill; 2];
     let snapped = if unfilled { None } else { Some(setup::snap_triangle(w)) };
     // Facing from the window-space area (GL 1.5 eq. 2.6): the snapped one when filling, as llvmpipe's setup
@@ -208,14 +212,14 @@ fn clipped_triangle(plan: &Plan, fb: &mut Framebuffer, w: [&WindowVertex; 3], ed
                 },
             };
             if let Some(s) = setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat, plan.separate_specular) {
-                rasterize::fill(plan, fb, &s);
+                bins.push(s, plan.frag);
             }
         }
         PolygonMode::Line => {
             // Edges in llvmpipe's order: v2→v0, v0→v1, v1→v2.
             for (k, a, b) in [(2usize, 2usize, 0usize), (0, 0, 1), (1, 1, 2)] {
                 if edges & (1 << k) != 0 {
-                    draw_line(plan, fb, w[a], w[b], flat);
+                    draw_line(plan, bins, w[a], w[b], flat);
                 }
             }
         }
@@ -226,7 +230,7 @@ fn clipped_triangle(plan: &Plan, fb: &mut Framebuffer, w: [&WindowVertex; 3], ed
                     if let Some((c, sc)) = flat {
                         (p.color, p.spec) = (c, sc);
                     }
-                    draw_point(plan, fb, &p);
+                    draw_point(plan, bins, &p);
                 }
             }
         }

@@ -1,46 +1,80 @@
-//! Rasterization (GL 1.5 §3.3-3.5): walks the pixels of a set-up primitive tile by tile and hands each covered
-//! pixel to the fragment stage.
+//! Rasterization (GL 1.5 §3.3-3.5): set-up primitives are binned into horizontal bands of 64 rows (a row of
+//! llvmpipe's 64×64 tiles) and rasterized band by band, the bands in parallel on all cores (rayon; the pool
+//! size follows RAYON_NUM_THREADS). Each band applies its primitives in submission order and each pixel's
+//! coverage comes from exact integer edge functions, so the image is the same for any number of threads.
 //!
-//! The screen is divided into 64×64 tiles, as in llvmpipe; a primitive visits the tiles its bounding box touches,
-//! and a tile that lies wholly outside one edge is skipped. Each pixel's coverage is decided by exact integer edge
-//! functions, so the result does not depend on the order in which tiles are visited.
+//! Rasterization is deferred: primitives collect in `Bins` until something needs the pixels (glFinish,
+//! glReadPixels, glClear, a read of the framebuffer) or the bins grow large.
 
-use super::fragment;
+use super::fragment::{self, Band, FragState};
 use super::setup::{Edge, Setup};
 use crate::framebuffer::Framebuffer;
-use crate::plan::Plan;
+use rayon::prelude::*;
 
-/// Tile edge length in pixels.
+/// Band height in rows (the tile size).
 pub const TILE: i32 = 64;
 
-#[inline]
-fn eval(e: &Edge, i: i32, j: i32) -> i64 {
-    e.dx * i as i64 + e.dy * j as i64 + e.c
+/// Primitives waiting to be rasterized, with the fragment state each was drawn with.
+#[derive(Debug, Default)]
+pub struct Bins {
+    prims: Vec<(Setup, FragState)>,
+    /// Per band, the indices of the primitives touching it, in order.
+    bands: Vec<Vec<u32>>,
 }
 
-/// Whether the tile [x0, x1) × [y0, y1) lies wholly outside edge `e` (its best corner is outside).
-fn tile_outside(e: &Edge, x0: i32, y0: i32, x1: i32, y1: i32) -> bool {
-    let i = if e.dx > 0 { x1 - 1 } else { x0 };
-    let j = if e.dy > 0 { y1 - 1 } else { y0 };
-    eval(e, i, j) <= 0
-}
+/// Past this many primitives the bins are rasterized, to bound their memory.
+const MAX_BINNED: usize = 1 << 16;
 
-/// Visits every covered pixel of `s`, tile by tile.
-pub fn fill(plan: &Plan, fb: &mut Framebuffer, s: &Setup) {
-    let edges = &s.edges[..s.n_edges];
-    let [bx0, by0, bx1, by1] = s.bbox;
-    let mut ty = by0 - by0.rem_euclid(TILE);
-    while ty < by1 {
-        let mut tx = bx0 - bx0.rem_euclid(TILE);
-        while tx < bx1 {
-            let (x0, y0) = (tx.max(bx0), ty.max(by0));
-            let (x1, y1) = ((tx + TILE).min(bx1), (ty + TILE).min(by1));
-            if !edges.iter().any(|e| tile_outside(e, x0, y0, x1, y1)) {
-                fill_tile(plan, fb, s, edges, [x0, y0, x1, y1]);
-            }
-            tx += TILE;
+impl Bins {
+    /// Adds a primitive.
+    pub fn push(&mut self, s: Setup, f: FragState) {
+        let idx = self.prims.len() as u32;
+        let (b0, b1) = ((s.bbox[1] / TILE) as usize, ((s.bbox[3] - 1) / TILE) as usize);
+        if self.bands.len() <= b1 {
+            self.bands.resize_with(b1 + 1, Vec::new);
         }
-        ty += TILE;
+        for band in &mut self.bands[b0..=b1] {
+            band.push(idx);
+        }
+        self.prims.push((s, f));
+    }
+
+    /// Whether nothing waits.
+    pub fn is_empty(&self) -> bool {
+        self.prims.is_empty()
+    }
+
+    /// Whether the bins should be rasterized now.
+    pub fn full(&self) -> bool {
+        self.prims.len() >= MAX_BINNED
+    }
+
+    /// Rasterizes everything binned into `fb` and empties the bins.
+    pub fn flush(&mut self, fb: &mut Framebuffer) {
+        if self.prims.is_empty() {
+            return;
+        }
+        let (w, h) = (fb.width(), fb.height());
+        let band_len = TILE as usize * w;
+        let (color, depth) = fb.planes_mut();
+        // Memory is bottom-up, so band 0 (the top rows) is the last chunk.
+        let colors: Vec<&mut [[u8; 4]]> = color.rchunks_mut(band_len).collect();
+        let mut depths: Vec<&mut [u32]> = depth.rchunks_mut(band_len).collect();
+        depths.resize_with(colors.len(), || &mut []);
+        let (prims, bands) = (&self.prims, &self.bands);
+        colors.into_par_iter().zip(depths).enumerate().for_each(|(b, (color, depth))| {
+            let Some(list) = bands.get(b) else { return };
+            let j0 = b as i32 * TILE;
+            let mut band = Band { color, depth, width: w, j0, j1: (j0 + TILE).min(h as i32) };
+            for &p in list {
+                let (s, f) = &prims[p as usize];
+                fill_band(f, &mut band, s);
+            }
+        });
+        self.prims.clear();
+        for b in &mut self.bands {
+            b.clear();
+        }
     }
 }
 
@@ -61,11 +95,14 @@ fn row_span(edges: &[Edge], j: i32, x0: i32, x1: i32) -> (i32, i32) {
     if lo >= hi { (0, 0) } else { (lo as i32, hi as i32) }
 }
 
-fn fill_tile(plan: &Plan, fb: &mut Framebuffer, s: &Setup, edges: &[Edge], r: [i32; 4]) {
-    for j in r[1]..r[3] {
-        let (lo, hi) = row_span(edges, j, r[0], r[2]);
+/// Rasterizes the rows of `s` that lie in `band`.
+fn fill_band(f: &FragState, band: &mut Band, s: &Setup) {
+    let edges = &s.edges[..s.n_edges];
+    let [x0, y0, x1, y1] = s.bbox;
+    for j in y0.max(band.j0)..y1.min(band.j1) {
+        let (lo, hi) = row_span(edges, j, x0, x1);
         if lo < hi {
-            fragment::span(plan, fb, s, j, lo, hi);
+            fragment::span(f, band, s, j, lo, hi);
         }
     }
 }
@@ -73,6 +110,10 @@ fn fill_tile(plan: &Plan, fb: &mut Framebuffer, s: &Setup, edges: &[Edge], r: [i
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn eval(e: &Edge, i: i32, j: i32) -> i64 {
+        e.dx * i as i64 + e.dy * j as i64 + e.c
+    }
 
     /// The span solver agrees with testing every pixel.
     #[test]

@@ -1,0 +1,251 @@
+/* bench.c: the benchmark scenes, rendered at 1024x768 through the standard OpenGL 1.1 / GLU / OSMesa API.
+ * Usage: bench SCENE FRAMES OUT.pam [nicest|fastest]
+ *   SCENE: cubes540 | spheres | spotfloor | fill | mesh200k
+ * Prints one line per frame: "frame N ms", then writes the last frame to OUT.pam (top row first).
+ * Built against softgl and against Mesa's OSMesa by examples/bench.rs. */
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <GL/osmesa.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define W 1024
+#define H 768
+
+static unsigned char buf[W * H * 4];
+
+static double now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
+static void save(const char *path)
+{
+    FILE *f = fopen(path, "wb");
+    int y;
+    if (!f) { perror(path); exit(2); }
+    fprintf(f, "P7\nWIDTH %d\nHEIGHT %d\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n", W, H);
+    for (y = H - 1; y >= 0; y--)
+        fwrite(buf + (size_t)y * W * 4, 1, W * 4, f);
+    fclose(f);
+}
+
+static void light(GLenum l, float x, float y, float z, float w, float r, float g, float b)
+{
+    GLfloat p[4], c[4];
+    p[0] = x; p[1] = y; p[2] = z; p[3] = w;
+    c[0] = r; c[1] = g; c[2] = b; c[3] = 1.0f;
+    glLightfv(l, GL_POSITION, p);
+    glLightfv(l, GL_DIFFUSE, c);
+    glLightfv(l, GL_SPECULAR, c);
+    glEnable(l);
+}
+
+static void material(float r, float g, float b, float spec, float shininess)
+{
+    GLfloat d[4], s[4];
+    d[0] = r; d[1] = g; d[2] = b; d[3] = 1.0f;
+    s[0] = s[1] = s[2] = spec; s[3] = 1.0f;
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, d);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, s);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
+}
+
+static void perspective_view(double ex, double ey, double ez)
+{
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(45.0, (double)W / H, 1.0, 100.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    gluLookAt(ex, ey, ez, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+}
+
+/* 540 lit, flat-shaded cubes (6 x 9 x 10). */
+static void cubes540(void)
+{
+    static const GLfloat n[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {0, 1, 0}, {1, 0, 0}, {-1, 0, 0}};
+    static const GLfloat v[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                    {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+    static const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+    int x, y, z, i, k;
+    perspective_view(24.0, 19.0, 37.0);
+    glEnable(GL_LIGHTING);
+    light(GL_LIGHT0, 0.4f, 0.8f, 1.0f, 0.0f, 1.0f, 1.0f, 1.0f);
+    glShadeModel(GL_FLAT);
+    material(0.6f, 0.65f, 0.8f, 0.0f, 0.0f);
+    for (x = 0; x < 6; x++)
+        for (y = 0; y < 9; y++)
+            for (z = 0; z < 10; z++) {
+                glPushMatrix();
+                glTranslatef(2.2f * ((float)x - 2.5f), 2.2f * ((float)y - 4.0f), 2.2f * ((float)z - 4.5f));
+                glScalef(0.7f, 0.7f, 0.7f);
+                glBegin(GL_QUADS);
+                for (i = 0; i < 6; i++) {
+                    glNormal3fv(n[i]);
+                    for (k = 0; k < 4; k++)
+                        glVertex3fv(v[f[i][k]]);
+                }
+                glEnd();
+                glPopMatrix();
+            }
+}
+
+static void sphere(float cx, float cy, float cz, float r, int slices, int stacks)
+{
+    int i, j;
+    for (j = 0; j < stacks; j++) {
+        float t0 = 3.14159265f * (float)j / (float)stacks - 1.5707963f;
+        float t1 = 3.14159265f * (float)(j + 1) / (float)stacks - 1.5707963f;
+        glBegin(GL_QUAD_STRIP);
+        for (i = 0; i <= slices; i++) {
+            float p = 6.2831853f * (float)i / (float)slices;
+            float x0 = cosf(t0) * cosf(p), y0 = sinf(t0), z0 = cosf(t0) * sinf(p);
+            float x1 = cosf(t1) * cosf(p), y1 = sinf(t1), z1 = cosf(t1) * sinf(p);
+            glNormal3f(x1, y1, z1);
+            glVertex3f(cx + r * x1, cy + r * y1, cz + r * z1);
+            glNormal3f(x0, y0, z0);
+            glVertex3f(cx + r * x0, cy + r * y0, cz + r * z0);
+        }
+        glEnd();
+    }
+}
+
+/* Three rows of six Gouraud-shaded spheres with specular highlights. */
+static void spheres(void)
+{
+    int row, k;
+    perspective_view(0.0, 2.0, 16.0);
+    glEnable(GL_LIGHTING);
+    light(GL_LIGHT0, -1.0f, 1.0f, 1.5f, 0.0f, 1.0f, 1.0f, 1.0f);
+    for (row = 0; row < 3; row++)
+        for (k = 0; k < 6; k++) {
+            material(0.2f + 0.15f * (float)k, 0.3f + 0.2f * (float)row, 0.6f, 0.6f, 5.0f + 24.0f * (float)k);
+            sphere(2.4f * ((float)k - 2.5f), 2.4f * ((float)row - 1.0f), 0.0f, 1.0f, 48, 24);
+        }
+}
+
+/* A 200 x 200 floor lit by an attenuated spot light. */
+static void spotfloor(void)
+{
+    static const GLfloat dir[3] = {0.1f, -1.0f, -0.2f};
+    int i, j, n = 200;
+    perspective_view(0.0, 6.0, 12.0);
+    glEnable(GL_LIGHTING);
+    light(GL_LIGHT0, 0.5f, 4.0f, 1.0f, 1.0f, 1.0f, 0.95f, 0.8f);
+    glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, dir);
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 35.0f);
+    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 8.0f);
+    glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.1f);
+    glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.02f);
+    material(0.7f, 0.7f, 0.75f, 0.4f, 20.0f);
+    glNormal3f(0.0f, 1.0f, 0.0f);
+    for (j = 0; j < n; j++) {
+        float z0 = -10.0f + 20.0f * (float)j / (float)n, z1 = -10.0f + 20.0f * (float)(j + 1) / (float)n;
+        glBegin(GL_QUAD_STRIP);
+        for (i = 0; i <= n; i++) {
+            float x = -10.0f + 20.0f * (float)i / (float)n;
+            glVertex3f(x, 0.0f, z1);
+            glVertex3f(x, 0.0f, z0);
+        }
+        glEnd();
+    }
+}
+
+/* A stack of 20 screen-filling smooth quads with the depth test on (fill-bound). */
+static void fill(void)
+{
+    int i;
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glBegin(GL_QUADS);
+    for (i = 0; i < 20; i++) {
+        float z = 0.9f - 0.09f * (float)i, t = (float)i / 20.0f;
+        glColor3f(t, 1.0f - t, 0.5f);
+        glVertex3f(-0.97f, -0.96f, z);
+        glColor3f(1.0f, 0.2f, t);
+        glVertex3f(0.96f, -0.95f, z);
+        glColor3f(0.1f, 1.0f, 1.0f);
+        glVertex3f(0.95f, 0.97f, z);
+        glColor3f(1.0f, 1.0f, 0.1f);
+        glVertex3f(-0.96f, 0.94f, z);
+    }
+    glEnd();
+}
+
+/* A 320 x 312 grid of 2 x 320 x 312 = 199,680 small triangles as a rippled surface, two lights (vertex-bound). */
+static void mesh200k(void)
+{
+    int i, j, nx = 320, ny = 312;
+    perspective_view(0.0, 7.0, 9.0);
+    glEnable(GL_LIGHTING);
+    light(GL_LIGHT0, -1.0f, 1.0f, 1.0f, 0.0f, 0.9f, 0.8f, 0.7f);
+    light(GL_LIGHT1, 3.0f, 2.0f, 2.0f, 1.0f, 0.3f, 0.4f, 0.9f);
+    material(0.7f, 0.6f, 0.5f, 0.5f, 30.0f);
+    glBegin(GL_TRIANGLES);
+    for (j = 0; j < ny; j++)
+        for (i = 0; i < nx; i++) {
+            float x[4], z[4], y[4];
+            int k;
+            x[0] = x[3] = -6.0f + 12.0f * (float)i / (float)nx;
+            x[1] = x[2] = -6.0f + 12.0f * (float)(i + 1) / (float)nx;
+            z[0] = z[1] = -6.0f + 12.0f * (float)j / (float)ny;
+            z[2] = z[3] = -6.0f + 12.0f * (float)(j + 1) / (float)ny;
+            for (k = 0; k < 4; k++)
+                y[k] = 0.3f * sinf(x[k] * 1.7f) * cosf(z[k] * 1.3f);
+            {
+                static const int tri[6] = {0, 1, 2, 0, 2, 3};
+                for (k = 0; k < 6; k++) {
+                    int v = tri[k];
+                    float dx = 0.3f * 1.7f * cosf(x[v] * 1.7f) * cosf(z[v] * 1.3f);
+                    float dz = -0.3f * 1.3f * sinf(x[v] * 1.7f) * sinf(z[v] * 1.3f);
+                    glNormal3f(-dx, 1.0f, -dz);
+                    glVertex3f(x[v], y[v], z[v]);
+                }
+            }
+        }
+    glEnd();
+}
+
+int main(int argc, char **argv)
+{
+    OSMesaContext ctx;
+    int frames, f;
+    void (*scene)(void) = NULL;
+    if (argc < 4) {
+        fprintf(stderr, "usage: bench SCENE FRAMES OUT.pam [nicest|fastest]\n");
+        return 2;
+    }
+    if (!strcmp(argv[1], "cubes540")) scene = cubes540;
+    else if (!strcmp(argv[1], "spheres")) scene = spheres;
+    else if (!strcmp(argv[1], "spotfloor")) scene = spotfloor;
+    else if (!strcmp(argv[1], "fill")) scene = fill;
+    else if (!strcmp(argv[1], "mesh200k")) scene = mesh200k;
+    if (!scene) { fprintf(stderr, "unknown scene %s\n", argv[1]); return 2; }
+    frames = atoi(argv[2]);
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) { fprintf(stderr, "no context\n"); return 2; }
+    if (argc > 4 && !strcmp(argv[4], "fastest"))
+        glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_NORMALIZE);
+    for (f = 0; f < frames; f++) {
+        double t0 = now_ms();
+        glClearColor(0.08f, 0.09f, 0.12f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        scene();
+        glFinish();
+        printf("frame %d %.3f ms\n", f, now_ms() - t0);
+        fflush(stdout);
+    }
+    save(argv[3]);
+    OSMesaDestroyContext(ctx);
+    return 0;
+}
