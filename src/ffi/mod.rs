@@ -13,6 +13,7 @@
 // The C names and constants are documented by the GL, GLU and OSMesa headers and the links on each function.
 #![allow(missing_docs)]
 
+pub(crate) mod cpu;
 pub mod gl;
 pub mod glu;
 pub mod osmesa;

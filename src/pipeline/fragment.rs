@@ -77,27 +77,11 @@ fn depth_f32(z: f32, max: f32) -> u32 {
 /// Pixels shaded together: one AVX register of f32 lanes.
 const LANES: usize = 8;
 
-/// Processes the fragments of pixels [i0, i1) of row `j` (y down from the top row; inside the band).
+/// Processes the fragments of pixels [i0, i1) of row `j` (y down from the top row; inside the band), compiled
+/// for the best instructions the CPU has (`ffi::cpu::with_best_cpu`; same results either way).
 #[inline]
 pub fn span(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("fma") && std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU supports FMA, checked just above; `span_fma` is `span_body` compiled with it, so that
-        // `mul_add` becomes one instruction instead of a call to libm's fmaf. Results are identical (fused either
-        // way); only the speed differs.
-        #[allow(unsafe_code)]
-        unsafe {
-            span_fma(f, fb, s, j, i0, i1)
-        };
-        return;
-    }
-    span_body(f, fb, s, j, i0, i1)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn span_fma(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
-    span_body(f, fb, s, j, i0, i1)
+    crate::ffi::cpu::with_best_cpu(|| span_body(f, fb, s, j, i0, i1))
 }
 
 /// The fragments of one span, `LANES` pixels at a time: every lane computes exactly the scalar formulas (the
