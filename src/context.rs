@@ -255,7 +255,7 @@ impl Context {
     pub fn rotate(&mut self, angle: f32, axis: Vec3) -> Result<(), GlError> {
         self.edit_matrix(|m| {
             if angle != 0.0 {
-                *m = matrix::mul(m, &matrix::rotate(angle, axis.x, axis.y, axis.z));
+                *m = matrix::mul_affine(m, &matrix::rotate(angle, axis.x, axis.y, axis.z));
             }
         })
     }
@@ -272,7 +272,7 @@ impl Context {
                 return Err(GlError::InvalidValue);
             }
             let m = c.state.matrices.current().top_mut();
-            *m = matrix::mul(m, &matrix::ortho(l, r, b, t, n, f));
+            *m = matrix::mul_affine(m, &matrix::ortho(l, r, b, t, n, f));
             Ok(())
         })
     }

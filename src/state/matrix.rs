@@ -142,6 +142,25 @@ pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     Mat4::from_cols_array(&p)
 }
 
+/// `a * b` for an affine `b` (glOrtho, glRotate), as Mesa multiplies: when `a`'s last row is (0, 0, 0, 1) only
+/// the top three rows are computed, each without the terms `b`'s last row would add (0·x, 1·a), and the last row
+/// stays (0, 0, 0, 1) exactly, even when other entries are inf or NaN; otherwise the full product.
+pub fn mul_affine(a: &Mat4, b: &Mat4) -> Mat4 {
+    if a.row(3) != glam::Vec4::new(0.0, 0.0, 0.0, 1.0) {
+        return mul(a, b);
+    }
+    let a = a.to_cols_array();
+    let b = b.to_cols_array();
+    let mut p = Mat4::IDENTITY.to_cols_array();
+    for i in 0..3 {
+        for j in 0..3 {
+            p[j * 4 + i] = a[i] * b[j * 4] + a[4 + i] * b[j * 4 + 1] + a[8 + i] * b[j * 4 + 2];
+        }
+        p[12 + i] = a[i] * b[12] + a[4 + i] * b[13] + a[8 + i] * b[14] + a[12 + i];
+    }
+    Mat4::from_cols_array(&p)
+}
+
 /// The matrix of glOrtho (GL 1.5 §2.11.2), built in f32 from arguments already cast to f32.
 pub fn ortho(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> Mat4 {
     let mut m = [0.0f32; 16];
