@@ -187,9 +187,20 @@ impl Context {
 
     fn edit_matrix(&mut self, f: impl FnOnce(&mut Mat4)) -> Result<(), GlError> {
         self.command(|c| {
-            f(c.state.matrices.current().top_mut());
+            let stack = c.state.matrices.current();
+            f(stack.top_mut());
+            stack.touched(false);
             Ok(())
         })
+    }
+
+    /// Multiplies the current matrix by the affine `b` (glOrtho, glRotate) the way Mesa does for its type.
+    fn mult_affine(&mut self, b: Mat4) {
+        let stack = self.state.matrices.current();
+        let product =
+            if stack.is_general() { matrix::mul(stack.top(), &b) } else { matrix::mul_affine(stack.top(), &b) };
+        *stack.top_mut() = product;
+        stack.touched(false);
     }
 
     /// glLoadIdentity.
@@ -197,7 +208,12 @@ impl Context {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn load_identity(&mut self) -> Result<(), GlError> {
-        self.edit_matrix(|m| *m = Mat4::IDENTITY)
+        self.command(|c| {
+            let stack = c.state.matrices.current();
+            *stack.top_mut() = Mat4::IDENTITY;
+            stack.identity_loaded();
+            Ok(())
+        })
     }
 
     /// glLoadMatrix: replaces the current matrix with `m` (column-major).
@@ -205,7 +221,12 @@ impl Context {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn load_matrix(&mut self, m: Mat4) -> Result<(), GlError> {
-        self.edit_matrix(|cur| *cur = m)
+        self.command(|c| {
+            let stack = c.state.matrices.current();
+            *stack.top_mut() = m;
+            stack.touched(true);
+            Ok(())
+        })
     }
 
     /// glMultMatrix: current = current · m.
@@ -213,7 +234,12 @@ impl Context {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn mult_matrix(&mut self, m: Mat4) -> Result<(), GlError> {
-        self.edit_matrix(|cur| *cur = matrix::mul(cur, &m))
+        self.command(|c| {
+            let stack = c.state.matrices.current();
+            *stack.top_mut() = matrix::mul(stack.top(), &m);
+            stack.touched(true);
+            Ok(())
+        })
     }
 
     /// glPushMatrix.
@@ -253,10 +279,11 @@ impl Context {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn rotate(&mut self, angle: f32, axis: Vec3) -> Result<(), GlError> {
-        self.edit_matrix(|m| {
+        self.command(|c| {
             if angle != 0.0 {
-                *m = matrix::mul_affine(m, &matrix::rotate(angle, axis.x, axis.y, axis.z));
+                c.mult_affine(matrix::rotate(angle, axis.x, axis.y, axis.z));
             }
+            Ok(())
         })
     }
 
@@ -271,8 +298,7 @@ impl Context {
             if l == r || b == t || n == f {
                 return Err(GlError::InvalidValue);
             }
-            let m = c.state.matrices.current().top_mut();
-            *m = matrix::mul_affine(m, &matrix::ortho(l, r, b, t, n, f));
+            c.mult_affine(matrix::ortho(l, r, b, t, n, f));
             Ok(())
         })
     }
@@ -288,8 +314,9 @@ impl Context {
             if n <= 0.0 || f <= 0.0 || n == f || l == r || t == b {
                 return Err(GlError::InvalidValue);
             }
-            let m = c.state.matrices.current().top_mut();
-            *m = matrix::mul(m, &matrix::frustum(l, r, b, t, n, f));
+            let stack = c.state.matrices.current();
+            *stack.top_mut() = matrix::mul(stack.top(), &matrix::frustum(l, r, b, t, n, f));
+            stack.touched(true);
             Ok(())
         })
     }
@@ -373,7 +400,11 @@ impl Context {
         }
         let plan = match &self.plan {
             Some(p) => p,
-            None => self.plan.insert(Plan::build(&self.state, &self.fb)),
+            None => {
+                // Mesa analyses the matrices when it validates state for a draw.
+                self.state.matrices.analyse();
+                self.plan.insert(Plan::build(&self.state, &self.fb))
+            }
         };
         let batch = Batch { mode, verts: &self.verts, materials: &self.batch_materials, events: &self.events };
         pipeline::draw(plan, batch, &mut self.scratch);

@@ -26,15 +26,29 @@ pub const MAX_PROJECTION_DEPTH: usize = 32;
 pub const MAX_TEXTURE_DEPTH: usize = 10;
 
 /// One matrix stack. Never empty: the top is the current matrix.
+///
+/// Each entry also carries Mesa's type flags, which decide how glOrtho and glRotate multiply (see `mul_affine`):
+/// `general` is set by glLoadMatrix, glMultMatrix and glFrustum and recomputed (general unless the last row is
+/// (0, 0, 0, 1)) when a draw analyses a matrix whose type is `dirty`. Every matrix command but glLoadIdentity
+/// makes the type dirty; glLoadIdentity keeps the flags and clears `dirty`, as Mesa's does, so a general matrix
+/// reset to the identity stays general until it changes and is drawn with.
 #[derive(Clone, Debug)]
 pub struct MatrixStack {
     entries: Vec<Mat4>,
+    flags: Vec<TypeFlags>,
     max: usize,
+}
+
+/// Mesa's matrix type flags that matter here.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct TypeFlags {
+    general: bool,
+    dirty: bool,
 }
 
 impl MatrixStack {
     fn new(max: usize) -> Self {
-        MatrixStack { entries: vec![Mat4::IDENTITY], max }
+        MatrixStack { entries: vec![Mat4::IDENTITY], flags: vec![TypeFlags::default()], max }
     }
 
     /// The current (top) matrix.
@@ -45,6 +59,36 @@ impl MatrixStack {
     /// The current matrix, for changing it.
     pub fn top_mut(&mut self) -> &mut Mat4 {
         self.entries.last_mut().expect("a matrix stack is never empty")
+    }
+
+    fn flags_mut(&mut self) -> &mut TypeFlags {
+        self.flags.last_mut().expect("a matrix stack is never empty")
+    }
+
+    /// Whether the current matrix carries Mesa's general type flag (see the type's doc).
+    pub fn is_general(&self) -> bool {
+        self.flags.last().expect("a matrix stack is never empty").general
+    }
+
+    /// Records a matrix command: `general` for glLoadMatrix, glMultMatrix and glFrustum; the type becomes dirty.
+    pub fn touched(&mut self, general: bool) {
+        let f = self.flags_mut();
+        f.general |= general;
+        f.dirty = true;
+    }
+
+    /// Records glLoadIdentity: the type flags stay, and are no longer dirty.
+    pub fn identity_loaded(&mut self) {
+        self.flags_mut().dirty = false;
+    }
+
+    /// Mesa's analysis of the current matrix at a draw: a dirty type is recomputed, general unless affine.
+    pub fn analyse(&mut self) {
+        let affine = self.top().row(3) == glam::Vec4::new(0.0, 0.0, 0.0, 1.0);
+        let f = self.flags_mut();
+        if f.dirty {
+            *f = TypeFlags { general: !affine, dirty: false };
+        }
     }
 
     /// Number of matrices on the stack (GL_*_STACK_DEPTH), at least 1.
@@ -66,7 +110,9 @@ impl MatrixStack {
             return Err(GlError::StackOverflow);
         }
         let top = *self.top();
+        let flags = *self.flags.last().expect("a matrix stack is never empty");
         self.entries.push(top);
+        self.flags.push(flags);
         Ok(())
     }
 
@@ -79,6 +125,7 @@ impl MatrixStack {
             return Err(GlError::StackUnderflow);
         }
         self.entries.pop();
+        self.flags.pop();
         Ok(())
     }
 }
@@ -117,6 +164,13 @@ impl Matrices {
         }
     }
 
+    /// Analyses the three current matrices, as a draw does in Mesa.
+    pub fn analyse(&mut self) {
+        self.modelview.analyse();
+        self.projection.analyse();
+        self.texture.analyse();
+    }
+
     /// The stack for `mode`.
     pub fn stack(&self, mode: MatrixMode) -> &MatrixStack {
         match mode {
@@ -142,13 +196,10 @@ pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     Mat4::from_cols_array(&p)
 }
 
-/// `a * b` for an affine `b` (glOrtho, glRotate), as Mesa multiplies: when `a`'s last row is (0, 0, 0, 1) only
-/// the top three rows are computed, each without the terms `b`'s last row would add (0·x, 1·a), and the last row
-/// stays (0, 0, 0, 1) exactly, even when other entries are inf or NaN; otherwise the full product.
+/// `a * b` for an affine `a` and `b` (glOrtho, glRotate on a matrix without the general flag), as Mesa's
+/// matmul34: only the top three rows are computed, each without the terms `b`'s last row would add (0·x, 1·a),
+/// and the last row stays (0, 0, 0, 1) exactly, even when other entries are inf or NaN.
 pub fn mul_affine(a: &Mat4, b: &Mat4) -> Mat4 {
-    if a.row(3) != glam::Vec4::new(0.0, 0.0, 0.0, 1.0) {
-        return mul(a, b);
-    }
     let a = a.to_cols_array();
     let b = b.to_cols_array();
     let mut p = Mat4::IDENTITY.to_cols_array();
