@@ -3,6 +3,7 @@
  *   SCENE: cubes540 | spheres | spotfloor | fill | mesh200k
  * Prints one line per frame: "frame N ms", then writes the last frame to OUT.pam (top row first).
  * Built against softgl and against Mesa's OSMesa by examples/bench.rs. */
+#define _POSIX_C_SOURCE 199309L
 #include <GL/gl.h>
 #include <GL/glu.h>
 #include <GL/osmesa.h>

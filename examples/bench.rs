@@ -1,0 +1,181 @@
+//! The benchmark: renders the scenes of `examples/c/bench.c` at 1024x768 through softgl's C ABI and through Mesa's
+//! OSMesa (llvmpipe, and softpipe), in the same run, alternating, several runs each; prints the median ms/frame,
+//! the ratio to llvmpipe, and for every setting the error against llvmpipe's image (max channel difference,
+//! share of pixels over 1 LSB, PSNR). Writes the table to `target/bench/BENCHMARKS.table.md` and a plot of error
+//! against time (one point per setting per scene) to `target/bench/tradeoff.png`.
+//!
+//! Run: `cargo run --release --example bench` (`-- --quick` for one run of each).
+
+use softgl::image::Image;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const SCENES: [&str; 5] = ["cubes540", "spheres", "spotfloor", "fill", "mesh200k"];
+
+/// One way of rendering: a binary, its extra argument and environment.
+struct Setting {
+    name: &'static str,
+    bin: PathBuf,
+    arg: &'static str,
+    env: Vec<(&'static str, &'static str)>,
+}
+
+fn compile(src: &Path, out: &Path, args: &[String]) -> Result<(), String> {
+    let o = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))
+        .args(["-O2", "-std=c99"])
+        .arg(src)
+        .arg("-o")
+        .arg(out)
+        .args(args)
+        .output()
+        .map_err(|e| e.to_string())?;
+    if o.status.success() { Ok(()) } else { Err(String::from_utf8_lossy(&o.stderr).into_owned()) }
+}
+
+/// Runs `frames` frames of `scene`; returns the frame times (ms) after the first and the image.
+fn run(s: &Setting, scene: &str, frames: usize, out: &Path) -> Result<(Vec<f64>, Image), String> {
+    let o = Command::new(&s.bin)
+        .args([scene, &frames.to_string(), out.to_str().unwrap(), s.arg])
+        .envs(s.env.iter().copied())
+        .output()
+        .map_err(|e| e.to_string())?;
+    if !o.status.success() {
+        return Err(format!("{} {scene}: {}", s.name, String::from_utf8_lossy(&o.stderr)));
+    }
+    let times = String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2)?.parse().ok())
+        .skip(1)
+        .collect();
+    Ok((times, Image::read_pam(out)?))
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    if v.is_empty() { f64::NAN } else { v[v.len() / 2] }
+}
+
+/// Draws a filled square marker.
+fn mark(img: &mut Image, x: i64, y: i64, r: i64, c: [u8; 4]) {
+    for yy in y - r..=y + r {
+        for xx in x - r..=x + r {
+            if xx >= 0 && yy >= 0 && (xx as usize) < img.width && (yy as usize) < img.height {
+                let i = (yy as usize * img.width + xx as usize) * 4;
+                img.rgba[i..i + 4].copy_from_slice(&c);
+            }
+        }
+    }
+}
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let work = root.join("target/bench");
+    std::fs::create_dir_all(&work).expect("create target/bench");
+    let exe = std::env::current_exe().expect("current_exe");
+    let profile = exe.parent().and_then(Path::parent).expect("target/<profile>");
+    let lib = [profile.to_path_buf(), profile.join("deps")]
+        .into_iter()
+        .find(|d| d.join("libsoftgl.so").exists())
+        .expect("libsoftgl.so next to the example");
+    let src = root.join("examples/c/bench.c");
+    let (sbin, obin) = (work.join("bench_softgl"), work.join("bench_osmesa"));
+    let sargs = vec![
+        format!("-I{}", root.join("include").display()),
+        format!("-L{}", lib.display()),
+        "-lsoftgl".into(),
+        format!("-Wl,-rpath,{}", lib.display()),
+        "-lm".into(),
+    ];
+    compile(&src, &sbin, &sargs).unwrap_or_else(|e| panic!("building bench.c against softgl: {e}"));
+    let osmesa = compile(&src, &obin, &["-lOSMesa".into(), "-lGLU".into(), "-lm".into()]).is_ok();
+    if !osmesa {
+        println!("bench: OSMesa not found (apt-get install libosmesa6-dev libglu1-mesa-dev): softgl only");
+    }
+    let mut settings = vec![
+        Setting { name: "softgl", bin: sbin.clone(), arg: "nicest", env: vec![] },
+        Setting { name: "softgl fastest-hint", bin: sbin.clone(), arg: "fastest", env: vec![] },
+        Setting { name: "softgl 1 thread", bin: sbin.clone(), arg: "nicest", env: vec![("RAYON_NUM_THREADS", "1")] },
+    ];
+    if osmesa {
+        settings.insert(0, Setting { name: "llvmpipe", bin: obin.clone(), arg: "nicest", env: vec![] });
+        settings.push(Setting {
+            name: "softpipe",
+            bin: obin.clone(),
+            arg: "nicest",
+            env: vec![("GALLIUM_DRIVER", "softpipe")],
+        });
+    }
+    let (runs, frames) = if quick { (1, 3) } else { (5, 6) };
+    let mut table = String::new();
+    table.push_str("| scene | setting | ms/frame (median) | × llvmpipe time | max diff | > 1 LSB | PSNR dB |\n");
+    table.push_str("|---|---|---:|---:|---:|---:|---:|\n");
+    // (scene index, setting index, ms, psnr) for the plot.
+    let mut points = Vec::new();
+    for (si, scene) in SCENES.iter().enumerate() {
+        let mut times: Vec<Vec<f64>> = vec![Vec::new(); settings.len()];
+        let mut images: Vec<Option<Image>> = vec![None; settings.len()];
+        for _ in 0..runs {
+            // Alternate the settings within each run so that load drifts hit them alike.
+            for (k, s) in settings.iter().enumerate() {
+                let out = work.join(format!("{scene}_{k}.pam"));
+                let f = if s.name == "softpipe" { frames.min(3) } else { frames };
+                match run(s, scene, f, &out) {
+                    Ok((t, img)) => {
+                        times[k].push(median(t));
+                        images[k] = Some(img);
+                    }
+                    Err(e) => eprintln!("bench: {e}"),
+                }
+            }
+        }
+        let reference = if osmesa { images[0].clone() } else { None };
+        let base = if osmesa { median(times[0].clone()) } else { f64::NAN };
+        for (k, s) in settings.iter().enumerate() {
+            let ms = median(times[k].clone());
+            let (max, over, psnr) = match (&reference, &images[k]) {
+                (Some(r), Some(i)) => r.diff(i).map_or((String::from("size"), String::new(), f64::NAN), |d| {
+                    (d.max.to_string(), format!("{:.3}%", d.over1 * 100.0), d.psnr)
+                }),
+                _ => ("n/a".into(), "n/a".into(), f64::NAN),
+            };
+            let psnr_s = if psnr.is_infinite() { "∞".to_string() } else { format!("{psnr:.1}") };
+            let line = format!("| {scene} | {} | {ms:.1} | {:.2} | {max} | {over} | {psnr_s} |\n", s.name, ms / base);
+            print!("{line}");
+            table.push_str(&line);
+            points.push((si, k, ms, psnr));
+        }
+    }
+    let table_path = work.join("BENCHMARKS.table.md");
+    std::fs::write(&table_path, &table).expect("write table");
+
+    // The plot: x = log10(ms) over [0, 3] (1 ms .. 1 s), y = PSNR clipped to [20, 100] dB (∞ drawn at the top).
+    let (w, h) = (640usize, 400usize);
+    let mut plot = Image { width: w, height: h, rgba: [255, 255, 255, 255].repeat(w * h) };
+    for x in 40..w - 10 {
+        mark(&mut plot, x as i64, (h - 30) as i64, 0, [0, 0, 0, 255]);
+    }
+    for y in 10..h - 30 {
+        mark(&mut plot, 40, y as i64, 0, [0, 0, 0, 255]);
+    }
+    // Decade ticks at 1, 10, 100, 1000 ms.
+    for d in 0..=3 {
+        let x = 40 + (d as f64 / 3.0 * (w - 60) as f64) as i64;
+        mark(&mut plot, x, (h - 26) as i64, 2, [0, 0, 0, 255]);
+    }
+    let scene_colors =
+        [[220, 50, 47, 255], [38, 139, 210, 255], [133, 153, 0, 255], [211, 54, 130, 255], [42, 161, 152, 255]];
+    for &(si, k, ms, psnr) in &points {
+        if !ms.is_finite() || ms <= 0.0 {
+            continue;
+        }
+        let x = 40.0 + (ms.log10().clamp(0.0, 3.0) / 3.0) * (w - 60) as f64;
+        let p = if psnr.is_nan() { 20.0 } else { psnr.clamp(20.0, 100.0) };
+        let y = (h - 30) as f64 - (p - 20.0) / 80.0 * (h - 50) as f64;
+        // Marker size tells the setting apart: bigger for softgl's settings.
+        mark(&mut plot, x as i64, y as i64, 2 + k as i64, scene_colors[si]);
+    }
+    let plot_path = work.join("tradeoff.png");
+    plot.write_png(&plot_path).expect("write plot");
+    println!("\ntable: {}\nplot: {}", table_path.display(), plot_path.display());
+}
