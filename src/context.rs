@@ -443,15 +443,22 @@ impl Context {
 
     // ----- framebuffer operations (GL 1.5 §4.2) ------------------------------------------------------------------
 
-    /// glClear: clears the colour buffer (GL_COLOR_BUFFER_BIT) and/or the depth buffer (GL_DEPTH_BUFFER_BIT)
-    /// inside the scissor box when it is enabled, honouring glColorMask and glDepthMask. Stencil and accumulation
-    /// bits are accepted and do nothing, since softgl has neither buffer yet.
+    /// glClear: clears the colour buffer and/or the depth buffer inside the scissor box when it is enabled,
+    /// honouring glColorMask and glDepthMask. Stencil and accumulation bits are accepted and do nothing, since
+    /// softgl has neither buffer yet.
+    ///
+    /// ```
+    /// use softgl::{ClearMask, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 4, 4);
+    /// ctx.clear_color(glam::Vec4::new(1.0, 0.5, 0.0, 1.0)).unwrap();
+    /// ctx.clear(ClearMask::COLOR | ClearMask::DEPTH).unwrap();
+    /// assert_eq!(ctx.framebuffer().color[0], [255, 128, 0, 255]);
+    /// ```
     ///
     /// # Errors
-    /// GL_INVALID_VALUE for bits other than the four buffer bits; GL_INVALID_OPERATION between glBegin and glEnd.
-    pub fn clear(&mut self, mask: u32) -> Result<(), GlError> {
-        let all = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
-        self.query(|_| if mask & !all != 0 { Err(GlError::InvalidValue) } else { Ok(()) })?;
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn clear(&mut self, mask: ClearMask) -> Result<(), GlError> {
+        self.query(|_| Ok(()))?;
         self.flush_raster();
         let s = &self.state;
         let (w, h) = (self.fb.width() as i32, self.fb.height() as i32);
@@ -466,9 +473,9 @@ impl Context {
         }
         let rect = rect.map(|v| v as usize);
         let color =
-            (mask & GL_COLOR_BUFFER_BIT != 0).then(|| (pipeline::fragment::to_unorm8(s.clear_color), s.color_mask));
+            mask.contains(ClearMask::COLOR).then(|| (pipeline::fragment::to_unorm8(s.clear_color), s.color_mask));
         let max = self.fb.depth_max();
-        let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && s.depth_mask)
+        let depth = (mask.contains(ClearMask::DEPTH) && s.depth_mask)
             .then(|| pipeline::fragment::depth_to_fixed(s.clear_depth as f32, max));
         self.fb.clear(rect, color, depth);
         Ok(())

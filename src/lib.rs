@@ -10,7 +10,7 @@
 //!
 //! let mut ctx = Context::with_size(ContextConfig::default(), 32, 32);
 //! ctx.clear_color(Vec4::new(0.0, 0.0, 0.0, 1.0)).unwrap();
-//! ctx.clear(softgl::enums::GL_COLOR_BUFFER_BIT).unwrap();
+//! ctx.clear(softgl::ClearMask::COLOR).unwrap();
 //! ctx.begin(Primitive::Triangles).unwrap();
 //! ctx.color(Vec4::new(1.0, 0.0, 0.0, 1.0));
 //! for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (0.0, 1.0)] {
@@ -47,5 +47,6 @@ pub const VERSION_STRING: &std::ffi::CStr = c"1.1 softgl 0.1.0";
 pub use context::{Context, ContextConfig};
 pub use error::GlError;
 pub use state::{
-    Capability, CompareFunc, Face, FrontFace, HintMode, HintTarget, MatrixMode, PolygonMode, Primitive, ShadeModel,
+    Capability, ClearMask, CompareFunc, Face, FrontFace, HintMode, HintTarget, MatrixMode, PolygonMode, Primitive,
+    ShadeModel,
 };

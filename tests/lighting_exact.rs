@@ -68,7 +68,7 @@ fn to_byte(v: f64) -> i32 {
 /// Draws one triangle covering the centre of a 16x16 window with identity matrices, all vertices at (x, y, z, w)
 /// scaled per vertex so that x/w, y/w span the window; returns the centre pixel.
 fn draw(ctx: &mut Context, clockwise: bool, z: f32, w: f32, color: Vec4, normal: Vec3) -> [u8; 4] {
-    ctx.clear(softgl::enums::GL_COLOR_BUFFER_BIT).unwrap();
+    ctx.clear(softgl::ClearMask::COLOR).unwrap();
     ctx.begin(Primitive::Triangles).unwrap();
     ctx.color(color);
     ctx.normal(normal);

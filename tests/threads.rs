@@ -11,7 +11,7 @@ fn render() -> (Vec<[u8; 4]>, Vec<u32>) {
     ctx.set_enabled(Capability::Lighting, true).unwrap();
     ctx.set_enabled(Capability::Light(0), true).unwrap();
     ctx.light(0, LightParam::Position(Vec4::new(0.3, 0.5, 1.0, 0.0))).unwrap();
-    ctx.clear(softgl::enums::GL_COLOR_BUFFER_BIT | softgl::enums::GL_DEPTH_BUFFER_BIT).unwrap();
+    ctx.clear(softgl::ClearMask::COLOR | softgl::ClearMask::DEPTH).unwrap();
     ctx.begin(Primitive::Triangles).unwrap();
     for i in 0..3000 {
         let t = i as f32 * 0.37;

@@ -1037,7 +1037,7 @@ pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClear.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    cmd(|c| c.clear(mask))
+    cmd(|c| c.clear(crate::state::ClearMask::try_from(mask)?))
 }
 
 /// glClearColor: clamped to [0, 1].

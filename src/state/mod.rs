@@ -207,6 +207,44 @@ impl From<Capability> for u32 {
     }
 }
 
+/// The buffers glClear clears: any union of `COLOR`, `DEPTH`, `STENCIL` and `ACCUM`.
+///
+/// # Guarantees
+/// Only the four buffer bits are ever set (`TryFrom<u32>` rejects others with GL_INVALID_VALUE).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub struct ClearMask(u32);
+
+impl ClearMask {
+    /// GL_COLOR_BUFFER_BIT.
+    pub const COLOR: ClearMask = ClearMask(GL_COLOR_BUFFER_BIT);
+    /// GL_DEPTH_BUFFER_BIT.
+    pub const DEPTH: ClearMask = ClearMask(GL_DEPTH_BUFFER_BIT);
+    /// GL_STENCIL_BUFFER_BIT (accepted; softgl has no stencil buffer yet).
+    pub const STENCIL: ClearMask = ClearMask(GL_STENCIL_BUFFER_BIT);
+    /// GL_ACCUM_BUFFER_BIT (accepted; softgl has no accumulation buffer yet).
+    pub const ACCUM: ClearMask = ClearMask(GL_ACCUM_BUFFER_BIT);
+
+    /// Whether every bit of `other` is set.
+    pub fn contains(self, other: ClearMask) -> bool {
+        self.0 & other.0 == other.0
+    }
+}
+
+impl std::ops::BitOr for ClearMask {
+    type Output = ClearMask;
+    fn bitor(self, rhs: ClearMask) -> ClearMask {
+        ClearMask(self.0 | rhs.0)
+    }
+}
+
+impl TryFrom<u32> for ClearMask {
+    type Error = crate::GlError;
+    fn try_from(v: u32) -> Result<Self, Self::Error> {
+        let all = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        if v & !all != 0 { Err(crate::GlError::InvalidValue) } else { Ok(ClearMask(v)) }
+    }
+}
+
 /// The viewport (glViewport), already clamped as Mesa clamps it.
 ///
 /// # Guarantees
