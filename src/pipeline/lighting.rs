@@ -279,6 +279,28 @@ pub fn run(
     events: &[MaterialEvent],
     out: &mut [ClipVertex],
 ) {
+    use rayon::prelude::*;
+    // Large batches are lit in parallel chunks; each chunk replays the events before it, so every vertex sees the
+    // same material as in one pass and the colours are the same bits.
+    const CHUNK: usize = 2048;
+    if verts.len() > CHUNK {
+        out.par_chunks_mut(CHUNK).zip(verts.par_chunks(CHUNK)).enumerate().for_each(|(c, (o, v))| {
+            run_range(plan, v, c * CHUNK, materials, events, o);
+        });
+    } else {
+        run_range(plan, verts, 0, materials, events, out);
+    }
+}
+
+/// `run` for the vertices `verts` that start at index `start` of the batch.
+fn run_range(
+    plan: &LightPlan,
+    verts: &[Vertex],
+    start: usize,
+    materials: &[Material; 2],
+    events: &[MaterialEvent],
+    out: &mut [ClipVertex],
+) {
     let mut mats = *materials;
     let mut next_event = 0;
     let sides = if plan.two_side { 2 } else { 1 };
@@ -286,6 +308,7 @@ pub fn run(
     // The colour the products were formed with, when colour material tracks it.
     let mut tracked: Option<Vec4> = None;
     for (i, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
+        let i = start + i;
         let mut changed = false;
         while next_event < events.len() && events[next_event].at as usize <= i {
             let e = &events[next_event];

@@ -29,10 +29,10 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
 }
 
 /// Transforms `verts` into `out` (cleared first): clip position and the clamped current colour as front and back
-/// colour (lighting, when enabled, overwrites the colours).
+/// colour (lighting, when enabled, overwrites the colours). Large batches are transformed in parallel.
 pub fn run(plan: &Plan, verts: &[Vertex], out: &mut Vec<ClipVertex>) {
-    out.clear();
-    out.extend(verts.iter().map(|v| {
+    use rayon::prelude::*;
+    let one = |v: &Vertex| {
         let color = clamp_color(v.color);
         ClipVertex {
             clip: transform_point(&plan.mvp, v.object),
@@ -41,7 +41,13 @@ pub fn run(plan: &Plan, verts: &[Vertex], out: &mut Vec<ClipVertex>) {
             spec: Vec4::ZERO,
             back_spec: Vec4::ZERO,
         }
-    }));
+    };
+    out.clear();
+    if verts.len() > 4096 {
+        verts.par_iter().map(one).collect_into_vec(out);
+    } else {
+        out.extend(verts.iter().map(one));
+    }
 }
 
 #[cfg(test)]
