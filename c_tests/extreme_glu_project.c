@@ -128,10 +128,9 @@ int main(int argc, char **argv)
     unproject("modelview scaled 1e-50 (det 1e-200)", 30.0, 40.0, 0.5, m, proj, vp);
     for (i = 0; i < 16; i++)
         p[i] = ident[i];
-    p[15] = 0.0;
-    p[14] = 1.0; /* a projection whose inverse maps the window point (60, 45, 0.5) to w = 0 */
-    p[11] = 0.0;
-    unproject("result w == 0", 60.0, 45.0, 0.5, ident, p, vp);
+    p[11] = 1.0; /* clip w = z + w: the inverse gives object w = 1 - ndc z, which is 0 at winz 1 */
+    unproject("result w == 0 (winz 1)", 60.0, 45.0, 1.0, ident, p, vp);
+    unproject("result w == 1e-12 (winz 1 - 5e-13)", 60.0, 45.0, 1.0 - 5e-13, ident, p, vp);
     unproject("winz -1e6", 30.0, 40.0, -1e6, ident, proj, vp);
     unproject("winz 1e6", 30.0, 40.0, 1e6, ident, proj, vp);
     unproject("winz 0", 30.0, 40.0, 0.0, ident, proj, vp);

@@ -11,6 +11,11 @@
  * affine matrices with a 3x4 product that keeps the bottom row (0, 0, 0, 1) exactly, so inf * 0 gives no NaN
  * there; after a glMultMatrixf (whose matrix Mesa treats as general from then on, even after glLoadIdentity) the
  * full 4x4 product spreads NaN into the bottom row as well. Both are printed.
+ * Mesa's matrix-type bookkeeping, which decides between the two products, observed (identical on llvmpipe and
+ * softpipe) and printed in order, since each case inherits the flags the previous ones left: glLoadIdentity keeps
+ * the flags of a glFrustum; a draw re-analyses the modelview but not the projection matrix; glMultMatrixf with the
+ * identity and glLoadMatrixf with the current matrix are skipped (flags untouched); a singular modelview, once
+ * analysed at a draw, takes the full product.
  * softgl-test: max-diff=1 coverage=0 */
 #include "common.h"
 
@@ -79,6 +84,82 @@ static void tri(void)
     glColor3f(0.2f, 0.3f, 1.0f);
     glVertex2f(-0.03f, 0.49f);
     glEnd();
+}
+
+static void draw_small(void)
+{
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0.0f, 0.0f);
+    glVertex2f(0.5f, 0.0f);
+    glVertex2f(0.0f, 0.5f);
+    glEnd();
+}
+
+static void flags_history(void)
+{
+    static const GLfloat I[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    GLfloat cur[16];
+    float zero = 0.0f;
+    float inf = 1.0f / zero;
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, 1e-40, 0, 1, 0, 1);
+    sg_getf(OUT, "history: projection affine so far, glOrtho(0, 1e-40, ...)", GL_PROJECTION_MATRIX, 16);
+    glLoadIdentity();
+    glFrustum(-1, 1, -1, 1, 1, 10);
+    glLoadIdentity();
+    glOrtho(0, 1e-40, 0, 1, 0, 1);
+    sg_getf(OUT, "history: glFrustum, glLoadIdentity, glOrtho", GL_PROJECTION_MATRIX, 16);
+    glLoadIdentity();
+    glFrustum(-1, 1, -1, 1, 1, 10);
+    glLoadIdentity();
+    draw_small();
+    glOrtho(0, 1e-40, 0, 1, 0, 1);
+    sg_getf(OUT, "history: glFrustum, glLoadIdentity, draw, glOrtho", GL_PROJECTION_MATRIX, 16);
+    glLoadMatrixf(I);
+    draw_small();
+    glOrtho(0, 1e-40, 0, 1, 0, 1);
+    sg_getf(OUT, "history: glLoadMatrixf(identity), draw, glOrtho", GL_PROJECTION_MATRIX, 16);
+    glLoadIdentity();
+
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    draw_small();
+    glRotatef(inf, 0.0f, 0.0f, 1.0f);
+    sg_getf(OUT, "history: modelview general since glMultMatrixf(diag(inf)), glLoadIdentity, draw, glRotatef(inf)",
+            GL_MODELVIEW_MATRIX, 16);
+    glLoadMatrixf(I);
+    draw_small();
+    glRotatef(inf, 0.0f, 0.0f, 1.0f);
+    sg_getf(OUT, "history: glLoadMatrixf(identity), draw, glRotatef(inf)", GL_MODELVIEW_MATRIX, 16);
+    glLoadMatrixf(I);
+    draw_small();
+    glMultMatrixf(I);
+    glRotatef(inf, 0.0f, 0.0f, 1.0f);
+    sg_getf(OUT, "history: glLoadMatrixf(identity), draw, glMultMatrixf(identity), glRotatef(inf)",
+            GL_MODELVIEW_MATRIX, 16);
+    glLoadIdentity();
+    glTranslatef(1.0f, 2.0f, 3.0f);
+    draw_small();
+    glGetFloatv(GL_MODELVIEW_MATRIX, cur);
+    glLoadMatrixf(cur);
+    glRotatef(inf, 0.0f, 0.0f, 1.0f);
+    sg_getf(OUT, "history: translate, draw, glLoadMatrixf(the current matrix), glRotatef(inf)", GL_MODELVIEW_MATRIX,
+            16);
+    glLoadIdentity();
+    draw_small();
+    glScalef(0.0f, 1.0f, 1.0f);
+    draw_small();
+    glRotatef(inf, 0.0f, 0.0f, 1.0f);
+    sg_getf(OUT, "history: glScalef(0, 1, 1), draw, glRotatef(inf)", GL_MODELVIEW_MATRIX, 16);
+    glLoadIdentity();
+    draw_small();
+    glScalef(0.0f, 1.0f, 1.0f);
+    glRotatef(inf, 0.0f, 0.0f, 1.0f);
+    sg_getf(OUT, "history: glScalef(0, 1, 1), glRotatef(inf) (no draw between)", GL_MODELVIEW_MATRIX, 16);
+    glLoadIdentity();
+    draw_small();
+    sg_err(OUT, "history: error");
 }
 
 static void mv(const char *label)
@@ -229,6 +310,7 @@ int main(int argc, char **argv)
     glGetIntegerv(GL_MODELVIEW_STACK_DEPTH, &d);
     sg_text(OUT, "modelview depth: %d\n", (int)d);
     sg_snapshot("inside_begin_end", W, H);
+    flags_history();
     sg_err(OUT, "final error");
     return 0;
 }

@@ -223,8 +223,11 @@ impl Context {
     pub fn load_matrix(&mut self, m: Mat4) -> Result<(), GlError> {
         self.command(|c| {
             let stack = c.state.matrices.current();
-            *stack.top_mut() = m;
-            stack.touched(true);
+            // Mesa skips loading the matrix that is already current (its type flags stay).
+            if *stack.top() != m {
+                *stack.top_mut() = m;
+                stack.touched(true);
+            }
             Ok(())
         })
     }
@@ -236,8 +239,11 @@ impl Context {
     pub fn mult_matrix(&mut self, m: Mat4) -> Result<(), GlError> {
         self.command(|c| {
             let stack = c.state.matrices.current();
-            *stack.top_mut() = matrix::mul(stack.top(), &m);
-            stack.touched(true);
+            // Mesa skips a multiplication by the identity (its type flags stay).
+            if m != Mat4::IDENTITY {
+                *stack.top_mut() = matrix::mul(stack.top(), &m);
+                stack.touched(true);
+            }
             Ok(())
         })
     }
@@ -401,8 +407,8 @@ impl Context {
         let plan = match &self.plan {
             Some(p) => p,
             None => {
-                // Mesa analyses the matrices when it validates state for a draw.
-                self.state.matrices.analyse();
+                // Mesa analyses the modelview when it validates state for a draw.
+                self.state.matrices.modelview.analyse();
                 self.plan.insert(Plan::build(&self.state, &self.fb))
             }
         };

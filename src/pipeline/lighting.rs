@@ -199,15 +199,19 @@ fn shade(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> (Vec4, Vec4) {
         } else {
             let to_light = l.position.truncate() / l.position.w - eye;
             let d2 = to_light.dot(to_light);
-            let inv = 1.0 / d2.sqrt();
+            // A light exactly at the vertex has no direction: it lights with its ambient term only, at distance 0
+            // (the spec's VP̂ is undefined there; Mesa's drivers disagree).
+            let (vp, d) = if d2 == 0.0 {
+                (Vec3::ZERO, 0.0)
+            } else {
+                let inv = 1.0 / d2.sqrt();
+                (to_light * inv, d2 * inv)
+            };
             let att = match l.attenuation {
-                Some([k0, k1, k2]) => {
-                    let d = d2 * inv;
-                    1.0 / (k0 + k1 * d + k2 * d2)
-                }
+                Some([k0, k1, k2]) => 1.0 / (k0 + k1 * d + k2 * d2),
                 None => 1.0,
             };
-            (to_light * inv, att)
+            (vp, att)
         };
         if let Some((dir, cos_cutoff, exponent)) = l.spot {
             let s = (-vp).dot(dir);
@@ -223,17 +227,24 @@ fn shade(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> (Vec4, Vec4) {
             let h = normalize(vp + viewer);
             let spec = if p.shininess == 0.0 { 1.0 } else { n.dot(h).max(0.0).powf(p.shininess) };
             if plan.separate_specular {
-                sec += spe * (spec * factor);
+                sec += scaled(spe * spec, factor);
             } else {
                 term += spe * spec;
             }
         }
-        pri += term * factor;
+        pri += scaled(term, factor);
     }
     (
         Vec4::new(saturate(pri.x), saturate(pri.y), saturate(pri.z), saturate(p.alpha)),
         Vec4::new(saturate(sec.x), saturate(sec.y), saturate(sec.z), 0.0),
     )
+}
+
+/// `v · factor` where a zero component stays zero even when the factor is infinite (all-zero attenuation): the
+/// limit of the light's contribution as the attenuation goes to 0, instead of 0·∞ = NaN.
+#[inline]
+fn scaled(v: Vec3, factor: f32) -> Vec3 {
+    if factor.is_finite() { v * factor } else { Vec3::select(v.cmpeq(Vec3::ZERO), Vec3::ZERO, v * factor) }
 }
 
 /// The same as `shade` for the `Infinite` path: constant VP̂ and ĥ, no eye position.

@@ -82,12 +82,15 @@ impl MatrixStack {
         self.flags_mut().dirty = false;
     }
 
-    /// Mesa's analysis of the current matrix at a draw: a dirty type is recomputed, general unless affine.
+    /// Mesa's analysis of the current matrix at a draw: a dirty type is recomputed, general unless affine with
+    /// an invertible upper 3×3 (Mesa's singular flag also forces the full product).
     pub fn analyse(&mut self) {
-        let affine = self.top().row(3) == glam::Vec4::new(0.0, 0.0, 0.0, 1.0);
+        let top = self.top();
+        let affine = top.row(3) == glam::Vec4::new(0.0, 0.0, 0.0, 1.0);
+        let singular = glam::Mat3::from_mat4(*top).determinant() == 0.0;
         let f = self.flags_mut();
         if f.dirty {
-            *f = TypeFlags { general: !affine, dirty: false };
+            *f = TypeFlags { general: !affine || singular, dirty: false };
         }
     }
 
@@ -162,13 +165,6 @@ impl Matrices {
             MatrixMode::Projection => &mut self.projection,
             MatrixMode::Texture => &mut self.texture,
         }
-    }
-
-    /// Analyses the three current matrices, as a draw does in Mesa.
-    pub fn analyse(&mut self) {
-        self.modelview.analyse();
-        self.projection.analyse();
-        self.texture.analyse();
     }
 
     /// The stack for `mode`.
