@@ -38,6 +38,11 @@ pub struct DepthPlan {
 pub struct Plan {
     /// clip = mvp · object, with mvp = P · MV computed in f32 (Mesa's _ModelProjectMatrix).
     pub mvp: Mat4,
+    /// With a 32-bit depth buffer: P · MV in f64 (from the f32 matrices), whose z and w rows give clip z and w in
+    /// f64, so that window depth keeps the precision the buffer has (f32 would give 24 bits at best).
+    pub precise_depth: Option<glam::DMat4>,
+    /// The viewport's depth scale and offset in f64, for `precise_depth`.
+    pub depth_xform: [f64; 2],
     /// Window x, y, z = ndc · `vp_scale` + `vp_translate` (GL 1.5 §2.11.1) in llvmpipe's y-down window
     /// coordinates: scale = (w/2, −h/2, (f−n)/2), translate = (x + w/2, FBH − (y + h/2), n + (f−n)/2), in f32.
     pub vp_scale: Vec3,
@@ -120,8 +125,13 @@ impl Plan {
         let two_side = lighting.as_ref().is_some_and(|l| l.two_side) && !matches!(cull, Cull::Back | Cull::All);
         let separate_specular = lighting.as_ref().is_some_and(|l| l.separate_specular);
         let unfilled = state.polygon_mode != [PolygonMode::Fill; 2];
+        let precise_depth =
+            (fb.depth_bits() == 32).then(|| m.projection.top().as_dmat4() * m.modelview.top().as_dmat4());
+        let (n64, f64_) = (n as f64, f as f64);
         Plan {
             mvp,
+            precise_depth,
+            depth_xform: [(f64_ - n64) * 0.5, n64 + (f64_ - n64) * 0.5],
             vp_scale,
             vp_translate,
             bounds,

@@ -21,6 +21,8 @@ pub struct ClipVertex {
     pub back_color: Vec4,
     /// Back secondary colour.
     pub back_spec: Vec4,
+    /// Clip z and w in f64, for a 32-bit depth buffer (see `Plan::precise_depth`); zero otherwise.
+    pub zw: [f64; 2],
 }
 
 impl ClipVertex {
@@ -33,6 +35,7 @@ impl ClipVertex {
             spec: mix(self.spec, other.spec),
             back_color: mix(self.back_color, other.back_color),
             back_spec: mix(self.back_spec, other.back_spec),
+            zw: [0, 1].map(|k| self.zw[k] + (other.zw[k] - self.zw[k]) * t as f64),
         }
     }
 }
@@ -56,8 +59,198 @@ pub fn point_inside(v: &ClipVertex) -> bool {
 
 /// Clips the polygon `input` (vertex index, whether the edge leaving that vertex is a boundary edge) against the
 /// planes in `mask`, appending new vertices to `verts`. The result goes to `out`; `tmp` is scratch. Returns false
-/// when nothing remains.
+/// when nothing remains. Polygons with coordinates beyond `LONG` go to `clip_polygon_scaled`.
 pub fn clip_polygon(
+    verts: &mut Vec<ClipVertex>,
+    input: &[(u32, bool)],
+    mask: u8,
+    out: &mut Vec<(u32, bool)>,
+    tmp: &mut Vec<(u32, bool)>,
+) -> bool {
+    if input.iter().any(|&(i, _)| verts[i as usize].clip.abs().max_element() > LONG) {
+        if let Some(r) = clip_triangle_screen(verts, input, out) {
+            return r;
+        }
+        return clip_polygon_scaled(verts, input, mask, out);
+    }
+    clip_polygon_f32(verts, input, mask, out, tmp)
+}
+
+/// The homogeneous 2D line through the projections of a and b: a × b on (x, y, w). Every product of two f32 is
+/// exact in f64, so each component is the exact value rounded once.
+#[inline]
+fn line(a: Vec4, b: Vec4) -> glam::DVec3 {
+    let (a, b) = (a.as_dvec4(), b.as_dvec4());
+    glam::DVec3::new(a.y * b.w - a.w * b.y, a.w * b.x - a.x * b.w, a.x * b.y - a.y * b.x)
+}
+
+/// Clips a triangle with huge coordinates whose vertices all have w > 0 in screen space instead of clip space:
+/// the viewport square [−1, 1]² (normalized device coordinates) is cut by the triangle's three edges and its
+/// near and far planes, each a half-plane given by homogeneous edge functions that stay exact where clip-space
+/// interpolation between far vertices would cancel away every digit (Mesa's clipper loses such triangles from
+/// 1e10 on). The corners of what remains become clip vertices through the triangle's homogeneous barycentric
+/// weights β_i ∝ E_i(p): w = Σβ·w_i and attributes Σβ·a_i, so perspective-correct interpolation is kept.
+/// None when the triangle is not of that kind (a w ≤ 0, NaN, or no area), for the other clippers.
+fn clip_triangle_screen(
+    verts: &mut Vec<ClipVertex>,
+    input: &[(u32, bool)],
+    out: &mut Vec<(u32, bool)>,
+) -> Option<bool> {
+    use glam::{DVec2, DVec3};
+    if input.len() != 3 {
+        return None;
+    }
+    let v: [ClipVertex; 3] = std::array::from_fn(|k| verts[input[k].0 as usize]);
+    if v.iter().any(|x| x.clip.w <= 0.0 || !x.clip.is_finite()) {
+        return None;
+    }
+    // Edge functions E_i, zero on the edge opposite vertex i.
+    let lines = [line(v[1].clip, v[2].clip), line(v[2].clip, v[0].clip), line(v[0].clip, v[1].clip)];
+    let sign = lines[0].dot(v[0].clip.as_dvec4().truncate().with_z(v[0].clip.w as f64));
+    if sign == 0.0 || !sign.is_finite() {
+        return None;
+    }
+    let inside = |l: DVec3| if sign > 0.0 { l } else { -l };
+    // Half-planes h·(p, 1) ≥ 0 and where each edge of the region comes from (Some(k): triangle edge k → k+1).
+    let mut planes: Vec<(DVec3, Option<usize>)> =
+        vec![(inside(lines[2]), Some(0)), (inside(lines[0]), Some(1)), (inside(lines[1]), Some(2))];
+    // Near and far: Σ E_i·(w_i ± z_i) ≥ 0, as Σ E_i·V_i is the clip-space point over p.
+    for sgn in [1.0, -1.0] {
+        let h = (0..3).fold(DVec3::ZERO, |acc, i| acc + lines[i] * (v[i].clip.w as f64 + sgn * v[i].clip.z as f64));
+        planes.push((inside(h), None));
+    }
+    let e = |h: DVec3, p: DVec2| h.x * p.x + h.y * p.y + h.z;
+    // The viewport square, counter-clockwise; each corner carries the source of the edge leaving it.
+    let mut poly: Vec<(DVec2, Option<usize>)> =
+        [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].iter().map(|&(x, y)| (DVec2::new(x, y), None)).collect();
+    for (h, src) in planes {
+        let mut next = Vec::with_capacity(poly.len() + 1);
+        for k in 0..poly.len() {
+            let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
+            let (da, db) = (e(h, a.0), e(h, b.0));
+            if da >= 0.0 {
+                next.push(a);
+            }
+            if (da >= 0.0) != (db >= 0.0) {
+                let p = a.0 + (b.0 - a.0) * (da / (da - db));
+                // Leaving: the next edge runs along this half-plane's line. Entering: the rest of a's edge.
+                next.push((p, if da >= 0.0 { src } else { a.1 }));
+            }
+        }
+        if next.len() < 3 {
+            return Some(false);
+        }
+        poly = next;
+    }
+    out.clear();
+    for (p, src) in poly {
+        let c = DVec3::new(e(lines[0], p), e(lines[1], p), e(lines[2], p));
+        let beta = c / (c.x + c.y + c.z);
+        let mix4 = |f: &dyn Fn(&ClipVertex) -> Vec4| {
+            (f(&v[0]).as_dvec4() * beta.x + f(&v[1]).as_dvec4() * beta.y + f(&v[2]).as_dvec4() * beta.z).as_vec4()
+        };
+        let w = (0..3).map(|i| beta[i] * v[i].clip.w as f64).sum::<f64>();
+        let z = (0..3).map(|i| beta[i] * v[i].clip.z as f64).sum::<f64>();
+        let zw = [0, 1].map(|k| (0..3).map(|i| beta[i] * v[i].zw[k]).sum::<f64>());
+        verts.push(ClipVertex {
+            clip: Vec4::new((p.x * w) as f32, (p.y * w) as f32, z as f32, w as f32),
+            color: mix4(&|x| x.color),
+            spec: mix4(&|x| x.spec),
+            back_color: mix4(&|x| x.back_color),
+            back_spec: mix4(&|x| x.back_spec),
+            zw,
+        });
+        let flag = src.is_some_and(|k| input[k].1);
+        out.push(((verts.len() - 1) as u32, flag));
+    }
+    Some(true)
+}
+
+/// One vertex of `clip_polygon_scaled`: scaled homogeneous coordinates p = λ·(the vertex), λ, and the vertex's
+/// attributes.
+#[derive(Clone, Copy)]
+struct Scaled {
+    p: glam::DVec4,
+    lambda: f64,
+    v: ClipVertex,
+    flag: bool,
+    index: Option<u32>,
+}
+
+/// Sutherland–Hodgman for polygons with huge coordinates (up to f32::MAX), where f32 or even f64 interpolation
+/// between far vertices loses everything to cancellation (Mesa's clipper draws nothing at 1e38). Each vertex is
+/// first scaled by a positive factor so that its largest coordinate is 1 (the same projective point), the planes
+/// are applied in f64 to the scaled points, and each new vertex is taken back to the unscaled homogeneous form
+/// that perspective-correct interpolation needs: P = (1−t)·A + t·B with t = t'·λ_B / ((1−t')·λ_A + t'·λ_B).
+fn clip_polygon_scaled(
+    verts: &mut Vec<ClipVertex>,
+    input: &[(u32, bool)],
+    mask: u8,
+    out: &mut Vec<(u32, bool)>,
+) -> bool {
+    let dist = |p: glam::DVec4, plane: usize| match plane {
+        0 => p.w - p.x,
+        1 => p.x + p.w,
+        2 => p.w - p.y,
+        3 => p.y + p.w,
+        4 => p.z + p.w,
+        _ => p.w - p.z,
+    };
+    let mut poly: Vec<Scaled> = input
+        .iter()
+        .map(|&(i, flag)| {
+            let v = verts[i as usize];
+            let p = v.clip.as_dvec4();
+            let lambda = 1.0 / p.abs().max_element().max(f64::MIN_POSITIVE);
+            Scaled { p: p * lambda, lambda, v, flag, index: Some(i) }
+        })
+        .collect();
+    for plane in 0..6 {
+        if mask & (1 << plane) == 0 {
+            continue;
+        }
+        let mut next = Vec::with_capacity(poly.len() + 2);
+        for k in 0..poly.len() {
+            let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
+            let (da, db) = (dist(a.p, plane), dist(b.p, plane));
+            if da >= 0.0 {
+                next.push(a);
+            }
+            if (da >= 0.0) != (db >= 0.0) {
+                let t_s = da / (da - db);
+                let p = a.p + (b.p - a.p) * t_s;
+                let mu = (1.0 - t_s) * a.lambda + t_s * b.lambda;
+                let t = (t_s * b.lambda / mu) as f32;
+                let mut v = a.v.lerp(&b.v, t);
+                v.clip = (p / mu).as_vec4();
+                // Leaving: the next edge runs along the clip plane. Entering: the rest of the original edge.
+                let flag = if da >= 0.0 { false } else { a.flag };
+                // Rescale the new point to unit size again.
+                let s = 1.0 / p.abs().max_element().max(f64::MIN_POSITIVE);
+                next.push(Scaled { p: p * s, lambda: mu * s, v, flag, index: None });
+            }
+        }
+        if next.len() < 3 {
+            return false;
+        }
+        poly = next;
+    }
+    out.clear();
+    for s in poly {
+        let idx = match s.index {
+            Some(i) => i,
+            None => {
+                verts.push(s.v);
+                (verts.len() - 1) as u32
+            }
+        };
+        out.push((idx, s.flag));
+    }
+    true
+}
+
+/// Sutherland–Hodgman in f32, as gallium's draw module clips (Mesa's bits).
+fn clip_polygon_f32(
     verts: &mut Vec<ClipVertex>,
     input: &[(u32, bool)],
     mask: u8,
@@ -84,8 +277,13 @@ pub fn clip_polygon(
                 out.push((i, flag));
             }
             if in_i != in_j {
-                // From the outside vertex towards the inside one: out + t·(in − out), t = d_out / (d_out − d_in).
-                let new = if in_i { vj.lerp(&vi, dj / (dj - di)) } else { vi.lerp(&vj, di / (di - dj)) };
+                // From the outside vertex towards the inside one: out + t·(in − out), t = d_out / (d_out − d_in)
+                // (from the inside vertex for long edges, see `far_lerp`).
+                let new = if in_i {
+                    far_lerp(&vj, &vi, dj / (dj - di), di / (di - dj))
+                } else {
+                    far_lerp(&vi, &vj, di / (di - dj), dj / (dj - di))
+                };
                 verts.push(new);
                 let idx = (verts.len() - 1) as u32;
                 // Leaving: the next edge runs along the clip plane. Entering: the rest of the original edge.
@@ -97,6 +295,18 @@ pub fn clip_polygon(
         }
     }
     true
+}
+
+/// Segments longer than this (in clip units) are clipped from whichever end keeps the precision (`far_lerp`).
+const LONG: f32 = 1.0e4;
+
+/// The point a fraction `t` of the way from `a` to `b`, where `u` = 1 − t computed on its own: as gallium
+/// interpolates (`a + t·(b − a)`), except on long segments with t > 1/2, where the error of t times the length
+/// would swamp the result and it is computed from the other end instead (`b + u·(a − b)`). Below `LONG` this
+/// gives Mesa's bits; beyond, Mesa's clipper loses the primitive (it draws nothing for a line to x = 1e10).
+#[inline]
+fn far_lerp(a: &ClipVertex, b: &ClipVertex, t: f32, u: f32) -> ClipVertex {
+    if t > 0.5 && (b.clip - a.clip).abs().max_element() > LONG { b.lerp(a, u) } else { a.lerp(b, t) }
 }
 
 /// Clips the segment a-b; None when nothing remains.
@@ -112,20 +322,25 @@ pub fn clip_line(a: ClipVertex, b: ClipVertex) -> Option<(ClipVertex, ClipVertex
         return Some((a, b));
     }
     let (da, db) = (distances(a.clip), distances(b.clip));
-    let (mut t0, mut t1) = (0.0f32, 0.0f32);
+    // Per plane the crossing as a fraction from a (s) and, computed apart, from b (u = 1 − s).
+    let (mut enter, mut exit) = ((0.0f32, 1.0f32), (1.0f32, 0.0f32));
     for p in 0..6 {
-        if da[p] < 0.0 {
-            t0 = t0.max(da[p] / (da[p] - db[p]));
+        let (s, u) = (da[p] / (da[p] - db[p]), db[p] / (db[p] - da[p]));
+        if da[p] < 0.0 && s > enter.0 {
+            enter = (s, u);
         }
-        if db[p] < 0.0 {
-            t1 = t1.max(db[p] / (db[p] - da[p]));
+        if db[p] < 0.0 && u > exit.1 {
+            exit = (s, u);
         }
     }
-    if t0 + t1 >= 1.0 {
+    // Nothing remains when the segment leaves before it enters (Mesa: t0 + t1 ≥ 1), compared from the end where
+    // the fractions are small and so precise.
+    let empty = if enter.0 < 0.5 || exit.0 < 0.5 { enter.0 >= exit.0 } else { exit.1 >= enter.1 };
+    if empty {
         return None;
     }
-    let na = if ca != 0 { a.lerp(&b, t0) } else { a };
-    let nb = if cb != 0 { b.lerp(&a, t1) } else { b };
+    let na = if ca != 0 { far_lerp(&a, &b, enter.0, enter.1) } else { a };
+    let nb = if cb != 0 { far_lerp(&b, &a, exit.1, exit.0) } else { b };
     Some((na, nb))
 }
 

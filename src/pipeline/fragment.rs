@@ -99,7 +99,13 @@ fn span_body(plan: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i3
         let fi: [f32; LANES] = std::array::from_fn(|k| (i + k as i32) as f32);
         let mut live = [true; LANES];
         if let Some(func) = depth.func {
-            let z: [u32; LANES] = if depth.max <= 0xFF_FFFF {
+            let z: [u32; LANES] = if let Some(p) = &s.z64 {
+                let max = depth.max as f64;
+                std::array::from_fn(|k| {
+                    let v = p.at(fi[k] as f64, fj as f64);
+                    (if v > 0.0 { v.min(1.0) } else { 0.0 } * max).round_ties_even() as u32
+                })
+            } else if depth.max <= 0xFF_FFFF {
                 let max = depth.max as f32;
                 std::array::from_fn(|k| depth_f32(s.z.at(fi[k], fj), max))
             } else {

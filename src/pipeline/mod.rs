@@ -105,13 +105,17 @@ fn point(plan: &Plan, bins: &mut rasterize::Bins, v: &ClipVertex) {
 }
 
 fn draw_point(plan: &Plan, bins: &mut rasterize::Bins, w: &WindowVertex) {
-    if let Some(s) = setup::point(w, plan.point_size, plan.bounds, plan.separate_specular) {
+    if let Some(s) = setup::point(w, plan.point_size, plan.bounds, plan.separate_specular, plan.precise_depth.is_some())
+    {
         bins.push(s, plan.frag);
     }
 }
 
 fn draw_line(plan: &Plan, bins: &mut rasterize::Bins, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
-    if let Some(s) = setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, plan.separate_specular) {
+    let precise = plan.precise_depth.is_some();
+    if let Some(s) =
+        setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, plan.separate_specular, precise)
+    {
         bins.push(s, plan.frag);
     }
 }
@@ -211,7 +215,10 @@ fn clipped_triangle(plan: &Plan, bins: &mut rasterize::Bins, w: [&WindowVertex; 
                     _ => return,
                 },
             };
-            if let Some(s) = setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat, plan.separate_specular) {
+            let precise = plan.precise_depth.is_some();
+            if let Some(s) =
+                setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat, plan.separate_specular, precise)
+            {
                 bins.push(s, plan.frag);
             }
         }

@@ -74,6 +74,38 @@ pub struct Setup {
     pub color: [Plane; 4],
     /// R, G, B of the secondary colour, added per fragment (GL_SEPARATE_SPECULAR_COLOR).
     pub spec: Option<[Plane; 3]>,
+    /// Window z in f64, for a 32-bit depth buffer (replaces `z` there).
+    pub z64: Option<Plane64>,
+}
+
+/// A linear function of pixel indices in f64: value(i, j) = a00 + dadx·i + dady·j.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Plane64 {
+    /// Value at pixel (0, 0).
+    pub a00: f64,
+    /// Change per pixel in x.
+    pub dadx: f64,
+    /// Change per pixel in y.
+    pub dady: f64,
+}
+
+impl Plane64 {
+    /// The value at pixel (i, j).
+    #[inline(always)]
+    pub fn at(&self, i: f64, j: f64) -> f64 {
+        self.a00 + self.dadx * i + self.dady * j
+    }
+
+    /// The plane through the values `z` at the window positions of `v` (pixel centres at i + 0.5).
+    fn through(v: [&WindowVertex; 3]) -> Plane64 {
+        let p = v.map(|w| (w.window.x as f64 - 0.5, w.window.y as f64 - 0.5, w.z64));
+        let (dx01, dy01, dx20, dy20) = (p[0].0 - p[1].0, p[0].1 - p[1].1, p[2].0 - p[0].0, p[2].1 - p[0].1);
+        let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+        let (dz01, dz20) = (p[0].2 - p[1].2, p[2].2 - p[0].2);
+        let dadx = (dz01 * dy20 - dz20 * dy01) * ooa;
+        let dady = (dz20 * dx01 - dz01 * dx20) * ooa;
+        Plane64 { a00: p[0].2 - dadx * p[0].0 - dady * p[0].1, dadx, dady }
+    }
 }
 
 /// The constant colours of a flat-shaded primitive: primary and secondary.
@@ -214,6 +246,7 @@ impl TriPlanes {
 
 /// Sets up a filled triangle from its snapped positions; None when it covers no candidate pixel. `flat` gives
 /// the constant colour of flat shading.
+#[allow(clippy::too_many_arguments)]
 pub fn triangle(
     s: &Snapped,
     v: [&WindowVertex; 3],
@@ -221,6 +254,7 @@ pub fn triangle(
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
+    precise: bool,
 ) -> Option<Setup> {
     let (mut p, mut v) = (s.p, v);
     if s.area < 0 {
@@ -233,7 +267,8 @@ pub fn triangle(
     let tp = TriPlanes::new(v);
     let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
     let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
-    Some(Setup { edges, n_edges: 3, bbox, z, oow, color, spec })
+    let z64 = precise.then(|| Plane64::through(v));
+    Some(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64 })
 }
 
 #[inline]
@@ -248,6 +283,7 @@ fn frac(t: f32) -> f32 {
 
 /// Sets up a line segment from `a` to `b` of `width` pixels (rounded to a whole number, at least 1), with the
 /// diamond-exit endpoint rules; None when it has no length or covers no candidate pixel.
+#[allow(clippy::too_many_arguments)]
 pub fn line(
     a: &WindowVertex,
     b: &WindowVertex,
@@ -256,6 +292,7 @@ pub fn line(
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
+    precise: bool,
 ) -> Option<Setup> {
     let (x1, y1, x2, y2) = (a.window.x, a.window.y, b.window.x, b.window.y);
     let dx = x1 - x2;
@@ -397,12 +434,20 @@ pub fn line(
     };
     let z = plane(a.window.z, b.window.z);
     let (oow, color, spec) = color_planes([a, b], perspective, flat, separate, |v| plane(v[0], v[1]));
-    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec })
+    // Depth varies along the major axis only, as `plane` sets it up, in f64.
+    let z64 = precise.then(|| {
+        let (k, (x0, y0)) =
+            if x_major { (1.0 / dx as f64, (x1 as f64 - 0.5, 0.0)) } else { (1.0 / dy as f64, (0.0, y1 as f64 - 0.5)) };
+        let dz = (a.z64 - b.z64) * k;
+        let (dadx, dady) = if x_major { (dz, 0.0) } else { (0.0, dz) };
+        Plane64 { a00: a.z64 - dadx * x0 - dady * y0, dadx, dady }
+    });
+    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64 })
 }
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
 /// to the nearest whole number, halves down, at least 1).
-pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4], separate: bool) -> Option<Setup> {
+pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4], separate: bool, precise: bool) -> Option<Setup> {
     let size = size.min(super::MAX_POINT_LINE_SIZE);
     let w = ((iround(size * ONE_F)? + 127) >> SUBPIXEL_BITS).max(1);
     let x = iround(v.window.x * ONE_F)?;
@@ -428,6 +473,7 @@ pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4], separate: bool) -> O
         oow: None,
         color: v.color.to_array().map(Plane::constant),
         spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.spec[i]))),
+        z64: precise.then_some(Plane64 { a00: v.z64, dadx: 0.0, dady: 0.0 }),
     })
 }
 
@@ -464,6 +510,7 @@ mod tests {
             spec: Vec4::ZERO,
             back_color: color,
             back_spec: Vec4::ZERO,
+            z64: 0.5,
         }
     }
 
@@ -471,7 +518,7 @@ mod tests {
     fn planes_reproduce_vertex_values() {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
-        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false).unwrap();
+        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false).unwrap();
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
             let col = color_at(&t, v.window.x - 0.5, v.window.y - 0.5);
@@ -490,10 +537,10 @@ mod tests {
     #[test]
     fn point_sizes_round_like_llvmpipe() {
         let v = wv(5.0, 5.0);
-        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false).unwrap().bbox, [5, 4, 6, 5]);
-        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, false).unwrap().bbox, [5, 4, 6, 5]);
+        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, false).unwrap().bbox, [4, 4, 6, 6]);
         // 2.5 rounds down to 2, 3 is odd-sized around the centre pixel.
-        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false).unwrap().bbox, [4, 4, 6, 6]);
-        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false).unwrap().bbox, [4, 3, 7, 6]);
+        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, false).unwrap().bbox, [4, 3, 7, 6]);
     }
 }

@@ -34,12 +34,20 @@ pub fn run(plan: &Plan, verts: &[Vertex], out: &mut Vec<ClipVertex>) {
     use rayon::prelude::*;
     let one = |v: &Vertex| {
         let color = clamp_color(v.color);
+        let zw = match &plan.precise_depth {
+            Some(m) => {
+                let o = v.object.as_dvec4();
+                [m.row(2).dot(o), m.row(3).dot(o)]
+            }
+            None => [0.0; 2],
+        };
         ClipVertex {
             clip: transform_point(&plan.mvp, v.object),
             color,
             back_color: color,
             spec: Vec4::ZERO,
             back_spec: Vec4::ZERO,
+            zw,
         }
     };
     out.clear();

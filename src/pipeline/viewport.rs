@@ -26,6 +26,8 @@ pub struct WindowVertex {
     pub back_color: Vec4,
     /// Back secondary colour.
     pub back_spec: Vec4,
+    /// Window z in f64, for a 32-bit depth buffer (0 otherwise).
+    pub z64: f64,
 }
 
 impl WindowVertex {
@@ -46,7 +48,25 @@ pub fn to_window(plan: &Plan, v: &ClipVertex) -> WindowVertex {
         (v.clip.y * oow).mul_add(s.y, t.y),
         (v.clip.z * oow).mul_add(s.z, t.z),
     );
-    WindowVertex { window, oow, color: v.color, spec: v.spec, back_color: v.back_color, back_spec: v.back_spec }
+    WindowVertex {
+        window,
+        oow,
+        color: v.color,
+        spec: v.spec,
+        back_color: v.back_color,
+        back_spec: v.back_spec,
+        z64: window_z64(plan, v),
+    }
+}
+
+/// Window z from the f64 clip z and w (32-bit depth buffers only).
+#[inline]
+fn window_z64(plan: &Plan, v: &ClipVertex) -> f64 {
+    if plan.precise_depth.is_none() {
+        return 0.0;
+    }
+    let [s, t] = plan.depth_xform;
+    v.zw[0] / v.zw[1] * s + t
 }
 
 /// Divides by w and applies the viewport with separate multiplies and adds, as gallium's clipper does for the
@@ -56,7 +76,15 @@ pub fn to_window_clipped(plan: &Plan, v: &ClipVertex) -> WindowVertex {
     let oow = 1.0 / v.clip.w;
     let (s, t) = (plan.vp_scale, plan.vp_translate);
     let window = Vec3::new(v.clip.x * oow * s.x + t.x, v.clip.y * oow * s.y + t.y, v.clip.z * oow * s.z + t.z);
-    WindowVertex { window, oow, color: v.color, spec: v.spec, back_color: v.back_color, back_spec: v.back_spec }
+    WindowVertex {
+        window,
+        oow,
+        color: v.color,
+        spec: v.spec,
+        back_color: v.back_color,
+        back_spec: v.back_spec,
+        z64: window_z64(plan, v),
+    }
 }
 
 /// Twice the signed area of a window-space triangle, positive when it is counter-clockwise in GL's window
