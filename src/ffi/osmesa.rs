@@ -75,11 +75,19 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> OSMesaContext {
         }
         // Depth as Mesa's OSMesa chooses it: at least 24 bits → 24, 16 to 23 → 16, fewer → none. Stencil and
         // accumulation sizes are accepted; softgl has neither buffer yet (CONFORMANCE.md).
-        let depth_bits = match depth {
+        let mut depth_bits = match depth {
             24.. => 24,
             16..=23 => 16,
             _ => 0,
         };
+        // SOFTGL_DEPTH_BITS=16|24|32 changes the depth buffer of every context that has one, for programs that
+        // cannot ask for 32 bits (OSMesa gives 24 to any request above 24).
+        if depth_bits > 0
+            && let Some(bits) = std::env::var("SOFTGL_DEPTH_BITS").ok().and_then(|v| v.parse::<u32>().ok())
+            && matches!(bits, 16 | 24 | 32)
+        {
+            depth_bits = bits;
+        }
         let ctx = Context::new(ContextConfig { depth_bits });
         let os = Box::new(OsContext {
             ctx,
