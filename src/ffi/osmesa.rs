@@ -338,6 +338,30 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
     }
 }
 
+/// Writes four results through the caller's pointers, each checked for null.
+///
+/// # Safety
+/// Each pointer must be null or writable.
+unsafe fn write_four(
+    a: *mut GLint,
+    b: *mut GLint,
+    c: *mut GLint,
+    d: *mut *mut c_void,
+    v: (i32, i32, i32, *mut c_void),
+) {
+    // SAFETY: each pointer is checked for null; the caller provides writable storage.
+    unsafe {
+        for (p, x) in [(a, v.0), (b, v.1), (c, v.2)] {
+            if !p.is_null() {
+                *p = x;
+            }
+        }
+        if !d.is_null() {
+            *d = v.3;
+        }
+    }
+}
+
 /// Hands out a copy of the depth buffer (bottom row first): its size, bytes per value (2 for 16-bit, 4 for 24-
 /// and 32-bit; 24-bit values sit in the low 24 bits), and a pointer valid until the next call or the context's
 /// destruction. Returns GL_FALSE and zeros when `c` is not a live context with a depth buffer.
@@ -374,21 +398,8 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
             ptr = os.depth_snapshot.as_mut_ptr() as *mut c_void;
         }
     }
-    // SAFETY: each pointer is checked for null; the caller provides writable storage.
-    unsafe {
-        if !width.is_null() {
-            *width = w;
-        }
-        if !height.is_null() {
-            *height = h;
-        }
-        if !bytesPerValue.is_null() {
-            *bytesPerValue = bpv;
-        }
-        if !buffer.is_null() {
-            *buffer = ptr;
-        }
-    }
+    // SAFETY: the four pointers are null or writable, by this function's contract.
+    unsafe { write_four(width, height, bytesPerValue, buffer, (w, h, bpv, ptr)) };
     if ptr.is_null() { GL_FALSE as GLboolean } else { GL_TRUE as GLboolean }
 }
 
@@ -419,21 +430,8 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
             ptr = b.ptr as *mut c_void;
         }
     }
-    // SAFETY: each pointer is checked for null; the caller provides writable storage.
-    unsafe {
-        if !width.is_null() {
-            *width = w;
-        }
-        if !height.is_null() {
-            *height = h;
-        }
-        if !format.is_null() {
-            *format = f;
-        }
-        if !buffer.is_null() {
-            *buffer = ptr;
-        }
-    }
+    // SAFETY: the four pointers are null or writable, by this function's contract.
+    unsafe { write_four(width, height, format, buffer, (w, h, f, ptr)) };
     if ptr.is_null() { GL_FALSE as GLboolean } else { GL_TRUE as GLboolean }
 }
 

@@ -41,50 +41,28 @@ impl WindowVertex {
 /// Divides by w and applies the viewport, as the vertex shader does (fused multiply-adds).
 #[inline]
 pub fn to_window(plan: &Plan, v: &ClipVertex) -> WindowVertex {
-    let oow = 1.0 / v.clip.w;
-    let (s, t) = (plan.vp_scale, plan.vp_translate);
-    let window = Vec3::new(
-        (v.clip.x * oow).mul_add(s.x, t.x),
-        (v.clip.y * oow).mul_add(s.y, t.y),
-        (v.clip.z * oow).mul_add(s.z, t.z),
-    );
-    WindowVertex {
-        window,
-        oow,
-        color: v.color,
-        spec: v.spec,
-        back_color: v.back_color,
-        back_spec: v.back_spec,
-        z64: window_z64(plan, v),
-    }
-}
-
-/// Window z from the f64 clip z and w (32-bit depth buffers only).
-#[inline]
-fn window_z64(plan: &Plan, v: &ClipVertex) -> f64 {
-    if plan.precise_depth.is_none() {
-        return 0.0;
-    }
-    let [s, t] = plan.depth_xform;
-    v.zw[0] / v.zw[1] * s + t
+    window_vertex(plan, v, |c, s, t| c.mul_add(s, t))
 }
 
 /// Divides by w and applies the viewport with separate multiplies and adds, as gallium's clipper does for the
 /// vertices it makes.
 #[inline]
 pub fn to_window_clipped(plan: &Plan, v: &ClipVertex) -> WindowVertex {
+    window_vertex(plan, v, |c, s, t| c * s + t)
+}
+
+/// The window vertex of `v`, with `map(ndc, scale, translate)` for each coordinate.
+#[inline(always)]
+fn window_vertex(plan: &Plan, v: &ClipVertex, map: impl Fn(f32, f32, f32) -> f32) -> WindowVertex {
     let oow = 1.0 / v.clip.w;
     let (s, t) = (plan.vp_scale, plan.vp_translate);
-    let window = Vec3::new(v.clip.x * oow * s.x + t.x, v.clip.y * oow * s.y + t.y, v.clip.z * oow * s.z + t.z);
-    WindowVertex {
-        window,
-        oow,
-        color: v.color,
-        spec: v.spec,
-        back_color: v.back_color,
-        back_spec: v.back_spec,
-        z64: window_z64(plan, v),
-    }
+    let window = Vec3::new(map(v.clip.x * oow, s.x, t.x), map(v.clip.y * oow, s.y, t.y), map(v.clip.z * oow, s.z, t.z));
+    // Window z in f64 from the f64 clip z and w, for 32-bit depth buffers only.
+    let z64 = match plan.precise_depth {
+        Some(_) => v.zw[0] / v.zw[1] * plan.depth_xform[0] + plan.depth_xform[1],
+        None => 0.0,
+    };
+    WindowVertex { window, oow, color: v.color, spec: v.spec, back_color: v.back_color, back_spec: v.back_spec, z64 }
 }
 
 /// Twice the signed area of a window-space triangle, positive when it is counter-clockwise in GL's window
