@@ -329,6 +329,76 @@ static void cubes540(const char *name, int style)
     save(name);
 }
 
+/* Point, spot (exponent and cutoff), directional and attenuated point light side by side, each on a floor with
+ * a sphere. */
+static void light_types(void)
+{
+    static const GLfloat grey[4] = {0.75f, 0.75f, 0.8f, 1.0f}, spec[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+    static const GLfloat black[4] = {0, 0, 0, 1}, down[3] = {0.0f, -1.0f, 0.0f};
+    int k, i, j, n = 40;
+    begin_frame();
+    for (k = 0; k < 4; k++) {
+        GLfloat pos[4] = {0.0f, 2.5f, 0.0f, 1.0f};
+        glViewport(k * W / 4, H / 8, W / 4, 3 * H / 4);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        gluPerspective(60.0, (double)(W / 4) / (3 * H / 4), 0.5, 30.0);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        gluLookAt(0.0, 3.5, 4.0, 0.0, -0.5, 0.0, 0.0, 1.0, 0.0);
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        glEnable(GL_NORMALIZE);
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
+        glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 180.0f);
+        glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 0.0f);
+        glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.0f);
+        if (k == 2) { /* directional, from above-left */
+            pos[0] = -1.0f; pos[1] = 2.0f; pos[2] = 1.0f; pos[3] = 0.0f;
+        }
+        glLightfv(GL_LIGHT0, GL_POSITION, pos);
+        if (k == 1) { /* spot: cutoff 30, exponent 10 */
+            glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, down);
+            glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 30.0f);
+            glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 10.0f);
+        }
+        if (k == 3) /* point light with quadratic attenuation */
+            glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.3f);
+        glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, grey);
+        glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
+        glMaterialf(GL_FRONT, GL_SHININESS, 30.0f);
+        glNormal3f(0.0f, 1.0f, 0.0f);
+        for (j = 0; j < n; j++) {
+            float z0 = -3.0f + 6.0f * (float)j / (float)n, z1 = -3.0f + 6.0f * (float)(j + 1) / (float)n;
+            glBegin(GL_QUAD_STRIP);
+            for (i = 0; i <= n; i++) {
+                float x = -3.0f + 6.0f * (float)i / (float)n;
+                glVertex3f(x, -0.5f, z1);
+                glVertex3f(x, -0.5f, z0);
+            }
+            glEnd();
+        }
+        glPushMatrix();
+        glTranslatef(0.8f, 0.0f, -0.5f);
+        glScalef(0.5f, 0.5f, 0.5f);
+        sphere(24, 12);
+        glPopMatrix();
+    }
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 180.0f);
+    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 0.0f);
+    glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.0f);
+    {
+        GLfloat def[4] = {0.2f, 0.2f, 0.2f, 1}, light0[4] = {0.0f, 0.0f, 1.0f, 0.0f};
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, def);
+        glLoadIdentity();
+        glLightfv(GL_LIGHT0, GL_POSITION, light0);
+    }
+    glDisable(GL_LIGHTING);
+    glDisable(GL_NORMALIZE);
+    glViewport(0, 0, W, H);
+    save("light_types");
+}
+
 int main(int argc, char **argv)
 {
     OSMesaContext ctx;
@@ -341,6 +411,7 @@ int main(int argc, char **argv)
     cad_views();
     primitives();
     lecture_spheres();
+    light_types();
     cubes540("cubes540_1_wireframe", 0);
     cubes540("cubes540_2_hidden_surfaces", 1);
     cubes540("cubes540_3_flat", 2);
