@@ -747,3 +747,7 @@ pub const GL_PREVIOUS: u32 = 0x8578;
 pub const GL_DOT3_RGB: u32 = 0x86AE;
 pub const GL_DOT3_RGBA: u32 = 0x86AF;
 pub const GL_CLAMP_TO_BORDER: u32 = 0x812D;
+
+// GL_WIN_phong_shading: per-pixel lighting as a shade model.
+pub const GL_PHONG_WIN: u32 = 0x80EA;
+pub const GL_PHONG_HINT_WIN: u32 = 0x80EB;

@@ -69,7 +69,10 @@ pub struct Plan {
     /// glLineWidth (setup rounds it to whole pixels).
     pub line_width: f32,
     /// Lighting, when GL_LIGHTING is enabled.
-    pub lighting: Option<LightPlan>,
+    pub lighting: Option<std::sync::Arc<LightPlan>>,
+    /// Per-pixel lighting (GL_PHONG_WIN with lighting on): triangles carry interpolated eye positions and normals
+    /// and the fragment stage evaluates the lighting equation.
+    pub phong: bool,
     /// Back faces take the back colours (two-sided lighting that can see back faces).
     pub two_side: bool,
     /// The secondary colour is interpolated and added per fragment (lit with GL_SEPARATE_SPECULAR_COLOR).
@@ -120,7 +123,8 @@ impl Plan {
             max: fb.depth_max(),
         };
         let mask = state.color_mask;
-        let lighting = LightPlan::build(state);
+        let lighting = LightPlan::build(state).map(std::sync::Arc::new);
+        let phong = lighting.is_some() && state.shade_model == ShadeModel::Phong;
         // Mesa turns two-sided lighting off when back faces are culled.
         let two_side = lighting.as_ref().is_some_and(|l| l.two_side) && !matches!(cull, Cull::Back | Cull::All);
         let separate_specular = lighting.as_ref().is_some_and(|l| l.separate_specular);
@@ -148,6 +152,7 @@ impl Plan {
             point_size: state.point_size,
             line_width: state.line_width,
             lighting,
+            phong,
             two_side,
             separate_specular,
             draw_pipeline: unfilled || two_side,

@@ -137,6 +137,7 @@ pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
         GL_LINE_SMOOTH_HINT => int(&[e(s.hints.line_smooth.into())]),
         GL_POLYGON_SMOOTH_HINT => int(&[e(s.hints.polygon_smooth.into())]),
         GL_FOG_HINT => int(&[e(s.hints.fog.into())]),
+        GL_PHONG_HINT_WIN => int(&[e(s.hints.phong.into())]),
         GL_CURRENT_COLOR => Ok(Value::new(Normalized, &s.current.color.to_array().map(|v| v as f64))),
         GL_CURRENT_NORMAL => Ok(Value::new(Normalized, &s.current.normal.to_array().map(|v| v as f64))),
         GL_PACK_ALIGNMENT => int(&[s.pack.alignment as f64]),

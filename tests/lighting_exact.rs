@@ -183,3 +183,34 @@ fn shininess_zero_lights_fully() {
         assert_close(got, [want; 3], &format!("shininess {shininess}"));
     }
 }
+
+/// GL_PHONG_WIN (GL_WIN_phong_shading) evaluates the equation per fragment: a point light just above the middle
+/// of a large triangle lights the middle pixel as the f64 equation at that pixel's eye position says, where
+/// Gouraud shading, interpolating the dim vertex colours, is far darker.
+#[test]
+fn phong_shading_lights_each_pixel() {
+    let run = |model: softgl::ShadeModel| {
+        let mut ctx = lit_context();
+        ctx.light(0, LightParam::Position(Vec4::new(0.0, 0.0, 0.5, 1.0))).unwrap();
+        ctx.shade_model(model).unwrap();
+        draw(&mut ctx, false, 0.0, 1.0, Vec4::ONE, Vec3::Z)
+    };
+    let phong = run(softgl::ShadeModel::Phong);
+    let gouraud = run(softgl::ShadeModel::Smooth);
+    // The centre pixel (8, 8) of 16x16 samples at NDC (1/16, 1/16): eye position (0.0625, 0.0625, 0).
+    let light = RefLight { position: [0.0, 0.0, 0.5, 1.0], diffuse: [1.0; 3], specular: [1.0; 3] };
+    let want = reference(
+        [0.0625, 0.0625, 0.0],
+        [0.0, 0.0, 1.0],
+        &light,
+        false,
+        [0.0; 3],
+        [0.2; 3],
+        [0.2; 3],
+        [0.8; 3],
+        [0.0; 3],
+        0.0,
+    );
+    assert_close(phong, want, "per-pixel lighting");
+    assert!((phong[0] as i32) - (gouraud[0] as i32) > 40, "phong {phong:?} vs gouraud {gouraud:?}");
+}

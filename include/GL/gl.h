@@ -1521,6 +1521,10 @@ typedef double GLclampd;
 
 #define GL_CLAMP_TO_BORDER 33069
 
+#define GL_PHONG_WIN 33002
+
+#define GL_PHONG_HINT_WIN 33003
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -2287,7 +2291,7 @@ GLAPI void glCullFace(GLenum mode);
 GLAPI void glFrontFace(GLenum mode);
 
 /**
- * glShadeModel: GL_FLAT or GL_SMOOTH.
+ * glShadeModel: GL_FLAT, GL_SMOOTH or GL_PHONG_WIN (GL_WIN_phong_shading: per-pixel lighting).
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glShadeModel.xml>.
  */
 GLAPI void glShadeModel(GLenum mode);

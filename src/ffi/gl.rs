@@ -1111,7 +1111,7 @@ pub extern "C" fn glFrontFace(mode: GLenum) {
     cmd(|c| c.front_face(dec(mode)?))
 }
 
-/// glShadeModel: GL_FLAT or GL_SMOOTH.
+/// glShadeModel: GL_FLAT, GL_SMOOTH or GL_PHONG_WIN (GL_WIN_phong_shading: per-pixel lighting).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glShadeModel.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glShadeModel(mode: GLenum) {
@@ -1226,7 +1226,7 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
             GL_VENDOR => c"softgl",
             GL_RENDERER => c"softgl software rasterizer",
             GL_VERSION => crate::VERSION_STRING,
-            GL_EXTENSIONS => c"GL_EXT_bgra",
+            GL_EXTENSIONS => c"GL_EXT_bgra GL_WIN_phong_shading",
             _ => return Err(GlError::InvalidEnum),
         }))
     });

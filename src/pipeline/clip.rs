@@ -23,6 +23,10 @@ pub struct ClipVertex {
     pub back_spec: Vec4,
     /// Clip z and w in f64, for a 32-bit depth buffer (see `Plan::precise_depth`); zero otherwise.
     pub zw: [f64; 2],
+    /// Eye-space position (xyz) and normal (in `normal`), for per-pixel lighting (`Plan::phong`); zero otherwise.
+    pub eye: Vec4,
+    /// See `eye`.
+    pub normal: Vec4,
 }
 
 impl ClipVertex {
@@ -36,6 +40,8 @@ impl ClipVertex {
             back_color: mix(self.back_color, other.back_color),
             back_spec: mix(self.back_spec, other.back_spec),
             zw: [0, 1].map(|k| self.zw[k] + (other.zw[k] - self.zw[k]) * t as f64),
+            eye: mix(self.eye, other.eye),
+            normal: mix(self.normal, other.normal),
         }
     }
 }
@@ -159,6 +165,8 @@ fn clip_triangle_screen(
             back_color: mix4(&|x| x.back_color),
             back_spec: mix4(&|x| x.back_spec),
             zw,
+            eye: mix4(&|x| x.eye),
+            normal: mix4(&|x| x.normal),
         });
         let flag = src.is_some_and(|k| input[k].1);
         out.push(((verts.len() - 1) as u32, flag));

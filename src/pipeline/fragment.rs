@@ -128,7 +128,10 @@ fn span_body(plan: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i3
             }
         }
         if plan.color_write {
-            let c = colors(s, &fi, fj);
+            let c = match &s.phong {
+                Some(ph) => phong_colors(s, ph, &fi, fj),
+                None => colors(s, &fi, fj),
+            };
             let out = &mut fb.color[base..base + n];
             for k in 0..n {
                 if !live[k] {
@@ -148,6 +151,20 @@ fn span_body(plan: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i3
         }
         i += LANES as i32;
     }
+}
+
+/// The bytes of `LANES` pixels lit per pixel (GL_PHONG_WIN): eye position and normal interpolated (perspective-
+/// correctly unless the hint says GL_FASTEST), the normal normalized, and the lighting equation evaluated.
+fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj: f32) -> [[u8; 4]; LANES] {
+    std::array::from_fn(|k| {
+        let w = s.oow.as_ref().map_or(1.0, |p| 1.0 / p.at(fi[k], fj));
+        let get = |p: &[super::setup::Plane; 3]| {
+            glam::Vec3::new(p[0].at(fi[k], fj), p[1].at(fi[k], fj), p[2].at(fi[k], fj)) * w
+        };
+        let n = get(&ph.normal).normalize_or_zero();
+        let n = if ph.flip { -n } else { n };
+        to_unorm8(super::lighting::shade_fragment(&ph.light, &ph.products, n, get(&ph.eye)))
+    })
 }
 
 /// The bytes of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and `to_unorm8`, lane by lane

@@ -160,7 +160,7 @@ pub struct MaterialEvent {
 
 /// Light × material products for one face, formed once per material change.
 #[derive(Clone, Copy, Debug)]
-struct Products {
+pub struct Products {
     /// e_cm + a_cm·a_cs.
     base: Vec3,
     /// Alpha of d_cm.
@@ -172,7 +172,8 @@ struct Products {
 }
 
 impl Products {
-    fn new(plan: &LightPlan, m: &Material) -> Products {
+    /// The products of `m` with the plan's lights.
+    pub fn new(plan: &LightPlan, m: &Material) -> Products {
         let (a, d, s) = (m.ambient.truncate(), m.diffuse.truncate(), m.specular.truncate());
         let mut terms = [(Vec3::ZERO, Vec3::ZERO, Vec3::ZERO); MAX_LIGHTS];
         for (t, l) in terms.iter_mut().zip(&plan.lights) {
@@ -271,6 +272,29 @@ fn shade_infinite(plan: &LightPlan, p: &Products, n: Vec3) -> (Vec4, Vec4) {
     )
 }
 
+/// The colour of a fragment lit per pixel (GL_PHONG_WIN): the equation at eye position `eye` with the unit
+/// normal `n`, primary plus secondary colour (each clamped, as for vertices).
+pub fn shade_fragment(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> Vec4 {
+    let (pri, sec) = match plan.path {
+        Path::Infinite => shade_infinite(plan, p, n),
+        Path::General => shade(plan, p, n, eye),
+    };
+    pri + sec
+}
+
+/// The materials at vertex `at` of a batch that started with `materials`, after the `events` before it.
+pub fn materials_at(materials: &[Material; 2], events: &[MaterialEvent], at: u32) -> [Material; 2] {
+    let mut m = *materials;
+    for e in events.iter().take_while(|e| e.at <= at) {
+        for (mat, &on) in m.iter_mut().zip(&e.faces) {
+            if on {
+                e.param.apply(mat);
+            }
+        }
+    }
+    m
+}
+
 /// The eye-space normal of `n`: transformed, rescaled, normalized as the state says.
 #[inline]
 fn eye_normal(plan: &LightPlan, n: Vec3) -> Vec3 {
@@ -288,6 +312,7 @@ pub fn run(
     verts: &[Vertex],
     materials: &[Material; 2],
     events: &[MaterialEvent],
+    phong: bool,
     out: &mut [ClipVertex],
 ) {
     use rayon::prelude::*;
@@ -296,10 +321,10 @@ pub fn run(
     const CHUNK: usize = 2048;
     if verts.len() > CHUNK {
         out.par_chunks_mut(CHUNK).zip(verts.par_chunks(CHUNK)).enumerate().for_each(|(c, (o, v))| {
-            run_range(plan, v, c * CHUNK, materials, events, o);
+            run_range(plan, v, c * CHUNK, materials, events, phong, o);
         });
     } else {
-        run_range(plan, verts, 0, materials, events, out);
+        run_range(plan, verts, 0, materials, events, phong, out);
     }
 }
 
@@ -310,6 +335,7 @@ fn run_range(
     start: usize,
     materials: &[Material; 2],
     events: &[MaterialEvent],
+    phong: bool,
     out: &mut [ClipVertex],
 ) {
     let mut mats = *materials;
@@ -344,6 +370,11 @@ fn run_range(
             }
         }
         let n = eye_normal(plan, v.normal);
+        if phong {
+            let e = transform_point(&plan.modelview, v.object);
+            o.eye = (e.truncate() / e.w).extend(0.0);
+            o.normal = n.extend(0.0);
+        }
         match plan.path {
             Path::Infinite => {
                 (o.color, o.spec) = shade_infinite(plan, &products[0], n);
@@ -428,8 +459,8 @@ mod tests {
                 (0..16).map(|_| Vertex { object: rng.v3().extend(1.0), color: rng.c(), normal: rng.v3() }).collect();
             let blank = ClipVertex::default();
             let (mut a, mut b) = (vec![blank; verts.len()], vec![blank; verts.len()]);
-            run(&fast, &verts, &s.lighting.materials, &[], &mut a);
-            run(&general, &verts, &s.lighting.materials, &[], &mut b);
+            run(&fast, &verts, &s.lighting.materials, &[], false, &mut a);
+            run(&general, &verts, &s.lighting.materials, &[], false, &mut b);
             assert_eq!(a, b, "round {round}");
         }
     }
@@ -442,7 +473,7 @@ mod tests {
         let plan = LightPlan::build(&s).unwrap();
         let v = [Vertex { object: Vec4::new(0.0, 0.0, -1.0, 1.0), color: Vec4::ONE, normal: Vec3::Z }];
         let mut out = [ClipVertex::default()];
-        run(&plan, &v, &s.lighting.materials, &[], &mut out);
+        run(&plan, &v, &s.lighting.materials, &[], false, &mut out);
         // 0.2·0.2 (scene ambient) + 0.8 (diffuse); specular is black by default.
         let want = 0.2f32 * 0.2 + 0.8;
         assert!((out[0].color - Vec4::new(want, want, want, 1.0)).abs().max_element() < 1e-6);
@@ -451,7 +482,7 @@ mod tests {
             s.enables.normalize = normalize;
             let plan = LightPlan::build(&s).unwrap();
             let v = [Vertex { normal: Vec3::ZERO, ..v[0] }];
-            run(&plan, &v, &s.lighting.materials, &[], &mut out);
+            run(&plan, &v, &s.lighting.materials, &[], false, &mut out);
             assert!((out[0].color.x - 0.04).abs() < 1e-6);
         }
     }
@@ -468,14 +499,14 @@ mod tests {
         assert_eq!(plan.path, Path::General);
         let v = [Vertex { object: Vec4::new(0.0, 0.0, -2.0, 1.0), color: Vec4::ONE, normal: Vec3::Z }];
         let mut out = [ClipVertex::default()];
-        run(&plan, &v, &s.lighting.materials, &[], &mut out);
+        run(&plan, &v, &s.lighting.materials, &[], false, &mut out);
         // Cutoff 0 never lights, even on the axis: ambient only.
         assert!((out[0].color.x - 0.04).abs() < 1e-6);
         let l = &mut s.lighting.lights[0];
         l.spot_cutoff = 180.0;
         l.attenuation = [0.0, 0.0, 1.0];
         let plan = LightPlan::build(&s).unwrap();
-        run(&plan, &v, &s.lighting.materials, &[], &mut out);
+        run(&plan, &v, &s.lighting.materials, &[], false, &mut out);
         // Distance 2: everything from the light scaled by 1/4.
         assert!((out[0].color.x - (0.04 + 0.8 / 4.0)).abs() < 1e-6);
     }

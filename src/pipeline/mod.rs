@@ -74,7 +74,7 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
     }
     transform::run(plan, verts, &mut s.clip);
     if let Some(lp) = &plan.lighting {
-        lighting::run(lp, verts, batch.materials, batch.events, &mut s.clip);
+        lighting::run(lp, verts, batch.materials, batch.events, plan.phong, &mut s.clip);
     }
     s.prims.clear();
     let split = if mode == Primitive::Quads && (plan.draw_pipeline || s.clip.iter().any(|v| clip::outcode(v.clip) != 0))
@@ -90,7 +90,7 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
             Prim::Point(v) => point(plan, &mut s.bins, &s.clip[v as usize]),
             Prim::Line(v, provoking) => line(plan, s, v, provoking),
             Prim::Triangle(v, provoking, edges) => {
-                triangle(plan, s, v, provoking, edges);
+                triangle(plan, s, v, provoking, edges, &batch);
                 // Drop the vertices the clipper made for this triangle.
                 s.clip.truncate(base);
             }
@@ -140,15 +140,28 @@ fn line(plan: &Plan, s: &mut Scratch, v: [u32; 2], provoking: u32) {
 }
 
 /// Clips, culls and rasterizes one triangle of the batch.
-fn triangle(plan: &Plan, s: &mut Scratch, v: [u32; 3], provoking: u32, edges: u8) {
+fn triangle(plan: &Plan, s: &mut Scratch, v: [u32; 3], provoking: u32, edges: u8, batch: &Batch) {
     if plan.cull == Cull::All {
         return;
     }
+    // Per-pixel lighting uses the materials in effect at the provoking vertex (with its colour under colour
+    // material).
+    let phong = match (&plan.lighting, plan.phong) {
+        (Some(lp), true) => {
+            let mut m = lighting::materials_at(batch.materials, batch.events, provoking);
+            if let Some(cm) = &lp.color_material {
+                cm.track(batch.verts[provoking as usize].color, &mut m);
+            }
+            Some([lighting::Products::new(lp, &m[0]), lighting::Products::new(lp, &m[1])])
+        }
+        _ => None,
+    };
+    let phong = phong.as_ref();
     let provoking = s.clip[provoking as usize];
     let codes = v.map(|i| clip::outcode(s.clip[i as usize].clip));
     if codes[0] | codes[1] | codes[2] == 0 {
         let w = v.map(|i| viewport::to_window(plan, &s.clip[i as usize]));
-        clipped_triangle(plan, &mut s.bins, [&w[0], &w[1], &w[2]], edges, &provoking);
+        clipped_triangle(plan, &mut s.bins, [&w[0], &w[1], &w[2]], edges, &provoking, phong);
         return;
     }
     if codes[0] & codes[1] & codes[2] != 0 || v.iter().any(|&i| s.clip[i as usize].clip.is_nan()) {
@@ -176,13 +189,20 @@ fn triangle(plan: &Plan, s: &mut Scratch, v: [u32; 3], provoking: u32, edges: u8
         if k == 2 && idx[2].1 {
             e |= 4;
         }
-        clipped_triangle(plan, &mut s.bins, [&w[0], &w[1], &w[2]], e, &provoking);
+        clipped_triangle(plan, &mut s.bins, [&w[0], &w[1], &w[2]], e, &provoking, phong);
     }
 }
 
 /// Culls and rasterizes a triangle that lies inside the view volume, in the polygon mode and with the colours of
 /// its face; `provoking` gives the flat-shading colours.
-fn clipped_triangle(plan: &Plan, bins: &mut rasterize::Bins, w: [&WindowVertex; 3], edges: u8, provoking: &ClipVertex) {
+fn clipped_triangle(
+    plan: &Plan,
+    bins: &mut rasterize::Bins,
+    w: [&WindowVertex; 3],
+    edges: u8,
+    provoking: &ClipVertex,
+    phong: Option<&[lighting::Products; 2]>,
+) {
     let unfilled = plan.polygon_mode != [PolygonMode::Fill; 2];
     let snapped = if unfilled { None } else { Some(setup::snap_triangle(w)) };
     // Facing from the window-space area (GL 1.5 eq. 2.6): the snapped one when filling, as llvmpipe's setup
@@ -216,9 +236,13 @@ fn clipped_triangle(plan: &Plan, bins: &mut rasterize::Bins, w: [&WindowVertex; 
                 },
             };
             let precise = plan.precise_depth.is_some();
-            if let Some(s) =
+            if let Some(mut s) =
                 setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat, plan.separate_specular, precise)
             {
+                if let (Some(products), Some(lp)) = (phong, &plan.lighting) {
+                    let face = if back { 1 } else { 0 };
+                    setup::attach_phong(&mut s, w, lp.clone(), products[face], back);
+                }
                 bins.push(s, plan.frag);
             }
         }

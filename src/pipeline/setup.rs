@@ -17,7 +17,7 @@
 
 use super::SUBPIXEL_BITS;
 use super::viewport::WindowVertex;
-use glam::Vec4;
+use glam::{Vec3, Vec4};
 
 const ONE: i64 = 1 << SUBPIXEL_BITS;
 const ONE_F: f32 = ONE as f32;
@@ -76,6 +76,42 @@ pub struct Setup {
     pub spec: Option<[Plane; 3]>,
     /// Window z in f64, for a 32-bit depth buffer (replaces `z` there).
     pub z64: Option<Plane64>,
+    /// Per-pixel lighting (GL_PHONG_WIN), replacing the colour planes.
+    pub phong: Option<Box<PhongSetup>>,
+}
+
+/// What a fragment needs to be lit per pixel: interpolated eye position and normal (planes over pixels, holding
+/// value·(1/w) when perspective-correct, like the colours), the lights and the face's material products.
+#[derive(Clone, Debug)]
+pub struct PhongSetup {
+    /// The lighting plan.
+    pub light: std::sync::Arc<super::lighting::LightPlan>,
+    /// The material products of the face drawn.
+    pub products: super::lighting::Products,
+    /// Back face of two-sided lighting: the normal is flipped.
+    pub flip: bool,
+    /// Eye x, y, z.
+    pub eye: [Plane; 3],
+    /// Normal x, y, z.
+    pub normal: [Plane; 3],
+}
+
+/// Attaches per-pixel lighting to a triangle set up from `v`.
+pub fn attach_phong(
+    s: &mut Setup,
+    v: [&WindowVertex; 3],
+    light: std::sync::Arc<super::lighting::LightPlan>,
+    products: super::lighting::Products,
+    flip: bool,
+) {
+    let tp = TriPlanes::new(v);
+    let persp = s.oow.is_some();
+    let fit = |get: &dyn Fn(&WindowVertex) -> Vec3, i: usize| {
+        tp.plane(v.map(|x| if persp { get(x)[i] * x.oow } else { get(x)[i] }))
+    };
+    let eye = [0, 1, 2].map(|i| fit(&|x| x.eye, i));
+    let normal = [0, 1, 2].map(|i| fit(&|x| x.normal, i));
+    s.phong = Some(Box::new(PhongSetup { light, products, flip, eye, normal }));
 }
 
 /// A linear function of pixel indices in f64: value(i, j) = a00 + dadx·i + dady·j.
@@ -268,7 +304,7 @@ pub fn triangle(
     let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
     let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
     let z64 = precise.then(|| Plane64::through(v));
-    Some(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64 })
+    Some(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, phong: None })
 }
 
 #[inline]
@@ -442,7 +478,7 @@ pub fn line(
         let (dadx, dady) = if x_major { (dz, 0.0) } else { (0.0, dz) };
         Plane64 { a00: a.z64 - dadx * x0 - dady * y0, dadx, dady }
     });
-    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64 })
+    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, phong: None })
 }
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
@@ -474,6 +510,7 @@ pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4], separate: bool, prec
         color: v.color.to_array().map(Plane::constant),
         spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.spec[i]))),
         z64: precise.then_some(Plane64 { a00: v.z64, dadx: 0.0, dady: 0.0 }),
+        phong: None,
     })
 }
 
@@ -511,6 +548,8 @@ mod tests {
             back_color: color,
             back_spec: Vec4::ZERO,
             z64: 0.5,
+            eye: Vec3::ZERO,
+            normal: Vec3::Z,
         }
     }
 

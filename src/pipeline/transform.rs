@@ -48,6 +48,8 @@ pub fn run(plan: &Plan, verts: &[Vertex], out: &mut Vec<ClipVertex>) {
             spec: Vec4::ZERO,
             back_spec: Vec4::ZERO,
             zw,
+            eye: Vec4::ZERO,
+            normal: Vec4::ZERO,
         }
     };
     out.clear();

@@ -28,6 +28,10 @@ pub struct WindowVertex {
     pub back_spec: Vec4,
     /// Window z in f64, for a 32-bit depth buffer (0 otherwise).
     pub z64: f64,
+    /// Eye-space position, for per-pixel lighting.
+    pub eye: Vec3,
+    /// Eye-space normal, for per-pixel lighting.
+    pub normal: Vec3,
 }
 
 impl WindowVertex {
@@ -62,7 +66,17 @@ fn window_vertex(plan: &Plan, v: &ClipVertex, map: impl Fn(f32, f32, f32) -> f32
         Some(_) => v.zw[0] / v.zw[1] * plan.depth_xform[0] + plan.depth_xform[1],
         None => 0.0,
     };
-    WindowVertex { window, oow, color: v.color, spec: v.spec, back_color: v.back_color, back_spec: v.back_spec, z64 }
+    WindowVertex {
+        window,
+        oow,
+        color: v.color,
+        spec: v.spec,
+        back_color: v.back_color,
+        back_spec: v.back_spec,
+        z64,
+        eye: v.eye.truncate(),
+        normal: v.normal.truncate(),
+    }
 }
 
 /// Twice the signed area of a window-space triangle, positive when it is counter-clockwise in GL's window

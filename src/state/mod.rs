@@ -105,6 +105,9 @@ gl_enum! {
         Flat = GL_FLAT,
         /// GL_SMOOTH: colours interpolated across the primitive.
         Smooth = GL_SMOOTH,
+        /// GL_PHONG_WIN (GL_WIN_phong_shading): with lighting, the normal and eye position are interpolated and
+        /// the lighting equation is evaluated per fragment; without lighting, as GL_SMOOTH.
+        Phong = GL_PHONG_WIN,
     }
 }
 
@@ -133,6 +136,8 @@ gl_enum! {
         PolygonSmooth = GL_POLYGON_SMOOTH_HINT,
         /// GL_FOG_HINT
         Fog = GL_FOG_HINT,
+        /// GL_PHONG_HINT_WIN (stored; softgl always evaluates the full equation per fragment)
+        Phong = GL_PHONG_HINT_WIN,
     }
 }
 
@@ -363,12 +368,14 @@ pub struct Hints {
     pub polygon_smooth: HintMode,
     /// GL_FOG_HINT
     pub fog: HintMode,
+    /// GL_PHONG_HINT_WIN
+    pub phong: HintMode,
 }
 
 impl Default for Hints {
     fn default() -> Self {
         let d = HintMode::DontCare;
-        Hints { perspective_correction: d, point_smooth: d, line_smooth: d, polygon_smooth: d, fog: d }
+        Hints { perspective_correction: d, point_smooth: d, line_smooth: d, polygon_smooth: d, fog: d, phong: d }
     }
 }
 
@@ -381,6 +388,7 @@ impl Hints {
             HintTarget::LineSmooth => &mut self.line_smooth,
             HintTarget::PolygonSmooth => &mut self.polygon_smooth,
             HintTarget::Fog => &mut self.fog,
+            HintTarget::Phong => &mut self.phong,
         }
     }
 }
