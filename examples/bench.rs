@@ -34,7 +34,9 @@ fn compile(src: &Path, out: &Path, args: &[String]) -> Result<(), String> {
 
 /// Runs `frames` frames of `scene`; returns the frame times (ms) after the first and the image.
 fn run(s: &Setting, scene: &str, frames: usize, out: &Path) -> Result<(Vec<f64>, Image), String> {
+    // Without cargo's LD_LIBRARY_PATH, so that the binary's rpath picks the libsoftgl.so this run built.
     let o = Command::new(&s.bin)
+        .env_remove("LD_LIBRARY_PATH")
         .args([scene, &frames.to_string(), out.to_str().unwrap(), s.arg])
         .envs(s.env.iter().copied())
         .output()
@@ -74,7 +76,7 @@ fn main() {
     std::fs::create_dir_all(&work).expect("create target/bench");
     let exe = std::env::current_exe().expect("current_exe");
     let profile = exe.parent().and_then(Path::parent).expect("target/<profile>");
-    let lib = [profile.to_path_buf(), profile.join("deps")]
+    let lib = [profile.join("deps"), profile.to_path_buf()]
         .into_iter()
         .find(|d| d.join("libsoftgl.so").exists())
         .expect("libsoftgl.so next to the example");
@@ -96,6 +98,7 @@ fn main() {
         Setting { name: "softgl", bin: sbin.clone(), arg: "nicest", env: vec![] },
         Setting { name: "softgl fastest-hint", bin: sbin.clone(), arg: "fastest", env: vec![] },
         Setting { name: "softgl 1 thread", bin: sbin.clone(), arg: "nicest", env: vec![("RAYON_NUM_THREADS", "1")] },
+        Setting { name: "softgl phong", bin: sbin.clone(), arg: "phong", env: vec![] },
     ];
     if osmesa {
         settings.insert(0, Setting { name: "llvmpipe", bin: obin.clone(), arg: "nicest", env: vec![] });

@@ -10,10 +10,11 @@ use std::process::Command;
 use std::time::Instant;
 
 fn lib_dir() -> PathBuf {
-    // target/<profile>/examples/gallery → target/<profile> (cargo puts libsoftgl.so there or in deps/).
+    // target/<profile>/examples/gallery → target/<profile>. The copy in deps/ is the one this cargo run built
+    // (a copy in target/<profile>/ is only refreshed by `cargo build`).
     let exe = std::env::current_exe().expect("current_exe");
     let profile = exe.parent().and_then(Path::parent).expect("example binary sits in target/<profile>/examples");
-    [profile.to_path_buf(), profile.join("deps")]
+    [profile.join("deps"), profile.to_path_buf()]
         .into_iter()
         .find(|d| d.join("libsoftgl.so").exists())
         .unwrap_or_else(|| panic!("libsoftgl.so not found under {}", profile.display()))
@@ -37,7 +38,9 @@ fn compile(src: &Path, out: &Path, args: &[String]) -> Result<(), String> {
 
 fn run(bin: &Path, dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
-    let o = Command::new(bin).arg(dir).output().map_err(|e| e.to_string())?;
+    // cargo run puts target/<profile> on LD_LIBRARY_PATH, which would win over the binary's rpath and could load
+    // a stale libsoftgl.so from an earlier `cargo build`.
+    let o = Command::new(bin).arg(dir).env_remove("LD_LIBRARY_PATH").output().map_err(|e| e.to_string())?;
     if o.status.success() {
         Ok(())
     } else {

@@ -304,7 +304,9 @@ fn run(env: &Env, bin: &Path, name: &str, side: Side) -> Result<PathBuf, String>
     let stdout = fs::File::create(&stdout_path).map_err(|e| e.to_string())?;
     let stderr = fs::File::create(&stderr_path).map_err(|e| e.to_string())?;
 
+    // Without cargo's LD_LIBRARY_PATH, so that the rpath picks the library this test run built.
     let mut child = Command::new(bin)
+        .env_remove("LD_LIBRARY_PATH")
         .arg(&out_dir)
         .stdin(Stdio::null())
         .stdout(stdout)

@@ -37,7 +37,7 @@ fn c_render(name: &str) -> Image {
         .unwrap_or_else(|e| panic!("cannot run {cc}: {e} (install a C compiler)"));
     assert!(status.success(), "compiling {name}.c failed");
     let out = work.join(format!("{name}.pam"));
-    assert!(Command::new(&bin).arg(&out).status().unwrap().success());
+    assert!(Command::new(&bin).arg(&out).env_remove("LD_LIBRARY_PATH").status().unwrap().success());
     Image::read_pam(&out).unwrap()
 }
 

@@ -1,5 +1,5 @@
 /* bench.c: the benchmark scenes, rendered at 1024x768 through the standard OpenGL 1.1 / GLU / OSMesa API.
- * Usage: bench SCENE FRAMES OUT.pam [nicest|fastest]
+ * Usage: bench SCENE FRAMES OUT.pam [nicest|fastest|phong]
  *   SCENE: cubes540 | spheres | spotfloor | fill | mesh200k
  * Prints one line per frame: "frame N ms", then writes the last frame to OUT.pam (top row first).
  * Built against softgl and against Mesa's OSMesa by examples/bench.rs. */
@@ -235,6 +235,9 @@ int main(int argc, char **argv)
     if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) { fprintf(stderr, "no context\n"); return 2; }
     if (argc > 4 && !strcmp(argv[4], "fastest"))
         glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST);
+    /* Per-pixel lighting (GL_WIN_phong_shading, 0x80EA) for the smooth scenes; cubes540 stays flat. */
+    if (argc > 4 && !strcmp(argv[4], "phong"))
+        glShadeModel(0x80EA);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_NORMALIZE);
     for (f = 0; f < frames; f++) {

@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define W 320
 #define H 240
@@ -399,6 +400,49 @@ static void light_types(void)
     save("light_types");
 }
 
+/* Blinn-Phong per vertex (Gouraud) against per-pixel Phong (GL_WIN_phong_shading) on a coarse sphere. The
+ * extension's enum is defined here when the GL headers lack it; Mesa does not have the extension, so its
+ * rendering of the right half is Gouraud again. */
+#ifndef GL_PHONG_WIN
+#define GL_PHONG_WIN 0x80EA
+#endif
+static void gouraud_vs_phong(void)
+{
+    static const GLfloat light_pos[4] = {-1.0f, 1.0f, 1.5f, 0.0f}, white[4] = {1, 1, 1, 1};
+    static const GLfloat dif[4] = {0.2f, 0.35f, 0.8f, 1.0f}, spec[4] = {0.9f, 0.9f, 0.9f, 1.0f};
+    int k;
+    const char *ext = (const char *)glGetString(GL_EXTENSIONS);
+    int has_phong = ext && strstr(ext, "GL_WIN_phong_shading") != NULL;
+    begin_frame();
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-2.4, 2.4, -1.8, 1.8, -5.0, 5.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, light_pos);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, dif);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
+    glMaterialf(GL_FRONT, GL_SHININESS, 40.0f);
+    for (k = 0; k < 2; k++) {
+        glShadeModel(k == 1 && has_phong ? GL_PHONG_WIN : GL_SMOOTH);
+        glPushMatrix();
+        glTranslatef(k == 0 ? -1.15f : 1.15f, 0.0f, 0.0f);
+        sphere(10, 6);
+        glPopMatrix();
+    }
+    glShadeModel(GL_SMOOTH);
+    glDisable(GL_LIGHTING);
+    {
+        GLfloat black[4] = {0, 0, 0, 1};
+        glMaterialfv(GL_FRONT, GL_SPECULAR, black);
+        glMaterialf(GL_FRONT, GL_SHININESS, 0.0f);
+    }
+    save("gouraud_vs_phong");
+}
+
 int main(int argc, char **argv)
 {
     OSMesaContext ctx;
@@ -412,6 +456,7 @@ int main(int argc, char **argv)
     primitives();
     lecture_spheres();
     light_types();
+    gouraud_vs_phong();
     cubes540("cubes540_1_wireframe", 0);
     cubes540("cubes540_2_hidden_surfaces", 1);
     cubes540("cubes540_3_flat", 2);
