@@ -1,7 +1,8 @@
 //! The benchmark: renders the scenes of `examples/c/bench.c` at 1024x768 through softgl's C ABI and through Mesa's
 //! OSMesa (llvmpipe, and softpipe), in the same run, alternating, several runs each; prints the median ms/frame,
-//! the ratio to llvmpipe, and for every setting the error against llvmpipe's image (max channel difference,
-//! share of pixels over 1 LSB, PSNR). Writes the table to `target/bench/BENCHMARKS.table.md` and a plot of error
+//! the ratio to llvmpipe, and for every setting the error against llvmpipe's image and, for the scenes made of
+//! spheres and planes, against an exact f64 ray-cast reference (max channel difference, share of pixels over
+//! 1 LSB, PSNR). Writes the table to `target/bench/BENCHMARKS.table.md` and a plot of error
 //! against time (one point per setting per scene) to `target/bench/tradeoff.png`.
 //!
 //! Run: `cargo run --release --example bench` (`-- --quick` for one run of each).
@@ -50,6 +51,96 @@ fn run(s: &Setting, scene: &str, frames: usize, out: &Path) -> Result<(Vec<f64>,
         .skip(1)
         .collect();
     Ok((times, Image::read_pam(out)?))
+}
+
+/// The exact reference of a scene made of spheres and planes: each pixel centre's ray is cast against the true
+/// surfaces in f64 and the GL lighting equation (GL 1.5 §2.14.1, the spec's spot test) is evaluated at the hit.
+/// None for scenes that are not spheres and planes.
+fn exact(scene: &str) -> Option<Image> {
+    type V = [f64; 3];
+    let (w, h) = (1024usize, 768usize);
+    let dot = |a: V, b: V| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let sub = |a: V, b: V| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let add = |a: V, b: V| [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+    let mul = |a: V, k: f64| [a[0] * k, a[1] * k, a[2] * k];
+    let unit = |a: V| mul(a, 1.0 / dot(a, a).sqrt());
+    let cross = |a: V, b: V| [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let eye: V = match scene {
+        "spheres" => [0.0, 2.0, 16.0],
+        "spotfloor" => [0.0, 6.0, 12.0],
+        _ => return None,
+    };
+    // gluLookAt at the origin with up = y; gluPerspective(45, w/h).
+    let forward = unit(sub([0.0; 3], eye));
+    let side = unit(cross(forward, [0.0, 1.0, 0.0]));
+    let up = cross(side, forward);
+    let tan = (22.5f64).to_radians().tan();
+    let aspect = w as f64 / h as f64;
+    let viewer = mul(forward, -1.0); // the infinite viewer, in world space
+    let mut img = Image { width: w, height: h, rgba: vec![0; w * h * 4] };
+    let clear = [0.08, 0.09, 0.12];
+    for j in 0..h {
+        for i in 0..w {
+            let x = ((i as f64 + 0.5) / w as f64 * 2.0 - 1.0) * tan * aspect;
+            let y = ((j as f64 + 0.5) / h as f64 * 2.0 - 1.0) * tan;
+            let d = unit(add(add(mul(side, x), mul(up, y)), forward));
+            let mut c = clear;
+            let mut best = f64::INFINITY;
+            // (hit point, normal, diffuse, specular, shininess)
+            let mut hit: Option<(V, V, V, f64, f64)> = None;
+            if scene == "spheres" {
+                for row in 0..3 {
+                    for k in 0..6 {
+                        let centre = [2.4 * (k as f64 - 2.5), 2.4 * (row as f64 - 1.0), 0.0];
+                        let oc = sub(eye, centre);
+                        let b = dot(oc, d);
+                        let disc = b * b - (dot(oc, oc) - 1.0);
+                        if disc < 0.0 {
+                            continue;
+                        }
+                        let t = -b - disc.sqrt();
+                        // The near plane is at 1 along the view axis.
+                        if t > 0.0 && t * dot(d, forward) > 1.0 && t < best {
+                            best = t;
+                            let p = add(eye, mul(d, t));
+                            let kd = [0.2 + 0.15 * k as f64, 0.3 + 0.2 * row as f64, 0.6];
+                            hit = Some((p, unit(sub(p, centre)), kd, 0.6, 5.0 + 24.0 * k as f64));
+                        }
+                    }
+                }
+            } else if d[1] < 0.0 {
+                let t = -eye[1] / d[1];
+                let p = add(eye, mul(d, t));
+                if p[0].abs() <= 10.0 && p[2].abs() <= 10.0 && t * dot(d, forward) < 100.0 {
+                    hit = Some((p, [0.0, 1.0, 0.0], [0.7, 0.7, 0.75], 0.4, 20.0));
+                }
+            }
+            if let Some((p, n, kd, ks, shininess)) = hit {
+                // ambient = diffuse (GL_AMBIENT_AND_DIFFUSE), scene ambient 0.2, light ambient 0.
+                let (l, att, light) = if scene == "spheres" {
+                    (unit([-1.0, 1.0, 1.5]), 1.0, [1.0, 1.0, 1.0])
+                } else {
+                    let to = sub([0.5, 4.0, 1.0], p);
+                    let dist = dot(to, to).sqrt();
+                    let l = mul(to, 1.0 / dist);
+                    let s = dot(mul(l, -1.0), unit([0.1, -1.0, -0.2]));
+                    let spot = if s >= 35f64.to_radians().cos() { s.powf(8.0) } else { 0.0 };
+                    (l, spot / (1.0 + 0.1 * dist + 0.02 * dist * dist), [1.0, 0.95, 0.8])
+                };
+                let ndotl = dot(n, l);
+                let spec = if ndotl > 0.0 { dot(n, unit(add(l, viewer))).max(0.0).powf(shininess) } else { 0.0 };
+                for ch in 0..3 {
+                    c[ch] = kd[ch] * 0.2 + att * light[ch] * (kd[ch] * ndotl.max(0.0) + ks * spec);
+                }
+            }
+            let o = ((h - 1 - j) * w + i) * 4;
+            for ch in 0..3 {
+                img.rgba[o + ch] = (c[ch].clamp(0.0, 1.0) * 255.0).round() as u8;
+            }
+            img.rgba[o + 3] = 255;
+        }
+    }
+    Some(img)
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -111,8 +202,10 @@ fn main() {
     }
     let (runs, frames) = if quick { (1, 3) } else { (5, 6) };
     let mut table = String::new();
-    table.push_str("| scene | setting | ms/frame (median) | × llvmpipe time | max diff | > 1 LSB | PSNR dB |\n");
-    table.push_str("|---|---|---:|---:|---:|---:|---:|\n");
+    table.push_str(
+        "| scene | setting | ms/frame (median) | × llvmpipe time | max diff | > 1 LSB | PSNR dB | vs exact: max | > 1 LSB | PSNR dB |\n",
+    );
+    table.push_str("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     // (scene index, setting index, ms, psnr) for the plot.
     let mut points = Vec::new();
     for (si, scene) in SCENES.iter().enumerate() {
@@ -133,6 +226,7 @@ fn main() {
             }
         }
         let reference = if osmesa { images[0].clone() } else { None };
+        let truth = exact(scene);
         let base = if osmesa { median(times[0].clone()) } else { f64::NAN };
         for (k, s) in settings.iter().enumerate() {
             let ms = median(times[k].clone());
@@ -142,11 +236,24 @@ fn main() {
                 }),
                 _ => ("n/a".into(), "n/a".into(), f64::NAN),
             };
-            let psnr_s = if psnr.is_infinite() { "∞".to_string() } else { format!("{psnr:.1}") };
-            let line = format!("| {scene} | {} | {ms:.1} | {:.2} | {max} | {over} | {psnr_s} |\n", s.name, ms / base);
+            let fmt_psnr = |p: f64| if p.is_infinite() { "∞".to_string() } else { format!("{p:.1}") };
+            let psnr_s = fmt_psnr(psnr);
+            let exact_diff = match (&truth, &images[k]) {
+                (Some(t), Some(i)) => t.diff(i),
+                _ => None,
+            };
+            let vs_exact = exact_diff.map_or("– | – | –".to_string(), |d| {
+                format!("{} | {:.2}% | {}", d.max, d.over1 * 100.0, fmt_psnr(d.psnr))
+            });
+            let line = format!(
+                "| {scene} | {} | {ms:.1} | {:.2} | {max} | {over} | {psnr_s} | {vs_exact} |\n",
+                s.name,
+                ms / base
+            );
             print!("{line}");
             table.push_str(&line);
-            points.push((si, k, ms, psnr));
+            // The plot shows the error against the exact image where there is one, else against llvmpipe.
+            points.push((si, k, ms, exact_diff.map_or(psnr, |d| d.psnr)));
         }
     }
     let table_path = work.join("BENCHMARKS.table.md");
@@ -177,6 +284,11 @@ fn main() {
         let y = (h - 30) as f64 - (p - 20.0) / 80.0 * (h - 50) as f64;
         // Marker size tells the setting apart: bigger for softgl's settings.
         mark(&mut plot, x as i64, y as i64, 2 + k as i64, scene_colors[si]);
+    }
+    for scene in ["spheres", "spotfloor"] {
+        if let Some(t) = exact(scene) {
+            t.write_png(&work.join(format!("{scene}_exact.png"))).expect("write exact image");
+        }
     }
     let plot_path = work.join("tradeoff.png");
     plot.write_png(&plot_path).expect("write plot");
