@@ -134,8 +134,8 @@ fn exact(scene: &str) -> Option<Image> {
                 }
             }
             let o = ((h - 1 - j) * w + i) * 4;
-            for ch in 0..3 {
-                img.rgba[o + ch] = (c[ch].clamp(0.0, 1.0) * 255.0).round() as u8;
+            for (out, v) in img.rgba[o..o + 3].iter_mut().zip(c) {
+                *out = (v.clamp(0.0, 1.0) * 255.0).round() as u8;
             }
             img.rgba[o + 3] = 255;
         }
