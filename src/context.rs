@@ -53,7 +53,15 @@ pub struct Context {
     /// Whether `resize` has run once (the first sets the viewport).
     sized: bool,
     scratch: Scratch,
+    /// A context is used from one thread at a time: `Send`, not `Sync`.
+    _not_sync: std::marker::PhantomData<std::cell::Cell<()>>,
 }
+
+/// A compile-time check that `Context` can move to another thread.
+const _: () = {
+    const fn send<T: Send>() {}
+    send::<Context>();
+};
 
 impl Context {
     /// A context with no framebuffer yet (0x0); `resize` gives it one, as OSMesaMakeCurrent does.
@@ -75,6 +83,7 @@ impl Context {
             events: Vec::new(),
             sized: false,
             scratch: Scratch::default(),
+            _not_sync: std::marker::PhantomData,
         }
     }
 
