@@ -7,7 +7,7 @@
 
 use crate::enums::*;
 use crate::error::GlError;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{ColorLayout, Framebuffer};
 use crate::pipeline::lighting::MaterialEvent;
 use crate::pipeline::{self, Batch, Scratch, Vertex};
 use crate::plan::Plan;
@@ -121,6 +121,32 @@ impl Context {
     pub fn framebuffer(&mut self) -> &Framebuffer {
         self.flush_raster();
         &self.fb
+    }
+
+    /// Copies the image into a caller's buffer in `layout`, rows `row_length` pixels apart (at least the width),
+    /// row 0 at the bottom when `y_up` (as OSMesa writes its buffer on glFinish).
+    ///
+    /// ```
+    /// use softgl::framebuffer::ColorLayout;
+    /// use softgl::{ClearMask, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 2, 2);
+    /// ctx.clear_color(glam::Vec4::new(1.0, 0.0, 0.0, 1.0)).unwrap();
+    /// ctx.clear(ClearMask::COLOR).unwrap();
+    /// let mut rgb = [0u8; 2 * 2 * 3];
+    /// ctx.copy_to(&mut rgb, ColorLayout::Rgb, 2, true).unwrap();
+    /// assert_eq!(&rgb[..3], &[255, 0, 0]);
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE when `dst` is too small for the image.
+    pub fn copy_to(&mut self, dst: &mut [u8], layout: ColorLayout, row_length: usize, y_up: bool) -> Result<(), GlError> {
+        let (w, h) = (self.fb.width(), self.fb.height());
+        let pitch = row_length.max(w);
+        if h > 0 && dst.len() < ((h - 1) * pitch + w) * layout.bytes_per_pixel() {
+            return self.record(Err(GlError::InvalidValue));
+        }
+        self.framebuffer().write_to(dst, layout, pitch, y_up);
+        Ok(())
     }
 
     /// Rasterizes the primitives waiting in the bins (softgl defers rasterization to draw many primitives in
