@@ -5,7 +5,7 @@
 
 use glam::{Vec3, Vec4};
 use softgl::image::Image;
-use softgl::state::lighting::{LightParam, MaterialParam};
+use softgl::state::lighting::{Exponent, LightParam, MaterialParam};
 use softgl::{Capability, ClearMask, Context, ContextConfig, Face, MatrixMode, Primitive, glu};
 
 /// Renders the cube and returns the image (top row first).
@@ -37,7 +37,7 @@ pub fn render() -> Result<Image, softgl::GlError> {
     ctx.light(0, LightParam::Position(Vec4::new(2.0, 3.0, 4.0, 1.0)))?;
     ctx.material(Face::Front, MaterialParam::AmbientAndDiffuse(Vec4::new(0.8, 0.2, 0.15, 1.0)));
     ctx.material(Face::Front, MaterialParam::Specular(Vec4::ONE));
-    ctx.material(Face::Front, MaterialParam::Shininess(40.0));
+    ctx.material(Face::Front, MaterialParam::Shininess(Exponent::new(40.0)?));
     ctx.rotate(20.0, Vec3::Y)?;
     ctx.begin(Primitive::Quads)?;
     for (face, n) in F.iter().zip(N) {

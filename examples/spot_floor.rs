@@ -6,7 +6,7 @@
 
 use glam::{Vec3, Vec4};
 use softgl::image::Image;
-use softgl::state::lighting::{LightParam, MaterialParam};
+use softgl::state::lighting::{Exponent, LightParam, MaterialParam, SpotCutoff};
 use softgl::{Capability, ClearMask, Context, ContextConfig, Face, MatrixMode, Primitive, glu};
 
 /// Renders the floor and returns the image (top row first).
@@ -27,13 +27,13 @@ pub fn render() -> Result<Image, softgl::GlError> {
     ctx.light(0, LightParam::Diffuse(warm))?;
     ctx.light(0, LightParam::Specular(warm))?;
     ctx.light(0, LightParam::SpotDirection(Vec3::new(0.1, -1.0, -0.2)))?;
-    ctx.light(0, LightParam::SpotCutoff(35.0))?;
-    ctx.light(0, LightParam::SpotExponent(8.0))?;
+    ctx.light(0, LightParam::SpotCutoff(SpotCutoff::new(35.0)?))?;
+    ctx.light(0, LightParam::SpotExponent(Exponent::new(8.0)?))?;
     ctx.light(0, LightParam::LinearAttenuation(0.1))?;
     ctx.light(0, LightParam::QuadraticAttenuation(0.02))?;
     ctx.material(Face::Front, MaterialParam::AmbientAndDiffuse(Vec4::new(0.7, 0.7, 0.75, 1.0)));
     ctx.material(Face::Front, MaterialParam::Specular(Vec4::new(0.4, 0.4, 0.4, 1.0)));
-    ctx.material(Face::Front, MaterialParam::Shininess(20.0));
+    ctx.material(Face::Front, MaterialParam::Shininess(Exponent::new(20.0)?));
     ctx.normal(Vec3::Y);
     let n = 80;
     for j in 0..n {

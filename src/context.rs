@@ -139,7 +139,13 @@ impl Context {
     ///
     /// # Errors
     /// GL_INVALID_VALUE when `dst` is too small for the image.
-    pub fn copy_to(&mut self, dst: &mut [u8], layout: ColorLayout, row_length: usize, y_up: bool) -> Result<(), GlError> {
+    pub fn copy_to(
+        &mut self,
+        dst: &mut [u8],
+        layout: ColorLayout,
+        row_length: usize,
+        y_up: bool,
+    ) -> Result<(), GlError> {
         let (w, h) = (self.fb.width(), self.fb.height());
         let pitch = row_length.max(w);
         if h > 0 && dst.len() < ((h - 1) * pitch + w) * layout.bytes_per_pixel() {
@@ -799,8 +805,8 @@ impl Context {
                     l.spot_direction = pipeline::transform::transform_point(&mv, d.extend(0.0)).truncate()
                 }
                 // Mesa keeps the old value when the new one compares equal, so −0 over +0 stays +0.
-                LightParam::SpotExponent(e) if e != l.spot_exponent => l.spot_exponent = e,
-                LightParam::SpotCutoff(e) if e != l.spot_cutoff => l.spot_cutoff = e,
+                LightParam::SpotExponent(e) if e.get() != l.spot_exponent => l.spot_exponent = e.get(),
+                LightParam::SpotCutoff(c) if c.get() != l.spot_cutoff => l.spot_cutoff = c.get(),
                 LightParam::SpotExponent(_) | LightParam::SpotCutoff(_) => {}
                 LightParam::ConstantAttenuation(k) => l.attenuation[0] = k,
                 LightParam::LinearAttenuation(k) => l.attenuation[1] = k,

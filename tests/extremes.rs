@@ -11,7 +11,7 @@
 //! Pixels whose centre is within 0.02 pixel of the boundary are not asserted (GL leaves ties to the implementation).
 
 use glam::{Vec3, Vec4};
-use softgl::state::lighting::{LightModelParam, LightParam, MaterialParam};
+use softgl::state::lighting::{Exponent, LightModelParam, LightParam, MaterialParam, SpotCutoff};
 use softgl::{Capability, ClearMask, CompareFunc, Context, ContextConfig, Face, MatrixMode, Primitive};
 
 type P4 = [f64; 4];
@@ -916,7 +916,7 @@ fn local_viewer_vertex_at_the_eye_gives_a_defined_repeatable_colour() {
         ctx.light_model(LightModelParam::LocalViewer(true)).unwrap();
         ctx.light(0, LightParam::Position(Vec4::new(0.0, 0.0, 1.0, 0.0))).unwrap();
         ctx.material(Face::FrontAndBack, MaterialParam::Specular(Vec4::new(0.5, 0.4, 0.3, 1.0)));
-        ctx.material(Face::FrontAndBack, MaterialParam::Shininess(10.0));
+        ctx.material(Face::FrontAndBack, MaterialParam::Shininess(Exponent::new(10.0).unwrap()));
         lit_triangle(&mut ctx, &v, Vec3::Z);
         assert_eq!(ctx.get_error(), None);
         ctx.framebuffer().color.clone()
@@ -962,13 +962,13 @@ fn render_scene() -> (Vec<[u8; 4]>, Vec<u32>) {
     softgl::glu::look_at(&mut ctx, [0.3, 1.2, 6.0], [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]).unwrap();
     ctx.light(0, LightParam::Position(Vec4::new(2.0, 3.0, 2.0, 1.0))).unwrap();
     ctx.light(0, LightParam::SpotDirection(Vec3::new(-2.0, -3.0, -2.0))).unwrap();
-    ctx.light(0, LightParam::SpotCutoff(40.0)).unwrap();
-    ctx.light(0, LightParam::SpotExponent(3.0)).unwrap();
+    ctx.light(0, LightParam::SpotCutoff(SpotCutoff::new(40.0).unwrap())).unwrap();
+    ctx.light(0, LightParam::SpotExponent(Exponent::new(3.0).unwrap())).unwrap();
     ctx.light(0, LightParam::LinearAttenuation(0.1)).unwrap();
     ctx.light(1, LightParam::Position(Vec4::new(-1.0, 0.5, 0.3, 0.0))).unwrap();
     ctx.light(1, LightParam::Diffuse(Vec4::new(0.3, 0.4, 0.8, 1.0))).unwrap();
     ctx.material(Face::FrontAndBack, MaterialParam::Specular(Vec4::new(0.7, 0.7, 0.6, 1.0)));
-    ctx.material(Face::FrontAndBack, MaterialParam::Shininess(24.0));
+    ctx.material(Face::FrontAndBack, MaterialParam::Shininess(Exponent::new(24.0).unwrap()));
     ctx.material(Face::Back, MaterialParam::Diffuse(Vec4::new(0.9, 0.2, 0.2, 1.0)));
     let spheres = [
         ([-0.8f32, 0.0, 0.0], 1.1f32, [0.9f32, 0.6, 0.3]),

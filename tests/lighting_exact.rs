@@ -4,7 +4,7 @@
 //! colour of its vertices, and the centre pixel must equal rint(255·clamp(c)) of the f64 value (±1 LSB for f32).
 
 use glam::{Vec3, Vec4};
-use softgl::state::lighting::{ColorMaterialMode, LightModelParam, LightParam, MaterialParam};
+use softgl::state::lighting::{ColorMaterialMode, Exponent, LightModelParam, LightParam, MaterialParam};
 use softgl::{Capability, Context, ContextConfig, Face, Primitive};
 
 type C3 = [f64; 3];
@@ -174,7 +174,7 @@ fn shininess_zero_lights_fully() {
         ctx.light(0, LightParam::Position(Vec4::new(1.0, 0.0, 0.01, 0.0))).unwrap();
         ctx.material(Face::Front, MaterialParam::Specular(Vec4::new(0.5, 0.5, 0.5, 1.0)));
         ctx.material(Face::Front, MaterialParam::Diffuse(Vec4::new(0.0, 0.0, 0.0, 1.0)));
-        ctx.material(Face::Front, MaterialParam::Shininess(shininess));
+        ctx.material(Face::Front, MaterialParam::Shininess(Exponent::new(shininess).unwrap()));
         // Normal tilted towards +x and away from the viewer.
         let n = Vec3::new(0.6, 0.0, -0.8);
         let got = draw(&mut ctx, false, 0.0, 1.0, Vec4::ONE, n);

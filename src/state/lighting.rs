@@ -94,6 +94,67 @@ gl_enum! {
     }
 }
 
+/// A specular or spot exponent (GL_SHININESS, GL_SPOT_EXPONENT).
+///
+/// # Guarantees
+/// In [0, 128], or NaN: Mesa's check `x < 0 || x > 128` lets NaN through, and softgl keeps that for programs that
+/// rely on it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Exponent(f32);
+
+impl Exponent {
+    /// A checked exponent.
+    ///
+    /// ```
+    /// use softgl::state::lighting::Exponent;
+    /// assert_eq!(Exponent::new(30.0).unwrap().get(), 30.0);
+    /// assert!(Exponent::new(128.001).is_err());
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE outside [0, 128].
+    // Written as Mesa writes it so that NaN passes; `!(0.0..=128.0).contains(&v)` would reject NaN.
+    #[allow(clippy::manual_range_contains)]
+    pub fn new(v: f32) -> Result<Exponent, GlError> {
+        if v < 0.0 || v > 128.0 { Err(GlError::InvalidValue) } else { Ok(Exponent(v)) }
+    }
+
+    /// The value.
+    pub fn get(self) -> f32 {
+        self.0
+    }
+}
+
+/// A spot cutoff angle in degrees (GL_SPOT_CUTOFF).
+///
+/// # Guarantees
+/// In [0, 90] or exactly 180 (no cone), or NaN, which Mesa's check lets through.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpotCutoff(f32);
+
+impl SpotCutoff {
+    /// A checked cutoff.
+    ///
+    /// ```
+    /// use softgl::state::lighting::SpotCutoff;
+    /// assert!(SpotCutoff::new(45.0).is_ok() && SpotCutoff::new(180.0).is_ok());
+    /// assert!(SpotCutoff::new(90.0001).is_err() && SpotCutoff::new(179.99).is_err());
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE outside [0, 90] ∪ {180}.
+    // Written as Mesa writes it so that NaN passes (see `Exponent::new`).
+    #[allow(clippy::manual_range_contains)]
+    pub fn new(v: f32) -> Result<SpotCutoff, GlError> {
+        if (v < 0.0 || v > 90.0) && v != 180.0 { Err(GlError::InvalidValue) } else { Ok(SpotCutoff(v)) }
+    }
+
+    /// The angle in degrees.
+    pub fn get(self) -> f32 {
+        self.0
+    }
+}
+
 /// One material attribute as set by glMaterial.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum MaterialParam {
@@ -108,7 +169,7 @@ pub enum MaterialParam {
     /// GL_AMBIENT_AND_DIFFUSE.
     AmbientAndDiffuse(Vec4),
     /// GL_SHININESS.
-    Shininess(f32),
+    Shininess(Exponent),
 }
 
 impl MaterialParam {
@@ -125,12 +186,7 @@ impl MaterialParam {
             GL_SPECULAR => MaterialParam::Specular(vec()),
             GL_EMISSION => MaterialParam::Emission(vec()),
             GL_AMBIENT_AND_DIFFUSE => MaterialParam::AmbientAndDiffuse(vec()),
-            GL_SHININESS => {
-                if v[0] < 0.0 || v[0] > 128.0 {
-                    return Err(GlError::InvalidValue);
-                }
-                MaterialParam::Shininess(v[0])
-            }
+            GL_SHININESS => MaterialParam::Shininess(Exponent::new(v[0])?),
             _ => return Err(GlError::InvalidEnum),
         })
     }
@@ -168,7 +224,7 @@ impl MaterialParam {
                 m.ambient = c;
                 m.diffuse = c;
             }
-            MaterialParam::Shininess(s) => m.shininess = s,
+            MaterialParam::Shininess(s) => m.shininess = s.get(),
         }
     }
 }
@@ -277,9 +333,9 @@ pub enum LightParam {
     /// GL_SPOT_DIRECTION, in object coordinates.
     SpotDirection(Vec3),
     /// GL_SPOT_EXPONENT.
-    SpotExponent(f32),
+    SpotExponent(Exponent),
     /// GL_SPOT_CUTOFF.
-    SpotCutoff(f32),
+    SpotCutoff(SpotCutoff),
     /// GL_CONSTANT_ATTENUATION.
     ConstantAttenuation(f32),
     /// GL_LINEAR_ATTENUATION.
@@ -317,18 +373,8 @@ impl LightParam {
             GL_SPECULAR => LightParam::Specular(vec4()),
             GL_POSITION => LightParam::Position(vec4()),
             GL_SPOT_DIRECTION => LightParam::SpotDirection(Vec3::new(v[0], v[1], v[2])),
-            GL_SPOT_EXPONENT => {
-                if v[0] < 0.0 || v[0] > 128.0 {
-                    return Err(GlError::InvalidValue);
-                }
-                LightParam::SpotExponent(v[0])
-            }
-            GL_SPOT_CUTOFF => {
-                if (v[0] < 0.0 || v[0] > 90.0) && v[0] != 180.0 {
-                    return Err(GlError::InvalidValue);
-                }
-                LightParam::SpotCutoff(v[0])
-            }
+            GL_SPOT_EXPONENT => LightParam::SpotExponent(Exponent::new(v[0])?),
+            GL_SPOT_CUTOFF => LightParam::SpotCutoff(SpotCutoff::new(v[0])?),
             GL_CONSTANT_ATTENUATION => LightParam::ConstantAttenuation(nonneg(v[0])?),
             GL_LINEAR_ATTENUATION => LightParam::LinearAttenuation(nonneg(v[0])?),
             GL_QUADRATIC_ATTENUATION => LightParam::QuadraticAttenuation(nonneg(v[0])?),
