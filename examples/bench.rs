@@ -148,6 +148,66 @@ fn median(mut v: Vec<f64>) -> f64 {
     if v.is_empty() { f64::NAN } else { v[v.len() / 2] }
 }
 
+/// A 3×5 pixel font for the plot's labels: each glyph is 5 rows of 3 bits (MSB left).
+fn glyph(c: char) -> [u8; 5] {
+    match c {
+        '0' => [7, 5, 5, 5, 7],
+        '1' => [2, 6, 2, 2, 7],
+        '2' => [7, 1, 7, 4, 7],
+        '3' => [7, 1, 7, 1, 7],
+        '4' => [5, 5, 7, 1, 1],
+        '5' => [7, 4, 7, 1, 7],
+        '6' => [7, 4, 7, 5, 7],
+        '8' => [7, 5, 7, 5, 7],
+        'a' => [0, 7, 1, 7, 7],
+        'b' => [4, 4, 7, 5, 7],
+        'c' => [0, 7, 4, 4, 7],
+        'd' => [1, 1, 7, 5, 7],
+        'e' => [0, 7, 7, 4, 7],
+        'f' => [3, 4, 6, 4, 4],
+        'h' => [4, 4, 7, 5, 5],
+        'i' => [2, 0, 2, 2, 2],
+        'k' => [4, 5, 6, 5, 5],
+        'l' => [6, 2, 2, 2, 7],
+        'm' => [0, 7, 7, 5, 5],
+        'n' => [0, 6, 5, 5, 5],
+        'o' => [0, 7, 5, 5, 7],
+        'p' => [0, 7, 5, 7, 4],
+        'r' => [0, 7, 4, 4, 4],
+        's' => [0, 7, 6, 1, 7],
+        't' => [4, 7, 4, 4, 3],
+        'u' => [0, 5, 5, 5, 7],
+        'v' => [0, 5, 5, 5, 2],
+        'x' => [0, 5, 2, 2, 5],
+        'B' => [6, 5, 6, 5, 6],
+        'N' => [5, 7, 7, 7, 5],
+        'P' => [7, 5, 7, 4, 4],
+        'R' => [6, 5, 6, 5, 5],
+        'S' => [7, 4, 7, 1, 7],
+        '/' => [1, 1, 2, 4, 4],
+        '-' => [0, 0, 7, 0, 0],
+        _ => [0; 5],
+    }
+}
+
+/// Writes `text` with its top-left corner at (x, y), each font pixel drawn `scale`×`scale`.
+fn text(img: &mut Image, x: i64, y: i64, text: &str, scale: i64, c: [u8; 4]) {
+    for (k, ch) in text.chars().enumerate() {
+        for (row, bits) in glyph(ch).iter().enumerate() {
+            for col in 0..3 {
+                if bits & (4 >> col) != 0 {
+                    let (px, py) = (x + (k as i64 * 4 + col) * scale, y + row as i64 * scale);
+                    for dy in 0..scale {
+                        for dx in 0..scale {
+                            mark(img, px + dx, py + dy, 0, c);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// Draws a filled square marker.
 fn mark(img: &mut Image, x: i64, y: i64, r: i64, c: [u8; 4]) {
     for yy in y - r..=y + r {
@@ -268,11 +328,20 @@ fn main() {
     for y in 10..h - 30 {
         mark(&mut plot, 40, y as i64, 0, [0, 0, 0, 255]);
     }
-    // Decade ticks at 1, 10, 100, 1000 ms.
-    for d in 0..=3 {
+    // Decade ticks at 1, 10, 100, 1000 ms; PSNR ticks every 20 dB.
+    let black = [0, 0, 0, 255];
+    for (d, label) in ["1", "10", "100", "1000"].iter().enumerate() {
         let x = 40 + (d as f64 / 3.0 * (w - 60) as f64) as i64;
-        mark(&mut plot, x, (h - 26) as i64, 2, [0, 0, 0, 255]);
+        mark(&mut plot, x, (h - 26) as i64, 2, black);
+        text(&mut plot, x - 4 * label.len() as i64, (h - 20) as i64, label, 2, black);
     }
+    text(&mut plot, (w / 2 - 40) as i64, (h - 10) as i64 - 2, "ms/frame", 1, black);
+    for db in [20, 40, 60, 80, 100] {
+        let y = (h - 30) as i64 - ((db - 20) as f64 / 80.0 * (h - 50) as f64) as i64;
+        mark(&mut plot, 37, y, 1, black);
+        text(&mut plot, 2, y - 4, &db.to_string(), 2, black);
+    }
+    text(&mut plot, 2, 2, "PSNR dB", 1, black);
     let scene_colors =
         [[220, 50, 47, 255], [38, 139, 210, 255], [133, 153, 0, 255], [211, 54, 130, 255], [42, 161, 152, 255]];
     for &(si, k, ms, psnr) in &points {
@@ -289,6 +358,12 @@ fn main() {
         if let Some(t) = exact(scene) {
             t.write_png(&work.join(format!("{scene}_exact.png"))).expect("write exact image");
         }
+    }
+    // Legend: one colour per scene.
+    for (si, name) in SCENES.iter().enumerate() {
+        let y = 20 + si as i64 * 14;
+        mark(&mut plot, (w - 120) as i64, y + 4, 3, scene_colors[si]);
+        text(&mut plot, (w - 110) as i64, y, name, 2, black);
     }
     let plot_path = work.join("tradeoff.png");
     plot.write_png(&plot_path).expect("write plot");
