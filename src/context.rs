@@ -217,6 +217,14 @@ impl Context {
 
     /// glMatrixMode.
     ///
+    /// ```
+    /// use softgl::{Context, ContextConfig, MatrixMode};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.matrix_mode(MatrixMode::Projection).unwrap();
+    /// ctx.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0).unwrap();
+    /// assert_eq!(ctx.state().matrices.mode, MatrixMode::Projection);
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn matrix_mode(&mut self, mode: MatrixMode) -> Result<(), GlError> {
@@ -307,6 +315,15 @@ impl Context {
 
     /// glTranslate.
     ///
+    /// ```
+    /// use glam::{Vec3, Vec4};
+    /// use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.translate(Vec3::new(1.0, 2.0, 3.0)).unwrap();
+    /// let m = *ctx.state().matrices.modelview.top();
+    /// assert_eq!(m * Vec4::W, Vec4::new(1.0, 2.0, 3.0, 1.0));
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn translate(&mut self, v: Vec3) -> Result<(), GlError> {
@@ -323,6 +340,16 @@ impl Context {
 
     /// glRotate: `angle` degrees about `axis`.
     ///
+    /// ```
+    /// use glam::{Vec3, Vec4};
+    /// use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.rotate(90.0, Vec3::Z).unwrap();
+    /// let p = *ctx.state().matrices.modelview.top() * Vec4::X;
+    /// // cos 90° in f32 is -4.37e-8, as in Mesa.
+    /// assert!(p.x.abs() < 1e-7 && p.y == 1.0);
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn rotate(&mut self, angle: f32, axis: Vec3) -> Result<(), GlError> {
@@ -335,6 +362,14 @@ impl Context {
     }
 
     /// glOrtho. The arguments are cast to f32 before they are checked, as Mesa does.
+    ///
+    /// ```
+    /// use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// // 1 and 1 + 1e-9 are the same float: an empty box.
+    /// assert_eq!(ctx.ortho(1.0, 1.0 + 1e-9, 0.0, 1.0, 0.0, 1.0), Err(GlError::InvalidValue));
+    /// assert_eq!(ctx.get_error(), Some(GlError::InvalidValue));
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_VALUE when left == right, bottom == top or near == far (after the cast);
@@ -351,6 +386,13 @@ impl Context {
     }
 
     /// glFrustum. The arguments are cast to f32 before they are checked, as Mesa does.
+    ///
+    /// ```
+    /// use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.frustum(-1.0, 1.0, -1.0, 1.0, 0.0, 10.0), Err(GlError::InvalidValue));
+    /// ctx.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0).unwrap();
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_VALUE when near <= 0, far <= 0, left == right, bottom == top or near == far (after the cast);
@@ -371,6 +413,14 @@ impl Context {
     // ----- viewport and depth range (GL 1.5 §2.11.1) -------------------------------------------------------------
 
     /// glViewport: position clamped to [-32768, 32767], size to GL_MAX_VIEWPORT_DIMS.
+    ///
+    /// ```
+    /// use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.viewport(100_000, -100_000, 8, 8).unwrap();
+    /// let v = ctx.state().viewport;
+    /// assert_eq!((v.x, v.y), (32767, -32768)); // clamped as Mesa
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_VALUE for a negative width or height; GL_INVALID_OPERATION between glBegin and glEnd.
@@ -409,6 +459,18 @@ impl Context {
     // ----- primitives (GL 1.5 §2.6) -----------------------------------------------------------------------------
 
     /// glBegin.
+    ///
+    /// ```
+    /// use glam::Vec4;
+    /// use softgl::{Context, ContextConfig, GlError, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// assert_eq!(ctx.begin(Primitive::Lines), Err(GlError::InvalidOperation)); // nested
+    /// ctx.color(Vec4::new(0.0, 1.0, 0.0, 1.0));
+    /// ctx.vertex(Vec4::new(0.0, 0.0, 0.0, 1.0));
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [0, 255, 0, 255]);
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION when a glBegin is already open (the open primitive continues).
@@ -554,6 +616,13 @@ impl Context {
 
     /// glEnable / glDisable.
     ///
+    /// ```
+    /// use softgl::{Capability, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.set_enabled(Capability::Light(3), true).unwrap();
+    /// assert!(ctx.is_enabled(Capability::Light(3)).unwrap());
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn set_enabled(&mut self, cap: Capability, on: bool) -> Result<(), GlError> {
@@ -577,6 +646,13 @@ impl Context {
     }
 
     /// glDepthFunc.
+    ///
+    /// ```
+    /// use softgl::{Capability, CompareFunc, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.set_enabled(Capability::DepthTest, true).unwrap();
+    /// ctx.depth_func(CompareFunc::LessEqual).unwrap();
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
@@ -786,6 +862,17 @@ impl Context {
     /// glLight: sets a parameter of light `light` (0-based). Positions are transformed by the current modelview
     /// (w included), spot directions by its upper 3×3, and stored in eye coordinates.
     ///
+    /// ```
+    /// use glam::{Vec3, Vec4};
+    /// use softgl::state::lighting::LightParam;
+    /// use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.translate(Vec3::new(0.0, 0.0, -5.0)).unwrap();
+    /// // The position is moved to eye coordinates by the modelview current now.
+    /// ctx.light(0, LightParam::Position(Vec4::new(1.0, 2.0, 3.0, 1.0))).unwrap();
+    /// assert_eq!(ctx.state().lighting.lights[0].position, Vec4::new(1.0, 2.0, -2.0, 1.0));
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_ENUM for a light ≥ GL_MAX_LIGHTS; GL_INVALID_OPERATION between glBegin and glEnd. (Range errors
     /// come from `LightParam::decode`.)
@@ -818,6 +905,17 @@ impl Context {
 
     /// glMaterial: sets a material attribute of `face`. Allowed between glBegin and glEnd, where it takes effect
     /// from the next vertex. An attribute that GL_COLOR_MATERIAL currently tracks is left alone, as Mesa does.
+    ///
+    /// ```
+    /// use glam::Vec4;
+    /// use softgl::state::lighting::{Exponent, MaterialParam};
+    /// use softgl::{Context, ContextConfig, Face};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.material(Face::FrontAndBack, MaterialParam::Diffuse(Vec4::new(1.0, 0.0, 0.0, 1.0)));
+    /// ctx.material(Face::Front, MaterialParam::Shininess(Exponent::new(32.0).unwrap()));
+    /// assert_eq!(ctx.state().lighting.materials[1].diffuse, Vec4::new(1.0, 0.0, 0.0, 1.0));
+    /// assert_eq!(ctx.state().lighting.materials[1].shininess, 0.0);
+    /// ```
     pub fn material(&mut self, face: Face, param: MaterialParam) {
         let l = &mut self.state.lighting;
         let mut which = faces(face);
@@ -835,6 +933,14 @@ impl Context {
     }
 
     /// glLightModel.
+    ///
+    /// ```
+    /// use softgl::state::lighting::LightModelParam;
+    /// use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.light_model(LightModelParam::TwoSide(true)).unwrap();
+    /// ctx.light_model(LightModelParam::SeparateSpecular(true)).unwrap();
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
@@ -884,6 +990,19 @@ impl Context {
         self.query(|c| crate::query::material(c, face, pname))
     }
 
+    /// glGetError and glGet in Rust terms:
+    ///
+    /// ```
+    /// use softgl::enums::GL_VIEWPORT;
+    /// use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 40, 30);
+    /// let v = ctx.get(GL_VIEWPORT).unwrap();
+    /// assert_eq!(v.integers().collect::<Vec<_>>(), vec![0, 0, 40, 30]);
+    /// assert_eq!(ctx.get(0xFFFF), Err(GlError::InvalidEnum));
+    /// assert_eq!(ctx.get_error(), Some(GlError::InvalidEnum)); // sticky until read
+    /// assert_eq!(ctx.get_error(), None);
+    /// ```
+    ///
     /// glGet*: the value of `pname`, with the kind that tells how glGetBooleanv / Integerv / Floatv / Doublev
     /// convert it.
     ///

@@ -10,6 +10,14 @@ use glam::{DMat4, Mat4, Vec3};
 
 /// gluPerspective: multiplies the current matrix by a perspective projection.
 ///
+/// ```
+/// use softgl::{Context, ContextConfig, MatrixMode, glu};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.matrix_mode(MatrixMode::Projection).unwrap();
+/// glu::perspective(&mut ctx, 60.0, 1.0, 1.0, 100.0).unwrap();
+/// assert_eq!(ctx.state().matrices.projection.top().w_axis.z, (-2.0 * 100.0 / 99.0f64) as f32);
+/// ```
+///
 /// Returns without any GL call when far == near, sin(fovy/2) == 0 or aspect == 0, as Mesa's GLU does.
 ///
 /// # Errors
@@ -107,6 +115,12 @@ fn mul_vec(m: &[f64; 16], v: [f64; 4]) -> [f64; 4] {
 }
 
 /// gluProject: window coordinates of an object point. None (GLU_FALSE) when the clip w is exactly 0.
+///
+/// ```
+/// let identity = glam::DMat4::IDENTITY.to_cols_array();
+/// let w = softgl::glu::project([0.5, -0.5, 0.0], &identity, &identity, [0, 0, 100, 50]).unwrap();
+/// assert_eq!(w, [75.0, 12.5, 0.5]);
+/// ```
 ///
 /// No sign check: points behind the eye come back mirrored, as in Mesa. glDepthRange is not applied.
 pub fn project(obj: [f64; 3], model: &[f64; 16], proj: &[f64; 16], viewport: [i32; 4]) -> Option<[f64; 3]> {
