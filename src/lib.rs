@@ -6,7 +6,7 @@
 //!
 //! ```
 //! use softgl::{Context, ContextConfig, Primitive};
-//! use glam::{Vec3, Vec4};
+//! use glam::Vec4;
 //!
 //! let mut ctx = Context::with_size(ContextConfig::default(), 32, 32);
 //! ctx.clear_color(Vec4::new(0.0, 0.0, 0.0, 1.0)).unwrap();
@@ -19,7 +19,6 @@
 //! ctx.end().unwrap();
 //! // The pixel at the centre (row 16, column 16; row 0 is the bottom) is red.
 //! assert_eq!(ctx.framebuffer().color[16 * 32 + 16], [255, 0, 0, 255]);
-//! # let _ = Vec3::ZERO;
 //! ```
 
 #![deny(unsafe_code)]

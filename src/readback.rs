@@ -69,14 +69,13 @@ impl PackLayout {
             .checked_mul(stride)
             .and_then(|o| o.checked_add(pack.skip_pixels as usize * pixel_bytes))
             .ok_or(too_big)?;
-        let end = h
-            .saturating_sub(1)
+        // The last byte the read touches must be addressable.
+        h.saturating_sub(1)
             .checked_mul(stride)
             .and_then(|e| e.checked_add(offset))
             .and_then(|e| e.checked_add(w * pixel_bytes))
             .filter(|&e| e <= isize::MAX as usize)
             .ok_or(too_big)?;
-        let _ = end;
         Ok(PackLayout {
             width: w,
             height: h,

@@ -13,6 +13,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "pam.h"
+
 #define W 1024
 #define H 768
 
@@ -27,13 +29,8 @@ static double now_ms(void)
 
 static void save(const char *path)
 {
-    FILE *f = fopen(path, "wb");
-    int y;
-    if (!f) { perror(path); exit(2); }
-    fprintf(f, "P7\nWIDTH %d\nHEIGHT %d\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n", W, H);
-    for (y = H - 1; y >= 0; y--)
-        fwrite(buf + (size_t)y * W * 4, 1, W * 4, f);
-    fclose(f);
+    if (write_pam(path, buf, W, H))
+        exit(2);
 }
 
 static void light(GLenum l, float x, float y, float z, float w, float r, float g, float b)

@@ -6,6 +6,8 @@
 #include <GL/osmesa.h>
 #include <stdio.h>
 
+#include "pam.h"
+
 #define W 256
 #define H 256
 
@@ -21,8 +23,7 @@ int main(int argc, char **argv)
     static const GLfloat red[4] = {0.8f, 0.2f, 0.15f, 1.0f};
     static const GLfloat white[4] = {1.0f, 1.0f, 1.0f, 1.0f};
     OSMesaContext ctx;
-    FILE *out;
-    int i, k, y;
+    int i, k;
     if (argc < 2) { fprintf(stderr, "usage: lit_cube OUT.pam\n"); return 2; }
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) return 2;
@@ -50,12 +51,8 @@ int main(int argc, char **argv)
     }
     glEnd();
     glFinish();
-    out = fopen(argv[1], "wb");
-    if (!out) return 2;
-    fprintf(out, "P7\nWIDTH %d\nHEIGHT %d\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n", W, H);
-    for (y = H - 1; y >= 0; y--)
-        fwrite(buf + (size_t)y * W * 4, 1, W * 4, out);
-    fclose(out);
+    if (write_pam(argv[1], buf, W, H))
+        return 2;
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "pam.h"
+
 #define W 320
 #define H 240
 
@@ -18,16 +20,10 @@ static const char *dir;
 static void save(const char *name)
 {
     char path[1024];
-    FILE *f;
-    int y;
     glFinish();
     snprintf(path, sizeof path, "%s/%s.pam", dir, name);
-    f = fopen(path, "wb");
-    if (!f) { perror(path); exit(2); }
-    fprintf(f, "P7\nWIDTH %d\nHEIGHT %d\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n", W, H);
-    for (y = H - 1; y >= 0; y--) /* the buffer's row 0 is the bottom (OSMESA_Y_UP) */
-        fwrite(buf + (size_t)y * W * 4, 1, W * 4, f);
-    fclose(f);
+    if (write_pam(path, buf, W, H))
+        exit(2);
 }
 
 /* A unit cube centred at the origin with a colour per vertex (corner colour = its position in RGB space). */

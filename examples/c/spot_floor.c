@@ -5,6 +5,8 @@
 #include <GL/osmesa.h>
 #include <stdio.h>
 
+#include "pam.h"
+
 #define W 320
 #define H 240
 
@@ -18,8 +20,7 @@ int main(int argc, char **argv)
     static const GLfloat grey[4] = {0.7f, 0.7f, 0.75f, 1.0f};
     static const GLfloat spec[4] = {0.4f, 0.4f, 0.4f, 1.0f};
     OSMesaContext ctx;
-    FILE *out;
-    int i, j, y, n = 80;
+    int i, j, n = 80;
     if (argc < 2) { fprintf(stderr, "usage: spot_floor OUT.pam\n"); return 2; }
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) return 2;
@@ -55,12 +56,8 @@ int main(int argc, char **argv)
         glEnd();
     }
     glFinish();
-    out = fopen(argv[1], "wb");
-    if (!out) return 2;
-    fprintf(out, "P7\nWIDTH %d\nHEIGHT %d\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n", W, H);
-    for (y = H - 1; y >= 0; y--)
-        fwrite(buf + (size_t)y * W * 4, 1, W * 4, out);
-    fclose(out);
+    if (write_pam(argv[1], buf, W, H))
+        return 2;
     OSMesaDestroyContext(ctx);
     return 0;
 }

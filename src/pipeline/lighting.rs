@@ -60,7 +60,7 @@ pub struct PlanLight {
 pub struct LightPlan {
     /// The modelview, for eye positions.
     pub modelview: Mat4,
-    /// n_eye = normal_matrix · n: the transpose of the inverse of the modelview's upper 3×3 (GL 1.5 eq. 2.?).
+    /// n_eye = normal_matrix · n: the transpose of the inverse of the modelview's upper 3×3 (GL 1.5 §2.11.3).
     pub normal_matrix: Mat3,
     /// GL_RESCALE_NORMAL's factor 1/‖third row of M_u⁻¹‖, or 1.
     pub rescale: f32,

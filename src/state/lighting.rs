@@ -34,7 +34,7 @@ pub struct Light {
 }
 
 impl Light {
-    /// The defaults of light `i`: GL_LIGHT0 is white, the others black (GL 1.5 Table 6.?).
+    /// The defaults of light `i`: GL_LIGHT0's diffuse and specular are white, the others' black (GL 1.5 §2.14.1).
     pub fn default_for(i: usize) -> Light {
         let c = if i == 0 { Vec4::ONE } else { Vec4::new(0.0, 0.0, 0.0, 1.0) };
         Light {
