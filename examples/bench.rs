@@ -250,6 +250,8 @@ fn main() {
         Setting { name: "softgl fastest-hint", bin: sbin.clone(), arg: "fastest", env: vec![] },
         Setting { name: "softgl 1 thread", bin: sbin.clone(), arg: "nicest", env: vec![("RAYON_NUM_THREADS", "1")] },
         Setting { name: "softgl phong", bin: sbin.clone(), arg: "phong", env: vec![] },
+        Setting { name: "softgl f64", bin: sbin.clone(), arg: "nicest", env: vec![("SOFTGL_PRECISION", "64")] },
+        Setting { name: "softgl depth32", bin: sbin.clone(), arg: "nicest", env: vec![("SOFTGL_DEPTH_BITS", "32")] },
     ];
     if osmesa {
         settings.insert(0, Setting { name: "llvmpipe", bin: obin.clone(), arg: "nicest", env: vec![] });

@@ -47,7 +47,7 @@ fn main() {
         for _ in 0..9 {
             for (plan, times) in [(&fast, &mut tf), (&general, &mut tg)] {
                 let t = Instant::now();
-                lighting::run(plan, &verts, &s.lighting.materials, &[], false, &mut out);
+                lighting::run(plan, &verts, &[], &s.lighting.materials, &[], false, &mut out);
                 times.push(t.elapsed().as_secs_f64() * 1e9 / n as f64);
                 std::hint::black_box(&out);
             }

@@ -15,19 +15,55 @@ use crate::state::lighting::{
     ColorMaterialMode, LightModelParam, LightParam, MAX_LIGHTS, Material, MaterialParam, faces,
 };
 use crate::state::*;
-use glam::{Mat4, Vec3, Vec4};
+use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 
 /// What a context is created with (OSMesaCreateContextExt's buffers).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ContextConfig {
     /// Depth buffer bits: 0, 16, 24 or 32 (requests are rounded up as OSMesa does: 1..=16 → 16, 17..=24 → 24).
     pub depth_bits: u32,
+    /// The precision of the vertex path.
+    pub precision: Precision,
 }
 
 impl Default for ContextConfig {
     fn default() -> Self {
-        ContextConfig { depth_bits: 24 }
+        ContextConfig { depth_bits: 24, precision: Precision::Single }
     }
+}
+
+/// The arithmetic of the vertex path: matrices, vertex positions, the transformation to eye and clip
+/// coordinates, clipping, the perspective division and the viewport.
+///
+/// ```
+/// use glam::{DVec3, DVec4};
+/// use softgl::{ClearMask, Context, ContextConfig, Precision, Primitive};
+/// // A unit triangle 1e8 units from the origin, and the camera moved there: f32 cannot hold 1e8 + 0.5.
+/// let draw = |precision| {
+///     let mut ctx = Context::with_size(ContextConfig { precision, ..Default::default() }, 16, 16);
+///     ctx.clear(ClearMask::COLOR).unwrap();
+///     ctx.translate(DVec3::new(-1e8, 0.0, 0.0)).unwrap();
+///     ctx.begin(Primitive::Triangles).unwrap();
+///     for (x, y) in [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5)] {
+///         ctx.vertex(DVec4::new(1e8 + x, y, 0.0, 1.0));
+///     }
+///     ctx.end().unwrap();
+///     ctx.framebuffer().color.iter().filter(|p| p[0] > 0).count()
+/// };
+/// assert_eq!(draw(Precision::Single), 0); // every vertex rounded to x = 1e8: no area
+/// assert_eq!(draw(Precision::Double), 8 * 8 / 2 + 4); // the triangle, half of an 8x8 square and its diagonal
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Precision {
+    /// f32 throughout, with Mesa's order of operations: the same pixels as Mesa (the default).
+    #[default]
+    Single,
+    /// f64: the matrix stacks keep f64 copies changed by the commands' arguments as given, vertices keep
+    /// glVertex*d's doubles, and the vertex path runs in f64 up to window coordinates, which are rounded to f32
+    /// once (setup snaps them to 1/256 pixel). The lighting equation still runs in f32, on eye positions and
+    /// normals computed in f64. Costs about a third more vertex time; buys correct positions for geometry far
+    /// from the origin and for extreme depth ranges.
+    Double,
 }
 
 /// Independent primitives are drawn in batches of at most this many vertices (a multiple of 1, 2, 3 and 4), so
@@ -46,6 +82,9 @@ pub struct Context {
     error: Option<GlError>,
     begin: Option<Primitive>,
     verts: Vec<Vertex>,
+    /// The object positions of `verts` as given, in f64 (`Precision::Double` only; empty otherwise).
+    verts64: Vec<DVec4>,
+    precision: Precision,
     /// The materials at the first vertex of `verts`.
     batch_materials: [Material; 2],
     /// glMaterial calls between the vertices of `verts`.
@@ -72,13 +111,17 @@ impl Context {
             17..=24 => 24,
             _ => 32,
         };
+        let mut state = State::new(0, 0);
+        state.matrices = crate::state::Matrices::new(config.precision == Precision::Double);
         Context {
-            state: State::new(0, 0),
+            state,
             plan: None,
             fb: Framebuffer::new(0, 0, depth_bits),
             error: None,
             begin: None,
             verts: Vec::new(),
+            verts64: Vec::new(),
+            precision: config.precision,
             batch_materials: [Material::default(); 2],
             events: Vec::new(),
             sized: false,
@@ -234,21 +277,25 @@ impl Context {
         })
     }
 
-    fn edit_matrix(&mut self, f: impl FnOnce(&mut Mat4)) -> Result<(), GlError> {
+    /// Changes the current matrix with `f` and its f64 copy (if kept) with `f64`.
+    fn edit_matrix(&mut self, f: impl FnOnce(&mut Mat4), f64: impl FnOnce(&mut DMat4)) -> Result<(), GlError> {
         self.command(|c| {
             let stack = c.state.matrices.current();
             f(stack.top_mut());
+            stack.edit64(f64);
             stack.touched(false);
             Ok(())
         })
     }
 
-    /// Multiplies the current matrix by the affine `b` (glOrtho, glRotate) the way Mesa does for its type.
-    fn mult_affine(&mut self, b: Mat4) {
+    /// Multiplies the current matrix by the affine `b` (glOrtho, glRotate) the way Mesa does for its type, and
+    /// its f64 copy by `b64`.
+    fn mult_affine(&mut self, b: Mat4, b64: impl FnOnce() -> DMat4) {
         let stack = self.state.matrices.current();
         let product =
             if stack.is_general() { matrix::mul(stack.top(), &b) } else { matrix::mul_affine(stack.top(), &b) };
         *stack.top_mut() = product;
+        stack.edit64(|m| *m *= b64());
         stack.touched(false);
     }
 
@@ -260,6 +307,7 @@ impl Context {
         self.command(|c| {
             let stack = c.state.matrices.current();
             *stack.top_mut() = Mat4::IDENTITY;
+            stack.edit64(|m| *m = DMat4::IDENTITY);
             stack.identity_loaded();
             Ok(())
         })
@@ -269,12 +317,14 @@ impl Context {
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
-    pub fn load_matrix(&mut self, m: Mat4) -> Result<(), GlError> {
+    pub fn load_matrix(&mut self, m: impl Into<MatrixArg>) -> Result<(), GlError> {
+        let m = m.into();
         self.command(|c| {
             let stack = c.state.matrices.current();
+            stack.edit64(|t| *t = m.double);
             // Mesa skips loading the matrix that is already current (its type flags stay).
-            if *stack.top() != m {
-                *stack.top_mut() = m;
+            if *stack.top() != m.single {
+                *stack.top_mut() = m.single;
                 stack.touched(true);
             }
             Ok(())
@@ -285,12 +335,14 @@ impl Context {
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
-    pub fn mult_matrix(&mut self, m: Mat4) -> Result<(), GlError> {
+    pub fn mult_matrix(&mut self, m: impl Into<MatrixArg>) -> Result<(), GlError> {
+        let m = m.into();
         self.command(|c| {
             let stack = c.state.matrices.current();
+            stack.edit64(|t| *t *= m.double);
             // Mesa skips a multiplication by the identity (its type flags stay).
-            if m != Mat4::IDENTITY {
-                *stack.top_mut() = matrix::mul(stack.top(), &m);
+            if m.single != Mat4::IDENTITY {
+                *stack.top_mut() = matrix::mul(stack.top(), &m.single);
                 stack.touched(true);
             }
             Ok(())
@@ -326,16 +378,20 @@ impl Context {
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
-    pub fn translate(&mut self, v: Vec3) -> Result<(), GlError> {
-        self.edit_matrix(|m| matrix::translate(m, v.x, v.y, v.z))
+    pub fn translate(&mut self, v: impl Into<DVec3>) -> Result<(), GlError> {
+        let v = v.into();
+        let s = v.as_vec3();
+        self.edit_matrix(|m| matrix::translate(m, s.x, s.y, s.z), |m| *m *= DMat4::from_translation(v))
     }
 
     /// glScale.
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
-    pub fn scale(&mut self, v: Vec3) -> Result<(), GlError> {
-        self.edit_matrix(|m| matrix::scale(m, v.x, v.y, v.z))
+    pub fn scale(&mut self, v: impl Into<DVec3>) -> Result<(), GlError> {
+        let v = v.into();
+        let s = v.as_vec3();
+        self.edit_matrix(|m| matrix::scale(m, s.x, s.y, s.z), |m| *m *= DMat4::from_scale(v))
     }
 
     /// glRotate: `angle` degrees about `axis`.
@@ -352,10 +408,12 @@ impl Context {
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
-    pub fn rotate(&mut self, angle: f32, axis: Vec3) -> Result<(), GlError> {
+    pub fn rotate(&mut self, angle: impl Into<f64>, axis: impl Into<DVec3>) -> Result<(), GlError> {
+        let (angle64, axis64) = (angle.into(), axis.into());
+        let (angle, axis) = (angle64 as f32, axis64.as_vec3());
         self.command(|c| {
             if angle != 0.0 {
-                c.mult_affine(matrix::rotate(angle, axis.x, axis.y, axis.z));
+                c.mult_affine(matrix::rotate(angle, axis.x, axis.y, axis.z), || matrix::rotate64(angle64, axis64));
             }
             Ok(())
         })
@@ -375,12 +433,13 @@ impl Context {
     /// GL_INVALID_VALUE when left == right, bottom == top or near == far (after the cast);
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> Result<(), GlError> {
+        let exact = || DMat4::orthographic_rh_gl(l, r, b, t, n, f);
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
         self.command(|c| {
             if l == r || b == t || n == f {
                 return Err(GlError::InvalidValue);
             }
-            c.mult_affine(matrix::ortho(l, r, b, t, n, f));
+            c.mult_affine(matrix::ortho(l, r, b, t, n, f), exact);
             Ok(())
         })
     }
@@ -398,6 +457,7 @@ impl Context {
     /// GL_INVALID_VALUE when near <= 0, far <= 0, left == right, bottom == top or near == far (after the cast);
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> Result<(), GlError> {
+        let exact = DMat4::frustum_rh_gl(l, r, b, t, n, f);
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
         self.command(|c| {
             if n <= 0.0 || f <= 0.0 || n == f || l == r || t == b {
@@ -405,6 +465,7 @@ impl Context {
             }
             let stack = c.state.matrices.current();
             *stack.top_mut() = matrix::mul(stack.top(), &matrix::frustum(l, r, b, t, n, f));
+            stack.edit64(|m| *m *= exact);
             stack.touched(true);
             Ok(())
         })
@@ -499,6 +560,7 @@ impl Context {
     /// Empties the vertex batch; the next one starts with the current materials.
     fn start_batch(&mut self) {
         self.verts.clear();
+        self.verts64.clear();
         self.events.clear();
         self.batch_materials = self.state.lighting.materials;
     }
@@ -515,7 +577,13 @@ impl Context {
                 self.plan.insert(Plan::build(&self.state, &self.fb))
             }
         };
-        let batch = Batch { mode, verts: &self.verts, materials: &self.batch_materials, events: &self.events };
+        let batch = Batch {
+            mode,
+            verts: &self.verts,
+            verts64: &self.verts64,
+            materials: &self.batch_materials,
+            events: &self.events,
+        };
         pipeline::draw(plan, batch, &mut self.scratch);
         if self.scratch.bins.full() {
             self.flush_raster();
@@ -523,10 +591,15 @@ impl Context {
     }
 
     /// glVertex: a vertex with the current colour and normal. Outside glBegin/glEnd it does nothing (as Mesa).
-    pub fn vertex(&mut self, object: Vec4) {
+    /// The position is rounded to f32 as in Mesa, and also kept as given under `Precision::Double`.
+    pub fn vertex(&mut self, object: impl Into<DVec4>) {
         let Some(mode) = self.begin else { return };
+        let object = object.into();
         let cur = &self.state.current;
-        self.verts.push(Vertex { object, color: cur.color, normal: cur.normal });
+        self.verts.push(Vertex { object: object.as_vec4(), color: cur.color, normal: cur.normal });
+        if self.precision == Precision::Double {
+            self.verts64.push(object);
+        }
         if self.verts.len() >= BATCH
             && matches!(mode, Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads)
         {
@@ -882,15 +955,19 @@ impl Context {
                 return Err(GlError::InvalidEnum);
             }
             let mv = *c.state.matrices.modelview.top();
+            // Under Precision::Double the f64 modelview moves positions, rounded to f32 once.
+            let mv64 = c.state.matrices.modelview.top64().copied();
+            let to_eye = |p: Vec4| match mv64 {
+                Some(m) => (m * p.as_dvec4()).as_vec4(),
+                None => pipeline::transform::transform_point(&mv, p),
+            };
             let l = &mut c.state.lighting.lights[light];
             match param {
                 LightParam::Ambient(v) => l.ambient = v,
                 LightParam::Diffuse(v) => l.diffuse = v,
                 LightParam::Specular(v) => l.specular = v,
-                LightParam::Position(p) => l.position = pipeline::transform::transform_point(&mv, p),
-                LightParam::SpotDirection(d) => {
-                    l.spot_direction = pipeline::transform::transform_point(&mv, d.extend(0.0)).truncate()
-                }
+                LightParam::Position(p) => l.position = to_eye(p),
+                LightParam::SpotDirection(d) => l.spot_direction = to_eye(d.extend(0.0)).truncate(),
                 // Mesa keeps the old value when the new one compares equal, so −0 over +0 stays +0.
                 LightParam::SpotExponent(e) if e.get() != l.spot_exponent => l.spot_exponent = e.get(),
                 LightParam::SpotCutoff(c) if c.get() != l.spot_cutoff => l.spot_cutoff = c.get(),

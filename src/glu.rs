@@ -6,7 +6,8 @@
 
 use crate::context::Context;
 use crate::error::GlError;
-use glam::{DMat4, Mat4, Vec3};
+use crate::state::MatrixArg;
+use glam::{DMat4, DVec3, Mat4, Vec3};
 
 /// gluPerspective: multiplies the current matrix by a perspective projection.
 ///
@@ -36,12 +37,7 @@ pub fn perspective(ctx: &mut Context, fovy: f64, aspect: f64, near: f64, far: f6
     m[10] = -(far + near) / delta_z;
     m[11] = -1.0;
     m[14] = -2.0 * near * far / delta_z;
-    ctx.mult_matrix(dmat_to_f32(&m))
-}
-
-/// Converts a column-major f64 matrix to f32, as glMultMatrixd / glLoadMatrixd do.
-pub fn dmat_to_f32(m: &[f64; 16]) -> Mat4 {
-    Mat4::from_cols_array(&m.map(|v| v as f32))
+    ctx.mult_matrix(DMat4::from_cols_array(&m))
 }
 
 /// Normalizes in f32, leaving a zero vector as it is (Mesa GLU's normalize returns early when the length is 0).
@@ -64,6 +60,7 @@ fn cross_f32(a: Vec3, b: Vec3) -> Vec3 {
 /// The error of the glMultMatrix / glTranslate it issues.
 pub fn look_at(ctx: &mut Context, eye: [f64; 3], center: [f64; 3], up: [f64; 3]) -> Result<(), GlError> {
     let f = Vec3::new((center[0] - eye[0]) as f32, (center[1] - eye[1]) as f32, (center[2] - eye[2]) as f32);
+    let up64 = up;
     let up = Vec3::new(up[0] as f32, up[1] as f32, up[2] as f32);
     let forward = normalize_f32(f);
     let side = normalize_f32(cross_f32(forward, up));
@@ -75,8 +72,15 @@ pub fn look_at(ctx: &mut Context, eye: [f64; 3], center: [f64; 3], up: [f64; 3])
         m[c * 4 + 1] = up2[c];
         m[c * 4 + 2] = -forward[c];
     }
-    ctx.mult_matrix(Mat4::from_cols_array(&m))?;
-    ctx.translate(Vec3::new(-eye[0] as f32, -eye[1] as f32, -eye[2] as f32))
+    // The f64 stacks (Precision::Double) get the same basis computed in f64.
+    let (e, c, u) = (DVec3::from_array(eye), DVec3::from_array(center), DVec3::from_array(up64));
+    let forward64 = (c - e).normalize_or_zero();
+    let side64 = forward64.cross(u).normalize_or_zero();
+    let up64 = side64.cross(forward64);
+    let basis64 =
+        DMat4::from_cols(side64.extend(0.0), up64.extend(0.0), (-forward64).extend(0.0), glam::DVec4::W).transpose();
+    ctx.mult_matrix(MatrixArg { single: Mat4::from_cols_array(&m), double: basis64 })?;
+    ctx.translate(-e)
 }
 
 /// gluOrtho2D: glOrtho(left, right, bottom, top, −1, 1).
@@ -97,12 +101,8 @@ pub fn pick_matrix(ctx: &mut Context, x: f64, y: f64, dx: f64, dy: f64, viewport
         return Ok(());
     }
     let vp = viewport.map(|v| v as f64);
-    ctx.translate(Vec3::new(
-        ((vp[2] - 2.0 * (x - vp[0])) / dx) as f32,
-        ((vp[3] - 2.0 * (y - vp[1])) / dy) as f32,
-        0.0,
-    ))?;
-    ctx.scale(Vec3::new((vp[2] / dx) as f32, (vp[3] / dy) as f32, 1.0))
+    ctx.translate(DVec3::new((vp[2] - 2.0 * (x - vp[0])) / dx, (vp[3] - 2.0 * (y - vp[1])) / dy, 0.0))?;
+    ctx.scale(DVec3::new(vp[2] / dx, vp[3] / dy, 1.0))
 }
 
 /// `m · v` for a column-major f64 matrix.

@@ -43,7 +43,7 @@ pub mod ffi;
 /// still missing).
 pub const VERSION_STRING: &std::ffi::CStr = c"1.1 softgl 0.1.0";
 
-pub use context::{Context, ContextConfig};
+pub use context::{Context, ContextConfig, Precision};
 pub use error::GlError;
 pub use state::{
     Capability, ClearMask, CompareFunc, Face, FrontFace, HintMode, HintTarget, MatrixMode, PolygonMode, Primitive,

@@ -2,11 +2,12 @@
 //!
 //! Stages read only this, never raw GL enums, so that each per-state choice is made once per batch.
 
+use crate::context::Precision;
 use crate::framebuffer::Framebuffer;
 use crate::pipeline::fragment::FragState;
 use crate::pipeline::lighting::LightPlan;
 use crate::state::{CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
-use glam::{Mat4, Vec3};
+use glam::{DMat4, DVec3, Mat4, Vec3};
 
 /// Which faces are discarded before rasterization.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -33,16 +34,29 @@ pub struct DepthPlan {
     pub max: u32,
 }
 
+/// The part of the vertex path computed in f64.
+#[derive(Clone, Copy, Debug)]
+pub struct Precise {
+    /// `Double`: window x, y and z all come from the f64 clip coordinates (`Precision::Double`). `Single`: only
+    /// depth does (a 32-bit depth buffer, whose bits f32 could not fill); x and y keep Mesa's f32 bits.
+    pub precision: Precision,
+    /// clip64 = mvp · object in f64: P · MV of the f64 stacks under `Precision::Double`, else of the f32
+    /// matrices, widened.
+    pub mvp: DMat4,
+    /// window = (clip / w) · vp_scale + vp_translate in f64, in the coordinates of `Plan::vp_scale`.
+    pub vp_scale: DVec3,
+    /// See `vp_scale`.
+    pub vp_translate: DVec3,
+}
+
 /// Everything the pipeline needs, derived from `State` and the framebuffer size.
 #[derive(Clone, Debug)]
 pub struct Plan {
     /// clip = mvp · object, with mvp = P · MV computed in f32 (Mesa's _ModelProjectMatrix).
     pub mvp: Mat4,
-    /// With a 32-bit depth buffer: P · MV in f64 (from the f32 matrices), whose z and w rows give clip z and w in
-    /// f64, so that window depth keeps the precision the buffer has (f32 would give 24 bits at best).
-    pub precise_depth: Option<glam::DMat4>,
-    /// The viewport's depth scale and offset in f64, for `precise_depth`.
-    pub depth_xform: [f64; 2],
+    /// The f64 vertex path: under `Precision::Double`, or for depth alone with a 32-bit depth buffer (f32 would
+    /// give 24 bits at best). None otherwise.
+    pub precise: Option<Precise>,
     /// Window x, y, z = ndc · `vp_scale` + `vp_translate` (GL 1.5 §2.11.1) in llvmpipe's y-down window
     /// coordinates: scale = (w/2, −h/2, (f−n)/2), translate = (x + w/2, FBH − (y + h/2), n + (f−n)/2), in f32.
     pub vp_scale: Vec3,
@@ -83,6 +97,11 @@ pub struct Plan {
 }
 
 impl Plan {
+    /// The precision of the clip coordinates the clipper uses: Double only under `Precision::Double`.
+    pub fn precision(&self) -> Precision {
+        self.precise.map_or(Precision::Single, |p| p.precision)
+    }
+
     /// Derives the plan from `state` for drawing into `fb`.
     pub fn build(state: &State, fb: &Framebuffer) -> Plan {
         let m = &state.matrices;
@@ -129,13 +148,24 @@ impl Plan {
         let two_side = lighting.as_ref().is_some_and(|l| l.two_side) && !matches!(cull, Cull::Back | Cull::All);
         let separate_specular = lighting.as_ref().is_some_and(|l| l.separate_specular);
         let unfilled = state.polygon_mode != [PolygonMode::Fill; 2];
-        let precise_depth =
-            (fb.depth_bits() == 32).then(|| m.projection.top().as_dmat4() * m.modelview.top().as_dmat4());
-        let (n64, f64_) = (n as f64, f as f64);
+        let precise = match (m.projection.top64(), m.modelview.top64()) {
+            (Some(p), Some(mv)) => Some((Precision::Double, *p * *mv)),
+            _ => (fb.depth_bits() == 32)
+                .then(|| (Precision::Single, m.projection.top().as_dmat4() * m.modelview.top().as_dmat4())),
+        };
+        let precise = precise.map(|(precision, mvp)| {
+            let (n, f) = (n as f64, f as f64);
+            let (hw, hh, hd) = (vp.width as f64 * 0.5, vp.height as f64 * 0.5, (f - n) * 0.5);
+            Precise {
+                precision,
+                mvp,
+                vp_scale: DVec3::new(hw, -hh, hd),
+                vp_translate: DVec3::new(vp.x as f64 + hw, fb.height() as f64 - (vp.y as f64 + hh), n + hd),
+            }
+        });
         Plan {
             mvp,
-            precise_depth,
-            depth_xform: [(f64_ - n64) * 0.5, n64 + (f64_ - n64) * 0.5],
+            precise,
             vp_scale,
             vp_translate,
             bounds,

@@ -86,7 +86,12 @@ pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
     let float = |v: &[f64]| Ok(Value::new(Float, v));
     let boolean = |v: bool| Ok(Value::new(Bool, &[b(v)]));
     let mat = |mode: MatrixMode| {
-        let m: Vec<f64> = s.matrices.stack(mode).top().to_cols_array().iter().map(|&v| v as f64).collect();
+        // Under Precision::Double the f64 matrix is the state (glGetDoublev returns it unrounded).
+        let stack = s.matrices.stack(mode);
+        let m: Vec<f64> = match stack.top64() {
+            Some(m) => m.to_cols_array().to_vec(),
+            None => stack.top().to_cols_array().iter().map(|&v| v as f64).collect(),
+        };
         Ok(Value::new(Float, &m))
     };
     let e = |v: u32| v as f64;

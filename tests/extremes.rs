@@ -12,15 +12,21 @@
 
 use glam::{Vec3, Vec4};
 use softgl::state::lighting::{Exponent, LightModelParam, LightParam, MaterialParam, SpotCutoff};
-use softgl::{Capability, ClearMask, CompareFunc, Context, ContextConfig, Face, MatrixMode, Primitive};
+use softgl::{Capability, ClearMask, CompareFunc, Context, ContextConfig, Face, MatrixMode, Precision, Primitive};
 
 type P4 = [f64; 4];
 
 // -------------------------------------------------------------------------------------------------------------
 // Helpers
 
+thread_local! {
+    /// The precision `context` creates contexts with: Single, or Double in the `*_f64` tests.
+    static PRECISION: std::cell::Cell<Precision> = const { std::cell::Cell::new(Precision::Single) };
+}
+
 fn context(w: usize, h: usize, depth_bits: u32) -> Context {
-    let mut ctx = Context::with_size(ContextConfig { depth_bits }, w, h);
+    let precision = PRECISION.with(|p| p.get());
+    let mut ctx = Context::with_size(ContextConfig { depth_bits, precision }, w, h);
     ctx.clear_color(Vec4::new(0.0, 0.0, 0.0, 0.0)).unwrap();
     ctx.clear(ClearMask::COLOR | ClearMask::DEPTH).unwrap();
     ctx
@@ -1018,4 +1024,36 @@ fn determinism_fresh_contexts_and_two_threads_give_identical_bytes() {
     });
     assert!(a.0 == first.0 && a.1 == first.1, "thread A rendered different bytes");
     assert!(b.0 == first.0 && b.1 == first.1, "thread B rendered different bytes");
+}
+
+// -------------------------------------------------------------------------------------------------------------
+// The same exact expectations through the f64 vertex path (Precision::Double): every case above that draws
+// through `context` runs again with f64 matrices, transformation, clipping and viewport.
+
+macro_rules! in_double {
+    ($($name:ident => $test:ident),* $(,)?) => {
+        $(
+            #[test]
+            fn $name() {
+                PRECISION.with(|p| p.set(Precision::Double));
+                $test();
+            }
+        )*
+    };
+}
+
+in_double! {
+    perspective_extreme_near_far_f64 => perspective_extreme_near_far_nearer_quad_wins_where_depth_resolves,
+    huge_triangle_around_the_viewport_f64 => huge_triangle_around_the_viewport_draws_every_pixel_exactly,
+    one_far_vertex_wedge_f64 => one_far_vertex_wedge_matches_exact_coverage,
+    lines_and_points_at_1e20_inf_nan_f64 => lines_and_points_at_1e20_inf_nan,
+    inf_and_nan_vertices_f64 => inf_and_nan_vertices_leave_no_garbage,
+    zero_and_negative_w_f64 => zero_and_negative_w_match_exact_coverage,
+    triangles_across_the_eye_plane_f64 => perspective_triangles_across_the_eye_plane_match_exact_coverage,
+    degenerate_projections_f64 => degenerate_projections_draw_nothing,
+    fan_of_1000_thin_triangles_f64 => fan_of_1000_thin_triangles_hits_every_pixel_exactly_once,
+    degenerate_and_subpixel_triangles_f64 => degenerate_and_subpixel_triangles_draw_exactly_their_pixel_centres,
+    zero_attenuation_f64 => zero_attenuation_gives_the_limit_colour_repeatably,
+    light_exactly_at_a_vertex_f64 => light_exactly_at_a_vertex_gives_a_defined_repeatable_colour,
+    local_viewer_vertex_at_the_eye_f64 => local_viewer_vertex_at_the_eye_gives_a_defined_repeatable_colour,
 }

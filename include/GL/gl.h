@@ -1548,10 +1548,12 @@ GLAPI void glLoadIdentity(void);
 GLAPI void glLoadMatrixf(const GLfloat *m);
 
 /**
- * glLoadMatrixd: `m` holds 16 doubles, column-major, converted to float (null: GL_INVALID_VALUE).
+ * glLoadMatrixd: `m` holds 16 doubles, column-major, converted to float (and kept as doubles too under softgl's
+ * f64 vertex path) (null: GL_INVALID_VALUE).
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadMatrix.xml>.
  */
-GLAPI void glLoadMatrixd(const GLdouble *m);
+GLAPI
+void glLoadMatrixd(const GLdouble *m);
 
 /**
  * glMultMatrixf: current = current · m, `m` 16 floats column-major (null: GL_INVALID_VALUE).

@@ -58,6 +58,13 @@
 #define OSMESA_CONTEXT_MINOR_VERSION 55
 
 /**
+ * softgl's attribute for OSMesaCreateContextAttribs: the precision of the vertex path, 32 (f32 as Mesa, the
+ * default) or 64 (f64, see `Precision::Double`). Mesa's OSMesa rejects it (returns NULL), so a program can ask
+ * for it and fall back.
+ */
+#define OSMESA_VERTEX_PRECISION_SOFTGL 32513
+
+/**
  * The opaque context type of `<GL/osmesa.h>` (never constructed: handles point at an `OsContext`).
  */
 typedef struct osmesa_context osmesa_context;
@@ -102,7 +109,9 @@ OSMesaContext OSMesaCreateContextExt(GLenum format,
 /**
  * Creates a context from a zero-terminated list of (attribute, value) pairs: OSMESA_FORMAT, OSMESA_DEPTH_BITS,
  * OSMESA_STENCIL_BITS, OSMESA_ACCUM_BITS, OSMESA_PROFILE (OSMESA_COMPAT_PROFILE; a core profile gives NULL, since
- * softgl is a GL 1.x compatibility implementation), OSMESA_CONTEXT_MAJOR_VERSION / _MINOR_VERSION (accepted).
+ * softgl is a GL 1.x compatibility implementation), OSMESA_CONTEXT_MAJOR_VERSION / _MINOR_VERSION (accepted), and
+ * softgl's OSMESA_VERTEX_PRECISION_SOFTGL (32 or 64: the vertex path in f32 as Mesa or in f64; without it, the
+ * SOFTGL_PRECISION environment variable decides).
  * Returns NULL for a null list, an unknown attribute or value.
  *
  * # Safety

@@ -7,9 +7,8 @@ use super::types::*;
 use super::{cmd, dec, gl, read_array, with_current, write_values};
 use crate::enums::*;
 use crate::error::GlError;
-use crate::glu::dmat_to_f32;
 use crate::state::lighting::{LightModelParam, LightParam, MAX_LIGHTS, MaterialParam};
-use glam::{Mat4, Vec3, Vec4};
+use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use libc::c_void;
 
 // Integer-to-float conversions of GL 1.5 Table 2.9, as Mesa computes them.
@@ -56,12 +55,13 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     cmd(|c| c.load_matrix(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?)))
 }
 
-/// glLoadMatrixd: `m` holds 16 doubles, column-major, converted to float (null: GL_INVALID_VALUE).
+/// glLoadMatrixd: `m` holds 16 doubles, column-major, converted to float (and kept as doubles too under softgl's
+/// f64 vertex path) (null: GL_INVALID_VALUE).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadMatrix.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     // SAFETY: the caller provides 16 doubles or null.
-    cmd(|c| c.load_matrix(dmat_to_f32(&unsafe { read_array::<f64, 16>(m) }?)))
+    cmd(|c| c.load_matrix(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?)))
 }
 
 /// glMultMatrixf: current = current · m, `m` 16 floats column-major (null: GL_INVALID_VALUE).
@@ -77,7 +77,7 @@ pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     // SAFETY: the caller provides 16 doubles or null.
-    cmd(|c| c.mult_matrix(dmat_to_f32(&unsafe { read_array::<f64, 16>(m) }?)))
+    cmd(|c| c.mult_matrix(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?)))
 }
 
 /// glPushMatrix: GL_STACK_OVERFLOW when the stack is full (32 / 32 / 10 deep).
@@ -105,7 +105,7 @@ pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTranslate.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
-    cmd(|c| c.translate(Vec3::new(x as f32, y as f32, z as f32)))
+    cmd(|c| c.translate(DVec3::new(x, y, z)))
 }
 
 /// glRotatef: `angle` degrees about (x, y, z).
@@ -119,7 +119,7 @@ pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) 
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRotate.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
-    cmd(|c| c.rotate(angle as f32, Vec3::new(x as f32, y as f32, z as f32)))
+    cmd(|c| c.rotate(angle, DVec3::new(x, y, z)))
 }
 
 /// glScalef.
@@ -133,7 +133,7 @@ pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glScale.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
-    cmd(|c| c.scale(Vec3::new(x as f32, y as f32, z as f32)))
+    cmd(|c| c.scale(DVec3::new(x, y, z)))
 }
 
 /// glOrtho: GL_INVALID_VALUE when left == right, bottom == top or near == far after conversion to float.
@@ -211,7 +211,7 @@ pub extern "C" fn glEnd() {
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2s(x: GLshort, y: GLshort) {
     gl(|c| {
-        c.vertex(Vec4::new(x as f32, y as f32, 0.0, 1.0));
+        c.vertex(DVec4::new(x as f64, y as f64, 0.0, 1.0));
         Ok(())
     })
 }
@@ -225,7 +225,7 @@ pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
     gl(|c| {
         // SAFETY: the caller provides 2 values or null.
         let v = unsafe { read_array::<GLshort, 2>(v) }?;
-        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, 0.0, 1.0));
+        c.vertex(DVec4::new(v[0] as f64, v[1] as f64, 0.0, 1.0));
         Ok(())
     })
 }
@@ -236,7 +236,7 @@ pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2i(x: GLint, y: GLint) {
     gl(|c| {
-        c.vertex(Vec4::new(x as f32, y as f32, 0.0, 1.0));
+        c.vertex(DVec4::new(x as f64, y as f64, 0.0, 1.0));
         Ok(())
     })
 }
@@ -250,7 +250,7 @@ pub unsafe extern "C" fn glVertex2iv(v: *const GLint) {
     gl(|c| {
         // SAFETY: the caller provides 2 values or null.
         let v = unsafe { read_array::<GLint, 2>(v) }?;
-        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, 0.0, 1.0));
+        c.vertex(DVec4::new(v[0] as f64, v[1] as f64, 0.0, 1.0));
         Ok(())
     })
 }
@@ -286,7 +286,7 @@ pub unsafe extern "C" fn glVertex2fv(v: *const GLfloat) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2d(x: GLdouble, y: GLdouble) {
     gl(|c| {
-        c.vertex(Vec4::new(x as f32, y as f32, 0.0, 1.0));
+        c.vertex(DVec4::new(x, y, 0.0, 1.0));
         Ok(())
     })
 }
@@ -300,7 +300,7 @@ pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
     gl(|c| {
         // SAFETY: the caller provides 2 values or null.
         let v = unsafe { read_array::<GLdouble, 2>(v) }?;
-        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, 0.0, 1.0));
+        c.vertex(DVec4::new(v[0], v[1], 0.0, 1.0));
         Ok(())
     })
 }
@@ -311,7 +311,7 @@ pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
     gl(|c| {
-        c.vertex(Vec4::new(x as f32, y as f32, z as f32, 1.0));
+        c.vertex(DVec4::new(x as f64, y as f64, z as f64, 1.0));
         Ok(())
     })
 }
@@ -325,7 +325,7 @@ pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLshort, 3>(v) }?;
-        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+        c.vertex(DVec4::new(v[0] as f64, v[1] as f64, v[2] as f64, 1.0));
         Ok(())
     })
 }
@@ -336,7 +336,7 @@ pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3i(x: GLint, y: GLint, z: GLint) {
     gl(|c| {
-        c.vertex(Vec4::new(x as f32, y as f32, z as f32, 1.0));
+        c.vertex(DVec4::new(x as f64, y as f64, z as f64, 1.0));
         Ok(())
     })
 }
@@ -350,7 +350,7 @@ pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLint, 3>(v) }?;
-        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+        c.vertex(DVec4::new(v[0] as f64, v[1] as f64, v[2] as f64, 1.0));
         Ok(())
     })
 }
@@ -386,7 +386,7 @@ pub unsafe extern "C" fn glVertex3fv(v: *const GLfloat) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
     gl(|c| {
-        c.vertex(Vec4::new(x as f32, y as f32, z as f32, 1.0));
+        c.vertex(DVec4::new(x, y, z, 1.0));
         Ok(())
     })
 }
@@ -400,7 +400,7 @@ pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
     gl(|c| {
         // SAFETY: the caller provides 3 values or null.
         let v = unsafe { read_array::<GLdouble, 3>(v) }?;
-        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+        c.vertex(DVec4::new(v[0], v[1], v[2], 1.0));
         Ok(())
     })
 }
@@ -411,7 +411,7 @@ pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
     gl(|c| {
-        c.vertex(Vec4::new(x as f32, y as f32, z as f32, w as f32));
+        c.vertex(DVec4::new(x as f64, y as f64, z as f64, w as f64));
         Ok(())
     })
 }
@@ -425,7 +425,7 @@ pub unsafe extern "C" fn glVertex4sv(v: *const GLshort) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLshort, 4>(v) }?;
-        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+        c.vertex(DVec4::new(v[0] as f64, v[1] as f64, v[2] as f64, v[3] as f64));
         Ok(())
     })
 }
@@ -436,7 +436,7 @@ pub unsafe extern "C" fn glVertex4sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4i(x: GLint, y: GLint, z: GLint, w: GLint) {
     gl(|c| {
-        c.vertex(Vec4::new(x as f32, y as f32, z as f32, w as f32));
+        c.vertex(DVec4::new(x as f64, y as f64, z as f64, w as f64));
         Ok(())
     })
 }
@@ -450,7 +450,7 @@ pub unsafe extern "C" fn glVertex4iv(v: *const GLint) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLint, 4>(v) }?;
-        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+        c.vertex(DVec4::new(v[0] as f64, v[1] as f64, v[2] as f64, v[3] as f64));
         Ok(())
     })
 }
@@ -486,7 +486,7 @@ pub unsafe extern "C" fn glVertex4fv(v: *const GLfloat) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
     gl(|c| {
-        c.vertex(Vec4::new(x as f32, y as f32, z as f32, w as f32));
+        c.vertex(DVec4::new(x, y, z, w));
         Ok(())
     })
 }
@@ -500,7 +500,7 @@ pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
     gl(|c| {
         // SAFETY: the caller provides 4 values or null.
         let v = unsafe { read_array::<GLdouble, 4>(v) }?;
-        c.vertex(Vec4::new(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+        c.vertex(DVec4::new(v[0], v[1], v[2], v[3]));
         Ok(())
     })
 }

@@ -9,7 +9,7 @@
 
 use super::types::*;
 use super::{OsContext, UserBuffer, current_ptr, registry, set_current_ptr, with_current};
-use crate::context::{Context, ContextConfig};
+use crate::context::{Context, ContextConfig, Precision};
 use crate::enums::*;
 use crate::framebuffer::ColorLayout;
 use crate::state::MAX_FRAMEBUFFER_DIM;
@@ -42,6 +42,10 @@ pub const OSMESA_CORE_PROFILE: u32 = 0x34;
 pub const OSMESA_COMPAT_PROFILE: u32 = 0x35;
 pub const OSMESA_CONTEXT_MAJOR_VERSION: u32 = 0x36;
 pub const OSMESA_CONTEXT_MINOR_VERSION: u32 = 0x37;
+/// softgl's attribute for OSMesaCreateContextAttribs: the precision of the vertex path, 32 (f32 as Mesa, the
+/// default) or 64 (f64, see `Precision::Double`). Mesa's OSMesa rejects it (returns NULL), so a program can ask
+/// for it and fall back.
+pub const OSMESA_VERTEX_PRECISION_SOFTGL: u32 = 0x7F01;
 
 /// The opaque context type of `<GL/osmesa.h>` (never constructed: handles point at an `OsContext`).
 pub struct osmesa_context {
@@ -67,7 +71,16 @@ fn layout_of(format: u32) -> Option<ColorLayout> {
 }
 
 /// Creates a context; NULL for an unknown format or out-of-range bit counts.
-fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> OSMesaContext {
+/// The precision of the vertex path for a new context: `requested` (the attribute) if given, else the environment
+/// variable SOFTGL_PRECISION (`64`/`f64`/`double` or `32`/`f32`/`single`), else f32.
+fn precision_for(requested: Option<Precision>) -> Precision {
+    requested.unwrap_or_else(|| match std::env::var("SOFTGL_PRECISION").as_deref() {
+        Ok("64" | "f64" | "double") => Precision::Double,
+        _ => Precision::Single,
+    })
+}
+
+fn create(format: u32, depth: i32, stencil: i32, accum: i32, precision: Option<Precision>) -> OSMesaContext {
     let r = std::panic::catch_unwind(|| {
         layout_of(format)?;
         if !(0..=32).contains(&depth) || !(0..=8).contains(&stencil) || !(0..=64).contains(&accum) {
@@ -88,7 +101,7 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> OSMesaContext {
         {
             depth_bits = bits;
         }
-        let ctx = Context::new(ContextConfig { depth_bits });
+        let ctx = Context::new(ContextConfig { depth_bits, precision: precision_for(precision) });
         let os = Box::new(OsContext {
             ctx,
             format,
@@ -112,7 +125,7 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32) -> OSMesaContext {
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
     let _ = sharelist;
-    create(format, 24, 8, 0)
+    create(format, 24, 8, 0, None)
 }
 
 /// Creates a context with the given buffer sizes: depthBits below 16 give no depth buffer, 16-23 a 16-bit one,
@@ -128,12 +141,14 @@ pub extern "C" fn OSMesaCreateContextExt(
     sharelist: OSMesaContext,
 ) -> OSMesaContext {
     let _ = sharelist;
-    create(format, depthBits, stencilBits, accumBits)
+    create(format, depthBits, stencilBits, accumBits, None)
 }
 
 /// Creates a context from a zero-terminated list of (attribute, value) pairs: OSMESA_FORMAT, OSMESA_DEPTH_BITS,
 /// OSMESA_STENCIL_BITS, OSMESA_ACCUM_BITS, OSMESA_PROFILE (OSMESA_COMPAT_PROFILE; a core profile gives NULL, since
-/// softgl is a GL 1.x compatibility implementation), OSMESA_CONTEXT_MAJOR_VERSION / _MINOR_VERSION (accepted).
+/// softgl is a GL 1.x compatibility implementation), OSMESA_CONTEXT_MAJOR_VERSION / _MINOR_VERSION (accepted), and
+/// softgl's OSMESA_VERTEX_PRECISION_SOFTGL (32 or 64: the vertex path in f32 as Mesa or in f64; without it, the
+/// SOFTGL_PRECISION environment variable decides).
 /// Returns NULL for a null list, an unknown attribute or value.
 ///
 /// # Safety
@@ -147,7 +162,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     if attribList.is_null() {
         return std::ptr::null_mut();
     }
-    let (mut format, mut depth, mut stencil, mut accum) = (OSMESA_RGBA, 24, 8, 0);
+    let (mut format, mut depth, mut stencil, mut accum, mut precision) = (OSMESA_RGBA, 24, 8, 0, None);
     let mut i = 0;
     loop {
         // SAFETY: the list is zero-terminated pairs by contract; we stop at the terminator.
@@ -164,6 +179,8 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
             OSMESA_ACCUM_BITS => accum = val,
             OSMESA_PROFILE if val as u32 == OSMESA_COMPAT_PROFILE => {}
             OSMESA_CONTEXT_MAJOR_VERSION | OSMESA_CONTEXT_MINOR_VERSION => {}
+            OSMESA_VERTEX_PRECISION_SOFTGL if val == 32 => precision = Some(Precision::Single),
+            OSMESA_VERTEX_PRECISION_SOFTGL if val == 64 => precision = Some(Precision::Double),
             _ => return std::ptr::null_mut(),
         }
         i += 2;
@@ -171,7 +188,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
             return std::ptr::null_mut();
         }
     }
-    create(format, depth, stencil, accum)
+    create(format, depth, stencil, accum, precision)
 }
 
 /// Destroys a context. If it is current in this thread, no context is current afterwards. A pointer that names no

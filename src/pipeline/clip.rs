@@ -5,8 +5,12 @@
 //! z ≤ w; each new vertex is interpolated from the outside vertex towards the inside one, so two triangles sharing
 //! an edge get the same new vertex on it. Lines move each clipped endpoint towards the other. Points are kept only
 //! when inside. A primitive with a NaN coordinate is discarded.
+//!
+//! Under `Precision::Double` polygons and lines are clipped in f64 on the f64 clip coordinates (`clip64`), with
+//! the same plane order and interpolation direction; attributes are interpolated in f32 by the f64 fractions.
 
-use glam::Vec4;
+use crate::context::Precision;
+use glam::{DVec4, Vec4};
 
 /// A vertex after transformation and lighting: clip coordinates and the attributes that are interpolated.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -21,8 +25,8 @@ pub struct ClipVertex {
     pub back_color: Vec4,
     /// Back secondary colour.
     pub back_spec: Vec4,
-    /// Clip z and w in f64, for a 32-bit depth buffer (see `Plan::precise_depth`); zero otherwise.
-    pub zw: [f64; 2],
+    /// Clip coordinates in f64 when `Plan::precise` is set (see `Precise`); zero otherwise.
+    pub clip64: DVec4,
     /// Eye-space position (xyz) and normal (in `normal`), for per-pixel lighting (`Plan::phong`); zero otherwise.
     pub eye: Vec4,
     /// See `eye`.
@@ -30,8 +34,8 @@ pub struct ClipVertex {
 }
 
 impl ClipVertex {
-    /// `self + t·(other − self)`, for position and attributes.
-    fn lerp(&self, other: &ClipVertex, t: f32) -> ClipVertex {
+    /// `self + t·(other − self)`, for position and attributes, with `t64` (t in f64) for `clip64`.
+    fn lerp(&self, other: &ClipVertex, t: f32, t64: f64) -> ClipVertex {
         let mix = |a: Vec4, b: Vec4| a + (b - a) * t;
         ClipVertex {
             clip: mix(self.clip, other.clip),
@@ -39,7 +43,7 @@ impl ClipVertex {
             spec: mix(self.spec, other.spec),
             back_color: mix(self.back_color, other.back_color),
             back_spec: mix(self.back_spec, other.back_spec),
-            zw: [0, 1].map(|k| self.zw[k] + (other.zw[k] - self.zw[k]) * t as f64),
+            clip64: self.clip64 + (other.clip64 - self.clip64) * t64,
             eye: mix(self.eye, other.eye),
             normal: mix(self.normal, other.normal),
         }
@@ -65,28 +69,39 @@ pub fn point_inside(v: &ClipVertex) -> bool {
 
 /// Clips the polygon `input` (vertex index, whether the edge leaving that vertex is a boundary edge) against the
 /// planes in `mask`, appending new vertices to `verts`. The result goes to `out`; `tmp` is scratch. Returns false
-/// when nothing remains. Polygons with coordinates beyond `LONG` go to `clip_polygon_scaled`.
+/// when nothing remains. Polygons with coordinates beyond `LONG` go to `clip_triangle_screen` or
+/// `clip_polygon_scaled`, as do all polygons under `Precision::Double`.
 pub fn clip_polygon(
     verts: &mut Vec<ClipVertex>,
     input: &[(u32, bool)],
     mask: u8,
+    precision: Precision,
     out: &mut Vec<(u32, bool)>,
     tmp: &mut Vec<(u32, bool)>,
 ) -> bool {
-    if input.iter().any(|&(i, _)| verts[i as usize].clip.abs().max_element() > LONG) {
-        if let Some(r) = clip_triangle_screen(verts, input, out) {
-            return r;
-        }
-        return clip_polygon_scaled(verts, input, mask, out);
+    let long = input.iter().any(|&(i, _)| verts[i as usize].clip.abs().max_element() > LONG);
+    if long && let Some(r) = clip_triangle_screen(verts, input, precision, out) {
+        return r;
+    }
+    if long || precision == Precision::Double {
+        return clip_polygon_scaled(verts, input, mask, precision, out);
     }
     clip_polygon_f32(verts, input, mask, out, tmp)
+}
+
+/// The clip coordinates the clipper works on: the f64 ones under `Precision::Double`, else the f32 ones.
+#[inline]
+fn position(v: &ClipVertex, precision: Precision) -> DVec4 {
+    match precision {
+        Precision::Double => v.clip64,
+        Precision::Single => v.clip.as_dvec4(),
+    }
 }
 
 /// The homogeneous 2D line through the projections of a and b: a × b on (x, y, w). Every product of two f32 is
 /// exact in f64, so each component is the exact value rounded once.
 #[inline]
-fn line(a: Vec4, b: Vec4) -> glam::DVec3 {
-    let (a, b) = (a.as_dvec4(), b.as_dvec4());
+fn line(a: DVec4, b: DVec4) -> glam::DVec3 {
     glam::DVec3::new(a.y * b.w - a.w * b.y, a.w * b.x - a.x * b.w, a.x * b.y - a.y * b.x)
 }
 
@@ -100,6 +115,7 @@ fn line(a: Vec4, b: Vec4) -> glam::DVec3 {
 fn clip_triangle_screen(
     verts: &mut Vec<ClipVertex>,
     input: &[(u32, bool)],
+    precision: Precision,
     out: &mut Vec<(u32, bool)>,
 ) -> Option<bool> {
     use glam::{DVec2, DVec3};
@@ -107,12 +123,13 @@ fn clip_triangle_screen(
         return None;
     }
     let v: [ClipVertex; 3] = std::array::from_fn(|k| verts[input[k].0 as usize]);
-    if v.iter().any(|x| x.clip.w <= 0.0 || !x.clip.is_finite()) {
+    let pos = v.map(|x| position(&x, precision));
+    if pos.iter().any(|x| x.w <= 0.0 || !x.is_finite()) {
         return None;
     }
     // Edge functions E_i, zero on the edge opposite vertex i.
-    let lines = [line(v[1].clip, v[2].clip), line(v[2].clip, v[0].clip), line(v[0].clip, v[1].clip)];
-    let sign = lines[0].dot(v[0].clip.as_dvec4().truncate().with_z(v[0].clip.w as f64));
+    let lines = [line(pos[1], pos[2]), line(pos[2], pos[0]), line(pos[0], pos[1])];
+    let sign = lines[0].dot(pos[0].truncate().with_z(pos[0].w));
     if sign == 0.0 || !sign.is_finite() {
         return None;
     }
@@ -122,7 +139,7 @@ fn clip_triangle_screen(
         vec![(inside(lines[2]), Some(0)), (inside(lines[0]), Some(1)), (inside(lines[1]), Some(2))];
     // Near and far: Σ E_i·(w_i ± z_i) ≥ 0, as Σ E_i·V_i is the clip-space point over p.
     for sgn in [1.0, -1.0] {
-        let h = (0..3).fold(DVec3::ZERO, |acc, i| acc + lines[i] * (v[i].clip.w as f64 + sgn * v[i].clip.z as f64));
+        let h = (0..3).fold(DVec3::ZERO, |acc, i| acc + lines[i] * (pos[i].w + sgn * pos[i].z));
         planes.push((inside(h), None));
     }
     let e = |h: DVec3, p: DVec2| h.x * p.x + h.y * p.y + h.z;
@@ -155,16 +172,20 @@ fn clip_triangle_screen(
         let mix4 = |f: &dyn Fn(&ClipVertex) -> Vec4| {
             (f(&v[0]).as_dvec4() * beta.x + f(&v[1]).as_dvec4() * beta.y + f(&v[2]).as_dvec4() * beta.z).as_vec4()
         };
-        let w = (0..3).map(|i| beta[i] * v[i].clip.w as f64).sum::<f64>();
-        let z = (0..3).map(|i| beta[i] * v[i].clip.z as f64).sum::<f64>();
-        let zw = [0, 1].map(|k| (0..3).map(|i| beta[i] * v[i].zw[k]).sum::<f64>());
+        let w = (0..3).map(|i| beta[i] * pos[i].w).sum::<f64>();
+        let z = (0..3).map(|i| beta[i] * pos[i].z).sum::<f64>();
+        let clip = glam::DVec4::new(p.x * w, p.y * w, z, w);
+        let clip64 = match precision {
+            Precision::Double => clip,
+            Precision::Single => (0..3).map(|i| v[i].clip64 * beta[i]).sum(),
+        };
         verts.push(ClipVertex {
-            clip: Vec4::new((p.x * w) as f32, (p.y * w) as f32, z as f32, w as f32),
+            clip: clip.as_vec4(),
             color: mix4(&|x| x.color),
             spec: mix4(&|x| x.spec),
             back_color: mix4(&|x| x.back_color),
             back_spec: mix4(&|x| x.back_spec),
-            zw,
+            clip64,
             eye: mix4(&|x| x.eye),
             normal: mix4(&|x| x.normal),
         });
@@ -194,6 +215,7 @@ fn clip_polygon_scaled(
     verts: &mut Vec<ClipVertex>,
     input: &[(u32, bool)],
     mask: u8,
+    precision: Precision,
     out: &mut Vec<(u32, bool)>,
 ) -> bool {
     let dist = |p: glam::DVec4, plane: usize| match plane {
@@ -208,7 +230,7 @@ fn clip_polygon_scaled(
         .iter()
         .map(|&(i, flag)| {
             let v = verts[i as usize];
-            let p = v.clip.as_dvec4();
+            let p = position(&v, precision);
             let lambda = 1.0 / p.abs().max_element().max(f64::MIN_POSITIVE);
             Scaled { p: p * lambda, lambda, v, flag, index: Some(i) }
         })
@@ -228,9 +250,12 @@ fn clip_polygon_scaled(
                 let t_s = da / (da - db);
                 let p = a.p + (b.p - a.p) * t_s;
                 let mu = (1.0 - t_s) * a.lambda + t_s * b.lambda;
-                let t = (t_s * b.lambda / mu) as f32;
-                let mut v = a.v.lerp(&b.v, t);
+                let t = t_s * b.lambda / mu;
+                let mut v = a.v.lerp(&b.v, t as f32, t);
                 v.clip = (p / mu).as_vec4();
+                if precision == Precision::Double {
+                    v.clip64 = p / mu;
+                }
                 // Leaving: the next edge runs along the clip plane. Entering: the rest of the original edge.
                 let flag = if da >= 0.0 { false } else { a.flag };
                 // Rescale the new point to unit size again.
@@ -314,11 +339,18 @@ const LONG: f32 = 1.0e4;
 /// gives Mesa's bits; beyond, Mesa's clipper loses the primitive (it draws nothing for a line to x = 1e10).
 #[inline]
 fn far_lerp(a: &ClipVertex, b: &ClipVertex, t: f32, u: f32) -> ClipVertex {
-    if t > 0.5 && (b.clip - a.clip).abs().max_element() > LONG { b.lerp(a, u) } else { a.lerp(b, t) }
+    if t > 0.5 && (b.clip - a.clip).abs().max_element() > LONG {
+        b.lerp(a, u, u as f64)
+    } else {
+        a.lerp(b, t, t as f64)
+    }
 }
 
 /// Clips the segment a-b; None when nothing remains.
-pub fn clip_line(a: ClipVertex, b: ClipVertex) -> Option<(ClipVertex, ClipVertex)> {
+pub fn clip_line(a: ClipVertex, b: ClipVertex, precision: Precision) -> Option<(ClipVertex, ClipVertex)> {
+    if precision == Precision::Double {
+        return clip_line_f64(a, b);
+    }
     if a.clip.is_nan() || b.clip.is_nan() {
         return None;
     }
@@ -352,20 +384,65 @@ pub fn clip_line(a: ClipVertex, b: ClipVertex) -> Option<(ClipVertex, ClipVertex
     Some((na, nb))
 }
 
+/// `clip_line` in f64 on `clip64` (`Precision::Double`). Each crossing is kept as a fraction from a (s) and,
+/// computed apart, from b (u = 1 − s), and each new end is interpolated from the nearer original end, so that a
+/// segment to x = 1e38 keeps its digits near the view.
+fn clip_line_f64(a: ClipVertex, b: ClipVertex) -> Option<(ClipVertex, ClipVertex)> {
+    let dist = |c: DVec4| [c.w - c.x, c.x + c.w, c.w - c.y, c.y + c.w, c.z + c.w, c.w - c.z];
+    let (pa, pb) = (a.clip64, b.clip64);
+    if pa.is_nan() || pb.is_nan() {
+        return None;
+    }
+    let (da, db) = (dist(pa), dist(pb));
+    let (mut enter, mut exit) = ((0.0f64, 1.0f64), (1.0f64, 0.0f64));
+    for p in 0..6 {
+        if da[p] < 0.0 && db[p] < 0.0 {
+            return None;
+        }
+        let (s, u) = (da[p] / (da[p] - db[p]), db[p] / (db[p] - da[p]));
+        if da[p] < 0.0 && s > enter.0 {
+            enter = (s, u);
+        }
+        if db[p] < 0.0 && u > exit.1 {
+            exit = (s, u);
+        }
+    }
+    let empty = if enter.0 < 0.5 || exit.0 < 0.5 { enter.0 >= exit.0 } else { exit.1 >= enter.1 };
+    if empty {
+        return None;
+    }
+    // The point a fraction s from a (u from b), from whichever end it is nearer.
+    let at = |(s, u): (f64, f64)| {
+        let mut v = if s <= 0.5 { a.lerp(&b, s as f32, s) } else { b.lerp(&a, u as f32, u) };
+        v.clip = v.clip64.as_vec4();
+        v
+    };
+    let na = if enter.0 > 0.0 { at(enter) } else { a };
+    let nb = if exit.1 > 0.0 { at(exit) } else { b };
+    Some((na, nb))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
-        ClipVertex { clip: Vec4::new(x, y, z, w), color: Vec4::ONE, ..Default::default() }
+        let clip = Vec4::new(x, y, z, w);
+        ClipVertex { clip, clip64: clip.as_dvec4(), color: Vec4::ONE, ..Default::default() }
     }
 
     #[test]
     fn near_plane_cuts_triangle_into_quad() {
+        for precision in [Precision::Single, Precision::Double] {
+            near_plane_cut(precision);
+        }
+    }
+
+    fn near_plane_cut(precision: Precision) {
         let mut verts = vec![v(0.0, 0.0, -2.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.5, 0.0, 1.0)];
         let (mut out, mut tmp) = (Vec::new(), Vec::new());
         let mask = verts.iter().fold(0, |m, v| m | outcode(v.clip));
-        assert!(clip_polygon(&mut verts, &[(0, true), (1, true), (2, true)], mask, &mut out, &mut tmp));
+        assert!(clip_polygon(&mut verts, &[(0, true), (1, true), (2, true)], mask, precision, &mut out, &mut tmp));
         assert_eq!(out.len(), 4);
         for &(i, _) in &out {
             let c = verts[i as usize].clip;
@@ -377,12 +454,18 @@ mod tests {
 
     #[test]
     fn behind_the_eye_is_dropped_and_lines_clip() {
+        for precision in [Precision::Single, Precision::Double] {
+            behind_and_lines(precision);
+        }
+    }
+
+    fn behind_and_lines(precision: Precision) {
         let mut verts = vec![v(0.0, 0.0, 0.0, -1.0), v(1.0, 0.0, 0.0, -1.0), v(0.0, 1.0, 0.0, -1.0)];
         let (mut out, mut tmp) = (Vec::new(), Vec::new());
-        assert!(!clip_polygon(&mut verts, &[(0, true), (1, true), (2, true)], 0x3F, &mut out, &mut tmp));
-        let (a, b) = clip_line(v(-3.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0)).unwrap();
+        assert!(!clip_polygon(&mut verts, &[(0, true), (1, true), (2, true)], 0x3F, precision, &mut out, &mut tmp));
+        let (a, b) = clip_line(v(-3.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), precision).unwrap();
         assert!((a.clip.x + 1.0).abs() < 1e-6 && b.clip.x == 0.5);
-        assert!(clip_line(v(2.0, 0.0, 0.0, 1.0), v(3.0, 0.0, 0.0, 1.0)).is_none());
-        assert!(clip_line(v(f32::NAN, 0.0, 0.0, 1.0), v(0.0, 0.0, 0.0, 1.0)).is_none());
+        assert!(clip_line(v(2.0, 0.0, 0.0, 1.0), v(3.0, 0.0, 0.0, 1.0), precision).is_none());
+        assert!(clip_line(v(f32::NAN, 0.0, 0.0, 1.0), v(0.0, 0.0, 0.0, 1.0), precision).is_none());
     }
 }

@@ -60,6 +60,9 @@ pub struct PlanLight {
 pub struct LightPlan {
     /// The modelview, for eye positions.
     pub modelview: Mat4,
+    /// The f64 modelview under `Precision::Double`: eye positions are computed in f64 from the positions as given
+    /// and rounded to f32 once.
+    pub modelview64: Option<glam::DMat4>,
     /// n_eye = normal_matrix · n: the transpose of the inverse of the modelview's upper 3×3 (GL 1.5 §2.11.3).
     pub normal_matrix: Mat3,
     /// GL_RESCALE_NORMAL's factor 1/‖third row of M_u⁻¹‖, or 1.
@@ -96,8 +99,12 @@ impl LightPlan {
             return None;
         }
         let mv = *state.matrices.modelview.top();
-        let upper = Mat3::from_mat4(mv);
-        let inverse = upper.inverse();
+        let mv64 = state.matrices.modelview.top64().copied();
+        // Under Precision::Double the normal matrix comes from the f64 modelview, rounded once.
+        let inverse = match mv64 {
+            Some(m) => glam::DMat3::from_mat4(m).inverse().as_mat3(),
+            None => Mat3::from_mat4(mv).inverse(),
+        };
         // Row vector n · M_u⁻¹ is the column vector (M_u⁻¹)ᵀ · n.
         let normal_matrix = inverse.transpose();
         let rescale = if state.enables.rescale_normal {
@@ -133,6 +140,7 @@ impl LightPlan {
         let infinite = !l.model.local_viewer && lights.iter().all(|li| li.position.w == 0.0 && li.spot.is_none());
         Some(LightPlan {
             modelview: mv,
+            modelview64: mv64,
             normal_matrix,
             rescale,
             normalize: state.enables.normalize,
@@ -310,6 +318,7 @@ fn eye_normal(plan: &LightPlan, n: Vec3) -> Vec3 {
 pub fn run(
     plan: &LightPlan,
     verts: &[Vertex],
+    verts64: &[glam::DVec4],
     materials: &[Material; 2],
     events: &[MaterialEvent],
     phong: bool,
@@ -321,17 +330,20 @@ pub fn run(
     const CHUNK: usize = 2048;
     if verts.len() > CHUNK {
         out.par_chunks_mut(CHUNK).zip(verts.par_chunks(CHUNK)).enumerate().for_each(|(c, (o, v))| {
-            run_range(plan, v, c * CHUNK, materials, events, phong, o);
+            let v64 = verts64.get(c * CHUNK..(c * CHUNK + v.len()).min(verts64.len())).unwrap_or(&[]);
+            run_range(plan, v, v64, c * CHUNK, materials, events, phong, o);
         });
     } else {
-        run_range(plan, verts, 0, materials, events, phong, out);
+        run_range(plan, verts, verts64, 0, materials, events, phong, out);
     }
 }
 
 /// `run` for the vertices `verts` that start at index `start` of the batch.
+#[allow(clippy::too_many_arguments)]
 fn run_range(
     plan: &LightPlan,
     verts: &[Vertex],
+    verts64: &[glam::DVec4],
     start: usize,
     materials: &[Material; 2],
     events: &[MaterialEvent],
@@ -344,8 +356,19 @@ fn run_range(
     let mut products = [Products::new(plan, &mats[0]), Products::new(plan, &mats[1])];
     // The colour the products were formed with, when colour material tracks it.
     let mut tracked: Option<Vec4> = None;
-    for (i, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
-        let i = start + i;
+    // The eye position (x, y, z) / w of vertex k of the range, in f64 when the plan has the f64 modelview.
+    let eye_at = |k: usize, v: &Vertex| match (plan.modelview64, verts64.get(k)) {
+        (Some(m), Some(o)) => {
+            let e = m * *o;
+            (e.truncate() / e.w).as_vec3()
+        }
+        _ => {
+            let e = transform_point(&plan.modelview, v.object);
+            e.truncate() / e.w
+        }
+    };
+    for (k, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
+        let i = start + k;
         let mut changed = false;
         while next_event < events.len() && events[next_event].at as usize <= i {
             let e = &events[next_event];
@@ -371,8 +394,7 @@ fn run_range(
         }
         let n = eye_normal(plan, v.normal);
         if phong {
-            let e = transform_point(&plan.modelview, v.object);
-            o.eye = (e.truncate() / e.w).extend(0.0);
+            o.eye = eye_at(k, v).extend(0.0);
             o.normal = n.extend(0.0);
         }
         match plan.path {
@@ -383,8 +405,7 @@ fn run_range(
                 }
             }
             Path::General => {
-                let e = transform_point(&plan.modelview, v.object);
-                let eye = e.truncate() / e.w;
+                let eye = eye_at(k, v);
                 (o.color, o.spec) = shade(plan, &products[0], n, eye);
                 if sides == 2 {
                     (o.back_color, o.back_spec) = shade(plan, &products[1], -n, eye);
@@ -459,8 +480,8 @@ mod tests {
                 (0..16).map(|_| Vertex { object: rng.v3().extend(1.0), color: rng.c(), normal: rng.v3() }).collect();
             let blank = ClipVertex::default();
             let (mut a, mut b) = (vec![blank; verts.len()], vec![blank; verts.len()]);
-            run(&fast, &verts, &s.lighting.materials, &[], false, &mut a);
-            run(&general, &verts, &s.lighting.materials, &[], false, &mut b);
+            run(&fast, &verts, &[], &s.lighting.materials, &[], false, &mut a);
+            run(&general, &verts, &[], &s.lighting.materials, &[], false, &mut b);
             assert_eq!(a, b, "round {round}");
         }
     }
@@ -473,7 +494,7 @@ mod tests {
         let plan = LightPlan::build(&s).unwrap();
         let v = [Vertex { object: Vec4::new(0.0, 0.0, -1.0, 1.0), color: Vec4::ONE, normal: Vec3::Z }];
         let mut out = [ClipVertex::default()];
-        run(&plan, &v, &s.lighting.materials, &[], false, &mut out);
+        run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
         // 0.2·0.2 (scene ambient) + 0.8 (diffuse); specular is black by default.
         let want = 0.2f32 * 0.2 + 0.8;
         assert!((out[0].color - Vec4::new(want, want, want, 1.0)).abs().max_element() < 1e-6);
@@ -482,7 +503,7 @@ mod tests {
             s.enables.normalize = normalize;
             let plan = LightPlan::build(&s).unwrap();
             let v = [Vertex { normal: Vec3::ZERO, ..v[0] }];
-            run(&plan, &v, &s.lighting.materials, &[], false, &mut out);
+            run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
             assert!((out[0].color.x - 0.04).abs() < 1e-6);
         }
     }
@@ -499,14 +520,14 @@ mod tests {
         assert_eq!(plan.path, Path::General);
         let v = [Vertex { object: Vec4::new(0.0, 0.0, -2.0, 1.0), color: Vec4::ONE, normal: Vec3::Z }];
         let mut out = [ClipVertex::default()];
-        run(&plan, &v, &s.lighting.materials, &[], false, &mut out);
+        run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
         // Cutoff 0 never lights, even on the axis: ambient only.
         assert!((out[0].color.x - 0.04).abs() < 1e-6);
         let l = &mut s.lighting.lights[0];
         l.spot_cutoff = 180.0;
         l.attenuation = [0.0, 0.0, 1.0];
         let plan = LightPlan::build(&s).unwrap();
-        run(&plan, &v, &s.lighting.materials, &[], false, &mut out);
+        run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
         // Distance 2: everything from the light scaled by 1/4.
         assert!((out[0].color.x - (0.04 + 0.8 / 4.0)).abs() < 1e-6);
     }

@@ -60,6 +60,8 @@ pub struct Batch<'a> {
     pub mode: Primitive,
     /// The vertices.
     pub verts: &'a [Vertex],
+    /// Their object positions in f64 (`Precision::Double`; empty otherwise).
+    pub verts64: &'a [glam::DVec4],
     /// The [front, back] materials at the batch's first vertex.
     pub materials: &'a [Material; 2],
     /// glMaterial calls made between its vertices.
@@ -72,9 +74,9 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
     if plan.bounds[0] >= plan.bounds[2] || plan.bounds[1] >= plan.bounds[3] {
         return;
     }
-    transform::run(plan, verts, &mut s.clip);
+    transform::run(plan, verts, batch.verts64, &mut s.clip);
     if let Some(lp) = &plan.lighting {
-        lighting::run(lp, verts, batch.materials, batch.events, plan.phong, &mut s.clip);
+        lighting::run(lp, verts, batch.verts64, batch.materials, batch.events, plan.phong, &mut s.clip);
     }
     s.prims.clear();
     let split = if mode == Primitive::Quads && (plan.draw_pipeline || s.clip.iter().any(|v| clip::outcode(v.clip) != 0))
@@ -105,14 +107,13 @@ fn point(plan: &Plan, bins: &mut rasterize::Bins, v: &ClipVertex) {
 }
 
 fn draw_point(plan: &Plan, bins: &mut rasterize::Bins, w: &WindowVertex) {
-    if let Some(s) = setup::point(w, plan.point_size, plan.bounds, plan.separate_specular, plan.precise_depth.is_some())
-    {
+    if let Some(s) = setup::point(w, plan.point_size, plan.bounds, plan.separate_specular, plan.precise.is_some()) {
         bins.push(s, plan.frag);
     }
 }
 
 fn draw_line(plan: &Plan, bins: &mut rasterize::Bins, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
-    let precise = plan.precise_depth.is_some();
+    let precise = plan.precise.is_some();
     if let Some(s) =
         setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, plan.separate_specular, precise)
     {
@@ -128,7 +129,7 @@ fn flat_colors(plan: &Plan, p: &ClipVertex, back: bool) -> Option<FlatColors> {
 fn line(plan: &Plan, s: &mut Scratch, v: [u32; 2], provoking: u32) {
     let (a, b) = (s.clip[v[0] as usize], s.clip[v[1] as usize]);
     let (ca, cb) = (clip::outcode(a.clip), clip::outcode(b.clip));
-    let Some((na, nb)) = clip::clip_line(a, b) else {
+    let Some((na, nb)) = clip::clip_line(a, b, plan.precision()) else {
         return;
     };
     let to_win = |v: &ClipVertex, clipped: bool| {
@@ -169,7 +170,7 @@ fn triangle(plan: &Plan, s: &mut Scratch, v: [u32; 3], provoking: u32, edges: u8
     }
     let input = [(v[0], edges & 1 != 0), (v[1], edges & 2 != 0), (v[2], edges & 4 != 0)];
     let mask = codes[0] | codes[1] | codes[2];
-    if !clip::clip_polygon(&mut s.clip, &input, mask, &mut s.clipped, &mut s.tmp) {
+    if !clip::clip_polygon(&mut s.clip, &input, mask, plan.precision(), &mut s.clipped, &mut s.tmp) {
         return;
     }
     // Emit the clipped polygon as a fan around its first vertex: (p[k−1], p[k], p[0]).
@@ -235,7 +236,7 @@ fn clipped_triangle(
                     _ => return,
                 },
             };
-            let precise = plan.precise_depth.is_some();
+            let precise = plan.precise.is_some();
             if let Some(mut s) =
                 setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat, plan.separate_specular, precise)
             {

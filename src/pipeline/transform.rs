@@ -1,14 +1,16 @@
 //! Coordinate transformation (GL 1.5 §2.11): object → clip coordinates, and the colour each vertex carries on.
 //!
-//! Without lighting, clip = (P · MV) · object with the product taken once per batch in f32, as Mesa's fixed-function
-//! vertex program does. The colour is the current colour clamped to [0, 1] (§2.14.6, colour clamping), with NaN
+//! Without lighting, clip = (P · MV) · object with the product taken once per batch in f32, as Mesa's
+//! fixed-function vertex program does; under `Precision::Double`, P · MV of the f64 stacks applied in f64 to the
+//! positions as given. The colour is the current colour clamped to [0, 1] (§2.14.6, colour clamping), with NaN
 //! becoming 0 as Mesa's clamp does.
 
 use super::clip::ClipVertex;
 use super::saturate;
 use super::vertex::Vertex;
+use crate::context::Precision;
 use crate::plan::Plan;
-use glam::{Mat4, Vec4};
+use glam::{DVec4, Mat4, Vec4};
 
 /// Clamps each component to [0, 1]; NaN becomes 0 (`max` drops NaN).
 #[inline]
@@ -29,34 +31,37 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
 }
 
 /// Transforms `verts` into `out` (cleared first): clip position and the clamped current colour as front and back
-/// colour (lighting, when enabled, overwrites the colours). Large batches are transformed in parallel.
-pub fn run(plan: &Plan, verts: &[Vertex], out: &mut Vec<ClipVertex>) {
+/// colour (lighting, when enabled, overwrites the colours). With `Plan::precise`, also the clip position in f64,
+/// from `verts64` (the positions as given) under `Precision::Double`. Large batches are transformed in parallel.
+pub fn run(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], out: &mut Vec<ClipVertex>) {
     use rayon::prelude::*;
-    let one = |v: &Vertex| {
+    let one = |i: usize| {
+        let v = &verts[i];
         let color = clamp_color(v.color);
-        let zw = match &plan.precise_depth {
-            Some(m) => {
-                let o = v.object.as_dvec4();
-                [m.row(2).dot(o), m.row(3).dot(o)]
+        let (clip, clip64) = match &plan.precise {
+            None => (transform_point(&plan.mvp, v.object), DVec4::ZERO),
+            Some(p) if p.precision == Precision::Double => {
+                let c = p.mvp * verts64.get(i).copied().unwrap_or(v.object.as_dvec4());
+                (c.as_vec4(), c)
             }
-            None => [0.0; 2],
+            Some(p) => (transform_point(&plan.mvp, v.object), p.mvp * v.object.as_dvec4()),
         };
         ClipVertex {
-            clip: transform_point(&plan.mvp, v.object),
+            clip,
             color,
             back_color: color,
             spec: Vec4::ZERO,
             back_spec: Vec4::ZERO,
-            zw,
+            clip64,
             eye: Vec4::ZERO,
             normal: Vec4::ZERO,
         }
     };
     out.clear();
     if verts.len() > 4096 {
-        verts.par_iter().map(one).collect_into_vec(out);
+        (0..verts.len()).into_par_iter().map(one).collect_into_vec(out);
     } else {
-        out.extend(verts.iter().map(one));
+        out.extend((0..verts.len()).map(one));
     }
 }
 

@@ -5,9 +5,10 @@
 //! llvmpipe's vertex shader applies, in f32 with one reciprocal of w and fused multiply-adds:
 //! x = fma(x_c·(1/w), w/2, x_vp + w/2), y = fma(y_c·(1/w), −h/2, FBH − (y_vp + h/2)),
 //! z = fma(z_c·(1/w), (f−n)/2, n + (f−n)/2). Vertices the clipper made use separate multiplies and adds, as
-//! gallium's C clipper does.
+//! gallium's C clipper does. Under `Precision::Double` it runs in f64 on the f64 clip coordinates.
 
 use super::clip::ClipVertex;
+use crate::context::Precision;
 use crate::plan::Plan;
 use glam::{Vec3, Vec4};
 
@@ -58,13 +59,28 @@ pub fn to_window_clipped(plan: &Plan, v: &ClipVertex) -> WindowVertex {
 /// The window vertex of `v`, with `map(ndc, scale, translate)` for each coordinate.
 #[inline(always)]
 fn window_vertex(plan: &Plan, v: &ClipVertex, map: impl Fn(f32, f32, f32) -> f32) -> WindowVertex {
-    let oow = 1.0 / v.clip.w;
-    let (s, t) = (plan.vp_scale, plan.vp_translate);
-    let window = Vec3::new(map(v.clip.x * oow, s.x, t.x), map(v.clip.y * oow, s.y, t.y), map(v.clip.z * oow, s.z, t.z));
-    // Window z in f64 from the f64 clip z and w, for 32-bit depth buffers only.
-    let z64 = match plan.precise_depth {
-        Some(_) => v.zw[0] / v.zw[1] * plan.depth_xform[0] + plan.depth_xform[1],
-        None => 0.0,
+    let single = || {
+        let oow = 1.0 / v.clip.w;
+        let (s, t) = (plan.vp_scale, plan.vp_translate);
+        (oow, Vec3::new(map(v.clip.x * oow, s.x, t.x), map(v.clip.y * oow, s.y, t.y), map(v.clip.z * oow, s.z, t.z)))
+    };
+    // With the f64 path: window coordinates in f64 from the f64 clip coordinates, all of them rounded once under
+    // Precision::Double, only z (kept in f64) for a 32-bit depth buffer.
+    let (oow, window, z64) = match &plan.precise {
+        None => {
+            let (oow, window) = single();
+            (oow, window, 0.0)
+        }
+        Some(p) => {
+            let w64 = (v.clip64.truncate() / v.clip64.w).mul_add(p.vp_scale, p.vp_translate);
+            match p.precision {
+                Precision::Double => ((1.0 / v.clip64.w) as f32, w64.as_vec3(), w64.z),
+                Precision::Single => {
+                    let (oow, window) = single();
+                    (oow, window, w64.z)
+                }
+            }
+        }
     };
     WindowVertex {
         window,

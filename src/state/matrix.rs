@@ -2,9 +2,13 @@
 //!
 //! Matrices are f32 and column-major, as GL stores them. Every product is a full 4x4 float multiply in the order
 //! Mesa uses, so that an inf entry spreads NaN to the entries it touches exactly as Mesa's does.
+//!
+//! A context of `Precision::Double` keeps an f64 copy of every stack entry beside it (`MatrixStack::top64`),
+//! changed by the same commands computed in f64 from the arguments as given (glTranslated's doubles are not
+//! rounded to float first): the f64 vertex path reads those.
 
 use crate::error::{GlError, gl_enum};
-use glam::Mat4;
+use glam::{DMat4, DVec3, Mat4};
 
 gl_enum! {
     /// The target of matrix commands (glMatrixMode).
@@ -36,7 +40,40 @@ pub const MAX_TEXTURE_DEPTH: usize = 10;
 pub struct MatrixStack {
     entries: Vec<Mat4>,
     flags: Vec<TypeFlags>,
+    /// The f64 copies of `entries` (same length), or empty when the context does not keep them.
+    precise: Vec<DMat4>,
     max: usize,
+}
+
+/// A matrix as the matrix commands take it: the f32 matrix Mesa's stack gets and the f64 one a
+/// `Precision::Double` stack gets. From a `Mat4` the f64 matrix is its exact widening; from a `DMat4` the f32
+/// matrix is its rounding, as glLoadMatrixd / glMultMatrixd convert.
+///
+/// ```
+/// use glam::{DMat4, DVec3};
+/// use softgl::state::matrix::MatrixArg;
+/// let m = MatrixArg::from(DMat4::from_translation(DVec3::new(1e8 + 1.0, 0.0, 0.0)));
+/// assert_eq!(m.single.w_axis.x, 1e8); // the float nearest 1e8 + 1
+/// assert_eq!(m.double.w_axis.x, 1e8 + 1.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MatrixArg {
+    /// The f32 matrix (Mesa's).
+    pub single: Mat4,
+    /// The f64 matrix.
+    pub double: DMat4,
+}
+
+impl From<Mat4> for MatrixArg {
+    fn from(m: Mat4) -> Self {
+        MatrixArg { single: m, double: m.as_dmat4() }
+    }
+}
+
+impl From<DMat4> for MatrixArg {
+    fn from(m: DMat4) -> Self {
+        MatrixArg { single: m.as_mat4(), double: m }
+    }
 }
 
 /// Mesa's matrix type flags that matter here.
@@ -47,8 +84,21 @@ struct TypeFlags {
 }
 
 impl MatrixStack {
-    fn new(max: usize) -> Self {
-        MatrixStack { entries: vec![Mat4::IDENTITY], flags: vec![TypeFlags::default()], max }
+    fn new(max: usize, precise: bool) -> Self {
+        let precise = if precise { vec![DMat4::IDENTITY] } else { Vec::new() };
+        MatrixStack { entries: vec![Mat4::IDENTITY], flags: vec![TypeFlags::default()], precise, max }
+    }
+
+    /// The f64 copy of the current matrix, when the context keeps one (`Precision::Double`).
+    pub fn top64(&self) -> Option<&DMat4> {
+        self.precise.last()
+    }
+
+    /// Applies `f` to the f64 copy of the current matrix, when there is one.
+    pub fn edit64(&mut self, f: impl FnOnce(&mut DMat4)) {
+        if let Some(m) = self.precise.last_mut() {
+            f(m);
+        }
     }
 
     /// The current (top) matrix.
@@ -116,6 +166,9 @@ impl MatrixStack {
         let flags = *self.flags.last().expect("a matrix stack is never empty");
         self.entries.push(top);
         self.flags.push(flags);
+        if let Some(&m) = self.precise.last() {
+            self.precise.push(m);
+        }
         Ok(())
     }
 
@@ -129,6 +182,7 @@ impl MatrixStack {
         }
         self.entries.pop();
         self.flags.pop();
+        self.precise.pop();
         Ok(())
     }
 }
@@ -148,16 +202,21 @@ pub struct Matrices {
 
 impl Default for Matrices {
     fn default() -> Self {
-        Matrices {
-            mode: MatrixMode::ModelView,
-            modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH),
-            projection: MatrixStack::new(MAX_PROJECTION_DEPTH),
-            texture: MatrixStack::new(MAX_TEXTURE_DEPTH),
-        }
+        Matrices::new(false)
     }
 }
 
 impl Matrices {
+    /// Identity matrices in MODELVIEW mode; with `precise`, each stack also keeps f64 copies (`MatrixStack::top64`).
+    pub fn new(precise: bool) -> Self {
+        Matrices {
+            mode: MatrixMode::ModelView,
+            modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH, precise),
+            projection: MatrixStack::new(MAX_PROJECTION_DEPTH, precise),
+            texture: MatrixStack::new(MAX_TEXTURE_DEPTH, precise),
+        }
+    }
+
     /// The stack selected by glMatrixMode.
     pub fn current(&mut self) -> &mut MatrixStack {
         match self.mode {
@@ -284,6 +343,23 @@ pub fn rotate(angle: f32, x: f32, y: f32, z: f32) -> Mat4 {
         m[at(2, 2)] = (one_c * zz) + c;
     }
     Mat4::from_cols_array(&m)
+}
+
+/// The matrix of glRotate in f64 for the f64 stacks: `angle` degrees about (x, y, z), sine and cosine in f64. The
+/// axis rules are `rotate`'s: an axis along a coordinate axis is taken by its sign alone, another axis shorter
+/// than 1e-4 gives the identity.
+pub fn rotate64(angle: f64, axis: DVec3) -> DMat4 {
+    let zeros = axis.to_array().iter().filter(|&&c| c == 0.0).count();
+    let unit = if zeros == 2 {
+        axis.signum() * DVec3::from_array(axis.to_array().map(|c| (c != 0.0) as u8 as f64))
+    } else {
+        let mag = axis.length();
+        if mag <= 1.0e-4 {
+            return DMat4::IDENTITY;
+        }
+        axis / mag
+    };
+    DMat4::from_axis_angle(unit, angle.to_radians())
 }
 
 /// glTranslate applied to `m` in place: only the last column changes, as in Mesa (m · T without a full multiply).

@@ -9,7 +9,7 @@ use crate::error::gl_enum;
 use glam::{Vec3, Vec4};
 
 pub use lighting::Lighting;
-pub use matrix::{Matrices, MatrixMode};
+pub use matrix::{Matrices, MatrixArg, MatrixMode};
 
 gl_enum! {
     /// The primitive of glBegin (GL 1.5 §2.6.1).
