@@ -4,12 +4,23 @@
 //! Run: `cargo run --release --example lit_cube`
 
 use glam::{Vec3, Vec4};
+use softgl::framebuffer::ColorStorage;
 use softgl::image::Image;
 use softgl::state::lighting::{Exponent, LightParam, MaterialParam};
 use softgl::{Capability, ClearMask, Context, ContextConfig, Face, MatrixMode, Primitive, glu};
 
 /// Renders the cube and returns the image (top row first).
 pub fn render() -> Result<Image, softgl::GlError> {
+    let mut ctx = Context::with_size(ContextConfig::default(), SIZE, SIZE);
+    draw(&mut ctx)?;
+    Ok(Image::from_framebuffer(ctx.framebuffer()))
+}
+
+/// The width and height of the image.
+pub const SIZE: usize = 256;
+
+/// Draws the cube into `ctx` (a `SIZE` x `SIZE` context, its own buffer or a borrowed one).
+pub fn draw<C: ColorStorage>(ctx: &mut Context<C>) -> Result<(), softgl::GlError> {
     const N: [[f32; 3]; 6] = [[0., 0., -1.], [0., 0., 1.], [0., -1., 0.], [0., 1., 0.], [1., 0., 0.], [-1., 0., 0.]];
     const V: [[f32; 3]; 8] = [
         [-1., -1., -1.],
@@ -22,16 +33,15 @@ pub fn render() -> Result<Image, softgl::GlError> {
         [-1., 1., 1.],
     ];
     const F: [[usize; 4]; 6] = [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [2, 3, 7, 6], [1, 2, 6, 5], [0, 4, 7, 3]];
-    let mut ctx = Context::with_size(ContextConfig::default(), 256, 256);
     ctx.clear_color(Vec4::new(0.1, 0.1, 0.15, 1.0))?;
     ctx.clear(ClearMask::COLOR | ClearMask::DEPTH)?;
     ctx.set_enabled(Capability::DepthTest, true)?;
     ctx.matrix_mode(MatrixMode::Projection)?;
     ctx.load_identity()?;
-    glu::perspective(&mut ctx, 40.0, 1.0, 1.0, 20.0)?;
+    glu::perspective(ctx, 40.0, 1.0, 1.0, 20.0)?;
     ctx.matrix_mode(MatrixMode::ModelView)?;
     ctx.load_identity()?;
-    glu::look_at(&mut ctx, [3.0, 2.5, 5.0], [0.0; 3], [0.0, 1.0, 0.0])?;
+    glu::look_at(ctx, [3.0, 2.5, 5.0], [0.0; 3], [0.0, 1.0, 0.0])?;
     ctx.set_enabled(Capability::Lighting, true)?;
     ctx.set_enabled(Capability::Light(0), true)?;
     ctx.light(0, LightParam::Position(Vec4::new(2.0, 3.0, 4.0, 1.0)))?;
@@ -46,8 +56,7 @@ pub fn render() -> Result<Image, softgl::GlError> {
             ctx.vertex(Vec3::from(V[k]).extend(1.0));
         }
     }
-    ctx.end()?;
-    Ok(Image::from_framebuffer(ctx.framebuffer()))
+    ctx.end()
 }
 
 #[allow(dead_code)]

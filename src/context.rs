@@ -7,7 +7,7 @@
 
 use crate::enums::*;
 use crate::error::GlError;
-use crate::framebuffer::{ColorLayout, Framebuffer};
+use crate::framebuffer::{ColorLayout, ColorStorage, Framebuffer};
 use crate::pipeline::lighting::MaterialEvent;
 use crate::pipeline::{self, Batch, Scratch, Vertex};
 use crate::plan::Plan;
@@ -72,13 +72,17 @@ const BATCH: usize = 3 * 4 * 512;
 
 /// A GL rendering context: all GL state, the framebuffer, and the sticky error.
 ///
+/// The colour buffer is the context's own (`Context`, that is `Context<Vec<[u8; 4]>>`, made by `new` or
+/// `with_size`) or the caller's (`Context<&mut [[u8; 4]]>`, made by `with_buffer`, which softgl renders into
+/// directly).
+///
 /// A `Context` is `Send` (it may move to another thread) but not shared between threads: every command takes
 /// `&mut self`.
 #[derive(Debug)]
-pub struct Context {
+pub struct Context<C: ColorStorage = Vec<[u8; 4]>> {
     pub(crate) state: State,
     plan: Option<Plan>,
-    pub(crate) fb: Framebuffer,
+    pub(crate) fb: Framebuffer<C>,
     error: Option<GlError>,
     begin: Option<Primitive>,
     verts: Vec<Vertex>,
@@ -91,6 +95,8 @@ pub struct Context {
     events: Vec<MaterialEvent>,
     /// Whether `resize` has run once (the first sets the viewport).
     sized: bool,
+    /// Whether dropping the context rasterizes what is still waiting (a borrowed colour buffer).
+    flush_on_drop: bool,
     scratch: Scratch,
     /// A context is used from one thread at a time: `Send`, not `Sync`.
     _not_sync: std::marker::PhantomData<std::cell::Cell<()>>,
@@ -100,34 +106,23 @@ pub struct Context {
 const _: () = {
     const fn send<T: Send>() {}
     send::<Context>();
+    send::<Context<&mut [[u8; 4]]>>();
 };
+
+/// Depth bits as OSMesa rounds a request: 1..=16 → 16, 17..=24 → 24, more → 32 (softgl's extra).
+fn depth_bits_for(config: &ContextConfig) -> u32 {
+    match config.depth_bits {
+        0 => 0,
+        1..=16 => 16,
+        17..=24 => 24,
+        _ => 32,
+    }
+}
 
 impl Context {
     /// A context with no framebuffer yet (0x0); `resize` gives it one, as OSMesaMakeCurrent does.
     pub fn new(config: ContextConfig) -> Context {
-        let depth_bits = match config.depth_bits {
-            0 => 0,
-            1..=16 => 16,
-            17..=24 => 24,
-            _ => 32,
-        };
-        let mut state = State::new(0, 0);
-        state.matrices = crate::state::Matrices::new(config.precision == Precision::Double);
-        Context {
-            state,
-            plan: None,
-            fb: Framebuffer::new(0, 0, depth_bits),
-            error: None,
-            begin: None,
-            verts: Vec::new(),
-            verts64: Vec::new(),
-            precision: config.precision,
-            batch_materials: [Material::default(); 2],
-            events: Vec::new(),
-            sized: false,
-            scratch: Scratch::default(),
-            _not_sync: std::marker::PhantomData,
-        }
+        Context::with_framebuffer(config, Framebuffer::new(0, 0, depth_bits_for(&config)))
     }
 
     /// A context with a `width` x `height` framebuffer, viewport and scissor covering it.
@@ -152,16 +147,94 @@ impl Context {
         }
         if !self.sized {
             self.sized = true;
-            let (w, h) = (width as i32, height as i32);
-            self.state.viewport = Viewport { x: 0, y: 0, width: w, height: h };
-            self.state.scissor = Scissor { x: 0, y: 0, width: w, height: h };
+            self.set_full_viewport();
         }
         self.plan = None;
         Ok(())
     }
+}
+
+impl<'a> Context<&'a mut [[u8; 4]]> {
+    /// A context that renders straight into `buffer`: `width` x `height` RGBA pixels, row 0 at the bottom, as
+    /// `Context::framebuffer` lays them out (its contents are kept until cleared or drawn over). The context has
+    /// its own depth buffer; viewport and scissor cover the buffer. When the context is dropped, or as soon as
+    /// `framebuffer` or `finish` is called, every primitive drawn is in `buffer`: there is no copy.
+    ///
+    /// ```
+    /// use glam::Vec4;
+    /// use softgl::{ClearMask, Context, ContextConfig};
+    /// let mut pixels = vec![[0u8; 4]; 4 * 2];
+    /// {
+    ///     let mut ctx = Context::with_buffer(ContextConfig::default(), &mut pixels, 4, 2).unwrap();
+    ///     ctx.clear_color(Vec4::new(0.0, 1.0, 0.0, 1.0)).unwrap();
+    ///     ctx.clear(ClearMask::COLOR).unwrap();
+    /// }
+    /// assert!(pixels.iter().all(|p| *p == [0, 255, 0, 255]));
+    /// assert!(Context::with_buffer(ContextConfig::default(), &mut pixels, 4, 3).is_err()); // too small
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE when `buffer` holds fewer than `width` × `height` pixels; GL_OUT_OF_MEMORY when the depth
+    /// buffer cannot be allocated.
+    pub fn with_buffer(
+        config: ContextConfig,
+        buffer: &'a mut [[u8; 4]],
+        width: usize,
+        height: usize,
+    ) -> Result<Self, GlError> {
+        if width.checked_mul(height).is_none_or(|n| buffer.len() < n) {
+            return Err(GlError::InvalidValue);
+        }
+        let fb = Framebuffer::borrowed(buffer, width, height, depth_bits_for(&config)).ok_or(GlError::OutOfMemory)?;
+        let mut c = Context::with_framebuffer(config, fb);
+        c.sized = true;
+        c.flush_on_drop = true;
+        c.set_full_viewport();
+        Ok(c)
+    }
+}
+
+impl<C: ColorStorage> Drop for Context<C> {
+    /// Rasterizes what is still waiting, so that a borrowed buffer holds the whole image once the context is gone.
+    fn drop(&mut self) {
+        if self.flush_on_drop {
+            self.flush_raster();
+        }
+    }
+}
+
+impl<C: ColorStorage> Context<C> {
+    /// The context around `fb`, with GL's initial state.
+    fn with_framebuffer(config: ContextConfig, fb: Framebuffer<C>) -> Context<C> {
+        let mut state = State::new(0, 0);
+        state.matrices = crate::state::Matrices::new(config.precision == Precision::Double);
+        Context {
+            state,
+            plan: None,
+            fb,
+            error: None,
+            begin: None,
+            verts: Vec::new(),
+            verts64: Vec::new(),
+            precision: config.precision,
+            batch_materials: [Material::default(); 2],
+            events: Vec::new(),
+            sized: false,
+            flush_on_drop: false,
+            scratch: Scratch::default(),
+            _not_sync: std::marker::PhantomData,
+        }
+    }
+
+    /// Sets the viewport and the scissor box to the whole framebuffer.
+    fn set_full_viewport(&mut self) {
+        let (w, h) = (self.fb.width() as i32, self.fb.height() as i32);
+        self.state.viewport = Viewport { x: 0, y: 0, width: w, height: h };
+        self.state.scissor = Scissor { x: 0, y: 0, width: w, height: h };
+    }
 
     /// The framebuffer, with every primitive drawn so far rasterized into it.
-    pub fn framebuffer(&mut self) -> &Framebuffer {
+    pub fn framebuffer(&mut self) -> &Framebuffer<C> {
         self.flush_raster();
         &self.fb
     }

@@ -1,8 +1,8 @@
 //! The framebuffer (GL 1.5 §4): an RGBA8 colour buffer and a depth buffer of 16, 24 or 32 bits, bottom row first.
 //!
-//! softgl renders into its own buffers, as OSMesa does, and copies the colour buffer into the caller's buffer on
-//! glFlush / glFinish (`write_to`). Colour is kept as 8-bit RGBA whatever the caller's layout, since every layout
-//! softgl accepts has 8 bits per channel.
+//! The colour buffer is 8-bit RGBA whatever the caller's layout, since every layout softgl accepts has 8 bits per
+//! channel. It is either owned (a `Vec`, as OSMesa's contexts have: copied into the caller's buffer on glFlush /
+//! glFinish by `write_to`) or borrowed from a Rust caller (`&mut [[u8; 4]]`, rendered into directly, no copy).
 
 /// The caller's pixel layout for a colour buffer (OSMesa formats with GL_UNSIGNED_BYTE).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -49,13 +49,28 @@ impl ColorLayout {
     }
 }
 
-/// Colour and depth storage for one context.
+/// What a colour buffer can live in: a `Vec<[u8; 4]>` the framebuffer owns, or a caller's `&mut [[u8; 4]]`.
+///
+/// ```
+/// use softgl::framebuffer::{ColorStorage, Framebuffer};
+/// fn pixels<C: ColorStorage>(fb: &Framebuffer<C>) -> usize {
+///     fb.color.as_ref().len()
+/// }
+/// let mut mine = vec![[0u8; 4]; 6];
+/// assert_eq!(pixels(&Framebuffer::borrowed(&mut mine, 3, 2, 0).unwrap()), 6);
+/// assert_eq!(pixels(&Framebuffer::new(3, 2, 0)), 6);
+/// ```
+pub trait ColorStorage: AsRef<[[u8; 4]]> + AsMut<[[u8; 4]]> {}
+
+impl<T: AsRef<[[u8; 4]]> + AsMut<[[u8; 4]]>> ColorStorage for T {}
+
+/// Colour and depth storage for one context. `C` holds the colour pixels: owned by default, or borrowed.
 #[derive(Clone, Debug)]
-pub struct Framebuffer {
+pub struct Framebuffer<C = Vec<[u8; 4]>> {
     width: usize,
     height: usize,
-    /// RGBA8 pixels, row 0 at the bottom.
-    pub color: Vec<[u8; 4]>,
+    /// RGBA8 pixels, row 0 at the bottom, `width` per row.
+    pub color: C,
     /// Depth values in [0, depth_max()], row 0 at the bottom; empty when there is no depth buffer.
     pub depth: Vec<u32>,
     depth_bits: u32,
@@ -84,6 +99,39 @@ impl Framebuffer {
         Some(Framebuffer { width, height, color, depth, depth_bits })
     }
 
+    /// Resizes to `width` x `height`; contents become undefined (zero), as after a resize in Mesa. Returns false
+    /// (leaving the buffer as it was) when the memory cannot be had.
+    pub fn resize(&mut self, width: usize, height: usize) -> bool {
+        if width != self.width || height != self.height {
+            match Framebuffer::try_new(width, height, self.depth_bits) {
+                Some(fb) => *self = fb,
+                None => return false,
+            }
+        }
+        true
+    }
+}
+
+impl<'a> Framebuffer<&'a mut [[u8; 4]]> {
+    /// A framebuffer that renders into `color` (RGBA, row 0 at the bottom, `width` pixels per row; its contents
+    /// are kept), with its own depth buffer of `depth_bits`. None when `color` holds fewer than width × height
+    /// pixels or the depth buffer cannot be allocated.
+    pub fn borrowed(color: &'a mut [[u8; 4]], width: usize, height: usize, depth_bits: u32) -> Option<Self> {
+        let n = width.checked_mul(height)?;
+        if color.len() < n {
+            return None;
+        }
+        let color = &mut color[..n];
+        let mut depth = Vec::new();
+        if depth_bits > 0 {
+            depth.try_reserve_exact(n).ok()?;
+            depth.resize(n, 0);
+        }
+        Some(Framebuffer { width, height, color, depth, depth_bits })
+    }
+}
+
+impl<C: ColorStorage> Framebuffer<C> {
     /// Width in pixels.
     pub fn width(&self) -> usize {
         self.width
@@ -96,7 +144,12 @@ impl Framebuffer {
 
     /// The colour and depth pixels, for the rasterizer to split into bands.
     pub fn planes_mut(&mut self) -> (&mut [[u8; 4]], &mut [u32]) {
-        (&mut self.color, &mut self.depth)
+        (self.color.as_mut(), &mut self.depth)
+    }
+
+    /// The colour pixels, row 0 at the bottom.
+    pub fn pixels(&self) -> &[[u8; 4]] {
+        self.color.as_ref()
     }
 
     /// Bits of depth: 0 (none), 16, 24 or 32.
@@ -113,18 +166,6 @@ impl Framebuffer {
         }
     }
 
-    /// Resizes to `width` x `height`; contents become undefined (zero), as after a resize in Mesa. Returns false
-    /// (leaving the buffer as it was) when the memory cannot be had.
-    pub fn resize(&mut self, width: usize, height: usize) -> bool {
-        if width != self.width || height != self.height {
-            match Framebuffer::try_new(width, height, self.depth_bits) {
-                Some(fb) => *self = fb,
-                None => return false,
-            }
-        }
-        true
-    }
-
     /// Clears the pixels of `rect` (x0, y0, x1, y1; exclusive ends): colour channels where `mask` is set, and
     /// the depth to `depth` when given.
     pub fn clear(&mut self, rect: [usize; 4], color: Option<([u8; 4], [bool; 4])>, depth: Option<u32>) {
@@ -132,7 +173,7 @@ impl Framebuffer {
         for y in y0..y1 {
             let row = y * self.width;
             if let Some((c, mask)) = color {
-                for px in &mut self.color[row + x0..row + x1] {
+                for px in &mut self.color.as_mut()[row + x0..row + x1] {
                     for ch in 0..4 {
                         if mask[ch] {
                             px[ch] = c[ch];
@@ -159,7 +200,7 @@ impl Framebuffer {
         for y in 0..self.height {
             let dst_row = if y_up { y } else { self.height - 1 - y };
             let out = &mut dst[dst_row * row_length * bpp..];
-            let src = &self.color[y * self.width..(y + 1) * self.width];
+            let src = &self.color.as_ref()[y * self.width..(y + 1) * self.width];
             for (x, px) in src.iter().enumerate() {
                 layout.store(*px, &mut out[x * bpp..(x + 1) * bpp]);
             }

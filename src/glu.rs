@@ -6,6 +6,7 @@
 
 use crate::context::Context;
 use crate::error::GlError;
+use crate::framebuffer::ColorStorage;
 use crate::state::MatrixArg;
 use glam::{DMat4, DVec3, Mat4, Vec3};
 
@@ -23,7 +24,13 @@ use glam::{DMat4, DVec3, Mat4, Vec3};
 ///
 /// # Errors
 /// The error of the glMultMatrix it issues (GL_INVALID_OPERATION between glBegin and glEnd).
-pub fn perspective(ctx: &mut Context, fovy: f64, aspect: f64, near: f64, far: f64) -> Result<(), GlError> {
+pub fn perspective<C: ColorStorage>(
+    ctx: &mut Context<C>,
+    fovy: f64,
+    aspect: f64,
+    near: f64,
+    far: f64,
+) -> Result<(), GlError> {
     let radians = fovy / 2.0 * std::f64::consts::PI / 180.0;
     let delta_z = far - near;
     let sine = radians.sin();
@@ -58,7 +65,12 @@ fn cross_f32(a: Vec3, b: Vec3) -> Vec3 {
 ///
 /// # Errors
 /// The error of the glMultMatrix / glTranslate it issues.
-pub fn look_at(ctx: &mut Context, eye: [f64; 3], center: [f64; 3], up: [f64; 3]) -> Result<(), GlError> {
+pub fn look_at<C: ColorStorage>(
+    ctx: &mut Context<C>,
+    eye: [f64; 3],
+    center: [f64; 3],
+    up: [f64; 3],
+) -> Result<(), GlError> {
     let f = Vec3::new((center[0] - eye[0]) as f32, (center[1] - eye[1]) as f32, (center[2] - eye[2]) as f32);
     let up64 = up;
     let up = Vec3::new(up[0] as f32, up[1] as f32, up[2] as f32);
@@ -87,7 +99,13 @@ pub fn look_at(ctx: &mut Context, eye: [f64; 3], center: [f64; 3], up: [f64; 3])
 ///
 /// # Errors
 /// As glOrtho.
-pub fn ortho_2d(ctx: &mut Context, left: f64, right: f64, bottom: f64, top: f64) -> Result<(), GlError> {
+pub fn ortho_2d<C: ColorStorage>(
+    ctx: &mut Context<C>,
+    left: f64,
+    right: f64,
+    bottom: f64,
+    top: f64,
+) -> Result<(), GlError> {
     ctx.ortho(left, right, bottom, top, -1.0, 1.0)
 }
 
@@ -96,7 +114,14 @@ pub fn ortho_2d(ctx: &mut Context, left: f64, right: f64, bottom: f64, top: f64)
 ///
 /// # Errors
 /// The error of the glTranslate / glScale it issues.
-pub fn pick_matrix(ctx: &mut Context, x: f64, y: f64, dx: f64, dy: f64, viewport: [i32; 4]) -> Result<(), GlError> {
+pub fn pick_matrix<C: ColorStorage>(
+    ctx: &mut Context<C>,
+    x: f64,
+    y: f64,
+    dx: f64,
+    dy: f64,
+    viewport: [i32; 4],
+) -> Result<(), GlError> {
     if dx <= 0.0 || dy <= 0.0 {
         return Ok(());
     }

@@ -31,11 +31,11 @@ pub struct Diff {
 
 impl Image {
     /// The framebuffer of a context (GL rows bottom first) as an image (top row first).
-    pub fn from_framebuffer(fb: &crate::framebuffer::Framebuffer) -> Image {
+    pub fn from_framebuffer<C: crate::framebuffer::ColorStorage>(fb: &crate::framebuffer::Framebuffer<C>) -> Image {
         let (w, h) = (fb.width(), fb.height());
         let mut rgba = Vec::with_capacity(w * h * 4);
         for y in (0..h).rev() {
-            for px in &fb.color[y * w..(y + 1) * w] {
+            for px in &fb.pixels()[y * w..(y + 1) * w] {
                 rgba.extend_from_slice(px);
             }
         }

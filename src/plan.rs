@@ -3,7 +3,7 @@
 //! Stages read only this, never raw GL enums, so that each per-state choice is made once per batch.
 
 use crate::context::Precision;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{ColorStorage, Framebuffer};
 use crate::pipeline::fragment::FragState;
 use crate::pipeline::lighting::LightPlan;
 use crate::state::{CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
@@ -103,7 +103,7 @@ impl Plan {
     }
 
     /// Derives the plan from `state` for drawing into `fb`.
-    pub fn build(state: &State, fb: &Framebuffer) -> Plan {
+    pub fn build<C: ColorStorage>(state: &State, fb: &Framebuffer<C>) -> Plan {
         let m = &state.matrices;
         let mvp = matrix::mul(m.projection.top(), m.modelview.top());
         let vp = state.viewport;

@@ -4,6 +4,7 @@
 use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
+use crate::framebuffer::ColorStorage;
 use crate::state::lighting::MAX_LIGHTS;
 use crate::state::{Face, MatrixMode, matrix};
 
@@ -78,7 +79,7 @@ fn b(v: bool) -> f64 {
 }
 
 /// The value of `pname` in `c`.
-pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
+pub(crate) fn get<C: ColorStorage>(c: &Context<C>, pname: u32) -> Result<Value, GlError> {
     use Kind::*;
     let s = c.state();
     let fb = &c.fb;
@@ -179,7 +180,7 @@ pub(crate) fn get(c: &Context, pname: u32) -> Result<Value, GlError> {
 }
 
 /// glGetLight's value of `pname` for light `light`.
-pub(crate) fn light(c: &Context, light: usize, pname: u32) -> Result<Value, GlError> {
+pub(crate) fn light<C: ColorStorage>(c: &Context<C>, light: usize, pname: u32) -> Result<Value, GlError> {
     use Kind::*;
     let l = c.state().lighting.lights.get(light).ok_or(GlError::InvalidEnum)?;
     let color = |v: glam::Vec4| Ok(Value::new(Normalized, &v.to_array().map(|x| x as f64)));
@@ -200,7 +201,7 @@ pub(crate) fn light(c: &Context, light: usize, pname: u32) -> Result<Value, GlEr
 }
 
 /// glGetMaterial's value of `pname` for `face`.
-pub(crate) fn material(c: &Context, face: Face, pname: u32) -> Result<Value, GlError> {
+pub(crate) fn material<C: ColorStorage>(c: &Context<C>, face: Face, pname: u32) -> Result<Value, GlError> {
     use Kind::*;
     let m = match face {
         Face::Front => &c.state().lighting.materials[0],

@@ -4,7 +4,7 @@
 
 use crate::enums::*;
 use crate::error::GlError;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{ColorStorage, Framebuffer};
 use crate::state::PixelStore;
 
 /// Where each pixel of a glReadPixels goes in client memory.
@@ -126,7 +126,7 @@ fn store(v: &[f32], ty: u32, swap: bool, out: &mut [u8]) {
 }
 
 /// Reads the rectangle at (x, y) of `layout`'s size from `fb` into `out` (`out.len() >= layout.size()`).
-pub fn read(fb: &Framebuffer, layout: &PackLayout, x: i32, y: i32, out: &mut [u8]) {
+pub fn read<C: ColorStorage>(fb: &Framebuffer<C>, layout: &PackLayout, x: i32, y: i32, out: &mut [u8]) {
     let pixel_bytes = layout.components * layout.component_bytes;
     let depth_scale = 1.0 / fb.depth_max().max(1) as f64;
     let mut vals = [0.0f32; 4];
@@ -146,7 +146,7 @@ pub fn read(fb: &Framebuffer, layout: &PackLayout, x: i32, y: i32, out: &mut [u8
             if layout.format == GL_DEPTH_COMPONENT {
                 vals[0] = (fb.depth[i] as f64 * depth_scale) as f32;
             } else {
-                let [r, g, b, a] = fb.color[i].map(|c| c as f32 / 255.0);
+                let [r, g, b, a] = fb.pixels()[i].map(|c| c as f32 / 255.0);
                 let n = match layout.format {
                     GL_RED => {
                         vals[0] = r;

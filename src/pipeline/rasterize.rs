@@ -8,7 +8,7 @@
 
 use super::fragment::{self, Band, FragState};
 use super::setup::{Edge, Setup};
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{ColorStorage, Framebuffer};
 use rayon::prelude::*;
 
 /// Band height in rows (the tile size).
@@ -50,7 +50,7 @@ impl Bins {
     }
 
     /// Rasterizes everything binned into `fb` and empties the bins.
-    pub fn flush(&mut self, fb: &mut Framebuffer) {
+    pub fn flush<C: ColorStorage>(&mut self, fb: &mut Framebuffer<C>) {
         if self.prims.is_empty() {
             return;
         }
