@@ -30,13 +30,19 @@ pub mod error;
 pub mod framebuffer;
 pub mod glu;
 pub mod image;
+// Hidden from the docs: an internal, public only for the integration tests and benchmarks.
+#[doc(hidden)]
 pub mod pipeline;
+// Hidden from the docs: an internal, public only for the integration tests and benchmarks.
+#[doc(hidden)]
 pub mod plan;
 pub mod query;
 pub mod readback;
 pub mod state;
 
 /// The C ABI (`gl*`, `glu*`, `OSMesa*`), also callable from Rust (as `unsafe` calls with C's contracts).
+// Hidden from the docs: C users read the generated headers include/GL/*.h, and Rust code uses `Context`.
+#[doc(hidden)]
 pub mod ffi;
 
 /// GL_VERSION: the GL version softgl targets, then its own version (CONFORMANCE.md lists what of GL 1.1 is
