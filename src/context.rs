@@ -18,6 +18,14 @@ use crate::state::*;
 use glam::{Mat4, Vec3, Vec4};
 
 /// What a context is created with (OSMesaCreateContextExt's buffers).
+///
+/// ```
+/// # use softgl::{Context, ContextConfig};
+/// assert_eq!(ContextConfig::default().depth_bits, 24);
+/// // A request is rounded up to a size OSMesa offers.
+/// let mut ctx = Context::with_size(ContextConfig { depth_bits: 20 }, 4, 4);
+/// assert_eq!(ctx.framebuffer().depth_bits(), 24);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ContextConfig {
     /// Depth buffer bits: 0, 16, 24 or 32 (requests are rounded up as OSMesa does: 1..=16 → 16, 17..=24 → 24).
@@ -38,6 +46,14 @@ const BATCH: usize = 3 * 4 * 512;
 ///
 /// A `Context` is `Send` (it may move to another thread) but not shared between threads: every command takes
 /// `&mut self`.
+///
+/// ```
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 4);
+/// // A context can move to another thread.
+/// let width = std::thread::spawn(move || ctx.framebuffer().width()).join().unwrap();
+/// assert_eq!(width, 8);
+/// ```
 #[derive(Debug)]
 pub struct Context {
     pub(crate) state: State,
@@ -65,6 +81,14 @@ const _: () = {
 
 impl Context {
     /// A context with no framebuffer yet (0x0); `resize` gives it one, as OSMesaMakeCurrent does.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::new(ContextConfig::default());
+    /// assert_eq!(ctx.framebuffer().width(), 0);
+    /// ctx.resize(16, 8).unwrap();
+    /// assert_eq!(ctx.state().viewport.width, 16);
+    /// ```
     pub fn new(config: ContextConfig) -> Context {
         let depth_bits = match config.depth_bits {
             0 => 0,
@@ -89,6 +113,13 @@ impl Context {
 
     /// A context with a `width` x `height` framebuffer, viewport and scissor covering it.
     ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 40, 30);
+    /// assert_eq!(ctx.state().scissor.height, 30);
+    /// assert_eq!(ctx.framebuffer().color.len(), 40 * 30);
+    /// ```
+    ///
     /// # Panics
     /// When the framebuffer cannot be allocated.
     pub fn with_size(config: ContextConfig, width: usize, height: usize) -> Context {
@@ -99,6 +130,16 @@ impl Context {
 
     /// Gives the framebuffer a new size. The first call also sets the viewport and scissor box to the whole
     /// buffer, as Mesa does at a context's first MakeCurrent.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.resize(32, 16).unwrap();
+    /// assert_eq!((ctx.framebuffer().width(), ctx.framebuffer().height()), (32, 16));
+    /// assert_eq!(ctx.state().viewport.width, 8); // only the first size sets the viewport
+    /// assert_eq!(ctx.resize(usize::MAX, 2), Err(GlError::OutOfMemory));
+    /// assert_eq!(ctx.framebuffer().width(), 32); // the old framebuffer stays
+    /// ```
     ///
     /// # Errors
     /// GL_OUT_OF_MEMORY when the buffers cannot be allocated; the context keeps its old framebuffer.
@@ -118,6 +159,16 @@ impl Context {
     }
 
     /// The framebuffer, with every primitive drawn so far rasterized into it.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// ctx.vertex(Vec4::new(-0.625, -0.625, 0.0, 1.0)); // the centre of pixel (1, 1)
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.framebuffer().color[1 * 8 + 1], [255, 255, 255, 255]);
+    /// ```
     pub fn framebuffer(&mut self) -> &Framebuffer {
         self.flush_raster();
         &self.fb
@@ -157,16 +208,45 @@ impl Context {
 
     /// Rasterizes the primitives waiting in the bins (softgl defers rasterization to draw many primitives in
     /// parallel).
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// ctx.vertex(Vec4::new(0.375, 0.375, 0.0, 1.0)); // the centre of pixel (5, 5)
+    /// ctx.end().unwrap();
+    /// ctx.flush_raster();
+    /// ctx.flush_raster(); // nothing left to draw: a no-op
+    /// assert_eq!(ctx.framebuffer().color[5 * 8 + 5], [255, 255, 255, 255]);
+    /// ```
     pub fn flush_raster(&mut self) {
         self.scratch.bins.flush(&mut self.fb);
     }
 
     /// The raw state (what glGet reports).
+    ///
+    /// ```
+    /// # use softgl::{CompareFunc, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.state().depth_func, CompareFunc::Less);
+    /// ctx.depth_func(CompareFunc::Greater).unwrap();
+    /// assert_eq!(ctx.state().depth_func, CompareFunc::Greater);
+    /// ```
     pub fn state(&self) -> &State {
         &self.state
     }
 
     /// Whether a glBegin is open.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.begin(Primitive::Lines).unwrap();
+    /// assert!(ctx.in_begin());
+    /// ctx.end().unwrap();
+    /// assert!(!ctx.in_begin());
+    /// ```
     pub fn in_begin(&self) -> bool {
         self.begin.is_some()
     }
@@ -182,6 +262,15 @@ impl Context {
     }
 
     /// Records an error from outside the core (a caught panic at the C boundary, say).
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.record_error(GlError::OutOfMemory);
+    /// ctx.record_error(GlError::InvalidEnum); // the first error sticks
+    /// assert_eq!(ctx.get_error(), Some(GlError::OutOfMemory));
+    /// assert_eq!(ctx.get_error(), None);
+    /// ```
     pub fn record_error(&mut self, e: GlError) {
         self.error.get_or_insert(e);
     }
@@ -205,6 +294,16 @@ impl Context {
     ///
     /// Between glBegin and glEnd it returns `None` and records GL_INVALID_OPERATION, which the next call after
     /// glEnd reports (Mesa's behaviour).
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.get_error(), None);
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// assert_eq!(ctx.get_error(), None); // illegal here: records GL_INVALID_OPERATION
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.get_error(), Some(GlError::InvalidOperation));
+    /// ```
     pub fn get_error(&mut self) -> Option<GlError> {
         if self.begin.is_some() {
             self.record_error(GlError::InvalidOperation);
@@ -254,6 +353,15 @@ impl Context {
 
     /// glLoadIdentity.
     ///
+    /// ```
+    /// # use glam::{Mat4, Vec3};
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.translate(Vec3::new(1.0, 2.0, 3.0)).unwrap();
+    /// ctx.load_identity().unwrap();
+    /// assert_eq!(*ctx.state().matrices.modelview.top(), Mat4::IDENTITY);
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn load_identity(&mut self) -> Result<(), GlError> {
@@ -266,6 +374,16 @@ impl Context {
     }
 
     /// glLoadMatrix: replaces the current matrix with `m` (column-major).
+    ///
+    /// ```
+    /// # use glam::{Mat4, Vec3};
+    /// # use softgl::{Context, ContextConfig, enums::GL_MODELVIEW_MATRIX};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.load_matrix(Mat4::from_translation(Vec3::new(4.0, 5.0, 6.0))).unwrap();
+    /// // Column-major: the translation is in elements 12, 13, 14.
+    /// let m: Vec<f32> = ctx.get(GL_MODELVIEW_MATRIX).unwrap().floats().collect();
+    /// assert_eq!(&m[12..], &[4.0, 5.0, 6.0, 1.0]);
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
@@ -283,6 +401,16 @@ impl Context {
 
     /// glMultMatrix: current = current · m.
     ///
+    /// ```
+    /// # use glam::{Mat4, Vec3, Vec4};
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.load_matrix(Mat4::from_scale(Vec3::splat(2.0))).unwrap();
+    /// ctx.mult_matrix(Mat4::from_translation(Vec3::X)).unwrap();
+    /// // current · m: the translation happens first, then the scale.
+    /// assert_eq!(*ctx.state().matrices.modelview.top() * Vec4::W, Vec4::new(2.0, 0.0, 0.0, 1.0));
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn mult_matrix(&mut self, m: Mat4) -> Result<(), GlError> {
@@ -299,6 +427,17 @@ impl Context {
 
     /// glPushMatrix.
     ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// for _ in 0..31 {
+    ///     ctx.push_matrix().unwrap();
+    /// }
+    /// // The modelview stack holds 32 matrices.
+    /// assert_eq!(ctx.push_matrix(), Err(GlError::StackOverflow));
+    /// assert_eq!(ctx.state().matrices.modelview.depth(), 32);
+    /// ```
+    ///
     /// # Errors
     /// GL_STACK_OVERFLOW when the current stack is full; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn push_matrix(&mut self) -> Result<(), GlError> {
@@ -306,6 +445,17 @@ impl Context {
     }
 
     /// glPopMatrix.
+    ///
+    /// ```
+    /// # use glam::{Mat4, Vec3};
+    /// # use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.pop_matrix(), Err(GlError::StackUnderflow));
+    /// ctx.push_matrix().unwrap();
+    /// ctx.translate(Vec3::X).unwrap();
+    /// ctx.pop_matrix().unwrap();
+    /// assert_eq!(*ctx.state().matrices.modelview.top(), Mat4::IDENTITY);
+    /// ```
     ///
     /// # Errors
     /// GL_STACK_UNDERFLOW when the current stack holds one matrix; GL_INVALID_OPERATION between glBegin and glEnd.
@@ -331,6 +481,15 @@ impl Context {
     }
 
     /// glScale.
+    ///
+    /// ```
+    /// # use glam::{Vec3, Vec4};
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.scale(Vec3::new(2.0, 3.0, 4.0)).unwrap();
+    /// let m = *ctx.state().matrices.modelview.top();
+    /// assert_eq!(m * Vec4::ONE, Vec4::new(2.0, 3.0, 4.0, 1.0));
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
@@ -433,6 +592,15 @@ impl Context {
 
     /// glDepthRange: both values clamped to [0, 1]; NaN is stored as 0, as in Mesa.
     ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.depth_range(0.25, 2.0).unwrap();
+    /// assert_eq!(ctx.state().depth_range, [0.25, 1.0]);
+    /// ctx.depth_range(-1.0, f64::NAN).unwrap();
+    /// assert_eq!(ctx.state().depth_range, [0.0, 0.0]);
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_range(&mut self, near: f64, far: f64) -> Result<(), GlError> {
@@ -443,6 +611,19 @@ impl Context {
     }
 
     /// glScissor.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Capability, ClearMask, Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 4, 4);
+    /// assert_eq!(ctx.scissor(0, 0, -1, 2), Err(GlError::InvalidValue));
+    /// ctx.scissor(0, 0, 2, 2).unwrap();
+    /// ctx.set_enabled(Capability::ScissorTest, true).unwrap();
+    /// ctx.clear_color(Vec4::ONE).unwrap();
+    /// ctx.clear(ClearMask::COLOR).unwrap();
+    /// let fb = ctx.framebuffer();
+    /// assert_eq!((fb.color[1 * 4 + 1], fb.color[2 * 4 + 2]), ([255; 4], [0; 4]));
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_VALUE for a negative width or height; GL_INVALID_OPERATION between glBegin and glEnd.
@@ -485,6 +666,18 @@ impl Context {
 
     /// glEnd: draws the primitive. Vertices that do not complete a primitive are dropped without error.
     ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, GlError, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.end(), Err(GlError::InvalidOperation)); // no glBegin
+    /// ctx.begin(Primitive::Triangles).unwrap();
+    /// ctx.vertex(Vec4::new(-1.0, -1.0, 0.0, 1.0));
+    /// ctx.vertex(Vec4::new(1.0, -1.0, 0.0, 1.0)); // two vertices: no triangle
+    /// ctx.end().unwrap();
+    /// assert!(ctx.framebuffer().color.iter().all(|&p| p == [0; 4]));
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION without an open glBegin.
     pub fn end(&mut self) -> Result<(), GlError> {
@@ -523,6 +716,19 @@ impl Context {
     }
 
     /// glVertex: a vertex with the current colour and normal. Outside glBegin/glEnd it does nothing (as Mesa).
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// let centre = Vec4::new(0.125, 0.125, 0.0, 1.0); // the centre of pixel (4, 4)
+    /// ctx.vertex(centre); // outside glBegin/glEnd: ignored
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [0; 4]);
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// ctx.vertex(centre);
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [255; 4]);
+    /// ```
     pub fn vertex(&mut self, object: Vec4) {
         let Some(mode) = self.begin else { return };
         let cur = &self.state.current;
@@ -537,6 +743,18 @@ impl Context {
 
     /// glColor: sets the current colour (stored unclamped). With GL_COLOR_MATERIAL enabled the tracked material
     /// attributes follow it.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Capability, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.color(Vec4::new(2.0, -1.0, 0.5, 1.0));
+    /// assert_eq!(ctx.state().current.color, Vec4::new(2.0, -1.0, 0.5, 1.0)); // not clamped
+    /// ctx.set_enabled(Capability::ColorMaterial, true).unwrap();
+    /// ctx.color(Vec4::new(0.0, 1.0, 0.0, 1.0));
+    /// // The default colour material tracks ambient and diffuse of both faces.
+    /// assert_eq!(ctx.state().lighting.materials[1].diffuse, Vec4::new(0.0, 1.0, 0.0, 1.0));
+    /// ```
     pub fn color(&mut self, c: Vec4) {
         self.state.current.color = c;
         let l = &mut self.state.lighting;
@@ -546,6 +764,15 @@ impl Context {
     }
 
     /// glNormal: sets the current normal (stored as given, not normalized).
+    ///
+    /// ```
+    /// # use glam::Vec3;
+    /// # use softgl::{Context, ContextConfig, enums::GL_CURRENT_NORMAL};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.normal(Vec3::new(0.0, 3.0, 4.0));
+    /// let n: Vec<f32> = ctx.get(GL_CURRENT_NORMAL).unwrap().floats().collect();
+    /// assert_eq!(n, vec![0.0, 3.0, 4.0]); // not normalized
+    /// ```
     pub fn normal(&mut self, n: Vec3) {
         self.state.current.normal = n;
     }
@@ -592,6 +819,14 @@ impl Context {
 
     /// glClearColor: each component clamped to [0, 1] (NaN becomes 0).
     ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.clear_color(Vec4::new(2.0, -1.0, f32::NAN, 0.5)).unwrap();
+    /// assert_eq!(ctx.state().clear_color, Vec4::new(1.0, 0.0, 0.0, 0.5));
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn clear_color(&mut self, c: Vec4) -> Result<(), GlError> {
@@ -602,6 +837,16 @@ impl Context {
     }
 
     /// glClearDepth, clamped to [0, 1].
+    ///
+    /// ```
+    /// # use softgl::{ClearMask, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 4, 4);
+    /// ctx.clear(ClearMask::DEPTH).unwrap(); // the initial clear depth is 1
+    /// assert_eq!(ctx.framebuffer().depth[0], 0xFF_FFFF);
+    /// ctx.clear_depth(-3.0).unwrap(); // clamped to 0
+    /// ctx.clear(ClearMask::DEPTH).unwrap();
+    /// assert_eq!(ctx.framebuffer().depth[0], 0);
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
@@ -639,6 +884,15 @@ impl Context {
 
     /// glIsEnabled.
     ///
+    /// ```
+    /// # use softgl::{Capability, Context, ContextConfig, GlError, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.is_enabled(Capability::Dither), Ok(true)); // on by default
+    /// assert_eq!(ctx.is_enabled(Capability::DepthTest), Ok(false));
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// assert_eq!(ctx.is_enabled(Capability::Dither), Err(GlError::InvalidOperation));
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn is_enabled(&mut self, cap: Capability) -> Result<bool, GlError> {
@@ -665,6 +919,17 @@ impl Context {
 
     /// glDepthMask.
     ///
+    /// ```
+    /// # use softgl::{ClearMask, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 4, 4);
+    /// ctx.depth_mask(false).unwrap();
+    /// ctx.clear(ClearMask::DEPTH).unwrap(); // writes no depth
+    /// assert_eq!(ctx.framebuffer().depth[0], 0);
+    /// ctx.depth_mask(true).unwrap();
+    /// ctx.clear(ClearMask::DEPTH).unwrap();
+    /// assert_eq!(ctx.framebuffer().depth[0], 0xFF_FFFF);
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_mask(&mut self, write: bool) -> Result<(), GlError> {
@@ -675,6 +940,16 @@ impl Context {
     }
 
     /// glColorMask.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{ClearMask, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 4, 4);
+    /// ctx.color_mask([true, false, true, true]).unwrap();
+    /// ctx.clear_color(Vec4::ONE).unwrap();
+    /// ctx.clear(ClearMask::COLOR).unwrap();
+    /// assert_eq!(ctx.framebuffer().color[0], [255, 0, 255, 255]);
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
@@ -687,6 +962,20 @@ impl Context {
 
     /// glCullFace.
     ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Capability, Context, ContextConfig, Face, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.set_enabled(Capability::CullFace, true).unwrap();
+    /// ctx.cull_face(Face::Front).unwrap();
+    /// ctx.begin(Primitive::Triangles).unwrap();
+    /// for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (0.0, 1.0)] {
+    ///     ctx.vertex(Vec4::new(x, y, 0.0, 1.0)); // counter-clockwise: front-facing
+    /// }
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [0; 4]); // culled
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn cull_face(&mut self, face: Face) -> Result<(), GlError> {
@@ -697,6 +986,20 @@ impl Context {
     }
 
     /// glFrontFace.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Capability, Context, ContextConfig, FrontFace, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.set_enabled(Capability::CullFace, true).unwrap(); // culls back faces
+    /// ctx.front_face(FrontFace::Clockwise).unwrap();
+    /// ctx.begin(Primitive::Triangles).unwrap();
+    /// for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (0.0, 1.0)] {
+    ///     ctx.vertex(Vec4::new(x, y, 0.0, 1.0)); // counter-clockwise: now a back face
+    /// }
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [0; 4]); // culled
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
@@ -709,6 +1012,20 @@ impl Context {
 
     /// glShadeModel.
     ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, Primitive, ShadeModel};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.shade_model(ShadeModel::Flat).unwrap();
+    /// ctx.begin(Primitive::Triangles).unwrap();
+    /// for (x, y, c) in [(-1.0, -1.0, Vec4::X), (1.0, -1.0, Vec4::Y), (0.0, 1.0, Vec4::new(0.0, 0.0, 1.0, 1.0))] {
+    ///     ctx.color(c);
+    ///     ctx.vertex(Vec4::new(x, y, 0.0, 1.0));
+    /// }
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [0, 0, 255, 255]); // the last vertex's colour
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd (even when the mode is unchanged).
     pub fn shade_model(&mut self, m: ShadeModel) -> Result<(), GlError> {
@@ -719,6 +1036,13 @@ impl Context {
     }
 
     /// glPolygonMode.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, Face, PolygonMode};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.polygon_mode(Face::Back, PolygonMode::Line).unwrap();
+    /// assert_eq!(ctx.state().polygon_mode, [PolygonMode::Fill, PolygonMode::Line]); // [front, back]
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
@@ -736,6 +1060,19 @@ impl Context {
 
     /// glPointSize.
     ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, GlError, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.point_size(0.0), Err(GlError::InvalidValue));
+    /// ctx.point_size(3.0).unwrap();
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// ctx.vertex(Vec4::new(0.125, 0.125, 0.0, 1.0)); // the centre of pixel (4, 4)
+    /// ctx.end().unwrap();
+    /// let fb = ctx.framebuffer();
+    /// assert_eq!((fb.color[3 * 8 + 3], fb.color[5 * 8 + 5], fb.color[6 * 8 + 6]), ([255; 4], [255; 4], [0; 4]));
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_VALUE when size <= 0; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn point_size(&mut self, size: f32) -> Result<(), GlError> {
@@ -749,6 +1086,14 @@ impl Context {
     }
 
     /// glLineWidth.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError, enums::GL_LINE_WIDTH};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.line_width(-1.0), Err(GlError::InvalidValue));
+    /// ctx.line_width(2.5).unwrap();
+    /// assert_eq!(ctx.get(GL_LINE_WIDTH).unwrap().floats().next(), Some(2.5));
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_VALUE when width <= 0; GL_INVALID_OPERATION between glBegin and glEnd.
@@ -764,6 +1109,15 @@ impl Context {
 
     /// glHint.
     ///
+    /// ```
+    /// # use softgl::enums::{GL_NICEST, GL_PERSPECTIVE_CORRECTION_HINT};
+    /// # use softgl::{Context, ContextConfig, HintMode, HintTarget};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.hint(HintTarget::PerspectiveCorrection, HintMode::Nicest).unwrap();
+    /// let v = ctx.get(GL_PERSPECTIVE_CORRECTION_HINT).unwrap();
+    /// assert_eq!(v.integers().next(), Some(GL_NICEST as i32));
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn hint(&mut self, target: HintTarget, mode: HintMode) -> Result<(), GlError> {
@@ -773,7 +1127,17 @@ impl Context {
         })
     }
 
-    /// glPixelStore for the pack (`pack` true) or unpack parameters.
+    /// glPixelStore: sets the pack (GL_PACK_*) or unpack (GL_UNPACK_*) parameter `pname`.
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_PACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH};
+    /// # use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.pixel_store(GL_PACK_ALIGNMENT, 3), Err(GlError::InvalidValue));
+    /// ctx.pixel_store(GL_PACK_ALIGNMENT, 1).unwrap();
+    /// ctx.pixel_store(GL_UNPACK_ROW_LENGTH, 16).unwrap();
+    /// assert_eq!((ctx.state().pack.alignment, ctx.state().unpack.row_length), (1, 16));
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_ENUM for an unknown pname; GL_INVALID_VALUE for a negative value or an alignment other than
@@ -810,6 +1174,14 @@ impl Context {
     /// glFlush / glFinish: softgl renders synchronously, so there is nothing left to do in the core; the C layer
     /// copies the colour buffer to the caller's buffer.
     ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.finish().unwrap();
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// assert_eq!(ctx.finish(), Err(GlError::InvalidOperation));
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn finish(&mut self) -> Result<(), GlError> {
@@ -817,6 +1189,19 @@ impl Context {
     }
 
     /// glReadPixels into `out`, laid out by the pack parameters (`pack_size` gives the bytes needed).
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::enums::{GL_RGBA, GL_UNSIGNED_BYTE};
+    /// # use softgl::{ClearMask, Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 4, 4);
+    /// ctx.clear_color(Vec4::new(1.0, 0.0, 0.0, 1.0)).unwrap();
+    /// ctx.clear(ClearMask::COLOR).unwrap();
+    /// let mut px = [0u8; 4];
+    /// ctx.read_pixels(2, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, &mut px).unwrap();
+    /// assert_eq!(px, [255, 0, 0, 255]);
+    /// assert_eq!(ctx.read_pixels(0, 0, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, &mut px), Err(GlError::InvalidValue));
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_VALUE for a negative size; GL_INVALID_ENUM for an unknown format or type; GL_INVALID_OPERATION
@@ -850,6 +1235,16 @@ impl Context {
     }
 
     /// The bytes glReadPixels writes for these arguments under the current pack parameters.
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_PACK_ALIGNMENT, GL_RGB, GL_UNSIGNED_BYTE};
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// // Rows of 3 RGB pixels (9 bytes) start 4-byte aligned: 12 + 9 bytes.
+    /// assert_eq!(ctx.pack_size(3, 2, GL_RGB, GL_UNSIGNED_BYTE), Ok(21));
+    /// ctx.pixel_store(GL_PACK_ALIGNMENT, 1).unwrap();
+    /// assert_eq!(ctx.pack_size(3, 2, GL_RGB, GL_UNSIGNED_BYTE), Ok(18));
+    /// ```
     ///
     /// # Errors
     /// As `read_pixels` for the size, format and type.
@@ -960,6 +1355,19 @@ impl Context {
     /// glColorMaterial: which faces and attribute follow the current colour. While GL_COLOR_MATERIAL is enabled
     /// the newly tracked attributes take the current colour at once.
     ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::state::lighting::ColorMaterialMode;
+    /// # use softgl::{Capability, Context, ContextConfig, Face};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
+    /// ctx.color(red);
+    /// ctx.set_enabled(Capability::ColorMaterial, true).unwrap();
+    /// ctx.color_material(Face::Front, ColorMaterialMode::Emission).unwrap();
+    /// let m = &ctx.state().lighting.materials;
+    /// assert_eq!((m[0].emission, m[1].emission), (red, Vec4::W)); // the front face only
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn color_material(&mut self, face: Face, mode: ColorMaterialMode) -> Result<(), GlError> {
@@ -976,6 +1384,16 @@ impl Context {
 
     /// glGetLight: the value of `pname` for light `light` (position and spot direction in eye coordinates).
     ///
+    /// ```
+    /// # use softgl::enums::{GL_DIFFUSE, GL_SPOT_CUTOFF};
+    /// # use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// let d: Vec<f32> = ctx.get_light(0, GL_DIFFUSE).unwrap().floats().collect();
+    /// assert_eq!(d, vec![1.0; 4]); // GL_LIGHT0 is white
+    /// assert_eq!(ctx.get_light(1, GL_SPOT_CUTOFF).unwrap().integers().next(), Some(180));
+    /// assert_eq!(ctx.get_light(8, GL_DIFFUSE), Err(GlError::InvalidEnum));
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_ENUM for a bad light or pname; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn get_light(&mut self, light: usize, pname: u32) -> Result<crate::query::Value, GlError> {
@@ -983,6 +1401,15 @@ impl Context {
     }
 
     /// glGetMaterial: the value of `pname` for `face` (GL_FRONT or GL_BACK).
+    ///
+    /// ```
+    /// # use softgl::enums::GL_DIFFUSE;
+    /// # use softgl::{Context, ContextConfig, Face, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// let d: Vec<f32> = ctx.get_material(Face::Back, GL_DIFFUSE).unwrap().floats().collect();
+    /// assert_eq!(d, vec![0.8, 0.8, 0.8, 1.0]);
+    /// assert_eq!(ctx.get_material(Face::FrontAndBack, GL_DIFFUSE), Err(GlError::InvalidEnum));
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_ENUM for GL_FRONT_AND_BACK or a bad pname; GL_INVALID_OPERATION between glBegin and glEnd.
