@@ -3,6 +3,14 @@
 use crate::enums::*;
 
 /// A GL error, as glGetError reports it.
+///
+/// ```
+/// # use softgl::{Context, ContextConfig, GlError};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// let e = ctx.line_width(0.0).unwrap_err();
+/// assert_eq!(e, GlError::InvalidValue);
+/// assert_eq!(e.to_string(), "invalid value"); // gluErrorString's wording
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum GlError {
     /// GL_INVALID_ENUM: an enumerated argument is out of range.
@@ -21,6 +29,12 @@ pub enum GlError {
 
 impl GlError {
     /// The GLenum that glGetError returns for this error.
+    ///
+    /// ```
+    /// # use softgl::GlError;
+    /// assert_eq!(GlError::InvalidEnum.code(), 0x0500);
+    /// assert_eq!(GlError::StackOverflow.code(), softgl::enums::GL_STACK_OVERFLOW);
+    /// ```
     pub fn code(self) -> u32 {
         match self {
             GlError::InvalidEnum => GL_INVALID_ENUM,

@@ -13,6 +13,14 @@ pub use matrix::{Matrices, MatrixMode};
 
 gl_enum! {
     /// The primitive of glBegin (GL 1.5 §2.6.1).
+    ///
+    /// ```
+    /// # use softgl::{GlError, Primitive, enums::GL_TRIANGLE_FAN};
+    /// assert_eq!(Primitive::try_from(GL_TRIANGLE_FAN), Ok(Primitive::TriangleFan));
+    /// assert_eq!(u32::from(Primitive::Polygon), 0x9);
+    /// // GL 1.x has no primitive past GL_POLYGON.
+    /// assert_eq!(Primitive::try_from(0xA), Err(GlError::InvalidEnum));
+    /// ```
     Primitive {
         /// GL_POINTS
         Points = GL_POINTS,
@@ -39,6 +47,13 @@ gl_enum! {
 
 gl_enum! {
     /// A depth comparison (glDepthFunc).
+    ///
+    /// ```
+    /// # use softgl::{CompareFunc, GlError, enums::GL_LEQUAL};
+    /// assert_eq!(CompareFunc::try_from(GL_LEQUAL), Ok(CompareFunc::LessEqual));
+    /// assert_eq!(u32::from(CompareFunc::Always), 0x0207);
+    /// assert_eq!(CompareFunc::try_from(0x0208), Err(GlError::InvalidEnum));
+    /// ```
     CompareFunc {
         /// GL_NEVER
         Never = GL_NEVER,
@@ -61,6 +76,13 @@ gl_enum! {
 
 impl CompareFunc {
     /// Whether a fragment with depth `incoming` passes against the stored depth `stored`.
+    ///
+    /// ```
+    /// # use softgl::CompareFunc;
+    /// assert!(CompareFunc::Less.passes(3, 4) && !CompareFunc::Less.passes(4, 4));
+    /// assert!(CompareFunc::GreaterEqual.passes(4, 4));
+    /// assert!(!CompareFunc::Never.passes(0, u32::MAX));
+    /// ```
     #[inline]
     pub fn passes(self, incoming: u32, stored: u32) -> bool {
         match self {
@@ -78,6 +100,13 @@ impl CompareFunc {
 
 gl_enum! {
     /// A polygon face selector (glCullFace, glPolygonMode, glMaterial).
+    ///
+    /// ```
+    /// # use softgl::{Face, GlError, enums::{GL_BACK, GL_FRONT_AND_BACK}};
+    /// assert_eq!(Face::try_from(GL_BACK), Ok(Face::Back));
+    /// assert_eq!(u32::from(Face::FrontAndBack), GL_FRONT_AND_BACK);
+    /// assert_eq!(Face::try_from(0), Err(GlError::InvalidEnum));
+    /// ```
     Face {
         /// GL_FRONT
         Front = GL_FRONT,
@@ -90,6 +119,13 @@ gl_enum! {
 
 gl_enum! {
     /// The winding that makes a polygon front-facing (glFrontFace).
+    ///
+    /// ```
+    /// # use softgl::{FrontFace, GlError, enums::GL_CW};
+    /// assert_eq!(FrontFace::try_from(GL_CW), Ok(FrontFace::Clockwise));
+    /// assert_eq!(u32::from(FrontFace::CounterClockwise), 0x0901);
+    /// assert_eq!(FrontFace::try_from(0x0902), Err(GlError::InvalidEnum));
+    /// ```
     FrontFace {
         /// GL_CW
         Clockwise = GL_CW,
@@ -100,6 +136,15 @@ gl_enum! {
 
 gl_enum! {
     /// glShadeModel.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, ShadeModel, enums::{GL_FLAT, GL_SHADE_MODEL}};
+    /// assert_eq!(ShadeModel::try_from(GL_FLAT), Ok(ShadeModel::Flat));
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.shade_model(ShadeModel::Phong).unwrap();
+    /// let v = ctx.get(GL_SHADE_MODEL).unwrap().integers().next().unwrap();
+    /// assert_eq!(v as u32, u32::from(ShadeModel::Phong));
+    /// ```
     ShadeModel {
         /// GL_FLAT: the provoking vertex's colour for the whole primitive.
         Flat = GL_FLAT,
@@ -113,6 +158,13 @@ gl_enum! {
 
 gl_enum! {
     /// How polygons are rasterized (glPolygonMode).
+    ///
+    /// ```
+    /// # use softgl::{GlError, PolygonMode, enums::GL_LINE};
+    /// assert_eq!(PolygonMode::try_from(GL_LINE), Ok(PolygonMode::Line));
+    /// assert_eq!(u32::from(PolygonMode::Fill), 0x1B02);
+    /// assert_eq!(PolygonMode::try_from(0x1B03), Err(GlError::InvalidEnum));
+    /// ```
     PolygonMode {
         /// GL_POINT: the vertices as points.
         Point = GL_POINT,
@@ -125,6 +177,13 @@ gl_enum! {
 
 gl_enum! {
     /// The target of glHint.
+    ///
+    /// ```
+    /// # use softgl::{GlError, HintTarget, enums::GL_FOG_HINT};
+    /// assert_eq!(HintTarget::try_from(GL_FOG_HINT), Ok(HintTarget::Fog));
+    /// assert_eq!(u32::from(HintTarget::PerspectiveCorrection), 0x0C50);
+    /// assert_eq!(HintTarget::try_from(0x0C49), Err(GlError::InvalidEnum));
+    /// ```
     HintTarget {
         /// GL_PERSPECTIVE_CORRECTION_HINT
         PerspectiveCorrection = GL_PERSPECTIVE_CORRECTION_HINT,
@@ -143,6 +202,13 @@ gl_enum! {
 
 gl_enum! {
     /// The value of a hint.
+    ///
+    /// ```
+    /// # use softgl::{GlError, HintMode, enums::GL_DONT_CARE};
+    /// assert_eq!(HintMode::try_from(GL_DONT_CARE), Ok(HintMode::DontCare));
+    /// assert_eq!(u32::from(HintMode::Nicest), 0x1102);
+    /// assert_eq!(HintMode::try_from(0x1103), Err(GlError::InvalidEnum));
+    /// ```
     HintMode {
         /// GL_FASTEST
         Fastest = GL_FASTEST,
@@ -154,6 +220,14 @@ gl_enum! {
 }
 
 /// A capability of glEnable / glDisable / glIsEnabled that softgl keeps.
+///
+/// ```
+/// # use softgl::{Capability, GlError, enums::{GL_DEPTH_TEST, GL_LIGHT0}};
+/// assert_eq!(Capability::try_from(GL_LIGHT0 + 2), Ok(Capability::Light(2)));
+/// assert_eq!(u32::from(Capability::DepthTest), GL_DEPTH_TEST);
+/// // GL_MAX_LIGHTS is 8: GL_LIGHT0 + 8 is not a capability.
+/// assert_eq!(Capability::try_from(GL_LIGHT0 + 8), Err(GlError::InvalidEnum));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Capability {
     /// GL_DEPTH_TEST
@@ -214,6 +288,13 @@ impl From<Capability> for u32 {
 
 /// The buffers glClear clears: any union of `COLOR`, `DEPTH`, `STENCIL` and `ACCUM`.
 ///
+/// ```
+/// # use softgl::{ClearMask, GlError, enums::{GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT}};
+/// let both = ClearMask::try_from(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT).unwrap();
+/// assert_eq!(both, ClearMask::COLOR | ClearMask::DEPTH);
+/// assert_eq!(ClearMask::try_from(0x1), Err(GlError::InvalidValue)); // not a buffer bit
+/// ```
+///
 /// # Guarantees
 /// Only the four buffer bits are ever set (`TryFrom<u32>` rejects others with GL_INVALID_VALUE).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -230,6 +311,14 @@ impl ClearMask {
     pub const ACCUM: ClearMask = ClearMask(GL_ACCUM_BUFFER_BIT);
 
     /// Whether every bit of `other` is set.
+    ///
+    /// ```
+    /// # use softgl::ClearMask;
+    /// let mask = ClearMask::COLOR | ClearMask::DEPTH;
+    /// assert!(mask.contains(ClearMask::DEPTH));
+    /// assert!(!ClearMask::COLOR.contains(mask));
+    /// assert!(mask.contains(ClearMask::default())); // the empty mask
+    /// ```
     pub fn contains(self, other: ClearMask) -> bool {
         self.0 & other.0 == other.0
     }
@@ -251,6 +340,15 @@ impl TryFrom<u32> for ClearMask {
 }
 
 /// The viewport (glViewport), already clamped as Mesa clamps it.
+///
+/// ```
+/// # use softgl::state::Viewport;
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 6);
+/// assert_eq!(ctx.state().viewport, Viewport { x: 0, y: 0, width: 8, height: 6 });
+/// ctx.viewport(2, 2, 20_000, 4).unwrap();
+/// assert_eq!(ctx.state().viewport.width, 16384); // GL_MAX_VIEWPORT_DIMS
+/// ```
 ///
 /// # Guarantees
 /// `-32768 <= x, y <= 32767` and `0 <= width, height <= 16384`.
@@ -274,6 +372,13 @@ pub const MAX_FRAMEBUFFER_DIM: i32 = 16384;
 impl Viewport {
     /// A viewport clamped by Mesa's rules: position to [-32768, 32767], size to [0, 16384].
     ///
+    /// ```
+    /// # use softgl::{GlError, state::Viewport};
+    /// let v = Viewport::new(-40_000, 5, 20_000, 10).unwrap();
+    /// assert_eq!(v, Viewport { x: -32768, y: 5, width: 16384, height: 10 });
+    /// assert_eq!(Viewport::new(0, 0, 8, -1), Err(GlError::InvalidValue));
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_VALUE when `width` or `height` is negative.
     pub fn new(x: i32, y: i32, width: i32, height: i32) -> Result<Self, crate::GlError> {
@@ -290,6 +395,16 @@ impl Viewport {
 }
 
 /// Pixel storage modes of glPixelStore for one direction (pack or unpack).
+///
+/// ```
+/// # use softgl::state::PixelStore;
+/// # use softgl::{Context, ContextConfig, enums::GL_UNPACK_SKIP_ROWS};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// assert_eq!(ctx.state().pack, PixelStore::default());
+/// assert_eq!(ctx.state().pack.alignment, 4);
+/// ctx.pixel_store(GL_UNPACK_SKIP_ROWS, 3).unwrap();
+/// assert_eq!(ctx.state().unpack.skip_rows, 3);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PixelStore {
     /// GL_*_ALIGNMENT: 1, 2, 4 or 8.
@@ -313,6 +428,15 @@ impl Default for PixelStore {
 }
 
 /// The scissor box (glScissor).
+///
+/// ```
+/// # use softgl::state::Scissor;
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// assert_eq!(ctx.state().scissor, Scissor { x: 0, y: 0, width: 8, height: 8 });
+/// ctx.scissor(-2, 1, 3, 4).unwrap(); // stored as given; glClear clips it
+/// assert_eq!(ctx.state().scissor, Scissor { x: -2, y: 1, width: 3, height: 4 });
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Scissor {
     /// Left edge.
@@ -326,6 +450,16 @@ pub struct Scissor {
 }
 
 /// Enabled capabilities.
+///
+/// ```
+/// # use softgl::state::Enables;
+/// # use softgl::{Capability, Context, ContextConfig};
+/// let e = Enables::default();
+/// assert!(e.dither && !e.depth_test && !e.scissor_test);
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.set_enabled(Capability::CullFace, true).unwrap();
+/// assert!(ctx.state().enables.cull_face);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Enables {
     /// GL_DEPTH_TEST
@@ -356,6 +490,15 @@ impl Default for Enables {
 }
 
 /// Hints (glHint). softgl reads only the perspective-correction hint.
+///
+/// ```
+/// # use softgl::state::Hints;
+/// # use softgl::{Context, ContextConfig, HintMode, HintTarget};
+/// assert_eq!(Hints::default().fog, HintMode::DontCare);
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.hint(HintTarget::Fog, HintMode::Fastest).unwrap();
+/// assert_eq!(ctx.state().hints.fog, HintMode::Fastest);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Hints {
     /// GL_PERSPECTIVE_CORRECTION_HINT
@@ -381,6 +524,15 @@ impl Default for Hints {
 
 impl Hints {
     /// The hint for `target`.
+    ///
+    /// ```
+    /// # use softgl::state::Hints;
+    /// # use softgl::{HintMode, HintTarget};
+    /// let mut h = Hints::default();
+    /// *h.get_mut(HintTarget::LineSmooth) = HintMode::Nicest;
+    /// assert_eq!(h.line_smooth, HintMode::Nicest);
+    /// assert_eq!(h.point_smooth, HintMode::DontCare);
+    /// ```
     pub fn get_mut(&mut self, target: HintTarget) -> &mut HintMode {
         match target {
             HintTarget::PerspectiveCorrection => &mut self.perspective_correction,
@@ -394,6 +546,16 @@ impl Hints {
 }
 
 /// The current vertex attributes (GL 1.5 §2.7).
+///
+/// ```
+/// # use glam::{Vec3, Vec4};
+/// # use softgl::state::Current;
+/// # use softgl::{Context, ContextConfig};
+/// assert_eq!(Current::default(), Current { color: Vec4::ONE, normal: Vec3::Z });
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.normal(Vec3::new(0.0, 2.0, 0.0));
+/// assert_eq!(ctx.state().current.normal, Vec3::new(0.0, 2.0, 0.0));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Current {
     /// GL_CURRENT_COLOR, unclamped as given.
@@ -409,6 +571,16 @@ impl Default for Current {
 }
 
 /// All raw state of a context that glGet can return.
+///
+/// ```
+/// # use softgl::state::State;
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.depth_mask(false).unwrap();
+/// let s: &State = ctx.state();
+/// assert!(!s.depth_mask && s.color_mask == [true; 4]);
+/// assert_eq!((s.clear_depth, s.point_size), (1.0, 1.0));
+/// ```
 #[derive(Clone, Debug)]
 pub struct State {
     /// Matrix stacks and mode.
@@ -457,6 +629,15 @@ pub struct State {
 
 impl State {
     /// The initial state for a window of `width` x `height` (viewport and scissor cover it).
+    ///
+    /// ```
+    /// # use softgl::state::State;
+    /// # use softgl::{CompareFunc, MatrixMode};
+    /// let s = State::new(40, 30);
+    /// assert_eq!((s.viewport.width, s.scissor.height), (40, 30));
+    /// assert_eq!((s.depth_func, s.matrices.mode), (CompareFunc::Less, MatrixMode::ModelView));
+    /// assert_eq!(s.depth_range, [0.0, 1.0]);
+    /// ```
     pub fn new(width: i32, height: i32) -> Self {
         State {
             matrices: Matrices::default(),
@@ -484,6 +665,15 @@ impl State {
     }
 
     /// The flag behind `cap`.
+    ///
+    /// ```
+    /// # use softgl::{Capability, state::State};
+    /// let mut s = State::new(8, 8);
+    /// *s.enable_flag(Capability::Light(7)) = true;
+    /// assert!(s.lighting.lights[7].enabled);
+    /// *s.enable_flag(Capability::Dither) = false;
+    /// assert!(!s.enables.dither);
+    /// ```
     pub fn enable_flag(&mut self, cap: Capability) -> &mut bool {
         let e = &mut self.enables;
         match cap {
@@ -500,6 +690,14 @@ impl State {
     }
 
     /// Whether `cap` is enabled.
+    ///
+    /// ```
+    /// # use softgl::{Capability, state::State};
+    /// let mut s = State::new(8, 8);
+    /// assert!(s.is_enabled(Capability::Dither) && !s.is_enabled(Capability::Lighting));
+    /// s.lighting.color_material.enabled = true;
+    /// assert!(s.is_enabled(Capability::ColorMaterial));
+    /// ```
     pub fn is_enabled(&self, cap: Capability) -> bool {
         let e = &self.enables;
         match cap {
