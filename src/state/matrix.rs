@@ -8,6 +8,16 @@ use glam::Mat4;
 
 gl_enum! {
     /// The target of matrix commands (glMatrixMode).
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError, MatrixMode, enums::{GL_MATRIX_MODE, GL_PROJECTION}};
+    /// assert_eq!(MatrixMode::try_from(GL_PROJECTION), Ok(MatrixMode::Projection));
+    /// assert_eq!(MatrixMode::try_from(0x1803), Err(GlError::InvalidEnum)); // GL_COLOR (ARB_imaging)
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.matrix_mode(MatrixMode::Texture).unwrap();
+    /// let mode = ctx.get(GL_MATRIX_MODE).unwrap().integers().next().unwrap();
+    /// assert_eq!(mode as u32, u32::from(MatrixMode::Texture));
+    /// ```
     MatrixMode {
         /// GL_MODELVIEW
         ModelView = crate::enums::GL_MODELVIEW,
@@ -32,6 +42,17 @@ pub const MAX_TEXTURE_DEPTH: usize = 10;
 /// (0, 0, 0, 1)) when a draw analyses a matrix whose type is `dirty`. Every matrix command but glLoadIdentity
 /// makes the type dirty; glLoadIdentity keeps the flags and clears `dirty`, as Mesa's does, so a general matrix
 /// reset to the identity stays general until it changes and is drawn with.
+///
+/// ```
+/// # use glam::{Mat4, Vec3};
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.push_matrix().unwrap();
+/// ctx.translate(Vec3::X).unwrap();
+/// let stack = &ctx.state().matrices.modelview;
+/// assert_eq!(stack.depth(), 2);
+/// assert_eq!(*stack.top(), Mat4::from_translation(Vec3::X)); // the entry below is still the identity
+/// ```
 #[derive(Clone, Debug)]
 pub struct MatrixStack {
     entries: Vec<Mat4>,
@@ -52,11 +73,30 @@ impl MatrixStack {
     }
 
     /// The current (top) matrix.
+    ///
+    /// ```
+    /// # use glam::{Mat4, Vec3};
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(*ctx.state().matrices.projection.top(), Mat4::IDENTITY);
+    /// ctx.scale(Vec3::splat(2.0)).unwrap();
+    /// assert_eq!(*ctx.state().matrices.modelview.top(), Mat4::from_scale(Vec3::splat(2.0)));
+    /// ```
     pub fn top(&self) -> &Mat4 {
         self.entries.last().expect("a matrix stack is never empty")
     }
 
     /// The current matrix, for changing it.
+    ///
+    /// ```
+    /// # use glam::{Mat4, Vec3};
+    /// # use softgl::state::Matrices;
+    /// let mut m = Matrices::default();
+    /// m.modelview.push().unwrap();
+    /// *m.modelview.top_mut() = Mat4::from_scale(Vec3::splat(3.0));
+    /// m.modelview.pop().unwrap(); // only the top changed
+    /// assert_eq!(*m.modelview.top(), Mat4::IDENTITY);
+    /// ```
     pub fn top_mut(&mut self) -> &mut Mat4 {
         self.entries.last_mut().expect("a matrix stack is never empty")
     }
@@ -66,11 +106,30 @@ impl MatrixStack {
     }
 
     /// Whether the current matrix carries Mesa's general type flag (see the type's doc).
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0).unwrap();
+    /// assert!(!ctx.state().matrices.modelview.is_general());
+    /// ctx.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0).unwrap();
+    /// assert!(ctx.state().matrices.modelview.is_general());
+    /// ```
     pub fn is_general(&self) -> bool {
         self.flags.last().expect("a matrix stack is never empty").general
     }
 
     /// Records a matrix command: `general` for glLoadMatrix, glMultMatrix and glFrustum; the type becomes dirty.
+    ///
+    /// ```
+    /// # use softgl::state::Matrices;
+    /// let mut s = Matrices::default().modelview;
+    /// s.touched(false);
+    /// assert!(!s.is_general());
+    /// s.touched(true);
+    /// s.touched(false); // the general flag stays until a draw analyses the matrix
+    /// assert!(s.is_general());
+    /// ```
     pub fn touched(&mut self, general: bool) {
         let f = self.flags_mut();
         f.general |= general;
@@ -78,12 +137,34 @@ impl MatrixStack {
     }
 
     /// Records glLoadIdentity: the type flags stay, and are no longer dirty.
+    ///
+    /// ```
+    /// # use softgl::state::Matrices;
+    /// let mut s = Matrices::default().modelview;
+    /// s.touched(true);
+    /// s.identity_loaded();
+    /// s.analyse(); // no longer dirty: not re-analysed
+    /// assert!(s.is_general()); // still general, as in Mesa
+    /// ```
     pub fn identity_loaded(&mut self) {
         self.flags_mut().dirty = false;
     }
 
     /// Mesa's analysis of the current matrix at a draw: a dirty type is recomputed, general unless affine with
     /// an invertible upper 3×3 (Mesa's singular flag also forces the full product).
+    ///
+    /// ```
+    /// # use glam::Vec3;
+    /// # use softgl::state::{Matrices, matrix};
+    /// let mut s = Matrices::default().modelview;
+    /// s.touched(true);
+    /// s.analyse(); // the identity is affine and invertible
+    /// assert!(!s.is_general());
+    /// matrix::scale(s.top_mut(), 1.0, 0.0, 1.0);
+    /// s.touched(false);
+    /// s.analyse(); // a singular upper 3x3
+    /// assert!(s.is_general());
+    /// ```
     pub fn analyse(&mut self) {
         let top = self.top();
         let affine = top.row(3) == glam::Vec4::new(0.0, 0.0, 0.0, 1.0);
@@ -95,16 +176,40 @@ impl MatrixStack {
     }
 
     /// Number of matrices on the stack (GL_*_STACK_DEPTH), at least 1.
+    ///
+    /// ```
+    /// # use softgl::state::Matrices;
+    /// let mut m = Matrices::default();
+    /// assert_eq!(m.projection.depth(), 1);
+    /// m.projection.push().unwrap();
+    /// assert_eq!(m.projection.depth(), 2);
+    /// ```
     pub fn depth(&self) -> usize {
         self.entries.len()
     }
 
     /// The deepest this stack can be.
+    ///
+    /// ```
+    /// # use softgl::state::Matrices;
+    /// let m = Matrices::default();
+    /// assert_eq!((m.modelview.max_depth(), m.projection.max_depth(), m.texture.max_depth()), (32, 32, 10));
+    /// ```
     pub fn max_depth(&self) -> usize {
         self.max
     }
 
     /// glPushMatrix.
+    ///
+    /// ```
+    /// # use softgl::{GlError, state::Matrices};
+    /// let mut m = Matrices::default();
+    /// for _ in 0..9 {
+    ///     m.texture.push().unwrap();
+    /// }
+    /// assert_eq!(m.texture.push(), Err(GlError::StackOverflow));
+    /// assert_eq!(m.texture.depth(), 10);
+    /// ```
     ///
     /// # Errors
     /// GL_STACK_OVERFLOW when the stack is full; the stack is unchanged.
@@ -121,6 +226,15 @@ impl MatrixStack {
 
     /// glPopMatrix.
     ///
+    /// ```
+    /// # use softgl::{GlError, state::Matrices};
+    /// let mut m = Matrices::default();
+    /// m.modelview.push().unwrap();
+    /// m.modelview.pop().unwrap();
+    /// assert_eq!(m.modelview.pop(), Err(GlError::StackUnderflow));
+    /// assert_eq!(m.modelview.depth(), 1);
+    /// ```
+    ///
     /// # Errors
     /// GL_STACK_UNDERFLOW when only one matrix is left; the stack is unchanged.
     pub fn pop(&mut self) -> Result<(), GlError> {
@@ -134,6 +248,17 @@ impl MatrixStack {
 }
 
 /// The matrix stacks and the current matrix mode.
+///
+/// ```
+/// # use glam::{Mat4, Vec3};
+/// # use softgl::{Context, ContextConfig, MatrixMode};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.matrix_mode(MatrixMode::Projection).unwrap();
+/// ctx.translate(Vec3::Y).unwrap();
+/// let m = &ctx.state().matrices;
+/// assert_eq!(m.mode, MatrixMode::Projection);
+/// assert_eq!((*m.modelview.top(), *m.projection.top()), (Mat4::IDENTITY, Mat4::from_translation(Vec3::Y)));
+/// ```
 #[derive(Clone, Debug)]
 pub struct Matrices {
     /// GL_MATRIX_MODE.
@@ -159,6 +284,14 @@ impl Default for Matrices {
 
 impl Matrices {
     /// The stack selected by glMatrixMode.
+    ///
+    /// ```
+    /// # use softgl::{MatrixMode, state::Matrices};
+    /// let mut m = Matrices::default();
+    /// m.mode = MatrixMode::Texture;
+    /// m.current().push().unwrap();
+    /// assert_eq!((m.texture.depth(), m.modelview.depth()), (2, 1));
+    /// ```
     pub fn current(&mut self) -> &mut MatrixStack {
         match self.mode {
             MatrixMode::ModelView => &mut self.modelview,
@@ -168,6 +301,13 @@ impl Matrices {
     }
 
     /// The stack for `mode`.
+    ///
+    /// ```
+    /// # use softgl::{MatrixMode, state::Matrices};
+    /// let m = Matrices::default();
+    /// assert_eq!(m.stack(MatrixMode::Texture).max_depth(), 10);
+    /// assert_eq!(m.stack(MatrixMode::ModelView).max_depth(), 32);
+    /// ```
     pub fn stack(&self, mode: MatrixMode) -> &MatrixStack {
         match mode {
             MatrixMode::ModelView => &self.modelview,
@@ -178,6 +318,16 @@ impl Matrices {
 }
 
 /// A column-major 4x4 product `a * b` in f32, each entry summed left to right as Mesa's matmul4 does.
+///
+/// ```
+/// # use glam::{Mat4, Vec3, Vec4};
+/// # use softgl::state::matrix;
+/// let (t, s) = (Mat4::from_translation(Vec3::X), Mat4::from_scale(Vec3::splat(2.0)));
+/// assert_eq!(matrix::mul(&t, &s) * Vec4::new(1.0, 0.0, 0.0, 1.0), Vec4::new(3.0, 0.0, 0.0, 1.0));
+/// // Every entry is a full sum: 0 · inf in the last row gives NaN.
+/// let inf = Mat4::from_scale(Vec3::new(f32::INFINITY, 1.0, 1.0));
+/// assert!(matrix::mul(&Mat4::IDENTITY, &inf).row(3).x.is_nan());
+/// ```
 pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     let a = a.to_cols_array();
     let b = b.to_cols_array();
@@ -195,6 +345,15 @@ pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
 /// `a * b` for an affine `a` and `b` (glOrtho, glRotate on a matrix without the general flag), as Mesa's
 /// matmul34: only the top three rows are computed, each without the terms `b`'s last row would add (0·x, 1·a),
 /// and the last row stays (0, 0, 0, 1) exactly, even when other entries are inf or NaN.
+///
+/// ```
+/// # use glam::{Mat4, Vec3, Vec4};
+/// # use softgl::state::matrix;
+/// let inf = Mat4::from_scale(Vec3::new(f32::INFINITY, 1.0, 1.0));
+/// let p = matrix::mul_affine(&Mat4::IDENTITY, &inf);
+/// assert_eq!(p.row(3), Vec4::W); // where `mul` gives NaN
+/// assert_eq!(p.x_axis.x, f32::INFINITY);
+/// ```
 pub fn mul_affine(a: &Mat4, b: &Mat4) -> Mat4 {
     let a = a.to_cols_array();
     let b = b.to_cols_array();
@@ -209,6 +368,14 @@ pub fn mul_affine(a: &Mat4, b: &Mat4) -> Mat4 {
 }
 
 /// The matrix of glOrtho (GL 1.5 §2.11.2), built in f32 from arguments already cast to f32.
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::state::matrix;
+/// let m = matrix::ortho(0.0, 2.0, 0.0, 4.0, -1.0, 1.0);
+/// // The far corner of the box goes to (1, 1, 1).
+/// assert_eq!(m * Vec4::new(2.0, 4.0, -1.0, 1.0), Vec4::new(1.0, 1.0, 1.0, 1.0));
+/// ```
 pub fn ortho(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> Mat4 {
     let mut m = [0.0f32; 16];
     m[0] = 2.0 / (r - l);
@@ -222,6 +389,15 @@ pub fn ortho(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> Mat4 {
 }
 
 /// The matrix of glFrustum (GL 1.5 §2.11.2), built in f32 from arguments already cast to f32.
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::state::matrix;
+/// let m = matrix::frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+/// let p = m * Vec4::new(-1.0, -1.0, -1.0, 1.0); // a corner of the near plane
+/// assert_eq!((p.x, p.y, p.w), (-1.0, -1.0, 1.0));
+/// assert!((p.z + 1.0).abs() < 1e-6);
+/// ```
 pub fn frustum(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> Mat4 {
     let mut m = [0.0f32; 16];
     m[0] = (2.0 * n) / (r - l);
@@ -239,6 +415,15 @@ pub fn frustum(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> Mat4 {
 /// The angle is converted to radians and its sine and cosine taken in f32, as Mesa does (so cos 90° is
 /// −4.37e−8, not 0). Rotations about a coordinate axis are built without normalising the axis, and an axis
 /// shorter than 1e-4 gives the identity, both as in Mesa.
+///
+/// ```
+/// # use glam::{Mat4, Vec4};
+/// # use softgl::state::matrix;
+/// // About -z (not normalized): x goes to -y.
+/// let p = matrix::rotate(90.0, 0.0, 0.0, -2.0) * Vec4::new(1.0, 0.0, 0.0, 1.0);
+/// assert!(p.x.abs() < 1e-7 && p.y == -1.0);
+/// assert_eq!(matrix::rotate(30.0, 1e-5, 1e-5, 0.0), Mat4::IDENTITY); // axis too short
+/// ```
 pub fn rotate(angle: f32, x: f32, y: f32, z: f32) -> Mat4 {
     let rad = angle * (std::f64::consts::PI / 180.0) as f32;
     let (s, c) = (rad.sin(), rad.cos());
@@ -287,6 +472,14 @@ pub fn rotate(angle: f32, x: f32, y: f32, z: f32) -> Mat4 {
 }
 
 /// glTranslate applied to `m` in place: only the last column changes, as in Mesa (m · T without a full multiply).
+///
+/// ```
+/// # use glam::{Mat4, Vec3};
+/// # use softgl::state::matrix;
+/// let mut m = Mat4::from_scale(Vec3::splat(2.0));
+/// matrix::translate(&mut m, 1.0, 2.0, 3.0);
+/// assert_eq!(m, Mat4::from_scale(Vec3::splat(2.0)) * Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0)));
+/// ```
 pub fn translate(m: &mut Mat4, x: f32, y: f32, z: f32) {
     let mut a = m.to_cols_array();
     for i in 0..4 {
@@ -297,6 +490,14 @@ pub fn translate(m: &mut Mat4, x: f32, y: f32, z: f32) {
 }
 
 /// glScale applied to `m` in place: columns 0..2 scale, as in Mesa (m · S without a full multiply).
+///
+/// ```
+/// # use glam::{Mat4, Vec3};
+/// # use softgl::state::matrix;
+/// let mut m = Mat4::from_translation(Vec3::X);
+/// matrix::scale(&mut m, 2.0, 3.0, 4.0);
+/// assert_eq!(m, Mat4::from_translation(Vec3::X) * Mat4::from_scale(Vec3::new(2.0, 3.0, 4.0)));
+/// ```
 pub fn scale(m: &mut Mat4, x: f32, y: f32, z: f32) {
     let mut a = m.to_cols_array();
     for i in 0..4 {
