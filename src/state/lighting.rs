@@ -11,6 +11,15 @@ use glam::{Vec3, Vec4};
 pub const MAX_LIGHTS: usize = 8;
 
 /// One light source (GL_LIGHTi).
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::{Context, ContextConfig};
+/// let ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// let lights = &ctx.state().lighting.lights;
+/// assert_eq!((lights[0].diffuse, lights[1].diffuse), (Vec4::ONE, Vec4::W));
+/// assert_eq!((lights[3].spot_cutoff, lights[3].attenuation), (180.0, [1.0, 0.0, 0.0]));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Light {
     /// GL_AMBIENT.
@@ -35,6 +44,14 @@ pub struct Light {
 
 impl Light {
     /// The defaults of light `i`: GL_LIGHT0's diffuse and specular are white, the others' black (GL 1.5 §2.14.1).
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::state::lighting::Light;
+    /// assert_eq!(Light::default_for(0).specular, Vec4::ONE);
+    /// assert_eq!(Light::default_for(5).specular, Vec4::new(0.0, 0.0, 0.0, 1.0));
+    /// assert_eq!(Light::default_for(5).position, Vec4::new(0.0, 0.0, 1.0, 0.0)); // directional, along +z
+    /// ```
     pub fn default_for(i: usize) -> Light {
         let c = if i == 0 { Vec4::ONE } else { Vec4::new(0.0, 0.0, 0.0, 1.0) };
         Light {
@@ -52,6 +69,17 @@ impl Light {
 }
 
 /// A material (GL 1.5 §2.14.2), one per face.
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::state::lighting::{Material, MaterialParam};
+/// # use softgl::{Context, ContextConfig, Face};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// assert_eq!(Material::default().diffuse, Vec4::new(0.8, 0.8, 0.8, 1.0));
+/// ctx.material(Face::Back, MaterialParam::Emission(Vec4::ONE));
+/// let m = &ctx.state().lighting.materials;
+/// assert_eq!((m[0], m[1].emission), (Material::default(), Vec4::ONE));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Material {
     /// GL_AMBIENT.
@@ -80,6 +108,15 @@ impl Default for Material {
 
 gl_enum! {
     /// Which material attribute follows the current colour (glColorMaterial).
+    ///
+    /// ```
+    /// # use softgl::state::lighting::ColorMaterialMode;
+    /// # use softgl::{GlError, enums::{GL_AMBIENT_AND_DIFFUSE, GL_SHININESS}};
+    /// let m = ColorMaterialMode::try_from(GL_AMBIENT_AND_DIFFUSE).unwrap();
+    /// assert_eq!(m, ColorMaterialMode::AmbientAndDiffuse);
+    /// assert_eq!(u32::from(ColorMaterialMode::Emission), 0x1600);
+    /// assert_eq!(ColorMaterialMode::try_from(GL_SHININESS), Err(GlError::InvalidEnum)); // no colour to track
+    /// ```
     ColorMaterialMode {
         /// GL_EMISSION
         Emission = GL_EMISSION,
@@ -95,6 +132,13 @@ gl_enum! {
 }
 
 /// A specular or spot exponent (GL_SHININESS, GL_SPOT_EXPONENT).
+///
+/// ```
+/// # use softgl::{GlError, state::lighting::Exponent};
+/// assert!(Exponent::new(0.0).is_ok() && Exponent::new(128.0).is_ok());
+/// assert_eq!(Exponent::new(-0.5), Err(GlError::InvalidValue));
+/// assert!(Exponent::new(f32::NAN).unwrap().get().is_nan()); // passes, as in Mesa
+/// ```
 ///
 /// # Guarantees
 /// In [0, 128], or NaN: Mesa's check `x < 0 || x > 128` lets NaN through, and softgl keeps that for programs that
@@ -120,12 +164,27 @@ impl Exponent {
     }
 
     /// The value.
+    ///
+    /// ```
+    /// # use softgl::state::lighting::Exponent;
+    /// let e = Exponent::new(64.0).unwrap();
+    /// assert_eq!(e.get(), 64.0);
+    /// ```
     pub fn get(self) -> f32 {
         self.0
     }
 }
 
 /// A spot cutoff angle in degrees (GL_SPOT_CUTOFF).
+///
+/// ```
+/// # use softgl::state::lighting::{LightParam, SpotCutoff};
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.light(2, LightParam::SpotCutoff(SpotCutoff::new(30.0).unwrap())).unwrap();
+/// assert_eq!(ctx.state().lighting.lights[2].spot_cutoff, 30.0);
+/// assert!(SpotCutoff::new(f32::NAN).is_ok()); // Mesa's check lets NaN through
+/// ```
 ///
 /// # Guarantees
 /// In [0, 90] or exactly 180 (no cone), or NaN, which Mesa's check lets through.
@@ -150,12 +209,28 @@ impl SpotCutoff {
     }
 
     /// The angle in degrees.
+    ///
+    /// ```
+    /// # use softgl::state::lighting::SpotCutoff;
+    /// assert_eq!(SpotCutoff::new(180.0).unwrap().get(), 180.0);
+    /// ```
     pub fn get(self) -> f32 {
         self.0
     }
 }
 
 /// One material attribute as set by glMaterial.
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::state::lighting::MaterialParam;
+/// # use softgl::{Context, ContextConfig, Face};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
+/// ctx.material(Face::Front, MaterialParam::AmbientAndDiffuse(red));
+/// let front = ctx.state().lighting.materials[0];
+/// assert_eq!((front.ambient, front.diffuse), (red, red));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum MaterialParam {
     /// GL_AMBIENT.
@@ -175,6 +250,16 @@ pub enum MaterialParam {
 impl MaterialParam {
     /// Decodes a pname and its values (`v` holds 4 values, or 1 for GL_SHININESS).
     ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::enums::{GL_DIFFUSE, GL_POSITION, GL_SHININESS};
+    /// # use softgl::{GlError, state::lighting::MaterialParam};
+    /// let d = MaterialParam::decode(GL_DIFFUSE, &[1.0, 0.5, 0.0, 1.0]);
+    /// assert_eq!(d, Ok(MaterialParam::Diffuse(Vec4::new(1.0, 0.5, 0.0, 1.0))));
+    /// assert_eq!(MaterialParam::decode(GL_SHININESS, &[200.0]), Err(GlError::InvalidValue));
+    /// assert_eq!(MaterialParam::decode(GL_POSITION, &[0.0; 4]), Err(GlError::InvalidEnum)); // a light pname
+    /// ```
+    ///
     /// # Errors
     /// GL_INVALID_ENUM for an unknown pname; GL_INVALID_VALUE for a shininess outside [0, 128] (NaN passes, as in
     /// Mesa's `x < 0 || x > 128`).
@@ -192,6 +277,14 @@ impl MaterialParam {
     }
 
     /// How many values the pname takes.
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_EMISSION, GL_POSITION, GL_SHININESS};
+    /// # use softgl::state::lighting::MaterialParam;
+    /// assert_eq!(MaterialParam::count(GL_EMISSION), Some(4));
+    /// assert_eq!(MaterialParam::count(GL_SHININESS), Some(1));
+    /// assert_eq!(MaterialParam::count(GL_POSITION), None); // a light pname
+    /// ```
     pub fn count(pname: u32) -> Option<usize> {
         match pname {
             GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE => Some(4),
@@ -214,6 +307,16 @@ impl MaterialParam {
     }
 
     /// Applies the attribute to `m`.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::state::lighting::{Exponent, Material, MaterialParam};
+    /// let mut m = Material::default();
+    /// MaterialParam::Shininess(Exponent::new(10.0).unwrap()).apply(&mut m);
+    /// MaterialParam::Specular(Vec4::ONE).apply(&mut m);
+    /// assert_eq!((m.shininess, m.specular), (10.0, Vec4::ONE));
+    /// assert_eq!(m.ambient, Material::default().ambient); // untouched
+    /// ```
     pub fn apply(&self, m: &mut Material) {
         match *self {
             MaterialParam::Ambient(c) => m.ambient = c,
@@ -230,11 +333,28 @@ impl MaterialParam {
 }
 
 /// Material faces selected by a `Face`: [front, back].
+///
+/// ```
+/// # use softgl::{Face, state::lighting::faces};
+/// assert_eq!(faces(Face::Front), [true, false]);
+/// assert_eq!(faces(Face::Back), [false, true]);
+/// assert_eq!(faces(Face::FrontAndBack), [true, true]);
+/// ```
 pub fn faces(face: Face) -> [bool; 2] {
     [face != Face::Back, face != Face::Front]
 }
 
 /// glColorMaterial state.
+///
+/// ```
+/// # use softgl::state::lighting::ColorMaterialMode;
+/// # use softgl::{Context, ContextConfig, Face};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// let cm = ctx.state().lighting.color_material;
+/// assert_eq!((cm.face, cm.mode, cm.enabled), (Face::FrontAndBack, ColorMaterialMode::AmbientAndDiffuse, false));
+/// ctx.color_material(Face::Back, ColorMaterialMode::Specular).unwrap();
+/// assert_eq!(ctx.state().lighting.color_material.mode, ColorMaterialMode::Specular);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ColorMaterial {
     /// GL_COLOR_MATERIAL_FACE.
@@ -247,11 +367,32 @@ pub struct ColorMaterial {
 
 impl ColorMaterial {
     /// Whether a glMaterial of `param` on face index `f` (0 front, 1 back) is overridden (Mesa then ignores it).
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::state::lighting::{ColorMaterial, ColorMaterialMode, MaterialParam};
+    /// # use softgl::Face;
+    /// let cm = ColorMaterial { face: Face::Front, mode: ColorMaterialMode::Diffuse, enabled: true };
+    /// assert!(cm.overrides(0, &MaterialParam::Diffuse(Vec4::ONE)));
+    /// assert!(!cm.overrides(1, &MaterialParam::Diffuse(Vec4::ONE))); // the back face is not tracked
+    /// assert!(!cm.overrides(0, &MaterialParam::Specular(Vec4::ONE)));
+    /// ```
     pub fn overrides(&self, f: usize, param: &MaterialParam) -> bool {
         self.enabled && faces(self.face)[f] && param.tracked_by(self.mode)
     }
 
     /// Writes colour `c` into the tracked attributes of `materials`.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::state::lighting::{ColorMaterial, ColorMaterialMode, Material};
+    /// # use softgl::Face;
+    /// let cm = ColorMaterial { face: Face::Back, mode: ColorMaterialMode::Ambient, enabled: true };
+    /// let mut m = [Material::default(); 2];
+    /// cm.track(Vec4::ONE, &mut m);
+    /// assert_eq!((m[0].ambient, m[1].ambient), (Material::default().ambient, Vec4::ONE));
+    /// assert_eq!(m[1].diffuse, Material::default().diffuse);
+    /// ```
     pub fn track(&self, c: Vec4, materials: &mut [Material; 2]) {
         for (f, m) in materials.iter_mut().enumerate() {
             if faces(self.face)[f] {
@@ -271,6 +412,16 @@ impl ColorMaterial {
 }
 
 /// The light model (glLightModel).
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::state::lighting::LightModelParam;
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// assert_eq!(ctx.state().lighting.model.ambient, Vec4::new(0.2, 0.2, 0.2, 1.0));
+/// ctx.light_model(LightModelParam::LocalViewer(true)).unwrap();
+/// assert!(ctx.state().lighting.model.local_viewer && !ctx.state().lighting.model.two_side);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LightModel {
     /// GL_LIGHT_MODEL_AMBIENT.
@@ -284,6 +435,16 @@ pub struct LightModel {
 }
 
 /// All lighting state.
+///
+/// ```
+/// # use softgl::state::lighting::{Lighting, MAX_LIGHTS};
+/// # use softgl::{Capability, Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// assert_eq!(ctx.state().lighting, Lighting::default());
+/// ctx.set_enabled(Capability::Lighting, true).unwrap();
+/// assert!(ctx.state().lighting.enabled);
+/// assert_eq!(ctx.state().lighting.lights.len(), MAX_LIGHTS);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lighting {
     /// glEnable(GL_LIGHTING).
@@ -320,6 +481,19 @@ impl Default for Lighting {
 }
 
 /// One light parameter as set by glLight.
+///
+/// ```
+/// # use glam::{Vec3, Vec4};
+/// # use softgl::state::lighting::LightParam;
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.translate(Vec3::new(5.0, 0.0, 0.0)).unwrap();
+/// // A direction is moved by the upper 3x3 only: the translation leaves it alone.
+/// ctx.light(0, LightParam::SpotDirection(Vec3::new(0.0, -1.0, 0.0))).unwrap();
+/// ctx.light(0, LightParam::Position(Vec4::new(0.0, 0.0, 0.0, 1.0))).unwrap();
+/// let l = &ctx.state().lighting.lights[0];
+/// assert_eq!((l.spot_direction, l.position), (Vec3::new(0.0, -1.0, 0.0), Vec4::new(5.0, 0.0, 0.0, 1.0)));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum LightParam {
     /// GL_AMBIENT.
@@ -346,6 +520,14 @@ pub enum LightParam {
 
 impl LightParam {
     /// How many values the pname takes (glLightfv).
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_POSITION, GL_SHININESS, GL_SPOT_DIRECTION};
+    /// # use softgl::state::lighting::LightParam;
+    /// assert_eq!(LightParam::count(GL_POSITION), Some(4));
+    /// assert_eq!(LightParam::count(GL_SPOT_DIRECTION), Some(3));
+    /// assert_eq!(LightParam::count(GL_SHININESS), None); // a material pname
+    /// ```
     pub fn count(pname: u32) -> Option<usize> {
         match pname {
             GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => Some(4),
@@ -360,6 +542,16 @@ impl LightParam {
     }
 
     /// Decodes a pname and its values (`v` holds at least `count(pname)` values).
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_LINEAR_ATTENUATION, GL_SHININESS, GL_SPOT_CUTOFF};
+    /// # use softgl::{GlError, state::lighting::LightParam};
+    /// let k = LightParam::decode(GL_LINEAR_ATTENUATION, &[0.5]);
+    /// assert_eq!(k, Ok(LightParam::LinearAttenuation(0.5)));
+    /// assert_eq!(LightParam::decode(GL_LINEAR_ATTENUATION, &[-1.0]), Err(GlError::InvalidValue));
+    /// assert!(LightParam::decode(GL_SPOT_CUTOFF, &[f32::NAN]).is_ok()); // NaN passes, as in Mesa
+    /// assert_eq!(LightParam::decode(GL_SHININESS, &[1.0]), Err(GlError::InvalidEnum)); // a material pname
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_ENUM for an unknown pname; GL_INVALID_VALUE for a spot exponent outside [0, 128], a cutoff
@@ -384,6 +576,17 @@ impl LightParam {
 }
 
 /// One light-model parameter as set by glLightModel.
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::state::lighting::LightModelParam;
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.light_model(LightModelParam::Ambient(Vec4::new(0.0, 0.0, 2.0, 1.0))).unwrap();
+/// ctx.light_model(LightModelParam::TwoSide(true)).unwrap();
+/// let m = ctx.state().lighting.model;
+/// assert_eq!((m.ambient, m.two_side), (Vec4::new(0.0, 0.0, 2.0, 1.0), true)); // not clamped
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum LightModelParam {
     /// GL_LIGHT_MODEL_AMBIENT.
@@ -398,6 +601,14 @@ pub enum LightModelParam {
 
 impl LightModelParam {
     /// How many values the pname takes.
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_TWO_SIDE, GL_POSITION};
+    /// # use softgl::state::lighting::LightModelParam;
+    /// assert_eq!(LightModelParam::count(GL_LIGHT_MODEL_AMBIENT), Some(4));
+    /// assert_eq!(LightModelParam::count(GL_LIGHT_MODEL_TWO_SIDE), Some(1));
+    /// assert_eq!(LightModelParam::count(GL_POSITION), None);
+    /// ```
     pub fn count(pname: u32) -> Option<usize> {
         match pname {
             GL_LIGHT_MODEL_AMBIENT => Some(4),
@@ -407,6 +618,17 @@ impl LightModelParam {
     }
 
     /// Decodes a pname and its values (floats; the colour-control value is the enum converted to float).
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT_MODEL_LOCAL_VIEWER, GL_SEPARATE_SPECULAR_COLOR};
+    /// # use softgl::{GlError, state::lighting::LightModelParam};
+    /// let c = LightModelParam::decode(GL_LIGHT_MODEL_COLOR_CONTROL, &[GL_SEPARATE_SPECULAR_COLOR as f32]);
+    /// assert_eq!(c, Ok(LightModelParam::SeparateSpecular(true)));
+    /// let bad = LightModelParam::decode(GL_LIGHT_MODEL_COLOR_CONTROL, &[33273.5]); // not GL_SINGLE_COLOR
+    /// assert_eq!(bad, Err(GlError::InvalidEnum));
+    /// let lv = LightModelParam::decode(GL_LIGHT_MODEL_LOCAL_VIEWER, &[f32::NAN]);
+    /// assert_eq!(lv, Ok(LightModelParam::LocalViewer(true)));
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_ENUM for an unknown pname or colour-control value.
