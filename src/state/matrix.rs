@@ -154,7 +154,6 @@ impl MatrixStack {
     /// an invertible upper 3×3 (Mesa's singular flag also forces the full product).
     ///
     /// ```
-    /// # use glam::Vec3;
     /// # use softgl::state::{Matrices, matrix};
     /// let mut s = Matrices::default().modelview;
     /// s.touched(true);
