@@ -5,6 +5,18 @@
 //! softgl accepts has 8 bits per channel.
 
 /// The caller's pixel layout for a colour buffer (OSMesa formats with GL_UNSIGNED_BYTE).
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::framebuffer::ColorLayout;
+/// # use softgl::{ClearMask, Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 1, 1);
+/// ctx.clear_color(Vec4::new(1.0, 0.5, 0.0, 1.0)).unwrap();
+/// ctx.clear(ClearMask::COLOR).unwrap();
+/// let mut argb = [0u8; 4];
+/// ctx.copy_to(&mut argb, ColorLayout::Argb, 1, true).unwrap();
+/// assert_eq!(argb, [255, 255, 128, 0]);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ColorLayout {
     /// R, G, B, A bytes.
@@ -23,6 +35,13 @@ pub enum ColorLayout {
 
 impl ColorLayout {
     /// Bytes per pixel.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::ColorLayout;
+    /// assert_eq!(ColorLayout::Bgra.bytes_per_pixel(), 4);
+    /// assert_eq!(ColorLayout::Bgr.bytes_per_pixel(), 3);
+    /// assert_eq!(ColorLayout::Rgb565.bytes_per_pixel(), 2);
+    /// ```
     pub fn bytes_per_pixel(self) -> usize {
         match self {
             ColorLayout::Rgba | ColorLayout::Bgra | ColorLayout::Argb => 4,
@@ -32,6 +51,16 @@ impl ColorLayout {
     }
 
     /// Writes one RGBA pixel in this layout into `out` (which holds `bytes_per_pixel()` bytes).
+    ///
+    /// ```
+    /// # use softgl::framebuffer::ColorLayout;
+    /// let mut bgr = [0u8; 3];
+    /// ColorLayout::Bgr.store([10, 20, 30, 40], &mut bgr);
+    /// assert_eq!(bgr, [30, 20, 10]);
+    /// let mut rgb565 = [0u8; 2];
+    /// ColorLayout::Rgb565.store([255, 0, 0, 255], &mut rgb565);
+    /// assert_eq!(u16::from_ne_bytes(rgb565), 0xF800); // red: the top 5 bits
+    /// ```
     #[inline]
     pub fn store(self, rgba: [u8; 4], out: &mut [u8]) {
         let [r, g, b, a] = rgba;
@@ -50,6 +79,18 @@ impl ColorLayout {
 }
 
 /// Colour and depth storage for one context.
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::{ClearMask, Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 3, 2);
+/// ctx.clear_color(Vec4::new(0.0, 0.0, 1.0, 1.0)).unwrap();
+/// ctx.clear(ClearMask::COLOR | ClearMask::DEPTH).unwrap();
+/// let fb = ctx.framebuffer();
+/// assert_eq!((fb.color.len(), fb.depth.len()), (6, 6));
+/// assert!(fb.color.iter().all(|&p| p == [0, 0, 255, 255]));
+/// assert!(fb.depth.iter().all(|&d| d == fb.depth_max()));
+/// ```
 #[derive(Clone, Debug)]
 pub struct Framebuffer {
     width: usize,
@@ -64,6 +105,14 @@ pub struct Framebuffer {
 impl Framebuffer {
     /// A framebuffer of `width` x `height` with `depth_bits` (0, 16, 24 or 32) of depth, all zero.
     ///
+    /// ```
+    /// # use softgl::framebuffer::Framebuffer;
+    /// let fb = Framebuffer::new(4, 2, 16);
+    /// assert_eq!((fb.width(), fb.height(), fb.depth_bits()), (4, 2, 16));
+    /// assert!(fb.color.iter().all(|&p| p == [0; 4]) && fb.depth == vec![0; 8]);
+    /// assert!(Framebuffer::new(4, 2, 0).depth.is_empty()); // no depth buffer
+    /// ```
+    ///
     /// # Panics
     /// When the memory cannot be had; `try_new` reports that instead.
     pub fn new(width: usize, height: usize, depth_bits: u32) -> Self {
@@ -71,6 +120,12 @@ impl Framebuffer {
     }
 
     /// As `new`, but None when the buffers cannot be allocated (GL_OUT_OF_MEMORY for the caller).
+    ///
+    /// ```
+    /// # use softgl::framebuffer::Framebuffer;
+    /// assert!(Framebuffer::try_new(2, 2, 24).is_some());
+    /// assert!(Framebuffer::try_new(usize::MAX, 2, 24).is_none()); // the size overflows
+    /// ```
     pub fn try_new(width: usize, height: usize, depth_bits: u32) -> Option<Self> {
         let n = width.checked_mul(height)?;
         let mut color = Vec::new();
@@ -85,26 +140,62 @@ impl Framebuffer {
     }
 
     /// Width in pixels.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 40, 30);
+    /// assert_eq!(ctx.framebuffer().width(), 40);
+    /// ```
     pub fn width(&self) -> usize {
         self.width
     }
 
     /// Height in pixels.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 40, 30);
+    /// assert_eq!(ctx.framebuffer().height(), 30);
+    /// ```
     pub fn height(&self) -> usize {
         self.height
     }
 
     /// The colour and depth pixels, for the rasterizer to split into bands.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::Framebuffer;
+    /// let mut fb = Framebuffer::new(2, 1, 24);
+    /// let (color, depth) = fb.planes_mut();
+    /// color[1] = [1, 2, 3, 4];
+    /// depth[0] = 7;
+    /// assert_eq!((fb.color[1], fb.depth[0]), ([1, 2, 3, 4], 7));
+    /// ```
     pub fn planes_mut(&mut self) -> (&mut [[u8; 4]], &mut [u32]) {
         (&mut self.color, &mut self.depth)
     }
 
     /// Bits of depth: 0 (none), 16, 24 or 32.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig { depth_bits: 0 }, 4, 4);
+    /// assert_eq!(ctx.framebuffer().depth_bits(), 0);
+    /// let mut ctx = Context::with_size(ContextConfig { depth_bits: 1 }, 4, 4);
+    /// assert_eq!(ctx.framebuffer().depth_bits(), 16); // rounded up as OSMesa does
+    /// ```
     pub fn depth_bits(&self) -> u32 {
         self.depth_bits
     }
 
     /// The largest depth value, 2^bits - 1 (0 without a depth buffer).
+    ///
+    /// ```
+    /// # use softgl::framebuffer::Framebuffer;
+    /// assert_eq!(Framebuffer::new(1, 1, 16).depth_max(), 0xFFFF);
+    /// assert_eq!(Framebuffer::new(1, 1, 32).depth_max(), u32::MAX);
+    /// assert_eq!(Framebuffer::new(1, 1, 0).depth_max(), 0);
+    /// ```
     pub fn depth_max(&self) -> u32 {
         match self.depth_bits {
             0 => 0,
@@ -115,6 +206,16 @@ impl Framebuffer {
 
     /// Resizes to `width` x `height`; contents become undefined (zero), as after a resize in Mesa. Returns false
     /// (leaving the buffer as it was) when the memory cannot be had.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::Framebuffer;
+    /// let mut fb = Framebuffer::new(2, 2, 24);
+    /// fb.color[0] = [9; 4];
+    /// assert!(fb.resize(3, 1));
+    /// assert_eq!((fb.width(), fb.color[0], fb.depth.len()), (3, [0; 4], 3));
+    /// assert!(!fb.resize(usize::MAX, 2)); // cannot be had: unchanged
+    /// assert_eq!(fb.width(), 3);
+    /// ```
     pub fn resize(&mut self, width: usize, height: usize) -> bool {
         if width != self.width || height != self.height {
             match Framebuffer::try_new(width, height, self.depth_bits) {
@@ -127,6 +228,16 @@ impl Framebuffer {
 
     /// Clears the pixels of `rect` (x0, y0, x1, y1; exclusive ends): colour channels where `mask` is set, and
     /// the depth to `depth` when given.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::Framebuffer;
+    /// let mut fb = Framebuffer::new(3, 2, 24);
+    /// // Pixels x in 1..3 of row 0; red and alpha only; the depth stays.
+    /// fb.clear([1, 0, 3, 1], Some(([9, 9, 9, 9], [true, false, false, true])), None);
+    /// assert_eq!((fb.color[0], fb.color[1], fb.color[3 + 1]), ([0; 4], [9, 0, 0, 9], [0; 4]));
+    /// fb.clear([0, 0, 3, 2], None, Some(5));
+    /// assert!(fb.depth.iter().all(|&d| d == 5));
+    /// ```
     pub fn clear(&mut self, rect: [usize; 4], color: Option<([u8; 4], [bool; 4])>, depth: Option<u32>) {
         let [x0, y0, x1, y1] = rect;
         for y in y0..y1 {
@@ -150,6 +261,18 @@ impl Framebuffer {
     /// bottom row when `y_up`, the top row otherwise.
     ///
     /// Does nothing if `dst` is too small for the copy.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::{ColorLayout, Framebuffer};
+    /// let mut fb = Framebuffer::new(1, 2, 0);
+    /// fb.color = vec![[1, 2, 3, 4], [5, 6, 7, 8]]; // bottom row, then top row
+    /// let mut out = [0u8; 6];
+    /// fb.write_to(&mut out, ColorLayout::Rgb, 1, false); // top row first
+    /// assert_eq!(out, [5, 6, 7, 1, 2, 3]);
+    /// let mut small = [0u8; 5];
+    /// fb.write_to(&mut small, ColorLayout::Rgb, 1, true); // too small: nothing written
+    /// assert_eq!(small, [0; 5]);
+    /// ```
     pub fn write_to(&self, dst: &mut [u8], layout: ColorLayout, row_length: usize, y_up: bool) {
         let bpp = layout.bytes_per_pixel();
         let row_length = row_length.max(self.width);
