@@ -40,6 +40,15 @@ pub fn perspective(ctx: &mut Context, fovy: f64, aspect: f64, near: f64, far: f6
 }
 
 /// Converts a column-major f64 matrix to f32, as glMultMatrixd / glLoadMatrixd do.
+///
+/// ```
+/// # use glam::{DMat4, DVec3};
+/// # use softgl::glu::dmat_to_f32;
+/// let m = DMat4::from_translation(DVec3::new(0.1, 0.0, 0.0)).to_cols_array();
+/// let f = dmat_to_f32(&m);
+/// assert_eq!(f.w_axis.x, 0.1f32); // element 12, rounded to f32
+/// assert_eq!(f.x_axis.x, 1.0);
+/// ```
 pub fn dmat_to_f32(m: &[f64; 16]) -> Mat4 {
     Mat4::from_cols_array(&m.map(|v| v as f32))
 }
@@ -59,6 +68,16 @@ fn cross_f32(a: Vec3, b: Vec3) -> Vec3 {
 ///
 /// The basis is computed in f32: forward = normalize(center − eye), side = normalize(forward × up),
 /// up′ = side × forward; eye == center or up ∥ forward give zero rows, as in Mesa.
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::{Context, ContextConfig, glu};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// glu::look_at(&mut ctx, [0.0, 0.0, 5.0], [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]).unwrap();
+/// let m = *ctx.state().matrices.modelview.top();
+/// assert_eq!(m * Vec4::new(0.0, 0.0, 5.0, 1.0), Vec4::W); // the eye goes to the origin
+/// assert_eq!(m * Vec4::W, Vec4::new(0.0, 0.0, -5.0, 1.0)); // the centre lies along -z
+/// ```
 ///
 /// # Errors
 /// The error of the glMultMatrix / glTranslate it issues.
@@ -81,6 +100,16 @@ pub fn look_at(ctx: &mut Context, eye: [f64; 3], center: [f64; 3], up: [f64; 3])
 
 /// gluOrtho2D: glOrtho(left, right, bottom, top, −1, 1).
 ///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::{Context, ContextConfig, GlError, glu};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// glu::ortho_2d(&mut ctx, 0.0, 8.0, 0.0, 4.0).unwrap();
+/// let m = *ctx.state().matrices.modelview.top();
+/// assert_eq!(m * Vec4::new(8.0, 4.0, 0.0, 1.0), Vec4::new(1.0, 1.0, 0.0, 1.0)); // the top right corner
+/// assert_eq!(glu::ortho_2d(&mut ctx, 1.0, 1.0, 0.0, 1.0), Err(GlError::InvalidValue));
+/// ```
+///
 /// # Errors
 /// As glOrtho.
 pub fn ortho_2d(ctx: &mut Context, left: f64, right: f64, bottom: f64, top: f64) -> Result<(), GlError> {
@@ -89,6 +118,19 @@ pub fn ortho_2d(ctx: &mut Context, left: f64, right: f64, bottom: f64, top: f64)
 
 /// gluPickMatrix: restricts drawing to a `dx` × `dy` region centred on (x, y) of `viewport`.
 /// Does nothing when dx <= 0 or dy <= 0, as Mesa's GLU.
+///
+/// ```
+/// # use glam::{Mat4, Vec4};
+/// # use softgl::{Context, ContextConfig, glu};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// glu::pick_matrix(&mut ctx, 4.0, 4.0, 0.0, 2.0, [0, 0, 8, 8]).unwrap(); // dx = 0: nothing
+/// assert_eq!(*ctx.state().matrices.modelview.top(), Mat4::IDENTITY);
+/// // A 2x2 region centred on window (2, 6), NDC (-0.5, 0.5), is stretched over the view.
+/// glu::pick_matrix(&mut ctx, 2.0, 6.0, 2.0, 2.0, [0, 0, 8, 8]).unwrap();
+/// let m = *ctx.state().matrices.modelview.top();
+/// assert_eq!(m * Vec4::new(-0.5, 0.5, 0.0, 1.0), Vec4::W);
+/// assert_eq!(m.x_axis.x, 4.0);
+/// ```
 ///
 /// # Errors
 /// The error of the glTranslate / glScale it issues.
@@ -135,6 +177,15 @@ pub fn project(obj: [f64; 3], model: &[f64; 16], proj: &[f64; 16], viewport: [i3
 }
 
 /// The inverse of a column-major 4x4 by cofactors; None when the determinant is exactly 0.
+///
+/// ```
+/// # use glam::{DMat4, DVec3};
+/// # use softgl::glu::invert;
+/// let m = DMat4::from_scale(DVec3::new(2.0, 4.0, 8.0)).to_cols_array();
+/// let inv = DMat4::from_cols_array(&invert(&m).unwrap());
+/// assert_eq!(inv, DMat4::from_scale(DVec3::new(0.5, 0.25, 0.125)));
+/// assert_eq!(invert(&[0.0; 16]), None); // singular
+/// ```
 pub fn invert(m: &[f64; 16]) -> Option<[f64; 16]> {
     let a = DMat4::from_cols_array(m);
     let det = a.determinant();
@@ -146,6 +197,14 @@ pub fn invert(m: &[f64; 16]) -> Option<[f64; 16]> {
 
 /// gluUnProject: object coordinates of a window point. None (GLU_FALSE) when P·M is singular or the result's w
 /// is exactly 0.
+///
+/// ```
+/// # use softgl::glu;
+/// let identity = glam::DMat4::IDENTITY.to_cols_array();
+/// let obj = glu::unproject([75.0, 12.5, 0.5], &identity, &identity, [0, 0, 100, 50]).unwrap();
+/// assert_eq!(obj, [0.5, -0.5, 0.0]); // the inverse of the `project` example
+/// assert_eq!(glu::unproject([0.0; 3], &[0.0; 16], &identity, [0, 0, 100, 50]), None);
+/// ```
 pub fn unproject(win: [f64; 3], model: &[f64; 16], proj: &[f64; 16], viewport: [i32; 4]) -> Option<[f64; 3]> {
     let pm = DMat4::from_cols_array(proj) * DMat4::from_cols_array(model);
     let inv = invert(&pm.to_cols_array())?;
@@ -159,6 +218,14 @@ pub fn unproject(win: [f64; 3], model: &[f64; 16], proj: &[f64; 16], viewport: [
 }
 
 /// gluErrorString's text for a GL or GLU error code (Mesa GLU's wording); None for an unknown code.
+///
+/// ```
+/// # use softgl::{GlError, glu};
+/// assert_eq!(glu::error_string(GlError::InvalidEnum.code()), Some(c"invalid enumerant"));
+/// assert_eq!(glu::error_string(glu::GLU_INVALID_VALUE), Some(c"invalid value"));
+/// assert_eq!(glu::error_string(0), Some(c"no error"));
+/// assert_eq!(glu::error_string(1), None);
+/// ```
 pub fn error_string(code: u32) -> Option<&'static std::ffi::CStr> {
     use crate::enums::*;
     Some(match code {
