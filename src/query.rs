@@ -8,6 +8,18 @@ use crate::state::lighting::MAX_LIGHTS;
 use crate::state::{Face, MatrixMode, matrix};
 
 /// How a value converts between the four glGet types.
+///
+/// ```
+/// # use softgl::enums::{GL_DEPTH_RANGE, GL_POINT_SIZE, GL_VIEWPORT};
+/// # use softgl::query::Kind;
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// assert_eq!(ctx.get(GL_VIEWPORT).unwrap().kind, Kind::Int);
+/// assert_eq!(ctx.get(GL_POINT_SIZE).unwrap().kind, Kind::Float);
+/// let range = ctx.get(GL_DEPTH_RANGE).unwrap();
+/// assert_eq!(range.kind, Kind::Normalized);
+/// assert_eq!(range.integers().collect::<Vec<_>>(), vec![0, i32::MAX]); // 1.0 maps to the largest integer
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
     /// A boolean: 0 or 1.
@@ -24,6 +36,15 @@ pub enum Kind {
 }
 
 /// A queried value: up to 16 numbers of one kind.
+///
+/// ```
+/// # use softgl::{Context, ContextConfig, enums::GL_COLOR_WRITEMASK};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.color_mask([true, false, true, false]).unwrap();
+/// let v = ctx.get(GL_COLOR_WRITEMASK).unwrap();
+/// assert_eq!(v.booleans().collect::<Vec<_>>(), vec![true, false, true, false]);
+/// assert_eq!(v.integers().collect::<Vec<_>>(), vec![1, 0, 1, 0]);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Value {
     /// The conversion kind.
@@ -40,16 +61,43 @@ impl Value {
     }
 
     /// The numbers as stored.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, enums::GL_DEPTH_RANGE};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.depth_range(0.25, 0.5).unwrap();
+    /// assert_eq!(ctx.get(GL_DEPTH_RANGE).unwrap().raw(), &[0.25, 0.5]);
+    /// ```
     pub fn raw(&self) -> &[f64] {
         &self.data[..self.len]
     }
 
     /// As glGetBooleanv: non-zero is true.
+    ///
+    /// ```
+    /// # use softgl::{Capability, Context, ContextConfig, enums::{GL_DEPTH_TEST, GL_LINE_WIDTH}};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.get(GL_DEPTH_TEST).unwrap().booleans().next(), Some(false));
+    /// ctx.set_enabled(Capability::DepthTest, true).unwrap();
+    /// assert_eq!(ctx.get(GL_DEPTH_TEST).unwrap().booleans().next(), Some(true));
+    /// assert_eq!(ctx.get(GL_LINE_WIDTH).unwrap().booleans().next(), Some(true)); // 1.0 is non-zero
+    /// ```
     pub fn booleans(&self) -> impl Iterator<Item = bool> + '_ {
         self.raw().iter().map(|&v| v != 0.0)
     }
 
     /// As glGetIntegerv.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, enums::{GL_COLOR_CLEAR_VALUE, GL_POINT_SIZE}};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.point_size(2.5).unwrap();
+    /// assert_eq!(ctx.get(GL_POINT_SIZE).unwrap().integers().next(), Some(3)); // half away from zero
+    /// ctx.clear_color(Vec4::new(0.5, 1.0, 0.0, 0.0)).unwrap();
+    /// let c: Vec<i32> = ctx.get(GL_COLOR_CLEAR_VALUE).unwrap().integers().collect();
+    /// assert_eq!(c, vec![1073741823, 2147483647, 0, 0]); // normalized: trunc(v * (2^31 - 1))
+    /// ```
     pub fn integers(&self) -> impl Iterator<Item = i32> + '_ {
         self.raw().iter().map(move |&v| match self.kind {
             Kind::Bool | Kind::Int => v as i32,
@@ -63,11 +111,28 @@ impl Value {
     }
 
     /// As glGetFloatv.
+    ///
+    /// ```
+    /// # use glam::Vec3;
+    /// # use softgl::{Context, ContextConfig, enums::GL_MODELVIEW_MATRIX};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.translate(Vec3::new(0.0, 0.0, -5.0)).unwrap();
+    /// let m: Vec<f32> = ctx.get(GL_MODELVIEW_MATRIX).unwrap().floats().collect();
+    /// assert_eq!((m.len(), m[14], m[15]), (16, -5.0, 1.0));
+    /// ```
     pub fn floats(&self) -> impl Iterator<Item = f32> + '_ {
         self.raw().iter().map(|&v| v as f32)
     }
 
     /// As glGetDoublev.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, enums::GL_DEPTH_CLEAR_VALUE};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.clear_depth(0.1).unwrap();
+    /// // glClearDepth keeps the double: 0.1 is not rounded to f32.
+    /// assert_eq!(ctx.get(GL_DEPTH_CLEAR_VALUE).unwrap().doubles().next(), Some(0.1));
+    /// ```
     pub fn doubles(&self) -> impl Iterator<Item = f64> + '_ {
         self.raw().iter().copied()
     }
