@@ -8,6 +8,15 @@ use crate::framebuffer::Framebuffer;
 use crate::state::PixelStore;
 
 /// Where each pixel of a glReadPixels goes in client memory.
+///
+/// ```
+/// # use softgl::enums::{GL_RGBA, GL_UNSIGNED_SHORT};
+/// # use softgl::{readback::PackLayout, state::PixelStore};
+/// let pack = PixelStore { row_length: 10, skip_rows: 1, ..PixelStore::default() };
+/// let layout = PackLayout::new(&pack, 2, 2, GL_RGBA, GL_UNSIGNED_SHORT).unwrap();
+/// // Rows are 10 pixels of 8 bytes apart; one row is skipped; the last row holds 2 pixels.
+/// assert_eq!(layout.size(), 80 + 80 + 16);
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct PackLayout {
     width: usize,
@@ -44,6 +53,17 @@ fn type_bytes(ty: u32) -> Option<usize> {
 
 impl PackLayout {
     /// The layout of a `width` x `height` read of `format` / `ty` under `pack`.
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_COLOR_INDEX, GL_RGB, GL_UNSIGNED_BYTE};
+    /// # use softgl::{GlError, readback::PackLayout, state::PixelStore};
+    /// let pack = PixelStore::default();
+    /// assert!(PackLayout::new(&pack, 3, 2, GL_RGB, GL_UNSIGNED_BYTE).is_ok());
+    /// assert_eq!(PackLayout::new(&pack, -1, 2, GL_RGB, GL_UNSIGNED_BYTE).unwrap_err(), GlError::InvalidValue);
+    /// assert_eq!(PackLayout::new(&pack, 3, 2, GL_RGB, 0).unwrap_err(), GlError::InvalidEnum);
+    /// let index = PackLayout::new(&pack, 3, 2, GL_COLOR_INDEX, GL_UNSIGNED_BYTE); // an RGBA context
+    /// assert_eq!(index.unwrap_err(), GlError::InvalidOperation);
+    /// ```
     ///
     /// # Errors
     /// GL_INVALID_VALUE for a negative size; GL_INVALID_ENUM for an unknown format or type (GL_COLOR_INDEX and
@@ -90,6 +110,16 @@ impl PackLayout {
     }
 
     /// The bytes the read touches, from the start of the client buffer to the last byte written.
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_RGB, GL_UNSIGNED_BYTE};
+    /// # use softgl::{readback::PackLayout, state::PixelStore};
+    /// let pack = PixelStore::default(); // rows start 4-byte aligned
+    /// let layout = PackLayout::new(&pack, 3, 2, GL_RGB, GL_UNSIGNED_BYTE).unwrap();
+    /// assert_eq!(layout.size(), 12 + 9); // the last row is not padded
+    /// let empty = PackLayout::new(&pack, 0, 2, GL_RGB, GL_UNSIGNED_BYTE).unwrap();
+    /// assert_eq!(empty.size(), 0);
+    /// ```
     pub fn size(&self) -> usize {
         if self.width == 0 || self.height == 0 {
             return 0;
@@ -126,6 +156,17 @@ fn store(v: &[f32], ty: u32, swap: bool, out: &mut [u8]) {
 }
 
 /// Reads the rectangle at (x, y) of `layout`'s size from `fb` into `out` (`out.len() >= layout.size()`).
+///
+/// ```
+/// # use softgl::enums::{GL_BGR, GL_UNSIGNED_BYTE};
+/// # use softgl::{framebuffer::Framebuffer, readback, readback::PackLayout, state::PixelStore};
+/// let mut fb = Framebuffer::new(2, 1, 0);
+/// fb.color = vec![[1, 2, 3, 4], [5, 6, 7, 8]];
+/// let layout = PackLayout::new(&PixelStore::default(), 2, 1, GL_BGR, GL_UNSIGNED_BYTE).unwrap();
+/// let mut out = [0xAA; 6];
+/// readback::read(&fb, &layout, 1, 0, &mut out); // x = 2 is outside the framebuffer
+/// assert_eq!(out, [7, 6, 5, 0xAA, 0xAA, 0xAA]); // left untouched there
+/// ```
 pub fn read(fb: &Framebuffer, layout: &PackLayout, x: i32, y: i32, out: &mut [u8]) {
     let pixel_bytes = layout.components * layout.component_bytes;
     let depth_scale = 1.0 / fb.depth_max().max(1) as f64;
