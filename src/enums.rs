@@ -3,6 +3,20 @@
 //! `build.rs` turns this file into the `#define`s of `include/GL/gl.h`, so every name here is part of the C API.
 //! The values are the standard ones that every `<GL/gl.h>` carries; a legacy program compiled against another
 //! header uses the same numbers.
+//!
+//! ```
+//! # use softgl::enums::{GL_DEPTH_TEST, GL_INVALID_VALUE, GL_PACK_ALIGNMENT};
+//! # use softgl::{Capability, Context, ContextConfig, GlError};
+//! assert_eq!(GL_DEPTH_TEST, 0x0B71); // the registry's number
+//! // The typed enums of the safe API convert to and from these values.
+//! assert_eq!(u32::from(Capability::DepthTest), GL_DEPTH_TEST);
+//! assert_eq!(Capability::try_from(GL_DEPTH_TEST), Ok(Capability::DepthTest));
+//! assert_eq!(GlError::InvalidValue.code(), GL_INVALID_VALUE);
+//! // Methods that take a GLenum take the constants directly.
+//! let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+//! ctx.pixel_store(GL_PACK_ALIGNMENT, 2).unwrap();
+//! assert_eq!(ctx.get(GL_PACK_ALIGNMENT).unwrap().integers().next(), Some(2));
+//! ```
 
 #![allow(missing_docs)]
 
