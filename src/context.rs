@@ -1018,7 +1018,8 @@ impl Context {
     /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
     /// ctx.shade_model(ShadeModel::Flat).unwrap();
     /// ctx.begin(Primitive::Triangles).unwrap();
-    /// for (x, y, c) in [(-1.0, -1.0, Vec4::X), (1.0, -1.0, Vec4::Y), (0.0, 1.0, Vec4::new(0.0, 0.0, 1.0, 1.0))] {
+    /// let (r, g, b) = (Vec4::new(1.0, 0.0, 0.0, 1.0), Vec4::new(0.0, 1.0, 0.0, 1.0), Vec4::new(0.0, 0.0, 1.0, 1.0));
+    /// for (x, y, c) in [(-1.0, -1.0, r), (1.0, -1.0, g), (0.0, 1.0, b)] {
     ///     ctx.color(c);
     ///     ctx.vertex(Vec4::new(x, y, 0.0, 1.0));
     /// }
