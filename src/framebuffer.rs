@@ -181,6 +181,14 @@ impl<'a> Framebuffer<&'a mut [[u8; 4]]> {
     /// A framebuffer that renders into `color` (RGBA, row 0 at the bottom, `width` pixels per row; its contents
     /// are kept), with its own depth buffer of `depth_bits`. None when `color` holds fewer than width × height
     /// pixels or the depth buffer cannot be allocated.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::Framebuffer;
+    /// let mut mine = vec![[5u8; 4]; 4 * 3];
+    /// let fb = Framebuffer::borrowed(&mut mine, 4, 3, 16).unwrap();
+    /// assert_eq!((fb.pixels()[0], fb.depth.len(), fb.depth_max()), ([5; 4], 12, 0xFFFF)); // kept; own depth
+    /// assert!(Framebuffer::borrowed(&mut mine, 4, 4, 16).is_none()); // 12 pixels are not 16
+    /// ```
     pub fn borrowed(color: &'a mut [[u8; 4]], width: usize, height: usize, depth_bits: u32) -> Option<Self> {
         let n = width.checked_mul(height)?;
         if color.len() < n {
@@ -234,6 +242,13 @@ impl<C: ColorStorage> Framebuffer<C> {
     }
 
     /// The colour pixels, row 0 at the bottom.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::Framebuffer;
+    /// let mut fb = Framebuffer::new(2, 1, 0);
+    /// fb.color[1] = [1, 2, 3, 4];
+    /// assert_eq!(fb.pixels(), &[[0; 4], [1, 2, 3, 4]]);
+    /// ```
     pub fn pixels(&self) -> &[[u8; 4]] {
         self.color.as_ref()
     }

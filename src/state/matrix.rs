@@ -111,11 +111,31 @@ impl MatrixStack {
     }
 
     /// The f64 copy of the current matrix, when the context keeps one (`Precision::Double`).
+    ///
+    /// ```
+    /// # use glam::DVec3;
+    /// # use softgl::{Context, ContextConfig, Precision};
+    /// let mut ctx = Context::with_size(ContextConfig { precision: Precision::Double, ..Default::default() }, 4, 4);
+    /// ctx.translate(DVec3::new(0.1, 0.0, 0.0)).unwrap();
+    /// let mv = &ctx.state().matrices.modelview;
+    /// assert_eq!(mv.top64().unwrap().w_axis.x, 0.1); // the double, unrounded
+    /// assert_eq!(mv.top().w_axis.x, 0.1f32);
+    /// assert!(Context::with_size(ContextConfig::default(), 4, 4).state().matrices.modelview.top64().is_none());
+    /// ```
     pub fn top64(&self) -> Option<&DMat4> {
         self.precise.last()
     }
 
     /// Applies `f` to the f64 copy of the current matrix, when there is one.
+    ///
+    /// ```
+    /// # use glam::DMat4;
+    /// # use softgl::state::Matrices;
+    /// let mut m = Matrices::new(true);
+    /// m.modelview.edit64(|t| *t = DMat4::from_scale(glam::DVec3::splat(2.0)));
+    /// assert_eq!(m.modelview.top64().unwrap().x_axis.x, 2.0);
+    /// assert_eq!(m.modelview.top().x_axis.x, 1.0); // the f32 matrix is not touched
+    /// ```
     pub fn edit64(&mut self, f: impl FnOnce(&mut DMat4)) {
         if let Some(m) = self.precise.last_mut() {
             f(m);
@@ -332,6 +352,14 @@ impl Default for Matrices {
 
 impl Matrices {
     /// Identity matrices in MODELVIEW mode; with `precise`, each stack also keeps f64 copies (`MatrixStack::top64`).
+    ///
+    /// ```
+    /// # use softgl::state::Matrices;
+    /// let mut m = Matrices::new(true);
+    /// m.current().push().unwrap();
+    /// assert_eq!(m.modelview.top64(), Some(&glam::DMat4::IDENTITY));
+    /// assert!(Matrices::new(false).projection.top64().is_none());
+    /// ```
     pub fn new(precise: bool) -> Self {
         Matrices {
             mode: MatrixMode::ModelView,
@@ -533,6 +561,14 @@ pub fn rotate(angle: f32, x: f32, y: f32, z: f32) -> Mat4 {
 /// The matrix of glRotate in f64 for the f64 stacks: `angle` degrees about (x, y, z), sine and cosine in f64. The
 /// axis rules are `rotate`'s: an axis along a coordinate axis is taken by its sign alone, another axis shorter
 /// than 1e-4 gives the identity.
+///
+/// ```
+/// # use glam::{DVec3, DVec4};
+/// # use softgl::state::matrix::rotate64;
+/// let p = rotate64(90.0, DVec3::new(0.0, 0.0, 3.0)) * DVec4::X;
+/// assert!(p.x.abs() < 1e-16 && p.y == 1.0); // cos 90° in f64 is 6e-17
+/// assert_eq!(rotate64(30.0, DVec3::splat(1e-5)), glam::DMat4::IDENTITY);
+/// ```
 pub fn rotate64(angle: f64, axis: DVec3) -> DMat4 {
     let zeros = axis.to_array().iter().filter(|&&c| c == 0.0).count();
     let unit = if zeros == 2 {
