@@ -81,7 +81,25 @@ const LANES: usize = 8;
 /// for the best instructions the CPU has (`ffi::cpu::with_best_cpu`; same results either way).
 #[inline]
 pub fn span(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
-    crate::ffi::cpu::with_best_cpu(|| span_body(f, fb, s, j, i0, i1))
+    crate::ffi::cpu::with_best_cpu(Span { f, fb, s, j, i0, i1 })
+}
+
+/// The arguments of `span_body`, as a `Kernel` for `with_best_cpu`.
+struct Span<'a, 'b> {
+    f: &'a FragState,
+    fb: &'a mut Band<'b>,
+    s: &'a Setup,
+    j: i32,
+    i0: i32,
+    i1: i32,
+}
+
+impl crate::ffi::cpu::Kernel for Span<'_, '_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        span_body(self.f, self.fb, self.s, self.j, self.i0, self.i1)
+    }
 }
 
 /// The fragments of one span, `LANES` pixels at a time: every lane computes exactly the scalar formulas (the
