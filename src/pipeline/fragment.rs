@@ -6,7 +6,9 @@
 
 use super::saturate;
 use super::setup::Setup;
+use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
 use crate::plan::DepthPlan;
+use crate::state::CompareFunc;
 use glam::Vec4;
 
 /// What the fragment stage does with a primitive's fragments: the per-fragment state in force when it was drawn.
@@ -78,14 +80,28 @@ fn depth_f32(z: f32, max: f32) -> u32 {
 const LANES: usize = 8;
 
 /// Processes the fragments of pixels [i0, i1) of row `j` (y down from the top row; inside the band), compiled
-/// for the best instructions the CPU has (`ffi::cpu::with_best_cpu`; same results either way).
+/// for the best instructions the CPU has (`ffi::cpu::with_best_cpu`; same results either way) and specialised
+/// for the depth comparison, so that the per-pixel loop has no branch on state.
 #[inline]
 pub fn span(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
-    crate::ffi::cpu::with_best_cpu(Span { f, fb, s, j, i0, i1 })
+    use crate::ffi::cpu::with_best_cpu;
+    use CompareFunc::*;
+    match f.depth.func {
+        None => with_best_cpu(Span::<0> { f, fb, s, j, i0, i1 }),
+        Some(Never) => {}
+        Some(Less) => with_best_cpu(Span::<GL_LESS> { f, fb, s, j, i0, i1 }),
+        Some(Equal) => with_best_cpu(Span::<GL_EQUAL> { f, fb, s, j, i0, i1 }),
+        Some(LessEqual) => with_best_cpu(Span::<GL_LEQUAL> { f, fb, s, j, i0, i1 }),
+        Some(Greater) => with_best_cpu(Span::<GL_GREATER> { f, fb, s, j, i0, i1 }),
+        Some(NotEqual) => with_best_cpu(Span::<GL_NOTEQUAL> { f, fb, s, j, i0, i1 }),
+        Some(GreaterEqual) => with_best_cpu(Span::<GL_GEQUAL> { f, fb, s, j, i0, i1 }),
+        Some(Always) => with_best_cpu(Span::<GL_ALWAYS> { f, fb, s, j, i0, i1 }),
+    }
 }
 
-/// The arguments of `span_body`, as a `Kernel` for `with_best_cpu`.
-struct Span<'a, 'b> {
+/// The arguments of `span_body`, as a `Kernel` for `with_best_cpu`; `DEPTH` is the comparison's GLenum, 0 when
+/// the depth test is off.
+struct Span<'a, 'b, const DEPTH: u32> {
     f: &'a FragState,
     fb: &'a mut Band<'b>,
     s: &'a Setup,
@@ -94,86 +110,117 @@ struct Span<'a, 'b> {
     i1: i32,
 }
 
-impl crate::ffi::cpu::Kernel for Span<'_, '_> {
+impl<const DEPTH: u32> crate::ffi::cpu::Kernel for Span<'_, '_, DEPTH> {
     type Output = ();
     #[inline(always)]
     fn run(self) {
-        span_body(self.f, self.fb, self.s, self.j, self.i0, self.i1)
+        span_body::<DEPTH>(self.f, self.fb, self.s, self.j, self.i0, self.i1)
+    }
+}
+
+/// The depth test `DEPTH` (a comparison's GLenum; 0: no test) of an incoming against a stored depth.
+#[inline(always)]
+fn passes<const DEPTH: u32>(z: u32, stored: u32) -> bool {
+    match DEPTH {
+        GL_LESS => z < stored,
+        GL_EQUAL => z == stored,
+        GL_LEQUAL => z <= stored,
+        GL_GREATER => z > stored,
+        GL_NOTEQUAL => z != stored,
+        GL_GEQUAL => z >= stored,
+        _ => true,
     }
 }
 
 /// The fragments of one span, `LANES` pixels at a time: every lane computes exactly the scalar formulas (the
 /// planes' fused multiply-adds, the divide by 1/w, the conversions), so the result does not depend on how the
-/// compiler vectorizes it.
+/// compiler vectorizes it. Full groups go through `group` with a constant count, so that its loads, tests,
+/// blends and stores are whole vectors; the last, partial group takes the same code with its count.
 #[inline(always)]
-fn span_body(plan: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
+fn span_body<const DEPTH: u32>(plan: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
     let row = fb.row(j);
-    let fj = j as f32;
-    let depth = plan.depth;
+    // The bits of a pixel that glColorMask lets through.
+    let write = match plan.color_mask {
+        None => u32::MAX,
+        Some(m) => (0..4).fold(0u32, |acc, ch| if m[ch] { acc | 0xFF << (8 * ch) } else { acc }),
+    };
     let mut i = i0;
-    while i < i1 {
-        let n = ((i1 - i) as usize).min(LANES);
-        let base = row + i as usize;
-        let fi: [f32; LANES] = std::array::from_fn(|k| (i + k as i32) as f32);
-        let mut live = [true; LANES];
-        if let Some(func) = depth.func {
-            let z: [u32; LANES] = if let Some(p) = &s.z64 {
-                let max = depth.max as f64;
-                std::array::from_fn(|k| {
-                    let v = p.at(fi[k] as f64, fj as f64);
-                    (if v > 0.0 { v.min(1.0) } else { 0.0 } * max).round_ties_even() as u32
-                })
-            } else if depth.max <= 0xFF_FFFF {
-                let max = depth.max as f32;
-                std::array::from_fn(|k| depth_f32(s.z.at(fi[k], fj), max))
-            } else {
-                std::array::from_fn(|k| depth_to_fixed(s.z.at(fi[k], fj), depth.max))
-            };
-            let stored = &mut fb.depth[base..base + n];
-            for k in 0..n {
-                live[k] = func.passes(z[k], stored[k]);
-            }
-            if depth.write {
-                for k in 0..n {
-                    if live[k] {
-                        stored[k] = z[k];
-                    }
-                }
-            }
-            if !live[..n].contains(&true) {
-                i += LANES as i32;
-                continue;
-            }
-        }
-        if plan.color_write {
-            let c = match &s.phong {
-                Some(ph) => phong_colors(s, ph, &fi, fj),
-                None => colors(s, &fi, fj),
-            };
-            let out = &mut fb.color[base..base + n];
-            for k in 0..n {
-                if !live[k] {
-                    continue;
-                }
-                match plan.color_mask {
-                    None => out[k] = c[k],
-                    Some(m) => {
-                        for ch in 0..4 {
-                            if m[ch] {
-                                out[k][ch] = c[k][ch];
-                            }
-                        }
-                    }
-                }
-            }
-        }
+    while i + LANES as i32 <= i1 {
+        group::<DEPTH>(plan, fb, s, row + i as usize, i, j as f32, LANES, write);
         i += LANES as i32;
+    }
+    if i < i1 {
+        group::<DEPTH>(plan, fb, s, row + i as usize, i, j as f32, (i1 - i) as usize, write);
     }
 }
 
-/// The bytes of `LANES` pixels lit per pixel (GL_PHONG_WIN): eye position and normal interpolated (perspective-
-/// correctly unless the hint says GL_FASTEST), the normal normalized, and the lighting equation evaluated.
-fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj: f32) -> [[u8; 4]; LANES] {
+/// The `n` ≤ `LANES` fragments at columns i, i + 1, .. of row `fj`, whose pixels start at `base` in the band.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn group<const DEPTH: u32>(
+    plan: &FragState,
+    fb: &mut Band,
+    s: &Setup,
+    base: usize,
+    i: i32,
+    fj: f32,
+    n: usize,
+    write: u32,
+) {
+    let fi: [f32; LANES] = std::array::from_fn(|k| (i + k as i32) as f32);
+    let mut live: [bool; LANES] = std::array::from_fn(|k| k < n);
+    if DEPTH != 0 {
+        let depth = plan.depth;
+        let z: [u32; LANES] = if let Some(p) = &s.z64 {
+            let max = depth.max as f64;
+            std::array::from_fn(|k| {
+                let v = p.at(fi[k] as f64, fj as f64);
+                (if v > 0.0 { v.min(1.0) } else { 0.0 } * max).round_ties_even() as u32
+            })
+        } else if depth.max <= 0xFF_FFFF {
+            let max = depth.max as f32;
+            std::array::from_fn(|k| depth_f32(s.z.at(fi[k], fj), max))
+        } else {
+            std::array::from_fn(|k| depth_to_fixed(s.z.at(fi[k], fj), depth.max))
+        };
+        let mut stored = [0u32; LANES];
+        stored[..n].copy_from_slice(&fb.depth[base..base + n]);
+        for k in 0..LANES {
+            live[k] &= passes::<DEPTH>(z[k], stored[k]);
+        }
+        if !live.contains(&true) {
+            return;
+        }
+        if depth.write {
+            for k in 0..LANES {
+                stored[k] = if live[k] { z[k] } else { stored[k] };
+            }
+            fb.depth[base..base + n].copy_from_slice(&stored[..n]);
+        }
+    }
+    if plan.color_write {
+        let c = match &s.phong {
+            Some(ph) => phong_colors(s, ph, &fi, fj),
+            None => colors(s, &fi, fj),
+        };
+        let out = &mut fb.color[base..base + n];
+        let mut px = [0u32; LANES];
+        for k in 0..n {
+            px[k] = u32::from_le_bytes(out[k]);
+        }
+        for k in 0..LANES {
+            px[k] = if live[k] { (c[k] & write) | (px[k] & !write) } else { px[k] };
+        }
+        for k in 0..n {
+            out[k] = px[k].to_le_bytes();
+        }
+    }
+}
+
+/// The packed RGBA (R in the low byte) of `LANES` pixels lit per pixel (GL_PHONG_WIN): eye position and normal
+/// interpolated (perspective-correctly unless the hint says GL_FASTEST), the normal normalized, and the lighting
+/// equation evaluated.
+fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj: f32) -> [u32; LANES] {
     std::array::from_fn(|k| {
         let w = s.oow.as_ref().map_or(1.0, |p| 1.0 / p.at(fi[k], fj));
         let get = |p: &[super::setup::Plane; 3]| {
@@ -181,14 +228,14 @@ fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj:
         };
         let n = get(&ph.normal).normalize_or_zero();
         let n = if ph.flip { -n } else { n };
-        to_unorm8(super::lighting::shade_fragment(&ph.light, &ph.products, n, get(&ph.eye)))
+        u32::from_le_bytes(to_unorm8(super::lighting::shade_fragment(&ph.light, &ph.products, n, get(&ph.eye))))
     })
 }
 
-/// The bytes of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and `to_unorm8`, lane by lane
-/// (plain loops over arrays, which the compiler turns into vector instructions).
+/// The packed RGBA (R in the low byte) of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and
+/// `unorm8`, lane by lane (plain loops over arrays, which the compiler turns into vector instructions).
 #[inline(always)]
-fn colors(s: &Setup, fi: &[f32; LANES], fj: f32) -> [[u8; 4]; LANES] {
+fn colors(s: &Setup, fi: &[f32; LANES], fj: f32) -> [u32; LANES] {
     let mut w = [1.0f32; LANES];
     if let Some(p) = &s.oow {
         for k in 0..LANES {
@@ -196,7 +243,7 @@ fn colors(s: &Setup, fi: &[f32; LANES], fj: f32) -> [[u8; 4]; LANES] {
         }
     }
     let persp = s.oow.is_some();
-    let mut out = [[0u8; 4]; LANES];
+    let mut out = [0u32; LANES];
     for ch in 0..4 {
         let p = s.color[ch];
         let mut v = [0.0f32; LANES];
@@ -216,7 +263,7 @@ fn colors(s: &Setup, fi: &[f32; LANES], fj: f32) -> [[u8; 4]; LANES] {
             }
         }
         for k in 0..LANES {
-            out[k][ch] = unorm8(v[k]);
+            out[k] |= (unorm8(v[k]) as u32) << (8 * ch);
         }
     }
     out
