@@ -183,8 +183,17 @@ fn group<const DEPTH: u32>(
         } else {
             std::array::from_fn(|k| depth_to_fixed(s.z.at(fi[k], fj), depth.max))
         };
+        // A whole vector is read and written back where the band has room past the span (the lanes past it are
+        // written back unchanged); only at the band's very end are the `n` pixels copied one by one.
+        let whole = base + LANES <= fb.depth.len();
         let mut stored = [0u32; LANES];
-        stored[..n].copy_from_slice(&fb.depth[base..base + n]);
+        if whole {
+            stored.copy_from_slice(&fb.depth[base..base + LANES]);
+        } else {
+            for k in 0..n {
+                stored[k] = fb.depth[base + k];
+            }
+        }
         for k in 0..LANES {
             live[k] &= passes::<DEPTH>(z[k], stored[k]);
         }
@@ -195,7 +204,13 @@ fn group<const DEPTH: u32>(
             for k in 0..LANES {
                 stored[k] = if live[k] { z[k] } else { stored[k] };
             }
-            fb.depth[base..base + n].copy_from_slice(&stored[..n]);
+            if whole {
+                fb.depth[base..base + LANES].copy_from_slice(&stored);
+            } else {
+                for k in 0..n {
+                    fb.depth[base + k] = stored[k];
+                }
+            }
         }
     }
     if plan.color_write {
@@ -203,15 +218,17 @@ fn group<const DEPTH: u32>(
             Some(ph) => phong_colors(s, ph, &fi, fj),
             None => colors(s, &fi, fj),
         };
-        let out = &mut fb.color[base..base + n];
+        // As for depth: whole vectors where the band has room.
+        let m = if base + LANES <= fb.color.len() { LANES } else { n };
+        let out = &mut fb.color[base..base + m];
         let mut px = [0u32; LANES];
-        for k in 0..n {
+        for k in 0..m {
             px[k] = u32::from_le_bytes(out[k]);
         }
         for k in 0..LANES {
             px[k] = if live[k] { (c[k] & write) | (px[k] & !write) } else { px[k] };
         }
-        for k in 0..n {
+        for k in 0..m {
             out[k] = px[k].to_le_bytes();
         }
     }

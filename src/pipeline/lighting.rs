@@ -324,23 +324,14 @@ pub fn run(
     phong: bool,
     out: &mut [ClipVertex],
 ) {
-    use rayon::prelude::*;
-    // Large batches are lit in parallel chunks; each chunk replays the events before it, so every vertex sees the
-    // same material as in one pass and the colours are the same bits.
-    const CHUNK: usize = 2048;
-    if verts.len() > CHUNK {
-        out.par_chunks_mut(CHUNK).zip(verts.par_chunks(CHUNK)).enumerate().for_each(|(c, (o, v))| {
-            let v64 = verts64.get(c * CHUNK..(c * CHUNK + v.len()).min(verts64.len())).unwrap_or(&[]);
-            run_range(plan, v, v64, c * CHUNK, materials, events, phong, o);
-        });
-    } else {
-        run_range(plan, verts, verts64, 0, materials, events, phong, out);
-    }
+    run_range(plan, verts, verts64, 0, materials, events, phong, out);
 }
 
-/// `run` for the vertices `verts` that start at index `start` of the batch.
+/// `run` for the vertices `verts` that start at index `start` of the batch (`verts64` is the whole batch's).
+/// Each range replays the events before it, so that every vertex sees the same material as in one pass and
+/// ranges lit in parallel give the same bits.
 #[allow(clippy::too_many_arguments)]
-fn run_range(
+pub fn run_range(
     plan: &LightPlan,
     verts: &[Vertex],
     verts64: &[glam::DVec4],
@@ -357,7 +348,7 @@ fn run_range(
     // The colour the products were formed with, when colour material tracks it.
     let mut tracked: Option<Vec4> = None;
     // The eye position (x, y, z) / w of vertex k of the range, in f64 when the plan has the f64 modelview.
-    let eye_at = |k: usize, v: &Vertex| match (plan.modelview64, verts64.get(k)) {
+    let eye_at = |k: usize, v: &Vertex| match (plan.modelview64, verts64.get(start + k)) {
         (Some(m), Some(o)) => {
             let e = m * *o;
             (e.truncate() / e.w).as_vec3()

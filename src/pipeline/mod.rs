@@ -74,10 +74,7 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
     if plan.bounds[0] >= plan.bounds[2] || plan.bounds[1] >= plan.bounds[3] {
         return;
     }
-    transform::run(plan, verts, batch.verts64, &mut s.clip);
-    if let Some(lp) = &plan.lighting {
-        lighting::run(lp, verts, batch.verts64, batch.materials, batch.events, plan.phong, &mut s.clip);
-    }
+    vertices(plan, &batch, &mut s.clip);
     s.prims.clear();
     let split = if mode == Primitive::Quads && (plan.draw_pipeline || s.clip.iter().any(|v| clip::outcode(v.clip) != 0))
     {
@@ -97,6 +94,28 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
                 s.clip.truncate(base);
             }
         }
+    }
+}
+
+/// Transforms (and lights) the batch's vertices into `out`, in chunks that run in parallel for large batches:
+/// one pass over each chunk's records, and one fork-join per batch.
+fn vertices(plan: &Plan, batch: &Batch, out: &mut Vec<ClipVertex>) {
+    use rayon::prelude::*;
+    const CHUNK: usize = 2048;
+    let verts = batch.verts;
+    out.clear();
+    out.resize(verts.len(), ClipVertex::default());
+    let chunk = |(c, o): (usize, &mut [ClipVertex])| {
+        let (start, v) = (c * CHUNK, &verts[c * CHUNK..c * CHUNK + o.len()]);
+        transform::run_range(plan, v, batch.verts64, start, o);
+        if let Some(lp) = &plan.lighting {
+            lighting::run_range(lp, v, batch.verts64, start, batch.materials, batch.events, plan.phong, o);
+        }
+    };
+    if verts.len() > CHUNK {
+        out.par_chunks_mut(CHUNK).enumerate().for_each(chunk);
+    } else {
+        out.chunks_mut(CHUNK).enumerate().for_each(chunk);
     }
 }
 

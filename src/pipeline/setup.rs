@@ -160,11 +160,17 @@ fn color_planes<const N: usize>(
         return (None, c.to_array().map(Plane::constant), spec);
     }
     let w: [f32; N] = std::array::from_fn(|k| if perspective { v[k].oow } else { 1.0 });
-    let fit = |get: &dyn Fn(&WindowVertex) -> Vec4, i: usize| {
-        plane(std::array::from_fn(|k| if perspective { get(v[k])[i] * w[k] } else { get(v[k])[i] }))
+    // Channel i of each vertex's colour (times 1/w when perspective-correct). `from_fn` with plain closures
+    // rather than `map` over index arrays and `dyn` getters: this runs for every triangle.
+    let at = |c: [Vec4; N], i: usize| -> [f32; N] {
+        std::array::from_fn(|k| if perspective { c[k][i] * w[k] } else { c[k][i] })
     };
-    let color = [0, 1, 2, 3].map(|i| fit(&|x| x.color, i));
-    let spec = separate.then(|| [0, 1, 2].map(|i| fit(&|x| x.spec, i)));
+    let colors: [Vec4; N] = std::array::from_fn(|k| v[k].color);
+    let color: [Plane; 4] = std::array::from_fn(|i| plane(at(colors, i)));
+    let spec = separate.then(|| {
+        let specs: [Vec4; N] = std::array::from_fn(|k| v[k].spec);
+        std::array::from_fn(|i| plane(at(specs, i)))
+    });
     (perspective.then(|| plane(w)), color, spec)
 }
 

@@ -30,23 +30,22 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
     )
 }
 
-/// Transforms `verts` into `out` (cleared first): clip position and the clamped current colour as front and back
-/// colour (lighting, when enabled, overwrites the colours). With `Plan::precise`, also the clip position in f64,
-/// from `verts64` (the positions as given) under `Precision::Double`. Large batches are transformed in parallel.
-pub fn run(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], out: &mut Vec<ClipVertex>) {
-    use rayon::prelude::*;
-    let one = |i: usize| {
-        let v = &verts[i];
+/// Transforms `verts` (starting at index `start` of the batch) into `out` (as long as `verts`): clip position and
+/// the clamped current colour as front and back colour (lighting, when enabled, overwrites the colours). With
+/// `Plan::precise`, also the clip position in f64, from `verts64` (the batch's positions as given) under
+/// `Precision::Double`.
+pub fn run_range(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], start: usize, out: &mut [ClipVertex]) {
+    for (k, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
         let color = clamp_color(v.color);
         let (clip, clip64) = match &plan.precise {
             None => (transform_point(&plan.mvp, v.object), DVec4::ZERO),
             Some(p) if p.precision == Precision::Double => {
-                let c = p.mvp * verts64.get(i).copied().unwrap_or(v.object.as_dvec4());
+                let c = p.mvp * verts64.get(start + k).copied().unwrap_or(v.object.as_dvec4());
                 (c.as_vec4(), c)
             }
             Some(p) => (transform_point(&plan.mvp, v.object), p.mvp * v.object.as_dvec4()),
         };
-        ClipVertex {
+        *o = ClipVertex {
             clip,
             color,
             back_color: color,
@@ -55,13 +54,7 @@ pub fn run(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], out: &mut Vec<ClipV
             clip64,
             eye: Vec4::ZERO,
             normal: Vec4::ZERO,
-        }
-    };
-    out.clear();
-    if verts.len() > 4096 {
-        (0..verts.len()).into_par_iter().map(one).collect_into_vec(out);
-    } else {
-        out.extend((0..verts.len()).map(one));
+        };
     }
 }
 
