@@ -190,9 +190,7 @@ fn group<const DEPTH: u32>(
         if whole {
             stored.copy_from_slice(&fb.depth[base..base + LANES]);
         } else {
-            for k in 0..n {
-                stored[k] = fb.depth[base + k];
-            }
+            stored[..n].copy_from_slice(&fb.depth[base..base + n]);
         }
         for k in 0..LANES {
             live[k] &= passes::<DEPTH>(z[k], stored[k]);
@@ -207,9 +205,7 @@ fn group<const DEPTH: u32>(
             if whole {
                 fb.depth[base..base + LANES].copy_from_slice(&stored);
             } else {
-                for k in 0..n {
-                    fb.depth[base + k] = stored[k];
-                }
+                fb.depth[base..base + n].copy_from_slice(&stored[..n]);
             }
         }
     }
