@@ -64,15 +64,21 @@ impl ColorLayout {
     #[inline]
     pub fn store(self, rgba: [u8; 4], out: &mut [u8]) {
         let [r, g, b, a] = rgba;
+        // Fixed-size stores: a slice copy of a run-time length would be a memcpy call per pixel.
+        let mut put = |bytes: &[u8]| {
+            for (o, &v) in out.iter_mut().zip(bytes) {
+                *o = v;
+            }
+        };
         match self {
-            ColorLayout::Rgba => out.copy_from_slice(&[r, g, b, a]),
-            ColorLayout::Bgra => out.copy_from_slice(&[b, g, r, a]),
-            ColorLayout::Argb => out.copy_from_slice(&[a, r, g, b]),
-            ColorLayout::Rgb => out.copy_from_slice(&[r, g, b]),
-            ColorLayout::Bgr => out.copy_from_slice(&[b, g, r]),
+            ColorLayout::Rgba => put(&[r, g, b, a]),
+            ColorLayout::Bgra => put(&[b, g, r, a]),
+            ColorLayout::Argb => put(&[a, r, g, b]),
+            ColorLayout::Rgb => put(&[r, g, b]),
+            ColorLayout::Bgr => put(&[b, g, r]),
             ColorLayout::Rgb565 => {
                 let v = ((r as u16 >> 3) << 11) | ((g as u16 >> 2) << 5) | (b as u16 >> 3);
-                out.copy_from_slice(&v.to_ne_bytes());
+                put(&v.to_ne_bytes());
             }
         }
     }
@@ -299,10 +305,15 @@ impl<C: ColorStorage> Framebuffer<C> {
         for y in y0..y1 {
             let row = y * self.width;
             if let Some((c, mask)) = color {
-                for px in &mut self.color.as_mut()[row + x0..row + x1] {
-                    for ch in 0..4 {
-                        if mask[ch] {
-                            px[ch] = c[ch];
+                let pixels = &mut self.color.as_mut()[row + x0..row + x1];
+                if mask == [true; 4] {
+                    pixels.fill(c);
+                } else {
+                    for px in pixels {
+                        for ch in 0..4 {
+                            if mask[ch] {
+                                px[ch] = c[ch];
+                            }
                         }
                     }
                 }
@@ -339,8 +350,13 @@ impl<C: ColorStorage> Framebuffer<C> {
             let dst_row = if y_up { y } else { self.height - 1 - y };
             let out = &mut dst[dst_row * row_length * bpp..];
             let src = &self.color.as_ref()[y * self.width..(y + 1) * self.width];
-            for (x, px) in src.iter().enumerate() {
-                layout.store(*px, &mut out[x * bpp..(x + 1) * bpp]);
+            if layout == ColorLayout::Rgba {
+                // The buffer's own layout: a row is one copy.
+                out[..src.len() * 4].copy_from_slice(src.as_flattened());
+            } else {
+                for (px, o) in src.iter().zip(out.chunks_exact_mut(bpp)) {
+                    layout.store(*px, o);
+                }
             }
         }
     }

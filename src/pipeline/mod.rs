@@ -244,8 +244,12 @@ fn clipped_triangle(
     }
     let back = !front && plan.two_side;
     let flat = flat_colors(plan, provoking, back);
-    let faced: [WindowVertex; 3] = w.map(|v| if back { v.back() } else { *v });
-    let w = [&faced[0], &faced[1], &faced[2]];
+    // Copies with the back colours only for a back face that takes them.
+    let faced: Option<[WindowVertex; 3]> = back.then(|| [w[0].back(), w[1].back(), w[2].back()]);
+    let w = match &faced {
+        Some(f) => [&f[0], &f[1], &f[2]],
+        None => w,
+    };
     match plan.polygon_mode[if front { 0 } else { 1 }] {
         PolygonMode::Fill => {
             let snapped = match snapped {
