@@ -22,7 +22,7 @@ use crate::state::lighting::Material;
 use crate::state::{PolygonMode, Primitive};
 use assembly::Prim;
 use clip::ClipVertex;
-use setup::FlatColors;
+use setup::{FlatColors, Setup};
 use viewport::WindowVertex;
 
 pub use vertex::Vertex;
@@ -49,9 +49,22 @@ pub struct Scratch {
     pub bins: rasterize::Bins,
     clip: Vec<ClipVertex>,
     prims: Vec<Prim>,
+    /// The set-up primitives of a batch that is set up in one piece.
+    setups: Vec<Setup>,
+    work: Work,
+}
+
+/// What setting up a run of primitives needs besides the batch: the clipper's vertices and polygons.
+#[derive(Debug, Default)]
+struct Work {
+    /// The vertices of the triangle being clipped (0, 1, 2), then those the clipper makes.
+    verts: Vec<ClipVertex>,
     clipped: Vec<(u32, bool)>,
     tmp: Vec<(u32, bool)>,
 }
+
+/// Batches with more primitives than this are set up in parallel, this many at a time.
+const SETUP_CHUNK: usize = 512;
 
 /// One batch of vertices and what lighting needs to know about it.
 #[derive(Clone, Copy, Debug)]
@@ -83,16 +96,38 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
         assembly::Split::Direct
     };
     assembly::assemble(mode, verts.len(), split, &mut s.prims);
-    let base = verts.len();
-    for i in 0..s.prims.len() {
-        match s.prims[i] {
-            Prim::Point(v) => point(plan, &mut s.bins, &s.clip[v as usize]),
-            Prim::Line(v, provoking) => line(plan, s, v, provoking),
-            Prim::Triangle(v, provoking, edges) => {
-                triangle(plan, s, v, provoking, edges, &batch);
-                // Drop the vertices the clipper made for this triangle.
-                s.clip.truncate(base);
-            }
+    // Primitives are set up in order into lists that go to the bins in order, so that the image does not depend
+    // on how many run at once.
+    let clip = &s.clip[..];
+    if s.prims.len() > 2 * SETUP_CHUNK {
+        use rayon::prelude::*;
+        let lists: Vec<Vec<Setup>> = s
+            .prims
+            .par_chunks(SETUP_CHUNK)
+            .map(|prims| {
+                let mut out = Vec::with_capacity(prims.len() * 2);
+                let mut work = Work::default();
+                set_up(plan, &batch, clip, prims, &mut work, &mut out);
+                out
+            })
+            .collect();
+        for list in lists {
+            s.bins.extend(list, plan.frag);
+        }
+    } else {
+        s.setups.clear();
+        set_up(plan, &batch, clip, &s.prims, &mut s.work, &mut s.setups);
+        s.bins.extend(s.setups.drain(..), plan.frag);
+    }
+}
+
+/// Clips, culls and sets up `prims` (indices into the batch's vertices `clip`) into `out`.
+fn set_up(plan: &Plan, batch: &Batch, clip: &[ClipVertex], prims: &[Prim], work: &mut Work, out: &mut Vec<Setup>) {
+    for &p in prims {
+        match p {
+            Prim::Point(v) => point(plan, out, &clip[v as usize]),
+            Prim::Line(v, provoking) => line(plan, out, clip, v, provoking),
+            Prim::Triangle(v, provoking, edges) => triangle(plan, out, clip, work, v, provoking, edges, batch),
         }
     }
 }
@@ -119,24 +154,24 @@ fn vertices(plan: &Plan, batch: &Batch, out: &mut Vec<ClipVertex>) {
     }
 }
 
-fn point(plan: &Plan, bins: &mut rasterize::Bins, v: &ClipVertex) {
+fn point(plan: &Plan, out: &mut Vec<Setup>, v: &ClipVertex) {
     if clip::point_inside(v) {
-        draw_point(plan, bins, &viewport::to_window(plan, v));
+        draw_point(plan, out, &viewport::to_window(plan, v));
     }
 }
 
-fn draw_point(plan: &Plan, bins: &mut rasterize::Bins, w: &WindowVertex) {
+fn draw_point(plan: &Plan, out: &mut Vec<Setup>, w: &WindowVertex) {
     if let Some(s) = setup::point(w, plan.point_size, plan.bounds, plan.separate_specular, plan.precise.is_some()) {
-        bins.push(s, plan.frag);
+        out.push(s);
     }
 }
 
-fn draw_line(plan: &Plan, bins: &mut rasterize::Bins, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
+fn draw_line(plan: &Plan, out: &mut Vec<Setup>, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
     let precise = plan.precise.is_some();
     if let Some(s) =
         setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, plan.separate_specular, precise)
     {
-        bins.push(s, plan.frag);
+        out.push(s);
     }
 }
 
@@ -145,8 +180,8 @@ fn flat_colors(plan: &Plan, p: &ClipVertex, back: bool) -> Option<FlatColors> {
     plan.flat.then_some(if back { (p.back_color, p.back_spec) } else { (p.color, p.spec) })
 }
 
-fn line(plan: &Plan, s: &mut Scratch, v: [u32; 2], provoking: u32) {
-    let (a, b) = (s.clip[v[0] as usize], s.clip[v[1] as usize]);
+fn line(plan: &Plan, out: &mut Vec<Setup>, clip: &[ClipVertex], v: [u32; 2], provoking: u32) {
+    let (a, b) = (clip[v[0] as usize], clip[v[1] as usize]);
     let (ca, cb) = (clip::outcode(a.clip), clip::outcode(b.clip));
     let Some((na, nb)) = clip::clip_line(a, b, plan.precision()) else {
         return;
@@ -156,11 +191,21 @@ fn line(plan: &Plan, s: &mut Scratch, v: [u32; 2], provoking: u32) {
     };
     let (wa, wb) = (to_win(&na, ca != 0), to_win(&nb, cb != 0));
     // Lines always take the front colours (GL 1.5 §2.14.1).
-    draw_line(plan, &mut s.bins, &wa, &wb, flat_colors(plan, &s.clip[provoking as usize], false));
+    draw_line(plan, out, &wa, &wb, flat_colors(plan, &clip[provoking as usize], false));
 }
 
-/// Clips, culls and rasterizes one triangle of the batch.
-fn triangle(plan: &Plan, s: &mut Scratch, v: [u32; 3], provoking: u32, edges: u8, batch: &Batch) {
+/// Clips, culls and sets up one triangle of the batch.
+#[allow(clippy::too_many_arguments)]
+fn triangle(
+    plan: &Plan,
+    out: &mut Vec<Setup>,
+    clip: &[ClipVertex],
+    work: &mut Work,
+    v: [u32; 3],
+    provoking: u32,
+    edges: u8,
+    batch: &Batch,
+) {
     if plan.cull == Cull::All {
         return;
     }
@@ -177,28 +222,33 @@ fn triangle(plan: &Plan, s: &mut Scratch, v: [u32; 3], provoking: u32, edges: u8
         _ => None,
     };
     let phong = phong.as_ref();
-    let provoking = s.clip[provoking as usize];
-    let codes = v.map(|i| clip::outcode(s.clip[i as usize].clip));
+    let provoking = &clip[provoking as usize];
+    let tri = [&clip[v[0] as usize], &clip[v[1] as usize], &clip[v[2] as usize]];
+    let codes = [clip::outcode(tri[0].clip), clip::outcode(tri[1].clip), clip::outcode(tri[2].clip)];
     if codes[0] | codes[1] | codes[2] == 0 {
-        let w = v.map(|i| viewport::to_window(plan, &s.clip[i as usize]));
-        clipped_triangle(plan, &mut s.bins, [&w[0], &w[1], &w[2]], edges, &provoking, phong);
+        let w =
+            [viewport::to_window(plan, tri[0]), viewport::to_window(plan, tri[1]), viewport::to_window(plan, tri[2])];
+        clipped_triangle(plan, out, [&w[0], &w[1], &w[2]], edges, provoking, phong);
         return;
     }
-    if codes[0] & codes[1] & codes[2] != 0 || v.iter().any(|&i| s.clip[i as usize].clip.is_nan()) {
+    if codes[0] & codes[1] & codes[2] != 0 || tri.iter().any(|t| t.clip.is_nan()) {
         return;
     }
-    let input = [(v[0], edges & 1 != 0), (v[1], edges & 2 != 0), (v[2], edges & 4 != 0)];
+    // The clipper works on a copy of the three vertices (0, 1, 2) and appends the ones it makes.
+    work.verts.clear();
+    work.verts.extend(tri.iter().map(|t| **t));
+    let input = [(0, edges & 1 != 0), (1, edges & 2 != 0), (2, edges & 4 != 0)];
     let mask = codes[0] | codes[1] | codes[2];
-    if !clip::clip_polygon(&mut s.clip, &input, mask, plan.precision(), &mut s.clipped, &mut s.tmp) {
+    if !clip::clip_polygon(&mut work.verts, &input, mask, plan.precision(), &mut work.clipped, &mut work.tmp) {
         return;
     }
     // Emit the clipped polygon as a fan around its first vertex: (p[k−1], p[k], p[0]).
-    let n = s.clipped.len();
+    let n = work.clipped.len();
     for k in 2..n {
-        let idx = [s.clipped[k - 1], s.clipped[k], s.clipped[0]];
+        let idx = [work.clipped[k - 1], work.clipped[k], work.clipped[0]];
         let w = idx.map(|(i, _)| {
-            let cv = &s.clip[i as usize];
-            if v.contains(&i) { viewport::to_window(plan, cv) } else { viewport::to_window_clipped(plan, cv) }
+            let cv = &work.verts[i as usize];
+            if i < 3 { viewport::to_window(plan, cv) } else { viewport::to_window_clipped(plan, cv) }
         });
         // Edge flags of (a, b, c): a→b is a piece of the polygon's boundary; b→c only for the last triangle,
         // c→a only for the first.
@@ -209,7 +259,7 @@ fn triangle(plan: &Plan, s: &mut Scratch, v: [u32; 3], provoking: u32, edges: u8
         if k == 2 && idx[2].1 {
             e |= 4;
         }
-        clipped_triangle(plan, &mut s.bins, [&w[0], &w[1], &w[2]], e, &provoking, phong);
+        clipped_triangle(plan, out, [&w[0], &w[1], &w[2]], e, provoking, phong);
     }
 }
 
@@ -217,7 +267,7 @@ fn triangle(plan: &Plan, s: &mut Scratch, v: [u32; 3], provoking: u32, edges: u8
 /// its face; `provoking` gives the flat-shading colours.
 fn clipped_triangle(
     plan: &Plan,
-    bins: &mut rasterize::Bins,
+    out: &mut Vec<Setup>,
     w: [&WindowVertex; 3],
     edges: u8,
     provoking: &ClipVertex,
@@ -267,14 +317,14 @@ fn clipped_triangle(
                     let face = if back { 1 } else { 0 };
                     setup::attach_phong(&mut s, w, lp.clone(), products[face], back);
                 }
-                bins.push(s, plan.frag);
+                out.push(s);
             }
         }
         PolygonMode::Line => {
             // Edges in llvmpipe's order: v2→v0, v0→v1, v1→v2.
             for (k, a, b) in [(2usize, 2usize, 0usize), (0, 0, 1), (1, 1, 2)] {
                 if edges & (1 << k) != 0 {
-                    draw_line(plan, bins, w[a], w[b], flat);
+                    draw_line(plan, out, w[a], w[b], flat);
                 }
             }
         }
@@ -285,7 +335,7 @@ fn clipped_triangle(
                     if let Some((c, sc)) = flat {
                         (p.color, p.spec) = (c, sc);
                     }
-                    draw_point(plan, bins, &p);
+                    draw_point(plan, out, &p);
                 }
             }
         }

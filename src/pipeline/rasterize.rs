@@ -39,6 +39,13 @@ impl Bins {
         self.prims.push((s, f));
     }
 
+    /// Adds primitives, in order, all drawn with `f`.
+    pub fn extend(&mut self, setups: impl IntoIterator<Item = Setup>, f: FragState) {
+        for s in setups {
+            self.push(s, f);
+        }
+    }
+
     /// Whether nothing waits.
     pub fn is_empty(&self) -> bool {
         self.prims.is_empty()
