@@ -69,8 +69,8 @@ pub enum Precision {
     /// f64: the matrix stacks keep f64 copies changed by the commands' arguments as given, vertices keep
     /// glVertex*d's doubles, and the vertex path runs in f64 up to window coordinates, which are rounded to f32
     /// once (setup snaps them to 1/256 pixel). The lighting equation still runs in f32, on eye positions and
-    /// normals computed in f64. Costs about a third more vertex time; buys correct positions for geometry far
-    /// from the origin and for extreme depth ranges.
+    /// normals computed in f64. On the benchmark scenes it costs 0–5% (BENCHMARKS.md); it buys correct positions
+    /// for geometry far from the origin and for extreme depth ranges.
     Double,
 }
 
