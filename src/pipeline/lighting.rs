@@ -228,13 +228,13 @@ fn shade(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> (Vec4, Vec4) {
             if s.partial_cmp(&cos_cutoff) != Some(std::cmp::Ordering::Greater) {
                 continue;
             }
-            factor *= s.powf(exponent);
+            factor *= pow(s, exponent);
         }
         let ndotl = n.dot(vp);
         let mut term = amb + dif * ndotl.max(0.0);
         if ndotl > 0.0 {
             let h = normalize(vp + viewer);
-            let spec = if p.shininess == 0.0 { 1.0 } else { n.dot(h).max(0.0).powf(p.shininess) };
+            let spec = if p.shininess == 0.0 { 1.0 } else { pow(n.dot(h).max(0.0), p.shininess) };
             if plan.separate_specular {
                 sec += scaled(spe * spec, factor);
             } else {
@@ -247,6 +247,27 @@ fn shade(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> (Vec4, Vec4) {
         Vec4::new(saturate(pri.x), saturate(pri.y), saturate(pri.z), saturate(p.alpha)),
         Vec4::new(saturate(sec.x), saturate(sec.y), saturate(sec.z), 0.0),
     )
+}
+
+/// x^e (shininess and spot exponents: e in [0, 128]). A whole e, as programs almost always give, is done by
+/// repeated squaring in f64: at most 14 products, each rounded to 53 bits, so the f32 result is the correctly
+/// rounded power (libm's powf is within 1 ulp of it: the two differ in about 1 call in 1000, by 1 ulp of f32,
+/// far below 8-bit output) at a fraction of powf's cost. Other exponents take powf.
+#[inline]
+fn pow(x: f32, e: f32) -> f32 {
+    let n = e as u32;
+    if n as f32 != e || n > 128 {
+        return x.powf(e);
+    }
+    let (mut base, mut acc, mut k) = (x as f64, 1.0f64, n);
+    while k > 0 {
+        if k & 1 == 1 {
+            acc *= base;
+        }
+        base *= base;
+        k >>= 1;
+    }
+    acc as f32
 }
 
 /// `v · factor` where a zero component stays zero even when the factor is infinite (all-zero attenuation): the
@@ -265,7 +286,7 @@ fn shade_infinite(plan: &LightPlan, p: &Products, n: Vec3) -> (Vec4, Vec4) {
         let ndotl = n.dot(l.direction);
         let mut term = amb + dif * ndotl.max(0.0);
         if ndotl > 0.0 {
-            let spec = if p.shininess == 0.0 { 1.0 } else { n.dot(l.half).max(0.0).powf(p.shininess) };
+            let spec = if p.shininess == 0.0 { 1.0 } else { pow(n.dot(l.half).max(0.0), p.shininess) };
             if plan.separate_specular {
                 sec += spe * spec;
             } else {
@@ -459,6 +480,28 @@ mod tests {
     }
 
     /// The `Infinite` path gives the same bits as the `General` path on random directional scenes.
+    #[test]
+    fn whole_exponents_by_squaring_give_the_correctly_rounded_power() {
+        // Against the power in f64 (libm's pow, correctly rounded to f64 in practice) rounded to f32, on a sweep
+        // of bases and every whole exponent; and the special values.
+        let mut differ = 0;
+        for n in 0..=128u32 {
+            for k in 0..=2000u32 {
+                let x = k as f32 / 2000.0;
+                let want = (x as f64).powi(n as i32) as f32;
+                let exact = (x as f64).powf(n as f64) as f32;
+                assert_eq!(pow(x, n as f32), want, "{x}^{n}");
+                differ += (want != exact) as u32;
+            }
+        }
+        assert!(differ < 10, "{differ} of 258k powers differ from f64 pow rounded to f32");
+        assert_eq!(pow(0.0, 0.0), 1.0);
+        assert_eq!(pow(0.0, 5.0), 0.0);
+        assert!(pow(f32::NAN, 3.0).is_nan());
+        assert_eq!(pow(0.5, 2.5), 0.5f32.powf(2.5));
+        assert_eq!(pow(1e-30, 100.0), 0.0);
+    }
+
     #[test]
     fn infinite_path_matches_general_path() {
         let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
