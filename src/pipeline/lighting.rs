@@ -243,6 +243,12 @@ fn shade(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> (Vec4, Vec4) {
         }
         pri += scaled(term, factor);
     }
+    finish(p, pri, sec)
+}
+
+/// The clamped primary (with the diffuse alpha) and secondary colours from the sums `pri` and `sec`.
+#[inline(always)]
+fn finish(p: &Products, pri: Vec3, sec: Vec3) -> (Vec4, Vec4) {
     (
         Vec4::new(saturate(pri.x), saturate(pri.y), saturate(pri.z), saturate(p.alpha)),
         Vec4::new(saturate(sec.x), saturate(sec.y), saturate(sec.z), 0.0),
@@ -295,10 +301,188 @@ fn shade_infinite(plan: &LightPlan, p: &Products, n: Vec3) -> (Vec4, Vec4) {
         }
         pri += term;
     }
-    (
-        Vec4::new(saturate(pri.x), saturate(pri.y), saturate(pri.z), saturate(p.alpha)),
-        Vec4::new(saturate(sec.x), saturate(sec.y), saturate(sec.z), 0.0),
-    )
+    finish(p, pri, sec)
+}
+
+/// Lanes of the eight-wide evaluation (`shade8`).
+pub const W: usize = 8;
+
+/// Eight lanes of f32.
+pub type F8 = [f32; W];
+
+#[inline(always)]
+fn f8(f: impl FnMut(usize) -> f32) -> F8 {
+    std::array::from_fn(f)
+}
+
+/// Eight 3-vectors, one array per component, so that each operation is a vector instruction over the lanes.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct V8 {
+    /// The x components.
+    pub x: F8,
+    /// The y components.
+    pub y: F8,
+    /// The z components.
+    pub z: F8,
+}
+
+impl V8 {
+    /// `v` in every lane.
+    #[inline(always)]
+    pub fn splat(v: Vec3) -> V8 {
+        V8 { x: [v.x; W], y: [v.y; W], z: [v.z; W] }
+    }
+
+    /// The vectors `f(0)`, .., `f(7)`.
+    #[inline(always)]
+    pub fn from_fn(mut f: impl FnMut(usize) -> Vec3) -> V8 {
+        let mut v = V8::default();
+        for k in 0..W {
+            let e = f(k);
+            (v.x[k], v.y[k], v.z[k]) = (e.x, e.y, e.z);
+        }
+        v
+    }
+
+    /// Lane `k`.
+    #[inline(always)]
+    pub fn lane(&self, k: usize) -> Vec3 {
+        Vec3::new(self.x[k], self.y[k], self.z[k])
+    }
+
+    /// `f` applied component by component to the lanes of `self` and `b`.
+    #[inline(always)]
+    fn zip(&self, b: &V8, f: impl Fn(f32, f32) -> f32) -> V8 {
+        V8 { x: f8(|k| f(self.x[k], b.x[k])), y: f8(|k| f(self.y[k], b.y[k])), z: f8(|k| f(self.z[k], b.z[k])) }
+    }
+
+    /// −v in every lane.
+    #[inline(always)]
+    pub fn neg(&self) -> V8 {
+        V8 { x: self.x.map(|c| -c), y: self.y.map(|c| -c), z: self.z.map(|c| -c) }
+    }
+
+    /// Each lane times the lane of `s`.
+    #[inline(always)]
+    fn scale(&self, s: &F8) -> V8 {
+        V8 { x: f8(|k| self.x[k] * s[k]), y: f8(|k| self.y[k] * s[k]), z: f8(|k| self.z[k] * s[k]) }
+    }
+
+    /// The dot products, summed as glam's `Vec3::dot` sums them.
+    #[inline(always)]
+    fn dot(&self, b: &V8) -> F8 {
+        f8(|k| (self.x[k] * b.x[k]) + (self.y[k] * b.y[k]) + (self.z[k] * b.z[k]))
+    }
+
+    /// `normalize` in every lane.
+    #[inline(always)]
+    fn normalize(&self) -> V8 {
+        let d = self.dot(self);
+        self.scale(&f8(|k| 1.0 / d[k].sqrt()))
+    }
+
+    /// Adds `v` to the lanes where `on` is set.
+    #[inline(always)]
+    fn add_where(&mut self, v: &V8, on: &[bool; W]) {
+        for k in 0..W {
+            if on[k] {
+                (self.x[k], self.y[k], self.z[k]) = (self.x[k] + v.x[k], self.y[k] + v.y[k], self.z[k] + v.z[k]);
+            }
+        }
+    }
+}
+
+/// `pow` in every lane, for an exponent shared by the lanes: the same repeated squaring, a vector instruction
+/// per step.
+#[inline(always)]
+fn pow8(x: &F8, e: f32) -> F8 {
+    let n = e as u32;
+    if n as f32 != e || n > 128 {
+        return f8(|k| x[k].powf(e));
+    }
+    let mut base: [f64; W] = std::array::from_fn(|k| x[k] as f64);
+    let (mut acc, mut bits) = ([1.0f64; W], n);
+    while bits > 0 {
+        if bits & 1 == 1 {
+            for k in 0..W {
+                acc[k] *= base[k];
+            }
+        }
+        for b in &mut base {
+            *b *= *b;
+        }
+        bits >>= 1;
+    }
+    f8(|k| acc[k] as f32)
+}
+
+/// `scaled` in every lane.
+#[inline(always)]
+fn scaled8(v: &V8, factor: &F8) -> V8 {
+    let s = |c: f32, f: f32| if f.is_finite() || c != 0.0 { c * f } else { 0.0 };
+    V8 { x: f8(|k| s(v.x[k], factor[k])), y: f8(|k| s(v.y[k], factor[k])), z: f8(|k| s(v.z[k], factor[k])) }
+}
+
+/// `shade` (or `shade_infinite`, which it equals for their scenes) for eight vertices or fragments at once: lane
+/// k computes exactly what the scalar code computes for normal `n.lane(k)` at `eye.lane(k)`, operation for
+/// operation, with the per-vertex branches as masks. Returns the unclamped primary and secondary sums (`finish`
+/// clamps them).
+pub fn shade8(plan: &LightPlan, p: &Products, n: &V8, eye: &V8) -> (V8, V8) {
+    let mut pri = V8::splat(p.base);
+    let mut sec = V8::splat(Vec3::ZERO);
+    let viewer = if plan.local_viewer { eye.neg().normalize() } else { V8::splat(Vec3::Z) };
+    for (l, &(amb, dif, spe)) in plan.lights.iter().zip(&p.terms) {
+        let directional = l.position.w == 0.0;
+        let (vp, mut factor) = if directional {
+            (V8::splat(l.direction), [1.0; W])
+        } else {
+            let at = l.position.truncate() / l.position.w;
+            let to_light = V8::splat(at).zip(eye, |a, e| a - e);
+            let d2 = to_light.dot(&to_light);
+            // d2 = 0: no direction and distance 0, as in `shade` (to_light · 0 is a zero vector there).
+            let inv = f8(|k| if d2[k] == 0.0 { 0.0 } else { 1.0 / d2[k].sqrt() });
+            let d = f8(|k| d2[k] * inv[k]);
+            let att = match l.attenuation {
+                Some([k0, k1, k2]) => f8(|k| 1.0 / (k0 + k1 * d[k] + k2 * d2[k])),
+                None => [1.0; W],
+            };
+            (to_light.scale(&inv), att)
+        };
+        let mut lit = [true; W];
+        if let Some((dir, cos_cutoff, exponent)) = l.spot {
+            let s = f8(|k| (-vp.x[k] * dir.x) + (-vp.y[k] * dir.y) + (-vp.z[k] * dir.z));
+            lit = std::array::from_fn(|k| s[k] > cos_cutoff);
+            let sp = pow8(&s, exponent);
+            factor = f8(|k| factor[k] * sp[k]);
+        }
+        let ndotl = n.dot(&vp);
+        let m = f8(|k| ndotl[k].max(0.0));
+        let mut term =
+            V8 { x: f8(|k| amb.x + dif.x * m[k]), y: f8(|k| amb.y + dif.y * m[k]), z: f8(|k| amb.z + dif.z * m[k]) };
+        let specular: [bool; W] = std::array::from_fn(|k| lit[k] && ndotl[k] > 0.0);
+        if specular.contains(&true) {
+            // A directional light seen by an infinite viewer has the constant ĥ (`shade` computes the same bits).
+            let h = if directional && !plan.local_viewer {
+                V8::splat(l.half)
+            } else {
+                vp.zip(&viewer, |a, b| a + b).normalize()
+            };
+            let spec = if p.shininess == 0.0 {
+                [1.0; W]
+            } else {
+                let nh = n.dot(&h);
+                pow8(&f8(|k| nh[k].max(0.0)), p.shininess)
+            };
+            let s = V8::splat(spe).scale(&spec);
+            if plan.separate_specular {
+                sec.add_where(&scaled8(&s, &factor), &specular);
+            } else {
+                term.add_where(&s, &specular);
+            }
+        }
+        pri.add_where(&scaled8(&term, &factor), &lit);
+    }
+    (pri, sec)
 }
 
 /// The colour of a fragment lit per pixel (GL_PHONG_WIN): the equation at eye position `eye` with the unit
@@ -379,8 +563,9 @@ pub fn run_range(
             e.truncate() / e.w
         }
     };
-    for (k, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
-        let i = start + k;
+    let mut k = 0;
+    while k < verts.len() {
+        let (v, i) = (&verts[k], start + k);
         let mut changed = false;
         while next_event < events.len() && events[next_event].at as usize <= i {
             let e = &events[next_event];
@@ -404,6 +589,35 @@ pub fn run_range(
                 products[f] = Products::new(plan, &mats[f]);
             }
         }
+        // Eight vertices at once (`shade8`, the same bits) when nothing changes the material among them.
+        let wide = k + W <= verts.len()
+            && events.get(next_event).is_none_or(|e| e.at as usize >= i + W)
+            && (plan.color_material.is_none() || verts[k + 1..k + W].iter().all(|u| u.color == v.color));
+        if wide {
+            let n: [Vec3; W] = std::array::from_fn(|j| eye_normal(plan, verts[k + j].normal));
+            let eye: [Vec3; W] = if plan.path == Path::General || phong {
+                std::array::from_fn(|j| eye_at(k + j, &verts[k + j]))
+            } else {
+                [Vec3::ZERO; W]
+            };
+            let (n8, eye8) = (V8::from_fn(|j| n[j]), V8::from_fn(|j| eye[j]));
+            let (pri, sec) = shade8(plan, &products[0], &n8, &eye8);
+            let back = (sides == 2).then(|| shade8(plan, &products[1], &n8.neg(), &eye8));
+            for (j, o) in out[k..k + W].iter_mut().enumerate() {
+                if phong {
+                    o.eye = eye[j].extend(0.0);
+                    o.normal = n[j].extend(0.0);
+                }
+                (o.color, o.spec) = finish(&products[0], pri.lane(j), sec.lane(j));
+                (o.back_color, o.back_spec) = match &back {
+                    Some((bp, bs)) => finish(&products[1], bp.lane(j), bs.lane(j)),
+                    None => (o.color, o.spec),
+                };
+            }
+            k += W;
+            continue;
+        }
+        let o = &mut out[k];
         let n = eye_normal(plan, v.normal);
         if phong {
             o.eye = eye_at(k, v).extend(0.0);
@@ -428,6 +642,7 @@ pub fn run_range(
             o.back_color = o.color;
             o.back_spec = o.spec;
         }
+        k += 1;
     }
 }
 
@@ -450,6 +665,55 @@ mod tests {
         }
         fn c(&mut self) -> Vec4 {
             Vec4::new(self.f(), self.f(), self.f(), self.f())
+        }
+    }
+
+    /// `shade8` gives, lane by lane, the bits of `shade` (and of `shade_infinite` where that path is chosen) on
+    /// random scenes with every kind of light: directional and positional, attenuated, spot lights with whole
+    /// and fractional exponents, local viewer, separate specular, shininess 0, a light at the vertex, and
+    /// degenerate normals.
+    #[test]
+    fn shade8_matches_shade_lane_by_lane() {
+        let mut rng = Rng(0xD1B5_4A32_D192_ED03);
+        let bits = |v: Vec4| v.to_array().map(f32::to_bits);
+        for round in 0..400 {
+            let mut s = random_state(&mut rng, 1 + round % MAX_LIGHTS);
+            s.lighting.model.local_viewer = round % 3 == 0;
+            for (i, l) in s.lighting.lights.iter_mut().enumerate().filter(|(_, l)| l.enabled) {
+                if (round + i) % 4 != 0 {
+                    l.position = (rng.v3() * 4.0).extend(if round % 5 == 0 { 2.0 } else { 1.0 });
+                    l.attenuation = if rng.f() > 0.5 { [rng.f(), rng.f(), rng.f()] } else { [1.0, 0.0, 0.0] };
+                }
+                if (round + i) % 3 == 0 {
+                    l.spot_direction = rng.v3();
+                    l.spot_cutoff = rng.f() * 90.0;
+                    l.spot_exponent = if rng.f() > 0.5 { (rng.f() * 128.0).floor() } else { rng.f() * 128.0 };
+                }
+            }
+            if round % 7 == 0 {
+                s.lighting.materials[0].shininess = 0.0;
+            }
+            if round % 11 == 0 {
+                s.lighting.materials[0].shininess = 12.5;
+            }
+            let plan = LightPlan::build(&s).unwrap();
+            let p = Products::new(&plan, &s.lighting.materials[0]);
+            let mut n: [Vec3; W] = std::array::from_fn(|_| rng.v3());
+            let mut eye: [Vec3; W] = std::array::from_fn(|_| rng.v3() * 3.0);
+            n[1] = Vec3::ZERO;
+            n[2] = Vec3::new(f32::NAN, 0.0, 1.0);
+            if let Some(l) = plan.lights.iter().find(|l| l.position.w != 0.0) {
+                eye[3] = l.position.truncate() / l.position.w;
+            }
+            let (pri, sec) = shade8(&plan, &p, &V8::from_fn(|k| n[k]), &V8::from_fn(|k| eye[k]));
+            for k in 0..W {
+                let want = match plan.path {
+                    Path::Infinite => shade_infinite(&plan, &p, n[k]),
+                    Path::General => shade(&plan, &p, n[k], eye[k]),
+                };
+                let got = finish(&p, pri.lane(k), sec.lane(k));
+                assert_eq!((bits(got.0), bits(got.1)), (bits(want.0), bits(want.1)), "round {round} lane {k}");
+            }
         }
     }
 
@@ -479,7 +743,6 @@ mod tests {
         s
     }
 
-    /// The `Infinite` path gives the same bits as the `General` path on random directional scenes.
     #[test]
     fn whole_exponents_by_squaring_give_the_correctly_rounded_power() {
         // Against the power in f64 (libm's pow, correctly rounded to f64 in practice) rounded to f32, on a sweep
@@ -502,6 +765,7 @@ mod tests {
         assert_eq!(pow(1e-30, 100.0), 0.0);
     }
 
+    /// The `Infinite` path gives the same bits as the `General` path on random directional scenes.
     #[test]
     fn infinite_path_matches_general_path() {
         let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
