@@ -384,8 +384,8 @@ impl V8 {
     /// Adds `v` to the lanes where `on` is set.
     #[inline(always)]
     fn add_where(&mut self, v: &V8, on: &[bool; W]) {
-        for k in 0..W {
-            if on[k] {
+        for (k, &on) in on.iter().enumerate() {
+            if on {
                 (self.x[k], self.y[k], self.z[k]) = (self.x[k] + v.x[k], self.y[k] + v.y[k], self.z[k] + v.z[k]);
             }
         }
