@@ -232,16 +232,24 @@ fn group<const DEPTH: u32>(
 
 /// The packed RGBA (R in the low byte) of `LANES` pixels lit per pixel (GL_PHONG_WIN): eye position and normal
 /// interpolated (perspective-correctly unless the hint says GL_FASTEST), the normal normalized, and the lighting
-/// equation evaluated.
+/// equation evaluated on all lanes at once (`lighting::shade8`, the bits of the one-pixel equation). Always
+/// inlined, so that it is compiled inside the AVX2 + FMA kernel (outside it, each `mul_add` is a library call).
+#[inline(always)]
 fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj: f32) -> [u32; LANES] {
+    use super::lighting::V8;
+    let w: [f32; LANES] = std::array::from_fn(|k| s.oow.as_ref().map_or(1.0, |p| 1.0 / p.at(fi[k], fj)));
+    let get = |p: &[super::setup::Plane; 3], k: usize| {
+        glam::Vec3::new(p[0].at(fi[k], fj), p[1].at(fi[k], fj), p[2].at(fi[k], fj)) * w[k]
+    };
+    let n = V8::from_fn(|k| {
+        let n = get(&ph.normal, k).normalize_or_zero();
+        if ph.flip { -n } else { n }
+    });
+    let eye = V8::from_fn(|k| get(&ph.eye, k));
+    let (pri, sec) = super::lighting::shade8(&ph.light, &ph.products, &n, &eye);
     std::array::from_fn(|k| {
-        let w = s.oow.as_ref().map_or(1.0, |p| 1.0 / p.at(fi[k], fj));
-        let get = |p: &[super::setup::Plane; 3]| {
-            glam::Vec3::new(p[0].at(fi[k], fj), p[1].at(fi[k], fj), p[2].at(fi[k], fj)) * w
-        };
-        let n = get(&ph.normal).normalize_or_zero();
-        let n = if ph.flip { -n } else { n };
-        u32::from_le_bytes(to_unorm8(super::lighting::shade_fragment(&ph.light, &ph.products, n, get(&ph.eye))))
+        let (pri, sec) = super::lighting::finish(&ph.products, pri.lane(k), sec.lane(k));
+        u32::from_le_bytes(to_unorm8(pri + sec))
     })
 }
 

@@ -248,7 +248,7 @@ fn shade(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> (Vec4, Vec4) {
 
 /// The clamped primary (with the diffuse alpha) and secondary colours from the sums `pri` and `sec`.
 #[inline(always)]
-fn finish(p: &Products, pri: Vec3, sec: Vec3) -> (Vec4, Vec4) {
+pub fn finish(p: &Products, pri: Vec3, sec: Vec3) -> (Vec4, Vec4) {
     (
         Vec4::new(saturate(pri.x), saturate(pri.y), saturate(pri.z), saturate(p.alpha)),
         Vec4::new(saturate(sec.x), saturate(sec.y), saturate(sec.z), 0.0),
@@ -426,7 +426,8 @@ fn scaled8(v: &V8, factor: &F8) -> V8 {
 /// `shade` (or `shade_infinite`, which it equals for their scenes) for eight vertices or fragments at once: lane
 /// k computes exactly what the scalar code computes for normal `n.lane(k)` at `eye.lane(k)`, operation for
 /// operation, with the per-vertex branches as masks. Returns the unclamped primary and secondary sums (`finish`
-/// clamps them).
+/// clamps them). Always inlined, so that it takes the instructions of the kernel it runs in (`ffi::cpu`).
+#[inline(always)]
 pub fn shade8(plan: &LightPlan, p: &Products, n: &V8, eye: &V8) -> (V8, V8) {
     let mut pri = V8::splat(p.base);
     let mut sec = V8::splat(Vec3::ZERO);
@@ -536,6 +537,7 @@ pub fn run(
 /// Each range replays the events before it, so that every vertex sees the same material as in one pass and
 /// ranges lit in parallel give the same bits.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub fn run_range(
     plan: &LightPlan,
     verts: &[Vertex],
@@ -713,6 +715,8 @@ mod tests {
                 };
                 let got = finish(&p, pri.lane(k), sec.lane(k));
                 assert_eq!((bits(got.0), bits(got.1)), (bits(want.0), bits(want.1)), "round {round} lane {k}");
+                // Per-pixel lighting adds the two.
+                assert_eq!(bits(got.0 + got.1), bits(shade_fragment(&plan, &p, n[k], eye[k])));
             }
         }
     }

@@ -141,16 +141,34 @@ fn vertices(plan: &Plan, batch: &Batch, out: &mut Vec<ClipVertex>) {
     out.clear();
     out.resize(verts.len(), ClipVertex::default());
     let chunk = |(c, o): (usize, &mut [ClipVertex])| {
-        let (start, v) = (c * CHUNK, &verts[c * CHUNK..c * CHUNK + o.len()]);
-        transform::run_range(plan, v, batch.verts64, start, o);
-        if let Some(lp) = &plan.lighting {
-            lighting::run_range(lp, v, batch.verts64, start, batch.materials, batch.events, plan.phong, o);
-        }
+        crate::ffi::cpu::with_best_cpu(VertexChunk { plan, batch, start: c * CHUNK, out: o });
     };
     if verts.len() > CHUNK {
         out.par_chunks_mut(CHUNK).enumerate().for_each(chunk);
     } else {
         out.chunks_mut(CHUNK).enumerate().for_each(chunk);
+    }
+}
+
+/// The vertices of one chunk of a batch, as a `Kernel` (compiled for AVX2 where the CPU has it; the vertex
+/// stage has no fused multiply-add, so the bits are the same either way).
+struct VertexChunk<'a, 'b> {
+    plan: &'a Plan,
+    batch: &'a Batch<'b>,
+    start: usize,
+    out: &'a mut [ClipVertex],
+}
+
+impl crate::ffi::cpu::Kernel for VertexChunk<'_, '_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        let (plan, batch, start) = (self.plan, self.batch, self.start);
+        let v = &batch.verts[start..start + self.out.len()];
+        transform::run_range(plan, v, batch.verts64, start, self.out);
+        if let Some(lp) = &plan.lighting {
+            lighting::run_range(lp, v, batch.verts64, start, batch.materials, batch.events, plan.phong, self.out);
+        }
     }
 }
 

@@ -34,6 +34,7 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
 /// the clamped current colour as front and back colour (lighting, when enabled, overwrites the colours). With
 /// `Plan::precise`, also the clip position in f64, from `verts64` (the batch's positions as given) under
 /// `Precision::Double`.
+#[inline(always)]
 pub fn run_range(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], start: usize, out: &mut [ClipVertex]) {
     for (k, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
         let color = clamp_color(v.color);
