@@ -346,6 +346,29 @@ fn far_lerp(a: &ClipVertex, b: &ClipVertex, t: f32, u: f32) -> ClipVertex {
     }
 }
 
+/// Where a segment with signed plane distances `da` at a and `db` at b enters and leaves the view volume, each
+/// crossing as a fraction from a (s) and, computed apart, from b (u = 1 − s): ((s, u) of the entry, (s, u) of the
+/// exit). None when nothing remains: the segment leaves before it enters (Mesa: t0 + t1 ≥ 1), compared from the
+/// end where the fractions are small and so precise. In f32 (Mesa's bits) or f64.
+fn crossings<T>(da: [T; 6], db: [T; 6]) -> Option<((T, T), (T, T))>
+where
+    T: Copy + PartialOrd + From<f32> + std::ops::Sub<Output = T> + std::ops::Div<Output = T>,
+{
+    let (zero, one, half) = (T::from(0.0), T::from(1.0), T::from(0.5));
+    let (mut enter, mut exit) = ((zero, one), (one, zero));
+    for p in 0..6 {
+        let (s, u) = (da[p] / (da[p] - db[p]), db[p] / (db[p] - da[p]));
+        if da[p] < zero && s > enter.0 {
+            enter = (s, u);
+        }
+        if db[p] < zero && u > exit.1 {
+            exit = (s, u);
+        }
+    }
+    let empty = if enter.0 < half || exit.0 < half { enter.0 >= exit.0 } else { exit.1 >= enter.1 };
+    (!empty).then_some((enter, exit))
+}
+
 /// Clips the segment a-b; None when nothing remains.
 pub fn clip_line(a: ClipVertex, b: ClipVertex, precision: Precision) -> Option<(ClipVertex, ClipVertex)> {
     if precision == Precision::Double {
@@ -361,24 +384,7 @@ pub fn clip_line(a: ClipVertex, b: ClipVertex, precision: Precision) -> Option<(
     if ca | cb == 0 {
         return Some((a, b));
     }
-    let (da, db) = (distances(a.clip), distances(b.clip));
-    // Per plane the crossing as a fraction from a (s) and, computed apart, from b (u = 1 − s).
-    let (mut enter, mut exit) = ((0.0f32, 1.0f32), (1.0f32, 0.0f32));
-    for p in 0..6 {
-        let (s, u) = (da[p] / (da[p] - db[p]), db[p] / (db[p] - da[p]));
-        if da[p] < 0.0 && s > enter.0 {
-            enter = (s, u);
-        }
-        if db[p] < 0.0 && u > exit.1 {
-            exit = (s, u);
-        }
-    }
-    // Nothing remains when the segment leaves before it enters (Mesa: t0 + t1 ≥ 1), compared from the end where
-    // the fractions are small and so precise.
-    let empty = if enter.0 < 0.5 || exit.0 < 0.5 { enter.0 >= exit.0 } else { exit.1 >= enter.1 };
-    if empty {
-        return None;
-    }
+    let (enter, exit) = crossings(distances(a.clip), distances(b.clip))?;
     let na = if ca != 0 { far_lerp(&a, &b, enter.0, enter.1) } else { a };
     let nb = if cb != 0 { far_lerp(&b, &a, exit.1, exit.0) } else { b };
     Some((na, nb))
@@ -394,23 +400,10 @@ fn clip_line_f64(a: ClipVertex, b: ClipVertex) -> Option<(ClipVertex, ClipVertex
         return None;
     }
     let (da, db) = (dist(pa), dist(pb));
-    let (mut enter, mut exit) = ((0.0f64, 1.0f64), (1.0f64, 0.0f64));
-    for p in 0..6 {
-        if da[p] < 0.0 && db[p] < 0.0 {
-            return None;
-        }
-        let (s, u) = (da[p] / (da[p] - db[p]), db[p] / (db[p] - da[p]));
-        if da[p] < 0.0 && s > enter.0 {
-            enter = (s, u);
-        }
-        if db[p] < 0.0 && u > exit.1 {
-            exit = (s, u);
-        }
-    }
-    let empty = if enter.0 < 0.5 || exit.0 < 0.5 { enter.0 >= exit.0 } else { exit.1 >= enter.1 };
-    if empty {
+    if (0..6).any(|p| da[p] < 0.0 && db[p] < 0.0) {
         return None;
     }
+    let (enter, exit) = crossings(da, db)?;
     // The point a fraction s from a (u from b), from whichever end it is nearer.
     let at = |(s, u): (f64, f64)| {
         let mut v = if s <= 0.5 { a.lerp(&b, s as f32, s) } else { b.lerp(&a, u as f32, u) };
