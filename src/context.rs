@@ -198,8 +198,8 @@ impl Context {
 impl<'a> Context<&'a mut [[u8; 4]]> {
     /// A context that renders straight into `buffer`: `width` x `height` RGBA pixels, row 0 at the bottom, as
     /// `Context::framebuffer` lays them out (its contents are kept until cleared or drawn over). The context has
-    /// its own depth buffer; viewport and scissor cover the buffer. When the context is dropped, or as soon as
-    /// `framebuffer` or `finish` is called, every primitive drawn is in `buffer`: there is no copy.
+    /// its own depth buffer; viewport and scissor cover the buffer. Every primitive drawn is in `buffer` when the
+    /// context is dropped (and, for the context's own reads, as soon as `framebuffer` is called): there is no copy.
     ///
     /// ```
     /// use glam::Vec4;
@@ -540,8 +540,10 @@ impl<C: ColorStorage> Context<C> {
         let m = m.into();
         self.command(|c| {
             let stack = c.state.matrices.current();
-            stack.edit64(|t| *t *= m.double);
-            // Mesa skips a multiplication by the identity (its type flags stay).
+            // Mesa skips a multiplication by the identity (its type flags stay); so does the f64 copy.
+            if m.double != DMat4::IDENTITY {
+                stack.edit64(|t| *t *= m.double);
+            }
             if m.single != Mat4::IDENTITY {
                 *stack.top_mut() = matrix::mul(stack.top(), &m.single);
                 stack.touched(true);
@@ -604,7 +606,11 @@ impl<C: ColorStorage> Context<C> {
     pub fn translate(&mut self, v: impl Into<DVec3>) -> Result<(), GlError> {
         let v = v.into();
         let s = v.as_vec3();
-        self.edit_matrix(|m| matrix::translate(m, s.x, s.y, s.z), |m| *m *= DMat4::from_translation(v))
+        // The f64 copy changes as the f32 matrix does: only the last column (no inf · 0 from a full product).
+        self.edit_matrix(
+            |m| matrix::translate(m, s.x, s.y, s.z),
+            |m| m.w_axis += m.x_axis * v.x + m.y_axis * v.y + m.z_axis * v.z,
+        )
     }
 
     /// glScale.
@@ -623,7 +629,11 @@ impl<C: ColorStorage> Context<C> {
     pub fn scale(&mut self, v: impl Into<DVec3>) -> Result<(), GlError> {
         let v = v.into();
         let s = v.as_vec3();
-        self.edit_matrix(|m| matrix::scale(m, s.x, s.y, s.z), |m| *m *= DMat4::from_scale(v))
+        // Column by column, as the f32 matrix.
+        self.edit_matrix(
+            |m| matrix::scale(m, s.x, s.y, s.z),
+            |m| (m.x_axis, m.y_axis, m.z_axis) = (m.x_axis * v.x, m.y_axis * v.y, m.z_axis * v.z),
+        )
     }
 
     /// glRotate: `angle` degrees about `axis`.
@@ -662,13 +672,19 @@ impl<C: ColorStorage> Context<C> {
     /// ```
     ///
     /// # Errors
-    /// GL_INVALID_VALUE when left == right, bottom == top or near == far (after the cast);
-    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    /// GL_INVALID_VALUE when left == right, bottom == top or near == far (after the cast; under
+    /// `Precision::Double`, as given); GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> Result<(), GlError> {
         let exact = || DMat4::orthographic_rh_gl(l, r, b, t, n, f);
+        // Under Precision::Double the planes are checked as given (a box 1e8 from the origin is not empty).
+        let invalid64 = l == r || b == t || n == f;
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
         self.command(|c| {
-            if l == r || b == t || n == f {
+            let invalid = match c.precision {
+                Precision::Single => l == r || b == t || n == f,
+                Precision::Double => invalid64,
+            };
+            if invalid {
                 return Err(GlError::InvalidValue);
             }
             c.mult_affine(matrix::ortho(l, r, b, t, n, f), exact);
@@ -686,13 +702,18 @@ impl<C: ColorStorage> Context<C> {
     /// ```
     ///
     /// # Errors
-    /// GL_INVALID_VALUE when near <= 0, far <= 0, left == right, bottom == top or near == far (after the cast);
-    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    /// GL_INVALID_VALUE when near <= 0, far <= 0, left == right, bottom == top or near == far (after the cast;
+    /// under `Precision::Double`, as given); GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> Result<(), GlError> {
         let exact = DMat4::frustum_rh_gl(l, r, b, t, n, f);
+        let invalid64 = n <= 0.0 || f <= 0.0 || n == f || l == r || t == b;
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
         self.command(|c| {
-            if n <= 0.0 || f <= 0.0 || n == f || l == r || t == b {
+            let invalid = match c.precision {
+                Precision::Single => n <= 0.0 || f <= 0.0 || n == f || l == r || t == b,
+                Precision::Double => invalid64,
+            };
+            if invalid {
                 return Err(GlError::InvalidValue);
             }
             let stack = c.state.matrices.current();

@@ -167,3 +167,42 @@ fn double_vertices_through_the_c_abi_keep_their_digits() {
     assert!(want.iter().any(|&b| b != 0));
     assert_eq!(buf, want);
 }
+
+#[test]
+fn double_checks_ortho_and_frustum_planes_as_given() {
+    let double = || Context::with_size(ContextConfig { precision: Precision::Double, ..Default::default() }, 4, 4);
+    // A box 1 unit wide at 1e8 is empty in f32 (Mesa's error) and fine in f64.
+    let mut single = Context::with_size(ContextConfig::default(), 4, 4);
+    assert_eq!(single.ortho(1e8, 1e8 + 1.0, 0.0, 1.0, -1.0, 1.0), Err(softgl::GlError::InvalidValue));
+    let mut ctx = double();
+    ctx.ortho(1e8, 1e8 + 1.0, 0.0, 1.0, -1.0, 1.0).unwrap();
+    let m = ctx.state().matrices.modelview.top64().unwrap();
+    assert_eq!((m.x_axis.x, m.w_axis.x), (2.0, -(2e8 + 1.0)));
+    let mut ctx = double();
+    ctx.frustum(-1e-50, 1e-50, -1e-50, 1e-50, 1e-50, 1.0).unwrap();
+    assert_eq!(double().frustum(-1.0, 1.0, -1.0, 1.0, 0.0, 1.0), Err(softgl::GlError::InvalidValue));
+}
+
+#[test]
+fn the_f64_stacks_follow_the_f32_ones_on_degenerate_input() {
+    let mut ctx = Context::with_size(ContextConfig { precision: Precision::Double, ..Default::default() }, 4, 4);
+    // A NaN axis along x is an x rotation for Mesa's tests, in both stacks.
+    ctx.rotate(90.0, DVec3::new(f64::NAN, 0.0, 0.0)).unwrap();
+    let (m32, m64) = (*ctx.state().matrices.modelview.top(), *ctx.state().matrices.modelview.top64().unwrap());
+    assert_eq!(m32.x_axis.x, 1.0);
+    assert_eq!(m64.x_axis.x, 1.0);
+    assert!(m64.y_axis.z == 1.0 && m64.z_axis.y == -1.0);
+    // An inf translation (0 · inf makes NaNs in the last column, as in Mesa), then glMultMatrix by the identity
+    // (skipped) and a glScale (columns scaled): the two stacks have the same inf and NaN entries.
+    ctx.load_identity().unwrap();
+    ctx.translate(DVec3::new(f64::INFINITY, 0.0, 0.0)).unwrap();
+    ctx.mult_matrix(glam::DMat4::IDENTITY).unwrap();
+    ctx.scale(DVec3::new(2.0, 3.0, 4.0)).unwrap();
+    let m32 = ctx.state().matrices.modelview.top().to_cols_array();
+    let m64 = ctx.state().matrices.modelview.top64().unwrap().to_cols_array();
+    for k in 0..16 {
+        let (a, b) = (m32[k] as f64, m64[k]);
+        assert!(a == b || (a.is_nan() && b.is_nan()), "entry {k}: f32 {a}, f64 {b}");
+    }
+    assert_eq!(m64[0], 2.0);
+}

@@ -251,7 +251,9 @@ fn clip_polygon_scaled(
                 let p = a.p + (b.p - a.p) * t_s;
                 let mu = (1.0 - t_s) * a.lambda + t_s * b.lambda;
                 let t = t_s * b.lambda / mu;
-                let mut v = a.v.lerp(&b.v, t as f32, t);
+                // Single (a 32-bit depth buffer's f64 depth): the f32 fraction, as the attributes take it.
+                let t64 = if precision == Precision::Double { t } else { t as f32 as f64 };
+                let mut v = a.v.lerp(&b.v, t as f32, t64);
                 v.clip = (p / mu).as_vec4();
                 if precision == Precision::Double {
                     v.clip64 = p / mu;

@@ -71,16 +71,16 @@ fn window_vertex(plan: &Plan, v: &ClipVertex, map: impl Fn(f32, f32, f32) -> f32
             let (oow, window) = single();
             (oow, window, 0.0)
         }
-        Some(p) => {
-            let w64 = (v.clip64.truncate() / v.clip64.w).mul_add(p.vp_scale, p.vp_translate);
-            match p.precision {
-                Precision::Double => ((1.0 / v.clip64.w) as f32, w64.as_vec3(), w64.z),
-                Precision::Single => {
-                    let (oow, window) = single();
-                    (oow, window, w64.z)
-                }
+        Some(p) => match p.precision {
+            Precision::Double => {
+                let w64 = (v.clip64.truncate() / v.clip64.w).mul_add(p.vp_scale, p.vp_translate);
+                ((1.0 / v.clip64.w) as f32, w64.as_vec3(), w64.z)
             }
-        }
+            Precision::Single => {
+                let (oow, window) = single();
+                (oow, window, v.clip64.z / v.clip64.w * p.vp_scale.z + p.vp_translate.z)
+            }
+        },
     };
     WindowVertex {
         window,
@@ -101,4 +101,27 @@ fn window_vertex(plan: &Plan, v: &ClipVertex, map: impl Fn(f32, f32, f32) -> f32
 pub fn signed_area(a: &WindowVertex, b: &WindowVertex, c: &WindowVertex) -> f32 {
     let (a, b, c) = (a.window, b.window, c.window);
     (a.x - b.x) * (c.y - a.y) - (c.x - a.x) * (a.y - b.y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framebuffer::Framebuffer;
+    use crate::state::State;
+
+    /// With a 32-bit depth buffer under Precision::Single, window z in f64 is z/w · (f − n)/2 + (n + f)/2 with a
+    /// separate multiply and add (x and y keep Mesa's f32 bits).
+    #[test]
+    fn single_precision_f64_depth_is_unfused() {
+        let mut state = State::new(8, 8);
+        state.depth_range = [0.1, 0.7];
+        let plan = Plan::build(&state, &Framebuffer::new(8, 8, 32));
+        let p = plan.precise.unwrap();
+        for (z, w) in [(0xbfd0c3e4u32, 0x40513f3cu32), (0xbfe26de4, 0x407d8e22), (0xbf6040c1, 0x3fe960c2)] {
+            let clip = Vec4::new(0.0, 0.0, f32::from_bits(z), f32::from_bits(w));
+            let v = ClipVertex { clip, clip64: clip.as_dvec4(), ..Default::default() };
+            let want = v.clip64.z / v.clip64.w * p.vp_scale.z + p.vp_translate.z;
+            assert_eq!(to_window(&plan, &v).z64.to_bits(), want.to_bits());
+        }
+    }
 }

@@ -572,7 +572,16 @@ pub fn rotate(angle: f32, x: f32, y: f32, z: f32) -> Mat4 {
 pub fn rotate64(angle: f64, axis: DVec3) -> DMat4 {
     let zeros = axis.to_array().iter().filter(|&&c| c == 0.0).count();
     let unit = if zeros == 2 {
-        axis.signum() * DVec3::from_array(axis.to_array().map(|c| (c != 0.0) as u8 as f64))
+        // The one non-zero component by its sign alone; NaN counts as positive, as `rotate`'s tests take it.
+        DVec3::from_array(axis.to_array().map(|c| {
+            if c == 0.0 {
+                0.0
+            } else if c < 0.0 {
+                -1.0
+            } else {
+                1.0
+            }
+        }))
     } else {
         let mag = axis.length();
         if mag <= 1.0e-4 {
