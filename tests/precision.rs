@@ -206,3 +206,56 @@ fn the_f64_stacks_follow_the_f32_ones_on_degenerate_input() {
     }
     assert_eq!(m64[0], 2.0);
 }
+
+/// A floor of 24 × 24 quads that reaches behind the eye, so that the triangles of its near rows are clipped by
+/// the near plane (and, at the sides, by the view volume): in both precisions every pixel of the lower part of the
+/// image is drawn exactly once. Each triangle has its own colour; the floor is drawn in one order and in the
+/// reverse order: a pixel two triangles cover takes a different colour in the two, a pixel none covers keeps the
+/// background.
+#[test]
+fn clipped_meshes_are_watertight_in_both_precisions() {
+    const N: usize = 24;
+    for precision in [Precision::Single, Precision::Double] {
+        let draw = |reverse: bool| {
+            let mut ctx = Context::with_size(ContextConfig { precision, ..Default::default() }, 96, 64);
+            ctx.clear(ClearMask::COLOR).unwrap();
+            ctx.matrix_mode(MatrixMode::Projection).unwrap();
+            glu::perspective(&mut ctx, 70.0, 1.5, 1.0, 100.0).unwrap();
+            ctx.matrix_mode(MatrixMode::ModelView).unwrap();
+            ctx.shade_model(softgl::ShadeModel::Flat).unwrap();
+            let corner = |i: usize, j: usize| {
+                DVec4::new(-30.0 + 60.0 * i as f64 / N as f64, -1.0, 10.0 - 60.0 * j as f64 / N as f64, 1.0)
+            };
+            let mut tris: Vec<[DVec4; 3]> = Vec::new();
+            for j in 0..N {
+                for i in 0..N {
+                    let (a, b, c, d) = (corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1));
+                    tris.push([a, b, c]);
+                    tris.push([a, c, d]);
+                }
+            }
+            let order: Vec<usize> = if reverse { (0..tris.len()).rev().collect() } else { (0..tris.len()).collect() };
+            ctx.begin(Primitive::Triangles).unwrap();
+            for k in order {
+                let id = k as u32 + 1;
+                let rgb = [(id & 0xFF) as f32, ((id >> 8) & 0xFF) as f32, 255.0].map(|c| c / 255.0);
+                ctx.color(Vec4::new(rgb[0], rgb[1], rgb[2], 1.0));
+                for v in tris[k] {
+                    ctx.vertex(v);
+                }
+            }
+            ctx.end().unwrap();
+            ctx.framebuffer().color.clone()
+        };
+        let (forward, backward) = (draw(false), draw(true));
+        // Rows 0..24 from the bottom: the floor, well below the horizon (at 6 units or nearer, where it is far wider
+        // than the view).
+        for j in 0..24 {
+            for i in 0..96 {
+                let (f, b) = (forward[j * 96 + i], backward[j * 96 + i]);
+                assert_ne!(f, [0, 0, 0, 0], "{precision:?}: a hole at ({i}, {j})");
+                assert_eq!(f, b, "{precision:?}: pixel ({i}, {j}) is covered twice");
+            }
+        }
+    }
+}

@@ -7,7 +7,8 @@
 //! when inside. A primitive with a NaN coordinate is discarded.
 //!
 //! Under `Precision::Double` polygons and lines are clipped in f64 on the f64 clip coordinates (`clip64`), with
-//! the same plane order and interpolation direction; attributes are interpolated in f32 by the f64 fractions.
+//! the same plane order and, for polygons, the same direction (from the outside vertex); attributes are
+//! interpolated in f32 by the f64 fractions.
 
 use crate::context::Precision;
 use glam::{DVec4, Vec4};
@@ -247,13 +248,16 @@ fn clip_polygon_scaled(
                 next.push(a);
             }
             if (da >= 0.0) != (db >= 0.0) {
-                let t_s = da / (da - db);
-                let p = a.p + (b.p - a.p) * t_s;
-                let mu = (1.0 - t_s) * a.lambda + t_s * b.lambda;
-                let t = t_s * b.lambda / mu;
+                // From the outside vertex towards the inside one, as gallium's clipper goes, so that two polygons
+                // sharing the edge make the same vertex on it, to the bit.
+                let (o, i, d_o, d_i) = if da < 0.0 { (a, b, da, db) } else { (b, a, db, da) };
+                let t_s = d_o / (d_o - d_i);
+                let p = o.p + (i.p - o.p) * t_s;
+                let mu = (1.0 - t_s) * o.lambda + t_s * i.lambda;
+                let t = t_s * i.lambda / mu;
                 // Single (a 32-bit depth buffer's f64 depth): the f32 fraction, as the attributes take it.
                 let t64 = if precision == Precision::Double { t } else { t as f32 as f64 };
-                let mut v = a.v.lerp(&b.v, t as f32, t64);
+                let mut v = o.v.lerp(&i.v, t as f32, t64);
                 v.clip = (p / mu).as_vec4();
                 if precision == Precision::Double {
                     v.clip64 = p / mu;
