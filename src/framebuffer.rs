@@ -301,11 +301,17 @@ impl<C: ColorStorage> Framebuffer<C> {
     /// assert!(fb.depth.iter().all(|&d| d == 5));
     /// ```
     pub fn clear(&mut self, rect: [usize; 4], color: Option<([u8; 4], [bool; 4])>, depth: Option<u32>) {
+        use rayon::prelude::*;
         let [x0, y0, x1, y1] = rect;
-        for y in y0..y1 {
-            let row = y * self.width;
-            if let Some((c, mask)) = color {
-                let pixels = &mut self.color.as_mut()[row + x0..row + x1];
+        let w = self.width;
+        if w == 0 || y0 >= y1 || x0 >= x1 {
+            return;
+        }
+        // Large clears (a whole frame, say) run on all cores, a row at a time.
+        let parallel = (x1 - x0) * (y1 - y0) >= 1 << 16;
+        if let Some((c, mask)) = color {
+            let fill = |row: &mut [[u8; 4]]| {
+                let pixels = &mut row[x0..x1];
                 if mask == [true; 4] {
                     pixels.fill(c);
                 } else {
@@ -317,9 +323,20 @@ impl<C: ColorStorage> Framebuffer<C> {
                         }
                     }
                 }
+            };
+            let rows = &mut self.color.as_mut()[y0 * w..y1 * w];
+            if parallel {
+                rows.par_chunks_mut(w).for_each(fill);
+            } else {
+                rows.chunks_mut(w).for_each(fill);
             }
-            if let (Some(d), false) = (depth, self.depth.is_empty()) {
-                self.depth[row + x0..row + x1].fill(d);
+        }
+        if let (Some(d), false) = (depth, self.depth.is_empty()) {
+            let rows = &mut self.depth[y0 * w..y1 * w];
+            if parallel {
+                rows.par_chunks_mut(w).for_each(|row| row[x0..x1].fill(d));
+            } else {
+                rows.chunks_mut(w).for_each(|row| row[x0..x1].fill(d));
             }
         }
     }

@@ -49,8 +49,6 @@ pub struct Scratch {
     pub bins: rasterize::Bins,
     clip: Vec<ClipVertex>,
     prims: Vec<Prim>,
-    /// The set-up primitives of a batch that is set up in one piece.
-    setups: Vec<Setup>,
     work: Work,
 }
 
@@ -111,13 +109,14 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
                 out
             })
             .collect();
-        for list in lists {
-            s.bins.extend(list, plan.frag);
+        for mut list in lists {
+            s.bins.append(&mut list, plan.frag);
         }
     } else {
-        s.setups.clear();
-        set_up(plan, &batch, clip, &s.prims, &mut s.work, &mut s.setups);
-        s.bins.extend(s.setups.drain(..), plan.frag);
+        // Set up straight into the bins' list.
+        let start = s.bins.len();
+        set_up(plan, &batch, clip, &s.prims, &mut s.work, s.bins.setups());
+        s.bins.commit(start, plan.frag);
     }
 }
 

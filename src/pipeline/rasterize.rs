@@ -17,7 +17,9 @@ pub const TILE: i32 = 64;
 /// Primitives waiting to be rasterized, with the fragment state each was drawn with.
 #[derive(Debug, Default)]
 pub struct Bins {
-    prims: Vec<(Setup, FragState)>,
+    prims: Vec<Setup>,
+    /// The fragment state of each of `prims`.
+    frags: Vec<FragState>,
     /// Per band, the indices of the primitives touching it, in order.
     bands: Vec<Vec<u32>>,
 }
@@ -28,22 +30,41 @@ const MAX_BINNED: usize = 1 << 16;
 impl Bins {
     /// Adds a primitive.
     pub fn push(&mut self, s: Setup, f: FragState) {
-        let idx = self.prims.len() as u32;
-        let (b0, b1) = ((s.bbox[1] / TILE) as usize, ((s.bbox[3] - 1) / TILE) as usize);
-        if self.bands.len() <= b1 {
-            self.bands.resize_with(b1 + 1, Vec::new);
-        }
-        for band in &mut self.bands[b0..=b1] {
-            band.push(idx);
-        }
-        self.prims.push((s, f));
+        let start = self.prims.len();
+        self.prims.push(s);
+        self.commit(start, f);
     }
 
-    /// Adds primitives, in order, all drawn with `f`.
-    pub fn extend(&mut self, setups: impl IntoIterator<Item = Setup>, f: FragState) {
-        for s in setups {
-            self.push(s, f);
+    /// Adds the primitives of `setups` (moved in one block, leaving it empty), in order, all drawn with `f`.
+    pub fn append(&mut self, setups: &mut Vec<Setup>, f: FragState) {
+        let start = self.prims.len();
+        self.prims.append(setups);
+        self.commit(start, f);
+    }
+
+    /// The list primitives can be set up into directly (no move afterwards); `commit` then bins them.
+    pub fn setups(&mut self) -> &mut Vec<Setup> {
+        &mut self.prims
+    }
+
+    /// Bins the primitives from index `start` on, all drawn with `f`.
+    pub fn commit(&mut self, start: usize, f: FragState) {
+        for idx in start..self.prims.len() {
+            let b = self.prims[idx].bbox;
+            let (b0, b1) = ((b[1] / TILE) as usize, ((b[3] - 1) / TILE) as usize);
+            if self.bands.len() <= b1 {
+                self.bands.resize_with(b1 + 1, Vec::new);
+            }
+            for band in &mut self.bands[b0..=b1] {
+                band.push(idx as u32);
+            }
+            self.frags.push(f);
         }
+    }
+
+    /// How many primitives wait.
+    pub fn len(&self) -> usize {
+        self.prims.len()
     }
 
     /// Whether nothing waits.
@@ -68,17 +89,17 @@ impl Bins {
         let colors: Vec<&mut [[u8; 4]]> = color.rchunks_mut(band_len).collect();
         let mut depths: Vec<&mut [u32]> = depth.rchunks_mut(band_len).collect();
         depths.resize_with(colors.len(), || &mut []);
-        let (prims, bands) = (&self.prims, &self.bands);
+        let (prims, frags, bands) = (&self.prims, &self.frags, &self.bands);
         colors.into_par_iter().zip(depths).enumerate().for_each(|(b, (color, depth))| {
             let Some(list) = bands.get(b) else { return };
             let j0 = b as i32 * TILE;
             let mut band = Band { color, depth, width: w, j0, j1: (j0 + TILE).min(h as i32) };
             for &p in list {
-                let (s, f) = &prims[p as usize];
-                fill_band(f, &mut band, s);
+                fill_band(&frags[p as usize], &mut band, &prims[p as usize]);
             }
         });
         self.prims.clear();
+        self.frags.clear();
         for b in &mut self.bands {
             b.clear();
         }
