@@ -360,21 +360,31 @@ impl<C: ColorStorage> Framebuffer<C> {
     pub fn write_to(&self, dst: &mut [u8], layout: ColorLayout, row_length: usize, y_up: bool) {
         let bpp = layout.bytes_per_pixel();
         let row_length = row_length.max(self.width);
-        if self.height == 0 || dst.len() < ((self.height - 1) * row_length + self.width) * bpp {
+        if self.height == 0 || self.width == 0 || dst.len() < ((self.height - 1) * row_length + self.width) * bpp {
             return;
         }
-        for y in 0..self.height {
-            let dst_row = if y_up { y } else { self.height - 1 - y };
-            let out = &mut dst[dst_row * row_length * bpp..];
-            let src = &self.color.as_ref()[y * self.width..(y + 1) * self.width];
+        use rayon::prelude::*;
+        let (w, h) = (self.width, self.height);
+        let color = self.color.as_ref();
+        // One destination row (`row_length` pixels, the last one possibly cut to `w`) from source row y.
+        let copy = |(d, out): (usize, &mut [u8])| {
+            let y = if y_up { d } else { h - 1 - d };
+            let src = &color[y * w..(y + 1) * w];
             if layout == ColorLayout::Rgba {
                 // The buffer's own layout: a row is one copy.
-                out[..src.len() * 4].copy_from_slice(src.as_flattened());
+                out[..w * 4].copy_from_slice(src.as_flattened());
             } else {
                 for (px, o) in src.iter().zip(out.chunks_exact_mut(bpp)) {
                     layout.store(*px, o);
                 }
             }
+        };
+        let rows = &mut dst[..((h - 1) * row_length + w) * bpp];
+        // A whole frame is copied on all cores.
+        if w * h >= 1 << 16 {
+            rows.par_chunks_mut(row_length * bpp).enumerate().for_each(copy);
+        } else {
+            rows.chunks_mut(row_length * bpp).enumerate().for_each(copy);
         }
     }
 }

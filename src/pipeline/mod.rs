@@ -327,14 +327,12 @@ fn clipped_triangle(
                 },
             };
             let precise = plan.precise.is_some();
-            if let Some(mut s) =
-                setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat, plan.separate_specular, precise)
+            if let Some(s) =
+                setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat, plan.separate_specular, precise, out)
+                && let (Some(products), Some(lp)) = (phong, &plan.lighting)
             {
-                if let (Some(products), Some(lp)) = (phong, &plan.lighting) {
-                    let face = if back { 1 } else { 0 };
-                    setup::attach_phong(&mut s, w, lp.clone(), products[face], back);
-                }
-                out.push(s);
+                let face = if back { 1 } else { 0 };
+                setup::attach_phong(s, w, lp.clone(), products[face], back);
             }
         }
         PolygonMode::Line => {

@@ -286,10 +286,10 @@ impl TriPlanes {
     }
 }
 
-/// Sets up a filled triangle from its snapped positions; None when it covers no candidate pixel. `flat` gives
-/// the constant colour of flat shading.
+/// Sets up a filled triangle from its snapped positions onto the end of `out` (built there, not moved) and
+/// returns it; None when it covers no candidate pixel. `flat` gives the constant colour of flat shading.
 #[allow(clippy::too_many_arguments)]
-pub fn triangle(
+pub fn triangle<'o>(
     s: &Snapped,
     v: [&WindowVertex; 3],
     bounds: [i32; 4],
@@ -297,7 +297,8 @@ pub fn triangle(
     flat: Option<FlatColors>,
     separate: bool,
     precise: bool,
-) -> Option<Setup> {
+    out: &'o mut Vec<Setup>,
+) -> Option<&'o mut Setup> {
     let (mut p, mut v) = (s.p, v);
     if s.area < 0 {
         p.swap(0, 1);
@@ -310,7 +311,8 @@ pub fn triangle(
     let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
     let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
     let z64 = precise.then(|| Plane64::through(v));
-    Some(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, phong: None })
+    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, phong: None });
+    out.last_mut()
 }
 
 #[inline]
