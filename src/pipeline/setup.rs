@@ -565,10 +565,11 @@ mod tests {
     fn planes_reproduce_vertex_values() {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
-        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false).unwrap();
+        let mut out = Vec::new();
+        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false, &mut out).unwrap();
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
-            let col = color_at(&t, v.window.x - 0.5, v.window.y - 0.5);
+            let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);
             assert!((col - v.color).abs().max_element() < 1e-5);
         }
     }
