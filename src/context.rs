@@ -78,6 +78,12 @@ pub enum Precision {
 /// that a long glBegin(GL_TRIANGLES) does not hold every vertex until glEnd.
 const BATCH: usize = 3 * 4 * 512;
 
+/// Batches of fewer vertices than this are queued and drawn together (`Context::draw_queue`).
+const QUEUE_BELOW: usize = 2048;
+
+/// The queue is drawn when it holds this many vertices.
+const QUEUE_MAX: usize = 16384;
+
 /// A GL rendering context: all GL state, the framebuffer, and the sticky error.
 ///
 /// The colour buffer is the context's own (`Context`, that is `Context<Vec<[u8; 4]>>`, made by `new` or
@@ -114,6 +120,11 @@ pub struct Context<C: ColorStorage = Vec<[u8; 4]>> {
     /// Whether dropping the context rasterizes what is still waiting (a borrowed colour buffer).
     flush_on_drop: bool,
     scratch: Scratch,
+    /// Small batches waiting to be drawn together (`draw_queue`), and how many vertices they hold.
+    queue: Vec<pipeline::Queued>,
+    queued: usize,
+    /// Emptied vertex and set-up lists, for the next batches.
+    spare: Vec<(Vec<Vertex>, Vec<pipeline::setup::Setup>)>,
     /// A context is used from one thread at a time: `Send`, not `Sync`.
     _not_sync: std::marker::PhantomData<std::cell::Cell<()>>,
 }
@@ -263,6 +274,9 @@ impl<C: ColorStorage> Context<C> {
             sized: false,
             flush_on_drop: false,
             scratch: Scratch::default(),
+            queue: Vec::new(),
+            queued: 0,
+            spare: Vec::new(),
             _not_sync: std::marker::PhantomData,
         }
     }
@@ -337,7 +351,26 @@ impl<C: ColorStorage> Context<C> {
     /// assert_eq!(ctx.framebuffer().color[5 * 8 + 5], [255, 255, 255, 255]);
     /// ```
     pub fn flush_raster(&mut self) {
+        self.draw_queue();
         self.scratch.bins.flush(&mut self.fb);
+    }
+
+    /// Draws the batches waiting in the queue into the bins (rasterizing the bins when they are full).
+    fn draw_queue(&mut self) {
+        if self.queue.is_empty() {
+            return;
+        }
+        pipeline::draw_queued(&mut self.queue, &mut self.scratch.bins);
+        // Keep the vertex and primitive lists for the next batches.
+        for q in self.queue.drain(..) {
+            let mut v = q.verts;
+            v.clear();
+            self.spare.push((v, q.out));
+        }
+        self.queued = 0;
+        if self.scratch.bins.full() {
+            self.scratch.bins.flush(&mut self.fb);
+        }
     }
 
     /// The raw state (what glGet reports).
@@ -856,6 +889,32 @@ impl<C: ColorStorage> Context<C> {
         if self.verts.is_empty() {
             return;
         }
+        if self.plan.is_none() {
+            // Mesa analyses the modelview when it validates state for a draw.
+            self.state.matrices.modelview.analyse();
+            self.plan = Some(Plan::build(&self.state, &self.fb));
+        }
+        // Small batches wait in a queue and are drawn together on all cores (`draw_queued`); a large one is drawn
+        // at once, after the queue, with its own work spread across cores.
+        if self.verts.len() < QUEUE_BELOW {
+            let (verts, out) = self.spare.pop().unwrap_or_default();
+            let q = pipeline::Queued {
+                plan: self.plan.clone().expect("built above"),
+                mode,
+                verts: std::mem::replace(&mut self.verts, verts),
+                verts64: std::mem::take(&mut self.verts64),
+                materials: self.batch_materials,
+                events: std::mem::take(&mut self.events),
+                out,
+            };
+            self.queued += q.verts.len();
+            self.queue.push(q);
+            if self.queued >= QUEUE_MAX {
+                self.draw_queue();
+            }
+            return;
+        }
+        self.draw_queue();
         let plan = match &self.plan {
             Some(p) => p,
             None => {

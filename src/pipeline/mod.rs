@@ -79,21 +79,75 @@ pub struct Batch<'a> {
     pub events: &'a [lighting::MaterialEvent],
 }
 
-/// Draws a batch: its primitives go to `s.bins`, to be rasterized by `Bins::flush`.
-pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
-    let (mode, verts) = (batch.mode, batch.verts);
-    if plan.bounds[0] >= plan.bounds[2] || plan.bounds[1] >= plan.bounds[3] {
-        return;
+/// A batch kept for later (`draw_queued`): its vertices and everything drawing them needs, owned.
+#[derive(Debug)]
+pub struct Queued {
+    /// The plan in force at its glEnd.
+    pub plan: Plan,
+    /// The primitive.
+    pub mode: Primitive,
+    /// The vertices.
+    pub verts: Vec<Vertex>,
+    /// Their positions in f64 (`Precision::Double`; empty otherwise).
+    pub verts64: Vec<glam::DVec4>,
+    /// The [front, back] materials at the first vertex.
+    pub materials: [Material; 2],
+    /// glMaterial calls between its vertices.
+    pub events: Vec<lighting::MaterialEvent>,
+    /// Its set-up primitives, between `draw_queued`'s setup and binning (a list kept from batch to batch, so
+    /// that its memory is not given back and asked for again).
+    pub out: Vec<Setup>,
+}
+
+/// Draws queued batches (each too small to be worth splitting across cores): the batches are transformed, lit,
+/// assembled and set up in parallel, one per core at a time, and their primitives go to `bins` in queue order,
+/// so the bins are the same as drawing them one by one.
+pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
+    use rayon::prelude::*;
+    queue.par_iter_mut().for_each_init(
+        || (Vec::new(), Vec::new(), Work::default()),
+        |(clip, prims, work), q| {
+            let batch = Batch {
+                mode: q.mode,
+                verts: &q.verts,
+                verts64: &q.verts64,
+                materials: &q.materials,
+                events: &q.events,
+            };
+            q.out.clear();
+            if prepare(&q.plan, &batch, clip, prims) {
+                set_up(&q.plan, &batch, clip, prims, work, &mut q.out);
+            }
+        },
+    );
+    for q in queue {
+        bins.append(&mut q.out, q.plan.frag);
     }
-    vertices(plan, &batch, &mut s.clip);
-    s.prims.clear();
-    let split = if mode == Primitive::Quads && (plan.draw_pipeline || s.clip.iter().any(|v| clip::outcode(v.clip) != 0))
-    {
+}
+
+/// Transforms and lights the batch into `clip` and assembles its primitives into `prims`; false when nothing
+/// can be drawn (an empty scissor box).
+fn prepare(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex>, prims: &mut Vec<Prim>) -> bool {
+    if plan.bounds[0] >= plan.bounds[2] || plan.bounds[1] >= plan.bounds[3] {
+        return false;
+    }
+    vertices(plan, batch, clip);
+    prims.clear();
+    let quads = batch.mode == Primitive::Quads;
+    let split = if quads && (plan.draw_pipeline || clip.iter().any(|v| clip::outcode(v.clip) != 0)) {
         assembly::Split::Pipeline
     } else {
         assembly::Split::Direct
     };
-    assembly::assemble(mode, verts.len(), split, &mut s.prims);
+    assembly::assemble(batch.mode, batch.verts.len(), split, prims);
+    true
+}
+
+/// Draws a batch: its primitives go to `s.bins`, to be rasterized by `Bins::flush`.
+pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
+    if !prepare(plan, &batch, &mut s.clip, &mut s.prims) {
+        return;
+    }
     // Primitives are set up in order into lists that go to the bins in order, so that the image does not depend
     // on how many run at once.
     let clip = &s.clip[..];
