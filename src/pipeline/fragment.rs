@@ -62,18 +62,21 @@ pub fn to_unorm8(c: Vec4) -> [u8; 4] {
 /// In f32 for 16- and 24-bit buffers, as llvmpipe; in f64 for 32 bits, which f32 cannot hold.
 #[inline(always)]
 pub fn depth_to_fixed(z: f32, max: u32) -> u32 {
-    if max <= 0xFF_FFFF { depth_f32(z, max as f32) } else { (saturate(z) as f64 * max as f64).round_ties_even() as u32 }
+    if max <= 0xFF_FFFF { depth_f32(z, max as f32) } else { rint_u32(saturate(z) as f64 * max as f64) }
 }
 
-/// rint(clamp(z, 0, 1) · max) for max < 2^24: below 2^23, adding and subtracting 2^23 rounds to the nearest
-/// integer, ties to even, in f32 arithmetic; at or above 2^23 every f32 is already an integer. (A select and a
-/// conversion of an exact integer, where `round_ties_even` would be a library call without SSE4.1.)
+/// rint(v) for v in [0, 2^32): v + 2^52 holds v rounded to an integer (ties to even) in its low 32 bits.
+#[inline(always)]
+fn rint_u32(v: f64) -> u32 {
+    ((v + 4503599627370496.0).to_bits() & 0xFFFF_FFFF) as u32
+}
+
+/// rint(clamp(z, 0, 1) · max) for max < 2^24, the product in f32: the product widened to f64 plus 2^52 holds
+/// the product rounded to an integer (ties to even) in its low mantissa bits, which are read off without a
+/// float-to-integer conversion (Rust's saturating `as` would be a scalar compare and move per lane).
 #[inline(always)]
 fn depth_f32(z: f32, max: f32) -> u32 {
-    const MAGIC: f32 = 8388608.0;
-    let v = saturate(z) * max;
-    let r = if v < MAGIC { (v + MAGIC) - MAGIC } else { v };
-    r as i32 as u32
+    rint_u32((saturate(z) * max) as f64)
 }
 
 /// Pixels shaded together: one AVX register of f32 lanes.
@@ -175,7 +178,7 @@ fn group<const DEPTH: u32>(
             let max = depth.max as f64;
             std::array::from_fn(|k| {
                 let v = p.at(fi[k] as f64, fj as f64);
-                (if v > 0.0 { v.min(1.0) } else { 0.0 } * max).round_ties_even() as u32
+                rint_u32(if v > 0.0 { v.min(1.0) } else { 0.0 } * max)
             })
         } else if depth.max <= 0xFF_FFFF {
             let max = depth.max as f32;
@@ -314,6 +317,13 @@ mod tests {
             assert_eq!(unorm8(v) as u32, plain(255.0), "unorm8({v})");
             assert_eq!(depth_f32(v, 16777215.0), plain(16777215.0), "depth24({v})");
             assert_eq!(depth_f32(v, 65535.0), plain(65535.0), "depth16({v})");
+        }
+        // 32 bits, in f64: the same as rounding and converting.
+        for k in 0..=100_000u32 {
+            let v = k as f64 / 100_000.0 * u32::MAX as f64;
+            for x in [v, (v.floor() + 0.5).min(u32::MAX as f64)] {
+                assert_eq!(rint_u32(x), x.round_ties_even() as u32, "rint_u32({x})");
+            }
         }
         // Every f32 in [0.5, 1] near the top of the 24-bit range, where f32 spacing is at most one unit.
         let mut v = 0.9999f32;
