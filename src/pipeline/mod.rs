@@ -191,7 +191,7 @@ fn vertices(plan: &Plan, batch: &Batch, out: &mut Vec<ClipVertex>) {
     use rayon::prelude::*;
     const CHUNK: usize = 2048;
     let verts = batch.verts;
-    out.clear();
+    // Every record is written below: the list only changes length (no clearing of the records it keeps).
     out.resize(verts.len(), ClipVertex::default());
     let chunk = |(c, o): (usize, &mut [ClipVertex])| {
         crate::ffi::cpu::with_best_cpu(VertexChunk { plan, batch, start: c * CHUNK, out: o });
