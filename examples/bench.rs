@@ -7,9 +7,12 @@
 //!
 //! Run: `cargo run --release --example bench` (`-- --quick` for one run of each).
 
+mod support;
+
 use softgl::image::Image;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use support::{compile, lib_dir, softgl_args};
 
 const SCENES: [&str; 5] = ["cubes540", "spheres", "spotfloor", "fill", "mesh200k"];
 
@@ -19,18 +22,6 @@ struct Setting {
     bin: PathBuf,
     arg: &'static str,
     env: Vec<(&'static str, &'static str)>,
-}
-
-fn compile(src: &Path, out: &Path, args: &[String]) -> Result<(), String> {
-    let o = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))
-        .args(["-O2", "-std=c99"])
-        .arg(src)
-        .arg("-o")
-        .arg(out)
-        .args(args)
-        .output()
-        .map_err(|e| e.to_string())?;
-    if o.status.success() { Ok(()) } else { Err(String::from_utf8_lossy(&o.stderr).into_owned()) }
 }
 
 /// Runs `frames` frames of `scene`; returns the frame times (ms) after the first and the image.
@@ -225,21 +216,10 @@ fn main() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let work = root.join("target/bench");
     std::fs::create_dir_all(&work).expect("create target/bench");
-    let exe = std::env::current_exe().expect("current_exe");
-    let profile = exe.parent().and_then(Path::parent).expect("target/<profile>");
-    let lib = [profile.join("deps"), profile.to_path_buf()]
-        .into_iter()
-        .find(|d| d.join("libsoftgl.so").exists())
-        .expect("libsoftgl.so next to the example");
+    let lib = lib_dir();
     let src = root.join("examples/c/bench.c");
     let (sbin, obin) = (work.join("bench_softgl"), work.join("bench_osmesa"));
-    let sargs = vec![
-        format!("-I{}", root.join("include").display()),
-        format!("-L{}", lib.display()),
-        "-lsoftgl".into(),
-        format!("-Wl,-rpath,{}", lib.display()),
-        "-lm".into(),
-    ];
+    let sargs = softgl_args(&root, &lib);
     compile(&src, &sbin, &sargs).unwrap_or_else(|e| panic!("building bench.c against softgl: {e}"));
     let osmesa = compile(&src, &obin, &["-lOSMesa".into(), "-lGLU".into(), "-lm".into()]).is_ok();
     if !osmesa {

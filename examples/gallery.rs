@@ -4,37 +4,13 @@
 //!
 //! Run: `cargo run --release --example gallery`
 
+mod support;
+
 use softgl::image::Image;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
-
-fn lib_dir() -> PathBuf {
-    // target/<profile>/examples/gallery → target/<profile>. The copy in deps/ is the one this cargo run built
-    // (a copy in target/<profile>/ is only refreshed by `cargo build`).
-    let exe = std::env::current_exe().expect("current_exe");
-    let profile = exe.parent().and_then(Path::parent).expect("example binary sits in target/<profile>/examples");
-    [profile.join("deps"), profile.to_path_buf()]
-        .into_iter()
-        .find(|d| d.join("libsoftgl.so").exists())
-        .unwrap_or_else(|| panic!("libsoftgl.so not found under {}", profile.display()))
-}
-
-fn cc() -> String {
-    std::env::var("CC").unwrap_or_else(|_| "cc".into())
-}
-
-fn compile(src: &Path, out: &Path, args: &[String]) -> Result<(), String> {
-    let o = Command::new(cc())
-        .args(["-O2", "-std=c99"])
-        .arg(src)
-        .arg("-o")
-        .arg(out)
-        .args(args)
-        .output()
-        .map_err(|e| format!("cannot run {}: {e} (install a C compiler, e.g. apt-get install gcc)", cc()))?;
-    if o.status.success() { Ok(()) } else { Err(String::from_utf8_lossy(&o.stderr).into_owned()) }
-}
+use support::{compile, lib_dir, softgl_args};
 
 fn run(bin: &Path, dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
@@ -59,13 +35,7 @@ fn main() {
     let lib = lib_dir();
 
     let softgl_bin = work.join("scenes_softgl");
-    let args = vec![
-        format!("-I{}", root.join("include").display()),
-        format!("-L{}", lib.display()),
-        "-lsoftgl".into(),
-        format!("-Wl,-rpath,{}", lib.display()),
-        "-lm".into(),
-    ];
+    let args = softgl_args(&root, &lib);
     if let Err(e) = compile(&src, &softgl_bin, &args) {
         eprintln!("gallery: building scenes.c against softgl failed:\n{e}");
         std::process::exit(1);
