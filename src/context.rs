@@ -915,14 +915,7 @@ impl<C: ColorStorage> Context<C> {
             return;
         }
         self.draw_queue();
-        let plan = match &self.plan {
-            Some(p) => p,
-            None => {
-                // Mesa analyses the modelview when it validates state for a draw.
-                self.state.matrices.modelview.analyse();
-                self.plan.insert(Plan::build(&self.state, &self.fb))
-            }
-        };
+        let plan = self.plan.as_ref().expect("built above");
         let batch = Batch {
             mode,
             verts: &self.verts,

@@ -28,13 +28,6 @@ pub struct Bins {
 const MAX_BINNED: usize = 1 << 16;
 
 impl Bins {
-    /// Adds a primitive.
-    pub fn push(&mut self, s: Setup, f: FragState) {
-        let start = self.prims.len();
-        self.prims.push(s);
-        self.commit(start, f);
-    }
-
     /// Adds the primitives of `setups` (moved in one block, leaving it empty), in order, all drawn with `f`.
     pub fn append(&mut self, setups: &mut Vec<Setup>, f: FragState) {
         let start = self.prims.len();
