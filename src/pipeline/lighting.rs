@@ -45,6 +45,8 @@ pub struct PlanLight {
     pub specular: Vec3,
     /// Eye-space position; w = 0 for a directional light.
     pub position: Vec4,
+    /// For a positional light: the point position.xyz / position.w (GL 1.5 §2.14.1, P_pli).
+    pub at: Vec3,
     /// For a directional light: VP̂ = normalize(position.xyz).
     pub direction: Vec3,
     /// For a directional light: ĥ = normalize(VP̂ + (0, 0, 1)) (used by the infinite viewer).
@@ -130,6 +132,7 @@ impl LightPlan {
                     diffuse: li.diffuse.truncate(),
                     specular: li.specular.truncate(),
                     position: li.position,
+                    at: li.position.truncate() / li.position.w,
                     direction,
                     half: normalize(direction + Vec3::Z),
                     spot,
@@ -206,7 +209,7 @@ fn shade(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> (Vec4, Vec4) {
         let (vp, mut factor) = if l.position.w == 0.0 {
             (l.direction, 1.0)
         } else {
-            let to_light = l.position.truncate() / l.position.w - eye;
+            let to_light = l.at - eye;
             let d2 = to_light.dot(to_light);
             // A light exactly at the vertex has no direction: it lights with its ambient term only, at distance 0
             // (the spec's VP̂ is undefined there; Mesa's drivers disagree).
@@ -437,8 +440,7 @@ pub fn shade8(plan: &LightPlan, p: &Products, n: &V8, eye: &V8) -> (V8, V8) {
         let (vp, mut factor) = if directional {
             (V8::splat(l.direction), [1.0; W])
         } else {
-            let at = l.position.truncate() / l.position.w;
-            let to_light = V8::splat(at).zip(eye, |a, e| a - e);
+            let to_light = V8::splat(l.at).zip(eye, |a, e| a - e);
             let d2 = to_light.dot(&to_light);
             // d2 = 0: no direction and distance 0, as in `shade` (to_light · 0 is a zero vector there).
             let inv = f8(|k| if d2[k] == 0.0 { 0.0 } else { 1.0 / d2[k].sqrt() });
@@ -705,7 +707,7 @@ mod tests {
             n[1] = Vec3::ZERO;
             n[2] = Vec3::new(f32::NAN, 0.0, 1.0);
             if let Some(l) = plan.lights.iter().find(|l| l.position.w != 0.0) {
-                eye[3] = l.position.truncate() / l.position.w;
+                eye[3] = l.at;
             }
             let (pri, sec) = shade8(&plan, &p, &V8::from_fn(|k| n[k]), &V8::from_fn(|k| eye[k]));
             for k in 0..W {
