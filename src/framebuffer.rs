@@ -99,6 +99,14 @@ pub trait ColorStorage: AsRef<[[u8; 4]]> + AsMut<[[u8; 4]]> {}
 
 impl<T: AsRef<[[u8; 4]]> + AsMut<[[u8; 4]]>> ColorStorage for T {}
 
+/// `n` zeroed values, or None when the memory cannot be had.
+fn zeroed<T: Clone + Default>(n: usize) -> Option<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).ok()?;
+    v.resize(n, T::default());
+    Some(v)
+}
+
 /// Colour and depth storage for one context. `C` holds the colour pixels: owned by default, or borrowed.
 ///
 /// ```
@@ -149,14 +157,8 @@ impl Framebuffer {
     /// ```
     pub fn try_new(width: usize, height: usize, depth_bits: u32) -> Option<Self> {
         let n = width.checked_mul(height)?;
-        let mut color = Vec::new();
-        color.try_reserve_exact(n).ok()?;
-        color.resize(n, [0; 4]);
-        let mut depth = Vec::new();
-        if depth_bits > 0 {
-            depth.try_reserve_exact(n).ok()?;
-            depth.resize(n, 0);
-        }
+        let color = zeroed(n)?;
+        let depth = if depth_bits > 0 { zeroed(n)? } else { Vec::new() };
         Some(Framebuffer { width, height, color, depth, depth_bits })
     }
 
@@ -201,11 +203,7 @@ impl<'a> Framebuffer<&'a mut [[u8; 4]]> {
             return None;
         }
         let color = &mut color[..n];
-        let mut depth = Vec::new();
-        if depth_bits > 0 {
-            depth.try_reserve_exact(n).ok()?;
-            depth.resize(n, 0);
-        }
+        let depth = if depth_bits > 0 { zeroed(n)? } else { Vec::new() };
         Some(Framebuffer { width, height, color, depth, depth_bits })
     }
 }
