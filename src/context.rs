@@ -710,11 +710,11 @@ impl<C: ColorStorage> Context<C> {
     pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> Result<(), GlError> {
         let exact = || DMat4::orthographic_rh_gl(l, r, b, t, n, f);
         // Under Precision::Double the planes are checked as given (a box 1e8 from the origin is not empty).
-        let invalid64 = l == r || b == t || n == f;
+        let invalid64 = matrix::ortho_invalid([l, r, b, t, n, f]);
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
         self.command(|c| {
             let invalid = match c.precision {
-                Precision::Single => l == r || b == t || n == f,
+                Precision::Single => matrix::ortho_invalid([l, r, b, t, n, f]),
                 Precision::Double => invalid64,
             };
             if invalid {
@@ -739,11 +739,11 @@ impl<C: ColorStorage> Context<C> {
     /// under `Precision::Double`, as given); GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> Result<(), GlError> {
         let exact = DMat4::frustum_rh_gl(l, r, b, t, n, f);
-        let invalid64 = n <= 0.0 || f <= 0.0 || n == f || l == r || t == b;
+        let invalid64 = matrix::frustum_invalid([l, r, b, t, n, f]);
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
         self.command(|c| {
             let invalid = match c.precision {
-                Precision::Single => n <= 0.0 || f <= 0.0 || n == f || l == r || t == b,
+                Precision::Single => matrix::frustum_invalid([l, r, b, t, n, f]),
                 Precision::Double => invalid64,
             };
             if invalid {

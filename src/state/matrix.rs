@@ -453,6 +453,29 @@ pub fn mul_affine(a: &Mat4, b: &Mat4) -> Mat4 {
     Mat4::from_cols_array(&p)
 }
 
+/// glOrtho's GL_INVALID_VALUE test on (left, right, bottom, top, near, far): an empty box, in Mesa's
+/// order of tests (f32 after the cast as Mesa, or f64 under `Precision::Double`).
+///
+/// ```
+/// # use softgl::state::matrix::ortho_invalid;
+/// assert!(ortho_invalid([1.0f32, 1.0, 0.0, 1.0, 0.0, 1.0]) && !ortho_invalid([0.0f64, 1.0, 0.0, 1.0, 0.0, 1.0]));
+/// ```
+pub fn ortho_invalid<T: PartialEq>([l, r, b, t, n, f]: [T; 6]) -> bool {
+    l == r || b == t || n == f
+}
+
+/// glFrustum's GL_INVALID_VALUE test on (left, right, bottom, top, near, far): a near or far plane not in front
+/// of the eye, or an empty box, as Mesa tests it.
+///
+/// ```
+/// # use softgl::state::matrix::frustum_invalid;
+/// assert!(frustum_invalid([-1.0f32, 1.0, -1.0, 1.0, 0.0, 1.0]) && !frustum_invalid([-1.0f64, 1.0, -1.0, 1.0, 1.0, 2.0]));
+/// ```
+pub fn frustum_invalid<T: PartialOrd + From<f32>>([l, r, b, t, n, f]: [T; 6]) -> bool {
+    let zero = T::from(0.0);
+    n <= zero || f <= zero || n == f || l == r || t == b
+}
+
 /// The matrix of glOrtho (GL 1.5 §2.11.2), built in f32 from arguments already cast to f32.
 ///
 /// ```
