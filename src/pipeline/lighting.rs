@@ -264,19 +264,31 @@ pub fn finish(p: &Products, pri: Vec3, sec: Vec3) -> (Vec4, Vec4) {
 /// far below 8-bit output) at a fraction of powf's cost. Other exponents take powf.
 #[inline]
 fn pow(x: f32, e: f32) -> f32 {
+    pow_lanes([x], e)[0]
+}
+
+/// `pow` in every lane, for an exponent the lanes share: one step of the squaring is one instruction over the
+/// lanes (N = 8 for `shade8`, 1 for `pow`).
+#[inline(always)]
+fn pow_lanes<const N: usize>(x: [f32; N], e: f32) -> [f32; N] {
     let n = e as u32;
     if n as f32 != e || n > 128 {
-        return x.powf(e);
+        return x.map(|v| v.powf(e));
     }
-    let (mut base, mut acc, mut k) = (x as f64, 1.0f64, n);
-    while k > 0 {
-        if k & 1 == 1 {
-            acc *= base;
+    let mut base: [f64; N] = x.map(|v| v as f64);
+    let (mut acc, mut bits) = ([1.0f64; N], n);
+    while bits > 0 {
+        if bits & 1 == 1 {
+            for (a, b) in acc.iter_mut().zip(&base) {
+                *a *= *b;
+            }
         }
-        base *= base;
-        k >>= 1;
+        for b in &mut base {
+            *b *= *b;
+        }
+        bits >>= 1;
     }
-    acc as f32
+    acc.map(|v| v as f32)
 }
 
 /// `v · factor` where a zero component stays zero even when the factor is infinite (all-zero attenuation): the
@@ -395,30 +407,6 @@ impl V8 {
     }
 }
 
-/// `pow` in every lane, for an exponent shared by the lanes: the same repeated squaring, a vector instruction
-/// per step.
-#[inline(always)]
-fn pow8(x: &F8, e: f32) -> F8 {
-    let n = e as u32;
-    if n as f32 != e || n > 128 {
-        return f8(|k| x[k].powf(e));
-    }
-    let mut base: [f64; W] = std::array::from_fn(|k| x[k] as f64);
-    let (mut acc, mut bits) = ([1.0f64; W], n);
-    while bits > 0 {
-        if bits & 1 == 1 {
-            for k in 0..W {
-                acc[k] *= base[k];
-            }
-        }
-        for b in &mut base {
-            *b *= *b;
-        }
-        bits >>= 1;
-    }
-    f8(|k| acc[k] as f32)
-}
-
 /// `scaled` in every lane.
 #[inline(always)]
 fn scaled8(v: &V8, factor: &F8) -> V8 {
@@ -455,7 +443,7 @@ pub fn shade8(plan: &LightPlan, p: &Products, n: &V8, eye: &V8) -> (V8, V8) {
         if let Some((dir, cos_cutoff, exponent)) = l.spot {
             let s = f8(|k| (-vp.x[k] * dir.x) + (-vp.y[k] * dir.y) + (-vp.z[k] * dir.z));
             lit = std::array::from_fn(|k| s[k] > cos_cutoff);
-            let sp = pow8(&s, exponent);
+            let sp = pow_lanes(s, exponent);
             factor = f8(|k| factor[k] * sp[k]);
         }
         let ndotl = n.dot(&vp);
@@ -474,7 +462,7 @@ pub fn shade8(plan: &LightPlan, p: &Products, n: &V8, eye: &V8) -> (V8, V8) {
                 [1.0; W]
             } else {
                 let nh = n.dot(&h);
-                pow8(&f8(|k| nh[k].max(0.0)), p.shininess)
+                pow_lanes(f8(|k| nh[k].max(0.0)), p.shininess)
             };
             let s = V8::splat(spe).scale(&spec);
             if plan.separate_specular {
