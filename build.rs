@@ -1,8 +1,12 @@
-//! Generates `include/GL/gl.h`, `glu.h` and `osmesa.h` from the C entry points in `src/ffi/` and the enum values in
+//! Generates the entry points, the recorded command type and GetProcAddress's table from the command table
+//! `src/api.table` (build/api.rs), then `include/GL/gl.h`, `glu.h` and `osmesa.h` from the C entry points in `src/ffi/` and the enum values in
 //! `src/enums.rs` with cbindgen. A header is written only when its content changes, so the committed copies stay
 //! byte-identical to a fresh generation (CI checks this with `git diff --exit-code include`).
 
 use std::path::Path;
+
+#[path = "build/api.rs"]
+mod api;
 
 const GL_PREAMBLE: &str = r#"/* GL types, calling-convention macros and version flags of a GL 1.1 <GL/gl.h>. */
 #ifndef GLAPI
@@ -76,9 +80,10 @@ fn generate(out: &str, sources: &[&str], guard: &str, includes: &[&str], preambl
 }
 
 fn main() {
-    for f in ["build.rs", "src/enums.rs", "src/ffi/gl.rs", "src/ffi/glu.rs", "src/ffi/osmesa.rs"] {
+    for f in ["build.rs", "build/api.rs", "src/api.table", "src/enums.rs", "src/ffi/glu.rs", "src/ffi/osmesa.rs"] {
         println!("cargo:rerun-if-changed={f}");
     }
+    api::generate("src/api.table");
     generate("include/GL/gl.h", &["src/enums.rs", "src/ffi/gl.rs"], "__gl_h_", &[], Some(GL_PREAMBLE));
     generate("include/GL/glu.h", &["src/ffi/glu.rs"], "__glu_h__", &["GL/gl.h"], None);
     generate("include/GL/osmesa.h", &["src/ffi/osmesa.rs"], "OSMESA_H", &["GL/gl.h"], None);

@@ -5,6 +5,8 @@
 //! `get_error`; between `begin` and `end` only the vertex-attribute commands run, and every other command records
 //! GL_INVALID_OPERATION without effect while the primitive continues.
 
+pub mod lists;
+
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::{ColorLayout, ColorStorage, Framebuffer};
@@ -125,6 +127,8 @@ pub struct Context<C: ColorStorage = Vec<[u8; 4]>> {
     queued: usize,
     /// Emptied vertex and set-up lists, for the next batches.
     spare: Vec<(Vec<Vertex>, Vec<pipeline::setup::Setup>)>,
+    /// Display lists.
+    lists: lists::Lists,
     /// A context is used from one thread at a time: `Send`, not `Sync`.
     _not_sync: std::marker::PhantomData<std::cell::Cell<()>>,
 }
@@ -277,6 +281,7 @@ impl<C: ColorStorage> Context<C> {
             queue: Vec::new(),
             queued: 0,
             spare: Vec::new(),
+            lists: lists::Lists::default(),
             _not_sync: std::marker::PhantomData,
         }
     }
@@ -994,6 +999,27 @@ impl<C: ColorStorage> Context<C> {
     /// ```
     pub fn normal(&mut self, n: Vec3) {
         self.state.current.normal = n;
+    }
+
+    /// glRect: the rectangle with corners (x1, y1) and (x2, y2) at z = 0, drawn as Mesa draws it: glBegin(GL_QUADS)
+    /// with (x1, y1), (x2, y1), (x2, y2), (x1, y2) (GL 1.5 §2.10), so the winding follows the corners' order.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.rect([-1.0, -1.0, 0.0, 0.0]).unwrap(); // the lower-left quarter
+    /// let fb = ctx.framebuffer();
+    /// assert_eq!((fb.color[0], fb.color[7 * 8 + 7]), ([255; 4], [0; 4]));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn rect(&mut self, [x1, y1, x2, y2]: [f64; 4]) -> Result<(), GlError> {
+        self.begin(Primitive::Quads)?;
+        for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
+            self.vertex(DVec4::new(x, y, 0.0, 1.0));
+        }
+        self.end()
     }
 
     // ----- framebuffer operations (GL 1.5 §4.2) ------------------------------------------------------------------

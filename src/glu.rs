@@ -4,6 +4,7 @@
 //! gluPerspective, gluProject and gluUnProject compute in f64; gluLookAt computes its basis in f32 exactly as Mesa's
 //! GLU does, so that the matrices it issues are the same bits.
 
+use crate::command::Command;
 use crate::context::Context;
 use crate::error::GlError;
 use crate::framebuffer::ColorStorage;
@@ -44,7 +45,7 @@ pub fn perspective<C: ColorStorage>(
     m[10] = -(far + near) / delta_z;
     m[11] = -1.0;
     m[14] = -2.0 * near * far / delta_z;
-    ctx.mult_matrix(DMat4::from_cols_array(&m))
+    ctx.submit(Command::MultMatrix(Box::new(DMat4::from_cols_array(&m).into())))
 }
 
 /// Normalizes in f32, leaving a zero vector as it is (Mesa GLU's normalize returns early when the length is 0).
@@ -101,8 +102,8 @@ pub fn look_at<C: ColorStorage>(
     let up64 = side64.cross(forward64);
     let basis64 =
         DMat4::from_cols(side64.extend(0.0), up64.extend(0.0), (-forward64).extend(0.0), glam::DVec4::W).transpose();
-    ctx.mult_matrix(MatrixArg { single: Mat4::from_cols_array(&m), double: basis64 })?;
-    ctx.translate(-e)
+    ctx.submit(Command::MultMatrix(Box::new(MatrixArg { single: Mat4::from_cols_array(&m), double: basis64 })))?;
+    ctx.submit(Command::Translate(-e))
 }
 
 /// gluOrtho2D: glOrtho(left, right, bottom, top, −1, 1).
@@ -126,7 +127,7 @@ pub fn ortho_2d<C: ColorStorage>(
     bottom: f64,
     top: f64,
 ) -> Result<(), GlError> {
-    ctx.ortho(left, right, bottom, top, -1.0, 1.0)
+    ctx.submit(Command::Ortho([left, right, bottom, top, -1.0, 1.0]))
 }
 
 /// gluPickMatrix: restricts drawing to a `dx` × `dy` region centred on (x, y) of `viewport`.
@@ -159,8 +160,12 @@ pub fn pick_matrix<C: ColorStorage>(
         return Ok(());
     }
     let vp = viewport.map(|v| v as f64);
-    ctx.translate(DVec3::new((vp[2] - 2.0 * (x - vp[0])) / dx, (vp[3] - 2.0 * (y - vp[1])) / dy, 0.0))?;
-    ctx.scale(DVec3::new(vp[2] / dx, vp[3] / dy, 1.0))
+    ctx.submit(Command::Translate(DVec3::new(
+        (vp[2] - 2.0 * (x - vp[0])) / dx,
+        (vp[3] - 2.0 * (y - vp[1])) / dy,
+        0.0,
+    )))?;
+    ctx.submit(Command::Scale(DVec3::new(vp[2] / dx, vp[3] / dy, 1.0)))
 }
 
 /// `m · v` for a column-major f64 matrix.

@@ -24,6 +24,9 @@
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
+// Generated from the command table (build/api.rs), not formatted by rustfmt.
+#[rustfmt::skip]
+pub mod command;
 pub mod context;
 pub mod enums;
 pub mod error;

@@ -1677,11 +1677,13 @@ void glBegin(GLenum mode);
 GLAPI void glEnd(void);
 
 /**
- * glVertex2s: a vertex at (x, y), with z = 0 and w = 1. Outside glBegin/glEnd it does nothing.
+ * glVertex2s: a vertex at (x, y) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex2s(GLshort x, GLshort y);
+GLAPI
+void glVertex2s(GLshort x,
+                GLshort y);
 
 /**
  * glVertex2sv: as glVertex2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
@@ -1692,11 +1694,13 @@ GLAPI void glVertex2s(GLshort x, GLshort y);
 GLAPI void glVertex2sv(const GLshort *v);
 
 /**
- * glVertex2i: a vertex at (x, y), with z = 0 and w = 1. Outside glBegin/glEnd it does nothing.
+ * glVertex2i: a vertex at (x, y) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex2i(GLint x, GLint y);
+GLAPI
+void glVertex2i(GLint x,
+                GLint y);
 
 /**
  * glVertex2iv: as glVertex2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
@@ -1707,11 +1711,13 @@ GLAPI void glVertex2i(GLint x, GLint y);
 GLAPI void glVertex2iv(const GLint *v);
 
 /**
- * glVertex2f: a vertex at (x, y), with z = 0 and w = 1. Outside glBegin/glEnd it does nothing.
+ * glVertex2f: a vertex at (x, y) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex2f(GLfloat x, GLfloat y);
+GLAPI
+void glVertex2f(GLfloat x,
+                GLfloat y);
 
 /**
  * glVertex2fv: as glVertex2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
@@ -1722,11 +1728,13 @@ GLAPI void glVertex2f(GLfloat x, GLfloat y);
 GLAPI void glVertex2fv(const GLfloat *v);
 
 /**
- * glVertex2d: a vertex at (x, y), with z = 0 and w = 1. Outside glBegin/glEnd it does nothing.
+ * glVertex2d: a vertex at (x, y) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex2d(GLdouble x, GLdouble y);
+GLAPI
+void glVertex2d(GLdouble x,
+                GLdouble y);
 
 /**
  * glVertex2dv: as glVertex2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
@@ -1737,11 +1745,14 @@ GLAPI void glVertex2d(GLdouble x, GLdouble y);
 GLAPI void glVertex2dv(const GLdouble *v);
 
 /**
- * glVertex3s: a vertex at (x, y, z), with w = 1. Outside glBegin/glEnd it does nothing.
+ * glVertex3s: a vertex at (x, y, z) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex3s(GLshort x, GLshort y, GLshort z);
+GLAPI
+void glVertex3s(GLshort x,
+                GLshort y,
+                GLshort z);
 
 /**
  * glVertex3sv: as glVertex3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -1752,11 +1763,14 @@ GLAPI void glVertex3s(GLshort x, GLshort y, GLshort z);
 GLAPI void glVertex3sv(const GLshort *v);
 
 /**
- * glVertex3i: a vertex at (x, y, z), with w = 1. Outside glBegin/glEnd it does nothing.
+ * glVertex3i: a vertex at (x, y, z) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex3i(GLint x, GLint y, GLint z);
+GLAPI
+void glVertex3i(GLint x,
+                GLint y,
+                GLint z);
 
 /**
  * glVertex3iv: as glVertex3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -1767,11 +1781,14 @@ GLAPI void glVertex3i(GLint x, GLint y, GLint z);
 GLAPI void glVertex3iv(const GLint *v);
 
 /**
- * glVertex3f: a vertex at (x, y, z), with w = 1. Outside glBegin/glEnd it does nothing.
+ * glVertex3f: a vertex at (x, y, z) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex3f(GLfloat x, GLfloat y, GLfloat z);
+GLAPI
+void glVertex3f(GLfloat x,
+                GLfloat y,
+                GLfloat z);
 
 /**
  * glVertex3fv: as glVertex3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -1782,11 +1799,14 @@ GLAPI void glVertex3f(GLfloat x, GLfloat y, GLfloat z);
 GLAPI void glVertex3fv(const GLfloat *v);
 
 /**
- * glVertex3d: a vertex at (x, y, z), with w = 1. Outside glBegin/glEnd it does nothing.
+ * glVertex3d: a vertex at (x, y, z) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex3d(GLdouble x, GLdouble y, GLdouble z);
+GLAPI
+void glVertex3d(GLdouble x,
+                GLdouble y,
+                GLdouble z);
 
 /**
  * glVertex3dv: as glVertex3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -1797,11 +1817,15 @@ GLAPI void glVertex3d(GLdouble x, GLdouble y, GLdouble z);
 GLAPI void glVertex3dv(const GLdouble *v);
 
 /**
- * glVertex4s: a vertex at (x, y, z, w). Outside glBegin/glEnd it does nothing.
+ * glVertex4s: a vertex at (x, y, z, w) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex4s(GLshort x, GLshort y, GLshort z, GLshort w);
+GLAPI
+void glVertex4s(GLshort x,
+                GLshort y,
+                GLshort z,
+                GLshort w);
 
 /**
  * glVertex4sv: as glVertex4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -1812,11 +1836,15 @@ GLAPI void glVertex4s(GLshort x, GLshort y, GLshort z, GLshort w);
 GLAPI void glVertex4sv(const GLshort *v);
 
 /**
- * glVertex4i: a vertex at (x, y, z, w). Outside glBegin/glEnd it does nothing.
+ * glVertex4i: a vertex at (x, y, z, w) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex4i(GLint x, GLint y, GLint z, GLint w);
+GLAPI
+void glVertex4i(GLint x,
+                GLint y,
+                GLint z,
+                GLint w);
 
 /**
  * glVertex4iv: as glVertex4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -1827,11 +1855,15 @@ GLAPI void glVertex4i(GLint x, GLint y, GLint z, GLint w);
 GLAPI void glVertex4iv(const GLint *v);
 
 /**
- * glVertex4f: a vertex at (x, y, z, w). Outside glBegin/glEnd it does nothing.
+ * glVertex4f: a vertex at (x, y, z, w) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+GLAPI
+void glVertex4f(GLfloat x,
+                GLfloat y,
+                GLfloat z,
+                GLfloat w);
 
 /**
  * glVertex4fv: as glVertex4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -1842,11 +1874,15 @@ GLAPI void glVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
 GLAPI void glVertex4fv(const GLfloat *v);
 
 /**
- * glVertex4d: a vertex at (x, y, z, w). Outside glBegin/glEnd it does nothing.
+ * glVertex4d: a vertex at (x, y, z, w) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
  */
-GLAPI void glVertex4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+GLAPI
+void glVertex4d(GLdouble x,
+                GLdouble y,
+                GLdouble z,
+                GLdouble w);
 
 /**
  * glVertex4dv: as glVertex4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -1857,7 +1893,8 @@ GLAPI void glVertex4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
 GLAPI void glVertex4dv(const GLdouble *v);
 
 /**
- * glColor3b: sets the current colour (alpha 1); integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor3b: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
@@ -1875,7 +1912,8 @@ void glColor3b(GLbyte red,
 GLAPI void glColor3bv(const GLbyte *v);
 
 /**
- * glColor3s: sets the current colour (alpha 1); integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor3s: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
@@ -1893,7 +1931,8 @@ void glColor3s(GLshort red,
 GLAPI void glColor3sv(const GLshort *v);
 
 /**
- * glColor3i: sets the current colour (alpha 1); integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor3i: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
@@ -1911,7 +1950,8 @@ void glColor3i(GLint red,
 GLAPI void glColor3iv(const GLint *v);
 
 /**
- * glColor3f: sets the current colour (alpha 1); integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor3f: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
@@ -1929,7 +1969,8 @@ void glColor3f(GLfloat red,
 GLAPI void glColor3fv(const GLfloat *v);
 
 /**
- * glColor3d: sets the current colour (alpha 1); integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor3d: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
@@ -1947,7 +1988,8 @@ void glColor3d(GLdouble red,
 GLAPI void glColor3dv(const GLdouble *v);
 
 /**
- * glColor3ub: sets the current colour (alpha 1); integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor3ub: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
@@ -1965,7 +2007,8 @@ void glColor3ub(GLubyte red,
 GLAPI void glColor3ubv(const GLubyte *v);
 
 /**
- * glColor3us: sets the current colour (alpha 1); integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor3us: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
@@ -1983,7 +2026,8 @@ void glColor3us(GLushort red,
 GLAPI void glColor3usv(const GLushort *v);
 
 /**
- * glColor3ui: sets the current colour (alpha 1); integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor3ui: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
@@ -2001,11 +2045,16 @@ void glColor3ui(GLuint red,
 GLAPI void glColor3uiv(const GLuint *v);
 
 /**
- * glColor4b: sets the current colour; integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor4b: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
-GLAPI void glColor4b(GLbyte red, GLbyte green, GLbyte blue, GLbyte alpha);
+GLAPI
+void glColor4b(GLbyte red,
+               GLbyte green,
+               GLbyte blue,
+               GLbyte alpha);
 
 /**
  * glColor4bv: as glColor4b, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -2016,11 +2065,16 @@ GLAPI void glColor4b(GLbyte red, GLbyte green, GLbyte blue, GLbyte alpha);
 GLAPI void glColor4bv(const GLbyte *v);
 
 /**
- * glColor4s: sets the current colour; integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor4s: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
-GLAPI void glColor4s(GLshort red, GLshort green, GLshort blue, GLshort alpha);
+GLAPI
+void glColor4s(GLshort red,
+               GLshort green,
+               GLshort blue,
+               GLshort alpha);
 
 /**
  * glColor4sv: as glColor4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -2031,11 +2085,16 @@ GLAPI void glColor4s(GLshort red, GLshort green, GLshort blue, GLshort alpha);
 GLAPI void glColor4sv(const GLshort *v);
 
 /**
- * glColor4i: sets the current colour; integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor4i: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
-GLAPI void glColor4i(GLint red, GLint green, GLint blue, GLint alpha);
+GLAPI
+void glColor4i(GLint red,
+               GLint green,
+               GLint blue,
+               GLint alpha);
 
 /**
  * glColor4iv: as glColor4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -2046,11 +2105,16 @@ GLAPI void glColor4i(GLint red, GLint green, GLint blue, GLint alpha);
 GLAPI void glColor4iv(const GLint *v);
 
 /**
- * glColor4f: sets the current colour; integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor4f: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
-GLAPI void glColor4f(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
+GLAPI
+void glColor4f(GLfloat red,
+               GLfloat green,
+               GLfloat blue,
+               GLfloat alpha);
 
 /**
  * glColor4fv: as glColor4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -2061,11 +2125,16 @@ GLAPI void glColor4f(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
 GLAPI void glColor4fv(const GLfloat *v);
 
 /**
- * glColor4d: sets the current colour; integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor4d: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
-GLAPI void glColor4d(GLdouble red, GLdouble green, GLdouble blue, GLdouble alpha);
+GLAPI
+void glColor4d(GLdouble red,
+               GLdouble green,
+               GLdouble blue,
+               GLdouble alpha);
 
 /**
  * glColor4dv: as glColor4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -2076,7 +2145,8 @@ GLAPI void glColor4d(GLdouble red, GLdouble green, GLdouble blue, GLdouble alpha
 GLAPI void glColor4dv(const GLdouble *v);
 
 /**
- * glColor4ub: sets the current colour; integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor4ub: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
@@ -2095,7 +2165,8 @@ void glColor4ub(GLubyte red,
 GLAPI void glColor4ubv(const GLubyte *v);
 
 /**
- * glColor4us: sets the current colour; integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor4us: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
@@ -2114,7 +2185,8 @@ void glColor4us(GLushort red,
 GLAPI void glColor4usv(const GLushort *v);
 
 /**
- * glColor4ui: sets the current colour; integer forms map to [−1, 1] or [0, 1] as GL 1.5 Table 2.9.
+ * glColor4ui: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
+ * Table 2.9.
  *
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
  */
@@ -2223,6 +2295,74 @@ void glNormal3d(GLdouble nx,
 GLAPI void glNormal3dv(const GLdouble *v);
 
 /**
+ * glRects: the rectangle with corners (x1, y1, x2, y2) in the plane z = 0, drawn as glBegin(GL_QUADS) with
+ * (x1, y1), (x2, y1), (x2, y2), (x1, y2), as Mesa does; GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRect.xml>.
+ */
+GLAPI
+void glRects(GLshort x1,
+             GLshort y1,
+             GLshort x2,
+             GLshort y2);
+
+/**
+ * glRecti: the rectangle with corners (x1, y1, x2, y2) in the plane z = 0, drawn as glBegin(GL_QUADS) with
+ * (x1, y1), (x2, y1), (x2, y2), (x1, y2), as Mesa does; GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRect.xml>.
+ */
+GLAPI
+void glRecti(GLint x1,
+             GLint y1,
+             GLint x2,
+             GLint y2);
+
+/**
+ * glRectf: the rectangle with corners (x1, y1, x2, y2) in the plane z = 0, drawn as glBegin(GL_QUADS) with
+ * (x1, y1), (x2, y1), (x2, y2), (x1, y2), as Mesa does; GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRect.xml>.
+ */
+GLAPI
+void glRectf(GLfloat x1,
+             GLfloat y1,
+             GLfloat x2,
+             GLfloat y2);
+
+/**
+ * glRectd: the rectangle with corners (x1, y1, x2, y2) in the plane z = 0, drawn as glBegin(GL_QUADS) with
+ * (x1, y1), (x2, y1), (x2, y2), (x1, y2), as Mesa does; GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRect.xml>.
+ */
+GLAPI
+void glRectd(GLdouble x1,
+             GLdouble y1,
+             GLdouble x2,
+             GLdouble y2);
+
+/**
+ * glRectsv: as glRects, from two corners `v1` and `v2` of 2 values each (null: GL_INVALID_VALUE).
+ */
+GLAPI void glRectsv(const GLshort *v1, const GLshort *v2);
+
+/**
+ * glRectiv: as glRecti, from two corners `v1` and `v2` of 2 values each (null: GL_INVALID_VALUE).
+ */
+GLAPI void glRectiv(const GLint *v1, const GLint *v2);
+
+/**
+ * glRectfv: as glRectf, from two corners `v1` and `v2` of 2 values each (null: GL_INVALID_VALUE).
+ */
+GLAPI void glRectfv(const GLfloat *v1, const GLfloat *v2);
+
+/**
+ * glRectdv: as glRectd, from two corners `v1` and `v2` of 2 values each (null: GL_INVALID_VALUE).
+ */
+GLAPI void glRectdv(const GLdouble *v1, const GLdouble *v2);
+
+/**
  * glClear: GL_COLOR_BUFFER_BIT and GL_DEPTH_BUFFER_BIT clear; GL_STENCIL_BUFFER_BIT and GL_ACCUM_BUFFER_BIT are
  * accepted and do nothing (softgl has neither buffer yet); other bits give GL_INVALID_VALUE.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClear.xml>.
@@ -2243,8 +2383,8 @@ GLAPI void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf al
 GLAPI void glClearDepth(GLclampd depth);
 
 /**
- * glEnable: GL_DEPTH_TEST, GL_CULL_FACE, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DITHER, GL_SCISSOR_TEST; other
- * capabilities give GL_INVALID_ENUM (see CONFORMANCE.md).
+ * glEnable: GL_DEPTH_TEST, GL_CULL_FACE, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DITHER, GL_SCISSOR_TEST, GL_LIGHTING,
+ * GL_LIGHTi, GL_COLOR_MATERIAL; other capabilities give GL_INVALID_ENUM (see CONFORMANCE.md).
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEnable.xml>.
  */
 GLAPI
@@ -2542,6 +2682,70 @@ GLAPI void glLightModeli(GLenum pname, GLint param);
 GLAPI
 void glColorMaterial(GLenum face,
                      GLenum mode);
+
+/**
+ * glNewList: starts compiling list `list` (> 0) in mode GL_COMPILE or GL_COMPILE_AND_EXECUTE. GL_INVALID_VALUE
+ * for list 0, GL_INVALID_ENUM for another mode, GL_INVALID_OPERATION while a list is compiled or between glBegin
+ * and glEnd. The list replaces the old one of that name at glEndList.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNewList.xml>.
+ */
+GLAPI
+void glNewList(GLuint list,
+               GLenum mode);
+
+/**
+ * glEndList: ends the list being compiled (GL_INVALID_OPERATION if none is, or between glBegin and glEnd).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNewList.xml>.
+ */
+GLAPI
+void glEndList(void);
+
+/**
+ * glCallList: executes list `list` (nothing for a name that is not a list); nested calls stop at
+ * GL_MAX_LIST_NESTING (64). Allowed between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCallList.xml>.
+ */
+GLAPI void glCallList(GLuint list);
+
+/**
+ * glCallLists: executes the `n` lists named by GL_LIST_BASE plus each offset in `lists`, read as `type`
+ * (GL_BYTE … GL_FLOAT, GL_2_BYTES, GL_3_BYTES, GL_4_BYTES: `lists` holds n values of that type). GL_INVALID_VALUE
+ * for n < 0, GL_INVALID_ENUM for another type; a null `lists` with n > 0 is GL_INVALID_VALUE.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCallLists.xml>.
+ */
+GLAPI
+void glCallLists(GLsizei n,
+                 GLenum type,
+                 const void *lists);
+
+/**
+ * glListBase: the offset glCallLists adds to each name.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glListBase.xml>.
+ */
+GLAPI void glListBase(GLuint base);
+
+/**
+ * glGenLists: the first of `range` consecutive unused list names, each now in use by an empty list; 0 when
+ * `range` is 0 or no such run is left. GL_INVALID_VALUE for range < 0.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGenLists.xml>.
+ */
+GLAPI
+GLuint glGenLists(GLsizei range);
+
+/**
+ * glDeleteLists: deletes the lists `list` … `list + range − 1` (names that are not lists are skipped).
+ * GL_INVALID_VALUE for range < 0.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDeleteLists.xml>.
+ */
+GLAPI
+void glDeleteLists(GLuint list,
+                   GLsizei range);
+
+/**
+ * glIsList: whether `list` names a display list.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIsList.xml>.
+ */
+GLAPI GLboolean glIsList(GLuint list);
 
 #ifdef __cplusplus
 }  // extern "C"

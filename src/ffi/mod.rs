@@ -13,13 +13,19 @@
 // The C names and constants are documented by the GL, GLU and OSMesa headers and the links on each function.
 #![allow(missing_docs)]
 
+pub mod convert;
 pub(crate) mod cpu;
+// Generated from the command table (build/api.rs), not formatted by rustfmt.
+#[rustfmt::skip]
 pub mod gl;
 pub mod glu;
 pub mod osmesa;
+// Generated from the command table (build/api.rs), not formatted by rustfmt.
+#[rustfmt::skip]
 pub mod procs;
 pub mod types;
 
+use crate::command::Command;
 use crate::context::Context;
 use crate::error::GlError;
 use crate::framebuffer::ColorLayout;
@@ -151,6 +157,14 @@ pub fn gl<R: Default>(f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R {
 /// Runs a GL command that is illegal between glBegin and glEnd: that is checked before its arguments.
 pub fn cmd<R: Default>(f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R {
     gl(|c| if c.in_begin() { Err(GlError::InvalidOperation) } else { f(c) })
+}
+
+/// Submits a recorded command to the current context: `decode` builds it from the entry point's arguments (run
+/// only when there is a current context), and `Context::submit_decoded` executes it or puts it in the display list
+/// being compiled. `BEGIN_OK` says whether the command is legal between glBegin and glEnd.
+#[inline(always)]
+pub fn submit<const BEGIN_OK: bool>(decode: impl FnOnce() -> Result<Command, GlError>) {
+    with_current(|os| os.ctx.submit_decoded(decode(), BEGIN_OK))
 }
 
 /// Decodes a GLenum into a typed enum (GL_INVALID_ENUM on failure).

@@ -1,0 +1,398 @@
+//! The command table (`src/api.table`) and what is generated from it: the GL entry points (`src/ffi/gl.rs`),
+//! the recorded command type (`src/command.rs`) and OSMesaGetProcAddress's table (`src/ffi/procs.rs`). The
+//! outputs are plain Rust, committed, written only when their content changes (CI checks them as it checks the
+//! headers), and cbindgen reads the entry points from them.
+//!
+//! The table's rows (a row goes on over the indented lines after it; `#` starts a comment line; `///` lines are
+//! the doc comment of the next `gl` or `family` row):
+//!
+//! ```text
+//! ## Title                       a section of the entry points (a comment line in gl.rs)
+//! command [begin] Name(T, ..) => EXPR
+//!     a recorded command: its payload types, and how it executes (`ctx` is the context, a0, a1, .. the payload
+//!     fields by reference); `begin` marks it legal between glBegin and glEnd
+//! gl glName(p: CType, ..) [-> CType] => Name(..)
+//!     an entry point that builds the command `Name` from its arguments (may use `?`; an error is the command's
+//!     error, raised when it executes)
+//! gl now glName(p: CType, ..) [-> CType] => EXPR
+//!     an entry point that runs at once, also while a display list is compiled (GL 1.5 §5.4): EXPR is its body
+//! family glName COUNTS TYPES [v] ARGS => Name(..V..)
+//!     the type variants glName{COUNTS}{TYPES}[v] of one command: ARGS are the component names, {V} stands for
+//!     the array of the components as given ([x, y] or the values read from `v`); a count `_4` means four
+//!     components and no count in the names
+//! extern module glName            an entry point written by hand in ffi/module.rs (GLU, OSMesa)
+//! ```
+
+use std::fmt::Write as _;
+
+#[derive(Debug)]
+struct Command {
+    name: String,
+    begin: bool,
+    fields: Vec<String>,
+    exec: String,
+}
+
+#[derive(Debug)]
+struct Entry {
+    name: String,
+    doc: Vec<String>,
+    params: Vec<(String, String)>,
+    ret: Option<String>,
+    /// Some(command) for a recorded entry point (the body builds it), None for one that runs at once.
+    command: Option<String>,
+    body: String,
+}
+
+#[derive(Debug)]
+enum Item {
+    Section(String),
+    Entry(Entry),
+}
+
+#[derive(Debug, Default)]
+struct Table {
+    commands: Vec<Command>,
+    items: Vec<Item>,
+    /// Hand-written entry points: (module, name).
+    externs: Vec<(String, String)>,
+}
+
+/// The C type of a type suffix (GL 1.5 Table 2.2's letters).
+fn c_type(suffix: &str) -> &'static str {
+    match suffix {
+        "b" => "GLbyte",
+        "s" => "GLshort",
+        "i" => "GLint",
+        "f" => "GLfloat",
+        "d" => "GLdouble",
+        "ub" => "GLubyte",
+        "us" => "GLushort",
+        "ui" => "GLuint",
+        _ => panic!("api.table: unknown type suffix {suffix}"),
+    }
+}
+
+fn split_top(s: &str, sep: char) -> Vec<String> {
+    let (mut depth, mut cur, mut out) = (0i32, String::new(), Vec::new());
+    for ch in s.chars() {
+        match ch {
+            '(' | '[' | '<' | '{' => depth += 1,
+            ')' | ']' | '>' | '}' => depth -= 1,
+            _ => {}
+        }
+        if ch == sep && depth == 0 {
+            out.push(cur.trim().to_string());
+            cur.clear();
+        } else {
+            cur.push(ch);
+        }
+    }
+    if !cur.trim().is_empty() {
+        out.push(cur.trim().to_string());
+    }
+    out
+}
+
+/// `name(a: T, b: U) -> R` into its parts.
+fn signature(s: &str) -> (String, Vec<(String, String)>, Option<String>) {
+    let open = s.find('(').unwrap_or_else(|| panic!("api.table: no parameter list in {s}"));
+    let close = s.rfind(')').expect("closing parenthesis");
+    let name = s[..open].trim().to_string();
+    let params = split_top(&s[open + 1..close], ',')
+        .into_iter()
+        .map(|p| {
+            let (n, t) = p.split_once(':').unwrap_or_else(|| panic!("api.table: parameter {p} of {name}"));
+            (n.trim().to_string(), t.trim().to_string())
+        })
+        .collect();
+    let ret = s[close + 1..].trim().strip_prefix("->").map(|r| r.trim().to_string());
+    (name, params, ret)
+}
+
+/// The command an entry point's body builds: the identifier it starts with.
+fn command_of(body: &str) -> String {
+    body.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect()
+}
+
+fn parse(text: &str) -> Table {
+    // Join continuation lines onto their row.
+    let mut rows: Vec<String> = Vec::new();
+    for line in text.lines() {
+        if line.trim().is_empty() || (line.starts_with('#') && !line.starts_with("##")) {
+            continue;
+        }
+        if line.starts_with(char::is_whitespace) {
+            let last = rows.last_mut().expect("api.table: a continuation line before any row");
+            last.push('\n');
+            last.push_str(line);
+        } else {
+            rows.push(line.to_string());
+        }
+    }
+    let mut t = Table::default();
+    let mut doc: Vec<String> = Vec::new();
+    for row in rows {
+        if let Some(d) = row.strip_prefix("///") {
+            doc.push(d.strip_prefix(' ').unwrap_or(d).to_string());
+            continue;
+        }
+        let (head, expr) = match row.split_once("=>") {
+            Some((h, e)) => (h.trim().to_string(), e.trim().to_string()),
+            None => (row.trim().to_string(), String::new()),
+        };
+        if let Some(title) = head.strip_prefix("##") {
+            t.items.push(Item::Section(title.trim().to_string()));
+        } else if let Some(rest) = head.strip_prefix("command ") {
+            let (begin, rest) = match rest.strip_prefix("begin ") {
+                Some(r) => (true, r),
+                None => (false, rest),
+            };
+            let (name, fields) = match rest.find('(') {
+                Some(i) => (rest[..i].trim().to_string(), split_top(&rest[i + 1..rest.rfind(')').unwrap()], ',')),
+                None => (rest.trim().to_string(), Vec::new()),
+            };
+            t.commands.push(Command { name, begin, fields, exec: expr });
+        } else if let Some(rest) = head.strip_prefix("gl ") {
+            let (now, rest) = match rest.strip_prefix("now ") {
+                Some(r) => (true, r),
+                None => (false, rest),
+            };
+            let (name, params, ret) = signature(rest);
+            let command = (!now).then(|| command_of(&expr));
+            t.items.push(Item::Entry(Entry { name, doc: std::mem::take(&mut doc), params, ret, command, body: expr }));
+        } else if let Some(rest) = head.strip_prefix("family ") {
+            let words: Vec<&str> = rest.split_whitespace().collect();
+            let (base, counts, types) = (words[0], words[1], words[2]);
+            let (vector, args) = if words[3] == "v" { (true, words[4]) } else { (false, words[3]) };
+            let args: Vec<&str> = args.split(',').collect();
+            let doc = std::mem::take(&mut doc);
+            for n in counts.split(',') {
+                // `_4`: four components, no count in the name (glRect).
+                let (count, n) = match n.strip_prefix('_') {
+                    Some(c) => (c.parse::<usize>().expect("family count"), ""),
+                    None => (n.parse().expect("family count"), n),
+                };
+                for ty in types.split(',') {
+                    let ct = c_type(ty);
+                    let name = format!("{base}{n}{ty}");
+                    let comps: Vec<String> = args[..count].iter().map(|a| a.to_string()).collect();
+                    let sub =
+                        |s: &str| s.replace("{name}", &name).replace("{n}", n).replace("{args}", &comps.join(", "));
+                    let d: Vec<String> = doc.iter().map(|l| sub(l)).collect();
+                    let n = &count.to_string();
+                    let params = comps.iter().map(|a| (a.clone(), ct.to_string())).collect();
+                    let body = expr.replace("{V}", &format!("[{}]", comps.join(", ")));
+                    let command = Some(command_of(&expr));
+                    t.items.push(Item::Entry(Entry {
+                        name: name.clone(),
+                        doc: d.clone(),
+                        params,
+                        ret: None,
+                        command: command.clone(),
+                        body,
+                    }));
+                    if vector {
+                        let vname = format!("{name}v");
+                        let vdoc = vec![
+                            format!(
+                                "{vname}: as {name}, from `v`, which must hold {n} values (null: GL_INVALID_VALUE)."
+                            ),
+                            String::new(),
+                            "# Safety".to_string(),
+                            format!("`v` must be null or point to {n} readable values."),
+                        ];
+                        let read = format!("unsafe {{ read_array::<{ct}, {n}>(v) }}?");
+                        t.items.push(Item::Entry(Entry {
+                            name: vname,
+                            doc: vdoc,
+                            params: vec![("v".to_string(), format!("*const {ct}"))],
+                            ret: None,
+                            command,
+                            body: expr.replace("{V}", &read),
+                        }));
+                    }
+                }
+            }
+        } else if let Some(rest) = head.strip_prefix("extern ") {
+            let (module, name) = rest.split_once(' ').expect("extern module name");
+            t.externs.push((module.trim().to_string(), name.trim().to_string()));
+        } else {
+            panic!("api.table: cannot read the row {row}");
+        }
+    }
+    t
+}
+
+const NOTICE: &str = "Generated by build.rs from src/api.table: do not edit; change the table.";
+
+fn gl_rs(t: &Table) -> String {
+    let mut s = String::new();
+    writeln!(s, "//! The GL entry points (`<GL/gl.h>`). {NOTICE}").unwrap();
+    s.push_str(
+        "//!\n//! A recorded entry point decodes its arguments into a `Command` and submits it (`ffi::submit`): executed at\n\
+         //! once, or put in the display list being compiled; one that runs at once (GL 1.5 §5.4) calls the core\n\
+         //! directly. See `ffi/mod.rs` for the rules they share; the links go to the Khronos reference pages.\n\n",
+    );
+    s.push_str("#![allow(non_snake_case, unused_unsafe, clippy::missing_safety_doc, clippy::too_many_arguments)]\n\n");
+    s.push_str("use super::convert::*;\nuse super::types::*;\nuse super::*;\nuse crate::command::Command;\n");
+    s.push_str("use crate::enums::*;\nuse crate::error::GlError;\nuse crate::state::ClearMask;\nuse glam::{DMat4, DVec3, Mat4, Vec3, Vec4};\n");
+    s.push_str("use libc::c_void;\n");
+    for item in &t.items {
+        match item {
+            Item::Section(title) => {
+                let line = format!("// ----- {title} ");
+                writeln!(s, "\n{line}{}", "-".repeat(118usize.saturating_sub(line.chars().count()))).unwrap();
+            }
+            Item::Entry(e) => {
+                s.push('\n');
+                for d in &e.doc {
+                    if d.is_empty() { s.push_str("///\n") } else { writeln!(s, "/// {d}").unwrap() }
+                }
+                let unsafe_ = e.params.iter().any(|(_, ty)| ty.starts_with('*'));
+                let params: Vec<String> = e.params.iter().map(|(n, ty)| format!("{n}: {ty}")).collect();
+                let ret = e.ret.as_ref().map(|r| format!(" -> {r}")).unwrap_or_default();
+                writeln!(s, "#[unsafe(no_mangle)]").unwrap();
+                writeln!(
+                    s,
+                    "pub {}extern \"C\" fn {}({}){ret} {{",
+                    if unsafe_ { "unsafe " } else { "" },
+                    e.name,
+                    params.join(", ")
+                )
+                .unwrap();
+                match &e.command {
+                    Some(c) => {
+                        let cmd = t
+                            .commands
+                            .iter()
+                            .find(|k| &k.name == c)
+                            .unwrap_or_else(|| panic!("api.table: {} builds the unknown command {c}", e.name));
+                        writeln!(s, "    submit::<{}>(|| Ok(Command::{}))", cmd.begin, indent(&e.body)).unwrap();
+                    }
+                    None => writeln!(s, "    {}", indent(&e.body)).unwrap(),
+                }
+                s.push_str("}\n");
+            }
+        }
+    }
+    s
+}
+
+/// Continuation lines of a table expression, indented as the body of a function.
+fn indent(body: &str) -> String {
+    let lines: Vec<&str> = body.lines().collect();
+    let common =
+        lines[1..].iter().filter(|l| !l.trim().is_empty()).map(|l| l.len() - l.trim_start().len()).min().unwrap_or(0);
+    let mut out = lines[0].to_string();
+    for l in &lines[1..] {
+        out.push('\n');
+        if !l.trim().is_empty() {
+            out.push_str("    ");
+            out.push_str(&l[common.min(l.len())..]);
+        }
+    }
+    out
+}
+
+fn command_rs(t: &Table) -> String {
+    let mut s = String::new();
+    writeln!(
+        s,
+        "//! The recorded commands: one variant per GL command that a display list records (GL 1.5 §5.4). {NOTICE}"
+    )
+    .unwrap();
+    s.push_str(
+        "//!\n//! The C entry points build these from their decoded arguments; `Context::submit` executes one or puts it\n\
+         //! in the list being compiled, and `glCallList` executes a list's commands in order.\n\n",
+    );
+    s.push_str("#![allow(missing_docs)]\n\n");
+    s.push_str("use crate::context::Context;\nuse crate::error::GlError;\nuse crate::state::lighting::*;\nuse crate::state::*;\n");
+    s.push_str("use glam::{DVec3, DVec4, Vec3, Vec4};\n\n");
+    s.push_str("/// A GL command with its arguments decoded, as executed or recorded in a display list.\n");
+    s.push_str("#[derive(Clone, Debug, PartialEq)]\npub enum Command {\n");
+    for c in &t.commands {
+        if c.fields.is_empty() {
+            writeln!(s, "    {},", c.name).unwrap();
+        } else {
+            writeln!(s, "    {}({}),", c.name, c.fields.join(", ")).unwrap();
+        }
+    }
+    s.push_str("}\n\nimpl Command {\n");
+    s.push_str("    /// Whether the command is legal between glBegin and glEnd (GL 1.5 §2.6.3).\n");
+    s.push_str("    pub fn begin_ok(&self) -> bool {\n        match self {\n");
+    for c in &t.commands {
+        let pat = if c.fields.is_empty() { c.name.clone() } else { format!("{}(..)", c.name) };
+        writeln!(s, "            Command::{pat} => {},", c.begin).unwrap();
+    }
+    s.push_str("        }\n    }\n\n");
+    s.push_str("    /// Executes the command on `ctx` (the error it returns is recorded by the caller).\n");
+    s.push_str("    #[inline(always)]\n");
+    s.push_str("    pub fn execute<C: crate::framebuffer::ColorStorage>(&self, ctx: &mut Context<C>) -> Result<(), GlError> {\n");
+    s.push_str("        match self {\n");
+    for c in &t.commands {
+        let pat = if c.fields.is_empty() {
+            c.name.clone()
+        } else {
+            let names: Vec<String> = (0..c.fields.len()).map(|i| format!("a{i}")).collect();
+            format!("{}({})", c.name, names.join(", "))
+        };
+        writeln!(s, "            Command::{pat} => {},", c.exec).unwrap();
+    }
+    s.push_str("        }\n    }\n}\n");
+    s
+}
+
+fn procs_rs(t: &Table) -> String {
+    let mut s = String::new();
+    writeln!(s, "//! OSMesaGetProcAddress's table: every exported entry point by name. {NOTICE}\n").unwrap();
+    s.push_str("use super::osmesa::OSMESAproc;\nuse super::{gl, glu, osmesa};\n\n");
+    let mut names: Vec<(String, String)> = Vec::new();
+    for item in &t.items {
+        if let Item::Entry(e) = item {
+            names.push(("gl".to_string(), e.name.clone()));
+        }
+    }
+    names.extend(t.externs.iter().cloned());
+    s.push_str("/// Every exported entry point, in the table's order.\npub const EXPORTS: &[&str] = &[\n");
+    for (_, n) in &names {
+        writeln!(s, "    \"{n}\",").unwrap();
+    }
+    s.push_str(
+        "];\n\n/// The address of the exported function `name`, or None.\npub fn lookup(name: &str) -> OSMESAproc {\n",
+    );
+    s.push_str("    let p: *const () = match name {\n");
+    for (m, n) in &names {
+        writeln!(s, "        \"{n}\" => {m}::{n} as *const (),").unwrap();
+    }
+    s.push_str("        _ => return None,\n    };\n");
+    s.push_str(
+        "    // SAFETY: `p` is the address of an `extern \"C\" fn`; the caller casts it back to its real signature\n\
+         \x20   // before calling, as GetProcAddress's contract says.\n\
+         \x20   Some(unsafe { std::mem::transmute::<*const (), unsafe extern \"C\" fn()>(p) })\n}\n",
+    );
+    s
+}
+
+fn write_if_changed(path: &str, text: &str) {
+    if std::fs::read_to_string(path).ok().as_deref() != Some(text) {
+        std::fs::write(path, text).unwrap_or_else(|e| panic!("write {path}: {e}"));
+    }
+}
+
+/// Reads the table and writes the generated files.
+pub fn generate(table: &str) {
+    let text = std::fs::read_to_string(table).unwrap_or_else(|e| panic!("read {table}: {e}"));
+    let t = parse(&text);
+    for item in &t.items {
+        if let Item::Entry(e) = item
+            && let Some(c) = &e.command
+            && !t.commands.iter().any(|k| &k.name == c)
+        {
+            panic!("api.table: {} builds the unknown command {c}", e.name);
+        }
+    }
+    write_if_changed("src/ffi/gl.rs", &gl_rs(&t));
+    write_if_changed("src/command.rs", &command_rs(&t));
+    write_if_changed("src/ffi/procs.rs", &procs_rs(&t));
+}

@@ -1,0 +1,379 @@
+//! Display lists (GL 1.5 §5.4) and the submission of recorded commands.
+//!
+//! Every recordable command reaches the core as a [`Command`] (`Context::submit`): while a list is compiled it
+//! is appended to the list (and executed too under GL_COMPILE_AND_EXECUTE), otherwise it is executed. An error
+//! found while decoding a command's arguments is compiled as `Command::Error` and raised when the list executes,
+//! as Mesa does. Commands that GL executes at once even while compiling (glGet*, glIsList, glGenLists,
+//! glDeleteLists, glFinish, glFlush, glPixelStore, glReadPixels, client state, ...) are not commands: they call the
+//! context directly. A list is shared by reference (`Arc`), so a list that redefines or deletes a list it is
+//! called from (or itself) runs to its end as it was.
+//!
+//! Lists call lists up to GL_MAX_LIST_NESTING (64) deep; deeper calls do nothing, as in Mesa. A name that is not
+//! a list is skipped by glCallList and glCallLists.
+
+use super::Context;
+use crate::command::Command;
+use crate::enums::*;
+use crate::error::GlError;
+use crate::framebuffer::ColorStorage;
+use std::collections::HashMap;
+use std::sync::Arc;
+
+/// GL_MAX_LIST_NESTING.
+pub const MAX_LIST_NESTING: u32 = 64;
+
+/// glNewList's mode.
+///
+/// ```
+/// # use softgl::context::lists::ListMode;
+/// # use softgl::enums::*;
+/// assert_eq!(ListMode::try_from(GL_COMPILE), Ok(ListMode::Compile));
+/// assert_eq!(u32::from(ListMode::CompileAndExecute), GL_COMPILE_AND_EXECUTE);
+/// assert!(ListMode::try_from(GL_FLOAT).is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ListMode {
+    /// GL_COMPILE: commands are recorded, not executed.
+    Compile,
+    /// GL_COMPILE_AND_EXECUTE: commands are recorded and executed.
+    CompileAndExecute,
+}
+
+impl TryFrom<u32> for ListMode {
+    type Error = GlError;
+    fn try_from(v: u32) -> Result<Self, GlError> {
+        match v {
+            GL_COMPILE => Ok(ListMode::Compile),
+            GL_COMPILE_AND_EXECUTE => Ok(ListMode::CompileAndExecute),
+            _ => Err(GlError::InvalidEnum),
+        }
+    }
+}
+
+impl From<ListMode> for u32 {
+    fn from(m: ListMode) -> u32 {
+        match m {
+            ListMode::Compile => GL_COMPILE,
+            ListMode::CompileAndExecute => GL_COMPILE_AND_EXECUTE,
+        }
+    }
+}
+
+/// The list being compiled.
+#[derive(Debug)]
+struct Compiling {
+    name: u32,
+    mode: ListMode,
+    commands: Vec<Command>,
+}
+
+/// A context's display lists.
+#[derive(Debug, Default)]
+pub struct Lists {
+    /// The defined lists by name (a name from glGenLists holds an empty list until it is defined).
+    table: HashMap<u32, Arc<[Command]>>,
+    compiling: Option<Compiling>,
+    /// GL_LIST_BASE.
+    pub base: u32,
+    /// How deep glCallList calls are nested now.
+    depth: u32,
+}
+
+impl Lists {
+    /// GL_LIST_INDEX: the name of the list being compiled, 0 if none.
+    pub fn index(&self) -> u32 {
+        self.compiling.as_ref().map_or(0, |c| c.name)
+    }
+
+    /// GL_LIST_MODE: the mode of the list being compiled, 0 if none.
+    pub fn mode(&self) -> u32 {
+        self.compiling.as_ref().map_or(0, |c| c.mode.into())
+    }
+}
+
+impl<C: ColorStorage> Context<C> {
+    /// Executes `cmd`, or records it in the display list being compiled (and executes it too under
+    /// GL_COMPILE_AND_EXECUTE): what every recordable C entry point does. GLU's matrix functions submit their
+    /// matrices this way, so that they are recorded as Mesa's GLU records its glMultMatrix calls.
+    ///
+    /// ```
+    /// use glam::DVec3;
+    /// use softgl::command::Command;
+    /// use softgl::context::lists::ListMode;
+    /// use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.new_list(1, ListMode::Compile).unwrap();
+    /// ctx.submit(Command::Translate(DVec3::new(2.0, 0.0, 0.0))).unwrap(); // recorded, not executed
+    /// ctx.end_list().unwrap();
+    /// assert_eq!(ctx.state().matrices.modelview.top().w_axis.x, 0.0);
+    /// ctx.call_list(1).unwrap();
+    /// assert_eq!(ctx.state().matrices.modelview.top().w_axis.x, 2.0);
+    /// ```
+    ///
+    /// # Errors
+    /// The command's error when it executes; GL_OUT_OF_MEMORY when the list cannot grow.
+    pub fn submit(&mut self, cmd: Command) -> Result<(), GlError> {
+        let begin_ok = cmd.begin_ok();
+        let r = self.submit_inner(Ok(cmd), begin_ok);
+        self.record(r)
+    }
+
+    /// `submit` for a command the C boundary decoded: `Err` is the decoding's error, raised as the command's
+    /// (or compiled as `Command::Error` while a list is compiled); `begin_ok` whether the command is legal between
+    /// glBegin and glEnd.
+    #[inline(always)]
+    pub fn submit_decoded(&mut self, decoded: Result<Command, GlError>, begin_ok: bool) {
+        let r = self.submit_inner(decoded, begin_ok);
+        let _ = self.record(r);
+    }
+
+    #[inline(always)]
+    fn submit_inner(&mut self, decoded: Result<Command, GlError>, begin_ok: bool) -> Result<(), GlError> {
+        if let Some(c) = &mut self.lists.compiling {
+            let cmd = decoded.unwrap_or_else(|e| Command::Error(e, begin_ok));
+            c.commands.try_reserve(1).map_err(|_| GlError::OutOfMemory)?;
+            if c.mode == ListMode::Compile {
+                c.commands.push(cmd);
+                return Ok(());
+            }
+            c.commands.push(cmd.clone());
+            return cmd.execute(self);
+        }
+        if !begin_ok && self.begin.is_some() {
+            return Err(GlError::InvalidOperation);
+        }
+        decoded?.execute(self)
+    }
+
+    /// Executes a compiled `Command::Error`: raises `e`, or GL_INVALID_OPERATION between glBegin and glEnd for a
+    /// command that is illegal there.
+    pub(crate) fn compiled_error(&mut self, e: GlError, begin_ok: bool) -> Result<(), GlError> {
+        Err(if !begin_ok && self.begin.is_some() { GlError::InvalidOperation } else { e })
+    }
+
+    /// glNewList: starts compiling list `name`.
+    ///
+    /// ```
+    /// use softgl::context::lists::ListMode;
+    /// use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.new_list(0, ListMode::Compile), Err(GlError::InvalidValue));
+    /// ctx.new_list(5, ListMode::Compile).unwrap();
+    /// assert_eq!(ctx.new_list(6, ListMode::Compile), Err(GlError::InvalidOperation)); // one at a time
+    /// ctx.end_list().unwrap();
+    /// assert!(ctx.is_list(5));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE for name 0; GL_INVALID_OPERATION while a list is compiled or between glBegin and glEnd.
+    pub fn new_list(&mut self, name: u32, mode: ListMode) -> Result<(), GlError> {
+        let r = if self.begin.is_some() || self.lists.compiling.is_some() {
+            Err(GlError::InvalidOperation)
+        } else if name == 0 {
+            Err(GlError::InvalidValue)
+        } else {
+            self.lists.compiling = Some(Compiling { name, mode, commands: Vec::new() });
+            Ok(())
+        };
+        self.record(r)
+    }
+
+    /// glEndList: the list compiled since glNewList replaces the list of its name.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.end_list(), Err(GlError::InvalidOperation)); // no glNewList
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION when no list is compiled, or between glBegin and glEnd.
+    pub fn end_list(&mut self) -> Result<(), GlError> {
+        if self.begin.is_some() {
+            return self.record(Err(GlError::InvalidOperation));
+        }
+        let Some(c) = self.lists.compiling.take() else {
+            return self.record(Err(GlError::InvalidOperation));
+        };
+        self.lists.table.insert(c.name, c.commands.into());
+        Ok(())
+    }
+
+    /// glCallList: executes list `name`'s commands in order (nothing for a name that is not a list, or deeper
+    /// than GL_MAX_LIST_NESTING).
+    ///
+    /// ```
+    /// use glam::DVec3;
+    /// use softgl::command::Command;
+    /// use softgl::context::lists::ListMode;
+    /// use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.new_list(1, ListMode::Compile).unwrap();
+    /// ctx.submit(Command::Scale(DVec3::splat(2.0))).unwrap();
+    /// ctx.submit(Command::CallList(1)).unwrap(); // calls itself: stops at the nesting limit
+    /// ctx.end_list().unwrap();
+    /// ctx.call_list(1).unwrap();
+    /// assert_eq!(ctx.state().matrices.modelview.top().x_axis.x, 2f32.powi(64));
+    /// ctx.call_list(99).unwrap(); // not a list: nothing
+    /// ```
+    ///
+    /// # Errors
+    /// None of its own; the errors of the commands it executes are recorded as they run.
+    pub fn call_list(&mut self, name: u32) -> Result<(), GlError> {
+        if self.lists.depth >= MAX_LIST_NESTING {
+            return Ok(());
+        }
+        let Some(list) = self.lists.table.get(&name).cloned() else {
+            return Ok(());
+        };
+        self.lists.depth += 1;
+        for cmd in list.iter() {
+            if let Err(e) = cmd.execute(self) {
+                self.record_error(e);
+            }
+        }
+        self.lists.depth -= 1;
+        Ok(())
+    }
+
+    /// glCallLists: executes the lists GL_LIST_BASE + offset for each offset, in order (the C entry point reads
+    /// the offsets as their type says).
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.call_lists(&[1, 2, 3]).unwrap(); // none is a list: nothing happens
+    /// ```
+    ///
+    /// # Errors
+    /// None of its own, as `call_list`.
+    pub fn call_lists(&mut self, offsets: &[u32]) -> Result<(), GlError> {
+        for &o in offsets {
+            self.call_list(self.lists.base.wrapping_add(o))?;
+        }
+        Ok(())
+    }
+
+    /// glListBase.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, enums::GL_LIST_BASE};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.list_base(10).unwrap();
+    /// assert_eq!(ctx.get(GL_LIST_BASE).unwrap().integers().next(), Some(10));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn list_base(&mut self, base: u32) -> Result<(), GlError> {
+        let r = if self.begin.is_some() { Err(GlError::InvalidOperation) } else { Ok(()) };
+        self.record(r)?;
+        self.lists.base = base;
+        Ok(())
+    }
+
+    /// glGenLists: the first of `range` consecutive names that are not lists, each now an empty list; 0 for a
+    /// range of 0 or when no such run is left.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.gen_lists(3), Ok(1));
+    /// assert_eq!(ctx.gen_lists(2), Ok(4));
+    /// assert!(ctx.is_list(5));
+    /// assert_eq!(ctx.gen_lists(0), Ok(0));
+    /// assert_eq!(ctx.gen_lists(-1), Err(GlError::InvalidValue));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE for a negative range; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn gen_lists(&mut self, range: i32) -> Result<u32, GlError> {
+        let r = if self.begin.is_some() {
+            Err(GlError::InvalidOperation)
+        } else if range < 0 {
+            Err(GlError::InvalidValue)
+        } else {
+            Ok(())
+        };
+        self.record(r)?;
+        if range == 0 {
+            return Ok(0);
+        }
+        let range = range as u32;
+        // The first free run: after the largest name in use when that leaves room (the usual case, O(1) after
+        // the scan), else the first gap that fits.
+        let mut used: Vec<u32> = self.lists.table.keys().copied().collect();
+        used.sort_unstable();
+        let mut start = 1u32;
+        let mut found = None;
+        for &u in &used {
+            if u >= start && u - start >= range {
+                found = Some(start);
+                break;
+            }
+            start = start.max(u.saturating_add(1));
+        }
+        let first = match found {
+            Some(f) => f,
+            None if start != u32::MAX && u32::MAX - start >= range - 1 => start,
+            None => return Ok(0),
+        };
+        let empty: Arc<[Command]> = Arc::new([]);
+        for n in first..first + range {
+            self.lists.table.insert(n, empty.clone());
+        }
+        Ok(first)
+    }
+
+    /// glDeleteLists: deletes the lists `first` … `first + range − 1` (names that are not lists are skipped).
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// let first = ctx.gen_lists(4).unwrap();
+    /// ctx.delete_lists(first + 1, 2).unwrap();
+    /// assert!(ctx.is_list(first) && !ctx.is_list(first + 1) && !ctx.is_list(first + 2) && ctx.is_list(first + 3));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE for a negative range; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn delete_lists(&mut self, first: u32, range: i32) -> Result<(), GlError> {
+        let r = if self.begin.is_some() {
+            Err(GlError::InvalidOperation)
+        } else if range < 0 {
+            Err(GlError::InvalidValue)
+        } else {
+            Ok(())
+        };
+        self.record(r)?;
+        if range == 0 {
+            return Ok(());
+        }
+        let last = first.saturating_add(range as u32 - 1);
+        // A range larger than the table: walk the table instead of the range.
+        if (range as usize) > self.lists.table.len() {
+            self.lists.table.retain(|&n, _| n < first || n > last);
+        } else {
+            for n in first..=last {
+                self.lists.table.remove(&n);
+            }
+        }
+        Ok(())
+    }
+
+    /// glIsList: whether `name` is a list (defined, or reserved by glGenLists).
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert!(!ctx.is_list(1));
+    /// ```
+    pub fn is_list(&self, name: u32) -> bool {
+        self.lists.table.contains_key(&name)
+    }
+
+    /// The display lists (GL_LIST_INDEX, GL_LIST_MODE, GL_LIST_BASE).
+    pub fn lists(&self) -> &Lists {
+        &self.lists
+    }
+}

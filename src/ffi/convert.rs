@@ -1,0 +1,255 @@
+//! How the entry points in `gl.rs` turn C arguments into a command's payload: the type variants of the vertex
+//! attribute commands (GL 1.5 §2.7, Tables 2.2 and 2.9), light and material parameter vectors, and glCallLists'
+//! name arrays. Everything here reads caller memory only through pointers the table's rows pass in.
+
+use super::read_array;
+use super::types::*;
+use crate::enums::*;
+use crate::error::GlError;
+use crate::state::lighting::{LightModelParam, LightParam, MAX_LIGHTS, MaterialParam};
+use glam::{DVec4, Vec3, Vec4};
+
+/// A component type of the vertex attribute commands: its value as given (glVertex) and mapped to [−1, 1] or
+/// [0, 1] (glColor, glNormal), as GL 1.5 Table 2.9 and Mesa compute them.
+pub trait Component: Copy {
+    /// The value, converted exactly (every C component type fits in f64).
+    fn plain(self) -> f64;
+    /// The value mapped as a colour or normal component: signed integers (2c+1)/(2ᵇ−1), unsigned c/(2ᵇ−1),
+    /// floating point rounded to f32.
+    fn unit(self) -> f32;
+}
+
+impl Component for i8 {
+    fn plain(self) -> f64 {
+        self as f64
+    }
+    fn unit(self) -> f32 {
+        (2.0 * self as f32 + 1.0) * (1.0 / 255.0)
+    }
+}
+impl Component for i16 {
+    fn plain(self) -> f64 {
+        self as f64
+    }
+    fn unit(self) -> f32 {
+        (2.0 * self as f32 + 1.0) * (1.0 / 65535.0)
+    }
+}
+impl Component for i32 {
+    fn plain(self) -> f64 {
+        self as f64
+    }
+    fn unit(self) -> f32 {
+        ((2.0 * self as f64 + 1.0) * (1.0 / 4294967295.0)) as f32
+    }
+}
+impl Component for u8 {
+    fn plain(self) -> f64 {
+        self as f64
+    }
+    fn unit(self) -> f32 {
+        self as f32 / 255.0
+    }
+}
+impl Component for u16 {
+    fn plain(self) -> f64 {
+        self as f64
+    }
+    fn unit(self) -> f32 {
+        self as f32 * (1.0 / 65535.0)
+    }
+}
+impl Component for u32 {
+    fn plain(self) -> f64 {
+        self as f64
+    }
+    fn unit(self) -> f32 {
+        (self as f64 * (1.0 / 4294967295.0)) as f32
+    }
+}
+impl Component for f32 {
+    fn plain(self) -> f64 {
+        self as f64
+    }
+    fn unit(self) -> f32 {
+        self
+    }
+}
+impl Component for f64 {
+    fn plain(self) -> f64 {
+        self
+    }
+    fn unit(self) -> f32 {
+        self as f32
+    }
+}
+
+/// glVertex's position: the components given, then z = 0 and w = 1 (GL 1.5 §2.7).
+#[inline(always)]
+pub fn vertex<T: Component, const N: usize>(v: [T; N]) -> DVec4 {
+    let mut p = [0.0, 0.0, 0.0, 1.0];
+    for (o, c) in p.iter_mut().zip(v) {
+        *o = c.plain();
+    }
+    DVec4::from_array(p)
+}
+
+/// glColor's colour: the components mapped (Table 2.9), alpha 1 when not given.
+#[inline(always)]
+pub fn color<T: Component, const N: usize>(v: [T; N]) -> Vec4 {
+    let mut c = [1.0f32; 4];
+    for (o, x) in c.iter_mut().zip(v) {
+        *o = x.unit();
+    }
+    Vec4::from_array(c)
+}
+
+/// glNormal's normal: the components mapped (Table 2.9).
+#[inline(always)]
+pub fn normal<T: Component>(v: [T; 3]) -> Vec3 {
+    Vec3::new(v[0].unit(), v[1].unit(), v[2].unit())
+}
+
+/// glRect's corners (x1, y1, x2, y2) as given.
+pub fn rect<T: Component>(v: [T; 4]) -> [f64; 4] {
+    v.map(Component::plain)
+}
+
+/// The four values of glRect*v's two corner pointers (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `a` and `b` must be null or point to 2 readable values each.
+pub unsafe fn corners<T: Copy + Default>(a: *const T, b: *const T) -> Result<[T; 4], GlError> {
+    // SAFETY: the caller provides 2 values behind each pointer, or null.
+    let (a, b) = unsafe { (read_array::<T, 2>(a)?, read_array::<T, 2>(b)?) };
+    Ok([a[0], a[1], b[0], b[1]])
+}
+
+/// The 0-based light of a GL_LIGHTi enum (GL_INVALID_ENUM past GL_MAX_LIGHTS).
+pub fn light_index(light: GLenum) -> Result<usize, GlError> {
+    let i = light.wrapping_sub(GL_LIGHT0) as usize;
+    if i < MAX_LIGHTS { Ok(i) } else { Err(GlError::InvalidEnum) }
+}
+
+/// Reads the `count(pname)` values of a light, material or light-model pname, converting with `conv`.
+///
+/// # Safety
+/// `p` must be null or hold as many values as the pname takes.
+unsafe fn read_params<T: Copy>(
+    count: Option<usize>,
+    p: *const T,
+    conv: impl Fn(T, usize) -> f32,
+) -> Result<[f32; 4], GlError> {
+    let n = count.ok_or(GlError::InvalidEnum)?;
+    if p.is_null() {
+        return Err(GlError::InvalidValue);
+    }
+    let mut v = [0.0f32; 4];
+    for (i, o) in v.iter_mut().enumerate().take(n) {
+        // SAFETY: the caller provides `n` values.
+        *o = conv(unsafe { p.add(i).read_unaligned() }, n);
+    }
+    Ok(v)
+}
+
+/// Integer light and material parameters: colours (4 values) map as GL 1.5 Table 2.9, the rest convert directly.
+pub fn int_param(colour: bool) -> impl Fn(GLint, usize) -> f32 {
+    move |v, _| if colour { v.unit() } else { v as f32 }
+}
+
+/// glLight*'s parameter: the pname's values read from `p` and decoded (GL_INVALID_ENUM, GL_INVALID_VALUE).
+///
+/// # Safety
+/// `p` must be null or hold as many values as the pname takes (at most 4).
+pub unsafe fn light_param<T: Copy>(
+    pname: GLenum,
+    p: *const T,
+    conv: impl Fn(T, usize) -> f32,
+) -> Result<LightParam, GlError> {
+    // SAFETY: as the caller guarantees.
+    LightParam::decode(pname, &unsafe { read_params(LightParam::count(pname), p, conv) }?)
+}
+
+/// glMaterial*'s parameter, as `light_param`.
+///
+/// # Safety
+/// As `light_param`.
+pub unsafe fn material_param<T: Copy>(
+    pname: GLenum,
+    p: *const T,
+    conv: impl Fn(T, usize) -> f32,
+) -> Result<MaterialParam, GlError> {
+    // SAFETY: as the caller guarantees.
+    MaterialParam::decode(pname, &unsafe { read_params(MaterialParam::count(pname), p, conv) }?)
+}
+
+/// glLightModel*'s parameter, as `light_param`.
+///
+/// # Safety
+/// As `light_param`.
+pub unsafe fn light_model_param<T: Copy>(
+    pname: GLenum,
+    p: *const T,
+    conv: impl Fn(T, usize) -> f32,
+) -> Result<LightModelParam, GlError> {
+    // SAFETY: as the caller guarantees.
+    LightModelParam::decode(pname, &unsafe { read_params(LightModelParam::count(pname), p, conv) }?)
+}
+
+/// glMaterialf's one scalar parameter: GL_SHININESS only (a vector pname gives GL_INVALID_ENUM; Mesa reads past
+/// the scalar there).
+pub fn shininess(pname: GLenum, v: f32) -> Result<MaterialParam, GlError> {
+    if pname != GL_SHININESS {
+        return Err(GlError::InvalidEnum);
+    }
+    MaterialParam::decode(pname, &[v])
+}
+
+/// glCallLists' offsets: `n` values of `ty` read from `p` (GL 1.5 §5.4: GL_BYTE … GL_FLOAT, and GL_2_BYTES,
+/// GL_3_BYTES, GL_4_BYTES as big-endian byte groups); signed and float values wrap to unsigned as Mesa adds them
+/// to the list base. GL_INVALID_VALUE for n < 0, GL_INVALID_ENUM for another type, GL_INVALID_VALUE for a null
+/// `p` with n > 0.
+///
+/// # Safety
+/// `p` must be null or hold `n` values of `ty`.
+pub unsafe fn list_offsets(n: GLsizei, ty: GLenum, p: *const libc::c_void) -> Result<Box<[u32]>, GlError> {
+    if n < 0 {
+        return Err(GlError::InvalidValue);
+    }
+    let size = match ty {
+        GL_BYTE | GL_UNSIGNED_BYTE => 1,
+        GL_SHORT | GL_UNSIGNED_SHORT | GL_2_BYTES => 2,
+        GL_3_BYTES => 3,
+        GL_INT | GL_UNSIGNED_INT | GL_FLOAT | GL_4_BYTES => 4,
+        _ => return Err(GlError::InvalidEnum),
+    };
+    if n == 0 {
+        return Ok(Box::new([]));
+    }
+    if p.is_null() {
+        return Err(GlError::InvalidValue);
+    }
+    let n = n as usize;
+    let mut out = Vec::new();
+    out.try_reserve_exact(n).map_err(|_| GlError::OutOfMemory)?;
+    let p = p as *const u8;
+    for i in 0..n {
+        // SAFETY: the caller provides n values of `size` bytes.
+        let b = |k: usize| unsafe { p.add(i * size + k).read() };
+        let v = match ty {
+            GL_BYTE => b(0) as i8 as u32,
+            GL_UNSIGNED_BYTE => b(0) as u32,
+            // SAFETY: as above, the i-th value.
+            GL_SHORT => (unsafe { (p as *const i16).add(i).read_unaligned() }) as u32,
+            GL_UNSIGNED_SHORT => (unsafe { (p as *const u16).add(i).read_unaligned() }) as u32,
+            GL_INT => (unsafe { (p as *const i32).add(i).read_unaligned() }) as u32,
+            GL_UNSIGNED_INT => unsafe { (p as *const u32).add(i).read_unaligned() },
+            GL_FLOAT => (unsafe { (p as *const f32).add(i).read_unaligned() }) as i32 as u32,
+            GL_2_BYTES => (b(0) as u32) << 8 | b(1) as u32,
+            GL_3_BYTES => (b(0) as u32) << 16 | (b(1) as u32) << 8 | b(2) as u32,
+            _ => (b(0) as u32) << 24 | (b(1) as u32) << 16 | (b(2) as u32) << 8 | b(3) as u32,
+        };
+        out.push(v);
+    }
+    Ok(out.into_boxed_slice())
+}
