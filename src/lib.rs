@@ -34,6 +34,7 @@ pub mod image;
 #[doc(hidden)]
 pub mod pipeline;
 // Hidden from the docs: an internal, public only for the integration tests and benchmarks.
+pub mod pixel_rect;
 #[doc(hidden)]
 pub mod plan;
 pub mod query;
