@@ -1,10 +1,13 @@
 //! glReadPixels (GL 1.5 §4.3.2): reading the colour or depth buffer into client memory under the pack parameters.
 //!
-//! Pixels outside the framebuffer are left untouched in the destination, as Mesa leaves them.
+//! The rectangle is clipped to the framebuffer first (`pixel_rect::clip`), so a read costs its overlap with the
+//! framebuffer whatever size it asks for; pixels outside are left untouched in the destination, as Mesa leaves
+//! them.
 
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::{ColorStorage, Framebuffer};
+use crate::pixel_rect;
 use crate::state::PixelStore;
 
 /// Where each pixel of a glReadPixels goes in client memory.
@@ -29,6 +32,8 @@ pub struct PackLayout {
     stride: usize,
     /// Byte offset of the first pixel (skip rows and pixels).
     offset: usize,
+    /// Bytes from the start of the client buffer to the end of the last pixel (at most isize::MAX).
+    size: usize,
     swap: bool,
 }
 
@@ -68,6 +73,18 @@ impl PackLayout {
     /// # Errors
     /// GL_INVALID_VALUE for a negative size; GL_INVALID_ENUM for an unknown format or type (GL_COLOR_INDEX and
     /// GL_STENCIL_INDEX are not readable in an RGBA context without stencil: GL_INVALID_OPERATION).
+    /// GL_INVALID_VALUE also when the packed image ends past `isize::MAX` bytes (no caller's buffer can hold it,
+    /// and no slice can describe it); an empty read (width or height 0) touches no byte and is never too big.
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_RGBA, GL_FLOAT};
+    /// # use softgl::{GlError, readback::PackLayout, state::PixelStore};
+    /// let pack = PixelStore::default();
+    /// let max = i32::MAX;
+    /// assert_eq!(PackLayout::new(&pack, max, max, GL_RGBA, GL_FLOAT).unwrap_err(), GlError::InvalidValue);
+    /// assert_eq!(PackLayout::new(&pack, max, 96, GL_RGBA, GL_FLOAT).unwrap().size(), 96 * 16 * max as usize);
+    /// assert_eq!(PackLayout::new(&pack, 0, max, GL_RGBA, GL_FLOAT).unwrap().size(), 0);
+    /// ```
     pub fn new(pack: &PixelStore, width: i32, height: i32, format: u32, ty: u32) -> Result<Self, GlError> {
         if width < 0 || height < 0 {
             return Err(GlError::InvalidValue);
@@ -81,21 +98,26 @@ impl PackLayout {
         let row_pixels = if pack.row_length > 0 { pack.row_length as usize } else { w };
         let pixel_bytes = components * component_bytes;
         let align = pack.alignment as usize;
-        // Sizes past what an address space holds cannot describe a real buffer: GL_INVALID_VALUE.
+        // Sizes past what an address space holds cannot describe a real buffer: GL_INVALID_VALUE. Every product
+        // and sum is checked, so that no target (32-bit ones included) wraps around.
         let too_big = GlError::InvalidValue;
         let row_bytes = row_pixels.checked_mul(pixel_bytes).ok_or(too_big)?;
         let stride = if component_bytes >= align { row_bytes } else { row_bytes.div_ceil(align) * align };
         let offset = (pack.skip_rows as usize)
             .checked_mul(stride)
-            .and_then(|o| o.checked_add(pack.skip_pixels as usize * pixel_bytes))
+            .and_then(|o| o.checked_add((pack.skip_pixels as usize).checked_mul(pixel_bytes)?))
             .ok_or(too_big)?;
         // The last byte the read touches must be addressable.
-        h.saturating_sub(1)
-            .checked_mul(stride)
-            .and_then(|e| e.checked_add(offset))
-            .and_then(|e| e.checked_add(w * pixel_bytes))
-            .filter(|&e| e <= isize::MAX as usize)
-            .ok_or(too_big)?;
+        let size = if w == 0 || h == 0 {
+            0
+        } else {
+            (h - 1)
+                .checked_mul(stride)
+                .and_then(|e| e.checked_add(offset))
+                .and_then(|e| e.checked_add(w.checked_mul(pixel_bytes)?))
+                .filter(|&e| e <= isize::MAX as usize)
+                .ok_or(too_big)?
+        };
         Ok(PackLayout {
             width: w,
             height: h,
@@ -105,6 +127,7 @@ impl PackLayout {
             component_bytes,
             stride,
             offset,
+            size,
             swap: pack.swap_bytes,
         })
     }
@@ -121,10 +144,7 @@ impl PackLayout {
     /// assert_eq!(empty.size(), 0);
     /// ```
     pub fn size(&self) -> usize {
-        if self.width == 0 || self.height == 0 {
-            return 0;
-        }
-        self.offset + (self.height - 1) * self.stride + self.width * self.components * self.component_bytes
+        self.size
     }
 }
 
@@ -157,6 +177,9 @@ fn store(v: &[f32], ty: u32, swap: bool, out: &mut [u8]) {
 
 /// Reads the rectangle at (x, y) of `layout`'s size from `fb` into `out` (`out.len() >= layout.size()`).
 ///
+/// Only the rectangle's overlap with the framebuffer is visited (`pixel_rect::clip` first), so the cost is that
+/// overlap, for any position and size; the bytes of pixels outside are not touched.
+///
 /// ```
 /// # use softgl::enums::{GL_BGR, GL_UNSIGNED_BYTE};
 /// # use softgl::{framebuffer::Framebuffer, readback, readback::PackLayout, state::PixelStore};
@@ -168,22 +191,19 @@ fn store(v: &[f32], ty: u32, swap: bool, out: &mut [u8]) {
 /// assert_eq!(out, [7, 6, 5, 0xAA, 0xAA, 0xAA]); // left untouched there
 /// ```
 pub fn read<C: ColorStorage>(fb: &Framebuffer<C>, layout: &PackLayout, x: i32, y: i32, out: &mut [u8]) {
+    // `PackLayout::new` took the size from non-negative i32s, so the casts back are exact.
+    let Some(o) = pixel_rect::clip(x, y, layout.width as i32, layout.height as i32, fb.width(), fb.height()) else {
+        return;
+    };
     let pixel_bytes = layout.components * layout.component_bytes;
     let depth_scale = 1.0 / fb.depth_max().max(1) as f64;
     let mut vals = [0.0f32; 4];
-    for row in 0..layout.height {
-        let fy = y as i64 + row as i64;
-        if fy < 0 || fy >= fb.height() as i64 {
-            continue;
-        }
-        for col in 0..layout.width {
-            let fx = x as i64 + col as i64;
-            if fx < 0 || fx >= fb.width() as i64 {
-                continue;
-            }
-            let i = fy as usize * fb.width() + fx as usize;
-            let dst = layout.offset + row * layout.stride + col * pixel_bytes;
-            let dst = &mut out[dst..dst + pixel_bytes];
+    for row in 0..o.height {
+        // Inside the packed image (the overlap is within the rectangle), so below `layout.size`: no overflow.
+        let start = layout.offset + (o.skip_rows + row) * layout.stride + o.skip_pixels * pixel_bytes;
+        let dst_row = &mut out[start..start + o.width * pixel_bytes];
+        let first = (o.y + row) * fb.width() + o.x;
+        for (i, dst) in (first..first + o.width).zip(dst_row.chunks_exact_mut(pixel_bytes)) {
             if layout.format == GL_DEPTH_COMPONENT {
                 vals[0] = (fb.depth[i] as f64 * depth_scale) as f32;
             } else {
