@@ -55,6 +55,7 @@ pub enum Command {
     CallList(u32),
     CallLists(Box<[u32]>),
     ListBase(u32),
+    Block(std::sync::Arc<crate::context::lists::VertexBlock>),
     Error(GlError, bool),
 }
 
@@ -103,6 +104,7 @@ impl Command {
             Command::CallList(..) => true,
             Command::CallLists(..) => true,
             Command::ListBase(..) => false,
+            Command::Block(..) => true,
             Command::Error(..) => true,
         }
     }
@@ -152,6 +154,7 @@ impl Command {
             Command::CallList(a0) => ctx.call_list(*a0),
             Command::CallLists(a0) => ctx.call_lists(a0),
             Command::ListBase(a0) => ctx.list_base(*a0),
+            Command::Block(a0) => ctx.replay_block(a0),
             Command::Error(a0, a1) => ctx.compiled_error(*a0, *a1),
         }
     }

@@ -965,6 +965,28 @@ impl<C: ColorStorage> Context<C> {
         }
     }
 
+    /// Appends vertex records made elsewhere (a display list's vertex block) to the open primitive, as that many
+    /// `vertex` calls would: independent primitives are drawn every `BATCH` vertices. `pos64` holds their
+    /// positions as given.
+    pub(crate) fn append_vertices(&mut self, verts: &[Vertex], pos64: &[DVec4]) {
+        let Some(mode) = self.begin else { return };
+        let independent =
+            matches!(mode, Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads);
+        let (mut rest, mut rest64) = (verts, pos64);
+        while !rest.is_empty() {
+            let n = if independent { (BATCH - self.verts.len().min(BATCH)).max(1).min(rest.len()) } else { rest.len() };
+            self.verts.extend_from_slice(&rest[..n]);
+            if self.precision == Precision::Double {
+                self.verts64.extend_from_slice(&rest64[..n]);
+            }
+            (rest, rest64) = (&rest[n..], &rest64[n..]);
+            if independent && self.verts.len() >= BATCH {
+                self.draw(mode);
+                self.start_batch();
+            }
+        }
+    }
+
     /// glColor: sets the current colour (stored unclamped). With GL_COLOR_MATERIAL enabled the tracked material
     /// attributes follow it.
     ///

@@ -178,15 +178,10 @@ static void fill(void)
     glEnd();
 }
 
-/* A 320 x 312 grid of 2 x 320 x 312 = 199,680 small triangles as a rippled surface, two lights (vertex-bound). */
-static void mesh200k(void)
+/* The rippled surface of mesh200k: nx x ny cells of two triangles each over [-6, 6]^2, with normals. */
+static void ripple(int nx, int ny)
 {
-    int i, j, nx = 320, ny = 312;
-    perspective_view(0.0, 7.0, 9.0);
-    glEnable(GL_LIGHTING);
-    light(GL_LIGHT0, -1.0f, 1.0f, 1.0f, 0.0f, 0.9f, 0.8f, 0.7f);
-    light(GL_LIGHT1, 3.0f, 2.0f, 2.0f, 1.0f, 0.3f, 0.4f, 0.9f);
-    material(0.7f, 0.6f, 0.5f, 0.5f, 30.0f);
+    int i, j;
     glBegin(GL_TRIANGLES);
     for (j = 0; j < ny; j++)
         for (i = 0; i < nx; i++) {
@@ -212,6 +207,73 @@ static void mesh200k(void)
     glEnd();
 }
 
+/* The lights and material of the mesh scenes. */
+static void mesh_setup(void)
+{
+    perspective_view(0.0, 7.0, 9.0);
+    glEnable(GL_LIGHTING);
+    light(GL_LIGHT0, -1.0f, 1.0f, 1.0f, 0.0f, 0.9f, 0.8f, 0.7f);
+    light(GL_LIGHT1, 3.0f, 2.0f, 2.0f, 1.0f, 0.3f, 0.4f, 0.9f);
+    material(0.7f, 0.6f, 0.5f, 0.5f, 30.0f);
+}
+
+/* A 320 x 312 grid of 2 x 320 x 312 = 199,680 small triangles as a rippled surface, two lights (vertex-bound). */
+static void mesh200k(void)
+{
+    mesh_setup();
+    ripple(320, 312);
+}
+
+/* mesh200k from a display list, compiled at the first frame (which the benchmark does not time). */
+static void mesh200k_list(void)
+{
+    static GLuint list;
+    mesh_setup();
+    if (!list) {
+        list = glGenLists(1);
+        glNewList(list, GL_COMPILE);
+        ripple(320, 312);
+        glEndList();
+    }
+    glCallList(list);
+}
+
+/* 1000 small meshes (16 x 16 cells, 512 triangles each) in a 40 x 25 grid, each with its own modelview. */
+static void small1000_draw(GLuint list)
+{
+    int i;
+    mesh_setup();
+    for (i = 0; i < 1000; i++) {
+        glPushMatrix();
+        glTranslatef(-6.0f + 12.0f * (float)(i % 40) / 39.0f, 0.0f, -6.0f + 12.0f * (float)(i / 40) / 24.0f);
+        glScalef(0.02f, 0.3f, 0.03f);
+        if (list)
+            glCallList(list);
+        else
+            ripple(16, 16);
+        glPopMatrix();
+    }
+}
+
+/* small1000 with each small mesh drawn immediately (the same calls as the list holds). */
+static void small1000(void)
+{
+    small1000_draw(0);
+}
+
+/* small1000 with the small mesh from a display list called 1000 times. */
+static void small1000_list(void)
+{
+    static GLuint list;
+    if (!list) {
+        list = glGenLists(1);
+        glNewList(list, GL_COMPILE);
+        ripple(16, 16);
+        glEndList();
+    }
+    small1000_draw(list);
+}
+
 int main(int argc, char **argv)
 {
     OSMesaContext ctx;
@@ -226,6 +288,9 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[1], "spotfloor")) scene = spotfloor;
     else if (!strcmp(argv[1], "fill")) scene = fill;
     else if (!strcmp(argv[1], "mesh200k")) scene = mesh200k;
+    else if (!strcmp(argv[1], "mesh200k_list")) scene = mesh200k_list;
+    else if (!strcmp(argv[1], "small1000")) scene = small1000;
+    else if (!strcmp(argv[1], "small1000_list")) scene = small1000_list;
     if (!scene) { fprintf(stderr, "unknown scene %s\n", argv[1]); return 2; }
     frames = atoi(argv[2]);
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);

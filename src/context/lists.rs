@@ -16,6 +16,9 @@ use crate::command::Command;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::ColorStorage;
+use crate::pipeline::Vertex;
+use crate::state::Primitive;
+use glam::{DVec4, Vec3, Vec4};
 use std::collections::HashMap;
 use std::sync::Arc;
 
@@ -57,6 +60,92 @@ impl From<ListMode> for u32 {
             ListMode::CompileAndExecute => GL_COMPILE_AND_EXECUTE,
         }
     }
+}
+
+/// A glBegin … glEnd run of a display list that holds only glVertex, glColor and glNormal, compiled at glEndList
+/// into the vertex records the commands would make, so that it replays as one append instead of a command per
+/// attribute.
+#[derive(Debug, PartialEq)]
+pub struct VertexBlock {
+    mode: Primitive,
+    /// The vertex records; those before `own_color` take the colour current when the block runs (no glColor in
+    /// the block precedes them), likewise for normals.
+    verts: Vec<Vertex>,
+    /// The positions as given (the f64 vertex path).
+    pos64: Vec<DVec4>,
+    own_color: usize,
+    own_normal: usize,
+    /// The colour and normal the block leaves current (its last glColor / glNormal), if it sets them.
+    last_color: Option<Vec4>,
+    last_normal: Option<Vec3>,
+}
+
+impl VertexBlock {
+    /// The block of `cmds` if they are Begin, then only Vertex, Color and Normal, then End.
+    fn compile(cmds: &[Command]) -> Option<VertexBlock> {
+        let (Command::Begin(mode), Some(Command::End)) = (cmds.first()?, cmds.last()) else {
+            return None;
+        };
+        let mut b = VertexBlock {
+            mode: *mode,
+            verts: Vec::new(),
+            pos64: Vec::new(),
+            own_color: usize::MAX,
+            own_normal: usize::MAX,
+            last_color: None,
+            last_normal: None,
+        };
+        let (mut color, mut normal) = (Vec4::ONE, Vec3::Z);
+        for c in &cmds[1..cmds.len() - 1] {
+            match c {
+                Command::Color(v) => {
+                    color = *v;
+                    b.last_color = Some(*v);
+                    b.own_color = b.own_color.min(b.verts.len());
+                }
+                Command::Normal(v) => {
+                    normal = *v;
+                    b.last_normal = Some(*v);
+                    b.own_normal = b.own_normal.min(b.verts.len());
+                }
+                Command::Vertex(p) => {
+                    b.verts.push(Vertex { object: p.as_vec4(), color, normal });
+                    b.pos64.push(*p);
+                }
+                _ => return None,
+            }
+        }
+        b.own_color = b.own_color.min(b.verts.len());
+        b.own_normal = b.own_normal.min(b.verts.len());
+        Some(b)
+    }
+}
+
+/// Replaces each glBegin … glEnd run of `cmds` that a `VertexBlock` can hold by that block.
+fn compile_blocks(cmds: Vec<Command>) -> Vec<Command> {
+    let mut out = Vec::with_capacity(cmds.len());
+    let mut i = 0;
+    while i < cmds.len() {
+        if matches!(cmds[i], Command::Begin(_))
+            && let Some(len) = cmds[i..]
+                .iter()
+                .position(|c| {
+                    !matches!(c, Command::Vertex(_) | Command::Color(_) | Command::Normal(_))
+                        && !matches!(c, Command::Begin(_))
+                })
+                .map(|p| p + 1)
+                .filter(|&p| p > 1)
+            && let Some(b) = VertexBlock::compile(&cmds[i..i + len])
+            && b.verts.len() >= 3
+        {
+            out.push(Command::Block(Arc::new(b)));
+            i += len;
+            continue;
+        }
+        out.push(cmds[i].clone());
+        i += 1;
+    }
+    out
 }
 
 /// The list being compiled.
@@ -195,7 +284,7 @@ impl<C: ColorStorage> Context<C> {
         let Some(c) = self.lists.compiling.take() else {
             return self.record(Err(GlError::InvalidOperation));
         };
-        self.lists.table.insert(c.name, c.commands.into());
+        self.lists.table.insert(c.name, compile_blocks(c.commands).into());
         Ok(())
     }
 
@@ -370,6 +459,38 @@ impl<C: ColorStorage> Context<C> {
     /// ```
     pub fn is_list(&self, name: u32) -> bool {
         self.lists.table.contains_key(&name)
+    }
+
+    /// Replays a vertex block: the records are appended as they are when nothing can tell them from the commands
+    /// they came from (no glBegin open, no colour material tracking the colour, the block sets its own colour and
+    /// normal before its first vertex); otherwise the commands are replayed one by one.
+    pub(crate) fn replay_block(&mut self, b: &VertexBlock) -> Result<(), GlError> {
+        let fast = self.begin.is_none()
+            && !self.state.lighting.color_material.enabled
+            && b.own_color == 0
+            && b.own_normal == 0;
+        if !fast {
+            let _ = self.begin(b.mode);
+            for (i, v) in b.verts.iter().enumerate() {
+                if i >= b.own_color {
+                    self.color(v.color);
+                }
+                if i >= b.own_normal {
+                    self.normal(v.normal);
+                }
+                self.vertex(b.pos64[i]);
+            }
+        } else {
+            self.begin(b.mode)?;
+            self.append_vertices(&b.verts, &b.pos64);
+        }
+        if let Some(c) = b.last_color {
+            self.color(c);
+        }
+        if let Some(n) = b.last_normal {
+            self.normal(n);
+        }
+        self.end()
     }
 
     /// The display lists (GL_LIST_INDEX, GL_LIST_MODE, GL_LIST_BASE).

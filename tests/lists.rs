@@ -1,0 +1,120 @@
+//! Display lists through the safe API: a list replays exactly as its commands executed one by one, including the
+//! vertex blocks glEndList compiles glBegin … glEnd runs into (tested in the states where a block must fall back
+//! to replaying its commands).
+
+use glam::{DVec3, DVec4, Vec3, Vec4};
+use softgl::command::Command;
+use softgl::context::lists::ListMode;
+use softgl::state::lighting::LightParam;
+use softgl::{Capability, ClearMask, Context, ContextConfig, Precision, Primitive};
+
+/// A deterministic generator (splitmix64).
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn f(&mut self) -> f32 {
+        (self.next() >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
+    }
+}
+
+/// A glBegin … glEnd run with colours and normals at random places (sometimes none before the first vertex).
+fn run(rng: &mut Rng, mode: Primitive, n: usize) -> Vec<Command> {
+    let mut cmds = vec![Command::Begin(mode)];
+    for _ in 0..n {
+        if rng.next() % 3 == 0 {
+            cmds.push(Command::Color(Vec4::new(rng.f().abs(), rng.f().abs(), rng.f().abs(), 1.0)));
+        }
+        if rng.next() % 4 == 0 {
+            cmds.push(Command::Normal(Vec3::new(rng.f(), rng.f(), 1.0)));
+        }
+        cmds.push(Command::Vertex(DVec4::new(rng.f() as f64, rng.f() as f64, rng.f() as f64 * 0.5, 1.0)));
+    }
+    if rng.next() % 2 == 0 {
+        cmds.push(Command::Color(Vec4::new(0.2, 0.9, 0.4, 1.0)));
+    }
+    cmds.push(Command::End);
+    cmds
+}
+
+fn context(precision: Precision, lit: bool, color_material: bool) -> Context {
+    let mut c = Context::with_size(ContextConfig { precision, ..Default::default() }, 48, 40);
+    c.set_enabled(Capability::DepthTest, true).unwrap();
+    c.clear(ClearMask::DEPTH).unwrap();
+    if lit {
+        c.set_enabled(Capability::Lighting, true).unwrap();
+        c.set_enabled(Capability::Light(0), true).unwrap();
+        c.light(0, LightParam::Position(Vec4::new(0.3, 0.5, 1.0, 0.0))).unwrap();
+    }
+    c.set_enabled(Capability::ColorMaterial, color_material).unwrap();
+    c
+}
+
+#[test]
+fn lists_replay_as_their_commands() {
+    let mut rng = Rng(7);
+    let modes =
+        [Primitive::Triangles, Primitive::TriangleStrip, Primitive::Quads, Primitive::Lines, Primitive::Polygon];
+    for case in 0..40 {
+        let precision = if case % 5 == 4 { Precision::Double } else { Precision::Single };
+        let (lit, cm) = (case % 2 == 0, case % 3 == 0);
+        let mode = modes[case % modes.len()];
+        // Some runs longer than a batch (6144 vertices), so that a block is split as glVertex splits them.
+        let n = if case % 7 == 0 { 7000 } else { 3 + (rng.next() % 40) as usize };
+        let mut cmds = run(&mut rng, mode, n);
+        cmds.insert(0, Command::Translate(DVec3::new(0.1, 0.0, 0.0)));
+        cmds.extend(run(&mut rng, Primitive::Triangles, 9));
+        // Called inside an open glBegin in some cases: the block's own glBegin fails, its vertices join the open
+        // primitive.
+        let inside = case % 4 == 1;
+        let (mut a, mut b) = (context(precision, lit, cm), context(precision, lit, cm));
+        for c in [&mut a, &mut b] {
+            c.color(Vec4::new(0.5, 0.5, 1.0, 1.0));
+            c.normal(Vec3::new(0.0, 0.0, 1.0));
+        }
+        if inside {
+            a.begin(Primitive::Triangles).unwrap();
+            b.begin(Primitive::Triangles).unwrap();
+        }
+        for cmd in &cmds {
+            let _ = a.submit(cmd.clone());
+        }
+        b.new_list(1, ListMode::Compile).unwrap_or(());
+        for cmd in &cmds {
+            let _ = b.submit(cmd.clone());
+        }
+        let _ = b.end_list();
+        b.call_list(1).unwrap();
+        if inside {
+            let _ = a.end();
+            let _ = b.end();
+        }
+        assert_eq!(a.get_error(), b.get_error(), "case {case}: errors");
+        assert_eq!(a.state().current, b.state().current, "case {case}: current attributes");
+        assert_eq!(a.state().lighting.materials, b.state().lighting.materials, "case {case}: materials");
+        let (fa, fb) = (a.framebuffer().color.clone(), b.framebuffer().color.clone());
+        assert!(fa.iter().any(|p| p[..3] != [0, 0, 0]), "case {case}: something is drawn");
+        let differ = fa.iter().zip(&fb).filter(|(x, y)| x != y).count();
+        assert_eq!(differ, 0, "case {case}: pixels differ");
+    }
+}
+
+#[test]
+fn compile_does_not_execute_and_compile_and_execute_does() {
+    let mut c = Context::with_size(ContextConfig::default(), 8, 8);
+    c.new_list(3, ListMode::Compile).unwrap();
+    c.submit(Command::Color(Vec4::new(1.0, 0.0, 0.0, 1.0))).unwrap();
+    c.end_list().unwrap();
+    assert_eq!(c.state().current.color, Vec4::ONE);
+    c.new_list(4, ListMode::CompileAndExecute).unwrap();
+    c.submit(Command::Color(Vec4::new(0.0, 1.0, 0.0, 1.0))).unwrap();
+    c.end_list().unwrap();
+    assert_eq!(c.state().current.color, Vec4::new(0.0, 1.0, 0.0, 1.0));
+    c.call_list(3).unwrap();
+    assert_eq!(c.state().current.color, Vec4::new(1.0, 0.0, 0.0, 1.0));
+}
