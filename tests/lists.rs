@@ -27,15 +27,15 @@ impl Rng {
 fn run(rng: &mut Rng, mode: Primitive, n: usize) -> Vec<Command> {
     let mut cmds = vec![Command::Begin(mode)];
     for _ in 0..n {
-        if rng.next() % 3 == 0 {
+        if rng.next().is_multiple_of(3) {
             cmds.push(Command::Color(Vec4::new(rng.f().abs(), rng.f().abs(), rng.f().abs(), 1.0)));
         }
-        if rng.next() % 4 == 0 {
+        if rng.next().is_multiple_of(4) {
             cmds.push(Command::Normal(Vec3::new(rng.f(), rng.f(), 1.0)));
         }
         cmds.push(Command::Vertex(DVec4::new(rng.f() as f64, rng.f() as f64, rng.f() as f64 * 0.5, 1.0)));
     }
-    if rng.next() % 2 == 0 {
+    if rng.next().is_multiple_of(2) {
         cmds.push(Command::Color(Vec4::new(0.2, 0.9, 0.4, 1.0)));
     }
     cmds.push(Command::End);
@@ -62,10 +62,10 @@ fn lists_replay_as_their_commands() {
         [Primitive::Triangles, Primitive::TriangleStrip, Primitive::Quads, Primitive::Lines, Primitive::Polygon];
     for case in 0..40 {
         let precision = if case % 5 == 4 { Precision::Double } else { Precision::Single };
-        let (lit, cm) = (case % 2 == 0, case % 3 == 0);
+        let (lit, cm) = (case.is_multiple_of(2), case.is_multiple_of(3));
         let mode = modes[case % modes.len()];
         // Some runs longer than a batch (6144 vertices), so that a block is split as glVertex splits them.
-        let n = if case % 7 == 0 { 7000 } else { 3 + (rng.next() % 40) as usize };
+        let n = if case.is_multiple_of(7) { 7000 } else { 3 + (rng.next() % 40) as usize };
         let mut cmds = run(&mut rng, mode, n);
         cmds.insert(0, Command::Translate(DVec3::new(0.1, 0.0, 0.0)));
         cmds.extend(run(&mut rng, Primitive::Triangles, 9));
