@@ -30,7 +30,7 @@ fn main() {
     for lights in [1usize, 2, 4, 8] {
         let mut s = State::new(1, 1);
         s.lighting.enabled = true;
-        s.enables.normalize = true;
+        s.transform.normalize = true;
         for (i, l) in s.lighting.lights.iter_mut().enumerate().take(lights) {
             l.enabled = true;
             l.diffuse = Vec4::new(0.8, 0.7, 0.6, 1.0);

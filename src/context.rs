@@ -17,6 +17,8 @@ use crate::state::lighting::{
 use crate::state::*;
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 
+mod attrib;
+
 /// What a context is created with (OSMesaCreateContextExt's buffers).
 ///
 /// ```
@@ -154,7 +156,7 @@ impl Context {
     /// let mut ctx = Context::new(ContextConfig::default());
     /// assert_eq!(ctx.framebuffer().width(), 0);
     /// ctx.resize(16, 8).unwrap();
-    /// assert_eq!(ctx.state().viewport.width, 16);
+    /// assert_eq!(ctx.state().viewport.viewport.width, 16);
     /// ```
     pub fn new(config: ContextConfig) -> Context {
         Context::with_framebuffer(config, Framebuffer::new(0, 0, depth_bits_for(&config)))
@@ -165,7 +167,7 @@ impl Context {
     /// ```
     /// # use softgl::{Context, ContextConfig};
     /// let mut ctx = Context::with_size(ContextConfig::default(), 40, 30);
-    /// assert_eq!(ctx.state().scissor.height, 30);
+    /// assert_eq!(ctx.state().scissor.scissor_box.height, 30);
     /// assert_eq!(ctx.framebuffer().color.len(), 40 * 30);
     /// ```
     ///
@@ -185,7 +187,7 @@ impl Context {
     /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
     /// ctx.resize(32, 16).unwrap();
     /// assert_eq!((ctx.framebuffer().width(), ctx.framebuffer().height()), (32, 16));
-    /// assert_eq!(ctx.state().viewport.width, 8); // only the first size sets the viewport
+    /// assert_eq!(ctx.state().viewport.viewport.width, 8); // only the first size sets the viewport
     /// assert_eq!(ctx.resize(usize::MAX, 2), Err(GlError::OutOfMemory));
     /// assert_eq!(ctx.framebuffer().width(), 32); // the old framebuffer stays
     /// ```
@@ -284,8 +286,8 @@ impl<C: ColorStorage> Context<C> {
     /// Sets the viewport and the scissor box to the whole framebuffer.
     fn set_full_viewport(&mut self) {
         let (w, h) = (self.fb.width() as i32, self.fb.height() as i32);
-        self.state.viewport = Viewport { x: 0, y: 0, width: w, height: h };
-        self.state.scissor = Scissor { x: 0, y: 0, width: w, height: h };
+        self.state.viewport.viewport = Viewport { x: 0, y: 0, width: w, height: h };
+        self.state.scissor.scissor_box = Scissor { x: 0, y: 0, width: w, height: h };
     }
 
     /// The framebuffer, with every primitive drawn so far rasterized into it.
@@ -378,9 +380,9 @@ impl<C: ColorStorage> Context<C> {
     /// ```
     /// # use softgl::{CompareFunc, Context, ContextConfig};
     /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
-    /// assert_eq!(ctx.state().depth_func, CompareFunc::Less);
+    /// assert_eq!(ctx.state().depth.func, CompareFunc::Less);
     /// ctx.depth_func(CompareFunc::Greater).unwrap();
-    /// assert_eq!(ctx.state().depth_func, CompareFunc::Greater);
+    /// assert_eq!(ctx.state().depth.func, CompareFunc::Greater);
     /// ```
     pub fn state(&self) -> &State {
         &self.state
@@ -470,14 +472,14 @@ impl<C: ColorStorage> Context<C> {
     /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
     /// ctx.matrix_mode(MatrixMode::Projection).unwrap();
     /// ctx.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0).unwrap();
-    /// assert_eq!(ctx.state().matrices.mode, MatrixMode::Projection);
+    /// assert_eq!(ctx.state().transform.matrix_mode, MatrixMode::Projection);
     /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn matrix_mode(&mut self, mode: MatrixMode) -> Result<(), GlError> {
         self.command(|c| {
-            c.state.matrices.mode = mode;
+            c.state.transform.matrix_mode = mode;
             Ok(())
         })
     }
@@ -485,7 +487,7 @@ impl<C: ColorStorage> Context<C> {
     /// Changes the current matrix with `f` and its f64 copy (if kept) with `f64`.
     fn edit_matrix(&mut self, f: impl FnOnce(&mut Mat4), f64: impl FnOnce(&mut DMat4)) -> Result<(), GlError> {
         self.command(|c| {
-            let stack = c.state.matrices.current();
+            let stack = c.state.current_matrix();
             f(stack.top_mut());
             stack.edit64(f64);
             stack.touched(false);
@@ -496,7 +498,7 @@ impl<C: ColorStorage> Context<C> {
     /// Multiplies the current matrix by the affine `b` (glOrtho, glRotate) the way Mesa does for its type, and
     /// its f64 copy by `b64`.
     fn mult_affine(&mut self, b: Mat4, b64: impl FnOnce() -> DMat4) {
-        let stack = self.state.matrices.current();
+        let stack = self.state.current_matrix();
         let product =
             if stack.is_general() { matrix::mul(stack.top(), &b) } else { matrix::mul_affine(stack.top(), &b) };
         *stack.top_mut() = product;
@@ -519,7 +521,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn load_identity(&mut self) -> Result<(), GlError> {
         self.command(|c| {
-            let stack = c.state.matrices.current();
+            let stack = c.state.current_matrix();
             *stack.top_mut() = Mat4::IDENTITY;
             stack.edit64(|m| *m = DMat4::IDENTITY);
             stack.identity_loaded();
@@ -544,7 +546,7 @@ impl<C: ColorStorage> Context<C> {
     pub fn load_matrix(&mut self, m: impl Into<MatrixArg>) -> Result<(), GlError> {
         let m = m.into();
         self.command(|c| {
-            let stack = c.state.matrices.current();
+            let stack = c.state.current_matrix();
             stack.edit64(|t| *t = m.double);
             // Mesa skips loading the matrix that is already current (its type flags stay).
             if *stack.top() != m.single {
@@ -572,7 +574,7 @@ impl<C: ColorStorage> Context<C> {
     pub fn mult_matrix(&mut self, m: impl Into<MatrixArg>) -> Result<(), GlError> {
         let m = m.into();
         self.command(|c| {
-            let stack = c.state.matrices.current();
+            let stack = c.state.current_matrix();
             // Mesa skips a multiplication by the identity (its type flags stay); so does the f64 copy.
             if m.double != DMat4::IDENTITY {
                 stack.edit64(|t| *t *= m.double);
@@ -601,7 +603,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_STACK_OVERFLOW when the current stack is full; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn push_matrix(&mut self) -> Result<(), GlError> {
-        self.command(|c| c.state.matrices.current().push())
+        self.command(|c| c.state.current_matrix().push())
     }
 
     /// glPopMatrix.
@@ -620,7 +622,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_STACK_UNDERFLOW when the current stack holds one matrix; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn pop_matrix(&mut self) -> Result<(), GlError> {
-        self.command(|c| c.state.matrices.current().pop())
+        self.command(|c| c.state.current_matrix().pop())
     }
 
     /// glTranslate.
@@ -749,7 +751,7 @@ impl<C: ColorStorage> Context<C> {
             if invalid {
                 return Err(GlError::InvalidValue);
             }
-            let stack = c.state.matrices.current();
+            let stack = c.state.current_matrix();
             *stack.top_mut() = matrix::mul(stack.top(), &matrix::frustum(l, r, b, t, n, f));
             stack.edit64(|m| *m *= exact);
             stack.touched(true);
@@ -765,7 +767,7 @@ impl<C: ColorStorage> Context<C> {
     /// use softgl::{Context, ContextConfig};
     /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
     /// ctx.viewport(100_000, -100_000, 8, 8).unwrap();
-    /// let v = ctx.state().viewport;
+    /// let v = ctx.state().viewport.viewport;
     /// assert_eq!((v.x, v.y), (32767, -32768)); // clamped as Mesa
     /// ```
     ///
@@ -773,7 +775,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_VALUE for a negative width or height; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) -> Result<(), GlError> {
         self.command(|c| {
-            c.state.viewport = Viewport::new(x, y, width, height)?;
+            c.state.viewport.viewport = Viewport::new(x, y, width, height)?;
             Ok(())
         })
     }
@@ -784,16 +786,16 @@ impl<C: ColorStorage> Context<C> {
     /// # use softgl::{Context, ContextConfig};
     /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
     /// ctx.depth_range(0.25, 2.0).unwrap();
-    /// assert_eq!(ctx.state().depth_range, [0.25, 1.0]);
+    /// assert_eq!(ctx.state().viewport.depth_range, [0.25, 1.0]);
     /// ctx.depth_range(-1.0, f64::NAN).unwrap();
-    /// assert_eq!(ctx.state().depth_range, [0.0, 0.0]);
+    /// assert_eq!(ctx.state().viewport.depth_range, [0.0, 0.0]);
     /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_range(&mut self, near: f64, far: f64) -> Result<(), GlError> {
         self.command(|c| {
-            c.state.depth_range = [clamp01(near) as f32, clamp01(far) as f32];
+            c.state.viewport.depth_range = [clamp01(near) as f32, clamp01(far) as f32];
             Ok(())
         })
     }
@@ -820,7 +822,7 @@ impl<C: ColorStorage> Context<C> {
             if width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
             }
-            c.state.scissor = Scissor { x, y, width, height };
+            c.state.scissor.scissor_box = Scissor { x, y, width, height };
             Ok(())
         })
     }
@@ -1018,8 +1020,8 @@ impl<C: ColorStorage> Context<C> {
         let s = &self.state;
         let (w, h) = (self.fb.width() as i32, self.fb.height() as i32);
         let mut rect = [0, 0, w, h];
-        if s.enables.scissor_test {
-            let sc = s.scissor;
+        if s.scissor.test {
+            let sc = s.scissor.scissor_box;
             rect =
                 [sc.x.max(0), sc.y.max(0), sc.x.saturating_add(sc.width).min(w), sc.y.saturating_add(sc.height).min(h)];
         }
@@ -1027,11 +1029,12 @@ impl<C: ColorStorage> Context<C> {
             return Ok(());
         }
         let rect = rect.map(|v| v as usize);
-        let color =
-            mask.contains(ClearMask::COLOR).then(|| (pipeline::fragment::to_unorm8(s.clear_color), s.color_mask));
+        let color = mask
+            .contains(ClearMask::COLOR)
+            .then(|| (pipeline::fragment::to_unorm8(s.color_buffer.clear_value), s.color_buffer.writemask));
         let max = self.fb.depth_max();
-        let depth = (mask.contains(ClearMask::DEPTH) && s.depth_mask)
-            .then(|| pipeline::fragment::depth_to_fixed(s.clear_depth as f32, max));
+        let depth = (mask.contains(ClearMask::DEPTH) && s.depth.writemask)
+            .then(|| pipeline::fragment::depth_to_fixed(s.depth.clear_value as f32, max));
         self.fb.clear(rect, color, depth);
         Ok(())
     }
@@ -1043,14 +1046,14 @@ impl<C: ColorStorage> Context<C> {
     /// # use softgl::{Context, ContextConfig};
     /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
     /// ctx.clear_color(Vec4::new(2.0, -1.0, f32::NAN, 0.5)).unwrap();
-    /// assert_eq!(ctx.state().clear_color, Vec4::new(1.0, 0.0, 0.0, 0.5));
+    /// assert_eq!(ctx.state().color_buffer.clear_value, Vec4::new(1.0, 0.0, 0.0, 0.5));
     /// ```
     ///
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn clear_color(&mut self, c: Vec4) -> Result<(), GlError> {
         self.command(|ctx| {
-            ctx.state.clear_color = Vec4::from_array(c.to_array().map(|v| clamp01(v as f64) as f32));
+            ctx.state.color_buffer.clear_value = Vec4::from_array(c.to_array().map(|v| clamp01(v as f64) as f32));
             Ok(())
         })
     }
@@ -1071,7 +1074,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn clear_depth(&mut self, d: f64) -> Result<(), GlError> {
         self.command(|c| {
-            c.state.clear_depth = clamp01(d);
+            c.state.depth.clear_value = clamp01(d);
             Ok(())
         })
     }
@@ -1093,15 +1096,8 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_ENUM for `Capability::Light(i)` with i ≥ GL_MAX_LIGHTS; GL_INVALID_OPERATION between glBegin and
     /// glEnd.
     pub fn set_enabled(&mut self, cap: Capability, on: bool) -> Result<(), GlError> {
-        self.command(|c| {
-            *c.state.enable_flag(cap).ok_or(GlError::InvalidEnum)? = on;
-            // Enabling colour material copies the current colour into the tracked attributes at once.
-            if cap == Capability::ColorMaterial && on {
-                let l = &mut c.state.lighting;
-                l.color_material.track(c.state.current.color, &mut l.materials);
-            }
-            Ok(())
-        })
+        // Enabling colour material copies the current colour into the tracked attributes at once.
+        self.command(|c| c.state.set_enabled(cap, on))
     }
 
     /// glIsEnabled.
@@ -1136,7 +1132,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_func(&mut self, f: CompareFunc) -> Result<(), GlError> {
         self.command(|c| {
-            c.state.depth_func = f;
+            c.state.depth.func = f;
             Ok(())
         })
     }
@@ -1158,7 +1154,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_mask(&mut self, write: bool) -> Result<(), GlError> {
         self.command(|c| {
-            c.state.depth_mask = write;
+            c.state.depth.writemask = write;
             Ok(())
         })
     }
@@ -1179,7 +1175,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn color_mask(&mut self, mask: [bool; 4]) -> Result<(), GlError> {
         self.command(|c| {
-            c.state.color_mask = mask;
+            c.state.color_buffer.writemask = mask;
             Ok(())
         })
     }
@@ -1204,7 +1200,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn cull_face(&mut self, face: Face) -> Result<(), GlError> {
         self.command(|c| {
-            c.state.cull_face = face;
+            c.state.polygon.cull_face_mode = face;
             Ok(())
         })
     }
@@ -1229,7 +1225,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn front_face(&mut self, dir: FrontFace) -> Result<(), GlError> {
         self.command(|c| {
-            c.state.front_face = dir;
+            c.state.polygon.front_face = dir;
             Ok(())
         })
     }
@@ -1255,7 +1251,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd (even when the mode is unchanged).
     pub fn shade_model(&mut self, m: ShadeModel) -> Result<(), GlError> {
         self.command(|c| {
-            c.state.shade_model = m;
+            c.state.lighting.shade_model = m;
             Ok(())
         })
     }
@@ -1266,7 +1262,7 @@ impl<C: ColorStorage> Context<C> {
     /// # use softgl::{Context, ContextConfig, Face, PolygonMode};
     /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
     /// ctx.polygon_mode(Face::Back, PolygonMode::Line).unwrap();
-    /// assert_eq!(ctx.state().polygon_mode, [PolygonMode::Fill, PolygonMode::Line]); // [front, back]
+    /// assert_eq!(ctx.state().polygon.polygon_mode, [PolygonMode::Fill, PolygonMode::Line]); // [front, back]
     /// ```
     ///
     /// # Errors
@@ -1274,10 +1270,10 @@ impl<C: ColorStorage> Context<C> {
     pub fn polygon_mode(&mut self, face: Face, mode: PolygonMode) -> Result<(), GlError> {
         self.command(|c| {
             if face != Face::Back {
-                c.state.polygon_mode[0] = mode;
+                c.state.polygon.polygon_mode[0] = mode;
             }
             if face != Face::Front {
-                c.state.polygon_mode[1] = mode;
+                c.state.polygon.polygon_mode[1] = mode;
             }
             Ok(())
         })
@@ -1305,7 +1301,7 @@ impl<C: ColorStorage> Context<C> {
             if size <= 0.0 {
                 return Err(GlError::InvalidValue);
             }
-            c.state.point_size = size;
+            c.state.point.size = size;
             Ok(())
         })
     }
@@ -1327,7 +1323,7 @@ impl<C: ColorStorage> Context<C> {
             if width <= 0.0 {
                 return Err(GlError::InvalidValue);
             }
-            c.state.line_width = width;
+            c.state.line.width = width;
             Ok(())
         })
     }
@@ -1347,7 +1343,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn hint(&mut self, target: HintTarget, mode: HintMode) -> Result<(), GlError> {
         self.command(|c| {
-            *c.state.hints.get_mut(target) = mode;
+            *c.state.hint.get_mut(target) = mode;
             Ok(())
         })
     }
@@ -1361,7 +1357,7 @@ impl<C: ColorStorage> Context<C> {
     /// assert_eq!(ctx.pixel_store(GL_PACK_ALIGNMENT, 3), Err(GlError::InvalidValue));
     /// ctx.pixel_store(GL_PACK_ALIGNMENT, 1).unwrap();
     /// ctx.pixel_store(GL_UNPACK_ROW_LENGTH, 16).unwrap();
-    /// assert_eq!((ctx.state().pack.alignment, ctx.state().unpack.row_length), (1, 16));
+    /// assert_eq!((ctx.state().pixel_store.pack.alignment, ctx.state().pixel_store.unpack.row_length), (1, 16));
     /// ```
     ///
     /// # Errors
@@ -1371,13 +1367,13 @@ impl<C: ColorStorage> Context<C> {
         self.command(|c| {
             let (store, which) = match pname {
                 GL_PACK_ALIGNMENT | GL_PACK_ROW_LENGTH | GL_PACK_SKIP_PIXELS | GL_PACK_SKIP_ROWS
-                | GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST => (&mut c.state.pack, pname - 0x0D00),
+                | GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST => (&mut c.state.pixel_store.pack, pname - 0x0D00),
                 GL_UNPACK_ALIGNMENT
                 | GL_UNPACK_ROW_LENGTH
                 | GL_UNPACK_SKIP_PIXELS
                 | GL_UNPACK_SKIP_ROWS
                 | GL_UNPACK_SWAP_BYTES
-                | GL_UNPACK_LSB_FIRST => (&mut c.state.unpack, pname - 0x0CF0),
+                | GL_UNPACK_LSB_FIRST => (&mut c.state.pixel_store.unpack, pname - 0x0CF0),
                 _ => return Err(GlError::InvalidEnum),
             };
             // `which` is the pname's offset within its group: 0 swap, 1 lsb, 2 row length, 3 skip rows,
@@ -1447,7 +1443,7 @@ impl<C: ColorStorage> Context<C> {
             self.flush_raster();
         }
         self.query(|c| {
-            let layout = crate::readback::PackLayout::new(&c.state.pack, width, height, format, ty)?;
+            let layout = crate::readback::PackLayout::new(&c.state.pixel_store.pack, width, height, format, ty)?;
             if format == GL_DEPTH_COMPONENT && c.fb.depth_bits() == 0 {
                 return Err(GlError::InvalidOperation);
             }
@@ -1474,7 +1470,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// As `read_pixels` for the size, format and type.
     pub fn pack_size(&self, width: i32, height: i32, format: u32, ty: u32) -> Result<usize, GlError> {
-        crate::readback::PackLayout::new(&self.state.pack, width, height, format, ty).map(|l| l.size())
+        crate::readback::PackLayout::new(&self.state.pixel_store.pack, width, height, format, ty).map(|l| l.size())
     }
 
     // ----- lighting (GL 1.5 §2.14) -------------------------------------------------------------------------------

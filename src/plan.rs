@@ -106,8 +106,8 @@ impl Plan {
     pub fn build<C: ColorStorage>(state: &State, fb: &Framebuffer<C>) -> Plan {
         let m = &state.matrices;
         let mvp = matrix::mul(m.projection.top(), m.modelview.top());
-        let vp = state.viewport;
-        let [n, f] = state.depth_range;
+        let vp = state.viewport.viewport;
+        let [n, f] = state.viewport.depth_range;
         let half_w = vp.width as f32 * 0.5;
         let half_h = vp.height as f32 * 0.5;
         let half_d = (f - n) * 0.5;
@@ -118,16 +118,16 @@ impl Plan {
         // The framebuffer, cut to the scissor box, in y-down rows.
         let (w, h) = (fb.width() as i32, fb.height() as i32);
         let mut bounds = [0, 0, w, h];
-        if state.enables.scissor_test {
-            let s = state.scissor;
+        if state.scissor.test {
+            let s = state.scissor.scissor_box;
             let top = h.saturating_sub(s.y.saturating_add(s.height));
             bounds = [s.x.max(0), top.max(0), s.x.saturating_add(s.width).min(w), h.saturating_sub(s.y).min(h)];
         }
 
-        let cull = if !state.enables.cull_face {
+        let cull = if !state.polygon.cull_face {
             Cull::None
         } else {
-            match state.cull_face {
+            match state.polygon.cull_face_mode {
                 Face::Front => Cull::Front,
                 Face::Back => Cull::Back,
                 Face::FrontAndBack => Cull::All,
@@ -135,19 +135,19 @@ impl Plan {
         };
 
         let has_depth = fb.depth_bits() > 0;
-        let depth_on = state.enables.depth_test && has_depth;
+        let depth_on = state.depth.test && has_depth;
         let depth = DepthPlan {
-            func: if depth_on { Some(state.depth_func) } else { None },
-            write: depth_on && state.depth_mask,
+            func: if depth_on { Some(state.depth.func) } else { None },
+            write: depth_on && state.depth.writemask,
             max: fb.depth_max(),
         };
-        let mask = state.color_mask;
+        let mask = state.color_buffer.writemask;
         let lighting = LightPlan::build(state).map(std::sync::Arc::new);
-        let phong = lighting.is_some() && state.shade_model == ShadeModel::Phong;
+        let phong = lighting.is_some() && state.lighting.shade_model == ShadeModel::Phong;
         // Mesa turns two-sided lighting off when back faces are culled.
         let two_side = lighting.as_ref().is_some_and(|l| l.two_side) && !matches!(cull, Cull::Back | Cull::All);
         let separate_specular = lighting.as_ref().is_some_and(|l| l.separate_specular);
-        let unfilled = state.polygon_mode != [PolygonMode::Fill; 2];
+        let unfilled = state.polygon.polygon_mode != [PolygonMode::Fill; 2];
         let precise = match (m.projection.top64(), m.modelview.top64()) {
             (Some(p), Some(mv)) => Some((Precision::Double, *p * *mv)),
             _ => (fb.depth_bits() == 32)
@@ -170,17 +170,17 @@ impl Plan {
             vp_translate,
             bounds,
             cull,
-            ccw_is_front: state.front_face == FrontFace::CounterClockwise,
-            polygon_mode: state.polygon_mode,
-            flat: state.shade_model == ShadeModel::Flat,
-            perspective: state.hints.perspective_correction != HintMode::Fastest,
+            ccw_is_front: state.polygon.front_face == FrontFace::CounterClockwise,
+            polygon_mode: state.polygon.polygon_mode,
+            flat: state.lighting.shade_model == ShadeModel::Flat,
+            perspective: state.hint.perspective_correction != HintMode::Fastest,
             frag: FragState {
                 depth,
                 color_mask: if mask == [true; 4] { None } else { Some(mask) },
                 color_write: mask.iter().any(|&b| b),
             },
-            point_size: state.point_size,
-            line_width: state.line_width,
+            point_size: state.point.size,
+            line_width: state.line.width,
             lighting,
             phong,
             two_side,

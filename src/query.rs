@@ -6,7 +6,7 @@ use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::ColorStorage;
 use crate::state::lighting::MAX_LIGHTS;
-use crate::state::{Face, MatrixMode, matrix};
+use crate::state::{Capability, Face, MatrixMode, attrib, matrix};
 
 /// How a value converts between the four glGet types.
 ///
@@ -161,8 +161,12 @@ pub(crate) fn get<C: ColorStorage>(c: &Context<C>, pname: u32) -> Result<Value, 
         Ok(Value::new(Float, &m))
     };
     let e = |v: u32| v as f64;
+    // glGet of every capability (GL_DEPTH_TEST, GL_LIGHT3, ...) comes from the capability table in `state/mod.rs`.
+    if let Some(on) = Capability::try_from(pname).ok().and_then(|cap| s.is_enabled(cap)) {
+        return boolean(on);
+    }
     match pname {
-        GL_MATRIX_MODE => int(&[e(s.matrices.mode.into())]),
+        GL_MATRIX_MODE => int(&[e(s.transform.matrix_mode.into())]),
         GL_MODELVIEW_MATRIX => mat(MatrixMode::ModelView),
         GL_PROJECTION_MATRIX => mat(MatrixMode::Projection),
         GL_TEXTURE_MATRIX => mat(MatrixMode::Texture),
@@ -173,60 +177,51 @@ pub(crate) fn get<C: ColorStorage>(c: &Context<C>, pname: u32) -> Result<Value, 
         GL_MAX_PROJECTION_STACK_DEPTH => int(&[matrix::MAX_PROJECTION_DEPTH as f64]),
         GL_MAX_TEXTURE_STACK_DEPTH => int(&[matrix::MAX_TEXTURE_DEPTH as f64]),
         GL_VIEWPORT => {
-            let v = s.viewport;
+            let v = s.viewport.viewport;
             int(&[v.x as f64, v.y as f64, v.width as f64, v.height as f64])
         }
         GL_MAX_VIEWPORT_DIMS => int(&[16384.0, 16384.0]),
-        GL_DEPTH_RANGE => Ok(Value::new(Normalized, &s.depth_range.map(|v| v as f64))),
+        GL_DEPTH_RANGE => Ok(Value::new(Normalized, &s.viewport.depth_range.map(|v| v as f64))),
         GL_SCISSOR_BOX => {
-            let v = s.scissor;
+            let v = s.scissor.scissor_box;
             int(&[v.x as f64, v.y as f64, v.width as f64, v.height as f64])
         }
-        GL_COLOR_CLEAR_VALUE => Ok(Value::new(Normalized, &s.clear_color.to_array().map(|v| v as f64))),
-        GL_DEPTH_CLEAR_VALUE => Ok(Value::new(Normalized, &[s.clear_depth])),
-        GL_DEPTH_TEST => boolean(s.enables.depth_test),
-        GL_CULL_FACE => boolean(s.enables.cull_face),
-        GL_NORMALIZE => boolean(s.enables.normalize),
-        GL_RESCALE_NORMAL => boolean(s.enables.rescale_normal),
-        GL_DITHER => boolean(s.enables.dither),
-        GL_SCISSOR_TEST => boolean(s.enables.scissor_test),
-        GL_DEPTH_FUNC => int(&[e(s.depth_func.into())]),
-        GL_DEPTH_WRITEMASK => boolean(s.depth_mask),
-        GL_COLOR_WRITEMASK => Ok(Value::new(Bool, &s.color_mask.map(b))),
-        GL_CULL_FACE_MODE => int(&[e(s.cull_face.into())]),
-        GL_FRONT_FACE => int(&[e(s.front_face.into())]),
-        GL_SHADE_MODEL => int(&[e(s.shade_model.into())]),
-        GL_POLYGON_MODE => int(&[e(s.polygon_mode[0].into()), e(s.polygon_mode[1].into())]),
-        GL_POINT_SIZE => float(&[s.point_size as f64]),
-        GL_LINE_WIDTH => float(&[s.line_width as f64]),
+        GL_COLOR_CLEAR_VALUE => Ok(Value::new(Normalized, &s.color_buffer.clear_value.to_array().map(|v| v as f64))),
+        GL_DEPTH_CLEAR_VALUE => Ok(Value::new(Normalized, &[s.depth.clear_value])),
+        GL_DEPTH_FUNC => int(&[e(s.depth.func.into())]),
+        GL_DEPTH_WRITEMASK => boolean(s.depth.writemask),
+        GL_COLOR_WRITEMASK => Ok(Value::new(Bool, &s.color_buffer.writemask.map(b))),
+        GL_CULL_FACE_MODE => int(&[e(s.polygon.cull_face_mode.into())]),
+        GL_FRONT_FACE => int(&[e(s.polygon.front_face.into())]),
+        GL_SHADE_MODEL => int(&[e(s.lighting.shade_model.into())]),
+        GL_POLYGON_MODE => int(&[e(s.polygon.polygon_mode[0].into()), e(s.polygon.polygon_mode[1].into())]),
+        GL_POINT_SIZE => float(&[s.point.size as f64]),
+        GL_LINE_WIDTH => float(&[s.line.width as f64]),
         GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE | GL_ALIASED_POINT_SIZE_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => {
             float(&[1.0, crate::pipeline::MAX_POINT_LINE_SIZE as f64])
         }
         GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => float(&[0.1f32 as f64]),
-        GL_PERSPECTIVE_CORRECTION_HINT => int(&[e(s.hints.perspective_correction.into())]),
-        GL_POINT_SMOOTH_HINT => int(&[e(s.hints.point_smooth.into())]),
-        GL_LINE_SMOOTH_HINT => int(&[e(s.hints.line_smooth.into())]),
-        GL_POLYGON_SMOOTH_HINT => int(&[e(s.hints.polygon_smooth.into())]),
-        GL_FOG_HINT => int(&[e(s.hints.fog.into())]),
-        GL_PHONG_HINT_WIN => int(&[e(s.hints.phong.into())]),
+        GL_PERSPECTIVE_CORRECTION_HINT => int(&[e(s.hint.perspective_correction.into())]),
+        GL_POINT_SMOOTH_HINT => int(&[e(s.hint.point_smooth.into())]),
+        GL_LINE_SMOOTH_HINT => int(&[e(s.hint.line_smooth.into())]),
+        GL_POLYGON_SMOOTH_HINT => int(&[e(s.hint.polygon_smooth.into())]),
+        GL_FOG_HINT => int(&[e(s.hint.fog.into())]),
+        GL_PHONG_HINT_WIN => int(&[e(s.hint.phong.into())]),
         GL_CURRENT_COLOR => Ok(Value::new(Normalized, &s.current.color.to_array().map(|v| v as f64))),
         GL_CURRENT_NORMAL => Ok(Value::new(Normalized, &s.current.normal.to_array().map(|v| v as f64))),
-        GL_PACK_ALIGNMENT => int(&[s.pack.alignment as f64]),
-        GL_PACK_ROW_LENGTH => int(&[s.pack.row_length as f64]),
-        GL_PACK_SKIP_PIXELS => int(&[s.pack.skip_pixels as f64]),
-        GL_PACK_SKIP_ROWS => int(&[s.pack.skip_rows as f64]),
-        GL_PACK_SWAP_BYTES => boolean(s.pack.swap_bytes),
-        GL_PACK_LSB_FIRST => boolean(s.pack.lsb_first),
-        GL_UNPACK_ALIGNMENT => int(&[s.unpack.alignment as f64]),
-        GL_UNPACK_ROW_LENGTH => int(&[s.unpack.row_length as f64]),
-        GL_UNPACK_SKIP_PIXELS => int(&[s.unpack.skip_pixels as f64]),
-        GL_UNPACK_SKIP_ROWS => int(&[s.unpack.skip_rows as f64]),
-        GL_UNPACK_SWAP_BYTES => boolean(s.unpack.swap_bytes),
-        GL_UNPACK_LSB_FIRST => boolean(s.unpack.lsb_first),
+        GL_PACK_ALIGNMENT => int(&[s.pixel_store.pack.alignment as f64]),
+        GL_PACK_ROW_LENGTH => int(&[s.pixel_store.pack.row_length as f64]),
+        GL_PACK_SKIP_PIXELS => int(&[s.pixel_store.pack.skip_pixels as f64]),
+        GL_PACK_SKIP_ROWS => int(&[s.pixel_store.pack.skip_rows as f64]),
+        GL_PACK_SWAP_BYTES => boolean(s.pixel_store.pack.swap_bytes),
+        GL_PACK_LSB_FIRST => boolean(s.pixel_store.pack.lsb_first),
+        GL_UNPACK_ALIGNMENT => int(&[s.pixel_store.unpack.alignment as f64]),
+        GL_UNPACK_ROW_LENGTH => int(&[s.pixel_store.unpack.row_length as f64]),
+        GL_UNPACK_SKIP_PIXELS => int(&[s.pixel_store.unpack.skip_pixels as f64]),
+        GL_UNPACK_SKIP_ROWS => int(&[s.pixel_store.unpack.skip_rows as f64]),
+        GL_UNPACK_SWAP_BYTES => boolean(s.pixel_store.unpack.swap_bytes),
+        GL_UNPACK_LSB_FIRST => boolean(s.pixel_store.unpack.lsb_first),
         GL_MAX_LIGHTS => int(&[MAX_LIGHTS as f64]),
-        GL_LIGHTING => boolean(s.lighting.enabled),
-        GL_LIGHT0..=GL_LIGHT7 => boolean(s.lighting.lights[(pname - GL_LIGHT0) as usize].enabled),
-        GL_COLOR_MATERIAL => boolean(s.lighting.color_material.enabled),
         GL_COLOR_MATERIAL_FACE => int(&[e(s.lighting.color_material.face.into())]),
         GL_COLOR_MATERIAL_PARAMETER => int(&[e(s.lighting.color_material.mode.into())]),
         GL_LIGHT_MODEL_AMBIENT => Ok(Value::new(Normalized, &s.lighting.model.ambient.to_array().map(|v| v as f64))),
@@ -235,6 +230,10 @@ pub(crate) fn get<C: ColorStorage>(c: &Context<C>, pname: u32) -> Result<Value, 
         GL_LIGHT_MODEL_COLOR_CONTROL => {
             int(&[e(if s.lighting.model.separate_specular { GL_SEPARATE_SPECULAR_COLOR } else { GL_SINGLE_COLOR })])
         }
+        GL_ATTRIB_STACK_DEPTH => int(&[s.attrib_stack.len() as f64]),
+        GL_MAX_ATTRIB_STACK_DEPTH => int(&[attrib::MAX_ATTRIB_STACK_DEPTH as f64]),
+        GL_CLIENT_ATTRIB_STACK_DEPTH => int(&[s.client_attrib_stack.len() as f64]),
+        GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => int(&[attrib::MAX_CLIENT_ATTRIB_STACK_DEPTH as f64]),
         GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(&[8.0]),
         GL_DEPTH_BITS => int(&[fb.depth_bits() as f64]),
         GL_SUBPIXEL_BITS => int(&[crate::pipeline::SUBPIXEL_BITS as f64]),

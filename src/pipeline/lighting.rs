@@ -109,7 +109,7 @@ impl LightPlan {
         };
         // Row vector n · M_u⁻¹ is the column vector (M_u⁻¹)ᵀ · n.
         let normal_matrix = inverse.transpose();
-        let rescale = if state.enables.rescale_normal {
+        let rescale = if state.transform.rescale_normal {
             // The third row of M_u⁻¹: (m31, m32, m33).
             let row = inverse.row(2);
             1.0 / row.dot(row).sqrt()
@@ -146,7 +146,7 @@ impl LightPlan {
             modelview64: mv64,
             normal_matrix,
             rescale,
-            normalize: state.enables.normalize,
+            normalize: state.transform.normalize,
             lights,
             scene_ambient: l.model.ambient.truncate(),
             local_viewer: l.model.local_viewer,
@@ -714,7 +714,7 @@ mod tests {
     fn random_state(rng: &mut Rng, lights: usize) -> State {
         let mut s = State::new(16, 16);
         s.lighting.enabled = true;
-        s.enables.normalize = rng.f() > 0.5;
+        s.transform.normalize = rng.f() > 0.5;
         s.lighting.model.separate_specular = rng.f() > 0.5;
         s.lighting.model.two_side = rng.f() > 0.5;
         s.lighting.model.ambient = rng.c();
@@ -792,7 +792,7 @@ mod tests {
         assert!((out[0].color - Vec4::new(want, want, want, 1.0)).abs().max_element() < 1e-6);
         // A zero normal leaves only the ambient, with or without GL_NORMALIZE.
         for normalize in [false, true] {
-            s.enables.normalize = normalize;
+            s.transform.normalize = normalize;
             let plan = LightPlan::build(&s).unwrap();
             let v = [Vertex { normal: Vec3::ZERO, ..v[0] }];
             run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);

@@ -4,7 +4,7 @@
 
 use crate::enums::*;
 use crate::error::{GlError, gl_enum};
-use crate::state::Face;
+use crate::state::{Face, ShadeModel};
 use glam::{Vec3, Vec4};
 
 /// GL_MAX_LIGHTS.
@@ -434,20 +434,23 @@ pub struct LightModel {
     pub separate_specular: bool,
 }
 
-/// All lighting state.
+/// The lighting group (GL_LIGHTING_BIT; GL 1.5 tables 6.11 and 6.12, "lighting" attribute): lights, light model,
+/// materials, colour material, the GL_LIGHTING enable and glShadeModel, as Mesa's `gl_light_attrib`.
 ///
 /// ```
-/// # use softgl::state::lighting::{Lighting, MAX_LIGHTS};
-/// # use softgl::{Capability, Context, ContextConfig};
+/// # use softgl::state::lighting::{LightingAttrib, MAX_LIGHTS};
+/// # use softgl::{Capability, Context, ContextConfig, ShadeModel};
 /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
-/// assert_eq!(ctx.state().lighting, Lighting::default());
+/// assert_eq!(ctx.state().lighting, LightingAttrib::default());
 /// ctx.set_enabled(Capability::Lighting, true).unwrap();
+/// ctx.shade_model(ShadeModel::Flat).unwrap();
 /// assert!(ctx.state().lighting.enabled);
+/// assert_eq!(ctx.state().lighting.shade_model, ShadeModel::Flat);
 /// assert_eq!(ctx.state().lighting.lights.len(), MAX_LIGHTS);
 /// ```
 #[derive(Clone, Debug, PartialEq)]
-pub struct Lighting {
-    /// glEnable(GL_LIGHTING).
+pub struct LightingAttrib {
+    /// GL_LIGHTING (glEnable).
     pub enabled: bool,
     /// GL_LIGHT0 .. GL_LIGHT7.
     pub lights: [Light; MAX_LIGHTS],
@@ -457,12 +460,15 @@ pub struct Lighting {
     pub materials: [Material; 2],
     /// Colour material.
     pub color_material: ColorMaterial,
+    /// GL_SHADE_MODEL (glShadeModel).
+    pub shade_model: ShadeModel,
 }
 
-impl Default for Lighting {
+impl Default for LightingAttrib {
     fn default() -> Self {
-        Lighting {
+        LightingAttrib {
             enabled: false,
+            shade_model: ShadeModel::Smooth,
             lights: std::array::from_fn(Light::default_for),
             model: LightModel {
                 ambient: Vec4::new(0.2, 0.2, 0.2, 1.0),

@@ -320,7 +320,8 @@ impl MatrixStack {
     }
 }
 
-/// The matrix stacks and the current matrix mode.
+/// The matrix stacks. They belong to no glPushAttrib group (GL 1.5 table 6.7 lists them with attribute "—"); the
+/// matrix mode that selects one is in the transform group (`TransformAttrib::matrix_mode`).
 ///
 /// ```
 /// # use glam::{Mat4, Vec3};
@@ -328,14 +329,12 @@ impl MatrixStack {
 /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
 /// ctx.matrix_mode(MatrixMode::Projection).unwrap();
 /// ctx.translate(Vec3::Y).unwrap();
+/// assert_eq!(ctx.state().transform.matrix_mode, MatrixMode::Projection);
 /// let m = &ctx.state().matrices;
-/// assert_eq!(m.mode, MatrixMode::Projection);
 /// assert_eq!((*m.modelview.top(), *m.projection.top()), (Mat4::IDENTITY, Mat4::from_translation(Vec3::Y)));
 /// ```
 #[derive(Clone, Debug)]
 pub struct Matrices {
-    /// GL_MATRIX_MODE.
-    pub mode: MatrixMode,
     /// The modelview stack.
     pub modelview: MatrixStack,
     /// The projection stack.
@@ -351,35 +350,33 @@ impl Default for Matrices {
 }
 
 impl Matrices {
-    /// Identity matrices in MODELVIEW mode; with `precise`, each stack also keeps f64 copies (`MatrixStack::top64`).
+    /// Identity matrices; with `precise`, each stack also keeps f64 copies (`MatrixStack::top64`).
     ///
     /// ```
-    /// # use softgl::state::Matrices;
+    /// # use softgl::{MatrixMode, state::Matrices};
     /// let mut m = Matrices::new(true);
-    /// m.current().push().unwrap();
+    /// m.stack_mut(MatrixMode::ModelView).push().unwrap();
     /// assert_eq!(m.modelview.top64(), Some(&glam::DMat4::IDENTITY));
     /// assert!(Matrices::new(false).projection.top64().is_none());
     /// ```
     pub fn new(precise: bool) -> Self {
         Matrices {
-            mode: MatrixMode::ModelView,
             modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH, precise),
             projection: MatrixStack::new(MAX_PROJECTION_DEPTH, precise),
             texture: MatrixStack::new(MAX_TEXTURE_DEPTH, precise),
         }
     }
 
-    /// The stack selected by glMatrixMode.
+    /// The stack for `mode`, to change (glMatrixMode's choice: `State::current_matrix`).
     ///
     /// ```
     /// # use softgl::{MatrixMode, state::Matrices};
     /// let mut m = Matrices::default();
-    /// m.mode = MatrixMode::Texture;
-    /// m.current().push().unwrap();
+    /// m.stack_mut(MatrixMode::Texture).push().unwrap();
     /// assert_eq!((m.texture.depth(), m.modelview.depth()), (2, 1));
     /// ```
-    pub fn current(&mut self) -> &mut MatrixStack {
-        match self.mode {
+    pub fn stack_mut(&mut self, mode: MatrixMode) -> &mut MatrixStack {
+        match mode {
             MatrixMode::ModelView => &mut self.modelview,
             MatrixMode::Projection => &mut self.projection,
             MatrixMode::Texture => &mut self.texture,
@@ -660,20 +657,20 @@ mod tests {
     #[test]
     fn push_pop_limits() {
         let mut m = Matrices::default();
+        let mv = MatrixMode::ModelView;
         for _ in 0..31 {
-            m.current().push().unwrap();
+            m.stack_mut(mv).push().unwrap();
         }
         assert_eq!(m.modelview.depth(), 32);
-        assert_eq!(m.current().push(), Err(GlError::StackOverflow));
+        assert_eq!(m.stack_mut(mv).push(), Err(GlError::StackOverflow));
         for _ in 0..31 {
-            m.current().pop().unwrap();
+            m.stack_mut(mv).pop().unwrap();
         }
-        assert_eq!(m.current().pop(), Err(GlError::StackUnderflow));
-        m.mode = MatrixMode::Texture;
+        assert_eq!(m.stack_mut(mv).pop(), Err(GlError::StackUnderflow));
         for _ in 0..9 {
-            m.current().push().unwrap();
+            m.stack_mut(MatrixMode::Texture).push().unwrap();
         }
-        assert_eq!(m.current().push(), Err(GlError::StackOverflow));
+        assert_eq!(m.stack_mut(MatrixMode::Texture).push(), Err(GlError::StackOverflow));
     }
 
     #[test]

@@ -1,6 +1,10 @@
-//! Raw GL state: exactly what glGet returns. Entry points in `context.rs` validate arguments and write here;
-//! `plan.rs` derives what the pipeline reads.
+//! Raw GL state: exactly what glGet returns, one struct per glPushAttrib group (GL 1.5 tables 6.5-6.31, the
+//! "attribute" column; Mesa's `gl_context` keeps `Depth`, `Polygon`, `Light`, ... the same way). Each glEnable flag
+//! lives in its group's struct, and one capability table (`capabilities!` below) maps GLenums to those flags for
+//! glEnable, glIsEnabled, glGet and GL_ENABLE_BIT. Entry points in `context.rs` validate arguments and write here;
+//! `plan.rs` derives what the pipeline reads; `attrib.rs` pushes and pops the groups.
 
+pub mod attrib;
 pub mod lighting;
 pub mod matrix;
 
@@ -8,7 +12,8 @@ use crate::enums::*;
 use crate::error::gl_enum;
 use glam::{Vec3, Vec4};
 
-pub use lighting::Lighting;
+pub use attrib::{EnableAttrib, SavedAttrib, SavedClientAttrib};
+pub use lighting::LightingAttrib;
 pub use matrix::{Matrices, MatrixArg, MatrixMode};
 
 gl_enum! {
@@ -219,70 +224,160 @@ gl_enum! {
     }
 }
 
-/// A capability of glEnable / glDisable / glIsEnabled that softgl keeps.
-///
-/// ```
-/// # use softgl::{Capability, GlError, enums::{GL_DEPTH_TEST, GL_LIGHT0}};
-/// assert_eq!(Capability::try_from(GL_LIGHT0 + 2), Ok(Capability::Light(2)));
-/// assert_eq!(u32::from(Capability::DepthTest), GL_DEPTH_TEST);
-/// // GL_MAX_LIGHTS is 8: GL_LIGHT0 + 8 is not a capability.
-/// assert_eq!(Capability::try_from(GL_LIGHT0 + 8), Err(GlError::InvalidEnum));
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Capability {
-    /// GL_DEPTH_TEST
-    DepthTest,
-    /// GL_CULL_FACE
-    CullFace,
-    /// GL_NORMALIZE
-    Normalize,
-    /// GL_RESCALE_NORMAL
-    RescaleNormal,
-    /// GL_DITHER (stored; softgl never dithers, as Mesa's llvmpipe)
-    Dither,
-    /// GL_SCISSOR_TEST
-    ScissorTest,
-    /// GL_LIGHTING
-    Lighting,
-    /// GL_LIGHT0 + i, i < GL_MAX_LIGHTS
-    Light(u8),
-    /// GL_COLOR_MATERIAL
-    ColorMaterial,
-}
-
-impl TryFrom<u32> for Capability {
-    type Error = crate::GlError;
-    fn try_from(v: u32) -> Result<Self, Self::Error> {
-        Ok(match v {
-            GL_DEPTH_TEST => Capability::DepthTest,
-            GL_CULL_FACE => Capability::CullFace,
-            GL_NORMALIZE => Capability::Normalize,
-            GL_RESCALE_NORMAL => Capability::RescaleNormal,
-            GL_DITHER => Capability::Dither,
-            GL_SCISSOR_TEST => Capability::ScissorTest,
-            GL_LIGHTING => Capability::Lighting,
-            GL_COLOR_MATERIAL => Capability::ColorMaterial,
-            l if (GL_LIGHT0..GL_LIGHT0 + lighting::MAX_LIGHTS as u32).contains(&l) => {
-                Capability::Light((l - GL_LIGHT0) as u8)
-            }
-            _ => return Err(crate::GlError::InvalidEnum),
-        })
-    }
-}
-
-impl From<Capability> for u32 {
-    fn from(c: Capability) -> u32 {
-        match c {
-            Capability::DepthTest => GL_DEPTH_TEST,
-            Capability::CullFace => GL_CULL_FACE,
-            Capability::Normalize => GL_NORMALIZE,
-            Capability::RescaleNormal => GL_RESCALE_NORMAL,
-            Capability::Dither => GL_DITHER,
-            Capability::ScissorTest => GL_SCISSOR_TEST,
-            Capability::Lighting => GL_LIGHTING,
-            Capability::Light(i) => GL_LIGHT0 + i as u32,
-            Capability::ColorMaterial => GL_COLOR_MATERIAL,
+/// The capability table: generates `Capability` (with its GLenum conversions, `COUNT` and `all`) and
+/// `State::enable_flag` / `State::is_enabled`; `query.rs` answers glGet of every capability through it and
+/// GL_ENABLE_BIT saves every flag it lists. A row is `Name = GL_ENUM => place of the flag in `$s``; an indexed
+/// row `Name(count) = GL_FIRST => place using `$i``. Adding a capability is adding one row.
+macro_rules! capabilities {
+    (
+        state: $s:ident, index: $i:ident;
+        plain { $( $(#[$doc:meta])* $name:ident = $gl:ident => $place:expr, )* }
+        indexed { $( $(#[$idoc:meta])* $iname:ident($count:expr) = $igl:ident => $iplace:expr, )* }
+    ) => {
+        /// A capability of glEnable / glDisable / glIsEnabled that softgl keeps. Each flag lives in its attribute
+        /// group's struct (as Mesa's `Depth.Test`); the table in `state/mod.rs` says where.
+        ///
+        /// ```
+        /// # use softgl::{Capability, GlError, enums::{GL_DEPTH_TEST, GL_LIGHT0}};
+        /// assert_eq!(Capability::try_from(GL_LIGHT0 + 2), Ok(Capability::Light(2)));
+        /// assert_eq!(u32::from(Capability::DepthTest), GL_DEPTH_TEST);
+        /// // GL_MAX_LIGHTS is 8: GL_LIGHT0 + 8 is not a capability.
+        /// assert_eq!(Capability::try_from(GL_LIGHT0 + 8), Err(GlError::InvalidEnum));
+        /// ```
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum Capability {
+            $( $(#[$doc])* $name, )*
+            $( $(#[$idoc])* $iname(u8), )*
         }
+
+        impl Capability {
+            /// How many capabilities there are (an indexed one counts once per index).
+            ///
+            /// ```
+            /// # use softgl::Capability;
+            /// assert_eq!(Capability::all().count(), Capability::COUNT);
+            /// ```
+            pub const COUNT: usize = [$(stringify!($name)),*].len() $(+ $count)*;
+
+            /// Every capability, in table order (indexed ones expanded: GL_LIGHT0 .. GL_LIGHT7).
+            ///
+            /// ```
+            /// # use softgl::Capability;
+            /// assert_eq!(Capability::all().next(), Some(Capability::DepthTest));
+            /// assert_eq!(Capability::all().last(), Some(Capability::Light(7)));
+            /// ```
+            pub fn all() -> impl Iterator<Item = Capability> {
+                [$(Capability::$name),*].into_iter()
+                    $( .chain((0..$count).map(|n| Capability::$iname(n as u8))) )*
+            }
+        }
+
+        impl TryFrom<u32> for Capability {
+            type Error = crate::GlError;
+            fn try_from(v: u32) -> Result<Self, Self::Error> {
+                match v {
+                    $( $gl => return Ok(Capability::$name), )*
+                    _ => {}
+                }
+                $(
+                    if v >= $igl && v - $igl < $count as u32 {
+                        return Ok(Capability::$iname((v - $igl) as u8));
+                    }
+                )*
+                Err(crate::GlError::InvalidEnum)
+            }
+        }
+
+        impl From<Capability> for u32 {
+            fn from(c: Capability) -> u32 {
+                match c {
+                    $( Capability::$name => $gl, )*
+                    $( Capability::$iname(n) => $igl + n as u32, )*
+                }
+            }
+        }
+
+        impl State {
+            /// The flag behind `cap`, in its group's struct; None for an index past the table's count (GL_LIGHT0 + 8:
+            /// GL_INVALID_ENUM for the caller).
+            ///
+            /// ```
+            /// # use softgl::{Capability, state::State};
+            /// let mut s = State::new(8, 8);
+            /// *s.enable_flag(Capability::Light(7)).unwrap() = true;
+            /// assert!(s.lighting.lights[7].enabled);
+            /// *s.enable_flag(Capability::Dither).unwrap() = false;
+            /// assert!(!s.color_buffer.dither);
+            /// assert!(s.enable_flag(Capability::Light(8)).is_none());
+            /// ```
+            pub fn enable_flag(&mut self, cap: Capability) -> Option<&mut bool> {
+                let $s = self;
+                Some(match cap {
+                    $( Capability::$name => &mut $place, )*
+                    $(
+                        Capability::$iname(n) => {
+                            let $i = n as usize;
+                            if $i >= $count {
+                                return None;
+                            }
+                            &mut $iplace
+                        }
+                    )*
+                })
+            }
+
+            /// Whether `cap` is enabled; None for an index past the table's count.
+            ///
+            /// ```
+            /// # use softgl::{Capability, state::State};
+            /// let mut s = State::new(8, 8);
+            /// assert!(s.is_enabled(Capability::Dither) == Some(true) && s.is_enabled(Capability::Lighting) == Some(false));
+            /// s.lighting.color_material.enabled = true;
+            /// assert_eq!(s.is_enabled(Capability::ColorMaterial), Some(true));
+            /// assert_eq!(s.is_enabled(Capability::Light(200)), None);
+            /// ```
+            pub fn is_enabled(&self, cap: Capability) -> Option<bool> {
+                let $s = self;
+                Some(match cap {
+                    $( Capability::$name => $place, )*
+                    $(
+                        Capability::$iname(n) => {
+                            let $i = n as usize;
+                            if $i >= $count {
+                                return None;
+                            }
+                            $iplace
+                        }
+                    )*
+                })
+            }
+        }
+    };
+}
+
+capabilities! {
+    state: s, index: i;
+    plain {
+        /// GL_DEPTH_TEST (depth-buffer group)
+        DepthTest = GL_DEPTH_TEST => s.depth.test,
+        /// GL_CULL_FACE (polygon group)
+        CullFace = GL_CULL_FACE => s.polygon.cull_face,
+        /// GL_NORMALIZE (transform group)
+        Normalize = GL_NORMALIZE => s.transform.normalize,
+        /// GL_RESCALE_NORMAL (transform group)
+        RescaleNormal = GL_RESCALE_NORMAL => s.transform.rescale_normal,
+        /// GL_DITHER (colour-buffer group; stored, softgl never dithers, as Mesa's llvmpipe)
+        Dither = GL_DITHER => s.color_buffer.dither,
+        /// GL_SCISSOR_TEST (scissor group)
+        ScissorTest = GL_SCISSOR_TEST => s.scissor.test,
+        /// GL_LIGHTING (lighting group)
+        Lighting = GL_LIGHTING => s.lighting.enabled,
+        /// GL_COLOR_MATERIAL (lighting group)
+        ColorMaterial = GL_COLOR_MATERIAL => s.lighting.color_material.enabled,
+    }
+    indexed {
+        /// GL_LIGHT0 + i, i < GL_MAX_LIGHTS (lighting group)
+        Light(lighting::MAX_LIGHTS) = GL_LIGHT0 => s.lighting.lights[i].enabled,
     }
 }
 
@@ -345,9 +440,9 @@ impl TryFrom<u32> for ClearMask {
 /// # use softgl::state::Viewport;
 /// # use softgl::{Context, ContextConfig};
 /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 6);
-/// assert_eq!(ctx.state().viewport, Viewport { x: 0, y: 0, width: 8, height: 6 });
+/// assert_eq!(ctx.state().viewport.viewport, Viewport { x: 0, y: 0, width: 8, height: 6 });
 /// ctx.viewport(2, 2, 20_000, 4).unwrap();
-/// assert_eq!(ctx.state().viewport.width, 16384); // GL_MAX_VIEWPORT_DIMS
+/// assert_eq!(ctx.state().viewport.viewport.width, 16384); // GL_MAX_VIEWPORT_DIMS
 /// ```
 ///
 /// # Guarantees
@@ -400,10 +495,10 @@ impl Viewport {
 /// # use softgl::state::PixelStore;
 /// # use softgl::{Context, ContextConfig, enums::GL_UNPACK_SKIP_ROWS};
 /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
-/// assert_eq!(ctx.state().pack, PixelStore::default());
-/// assert_eq!(ctx.state().pack.alignment, 4);
+/// assert_eq!(ctx.state().pixel_store.pack, PixelStore::default());
+/// assert_eq!(ctx.state().pixel_store.pack.alignment, 4);
 /// ctx.pixel_store(GL_UNPACK_SKIP_ROWS, 3).unwrap();
-/// assert_eq!(ctx.state().unpack.skip_rows, 3);
+/// assert_eq!(ctx.state().pixel_store.unpack.skip_rows, 3);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PixelStore {
@@ -433,9 +528,9 @@ impl Default for PixelStore {
 /// # use softgl::state::Scissor;
 /// # use softgl::{Context, ContextConfig};
 /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
-/// assert_eq!(ctx.state().scissor, Scissor { x: 0, y: 0, width: 8, height: 8 });
+/// assert_eq!(ctx.state().scissor.scissor_box, Scissor { x: 0, y: 0, width: 8, height: 8 });
 /// ctx.scissor(-2, 1, 3, 4).unwrap(); // stored as given; glClear clips it
-/// assert_eq!(ctx.state().scissor, Scissor { x: -2, y: 1, width: 3, height: 4 });
+/// assert_eq!(ctx.state().scissor.scissor_box, Scissor { x: -2, y: 1, width: 3, height: 4 });
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Scissor {
@@ -449,58 +544,217 @@ pub struct Scissor {
     pub height: i32,
 }
 
-/// Enabled capabilities.
+/// The current group (GL_CURRENT_BIT; GL 1.5 table 6.5, "current" attribute): the current vertex attributes
+/// (§2.7). Texture coordinates, the edge flag, the colour index and the raster position join it when softgl keeps
+/// them.
 ///
 /// ```
-/// # use softgl::state::Enables;
-/// # use softgl::{Capability, Context, ContextConfig};
-/// let e = Enables::default();
-/// assert!(e.dither && !e.depth_test && !e.scissor_test);
+/// # use glam::{Vec3, Vec4};
+/// # use softgl::state::CurrentAttrib;
+/// # use softgl::{Context, ContextConfig};
+/// assert_eq!(CurrentAttrib::default(), CurrentAttrib { color: Vec4::ONE, normal: Vec3::Z });
 /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
-/// ctx.set_enabled(Capability::CullFace, true).unwrap();
-/// assert!(ctx.state().enables.cull_face);
+/// ctx.normal(Vec3::new(0.0, 2.0, 0.0));
+/// assert_eq!(ctx.state().current.normal, Vec3::new(0.0, 2.0, 0.0));
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Enables {
-    /// GL_DEPTH_TEST
-    pub depth_test: bool,
-    /// GL_CULL_FACE
-    pub cull_face: bool,
-    /// GL_NORMALIZE
-    pub normalize: bool,
-    /// GL_RESCALE_NORMAL
-    pub rescale_normal: bool,
-    /// GL_DITHER (default on)
-    pub dither: bool,
-    /// GL_SCISSOR_TEST
-    pub scissor_test: bool,
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurrentAttrib {
+    /// GL_CURRENT_COLOR, unclamped as given.
+    pub color: Vec4,
+    /// GL_CURRENT_NORMAL, unnormalized as given.
+    pub normal: Vec3,
 }
 
-impl Default for Enables {
+impl Default for CurrentAttrib {
     fn default() -> Self {
-        Enables {
-            depth_test: false,
+        CurrentAttrib { color: Vec4::ONE, normal: Vec3::Z }
+    }
+}
+
+/// The transform group (GL_TRANSFORM_BIT; GL 1.5 table 6.7, "transform" attribute): the matrix mode and the
+/// normal enables. The matrices and their stacks are in no group (`State::matrices`); clip planes join this group
+/// when softgl has them.
+///
+/// ```
+/// # use softgl::state::TransformAttrib;
+/// # use softgl::{Capability, Context, ContextConfig, MatrixMode};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// assert_eq!(ctx.state().transform, TransformAttrib::default());
+/// ctx.matrix_mode(MatrixMode::Texture).unwrap();
+/// ctx.set_enabled(Capability::Normalize, true).unwrap();
+/// let t = ctx.state().transform;
+/// assert_eq!((t.matrix_mode, t.normalize, t.rescale_normal), (MatrixMode::Texture, true, false));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TransformAttrib {
+    /// GL_MATRIX_MODE.
+    pub matrix_mode: MatrixMode,
+    /// GL_NORMALIZE (glEnable).
+    pub normalize: bool,
+    /// GL_RESCALE_NORMAL (glEnable).
+    pub rescale_normal: bool,
+}
+
+impl Default for TransformAttrib {
+    fn default() -> Self {
+        TransformAttrib { matrix_mode: MatrixMode::ModelView, normalize: false, rescale_normal: false }
+    }
+}
+
+/// The viewport group (GL_VIEWPORT_BIT; GL 1.5 table 6.7, "viewport" attribute).
+///
+/// ```
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 6);
+/// ctx.depth_range(0.25, 0.5).unwrap();
+/// let v = ctx.state().viewport;
+/// assert_eq!((v.viewport.width, v.viewport.height, v.depth_range), (8, 6, [0.25, 0.5]));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewportAttrib {
+    /// GL_VIEWPORT (glViewport).
+    pub viewport: Viewport,
+    /// GL_DEPTH_RANGE (glDepthRange), clamped to [0, 1] (NaN stored as 0) and kept in f32, as Mesa keeps it.
+    pub depth_range: [f32; 2],
+}
+
+/// The polygon group (GL_POLYGON_BIT; GL 1.5 table 6.10, "polygon" attribute). Polygon smooth, stipple enable and
+/// offset join it when softgl has them.
+///
+/// ```
+/// # use softgl::state::PolygonAttrib;
+/// # use softgl::{Context, ContextConfig, Face, FrontFace, PolygonMode};
+/// let p = PolygonAttrib::default();
+/// assert_eq!((p.cull_face, p.cull_face_mode, p.front_face), (false, Face::Back, FrontFace::CounterClockwise));
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.polygon_mode(Face::Back, PolygonMode::Line).unwrap();
+/// assert_eq!(ctx.state().polygon.polygon_mode, [PolygonMode::Fill, PolygonMode::Line]);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PolygonAttrib {
+    /// GL_CULL_FACE (glEnable).
+    pub cull_face: bool,
+    /// GL_CULL_FACE_MODE (glCullFace).
+    pub cull_face_mode: Face,
+    /// GL_FRONT_FACE (glFrontFace).
+    pub front_face: FrontFace,
+    /// GL_POLYGON_MODE (glPolygonMode), [front, back].
+    pub polygon_mode: [PolygonMode; 2],
+}
+
+impl Default for PolygonAttrib {
+    fn default() -> Self {
+        PolygonAttrib {
             cull_face: false,
-            normalize: false,
-            rescale_normal: false,
-            dither: true,
-            scissor_test: false,
+            cull_face_mode: Face::Back,
+            front_face: FrontFace::CounterClockwise,
+            polygon_mode: [PolygonMode::Fill; 2],
         }
     }
 }
 
-/// Hints (glHint). softgl reads only the perspective-correction hint.
+/// The point group (GL_POINT_BIT; GL 1.5 table 6.9, "point" attribute). GL_POINT_SMOOTH joins it when softgl has
+/// it.
 ///
 /// ```
-/// # use softgl::state::Hints;
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// assert_eq!(ctx.state().point.size, 1.0);
+/// ctx.point_size(4.0).unwrap();
+/// assert_eq!(ctx.state().point.size, 4.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointAttrib {
+    /// GL_POINT_SIZE (glPointSize).
+    pub size: f32,
+}
+
+/// The line group (GL_LINE_BIT; GL 1.5 table 6.9, "line" attribute). Line smooth and stipple join it when softgl
+/// has them.
+///
+/// ```
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.line_width(3.0).unwrap();
+/// assert_eq!(ctx.state().line.width, 3.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineAttrib {
+    /// GL_LINE_WIDTH (glLineWidth).
+    pub width: f32,
+}
+
+/// The depth-buffer group (GL_DEPTH_BUFFER_BIT; GL 1.5 tables 6.17 and 6.18, "depth-buffer" attribute).
+///
+/// ```
+/// # use softgl::state::DepthAttrib;
+/// # use softgl::{CompareFunc, Context, ContextConfig};
+/// let d = DepthAttrib::default();
+/// assert_eq!((d.test, d.func, d.writemask, d.clear_value), (false, CompareFunc::Less, true, 1.0));
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.depth_mask(false).unwrap();
+/// assert!(!ctx.state().depth.writemask);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthAttrib {
+    /// GL_DEPTH_TEST (glEnable).
+    pub test: bool,
+    /// GL_DEPTH_FUNC (glDepthFunc).
+    pub func: CompareFunc,
+    /// GL_DEPTH_WRITEMASK (glDepthMask).
+    pub writemask: bool,
+    /// GL_DEPTH_CLEAR_VALUE (glClearDepth), clamped to [0, 1].
+    pub clear_value: f64,
+}
+
+impl Default for DepthAttrib {
+    fn default() -> Self {
+        DepthAttrib { test: false, func: CompareFunc::Less, writemask: true, clear_value: 1.0 }
+    }
+}
+
+/// The colour-buffer group (GL_COLOR_BUFFER_BIT; GL 1.5 tables 6.17 and 6.18, "color-buffer" attribute). Alpha
+/// test, blending, logic op and the draw buffer join it when softgl has them.
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::state::ColorBufferAttrib;
+/// # use softgl::{Context, ContextConfig};
+/// let c = ColorBufferAttrib::default();
+/// assert_eq!((c.clear_value, c.writemask, c.dither), (Vec4::ZERO, [true; 4], true));
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.color_mask([true, false, true, true]).unwrap();
+/// assert_eq!(ctx.state().color_buffer.writemask, [true, false, true, true]);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColorBufferAttrib {
+    /// GL_COLOR_CLEAR_VALUE (glClearColor), clamped to [0, 1].
+    pub clear_value: Vec4,
+    /// GL_COLOR_WRITEMASK (glColorMask), (r, g, b, a).
+    pub writemask: [bool; 4],
+    /// GL_DITHER (glEnable; default on).
+    pub dither: bool,
+}
+
+impl Default for ColorBufferAttrib {
+    fn default() -> Self {
+        ColorBufferAttrib { clear_value: Vec4::ZERO, writemask: [true; 4], dither: true }
+    }
+}
+
+/// The hint group (GL_HINT_BIT; GL 1.5 table 6.28, "hint" attribute). softgl reads only the perspective-correction
+/// hint.
+///
+/// ```
+/// # use softgl::state::HintAttrib;
 /// # use softgl::{Context, ContextConfig, HintMode, HintTarget};
-/// assert_eq!(Hints::default().fog, HintMode::DontCare);
+/// assert_eq!(HintAttrib::default().fog, HintMode::DontCare);
 /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
 /// ctx.hint(HintTarget::Fog, HintMode::Fastest).unwrap();
-/// assert_eq!(ctx.state().hints.fog, HintMode::Fastest);
+/// assert_eq!(ctx.state().hint.fog, HintMode::Fastest);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Hints {
+pub struct HintAttrib {
     /// GL_PERSPECTIVE_CORRECTION_HINT
     pub perspective_correction: HintMode,
     /// GL_POINT_SMOOTH_HINT
@@ -515,20 +769,20 @@ pub struct Hints {
     pub phong: HintMode,
 }
 
-impl Default for Hints {
+impl Default for HintAttrib {
     fn default() -> Self {
         let d = HintMode::DontCare;
-        Hints { perspective_correction: d, point_smooth: d, line_smooth: d, polygon_smooth: d, fog: d, phong: d }
+        HintAttrib { perspective_correction: d, point_smooth: d, line_smooth: d, polygon_smooth: d, fog: d, phong: d }
     }
 }
 
-impl Hints {
+impl HintAttrib {
     /// The hint for `target`.
     ///
     /// ```
-    /// # use softgl::state::Hints;
+    /// # use softgl::state::HintAttrib;
     /// # use softgl::{HintMode, HintTarget};
-    /// let mut h = Hints::default();
+    /// let mut h = HintAttrib::default();
     /// *h.get_mut(HintTarget::LineSmooth) = HintMode::Nicest;
     /// assert_eq!(h.line_smooth, HintMode::Nicest);
     /// assert_eq!(h.point_smooth, HintMode::DontCare);
@@ -545,32 +799,47 @@ impl Hints {
     }
 }
 
-/// The current vertex attributes (GL 1.5 §2.7).
+/// The scissor group (GL_SCISSOR_BIT; GL 1.5 table 6.17, "scissor" attribute).
 ///
 /// ```
-/// # use glam::{Vec3, Vec4};
-/// # use softgl::state::Current;
-/// # use softgl::{Context, ContextConfig};
-/// assert_eq!(Current::default(), Current { color: Vec4::ONE, normal: Vec3::Z });
+/// # use softgl::state::Scissor;
+/// # use softgl::{Capability, Context, ContextConfig};
 /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
-/// ctx.normal(Vec3::new(0.0, 2.0, 0.0));
-/// assert_eq!(ctx.state().current.normal, Vec3::new(0.0, 2.0, 0.0));
+/// ctx.set_enabled(Capability::ScissorTest, true).unwrap();
+/// ctx.scissor(1, 2, 3, 4).unwrap();
+/// let s = ctx.state().scissor;
+/// assert_eq!((s.test, s.scissor_box), (true, Scissor { x: 1, y: 2, width: 3, height: 4 }));
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Current {
-    /// GL_CURRENT_COLOR, unclamped as given.
-    pub color: Vec4,
-    /// GL_CURRENT_NORMAL, unnormalized as given.
-    pub normal: Vec3,
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ScissorAttrib {
+    /// GL_SCISSOR_TEST (glEnable).
+    pub test: bool,
+    /// GL_SCISSOR_BOX (glScissor).
+    pub scissor_box: Scissor,
 }
 
-impl Default for Current {
-    fn default() -> Self {
-        Current { color: Vec4::ONE, normal: Vec3::Z }
-    }
+/// The pixel-store client group (GL_CLIENT_PIXEL_STORE_BIT; GL 1.5 table 6.20, "pixel-store" attribute), saved by
+/// glPushClientAttrib only.
+///
+/// ```
+/// # use softgl::state::PixelStoreAttrib;
+/// # use softgl::{Context, ContextConfig, enums::GL_PACK_ALIGNMENT};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// assert_eq!(ctx.state().pixel_store, PixelStoreAttrib::default());
+/// ctx.pixel_store(GL_PACK_ALIGNMENT, 1).unwrap();
+/// assert_eq!(ctx.state().pixel_store.pack.alignment, 1);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PixelStoreAttrib {
+    /// The GL_PACK_* modes (glReadPixels).
+    pub pack: PixelStore,
+    /// The GL_UNPACK_* modes.
+    pub unpack: PixelStore,
 }
 
-/// All raw state of a context that glGet can return.
+/// All raw state of a context that glGet can return, one struct per glPushAttrib group (GL 1.5 tables 6.5-6.31,
+/// the "attribute" column), as Mesa's `gl_context` keeps it; the matrix stacks and the attribute stacks are in no
+/// group.
 ///
 /// ```
 /// # use softgl::state::State;
@@ -578,53 +847,41 @@ impl Default for Current {
 /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
 /// ctx.depth_mask(false).unwrap();
 /// let s: &State = ctx.state();
-/// assert!(!s.depth_mask && s.color_mask == [true; 4]);
-/// assert_eq!((s.clear_depth, s.point_size), (1.0, 1.0));
+/// assert!(!s.depth.writemask && s.color_buffer.writemask == [true; 4]);
+/// assert_eq!((s.depth.clear_value, s.point.size), (1.0, 1.0));
 /// ```
 #[derive(Clone, Debug)]
 pub struct State {
-    /// Matrix stacks and mode.
+    /// Matrix stacks (no group).
     pub matrices: Matrices,
-    /// glViewport.
-    pub viewport: Viewport,
-    /// glDepthRange, clamped to [0, 1] (NaN stored as 0) and kept in f32, as Mesa keeps it.
-    pub depth_range: [f32; 2],
-    /// glScissor.
-    pub scissor: Scissor,
-    /// glClearColor, clamped to [0, 1].
-    pub clear_color: Vec4,
-    /// glClearDepth, clamped to [0, 1].
-    pub clear_depth: f64,
-    /// glEnable flags.
-    pub enables: Enables,
-    /// glDepthFunc.
-    pub depth_func: CompareFunc,
-    /// glDepthMask.
-    pub depth_mask: bool,
-    /// glColorMask (r, g, b, a).
-    pub color_mask: [bool; 4],
-    /// glCullFace.
-    pub cull_face: Face,
-    /// glFrontFace.
-    pub front_face: FrontFace,
-    /// glShadeModel.
-    pub shade_model: ShadeModel,
-    /// glPolygonMode, [front, back].
-    pub polygon_mode: [PolygonMode; 2],
-    /// glPointSize.
-    pub point_size: f32,
-    /// glLineWidth.
-    pub line_width: f32,
-    /// glHint.
-    pub hints: Hints,
-    /// Current vertex attributes.
-    pub current: Current,
-    /// glPixelStore pack modes.
-    pub pack: PixelStore,
-    /// glPixelStore unpack modes.
-    pub unpack: PixelStore,
-    /// Lights, light model, materials, colour material.
-    pub lighting: Lighting,
+    /// GL_CURRENT_BIT.
+    pub current: CurrentAttrib,
+    /// GL_TRANSFORM_BIT.
+    pub transform: TransformAttrib,
+    /// GL_VIEWPORT_BIT.
+    pub viewport: ViewportAttrib,
+    /// GL_POLYGON_BIT.
+    pub polygon: PolygonAttrib,
+    /// GL_POINT_BIT.
+    pub point: PointAttrib,
+    /// GL_LINE_BIT.
+    pub line: LineAttrib,
+    /// GL_DEPTH_BUFFER_BIT.
+    pub depth: DepthAttrib,
+    /// GL_COLOR_BUFFER_BIT.
+    pub color_buffer: ColorBufferAttrib,
+    /// GL_LIGHTING_BIT.
+    pub lighting: LightingAttrib,
+    /// GL_HINT_BIT.
+    pub hint: HintAttrib,
+    /// GL_SCISSOR_BIT.
+    pub scissor: ScissorAttrib,
+    /// GL_CLIENT_PIXEL_STORE_BIT (client).
+    pub pixel_store: PixelStoreAttrib,
+    /// The server attribute stack (glPushAttrib; no group).
+    pub attrib_stack: Vec<attrib::SavedAttrib>,
+    /// The client attribute stack (glPushClientAttrib; no group).
+    pub client_attrib_stack: Vec<attrib::SavedClientAttrib>,
 }
 
 impl State {
@@ -634,84 +891,83 @@ impl State {
     /// # use softgl::state::State;
     /// # use softgl::{CompareFunc, MatrixMode};
     /// let s = State::new(40, 30);
-    /// assert_eq!((s.viewport.width, s.scissor.height), (40, 30));
-    /// assert_eq!((s.depth_func, s.matrices.mode), (CompareFunc::Less, MatrixMode::ModelView));
-    /// assert_eq!(s.depth_range, [0.0, 1.0]);
+    /// assert_eq!((s.viewport.viewport.width, s.scissor.scissor_box.height), (40, 30));
+    /// assert_eq!((s.depth.func, s.transform.matrix_mode), (CompareFunc::Less, MatrixMode::ModelView));
+    /// assert_eq!(s.viewport.depth_range, [0.0, 1.0]);
     /// ```
     pub fn new(width: i32, height: i32) -> Self {
         State {
             matrices: Matrices::default(),
-            viewport: Viewport { x: 0, y: 0, width, height },
-            depth_range: [0.0, 1.0],
-            scissor: Scissor { x: 0, y: 0, width, height },
-            clear_color: Vec4::ZERO,
-            clear_depth: 1.0,
-            enables: Enables::default(),
-            depth_func: CompareFunc::Less,
-            depth_mask: true,
-            color_mask: [true; 4],
-            cull_face: Face::Back,
-            front_face: FrontFace::CounterClockwise,
-            shade_model: ShadeModel::Smooth,
-            polygon_mode: [PolygonMode::Fill; 2],
-            point_size: 1.0,
-            line_width: 1.0,
-            hints: Hints::default(),
-            current: Current::default(),
-            pack: PixelStore::default(),
-            unpack: PixelStore::default(),
-            lighting: Lighting::default(),
+            current: CurrentAttrib::default(),
+            transform: TransformAttrib::default(),
+            viewport: ViewportAttrib { viewport: Viewport { x: 0, y: 0, width, height }, depth_range: [0.0, 1.0] },
+            polygon: PolygonAttrib::default(),
+            point: PointAttrib { size: 1.0 },
+            line: LineAttrib { width: 1.0 },
+            depth: DepthAttrib::default(),
+            color_buffer: ColorBufferAttrib::default(),
+            lighting: LightingAttrib::default(),
+            hint: HintAttrib::default(),
+            scissor: ScissorAttrib { test: false, scissor_box: Scissor { x: 0, y: 0, width, height } },
+            pixel_store: PixelStoreAttrib::default(),
+            attrib_stack: Vec::new(),
+            client_attrib_stack: Vec::new(),
         }
     }
 
-    /// The flag behind `cap`; None for a light past GL_MAX_LIGHTS (GL_INVALID_ENUM for the caller).
+    /// The matrix stack glMatrixMode selects (GL_MATRIX_MODE, in the transform group).
     ///
     /// ```
-    /// # use softgl::{Capability, state::State};
+    /// # use softgl::{MatrixMode, state::State};
     /// let mut s = State::new(8, 8);
-    /// *s.enable_flag(Capability::Light(7)).unwrap() = true;
-    /// assert!(s.lighting.lights[7].enabled);
-    /// *s.enable_flag(Capability::Dither).unwrap() = false;
-    /// assert!(!s.enables.dither);
-    /// assert!(s.enable_flag(Capability::Light(8)).is_none());
+    /// s.transform.matrix_mode = MatrixMode::Projection;
+    /// s.current_matrix().push().unwrap();
+    /// assert_eq!((s.matrices.projection.depth(), s.matrices.modelview.depth()), (2, 1));
     /// ```
-    pub fn enable_flag(&mut self, cap: Capability) -> Option<&mut bool> {
-        let e = &mut self.enables;
-        Some(match cap {
-            Capability::DepthTest => &mut e.depth_test,
-            Capability::CullFace => &mut e.cull_face,
-            Capability::Normalize => &mut e.normalize,
-            Capability::RescaleNormal => &mut e.rescale_normal,
-            Capability::Dither => &mut e.dither,
-            Capability::ScissorTest => &mut e.scissor_test,
-            Capability::Lighting => &mut self.lighting.enabled,
-            Capability::Light(i) => &mut self.lighting.lights.get_mut(i as usize)?.enabled,
-            Capability::ColorMaterial => &mut self.lighting.color_material.enabled,
-        })
+    pub fn current_matrix(&mut self) -> &mut matrix::MatrixStack {
+        self.matrices.stack_mut(self.transform.matrix_mode)
     }
 
-    /// Whether `cap` is enabled; None for a light past GL_MAX_LIGHTS.
+    /// glEnable / glDisable of `cap`: sets its flag; enabling GL_COLOR_MATERIAL copies the current colour into the
+    /// tracked material attributes at once (GL 1.5 §2.14.3).
     ///
     /// ```
-    /// # use softgl::{Capability, state::State};
+    /// # use glam::Vec4;
+    /// # use softgl::{Capability, GlError, state::State};
     /// let mut s = State::new(8, 8);
-    /// assert!(s.is_enabled(Capability::Dither) == Some(true) && s.is_enabled(Capability::Lighting) == Some(false));
-    /// s.lighting.color_material.enabled = true;
-    /// assert_eq!(s.is_enabled(Capability::ColorMaterial), Some(true));
-    /// assert_eq!(s.is_enabled(Capability::Light(200)), None);
+    /// s.current.color = Vec4::new(1.0, 0.0, 0.0, 1.0);
+    /// s.set_enabled(Capability::ColorMaterial, true).unwrap();
+    /// assert_eq!(s.lighting.materials[0].diffuse, Vec4::new(1.0, 0.0, 0.0, 1.0));
+    /// assert_eq!(s.set_enabled(Capability::Light(8), true), Err(GlError::InvalidEnum));
     /// ```
-    pub fn is_enabled(&self, cap: Capability) -> Option<bool> {
-        let e = &self.enables;
-        Some(match cap {
-            Capability::DepthTest => e.depth_test,
-            Capability::CullFace => e.cull_face,
-            Capability::Normalize => e.normalize,
-            Capability::RescaleNormal => e.rescale_normal,
-            Capability::Dither => e.dither,
-            Capability::ScissorTest => e.scissor_test,
-            Capability::Lighting => self.lighting.enabled,
-            Capability::Light(i) => self.lighting.lights.get(i as usize)?.enabled,
-            Capability::ColorMaterial => self.lighting.color_material.enabled,
-        })
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for an index past the table's count.
+    pub fn set_enabled(&mut self, cap: Capability, on: bool) -> Result<(), crate::GlError> {
+        *self.enable_flag(cap).ok_or(crate::GlError::InvalidEnum)? = on;
+        if cap == Capability::ColorMaterial && on {
+            self.track_color_material();
+        }
+        Ok(())
+    }
+
+    /// With GL_COLOR_MATERIAL enabled, writes the current colour into the tracked material attributes.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::state::State;
+    /// let mut s = State::new(8, 8);
+    /// s.current.color = Vec4::ZERO;
+    /// s.track_color_material(); // disabled: nothing happens
+    /// assert_eq!(s.lighting.materials[0].diffuse, Vec4::new(0.8, 0.8, 0.8, 1.0));
+    /// s.lighting.color_material.enabled = true;
+    /// s.track_color_material();
+    /// assert_eq!(s.lighting.materials[1].ambient, Vec4::ZERO);
+    /// ```
+    pub fn track_color_material(&mut self) {
+        let l = &mut self.lighting;
+        if l.color_material.enabled {
+            l.color_material.track(self.current.color, &mut l.materials);
+        }
     }
 }

@@ -1,0 +1,87 @@
+//! glPushAttrib, glPopAttrib, glPushClientAttrib, glPopClientAttrib (GL 1.5 §6.1.14) on `Context`: the Begin/End
+//! check and the sticky error around `State`'s stacks (`state/attrib.rs`, which says what each bit saves).
+
+use super::Context;
+use crate::error::GlError;
+use crate::framebuffer::ColorStorage;
+
+impl<C: ColorStorage> Context<C> {
+    /// glPushAttrib: saves the attribute groups `mask` names (any union of the GL_*_BIT values, or
+    /// GL_ALL_ATTRIB_BITS). Bits of groups softgl does not keep yet are accepted and save nothing.
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_ATTRIB_STACK_DEPTH, GL_DEPTH_BUFFER_BIT};
+    /// # use softgl::{CompareFunc, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.push_attrib(GL_DEPTH_BUFFER_BIT).unwrap();
+    /// ctx.depth_func(CompareFunc::Always).unwrap();
+    /// assert_eq!(ctx.get(GL_ATTRIB_STACK_DEPTH).unwrap().integers().next(), Some(1));
+    /// ctx.pop_attrib().unwrap();
+    /// assert_eq!(ctx.state().depth.func, CompareFunc::Less);
+    /// ```
+    ///
+    /// # Errors
+    /// GL_STACK_OVERFLOW with GL_MAX_ATTRIB_STACK_DEPTH (16) entries on the stack; GL_INVALID_OPERATION between
+    /// glBegin and glEnd. Nothing changes on error.
+    pub fn push_attrib(&mut self, mask: u32) -> Result<(), GlError> {
+        self.command(|c| c.state.push_attrib(mask))
+    }
+
+    /// glPopAttrib: restores the groups saved by the matching glPushAttrib, and only those.
+    ///
+    /// ```
+    /// # use softgl::enums::GL_ENABLE_BIT;
+    /// # use softgl::{Capability, Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.pop_attrib(), Err(GlError::StackUnderflow));
+    /// ctx.push_attrib(GL_ENABLE_BIT).unwrap();
+    /// ctx.set_enabled(Capability::Lighting, true).unwrap();
+    /// ctx.pop_attrib().unwrap();
+    /// assert_eq!(ctx.is_enabled(Capability::Lighting), Ok(false));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_STACK_UNDERFLOW with an empty stack; GL_INVALID_OPERATION between glBegin and glEnd. Nothing changes on
+    /// error.
+    pub fn pop_attrib(&mut self) -> Result<(), GlError> {
+        self.command(|c| c.state.pop_attrib())
+    }
+
+    /// glPushClientAttrib: saves the client groups `mask` names (GL_CLIENT_PIXEL_STORE_BIT,
+    /// GL_CLIENT_VERTEX_ARRAY_BIT, which saves nothing until softgl has vertex arrays, or
+    /// GL_CLIENT_ALL_ATTRIB_BITS).
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_CLIENT_PIXEL_STORE_BIT, GL_PACK_ALIGNMENT};
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.push_client_attrib(GL_CLIENT_PIXEL_STORE_BIT).unwrap();
+    /// ctx.pixel_store(GL_PACK_ALIGNMENT, 1).unwrap();
+    /// ctx.pop_client_attrib().unwrap();
+    /// assert_eq!(ctx.get(GL_PACK_ALIGNMENT).unwrap().integers().next(), Some(4));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_STACK_OVERFLOW with GL_MAX_CLIENT_ATTRIB_STACK_DEPTH (16) entries on the stack; GL_INVALID_OPERATION
+    /// between glBegin and glEnd. Nothing changes on error.
+    pub fn push_client_attrib(&mut self, mask: u32) -> Result<(), GlError> {
+        self.command(|c| c.state.push_client_attrib(mask))
+    }
+
+    /// glPopClientAttrib: restores the client groups saved by the matching glPushClientAttrib.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.pop_client_attrib(), Err(GlError::StackUnderflow));
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// assert_eq!(ctx.pop_client_attrib(), Err(GlError::InvalidOperation));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_STACK_UNDERFLOW with an empty stack; GL_INVALID_OPERATION between glBegin and glEnd. Nothing changes on
+    /// error.
+    pub fn pop_client_attrib(&mut self) -> Result<(), GlError> {
+        self.command(|c| c.state.pop_client_attrib())
+    }
+}
