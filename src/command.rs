@@ -55,6 +55,8 @@ pub enum Command {
     CallList(u32),
     CallLists(Box<[u32]>),
     ListBase(u32),
+    PushAttrib(u32),
+    PopAttrib,
     Block(std::sync::Arc<crate::context::lists::VertexBlock>),
     Error(GlError, bool),
 }
@@ -104,6 +106,8 @@ impl Command {
             Command::CallList(..) => true,
             Command::CallLists(..) => true,
             Command::ListBase(..) => false,
+            Command::PushAttrib(..) => false,
+            Command::PopAttrib => false,
             Command::Block(..) => true,
             Command::Error(..) => true,
         }
@@ -154,6 +158,8 @@ impl Command {
             Command::CallList(a0) => ctx.call_list(*a0),
             Command::CallLists(a0) => ctx.call_lists(a0),
             Command::ListBase(a0) => ctx.list_base(*a0),
+            Command::PushAttrib(a0) => ctx.push_attrib(*a0),
+            Command::PopAttrib => ctx.pop_attrib(),
             Command::Block(a0) => ctx.replay_block(a0),
             Command::Error(a0, a1) => ctx.compiled_error(*a0, *a1),
         }

@@ -241,7 +241,7 @@ pub(crate) fn get<C: ColorStorage>(c: &Context<C>, pname: u32) -> Result<Value, 
         GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => boolean(false),
         GL_LIST_INDEX => int(&[c.lists().index() as f64]),
         GL_LIST_MODE => int(&[e(c.lists().mode())]),
-        GL_LIST_BASE => int(&[c.lists().base as f64]),
+        GL_LIST_BASE => int(&[s.list.base as f64]),
         GL_MAX_LIST_NESTING => int(&[crate::context::lists::MAX_LIST_NESTING as f64]),
         _ => Err(GlError::InvalidEnum),
     }

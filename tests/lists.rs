@@ -60,7 +60,7 @@ fn lists_replay_as_their_commands() {
     let mut rng = Rng(7);
     let modes =
         [Primitive::Triangles, Primitive::TriangleStrip, Primitive::Quads, Primitive::Lines, Primitive::Polygon];
-    for case in 0..40 {
+    for case in 0..40usize {
         let precision = if case % 5 == 4 { Precision::Double } else { Precision::Single };
         let (lit, cm) = (case.is_multiple_of(2), case.is_multiple_of(3));
         let mode = modes[case % modes.len()];

@@ -2747,6 +2747,37 @@ void glDeleteLists(GLuint list,
  */
 GLAPI GLboolean glIsList(GLuint list);
 
+/**
+ * glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as
+ * in Mesa) on the attribute stack, GL_MAX_ATTRIB_STACK_DEPTH (16) deep: GL_STACK_OVERFLOW when it is full.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushAttrib.xml>.
+ */
+GLAPI
+void glPushAttrib(GLbitfield mask);
+
+/**
+ * glPopAttrib: restores the groups saved by the matching glPushAttrib; GL_STACK_UNDERFLOW when the stack is
+ * empty.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushAttrib.xml>.
+ */
+GLAPI
+void glPopAttrib(void);
+
+/**
+ * glPushClientAttrib: saves the client attribute groups named by `mask` (GL_CLIENT_PIXEL_STORE_BIT,
+ * GL_CLIENT_VERTEX_ARRAY_BIT, GL_CLIENT_ALL_ATTRIB_BITS) on the client stack, 16 deep; not compiled into display
+ * lists (GL 1.5 §5.4).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushClientAttrib.xml>.
+ */
+GLAPI
+void glPushClientAttrib(GLbitfield mask);
+
+/**
+ * glPopClientAttrib: restores the client groups saved by the matching glPushClientAttrib.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushClientAttrib.xml>.
+ */
+GLAPI void glPopClientAttrib(void);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

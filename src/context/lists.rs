@@ -162,8 +162,6 @@ pub struct Lists {
     /// The defined lists by name (a name from glGenLists holds an empty list until it is defined).
     table: HashMap<u32, Arc<[Command]>>,
     compiling: Option<Compiling>,
-    /// GL_LIST_BASE.
-    pub base: u32,
     /// How deep glCallList calls are nested now.
     depth: u32,
 }
@@ -338,7 +336,7 @@ impl<C: ColorStorage> Context<C> {
     /// None of its own, as `call_list`.
     pub fn call_lists(&mut self, offsets: &[u32]) -> Result<(), GlError> {
         for &o in offsets {
-            self.call_list(self.lists.base.wrapping_add(o))?;
+            self.call_list(self.state.list.base.wrapping_add(o))?;
         }
         Ok(())
     }
@@ -357,7 +355,7 @@ impl<C: ColorStorage> Context<C> {
     pub fn list_base(&mut self, base: u32) -> Result<(), GlError> {
         let r = if self.begin.is_some() { Err(GlError::InvalidOperation) } else { Ok(()) };
         self.record(r)?;
-        self.lists.base = base;
+        self.state.list.base = base;
         Ok(())
     }
 
@@ -493,7 +491,7 @@ impl<C: ColorStorage> Context<C> {
         self.end()
     }
 
-    /// The display lists (GL_LIST_INDEX, GL_LIST_MODE, GL_LIST_BASE).
+    /// The display lists (GL_LIST_INDEX, GL_LIST_MODE).
     pub fn lists(&self) -> &Lists {
         &self.lists
     }

@@ -1259,3 +1259,37 @@ pub extern "C" fn glDeleteLists(list: GLuint, range: GLsizei) {
 pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
     cmd(|c| Ok(c.is_list(list) as GLboolean))
 }
+
+// ----- attribute stacks (GL 1.5 §6.1.14) ---------------------------------------------------------------------------
+
+/// glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as
+/// in Mesa) on the attribute stack, GL_MAX_ATTRIB_STACK_DEPTH (16) deep: GL_STACK_OVERFLOW when it is full.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushAttrib.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushAttrib(mask: GLbitfield) {
+    submit::<false>(|| Ok(Command::PushAttrib(mask)))
+}
+
+/// glPopAttrib: restores the groups saved by the matching glPushAttrib; GL_STACK_UNDERFLOW when the stack is
+/// empty.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushAttrib.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopAttrib() {
+    submit::<false>(|| Ok(Command::PopAttrib))
+}
+
+/// glPushClientAttrib: saves the client attribute groups named by `mask` (GL_CLIENT_PIXEL_STORE_BIT,
+/// GL_CLIENT_VERTEX_ARRAY_BIT, GL_CLIENT_ALL_ATTRIB_BITS) on the client stack, 16 deep; not compiled into display
+/// lists (GL 1.5 §5.4).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushClientAttrib.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
+    cmd(|c| c.push_client_attrib(mask))
+}
+
+/// glPopClientAttrib: restores the client groups saved by the matching glPushClientAttrib.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushClientAttrib.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopClientAttrib() {
+    cmd(|c| c.pop_client_attrib())
+}

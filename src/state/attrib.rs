@@ -139,6 +139,7 @@ server_groups! {
     GL_COLOR_BUFFER_BIT => color_buffer: ColorBufferAttrib,
     GL_HINT_BIT => hint: HintAttrib,
     GL_SCISSOR_BIT => scissor: ScissorAttrib,
+    GL_LIST_BIT => list: ListAttrib,
 }
 
 /// One entry of the client attribute stack: the mask given to glPushClientAttrib and the client groups it names.

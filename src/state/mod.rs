@@ -818,6 +818,20 @@ pub struct ScissorAttrib {
     pub scissor_box: Scissor,
 }
 
+/// The list group (GL_LIST_BIT; GL 1.5 table 6.31, "list" attribute): the offset glCallLists adds.
+///
+/// ```
+/// # use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// ctx.list_base(7).unwrap();
+/// assert_eq!(ctx.state().list.base, 7);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ListAttrib {
+    /// GL_LIST_BASE (glListBase).
+    pub base: u32,
+}
+
 /// The pixel-store client group (GL_CLIENT_PIXEL_STORE_BIT; GL 1.5 table 6.20, "pixel-store" attribute), saved by
 /// glPushClientAttrib only.
 ///
@@ -876,6 +890,8 @@ pub struct State {
     pub hint: HintAttrib,
     /// GL_SCISSOR_BIT.
     pub scissor: ScissorAttrib,
+    /// GL_LIST_BIT.
+    pub list: ListAttrib,
     /// GL_CLIENT_PIXEL_STORE_BIT (client).
     pub pixel_store: PixelStoreAttrib,
     /// The server attribute stack (glPushAttrib; no group).
@@ -909,6 +925,7 @@ impl State {
             lighting: LightingAttrib::default(),
             hint: HintAttrib::default(),
             scissor: ScissorAttrib { test: false, scissor_box: Scissor { x: 0, y: 0, width, height } },
+            list: ListAttrib::default(),
             pixel_store: PixelStoreAttrib::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
