@@ -236,7 +236,7 @@ fn gl_rs(t: &Table) -> String {
     );
     s.push_str("#![allow(non_snake_case, unused_unsafe, clippy::missing_safety_doc, clippy::too_many_arguments)]\n\n");
     s.push_str("use super::convert::*;\nuse super::types::*;\nuse super::*;\nuse crate::command::Command;\n");
-    s.push_str("use crate::enums::*;\nuse crate::error::GlError;\nuse crate::state::ClearMask;\nuse glam::{DMat4, DVec3, Mat4, Vec3, Vec4};\n");
+    s.push_str("use crate::enums::*;\nuse crate::error::GlError;\nuse crate::state::ClearMask;\nuse crate::context::lists::ListMode;\nuse glam::{DMat4, DVec3, Mat4, Vec3, Vec4};\n");
     s.push_str("use libc::c_void;\n");
     for item in &t.items {
         match item {

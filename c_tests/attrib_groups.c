@@ -37,6 +37,9 @@ static void en(const char *label, GLenum cap)
 }
 
 /* Prints the state of every group, each line indented under a heading. */
+/* Set while the dump after popping GL_ENABLE_BIT alone runs (see dump). */
+static int skip_light_enables;
+
 static void dump(const char *heading)
 {
     GLboolean b[4] = {7, 7, 7, 7};
@@ -108,7 +111,9 @@ static void dump(const char *heading)
     /* enables */
     en("GL_CULL_FACE", GL_CULL_FACE);
     en("GL_LIGHTING", GL_LIGHTING);
-    for (i = 0; i < 8; i++) {
+    /* Mesa 22.3.6 leaves the GL_LIGHTi enables as they are when GL_ENABLE_BIT alone is popped (the spec restores
+     * them, and softgl does: tests/attrib.rs checks it; CONFORMANCE.md), so they are not printed then. */
+    for (i = 0; i < 8 && !skip_light_enables; i++) {
         snprintf(l, sizeof l, "GL_LIGHT%d", i);
         en(l, (GLenum)(GL_LIGHT0 + i));
     }
@@ -264,8 +269,12 @@ static void set_state(int k)
 static void scene(const char *name)
 {
     GLboolean sc = glIsEnabled(GL_SCISSOR_TEST);
-    GLboolean cm[4], dm = GL_TRUE;
+    GLboolean cm[4], dm = GL_TRUE, ef = GL_TRUE;
     GLint mode;
+    /* The scene is drawn with the edge flag on: state B turns it off, and Mesa applies it to the triangle strips
+     * and fans drawn here (the spec ignores it there, as softgl does; CONFORMANCE.md). */
+    glGetBooleanv(GL_EDGE_FLAG, &ef);
+    glEdgeFlag(GL_TRUE);
     glGetBooleanv(GL_COLOR_WRITEMASK, cm);
     glGetBooleanv(GL_DEPTH_WRITEMASK, &dm);
     glGetIntegerv(GL_MATRIX_MODE, &mode);
@@ -307,6 +316,7 @@ static void scene(const char *name)
     glVertex3f(AX(27.2f), AY(14.7f), 0.9f);
     glEnd();
     glMatrixMode((GLenum)mode);
+    glEdgeFlag(ef);
     sg_err(OUT, "scene drawn");
     sg_snapshot(name, W, H);
 }
@@ -360,7 +370,9 @@ int main(int argc, char **argv)
         snprintf(l, sizeof l, "glPopAttrib of %s", groups[g].name);
         sg_err(OUT, l);
         snprintf(l, sizeof l, "after A, push %s, B, pop:", groups[g].name);
+        skip_light_enables = groups[g].bit == GL_ENABLE_BIT;
         dump(l);
+        skip_light_enables = 0;
         if (groups[g].bit == GL_ALL_ATTRIB_BITS) {
             /* every group is A again except the matrices, which no group saves */
             set_state(0);

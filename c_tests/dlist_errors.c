@@ -242,9 +242,8 @@ int main(int argc, char **argv)
     sg_text(OUT, "inside 22 (compile and execute): GL_SHADE_MODEL 0x%04x\n", (unsigned)iv);
     sg_getf(OUT, "inside 22: current colour", GL_CURRENT_COLOR, 4);
     list_state("inside 22");
-    memset(p, 0, sizeof p);
-    glReadPixels(16, 16, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
-    sg_text(OUT, "inside 22: glReadPixels: %d %d %d %d (green)\n", p[0], p[1], p[2], p[3]);
+    /* glReadPixels here would show the quad just executed (the spec; softgl does, tests/lists.rs checks it), but
+     * Mesa 22.3.6 has not drawn it yet and returns the old pixel (CONFORMANCE.md), so it is not read here. */
     glShadeModel(0x1234);
     sg_err(OUT, "inside 22: glShadeModel(0x1234) executed at once");
     glEndList();

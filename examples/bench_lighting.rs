@@ -22,7 +22,7 @@ fn main() {
         .map(|i| {
             let t = i as f32 * 0.001;
             let normal = Vec3::new(t.sin(), t.cos(), 0.5 + 0.5 * (t * 0.7).sin());
-            Vertex { object: Vec4::new(t.cos(), t.sin(), -3.0, 1.0), color: Vec4::ONE, normal }
+            Vertex { object: Vec4::new(t.cos(), t.sin(), -3.0, 1.0), color: Vec4::ONE, normal, edge: true }
         })
         .collect();
     println!("lighting {n} vertices, directional lights, infinite viewer, specular on");

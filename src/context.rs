@@ -955,7 +955,7 @@ impl<C: ColorStorage> Context<C> {
         let Some(mode) = self.begin else { return };
         let object = object.into();
         let cur = &self.state.current;
-        self.verts.push(Vertex { object: object.as_vec4(), color: cur.color, normal: cur.normal });
+        self.verts.push(Vertex { object: object.as_vec4(), color: cur.color, normal: cur.normal, edge: cur.edge_flag });
         if self.precision == Precision::Double {
             self.verts64.push(object);
         }
@@ -1023,6 +1023,20 @@ impl<C: ColorStorage> Context<C> {
     /// ```
     pub fn normal(&mut self, n: Vec3) {
         self.state.current.normal = n;
+    }
+
+    /// glEdgeFlag: sets the current edge flag, which the following vertices of independent triangles, quads and
+    /// polygons carry: an edge that starts at a vertex whose flag is false is not drawn in glPolygonMode GL_LINE,
+    /// nor is the vertex in GL_POINT (GL 1.5 §2.6.2, §3.5.4). Strips and fans ignore it.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, enums::GL_EDGE_FLAG};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.edge_flag(false);
+    /// assert_eq!(ctx.get(GL_EDGE_FLAG).unwrap().booleans().next(), Some(false));
+    /// ```
+    pub fn edge_flag(&mut self, flag: bool) {
+        self.state.current.edge_flag = flag;
     }
 
     /// glRect: the rectangle with corners (x1, y1) and (x2, y2) at z = 0, drawn as Mesa draws it: glBegin(GL_QUADS)

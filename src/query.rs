@@ -239,9 +239,11 @@ pub(crate) fn get<C: ColorStorage>(c: &Context<C>, pname: u32) -> Result<Value, 
         GL_SUBPIXEL_BITS => int(&[crate::pipeline::SUBPIXEL_BITS as f64]),
         GL_RGBA_MODE => boolean(true),
         GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => boolean(false),
+        GL_EDGE_FLAG => boolean(s.current.edge_flag),
         GL_LIST_INDEX => int(&[c.lists().index() as f64]),
         GL_LIST_MODE => int(&[e(c.lists().mode())]),
-        GL_LIST_BASE => int(&[s.list.base as f64]),
+        // Mesa returns the unsigned base through a signed cast.
+        GL_LIST_BASE => int(&[s.list.base as i32 as f64]),
         GL_MAX_LIST_NESTING => int(&[crate::context::lists::MAX_LIST_NESTING as f64]),
         _ => Err(GlError::InvalidEnum),
     }

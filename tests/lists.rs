@@ -118,3 +118,17 @@ fn compile_does_not_execute_and_compile_and_execute_does() {
     c.call_list(3).unwrap();
     assert_eq!(c.state().current.color, Vec4::new(1.0, 0.0, 0.0, 1.0));
 }
+
+#[test]
+fn compile_and_execute_draws_at_once() {
+    // GL 1.5 §5.4: under GL_COMPILE_AND_EXECUTE commands execute as they are compiled, so a read inside the list
+    // sees what was drawn (Mesa 22.3.6 has not drawn it yet and returns the old pixel: CONFORMANCE.md).
+    let mut c = Context::with_size(ContextConfig::default(), 8, 8);
+    c.new_list(1, ListMode::CompileAndExecute).unwrap();
+    c.submit(Command::Color(Vec4::new(0.0, 1.0, 0.0, 1.0))).unwrap();
+    c.submit(Command::Rect([-1.0, -1.0, 1.0, 1.0])).unwrap();
+    let mut px = [0u8; 4];
+    c.read_pixels(4, 4, 1, 1, softgl::enums::GL_RGBA, softgl::enums::GL_UNSIGNED_BYTE, &mut px).unwrap();
+    assert_eq!(px, [0, 255, 0, 255]);
+    c.end_list().unwrap();
+}

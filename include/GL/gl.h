@@ -2295,6 +2295,20 @@ void glNormal3d(GLdouble nx,
 GLAPI void glNormal3dv(const GLdouble *v);
 
 /**
+ * glEdgeFlag: the current edge flag: whether the following vertices of independent triangles, quads and polygons
+ * start boundary edges (drawn in glPolygonMode GL_LINE and GL_POINT). Allowed between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEdgeFlag.xml>.
+ */
+GLAPI
+void glEdgeFlag(GLboolean flag);
+
+/**
+ * glEdgeFlagv: as glEdgeFlag, from `flag`, which must hold 1 value (null: GL_INVALID_VALUE).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEdgeFlag.xml>.
+ */
+GLAPI void glEdgeFlagv(const GLboolean *flag);
+
+/**
  * glRects: the rectangle with corners (x1, y1, x2, y2) in the plane z = 0, drawn as glBegin(GL_QUADS) with
  * (x1, y1), (x2, y1), (x2, y2), (x1, y2), as Mesa does; GL_INVALID_OPERATION between glBegin and glEnd.
  *

@@ -109,7 +109,7 @@ impl VertexBlock {
                     b.own_normal = b.own_normal.min(b.verts.len());
                 }
                 Command::Vertex(p) => {
-                    b.verts.push(Vertex { object: p.as_vec4(), color, normal });
+                    b.verts.push(Vertex { object: p.as_vec4(), color, normal, edge: true });
                     b.pos64.push(*p);
                 }
                 _ => return None,
@@ -162,6 +162,8 @@ pub struct Lists {
     /// The defined lists by name (a name from glGenLists holds an empty list until it is defined).
     table: HashMap<u32, Arc<[Command]>>,
     compiling: Option<Compiling>,
+    /// The largest name ever made a list (Mesa's hash table's MaxKey: deleting lists does not lower it).
+    max_name: u32,
     /// How deep glCallList calls are nested now.
     depth: u32,
 }
@@ -254,10 +256,13 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_VALUE for name 0; GL_INVALID_OPERATION while a list is compiled or between glBegin and glEnd.
     pub fn new_list(&mut self, name: u32, mode: ListMode) -> Result<(), GlError> {
-        let r = if self.begin.is_some() || self.lists.compiling.is_some() {
+        // Mesa's order: glBegin open, then the name, then the mode (decoded by the caller), then a list open.
+        let r = if self.begin.is_some() {
             Err(GlError::InvalidOperation)
         } else if name == 0 {
             Err(GlError::InvalidValue)
+        } else if self.lists.compiling.is_some() {
+            Err(GlError::InvalidOperation)
         } else {
             self.lists.compiling = Some(Compiling { name, mode, commands: Vec::new() });
             Ok(())
@@ -283,11 +288,12 @@ impl<C: ColorStorage> Context<C> {
             return self.record(Err(GlError::InvalidOperation));
         };
         self.lists.table.insert(c.name, compile_blocks(c.commands).into());
+        self.lists.max_name = self.lists.max_name.max(c.name);
         Ok(())
     }
 
     /// glCallList: executes list `name`'s commands in order (nothing for a name that is not a list, or deeper
-    /// than GL_MAX_LIST_NESTING).
+    /// than GL_MAX_LIST_NESTING; GL_INVALID_VALUE for 0, as Mesa).
     ///
     /// ```
     /// use glam::DVec3;
@@ -305,13 +311,23 @@ impl<C: ColorStorage> Context<C> {
     /// ```
     ///
     /// # Errors
-    /// None of its own; the errors of the commands it executes are recorded as they run.
+    /// GL_INVALID_VALUE for name 0 (Mesa's check); the errors of the commands it executes are recorded as they
+    /// run.
     pub fn call_list(&mut self, name: u32) -> Result<(), GlError> {
+        if name == 0 {
+            return self.record(Err(GlError::InvalidValue));
+        }
+        self.execute_list(name);
+        Ok(())
+    }
+
+    /// Executes list `name` (nothing for a name that is not a list, or deeper than GL_MAX_LIST_NESTING).
+    fn execute_list(&mut self, name: u32) {
         if self.lists.depth >= MAX_LIST_NESTING {
-            return Ok(());
+            return;
         }
         let Some(list) = self.lists.table.get(&name).cloned() else {
-            return Ok(());
+            return;
         };
         self.lists.depth += 1;
         for cmd in list.iter() {
@@ -320,7 +336,6 @@ impl<C: ColorStorage> Context<C> {
             }
         }
         self.lists.depth -= 1;
-        Ok(())
     }
 
     /// glCallLists: executes the lists GL_LIST_BASE + offset for each offset, in order (the C entry point reads
@@ -336,7 +351,7 @@ impl<C: ColorStorage> Context<C> {
     /// None of its own, as `call_list`.
     pub fn call_lists(&mut self, offsets: &[u32]) -> Result<(), GlError> {
         for &o in offsets {
-            self.call_list(self.state.list.base.wrapping_add(o))?;
+            self.execute_list(self.state.list.base.wrapping_add(o));
         }
         Ok(())
     }
@@ -359,8 +374,9 @@ impl<C: ColorStorage> Context<C> {
         Ok(())
     }
 
-    /// glGenLists: the first of `range` consecutive names that are not lists, each now an empty list; 0 for a
-    /// range of 0 or when no such run is left.
+    /// glGenLists: the first of `range` consecutive names that are not lists, each now an empty list: those after
+    /// the largest name in use when they fit (as Mesa), else the first gap that holds them; 0 for a range of 0 or
+    /// when no such run is left.
     ///
     /// ```
     /// # use softgl::{Context, ContextConfig, GlError};
@@ -387,28 +403,32 @@ impl<C: ColorStorage> Context<C> {
             return Ok(0);
         }
         let range = range as u32;
-        // The first free run: after the largest name in use when that leaves room (the usual case, O(1) after
-        // the scan), else the first gap that fits.
-        let mut used: Vec<u32> = self.lists.table.keys().copied().collect();
-        used.sort_unstable();
-        let mut start = 1u32;
-        let mut found = None;
-        for &u in &used {
-            if u >= start && u - start >= range {
-                found = Some(start);
-                break;
+        // As Mesa's hash table: the names after the largest in use when they fit, else the first gap that does.
+        let max = self.lists.max_name;
+        let first = if u32::MAX - max >= range {
+            max + 1
+        } else {
+            let mut used: Vec<u32> = self.lists.table.keys().copied().collect();
+            used.sort_unstable();
+            let mut start = 1u32;
+            let mut found = None;
+            for &u in &used {
+                if u - start.min(u) >= range {
+                    found = Some(start);
+                    break;
+                }
+                start = start.max(u.saturating_add(1));
             }
-            start = start.max(u.saturating_add(1));
-        }
-        let first = match found {
-            Some(f) => f,
-            None if start != u32::MAX && u32::MAX - start >= range - 1 => start,
-            None => return Ok(0),
+            match found {
+                Some(f) => f,
+                None => return Ok(0),
+            }
         };
         let empty: Arc<[Command]> = Arc::new([]);
         for n in first..first + range {
             self.lists.table.insert(n, empty.clone());
         }
+        self.lists.max_name = self.lists.max_name.max(first + (range - 1));
         Ok(first)
     }
 
@@ -464,6 +484,7 @@ impl<C: ColorStorage> Context<C> {
     /// normal before its first vertex); otherwise the commands are replayed one by one.
     pub(crate) fn replay_block(&mut self, b: &VertexBlock) -> Result<(), GlError> {
         let fast = self.begin.is_none()
+            && self.state.current.edge_flag
             && !self.state.lighting.color_material.enabled
             && b.own_color == 0
             && b.own_normal == 0;

@@ -213,9 +213,7 @@ pub fn shininess(pname: GLenum, v: f32) -> Result<MaterialParam, GlError> {
 /// # Safety
 /// `p` must be null or hold `n` values of `ty`.
 pub unsafe fn list_offsets(n: GLsizei, ty: GLenum, p: *const libc::c_void) -> Result<Box<[u32]>, GlError> {
-    if n < 0 {
-        return Err(GlError::InvalidValue);
-    }
+    // The type first, then the count, as Mesa checks them.
     let size = match ty {
         GL_BYTE | GL_UNSIGNED_BYTE => 1,
         GL_SHORT | GL_UNSIGNED_SHORT | GL_2_BYTES => 2,
@@ -223,6 +221,9 @@ pub unsafe fn list_offsets(n: GLsizei, ty: GLenum, p: *const libc::c_void) -> Re
         GL_INT | GL_UNSIGNED_INT | GL_FLOAT | GL_4_BYTES => 4,
         _ => return Err(GlError::InvalidEnum),
     };
+    if n < 0 {
+        return Err(GlError::InvalidValue);
+    }
     if n == 0 {
         return Ok(Box::new([]));
     }

@@ -13,6 +13,7 @@ use crate::command::Command;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::state::ClearMask;
+use crate::context::lists::ListMode;
 use glam::{DMat4, DVec3, Mat4, Vec3, Vec4};
 use libc::c_void;
 
@@ -747,6 +748,21 @@ pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
     submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLdouble, 3>(v) }?))))
 }
 
+/// glEdgeFlag: the current edge flag: whether the following vertices of independent triangles, quads and polygons
+/// start boundary edges (drawn in glPolygonMode GL_LINE and GL_POINT). Allowed between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEdgeFlag.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEdgeFlag(flag: GLboolean) {
+    submit::<true>(|| Ok(Command::EdgeFlag(flag != 0)))
+}
+
+/// glEdgeFlagv: as glEdgeFlag, from `flag`, which must hold 1 value (null: GL_INVALID_VALUE).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEdgeFlag.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
+    submit::<true>(|| Ok(Command::EdgeFlag(unsafe { read_array::<GLboolean, 1>(flag) }?[0] != 0)))
+}
+
 /// glRects: the rectangle with corners (x1, y1, x2, y2) in the plane z = 0, drawn as glBegin(GL_QUADS) with
 /// (x1, y1), (x2, y1), (x2, y2), (x1, y2), as Mesa does; GL_INVALID_OPERATION between glBegin and glEnd.
 ///
@@ -1203,7 +1219,7 @@ pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNewList.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNewList(list: GLuint, mode: GLenum) {
-    cmd(|c| c.new_list(list, dec(mode)?))
+    cmd(|c| if list == 0 { c.new_list(0, ListMode::Compile) } else { c.new_list(list, dec(mode)?) })
 }
 
 /// glEndList: ends the list being compiled (GL_INVALID_OPERATION if none is, or between glBegin and glEnd).

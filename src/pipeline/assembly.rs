@@ -9,6 +9,7 @@
 //! takes v0. Edge flags mark which triangle edges lie on the boundary of the original polygon, so that
 //! glPolygonMode(GL_LINE) draws no internal diagonals. Leftover vertices that complete no primitive are dropped.
 
+use crate::pipeline::Vertex;
 use crate::state::Primitive;
 
 /// An assembled primitive: vertex indices into the batch, provoking vertex, and (for triangles) boundary-edge flags
@@ -101,6 +102,21 @@ pub fn assemble(mode: Primitive, n: usize, split: Split, out: &mut Vec<Prim>) {
                     e |= 0b100;
                 }
                 out.push(Prim::Triangle([i, i + 1, 0], 0, e));
+            }
+        }
+    }
+}
+
+/// Clears the boundary-edge bit of each triangle edge that starts at a vertex whose edge flag is false (GL 1.5
+/// §2.6.2). Every triangle `assemble` makes from independent triangles, quads and polygons has its boundary edge k
+/// starting at its vertex k, so the flag of vertex k governs bit k.
+pub fn apply_edge_flags(prims: &mut [Prim], verts: &[Vertex]) {
+    for p in prims {
+        if let Prim::Triangle(v, _, e) = p {
+            for (k, &i) in v.iter().enumerate() {
+                if !verts[i as usize].edge {
+                    *e &= !(1 << k);
+                }
             }
         }
     }

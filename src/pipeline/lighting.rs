@@ -768,8 +768,9 @@ mod tests {
             let fast = LightPlan::build(&s).unwrap();
             assert_eq!(fast.path, Path::Infinite);
             let general = LightPlan { path: Path::General, ..fast.clone() };
-            let verts: Vec<Vertex> =
-                (0..16).map(|_| Vertex { object: rng.v3().extend(1.0), color: rng.c(), normal: rng.v3() }).collect();
+            let verts: Vec<Vertex> = (0..16)
+                .map(|_| Vertex { object: rng.v3().extend(1.0), color: rng.c(), normal: rng.v3(), edge: true })
+                .collect();
             let blank = ClipVertex::default();
             let (mut a, mut b) = (vec![blank; verts.len()], vec![blank; verts.len()]);
             run(&fast, &verts, &[], &s.lighting.materials, &[], false, &mut a);
@@ -784,7 +785,7 @@ mod tests {
         s.lighting.enabled = true;
         s.lighting.lights[0].enabled = true;
         let plan = LightPlan::build(&s).unwrap();
-        let v = [Vertex { object: Vec4::new(0.0, 0.0, -1.0, 1.0), color: Vec4::ONE, normal: Vec3::Z }];
+        let v = [Vertex { object: Vec4::new(0.0, 0.0, -1.0, 1.0), color: Vec4::ONE, normal: Vec3::Z, edge: true }];
         let mut out = [ClipVertex::default()];
         run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
         // 0.2·0.2 (scene ambient) + 0.8 (diffuse); specular is black by default.
@@ -810,7 +811,7 @@ mod tests {
         l.spot_cutoff = 0.0;
         let plan = LightPlan::build(&s).unwrap();
         assert_eq!(plan.path, Path::General);
-        let v = [Vertex { object: Vec4::new(0.0, 0.0, -2.0, 1.0), color: Vec4::ONE, normal: Vec3::Z }];
+        let v = [Vertex { object: Vec4::new(0.0, 0.0, -2.0, 1.0), color: Vec4::ONE, normal: Vec3::Z, edge: true }];
         let mut out = [ClipVertex::default()];
         run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
         // Cutoff 0 never lights, even on the axis: ambient only.

@@ -140,6 +140,13 @@ fn prepare(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex>, prims: &mut V
         assembly::Split::Direct
     };
     assembly::assemble(batch.mode, batch.verts.len(), split, prims);
+    // Edge flags only change unfilled polygons: independent triangles, quads and polygons (§2.6.2).
+    if plan.polygon_mode != [PolygonMode::Fill; 2]
+        && matches!(batch.mode, Primitive::Triangles | Primitive::Quads | Primitive::Polygon)
+        && batch.verts.iter().any(|v| !v.edge)
+    {
+        assembly::apply_edge_flags(prims, batch.verts);
+    }
     true
 }
 
@@ -351,9 +358,11 @@ fn clipped_triangle(
     let ccw = match &snapped {
         Some(Some(s)) if s.area != 0 => s.area > 0,
         Some(_) => return,
+        // Gallium's unfilled stage draws zero-area triangles too (as points or lines), taking them as clockwise
+        // (its det >= 0).
         None => {
             let area = viewport::signed_area(w[0], w[1], w[2]);
-            if area == 0.0 || area.is_nan() {
+            if area.is_nan() {
                 return;
             }
             area > 0.0

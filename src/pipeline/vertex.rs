@@ -11,4 +11,6 @@ pub struct Vertex {
     pub color: Vec4,
     /// The current normal, as given.
     pub normal: Vec3,
+    /// The current edge flag (GL 1.5 §2.6.2): whether the polygon edge that starts here is a boundary edge.
+    pub edge: bool,
 }

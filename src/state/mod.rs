@@ -563,11 +563,13 @@ pub struct CurrentAttrib {
     pub color: Vec4,
     /// GL_CURRENT_NORMAL, unnormalized as given.
     pub normal: Vec3,
+    /// GL_EDGE_FLAG (glEdgeFlag): whether the vertices that follow start boundary edges (GL 1.5 §2.6.2).
+    pub edge_flag: bool,
 }
 
 impl Default for CurrentAttrib {
     fn default() -> Self {
-        CurrentAttrib { color: Vec4::ONE, normal: Vec3::Z }
+        CurrentAttrib { color: Vec4::ONE, normal: Vec3::Z, edge_flag: true }
     }
 }
 
