@@ -27,6 +27,7 @@
 // Generated from the command table (build/api.rs), not formatted by rustfmt.
 #[rustfmt::skip]
 pub mod command;
+pub mod config;
 pub mod context;
 pub mod enums;
 pub mod error;
@@ -36,12 +37,13 @@ pub mod image;
 // Hidden from the docs: an internal, public only for the integration tests and benchmarks.
 #[doc(hidden)]
 pub mod pipeline;
-// Hidden from the docs: an internal, public only for the integration tests and benchmarks.
 pub mod pixel_rect;
+// Hidden from the docs: an internal, public only for the integration tests and benchmarks.
 #[doc(hidden)]
 pub mod plan;
 pub mod query;
 pub mod readback;
+pub(crate) mod simd;
 pub mod state;
 
 /// The C ABI (`gl*`, `glu*`, `OSMesa*`), also callable from Rust (as `unsafe` calls with C's contracts).
@@ -53,7 +55,8 @@ pub mod ffi;
 /// still missing).
 pub const VERSION_STRING: &std::ffi::CStr = c"1.1 softgl 0.1.0";
 
-pub use context::{Context, ContextConfig, Precision};
+pub use config::{ContextConfig, Precision};
+pub use context::Context;
 pub use error::GlError;
 pub use state::{
     Capability, ClearMask, CompareFunc, Face, FrontFace, HintMode, HintTarget, MatrixMode, PolygonMode, Primitive,

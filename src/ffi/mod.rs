@@ -14,7 +14,6 @@
 #![allow(missing_docs)]
 
 pub mod convert;
-pub(crate) mod cpu;
 // Generated from the command table (build/api.rs), not formatted by rustfmt.
 #[rustfmt::skip]
 pub mod gl;

@@ -10,7 +10,7 @@
 //! the same plane order and, for polygons, the same direction (from the outside vertex); attributes are
 //! interpolated in f32 by the f64 fractions.
 
-use crate::context::Precision;
+use crate::config::Precision;
 use glam::{DVec4, Vec4};
 
 /// A vertex after transformation and lighting: clip coordinates and the attributes that are interpolated.

@@ -7,20 +7,9 @@
 use super::saturate;
 use super::setup::Setup;
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
-use crate::plan::DepthPlan;
+pub use crate::plan::fragment::FragState;
 use crate::state::CompareFunc;
 use glam::Vec4;
-
-/// What the fragment stage does with a primitive's fragments: the per-fragment state in force when it was drawn.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct FragState {
-    /// Depth test and write.
-    pub depth: DepthPlan,
-    /// glColorMask; None when all four channels are written.
-    pub color_mask: Option<[bool; 4]>,
-    /// Whether any colour channel is written.
-    pub color_write: bool,
-}
 
 /// A horizontal band of the framebuffer, rows [j0, j1) in y-down terms, that one thread owns while it
 /// rasterizes: its colour and depth pixels (memory keeps GL's bottom-up row order, so row j1 − 1 comes first).
@@ -83,11 +72,11 @@ fn depth_f32(z: f32, max: f32) -> u32 {
 const LANES: usize = 8;
 
 /// Processes the fragments of pixels [i0, i1) of row `j` (y down from the top row; inside the band), compiled
-/// for the best instructions the CPU has (`ffi::cpu::with_best_cpu`; same results either way) and specialised
+/// for the best instructions the CPU has (`simd::with_best_cpu`; same results either way) and specialised
 /// for the depth comparison, so that the per-pixel loop has no branch on state.
 #[inline]
 pub fn span(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
-    use crate::ffi::cpu::with_best_cpu;
+    use crate::simd::with_best_cpu;
     use CompareFunc::*;
     match f.depth.func {
         None => with_best_cpu(Span::<0> { f, fb, s, j, i0, i1 }),
@@ -113,7 +102,7 @@ struct Span<'a, 'b, const DEPTH: u32> {
     i1: i32,
 }
 
-impl<const DEPTH: u32> crate::ffi::cpu::Kernel for Span<'_, '_, DEPTH> {
+impl<const DEPTH: u32> crate::simd::Kernel for Span<'_, '_, DEPTH> {
     type Output = ();
     #[inline(always)]
     fn run(self) {

@@ -201,7 +201,7 @@ fn vertices(plan: &Plan, batch: &Batch, out: &mut Vec<ClipVertex>) {
     // Every record is written below: the list only changes length (no clearing of the records it keeps).
     out.resize(verts.len(), ClipVertex::default());
     let chunk = |(c, o): (usize, &mut [ClipVertex])| {
-        crate::ffi::cpu::with_best_cpu(VertexChunk { plan, batch, start: c * CHUNK, out: o });
+        crate::simd::with_best_cpu(VertexChunk { plan, batch, start: c * CHUNK, out: o });
     };
     if verts.len() > CHUNK {
         out.par_chunks_mut(CHUNK).enumerate().for_each(chunk);
@@ -219,7 +219,7 @@ struct VertexChunk<'a, 'b> {
     out: &'a mut [ClipVertex],
 }
 
-impl crate::ffi::cpu::Kernel for VertexChunk<'_, '_> {
+impl crate::simd::Kernel for VertexChunk<'_, '_> {
     type Output = ();
     #[inline(always)]
     fn run(self) {

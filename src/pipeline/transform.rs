@@ -8,7 +8,7 @@
 use super::clip::ClipVertex;
 use super::saturate;
 use super::vertex::Vertex;
-use crate::context::Precision;
+use crate::config::Precision;
 use crate::plan::Plan;
 use glam::{DVec4, Mat4, Vec4};
 

@@ -8,7 +8,7 @@
 //! gallium's C clipper does. Under `Precision::Double` it runs in f64 on the f64 clip coordinates.
 
 use super::clip::ClipVertex;
-use crate::context::Precision;
+use crate::config::Precision;
 use crate::plan::Plan;
 use glam::{Vec3, Vec4};
 

@@ -2,12 +2,15 @@
 //!
 //! Stages read only this, never raw GL enums, so that each per-state choice is made once per batch.
 
-use crate::context::Precision;
+use crate::config::Precision;
 use crate::framebuffer::{ColorStorage, Framebuffer};
-use crate::pipeline::fragment::FragState;
-use crate::pipeline::lighting::LightPlan;
-use crate::state::{CompareFunc, Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
+pub mod fragment;
+pub mod lighting;
+
+use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
+pub use fragment::{DepthPlan, FragState};
 use glam::{DMat4, DVec3, Mat4, Vec3};
+use lighting::LightPlan;
 
 /// Which faces are discarded before rasterization.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -20,18 +23,6 @@ pub enum Cull {
     Back,
     /// GL_FRONT_AND_BACK: all polygons culled (points and lines still drawn).
     All,
-}
-
-/// The depth stage: what the fragment stage does with depth.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct DepthPlan {
-    /// The comparison when the depth test is enabled and a depth buffer exists; None skips the test (and the
-    /// depth write, GL 1.5 §4.1.5).
-    pub func: Option<CompareFunc>,
-    /// Whether passing fragments write depth (glDepthMask and the test enabled).
-    pub write: bool,
-    /// 2^bits - 1 of the depth buffer.
-    pub max: u32,
 }
 
 /// The part of the vertex path computed in f64.

@@ -1,6 +1,6 @@
-//! The one use of `unsafe` that is not about the C boundary: running a piece of the rasterizer compiled for the
-//! CPU features this machine has (AVX2 and FMA on x86-64), detected at run time. It lives here because `unsafe`
-//! lives in `ffi/` only.
+//! SIMD dispatch: running a piece of the pipeline compiled for the CPU features this machine has (AVX2 and FMA on
+//! x86-64), detected at run time. This is the one use of `unsafe` outside the C boundary (`ffi/`): a call into a
+//! function compiled with target features the caller has checked for.
 //!
 //! The results are the same either way: Rust's `mul_add` is always fused (without FMA it calls a software fmaf),
 //! and the vector code computes exactly what the scalar code computes, lane by lane. Only the speed differs.
@@ -9,6 +9,8 @@
 //! may decline to inline into the feature-enabled wrapper: then it runs without AVX2, with a library call per
 //! fused multiply-add (4× slower, seen in practice). `Kernel::run` is `#[inline(always)]`, so its body is always
 //! compiled inside the wrapper, with the features.
+
+#![allow(unsafe_code)]
 
 /// A piece of work to run with the best instructions the CPU has. Implementations must mark `run`
 /// `#[inline(always)]` (that is what puts its body inside the feature-enabled wrapper).

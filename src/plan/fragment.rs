@@ -1,0 +1,27 @@
+//! The fragment part of the plan (GL 1.5 §4.1): what the fragment stage does with a primitive's fragments, fixed
+//! when the primitive is drawn (depth test and write, colour mask).
+
+use crate::state::CompareFunc;
+
+/// The depth stage: what the fragment stage does with depth.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DepthPlan {
+    /// The comparison when the depth test is enabled and a depth buffer exists; None skips the test (and the
+    /// depth write, GL 1.5 §4.1.5).
+    pub func: Option<CompareFunc>,
+    /// Whether passing fragments write depth (glDepthMask and the test enabled).
+    pub write: bool,
+    /// 2^bits - 1 of the depth buffer.
+    pub max: u32,
+}
+
+/// What the fragment stage does with a primitive's fragments: the per-fragment state in force when it was drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FragState {
+    /// Depth test and write.
+    pub depth: DepthPlan,
+    /// glColorMask; None when all four channels are written.
+    pub color_mask: Option<[bool; 4]>,
+    /// Whether any colour channel is written.
+    pub color_write: bool,
+}
