@@ -1,12 +1,10 @@
 //! glGet (GL 1.5 §6.1.2): every piece of state a GL 1.x program may ask for, with GL's conversion rules for
 //! glGetBooleanv, glGetIntegerv, glGetFloatv and glGetDoublev.
 
-use crate::context::Context;
 use crate::enums::*;
 use crate::error::GlError;
-use crate::framebuffer::ColorStorage;
 use crate::state::lighting::MAX_LIGHTS;
-use crate::state::{Capability, Face, MatrixMode, attrib, matrix};
+use crate::state::{Capability, Face, MatrixMode, State, attrib, matrix};
 
 /// How a value converts between the four glGet types.
 ///
@@ -143,11 +141,24 @@ fn b(v: bool) -> f64 {
     if v { 1.0 } else { 0.0 }
 }
 
-/// The value of `pname` in `c`.
-pub(crate) fn get<C: ColorStorage>(c: &Context<C>, pname: u32) -> Result<Value, GlError> {
+/// What glGet reads besides the raw state: facts of the context's framebuffer and display lists, which are
+/// not state of an attribute group.
+#[derive(Clone, Copy, Debug)]
+pub struct Source<'a> {
+    /// The raw state.
+    pub state: &'a State,
+    /// GL_DEPTH_BITS.
+    pub depth_bits: u32,
+    /// GL_LIST_INDEX.
+    pub list_index: u32,
+    /// GL_LIST_MODE.
+    pub list_mode: u32,
+}
+
+/// The value of `pname`.
+pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
     use Kind::*;
-    let s = c.state();
-    let fb = &c.fb;
+    let s = src.state;
     let int = |v: &[f64]| Ok(Value::new(Int, v));
     let float = |v: &[f64]| Ok(Value::new(Float, v));
     let boolean = |v: bool| Ok(Value::new(Bool, &[b(v)]));
@@ -235,13 +246,13 @@ pub(crate) fn get<C: ColorStorage>(c: &Context<C>, pname: u32) -> Result<Value, 
         GL_CLIENT_ATTRIB_STACK_DEPTH => int(&[s.client_attrib_stack.len() as f64]),
         GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => int(&[attrib::MAX_CLIENT_ATTRIB_STACK_DEPTH as f64]),
         GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(&[8.0]),
-        GL_DEPTH_BITS => int(&[fb.depth_bits() as f64]),
+        GL_DEPTH_BITS => int(&[src.depth_bits as f64]),
         GL_SUBPIXEL_BITS => int(&[crate::pipeline::SUBPIXEL_BITS as f64]),
         GL_RGBA_MODE => boolean(true),
         GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => boolean(false),
         GL_EDGE_FLAG => boolean(s.current.edge_flag),
-        GL_LIST_INDEX => int(&[c.lists().index() as f64]),
-        GL_LIST_MODE => int(&[e(c.lists().mode())]),
+        GL_LIST_INDEX => int(&[src.list_index as f64]),
+        GL_LIST_MODE => int(&[e(src.list_mode)]),
         // Mesa returns the unsigned base through a signed cast.
         GL_LIST_BASE => int(&[s.list.base as i32 as f64]),
         GL_MAX_LIST_NESTING => int(&[crate::context::lists::MAX_LIST_NESTING as f64]),
@@ -250,9 +261,9 @@ pub(crate) fn get<C: ColorStorage>(c: &Context<C>, pname: u32) -> Result<Value, 
 }
 
 /// glGetLight's value of `pname` for light `light`.
-pub(crate) fn light<C: ColorStorage>(c: &Context<C>, light: usize, pname: u32) -> Result<Value, GlError> {
+pub(crate) fn light(s: &State, light: usize, pname: u32) -> Result<Value, GlError> {
     use Kind::*;
-    let l = c.state().lighting.lights.get(light).ok_or(GlError::InvalidEnum)?;
+    let l = s.lighting.lights.get(light).ok_or(GlError::InvalidEnum)?;
     let color = |v: glam::Vec4| Ok(Value::new(Normalized, &v.to_array().map(|x| x as f64)));
     let t = |v: &[f32]| Ok(Value::new(Truncated, &v.iter().map(|&x| x as f64).collect::<Vec<_>>()));
     match pname {
@@ -271,11 +282,11 @@ pub(crate) fn light<C: ColorStorage>(c: &Context<C>, light: usize, pname: u32) -
 }
 
 /// glGetMaterial's value of `pname` for `face`.
-pub(crate) fn material<C: ColorStorage>(c: &Context<C>, face: Face, pname: u32) -> Result<Value, GlError> {
+pub(crate) fn material(s: &State, face: Face, pname: u32) -> Result<Value, GlError> {
     use Kind::*;
     let m = match face {
-        Face::Front => &c.state().lighting.materials[0],
-        Face::Back => &c.state().lighting.materials[1],
+        Face::Front => &s.lighting.materials[0],
+        Face::Back => &s.lighting.materials[1],
         Face::FrontAndBack => return Err(GlError::InvalidEnum),
     };
     let color = |v: glam::Vec4| Ok(Value::new(Normalized, &v.to_array().map(|x| x as f64)));
@@ -292,7 +303,8 @@ pub(crate) fn material<C: ColorStorage>(c: &Context<C>, face: Face, pname: u32) 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::context::ContextConfig;
+    use crate::config::ContextConfig;
+    use crate::context::Context;
 
     #[test]
     fn conversions_follow_mesa() {

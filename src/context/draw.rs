@@ -1,0 +1,283 @@
+//! Primitives and vertex attributes (GL 1.5 §2.6, §2.7) and the scheduler that sends them through the
+//! pipeline: vertices gather in a batch, a batch of fewer than `QUEUE_BELOW` vertices waits in a queue drawn on all
+//! cores, a large one is drawn at once, and rasterization is deferred to the bins. glBegin/glEnd, display-list
+//! vertex blocks, and later vertex arrays and evaluators all feed the same batch.
+
+use super::*;
+
+/// Independent primitives are drawn in batches of at most this many vertices (a multiple of 1, 2, 3 and 4), so
+/// that a long glBegin(GL_TRIANGLES) does not hold every vertex until glEnd.
+const BATCH: usize = 3 * 4 * 512;
+
+/// Batches of fewer vertices than this are queued and drawn together (`Context::draw_queue`).
+const QUEUE_BELOW: usize = 2048;
+
+/// The queue is drawn when it holds this many vertices.
+const QUEUE_MAX: usize = 16384;
+
+impl<C: ColorStorage> Context<C> {
+    /// Rasterizes the primitives waiting in the bins (softgl defers rasterization to draw many primitives in
+    /// parallel).
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// ctx.vertex(Vec4::new(0.375, 0.375, 0.0, 1.0)); // the centre of pixel (5, 5)
+    /// ctx.end().unwrap();
+    /// ctx.flush_raster();
+    /// ctx.flush_raster(); // nothing left to draw: a no-op
+    /// assert_eq!(ctx.framebuffer().color[5 * 8 + 5], [255, 255, 255, 255]);
+    /// ```
+    pub fn flush_raster(&mut self) {
+        self.draw_queue();
+        self.scratch.bins.flush(&mut self.fb);
+    }
+
+    /// Draws the batches waiting in the queue into the bins (rasterizing the bins when they are full).
+    fn draw_queue(&mut self) {
+        if self.queue.is_empty() {
+            return;
+        }
+        pipeline::draw_queued(&mut self.queue, &mut self.scratch.bins);
+        // Keep the vertex and primitive lists for the next batches.
+        for q in self.queue.drain(..) {
+            let mut v = q.verts;
+            v.clear();
+            self.spare.push((v, q.out));
+        }
+        self.queued = 0;
+        if self.scratch.bins.full() {
+            self.scratch.bins.flush(&mut self.fb);
+        }
+    }
+
+    // ----- primitives (GL 1.5 §2.6) -----------------------------------------------------------------------------
+
+    /// glBegin.
+    ///
+    /// ```
+    /// use glam::Vec4;
+    /// use softgl::{Context, ContextConfig, GlError, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// assert_eq!(ctx.begin(Primitive::Lines), Err(GlError::InvalidOperation)); // nested
+    /// ctx.color(Vec4::new(0.0, 1.0, 0.0, 1.0));
+    /// ctx.vertex(Vec4::new(0.0, 0.0, 0.0, 1.0));
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [0, 255, 0, 255]);
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION when a glBegin is already open (the open primitive continues).
+    pub fn begin(&mut self, mode: Primitive) -> Result<(), GlError> {
+        if self.begin.is_some() {
+            return self.record(Err(GlError::InvalidOperation));
+        }
+        self.begin = Some(mode);
+        self.start_batch();
+        Ok(())
+    }
+
+    /// glEnd: draws the primitive. Vertices that do not complete a primitive are dropped without error.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, GlError, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.end(), Err(GlError::InvalidOperation)); // no glBegin
+    /// ctx.begin(Primitive::Triangles).unwrap();
+    /// ctx.vertex(Vec4::new(-1.0, -1.0, 0.0, 1.0));
+    /// ctx.vertex(Vec4::new(1.0, -1.0, 0.0, 1.0)); // two vertices: no triangle
+    /// ctx.end().unwrap();
+    /// assert!(ctx.framebuffer().color.iter().all(|&p| p == [0; 4]));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION without an open glBegin.
+    pub fn end(&mut self) -> Result<(), GlError> {
+        let Some(mode) = self.begin.take() else {
+            return self.record(Err(GlError::InvalidOperation));
+        };
+        self.draw(mode);
+        self.start_batch();
+        Ok(())
+    }
+
+    /// Empties the vertex batch; the next one starts with the current materials.
+    fn start_batch(&mut self) {
+        self.verts.clear();
+        self.verts64.clear();
+        self.events.clear();
+        self.batch_materials = self.state.lighting.materials;
+    }
+
+    fn draw(&mut self, mode: Primitive) {
+        if self.verts.is_empty() {
+            return;
+        }
+        if self.plan.is_none() {
+            // Mesa analyses the modelview when it validates state for a draw.
+            self.state.matrices.modelview.analyse();
+            self.plan = Some(Plan::build(&self.state, &self.fb));
+        }
+        // Small batches wait in a queue and are drawn together on all cores (`draw_queued`); a large one is drawn
+        // at once, after the queue, with its own work spread across cores.
+        if self.verts.len() < QUEUE_BELOW {
+            let (verts, out) = self.spare.pop().unwrap_or_default();
+            let q = pipeline::Queued {
+                plan: self.plan.clone().expect("built above"),
+                mode,
+                verts: std::mem::replace(&mut self.verts, verts),
+                verts64: std::mem::take(&mut self.verts64),
+                materials: self.batch_materials,
+                events: std::mem::take(&mut self.events),
+                out,
+            };
+            self.queued += q.verts.len();
+            self.queue.push(q);
+            if self.queued >= QUEUE_MAX {
+                self.draw_queue();
+            }
+            return;
+        }
+        self.draw_queue();
+        let plan = self.plan.as_ref().expect("built above");
+        let batch = Batch {
+            mode,
+            verts: &self.verts,
+            verts64: &self.verts64,
+            materials: &self.batch_materials,
+            events: &self.events,
+        };
+        pipeline::draw(plan, batch, &mut self.scratch);
+        if self.scratch.bins.full() {
+            self.flush_raster();
+        }
+    }
+
+    /// glVertex: a vertex with the current colour and normal. Outside glBegin/glEnd it does nothing (as Mesa).
+    /// The position is rounded to f32 as in Mesa, and also kept as given under `Precision::Double`.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// let centre = Vec4::new(0.125, 0.125, 0.0, 1.0); // the centre of pixel (4, 4)
+    /// ctx.vertex(centre); // outside glBegin/glEnd: ignored
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [0; 4]);
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// ctx.vertex(centre);
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [255; 4]);
+    /// ```
+    pub fn vertex(&mut self, object: impl Into<DVec4>) {
+        let Some(mode) = self.begin else { return };
+        let object = object.into();
+        let cur = &self.state.current;
+        self.verts.push(Vertex { object: object.as_vec4(), color: cur.color, normal: cur.normal, edge: cur.edge_flag });
+        if self.precision == Precision::Double {
+            self.verts64.push(object);
+        }
+        if self.verts.len() >= BATCH
+            && matches!(mode, Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads)
+        {
+            self.draw(mode);
+            self.start_batch();
+        }
+    }
+
+    /// Appends vertex records made elsewhere (a display list's vertex block) to the open primitive, as that many
+    /// `vertex` calls would: independent primitives are drawn every `BATCH` vertices. `pos64` holds their
+    /// positions as given.
+    pub(crate) fn append_vertices(&mut self, verts: &[Vertex], pos64: &[DVec4]) {
+        let Some(mode) = self.begin else { return };
+        let independent =
+            matches!(mode, Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads);
+        let (mut rest, mut rest64) = (verts, pos64);
+        while !rest.is_empty() {
+            let n = if independent { (BATCH - self.verts.len().min(BATCH)).max(1).min(rest.len()) } else { rest.len() };
+            self.verts.extend_from_slice(&rest[..n]);
+            if self.precision == Precision::Double {
+                self.verts64.extend_from_slice(&rest64[..n]);
+            }
+            (rest, rest64) = (&rest[n..], &rest64[n..]);
+            if independent && self.verts.len() >= BATCH {
+                self.draw(mode);
+                self.start_batch();
+            }
+        }
+    }
+
+    /// glColor: sets the current colour (stored unclamped). With GL_COLOR_MATERIAL enabled the tracked material
+    /// attributes follow it.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Capability, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.color(Vec4::new(2.0, -1.0, 0.5, 1.0));
+    /// assert_eq!(ctx.state().current.color, Vec4::new(2.0, -1.0, 0.5, 1.0)); // not clamped
+    /// ctx.set_enabled(Capability::ColorMaterial, true).unwrap();
+    /// ctx.color(Vec4::new(0.0, 1.0, 0.0, 1.0));
+    /// // The default colour material tracks ambient and diffuse of both faces.
+    /// assert_eq!(ctx.state().lighting.materials[1].diffuse, Vec4::new(0.0, 1.0, 0.0, 1.0));
+    /// ```
+    pub fn color(&mut self, c: Vec4) {
+        self.state.current.color = c;
+        let l = &mut self.state.lighting;
+        if l.color_material.enabled {
+            l.color_material.track(c, &mut l.materials);
+        }
+    }
+
+    /// glNormal: sets the current normal (stored as given, not normalized).
+    ///
+    /// ```
+    /// # use glam::Vec3;
+    /// # use softgl::{Context, ContextConfig, enums::GL_CURRENT_NORMAL};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.normal(Vec3::new(0.0, 3.0, 4.0));
+    /// let n: Vec<f32> = ctx.get(GL_CURRENT_NORMAL).unwrap().floats().collect();
+    /// assert_eq!(n, vec![0.0, 3.0, 4.0]); // not normalized
+    /// ```
+    pub fn normal(&mut self, n: Vec3) {
+        self.state.current.normal = n;
+    }
+
+    /// glEdgeFlag: sets the current edge flag, which the following vertices of independent triangles, quads and
+    /// polygons carry: an edge that starts at a vertex whose flag is false is not drawn in glPolygonMode GL_LINE,
+    /// nor is the vertex in GL_POINT (GL 1.5 §2.6.2, §3.5.4). Strips and fans ignore it.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, enums::GL_EDGE_FLAG};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.edge_flag(false);
+    /// assert_eq!(ctx.get(GL_EDGE_FLAG).unwrap().booleans().next(), Some(false));
+    /// ```
+    pub fn edge_flag(&mut self, flag: bool) {
+        self.state.current.edge_flag = flag;
+    }
+
+    /// glRect: the rectangle with corners (x1, y1) and (x2, y2) at z = 0, drawn as Mesa draws it: glBegin(GL_QUADS)
+    /// with (x1, y1), (x2, y1), (x2, y2), (x1, y2) (GL 1.5 §2.10), so the winding follows the corners' order.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.rect([-1.0, -1.0, 0.0, 0.0]).unwrap(); // the lower-left quarter
+    /// let fb = ctx.framebuffer();
+    /// assert_eq!((fb.color[0], fb.color[7 * 8 + 7]), ([255; 4], [0; 4]));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn rect(&mut self, [x1, y1, x2, y2]: [f64; 4]) -> Result<(), GlError> {
+        self.begin(Primitive::Quads)?;
+        for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
+            self.vertex(DVec4::new(x, y, 0.0, 1.0));
+        }
+        self.end()
+    }
+}

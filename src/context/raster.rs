@@ -1,0 +1,275 @@
+//! Enables (GL 1.5 §2.5, the capability table) and rasterization and per-fragment state (§3.3-§3.5, §4.1):
+//! depth function and mask, colour mask, culling, shade model, polygon mode, point size, line width, hints.
+
+use super::*;
+
+impl<C: ColorStorage> Context<C> {
+    // ----- enables and raster state -------------------------------------------------------------------------------
+
+    /// glEnable / glDisable.
+    ///
+    /// ```
+    /// use softgl::{Capability, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.set_enabled(Capability::Light(3), true).unwrap();
+    /// assert!(ctx.is_enabled(Capability::Light(3)).unwrap());
+    /// // A light past GL_MAX_LIGHTS is GL_INVALID_ENUM, as GL_LIGHT0 + 8 is from C.
+    /// assert_eq!(ctx.set_enabled(Capability::Light(8), true), Err(softgl::GlError::InvalidEnum));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for `Capability::Light(i)` with i ≥ GL_MAX_LIGHTS; GL_INVALID_OPERATION between glBegin and
+    /// glEnd.
+    pub fn set_enabled(&mut self, cap: Capability, on: bool) -> Result<(), GlError> {
+        // Enabling colour material copies the current colour into the tracked attributes at once.
+        self.command(|c| c.state.set_enabled(cap, on))
+    }
+
+    /// glIsEnabled.
+    ///
+    /// ```
+    /// # use softgl::{Capability, Context, ContextConfig, GlError, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.is_enabled(Capability::Dither), Ok(true)); // on by default
+    /// assert_eq!(ctx.is_enabled(Capability::DepthTest), Ok(false));
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// assert_eq!(ctx.is_enabled(Capability::Dither), Err(GlError::InvalidOperation));
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.is_enabled(Capability::Light(9)), Err(GlError::InvalidEnum));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for a light past GL_MAX_LIGHTS; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn is_enabled(&mut self, cap: Capability) -> Result<bool, GlError> {
+        self.query(|c| c.state.is_enabled(cap).ok_or(GlError::InvalidEnum))
+    }
+
+    /// glDepthFunc.
+    ///
+    /// ```
+    /// use softgl::{Capability, CompareFunc, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.set_enabled(Capability::DepthTest, true).unwrap();
+    /// ctx.depth_func(CompareFunc::LessEqual).unwrap();
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn depth_func(&mut self, f: CompareFunc) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.depth.func = f;
+            Ok(())
+        })
+    }
+
+    /// glDepthMask.
+    ///
+    /// ```
+    /// # use softgl::{ClearMask, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 4, 4);
+    /// ctx.depth_mask(false).unwrap();
+    /// ctx.clear(ClearMask::DEPTH).unwrap(); // writes no depth
+    /// assert_eq!(ctx.framebuffer().depth[0], 0);
+    /// ctx.depth_mask(true).unwrap();
+    /// ctx.clear(ClearMask::DEPTH).unwrap();
+    /// assert_eq!(ctx.framebuffer().depth[0], 0xFF_FFFF);
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn depth_mask(&mut self, write: bool) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.depth.writemask = write;
+            Ok(())
+        })
+    }
+
+    /// glColorMask.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{ClearMask, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 4, 4);
+    /// ctx.color_mask([true, false, true, true]).unwrap();
+    /// ctx.clear_color(Vec4::ONE).unwrap();
+    /// ctx.clear(ClearMask::COLOR).unwrap();
+    /// assert_eq!(ctx.framebuffer().color[0], [255, 0, 255, 255]);
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn color_mask(&mut self, mask: [bool; 4]) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.color_buffer.writemask = mask;
+            Ok(())
+        })
+    }
+
+    /// glCullFace.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Capability, Context, ContextConfig, Face, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.set_enabled(Capability::CullFace, true).unwrap();
+    /// ctx.cull_face(Face::Front).unwrap();
+    /// ctx.begin(Primitive::Triangles).unwrap();
+    /// for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (0.0, 1.0)] {
+    ///     ctx.vertex(Vec4::new(x, y, 0.0, 1.0)); // counter-clockwise: front-facing
+    /// }
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [0; 4]); // culled
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn cull_face(&mut self, face: Face) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.polygon.cull_face_mode = face;
+            Ok(())
+        })
+    }
+
+    /// glFrontFace.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Capability, Context, ContextConfig, FrontFace, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.set_enabled(Capability::CullFace, true).unwrap(); // culls back faces
+    /// ctx.front_face(FrontFace::Clockwise).unwrap();
+    /// ctx.begin(Primitive::Triangles).unwrap();
+    /// for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (0.0, 1.0)] {
+    ///     ctx.vertex(Vec4::new(x, y, 0.0, 1.0)); // counter-clockwise: now a back face
+    /// }
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [0; 4]); // culled
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn front_face(&mut self, dir: FrontFace) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.polygon.front_face = dir;
+            Ok(())
+        })
+    }
+
+    /// glShadeModel.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, Primitive, ShadeModel};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.shade_model(ShadeModel::Flat).unwrap();
+    /// ctx.begin(Primitive::Triangles).unwrap();
+    /// let (r, g, b) = (Vec4::new(1.0, 0.0, 0.0, 1.0), Vec4::new(0.0, 1.0, 0.0, 1.0), Vec4::new(0.0, 0.0, 1.0, 1.0));
+    /// for (x, y, c) in [(-1.0, -1.0, r), (1.0, -1.0, g), (0.0, 1.0, b)] {
+    ///     ctx.color(c);
+    ///     ctx.vertex(Vec4::new(x, y, 0.0, 1.0));
+    /// }
+    /// ctx.end().unwrap();
+    /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [0, 0, 255, 255]); // the last vertex's colour
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd (even when the mode is unchanged).
+    pub fn shade_model(&mut self, m: ShadeModel) -> Result<(), GlError> {
+        self.command(|c| {
+            c.state.lighting.shade_model = m;
+            Ok(())
+        })
+    }
+
+    /// glPolygonMode.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, Face, PolygonMode};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.polygon_mode(Face::Back, PolygonMode::Line).unwrap();
+    /// assert_eq!(ctx.state().polygon.polygon_mode, [PolygonMode::Fill, PolygonMode::Line]); // [front, back]
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn polygon_mode(&mut self, face: Face, mode: PolygonMode) -> Result<(), GlError> {
+        self.command(|c| {
+            if face != Face::Back {
+                c.state.polygon.polygon_mode[0] = mode;
+            }
+            if face != Face::Front {
+                c.state.polygon.polygon_mode[1] = mode;
+            }
+            Ok(())
+        })
+    }
+
+    /// glPointSize.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, GlError, Primitive};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.point_size(0.0), Err(GlError::InvalidValue));
+    /// ctx.point_size(3.0).unwrap();
+    /// ctx.begin(Primitive::Points).unwrap();
+    /// ctx.vertex(Vec4::new(0.125, 0.125, 0.0, 1.0)); // the centre of pixel (4, 4)
+    /// ctx.end().unwrap();
+    /// let fb = ctx.framebuffer();
+    /// assert_eq!((fb.color[3 * 8 + 3], fb.color[5 * 8 + 5], fb.color[6 * 8 + 6]), ([255; 4], [255; 4], [0; 4]));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE when size <= 0; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn point_size(&mut self, size: f32) -> Result<(), GlError> {
+        self.command(|c| {
+            if size <= 0.0 {
+                return Err(GlError::InvalidValue);
+            }
+            c.state.point.size = size;
+            Ok(())
+        })
+    }
+
+    /// glLineWidth.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError, enums::GL_LINE_WIDTH};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// assert_eq!(ctx.line_width(-1.0), Err(GlError::InvalidValue));
+    /// ctx.line_width(2.5).unwrap();
+    /// assert_eq!(ctx.get(GL_LINE_WIDTH).unwrap().floats().next(), Some(2.5));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE when width <= 0; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn line_width(&mut self, width: f32) -> Result<(), GlError> {
+        self.command(|c| {
+            if width <= 0.0 {
+                return Err(GlError::InvalidValue);
+            }
+            c.state.line.width = width;
+            Ok(())
+        })
+    }
+
+    /// glHint.
+    ///
+    /// ```
+    /// # use softgl::enums::{GL_NICEST, GL_PERSPECTIVE_CORRECTION_HINT};
+    /// # use softgl::{Context, ContextConfig, HintMode, HintTarget};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.hint(HintTarget::PerspectiveCorrection, HintMode::Nicest).unwrap();
+    /// let v = ctx.get(GL_PERSPECTIVE_CORRECTION_HINT).unwrap();
+    /// assert_eq!(v.integers().next(), Some(GL_NICEST as i32));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn hint(&mut self, target: HintTarget, mode: HintMode) -> Result<(), GlError> {
+        self.command(|c| {
+            *c.state.hint.get_mut(target) = mode;
+            Ok(())
+        })
+    }
+}
