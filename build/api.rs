@@ -326,6 +326,19 @@ fn command_rs(t: &Table) -> String {
         writeln!(s, "            Command::{pat} => {},", c.begin).unwrap();
     }
     s.push_str("        }\n    }\n\n");
+    s.push_str("    /// Whether the command owns heap memory (a boxed or shared payload).\n");
+    s.push_str("    #[inline(always)]\n    pub fn holds_heap(&self) -> bool {\n        match self {\n");
+    for c in &t.commands {
+        let heap = c.fields.iter().any(|f| f.contains("Box<") || f.contains("Arc<"));
+        let pat = if c.fields.is_empty() { c.name.clone() } else { format!("{}(..)", c.name) };
+        writeln!(s, "            Command::{pat} => {heap},").unwrap();
+    }
+    s.push_str("        }\n    }\n\n");
+    s.push_str(
+        "    /// Drops the command, forgetting it when it owns no heap memory: for a command whose variant is known\n",
+    );
+    s.push_str("    /// where it is built, the compiler then drops nothing at all.\n");
+    s.push_str("    #[inline(always)]\n    pub fn dispose(self) {\n        if self.holds_heap() {\n            drop(self)\n        } else {\n            std::mem::forget(self)\n        }\n    }\n\n");
     s.push_str("    /// Executes the command on `ctx` (the error it returns is recorded by the caller).\n");
     s.push_str("    #[inline(always)]\n");
     s.push_str("    pub fn execute<C: crate::framebuffer::ColorStorage>(&self, ctx: &mut Context<C>) -> Result<(), GlError> {\n");

@@ -115,6 +115,70 @@ impl Command {
         }
     }
 
+    /// Whether the command owns heap memory (a boxed or shared payload).
+    #[inline(always)]
+    pub fn holds_heap(&self) -> bool {
+        match self {
+            Command::MatrixMode(..) => false,
+            Command::LoadIdentity => false,
+            Command::LoadMatrix(..) => true,
+            Command::MultMatrix(..) => true,
+            Command::PushMatrix => false,
+            Command::PopMatrix => false,
+            Command::Translate(..) => false,
+            Command::Rotate(..) => false,
+            Command::Scale(..) => false,
+            Command::Ortho(..) => false,
+            Command::Frustum(..) => false,
+            Command::Viewport(..) => false,
+            Command::DepthRange(..) => false,
+            Command::Scissor(..) => false,
+            Command::Begin(..) => false,
+            Command::End => false,
+            Command::Vertex(..) => false,
+            Command::Color(..) => false,
+            Command::EdgeFlag(..) => false,
+            Command::Normal(..) => false,
+            Command::Rect(..) => false,
+            Command::Clear(..) => false,
+            Command::ClearColor(..) => false,
+            Command::ClearDepth(..) => false,
+            Command::Enable(..) => false,
+            Command::DepthFunc(..) => false,
+            Command::DepthMask(..) => false,
+            Command::ColorMask(..) => false,
+            Command::CullFace(..) => false,
+            Command::FrontFace(..) => false,
+            Command::ShadeModel(..) => false,
+            Command::PolygonMode(..) => false,
+            Command::PointSize(..) => false,
+            Command::LineWidth(..) => false,
+            Command::Hint(..) => false,
+            Command::Light(..) => false,
+            Command::Material(..) => false,
+            Command::LightModel(..) => false,
+            Command::ColorMaterial(..) => false,
+            Command::CallList(..) => false,
+            Command::CallLists(..) => true,
+            Command::ListBase(..) => false,
+            Command::PushAttrib(..) => false,
+            Command::PopAttrib => false,
+            Command::Block(..) => true,
+            Command::Error(..) => false,
+        }
+    }
+
+    /// Drops the command, forgetting it when it owns no heap memory: for a command whose variant is known
+    /// where it is built, the compiler then drops nothing at all.
+    #[inline(always)]
+    pub fn dispose(self) {
+        if self.holds_heap() {
+            drop(self)
+        } else {
+            std::mem::forget(self)
+        }
+    }
+
     /// Executes the command on `ctx` (the error it returns is recorded by the caller).
     #[inline(always)]
     pub fn execute<C: crate::framebuffer::ColorStorage>(&self, ctx: &mut Context<C>) -> Result<(), GlError> {

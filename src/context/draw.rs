@@ -172,6 +172,7 @@ impl<C: ColorStorage> Context<C> {
     /// ctx.end().unwrap();
     /// assert_eq!(ctx.framebuffer().color[4 * 8 + 4], [255; 4]);
     /// ```
+    #[inline(always)]
     pub fn vertex(&mut self, object: impl Into<DVec4>) {
         let Some(mode) = self.begin else { return };
         let object = object.into();

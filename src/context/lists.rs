@@ -210,7 +210,6 @@ impl<C: ColorStorage> Context<C> {
     /// `submit` for a command the C boundary decoded: `Err` is the decoding's error, raised as the command's
     /// (or compiled as `Command::Error` while a list is compiled); `begin_ok` whether the command is legal between
     /// glBegin and glEnd.
-    #[inline(always)]
     pub fn submit_decoded(&mut self, decoded: Result<Command, GlError>, begin_ok: bool) {
         let r = self.submit_inner(decoded, begin_ok);
         let _ = self.record(r);
@@ -232,6 +231,12 @@ impl<C: ColorStorage> Context<C> {
             return Err(GlError::InvalidOperation);
         }
         decoded?.execute(self)
+    }
+
+    /// Whether a display list is being compiled (glNewList … glEndList).
+    #[inline]
+    pub fn compiling_list(&self) -> bool {
+        self.lists.compiling.is_some()
     }
 
     /// Executes a compiled `Command::Error`: raises `e`, or GL_INVALID_OPERATION between glBegin and glEnd for a

@@ -161,9 +161,29 @@ pub fn cmd<R: Default>(f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R 
 /// Submits a recorded command to the current context: `decode` builds it from the entry point's arguments (run
 /// only when there is a current context), and `Context::submit_decoded` executes it or puts it in the display list
 /// being compiled. `BEGIN_OK` says whether the command is legal between glBegin and glEnd.
+///
+/// Immediate execution is written out here rather than in a shared function, so that each entry point's command
+/// is built and matched where it is known: the match in `Command::execute` folds to the one method it calls.
 #[inline(always)]
 pub fn submit<const BEGIN_OK: bool>(decode: impl FnOnce() -> Result<Command, GlError>) {
-    with_current(|os| os.ctx.submit_decoded(decode(), BEGIN_OK))
+    with_current(|os| {
+        let ctx = &mut os.ctx;
+        if ctx.compiling_list() {
+            return ctx.submit_decoded(decode(), BEGIN_OK);
+        }
+        if !BEGIN_OK && ctx.in_begin() {
+            return ctx.record_error(GlError::InvalidOperation);
+        }
+        match decode() {
+            Ok(cmd) => {
+                if let Err(e) = cmd.execute(ctx) {
+                    ctx.record_error(e);
+                }
+                cmd.dispose();
+            }
+            Err(e) => ctx.record_error(e),
+        }
+    })
 }
 
 /// Decodes a GLenum into a typed enum (GL_INVALID_ENUM on failure).
