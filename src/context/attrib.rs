@@ -4,6 +4,7 @@
 use super::Context;
 use crate::error::GlError;
 use crate::framebuffer::ColorStorage;
+use crate::plan::Dirty;
 
 impl<C: ColorStorage> Context<C> {
     /// glPushAttrib: saves the attribute groups `mask` names (any union of the GL_*_BIT values, or
@@ -24,7 +25,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_STACK_OVERFLOW with GL_MAX_ATTRIB_STACK_DEPTH (16) entries on the stack; GL_INVALID_OPERATION between
     /// glBegin and glEnd. Nothing changes on error.
     pub fn push_attrib(&mut self, mask: u32) -> Result<(), GlError> {
-        self.command(|c| c.state.push_attrib(mask))
+        self.command(Dirty::NONE, |c| c.state.push_attrib(mask))
     }
 
     /// glPopAttrib: restores the groups saved by the matching glPushAttrib, and only those.
@@ -44,7 +45,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_STACK_UNDERFLOW with an empty stack; GL_INVALID_OPERATION between glBegin and glEnd. Nothing changes on
     /// error.
     pub fn pop_attrib(&mut self) -> Result<(), GlError> {
-        self.command(|c| c.state.pop_attrib())
+        self.command(Dirty::ALL, |c| c.state.pop_attrib())
     }
 
     /// glPushClientAttrib: saves the client groups `mask` names (GL_CLIENT_PIXEL_STORE_BIT,
@@ -65,7 +66,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_STACK_OVERFLOW with GL_MAX_CLIENT_ATTRIB_STACK_DEPTH (16) entries on the stack; GL_INVALID_OPERATION
     /// between glBegin and glEnd. Nothing changes on error.
     pub fn push_client_attrib(&mut self, mask: u32) -> Result<(), GlError> {
-        self.command(|c| c.state.push_client_attrib(mask))
+        self.command(Dirty::NONE, |c| c.state.push_client_attrib(mask))
     }
 
     /// glPopClientAttrib: restores the client groups saved by the matching glPushClientAttrib.
@@ -82,6 +83,6 @@ impl<C: ColorStorage> Context<C> {
     /// GL_STACK_UNDERFLOW with an empty stack; GL_INVALID_OPERATION between glBegin and glEnd. Nothing changes on
     /// error.
     pub fn pop_client_attrib(&mut self) -> Result<(), GlError> {
-        self.command(|c| c.state.pop_client_attrib())
+        self.command(Dirty::NONE, |c| c.state.pop_client_attrib())
     }
 }

@@ -117,10 +117,15 @@ impl<C: ColorStorage> Context<C> {
         if self.verts.is_empty() {
             return;
         }
-        if self.plan.is_none() {
+        if self.dirty != Dirty::NONE || self.plan.is_none() {
             // Mesa analyses the modelview when it validates state for a draw.
             self.state.matrices.modelview.analyse();
-            self.plan = Some(Plan::build(&self.state, &self.fb));
+            match &mut self.plan {
+                // Shared with queued batches: those keep the plan they were drawn with (copy on write).
+                Some(p) => Arc::make_mut(p).update(self.dirty, &self.state, &self.fb),
+                None => self.plan = Some(Arc::new(Plan::build(&self.state, &self.fb))),
+            }
+            self.dirty = Dirty::NONE;
         }
         // Small batches wait in a queue and are drawn together on all cores (`draw_queued`); a large one is drawn
         // at once, after the queue, with its own work spread across cores.
@@ -280,5 +285,101 @@ impl<C: ColorStorage> Context<C> {
             self.vertex(DVec4::new(x, y, 0.0, 1.0));
         }
         self.end()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::command::Command;
+    use crate::state::lighting::{LightModelParam, LightParam};
+
+    /// A deterministic generator (splitmix64).
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        }
+        fn pick<T: Copy>(&mut self, v: &[T]) -> T {
+            v[(self.next() % v.len() as u64) as usize]
+        }
+        fn f(&mut self) -> f32 {
+            (self.next() >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
+        }
+    }
+
+    /// A random state-changing command.
+    fn command(r: &mut Rng) -> Command {
+        let caps = [
+            Capability::DepthTest,
+            Capability::CullFace,
+            Capability::Normalize,
+            Capability::RescaleNormal,
+            Capability::Dither,
+            Capability::ScissorTest,
+            Capability::Lighting,
+            Capability::Light(0),
+            Capability::Light(3),
+            Capability::ColorMaterial,
+        ];
+        let v = |r: &mut Rng| DVec3::new(r.f() as f64, r.f() as f64, r.f() as f64 + 1.5);
+        match r.next() % 24 {
+            0 => Command::Translate(v(r)),
+            1 => Command::Rotate(r.f() as f64 * 180.0, v(r)),
+            2 => Command::Scale(v(r)),
+            3 => Command::LoadIdentity,
+            4 => Command::MatrixMode(r.pick(&[MatrixMode::ModelView, MatrixMode::Projection, MatrixMode::Texture])),
+            5 => Command::Frustum([-1.0, 1.0, -1.0, 1.0, 1.0, 5.0 + r.f() as f64]),
+            6 => Command::Viewport([(r.next() % 9) as i32 - 4, 2, 20 + (r.next() % 20) as i32, 30]),
+            7 => Command::DepthRange(r.f().abs() as f64, 1.0),
+            8 => Command::Scissor([(r.next() % 10) as i32, 3, 25, 20]),
+            9 | 10 => Command::Enable(r.pick(&caps), r.next() % 2 == 0),
+            11 => Command::DepthFunc(r.pick(&[CompareFunc::Less, CompareFunc::Always, CompareFunc::Greater])),
+            12 => Command::DepthMask(r.next() % 2 == 0),
+            13 => Command::ColorMask([true, r.next() % 2 == 0, true, r.next() % 3 == 0]),
+            14 => Command::CullFace(r.pick(&[Face::Front, Face::Back, Face::FrontAndBack])),
+            15 => Command::FrontFace(r.pick(&[FrontFace::Clockwise, FrontFace::CounterClockwise])),
+            16 => Command::ShadeModel(r.pick(&[ShadeModel::Flat, ShadeModel::Smooth, ShadeModel::Phong])),
+            17 => Command::PolygonMode(
+                r.pick(&[Face::Front, Face::Back, Face::FrontAndBack]),
+                r.pick(&[PolygonMode::Point, PolygonMode::Line, PolygonMode::Fill]),
+            ),
+            18 => Command::PointSize(1.0 + (r.next() % 4) as f32),
+            19 => Command::Hint(HintTarget::PerspectiveCorrection, r.pick(&[HintMode::Fastest, HintMode::Nicest])),
+            20 => {
+                Command::Light(r.pick(&[0, 3]), LightParam::Position(Vec4::new(r.f(), r.f(), 1.0, r.pick(&[0.0, 1.0]))))
+            }
+            21 => Command::LightModel(LightModelParam::TwoSide(r.next() % 2 == 0)),
+            22 => Command::PushAttrib(crate::enums::GL_ALL_ATTRIB_BITS),
+            _ => Command::PopAttrib,
+        }
+    }
+
+    /// After any sequence of commands, the plan the dirty bits keep up to date equals one built from scratch.
+    #[test]
+    fn updated_plans_equal_built_plans() {
+        for (seed, precision) in [(1, Precision::Single), (2, Precision::Double), (3, Precision::Single)] {
+            let mut r = Rng(seed);
+            let config = ContextConfig { precision, depth_bits: if seed == 3 { 32 } else { 24 } };
+            let mut c = Context::with_size(config, 40, 32);
+            for step in 0..3000 {
+                let _ = c.submit(command(&mut r));
+                if r.next() % 3 == 0 {
+                    c.begin(Primitive::Triangles).unwrap();
+                    for _ in 0..3 {
+                        c.vertex(DVec4::new(r.f() as f64, r.f() as f64, 0.0, 1.0));
+                    }
+                    c.end().unwrap();
+                    let built = Plan::build(&c.state, &c.fb);
+                    // Compared as printed, so that NaN fields (a light at w = 0's `at`) compare equal.
+                    let kept = format!("{:?}", c.plan.as_deref().expect("drawn"));
+                    assert_eq!(kept, format!("{built:?}"), "seed {seed}, step {step}");
+                }
+            }
+        }
     }
 }

@@ -58,7 +58,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn clear_color(&mut self, c: Vec4) -> Result<(), GlError> {
-        self.command(|ctx| {
+        self.command(Dirty::NONE, |ctx| {
             ctx.state.color_buffer.clear_value = Vec4::from_array(c.to_array().map(|v| clamp01(v as f64) as f32));
             Ok(())
         })
@@ -79,7 +79,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn clear_depth(&mut self, d: f64) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::NONE, |c| {
             c.state.depth.clear_value = clamp01(d);
             Ok(())
         })
@@ -101,7 +101,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_ENUM for an unknown pname; GL_INVALID_VALUE for a negative value or an alignment other than
     /// 1, 2, 4, 8; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn pixel_store(&mut self, pname: u32, value: i32) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::NONE, |c| {
             let (store, which) = match pname {
                 GL_PACK_ALIGNMENT | GL_PACK_ROW_LENGTH | GL_PACK_SKIP_PIXELS | GL_PACK_SKIP_ROWS
                 | GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST => (&mut c.state.pixel_store.pack, pname - 0x0D00),

@@ -24,7 +24,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_ENUM for a light ≥ GL_MAX_LIGHTS; GL_INVALID_OPERATION between glBegin and glEnd. (Range errors
     /// come from `LightParam::decode`.)
     pub fn light(&mut self, light: usize, param: LightParam) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::LIGHTING, |c| {
             if light >= MAX_LIGHTS {
                 return Err(GlError::InvalidEnum);
             }
@@ -96,7 +96,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn light_model(&mut self, param: LightModelParam) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::LIGHTING, |c| {
             let m = &mut c.state.lighting.model;
             match param {
                 LightModelParam::Ambient(v) => m.ambient = v,
@@ -127,7 +127,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn color_material(&mut self, face: Face, mode: ColorMaterialMode) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::LIGHTING, |c| {
             let l = &mut c.state.lighting;
             l.color_material.face = face;
             l.color_material.mode = mode;

@@ -20,12 +20,13 @@ use crate::error::GlError;
 use crate::framebuffer::{ColorLayout, ColorStorage, Framebuffer};
 use crate::pipeline::lighting::MaterialEvent;
 use crate::pipeline::{self, Batch, Scratch, Vertex};
-use crate::plan::Plan;
+use crate::plan::{Dirty, Plan};
 use crate::state::lighting::{
     ColorMaterialMode, LightModelParam, LightParam, MAX_LIGHTS, Material, MaterialParam, faces,
 };
 use crate::state::*;
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
+use std::sync::Arc;
 
 mod attrib;
 
@@ -48,7 +49,9 @@ mod attrib;
 #[derive(Debug)]
 pub struct Context<C: ColorStorage = Vec<[u8; 4]>> {
     pub(crate) state: State,
-    plan: Option<Plan>,
+    /// The derived state, shared with the batches queued under it; `dirty` says which parts are stale.
+    plan: Option<Arc<Plan>>,
+    dirty: Dirty,
     pub(crate) fb: Framebuffer<C>,
     error: Option<GlError>,
     begin: Option<Primitive>,
@@ -138,7 +141,7 @@ impl Context {
             self.sized = true;
             self.set_full_viewport();
         }
-        self.plan = None;
+        self.dirty = Dirty::ALL;
         Ok(())
     }
 }
@@ -200,6 +203,7 @@ impl<C: ColorStorage> Context<C> {
         Context {
             state,
             plan: None,
+            dirty: Dirty::ALL,
             fb,
             error: None,
             begin: None,
@@ -325,11 +329,12 @@ impl<C: ColorStorage> Context<C> {
         self.error.get_or_insert(e);
     }
 
-    /// Runs a command that is illegal between glBegin and glEnd, marking the plan stale when it succeeds.
-    fn command<T>(&mut self, f: impl FnOnce(&mut Self) -> Result<T, GlError>) -> Result<T, GlError> {
+    /// Runs a command that is illegal between glBegin and glEnd, marking the parts of the plan in `dirty` stale
+    /// when it succeeds.
+    fn command<T>(&mut self, dirty: Dirty, f: impl FnOnce(&mut Self) -> Result<T, GlError>) -> Result<T, GlError> {
         let r = if self.begin.is_some() { Err(GlError::InvalidOperation) } else { f(self) };
         if r.is_ok() {
-            self.plan = None;
+            self.dirty |= dirty;
         }
         self.record(r)
     }

@@ -3,6 +3,21 @@
 
 use super::*;
 
+/// What enabling or disabling `cap` leaves stale in the plan.
+fn dirty_of(cap: Capability) -> Dirty {
+    match cap {
+        Capability::DepthTest => Dirty::FRAGMENT,
+        Capability::CullFace => Dirty::RASTER,
+        Capability::ScissorTest => Dirty::SCISSOR,
+        Capability::Dither => Dirty::NONE,
+        Capability::Normalize
+        | Capability::RescaleNormal
+        | Capability::Lighting
+        | Capability::Light(_)
+        | Capability::ColorMaterial => Dirty::LIGHTING,
+    }
+}
+
 impl<C: ColorStorage> Context<C> {
     // ----- enables and raster state -------------------------------------------------------------------------------
 
@@ -22,7 +37,7 @@ impl<C: ColorStorage> Context<C> {
     /// glEnd.
     pub fn set_enabled(&mut self, cap: Capability, on: bool) -> Result<(), GlError> {
         // Enabling colour material copies the current colour into the tracked attributes at once.
-        self.command(|c| c.state.set_enabled(cap, on))
+        self.command(dirty_of(cap), |c| c.state.set_enabled(cap, on))
     }
 
     /// glIsEnabled.
@@ -56,7 +71,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_func(&mut self, f: CompareFunc) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::FRAGMENT, |c| {
             c.state.depth.func = f;
             Ok(())
         })
@@ -78,7 +93,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_mask(&mut self, write: bool) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::FRAGMENT, |c| {
             c.state.depth.writemask = write;
             Ok(())
         })
@@ -99,7 +114,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn color_mask(&mut self, mask: [bool; 4]) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::FRAGMENT, |c| {
             c.state.color_buffer.writemask = mask;
             Ok(())
         })
@@ -124,7 +139,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn cull_face(&mut self, face: Face) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::RASTER, |c| {
             c.state.polygon.cull_face_mode = face;
             Ok(())
         })
@@ -149,7 +164,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn front_face(&mut self, dir: FrontFace) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::RASTER, |c| {
             c.state.polygon.front_face = dir;
             Ok(())
         })
@@ -175,7 +190,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd (even when the mode is unchanged).
     pub fn shade_model(&mut self, m: ShadeModel) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::RASTER, |c| {
             c.state.lighting.shade_model = m;
             Ok(())
         })
@@ -193,7 +208,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn polygon_mode(&mut self, face: Face, mode: PolygonMode) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::RASTER, |c| {
             if face != Face::Back {
                 c.state.polygon.polygon_mode[0] = mode;
             }
@@ -222,7 +237,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_VALUE when size <= 0; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn point_size(&mut self, size: f32) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::RASTER, |c| {
             if size <= 0.0 {
                 return Err(GlError::InvalidValue);
             }
@@ -244,7 +259,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_VALUE when width <= 0; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn line_width(&mut self, width: f32) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::RASTER, |c| {
             if width <= 0.0 {
                 return Err(GlError::InvalidValue);
             }
@@ -267,7 +282,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn hint(&mut self, target: HintTarget, mode: HintMode) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::RASTER, |c| {
             *c.state.hint.get_mut(target) = mode;
             Ok(())
         })

@@ -19,7 +19,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn matrix_mode(&mut self, mode: MatrixMode) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::NONE, |c| {
             c.state.transform.matrix_mode = mode;
             Ok(())
         })
@@ -27,7 +27,7 @@ impl<C: ColorStorage> Context<C> {
 
     /// Changes the current matrix with `f` and its f64 copy (if kept) with `f64`.
     fn edit_matrix(&mut self, f: impl FnOnce(&mut Mat4), f64: impl FnOnce(&mut DMat4)) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::TRANSFORM, |c| {
             let stack = c.state.current_matrix();
             f(stack.top_mut());
             stack.edit64(f64);
@@ -61,7 +61,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn load_identity(&mut self) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::TRANSFORM, |c| {
             let stack = c.state.current_matrix();
             *stack.top_mut() = Mat4::IDENTITY;
             stack.edit64(|m| *m = DMat4::IDENTITY);
@@ -86,7 +86,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn load_matrix(&mut self, m: impl Into<MatrixArg>) -> Result<(), GlError> {
         let m = m.into();
-        self.command(|c| {
+        self.command(Dirty::TRANSFORM, |c| {
             let stack = c.state.current_matrix();
             stack.edit64(|t| *t = m.double);
             // Mesa skips loading the matrix that is already current (its type flags stay).
@@ -114,7 +114,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn mult_matrix(&mut self, m: impl Into<MatrixArg>) -> Result<(), GlError> {
         let m = m.into();
-        self.command(|c| {
+        self.command(Dirty::TRANSFORM, |c| {
             let stack = c.state.current_matrix();
             // Mesa skips a multiplication by the identity (its type flags stay); so does the f64 copy.
             if m.double != DMat4::IDENTITY {
@@ -144,7 +144,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_STACK_OVERFLOW when the current stack is full; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn push_matrix(&mut self) -> Result<(), GlError> {
-        self.command(|c| c.state.current_matrix().push())
+        self.command(Dirty::TRANSFORM, |c| c.state.current_matrix().push())
     }
 
     /// glPopMatrix.
@@ -163,7 +163,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_STACK_UNDERFLOW when the current stack holds one matrix; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn pop_matrix(&mut self) -> Result<(), GlError> {
-        self.command(|c| c.state.current_matrix().pop())
+        self.command(Dirty::TRANSFORM, |c| c.state.current_matrix().pop())
     }
 
     /// glTranslate.
@@ -229,7 +229,7 @@ impl<C: ColorStorage> Context<C> {
     pub fn rotate(&mut self, angle: impl Into<f64>, axis: impl Into<DVec3>) -> Result<(), GlError> {
         let (angle64, axis64) = (angle.into(), axis.into());
         let (angle, axis) = (angle64 as f32, axis64.as_vec3());
-        self.command(|c| {
+        self.command(Dirty::TRANSFORM, |c| {
             if angle != 0.0 {
                 c.mult_affine(matrix::rotate(angle, axis.x, axis.y, axis.z), || matrix::rotate64(angle64, axis64));
             }
@@ -255,7 +255,7 @@ impl<C: ColorStorage> Context<C> {
         // Under Precision::Double the planes are checked as given (a box 1e8 from the origin is not empty).
         let invalid64 = matrix::ortho_invalid([l, r, b, t, n, f]);
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
-        self.command(|c| {
+        self.command(Dirty::TRANSFORM, |c| {
             let invalid = match c.precision {
                 Precision::Single => matrix::ortho_invalid([l, r, b, t, n, f]),
                 Precision::Double => invalid64,
@@ -284,7 +284,7 @@ impl<C: ColorStorage> Context<C> {
         let exact = DMat4::frustum_rh_gl(l, r, b, t, n, f);
         let invalid64 = matrix::frustum_invalid([l, r, b, t, n, f]);
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
-        self.command(|c| {
+        self.command(Dirty::TRANSFORM, |c| {
             let invalid = match c.precision {
                 Precision::Single => matrix::frustum_invalid([l, r, b, t, n, f]),
                 Precision::Double => invalid64,
@@ -315,7 +315,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_VALUE for a negative width or height; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::VIEWPORT, |c| {
             c.state.viewport.viewport = Viewport::new(x, y, width, height)?;
             Ok(())
         })
@@ -335,7 +335,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_range(&mut self, near: f64, far: f64) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::VIEWPORT, |c| {
             c.state.viewport.depth_range = [clamp01(near) as f32, clamp01(far) as f32];
             Ok(())
         })
@@ -359,7 +359,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_VALUE for a negative width or height; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) -> Result<(), GlError> {
-        self.command(|c| {
+        self.command(Dirty::SCISSOR, |c| {
             if width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
             }

@@ -82,8 +82,8 @@ pub struct Batch<'a> {
 /// A batch kept for later (`draw_queued`): its vertices and everything drawing them needs, owned.
 #[derive(Debug)]
 pub struct Queued {
-    /// The plan in force at its glEnd.
-    pub plan: Plan,
+    /// The plan in force at its glEnd, shared with the context (and with the other batches drawn under it).
+    pub plan: std::sync::Arc<Plan>,
     /// The primitive.
     pub mode: Primitive,
     /// The vertices.

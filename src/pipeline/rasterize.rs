@@ -18,8 +18,9 @@ pub const TILE: i32 = 64;
 #[derive(Debug, Default)]
 pub struct Bins {
     prims: Vec<Setup>,
-    /// The fragment state of each of `prims`.
-    frags: Vec<FragState>,
+    /// The fragment states, once per run of primitives drawn with the same one: (index of the run's first
+    /// primitive, state), in primitive order (not one copy per primitive).
+    runs: Vec<(u32, FragState)>,
     /// Per band, the indices of the primitives touching it, in order.
     bands: Vec<Vec<u32>>,
 }
@@ -42,6 +43,13 @@ impl Bins {
 
     /// Bins the primitives from index `start` on, all drawn with `f`.
     pub fn commit(&mut self, start: usize, f: FragState) {
+        if start == self.prims.len() {
+            return;
+        }
+        match self.runs.last() {
+            Some(&(_, last)) if last == f => {}
+            _ => self.runs.push((start as u32, f)),
+        }
         for idx in start..self.prims.len() {
             let b = self.prims[idx].bbox;
             let (b0, b1) = ((b[1] / TILE) as usize, ((b[3] - 1) / TILE) as usize);
@@ -51,7 +59,6 @@ impl Bins {
             for band in &mut self.bands[b0..=b1] {
                 band.push(idx as u32);
             }
-            self.frags.push(f);
         }
     }
 
@@ -82,17 +89,22 @@ impl Bins {
         let colors: Vec<&mut [[u8; 4]]> = color.rchunks_mut(band_len).collect();
         let mut depths: Vec<&mut [u32]> = depth.rchunks_mut(band_len).collect();
         depths.resize_with(colors.len(), || &mut []);
-        let (prims, frags, bands) = (&self.prims, &self.frags, &self.bands);
+        let (prims, runs, bands) = (&self.prims, &self.runs, &self.bands);
         colors.into_par_iter().zip(depths).enumerate().for_each(|(b, (color, depth))| {
             let Some(list) = bands.get(b) else { return };
             let j0 = b as i32 * TILE;
             let mut band = Band { color, depth, width: w, j0, j1: (j0 + TILE).min(h as i32) };
+            // The band's primitives come in order, so the run of each is found by walking the runs forward.
+            let mut run = 0;
             for &p in list {
-                fill_band(&frags[p as usize], &mut band, &prims[p as usize]);
+                while run + 1 < runs.len() && runs[run + 1].0 <= p {
+                    run += 1;
+                }
+                fill_band(&runs[run].1, &mut band, &prims[p as usize]);
             }
         });
         self.prims.clear();
-        self.frags.clear();
+        self.runs.clear();
         for b in &mut self.bands {
             b.clear();
         }

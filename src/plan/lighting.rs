@@ -81,22 +81,6 @@ impl LightPlan {
         if !l.enabled {
             return None;
         }
-        let mv = *state.matrices.modelview.top();
-        let mv64 = state.matrices.modelview.top64().copied();
-        // Under Precision::Double the normal matrix comes from the f64 modelview, rounded once.
-        let inverse = match mv64 {
-            Some(m) => glam::DMat3::from_mat4(m).inverse().as_mat3(),
-            None => Mat3::from_mat4(mv).inverse(),
-        };
-        // Row vector n · M_u⁻¹ is the column vector (M_u⁻¹)ᵀ · n.
-        let normal_matrix = inverse.transpose();
-        let rescale = if state.transform.rescale_normal {
-            // The third row of M_u⁻¹: (m31, m32, m33).
-            let row = inverse.row(2);
-            1.0 / row.dot(row).sqrt()
-        } else {
-            1.0
-        };
         let lights: Vec<PlanLight> = l
             .lights
             .iter()
@@ -122,11 +106,11 @@ impl LightPlan {
             })
             .collect();
         let infinite = !l.model.local_viewer && lights.iter().all(|li| li.position.w == 0.0 && li.spot.is_none());
-        Some(LightPlan {
-            modelview: mv,
-            modelview64: mv64,
-            normal_matrix,
-            rescale,
+        let mut plan = LightPlan {
+            modelview: Mat4::IDENTITY,
+            modelview64: None,
+            normal_matrix: Mat3::IDENTITY,
+            rescale: 1.0,
             normalize: state.transform.normalize,
             lights,
             scene_ambient: l.model.ambient.truncate(),
@@ -135,6 +119,31 @@ impl LightPlan {
             separate_specular: l.model.separate_specular,
             color_material: l.color_material.enabled.then_some(l.color_material),
             path: if infinite { Path::Infinite } else { Path::General },
-        })
+        };
+        plan.set_modelview(state);
+        Some(plan)
+    }
+
+    /// Takes the modelview's part of the plan from `state`: the modelview, the normal matrix, the rescale factor
+    /// (all that a matrix command changes; the lights are in eye space already).
+    pub fn set_modelview(&mut self, state: &State) {
+        let mv = *state.matrices.modelview.top();
+        let mv64 = state.matrices.modelview.top64().copied();
+        // Under Precision::Double the normal matrix comes from the f64 modelview, rounded once.
+        let inverse = match mv64 {
+            Some(m) => glam::DMat3::from_mat4(m).inverse().as_mat3(),
+            None => Mat3::from_mat4(mv).inverse(),
+        };
+        // Row vector n · M_u⁻¹ is the column vector (M_u⁻¹)ᵀ · n.
+        self.normal_matrix = inverse.transpose();
+        self.rescale = if state.transform.rescale_normal {
+            // The third row of M_u⁻¹: (m31, m32, m33).
+            let row = inverse.row(2);
+            1.0 / row.dot(row).sqrt()
+        } else {
+            1.0
+        };
+        self.modelview = mv;
+        self.modelview64 = mv64;
     }
 }

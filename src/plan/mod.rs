@@ -11,6 +11,57 @@ use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, ma
 pub use fragment::{DepthPlan, FragState};
 use glam::{DMat4, DVec3, Mat4, Vec3};
 use lighting::LightPlan;
+use std::sync::Arc;
+
+/// Which parts of the plan a command leaves stale (llvmpipe's LP_NEW_* flags): each command marks what it
+/// changes, and `Plan::update` re-derives only those parts at the next draw.
+///
+/// ```
+/// # use softgl::plan::Dirty;
+/// let d = Dirty::FRAGMENT | Dirty::SCISSOR;
+/// assert!(d.any(Dirty::SCISSOR) && !d.any(Dirty::LIGHTING) && Dirty::ALL.any(d));
+/// assert!(!Dirty::NONE.any(Dirty::ALL));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Dirty(u8);
+
+impl Dirty {
+    /// Nothing derived changes (glMatrixMode, glClearColor, glPushAttrib, ...).
+    pub const NONE: Dirty = Dirty(0);
+    /// The modelview or projection matrix: mvp, the f64 path, the lighting plan's matrices.
+    pub const TRANSFORM: Dirty = Dirty(1);
+    /// The viewport and depth range: the viewport transform.
+    pub const VIEWPORT: Dirty = Dirty(2);
+    /// The scissor box or test: the pixel bounds.
+    pub const SCISSOR: Dirty = Dirty(4);
+    /// Rasterization state: culling, front face, polygon mode, shade model, point size, line width, hints.
+    pub const RASTER: Dirty = Dirty(8);
+    /// Per-fragment state: depth test, function and mask, colour mask.
+    pub const FRAGMENT: Dirty = Dirty(16);
+    /// Lighting state: lights, light model, colour material, GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL.
+    pub const LIGHTING: Dirty = Dirty(32);
+    /// Everything (a new framebuffer size, a glPopAttrib).
+    pub const ALL: Dirty = Dirty(63);
+
+    /// Whether any part of `other` is marked.
+    #[inline]
+    pub fn any(self, other: Dirty) -> bool {
+        self.0 & other.0 != 0
+    }
+}
+
+impl std::ops::BitOr for Dirty {
+    type Output = Dirty;
+    fn bitor(self, o: Dirty) -> Dirty {
+        Dirty(self.0 | o.0)
+    }
+}
+
+impl std::ops::BitOrAssign for Dirty {
+    fn bitor_assign(&mut self, o: Dirty) {
+        self.0 |= o.0;
+    }
+}
 
 /// Which faces are discarded before rasterization.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -26,7 +77,7 @@ pub enum Cull {
 }
 
 /// The part of the vertex path computed in f64.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Precise {
     /// `Double`: window x, y and z all come from the f64 clip coordinates (`Precision::Double`). `Single`: only
     /// depth does (a 32-bit depth buffer, whose bits f32 could not fill); x and y keep Mesa's f32 bits.
@@ -41,7 +92,7 @@ pub struct Precise {
 }
 
 /// Everything the pipeline needs, derived from `State` and the framebuffer size.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Plan {
     /// clip = mvp · object, with mvp = P · MV computed in f32 (Mesa's _ModelProjectMatrix).
     pub mvp: Mat4,
@@ -74,7 +125,7 @@ pub struct Plan {
     /// glLineWidth (setup rounds it to whole pixels).
     pub line_width: f32,
     /// Lighting, when GL_LIGHTING is enabled.
-    pub lighting: Option<std::sync::Arc<LightPlan>>,
+    pub lighting: Option<Arc<LightPlan>>,
     /// Per-pixel lighting (GL_PHONG_WIN with lighting on): triangles carry interpolated eye positions and normals
     /// and the fragment stage evaluates the lighting equation.
     pub phong: bool,
@@ -95,88 +146,120 @@ impl Plan {
 
     /// Derives the plan from `state` for drawing into `fb`.
     pub fn build<C: ColorStorage>(state: &State, fb: &Framebuffer<C>) -> Plan {
+        let mut p = Plan {
+            mvp: Mat4::IDENTITY,
+            precise: None,
+            vp_scale: Vec3::ZERO,
+            vp_translate: Vec3::ZERO,
+            bounds: [0; 4],
+            cull: Cull::None,
+            ccw_is_front: true,
+            polygon_mode: [PolygonMode::Fill; 2],
+            flat: false,
+            perspective: true,
+            frag: FragState {
+                depth: DepthPlan { func: None, write: false, max: 0 },
+                color_mask: None,
+                color_write: true,
+            },
+            point_size: 1.0,
+            line_width: 1.0,
+            lighting: None,
+            phong: false,
+            two_side: false,
+            separate_specular: false,
+            draw_pipeline: false,
+        };
+        p.update(Dirty::ALL, state, fb);
+        p
+    }
+
+    /// Re-derives the parts of the plan that `dirty` names from `state`, keeping the others: the same plan as
+    /// `build` when `dirty` covers every change since the plan was derived.
+    pub fn update<C: ColorStorage>(&mut self, dirty: Dirty, state: &State, fb: &Framebuffer<C>) {
         let m = &state.matrices;
-        let mvp = matrix::mul(m.projection.top(), m.modelview.top());
         let vp = state.viewport.viewport;
         let [n, f] = state.viewport.depth_range;
-        let half_w = vp.width as f32 * 0.5;
-        let half_h = vp.height as f32 * 0.5;
-        let half_d = (f - n) * 0.5;
-        let fb_h = fb.height() as f32;
-        let vp_scale = Vec3::new(half_w, -half_h, half_d);
-        let vp_translate = Vec3::new(vp.x as f32 + half_w, fb_h - (vp.y as f32 + half_h), n + half_d);
-
-        // The framebuffer, cut to the scissor box, in y-down rows.
-        let (w, h) = (fb.width() as i32, fb.height() as i32);
-        let mut bounds = [0, 0, w, h];
-        if state.scissor.test {
-            let s = state.scissor.scissor_box;
-            let top = h.saturating_sub(s.y.saturating_add(s.height));
-            bounds = [s.x.max(0), top.max(0), s.x.saturating_add(s.width).min(w), h.saturating_sub(s.y).min(h)];
+        if dirty.any(Dirty::TRANSFORM | Dirty::VIEWPORT) {
+            self.mvp = matrix::mul(m.projection.top(), m.modelview.top());
+            let half_w = vp.width as f32 * 0.5;
+            let half_h = vp.height as f32 * 0.5;
+            let half_d = (f - n) * 0.5;
+            let fb_h = fb.height() as f32;
+            self.vp_scale = Vec3::new(half_w, -half_h, half_d);
+            self.vp_translate = Vec3::new(vp.x as f32 + half_w, fb_h - (vp.y as f32 + half_h), n + half_d);
+            let precise = match (m.projection.top64(), m.modelview.top64()) {
+                (Some(p), Some(mv)) => Some((Precision::Double, *p * *mv)),
+                _ => (fb.depth_bits() == 32)
+                    .then(|| (Precision::Single, m.projection.top().as_dmat4() * m.modelview.top().as_dmat4())),
+            };
+            self.precise = precise.map(|(precision, mvp)| {
+                let (n, f) = (n as f64, f as f64);
+                let (hw, hh, hd) = (vp.width as f64 * 0.5, vp.height as f64 * 0.5, (f - n) * 0.5);
+                Precise {
+                    precision,
+                    mvp,
+                    vp_scale: DVec3::new(hw, -hh, hd),
+                    vp_translate: DVec3::new(vp.x as f64 + hw, fb.height() as f64 - (vp.y as f64 + hh), n + hd),
+                }
+            });
         }
-
-        let cull = if !state.polygon.cull_face {
-            Cull::None
-        } else {
-            match state.polygon.cull_face_mode {
-                Face::Front => Cull::Front,
-                Face::Back => Cull::Back,
-                Face::FrontAndBack => Cull::All,
+        if dirty.any(Dirty::SCISSOR) {
+            // The framebuffer, cut to the scissor box, in y-down rows.
+            let (w, h) = (fb.width() as i32, fb.height() as i32);
+            self.bounds = [0, 0, w, h];
+            if state.scissor.test {
+                let s = state.scissor.scissor_box;
+                let top = h.saturating_sub(s.y.saturating_add(s.height));
+                self.bounds =
+                    [s.x.max(0), top.max(0), s.x.saturating_add(s.width).min(w), h.saturating_sub(s.y).min(h)];
             }
-        };
-
-        let has_depth = fb.depth_bits() > 0;
-        let depth_on = state.depth.test && has_depth;
-        let depth = DepthPlan {
-            func: if depth_on { Some(state.depth.func) } else { None },
-            write: depth_on && state.depth.writemask,
-            max: fb.depth_max(),
-        };
-        let mask = state.color_buffer.writemask;
-        let lighting = LightPlan::build(state).map(std::sync::Arc::new);
-        let phong = lighting.is_some() && state.lighting.shade_model == ShadeModel::Phong;
-        // Mesa turns two-sided lighting off when back faces are culled.
-        let two_side = lighting.as_ref().is_some_and(|l| l.two_side) && !matches!(cull, Cull::Back | Cull::All);
-        let separate_specular = lighting.as_ref().is_some_and(|l| l.separate_specular);
-        let unfilled = state.polygon.polygon_mode != [PolygonMode::Fill; 2];
-        let precise = match (m.projection.top64(), m.modelview.top64()) {
-            (Some(p), Some(mv)) => Some((Precision::Double, *p * *mv)),
-            _ => (fb.depth_bits() == 32)
-                .then(|| (Precision::Single, m.projection.top().as_dmat4() * m.modelview.top().as_dmat4())),
-        };
-        let precise = precise.map(|(precision, mvp)| {
-            let (n, f) = (n as f64, f as f64);
-            let (hw, hh, hd) = (vp.width as f64 * 0.5, vp.height as f64 * 0.5, (f - n) * 0.5);
-            Precise {
-                precision,
-                mvp,
-                vp_scale: DVec3::new(hw, -hh, hd),
-                vp_translate: DVec3::new(vp.x as f64 + hw, fb.height() as f64 - (vp.y as f64 + hh), n + hd),
-            }
-        });
-        Plan {
-            mvp,
-            precise,
-            vp_scale,
-            vp_translate,
-            bounds,
-            cull,
-            ccw_is_front: state.polygon.front_face == FrontFace::CounterClockwise,
-            polygon_mode: state.polygon.polygon_mode,
-            flat: state.lighting.shade_model == ShadeModel::Flat,
-            perspective: state.hint.perspective_correction != HintMode::Fastest,
-            frag: FragState {
-                depth,
+        }
+        if dirty.any(Dirty::LIGHTING) {
+            self.lighting = LightPlan::build(state).map(Arc::new);
+        } else if dirty.any(Dirty::TRANSFORM)
+            && let Some(l) = &mut self.lighting
+        {
+            // A matrix command moves only the lighting plan's matrices: the lights are in eye space already.
+            Arc::make_mut(l).set_modelview(state);
+        }
+        if dirty.any(Dirty::RASTER | Dirty::LIGHTING) {
+            self.cull = if !state.polygon.cull_face {
+                Cull::None
+            } else {
+                match state.polygon.cull_face_mode {
+                    Face::Front => Cull::Front,
+                    Face::Back => Cull::Back,
+                    Face::FrontAndBack => Cull::All,
+                }
+            };
+            let lighting = &self.lighting;
+            self.phong = lighting.is_some() && state.lighting.shade_model == ShadeModel::Phong;
+            // Mesa turns two-sided lighting off when back faces are culled.
+            self.two_side =
+                lighting.as_ref().is_some_and(|l| l.two_side) && !matches!(self.cull, Cull::Back | Cull::All);
+            self.separate_specular = lighting.as_ref().is_some_and(|l| l.separate_specular);
+            let unfilled = state.polygon.polygon_mode != [PolygonMode::Fill; 2];
+            self.draw_pipeline = unfilled || self.two_side;
+            self.ccw_is_front = state.polygon.front_face == FrontFace::CounterClockwise;
+            self.polygon_mode = state.polygon.polygon_mode;
+            self.flat = state.lighting.shade_model == ShadeModel::Flat;
+            self.perspective = state.hint.perspective_correction != HintMode::Fastest;
+            self.point_size = state.point.size;
+            self.line_width = state.line.width;
+        }
+        if dirty.any(Dirty::FRAGMENT) {
+            let depth_on = state.depth.test && fb.depth_bits() > 0;
+            let mask = state.color_buffer.writemask;
+            self.frag = FragState {
+                depth: DepthPlan {
+                    func: if depth_on { Some(state.depth.func) } else { None },
+                    write: depth_on && state.depth.writemask,
+                    max: fb.depth_max(),
+                },
                 color_mask: if mask == [true; 4] { None } else { Some(mask) },
                 color_write: mask.iter().any(|&b| b),
-            },
-            point_size: state.point.size,
-            line_width: state.line.width,
-            lighting,
-            phong,
-            two_side,
-            separate_specular,
-            draw_pipeline: unfilled || two_side,
+            };
         }
     }
 }
