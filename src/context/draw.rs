@@ -337,10 +337,10 @@ mod tests {
             6 => Command::Viewport([(r.next() % 9) as i32 - 4, 2, 20 + (r.next() % 20) as i32, 30]),
             7 => Command::DepthRange(r.f().abs() as f64, 1.0),
             8 => Command::Scissor([(r.next() % 10) as i32, 3, 25, 20]),
-            9 | 10 => Command::Enable(r.pick(&caps), r.next() % 2 == 0),
+            9 | 10 => Command::Enable(r.pick(&caps), r.next().is_multiple_of(2)),
             11 => Command::DepthFunc(r.pick(&[CompareFunc::Less, CompareFunc::Always, CompareFunc::Greater])),
-            12 => Command::DepthMask(r.next() % 2 == 0),
-            13 => Command::ColorMask([true, r.next() % 2 == 0, true, r.next() % 3 == 0]),
+            12 => Command::DepthMask(r.next().is_multiple_of(2)),
+            13 => Command::ColorMask([true, r.next().is_multiple_of(2), true, r.next().is_multiple_of(3)]),
             14 => Command::CullFace(r.pick(&[Face::Front, Face::Back, Face::FrontAndBack])),
             15 => Command::FrontFace(r.pick(&[FrontFace::Clockwise, FrontFace::CounterClockwise])),
             16 => Command::ShadeModel(r.pick(&[ShadeModel::Flat, ShadeModel::Smooth, ShadeModel::Phong])),
@@ -353,7 +353,7 @@ mod tests {
             20 => {
                 Command::Light(r.pick(&[0, 3]), LightParam::Position(Vec4::new(r.f(), r.f(), 1.0, r.pick(&[0.0, 1.0]))))
             }
-            21 => Command::LightModel(LightModelParam::TwoSide(r.next() % 2 == 0)),
+            21 => Command::LightModel(LightModelParam::TwoSide(r.next().is_multiple_of(2))),
             22 => Command::PushAttrib(crate::enums::GL_ALL_ATTRIB_BITS),
             _ => Command::PopAttrib,
         }
@@ -368,7 +368,7 @@ mod tests {
             let mut c = Context::with_size(config, 40, 32);
             for step in 0..3000 {
                 let _ = c.submit(command(&mut r));
-                if r.next() % 3 == 0 {
+                if r.next().is_multiple_of(3) {
                     c.begin(Primitive::Triangles).unwrap();
                     for _ in 0..3 {
                         c.vertex(DVec4::new(r.f() as f64, r.f() as f64, 0.0, 1.0));
