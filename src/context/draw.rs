@@ -35,6 +35,14 @@ impl<C: ColorStorage> Context<C> {
         self.scratch.bins.flush(&mut self.fb);
     }
 
+    /// Makes every primitive drawn from now on take the general fragment kernel instead of the one its state's key
+    /// selects (for tests that compare the two; the images are the same).
+    #[doc(hidden)]
+    pub fn use_general_fragment_kernel(&mut self, on: bool) {
+        self.flush_raster();
+        self.scratch.bins.general = on;
+    }
+
     /// Draws the batches waiting in the queue into the bins (rasterizing the bins when they are full).
     fn draw_queue(&mut self) {
         if self.queue.is_empty() {

@@ -7,7 +7,7 @@
 use super::saturate;
 use super::setup::Setup;
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
-pub use crate::plan::fragment::FragState;
+pub use crate::plan::fragment::{FragKey, FragState};
 use crate::state::CompareFunc;
 use glam::Vec4;
 
@@ -71,29 +71,90 @@ fn depth_f32(z: f32, max: f32) -> u32 {
 /// Pixels shaded together: one AVX register of f32 lanes.
 const LANES: usize = 8;
 
-/// Processes the fragments of pixels [i0, i1) of row `j` (y down from the top row; inside the band), compiled
-/// for the best instructions the CPU has (`simd::with_best_cpu`; same results either way) and specialised
-/// for the depth comparison, so that the per-pixel loop has no branch on state.
-#[inline]
-pub fn span(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
-    use crate::simd::with_best_cpu;
+/// A span function: processes the fragments of pixels [i0, i1) of row `j` (y down from the top row; inside the
+/// band) of a primitive drawn with the fragment state given.
+pub type SpanFn = fn(&FragState, &mut Band, &Setup, i32, i32, i32);
+
+/// The span function for `key` (looked up once per run of primitives with one fragment state): a kernel with
+/// the key's state compiled in as constants, so that the per-pixel loop has no branch on it, or the general
+/// kernel for keys without one (none yet: every GL 1.x depth comparison has its kernel). Both run compiled for
+/// the best instructions the CPU has (`simd::with_best_cpu`, whose detection std caches; same results either way).
+pub fn kernel(key: FragKey) -> SpanFn {
     use CompareFunc::*;
-    match f.depth.func {
-        None => with_best_cpu(Span::<0> { f, fb, s, j, i0, i1 }),
-        Some(Never) => {}
-        Some(Less) => with_best_cpu(Span::<GL_LESS> { f, fb, s, j, i0, i1 }),
-        Some(Equal) => with_best_cpu(Span::<GL_EQUAL> { f, fb, s, j, i0, i1 }),
-        Some(LessEqual) => with_best_cpu(Span::<GL_LEQUAL> { f, fb, s, j, i0, i1 }),
-        Some(Greater) => with_best_cpu(Span::<GL_GREATER> { f, fb, s, j, i0, i1 }),
-        Some(NotEqual) => with_best_cpu(Span::<GL_NOTEQUAL> { f, fb, s, j, i0, i1 }),
-        Some(GreaterEqual) => with_best_cpu(Span::<GL_GEQUAL> { f, fb, s, j, i0, i1 }),
-        Some(Always) => with_best_cpu(Span::<GL_ALWAYS> { f, fb, s, j, i0, i1 }),
+    match key.depth {
+        None => fast::<0>,
+        Some(Never) => |_, _, _, _, _, _| {},
+        Some(Less) => fast::<GL_LESS>,
+        Some(Equal) => fast::<GL_EQUAL>,
+        Some(LessEqual) => fast::<GL_LEQUAL>,
+        Some(Greater) => fast::<GL_GREATER>,
+        Some(NotEqual) => fast::<GL_NOTEQUAL>,
+        Some(GreaterEqual) => fast::<GL_GEQUAL>,
+        Some(Always) => fast::<GL_ALWAYS>,
     }
 }
 
-/// The arguments of `span_body`, as a `Kernel` for `with_best_cpu`; `DEPTH` is the comparison's GLenum, 0 when
-/// the depth test is off.
-struct Span<'a, 'b, const DEPTH: u32> {
+/// The specialised kernel for the depth comparison `DEPTH` (its GLenum; 0: no test).
+fn fast<const DEPTH: u32>(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
+    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH>, f, fb, s, j, i0, i1 })
+}
+
+/// The general kernel: the same stages over the same 8-lane arrays as the specialised kernels, reading every
+/// choice from the state at run time. It serves any fragment state; `tests/kernels.rs` checks that each
+/// specialised kernel gives the same bytes.
+pub fn general(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
+    crate::simd::with_best_cpu(Span { depth: Runtime(f.depth.func), f, fb, s, j, i0, i1 })
+}
+
+/// A kernel's depth comparison: a constant (`Fixed`) or the state's, read at run time (`Runtime`).
+trait DepthTest: Copy {
+    /// Whether the depth test runs.
+    fn enabled(self) -> bool;
+    /// Whether an incoming depth passes against the stored one.
+    fn passes(self, z: u32, stored: u32) -> bool;
+}
+
+/// The comparison with GLenum `D` compiled in (0: no test).
+#[derive(Clone, Copy)]
+struct Fixed<const D: u32>;
+
+impl<const D: u32> DepthTest for Fixed<D> {
+    #[inline(always)]
+    fn enabled(self) -> bool {
+        D != 0
+    }
+    #[inline(always)]
+    fn passes(self, z: u32, stored: u32) -> bool {
+        match D {
+            GL_LESS => z < stored,
+            GL_EQUAL => z == stored,
+            GL_LEQUAL => z <= stored,
+            GL_GREATER => z > stored,
+            GL_NOTEQUAL => z != stored,
+            GL_GEQUAL => z >= stored,
+            _ => true,
+        }
+    }
+}
+
+/// The state's comparison, read at run time (None: no test).
+#[derive(Clone, Copy)]
+struct Runtime(Option<CompareFunc>);
+
+impl DepthTest for Runtime {
+    #[inline(always)]
+    fn enabled(self) -> bool {
+        self.0.is_some()
+    }
+    #[inline(always)]
+    fn passes(self, z: u32, stored: u32) -> bool {
+        self.0.is_none_or(|f| f.passes(z, stored))
+    }
+}
+
+/// The arguments of `span_body`, as a `Kernel` for `with_best_cpu`.
+struct Span<'a, 'b, D: DepthTest> {
+    depth: D,
     f: &'a FragState,
     fb: &'a mut Band<'b>,
     s: &'a Setup,
@@ -102,25 +163,11 @@ struct Span<'a, 'b, const DEPTH: u32> {
     i1: i32,
 }
 
-impl<const DEPTH: u32> crate::simd::Kernel for Span<'_, '_, DEPTH> {
+impl<D: DepthTest> crate::simd::Kernel for Span<'_, '_, D> {
     type Output = ();
     #[inline(always)]
     fn run(self) {
-        span_body::<DEPTH>(self.f, self.fb, self.s, self.j, self.i0, self.i1)
-    }
-}
-
-/// The depth test `DEPTH` (a comparison's GLenum; 0: no test) of an incoming against a stored depth.
-#[inline(always)]
-fn passes<const DEPTH: u32>(z: u32, stored: u32) -> bool {
-    match DEPTH {
-        GL_LESS => z < stored,
-        GL_EQUAL => z == stored,
-        GL_LEQUAL => z <= stored,
-        GL_GREATER => z > stored,
-        GL_NOTEQUAL => z != stored,
-        GL_GEQUAL => z >= stored,
-        _ => true,
+        span_body(self.depth, self.f, self.fb, self.s, self.j, self.i0, self.i1)
     }
 }
 
@@ -129,7 +176,7 @@ fn passes<const DEPTH: u32>(z: u32, stored: u32) -> bool {
 /// compiler vectorizes it. Full groups go through `group` with a constant count, so that its loads, tests,
 /// blends and stores are whole vectors; the last, partial group takes the same code with its count.
 #[inline(always)]
-fn span_body<const DEPTH: u32>(plan: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
+fn span_body<D: DepthTest>(d: D, plan: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
     let row = fb.row(j);
     // The bits of a pixel that glColorMask lets through.
     let write = match plan.color_mask {
@@ -138,18 +185,19 @@ fn span_body<const DEPTH: u32>(plan: &FragState, fb: &mut Band, s: &Setup, j: i3
     };
     let mut i = i0;
     while i + LANES as i32 <= i1 {
-        group::<DEPTH>(plan, fb, s, row + i as usize, i, j as f32, LANES, write);
+        group(d, plan, fb, s, row + i as usize, i, j as f32, LANES, write);
         i += LANES as i32;
     }
     if i < i1 {
-        group::<DEPTH>(plan, fb, s, row + i as usize, i, j as f32, (i1 - i) as usize, write);
+        group(d, plan, fb, s, row + i as usize, i, j as f32, (i1 - i) as usize, write);
     }
 }
 
 /// The `n` ≤ `LANES` fragments at columns i, i + 1, .. of row `fj`, whose pixels start at `base` in the band.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn group<const DEPTH: u32>(
+fn group<D: DepthTest>(
+    d: D,
     plan: &FragState,
     fb: &mut Band,
     s: &Setup,
@@ -161,7 +209,7 @@ fn group<const DEPTH: u32>(
 ) {
     let fi: [f32; LANES] = std::array::from_fn(|k| (i + k as i32) as f32);
     let mut live: [bool; LANES] = std::array::from_fn(|k| k < n);
-    if DEPTH != 0 {
+    if d.enabled() {
         let depth = plan.depth;
         let z: [u32; LANES] = if let Some(p) = &s.z64 {
             let max = depth.max as f64;
@@ -185,7 +233,7 @@ fn group<const DEPTH: u32>(
             stored[..n].copy_from_slice(&fb.depth[base..base + n]);
         }
         for k in 0..LANES {
-            live[k] &= passes::<DEPTH>(z[k], stored[k]);
+            live[k] &= d.passes(z[k], stored[k]);
         }
         if !live.contains(&true) {
             return;

@@ -19,8 +19,10 @@ pub const TILE: i32 = 64;
 pub struct Bins {
     prims: Vec<Setup>,
     /// The fragment states, once per run of primitives drawn with the same one: (index of the run's first
-    /// primitive, state), in primitive order (not one copy per primitive).
-    runs: Vec<(u32, FragState)>,
+    /// primitive, state, the span function its key selects), in primitive order (not one copy per primitive).
+    runs: Vec<(u32, FragState, fragment::SpanFn)>,
+    /// Every run takes the general fragment kernel (`Context::use_general_fragment_kernel`, for tests).
+    pub general: bool,
     /// Per band, the indices of the primitives touching it, in order.
     bands: Vec<Vec<u32>>,
 }
@@ -47,8 +49,11 @@ impl Bins {
             return;
         }
         match self.runs.last() {
-            Some(&(_, last)) if last == f => {}
-            _ => self.runs.push((start as u32, f)),
+            Some(&(_, last, _)) if last == f => {}
+            _ => {
+                let kernel = if self.general { fragment::general } else { fragment::kernel(f.key()) };
+                self.runs.push((start as u32, f, kernel));
+            }
         }
         for idx in start..self.prims.len() {
             let b = self.prims[idx].bbox;
@@ -100,7 +105,8 @@ impl Bins {
                 while run + 1 < runs.len() && runs[run + 1].0 <= p {
                     run += 1;
                 }
-                fill_band(&runs[run].1, &mut band, &prims[p as usize]);
+                let (_, f, kernel) = &runs[run];
+                fill_band(f, *kernel, &mut band, &prims[p as usize]);
             }
         });
         self.prims.clear();
@@ -129,13 +135,13 @@ fn row_span(edges: &[Edge], j: i32, x0: i32, x1: i32) -> (i32, i32) {
 }
 
 /// Rasterizes the rows of `s` that lie in `band`.
-fn fill_band(f: &FragState, band: &mut Band, s: &Setup) {
+fn fill_band(f: &FragState, kernel: fragment::SpanFn, band: &mut Band, s: &Setup) {
     let edges = &s.edges[..s.n_edges];
     let [x0, y0, x1, y1] = s.bbox;
     for j in y0.max(band.j0)..y1.min(band.j1) {
         let (lo, hi) = row_span(edges, j, x0, x1);
         if lo < hi {
-            fragment::span(f, band, s, j, lo, hi);
+            kernel(f, band, s, j, lo, hi);
         }
     }
 }

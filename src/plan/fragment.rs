@@ -25,3 +25,31 @@ pub struct FragState {
     /// Whether any colour channel is written.
     pub color_write: bool,
 }
+
+impl FragState {
+    /// The key that selects the span function for this state.
+    ///
+    /// ```
+    /// # use softgl::plan::{DepthPlan, FragKey, FragState};
+    /// # use softgl::CompareFunc;
+    /// let f = FragState {
+    ///     depth: DepthPlan { func: Some(CompareFunc::Less), write: true, max: 0xFF_FFFF },
+    ///     color_mask: None,
+    ///     color_write: true,
+    /// };
+    /// assert_eq!(f.key(), FragKey { depth: Some(CompareFunc::Less) });
+    /// ```
+    pub fn key(&self) -> FragKey {
+        FragKey { depth: self.depth.func }
+    }
+}
+
+/// What selects the span function (as llvmpipe's fragment-shader variant key selects a compiled shader): the parts
+/// of the fragment state that a specialised kernel compiles in as constants. The rasterizer looks the kernel up
+/// once per run of primitives drawn with one state (`pipeline::fragment::kernel`), not per span; a key with no
+/// specialised kernel takes the general one, which reads the same state at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct FragKey {
+    /// The depth comparison (None: no depth test).
+    pub depth: Option<CompareFunc>,
+}

@@ -8,7 +8,7 @@ pub mod fragment;
 pub mod lighting;
 
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
-pub use fragment::{DepthPlan, FragState};
+pub use fragment::{DepthPlan, FragKey, FragState};
 use glam::{DMat4, DVec3, Mat4, Vec3};
 use lighting::LightPlan;
 use std::sync::Arc;

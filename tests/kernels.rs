@@ -1,0 +1,92 @@
+//! The fragment kernels: every specialised span function (selected by the fragment state's key) gives the same
+//! bytes, colour and depth, as the general kernel, on random states and primitives.
+
+use glam::{DVec3, DVec4, Vec4};
+use softgl::state::lighting::LightParam;
+use softgl::{
+    Capability, ClearMask, CompareFunc, Context, ContextConfig, Face, PolygonMode, Precision, Primitive, ShadeModel,
+};
+
+/// A deterministic generator (splitmix64).
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn f(&mut self) -> f32 {
+        (self.next() >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
+    }
+    fn pick<T: Copy>(&mut self, v: &[T]) -> T {
+        v[(self.next() % v.len() as u64) as usize]
+    }
+    fn coin(&mut self) -> bool {
+        self.next() & 1 == 0
+    }
+}
+
+const FUNCS: [CompareFunc; 8] = [
+    CompareFunc::Never,
+    CompareFunc::Less,
+    CompareFunc::Equal,
+    CompareFunc::LessEqual,
+    CompareFunc::Greater,
+    CompareFunc::NotEqual,
+    CompareFunc::GreaterEqual,
+    CompareFunc::Always,
+];
+
+/// Draws a random scene of `n` random states and primitives into `c`, the same for the same seed.
+fn scene(c: &mut Context, seed: u64, n: usize) {
+    let mut r = Rng(seed);
+    c.clear_depth(0.6).unwrap();
+    c.clear(ClearMask::COLOR | ClearMask::DEPTH).unwrap();
+    c.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 4.0).unwrap();
+    c.translate(DVec3::new(0.0, 0.0, -2.0)).unwrap();
+    for _ in 0..n {
+        c.set_enabled(Capability::DepthTest, r.next() % 4 != 0).unwrap();
+        c.depth_func(r.pick(&FUNCS)).unwrap();
+        c.depth_mask(r.coin()).unwrap();
+        c.color_mask([r.coin(), r.coin(), true, r.coin()]).unwrap();
+        let lit = r.coin();
+        c.set_enabled(Capability::Lighting, lit).unwrap();
+        c.set_enabled(Capability::Light(0), true).unwrap();
+        c.light(0, LightParam::Position(Vec4::new(r.f(), r.f(), 1.0, r.pick(&[0.0, 1.0])))).unwrap();
+        c.shade_model(r.pick(&[ShadeModel::Smooth, ShadeModel::Flat, ShadeModel::Phong])).unwrap();
+        c.polygon_mode(Face::FrontAndBack, r.pick(&[PolygonMode::Fill, PolygonMode::Fill, PolygonMode::Line])).unwrap();
+        let mode = r.pick(&[Primitive::Triangles, Primitive::Triangles, Primitive::Lines, Primitive::Points]);
+        c.begin(mode).unwrap();
+        for _ in 0..6 {
+            c.color(Vec4::new(r.f().abs(), r.f().abs(), r.f().abs(), r.f().abs()));
+            c.normal(glam::Vec3::new(r.f(), r.f(), 1.0));
+            c.vertex(DVec4::new(r.f() as f64 * 1.2, r.f() as f64 * 1.2, r.f() as f64 * 0.9, 1.0));
+        }
+        c.end().unwrap();
+    }
+}
+
+#[test]
+fn specialised_kernels_equal_the_general_kernel() {
+    for (k, (precision, depth_bits)) in
+        [(Precision::Single, 24), (Precision::Single, 16), (Precision::Single, 32), (Precision::Double, 24)]
+            .into_iter()
+            .enumerate()
+    {
+        for seed in 0..6 {
+            let config = ContextConfig { precision, depth_bits };
+            let (mut fast, mut general) = (Context::with_size(config, 67, 45), Context::with_size(config, 67, 45));
+            general.use_general_fragment_kernel(true);
+            scene(&mut fast, seed * 10 + k as u64, 120);
+            scene(&mut general, seed * 10 + k as u64, 120);
+            let (a, b) = (fast.framebuffer(), general.framebuffer());
+            let (ca, cb, da, db) = (a.color.clone(), b.color.clone(), a.depth.clone(), b.depth.clone());
+            assert!(ca.iter().filter(|p| p[..3] != [0, 0, 0]).count() > 300, "config {k} seed {seed}: little drawn");
+            let colour = ca.iter().zip(&cb).filter(|(x, y)| x != y).count();
+            let depth = da.iter().zip(&db).filter(|(x, y)| x != y).count();
+            assert_eq!((colour, depth), (0, 0), "config {k} seed {seed}: pixels that differ (colour, depth)");
+        }
+    }
+}
