@@ -47,7 +47,7 @@ fn scene(c: &mut Context, seed: u64, n: usize) {
     c.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 4.0).unwrap();
     c.translate(DVec3::new(0.0, 0.0, -2.0)).unwrap();
     for _ in 0..n {
-        c.set_enabled(Capability::DepthTest, r.next() % 4 != 0).unwrap();
+        c.set_enabled(Capability::DepthTest, !r.next().is_multiple_of(4)).unwrap();
         c.depth_func(r.pick(&FUNCS)).unwrap();
         c.depth_mask(r.coin()).unwrap();
         c.color_mask([r.coin(), r.coin(), true, r.coin()]).unwrap();
