@@ -215,3 +215,36 @@ fn get_proc_address_finds_real_functions() {
     assert!(unsafe { OSMesaGetProcAddress(c"glNoSuchThing".as_ptr()) }.is_none());
     assert!(unsafe { OSMesaGetProcAddress(c"OSMesaMakeCurrent".as_ptr()) }.is_some());
 }
+
+/// Found by the fuzz campaign: glGenLists(range) inserted every name of the range one by one (glGenLists(INT_MAX)
+/// ran for minutes and took gigabytes). Reserving and deleting names now costs the runs they touch.
+#[test]
+fn huge_list_ranges_are_reserved_and_deleted_at_once() {
+    let _c = Current::new();
+    let t = std::time::Instant::now();
+    let first = glGenLists(i32::MAX);
+    assert_eq!(first, 1);
+    assert_eq!(err(), GL_NO_ERROR);
+    assert_eq!(glIsList(1), 1);
+    assert_eq!(glIsList(i32::MAX as u32), 1);
+    assert_eq!(glIsList(i32::MAX as u32 + 1), 0);
+    // The next run starts after it; one more of INT_MAX does not fit below u32::MAX.
+    assert_eq!(glGenLists(i32::MAX), i32::MAX as u32 + 1);
+    assert_eq!(glGenLists(i32::MAX), 0);
+    // Delete a hole in the middle, then a range covering everything.
+    glDeleteLists(100, 10);
+    assert_eq!((glIsList(99), glIsList(100), glIsList(109), glIsList(110)), (1, 0, 0, 1));
+    assert_eq!(glGenLists(10), 100);
+    glNewList(5, GL_COMPILE);
+    glEndList();
+    glDeleteLists(0, i32::MAX);
+    glDeleteLists(i32::MAX as u32, i32::MAX);
+    assert_eq!(err(), GL_NO_ERROR);
+    // The second run was INT_MAX + 1 … u32::MAX − 1: its last name is past the second deletion.
+    assert_eq!((glIsList(5), glIsList(1 << 30), glIsList(u32::MAX - 2), glIsList(u32::MAX)), (0, 0, 0, 0));
+    assert_eq!(glIsList(u32::MAX - 1), 1);
+    glDeleteLists(u32::MAX - 1, 1);
+    assert_eq!(glIsList(u32::MAX - 1), 0);
+    assert_eq!(glGenLists(3), 1);
+    assert!(t.elapsed() < std::time::Duration::from_secs(1), "{:?}", t.elapsed());
+}

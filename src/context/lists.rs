@@ -16,7 +16,7 @@ use crate::command::Command;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::ColorStorage;
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
 
 /// GL_MAX_LIST_NESTING.
@@ -70,8 +70,12 @@ struct Compiling {
 /// A context's display lists.
 #[derive(Debug, Default)]
 pub struct Lists {
-    /// The defined lists by name (a name from glGenLists holds an empty list until it is defined).
+    /// The defined lists by name.
     table: HashMap<u32, Arc<[Command]>>,
+    /// Names reserved by glGenLists as empty lists, as disjoint runs first → last (inclusive), so that reserving
+    /// or deleting a range costs the runs it touches, not its length. A name here may also be in `table` once
+    /// it is defined.
+    reserved: BTreeMap<u32, u32>,
     compiling: Option<Compiling>,
     /// GL_LIST_BASE.
     pub base: u32,
@@ -300,28 +304,25 @@ impl<C: ColorStorage> Context<C> {
             return Ok(0);
         }
         let range = range as u32;
-        // The first free run: after the largest name in use when that leaves room (the usual case, O(1) after
-        // the scan), else the first gap that fits.
-        let mut used: Vec<u32> = self.lists.table.keys().copied().collect();
+        // The first free run: names in use are the defined lists and the reserved runs, sorted by their start.
+        let mut used: Vec<(u32, u32)> = self.lists.table.keys().map(|&k| (k, k)).collect();
+        used.extend(self.lists.reserved.iter().map(|(&a, &b)| (a, b)));
         used.sort_unstable();
         let mut start = 1u32;
         let mut found = None;
-        for &u in &used {
-            if u >= start && u - start >= range {
+        for &(a, b) in &used {
+            if a >= start && a - start >= range {
                 found = Some(start);
                 break;
             }
-            start = start.max(u.saturating_add(1));
+            start = start.max(b.saturating_add(1));
         }
         let first = match found {
             Some(f) => f,
             None if start != u32::MAX && u32::MAX - start >= range - 1 => start,
             None => return Ok(0),
         };
-        let empty: Arc<[Command]> = Arc::new([]);
-        for n in first..first + range {
-            self.lists.table.insert(n, empty.clone());
-        }
+        self.lists.reserved.insert(first, first + (range - 1));
         Ok(first)
     }
 
@@ -358,6 +359,18 @@ impl<C: ColorStorage> Context<C> {
                 self.lists.table.remove(&n);
             }
         }
+        // The reserved runs that meet first..=last (disjoint, so sorted by their ends too), cut to what is left.
+        let hit: Vec<(u32, u32)> =
+            self.lists.reserved.range(..=last).rev().take_while(|&(_, &b)| b >= first).map(|(&a, &b)| (a, b)).collect();
+        for (a, b) in hit {
+            self.lists.reserved.remove(&a);
+            if a < first {
+                self.lists.reserved.insert(a, first - 1);
+            }
+            if b > last {
+                self.lists.reserved.insert(last + 1, b);
+            }
+        }
         Ok(())
     }
 
@@ -370,6 +383,7 @@ impl<C: ColorStorage> Context<C> {
     /// ```
     pub fn is_list(&self, name: u32) -> bool {
         self.lists.table.contains_key(&name)
+            || self.lists.reserved.range(..=name).next_back().is_some_and(|(_, &b)| b >= name)
     }
 
     /// The display lists (GL_LIST_INDEX, GL_LIST_MODE, GL_LIST_BASE).
