@@ -1,7 +1,8 @@
 //! The command table (`src/api.table`) and what is generated from it: the GL entry points (`src/ffi/gl.rs`),
-//! the recorded command type (`src/command.rs`) and OSMesaGetProcAddress's table (`src/ffi/procs.rs`). The
-//! outputs are plain Rust, committed, written only when their content changes (CI checks them as it checks the
-//! headers), and cbindgen reads the entry points from them.
+//! the recorded command type (`src/command.rs`), OSMesaGetProcAddress's table (`src/ffi/procs.rs`) and the fuzz
+//! driver (`tests/fuzz/driver.rs`, run by `tests/fuzz.rs`). The outputs are plain Rust, committed, written only
+//! when their content changes (CI checks them as it checks the headers), and cbindgen reads the entry points
+//! from them.
 //!
 //! The table's rows (a row goes on over the indented lines after it; `#` starts a comment line; `///` lines are
 //! the doc comment of the next `gl` or `family` row):
@@ -19,8 +20,31 @@
 //! family glName COUNTS TYPES [v] ARGS => Name(..V..)
 //!     the type variants glName{COUNTS}{TYPES}[v] of one command: ARGS are the component names, {V} stands for
 //!     the array of the components as given ([x, y] or the values read from `v`); a count `_4` means four
-//!     components and no count in the names
-//! extern module glName            an entry point written by hand in ffi/module.rs (GLU, OSMesa)
+//!     components and no count in the names (the `v` variants' pointer is annotated with the count)
+//! extern module glName(p: CType, ..) [-> CType] [where EXPR]
+//!     an entry point written by hand in ffi/module.rs (GLU, OSMesa), with its C signature as the fuzz driver
+//!     calls it (a wrong signature does not compile there); `where EXPR` is a precondition beyond pointer sizes
+//!     that the caller must meet (a Rust bool over the parameters and the driver `fz`): the driver draws again
+//!     until it holds
+//! ```
+//!
+//! Every pointer parameter (and every OSMesaContext handle) carries a size annotation after its type, in
+//! brackets; the generator refuses a pointer without one (and an annotation on anything else), and strips it
+//! from the emitted signature. It says what the spec requires the caller to provide, which is what the fuzz
+//! driver passes (never less; a larger size than it can allocate makes it draw the arguments again or pass NULL):
+//!
+//! ```text
+//! p: *const GLfloat [4]                   4 elements of the pointee type (the largest count any pname takes)
+//! p: *const GLint [EXPR]                  EXPR elements: a Rust expression over the other (scalar) parameters,
+//!                                         by name with their C types, and the driver's size helpers
+//!                                         (tests/fuzz/rt.rs); it is converted to i128, negative means 0
+//! p: *mut c_void [bytes: EXPR]            EXPR bytes, e.g. [bytes: pack_bytes(width, height, format, r#type)]
+//! p: *mut c_void [bytes: EXPR, bound]     as above, and the buffer stays in use after the call (OSMesaMakeCurrent
+//!                                         binds it): the driver keeps it alive until it destroys the contexts
+//! p: *const c_char [cstr]                 a NUL-terminated string
+//! p: *const c_int [zero-terminated]       a list of (key, value) pairs ended by a 0 key
+//! c: OSMesaContext [context]              a context handle: a live one, a destroyed one's pointer, NULL, garbage
+//! c: OSMesaContext [context: destroyed]   as above, and the context is gone after the call
 //! ```
 
 use std::fmt::Write as _;
@@ -37,11 +61,36 @@ struct Command {
 struct Entry {
     name: String,
     doc: Vec<String>,
-    params: Vec<(String, String)>,
+    params: Vec<Param>,
     ret: Option<String>,
     /// Some(command) for a recorded entry point (the body builds it), None for one that runs at once.
     command: Option<String>,
     body: String,
+}
+
+/// A parameter: its name, its C type (as emitted) and, for a pointer or a context handle, the size annotation the
+/// fuzz driver reads (the text between the brackets).
+#[derive(Debug, Clone)]
+struct Param {
+    name: String,
+    ty: String,
+    size: Option<String>,
+}
+
+/// Whether a parameter type is a pointer (or a handle that is one) and so needs a size annotation.
+fn is_pointer(ty: &str) -> bool {
+    ty.starts_with('*') || ty == "OSMesaContext"
+}
+
+/// A hand-written entry point (`extern` row): its module, its signature as the table describes it, and the
+/// precondition the fuzz driver must satisfy before calling it (`where EXPR`).
+#[derive(Debug)]
+struct Extern {
+    module: String,
+    name: String,
+    params: Vec<Param>,
+    ret: Option<String>,
+    guard: Option<String>,
 }
 
 #[derive(Debug)]
@@ -54,8 +103,8 @@ enum Item {
 struct Table {
     commands: Vec<Command>,
     items: Vec<Item>,
-    /// Hand-written entry points: (module, name).
-    externs: Vec<(String, String)>,
+    /// Hand-written entry points.
+    externs: Vec<Extern>,
 }
 
 /// The C type of a type suffix (GL 1.5 Table 2.2's letters).
@@ -94,8 +143,9 @@ fn split_top(s: &str, sep: char) -> Vec<String> {
     out
 }
 
-/// `name(a: T, b: U) -> R` into its parts.
-fn signature(s: &str) -> (String, Vec<(String, String)>, Option<String>) {
+/// `name(a: T, b: *const U [4]) -> R` into its parts; a pointer parameter without a size annotation (or an
+/// annotation on a parameter that is not a pointer) is an error.
+fn signature(s: &str) -> (String, Vec<Param>, Option<String>) {
     let open = s.find('(').unwrap_or_else(|| panic!("api.table: no parameter list in {s}"));
     let close = s.rfind(')').expect("closing parenthesis");
     let name = s[..open].trim().to_string();
@@ -103,7 +153,20 @@ fn signature(s: &str) -> (String, Vec<(String, String)>, Option<String>) {
         .into_iter()
         .map(|p| {
             let (n, t) = p.split_once(':').unwrap_or_else(|| panic!("api.table: parameter {p} of {name}"));
-            (n.trim().to_string(), t.trim().to_string())
+            let (ty, size) = match t.split_once('[') {
+                Some((ty, a)) => {
+                    let a =
+                        a.trim().strip_suffix(']').unwrap_or_else(|| panic!("api.table: unclosed [ in {p} of {name}"));
+                    (ty.trim().to_string(), Some(a.trim().to_string()))
+                }
+                None => (t.trim().to_string(), None),
+            };
+            match (is_pointer(&ty), &size) {
+                (true, None) => panic!("api.table: the pointer parameter {p} of {name} has no size annotation"),
+                (false, Some(_)) => panic!("api.table: a size annotation on {p} of {name}, which is not a pointer"),
+                _ => {}
+            }
+            Param { name: n.trim().to_string(), ty, size }
         })
         .collect();
     let ret = s[close + 1..].trim().strip_prefix("->").map(|r| r.trim().to_string());
@@ -181,7 +244,8 @@ fn parse(text: &str) -> Table {
                         |s: &str| s.replace("{name}", &name).replace("{n}", n).replace("{args}", &comps.join(", "));
                     let d: Vec<String> = doc.iter().map(|l| sub(l)).collect();
                     let n = &count.to_string();
-                    let params = comps.iter().map(|a| (a.clone(), ct.to_string())).collect();
+                    let params =
+                        comps.iter().map(|a| Param { name: a.clone(), ty: ct.to_string(), size: None }).collect();
                     let body = expr.replace("{V}", &format!("[{}]", comps.join(", ")));
                     let command = Some(command_of(&expr));
                     t.items.push(Item::Entry(Entry {
@@ -206,7 +270,11 @@ fn parse(text: &str) -> Table {
                         t.items.push(Item::Entry(Entry {
                             name: vname,
                             doc: vdoc,
-                            params: vec![("v".to_string(), format!("*const {ct}"))],
+                            params: vec![Param {
+                                name: "v".to_string(),
+                                ty: format!("*const {ct}"),
+                                size: Some(n.clone()),
+                            }],
                             ret: None,
                             command,
                             body: expr.replace("{V}", &read),
@@ -215,8 +283,13 @@ fn parse(text: &str) -> Table {
                 }
             }
         } else if let Some(rest) = head.strip_prefix("extern ") {
-            let (module, name) = rest.split_once(' ').expect("extern module name");
-            t.externs.push((module.trim().to_string(), name.trim().to_string()));
+            let (module, sig) = rest.split_once(' ').expect("extern module name");
+            let (sig, guard) = match sig.split_once(" where ") {
+                Some((s, g)) => (s, Some(g.trim().to_string())),
+                None => (sig, None),
+            };
+            let (name, params, ret) = signature(sig.trim());
+            t.externs.push(Extern { module: module.trim().to_string(), name, params, ret, guard });
         } else {
             panic!("api.table: cannot read the row {row}");
         }
@@ -249,8 +322,8 @@ fn gl_rs(t: &Table) -> String {
                 for d in &e.doc {
                     if d.is_empty() { s.push_str("///\n") } else { writeln!(s, "/// {d}").unwrap() }
                 }
-                let unsafe_ = e.params.iter().any(|(_, ty)| ty.starts_with('*'));
-                let params: Vec<String> = e.params.iter().map(|(n, ty)| format!("{n}: {ty}")).collect();
+                let unsafe_ = e.params.iter().any(|p| p.ty.starts_with('*'));
+                let params: Vec<String> = e.params.iter().map(|p| format!("{}: {}", p.name, p.ty)).collect();
                 let ret = e.ret.as_ref().map(|r| format!(" -> {r}")).unwrap_or_default();
                 writeln!(s, "#[unsafe(no_mangle)]").unwrap();
                 writeln!(
@@ -353,7 +426,7 @@ fn procs_rs(t: &Table) -> String {
             names.push(("gl".to_string(), e.name.clone()));
         }
     }
-    names.extend(t.externs.iter().cloned());
+    names.extend(t.externs.iter().map(|e| (e.module.clone(), e.name.clone())));
     s.push_str("/// Every exported entry point, in the table's order.\npub const EXPORTS: &[&str] = &[\n");
     for (_, n) in &names {
         writeln!(s, "    \"{n}\",").unwrap();
@@ -374,8 +447,178 @@ fn procs_rs(t: &Table) -> String {
     s
 }
 
+/// The driver's method that draws a hostile value of a scalar C type (by the type's name: GLenum and GLuint are
+/// the same Rust type but not the same kind of value).
+fn draw_fn(ty: &str) -> &'static str {
+    match ty {
+        "GLenum" => "gl_enum",
+        "GLbitfield" => "gl_bitfield",
+        "GLboolean" => "gl_boolean",
+        "GLbyte" => "gl_byte",
+        "GLubyte" => "gl_ubyte",
+        "GLshort" => "gl_short",
+        "GLushort" => "gl_ushort",
+        "GLint" | "GLsizei" | "c_int" => "gl_int",
+        "GLuint" => "gl_uint",
+        "GLfloat" | "GLclampf" => "gl_float",
+        "GLdouble" | "GLclampd" => "gl_double",
+        "c_void" | "c_char" => "byte",
+        "*mut c_void" => "null_ptr",
+        _ => panic!("api.table: the fuzz driver cannot draw a value of type {ty}"),
+    }
+}
+
+/// One driver function: draws the scalars and handles, then a buffer per pointer of exactly its annotated size
+/// (drawing the arguments again when that is too large), checks the row's precondition, calls the entry point and
+/// checks the buffers' guard bytes.
+fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Option<String>, guard: &Option<String>) {
+    let ann = |p: &Param| p.size.clone().unwrap_or_default();
+    writeln!(s, "\npub fn {name}(fz: &mut Fuzz) {{").unwrap();
+    s.push_str("    let mut attempt = 0u32;\n    loop {\n");
+    // Scalars and handles first: the sizes are expressions over them.
+    let mut freed = Vec::new();
+    for p in params {
+        if p.ty == "OSMesaContext" {
+            match ann(p).as_str() {
+                "context" => {}
+                "context: destroyed" => freed.push(p.name.clone()),
+                _ => panic!("api.table: {name}'s {} is a handle: [context] or [context: destroyed]", p.name),
+            }
+            writeln!(s, "        let {}: OSMesaContext = fz.context();", p.name).unwrap();
+        } else if !is_pointer(&p.ty) {
+            writeln!(s, "        let {}: {} = fz.{}();", p.name, p.ty, draw_fn(&p.ty)).unwrap();
+        }
+    }
+    let mut bufs = Vec::new();
+    let mut held = Vec::new();
+    for p in params.iter().filter(|p| p.ty.starts_with('*')) {
+        let a = ann(p);
+        let elem = p.ty.strip_prefix("*const ").or_else(|| p.ty.strip_prefix("*mut ")).unwrap_or(&p.ty).to_string();
+        let n = &p.name;
+        let (expr, bound) = match a.strip_suffix(", bound") {
+            Some(e) => (e.trim().to_string(), true),
+            None => (a.clone(), false),
+        };
+        if expr == "cstr" {
+            writeln!(s, "        let mut {n} = fz.c_string_arg();").unwrap();
+        } else if expr == "zero-terminated" {
+            writeln!(s, "        let mut {n} = fz.attrib_list();").unwrap();
+        } else {
+            let (bytes, count) = match expr.strip_prefix("bytes:") {
+                Some(e) => (true, e.trim().to_string()),
+                None => (false, expr.clone()),
+            };
+            if bytes && elem != "c_void" {
+                panic!("api.table: {name}'s {n}: a [bytes: ..] size needs a c_void pointer");
+            }
+            let (ety, fill) = if bytes { ("u8".to_string(), "byte") } else { (elem.clone(), draw_fn(&elem)) };
+            writeln!(s, "        let size: i128 = {{ {count} }} as i128;").unwrap();
+            writeln!(s, "        let Some(mut {n}) = fz.buffer::<{ety}>(attempt, size, Fuzz::{fill}) else {{").unwrap();
+            s.push_str("            attempt += 1;\n            continue;\n        };\n");
+        }
+        bufs.push((n.clone(), p.ty.clone()));
+        if bound {
+            held.push(n.clone());
+        }
+    }
+    if let Some(g) = guard {
+        writeln!(s, "        if !({g}) {{").unwrap();
+        s.push_str("            attempt += 1;\n            if attempt > 8 {\n                return;\n            }\n");
+        s.push_str("            continue;\n        }\n");
+    }
+    for (n, ty) in &bufs {
+        writeln!(s, "        let {n}_ptr = {n}.ptr() as {ty};").unwrap();
+    }
+    let fmt: Vec<String> = params.iter().map(|p| format!("{}={{:?}}", p.name)).collect();
+    let vals: Vec<String> = params
+        .iter()
+        .map(|p| if p.ty.starts_with('*') { format!("{}.describe()", p.name) } else { p.name.clone() })
+        .collect();
+    if params.is_empty() {
+        s.push_str("        let args = String::new;\n");
+    } else {
+        writeln!(s, "        let args = || format!(\"{}\", {});", fmt.join(", "), vals.join(", ")).unwrap();
+    }
+    let call: Vec<String> =
+        params.iter().map(|p| if p.ty.starts_with('*') { format!("{}_ptr", p.name) } else { p.name.clone() }).collect();
+    writeln!(
+        s,
+        "        let r = fz.call(\"{name}\", &args, || unsafe {{ softgl::ffi::{module}::{name}({}) }});",
+        call.join(", ")
+    )
+    .unwrap();
+    for (n, _) in &bufs {
+        writeln!(s, "        fz.check(\"{name}\", \"{n}\", &{n}, &args);").unwrap();
+    }
+    for n in &freed {
+        writeln!(s, "        fz.destroyed({n});").unwrap();
+    }
+    for n in &held {
+        writeln!(s, "        fz.hold({n});").unwrap();
+    }
+    match ret.as_deref() {
+        Some("OSMesaContext") => s.push_str("        fz.created(r);\n"),
+        Some("*const GLubyte") => s.push_str("        fz.returned_string(r);\n"),
+        _ => s.push_str("        let _ = r;\n"),
+    }
+    s.push_str("        return;\n    }\n}\n");
+}
+
+/// The fuzz driver (tests/fuzz/driver.rs): the GLenum values of src/enums.rs, the list of entry points, and one
+/// driver function per entry point.
+fn fuzz_rs(t: &Table, enums: &str) -> String {
+    let mut s = String::new();
+    s.push_str(
+        "//! The fuzz driver: one function per entry point of the command table, which draws hostile arguments\n",
+    );
+    s.push_str(
+        "//! from `Fuzz` (tests/fuzz/rt.rs) and calls it; every buffer has exactly the size its annotation gives.\n",
+    );
+    writeln!(s, "//! {NOTICE}\n").unwrap();
+    s.push_str(
+        "#![allow(non_snake_case, unused_mut, unused_variables, unused_unsafe, unused_braces, clippy::all)]\n\n",
+    );
+    s.push_str("use super::rt::*;\nuse libc::{c_char, c_int, c_void};\nuse softgl::enums::*;\n");
+    s.push_str("use softgl::ffi::osmesa::OSMesaContext;\nuse softgl::ffi::types::*;\n\n");
+    s.push_str("/// Every GLenum value of src/enums.rs.\npub const ENUMS: &[u32] = &[\n");
+    for line in enums.lines() {
+        if let Some(rest) = line.strip_prefix("pub const ")
+            && let Some((name, _)) = rest.split_once(": u32")
+        {
+            writeln!(s, "    {name},").unwrap();
+        }
+    }
+    s.push_str(
+        "];\n\n/// An entry point: its name, whether it is legal between glBegin and glEnd, and its driver function.\n",
+    );
+    s.push_str("pub struct EntryPoint {\n    pub name: &'static str,\n    pub begin: bool,\n    pub call: fn(&mut Fuzz),\n}\n\n");
+    s.push_str("/// Every entry point of the table, in its order.\npub const ENTRY_POINTS: &[EntryPoint] = &[\n");
+    let begin_of = |e: &Entry| e.command.as_ref().is_some_and(|c| t.commands.iter().any(|k| &k.name == c && k.begin));
+    for item in &t.items {
+        if let Item::Entry(e) = item {
+            writeln!(s, "    EntryPoint {{ name: \"{0}\", begin: {1}, call: {0} }},", e.name, begin_of(e)).unwrap();
+        }
+    }
+    for e in &t.externs {
+        writeln!(s, "    EntryPoint {{ name: \"{0}\", begin: false, call: {0} }},", e.name).unwrap();
+    }
+    s.push_str("];\n");
+    for item in &t.items {
+        if let Item::Entry(e) = item {
+            fuzz_fn(&mut s, "gl", &e.name, &e.params, &e.ret, &None);
+        }
+    }
+    for e in &t.externs {
+        fuzz_fn(&mut s, &e.module, &e.name, &e.params, &e.ret, &e.guard);
+    }
+    s
+}
+
 fn write_if_changed(path: &str, text: &str) {
     if std::fs::read_to_string(path).ok().as_deref() != Some(text) {
+        if let Some(dir) = std::path::Path::new(path).parent() {
+            std::fs::create_dir_all(dir).unwrap_or_else(|e| panic!("create {}: {e}", dir.display()));
+        }
         std::fs::write(path, text).unwrap_or_else(|e| panic!("write {path}: {e}"));
     }
 }
@@ -395,4 +638,6 @@ pub fn generate(table: &str) {
     write_if_changed("src/ffi/gl.rs", &gl_rs(&t));
     write_if_changed("src/command.rs", &command_rs(&t));
     write_if_changed("src/ffi/procs.rs", &procs_rs(&t));
+    let enums = std::fs::read_to_string("src/enums.rs").expect("read src/enums.rs");
+    write_if_changed("tests/fuzz/driver.rs", &fuzz_rs(&t, &enums));
 }
