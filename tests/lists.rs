@@ -132,3 +132,21 @@ fn compile_and_execute_draws_at_once() {
     assert_eq!(px, [0, 255, 0, 255]);
     c.end_list().unwrap();
 }
+
+#[test]
+fn self_calling_call_lists_stop_at_the_work_bound() {
+    // A list that calls itself 16 times through glCallLists would run 16^64 lists: it stops after
+    // MAX_LIST_CALLS executions with GL_OUT_OF_MEMORY, in well under a second in a release build.
+    let mut c = Context::with_size(ContextConfig::default(), 8, 8);
+    c.new_list(1, ListMode::Compile).unwrap();
+    c.submit(Command::CallLists(vec![1u32; 16].into_boxed_slice())).unwrap();
+    c.end_list().unwrap();
+    c.call_list(1).unwrap();
+    assert_eq!(c.get_error(), Some(softgl::GlError::OutOfMemory));
+    // The next call starts a fresh count, and a list that stays within it raises nothing.
+    c.new_list(2, ListMode::Compile).unwrap();
+    c.submit(Command::CallList(3)).unwrap();
+    c.end_list().unwrap();
+    c.call_list(2).unwrap();
+    assert_eq!(c.get_error(), None);
+}

@@ -19,11 +19,16 @@ use crate::framebuffer::ColorStorage;
 use crate::pipeline::Vertex;
 use crate::state::Primitive;
 use glam::{DVec4, Vec3, Vec4};
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
 
 /// GL_MAX_LIST_NESTING.
 pub const MAX_LIST_NESTING: u32 = 64;
+
+/// The most list executions one outermost glCallList or glCallLists may make, nested calls included: lists that
+/// call themselves through glCallLists with n offsets would otherwise run n^64 lists (a hang in Mesa too).
+/// Past it the remaining calls are skipped and GL_OUT_OF_MEMORY is recorded (CONFORMANCE.md).
+pub const MAX_LIST_CALLS: u64 = 1 << 24;
 
 /// glNewList's mode.
 ///
@@ -159,13 +164,19 @@ struct Compiling {
 /// A context's display lists.
 #[derive(Debug, Default)]
 pub struct Lists {
-    /// The defined lists by name (a name from glGenLists holds an empty list until it is defined).
+    /// The defined lists by name.
     table: HashMap<u32, Arc<[Command]>>,
+    /// Names reserved by glGenLists as empty lists, as disjoint runs first → last (inclusive), so that reserving
+    /// or deleting a range costs the runs it touches, not its length. A name here may also be in `table` once
+    /// it is defined.
+    reserved: BTreeMap<u32, u32>,
     compiling: Option<Compiling>,
     /// The largest name ever made a list (Mesa's hash table's MaxKey: deleting lists does not lower it).
     max_name: u32,
     /// How deep glCallList calls are nested now.
     depth: u32,
+    /// List executions since the outermost call began, against `MAX_LIST_CALLS`.
+    calls: u64,
 }
 
 impl Lists {
@@ -331,9 +342,19 @@ impl<C: ColorStorage> Context<C> {
         if self.lists.depth >= MAX_LIST_NESTING {
             return;
         }
+        if self.lists.depth == 0 {
+            self.lists.calls = 0;
+        }
         let Some(list) = self.lists.table.get(&name).cloned() else {
             return;
         };
+        self.lists.calls += 1;
+        if self.lists.calls > MAX_LIST_CALLS {
+            if self.lists.calls == MAX_LIST_CALLS + 1 {
+                self.record_error(GlError::OutOfMemory);
+            }
+            return;
+        }
         self.lists.depth += 1;
         for cmd in list.iter() {
             if let Err(e) = cmd.execute(self) {
@@ -408,31 +429,32 @@ impl<C: ColorStorage> Context<C> {
             return Ok(0);
         }
         let range = range as u32;
-        // As Mesa's hash table: the names after the largest in use when they fit, else the first gap that does.
+        // As Mesa's hash table: the names after the largest ever used when they fit, else the first gap that does
+        // (names in use are the defined lists and the reserved runs, sorted by their start).
         let max = self.lists.max_name;
         let first = if u32::MAX - max >= range {
             max + 1
         } else {
-            let mut used: Vec<u32> = self.lists.table.keys().copied().collect();
+            let mut used: Vec<(u32, u32)> = self.lists.table.keys().map(|&k| (k, k)).collect();
+            used.extend(self.lists.reserved.iter().map(|(&a, &b)| (a, b)));
             used.sort_unstable();
             let mut start = 1u32;
             let mut found = None;
-            for &u in &used {
-                if u - start.min(u) >= range {
+            for &(a, b) in &used {
+                if a >= start && a - start >= range {
                     found = Some(start);
                     break;
                 }
-                start = start.max(u.saturating_add(1));
+                start = start.max(b.saturating_add(1));
             }
             match found {
                 Some(f) => f,
+                None if start != u32::MAX && u32::MAX - start >= range - 1 => start,
                 None => return Ok(0),
             }
         };
-        let empty: Arc<[Command]> = Arc::new([]);
-        for n in first..first + range {
-            self.lists.table.insert(n, empty.clone());
-        }
+        // Reserved as one run (glGenLists(INT_MAX) must not insert two billion names).
+        self.lists.reserved.insert(first, first + (range - 1));
         self.lists.max_name = self.lists.max_name.max(first + (range - 1));
         Ok(first)
     }
@@ -470,6 +492,18 @@ impl<C: ColorStorage> Context<C> {
                 self.lists.table.remove(&n);
             }
         }
+        // The reserved runs that meet first..=last (disjoint, so sorted by their ends too), cut to what is left.
+        let hit: Vec<(u32, u32)> =
+            self.lists.reserved.range(..=last).rev().take_while(|&(_, &b)| b >= first).map(|(&a, &b)| (a, b)).collect();
+        for (a, b) in hit {
+            self.lists.reserved.remove(&a);
+            if a < first {
+                self.lists.reserved.insert(a, first - 1);
+            }
+            if b > last {
+                self.lists.reserved.insert(last + 1, b);
+            }
+        }
         Ok(())
     }
 
@@ -482,6 +516,7 @@ impl<C: ColorStorage> Context<C> {
     /// ```
     pub fn is_list(&self, name: u32) -> bool {
         self.lists.table.contains_key(&name)
+            || self.lists.reserved.range(..=name).next_back().is_some_and(|(_, &b)| b >= name)
     }
 
     /// Replays a vertex block: the records are appended as they are when nothing can tell them from the commands
