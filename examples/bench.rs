@@ -5,6 +5,10 @@
 //! 1 LSB, PSNR). Writes the table to `target/bench/BENCHMARKS.table.md` and a plot of error
 //! against time (one point per setting per scene) to `target/bench/tradeoff.png`.
 //!
+//! The display-list scenes draw the same geometry as their immediate twins: mesh200k_list is mesh200k's mesh
+//! compiled once into a list, small1000_list calls a list of a small mesh 1000 times where small1000 issues the
+//! same calls immediately.
+//!
 //! Run: `cargo run --release --example bench` (`-- --quick` for one run of each).
 
 mod support;
@@ -14,7 +18,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use support::{compile, lib_dir, softgl_args};
 
-const SCENES: [&str; 5] = ["cubes540", "spheres", "spotfloor", "fill", "mesh200k"];
+const SCENES: [&str; 8] =
+    ["cubes540", "spheres", "spotfloor", "fill", "mesh200k", "mesh200k_list", "small1000", "small1000_list"];
 
 /// One way of rendering: a binary, its extra argument and environment.
 struct Setting {
@@ -324,8 +329,16 @@ fn main() {
         text(&mut plot, 2, y - 4, &db.to_string(), 2, black);
     }
     text(&mut plot, 2, 2, "PSNR dB", 1, black);
-    let scene_colors =
-        [[220, 50, 47, 255], [38, 139, 210, 255], [133, 153, 0, 255], [211, 54, 130, 255], [42, 161, 152, 255]];
+    let scene_colors = [
+        [220, 50, 47, 255],
+        [38, 139, 210, 255],
+        [133, 153, 0, 255],
+        [211, 54, 130, 255],
+        [42, 161, 152, 255],
+        [108, 113, 196, 255],
+        [203, 75, 22, 255],
+        [88, 110, 117, 255],
+    ];
     for &(si, k, ms, psnr) in &points {
         if !ms.is_finite() || ms <= 0.0 {
             continue;
