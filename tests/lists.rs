@@ -143,6 +143,9 @@ fn self_calling_call_lists_stop_at_the_work_bound() {
     c.end_list().unwrap();
     c.call_list(1).unwrap();
     assert_eq!(c.get_error(), Some(softgl::GlError::OutOfMemory));
+    // The bound holds for one outermost glCallLists too, however many offsets it has.
+    c.call_lists(&[1u32; 64]).unwrap();
+    assert_eq!(c.get_error(), Some(softgl::GlError::OutOfMemory));
     // The next call starts a fresh count, and a list that stays within it raises nothing.
     c.new_list(2, ListMode::Compile).unwrap();
     c.submit(Command::CallList(3)).unwrap();

@@ -25,10 +25,11 @@ use std::sync::Arc;
 /// GL_MAX_LIST_NESTING.
 pub const MAX_LIST_NESTING: u32 = 64;
 
-/// The most list executions one outermost glCallList or glCallLists may make, nested calls included: lists that
-/// call themselves through glCallLists with n offsets would otherwise run n^64 lists (a hang in Mesa too).
+/// The most list calls one outermost glCallList or glCallLists may make, nested calls and names that are not
+/// lists included: lists that call themselves through glCallLists with n offsets would otherwise run n^64 lists
+/// (a hang in Mesa too).
 /// Past it the remaining calls are skipped and GL_OUT_OF_MEMORY is recorded (CONFORMANCE.md).
-pub const MAX_LIST_CALLS: u64 = 1 << 24;
+pub const MAX_LIST_CALLS: u64 = 1 << 22;
 
 /// glNewList's mode.
 ///
@@ -333,6 +334,9 @@ impl<C: ColorStorage> Context<C> {
         if name == 0 {
             return self.record(Err(GlError::InvalidValue));
         }
+        if self.lists.depth == 0 {
+            self.lists.calls = 0;
+        }
         self.execute_list(name);
         Ok(())
     }
@@ -342,12 +346,7 @@ impl<C: ColorStorage> Context<C> {
         if self.lists.depth >= MAX_LIST_NESTING {
             return;
         }
-        if self.lists.depth == 0 {
-            self.lists.calls = 0;
-        }
-        let Some(list) = self.lists.table.get(&name).cloned() else {
-            return;
-        };
+        // Every call counts, of a list or of a name that is not one, so that the work is bounded by the count.
         self.lists.calls += 1;
         if self.lists.calls > MAX_LIST_CALLS {
             if self.lists.calls == MAX_LIST_CALLS + 1 {
@@ -355,6 +354,9 @@ impl<C: ColorStorage> Context<C> {
             }
             return;
         }
+        let Some(list) = self.lists.table.get(&name).cloned() else {
+            return;
+        };
         self.lists.depth += 1;
         for cmd in list.iter() {
             if let Err(e) = cmd.execute(self) {
@@ -376,7 +378,13 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// None of its own, as `call_list`.
     pub fn call_lists(&mut self, offsets: &[u32]) -> Result<(), GlError> {
+        if self.lists.depth == 0 {
+            self.lists.calls = 0;
+        }
         for &o in offsets {
+            if self.lists.calls > MAX_LIST_CALLS {
+                break;
+            }
             self.execute_list(self.state.list.base.wrapping_add(o));
         }
         Ok(())
