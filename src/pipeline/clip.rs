@@ -11,43 +11,35 @@
 //! interpolated in f32 by the f64 fractions.
 
 use crate::config::Precision;
+use crate::plan::slots::{SLOTS, Slots};
 use glam::{DVec4, Vec4};
 
-/// A vertex after transformation and lighting: clip coordinates and the attributes that are interpolated.
+/// A vertex after transformation and lighting: clip coordinates and the attributes that are interpolated, as
+/// slots (`plan::slots`: the colours, the back colours, Phong's eye position and normal).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct ClipVertex {
     /// Clip coordinates (x, y, z, w).
     pub clip: Vec4,
-    /// Front primary colour, clamped to [0, 1].
-    pub color: Vec4,
-    /// Front secondary colour (separate specular; alpha 0), clamped.
-    pub spec: Vec4,
-    /// Back primary colour (two-sided lighting; else the front one).
-    pub back_color: Vec4,
-    /// Back secondary colour.
-    pub back_spec: Vec4,
+    /// The attribute slots, at the indices of `plan::slots` (`COLOR`, `SPEC`, `BACK_COLOR`, ...); only the first
+    /// `Slots::live` of the batch's layout are interpolated and read.
+    pub attrs: [Vec4; SLOTS],
     /// Clip coordinates in f64 when `Plan::precise` is set (see `Precise`); zero otherwise.
     pub clip64: DVec4,
-    /// Eye-space position (xyz) and normal (in `normal`), for per-pixel lighting (`Plan::phong`); zero otherwise.
-    pub eye: Vec4,
-    /// See `eye`.
-    pub normal: Vec4,
 }
 
 impl ClipVertex {
-    /// `self + t·(other − self)`, for position and attributes, with `t64` (t in f64) for `clip64`.
-    fn lerp(&self, other: &ClipVertex, t: f32, t64: f64) -> ClipVertex {
+    /// `self + t·(other − self)`, for the position and the live slots, with `t64` (t in f64) for `clip64`. The
+    /// slots past `slots.live` keep `self`'s values (no stage reads them).
+    #[inline]
+    fn lerp(&self, other: &ClipVertex, t: f32, t64: f64, slots: Slots) -> ClipVertex {
         let mix = |a: Vec4, b: Vec4| a + (b - a) * t;
-        ClipVertex {
-            clip: mix(self.clip, other.clip),
-            color: mix(self.color, other.color),
-            spec: mix(self.spec, other.spec),
-            back_color: mix(self.back_color, other.back_color),
-            back_spec: mix(self.back_spec, other.back_spec),
-            clip64: self.clip64 + (other.clip64 - self.clip64) * t64,
-            eye: mix(self.eye, other.eye),
-            normal: mix(self.normal, other.normal),
+        let mut v = *self;
+        v.clip = mix(self.clip, other.clip);
+        for s in 0..slots.live.min(SLOTS) {
+            v.attrs[s] = mix(self.attrs[s], other.attrs[s]);
         }
+        v.clip64 = self.clip64 + (other.clip64 - self.clip64) * t64;
+        v
     }
 }
 
@@ -77,17 +69,18 @@ pub fn clip_polygon(
     input: &[(u32, bool)],
     mask: u8,
     precision: Precision,
+    slots: Slots,
     out: &mut Vec<(u32, bool)>,
     tmp: &mut Vec<(u32, bool)>,
 ) -> bool {
     let long = input.iter().any(|&(i, _)| verts[i as usize].clip.abs().max_element() > LONG);
-    if long && let Some(r) = clip_triangle_screen(verts, input, precision, out) {
+    if long && let Some(r) = clip_triangle_screen(verts, input, precision, slots, out) {
         return r;
     }
     if long || precision == Precision::Double {
-        return clip_polygon_scaled(verts, input, mask, precision, out);
+        return clip_polygon_scaled(verts, input, mask, precision, slots, out);
     }
-    clip_polygon_f32(verts, input, mask, out, tmp)
+    clip_polygon_f32(verts, input, mask, slots, out, tmp)
 }
 
 /// The clip coordinates the clipper works on: the f64 ones under `Precision::Double`, else the f32 ones.
@@ -117,6 +110,7 @@ fn clip_triangle_screen(
     verts: &mut Vec<ClipVertex>,
     input: &[(u32, bool)],
     precision: Precision,
+    slots: Slots,
     out: &mut Vec<(u32, bool)>,
 ) -> Option<bool> {
     use glam::{DVec2, DVec3};
@@ -170,8 +164,9 @@ fn clip_triangle_screen(
     for (p, src) in poly {
         let c = DVec3::new(e(lines[0], p), e(lines[1], p), e(lines[2], p));
         let beta = c / (c.x + c.y + c.z);
-        let mix4 = |f: &dyn Fn(&ClipVertex) -> Vec4| {
-            (f(&v[0]).as_dvec4() * beta.x + f(&v[1]).as_dvec4() * beta.y + f(&v[2]).as_dvec4() * beta.z).as_vec4()
+        let mix4 = |s: usize| {
+            let f = |x: &ClipVertex| x.attrs[s].as_dvec4();
+            (f(&v[0]) * beta.x + f(&v[1]) * beta.y + f(&v[2]) * beta.z).as_vec4()
         };
         let w = (0..3).map(|i| beta[i] * pos[i].w).sum::<f64>();
         let z = (0..3).map(|i| beta[i] * pos[i].z).sum::<f64>();
@@ -180,16 +175,11 @@ fn clip_triangle_screen(
             Precision::Double => clip,
             Precision::Single => (0..3).map(|i| v[i].clip64 * beta[i]).sum(),
         };
-        verts.push(ClipVertex {
-            clip: clip.as_vec4(),
-            color: mix4(&|x| x.color),
-            spec: mix4(&|x| x.spec),
-            back_color: mix4(&|x| x.back_color),
-            back_spec: mix4(&|x| x.back_spec),
-            clip64,
-            eye: mix4(&|x| x.eye),
-            normal: mix4(&|x| x.normal),
-        });
+        let mut attrs = v[0].attrs;
+        for (s, a) in attrs.iter_mut().enumerate().take(slots.live) {
+            *a = mix4(s);
+        }
+        verts.push(ClipVertex { clip: clip.as_vec4(), attrs, clip64 });
         let flag = src.is_some_and(|k| input[k].1);
         out.push(((verts.len() - 1) as u32, flag));
     }
@@ -217,6 +207,7 @@ fn clip_polygon_scaled(
     input: &[(u32, bool)],
     mask: u8,
     precision: Precision,
+    slots: Slots,
     out: &mut Vec<(u32, bool)>,
 ) -> bool {
     let dist = |p: glam::DVec4, plane: usize| match plane {
@@ -257,7 +248,7 @@ fn clip_polygon_scaled(
                 let t = t_s * i.lambda / mu;
                 // Single (a 32-bit depth buffer's f64 depth): the f32 fraction, as the attributes take it.
                 let t64 = if precision == Precision::Double { t } else { t as f32 as f64 };
-                let mut v = o.v.lerp(&i.v, t as f32, t64);
+                let mut v = o.v.lerp(&i.v, t as f32, t64, slots);
                 v.clip = (p / mu).as_vec4();
                 if precision == Precision::Double {
                     v.clip64 = p / mu;
@@ -293,6 +284,7 @@ fn clip_polygon_f32(
     verts: &mut Vec<ClipVertex>,
     input: &[(u32, bool)],
     mask: u8,
+    slots: Slots,
     out: &mut Vec<(u32, bool)>,
     tmp: &mut Vec<(u32, bool)>,
 ) -> bool {
@@ -319,9 +311,9 @@ fn clip_polygon_f32(
                 // From the outside vertex towards the inside one: out + t·(in − out), t = d_out / (d_out − d_in)
                 // (from the inside vertex for long edges, see `far_lerp`).
                 let new = if in_i {
-                    far_lerp(&vj, &vi, dj / (dj - di), di / (di - dj))
+                    far_lerp(&vj, &vi, dj / (dj - di), di / (di - dj), slots)
                 } else {
-                    far_lerp(&vi, &vj, di / (di - dj), dj / (dj - di))
+                    far_lerp(&vi, &vj, di / (di - dj), dj / (dj - di), slots)
                 };
                 verts.push(new);
                 let idx = (verts.len() - 1) as u32;
@@ -344,11 +336,11 @@ const LONG: f32 = 1.0e4;
 /// would swamp the result and it is computed from the other end instead (`b + u·(a − b)`). Below `LONG` this
 /// gives Mesa's bits; beyond, Mesa's clipper loses the primitive (it draws nothing for a line to x = 1e10).
 #[inline]
-fn far_lerp(a: &ClipVertex, b: &ClipVertex, t: f32, u: f32) -> ClipVertex {
+fn far_lerp(a: &ClipVertex, b: &ClipVertex, t: f32, u: f32, slots: Slots) -> ClipVertex {
     if t > 0.5 && (b.clip - a.clip).abs().max_element() > LONG {
-        b.lerp(a, u, u as f64)
+        b.lerp(a, u, u as f64, slots)
     } else {
-        a.lerp(b, t, t as f64)
+        a.lerp(b, t, t as f64, slots)
     }
 }
 
@@ -376,9 +368,9 @@ where
 }
 
 /// Clips the segment a-b; None when nothing remains.
-pub fn clip_line(a: ClipVertex, b: ClipVertex, precision: Precision) -> Option<(ClipVertex, ClipVertex)> {
+pub fn clip_line(a: ClipVertex, b: ClipVertex, precision: Precision, slots: Slots) -> Option<(ClipVertex, ClipVertex)> {
     if precision == Precision::Double {
-        return clip_line_f64(a, b);
+        return clip_line_f64(a, b, slots);
     }
     if a.clip.is_nan() || b.clip.is_nan() {
         return None;
@@ -391,15 +383,15 @@ pub fn clip_line(a: ClipVertex, b: ClipVertex, precision: Precision) -> Option<(
         return Some((a, b));
     }
     let (enter, exit) = crossings(distances(a.clip), distances(b.clip))?;
-    let na = if ca != 0 { far_lerp(&a, &b, enter.0, enter.1) } else { a };
-    let nb = if cb != 0 { far_lerp(&b, &a, exit.1, exit.0) } else { b };
+    let na = if ca != 0 { far_lerp(&a, &b, enter.0, enter.1, slots) } else { a };
+    let nb = if cb != 0 { far_lerp(&b, &a, exit.1, exit.0, slots) } else { b };
     Some((na, nb))
 }
 
 /// `clip_line` in f64 on `clip64` (`Precision::Double`). Each crossing is kept as a fraction from a (s) and,
 /// computed apart, from b (u = 1 − s), and each new end is interpolated from the nearer original end, so that a
 /// segment to x = 1e38 keeps its digits near the view.
-fn clip_line_f64(a: ClipVertex, b: ClipVertex) -> Option<(ClipVertex, ClipVertex)> {
+fn clip_line_f64(a: ClipVertex, b: ClipVertex, slots: Slots) -> Option<(ClipVertex, ClipVertex)> {
     let dist = |c: DVec4| [c.w - c.x, c.x + c.w, c.w - c.y, c.y + c.w, c.z + c.w, c.w - c.z];
     let (pa, pb) = (a.clip64, b.clip64);
     if pa.is_nan() || pb.is_nan() {
@@ -412,7 +404,7 @@ fn clip_line_f64(a: ClipVertex, b: ClipVertex) -> Option<(ClipVertex, ClipVertex
     let (enter, exit) = crossings(da, db)?;
     // The point a fraction s from a (u from b), from whichever end it is nearer.
     let at = |(s, u): (f64, f64)| {
-        let mut v = if s <= 0.5 { a.lerp(&b, s as f32, s) } else { b.lerp(&a, u as f32, u) };
+        let mut v = if s <= 0.5 { a.lerp(&b, s as f32, s, slots) } else { b.lerp(&a, u as f32, u, slots) };
         v.clip = v.clip64.as_vec4();
         v
     };
@@ -425,9 +417,13 @@ fn clip_line_f64(a: ClipVertex, b: ClipVertex) -> Option<(ClipVertex, ClipVertex
 mod tests {
     use super::*;
 
+    const ALL: Slots = Slots { live: SLOTS };
+
     fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
         let clip = Vec4::new(x, y, z, w);
-        ClipVertex { clip, clip64: clip.as_dvec4(), color: Vec4::ONE, ..Default::default() }
+        let mut attrs = [Vec4::ZERO; SLOTS];
+        attrs[crate::plan::slots::COLOR] = Vec4::ONE;
+        ClipVertex { clip, clip64: clip.as_dvec4(), attrs }
     }
 
     #[test]
@@ -441,7 +437,7 @@ mod tests {
         let mut verts = vec![v(0.0, 0.0, -2.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.5, 0.0, 1.0)];
         let (mut out, mut tmp) = (Vec::new(), Vec::new());
         let mask = verts.iter().fold(0, |m, v| m | outcode(v.clip));
-        assert!(clip_polygon(&mut verts, &[(0, true), (1, true), (2, true)], mask, precision, &mut out, &mut tmp));
+        assert!(clip_polygon(&mut verts, &[(0, true), (1, true), (2, true)], mask, precision, ALL, &mut out, &mut tmp));
         assert_eq!(out.len(), 4);
         for &(i, _) in &out {
             let c = verts[i as usize].clip;
@@ -461,10 +457,18 @@ mod tests {
     fn behind_and_lines(precision: Precision) {
         let mut verts = vec![v(0.0, 0.0, 0.0, -1.0), v(1.0, 0.0, 0.0, -1.0), v(0.0, 1.0, 0.0, -1.0)];
         let (mut out, mut tmp) = (Vec::new(), Vec::new());
-        assert!(!clip_polygon(&mut verts, &[(0, true), (1, true), (2, true)], 0x3F, precision, &mut out, &mut tmp));
-        let (a, b) = clip_line(v(-3.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), precision).unwrap();
+        assert!(!clip_polygon(
+            &mut verts,
+            &[(0, true), (1, true), (2, true)],
+            0x3F,
+            precision,
+            ALL,
+            &mut out,
+            &mut tmp
+        ));
+        let (a, b) = clip_line(v(-3.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), precision, ALL).unwrap();
         assert!((a.clip.x + 1.0).abs() < 1e-6 && b.clip.x == 0.5);
-        assert!(clip_line(v(2.0, 0.0, 0.0, 1.0), v(3.0, 0.0, 0.0, 1.0), precision).is_none());
-        assert!(clip_line(v(f32::NAN, 0.0, 0.0, 1.0), v(0.0, 0.0, 0.0, 1.0), precision).is_none());
+        assert!(clip_line(v(2.0, 0.0, 0.0, 1.0), v(3.0, 0.0, 0.0, 1.0), precision, ALL).is_none());
+        assert!(clip_line(v(f32::NAN, 0.0, 0.0, 1.0), v(0.0, 0.0, 0.0, 1.0), precision, ALL).is_none());
     }
 }

@@ -13,16 +13,19 @@ pub mod fragment;
 pub mod lighting;
 pub mod rasterize;
 pub mod setup;
+pub mod sink;
 pub mod transform;
 pub mod vertex;
 pub mod viewport;
 
+use crate::plan::slots::{BACK_COLOR, BACK_SPEC, COLOR, SPEC};
 use crate::plan::{Cull, Plan};
 use crate::state::lighting::Material;
 use crate::state::{PolygonMode, Primitive};
 use assembly::Prim;
 use clip::ClipVertex;
 use setup::{FlatColors, Setup};
+use sink::{PrimitiveSink, Rasterizer};
 use viewport::WindowVertex;
 
 pub use vertex::Vertex;
@@ -116,7 +119,7 @@ pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
             };
             q.out.clear();
             if prepare(&q.plan, &batch, clip, prims) {
-                set_up(&q.plan, &batch, clip, prims, work, &mut q.out);
+                set_up(&q.plan, &batch, clip, prims, work, &mut Rasterizer(&mut q.out));
             }
         },
     );
@@ -166,7 +169,7 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
             .map(|prims| {
                 let mut out = Vec::with_capacity(prims.len() * 2);
                 let mut work = Work::default();
-                set_up(plan, &batch, clip, prims, &mut work, &mut out);
+                set_up(plan, &batch, clip, prims, &mut work, &mut Rasterizer(&mut out));
                 out
             })
             .collect();
@@ -176,18 +179,26 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
     } else {
         // Set up straight into the bins' list.
         let start = s.bins.len();
-        set_up(plan, &batch, clip, &s.prims, &mut s.work, s.bins.setups());
+        set_up(plan, &batch, clip, &s.prims, &mut s.work, &mut Rasterizer(s.bins.setups()));
         s.bins.commit(start, plan.frag);
     }
 }
 
-/// Clips, culls and sets up `prims` (indices into the batch's vertices `clip`) into `out`.
-fn set_up(plan: &Plan, batch: &Batch, clip: &[ClipVertex], prims: &[Prim], work: &mut Work, out: &mut Vec<Setup>) {
+/// Clips and culls `prims` (indices into the batch's vertices `clip`) and hands them to `sink` in window
+/// coordinates.
+fn set_up<S: PrimitiveSink>(
+    plan: &Plan,
+    batch: &Batch,
+    clip: &[ClipVertex],
+    prims: &[Prim],
+    work: &mut Work,
+    sink: &mut S,
+) {
     for &p in prims {
         match p {
-            Prim::Point(v) => point(plan, out, &clip[v as usize]),
-            Prim::Line(v, provoking) => line(plan, out, clip, v, provoking),
-            Prim::Triangle(v, provoking, edges) => triangle(plan, out, clip, work, v, provoking, edges, batch),
+            Prim::Point(v) => point(plan, sink, &clip[v as usize]),
+            Prim::Line(v, provoking) => line(plan, sink, clip, v, provoking),
+            Prim::Triangle(v, provoking, edges) => triangle(plan, sink, clip, work, v, provoking, edges, batch),
         }
     }
 }
@@ -232,36 +243,21 @@ impl crate::simd::Kernel for VertexChunk<'_, '_> {
     }
 }
 
-fn point(plan: &Plan, out: &mut Vec<Setup>, v: &ClipVertex) {
+fn point<S: PrimitiveSink>(plan: &Plan, sink: &mut S, v: &ClipVertex) {
     if clip::point_inside(v) {
-        draw_point(plan, out, &viewport::to_window(plan, v));
-    }
-}
-
-fn draw_point(plan: &Plan, out: &mut Vec<Setup>, w: &WindowVertex) {
-    if let Some(s) = setup::point(w, plan.point_size, plan.bounds, plan.separate_specular, plan.precise.is_some()) {
-        out.push(s);
-    }
-}
-
-fn draw_line(plan: &Plan, out: &mut Vec<Setup>, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
-    let precise = plan.precise.is_some();
-    if let Some(s) =
-        setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, plan.separate_specular, precise)
-    {
-        out.push(s);
+        sink.point(plan, &viewport::to_window(plan, v));
     }
 }
 
 /// The flat-shading colours of the provoking vertex `p` for a front or back face.
 fn flat_colors(plan: &Plan, p: &ClipVertex, back: bool) -> Option<FlatColors> {
-    plan.flat.then_some(if back { (p.back_color, p.back_spec) } else { (p.color, p.spec) })
+    plan.flat.then_some(if back { (p.attrs[BACK_COLOR], p.attrs[BACK_SPEC]) } else { (p.attrs[COLOR], p.attrs[SPEC]) })
 }
 
-fn line(plan: &Plan, out: &mut Vec<Setup>, clip: &[ClipVertex], v: [u32; 2], provoking: u32) {
+fn line<S: PrimitiveSink>(plan: &Plan, sink: &mut S, clip: &[ClipVertex], v: [u32; 2], provoking: u32) {
     let (a, b) = (clip[v[0] as usize], clip[v[1] as usize]);
     let (ca, cb) = (clip::outcode(a.clip), clip::outcode(b.clip));
-    let Some((na, nb)) = clip::clip_line(a, b, plan.precision()) else {
+    let Some((na, nb)) = clip::clip_line(a, b, plan.precision(), plan.slots) else {
         return;
     };
     let to_win = |v: &ClipVertex, clipped: bool| {
@@ -269,14 +265,14 @@ fn line(plan: &Plan, out: &mut Vec<Setup>, clip: &[ClipVertex], v: [u32; 2], pro
     };
     let (wa, wb) = (to_win(&na, ca != 0), to_win(&nb, cb != 0));
     // Lines always take the front colours (GL 1.5 §2.14.1).
-    draw_line(plan, out, &wa, &wb, flat_colors(plan, &clip[provoking as usize], false));
+    sink.line(plan, &wa, &wb, flat_colors(plan, &clip[provoking as usize], false));
 }
 
 /// Clips, culls and sets up one triangle of the batch.
 #[allow(clippy::too_many_arguments)]
-fn triangle(
+fn triangle<S: PrimitiveSink>(
     plan: &Plan,
-    out: &mut Vec<Setup>,
+    sink: &mut S,
     clip: &[ClipVertex],
     work: &mut Work,
     v: [u32; 3],
@@ -306,7 +302,7 @@ fn triangle(
     if codes[0] | codes[1] | codes[2] == 0 {
         let w =
             [viewport::to_window(plan, tri[0]), viewport::to_window(plan, tri[1]), viewport::to_window(plan, tri[2])];
-        clipped_triangle(plan, out, [&w[0], &w[1], &w[2]], edges, provoking, phong);
+        clipped_triangle(plan, sink, [&w[0], &w[1], &w[2]], edges, provoking, phong);
         return;
     }
     if codes[0] & codes[1] & codes[2] != 0 || tri.iter().any(|t| t.clip.is_nan()) {
@@ -317,7 +313,8 @@ fn triangle(
     work.verts.extend(tri.iter().map(|t| **t));
     let input = [(0, edges & 1 != 0), (1, edges & 2 != 0), (2, edges & 4 != 0)];
     let mask = codes[0] | codes[1] | codes[2];
-    if !clip::clip_polygon(&mut work.verts, &input, mask, plan.precision(), &mut work.clipped, &mut work.tmp) {
+    let (precision, slots) = (plan.precision(), plan.slots);
+    if !clip::clip_polygon(&mut work.verts, &input, mask, precision, slots, &mut work.clipped, &mut work.tmp) {
         return;
     }
     // Emit the clipped polygon as a fan around its first vertex: (p[k−1], p[k], p[0]).
@@ -337,15 +334,15 @@ fn triangle(
         if k == 2 && idx[2].1 {
             e |= 4;
         }
-        clipped_triangle(plan, out, [&w[0], &w[1], &w[2]], e, provoking, phong);
+        clipped_triangle(plan, sink, [&w[0], &w[1], &w[2]], e, provoking, phong);
     }
 }
 
-/// Culls and rasterizes a triangle that lies inside the view volume, in the polygon mode and with the colours of
-/// its face; `provoking` gives the flat-shading colours.
-fn clipped_triangle(
+/// Culls a triangle that lies inside the view volume and hands it to `sink` in the polygon mode of its face, with
+/// the colours of that face; `provoking` gives the flat-shading colours.
+fn clipped_triangle<S: PrimitiveSink>(
     plan: &Plan,
-    out: &mut Vec<Setup>,
+    sink: &mut S,
     w: [&WindowVertex; 3],
     edges: u8,
     provoking: &ClipVertex,
@@ -389,20 +386,15 @@ fn clipped_triangle(
                     _ => return,
                 },
             };
-            let precise = plan.precise.is_some();
-            if let Some(s) =
-                setup::triangle(&snapped, w, plan.bounds, plan.perspective, flat, plan.separate_specular, precise, out)
-                && let (Some(products), Some(lp)) = (phong, &plan.lighting)
-            {
-                let face = if back { 1 } else { 0 };
-                setup::attach_phong(s, w, lp.clone(), products[face], back);
-            }
+            let face = if back { 1 } else { 0 };
+            let phong = phong.map(|p| &p[face]);
+            sink.triangle(plan, &sink::Triangle { v: w, snapped: &snapped, flat, back, phong });
         }
         PolygonMode::Line => {
             // Edges in llvmpipe's order: v2→v0, v0→v1, v1→v2.
             for (k, a, b) in [(2usize, 2usize, 0usize), (0, 0, 1), (1, 1, 2)] {
                 if edges & (1 << k) != 0 {
-                    draw_line(plan, out, w[a], w[b], flat);
+                    sink.line(plan, w[a], w[b], flat);
                 }
             }
         }
@@ -411,9 +403,9 @@ fn clipped_triangle(
                 if edges & (1 << k) != 0 {
                     let mut p = *v;
                     if let Some((c, sc)) = flat {
-                        (p.color, p.spec) = (c, sc);
+                        (p.attrs[COLOR], p.attrs[SPEC]) = (c, sc);
                     }
-                    draw_point(plan, out, &p);
+                    sink.point(plan, &p);
                 }
             }
         }

@@ -17,7 +17,8 @@
 
 use super::SUBPIXEL_BITS;
 use super::viewport::WindowVertex;
-use glam::{Vec3, Vec4};
+use crate::plan::slots::{COLOR, EYE, NORMAL, SPEC};
+use glam::Vec4;
 
 const ONE: i64 = 1 << SUBPIXEL_BITS;
 const ONE_F: f32 = ONE as f32;
@@ -96,7 +97,7 @@ pub struct PhongSetup {
     pub normal: [Plane; 3],
 }
 
-/// Attaches per-pixel lighting to a triangle set up from `v`.
+/// Attaches per-pixel lighting to a triangle set up from `v`: planes of the `EYE` and `NORMAL` slots.
 pub fn attach_phong(
     s: &mut Setup,
     v: [&WindowVertex; 3],
@@ -105,12 +106,10 @@ pub fn attach_phong(
     flip: bool,
 ) {
     let tp = TriPlanes::new(v);
-    let persp = s.oow.is_some();
-    let fit = |get: &dyn Fn(&WindowVertex) -> Vec3, i: usize| {
-        tp.plane(v.map(|x| if persp { get(x)[i] * x.oow } else { get(x)[i] }))
-    };
-    let eye = [0, 1, 2].map(|i| fit(&|x| x.eye, i));
-    let normal = [0, 1, 2].map(|i| fit(&|x| x.normal, i));
+    let w = s.oow.is_some().then(|| v.map(|x| x.oow));
+    let plane = |a| tp.plane(a);
+    let eye = slot_planes(v, EYE, w.as_ref(), &plane);
+    let normal = slot_planes(v, NORMAL, w.as_ref(), &plane);
     s.phong = Some(Box::new(PhongSetup { light, products, flip, eye, normal }));
 }
 
@@ -147,7 +146,27 @@ impl Plane64 {
 /// The constant colours of a flat-shaded primitive: primary and secondary.
 pub type FlatColors = (Vec4, Vec4);
 
-/// Attribute planes of a primitive from a plane-fitting function over (value at v0, at v1, at v2…).
+/// The planes of the first `C` components of slot `slot` of the vertices `v`, from a plane-fitting function over
+/// (value at v0, at v1, ...), each value times `w[k]` (1/w) when interpolated perspective-correctly. `from_fn`
+/// with plain closures rather than `map` over index arrays and `dyn` getters: this runs for every triangle.
+#[inline(always)]
+fn slot_planes<const N: usize, const C: usize>(
+    v: [&WindowVertex; N],
+    slot: usize,
+    w: Option<&[f32; N]>,
+    plane: &impl Fn([f32; N]) -> Plane,
+) -> [Plane; C] {
+    let values: [Vec4; N] = std::array::from_fn(|k| v[k].attrs[slot]);
+    std::array::from_fn(|i| {
+        plane(std::array::from_fn(|k| match w {
+            Some(w) => values[k][i] * w[k],
+            None => values[k][i],
+        }))
+    })
+}
+
+/// The colour planes of a primitive (slot `COLOR`, and `SPEC` when the secondary colour is `separate`) from a
+/// plane-fitting function over (value at v0, at v1…), with the 1/w plane when `perspective`.
 fn color_planes<const N: usize>(
     v: [&WindowVertex; N],
     perspective: bool,
@@ -160,17 +179,9 @@ fn color_planes<const N: usize>(
         return (None, c.to_array().map(Plane::constant), spec);
     }
     let w: [f32; N] = std::array::from_fn(|k| if perspective { v[k].oow } else { 1.0 });
-    // Channel i of each vertex's colour (times 1/w when perspective-correct). `from_fn` with plain closures
-    // rather than `map` over index arrays and `dyn` getters: this runs for every triangle.
-    let at = |c: [Vec4; N], i: usize| -> [f32; N] {
-        std::array::from_fn(|k| if perspective { c[k][i] * w[k] } else { c[k][i] })
-    };
-    let colors: [Vec4; N] = std::array::from_fn(|k| v[k].color);
-    let color: [Plane; 4] = std::array::from_fn(|i| plane(at(colors, i)));
-    let spec = separate.then(|| {
-        let specs: [Vec4; N] = std::array::from_fn(|k| v[k].spec);
-        std::array::from_fn(|i| plane(at(specs, i)))
-    });
+    let ww = perspective.then_some(&w);
+    let color = slot_planes(v, COLOR, ww, &plane);
+    let spec = separate.then(|| slot_planes(v, SPEC, ww, &plane));
     (perspective.then(|| plane(w)), color, spec)
 }
 
@@ -515,8 +526,8 @@ pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4], separate: bool, prec
         bbox: b.map(|v| v as i32),
         z: Plane::constant(v.window.z),
         oow: None,
-        color: v.color.to_array().map(Plane::constant),
-        spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.spec[i]))),
+        color: v.attrs[COLOR].to_array().map(Plane::constant),
+        spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.attrs[SPEC][i]))),
         z64: precise.then_some(Plane64 { a00: v.z64, dadx: 0.0, dady: 0.0 }),
         phong: None,
     })
@@ -548,17 +559,9 @@ mod tests {
 
     fn wv(x: f32, y: f32) -> WindowVertex {
         let color = Vec4::new(x / 10.0, y / 10.0, 0.0, 1.0);
-        WindowVertex {
-            window: Vec3::new(x, y, 0.5),
-            oow: 1.0,
-            color,
-            spec: Vec4::ZERO,
-            back_color: color,
-            back_spec: Vec4::ZERO,
-            z64: 0.5,
-            eye: Vec3::ZERO,
-            normal: Vec3::Z,
-        }
+        let mut attrs = [Vec4::ZERO; crate::plan::slots::SLOTS];
+        (attrs[COLOR], attrs[crate::plan::slots::BACK_COLOR], attrs[NORMAL]) = (color, color, Vec4::Z);
+        WindowVertex { window: Vec3::new(x, y, 0.5), oow: 1.0, attrs, z64: 0.5 }
     }
 
     #[test]
@@ -570,7 +573,7 @@ mod tests {
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
             let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);
-            assert!((col - v.color).abs().max_element() < 1e-5);
+            assert!((col - v.attrs[COLOR]).abs().max_element() < 1e-5);
         }
     }
 

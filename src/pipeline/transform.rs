@@ -10,6 +10,7 @@ use super::saturate;
 use super::vertex::Vertex;
 use crate::config::Precision;
 use crate::plan::Plan;
+use crate::plan::slots::{BACK_COLOR, COLOR, SLOTS};
 use glam::{DVec4, Mat4, Vec4};
 
 /// Clamps each component to [0, 1]; NaN becomes 0 (`max` drops NaN).
@@ -31,7 +32,7 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
 }
 
 /// Transforms `verts` (starting at index `start` of the batch) into `out` (as long as `verts`): clip position and
-/// the clamped current colour as front and back colour (lighting, when enabled, overwrites the colours). With
+/// the clamped current colour as front and back colour (slots `COLOR` and `BACK_COLOR`, the others zero; lighting, when enabled, overwrites the colours). With
 /// `Plan::precise`, also the clip position in f64, from `verts64` (the batch's positions as given) under
 /// `Precision::Double`.
 #[inline(always)]
@@ -46,16 +47,10 @@ pub fn run_range(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], start: usize,
             }
             Some(p) => (transform_point(&plan.mvp, v.object), p.mvp * v.object.as_dvec4()),
         };
-        *o = ClipVertex {
-            clip,
-            color,
-            back_color: color,
-            spec: Vec4::ZERO,
-            back_spec: Vec4::ZERO,
-            clip64,
-            eye: Vec4::ZERO,
-            normal: Vec4::ZERO,
-        };
+        let mut attrs = [Vec4::ZERO; SLOTS];
+        attrs[COLOR] = color;
+        attrs[BACK_COLOR] = color;
+        *o = ClipVertex { clip, attrs, clip64 };
     }
 }
 

@@ -10,6 +10,7 @@
 use super::clip::ClipVertex;
 use crate::config::Precision;
 use crate::plan::Plan;
+use crate::plan::slots::{FACED, SLOTS};
 use glam::{Vec3, Vec4};
 
 /// A vertex in window coordinates, ready for setup.
@@ -19,27 +20,22 @@ pub struct WindowVertex {
     pub window: Vec3,
     /// 1 / w_c.
     pub oow: f32,
-    /// Primary colour in [0, 1] (the front one; `face` swaps in the back colours).
-    pub color: Vec4,
-    /// Secondary colour (separate specular).
-    pub spec: Vec4,
-    /// Back primary colour.
-    pub back_color: Vec4,
-    /// Back secondary colour.
-    pub back_spec: Vec4,
+    /// The attribute slots of the clip vertex (`plan::slots`), the front colours in `COLOR` and `SPEC` (`back`
+    /// swaps in the back ones).
+    pub attrs: [Vec4; SLOTS],
     /// Window z in f64, for a 32-bit depth buffer (0 otherwise).
     pub z64: f64,
-    /// Eye-space position, for per-pixel lighting.
-    pub eye: Vec3,
-    /// Eye-space normal, for per-pixel lighting.
-    pub normal: Vec3,
 }
 
 impl WindowVertex {
-    /// The vertex with the colours of a back face in place of the front ones.
+    /// The vertex with the slots of a back face in place of the front ones (`slots::FACED`).
     #[inline]
     pub fn back(&self) -> WindowVertex {
-        WindowVertex { color: self.back_color, spec: self.back_spec, ..*self }
+        let mut w = *self;
+        for s in 0..FACED {
+            w.attrs[s] = self.attrs[s + FACED];
+        }
+        w
     }
 }
 
@@ -82,17 +78,9 @@ fn window_vertex(plan: &Plan, v: &ClipVertex, map: impl Fn(f32, f32, f32) -> f32
             }
         },
     };
-    WindowVertex {
-        window,
-        oow,
-        color: v.color,
-        spec: v.spec,
-        back_color: v.back_color,
-        back_spec: v.back_spec,
-        z64,
-        eye: v.eye.truncate(),
-        normal: v.normal.truncate(),
-    }
+    // The slots are copied whole, live or not: a fixed-size copy with no branch on the layout (the dead ones are
+    // never read).
+    WindowVertex { window, oow, attrs: v.attrs, z64 }
 }
 
 /// Twice the signed area of a window-space triangle, positive when it is counter-clockwise in GL's window

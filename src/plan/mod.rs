@@ -6,11 +6,13 @@ use crate::config::Precision;
 use crate::framebuffer::{ColorStorage, Framebuffer};
 pub mod fragment;
 pub mod lighting;
+pub mod slots;
 
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 pub use fragment::{DepthPlan, FragKey, FragState};
 use glam::{DMat4, DVec3, Mat4, Vec3};
 use lighting::LightPlan;
+pub use slots::Slots;
 use std::sync::Arc;
 
 /// Which parts of the plan a command leaves stale (llvmpipe's LP_NEW_* flags): each command marks what it
@@ -136,6 +138,10 @@ pub struct Plan {
     /// Gallium's draw pipeline handles the primitives (an unfilled polygon mode, or two-sided lighting), which
     /// splits quads along v1-v3.
     pub draw_pipeline: bool,
+    /// The attribute slots the batch's vertices carry through clipping, the viewport and setup (`slots`): the
+    /// colour, the secondary colour when separate, the back colours for two-sided lighting, eye position and
+    /// normal for per-pixel lighting.
+    pub slots: Slots,
 }
 
 impl Plan {
@@ -169,6 +175,7 @@ impl Plan {
             two_side: false,
             separate_specular: false,
             draw_pipeline: false,
+            slots: Slots::new(false, false, false),
         };
         p.update(Dirty::ALL, state, fb);
         p
@@ -241,6 +248,7 @@ impl Plan {
             self.separate_specular = lighting.as_ref().is_some_and(|l| l.separate_specular);
             let unfilled = state.polygon.polygon_mode != [PolygonMode::Fill; 2];
             self.draw_pipeline = unfilled || self.two_side;
+            self.slots = Slots::new(self.separate_specular, self.two_side, self.phong);
             self.ccw_is_front = state.polygon.front_face == FrontFace::CounterClockwise;
             self.polygon_mode = state.polygon.polygon_mode;
             self.flat = state.lighting.shade_model == ShadeModel::Flat;

@@ -1,0 +1,70 @@
+//! Where primitives go after the viewport stage: the clipped, window-space points, lines and triangles, after
+//! culling and the polygon mode (GL 1.5 §3.5.4), with their window vertices. Rasterization (`Rasterizer`, setup
+//! into the bins' list) is one sink; feedback and selection (§5.2, §5.3) will be others, taking the same
+//! primitives instead of the rasterizer. The stages are generic over the sink, so each is compiled for it (no
+//! dynamic dispatch on the rasterizer's path).
+
+use super::lighting::Products;
+use super::setup::{self, FlatColors, Setup, Snapped};
+use super::viewport::WindowVertex;
+use crate::plan::Plan;
+
+/// A filled triangle as it reaches the sink: window vertices with the slots of the face drawn in front
+/// (`WindowVertex::back` applied for a back face of two-sided lighting).
+pub struct Triangle<'a> {
+    /// The vertices, in the order of the primitive.
+    pub v: [&'a WindowVertex; 3],
+    /// Their snapped fixed-point positions (non-zero area), as culling computed them.
+    pub snapped: &'a Snapped,
+    /// The provoking vertex's colours under flat shading (`Plan::flat`) for the face drawn.
+    pub flat: Option<FlatColors>,
+    /// Whether it is a back face drawn with the back colours (two-sided lighting).
+    pub back: bool,
+    /// The material products of the face drawn, under per-pixel lighting (`Plan::phong`).
+    pub phong: Option<&'a Products>,
+}
+
+/// The receiver of window-space primitives (see the module's documentation).
+pub trait PrimitiveSink {
+    /// A point: a point primitive inside the view volume, or a vertex of a polygon drawn in GL_POINT mode (with
+    /// its flat colours already in its slots).
+    fn point(&mut self, plan: &Plan, v: &WindowVertex);
+    /// A segment from `a` to `b`: a clipped line primitive (front colours, §2.14.1) or a boundary edge of a
+    /// polygon drawn in GL_LINE mode; `flat` the provoking vertex's colours under flat shading.
+    fn line(&mut self, plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>);
+    /// A filled triangle (of a polygon drawn in GL_FILL mode, after clipping and culling).
+    fn triangle(&mut self, plan: &Plan, t: &Triangle);
+}
+
+/// The rasterizer's sink: each primitive is set up (`setup`) onto the end of a list for the bins.
+pub struct Rasterizer<'a>(pub &'a mut Vec<Setup>);
+
+impl PrimitiveSink for Rasterizer<'_> {
+    #[inline]
+    fn point(&mut self, plan: &Plan, v: &WindowVertex) {
+        if let Some(s) = setup::point(v, plan.point_size, plan.bounds, plan.separate_specular, plan.precise.is_some()) {
+            self.0.push(s);
+        }
+    }
+
+    #[inline]
+    fn line(&mut self, plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
+        let precise = plan.precise.is_some();
+        if let Some(s) =
+            setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, plan.separate_specular, precise)
+        {
+            self.0.push(s);
+        }
+    }
+
+    #[inline]
+    fn triangle(&mut self, plan: &Plan, t: &Triangle) {
+        let (precise, separate) = (plan.precise.is_some(), plan.separate_specular);
+        if let Some(s) =
+            setup::triangle(t.snapped, t.v, plan.bounds, plan.perspective, t.flat, separate, precise, self.0)
+            && let (Some(products), Some(lp)) = (t.phong, &plan.lighting)
+        {
+            setup::attach_phong(s, t.v, lp.clone(), *products, t.back);
+        }
+    }
+}

@@ -1,0 +1,71 @@
+//! The per-vertex attributes as slots: each vertex after transformation carries `SLOTS` four-component values,
+//! `ClipVertex::attrs` and `WindowVertex::attrs`, at the fixed indices below, and the plan says how many of them
+//! a batch carries (`Slots`). Clipping interpolates, the viewport stage copies, the back-face swap exchanges and
+//! setup fits planes to the slots by index instead of naming each attribute.
+//!
+//! The indices are ordered so that every layout is a prefix `0..live`: the colour alone (no lighting), the
+//! secondary colour after it (separate specular), the back colours after those (two-sided lighting), Phong's eye
+//! position and normal last. Texture coordinates of N units, the secondary colour of glSecondaryColor and the
+//! fog coordinate will be further slots.
+
+/// How many slots a vertex has room for.
+pub const SLOTS: usize = 6;
+
+/// Front primary colour (GL 1.5 §2.14: the lit colour, or the current colour without lighting), clamped to
+/// [0, 1] (§2.14.6).
+pub const COLOR: usize = 0;
+/// Front secondary colour (§2.14.1, GL_SEPARATE_SPECULAR_COLOR: the specular term; alpha 0), clamped.
+pub const SPEC: usize = 1;
+/// Back primary colour (two-sided lighting, §2.14.1; else the front one).
+pub const BACK_COLOR: usize = 2;
+/// Back secondary colour.
+pub const BACK_SPEC: usize = 3;
+/// Eye-space position (x, y, z; w = 0), for per-pixel lighting (GL_PHONG_WIN).
+pub const EYE: usize = 4;
+/// Eye-space normal (x, y, z; w = 0) as lighting uses it (§2.14.1: M⁻ᵀ, rescaled, normalized), for GL_PHONG_WIN.
+pub const NORMAL: usize = 5;
+
+/// The slots that depend on the face drawn: front slot `s < FACED` has its back counterpart at `s + FACED`
+/// (`WindowVertex::back` swaps them in).
+pub const FACED: usize = 2;
+
+/// Which slots a batch carries: `0..live`. Slots past it hold values no stage reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Slots {
+    /// The number of live slots, 1 to `SLOTS`.
+    pub live: usize,
+}
+
+impl Slots {
+    /// The layout for a batch: the colour always; the secondary colour when it is `separate` (lit with
+    /// GL_SEPARATE_SPECULAR_COLOR); the back colours for `two_side`d lighting; eye position and normal for
+    /// `phong`.
+    pub fn new(separate: bool, two_side: bool, phong: bool) -> Slots {
+        let live = if phong {
+            NORMAL + 1
+        } else if two_side {
+            BACK_SPEC + 1
+        } else if separate {
+            SPEC + 1
+        } else {
+            COLOR + 1
+        };
+        Slots { live }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn layouts_are_prefixes_that_hold_what_they_need() {
+        assert_eq!(Slots::new(false, false, false).live, 1);
+        assert_eq!(Slots::new(true, false, false).live, 2);
+        for sep in [false, true] {
+            assert_eq!(Slots::new(sep, true, false).live, 4);
+            assert!(Slots::new(sep, false, true).live > NORMAL);
+        }
+        assert!(BACK_SPEC == SPEC + FACED && BACK_COLOR == COLOR + FACED);
+    }
+}
