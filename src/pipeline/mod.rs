@@ -1,11 +1,13 @@
 //! The fixed-function pipeline, one file per stage in the order GL 1.5 chapters 2-4 give them:
 //!
 //! ```text
-//! vertex ─▶ transform ─▶ assembly ─▶ clip ─▶ viewport ─▶ setup ─▶ rasterize ─▶ fragment
+//! vertex ─▶ transform ─▶ assembly ─▶ clip ─▶ viewport ─▶ sink (setup) ─▶ rasterize ─▶ fragment
 //! ```
 //!
 //! `draw` runs one batch (the vertices of one glBegin/glEnd, or a slice of a long one) through every stage, with
-//! lighting (GL 1.5 §2.14) between transform and assembly when it is enabled.
+//! lighting (GL 1.5 §2.14) between transform and assembly when it is enabled. Vertices carry their attributes as
+//! the slots `Plan::slots` lays out (`plan::slots`); the window-space primitives go to a `sink::PrimitiveSink`,
+//! today the rasterizer's setup.
 
 pub mod assembly;
 pub mod clip;
