@@ -186,6 +186,14 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
     }
 }
 
+/// Draws a batch into any sink, its primitives one after another on this thread, in order (the way feedback and
+/// selection will take them); `draw` is this with the rasterizer's sink, set up in parallel for large batches.
+pub fn draw_into<S: PrimitiveSink>(plan: &Plan, batch: Batch, s: &mut Scratch, sink: &mut S) {
+    if prepare(plan, &batch, &mut s.clip, &mut s.prims) {
+        set_up(plan, &batch, &s.clip, &s.prims, &mut s.work, sink);
+    }
+}
+
 /// Clips and culls `prims` (indices into the batch's vertices `clip`) and hands them to `sink` in window
 /// coordinates.
 fn set_up<S: PrimitiveSink>(
@@ -411,5 +419,96 @@ fn clipped_triangle<S: PrimitiveSink>(
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framebuffer::Framebuffer;
+    use crate::plan::slots::SLOTS;
+    use crate::state::State;
+    use glam::{Vec3, Vec4};
+    use sink::Triangle;
+
+    /// A sink that records what reaches it: (kind, window x, y of each vertex, front colour of the first).
+    #[derive(Default)]
+    struct Record(Vec<(&'static str, Vec<(f32, f32)>, Vec4)>);
+
+    impl PrimitiveSink for Record {
+        fn point(&mut self, _: &Plan, v: &WindowVertex) {
+            self.0.push(("point", vec![(v.window.x, v.window.y)], v.attrs[COLOR]));
+        }
+        fn line(&mut self, _: &Plan, a: &WindowVertex, b: &WindowVertex, _: Option<FlatColors>) {
+            self.0.push(("line", vec![(a.window.x, a.window.y), (b.window.x, b.window.y)], a.attrs[COLOR]));
+        }
+        fn triangle(&mut self, _: &Plan, t: &Triangle) {
+            self.0.push(("triangle", t.v.iter().map(|v| (v.window.x, v.window.y)).collect(), t.v[0].attrs[COLOR]));
+        }
+    }
+
+    fn record(state: &State, verts: &[Vertex]) -> Record {
+        let plan = Plan::build(state, &Framebuffer::new(8, 8, 16));
+        let batch = Batch {
+            mode: Primitive::Triangles,
+            verts,
+            verts64: &[],
+            materials: &state.lighting.materials,
+            events: &[],
+        };
+        let mut rec = Record::default();
+        draw_into(&plan, batch, &mut Scratch::default(), &mut rec);
+        // The rasterizer's sink through `draw` gets as many primitives (each covers pixels here).
+        let mut s = Scratch::default();
+        draw(&plan, batch, &mut s);
+        assert_eq!(s.bins.len(), rec.0.len());
+        rec
+    }
+
+    /// Window-space primitives reach the sink after clipping, culling and the polygon mode, with their slots.
+    #[test]
+    fn the_sink_gets_clipped_culled_primitives_in_the_polygon_mode() {
+        let v = |x: f32, y: f32, z: f32| Vertex {
+            object: Vec4::new(x, y, z, 1.0),
+            color: Vec4::new(0.25, 0.5, 0.75, 1.0),
+            normal: Vec3::Z,
+            edge: true,
+        };
+        let tri = [v(-0.5, -0.5, 0.0), v(0.5, -0.5, 0.0), v(0.0, 0.5, 0.0)];
+        let mut state = State::new(8, 8);
+        let r = record(&state, &tri);
+        assert_eq!(r.0.len(), 1);
+        assert_eq!(r.0[0].0, "triangle");
+        // Window coordinates are y down: (−0.5, −0.5) is at pixel (2, 6).
+        assert_eq!(r.0[0].1, vec![(2.0, 6.0), (6.0, 6.0), (4.0, 2.0)]);
+        assert_eq!(r.0[0].2, Vec4::new(0.25, 0.5, 0.75, 1.0));
+        // Through the near plane: the clipper's polygon as a fan of triangles.
+        let cut = [v(-0.5, -0.5, -2.0), v(0.5, -0.5, 0.0), v(0.0, 0.5, 0.0)];
+        assert_eq!(record(&state, &cut).0.len(), 2);
+        // Unfilled: the edges as lines, or the vertices as points.
+        state.polygon.polygon_mode = [PolygonMode::Line; 2];
+        let r = record(&state, &tri);
+        assert!(r.0.len() == 3 && r.0.iter().all(|p| p.0 == "line"));
+        state.polygon.polygon_mode = [PolygonMode::Point; 2];
+        assert_eq!(record(&state, &tri).0.len(), 3);
+        // Culled: nothing.
+        state.polygon.polygon_mode = [PolygonMode::Fill; 2];
+        state.polygon.cull_face = true;
+        state.polygon.cull_face_mode = crate::state::Face::Front;
+        assert!(record(&state, &tri).0.is_empty());
+    }
+
+    /// The layouts the plan gives: the colour alone unlit, more slots with lighting's extras.
+    #[test]
+    fn the_plan_lays_out_the_slots_the_state_needs() {
+        let fb = Framebuffer::new(4, 4, 16);
+        let mut state = State::new(4, 4);
+        assert_eq!(Plan::build(&state, &fb).slots.live, 1);
+        state.lighting.enabled = true;
+        assert_eq!(Plan::build(&state, &fb).slots.live, 1);
+        state.lighting.model.two_side = true;
+        assert_eq!(Plan::build(&state, &fb).slots.live, 4);
+        state.lighting.shade_model = crate::state::ShadeModel::Phong;
+        assert_eq!(Plan::build(&state, &fb).slots.live, SLOTS);
     }
 }
