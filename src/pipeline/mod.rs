@@ -431,9 +431,12 @@ mod tests {
     use glam::{Vec3, Vec4};
     use sink::Triangle;
 
-    /// A sink that records what reaches it: (kind, window x, y of each vertex, front colour of the first).
+    /// What reached the sink: kind, window x, y of each vertex, front colour of the first.
+    type Recorded = (&'static str, Vec<(f32, f32)>, Vec4);
+
+    /// A sink that records what reaches it.
     #[derive(Default)]
-    struct Record(Vec<(&'static str, Vec<(f32, f32)>, Vec4)>);
+    struct Record(Vec<Recorded>);
 
     impl PrimitiveSink for Record {
         fn point(&mut self, _: &Plan, v: &WindowVertex) {

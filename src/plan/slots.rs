@@ -29,6 +29,9 @@ pub const NORMAL: usize = 5;
 /// (`WindowVertex::back` swaps them in).
 pub const FACED: usize = 2;
 
+// The back slots follow the front ones at `FACED`, and every slot fits.
+const _: () = assert!(BACK_COLOR == COLOR + FACED && BACK_SPEC == SPEC + FACED && NORMAL < SLOTS);
+
 /// Which slots a batch carries: `0..live`. Slots past it hold values no stage reads.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Slots {
@@ -66,6 +69,5 @@ mod tests {
             assert_eq!(Slots::new(sep, true, false).live, 4);
             assert!(Slots::new(sep, false, true).live > NORMAL);
         }
-        assert!(BACK_SPEC == SPEC + FACED && BACK_COLOR == COLOR + FACED);
     }
 }
