@@ -27,6 +27,9 @@ pub struct ClipVertex {
     pub clip64: DVec4,
 }
 
+// Slots take the room the named attributes had: clip, six four-component slots, clip64.
+const _: () = assert!(std::mem::size_of::<ClipVertex>() == 16 + SLOTS * 16 + 32);
+
 impl ClipVertex {
     /// `self + t·(other − self)`, for the position and the live slots, with `t64` (t in f64) for `clip64`. The
     /// slots past `slots.live` keep `self`'s values (no stage reads them).
