@@ -309,7 +309,7 @@ fn gl_rs(t: &Table) -> String {
     );
     s.push_str("#![allow(non_snake_case, unused_unsafe, clippy::missing_safety_doc, clippy::too_many_arguments)]\n\n");
     s.push_str("use super::convert::*;\nuse super::types::*;\nuse super::*;\nuse crate::command::Command;\n");
-    s.push_str("use crate::enums::*;\nuse crate::error::GlError;\nuse crate::state::ClearMask;\nuse crate::context::lists::ListMode;\nuse glam::{DMat4, DVec3, Mat4, Vec3, Vec4};\n");
+    s.push_str("use crate::enums::*;\nuse crate::error::GlError;\nuse crate::state::lighting::*;\nuse crate::state::*;\nuse crate::context::lists::ListMode;\nuse glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};\n");
     s.push_str("use libc::c_void;\n");
     for item in &t.items {
         match item {
@@ -341,7 +341,27 @@ fn gl_rs(t: &Table) -> String {
                             .iter()
                             .find(|k| &k.name == c)
                             .unwrap_or_else(|| panic!("api.table: {} builds the unknown command {c}", e.name));
-                        writeln!(s, "    submit::<{}>(|| Ok(Command::{}))", cmd.begin, indent(&e.body)).unwrap();
+                        // Recorded: the command's value; executed at once: its arguments bound to a0, a1, .. and the
+                        // command's execution, with no Command built in between.
+                        let rest = e.body[c.len()..].trim();
+                        let args = match rest.strip_prefix('(').and_then(|r| r.strip_suffix(')')) {
+                            Some(inner) => split_top(inner, ','),
+                            None => Vec::new(),
+                        };
+                        let binds: String = args
+                            .iter()
+                            .zip(&cmd.fields)
+                            .enumerate()
+                            .map(|(i, (a, ty))| format!("let a{i}: &{ty} = &({a}); "))
+                            .collect();
+                        writeln!(
+                            s,
+                            "    submit::<{}>(|| Ok(Command::{}), |ctx| {{ {binds}{} }})",
+                            cmd.begin,
+                            indent(&e.body),
+                            cmd.exec
+                        )
+                        .unwrap();
                     }
                     None => writeln!(s, "    {}", indent(&e.body)).unwrap(),
                 }
@@ -399,19 +419,6 @@ fn command_rs(t: &Table) -> String {
         writeln!(s, "            Command::{pat} => {},", c.begin).unwrap();
     }
     s.push_str("        }\n    }\n\n");
-    s.push_str("    /// Whether the command owns heap memory (a boxed or shared payload).\n");
-    s.push_str("    #[inline(always)]\n    pub fn holds_heap(&self) -> bool {\n        match self {\n");
-    for c in &t.commands {
-        let heap = c.fields.iter().any(|f| f.contains("Box<") || f.contains("Arc<"));
-        let pat = if c.fields.is_empty() { c.name.clone() } else { format!("{}(..)", c.name) };
-        writeln!(s, "            Command::{pat} => {heap},").unwrap();
-    }
-    s.push_str("        }\n    }\n\n");
-    s.push_str(
-        "    /// Drops the command, forgetting it when it owns no heap memory: for a command whose variant is known\n",
-    );
-    s.push_str("    /// where it is built, the compiler then drops nothing at all.\n");
-    s.push_str("    #[inline(always)]\n    pub fn dispose(self) {\n        if self.holds_heap() {\n            drop(self)\n        } else {\n            std::mem::forget(self)\n        }\n    }\n\n");
     s.push_str("    /// Executes the command on `ctx` (the error it returns is recorded by the caller).\n");
     s.push_str("    #[inline(always)]\n");
     s.push_str("    pub fn execute<C: crate::framebuffer::ColorStorage>(&self, ctx: &mut Context<C>) -> Result<(), GlError> {\n");

@@ -12,9 +12,10 @@ use super::*;
 use crate::command::Command;
 use crate::enums::*;
 use crate::error::GlError;
-use crate::state::ClearMask;
+use crate::state::lighting::*;
+use crate::state::*;
 use crate::context::lists::ListMode;
-use glam::{DMat4, DVec3, Mat4, Vec3, Vec4};
+use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use libc::c_void;
 
 // ----- matrices (GL 1.5 §2.11.2) -----------------------------------------------------------------------------------
@@ -23,21 +24,21 @@ use libc::c_void;
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMatrixMode.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
-    submit::<false>(|| Ok(Command::MatrixMode(dec(mode)?)))
+    submit::<false>(|| Ok(Command::MatrixMode(dec(mode)?)), |ctx| { let a0: &MatrixMode = &(dec(mode)?); ctx.matrix_mode(*a0) })
 }
 
 /// glLoadIdentity.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadIdentity.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glLoadIdentity() {
-    submit::<false>(|| Ok(Command::LoadIdentity))
+    submit::<false>(|| Ok(Command::LoadIdentity), |ctx| { ctx.load_identity() })
 }
 
 /// glLoadMatrixf: `m` holds 16 floats, column-major (null: GL_INVALID_VALUE).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadMatrix.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
-    submit::<false>(|| Ok(Command::LoadMatrix(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()))))
+    submit::<false>(|| Ok(Command::LoadMatrix(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()))), |ctx| { let a0: &Box<matrix::MatrixArg> = &(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into())); ctx.load_matrix(**a0) })
 }
 
 /// glLoadMatrixd: `m` holds 16 doubles, column-major, converted to float (and kept as doubles too under softgl's
@@ -45,84 +46,84 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadMatrix.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
-    submit::<false>(|| Ok(Command::LoadMatrix(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into()))))
+    submit::<false>(|| Ok(Command::LoadMatrix(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into()))), |ctx| { let a0: &Box<matrix::MatrixArg> = &(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into())); ctx.load_matrix(**a0) })
 }
 
 /// glMultMatrixf: current = current · m, `m` 16 floats column-major (null: GL_INVALID_VALUE).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultMatrix.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
-    submit::<false>(|| Ok(Command::MultMatrix(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()))))
+    submit::<false>(|| Ok(Command::MultMatrix(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()))), |ctx| { let a0: &Box<matrix::MatrixArg> = &(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into())); ctx.mult_matrix(**a0) })
 }
 
 /// glMultMatrixd: as glMultMatrixf with doubles converted to float.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultMatrix.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
-    submit::<false>(|| Ok(Command::MultMatrix(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into()))))
+    submit::<false>(|| Ok(Command::MultMatrix(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into()))), |ctx| { let a0: &Box<matrix::MatrixArg> = &(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into())); ctx.mult_matrix(**a0) })
 }
 
 /// glPushMatrix: GL_STACK_OVERFLOW when the stack is full (32 / 32 / 10 deep).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushMatrix.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushMatrix() {
-    submit::<false>(|| Ok(Command::PushMatrix))
+    submit::<false>(|| Ok(Command::PushMatrix), |ctx| { ctx.push_matrix() })
 }
 
 /// glPopMatrix: GL_STACK_UNDERFLOW when one matrix is left.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushMatrix.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPopMatrix() {
-    submit::<false>(|| Ok(Command::PopMatrix))
+    submit::<false>(|| Ok(Command::PopMatrix), |ctx| { ctx.pop_matrix() })
 }
 
 /// glTranslatef.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTranslate.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    submit::<false>(|| Ok(Command::Translate(Vec3::new(x, y, z).as_dvec3())))
+    submit::<false>(|| Ok(Command::Translate(Vec3::new(x, y, z).as_dvec3())), |ctx| { let a0: &DVec3 = &(Vec3::new(x, y, z).as_dvec3()); ctx.translate(*a0) })
 }
 
 /// glTranslated (converted to float).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTranslate.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
-    submit::<false>(|| Ok(Command::Translate(DVec3::new(x, y, z))))
+    submit::<false>(|| Ok(Command::Translate(DVec3::new(x, y, z))), |ctx| { let a0: &DVec3 = &(DVec3::new(x, y, z)); ctx.translate(*a0) })
 }
 
 /// glRotatef: `angle` degrees about (x, y, z).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRotate.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
-    submit::<false>(|| Ok(Command::Rotate(angle.into(), Vec3::new(x, y, z).as_dvec3())))
+    submit::<false>(|| Ok(Command::Rotate(angle.into(), Vec3::new(x, y, z).as_dvec3())), |ctx| { let a0: &f64 = &(angle.into()); let a1: &DVec3 = &(Vec3::new(x, y, z).as_dvec3()); ctx.rotate(*a0, *a1) })
 }
 
 /// glRotated (converted to float).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRotate.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
-    submit::<false>(|| Ok(Command::Rotate(angle, DVec3::new(x, y, z))))
+    submit::<false>(|| Ok(Command::Rotate(angle, DVec3::new(x, y, z))), |ctx| { let a0: &f64 = &(angle); let a1: &DVec3 = &(DVec3::new(x, y, z)); ctx.rotate(*a0, *a1) })
 }
 
 /// glScalef.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glScale.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    submit::<false>(|| Ok(Command::Scale(Vec3::new(x, y, z).as_dvec3())))
+    submit::<false>(|| Ok(Command::Scale(Vec3::new(x, y, z).as_dvec3())), |ctx| { let a0: &DVec3 = &(Vec3::new(x, y, z).as_dvec3()); ctx.scale(*a0) })
 }
 
 /// glScaled (converted to float).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glScale.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
-    submit::<false>(|| Ok(Command::Scale(DVec3::new(x, y, z))))
+    submit::<false>(|| Ok(Command::Scale(DVec3::new(x, y, z))), |ctx| { let a0: &DVec3 = &(DVec3::new(x, y, z)); ctx.scale(*a0) })
 }
 
 /// glOrtho: GL_INVALID_VALUE when left == right, bottom == top or near == far after conversion to float.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glOrtho.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glOrtho(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble, zNear: GLdouble, zFar: GLdouble) {
-    submit::<false>(|| Ok(Command::Ortho([left, right, bottom, top, zNear, zFar])))
+    submit::<false>(|| Ok(Command::Ortho([left, right, bottom, top, zNear, zFar])), |ctx| { let a0: &[f64; 6] = &([left, right, bottom, top, zNear, zFar]); ctx.ortho(a0[0], a0[1], a0[2], a0[3], a0[4], a0[5]) })
 }
 
 /// glFrustum: GL_INVALID_VALUE when near <= 0, far <= 0, near == far, left == right or bottom == top (after
@@ -130,7 +131,7 @@ pub extern "C" fn glOrtho(left: GLdouble, right: GLdouble, bottom: GLdouble, top
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFrustum.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glFrustum(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble, zNear: GLdouble, zFar: GLdouble) {
-    submit::<false>(|| Ok(Command::Frustum([left, right, bottom, top, zNear, zFar])))
+    submit::<false>(|| Ok(Command::Frustum([left, right, bottom, top, zNear, zFar])), |ctx| { let a0: &[f64; 6] = &([left, right, bottom, top, zNear, zFar]); ctx.frustum(a0[0], a0[1], a0[2], a0[3], a0[4], a0[5]) })
 }
 
 /// glViewport: GL_INVALID_VALUE for a negative size; the position is clamped to [−32768, 32767] and the size to
@@ -138,21 +139,21 @@ pub extern "C" fn glFrustum(left: GLdouble, right: GLdouble, bottom: GLdouble, t
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glViewport.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    submit::<false>(|| Ok(Command::Viewport([x, y, width, height])))
+    submit::<false>(|| Ok(Command::Viewport([x, y, width, height])), |ctx| { let a0: &[i32; 4] = &([x, y, width, height]); ctx.viewport(a0[0], a0[1], a0[2], a0[3]) })
 }
 
 /// glDepthRange: both clamped to [0, 1] (NaN stored as 0).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDepthRange.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthRange(zNear: GLclampd, zFar: GLclampd) {
-    submit::<false>(|| Ok(Command::DepthRange(zNear, zFar)))
+    submit::<false>(|| Ok(Command::DepthRange(zNear, zFar)), |ctx| { let a0: &f64 = &(zNear); let a1: &f64 = &(zFar); ctx.depth_range(*a0, *a1) })
 }
 
 /// glScissor: GL_INVALID_VALUE for a negative size.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glScissor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    submit::<false>(|| Ok(Command::Scissor([x, y, width, height])))
+    submit::<false>(|| Ok(Command::Scissor([x, y, width, height])), |ctx| { let a0: &[i32; 4] = &([x, y, width, height]); ctx.scissor(a0[0], a0[1], a0[2], a0[3]) })
 }
 
 // ----- primitives and vertex attributes (GL 1.5 §2.6, §2.7) --------------------------------------------------------
@@ -161,14 +162,14 @@ pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei)
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBegin.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glBegin(mode: GLenum) {
-    submit::<false>(|| Ok(Command::Begin(dec(mode)?)))
+    submit::<false>(|| Ok(Command::Begin(dec(mode)?)), |ctx| { let a0: &Primitive = &(dec(mode)?); ctx.begin(*a0) })
 }
 
 /// glEnd: draws the primitive; GL_INVALID_OPERATION without a glBegin.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBegin.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnd() {
-    submit::<true>(|| Ok(Command::End))
+    submit::<true>(|| Ok(Command::End), |ctx| { ctx.end() })
 }
 
 /// glVertex2s: a vertex at (x, y) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -176,7 +177,7 @@ pub extern "C" fn glEnd() {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2s(x: GLshort, y: GLshort) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y]))), |ctx| { let a0: &DVec4 = &(vertex([x, y])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex2sv: as glVertex2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
@@ -185,7 +186,7 @@ pub extern "C" fn glVertex2s(x: GLshort, y: GLshort) {
 /// `v` must be null or point to 2 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLshort, 2>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLshort, 2>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLshort, 2>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex2i: a vertex at (x, y) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -193,7 +194,7 @@ pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2i(x: GLint, y: GLint) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y]))), |ctx| { let a0: &DVec4 = &(vertex([x, y])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex2iv: as glVertex2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
@@ -202,7 +203,7 @@ pub extern "C" fn glVertex2i(x: GLint, y: GLint) {
 /// `v` must be null or point to 2 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex2iv(v: *const GLint) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLint, 2>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLint, 2>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLint, 2>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex2f: a vertex at (x, y) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -210,7 +211,7 @@ pub unsafe extern "C" fn glVertex2iv(v: *const GLint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2f(x: GLfloat, y: GLfloat) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y]))), |ctx| { let a0: &DVec4 = &(vertex([x, y])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex2fv: as glVertex2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
@@ -219,7 +220,7 @@ pub extern "C" fn glVertex2f(x: GLfloat, y: GLfloat) {
 /// `v` must be null or point to 2 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex2fv(v: *const GLfloat) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLfloat, 2>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLfloat, 2>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLfloat, 2>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex2d: a vertex at (x, y) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -227,7 +228,7 @@ pub unsafe extern "C" fn glVertex2fv(v: *const GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2d(x: GLdouble, y: GLdouble) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y]))), |ctx| { let a0: &DVec4 = &(vertex([x, y])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex2dv: as glVertex2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
@@ -236,7 +237,7 @@ pub extern "C" fn glVertex2d(x: GLdouble, y: GLdouble) {
 /// `v` must be null or point to 2 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLdouble, 2>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLdouble, 2>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLdouble, 2>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex3s: a vertex at (x, y, z) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -244,7 +245,7 @@ pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z]))), |ctx| { let a0: &DVec4 = &(vertex([x, y, z])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex3sv: as glVertex3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -253,7 +254,7 @@ pub extern "C" fn glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLshort, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLshort, 3>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLshort, 3>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex3i: a vertex at (x, y, z) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -261,7 +262,7 @@ pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3i(x: GLint, y: GLint, z: GLint) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z]))), |ctx| { let a0: &DVec4 = &(vertex([x, y, z])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex3iv: as glVertex3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -270,7 +271,7 @@ pub extern "C" fn glVertex3i(x: GLint, y: GLint, z: GLint) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLint, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLint, 3>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLint, 3>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex3f: a vertex at (x, y, z) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -278,7 +279,7 @@ pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z]))), |ctx| { let a0: &DVec4 = &(vertex([x, y, z])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex3fv: as glVertex3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -287,7 +288,7 @@ pub extern "C" fn glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex3fv(v: *const GLfloat) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLfloat, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLfloat, 3>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLfloat, 3>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex3d: a vertex at (x, y, z) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -295,7 +296,7 @@ pub unsafe extern "C" fn glVertex3fv(v: *const GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z]))), |ctx| { let a0: &DVec4 = &(vertex([x, y, z])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex3dv: as glVertex3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -304,7 +305,7 @@ pub extern "C" fn glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLdouble, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLdouble, 3>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLdouble, 3>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex4s: a vertex at (x, y, z, w) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -312,7 +313,7 @@ pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z, w]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z, w]))), |ctx| { let a0: &DVec4 = &(vertex([x, y, z, w])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex4sv: as glVertex4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -321,7 +322,7 @@ pub extern "C" fn glVertex4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex4sv(v: *const GLshort) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLshort, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLshort, 4>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLshort, 4>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex4i: a vertex at (x, y, z, w) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -329,7 +330,7 @@ pub unsafe extern "C" fn glVertex4sv(v: *const GLshort) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4i(x: GLint, y: GLint, z: GLint, w: GLint) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z, w]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z, w]))), |ctx| { let a0: &DVec4 = &(vertex([x, y, z, w])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex4iv: as glVertex4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -338,7 +339,7 @@ pub extern "C" fn glVertex4i(x: GLint, y: GLint, z: GLint, w: GLint) {
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex4iv(v: *const GLint) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLint, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLint, 4>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLint, 4>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex4f: a vertex at (x, y, z, w) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -346,7 +347,7 @@ pub unsafe extern "C" fn glVertex4iv(v: *const GLint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z, w]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z, w]))), |ctx| { let a0: &DVec4 = &(vertex([x, y, z, w])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex4fv: as glVertex4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -355,7 +356,7 @@ pub extern "C" fn glVertex4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex4fv(v: *const GLfloat) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLfloat, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLfloat, 4>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLfloat, 4>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex4d: a vertex at (x, y, z, w) (z = 0 and w = 1 where not given). Outside glBegin/glEnd it does nothing.
@@ -363,7 +364,7 @@ pub unsafe extern "C" fn glVertex4fv(v: *const GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertex.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
-    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z, w]))))
+    submit::<true>(|| Ok(Command::Vertex(vertex([x, y, z, w]))), |ctx| { let a0: &DVec4 = &(vertex([x, y, z, w])); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glVertex4dv: as glVertex4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -372,7 +373,7 @@ pub extern "C" fn glVertex4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble)
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
-    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLdouble, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Vertex(vertex(unsafe { read_array::<GLdouble, 4>(v) }?))), |ctx| { let a0: &DVec4 = &(vertex(unsafe { read_array::<GLdouble, 4>(v) }?)); { ctx.vertex(*a0); Ok(()) } })
 }
 
 /// glColor3b: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -381,7 +382,7 @@ pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3bv: as glColor3b, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -390,7 +391,7 @@ pub extern "C" fn glColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLbyte, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLbyte, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLbyte, 3>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3s: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -399,7 +400,7 @@ pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3s(red: GLshort, green: GLshort, blue: GLshort) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3sv: as glColor3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -408,7 +409,7 @@ pub extern "C" fn glColor3s(red: GLshort, green: GLshort, blue: GLshort) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLshort, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLshort, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLshort, 3>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3i: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -417,7 +418,7 @@ pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3i(red: GLint, green: GLint, blue: GLint) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3iv: as glColor3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -426,7 +427,7 @@ pub extern "C" fn glColor3i(red: GLint, green: GLint, blue: GLint) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor3iv(v: *const GLint) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLint, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLint, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLint, 3>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3f: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -435,7 +436,7 @@ pub unsafe extern "C" fn glColor3iv(v: *const GLint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3fv: as glColor3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -444,7 +445,7 @@ pub extern "C" fn glColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor3fv(v: *const GLfloat) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLfloat, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLfloat, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLfloat, 3>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3d: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -453,7 +454,7 @@ pub unsafe extern "C" fn glColor3fv(v: *const GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3dv: as glColor3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -462,7 +463,7 @@ pub extern "C" fn glColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLdouble, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLdouble, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLdouble, 3>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3ub: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -471,7 +472,7 @@ pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3ubv: as glColor3ub, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -480,7 +481,7 @@ pub extern "C" fn glColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLubyte, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLubyte, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLubyte, 3>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3us: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -489,7 +490,7 @@ pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3us(red: GLushort, green: GLushort, blue: GLushort) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3usv: as glColor3us, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -498,7 +499,7 @@ pub extern "C" fn glColor3us(red: GLushort, green: GLushort, blue: GLushort) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLushort, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLushort, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLushort, 3>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3ui: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -507,7 +508,7 @@ pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor3uiv: as glColor3ui, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -516,7 +517,7 @@ pub extern "C" fn glColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLuint, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLuint, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLuint, 3>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4b: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -525,7 +526,7 @@ pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4b(red: GLbyte, green: GLbyte, blue: GLbyte, alpha: GLbyte) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue, alpha])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4bv: as glColor4b, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -534,7 +535,7 @@ pub extern "C" fn glColor4b(red: GLbyte, green: GLbyte, blue: GLbyte, alpha: GLb
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLbyte, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLbyte, 4>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLbyte, 4>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4s: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -543,7 +544,7 @@ pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4s(red: GLshort, green: GLshort, blue: GLshort, alpha: GLshort) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue, alpha])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4sv: as glColor4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -552,7 +553,7 @@ pub extern "C" fn glColor4s(red: GLshort, green: GLshort, blue: GLshort, alpha: 
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLshort, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLshort, 4>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLshort, 4>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4i: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -561,7 +562,7 @@ pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4i(red: GLint, green: GLint, blue: GLint, alpha: GLint) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue, alpha])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4iv: as glColor4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -570,7 +571,7 @@ pub extern "C" fn glColor4i(red: GLint, green: GLint, blue: GLint, alpha: GLint)
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor4iv(v: *const GLint) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLint, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLint, 4>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLint, 4>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4f: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -579,7 +580,7 @@ pub unsafe extern "C" fn glColor4iv(v: *const GLint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4f(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue, alpha])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4fv: as glColor4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -588,7 +589,7 @@ pub extern "C" fn glColor4f(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: 
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor4fv(v: *const GLfloat) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLfloat, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLfloat, 4>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLfloat, 4>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4d: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -597,7 +598,7 @@ pub unsafe extern "C" fn glColor4fv(v: *const GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4d(red: GLdouble, green: GLdouble, blue: GLdouble, alpha: GLdouble) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue, alpha])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4dv: as glColor4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -606,7 +607,7 @@ pub extern "C" fn glColor4d(red: GLdouble, green: GLdouble, blue: GLdouble, alph
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLdouble, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLdouble, 4>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLdouble, 4>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4ub: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -615,7 +616,7 @@ pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4ub(red: GLubyte, green: GLubyte, blue: GLubyte, alpha: GLubyte) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue, alpha])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4ubv: as glColor4ub, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -624,7 +625,7 @@ pub extern "C" fn glColor4ub(red: GLubyte, green: GLubyte, blue: GLubyte, alpha:
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLubyte, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLubyte, 4>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLubyte, 4>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4us: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -633,7 +634,7 @@ pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4us(red: GLushort, green: GLushort, blue: GLushort, alpha: GLushort) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue, alpha])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4usv: as glColor4us, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -642,7 +643,7 @@ pub extern "C" fn glColor4us(red: GLushort, green: GLushort, blue: GLushort, alp
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLushort, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLushort, 4>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLushort, 4>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4ui: sets the current colour (alpha 1 where not given); integer forms map to [−1, 1] or [0, 1] as GL 1.5
@@ -651,7 +652,7 @@ pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4ui(red: GLuint, green: GLuint, blue: GLuint, alpha: GLuint) {
-    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))))
+    submit::<true>(|| Ok(Command::Color(color([red, green, blue, alpha]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue, alpha])); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glColor4uiv: as glColor4ui, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
@@ -660,7 +661,7 @@ pub extern "C" fn glColor4ui(red: GLuint, green: GLuint, blue: GLuint, alpha: GL
 /// `v` must be null or point to 4 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
-    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLuint, 4>(v) }?))))
+    submit::<true>(|| Ok(Command::Color(color(unsafe { read_array::<GLuint, 4>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLuint, 4>(v) }?)); { ctx.color(*a0); Ok(()) } })
 }
 
 /// glNormal3b: sets the current normal (stored as given, not normalized); integer forms map (2c+1)/(2^b−1).
@@ -668,7 +669,7 @@ pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNormal.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3b(nx: GLbyte, ny: GLbyte, nz: GLbyte) {
-    submit::<true>(|| Ok(Command::Normal(normal([nx, ny, nz]))))
+    submit::<true>(|| Ok(Command::Normal(normal([nx, ny, nz]))), |ctx| { let a0: &Vec3 = &(normal([nx, ny, nz])); { ctx.normal(*a0); Ok(()) } })
 }
 
 /// glNormal3bv: as glNormal3b, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -677,7 +678,7 @@ pub extern "C" fn glNormal3b(nx: GLbyte, ny: GLbyte, nz: GLbyte) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
-    submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLbyte, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLbyte, 3>(v) }?))), |ctx| { let a0: &Vec3 = &(normal(unsafe { read_array::<GLbyte, 3>(v) }?)); { ctx.normal(*a0); Ok(()) } })
 }
 
 /// glNormal3s: sets the current normal (stored as given, not normalized); integer forms map (2c+1)/(2^b−1).
@@ -685,7 +686,7 @@ pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNormal.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3s(nx: GLshort, ny: GLshort, nz: GLshort) {
-    submit::<true>(|| Ok(Command::Normal(normal([nx, ny, nz]))))
+    submit::<true>(|| Ok(Command::Normal(normal([nx, ny, nz]))), |ctx| { let a0: &Vec3 = &(normal([nx, ny, nz])); { ctx.normal(*a0); Ok(()) } })
 }
 
 /// glNormal3sv: as glNormal3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -694,7 +695,7 @@ pub extern "C" fn glNormal3s(nx: GLshort, ny: GLshort, nz: GLshort) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
-    submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLshort, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLshort, 3>(v) }?))), |ctx| { let a0: &Vec3 = &(normal(unsafe { read_array::<GLshort, 3>(v) }?)); { ctx.normal(*a0); Ok(()) } })
 }
 
 /// glNormal3i: sets the current normal (stored as given, not normalized); integer forms map (2c+1)/(2^b−1).
@@ -702,7 +703,7 @@ pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNormal.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3i(nx: GLint, ny: GLint, nz: GLint) {
-    submit::<true>(|| Ok(Command::Normal(normal([nx, ny, nz]))))
+    submit::<true>(|| Ok(Command::Normal(normal([nx, ny, nz]))), |ctx| { let a0: &Vec3 = &(normal([nx, ny, nz])); { ctx.normal(*a0); Ok(()) } })
 }
 
 /// glNormal3iv: as glNormal3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -711,7 +712,7 @@ pub extern "C" fn glNormal3i(nx: GLint, ny: GLint, nz: GLint) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
-    submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLint, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLint, 3>(v) }?))), |ctx| { let a0: &Vec3 = &(normal(unsafe { read_array::<GLint, 3>(v) }?)); { ctx.normal(*a0); Ok(()) } })
 }
 
 /// glNormal3f: sets the current normal (stored as given, not normalized); integer forms map (2c+1)/(2^b−1).
@@ -719,7 +720,7 @@ pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNormal.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3f(nx: GLfloat, ny: GLfloat, nz: GLfloat) {
-    submit::<true>(|| Ok(Command::Normal(normal([nx, ny, nz]))))
+    submit::<true>(|| Ok(Command::Normal(normal([nx, ny, nz]))), |ctx| { let a0: &Vec3 = &(normal([nx, ny, nz])); { ctx.normal(*a0); Ok(()) } })
 }
 
 /// glNormal3fv: as glNormal3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -728,7 +729,7 @@ pub extern "C" fn glNormal3f(nx: GLfloat, ny: GLfloat, nz: GLfloat) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glNormal3fv(v: *const GLfloat) {
-    submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLfloat, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLfloat, 3>(v) }?))), |ctx| { let a0: &Vec3 = &(normal(unsafe { read_array::<GLfloat, 3>(v) }?)); { ctx.normal(*a0); Ok(()) } })
 }
 
 /// glNormal3d: sets the current normal (stored as given, not normalized); integer forms map (2c+1)/(2^b−1).
@@ -736,7 +737,7 @@ pub unsafe extern "C" fn glNormal3fv(v: *const GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNormal.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3d(nx: GLdouble, ny: GLdouble, nz: GLdouble) {
-    submit::<true>(|| Ok(Command::Normal(normal([nx, ny, nz]))))
+    submit::<true>(|| Ok(Command::Normal(normal([nx, ny, nz]))), |ctx| { let a0: &Vec3 = &(normal([nx, ny, nz])); { ctx.normal(*a0); Ok(()) } })
 }
 
 /// glNormal3dv: as glNormal3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
@@ -745,7 +746,7 @@ pub extern "C" fn glNormal3d(nx: GLdouble, ny: GLdouble, nz: GLdouble) {
 /// `v` must be null or point to 3 readable values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
-    submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLdouble, 3>(v) }?))))
+    submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLdouble, 3>(v) }?))), |ctx| { let a0: &Vec3 = &(normal(unsafe { read_array::<GLdouble, 3>(v) }?)); { ctx.normal(*a0); Ok(()) } })
 }
 
 /// glEdgeFlag: the current edge flag: whether the following vertices of independent triangles, quads and polygons
@@ -753,14 +754,14 @@ pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEdgeFlag.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
-    submit::<true>(|| Ok(Command::EdgeFlag(flag != 0)))
+    submit::<true>(|| Ok(Command::EdgeFlag(flag != 0)), |ctx| { let a0: &bool = &(flag != 0); { ctx.edge_flag(*a0); Ok(()) } })
 }
 
 /// glEdgeFlagv: as glEdgeFlag, from `flag`, which must hold 1 value (null: GL_INVALID_VALUE).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEdgeFlag.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
-    submit::<true>(|| Ok(Command::EdgeFlag(unsafe { read_array::<GLboolean, 1>(flag) }?[0] != 0)))
+    submit::<true>(|| Ok(Command::EdgeFlag(unsafe { read_array::<GLboolean, 1>(flag) }?[0] != 0)), |ctx| { let a0: &bool = &(unsafe { read_array::<GLboolean, 1>(flag) }?[0] != 0); { ctx.edge_flag(*a0); Ok(()) } })
 }
 
 /// glRects: the rectangle with corners (x1, y1, x2, y2) in the plane z = 0, drawn as glBegin(GL_QUADS) with
@@ -769,7 +770,7 @@ pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRect.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRects(x1: GLshort, y1: GLshort, x2: GLshort, y2: GLshort) {
-    submit::<false>(|| Ok(Command::Rect(rect([x1, y1, x2, y2]))))
+    submit::<false>(|| Ok(Command::Rect(rect([x1, y1, x2, y2]))), |ctx| { let a0: &[f64; 4] = &(rect([x1, y1, x2, y2])); ctx.rect(*a0) })
 }
 
 /// glRecti: the rectangle with corners (x1, y1, x2, y2) in the plane z = 0, drawn as glBegin(GL_QUADS) with
@@ -778,7 +779,7 @@ pub extern "C" fn glRects(x1: GLshort, y1: GLshort, x2: GLshort, y2: GLshort) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRect.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRecti(x1: GLint, y1: GLint, x2: GLint, y2: GLint) {
-    submit::<false>(|| Ok(Command::Rect(rect([x1, y1, x2, y2]))))
+    submit::<false>(|| Ok(Command::Rect(rect([x1, y1, x2, y2]))), |ctx| { let a0: &[f64; 4] = &(rect([x1, y1, x2, y2])); ctx.rect(*a0) })
 }
 
 /// glRectf: the rectangle with corners (x1, y1, x2, y2) in the plane z = 0, drawn as glBegin(GL_QUADS) with
@@ -787,7 +788,7 @@ pub extern "C" fn glRecti(x1: GLint, y1: GLint, x2: GLint, y2: GLint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRect.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRectf(x1: GLfloat, y1: GLfloat, x2: GLfloat, y2: GLfloat) {
-    submit::<false>(|| Ok(Command::Rect(rect([x1, y1, x2, y2]))))
+    submit::<false>(|| Ok(Command::Rect(rect([x1, y1, x2, y2]))), |ctx| { let a0: &[f64; 4] = &(rect([x1, y1, x2, y2])); ctx.rect(*a0) })
 }
 
 /// glRectd: the rectangle with corners (x1, y1, x2, y2) in the plane z = 0, drawn as glBegin(GL_QUADS) with
@@ -796,31 +797,31 @@ pub extern "C" fn glRectf(x1: GLfloat, y1: GLfloat, x2: GLfloat, y2: GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRect.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRectd(x1: GLdouble, y1: GLdouble, x2: GLdouble, y2: GLdouble) {
-    submit::<false>(|| Ok(Command::Rect(rect([x1, y1, x2, y2]))))
+    submit::<false>(|| Ok(Command::Rect(rect([x1, y1, x2, y2]))), |ctx| { let a0: &[f64; 4] = &(rect([x1, y1, x2, y2])); ctx.rect(*a0) })
 }
 
 /// glRectsv: as glRects, from two corners `v1` and `v2` of 2 values each (null: GL_INVALID_VALUE).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glRectsv(v1: *const GLshort, v2: *const GLshort) {
-    submit::<false>(|| Ok(Command::Rect(rect(unsafe { corners(v1, v2) }?))))
+    submit::<false>(|| Ok(Command::Rect(rect(unsafe { corners(v1, v2) }?))), |ctx| { let a0: &[f64; 4] = &(rect(unsafe { corners(v1, v2) }?)); ctx.rect(*a0) })
 }
 
 /// glRectiv: as glRecti, from two corners `v1` and `v2` of 2 values each (null: GL_INVALID_VALUE).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glRectiv(v1: *const GLint, v2: *const GLint) {
-    submit::<false>(|| Ok(Command::Rect(rect(unsafe { corners(v1, v2) }?))))
+    submit::<false>(|| Ok(Command::Rect(rect(unsafe { corners(v1, v2) }?))), |ctx| { let a0: &[f64; 4] = &(rect(unsafe { corners(v1, v2) }?)); ctx.rect(*a0) })
 }
 
 /// glRectfv: as glRectf, from two corners `v1` and `v2` of 2 values each (null: GL_INVALID_VALUE).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glRectfv(v1: *const GLfloat, v2: *const GLfloat) {
-    submit::<false>(|| Ok(Command::Rect(rect(unsafe { corners(v1, v2) }?))))
+    submit::<false>(|| Ok(Command::Rect(rect(unsafe { corners(v1, v2) }?))), |ctx| { let a0: &[f64; 4] = &(rect(unsafe { corners(v1, v2) }?)); ctx.rect(*a0) })
 }
 
 /// glRectdv: as glRectd, from two corners `v1` and `v2` of 2 values each (null: GL_INVALID_VALUE).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glRectdv(v1: *const GLdouble, v2: *const GLdouble) {
-    submit::<false>(|| Ok(Command::Rect(rect(unsafe { corners(v1, v2) }?))))
+    submit::<false>(|| Ok(Command::Rect(rect(unsafe { corners(v1, v2) }?))), |ctx| { let a0: &[f64; 4] = &(rect(unsafe { corners(v1, v2) }?)); ctx.rect(*a0) })
 }
 
 // ----- framebuffer and raster state (GL 1.5 §3, §4) ----------------------------------------------------------------
@@ -830,21 +831,21 @@ pub unsafe extern "C" fn glRectdv(v1: *const GLdouble, v2: *const GLdouble) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClear.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    submit::<false>(|| Ok(Command::Clear(ClearMask::try_from(mask)?)))
+    submit::<false>(|| Ok(Command::Clear(ClearMask::try_from(mask)?)), |ctx| { let a0: &ClearMask = &(ClearMask::try_from(mask)?); ctx.clear(*a0) })
 }
 
 /// glClearColor: clamped to [0, 1].
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClearColor.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    submit::<false>(|| Ok(Command::ClearColor(Vec4::new(red, green, blue, alpha))))
+    submit::<false>(|| Ok(Command::ClearColor(Vec4::new(red, green, blue, alpha))), |ctx| { let a0: &Vec4 = &(Vec4::new(red, green, blue, alpha)); ctx.clear_color(*a0) })
 }
 
 /// glClearDepth: clamped to [0, 1].
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClearDepth.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
-    submit::<false>(|| Ok(Command::ClearDepth(depth)))
+    submit::<false>(|| Ok(Command::ClearDepth(depth)), |ctx| { let a0: &f64 = &(depth); ctx.clear_depth(*a0) })
 }
 
 /// glEnable: GL_DEPTH_TEST, GL_CULL_FACE, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DITHER, GL_SCISSOR_TEST, GL_LIGHTING,
@@ -852,14 +853,14 @@ pub extern "C" fn glClearDepth(depth: GLclampd) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEnable.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnable(cap: GLenum) {
-    submit::<false>(|| Ok(Command::Enable(dec(cap)?, true)))
+    submit::<false>(|| Ok(Command::Enable(dec(cap)?, true)), |ctx| { let a0: &Capability = &(dec(cap)?); let a1: &bool = &(true); ctx.set_enabled(*a0, *a1) })
 }
 
 /// glDisable: as glEnable.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEnable.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glDisable(cap: GLenum) {
-    submit::<false>(|| Ok(Command::Enable(dec(cap)?, false)))
+    submit::<false>(|| Ok(Command::Enable(dec(cap)?, false)), |ctx| { let a0: &Capability = &(dec(cap)?); let a1: &bool = &(false); ctx.set_enabled(*a0, *a1) })
 }
 
 /// glIsEnabled: GL_FALSE and GL_INVALID_ENUM for an unknown capability.
@@ -873,63 +874,63 @@ pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDepthFunc.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthFunc(func: GLenum) {
-    submit::<false>(|| Ok(Command::DepthFunc(dec(func)?)))
+    submit::<false>(|| Ok(Command::DepthFunc(dec(func)?)), |ctx| { let a0: &CompareFunc = &(dec(func)?); ctx.depth_func(*a0) })
 }
 
 /// glDepthMask.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDepthMask.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
-    submit::<false>(|| Ok(Command::DepthMask(flag != 0)))
+    submit::<false>(|| Ok(Command::DepthMask(flag != 0)), |ctx| { let a0: &bool = &(flag != 0); ctx.depth_mask(*a0) })
 }
 
 /// glColorMask.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorMask.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
-    submit::<false>(|| Ok(Command::ColorMask([red != 0, green != 0, blue != 0, alpha != 0])))
+    submit::<false>(|| Ok(Command::ColorMask([red != 0, green != 0, blue != 0, alpha != 0])), |ctx| { let a0: &[bool; 4] = &([red != 0, green != 0, blue != 0, alpha != 0]); ctx.color_mask(*a0) })
 }
 
 /// glCullFace: GL_FRONT, GL_BACK or GL_FRONT_AND_BACK.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCullFace.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    submit::<false>(|| Ok(Command::CullFace(dec(mode)?)))
+    submit::<false>(|| Ok(Command::CullFace(dec(mode)?)), |ctx| { let a0: &Face = &(dec(mode)?); ctx.cull_face(*a0) })
 }
 
 /// glFrontFace: GL_CW or GL_CCW.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFrontFace.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    submit::<false>(|| Ok(Command::FrontFace(dec(mode)?)))
+    submit::<false>(|| Ok(Command::FrontFace(dec(mode)?)), |ctx| { let a0: &FrontFace = &(dec(mode)?); ctx.front_face(*a0) })
 }
 
 /// glShadeModel: GL_FLAT, GL_SMOOTH or GL_PHONG_WIN (GL_WIN_phong_shading: per-pixel lighting).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glShadeModel.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glShadeModel(mode: GLenum) {
-    submit::<false>(|| Ok(Command::ShadeModel(dec(mode)?)))
+    submit::<false>(|| Ok(Command::ShadeModel(dec(mode)?)), |ctx| { let a0: &ShadeModel = &(dec(mode)?); ctx.shade_model(*a0) })
 }
 
 /// glPolygonMode: face GL_FRONT, GL_BACK or GL_FRONT_AND_BACK; mode GL_POINT, GL_LINE or GL_FILL.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPolygonMode.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
-    submit::<false>(|| Ok(Command::PolygonMode(dec(face)?, dec(mode)?)))
+    submit::<false>(|| Ok(Command::PolygonMode(dec(face)?, dec(mode)?)), |ctx| { let a0: &Face = &(dec(face)?); let a1: &PolygonMode = &(dec(mode)?); ctx.polygon_mode(*a0, *a1) })
 }
 
 /// glPointSize: GL_INVALID_VALUE when size <= 0.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPointSize.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPointSize(size: GLfloat) {
-    submit::<false>(|| Ok(Command::PointSize(size)))
+    submit::<false>(|| Ok(Command::PointSize(size)), |ctx| { let a0: &f32 = &(size); ctx.point_size(*a0) })
 }
 
 /// glLineWidth: GL_INVALID_VALUE when width <= 0.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLineWidth.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glLineWidth(width: GLfloat) {
-    submit::<false>(|| Ok(Command::LineWidth(width)))
+    submit::<false>(|| Ok(Command::LineWidth(width)), |ctx| { let a0: &f32 = &(width); ctx.line_width(*a0) })
 }
 
 /// glHint: target GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT,
@@ -937,7 +938,7 @@ pub extern "C" fn glLineWidth(width: GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glHint.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
-    submit::<false>(|| Ok(Command::Hint(dec(target)?, dec(mode)?)))
+    submit::<false>(|| Ok(Command::Hint(dec(target)?, dec(mode)?)), |ctx| { let a0: &HintTarget = &(dec(target)?); let a1: &HintMode = &(dec(mode)?); ctx.hint(*a0, *a1) })
 }
 
 /// glPixelStorei: pack and unpack alignment, row length, skip pixels/rows, swap bytes, LSB first.
@@ -1074,28 +1075,28 @@ pub unsafe extern "C" fn glReadPixels(x: GLint, y: GLint, width: GLsizei, height
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const GLfloat) {
-    submit::<false>(|| Ok(Command::Light(light_index(light)?, unsafe { light_param(pname, params, |x, _| x) }?)))
+    submit::<false>(|| Ok(Command::Light(light_index(light)?, unsafe { light_param(pname, params, |x, _| x) }?)), |ctx| { let a0: &usize = &(light_index(light)?); let a1: &LightParam = &(unsafe { light_param(pname, params, |x, _| x) }?); ctx.light(*a0, *a1) })
 }
 
 /// glLightiv: as glLightfv; colours map (2c+1)/(2³²−1), other values convert directly.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const GLint) {
-    submit::<false>(|| Ok(Command::Light(light_index(light)?, unsafe { light_param(pname, params, int_param(matches!(pname, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR))) }?)))
+    submit::<false>(|| Ok(Command::Light(light_index(light)?, unsafe { light_param(pname, params, int_param(matches!(pname, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR))) }?)), |ctx| { let a0: &usize = &(light_index(light)?); let a1: &LightParam = &(unsafe { light_param(pname, params, int_param(matches!(pname, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR))) }?); ctx.light(*a0, *a1) })
 }
 
 /// glLightf: as glLightfv with (param, 0, 0, 0). Like Mesa, a vector pname is accepted and stores that vector.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
-    submit::<false>(|| Ok(Command::Light(light_index(light)?, unsafe { light_param(pname, [param, 0.0, 0.0, 0.0].as_ptr(), |x, _| x) }?)))
+    submit::<false>(|| Ok(Command::Light(light_index(light)?, unsafe { light_param(pname, [param, 0.0, 0.0, 0.0].as_ptr(), |x, _| x) }?)), |ctx| { let a0: &usize = &(light_index(light)?); let a1: &LightParam = &(unsafe { light_param(pname, [param, 0.0, 0.0, 0.0].as_ptr(), |x, _| x) }?); ctx.light(*a0, *a1) })
 }
 
 /// glLighti: as glLightiv with (param, 0, 0, 0).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLight.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
-    submit::<false>(|| Ok(Command::Light(light_index(light)?, unsafe { light_param(pname, [param, 0, 0, 0].as_ptr(), int_param(matches!(pname, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR))) }?)))
+    submit::<false>(|| Ok(Command::Light(light_index(light)?, unsafe { light_param(pname, [param, 0, 0, 0].as_ptr(), int_param(matches!(pname, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR))) }?)), |ctx| { let a0: &usize = &(light_index(light)?); let a1: &LightParam = &(unsafe { light_param(pname, [param, 0, 0, 0].as_ptr(), int_param(matches!(pname, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR))) }?); ctx.light(*a0, *a1) })
 }
 
 /// glGetLightfv: `params` must have room for the pname's values (4, 3 or 1). Position and spot direction are
@@ -1126,28 +1127,28 @@ pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
-    submit::<true>(|| Ok(Command::Material(dec(face)?, unsafe { material_param(pname, params, |x, _| x) }?)))
+    submit::<true>(|| Ok(Command::Material(dec(face)?, unsafe { material_param(pname, params, |x, _| x) }?)), |ctx| { let a0: &Face = &(dec(face)?); let a1: &MaterialParam = &(unsafe { material_param(pname, params, |x, _| x) }?); { ctx.material(*a0, *a1); Ok(()) } })
 }
 
 /// glMaterialiv: as glMaterialfv; colours map (2c+1)/(2³²−1).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
-    submit::<true>(|| Ok(Command::Material(dec(face)?, unsafe { material_param(pname, params, int_param(pname != GL_SHININESS)) }?)))
+    submit::<true>(|| Ok(Command::Material(dec(face)?, unsafe { material_param(pname, params, int_param(pname != GL_SHININESS)) }?)), |ctx| { let a0: &Face = &(dec(face)?); let a1: &MaterialParam = &(unsafe { material_param(pname, params, int_param(pname != GL_SHININESS)) }?); { ctx.material(*a0, *a1); Ok(()) } })
 }
 
 /// glMaterialf: GL_SHININESS only (a vector pname gives GL_INVALID_ENUM; Mesa reads past the scalar there).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    submit::<true>(|| Ok(Command::Material(dec(face)?, shininess(pname, param)?)))
+    submit::<true>(|| Ok(Command::Material(dec(face)?, shininess(pname, param)?)), |ctx| { let a0: &Face = &(dec(face)?); let a1: &MaterialParam = &(shininess(pname, param)?); { ctx.material(*a0, *a1); Ok(()) } })
 }
 
 /// glMateriali: as glMaterialf.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMaterial.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
-    submit::<true>(|| Ok(Command::Material(dec(face)?, shininess(pname, param as f32)?)))
+    submit::<true>(|| Ok(Command::Material(dec(face)?, shininess(pname, param as f32)?)), |ctx| { let a0: &Face = &(dec(face)?); let a1: &MaterialParam = &(shininess(pname, param as f32)?); { ctx.material(*a0, *a1); Ok(()) } })
 }
 
 /// glGetMaterialfv: face GL_FRONT or GL_BACK (GL_FRONT_AND_BACK gives GL_INVALID_ENUM); `params` must have room
@@ -1179,28 +1180,28 @@ pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *m
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
-    submit::<false>(|| Ok(Command::LightModel(unsafe { light_model_param(pname, params, |x, _| x) }?)))
+    submit::<false>(|| Ok(Command::LightModel(unsafe { light_model_param(pname, params, |x, _| x) }?)), |ctx| { let a0: &LightModelParam = &(unsafe { light_model_param(pname, params, |x, _| x) }?); ctx.light_model(*a0) })
 }
 
 /// glLightModeliv: as glLightModelfv; the ambient colour maps (2c+1)/(2³²−1).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
-    submit::<false>(|| Ok(Command::LightModel(unsafe { light_model_param(pname, params, int_param(pname == GL_LIGHT_MODEL_AMBIENT)) }?)))
+    submit::<false>(|| Ok(Command::LightModel(unsafe { light_model_param(pname, params, int_param(pname == GL_LIGHT_MODEL_AMBIENT)) }?)), |ctx| { let a0: &LightModelParam = &(unsafe { light_model_param(pname, params, int_param(pname == GL_LIGHT_MODEL_AMBIENT)) }?); ctx.light_model(*a0) })
 }
 
 /// glLightModelf: as glLightModelfv with (param, 0, 0, 0) (GL_LIGHT_MODEL_AMBIENT is accepted, as in Mesa).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
-    submit::<false>(|| Ok(Command::LightModel(unsafe { light_model_param(pname, [param, 0.0, 0.0, 0.0].as_ptr(), |x, _| x) }?)))
+    submit::<false>(|| Ok(Command::LightModel(unsafe { light_model_param(pname, [param, 0.0, 0.0, 0.0].as_ptr(), |x, _| x) }?)), |ctx| { let a0: &LightModelParam = &(unsafe { light_model_param(pname, [param, 0.0, 0.0, 0.0].as_ptr(), |x, _| x) }?); ctx.light_model(*a0) })
 }
 
 /// glLightModeli: as glLightModeliv with (param, 0, 0, 0).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLightModel.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
-    submit::<false>(|| Ok(Command::LightModel(unsafe { light_model_param(pname, [param, 0, 0, 0].as_ptr(), int_param(pname == GL_LIGHT_MODEL_AMBIENT)) }?)))
+    submit::<false>(|| Ok(Command::LightModel(unsafe { light_model_param(pname, [param, 0, 0, 0].as_ptr(), int_param(pname == GL_LIGHT_MODEL_AMBIENT)) }?)), |ctx| { let a0: &LightModelParam = &(unsafe { light_model_param(pname, [param, 0, 0, 0].as_ptr(), int_param(pname == GL_LIGHT_MODEL_AMBIENT)) }?); ctx.light_model(*a0) })
 }
 
 /// glColorMaterial: face GL_FRONT, GL_BACK or GL_FRONT_AND_BACK; mode GL_EMISSION, GL_AMBIENT, GL_DIFFUSE,
@@ -1208,7 +1209,7 @@ pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorMaterial.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
-    submit::<false>(|| Ok(Command::ColorMaterial(dec(face)?, dec(mode)?)))
+    submit::<false>(|| Ok(Command::ColorMaterial(dec(face)?, dec(mode)?)), |ctx| { let a0: &Face = &(dec(face)?); let a1: &ColorMaterialMode = &(dec(mode)?); ctx.color_material(*a0, *a1) })
 }
 
 // ----- display lists (GL 1.5 §5.4) ---------------------------------------------------------------------------------
@@ -1234,7 +1235,7 @@ pub extern "C" fn glEndList() {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCallList.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glCallList(list: GLuint) {
-    submit::<true>(|| Ok(Command::CallList(list)))
+    submit::<true>(|| Ok(Command::CallList(list)), |ctx| { let a0: &u32 = &(list); ctx.call_list(*a0) })
 }
 
 /// glCallLists: executes the `n` lists named by GL_LIST_BASE plus each offset in `lists`, read as `type`
@@ -1243,14 +1244,14 @@ pub extern "C" fn glCallList(list: GLuint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCallLists.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glCallLists(n: GLsizei, r#type: GLenum, lists: *const c_void) {
-    submit::<true>(|| Ok(Command::CallLists(unsafe { list_offsets(n, r#type, lists) }?)))
+    submit::<true>(|| Ok(Command::CallLists(unsafe { list_offsets(n, r#type, lists) }?)), |ctx| { let a0: &Box<[u32]> = &(unsafe { list_offsets(n, r#type, lists) }?); ctx.call_lists(a0) })
 }
 
 /// glListBase: the offset glCallLists adds to each name.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glListBase.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glListBase(base: GLuint) {
-    submit::<false>(|| Ok(Command::ListBase(base)))
+    submit::<false>(|| Ok(Command::ListBase(base)), |ctx| { let a0: &u32 = &(base); ctx.list_base(*a0) })
 }
 
 /// glGenLists: the first of `range` consecutive unused list names, each now in use by an empty list; 0 when
@@ -1283,7 +1284,7 @@ pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushAttrib.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushAttrib(mask: GLbitfield) {
-    submit::<false>(|| Ok(Command::PushAttrib(mask)))
+    submit::<false>(|| Ok(Command::PushAttrib(mask)), |ctx| { let a0: &u32 = &(mask); ctx.push_attrib(*a0) })
 }
 
 /// glPopAttrib: restores the groups saved by the matching glPushAttrib; GL_STACK_UNDERFLOW when the stack is
@@ -1291,7 +1292,7 @@ pub extern "C" fn glPushAttrib(mask: GLbitfield) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushAttrib.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPopAttrib() {
-    submit::<false>(|| Ok(Command::PopAttrib))
+    submit::<false>(|| Ok(Command::PopAttrib), |ctx| { ctx.pop_attrib() })
 }
 
 /// glPushClientAttrib: saves the client attribute groups named by `mask` (GL_CLIENT_PIXEL_STORE_BIT,

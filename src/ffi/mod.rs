@@ -158,30 +158,26 @@ pub fn cmd<R: Default>(f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R 
     gl(|c| if c.in_begin() { Err(GlError::InvalidOperation) } else { f(c) })
 }
 
-/// Submits a recorded command to the current context: `decode` builds it from the entry point's arguments (run
-/// only when there is a current context), and `Context::submit_decoded` executes it or puts it in the display list
-/// being compiled. `BEGIN_OK` says whether the command is legal between glBegin and glEnd.
-///
-/// Immediate execution is written out here rather than in a shared function, so that each entry point's command
-/// is built and matched where it is known: the match in `Command::execute` folds to the one method it calls.
+/// Submits a recorded command to the current context (nothing happens without one): while a display list is
+/// compiled, `record` builds the command from the entry point's arguments and `Context::submit_decoded` puts it
+/// in the list; otherwise `run` decodes the same arguments and executes the command directly (both closures are
+/// generated from the command's table row, so that the immediate path builds no `Command` value). `BEGIN_OK` says
+/// whether the command is legal between glBegin and glEnd; the decoding's error, or the execution's, is recorded.
 #[inline(always)]
-pub fn submit<const BEGIN_OK: bool>(decode: impl FnOnce() -> Result<Command, GlError>) {
+pub fn submit<const BEGIN_OK: bool>(
+    record: impl FnOnce() -> Result<Command, GlError>,
+    run: impl FnOnce(&mut Context) -> Result<(), GlError>,
+) {
     with_current(|os| {
         let ctx = &mut os.ctx;
         if ctx.compiling_list() {
-            return ctx.submit_decoded(decode(), BEGIN_OK);
+            return ctx.submit_decoded(record(), BEGIN_OK);
         }
         if !BEGIN_OK && ctx.in_begin() {
             return ctx.record_error(GlError::InvalidOperation);
         }
-        match decode() {
-            Ok(cmd) => {
-                if let Err(e) = cmd.execute(ctx) {
-                    ctx.record_error(e);
-                }
-                cmd.dispose();
-            }
-            Err(e) => ctx.record_error(e),
+        if let Err(e) = run(ctx) {
+            ctx.record_error(e);
         }
     })
 }
