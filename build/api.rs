@@ -352,7 +352,15 @@ fn gl_rs(t: &Table) -> String {
                             .iter()
                             .zip(&cmd.fields)
                             .enumerate()
-                            .map(|(i, (a, ty))| format!("let a{i}: &{ty} = &({a}); "))
+                            .map(|(i, (a, ty))| match ty.strip_prefix("Box<").and_then(|t| t.strip_suffix('>')) {
+                                // A boxed payload is not boxed to execute at once: `Box::new(v)` binds &&v (the
+                                // execution reads **a0), another boxed value binds as a reference to its contents.
+                                Some(inner) => match a.strip_prefix("Box::new(").and_then(|v| v.strip_suffix(')')) {
+                                    Some(v) => format!("let a{i}: &&{inner} = &&({v}); "),
+                                    None => format!("let a{i}: &{inner} = &({a}); "),
+                                },
+                                None => format!("let a{i}: &{ty} = &({a}); "),
+                            })
                             .collect();
                         writeln!(
                             s,

@@ -38,7 +38,7 @@ pub extern "C" fn glLoadIdentity() {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadMatrix.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
-    submit::<false>(|| Ok(Command::LoadMatrix(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()))), |ctx| { let a0: &Box<matrix::MatrixArg> = &(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into())); ctx.load_matrix(**a0) })
+    submit::<false>(|| Ok(Command::LoadMatrix(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()))), |ctx| { let a0: &&matrix::MatrixArg = &&(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()); ctx.load_matrix(**a0) })
 }
 
 /// glLoadMatrixd: `m` holds 16 doubles, column-major, converted to float (and kept as doubles too under softgl's
@@ -46,21 +46,21 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadMatrix.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
-    submit::<false>(|| Ok(Command::LoadMatrix(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into()))), |ctx| { let a0: &Box<matrix::MatrixArg> = &(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into())); ctx.load_matrix(**a0) })
+    submit::<false>(|| Ok(Command::LoadMatrix(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into()))), |ctx| { let a0: &&matrix::MatrixArg = &&(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into()); ctx.load_matrix(**a0) })
 }
 
 /// glMultMatrixf: current = current · m, `m` 16 floats column-major (null: GL_INVALID_VALUE).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultMatrix.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
-    submit::<false>(|| Ok(Command::MultMatrix(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()))), |ctx| { let a0: &Box<matrix::MatrixArg> = &(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into())); ctx.mult_matrix(**a0) })
+    submit::<false>(|| Ok(Command::MultMatrix(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()))), |ctx| { let a0: &&matrix::MatrixArg = &&(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()); ctx.mult_matrix(**a0) })
 }
 
 /// glMultMatrixd: as glMultMatrixf with doubles converted to float.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultMatrix.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
-    submit::<false>(|| Ok(Command::MultMatrix(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into()))), |ctx| { let a0: &Box<matrix::MatrixArg> = &(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into())); ctx.mult_matrix(**a0) })
+    submit::<false>(|| Ok(Command::MultMatrix(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into()))), |ctx| { let a0: &&matrix::MatrixArg = &&(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).into()); ctx.mult_matrix(**a0) })
 }
 
 /// glPushMatrix: GL_STACK_OVERFLOW when the stack is full (32 / 32 / 10 deep).
@@ -1244,7 +1244,7 @@ pub extern "C" fn glCallList(list: GLuint) {
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCallLists.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glCallLists(n: GLsizei, r#type: GLenum, lists: *const c_void) {
-    submit::<true>(|| Ok(Command::CallLists(unsafe { list_offsets(n, r#type, lists) }?)), |ctx| { let a0: &Box<[u32]> = &(unsafe { list_offsets(n, r#type, lists) }?); ctx.call_lists(a0) })
+    submit::<true>(|| Ok(Command::CallLists(unsafe { list_offsets(n, r#type, lists) }?)), |ctx| { let a0: &[u32] = &(unsafe { list_offsets(n, r#type, lists) }?); ctx.call_lists(a0) })
 }
 
 /// glListBase: the offset glCallLists adds to each name.
