@@ -8,20 +8,9 @@ use softgl::context::lists::ListMode;
 use softgl::state::lighting::LightParam;
 use softgl::{Capability, ClearMask, Context, ContextConfig, Precision, Primitive};
 
-/// A deterministic generator (splitmix64).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn f(&mut self) -> f32 {
-        (self.next() >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
-    }
-}
+mod support;
+
+use support::Rng;
 
 /// A glBegin … glEnd run with colours and normals at random places (sometimes none before the first vertex).
 fn run(rng: &mut Rng, mode: Primitive, n: usize) -> Vec<Command> {

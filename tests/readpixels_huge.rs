@@ -9,7 +9,6 @@
 
 use softgl::enums::*;
 use softgl::ffi::gl::*;
-use softgl::ffi::osmesa::*;
 use std::collections::HashMap;
 use std::ptr::null_mut;
 use std::time::{Duration, Instant};
@@ -19,41 +18,27 @@ const W: i32 = 44;
 const H: i32 = 222;
 const SENTINEL: u8 = 0xA5;
 
-/// A current 44 x 222 RGBA context drawing into its own buffer, with a different colour in every pixel.
-struct Current {
-    ctx: OSMesaContext,
-    _buf: Vec<u8>,
-}
+mod support;
 
-impl Current {
-    fn new() -> Current {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, null_mut());
-        assert!(!ctx.is_null());
-        let mut buf = vec![0u8; (W * H * 4) as usize];
-        assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, W, H), 1);
-        glMatrixMode(GL_PROJECTION);
-        glLoadIdentity();
-        glOrtho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0);
-        glMatrixMode(GL_MODELVIEW);
-        glLoadIdentity();
-        glBegin(GL_POINTS);
-        for y in 0..H {
-            for x in 0..W {
-                glColor4ub((x * 5) as u8, y as u8, ((x + y) * 3) as u8, (255 - x * 3 - y) as u8);
-                glVertex2f(x as f32 + 0.5, y as f32 + 0.5);
-            }
+/// A current 44 x 222 RGBA context with a different colour in every pixel.
+fn painted() -> support::Current {
+    let c = support::Current::new(W, H);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glBegin(GL_POINTS);
+    for y in 0..H {
+        for x in 0..W {
+            glColor4ub((x * 5) as u8, y as u8, ((x + y) * 3) as u8, (255 - x * 3 - y) as u8);
+            glVertex2f(x as f32 + 0.5, y as f32 + 0.5);
         }
-        glEnd();
-        glFinish();
-        assert_eq!(glGetError(), GL_NO_ERROR);
-        Current { ctx, _buf: buf }
     }
-}
-
-impl Drop for Current {
-    fn drop(&mut self) {
-        OSMesaDestroyContext(self.ctx);
-    }
+    glEnd();
+    glFinish();
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    c
 }
 
 /// Bytes per pixel of the formats and types used here.
@@ -168,14 +153,14 @@ fn read_huge(x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32) -> usize {
 
 #[test]
 fn int_max_rows_far_left_write_nothing_quickly() {
-    let _c = Current::new();
+    let _c = painted();
     // Issue 9's first call: 6-10 s before clipping; no column overlaps.
     assert_eq!(read_huge(-8602, 0, 4, i32::MAX, GL_ALPHA, GL_BYTE), 0);
 }
 
 #[test]
 fn int_max_columns_write_the_overlap_quickly() {
-    let _c = Current::new();
+    let _c = painted();
     // Issue 9's second call: about half an hour before clipping.
     assert_eq!(read_huge(7, 0, i32::MAX, 96, GL_ALPHA, GL_BYTE), (W as usize - 7) * 96);
     assert_eq!(read_huge(-3, 5, i32::MAX, 96, GL_ALPHA, GL_BYTE), W as usize * 96);
@@ -185,7 +170,7 @@ fn int_max_columns_write_the_overlap_quickly() {
 
 #[test]
 fn huge_negative_origins_skip_into_the_image() {
-    let _c = Current::new();
+    let _c = painted();
     // 2^31 - 101 rows below the framebuffer are skipped; rows 0..100 overlap.
     assert_eq!(read_huge(-2, -(i32::MAX - 100), 4, i32::MAX, GL_ALPHA, GL_UNSIGNED_BYTE), 2 * 100);
     // 2^31 - 101 columns left of it are skipped; the whole width overlaps.
@@ -197,7 +182,7 @@ fn huge_negative_origins_skip_into_the_image() {
 
 #[test]
 fn int_min_and_int_max_origins_write_nothing() {
-    let _c = Current::new();
+    let _c = painted();
     assert_eq!(read_huge(i32::MIN, 0, i32::MAX, 3, GL_ALPHA, GL_BYTE), 0);
     assert_eq!(read_huge(0, i32::MIN, 4, i32::MAX, GL_ALPHA, GL_BYTE), 0);
     assert_eq!(read_huge(i32::MIN, i32::MIN, 1, 1, GL_RGBA, GL_FLOAT), 0);
@@ -208,7 +193,7 @@ fn int_min_and_int_max_origins_write_nothing() {
 
 #[test]
 fn zero_sizes_write_nothing() {
-    let _c = Current::new();
+    let _c = painted();
     assert_eq!(read_huge(0, 0, 0, i32::MAX, GL_RGBA, GL_FLOAT), 0);
     assert_eq!(read_huge(0, 0, i32::MAX, 0, GL_RGBA, GL_FLOAT), 0);
     assert_eq!(read_huge(i32::MIN, i32::MAX, 0, 0, GL_ALPHA, GL_BYTE), 0);
@@ -216,7 +201,7 @@ fn zero_sizes_write_nothing() {
 
 #[test]
 fn a_request_past_the_address_space_is_refused_and_writes_nothing() {
-    let _c = Current::new();
+    let _c = painted();
     // 2^31 rows of 2^31 RGBA floats: past isize::MAX bytes, so no caller can hold it; GL_INVALID_VALUE (Mesa
     // would write the overlap through its pointer arithmetic).
     let mut px = [3u8; 16];

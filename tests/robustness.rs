@@ -10,27 +10,9 @@ use std::ptr::{null, null_mut};
 const W: i32 = 32;
 const H: i32 = 32;
 
-/// A context current on this thread with its own buffer, released and destroyed on drop.
-struct Current {
-    ctx: OSMesaContext,
-    buf: Vec<u8>,
-}
+mod support;
 
-impl Current {
-    fn new() -> Current {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, null_mut());
-        assert!(!ctx.is_null());
-        let mut buf = vec![0u8; (W * H * 4) as usize];
-        assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, W, H), 1);
-        Current { ctx, buf }
-    }
-}
-
-impl Drop for Current {
-    fn drop(&mut self) {
-        OSMesaDestroyContext(self.ctx);
-    }
-}
+use support::Current;
 
 fn err() -> u32 {
     glGetError()
@@ -63,7 +45,7 @@ fn without_a_context_every_call_is_a_no_op() {
 
 #[test]
 fn null_pointers_give_invalid_value_or_nothing() {
-    let _c = Current::new();
+    let _c = Current::new(W, H);
     unsafe {
         glVertex3fv(null());
         assert_eq!(err(), GL_INVALID_VALUE);
@@ -125,7 +107,7 @@ fn bad_contexts_and_buffers_are_refused() {
 
 #[test]
 fn a_context_is_current_in_one_thread_at_a_time() {
-    let c = Current::new();
+    let c = Current::new(W, H);
     let addr = c.ctx as usize;
     let other = std::thread::spawn(move || {
         let mut buf = vec![0u8; 16 * 16 * 4];
@@ -143,7 +125,7 @@ fn a_context_is_current_in_one_thread_at_a_time() {
 
 #[test]
 fn extreme_geometry_draws_without_crashing() {
-    let c = Current::new();
+    let c = Current::new(W, H);
     glClearColor(0.0, 0.0, 0.0, 0.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
@@ -187,7 +169,7 @@ fn extreme_geometry_draws_without_crashing() {
 
 #[test]
 fn absurd_read_sizes_are_refused() {
-    let _c = Current::new();
+    let _c = Current::new(W, H);
     let mut px = [3u8; 16];
     unsafe {
         glPixelStorei(GL_PACK_ROW_LENGTH, i32::MAX);
@@ -220,7 +202,7 @@ fn get_proc_address_finds_real_functions() {
 /// ran for minutes and took gigabytes). Reserving and deleting names now costs the runs they touch.
 #[test]
 fn huge_list_ranges_are_reserved_and_deleted_at_once() {
-    let _c = Current::new();
+    let _c = Current::new(W, H);
     let t = std::time::Instant::now();
     let first = glGenLists(i32::MAX);
     assert_eq!(first, 1);

@@ -123,6 +123,7 @@ pub fn set_current_ptr(p: *mut OsContext) {
 }
 
 /// Runs `f` on the current OSMesa context, catching panics; returns `R::default()` without a context.
+#[inline(always)]
 pub fn with_current<R: Default>(f: impl FnOnce(&mut OsContext) -> R) -> R {
     let p = current_ptr();
     if p.is_null() {
