@@ -9,9 +9,11 @@
 //!
 //! ```text
 //! ## Title                       a section of the entry points (a comment line in gl.rs)
-//! command [begin] Name(T, ..) => EXPR
-//!     a recorded command: its payload types, and how it executes (`ctx` is the context, a0, a1, .. the payload
-//!     fields by reference); `begin` marks it legal between glBegin and glEnd
+//! command [begin] Name(T, ..) [dirty(PARTS)] => EXPR
+//!     a recorded command: its payload types, what it leaves stale in the plan (`state::Dirty` parts joined by
+//!     `|`, generated as `command::dirty::NAME` for the method that executes it; `capability` for glEnable), and
+//!     how it executes (`ctx` is the context, a0, a1, .. the payload fields by reference); `begin` marks it legal
+//!     between glBegin and glEnd
 //! gl glName(p: CType, ..) [-> CType] => Name(..)
 //!     an entry point that builds the command `Name` from its arguments (may use `?`; an error is the command's
 //!     error, raised when it executes)
@@ -55,6 +57,8 @@ struct Command {
     begin: bool,
     fields: Vec<String>,
     exec: String,
+    /// The `Dirty` parts it leaves stale (`|`-separated), "capability" for glEnable's, None for nothing.
+    dirty: Option<String>,
 }
 
 #[derive(Debug)]
@@ -211,11 +215,18 @@ fn parse(text: &str) -> Table {
                 Some(r) => (true, r),
                 None => (false, rest),
             };
+            let (rest, dirty) = match rest.rfind(" dirty(") {
+                Some(i) => {
+                    let d = rest[i + " dirty(".len()..].trim().strip_suffix(')').expect("dirty(...) closes");
+                    (&rest[..i], Some(d.to_string()))
+                }
+                None => (rest, None),
+            };
             let (name, fields) = match rest.find('(') {
                 Some(i) => (rest[..i].trim().to_string(), split_top(&rest[i + 1..rest.rfind(')').unwrap()], ',')),
                 None => (rest.trim().to_string(), Vec::new()),
             };
-            t.commands.push(Command { name, begin, fields, exec: expr });
+            t.commands.push(Command { name, begin, fields, exec: expr, dirty });
         } else if let Some(rest) = head.strip_prefix("gl ") {
             let (now, rest) = match rest.strip_prefix("now ") {
                 Some(r) => (true, r),
@@ -441,6 +452,26 @@ fn command_rs(t: &Table) -> String {
         writeln!(s, "            Command::{pat} => {},", c.exec).unwrap();
     }
     s.push_str("        }\n    }\n}\n");
+    s.push_str(
+        "\n/// What each command leaves stale in the plan, from the table's `dirty(...)`: the `Context` method that\n\
+         /// executes it marks these (`Capability::dirty` says it for glEnable; a command not listed changes nothing\n\
+         /// derived).\npub mod dirty {\n    use crate::state::Dirty;\n",
+    );
+    for c in &t.commands {
+        let Some(d) = c.dirty.as_deref().filter(|d| *d != "capability") else { continue };
+        let parts: Vec<String> = d.split('|').map(|p| format!("Dirty::{}", p.trim())).collect();
+        let mut konst = String::new();
+        for (i, ch) in c.name.chars().enumerate() {
+            if ch.is_uppercase() && i > 0 {
+                konst.push('_');
+            }
+            konst.push(ch.to_ascii_uppercase());
+        }
+        writeln!(s, "    /// {}.", c.name).unwrap();
+        let value = parts.iter().skip(1).fold(parts[0].clone(), |acc, p| format!("{acc}.union({p})"));
+        writeln!(s, "    pub const {konst}: Dirty = {value};").unwrap();
+    }
+    s.push_str("}\n");
     s
 }
 

@@ -168,3 +168,64 @@ impl Command {
         }
     }
 }
+
+/// What each command leaves stale in the plan, from the table's `dirty(...)`: the `Context` method that
+/// executes it marks these (`Capability::dirty` says it for glEnable; a command not listed changes nothing
+/// derived).
+pub mod dirty {
+    use crate::state::Dirty;
+    /// LoadIdentity.
+    pub const LOAD_IDENTITY: Dirty = Dirty::TRANSFORM;
+    /// LoadMatrix.
+    pub const LOAD_MATRIX: Dirty = Dirty::TRANSFORM;
+    /// MultMatrix.
+    pub const MULT_MATRIX: Dirty = Dirty::TRANSFORM;
+    /// PushMatrix.
+    pub const PUSH_MATRIX: Dirty = Dirty::TRANSFORM;
+    /// PopMatrix.
+    pub const POP_MATRIX: Dirty = Dirty::TRANSFORM;
+    /// Translate.
+    pub const TRANSLATE: Dirty = Dirty::TRANSFORM;
+    /// Rotate.
+    pub const ROTATE: Dirty = Dirty::TRANSFORM;
+    /// Scale.
+    pub const SCALE: Dirty = Dirty::TRANSFORM;
+    /// Ortho.
+    pub const ORTHO: Dirty = Dirty::TRANSFORM;
+    /// Frustum.
+    pub const FRUSTUM: Dirty = Dirty::TRANSFORM;
+    /// Viewport.
+    pub const VIEWPORT: Dirty = Dirty::VIEWPORT;
+    /// DepthRange.
+    pub const DEPTH_RANGE: Dirty = Dirty::VIEWPORT;
+    /// Scissor.
+    pub const SCISSOR: Dirty = Dirty::SCISSOR;
+    /// DepthFunc.
+    pub const DEPTH_FUNC: Dirty = Dirty::FRAGMENT;
+    /// DepthMask.
+    pub const DEPTH_MASK: Dirty = Dirty::FRAGMENT;
+    /// ColorMask.
+    pub const COLOR_MASK: Dirty = Dirty::FRAGMENT;
+    /// CullFace.
+    pub const CULL_FACE: Dirty = Dirty::RASTER;
+    /// FrontFace.
+    pub const FRONT_FACE: Dirty = Dirty::RASTER;
+    /// ShadeModel.
+    pub const SHADE_MODEL: Dirty = Dirty::RASTER;
+    /// PolygonMode.
+    pub const POLYGON_MODE: Dirty = Dirty::RASTER;
+    /// PointSize.
+    pub const POINT_SIZE: Dirty = Dirty::RASTER;
+    /// LineWidth.
+    pub const LINE_WIDTH: Dirty = Dirty::RASTER;
+    /// Hint.
+    pub const HINT: Dirty = Dirty::RASTER;
+    /// Light.
+    pub const LIGHT: Dirty = Dirty::LIGHTING;
+    /// LightModel.
+    pub const LIGHT_MODEL: Dirty = Dirty::LIGHTING;
+    /// ColorMaterial.
+    pub const COLOR_MATERIAL: Dirty = Dirty::LIGHTING;
+    /// PopAttrib.
+    pub const POP_ATTRIB: Dirty = Dirty::ALL;
+}

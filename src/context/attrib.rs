@@ -2,6 +2,7 @@
 //! check and the sticky error around `State`'s stacks (`state/attrib.rs`, which says what each bit saves).
 
 use super::Context;
+use crate::command::dirty;
 use crate::error::GlError;
 use crate::framebuffer::ColorStorage;
 use crate::plan::Dirty;
@@ -45,7 +46,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_STACK_UNDERFLOW with an empty stack; GL_INVALID_OPERATION between glBegin and glEnd. Nothing changes on
     /// error.
     pub fn pop_attrib(&mut self) -> Result<(), GlError> {
-        self.command(Dirty::ALL, |c| c.state.pop_attrib())
+        self.command(dirty::POP_ATTRIB, |c| c.state.pop_attrib())
     }
 
     /// glPushClientAttrib: saves the client groups `mask` names (GL_CLIENT_PIXEL_STORE_BIT,

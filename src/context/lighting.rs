@@ -2,6 +2,7 @@
 //! as `Context` methods.
 
 use super::*;
+use crate::command::dirty;
 
 impl<C: ColorStorage> Context<C> {
     // ----- lighting (GL 1.5 §2.14) -------------------------------------------------------------------------------
@@ -24,7 +25,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_ENUM for a light ≥ GL_MAX_LIGHTS; GL_INVALID_OPERATION between glBegin and glEnd. (Range errors
     /// come from `LightParam::decode`.)
     pub fn light(&mut self, light: usize, param: LightParam) -> Result<(), GlError> {
-        self.command(Dirty::LIGHTING, |c| {
+        self.command(dirty::LIGHT, |c| {
             if light >= MAX_LIGHTS {
                 return Err(GlError::InvalidEnum);
             }
@@ -96,7 +97,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn light_model(&mut self, param: LightModelParam) -> Result<(), GlError> {
-        self.command(Dirty::LIGHTING, |c| {
+        self.command(dirty::LIGHT_MODEL, |c| {
             let m = &mut c.state.lighting.model;
             match param {
                 LightModelParam::Ambient(v) => m.ambient = v,
@@ -127,7 +128,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn color_material(&mut self, face: Face, mode: ColorMaterialMode) -> Result<(), GlError> {
-        self.command(Dirty::LIGHTING, |c| {
+        self.command(dirty::COLOR_MATERIAL, |c| {
             let l = &mut c.state.lighting;
             l.color_material.face = face;
             l.color_material.mode = mode;

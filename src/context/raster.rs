@@ -2,21 +2,7 @@
 //! depth function and mask, colour mask, culling, shade model, polygon mode, point size, line width, hints.
 
 use super::*;
-
-/// What enabling or disabling `cap` leaves stale in the plan.
-fn dirty_of(cap: Capability) -> Dirty {
-    match cap {
-        Capability::DepthTest => Dirty::FRAGMENT,
-        Capability::CullFace => Dirty::RASTER,
-        Capability::ScissorTest => Dirty::SCISSOR,
-        Capability::Dither => Dirty::NONE,
-        Capability::Normalize
-        | Capability::RescaleNormal
-        | Capability::Lighting
-        | Capability::Light(_)
-        | Capability::ColorMaterial => Dirty::LIGHTING,
-    }
-}
+use crate::command::dirty;
 
 impl<C: ColorStorage> Context<C> {
     // ----- enables and raster state -------------------------------------------------------------------------------
@@ -37,7 +23,7 @@ impl<C: ColorStorage> Context<C> {
     /// glEnd.
     pub fn set_enabled(&mut self, cap: Capability, on: bool) -> Result<(), GlError> {
         // Enabling colour material copies the current colour into the tracked attributes at once.
-        self.command(dirty_of(cap), |c| c.state.set_enabled(cap, on))
+        self.command(cap.dirty(), |c| c.state.set_enabled(cap, on))
     }
 
     /// glIsEnabled.
@@ -71,7 +57,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_func(&mut self, f: CompareFunc) -> Result<(), GlError> {
-        self.command(Dirty::FRAGMENT, |c| {
+        self.command(dirty::DEPTH_FUNC, |c| {
             c.state.depth.func = f;
             Ok(())
         })
@@ -93,7 +79,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_mask(&mut self, write: bool) -> Result<(), GlError> {
-        self.command(Dirty::FRAGMENT, |c| {
+        self.command(dirty::DEPTH_MASK, |c| {
             c.state.depth.writemask = write;
             Ok(())
         })
@@ -114,7 +100,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn color_mask(&mut self, mask: [bool; 4]) -> Result<(), GlError> {
-        self.command(Dirty::FRAGMENT, |c| {
+        self.command(dirty::COLOR_MASK, |c| {
             c.state.color_buffer.writemask = mask;
             Ok(())
         })
@@ -139,7 +125,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn cull_face(&mut self, face: Face) -> Result<(), GlError> {
-        self.command(Dirty::RASTER, |c| {
+        self.command(dirty::CULL_FACE, |c| {
             c.state.polygon.cull_face_mode = face;
             Ok(())
         })
@@ -164,7 +150,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn front_face(&mut self, dir: FrontFace) -> Result<(), GlError> {
-        self.command(Dirty::RASTER, |c| {
+        self.command(dirty::FRONT_FACE, |c| {
             c.state.polygon.front_face = dir;
             Ok(())
         })
@@ -190,7 +176,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd (even when the mode is unchanged).
     pub fn shade_model(&mut self, m: ShadeModel) -> Result<(), GlError> {
-        self.command(Dirty::RASTER, |c| {
+        self.command(dirty::SHADE_MODEL, |c| {
             c.state.lighting.shade_model = m;
             Ok(())
         })
@@ -208,7 +194,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn polygon_mode(&mut self, face: Face, mode: PolygonMode) -> Result<(), GlError> {
-        self.command(Dirty::RASTER, |c| {
+        self.command(dirty::POLYGON_MODE, |c| {
             if face != Face::Back {
                 c.state.polygon.polygon_mode[0] = mode;
             }
@@ -237,7 +223,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_VALUE when size <= 0; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn point_size(&mut self, size: f32) -> Result<(), GlError> {
-        self.command(Dirty::RASTER, |c| {
+        self.command(dirty::POINT_SIZE, |c| {
             if size <= 0.0 {
                 return Err(GlError::InvalidValue);
             }
@@ -259,7 +245,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_VALUE when width <= 0; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn line_width(&mut self, width: f32) -> Result<(), GlError> {
-        self.command(Dirty::RASTER, |c| {
+        self.command(dirty::LINE_WIDTH, |c| {
             if width <= 0.0 {
                 return Err(GlError::InvalidValue);
             }
@@ -282,7 +268,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn hint(&mut self, target: HintTarget, mode: HintMode) -> Result<(), GlError> {
-        self.command(Dirty::RASTER, |c| {
+        self.command(dirty::HINT, |c| {
             *c.state.hint.get_mut(target) = mode;
             Ok(())
         })

@@ -2,6 +2,7 @@
 //! scissor box (§4.1.2), as `Context` methods.
 
 use super::*;
+use crate::command::dirty;
 
 impl<C: ColorStorage> Context<C> {
     // ----- matrices (GL 1.5 §2.11.2) ----------------------------------------------------------------------------
@@ -26,8 +27,13 @@ impl<C: ColorStorage> Context<C> {
     }
 
     /// Changes the current matrix with `f` and its f64 copy (if kept) with `f64`.
-    fn edit_matrix(&mut self, f: impl FnOnce(&mut Mat4), f64: impl FnOnce(&mut DMat4)) -> Result<(), GlError> {
-        self.command(Dirty::TRANSFORM, |c| {
+    fn edit_matrix(
+        &mut self,
+        dirty: Dirty,
+        f: impl FnOnce(&mut Mat4),
+        f64: impl FnOnce(&mut DMat4),
+    ) -> Result<(), GlError> {
+        self.command(dirty, |c| {
             let stack = c.state.current_matrix();
             f(stack.top_mut());
             stack.edit64(f64);
@@ -61,7 +67,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn load_identity(&mut self) -> Result<(), GlError> {
-        self.command(Dirty::TRANSFORM, |c| {
+        self.command(dirty::LOAD_IDENTITY, |c| {
             let stack = c.state.current_matrix();
             *stack.top_mut() = Mat4::IDENTITY;
             stack.edit64(|m| *m = DMat4::IDENTITY);
@@ -86,7 +92,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn load_matrix(&mut self, m: impl Into<MatrixArg>) -> Result<(), GlError> {
         let m = m.into();
-        self.command(Dirty::TRANSFORM, |c| {
+        self.command(dirty::LOAD_MATRIX, |c| {
             let stack = c.state.current_matrix();
             stack.edit64(|t| *t = m.double);
             // Mesa skips loading the matrix that is already current (its type flags stay).
@@ -114,7 +120,7 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn mult_matrix(&mut self, m: impl Into<MatrixArg>) -> Result<(), GlError> {
         let m = m.into();
-        self.command(Dirty::TRANSFORM, |c| {
+        self.command(dirty::MULT_MATRIX, |c| {
             let stack = c.state.current_matrix();
             // Mesa skips a multiplication by the identity (its type flags stay); so does the f64 copy.
             if m.double != DMat4::IDENTITY {
@@ -144,7 +150,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_STACK_OVERFLOW when the current stack is full; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn push_matrix(&mut self) -> Result<(), GlError> {
-        self.command(Dirty::TRANSFORM, |c| c.state.current_matrix().push())
+        self.command(dirty::PUSH_MATRIX, |c| c.state.current_matrix().push())
     }
 
     /// glPopMatrix.
@@ -163,7 +169,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_STACK_UNDERFLOW when the current stack holds one matrix; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn pop_matrix(&mut self) -> Result<(), GlError> {
-        self.command(Dirty::TRANSFORM, |c| c.state.current_matrix().pop())
+        self.command(dirty::POP_MATRIX, |c| c.state.current_matrix().pop())
     }
 
     /// glTranslate.
@@ -184,6 +190,7 @@ impl<C: ColorStorage> Context<C> {
         let s = v.as_vec3();
         // The f64 copy changes as the f32 matrix does: only the last column (no inf · 0 from a full product).
         self.edit_matrix(
+            dirty::TRANSLATE,
             |m| matrix::translate(m, s.x, s.y, s.z),
             |m| m.w_axis += m.x_axis * v.x + m.y_axis * v.y + m.z_axis * v.z,
         )
@@ -207,6 +214,7 @@ impl<C: ColorStorage> Context<C> {
         let s = v.as_vec3();
         // Column by column, as the f32 matrix.
         self.edit_matrix(
+            dirty::SCALE,
             |m| matrix::scale(m, s.x, s.y, s.z),
             |m| (m.x_axis, m.y_axis, m.z_axis) = (m.x_axis * v.x, m.y_axis * v.y, m.z_axis * v.z),
         )
@@ -229,7 +237,7 @@ impl<C: ColorStorage> Context<C> {
     pub fn rotate(&mut self, angle: impl Into<f64>, axis: impl Into<DVec3>) -> Result<(), GlError> {
         let (angle64, axis64) = (angle.into(), axis.into());
         let (angle, axis) = (angle64 as f32, axis64.as_vec3());
-        self.command(Dirty::TRANSFORM, |c| {
+        self.command(dirty::ROTATE, |c| {
             if angle != 0.0 {
                 c.mult_affine(matrix::rotate(angle, axis.x, axis.y, axis.z), || matrix::rotate64(angle64, axis64));
             }
@@ -255,7 +263,7 @@ impl<C: ColorStorage> Context<C> {
         // Under Precision::Double the planes are checked as given (a box 1e8 from the origin is not empty).
         let invalid64 = matrix::ortho_invalid([l, r, b, t, n, f]);
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
-        self.command(Dirty::TRANSFORM, |c| {
+        self.command(dirty::ORTHO, |c| {
             let invalid = match c.precision {
                 Precision::Single => matrix::ortho_invalid([l, r, b, t, n, f]),
                 Precision::Double => invalid64,
@@ -284,7 +292,7 @@ impl<C: ColorStorage> Context<C> {
         let exact = DMat4::frustum_rh_gl(l, r, b, t, n, f);
         let invalid64 = matrix::frustum_invalid([l, r, b, t, n, f]);
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
-        self.command(Dirty::TRANSFORM, |c| {
+        self.command(dirty::FRUSTUM, |c| {
             let invalid = match c.precision {
                 Precision::Single => matrix::frustum_invalid([l, r, b, t, n, f]),
                 Precision::Double => invalid64,
@@ -315,7 +323,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_VALUE for a negative width or height; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) -> Result<(), GlError> {
-        self.command(Dirty::VIEWPORT, |c| {
+        self.command(dirty::VIEWPORT, |c| {
             c.state.viewport.viewport = Viewport::new(x, y, width, height)?;
             Ok(())
         })
@@ -335,7 +343,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn depth_range(&mut self, near: f64, far: f64) -> Result<(), GlError> {
-        self.command(Dirty::VIEWPORT, |c| {
+        self.command(dirty::DEPTH_RANGE, |c| {
             c.state.viewport.depth_range = [clamp01(near) as f32, clamp01(far) as f32];
             Ok(())
         })
@@ -359,7 +367,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_VALUE for a negative width or height; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) -> Result<(), GlError> {
-        self.command(Dirty::SCISSOR, |c| {
+        self.command(dirty::SCISSOR, |c| {
             if width < 0 || height < 0 {
                 return Err(GlError::InvalidValue);
             }

@@ -4,6 +4,8 @@
 //! glEnable, glIsEnabled, glGet and GL_ENABLE_BIT. Entry points in `context.rs` validate arguments and write here;
 //! `plan.rs` derives what the pipeline reads; `attrib.rs` pushes and pops the groups.
 
+pub mod dirty;
+pub use dirty::Dirty;
 pub mod attrib;
 pub mod lighting;
 pub mod matrix;
@@ -231,8 +233,8 @@ gl_enum! {
 macro_rules! capabilities {
     (
         state: $s:ident, index: $i:ident;
-        plain { $( $(#[$doc:meta])* $name:ident = $gl:ident => $place:expr, )* }
-        indexed { $( $(#[$idoc:meta])* $iname:ident($count:expr) = $igl:ident => $iplace:expr, )* }
+        plain { $( $(#[$doc:meta])* $name:ident = $gl:ident => $place:expr, $dirty:ident; )* }
+        indexed { $( $(#[$idoc:meta])* $iname:ident($count:expr) = $igl:ident => $iplace:expr, $idirty:ident; )* }
     ) => {
         /// A capability of glEnable / glDisable / glIsEnabled that softgl keeps. Each flag lives in its attribute
         /// group's struct (as Mesa's `Depth.Test`); the table in `state/mod.rs` says where.
@@ -251,6 +253,20 @@ macro_rules! capabilities {
         }
 
         impl Capability {
+            /// What enabling or disabling the capability leaves stale in the plan (the table's last column).
+            ///
+            /// ```
+            /// # use softgl::{Capability, state::Dirty};
+            /// assert_eq!(Capability::DepthTest.dirty(), Dirty::FRAGMENT);
+            /// assert_eq!(Capability::Light(3).dirty(), Dirty::LIGHTING);
+            /// ```
+            pub fn dirty(self) -> Dirty {
+                match self {
+                    $( Capability::$name => Dirty::$dirty, )*
+                    $( Capability::$iname(_) => Dirty::$idirty, )*
+                }
+            }
+
             /// How many capabilities there are (an indexed one counts once per index).
             ///
             /// ```
@@ -359,25 +375,25 @@ capabilities! {
     state: s, index: i;
     plain {
         /// GL_DEPTH_TEST (depth-buffer group)
-        DepthTest = GL_DEPTH_TEST => s.depth.test,
+        DepthTest = GL_DEPTH_TEST => s.depth.test, FRAGMENT;
         /// GL_CULL_FACE (polygon group)
-        CullFace = GL_CULL_FACE => s.polygon.cull_face,
+        CullFace = GL_CULL_FACE => s.polygon.cull_face, RASTER;
         /// GL_NORMALIZE (transform group)
-        Normalize = GL_NORMALIZE => s.transform.normalize,
+        Normalize = GL_NORMALIZE => s.transform.normalize, LIGHTING;
         /// GL_RESCALE_NORMAL (transform group)
-        RescaleNormal = GL_RESCALE_NORMAL => s.transform.rescale_normal,
+        RescaleNormal = GL_RESCALE_NORMAL => s.transform.rescale_normal, LIGHTING;
         /// GL_DITHER (colour-buffer group; stored, softgl never dithers, as Mesa's llvmpipe)
-        Dither = GL_DITHER => s.color_buffer.dither,
+        Dither = GL_DITHER => s.color_buffer.dither, NONE;
         /// GL_SCISSOR_TEST (scissor group)
-        ScissorTest = GL_SCISSOR_TEST => s.scissor.test,
+        ScissorTest = GL_SCISSOR_TEST => s.scissor.test, SCISSOR;
         /// GL_LIGHTING (lighting group)
-        Lighting = GL_LIGHTING => s.lighting.enabled,
+        Lighting = GL_LIGHTING => s.lighting.enabled, LIGHTING;
         /// GL_COLOR_MATERIAL (lighting group)
-        ColorMaterial = GL_COLOR_MATERIAL => s.lighting.color_material.enabled,
+        ColorMaterial = GL_COLOR_MATERIAL => s.lighting.color_material.enabled, LIGHTING;
     }
     indexed {
         /// GL_LIGHT0 + i, i < GL_MAX_LIGHTS (lighting group)
-        Light(lighting::MAX_LIGHTS) = GL_LIGHT0 => s.lighting.lights[i].enabled,
+        Light(lighting::MAX_LIGHTS) = GL_LIGHT0 => s.lighting.lights[i].enabled, LIGHTING;
     }
 }
 
