@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs every softgl test on a fresh machine: installs what the tests need (a C compiler, Mesa's OSMesa and GLU,
 # which the C programs are compared against) when it is missing and apt-get can be used, then runs the unit tests,
-# the doc tests and the live comparison with OSMesa, and checks that the committed headers equal a fresh
-# generation.
+# the doc tests and the live comparison with OSMesa, and checks that the committed headers and the files generated
+# from the command table equal a fresh generation.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,8 +26,10 @@ fi
 
 cargo build --all-targets
 if git rev-parse --git-dir >/dev/null 2>&1; then
-  if ! git diff --exit-code --stat -- include; then
-    echo "test.sh: include/ differs from a fresh generation by build.rs: commit the regenerated headers" >&2
+  # The headers and the files generated from the command table (build/api.rs) must equal a fresh generation.
+  generated=(include src/ffi/gl.rs src/ffi/procs.rs src/command.rs tests/fuzz/driver.rs)
+  if ! git diff --exit-code --stat -- "${generated[@]}"; then
+    echo "test.sh: ${generated[*]} differ from a fresh generation by build.rs: commit the regenerated files" >&2
     exit 1
   fi
 fi
