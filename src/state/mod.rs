@@ -1,8 +1,8 @@
 //! Raw GL state: exactly what glGet returns, one struct per glPushAttrib group (GL 1.5 tables 6.5-6.31, the
 //! "attribute" column; Mesa's `gl_context` keeps `Depth`, `Polygon`, `Light`, ... the same way). Each glEnable flag
 //! lives in its group's struct, and one capability table (`capabilities!` below) maps GLenums to those flags for
-//! glEnable, glIsEnabled, glGet and GL_ENABLE_BIT. Entry points in `context.rs` validate arguments and write here;
-//! `plan.rs` derives what the pipeline reads; `attrib.rs` pushes and pops the groups.
+//! glEnable, glIsEnabled, glGet and GL_ENABLE_BIT. Entry points in `context/` validate arguments and write here;
+//! `plan/` derives what the pipeline reads; `attrib.rs` pushes and pops the groups.
 
 pub mod dirty;
 pub use dirty::Dirty;
