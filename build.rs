@@ -85,6 +85,6 @@ fn main() {
     }
     api::generate("src/api.table");
     generate("include/GL/gl.h", &["src/enums.rs", "src/ffi/gl.rs"], "__gl_h_", &[], Some(GL_PREAMBLE));
-    generate("include/GL/glu.h", &["src/ffi/glu.rs"], "__glu_h__", &["GL/gl.h"], None);
-    generate("include/GL/osmesa.h", &["src/ffi/osmesa.rs"], "OSMESA_H", &["GL/gl.h"], None);
+    generate("include/GL/glu.h", &["src/ffi/glu.rs", "src/ffi/glu_entry.rs"], "__glu_h__", &["GL/gl.h"], None);
+    generate("include/GL/osmesa.h", &["src/ffi/osmesa.rs", "src/ffi/osmesa_entry.rs"], "OSMESA_H", &["GL/gl.h"], None);
 }

@@ -23,11 +23,11 @@
 //!     the type variants glName{COUNTS}{TYPES}[v] of one command: ARGS are the component names, {V} stands for
 //!     the array of the components as given ([x, y] or the values read from `v`); a count `_4` means four
 //!     components and no count in the names (the `v` variants' pointer is annotated with the count)
-//! extern module glName(p: CType, ..) [-> CType] [where EXPR]
-//!     an entry point written by hand in ffi/module.rs (GLU, OSMesa), with its C signature as the fuzz driver
-//!     calls it (a wrong signature does not compile there); `where EXPR` is a precondition beyond pointer sizes
-//!     that the caller must meet (a Rust bool over the parameters and the driver `fz`): the driver draws again
-//!     until it holds
+//! extern module glName(p: CType, ..) [-> CType] [where EXPR] => BODY
+//!     a GLU or OSMesa entry point (module `glu` or `osmesa`), generated into ffi/module_entry.rs with its doc
+//!     comment: BODY calls the function of ffi/module.rs that does the work; `where EXPR` is a precondition beyond
+//!     pointer sizes that a caller must meet (a Rust bool over the parameters and the fuzz driver `fz`): the
+//!     driver draws again until it holds
 //! ```
 //!
 //! Every pointer parameter (and every OSMesaContext handle) carries a size annotation after its type, in
@@ -92,9 +92,12 @@ fn is_pointer(ty: &str) -> bool {
 struct Extern {
     module: String,
     name: String,
+    doc: Vec<String>,
     params: Vec<Param>,
     ret: Option<String>,
     guard: Option<String>,
+    /// The body of the generated entry point (a call of the hand-written function that does the work).
+    body: String,
 }
 
 #[derive(Debug)]
@@ -300,7 +303,8 @@ fn parse(text: &str) -> Table {
                 None => (sig, None),
             };
             let (name, params, ret) = signature(sig.trim());
-            t.externs.push(Extern { module: module.trim().to_string(), name, params, ret, guard });
+            let doc = std::mem::take(&mut doc);
+            t.externs.push(Extern { module: module.trim().to_string(), name, doc, params, ret, guard, body: expr });
         } else {
             panic!("api.table: cannot read the row {row}");
         }
@@ -472,6 +476,37 @@ fn command_rs(t: &Table) -> String {
         writeln!(s, "    pub const {konst}: Dirty = {value};").unwrap();
     }
     s.push_str("}\n");
+    s
+}
+
+/// The GLU or OSMesa entry points (`module` = "glu" or "osmesa"): each calls the hand-written function of its row.
+fn entry_rs(t: &Table, module: &str) -> String {
+    let mut s = String::new();
+    writeln!(s, "//! The {module} entry points. {NOTICE}\n//!\n//! Each calls the function of `ffi/{module}.rs` that does the work.\n").unwrap();
+    s.push_str("#![allow(non_snake_case, unused_imports, unused_unsafe, clippy::missing_safety_doc, clippy::too_many_arguments)]\n\n");
+    writeln!(s, "use super::{module}::*;\nuse super::types::*;\nuse libc::{{c_char, c_int, c_void}};").unwrap();
+    for e in t.externs.iter().filter(|e| e.module == module) {
+        s.push('\n');
+        for d in &e.doc {
+            if d.is_empty() { s.push_str("///\n") } else { writeln!(s, "/// {d}").unwrap() }
+        }
+        // Unsafe to call from Rust exactly when the function doing the work is (its contract is the caller's).
+        let unsafe_ = e.body.trim_start().starts_with("unsafe");
+        let params: Vec<String> = e.params.iter().map(|p| format!("{}: {}", p.name, p.ty)).collect();
+        let ret = e.ret.as_ref().map(|r| format!(" -> {r}")).unwrap_or_default();
+        writeln!(s, "#[unsafe(no_mangle)]").unwrap();
+        writeln!(
+            s,
+            "pub {}extern \"C\" fn {}({}){ret} {{",
+            if unsafe_ { "unsafe " } else { "" },
+            e.name,
+            params.join(", ")
+        )
+        .unwrap();
+        assert!(!e.body.is_empty(), "api.table: extern {} has no body (=> the function that does the work)", e.name);
+        writeln!(s, "    {}", e.body).unwrap();
+        s.push_str("}\n");
+    }
     s
 }
 
@@ -697,6 +732,8 @@ pub fn generate(table: &str) {
     write_if_changed("src/ffi/gl.rs", &gl_rs(&t));
     write_if_changed("src/command.rs", &command_rs(&t));
     write_if_changed("src/ffi/procs.rs", &procs_rs(&t));
+    write_if_changed("src/ffi/glu_entry.rs", &entry_rs(&t, "glu"));
+    write_if_changed("src/ffi/osmesa_entry.rs", &entry_rs(&t, "osmesa"));
     let enums = std::fs::read_to_string("src/enums.rs").expect("read src/enums.rs");
     write_if_changed("tests/fuzz/driver.rs", &fuzz_rs(&t, &enums));
 }

@@ -1,12 +1,12 @@
 //! The command table's promises: every `extern "C"` function of `src/ffi/` is in OSMesaGetProcAddress's table
-//! (generated from `src/api.table`), every name in that table is exported, and CONFORMANCE.md has a row for each.
+//! (generated from `src/api.table`, which also generates them), every name in that table is exported, and CONFORMANCE.md has a row for each.
 
 use softgl::ffi::procs::{EXPORTS, lookup};
 
 fn extern_fns() -> Vec<String> {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/src/ffi");
     let mut names = Vec::new();
-    for f in ["gl.rs", "glu.rs", "osmesa.rs"] {
+    for f in ["gl.rs", "glu.rs", "glu_entry.rs", "osmesa.rs", "osmesa_entry.rs"] {
         let src = std::fs::read_to_string(format!("{dir}/{f}")).unwrap();
         for line in src.lines().filter(|l| l.starts_with("pub ")) {
             if let Some(rest) = line.split("extern \"C\" fn ").nth(1) {

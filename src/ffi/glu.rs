@@ -3,6 +3,7 @@
 // The constants exist for the generated header; Rust code uses only some of them.
 #![allow(non_snake_case, clippy::missing_safety_doc, dead_code)]
 
+pub use super::glu_entry::*;
 use super::types::*;
 use super::{gl, read_array};
 use crate::glu;
@@ -17,19 +18,14 @@ pub const GLU_OUT_OF_MEMORY: u32 = 100902;
 pub const GLU_INCOMPATIBLE_GL_VERSION: u32 = 100903;
 pub const GLU_INVALID_OPERATION: u32 = 100904;
 
-/// gluPerspective: multiplies the current matrix by a perspective projection; returns without effect when
-/// far == near, sin(fovy/2) == 0 or aspect == 0 (as Mesa's GLU).
-/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluPerspective.xml>.
-#[unsafe(no_mangle)]
-pub extern "C" fn gluPerspective(fovy: GLdouble, aspect: GLdouble, zNear: GLdouble, zFar: GLdouble) {
+/// The body of `gluPerspective`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn gluPerspective_impl(fovy: GLdouble, aspect: GLdouble, zNear: GLdouble, zFar: GLdouble) {
     gl(|c| glu::perspective(c, fovy, aspect, zNear, zFar))
 }
 
-/// gluLookAt: multiplies the current matrix by a viewing transform (basis computed in float, as Mesa's GLU).
-/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluLookAt.xml>.
-#[unsafe(no_mangle)]
+/// The body of `gluLookAt`, whose entry point `src/api.table` declares (with its documentation).
 #[allow(clippy::too_many_arguments)]
-pub extern "C" fn gluLookAt(
+pub(crate) fn gluLookAt_impl(
     eyeX: GLdouble,
     eyeY: GLdouble,
     eyeZ: GLdouble,
@@ -43,17 +39,22 @@ pub extern "C" fn gluLookAt(
     gl(|c| glu::look_at(c, [eyeX, eyeY, eyeZ], [centerX, centerY, centerZ], [upX, upY, upZ]))
 }
 
-/// gluOrtho2D: glOrtho(left, right, bottom, top, −1, 1).
-/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluOrtho2D.xml>.
-#[unsafe(no_mangle)]
-pub extern "C" fn gluOrtho2D(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble) {
+/// The body of `gluOrtho2D`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn gluOrtho2D_impl(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble) {
     gl(|c| glu::ortho_2d(c, left, right, bottom, top))
 }
 
-/// gluPickMatrix: `viewport` holds 4 integers; no effect when deltaX <= 0, deltaY <= 0 or `viewport` is null.
-/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluPickMatrix.xml>.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn gluPickMatrix(x: GLdouble, y: GLdouble, delX: GLdouble, delY: GLdouble, viewport: *mut GLint) {
+/// The body of `gluPickMatrix`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluPickMatrix`.
+pub(crate) unsafe fn gluPickMatrix_impl(
+    x: GLdouble,
+    y: GLdouble,
+    delX: GLdouble,
+    delY: GLdouble,
+    viewport: *mut GLint,
+) {
     // SAFETY: the caller provides 4 integers or null.
     let Ok(vp) = (unsafe { read_array::<i32, 4>(viewport) }) else {
         return;
@@ -87,12 +88,12 @@ unsafe fn write3(v: [f64; 3], a: *mut GLdouble, b: *mut GLdouble, c: *mut GLdoub
     }
 }
 
-/// gluProject: window coordinates of an object point. Returns GL_FALSE (outputs untouched) when the clip w is
-/// 0 or a pointer argument is null. Needs no current context.
-/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluProject.xml>.
-#[unsafe(no_mangle)]
+/// The body of `gluProject`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluProject`.
 #[allow(clippy::too_many_arguments)]
-pub unsafe extern "C" fn gluProject(
+pub(crate) unsafe fn gluProject_impl(
     objX: GLdouble,
     objY: GLdouble,
     objZ: GLdouble,
@@ -117,12 +118,12 @@ pub unsafe extern "C" fn gluProject(
     }
 }
 
-/// gluUnProject: object coordinates of a window point. Returns GL_FALSE (outputs untouched) when P·M is
-/// singular, the result's w is 0, or a pointer argument is null.
-/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluUnProject.xml>.
-#[unsafe(no_mangle)]
+/// The body of `gluUnProject`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluUnProject`.
 #[allow(clippy::too_many_arguments)]
-pub unsafe extern "C" fn gluUnProject(
+pub(crate) unsafe fn gluUnProject_impl(
     winX: GLdouble,
     winY: GLdouble,
     winZ: GLdouble,
@@ -147,17 +148,13 @@ pub unsafe extern "C" fn gluUnProject(
     }
 }
 
-/// gluErrorString: a static description of a GL or GLU error code, or NULL for an unknown code.
-/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluErrorString.xml>.
-#[unsafe(no_mangle)]
-pub extern "C" fn gluErrorString(error: GLenum) -> *const GLubyte {
+/// The body of `gluErrorString`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn gluErrorString_impl(error: GLenum) -> *const GLubyte {
     glu::error_string(error).map_or(std::ptr::null(), |s| s.as_ptr() as *const GLubyte)
 }
 
-/// gluGetString: GLU_VERSION ("1.3") or GLU_EXTENSIONS (""); NULL otherwise.
-/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluGetString.xml>.
-#[unsafe(no_mangle)]
-pub extern "C" fn gluGetString(name: GLenum) -> *const GLubyte {
+/// The body of `gluGetString`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn gluGetString_impl(name: GLenum) -> *const GLubyte {
     match name {
         GLU_VERSION => c"1.3".as_ptr() as *const GLubyte,
         GLU_EXTENSIONS => c"".as_ptr() as *const GLubyte,

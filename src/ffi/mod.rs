@@ -18,7 +18,13 @@ pub mod convert;
 #[rustfmt::skip]
 pub mod gl;
 pub mod glu;
+// Generated from the command table (build/api.rs), not formatted by rustfmt.
+#[rustfmt::skip]
+mod glu_entry;
 pub mod osmesa;
+// Generated from the command table (build/api.rs), not formatted by rustfmt.
+#[rustfmt::skip]
+mod osmesa_entry;
 // Generated from the command table (build/api.rs), not formatted by rustfmt.
 #[rustfmt::skip]
 pub mod procs;

@@ -7,6 +7,7 @@
 // The constants exist for the generated header; Rust code uses only some of them.
 #![allow(non_snake_case, non_camel_case_types, dead_code)]
 
+pub use super::osmesa_entry::*;
 use super::types::*;
 use super::{OsContext, UserBuffer, current_ptr, registry, set_current_ptr, with_current};
 use crate::context::{Context, ContextConfig, Precision};
@@ -118,22 +119,14 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32, precision: Option<P
     r.ok().flatten().unwrap_or(std::ptr::null_mut())
 }
 
-/// Creates an RGBA-mode context with a 24-bit depth buffer (as Mesa: 24 depth, 8 stencil, no accumulation).
-/// `sharelist` is ignored (softgl has no shared objects yet). Returns NULL for an unknown format.
-///
-/// See <https://docs.mesa3d.org/osmesa.html>.
-#[unsafe(no_mangle)]
-pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
+/// The body of `OSMesaCreateContext`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn OSMesaCreateContext_impl(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
     let _ = sharelist;
     create(format, 24, 8, 0, None)
 }
 
-/// Creates a context with the given buffer sizes: depthBits below 16 give no depth buffer, 16-23 a 16-bit one,
-/// 24-32 a 24-bit one (as Mesa's OSMesa).
-/// Stencil and accumulation bits are accepted and recorded; softgl does not implement those buffers yet.
-/// Returns NULL for an unknown format or a negative or too large size.
-#[unsafe(no_mangle)]
-pub extern "C" fn OSMesaCreateContextExt(
+/// The body of `OSMesaCreateContextExt`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn OSMesaCreateContextExt_impl(
     format: GLenum,
     depthBits: GLint,
     stencilBits: GLint,
@@ -144,17 +137,11 @@ pub extern "C" fn OSMesaCreateContextExt(
     create(format, depthBits, stencilBits, accumBits, None)
 }
 
-/// Creates a context from a zero-terminated list of (attribute, value) pairs: OSMESA_FORMAT, OSMESA_DEPTH_BITS,
-/// OSMESA_STENCIL_BITS, OSMESA_ACCUM_BITS, OSMESA_PROFILE (OSMESA_COMPAT_PROFILE; a core profile gives NULL, since
-/// softgl is a GL 1.x compatibility implementation), OSMESA_CONTEXT_MAJOR_VERSION / _MINOR_VERSION (accepted), and
-/// softgl's OSMESA_VERTEX_PRECISION_SOFTGL (32 or 64: the vertex path in f32 as Mesa or in f64; without it, the
-/// SOFTGL_PRECISION environment variable decides).
-/// Returns NULL for a null list, an unknown attribute or value.
+/// The body of `OSMesaCreateContextAttribs`, whose entry point `src/api.table` declares (with its documentation).
 ///
 /// # Safety
-/// `attribList` must be null or a zero-terminated array of pairs.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn OSMesaCreateContextAttribs(
+/// As `OSMesaCreateContextAttribs`.
+pub(crate) unsafe fn OSMesaCreateContextAttribs_impl(
     attribList: *const c_int,
     sharelist: OSMesaContext,
 ) -> OSMesaContext {
@@ -191,10 +178,8 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     create(format, depth, stencil, accum, precision)
 }
 
-/// Destroys a context. If it is current in this thread, no context is current afterwards. A pointer that names no
-/// live context, or a context current in another thread, is left alone (documented no-op).
-#[unsafe(no_mangle)]
-pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
+/// The body of `OSMesaDestroyContext`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn OSMesaDestroyContext_impl(ctx: OSMesaContext) {
     let p = ctx as *mut OsContext;
     let me = std::thread::current().id();
     let ok = registry(|r| match r.get(&(p as usize)) {
@@ -213,15 +198,8 @@ pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
     drop(unsafe { Box::from_raw(p) });
 }
 
-/// Binds `ctx` to the caller's buffer of `width` x `height` pixels of the context's format and makes it current
-/// in this thread. `type` must be GL_UNSIGNED_BYTE (GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565). The buffer must
-/// hold max(width, OSMESA_ROW_LENGTH) x height pixels and stay valid while bound; softgl writes it on glFlush /
-/// glFinish. Returns GL_FALSE (binding nothing) for a null context or buffer, a size outside 1..=16384, an
-/// unsupported type, OSMESA_BGR, or a context current in another thread.
-///
-/// With a null `buffer` and a null `ctx` it releases this thread's current context and returns GL_TRUE.
-#[unsafe(no_mangle)]
-pub extern "C" fn OSMesaMakeCurrent(
+/// The body of `OSMesaMakeCurrent`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn OSMesaMakeCurrent_impl(
     ctx: OSMesaContext,
     buffer: *mut c_void,
     r#type: GLenum,
@@ -308,16 +286,13 @@ fn release_current(me: std::thread::ThreadId) {
     set_current_ptr(std::ptr::null_mut());
 }
 
-/// The context current in this thread, or NULL.
-#[unsafe(no_mangle)]
-pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
+/// The body of `OSMesaGetCurrentContext`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn OSMesaGetCurrentContext_impl() -> OSMesaContext {
     current_ptr() as OSMesaContext
 }
 
-/// Sets OSMESA_ROW_LENGTH (pixels between rows of the caller's buffer; 0 means the width) or OSMESA_Y_UP (non-zero:
-/// row 0 is the bottom, the default) for the current context. Other names and negative lengths are ignored.
-#[unsafe(no_mangle)]
-pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
+/// The body of `OSMesaPixelStore`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn OSMesaPixelStore_impl(pname: GLint, value: GLint) {
     with_current(|os| match pname as u32 {
         OSMESA_ROW_LENGTH if value >= 0 => os.row_length = value as usize,
         OSMESA_Y_UP => os.y_up = value != 0,
@@ -325,13 +300,11 @@ pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
     })
 }
 
-/// Reads OSMESA_WIDTH, _HEIGHT, _FORMAT, _TYPE, _ROW_LENGTH, _Y_UP, _MAX_WIDTH, _MAX_HEIGHT of the current
-/// context into `*value`. Unknown names and a null `value` leave it untouched.
+/// The body of `OSMesaGetIntegerv`, whose entry point `src/api.table` declares (with its documentation).
 ///
 /// # Safety
-/// `value` must be null or point to a writable GLint.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
+/// As `OSMesaGetIntegerv`.
+pub(crate) unsafe fn OSMesaGetIntegerv_impl(pname: GLint, value: *mut GLint) {
     if value.is_null() {
         return;
     }
@@ -379,14 +352,11 @@ unsafe fn write_four(
     }
 }
 
-/// Hands out a copy of the depth buffer (bottom row first): its size, bytes per value (2 for 16-bit, 4 for 24-
-/// and 32-bit; 24-bit values sit in the low 24 bits), and a pointer valid until the next call or the context's
-/// destruction. Returns GL_FALSE and zeros when `c` is not a live context with a depth buffer.
+/// The body of `OSMesaGetDepthBuffer`, whose entry point `src/api.table` declares (with its documentation).
 ///
 /// # Safety
-/// The four pointers must be null or writable.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn OSMesaGetDepthBuffer(
+/// As `OSMesaGetDepthBuffer`.
+pub(crate) unsafe fn OSMesaGetDepthBuffer_impl(
     c: OSMesaContext,
     width: *mut GLint,
     height: *mut GLint,
@@ -420,13 +390,11 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     if ptr.is_null() { GL_FALSE as GLboolean } else { GL_TRUE as GLboolean }
 }
 
-/// Returns the caller's buffer bound to `c`, its size and the context's format. GL_FALSE and zeros when `c` is
-/// not a live context bound to a buffer.
+/// The body of `OSMesaGetColorBuffer`, whose entry point `src/api.table` declares (with its documentation).
 ///
 /// # Safety
-/// The four pointers must be null or writable.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn OSMesaGetColorBuffer(
+/// As `OSMesaGetColorBuffer`.
+pub(crate) unsafe fn OSMesaGetColorBuffer_impl(
     c: OSMesaContext,
     width: *mut GLint,
     height: *mut GLint,
@@ -452,12 +420,11 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
     if ptr.is_null() { GL_FALSE as GLboolean } else { GL_TRUE as GLboolean }
 }
 
-/// The address of an exported gl*, glu* or OSMesa* function by name, or NULL.
+/// The body of `OSMesaGetProcAddress`, whose entry point `src/api.table` declares (with its documentation).
 ///
 /// # Safety
-/// `funcName` must be null or a NUL-terminated string.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn OSMesaGetProcAddress(funcName: *const c_char) -> OSMESAproc {
+/// As `OSMesaGetProcAddress`.
+pub(crate) unsafe fn OSMesaGetProcAddress_impl(funcName: *const c_char) -> OSMESAproc {
     if funcName.is_null() {
         return None;
     }
