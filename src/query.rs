@@ -255,7 +255,7 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         GL_LIST_MODE => int(&[e(src.list_mode)]),
         // Mesa returns the unsigned base through a signed cast.
         GL_LIST_BASE => int(&[s.list.base as i32 as f64]),
-        GL_MAX_LIST_NESTING => int(&[crate::context::lists::MAX_LIST_NESTING as f64]),
+        GL_MAX_LIST_NESTING => int(&[crate::state::MAX_LIST_NESTING as f64]),
         _ => Err(GlError::InvalidEnum),
     }
 }

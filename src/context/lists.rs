@@ -22,8 +22,7 @@ use glam::{DVec4, Vec3, Vec4};
 use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
 
-/// GL_MAX_LIST_NESTING.
-pub const MAX_LIST_NESTING: u32 = 64;
+pub use crate::state::MAX_LIST_NESTING;
 
 /// The most list calls one outermost glCallList or glCallLists may make, nested calls and names that are not
 /// lists included: lists that call themselves through glCallLists with n offsets would otherwise run n^64 lists

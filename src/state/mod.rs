@@ -836,6 +836,9 @@ pub struct ScissorAttrib {
     pub scissor_box: Scissor,
 }
 
+/// GL_MAX_LIST_NESTING: how deep display lists may call lists.
+pub const MAX_LIST_NESTING: u32 = 64;
+
 /// The list group (GL_LIST_BIT; GL 1.5 table 6.31, "list" attribute): the offset glCallLists adds.
 ///
 /// ```
