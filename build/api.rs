@@ -333,22 +333,8 @@ fn gl_rs(t: &Table) -> String {
                 writeln!(s, "\n{line}{}", "-".repeat(118usize.saturating_sub(line.chars().count()))).unwrap();
             }
             Item::Entry(e) => {
-                s.push('\n');
-                for d in &e.doc {
-                    if d.is_empty() { s.push_str("///\n") } else { writeln!(s, "/// {d}").unwrap() }
-                }
                 let unsafe_ = e.params.iter().any(|p| p.ty.starts_with('*'));
-                let params: Vec<String> = e.params.iter().map(|p| format!("{}: {}", p.name, p.ty)).collect();
-                let ret = e.ret.as_ref().map(|r| format!(" -> {r}")).unwrap_or_default();
-                writeln!(s, "#[unsafe(no_mangle)]").unwrap();
-                writeln!(
-                    s,
-                    "pub {}extern \"C\" fn {}({}){ret} {{",
-                    if unsafe_ { "unsafe " } else { "" },
-                    e.name,
-                    params.join(", ")
-                )
-                .unwrap();
+                entry_header(&mut s, &e.doc, &e.name, &e.params, &e.ret, unsafe_);
                 match &e.command {
                     Some(c) => {
                         let cmd = t
@@ -479,6 +465,19 @@ fn command_rs(t: &Table) -> String {
     s
 }
 
+/// An entry point's doc comment, attribute and signature line, up to its opening brace.
+fn entry_header(s: &mut String, doc: &[String], name: &str, params: &[Param], ret: &Option<String>, unsafe_: bool) {
+    s.push('\n');
+    for d in doc {
+        if d.is_empty() { s.push_str("///\n") } else { writeln!(s, "/// {d}").unwrap() }
+    }
+    let params: Vec<String> = params.iter().map(|p| format!("{}: {}", p.name, p.ty)).collect();
+    let ret = ret.as_ref().map(|r| format!(" -> {r}")).unwrap_or_default();
+    writeln!(s, "#[unsafe(no_mangle)]").unwrap();
+    let unsafe_ = if unsafe_ { "unsafe " } else { "" };
+    writeln!(s, "pub {unsafe_}extern \"C\" fn {name}({}){ret} {{", params.join(", ")).unwrap();
+}
+
 /// The GLU or OSMesa entry points (`module` = "glu" or "osmesa"): each calls the hand-written function of its row.
 fn entry_rs(t: &Table, module: &str) -> String {
     let mut s = String::new();
@@ -486,23 +485,9 @@ fn entry_rs(t: &Table, module: &str) -> String {
     s.push_str("#![allow(non_snake_case, unused_imports, unused_unsafe, clippy::missing_safety_doc, clippy::too_many_arguments)]\n\n");
     writeln!(s, "use super::{module}::*;\nuse super::types::*;\nuse libc::{{c_char, c_int, c_void}};").unwrap();
     for e in t.externs.iter().filter(|e| e.module == module) {
-        s.push('\n');
-        for d in &e.doc {
-            if d.is_empty() { s.push_str("///\n") } else { writeln!(s, "/// {d}").unwrap() }
-        }
         // Unsafe to call from Rust exactly when the function doing the work is (its contract is the caller's).
         let unsafe_ = e.body.trim_start().starts_with("unsafe");
-        let params: Vec<String> = e.params.iter().map(|p| format!("{}: {}", p.name, p.ty)).collect();
-        let ret = e.ret.as_ref().map(|r| format!(" -> {r}")).unwrap_or_default();
-        writeln!(s, "#[unsafe(no_mangle)]").unwrap();
-        writeln!(
-            s,
-            "pub {}extern \"C\" fn {}({}){ret} {{",
-            if unsafe_ { "unsafe " } else { "" },
-            e.name,
-            params.join(", ")
-        )
-        .unwrap();
+        entry_header(&mut s, &e.doc, &e.name, &e.params, &e.ret, unsafe_);
         assert!(!e.body.is_empty(), "api.table: extern {} has no body (=> the function that does the work)", e.name);
         writeln!(s, "    {}", e.body).unwrap();
         s.push_str("}\n");
