@@ -412,6 +412,12 @@ fn command_rs(t: &Table) -> String {
     s.push_str("use crate::context::Context;\nuse crate::error::GlError;\nuse crate::state::lighting::*;\nuse crate::state::*;\n");
     s.push_str("use glam::{DVec3, DVec4, Vec3, Vec4};\n\n");
     s.push_str("/// A GL command with its arguments decoded, as executed or recorded in a display list.\n");
+    s.push_str("///\n/// ```\n/// use glam::DVec3;\n/// use softgl::command::Command;\n/// use softgl::{Context, ContextConfig};\n");
+    s.push_str("/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);\n");
+    s.push_str("/// let cmd = Command::Translate(DVec3::new(1.0, 2.0, 3.0));\n/// assert!(!cmd.begin_ok()); // illegal between glBegin and glEnd\n");
+    s.push_str(
+        "/// ctx.submit(cmd).unwrap();\n/// assert_eq!(ctx.state().matrices.modelview.top().w_axis.y, 2.0);\n/// ```\n",
+    );
     s.push_str("#[derive(Clone, Debug, PartialEq)]\npub enum Command {\n");
     for c in &t.commands {
         if c.fields.is_empty() {

@@ -12,6 +12,17 @@ use crate::state::*;
 use glam::{DVec3, DVec4, Vec3, Vec4};
 
 /// A GL command with its arguments decoded, as executed or recorded in a display list.
+///
+/// ```
+/// use glam::DVec3;
+/// use softgl::command::Command;
+/// use softgl::{Context, ContextConfig};
+/// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+/// let cmd = Command::Translate(DVec3::new(1.0, 2.0, 3.0));
+/// assert!(!cmd.begin_ok()); // illegal between glBegin and glEnd
+/// ctx.submit(cmd).unwrap();
+/// assert_eq!(ctx.state().matrices.modelview.top().w_axis.y, 2.0);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
     MatrixMode(MatrixMode),

@@ -18,6 +18,14 @@
 /// # Guarantees
 /// `width` and `height` are at least 1; `x + width <= fb_width` and `y + height <= fb_height`; `skip_pixels +
 /// width` and `skip_rows + height` are at most the rectangle's width and height.
+///
+/// ```
+/// # use softgl::pixel_rect::{Overlap, clip};
+/// // A 10 x 10 rectangle at (-3, 5) on an 8 x 8 framebuffer: columns 0..7 and rows 5..8 are inside, the
+/// // caller's image skips 3 pixels of each row.
+/// let o = clip(-3, 5, 10, 10, 8, 8).unwrap();
+/// assert_eq!(o, Overlap { x: 0, y: 5, width: 7, height: 3, skip_pixels: 3, skip_rows: 0 });
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Overlap {
     /// First framebuffer column inside the rectangle.

@@ -70,6 +70,8 @@ impl From<ListMode> for u32 {
 /// A glBegin … glEnd run of a display list that holds only glVertex, glColor and glNormal, compiled at glEndList
 /// into the vertex records the commands would make, so that it replays as one append instead of a command per
 /// attribute.
+// Hidden from the docs: made by glEndList only, public because `Command::Block` carries it.
+#[doc(hidden)]
 #[derive(Debug, PartialEq)]
 pub struct VertexBlock {
     mode: Primitive,
