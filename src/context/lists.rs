@@ -177,7 +177,8 @@ pub struct Lists {
     max_name: u32,
     /// How deep glCallList calls are nested now.
     depth: u32,
-    /// List executions since the outermost call began, against `MAX_LIST_CALLS`.
+    /// List calls (of lists and of names that are not lists) since the outermost call began, against
+    /// `MAX_LIST_CALLS`.
     calls: u64,
 }
 
