@@ -35,6 +35,7 @@ pub enum Command {
     Rotate(f64, DVec3),
     Scale(DVec3),
     Ortho([f64; 6]),
+    ClipPlane(usize, [f64; 4]),
     Frustum([f64; 6]),
     Viewport([i32; 4]),
     DepthRange(f64, f64),
@@ -87,6 +88,7 @@ impl Command {
             Command::Rotate(..) => false,
             Command::Scale(..) => false,
             Command::Ortho(..) => false,
+            Command::ClipPlane(..) => false,
             Command::Frustum(..) => false,
             Command::Viewport(..) => false,
             Command::DepthRange(..) => false,
@@ -140,6 +142,7 @@ impl Command {
             Command::Rotate(a0, a1) => ctx.rotate(*a0, *a1),
             Command::Scale(a0) => ctx.scale(*a0),
             Command::Ortho(a0) => ctx.ortho(a0[0], a0[1], a0[2], a0[3], a0[4], a0[5]),
+            Command::ClipPlane(a0, a1) => ctx.clip_plane(*a0, *a1),
             Command::Frustum(a0) => ctx.frustum(a0[0], a0[1], a0[2], a0[3], a0[4], a0[5]),
             Command::Viewport(a0) => ctx.viewport(a0[0], a0[1], a0[2], a0[3]),
             Command::DepthRange(a0, a1) => ctx.depth_range(*a0, *a1),
@@ -203,6 +206,8 @@ pub mod dirty {
     pub const SCALE: Dirty = Dirty::TRANSFORM;
     /// Ortho.
     pub const ORTHO: Dirty = Dirty::TRANSFORM;
+    /// ClipPlane.
+    pub const CLIP_PLANE: Dirty = Dirty::TRANSFORM;
     /// Frustum.
     pub const FRUSTUM: Dirty = Dirty::TRANSFORM;
     /// Viewport.

@@ -233,6 +233,7 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         GL_UNPACK_SWAP_BYTES => boolean(s.pixel_store.unpack.swap_bytes),
         GL_UNPACK_LSB_FIRST => boolean(s.pixel_store.unpack.lsb_first),
         GL_MAX_LIGHTS => int(&[MAX_LIGHTS as f64]),
+        GL_MAX_CLIP_PLANES => int(&[crate::state::MAX_CLIP_PLANES as f64]),
         GL_COLOR_MATERIAL_FACE => int(&[e(s.lighting.color_material.face.into())]),
         GL_COLOR_MATERIAL_PARAMETER => int(&[e(s.lighting.color_material.mode.into())]),
         GL_LIGHT_MODEL_AMBIENT => Ok(Value::new(Normalized, &s.lighting.model.ambient.to_array().map(|v| v as f64))),

@@ -1548,6 +1548,24 @@ GLAPI void glLoadIdentity(void);
 GLAPI void glLoadMatrixf(const GLfloat *m);
 
 /**
+ * glClipPlane: user clip plane GL_CLIP_PLANE0 + i is `equation` (4 doubles, converted to float as Mesa keeps
+ * them) times the inverse of the current modelview: the plane in eye coordinates (null: GL_INVALID_VALUE; a plane
+ * past GL_MAX_CLIP_PLANES: GL_INVALID_ENUM).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClipPlane.xml>.
+ */
+GLAPI
+void glClipPlane(GLenum plane,
+                 const GLdouble *equation);
+
+/**
+ * glGetClipPlane: the eye-space equation of GL_CLIP_PLANE0 + i into `equation` (room for 4 doubles).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetClipPlane.xml>.
+ */
+GLAPI
+void glGetClipPlane(GLenum plane,
+                    GLdouble *equation);
+
+/**
  * glLoadMatrixd: `m` holds 16 doubles, column-major, converted to float (and kept as doubles too under softgl's
  * f64 vertex path) (null: GL_INVALID_VALUE).
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadMatrix.xml>.

@@ -220,6 +220,44 @@ impl<C: ColorStorage> Context<C> {
         )
     }
 
+    /// glClipPlane: user clip plane `plane` (0-based) is `equation` (converted to f32, as Mesa keeps it) times
+    /// the inverse of the current modelview (Mesa's inverse, `matrix::invert`; the identity when singular): the
+    /// plane in eye coordinates, which glGetClipPlane returns.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.translate(Vec3::new(0.0, 0.0, -2.0)).unwrap();
+    /// ctx.clip_plane(0, [0.0, 0.0, 1.0, 0.0]).unwrap(); // z ≥ 0 in object space is z ≥ −2 in eye space
+    /// assert_eq!(ctx.get_clip_plane(0), Ok([0.0, 0.0, 1.0, 2.0]));
+    /// assert_eq!(ctx.clip_plane(8, [0.0; 4]), Err(GlError::InvalidEnum));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for a plane past GL_MAX_CLIP_PLANES; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn clip_plane(&mut self, plane: usize, equation: [f64; 4]) -> Result<(), GlError> {
+        self.command(dirty::CLIP_PLANE, |c| {
+            if plane >= crate::state::MAX_CLIP_PLANES {
+                return Err(GlError::InvalidEnum);
+            }
+            let inv = matrix::invert(c.state.matrices.modelview.top()).unwrap_or(glam::Mat4::IDENTITY);
+            c.state.transform.clip_planes[plane] = matrix::plane_times(equation.map(|x| x as f32), &inv);
+            Ok(())
+        })
+    }
+
+    /// glGetClipPlane: user clip plane `plane` (0-based) in eye coordinates.
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for a plane past GL_MAX_CLIP_PLANES; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn get_clip_plane(&mut self, plane: usize) -> Result<[f64; 4], GlError> {
+        self.query(|c| {
+            let p = c.state.transform.clip_planes.get(plane).ok_or(GlError::InvalidEnum)?;
+            Ok(p.map(f64::from))
+        })
+    }
+
     /// glRotate: `angle` degrees about `axis`.
     ///
     /// ```

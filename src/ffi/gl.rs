@@ -41,6 +41,26 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     submit::<false>(|| Ok(Command::LoadMatrix(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()))), |ctx| { let a0: &&matrix::MatrixArg = &&(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).into()); ctx.load_matrix(**a0) })
 }
 
+/// glClipPlane: user clip plane GL_CLIP_PLANE0 + i is `equation` (4 doubles, converted to float as Mesa keeps
+/// them) times the inverse of the current modelview: the plane in eye coordinates (null: GL_INVALID_VALUE; a plane
+/// past GL_MAX_CLIP_PLANES: GL_INVALID_ENUM).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClipPlane.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
+    submit::<false>(|| Ok(Command::ClipPlane(plane.wrapping_sub(GL_CLIP_PLANE0) as usize, unsafe { read_array::<f64, 4>(equation) }?)), |ctx| { let a0: &usize = &(plane.wrapping_sub(GL_CLIP_PLANE0) as usize); let a1: &[f64; 4] = &(unsafe { read_array::<f64, 4>(equation) }?); ctx.clip_plane(*a0, *a1) })
+}
+
+/// glGetClipPlane: the eye-space equation of GL_CLIP_PLANE0 + i into `equation` (room for 4 doubles).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetClipPlane.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
+    cmd(|c| {
+        let v = c.get_clip_plane(plane.wrapping_sub(GL_CLIP_PLANE0) as usize)?;
+        // SAFETY: the caller provides room for 4 values or null.
+        unsafe { write_values(equation, v.into_iter()) }
+    })
+}
+
 /// glLoadMatrixd: `m` holds 16 doubles, column-major, converted to float (and kept as doubles too under softgl's
 /// f64 vertex path) (null: GL_INVALID_VALUE).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadMatrix.xml>.

@@ -649,6 +649,139 @@ pub fn scale(m: &mut Mat4, x: f32, y: f32, z: f32) {
     *m = Mat4::from_cols_array(&a);
 }
 
+/// The inverse of `m` in f32 as Mesa's matrix module computes it (None when singular): the identity for the
+/// identity, the transpose with the translation moved back (`invert_matrix_3d`) for an affine matrix whose upper
+/// 3×3 is a rotation (what glRotate and glTranslate build), and Gauss–Jordan elimination with partial pivoting
+/// (`util_invert_mat4x4`, Mesa's general case) otherwise.
+///
+/// ```
+/// # use glam::{Mat4, Vec3};
+/// # use softgl::state::matrix;
+/// let m = Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0));
+/// assert_eq!(matrix::invert(&m), Some(Mat4::from_translation(Vec3::new(-1.0, -2.0, -3.0))));
+/// assert_eq!(matrix::invert(&Mat4::ZERO), None);
+/// ```
+// Index loops, as the elimination is written in Mesa (the operation order is what gives its bits).
+#[allow(clippy::needless_range_loop)]
+pub fn invert(m: &Mat4) -> Option<Mat4> {
+    if *m == Mat4::IDENTITY {
+        return Some(Mat4::IDENTITY);
+    }
+    let a = m.to_cols_array();
+    let at = |r: usize, c: usize| a[c * 4 + r];
+    let affine = at(3, 0) == 0.0 && at(3, 1) == 0.0 && at(3, 2) == 0.0 && at(3, 3) == 1.0;
+    let r3 = glam::Mat3::from_mat4(*m);
+    let no_rot = affine && [(0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)].iter().all(|&(r, c)| at(r, c) == 0.0);
+    if no_rot {
+        // Mesa's invert_matrix_3d_no_rot (glOrtho, glScale and glTranslate).
+        if at(0, 0) == 0.0 || at(1, 1) == 0.0 || at(2, 2) == 0.0 {
+            return None;
+        }
+        let mut out = Mat4::IDENTITY.to_cols_array();
+        for k in 0..3 {
+            out[k * 5] = 1.0 / at(k, k);
+            out[12 + k] = -(at(k, 3) * out[k * 5]);
+        }
+        return Some(Mat4::from_cols_array(&out));
+    }
+    let perspective =
+        [(0, 1), (0, 3), (1, 0), (1, 3), (2, 0), (2, 1), (3, 0), (3, 1), (3, 3)].iter().all(|&(r, c)| at(r, c) == 0.0)
+            && at(3, 2) == -1.0;
+    if perspective {
+        // Mesa's invert_matrix_perspective (glFrustum, gluPerspective), its off-centre terms as Mesa writes them.
+        if at(2, 3) == 0.0 {
+            return None;
+        }
+        let mut out = Mat4::IDENTITY.to_cols_array();
+        out[0] = 1.0 / at(0, 0);
+        out[5] = 1.0 / at(1, 1);
+        out[12] = at(0, 2);
+        out[13] = at(1, 2);
+        out[10] = 0.0;
+        out[14] = -1.0;
+        out[11] = 1.0 / at(2, 3);
+        out[15] = at(2, 2) * out[11];
+        return Some(Mat4::from_cols_array(&out));
+    }
+    let rotation =
+        affine && (r3.transpose() * r3 - glam::Mat3::IDENTITY).abs().to_cols_array().iter().all(|d| *d < 1e-6);
+    if rotation {
+        let mut out = [0.0f32; 16];
+        for r in 0..3 {
+            for c in 0..3 {
+                out[c * 4 + r] = at(c, r);
+            }
+        }
+        for r in 0..3 {
+            out[12 + r] = -(at(0, 3) * out[r] + at(1, 3) * out[4 + r] + at(2, 3) * out[8 + r]);
+        }
+        out[15] = 1.0;
+        return Some(Mat4::from_cols_array(&out));
+    }
+    // Rows [m | I], eliminated column by column with the pivot bubbled up from the bottom row.
+    let mut rows: [[f32; 8]; 4] = std::array::from_fn(|r| {
+        let mut row = [0.0; 8];
+        for c in 0..4 {
+            row[c] = at(r, c);
+        }
+        row[4 + r] = 1.0;
+        row
+    });
+    for p in 0..4 {
+        for i in (p + 1..4).rev() {
+            if rows[i][p].abs() > rows[i - 1][p].abs() {
+                rows.swap(i, i - 1);
+            }
+        }
+        if rows[p][p] == 0.0 {
+            return None;
+        }
+        for i in p + 1..4 {
+            let f = rows[i][p] / rows[p][p];
+            for c in p + 1..8 {
+                let s = rows[p][c];
+                if c < 4 || s != 0.0 {
+                    rows[i][c] -= f * s;
+                }
+            }
+        }
+    }
+    // Back substitution: row 3 scaled, then each row above finished in turn.
+    let s = 1.0 / rows[3][3];
+    for c in 4..8 {
+        rows[3][c] *= s;
+    }
+    for p in (1..4).rev() {
+        for q in (0..p).rev() {
+            let f = rows[q][p];
+            if q == p - 1 {
+                let s = 1.0 / rows[q][q];
+                for c in 4..8 {
+                    rows[q][c] = s * (rows[q][c] - rows[p][c] * f);
+                }
+            } else {
+                for c in 4..8 {
+                    rows[q][c] -= rows[p][c] * f;
+                }
+            }
+        }
+    }
+    let mut out = [0.0f32; 16];
+    for (r, row) in rows.iter().enumerate() {
+        for c in 0..4 {
+            out[c * 4 + r] = row[4 + c];
+        }
+    }
+    Some(Mat4::from_cols_array(&out))
+}
+
+/// `v` (a row vector, a plane) times `m`, in f32 as Mesa's `_mesa_transform_vector`: u_j = Σ_i v_i·m_ij, left
+/// to right.
+pub fn plane_times(v: [f32; 4], m: &Mat4) -> [f32; 4] {
+    let a = m.to_cols_array();
+    std::array::from_fn(|j| v[0] * a[j * 4] + v[1] * a[j * 4 + 1] + v[2] * a[j * 4 + 2] + v[3] * a[j * 4 + 3])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -275,12 +275,13 @@ macro_rules! capabilities {
             /// ```
             pub const COUNT: usize = [$(stringify!($name)),*].len() $(+ $count)*;
 
-            /// Every capability, in table order (indexed ones expanded: GL_LIGHT0 .. GL_LIGHT7).
+            /// Every capability, in table order (indexed ones expanded: GL_LIGHT0 .. GL_LIGHT7, GL_CLIP_PLANE0 ..
+            /// GL_CLIP_PLANE7).
             ///
             /// ```
             /// # use softgl::Capability;
             /// assert_eq!(Capability::all().next(), Some(Capability::DepthTest));
-            /// assert_eq!(Capability::all().last(), Some(Capability::Light(7)));
+            /// assert_eq!(Capability::all().last(), Some(Capability::ClipPlane(7)));
             /// ```
             pub fn all() -> impl Iterator<Item = Capability> {
                 [$(Capability::$name),*].into_iter()
@@ -394,6 +395,8 @@ capabilities! {
     indexed {
         /// GL_LIGHT0 + i, i < GL_MAX_LIGHTS (lighting group)
         Light(lighting::MAX_LIGHTS) = GL_LIGHT0 => s.lighting.lights[i].enabled, LIGHTING;
+        /// GL_CLIP_PLANE0 + i, i < GL_MAX_CLIP_PLANES (transform group)
+        ClipPlane(MAX_CLIP_PLANES) = GL_CLIP_PLANE0 => s.transform.clip_plane_enabled[i], TRANSFORM;
     }
 }
 
@@ -603,7 +606,7 @@ impl Default for CurrentAttrib {
 /// let t = ctx.state().transform;
 /// assert_eq!((t.matrix_mode, t.normalize, t.rescale_normal), (MatrixMode::Texture, true, false));
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TransformAttrib {
     /// GL_MATRIX_MODE.
     pub matrix_mode: MatrixMode,
@@ -611,11 +614,25 @@ pub struct TransformAttrib {
     pub normalize: bool,
     /// GL_RESCALE_NORMAL (glEnable).
     pub rescale_normal: bool,
+    /// glClipPlane's planes in eye coordinates (the equation times the inverse of the modelview current at the
+    /// call), in f32 as Mesa keeps them.
+    pub clip_planes: [[f32; 4]; MAX_CLIP_PLANES],
+    /// GL_CLIP_PLANE0 + i (glEnable).
+    pub clip_plane_enabled: [bool; MAX_CLIP_PLANES],
 }
+
+/// GL_MAX_CLIP_PLANES, as Mesa's llvmpipe reports it.
+pub const MAX_CLIP_PLANES: usize = 8;
 
 impl Default for TransformAttrib {
     fn default() -> Self {
-        TransformAttrib { matrix_mode: MatrixMode::ModelView, normalize: false, rescale_normal: false }
+        TransformAttrib {
+            matrix_mode: MatrixMode::ModelView,
+            normalize: false,
+            rescale_normal: false,
+            clip_planes: [[0.0; 4]; MAX_CLIP_PLANES],
+            clip_plane_enabled: [false; MAX_CLIP_PLANES],
+        }
     }
 }
 

@@ -769,6 +769,8 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glMatrixMode", begin: false, call: glMatrixMode },
     EntryPoint { name: "glLoadIdentity", begin: false, call: glLoadIdentity },
     EntryPoint { name: "glLoadMatrixf", begin: false, call: glLoadMatrixf },
+    EntryPoint { name: "glClipPlane", begin: false, call: glClipPlane },
+    EntryPoint { name: "glGetClipPlane", begin: false, call: glGetClipPlane },
     EntryPoint { name: "glLoadMatrixd", begin: false, call: glLoadMatrixd },
     EntryPoint { name: "glMultMatrixf", begin: false, call: glMultMatrixf },
     EntryPoint { name: "glMultMatrixd", begin: false, call: glMultMatrixd },
@@ -973,6 +975,42 @@ pub fn glLoadMatrixf(fz: &mut Fuzz) {
         let args = || format!("m={:?}", m.describe());
         let r = fz.call("glLoadMatrixf", &args, || unsafe { softgl::ffi::gl::glLoadMatrixf(m_ptr) });
         fz.check("glLoadMatrixf", "m", &m, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glClipPlane(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let plane: GLenum = fz.gl_enum();
+        let size: i128 = { 4 } as i128;
+        let Some(mut equation) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let equation_ptr = equation.ptr() as *const GLdouble;
+        let args = || format!("plane={:?}, equation={:?}", plane, equation.describe());
+        let r = fz.call("glClipPlane", &args, || unsafe { softgl::ffi::gl::glClipPlane(plane, equation_ptr) });
+        fz.check("glClipPlane", "equation", &equation, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetClipPlane(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let plane: GLenum = fz.gl_enum();
+        let size: i128 = { 4 } as i128;
+        let Some(mut equation) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let equation_ptr = equation.ptr() as *mut GLdouble;
+        let args = || format!("plane={:?}, equation={:?}", plane, equation.describe());
+        let r = fz.call("glGetClipPlane", &args, || unsafe { softgl::ffi::gl::glGetClipPlane(plane, equation_ptr) });
+        fz.check("glGetClipPlane", "equation", &equation, &args);
         let _ = r;
         return;
     }
