@@ -6,11 +6,18 @@
 //! an edge get the same new vertex on it. Lines move each clipped endpoint towards the other. Points are kept only
 //! when inside. A primitive with a NaN coordinate is discarded.
 //!
+//! User clip planes (`plan::UserClip`, in clip coordinates: the eye plane times Mesa's inverse projection) join
+//! as planes 6-13 after the view volume, as gallium orders them: outcode bits 6 + i, distance plane · clip as
+//! `dot4` in f32 (in f64 on `clip64` under `Precision::Double`), the same interpolation from the outside vertex,
+//! and the edge along a user plane kept as a boundary edge (gallium draws it in GL_LINE mode). With no user
+//! plane enabled the view-volume paths run as before.
+//!
 //! Under `Precision::Double` polygons and lines are clipped in f64 on the f64 clip coordinates (`clip64`), with
 //! the same plane order and, for polygons, the same direction (from the outside vertex); attributes are
 //! interpolated in f32 by the f64 fractions.
 
 use crate::config::Precision;
+use crate::plan::UserClip;
 use crate::plan::slots::{SLOTS, Slots};
 use glam::{DVec4, Vec4};
 
@@ -63,27 +70,96 @@ pub fn point_inside(v: &ClipVertex) -> bool {
     !v.clip.is_nan() && outcode(v.clip) == 0
 }
 
+/// Bits 6 + i: the planes of `user` that `c` is outside of (plane · c < 0, as the draw module's clip mask).
+#[inline]
+pub fn user_outcode(c: Vec4, user: &UserClip) -> u16 {
+    let mut code = 0;
+    for i in 0..user.planes.len() {
+        if user.mask & (1 << i) != 0 && dot4(c, user.planes[i]) < 0.0 {
+            code |= 1 << (6 + i);
+        }
+    }
+    code
+}
+
+/// The view-volume outcode (bits 0-5) and the user planes' (bits 6-13).
+#[inline]
+pub fn outcode_all(c: Vec4, user: &UserClip) -> u16 {
+    outcode(c) as u16 | user_outcode(c, user)
+}
+
+/// a · b in f32 from left to right, as gallium's `dot4` (no fused multiply-add).
+#[inline]
+fn dot4(a: Vec4, b: Vec4) -> f32 {
+    a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w
+}
+
+/// The number of clip planes: the view volume's six, then the user planes.
+const PLANES: usize = 6 + crate::state::MAX_CLIP_PLANES;
+
+/// Signed distances to the view-volume planes and then the user planes (plane · c in clip coordinates; 1 for a
+/// disabled user plane).
+#[inline]
+fn distances_all(c: Vec4, user: &UserClip) -> [f32; PLANES] {
+    let d = distances(c);
+    std::array::from_fn(|p| {
+        if p < 6 {
+            d[p]
+        } else if user.mask & (1 << (p - 6)) != 0 {
+            dot4(c, user.planes[p - 6])
+        } else {
+            1.0
+        }
+    })
+}
+
+/// `distances_all` in f64.
+#[inline]
+fn distances_all64(c: DVec4, user: &UserClip) -> [f64; PLANES] {
+    let d = [c.w - c.x, c.x + c.w, c.w - c.y, c.y + c.w, c.z + c.w, c.w - c.z];
+    std::array::from_fn(|p| {
+        if p < 6 {
+            d[p]
+        } else if user.mask & (1 << (p - 6)) != 0 {
+            c.dot(user.planes64[p - 6])
+        } else {
+            1.0
+        }
+    })
+}
+
+/// Whether a point survives the user planes too.
+pub fn point_inside_user(v: &ClipVertex, user: &UserClip) -> bool {
+    point_inside(v) && user_outcode(v.clip, user) == 0
+}
+
 /// Clips the polygon `input` (vertex index, whether the edge leaving that vertex is a boundary edge) against the
 /// planes in `mask`, appending new vertices to `verts`. The result goes to `out`; `tmp` is scratch. Returns false
 /// when nothing remains. Polygons with coordinates beyond `LONG` go to `clip_triangle_screen` or
 /// `clip_polygon_scaled`, as do all polygons under `Precision::Double`.
+#[allow(clippy::too_many_arguments)]
 pub fn clip_polygon(
     verts: &mut Vec<ClipVertex>,
     input: &[(u32, bool)],
-    mask: u8,
+    mask: u16,
+    user: &UserClip,
     precision: Precision,
     slots: Slots,
     out: &mut Vec<(u32, bool)>,
     tmp: &mut Vec<(u32, bool)>,
 ) -> bool {
     let long = input.iter().any(|&(i, _)| verts[i as usize].clip.abs().max_element() > LONG);
-    if long && let Some(r) = clip_triangle_screen(verts, input, precision, slots, out) {
+    // The screen-space clipper knows the view volume only.
+    if long
+        && mask < 1 << 6
+        && let Some(r) = clip_triangle_screen(verts, input, precision, slots, out)
+    {
         return r;
     }
     if long || precision == Precision::Double {
-        return clip_polygon_scaled(verts, input, mask, precision, slots, out);
+        return clip_polygon_scaled(verts, input, mask, user, precision, slots, out);
     }
-    clip_polygon_f32(verts, input, mask, slots, out, tmp)
+    clip_polygon_f32(verts, input, mask, user, slots, out, tmp)
 }
 
 /// The clip coordinates the clipper works on: the f64 ones under `Precision::Double`, else the f32 ones.
@@ -208,7 +284,8 @@ struct Scaled {
 fn clip_polygon_scaled(
     verts: &mut Vec<ClipVertex>,
     input: &[(u32, bool)],
-    mask: u8,
+    mask: u16,
+    user: &UserClip,
     precision: Precision,
     slots: Slots,
     out: &mut Vec<(u32, bool)>,
@@ -219,7 +296,9 @@ fn clip_polygon_scaled(
         2 => p.w - p.y,
         3 => p.y + p.w,
         4 => p.z + p.w,
-        _ => p.w - p.z,
+        5 => p.w - p.z,
+        // Scaling by λ > 0 keeps the sign of plane · p.
+        _ => p.dot(user.planes64[plane - 6]),
     };
     let mut poly: Vec<Scaled> = input
         .iter()
@@ -230,7 +309,7 @@ fn clip_polygon_scaled(
             Scaled { p: p * lambda, lambda, v, flag, index: Some(i) }
         })
         .collect();
-    for plane in 0..6 {
+    for plane in 0..PLANES {
         if mask & (1 << plane) == 0 {
             continue;
         }
@@ -256,8 +335,9 @@ fn clip_polygon_scaled(
                 if precision == Precision::Double {
                     v.clip64 = p / mu;
                 }
-                // Leaving: the next edge runs along the clip plane. Entering: the rest of the original edge.
-                let flag = if da >= 0.0 { false } else { a.flag };
+                // Leaving: the next edge runs along the clip plane (a boundary edge for a user plane, as gallium
+                // draws it). Entering: the rest of the original edge.
+                let flag = if da >= 0.0 { plane >= 6 } else { a.flag };
                 // Rescale the new point to unit size again.
                 let s = 1.0 / p.abs().max_element().max(f64::MIN_POSITIVE);
                 next.push(Scaled { p: p * s, lambda: mu * s, v, flag, index: None });
@@ -286,14 +366,15 @@ fn clip_polygon_scaled(
 fn clip_polygon_f32(
     verts: &mut Vec<ClipVertex>,
     input: &[(u32, bool)],
-    mask: u8,
+    mask: u16,
+    user: &UserClip,
     slots: Slots,
     out: &mut Vec<(u32, bool)>,
     tmp: &mut Vec<(u32, bool)>,
 ) -> bool {
     out.clear();
     out.extend_from_slice(input);
-    for plane in 0..6 {
+    for plane in 0..PLANES {
         if mask & (1 << plane) == 0 {
             continue;
         }
@@ -304,8 +385,12 @@ fn clip_polygon_f32(
             let (i, flag) = tmp[k];
             let (j, _) = tmp[(k + 1) % n];
             let (vi, vj) = (verts[i as usize], verts[j as usize]);
-            let di = distances(vi.clip)[plane];
-            let dj = distances(vj.clip)[plane];
+            let (di, dj) = if plane < 6 {
+                (distances(vi.clip)[plane], distances(vj.clip)[plane])
+            } else {
+                let p = user.planes[plane - 6];
+                (dot4(vi.clip, p), dot4(vj.clip, p))
+            };
             let (in_i, in_j) = (di >= 0.0, dj >= 0.0);
             if in_i {
                 out.push((i, flag));
@@ -320,8 +405,9 @@ fn clip_polygon_f32(
                 };
                 verts.push(new);
                 let idx = (verts.len() - 1) as u32;
-                // Leaving: the next edge runs along the clip plane. Entering: the rest of the original edge.
-                out.push((idx, if in_i { false } else { flag }));
+                // Leaving: the next edge runs along the clip plane (a boundary edge for a user plane, as gallium
+                // draws it). Entering: the rest of the original edge.
+                out.push((idx, if in_i { plane >= 6 } else { flag }));
             }
         }
         if out.len() < 3 {
@@ -351,13 +437,13 @@ fn far_lerp(a: &ClipVertex, b: &ClipVertex, t: f32, u: f32, slots: Slots) -> Cli
 /// crossing as a fraction from a (s) and, computed apart, from b (u = 1 − s): ((s, u) of the entry, (s, u) of the
 /// exit). None when nothing remains: the segment leaves before it enters (Mesa: t0 + t1 ≥ 1), compared from the
 /// end where the fractions are small and so precise. In f32 (Mesa's bits) or f64.
-fn crossings<T>(da: [T; 6], db: [T; 6]) -> Option<((T, T), (T, T))>
+fn crossings<T, const N: usize>(da: [T; N], db: [T; N]) -> Option<((T, T), (T, T))>
 where
     T: Copy + PartialOrd + From<f32> + std::ops::Sub<Output = T> + std::ops::Div<Output = T>,
 {
     let (zero, one, half) = (T::from(0.0), T::from(1.0), T::from(0.5));
     let (mut enter, mut exit) = ((zero, one), (one, zero));
-    for p in 0..6 {
+    for p in 0..N {
         let (s, u) = (da[p] / (da[p] - db[p]), db[p] / (db[p] - da[p]));
         if da[p] < zero && s > enter.0 {
             enter = (s, u);
@@ -371,12 +457,21 @@ where
 }
 
 /// Clips the segment a-b; None when nothing remains.
-pub fn clip_line(a: ClipVertex, b: ClipVertex, precision: Precision, slots: Slots) -> Option<(ClipVertex, ClipVertex)> {
+pub fn clip_line(
+    a: ClipVertex,
+    b: ClipVertex,
+    user: &UserClip,
+    precision: Precision,
+    slots: Slots,
+) -> Option<(ClipVertex, ClipVertex)> {
     if precision == Precision::Double {
-        return clip_line_f64(a, b, slots);
+        return clip_line_f64(a, b, user, slots);
     }
     if a.clip.is_nan() || b.clip.is_nan() {
         return None;
+    }
+    if user.mask != 0 {
+        return clip_line_user(a, b, user, slots);
     }
     let (ca, cb) = (outcode(a.clip), outcode(b.clip));
     if ca & cb != 0 {
@@ -391,20 +486,45 @@ pub fn clip_line(a: ClipVertex, b: ClipVertex, precision: Precision, slots: Slot
     Some((na, nb))
 }
 
+/// `clip_line` against the view volume and the user planes together, in f32 (gallium's draw module: each plane
+/// in the clip mask moves the entry or the exit parameter, plane · clip as `dot4`).
+fn clip_line_user(a: ClipVertex, b: ClipVertex, user: &UserClip, slots: Slots) -> Option<(ClipVertex, ClipVertex)> {
+    let (ca, cb) = (outcode_all(a.clip, user), outcode_all(b.clip, user));
+    if ca & cb != 0 {
+        return None;
+    }
+    if ca | cb == 0 {
+        return Some((a, b));
+    }
+    let (enter, exit) = crossings(distances_all(a.clip, user), distances_all(b.clip, user))?;
+    let na = if ca != 0 { far_lerp(&a, &b, enter.0, enter.1, slots) } else { a };
+    let nb = if cb != 0 { far_lerp(&b, &a, exit.1, exit.0, slots) } else { b };
+    Some((na, nb))
+}
+
 /// `clip_line` in f64 on `clip64` (`Precision::Double`). Each crossing is kept as a fraction from a (s) and,
 /// computed apart, from b (u = 1 − s), and each new end is interpolated from the nearer original end, so that a
 /// segment to x = 1e38 keeps its digits near the view.
-fn clip_line_f64(a: ClipVertex, b: ClipVertex, slots: Slots) -> Option<(ClipVertex, ClipVertex)> {
+fn clip_line_f64(a: ClipVertex, b: ClipVertex, user: &UserClip, slots: Slots) -> Option<(ClipVertex, ClipVertex)> {
     let dist = |c: DVec4| [c.w - c.x, c.x + c.w, c.w - c.y, c.y + c.w, c.z + c.w, c.w - c.z];
     let (pa, pb) = (a.clip64, b.clip64);
     if pa.is_nan() || pb.is_nan() {
         return None;
     }
-    let (da, db) = (dist(pa), dist(pb));
-    if (0..6).any(|p| da[p] < 0.0 && db[p] < 0.0) {
-        return None;
-    }
-    let (enter, exit) = crossings(da, db)?;
+    let crossed = if user.mask == 0 {
+        let (da, db) = (dist(pa), dist(pb));
+        if (0..6).any(|p| da[p] < 0.0 && db[p] < 0.0) {
+            return None;
+        }
+        crossings(da, db)
+    } else {
+        let (da, db) = (distances_all64(pa, user), distances_all64(pb, user));
+        if (0..PLANES).any(|p| da[p] < 0.0 && db[p] < 0.0) {
+            return None;
+        }
+        crossings(da, db)
+    };
+    let (enter, exit) = crossed?;
     // The point a fraction s from a (u from b), from whichever end it is nearer.
     let at = |(s, u): (f64, f64)| {
         let mut v = if s <= 0.5 { a.lerp(&b, s as f32, s, slots) } else { b.lerp(&a, u as f32, u, slots) };
@@ -421,6 +541,7 @@ mod tests {
     use super::*;
 
     const ALL: Slots = Slots { live: SLOTS };
+    const U: UserClip = UserClip { mask: 0, planes: [Vec4::ZERO; 8], planes64: [DVec4::ZERO; 8] };
 
     fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
         let clip = Vec4::new(x, y, z, w);
@@ -440,7 +561,16 @@ mod tests {
         let mut verts = vec![v(0.0, 0.0, -2.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.5, 0.0, 1.0)];
         let (mut out, mut tmp) = (Vec::new(), Vec::new());
         let mask = verts.iter().fold(0, |m, v| m | outcode(v.clip));
-        assert!(clip_polygon(&mut verts, &[(0, true), (1, true), (2, true)], mask, precision, ALL, &mut out, &mut tmp));
+        assert!(clip_polygon(
+            &mut verts,
+            &[(0, true), (1, true), (2, true)],
+            mask as u16,
+            &U,
+            precision,
+            ALL,
+            &mut out,
+            &mut tmp
+        ));
         assert_eq!(out.len(), 4);
         for &(i, _) in &out {
             let c = verts[i as usize].clip;
@@ -464,14 +594,41 @@ mod tests {
             &mut verts,
             &[(0, true), (1, true), (2, true)],
             0x3F,
+            &U,
             precision,
             ALL,
             &mut out,
             &mut tmp
         ));
-        let (a, b) = clip_line(v(-3.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), precision, ALL).unwrap();
+        let (a, b) = clip_line(v(-3.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), &U, precision, ALL).unwrap();
         assert!((a.clip.x + 1.0).abs() < 1e-6 && b.clip.x == 0.5);
-        assert!(clip_line(v(2.0, 0.0, 0.0, 1.0), v(3.0, 0.0, 0.0, 1.0), precision, ALL).is_none());
-        assert!(clip_line(v(f32::NAN, 0.0, 0.0, 1.0), v(0.0, 0.0, 0.0, 1.0), precision, ALL).is_none());
+        assert!(clip_line(v(2.0, 0.0, 0.0, 1.0), v(3.0, 0.0, 0.0, 1.0), &U, precision, ALL).is_none());
+        assert!(clip_line(v(f32::NAN, 0.0, 0.0, 1.0), v(0.0, 0.0, 0.0, 1.0), &U, precision, ALL).is_none());
+    }
+
+    /// A user plane (x ≥ 0.25 here, in clip coordinates) cuts polygons and lines and drops points, in f32 and
+    /// in f64; the edge along it is a boundary edge.
+    #[test]
+    fn user_planes_clip_with_the_view_volume() {
+        let mut user = U;
+        user.mask = 1 << 2;
+        user.planes[2] = Vec4::new(1.0, 0.0, 0.0, -0.25);
+        user.planes64[2] = user.planes[2].as_dvec4();
+        for precision in [Precision::Single, Precision::Double] {
+            let mut verts = vec![v(-0.5, -0.5, 0.0, 1.0), v(0.5, -0.5, 0.0, 1.0), v(0.0, 0.5, 0.0, 1.0)];
+            let (mut out, mut tmp) = (Vec::new(), Vec::new());
+            let mask = verts.iter().fold(0, |m, v| m | outcode_all(v.clip, &user));
+            assert_eq!(mask, 1 << 8);
+            let input = [(0, true), (1, true), (2, true)];
+            assert!(clip_polygon(&mut verts, &input, mask, &user, precision, ALL, &mut out, &mut tmp));
+            assert_eq!(out.len(), 3);
+            assert!(out.iter().all(|&(i, _)| verts[i as usize].clip.x >= 0.25 - 1e-6));
+            assert!(out.iter().all(|e| e.1));
+            let (a, b) = clip_line(v(-0.5, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), &user, precision, ALL).unwrap();
+            assert!((a.clip.x - 0.25).abs() < 1e-6 && b.clip.x == 0.5);
+            assert!(clip_line(v(-0.5, 0.0, 0.0, 1.0), v(0.2, 0.0, 0.0, 1.0), &user, precision, ALL).is_none());
+        }
+        assert!(!point_inside_user(&v(0.2, 0.0, 0.0, 1.0), &user));
+        assert!(point_inside_user(&v(0.3, 0.0, 0.0, 1.0), &user));
     }
 }

@@ -139,7 +139,10 @@ fn prepare(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex>, prims: &mut V
     vertices(plan, batch, clip);
     prims.clear();
     let quads = batch.mode == Primitive::Quads;
-    let split = if quads && (plan.draw_pipeline || clip.iter().any(|v| clip::outcode(v.clip) != 0)) {
+    let user = &plan.user_clip;
+    let outside =
+        |v: &ClipVertex| clip::outcode(v.clip) != 0 || (user.mask != 0 && clip::user_outcode(v.clip, user) != 0);
+    let split = if quads && (plan.draw_pipeline || clip.iter().any(outside)) {
         assembly::Split::Pipeline
     } else {
         assembly::Split::Direct
@@ -254,7 +257,9 @@ impl crate::simd::Kernel for VertexChunk<'_, '_> {
 }
 
 fn point<S: PrimitiveSink>(plan: &Plan, sink: &mut S, v: &ClipVertex) {
-    if clip::point_inside(v) {
+    let inside =
+        if plan.user_clip.mask == 0 { clip::point_inside(v) } else { clip::point_inside_user(v, &plan.user_clip) };
+    if inside {
         sink.point(plan, &viewport::to_window(plan, v));
     }
 }
@@ -266,8 +271,10 @@ fn flat_colors(plan: &Plan, p: &ClipVertex, back: bool) -> Option<FlatColors> {
 
 fn line<S: PrimitiveSink>(plan: &Plan, sink: &mut S, clip: &[ClipVertex], v: [u32; 2], provoking: u32) {
     let (a, b) = (clip[v[0] as usize], clip[v[1] as usize]);
-    let (ca, cb) = (clip::outcode(a.clip), clip::outcode(b.clip));
-    let Some((na, nb)) = clip::clip_line(a, b, plan.precision(), plan.slots) else {
+    let user = &plan.user_clip;
+    let code = |c| if user.mask == 0 { clip::outcode(c) as u16 } else { clip::outcode_all(c, user) };
+    let (ca, cb) = (code(a.clip), code(b.clip));
+    let Some((na, nb)) = clip::clip_line(a, b, user, plan.precision(), plan.slots) else {
         return;
     };
     let to_win = |v: &ClipVertex, clipped: bool| {
@@ -308,7 +315,9 @@ fn triangle<S: PrimitiveSink>(
     let phong = phong.as_ref();
     let provoking = &clip[provoking as usize];
     let tri = [&clip[v[0] as usize], &clip[v[1] as usize], &clip[v[2] as usize]];
-    let codes = [clip::outcode(tri[0].clip), clip::outcode(tri[1].clip), clip::outcode(tri[2].clip)];
+    let user = &plan.user_clip;
+    let code = |c| if user.mask == 0 { clip::outcode(c) as u16 } else { clip::outcode_all(c, user) };
+    let codes = [code(tri[0].clip), code(tri[1].clip), code(tri[2].clip)];
     if codes[0] | codes[1] | codes[2] == 0 {
         let w =
             [viewport::to_window(plan, tri[0]), viewport::to_window(plan, tri[1]), viewport::to_window(plan, tri[2])];
@@ -324,7 +333,7 @@ fn triangle<S: PrimitiveSink>(
     let input = [(0, edges & 1 != 0), (1, edges & 2 != 0), (2, edges & 4 != 0)];
     let mask = codes[0] | codes[1] | codes[2];
     let (precision, slots) = (plan.precision(), plan.slots);
-    if !clip::clip_polygon(&mut work.verts, &input, mask, precision, slots, &mut work.clipped, &mut work.tmp) {
+    if !clip::clip_polygon(&mut work.verts, &input, mask, user, precision, slots, &mut work.clipped, &mut work.tmp) {
         return;
     }
     // Emit the clipped polygon as a fan around its first vertex: (p[k−1], p[k], p[0]).

@@ -9,9 +9,10 @@ pub mod lighting;
 pub mod slots;
 
 pub use crate::state::Dirty;
+use crate::state::MAX_CLIP_PLANES;
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 pub use fragment::{DepthPlan, FragKey, FragState};
-use glam::{DMat4, DVec3, Mat4, Vec3};
+use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use lighting::LightPlan;
 pub use slots::Slots;
 use std::sync::Arc;
@@ -44,11 +45,27 @@ pub struct Precise {
     pub vp_translate: DVec3,
 }
 
+/// The enabled user clip planes (glClipPlane, GL 1.5 §2.12) moved to clip coordinates, as Mesa's state tracker
+/// hands them to gallium's draw module for fixed-function vertex processing: the eye-space plane times the inverse
+/// of the projection (`_ClipUserPlane`), so that a vertex is kept where plane · clip ≥ 0.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct UserClip {
+    /// Bit i: GL_CLIP_PLANE0 + i is enabled (0: no user clipping, the view volume alone).
+    pub mask: u8,
+    /// The planes in clip coordinates, in f32 (Mesa's bits).
+    pub planes: [Vec4; MAX_CLIP_PLANES],
+    /// The planes in f64, for the f64 clipper: from the f64 projection under `Precision::Double`, else `planes`
+    /// widened.
+    pub planes64: [DVec4; MAX_CLIP_PLANES],
+}
+
 /// Everything the pipeline needs, derived from `State` and the framebuffer size.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plan {
     /// clip = mvp · object, with mvp = P · MV computed in f32 (Mesa's _ModelProjectMatrix).
     pub mvp: Mat4,
+    /// The user clip planes (none enabled: `mask` 0).
+    pub user_clip: UserClip,
     /// The f64 vertex path: under `Precision::Double`, or for depth alone with a 32-bit depth buffer (f32 would
     /// give 24 bits at best). None otherwise.
     pub precise: Option<Precise>,
@@ -95,6 +112,31 @@ pub struct Plan {
     pub slots: Slots,
 }
 
+/// The enabled user clip planes in clip coordinates: eye plane × P⁻¹, with Mesa's f32 inverse
+/// (`matrix::invert`, the identity when singular) and `_mesa_transform_vector`.
+fn user_clip(state: &State) -> UserClip {
+    let t = &state.transform;
+    let mut u = UserClip::default();
+    if !t.clip_plane_enabled.contains(&true) {
+        return u;
+    }
+    let m = &state.matrices;
+    let inv = matrix::invert(m.projection.top()).unwrap_or(Mat4::IDENTITY);
+    let inv64 = m.projection.top64().map(|p| if p.determinant() != 0.0 { p.inverse() } else { DMat4::IDENTITY });
+    for (i, eye) in t.clip_planes.iter().enumerate() {
+        if t.clip_plane_enabled[i] {
+            u.mask |= 1 << i;
+            u.planes[i] = Vec4::from_array(matrix::plane_times(*eye, &inv));
+            u.planes64[i] = match inv64 {
+                // The row vector times the matrix: its transpose times the column.
+                Some(inv) => inv.transpose() * Vec4::from_array(*eye).as_dvec4(),
+                None => u.planes[i].as_dvec4(),
+            };
+        }
+    }
+    u
+}
+
 impl Plan {
     /// The precision of the clip coordinates the clipper uses: Double only under `Precision::Double`.
     pub fn precision(&self) -> Precision {
@@ -105,6 +147,7 @@ impl Plan {
     pub fn build<C: ColorStorage>(state: &State, fb: &Framebuffer<C>) -> Plan {
         let mut p = Plan {
             mvp: Mat4::IDENTITY,
+            user_clip: UserClip::default(),
             precise: None,
             vp_scale: Vec3::ZERO,
             vp_translate: Vec3::ZERO,
@@ -161,6 +204,9 @@ impl Plan {
                     vp_translate: DVec3::new(vp.x as f64 + hw, fb.height() as f64 - (vp.y as f64 + hh), n + hd),
                 }
             });
+        }
+        if dirty.any(Dirty::TRANSFORM) {
+            self.user_clip = user_clip(state);
         }
         if dirty.any(Dirty::SCISSOR) {
             // The framebuffer, cut to the scissor box, in y-down rows.
