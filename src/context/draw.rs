@@ -333,9 +333,11 @@ mod tests {
             Capability::Light(0),
             Capability::Light(3),
             Capability::ColorMaterial,
+            Capability::ClipPlane(0),
+            Capability::ClipPlane(5),
         ];
         let v = |r: &mut Rng| DVec3::new(r.f() as f64, r.f() as f64, r.f() as f64 + 1.5);
-        match r.next() % 24 {
+        match r.next() % 25 {
             0 => Command::Translate(v(r)),
             1 => Command::Rotate(r.f() as f64 * 180.0, v(r)),
             2 => Command::Scale(v(r)),
@@ -363,6 +365,7 @@ mod tests {
             }
             21 => Command::LightModel(LightModelParam::TwoSide(r.next().is_multiple_of(2))),
             22 => Command::PushAttrib(crate::enums::GL_ALL_ATTRIB_BITS),
+            23 => Command::ClipPlane(r.pick(&[0, 5]), [r.f() as f64, r.f() as f64, r.f() as f64, r.f() as f64 + 0.5]),
             _ => Command::PopAttrib,
         }
     }
