@@ -206,11 +206,10 @@ int main(int argc, char **argv)
     glVertex3f(-0.9f, 1.1f, 0.2f);
     glEnd();
     sg_snapshot("perspective_polygon", W, H);
-    /* Lines only: points under a perspective projection differ from llvmpipe by 1 LSB in colour with or without
-     * clip planes (a point-setup matter, not clipping). */
+    /* Points under perspective: llvmpipe sets their colour up as c/w and multiplies it back by w per fragment. */
     glClear(GL_COLOR_BUFFER_BIT);
-    lines();
-    sg_snapshot("perspective_lines", W, H);
+    lines_points();
+    sg_snapshot("perspective_lines_points", W, H);
     glDisable(GL_CLIP_PLANE2);
     ortho();
 

@@ -502,7 +502,14 @@ pub fn line(
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
 /// to the nearest whole number, halves down, at least 1).
-pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4], separate: bool, precise: bool) -> Option<Setup> {
+pub fn point(
+    v: &WindowVertex,
+    size: f32,
+    bounds: [i32; 4],
+    separate: bool,
+    precise: bool,
+    perspective: bool,
+) -> Option<Setup> {
     let size = size.min(super::MAX_POINT_LINE_SIZE);
     let w = ((iround(size * ONE_F)? + 127) >> SUBPIXEL_BITS).max(1);
     let x = iround(v.window.x * ONE_F)?;
@@ -520,14 +527,17 @@ pub fn point(v: &WindowVertex, size: f32, bounds: [i32; 4], separate: bool, prec
     if b[0] >= b[2] || b[1] >= b[3] {
         return None;
     }
+    // Perspective-correct colours are set up as c/w and multiplied back by w per fragment, as llvmpipe's
+    // point setup and fragment shader do (the round trip can move a colour by one step).
+    let w = if perspective { v.oow } else { 1.0 };
     Some(Setup {
         edges: [Edge::default(); 4],
         n_edges: 0,
         bbox: b.map(|v| v as i32),
         z: Plane::constant(v.window.z),
-        oow: None,
-        color: v.attrs[COLOR].to_array().map(Plane::constant),
-        spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.attrs[SPEC][i]))),
+        oow: perspective.then(|| Plane::constant(v.oow)),
+        color: (v.attrs[COLOR] * w).to_array().map(Plane::constant),
+        spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.attrs[SPEC][i] * w))),
         z64: precise.then_some(Plane64 { a00: v.z64, dadx: 0.0, dady: 0.0 }),
         phong: None,
     })
@@ -588,10 +598,10 @@ mod tests {
     #[test]
     fn point_sizes_round_like_llvmpipe() {
         let v = wv(5.0, 5.0);
-        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, false).unwrap().bbox, [5, 4, 6, 5]);
-        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, false, false).unwrap().bbox, [5, 4, 6, 5]);
+        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, false, false).unwrap().bbox, [4, 4, 6, 6]);
         // 2.5 rounds down to 2, 3 is odd-sized around the centre pixel.
-        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, false).unwrap().bbox, [4, 4, 6, 6]);
-        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, false).unwrap().bbox, [4, 3, 7, 6]);
+        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, false, false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, false, false).unwrap().bbox, [4, 3, 7, 6]);
     }
 }

@@ -42,7 +42,9 @@ pub struct Rasterizer<'a>(pub &'a mut Vec<Setup>);
 impl PrimitiveSink for Rasterizer<'_> {
     #[inline]
     fn point(&mut self, plan: &Plan, v: &WindowVertex) {
-        if let Some(s) = setup::point(v, plan.point_size, plan.bounds, plan.separate_specular, plan.precise.is_some()) {
+        let perspective = plan.perspective && !plan.flat;
+        let precise = plan.precise.is_some();
+        if let Some(s) = setup::point(v, plan.point_size, plan.bounds, plan.separate_specular, precise, perspective) {
             self.0.push(s);
         }
     }
