@@ -254,6 +254,50 @@ int main(int argc, char **argv)
     sg_text("values", "after_enable_pop: %d\n", b[0]);
     scene("after_pop");
 
+    /* A big triangle crossing the view volume and a user plane together, and the same under two-sided lighting
+     * (more attributes through the clipper). */
+    glDisable(GL_CLIP_PLANE0 + 6);
+    e[0] = -0.6; e[1] = 1.0; e[2] = 0.3; e[3] = 0.2;
+    glClipPlane(GL_CLIP_PLANE3, e);
+    glEnable(GL_CLIP_PLANE3);
+    for (i = 0; i < 2; i++) {
+        glClear(GL_COLOR_BUFFER_BIT);
+        if (i == 1) {
+            GLfloat back[4] = { 0.9f, 0.3f, 0.1f, 1.0f };
+            glEnable(GL_LIGHTING);
+            glEnable(GL_LIGHT0);
+            glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+            glMaterialfv(GL_BACK, GL_DIFFUSE, back);
+            glEnable(GL_COLOR_MATERIAL);
+        }
+        glBegin(GL_TRIANGLES);
+        glColor3f(1.0f, 0.2f, 0.0f);
+        glNormal3f(0.0f, 0.0f, 1.0f);
+        glVertex3f(-2.7f, -1.9f, 0.4f);
+        glColor3f(0.0f, 0.8f, 0.3f);
+        glNormal3f(0.3f, 0.0f, 0.9f);
+        glVertex3f(0.3f, 2.9f, -0.3f);
+        glColor3f(0.1f, 0.2f, 1.0f);
+        glNormal3f(0.0f, 0.4f, 0.8f);
+        glVertex3f(2.3f, -1.3f, 0.1f);
+        glEnd();
+        sg_snapshot(i == 0 ? "view_volume_and_plane" : "view_volume_and_plane_two_side", W, H);
+    }
+    glDisable(GL_LIGHTING);
+    glDisable(GL_COLOR_MATERIAL);
+    glDisable(GL_CLIP_PLANE3);
+    glGetBooleanv(GL_CLIP_PLANE3, b);
+    sg_text("values", "get_boolean_clip_plane3: %d\n", b[0]);
+
+    /* A plane past the last compiles into a list without error and raises GL_INVALID_ENUM when the list runs. */
+    list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glClipPlane(GL_CLIP_PLANE0 + n, e);
+    glEndList();
+    sg_err("values", "list_compile_past_max");
+    glCallList(list);
+    sg_err("values", "list_run_past_max");
+
     /* A display list records glClipPlane (under the modelview current when the list runs). */
     glDisable(GL_CLIP_PLANE4);
     list = glGenLists(1);
