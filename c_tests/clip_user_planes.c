@@ -213,6 +213,41 @@ int main(int argc, char **argv)
     glDisable(GL_CLIP_PLANE2);
     ortho();
 
+    /* glGetClipPlane after modelviews of each kind Mesa's matrix module inverts its own way: rotation with a
+     * uniform scale, rotation with a non-uniform scale, a rotation about z with a scale (2D), a general matrix. */
+    {
+        static const GLfloat general[16] = { 0.9f, 0.1f, -0.2f, 0.05f, 0.3f, 1.1f, 0.2f, -0.1f,
+                                             0.1f, -0.3f, 0.8f, 0.02f, 0.2f, 0.1f, -0.3f, 1.2f };
+        e[0] = 0.3; e[1] = -0.8; e[2] = 0.5; e[3] = 0.25;
+        for (i = 0; i < 4; i++) {
+            char label[32];
+            glMatrixMode(GL_MODELVIEW);
+            glLoadIdentity();
+            if (i == 0) {
+                glRotatef(33.0f, 0.2f, 0.9f, 0.4f);
+                glScalef(1.7f, 1.7f, 1.7f);
+                glTranslatef(0.1f, 0.2f, 0.3f);
+            } else if (i == 1) {
+                glTranslatef(0.3f, -0.1f, 0.2f);
+                glRotatef(-48.0f, 0.7f, 0.1f, 0.5f);
+                glScalef(1.4f, 0.6f, 2.2f);
+            } else if (i == 2) {
+                glRotatef(21.0f, 0.0f, 0.0f, 1.0f);
+                glScalef(1.2f, 0.7f, 1.0f);
+                glTranslatef(0.2f, 0.1f, 0.0f);
+            } else {
+                glLoadMatrixf(general);
+            }
+            glClipPlane((GL_CLIP_PLANE0 + 7), e);
+            snprintf(label, sizeof label, "inverse_kind%d", i);
+            print_plane(label, (GL_CLIP_PLANE0 + 7));
+        }
+        glEnable((GL_CLIP_PLANE0 + 7));
+        glLoadIdentity();
+        scene("general_modelview_plane");
+        glDisable((GL_CLIP_PLANE0 + 7));
+    }
+
     /* Errors. */
     glGetError();
     glClipPlane(GL_CLIP_PLANE0 + n, e);

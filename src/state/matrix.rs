@@ -650,9 +650,9 @@ pub fn scale(m: &mut Mat4, x: f32, y: f32, z: f32) {
 }
 
 /// The inverse of `m` in f32 as Mesa's matrix module computes it (None when singular): the identity for the
-/// identity, the transpose with the translation moved back (`invert_matrix_3d`) for an affine matrix whose upper
-/// 3×3 is a rotation (what glRotate and glTranslate build), and Gauss–Jordan elimination with partial pivoting
-/// (`util_invert_mat4x4`, Mesa's general case) otherwise.
+/// identity, the reciprocal diagonal for scales and translations (`invert_matrix_3d_no_rot`), Mesa's perspective
+/// inverse for glFrustum's pattern, `invert_affine` for other affine matrices, and Gauss–Jordan elimination with
+/// partial pivoting (`util_invert_mat4x4`, Mesa's general case) otherwise.
 ///
 /// ```
 /// # use glam::{Mat4, Vec3};
@@ -670,7 +670,6 @@ pub fn invert(m: &Mat4) -> Option<Mat4> {
     let a = m.to_cols_array();
     let at = |r: usize, c: usize| a[c * 4 + r];
     let affine = at(3, 0) == 0.0 && at(3, 1) == 0.0 && at(3, 2) == 0.0 && at(3, 3) == 1.0;
-    let r3 = glam::Mat3::from_mat4(*m);
     let no_rot = affine && [(0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)].iter().all(|&(r, c)| at(r, c) == 0.0);
     if no_rot {
         // Mesa's invert_matrix_3d_no_rot (glOrtho, glScale and glTranslate).
@@ -703,20 +702,8 @@ pub fn invert(m: &Mat4) -> Option<Mat4> {
         out[15] = at(2, 2) * out[11];
         return Some(Mat4::from_cols_array(&out));
     }
-    let rotation =
-        affine && (r3.transpose() * r3 - glam::Mat3::IDENTITY).abs().to_cols_array().iter().all(|d| *d < 1e-6);
-    if rotation {
-        let mut out = [0.0f32; 16];
-        for r in 0..3 {
-            for c in 0..3 {
-                out[c * 4 + r] = at(c, r);
-            }
-        }
-        for r in 0..3 {
-            out[12 + r] = -(at(0, 3) * out[r] + at(1, 3) * out[4 + r] + at(2, 3) * out[8 + r]);
-        }
-        out[15] = 1.0;
-        return Some(Mat4::from_cols_array(&out));
+    if affine {
+        return invert_affine(&a);
     }
     // Rows [m | I], eliminated column by column with the pivot bubbled up from the bottom row.
     let mut rows: [[f32; 8]; 4] = std::array::from_fn(|r| {
@@ -770,6 +757,95 @@ pub fn invert(m: &Mat4) -> Option<Mat4> {
     for (r, row) in rows.iter().enumerate() {
         for c in 0..4 {
             out[c * 4 + r] = row[4 + c];
+        }
+    }
+    Some(Mat4::from_cols_array(&out))
+}
+
+/// Mesa's `invert_matrix_3d` for an affine matrix (column-major `a`) with a rotation part: classified as Mesa's
+/// `analyse_from_scratch` does (2D when z is untouched; scale and rotation by dot products within 1e-6), the
+/// angle-preserving ones (rotation, uniform scale) inverted by transposition, the others by the 3×3 adjugate
+/// over a determinant summed in positive and negative parts (`invert_matrix_3d_general`); the translation moved
+/// back through the result.
+fn invert_affine(a: &[f32; 16]) -> Option<Mat4> {
+    let at = |r: usize, c: usize| a[c * 4 + r];
+    let sq = |x: f32| (x * x) as f64;
+    let eps = 1e-6f64 * 1e-6;
+    use glam::Vec3;
+    let col = |c: usize| Vec3::new(a[c * 4], a[c * 4 + 1], a[c * 4 + 2]);
+    let dot3 = |x: Vec3, y: Vec3| x.x * y.x + x.y * y.y + x.z * y.z;
+    let two_d = at(2, 0) == 0.0 && at(2, 1) == 0.0 && at(0, 2) == 0.0 && at(1, 2) == 0.0 && at(2, 2) == 1.0;
+    let two_d = two_d && at(2, 3) == 0.0;
+    // (uniform scale, angle preserving)
+    let (uniform, angle) = if two_d {
+        let mm = a[0] * a[0] + a[1] * a[1];
+        let m4m4 = a[4] * a[4] + a[5] * a[5];
+        let mm4 = a[0] * a[4] + a[1] * a[5];
+        let general_scale = sq(mm - 1.0) > eps || sq(m4m4 - 1.0) > eps;
+        (false, !general_scale && sq(mm4) <= eps)
+    } else {
+        let (c0, c1, c2) = (col(0), col(1), col(2));
+        let (s1, s2, s3, d1) = (dot3(c0, c0), dot3(c1, c1), dot3(c2, c2), dot3(c0, c1));
+        let same = sq(s1 - s2) < eps && sq(s1 - s3) < eps;
+        let uniform = same && sq(s1 - 1.0) > eps;
+        let cp = c0.cross(c1) - c2;
+        let rotation = sq(d1) < eps && ((cp.x * cp.x + cp.y * cp.y + cp.z * cp.z) as f64) < eps;
+        (uniform, same && rotation)
+    };
+    let mut out = Mat4::IDENTITY.to_cols_array();
+    let mut set = |r: usize, c: usize, v: f32| out[c * 4 + r] = v;
+    if angle {
+        let scale = if uniform {
+            let s = at(0, 0) * at(0, 0) + at(0, 1) * at(0, 1) + at(0, 2) * at(0, 2);
+            if s == 0.0 {
+                return None;
+            }
+            Some(1.0 / s)
+        } else {
+            None
+        };
+        for r in 0..3 {
+            for c in 0..3 {
+                set(r, c, scale.map_or(at(c, r), |s| s * at(c, r)));
+            }
+        }
+    } else {
+        let mut pos = 0.0f32;
+        let mut neg = 0.0f32;
+        for t in [
+            at(0, 0) * at(1, 1) * at(2, 2),
+            at(1, 0) * at(2, 1) * at(0, 2),
+            at(2, 0) * at(0, 1) * at(1, 2),
+            -at(2, 0) * at(1, 1) * at(0, 2),
+            -at(1, 0) * at(0, 1) * at(2, 2),
+            -at(0, 0) * at(2, 1) * at(1, 2),
+        ] {
+            if t >= 0.0 {
+                pos += t;
+            } else {
+                neg += t;
+            }
+        }
+        let det = pos + neg;
+        if det.abs() < 1e-25 {
+            return None;
+        }
+        let det = 1.0 / det;
+        set(0, 0, (at(1, 1) * at(2, 2) - at(2, 1) * at(1, 2)) * det);
+        set(0, 1, -(at(0, 1) * at(2, 2) - at(2, 1) * at(0, 2)) * det);
+        set(0, 2, (at(0, 1) * at(1, 2) - at(1, 1) * at(0, 2)) * det);
+        set(1, 0, -(at(1, 0) * at(2, 2) - at(2, 0) * at(1, 2)) * det);
+        set(1, 1, (at(0, 0) * at(2, 2) - at(2, 0) * at(0, 2)) * det);
+        set(1, 2, -(at(0, 0) * at(1, 2) - at(1, 0) * at(0, 2)) * det);
+        set(2, 0, (at(1, 0) * at(2, 1) - at(2, 0) * at(1, 1)) * det);
+        set(2, 1, -(at(0, 0) * at(2, 1) - at(2, 0) * at(0, 1)) * det);
+        set(2, 2, (at(0, 0) * at(1, 1) - at(1, 0) * at(0, 1)) * det);
+    }
+    let translation = at(0, 3) != 0.0 || at(1, 3) != 0.0 || at(2, 3) != 0.0;
+    if translation || !angle {
+        let o = out;
+        for r in 0..3 {
+            out[12 + r] = -(at(0, 3) * o[r] + at(1, 3) * o[4 + r] + at(2, 3) * o[8 + r]);
         }
     }
     Some(Mat4::from_cols_array(&out))
