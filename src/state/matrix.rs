@@ -649,6 +649,215 @@ pub fn scale(m: &mut Mat4, x: f32, y: f32, z: f32) {
     *m = Mat4::from_cols_array(&a);
 }
 
+/// The inverse of `m` in f32 as Mesa's matrix module computes it (None when singular): the identity for the
+/// identity, the reciprocal diagonal for scales and translations (`invert_matrix_3d_no_rot`), Mesa's perspective
+/// inverse for glFrustum's pattern, `invert_affine` for other affine matrices, and Gauss–Jordan elimination with
+/// partial pivoting (`util_invert_mat4x4`, Mesa's general case) otherwise.
+///
+/// ```
+/// # use glam::{Mat4, Vec3};
+/// # use softgl::state::matrix;
+/// let m = Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0));
+/// assert_eq!(matrix::invert(&m), Some(Mat4::from_translation(Vec3::new(-1.0, -2.0, -3.0))));
+/// assert_eq!(matrix::invert(&Mat4::ZERO), None);
+/// ```
+// Index loops, as the elimination is written in Mesa (the operation order is what gives its bits).
+#[allow(clippy::needless_range_loop)]
+pub fn invert(m: &Mat4) -> Option<Mat4> {
+    if *m == Mat4::IDENTITY {
+        return Some(Mat4::IDENTITY);
+    }
+    let a = m.to_cols_array();
+    let at = |r: usize, c: usize| a[c * 4 + r];
+    let affine = at(3, 0) == 0.0 && at(3, 1) == 0.0 && at(3, 2) == 0.0 && at(3, 3) == 1.0;
+    let no_rot = affine && [(0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)].iter().all(|&(r, c)| at(r, c) == 0.0);
+    if no_rot {
+        // Mesa's invert_matrix_3d_no_rot (glOrtho, glScale and glTranslate).
+        if at(0, 0) == 0.0 || at(1, 1) == 0.0 || at(2, 2) == 0.0 {
+            return None;
+        }
+        let mut out = Mat4::IDENTITY.to_cols_array();
+        for k in 0..3 {
+            out[k * 5] = 1.0 / at(k, k);
+            out[12 + k] = -(at(k, 3) * out[k * 5]);
+        }
+        return Some(Mat4::from_cols_array(&out));
+    }
+    let perspective =
+        [(0, 1), (0, 3), (1, 0), (1, 3), (2, 0), (2, 1), (3, 0), (3, 1), (3, 3)].iter().all(|&(r, c)| at(r, c) == 0.0)
+            && at(3, 2) == -1.0;
+    if perspective {
+        // Mesa's invert_matrix_perspective (glFrustum, gluPerspective), its off-centre terms as Mesa writes them.
+        if at(2, 3) == 0.0 {
+            return None;
+        }
+        let mut out = Mat4::IDENTITY.to_cols_array();
+        out[0] = 1.0 / at(0, 0);
+        out[5] = 1.0 / at(1, 1);
+        out[12] = at(0, 2);
+        out[13] = at(1, 2);
+        out[10] = 0.0;
+        out[14] = -1.0;
+        out[11] = 1.0 / at(2, 3);
+        out[15] = at(2, 2) * out[11];
+        return Some(Mat4::from_cols_array(&out));
+    }
+    if affine {
+        return invert_affine(&a);
+    }
+    // Rows [m | I], eliminated column by column with the pivot bubbled up from the bottom row.
+    let mut rows: [[f32; 8]; 4] = std::array::from_fn(|r| {
+        let mut row = [0.0; 8];
+        for c in 0..4 {
+            row[c] = at(r, c);
+        }
+        row[4 + r] = 1.0;
+        row
+    });
+    for p in 0..4 {
+        for i in (p + 1..4).rev() {
+            if rows[i][p].abs() > rows[i - 1][p].abs() {
+                rows.swap(i, i - 1);
+            }
+        }
+        if rows[p][p] == 0.0 {
+            return None;
+        }
+        for i in p + 1..4 {
+            let f = rows[i][p] / rows[p][p];
+            for c in p + 1..8 {
+                let s = rows[p][c];
+                if c < 4 || s != 0.0 {
+                    rows[i][c] -= f * s;
+                }
+            }
+        }
+    }
+    // Back substitution: row 3 scaled, then each row above finished in turn.
+    let s = 1.0 / rows[3][3];
+    for c in 4..8 {
+        rows[3][c] *= s;
+    }
+    for p in (1..4).rev() {
+        for q in (0..p).rev() {
+            let f = rows[q][p];
+            if q == p - 1 {
+                let s = 1.0 / rows[q][q];
+                for c in 4..8 {
+                    rows[q][c] = s * (rows[q][c] - rows[p][c] * f);
+                }
+            } else {
+                for c in 4..8 {
+                    rows[q][c] -= rows[p][c] * f;
+                }
+            }
+        }
+    }
+    let mut out = [0.0f32; 16];
+    for (r, row) in rows.iter().enumerate() {
+        for c in 0..4 {
+            out[c * 4 + r] = row[4 + c];
+        }
+    }
+    Some(Mat4::from_cols_array(&out))
+}
+
+/// Mesa's `invert_matrix_3d` for an affine matrix (column-major `a`) with a rotation part: classified as Mesa's
+/// `analyse_from_scratch` does (2D when z is untouched; scale and rotation by dot products within 1e-6), the
+/// angle-preserving ones (rotation, uniform scale) inverted by transposition, the others by the 3×3 adjugate
+/// over a determinant summed in positive and negative parts (`invert_matrix_3d_general`); the translation moved
+/// back through the result.
+fn invert_affine(a: &[f32; 16]) -> Option<Mat4> {
+    let at = |r: usize, c: usize| a[c * 4 + r];
+    let sq = |x: f32| (x * x) as f64;
+    let eps = 1e-6f64 * 1e-6;
+    use glam::Vec3;
+    let col = |c: usize| Vec3::new(a[c * 4], a[c * 4 + 1], a[c * 4 + 2]);
+    let dot3 = |x: Vec3, y: Vec3| x.x * y.x + x.y * y.y + x.z * y.z;
+    let two_d = at(2, 0) == 0.0 && at(2, 1) == 0.0 && at(0, 2) == 0.0 && at(1, 2) == 0.0 && at(2, 2) == 1.0;
+    let two_d = two_d && at(2, 3) == 0.0;
+    // (uniform scale, angle preserving)
+    let (uniform, angle) = if two_d {
+        let mm = a[0] * a[0] + a[1] * a[1];
+        let m4m4 = a[4] * a[4] + a[5] * a[5];
+        let mm4 = a[0] * a[4] + a[1] * a[5];
+        let general_scale = sq(mm - 1.0) > eps || sq(m4m4 - 1.0) > eps;
+        (false, !general_scale && sq(mm4) <= eps)
+    } else {
+        let (c0, c1, c2) = (col(0), col(1), col(2));
+        let (s1, s2, s3, d1) = (dot3(c0, c0), dot3(c1, c1), dot3(c2, c2), dot3(c0, c1));
+        let same = sq(s1 - s2) < eps && sq(s1 - s3) < eps;
+        let uniform = same && sq(s1 - 1.0) > eps;
+        let cp = c0.cross(c1) - c2;
+        let rotation = sq(d1) < eps && ((cp.x * cp.x + cp.y * cp.y + cp.z * cp.z) as f64) < eps;
+        (uniform, same && rotation)
+    };
+    let mut out = Mat4::IDENTITY.to_cols_array();
+    let mut set = |r: usize, c: usize, v: f32| out[c * 4 + r] = v;
+    if angle {
+        let scale = if uniform {
+            let s = at(0, 0) * at(0, 0) + at(0, 1) * at(0, 1) + at(0, 2) * at(0, 2);
+            if s == 0.0 {
+                return None;
+            }
+            Some(1.0 / s)
+        } else {
+            None
+        };
+        for r in 0..3 {
+            for c in 0..3 {
+                set(r, c, scale.map_or(at(c, r), |s| s * at(c, r)));
+            }
+        }
+    } else {
+        let mut pos = 0.0f32;
+        let mut neg = 0.0f32;
+        for t in [
+            at(0, 0) * at(1, 1) * at(2, 2),
+            at(1, 0) * at(2, 1) * at(0, 2),
+            at(2, 0) * at(0, 1) * at(1, 2),
+            -at(2, 0) * at(1, 1) * at(0, 2),
+            -at(1, 0) * at(0, 1) * at(2, 2),
+            -at(0, 0) * at(2, 1) * at(1, 2),
+        ] {
+            if t >= 0.0 {
+                pos += t;
+            } else {
+                neg += t;
+            }
+        }
+        let det = pos + neg;
+        if det.abs() < 1e-25 {
+            return None;
+        }
+        let det = 1.0 / det;
+        set(0, 0, (at(1, 1) * at(2, 2) - at(2, 1) * at(1, 2)) * det);
+        set(0, 1, -(at(0, 1) * at(2, 2) - at(2, 1) * at(0, 2)) * det);
+        set(0, 2, (at(0, 1) * at(1, 2) - at(1, 1) * at(0, 2)) * det);
+        set(1, 0, -(at(1, 0) * at(2, 2) - at(2, 0) * at(1, 2)) * det);
+        set(1, 1, (at(0, 0) * at(2, 2) - at(2, 0) * at(0, 2)) * det);
+        set(1, 2, -(at(0, 0) * at(1, 2) - at(1, 0) * at(0, 2)) * det);
+        set(2, 0, (at(1, 0) * at(2, 1) - at(2, 0) * at(1, 1)) * det);
+        set(2, 1, -(at(0, 0) * at(2, 1) - at(2, 0) * at(0, 1)) * det);
+        set(2, 2, (at(0, 0) * at(1, 1) - at(1, 0) * at(0, 1)) * det);
+    }
+    let translation = at(0, 3) != 0.0 || at(1, 3) != 0.0 || at(2, 3) != 0.0;
+    if translation || !angle {
+        let o = out;
+        for r in 0..3 {
+            out[12 + r] = -(at(0, 3) * o[r] + at(1, 3) * o[4 + r] + at(2, 3) * o[8 + r]);
+        }
+    }
+    Some(Mat4::from_cols_array(&out))
+}
+
+/// `v` (a row vector, a plane) times `m`, in f32 as Mesa's `_mesa_transform_vector`: u_j = Σ_i v_i·m_ij, left
+/// to right.
+pub fn plane_times(v: [f32; 4], m: &Mat4) -> [f32; 4] {
+    let a = m.to_cols_array();
+    std::array::from_fn(|j| v[0] * a[j * 4] + v[1] * a[j * 4 + 1] + v[2] * a[j * 4 + 2] + v[3] * a[j * 4 + 3])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
