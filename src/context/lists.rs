@@ -427,14 +427,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_VALUE for a negative range; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn gen_lists(&mut self, range: i32) -> Result<u32, GlError> {
-        let r = if self.begin.is_some() {
-            Err(GlError::InvalidOperation)
-        } else if range < 0 {
-            Err(GlError::InvalidValue)
-        } else {
-            Ok(())
-        };
-        self.record(r)?;
+        self.check_range(range)?;
         if range == 0 {
             return Ok(0);
         }
@@ -469,6 +462,19 @@ impl<C: ColorStorage> Context<C> {
         Ok(first)
     }
 
+    /// The checks glGenLists and glDeleteLists share: GL_INVALID_OPERATION between glBegin and glEnd, then
+    /// GL_INVALID_VALUE for a negative range (recorded).
+    fn check_range(&mut self, range: i32) -> Result<(), GlError> {
+        let r = if self.begin.is_some() {
+            Err(GlError::InvalidOperation)
+        } else if range < 0 {
+            Err(GlError::InvalidValue)
+        } else {
+            Ok(())
+        };
+        self.record(r)
+    }
+
     /// glDeleteLists: deletes the lists `first` … `first + range − 1` (names that are not lists are skipped).
     ///
     /// ```
@@ -482,14 +488,7 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_VALUE for a negative range; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn delete_lists(&mut self, first: u32, range: i32) -> Result<(), GlError> {
-        let r = if self.begin.is_some() {
-            Err(GlError::InvalidOperation)
-        } else if range < 0 {
-            Err(GlError::InvalidValue)
-        } else {
-            Ok(())
-        };
-        self.record(r)?;
+        self.check_range(range)?;
         if range == 0 {
             return Ok(());
         }

@@ -113,10 +113,16 @@ fn distances_all(c: Vec4, user: &UserClip) -> [f32; PLANES] {
     })
 }
 
+/// `distances` in f64.
+#[inline]
+fn distances64(c: DVec4) -> [f64; 6] {
+    [c.w - c.x, c.x + c.w, c.w - c.y, c.y + c.w, c.z + c.w, c.w - c.z]
+}
+
 /// `distances_all` in f64.
 #[inline]
 fn distances_all64(c: DVec4, user: &UserClip) -> [f64; PLANES] {
-    let d = [c.w - c.x, c.x + c.w, c.w - c.y, c.y + c.w, c.z + c.w, c.w - c.z];
+    let d = distances64(c);
     std::array::from_fn(|p| {
         if p < 6 {
             d[p]
@@ -506,7 +512,7 @@ fn clip_line_user(a: ClipVertex, b: ClipVertex, user: &UserClip, slots: Slots) -
 /// computed apart, from b (u = 1 − s), and each new end is interpolated from the nearer original end, so that a
 /// segment to x = 1e38 keeps its digits near the view.
 fn clip_line_f64(a: ClipVertex, b: ClipVertex, user: &UserClip, slots: Slots) -> Option<(ClipVertex, ClipVertex)> {
-    let dist = |c: DVec4| [c.w - c.x, c.x + c.w, c.w - c.y, c.y + c.w, c.z + c.w, c.w - c.z];
+    let dist = distances64;
     let (pa, pb) = (a.clip64, b.clip64);
     if pa.is_nan() || pb.is_nan() {
         return None;
