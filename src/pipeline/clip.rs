@@ -82,10 +82,12 @@ pub fn user_outcode(c: Vec4, user: &UserClip) -> u16 {
     code
 }
 
-/// The view-volume outcode (bits 0-5) and the user planes' (bits 6-13).
-#[inline]
+/// The view-volume outcode (bits 0-5) and the user planes' (bits 6-13); only the former when no user plane is
+/// enabled.
+#[inline(always)]
 pub fn outcode_all(c: Vec4, user: &UserClip) -> u16 {
-    outcode(c) as u16 | user_outcode(c, user)
+    let code = outcode(c) as u16;
+    if user.mask == 0 { code } else { code | user_outcode(c, user) }
 }
 
 /// a · b in f32 from left to right, as gallium's `dot4` (no fused multiply-add).
@@ -135,8 +137,9 @@ fn distances_all64(c: DVec4, user: &UserClip) -> [f64; PLANES] {
 }
 
 /// Whether a point survives the user planes too.
+#[inline]
 pub fn point_inside_user(v: &ClipVertex, user: &UserClip) -> bool {
-    point_inside(v) && user_outcode(v.clip, user) == 0
+    point_inside(v) && (user.mask == 0 || user_outcode(v.clip, user) == 0)
 }
 
 /// Clips the polygon `input` (vertex index, whether the edge leaving that vertex is a boundary edge) against the

@@ -139,9 +139,7 @@ fn prepare(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex>, prims: &mut V
     vertices(plan, batch, clip);
     prims.clear();
     let quads = batch.mode == Primitive::Quads;
-    let user = &plan.user_clip;
-    let outside =
-        |v: &ClipVertex| clip::outcode(v.clip) != 0 || (user.mask != 0 && clip::user_outcode(v.clip, user) != 0);
+    let outside = |v: &ClipVertex| clip::outcode_all(v.clip, &plan.user_clip) != 0;
     let split = if quads && (plan.draw_pipeline || clip.iter().any(outside)) {
         assembly::Split::Pipeline
     } else {
@@ -257,9 +255,7 @@ impl crate::simd::Kernel for VertexChunk<'_, '_> {
 }
 
 fn point<S: PrimitiveSink>(plan: &Plan, sink: &mut S, v: &ClipVertex) {
-    let inside =
-        if plan.user_clip.mask == 0 { clip::point_inside(v) } else { clip::point_inside_user(v, &plan.user_clip) };
-    if inside {
+    if clip::point_inside_user(v, &plan.user_clip) {
         sink.point(plan, &viewport::to_window(plan, v));
     }
 }
@@ -272,7 +268,7 @@ fn flat_colors(plan: &Plan, p: &ClipVertex, back: bool) -> Option<FlatColors> {
 fn line<S: PrimitiveSink>(plan: &Plan, sink: &mut S, clip: &[ClipVertex], v: [u32; 2], provoking: u32) {
     let (a, b) = (clip[v[0] as usize], clip[v[1] as usize]);
     let user = &plan.user_clip;
-    let code = |c| if user.mask == 0 { clip::outcode(c) as u16 } else { clip::outcode_all(c, user) };
+    let code = |c| clip::outcode_all(c, user);
     let (ca, cb) = (code(a.clip), code(b.clip));
     let Some((na, nb)) = clip::clip_line(a, b, user, plan.precision(), plan.slots) else {
         return;
@@ -316,7 +312,7 @@ fn triangle<S: PrimitiveSink>(
     let provoking = &clip[provoking as usize];
     let tri = [&clip[v[0] as usize], &clip[v[1] as usize], &clip[v[2] as usize]];
     let user = &plan.user_clip;
-    let code = |c| if user.mask == 0 { clip::outcode(c) as u16 } else { clip::outcode_all(c, user) };
+    let code = |c| clip::outcode_all(c, user);
     let codes = [code(tri[0].clip), code(tri[1].clip), code(tri[2].clip)];
     if codes[0] | codes[1] | codes[2] == 0 {
         let w =
