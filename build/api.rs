@@ -19,8 +19,9 @@
 //!     error, raised when it executes)
 //! gl now glName(p: CType, ..) [-> CType] => EXPR
 //!     an entry point that runs at once, also while a display list is compiled (GL 1.5 §5.4): EXPR is its body
-//! family glName COUNTS TYPES [v] ARGS => Name(..V..)
-//!     the type variants glName{COUNTS}{TYPES}[v] of one command: ARGS are the component names, {V} stands for
+//! family glName[(p: CType, ..)] COUNTS TYPES [v] ARGS => Name(..V..)
+//!     the type variants glName{COUNTS}{TYPES}[v] of one command, each taking the parameters in parentheses (if
+//!     any) before the components: ARGS are the component names, {V} stands for
 //!     the array of the components as given ([x, y] or the values read from `v`); a count `_4` means four
 //!     components and no count in the names (the `v` variants' pointer is annotated with the count)
 //! extern module glName(p: CType, ..) [-> CType] [where EXPR] => BODY
@@ -239,6 +240,16 @@ fn parse(text: &str) -> Table {
             let command = (!now).then(|| command_of(&expr));
             t.items.push(Item::Entry(Entry { name, doc: std::mem::take(&mut doc), params, ret, command, body: expr }));
         } else if let Some(rest) = head.strip_prefix("family ") {
+            // `glName(p: CType, ..)`: parameters that come before the components (glMultiTexCoord's target).
+            let name_end = rest.find(char::is_whitespace).unwrap_or(rest.len());
+            let (lead, rest) = match rest[..name_end].find('(') {
+                Some(open) => {
+                    let close = rest.find(')').expect("api.table: family parameters");
+                    let (_, lead, _) = signature(&rest[..=close]);
+                    (lead, format!("{}{}", &rest[..open], &rest[close + 1..]))
+                }
+                None => (Vec::new(), rest.to_string()),
+            };
             let words: Vec<&str> = rest.split_whitespace().collect();
             let (base, counts, types) = (words[0], words[1], words[2]);
             let (vector, args) = if words[3] == "v" { (true, words[4]) } else { (false, words[3]) };
@@ -258,8 +269,11 @@ fn parse(text: &str) -> Table {
                         |s: &str| s.replace("{name}", &name).replace("{n}", n).replace("{args}", &comps.join(", "));
                     let d: Vec<String> = doc.iter().map(|l| sub(l)).collect();
                     let n = &count.to_string();
-                    let params =
-                        comps.iter().map(|a| Param { name: a.clone(), ty: ct.to_string(), size: None }).collect();
+                    let params = lead
+                        .iter()
+                        .cloned()
+                        .chain(comps.iter().map(|a| Param { name: a.clone(), ty: ct.to_string(), size: None }))
+                        .collect();
                     let body = expr.replace("{V}", &format!("[{}]", comps.join(", ")));
                     let command = Some(command_of(&expr));
                     t.items.push(Item::Entry(Entry {
@@ -274,7 +288,8 @@ fn parse(text: &str) -> Table {
                         let vname = format!("{name}v");
                         let vdoc = vec![
                             format!(
-                                "{vname}: as {name}, from `v`, which must hold {n} values (null: GL_INVALID_VALUE)."
+                                "{vname}: as {name}, from `v`, which must hold {n} value{} (null: GL_INVALID_VALUE).",
+                                if count == 1 { "" } else { "s" }
                             ),
                             String::new(),
                             "# Safety".to_string(),
@@ -284,11 +299,15 @@ fn parse(text: &str) -> Table {
                         t.items.push(Item::Entry(Entry {
                             name: vname,
                             doc: vdoc,
-                            params: vec![Param {
-                                name: "v".to_string(),
-                                ty: format!("*const {ct}"),
-                                size: Some(n.clone()),
-                            }],
+                            params: lead
+                                .iter()
+                                .cloned()
+                                .chain([Param {
+                                    name: "v".to_string(),
+                                    ty: format!("*const {ct}"),
+                                    size: Some(n.clone()),
+                                }])
+                                .collect(),
                             ret: None,
                             command,
                             body: expr.replace("{V}", &read),

@@ -1,4 +1,4 @@
-//! The GLenum values of OpenGL 1.1, 1.2 and 1.3 (the Khronos registry's numbers), shared by the core and the C ABI.
+//! The GLenum values of OpenGL 1.1 to 1.5 (the Khronos registry's numbers), shared by the core and the C ABI.
 //!
 //! `build.rs` turns this file into the `#define`s of `include/GL/gl.h`, so every name here is part of the C API.
 //! The values are the standard ones that every `<GL/gl.h>` carries; a legacy program compiled against another
@@ -761,6 +761,97 @@ pub const GL_PREVIOUS: u32 = 0x8578;
 pub const GL_DOT3_RGB: u32 = 0x86AE;
 pub const GL_DOT3_RGBA: u32 = 0x86AF;
 pub const GL_CLAMP_TO_BORDER: u32 = 0x812D;
+
+// ----- OpenGL 1.4 -----
+pub const GL_BLEND_DST_RGB: u32 = 0x80C8;
+pub const GL_BLEND_SRC_RGB: u32 = 0x80C9;
+pub const GL_BLEND_DST_ALPHA: u32 = 0x80CA;
+pub const GL_BLEND_SRC_ALPHA: u32 = 0x80CB;
+pub const GL_POINT_SIZE_MIN: u32 = 0x8126;
+pub const GL_POINT_SIZE_MAX: u32 = 0x8127;
+pub const GL_POINT_FADE_THRESHOLD_SIZE: u32 = 0x8128;
+pub const GL_POINT_DISTANCE_ATTENUATION: u32 = 0x8129;
+pub const GL_GENERATE_MIPMAP: u32 = 0x8191;
+pub const GL_GENERATE_MIPMAP_HINT: u32 = 0x8192;
+pub const GL_DEPTH_COMPONENT16: u32 = 0x81A5;
+pub const GL_DEPTH_COMPONENT24: u32 = 0x81A6;
+pub const GL_DEPTH_COMPONENT32: u32 = 0x81A7;
+pub const GL_MIRRORED_REPEAT: u32 = 0x8370;
+pub const GL_FOG_COORDINATE_SOURCE: u32 = 0x8450;
+pub const GL_FOG_COORDINATE: u32 = 0x8451;
+pub const GL_FRAGMENT_DEPTH: u32 = 0x8452;
+pub const GL_CURRENT_FOG_COORDINATE: u32 = 0x8453;
+pub const GL_FOG_COORDINATE_ARRAY_TYPE: u32 = 0x8454;
+pub const GL_FOG_COORDINATE_ARRAY_STRIDE: u32 = 0x8455;
+pub const GL_FOG_COORDINATE_ARRAY_POINTER: u32 = 0x8456;
+pub const GL_FOG_COORDINATE_ARRAY: u32 = 0x8457;
+pub const GL_COLOR_SUM: u32 = 0x8458;
+pub const GL_CURRENT_SECONDARY_COLOR: u32 = 0x8459;
+pub const GL_SECONDARY_COLOR_ARRAY_SIZE: u32 = 0x845A;
+pub const GL_SECONDARY_COLOR_ARRAY_TYPE: u32 = 0x845B;
+pub const GL_SECONDARY_COLOR_ARRAY_STRIDE: u32 = 0x845C;
+pub const GL_SECONDARY_COLOR_ARRAY_POINTER: u32 = 0x845D;
+pub const GL_SECONDARY_COLOR_ARRAY: u32 = 0x845E;
+pub const GL_MAX_TEXTURE_LOD_BIAS: u32 = 0x84FD;
+pub const GL_TEXTURE_FILTER_CONTROL: u32 = 0x8500;
+pub const GL_TEXTURE_LOD_BIAS: u32 = 0x8501;
+pub const GL_INCR_WRAP: u32 = 0x8507;
+pub const GL_DECR_WRAP: u32 = 0x8508;
+pub const GL_TEXTURE_DEPTH_SIZE: u32 = 0x884A;
+pub const GL_DEPTH_TEXTURE_MODE: u32 = 0x884B;
+pub const GL_TEXTURE_COMPARE_MODE: u32 = 0x884C;
+pub const GL_TEXTURE_COMPARE_FUNC: u32 = 0x884D;
+pub const GL_COMPARE_R_TO_TEXTURE: u32 = 0x884E;
+
+// ----- OpenGL 1.5 -----
+pub const GL_BUFFER_SIZE: u32 = 0x8764;
+pub const GL_BUFFER_USAGE: u32 = 0x8765;
+pub const GL_QUERY_COUNTER_BITS: u32 = 0x8864;
+pub const GL_CURRENT_QUERY: u32 = 0x8865;
+pub const GL_QUERY_RESULT: u32 = 0x8866;
+pub const GL_QUERY_RESULT_AVAILABLE: u32 = 0x8867;
+pub const GL_ARRAY_BUFFER: u32 = 0x8892;
+pub const GL_ELEMENT_ARRAY_BUFFER: u32 = 0x8893;
+pub const GL_ARRAY_BUFFER_BINDING: u32 = 0x8894;
+pub const GL_ELEMENT_ARRAY_BUFFER_BINDING: u32 = 0x8895;
+pub const GL_VERTEX_ARRAY_BUFFER_BINDING: u32 = 0x8896;
+pub const GL_NORMAL_ARRAY_BUFFER_BINDING: u32 = 0x8897;
+pub const GL_COLOR_ARRAY_BUFFER_BINDING: u32 = 0x8898;
+pub const GL_INDEX_ARRAY_BUFFER_BINDING: u32 = 0x8899;
+pub const GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING: u32 = 0x889A;
+pub const GL_EDGE_FLAG_ARRAY_BUFFER_BINDING: u32 = 0x889B;
+pub const GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING: u32 = 0x889C;
+pub const GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING: u32 = 0x889D;
+pub const GL_WEIGHT_ARRAY_BUFFER_BINDING: u32 = 0x889E;
+pub const GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING: u32 = 0x889F;
+pub const GL_READ_ONLY: u32 = 0x88B8;
+pub const GL_WRITE_ONLY: u32 = 0x88B9;
+pub const GL_READ_WRITE: u32 = 0x88BA;
+pub const GL_BUFFER_ACCESS: u32 = 0x88BB;
+pub const GL_BUFFER_MAPPED: u32 = 0x88BC;
+pub const GL_BUFFER_MAP_POINTER: u32 = 0x88BD;
+pub const GL_STREAM_DRAW: u32 = 0x88E0;
+pub const GL_STREAM_READ: u32 = 0x88E1;
+pub const GL_STREAM_COPY: u32 = 0x88E2;
+pub const GL_STATIC_DRAW: u32 = 0x88E4;
+pub const GL_STATIC_READ: u32 = 0x88E5;
+pub const GL_STATIC_COPY: u32 = 0x88E6;
+pub const GL_DYNAMIC_DRAW: u32 = 0x88E8;
+pub const GL_DYNAMIC_READ: u32 = 0x88E9;
+pub const GL_DYNAMIC_COPY: u32 = 0x88EA;
+pub const GL_SAMPLES_PASSED: u32 = 0x8914;
+pub const GL_FOG_COORD_SRC: u32 = 0x8450;
+pub const GL_FOG_COORD: u32 = 0x8451;
+pub const GL_CURRENT_FOG_COORD: u32 = 0x8453;
+pub const GL_FOG_COORD_ARRAY_TYPE: u32 = 0x8454;
+pub const GL_FOG_COORD_ARRAY_STRIDE: u32 = 0x8455;
+pub const GL_FOG_COORD_ARRAY_POINTER: u32 = 0x8456;
+pub const GL_FOG_COORD_ARRAY: u32 = 0x8457;
+pub const GL_FOG_COORD_ARRAY_BUFFER_BINDING: u32 = 0x889D;
+
+// GL_EXT_compiled_vertex_array (glLockArraysEXT).
+pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: u32 = 0x81A8;
+pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: u32 = 0x81A9;
 
 // GL_WIN_phong_shading: per-pixel lighting as a shade model.
 pub const GL_PHONG_WIN: u32 = 0x80EA;

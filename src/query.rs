@@ -252,6 +252,14 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         GL_RGBA_MODE => boolean(true),
         GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => boolean(false),
         GL_EDGE_FLAG => boolean(s.current.edge_flag),
+        // The active texture unit is 0 until softgl has glActiveTexture (texturing).
+        GL_CURRENT_TEXTURE_COORDS => float(&s.current.tex_coords[0].to_array().map(|v| v as f64)),
+        GL_CURRENT_SECONDARY_COLOR => {
+            Ok(Value::new(Normalized, &s.current.secondary_color.to_array().map(|v| v as f64)))
+        }
+        GL_CURRENT_FOG_COORD => float(&[s.current.fog_coord as f64]),
+        GL_CURRENT_INDEX => float(&[s.current.index as f64]),
+        GL_MAX_TEXTURE_UNITS => int(&[crate::state::MAX_TEXTURE_COORDS as f64]),
         GL_LIST_INDEX => int(&[src.list_index as f64]),
         GL_LIST_MODE => int(&[e(src.list_mode)]),
         // Mesa returns the unsigned base through a signed cast.

@@ -1521,6 +1521,176 @@ typedef double GLclampd;
 
 #define GL_CLAMP_TO_BORDER 33069
 
+#define GL_BLEND_DST_RGB 32968
+
+#define GL_BLEND_SRC_RGB 32969
+
+#define GL_BLEND_DST_ALPHA 32970
+
+#define GL_BLEND_SRC_ALPHA 32971
+
+#define GL_POINT_SIZE_MIN 33062
+
+#define GL_POINT_SIZE_MAX 33063
+
+#define GL_POINT_FADE_THRESHOLD_SIZE 33064
+
+#define GL_POINT_DISTANCE_ATTENUATION 33065
+
+#define GL_GENERATE_MIPMAP 33169
+
+#define GL_GENERATE_MIPMAP_HINT 33170
+
+#define GL_DEPTH_COMPONENT16 33189
+
+#define GL_DEPTH_COMPONENT24 33190
+
+#define GL_DEPTH_COMPONENT32 33191
+
+#define GL_MIRRORED_REPEAT 33648
+
+#define GL_FOG_COORDINATE_SOURCE 33872
+
+#define GL_FOG_COORDINATE 33873
+
+#define GL_FRAGMENT_DEPTH 33874
+
+#define GL_CURRENT_FOG_COORDINATE 33875
+
+#define GL_FOG_COORDINATE_ARRAY_TYPE 33876
+
+#define GL_FOG_COORDINATE_ARRAY_STRIDE 33877
+
+#define GL_FOG_COORDINATE_ARRAY_POINTER 33878
+
+#define GL_FOG_COORDINATE_ARRAY 33879
+
+#define GL_COLOR_SUM 33880
+
+#define GL_CURRENT_SECONDARY_COLOR 33881
+
+#define GL_SECONDARY_COLOR_ARRAY_SIZE 33882
+
+#define GL_SECONDARY_COLOR_ARRAY_TYPE 33883
+
+#define GL_SECONDARY_COLOR_ARRAY_STRIDE 33884
+
+#define GL_SECONDARY_COLOR_ARRAY_POINTER 33885
+
+#define GL_SECONDARY_COLOR_ARRAY 33886
+
+#define GL_MAX_TEXTURE_LOD_BIAS 34045
+
+#define GL_TEXTURE_FILTER_CONTROL 34048
+
+#define GL_TEXTURE_LOD_BIAS 34049
+
+#define GL_INCR_WRAP 34055
+
+#define GL_DECR_WRAP 34056
+
+#define GL_TEXTURE_DEPTH_SIZE 34890
+
+#define GL_DEPTH_TEXTURE_MODE 34891
+
+#define GL_TEXTURE_COMPARE_MODE 34892
+
+#define GL_TEXTURE_COMPARE_FUNC 34893
+
+#define GL_COMPARE_R_TO_TEXTURE 34894
+
+#define GL_BUFFER_SIZE 34660
+
+#define GL_BUFFER_USAGE 34661
+
+#define GL_QUERY_COUNTER_BITS 34916
+
+#define GL_CURRENT_QUERY 34917
+
+#define GL_QUERY_RESULT 34918
+
+#define GL_QUERY_RESULT_AVAILABLE 34919
+
+#define GL_ARRAY_BUFFER 34962
+
+#define GL_ELEMENT_ARRAY_BUFFER 34963
+
+#define GL_ARRAY_BUFFER_BINDING 34964
+
+#define GL_ELEMENT_ARRAY_BUFFER_BINDING 34965
+
+#define GL_VERTEX_ARRAY_BUFFER_BINDING 34966
+
+#define GL_NORMAL_ARRAY_BUFFER_BINDING 34967
+
+#define GL_COLOR_ARRAY_BUFFER_BINDING 34968
+
+#define GL_INDEX_ARRAY_BUFFER_BINDING 34969
+
+#define GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING 34970
+
+#define GL_EDGE_FLAG_ARRAY_BUFFER_BINDING 34971
+
+#define GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING 34972
+
+#define GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING 34973
+
+#define GL_WEIGHT_ARRAY_BUFFER_BINDING 34974
+
+#define GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING 34975
+
+#define GL_READ_ONLY 35000
+
+#define GL_WRITE_ONLY 35001
+
+#define GL_READ_WRITE 35002
+
+#define GL_BUFFER_ACCESS 35003
+
+#define GL_BUFFER_MAPPED 35004
+
+#define GL_BUFFER_MAP_POINTER 35005
+
+#define GL_STREAM_DRAW 35040
+
+#define GL_STREAM_READ 35041
+
+#define GL_STREAM_COPY 35042
+
+#define GL_STATIC_DRAW 35044
+
+#define GL_STATIC_READ 35045
+
+#define GL_STATIC_COPY 35046
+
+#define GL_DYNAMIC_DRAW 35048
+
+#define GL_DYNAMIC_READ 35049
+
+#define GL_DYNAMIC_COPY 35050
+
+#define GL_SAMPLES_PASSED 35092
+
+#define GL_FOG_COORD_SRC 33872
+
+#define GL_FOG_COORD 33873
+
+#define GL_CURRENT_FOG_COORD 33875
+
+#define GL_FOG_COORD_ARRAY_TYPE 33876
+
+#define GL_FOG_COORD_ARRAY_STRIDE 33877
+
+#define GL_FOG_COORD_ARRAY_POINTER 33878
+
+#define GL_FOG_COORD_ARRAY 33879
+
+#define GL_FOG_COORD_ARRAY_BUFFER_BINDING 34973
+
+#define GL_ARRAY_ELEMENT_LOCK_FIRST_EXT 33192
+
+#define GL_ARRAY_ELEMENT_LOCK_COUNT_EXT 33193
+
 #define GL_PHONG_WIN 33002
 
 #define GL_PHONG_HINT_WIN 33003
@@ -2311,6 +2481,921 @@ void glNormal3d(GLdouble nx,
  * `v` must be null or point to 3 readable values.
  */
 GLAPI void glNormal3dv(const GLdouble *v);
+
+/**
+ * glTexCoord1s: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord1s(GLshort s);
+
+/**
+ * glTexCoord1sv: as glTexCoord1s, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glTexCoord1sv(const GLshort *v);
+
+/**
+ * glTexCoord1i: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord1i(GLint s);
+
+/**
+ * glTexCoord1iv: as glTexCoord1i, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glTexCoord1iv(const GLint *v);
+
+/**
+ * glTexCoord1f: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord1f(GLfloat s);
+
+/**
+ * glTexCoord1fv: as glTexCoord1f, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glTexCoord1fv(const GLfloat *v);
+
+/**
+ * glTexCoord1d: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord1d(GLdouble s);
+
+/**
+ * glTexCoord1dv: as glTexCoord1d, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glTexCoord1dv(const GLdouble *v);
+
+/**
+ * glTexCoord2s: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord2s(GLshort s,
+                  GLshort t);
+
+/**
+ * glTexCoord2sv: as glTexCoord2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glTexCoord2sv(const GLshort *v);
+
+/**
+ * glTexCoord2i: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord2i(GLint s,
+                  GLint t);
+
+/**
+ * glTexCoord2iv: as glTexCoord2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glTexCoord2iv(const GLint *v);
+
+/**
+ * glTexCoord2f: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord2f(GLfloat s,
+                  GLfloat t);
+
+/**
+ * glTexCoord2fv: as glTexCoord2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glTexCoord2fv(const GLfloat *v);
+
+/**
+ * glTexCoord2d: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord2d(GLdouble s,
+                  GLdouble t);
+
+/**
+ * glTexCoord2dv: as glTexCoord2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glTexCoord2dv(const GLdouble *v);
+
+/**
+ * glTexCoord3s: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord3s(GLshort s,
+                  GLshort t,
+                  GLshort r);
+
+/**
+ * glTexCoord3sv: as glTexCoord3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glTexCoord3sv(const GLshort *v);
+
+/**
+ * glTexCoord3i: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord3i(GLint s,
+                  GLint t,
+                  GLint r);
+
+/**
+ * glTexCoord3iv: as glTexCoord3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glTexCoord3iv(const GLint *v);
+
+/**
+ * glTexCoord3f: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord3f(GLfloat s,
+                  GLfloat t,
+                  GLfloat r);
+
+/**
+ * glTexCoord3fv: as glTexCoord3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glTexCoord3fv(const GLfloat *v);
+
+/**
+ * glTexCoord3d: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord3d(GLdouble s,
+                  GLdouble t,
+                  GLdouble r);
+
+/**
+ * glTexCoord3dv: as glTexCoord3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glTexCoord3dv(const GLdouble *v);
+
+/**
+ * glTexCoord4s: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord4s(GLshort s,
+                  GLshort t,
+                  GLshort r,
+                  GLshort q);
+
+/**
+ * glTexCoord4sv: as glTexCoord4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glTexCoord4sv(const GLshort *v);
+
+/**
+ * glTexCoord4i: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord4i(GLint s,
+                  GLint t,
+                  GLint r,
+                  GLint q);
+
+/**
+ * glTexCoord4iv: as glTexCoord4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glTexCoord4iv(const GLint *v);
+
+/**
+ * glTexCoord4f: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord4f(GLfloat s,
+                  GLfloat t,
+                  GLfloat r,
+                  GLfloat q);
+
+/**
+ * glTexCoord4fv: as glTexCoord4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glTexCoord4fv(const GLfloat *v);
+
+/**
+ * glTexCoord4d: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+ * to float as given.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+ */
+GLAPI
+void glTexCoord4d(GLdouble s,
+                  GLdouble t,
+                  GLdouble r,
+                  GLdouble q);
+
+/**
+ * glTexCoord4dv: as glTexCoord4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glTexCoord4dv(const GLdouble *v);
+
+/**
+ * glMultiTexCoord1s: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord1s(GLenum target,
+                       GLshort s);
+
+/**
+ * glMultiTexCoord1sv: as glMultiTexCoord1s, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI
+void glMultiTexCoord1sv(GLenum target,
+                        const GLshort *v);
+
+/**
+ * glMultiTexCoord1i: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord1i(GLenum target,
+                       GLint s);
+
+/**
+ * glMultiTexCoord1iv: as glMultiTexCoord1i, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI
+void glMultiTexCoord1iv(GLenum target,
+                        const GLint *v);
+
+/**
+ * glMultiTexCoord1f: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord1f(GLenum target,
+                       GLfloat s);
+
+/**
+ * glMultiTexCoord1fv: as glMultiTexCoord1f, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI
+void glMultiTexCoord1fv(GLenum target,
+                        const GLfloat *v);
+
+/**
+ * glMultiTexCoord1d: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord1d(GLenum target,
+                       GLdouble s);
+
+/**
+ * glMultiTexCoord1dv: as glMultiTexCoord1d, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI
+void glMultiTexCoord1dv(GLenum target,
+                        const GLdouble *v);
+
+/**
+ * glMultiTexCoord2s: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord2s(GLenum target,
+                       GLshort s,
+                       GLshort t);
+
+/**
+ * glMultiTexCoord2sv: as glMultiTexCoord2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI
+void glMultiTexCoord2sv(GLenum target,
+                        const GLshort *v);
+
+/**
+ * glMultiTexCoord2i: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord2i(GLenum target,
+                       GLint s,
+                       GLint t);
+
+/**
+ * glMultiTexCoord2iv: as glMultiTexCoord2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI
+void glMultiTexCoord2iv(GLenum target,
+                        const GLint *v);
+
+/**
+ * glMultiTexCoord2f: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord2f(GLenum target,
+                       GLfloat s,
+                       GLfloat t);
+
+/**
+ * glMultiTexCoord2fv: as glMultiTexCoord2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI
+void glMultiTexCoord2fv(GLenum target,
+                        const GLfloat *v);
+
+/**
+ * glMultiTexCoord2d: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord2d(GLenum target,
+                       GLdouble s,
+                       GLdouble t);
+
+/**
+ * glMultiTexCoord2dv: as glMultiTexCoord2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI
+void glMultiTexCoord2dv(GLenum target,
+                        const GLdouble *v);
+
+/**
+ * glMultiTexCoord3s: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord3s(GLenum target,
+                       GLshort s,
+                       GLshort t,
+                       GLshort r);
+
+/**
+ * glMultiTexCoord3sv: as glMultiTexCoord3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glMultiTexCoord3sv(GLenum target,
+                        const GLshort *v);
+
+/**
+ * glMultiTexCoord3i: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord3i(GLenum target,
+                       GLint s,
+                       GLint t,
+                       GLint r);
+
+/**
+ * glMultiTexCoord3iv: as glMultiTexCoord3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glMultiTexCoord3iv(GLenum target,
+                        const GLint *v);
+
+/**
+ * glMultiTexCoord3f: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord3f(GLenum target,
+                       GLfloat s,
+                       GLfloat t,
+                       GLfloat r);
+
+/**
+ * glMultiTexCoord3fv: as glMultiTexCoord3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glMultiTexCoord3fv(GLenum target,
+                        const GLfloat *v);
+
+/**
+ * glMultiTexCoord3d: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord3d(GLenum target,
+                       GLdouble s,
+                       GLdouble t,
+                       GLdouble r);
+
+/**
+ * glMultiTexCoord3dv: as glMultiTexCoord3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glMultiTexCoord3dv(GLenum target,
+                        const GLdouble *v);
+
+/**
+ * glMultiTexCoord4s: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord4s(GLenum target,
+                       GLshort s,
+                       GLshort t,
+                       GLshort r,
+                       GLshort q);
+
+/**
+ * glMultiTexCoord4sv: as glMultiTexCoord4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI
+void glMultiTexCoord4sv(GLenum target,
+                        const GLshort *v);
+
+/**
+ * glMultiTexCoord4i: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord4i(GLenum target,
+                       GLint s,
+                       GLint t,
+                       GLint r,
+                       GLint q);
+
+/**
+ * glMultiTexCoord4iv: as glMultiTexCoord4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI
+void glMultiTexCoord4iv(GLenum target,
+                        const GLint *v);
+
+/**
+ * glMultiTexCoord4f: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord4f(GLenum target,
+                       GLfloat s,
+                       GLfloat t,
+                       GLfloat r,
+                       GLfloat q);
+
+/**
+ * glMultiTexCoord4fv: as glMultiTexCoord4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI
+void glMultiTexCoord4fv(GLenum target,
+                        const GLfloat *v);
+
+/**
+ * glMultiTexCoord4d: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+ * given). As Mesa, the unit is `target` & 7: no target gives an error.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+ */
+GLAPI
+void glMultiTexCoord4d(GLenum target,
+                       GLdouble s,
+                       GLdouble t,
+                       GLdouble r,
+                       GLdouble q);
+
+/**
+ * glMultiTexCoord4dv: as glMultiTexCoord4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI
+void glMultiTexCoord4dv(GLenum target,
+                        const GLdouble *v);
+
+/**
+ * glSecondaryColor3b: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+ * [0, 1] as GL 1.5 Table 2.9.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+ */
+GLAPI
+void glSecondaryColor3b(GLbyte red,
+                        GLbyte green,
+                        GLbyte blue);
+
+/**
+ * glSecondaryColor3bv: as glSecondaryColor3b, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glSecondaryColor3bv(const GLbyte *v);
+
+/**
+ * glSecondaryColor3s: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+ * [0, 1] as GL 1.5 Table 2.9.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+ */
+GLAPI
+void glSecondaryColor3s(GLshort red,
+                        GLshort green,
+                        GLshort blue);
+
+/**
+ * glSecondaryColor3sv: as glSecondaryColor3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glSecondaryColor3sv(const GLshort *v);
+
+/**
+ * glSecondaryColor3i: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+ * [0, 1] as GL 1.5 Table 2.9.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+ */
+GLAPI
+void glSecondaryColor3i(GLint red,
+                        GLint green,
+                        GLint blue);
+
+/**
+ * glSecondaryColor3iv: as glSecondaryColor3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glSecondaryColor3iv(const GLint *v);
+
+/**
+ * glSecondaryColor3f: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+ * [0, 1] as GL 1.5 Table 2.9.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+ */
+GLAPI
+void glSecondaryColor3f(GLfloat red,
+                        GLfloat green,
+                        GLfloat blue);
+
+/**
+ * glSecondaryColor3fv: as glSecondaryColor3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glSecondaryColor3fv(const GLfloat *v);
+
+/**
+ * glSecondaryColor3d: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+ * [0, 1] as GL 1.5 Table 2.9.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+ */
+GLAPI
+void glSecondaryColor3d(GLdouble red,
+                        GLdouble green,
+                        GLdouble blue);
+
+/**
+ * glSecondaryColor3dv: as glSecondaryColor3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glSecondaryColor3dv(const GLdouble *v);
+
+/**
+ * glSecondaryColor3ub: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+ * [0, 1] as GL 1.5 Table 2.9.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+ */
+GLAPI
+void glSecondaryColor3ub(GLubyte red,
+                         GLubyte green,
+                         GLubyte blue);
+
+/**
+ * glSecondaryColor3ubv: as glSecondaryColor3ub, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glSecondaryColor3ubv(const GLubyte *v);
+
+/**
+ * glSecondaryColor3us: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+ * [0, 1] as GL 1.5 Table 2.9.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+ */
+GLAPI
+void glSecondaryColor3us(GLushort red,
+                         GLushort green,
+                         GLushort blue);
+
+/**
+ * glSecondaryColor3usv: as glSecondaryColor3us, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glSecondaryColor3usv(const GLushort *v);
+
+/**
+ * glSecondaryColor3ui: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+ * [0, 1] as GL 1.5 Table 2.9.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+ */
+GLAPI
+void glSecondaryColor3ui(GLuint red,
+                         GLuint green,
+                         GLuint blue);
+
+/**
+ * glSecondaryColor3uiv: as glSecondaryColor3ui, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI
+void glSecondaryColor3uiv(const GLuint *v);
+
+/**
+ * glFogCoordf: sets the current fog coordinate (GL 1.4 §2.7).
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFogCoord.xml>.
+ */
+GLAPI void glFogCoordf(GLfloat coord);
+
+/**
+ * glFogCoordfv: as glFogCoordf, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glFogCoordfv(const GLfloat *v);
+
+/**
+ * glFogCoordd: sets the current fog coordinate (GL 1.4 §2.7).
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFogCoord.xml>.
+ */
+GLAPI void glFogCoordd(GLdouble coord);
+
+/**
+ * glFogCoorddv: as glFogCoordd, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glFogCoorddv(const GLdouble *v);
+
+/**
+ * glIndexs: sets the current colour index (GL 1.5 §2.7), kept and returned by glGet; softgl renders in RGBA only,
+ * where it has no effect.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndex.xml>.
+ */
+GLAPI
+void glIndexs(GLshort c);
+
+/**
+ * glIndexsv: as glIndexs, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glIndexsv(const GLshort *v);
+
+/**
+ * glIndexi: sets the current colour index (GL 1.5 §2.7), kept and returned by glGet; softgl renders in RGBA only,
+ * where it has no effect.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndex.xml>.
+ */
+GLAPI
+void glIndexi(GLint c);
+
+/**
+ * glIndexiv: as glIndexi, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glIndexiv(const GLint *v);
+
+/**
+ * glIndexf: sets the current colour index (GL 1.5 §2.7), kept and returned by glGet; softgl renders in RGBA only,
+ * where it has no effect.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndex.xml>.
+ */
+GLAPI
+void glIndexf(GLfloat c);
+
+/**
+ * glIndexfv: as glIndexf, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glIndexfv(const GLfloat *v);
+
+/**
+ * glIndexd: sets the current colour index (GL 1.5 §2.7), kept and returned by glGet; softgl renders in RGBA only,
+ * where it has no effect.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndex.xml>.
+ */
+GLAPI
+void glIndexd(GLdouble c);
+
+/**
+ * glIndexdv: as glIndexd, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glIndexdv(const GLdouble *v);
+
+/**
+ * glIndexub: sets the current colour index (GL 1.5 §2.7), kept and returned by glGet; softgl renders in RGBA only,
+ * where it has no effect.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndex.xml>.
+ */
+GLAPI
+void glIndexub(GLubyte c);
+
+/**
+ * glIndexubv: as glIndexub, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glIndexubv(const GLubyte *v);
 
 /**
  * glEdgeFlag: the current edge flag: whether the following vertices of independent triangles, quads and polygons

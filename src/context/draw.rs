@@ -274,6 +274,36 @@ impl<C: ColorStorage> Context<C> {
         self.state.current.edge_flag = flag;
     }
 
+    /// glTexCoord / glMultiTexCoord: sets the current texture coordinates of texture unit `unit` (< 8; a larger
+    /// unit is taken modulo 8, as Mesa takes glMultiTexCoord's target).
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig, enums::GL_CURRENT_TEXTURE_COORDS};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.tex_coord(0, Vec4::new(0.5, 0.25, 0.0, 1.0));
+    /// let t: Vec<f32> = ctx.get(GL_CURRENT_TEXTURE_COORDS).unwrap().floats().collect();
+    /// assert_eq!(t, vec![0.5, 0.25, 0.0, 1.0]);
+    /// ```
+    pub fn tex_coord(&mut self, unit: usize, t: Vec4) {
+        self.state.current.tex_coords[unit % crate::state::MAX_TEXTURE_COORDS] = t;
+    }
+
+    /// glSecondaryColor: sets the current secondary colour (its alpha stays 1, GL 1.4 §2.7).
+    pub fn secondary_color(&mut self, c: Vec4) {
+        self.state.current.secondary_color = c.truncate().extend(1.0);
+    }
+
+    /// glFogCoord: sets the current fog coordinate.
+    pub fn fog_coord(&mut self, f: f32) {
+        self.state.current.fog_coord = f;
+    }
+
+    /// glIndex: sets the current colour index (kept for glGet; no effect in RGBA mode).
+    pub fn index(&mut self, i: f32) {
+        self.state.current.index = i;
+    }
+
     /// glRect: the rectangle with corners (x1, y1) and (x2, y2) at z = 0, drawn as Mesa draws it: glBegin(GL_QUADS)
     /// with (x1, y1), (x2, y1), (x2, y2), (x1, y2) (GL 1.5 §2.10), so the winding follows the corners' order.
     ///

@@ -110,6 +110,24 @@ pub fn normal<T: Component>(v: [T; 3]) -> Vec3 {
     Vec3::new(v[0].unit(), v[1].unit(), v[2].unit())
 }
 
+/// glTexCoord's coordinates: the components given, rounded to f32 (Mesa stores float attributes), then t = 0,
+/// r = 0 and q = 1 (GL 1.5 §2.7). Also the one component of glFogCoord and glIndex.
+#[inline(always)]
+pub fn tex_coord<T: Component, const N: usize>(v: [T; N]) -> Vec4 {
+    let mut c = [0.0, 0.0, 0.0, 1.0f32];
+    for (o, x) in c.iter_mut().zip(v) {
+        *o = x.plain() as f32;
+    }
+    Vec4::from_array(c)
+}
+
+/// The texture unit of glMultiTexCoord's `target`: as Mesa, its low three bits (GL_TEXTURE0 is 0x84C0), so every
+/// target names one of the eight units and none is an error.
+#[inline(always)]
+pub fn tex_unit(target: GLenum) -> u8 {
+    (target & 7) as u8
+}
+
 /// glRect's corners (x1, y1, x2, y2) as given.
 pub fn rect<T: Component>(v: [T; 4]) -> [f64; 4] {
     v.map(Component::plain)

@@ -769,6 +769,850 @@ pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
     submit::<true>(|| Ok(Command::Normal(normal(unsafe { read_array::<GLdouble, 3>(v) }?))), |ctx| { let a0: &Vec3 = &(normal(unsafe { read_array::<GLdouble, 3>(v) }?)); { ctx.normal(*a0); Ok(()) } })
 }
 
+/// glTexCoord1s: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord1s(s: GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord1sv: as glTexCoord1s, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord1sv(v: *const GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLshort, 1>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLshort, 1>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord1i: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord1i(s: GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord1iv: as glTexCoord1i, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord1iv(v: *const GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLint, 1>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLint, 1>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord1f: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord1f(s: GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord1fv: as glTexCoord1f, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord1fv(v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLfloat, 1>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLfloat, 1>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord1d: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord1d(s: GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord1dv: as glTexCoord1d, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord1dv(v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLdouble, 1>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLdouble, 1>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord2s: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord2s(s: GLshort, t: GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord2sv: as glTexCoord2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord2sv(v: *const GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLshort, 2>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLshort, 2>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord2i: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord2i(s: GLint, t: GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord2iv: as glTexCoord2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord2iv(v: *const GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLint, 2>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLint, 2>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord2f: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord2f(s: GLfloat, t: GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord2fv: as glTexCoord2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord2fv(v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLfloat, 2>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLfloat, 2>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord2d: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord2d(s: GLdouble, t: GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord2dv: as glTexCoord2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord2dv(v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLdouble, 2>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLdouble, 2>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord3s: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord3s(s: GLshort, t: GLshort, r: GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t, r]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t, r])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord3sv: as glTexCoord3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord3sv(v: *const GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLshort, 3>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLshort, 3>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord3i: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord3i(s: GLint, t: GLint, r: GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t, r]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t, r])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord3iv: as glTexCoord3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord3iv(v: *const GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLint, 3>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLint, 3>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord3f: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord3f(s: GLfloat, t: GLfloat, r: GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t, r]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t, r])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord3fv: as glTexCoord3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord3fv(v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLfloat, 3>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLfloat, 3>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord3d: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord3d(s: GLdouble, t: GLdouble, r: GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t, r]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t, r])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord3dv: as glTexCoord3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord3dv(v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLdouble, 3>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLdouble, 3>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord4s: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord4s(s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t, r, q]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t, r, q])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord4sv: as glTexCoord4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord4sv(v: *const GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLshort, 4>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLshort, 4>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord4i: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord4i(s: GLint, t: GLint, r: GLint, q: GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t, r, q]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t, r, q])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord4iv: as glTexCoord4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord4iv(v: *const GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLint, 4>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLint, 4>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord4f: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord4f(s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t, r, q]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t, r, q])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord4fv: as glTexCoord4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord4fv(v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLfloat, 4>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLfloat, 4>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord4d: sets texture unit 0's current texture coordinates (t = 0, r = 0 and q = 1 where not given), converted
+/// to float as given.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoord4d(s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord([s, t, r, q]))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord([s, t, r, q])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glTexCoord4dv: as glTexCoord4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoord4dv(v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(0, tex_coord(unsafe { read_array::<GLdouble, 4>(v) }?))), |ctx| { let a0: &u8 = &(0); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLdouble, 4>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord1s: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1s(target: GLenum, s: GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord1sv: as glMultiTexCoord1s, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1sv(target: GLenum, v: *const GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLshort, 1>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLshort, 1>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord1i: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1i(target: GLenum, s: GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord1iv: as glMultiTexCoord1i, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1iv(target: GLenum, v: *const GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLint, 1>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLint, 1>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord1f: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1f(target: GLenum, s: GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord1fv: as glMultiTexCoord1f, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1fv(target: GLenum, v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLfloat, 1>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLfloat, 1>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord1d: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1d(target: GLenum, s: GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord1dv: as glMultiTexCoord1d, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1dv(target: GLenum, v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLdouble, 1>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLdouble, 1>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord2s: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2s(target: GLenum, s: GLshort, t: GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord2sv: as glMultiTexCoord2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2sv(target: GLenum, v: *const GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLshort, 2>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLshort, 2>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord2i: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2i(target: GLenum, s: GLint, t: GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord2iv: as glMultiTexCoord2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2iv(target: GLenum, v: *const GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLint, 2>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLint, 2>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord2f: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2f(target: GLenum, s: GLfloat, t: GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord2fv: as glMultiTexCoord2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2fv(target: GLenum, v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLfloat, 2>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLfloat, 2>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord2d: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2d(target: GLenum, s: GLdouble, t: GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord2dv: as glMultiTexCoord2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2dv(target: GLenum, v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLdouble, 2>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLdouble, 2>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord3s: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3s(target: GLenum, s: GLshort, t: GLshort, r: GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t, r]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t, r])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord3sv: as glMultiTexCoord3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3sv(target: GLenum, v: *const GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLshort, 3>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLshort, 3>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord3i: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3i(target: GLenum, s: GLint, t: GLint, r: GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t, r]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t, r])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord3iv: as glMultiTexCoord3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3iv(target: GLenum, v: *const GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLint, 3>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLint, 3>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord3f: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3f(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t, r]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t, r])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord3fv: as glMultiTexCoord3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3fv(target: GLenum, v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLfloat, 3>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLfloat, 3>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord3d: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t, r]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t, r])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord3dv: as glMultiTexCoord3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3dv(target: GLenum, v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLdouble, 3>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLdouble, 3>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord4s: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4s(target: GLenum, s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t, r, q]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t, r, q])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord4sv: as glMultiTexCoord4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4sv(target: GLenum, v: *const GLshort) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLshort, 4>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLshort, 4>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord4i: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4i(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t, r, q]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t, r, q])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord4iv: as glMultiTexCoord4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4iv(target: GLenum, v: *const GLint) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLint, 4>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLint, 4>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord4f: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4f(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t, r, q]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t, r, q])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord4fv: as glMultiTexCoord4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4fv(target: GLenum, v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLfloat, 4>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLfloat, 4>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord4d: sets the current texture coordinates of unit `target` − GL_TEXTURE0 (t = 0, r = 0 and q = 1 where not
+/// given). As Mesa, the unit is `target` & 7: no target gives an error.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiTexCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord([s, t, r, q]))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord([s, t, r, q])); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glMultiTexCoord4dv: as glMultiTexCoord4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4dv(target: GLenum, v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::TexCoord(tex_unit(target), tex_coord(unsafe { read_array::<GLdouble, 4>(v) }?))), |ctx| { let a0: &u8 = &(tex_unit(target)); let a1: &Vec4 = &(tex_coord(unsafe { read_array::<GLdouble, 4>(v) }?)); { ctx.tex_coord(*a0 as usize, *a1); Ok(()) } })
+}
+
+/// glSecondaryColor3b: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+/// [0, 1] as GL 1.5 Table 2.9.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3bv: as glSecondaryColor3b, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3bv(v: *const GLbyte) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color(unsafe { read_array::<GLbyte, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLbyte, 3>(v) }?)); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3s: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+/// [0, 1] as GL 1.5 Table 2.9.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3s(red: GLshort, green: GLshort, blue: GLshort) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3sv: as glSecondaryColor3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3sv(v: *const GLshort) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color(unsafe { read_array::<GLshort, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLshort, 3>(v) }?)); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3i: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+/// [0, 1] as GL 1.5 Table 2.9.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3i(red: GLint, green: GLint, blue: GLint) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3iv: as glSecondaryColor3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3iv(v: *const GLint) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color(unsafe { read_array::<GLint, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLint, 3>(v) }?)); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3f: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+/// [0, 1] as GL 1.5 Table 2.9.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3fv: as glSecondaryColor3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3fv(v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color(unsafe { read_array::<GLfloat, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLfloat, 3>(v) }?)); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3d: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+/// [0, 1] as GL 1.5 Table 2.9.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3dv: as glSecondaryColor3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3dv(v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color(unsafe { read_array::<GLdouble, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLdouble, 3>(v) }?)); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3ub: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+/// [0, 1] as GL 1.5 Table 2.9.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3ubv: as glSecondaryColor3ub, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3ubv(v: *const GLubyte) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color(unsafe { read_array::<GLubyte, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLubyte, 3>(v) }?)); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3us: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+/// [0, 1] as GL 1.5 Table 2.9.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3us(red: GLushort, green: GLushort, blue: GLushort) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3usv: as glSecondaryColor3us, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3usv(v: *const GLushort) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color(unsafe { read_array::<GLushort, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLushort, 3>(v) }?)); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3ui: sets the current secondary colour (GL 1.4 §2.7; its alpha stays 1); integer forms map to [−1, 1] or
+/// [0, 1] as GL 1.5 Table 2.9.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColor.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color([red, green, blue]))), |ctx| { let a0: &Vec4 = &(color([red, green, blue])); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glSecondaryColor3uiv: as glSecondaryColor3ui, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3uiv(v: *const GLuint) {
+    submit::<true>(|| Ok(Command::SecondaryColor(color(unsafe { read_array::<GLuint, 3>(v) }?))), |ctx| { let a0: &Vec4 = &(color(unsafe { read_array::<GLuint, 3>(v) }?)); { ctx.secondary_color(*a0); Ok(()) } })
+}
+
+/// glFogCoordf: sets the current fog coordinate (GL 1.4 §2.7).
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFogCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogCoordf(coord: GLfloat) {
+    submit::<true>(|| Ok(Command::FogCoord(tex_coord([coord]).x)), |ctx| { let a0: &f32 = &(tex_coord([coord]).x); { ctx.fog_coord(*a0); Ok(()) } })
+}
+
+/// glFogCoordfv: as glFogCoordf, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogCoordfv(v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::FogCoord(tex_coord(unsafe { read_array::<GLfloat, 1>(v) }?).x)), |ctx| { let a0: &f32 = &(tex_coord(unsafe { read_array::<GLfloat, 1>(v) }?).x); { ctx.fog_coord(*a0); Ok(()) } })
+}
+
+/// glFogCoordd: sets the current fog coordinate (GL 1.4 §2.7).
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFogCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogCoordd(coord: GLdouble) {
+    submit::<true>(|| Ok(Command::FogCoord(tex_coord([coord]).x)), |ctx| { let a0: &f32 = &(tex_coord([coord]).x); { ctx.fog_coord(*a0); Ok(()) } })
+}
+
+/// glFogCoorddv: as glFogCoordd, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogCoorddv(v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::FogCoord(tex_coord(unsafe { read_array::<GLdouble, 1>(v) }?).x)), |ctx| { let a0: &f32 = &(tex_coord(unsafe { read_array::<GLdouble, 1>(v) }?).x); { ctx.fog_coord(*a0); Ok(()) } })
+}
+
+/// glIndexs: sets the current colour index (GL 1.5 §2.7), kept and returned by glGet; softgl renders in RGBA only,
+/// where it has no effect.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndex.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexs(c: GLshort) {
+    submit::<true>(|| Ok(Command::Index(tex_coord([c]).x)), |ctx| { let a0: &f32 = &(tex_coord([c]).x); { ctx.index(*a0); Ok(()) } })
+}
+
+/// glIndexsv: as glIndexs, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexsv(v: *const GLshort) {
+    submit::<true>(|| Ok(Command::Index(tex_coord(unsafe { read_array::<GLshort, 1>(v) }?).x)), |ctx| { let a0: &f32 = &(tex_coord(unsafe { read_array::<GLshort, 1>(v) }?).x); { ctx.index(*a0); Ok(()) } })
+}
+
+/// glIndexi: sets the current colour index (GL 1.5 §2.7), kept and returned by glGet; softgl renders in RGBA only,
+/// where it has no effect.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndex.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexi(c: GLint) {
+    submit::<true>(|| Ok(Command::Index(tex_coord([c]).x)), |ctx| { let a0: &f32 = &(tex_coord([c]).x); { ctx.index(*a0); Ok(()) } })
+}
+
+/// glIndexiv: as glIndexi, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexiv(v: *const GLint) {
+    submit::<true>(|| Ok(Command::Index(tex_coord(unsafe { read_array::<GLint, 1>(v) }?).x)), |ctx| { let a0: &f32 = &(tex_coord(unsafe { read_array::<GLint, 1>(v) }?).x); { ctx.index(*a0); Ok(()) } })
+}
+
+/// glIndexf: sets the current colour index (GL 1.5 §2.7), kept and returned by glGet; softgl renders in RGBA only,
+/// where it has no effect.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndex.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexf(c: GLfloat) {
+    submit::<true>(|| Ok(Command::Index(tex_coord([c]).x)), |ctx| { let a0: &f32 = &(tex_coord([c]).x); { ctx.index(*a0); Ok(()) } })
+}
+
+/// glIndexfv: as glIndexf, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexfv(v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::Index(tex_coord(unsafe { read_array::<GLfloat, 1>(v) }?).x)), |ctx| { let a0: &f32 = &(tex_coord(unsafe { read_array::<GLfloat, 1>(v) }?).x); { ctx.index(*a0); Ok(()) } })
+}
+
+/// glIndexd: sets the current colour index (GL 1.5 §2.7), kept and returned by glGet; softgl renders in RGBA only,
+/// where it has no effect.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndex.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexd(c: GLdouble) {
+    submit::<true>(|| Ok(Command::Index(tex_coord([c]).x)), |ctx| { let a0: &f32 = &(tex_coord([c]).x); { ctx.index(*a0); Ok(()) } })
+}
+
+/// glIndexdv: as glIndexd, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexdv(v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::Index(tex_coord(unsafe { read_array::<GLdouble, 1>(v) }?).x)), |ctx| { let a0: &f32 = &(tex_coord(unsafe { read_array::<GLdouble, 1>(v) }?).x); { ctx.index(*a0); Ok(()) } })
+}
+
+/// glIndexub: sets the current colour index (GL 1.5 §2.7), kept and returned by glGet; softgl renders in RGBA only,
+/// where it has no effect.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndex.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexub(c: GLubyte) {
+    submit::<true>(|| Ok(Command::Index(tex_coord([c]).x)), |ctx| { let a0: &f32 = &(tex_coord([c]).x); { ctx.index(*a0); Ok(()) } })
+}
+
+/// glIndexubv: as glIndexub, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexubv(v: *const GLubyte) {
+    submit::<true>(|| Ok(Command::Index(tex_coord(unsafe { read_array::<GLubyte, 1>(v) }?).x)), |ctx| { let a0: &f32 = &(tex_coord(unsafe { read_array::<GLubyte, 1>(v) }?).x); { ctx.index(*a0); Ok(()) } })
+}
+
 /// glEdgeFlag: the current edge flag: whether the following vertices of independent triangles, quads and polygons
 /// start boundary edges (drawn in glPolygonMode GL_LINE and GL_POINT). Allowed between glBegin and glEnd.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEdgeFlag.xml>.

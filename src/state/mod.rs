@@ -584,11 +584,30 @@ pub struct CurrentAttrib {
     pub normal: Vec3,
     /// GL_EDGE_FLAG (glEdgeFlag): whether the vertices that follow start boundary edges (GL 1.5 §2.6.2).
     pub edge_flag: bool,
+    /// GL_CURRENT_TEXTURE_COORDS of each texture unit (glTexCoord, glMultiTexCoord), (0, 0, 0, 1) at first.
+    pub tex_coords: [Vec4; MAX_TEXTURE_COORDS],
+    /// GL_CURRENT_SECONDARY_COLOR (glSecondaryColor), (0, 0, 0, 1) at first.
+    pub secondary_color: Vec4,
+    /// GL_CURRENT_FOG_COORD (glFogCoord).
+    pub fog_coord: f32,
+    /// GL_CURRENT_INDEX (glIndex; no effect in RGBA mode).
+    pub index: f32,
 }
+
+/// Texture coordinate sets and fixed-function texture units (GL_MAX_TEXTURE_UNITS), as llvmpipe.
+pub const MAX_TEXTURE_COORDS: usize = 8;
 
 impl Default for CurrentAttrib {
     fn default() -> Self {
-        CurrentAttrib { color: Vec4::ONE, normal: Vec3::Z, edge_flag: true }
+        CurrentAttrib {
+            color: Vec4::ONE,
+            normal: Vec3::Z,
+            edge_flag: true,
+            tex_coords: [Vec4::W; MAX_TEXTURE_COORDS],
+            secondary_color: Vec4::W,
+            fog_coord: 0.0,
+            index: 1.0,
+        }
     }
 }
 

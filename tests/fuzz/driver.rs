@@ -753,6 +753,91 @@ pub const ENUMS: &[u32] = &[
     GL_DOT3_RGB,
     GL_DOT3_RGBA,
     GL_CLAMP_TO_BORDER,
+    GL_BLEND_DST_RGB,
+    GL_BLEND_SRC_RGB,
+    GL_BLEND_DST_ALPHA,
+    GL_BLEND_SRC_ALPHA,
+    GL_POINT_SIZE_MIN,
+    GL_POINT_SIZE_MAX,
+    GL_POINT_FADE_THRESHOLD_SIZE,
+    GL_POINT_DISTANCE_ATTENUATION,
+    GL_GENERATE_MIPMAP,
+    GL_GENERATE_MIPMAP_HINT,
+    GL_DEPTH_COMPONENT16,
+    GL_DEPTH_COMPONENT24,
+    GL_DEPTH_COMPONENT32,
+    GL_MIRRORED_REPEAT,
+    GL_FOG_COORDINATE_SOURCE,
+    GL_FOG_COORDINATE,
+    GL_FRAGMENT_DEPTH,
+    GL_CURRENT_FOG_COORDINATE,
+    GL_FOG_COORDINATE_ARRAY_TYPE,
+    GL_FOG_COORDINATE_ARRAY_STRIDE,
+    GL_FOG_COORDINATE_ARRAY_POINTER,
+    GL_FOG_COORDINATE_ARRAY,
+    GL_COLOR_SUM,
+    GL_CURRENT_SECONDARY_COLOR,
+    GL_SECONDARY_COLOR_ARRAY_SIZE,
+    GL_SECONDARY_COLOR_ARRAY_TYPE,
+    GL_SECONDARY_COLOR_ARRAY_STRIDE,
+    GL_SECONDARY_COLOR_ARRAY_POINTER,
+    GL_SECONDARY_COLOR_ARRAY,
+    GL_MAX_TEXTURE_LOD_BIAS,
+    GL_TEXTURE_FILTER_CONTROL,
+    GL_TEXTURE_LOD_BIAS,
+    GL_INCR_WRAP,
+    GL_DECR_WRAP,
+    GL_TEXTURE_DEPTH_SIZE,
+    GL_DEPTH_TEXTURE_MODE,
+    GL_TEXTURE_COMPARE_MODE,
+    GL_TEXTURE_COMPARE_FUNC,
+    GL_COMPARE_R_TO_TEXTURE,
+    GL_BUFFER_SIZE,
+    GL_BUFFER_USAGE,
+    GL_QUERY_COUNTER_BITS,
+    GL_CURRENT_QUERY,
+    GL_QUERY_RESULT,
+    GL_QUERY_RESULT_AVAILABLE,
+    GL_ARRAY_BUFFER,
+    GL_ELEMENT_ARRAY_BUFFER,
+    GL_ARRAY_BUFFER_BINDING,
+    GL_ELEMENT_ARRAY_BUFFER_BINDING,
+    GL_VERTEX_ARRAY_BUFFER_BINDING,
+    GL_NORMAL_ARRAY_BUFFER_BINDING,
+    GL_COLOR_ARRAY_BUFFER_BINDING,
+    GL_INDEX_ARRAY_BUFFER_BINDING,
+    GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING,
+    GL_EDGE_FLAG_ARRAY_BUFFER_BINDING,
+    GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING,
+    GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING,
+    GL_WEIGHT_ARRAY_BUFFER_BINDING,
+    GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING,
+    GL_READ_ONLY,
+    GL_WRITE_ONLY,
+    GL_READ_WRITE,
+    GL_BUFFER_ACCESS,
+    GL_BUFFER_MAPPED,
+    GL_BUFFER_MAP_POINTER,
+    GL_STREAM_DRAW,
+    GL_STREAM_READ,
+    GL_STREAM_COPY,
+    GL_STATIC_DRAW,
+    GL_STATIC_READ,
+    GL_STATIC_COPY,
+    GL_DYNAMIC_DRAW,
+    GL_DYNAMIC_READ,
+    GL_DYNAMIC_COPY,
+    GL_SAMPLES_PASSED,
+    GL_FOG_COORD_SRC,
+    GL_FOG_COORD,
+    GL_CURRENT_FOG_COORD,
+    GL_FOG_COORD_ARRAY_TYPE,
+    GL_FOG_COORD_ARRAY_STRIDE,
+    GL_FOG_COORD_ARRAY_POINTER,
+    GL_FOG_COORD_ARRAY,
+    GL_FOG_COORD_ARRAY_BUFFER_BINDING,
+    GL_ARRAY_ELEMENT_LOCK_FIRST_EXT,
+    GL_ARRAY_ELEMENT_LOCK_COUNT_EXT,
     GL_PHONG_WIN,
     GL_PHONG_HINT_WIN,
 ];
@@ -855,6 +940,100 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glNormal3fv", begin: true, call: glNormal3fv },
     EntryPoint { name: "glNormal3d", begin: true, call: glNormal3d },
     EntryPoint { name: "glNormal3dv", begin: true, call: glNormal3dv },
+    EntryPoint { name: "glTexCoord1s", begin: true, call: glTexCoord1s },
+    EntryPoint { name: "glTexCoord1sv", begin: true, call: glTexCoord1sv },
+    EntryPoint { name: "glTexCoord1i", begin: true, call: glTexCoord1i },
+    EntryPoint { name: "glTexCoord1iv", begin: true, call: glTexCoord1iv },
+    EntryPoint { name: "glTexCoord1f", begin: true, call: glTexCoord1f },
+    EntryPoint { name: "glTexCoord1fv", begin: true, call: glTexCoord1fv },
+    EntryPoint { name: "glTexCoord1d", begin: true, call: glTexCoord1d },
+    EntryPoint { name: "glTexCoord1dv", begin: true, call: glTexCoord1dv },
+    EntryPoint { name: "glTexCoord2s", begin: true, call: glTexCoord2s },
+    EntryPoint { name: "glTexCoord2sv", begin: true, call: glTexCoord2sv },
+    EntryPoint { name: "glTexCoord2i", begin: true, call: glTexCoord2i },
+    EntryPoint { name: "glTexCoord2iv", begin: true, call: glTexCoord2iv },
+    EntryPoint { name: "glTexCoord2f", begin: true, call: glTexCoord2f },
+    EntryPoint { name: "glTexCoord2fv", begin: true, call: glTexCoord2fv },
+    EntryPoint { name: "glTexCoord2d", begin: true, call: glTexCoord2d },
+    EntryPoint { name: "glTexCoord2dv", begin: true, call: glTexCoord2dv },
+    EntryPoint { name: "glTexCoord3s", begin: true, call: glTexCoord3s },
+    EntryPoint { name: "glTexCoord3sv", begin: true, call: glTexCoord3sv },
+    EntryPoint { name: "glTexCoord3i", begin: true, call: glTexCoord3i },
+    EntryPoint { name: "glTexCoord3iv", begin: true, call: glTexCoord3iv },
+    EntryPoint { name: "glTexCoord3f", begin: true, call: glTexCoord3f },
+    EntryPoint { name: "glTexCoord3fv", begin: true, call: glTexCoord3fv },
+    EntryPoint { name: "glTexCoord3d", begin: true, call: glTexCoord3d },
+    EntryPoint { name: "glTexCoord3dv", begin: true, call: glTexCoord3dv },
+    EntryPoint { name: "glTexCoord4s", begin: true, call: glTexCoord4s },
+    EntryPoint { name: "glTexCoord4sv", begin: true, call: glTexCoord4sv },
+    EntryPoint { name: "glTexCoord4i", begin: true, call: glTexCoord4i },
+    EntryPoint { name: "glTexCoord4iv", begin: true, call: glTexCoord4iv },
+    EntryPoint { name: "glTexCoord4f", begin: true, call: glTexCoord4f },
+    EntryPoint { name: "glTexCoord4fv", begin: true, call: glTexCoord4fv },
+    EntryPoint { name: "glTexCoord4d", begin: true, call: glTexCoord4d },
+    EntryPoint { name: "glTexCoord4dv", begin: true, call: glTexCoord4dv },
+    EntryPoint { name: "glMultiTexCoord1s", begin: true, call: glMultiTexCoord1s },
+    EntryPoint { name: "glMultiTexCoord1sv", begin: true, call: glMultiTexCoord1sv },
+    EntryPoint { name: "glMultiTexCoord1i", begin: true, call: glMultiTexCoord1i },
+    EntryPoint { name: "glMultiTexCoord1iv", begin: true, call: glMultiTexCoord1iv },
+    EntryPoint { name: "glMultiTexCoord1f", begin: true, call: glMultiTexCoord1f },
+    EntryPoint { name: "glMultiTexCoord1fv", begin: true, call: glMultiTexCoord1fv },
+    EntryPoint { name: "glMultiTexCoord1d", begin: true, call: glMultiTexCoord1d },
+    EntryPoint { name: "glMultiTexCoord1dv", begin: true, call: glMultiTexCoord1dv },
+    EntryPoint { name: "glMultiTexCoord2s", begin: true, call: glMultiTexCoord2s },
+    EntryPoint { name: "glMultiTexCoord2sv", begin: true, call: glMultiTexCoord2sv },
+    EntryPoint { name: "glMultiTexCoord2i", begin: true, call: glMultiTexCoord2i },
+    EntryPoint { name: "glMultiTexCoord2iv", begin: true, call: glMultiTexCoord2iv },
+    EntryPoint { name: "glMultiTexCoord2f", begin: true, call: glMultiTexCoord2f },
+    EntryPoint { name: "glMultiTexCoord2fv", begin: true, call: glMultiTexCoord2fv },
+    EntryPoint { name: "glMultiTexCoord2d", begin: true, call: glMultiTexCoord2d },
+    EntryPoint { name: "glMultiTexCoord2dv", begin: true, call: glMultiTexCoord2dv },
+    EntryPoint { name: "glMultiTexCoord3s", begin: true, call: glMultiTexCoord3s },
+    EntryPoint { name: "glMultiTexCoord3sv", begin: true, call: glMultiTexCoord3sv },
+    EntryPoint { name: "glMultiTexCoord3i", begin: true, call: glMultiTexCoord3i },
+    EntryPoint { name: "glMultiTexCoord3iv", begin: true, call: glMultiTexCoord3iv },
+    EntryPoint { name: "glMultiTexCoord3f", begin: true, call: glMultiTexCoord3f },
+    EntryPoint { name: "glMultiTexCoord3fv", begin: true, call: glMultiTexCoord3fv },
+    EntryPoint { name: "glMultiTexCoord3d", begin: true, call: glMultiTexCoord3d },
+    EntryPoint { name: "glMultiTexCoord3dv", begin: true, call: glMultiTexCoord3dv },
+    EntryPoint { name: "glMultiTexCoord4s", begin: true, call: glMultiTexCoord4s },
+    EntryPoint { name: "glMultiTexCoord4sv", begin: true, call: glMultiTexCoord4sv },
+    EntryPoint { name: "glMultiTexCoord4i", begin: true, call: glMultiTexCoord4i },
+    EntryPoint { name: "glMultiTexCoord4iv", begin: true, call: glMultiTexCoord4iv },
+    EntryPoint { name: "glMultiTexCoord4f", begin: true, call: glMultiTexCoord4f },
+    EntryPoint { name: "glMultiTexCoord4fv", begin: true, call: glMultiTexCoord4fv },
+    EntryPoint { name: "glMultiTexCoord4d", begin: true, call: glMultiTexCoord4d },
+    EntryPoint { name: "glMultiTexCoord4dv", begin: true, call: glMultiTexCoord4dv },
+    EntryPoint { name: "glSecondaryColor3b", begin: true, call: glSecondaryColor3b },
+    EntryPoint { name: "glSecondaryColor3bv", begin: true, call: glSecondaryColor3bv },
+    EntryPoint { name: "glSecondaryColor3s", begin: true, call: glSecondaryColor3s },
+    EntryPoint { name: "glSecondaryColor3sv", begin: true, call: glSecondaryColor3sv },
+    EntryPoint { name: "glSecondaryColor3i", begin: true, call: glSecondaryColor3i },
+    EntryPoint { name: "glSecondaryColor3iv", begin: true, call: glSecondaryColor3iv },
+    EntryPoint { name: "glSecondaryColor3f", begin: true, call: glSecondaryColor3f },
+    EntryPoint { name: "glSecondaryColor3fv", begin: true, call: glSecondaryColor3fv },
+    EntryPoint { name: "glSecondaryColor3d", begin: true, call: glSecondaryColor3d },
+    EntryPoint { name: "glSecondaryColor3dv", begin: true, call: glSecondaryColor3dv },
+    EntryPoint { name: "glSecondaryColor3ub", begin: true, call: glSecondaryColor3ub },
+    EntryPoint { name: "glSecondaryColor3ubv", begin: true, call: glSecondaryColor3ubv },
+    EntryPoint { name: "glSecondaryColor3us", begin: true, call: glSecondaryColor3us },
+    EntryPoint { name: "glSecondaryColor3usv", begin: true, call: glSecondaryColor3usv },
+    EntryPoint { name: "glSecondaryColor3ui", begin: true, call: glSecondaryColor3ui },
+    EntryPoint { name: "glSecondaryColor3uiv", begin: true, call: glSecondaryColor3uiv },
+    EntryPoint { name: "glFogCoordf", begin: true, call: glFogCoordf },
+    EntryPoint { name: "glFogCoordfv", begin: true, call: glFogCoordfv },
+    EntryPoint { name: "glFogCoordd", begin: true, call: glFogCoordd },
+    EntryPoint { name: "glFogCoorddv", begin: true, call: glFogCoorddv },
+    EntryPoint { name: "glIndexs", begin: true, call: glIndexs },
+    EntryPoint { name: "glIndexsv", begin: true, call: glIndexsv },
+    EntryPoint { name: "glIndexi", begin: true, call: glIndexi },
+    EntryPoint { name: "glIndexiv", begin: true, call: glIndexiv },
+    EntryPoint { name: "glIndexf", begin: true, call: glIndexf },
+    EntryPoint { name: "glIndexfv", begin: true, call: glIndexfv },
+    EntryPoint { name: "glIndexd", begin: true, call: glIndexd },
+    EntryPoint { name: "glIndexdv", begin: true, call: glIndexdv },
+    EntryPoint { name: "glIndexub", begin: true, call: glIndexub },
+    EntryPoint { name: "glIndexubv", begin: true, call: glIndexubv },
     EntryPoint { name: "glEdgeFlag", begin: true, call: glEdgeFlag },
     EntryPoint { name: "glEdgeFlagv", begin: true, call: glEdgeFlagv },
     EntryPoint { name: "glRects", begin: false, call: glRects },
@@ -2253,6 +2432,1418 @@ pub fn glNormal3dv(fz: &mut Fuzz) {
         let args = || format!("v={:?}", v.describe());
         let r = fz.call("glNormal3dv", &args, || unsafe { softgl::ffi::gl::glNormal3dv(v_ptr) });
         fz.check("glNormal3dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord1s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLshort = fz.gl_short();
+        let args = || format!("s={:?}", s);
+        let r = fz.call("glTexCoord1s", &args, || unsafe { softgl::ffi::gl::glTexCoord1s(s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord1sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord1sv", &args, || unsafe { softgl::ffi::gl::glTexCoord1sv(v_ptr) });
+        fz.check("glTexCoord1sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord1i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLint = fz.gl_int();
+        let args = || format!("s={:?}", s);
+        let r = fz.call("glTexCoord1i", &args, || unsafe { softgl::ffi::gl::glTexCoord1i(s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord1iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord1iv", &args, || unsafe { softgl::ffi::gl::glTexCoord1iv(v_ptr) });
+        fz.check("glTexCoord1iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord1f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLfloat = fz.gl_float();
+        let args = || format!("s={:?}", s);
+        let r = fz.call("glTexCoord1f", &args, || unsafe { softgl::ffi::gl::glTexCoord1f(s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord1fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord1fv", &args, || unsafe { softgl::ffi::gl::glTexCoord1fv(v_ptr) });
+        fz.check("glTexCoord1fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord1d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLdouble = fz.gl_double();
+        let args = || format!("s={:?}", s);
+        let r = fz.call("glTexCoord1d", &args, || unsafe { softgl::ffi::gl::glTexCoord1d(s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord1dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord1dv", &args, || unsafe { softgl::ffi::gl::glTexCoord1dv(v_ptr) });
+        fz.check("glTexCoord1dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord2s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLshort = fz.gl_short();
+        let t: GLshort = fz.gl_short();
+        let args = || format!("s={:?}, t={:?}", s, t);
+        let r = fz.call("glTexCoord2s", &args, || unsafe { softgl::ffi::gl::glTexCoord2s(s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord2sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord2sv", &args, || unsafe { softgl::ffi::gl::glTexCoord2sv(v_ptr) });
+        fz.check("glTexCoord2sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord2i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLint = fz.gl_int();
+        let t: GLint = fz.gl_int();
+        let args = || format!("s={:?}, t={:?}", s, t);
+        let r = fz.call("glTexCoord2i", &args, || unsafe { softgl::ffi::gl::glTexCoord2i(s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord2iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord2iv", &args, || unsafe { softgl::ffi::gl::glTexCoord2iv(v_ptr) });
+        fz.check("glTexCoord2iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord2f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLfloat = fz.gl_float();
+        let t: GLfloat = fz.gl_float();
+        let args = || format!("s={:?}, t={:?}", s, t);
+        let r = fz.call("glTexCoord2f", &args, || unsafe { softgl::ffi::gl::glTexCoord2f(s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord2fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord2fv", &args, || unsafe { softgl::ffi::gl::glTexCoord2fv(v_ptr) });
+        fz.check("glTexCoord2fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord2d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLdouble = fz.gl_double();
+        let t: GLdouble = fz.gl_double();
+        let args = || format!("s={:?}, t={:?}", s, t);
+        let r = fz.call("glTexCoord2d", &args, || unsafe { softgl::ffi::gl::glTexCoord2d(s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord2dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord2dv", &args, || unsafe { softgl::ffi::gl::glTexCoord2dv(v_ptr) });
+        fz.check("glTexCoord2dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord3s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLshort = fz.gl_short();
+        let t: GLshort = fz.gl_short();
+        let r: GLshort = fz.gl_short();
+        let args = || format!("s={:?}, t={:?}, r={:?}", s, t, r);
+        let r = fz.call("glTexCoord3s", &args, || unsafe { softgl::ffi::gl::glTexCoord3s(s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord3sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord3sv", &args, || unsafe { softgl::ffi::gl::glTexCoord3sv(v_ptr) });
+        fz.check("glTexCoord3sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord3i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLint = fz.gl_int();
+        let t: GLint = fz.gl_int();
+        let r: GLint = fz.gl_int();
+        let args = || format!("s={:?}, t={:?}, r={:?}", s, t, r);
+        let r = fz.call("glTexCoord3i", &args, || unsafe { softgl::ffi::gl::glTexCoord3i(s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord3iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord3iv", &args, || unsafe { softgl::ffi::gl::glTexCoord3iv(v_ptr) });
+        fz.check("glTexCoord3iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord3f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLfloat = fz.gl_float();
+        let t: GLfloat = fz.gl_float();
+        let r: GLfloat = fz.gl_float();
+        let args = || format!("s={:?}, t={:?}, r={:?}", s, t, r);
+        let r = fz.call("glTexCoord3f", &args, || unsafe { softgl::ffi::gl::glTexCoord3f(s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord3fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord3fv", &args, || unsafe { softgl::ffi::gl::glTexCoord3fv(v_ptr) });
+        fz.check("glTexCoord3fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord3d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLdouble = fz.gl_double();
+        let t: GLdouble = fz.gl_double();
+        let r: GLdouble = fz.gl_double();
+        let args = || format!("s={:?}, t={:?}, r={:?}", s, t, r);
+        let r = fz.call("glTexCoord3d", &args, || unsafe { softgl::ffi::gl::glTexCoord3d(s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord3dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord3dv", &args, || unsafe { softgl::ffi::gl::glTexCoord3dv(v_ptr) });
+        fz.check("glTexCoord3dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord4s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLshort = fz.gl_short();
+        let t: GLshort = fz.gl_short();
+        let r: GLshort = fz.gl_short();
+        let q: GLshort = fz.gl_short();
+        let args = || format!("s={:?}, t={:?}, r={:?}, q={:?}", s, t, r, q);
+        let r = fz.call("glTexCoord4s", &args, || unsafe { softgl::ffi::gl::glTexCoord4s(s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord4sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord4sv", &args, || unsafe { softgl::ffi::gl::glTexCoord4sv(v_ptr) });
+        fz.check("glTexCoord4sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord4i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLint = fz.gl_int();
+        let t: GLint = fz.gl_int();
+        let r: GLint = fz.gl_int();
+        let q: GLint = fz.gl_int();
+        let args = || format!("s={:?}, t={:?}, r={:?}, q={:?}", s, t, r, q);
+        let r = fz.call("glTexCoord4i", &args, || unsafe { softgl::ffi::gl::glTexCoord4i(s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord4iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord4iv", &args, || unsafe { softgl::ffi::gl::glTexCoord4iv(v_ptr) });
+        fz.check("glTexCoord4iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord4f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLfloat = fz.gl_float();
+        let t: GLfloat = fz.gl_float();
+        let r: GLfloat = fz.gl_float();
+        let q: GLfloat = fz.gl_float();
+        let args = || format!("s={:?}, t={:?}, r={:?}, q={:?}", s, t, r, q);
+        let r = fz.call("glTexCoord4f", &args, || unsafe { softgl::ffi::gl::glTexCoord4f(s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord4fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord4fv", &args, || unsafe { softgl::ffi::gl::glTexCoord4fv(v_ptr) });
+        fz.check("glTexCoord4fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord4d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLdouble = fz.gl_double();
+        let t: GLdouble = fz.gl_double();
+        let r: GLdouble = fz.gl_double();
+        let q: GLdouble = fz.gl_double();
+        let args = || format!("s={:?}, t={:?}, r={:?}, q={:?}", s, t, r, q);
+        let r = fz.call("glTexCoord4d", &args, || unsafe { softgl::ffi::gl::glTexCoord4d(s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoord4dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glTexCoord4dv", &args, || unsafe { softgl::ffi::gl::glTexCoord4dv(v_ptr) });
+        fz.check("glTexCoord4dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLshort = fz.gl_short();
+        let args = || format!("target={:?}, s={:?}", target, s);
+        let r = fz.call("glMultiTexCoord1s", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1s(target, s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord1sv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1sv(target, v_ptr) });
+        fz.check("glMultiTexCoord1sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLint = fz.gl_int();
+        let args = || format!("target={:?}, s={:?}", target, s);
+        let r = fz.call("glMultiTexCoord1i", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1i(target, s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord1iv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1iv(target, v_ptr) });
+        fz.check("glMultiTexCoord1iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLfloat = fz.gl_float();
+        let args = || format!("target={:?}, s={:?}", target, s);
+        let r = fz.call("glMultiTexCoord1f", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1f(target, s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord1fv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1fv(target, v_ptr) });
+        fz.check("glMultiTexCoord1fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLdouble = fz.gl_double();
+        let args = || format!("target={:?}, s={:?}", target, s);
+        let r = fz.call("glMultiTexCoord1d", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1d(target, s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord1dv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1dv(target, v_ptr) });
+        fz.check("glMultiTexCoord1dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLshort = fz.gl_short();
+        let t: GLshort = fz.gl_short();
+        let args = || format!("target={:?}, s={:?}, t={:?}", target, s, t);
+        let r = fz.call("glMultiTexCoord2s", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2s(target, s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord2sv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2sv(target, v_ptr) });
+        fz.check("glMultiTexCoord2sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLint = fz.gl_int();
+        let t: GLint = fz.gl_int();
+        let args = || format!("target={:?}, s={:?}, t={:?}", target, s, t);
+        let r = fz.call("glMultiTexCoord2i", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2i(target, s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord2iv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2iv(target, v_ptr) });
+        fz.check("glMultiTexCoord2iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLfloat = fz.gl_float();
+        let t: GLfloat = fz.gl_float();
+        let args = || format!("target={:?}, s={:?}, t={:?}", target, s, t);
+        let r = fz.call("glMultiTexCoord2f", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2f(target, s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord2fv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2fv(target, v_ptr) });
+        fz.check("glMultiTexCoord2fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLdouble = fz.gl_double();
+        let t: GLdouble = fz.gl_double();
+        let args = || format!("target={:?}, s={:?}, t={:?}", target, s, t);
+        let r = fz.call("glMultiTexCoord2d", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2d(target, s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord2dv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2dv(target, v_ptr) });
+        fz.check("glMultiTexCoord2dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLshort = fz.gl_short();
+        let t: GLshort = fz.gl_short();
+        let r: GLshort = fz.gl_short();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}", target, s, t, r);
+        let r = fz.call("glMultiTexCoord3s", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3s(target, s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord3sv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3sv(target, v_ptr) });
+        fz.check("glMultiTexCoord3sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLint = fz.gl_int();
+        let t: GLint = fz.gl_int();
+        let r: GLint = fz.gl_int();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}", target, s, t, r);
+        let r = fz.call("glMultiTexCoord3i", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3i(target, s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord3iv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3iv(target, v_ptr) });
+        fz.check("glMultiTexCoord3iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLfloat = fz.gl_float();
+        let t: GLfloat = fz.gl_float();
+        let r: GLfloat = fz.gl_float();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}", target, s, t, r);
+        let r = fz.call("glMultiTexCoord3f", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3f(target, s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord3fv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3fv(target, v_ptr) });
+        fz.check("glMultiTexCoord3fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLdouble = fz.gl_double();
+        let t: GLdouble = fz.gl_double();
+        let r: GLdouble = fz.gl_double();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}", target, s, t, r);
+        let r = fz.call("glMultiTexCoord3d", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3d(target, s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord3dv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3dv(target, v_ptr) });
+        fz.check("glMultiTexCoord3dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLshort = fz.gl_short();
+        let t: GLshort = fz.gl_short();
+        let r: GLshort = fz.gl_short();
+        let q: GLshort = fz.gl_short();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}, q={:?}", target, s, t, r, q);
+        let r = fz.call("glMultiTexCoord4s", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4s(target, s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord4sv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4sv(target, v_ptr) });
+        fz.check("glMultiTexCoord4sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLint = fz.gl_int();
+        let t: GLint = fz.gl_int();
+        let r: GLint = fz.gl_int();
+        let q: GLint = fz.gl_int();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}, q={:?}", target, s, t, r, q);
+        let r = fz.call("glMultiTexCoord4i", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4i(target, s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord4iv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4iv(target, v_ptr) });
+        fz.check("glMultiTexCoord4iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLfloat = fz.gl_float();
+        let t: GLfloat = fz.gl_float();
+        let r: GLfloat = fz.gl_float();
+        let q: GLfloat = fz.gl_float();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}, q={:?}", target, s, t, r, q);
+        let r = fz.call("glMultiTexCoord4f", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4f(target, s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord4fv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4fv(target, v_ptr) });
+        fz.check("glMultiTexCoord4fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLdouble = fz.gl_double();
+        let t: GLdouble = fz.gl_double();
+        let r: GLdouble = fz.gl_double();
+        let q: GLdouble = fz.gl_double();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}, q={:?}", target, s, t, r, q);
+        let r = fz.call("glMultiTexCoord4d", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4d(target, s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord4dv", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4dv(target, v_ptr) });
+        fz.check("glMultiTexCoord4dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3b(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLbyte = fz.gl_byte();
+        let green: GLbyte = fz.gl_byte();
+        let blue: GLbyte = fz.gl_byte();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3b", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3b(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3bv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLbyte>(attempt, size, Fuzz::gl_byte) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLbyte;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3bv", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3bv(v_ptr) });
+        fz.check("glSecondaryColor3bv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLshort = fz.gl_short();
+        let green: GLshort = fz.gl_short();
+        let blue: GLshort = fz.gl_short();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3s", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3s(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3sv", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3sv(v_ptr) });
+        fz.check("glSecondaryColor3sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLint = fz.gl_int();
+        let green: GLint = fz.gl_int();
+        let blue: GLint = fz.gl_int();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3i", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3i(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3iv", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3iv(v_ptr) });
+        fz.check("glSecondaryColor3iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLfloat = fz.gl_float();
+        let green: GLfloat = fz.gl_float();
+        let blue: GLfloat = fz.gl_float();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3f", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3f(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3fv", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3fv(v_ptr) });
+        fz.check("glSecondaryColor3fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLdouble = fz.gl_double();
+        let green: GLdouble = fz.gl_double();
+        let blue: GLdouble = fz.gl_double();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3d", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3d(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3dv", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3dv(v_ptr) });
+        fz.check("glSecondaryColor3dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3ub(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLubyte = fz.gl_ubyte();
+        let green: GLubyte = fz.gl_ubyte();
+        let blue: GLubyte = fz.gl_ubyte();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3ub", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3ub(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3ubv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLubyte>(attempt, size, Fuzz::gl_ubyte) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLubyte;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3ubv", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3ubv(v_ptr) });
+        fz.check("glSecondaryColor3ubv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3us(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLushort = fz.gl_ushort();
+        let green: GLushort = fz.gl_ushort();
+        let blue: GLushort = fz.gl_ushort();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3us", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3us(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3usv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLushort>(attempt, size, Fuzz::gl_ushort) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLushort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3usv", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3usv(v_ptr) });
+        fz.check("glSecondaryColor3usv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3ui(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLuint = fz.gl_uint();
+        let green: GLuint = fz.gl_uint();
+        let blue: GLuint = fz.gl_uint();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3ui", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3ui(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3uiv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLuint>(attempt, size, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLuint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3uiv", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3uiv(v_ptr) });
+        fz.check("glSecondaryColor3uiv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoordf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLfloat = fz.gl_float();
+        let args = || format!("coord={:?}", coord);
+        let r = fz.call("glFogCoordf", &args, || unsafe { softgl::ffi::gl::glFogCoordf(coord) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoordfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glFogCoordfv", &args, || unsafe { softgl::ffi::gl::glFogCoordfv(v_ptr) });
+        fz.check("glFogCoordfv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoordd(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLdouble = fz.gl_double();
+        let args = || format!("coord={:?}", coord);
+        let r = fz.call("glFogCoordd", &args, || unsafe { softgl::ffi::gl::glFogCoordd(coord) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoorddv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glFogCoorddv", &args, || unsafe { softgl::ffi::gl::glFogCoorddv(v_ptr) });
+        fz.check("glFogCoorddv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexs(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let c: GLshort = fz.gl_short();
+        let args = || format!("c={:?}", c);
+        let r = fz.call("glIndexs", &args, || unsafe { softgl::ffi::gl::glIndexs(c) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexsv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glIndexsv", &args, || unsafe { softgl::ffi::gl::glIndexsv(v_ptr) });
+        fz.check("glIndexsv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexi(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let c: GLint = fz.gl_int();
+        let args = || format!("c={:?}", c);
+        let r = fz.call("glIndexi", &args, || unsafe { softgl::ffi::gl::glIndexi(c) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexiv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glIndexiv", &args, || unsafe { softgl::ffi::gl::glIndexiv(v_ptr) });
+        fz.check("glIndexiv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let c: GLfloat = fz.gl_float();
+        let args = || format!("c={:?}", c);
+        let r = fz.call("glIndexf", &args, || unsafe { softgl::ffi::gl::glIndexf(c) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glIndexfv", &args, || unsafe { softgl::ffi::gl::glIndexfv(v_ptr) });
+        fz.check("glIndexfv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexd(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let c: GLdouble = fz.gl_double();
+        let args = || format!("c={:?}", c);
+        let r = fz.call("glIndexd", &args, || unsafe { softgl::ffi::gl::glIndexd(c) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexdv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glIndexdv", &args, || unsafe { softgl::ffi::gl::glIndexdv(v_ptr) });
+        fz.check("glIndexdv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexub(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let c: GLubyte = fz.gl_ubyte();
+        let args = || format!("c={:?}", c);
+        let r = fz.call("glIndexub", &args, || unsafe { softgl::ffi::gl::glIndexub(c) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexubv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLubyte>(attempt, size, Fuzz::gl_ubyte) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLubyte;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glIndexubv", &args, || unsafe { softgl::ffi::gl::glIndexubv(v_ptr) });
+        fz.check("glIndexubv", "v", &v, &args);
         let _ = r;
         return;
     }
