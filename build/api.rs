@@ -17,8 +17,9 @@
 //! gl glName(p: CType, ..) [-> CType] => Name(..)
 //!     an entry point that builds the command `Name` from its arguments (may use `?`; an error is the command's
 //!     error, raised when it executes)
-//! gl now glName(p: CType, ..) [-> CType] => EXPR
-//!     an entry point that runs at once, also while a display list is compiled (GL 1.5 §5.4): EXPR is its body
+//! gl now glName(p: CType, ..) [-> CType] [where EXPR] => EXPR
+//!     an entry point that runs at once, also while a display list is compiled (GL 1.5 §5.4): EXPR is its body;
+//!     `where` as for `extern` rows
 //! family glName[(p: CType, ..)] COUNTS TYPES [v] ARGS => Name(..V..)
 //!     the type variants glName{COUNTS}{TYPES}[v] of one command, each taking the parameters in parentheses (if
 //!     any) before the components: ARGS are the component names, {V} stands for
@@ -44,6 +45,11 @@
 //! p: *mut c_void [bytes: EXPR]            EXPR bytes, e.g. [bytes: pack_bytes(width, height, format, r#type)]
 //! p: *mut c_void [bytes: EXPR, bound]     as above, and the buffer stays in use after the call (OSMesaMakeCurrent
 //!                                         binds it): the driver keeps it alive until it destroys the contexts
+//! p: *const c_void [retained]             an address kept for later (a vertex array's pointer: an offset into
+//!                                         a buffer object, or client memory the program keeps alive); the
+//!                                         driver passes NULL or small offsets, which softgl reads only from
+//!                                         buffer objects
+//! p: *const *const c_void [offsets: EXPR] EXPR such addresses (glMultiDrawElements' index pointers)
 //! p: *const c_char [cstr]                 a NUL-terminated string
 //! p: *const c_int [zero-terminated]       a list of (key, value) pairs ended by a 0 key
 //! c: OSMesaContext [context]              a context handle: a live one, a destroyed one's pointer, NULL, garbage
@@ -71,6 +77,8 @@ struct Entry {
     /// Some(command) for a recorded entry point (the body builds it), None for one that runs at once.
     command: Option<String>,
     body: String,
+    /// The fuzz driver's precondition (`where EXPR`), as for `extern` rows.
+    guard: Option<String>,
 }
 
 /// A parameter: its name, its C type (as emitted) and, for a pointer or a context handle, the size annotation the
@@ -236,9 +244,14 @@ fn parse(text: &str) -> Table {
                 Some(r) => (true, r),
                 None => (false, rest),
             };
+            let (rest, guard) = match rest.split_once(" where ") {
+                Some((s, g)) => (s, Some(g.trim().to_string())),
+                None => (rest, None),
+            };
             let (name, params, ret) = signature(rest);
             let command = (!now).then(|| command_of(&expr));
-            t.items.push(Item::Entry(Entry { name, doc: std::mem::take(&mut doc), params, ret, command, body: expr }));
+            let doc = std::mem::take(&mut doc);
+            t.items.push(Item::Entry(Entry { name, doc, params, ret, command, body: expr, guard }));
         } else if let Some(rest) = head.strip_prefix("family ") {
             // `glName(p: CType, ..)`: parameters that come before the components (glMultiTexCoord's target).
             let name_end = rest.find(char::is_whitespace).unwrap_or(rest.len());
@@ -283,6 +296,7 @@ fn parse(text: &str) -> Table {
                         ret: None,
                         command: command.clone(),
                         body,
+                        guard: None,
                     }));
                     if vector {
                         let vname = format!("{name}v");
@@ -311,6 +325,7 @@ fn parse(text: &str) -> Table {
                             ret: None,
                             command,
                             body: expr.replace("{V}", &read),
+                            guard: None,
                         }));
                     }
                 }
@@ -343,7 +358,7 @@ fn gl_rs(t: &Table) -> String {
     );
     s.push_str("#![allow(non_snake_case, unused_unsafe, clippy::missing_safety_doc, clippy::too_many_arguments)]\n\n");
     s.push_str("use super::convert::*;\nuse super::types::*;\nuse super::*;\nuse crate::command::Command;\n");
-    s.push_str("use crate::enums::*;\nuse crate::error::GlError;\nuse crate::state::lighting::*;\nuse crate::state::*;\nuse crate::context::lists::ListMode;\nuse glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};\n");
+    s.push_str("use crate::enums::*;\nuse crate::error::GlError;\nuse crate::state::lighting::*;\nuse crate::state::*;\nuse crate::context::lists::ListMode;\nuse crate::state::arrays::ArrayKind;\nuse glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};\n");
     s.push_str("use libc::c_void;\n");
     for item in &t.items {
         match item {
@@ -564,6 +579,7 @@ fn draw_fn(ty: &str) -> &'static str {
         "GLushort" => "gl_ushort",
         "GLint" | "GLsizei" | "c_int" => "gl_int",
         "GLuint" => "gl_uint",
+        "GLsizeiptr" | "GLintptr" => "gl_intptr",
         "GLfloat" | "GLclampf" => "gl_float",
         "GLdouble" | "GLclampd" => "gl_double",
         "c_void" | "c_char" => "byte",
@@ -605,6 +621,12 @@ fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Opt
         };
         if expr == "cstr" {
             writeln!(s, "        let mut {n} = fz.c_string_arg();").unwrap();
+        } else if expr == "retained" {
+            writeln!(s, "        let mut {n} = fz.retained();").unwrap();
+        } else if let Some(count) = expr.strip_prefix("offsets:") {
+            writeln!(s, "        let len_: i128 = {{ {} }} as i128;", count.trim()).unwrap();
+            writeln!(s, "        let Some(mut {n}) = fz.buffer::<usize>(attempt, len_, Fuzz::offset) else {{").unwrap();
+            s.push_str("            attempt += 1;\n            continue;\n        };\n");
         } else if expr == "zero-terminated" {
             writeln!(s, "        let mut {n} = fz.attrib_list();").unwrap();
         } else {
@@ -616,8 +638,8 @@ fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Opt
                 panic!("api.table: {name}'s {n}: a [bytes: ..] size needs a c_void pointer");
             }
             let (ety, fill) = if bytes { ("u8".to_string(), "byte") } else { (elem.clone(), draw_fn(&elem)) };
-            writeln!(s, "        let size: i128 = {{ {count} }} as i128;").unwrap();
-            writeln!(s, "        let Some(mut {n}) = fz.buffer::<{ety}>(attempt, size, Fuzz::{fill}) else {{").unwrap();
+            writeln!(s, "        let len_: i128 = {{ {count} }} as i128;").unwrap();
+            writeln!(s, "        let Some(mut {n}) = fz.buffer::<{ety}>(attempt, len_, Fuzz::{fill}) else {{").unwrap();
             s.push_str("            attempt += 1;\n            continue;\n        };\n");
         }
         bufs.push((n.clone(), p.ty.clone()));
@@ -709,7 +731,7 @@ fn fuzz_rs(t: &Table, enums: &str) -> String {
     s.push_str("];\n");
     for item in &t.items {
         if let Item::Entry(e) = item {
-            fuzz_fn(&mut s, "gl", &e.name, &e.params, &e.ret, &None);
+            fuzz_fn(&mut s, "gl", &e.name, &e.params, &e.ret, &e.guard);
         }
     }
     for e in &t.externs {

@@ -849,6 +849,9 @@ pub const GL_FOG_COORD_ARRAY_POINTER: u32 = 0x8456;
 pub const GL_FOG_COORD_ARRAY: u32 = 0x8457;
 pub const GL_FOG_COORD_ARRAY_BUFFER_BINDING: u32 = 0x889D;
 
+// ARB_half_float_vertex (Mesa accepts GL_HALF_FLOAT arrays).
+pub const GL_HALF_FLOAT: u32 = 0x140B;
+
 // GL_EXT_compiled_vertex_array (glLockArraysEXT).
 pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: u32 = 0x81A8;
 pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: u32 = 0x81A9;

@@ -155,6 +155,69 @@ pub struct Source<'a> {
     pub list_mode: u32,
 }
 
+/// glGet of the vertex array state (GL 1.5 table 6.6: each array's size, type, stride and buffer binding; the
+/// client active unit, the buffer bindings, glLockArraysEXT's range); None for another pname.
+fn array_value(s: &State, pname: u32) -> Option<Value> {
+    use crate::state::arrays::{ArrayKind, MAX_ELEMENTS};
+    let a = &s.arrays;
+    let int = |v: f64| Some(Value::new(Kind::Int, &[v]));
+    // (kind, its SIZE, TYPE, STRIDE and BUFFER_BINDING pnames; 0 where it has none).
+    let rows = [
+        (
+            ArrayKind::Vertex,
+            GL_VERTEX_ARRAY_SIZE,
+            GL_VERTEX_ARRAY_TYPE,
+            GL_VERTEX_ARRAY_STRIDE,
+            GL_VERTEX_ARRAY_BUFFER_BINDING,
+        ),
+        (ArrayKind::Normal, 0, GL_NORMAL_ARRAY_TYPE, GL_NORMAL_ARRAY_STRIDE, GL_NORMAL_ARRAY_BUFFER_BINDING),
+        (
+            ArrayKind::Color,
+            GL_COLOR_ARRAY_SIZE,
+            GL_COLOR_ARRAY_TYPE,
+            GL_COLOR_ARRAY_STRIDE,
+            GL_COLOR_ARRAY_BUFFER_BINDING,
+        ),
+        (
+            ArrayKind::SecondaryColor,
+            GL_SECONDARY_COLOR_ARRAY_SIZE,
+            GL_SECONDARY_COLOR_ARRAY_TYPE,
+            GL_SECONDARY_COLOR_ARRAY_STRIDE,
+            GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING,
+        ),
+        (ArrayKind::FogCoord, 0, GL_FOG_COORD_ARRAY_TYPE, GL_FOG_COORD_ARRAY_STRIDE, GL_FOG_COORD_ARRAY_BUFFER_BINDING),
+        (ArrayKind::Index, 0, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, GL_INDEX_ARRAY_BUFFER_BINDING),
+        (ArrayKind::EdgeFlag, 0, 0, GL_EDGE_FLAG_ARRAY_STRIDE, GL_EDGE_FLAG_ARRAY_BUFFER_BINDING),
+        (
+            ArrayKind::TexCoord(a.client_active_texture),
+            GL_TEXTURE_COORD_ARRAY_SIZE,
+            GL_TEXTURE_COORD_ARRAY_TYPE,
+            GL_TEXTURE_COORD_ARRAY_STRIDE,
+            GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING,
+        ),
+    ];
+    for (kind, size, ty, stride, binding) in rows {
+        let p = a.get(kind);
+        match pname {
+            0 => return None,
+            _ if pname == size => return int(if p.bgra { GL_BGRA as f64 } else { p.size as f64 }),
+            _ if pname == ty => return int(u32::from(p.ty) as f64),
+            _ if pname == stride => return int(p.stride as f64),
+            _ if pname == binding => return int(p.buffer as f64),
+            _ => {}
+        }
+    }
+    match pname {
+        GL_CLIENT_ACTIVE_TEXTURE => int((GL_TEXTURE0 + a.client_active_texture as u32) as f64),
+        GL_ARRAY_BUFFER_BINDING => int(a.array_buffer as f64),
+        GL_ELEMENT_ARRAY_BUFFER_BINDING => int(a.element_array_buffer as f64),
+        GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => int(MAX_ELEMENTS as f64),
+        GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => int(s.array_lock.map_or(0, |l| l.0) as f64),
+        GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => int(s.array_lock.map_or(0, |l| l.1) as f64),
+        _ => None,
+    }
+}
+
 /// The value of `pname`.
 pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
     use Kind::*;
@@ -175,6 +238,9 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
     // glGet of every capability (GL_DEPTH_TEST, GL_LIGHT3, ...) comes from the capability table in `state/mod.rs`.
     if let Some(on) = Capability::try_from(pname).ok().and_then(|cap| s.is_enabled(cap)) {
         return boolean(on);
+    }
+    if let Some(v) = array_value(s, pname) {
+        return Ok(v);
     }
     match pname {
         GL_MATRIX_MODE => int(&[e(s.transform.matrix_mode.into())]),

@@ -3,6 +3,7 @@
 #ifndef __gl_h_
 #define __gl_h_
 
+#include <stddef.h>
 /* GL types, calling-convention macros and version flags of a GL 1.1 <GL/gl.h>. */
 #ifndef GLAPI
 #define GLAPI extern
@@ -37,6 +38,8 @@ typedef float GLfloat;
 typedef float GLclampf;
 typedef double GLdouble;
 typedef double GLclampd;
+typedef ptrdiff_t GLsizeiptr;
+typedef ptrdiff_t GLintptr;
 
 
 #define GL_FALSE 0
@@ -1686,6 +1689,8 @@ typedef double GLclampd;
 #define GL_FOG_COORD_ARRAY 33879
 
 #define GL_FOG_COORD_ARRAY_BUFFER_BINDING 34973
+
+#define GL_HALF_FLOAT 5131
 
 #define GL_ARRAY_ELEMENT_LOCK_FIRST_EXT 33192
 
@@ -3863,6 +3868,286 @@ void glDeleteLists(GLuint list,
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIsList.xml>.
  */
 GLAPI GLboolean glIsList(GLuint list);
+
+/**
+ * glVertexPointer: the vertex array takes `size` (2–4) components of `type` (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE,
+ * GL_HALF_FLOAT) every `stride` bytes (0: packed) from `pointer`: an address the program keeps valid while it
+ * draws, or an offset into the buffer bound to GL_ARRAY_BUFFER. Errors in Mesa's order: GL_INVALID_VALUE for a
+ * negative stride, GL_INVALID_ENUM for the type, GL_INVALID_VALUE for the size.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertexPointer.xml>.
+ */
+GLAPI
+void glVertexPointer(GLint size,
+                     GLenum type,
+                     GLsizei stride,
+                     const void *pointer);
+
+/**
+ * glNormalPointer: 3 components of GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT (integers map
+ * to [−1, 1]); as glVertexPointer.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNormalPointer.xml>.
+ */
+GLAPI
+void glNormalPointer(GLenum type,
+                     GLsizei stride,
+                     const void *pointer);
+
+/**
+ * glColorPointer: 3, 4 or GL_BGRA (GL_UNSIGNED_BYTE only, else GL_INVALID_OPERATION) components of any integer
+ * or float type (integers map to [0, 1] or [−1, 1]); as glVertexPointer.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorPointer.xml>.
+ */
+GLAPI
+void glColorPointer(GLint size,
+                    GLenum type,
+                    GLsizei stride,
+                    const void *pointer);
+
+/**
+ * glSecondaryColorPointer: as glColorPointer, for the secondary colour (GL 1.4).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColorPointer.xml>.
+ */
+GLAPI void glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void *pointer);
+
+/**
+ * glFogCoordPointer: one GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT fog coordinate per element (GL 1.4).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFogCoordPointer.xml>.
+ */
+GLAPI void glFogCoordPointer(GLenum type, GLsizei stride, const void *pointer);
+
+/**
+ * glTexCoordPointer: 1–4 components of GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT for the client
+ * active texture unit.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoordPointer.xml>.
+ */
+GLAPI
+void glTexCoordPointer(GLint size,
+                       GLenum type,
+                       GLsizei stride,
+                       const void *pointer);
+
+/**
+ * glEdgeFlagPointer: one GLboolean per element.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEdgeFlagPointer.xml>.
+ */
+GLAPI void glEdgeFlagPointer(GLsizei stride, const void *pointer);
+
+/**
+ * glIndexPointer: one GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT or GL_DOUBLE colour index per element (kept;
+ * no effect in RGBA mode).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndexPointer.xml>.
+ */
+GLAPI
+void glIndexPointer(GLenum type,
+                    GLsizei stride,
+                    const void *pointer);
+
+/**
+ * glEnableClientState: enables an array (GL_VERTEX_ARRAY … GL_FOG_COORD_ARRAY; GL_TEXTURE_COORD_ARRAY of the
+ * client active unit). GL_INVALID_ENUM for another value.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEnableClientState.xml>.
+ */
+GLAPI
+void glEnableClientState(GLenum array);
+
+/**
+ * glDisableClientState: as glEnableClientState.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEnableClientState.xml>.
+ */
+GLAPI void glDisableClientState(GLenum array);
+
+/**
+ * glClientActiveTexture: the unit glTexCoordPointer and GL_TEXTURE_COORD_ARRAY name (GL_TEXTURE0 …
+ * GL_TEXTURE7; GL_INVALID_ENUM otherwise).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClientActiveTexture.xml>.
+ */
+GLAPI
+void glClientActiveTexture(GLenum texture);
+
+/**
+ * glArrayElement: element `i` of every enabled array, as the attribute commands and glVertex would issue it
+ * (allowed between glBegin and glEnd; compiled into display lists as those commands).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glArrayElement.xml>.
+ */
+GLAPI
+void glArrayElement(GLint i);
+
+/**
+ * glDrawArrays: draws elements `first … first + count − 1` as `mode`. GL_INVALID_VALUE for count < 0, then
+ * GL_INVALID_ENUM for the mode; a negative `first` draws nothing (Mesa raises no error either). Compiled into
+ * display lists as the elements' commands.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawArrays.xml>.
+ */
+GLAPI
+void glDrawArrays(GLenum mode,
+                  GLint first,
+                  GLsizei count);
+
+/**
+ * glDrawElements: draws the elements named by `count` indices of `type` (GL_UNSIGNED_BYTE, _SHORT, _INT) at
+ * `indices` (an offset into the GL_ELEMENT_ARRAY_BUFFER binding when one is bound), each vertex transformed once.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawElements.xml>.
+ */
+GLAPI
+void glDrawElements(GLenum mode,
+                    GLsizei count,
+                    GLenum type,
+                    const void *indices);
+
+/**
+ * glDrawRangeElements: glDrawElements whose indices lie in `start … end`; GL_INVALID_VALUE for end < start.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawRangeElements.xml>.
+ */
+GLAPI
+void glDrawRangeElements(GLenum mode,
+                         GLuint start,
+                         GLuint end,
+                         GLsizei count,
+                         GLenum type,
+                         const void *indices);
+
+/**
+ * glMultiDrawArrays: glDrawArrays(mode, first[i], count[i]) for i < primcount (GL 1.4). GL_INVALID_VALUE for a
+ * negative primcount or count.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiDrawArrays.xml>.
+ */
+GLAPI
+void glMultiDrawArrays(GLenum mode,
+                       const GLint *first,
+                       const GLsizei *count,
+                       GLsizei primcount);
+
+/**
+ * glMultiDrawElements: glDrawElements(mode, count[i], type, indices[i]) for i < primcount (GL 1.4).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiDrawElements.xml>.
+ */
+GLAPI
+void glMultiDrawElements(GLenum mode,
+                         const GLsizei *count,
+                         GLenum type,
+                         const void *const *indices,
+                         GLsizei primcount);
+
+/**
+ * glInterleavedArrays: sets and enables the arrays of one of the 14 formats of GL 1.5 Table 2.5 at `pointer`
+ * (GL_INVALID_VALUE for a negative stride, then GL_INVALID_ENUM for the format).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glInterleavedArrays.xml>.
+ */
+GLAPI
+void glInterleavedArrays(GLenum format,
+                         GLsizei stride,
+                         const void *pointer);
+
+/**
+ * glGetPointerv: an array's pointer as given (GL_VERTEX_ARRAY_POINTER … GL_FOG_COORD_ARRAY_POINTER);
+ * GL_INVALID_ENUM for another pname.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPointerv.xml>.
+ */
+GLAPI
+void glGetPointerv(GLenum pname,
+                   void **params);
+
+/**
+ * glLockArraysEXT (GL_EXT_compiled_vertex_array): GL_INVALID_VALUE for first < 0 or count ≤ 0,
+ * GL_INVALID_OPERATION when locked already; drawing reads the arrays as before.
+ */
+GLAPI void glLockArraysEXT(GLint first, GLsizei count);
+
+/**
+ * glUnlockArraysEXT: GL_INVALID_OPERATION when not locked.
+ */
+GLAPI void glUnlockArraysEXT(void);
+
+/**
+ * glGenBuffers: `n` unused buffer names into `buffers`, each after the largest name used (GL_INVALID_VALUE for
+ * n < 0; a null `buffers` does nothing).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGenBuffers.xml>.
+ */
+GLAPI
+void glGenBuffers(GLsizei n,
+                  GLuint *buffers);
+
+/**
+ * glDeleteBuffers: deletes the `n` buffers named in `buffers`; their bindings become 0 (GL_INVALID_VALUE for
+ * n < 0).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDeleteBuffers.xml>.
+ */
+GLAPI
+void glDeleteBuffers(GLsizei n,
+                     const GLuint *buffers);
+
+/**
+ * glBindBuffer: binds `buffer` (made on first use) to GL_ARRAY_BUFFER or GL_ELEMENT_ARRAY_BUFFER
+ * (GL_INVALID_ENUM for another target).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBindBuffer.xml>.
+ */
+GLAPI void glBindBuffer(GLenum target, GLuint buffer);
+
+/**
+ * glIsBuffer: whether `buffer` names a buffer object (bound once, not deleted).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIsBuffer.xml>.
+ */
+GLAPI GLboolean glIsBuffer(GLuint buffer);
+
+/**
+ * glBufferData: a new data store of `size` bytes for the bound buffer, copied from `data` (`size` bytes) or
+ * zero when `data` is null. Errors in Mesa's order: GL_INVALID_ENUM (target), GL_INVALID_OPERATION (no buffer
+ * bound), GL_INVALID_VALUE (size < 0), GL_INVALID_ENUM (usage); GL_OUT_OF_MEMORY past 2 GiB.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBufferData.xml>.
+ */
+GLAPI
+void glBufferData(GLenum target,
+                  GLsizeiptr size,
+                  const void *data,
+                  GLenum usage);
+
+/**
+ * glBufferSubData: replaces `size` bytes at `offset` with `data`'s (GL_INVALID_VALUE outside the store or for a
+ * null `data`, GL_INVALID_OPERATION while mapped).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBufferSubData.xml>.
+ */
+GLAPI
+void glBufferSubData(GLenum target,
+                     GLintptr offset,
+                     GLsizeiptr size,
+                     const void *data);
+
+/**
+ * glGetBufferSubData: copies `size` bytes at `offset` into `data` (as glBufferSubData's errors).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetBufferSubData.xml>.
+ */
+GLAPI void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+
+/**
+ * glMapBuffer: the address of the bound buffer's data, readable and writable until glUnmapBuffer; NULL and
+ * GL_INVALID_ENUM for a bad access, GL_INVALID_OPERATION when mapped already or no buffer is bound.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapBuffer.xml>.
+ */
+GLAPI
+void *glMapBuffer(GLenum target,
+                  GLenum access);
+
+/**
+ * glUnmapBuffer: GL_TRUE (the store is never lost); GL_INVALID_OPERATION when not mapped.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapBuffer.xml>.
+ */
+GLAPI GLboolean glUnmapBuffer(GLenum target);
+
+/**
+ * glGetBufferParameteriv: GL_BUFFER_SIZE, GL_BUFFER_USAGE, GL_BUFFER_ACCESS or GL_BUFFER_MAPPED of the bound
+ * buffer.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetBufferParameteriv.xml>.
+ */
+GLAPI
+void glGetBufferParameteriv(GLenum target,
+                            GLenum pname,
+                            GLint *params);
+
+/**
+ * glGetBufferPointerv: GL_BUFFER_MAP_POINTER, the mapped address (NULL when not mapped).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetBufferPointerv.xml>.
+ */
+GLAPI void glGetBufferPointerv(GLenum target, GLenum pname, void **params);
 
 /**
  * glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as

@@ -114,14 +114,15 @@ impl<C: ColorStorage> Context<C> {
     }
 
     /// Empties the vertex batch; the next one starts with the current materials.
-    fn start_batch(&mut self) {
+    pub(super) fn start_batch(&mut self) {
         self.verts.clear();
         self.verts64.clear();
         self.events.clear();
+        self.elements.clear();
         self.batch_materials = self.state.lighting.materials;
     }
 
-    fn draw(&mut self, mode: Primitive) {
+    pub(super) fn draw(&mut self, mode: Primitive) {
         if self.verts.is_empty() {
             return;
         }
@@ -146,6 +147,7 @@ impl<C: ColorStorage> Context<C> {
                 verts64: std::mem::take(&mut self.verts64),
                 materials: self.batch_materials,
                 events: std::mem::take(&mut self.events),
+                elements: std::mem::take(&mut self.elements),
                 out,
             };
             self.queued += q.verts.len();
@@ -163,6 +165,7 @@ impl<C: ColorStorage> Context<C> {
             verts64: &self.verts64,
             materials: &self.batch_materials,
             events: &self.events,
+            elements: &self.elements,
         };
         pipeline::draw(plan, batch, &mut self.scratch);
         if self.scratch.bins.full() {

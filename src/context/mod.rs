@@ -5,6 +5,8 @@
 //! `get_error`; between `begin` and `end` only the vertex-attribute commands run, and every other command records
 //! GL_INVALID_OPERATION without effect while the primitive continues.
 
+pub mod arrays;
+pub mod buffers;
 mod draw;
 mod framebuffer;
 mod lighting;
@@ -75,6 +77,11 @@ pub struct Context<C: ColorStorage = Vec<[u8; 4]>> {
     spare: Vec<(Vec<Vertex>, Vec<pipeline::setup::Setup>)>,
     /// Display lists.
     lists: lists::Lists,
+    /// Buffer objects.
+    buffers: buffers::Buffers,
+    /// The order in which the primitives of `verts` take them (glDrawElements' indices relative to the batch);
+    /// empty: in order.
+    elements: Vec<u32>,
     /// A context is used from one thread at a time: `Send`, not `Sync`.
     _not_sync: std::marker::PhantomData<std::cell::Cell<()>>,
 }
@@ -219,6 +226,8 @@ impl<C: ColorStorage> Context<C> {
             queued: 0,
             spare: Vec::new(),
             lists: lists::Lists::default(),
+            buffers: buffers::Buffers::default(),
+            elements: Vec::new(),
             _not_sync: std::marker::PhantomData,
         }
     }

@@ -15,6 +15,7 @@ use crate::error::GlError;
 use crate::state::lighting::*;
 use crate::state::*;
 use crate::context::lists::ListMode;
+use crate::state::arrays::ArrayKind;
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use libc::c_void;
 
@@ -2139,6 +2140,313 @@ pub extern "C" fn glDeleteLists(list: GLuint, range: GLsizei) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
     cmd(|c| Ok(c.is_list(list) as GLboolean))
+}
+
+// ----- vertex arrays (GL 1.5 §2.8) ---------------------------------------------------------------------------------
+
+/// glVertexPointer: the vertex array takes `size` (2–4) components of `type` (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE,
+/// GL_HALF_FLOAT) every `stride` bytes (0: packed) from `pointer`: an address the program keeps valid while it
+/// draws, or an offset into the buffer bound to GL_ARRAY_BUFFER. Errors in Mesa's order: GL_INVALID_VALUE for a
+/// negative stride, GL_INVALID_ENUM for the type, GL_INVALID_VALUE for the size.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertexPointer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertexPointer(size: GLint, r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
+    cmd(|c| c.array_pointer(ArrayKind::Vertex, size, r#type, stride, pointer as usize))
+}
+
+/// glNormalPointer: 3 components of GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT (integers map
+/// to [−1, 1]); as glVertexPointer.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNormalPointer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormalPointer(r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
+    cmd(|c| c.array_pointer(ArrayKind::Normal, 3, r#type, stride, pointer as usize))
+}
+
+/// glColorPointer: 3, 4 or GL_BGRA (GL_UNSIGNED_BYTE only, else GL_INVALID_OPERATION) components of any integer
+/// or float type (integers map to [0, 1] or [−1, 1]); as glVertexPointer.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorPointer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColorPointer(size: GLint, r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
+    cmd(|c| c.array_pointer(ArrayKind::Color, size, r#type, stride, pointer as usize))
+}
+
+/// glSecondaryColorPointer: as glColorPointer, for the secondary colour (GL 1.4).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColorPointer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColorPointer(size: GLint, r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
+    cmd(|c| c.array_pointer(ArrayKind::SecondaryColor, size, r#type, stride, pointer as usize))
+}
+
+/// glFogCoordPointer: one GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT fog coordinate per element (GL 1.4).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFogCoordPointer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogCoordPointer(r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
+    cmd(|c| c.array_pointer(ArrayKind::FogCoord, 1, r#type, stride, pointer as usize))
+}
+
+/// glTexCoordPointer: 1–4 components of GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT for the client
+/// active texture unit.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoordPointer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoordPointer(size: GLint, r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
+    cmd(|c| {
+        let unit = c.state().arrays.client_active_texture;
+        c.array_pointer(ArrayKind::TexCoord(unit), size, r#type, stride, pointer as usize)
+    })
+}
+
+/// glEdgeFlagPointer: one GLboolean per element.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEdgeFlagPointer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEdgeFlagPointer(stride: GLsizei, pointer: *const c_void) {
+    cmd(|c| c.array_pointer(ArrayKind::EdgeFlag, 1, GL_UNSIGNED_BYTE, stride, pointer as usize))
+}
+
+/// glIndexPointer: one GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT or GL_DOUBLE colour index per element (kept;
+/// no effect in RGBA mode).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndexPointer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexPointer(r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
+    cmd(|c| c.array_pointer(ArrayKind::Index, 1, r#type, stride, pointer as usize))
+}
+
+/// glEnableClientState: enables an array (GL_VERTEX_ARRAY … GL_FOG_COORD_ARRAY; GL_TEXTURE_COORD_ARRAY of the
+/// client active unit). GL_INVALID_ENUM for another value.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEnableClientState.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnableClientState(array: GLenum) {
+    cmd(|c| c.enable_client_state(array, true))
+}
+
+/// glDisableClientState: as glEnableClientState.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEnableClientState.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDisableClientState(array: GLenum) {
+    cmd(|c| c.enable_client_state(array, false))
+}
+
+/// glClientActiveTexture: the unit glTexCoordPointer and GL_TEXTURE_COORD_ARRAY name (GL_TEXTURE0 …
+/// GL_TEXTURE7; GL_INVALID_ENUM otherwise).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClientActiveTexture.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClientActiveTexture(texture: GLenum) {
+    cmd(|c| c.client_active_texture(texture))
+}
+
+/// glArrayElement: element `i` of every enabled array, as the attribute commands and glVertex would issue it
+/// (allowed between glBegin and glEnd; compiled into display lists as those commands).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glArrayElement.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glArrayElement(i: GLint) {
+    gl(|c| c.array_element(i, &ProgramMemory))
+}
+
+/// glDrawArrays: draws elements `first … first + count − 1` as `mode`. GL_INVALID_VALUE for count < 0, then
+/// GL_INVALID_ENUM for the mode; a negative `first` draws nothing (Mesa raises no error either). Compiled into
+/// display lists as the elements' commands.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawArrays.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
+    gl(|c| c.draw_arrays(mode, first, count, &ProgramMemory))
+}
+
+/// glDrawElements: draws the elements named by `count` indices of `type` (GL_UNSIGNED_BYTE, _SHORT, _INT) at
+/// `indices` (an offset into the GL_ELEMENT_ARRAY_BUFFER binding when one is bound), each vertex transformed once.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawElements.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, r#type: GLenum, indices: *const c_void) {
+    gl(|c| c.draw_elements(mode, count, r#type, indices as usize, &ProgramMemory))
+}
+
+/// glDrawRangeElements: glDrawElements whose indices lie in `start … end`; GL_INVALID_VALUE for end < start.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawRangeElements.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawRangeElements(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, r#type: GLenum, indices: *const c_void) {
+    gl(|c| c.draw_range_elements(mode, start, end, count, r#type, indices as usize, &ProgramMemory))
+}
+
+/// glMultiDrawArrays: glDrawArrays(mode, first[i], count[i]) for i < primcount (GL 1.4). GL_INVALID_VALUE for a
+/// negative primcount or count.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiDrawArrays.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, primcount: GLsizei) {
+    gl(|c| {
+        // SAFETY: the caller provides primcount values behind each pointer, or null.
+        let (first, count) = unsafe { (read_vec(first, primcount)?, read_vec(count, primcount)?) };
+        c.multi_draw_arrays(mode, &first, &count, &ProgramMemory)
+    })
+}
+
+/// glMultiDrawElements: glDrawElements(mode, count[i], type, indices[i]) for i < primcount (GL 1.4).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultiDrawElements.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiDrawElements(mode: GLenum, count: *const GLsizei, r#type: GLenum, indices: *const *const c_void, primcount: GLsizei) {
+    gl(|c| {
+        // SAFETY: the caller provides primcount values behind each pointer, or null.
+        let (count, indices) = unsafe { (read_vec(count, primcount)?, read_vec(indices, primcount)?) };
+        let indices: Vec<usize> = indices.into_iter().map(|p| p as usize).collect();
+        c.multi_draw_elements(mode, &count, r#type, &indices, &ProgramMemory)
+    })
+}
+
+/// glInterleavedArrays: sets and enables the arrays of one of the 14 formats of GL 1.5 Table 2.5 at `pointer`
+/// (GL_INVALID_VALUE for a negative stride, then GL_INVALID_ENUM for the format).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glInterleavedArrays.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
+    cmd(|c| c.interleaved_arrays(format, stride, pointer as usize))
+}
+
+/// glGetPointerv: an array's pointer as given (GL_VERTEX_ARRAY_POINTER … GL_FOG_COORD_ARRAY_POINTER);
+/// GL_INVALID_ENUM for another pname.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPointerv.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
+    gl(|c| {
+        let p = c.get_array_pointer(pname)?;
+        // SAFETY: the caller provides room for one pointer, or null.
+        unsafe { write_values(params, std::iter::once(p as *mut c_void)) }
+    })
+}
+
+/// glLockArraysEXT (GL_EXT_compiled_vertex_array): GL_INVALID_VALUE for first < 0 or count ≤ 0,
+/// GL_INVALID_OPERATION when locked already; drawing reads the arrays as before.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLockArraysEXT(first: GLint, count: GLsizei) {
+    cmd(|c| c.lock_arrays(first, count))
+}
+
+/// glUnlockArraysEXT: GL_INVALID_OPERATION when not locked.
+#[unsafe(no_mangle)]
+pub extern "C" fn glUnlockArraysEXT() {
+    cmd(|c| c.unlock_arrays())
+}
+
+// ----- buffer objects (GL 1.5 §2.9) --------------------------------------------------------------------------------
+
+/// glGenBuffers: `n` unused buffer names into `buffers`, each after the largest name used (GL_INVALID_VALUE for
+/// n < 0; a null `buffers` does nothing).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGenBuffers.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGenBuffers(n: GLsizei, buffers: *mut GLuint) {
+    cmd(|c| {
+        if buffers.is_null() {
+            return if n < 0 { Err(GlError::InvalidValue) } else { Ok(()) };
+        }
+        let names = c.gen_buffers(n)?;
+        // SAFETY: the caller provides room for n names.
+        unsafe { write_values(buffers, names) }
+    })
+}
+
+/// glDeleteBuffers: deletes the `n` buffers named in `buffers`; their bindings become 0 (GL_INVALID_VALUE for
+/// n < 0).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDeleteBuffers.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDeleteBuffers(n: GLsizei, buffers: *const GLuint) {
+    cmd(|c| {
+        if n < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        // SAFETY: the caller provides n names, or null (then nothing is deleted).
+        let names = unsafe { read_vec(buffers, n) }.unwrap_or_default();
+        c.delete_buffers(&names)
+    })
+}
+
+/// glBindBuffer: binds `buffer` (made on first use) to GL_ARRAY_BUFFER or GL_ELEMENT_ARRAY_BUFFER
+/// (GL_INVALID_ENUM for another target).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBindBuffer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBindBuffer(target: GLenum, buffer: GLuint) {
+    cmd(|c| c.bind_buffer(target, buffer))
+}
+
+/// glIsBuffer: whether `buffer` names a buffer object (bound once, not deleted).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIsBuffer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsBuffer(buffer: GLuint) -> GLboolean {
+    cmd(|c| Ok(c.is_buffer(buffer)? as GLboolean))
+}
+
+/// glBufferData: a new data store of `size` bytes for the bound buffer, copied from `data` (`size` bytes) or
+/// zero when `data` is null. Errors in Mesa's order: GL_INVALID_ENUM (target), GL_INVALID_OPERATION (no buffer
+/// bound), GL_INVALID_VALUE (size < 0), GL_INVALID_ENUM (usage); GL_OUT_OF_MEMORY past 2 GiB.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBufferData.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBufferData(target: GLenum, size: GLsizeiptr, data: *const c_void, usage: GLenum) {
+    cmd(|c| {
+        // SAFETY: the caller provides `size` bytes, or null.
+        let bytes = unsafe { byte_slice(data, size) };
+        c.buffer_data(target, size, bytes, usage)
+    })
+}
+
+/// glBufferSubData: replaces `size` bytes at `offset` with `data`'s (GL_INVALID_VALUE outside the store or for a
+/// null `data`, GL_INVALID_OPERATION while mapped).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBufferSubData.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *const c_void) {
+    cmd(|c| {
+        if size < 0 {
+            return c.buffer_sub_data(target, offset, &[]).and(Err(GlError::InvalidValue));
+        }
+        // SAFETY: the caller provides `size` bytes, or null.
+        let bytes = unsafe { byte_slice(data, size) }.ok_or(GlError::InvalidValue)?;
+        c.buffer_sub_data(target, offset, bytes)
+    })
+}
+
+/// glGetBufferSubData: copies `size` bytes at `offset` into `data` (as glBufferSubData's errors).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetBufferSubData.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut c_void) {
+    cmd(|c| {
+        if size < 0 {
+            return c.get_buffer_sub_data(target, offset, &mut []).and(Err(GlError::InvalidValue));
+        }
+        // SAFETY: the caller provides room for `size` bytes, or null.
+        let out = unsafe { byte_slice_mut(data, size) }.ok_or(GlError::InvalidValue)?;
+        c.get_buffer_sub_data(target, offset, out)
+    })
+}
+
+/// glMapBuffer: the address of the bound buffer's data, readable and writable until glUnmapBuffer; NULL and
+/// GL_INVALID_ENUM for a bad access, GL_INVALID_OPERATION when mapped already or no buffer is bound.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapBuffer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapBuffer(target: GLenum, access: GLenum) -> *mut c_void {
+    cmd(|c| c.map_buffer(target, access)) as *mut c_void
+}
+
+/// glUnmapBuffer: GL_TRUE (the store is never lost); GL_INVALID_OPERATION when not mapped.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapBuffer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glUnmapBuffer(target: GLenum) -> GLboolean {
+    cmd(|c| Ok(c.unmap_buffer(target)? as GLboolean))
+}
+
+/// glGetBufferParameteriv: GL_BUFFER_SIZE, GL_BUFFER_USAGE, GL_BUFFER_ACCESS or GL_BUFFER_MAPPED of the bound
+/// buffer.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetBufferParameteriv.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBufferParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    cmd(|c| {
+        let v = c.get_buffer_parameter(target, pname)?;
+        // SAFETY: the caller provides room for one value, or null.
+        unsafe { write_values(params, std::iter::once(v.clamp(i32::MIN as i64, i32::MAX as i64) as GLint)) }
+    })
+}
+
+/// glGetBufferPointerv: GL_BUFFER_MAP_POINTER, the mapped address (NULL when not mapped).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetBufferPointerv.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBufferPointerv(target: GLenum, pname: GLenum, params: *mut *mut c_void) {
+    cmd(|c| {
+        let p = c.get_buffer_pointer(target, pname)?;
+        // SAFETY: the caller provides room for one pointer, or null.
+        unsafe { write_values(params, std::iter::once(p as *mut c_void)) }
+    })
 }
 
 // ----- attribute stacks (GL 1.5 §6.1.14) ---------------------------------------------------------------------------

@@ -34,6 +34,7 @@ use crate::command::Command;
 use crate::context::Context;
 use crate::error::GlError;
 use crate::framebuffer::ColorLayout;
+use libc::c_void;
 use std::cell::Cell;
 use std::collections::HashMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -208,6 +209,57 @@ pub unsafe fn read_array<T: Copy + Default, const N: usize>(p: *const T) -> Resu
         *o = unsafe { p.add(i).read_unaligned() };
     }
     Ok(out)
+}
+
+/// Reads `n` values from a caller pointer (unaligned reads); GL_INVALID_VALUE when it is null and n > 0 or n < 0.
+///
+/// # Safety
+/// `p` must be null or point to `n` readable values.
+pub unsafe fn read_vec<T: Copy>(p: *const T, n: i32) -> Result<Vec<T>, GlError> {
+    if n < 0 || (p.is_null() && n > 0) {
+        return Err(GlError::InvalidValue);
+    }
+    let mut out = Vec::new();
+    out.try_reserve_exact(n as usize).map_err(|_| GlError::OutOfMemory)?;
+    // SAFETY: the caller guarantees n readable values.
+    out.extend((0..n as usize).map(|i| unsafe { p.add(i).read_unaligned() }));
+    Ok(out)
+}
+
+/// The `n` bytes at `p`, None when `p` is null or n < 0.
+///
+/// # Safety
+/// `p` must be null or point to `n` readable bytes that stay unchanged while the slice lives.
+pub unsafe fn byte_slice<'a>(p: *const c_void, n: isize) -> Option<&'a [u8]> {
+    // SAFETY: as the caller guarantees.
+    (!p.is_null() && n >= 0).then(|| unsafe { std::slice::from_raw_parts(p as *const u8, n as usize) })
+}
+
+/// The `n` bytes at `p` to write, None when `p` is null or n < 0.
+///
+/// # Safety
+/// `p` must be null or point to `n` writable bytes that nothing else uses while the slice lives.
+pub unsafe fn byte_slice_mut<'a>(p: *mut c_void, n: isize) -> Option<&'a mut [u8]> {
+    // SAFETY: as the caller guarantees.
+    (!p.is_null() && n >= 0).then(|| unsafe { std::slice::from_raw_parts_mut(p as *mut u8, n as usize) })
+}
+
+/// The program's memory, where vertex array pointers and glDrawElements' index pointers point when no buffer
+/// object holds the data. GL leaves the contents to the program (GL 1.5 §2.8: it must keep the arrays valid
+/// while it draws); softgl refuses only what can never be readable: the null page (the first 4096 bytes, where
+/// NULL and the offsets of a program that forgot to bind its buffer point) and ranges that wrap around.
+pub struct ProgramMemory;
+
+impl crate::context::arrays::ClientMemory for ProgramMemory {
+    fn bytes(&self, addr: usize, len: usize) -> Option<&[u8]> {
+        let end = addr.checked_add(len)?;
+        if addr < 4096 || end > isize::MAX as usize {
+            return None;
+        }
+        // SAFETY: the program promises that its arrays hold the elements it draws (GL 1.5 §2.8); the range
+        // does not wrap and is outside the null page.
+        Some(unsafe { std::slice::from_raw_parts(addr as *const u8, len) })
+    }
 }
 
 /// Writes `values` to a caller pointer; GL_INVALID_VALUE when it is null.

@@ -17,3 +17,7 @@ pub type GLfloat = f32;
 pub type GLclampf = f32;
 pub type GLdouble = f64;
 pub type GLclampd = f64;
+/// GLsizeiptr (GL 1.5): a size in bytes as wide as a pointer.
+pub type GLsizeiptr = isize;
+/// GLintptr (GL 1.5): an offset in bytes as wide as a pointer.
+pub type GLintptr = isize;

@@ -107,6 +107,19 @@ pub fn assemble(mode: Primitive, n: usize, split: Split, out: &mut Vec<Prim>) {
     }
 }
 
+/// Makes the primitives of an indexed draw refer to the vertices `elements` names: vertex `k` of the assembled
+/// sequence becomes `elements[k]` (glDrawElements, GL 1.5 §2.8), provoking vertex included.
+pub fn index(prims: &mut [Prim], elements: &[u32]) {
+    let e = |i: u32| elements[i as usize];
+    for p in prims {
+        *p = match *p {
+            Prim::Point(v) => Prim::Point(e(v)),
+            Prim::Line(v, pv) => Prim::Line(v.map(e), e(pv)),
+            Prim::Triangle(v, pv, edges) => Prim::Triangle(v.map(e), e(pv), edges),
+        };
+    }
+}
+
 /// Clears the boundary-edge bit of each triangle edge that starts at a vertex whose edge flag is false (GL 1.5
 /// §2.6.2). Every triangle `assemble` makes from independent triangles, quads and polygons has its boundary edge k
 /// starting at its vertex k, so the flag of vertex k governs bit k.

@@ -82,6 +82,9 @@ pub struct Batch<'a> {
     pub materials: &'a [Material; 2],
     /// glMaterial calls made between its vertices.
     pub events: &'a [lighting::MaterialEvent],
+    /// The order in which the primitives take the vertices (glDrawElements' indices into `verts`); empty: in
+    /// order.
+    pub elements: &'a [u32],
 }
 
 /// A batch kept for later (`draw_queued`): its vertices and everything drawing them needs, owned.
@@ -99,6 +102,8 @@ pub struct Queued {
     pub materials: [Material; 2],
     /// glMaterial calls between its vertices.
     pub events: Vec<lighting::MaterialEvent>,
+    /// The order in which the primitives take the vertices (empty: in order).
+    pub elements: Vec<u32>,
     /// Its set-up primitives, between `draw_queued`'s setup and binning (a list kept from batch to batch, so
     /// that its memory is not given back and asked for again).
     pub out: Vec<Setup>,
@@ -118,6 +123,7 @@ pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
                 verts64: &q.verts64,
                 materials: &q.materials,
                 events: &q.events,
+                elements: &q.elements,
             };
             q.out.clear();
             if prepare(&q.plan, &batch, clip, prims) {
@@ -140,12 +146,22 @@ fn prepare(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex>, prims: &mut V
     prims.clear();
     let quads = batch.mode == Primitive::Quads;
     let outside = |v: &ClipVertex| clip::outcode_all(v.clip, &plan.user_clip) != 0;
-    let split = if quads && (plan.draw_pipeline || clip.iter().any(outside)) {
+    // With indices, only the vertices the primitives refer to count (the draw module tests what it fetched).
+    let any_outside = || match batch.elements {
+        [] => clip.iter().any(outside),
+        e => e.iter().any(|&i| outside(&clip[i as usize])),
+    };
+    let split = if quads && (plan.draw_pipeline || any_outside()) {
         assembly::Split::Pipeline
     } else {
         assembly::Split::Direct
     };
-    assembly::assemble(batch.mode, batch.verts.len(), split, prims);
+    if batch.elements.is_empty() {
+        assembly::assemble(batch.mode, batch.verts.len(), split, prims);
+    } else {
+        assembly::assemble(batch.mode, batch.elements.len(), split, prims);
+        assembly::index(prims, batch.elements);
+    }
     // Edge flags only change unfilled polygons: independent triangles, quads and polygons (§2.6.2).
     if plan.polygon_mode != [PolygonMode::Fill; 2]
         && matches!(batch.mode, Primitive::Triangles | Primitive::Quads | Primitive::Polygon)
@@ -463,6 +479,7 @@ mod tests {
             verts64: &[],
             materials: &state.lighting.materials,
             events: &[],
+            elements: &[],
         };
         let mut rec = Record::default();
         draw_into(&plan, batch, &mut Scratch::default(), &mut rec);

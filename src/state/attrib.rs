@@ -143,7 +143,8 @@ server_groups! {
 }
 
 /// One entry of the client attribute stack: the mask given to glPushClientAttrib and the client groups it names.
-/// GL_CLIENT_VERTEX_ARRAY_BIT saves nothing until softgl has vertex arrays.
+/// GL_CLIENT_VERTEX_ARRAY_BIT saves the vertex arrays with the GL_ARRAY_BUFFER and GL_ELEMENT_ARRAY_BUFFER bindings
+/// (as Mesa); a buffer deleted meanwhile is restored as 0.
 ///
 /// ```
 /// # use softgl::enums::GL_CLIENT_PIXEL_STORE_BIT;
@@ -152,12 +153,14 @@ server_groups! {
 /// ctx.push_client_attrib(GL_CLIENT_PIXEL_STORE_BIT).unwrap();
 /// assert!(ctx.state().client_attrib_stack[0].pixel_store.is_some());
 /// ```
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct SavedClientAttrib {
     /// The mask given to glPushClientAttrib.
     pub mask: u32,
     /// The pixel store modes (GL_CLIENT_PIXEL_STORE_BIT), when the mask names them.
     pub pixel_store: Option<PixelStoreAttrib>,
+    /// The vertex arrays and buffer bindings (GL_CLIENT_VERTEX_ARRAY_BIT), when the mask names them.
+    pub arrays: Option<super::arrays::ClientArrays>,
 }
 
 impl State {
@@ -230,7 +233,8 @@ impl State {
             return Err(GlError::StackOverflow);
         }
         let pixel_store = (mask & GL_CLIENT_PIXEL_STORE_BIT != 0).then_some(self.pixel_store);
-        self.client_attrib_stack.push(SavedClientAttrib { mask, pixel_store });
+        let arrays = (mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0).then(|| self.arrays.clone());
+        self.client_attrib_stack.push(SavedClientAttrib { mask, pixel_store, arrays });
         Ok(())
     }
 
@@ -253,6 +257,9 @@ impl State {
         let saved = self.client_attrib_stack.pop().ok_or(GlError::StackUnderflow)?;
         if let Some(p) = saved.pixel_store {
             self.pixel_store = p;
+        }
+        if let Some(a) = saved.arrays {
+            self.arrays = a;
         }
         Ok(())
     }

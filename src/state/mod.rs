@@ -6,6 +6,7 @@
 
 pub mod dirty;
 pub use dirty::Dirty;
+pub mod arrays;
 pub mod attrib;
 pub mod lighting;
 pub mod matrix;
@@ -235,6 +236,7 @@ macro_rules! capabilities {
         state: $s:ident, index: $i:ident;
         plain { $( $(#[$doc:meta])* $name:ident = $gl:ident => $place:expr, $dirty:ident; )* }
         indexed { $( $(#[$idoc:meta])* $iname:ident($count:expr) = $igl:ident => $iplace:expr, $idirty:ident; )* }
+        client { $( $(#[$cdoc:meta])* $cname:ident = $cgl:ident => $cplace:expr; )* }
     ) => {
         /// A capability of glEnable / glDisable / glIsEnabled that softgl keeps. Each flag lives in its attribute
         /// group's struct (as Mesa's `Depth.Test`); the table in `state/mod.rs` says where.
@@ -250,6 +252,7 @@ macro_rules! capabilities {
         pub enum Capability {
             $( $(#[$doc])* $name, )*
             $( $(#[$idoc])* $iname(u8), )*
+            $( $(#[$cdoc])* $cname, )*
         }
 
         impl Capability {
@@ -264,6 +267,7 @@ macro_rules! capabilities {
                 match self {
                     $( Capability::$name => Dirty::$dirty, )*
                     $( Capability::$iname(_) => Dirty::$idirty, )*
+                    $( Capability::$cname => Dirty::NONE, )*
                 }
             }
 
@@ -294,6 +298,7 @@ macro_rules! capabilities {
             fn try_from(v: u32) -> Result<Self, Self::Error> {
                 match v {
                     $( $gl => return Ok(Capability::$name), )*
+                    $( $cgl => return Ok(Capability::$cname), )*
                     _ => {}
                 }
                 $(
@@ -310,6 +315,7 @@ macro_rules! capabilities {
                 match c {
                     $( Capability::$name => $gl, )*
                     $( Capability::$iname(n) => $igl + n as u32, )*
+                    $( Capability::$cname => $cgl, )*
                 }
             }
         }
@@ -331,6 +337,7 @@ macro_rules! capabilities {
                 let $s = self;
                 Some(match cap {
                     $( Capability::$name => &mut $place, )*
+                    $( Capability::$cname => &mut $cplace, )*
                     $(
                         Capability::$iname(n) => {
                             let $i = n as usize;
@@ -357,6 +364,7 @@ macro_rules! capabilities {
                 let $s = self;
                 Some(match cap {
                     $( Capability::$name => $place, )*
+                    $( Capability::$cname => $cplace, )*
                     $(
                         Capability::$iname(n) => {
                             let $i = n as usize;
@@ -397,6 +405,27 @@ capabilities! {
         Light(lighting::MAX_LIGHTS) = GL_LIGHT0 => s.lighting.lights[i].enabled, LIGHTING;
         /// GL_CLIP_PLANE0 + i, i < GL_MAX_CLIP_PLANES (transform group)
         ClipPlane(MAX_CLIP_PLANES) = GL_CLIP_PLANE0 => s.transform.clip_plane_enabled[i], TRANSFORM;
+    }
+    // The vertex arrays, which Mesa's compatibility profile also lets glEnable, glDisable and glIsEnabled name:
+    // client state, not saved by GL_ENABLE_BIT (not in `Capability::all`), and nothing derived depends on them.
+    client {
+        /// GL_VERTEX_ARRAY (vertex-array group)
+        VertexArray = GL_VERTEX_ARRAY => s.arrays.vertex.enabled;
+        /// GL_NORMAL_ARRAY
+        NormalArray = GL_NORMAL_ARRAY => s.arrays.normal.enabled;
+        /// GL_COLOR_ARRAY
+        ColorArray = GL_COLOR_ARRAY => s.arrays.color.enabled;
+        /// GL_SECONDARY_COLOR_ARRAY
+        SecondaryColorArray = GL_SECONDARY_COLOR_ARRAY => s.arrays.secondary_color.enabled;
+        /// GL_FOG_COORD_ARRAY
+        FogCoordArray = GL_FOG_COORD_ARRAY => s.arrays.fog_coord.enabled;
+        /// GL_INDEX_ARRAY
+        IndexArray = GL_INDEX_ARRAY => s.arrays.index.enabled;
+        /// GL_EDGE_FLAG_ARRAY
+        EdgeFlagArray = GL_EDGE_FLAG_ARRAY => s.arrays.edge_flag.enabled;
+        /// GL_TEXTURE_COORD_ARRAY of the client active texture unit
+        TexCoordArray = GL_TEXTURE_COORD_ARRAY =>
+            s.arrays.tex_coord[s.arrays.client_active_texture as usize % MAX_TEXTURE_COORDS].enabled;
     }
 }
 
@@ -951,6 +980,10 @@ pub struct State {
     pub list: ListAttrib,
     /// GL_CLIENT_PIXEL_STORE_BIT (client).
     pub pixel_store: PixelStoreAttrib,
+    /// GL_CLIENT_VERTEX_ARRAY_BIT (client): the vertex arrays and buffer bindings.
+    pub arrays: arrays::ClientArrays,
+    /// GL_ARRAY_ELEMENT_LOCK_FIRST_EXT / _COUNT_EXT (glLockArraysEXT; no group), None when unlocked.
+    pub array_lock: Option<(i32, i32)>,
     /// The server attribute stack (glPushAttrib; no group).
     pub attrib_stack: Vec<attrib::SavedAttrib>,
     /// The client attribute stack (glPushClientAttrib; no group).
@@ -984,6 +1017,8 @@ impl State {
             scissor: ScissorAttrib { test: false, scissor_box: Scissor { x: 0, y: 0, width, height } },
             list: ListAttrib::default(),
             pixel_store: PixelStoreAttrib::default(),
+            arrays: arrays::ClientArrays::default(),
+            array_lock: None,
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
         }

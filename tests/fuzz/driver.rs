@@ -836,6 +836,7 @@ pub const ENUMS: &[u32] = &[
     GL_FOG_COORD_ARRAY_POINTER,
     GL_FOG_COORD_ARRAY,
     GL_FOG_COORD_ARRAY_BUFFER_BINDING,
+    GL_HALF_FLOAT,
     GL_ARRAY_ELEMENT_LOCK_FIRST_EXT,
     GL_ARRAY_ELEMENT_LOCK_COUNT_EXT,
     GL_PHONG_WIN,
@@ -1096,6 +1097,38 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glGenLists", begin: false, call: glGenLists },
     EntryPoint { name: "glDeleteLists", begin: false, call: glDeleteLists },
     EntryPoint { name: "glIsList", begin: false, call: glIsList },
+    EntryPoint { name: "glVertexPointer", begin: false, call: glVertexPointer },
+    EntryPoint { name: "glNormalPointer", begin: false, call: glNormalPointer },
+    EntryPoint { name: "glColorPointer", begin: false, call: glColorPointer },
+    EntryPoint { name: "glSecondaryColorPointer", begin: false, call: glSecondaryColorPointer },
+    EntryPoint { name: "glFogCoordPointer", begin: false, call: glFogCoordPointer },
+    EntryPoint { name: "glTexCoordPointer", begin: false, call: glTexCoordPointer },
+    EntryPoint { name: "glEdgeFlagPointer", begin: false, call: glEdgeFlagPointer },
+    EntryPoint { name: "glIndexPointer", begin: false, call: glIndexPointer },
+    EntryPoint { name: "glEnableClientState", begin: false, call: glEnableClientState },
+    EntryPoint { name: "glDisableClientState", begin: false, call: glDisableClientState },
+    EntryPoint { name: "glClientActiveTexture", begin: false, call: glClientActiveTexture },
+    EntryPoint { name: "glArrayElement", begin: false, call: glArrayElement },
+    EntryPoint { name: "glDrawArrays", begin: false, call: glDrawArrays },
+    EntryPoint { name: "glDrawElements", begin: false, call: glDrawElements },
+    EntryPoint { name: "glDrawRangeElements", begin: false, call: glDrawRangeElements },
+    EntryPoint { name: "glMultiDrawArrays", begin: false, call: glMultiDrawArrays },
+    EntryPoint { name: "glMultiDrawElements", begin: false, call: glMultiDrawElements },
+    EntryPoint { name: "glInterleavedArrays", begin: false, call: glInterleavedArrays },
+    EntryPoint { name: "glGetPointerv", begin: false, call: glGetPointerv },
+    EntryPoint { name: "glLockArraysEXT", begin: false, call: glLockArraysEXT },
+    EntryPoint { name: "glUnlockArraysEXT", begin: false, call: glUnlockArraysEXT },
+    EntryPoint { name: "glGenBuffers", begin: false, call: glGenBuffers },
+    EntryPoint { name: "glDeleteBuffers", begin: false, call: glDeleteBuffers },
+    EntryPoint { name: "glBindBuffer", begin: false, call: glBindBuffer },
+    EntryPoint { name: "glIsBuffer", begin: false, call: glIsBuffer },
+    EntryPoint { name: "glBufferData", begin: false, call: glBufferData },
+    EntryPoint { name: "glBufferSubData", begin: false, call: glBufferSubData },
+    EntryPoint { name: "glGetBufferSubData", begin: false, call: glGetBufferSubData },
+    EntryPoint { name: "glMapBuffer", begin: false, call: glMapBuffer },
+    EntryPoint { name: "glUnmapBuffer", begin: false, call: glUnmapBuffer },
+    EntryPoint { name: "glGetBufferParameteriv", begin: false, call: glGetBufferParameteriv },
+    EntryPoint { name: "glGetBufferPointerv", begin: false, call: glGetBufferPointerv },
     EntryPoint { name: "glPushAttrib", begin: false, call: glPushAttrib },
     EntryPoint { name: "glPopAttrib", begin: false, call: glPopAttrib },
     EntryPoint { name: "glPushClientAttrib", begin: false, call: glPushClientAttrib },
@@ -1145,8 +1178,8 @@ pub fn glLoadIdentity(fz: &mut Fuzz) {
 pub fn glLoadMatrixf(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 16 } as i128;
-        let Some(mut m) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut m) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -1163,8 +1196,8 @@ pub fn glClipPlane(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let plane: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut equation) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut equation) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -1181,8 +1214,8 @@ pub fn glGetClipPlane(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let plane: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut equation) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut equation) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -1198,8 +1231,8 @@ pub fn glGetClipPlane(fz: &mut Fuzz) {
 pub fn glLoadMatrixd(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 16 } as i128;
-        let Some(mut m) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut m) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -1215,8 +1248,8 @@ pub fn glLoadMatrixd(fz: &mut Fuzz) {
 pub fn glMultMatrixf(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 16 } as i128;
-        let Some(mut m) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut m) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -1232,8 +1265,8 @@ pub fn glMultMatrixf(fz: &mut Fuzz) {
 pub fn glMultMatrixd(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 16 } as i128;
-        let Some(mut m) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut m) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -1454,8 +1487,8 @@ pub fn glVertex2s(fz: &mut Fuzz) {
 pub fn glVertex2sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -1483,8 +1516,8 @@ pub fn glVertex2i(fz: &mut Fuzz) {
 pub fn glVertex2iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -1512,8 +1545,8 @@ pub fn glVertex2f(fz: &mut Fuzz) {
 pub fn glVertex2fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -1541,8 +1574,8 @@ pub fn glVertex2d(fz: &mut Fuzz) {
 pub fn glVertex2dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -1571,8 +1604,8 @@ pub fn glVertex3s(fz: &mut Fuzz) {
 pub fn glVertex3sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -1601,8 +1634,8 @@ pub fn glVertex3i(fz: &mut Fuzz) {
 pub fn glVertex3iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -1631,8 +1664,8 @@ pub fn glVertex3f(fz: &mut Fuzz) {
 pub fn glVertex3fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -1661,8 +1694,8 @@ pub fn glVertex3d(fz: &mut Fuzz) {
 pub fn glVertex3dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -1692,8 +1725,8 @@ pub fn glVertex4s(fz: &mut Fuzz) {
 pub fn glVertex4sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -1723,8 +1756,8 @@ pub fn glVertex4i(fz: &mut Fuzz) {
 pub fn glVertex4iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -1754,8 +1787,8 @@ pub fn glVertex4f(fz: &mut Fuzz) {
 pub fn glVertex4fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -1785,8 +1818,8 @@ pub fn glVertex4d(fz: &mut Fuzz) {
 pub fn glVertex4dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -1815,8 +1848,8 @@ pub fn glColor3b(fz: &mut Fuzz) {
 pub fn glColor3bv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLbyte>(attempt, size, Fuzz::gl_byte) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLbyte>(attempt, len_, Fuzz::gl_byte) else {
             attempt += 1;
             continue;
         };
@@ -1845,8 +1878,8 @@ pub fn glColor3s(fz: &mut Fuzz) {
 pub fn glColor3sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -1875,8 +1908,8 @@ pub fn glColor3i(fz: &mut Fuzz) {
 pub fn glColor3iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -1905,8 +1938,8 @@ pub fn glColor3f(fz: &mut Fuzz) {
 pub fn glColor3fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -1935,8 +1968,8 @@ pub fn glColor3d(fz: &mut Fuzz) {
 pub fn glColor3dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -1965,8 +1998,8 @@ pub fn glColor3ub(fz: &mut Fuzz) {
 pub fn glColor3ubv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLubyte>(attempt, size, Fuzz::gl_ubyte) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLubyte>(attempt, len_, Fuzz::gl_ubyte) else {
             attempt += 1;
             continue;
         };
@@ -1995,8 +2028,8 @@ pub fn glColor3us(fz: &mut Fuzz) {
 pub fn glColor3usv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLushort>(attempt, size, Fuzz::gl_ushort) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLushort>(attempt, len_, Fuzz::gl_ushort) else {
             attempt += 1;
             continue;
         };
@@ -2025,8 +2058,8 @@ pub fn glColor3ui(fz: &mut Fuzz) {
 pub fn glColor3uiv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLuint>(attempt, size, Fuzz::gl_uint) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
             attempt += 1;
             continue;
         };
@@ -2056,8 +2089,8 @@ pub fn glColor4b(fz: &mut Fuzz) {
 pub fn glColor4bv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLbyte>(attempt, size, Fuzz::gl_byte) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLbyte>(attempt, len_, Fuzz::gl_byte) else {
             attempt += 1;
             continue;
         };
@@ -2087,8 +2120,8 @@ pub fn glColor4s(fz: &mut Fuzz) {
 pub fn glColor4sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -2118,8 +2151,8 @@ pub fn glColor4i(fz: &mut Fuzz) {
 pub fn glColor4iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -2149,8 +2182,8 @@ pub fn glColor4f(fz: &mut Fuzz) {
 pub fn glColor4fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -2180,8 +2213,8 @@ pub fn glColor4d(fz: &mut Fuzz) {
 pub fn glColor4dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -2211,8 +2244,8 @@ pub fn glColor4ub(fz: &mut Fuzz) {
 pub fn glColor4ubv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLubyte>(attempt, size, Fuzz::gl_ubyte) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLubyte>(attempt, len_, Fuzz::gl_ubyte) else {
             attempt += 1;
             continue;
         };
@@ -2242,8 +2275,8 @@ pub fn glColor4us(fz: &mut Fuzz) {
 pub fn glColor4usv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLushort>(attempt, size, Fuzz::gl_ushort) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLushort>(attempt, len_, Fuzz::gl_ushort) else {
             attempt += 1;
             continue;
         };
@@ -2273,8 +2306,8 @@ pub fn glColor4ui(fz: &mut Fuzz) {
 pub fn glColor4uiv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLuint>(attempt, size, Fuzz::gl_uint) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
             attempt += 1;
             continue;
         };
@@ -2303,8 +2336,8 @@ pub fn glNormal3b(fz: &mut Fuzz) {
 pub fn glNormal3bv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLbyte>(attempt, size, Fuzz::gl_byte) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLbyte>(attempt, len_, Fuzz::gl_byte) else {
             attempt += 1;
             continue;
         };
@@ -2333,8 +2366,8 @@ pub fn glNormal3s(fz: &mut Fuzz) {
 pub fn glNormal3sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -2363,8 +2396,8 @@ pub fn glNormal3i(fz: &mut Fuzz) {
 pub fn glNormal3iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -2393,8 +2426,8 @@ pub fn glNormal3f(fz: &mut Fuzz) {
 pub fn glNormal3fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -2423,8 +2456,8 @@ pub fn glNormal3d(fz: &mut Fuzz) {
 pub fn glNormal3dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -2451,8 +2484,8 @@ pub fn glTexCoord1s(fz: &mut Fuzz) {
 pub fn glTexCoord1sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -2479,8 +2512,8 @@ pub fn glTexCoord1i(fz: &mut Fuzz) {
 pub fn glTexCoord1iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -2507,8 +2540,8 @@ pub fn glTexCoord1f(fz: &mut Fuzz) {
 pub fn glTexCoord1fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -2535,8 +2568,8 @@ pub fn glTexCoord1d(fz: &mut Fuzz) {
 pub fn glTexCoord1dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -2564,8 +2597,8 @@ pub fn glTexCoord2s(fz: &mut Fuzz) {
 pub fn glTexCoord2sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -2593,8 +2626,8 @@ pub fn glTexCoord2i(fz: &mut Fuzz) {
 pub fn glTexCoord2iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -2622,8 +2655,8 @@ pub fn glTexCoord2f(fz: &mut Fuzz) {
 pub fn glTexCoord2fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -2651,8 +2684,8 @@ pub fn glTexCoord2d(fz: &mut Fuzz) {
 pub fn glTexCoord2dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -2681,8 +2714,8 @@ pub fn glTexCoord3s(fz: &mut Fuzz) {
 pub fn glTexCoord3sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -2711,8 +2744,8 @@ pub fn glTexCoord3i(fz: &mut Fuzz) {
 pub fn glTexCoord3iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -2741,8 +2774,8 @@ pub fn glTexCoord3f(fz: &mut Fuzz) {
 pub fn glTexCoord3fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -2771,8 +2804,8 @@ pub fn glTexCoord3d(fz: &mut Fuzz) {
 pub fn glTexCoord3dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -2802,8 +2835,8 @@ pub fn glTexCoord4s(fz: &mut Fuzz) {
 pub fn glTexCoord4sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -2833,8 +2866,8 @@ pub fn glTexCoord4i(fz: &mut Fuzz) {
 pub fn glTexCoord4iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -2864,8 +2897,8 @@ pub fn glTexCoord4f(fz: &mut Fuzz) {
 pub fn glTexCoord4fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -2895,8 +2928,8 @@ pub fn glTexCoord4d(fz: &mut Fuzz) {
 pub fn glTexCoord4dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -2925,8 +2958,8 @@ pub fn glMultiTexCoord1sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -2955,8 +2988,8 @@ pub fn glMultiTexCoord1iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -2985,8 +3018,8 @@ pub fn glMultiTexCoord1fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -3015,8 +3048,8 @@ pub fn glMultiTexCoord1dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -3046,8 +3079,8 @@ pub fn glMultiTexCoord2sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -3077,8 +3110,8 @@ pub fn glMultiTexCoord2iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -3108,8 +3141,8 @@ pub fn glMultiTexCoord2fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -3139,8 +3172,8 @@ pub fn glMultiTexCoord2dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 2 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -3171,8 +3204,8 @@ pub fn glMultiTexCoord3sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -3203,8 +3236,8 @@ pub fn glMultiTexCoord3iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -3235,8 +3268,8 @@ pub fn glMultiTexCoord3fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -3267,8 +3300,8 @@ pub fn glMultiTexCoord3dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -3300,8 +3333,8 @@ pub fn glMultiTexCoord4sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -3333,8 +3366,8 @@ pub fn glMultiTexCoord4iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -3366,8 +3399,8 @@ pub fn glMultiTexCoord4fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -3399,8 +3432,8 @@ pub fn glMultiTexCoord4dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let target: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -3429,8 +3462,8 @@ pub fn glSecondaryColor3b(fz: &mut Fuzz) {
 pub fn glSecondaryColor3bv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLbyte>(attempt, size, Fuzz::gl_byte) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLbyte>(attempt, len_, Fuzz::gl_byte) else {
             attempt += 1;
             continue;
         };
@@ -3459,8 +3492,8 @@ pub fn glSecondaryColor3s(fz: &mut Fuzz) {
 pub fn glSecondaryColor3sv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -3489,8 +3522,8 @@ pub fn glSecondaryColor3i(fz: &mut Fuzz) {
 pub fn glSecondaryColor3iv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -3519,8 +3552,8 @@ pub fn glSecondaryColor3f(fz: &mut Fuzz) {
 pub fn glSecondaryColor3fv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -3549,8 +3582,8 @@ pub fn glSecondaryColor3d(fz: &mut Fuzz) {
 pub fn glSecondaryColor3dv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -3579,8 +3612,8 @@ pub fn glSecondaryColor3ub(fz: &mut Fuzz) {
 pub fn glSecondaryColor3ubv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLubyte>(attempt, size, Fuzz::gl_ubyte) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLubyte>(attempt, len_, Fuzz::gl_ubyte) else {
             attempt += 1;
             continue;
         };
@@ -3609,8 +3642,8 @@ pub fn glSecondaryColor3us(fz: &mut Fuzz) {
 pub fn glSecondaryColor3usv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLushort>(attempt, size, Fuzz::gl_ushort) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLushort>(attempt, len_, Fuzz::gl_ushort) else {
             attempt += 1;
             continue;
         };
@@ -3639,8 +3672,8 @@ pub fn glSecondaryColor3ui(fz: &mut Fuzz) {
 pub fn glSecondaryColor3uiv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 3 } as i128;
-        let Some(mut v) = fz.buffer::<GLuint>(attempt, size, Fuzz::gl_uint) else {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
             attempt += 1;
             continue;
         };
@@ -3667,8 +3700,8 @@ pub fn glFogCoordf(fz: &mut Fuzz) {
 pub fn glFogCoordfv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -3695,8 +3728,8 @@ pub fn glFogCoordd(fz: &mut Fuzz) {
 pub fn glFogCoorddv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -3723,8 +3756,8 @@ pub fn glIndexs(fz: &mut Fuzz) {
 pub fn glIndexsv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -3751,8 +3784,8 @@ pub fn glIndexi(fz: &mut Fuzz) {
 pub fn glIndexiv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -3779,8 +3812,8 @@ pub fn glIndexf(fz: &mut Fuzz) {
 pub fn glIndexfv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -3807,8 +3840,8 @@ pub fn glIndexd(fz: &mut Fuzz) {
 pub fn glIndexdv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -3835,8 +3868,8 @@ pub fn glIndexub(fz: &mut Fuzz) {
 pub fn glIndexubv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLubyte>(attempt, size, Fuzz::gl_ubyte) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLubyte>(attempt, len_, Fuzz::gl_ubyte) else {
             attempt += 1;
             continue;
         };
@@ -3863,8 +3896,8 @@ pub fn glEdgeFlag(fz: &mut Fuzz) {
 pub fn glEdgeFlagv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 1 } as i128;
-        let Some(mut flag) = fz.buffer::<GLboolean>(attempt, size, Fuzz::gl_boolean) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut flag) = fz.buffer::<GLboolean>(attempt, len_, Fuzz::gl_boolean) else {
             attempt += 1;
             continue;
         };
@@ -3936,13 +3969,13 @@ pub fn glRectd(fz: &mut Fuzz) {
 pub fn glRectsv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v1) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v1) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 2 } as i128;
-        let Some(mut v2) = fz.buffer::<GLshort>(attempt, size, Fuzz::gl_short) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v2) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
             attempt += 1;
             continue;
         };
@@ -3960,13 +3993,13 @@ pub fn glRectsv(fz: &mut Fuzz) {
 pub fn glRectiv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v1) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v1) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 2 } as i128;
-        let Some(mut v2) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v2) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -3984,13 +4017,13 @@ pub fn glRectiv(fz: &mut Fuzz) {
 pub fn glRectfv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v1) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v1) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 2 } as i128;
-        let Some(mut v2) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v2) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -4008,13 +4041,13 @@ pub fn glRectfv(fz: &mut Fuzz) {
 pub fn glRectdv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let size: i128 = { 2 } as i128;
-        let Some(mut v1) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v1) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 2 } as i128;
-        let Some(mut v2) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v2) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -4251,8 +4284,8 @@ pub fn glGetBooleanv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 16 } as i128;
-        let Some(mut params) = fz.buffer::<GLboolean>(attempt, size, Fuzz::gl_boolean) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut params) = fz.buffer::<GLboolean>(attempt, len_, Fuzz::gl_boolean) else {
             attempt += 1;
             continue;
         };
@@ -4269,8 +4302,8 @@ pub fn glGetIntegerv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 16 } as i128;
-        let Some(mut params) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -4287,8 +4320,8 @@ pub fn glGetFloatv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 16 } as i128;
-        let Some(mut params) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -4305,8 +4338,8 @@ pub fn glGetDoublev(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 16 } as i128;
-        let Some(mut params) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut params) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -4359,8 +4392,8 @@ pub fn glReadPixels(fz: &mut Fuzz) {
         let height: GLsizei = fz.gl_int();
         let format: GLenum = fz.gl_enum();
         let r#type: GLenum = fz.gl_enum();
-        let size: i128 = { pack_bytes(width, height, format, r#type) } as i128;
-        let Some(mut pixels) = fz.buffer::<u8>(attempt, size, Fuzz::byte) else {
+        let len_: i128 = { pack_bytes(width, height, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
             attempt += 1;
             continue;
         };
@@ -4378,8 +4411,8 @@ pub fn glLightfv(fz: &mut Fuzz) {
     loop {
         let light: GLenum = fz.gl_enum();
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut params) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -4397,8 +4430,8 @@ pub fn glLightiv(fz: &mut Fuzz) {
     loop {
         let light: GLenum = fz.gl_enum();
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut params) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -4442,8 +4475,8 @@ pub fn glGetLightfv(fz: &mut Fuzz) {
     loop {
         let light: GLenum = fz.gl_enum();
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut params) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -4461,8 +4494,8 @@ pub fn glGetLightiv(fz: &mut Fuzz) {
     loop {
         let light: GLenum = fz.gl_enum();
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut params) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -4480,8 +4513,8 @@ pub fn glMaterialfv(fz: &mut Fuzz) {
     loop {
         let face: GLenum = fz.gl_enum();
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut params) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -4499,8 +4532,8 @@ pub fn glMaterialiv(fz: &mut Fuzz) {
     loop {
         let face: GLenum = fz.gl_enum();
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut params) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -4544,8 +4577,8 @@ pub fn glGetMaterialfv(fz: &mut Fuzz) {
     loop {
         let face: GLenum = fz.gl_enum();
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut params) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -4563,8 +4596,8 @@ pub fn glGetMaterialiv(fz: &mut Fuzz) {
     loop {
         let face: GLenum = fz.gl_enum();
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut params) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -4581,8 +4614,8 @@ pub fn glLightModelfv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut params) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
@@ -4599,8 +4632,8 @@ pub fn glLightModeliv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let pname: GLenum = fz.gl_enum();
-        let size: i128 = { 4 } as i128;
-        let Some(mut params) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -4687,8 +4720,8 @@ pub fn glCallLists(fz: &mut Fuzz) {
     loop {
         let n: GLsizei = fz.gl_int();
         let r#type: GLenum = fz.gl_enum();
-        let size: i128 = { n as i128 * list_type_bytes(r#type) } as i128;
-        let Some(mut lists) = fz.buffer::<u8>(attempt, size, Fuzz::byte) else {
+        let len_: i128 = { n as i128 * list_type_bytes(r#type) } as i128;
+        let Some(mut lists) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
             attempt += 1;
             continue;
         };
@@ -4741,6 +4774,523 @@ pub fn glIsList(fz: &mut Fuzz) {
         let list: GLuint = fz.gl_uint();
         let args = || format!("list={:?}", list);
         let r = fz.call("glIsList", &args, || unsafe { softgl::ffi::gl::glIsList(list) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glVertexPointer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("size={:?}, r#type={:?}, stride={:?}, pointer={:?}", size, r#type, stride, pointer.describe());
+        let r = fz.call("glVertexPointer", &args, || unsafe { softgl::ffi::gl::glVertexPointer(size, r#type, stride, pointer_ptr) });
+        fz.check("glVertexPointer", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glNormalPointer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("r#type={:?}, stride={:?}, pointer={:?}", r#type, stride, pointer.describe());
+        let r = fz.call("glNormalPointer", &args, || unsafe { softgl::ffi::gl::glNormalPointer(r#type, stride, pointer_ptr) });
+        fz.check("glNormalPointer", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glColorPointer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("size={:?}, r#type={:?}, stride={:?}, pointer={:?}", size, r#type, stride, pointer.describe());
+        let r = fz.call("glColorPointer", &args, || unsafe { softgl::ffi::gl::glColorPointer(size, r#type, stride, pointer_ptr) });
+        fz.check("glColorPointer", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColorPointer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("size={:?}, r#type={:?}, stride={:?}, pointer={:?}", size, r#type, stride, pointer.describe());
+        let r = fz.call("glSecondaryColorPointer", &args, || unsafe { softgl::ffi::gl::glSecondaryColorPointer(size, r#type, stride, pointer_ptr) });
+        fz.check("glSecondaryColorPointer", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoordPointer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("r#type={:?}, stride={:?}, pointer={:?}", r#type, stride, pointer.describe());
+        let r = fz.call("glFogCoordPointer", &args, || unsafe { softgl::ffi::gl::glFogCoordPointer(r#type, stride, pointer_ptr) });
+        fz.check("glFogCoordPointer", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoordPointer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("size={:?}, r#type={:?}, stride={:?}, pointer={:?}", size, r#type, stride, pointer.describe());
+        let r = fz.call("glTexCoordPointer", &args, || unsafe { softgl::ffi::gl::glTexCoordPointer(size, r#type, stride, pointer_ptr) });
+        fz.check("glTexCoordPointer", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEdgeFlagPointer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("stride={:?}, pointer={:?}", stride, pointer.describe());
+        let r = fz.call("glEdgeFlagPointer", &args, || unsafe { softgl::ffi::gl::glEdgeFlagPointer(stride, pointer_ptr) });
+        fz.check("glEdgeFlagPointer", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexPointer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("r#type={:?}, stride={:?}, pointer={:?}", r#type, stride, pointer.describe());
+        let r = fz.call("glIndexPointer", &args, || unsafe { softgl::ffi::gl::glIndexPointer(r#type, stride, pointer_ptr) });
+        fz.check("glIndexPointer", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEnableClientState(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let array: GLenum = fz.gl_enum();
+        let args = || format!("array={:?}", array);
+        let r = fz.call("glEnableClientState", &args, || unsafe { softgl::ffi::gl::glEnableClientState(array) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDisableClientState(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let array: GLenum = fz.gl_enum();
+        let args = || format!("array={:?}", array);
+        let r = fz.call("glDisableClientState", &args, || unsafe { softgl::ffi::gl::glDisableClientState(array) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glClientActiveTexture(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let texture: GLenum = fz.gl_enum();
+        let args = || format!("texture={:?}", texture);
+        let r = fz.call("glClientActiveTexture", &args, || unsafe { softgl::ffi::gl::glClientActiveTexture(texture) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glArrayElement(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let i: GLint = fz.gl_int();
+        let args = || format!("i={:?}", i);
+        let r = fz.call("glArrayElement", &args, || unsafe { softgl::ffi::gl::glArrayElement(i) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDrawArrays(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let first: GLint = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let args = || format!("mode={:?}, first={:?}, count={:?}", mode, first, count);
+        let r = fz.call("glDrawArrays", &args, || unsafe { softgl::ffi::gl::glDrawArrays(mode, first, count) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDrawElements(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let count: GLsizei = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { count as i128 * index_type_bytes(r#type) } as i128;
+        let Some(mut indices) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let indices_ptr = indices.ptr() as *const c_void;
+        let args = || format!("mode={:?}, count={:?}, r#type={:?}, indices={:?}", mode, count, r#type, indices.describe());
+        let r = fz.call("glDrawElements", &args, || unsafe { softgl::ffi::gl::glDrawElements(mode, count, r#type, indices_ptr) });
+        fz.check("glDrawElements", "indices", &indices, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDrawRangeElements(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let start: GLuint = fz.gl_uint();
+        let end: GLuint = fz.gl_uint();
+        let count: GLsizei = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { count as i128 * index_type_bytes(r#type) } as i128;
+        let Some(mut indices) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let indices_ptr = indices.ptr() as *const c_void;
+        let args = || format!("mode={:?}, start={:?}, end={:?}, count={:?}, r#type={:?}, indices={:?}", mode, start, end, count, r#type, indices.describe());
+        let r = fz.call("glDrawRangeElements", &args, || unsafe { softgl::ffi::gl::glDrawRangeElements(mode, start, end, count, r#type, indices_ptr) });
+        fz.check("glDrawRangeElements", "indices", &indices, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiDrawArrays(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let primcount: GLsizei = fz.gl_int();
+        let len_: i128 = { primcount } as i128;
+        let Some(mut first) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { primcount } as i128;
+        let Some(mut count) = fz.buffer::<GLsizei>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let first_ptr = first.ptr() as *const GLint;
+        let count_ptr = count.ptr() as *const GLsizei;
+        let args = || format!("mode={:?}, first={:?}, count={:?}, primcount={:?}", mode, first.describe(), count.describe(), primcount);
+        let r = fz.call("glMultiDrawArrays", &args, || unsafe { softgl::ffi::gl::glMultiDrawArrays(mode, first_ptr, count_ptr, primcount) });
+        fz.check("glMultiDrawArrays", "first", &first, &args);
+        fz.check("glMultiDrawArrays", "count", &count, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiDrawElements(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let primcount: GLsizei = fz.gl_int();
+        let len_: i128 = { primcount } as i128;
+        let Some(mut count) = fz.buffer::<GLsizei>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { primcount } as i128;
+        let Some(mut indices) = fz.buffer::<usize>(attempt, len_, Fuzz::offset) else {
+            attempt += 1;
+            continue;
+        };
+        let count_ptr = count.ptr() as *const GLsizei;
+        let indices_ptr = indices.ptr() as *const *const c_void;
+        let args = || format!("mode={:?}, count={:?}, r#type={:?}, indices={:?}, primcount={:?}", mode, count.describe(), r#type, indices.describe(), primcount);
+        let r = fz.call("glMultiDrawElements", &args, || unsafe { softgl::ffi::gl::glMultiDrawElements(mode, count_ptr, r#type, indices_ptr, primcount) });
+        fz.check("glMultiDrawElements", "count", &count, &args);
+        fz.check("glMultiDrawElements", "indices", &indices, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glInterleavedArrays(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let format: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("format={:?}, stride={:?}, pointer={:?}", format, stride, pointer.describe());
+        let r = fz.call("glInterleavedArrays", &args, || unsafe { softgl::ffi::gl::glInterleavedArrays(format, stride, pointer_ptr) });
+        fz.check("glInterleavedArrays", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetPointerv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<*mut c_void>(attempt, len_, Fuzz::null_ptr) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut *mut c_void;
+        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
+        let r = fz.call("glGetPointerv", &args, || unsafe { softgl::ffi::gl::glGetPointerv(pname, params_ptr) });
+        fz.check("glGetPointerv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glLockArraysEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let first: GLint = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let args = || format!("first={:?}, count={:?}", first, count);
+        let r = fz.call("glLockArraysEXT", &args, || unsafe { softgl::ffi::gl::glLockArraysEXT(first, count) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glUnlockArraysEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let args = String::new;
+        let r = fz.call("glUnlockArraysEXT", &args, || unsafe { softgl::ffi::gl::glUnlockArraysEXT() });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGenBuffers(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut buffers) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let buffers_ptr = buffers.ptr() as *mut GLuint;
+        let args = || format!("n={:?}, buffers={:?}", n, buffers.describe());
+        let r = fz.call("glGenBuffers", &args, || unsafe { softgl::ffi::gl::glGenBuffers(n, buffers_ptr) });
+        fz.check("glGenBuffers", "buffers", &buffers, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDeleteBuffers(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut buffers) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let buffers_ptr = buffers.ptr() as *const GLuint;
+        let args = || format!("n={:?}, buffers={:?}", n, buffers.describe());
+        let r = fz.call("glDeleteBuffers", &args, || unsafe { softgl::ffi::gl::glDeleteBuffers(n, buffers_ptr) });
+        fz.check("glDeleteBuffers", "buffers", &buffers, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBindBuffer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let buffer: GLuint = fz.gl_uint();
+        let args = || format!("target={:?}, buffer={:?}", target, buffer);
+        let r = fz.call("glBindBuffer", &args, || unsafe { softgl::ffi::gl::glBindBuffer(target, buffer) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIsBuffer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let buffer: GLuint = fz.gl_uint();
+        let args = || format!("buffer={:?}", buffer);
+        let r = fz.call("glIsBuffer", &args, || unsafe { softgl::ffi::gl::glIsBuffer(buffer) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBufferData(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: GLsizeiptr = fz.gl_intptr();
+        let usage: GLenum = fz.gl_enum();
+        let len_: i128 = { size } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !(size <= 1 << 16) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, size={:?}, data={:?}, usage={:?}", target, size, data.describe(), usage);
+        let r = fz.call("glBufferData", &args, || unsafe { softgl::ffi::gl::glBufferData(target, size, data_ptr, usage) });
+        fz.check("glBufferData", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBufferSubData(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let offset: GLintptr = fz.gl_intptr();
+        let size: GLsizeiptr = fz.gl_intptr();
+        let len_: i128 = { size } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, offset={:?}, size={:?}, data={:?}", target, offset, size, data.describe());
+        let r = fz.call("glBufferSubData", &args, || unsafe { softgl::ffi::gl::glBufferSubData(target, offset, size, data_ptr) });
+        fz.check("glBufferSubData", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetBufferSubData(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let offset: GLintptr = fz.gl_intptr();
+        let size: GLsizeiptr = fz.gl_intptr();
+        let len_: i128 = { size } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let data_ptr = data.ptr() as *mut c_void;
+        let args = || format!("target={:?}, offset={:?}, size={:?}, data={:?}", target, offset, size, data.describe());
+        let r = fz.call("glGetBufferSubData", &args, || unsafe { softgl::ffi::gl::glGetBufferSubData(target, offset, size, data_ptr) });
+        fz.check("glGetBufferSubData", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMapBuffer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let access: GLenum = fz.gl_enum();
+        let args = || format!("target={:?}, access={:?}", target, access);
+        let r = fz.call("glMapBuffer", &args, || unsafe { softgl::ffi::gl::glMapBuffer(target, access) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glUnmapBuffer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let args = || format!("target={:?}", target);
+        let r = fz.call("glUnmapBuffer", &args, || unsafe { softgl::ffi::gl::glUnmapBuffer(target) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetBufferParameteriv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetBufferParameteriv", &args, || unsafe { softgl::ffi::gl::glGetBufferParameteriv(target, pname, params_ptr) });
+        fz.check("glGetBufferParameteriv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetBufferPointerv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<*mut c_void>(attempt, len_, Fuzz::null_ptr) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut *mut c_void;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetBufferPointerv", &args, || unsafe { softgl::ffi::gl::glGetBufferPointerv(target, pname, params_ptr) });
+        fz.check("glGetBufferPointerv", "params", &params, &args);
         let _ = r;
         return;
     }
@@ -4842,8 +5392,8 @@ pub fn gluPickMatrix(fz: &mut Fuzz) {
         let y: GLdouble = fz.gl_double();
         let delX: GLdouble = fz.gl_double();
         let delY: GLdouble = fz.gl_double();
-        let size: i128 = { 4 } as i128;
-        let Some(mut viewport) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut viewport) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -4862,33 +5412,33 @@ pub fn gluProject(fz: &mut Fuzz) {
         let objX: GLdouble = fz.gl_double();
         let objY: GLdouble = fz.gl_double();
         let objZ: GLdouble = fz.gl_double();
-        let size: i128 = { 16 } as i128;
-        let Some(mut model) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut model) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 16 } as i128;
-        let Some(mut proj) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut proj) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 4 } as i128;
-        let Some(mut view) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut view) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut winX) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut winX) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut winY) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut winY) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut winZ) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut winZ) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -4917,33 +5467,33 @@ pub fn gluUnProject(fz: &mut Fuzz) {
         let winX: GLdouble = fz.gl_double();
         let winY: GLdouble = fz.gl_double();
         let winZ: GLdouble = fz.gl_double();
-        let size: i128 = { 16 } as i128;
-        let Some(mut model) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut model) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 16 } as i128;
-        let Some(mut proj) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut proj) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 4 } as i128;
-        let Some(mut view) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut view) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut objX) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut objX) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut objY) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut objY) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut objZ) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut objZ) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
             attempt += 1;
             continue;
         };
@@ -5048,8 +5598,8 @@ pub fn OSMesaMakeCurrent(fz: &mut Fuzz) {
         let r#type: GLenum = fz.gl_enum();
         let width: GLsizei = fz.gl_int();
         let height: GLsizei = fz.gl_int();
-        let size: i128 = { osmesa_buffer_bytes(ctx, width, height) } as i128;
-        let Some(mut buffer) = fz.buffer::<u8>(attempt, size, Fuzz::byte) else {
+        let len_: i128 = { osmesa_buffer_bytes(ctx, width, height) } as i128;
+        let Some(mut buffer) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
             attempt += 1;
             continue;
         };
@@ -5096,8 +5646,8 @@ pub fn OSMesaGetIntegerv(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let pname: GLint = fz.gl_int();
-        let size: i128 = { 1 } as i128;
-        let Some(mut value) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut value) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
@@ -5114,23 +5664,23 @@ pub fn OSMesaGetDepthBuffer(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let c: OSMesaContext = fz.context();
-        let size: i128 = { 1 } as i128;
-        let Some(mut width) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut width) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut height) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut height) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut bytesPerValue) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut bytesPerValue) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut buffer) = fz.buffer::<*mut c_void>(attempt, size, Fuzz::null_ptr) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut buffer) = fz.buffer::<*mut c_void>(attempt, len_, Fuzz::null_ptr) else {
             attempt += 1;
             continue;
         };
@@ -5153,23 +5703,23 @@ pub fn OSMesaGetColorBuffer(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let c: OSMesaContext = fz.context();
-        let size: i128 = { 1 } as i128;
-        let Some(mut width) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut width) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut height) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut height) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut format) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut format) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
-        let size: i128 = { 1 } as i128;
-        let Some(mut buffer) = fz.buffer::<*mut c_void>(attempt, size, Fuzz::null_ptr) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut buffer) = fz.buffer::<*mut c_void>(attempt, len_, Fuzz::null_ptr) else {
             attempt += 1;
             continue;
         };

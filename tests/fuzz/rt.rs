@@ -107,6 +107,18 @@ impl CStrArg {
     }
 }
 
+/// A retained address (`[retained]`): NULL or a small offset.
+pub struct RetainedArg(usize);
+
+impl RetainedArg {
+    pub fn ptr(&mut self) -> *const c_void {
+        self.0 as *const c_void
+    }
+    pub fn describe(&self) -> String {
+        format!("{:#x}", self.0)
+    }
+}
+
 /// A zero-terminated attribute list (or NULL).
 pub struct ListArg(Option<Vec<c_int>>);
 
@@ -289,6 +301,15 @@ impl Fuzz {
         }
     }
 
+    /// A hostile GLsizeiptr / GLintptr: an int's hostile values, or the pointer-wide extremes.
+    pub fn gl_intptr(&mut self) -> isize {
+        match self.below(8) {
+            0 => isize::MAX,
+            1 => isize::MIN,
+            _ => self.gl_int() as isize,
+        }
+    }
+
     pub fn byte(&mut self) -> u8 {
         self.next() as u8
     }
@@ -339,6 +360,17 @@ impl Fuzz {
             std::ptr::write_bytes(p.add(data), GUARD_BYTE, b.bytes.len() * 8 - data);
         }
         Some(b)
+    }
+
+    /// A retained address (a vertex array's pointer): NULL or a small offset, which is inside a buffer object
+    /// when one is bound and an unreadable first-page address otherwise.
+    pub fn retained(&mut self) -> RetainedArg {
+        RetainedArg(if self.one_in(4) { 0 } else { self.offset() })
+    }
+
+    /// A small offset (0 .. 256).
+    pub fn offset(&mut self) -> usize {
+        self.below(256) as usize
     }
 
     /// OSMesaGetProcAddress's name: an export, a near miss, garbage, or NULL.
@@ -543,7 +575,23 @@ impl Guarded for ListArg {
     }
 }
 
+impl Guarded for RetainedArg {
+    fn guarded(&self) -> bool {
+        true
+    }
+}
+
 // ----- the size helpers of the table's annotations ---------------------------------------------------------
+
+/// glDrawElements: the bytes of one index of `ty` (0 for a type it rejects: nothing is read).
+pub fn index_type_bytes(ty: GLenum) -> i128 {
+    match ty {
+        GL_UNSIGNED_BYTE => 1,
+        GL_UNSIGNED_SHORT => 2,
+        GL_UNSIGNED_INT => 4,
+        _ => 0,
+    }
+}
 
 /// glCallLists: the bytes of one offset of `ty` (0 for a type glCallLists rejects: nothing is read).
 pub fn list_type_bytes(ty: GLenum) -> i128 {
