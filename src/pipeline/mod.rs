@@ -146,12 +146,9 @@ fn prepare(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex>, prims: &mut V
     prims.clear();
     let quads = batch.mode == Primitive::Quads;
     let outside = |v: &ClipVertex| clip::outcode_all(v.clip, &plan.user_clip) != 0;
-    // With indices, only the vertices the primitives refer to count (the draw module tests what it fetched).
-    let any_outside = || match batch.elements {
-        [] => clip.iter().any(outside),
-        e => e.iter().any(|&i| outside(&clip[i as usize])),
-    };
-    let split = if quads && (plan.draw_pipeline || any_outside()) {
+    // With indices this is every vertex of the batch, referenced or not: the draw module tests the whole index
+    // range it fetched, as glDrawElements' batches hold it.
+    let split = if quads && (plan.draw_pipeline || !batch.elements.is_empty() || clip.iter().any(outside)) {
         assembly::Split::Pipeline
     } else {
         assembly::Split::Direct
