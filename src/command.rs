@@ -72,6 +72,10 @@ pub enum Command {
     PopAttrib,
     Block(std::sync::Arc<crate::context::lists::VertexBlock>),
     Error(GlError, bool),
+    PolygonOffset(f32, f32),
+    LineStipple(i32, u16),
+    PolygonStipple(Box<[u32; 32]>),
+    PointParameter(u32, [f32; 3]),
 }
 
 impl Command {
@@ -125,6 +129,10 @@ impl Command {
             Command::PopAttrib => false,
             Command::Block(..) => true,
             Command::Error(..) => true,
+            Command::PolygonOffset(..) => false,
+            Command::LineStipple(..) => false,
+            Command::PolygonStipple(..) => false,
+            Command::PointParameter(..) => false,
         }
     }
 
@@ -179,6 +187,10 @@ impl Command {
             Command::PopAttrib => ctx.pop_attrib(),
             Command::Block(a0) => ctx.replay_block(a0),
             Command::Error(a0, a1) => ctx.compiled_error(*a0, *a1),
+            Command::PolygonOffset(a0, a1) => ctx.polygon_offset(*a0, *a1),
+            Command::LineStipple(a0, a1) => ctx.line_stipple(*a0, *a1),
+            Command::PolygonStipple(a0) => ctx.polygon_stipple(**a0),
+            Command::PointParameter(a0, a1) => ctx.point_parameter(*a0, *a1),
         }
     }
 }
@@ -244,4 +256,12 @@ pub mod dirty {
     pub const COLOR_MATERIAL: Dirty = Dirty::LIGHTING;
     /// PopAttrib.
     pub const POP_ATTRIB: Dirty = Dirty::ALL;
+    /// PolygonOffset.
+    pub const POLYGON_OFFSET: Dirty = Dirty::RASTER;
+    /// LineStipple.
+    pub const LINE_STIPPLE: Dirty = Dirty::RASTER;
+    /// PolygonStipple.
+    pub const POLYGON_STIPPLE: Dirty = Dirty::FRAGMENT;
+    /// PointParameter.
+    pub const POINT_PARAMETER: Dirty = Dirty::RASTER;
 }

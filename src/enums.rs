@@ -765,3 +765,7 @@ pub const GL_CLAMP_TO_BORDER: u32 = 0x812D;
 // GL_WIN_phong_shading: per-pixel lighting as a shade model.
 pub const GL_PHONG_WIN: u32 = 0x80EA;
 pub const GL_PHONG_HINT_WIN: u32 = 0x80EB;
+pub const GL_POINT_SIZE_MIN: u32 = 0x8126;
+pub const GL_POINT_SIZE_MAX: u32 = 0x8127;
+pub const GL_POINT_FADE_THRESHOLD_SIZE: u32 = 0x8128;
+pub const GL_POINT_DISTANCE_ATTENUATION: u32 = 0x8129;

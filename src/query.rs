@@ -212,6 +212,14 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
             float(&[1.0, crate::pipeline::MAX_POINT_LINE_SIZE as f64])
         }
         GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => float(&[0.1f32 as f64]),
+        GL_POINT_SIZE_MIN => float(&[s.point.size_min as f64]),
+        GL_POINT_SIZE_MAX => float(&[s.point.size_max as f64]),
+        GL_POINT_FADE_THRESHOLD_SIZE => float(&[s.point.fade_threshold as f64]),
+        GL_POINT_DISTANCE_ATTENUATION => float(&s.point.distance_attenuation.map(|v| v as f64)),
+        GL_POLYGON_OFFSET_FACTOR => float(&[s.polygon.offset_factor as f64]),
+        GL_POLYGON_OFFSET_UNITS => float(&[s.polygon.offset_units as f64]),
+        GL_LINE_STIPPLE_PATTERN => int(&[s.line.stipple_pattern as f64]),
+        GL_LINE_STIPPLE_REPEAT => int(&[s.line.stipple_repeat as f64]),
         GL_PERSPECTIVE_CORRECTION_HINT => int(&[e(s.hint.perspective_correction.into())]),
         GL_POINT_SMOOTH_HINT => int(&[e(s.hint.point_smooth.into())]),
         GL_LINE_SMOOTH_HINT => int(&[e(s.hint.line_smooth.into())]),

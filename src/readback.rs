@@ -204,7 +204,21 @@ pub fn read<C: ColorStorage>(fb: &Framebuffer<C>, layout: &PackLayout, x: i32, y
         let dst_row = &mut out[start..start + o.width * pixel_bytes];
         let first = (o.y + row) * fb.width() + o.x;
         for (i, dst) in (first..first + o.width).zip(dst_row.chunks_exact_mut(pixel_bytes)) {
-            if layout.format == GL_DEPTH_COMPONENT {
+            if layout.format == GL_DEPTH_COMPONENT && layout.ty == GL_UNSIGNED_INT {
+                // Exact, as Mesa's _mesa_unpack_uint_z_row: the stored bits moved to the top, their top bits
+                // repeated below them.
+                let d = fb.depth[i];
+                let bits = match fb.depth_bits() {
+                    16 => d << 16 | d,
+                    24 => d << 8 | d >> 16,
+                    _ => d,
+                };
+                dst.copy_from_slice(&bits.to_ne_bytes());
+                if layout.swap {
+                    dst.reverse();
+                }
+                continue;
+            } else if layout.format == GL_DEPTH_COMPONENT {
                 vals[0] = (fb.depth[i] as f64 * depth_scale) as f32;
             } else {
                 let [r, g, b, a] = fb.pixels()[i].map(|c| c as f32 / 255.0);

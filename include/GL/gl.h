@@ -1525,6 +1525,14 @@ typedef double GLclampd;
 
 #define GL_PHONG_HINT_WIN 33003
 
+#define GL_POINT_SIZE_MIN 33062
+
+#define GL_POINT_SIZE_MAX 33063
+
+#define GL_POINT_FADE_THRESHOLD_SIZE 33064
+
+#define GL_POINT_DISTANCE_ATTENUATION 33065
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -2778,6 +2786,68 @@ void glDeleteLists(GLuint list,
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIsList.xml>.
  */
 GLAPI GLboolean glIsList(GLuint list);
+
+/**
+ * glPolygonOffset: the depth offset factor·max(|∂z/∂x|, |∂z/∂y|) + r·units of polygons whose mode's
+ * GL_POLYGON_OFFSET_FILL, _LINE or _POINT is enabled (r: the depth buffer's resolution, as llvmpipe scales it).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPolygonOffset.xml>.
+ */
+GLAPI
+void glPolygonOffset(GLfloat factor,
+                     GLfloat units);
+
+/**
+ * glLineStipple: `factor` is clamped to [1, 256]; bit (counter / factor) mod 16 of `pattern` says whether a
+ * pixel of a stippled line is drawn.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLineStipple.xml>.
+ */
+GLAPI
+void glLineStipple(GLint factor,
+                   GLushort pattern);
+
+/**
+ * glPolygonStipple: `mask` is a 32×32 bitmap laid out by the GL_UNPACK_* modes (alignment, row length, skip
+ * pixels and rows, LSB first), unpacked when the call is made (also when compiled into a list). A null `mask` is
+ * a no-op, as in Mesa.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPolygonStipple.xml>.
+ */
+GLAPI
+void glPolygonStipple(const GLubyte *mask);
+
+/**
+ * glGetPolygonStipple: writes the 32×32 bitmap to `mask` laid out by the GL_PACK_* modes; a null `mask` is a
+ * no-op, as in Mesa.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPolygonStipple.xml>.
+ */
+GLAPI
+void glGetPolygonStipple(GLubyte *mask);
+
+/**
+ * glPointParameterf: GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX, GL_POINT_FADE_THRESHOLD_SIZE (GL_INVALID_VALUE when
+ * negative); GL_POINT_DISTANCE_ATTENUATION takes three values (glPointParameterfv).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPointParameter.xml>.
+ */
+GLAPI
+void glPointParameterf(GLenum pname,
+                       GLfloat param);
+
+/**
+ * glPointParameterfv: `params` holds 3 values for GL_POINT_DISTANCE_ATTENUATION, 1 otherwise.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPointParameter.xml>.
+ */
+GLAPI void glPointParameterfv(GLenum pname, const GLfloat *params);
+
+/**
+ * glPointParameteri: as glPointParameterf with the value converted to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPointParameter.xml>.
+ */
+GLAPI void glPointParameteri(GLenum pname, GLint param);
+
+/**
+ * glPointParameteriv: as glPointParameterfv with the values converted to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPointParameter.xml>.
+ */
+GLAPI void glPointParameteriv(GLenum pname, const GLint *params);
 
 /**
  * glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as

@@ -273,4 +273,91 @@ impl<C: ColorStorage> Context<C> {
             Ok(())
         })
     }
+
+    /// glPolygonOffset: stores the factor and units (GL 1.5 §3.5.5); the plan scales the units by the depth
+    /// buffer's resolution.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, enums::GL_POLYGON_OFFSET_UNITS};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.polygon_offset(1.5, -2.0).unwrap();
+    /// assert_eq!(ctx.get(GL_POLYGON_OFFSET_UNITS).unwrap().floats().next(), Some(-2.0));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn polygon_offset(&mut self, factor: f32, units: f32) -> Result<(), GlError> {
+        self.command(dirty::POLYGON_OFFSET, |c| {
+            (c.state.polygon.offset_factor, c.state.polygon.offset_units) = (factor, units);
+            Ok(())
+        })
+    }
+
+    /// glLineStipple: the repeat factor clamped to [1, 256] and the pattern (GL 1.5 §3.4.2).
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.line_stipple(1000, 0x0F0F).unwrap();
+    /// assert_eq!((ctx.state().line.stipple_repeat, ctx.state().line.stipple_pattern), (256, 0x0F0F));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn line_stipple(&mut self, factor: i32, pattern: u16) -> Result<(), GlError> {
+        self.command(dirty::LINE_STIPPLE, |c| {
+            (c.state.line.stipple_repeat, c.state.line.stipple_pattern) = (factor.clamp(1, 256), pattern);
+            Ok(())
+        })
+    }
+
+    /// glPolygonStipple, with the bitmap already unpacked: rows bottom first, bit 31 of a row is column 0
+    /// (GL 1.5 §3.5.6).
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.polygon_stipple([0xAAAA_AAAA; 32]).unwrap();
+    /// assert_eq!(ctx.state().polygon_stipple.pattern[31], 0xAAAA_AAAA);
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn polygon_stipple(&mut self, pattern: [u32; 32]) -> Result<(), GlError> {
+        self.command(dirty::POLYGON_STIPPLE, |c| {
+            c.state.polygon_stipple.pattern = pattern;
+            Ok(())
+        })
+    }
+
+    /// glPointParameter (GL 1.4 §3.3): `pname` GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX, GL_POINT_FADE_THRESHOLD_SIZE
+    /// (`v[0]`) or GL_POINT_DISTANCE_ATTENUATION (`v`).
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, GlError, enums::*};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.point_parameter(GL_POINT_DISTANCE_ATTENUATION, [1.0, 0.5, 0.25]).unwrap();
+    /// assert_eq!(ctx.state().point.distance_attenuation, [1.0, 0.5, 0.25]);
+    /// assert_eq!(ctx.point_parameter(GL_POINT_SIZE_MIN, [-1.0, 0.0, 0.0]), Err(GlError::InvalidValue));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for another pname; GL_INVALID_VALUE for a negative size or threshold (as Mesa:
+    /// `v < 0`, so NaN passes); GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn point_parameter(&mut self, pname: u32, v: [f32; 3]) -> Result<(), GlError> {
+        self.command(dirty::POINT_PARAMETER, |c| {
+            let p = &mut c.state.point;
+            match pname {
+                GL_POINT_DISTANCE_ATTENUATION => p.distance_attenuation = v,
+                GL_POINT_SIZE_MIN | GL_POINT_SIZE_MAX | GL_POINT_FADE_THRESHOLD_SIZE if v[0] < 0.0 => {
+                    return Err(GlError::InvalidValue);
+                }
+                GL_POINT_SIZE_MIN => p.size_min = v[0],
+                GL_POINT_SIZE_MAX => p.size_max = v[0],
+                GL_POINT_FADE_THRESHOLD_SIZE => p.fade_threshold = v[0],
+                _ => return Err(GlError::InvalidEnum),
+            }
+            Ok(())
+        })
+    }
 }

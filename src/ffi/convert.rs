@@ -254,3 +254,94 @@ pub unsafe fn list_offsets(n: GLsizei, ty: GLenum, p: *const libc::c_void) -> Re
     }
     Ok(out.into_boxed_slice())
 }
+
+/// glPointParameter's pname: GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX, GL_POINT_FADE_THRESHOLD_SIZE or
+/// GL_POINT_DISTANCE_ATTENUATION (the scalar forms accept it too, with (v, 0, 0), as Mesa's do); GL_INVALID_ENUM
+/// otherwise.
+pub fn point_pname(pname: u32, _vector: bool) -> Result<u32, GlError> {
+    match pname {
+        GL_POINT_SIZE_MIN | GL_POINT_SIZE_MAX | GL_POINT_FADE_THRESHOLD_SIZE | GL_POINT_DISTANCE_ATTENUATION => Ok(pname),
+        _ => Err(GlError::InvalidEnum),
+    }
+}
+
+/// The values of glPointParameter{f,i}v: three for GL_POINT_DISTANCE_ATTENUATION, one (then 0, 0) otherwise.
+///
+/// # Safety
+/// `p` must be null or hold the pname's count of values.
+pub unsafe fn point_values<T: Copy + Default>(pname: u32, p: *const T, conv: impl Fn(T) -> f32) -> Result<[f32; 3], GlError> {
+    if pname == GL_POINT_DISTANCE_ATTENUATION {
+        // SAFETY: the caller provides three values.
+        Ok(unsafe { read_array::<T, 3>(p) }?.map(conv))
+    } else {
+        // SAFETY: the caller provides one value.
+        let [v] = unsafe { read_array::<T, 1>(p) }?;
+        Ok([conv(v), 0.0, 0.0])
+    }
+}
+
+/// Where row `row` of a 32-pixel-wide bitmap starts under `store` (GL 1.5 §3.6.4 for GL_BITMAP, as Mesa's
+/// `_mesa_image_address`): its byte offset and the bit offset of its first pixel.
+fn bitmap_row(store: &crate::state::PixelStore, row: usize) -> (usize, u32) {
+    let pixels = if store.row_length > 0 { store.row_length as usize } else { 32 };
+    let a = store.alignment.max(1) as usize;
+    let bytes_per_row = a * pixels.div_ceil(8 * a);
+    let skip = store.skip_pixels.max(0) as usize;
+    ((store.skip_rows.max(0) as usize + row) * bytes_per_row + skip / 8, (skip % 8) as u32)
+}
+
+/// Reads glPolygonStipple's 32×32 bitmap under the unpack modes `store` into rows of words (bit 31 = column 0),
+/// as Mesa's `_mesa_unpack_polygon_stipple`; None for a null pointer.
+///
+/// # Safety
+/// `p` must be null or hold the bitmap `store` describes.
+pub unsafe fn read_stipple(p: *const u8, store: &crate::state::PixelStore) -> Option<[u32; 32]> {
+    if p.is_null() {
+        return None;
+    }
+    let mut out = [0u32; 32];
+    for (row, word) in out.iter_mut().enumerate() {
+        let (start, bit) = bitmap_row(store, row);
+        for x in 0..32u32 {
+            let pos = bit + x;
+            // SAFETY: the caller provides the bitmap's bytes.
+            let byte = unsafe { p.add(start + (pos / 8) as usize).read() };
+            let shift = if store.lsb_first { pos % 8 } else { 7 - pos % 8 };
+            if byte >> shift & 1 != 0 {
+                *word |= 1 << (31 - x);
+            }
+        }
+    }
+    Some(out)
+}
+
+/// Writes the stipple `pattern` to `p` under the pack modes `store`, as Mesa's `_mesa_pack_bitmap` (which writes
+/// whole bytes: the bits of a row's first byte before the skipped pixels become 0); nothing for a null pointer.
+///
+/// # Safety
+/// `p` must be null or have room for the bitmap `store` describes.
+pub unsafe fn write_stipple(p: *mut u8, store: &crate::state::PixelStore, pattern: &[u32; 32]) {
+    if p.is_null() {
+        return;
+    }
+    for (row, &word) in pattern.iter().enumerate() {
+        let (start, bit) = bitmap_row(store, row);
+        let bytes = (bit as usize + 32).div_ceil(8);
+        for b in 0..bytes {
+            // Whole bytes: Mesa clears the partial first and last bytes before setting their pixels.
+            let mut v = 0u8;
+            for k in 0..8u32 {
+                let pos = b as u32 * 8 + k;
+                if pos < bit || pos >= bit + 32 {
+                    continue;
+                }
+                let x = pos - bit;
+                if word >> (31 - x) & 1 != 0 {
+                    v |= if store.lsb_first { 1 << k } else { 0x80 >> k };
+                }
+            }
+            // SAFETY: the caller provides room for the bitmap's bytes.
+            unsafe { p.add(start + b).write(v) };
+        }
+    }
+}

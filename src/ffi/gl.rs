@@ -1297,6 +1297,84 @@ pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
     cmd(|c| Ok(c.is_list(list) as GLboolean))
 }
 
+// ----- polygon offset, stipples and point parameters (GL 1.5 §3.3-§3.5) --------------------------------------------
+
+/// glPolygonOffset: the depth offset factor·max(|∂z/∂x|, |∂z/∂y|) + r·units of polygons whose mode's
+/// GL_POLYGON_OFFSET_FILL, _LINE or _POINT is enabled (r: the depth buffer's resolution, as llvmpipe scales it).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPolygonOffset.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
+    submit::<false>(|| Ok(Command::PolygonOffset(factor, units)), |ctx| { let a0: &f32 = &(factor); let a1: &f32 = &(units); ctx.polygon_offset(*a0, *a1) })
+}
+
+/// glLineStipple: `factor` is clamped to [1, 256]; bit (counter / factor) mod 16 of `pattern` says whether a
+/// pixel of a stippled line is drawn.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLineStipple.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
+    submit::<false>(|| Ok(Command::LineStipple(factor, pattern)), |ctx| { let a0: &i32 = &(factor); let a1: &u16 = &(pattern); ctx.line_stipple(*a0, *a1) })
+}
+
+/// glPolygonStipple: `mask` is a 32×32 bitmap laid out by the GL_UNPACK_* modes (alignment, row length, skip
+/// pixels and rows, LSB first), unpacked when the call is made (also when compiled into a list). A null `mask` is
+/// a no-op, as in Mesa.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPolygonStipple.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
+    with_current(|os| {
+        let unpack = os.ctx.state().pixel_store.unpack;
+        // SAFETY: the caller provides the bitmap the unpack modes describe, or null.
+        if let Some(p) = unsafe { read_stipple(mask, &unpack) } {
+            os.ctx.submit_decoded(Ok(Command::PolygonStipple(Box::new(p))), false);
+        } else if os.ctx.in_begin() && !os.ctx.compiling_list() {
+            os.ctx.record_error(GlError::InvalidOperation);
+        }
+    })
+}
+
+/// glGetPolygonStipple: writes the 32×32 bitmap to `mask` laid out by the GL_PACK_* modes; a null `mask` is a
+/// no-op, as in Mesa.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPolygonStipple.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
+    cmd(|c| {
+        let pack = c.state().pixel_store.pack;
+        let pattern = c.state().polygon_stipple.pattern;
+        // SAFETY: the caller provides room for the bitmap the pack modes describe, or null.
+        unsafe { write_stipple(mask, &pack, &pattern) };
+        Ok(())
+    })
+}
+
+/// glPointParameterf: GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX, GL_POINT_FADE_THRESHOLD_SIZE (GL_INVALID_VALUE when
+/// negative); GL_POINT_DISTANCE_ATTENUATION takes three values (glPointParameterfv).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPointParameter.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPointParameterf(pname: GLenum, param: GLfloat) {
+    submit::<false>(|| Ok(Command::PointParameter(point_pname(pname, false)?, [param, 0.0, 0.0])), |ctx| { let a0: &u32 = &(point_pname(pname, false)?); let a1: &[f32; 3] = &([param, 0.0, 0.0]); ctx.point_parameter(*a0, *a1) })
+}
+
+/// glPointParameterfv: `params` holds 3 values for GL_POINT_DISTANCE_ATTENUATION, 1 otherwise.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPointParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameterfv(pname: GLenum, params: *const GLfloat) {
+    submit::<false>(|| Ok(Command::PointParameter(point_pname(pname, true)?, unsafe { point_values(pname, params, |v| v) }?)), |ctx| { let a0: &u32 = &(point_pname(pname, true)?); let a1: &[f32; 3] = &(unsafe { point_values(pname, params, |v| v) }?); ctx.point_parameter(*a0, *a1) })
+}
+
+/// glPointParameteri: as glPointParameterf with the value converted to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPointParameter.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPointParameteri(pname: GLenum, param: GLint) {
+    submit::<false>(|| Ok(Command::PointParameter(point_pname(pname, false)?, [param as f32, 0.0, 0.0])), |ctx| { let a0: &u32 = &(point_pname(pname, false)?); let a1: &[f32; 3] = &([param as f32, 0.0, 0.0]); ctx.point_parameter(*a0, *a1) })
+}
+
+/// glPointParameteriv: as glPointParameterfv with the values converted to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPointParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameteriv(pname: GLenum, params: *const GLint) {
+    submit::<false>(|| Ok(Command::PointParameter(point_pname(pname, true)?, unsafe { point_values(pname, params, |v| v as f32) }?)), |ctx| { let a0: &u32 = &(point_pname(pname, true)?); let a1: &[f32; 3] = &(unsafe { point_values(pname, params, |v| v as f32) }?); ctx.point_parameter(*a0, *a1) })
+}
+
 // ----- attribute stacks (GL 1.5 §6.1.14) ---------------------------------------------------------------------------
 
 /// glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as

@@ -80,45 +80,70 @@ pub type SpanFn = fn(&FragState, &mut Band, &Setup, i32, i32, i32);
 /// kernel for keys without one (none yet: every GL 1.x depth comparison has its kernel). Both run compiled for
 /// the best instructions the CPU has (`simd::with_best_cpu`, whose detection std caches; same results either way).
 pub fn kernel(key: FragKey) -> SpanFn {
-    use CompareFunc::*;
-    match key.depth {
-        None => fast::<0>,
-        Some(Never) => |_, _, _, _, _, _| {},
-        Some(Less) => fast::<GL_LESS>,
-        Some(Equal) => fast::<GL_EQUAL>,
-        Some(LessEqual) => fast::<GL_LEQUAL>,
-        Some(Greater) => fast::<GL_GREATER>,
-        Some(NotEqual) => fast::<GL_NOTEQUAL>,
-        Some(GreaterEqual) => fast::<GL_GEQUAL>,
-        Some(Always) => fast::<GL_ALWAYS>,
+    match (key.offset, key.stipple) {
+        (false, false) => by_depth::<false, false>(key.depth),
+        (true, false) => by_depth::<true, false>(key.depth),
+        (false, true) => by_depth::<false, true>(key.depth),
+        (true, true) => by_depth::<true, true>(key.depth),
     }
 }
 
-/// The specialised kernel for the depth comparison `DEPTH` (its GLenum; 0: no test).
-fn fast<const DEPTH: u32>(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
-    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH>, f, fb, s, j, i0, i1 })
+/// The kernel for a depth comparison, with the polygon offset (`O`) and stipple (`S`) stages compiled in or out.
+fn by_depth<const O: bool, const S: bool>(depth: Option<CompareFunc>) -> SpanFn {
+    use CompareFunc::*;
+    match depth {
+        None => fast::<0, O, S>,
+        Some(Never) => |_, _, _, _, _, _| {},
+        Some(Less) => fast::<GL_LESS, O, S>,
+        Some(Equal) => fast::<GL_EQUAL, O, S>,
+        Some(LessEqual) => fast::<GL_LEQUAL, O, S>,
+        Some(Greater) => fast::<GL_GREATER, O, S>,
+        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S>,
+        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S>,
+        Some(Always) => fast::<GL_ALWAYS, O, S>,
+    }
+}
+
+/// The specialised kernel for the depth comparison `DEPTH` (its GLenum; 0: no test), with the polygon offset
+/// (`O`) and the polygon stipple (`S`) stages or without them.
+fn fast<const DEPTH: u32, const O: bool, const S: bool>(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
+    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S>, f, fb, s, j, i0, i1 })
 }
 
 /// The general kernel: the same stages over the same 8-lane arrays as the specialised kernels, reading every
 /// choice from the state at run time. It serves any fragment state; `tests/kernels.rs` checks that each
 /// specialised kernel gives the same bytes.
 pub fn general(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
-    crate::simd::with_best_cpu(Span { depth: Runtime(f.depth.func), f, fb, s, j, i0, i1 })
+    crate::simd::with_best_cpu(Span { depth: Runtime(f.depth.func, f.offset, f.stipple.is_some()), f, fb, s, j, i0, i1 })
 }
 
-/// A kernel's depth comparison: a constant (`Fixed`) or the state's, read at run time (`Runtime`).
+/// A kernel's depth comparison and optional stages: constants (`Fixed`) or the state's, read at run time
+/// (`Runtime`).
 trait DepthTest: Copy {
+    /// Whether fragment depths take the primitive's polygon offset.
+    fn offset(self) -> bool;
+    /// Whether filled triangles are stippled.
+    fn stipple(self) -> bool;
     /// Whether the depth test runs.
     fn enabled(self) -> bool;
     /// Whether an incoming depth passes against the stored one.
     fn passes(self, z: u32, stored: u32) -> bool;
 }
 
-/// The comparison with GLenum `D` compiled in (0: no test).
+/// The comparison with GLenum `D` compiled in (0: no test), and whether the offset (`O`) and stipple (`S`) stages
+/// run.
 #[derive(Clone, Copy)]
-struct Fixed<const D: u32>;
+struct Fixed<const D: u32, const O: bool, const S: bool>;
 
-impl<const D: u32> DepthTest for Fixed<D> {
+impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
+    #[inline(always)]
+    fn offset(self) -> bool {
+        O
+    }
+    #[inline(always)]
+    fn stipple(self) -> bool {
+        S
+    }
     #[inline(always)]
     fn enabled(self) -> bool {
         D != 0
@@ -137,11 +162,19 @@ impl<const D: u32> DepthTest for Fixed<D> {
     }
 }
 
-/// The state's comparison, read at run time (None: no test).
+/// The state's comparison (None: no test), offset and stipple, read at run time.
 #[derive(Clone, Copy)]
-struct Runtime(Option<CompareFunc>);
+struct Runtime(Option<CompareFunc>, bool, bool);
 
 impl DepthTest for Runtime {
+    #[inline(always)]
+    fn offset(self) -> bool {
+        self.1
+    }
+    #[inline(always)]
+    fn stipple(self) -> bool {
+        self.2
+    }
     #[inline(always)]
     fn enabled(self) -> bool {
         self.0.is_some()
@@ -183,13 +216,18 @@ fn span_body<D: DepthTest>(d: D, plan: &FragState, fb: &mut Band, s: &Setup, j: 
         None => u32::MAX,
         Some(m) => (0..4).fold(0u32, |acc, ch| if m[ch] { acc | 0xFF << (8 * ch) } else { acc }),
     };
+    // The stipple row of a filled triangle (bit 31: columns ≡ 0 mod 32); all ones otherwise.
+    let stipple = match (d.stipple() && s.filled, &plan.stipple) {
+        (true, Some(rows)) => rows[(j & 31) as usize],
+        _ => u32::MAX,
+    };
     let mut i = i0;
     while i + LANES as i32 <= i1 {
-        group(d, plan, fb, s, row + i as usize, i, j as f32, LANES, write);
+        group(d, plan, fb, s, row + i as usize, i, j as f32, LANES, write, stipple);
         i += LANES as i32;
     }
     if i < i1 {
-        group(d, plan, fb, s, row + i as usize, i, j as f32, (i1 - i) as usize, write);
+        group(d, plan, fb, s, row + i as usize, i, j as f32, (i1 - i) as usize, write, stipple);
     }
 }
 
@@ -206,22 +244,37 @@ fn group<D: DepthTest>(
     fj: f32,
     n: usize,
     write: u32,
+    stipple: u32,
 ) {
     let fi: [f32; LANES] = std::array::from_fn(|k| (i + k as i32) as f32);
     let mut live: [bool; LANES] = std::array::from_fn(|k| k < n);
+    if d.stipple() {
+        // Column i takes bit 31 − (i mod 32) of the row.
+        let bits = stipple.rotate_left((i & 31) as u32);
+        for (k, l) in live.iter_mut().enumerate() {
+            *l &= bits << k & 0x8000_0000 != 0;
+        }
+        if !live.contains(&true) {
+            return;
+        }
+    }
     if d.enabled() {
         let depth = plan.depth;
+        // The polygon offset is added to the interpolated depth, before the clamp to [0, 1] (llvmpipe).
+        let off = if d.offset() { s.z_offset } else { 0.0 };
+        let z_at = |k: usize| if d.offset() { s.z.at(fi[k], fj) + off } else { s.z.at(fi[k], fj) };
         let z: [u32; LANES] = if let Some(p) = &s.z64 {
             let max = depth.max as f64;
             std::array::from_fn(|k| {
                 let v = p.at(fi[k] as f64, fj as f64);
+                let v = if d.offset() { v + off as f64 } else { v };
                 rint_u32(if v > 0.0 { v.min(1.0) } else { 0.0 } * max)
             })
         } else if depth.max <= 0xFF_FFFF {
             let max = depth.max as f32;
-            std::array::from_fn(|k| depth_f32(s.z.at(fi[k], fj), max))
+            std::array::from_fn(|k| depth_f32(z_at(k), max))
         } else {
-            std::array::from_fn(|k| depth_to_fixed(s.z.at(fi[k], fj), depth.max))
+            std::array::from_fn(|k| depth_to_fixed(z_at(k), depth.max))
         };
         // A whole vector is read and written back where the band has room past the span (the lanes past it are
         // written back unchanged); only at the band's very end are the `n` pixels copied one by one.

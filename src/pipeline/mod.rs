@@ -64,6 +64,8 @@ struct Work {
     verts: Vec<ClipVertex>,
     clipped: Vec<(u32, bool)>,
     tmp: Vec<(u32, bool)>,
+    /// The line stipple counter (gallium's draw module: pixels along the lines since the last reset).
+    stipple: u32,
 }
 
 /// Batches with more primitives than this are set up in parallel, this many at a time.
@@ -164,7 +166,8 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
     // Primitives are set up in order into lists that go to the bins in order, so that the image does not depend
     // on how many run at once.
     let clip = &s.clip[..];
-    if s.prims.len() > 2 * SETUP_CHUNK {
+    // The line stipple counter runs on from primitive to primitive, so stippled batches are set up in one run.
+    if s.prims.len() > 2 * SETUP_CHUNK && plan.line_stipple.is_none() {
         use rayon::prelude::*;
         let lists: Vec<Vec<Setup>> = s
             .prims
@@ -205,13 +208,75 @@ fn set_up<S: PrimitiveSink>(
     work: &mut Work,
     sink: &mut S,
 ) {
-    for &p in prims {
+    work.stipple = 0;
+    let stipple = plan.line_stipple.is_some();
+    for (k, &p) in prims.iter().enumerate() {
+        if stipple && resets_stipple(batch.mode, k) {
+            work.stipple = 0;
+        }
         match p {
-            Prim::Point(v) => point(plan, sink, &clip[v as usize]),
-            Prim::Line(v, provoking) => line(plan, sink, clip, v, provoking),
+            Prim::Point(v) => point(plan, sink, &clip[v as usize], &mut work.stipple),
+            Prim::Line(v, provoking) => line(plan, sink, clip, v, provoking, &mut work.stipple),
             Prim::Triangle(v, provoking, edges) => triangle(plan, sink, clip, work, v, provoking, edges, batch),
         }
     }
+}
+
+/// Whether the `k`th primitive of a batch of `mode` resets the line stipple counter, as gallium's decomposition
+/// flags it (DRAW_PIPE_RESET_STIPPLE): every independent line, point and triangle, the first segment of a strip
+/// or loop (its closing segment goes on), the first triangle of each quad and of a polygon.
+fn resets_stipple(mode: Primitive, k: usize) -> bool {
+    match mode {
+        Primitive::LineStrip | Primitive::LineLoop | Primitive::Polygon => k == 0,
+        Primitive::Quads | Primitive::QuadStrip => k % 2 == 0,
+        _ => true,
+    }
+}
+
+/// Sends the segment a → b to `sink`, cut into the pieces the line stipple draws when it is enabled (gallium's
+/// draw_pipe_stipple.c): the length is max(|Δx|, |Δy|) in window coordinates, ceil(length) pixels are tested
+/// against bit (counter / factor) mod 16 of the pattern, counter + i for pixel i, and each run of drawn pixels
+/// [i0, i1) becomes the segment from t = i0 / length to i1 / length (the last to t = 1), its vertices
+/// interpolated linearly in window space; the counter then advances by ceil(length).
+fn stippled_line<S: PrimitiveSink>(
+    plan: &Plan,
+    sink: &mut S,
+    a: &WindowVertex,
+    b: &WindowVertex,
+    flat: Option<FlatColors>,
+    counter: &mut u32,
+) {
+    let Some(st) = plan.line_stipple else {
+        return sink.line(plan, a, b, flat);
+    };
+    let (x0, y0, x1, y1) = (a.window.x, a.window.y, b.window.x, b.window.y);
+    let dx = if x0 > x1 { x0 - x1 } else { x1 - x0 };
+    let dy = if y0 > y1 { y0 - y1 } else { y1 - y0 };
+    let length = if dx > dy { dx } else { dy };
+    // Clipping keeps lines within the guard band; the bound only keeps a hostile length from looping for long.
+    let n = if length.is_finite() { length.ceil().min((1u32 << 24) as f32) as u32 } else { 0 };
+    let emit = |sink: &mut S, t0: f32, t1: f32| {
+        let v0 = if t0 > 0.0 { a.lerp(b, t0) } else { *a };
+        let v1 = if t1 < 1.0 { a.lerp(b, t1) } else { *b };
+        sink.line(plan, &v0, &v1, flat);
+    };
+    let (mut start, mut on) = (0.0f32, false);
+    for i in 0..n {
+        let bit = (counter.wrapping_add(i) / st.factor) & 0xF;
+        let drawn = st.pattern >> bit & 1 != 0;
+        if drawn != on {
+            if on {
+                emit(sink, start / length, i as f32 / length);
+            } else {
+                start = i as f32;
+            }
+            on = drawn;
+        }
+    }
+    if on && start < length {
+        emit(sink, start / length, 1.0);
+    }
+    *counter = counter.wrapping_add(n);
 }
 
 /// Transforms (and lights) the batch's vertices into `out`, in chunks that run in parallel for large batches:
@@ -254,7 +319,9 @@ impl crate::simd::Kernel for VertexChunk<'_, '_> {
     }
 }
 
-fn point<S: PrimitiveSink>(plan: &Plan, sink: &mut S, v: &ClipVertex) {
+fn point<S: PrimitiveSink>(plan: &Plan, sink: &mut S, v: &ClipVertex, stipple: &mut u32) {
+    // A point passing the draw module's stipple stage resets its counter.
+    *stipple = 0;
     if clip::point_inside_user(v, &plan.user_clip) {
         sink.point(plan, &viewport::to_window(plan, v));
     }
@@ -265,7 +332,14 @@ fn flat_colors(plan: &Plan, p: &ClipVertex, back: bool) -> Option<FlatColors> {
     plan.flat.then_some(if back { (p.attrs[BACK_COLOR], p.attrs[BACK_SPEC]) } else { (p.attrs[COLOR], p.attrs[SPEC]) })
 }
 
-fn line<S: PrimitiveSink>(plan: &Plan, sink: &mut S, clip: &[ClipVertex], v: [u32; 2], provoking: u32) {
+fn line<S: PrimitiveSink>(
+    plan: &Plan,
+    sink: &mut S,
+    clip: &[ClipVertex],
+    v: [u32; 2],
+    provoking: u32,
+    stipple: &mut u32,
+) {
     let (a, b) = (clip[v[0] as usize], clip[v[1] as usize]);
     let user = &plan.user_clip;
     let code = |c| clip::outcode_all(c, user);
@@ -278,7 +352,7 @@ fn line<S: PrimitiveSink>(plan: &Plan, sink: &mut S, clip: &[ClipVertex], v: [u3
     };
     let (wa, wb) = (to_win(&na, ca != 0), to_win(&nb, cb != 0));
     // Lines always take the front colours (GL 1.5 §2.14.1).
-    sink.line(plan, &wa, &wb, flat_colors(plan, &clip[provoking as usize], false));
+    stippled_line(plan, sink, &wa, &wb, flat_colors(plan, &clip[provoking as usize], false), stipple);
 }
 
 /// Clips, culls and sets up one triangle of the batch.
@@ -317,7 +391,7 @@ fn triangle<S: PrimitiveSink>(
     if codes[0] | codes[1] | codes[2] == 0 {
         let w =
             [viewport::to_window(plan, tri[0]), viewport::to_window(plan, tri[1]), viewport::to_window(plan, tri[2])];
-        clipped_triangle(plan, sink, [&w[0], &w[1], &w[2]], edges, provoking, phong);
+        clipped_triangle(plan, sink, [&w[0], &w[1], &w[2]], edges, provoking, phong, &mut work.stipple);
         return;
     }
     if codes[0] & codes[1] & codes[2] != 0 || tri.iter().any(|t| t.clip.is_nan()) {
@@ -349,7 +423,11 @@ fn triangle<S: PrimitiveSink>(
         if k == 2 && idx[2].1 {
             e |= 4;
         }
-        clipped_triangle(plan, sink, [&w[0], &w[1], &w[2]], e, provoking, phong);
+        // The clipper's first triangle resets the stipple counter (DRAW_PIPE_RESET_STIPPLE).
+        if k == 2 {
+            work.stipple = 0;
+        }
+        clipped_triangle(plan, sink, [&w[0], &w[1], &w[2]], e, provoking, phong, &mut work.stipple);
     }
 }
 
@@ -362,6 +440,7 @@ fn clipped_triangle<S: PrimitiveSink>(
     edges: u8,
     provoking: &ClipVertex,
     phong: Option<&[lighting::Products; 2]>,
+    stipple: &mut u32,
 ) {
     let unfilled = plan.polygon_mode != [PolygonMode::Fill; 2];
     let snapped = if unfilled { None } else { Some(setup::snap_triangle(w)) };
@@ -392,8 +471,23 @@ fn clipped_triangle<S: PrimitiveSink>(
         Some(f) => [&f[0], &f[1], &f[2]],
         None => w,
     };
-    match plan.polygon_mode[if front { 0 } else { 1 }] {
+    let mode = plan.polygon_mode[if front { 0 } else { 1 }];
+    // The draw module's offset stage: the three vertices' depths move by the triangle's offset, saturated.
+    let offset: Option<[WindowVertex; 3]> = match &plan.offset {
+        Some(o) if o.per_vertex && o.applies(mode) => {
+            let dz = setup::vertex_offset(w, o);
+            Some([w[0].offset_depth(dz), w[1].offset_depth(dz), w[2].offset_depth(dz)])
+        }
+        _ => None,
+    };
+    let w = match &offset {
+        Some(f) => [&f[0], &f[1], &f[2]],
+        None => w,
+    };
+    match mode {
         PolygonMode::Fill => {
+            // A triangle passing the stipple stage resets its counter.
+            *stipple = 0;
             let snapped = match snapped {
                 Some(Some(s)) => s,
                 _ => match setup::snap_triangle(w) {
@@ -409,7 +503,7 @@ fn clipped_triangle<S: PrimitiveSink>(
             // Edges in llvmpipe's order: v2→v0, v0→v1, v1→v2.
             for (k, a, b) in [(2usize, 2usize, 0usize), (0, 0, 1), (1, 1, 2)] {
                 if edges & (1 << k) != 0 {
-                    sink.line(plan, w[a], w[b], flat);
+                    stippled_line(plan, sink, w[a], w[b], flat, stipple);
                 }
             }
         }
@@ -420,6 +514,7 @@ fn clipped_triangle<S: PrimitiveSink>(
                     if let Some((c, sc)) = flat {
                         (p.attrs[COLOR], p.attrs[SPEC]) = (c, sc);
                     }
+                    *stipple = 0;
                     sink.point(plan, &p);
                 }
             }

@@ -79,6 +79,11 @@ pub struct Setup {
     pub z64: Option<Plane64>,
     /// Per-pixel lighting (GL_PHONG_WIN), replacing the colour planes.
     pub phong: Option<Box<PhongSetup>>,
+    /// The polygon offset added to each fragment's depth when the fragment state says so (`FragState::offset`;
+    /// 0 for lines and points).
+    pub z_offset: f32,
+    /// A filled triangle: the polygon stipple applies (`FragState::stipple`).
+    pub filled: bool,
 }
 
 /// What a fragment needs to be lit per pixel: interpolated eye position and normal (planes over pixels, holding
@@ -308,6 +313,7 @@ pub fn triangle<'o>(
     flat: Option<FlatColors>,
     separate: bool,
     precise: bool,
+    offset: Option<&crate::plan::OffsetPlan>,
     out: &'o mut Vec<Setup>,
 ) -> Option<&'o mut Setup> {
     let (mut p, mut v) = (s.p, v);
@@ -322,8 +328,42 @@ pub fn triangle<'o>(
     let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
     let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
     let z64 = precise.then(|| Plane64::through(v));
-    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, phong: None });
+    let z_offset = offset.map_or(0.0, |o| fragment_offset(v, o));
+    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, phong: None, z_offset, filled: true });
     out.last_mut()
+}
+
+/// The polygon offset of a filled triangle as llvmpipe's setup computes it (lp_state_setup.c, in f32 without fused
+/// operations): with d01 = v0 − v1 and d20 = v2 − v0 in window coordinates and ooa = 1 / (dx01·dy20 − dy01·dx20),
+/// ∂z/∂x = |(dz20·dy01 − dy20·dz01)·ooa|, ∂z/∂y = |(dx20·dz01 − dz20·dx01)·ooa|, and the offset is
+/// units + factor · max (the larger, or ∂z/∂y unless ∂z/∂x is greater or either is NaN: an unordered compare).
+fn fragment_offset(v: [&WindowVertex; 3], o: &crate::plan::OffsetPlan) -> f32 {
+    let (p0, p1, p2) = (v[0].window, v[1].window, v[2].window);
+    let d01 = p0 - p1;
+    let d20 = p2 - p0;
+    let ooa = 1.0 / (d01.x * d20.y - d01.y * d20.x);
+    let dzdx = ((d20.z * d01.y - d20.y * d01.z) * ooa).abs();
+    let dzdy = ((d20.x * d01.z - d20.z * d01.x) * ooa).abs();
+    let max = if !(dzdx <= dzdy) { dzdx } else { dzdy };
+    o.units + max * o.factor
+}
+
+/// The polygon offset of a triangle as gallium's draw module computes it for the triangles it handles
+/// (draw_pipe_offset.c, f32 without fused operations): with e = v0 − v2, f = v1 − v2, det = ex·fy − ey·fx,
+/// ∂z/∂x = |(ey·fz − ez·fy) / det|, ∂z/∂y = |(ez·fx − ex·fz) / det| (as products with 1/det), and the offset is
+/// units + max(∂z/∂x, ∂z/∂y) · factor.
+pub fn vertex_offset(v: [&WindowVertex; 3], o: &crate::plan::OffsetPlan) -> f32 {
+    let (v0, v1, v2) = (v[0].window, v[1].window, v[2].window);
+    let e = v0 - v2;
+    let f = v1 - v2;
+    let det = e.x * f.y - e.y * f.x;
+    let inv_det = 1.0 / det;
+    let a = e.y * f.z - e.z * f.y;
+    let b = e.z * f.x - e.x * f.z;
+    let dzdx = (a * inv_det).abs();
+    let dzdy = (b * inv_det).abs();
+    let max = if dzdx > dzdy { dzdx } else { dzdy };
+    o.units + max * o.factor
 }
 
 #[inline]
@@ -497,7 +537,7 @@ pub fn line(
         let (dadx, dady) = if x_major { (dz, 0.0) } else { (0.0, dz) };
         Plane64 { a00: a.z64 - dadx * x0 - dady * y0, dadx, dady }
     });
-    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, phong: None })
+    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, phong: None, z_offset: 0.0, filled: false })
 }
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
@@ -540,6 +580,8 @@ pub fn point(
         spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.attrs[SPEC][i] * w))),
         z64: precise.then_some(Plane64 { a00: v.z64, dadx: 0.0, dady: 0.0 }),
         phong: None,
+        z_offset: 0.0,
+        filled: false,
     })
 }
 
@@ -579,7 +621,7 @@ mod tests {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
         let mut out = Vec::new();
-        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false, &mut out).unwrap();
+        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false, None, &mut out).unwrap();
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
             let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);

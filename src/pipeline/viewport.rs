@@ -39,6 +39,31 @@ impl WindowVertex {
     }
 }
 
+impl WindowVertex {
+    /// The vertex at t of the way to `b`, every component a + t·(b − a) in window space (gallium's
+    /// `screen_interp`, for the pieces of a stippled line).
+    #[inline]
+    pub fn lerp(&self, b: &WindowVertex, t: f32) -> WindowVertex {
+        let l = |x: f32, y: f32| x + t * (y - x);
+        let window = Vec3::new(l(self.window.x, b.window.x), l(self.window.y, b.window.y), l(self.window.z, b.window.z));
+        let attrs = std::array::from_fn(|s| {
+            let (p, q) = (self.attrs[s], b.attrs[s]);
+            Vec4::new(l(p.x, q.x), l(p.y, q.y), l(p.z, q.z), l(p.w, q.w))
+        });
+        let z64 = self.z64 + t as f64 * (b.z64 - self.z64);
+        WindowVertex { window, oow: l(self.oow, b.oow), attrs, z64 }
+    }
+
+    /// The vertex with its depth moved by a polygon offset `dz` and saturated (the draw module's offset stage).
+    #[inline]
+    pub fn offset_depth(&self, dz: f32) -> WindowVertex {
+        let mut v = *self;
+        v.window.z = super::saturate(self.window.z + dz);
+        v.z64 = (self.z64 + dz as f64).clamp(0.0, 1.0);
+        v
+    }
+}
+
 /// Divides by w and applies the viewport, as the vertex shader does (fused multiply-adds).
 #[inline]
 pub fn to_window(plan: &Plan, v: &ClipVertex) -> WindowVertex {

@@ -1,5 +1,5 @@
 //! The fragment part of the plan (GL 1.5 §4.1): what the fragment stage does with a primitive's fragments, fixed
-//! when the primitive is drawn (depth test and write, colour mask).
+//! when the primitive is drawn (depth test and write, colour mask, polygon offset and stipple of filled triangles).
 
 use crate::state::CompareFunc;
 
@@ -24,6 +24,12 @@ pub struct FragState {
     pub color_mask: Option<[bool; 4]>,
     /// Whether any colour channel is written.
     pub color_write: bool,
+    /// Filled triangles carry a polygon offset (`Setup::z_offset`) that is added to each fragment's depth, as
+    /// llvmpipe's fragment shader adds it.
+    pub offset: bool,
+    /// The polygon stipple of filled triangles (GL_POLYGON_STIPPLE), by y-down row mod 32 (bit 31: column 0 mod
+    /// 32); None when disabled.
+    pub stipple: Option<[u32; 32]>,
 }
 
 impl FragState {
@@ -36,11 +42,13 @@ impl FragState {
     ///     depth: DepthPlan { func: Some(CompareFunc::Less), write: true, max: 0xFF_FFFF },
     ///     color_mask: None,
     ///     color_write: true,
+    ///     offset: false,
+    ///     stipple: None,
     /// };
-    /// assert_eq!(f.key(), FragKey { depth: Some(CompareFunc::Less) });
+    /// assert_eq!(f.key(), FragKey { depth: Some(CompareFunc::Less), offset: false, stipple: false });
     /// ```
     pub fn key(&self) -> FragKey {
-        FragKey { depth: self.depth.func }
+        FragKey { depth: self.depth.func, offset: self.offset, stipple: self.stipple.is_some() }
     }
 }
 
@@ -52,4 +60,8 @@ impl FragState {
 pub struct FragKey {
     /// The depth comparison (None: no depth test).
     pub depth: Option<CompareFunc>,
+    /// Fragments' depths take the primitive's polygon offset.
+    pub offset: bool,
+    /// Filled triangles are stippled.
+    pub stipple: bool,
 }

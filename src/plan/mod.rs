@@ -59,6 +59,46 @@ pub struct UserClip {
     pub planes64: [DVec4; MAX_CLIP_PLANES],
 }
 
+/// Polygon offset (glPolygonOffset, GL 1.5 §3.5.5) as llvmpipe applies it: the offset of a polygon is
+/// `units + factor · max(|∂z/∂x|, |∂z/∂y|)` in f32, with the slopes from its window-space plane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OffsetPlan {
+    /// glPolygonOffset's factor.
+    pub factor: f32,
+    /// glPolygonOffset's units times twice the minimum resolvable difference of the depth buffer, as llvmpipe's
+    /// key holds it: (f32)(units · (1 / (2^bits − 1)) · 2), computed in f64 (a framebuffer without depth counts as
+    /// 24 bits).
+    pub units: f32,
+    /// GL_POLYGON_OFFSET_FILL, _LINE, _POINT: which polygon modes are offset.
+    pub modes: [bool; 3],
+    /// The draw module applies it (llvmpipe's pipeline is on: an unfilled mode or a stipple): to the three window
+    /// vertices of each clipped triangle, saturated, before the polygon mode. Otherwise llvmpipe's setup computes
+    /// it for filled triangles and the fragment stage adds it to each fragment's depth before the depth clamp.
+    pub per_vertex: bool,
+}
+
+impl OffsetPlan {
+    /// Whether polygons drawn in `mode` are offset.
+    #[inline]
+    pub fn applies(&self, mode: PolygonMode) -> bool {
+        self.modes[match mode {
+            PolygonMode::Fill => 0,
+            PolygonMode::Line => 1,
+            PolygonMode::Point => 2,
+        }]
+    }
+}
+
+/// Line stipple (glLineStipple, GL 1.5 §3.4.2) as gallium's draw module applies it: lines are cut into the
+/// segments the pattern draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LineStipple {
+    /// The pattern, bit 0 first.
+    pub pattern: u16,
+    /// The repeat factor, 1 to 256.
+    pub factor: u32,
+}
+
 /// Everything the pipeline needs, derived from `State` and the framebuffer size.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plan {
@@ -106,6 +146,10 @@ pub struct Plan {
     /// Gallium's draw pipeline handles the primitives (an unfilled polygon mode, or two-sided lighting), which
     /// splits quads along v1-v3.
     pub draw_pipeline: bool,
+    /// Polygon offset, when an offset mode is enabled.
+    pub offset: Option<OffsetPlan>,
+    /// Line stipple, when enabled.
+    pub line_stipple: Option<LineStipple>,
     /// The attribute slots the batch's vertices carry through clipping, the viewport and setup (`slots`): the
     /// colour, the secondary colour when separate, the back colours for two-sided lighting, eye position and
     /// normal for per-pixel lighting.
@@ -161,6 +205,8 @@ impl Plan {
                 depth: DepthPlan { func: None, write: false, max: 0 },
                 color_mask: None,
                 color_write: true,
+                offset: false,
+                stipple: None,
             },
             point_size: 1.0,
             line_width: 1.0,
@@ -169,6 +215,8 @@ impl Plan {
             two_side: false,
             separate_specular: false,
             draw_pipeline: false,
+            offset: None,
+            line_stipple: None,
             slots: Slots::new(false, false, false),
         };
         p.update(Dirty::ALL, state, fb);
@@ -244,7 +292,32 @@ impl Plan {
                 lighting.as_ref().is_some_and(|l| l.two_side) && !matches!(self.cull, Cull::Back | Cull::All);
             self.separate_specular = lighting.as_ref().is_some_and(|l| l.separate_specular);
             let unfilled = state.polygon.polygon_mode != [PolygonMode::Fill; 2];
-            self.draw_pipeline = unfilled || self.two_side;
+            let poly = &state.polygon;
+            // llvmpipe hands unfilled polygons and the polygon stipple to gallium's draw module (`need_pipeline`
+            // in lp_state_rasterizer.c), which then applies the polygon offset too. (Mesa 22.3's llvmpipe keeps
+            // offsetting filled triangles itself under the line stipple: c_tests/offset_fill.c.)
+            let lp_pipeline = unfilled || poly.stipple;
+            let offset_on = poly.offset_fill || poly.offset_line || poly.offset_point;
+            self.offset = offset_on.then(|| {
+                let bits = match fb.depth_bits() {
+                    0 => 24,
+                    b => b,
+                };
+                let mrd = 1.0 / ((1u64 << bits) - 1) as f64;
+                OffsetPlan {
+                    factor: poly.offset_factor,
+                    units: (poly.offset_units as f64 * mrd * 2.0) as f32,
+                    modes: [poly.offset_fill, poly.offset_line, poly.offset_point],
+                    per_vertex: lp_pipeline,
+                }
+            });
+            self.line_stipple = state.line.stipple.then_some(LineStipple {
+                pattern: state.line.stipple_pattern,
+                factor: state.line.stipple_repeat as u32,
+            });
+            // Triangles go through the draw module's stages for the polygon stipple, an offset it applies, and
+            // two-sided lighting.
+            self.draw_pipeline = unfilled || self.two_side || poly.stipple || (lp_pipeline && offset_on);
             self.slots = Slots::new(self.separate_specular, self.two_side, self.phong);
             self.ccw_is_front = state.polygon.front_face == FrontFace::CounterClockwise;
             self.polygon_mode = state.polygon.polygon_mode;
@@ -253,8 +326,14 @@ impl Plan {
             self.point_size = state.point.size;
             self.line_width = state.line.width;
         }
-        if dirty.any(Dirty::FRAGMENT) {
+        if dirty.any(Dirty::FRAGMENT | Dirty::RASTER) {
             let depth_on = state.depth.test && fb.depth_bits() > 0;
+            // The polygon stipple in y-down rows: row j takes GL row (FBH − 1 − j) mod 32, as Mesa's state tracker
+            // inverts the pattern for gallium's upper-left origin.
+            let stipple = state.polygon.stipple.then(|| {
+                let h = fb.height() as i64;
+                std::array::from_fn(|k| state.polygon_stipple.pattern[((h - 1 - k as i64) & 31) as usize])
+            });
             let mask = state.color_buffer.writemask;
             self.frag = FragState {
                 depth: DepthPlan {
@@ -264,6 +343,8 @@ impl Plan {
                 },
                 color_mask: if mask == [true; 4] { None } else { Some(mask) },
                 color_write: mask.iter().any(|&b| b),
+                offset: self.offset.is_some_and(|o| o.modes[0] && !o.per_vertex),
+                stipple,
             };
         }
     }

@@ -132,6 +132,7 @@ server_groups! {
     GL_POINT_BIT => point: PointAttrib,
     GL_LINE_BIT => line: LineAttrib,
     GL_POLYGON_BIT => polygon: PolygonAttrib,
+    GL_POLYGON_STIPPLE_BIT => polygon_stipple: PolygonStippleAttrib,
     GL_LIGHTING_BIT => lighting: LightingAttrib,
     GL_DEPTH_BUFFER_BIT => depth: DepthAttrib,
     GL_VIEWPORT_BIT => viewport: ViewportAttrib,

@@ -391,6 +391,18 @@ capabilities! {
         Lighting = GL_LIGHTING => s.lighting.enabled, LIGHTING;
         /// GL_COLOR_MATERIAL (lighting group)
         ColorMaterial = GL_COLOR_MATERIAL => s.lighting.color_material.enabled, LIGHTING;
+        /// GL_POLYGON_OFFSET_FILL (polygon group)
+        PolygonOffsetFill = GL_POLYGON_OFFSET_FILL => s.polygon.offset_fill, RASTER;
+        /// GL_POLYGON_OFFSET_LINE (polygon group)
+        PolygonOffsetLine = GL_POLYGON_OFFSET_LINE => s.polygon.offset_line, RASTER;
+        /// GL_POLYGON_OFFSET_POINT (polygon group)
+        PolygonOffsetPoint = GL_POLYGON_OFFSET_POINT => s.polygon.offset_point, RASTER;
+        /// GL_POLYGON_STIPPLE (polygon group)
+        PolygonStipple = GL_POLYGON_STIPPLE => s.polygon.stipple, RASTER;
+        /// GL_POLYGON_SMOOTH (polygon group; stored, and like llvmpipe softgl draws polygons unsmoothed)
+        PolygonSmooth = GL_POLYGON_SMOOTH => s.polygon.smooth, NONE;
+        /// GL_LINE_STIPPLE (line group)
+        LineStipple = GL_LINE_STIPPLE => s.line.stipple, RASTER;
     }
     indexed {
         /// GL_LIGHT0 + i, i < GL_MAX_LIGHTS (lighting group)
@@ -653,8 +665,7 @@ pub struct ViewportAttrib {
     pub depth_range: [f32; 2],
 }
 
-/// The polygon group (GL_POLYGON_BIT; GL 1.5 table 6.10, "polygon" attribute). Polygon smooth, stipple enable and
-/// offset join it when softgl has them.
+/// The polygon group (GL_POLYGON_BIT; GL 1.5 table 6.10, "polygon" attribute).
 ///
 /// ```
 /// # use softgl::state::PolygonAttrib;
@@ -665,7 +676,7 @@ pub struct ViewportAttrib {
 /// ctx.polygon_mode(Face::Back, PolygonMode::Line).unwrap();
 /// assert_eq!(ctx.state().polygon.polygon_mode, [PolygonMode::Fill, PolygonMode::Line]);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PolygonAttrib {
     /// GL_CULL_FACE (glEnable).
     pub cull_face: bool,
@@ -675,6 +686,20 @@ pub struct PolygonAttrib {
     pub front_face: FrontFace,
     /// GL_POLYGON_MODE (glPolygonMode), [front, back].
     pub polygon_mode: [PolygonMode; 2],
+    /// GL_POLYGON_OFFSET_FACTOR (glPolygonOffset).
+    pub offset_factor: f32,
+    /// GL_POLYGON_OFFSET_UNITS (glPolygonOffset), as given (the plan scales it by the depth buffer's resolution).
+    pub offset_units: f32,
+    /// GL_POLYGON_OFFSET_FILL (glEnable).
+    pub offset_fill: bool,
+    /// GL_POLYGON_OFFSET_LINE (glEnable).
+    pub offset_line: bool,
+    /// GL_POLYGON_OFFSET_POINT (glEnable).
+    pub offset_point: bool,
+    /// GL_POLYGON_STIPPLE (glEnable).
+    pub stipple: bool,
+    /// GL_POLYGON_SMOOTH (glEnable).
+    pub smooth: bool,
 }
 
 impl Default for PolygonAttrib {
@@ -684,12 +709,37 @@ impl Default for PolygonAttrib {
             cull_face_mode: Face::Back,
             front_face: FrontFace::CounterClockwise,
             polygon_mode: [PolygonMode::Fill; 2],
+            offset_factor: 0.0,
+            offset_units: 0.0,
+            offset_fill: false,
+            offset_line: false,
+            offset_point: false,
+            stipple: false,
+            smooth: false,
         }
     }
 }
 
-/// The point group (GL_POINT_BIT; GL 1.5 table 6.9, "point" attribute). GL_POINT_SMOOTH joins it when softgl has
-/// it.
+/// The polygon-stipple group (GL_POLYGON_STIPPLE_BIT; GL 1.5 table 6.11): glPolygonStipple's 32×32 pattern, row 0
+/// at the bottom, each row a word whose bit 31 is column 0 (Mesa's layout).
+///
+/// ```
+/// # use softgl::state::PolygonStippleAttrib;
+/// assert_eq!(PolygonStippleAttrib::default().pattern, [u32::MAX; 32]); // all ones initially
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PolygonStippleAttrib {
+    /// The rows, bottom first.
+    pub pattern: [u32; 32],
+}
+
+impl Default for PolygonStippleAttrib {
+    fn default() -> Self {
+        PolygonStippleAttrib { pattern: [u32::MAX; 32] }
+    }
+}
+
+/// The point group (GL_POINT_BIT; GL 1.5 table 6.9, "point" attribute, with GL 1.4's point parameters).
 ///
 /// ```
 /// # use softgl::{Context, ContextConfig};
@@ -702,10 +752,29 @@ impl Default for PolygonAttrib {
 pub struct PointAttrib {
     /// GL_POINT_SIZE (glPointSize).
     pub size: f32,
+    /// GL_POINT_SIZE_MIN (glPointParameter).
+    pub size_min: f32,
+    /// GL_POINT_SIZE_MAX (glPointParameter; initially the largest aliased size).
+    pub size_max: f32,
+    /// GL_POINT_FADE_THRESHOLD_SIZE (glPointParameter).
+    pub fade_threshold: f32,
+    /// GL_POINT_DISTANCE_ATTENUATION (glPointParameter): the constant, linear and quadratic coefficients.
+    pub distance_attenuation: [f32; 3],
 }
 
-/// The line group (GL_LINE_BIT; GL 1.5 table 6.9, "line" attribute). Line smooth and stipple join it when softgl
-/// has them.
+impl Default for PointAttrib {
+    fn default() -> Self {
+        PointAttrib {
+            size: 1.0,
+            size_min: 0.0,
+            size_max: crate::pipeline::MAX_POINT_LINE_SIZE,
+            fade_threshold: 1.0,
+            distance_attenuation: [1.0, 0.0, 0.0],
+        }
+    }
+}
+
+/// The line group (GL_LINE_BIT; GL 1.5 table 6.9, "line" attribute).
 ///
 /// ```
 /// # use softgl::{Context, ContextConfig};
@@ -717,6 +786,18 @@ pub struct PointAttrib {
 pub struct LineAttrib {
     /// GL_LINE_WIDTH (glLineWidth).
     pub width: f32,
+    /// GL_LINE_STIPPLE (glEnable).
+    pub stipple: bool,
+    /// GL_LINE_STIPPLE_PATTERN (glLineStipple).
+    pub stipple_pattern: u16,
+    /// GL_LINE_STIPPLE_REPEAT (glLineStipple), clamped to [1, 256].
+    pub stipple_repeat: i32,
+}
+
+impl Default for LineAttrib {
+    fn default() -> Self {
+        LineAttrib { width: 1.0, stipple: false, stipple_pattern: 0xFFFF, stipple_repeat: 1 }
+    }
 }
 
 /// The depth-buffer group (GL_DEPTH_BUFFER_BIT; GL 1.5 tables 6.17 and 6.18, "depth-buffer" attribute).
@@ -918,6 +999,8 @@ pub struct State {
     pub point: PointAttrib,
     /// GL_LINE_BIT.
     pub line: LineAttrib,
+    /// GL_POLYGON_STIPPLE_BIT.
+    pub polygon_stipple: PolygonStippleAttrib,
     /// GL_DEPTH_BUFFER_BIT.
     pub depth: DepthAttrib,
     /// GL_COLOR_BUFFER_BIT.
@@ -956,8 +1039,9 @@ impl State {
             transform: TransformAttrib::default(),
             viewport: ViewportAttrib { viewport: Viewport { x: 0, y: 0, width, height }, depth_range: [0.0, 1.0] },
             polygon: PolygonAttrib::default(),
-            point: PointAttrib { size: 1.0 },
-            line: LineAttrib { width: 1.0 },
+            point: PointAttrib::default(),
+            line: LineAttrib::default(),
+            polygon_stipple: PolygonStippleAttrib::default(),
             depth: DepthAttrib::default(),
             color_buffer: ColorBufferAttrib::default(),
             lighting: LightingAttrib::default(),

@@ -755,6 +755,10 @@ pub const ENUMS: &[u32] = &[
     GL_CLAMP_TO_BORDER,
     GL_PHONG_WIN,
     GL_PHONG_HINT_WIN,
+    GL_POINT_SIZE_MIN,
+    GL_POINT_SIZE_MAX,
+    GL_POINT_FADE_THRESHOLD_SIZE,
+    GL_POINT_DISTANCE_ATTENUATION,
 ];
 
 /// An entry point: its name, whether it is legal between glBegin and glEnd, and its driver function.
@@ -917,6 +921,14 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glGenLists", begin: false, call: glGenLists },
     EntryPoint { name: "glDeleteLists", begin: false, call: glDeleteLists },
     EntryPoint { name: "glIsList", begin: false, call: glIsList },
+    EntryPoint { name: "glPolygonOffset", begin: false, call: glPolygonOffset },
+    EntryPoint { name: "glLineStipple", begin: false, call: glLineStipple },
+    EntryPoint { name: "glPolygonStipple", begin: false, call: glPolygonStipple },
+    EntryPoint { name: "glGetPolygonStipple", begin: false, call: glGetPolygonStipple },
+    EntryPoint { name: "glPointParameterf", begin: false, call: glPointParameterf },
+    EntryPoint { name: "glPointParameterfv", begin: false, call: glPointParameterfv },
+    EntryPoint { name: "glPointParameteri", begin: false, call: glPointParameteri },
+    EntryPoint { name: "glPointParameteriv", begin: false, call: glPointParameteriv },
     EntryPoint { name: "glPushAttrib", begin: false, call: glPushAttrib },
     EntryPoint { name: "glPopAttrib", begin: false, call: glPopAttrib },
     EntryPoint { name: "glPushClientAttrib", begin: false, call: glPushClientAttrib },
@@ -3150,6 +3162,124 @@ pub fn glIsList(fz: &mut Fuzz) {
         let list: GLuint = fz.gl_uint();
         let args = || format!("list={:?}", list);
         let r = fz.call("glIsList", &args, || unsafe { softgl::ffi::gl::glIsList(list) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPolygonOffset(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let factor: GLfloat = fz.gl_float();
+        let units: GLfloat = fz.gl_float();
+        let args = || format!("factor={:?}, units={:?}", factor, units);
+        let r = fz.call("glPolygonOffset", &args, || unsafe { softgl::ffi::gl::glPolygonOffset(factor, units) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glLineStipple(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let factor: GLint = fz.gl_int();
+        let pattern: GLushort = fz.gl_ushort();
+        let args = || format!("factor={:?}, pattern={:?}", factor, pattern);
+        let r = fz.call("glLineStipple", &args, || unsafe { softgl::ffi::gl::glLineStipple(factor, pattern) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPolygonStipple(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { stipple_unpack_bytes() } as i128;
+        let Some(mut mask) = fz.buffer::<GLubyte>(attempt, size, Fuzz::gl_ubyte) else {
+            attempt += 1;
+            continue;
+        };
+        let mask_ptr = mask.ptr() as *const GLubyte;
+        let args = || format!("mask={:?}", mask.describe());
+        let r = fz.call("glPolygonStipple", &args, || unsafe { softgl::ffi::gl::glPolygonStipple(mask_ptr) });
+        fz.check("glPolygonStipple", "mask", &mask, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetPolygonStipple(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { stipple_pack_bytes() } as i128;
+        let Some(mut mask) = fz.buffer::<GLubyte>(attempt, size, Fuzz::gl_ubyte) else {
+            attempt += 1;
+            continue;
+        };
+        let mask_ptr = mask.ptr() as *mut GLubyte;
+        let args = || format!("mask={:?}", mask.describe());
+        let r = fz.call("glGetPolygonStipple", &args, || unsafe { softgl::ffi::gl::glGetPolygonStipple(mask_ptr) });
+        fz.check("glGetPolygonStipple", "mask", &mask, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameterf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLfloat = fz.gl_float();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glPointParameterf", &args, || unsafe { softgl::ffi::gl::glPointParameterf(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameterfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let size: i128 = { 3 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLfloat;
+        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
+        let r = fz.call("glPointParameterfv", &args, || unsafe { softgl::ffi::gl::glPointParameterfv(pname, params_ptr) });
+        fz.check("glPointParameterfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameteri(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLint = fz.gl_int();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glPointParameteri", &args, || unsafe { softgl::ffi::gl::glPointParameteri(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameteriv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let size: i128 = { 3 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLint;
+        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
+        let r = fz.call("glPointParameteriv", &args, || unsafe { softgl::ffi::gl::glPointParameteriv(pname, params_ptr) });
+        fz.check("glPointParameteriv", "params", &params, &args);
         let _ = r;
         return;
     }

@@ -612,3 +612,27 @@ pub fn osmesa_buffer_bytes(ctx: OSMesaContext, width: GLsizei, height: GLsizei) 
     };
     (width as i128).max(row_length as i128) * height as i128 * 4
 }
+
+/// The bytes of a 32×32 bitmap (glPolygonStipple, glGetPolygonStipple) under the current GL_UNPACK_* (`unpack`)
+/// or GL_PACK_* modes (GL 1.5 §3.6.4 for GL_BITMAP): the rows before the last whole, the last to its 32nd pixel.
+fn stipple_bytes(unpack: bool) -> i128 {
+    let base = if unpack { GL_UNPACK_ALIGNMENT } else { GL_PACK_ALIGNMENT };
+    // GL_*_ALIGNMENT, then SWAP_BYTES, LSB_FIRST, ROW_LENGTH, SKIP_ROWS, SKIP_PIXELS at base − 5 .. base − 1.
+    let a = pack_param(base, 4).max(1) as i128;
+    let row_length = pack_param(base - 3, 0) as i128;
+    let skip_rows = pack_param(base - 2, 0).max(0) as i128;
+    let skip_pixels = pack_param(base - 1, 0).max(0) as i128;
+    let pixels = if row_length > 0 { row_length } else { 32 };
+    let per_row = a * ((pixels + 8 * a - 1) / (8 * a));
+    (skip_rows + 31) * per_row + skip_pixels / 8 + ((skip_pixels % 8) + 32 + 7) / 8
+}
+
+/// glPolygonStipple: the bitmap's bytes under the current unpack modes.
+pub fn stipple_unpack_bytes() -> i128 {
+    stipple_bytes(true)
+}
+
+/// glGetPolygonStipple: the bitmap's bytes under the current pack modes.
+pub fn stipple_pack_bytes() -> i128 {
+    stipple_bytes(false)
+}
