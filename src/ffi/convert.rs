@@ -260,7 +260,9 @@ pub unsafe fn list_offsets(n: GLsizei, ty: GLenum, p: *const libc::c_void) -> Re
 /// otherwise.
 pub fn point_pname(pname: u32, _vector: bool) -> Result<u32, GlError> {
     match pname {
-        GL_POINT_SIZE_MIN | GL_POINT_SIZE_MAX | GL_POINT_FADE_THRESHOLD_SIZE | GL_POINT_DISTANCE_ATTENUATION => Ok(pname),
+        GL_POINT_SIZE_MIN | GL_POINT_SIZE_MAX | GL_POINT_FADE_THRESHOLD_SIZE | GL_POINT_DISTANCE_ATTENUATION => {
+            Ok(pname)
+        }
         _ => Err(GlError::InvalidEnum),
     }
 }
@@ -269,7 +271,11 @@ pub fn point_pname(pname: u32, _vector: bool) -> Result<u32, GlError> {
 ///
 /// # Safety
 /// `p` must be null or hold the pname's count of values.
-pub unsafe fn point_values<T: Copy + Default>(pname: u32, p: *const T, conv: impl Fn(T) -> f32) -> Result<[f32; 3], GlError> {
+pub unsafe fn point_values<T: Copy + Default>(
+    pname: u32,
+    p: *const T,
+    conv: impl Fn(T) -> f32,
+) -> Result<[f32; 3], GlError> {
     if pname == GL_POINT_DISTANCE_ATTENUATION {
         // SAFETY: the caller provides three values.
         Ok(unsafe { read_array::<T, 3>(p) }?.map(conv))

@@ -106,7 +106,14 @@ fn by_depth<const O: bool, const S: bool>(depth: Option<CompareFunc>) -> SpanFn 
 
 /// The specialised kernel for the depth comparison `DEPTH` (its GLenum; 0: no test), with the polygon offset
 /// (`O`) and the polygon stipple (`S`) stages or without them.
-fn fast<const DEPTH: u32, const O: bool, const S: bool>(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
+fn fast<const DEPTH: u32, const O: bool, const S: bool>(
+    f: &FragState,
+    fb: &mut Band,
+    s: &Setup,
+    j: i32,
+    i0: i32,
+    i1: i32,
+) {
     crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S>, f, fb, s, j, i0, i1 })
 }
 
@@ -114,7 +121,15 @@ fn fast<const DEPTH: u32, const O: bool, const S: bool>(f: &FragState, fb: &mut 
 /// choice from the state at run time. It serves any fragment state; `tests/kernels.rs` checks that each
 /// specialised kernel gives the same bytes.
 pub fn general(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
-    crate::simd::with_best_cpu(Span { depth: Runtime(f.depth.func, f.offset, f.stipple.is_some()), f, fb, s, j, i0, i1 })
+    crate::simd::with_best_cpu(Span {
+        depth: Runtime(f.depth.func, f.offset, f.stipple.is_some()),
+        f,
+        fb,
+        s,
+        j,
+        i0,
+        i1,
+    })
 }
 
 /// A kernel's depth comparison and optional stages: constants (`Fixed`) or the state's, read at run time

@@ -228,7 +228,7 @@ fn set_up<S: PrimitiveSink>(
 fn resets_stipple(mode: Primitive, k: usize) -> bool {
     match mode {
         Primitive::LineStrip | Primitive::LineLoop | Primitive::Polygon => k == 0,
-        Primitive::Quads | Primitive::QuadStrip => k % 2 == 0,
+        Primitive::Quads | Primitive::QuadStrip => k.is_multiple_of(2),
         _ => true,
     }
 }

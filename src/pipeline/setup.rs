@@ -344,7 +344,8 @@ fn fragment_offset(v: [&WindowVertex; 3], o: &crate::plan::OffsetPlan) -> f32 {
     let ooa = 1.0 / (d01.x * d20.y - d01.y * d20.x);
     let dzdx = ((d20.z * d01.y - d20.y * d01.z) * ooa).abs();
     let dzdy = ((d20.x * d01.z - d20.z * d01.x) * ooa).abs();
-    let max = if !(dzdx <= dzdy) { dzdx } else { dzdy };
+    // An unordered greater-than (LLVMRealUGT): NaN picks ∂z/∂x.
+    let max = if dzdx > dzdy || dzdx.is_nan() || dzdy.is_nan() { dzdx } else { dzdy };
     o.units + max * o.factor
 }
 

@@ -45,7 +45,8 @@ impl WindowVertex {
     #[inline]
     pub fn lerp(&self, b: &WindowVertex, t: f32) -> WindowVertex {
         let l = |x: f32, y: f32| x + t * (y - x);
-        let window = Vec3::new(l(self.window.x, b.window.x), l(self.window.y, b.window.y), l(self.window.z, b.window.z));
+        let window =
+            Vec3::new(l(self.window.x, b.window.x), l(self.window.y, b.window.y), l(self.window.z, b.window.z));
         let attrs = std::array::from_fn(|s| {
             let (p, q) = (self.attrs[s], b.attrs[s]);
             Vec4::new(l(p.x, q.x), l(p.y, q.y), l(p.z, q.z), l(p.w, q.w))
