@@ -742,7 +742,7 @@ impl<C: ColorStorage> Context<C> {
         self.start_batch();
     }
 
-    /// glDrawRangeElements: glDrawElements with the promise that every index is in `start..=end` (softgl does not
+    /// glDrawRangeElements: glDrawElements with the promise that every index is in `range` (softgl does not
     /// rely on it).
     ///
     /// # Errors
@@ -750,14 +750,13 @@ impl<C: ColorStorage> Context<C> {
     pub fn draw_range_elements(
         &mut self,
         mode: u32,
-        start: u32,
-        end: u32,
+        range: std::ops::RangeInclusive<u32>,
         count: i32,
         ty: u32,
         indices: usize,
         mem: &dyn ClientMemory,
     ) -> Result<(), GlError> {
-        if end < start {
+        if range.end() < range.start() {
             return self.draw_error(GlError::InvalidValue);
         }
         self.draw_elements(mode, count, ty, indices, mem)

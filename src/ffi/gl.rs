@@ -2262,7 +2262,7 @@ pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, r#type: GL
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawRangeElements.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glDrawRangeElements(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, r#type: GLenum, indices: *const c_void) {
-    gl(|c| c.draw_range_elements(mode, start, end, count, r#type, indices as usize, &ProgramMemory))
+    gl(|c| c.draw_range_elements(mode, start..=end, count, r#type, indices as usize, &ProgramMemory))
 }
 
 /// glMultiDrawArrays: glDrawArrays(mode, first[i], count[i]) for i < primcount (GL 1.4). GL_INVALID_VALUE for a
