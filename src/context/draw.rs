@@ -147,6 +147,7 @@ impl<C: ColorStorage> Context<C> {
                 verts64: std::mem::take(&mut self.verts64),
                 materials: self.batch_materials,
                 events: std::mem::take(&mut self.events),
+                indexed: !self.elements.is_empty() || self.lists.replaying(),
                 elements: std::mem::take(&mut self.elements),
                 out,
             };
@@ -166,6 +167,7 @@ impl<C: ColorStorage> Context<C> {
             materials: &self.batch_materials,
             events: &self.events,
             elements: &self.elements,
+            indexed: !self.elements.is_empty() || self.lists.replaying(),
         };
         pipeline::draw(plan, batch, &mut self.scratch);
         if self.scratch.bins.full() {

@@ -183,6 +183,12 @@ pub struct Lists {
 }
 
 impl Lists {
+    /// Whether a display list is executing (glCallList), whose primitives Mesa 22 draws from the list's vertex
+    /// buffer with an index buffer.
+    pub fn replaying(&self) -> bool {
+        self.depth > 0
+    }
+
     /// GL_LIST_INDEX: the name of the list being compiled, 0 if none.
     pub fn index(&self) -> u32 {
         self.compiling.as_ref().map_or(0, |c| c.name)

@@ -87,6 +87,10 @@ pub struct Batch<'a> {
     /// The order in which the primitives take the vertices (glDrawElements' indices into `verts`); empty: in
     /// order.
     pub elements: &'a [u32],
+    /// Whether Mesa draws this batch through an index buffer: glDrawElements, or a display list being replayed
+    /// (Mesa 22's vbo_save draws lists indexed). Gallium then splits quads as its draw pipeline does, whatever
+    /// the clipping.
+    pub indexed: bool,
 }
 
 /// A batch kept for later (`draw_queued`): its vertices and everything drawing them needs, owned.
@@ -106,6 +110,8 @@ pub struct Queued {
     pub events: Vec<lighting::MaterialEvent>,
     /// The order in which the primitives take the vertices (empty: in order).
     pub elements: Vec<u32>,
+    /// Whether Mesa draws it through an index buffer (`Batch::indexed`).
+    pub indexed: bool,
     /// Its set-up primitives, between `draw_queued`'s setup and binning (a list kept from batch to batch, so
     /// that its memory is not given back and asked for again).
     pub out: Vec<Setup>,
@@ -126,6 +132,7 @@ pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
                 materials: &q.materials,
                 events: &q.events,
                 elements: &q.elements,
+                indexed: q.indexed,
             };
             q.out.clear();
             if prepare(&q.plan, &batch, clip, prims) {
@@ -148,9 +155,8 @@ fn prepare(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex>, prims: &mut V
     prims.clear();
     let quads = batch.mode == Primitive::Quads;
     let outside = |v: &ClipVertex| clip::outcode_all(v.clip, &plan.user_clip) != 0;
-    // With indices this is every vertex of the batch, referenced or not: the draw module tests the whole index
-    // range it fetched, as glDrawElements' batches hold it.
-    let split = if quads && (plan.draw_pipeline || !batch.elements.is_empty() || clip.iter().any(outside)) {
+    // Indexed draws always take the pipeline's split; linear ones when a vertex is outside the view volume.
+    let split = if quads && (plan.draw_pipeline || batch.indexed || clip.iter().any(outside)) {
         assembly::Split::Pipeline
     } else {
         assembly::Split::Direct
@@ -572,6 +578,7 @@ mod tests {
             materials: &state.lighting.materials,
             events: &[],
             elements: &[],
+            indexed: false,
         };
         let mut rec = Record::default();
         draw_into(&plan, batch, &mut Scratch::default(), &mut rec);
