@@ -7,7 +7,9 @@
 //!
 //! The display-list scenes draw the same geometry as their immediate twins: mesh200k_list is mesh200k's mesh
 //! compiled once into a list, small1000_list calls a list of a small mesh 1000 times where small1000 issues the
-//! same calls immediately.
+//! same calls immediately. mesh200k_arrays draws mesh200k's triangles with glDrawArrays (three vertices each, as
+//! many as immediate), mesh200k_elements with glDrawElements over the shared vertices (each referenced by up to
+//! six triangles), mesh200k_vbo the same from buffer objects.
 //!
 //! Run: `cargo run --release --example bench` (`-- --quick` for one run of each).
 
@@ -18,8 +20,19 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use support::{compile, lib_dir, softgl_args};
 
-const SCENES: [&str; 8] =
-    ["cubes540", "spheres", "spotfloor", "fill", "mesh200k", "mesh200k_list", "small1000", "small1000_list"];
+const SCENES: [&str; 11] = [
+    "cubes540",
+    "spheres",
+    "spotfloor",
+    "fill",
+    "mesh200k",
+    "mesh200k_list",
+    "mesh200k_arrays",
+    "mesh200k_elements",
+    "mesh200k_vbo",
+    "small1000",
+    "small1000_list",
+];
 
 /// One way of rendering: a binary, its extra argument and environment.
 struct Setting {

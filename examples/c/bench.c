@@ -1,9 +1,11 @@
 /* bench.c: the benchmark scenes, rendered at 1024x768 through the standard OpenGL 1.1 / GLU / OSMesa API.
  * Usage: bench SCENE FRAMES OUT.pam [nicest|fastest|phong]
- *   SCENE: cubes540 | spheres | spotfloor | fill | mesh200k
+ *   SCENE: cubes540 | spheres | spotfloor | fill | mesh200k | mesh200k_list | mesh200k_arrays |
+ *          mesh200k_elements | mesh200k_vbo | small1000 | small1000_list
  * Prints one line per frame: "frame N ms", then writes the last frame to OUT.pam (top row first).
  * Built against softgl and against Mesa's OSMesa by examples/bench.rs. */
 #define _POSIX_C_SOURCE 199309L
+#define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glu.h>
 #include <GL/osmesa.h>
@@ -238,6 +240,95 @@ static void mesh200k_list(void)
     glCallList(list);
 }
 
+/* mesh200k's surface as arrays: the 321 x 313 shared vertices (position, normal), computed as ripple() computes
+ * them, and the 6 indices of each cell's two triangles in ripple()'s order. */
+#define MNX 320
+#define MNY 312
+static float mesh_v[(MNX + 1) * (MNY + 1)][6];
+static unsigned int mesh_i[MNX * MNY * 6];
+static float mesh_flat[MNX * MNY * 6][6];
+
+static void mesh_arrays_build(void)
+{
+    static int built;
+    int i, j, k;
+    if (built)
+        return;
+    built = 1;
+    for (j = 0; j <= MNY; j++)
+        for (i = 0; i <= MNX; i++) {
+            float *v = mesh_v[j * (MNX + 1) + i];
+            float x = -6.0f + 12.0f * (float)i / (float)MNX, z = -6.0f + 12.0f * (float)j / (float)MNY;
+            float dx = 0.3f * 1.7f * cosf(x * 1.7f) * cosf(z * 1.3f);
+            float dz = -0.3f * 1.3f * sinf(x * 1.7f) * sinf(z * 1.3f);
+            v[0] = -dx;
+            v[1] = 1.0f;
+            v[2] = -dz;
+            v[3] = x;
+            v[4] = 0.3f * sinf(x * 1.7f) * cosf(z * 1.3f);
+            v[5] = z;
+        }
+    k = 0;
+    for (j = 0; j < MNY; j++)
+        for (i = 0; i < MNX; i++) {
+            unsigned int a = (unsigned int)(j * (MNX + 1) + i), c[4];
+            static const int tri[6] = {0, 1, 2, 0, 2, 3};
+            int m;
+            c[0] = a;
+            c[1] = a + 1;
+            c[2] = a + 1 + (MNX + 1);
+            c[3] = a + (MNX + 1);
+            for (m = 0; m < 6; m++, k++) {
+                mesh_i[k] = c[tri[m]];
+                memcpy(mesh_flat[k], mesh_v[c[tri[m]]], sizeof mesh_flat[k]);
+            }
+        }
+}
+
+/* mesh200k with glDrawArrays: every triangle's three vertices in one array (as many vertices as immediate). */
+static void mesh200k_arrays(void)
+{
+    mesh_setup();
+    mesh_arrays_build();
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNormalPointer(GL_FLOAT, 24, mesh_flat[0]);
+    glVertexPointer(3, GL_FLOAT, 24, mesh_flat[0] + 3);
+    glDrawArrays(GL_TRIANGLES, 0, MNX * MNY * 6);
+}
+
+/* mesh200k with glDrawElements over the shared vertices (each referenced by up to six triangles). */
+static void mesh200k_elements(void)
+{
+    mesh_setup();
+    mesh_arrays_build();
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNormalPointer(GL_FLOAT, 24, mesh_v[0]);
+    glVertexPointer(3, GL_FLOAT, 24, mesh_v[0] + 3);
+    glDrawElements(GL_TRIANGLES, MNX * MNY * 6, GL_UNSIGNED_INT, mesh_i);
+}
+
+/* mesh200k_elements with the vertices and indices in buffer objects, uploaded at the first frame. */
+static void mesh200k_vbo(void)
+{
+    static GLuint b[2];
+    mesh_setup();
+    if (!b[0]) {
+        mesh_arrays_build();
+        glGenBuffers(2, b);
+        glBindBuffer(GL_ARRAY_BUFFER, b[0]);
+        glBufferData(GL_ARRAY_BUFFER, sizeof mesh_v, mesh_v, GL_STATIC_DRAW);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b[1]);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof mesh_i, mesh_i, GL_STATIC_DRAW);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glNormalPointer(GL_FLOAT, 24, (const GLvoid *)0);
+        glVertexPointer(3, GL_FLOAT, 24, (const GLvoid *)12);
+    }
+    glDrawElements(GL_TRIANGLES, MNX * MNY * 6, GL_UNSIGNED_INT, (const GLvoid *)0);
+}
+
 /* 1000 small meshes (16 x 16 cells, 512 triangles each) in a 40 x 25 grid, each with its own modelview. */
 static void small1000_draw(GLuint list)
 {
@@ -289,6 +380,9 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[1], "fill")) scene = fill;
     else if (!strcmp(argv[1], "mesh200k")) scene = mesh200k;
     else if (!strcmp(argv[1], "mesh200k_list")) scene = mesh200k_list;
+    else if (!strcmp(argv[1], "mesh200k_arrays")) scene = mesh200k_arrays;
+    else if (!strcmp(argv[1], "mesh200k_elements")) scene = mesh200k_elements;
+    else if (!strcmp(argv[1], "mesh200k_vbo")) scene = mesh200k_vbo;
     else if (!strcmp(argv[1], "small1000")) scene = small1000;
     else if (!strcmp(argv[1], "small1000_list")) scene = small1000_list;
     if (!scene) { fprintf(stderr, "unknown scene %s\n", argv[1]); return 2; }
