@@ -76,6 +76,15 @@ pub enum Command {
     PopAttrib,
     Block(std::sync::Arc<crate::context::lists::VertexBlock>),
     Error(GlError, bool),
+    Map1(Box<(eval::MapKind, eval::Map1)>),
+    Map2(Box<(eval::MapKind, eval::Map2)>),
+    MapGrid1(i32, f32, f32),
+    MapGrid2(i32, f32, f32, i32, f32, f32),
+    EvalCoord(eval::Coord),
+    EvalPoint1(i32),
+    EvalPoint2(i32, i32),
+    EvalMesh1(PolygonMode, i32, i32),
+    EvalMesh2(PolygonMode, i32, i32, i32, i32),
 }
 
 impl Command {
@@ -133,6 +142,15 @@ impl Command {
             Command::PopAttrib => false,
             Command::Block(..) => true,
             Command::Error(..) => true,
+            Command::Map1(..) => false,
+            Command::Map2(..) => false,
+            Command::MapGrid1(..) => false,
+            Command::MapGrid2(..) => false,
+            Command::EvalCoord(..) => true,
+            Command::EvalPoint1(..) => true,
+            Command::EvalPoint2(..) => true,
+            Command::EvalMesh1(..) => false,
+            Command::EvalMesh2(..) => false,
         }
     }
 
@@ -191,6 +209,15 @@ impl Command {
             Command::PopAttrib => ctx.pop_attrib(),
             Command::Block(a0) => ctx.replay_block(a0),
             Command::Error(a0, a1) => ctx.compiled_error(*a0, *a1),
+            Command::Map1(a0) => ctx.map1(a0.0, a0.1.clone()),
+            Command::Map2(a0) => ctx.map2(a0.0, a0.1.clone()),
+            Command::MapGrid1(a0, a1, a2) => ctx.map_grid1(*a0, *a1, *a2),
+            Command::MapGrid2(a0, a1, a2, a3, a4, a5) => ctx.map_grid2(*a0, *a1, *a2, *a3, *a4, *a5),
+            Command::EvalCoord(a0) => { ctx.eval_coord(*a0); Ok(()) },
+            Command::EvalPoint1(a0) => { ctx.eval_point1(*a0); Ok(()) },
+            Command::EvalPoint2(a0, a1) => { ctx.eval_point2(*a0, *a1); Ok(()) },
+            Command::EvalMesh1(a0, a1, a2) => ctx.eval_mesh1(*a0, *a1, *a2),
+            Command::EvalMesh2(a0, a1, a2, a3, a4) => ctx.eval_mesh2(*a0, *a1, *a2, *a3, *a4),
         }
     }
 }

@@ -265,6 +265,14 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         // Mesa returns the unsigned base through a signed cast.
         GL_LIST_BASE => int(&[s.list.base as i32 as f64]),
         GL_MAX_LIST_NESTING => int(&[crate::state::MAX_LIST_NESTING as f64]),
+        GL_MAX_EVAL_ORDER => int(&[crate::state::eval::MAX_EVAL_ORDER as f64]),
+        GL_MAP1_GRID_DOMAIN => float(&[s.eval.grid1.u1 as f64, s.eval.grid1.u2 as f64]),
+        GL_MAP1_GRID_SEGMENTS => int(&[s.eval.grid1.un as f64]),
+        GL_MAP2_GRID_DOMAIN => {
+            let g = s.eval.grid2;
+            float(&[g.u1, g.u2, g.v1, g.v2].map(|v| v as f64))
+        }
+        GL_MAP2_GRID_SEGMENTS => int(&[s.eval.grid2.un as f64, s.eval.grid2.vn as f64]),
         _ => Err(GlError::InvalidEnum),
     }
 }

@@ -3895,6 +3895,233 @@ void glPushClientAttrib(GLbitfield mask);
  */
 GLAPI void glPopClientAttrib(void);
 
+/**
+ * glMap1f: the one-dimensional map `target` (GL_MAP1_VERTEX_3, _VERTEX_4, _INDEX, _COLOR_4, _NORMAL,
+ * _TEXTURE_COORD_1 … _4) of `order` (1 … GL_MAX_EVAL_ORDER = 30) control points over [u1, u2], point i at
+ * `points + i·stride`; `points` holds (order − 1)·stride + k values, k the target's components. The points are
+ * copied. Errors in Mesa's order: GL_INVALID_VALUE for u1 == u2, a bad order or a null `points`,
+ * GL_INVALID_ENUM for an unknown target, GL_INVALID_VALUE for stride < k, GL_INVALID_ENUM for a GL_MAP2_* target.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMap1.xml>.
+ */
+GLAPI
+void glMap1f(GLenum target,
+             GLfloat u1,
+             GLfloat u2,
+             GLint stride,
+             GLint order,
+             const GLfloat *points);
+
+/**
+ * glMap1d: as glMap1f; the domain and the points are rounded to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMap1.xml>.
+ */
+GLAPI
+void glMap1d(GLenum target,
+             GLdouble u1,
+             GLdouble u2,
+             GLint stride,
+             GLint order,
+             const GLdouble *points);
+
+/**
+ * glMap2f: the two-dimensional map `target` (GL_MAP2_*) of uorder × vorder control points over
+ * [u1, u2] × [v1, v2], point (i, j) at `points + i·ustride + j·vstride`; `points` holds
+ * (uorder − 1)·ustride + (vorder − 1)·vstride + k values. Errors in Mesa's order: GL_INVALID_VALUE for u1 == u2,
+ * v1 == v2, a bad uorder, a bad vorder; GL_INVALID_ENUM for an unknown target; GL_INVALID_VALUE for ustride < k,
+ * vstride < k; GL_INVALID_ENUM for a GL_MAP1_* target; GL_INVALID_VALUE for a null `points`.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMap2.xml>.
+ */
+GLAPI
+void glMap2f(GLenum target,
+             GLfloat u1,
+             GLfloat u2,
+             GLint ustride,
+             GLint uorder,
+             GLfloat v1,
+             GLfloat v2,
+             GLint vstride,
+             GLint vorder,
+             const GLfloat *points);
+
+/**
+ * glMap2d: as glMap2f; the domain and the points are rounded to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMap2.xml>.
+ */
+GLAPI
+void glMap2d(GLenum target,
+             GLdouble u1,
+             GLdouble u2,
+             GLint ustride,
+             GLint uorder,
+             GLdouble v1,
+             GLdouble v2,
+             GLint vstride,
+             GLint vorder,
+             const GLdouble *points);
+
+/**
+ * glMapGrid1f: `un` (≥ 1, else GL_INVALID_VALUE) grid segments from u1 to u2 for glEvalMesh1 and glEvalPoint1.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapGrid.xml>.
+ */
+GLAPI
+void glMapGrid1f(GLint un,
+                 GLfloat u1,
+                 GLfloat u2);
+
+/**
+ * glMapGrid1d: as glMapGrid1f, rounded to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapGrid.xml>.
+ */
+GLAPI void glMapGrid1d(GLint un, GLdouble u1, GLdouble u2);
+
+/**
+ * glMapGrid2f: `un` × `vn` grid segments over [u1, u2] × [v1, v2] (un, then vn, < 1: GL_INVALID_VALUE).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapGrid.xml>.
+ */
+GLAPI
+void glMapGrid2f(GLint un,
+                 GLfloat u1,
+                 GLfloat u2,
+                 GLint vn,
+                 GLfloat v1,
+                 GLfloat v2);
+
+/**
+ * glMapGrid2d: as glMapGrid2f, rounded to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapGrid.xml>.
+ */
+GLAPI void glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2);
+
+/**
+ * glEvalCoord1f: a vertex evaluated from the enabled maps at (u) (rounded to float), with its colour, normal and
+ * texture coordinates from the enabled maps of those and the current values otherwise, which it leaves
+ * unchanged; nothing without an enabled vertex map. Allowed between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalCoord.xml>.
+ */
+GLAPI
+void glEvalCoord1f(GLfloat u);
+
+/**
+ * glEvalCoord1fv: as glEvalCoord1f, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glEvalCoord1fv(const GLfloat *v);
+
+/**
+ * glEvalCoord1d: a vertex evaluated from the enabled maps at (u) (rounded to float), with its colour, normal and
+ * texture coordinates from the enabled maps of those and the current values otherwise, which it leaves
+ * unchanged; nothing without an enabled vertex map. Allowed between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalCoord.xml>.
+ */
+GLAPI
+void glEvalCoord1d(GLdouble u);
+
+/**
+ * glEvalCoord1dv: as glEvalCoord1d, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 1 readable values.
+ */
+GLAPI void glEvalCoord1dv(const GLdouble *v);
+
+/**
+ * glEvalCoord2f: a vertex evaluated from the enabled maps at (u, v) (rounded to float), with its colour, normal and
+ * texture coordinates from the enabled maps of those and the current values otherwise, which it leaves
+ * unchanged; nothing without an enabled vertex map. Allowed between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalCoord.xml>.
+ */
+GLAPI
+void glEvalCoord2f(GLfloat u,
+                   GLfloat v);
+
+/**
+ * glEvalCoord2fv: as glEvalCoord2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glEvalCoord2fv(const GLfloat *v);
+
+/**
+ * glEvalCoord2d: a vertex evaluated from the enabled maps at (u, v) (rounded to float), with its colour, normal and
+ * texture coordinates from the enabled maps of those and the current values otherwise, which it leaves
+ * unchanged; nothing without an enabled vertex map. Allowed between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalCoord.xml>.
+ */
+GLAPI
+void glEvalCoord2d(GLdouble u,
+                   GLdouble v);
+
+/**
+ * glEvalCoord2dv: as glEvalCoord2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glEvalCoord2dv(const GLdouble *v);
+
+/**
+ * glEvalPoint1: glEvalCoord1 at grid point i: u = i·((u2 − u1)/n) + u1 in float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalPoint.xml>.
+ */
+GLAPI void glEvalPoint1(GLint i);
+
+/**
+ * glEvalPoint2: glEvalCoord2 at grid point (i, j).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalPoint.xml>.
+ */
+GLAPI void glEvalPoint2(GLint i, GLint j);
+
+/**
+ * glEvalMesh1: grid points i1 … i2 as GL_POINT (points) or GL_LINE (a line strip); GL_INVALID_ENUM for another
+ * mode; nothing without an enabled vertex map.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalMesh.xml>.
+ */
+GLAPI
+void glEvalMesh1(GLenum mode,
+                 GLint i1,
+                 GLint i2);
+
+/**
+ * glEvalMesh2: grid points (i1 … i2) × (j1 … j2) as GL_POINT, GL_LINE (strips along u, then along v) or GL_FILL
+ * (a triangle strip per row), as Mesa draws them.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalMesh.xml>.
+ */
+GLAPI
+void glEvalMesh2(GLenum mode,
+                 GLint i1,
+                 GLint i2,
+                 GLint j1,
+                 GLint j2);
+
+/**
+ * glGetMapfv: GL_COEFF (the control points, order × k or uorder × vorder × k values), GL_ORDER (1 or 2) or
+ * GL_DOMAIN (2 or 4) of the map `target`; GL_INVALID_ENUM for an unknown target, then for another query.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMap.xml>.
+ */
+GLAPI
+void glGetMapfv(GLenum target,
+                GLenum query,
+                GLfloat *v);
+
+/**
+ * glGetMapdv: as glGetMapfv, the stored floats as doubles.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMap.xml>.
+ */
+GLAPI void glGetMapdv(GLenum target, GLenum query, GLdouble *v);
+
+/**
+ * glGetMapiv: as glGetMapfv; GL_COEFF and GL_DOMAIN values rounded as Mesa's lroundf.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMap.xml>.
+ */
+GLAPI void glGetMapiv(GLenum target, GLenum query, GLint *v);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -6,6 +6,7 @@
 //! GL_INVALID_OPERATION without effect while the primitive continues.
 
 mod draw;
+mod eval;
 mod framebuffer;
 mod lighting;
 pub mod lists;

@@ -6,6 +6,8 @@ use super::read_array;
 use super::types::*;
 use crate::enums::*;
 use crate::error::GlError;
+use crate::state::PolygonMode;
+use crate::state::eval::{Coord, Map1, Map2, MapKind, check_map1, check_map2};
 use crate::state::lighting::{LightModelParam, LightParam, MAX_LIGHTS, MaterialParam};
 use glam::{DVec4, Vec3, Vec4};
 
@@ -271,4 +273,57 @@ pub unsafe fn list_offsets(n: GLsizei, ty: GLenum, p: *const libc::c_void) -> Re
         out.push(v);
     }
     Ok(out.into_boxed_slice())
+}
+
+/// glMap1's map from its arguments: Mesa's checks in Mesa's order (`check_map1`), then the `order` control points
+/// read `stride` values apart and rounded to f32 (the double form's domain is rounded by the caller first).
+///
+/// # Safety
+/// `points` must be null or hold `(order − 1)·stride + components` values when the checks pass.
+pub unsafe fn map1_arg<T: Component>(
+    target: GLenum,
+    u1: f32,
+    u2: f32,
+    stride: GLint,
+    order: GLint,
+    points: *const T,
+) -> Result<(MapKind, Map1), GlError> {
+    let kind = check_map1(target, u1, u2, stride, order, !points.is_null())?;
+    // SAFETY: the checks passed, so the caller provides every offset this reads.
+    let read = |i: usize| unsafe { points.add(i).read_unaligned() }.plain() as f32;
+    Ok((kind, Map1::from_fn(kind, u1, u2, stride as usize, order as u32, read)))
+}
+
+/// glMap2's map from its arguments: `check_map2`, then the `uorder` × `vorder` control points, point (i, j) at
+/// `i·ustride + j·vstride`, rounded to f32.
+///
+/// # Safety
+/// `points` must be null or hold `(uorder − 1)·ustride + (vorder − 1)·vstride + components` values when the
+/// checks pass.
+pub unsafe fn map2_arg<T: Component>(
+    target: GLenum,
+    domain: [f32; 4],
+    strides: [GLint; 2],
+    orders: [GLint; 2],
+    points: *const T,
+) -> Result<(MapKind, Map2), GlError> {
+    let kind = check_map2(target, domain, strides, orders, !points.is_null())?;
+    // SAFETY: the checks passed, so the caller provides every offset this reads.
+    let read = |i: usize| unsafe { points.add(i).read_unaligned() }.plain() as f32;
+    let (s, o) = (strides.map(|s| s as usize), orders.map(|o| o as u32));
+    Ok((kind, Map2::from_fn(kind, domain, s, o, read)))
+}
+
+/// glEvalCoord's coordinates: one (u) or two (u, v), rounded to f32.
+#[inline(always)]
+pub fn eval_coord<T: Component, const N: usize>(v: [T; N]) -> Coord {
+    if N == 1 { Coord::U(v[0].plain() as f32) } else { Coord::Uv(v[0].plain() as f32, v[1].plain() as f32) }
+}
+
+/// glEvalMesh's mode: GL_POINT, GL_LINE, and for glEvalMesh2 GL_FILL; GL_INVALID_ENUM otherwise.
+pub fn mesh_mode(mode: GLenum, fill: bool) -> Result<PolygonMode, GlError> {
+    match PolygonMode::try_from(mode)? {
+        PolygonMode::Fill if !fill => Err(GlError::InvalidEnum),
+        m => Ok(m),
+    }
 }

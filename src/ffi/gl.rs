@@ -2174,3 +2174,209 @@ pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
 pub extern "C" fn glPopClientAttrib() {
     cmd(|c| c.pop_client_attrib())
 }
+
+// ----- evaluators (GL 1.5 §5.1) ------------------------------------------------------------------------------------
+
+/// glMap1f: the one-dimensional map `target` (GL_MAP1_VERTEX_3, _VERTEX_4, _INDEX, _COLOR_4, _NORMAL,
+/// _TEXTURE_COORD_1 … _4) of `order` (1 … GL_MAX_EVAL_ORDER = 30) control points over [u1, u2], point i at
+/// `points + i·stride`; `points` holds (order − 1)·stride + k values, k the target's components. The points are
+/// copied. Errors in Mesa's order: GL_INVALID_VALUE for u1 == u2, a bad order or a null `points`,
+/// GL_INVALID_ENUM for an unknown target, GL_INVALID_VALUE for stride < k, GL_INVALID_ENUM for a GL_MAP2_* target.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMap1.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMap1f(target: GLenum, u1: GLfloat, u2: GLfloat, stride: GLint, order: GLint, points: *const GLfloat) {
+    submit::<false>(|| Ok(Command::Map1(Box::new(unsafe { map1_arg(target, u1, u2, stride, order, points) }?))), |ctx| { let a0: &&(eval::MapKind, eval::Map1) = &&(unsafe { map1_arg(target, u1, u2, stride, order, points) }?); ctx.map1(a0.0, a0.1.clone()) })
+}
+
+/// glMap1d: as glMap1f; the domain and the points are rounded to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMap1.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMap1d(target: GLenum, u1: GLdouble, u2: GLdouble, stride: GLint, order: GLint, points: *const GLdouble) {
+    submit::<false>(|| Ok(Command::Map1(Box::new(unsafe { map1_arg(target, u1 as f32, u2 as f32, stride, order, points) }?))), |ctx| { let a0: &&(eval::MapKind, eval::Map1) = &&(unsafe { map1_arg(target, u1 as f32, u2 as f32, stride, order, points) }?); ctx.map1(a0.0, a0.1.clone()) })
+}
+
+/// glMap2f: the two-dimensional map `target` (GL_MAP2_*) of uorder × vorder control points over
+/// [u1, u2] × [v1, v2], point (i, j) at `points + i·ustride + j·vstride`; `points` holds
+/// (uorder − 1)·ustride + (vorder − 1)·vstride + k values. Errors in Mesa's order: GL_INVALID_VALUE for u1 == u2,
+/// v1 == v2, a bad uorder, a bad vorder; GL_INVALID_ENUM for an unknown target; GL_INVALID_VALUE for ustride < k,
+/// vstride < k; GL_INVALID_ENUM for a GL_MAP1_* target; GL_INVALID_VALUE for a null `points`.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMap2.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMap2f(target: GLenum, u1: GLfloat, u2: GLfloat, ustride: GLint, uorder: GLint, v1: GLfloat, v2: GLfloat, vstride: GLint, vorder: GLint, points: *const GLfloat) {
+    submit::<false>(|| Ok(Command::Map2(Box::new(unsafe { map2_arg(target, [u1, u2, v1, v2], [ustride, vstride], [uorder, vorder], points) }?))), |ctx| { let a0: &&(eval::MapKind, eval::Map2) = &&(unsafe { map2_arg(target, [u1, u2, v1, v2], [ustride, vstride], [uorder, vorder], points) }?); ctx.map2(a0.0, a0.1.clone()) })
+}
+
+/// glMap2d: as glMap2f; the domain and the points are rounded to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMap2.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMap2d(target: GLenum, u1: GLdouble, u2: GLdouble, ustride: GLint, uorder: GLint, v1: GLdouble, v2: GLdouble, vstride: GLint, vorder: GLint, points: *const GLdouble) {
+    submit::<false>(|| Ok(Command::Map2(Box::new(unsafe { map2_arg(target, [u1, u2, v1, v2].map(|x| x as f32), [ustride, vstride], [uorder, vorder], points) }?))), |ctx| { let a0: &&(eval::MapKind, eval::Map2) = &&(unsafe { map2_arg(target, [u1, u2, v1, v2].map(|x| x as f32), [ustride, vstride], [uorder, vorder], points) }?); ctx.map2(a0.0, a0.1.clone()) })
+}
+
+/// glMapGrid1f: `un` (≥ 1, else GL_INVALID_VALUE) grid segments from u1 to u2 for glEvalMesh1 and glEvalPoint1.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapGrid.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid1f(un: GLint, u1: GLfloat, u2: GLfloat) {
+    submit::<false>(|| Ok(Command::MapGrid1(un, u1, u2)), |ctx| { let a0: &i32 = &(un); let a1: &f32 = &(u1); let a2: &f32 = &(u2); ctx.map_grid1(*a0, *a1, *a2) })
+}
+
+/// glMapGrid1d: as glMapGrid1f, rounded to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapGrid.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid1d(un: GLint, u1: GLdouble, u2: GLdouble) {
+    submit::<false>(|| Ok(Command::MapGrid1(un, u1 as f32, u2 as f32)), |ctx| { let a0: &i32 = &(un); let a1: &f32 = &(u1 as f32); let a2: &f32 = &(u2 as f32); ctx.map_grid1(*a0, *a1, *a2) })
+}
+
+/// glMapGrid2f: `un` × `vn` grid segments over [u1, u2] × [v1, v2] (un, then vn, < 1: GL_INVALID_VALUE).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapGrid.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid2f(un: GLint, u1: GLfloat, u2: GLfloat, vn: GLint, v1: GLfloat, v2: GLfloat) {
+    submit::<false>(|| Ok(Command::MapGrid2(un, u1, u2, vn, v1, v2)), |ctx| { let a0: &i32 = &(un); let a1: &f32 = &(u1); let a2: &f32 = &(u2); let a3: &i32 = &(vn); let a4: &f32 = &(v1); let a5: &f32 = &(v2); ctx.map_grid2(*a0, *a1, *a2, *a3, *a4, *a5) })
+}
+
+/// glMapGrid2d: as glMapGrid2f, rounded to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMapGrid.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid2d(un: GLint, u1: GLdouble, u2: GLdouble, vn: GLint, v1: GLdouble, v2: GLdouble) {
+    submit::<false>(|| Ok(Command::MapGrid2(un, u1 as f32, u2 as f32, vn, v1 as f32, v2 as f32)), |ctx| { let a0: &i32 = &(un); let a1: &f32 = &(u1 as f32); let a2: &f32 = &(u2 as f32); let a3: &i32 = &(vn); let a4: &f32 = &(v1 as f32); let a5: &f32 = &(v2 as f32); ctx.map_grid2(*a0, *a1, *a2, *a3, *a4, *a5) })
+}
+
+/// glEvalCoord1f: a vertex evaluated from the enabled maps at (u) (rounded to float), with its colour, normal and
+/// texture coordinates from the enabled maps of those and the current values otherwise, which it leaves
+/// unchanged; nothing without an enabled vertex map. Allowed between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord1f(u: GLfloat) {
+    submit::<true>(|| Ok(Command::EvalCoord(eval_coord([u]))), |ctx| { let a0: &eval::Coord = &(eval_coord([u])); { ctx.eval_coord(*a0); Ok(()) } })
+}
+
+/// glEvalCoord1fv: as glEvalCoord1f, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEvalCoord1fv(v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::EvalCoord(eval_coord(unsafe { read_array::<GLfloat, 1>(v) }?))), |ctx| { let a0: &eval::Coord = &(eval_coord(unsafe { read_array::<GLfloat, 1>(v) }?)); { ctx.eval_coord(*a0); Ok(()) } })
+}
+
+/// glEvalCoord1d: a vertex evaluated from the enabled maps at (u) (rounded to float), with its colour, normal and
+/// texture coordinates from the enabled maps of those and the current values otherwise, which it leaves
+/// unchanged; nothing without an enabled vertex map. Allowed between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord1d(u: GLdouble) {
+    submit::<true>(|| Ok(Command::EvalCoord(eval_coord([u]))), |ctx| { let a0: &eval::Coord = &(eval_coord([u])); { ctx.eval_coord(*a0); Ok(()) } })
+}
+
+/// glEvalCoord1dv: as glEvalCoord1d, from `v`, which must hold 1 value (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 1 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEvalCoord1dv(v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::EvalCoord(eval_coord(unsafe { read_array::<GLdouble, 1>(v) }?))), |ctx| { let a0: &eval::Coord = &(eval_coord(unsafe { read_array::<GLdouble, 1>(v) }?)); { ctx.eval_coord(*a0); Ok(()) } })
+}
+
+/// glEvalCoord2f: a vertex evaluated from the enabled maps at (u, v) (rounded to float), with its colour, normal and
+/// texture coordinates from the enabled maps of those and the current values otherwise, which it leaves
+/// unchanged; nothing without an enabled vertex map. Allowed between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord2f(u: GLfloat, v: GLfloat) {
+    submit::<true>(|| Ok(Command::EvalCoord(eval_coord([u, v]))), |ctx| { let a0: &eval::Coord = &(eval_coord([u, v])); { ctx.eval_coord(*a0); Ok(()) } })
+}
+
+/// glEvalCoord2fv: as glEvalCoord2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEvalCoord2fv(v: *const GLfloat) {
+    submit::<true>(|| Ok(Command::EvalCoord(eval_coord(unsafe { read_array::<GLfloat, 2>(v) }?))), |ctx| { let a0: &eval::Coord = &(eval_coord(unsafe { read_array::<GLfloat, 2>(v) }?)); { ctx.eval_coord(*a0); Ok(()) } })
+}
+
+/// glEvalCoord2d: a vertex evaluated from the enabled maps at (u, v) (rounded to float), with its colour, normal and
+/// texture coordinates from the enabled maps of those and the current values otherwise, which it leaves
+/// unchanged; nothing without an enabled vertex map. Allowed between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalCoord.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord2d(u: GLdouble, v: GLdouble) {
+    submit::<true>(|| Ok(Command::EvalCoord(eval_coord([u, v]))), |ctx| { let a0: &eval::Coord = &(eval_coord([u, v])); { ctx.eval_coord(*a0); Ok(()) } })
+}
+
+/// glEvalCoord2dv: as glEvalCoord2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEvalCoord2dv(v: *const GLdouble) {
+    submit::<true>(|| Ok(Command::EvalCoord(eval_coord(unsafe { read_array::<GLdouble, 2>(v) }?))), |ctx| { let a0: &eval::Coord = &(eval_coord(unsafe { read_array::<GLdouble, 2>(v) }?)); { ctx.eval_coord(*a0); Ok(()) } })
+}
+
+/// glEvalPoint1: glEvalCoord1 at grid point i: u = i·((u2 − u1)/n) + u1 in float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalPoint.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalPoint1(i: GLint) {
+    submit::<true>(|| Ok(Command::EvalPoint1(i)), |ctx| { let a0: &i32 = &(i); { ctx.eval_point1(*a0); Ok(()) } })
+}
+
+/// glEvalPoint2: glEvalCoord2 at grid point (i, j).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalPoint.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalPoint2(i: GLint, j: GLint) {
+    submit::<true>(|| Ok(Command::EvalPoint2(i, j)), |ctx| { let a0: &i32 = &(i); let a1: &i32 = &(j); { ctx.eval_point2(*a0, *a1); Ok(()) } })
+}
+
+/// glEvalMesh1: grid points i1 … i2 as GL_POINT (points) or GL_LINE (a line strip); GL_INVALID_ENUM for another
+/// mode; nothing without an enabled vertex map.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalMesh.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalMesh1(mode: GLenum, i1: GLint, i2: GLint) {
+    submit::<false>(|| Ok(Command::EvalMesh1(mesh_mode(mode, false)?, i1, i2)), |ctx| { let a0: &PolygonMode = &(mesh_mode(mode, false)?); let a1: &i32 = &(i1); let a2: &i32 = &(i2); ctx.eval_mesh1(*a0, *a1, *a2) })
+}
+
+/// glEvalMesh2: grid points (i1 … i2) × (j1 … j2) as GL_POINT, GL_LINE (strips along u, then along v) or GL_FILL
+/// (a triangle strip per row), as Mesa draws them.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEvalMesh.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2: GLint) {
+    submit::<false>(|| Ok(Command::EvalMesh2(mesh_mode(mode, true)?, i1, i2, j1, j2)), |ctx| { let a0: &PolygonMode = &(mesh_mode(mode, true)?); let a1: &i32 = &(i1); let a2: &i32 = &(i2); let a3: &i32 = &(j1); let a4: &i32 = &(j2); ctx.eval_mesh2(*a0, *a1, *a2, *a3, *a4) })
+}
+
+/// glGetMapfv: GL_COEFF (the control points, order × k or uorder × vorder × k values), GL_ORDER (1 or 2) or
+/// GL_DOMAIN (2 or 4) of the map `target`; GL_INVALID_ENUM for an unknown target, then for another query.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMapfv(target: GLenum, query: GLenum, v: *mut GLfloat) {
+    cmd(|c| {
+        let m = c.get_map(target, query)?;
+        // SAFETY: the caller provides room for the values or null.
+        unsafe { write_values(v, m.values.iter().copied()) }
+    })
+}
+
+/// glGetMapdv: as glGetMapfv, the stored floats as doubles.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMapdv(target: GLenum, query: GLenum, v: *mut GLdouble) {
+    cmd(|c| {
+        let m = c.get_map(target, query)?;
+        // SAFETY: the caller provides room for the values or null.
+        unsafe { write_values(v, m.values.iter().map(|&x| x as f64)) }
+    })
+}
+
+/// glGetMapiv: as glGetMapfv; GL_COEFF and GL_DOMAIN values rounded as Mesa's lroundf.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMapiv(target: GLenum, query: GLenum, v: *mut GLint) {
+    cmd(|c| {
+        let m = c.get_map(target, query)?;
+        // SAFETY: the caller provides room for the values or null.
+        unsafe { write_values(v, m.integers()) }
+    })
+}

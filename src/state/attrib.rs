@@ -140,6 +140,7 @@ server_groups! {
     GL_HINT_BIT => hint: HintAttrib,
     GL_SCISSOR_BIT => scissor: ScissorAttrib,
     GL_LIST_BIT => list: ListAttrib,
+    GL_EVAL_BIT => eval: EvalAttrib,
 }
 
 /// One entry of the client attribute stack: the mask given to glPushClientAttrib and the client groups it names.

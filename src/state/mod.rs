@@ -7,6 +7,7 @@
 pub mod dirty;
 pub use dirty::Dirty;
 pub mod attrib;
+pub mod eval;
 pub mod lighting;
 pub mod matrix;
 
@@ -15,6 +16,7 @@ use crate::error::gl_enum;
 use glam::{Vec3, Vec4};
 
 pub use attrib::{EnableAttrib, SavedAttrib, SavedClientAttrib};
+pub use eval::{EvalAttrib, EvalMaps};
 pub use lighting::LightingAttrib;
 pub use matrix::{Matrices, MatrixArg, MatrixMode};
 
@@ -276,12 +278,12 @@ macro_rules! capabilities {
             pub const COUNT: usize = [$(stringify!($name)),*].len() $(+ $count)*;
 
             /// Every capability, in table order (indexed ones expanded: GL_LIGHT0 .. GL_LIGHT7, GL_CLIP_PLANE0 ..
-            /// GL_CLIP_PLANE7).
+            /// GL_CLIP_PLANE7, GL_MAP1_COLOR_4 .. GL_MAP1_VERTEX_4, GL_MAP2_COLOR_4 .. GL_MAP2_VERTEX_4).
             ///
             /// ```
             /// # use softgl::Capability;
             /// assert_eq!(Capability::all().next(), Some(Capability::DepthTest));
-            /// assert_eq!(Capability::all().last(), Some(Capability::ClipPlane(7)));
+            /// assert_eq!(Capability::all().last(), Some(Capability::Map2(8)));
             /// ```
             pub fn all() -> impl Iterator<Item = Capability> {
                 [$(Capability::$name),*].into_iter()
@@ -391,12 +393,18 @@ capabilities! {
         Lighting = GL_LIGHTING => s.lighting.enabled, LIGHTING;
         /// GL_COLOR_MATERIAL (lighting group)
         ColorMaterial = GL_COLOR_MATERIAL => s.lighting.color_material.enabled, LIGHTING;
+        /// GL_AUTO_NORMAL (eval group)
+        AutoNormal = GL_AUTO_NORMAL => s.eval.auto_normal, NONE;
     }
     indexed {
         /// GL_LIGHT0 + i, i < GL_MAX_LIGHTS (lighting group)
         Light(lighting::MAX_LIGHTS) = GL_LIGHT0 => s.lighting.lights[i].enabled, LIGHTING;
         /// GL_CLIP_PLANE0 + i, i < GL_MAX_CLIP_PLANES (transform group)
         ClipPlane(MAX_CLIP_PLANES) = GL_CLIP_PLANE0 => s.transform.clip_plane_enabled[i], TRANSFORM;
+        /// GL_MAP1_COLOR_4 + i, GL_MAP1_COLOR_4 … GL_MAP1_VERTEX_4 by `eval::MapKind` (eval group)
+        Map1(eval::MAP_KINDS) = GL_MAP1_COLOR_4 => s.eval.map1[i], NONE;
+        /// GL_MAP2_COLOR_4 + i, GL_MAP2_COLOR_4 … GL_MAP2_VERTEX_4 by `eval::MapKind` (eval group)
+        Map2(eval::MAP_KINDS) = GL_MAP2_COLOR_4 => s.eval.map2[i], NONE;
     }
 }
 
@@ -949,6 +957,10 @@ pub struct State {
     pub scissor: ScissorAttrib,
     /// GL_LIST_BIT.
     pub list: ListAttrib,
+    /// GL_EVAL_BIT.
+    pub eval: EvalAttrib,
+    /// The evaluator maps of glMap1 and glMap2 (no group).
+    pub eval_maps: EvalMaps,
     /// GL_CLIENT_PIXEL_STORE_BIT (client).
     pub pixel_store: PixelStoreAttrib,
     /// The server attribute stack (glPushAttrib; no group).
@@ -983,6 +995,8 @@ impl State {
             hint: HintAttrib::default(),
             scissor: ScissorAttrib { test: false, scissor_box: Scissor { x: 0, y: 0, width, height } },
             list: ListAttrib::default(),
+            eval: EvalAttrib::default(),
+            eval_maps: EvalMaps::default(),
             pixel_store: PixelStoreAttrib::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),

@@ -1100,6 +1100,29 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glPopAttrib", begin: false, call: glPopAttrib },
     EntryPoint { name: "glPushClientAttrib", begin: false, call: glPushClientAttrib },
     EntryPoint { name: "glPopClientAttrib", begin: false, call: glPopClientAttrib },
+    EntryPoint { name: "glMap1f", begin: false, call: glMap1f },
+    EntryPoint { name: "glMap1d", begin: false, call: glMap1d },
+    EntryPoint { name: "glMap2f", begin: false, call: glMap2f },
+    EntryPoint { name: "glMap2d", begin: false, call: glMap2d },
+    EntryPoint { name: "glMapGrid1f", begin: false, call: glMapGrid1f },
+    EntryPoint { name: "glMapGrid1d", begin: false, call: glMapGrid1d },
+    EntryPoint { name: "glMapGrid2f", begin: false, call: glMapGrid2f },
+    EntryPoint { name: "glMapGrid2d", begin: false, call: glMapGrid2d },
+    EntryPoint { name: "glEvalCoord1f", begin: true, call: glEvalCoord1f },
+    EntryPoint { name: "glEvalCoord1fv", begin: true, call: glEvalCoord1fv },
+    EntryPoint { name: "glEvalCoord1d", begin: true, call: glEvalCoord1d },
+    EntryPoint { name: "glEvalCoord1dv", begin: true, call: glEvalCoord1dv },
+    EntryPoint { name: "glEvalCoord2f", begin: true, call: glEvalCoord2f },
+    EntryPoint { name: "glEvalCoord2fv", begin: true, call: glEvalCoord2fv },
+    EntryPoint { name: "glEvalCoord2d", begin: true, call: glEvalCoord2d },
+    EntryPoint { name: "glEvalCoord2dv", begin: true, call: glEvalCoord2dv },
+    EntryPoint { name: "glEvalPoint1", begin: true, call: glEvalPoint1 },
+    EntryPoint { name: "glEvalPoint2", begin: true, call: glEvalPoint2 },
+    EntryPoint { name: "glEvalMesh1", begin: false, call: glEvalMesh1 },
+    EntryPoint { name: "glEvalMesh2", begin: false, call: glEvalMesh2 },
+    EntryPoint { name: "glGetMapfv", begin: false, call: glGetMapfv },
+    EntryPoint { name: "glGetMapdv", begin: false, call: glGetMapdv },
+    EntryPoint { name: "glGetMapiv", begin: false, call: glGetMapiv },
     EntryPoint { name: "gluPerspective", begin: false, call: gluPerspective },
     EntryPoint { name: "gluLookAt", begin: false, call: gluLookAt },
     EntryPoint { name: "gluOrtho2D", begin: false, call: gluOrtho2D },
@@ -4783,6 +4806,382 @@ pub fn glPopClientAttrib(fz: &mut Fuzz) {
     loop {
         let args = String::new;
         let r = fz.call("glPopClientAttrib", &args, || unsafe { softgl::ffi::gl::glPopClientAttrib() });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMap1f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let u1: GLfloat = fz.gl_float();
+        let u2: GLfloat = fz.gl_float();
+        let stride: GLint = fz.gl_int();
+        let order: GLint = fz.gl_int();
+        let size: i128 = { map1_len(target, stride, order) } as i128;
+        let Some(mut points) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let points_ptr = points.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, u1={:?}, u2={:?}, stride={:?}, order={:?}, points={:?}", target, u1, u2, stride, order, points.describe());
+        let r = fz.call("glMap1f", &args, || unsafe { softgl::ffi::gl::glMap1f(target, u1, u2, stride, order, points_ptr) });
+        fz.check("glMap1f", "points", &points, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMap1d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let u1: GLdouble = fz.gl_double();
+        let u2: GLdouble = fz.gl_double();
+        let stride: GLint = fz.gl_int();
+        let order: GLint = fz.gl_int();
+        let size: i128 = { map1_len(target, stride, order) } as i128;
+        let Some(mut points) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let points_ptr = points.ptr() as *const GLdouble;
+        let args = || format!("target={:?}, u1={:?}, u2={:?}, stride={:?}, order={:?}, points={:?}", target, u1, u2, stride, order, points.describe());
+        let r = fz.call("glMap1d", &args, || unsafe { softgl::ffi::gl::glMap1d(target, u1, u2, stride, order, points_ptr) });
+        fz.check("glMap1d", "points", &points, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMap2f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let u1: GLfloat = fz.gl_float();
+        let u2: GLfloat = fz.gl_float();
+        let ustride: GLint = fz.gl_int();
+        let uorder: GLint = fz.gl_int();
+        let v1: GLfloat = fz.gl_float();
+        let v2: GLfloat = fz.gl_float();
+        let vstride: GLint = fz.gl_int();
+        let vorder: GLint = fz.gl_int();
+        let size: i128 = { map2_len(target, ustride, uorder, vstride, vorder) } as i128;
+        let Some(mut points) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let points_ptr = points.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, u1={:?}, u2={:?}, ustride={:?}, uorder={:?}, v1={:?}, v2={:?}, vstride={:?}, vorder={:?}, points={:?}", target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points.describe());
+        let r = fz.call("glMap2f", &args, || unsafe { softgl::ffi::gl::glMap2f(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points_ptr) });
+        fz.check("glMap2f", "points", &points, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMap2d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let u1: GLdouble = fz.gl_double();
+        let u2: GLdouble = fz.gl_double();
+        let ustride: GLint = fz.gl_int();
+        let uorder: GLint = fz.gl_int();
+        let v1: GLdouble = fz.gl_double();
+        let v2: GLdouble = fz.gl_double();
+        let vstride: GLint = fz.gl_int();
+        let vorder: GLint = fz.gl_int();
+        let size: i128 = { map2_len(target, ustride, uorder, vstride, vorder) } as i128;
+        let Some(mut points) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let points_ptr = points.ptr() as *const GLdouble;
+        let args = || format!("target={:?}, u1={:?}, u2={:?}, ustride={:?}, uorder={:?}, v1={:?}, v2={:?}, vstride={:?}, vorder={:?}, points={:?}", target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points.describe());
+        let r = fz.call("glMap2d", &args, || unsafe { softgl::ffi::gl::glMap2d(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points_ptr) });
+        fz.check("glMap2d", "points", &points, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMapGrid1f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let un: GLint = fz.gl_int();
+        let u1: GLfloat = fz.gl_float();
+        let u2: GLfloat = fz.gl_float();
+        let args = || format!("un={:?}, u1={:?}, u2={:?}", un, u1, u2);
+        let r = fz.call("glMapGrid1f", &args, || unsafe { softgl::ffi::gl::glMapGrid1f(un, u1, u2) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMapGrid1d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let un: GLint = fz.gl_int();
+        let u1: GLdouble = fz.gl_double();
+        let u2: GLdouble = fz.gl_double();
+        let args = || format!("un={:?}, u1={:?}, u2={:?}", un, u1, u2);
+        let r = fz.call("glMapGrid1d", &args, || unsafe { softgl::ffi::gl::glMapGrid1d(un, u1, u2) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMapGrid2f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let un: GLint = fz.gl_int();
+        let u1: GLfloat = fz.gl_float();
+        let u2: GLfloat = fz.gl_float();
+        let vn: GLint = fz.gl_int();
+        let v1: GLfloat = fz.gl_float();
+        let v2: GLfloat = fz.gl_float();
+        let args = || format!("un={:?}, u1={:?}, u2={:?}, vn={:?}, v1={:?}, v2={:?}", un, u1, u2, vn, v1, v2);
+        let r = fz.call("glMapGrid2f", &args, || unsafe { softgl::ffi::gl::glMapGrid2f(un, u1, u2, vn, v1, v2) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMapGrid2d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let un: GLint = fz.gl_int();
+        let u1: GLdouble = fz.gl_double();
+        let u2: GLdouble = fz.gl_double();
+        let vn: GLint = fz.gl_int();
+        let v1: GLdouble = fz.gl_double();
+        let v2: GLdouble = fz.gl_double();
+        let args = || format!("un={:?}, u1={:?}, u2={:?}, vn={:?}, v1={:?}, v2={:?}", un, u1, u2, vn, v1, v2);
+        let r = fz.call("glMapGrid2d", &args, || unsafe { softgl::ffi::gl::glMapGrid2d(un, u1, u2, vn, v1, v2) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalCoord1f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let u: GLfloat = fz.gl_float();
+        let args = || format!("u={:?}", u);
+        let r = fz.call("glEvalCoord1f", &args, || unsafe { softgl::ffi::gl::glEvalCoord1f(u) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalCoord1fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glEvalCoord1fv", &args, || unsafe { softgl::ffi::gl::glEvalCoord1fv(v_ptr) });
+        fz.check("glEvalCoord1fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalCoord1d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let u: GLdouble = fz.gl_double();
+        let args = || format!("u={:?}", u);
+        let r = fz.call("glEvalCoord1d", &args, || unsafe { softgl::ffi::gl::glEvalCoord1d(u) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalCoord1dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glEvalCoord1dv", &args, || unsafe { softgl::ffi::gl::glEvalCoord1dv(v_ptr) });
+        fz.check("glEvalCoord1dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalCoord2f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let u: GLfloat = fz.gl_float();
+        let v: GLfloat = fz.gl_float();
+        let args = || format!("u={:?}, v={:?}", u, v);
+        let r = fz.call("glEvalCoord2f", &args, || unsafe { softgl::ffi::gl::glEvalCoord2f(u, v) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalCoord2fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glEvalCoord2fv", &args, || unsafe { softgl::ffi::gl::glEvalCoord2fv(v_ptr) });
+        fz.check("glEvalCoord2fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalCoord2d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let u: GLdouble = fz.gl_double();
+        let v: GLdouble = fz.gl_double();
+        let args = || format!("u={:?}, v={:?}", u, v);
+        let r = fz.call("glEvalCoord2d", &args, || unsafe { softgl::ffi::gl::glEvalCoord2d(u, v) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalCoord2dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glEvalCoord2dv", &args, || unsafe { softgl::ffi::gl::glEvalCoord2dv(v_ptr) });
+        fz.check("glEvalCoord2dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalPoint1(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let i: GLint = fz.gl_int();
+        let args = || format!("i={:?}", i);
+        let r = fz.call("glEvalPoint1", &args, || unsafe { softgl::ffi::gl::glEvalPoint1(i) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalPoint2(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let i: GLint = fz.gl_int();
+        let j: GLint = fz.gl_int();
+        let args = || format!("i={:?}, j={:?}", i, j);
+        let r = fz.call("glEvalPoint2", &args, || unsafe { softgl::ffi::gl::glEvalPoint2(i, j) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalMesh1(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let i1: GLint = fz.gl_int();
+        let i2: GLint = fz.gl_int();
+        let args = || format!("mode={:?}, i1={:?}, i2={:?}", mode, i1, i2);
+        let r = fz.call("glEvalMesh1", &args, || unsafe { softgl::ffi::gl::glEvalMesh1(mode, i1, i2) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEvalMesh2(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let i1: GLint = fz.gl_int();
+        let i2: GLint = fz.gl_int();
+        let j1: GLint = fz.gl_int();
+        let j2: GLint = fz.gl_int();
+        let args = || format!("mode={:?}, i1={:?}, i2={:?}, j1={:?}, j2={:?}", mode, i1, i2, j1, j2);
+        let r = fz.call("glEvalMesh2", &args, || unsafe { softgl::ffi::gl::glEvalMesh2(mode, i1, i2, j1, j2) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetMapfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let query: GLenum = fz.gl_enum();
+        let size: i128 = { map_values(target, query) } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, size, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *mut GLfloat;
+        let args = || format!("target={:?}, query={:?}, v={:?}", target, query, v.describe());
+        let r = fz.call("glGetMapfv", &args, || unsafe { softgl::ffi::gl::glGetMapfv(target, query, v_ptr) });
+        fz.check("glGetMapfv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetMapdv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let query: GLenum = fz.gl_enum();
+        let size: i128 = { map_values(target, query) } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *mut GLdouble;
+        let args = || format!("target={:?}, query={:?}, v={:?}", target, query, v.describe());
+        let r = fz.call("glGetMapdv", &args, || unsafe { softgl::ffi::gl::glGetMapdv(target, query, v_ptr) });
+        fz.check("glGetMapdv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetMapiv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let query: GLenum = fz.gl_enum();
+        let size: i128 = { map_values(target, query) } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *mut GLint;
+        let args = || format!("target={:?}, query={:?}, v={:?}", target, query, v.describe());
+        let r = fz.call("glGetMapiv", &args, || unsafe { softgl::ffi::gl::glGetMapiv(target, query, v_ptr) });
+        fz.check("glGetMapiv", "v", &v, &args);
         let _ = r;
         return;
     }

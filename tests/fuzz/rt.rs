@@ -612,3 +612,36 @@ pub fn osmesa_buffer_bytes(ctx: OSMesaContext, width: GLsizei, height: GLsizei) 
     };
     (width as i128).max(row_length as i128) * height as i128 * 4
 }
+
+/// glMap1: the values the points must hold, (order − 1)·stride + k; 0 when the call is refused before reading them.
+pub fn map1_len(target: GLenum, stride: GLint, order: GLint) -> i128 {
+    match softgl::state::eval::map_target(target) {
+        Some((1, kind)) if (1..=30).contains(&order) && stride >= kind.components() as i32 => {
+            (order as i128 - 1) * stride as i128 + kind.components() as i128
+        }
+        _ => 0,
+    }
+}
+
+/// glMap2: the values the points must hold; 0 when the call is refused before reading them.
+pub fn map2_len(target: GLenum, ustride: GLint, uorder: GLint, vstride: GLint, vorder: GLint) -> i128 {
+    let k = match softgl::state::eval::map_target(target) {
+        Some((2, kind)) => kind.components() as i32,
+        _ => return 0,
+    };
+    if !(1..=30).contains(&uorder) || !(1..=30).contains(&vorder) || ustride < k || vstride < k {
+        return 0;
+    }
+    (uorder as i128 - 1) * ustride as i128 + (vorder as i128 - 1) * vstride as i128 + k as i128
+}
+
+/// glGetMap: the values the current context's map `target` gives for `query` (0 when it gives none).
+pub fn map_values(target: GLenum, query: GLenum) -> i128 {
+    let p = softgl::ffi::current_ptr();
+    if p.is_null() {
+        return 0;
+    }
+    // SAFETY (test code): the current context, on this thread, outside any softgl call.
+    let ctx = unsafe { &(*p).ctx };
+    ctx.state().eval_maps.get(target, query).map_or(0, |m| m.values.len() as i128)
+}
