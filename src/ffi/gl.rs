@@ -1713,7 +1713,8 @@ pub extern "C" fn glClearDepth(depth: GLclampd) {
 }
 
 /// glEnable: GL_DEPTH_TEST, GL_CULL_FACE, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DITHER, GL_SCISSOR_TEST, GL_LIGHTING,
-/// GL_LIGHTi, GL_COLOR_MATERIAL; other capabilities give GL_INVALID_ENUM (see CONFORMANCE.md).
+/// GL_LIGHTi, GL_COLOR_MATERIAL, GL_CLIP_PLANEi, GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL; other capabilities give
+/// GL_INVALID_ENUM (see CONFORMANCE.md).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEnable.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnable(cap: GLenum) {
