@@ -58,9 +58,10 @@ fn colour_maps_leave_the_tracked_material() {
     for k in [MapKind::Vertex3, MapKind::Color4] {
         c.set_enabled(Capability::Map2(k as u8), true).unwrap();
     }
-    c.material(softgl::Face::Front, softgl::state::lighting::MaterialParam::Shininess(
-        softgl::state::lighting::Exponent::new(30.0).unwrap(),
-    ));
+    c.material(
+        softgl::Face::Front,
+        softgl::state::lighting::MaterialParam::Shininess(softgl::state::lighting::Exponent::new(30.0).unwrap()),
+    );
     c.color(Vec4::new(0.0, 1.0, 0.0, 1.0));
     c.set_enabled(Capability::ColorMaterial, true).unwrap();
     c.set_enabled(Capability::Lighting, true).unwrap();
@@ -95,4 +96,30 @@ fn lists_keep_colours_beside_evaluations() {
     // u = 0.5 → x = 0: pixel column 16 (the point covers 15..=17); u = 0.25 → x = −0.45: column 8 or 9.
     assert_eq!(fb.color[16 * 32 + 16], [0, 255, 255, 255]);
     assert!(fb.color[16 * 32 + 7..16 * 32 + 11].contains(&[0, 255, 255, 255]));
+}
+
+/// The largest meshes below glEvalMesh's work bound, and one above it (GL_OUT_OF_MEMORY, nothing drawn).
+#[test]
+fn mesh_work_is_bounded() {
+    let mut c = Context::with_size(ContextConfig::default(), 32, 32);
+    c.map1(MapKind::Vertex3, Map1::new(MapKind::Vertex3, 0.0, 1.0, 3, 1, &[0.0, 0.0, 0.0]).unwrap()).unwrap();
+    c.set_enabled(Capability::Map1(MapKind::Vertex3 as u8), true).unwrap();
+    let t = std::time::Instant::now();
+    // 2^24 / (32 + 3) vertices.
+    c.eval_mesh1(PolygonMode::Point, 0, 470_000).unwrap();
+    c.framebuffer();
+    eprintln!("1-D order 1, 470K points: {:?}", t.elapsed());
+    assert_eq!(c.eval_mesh1(PolygonMode::Point, 0, 490_000), Err(softgl::GlError::OutOfMemory));
+    let p: Vec<f32> = (0..30 * 30 * 4).map(|i| (i % 7) as f32 * 0.1).collect();
+    let m = Map2::new(MapKind::Vertex4, [0.0, 1.0, 0.0, 1.0], [120, 4], [30, 30], &p).unwrap();
+    c.map2(MapKind::Vertex4, m).unwrap();
+    c.set_enabled(Capability::Map2(MapKind::Vertex4 as u8), true).unwrap();
+    c.set_enabled(Capability::AutoNormal, true).unwrap();
+    c.map_grid2(20, 0.0, 1.0, 20, 0.0, 1.0).unwrap();
+    let t = std::time::Instant::now();
+    // 2^24 / (32 + 3600 + 3600 · 30) vertices: 21 · 3 · 2 = 126 of a 30 x 30 map.
+    c.eval_mesh2(PolygonMode::Fill, 0, 20, 0, 3).unwrap();
+    c.framebuffer();
+    eprintln!("2-D 30x30 with GL_AUTO_NORMAL, 126 vertices: {:?}", t.elapsed());
+    assert_eq!(c.eval_mesh2(PolygonMode::Fill, 0, 20, 0, 4), Err(softgl::GlError::OutOfMemory));
 }

@@ -26,8 +26,12 @@ use crate::state::eval::{Coord, Map1, Map2, MapKind, MapValues, cross3, normaliz
 use crate::state::{PolygonMode, Primitive};
 use glam::{Vec3, Vec4};
 
-/// The most work one glEvalMesh may do: vertices × (control points of the maps evaluated per vertex).
-pub const MAX_MESH_WORK: u64 = 1 << 26;
+/// The most work one glEvalMesh may do: vertices × (`PER_VERTEX` + control points of the maps evaluated per
+/// vertex).
+pub const MAX_MESH_WORK: u64 = 1 << 24;
+
+/// The work of a vertex besides its evaluation (transformation, assembly, set-up), in control points.
+const PER_VERTEX: u64 = 32;
 
 /// The texture-coordinate maps from the highest (GL 1.5 §5.1: the one of most components wins).
 const TEX_MAPS: [MapKind; 4] = [MapKind::TexCoord4, MapKind::TexCoord3, MapKind::TexCoord2, MapKind::TexCoord1];
@@ -330,11 +334,13 @@ impl<C: ColorStorage> Context<C> {
         })
     }
 
-    /// The control points evaluated per vertex of a one-dimensional mesh with vertex map `vk` (1 at least).
+    /// The work per vertex of a one-dimensional mesh with vertex map `vk`: `PER_VERTEX` and the control points it
+    /// evaluates.
     fn work1(&self, vk: MapKind) -> u64 {
         let (e, m) = (&self.state.eval, &self.state.eval_maps);
         let points = |k: MapKind| if e.map1[k as usize] { m.map1[k as usize].points.len() as u64 } else { 0 };
-        1 + points(vk)
+        PER_VERTEX
+            + points(vk)
             + points(MapKind::Color4)
             + points(MapKind::Normal)
             + TEX_MAPS.iter().map(|&k| points(k)).sum::<u64>()
@@ -346,7 +352,8 @@ impl<C: ColorStorage> Context<C> {
         let points = |k: MapKind| if e.map2[k as usize] { m.map2[k as usize].points.len() as u64 } else { 0 };
         let vm = &m.map2[vk as usize];
         let auto = if e.auto_normal { points(vk) * vm.uorder.min(vm.vorder) as u64 } else { 0 };
-        1 + points(vk)
+        PER_VERTEX
+            + points(vk)
             + auto
             + points(MapKind::Color4)
             + points(MapKind::Normal)
