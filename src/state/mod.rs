@@ -579,7 +579,8 @@ pub struct Scissor {
 /// # use glam::{Vec3, Vec4};
 /// # use softgl::state::CurrentAttrib;
 /// # use softgl::{Context, ContextConfig};
-/// assert_eq!(CurrentAttrib::default(), CurrentAttrib { color: Vec4::ONE, normal: Vec3::Z, edge_flag: true });
+/// let d = CurrentAttrib::default();
+/// assert_eq!((d.color, d.normal, d.edge_flag), (Vec4::ONE, Vec3::Z, true));
 /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
 /// ctx.normal(Vec3::new(0.0, 2.0, 0.0));
 /// assert_eq!(ctx.state().current.normal, Vec3::new(0.0, 2.0, 0.0));
