@@ -1,6 +1,8 @@
 //! Display lists through the safe API: a list replays exactly as its commands executed one by one, including the
 //! vertex blocks glEndList compiles glBegin … glEnd runs into (tested in the states where a block must fall back
-//! to replaying its commands).
+//! to replaying its commands). Independent quads are the exception by design: a replayed list's quads take the
+//! draw pipeline's diagonal, as Mesa 22 draws lists indexed (c_tests/dlist_quads.c), so quad strips stand in
+//! for them here.
 
 use glam::{DVec3, DVec4, Vec3, Vec4};
 use softgl::command::Command;
@@ -48,7 +50,7 @@ fn context(precision: Precision, lit: bool, color_material: bool) -> Context {
 fn lists_replay_as_their_commands() {
     let mut rng = Rng(7);
     let modes =
-        [Primitive::Triangles, Primitive::TriangleStrip, Primitive::Quads, Primitive::Lines, Primitive::Polygon];
+        [Primitive::Triangles, Primitive::TriangleStrip, Primitive::QuadStrip, Primitive::Lines, Primitive::Polygon];
     for case in 0..40usize {
         let precision = if case % 5 == 4 { Precision::Double } else { Precision::Single };
         let (lit, cm) = (case.is_multiple_of(2), case.is_multiple_of(3));

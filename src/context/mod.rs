@@ -8,6 +8,7 @@
 pub mod arrays;
 pub mod buffers;
 mod draw;
+mod eval;
 mod framebuffer;
 mod lighting;
 pub mod lists;
