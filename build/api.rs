@@ -48,6 +48,11 @@
 //! p: *const c_int [zero-terminated]       a list of (key, value) pairs ended by a 0 key
 //! c: OSMesaContext [context]              a context handle: a live one, a destroyed one's pointer, NULL, garbage
 //! c: OSMesaContext [context: destroyed]   as above, and the context is gone after the call
+//! q: *mut T [object: NEW/DELETE]          an object the entry point NEW returns and DELETE frees (a GLU quadric,
+//!                                         tessellator, ...): NULL or a live one (the driver keeps those NEW
+//!                                         returned and forgets those passed to DELETE, which it calls at a reset)
+//! f: FnPtrType [callback]                 a callback (of a type that is not a pointer): NULL or a function that
+//!                                         does nothing (`Fuzz::callback`)
 //! ```
 
 use std::fmt::Write as _;
@@ -171,7 +176,9 @@ fn signature(s: &str) -> (String, Vec<Param>, Option<String>) {
             };
             match (is_pointer(&ty), &size) {
                 (true, None) => panic!("api.table: the pointer parameter {p} of {name} has no size annotation"),
-                (false, Some(_)) => panic!("api.table: a size annotation on {p} of {name}, which is not a pointer"),
+                (false, Some(a)) if a != "callback" => {
+                    panic!("api.table: a size annotation on {p} of {name}, which is not a pointer")
+                }
                 _ => {}
             }
             Param { name: n.trim().to_string(), ty, size }
@@ -345,8 +352,10 @@ fn gl_rs(t: &Table) -> String {
     s.push_str("use super::convert::*;\nuse super::types::*;\nuse super::*;\nuse crate::command::Command;\n");
     s.push_str("use crate::enums::*;\nuse crate::error::GlError;\nuse crate::state::lighting::*;\nuse crate::state::*;\nuse crate::context::lists::ListMode;\nuse glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};\n");
     s.push_str("use libc::c_void;\n");
-    for item in &t.items {
+    for (k, item) in t.items.iter().enumerate() {
         match item {
+            // A section of hand-written entry points only (GLU's, OSMesa's) has no line here.
+            Item::Section(_) if !matches!(t.items.get(k + 1), Some(Item::Entry(_))) => {}
             Item::Section(title) => {
                 let line = format!("// ----- {title} ");
                 writeln!(s, "\n{line}{}", "-".repeat(118usize.saturating_sub(line.chars().count()))).unwrap();
@@ -575,14 +584,30 @@ fn draw_fn(ty: &str) -> &'static str {
 /// One driver function: draws the scalars and handles, then a buffer per pointer of exactly its annotated size
 /// (drawing the arguments again when that is too large), checks the row's precondition, calls the entry point and
 /// checks the buffers' guard bytes.
-fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Option<String>, guard: &Option<String>) {
+fn fuzz_fn(
+    s: &mut String,
+    module: &str,
+    name: &str,
+    params: &[Param],
+    ret: &Option<String>,
+    guard: &Option<String>,
+    objects: &[ObjectKind],
+) {
     let ann = |p: &Param| p.size.clone().unwrap_or_default();
     writeln!(s, "\npub fn {name}(fz: &mut Fuzz) {{").unwrap();
     s.push_str("    let mut attempt = 0u32;\n    loop {\n");
     // Scalars and handles first: the sizes are expressions over them.
     let mut freed = Vec::new();
+    let mut deleted = Vec::new();
     for p in params {
-        if p.ty == "OSMesaContext" {
+        if let Some(kind) = object_kind(p) {
+            writeln!(s, "        let {}: {} = fz.object(\"{}\") as {};", p.name, p.ty, kind.new, p.ty).unwrap();
+            if kind.delete == name {
+                deleted.push((p.name.clone(), kind.new));
+            }
+        } else if p.size.as_deref() == Some("callback") {
+            writeln!(s, "        let {}: {} = fz.callback();", p.name, p.ty).unwrap();
+        } else if p.ty == "OSMesaContext" {
             match ann(p).as_str() {
                 "context" => {}
                 "context: destroyed" => freed.push(p.name.clone()),
@@ -595,7 +620,7 @@ fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Opt
     }
     let mut bufs = Vec::new();
     let mut held = Vec::new();
-    for p in params.iter().filter(|p| p.ty.starts_with('*')) {
+    for p in params.iter().filter(|p| p.ty.starts_with('*') && object_kind(p).is_none()) {
         let a = ann(p);
         let elem = p.ty.strip_prefix("*const ").or_else(|| p.ty.strip_prefix("*mut ")).unwrap_or(&p.ty).to_string();
         let n = &p.name;
@@ -634,17 +659,16 @@ fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Opt
         writeln!(s, "        let {n}_ptr = {n}.ptr() as {ty};").unwrap();
     }
     let fmt: Vec<String> = params.iter().map(|p| format!("{}={{:?}}", p.name)).collect();
-    let vals: Vec<String> = params
-        .iter()
-        .map(|p| if p.ty.starts_with('*') { format!("{}.describe()", p.name) } else { p.name.clone() })
-        .collect();
+    let is_buf = |p: &Param| p.ty.starts_with('*') && object_kind(p).is_none();
+    let vals: Vec<String> =
+        params.iter().map(|p| if is_buf(p) { format!("{}.describe()", p.name) } else { p.name.clone() }).collect();
     if params.is_empty() {
         s.push_str("        let args = String::new;\n");
     } else {
         writeln!(s, "        let args = || format!(\"{}\", {});", fmt.join(", "), vals.join(", ")).unwrap();
     }
     let call: Vec<String> =
-        params.iter().map(|p| if p.ty.starts_with('*') { format!("{}_ptr", p.name) } else { p.name.clone() }).collect();
+        params.iter().map(|p| if is_buf(p) { format!("{}_ptr", p.name) } else { p.name.clone() }).collect();
     writeln!(
         s,
         "        let r = fz.call(\"{name}\", &args, || unsafe {{ softgl::ffi::{module}::{name}({}) }});",
@@ -657,10 +681,16 @@ fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Opt
     for n in &freed {
         writeln!(s, "        fz.destroyed({n});").unwrap();
     }
+    for (n, kind) in &deleted {
+        writeln!(s, "        fz.deleted_object(\"{kind}\", {n} as *mut c_void);").unwrap();
+    }
     for n in &held {
         writeln!(s, "        fz.hold({n});").unwrap();
     }
     match ret.as_deref() {
+        _ if objects.iter().any(|k| k.new == name) => {
+            writeln!(s, "        fz.created_object(\"{name}\", r as *mut c_void);").unwrap()
+        }
         Some("OSMesaContext") => s.push_str("        fz.created(r);\n"),
         Some("*const GLubyte") => s.push_str("        fz.returned_string(r);\n"),
         _ => s.push_str("        let _ = r;\n"),
@@ -668,8 +698,23 @@ fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Opt
     s.push_str("        return;\n    }\n}\n");
 }
 
-/// The fuzz driver (tests/fuzz/driver.rs): the GLenum values of src/enums.rs, the list of entry points, and one
-/// driver function per entry point.
+/// A kind of object (`[object: NEW/DELETE]`): the entry points that make and free it.
+#[derive(Debug, Clone, PartialEq)]
+struct ObjectKind {
+    new: String,
+    delete: String,
+}
+
+/// The object kind a parameter's `[object: NEW/DELETE]` annotation names.
+fn object_kind(p: &Param) -> Option<ObjectKind> {
+    let a = p.size.as_deref()?.strip_prefix("object:")?;
+    let (new, delete) = a.split_once('/').unwrap_or_else(|| panic!("api.table: {}: [object: NEW/DELETE]", p.name));
+    assert!(p.ty.starts_with("*mut "), "api.table: an [object] parameter {} must be a *mut pointer", p.name);
+    Some(ObjectKind { new: new.trim().to_string(), delete: delete.trim().to_string() })
+}
+
+/// The fuzz driver (tests/fuzz/driver.rs): the GLenum values of src/enums.rs and src/glu/enums.rs, the list of
+/// entry points, the function that frees the objects it made, and one driver function per entry point.
 fn fuzz_rs(t: &Table, enums: &str) -> String {
     let mut s = String::new();
     s.push_str(
@@ -683,8 +728,33 @@ fn fuzz_rs(t: &Table, enums: &str) -> String {
         "#![allow(non_snake_case, unused_mut, unused_variables, unused_unsafe, unused_braces, clippy::all)]\n\n",
     );
     s.push_str("use super::rt::*;\nuse libc::{c_char, c_int, c_void};\nuse softgl::enums::*;\n");
-    s.push_str("use softgl::ffi::osmesa::OSMesaContext;\nuse softgl::ffi::types::*;\n\n");
-    s.push_str("/// Every GLenum value of src/enums.rs.\npub const ENUMS: &[u32] = &[\n");
+    s.push_str("use softgl::ffi::osmesa::OSMesaContext;\nuse softgl::ffi::types::*;\nuse softgl::glu::enums::*;\n");
+    // The object and callback types of the hand-written entry points, from their modules.
+    let mut objects: Vec<ObjectKind> = Vec::new();
+    let mut types: Vec<String> = Vec::new();
+    for e in &t.externs {
+        for p in &e.params {
+            let ty = if let Some(k) = object_kind(p) {
+                if !objects.contains(&k) {
+                    objects.push(k);
+                }
+                p.ty.trim_start_matches("*mut ").to_string()
+            } else if p.size.as_deref() == Some("callback") {
+                p.ty.clone()
+            } else {
+                continue;
+            };
+            let path = format!("softgl::ffi::{}::{ty}", e.module);
+            if !types.contains(&path) {
+                types.push(path);
+            }
+        }
+    }
+    for path in &types {
+        writeln!(s, "use {path};").unwrap();
+    }
+    s.push('\n');
+    s.push_str("/// Every GLenum value of src/enums.rs and src/glu/enums.rs.\npub const ENUMS: &[u32] = &[\n");
     for line in enums.lines() {
         if let Some(rest) = line.strip_prefix("pub const ")
             && let Some((name, _)) = rest.split_once(": u32")
@@ -707,13 +777,22 @@ fn fuzz_rs(t: &Table, enums: &str) -> String {
         writeln!(s, "    EntryPoint {{ name: \"{0}\", begin: false, call: {0} }},", e.name).unwrap();
     }
     s.push_str("];\n");
+    s.push_str("\n/// Frees an object the driver holds, by the name of the entry point that made it (its kind).\n");
+    s.push_str("pub fn delete_object(kind: &str, p: *mut c_void) {\n    match kind {\n");
+    for k in &objects {
+        let e = t.externs.iter().find(|e| e.name == k.delete).expect("api.table: an [object]'s DELETE entry point");
+        let ty = &e.params.iter().find(|p| object_kind(p).is_some()).expect("DELETE takes the object").ty;
+        writeln!(s, "        \"{}\" => unsafe {{ softgl::ffi::{}::{}(p as {ty}) }},", k.new, e.module, k.delete)
+            .unwrap();
+    }
+    s.push_str("        _ => {}\n    }\n}\n");
     for item in &t.items {
         if let Item::Entry(e) = item {
-            fuzz_fn(&mut s, "gl", &e.name, &e.params, &e.ret, &None);
+            fuzz_fn(&mut s, "gl", &e.name, &e.params, &e.ret, &None, &objects);
         }
     }
     for e in &t.externs {
-        fuzz_fn(&mut s, &e.module, &e.name, &e.params, &e.ret, &e.guard);
+        fuzz_fn(&mut s, &e.module, &e.name, &e.params, &e.ret, &e.guard, &objects);
     }
     s
 }
@@ -744,6 +823,7 @@ pub fn generate(table: &str) {
     write_if_changed("src/ffi/procs.rs", &procs_rs(&t));
     write_if_changed("src/ffi/glu_entry.rs", &entry_rs(&t, "glu"));
     write_if_changed("src/ffi/osmesa_entry.rs", &entry_rs(&t, "osmesa"));
-    let enums = std::fs::read_to_string("src/enums.rs").expect("read src/enums.rs");
+    let mut enums = std::fs::read_to_string("src/enums.rs").expect("read src/enums.rs");
+    enums += &std::fs::read_to_string("src/glu/enums.rs").expect("read src/glu/enums.rs");
     write_if_changed("tests/fuzz/driver.rs", &fuzz_rs(&t, &enums));
 }

@@ -5,9 +5,19 @@
 
 #include <GL/gl.h>
 
+#define GLU_EXT_object_space_tess 1
+
+#define GLU_EXT_nurbs_tessellator 1
+
 #define GLU_FALSE 0
 
 #define GLU_TRUE 1
+
+#define GLU_VERSION_1_1 1
+
+#define GLU_VERSION_1_2 1
+
+#define GLU_VERSION_1_3 1
 
 #define GLU_VERSION 100800
 
@@ -22,6 +32,328 @@
 #define GLU_INCOMPATIBLE_GL_VERSION 100903
 
 #define GLU_INVALID_OPERATION 100904
+
+#define GLU_OUTLINE_POLYGON 100240
+
+#define GLU_OUTLINE_PATCH 100241
+
+#define GLU_NURBS_ERROR 100103
+
+#define GLU_ERROR 100103
+
+#define GLU_NURBS_BEGIN 100164
+
+#define GLU_NURBS_BEGIN_EXT 100164
+
+#define GLU_NURBS_VERTEX 100165
+
+#define GLU_NURBS_VERTEX_EXT 100165
+
+#define GLU_NURBS_NORMAL 100166
+
+#define GLU_NURBS_NORMAL_EXT 100166
+
+#define GLU_NURBS_COLOR 100167
+
+#define GLU_NURBS_COLOR_EXT 100167
+
+#define GLU_NURBS_TEXTURE_COORD 100168
+
+#define GLU_NURBS_TEX_COORD_EXT 100168
+
+#define GLU_NURBS_END 100169
+
+#define GLU_NURBS_END_EXT 100169
+
+#define GLU_NURBS_BEGIN_DATA 100170
+
+#define GLU_NURBS_BEGIN_DATA_EXT 100170
+
+#define GLU_NURBS_VERTEX_DATA 100171
+
+#define GLU_NURBS_VERTEX_DATA_EXT 100171
+
+#define GLU_NURBS_NORMAL_DATA 100172
+
+#define GLU_NURBS_NORMAL_DATA_EXT 100172
+
+#define GLU_NURBS_COLOR_DATA 100173
+
+#define GLU_NURBS_COLOR_DATA_EXT 100173
+
+#define GLU_NURBS_TEXTURE_COORD_DATA 100174
+
+#define GLU_NURBS_TEX_COORD_DATA_EXT 100174
+
+#define GLU_NURBS_END_DATA 100175
+
+#define GLU_NURBS_END_DATA_EXT 100175
+
+#define GLU_NURBS_ERROR1 100251
+
+#define GLU_NURBS_ERROR2 100252
+
+#define GLU_NURBS_ERROR3 100253
+
+#define GLU_NURBS_ERROR4 100254
+
+#define GLU_NURBS_ERROR5 100255
+
+#define GLU_NURBS_ERROR6 100256
+
+#define GLU_NURBS_ERROR7 100257
+
+#define GLU_NURBS_ERROR8 100258
+
+#define GLU_NURBS_ERROR9 100259
+
+#define GLU_NURBS_ERROR10 100260
+
+#define GLU_NURBS_ERROR11 100261
+
+#define GLU_NURBS_ERROR12 100262
+
+#define GLU_NURBS_ERROR13 100263
+
+#define GLU_NURBS_ERROR14 100264
+
+#define GLU_NURBS_ERROR15 100265
+
+#define GLU_NURBS_ERROR16 100266
+
+#define GLU_NURBS_ERROR17 100267
+
+#define GLU_NURBS_ERROR18 100268
+
+#define GLU_NURBS_ERROR19 100269
+
+#define GLU_NURBS_ERROR20 100270
+
+#define GLU_NURBS_ERROR21 100271
+
+#define GLU_NURBS_ERROR22 100272
+
+#define GLU_NURBS_ERROR23 100273
+
+#define GLU_NURBS_ERROR24 100274
+
+#define GLU_NURBS_ERROR25 100275
+
+#define GLU_NURBS_ERROR26 100276
+
+#define GLU_NURBS_ERROR27 100277
+
+#define GLU_NURBS_ERROR28 100278
+
+#define GLU_NURBS_ERROR29 100279
+
+#define GLU_NURBS_ERROR30 100280
+
+#define GLU_NURBS_ERROR31 100281
+
+#define GLU_NURBS_ERROR32 100282
+
+#define GLU_NURBS_ERROR33 100283
+
+#define GLU_NURBS_ERROR34 100284
+
+#define GLU_NURBS_ERROR35 100285
+
+#define GLU_NURBS_ERROR36 100286
+
+#define GLU_NURBS_ERROR37 100287
+
+#define GLU_AUTO_LOAD_MATRIX 100200
+
+#define GLU_CULLING 100201
+
+#define GLU_SAMPLING_TOLERANCE 100203
+
+#define GLU_DISPLAY_MODE 100204
+
+#define GLU_PARAMETRIC_TOLERANCE 100202
+
+#define GLU_SAMPLING_METHOD 100205
+
+#define GLU_U_STEP 100206
+
+#define GLU_V_STEP 100207
+
+#define GLU_NURBS_MODE 100160
+
+#define GLU_NURBS_MODE_EXT 100160
+
+#define GLU_NURBS_TESSELLATOR 100161
+
+#define GLU_NURBS_TESSELLATOR_EXT 100161
+
+#define GLU_NURBS_RENDERER 100162
+
+#define GLU_NURBS_RENDERER_EXT 100162
+
+#define GLU_OBJECT_PARAMETRIC_ERROR 100208
+
+#define GLU_OBJECT_PARAMETRIC_ERROR_EXT 100208
+
+#define GLU_OBJECT_PATH_LENGTH 100209
+
+#define GLU_OBJECT_PATH_LENGTH_EXT 100209
+
+#define GLU_PATH_LENGTH 100215
+
+#define GLU_PARAMETRIC_ERROR 100216
+
+#define GLU_DOMAIN_DISTANCE 100217
+
+#define GLU_MAP1_TRIM_2 100210
+
+#define GLU_MAP1_TRIM_3 100211
+
+#define GLU_POINT 100010
+
+#define GLU_LINE 100011
+
+#define GLU_FILL 100012
+
+#define GLU_SILHOUETTE 100013
+
+#define GLU_SMOOTH 100000
+
+#define GLU_FLAT 100001
+
+#define GLU_NONE 100002
+
+#define GLU_OUTSIDE 100020
+
+#define GLU_INSIDE 100021
+
+#define GLU_TESS_BEGIN 100100
+
+#define GLU_BEGIN 100100
+
+#define GLU_TESS_VERTEX 100101
+
+#define GLU_VERTEX 100101
+
+#define GLU_TESS_END 100102
+
+#define GLU_END 100102
+
+#define GLU_TESS_ERROR 100103
+
+#define GLU_TESS_EDGE_FLAG 100104
+
+#define GLU_EDGE_FLAG 100104
+
+#define GLU_TESS_COMBINE 100105
+
+#define GLU_TESS_BEGIN_DATA 100106
+
+#define GLU_TESS_VERTEX_DATA 100107
+
+#define GLU_TESS_END_DATA 100108
+
+#define GLU_TESS_ERROR_DATA 100109
+
+#define GLU_TESS_EDGE_FLAG_DATA 100110
+
+#define GLU_TESS_COMBINE_DATA 100111
+
+#define GLU_CW 100120
+
+#define GLU_CCW 100121
+
+#define GLU_INTERIOR 100122
+
+#define GLU_EXTERIOR 100123
+
+#define GLU_UNKNOWN 100124
+
+#define GLU_TESS_WINDING_RULE 100140
+
+#define GLU_TESS_BOUNDARY_ONLY 100141
+
+#define GLU_TESS_TOLERANCE 100142
+
+#define GLU_TESS_ERROR1 100151
+
+#define GLU_TESS_ERROR2 100152
+
+#define GLU_TESS_ERROR3 100153
+
+#define GLU_TESS_ERROR4 100154
+
+#define GLU_TESS_ERROR5 100155
+
+#define GLU_TESS_ERROR6 100156
+
+#define GLU_TESS_ERROR7 100157
+
+#define GLU_TESS_ERROR8 100158
+
+#define GLU_TESS_MISSING_BEGIN_POLYGON 100151
+
+#define GLU_TESS_MISSING_BEGIN_CONTOUR 100152
+
+#define GLU_TESS_MISSING_END_POLYGON 100153
+
+#define GLU_TESS_MISSING_END_CONTOUR 100154
+
+#define GLU_TESS_COORD_TOO_LARGE 100155
+
+#define GLU_TESS_NEED_COMBINE_CALLBACK 100156
+
+#define GLU_TESS_WINDING_ODD 100130
+
+#define GLU_TESS_WINDING_NONZERO 100131
+
+#define GLU_TESS_WINDING_POSITIVE 100132
+
+#define GLU_TESS_WINDING_NEGATIVE 100133
+
+#define GLU_TESS_WINDING_ABS_GEQ_TWO 100134
+
+#define GLU_TESS_MAX_COORD 1.0e150
+
+/**
+ * The NURBS renderer object (opaque; softgl has no NURBS renderer, so nothing makes one).
+ */
+typedef struct GLUnurbs GLUnurbs;
+
+/**
+ * A quadric object (opaque to C): its state and its GLU_ERROR callback.
+ */
+typedef struct GLUquadric GLUquadric;
+
+/**
+ * The tessellator object (opaque; softgl has no tessellator yet, so nothing makes one).
+ */
+typedef struct GLUtesselator GLUtesselator;
+
+/**
+ * GLU's callback type (`void (*)(void)`): each callback is cast to it, and called back with its real signature.
+ */
+typedef void (*_GLUfuncptr)(void);
+
+/**
+ * GLU 1.1's name of `GLUquadric`.
+ */
+typedef GLUquadric GLUquadricObj;
+
+/**
+ * GLU 1.1's name of `GLUtesselator`.
+ */
+typedef GLUtesselator GLUtesselatorObj;
+
+/**
+ * GLU 1.1's polygon-triangulator name of `GLUtesselator`.
+ */
+typedef GLUtesselator GLUtriangulatorObj;
+
+/**
+ * GLU 1.1's name of `GLUnurbs`.
+ */
+typedef GLUnurbs GLUnurbsObj;
 
 #ifdef __cplusplus
 extern "C" {
@@ -109,10 +441,140 @@ GLint gluUnProject(GLdouble winX,
 GLAPI const GLubyte *gluErrorString(GLenum error);
 
 /**
- * gluGetString: GLU_VERSION ("1.3") or GLU_EXTENSIONS (""); NULL otherwise.
+ * gluGetString: GLU_VERSION ("1.3") or GLU_EXTENSIONS (Mesa GLU 9.0.2's "GLU_EXT_nurbs_tessellator
+ * GLU_EXT_object_space_tess "); NULL otherwise.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluGetString.xml>.
  */
 GLAPI const GLubyte *gluGetString(GLenum name);
+
+/**
+ * gluCheckExtension: GL_TRUE when `extName` is a whole word of the space-separated `extString` (GLU 1.3, as
+ * Mesa's GLU: spaces only separate); GL_FALSE for a null pointer.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluCheckExtension.xml>.
+ */
+GLAPI
+GLboolean gluCheckExtension(const GLubyte *extName,
+                            const GLubyte *extString);
+
+/**
+ * gluUnProject4: homogeneous object coordinates of a window point with clip w `clipW`, its depth taken in
+ * `nearVal`..`farVal`, computed in double as Mesa's GLU. Returns GL_FALSE (outputs untouched) when P·M is
+ * singular, the result's w is 0, or an input pointer is null.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluUnProject4.xml>.
+ */
+GLAPI
+GLint gluUnProject4(GLdouble winX,
+                    GLdouble winY,
+                    GLdouble winZ,
+                    GLdouble clipW,
+                    const GLdouble *model,
+                    const GLdouble *proj,
+                    const GLint *view,
+                    GLdouble nearVal,
+                    GLdouble farVal,
+                    GLdouble *objX,
+                    GLdouble *objY,
+                    GLdouble *objZ,
+                    GLdouble *objW);
+
+/**
+ * gluNewQuadric: a new quadric object (GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, no texture coordinates, no error
+ * callback), to be freed by gluDeleteQuadric. Needs no current context.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNewQuadric.xml>.
+ */
+GLAPI
+GLUquadric *gluNewQuadric(void);
+
+/**
+ * gluDeleteQuadric: frees a quadric object; NULL does nothing.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluDeleteQuadric.xml>.
+ */
+GLAPI void gluDeleteQuadric(GLUquadric *quad);
+
+/**
+ * gluQuadricDrawStyle: GLU_FILL, GLU_LINE, GLU_SILHOUETTE or GLU_POINT; another value calls the error callback
+ * with GLU_INVALID_ENUM. NULL does nothing (so in every quadric function).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluQuadricDrawStyle.xml>.
+ */
+GLAPI
+void gluQuadricDrawStyle(GLUquadric *quad,
+                         GLenum draw);
+
+/**
+ * gluQuadricNormals: GLU_NONE, GLU_FLAT or GLU_SMOOTH; another value calls the error callback with
+ * GLU_INVALID_ENUM.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluQuadricNormals.xml>.
+ */
+GLAPI void gluQuadricNormals(GLUquadric *quad, GLenum normal);
+
+/**
+ * gluQuadricOrientation: GLU_OUTSIDE or GLU_INSIDE; another value calls the error callback with
+ * GLU_INVALID_ENUM.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluQuadricOrientation.xml>.
+ */
+GLAPI void gluQuadricOrientation(GLUquadric *quad, GLenum orientation);
+
+/**
+ * gluQuadricTexture: whether glTexCoord2f calls are made (any non-zero value turns them on).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluQuadricTexture.xml>.
+ */
+GLAPI void gluQuadricTexture(GLUquadric *quad, GLboolean texture);
+
+/**
+ * gluQuadricCallback: GLU_ERROR sets the error callback (`void (*)(GLenum)`, cast; NULL removes it); another
+ * `which` calls the current callback with GLU_INVALID_ENUM.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluQuadricCallback.xml>.
+ */
+GLAPI
+void gluQuadricCallback(GLUquadric *quad,
+                        GLenum which,
+                        _GLUfuncptr CallBackFunc);
+
+/**
+ * gluSphere: a sphere about the origin as Mesa's GLU 9.0.2 draws it (slices and stacks clamped to 239); slices
+ * < 2, stacks < 1 or radius < 0 call the error callback with GLU_INVALID_VALUE and draw nothing.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluSphere.xml>.
+ */
+GLAPI
+void gluSphere(GLUquadric *quad,
+               GLdouble radius,
+               GLint slices,
+               GLint stacks);
+
+/**
+ * gluCylinder: a cylinder (a cone when a radius is 0) along +z, as Mesa's GLU 9.0.2 draws it (slices clamped
+ * to 239; stacks to 239²/slices, softgl's bound); slices < 2, stacks < 1, a negative size or zero length call
+ * the error callback with GLU_INVALID_VALUE.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluCylinder.xml>.
+ */
+GLAPI
+void gluCylinder(GLUquadric *quad,
+                 GLdouble base,
+                 GLdouble top,
+                 GLdouble height,
+                 GLint slices,
+                 GLint stacks);
+
+/**
+ * gluDisk: gluPartialDisk(quad, inner, outer, slices, loops, 0, 360).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluDisk.xml>.
+ */
+GLAPI void gluDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops);
+
+/**
+ * gluPartialDisk: a disk sector in z = 0 as Mesa's GLU 9.0.2 draws it (a sweep beyond ±360° is 360°, a
+ * negative one is turned around; slices clamped to 239, loops to 239²/slices, softgl's bound); slices < 2,
+ * loops < 1, outer <= 0, inner < 0 or inner > outer call the error callback with GLU_INVALID_VALUE.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluPartialDisk.xml>.
+ */
+GLAPI
+void gluPartialDisk(GLUquadric *quad,
+                    GLdouble inner,
+                    GLdouble outer,
+                    GLint slices,
+                    GLint loops,
+                    GLdouble start,
+                    GLdouble sweep);
 
 #ifdef __cplusplus
 }  // extern "C"

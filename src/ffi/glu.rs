@@ -1,22 +1,47 @@
-//! The GLU 1.3 viewing functions (`<GL/glu.h>`), as thin wrappers over `crate::glu`.
+//! The GLU 1.3 entry points (`<GL/glu.h>`) as thin wrappers over `crate::glu`: the viewing functions, the strings,
+//! and the quadric objects (a `GLUquadric` is a Box handed to C; NULL is accepted everywhere as a no-op).
+//!
+//! GLU's constants are in `src/glu/enums.rs` (which build.rs also turns into glu.h's `#define`s); the types here
+//! are glu.h's.
 
-// The constants exist for the generated header; Rust code uses only some of them.
-#![allow(non_snake_case, clippy::missing_safety_doc, dead_code)]
+// The types exist for the generated header; Rust code uses only some of them.
+#![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc, dead_code)]
 
 pub use super::glu_entry::*;
 use super::types::*;
-use super::{gl, read_array};
+use super::{current_ptr, gl, read_array, with_current};
 use crate::glu;
+use crate::glu::enums::*;
+use crate::glu::quadric::{Discard, GlCalls, Quadric, QuadricError};
+use std::panic::{AssertUnwindSafe, catch_unwind};
 
-pub const GLU_FALSE: u32 = 0;
-pub const GLU_TRUE: u32 = 1;
-pub const GLU_VERSION: u32 = 100800;
-pub const GLU_EXTENSIONS: u32 = 100801;
-pub const GLU_INVALID_ENUM: u32 = 100900;
-pub const GLU_INVALID_VALUE: u32 = 100901;
-pub const GLU_OUT_OF_MEMORY: u32 = 100902;
-pub const GLU_INCOMPATIBLE_GL_VERSION: u32 = 100903;
-pub const GLU_INVALID_OPERATION: u32 = 100904;
+/// GLU's callback type (`void (*)(void)`): each callback is cast to it, and called back with its real signature.
+pub type _GLUfuncptr = Option<unsafe extern "C" fn()>;
+
+/// A quadric object (opaque to C): its state and its GLU_ERROR callback.
+pub struct GLUquadric {
+    quadric: Quadric,
+    error: _GLUfuncptr,
+}
+
+/// The tessellator object (opaque; softgl has no tessellator yet, so nothing makes one).
+pub struct GLUtesselator {
+    _private: [u8; 0],
+}
+
+/// The NURBS renderer object (opaque; softgl has no NURBS renderer, so nothing makes one).
+pub struct GLUnurbs {
+    _private: [u8; 0],
+}
+
+/// GLU 1.1's name of `GLUquadric`.
+pub type GLUquadricObj = GLUquadric;
+/// GLU 1.1's name of `GLUtesselator`.
+pub type GLUtesselatorObj = GLUtesselator;
+/// GLU 1.1's polygon-triangulator name of `GLUtesselator`.
+pub type GLUtriangulatorObj = GLUtesselator;
+/// GLU 1.1's name of `GLUnurbs`.
+pub type GLUnurbsObj = GLUnurbs;
 
 /// The body of `gluPerspective`, whose entry point `src/api.table` declares (with its documentation).
 pub(crate) fn gluPerspective_impl(fovy: GLdouble, aspect: GLdouble, zNear: GLdouble, zFar: GLdouble) {
@@ -155,9 +180,258 @@ pub(crate) fn gluErrorString_impl(error: GLenum) -> *const GLubyte {
 
 /// The body of `gluGetString`, whose entry point `src/api.table` declares (with its documentation).
 pub(crate) fn gluGetString_impl(name: GLenum) -> *const GLubyte {
-    match name {
-        GLU_VERSION => c"1.3".as_ptr() as *const GLubyte,
-        GLU_EXTENSIONS => c"".as_ptr() as *const GLubyte,
-        _ => std::ptr::null(),
+    glu::get_string(name).map_or(std::ptr::null(), |s| s.as_ptr() as *const GLubyte)
+}
+
+/// The body of `gluCheckExtension`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// Each pointer must be null or a NUL-terminated string.
+pub(crate) unsafe fn gluCheckExtension_impl(extName: *const GLubyte, extString: *const GLubyte) -> GLboolean {
+    if extName.is_null() || extString.is_null() {
+        return 0;
     }
+    // SAFETY: non-null and NUL-terminated by contract.
+    let (name, list) = unsafe {
+        (
+            std::ffi::CStr::from_ptr(extName as *const libc::c_char),
+            std::ffi::CStr::from_ptr(extString as *const libc::c_char),
+        )
+    };
+    glu::check_extension(name.to_bytes(), list.to_bytes()) as GLboolean
+}
+
+/// The body of `gluUnProject4`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluUnProject4`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn gluUnProject4_impl(
+    winX: GLdouble,
+    winY: GLdouble,
+    winZ: GLdouble,
+    clipW: GLdouble,
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    view: *const GLint,
+    nearVal: GLdouble,
+    farVal: GLdouble,
+    objX: *mut GLdouble,
+    objY: *mut GLdouble,
+    objZ: *mut GLdouble,
+    objW: *mut GLdouble,
+) -> GLint {
+    // SAFETY: pointer contracts as documented.
+    let Some((m, p, v)) = (unsafe { read_inputs(model, proj, view) }) else {
+        return 0;
+    };
+    match glu::unproject4([winX, winY, winZ], clipW, &m, &p, v, nearVal, farVal) {
+        // SAFETY: outputs null or writable.
+        Some(o) => unsafe {
+            write3([o[0], o[1], o[2]], objX, objY, objZ);
+            if !objW.is_null() {
+                *objW = o[3];
+            }
+            1
+        },
+        None => 0,
+    }
+}
+
+// ----- quadrics ------------------------------------------------------------------------------------------------
+
+/// Calls a quadric's error callback with `code` (GLU's callbacks take the error as a GLenum). Called last, with
+/// no reference to the object left: the callback may delete it.
+///
+/// # Safety
+/// `callback` must be null or a function taking one GLenum (gluQuadricCallback's contract).
+unsafe fn report(callback: _GLUfuncptr, code: GLenum) {
+    if let Some(f) = callback {
+        // SAFETY: the caller registered a `void (*)(GLenum)` cast to `_GLUfuncptr`, as GLU requires.
+        let f = unsafe { std::mem::transmute::<unsafe extern "C" fn(), unsafe extern "C" fn(GLenum)>(f) };
+        // SAFETY: as above.
+        unsafe { f(code) }
+    }
+}
+
+/// Runs `f` on the quadric object `q` (nothing for NULL), then reports the error it returns, if any.
+///
+/// # Safety
+/// `q` must be null or a live object from gluNewQuadric.
+unsafe fn with_quadric(q: *mut GLUquadric, f: impl FnOnce(&mut Quadric) -> Result<(), QuadricError>) {
+    if q.is_null() {
+        return;
+    }
+    // SAFETY: live by contract; the reference ends before the callback runs.
+    let (r, callback) = unsafe {
+        let obj = &mut *q;
+        (f(&mut obj.quadric), obj.error)
+    };
+    if let Err(e) = r {
+        // SAFETY: the callback was registered through gluQuadricCallback.
+        unsafe { report(callback, e.code()) }
+    }
+}
+
+/// Draws a quadric of `q` into the current context (its GL calls dropped without one, as GL calls without a
+/// context do nothing), then reports the error the drawing function returned.
+///
+/// # Safety
+/// `q` must be null or a live object from gluNewQuadric.
+unsafe fn draw(q: *mut GLUquadric, f: impl FnOnce(&Quadric, &mut dyn GlCalls) -> Result<(), QuadricError>) {
+    if q.is_null() {
+        return;
+    }
+    // SAFETY: live by contract; copied out, so no reference is held while the GL calls or the callback run.
+    let (quadric, callback) = unsafe { ((*q).quadric, (*q).error) };
+    let r = if current_ptr().is_null() {
+        catch_unwind(AssertUnwindSafe(|| f(&quadric, &mut Discard))).unwrap_or(Ok(()))
+    } else {
+        with_current(|os| Some(f(&quadric, &mut os.ctx))).unwrap_or(Ok(()))
+    };
+    if let Err(e) = r {
+        // SAFETY: the callback was registered through gluQuadricCallback.
+        unsafe { report(callback, e.code()) }
+    }
+}
+
+/// The body of `gluNewQuadric`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn gluNewQuadric_impl() -> *mut GLUquadric {
+    Box::into_raw(Box::new(GLUquadric { quadric: Quadric::default(), error: None }))
+}
+
+/// The body of `gluDeleteQuadric`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// `q` must be null or a live object from gluNewQuadric; it is freed.
+pub(crate) unsafe fn gluDeleteQuadric_impl(q: *mut GLUquadric) {
+    if !q.is_null() {
+        // SAFETY: made by Box::into_raw in gluNewQuadric and not freed yet, by contract.
+        drop(unsafe { Box::from_raw(q) });
+    }
+}
+
+/// The body of `gluQuadricDrawStyle`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluQuadricDrawStyle`.
+pub(crate) unsafe fn gluQuadricDrawStyle_impl(q: *mut GLUquadric, draw: GLenum) {
+    // SAFETY: as the caller's contract.
+    unsafe {
+        with_quadric(q, |q| {
+            q.draw_style = draw.try_into()?;
+            Ok(())
+        })
+    }
+}
+
+/// The body of `gluQuadricNormals`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluQuadricNormals`.
+pub(crate) unsafe fn gluQuadricNormals_impl(q: *mut GLUquadric, normal: GLenum) {
+    // SAFETY: as the caller's contract.
+    unsafe {
+        with_quadric(q, |q| {
+            q.normals = normal.try_into()?;
+            Ok(())
+        })
+    }
+}
+
+/// The body of `gluQuadricOrientation`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluQuadricOrientation`.
+pub(crate) unsafe fn gluQuadricOrientation_impl(q: *mut GLUquadric, orientation: GLenum) {
+    // SAFETY: as the caller's contract.
+    unsafe {
+        with_quadric(q, |q| {
+            q.orientation = orientation.try_into()?;
+            Ok(())
+        })
+    }
+}
+
+/// The body of `gluQuadricTexture`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluQuadricTexture`.
+pub(crate) unsafe fn gluQuadricTexture_impl(q: *mut GLUquadric, texture: GLboolean) {
+    // SAFETY: as the caller's contract.
+    unsafe {
+        with_quadric(q, |q| {
+            q.texture = texture != 0;
+            Ok(())
+        })
+    }
+}
+
+/// The body of `gluQuadricCallback`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluQuadricCallback`.
+pub(crate) unsafe fn gluQuadricCallback_impl(q: *mut GLUquadric, which: GLenum, callback: _GLUfuncptr) {
+    if q.is_null() {
+        return;
+    }
+    if which == GLU_ERROR {
+        // SAFETY: live by contract.
+        unsafe { (*q).error = callback };
+    } else {
+        // SAFETY: live by contract; the registered callback reports the bad enum.
+        unsafe { report((*q).error, GLU_INVALID_ENUM) }
+    }
+}
+
+/// The body of `gluSphere`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluSphere`.
+pub(crate) unsafe fn gluSphere_impl(q: *mut GLUquadric, radius: GLdouble, slices: GLint, stacks: GLint) {
+    // SAFETY: as the caller's contract.
+    unsafe { draw(q, |q, gl| q.sphere(gl, radius, slices, stacks)) }
+}
+
+/// The body of `gluCylinder`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluCylinder`.
+pub(crate) unsafe fn gluCylinder_impl(
+    q: *mut GLUquadric,
+    base: GLdouble,
+    top: GLdouble,
+    height: GLdouble,
+    slices: GLint,
+    stacks: GLint,
+) {
+    // SAFETY: as the caller's contract.
+    unsafe { draw(q, |q, gl| q.cylinder(gl, base, top, height, slices, stacks)) }
+}
+
+/// The body of `gluDisk`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluDisk`.
+pub(crate) unsafe fn gluDisk_impl(q: *mut GLUquadric, inner: GLdouble, outer: GLdouble, slices: GLint, loops: GLint) {
+    // SAFETY: as the caller's contract.
+    unsafe { draw(q, |q, gl| q.disk(gl, inner, outer, slices, loops)) }
+}
+
+/// The body of `gluPartialDisk`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluPartialDisk`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn gluPartialDisk_impl(
+    q: *mut GLUquadric,
+    inner: GLdouble,
+    outer: GLdouble,
+    slices: GLint,
+    loops: GLint,
+    start: GLdouble,
+    sweep: GLdouble,
+) {
+    // SAFETY: as the caller's contract.
+    unsafe { draw(q, |q, gl| q.partial_disk(gl, inner, outer, slices, loops, start, sweep)) }
 }

@@ -60,9 +60,114 @@ pub extern "C" fn gluErrorString(error: GLenum) -> *const GLubyte {
     gluErrorString_impl(error)
 }
 
-/// gluGetString: GLU_VERSION ("1.3") or GLU_EXTENSIONS (""); NULL otherwise.
+/// gluGetString: GLU_VERSION ("1.3") or GLU_EXTENSIONS (Mesa GLU 9.0.2's "GLU_EXT_nurbs_tessellator
+/// GLU_EXT_object_space_tess "); NULL otherwise.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluGetString.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn gluGetString(name: GLenum) -> *const GLubyte {
     gluGetString_impl(name)
+}
+
+/// gluCheckExtension: GL_TRUE when `extName` is a whole word of the space-separated `extString` (GLU 1.3, as
+/// Mesa's GLU: spaces only separate); GL_FALSE for a null pointer.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluCheckExtension.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluCheckExtension(extName: *const GLubyte, extString: *const GLubyte) -> GLboolean {
+    unsafe { gluCheckExtension_impl(extName, extString) }
+}
+
+/// gluUnProject4: homogeneous object coordinates of a window point with clip w `clipW`, its depth taken in
+/// `nearVal`..`farVal`, computed in double as Mesa's GLU. Returns GL_FALSE (outputs untouched) when P·M is
+/// singular, the result's w is 0, or an input pointer is null.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluUnProject4.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluUnProject4(winX: GLdouble, winY: GLdouble, winZ: GLdouble, clipW: GLdouble, model: *const GLdouble, proj: *const GLdouble, view: *const GLint, nearVal: GLdouble, farVal: GLdouble, objX: *mut GLdouble, objY: *mut GLdouble, objZ: *mut GLdouble, objW: *mut GLdouble) -> GLint {
+    unsafe { gluUnProject4_impl(winX, winY, winZ, clipW, model, proj, view, nearVal, farVal, objX, objY, objZ, objW) }
+}
+
+/// gluNewQuadric: a new quadric object (GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, no texture coordinates, no error
+/// callback), to be freed by gluDeleteQuadric. Needs no current context.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNewQuadric.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNewQuadric() -> *mut GLUquadric {
+    gluNewQuadric_impl()
+}
+
+/// gluDeleteQuadric: frees a quadric object; NULL does nothing.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluDeleteQuadric.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluDeleteQuadric(quad: *mut GLUquadric) {
+    unsafe { gluDeleteQuadric_impl(quad) }
+}
+
+/// gluQuadricDrawStyle: GLU_FILL, GLU_LINE, GLU_SILHOUETTE or GLU_POINT; another value calls the error callback
+/// with GLU_INVALID_ENUM. NULL does nothing (so in every quadric function).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluQuadricDrawStyle.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluQuadricDrawStyle(quad: *mut GLUquadric, draw: GLenum) {
+    unsafe { gluQuadricDrawStyle_impl(quad, draw) }
+}
+
+/// gluQuadricNormals: GLU_NONE, GLU_FLAT or GLU_SMOOTH; another value calls the error callback with
+/// GLU_INVALID_ENUM.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluQuadricNormals.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluQuadricNormals(quad: *mut GLUquadric, normal: GLenum) {
+    unsafe { gluQuadricNormals_impl(quad, normal) }
+}
+
+/// gluQuadricOrientation: GLU_OUTSIDE or GLU_INSIDE; another value calls the error callback with
+/// GLU_INVALID_ENUM.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluQuadricOrientation.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluQuadricOrientation(quad: *mut GLUquadric, orientation: GLenum) {
+    unsafe { gluQuadricOrientation_impl(quad, orientation) }
+}
+
+/// gluQuadricTexture: whether glTexCoord2f calls are made (any non-zero value turns them on).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluQuadricTexture.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluQuadricTexture(quad: *mut GLUquadric, texture: GLboolean) {
+    unsafe { gluQuadricTexture_impl(quad, texture) }
+}
+
+/// gluQuadricCallback: GLU_ERROR sets the error callback (`void (*)(GLenum)`, cast; NULL removes it); another
+/// `which` calls the current callback with GLU_INVALID_ENUM.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluQuadricCallback.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluQuadricCallback(quad: *mut GLUquadric, which: GLenum, CallBackFunc: _GLUfuncptr) {
+    unsafe { gluQuadricCallback_impl(quad, which, CallBackFunc) }
+}
+
+/// gluSphere: a sphere about the origin as Mesa's GLU 9.0.2 draws it (slices and stacks clamped to 239); slices
+/// < 2, stacks < 1 or radius < 0 call the error callback with GLU_INVALID_VALUE and draw nothing.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluSphere.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluSphere(quad: *mut GLUquadric, radius: GLdouble, slices: GLint, stacks: GLint) {
+    unsafe { gluSphere_impl(quad, radius, slices, stacks) }
+}
+
+/// gluCylinder: a cylinder (a cone when a radius is 0) along +z, as Mesa's GLU 9.0.2 draws it (slices clamped
+/// to 239; stacks to 239²/slices, softgl's bound); slices < 2, stacks < 1, a negative size or zero length call
+/// the error callback with GLU_INVALID_VALUE.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluCylinder.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluCylinder(quad: *mut GLUquadric, base: GLdouble, top: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
+    unsafe { gluCylinder_impl(quad, base, top, height, slices, stacks) }
+}
+
+/// gluDisk: gluPartialDisk(quad, inner, outer, slices, loops, 0, 360).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluDisk.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluDisk(quad: *mut GLUquadric, inner: GLdouble, outer: GLdouble, slices: GLint, loops: GLint) {
+    unsafe { gluDisk_impl(quad, inner, outer, slices, loops) }
+}
+
+/// gluPartialDisk: a disk sector in z = 0 as Mesa's GLU 9.0.2 draws it (a sweep beyond ±360° is 360°, a
+/// negative one is turned around; slices clamped to 239, loops to 239²/slices, softgl's bound); slices < 2,
+/// loops < 1, outer <= 0, inner < 0 or inner > outer call the error callback with GLU_INVALID_VALUE.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluPartialDisk.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluPartialDisk(quad: *mut GLUquadric, inner: GLdouble, outer: GLdouble, slices: GLint, loops: GLint, start: GLdouble, sweep: GLdouble) {
+    unsafe { gluPartialDisk_impl(quad, inner, outer, slices, loops, start, sweep) }
 }

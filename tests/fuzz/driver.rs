@@ -9,8 +9,11 @@ use libc::{c_char, c_int, c_void};
 use softgl::enums::*;
 use softgl::ffi::osmesa::OSMesaContext;
 use softgl::ffi::types::*;
+use softgl::glu::enums::*;
+use softgl::ffi::glu::GLUquadric;
+use softgl::ffi::glu::_GLUfuncptr;
 
-/// Every GLenum value of src/enums.rs.
+/// Every GLenum value of src/enums.rs and src/glu/enums.rs.
 pub const ENUMS: &[u32] = &[
     GL_FALSE,
     GL_TRUE,
@@ -840,6 +843,160 @@ pub const ENUMS: &[u32] = &[
     GL_ARRAY_ELEMENT_LOCK_COUNT_EXT,
     GL_PHONG_WIN,
     GL_PHONG_HINT_WIN,
+    GLU_EXT_object_space_tess,
+    GLU_EXT_nurbs_tessellator,
+    GLU_FALSE,
+    GLU_TRUE,
+    GLU_VERSION_1_1,
+    GLU_VERSION_1_2,
+    GLU_VERSION_1_3,
+    GLU_VERSION,
+    GLU_EXTENSIONS,
+    GLU_INVALID_ENUM,
+    GLU_INVALID_VALUE,
+    GLU_OUT_OF_MEMORY,
+    GLU_INCOMPATIBLE_GL_VERSION,
+    GLU_INVALID_OPERATION,
+    GLU_OUTLINE_POLYGON,
+    GLU_OUTLINE_PATCH,
+    GLU_NURBS_ERROR,
+    GLU_ERROR,
+    GLU_NURBS_BEGIN,
+    GLU_NURBS_BEGIN_EXT,
+    GLU_NURBS_VERTEX,
+    GLU_NURBS_VERTEX_EXT,
+    GLU_NURBS_NORMAL,
+    GLU_NURBS_NORMAL_EXT,
+    GLU_NURBS_COLOR,
+    GLU_NURBS_COLOR_EXT,
+    GLU_NURBS_TEXTURE_COORD,
+    GLU_NURBS_TEX_COORD_EXT,
+    GLU_NURBS_END,
+    GLU_NURBS_END_EXT,
+    GLU_NURBS_BEGIN_DATA,
+    GLU_NURBS_BEGIN_DATA_EXT,
+    GLU_NURBS_VERTEX_DATA,
+    GLU_NURBS_VERTEX_DATA_EXT,
+    GLU_NURBS_NORMAL_DATA,
+    GLU_NURBS_NORMAL_DATA_EXT,
+    GLU_NURBS_COLOR_DATA,
+    GLU_NURBS_COLOR_DATA_EXT,
+    GLU_NURBS_TEXTURE_COORD_DATA,
+    GLU_NURBS_TEX_COORD_DATA_EXT,
+    GLU_NURBS_END_DATA,
+    GLU_NURBS_END_DATA_EXT,
+    GLU_NURBS_ERROR1,
+    GLU_NURBS_ERROR2,
+    GLU_NURBS_ERROR3,
+    GLU_NURBS_ERROR4,
+    GLU_NURBS_ERROR5,
+    GLU_NURBS_ERROR6,
+    GLU_NURBS_ERROR7,
+    GLU_NURBS_ERROR8,
+    GLU_NURBS_ERROR9,
+    GLU_NURBS_ERROR10,
+    GLU_NURBS_ERROR11,
+    GLU_NURBS_ERROR12,
+    GLU_NURBS_ERROR13,
+    GLU_NURBS_ERROR14,
+    GLU_NURBS_ERROR15,
+    GLU_NURBS_ERROR16,
+    GLU_NURBS_ERROR17,
+    GLU_NURBS_ERROR18,
+    GLU_NURBS_ERROR19,
+    GLU_NURBS_ERROR20,
+    GLU_NURBS_ERROR21,
+    GLU_NURBS_ERROR22,
+    GLU_NURBS_ERROR23,
+    GLU_NURBS_ERROR24,
+    GLU_NURBS_ERROR25,
+    GLU_NURBS_ERROR26,
+    GLU_NURBS_ERROR27,
+    GLU_NURBS_ERROR28,
+    GLU_NURBS_ERROR29,
+    GLU_NURBS_ERROR30,
+    GLU_NURBS_ERROR31,
+    GLU_NURBS_ERROR32,
+    GLU_NURBS_ERROR33,
+    GLU_NURBS_ERROR34,
+    GLU_NURBS_ERROR35,
+    GLU_NURBS_ERROR36,
+    GLU_NURBS_ERROR37,
+    GLU_AUTO_LOAD_MATRIX,
+    GLU_CULLING,
+    GLU_SAMPLING_TOLERANCE,
+    GLU_DISPLAY_MODE,
+    GLU_PARAMETRIC_TOLERANCE,
+    GLU_SAMPLING_METHOD,
+    GLU_U_STEP,
+    GLU_V_STEP,
+    GLU_NURBS_MODE,
+    GLU_NURBS_MODE_EXT,
+    GLU_NURBS_TESSELLATOR,
+    GLU_NURBS_TESSELLATOR_EXT,
+    GLU_NURBS_RENDERER,
+    GLU_NURBS_RENDERER_EXT,
+    GLU_OBJECT_PARAMETRIC_ERROR,
+    GLU_OBJECT_PARAMETRIC_ERROR_EXT,
+    GLU_OBJECT_PATH_LENGTH,
+    GLU_OBJECT_PATH_LENGTH_EXT,
+    GLU_PATH_LENGTH,
+    GLU_PARAMETRIC_ERROR,
+    GLU_DOMAIN_DISTANCE,
+    GLU_MAP1_TRIM_2,
+    GLU_MAP1_TRIM_3,
+    GLU_POINT,
+    GLU_LINE,
+    GLU_FILL,
+    GLU_SILHOUETTE,
+    GLU_SMOOTH,
+    GLU_FLAT,
+    GLU_NONE,
+    GLU_OUTSIDE,
+    GLU_INSIDE,
+    GLU_TESS_BEGIN,
+    GLU_BEGIN,
+    GLU_TESS_VERTEX,
+    GLU_VERTEX,
+    GLU_TESS_END,
+    GLU_END,
+    GLU_TESS_ERROR,
+    GLU_TESS_EDGE_FLAG,
+    GLU_EDGE_FLAG,
+    GLU_TESS_COMBINE,
+    GLU_TESS_BEGIN_DATA,
+    GLU_TESS_VERTEX_DATA,
+    GLU_TESS_END_DATA,
+    GLU_TESS_ERROR_DATA,
+    GLU_TESS_EDGE_FLAG_DATA,
+    GLU_TESS_COMBINE_DATA,
+    GLU_CW,
+    GLU_CCW,
+    GLU_INTERIOR,
+    GLU_EXTERIOR,
+    GLU_UNKNOWN,
+    GLU_TESS_WINDING_RULE,
+    GLU_TESS_BOUNDARY_ONLY,
+    GLU_TESS_TOLERANCE,
+    GLU_TESS_ERROR1,
+    GLU_TESS_ERROR2,
+    GLU_TESS_ERROR3,
+    GLU_TESS_ERROR4,
+    GLU_TESS_ERROR5,
+    GLU_TESS_ERROR6,
+    GLU_TESS_ERROR7,
+    GLU_TESS_ERROR8,
+    GLU_TESS_MISSING_BEGIN_POLYGON,
+    GLU_TESS_MISSING_BEGIN_CONTOUR,
+    GLU_TESS_MISSING_END_POLYGON,
+    GLU_TESS_MISSING_END_CONTOUR,
+    GLU_TESS_COORD_TOO_LARGE,
+    GLU_TESS_NEED_COMBINE_CALLBACK,
+    GLU_TESS_WINDING_ODD,
+    GLU_TESS_WINDING_NONZERO,
+    GLU_TESS_WINDING_POSITIVE,
+    GLU_TESS_WINDING_NEGATIVE,
+    GLU_TESS_WINDING_ABS_GEQ_TWO,
 ];
 
 /// An entry point: its name, whether it is legal between glBegin and glEnd, and its driver function.
@@ -1108,6 +1265,19 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "gluUnProject", begin: false, call: gluUnProject },
     EntryPoint { name: "gluErrorString", begin: false, call: gluErrorString },
     EntryPoint { name: "gluGetString", begin: false, call: gluGetString },
+    EntryPoint { name: "gluCheckExtension", begin: false, call: gluCheckExtension },
+    EntryPoint { name: "gluUnProject4", begin: false, call: gluUnProject4 },
+    EntryPoint { name: "gluNewQuadric", begin: false, call: gluNewQuadric },
+    EntryPoint { name: "gluDeleteQuadric", begin: false, call: gluDeleteQuadric },
+    EntryPoint { name: "gluQuadricDrawStyle", begin: false, call: gluQuadricDrawStyle },
+    EntryPoint { name: "gluQuadricNormals", begin: false, call: gluQuadricNormals },
+    EntryPoint { name: "gluQuadricOrientation", begin: false, call: gluQuadricOrientation },
+    EntryPoint { name: "gluQuadricTexture", begin: false, call: gluQuadricTexture },
+    EntryPoint { name: "gluQuadricCallback", begin: false, call: gluQuadricCallback },
+    EntryPoint { name: "gluSphere", begin: false, call: gluSphere },
+    EntryPoint { name: "gluCylinder", begin: false, call: gluCylinder },
+    EntryPoint { name: "gluDisk", begin: false, call: gluDisk },
+    EntryPoint { name: "gluPartialDisk", begin: false, call: gluPartialDisk },
     EntryPoint { name: "OSMesaCreateContext", begin: false, call: OSMesaCreateContext },
     EntryPoint { name: "OSMesaCreateContextExt", begin: false, call: OSMesaCreateContextExt },
     EntryPoint { name: "OSMesaCreateContextAttribs", begin: false, call: OSMesaCreateContextAttribs },
@@ -1120,6 +1290,14 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "OSMesaGetColorBuffer", begin: false, call: OSMesaGetColorBuffer },
     EntryPoint { name: "OSMesaGetProcAddress", begin: false, call: OSMesaGetProcAddress },
 ];
+
+/// Frees an object the driver holds, by the name of the entry point that made it (its kind).
+pub fn delete_object(kind: &str, p: *mut c_void) {
+    match kind {
+        "gluNewQuadric" => unsafe { softgl::ffi::glu::gluDeleteQuadric(p as *mut GLUquadric) },
+        _ => {}
+    }
+}
 
 pub fn glMatrixMode(fz: &mut Fuzz) {
     let mut attempt = 0u32;
@@ -4984,6 +5162,232 @@ pub fn gluGetString(fz: &mut Fuzz) {
         let args = || format!("name={:?}", name);
         let r = fz.call("gluGetString", &args, || unsafe { softgl::ffi::glu::gluGetString(name) });
         fz.returned_string(r);
+        return;
+    }
+}
+
+pub fn gluCheckExtension(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mut extName = fz.c_string_arg();
+        let mut extString = fz.c_string_arg();
+        let extName_ptr = extName.ptr() as *const GLubyte;
+        let extString_ptr = extString.ptr() as *const GLubyte;
+        let args = || format!("extName={:?}, extString={:?}", extName.describe(), extString.describe());
+        let r = fz.call("gluCheckExtension", &args, || unsafe { softgl::ffi::glu::gluCheckExtension(extName_ptr, extString_ptr) });
+        fz.check("gluCheckExtension", "extName", &extName, &args);
+        fz.check("gluCheckExtension", "extString", &extString, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluUnProject4(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let winX: GLdouble = fz.gl_double();
+        let winY: GLdouble = fz.gl_double();
+        let winZ: GLdouble = fz.gl_double();
+        let clipW: GLdouble = fz.gl_double();
+        let nearVal: GLdouble = fz.gl_double();
+        let farVal: GLdouble = fz.gl_double();
+        let size: i128 = { 16 } as i128;
+        let Some(mut model) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let size: i128 = { 16 } as i128;
+        let Some(mut proj) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let size: i128 = { 4 } as i128;
+        let Some(mut view) = fz.buffer::<GLint>(attempt, size, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let size: i128 = { 1 } as i128;
+        let Some(mut objX) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let size: i128 = { 1 } as i128;
+        let Some(mut objY) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let size: i128 = { 1 } as i128;
+        let Some(mut objZ) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let size: i128 = { 1 } as i128;
+        let Some(mut objW) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let model_ptr = model.ptr() as *const GLdouble;
+        let proj_ptr = proj.ptr() as *const GLdouble;
+        let view_ptr = view.ptr() as *const GLint;
+        let objX_ptr = objX.ptr() as *mut GLdouble;
+        let objY_ptr = objY.ptr() as *mut GLdouble;
+        let objZ_ptr = objZ.ptr() as *mut GLdouble;
+        let objW_ptr = objW.ptr() as *mut GLdouble;
+        let args = || format!("winX={:?}, winY={:?}, winZ={:?}, clipW={:?}, model={:?}, proj={:?}, view={:?}, nearVal={:?}, farVal={:?}, objX={:?}, objY={:?}, objZ={:?}, objW={:?}", winX, winY, winZ, clipW, model.describe(), proj.describe(), view.describe(), nearVal, farVal, objX.describe(), objY.describe(), objZ.describe(), objW.describe());
+        let r = fz.call("gluUnProject4", &args, || unsafe { softgl::ffi::glu::gluUnProject4(winX, winY, winZ, clipW, model_ptr, proj_ptr, view_ptr, nearVal, farVal, objX_ptr, objY_ptr, objZ_ptr, objW_ptr) });
+        fz.check("gluUnProject4", "model", &model, &args);
+        fz.check("gluUnProject4", "proj", &proj, &args);
+        fz.check("gluUnProject4", "view", &view, &args);
+        fz.check("gluUnProject4", "objX", &objX, &args);
+        fz.check("gluUnProject4", "objY", &objY, &args);
+        fz.check("gluUnProject4", "objZ", &objZ, &args);
+        fz.check("gluUnProject4", "objW", &objW, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluNewQuadric(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let args = String::new;
+        let r = fz.call("gluNewQuadric", &args, || unsafe { softgl::ffi::glu::gluNewQuadric() });
+        fz.created_object("gluNewQuadric", r as *mut c_void);
+        return;
+    }
+}
+
+pub fn gluDeleteQuadric(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let quad: *mut GLUquadric = fz.object("gluNewQuadric") as *mut GLUquadric;
+        let args = || format!("quad={:?}", quad);
+        let r = fz.call("gluDeleteQuadric", &args, || unsafe { softgl::ffi::glu::gluDeleteQuadric(quad) });
+        fz.deleted_object("gluNewQuadric", quad as *mut c_void);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluQuadricDrawStyle(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let quad: *mut GLUquadric = fz.object("gluNewQuadric") as *mut GLUquadric;
+        let draw: GLenum = fz.gl_enum();
+        let args = || format!("quad={:?}, draw={:?}", quad, draw);
+        let r = fz.call("gluQuadricDrawStyle", &args, || unsafe { softgl::ffi::glu::gluQuadricDrawStyle(quad, draw) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluQuadricNormals(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let quad: *mut GLUquadric = fz.object("gluNewQuadric") as *mut GLUquadric;
+        let normal: GLenum = fz.gl_enum();
+        let args = || format!("quad={:?}, normal={:?}", quad, normal);
+        let r = fz.call("gluQuadricNormals", &args, || unsafe { softgl::ffi::glu::gluQuadricNormals(quad, normal) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluQuadricOrientation(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let quad: *mut GLUquadric = fz.object("gluNewQuadric") as *mut GLUquadric;
+        let orientation: GLenum = fz.gl_enum();
+        let args = || format!("quad={:?}, orientation={:?}", quad, orientation);
+        let r = fz.call("gluQuadricOrientation", &args, || unsafe { softgl::ffi::glu::gluQuadricOrientation(quad, orientation) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluQuadricTexture(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let quad: *mut GLUquadric = fz.object("gluNewQuadric") as *mut GLUquadric;
+        let texture: GLboolean = fz.gl_boolean();
+        let args = || format!("quad={:?}, texture={:?}", quad, texture);
+        let r = fz.call("gluQuadricTexture", &args, || unsafe { softgl::ffi::glu::gluQuadricTexture(quad, texture) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluQuadricCallback(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let quad: *mut GLUquadric = fz.object("gluNewQuadric") as *mut GLUquadric;
+        let which: GLenum = fz.gl_enum();
+        let CallBackFunc: _GLUfuncptr = fz.callback();
+        let args = || format!("quad={:?}, which={:?}, CallBackFunc={:?}", quad, which, CallBackFunc);
+        let r = fz.call("gluQuadricCallback", &args, || unsafe { softgl::ffi::glu::gluQuadricCallback(quad, which, CallBackFunc) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluSphere(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let quad: *mut GLUquadric = fz.object("gluNewQuadric") as *mut GLUquadric;
+        let radius: GLdouble = fz.gl_double();
+        let slices: GLint = fz.gl_int();
+        let stacks: GLint = fz.gl_int();
+        let args = || format!("quad={:?}, radius={:?}, slices={:?}, stacks={:?}", quad, radius, slices, stacks);
+        let r = fz.call("gluSphere", &args, || unsafe { softgl::ffi::glu::gluSphere(quad, radius, slices, stacks) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluCylinder(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let quad: *mut GLUquadric = fz.object("gluNewQuadric") as *mut GLUquadric;
+        let base: GLdouble = fz.gl_double();
+        let top: GLdouble = fz.gl_double();
+        let height: GLdouble = fz.gl_double();
+        let slices: GLint = fz.gl_int();
+        let stacks: GLint = fz.gl_int();
+        let args = || format!("quad={:?}, base={:?}, top={:?}, height={:?}, slices={:?}, stacks={:?}", quad, base, top, height, slices, stacks);
+        let r = fz.call("gluCylinder", &args, || unsafe { softgl::ffi::glu::gluCylinder(quad, base, top, height, slices, stacks) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluDisk(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let quad: *mut GLUquadric = fz.object("gluNewQuadric") as *mut GLUquadric;
+        let inner: GLdouble = fz.gl_double();
+        let outer: GLdouble = fz.gl_double();
+        let slices: GLint = fz.gl_int();
+        let loops: GLint = fz.gl_int();
+        let args = || format!("quad={:?}, inner={:?}, outer={:?}, slices={:?}, loops={:?}", quad, inner, outer, slices, loops);
+        let r = fz.call("gluDisk", &args, || unsafe { softgl::ffi::glu::gluDisk(quad, inner, outer, slices, loops) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluPartialDisk(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let quad: *mut GLUquadric = fz.object("gluNewQuadric") as *mut GLUquadric;
+        let inner: GLdouble = fz.gl_double();
+        let outer: GLdouble = fz.gl_double();
+        let slices: GLint = fz.gl_int();
+        let loops: GLint = fz.gl_int();
+        let start: GLdouble = fz.gl_double();
+        let sweep: GLdouble = fz.gl_double();
+        let args = || format!("quad={:?}, inner={:?}, outer={:?}, slices={:?}, loops={:?}, start={:?}, sweep={:?}", quad, inner, outer, slices, loops, start, sweep);
+        let r = fz.call("gluPartialDisk", &args, || unsafe { softgl::ffi::glu::gluPartialDisk(quad, inner, outer, slices, loops, start, sweep) });
+        let _ = r;
         return;
     }
 }

@@ -1,6 +1,7 @@
 //! The fuzz driver's runtime (hand-written): the PRNG, the hostile values of each C type, buffers of an exact
-//! size with guard bytes behind them, the pool of contexts (live, destroyed, null), the size helpers the table's
-//! annotations call, and the bookkeeping of every call (time, panics, failures).
+//! size with guard bytes behind them, the pool of contexts (live, destroyed, null) and of GLU objects, the
+//! callback handed to GLU, the size helpers the table's annotations call, and the bookkeeping of every call (time,
+//! panics, failures).
 
 use libc::{c_char, c_int, c_void};
 use softgl::enums::*;
@@ -129,6 +130,8 @@ struct Handle {
 pub struct Fuzz {
     state: u64,
     handles: Vec<Handle>,
+    /// Live objects made by the table's `[object: NEW/DELETE]` constructors: the constructor's name and the object.
+    objects: Vec<(&'static str, *mut c_void)>,
     /// Buffers bound by OSMesaMakeCurrent: address, bytes, the buffer.
     held: Vec<(usize, usize, Box<dyn Held>)>,
     /// Calls made, per entry point too.
@@ -147,6 +150,7 @@ impl Fuzz {
         Fuzz {
             state: seed ^ 0x9E37_79B9_7F4A_7C15,
             handles: Vec::new(),
+            objects: Vec::new(),
             held: Vec::new(),
             calls: 0,
             with_context: 0,
@@ -308,6 +312,38 @@ impl Fuzz {
             _ if !live.is_empty() => self.pick(&live),
             _ => std::ptr::null_mut(),
         }
+    }
+
+    /// An `[object: NEW/..]` argument: NULL, or one of the live objects NEW made (never a freed one: GLU's
+    /// objects are plain pointers, which no implementation can check).
+    pub fn object(&mut self, kind: &str) -> *mut c_void {
+        let live: Vec<*mut c_void> = self.objects.iter().filter(|o| o.0 == kind).map(|o| o.1).collect();
+        if live.is_empty() || self.one_in(10) { std::ptr::null_mut() } else { self.pick(&live) }
+    }
+
+    /// An object the constructor `kind` returned (NULL is not kept); past 32 live ones of a kind the oldest is
+    /// freed.
+    pub fn created_object(&mut self, kind: &'static str, p: *mut c_void) {
+        if p.is_null() {
+            return;
+        }
+        self.objects.push((kind, p));
+        if self.objects.iter().filter(|o| o.0 == kind).count() > 32 {
+            let i = self.objects.iter().position(|o| o.0 == kind).expect("one of the kind");
+            let (k, old) = self.objects.remove(i);
+            super::driver::delete_object(k, old);
+        }
+    }
+
+    /// The object `p` was passed to its destructor: it is gone.
+    pub fn deleted_object(&mut self, kind: &str, p: *mut c_void) {
+        self.objects.retain(|o| !(o.0 == kind && o.1 == p));
+    }
+
+    /// A `[callback]` argument: NULL or a function that does nothing (called back with whatever arguments the
+    /// callback type has: the C calling convention lets a function ignore them).
+    pub fn callback(&mut self) -> Option<unsafe extern "C" fn()> {
+        if self.one_in(4) { None } else { Some(harmless_callback) }
     }
 
     // ----- buffers -----------------------------------------------------------------------------------------
@@ -490,6 +526,9 @@ impl Fuzz {
                 OSMesaDestroyContext(h.ptr);
             }
         }
+        for (kind, p) in std::mem::take(&mut self.objects) {
+            super::driver::delete_object(kind, p);
+        }
         let bad: Vec<String> = self.held.iter().filter(|b| !b.2.guard_ok()).map(|b| b.2.describe()).collect();
         for b in bad {
             self.fail(format!("glFlush wrote past a bound buffer {b}"));
@@ -519,6 +558,14 @@ impl Fuzz {
         self.hold(b);
     }
 }
+
+/// The callback `Fuzz::callback` hands out: counts its calls and does nothing else.
+unsafe extern "C" fn harmless_callback() {
+    CALLBACKS.fetch_add(1, Ordering::Relaxed);
+}
+
+/// Calls of `harmless_callback` (GLU error callbacks, ...).
+pub static CALLBACKS: AtomicUsize = AtomicUsize::new(0);
 
 /// Anything the driver checks after a call (its guard bytes).
 pub trait Guarded {
