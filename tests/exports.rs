@@ -9,7 +9,10 @@ fn extern_fns() -> Vec<String> {
     for f in ["gl.rs", "glu.rs", "glu_entry.rs", "osmesa.rs", "osmesa_entry.rs"] {
         let src = std::fs::read_to_string(format!("{dir}/{f}")).unwrap();
         for line in src.lines().filter(|l| l.starts_with("pub ")) {
-            if let Some(rest) = line.split("extern \"C\" fn ").nth(1) {
+            // (A function-pointer type such as `pub type _GLUfuncptr = Option<unsafe extern "C" fn()>` has no name.)
+            if let Some(rest) = line.split("extern \"C\" fn ").nth(1)
+                && rest.starts_with(|c: char| c.is_alphanumeric() || c == '_')
+            {
                 names.push(rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect());
             }
         }
