@@ -528,8 +528,10 @@ impl Quadric {
     /// let mut calls = Vec::new();
     /// Quadric::default().cylinder(&mut calls, 1.0, 0.0, 2.0, 4, 1).unwrap(); // a cone
     /// assert_eq!(calls[0], GlCall::Begin(Primitive::QuadStrip));
-    /// assert_eq!(calls[2], GlCall::Vertex([0.0, 1.0, 0.0])); // the base first (outside)
-    /// assert_eq!(calls[4], GlCall::Vertex([0.0, 0.0, 2.0])); // then the apex
+    /// // Per slice: the normal, then the base vertex and the apex (outside; inside swaps them).
+    /// assert!(matches!(calls[1], GlCall::Normal(_)));
+    /// assert_eq!(calls[2], GlCall::Vertex([0.0, 1.0, 0.0]));
+    /// assert_eq!(calls[3], GlCall::Vertex([0.0, 0.0, 2.0]));
     /// ```
     ///
     /// # Errors
