@@ -564,14 +564,15 @@ pub struct Scissor {
 }
 
 /// The current group (GL_CURRENT_BIT; GL 1.5 table 6.5, "current" attribute): the current vertex attributes
-/// (§2.7). Texture coordinates, the edge flag, the colour index and the raster position join it when softgl keeps
-/// them.
+/// (§2.7): colour, secondary colour, normal, texture coordinates of each unit, fog coordinate, colour index and
+/// edge flag. The raster position joins it when softgl keeps it.
 ///
 /// ```
 /// # use glam::{Vec3, Vec4};
 /// # use softgl::state::CurrentAttrib;
 /// # use softgl::{Context, ContextConfig};
-/// assert_eq!(CurrentAttrib::default(), CurrentAttrib { color: Vec4::ONE, normal: Vec3::Z, edge_flag: true });
+/// let c = CurrentAttrib::default();
+/// assert_eq!((c.color, c.normal, c.edge_flag, c.tex_coords[7], c.index), (Vec4::ONE, Vec3::Z, true, Vec4::W, 1.0));
 /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
 /// ctx.normal(Vec3::new(0.0, 2.0, 0.0));
 /// assert_eq!(ctx.state().current.normal, Vec3::new(0.0, 2.0, 0.0));
