@@ -32,8 +32,9 @@ use glam::{DVec4, Vec4};
 /// The memory vertex array pointers and glDrawElements' index pointers point into when no buffer object holds
 /// them.
 pub trait ClientMemory {
-    /// The `len` bytes at address `addr`, or None when they cannot be read.
-    fn bytes(&self, addr: usize, len: usize) -> Option<&[u8]>;
+    /// The `len` bytes `at` bytes past the pointer `base` (an array's pointer as the program gave it), or None when
+    /// they cannot be read.
+    fn bytes(&self, base: usize, at: usize, len: usize) -> Option<&[u8]>;
 }
 
 /// No client memory: only arrays in buffer objects can be drawn (every client pointer makes a draw a no-op).
@@ -41,7 +42,7 @@ pub trait ClientMemory {
 pub struct NoClientMemory;
 
 impl ClientMemory for NoClientMemory {
-    fn bytes(&self, _: usize, _: usize) -> Option<&[u8]> {
+    fn bytes(&self, _: usize, _: usize, _: usize) -> Option<&[u8]> {
         None
     }
 }
@@ -51,15 +52,16 @@ impl ClientMemory for NoClientMemory {
 /// ```
 /// # use softgl::context::arrays::{ClientMemory, SliceMemory};
 /// let data = [1u8, 2, 3, 4];
-/// assert_eq!(SliceMemory(&data).bytes(1, 2), Some(&data[1..3]));
-/// assert_eq!(SliceMemory(&data).bytes(3, 2), None);
+/// assert_eq!(SliceMemory(&data).bytes(1, 0, 2), Some(&data[1..3]));
+/// assert_eq!(SliceMemory(&data).bytes(1, 2, 2), None);
 /// ```
 #[derive(Clone, Copy, Debug)]
 pub struct SliceMemory<'a>(pub &'a [u8]);
 
 impl ClientMemory for SliceMemory<'_> {
-    fn bytes(&self, addr: usize, len: usize) -> Option<&[u8]> {
-        self.0.get(addr..addr.checked_add(len)?)
+    fn bytes(&self, base: usize, at: usize, len: usize) -> Option<&[u8]> {
+        let start = base.checked_add(at)?;
+        self.0.get(start..start.checked_add(len)?)
     }
 }
 
@@ -196,13 +198,12 @@ fn resolve<'a>(
 ) -> Option<Fetch<'a>> {
     let step = a.step();
     let len = (hi - lo).checked_mul(step)?.checked_add(a.element_bytes())?;
-    let start = a.pointer.checked_add(lo.checked_mul(step)?)?;
+    let at = lo.checked_mul(step)?;
     let bytes = if a.buffer != 0 {
+        let start = a.pointer.checked_add(at)?;
         buffers.get(a.buffer)?.data.get(start..start.checked_add(len)?)?
-    } else if isize::try_from(start.checked_add(len)?).is_ok() {
-        mem.bytes(start, len)?
     } else {
-        return None;
+        mem.bytes(a.pointer, at, len)?
     };
     Some(Fetch { bytes, lo, step, ty: a.ty, size: a.size as usize, unit: kind.normalized(), bgra: a.bgra })
 }
@@ -610,6 +611,12 @@ impl<C: ColorStorage> Context<C> {
             self.compile_draw(mode, first as u32, last as u32, first as u32..=last as u32, mem);
             return Ok(());
         }
+        // Nothing is drawn without a vertex array, or when an array cannot be read over the whole range (checked
+        // once, so that a huge count costs nothing then).
+        let readable = |c: &Self| Sources::new(&c.state.arrays, first, last, &c.buffers, mem).is_some();
+        if !self.state.arrays.vertex.enabled || !readable(self) {
+            return Ok(());
+        }
         if independent(mode) {
             let mut at = first;
             while at <= last {
@@ -649,7 +656,7 @@ impl<C: ColorStorage> Context<C> {
     fn indices(&self, count: usize, ty: IndexType, indices: usize, mem: &dyn ClientMemory) -> Option<Vec<u32>> {
         let len = count.checked_mul(ty.bytes())?;
         let bytes = match self.state.arrays.element_array_buffer {
-            0 => mem.bytes(indices, len)?,
+            0 => mem.bytes(indices, 0, len)?,
             b => self.buffers.get(b)?.data.get(indices..indices.checked_add(len)?)?,
         };
         let mut out = Vec::new();

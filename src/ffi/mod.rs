@@ -246,18 +246,20 @@ pub unsafe fn byte_slice_mut<'a>(p: *mut c_void, n: isize) -> Option<&'a mut [u8
 
 /// The program's memory, where vertex array pointers and glDrawElements' index pointers point when no buffer
 /// object holds the data. GL leaves the contents to the program (GL 1.5 §2.8: it must keep the arrays valid
-/// while it draws); softgl refuses only what can never be readable: the null page (the first 4096 bytes, where
-/// NULL and the offsets of a program that forgot to bind its buffer point) and ranges that wrap around.
+/// while it draws); softgl refuses only what can never be readable: arrays whose pointer is in the null page (the
+/// first 4096 bytes, where NULL and the offsets of a program that forgot to bind its buffer point) and ranges that
+/// wrap around.
 pub struct ProgramMemory;
 
 impl crate::context::arrays::ClientMemory for ProgramMemory {
-    fn bytes(&self, addr: usize, len: usize) -> Option<&[u8]> {
+    fn bytes(&self, base: usize, at: usize, len: usize) -> Option<&[u8]> {
+        let addr = base.checked_add(at)?;
         let end = addr.checked_add(len)?;
-        if addr < 4096 || end > isize::MAX as usize {
+        if base < 4096 || end > isize::MAX as usize {
             return None;
         }
         // SAFETY: the program promises that its arrays hold the elements it draws (GL 1.5 §2.8); the range
-        // does not wrap and is outside the null page.
+        // does not wrap and its array does not start in the null page.
         Some(unsafe { std::slice::from_raw_parts(addr as *const u8, len) })
     }
 }
