@@ -4,6 +4,8 @@
 //! gluPerspective, gluProject and gluUnProject compute in f64; gluLookAt computes its basis in f32 exactly as Mesa's
 //! GLU does, so that the matrices it issues are the same bits.
 
+pub mod tess;
+
 use crate::command::Command;
 use crate::context::Context;
 use crate::error::GlError;
