@@ -62,6 +62,8 @@ fn generate(out: &str, sources: &[&str], guard: &str, includes: &[&str], preambl
     cfg.function.prefix = Some("GLAPI".to_string());
     cfg.function.sort_by = Some(cbindgen::SortKey::None);
     cfg.constant.sort_by = Some(cbindgen::SortKey::None);
+    // Aliases no signature uses (glu.h's older names of the tessellator); absent from the other headers' sources.
+    cfg.export.include = vec!["GLUtesselatorObj".to_string(), "GLUtriangulatorObj".to_string()];
     let mut b = cbindgen::Builder::new().with_config(cfg);
     for s in sources {
         b = b.with_src(s);

@@ -47,6 +47,10 @@
 //! p: *const c_int [zero-terminated]       a list of (key, value) pairs ended by a 0 key
 //! c: OSMesaContext [context]              a context handle: a live one, a destroyed one's pointer, NULL, garbage
 //! c: OSMesaContext [context: destroyed]   as above, and the context is gone after the call
+//! t: *mut GLUtesselator [tess]            a tessellator handle: a live one from gluNewTess, a deleted one's
+//!                                         pointer, NULL
+//! t: *mut GLUtesselator [tess: deleted]   as above, and the tessellator is gone after the call
+//! f: _GLUfuncptr [callback]               a callback: NULL or one that ignores its arguments
 //! ```
 
 use std::fmt::Write as _;
@@ -83,7 +87,17 @@ struct Param {
 
 /// Whether a parameter type is a pointer (or a handle that is one) and so needs a size annotation.
 fn is_pointer(ty: &str) -> bool {
-    ty.starts_with('*') || ty == "OSMesaContext"
+    ty.starts_with('*') || ty == "OSMesaContext" || ty == "_GLUfuncptr"
+}
+
+/// Whether a parameter is a handle the driver draws from its pool rather than a buffer it allocates.
+fn is_handle(ty: &str) -> bool {
+    ty == "OSMesaContext" || ty == "*mut GLUtesselator" || ty == "_GLUfuncptr"
+}
+
+/// A parameter the driver allocates a buffer for.
+fn is_buffer(ty: &str) -> bool {
+    ty.starts_with('*') && !is_handle(ty)
 }
 
 /// A hand-written entry point (`extern` row): its module, its signature as the table describes it, and the
@@ -562,6 +576,7 @@ fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Opt
     s.push_str("    let mut attempt = 0u32;\n    loop {\n");
     // Scalars and handles first: the sizes are expressions over them.
     let mut freed = Vec::new();
+    let mut freed_tess = Vec::new();
     for p in params {
         if p.ty == "OSMesaContext" {
             match ann(p).as_str() {
@@ -570,13 +585,23 @@ fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Opt
                 _ => panic!("api.table: {name}'s {} is a handle: [context] or [context: destroyed]", p.name),
             }
             writeln!(s, "        let {}: OSMesaContext = fz.context();", p.name).unwrap();
+        } else if p.ty == "*mut GLUtesselator" {
+            match ann(p).as_str() {
+                "tess" => {}
+                "tess: deleted" => freed_tess.push(p.name.clone()),
+                _ => panic!("api.table: {name}'s {} is a tessellator: [tess] or [tess: deleted]", p.name),
+            }
+            writeln!(s, "        let {}: *mut GLUtesselator = fz.tess();", p.name).unwrap();
+        } else if p.ty == "_GLUfuncptr" {
+            assert_eq!(ann(p), "callback", "api.table: {name}'s {} is a callback: [callback]", p.name);
+            writeln!(s, "        let {}: _GLUfuncptr = fz.glu_callback();", p.name).unwrap();
         } else if !is_pointer(&p.ty) {
             writeln!(s, "        let {}: {} = fz.{}();", p.name, p.ty, draw_fn(&p.ty)).unwrap();
         }
     }
     let mut bufs = Vec::new();
     let mut held = Vec::new();
-    for p in params.iter().filter(|p| p.ty.starts_with('*')) {
+    for p in params.iter().filter(|p| is_buffer(&p.ty)) {
         let a = ann(p);
         let elem = p.ty.strip_prefix("*const ").or_else(|| p.ty.strip_prefix("*mut ")).unwrap_or(&p.ty).to_string();
         let n = &p.name;
@@ -617,7 +642,7 @@ fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Opt
     let fmt: Vec<String> = params.iter().map(|p| format!("{}={{:?}}", p.name)).collect();
     let vals: Vec<String> = params
         .iter()
-        .map(|p| if p.ty.starts_with('*') { format!("{}.describe()", p.name) } else { p.name.clone() })
+        .map(|p| if is_buffer(&p.ty) { format!("{}.describe()", p.name) } else { p.name.clone() })
         .collect();
     if params.is_empty() {
         s.push_str("        let args = String::new;\n");
@@ -625,7 +650,7 @@ fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Opt
         writeln!(s, "        let args = || format!(\"{}\", {});", fmt.join(", "), vals.join(", ")).unwrap();
     }
     let call: Vec<String> =
-        params.iter().map(|p| if p.ty.starts_with('*') { format!("{}_ptr", p.name) } else { p.name.clone() }).collect();
+        params.iter().map(|p| if is_buffer(&p.ty) { format!("{}_ptr", p.name) } else { p.name.clone() }).collect();
     writeln!(
         s,
         "        let r = fz.call(\"{name}\", &args, || unsafe {{ softgl::ffi::{module}::{name}({}) }});",
@@ -638,11 +663,15 @@ fn fuzz_fn(s: &mut String, module: &str, name: &str, params: &[Param], ret: &Opt
     for n in &freed {
         writeln!(s, "        fz.destroyed({n});").unwrap();
     }
+    for n in &freed_tess {
+        writeln!(s, "        fz.tess_deleted({n});").unwrap();
+    }
     for n in &held {
         writeln!(s, "        fz.hold({n});").unwrap();
     }
     match ret.as_deref() {
         Some("OSMesaContext") => s.push_str("        fz.created(r);\n"),
+        Some("*mut GLUtesselator") => s.push_str("        fz.tess_created(r);\n"),
         Some("*const GLubyte") => s.push_str("        fz.returned_string(r);\n"),
         _ => s.push_str("        let _ = r;\n"),
     }
@@ -664,6 +693,7 @@ fn fuzz_rs(t: &Table, enums: &str) -> String {
         "#![allow(non_snake_case, unused_mut, unused_variables, unused_unsafe, unused_braces, clippy::all)]\n\n",
     );
     s.push_str("use super::rt::*;\nuse libc::{c_char, c_int, c_void};\nuse softgl::enums::*;\n");
+    s.push_str("use softgl::ffi::glu::{GLUtesselator, _GLUfuncptr};\n");
     s.push_str("use softgl::ffi::osmesa::OSMesaContext;\nuse softgl::ffi::types::*;\n\n");
     s.push_str("/// Every GLenum value of src/enums.rs.\npub const ENUMS: &[u32] = &[\n");
     for line in enums.lines() {

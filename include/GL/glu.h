@@ -113,6 +113,27 @@
 
 #define GLU_TESS_MAX_COORD 1.0e150
 
+/**
+ * A tessellation object (gluNewTess): opaque to C. The pointer names an entry of softgl's registry and is never
+ * dereferenced, so a NULL, deleted or foreign pointer makes a call a no-op.
+ */
+typedef struct GLUtesselator GLUtesselator;
+
+/**
+ * A callback as gluTessCallback takes it; it is called with the signature its `which` implies.
+ */
+typedef void (*_GLUfuncptr)(void);
+
+/**
+ * GLU 1.2's name of the tessellation object.
+ */
+typedef GLUtesselator GLUtesselatorObj;
+
+/**
+ * GLU 1.1's name of the tessellation object.
+ */
+typedef GLUtesselator GLUtriangulatorObj;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -203,6 +224,107 @@ GLAPI const GLubyte *gluErrorString(GLenum error);
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluGetString.xml>.
  */
 GLAPI const GLubyte *gluGetString(GLenum name);
+
+/**
+ * gluNewTess: a new tessellation object (winding rule ODD, tolerance 0, normal (0, 0, 0), no callbacks).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNewTess.xml>.
+ */
+GLAPI
+GLUtesselator *gluNewTess(void);
+
+/**
+ * gluDeleteTess: destroys `tess`, first reporting the calls missing to end a polygon being described.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluDeleteTess.xml>.
+ */
+GLAPI
+void gluDeleteTess(GLUtesselator *tess);
+
+/**
+ * gluTessCallback: registers `CallBackFunc` (NULL: the no-op default) for `which`, which must be a function
+ * of the signature `which` implies; an unknown `which` is GLU_INVALID_ENUM through the error callback.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessCallback.xml>.
+ */
+GLAPI
+void gluTessCallback(GLUtesselator *tess,
+                     GLenum which,
+                     _GLUfuncptr CallBackFunc);
+
+/**
+ * gluTessProperty: GLU_TESS_WINDING_RULE, GLU_TESS_BOUNDARY_ONLY or GLU_TESS_TOLERANCE (checked as libtess).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessProperty.xml>.
+ */
+GLAPI
+void gluTessProperty(GLUtesselator *tess,
+                     GLenum which,
+                     GLdouble data);
+
+/**
+ * gluGetTessProperty: writes the property to `data` (1 double; 0 and GLU_INVALID_ENUM for an unknown one).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluGetTessProperty.xml>.
+ */
+GLAPI
+void gluGetTessProperty(GLUtesselator *tess,
+                        GLenum which,
+                        GLdouble *data);
+
+/**
+ * gluTessNormal: the polygon's normal; (0, 0, 0) computes it from the vertices.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessNormal.xml>.
+ */
+GLAPI void gluTessNormal(GLUtesselator *tess, GLdouble valueX, GLdouble valueY, GLdouble valueZ);
+
+/**
+ * gluTessBeginPolygon: starts a polygon; `data` is passed to the *_DATA callbacks, never read.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessBeginPolygon.xml>.
+ */
+GLAPI void gluTessBeginPolygon(GLUtesselator *tess, void *data);
+
+/**
+ * gluTessBeginContour: starts a contour of the polygon.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessBeginContour.xml>.
+ */
+GLAPI void gluTessBeginContour(GLUtesselator *tess);
+
+/**
+ * gluTessVertex: a vertex at `location` (3 doubles, read at once; NULL: no effect); `data` is what the vertex
+ * and combine callbacks receive for it, never read.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessVertex.xml>.
+ */
+GLAPI
+void gluTessVertex(GLUtesselator *tess,
+                   GLdouble *location,
+                   void *data);
+
+/**
+ * gluTessEndContour: ends the contour.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessBeginContour.xml>.
+ */
+GLAPI void gluTessEndContour(GLUtesselator *tess);
+
+/**
+ * gluTessEndPolygon: tessellates the polygon, calling the combine, begin, edge-flag, vertex and end callbacks.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessEndPolygon.xml>.
+ */
+GLAPI
+void gluTessEndPolygon(GLUtesselator *tess);
+
+/**
+ * gluBeginPolygon (GLU 1.1): gluTessBeginPolygon(tess, NULL) then gluTessBeginContour(tess).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginPolygon.xml>.
+ */
+GLAPI void gluBeginPolygon(GLUtesselator *tess);
+
+/**
+ * gluNextContour (GLU 1.1): gluTessEndContour then gluTessBeginContour; `type` is ignored.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNextContour.xml>.
+ */
+GLAPI void gluNextContour(GLUtesselator *tess, GLenum type);
+
+/**
+ * gluEndPolygon (GLU 1.1): gluTessEndContour then gluTessEndPolygon.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginPolygon.xml>.
+ */
+GLAPI void gluEndPolygon(GLUtesselator *tess);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -1,4 +1,5 @@
-//! The GLU 1.3 viewing functions (`<GL/glu.h>`), as thin wrappers over `crate::glu`.
+//! The GLU 1.3 viewing functions and tessellator (`<GL/glu.h>`), as thin wrappers over `crate::glu`; the
+//! tessellator's callbacks are called here only, replaying the events `glu::tess` returns.
 
 // The constants exist for the generated header; Rust code uses only some of them.
 #![allow(non_snake_case, clippy::missing_safety_doc, dead_code)]
@@ -7,6 +8,11 @@ pub use super::glu_entry::*;
 use super::types::*;
 use super::{gl, read_array};
 use crate::glu;
+use crate::glu::tess::{self, Event, Tessellator, Vertex};
+use libc::c_void;
+use std::collections::HashMap;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::{Arc, Mutex};
 
 pub const GLU_FALSE: u32 = 0;
 pub const GLU_TRUE: u32 = 1;
@@ -207,5 +213,352 @@ pub(crate) fn gluGetString_impl(name: GLenum) -> *const GLubyte {
         GLU_VERSION => c"1.3".as_ptr() as *const GLubyte,
         GLU_EXTENSIONS => c"".as_ptr() as *const GLubyte,
         _ => std::ptr::null(),
+    }
+}
+
+// ----- The tessellator's objects and callbacks ------------------------------------------------------------------
+
+/// A tessellation object (gluNewTess): opaque to C. The pointer names an entry of softgl's registry and is never
+/// dereferenced, so a NULL, deleted or foreign pointer makes a call a no-op.
+pub struct GLUtesselator {
+    _private: [u8; 0],
+}
+
+/// GLU 1.2's name of the tessellation object.
+pub type GLUtesselatorObj = GLUtesselator;
+/// GLU 1.1's name of the tessellation object.
+pub type GLUtriangulatorObj = GLUtesselator;
+
+/// A callback as gluTessCallback takes it; it is called with the signature its `which` implies.
+pub type _GLUfuncptr = Option<unsafe extern "C" fn()>;
+
+/// A tessellator and the callbacks registered on it (None: GLU's no-op default).
+struct TessObject {
+    tess: Tessellator<usize, usize>,
+    callbacks: TessCallbacks,
+}
+
+/// The callbacks, by gluTessCallback's `which` (the *_DATA form is called when registered, as libtess does).
+#[derive(Clone, Copy, Default)]
+struct TessCallbacks {
+    begin: _GLUfuncptr,
+    begin_data: _GLUfuncptr,
+    vertex: _GLUfuncptr,
+    vertex_data: _GLUfuncptr,
+    end: _GLUfuncptr,
+    end_data: _GLUfuncptr,
+    error: _GLUfuncptr,
+    error_data: _GLUfuncptr,
+    edge_flag: _GLUfuncptr,
+    edge_flag_data: _GLUfuncptr,
+    combine: _GLUfuncptr,
+    combine_data: _GLUfuncptr,
+}
+
+type TessRef = Arc<Mutex<TessObject>>;
+
+/// The live tessellators by the address handed to C.
+static TESSELLATORS: Mutex<Option<HashMap<usize, TessRef>>> = Mutex::new(None);
+
+fn tess_lookup(tess: *mut GLUtesselator) -> Option<TessRef> {
+    let reg = TESSELLATORS.lock().unwrap_or_else(|p| p.into_inner());
+    reg.as_ref()?.get(&(tess as usize)).cloned()
+}
+
+/// Runs `f` on the tessellator `tess` names (nothing for any other pointer), then replays the events it returns
+/// into the callbacks, with the tessellator unlocked (a callback may call the tessellator again).
+///
+/// # Safety
+/// The callbacks registered on `tess` must be functions of the signatures their `which` implies.
+unsafe fn with_tess(tess: *mut GLUtesselator, f: impl FnOnce(&mut TessObject) -> Vec<TessEvent>) {
+    let Some(obj) = tess_lookup(tess) else {
+        return;
+    };
+    let run = catch_unwind(AssertUnwindSafe(|| {
+        let mut o = obj.lock().unwrap_or_else(|p| p.into_inner());
+        let events = f(&mut o);
+        (events, o.callbacks)
+    }));
+    if let Ok((events, callbacks)) = run {
+        // SAFETY: the caller's contract on the callbacks.
+        unsafe { replay(&events, &callbacks) }
+    }
+}
+
+type TessEvent = Event<usize, usize>;
+
+/// Calls the callbacks for `events` in order: a combine request's answer stands for `Vertex::Combined`; an
+/// unanswered crossing reports GLU_TESS_NEED_COMBINE_CALLBACK (once) and suppresses the primitives (libtess).
+///
+/// # Safety
+/// Each callback must be a function of the signature its slot implies.
+unsafe fn replay(events: &[TessEvent], cb: &TessCallbacks) {
+    use std::mem::transmute;
+    type F = unsafe extern "C" fn();
+    let ptr = |p: usize| p as *mut c_void;
+    let mut combined: Vec<*mut c_void> = Vec::new();
+    let mut fatal = false;
+    let resolve = |v: Vertex<usize>, combined: &[*mut c_void]| match v {
+        Vertex::Input(d) => ptr(d),
+        Vertex::Combined(k) => combined.get(k).copied().unwrap_or(std::ptr::null_mut()),
+    };
+    // SAFETY (every transmute below): the callback was registered for this slot, whose signature the caller
+    // guarantees; the pointers passed point to live locals.
+    let error = |code: u32, pd: usize| unsafe {
+        if let Some(f) = cb.error_data {
+            transmute::<F, unsafe extern "C" fn(GLenum, *mut c_void)>(f)(code, ptr(pd));
+        } else if let Some(f) = cb.error {
+            transmute::<F, unsafe extern "C" fn(GLenum)>(f)(code);
+        }
+    };
+    for e in events {
+        match *e {
+            Event::Error { code, polygon_data } => error(code, polygon_data),
+            Event::Combine { ref request, data, polygon_data } => {
+                let mut coords = request.coords;
+                let mut d = data.map(|v| v.map_or(std::ptr::null_mut(), |v| resolve(v, &combined)));
+                let mut w = request.weights;
+                let mut out: *mut c_void = std::ptr::null_mut();
+                // SAFETY: as above.
+                unsafe {
+                    if let Some(f) = cb.combine_data {
+                        type C = unsafe extern "C" fn(*mut f64, *mut *mut c_void, *mut f32, *mut *mut c_void, *mut c_void);
+                        transmute::<F, C>(f)(coords.as_mut_ptr(), d.as_mut_ptr(), w.as_mut_ptr(), &mut out, ptr(polygon_data));
+                    } else if let Some(f) = cb.combine {
+                        type C = unsafe extern "C" fn(*mut f64, *mut *mut c_void, *mut f32, *mut *mut c_void);
+                        transmute::<F, C>(f)(coords.as_mut_ptr(), d.as_mut_ptr(), w.as_mut_ptr(), &mut out);
+                    }
+                }
+                if out.is_null() {
+                    if request.needed {
+                        if !fatal {
+                            error(GLU_TESS_NEED_COMBINE_CALLBACK, polygon_data);
+                        }
+                        fatal = true;
+                    } else {
+                        out = d[0];
+                    }
+                }
+                combined.push(out);
+            }
+            _ if fatal => {}
+            // SAFETY: as above.
+            Event::Begin { mode, polygon_data } => unsafe {
+                if let Some(f) = cb.begin_data {
+                    transmute::<F, unsafe extern "C" fn(GLenum, *mut c_void)>(f)(mode, ptr(polygon_data));
+                } else if let Some(f) = cb.begin {
+                    transmute::<F, unsafe extern "C" fn(GLenum)>(f)(mode);
+                }
+            },
+            Event::EdgeFlag { boundary, polygon_data } => unsafe {
+                if let Some(f) = cb.edge_flag_data {
+                    transmute::<F, unsafe extern "C" fn(GLboolean, *mut c_void)>(f)(boundary as GLboolean, ptr(polygon_data));
+                } else if let Some(f) = cb.edge_flag {
+                    transmute::<F, unsafe extern "C" fn(GLboolean)>(f)(boundary as GLboolean);
+                }
+            },
+            Event::Vertex { vertex, polygon_data } => unsafe {
+                let v = resolve(vertex, &combined);
+                if let Some(f) = cb.vertex_data {
+                    transmute::<F, unsafe extern "C" fn(*mut c_void, *mut c_void)>(f)(v, ptr(polygon_data));
+                } else if let Some(f) = cb.vertex {
+                    transmute::<F, unsafe extern "C" fn(*mut c_void)>(f)(v);
+                }
+            },
+            Event::End { polygon_data } => unsafe {
+                if let Some(f) = cb.end_data {
+                    transmute::<F, unsafe extern "C" fn(*mut c_void)>(f)(ptr(polygon_data));
+                } else if let Some(f) = cb.end {
+                    f();
+                }
+            },
+        }
+    }
+}
+
+/// The body of `gluNewTess`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn gluNewTess_impl() -> *mut GLUtesselator {
+    let obj: TessRef = Arc::new(Mutex::new(TessObject { tess: Tessellator::new(), callbacks: TessCallbacks::default() }));
+    let key = Arc::as_ptr(&obj) as usize;
+    let mut reg = TESSELLATORS.lock().unwrap_or_else(|p| p.into_inner());
+    reg.get_or_insert_with(HashMap::new).insert(key, obj);
+    key as *mut GLUtesselator
+}
+
+/// The body of `gluDeleteTess`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluDeleteTess`: the error callback must be a function of its signature.
+pub(crate) unsafe fn gluDeleteTess_impl(tess: *mut GLUtesselator) {
+    // SAFETY: the caller's contract.
+    unsafe { with_tess(tess, |o| o.tess.delete()) };
+    let mut reg = TESSELLATORS.lock().unwrap_or_else(|p| p.into_inner());
+    if let Some(r) = reg.as_mut() {
+        r.remove(&(tess as usize));
+    }
+}
+
+/// The body of `gluTessCallback`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluTessCallback`: `f` must be NULL or a function of the signature `which` implies.
+pub(crate) unsafe fn gluTessCallback_impl(tess: *mut GLUtesselator, which: GLenum, f: _GLUfuncptr) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        with_tess(tess, |o| {
+            let c = &mut o.callbacks;
+            let slot = match which {
+                GLU_TESS_BEGIN => &mut c.begin,
+                GLU_TESS_BEGIN_DATA => &mut c.begin_data,
+                GLU_TESS_VERTEX => &mut c.vertex,
+                GLU_TESS_VERTEX_DATA => &mut c.vertex_data,
+                GLU_TESS_END => &mut c.end,
+                GLU_TESS_END_DATA => &mut c.end_data,
+                GLU_TESS_ERROR => &mut c.error,
+                GLU_TESS_ERROR_DATA => &mut c.error_data,
+                GLU_TESS_EDGE_FLAG | GLU_TESS_EDGE_FLAG_DATA => {
+                    // Separate triangles with edge flags while one is registered (libtess's flagBoundary).
+                    o.tess.set_edge_flags(f.is_some());
+                    if which == GLU_TESS_EDGE_FLAG { &mut c.edge_flag } else { &mut c.edge_flag_data }
+                }
+                GLU_TESS_COMBINE => &mut c.combine,
+                GLU_TESS_COMBINE_DATA => &mut c.combine_data,
+                tess::GLU_TESS_MESH => return Vec::new(),
+                _ => return vec![o.tess.error_event(GLU_INVALID_ENUM)],
+            };
+            *slot = f;
+            Vec::new()
+        })
+    }
+}
+
+/// The body of `gluTessProperty`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// The error callback registered on `tess` must be a function of its signature.
+pub(crate) unsafe fn gluTessProperty_impl(tess: *mut GLUtesselator, which: GLenum, data: GLdouble) {
+    // SAFETY: the caller's contract.
+    unsafe { with_tess(tess, |o| o.tess.property(which, data)) }
+}
+
+/// The body of `gluGetTessProperty`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// `data` must be NULL or writable; the error callback must be a function of its signature.
+pub(crate) unsafe fn gluGetTessProperty_impl(tess: *mut GLUtesselator, which: GLenum, data: *mut GLdouble) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        with_tess(tess, |o| {
+            let (v, events) = o.tess.get_property(which);
+            if !data.is_null() {
+                *data = v;
+            }
+            events
+        })
+    }
+}
+
+/// The body of `gluTessNormal`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn gluTessNormal_impl(tess: *mut GLUtesselator, x: GLdouble, y: GLdouble, z: GLdouble) {
+    // SAFETY: no callback runs (no event is returned).
+    unsafe {
+        with_tess(tess, |o| {
+            o.tess.normal(x, y, z);
+            Vec::new()
+        })
+    }
+}
+
+/// The body of `gluTessBeginPolygon`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// The error callbacks registered on `tess` must be functions of their signatures.
+pub(crate) unsafe fn gluTessBeginPolygon_impl(tess: *mut GLUtesselator, data: *mut c_void) {
+    // SAFETY: the caller's contract.
+    unsafe { with_tess(tess, |o| o.tess.begin_polygon(data as usize)) }
+}
+
+/// The body of `gluTessBeginContour`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// The error callbacks registered on `tess` must be functions of their signatures.
+pub(crate) unsafe fn gluTessBeginContour_impl(tess: *mut GLUtesselator) {
+    // SAFETY: the caller's contract.
+    unsafe { with_tess(tess, |o| o.tess.begin_contour()) }
+}
+
+/// The body of `gluTessVertex`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// `location` must be NULL or hold 3 doubles; the error callbacks must be functions of their signatures.
+pub(crate) unsafe fn gluTessVertex_impl(tess: *mut GLUtesselator, location: *mut GLdouble, data: *mut c_void) {
+    // SAFETY: the caller provides 3 doubles or NULL (then nothing happens).
+    let Ok(c) = (unsafe { read_array::<f64, 3>(location) }) else {
+        return;
+    };
+    // SAFETY: the caller's contract.
+    unsafe { with_tess(tess, |o| o.tess.vertex(c, data as usize)) }
+}
+
+/// The body of `gluTessEndContour`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// The error callbacks registered on `tess` must be functions of their signatures.
+pub(crate) unsafe fn gluTessEndContour_impl(tess: *mut GLUtesselator) {
+    // SAFETY: the caller's contract.
+    unsafe { with_tess(tess, |o| o.tess.end_contour()) }
+}
+
+/// The body of `gluTessEndPolygon`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// Every callback registered on `tess` must be a function of its signature.
+pub(crate) unsafe fn gluTessEndPolygon_impl(tess: *mut GLUtesselator) {
+    // SAFETY: the caller's contract.
+    unsafe { with_tess(tess, |o| o.tess.end_polygon()) }
+}
+
+/// The body of `gluBeginPolygon` (GLU 1.1): gluTessBeginPolygon(tess, NULL), gluTessBeginContour(tess).
+///
+/// # Safety
+/// As gluTessBeginPolygon.
+pub(crate) unsafe fn gluBeginPolygon_impl(tess: *mut GLUtesselator) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        with_tess(tess, |o| {
+            let mut ev = o.tess.begin_polygon(0);
+            ev.extend(o.tess.begin_contour());
+            ev
+        })
+    }
+}
+
+/// The body of `gluNextContour` (GLU 1.1): gluTessEndContour, gluTessBeginContour; the type is ignored.
+///
+/// # Safety
+/// As gluTessEndContour.
+pub(crate) unsafe fn gluNextContour_impl(tess: *mut GLUtesselator, _type: GLenum) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        with_tess(tess, |o| {
+            let mut ev = o.tess.end_contour();
+            ev.extend(o.tess.begin_contour());
+            ev
+        })
+    }
+}
+
+/// The body of `gluEndPolygon` (GLU 1.1): gluTessEndContour, gluTessEndPolygon.
+///
+/// # Safety
+/// As gluTessEndPolygon.
+pub(crate) unsafe fn gluEndPolygon_impl(tess: *mut GLUtesselator) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        with_tess(tess, |o| {
+            let mut ev = o.tess.end_contour();
+            ev.extend(o.tess.end_polygon());
+            ev
+        })
     }
 }

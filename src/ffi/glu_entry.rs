@@ -66,3 +66,103 @@ pub extern "C" fn gluErrorString(error: GLenum) -> *const GLubyte {
 pub extern "C" fn gluGetString(name: GLenum) -> *const GLubyte {
     gluGetString_impl(name)
 }
+
+/// gluNewTess: a new tessellation object (winding rule ODD, tolerance 0, normal (0, 0, 0), no callbacks).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNewTess.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNewTess() -> *mut GLUtesselator {
+    gluNewTess_impl()
+}
+
+/// gluDeleteTess: destroys `tess`, first reporting the calls missing to end a polygon being described.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluDeleteTess.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluDeleteTess(tess: *mut GLUtesselator) {
+    unsafe { gluDeleteTess_impl(tess) }
+}
+
+/// gluTessCallback: registers `CallBackFunc` (NULL: the no-op default) for `which`, which must be a function
+/// of the signature `which` implies; an unknown `which` is GLU_INVALID_ENUM through the error callback.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessCallback.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluTessCallback(tess: *mut GLUtesselator, which: GLenum, CallBackFunc: _GLUfuncptr) {
+    unsafe { gluTessCallback_impl(tess, which, CallBackFunc) }
+}
+
+/// gluTessProperty: GLU_TESS_WINDING_RULE, GLU_TESS_BOUNDARY_ONLY or GLU_TESS_TOLERANCE (checked as libtess).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessProperty.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluTessProperty(tess: *mut GLUtesselator, which: GLenum, data: GLdouble) {
+    unsafe { gluTessProperty_impl(tess, which, data) }
+}
+
+/// gluGetTessProperty: writes the property to `data` (1 double; 0 and GLU_INVALID_ENUM for an unknown one).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluGetTessProperty.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluGetTessProperty(tess: *mut GLUtesselator, which: GLenum, data: *mut GLdouble) {
+    unsafe { gluGetTessProperty_impl(tess, which, data) }
+}
+
+/// gluTessNormal: the polygon's normal; (0, 0, 0) computes it from the vertices.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessNormal.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn gluTessNormal(tess: *mut GLUtesselator, valueX: GLdouble, valueY: GLdouble, valueZ: GLdouble) {
+    gluTessNormal_impl(tess, valueX, valueY, valueZ)
+}
+
+/// gluTessBeginPolygon: starts a polygon; `data` is passed to the *_DATA callbacks, never read.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessBeginPolygon.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluTessBeginPolygon(tess: *mut GLUtesselator, data: *mut c_void) {
+    unsafe { gluTessBeginPolygon_impl(tess, data) }
+}
+
+/// gluTessBeginContour: starts a contour of the polygon.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessBeginContour.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluTessBeginContour(tess: *mut GLUtesselator) {
+    unsafe { gluTessBeginContour_impl(tess) }
+}
+
+/// gluTessVertex: a vertex at `location` (3 doubles, read at once; NULL: no effect); `data` is what the vertex
+/// and combine callbacks receive for it, never read.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessVertex.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluTessVertex(tess: *mut GLUtesselator, location: *mut GLdouble, data: *mut c_void) {
+    unsafe { gluTessVertex_impl(tess, location, data) }
+}
+
+/// gluTessEndContour: ends the contour.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessBeginContour.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluTessEndContour(tess: *mut GLUtesselator) {
+    unsafe { gluTessEndContour_impl(tess) }
+}
+
+/// gluTessEndPolygon: tessellates the polygon, calling the combine, begin, edge-flag, vertex and end callbacks.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluTessEndPolygon.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluTessEndPolygon(tess: *mut GLUtesselator) {
+    unsafe { gluTessEndPolygon_impl(tess) }
+}
+
+/// gluBeginPolygon (GLU 1.1): gluTessBeginPolygon(tess, NULL) then gluTessBeginContour(tess).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginPolygon.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBeginPolygon(tess: *mut GLUtesselator) {
+    unsafe { gluBeginPolygon_impl(tess) }
+}
+
+/// gluNextContour (GLU 1.1): gluTessEndContour then gluTessBeginContour; `type` is ignored.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNextContour.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluNextContour(tess: *mut GLUtesselator, r#type: GLenum) {
+    unsafe { gluNextContour_impl(tess, r#type) }
+}
+
+/// gluEndPolygon (GLU 1.1): gluTessEndContour then gluTessEndPolygon.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginPolygon.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluEndPolygon(tess: *mut GLUtesselator) {
+    unsafe { gluEndPolygon_impl(tess) }
+}

@@ -260,6 +260,12 @@ pub fn error_string(code: u32) -> Option<&'static std::ffi::CStr> {
         GL_STACK_UNDERFLOW => c"stack underflow",
         GL_OUT_OF_MEMORY | GLU_OUT_OF_MEMORY => c"out of memory",
         GLU_INCOMPATIBLE_GL_VERSION => c"incompatible gl version",
+        tess::GLU_TESS_MISSING_BEGIN_POLYGON => c"gluTessBeginPolygon() must precede a gluTessEndPolygon()",
+        tess::GLU_TESS_MISSING_BEGIN_CONTOUR => c"gluTessBeginContour() must precede a gluTessEndContour()",
+        tess::GLU_TESS_MISSING_END_POLYGON => c"gluTessEndPolygon() must follow a gluTessBeginPolygon()",
+        tess::GLU_TESS_MISSING_END_CONTOUR => c"gluTessEndContour() must follow a gluTessBeginContour()",
+        tess::GLU_TESS_COORD_TOO_LARGE => c"a coordinate is too large",
+        tess::GLU_TESS_NEED_COMBINE_CALLBACK => c"need combine callback",
         _ => return None,
     })
 }

@@ -7,6 +7,7 @@
 use super::rt::*;
 use libc::{c_char, c_int, c_void};
 use softgl::enums::*;
+use softgl::ffi::glu::{GLUtesselator, _GLUfuncptr};
 use softgl::ffi::osmesa::OSMesaContext;
 use softgl::ffi::types::*;
 
@@ -929,6 +930,20 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "gluUnProject", begin: false, call: gluUnProject },
     EntryPoint { name: "gluErrorString", begin: false, call: gluErrorString },
     EntryPoint { name: "gluGetString", begin: false, call: gluGetString },
+    EntryPoint { name: "gluNewTess", begin: false, call: gluNewTess },
+    EntryPoint { name: "gluDeleteTess", begin: false, call: gluDeleteTess },
+    EntryPoint { name: "gluTessCallback", begin: false, call: gluTessCallback },
+    EntryPoint { name: "gluTessProperty", begin: false, call: gluTessProperty },
+    EntryPoint { name: "gluGetTessProperty", begin: false, call: gluGetTessProperty },
+    EntryPoint { name: "gluTessNormal", begin: false, call: gluTessNormal },
+    EntryPoint { name: "gluTessBeginPolygon", begin: false, call: gluTessBeginPolygon },
+    EntryPoint { name: "gluTessBeginContour", begin: false, call: gluTessBeginContour },
+    EntryPoint { name: "gluTessVertex", begin: false, call: gluTessVertex },
+    EntryPoint { name: "gluTessEndContour", begin: false, call: gluTessEndContour },
+    EntryPoint { name: "gluTessEndPolygon", begin: false, call: gluTessEndPolygon },
+    EntryPoint { name: "gluBeginPolygon", begin: false, call: gluBeginPolygon },
+    EntryPoint { name: "gluNextContour", begin: false, call: gluNextContour },
+    EntryPoint { name: "gluEndPolygon", begin: false, call: gluEndPolygon },
     EntryPoint { name: "OSMesaCreateContext", begin: false, call: OSMesaCreateContext },
     EntryPoint { name: "OSMesaCreateContextExt", begin: false, call: OSMesaCreateContextExt },
     EntryPoint { name: "OSMesaCreateContextAttribs", begin: false, call: OSMesaCreateContextAttribs },
@@ -3393,6 +3408,197 @@ pub fn gluGetString(fz: &mut Fuzz) {
         let args = || format!("name={:?}", name);
         let r = fz.call("gluGetString", &args, || unsafe { softgl::ffi::glu::gluGetString(name) });
         fz.returned_string(r);
+        return;
+    }
+}
+
+pub fn gluNewTess(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let args = String::new;
+        let r = fz.call("gluNewTess", &args, || unsafe { softgl::ffi::glu::gluNewTess() });
+        fz.tess_created(r);
+        return;
+    }
+}
+
+pub fn gluDeleteTess(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let args = || format!("tess={:?}", tess);
+        let r = fz.call("gluDeleteTess", &args, || unsafe { softgl::ffi::glu::gluDeleteTess(tess) });
+        fz.tess_deleted(tess);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluTessCallback(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let which: GLenum = fz.gl_enum();
+        let CallBackFunc: _GLUfuncptr = fz.glu_callback();
+        let args = || format!("tess={:?}, which={:?}, CallBackFunc={:?}", tess, which, CallBackFunc);
+        let r = fz.call("gluTessCallback", &args, || unsafe { softgl::ffi::glu::gluTessCallback(tess, which, CallBackFunc) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluTessProperty(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let which: GLenum = fz.gl_enum();
+        let data: GLdouble = fz.gl_double();
+        let args = || format!("tess={:?}, which={:?}, data={:?}", tess, which, data);
+        let r = fz.call("gluTessProperty", &args, || unsafe { softgl::ffi::glu::gluTessProperty(tess, which, data) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluGetTessProperty(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let which: GLenum = fz.gl_enum();
+        let size: i128 = { 1 } as i128;
+        let Some(mut data) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let data_ptr = data.ptr() as *mut GLdouble;
+        let args = || format!("tess={:?}, which={:?}, data={:?}", tess, which, data.describe());
+        let r = fz.call("gluGetTessProperty", &args, || unsafe { softgl::ffi::glu::gluGetTessProperty(tess, which, data_ptr) });
+        fz.check("gluGetTessProperty", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluTessNormal(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let valueX: GLdouble = fz.gl_double();
+        let valueY: GLdouble = fz.gl_double();
+        let valueZ: GLdouble = fz.gl_double();
+        let args = || format!("tess={:?}, valueX={:?}, valueY={:?}, valueZ={:?}", tess, valueX, valueY, valueZ);
+        let r = fz.call("gluTessNormal", &args, || unsafe { softgl::ffi::glu::gluTessNormal(tess, valueX, valueY, valueZ) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluTessBeginPolygon(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let size: i128 = { 0 } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, size, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let data_ptr = data.ptr() as *mut c_void;
+        let args = || format!("tess={:?}, data={:?}", tess, data.describe());
+        let r = fz.call("gluTessBeginPolygon", &args, || unsafe { softgl::ffi::glu::gluTessBeginPolygon(tess, data_ptr) });
+        fz.check("gluTessBeginPolygon", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluTessBeginContour(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let args = || format!("tess={:?}", tess);
+        let r = fz.call("gluTessBeginContour", &args, || unsafe { softgl::ffi::glu::gluTessBeginContour(tess) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluTessVertex(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let size: i128 = { 3 } as i128;
+        let Some(mut location) = fz.buffer::<GLdouble>(attempt, size, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let size: i128 = { 0 } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, size, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let location_ptr = location.ptr() as *mut GLdouble;
+        let data_ptr = data.ptr() as *mut c_void;
+        let args = || format!("tess={:?}, location={:?}, data={:?}", tess, location.describe(), data.describe());
+        let r = fz.call("gluTessVertex", &args, || unsafe { softgl::ffi::glu::gluTessVertex(tess, location_ptr, data_ptr) });
+        fz.check("gluTessVertex", "location", &location, &args);
+        fz.check("gluTessVertex", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluTessEndContour(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let args = || format!("tess={:?}", tess);
+        let r = fz.call("gluTessEndContour", &args, || unsafe { softgl::ffi::glu::gluTessEndContour(tess) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluTessEndPolygon(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let args = || format!("tess={:?}", tess);
+        let r = fz.call("gluTessEndPolygon", &args, || unsafe { softgl::ffi::glu::gluTessEndPolygon(tess) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluBeginPolygon(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let args = || format!("tess={:?}", tess);
+        let r = fz.call("gluBeginPolygon", &args, || unsafe { softgl::ffi::glu::gluBeginPolygon(tess) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluNextContour(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let r#type: GLenum = fz.gl_enum();
+        let args = || format!("tess={:?}, r#type={:?}", tess, r#type);
+        let r = fz.call("gluNextContour", &args, || unsafe { softgl::ffi::glu::gluNextContour(tess, r#type) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluEndPolygon(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let tess: *mut GLUtesselator = fz.tess();
+        let args = || format!("tess={:?}", tess);
+        let r = fz.call("gluEndPolygon", &args, || unsafe { softgl::ffi::glu::gluEndPolygon(tess) });
+        let _ = r;
         return;
     }
 }

@@ -4,6 +4,7 @@
 
 use libc::{c_char, c_int, c_void};
 use softgl::enums::*;
+use softgl::ffi::glu::{_GLUfuncptr, GLUtesselator};
 use softgl::ffi::osmesa::*;
 use softgl::ffi::types::*;
 use std::collections::HashMap;
@@ -129,6 +130,8 @@ struct Handle {
 pub struct Fuzz {
     state: u64,
     handles: Vec<Handle>,
+    /// Tessellators from gluNewTess: pointer and whether it is still live.
+    tessellators: Vec<(usize, bool)>,
     /// Buffers bound by OSMesaMakeCurrent: address, bytes, the buffer.
     held: Vec<(usize, usize, Box<dyn Held>)>,
     /// Calls made, per entry point too.
@@ -147,6 +150,7 @@ impl Fuzz {
         Fuzz {
             state: seed ^ 0x9E37_79B9_7F4A_7C15,
             handles: Vec::new(),
+            tessellators: Vec::new(),
             held: Vec::new(),
             calls: 0,
             with_context: 0,
@@ -307,6 +311,39 @@ impl Fuzz {
             2 | 3 if !dead.is_empty() => self.pick(&dead),
             _ if !live.is_empty() => self.pick(&live),
             _ => std::ptr::null_mut(),
+        }
+    }
+
+    /// A tessellator: mostly a live one, sometimes a deleted one's pointer or NULL (softgl never dereferences
+    /// the pointer: it names a registered object or nothing).
+    pub fn tess(&mut self) -> *mut GLUtesselator {
+        let live: Vec<usize> = self.tessellators.iter().filter(|t| t.1).map(|t| t.0).collect();
+        let dead: Vec<usize> = self.tessellators.iter().filter(|t| !t.1).map(|t| t.0).collect();
+        match self.below(10) {
+            0 => std::ptr::null_mut(),
+            1 if !dead.is_empty() => self.pick(&dead) as *mut GLUtesselator,
+            _ if !live.is_empty() => self.pick(&live) as *mut GLUtesselator,
+            _ => std::ptr::null_mut(),
+        }
+    }
+
+    /// A tessellator callback: NULL, or one that ignores its arguments (harmless for every `which`).
+    pub fn glu_callback(&mut self) -> _GLUfuncptr {
+        if self.one_in(3) { None } else { Some(ignore_args) }
+    }
+
+    /// A tessellator gluNewTess returned.
+    pub fn tess_created(&mut self, p: *mut GLUtesselator) {
+        if !p.is_null() {
+            self.tessellators.retain(|t| t.0 != p as usize);
+            self.tessellators.push((p as usize, true));
+        }
+    }
+
+    /// gluDeleteTess was called on `p`.
+    pub fn tess_deleted(&mut self, p: *mut GLUtesselator) {
+        for t in self.tessellators.iter_mut().filter(|t| t.0 == p as usize) {
+            t.1 = false;
         }
     }
 
@@ -490,6 +527,12 @@ impl Fuzz {
                 OSMesaDestroyContext(h.ptr);
             }
         }
+        for (t, live) in self.tessellators.drain(..) {
+            if live {
+                // SAFETY (test code): the driver's callbacks ignore their arguments.
+                unsafe { softgl::ffi::glu::gluDeleteTess(t as *mut GLUtesselator) };
+            }
+        }
         let bad: Vec<String> = self.held.iter().filter(|b| !b.2.guard_ok()).map(|b| b.2.describe()).collect();
         for b in bad {
             self.fail(format!("glFlush wrote past a bound buffer {b}"));
@@ -519,6 +562,10 @@ impl Fuzz {
         self.hold(b);
     }
 }
+
+/// The driver's tessellator callback: called with the arguments of any `which`, it reads none (under the C
+/// calling convention the caller owns the arguments) and, as a combine callback, returns no vertex.
+unsafe extern "C" fn ignore_args() {}
 
 /// Anything the driver checks after a call (its guard bytes).
 pub trait Guarded {
