@@ -322,8 +322,15 @@ unsafe fn replay(events: &[TessEvent], cb: &TessCallbacks) {
                 // SAFETY: as above.
                 unsafe {
                     if let Some(f) = cb.combine_data {
-                        type C = unsafe extern "C" fn(*mut f64, *mut *mut c_void, *mut f32, *mut *mut c_void, *mut c_void);
-                        transmute::<F, C>(f)(coords.as_mut_ptr(), d.as_mut_ptr(), w.as_mut_ptr(), &mut out, ptr(polygon_data));
+                        type C =
+                            unsafe extern "C" fn(*mut f64, *mut *mut c_void, *mut f32, *mut *mut c_void, *mut c_void);
+                        transmute::<F, C>(f)(
+                            coords.as_mut_ptr(),
+                            d.as_mut_ptr(),
+                            w.as_mut_ptr(),
+                            &mut out,
+                            ptr(polygon_data),
+                        );
                     } else if let Some(f) = cb.combine {
                         type C = unsafe extern "C" fn(*mut f64, *mut *mut c_void, *mut f32, *mut *mut c_void);
                         transmute::<F, C>(f)(coords.as_mut_ptr(), d.as_mut_ptr(), w.as_mut_ptr(), &mut out);
@@ -352,7 +359,10 @@ unsafe fn replay(events: &[TessEvent], cb: &TessCallbacks) {
             },
             Event::EdgeFlag { boundary, polygon_data } => unsafe {
                 if let Some(f) = cb.edge_flag_data {
-                    transmute::<F, unsafe extern "C" fn(GLboolean, *mut c_void)>(f)(boundary as GLboolean, ptr(polygon_data));
+                    transmute::<F, unsafe extern "C" fn(GLboolean, *mut c_void)>(f)(
+                        boundary as GLboolean,
+                        ptr(polygon_data),
+                    );
                 } else if let Some(f) = cb.edge_flag {
                     transmute::<F, unsafe extern "C" fn(GLboolean)>(f)(boundary as GLboolean);
                 }
@@ -378,7 +388,8 @@ unsafe fn replay(events: &[TessEvent], cb: &TessCallbacks) {
 
 /// The body of `gluNewTess`, whose entry point `src/api.table` declares (with its documentation).
 pub(crate) fn gluNewTess_impl() -> *mut GLUtesselator {
-    let obj: TessRef = Arc::new(Mutex::new(TessObject { tess: Tessellator::new(), callbacks: TessCallbacks::default() }));
+    let obj: TessRef =
+        Arc::new(Mutex::new(TessObject { tess: Tessellator::new(), callbacks: TessCallbacks::default() }));
     let key = Arc::as_ptr(&obj) as usize;
     let mut reg = TESSELLATORS.lock().unwrap_or_else(|p| p.into_inner());
     reg.get_or_insert_with(HashMap::new).insert(key, obj);

@@ -327,8 +327,9 @@ fn split_round(
             data[2 * half + 1] = Some(nodes[dst].vref);
             weights[2 * half] = w0;
             weights[2 * half + 1] = w1;
-            for d in 0..3 {
-                xyz[d] += w0 as f64 * nodes[org].coords[d] + w1 as f64 * nodes[dst].coords[d];
+            let (co, cd) = (nodes[org].coords, nodes[dst].coords);
+            for (x, (o, d)) in xyz.iter_mut().zip(co.iter().zip(cd)) {
+                *x += w0 as f64 * o + w1 as f64 * d;
             }
         }
         combines.push(CombineRequest { coords: xyz, data, weights, needed: true });

@@ -288,6 +288,8 @@ impl<D: Copy, P: Copy + Default> Tessellator<D, P> {
         let mut out = Vec::new();
         match which {
             GLU_TESS_TOLERANCE => {
+                // Written as libtess writes it: NaN passes.
+                #[allow(clippy::manual_range_contains)]
                 if value < 0.0 || value > 1.0 {
                     self.error(&mut out, GLU_INVALID_VALUE);
                 } else {

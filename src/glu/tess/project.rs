@@ -127,7 +127,7 @@ pub(super) fn fan_sign(coords: &[[f64; 3]], normal: [f64; 3]) -> Option<i32> {
         let along = (p[0] - v0[0]) * (c[0] - v0[0]) + (p[1] - v0[1]) * (c[1] - v0[1]) + (p[2] - v0[2]) * (c[2] - v0[2]);
         if d != 0.0 {
             angle += dot(n, n).sqrt().atan2(along);
-        } else if !(along > 0.0) {
+        } else if along.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             // Through the first vertex, or turning back on a line through it: the fan's wedges could overlap.
             return None;
         }

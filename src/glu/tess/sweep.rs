@@ -212,8 +212,8 @@ pub(super) fn triangulate(nodes: &[Node], boundary: &[(Seg, bool)]) -> Vec<[usiz
             Some(lo) => {
                 let hi = active.iter().rposition(|&s| segs[s].b == v).unwrap_or(lo);
                 // The gaps between the left segments end at v.
-                for k in lo..hi {
-                    if let Some(g) = gaps[k].take() {
+                for g in gaps[lo..hi].iter_mut() {
+                    if let Some(g) = g.take() {
                         tris.end(g, v);
                     }
                 }

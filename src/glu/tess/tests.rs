@@ -245,7 +245,7 @@ fn check(contours: &[Vec<P2>], rule: WindingRule, edge_flags: bool, rng: &mut Rn
                 let on_contour = contours
                     .iter()
                     .any(|c| (0..c.len()).any(|j| seg_dist(mid, c[j], c[(j + 1) % c.len()]) < 1e-6 * extent));
-                if height > 1e-5 * extent && il && ir == f[k] && !(on_contour && !f[k]) {
+                if height > 1e-5 * extent && il && ir == f[k] && (f[k] || !on_contour) {
                     return Err(format!("edge {a:?}-{b:?} flagged {} with the region on both sides {}", f[k], ir));
                 }
             }
@@ -325,7 +325,8 @@ fn pentagram_combines_as_glu() {
     }
     t.end_contour();
     let ev = t.end_polygon();
-    let combines: Vec<([f64; 3], [Option<Vertex<usize>>; 4], [f32; 4])> = ev
+    type Request = ([f64; 3], [Option<Vertex<usize>>; 4], [f32; 4]);
+    let combines: Vec<Request> = ev
         .iter()
         .filter_map(|e| match e {
             Event::Combine { request, data, .. } => Some((request.coords, *data, request.weights)),
@@ -407,10 +408,10 @@ fn quick_path_follows_the_sign_rules() {
     // exclude its winding.
     let sq = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
     let cw: Vec<P2> = sq.iter().rev().copied().collect();
-    assert_eq!(run(&[sq.clone()], WindingRule::Positive, false, false).tris.len(), 2);
-    assert_eq!(run(&[sq.clone()], WindingRule::Negative, false, false).tris.len(), 0);
-    assert_eq!(run(&[cw.clone()], WindingRule::Negative, false, false).tris.len(), 2);
-    assert_eq!(run(&[cw.clone()], WindingRule::AbsGeqTwo, false, false).tris.len(), 0);
+    assert_eq!(run(std::slice::from_ref(&sq), WindingRule::Positive, false, false).tris.len(), 2);
+    assert_eq!(run(std::slice::from_ref(&sq), WindingRule::Negative, false, false).tris.len(), 0);
+    assert_eq!(run(std::slice::from_ref(&cw), WindingRule::Negative, false, false).tris.len(), 2);
+    assert_eq!(run(std::slice::from_ref(&cw), WindingRule::AbsGeqTwo, false, false).tris.len(), 0);
     for t in run(&[cw], WindingRule::Odd, false, false).tris {
         assert!(cross(t[0], t[1], t[2]) > 0.0);
     }
