@@ -430,3 +430,40 @@ fn constants_match_the_header() {
     assert_eq!(h::GLU_TESS_NEED_COMBINE_CALLBACK, GLU_TESS_NEED_COMBINE_CALLBACK);
     assert_eq!(h::GLU_TESS_TOLERANCE, GLU_TESS_TOLERANCE);
 }
+
+/// A large simple polygon (a 20000-vertex wavy ring with a hole) and a comb of long teeth: the sweep stays fast
+/// (no quadratic work for polygons without crossings beyond the active list) and the area is right.
+#[test]
+fn large_polygons() {
+    let n = 20000;
+    let ring = |r: f64, ccw: bool| -> Vec<P2> {
+        let mut v: Vec<P2> = (0..n)
+            .map(|i| {
+                let a = i as f64 / n as f64 * std::f64::consts::TAU;
+                let rr = r * (1.0 + 0.05 * (a * 37.0).sin());
+                [rr * a.cos(), rr * a.sin()]
+            })
+            .collect();
+        if !ccw {
+            v.reverse();
+        }
+        v
+    };
+    let contours = vec![ring(100.0, true), ring(50.0, false)];
+    let t0 = std::time::Instant::now();
+    let out = run(&contours, WindingRule::Odd, false, false);
+    let area: f64 = out.tris.iter().map(|t| cross(t[0], t[1], t[2]) * 0.5).sum();
+    let shoelace = |c: &Vec<P2>| (0..c.len()).map(|k| cross([0.0, 0.0], c[k], c[(k + 1) % c.len()]) * 0.5).sum::<f64>();
+    let want = shoelace(&contours[0]) + shoelace(&contours[1]);
+    assert!((area - want).abs() < 1e-6 * want, "{area} vs {want}");
+    let teeth = 3000;
+    let mut comb: Vec<P2> = vec![[0.0, 0.0], [teeth as f64 * 2.0, 0.0]];
+    for k in (0..teeth).rev() {
+        let x = k as f64 * 2.0;
+        comb.extend([[x + 1.5, 1000.0], [x + 0.5, 1000.0], [x + 0.5, 1.0], [x, 1.0]]);
+    }
+    let out = run(&[comb.clone()], WindingRule::NonZero, false, false);
+    let area: f64 = out.tris.iter().map(|t| cross(t[0], t[1], t[2]) * 0.5).sum();
+    assert!((area - shoelace(&comb)).abs() < 1e-6 * area);
+    assert!(t0.elapsed().as_secs_f64() < 20.0, "took {:?}", t0.elapsed());
+}
