@@ -5,6 +5,8 @@
 //! expansion, term by term); gluLookAt computes its basis in f32 exactly as Mesa's GLU does, so that the matrices
 //! it issues are the same bits. The quadrics are in [`quadric`], every `GLU_*` constant in [`enums`].
 
+pub mod tess;
+
 use crate::command::Command;
 use crate::context::Context;
 use crate::error::GlError;

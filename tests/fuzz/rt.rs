@@ -5,6 +5,7 @@
 
 use libc::{c_char, c_int, c_void};
 use softgl::enums::*;
+
 use softgl::ffi::osmesa::*;
 use softgl::ffi::types::*;
 use std::collections::HashMap;
