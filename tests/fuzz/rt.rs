@@ -14,8 +14,10 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-/// The longest a single call may take.
-pub const MAX_CALL: Duration = Duration::from_secs(1);
+/// The longest a single call may take before the fuzzer reports it (a hang or work without bound): 1 s in a
+/// release build; 8 s in a debug build, which runs the same bounded work (the largest quadric GLU draws under
+/// eight lights, the largest glEvalMesh) 20 to 60 times slower.
+pub const MAX_CALL: Duration = Duration::from_secs(if cfg!(debug_assertions) { 8 } else { 1 });
 /// The largest buffer the driver hands out: a larger annotated size draws the arguments again (or passes NULL).
 pub const MAX_BUFFER: i128 = 1 << 18;
 /// Guard bytes after every buffer: any change to them is a write past the annotated size.
