@@ -8,8 +8,7 @@ use glam::{DVec4, Vec3, Vec4};
 use softgl::context::arrays::{NoClientMemory, SliceMemory};
 use softgl::enums::*;
 use softgl::state::arrays::ArrayKind;
-use softgl::state::lighting::LightParam;
-use softgl::{Capability, ClearMask, Context, ContextConfig, Precision, Primitive};
+use softgl::{ClearMask, Context, ContextConfig, Precision, Primitive};
 
 mod support;
 
@@ -35,16 +34,7 @@ fn mesh(r: &mut Rng, verts: usize, refs: usize) -> Mesh {
 }
 
 fn context(precision: Precision, lit: bool, color_material: bool) -> Context {
-    let mut c = Context::with_size(ContextConfig { precision, ..Default::default() }, W, H);
-    c.set_enabled(Capability::DepthTest, true).unwrap();
-    c.clear(ClearMask::DEPTH).unwrap();
-    if lit {
-        c.set_enabled(Capability::Lighting, true).unwrap();
-        c.set_enabled(Capability::Light(0), true).unwrap();
-        c.light(0, LightParam::Position(Vec4::new(0.3, 0.5, 1.0, 1.0))).unwrap();
-    }
-    c.set_enabled(Capability::ColorMaterial, color_material).unwrap();
-    c
+    support::lit_context(W, H, precision, lit.then_some(Vec4::new(0.3, 0.5, 1.0, 1.0)), color_material)
 }
 
 /// The mesh interleaved as the arrays will read it: each vertex `stride` bytes, position at 0 (3 floats), colour

@@ -7,8 +7,7 @@
 use glam::{DVec3, DVec4, Vec3, Vec4};
 use softgl::command::Command;
 use softgl::context::lists::ListMode;
-use softgl::state::lighting::LightParam;
-use softgl::{Capability, ClearMask, Context, ContextConfig, Precision, Primitive};
+use softgl::{Context, ContextConfig, Precision, Primitive};
 
 mod support;
 
@@ -34,16 +33,7 @@ fn run(rng: &mut Rng, mode: Primitive, n: usize) -> Vec<Command> {
 }
 
 fn context(precision: Precision, lit: bool, color_material: bool) -> Context {
-    let mut c = Context::with_size(ContextConfig { precision, ..Default::default() }, 48, 40);
-    c.set_enabled(Capability::DepthTest, true).unwrap();
-    c.clear(ClearMask::DEPTH).unwrap();
-    if lit {
-        c.set_enabled(Capability::Lighting, true).unwrap();
-        c.set_enabled(Capability::Light(0), true).unwrap();
-        c.light(0, LightParam::Position(Vec4::new(0.3, 0.5, 1.0, 0.0))).unwrap();
-    }
-    c.set_enabled(Capability::ColorMaterial, color_material).unwrap();
-    c
+    support::lit_context(48, 40, precision, lit.then_some(Vec4::new(0.3, 0.5, 1.0, 0.0)), color_material)
 }
 
 #[test]

@@ -337,23 +337,7 @@ mod tests {
     use crate::command::Command;
     use crate::state::lighting::{LightModelParam, LightParam};
 
-    /// A deterministic generator (splitmix64).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^ (z >> 31)
-        }
-        fn pick<T: Copy>(&mut self, v: &[T]) -> T {
-            v[(self.next() % v.len() as u64) as usize]
-        }
-        fn f(&mut self) -> f32 {
-            (self.next() >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
-        }
-    }
+    use crate::test_rng::Rng;
 
     /// A random state-changing command.
     fn command(r: &mut Rng) -> Command {

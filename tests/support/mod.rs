@@ -3,8 +3,11 @@
 
 #![allow(dead_code)]
 
+use glam::Vec4;
 use softgl::ffi::osmesa::*;
 use softgl::ffi::types::GLsizei;
+use softgl::state::lighting::LightParam;
+use softgl::{Capability, ClearMask, Context, ContextConfig, Precision};
 use std::ptr::null_mut;
 
 /// A deterministic generator (splitmix64), so that random tests draw the same cases on every run.
@@ -57,4 +60,19 @@ impl Drop for Current {
     fn drop(&mut self) {
         OSMesaDestroyContext(self.ctx);
     }
+}
+
+/// A `w` x `h` safe-API context with the depth test on, optionally lit by one positional light (at `light`) and
+/// with GL_COLOR_MATERIAL.
+pub fn lit_context(w: usize, h: usize, precision: Precision, light: Option<Vec4>, color_material: bool) -> Context {
+    let mut c = Context::with_size(ContextConfig { precision, ..Default::default() }, w, h);
+    c.set_enabled(Capability::DepthTest, true).unwrap();
+    c.clear(ClearMask::DEPTH).unwrap();
+    if let Some(p) = light {
+        c.set_enabled(Capability::Lighting, true).unwrap();
+        c.set_enabled(Capability::Light(0), true).unwrap();
+        c.light(0, LightParam::Position(p)).unwrap();
+    }
+    c.set_enabled(Capability::ColorMaterial, color_material).unwrap();
+    c
 }
