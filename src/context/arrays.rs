@@ -153,15 +153,20 @@ fn half_to_f32(h: u16) -> f32 {
 }
 
 impl Fetch<'_> {
+    /// Element `i`'s bytes: its `size` components.
+    #[inline(always)]
+    fn element(&self, i: usize) -> &[u8] {
+        let at = (i - self.lo) * self.step;
+        &self.bytes[at..at + self.size * self.ty.bytes()]
+    }
+
     /// Element `i`'s components, the missing ones from `fill`.
     #[inline(always)]
     fn get(&self, i: usize, fill: [f64; 4]) -> [f64; 4] {
-        let at = (i - self.lo) * self.step;
-        let b = &self.bytes[at..];
-        let n = self.ty.bytes();
+        let b = self.element(i);
         let mut v = fill;
-        for (k, o) in v.iter_mut().enumerate().take(self.size) {
-            *o = component(&b[k * n..], self.ty, self.unit);
+        for (o, c) in v.iter_mut().zip(b.chunks_exact(self.ty.bytes())) {
+            *o = component(c, self.ty, self.unit);
         }
         if self.bgra {
             v.swap(0, 2);
@@ -169,8 +174,17 @@ impl Fetch<'_> {
         v
     }
 
-    fn vec4(&self, i: usize, fill: [f64; 4]) -> Vec4 {
-        let v = self.get(i, fill);
+    /// `get` in f32 (the attribute's precision), with floats read directly: the common case.
+    #[inline(always)]
+    fn vec4(&self, i: usize, fill: [f32; 4]) -> Vec4 {
+        if self.ty == ArrayType::Float {
+            let mut v = fill;
+            for (o, c) in v.iter_mut().zip(self.element(i).chunks_exact(4)) {
+                *o = f32::from_ne_bytes([c[0], c[1], c[2], c[3]]);
+            }
+            return Vec4::from_array(v);
+        }
+        let v = self.get(i, fill.map(|f| f as f64));
         Vec4::new(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32)
     }
 }
@@ -244,7 +258,12 @@ impl<'a> Sources<'a> {
     /// given; None without a vertex array.
     #[inline(always)]
     fn vertex(&self, i: usize, cur: &CurrentAttrib) -> Option<(Vertex, DVec4)> {
-        let p = DVec4::from_array(self.vertex.as_ref()?.get(i, [0.0, 0.0, 0.0, 1.0]));
+        let v = self.vertex.as_ref()?;
+        let p = if v.ty == ArrayType::Float {
+            v.vec4(i, [0.0, 0.0, 0.0, 1.0]).as_dvec4()
+        } else {
+            DVec4::from_array(v.get(i, [0.0, 0.0, 0.0, 1.0]))
+        };
         let color = self.color.as_ref().map_or(cur.color, |c| c.vec4(i, [0.0, 0.0, 0.0, 1.0]));
         let normal = self.normal.as_ref().map_or(cur.normal, |n| n.vec4(i, [0.0; 4]).truncate());
         let edge = self.edge.as_ref().map_or(cur.edge_flag, |e| e.bytes[(i - e.lo) * e.step] != 0);
