@@ -25,6 +25,9 @@
 //!     any) before the components: ARGS are the component names, {V} stands for
 //!     the array of the components as given ([x, y] or the values read from `v`); a count `_4` means four
 //!     components and no count in the names (the `v` variants' pointer is annotated with the count)
+//! alias SUFFIX PATTERN ..
+//!     the entry points the brace patterns name (declared above), each also under its name with SUFFIX (ARB,
+//!     EXT: the extension names Mesa exports), forwarding to it
 //! extern module glName(p: CType, ..) [-> CType] [where EXPR] => BODY
 //!     a GLU or OSMesa entry point (module `glu` or `osmesa`), generated into ffi/module_entry.rs with its doc
 //!     comment: BODY calls the function of ffi/module.rs that does the work; `where EXPR` is a precondition beyond
@@ -196,6 +199,21 @@ fn signature(s: &str) -> (String, Vec<Param>, Option<String>) {
     (name, params, ret)
 }
 
+/// The names a brace pattern stands for: `glColor{3,4}{b,s}[v]` is glColor3b, glColor3bv, glColor3s, ...
+fn expand(pattern: &str) -> Vec<String> {
+    let Some(open) = pattern.find(['{', '[']) else {
+        return vec![pattern.to_string()];
+    };
+    let close = open + pattern[open..].find(['}', ']']).expect("api.table: a closing brace");
+    let options: Vec<&str> = if pattern.as_bytes()[open] == b'[' {
+        vec!["", &pattern[open + 1..close]]
+    } else {
+        pattern[open + 1..close].split(',').collect()
+    };
+    let rest = expand(&pattern[close + 1..]);
+    options.iter().flat_map(|o| rest.iter().map(move |r| format!("{}{o}{r}", &pattern[..open]))).collect()
+}
+
 /// The command an entry point's body builds: the identifier it starts with.
 fn command_of(body: &str) -> String {
     body.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect()
@@ -259,6 +277,34 @@ fn parse(text: &str) -> Table {
             let command = (!now).then(|| command_of(&expr));
             let doc = std::mem::take(&mut doc);
             t.items.push(Item::Entry(Entry { name, doc, params, ret, command, body: expr, guard }));
+        } else if let Some(rest) = head.strip_prefix("alias ") {
+            // `alias SUFFIX PATTERN..`: each entry point the patterns name (glFoo{1,2}[v]) under the name with
+            // SUFFIX, forwarding to it.
+            let mut words = rest.split_whitespace();
+            let suffix = words.next().expect("api.table: alias SUFFIX NAMES");
+            for target in words.flat_map(expand) {
+                let e = t
+                    .items
+                    .iter()
+                    .find_map(|i| match i {
+                        Item::Entry(e) if e.name == target => Some(e),
+                        _ => None,
+                    })
+                    .unwrap_or_else(|| panic!("api.table: alias of {target}, which no row above declares"));
+                let args: Vec<&str> = e.params.iter().map(|p| p.name.as_str()).collect();
+                let alias = Entry {
+                    name: format!("{target}{suffix}"),
+                    doc: vec![format!(
+                        "{target}{suffix}: {target} under its {suffix} extension name, which Mesa's libOSMesa also exports."
+                    )],
+                    params: e.params.clone(),
+                    ret: e.ret.clone(),
+                    command: None,
+                    body: format!("unsafe {{ {target}({}) }}", args.join(", ")),
+                    guard: e.guard.clone(),
+                };
+                t.items.push(Item::Entry(alias));
+            }
         } else if let Some(rest) = head.strip_prefix("family ") {
             // `glName(p: CType, ..)`: parameters that come before the components (glMultiTexCoord's target).
             let name_end = rest.find(char::is_whitespace).unwrap_or(rest.len());

@@ -4470,6 +4470,557 @@ GLAPI void glGetMapdv(GLenum target, GLenum query, GLdouble *v);
  */
 GLAPI void glGetMapiv(GLenum target, GLenum query, GLint *v);
 
+/**
+ * glGenBuffersARB: glGenBuffers under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI void glGenBuffersARB(GLsizei n, GLuint *buffers);
+
+/**
+ * glBindBufferARB: glBindBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI void glBindBufferARB(GLenum target, GLuint buffer);
+
+/**
+ * glBufferDataARB: glBufferData under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI void glBufferDataARB(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+
+/**
+ * glBufferSubDataARB: glBufferSubData under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glBufferSubDataARB(GLenum target,
+                        GLintptr offset,
+                        GLsizeiptr size,
+                        const void *data);
+
+/**
+ * glGetBufferSubDataARB: glGetBufferSubData under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glGetBufferSubDataARB(GLenum target,
+                           GLintptr offset,
+                           GLsizeiptr size,
+                           void *data);
+
+/**
+ * glMapBufferARB: glMapBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI void *glMapBufferARB(GLenum target, GLenum access);
+
+/**
+ * glUnmapBufferARB: glUnmapBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+GLboolean glUnmapBufferARB(GLenum target);
+
+/**
+ * glDeleteBuffersARB: glDeleteBuffers under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glDeleteBuffersARB(GLsizei n,
+                        const GLuint *buffers);
+
+/**
+ * glIsBufferARB: glIsBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI GLboolean glIsBufferARB(GLuint buffer);
+
+/**
+ * glGetBufferParameterivARB: glGetBufferParameteriv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glGetBufferParameterivARB(GLenum target,
+                               GLenum pname,
+                               GLint *params);
+
+/**
+ * glGetBufferPointervARB: glGetBufferPointerv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glGetBufferPointervARB(GLenum target,
+                            GLenum pname,
+                            void **params);
+
+/**
+ * glClientActiveTextureARB: glClientActiveTexture under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glClientActiveTextureARB(GLenum texture);
+
+/**
+ * glMultiTexCoord1sARB: glMultiTexCoord1s under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord1sARB(GLenum target,
+                          GLshort s);
+
+/**
+ * glMultiTexCoord1svARB: glMultiTexCoord1sv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord1svARB(GLenum target,
+                           const GLshort *v);
+
+/**
+ * glMultiTexCoord1iARB: glMultiTexCoord1i under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord1iARB(GLenum target,
+                          GLint s);
+
+/**
+ * glMultiTexCoord1ivARB: glMultiTexCoord1iv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord1ivARB(GLenum target,
+                           const GLint *v);
+
+/**
+ * glMultiTexCoord1fARB: glMultiTexCoord1f under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord1fARB(GLenum target,
+                          GLfloat s);
+
+/**
+ * glMultiTexCoord1fvARB: glMultiTexCoord1fv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord1fvARB(GLenum target,
+                           const GLfloat *v);
+
+/**
+ * glMultiTexCoord1dARB: glMultiTexCoord1d under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord1dARB(GLenum target,
+                          GLdouble s);
+
+/**
+ * glMultiTexCoord1dvARB: glMultiTexCoord1dv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord1dvARB(GLenum target,
+                           const GLdouble *v);
+
+/**
+ * glMultiTexCoord2sARB: glMultiTexCoord2s under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord2sARB(GLenum target,
+                          GLshort s,
+                          GLshort t);
+
+/**
+ * glMultiTexCoord2svARB: glMultiTexCoord2sv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord2svARB(GLenum target,
+                           const GLshort *v);
+
+/**
+ * glMultiTexCoord2iARB: glMultiTexCoord2i under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord2iARB(GLenum target,
+                          GLint s,
+                          GLint t);
+
+/**
+ * glMultiTexCoord2ivARB: glMultiTexCoord2iv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord2ivARB(GLenum target,
+                           const GLint *v);
+
+/**
+ * glMultiTexCoord2fARB: glMultiTexCoord2f under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord2fARB(GLenum target,
+                          GLfloat s,
+                          GLfloat t);
+
+/**
+ * glMultiTexCoord2fvARB: glMultiTexCoord2fv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord2fvARB(GLenum target,
+                           const GLfloat *v);
+
+/**
+ * glMultiTexCoord2dARB: glMultiTexCoord2d under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord2dARB(GLenum target,
+                          GLdouble s,
+                          GLdouble t);
+
+/**
+ * glMultiTexCoord2dvARB: glMultiTexCoord2dv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord2dvARB(GLenum target,
+                           const GLdouble *v);
+
+/**
+ * glMultiTexCoord3sARB: glMultiTexCoord3s under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord3sARB(GLenum target,
+                          GLshort s,
+                          GLshort t,
+                          GLshort r);
+
+/**
+ * glMultiTexCoord3svARB: glMultiTexCoord3sv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord3svARB(GLenum target,
+                           const GLshort *v);
+
+/**
+ * glMultiTexCoord3iARB: glMultiTexCoord3i under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord3iARB(GLenum target,
+                          GLint s,
+                          GLint t,
+                          GLint r);
+
+/**
+ * glMultiTexCoord3ivARB: glMultiTexCoord3iv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord3ivARB(GLenum target,
+                           const GLint *v);
+
+/**
+ * glMultiTexCoord3fARB: glMultiTexCoord3f under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord3fARB(GLenum target,
+                          GLfloat s,
+                          GLfloat t,
+                          GLfloat r);
+
+/**
+ * glMultiTexCoord3fvARB: glMultiTexCoord3fv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord3fvARB(GLenum target,
+                           const GLfloat *v);
+
+/**
+ * glMultiTexCoord3dARB: glMultiTexCoord3d under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord3dARB(GLenum target,
+                          GLdouble s,
+                          GLdouble t,
+                          GLdouble r);
+
+/**
+ * glMultiTexCoord3dvARB: glMultiTexCoord3dv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord3dvARB(GLenum target,
+                           const GLdouble *v);
+
+/**
+ * glMultiTexCoord4sARB: glMultiTexCoord4s under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord4sARB(GLenum target,
+                          GLshort s,
+                          GLshort t,
+                          GLshort r,
+                          GLshort q);
+
+/**
+ * glMultiTexCoord4svARB: glMultiTexCoord4sv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord4svARB(GLenum target,
+                           const GLshort *v);
+
+/**
+ * glMultiTexCoord4iARB: glMultiTexCoord4i under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord4iARB(GLenum target,
+                          GLint s,
+                          GLint t,
+                          GLint r,
+                          GLint q);
+
+/**
+ * glMultiTexCoord4ivARB: glMultiTexCoord4iv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord4ivARB(GLenum target,
+                           const GLint *v);
+
+/**
+ * glMultiTexCoord4fARB: glMultiTexCoord4f under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord4fARB(GLenum target,
+                          GLfloat s,
+                          GLfloat t,
+                          GLfloat r,
+                          GLfloat q);
+
+/**
+ * glMultiTexCoord4fvARB: glMultiTexCoord4fv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord4fvARB(GLenum target,
+                           const GLfloat *v);
+
+/**
+ * glMultiTexCoord4dARB: glMultiTexCoord4d under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord4dARB(GLenum target,
+                          GLdouble s,
+                          GLdouble t,
+                          GLdouble r,
+                          GLdouble q);
+
+/**
+ * glMultiTexCoord4dvARB: glMultiTexCoord4dv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiTexCoord4dvARB(GLenum target,
+                           const GLdouble *v);
+
+/**
+ * glPointParameterfARB: glPointParameterf under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glPointParameterfARB(GLenum pname,
+                          GLfloat param);
+
+/**
+ * glPointParameterfvARB: glPointParameterfv under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glPointParameterfvARB(GLenum pname,
+                           const GLfloat *params);
+
+/**
+ * glDrawRangeElementsEXT: glDrawRangeElements under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glDrawRangeElementsEXT(GLenum mode,
+                            GLuint start,
+                            GLuint end,
+                            GLsizei count,
+                            GLenum type,
+                            const void *indices);
+
+/**
+ * glMultiDrawArraysEXT: glMultiDrawArrays under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiDrawArraysEXT(GLenum mode,
+                          const GLint *first,
+                          const GLsizei *count,
+                          GLsizei primcount);
+
+/**
+ * glMultiDrawElementsEXT: glMultiDrawElements under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glMultiDrawElementsEXT(GLenum mode,
+                            const GLsizei *count,
+                            GLenum type,
+                            const void *const *indices,
+                            GLsizei primcount);
+
+/**
+ * glSecondaryColor3bEXT: glSecondaryColor3b under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3bEXT(GLbyte red,
+                           GLbyte green,
+                           GLbyte blue);
+
+/**
+ * glSecondaryColor3bvEXT: glSecondaryColor3bv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3bvEXT(const GLbyte *v);
+
+/**
+ * glSecondaryColor3sEXT: glSecondaryColor3s under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3sEXT(GLshort red,
+                           GLshort green,
+                           GLshort blue);
+
+/**
+ * glSecondaryColor3svEXT: glSecondaryColor3sv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3svEXT(const GLshort *v);
+
+/**
+ * glSecondaryColor3iEXT: glSecondaryColor3i under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3iEXT(GLint red,
+                           GLint green,
+                           GLint blue);
+
+/**
+ * glSecondaryColor3ivEXT: glSecondaryColor3iv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3ivEXT(const GLint *v);
+
+/**
+ * glSecondaryColor3fEXT: glSecondaryColor3f under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3fEXT(GLfloat red,
+                           GLfloat green,
+                           GLfloat blue);
+
+/**
+ * glSecondaryColor3fvEXT: glSecondaryColor3fv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3fvEXT(const GLfloat *v);
+
+/**
+ * glSecondaryColor3dEXT: glSecondaryColor3d under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3dEXT(GLdouble red,
+                           GLdouble green,
+                           GLdouble blue);
+
+/**
+ * glSecondaryColor3dvEXT: glSecondaryColor3dv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3dvEXT(const GLdouble *v);
+
+/**
+ * glSecondaryColor3ubEXT: glSecondaryColor3ub under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3ubEXT(GLubyte red,
+                            GLubyte green,
+                            GLubyte blue);
+
+/**
+ * glSecondaryColor3ubvEXT: glSecondaryColor3ubv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3ubvEXT(const GLubyte *v);
+
+/**
+ * glSecondaryColor3usEXT: glSecondaryColor3us under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3usEXT(GLushort red,
+                            GLushort green,
+                            GLushort blue);
+
+/**
+ * glSecondaryColor3usvEXT: glSecondaryColor3usv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3usvEXT(const GLushort *v);
+
+/**
+ * glSecondaryColor3uiEXT: glSecondaryColor3ui under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3uiEXT(GLuint red,
+                            GLuint green,
+                            GLuint blue);
+
+/**
+ * glSecondaryColor3uivEXT: glSecondaryColor3uiv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColor3uivEXT(const GLuint *v);
+
+/**
+ * glSecondaryColorPointerEXT: glSecondaryColorPointer under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glSecondaryColorPointerEXT(GLint size,
+                                GLenum type,
+                                GLsizei stride,
+                                const void *pointer);
+
+/**
+ * glFogCoordfEXT: glFogCoordf under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI void glFogCoordfEXT(GLfloat coord);
+
+/**
+ * glFogCoordfvEXT: glFogCoordfv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI void glFogCoordfvEXT(const GLfloat *v);
+
+/**
+ * glFogCoorddEXT: glFogCoordd under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI void glFogCoorddEXT(GLdouble coord);
+
+/**
+ * glFogCoorddvEXT: glFogCoorddv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI void glFogCoorddvEXT(const GLdouble *v);
+
+/**
+ * glFogCoordPointerEXT: glFogCoordPointer under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glFogCoordPointerEXT(GLenum type,
+                          GLsizei stride,
+                          const void *pointer);
+
+/**
+ * glPointParameterfEXT: glPointParameterf under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glPointParameterfEXT(GLenum pname,
+                          GLfloat param);
+
+/**
+ * glPointParameterfvEXT: glPointParameterfv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glPointParameterfvEXT(GLenum pname,
+                           const GLfloat *params);
+
+/**
+ * glArrayElementEXT: glArrayElement under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glArrayElementEXT(GLint i);
+
+/**
+ * glDrawArraysEXT: glDrawArrays under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI void glDrawArraysEXT(GLenum mode, GLint first, GLsizei count);
+
+/**
+ * glGetPointervEXT: glGetPointerv under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glGetPointervEXT(GLenum pname,
+                      void **params);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -1322,6 +1322,82 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glGetMapfv", begin: false, call: glGetMapfv },
     EntryPoint { name: "glGetMapdv", begin: false, call: glGetMapdv },
     EntryPoint { name: "glGetMapiv", begin: false, call: glGetMapiv },
+    EntryPoint { name: "glGenBuffersARB", begin: false, call: glGenBuffersARB },
+    EntryPoint { name: "glBindBufferARB", begin: false, call: glBindBufferARB },
+    EntryPoint { name: "glBufferDataARB", begin: false, call: glBufferDataARB },
+    EntryPoint { name: "glBufferSubDataARB", begin: false, call: glBufferSubDataARB },
+    EntryPoint { name: "glGetBufferSubDataARB", begin: false, call: glGetBufferSubDataARB },
+    EntryPoint { name: "glMapBufferARB", begin: false, call: glMapBufferARB },
+    EntryPoint { name: "glUnmapBufferARB", begin: false, call: glUnmapBufferARB },
+    EntryPoint { name: "glDeleteBuffersARB", begin: false, call: glDeleteBuffersARB },
+    EntryPoint { name: "glIsBufferARB", begin: false, call: glIsBufferARB },
+    EntryPoint { name: "glGetBufferParameterivARB", begin: false, call: glGetBufferParameterivARB },
+    EntryPoint { name: "glGetBufferPointervARB", begin: false, call: glGetBufferPointervARB },
+    EntryPoint { name: "glClientActiveTextureARB", begin: false, call: glClientActiveTextureARB },
+    EntryPoint { name: "glMultiTexCoord1sARB", begin: false, call: glMultiTexCoord1sARB },
+    EntryPoint { name: "glMultiTexCoord1svARB", begin: false, call: glMultiTexCoord1svARB },
+    EntryPoint { name: "glMultiTexCoord1iARB", begin: false, call: glMultiTexCoord1iARB },
+    EntryPoint { name: "glMultiTexCoord1ivARB", begin: false, call: glMultiTexCoord1ivARB },
+    EntryPoint { name: "glMultiTexCoord1fARB", begin: false, call: glMultiTexCoord1fARB },
+    EntryPoint { name: "glMultiTexCoord1fvARB", begin: false, call: glMultiTexCoord1fvARB },
+    EntryPoint { name: "glMultiTexCoord1dARB", begin: false, call: glMultiTexCoord1dARB },
+    EntryPoint { name: "glMultiTexCoord1dvARB", begin: false, call: glMultiTexCoord1dvARB },
+    EntryPoint { name: "glMultiTexCoord2sARB", begin: false, call: glMultiTexCoord2sARB },
+    EntryPoint { name: "glMultiTexCoord2svARB", begin: false, call: glMultiTexCoord2svARB },
+    EntryPoint { name: "glMultiTexCoord2iARB", begin: false, call: glMultiTexCoord2iARB },
+    EntryPoint { name: "glMultiTexCoord2ivARB", begin: false, call: glMultiTexCoord2ivARB },
+    EntryPoint { name: "glMultiTexCoord2fARB", begin: false, call: glMultiTexCoord2fARB },
+    EntryPoint { name: "glMultiTexCoord2fvARB", begin: false, call: glMultiTexCoord2fvARB },
+    EntryPoint { name: "glMultiTexCoord2dARB", begin: false, call: glMultiTexCoord2dARB },
+    EntryPoint { name: "glMultiTexCoord2dvARB", begin: false, call: glMultiTexCoord2dvARB },
+    EntryPoint { name: "glMultiTexCoord3sARB", begin: false, call: glMultiTexCoord3sARB },
+    EntryPoint { name: "glMultiTexCoord3svARB", begin: false, call: glMultiTexCoord3svARB },
+    EntryPoint { name: "glMultiTexCoord3iARB", begin: false, call: glMultiTexCoord3iARB },
+    EntryPoint { name: "glMultiTexCoord3ivARB", begin: false, call: glMultiTexCoord3ivARB },
+    EntryPoint { name: "glMultiTexCoord3fARB", begin: false, call: glMultiTexCoord3fARB },
+    EntryPoint { name: "glMultiTexCoord3fvARB", begin: false, call: glMultiTexCoord3fvARB },
+    EntryPoint { name: "glMultiTexCoord3dARB", begin: false, call: glMultiTexCoord3dARB },
+    EntryPoint { name: "glMultiTexCoord3dvARB", begin: false, call: glMultiTexCoord3dvARB },
+    EntryPoint { name: "glMultiTexCoord4sARB", begin: false, call: glMultiTexCoord4sARB },
+    EntryPoint { name: "glMultiTexCoord4svARB", begin: false, call: glMultiTexCoord4svARB },
+    EntryPoint { name: "glMultiTexCoord4iARB", begin: false, call: glMultiTexCoord4iARB },
+    EntryPoint { name: "glMultiTexCoord4ivARB", begin: false, call: glMultiTexCoord4ivARB },
+    EntryPoint { name: "glMultiTexCoord4fARB", begin: false, call: glMultiTexCoord4fARB },
+    EntryPoint { name: "glMultiTexCoord4fvARB", begin: false, call: glMultiTexCoord4fvARB },
+    EntryPoint { name: "glMultiTexCoord4dARB", begin: false, call: glMultiTexCoord4dARB },
+    EntryPoint { name: "glMultiTexCoord4dvARB", begin: false, call: glMultiTexCoord4dvARB },
+    EntryPoint { name: "glPointParameterfARB", begin: false, call: glPointParameterfARB },
+    EntryPoint { name: "glPointParameterfvARB", begin: false, call: glPointParameterfvARB },
+    EntryPoint { name: "glDrawRangeElementsEXT", begin: false, call: glDrawRangeElementsEXT },
+    EntryPoint { name: "glMultiDrawArraysEXT", begin: false, call: glMultiDrawArraysEXT },
+    EntryPoint { name: "glMultiDrawElementsEXT", begin: false, call: glMultiDrawElementsEXT },
+    EntryPoint { name: "glSecondaryColor3bEXT", begin: false, call: glSecondaryColor3bEXT },
+    EntryPoint { name: "glSecondaryColor3bvEXT", begin: false, call: glSecondaryColor3bvEXT },
+    EntryPoint { name: "glSecondaryColor3sEXT", begin: false, call: glSecondaryColor3sEXT },
+    EntryPoint { name: "glSecondaryColor3svEXT", begin: false, call: glSecondaryColor3svEXT },
+    EntryPoint { name: "glSecondaryColor3iEXT", begin: false, call: glSecondaryColor3iEXT },
+    EntryPoint { name: "glSecondaryColor3ivEXT", begin: false, call: glSecondaryColor3ivEXT },
+    EntryPoint { name: "glSecondaryColor3fEXT", begin: false, call: glSecondaryColor3fEXT },
+    EntryPoint { name: "glSecondaryColor3fvEXT", begin: false, call: glSecondaryColor3fvEXT },
+    EntryPoint { name: "glSecondaryColor3dEXT", begin: false, call: glSecondaryColor3dEXT },
+    EntryPoint { name: "glSecondaryColor3dvEXT", begin: false, call: glSecondaryColor3dvEXT },
+    EntryPoint { name: "glSecondaryColor3ubEXT", begin: false, call: glSecondaryColor3ubEXT },
+    EntryPoint { name: "glSecondaryColor3ubvEXT", begin: false, call: glSecondaryColor3ubvEXT },
+    EntryPoint { name: "glSecondaryColor3usEXT", begin: false, call: glSecondaryColor3usEXT },
+    EntryPoint { name: "glSecondaryColor3usvEXT", begin: false, call: glSecondaryColor3usvEXT },
+    EntryPoint { name: "glSecondaryColor3uiEXT", begin: false, call: glSecondaryColor3uiEXT },
+    EntryPoint { name: "glSecondaryColor3uivEXT", begin: false, call: glSecondaryColor3uivEXT },
+    EntryPoint { name: "glSecondaryColorPointerEXT", begin: false, call: glSecondaryColorPointerEXT },
+    EntryPoint { name: "glFogCoordfEXT", begin: false, call: glFogCoordfEXT },
+    EntryPoint { name: "glFogCoordfvEXT", begin: false, call: glFogCoordfvEXT },
+    EntryPoint { name: "glFogCoorddEXT", begin: false, call: glFogCoorddEXT },
+    EntryPoint { name: "glFogCoorddvEXT", begin: false, call: glFogCoorddvEXT },
+    EntryPoint { name: "glFogCoordPointerEXT", begin: false, call: glFogCoordPointerEXT },
+    EntryPoint { name: "glPointParameterfEXT", begin: false, call: glPointParameterfEXT },
+    EntryPoint { name: "glPointParameterfvEXT", begin: false, call: glPointParameterfvEXT },
+    EntryPoint { name: "glArrayElementEXT", begin: false, call: glArrayElementEXT },
+    EntryPoint { name: "glDrawArraysEXT", begin: false, call: glDrawArraysEXT },
+    EntryPoint { name: "glGetPointervEXT", begin: false, call: glGetPointervEXT },
     EntryPoint { name: "gluPerspective", begin: false, call: gluPerspective },
     EntryPoint { name: "gluLookAt", begin: false, call: gluLookAt },
     EntryPoint { name: "gluOrtho2D", begin: false, call: gluOrtho2D },
@@ -6052,6 +6128,1212 @@ pub fn glGetMapiv(fz: &mut Fuzz) {
         let args = || format!("target={:?}, query={:?}, v={:?}", target, query, v.describe());
         let r = fz.call("glGetMapiv", &args, || unsafe { softgl::ffi::gl::glGetMapiv(target, query, v_ptr) });
         fz.check("glGetMapiv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGenBuffersARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut buffers) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let buffers_ptr = buffers.ptr() as *mut GLuint;
+        let args = || format!("n={:?}, buffers={:?}", n, buffers.describe());
+        let r = fz.call("glGenBuffersARB", &args, || unsafe { softgl::ffi::gl::glGenBuffersARB(n, buffers_ptr) });
+        fz.check("glGenBuffersARB", "buffers", &buffers, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBindBufferARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let buffer: GLuint = fz.gl_uint();
+        let args = || format!("target={:?}, buffer={:?}", target, buffer);
+        let r = fz.call("glBindBufferARB", &args, || unsafe { softgl::ffi::gl::glBindBufferARB(target, buffer) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBufferDataARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let size: GLsizeiptr = fz.gl_intptr();
+        let usage: GLenum = fz.gl_enum();
+        let len_: i128 = { size } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !(size <= 1 << 16) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, size={:?}, data={:?}, usage={:?}", target, size, data.describe(), usage);
+        let r = fz.call("glBufferDataARB", &args, || unsafe { softgl::ffi::gl::glBufferDataARB(target, size, data_ptr, usage) });
+        fz.check("glBufferDataARB", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBufferSubDataARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let offset: GLintptr = fz.gl_intptr();
+        let size: GLsizeiptr = fz.gl_intptr();
+        let len_: i128 = { size } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, offset={:?}, size={:?}, data={:?}", target, offset, size, data.describe());
+        let r = fz.call("glBufferSubDataARB", &args, || unsafe { softgl::ffi::gl::glBufferSubDataARB(target, offset, size, data_ptr) });
+        fz.check("glBufferSubDataARB", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetBufferSubDataARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let offset: GLintptr = fz.gl_intptr();
+        let size: GLsizeiptr = fz.gl_intptr();
+        let len_: i128 = { size } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let data_ptr = data.ptr() as *mut c_void;
+        let args = || format!("target={:?}, offset={:?}, size={:?}, data={:?}", target, offset, size, data.describe());
+        let r = fz.call("glGetBufferSubDataARB", &args, || unsafe { softgl::ffi::gl::glGetBufferSubDataARB(target, offset, size, data_ptr) });
+        fz.check("glGetBufferSubDataARB", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMapBufferARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let access: GLenum = fz.gl_enum();
+        let args = || format!("target={:?}, access={:?}", target, access);
+        let r = fz.call("glMapBufferARB", &args, || unsafe { softgl::ffi::gl::glMapBufferARB(target, access) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glUnmapBufferARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let args = || format!("target={:?}", target);
+        let r = fz.call("glUnmapBufferARB", &args, || unsafe { softgl::ffi::gl::glUnmapBufferARB(target) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDeleteBuffersARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut buffers) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let buffers_ptr = buffers.ptr() as *const GLuint;
+        let args = || format!("n={:?}, buffers={:?}", n, buffers.describe());
+        let r = fz.call("glDeleteBuffersARB", &args, || unsafe { softgl::ffi::gl::glDeleteBuffersARB(n, buffers_ptr) });
+        fz.check("glDeleteBuffersARB", "buffers", &buffers, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIsBufferARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let buffer: GLuint = fz.gl_uint();
+        let args = || format!("buffer={:?}", buffer);
+        let r = fz.call("glIsBufferARB", &args, || unsafe { softgl::ffi::gl::glIsBufferARB(buffer) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetBufferParameterivARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetBufferParameterivARB", &args, || unsafe { softgl::ffi::gl::glGetBufferParameterivARB(target, pname, params_ptr) });
+        fz.check("glGetBufferParameterivARB", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetBufferPointervARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<*mut c_void>(attempt, len_, Fuzz::null_ptr) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut *mut c_void;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetBufferPointervARB", &args, || unsafe { softgl::ffi::gl::glGetBufferPointervARB(target, pname, params_ptr) });
+        fz.check("glGetBufferPointervARB", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glClientActiveTextureARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let texture: GLenum = fz.gl_enum();
+        let args = || format!("texture={:?}", texture);
+        let r = fz.call("glClientActiveTextureARB", &args, || unsafe { softgl::ffi::gl::glClientActiveTextureARB(texture) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1sARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLshort = fz.gl_short();
+        let args = || format!("target={:?}, s={:?}", target, s);
+        let r = fz.call("glMultiTexCoord1sARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1sARB(target, s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1svARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord1svARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1svARB(target, v_ptr) });
+        fz.check("glMultiTexCoord1svARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1iARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLint = fz.gl_int();
+        let args = || format!("target={:?}, s={:?}", target, s);
+        let r = fz.call("glMultiTexCoord1iARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1iARB(target, s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1ivARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord1ivARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1ivARB(target, v_ptr) });
+        fz.check("glMultiTexCoord1ivARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1fARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLfloat = fz.gl_float();
+        let args = || format!("target={:?}, s={:?}", target, s);
+        let r = fz.call("glMultiTexCoord1fARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1fARB(target, s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1fvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord1fvARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1fvARB(target, v_ptr) });
+        fz.check("glMultiTexCoord1fvARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1dARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLdouble = fz.gl_double();
+        let args = || format!("target={:?}, s={:?}", target, s);
+        let r = fz.call("glMultiTexCoord1dARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1dARB(target, s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord1dvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord1dvARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord1dvARB(target, v_ptr) });
+        fz.check("glMultiTexCoord1dvARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2sARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLshort = fz.gl_short();
+        let t: GLshort = fz.gl_short();
+        let args = || format!("target={:?}, s={:?}, t={:?}", target, s, t);
+        let r = fz.call("glMultiTexCoord2sARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2sARB(target, s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2svARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord2svARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2svARB(target, v_ptr) });
+        fz.check("glMultiTexCoord2svARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2iARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLint = fz.gl_int();
+        let t: GLint = fz.gl_int();
+        let args = || format!("target={:?}, s={:?}, t={:?}", target, s, t);
+        let r = fz.call("glMultiTexCoord2iARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2iARB(target, s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2ivARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord2ivARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2ivARB(target, v_ptr) });
+        fz.check("glMultiTexCoord2ivARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2fARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLfloat = fz.gl_float();
+        let t: GLfloat = fz.gl_float();
+        let args = || format!("target={:?}, s={:?}, t={:?}", target, s, t);
+        let r = fz.call("glMultiTexCoord2fARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2fARB(target, s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2fvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord2fvARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2fvARB(target, v_ptr) });
+        fz.check("glMultiTexCoord2fvARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2dARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLdouble = fz.gl_double();
+        let t: GLdouble = fz.gl_double();
+        let args = || format!("target={:?}, s={:?}, t={:?}", target, s, t);
+        let r = fz.call("glMultiTexCoord2dARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2dARB(target, s, t) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord2dvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord2dvARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord2dvARB(target, v_ptr) });
+        fz.check("glMultiTexCoord2dvARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3sARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLshort = fz.gl_short();
+        let t: GLshort = fz.gl_short();
+        let r: GLshort = fz.gl_short();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}", target, s, t, r);
+        let r = fz.call("glMultiTexCoord3sARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3sARB(target, s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3svARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord3svARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3svARB(target, v_ptr) });
+        fz.check("glMultiTexCoord3svARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3iARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLint = fz.gl_int();
+        let t: GLint = fz.gl_int();
+        let r: GLint = fz.gl_int();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}", target, s, t, r);
+        let r = fz.call("glMultiTexCoord3iARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3iARB(target, s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3ivARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord3ivARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3ivARB(target, v_ptr) });
+        fz.check("glMultiTexCoord3ivARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3fARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLfloat = fz.gl_float();
+        let t: GLfloat = fz.gl_float();
+        let r: GLfloat = fz.gl_float();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}", target, s, t, r);
+        let r = fz.call("glMultiTexCoord3fARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3fARB(target, s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3fvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord3fvARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3fvARB(target, v_ptr) });
+        fz.check("glMultiTexCoord3fvARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3dARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLdouble = fz.gl_double();
+        let t: GLdouble = fz.gl_double();
+        let r: GLdouble = fz.gl_double();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}", target, s, t, r);
+        let r = fz.call("glMultiTexCoord3dARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3dARB(target, s, t, r) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord3dvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord3dvARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord3dvARB(target, v_ptr) });
+        fz.check("glMultiTexCoord3dvARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4sARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLshort = fz.gl_short();
+        let t: GLshort = fz.gl_short();
+        let r: GLshort = fz.gl_short();
+        let q: GLshort = fz.gl_short();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}, q={:?}", target, s, t, r, q);
+        let r = fz.call("glMultiTexCoord4sARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4sARB(target, s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4svARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord4svARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4svARB(target, v_ptr) });
+        fz.check("glMultiTexCoord4svARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4iARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLint = fz.gl_int();
+        let t: GLint = fz.gl_int();
+        let r: GLint = fz.gl_int();
+        let q: GLint = fz.gl_int();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}, q={:?}", target, s, t, r, q);
+        let r = fz.call("glMultiTexCoord4iARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4iARB(target, s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4ivARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord4ivARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4ivARB(target, v_ptr) });
+        fz.check("glMultiTexCoord4ivARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4fARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLfloat = fz.gl_float();
+        let t: GLfloat = fz.gl_float();
+        let r: GLfloat = fz.gl_float();
+        let q: GLfloat = fz.gl_float();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}, q={:?}", target, s, t, r, q);
+        let r = fz.call("glMultiTexCoord4fARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4fARB(target, s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4fvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord4fvARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4fvARB(target, v_ptr) });
+        fz.check("glMultiTexCoord4fvARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4dARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let s: GLdouble = fz.gl_double();
+        let t: GLdouble = fz.gl_double();
+        let r: GLdouble = fz.gl_double();
+        let q: GLdouble = fz.gl_double();
+        let args = || format!("target={:?}, s={:?}, t={:?}, r={:?}, q={:?}", target, s, t, r, q);
+        let r = fz.call("glMultiTexCoord4dARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4dARB(target, s, t, r, q) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiTexCoord4dvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("target={:?}, v={:?}", target, v.describe());
+        let r = fz.call("glMultiTexCoord4dvARB", &args, || unsafe { softgl::ffi::gl::glMultiTexCoord4dvARB(target, v_ptr) });
+        fz.check("glMultiTexCoord4dvARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameterfARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLfloat = fz.gl_float();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glPointParameterfARB", &args, || unsafe { softgl::ffi::gl::glPointParameterfARB(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameterfvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 3 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLfloat;
+        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
+        let r = fz.call("glPointParameterfvARB", &args, || unsafe { softgl::ffi::gl::glPointParameterfvARB(pname, params_ptr) });
+        fz.check("glPointParameterfvARB", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDrawRangeElementsEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let start: GLuint = fz.gl_uint();
+        let end: GLuint = fz.gl_uint();
+        let count: GLsizei = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { count as i128 * index_type_bytes(r#type) } as i128;
+        let Some(mut indices) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let indices_ptr = indices.ptr() as *const c_void;
+        let args = || format!("mode={:?}, start={:?}, end={:?}, count={:?}, r#type={:?}, indices={:?}", mode, start, end, count, r#type, indices.describe());
+        let r = fz.call("glDrawRangeElementsEXT", &args, || unsafe { softgl::ffi::gl::glDrawRangeElementsEXT(mode, start, end, count, r#type, indices_ptr) });
+        fz.check("glDrawRangeElementsEXT", "indices", &indices, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiDrawArraysEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let primcount: GLsizei = fz.gl_int();
+        let len_: i128 = { primcount } as i128;
+        let Some(mut first) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { primcount } as i128;
+        let Some(mut count) = fz.buffer::<GLsizei>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let first_ptr = first.ptr() as *const GLint;
+        let count_ptr = count.ptr() as *const GLsizei;
+        let args = || format!("mode={:?}, first={:?}, count={:?}, primcount={:?}", mode, first.describe(), count.describe(), primcount);
+        let r = fz.call("glMultiDrawArraysEXT", &args, || unsafe { softgl::ffi::gl::glMultiDrawArraysEXT(mode, first_ptr, count_ptr, primcount) });
+        fz.check("glMultiDrawArraysEXT", "first", &first, &args);
+        fz.check("glMultiDrawArraysEXT", "count", &count, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultiDrawElementsEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let primcount: GLsizei = fz.gl_int();
+        let len_: i128 = { primcount } as i128;
+        let Some(mut count) = fz.buffer::<GLsizei>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { primcount } as i128;
+        let Some(mut indices) = fz.buffer::<usize>(attempt, len_, Fuzz::offset) else {
+            attempt += 1;
+            continue;
+        };
+        let count_ptr = count.ptr() as *const GLsizei;
+        let indices_ptr = indices.ptr() as *const *const c_void;
+        let args = || format!("mode={:?}, count={:?}, r#type={:?}, indices={:?}, primcount={:?}", mode, count.describe(), r#type, indices.describe(), primcount);
+        let r = fz.call("glMultiDrawElementsEXT", &args, || unsafe { softgl::ffi::gl::glMultiDrawElementsEXT(mode, count_ptr, r#type, indices_ptr, primcount) });
+        fz.check("glMultiDrawElementsEXT", "count", &count, &args);
+        fz.check("glMultiDrawElementsEXT", "indices", &indices, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3bEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLbyte = fz.gl_byte();
+        let green: GLbyte = fz.gl_byte();
+        let blue: GLbyte = fz.gl_byte();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3bEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3bEXT(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3bvEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLbyte>(attempt, len_, Fuzz::gl_byte) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLbyte;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3bvEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3bvEXT(v_ptr) });
+        fz.check("glSecondaryColor3bvEXT", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3sEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLshort = fz.gl_short();
+        let green: GLshort = fz.gl_short();
+        let blue: GLshort = fz.gl_short();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3sEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3sEXT(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3svEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3svEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3svEXT(v_ptr) });
+        fz.check("glSecondaryColor3svEXT", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3iEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLint = fz.gl_int();
+        let green: GLint = fz.gl_int();
+        let blue: GLint = fz.gl_int();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3iEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3iEXT(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3ivEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3ivEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3ivEXT(v_ptr) });
+        fz.check("glSecondaryColor3ivEXT", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3fEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLfloat = fz.gl_float();
+        let green: GLfloat = fz.gl_float();
+        let blue: GLfloat = fz.gl_float();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3fEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3fEXT(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3fvEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3fvEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3fvEXT(v_ptr) });
+        fz.check("glSecondaryColor3fvEXT", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3dEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLdouble = fz.gl_double();
+        let green: GLdouble = fz.gl_double();
+        let blue: GLdouble = fz.gl_double();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3dEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3dEXT(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3dvEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3dvEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3dvEXT(v_ptr) });
+        fz.check("glSecondaryColor3dvEXT", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3ubEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLubyte = fz.gl_ubyte();
+        let green: GLubyte = fz.gl_ubyte();
+        let blue: GLubyte = fz.gl_ubyte();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3ubEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3ubEXT(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3ubvEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLubyte>(attempt, len_, Fuzz::gl_ubyte) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLubyte;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3ubvEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3ubvEXT(v_ptr) });
+        fz.check("glSecondaryColor3ubvEXT", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3usEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLushort = fz.gl_ushort();
+        let green: GLushort = fz.gl_ushort();
+        let blue: GLushort = fz.gl_ushort();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3usEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3usEXT(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3usvEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLushort>(attempt, len_, Fuzz::gl_ushort) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLushort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3usvEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3usvEXT(v_ptr) });
+        fz.check("glSecondaryColor3usvEXT", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3uiEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLuint = fz.gl_uint();
+        let green: GLuint = fz.gl_uint();
+        let blue: GLuint = fz.gl_uint();
+        let args = || format!("red={:?}, green={:?}, blue={:?}", red, green, blue);
+        let r = fz.call("glSecondaryColor3uiEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3uiEXT(red, green, blue) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColor3uivEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLuint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glSecondaryColor3uivEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColor3uivEXT(v_ptr) });
+        fz.check("glSecondaryColor3uivEXT", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSecondaryColorPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("size={:?}, r#type={:?}, stride={:?}, pointer={:?}", size, r#type, stride, pointer.describe());
+        let r = fz.call("glSecondaryColorPointerEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColorPointerEXT(size, r#type, stride, pointer_ptr) });
+        fz.check("glSecondaryColorPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoordfEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLfloat = fz.gl_float();
+        let args = || format!("coord={:?}", coord);
+        let r = fz.call("glFogCoordfEXT", &args, || unsafe { softgl::ffi::gl::glFogCoordfEXT(coord) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoordfvEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glFogCoordfvEXT", &args, || unsafe { softgl::ffi::gl::glFogCoordfvEXT(v_ptr) });
+        fz.check("glFogCoordfvEXT", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoorddEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLdouble = fz.gl_double();
+        let args = || format!("coord={:?}", coord);
+        let r = fz.call("glFogCoorddEXT", &args, || unsafe { softgl::ffi::gl::glFogCoorddEXT(coord) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoorddvEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glFogCoorddvEXT", &args, || unsafe { softgl::ffi::gl::glFogCoorddvEXT(v_ptr) });
+        fz.check("glFogCoorddvEXT", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoordPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("r#type={:?}, stride={:?}, pointer={:?}", r#type, stride, pointer.describe());
+        let r = fz.call("glFogCoordPointerEXT", &args, || unsafe { softgl::ffi::gl::glFogCoordPointerEXT(r#type, stride, pointer_ptr) });
+        fz.check("glFogCoordPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameterfEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLfloat = fz.gl_float();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glPointParameterfEXT", &args, || unsafe { softgl::ffi::gl::glPointParameterfEXT(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameterfvEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 3 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLfloat;
+        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
+        let r = fz.call("glPointParameterfvEXT", &args, || unsafe { softgl::ffi::gl::glPointParameterfvEXT(pname, params_ptr) });
+        fz.check("glPointParameterfvEXT", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glArrayElementEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let i: GLint = fz.gl_int();
+        let args = || format!("i={:?}", i);
+        let r = fz.call("glArrayElementEXT", &args, || unsafe { softgl::ffi::gl::glArrayElementEXT(i) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDrawArraysEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let first: GLint = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let args = || format!("mode={:?}, first={:?}, count={:?}", mode, first, count);
+        let r = fz.call("glDrawArraysEXT", &args, || unsafe { softgl::ffi::gl::glDrawArraysEXT(mode, first, count) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetPointervEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<*mut c_void>(attempt, len_, Fuzz::null_ptr) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut *mut c_void;
+        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
+        let r = fz.call("glGetPointervEXT", &args, || unsafe { softgl::ffi::gl::glGetPointervEXT(pname, params_ptr) });
+        fz.check("glGetPointervEXT", "params", &params, &args);
         let _ = r;
         return;
     }
