@@ -42,6 +42,75 @@ fn random_call(fz: &mut Fuzz, begin_only: bool) {
     }
 }
 
+/// Fills a buffer object with random bytes, points random valid arrays into it (and client memory sometimes), and
+/// draws from it with glDrawArrays, glDrawElements (indices from an element buffer) or glArrayElement.
+fn buffer_arrays(fz: &mut Fuzz) {
+    let bytes: Vec<u8> = (0..1 + fz.below(4096)).map(|_| fz.byte()).collect();
+    let n = bytes.len() as isize;
+    let (array, element) = (1 + fz.below(3) as u32, 4 + fz.below(2) as u32);
+    fz.call("glBindBuffer", &|| format!("GL_ARRAY_BUFFER, {array}"), || glBindBuffer(GL_ARRAY_BUFFER, array));
+    fz.call("glBufferData", &|| format!("GL_ARRAY_BUFFER, {n}"), || unsafe {
+        glBufferData(GL_ARRAY_BUFFER, n, bytes.as_ptr().cast(), GL_STATIC_DRAW)
+    });
+    for cap in [GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_EDGE_FLAG_ARRAY, GL_TEXTURE_COORD_ARRAY] {
+        if fz.one_in(2) || cap == GL_VERTEX_ARRAY {
+            fz.call("glEnableClientState", &|| format!("{cap}"), || glEnableClientState(cap));
+        }
+    }
+    let ptr = |fz: &mut Fuzz| fz.below(64) as usize as *const libc::c_void;
+    let stride = |fz: &mut Fuzz| fz.pick(&[0, 0, 1, 3, 12, 16, 33, 64]);
+    let (sz, ty, st, p) =
+        (2 + fz.below(3) as i32, fz.pick(&[GL_FLOAT, GL_SHORT, GL_DOUBLE, GL_HALF_FLOAT]), stride(fz), ptr(fz));
+    fz.call("glVertexPointer", &|| format!("{sz}, {ty}, {st}, {p:?}"), || unsafe { glVertexPointer(sz, ty, st, p) });
+    let (ty, st, p) = (fz.pick(&[GL_UNSIGNED_BYTE, GL_FLOAT, GL_BYTE, GL_UNSIGNED_INT]), stride(fz), ptr(fz));
+    fz.call("glColorPointer", &|| format!("4, {ty}, {st}, {p:?}"), || unsafe { glColorPointer(4, ty, st, p) });
+    let (ty, st, p) = (fz.pick(&[GL_FLOAT, GL_BYTE, GL_SHORT]), stride(fz), ptr(fz));
+    fz.call("glNormalPointer", &|| format!("{ty}, {st}, {p:?}"), || unsafe { glNormalPointer(ty, st, p) });
+    let (st, p) = (stride(fz), ptr(fz));
+    fz.call("glEdgeFlagPointer", &|| format!("{st}, {p:?}"), || unsafe { glEdgeFlagPointer(st, p) });
+    let (st, p) = (stride(fz), ptr(fz));
+    fz.call("glTexCoordPointer", &|| format!("2, GL_FLOAT, {st}, {p:?}"), || unsafe {
+        glTexCoordPointer(2, GL_FLOAT, st, p)
+    });
+    let mode = primitive(fz);
+    let count = fz.pick(&[0, 1, 3, 4, 7, 64, 300, 5000, i32::MAX]);
+    match fz.below(3) {
+        0 => {
+            let first = fz.pick(&[0, 1, 5, -1, i32::MAX]);
+            fz.call("glDrawArrays", &|| format!("{mode}, {first}, {count}"), || glDrawArrays(mode, first, count));
+        }
+        1 => {
+            let idx: Vec<u8> = (0..1 + fz.below(512)).map(|_| fz.byte()).collect();
+            let m = idx.len() as isize;
+            let ty = fz.pick(&[GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT]);
+            fz.call("glBindBuffer", &|| format!("GL_ELEMENT_ARRAY_BUFFER, {element}"), || {
+                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, element)
+            });
+            fz.call("glBufferData", &|| format!("GL_ELEMENT_ARRAY_BUFFER, {m}"), || unsafe {
+                glBufferData(GL_ELEMENT_ARRAY_BUFFER, m, idx.as_ptr().cast(), GL_STREAM_DRAW)
+            });
+            let at = fz.below(8) as usize as *const libc::c_void;
+            fz.call("glDrawElements", &|| format!("{mode}, {count}, {ty}, {at:?}"), || unsafe {
+                glDrawElements(mode, count, ty, at)
+            });
+            fz.call("glBindBuffer", &|| "GL_ELEMENT_ARRAY_BUFFER, 0".to_string(), || {
+                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0)
+            });
+        }
+        _ => {
+            fz.call("glBegin", &|| format!("{mode}"), || glBegin(mode));
+            for _ in 0..fz.below(16) {
+                let i = fz.below(300) as i32;
+                fz.call("glArrayElement", &|| format!("{i}"), || glArrayElement(i));
+            }
+            fz.call("glEnd", &String::new, || glEnd());
+        }
+    }
+    if fz.one_in(4) {
+        fz.call("glBindBuffer", &|| "GL_ARRAY_BUFFER, 0".to_string(), || glBindBuffer(GL_ARRAY_BUFFER, 0));
+    }
+}
+
 /// Runs `calls` calls from `seed`; returns the fuzzer with its figures.
 fn campaign(seed: u64, calls: u64) -> Fuzz {
     let mut fz = Fuzz::new(seed);
@@ -93,6 +162,10 @@ fn campaign(seed: u64, calls: u64) -> Fuzz {
                     fz.call("glCallList", &|| format!("list={name}"), || glCallList(name));
                 }
             }
+            // Arrays in buffer objects of random bytes (NaN, huge and denormal floats among them), with valid
+            // pointers, strides and offsets, drawn: so that the array paths read real data, which random enums
+            // alone would rarely set up.
+            11..=13 => buffer_arrays(&mut fz),
             _ => random_call(&mut fz, false),
         }
     }
