@@ -316,7 +316,8 @@
 #define GLU_TESS_MAX_COORD 1.0e150
 
 /**
- * The NURBS renderer object (opaque; softgl has no NURBS renderer, so nothing makes one).
+ * A NURBS object (gluNewNurbsRenderer): opaque to C. The pointer names an entry of softgl's registry and is never
+ * dereferenced, so a NULL, deleted or foreign pointer makes a call a no-op.
  */
 typedef struct GLUnurbs GLUnurbs;
 
@@ -677,6 +678,148 @@ GLAPI void gluNextContour(GLUtesselator *tess, GLenum type);
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginPolygon.xml>.
  */
 GLAPI void gluEndPolygon(GLUtesselator *tess);
+
+/**
+ * gluNewNurbsRenderer: a new NURBS object (GLU_PATH_LENGTH, tolerance 50, GLU_FILL, GLU_NURBS_RENDERER, ...).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNewNurbsRenderer.xml>.
+ */
+GLAPI
+GLUnurbs *gluNewNurbsRenderer(void);
+
+/**
+ * gluDeleteNurbsRenderer: destroys the object.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluDeleteNurbsRenderer.xml>.
+ */
+GLAPI void gluDeleteNurbsRenderer(GLUnurbs *nurb);
+
+/**
+ * gluNurbsProperty: sets a property, checked as Mesa's GLU checks it.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNurbsProperty.xml>.
+ */
+GLAPI void gluNurbsProperty(GLUnurbs *nurb, GLenum property, GLfloat value);
+
+/**
+ * gluGetNurbsProperty: writes the property to `data` (1 float; untouched and GLU_INVALID_ENUM for an unknown one).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluGetNurbsProperty.xml>.
+ */
+GLAPI
+void gluGetNurbsProperty(GLUnurbs *nurb,
+                         GLenum property,
+                         GLfloat *data);
+
+/**
+ * gluLoadSamplingMatrices: the modelview, projection (16 floats each) and viewport (4 integers) used when
+ * GLU_AUTO_LOAD_MATRIX is off; a NULL pointer makes the call do nothing.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluLoadSamplingMatrices.xml>.
+ */
+GLAPI
+void gluLoadSamplingMatrices(GLUnurbs *nurb,
+                             const GLfloat *model,
+                             const GLfloat *perspective,
+                             const GLint *view);
+
+/**
+ * gluNurbsCallback: GLU_NURBS_ERROR, or (used in GLU_NURBS_TESSELLATOR mode) GLU_NURBS_BEGIN, _VERTEX, _NORMAL,
+ * _COLOR, _TEXTURE_COORD, _END and their _DATA forms; another `which` is GLU_INVALID_ENUM.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNurbsCallback.xml>.
+ */
+GLAPI
+void gluNurbsCallback(GLUnurbs *nurb,
+                      GLenum which,
+                      _GLUfuncptr CallBackFunc);
+
+/**
+ * gluNurbsCallbackData: the pointer the *_DATA callbacks receive (never read).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNurbsCallbackData.xml>.
+ */
+GLAPI void gluNurbsCallbackData(GLUnurbs *nurb, void *userData);
+
+/**
+ * gluNurbsCallbackDataEXT: as gluNurbsCallbackData (GLU_EXT_nurbs_tessellator).
+ */
+GLAPI void gluNurbsCallbackDataEXT(GLUnurbs *nurb, void *userData);
+
+/**
+ * gluBeginSurface: starts a surface (GLU_NURBS_ERROR27 inside one, which it ends).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginSurface.xml>.
+ */
+GLAPI void gluBeginSurface(GLUnurbs *nurb);
+
+/**
+ * gluEndSurface: draws the surface described (its trimmed region).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginSurface.xml>.
+ */
+GLAPI void gluEndSurface(GLUnurbs *nurb);
+
+/**
+ * gluBeginCurve: starts a curve (GLU_NURBS_ERROR6 inside one, which it ends).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginCurve.xml>.
+ */
+GLAPI void gluBeginCurve(GLUnurbs *nurb);
+
+/**
+ * gluEndCurve: draws the curve described (or adds it to the trim loop being described).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginCurve.xml>.
+ */
+GLAPI void gluEndCurve(GLUnurbs *nurb);
+
+/**
+ * gluBeginTrim: starts a trim loop of the surface being described.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginTrim.xml>.
+ */
+GLAPI void gluBeginTrim(GLUnurbs *nurb);
+
+/**
+ * gluEndTrim: ends the trim loop.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginTrim.xml>.
+ */
+GLAPI void gluEndTrim(GLUnurbs *nurb);
+
+/**
+ * gluNurbsCurve: a NURBS curve of `order` (1..24) with `knotCount` knots and `knotCount − order` control points
+ * `stride` floats apart, of `type` GL_MAP1_VERTEX_3/_4, _NORMAL, _COLOR_4, _INDEX, _TEXTURE_COORD_1..4, or
+ * GLU_MAP1_TRIM_2/_3 inside a trim; at most 1024 knots (softgl's bound).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNurbsCurve.xml>.
+ */
+GLAPI
+void gluNurbsCurve(GLUnurbs *nurb,
+                   GLint knotCount,
+                   GLfloat *knots,
+                   GLint stride,
+                   GLfloat *control,
+                   GLint order,
+                   GLenum type);
+
+/**
+ * gluNurbsSurface: a NURBS surface map (GL_MAP2_VERTEX_3/_4, _NORMAL, _COLOR_4, _INDEX, _TEXTURE_COORD_1..4);
+ * control point (i, j) at `control + i·sStride + j·tStride`; at most 1024 knots per direction and 2^18 control
+ * points (softgl's bounds).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNurbsSurface.xml>.
+ */
+GLAPI
+void gluNurbsSurface(GLUnurbs *nurb,
+                     GLint sKnotCount,
+                     GLfloat *sKnots,
+                     GLint tKnotCount,
+                     GLfloat *tKnots,
+                     GLint sStride,
+                     GLint tStride,
+                     GLfloat *control,
+                     GLint sOrder,
+                     GLint tOrder,
+                     GLenum type);
+
+/**
+ * gluPwlCurve: a piecewise-linear trim curve of `count` points `stride` floats apart (GLU_MAP1_TRIM_2: (u, v),
+ * _3: (wu, wv, w)); at most 2^14 points (softgl's bound).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluPwlCurve.xml>.
+ */
+GLAPI
+void gluPwlCurve(GLUnurbs *nurb,
+                 GLint count,
+                 GLfloat *data,
+                 GLint stride,
+                 GLenum type);
 
 #ifdef __cplusplus
 }  // extern "C"

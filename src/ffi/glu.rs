@@ -1,6 +1,7 @@
 //! The GLU 1.3 entry points (`<GL/glu.h>`) as thin wrappers over `crate::glu`: the viewing functions, the strings,
 //! the quadric objects (a `GLUquadric` is a Box handed to C; NULL is accepted everywhere as a no-op) and the
-//! tessellator, whose callbacks are called here only, replaying the events `glu::tess` returns.
+//! tessellator and the NURBS objects, whose callbacks are called here only, replaying the events `glu::tess` and
+//! `glu::nurbs` return.
 //!
 //! GLU's constants are in `src/glu/enums.rs` (which build.rs also turns into glu.h's `#define`s); the types here
 //! are glu.h's.
@@ -13,6 +14,8 @@ use super::types::*;
 use super::{current_ptr, gl, read_array, with_current};
 use crate::glu;
 use crate::glu::enums::*;
+use crate::command::Command;
+use crate::glu::nurbs::{self, Nurbs};
 use crate::glu::quadric::{Discard, GlCalls, Quadric, QuadricError};
 use crate::glu::tess::{self, Event, Tessellator, Vertex};
 use libc::c_void;
@@ -35,7 +38,8 @@ pub struct GLUtesselator {
     _private: [u8; 0],
 }
 
-/// The NURBS renderer object (opaque; softgl has no NURBS renderer, so nothing makes one).
+/// A NURBS object (gluNewNurbsRenderer): opaque to C. The pointer names an entry of softgl's registry and is never
+/// dereferenced, so a NULL, deleted or foreign pointer makes a call a no-op.
 pub struct GLUnurbs {
     _private: [u8; 0],
 }
@@ -784,4 +788,472 @@ pub(crate) unsafe fn gluEndPolygon_impl(tess: *mut GLUtesselator) {
             ev
         })
     }
+}
+
+// ----- NURBS objects and callbacks ------------------------------------------------------------------------------
+
+/// A NURBS object: its state, the callbacks registered on it and gluNurbsCallbackData's pointer.
+struct NurbsObject {
+    nurbs: Nurbs,
+    callbacks: NurbsCallbacks,
+    user_data: usize,
+}
+
+/// The callbacks by gluNurbsCallback's `which` (a *_DATA form is called instead of the plain one when both are
+/// registered, as Mesa's GLU does).
+#[derive(Clone, Copy, Default)]
+struct NurbsCallbacks {
+    error: _GLUfuncptr,
+    begin: _GLUfuncptr,
+    begin_data: _GLUfuncptr,
+    vertex: _GLUfuncptr,
+    vertex_data: _GLUfuncptr,
+    normal: _GLUfuncptr,
+    normal_data: _GLUfuncptr,
+    color: _GLUfuncptr,
+    color_data: _GLUfuncptr,
+    tex_coord: _GLUfuncptr,
+    tex_coord_data: _GLUfuncptr,
+    end: _GLUfuncptr,
+    end_data: _GLUfuncptr,
+}
+
+type NurbsRef = Arc<Mutex<NurbsObject>>;
+
+/// The live NURBS objects by the address handed to C.
+static NURBS: Mutex<Option<HashMap<usize, NurbsRef>>> = Mutex::new(None);
+
+fn nurbs_lookup(n: *mut GLUnurbs) -> Option<NurbsRef> {
+    let reg = NURBS.lock().unwrap_or_else(|p| p.into_inner());
+    reg.as_ref()?.get(&(n as usize)).cloned()
+}
+
+/// GL's view for NURBS sampling: the current context's modelview, projection, viewport and GL_AUTO_NORMAL as
+/// glGet returns them (GLU's GLU_AUTO_LOAD_MATRIX), or identities without a context.
+fn gl_view() -> nurbs::View {
+    use crate::enums::{GL_AUTO_NORMAL, GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_VIEWPORT};
+    if current_ptr().is_null() {
+        return nurbs::View::default();
+    }
+    with_current(|os| {
+        let mut v = nurbs::View::default();
+        let mut get = |pname: u32, out: &mut [f64]| {
+            if let Ok(val) = os.ctx.get(pname) {
+                for (o, x) in out.iter_mut().zip(val.raw()) {
+                    *o = *x;
+                }
+            }
+        };
+        get(GL_MODELVIEW_MATRIX, &mut v.modelview);
+        get(GL_PROJECTION_MATRIX, &mut v.projection);
+        let mut vp = [0.0; 4];
+        get(GL_VIEWPORT, &mut vp);
+        v.viewport = vp.map(|x| x as i32);
+        let mut an = [0.0];
+        get(GL_AUTO_NORMAL, &mut an);
+        v.auto_normal = an[0] != 0.0;
+        Some(v)
+    })
+    .unwrap_or_default()
+}
+
+/// Runs `f` on the NURBS object `n` names (nothing for any other pointer), then replays its events with the
+/// object unlocked: errors to the GLU_NURBS_ERROR callback, primitives to the current context (GLU_NURBS_RENDERER)
+/// or to the callbacks (GLU_NURBS_TESSELLATOR).
+///
+/// # Safety
+/// The callbacks registered on `n` must be functions of the signatures their `which` implies.
+unsafe fn with_nurbs(n: *mut GLUnurbs, f: impl FnOnce(&mut Nurbs) -> Vec<nurbs::Event>) {
+    let Some(obj) = nurbs_lookup(n) else {
+        return;
+    };
+    let run = catch_unwind(AssertUnwindSafe(|| {
+        let mut o = obj.lock().unwrap_or_else(|p| p.into_inner());
+        let events = f(&mut o.nurbs);
+        (events, o.callbacks, o.user_data, o.nurbs.props.tessellator)
+    }));
+    drop(obj);
+    if let Ok((events, cb, data, tessellator)) = run {
+        // SAFETY: the caller's contract on the callbacks.
+        unsafe { replay_nurbs(&events, &cb, data, tessellator) }
+    }
+}
+
+/// The texture coordinates of an evaluated map of `n` coordinates (GL's defaults for the others).
+fn tex4(t: [f32; 4], n: u8) -> [f32; 4] {
+    match n {
+        1 => [t[0], 0.0, 0.0, 1.0],
+        2 => [t[0], t[1], 0.0, 1.0],
+        3 => [t[0], t[1], t[2], 1.0],
+        _ => t,
+    }
+}
+
+/// Replays NURBS events (see `with_nurbs`).
+///
+/// # Safety
+/// Each callback must be a function of the signature its slot implies.
+unsafe fn replay_nurbs(events: &[nurbs::Event], cb: &NurbsCallbacks, data: usize, tessellator: bool) {
+    use crate::state::Primitive;
+    use glam::{DVec4, Vec3, Vec4};
+    use nurbs::Event as E;
+    use std::mem::transmute;
+    type F = unsafe extern "C" fn();
+    let ud = data as *mut c_void;
+    let mut k = 0;
+    while k < events.len() {
+        if let E::Error(code) = events[k] {
+            // SAFETY: a `void (*)(GLenum)` registered for GLU_NURBS_ERROR.
+            unsafe { report(cb.error, code) };
+            k += 1;
+            continue;
+        }
+        let start = k;
+        while k < events.len() && !matches!(events[k], E::Error(_)) {
+            k += 1;
+        }
+        let run = &events[start..k];
+        if !tessellator {
+            if current_ptr().is_null() {
+                continue;
+            }
+            with_current(|os| {
+                for e in run {
+                    let cmd = match *e {
+                        E::Begin(m) => match Primitive::try_from(m) {
+                            Ok(p) => Command::Begin(p),
+                            Err(_) => continue,
+                        },
+                        E::End => Command::End,
+                        E::Vertex(p) => Command::Vertex(DVec4::from_array(p)),
+                        E::Normal(n) => Command::Normal(Vec3::from_array(n)),
+                        E::Color(c) => Command::Color(Vec4::from_array(c)),
+                        E::TexCoord(t, n) => Command::TexCoord(0, Vec4::from_array(tex4(t, n))),
+                        E::Error(_) => continue,
+                    };
+                    let _ = os.ctx.submit(cmd);
+                }
+                Some(())
+            });
+            continue;
+        }
+        for e in run {
+            // SAFETY (every transmute): the callback was registered for this slot, whose signature the caller
+            // guarantees; the arrays passed are live locals.
+            unsafe {
+                match *e {
+                    E::Begin(m) => {
+                        if let Some(f) = cb.begin_data {
+                            transmute::<F, unsafe extern "C" fn(GLenum, *mut c_void)>(f)(m, ud);
+                        } else if let Some(f) = cb.begin {
+                            transmute::<F, unsafe extern "C" fn(GLenum)>(f)(m);
+                        }
+                    }
+                    E::End => {
+                        if let Some(f) = cb.end_data {
+                            transmute::<F, unsafe extern "C" fn(*mut c_void)>(f)(ud);
+                        } else if let Some(f) = cb.end {
+                            f();
+                        }
+                    }
+                    E::Vertex(p) => {
+                        let w = if p[3] != 0.0 { p[3] } else { 1.0 };
+                        let mut v = [(p[0] / w) as f32, (p[1] / w) as f32, (p[2] / w) as f32, 0.0, 0.0];
+                        call_array(cb.vertex, cb.vertex_data, &mut v, ud);
+                    }
+                    E::Normal(n) => {
+                        let mut v = n;
+                        call_array(cb.normal, cb.normal_data, &mut v, ud);
+                    }
+                    E::Color(c) => {
+                        let mut v = c;
+                        call_array(cb.color, cb.color_data, &mut v, ud);
+                    }
+                    E::TexCoord(t, n) => {
+                        let mut v = tex4(t, n);
+                        call_array(cb.tex_coord, cb.tex_coord_data, &mut v, ud);
+                    }
+                    E::Error(_) => {}
+                }
+            }
+        }
+    }
+}
+
+/// Calls a `void (*)(GLfloat *[, void *])` callback pair with `v`.
+///
+/// # Safety
+/// The callbacks must be of those signatures.
+unsafe fn call_array(plain: _GLUfuncptr, with_data: _GLUfuncptr, v: &mut [f32], ud: *mut c_void) {
+    use std::mem::transmute;
+    type F = unsafe extern "C" fn();
+    // SAFETY: the caller's contract; `v` is live for the call.
+    unsafe {
+        if let Some(f) = with_data {
+            transmute::<F, unsafe extern "C" fn(*mut f32, *mut c_void)>(f)(v.as_mut_ptr(), ud);
+        } else if let Some(f) = plain {
+            transmute::<F, unsafe extern "C" fn(*mut f32)>(f)(v.as_mut_ptr());
+        }
+    }
+}
+
+/// Reads `n` floats at `p` as f64 (empty for NULL or n <= 0).
+///
+/// # Safety
+/// `p` must be NULL or hold `n` floats.
+unsafe fn read_floats(p: *const GLfloat, n: i64) -> Vec<f64> {
+    if p.is_null() || n <= 0 {
+        return Vec::new();
+    }
+    // SAFETY: the caller's contract.
+    unsafe { std::slice::from_raw_parts(p, n as usize) }.iter().map(|&x| x as f64).collect()
+}
+
+/// Views `n` floats at `p` (None for NULL).
+///
+/// # Safety
+/// `p` must be NULL or hold `n` floats, alive for the returned lifetime.
+unsafe fn float_slice<'a>(p: *const GLfloat, n: usize) -> Option<&'a [f32]> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: the caller's contract.
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// The body of `gluNewNurbsRenderer`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn gluNewNurbsRenderer_impl() -> *mut GLUnurbs {
+    let obj: NurbsRef =
+        Arc::new(Mutex::new(NurbsObject { nurbs: Nurbs::new(), callbacks: NurbsCallbacks::default(), user_data: 0 }));
+    let key = Arc::as_ptr(&obj) as usize;
+    let mut reg = NURBS.lock().unwrap_or_else(|p| p.into_inner());
+    reg.get_or_insert_with(HashMap::new).insert(key, obj);
+    key as *mut GLUnurbs
+}
+
+/// The body of `gluDeleteNurbsRenderer`, whose entry point `src/api.table` declares (with its documentation).
+pub(crate) fn gluDeleteNurbsRenderer_impl(n: *mut GLUnurbs) {
+    let mut reg = NURBS.lock().unwrap_or_else(|p| p.into_inner());
+    if let Some(r) = reg.as_mut() {
+        r.remove(&(n as usize));
+    }
+}
+
+/// The body of `gluNurbsCallback`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluNurbsCallback`: `f` must be NULL or a function of the signature `which` implies.
+pub(crate) unsafe fn gluNurbsCallback_impl(n: *mut GLUnurbs, which: GLenum, f: _GLUfuncptr) {
+    let Some(obj) = nurbs_lookup(n) else {
+        return;
+    };
+    let error = {
+        let mut o = obj.lock().unwrap_or_else(|p| p.into_inner());
+        let c = &mut o.callbacks;
+        let slot = match which {
+            GLU_NURBS_ERROR => Some(&mut c.error),
+            GLU_NURBS_BEGIN => Some(&mut c.begin),
+            GLU_NURBS_BEGIN_DATA => Some(&mut c.begin_data),
+            GLU_NURBS_VERTEX => Some(&mut c.vertex),
+            GLU_NURBS_VERTEX_DATA => Some(&mut c.vertex_data),
+            GLU_NURBS_NORMAL => Some(&mut c.normal),
+            GLU_NURBS_NORMAL_DATA => Some(&mut c.normal_data),
+            GLU_NURBS_COLOR => Some(&mut c.color),
+            GLU_NURBS_COLOR_DATA => Some(&mut c.color_data),
+            GLU_NURBS_TEXTURE_COORD => Some(&mut c.tex_coord),
+            GLU_NURBS_TEXTURE_COORD_DATA => Some(&mut c.tex_coord_data),
+            GLU_NURBS_END => Some(&mut c.end),
+            GLU_NURBS_END_DATA => Some(&mut c.end_data),
+            _ => None,
+        };
+        match slot {
+            Some(slot) => {
+                *slot = f;
+                None
+            }
+            None => Some(o.callbacks.error),
+        }
+    };
+    if let Some(cb) = error {
+        // SAFETY: the error callback's signature is the caller's contract.
+        unsafe { report(cb, GLU_INVALID_ENUM) };
+    }
+}
+
+/// The body of `gluNurbsCallbackData` (and `gluNurbsCallbackDataEXT`), whose entry points `src/api.table`
+/// declares (with their documentation).
+pub(crate) fn gluNurbsCallbackData_impl(n: *mut GLUnurbs, data: *mut c_void) {
+    if let Some(obj) = nurbs_lookup(n) {
+        obj.lock().unwrap_or_else(|p| p.into_inner()).user_data = data as usize;
+    }
+}
+
+/// The body of `gluNurbsProperty`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// The error callback registered on `n` must be a function of its signature.
+pub(crate) unsafe fn gluNurbsProperty_impl(n: *mut GLUnurbs, property: GLenum, value: GLfloat) {
+    // SAFETY: the caller's contract.
+    unsafe { with_nurbs(n, |o| o.set_property(property, value)) }
+}
+
+/// The body of `gluGetNurbsProperty`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// `data` must be NULL or writable; the error callback must be a function of its signature.
+pub(crate) unsafe fn gluGetNurbsProperty_impl(n: *mut GLUnurbs, property: GLenum, data: *mut GLfloat) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        with_nurbs(n, |o| match o.get_property(property) {
+            Ok(v) => {
+                if !data.is_null() {
+                    *data = v;
+                }
+                Vec::new()
+            }
+            Err(e) => vec![e],
+        })
+    }
+}
+
+/// The body of `gluLoadSamplingMatrices`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// Each pointer must be NULL (the call then does nothing) or hold 16, 16 and 4 values.
+pub(crate) unsafe fn gluLoadSamplingMatrices_impl(
+    n: *mut GLUnurbs,
+    model: *const GLfloat,
+    proj: *const GLfloat,
+    view: *const GLint,
+) {
+    // SAFETY: the caller's contract.
+    let (Ok(m), Ok(p), Ok(v)) =
+        (unsafe { (read_array::<f32, 16>(model), read_array::<f32, 16>(proj), read_array::<i32, 4>(view)) })
+    else {
+        return;
+    };
+    // SAFETY: no callback runs.
+    unsafe {
+        with_nurbs(n, |o| {
+            o.loaded = Some(nurbs::View {
+                modelview: m.map(|x| x as f64),
+                projection: p.map(|x| x as f64),
+                viewport: v,
+                auto_normal: false,
+            });
+            Vec::new()
+        })
+    }
+}
+
+macro_rules! nurbs_call {
+    ($(#[$doc:meta])* $name:ident, |$o:ident, $v:ident| $body:expr) => {
+        $(#[$doc])*
+        /// # Safety
+        /// The callbacks registered on the object must be functions of their signatures.
+        pub(crate) unsafe fn $name(n: *mut GLUnurbs) {
+            // SAFETY: the caller's contract.
+            unsafe { with_nurbs(n, |$o| { let $v: &dyn Fn() -> nurbs::View = &gl_view; $body }) }
+        }
+    };
+}
+
+nurbs_call!(
+    /// The body of `gluBeginSurface`, whose entry point `src/api.table` declares (with its documentation).
+    gluBeginSurface_impl, |o, v| o.begin_surface(v));
+nurbs_call!(
+    /// The body of `gluEndSurface`, whose entry point `src/api.table` declares (with its documentation).
+    gluEndSurface_impl, |o, v| o.end_surface(v));
+nurbs_call!(
+    /// The body of `gluBeginCurve`, whose entry point `src/api.table` declares (with its documentation).
+    gluBeginCurve_impl, |o, v| o.begin_curve(v));
+nurbs_call!(
+    /// The body of `gluEndCurve`, whose entry point `src/api.table` declares (with its documentation).
+    gluEndCurve_impl, |o, v| o.end_curve(v));
+nurbs_call!(
+    /// The body of `gluBeginTrim`, whose entry point `src/api.table` declares (with its documentation).
+    gluBeginTrim_impl, |o, v| o.begin_trim(v));
+nurbs_call!(
+    /// The body of `gluEndTrim`, whose entry point `src/api.table` declares (with its documentation).
+    gluEndTrim_impl, |o, _v| o.end_trim());
+
+/// The body of `gluNurbsCurve`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluNurbsCurve`: `knots` holds `knotCount` floats, `control` what the curve needs (NULL: GLU_NURBS_ERROR36).
+pub(crate) unsafe fn gluNurbsCurve_impl(
+    n: *mut GLUnurbs,
+    knot_count: GLint,
+    knots: *mut GLfloat,
+    stride: GLint,
+    control: *mut GLfloat,
+    order: GLint,
+    ty: GLenum,
+) {
+    // Knots are read only when the checks before them pass (as GLU reads them), and only up to softgl's bound.
+    let early = nurbs::MapType::from_enum(ty).is_none() || control.is_null() || stride < 0;
+    let k = if early || knot_count as i64 > nurbs::MAX_KNOTS as i64 {
+        vec![0.0; if early { 0 } else { nurbs::MAX_KNOTS + 1 }]
+    } else {
+        // SAFETY: the caller provides knotCount floats.
+        unsafe { read_floats(knots, knot_count as i64) }
+    };
+    let len = nurbs::curve_ctrl_len(ty, &k, stride as i64, order as i64);
+    // SAFETY: the caller provides the control points the curve has.
+    let ctrl = unsafe { float_slice(control, len) };
+    // SAFETY: the caller's contract on the callbacks.
+    unsafe { with_nurbs(n, |o| o.nurbs_curve(ty, &k, stride as i64, ctrl, order as i64, &gl_view)) }
+}
+
+/// The body of `gluNurbsSurface`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluNurbsSurface`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn gluNurbsSurface_impl(
+    n: *mut GLUnurbs,
+    s_count: GLint,
+    s_knots: *mut GLfloat,
+    t_count: GLint,
+    t_knots: *mut GLfloat,
+    s_stride: GLint,
+    t_stride: GLint,
+    control: *mut GLfloat,
+    s_order: GLint,
+    t_order: GLint,
+    ty: GLenum,
+) {
+    let early = nurbs::MapType::from_enum(ty).is_none() || s_stride < 0 || t_stride < 0;
+    let read = |p: *mut GLfloat, c: GLint| {
+        if early {
+            Vec::new()
+        } else if c as i64 > nurbs::MAX_KNOTS as i64 {
+            vec![0.0; nurbs::MAX_KNOTS + 1]
+        } else {
+            // SAFETY: the caller provides the counts of knots.
+            unsafe { read_floats(p, c as i64) }
+        }
+    };
+    let (sk, tk) = (read(s_knots, s_count), read(t_knots, t_count));
+    let strides = (s_stride as i64, t_stride as i64);
+    let len = nurbs::surface_ctrl_len(ty, &sk, &tk, strides, (s_order as i64, t_order as i64));
+    // SAFETY: the caller provides the control points the surface has.
+    let ctrl = unsafe { float_slice(control, len) };
+    // SAFETY: the caller's contract on the callbacks.
+    unsafe {
+        with_nurbs(n, |o| o.nurbs_surface(ty, &sk, &tk, strides, ctrl, s_order as i64, t_order as i64, &gl_view))
+    }
+}
+
+/// The body of `gluPwlCurve`, whose entry point `src/api.table` declares (with its documentation).
+///
+/// # Safety
+/// As `gluPwlCurve`: `data` holds `count` points `stride` floats apart.
+pub(crate) unsafe fn gluPwlCurve_impl(n: *mut GLUnurbs, count: GLint, data: *mut GLfloat, stride: GLint, ty: GLenum) {
+    let len = nurbs::pwl_len(ty, count as i64, stride as i64);
+    // SAFETY: the caller provides the points.
+    let pts = unsafe { float_slice(data, len) };
+    // SAFETY: the caller's contract on the callbacks.
+    unsafe { with_nurbs(n, |o| o.pwl_curve(ty, count as i64, pts, stride as i64, &gl_view)) }
 }

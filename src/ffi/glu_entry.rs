@@ -271,3 +271,128 @@ pub unsafe extern "C" fn gluNextContour(tess: *mut GLUtesselator, r#type: GLenum
 pub unsafe extern "C" fn gluEndPolygon(tess: *mut GLUtesselator) {
     unsafe { gluEndPolygon_impl(tess) }
 }
+
+/// gluNewNurbsRenderer: a new NURBS object (GLU_PATH_LENGTH, tolerance 50, GLU_FILL, GLU_NURBS_RENDERER, ...).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNewNurbsRenderer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNewNurbsRenderer() -> *mut GLUnurbs {
+    gluNewNurbsRenderer_impl()
+}
+
+/// gluDeleteNurbsRenderer: destroys the object.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluDeleteNurbsRenderer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn gluDeleteNurbsRenderer(nurb: *mut GLUnurbs) {
+    gluDeleteNurbsRenderer_impl(nurb)
+}
+
+/// gluNurbsProperty: sets a property, checked as Mesa's GLU checks it.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNurbsProperty.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluNurbsProperty(nurb: *mut GLUnurbs, property: GLenum, value: GLfloat) {
+    unsafe { gluNurbsProperty_impl(nurb, property, value) }
+}
+
+/// gluGetNurbsProperty: writes the property to `data` (1 float; untouched and GLU_INVALID_ENUM for an unknown one).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluGetNurbsProperty.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluGetNurbsProperty(nurb: *mut GLUnurbs, property: GLenum, data: *mut GLfloat) {
+    unsafe { gluGetNurbsProperty_impl(nurb, property, data) }
+}
+
+/// gluLoadSamplingMatrices: the modelview, projection (16 floats each) and viewport (4 integers) used when
+/// GLU_AUTO_LOAD_MATRIX is off; a NULL pointer makes the call do nothing.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluLoadSamplingMatrices.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluLoadSamplingMatrices(nurb: *mut GLUnurbs, model: *const GLfloat, perspective: *const GLfloat, view: *const GLint) {
+    unsafe { gluLoadSamplingMatrices_impl(nurb, model, perspective, view) }
+}
+
+/// gluNurbsCallback: GLU_NURBS_ERROR, or (used in GLU_NURBS_TESSELLATOR mode) GLU_NURBS_BEGIN, _VERTEX, _NORMAL,
+/// _COLOR, _TEXTURE_COORD, _END and their _DATA forms; another `which` is GLU_INVALID_ENUM.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNurbsCallback.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluNurbsCallback(nurb: *mut GLUnurbs, which: GLenum, CallBackFunc: _GLUfuncptr) {
+    unsafe { gluNurbsCallback_impl(nurb, which, CallBackFunc) }
+}
+
+/// gluNurbsCallbackData: the pointer the *_DATA callbacks receive (never read).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNurbsCallbackData.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNurbsCallbackData(nurb: *mut GLUnurbs, userData: *mut c_void) {
+    gluNurbsCallbackData_impl(nurb, userData)
+}
+
+/// gluNurbsCallbackDataEXT: as gluNurbsCallbackData (GLU_EXT_nurbs_tessellator).
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNurbsCallbackDataEXT(nurb: *mut GLUnurbs, userData: *mut c_void) {
+    gluNurbsCallbackData_impl(nurb, userData)
+}
+
+/// gluBeginSurface: starts a surface (GLU_NURBS_ERROR27 inside one, which it ends).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginSurface.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBeginSurface(nurb: *mut GLUnurbs) {
+    unsafe { gluBeginSurface_impl(nurb) }
+}
+
+/// gluEndSurface: draws the surface described (its trimmed region).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginSurface.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluEndSurface(nurb: *mut GLUnurbs) {
+    unsafe { gluEndSurface_impl(nurb) }
+}
+
+/// gluBeginCurve: starts a curve (GLU_NURBS_ERROR6 inside one, which it ends).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginCurve.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBeginCurve(nurb: *mut GLUnurbs) {
+    unsafe { gluBeginCurve_impl(nurb) }
+}
+
+/// gluEndCurve: draws the curve described (or adds it to the trim loop being described).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginCurve.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluEndCurve(nurb: *mut GLUnurbs) {
+    unsafe { gluEndCurve_impl(nurb) }
+}
+
+/// gluBeginTrim: starts a trim loop of the surface being described.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginTrim.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBeginTrim(nurb: *mut GLUnurbs) {
+    unsafe { gluBeginTrim_impl(nurb) }
+}
+
+/// gluEndTrim: ends the trim loop.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBeginTrim.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluEndTrim(nurb: *mut GLUnurbs) {
+    unsafe { gluEndTrim_impl(nurb) }
+}
+
+/// gluNurbsCurve: a NURBS curve of `order` (1..24) with `knotCount` knots and `knotCount − order` control points
+/// `stride` floats apart, of `type` GL_MAP1_VERTEX_3/_4, _NORMAL, _COLOR_4, _INDEX, _TEXTURE_COORD_1..4, or
+/// GLU_MAP1_TRIM_2/_3 inside a trim; at most 1024 knots (softgl's bound).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNurbsCurve.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluNurbsCurve(nurb: *mut GLUnurbs, knotCount: GLint, knots: *mut GLfloat, stride: GLint, control: *mut GLfloat, order: GLint, r#type: GLenum) {
+    unsafe { gluNurbsCurve_impl(nurb, knotCount, knots, stride, control, order, r#type) }
+}
+
+/// gluNurbsSurface: a NURBS surface map (GL_MAP2_VERTEX_3/_4, _NORMAL, _COLOR_4, _INDEX, _TEXTURE_COORD_1..4);
+/// control point (i, j) at `control + i·sStride + j·tStride`; at most 1024 knots per direction and 2^18 control
+/// points (softgl's bounds).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNurbsSurface.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluNurbsSurface(nurb: *mut GLUnurbs, sKnotCount: GLint, sKnots: *mut GLfloat, tKnotCount: GLint, tKnots: *mut GLfloat, sStride: GLint, tStride: GLint, control: *mut GLfloat, sOrder: GLint, tOrder: GLint, r#type: GLenum) {
+    unsafe { gluNurbsSurface_impl(nurb, sKnotCount, sKnots, tKnotCount, tKnots, sStride, tStride, control, sOrder, tOrder, r#type) }
+}
+
+/// gluPwlCurve: a piecewise-linear trim curve of `count` points `stride` floats apart (GLU_MAP1_TRIM_2: (u, v),
+/// _3: (wu, wv, w)); at most 2^14 points (softgl's bound).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluPwlCurve.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluPwlCurve(nurb: *mut GLUnurbs, count: GLint, data: *mut GLfloat, stride: GLint, r#type: GLenum) {
+    unsafe { gluPwlCurve_impl(nurb, count, data, stride, r#type) }
+}

@@ -13,6 +13,7 @@ use softgl::glu::enums::*;
 use softgl::ffi::glu::GLUquadric;
 use softgl::ffi::glu::_GLUfuncptr;
 use softgl::ffi::glu::GLUtesselator;
+use softgl::ffi::glu::GLUnurbs;
 
 /// Every GLenum value of src/enums.rs and src/glu/enums.rs.
 pub const ENUMS: &[u32] = &[
@@ -1357,6 +1358,23 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "gluBeginPolygon", begin: false, call: gluBeginPolygon },
     EntryPoint { name: "gluNextContour", begin: false, call: gluNextContour },
     EntryPoint { name: "gluEndPolygon", begin: false, call: gluEndPolygon },
+    EntryPoint { name: "gluNewNurbsRenderer", begin: false, call: gluNewNurbsRenderer },
+    EntryPoint { name: "gluDeleteNurbsRenderer", begin: false, call: gluDeleteNurbsRenderer },
+    EntryPoint { name: "gluNurbsProperty", begin: false, call: gluNurbsProperty },
+    EntryPoint { name: "gluGetNurbsProperty", begin: false, call: gluGetNurbsProperty },
+    EntryPoint { name: "gluLoadSamplingMatrices", begin: false, call: gluLoadSamplingMatrices },
+    EntryPoint { name: "gluNurbsCallback", begin: false, call: gluNurbsCallback },
+    EntryPoint { name: "gluNurbsCallbackData", begin: false, call: gluNurbsCallbackData },
+    EntryPoint { name: "gluNurbsCallbackDataEXT", begin: false, call: gluNurbsCallbackDataEXT },
+    EntryPoint { name: "gluBeginSurface", begin: false, call: gluBeginSurface },
+    EntryPoint { name: "gluEndSurface", begin: false, call: gluEndSurface },
+    EntryPoint { name: "gluBeginCurve", begin: false, call: gluBeginCurve },
+    EntryPoint { name: "gluEndCurve", begin: false, call: gluEndCurve },
+    EntryPoint { name: "gluBeginTrim", begin: false, call: gluBeginTrim },
+    EntryPoint { name: "gluEndTrim", begin: false, call: gluEndTrim },
+    EntryPoint { name: "gluNurbsCurve", begin: false, call: gluNurbsCurve },
+    EntryPoint { name: "gluNurbsSurface", begin: false, call: gluNurbsSurface },
+    EntryPoint { name: "gluPwlCurve", begin: false, call: gluPwlCurve },
     EntryPoint { name: "OSMesaCreateContext", begin: false, call: OSMesaCreateContext },
     EntryPoint { name: "OSMesaCreateContextExt", begin: false, call: OSMesaCreateContextExt },
     EntryPoint { name: "OSMesaCreateContextAttribs", begin: false, call: OSMesaCreateContextAttribs },
@@ -1375,6 +1393,7 @@ pub fn delete_object(kind: &str, p: *mut c_void) {
     match kind {
         "gluNewQuadric" => unsafe { softgl::ffi::glu::gluDeleteQuadric(p as *mut GLUquadric) },
         "gluNewTess" => unsafe { softgl::ffi::glu::gluDeleteTess(p as *mut GLUtesselator) },
+        "gluNewNurbsRenderer" => unsafe { softgl::ffi::glu::gluDeleteNurbsRenderer(p as *mut GLUnurbs) },
         _ => {}
     }
 }
@@ -6669,6 +6688,296 @@ pub fn gluEndPolygon(fz: &mut Fuzz) {
         let tess: *mut GLUtesselator = fz.object("gluNewTess") as *mut GLUtesselator;
         let args = || format!("tess={:?}", tess);
         let r = fz.call("gluEndPolygon", &args, || unsafe { softgl::ffi::glu::gluEndPolygon(tess) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluNewNurbsRenderer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let args = String::new;
+        let r = fz.call("gluNewNurbsRenderer", &args, || unsafe { softgl::ffi::glu::gluNewNurbsRenderer() });
+        fz.created_object("gluNewNurbsRenderer", r as *mut c_void);
+        return;
+    }
+}
+
+pub fn gluDeleteNurbsRenderer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let args = || format!("nurb={:?}", nurb);
+        let r = fz.call("gluDeleteNurbsRenderer", &args, || unsafe { softgl::ffi::glu::gluDeleteNurbsRenderer(nurb) });
+        fz.deleted_object("gluNewNurbsRenderer", nurb as *mut c_void);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluNurbsProperty(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let property: GLenum = fz.gl_enum();
+        let value: GLfloat = fz.gl_float();
+        let args = || format!("nurb={:?}, property={:?}, value={:?}", nurb, property, value);
+        let r = fz.call("gluNurbsProperty", &args, || unsafe { softgl::ffi::glu::gluNurbsProperty(nurb, property, value) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluGetNurbsProperty(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let property: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut data) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let data_ptr = data.ptr() as *mut GLfloat;
+        let args = || format!("nurb={:?}, property={:?}, data={:?}", nurb, property, data.describe());
+        let r = fz.call("gluGetNurbsProperty", &args, || unsafe { softgl::ffi::glu::gluGetNurbsProperty(nurb, property, data_ptr) });
+        fz.check("gluGetNurbsProperty", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluLoadSamplingMatrices(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let len_: i128 = { 16 } as i128;
+        let Some(mut model) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { 16 } as i128;
+        let Some(mut perspective) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { 4 } as i128;
+        let Some(mut view) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let model_ptr = model.ptr() as *const GLfloat;
+        let perspective_ptr = perspective.ptr() as *const GLfloat;
+        let view_ptr = view.ptr() as *const GLint;
+        let args = || format!("nurb={:?}, model={:?}, perspective={:?}, view={:?}", nurb, model.describe(), perspective.describe(), view.describe());
+        let r = fz.call("gluLoadSamplingMatrices", &args, || unsafe { softgl::ffi::glu::gluLoadSamplingMatrices(nurb, model_ptr, perspective_ptr, view_ptr) });
+        fz.check("gluLoadSamplingMatrices", "model", &model, &args);
+        fz.check("gluLoadSamplingMatrices", "perspective", &perspective, &args);
+        fz.check("gluLoadSamplingMatrices", "view", &view, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluNurbsCallback(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let which: GLenum = fz.gl_enum();
+        let CallBackFunc: _GLUfuncptr = fz.callback();
+        let args = || format!("nurb={:?}, which={:?}, CallBackFunc={:?}", nurb, which, CallBackFunc);
+        let r = fz.call("gluNurbsCallback", &args, || unsafe { softgl::ffi::glu::gluNurbsCallback(nurb, which, CallBackFunc) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluNurbsCallbackData(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let len_: i128 = { 0 } as i128;
+        let Some(mut userData) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let userData_ptr = userData.ptr() as *mut c_void;
+        let args = || format!("nurb={:?}, userData={:?}", nurb, userData.describe());
+        let r = fz.call("gluNurbsCallbackData", &args, || unsafe { softgl::ffi::glu::gluNurbsCallbackData(nurb, userData_ptr) });
+        fz.check("gluNurbsCallbackData", "userData", &userData, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluNurbsCallbackDataEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let len_: i128 = { 0 } as i128;
+        let Some(mut userData) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let userData_ptr = userData.ptr() as *mut c_void;
+        let args = || format!("nurb={:?}, userData={:?}", nurb, userData.describe());
+        let r = fz.call("gluNurbsCallbackDataEXT", &args, || unsafe { softgl::ffi::glu::gluNurbsCallbackDataEXT(nurb, userData_ptr) });
+        fz.check("gluNurbsCallbackDataEXT", "userData", &userData, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluBeginSurface(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let args = || format!("nurb={:?}", nurb);
+        let r = fz.call("gluBeginSurface", &args, || unsafe { softgl::ffi::glu::gluBeginSurface(nurb) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluEndSurface(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let args = || format!("nurb={:?}", nurb);
+        let r = fz.call("gluEndSurface", &args, || unsafe { softgl::ffi::glu::gluEndSurface(nurb) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluBeginCurve(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let args = || format!("nurb={:?}", nurb);
+        let r = fz.call("gluBeginCurve", &args, || unsafe { softgl::ffi::glu::gluBeginCurve(nurb) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluEndCurve(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let args = || format!("nurb={:?}", nurb);
+        let r = fz.call("gluEndCurve", &args, || unsafe { softgl::ffi::glu::gluEndCurve(nurb) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluBeginTrim(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let args = || format!("nurb={:?}", nurb);
+        let r = fz.call("gluBeginTrim", &args, || unsafe { softgl::ffi::glu::gluBeginTrim(nurb) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluEndTrim(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let args = || format!("nurb={:?}", nurb);
+        let r = fz.call("gluEndTrim", &args, || unsafe { softgl::ffi::glu::gluEndTrim(nurb) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluNurbsCurve(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let knotCount: GLint = fz.gl_int();
+        let stride: GLint = fz.gl_int();
+        let order: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { knotCount } as i128;
+        let Some(mut knots) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { nurbs_curve_len(knotCount, stride, order, r#type) } as i128;
+        let Some(mut control) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let knots_ptr = knots.ptr() as *mut GLfloat;
+        let control_ptr = control.ptr() as *mut GLfloat;
+        let args = || format!("nurb={:?}, knotCount={:?}, knots={:?}, stride={:?}, control={:?}, order={:?}, r#type={:?}", nurb, knotCount, knots.describe(), stride, control.describe(), order, r#type);
+        let r = fz.call("gluNurbsCurve", &args, || unsafe { softgl::ffi::glu::gluNurbsCurve(nurb, knotCount, knots_ptr, stride, control_ptr, order, r#type) });
+        fz.check("gluNurbsCurve", "knots", &knots, &args);
+        fz.check("gluNurbsCurve", "control", &control, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluNurbsSurface(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let sKnotCount: GLint = fz.gl_int();
+        let tKnotCount: GLint = fz.gl_int();
+        let sStride: GLint = fz.gl_int();
+        let tStride: GLint = fz.gl_int();
+        let sOrder: GLint = fz.gl_int();
+        let tOrder: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { sKnotCount } as i128;
+        let Some(mut sKnots) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { tKnotCount } as i128;
+        let Some(mut tKnots) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { nurbs_surface_len(sKnotCount, tKnotCount, sStride, tStride, sOrder, tOrder, r#type) } as i128;
+        let Some(mut control) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let sKnots_ptr = sKnots.ptr() as *mut GLfloat;
+        let tKnots_ptr = tKnots.ptr() as *mut GLfloat;
+        let control_ptr = control.ptr() as *mut GLfloat;
+        let args = || format!("nurb={:?}, sKnotCount={:?}, sKnots={:?}, tKnotCount={:?}, tKnots={:?}, sStride={:?}, tStride={:?}, control={:?}, sOrder={:?}, tOrder={:?}, r#type={:?}", nurb, sKnotCount, sKnots.describe(), tKnotCount, tKnots.describe(), sStride, tStride, control.describe(), sOrder, tOrder, r#type);
+        let r = fz.call("gluNurbsSurface", &args, || unsafe { softgl::ffi::glu::gluNurbsSurface(nurb, sKnotCount, sKnots_ptr, tKnotCount, tKnots_ptr, sStride, tStride, control_ptr, sOrder, tOrder, r#type) });
+        fz.check("gluNurbsSurface", "sKnots", &sKnots, &args);
+        fz.check("gluNurbsSurface", "tKnots", &tKnots, &args);
+        fz.check("gluNurbsSurface", "control", &control, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluPwlCurve(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let nurb: *mut GLUnurbs = fz.object("gluNewNurbsRenderer") as *mut GLUnurbs;
+        let count: GLint = fz.gl_int();
+        let stride: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { nurbs_pwl_len(count, stride, r#type) } as i128;
+        let Some(mut data) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let data_ptr = data.ptr() as *mut GLfloat;
+        let args = || format!("nurb={:?}, count={:?}, data={:?}, stride={:?}, r#type={:?}", nurb, count, data.describe(), stride, r#type);
+        let r = fz.call("gluPwlCurve", &args, || unsafe { softgl::ffi::glu::gluPwlCurve(nurb, count, data_ptr, stride, r#type) });
+        fz.check("gluPwlCurve", "data", &data, &args);
         let _ = r;
         return;
     }

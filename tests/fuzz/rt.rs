@@ -765,3 +765,35 @@ pub fn map_values(target: GLenum, query: GLenum) -> i128 {
     let ctx = unsafe { &(*p).ctx };
     ctx.state().eval_maps.get(target, query).map_or(0, |m| m.values.len() as i128)
 }
+
+/// The dimension of a NURBS map type (0 for an unknown one).
+fn nurbs_dim(ty: GLenum) -> i128 {
+    softgl::glu::nurbs::MapType::from_enum(ty).map_or(0, |t| t.dim as i128)
+}
+
+/// gluNurbsCurve: an upper bound of the floats it reads at `control` (whatever the knots).
+pub fn nurbs_curve_len(knots: GLint, stride: GLint, order: GLint, ty: GLenum) -> i128 {
+    if !(1..=24).contains(&order) || knots < 2 * order || knots as usize > softgl::glu::nurbs::MAX_KNOTS || stride < 0 {
+        return 0;
+    }
+    (knots - order - 1) as i128 * stride as i128 + nurbs_dim(ty)
+}
+
+/// gluNurbsSurface: an upper bound of the floats it reads at `control`.
+#[allow(clippy::too_many_arguments)]
+pub fn nurbs_surface_len(sk: GLint, tk: GLint, ss: GLint, ts: GLint, so: GLint, to: GLint, ty: GLenum) -> i128 {
+    let ok = |k: GLint, o: GLint| (1..=24).contains(&o) && k >= 2 * o && k as usize <= softgl::glu::nurbs::MAX_KNOTS;
+    if !ok(sk, so) || !ok(tk, to) || ss < 0 || ts < 0 {
+        return 0;
+    }
+    let (nu, nv) = ((sk - so) as i128, (tk - to) as i128);
+    if nu * nv > softgl::glu::nurbs::MAX_CONTROL_POINTS as i128 {
+        return 0;
+    }
+    (nu - 1) * ss as i128 + (nv - 1) * ts as i128 + nurbs_dim(ty)
+}
+
+/// gluPwlCurve: the floats it reads at `data`.
+pub fn nurbs_pwl_len(count: GLint, stride: GLint, ty: GLenum) -> i128 {
+    softgl::glu::nurbs::pwl_len(ty, count as i64, stride as i64) as i128
+}

@@ -318,6 +318,53 @@ pub struct Nurbs {
     trim_curves: Vec<TrimCurve>,
 }
 
+/// softgl's bound on the control points of one surface map.
+pub const MAX_CONTROL_POINTS: usize = 1 << 18;
+
+/// The floats gluNurbsCurve reads at `ctlarray` (0 when it reads none: a check fails first).
+pub fn curve_ctrl_len(ty: u32, knots: &[f64], stride: i64, order: i64) -> usize {
+    match MapType::from_enum(ty) {
+        Some(t) if stride >= 0 && knots.len() <= MAX_KNOTS && spline::validate(knots, order).is_ok() => {
+            (knots.len() - order as usize - 1) * stride as usize + t.dim
+        }
+        _ => 0,
+    }
+}
+
+/// The floats gluNurbsSurface reads at `ctlarray` (0 when it reads none).
+pub fn surface_ctrl_len(ty: u32, uknots: &[f64], vknots: &[f64], strides: (i64, i64), orders: (i64, i64)) -> usize {
+    let ok = |k: &[f64], o: i64| k.len() <= MAX_KNOTS && spline::validate(k, o).is_ok();
+    match MapType::from_enum(ty) {
+        Some(t) if strides.0 >= 0 && strides.1 >= 0 && ok(uknots, orders.0) && ok(vknots, orders.1) => {
+            let (nu, nv) = (uknots.len() - orders.0 as usize, vknots.len() - orders.1 as usize);
+            if nu * nv > MAX_CONTROL_POINTS {
+                return 0;
+            }
+            (nu - 1) * strides.0 as usize + (nv - 1) * strides.1 as usize + t.dim
+        }
+        _ => 0,
+    }
+}
+
+/// The floats gluPwlCurve reads at `data` (0 when it reads none).
+pub fn pwl_len(ty: u32, count: i64, stride: i64) -> usize {
+    match MapType::from_enum(ty) {
+        Some(t) if t.kind == MapKind::Trim && count > 0 && stride >= 0 && count as usize <= MAX_TRIM_POINTS => {
+            (count as usize - 1) * stride as usize + t.dim
+        }
+        _ => 0,
+    }
+}
+
+/// A control point's `dim` floats at `at` (missing values read as 0).
+fn point(data: &[f32], at: usize, dim: usize) -> [f64; 4] {
+    let mut p = [0.0; 4];
+    for (k, x) in p.iter_mut().enumerate().take(dim) {
+        *x = data.get(at + k).map_or(0.0, |&v| v as f64);
+    }
+    p
+}
+
 /// GLU_NURBS_ERRORn.
 fn nurbs_error(n: u32) -> Event {
     Event::Error(GLU_NURBS_ERROR1 + n - 1)
@@ -365,7 +412,9 @@ impl Nurbs {
             GLU_AUTO_LOAD_MATRIX => p.auto_load_matrix = value != 0.0,
             GLU_NURBS_MODE => {
                 if value == GLU_NURBS_TESSELLATOR as f32 {
+                    // Mesa's GLU turns GLU_AUTO_LOAD_MATRIX off with it (and back to the renderer leaves it off).
                     p.tessellator = true;
+                    p.auto_load_matrix = false;
                 } else if value == GLU_NURBS_RENDERER as f32 {
                     p.tessellator = false;
                 } else {
@@ -461,8 +510,16 @@ impl Nurbs {
         out
     }
 
-    /// gluPwlCurve: `points` are the curve's (u, v) or (u, v, w) values as given, `dim` 2 or 3.
-    pub fn pwl_curve(&mut self, ty: u32, count: i64, points: &[[f64; 3]], view: &dyn Fn() -> View) -> Vec<Event> {
+    /// gluPwlCurve: `data` holds `count` points of 2 (GLU_MAP1_TRIM_2) or 3 (GLU_MAP1_TRIM_3) floats, `stride`
+    /// floats apart (None: a NULL pointer, GLU_NURBS_ERROR36, where Mesa's GLU would crash).
+    pub fn pwl_curve(
+        &mut self,
+        ty: u32,
+        count: i64,
+        data: Option<&[f32]>,
+        stride: i64,
+        view: &dyn Fn() -> View,
+    ) -> Vec<Event> {
         let Some(t) = MapType::from_enum(ty) else {
             self.valid = false;
             return vec![nurbs_error(35)];
@@ -475,6 +532,29 @@ impl Nurbs {
             self.valid = false;
             return vec![nurbs_error(33)];
         }
+        if stride < 0 {
+            self.valid = false;
+            return vec![nurbs_error(34)];
+        }
+        if count as usize > MAX_TRIM_POINTS {
+            self.valid = false;
+            return vec![Event::Error(GLU_OUT_OF_MEMORY)];
+        }
+        let data = match data {
+            Some(d) => d,
+            None if count == 0 => &[][..],
+            None => {
+                self.valid = false;
+                return vec![nurbs_error(36)];
+            }
+        };
+        let at = |i: usize| data.get(i).map_or(0.0, |&x| x as f64);
+        let pts: Vec<[f64; 2]> = (0..count as usize)
+            .map(|i| {
+                let b = i * stride as usize;
+                if t.rational { [at(b) / at(b + 2), at(b + 1) / at(b + 2)] } else { [at(b), at(b + 1)] }
+            })
+            .collect();
         if !self.in_trim {
             return vec![nurbs_error(19)];
         }
@@ -489,7 +569,6 @@ impl Nurbs {
             self.valid = false;
             return out;
         }
-        let pts = points.iter().map(|p| if t.rational { [p[0] / p[2], p[1] / p[2]] } else { [p[0], p[1]] }).collect();
         self.curve_desc.pwl.push(pts);
         if implicit {
             out.extend(self.end_curve(view));
@@ -497,14 +576,15 @@ impl Nurbs {
         out
     }
 
-    /// gluNurbsCurve: validated as GLU validates it (type, NULL control points, negative stride, knots).
+    /// gluNurbsCurve: validated as GLU validates it (type, NULL control points, negative stride, knots); `ctrl`
+    /// holds the `knots.len() − order` control points, `stride` floats apart ([`curve_ctrl_len`] floats).
     pub fn nurbs_curve(
         &mut self,
         ty: u32,
         knots: &[f64],
-        order: i64,
-        ctrl: Option<Vec<[f64; 4]>>,
         stride: i64,
+        ctrl: Option<&[f32]>,
+        order: i64,
         view: &dyn Fn() -> View,
     ) -> Vec<Event> {
         let Some(t) = MapType::from_enum(ty) else {
@@ -519,10 +599,16 @@ impl Nurbs {
             self.valid = false;
             return vec![nurbs_error(34)];
         }
+        if knots.len() > MAX_KNOTS {
+            self.valid = false;
+            return vec![Event::Error(GLU_OUT_OF_MEMORY)];
+        }
         if let Err(e) = spline::validate(knots, order) {
             return vec![nurbs_error(e)];
         }
-        let map = CurveMap { ty: t, knots: KnotVector { knots: knots.to_vec(), order: order as usize }, ctrl };
+        let kv = KnotVector { knots: knots.to_vec(), order: order as usize };
+        let ctrl = (0..kv.count()).map(|i| point(ctrl, i * stride as usize, t.dim)).collect();
+        let map = CurveMap { ty: t, knots: kv, ctrl };
         let mut out = Vec::new();
         if !self.in_curve() {
             out.extend(self.begin_curve(view));
@@ -569,17 +655,18 @@ impl Nurbs {
         render::curve(&self.props, &v, &desc.nurbs)
     }
 
-    /// gluNurbsSurface.
+    /// gluNurbsSurface: control point (i, j) (i along u = s) at `ctrl[i·s_stride + j·t_stride ..]`
+    /// ([`surface_ctrl_len`] floats; None: NULL, GLU_NURBS_ERROR36, where Mesa's GLU would crash).
     #[allow(clippy::too_many_arguments)]
     pub fn nurbs_surface(
         &mut self,
         ty: u32,
         uknots: &[f64],
         vknots: &[f64],
+        strides: (i64, i64),
+        ctrl: Option<&[f32]>,
         uorder: i64,
         vorder: i64,
-        strides: (i64, i64),
-        ctrl: Option<Vec<[f64; 4]>>,
         view: &dyn Fn() -> View,
     ) -> Vec<Event> {
         let Some(t) = MapType::from_enum(ty) else {
@@ -589,6 +676,10 @@ impl Nurbs {
         if strides.0 < 0 || strides.1 < 0 {
             self.valid = false;
             return vec![nurbs_error(34)];
+        }
+        if uknots.len() > MAX_KNOTS || vknots.len() > MAX_KNOTS {
+            self.valid = false;
+            return vec![Event::Error(GLU_OUT_OF_MEMORY)];
         }
         if let Err(e) = spline::validate(uknots, uorder) {
             return vec![nurbs_error(e)];
@@ -600,12 +691,18 @@ impl Nurbs {
             self.valid = false;
             return vec![nurbs_error(36)];
         };
-        let map = SurfaceMap {
-            ty: t,
-            u: KnotVector { knots: uknots.to_vec(), order: uorder as usize },
-            v: KnotVector { knots: vknots.to_vec(), order: vorder as usize },
-            ctrl,
-        };
+        let u = KnotVector { knots: uknots.to_vec(), order: uorder as usize };
+        let v = KnotVector { knots: vknots.to_vec(), order: vorder as usize };
+        if u.count() * v.count() > MAX_CONTROL_POINTS {
+            self.valid = false;
+            return vec![Event::Error(GLU_OUT_OF_MEMORY)];
+        }
+        let (ss, ts) = (strides.0 as usize, strides.1 as usize);
+        let ctrl = (0..u.count())
+            .flat_map(|i| (0..v.count()).map(move |j| (i, j)))
+            .map(|(i, j)| point(ctrl, i * ss + j * ts, t.dim))
+            .collect();
+        let map = SurfaceMap { ty: t, u, v, ctrl };
         let mut out = Vec::new();
         if !self.in_surface() {
             out.extend(self.begin_surface(view));

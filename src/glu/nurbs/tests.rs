@@ -160,7 +160,7 @@ fn rational_quadratic_circle_is_exact() {
     n.props.sampling_method = SamplingMethod::DomainDistance;
     n.props.u_step = 200.0;
     let view = View::default;
-    let mut out = n.nurbs_curve(GL_MAP1_VERTEX_4, &knots, 3, Some(ctrl), 4, &view);
+    let mut out = render_curve_f64(&mut n, GL_MAP1_VERTEX_4, &knots, 3, ctrl, &view);
     out.retain(|e| matches!(e, Event::Vertex(_)));
     assert!(out.len() > 700);
     for e in out {
@@ -206,7 +206,7 @@ fn state_machine_errors() {
     assert_eq!(codes(n.begin_curve(&view)), Vec::<u32>::new());
     assert_eq!(codes(n.begin_curve(&view)), [6, 9]);
     assert_eq!(codes(n.end_curve(&view)), [9]);
-    assert_eq!(codes(n.pwl_curve(GLU_MAP1_TRIM_2, 2, &[[0.0; 3]; 2], &view)), [19]);
+    assert_eq!(codes(n.pwl_curve(GLU_MAP1_TRIM_2, 2, Some(&[0.0; 4]), 2, &view)), [19]);
     assert_eq!(n.get_property(GLU_SAMPLING_TOLERANCE), Ok(50.0));
     assert_eq!(n.set_property(GLU_DISPLAY_MODE, 5.0), [Event::Error(GLU_INVALID_VALUE)]);
     assert_eq!(n.set_property(GLU_NURBS_MODE, 5.0), [Event::Error(GLU_INVALID_ENUM)]);
@@ -223,19 +223,21 @@ fn path_length_steps_follow_glu() {
         n.props.sampling_tolerance = tol;
         let v = View { viewport: [0, 0, 400, 400], ..View::default() };
         let view = move || v;
-        let out = n.nurbs_curve(GL_MAP1_VERTEX_3, &knots, 4, Some(ctrl.clone()), 3, &view);
+        let flat: Vec<f32> = ctrl.iter().flat_map(|p| [p[0] as f32, p[1] as f32, p[2] as f32]).collect();
+        let out = n.nurbs_curve(GL_MAP1_VERTEX_3, &knots, 3, Some(&flat), 4, &view);
         assert_eq!(out.iter().filter(|e| matches!(e, Event::Vertex(_))).count(), want);
     }
 }
 
 fn flat_surface(n: &mut Nurbs, view: &dyn Fn() -> View, trims: &[Vec<[f64; 3]>]) -> Vec<Event> {
     let k = [0.0, 0.0, 1.0, 1.0];
-    let ctrl = vec![[0.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0], [1.0, 1.0, 0.0, 0.0]];
+    let ctrl = [0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0];
     let mut out = n.begin_surface(view);
-    out.extend(n.nurbs_surface(GL_MAP2_VERTEX_3, &k, &k, 2, 2, (6, 3), Some(ctrl), view));
+    out.extend(n.nurbs_surface(GL_MAP2_VERTEX_3, &k, &k, (6, 3), Some(&ctrl), 2, 2, view));
     for t in trims {
         out.extend(n.begin_trim(view));
-        out.extend(n.pwl_curve(GLU_MAP1_TRIM_2, t.len() as i64, t, view));
+        let flat: Vec<f32> = t.iter().flat_map(|p| [p[0] as f32, p[1] as f32]).collect();
+        out.extend(n.pwl_curve(GLU_MAP1_TRIM_2, t.len() as i64, Some(&flat), 2, view));
         out.extend(n.end_trim());
     }
     out.extend(n.end_surface(view));
@@ -288,7 +290,7 @@ fn trimming_cuts_out_the_hole() {
     // A clockwise diamond hole of area 2 · 0.3² = 0.18.
     let hole = vec![[0.5, 0.2, 0.0], [0.2, 0.5, 0.0], [0.5, 0.8, 0.0], [0.8, 0.5, 0.0], [0.5, 0.2, 0.0]];
     let out = flat_surface(&mut n, &view, &[outer.clone(), hole.clone()]);
-    assert!((area(&out) - 0.82).abs() < 1e-9, "{}", area(&out));
+    assert!((area(&out) - 0.82).abs() < 1e-6, "{}", area(&out));
     // The hole alone (no outer loop): only winding 0 and -1, nothing inside.
     let out = flat_surface(&mut n, &view, &[hole]);
     assert!(area(&out).abs() < 1e-12);
@@ -302,9 +304,15 @@ fn huge_descriptions_are_bounded() {
     n.props.u_step = 1e30;
     n.props.v_step = 1e30;
     let k = [0.0, 0.0, 1.0, 1.0];
-    let ctrl = vec![[0.0; 4]; 4];
+    let ctrl = [0.0; 12];
     let t = std::time::Instant::now();
-    let out = n.nurbs_surface(GL_MAP2_VERTEX_3, &k, &k, 2, 2, (6, 3), Some(ctrl), &view);
+    let out = n.nurbs_surface(GL_MAP2_VERTEX_3, &k, &k, (6, 3), Some(&ctrl), 2, 2, &view);
     assert!(out.iter().filter(|e| matches!(e, Event::Vertex(_))).count() <= 2 * MAX_VERTICES);
     assert!(t.elapsed().as_secs_f64() < 5.0);
+}
+
+/// Draws a curve from f64 control points (the f32 interface would round the circle's √½ weights).
+fn render_curve_f64(n: &mut Nurbs, ty: u32, knots: &[f64], order: usize, ctrl: Vec<[f64; 4]>, view: &dyn Fn() -> View) -> Vec<Event> {
+    let map = CurveMap { ty: MapType::from_enum(ty).unwrap(), knots: KnotVector { knots: knots.to_vec(), order }, ctrl };
+    render::curve(&n.props, &view(), &[map])
 }
