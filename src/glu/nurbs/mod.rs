@@ -390,7 +390,13 @@ impl Nurbs {
         let v = value as f64;
         match property {
             GLU_SAMPLING_METHOD => match SamplingMethod::from_enum(value as u32).filter(|_| value == value.trunc()) {
-                Some(m) => p.sampling_method = m,
+                Some(m) => {
+                    p.sampling_method = m;
+                    // Mesa's GLU turns GLU_AUTO_LOAD_MATRIX off with the object-space methods.
+                    if !m.projected() && m != SamplingMethod::DomainDistance {
+                        p.auto_load_matrix = false;
+                    }
+                }
                 None => return vec![Event::Error(GLU_INVALID_VALUE)],
             },
             GLU_SAMPLING_TOLERANCE => p.sampling_tolerance = v,
@@ -412,9 +418,7 @@ impl Nurbs {
             GLU_AUTO_LOAD_MATRIX => p.auto_load_matrix = value != 0.0,
             GLU_NURBS_MODE => {
                 if value == GLU_NURBS_TESSELLATOR as f32 {
-                    // Mesa's GLU turns GLU_AUTO_LOAD_MATRIX off with it (and back to the renderer leaves it off).
                     p.tessellator = true;
-                    p.auto_load_matrix = false;
                 } else if value == GLU_NURBS_RENDERER as f32 {
                     p.tessellator = false;
                 } else {
