@@ -6,7 +6,10 @@
 //!   it equals the clear colour (the most frequent colour of the OSMesa image) on exactly one side. The test passes
 //!   when the largest per-channel difference over the other pixels is at most `max-diff` and the only-one count is at
 //!   most `coverage`, both declared in the program by a comment line `softgl-test: max-diff=N coverage=M`
-//!   (defaults 1 and 0).
+//!   (defaults 1 and 0). A third key, `psnr=P`, also requires the peak signal-to-noise ratio of the softgl image
+//!   against the OSMesa one (RGB, over all pixels, 10·log10(255²/MSE) dB) to be at least P: for programs whose
+//!   geometry legitimately differs from Mesa's (GLU's NURBS tessellation), whose figures are then measured and
+//!   written in the program's header.
 //! * Text (`*.txt`) must match exactly, line by line.
 //! * The softgl side must exit 0 within 60 s; a crash, a timeout or a non-zero exit fails the program.
 //!
@@ -15,6 +18,7 @@
 //! * `SOFTGL_CTEST_SELF=1` builds both sides against OSMesa, to validate the runner and the programs (every program
 //!   must then pass, which also shows that each is deterministic).
 //! * `CC` overrides the C compiler (default `cc`).
+//! * `SOFTGL_CTEST_STATS=1` prints every image's figures (max, over-1 share, only-one, PSNR), passing or not.
 //!
 //! A failing image writes `target/c_tests/failures/NAME_IMAGE.png`: OSMesa | difference (amplified) | softgl.
 
@@ -67,6 +71,8 @@ struct Env {
 struct Tolerance {
     max_diff: u32,
     coverage: u64,
+    /// The least PSNR (dB) required, if declared.
+    psnr: Option<f64>,
 }
 
 /// What comparing one program's outputs found.
@@ -93,6 +99,8 @@ struct ImageStats {
     max_diff: u32,
     over1: u64,
     only_one: u64,
+    /// PSNR of softgl's image against OSMesa's (RGB, dB; infinite when identical).
+    psnr: f64,
 }
 
 #[test]
@@ -146,11 +154,25 @@ fn c_programs_match_osmesa() {
             if !ok {
                 let _ = writeln!(
                     report,
-                    "image {image}: max={} over1={:.2}% only-one={} (see {})",
+                    "image {image}: max={} over1={:.2}% only-one={} psnr={:.2} (see {})",
                     st.max_diff,
                     percent(st.over1, st.pixels),
                     st.only_one,
+                    st.psnr,
                     failure_png(&env, name, image).display()
+                );
+            }
+        }
+    }
+    if std::env::var_os("SOFTGL_CTEST_STATS").is_some() {
+        for (name, outcome) in results.iter() {
+            for (image, st, _) in &outcome.images {
+                println!(
+                    "stats {name}/{image}: max={} over1={:.3}% only-one={} psnr={:.2}",
+                    st.max_diff,
+                    percent(st.over1, st.pixels),
+                    st.only_one,
+                    st.psnr
                 );
             }
         }
@@ -239,12 +261,14 @@ fn stem(p: &Path) -> String {
 /// Reads `softgl-test: max-diff=N coverage=M` from the source.
 fn tolerance(src: &Path) -> Tolerance {
     let text = fs::read_to_string(src).unwrap_or_default();
-    let mut t = Tolerance { max_diff: 1, coverage: 0 };
+    let mut t = Tolerance { max_diff: 1, coverage: 0, psnr: None };
     if let Some(line) = text.lines().find(|l| l.contains("softgl-test:")) {
         let rest = &line[line.find("softgl-test:").unwrap() + "softgl-test:".len()..];
         for word in rest.split_whitespace() {
             if let Some(v) = word.strip_prefix("max-diff=") {
                 t.max_diff = v.parse().unwrap_or_else(|_| panic!("{}: bad max-diff {v:?}", src.display()));
+            } else if let Some(v) = word.strip_prefix("psnr=") {
+                t.psnr = Some(v.parse().unwrap_or_else(|_| panic!("{}: bad psnr {v:?}", src.display())));
             } else if let Some(v) = word.strip_prefix("coverage=") {
                 t.coverage = v.parse().unwrap_or_else(|_| panic!("{}: bad coverage {v:?}", src.display()));
             }
@@ -418,8 +442,11 @@ fn compare_dirs(env: &Env, name: &str, tol: Tolerance, osmesa: &Path, softgl: &P
                         max_diff: d.max as u32,
                         over1: (d.over1 * pixels as f64).round() as u64,
                         only_one: d.only_one as u64,
+                        psnr: psnr(&ia, &ib),
                     };
-                    let ok = st.max_diff <= tol.max_diff && st.only_one <= tol.coverage;
+                    let ok = st.max_diff <= tol.max_diff
+                        && st.only_one <= tol.coverage
+                        && tol.psnr.is_none_or(|p| st.psnr >= p);
                     if !ok {
                         let path = failure_png(env, name, image);
                         let written = fs::create_dir_all(path.parent().unwrap())
@@ -526,6 +553,22 @@ fn line_diff(a: &str, b: &str) -> String {
     out
 }
 
+/// The PSNR of `b` against `a` over the RGB channels (dB; infinite when equal).
+fn psnr(a: &Image, b: &Image) -> f64 {
+    let (mut sum, mut n) = (0.0f64, 0u64);
+    for y in 0..a.height {
+        for x in 0..a.width {
+            let (p, q) = (a.pixel(x, y), b.pixel(x, y));
+            for c in 0..3 {
+                let d = p[c] as f64 - q[c] as f64;
+                sum += d * d;
+                n += 1;
+            }
+        }
+    }
+    if sum == 0.0 { f64::INFINITY } else { 10.0 * (255.0f64 * 255.0 * n as f64 / sum).log10() }
+}
+
 fn percent(n: u64, total: u64) -> f64 {
     if total == 0 { 0.0 } else { 100.0 * n as f64 / total as f64 }
 }
@@ -534,8 +577,9 @@ fn summary_line(name: &str, o: &Outcome) -> String {
     let verdict = if o.passed() { "PASS" } else { "FAIL" };
     let mut parts = Vec::new();
     if !o.images.is_empty() {
-        let mut total = ImageStats::default();
+        let mut total = ImageStats { psnr: f64::INFINITY, ..ImageStats::default() };
         for (_, st, _) in &o.images {
+            total.psnr = total.psnr.min(st.psnr);
             total.pixels += st.pixels;
             total.max_diff = total.max_diff.max(st.max_diff);
             total.over1 += st.over1;
@@ -547,6 +591,9 @@ fn summary_line(name: &str, o: &Outcome) -> String {
             percent(total.over1, total.pixels),
             total.only_one
         ));
+        if total.psnr.is_finite() {
+            parts.push(format!("psnr={:.1}", total.psnr));
+        }
     }
     if o.text_ok + o.text_diffs.len() > 0 {
         parts.push(if o.text_diffs.is_empty() { "text ok".to_string() } else { "text DIFFERS".to_string() });

@@ -12,9 +12,9 @@
 pub use super::glu_entry::*;
 use super::types::*;
 use super::{current_ptr, gl, read_array, with_current};
+use crate::command::Command;
 use crate::glu;
 use crate::glu::enums::*;
-use crate::command::Command;
 use crate::glu::nurbs::{self, Nurbs};
 use crate::glu::quadric::{Discard, GlCalls, Quadric, QuadricError};
 use crate::glu::tess::{self, Event, Tessellator, Vertex};
@@ -929,6 +929,14 @@ unsafe fn replay_nurbs(events: &[nurbs::Event], cb: &NurbsCallbacks, data: usize
                         E::Normal(n) => Command::Normal(Vec3::from_array(n)),
                         E::Color(c) => Command::Color(Vec4::from_array(c)),
                         E::TexCoord(t, n) => Command::TexCoord(0, Vec4::from_array(tex4(t, n))),
+                        E::SaveCurrent => {
+                            Command::PushAttrib(crate::enums::GL_CURRENT_BIT | crate::enums::GL_LIGHTING_BIT)
+                        }
+                        E::RestoreCurrent | E::RestorePolygonMode => Command::PopAttrib,
+                        E::LinePolygonMode => {
+                            let _ = os.ctx.submit(Command::PushAttrib(crate::enums::GL_POLYGON_BIT));
+                            Command::PolygonMode(crate::state::Face::FrontAndBack, crate::state::PolygonMode::Line)
+                        }
                         E::Error(_) => continue,
                     };
                     let _ = os.ctx.submit(cmd);
@@ -973,7 +981,7 @@ unsafe fn replay_nurbs(events: &[nurbs::Event], cb: &NurbsCallbacks, data: usize
                         let mut v = tex4(t, n);
                         call_array(cb.tex_coord, cb.tex_coord_data, &mut v, ud);
                     }
-                    E::Error(_) => {}
+                    E::Error(_) | E::SaveCurrent | E::RestoreCurrent | E::LinePolygonMode | E::RestorePolygonMode => {}
                 }
             }
         }
@@ -1241,9 +1249,7 @@ pub(crate) unsafe fn gluNurbsSurface_impl(
     // SAFETY: the caller provides the control points the surface has.
     let ctrl = unsafe { float_slice(control, len) };
     // SAFETY: the caller's contract on the callbacks.
-    unsafe {
-        with_nurbs(n, |o| o.nurbs_surface(ty, &sk, &tk, strides, ctrl, s_order as i64, t_order as i64, &gl_view))
-    }
+    unsafe { with_nurbs(n, |o| o.nurbs_surface(ty, &sk, &tk, strides, ctrl, s_order as i64, t_order as i64, &gl_view)) }
 }
 
 /// The body of `gluPwlCurve`, whose entry point `src/api.table` declares (with its documentation).

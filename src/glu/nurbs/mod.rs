@@ -283,6 +283,17 @@ pub enum Event {
     TexCoord([f32; 4], u8),
     /// glEnd / GLU_NURBS_END.
     End,
+    /// Around a curve or surface with colour, normal or texture maps: the current values (and the material
+    /// GL_COLOR_MATERIAL makes track the colour) are saved (glPushAttrib(GL_CURRENT_BIT | GL_LIGHTING_BIT)) and
+    /// then restored, since GL's evaluators, which Mesa's GLU draws with, leave them as they were.
+    SaveCurrent,
+    /// See `SaveCurrent`.
+    RestoreCurrent,
+    /// GLU_OUTLINE_POLYGON in GLU_NURBS_RENDERER mode: the polygon mode is saved and set to GL_LINE for both faces
+    /// (Mesa's GLU draws the tessellation in polygon mode GL_LINE), restored by `RestorePolygonMode`.
+    LinePolygonMode,
+    /// See `LinePolygonMode`.
+    RestorePolygonMode,
 }
 
 /// Where a surface description stands (GLU's inSurface: 0, 1, or 2 for the implicit one).

@@ -2,6 +2,9 @@
 //! `Patch::getstepsize`, `Subdivider::samplingSplit` and `Slicer::slice_new` rules), grids of triangle strips,
 //! trimming by the trim loops' winding numbers, the outline display modes, culling, and the vertex budget.
 
+// Index loops over control nets and coordinates read as the formulas do.
+#![allow(clippy::needless_range_loop)]
+
 use super::spline::{BezierCurve, BezierPatch, KnotVector};
 use super::*;
 use crate::glu::tess::{Event as TessEvent, Tessellator, Vertex as TessVertex, WindingRule};
@@ -179,6 +182,10 @@ pub(super) fn curve(props: &Properties, view: &View, maps: &[CurveMap]) -> Vec<E
     let budget = MAX_VERTICES.min(WORK / cost.max(1)) as f64;
     let scale = if total > budget { budget / total } else { 1.0 };
     let mut out = Vec::new();
+    let save = attrs.iter().any(|m| m.ty.kind != MapKind::Index);
+    if save {
+        out.push(Event::SaveCurrent);
+    }
     for (bez, (sa, sb), pieces) in segments {
         for (a, b, n) in pieces {
             let n = ((n as f64 * scale) as usize).max(1);
@@ -190,6 +197,9 @@ pub(super) fn curve(props: &Properties, view: &View, maps: &[CurveMap]) -> Vec<E
             }
             out.push(Event::End);
         }
+    }
+    if save {
+        out.push(Event::RestoreCurrent);
     }
     out
 }
@@ -632,16 +642,35 @@ pub(super) fn surface(props: &Properties, view: &View, maps: &[SurfaceMap], trim
     let has_normal = attrs.iter().any(|m| m.ty.kind == MapKind::Normal);
     let ev = Evaluator { attrs, auto_normal: view.auto_normal && !has_normal };
     let mut out = Vec::new();
+    let save = ev.attrs.iter().any(|m| m.ty.kind != MapKind::Index);
+    if save {
+        out.push(Event::SaveCurrent);
+    }
     if props.display_mode == DisplayMode::OutlinePatch {
         outline_patches(&ev, vm, &pieces, &loops, trims.is_empty(), &mut out);
+        if save {
+            out.push(Event::RestoreCurrent);
+        }
         return out;
     }
     let mut tess: Tessellator<usize, ()> = Tessellator::new();
     tess.set_winding_rule(WindingRule::Positive);
     tess.normal(0.0, 0.0, 1.0);
-    let lines = props.display_mode == DisplayMode::OutlinePolygon;
+    // GLU_OUTLINE_POLYGON: the triangles' edges, by polygon mode GL_LINE when drawing through GL; as line
+    // primitives (grid lines, triangle loops) for the tessellator callbacks.
+    let outline = props.display_mode == DisplayMode::OutlinePolygon;
+    let lines = outline && props.tessellator;
+    if outline && !lines {
+        out.push(Event::LinePolygonMode);
+    }
     for piece in &pieces {
         draw_piece(&ev, piece, (!trims.is_empty()).then_some(&loops[..]), lines, &mut tess, &mut out);
+    }
+    if outline && !lines {
+        out.push(Event::RestorePolygonMode);
+    }
+    if save {
+        out.push(Event::RestoreCurrent);
     }
     out
 }

@@ -3,6 +3,9 @@
 //! Bézier evaluation (Bernstein basis and its derivative) the tessellation uses. All in f64 on homogeneous
 //! coordinates: a rational map's control points are (w·x, w·y, …, w), divided only when a point is output.
 
+// Index loops over control nets and coordinates read as the formulas do.
+#![allow(clippy::needless_range_loop)]
+
 /// GLU's MAXORDER: orders above it are GLU_NURBS_ERROR1.
 pub const MAX_ORDER: usize = 24;
 /// Knots closer than this are one knot for the "valid knot range is empty" check (GLU's knotvector TOLERANCE).

@@ -1,6 +1,8 @@
 //! Unit tests: the Bézier pieces against an independent f64 de Boor (Cox–de Boor recursion), a rational
 //! quadratic circle, the knot checks, the state machine's errors, sampling counts and trimming.
 
+#![allow(clippy::needless_range_loop, clippy::useless_vec)]
+
 use super::spline::{self, KnotVector};
 use super::*;
 
@@ -22,10 +24,6 @@ fn basis_side(knots: &[f64], i: usize, k: usize, t: f64, left: bool) -> f64 {
         v += (knots[i + k] - t) / d2 * basis(knots, i + 1, k - 1, t);
     }
     v
-}
-
-fn basis(knots: &[f64], i: usize, k: usize, t: f64) -> f64 {
-    basis_side(knots, i, k, t, false)
 }
 
 fn reference_curve(knots: &[f64], order: usize, ctrl: &[[f64; 4]], t: f64, left: bool) -> [f64; 4] {
@@ -312,7 +310,15 @@ fn huge_descriptions_are_bounded() {
 }
 
 /// Draws a curve from f64 control points (the f32 interface would round the circle's √½ weights).
-fn render_curve_f64(n: &mut Nurbs, ty: u32, knots: &[f64], order: usize, ctrl: Vec<[f64; 4]>, view: &dyn Fn() -> View) -> Vec<Event> {
-    let map = CurveMap { ty: MapType::from_enum(ty).unwrap(), knots: KnotVector { knots: knots.to_vec(), order }, ctrl };
+fn render_curve_f64(
+    n: &mut Nurbs,
+    ty: u32,
+    knots: &[f64],
+    order: usize,
+    ctrl: Vec<[f64; 4]>,
+    view: &dyn Fn() -> View,
+) -> Vec<Event> {
+    let map =
+        CurveMap { ty: MapType::from_enum(ty).unwrap(), knots: KnotVector { knots: knots.to_vec(), order }, ctrl };
     render::curve(&n.props, &view(), &[map])
 }
