@@ -5,7 +5,7 @@
 //! to [0, 1], scaled to the buffer's range in f32 and rounded to nearest even, as llvmpipe stores it.
 
 use super::saturate;
-use super::setup::Setup;
+use super::setup::{Extra, Setup};
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
 pub use crate::plan::fragment::{FragKey, FragState};
 use crate::state::CompareFunc;
@@ -77,9 +77,13 @@ pub type SpanFn = fn(&FragState, &mut Band, &Setup, i32, i32, i32);
 
 /// The span function for `key` (looked up once per run of primitives with one fragment state): a kernel with
 /// the key's state compiled in as constants, so that the per-pixel loop has no branch on it, or the general
-/// kernel for keys without one (none yet: every GL 1.x depth comparison has its kernel). Both run compiled for
+/// kernel for keys without one (those with smooth points or lines). Both run compiled for
 /// the best instructions the CPU has (`simd::with_best_cpu`, whose detection std caches; same results either way).
 pub fn kernel(key: FragKey) -> SpanFn {
+    // Smooth points and lines are rare and costly anyway: their runs take the general kernel.
+    if key.smooth {
+        return general;
+    }
     match (key.offset, key.stipple) {
         (false, false) => by_depth::<false, false>(key.depth),
         (true, false) => by_depth::<true, false>(key.depth),
@@ -122,7 +126,7 @@ fn fast<const DEPTH: u32, const O: bool, const S: bool>(
 /// specialised kernel gives the same bytes.
 pub fn general(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
     crate::simd::with_best_cpu(Span {
-        depth: Runtime(f.depth.func, f.offset, f.stipple.is_some()),
+        depth: Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth),
         f,
         fb,
         s,
@@ -139,6 +143,8 @@ trait DepthTest: Copy {
     fn offset(self) -> bool;
     /// Whether filled triangles are stippled.
     fn stipple(self) -> bool;
+    /// Whether primitives may carry the coverage of a smooth point or line.
+    fn coverage(self) -> bool;
     /// Whether the depth test runs.
     fn enabled(self) -> bool;
     /// Whether an incoming depth passes against the stored one.
@@ -160,6 +166,10 @@ impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
         S
     }
     #[inline(always)]
+    fn coverage(self) -> bool {
+        false
+    }
+    #[inline(always)]
     fn enabled(self) -> bool {
         D != 0
     }
@@ -177,9 +187,9 @@ impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
     }
 }
 
-/// The state's comparison (None: no test), offset and stipple, read at run time.
+/// The state's comparison (None: no test), offset, stipple and coverage, read at run time.
 #[derive(Clone, Copy)]
-struct Runtime(Option<CompareFunc>, bool, bool);
+struct Runtime(Option<CompareFunc>, bool, bool, bool);
 
 impl DepthTest for Runtime {
     #[inline(always)]
@@ -189,6 +199,10 @@ impl DepthTest for Runtime {
     #[inline(always)]
     fn stipple(self) -> bool {
         self.2
+    }
+    #[inline(always)]
+    fn coverage(self) -> bool {
+        self.3
     }
     #[inline(always)]
     fn enabled(self) -> bool {
@@ -273,6 +287,23 @@ fn group<D: DepthTest>(
             return;
         }
     }
+    // A smooth point's or line's fragment: the alpha factor, and the point shader's discard (before the depth test,
+    // so that discarded fragments write no depth).
+    let coverage = match (d.coverage(), s.extra.as_deref()) {
+        (true, Some(Extra::Coverage(c))) => Some(c),
+        _ => None,
+    };
+    let mut factor = [1.0f32; LANES];
+    if let Some(c) = coverage {
+        for k in 0..LANES {
+            let (f, kept) = c.at(fi[k], fj);
+            factor[k] = f;
+            live[k] &= kept;
+        }
+        if !live.contains(&true) {
+            return;
+        }
+    }
     if d.enabled() {
         let depth = plan.depth;
         // The polygon offset is added to the interpolated depth, before the clamp to [0, 1] (llvmpipe).
@@ -318,9 +349,9 @@ fn group<D: DepthTest>(
         }
     }
     if plan.color_write {
-        let c = match &s.phong {
-            Some(ph) => phong_colors(s, ph, &fi, fj),
-            None => colors(s, &fi, fj),
+        let c = match s.extra.as_deref() {
+            Some(Extra::Phong(ph)) => phong_colors(s, ph, &fi, fj),
+            _ => colors(s, &fi, fj, coverage.map(|_| &factor)),
         };
         // As for depth: whole vectors where the band has room.
         let m = if base + LANES <= fb.color.len() { LANES } else { n };
@@ -362,9 +393,10 @@ fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj:
 }
 
 /// The packed RGBA (R in the low byte) of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and
-/// `unorm8`, lane by lane (plain loops over arrays, which the compiler turns into vector instructions).
+/// `unorm8`, lane by lane (plain loops over arrays, which the compiler turns into vector instructions), the alpha
+/// times `coverage` for a smooth point or line.
 #[inline(always)]
-fn colors(s: &Setup, fi: &[f32; LANES], fj: f32) -> [u32; LANES] {
+fn colors(s: &Setup, fi: &[f32; LANES], fj: f32, coverage: Option<&[f32; LANES]>) -> [u32; LANES] {
     let mut w = [1.0f32; LANES];
     if let Some(p) = &s.oow {
         for k in 0..LANES {
@@ -389,6 +421,11 @@ fn colors(s: &Setup, fi: &[f32; LANES], fj: f32) -> [u32; LANES] {
             for k in 0..LANES {
                 let sv = sp.at(fi[k], fj);
                 v[k] += if persp { sv * w[k] } else { sv };
+            }
+        }
+        if let (Some(f), 3) = (coverage, ch) {
+            for k in 0..LANES {
+                v[k] *= f[k];
             }
         }
         for k in 0..LANES {

@@ -16,6 +16,7 @@ pub mod lighting;
 pub mod rasterize;
 pub mod setup;
 pub mod sink;
+pub mod smooth;
 pub mod transform;
 pub mod vertex;
 pub mod viewport;
@@ -633,6 +634,8 @@ mod tests {
         state.lighting.model.two_side = true;
         assert_eq!(Plan::build(&state, &fb).slots.live, 4);
         state.lighting.shade_model = crate::state::ShadeModel::Phong;
+        assert_eq!(Plan::build(&state, &fb).slots.live, crate::plan::slots::NORMAL + 1);
+        state.point.distance_attenuation = [1.0, 0.5, 0.0];
         assert_eq!(Plan::build(&state, &fb).slots.live, SLOTS);
     }
 }

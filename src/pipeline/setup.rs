@@ -77,13 +77,76 @@ pub struct Setup {
     pub spec: Option<[Plane; 3]>,
     /// Window z in f64, for a 32-bit depth buffer (replaces `z` there).
     pub z64: Option<Plane64>,
-    /// Per-pixel lighting (GL_PHONG_WIN), replacing the colour planes.
-    pub phong: Option<Box<PhongSetup>>,
+    /// What the fragments compute beyond the colour planes: per-pixel lighting, or the coverage of a smooth point
+    /// or line. Boxed, as few primitives have it.
+    pub extra: Option<Box<Extra>>,
     /// The polygon offset added to each fragment's depth when the fragment state says so (`FragState::offset`;
     /// 0 for lines and points).
     pub z_offset: f32,
     /// A filled triangle: the polygon stipple applies (`FragState::stipple`).
     pub filled: bool,
+}
+
+/// What a primitive's fragments compute beyond the colour planes (`Setup::extra`).
+#[derive(Clone, Debug)]
+pub enum Extra {
+    /// Per-pixel lighting (GL_PHONG_WIN), replacing the colour planes.
+    Phong(PhongSetup),
+    /// A triangle of a smooth point or line: its fragments' alpha is scaled by their coverage.
+    Coverage(Coverage),
+}
+
+/// Which of gallium's draw-module antialiasing shaders a triangle's fragments run (the stage appended to the
+/// fragment shader, `nir_lower_aapoint_fs` and `nir_lower_aaline_fs`), over the varying (v0, v1, v2, v3) that the
+/// stage's vertices carry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CoverageKind {
+    /// draw_pipe_aapoint.c: v = (x, y, k, 1), x and y from −1 to 1 across the point's square and k = (1 − 1/r)²
+    /// for radius r. With d = x² + y², a fragment with v3 < d is discarded, and the alpha of the others is
+    /// multiplied by (v3 − d) · (1 / (v3 − k)) where k ≥ d, else by v3. (The NIR pass selects the two the other
+    /// way round from its own comment and from the TGSI shader it replaced: the ring between √k and 1 keeps its
+    /// alpha and the inside is brightened, by up to 1/(1 − k). Mesa 22.3 draws them so, and so does softgl.)
+    Point,
+    /// draw_pipe_aaline.c: v = (±hw, hw, ±hl, hl), hw the half width plus a half pixel and hl the half length
+    /// plus a half pixel, across and along the line's rectangle. The alpha is multiplied by
+    /// sat(v1 − |v0|) · min(sat(v3 − |v2|), 2·v3 − 1).
+    Line,
+}
+
+/// The coverage varying of a smooth point's or line's triangle (`CoverageKind`), interpolated perspective-correctly
+/// as llvmpipe interpolates generic varyings: planes of v·(1/w) and of 1/w, v = plane · (1 / (1/w)) per fragment.
+#[derive(Clone, Copy, Debug)]
+pub struct Coverage {
+    /// Point or line.
+    pub kind: CoverageKind,
+    /// The four components, times 1/w.
+    pub v: [Plane; 4],
+    /// 1/w.
+    pub oow: Plane,
+}
+
+impl Coverage {
+    /// The factor the alpha of the fragment at pixel (i, j) is multiplied by, and whether the fragment is kept, in
+    /// f32 as llvmpipe compiles the stage (no fused operations; a division for the reciprocal).
+    #[inline(always)]
+    pub fn at(&self, i: f32, j: f32) -> (f32, bool) {
+        let w = 1.0 / self.oow.at(i, j);
+        let v = self.v.map(|p| p.at(i, j) * w);
+        match self.kind {
+            CoverageKind::Point => {
+                let d = v[0] * v[0] + v[1] * v[1];
+                let coverage = (1.0 / (v[3] + -v[2])) * (v[3] + -d);
+                (if v[2] >= d { coverage } else { v[3] }, !(v[3] < d))
+            }
+            CoverageKind::Line => {
+                let len = v[3] * 2.0 + -1.0;
+                let across = super::saturate(v[1] + -v[0].abs());
+                let along = super::saturate(v[3] + -v[2].abs());
+                // fmin as x86's minps: the first unless it is not less.
+                (across * if along < len { along } else { len }, true)
+            }
+        }
+    }
 }
 
 /// What a fragment needs to be lit per pixel: interpolated eye position and normal (planes over pixels, holding
@@ -115,7 +178,7 @@ pub fn attach_phong(
     let plane = |a| tp.plane(a);
     let eye = slot_planes(v, EYE, w.as_ref(), &plane);
     let normal = slot_planes(v, NORMAL, w.as_ref(), &plane);
-    s.phong = Some(Box::new(PhongSetup { light, products, flip, eye, normal }));
+    s.extra = Some(Box::new(Extra::Phong(PhongSetup { light, products, flip, eye, normal })));
 }
 
 /// A linear function of pixel indices in f64: value(i, j) = a00 + dadx·i + dady·j.
@@ -329,8 +392,38 @@ pub fn triangle<'o>(
     let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
     let z64 = precise.then(|| Plane64::through(v));
     let z_offset = offset.map_or(0.0, |o| fragment_offset(v, o));
-    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, phong: None, z_offset, filled: true });
+    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, extra: None, z_offset, filled: true });
     out.last_mut()
+}
+
+/// Sets up one triangle of a smooth point's or line's rectangle (`pipeline::smooth`) onto the end of `out`, as
+/// llvmpipe draws the triangles gallium's draw module makes of them: like any filled triangle, but with the
+/// rasterizer state the draw module binds for them (no culling, offset or polygon stipple), and with the coverage
+/// varying `tex` at the vertices.
+#[allow(clippy::too_many_arguments)]
+pub fn coverage_triangle(
+    v: [&WindowVertex; 3],
+    tex: [Vec4; 3],
+    kind: CoverageKind,
+    bounds: [i32; 4],
+    perspective: bool,
+    flat: Option<FlatColors>,
+    separate: bool,
+    precise: bool,
+    out: &mut Vec<Setup>,
+) {
+    let Some(s) = snap_triangle(v) else { return };
+    if s.area == 0 {
+        return;
+    }
+    let Some(t) = triangle(&s, v, bounds, perspective, flat, separate, precise, None, out) else { return };
+    t.filled = false;
+    // The planes in the vertex order `triangle` fitted them (v0 and v1 swapped for a clockwise triangle).
+    let (v, tex) = if s.area < 0 { ([v[1], v[0], v[2]], [tex[1], tex[0], tex[2]]) } else { (v, tex) };
+    let tp = TriPlanes::new(v);
+    let w = v.map(|x| x.oow);
+    let planes = std::array::from_fn(|c| tp.plane(std::array::from_fn(|k| tex[k][c] * w[k])));
+    t.extra = Some(Box::new(Extra::Coverage(Coverage { kind, v: planes, oow: tp.plane(w) })));
 }
 
 /// The polygon offset of a filled triangle as llvmpipe's setup computes it (lp_state_setup.c, in f32 without fused
@@ -538,7 +631,7 @@ pub fn line(
         let (dadx, dady) = if x_major { (dz, 0.0) } else { (0.0, dz) };
         Plane64 { a00: a.z64 - dadx * x0 - dady * y0, dadx, dady }
     });
-    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, phong: None, z_offset: 0.0, filled: false })
+    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, extra: None, z_offset: 0.0, filled: false })
 }
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
@@ -580,7 +673,7 @@ pub fn point(
         color: (v.attrs[COLOR] * w).to_array().map(Plane::constant),
         spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.attrs[SPEC][i] * w))),
         z64: precise.then_some(Plane64 { a00: v.z64, dadx: 0.0, dady: 0.0 }),
-        phong: None,
+        extra: None,
         z_offset: 0.0,
         filled: false,
     })

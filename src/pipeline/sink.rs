@@ -6,8 +6,10 @@
 
 use super::lighting::Products;
 use super::setup::{self, FlatColors, Setup, Snapped};
+use super::smooth;
 use super::viewport::WindowVertex;
 use crate::plan::Plan;
+use crate::plan::slots::POINT_SIZE;
 
 /// A filled triangle as it reaches the sink: window vertices with the slots of the face drawn in front
 /// (`WindowVertex::back` applied for a back face of two-sided lighting).
@@ -42,15 +44,24 @@ pub struct Rasterizer<'a>(pub &'a mut Vec<Setup>);
 impl PrimitiveSink for Rasterizer<'_> {
     #[inline]
     fn point(&mut self, plan: &Plan, v: &WindowVertex) {
+        // The derived size of distance attenuation, per vertex, or glPointSize clamped.
+        let per_vertex = plan.point_attenuation.is_some();
+        let size = if per_vertex { v.attrs[POINT_SIZE].x } else { plan.point_size };
+        if plan.point_smooth {
+            return smooth::point(plan, v, smooth::point_radius(size, per_vertex), self.0);
+        }
         let perspective = plan.perspective && !plan.flat;
         let precise = plan.precise.is_some();
-        if let Some(s) = setup::point(v, plan.point_size, plan.bounds, plan.separate_specular, precise, perspective) {
+        if let Some(s) = setup::point(v, size, plan.bounds, plan.separate_specular, precise, perspective) {
             self.0.push(s);
         }
     }
 
     #[inline]
     fn line(&mut self, plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
+        if plan.line_smooth {
+            return smooth::line(plan, a, b, flat, self.0);
+        }
         let precise = plan.precise.is_some();
         if let Some(s) =
             setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, plan.separate_specular, precise)

@@ -10,7 +10,7 @@ use super::saturate;
 use super::vertex::Vertex;
 use crate::config::Precision;
 use crate::plan::Plan;
-use crate::plan::slots::{BACK_COLOR, COLOR, SLOTS};
+use crate::plan::slots::{BACK_COLOR, COLOR, POINT_SIZE, SLOTS};
 use glam::{DVec4, Mat4, Vec4};
 
 /// Clamps each component to [0, 1]; NaN becomes 0 (`max` drops NaN).
@@ -32,7 +32,8 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
 }
 
 /// Transforms `verts` (starting at index `start` of the batch) into `out` (as long as `verts`): clip position and
-/// the clamped current colour as front and back colour (slots `COLOR` and `BACK_COLOR`, the others zero; lighting, when enabled, overwrites the colours). With
+/// the clamped current colour as front and back colour (slots `COLOR` and `BACK_COLOR`, the others zero; lighting,
+/// when enabled, overwrites the colours), and the derived point size under distance attenuation. With
 /// `Plan::precise`, also the clip position in f64, from `verts64` (the batch's positions as given) under
 /// `Precision::Double`.
 #[inline(always)]
@@ -50,6 +51,9 @@ pub fn run_range(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], start: usize,
         let mut attrs = [Vec4::ZERO; SLOTS];
         attrs[COLOR] = color;
         attrs[BACK_COLOR] = color;
+        if let Some(a) = &plan.point_attenuation {
+            attrs[POINT_SIZE] = Vec4::new(a.size(v.object), 0.0, 0.0, 0.0);
+        }
         *o = ClipVertex { clip, attrs, clip64 };
     }
 }

@@ -1,5 +1,6 @@
 //! The fragment part of the plan (GL 1.5 §4.1): what the fragment stage does with a primitive's fragments, fixed
-//! when the primitive is drawn (depth test and write, colour mask, polygon offset and stipple of filled triangles).
+//! when the primitive is drawn (depth test and write, colour mask, polygon offset and stipple of filled triangles,
+//! the coverage of smooth points and lines).
 
 use crate::state::CompareFunc;
 
@@ -30,6 +31,8 @@ pub struct FragState {
     /// The polygon stipple of filled triangles (GL_POLYGON_STIPPLE), by y-down row mod 32 (bit 31: column 0 mod
     /// 32); None when disabled.
     pub stipple: Option<[u32; 32]>,
+    /// Points or lines are smooth: primitives may carry a coverage stage (`setup::Extra::Coverage`).
+    pub smooth: bool,
 }
 
 impl FragState {
@@ -44,11 +47,12 @@ impl FragState {
     ///     color_write: true,
     ///     offset: false,
     ///     stipple: None,
+    ///     smooth: false,
     /// };
-    /// assert_eq!(f.key(), FragKey { depth: Some(CompareFunc::Less), offset: false, stipple: false });
+    /// assert_eq!(f.key(), FragKey { depth: Some(CompareFunc::Less), offset: false, stipple: false, smooth: false });
     /// ```
     pub fn key(&self) -> FragKey {
-        FragKey { depth: self.depth.func, offset: self.offset, stipple: self.stipple.is_some() }
+        FragKey { depth: self.depth.func, offset: self.offset, stipple: self.stipple.is_some(), smooth: self.smooth }
     }
 }
 
@@ -64,4 +68,6 @@ pub struct FragKey {
     pub offset: bool,
     /// Filled triangles are stippled.
     pub stipple: bool,
+    /// Smooth points or lines: fragments may take a coverage (kernels: the general one).
+    pub smooth: bool,
 }

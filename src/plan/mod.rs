@@ -8,6 +8,7 @@ pub mod fragment;
 pub mod lighting;
 pub mod slots;
 
+use crate::pipeline::MAX_POINT_LINE_SIZE;
 pub use crate::state::Dirty;
 use crate::state::MAX_CLIP_PLANES;
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
@@ -99,6 +100,50 @@ pub struct LineStipple {
     pub factor: u32,
 }
 
+/// Distance attenuation of points (glPointParameter, GL 1.4 §3.3) as Mesa's fixed-function vertex program computes
+/// it (ffvertex_prog.c's `build_atten_pointsize`, in f32, no fused operations): with d = |eye z| (not the full eye
+/// distance), derived size = min(max(size · 1/√|a + d·(d·c + b)|, min), max). Only built when the coefficients
+/// are not (1, 0, 0).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointAttenuation {
+    /// Row 2 of the modelview: eye z = row · object, summed x, y, z, w from left to right (a DP4).
+    pub eye_z: Vec4,
+    /// GL_POINT_DISTANCE_ATTENUATION: a, b, c.
+    pub coefficients: [f32; 3],
+    /// glPointSize, unclamped.
+    pub size: f32,
+    /// GL_POINT_SIZE_MIN, raised to the smallest size llvmpipe draws (1).
+    pub min: f32,
+    /// GL_POINT_SIZE_MAX, lowered to the largest size llvmpipe draws (255).
+    pub max: f32,
+}
+
+impl PointAttenuation {
+    /// The derived size of a point at `object` (object coordinates).
+    ///
+    /// ```
+    /// # use softgl::plan::PointAttenuation;
+    /// # use glam::Vec4;
+    /// let a = PointAttenuation { eye_z: Vec4::Z, coefficients: [0.0, 0.0, 1.0], size: 16.0, min: 1.0, max: 255.0 };
+    /// // 1/√(d²) = 1/d at d = |−4|.
+    /// assert_eq!(a.size(Vec4::new(0.0, 0.0, -4.0, 1.0)), 4.0);
+    /// assert_eq!(a.size(Vec4::new(0.0, 0.0, -32.0, 1.0)), 1.0); // clamped to the minimum
+    /// ```
+    #[inline]
+    pub fn size(&self, object: Vec4) -> f32 {
+        let r = self.eye_z;
+        let z = r.x * object.x + r.y * object.y + r.z * object.z + r.w * object.w;
+        let d = z.abs();
+        let [a, b, c] = self.coefficients;
+        let q = d * (d * c + b) + a;
+        // RSQ of the absolute value, as 1/sqrt (gallivm's rsqrt); then MUL, MAX and MIN as x86's maxps/minps order
+        // them (a NaN size takes the minimum).
+        let s = 1.0 / q.abs().sqrt() * self.size;
+        let s = if s > self.min { s } else { self.min };
+        if s < self.max { s } else { self.max }
+    }
+}
+
 /// Everything the pipeline needs, derived from `State` and the framebuffer size.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plan {
@@ -130,10 +175,18 @@ pub struct Plan {
     pub perspective: bool,
     /// The per-fragment state: depth test and write, colour mask.
     pub frag: FragState,
-    /// glPointSize (setup rounds it as llvmpipe does).
+    /// glPointSize clamped to [GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX] (Mesa's state tracker clamps it whenever the
+    /// size is not per vertex; setup rounds it as llvmpipe does).
     pub point_size: f32,
+    /// Distance attenuation of point sizes, when not the default: the vertices carry their derived size in slot
+    /// `POINT_SIZE`, which replaces `point_size`.
+    pub point_attenuation: Option<PointAttenuation>,
+    /// GL_POINT_SMOOTH: points are drawn as gallium's draw module's antialiased points.
+    pub point_smooth: bool,
     /// glLineWidth (setup rounds it to whole pixels).
     pub line_width: f32,
+    /// GL_LINE_SMOOTH: lines are drawn as gallium's draw module's antialiased lines.
+    pub line_smooth: bool,
     /// Lighting, when GL_LIGHTING is enabled.
     pub lighting: Option<Arc<LightPlan>>,
     /// Per-pixel lighting (GL_PHONG_WIN with lighting on): triangles carry interpolated eye positions and normals
@@ -207,9 +260,13 @@ impl Plan {
                 color_write: true,
                 offset: false,
                 stipple: None,
+                smooth: false,
             },
             point_size: 1.0,
+            point_attenuation: None,
+            point_smooth: false,
             line_width: 1.0,
+            line_smooth: false,
             lighting: None,
             phong: false,
             two_side: false,
@@ -217,7 +274,7 @@ impl Plan {
             draw_pipeline: false,
             offset: None,
             line_stipple: None,
-            slots: Slots::new(false, false, false),
+            slots: Slots::new(false, false, false, false),
         };
         p.update(Dirty::ALL, state, fb);
         p
@@ -293,10 +350,11 @@ impl Plan {
             self.separate_specular = lighting.as_ref().is_some_and(|l| l.separate_specular);
             let unfilled = state.polygon.polygon_mode != [PolygonMode::Fill; 2];
             let poly = &state.polygon;
-            // llvmpipe hands unfilled polygons and the polygon stipple to gallium's draw module (`need_pipeline`
-            // in lp_state_rasterizer.c), which then applies the polygon offset too. (Mesa 22.3's llvmpipe keeps
-            // offsetting filled triangles itself under the line stipple: c_tests/offset_fill.c.)
-            let lp_pipeline = unfilled || poly.stipple;
+            // llvmpipe hands unfilled polygons, the polygon stipple and smooth points and lines to gallium's draw
+            // module (`need_pipeline` in lp_state_rasterizer.c), which then applies the polygon offset too. (Mesa
+            // 22.3's llvmpipe keeps offsetting filled triangles itself under the line stipple:
+            // c_tests/offset_fill.c.)
+            let lp_pipeline = unfilled || poly.stipple || state.point.smooth || state.line.smooth;
             let offset_on = poly.offset_fill || poly.offset_line || poly.offset_point;
             self.offset = offset_on.then(|| {
                 let bits = match fb.depth_bits() {
@@ -318,13 +376,38 @@ impl Plan {
             // Triangles go through the draw module's stages for the polygon stipple, an offset it applies, and
             // two-sided lighting.
             self.draw_pipeline = unfilled || self.two_side || poly.stipple || (lp_pipeline && offset_on);
-            self.slots = Slots::new(self.separate_specular, self.two_side, self.phong);
+            let pt = &state.point;
+            self.point_attenuation = (pt.distance_attenuation != [1.0, 0.0, 0.0]).then(|| PointAttenuation {
+                eye_z: m.modelview.top().row(2),
+                coefficients: pt.distance_attenuation,
+                size: pt.size,
+                min: if pt.size_min >= 1.0 { pt.size_min } else { 1.0 },
+                max: if pt.size_max <= MAX_POINT_LINE_SIZE { pt.size_max } else { MAX_POINT_LINE_SIZE },
+            });
+            let attenuated = self.point_attenuation.is_some();
+            self.slots = Slots::new(self.separate_specular, self.two_side, self.phong, attenuated);
             self.ccw_is_front = state.polygon.front_face == FrontFace::CounterClockwise;
             self.polygon_mode = state.polygon.polygon_mode;
             self.flat = state.lighting.shade_model == ShadeModel::Flat;
             self.perspective = state.hint.perspective_correction != HintMode::Fastest;
-            self.point_size = state.point.size;
+            // Mesa's CLAMP(size, min, max): the minimum wins when the two cross.
+            self.point_size = if pt.size < pt.size_min {
+                pt.size_min
+            } else if pt.size > pt.size_max {
+                pt.size_max
+            } else {
+                pt.size
+            };
+            self.point_smooth = pt.smooth;
             self.line_width = state.line.width;
+            self.line_smooth = state.line.smooth;
+        }
+        if dirty.any(Dirty::TRANSFORM)
+            && !dirty.any(Dirty::RASTER | Dirty::LIGHTING)
+            && let Some(a) = &mut self.point_attenuation
+        {
+            // A matrix command moves only the eye-z row.
+            a.eye_z = m.modelview.top().row(2);
         }
         if dirty.any(Dirty::FRAGMENT | Dirty::RASTER) {
             let depth_on = state.depth.test && fb.depth_bits() > 0;
@@ -345,6 +428,7 @@ impl Plan {
                 color_write: mask.iter().any(|&b| b),
                 offset: self.offset.is_some_and(|o| o.modes[0] && !o.per_vertex),
                 stipple,
+                smooth: state.point.smooth || state.line.smooth,
             };
         }
     }

@@ -5,11 +5,12 @@
 //!
 //! The indices are ordered so that every layout is a prefix `0..live`: the colour alone (no lighting), the
 //! secondary colour after it (separate specular), the back colours after those (two-sided lighting), Phong's eye
-//! position and normal last. Texture coordinates of N units, the secondary colour of glSecondaryColor and the
-//! fog coordinate will be further slots.
+//! position and normal, and last the point size of distance-attenuated points (glPointParameter), which is only
+//! computed and carried when the attenuation is not the default. Texture coordinates of N units, the secondary
+//! colour of glSecondaryColor and the fog coordinate will be further slots.
 
 /// How many slots a vertex has room for.
-pub const SLOTS: usize = 6;
+pub const SLOTS: usize = 7;
 
 /// Front primary colour (GL 1.5 §2.14: the lit colour, or the current colour without lighting), clamped to
 /// [0, 1] (§2.14.6).
@@ -24,13 +25,16 @@ pub const BACK_SPEC: usize = 3;
 pub const EYE: usize = 4;
 /// Eye-space normal (x, y, z; w = 0) as lighting uses it (§2.14.1: M⁻ᵀ, rescaled, normalized), for GL_PHONG_WIN.
 pub const NORMAL: usize = 5;
+/// The derived point size (x; y, z, w = 0) of GL 1.4 §3.3's distance attenuation, computed per vertex (and
+/// interpolated by the clipper for the vertices it makes, which GL_POINT polygon mode draws as points).
+pub const POINT_SIZE: usize = 6;
 
 /// The slots that depend on the face drawn: front slot `s < FACED` has its back counterpart at `s + FACED`
 /// (`WindowVertex::back` swaps them in).
 pub const FACED: usize = 2;
 
 // The back slots follow the front ones at `FACED`, and every slot fits.
-const _: () = assert!(BACK_COLOR == COLOR + FACED && BACK_SPEC == SPEC + FACED && NORMAL < SLOTS);
+const _: () = assert!(BACK_COLOR == COLOR + FACED && BACK_SPEC == SPEC + FACED && POINT_SIZE < SLOTS);
 
 /// Which slots a batch carries: `0..live`. Slots past it hold values no stage reads.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,9 +46,11 @@ pub struct Slots {
 impl Slots {
     /// The layout for a batch: the colour always; the secondary colour when it is `separate` (lit with
     /// GL_SEPARATE_SPECULAR_COLOR); the back colours for `two_side`d lighting; eye position and normal for
-    /// `phong`.
-    pub fn new(separate: bool, two_side: bool, phong: bool) -> Slots {
-        let live = if phong {
+    /// `phong`; the point size for `attenuated` points.
+    pub fn new(separate: bool, two_side: bool, phong: bool, attenuated: bool) -> Slots {
+        let live = if attenuated {
+            POINT_SIZE + 1
+        } else if phong {
             NORMAL + 1
         } else if two_side {
             BACK_SPEC + 1
@@ -63,11 +69,12 @@ mod tests {
 
     #[test]
     fn layouts_are_prefixes_that_hold_what_they_need() {
-        assert_eq!(Slots::new(false, false, false).live, 1);
-        assert_eq!(Slots::new(true, false, false).live, 2);
+        assert_eq!(Slots::new(false, false, false, false).live, 1);
+        assert_eq!(Slots::new(true, false, false, false).live, 2);
         for sep in [false, true] {
-            assert_eq!(Slots::new(sep, true, false).live, 4);
-            assert!(Slots::new(sep, false, true).live > NORMAL);
+            assert_eq!(Slots::new(sep, true, false, false).live, 4);
+            assert!(Slots::new(sep, false, true, false).live > NORMAL);
+            assert!(Slots::new(sep, true, true, true).live > POINT_SIZE);
         }
     }
 }

@@ -413,6 +413,10 @@ capabilities! {
         PolygonSmooth = GL_POLYGON_SMOOTH => s.polygon.smooth, NONE;
         /// GL_LINE_STIPPLE (line group)
         LineStipple = GL_LINE_STIPPLE => s.line.stipple, RASTER;
+        /// GL_POINT_SMOOTH (point group)
+        PointSmooth = GL_POINT_SMOOTH => s.point.smooth, RASTER;
+        /// GL_LINE_SMOOTH (line group)
+        LineSmooth = GL_LINE_SMOOTH => s.line.smooth, RASTER;
         /// GL_AUTO_NORMAL (eval group)
         AutoNormal = GL_AUTO_NORMAL => s.eval.auto_normal, NONE;
     }
@@ -817,6 +821,8 @@ pub struct PointAttrib {
     pub fade_threshold: f32,
     /// GL_POINT_DISTANCE_ATTENUATION (glPointParameter): the constant, linear and quadratic coefficients.
     pub distance_attenuation: [f32; 3],
+    /// GL_POINT_SMOOTH (glEnable).
+    pub smooth: bool,
 }
 
 impl Default for PointAttrib {
@@ -827,6 +833,7 @@ impl Default for PointAttrib {
             size_max: crate::pipeline::MAX_POINT_LINE_SIZE,
             fade_threshold: 1.0,
             distance_attenuation: [1.0, 0.0, 0.0],
+            smooth: false,
         }
     }
 }
@@ -849,11 +856,13 @@ pub struct LineAttrib {
     pub stipple_pattern: u16,
     /// GL_LINE_STIPPLE_REPEAT (glLineStipple), clamped to [1, 256].
     pub stipple_repeat: i32,
+    /// GL_LINE_SMOOTH (glEnable).
+    pub smooth: bool,
 }
 
 impl Default for LineAttrib {
     fn default() -> Self {
-        LineAttrib { width: 1.0, stipple: false, stipple_pattern: 0xFFFF, stipple_repeat: 1 }
+        LineAttrib { width: 1.0, stipple: false, stipple_pattern: 0xFFFF, stipple_repeat: 1, smooth: false }
     }
 }
 
