@@ -254,7 +254,8 @@ fn resets_stipple(mode: Primitive, k: usize) -> bool {
 }
 
 /// Sends the segment a → b to `sink`, cut into the pieces the line stipple draws when it is enabled (gallium's
-/// draw_pipe_stipple.c): the length is max(|Δx|, |Δy|) in window coordinates, ceil(length) pixels are tested
+/// draw_pipe_stipple.c): the length is max(|Δx|, |Δy|) in window coordinates (√(Δx² + Δy²) for smooth lines),
+/// ceil(length) pixels are tested
 /// against bit (counter / factor) mod 16 of the pattern, counter + i for pixel i, and each run of drawn pixels
 /// [i0, i1) becomes the segment from t = i0 / length to i1 / length (the last to t = 1), its vertices
 /// interpolated linearly in window space; the counter then advances by ceil(length).
@@ -270,9 +271,14 @@ fn stippled_line<S: PrimitiveSink>(
         return sink.line(plan, a, b, flat);
     };
     let (x0, y0, x1, y1) = (a.window.x, a.window.y, b.window.x, b.window.y);
-    let dx = if x0 > x1 { x0 - x1 } else { x1 - x0 };
-    let dy = if y0 > y1 { y0 - y1 } else { y1 - y0 };
-    let length = if dx > dy { dx } else { dy };
+    let length = if st.rectangular {
+        let (dx, dy) = (x1 - x0, y1 - y0);
+        (dx * dx + dy * dy).sqrt()
+    } else {
+        let dx = if x0 > x1 { x0 - x1 } else { x1 - x0 };
+        let dy = if y0 > y1 { y0 - y1 } else { y1 - y0 };
+        if dx > dy { dx } else { dy }
+    };
     // Clipping keeps lines within the guard band; the bound only keeps a hostile length from looping for long.
     let n = if length.is_finite() { length.ceil().min((1u32 << 24) as f32) as u32 } else { 0 };
     let emit = |sink: &mut S, t0: f32, t1: f32| {

@@ -108,8 +108,8 @@ pub enum CoverageKind {
     /// alpha and the inside is brightened, by up to 1/(1 − k). Mesa 22.3 draws them so, and so does softgl.)
     Point,
     /// draw_pipe_aaline.c: v = (±hw, hw, ±hl, hl), hw the half width plus a half pixel and hl the half length
-    /// plus a half pixel, across and along the line's rectangle. The alpha is multiplied by
-    /// sat(v1 − |v0|) · min(sat(v3 − |v2|), 2·v3 − 1).
+    /// plus a half pixel (twice the half length for segments shorter than a pixel), across and along the line's
+    /// rectangle. The alpha is multiplied by sat(v1 − |v0|) · sat(v3 − |v2|).
     Line,
 }
 
@@ -139,11 +139,9 @@ impl Coverage {
                 (if v[2] >= d { coverage } else { v[3] }, !(v[3] < d))
             }
             CoverageKind::Line => {
-                let len = v[3] * 2.0 + -1.0;
                 let across = super::saturate(v[1] + -v[0].abs());
                 let along = super::saturate(v[3] + -v[2].abs());
-                // fmin as x86's minps: the first unless it is not less.
-                (across * if along < len { along } else { len }, true)
+                (across * along, true)
             }
         }
     }

@@ -9,10 +9,17 @@
 //!   size up to 2) around it, corners (x ∓ r, y ∓ r), varying (∓1, ∓1, k, 1) with k = 1 − 2/r + 1/r², triangles
 //!   (v0, v1, v2) and (v0, v2, v3) counter-clockwise from the top left in y-down window coordinates.
 //! * A segment a → b of width w (clamped to [1, 255]) becomes the rectangle half a pixel longer at each end and of
-//!   half width hw = 1 (w ≤ 1) or w/2 + 1/2 around it, with the direction (c, s) = (Δx, Δy)/|Δ|, its corners
-//!   a + (−c/2 − hw·s, −s/2 + hw·c), a + (−c/2 + hw·s, −s/2 − hw·c), and likewise at b with +c/2, +s/2; the
-//!   varying (∓hw, hw, ∓hl, hl) with hl = |Δ|/2 + 1/2, triangles (v2, v1, v0) and (v3, v1, v2). The corners keep
-//!   their end's depth, 1/w and colours (the colour gradient spreads over the longer rectangle).
+//!   half width hw = 1 (w ≤ 1) or w/2 + 1/2 around it, with the direction (c, s) = (cos θ, sin θ), θ =
+//!   atan2(Δy, Δx) (the C library's atan2f, cosf and sinf, as the draw module: a segment of no length points
+//!   along +x), its corners a + (−c/2 − hw·s, −s/2 + hw·c), a + (−c/2 + hw·s, −s/2 − hw·c), and likewise at b
+//!   with +c/2, +s/2; the varying (∓hw, hw, ∓hl, hl) with hl = |Δ|/2 + 1/2, or |Δ| for a segment shorter than a
+//!   pixel; triangles (v2, v1, v0) and (v3, v1, v2). The corners keep their end's depth, 1/w and colours (the
+//!   colour gradient spreads over the longer rectangle). A stippled smooth line is cut first, measured by its
+//!   Euclidean length (the state tracker's `line_rectangular`).
+//!
+//! This is Mesa 22.3's draw module; later releases changed the line's direction and short segments (and the
+//! point's coverage), so the images are those of 22.3 only. The direction's bits come from the platform's libm,
+//! like Mesa's: another C library could move a corner by an ulp.
 //!
 //! The triangles are set up as filled triangles (`setup::coverage_triangle`), so their fill rule, planes and
 //! perspective-correct colours are llvmpipe's.
@@ -53,9 +60,13 @@ pub fn line(plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatCo
     let hw = if width <= 1.0 { 1.0 } else { 0.5 * width + 0.5 };
     let dx = b.window.x - a.window.x;
     let dy = b.window.y - a.window.y;
-    let length = (dx * dx + dy * dy).sqrt();
-    let (c, s) = (dx / length, dy / length);
-    let hl = 0.5 * length + 0.5;
+    // The direction through the C library's atan2f, cosf and sinf, as the draw module computes it (glibc's, here
+    // and in Mesa: Rust's f32 functions call the platform's libm); a segment of no length points along +x.
+    let angle = dy.atan2(dx);
+    let (c, s) = (angle.cos(), angle.sin());
+    let hl = 0.5 * (dx * dx + dy * dy).sqrt();
+    // Segments shorter than a pixel take a half length of their length, so that their alpha goes to 0 with it.
+    let hl = if hl < 0.5 { 2.0 * hl } else { hl + 0.5 };
     let tl = 0.5f32;
     // Each corner written as the draw module writes it: pos += (±t_l·c − ±t_w·s, ±t_l·s + ±t_w·c).
     let corner = |v: &WindowVertex, l: f32, w: f32, tex: Vec4| {

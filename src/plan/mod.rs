@@ -98,6 +98,9 @@ pub struct LineStipple {
     pub pattern: u16,
     /// The repeat factor, 1 to 256.
     pub factor: u32,
+    /// Lines are measured by their Euclidean length rather than their longer axis (the draw module's
+    /// `line_rectangular`, which Mesa's state tracker sets for smooth lines).
+    pub rectangular: bool,
 }
 
 /// Distance attenuation of points (glPointParameter, GL 1.4 §3.3) as Mesa's fixed-function vertex program computes
@@ -372,6 +375,7 @@ impl Plan {
             self.line_stipple = state.line.stipple.then_some(LineStipple {
                 pattern: state.line.stipple_pattern,
                 factor: state.line.stipple_repeat as u32,
+                rectangular: state.line.smooth,
             });
             // Triangles go through the draw module's stages for the polygon stipple, an offset it applies, and
             // two-sided lighting.
