@@ -457,6 +457,31 @@ fn triangle<S: PrimitiveSink>(
     }
 }
 
+/// `clipped_triangle` when the draw module's pipeline has no stage for triangles (`Plan::draw_pipeline` false:
+/// both faces filled, no two-sided colours, polygon stipple or per-vertex offset), as llvmpipe's own setup takes
+/// them: snapped, culled by the snapped area and handed to `sink` with the front colours. Decided once per plan, so
+/// that the common scene pays for none of the draw module's stages.
+#[inline]
+fn llvmpipe_triangle<S: PrimitiveSink>(
+    plan: &Plan,
+    sink: &mut S,
+    w: [&WindowVertex; 3],
+    provoking: &ClipVertex,
+    phong: Option<&[lighting::Products; 2]>,
+) {
+    let Some(snapped) = setup::snap_triangle(w) else { return };
+    if snapped.area == 0 {
+        return;
+    }
+    let front = (snapped.area > 0) == plan.ccw_is_front;
+    if (plan.cull == Cull::Front && front) || (plan.cull == Cull::Back && !front) {
+        return;
+    }
+    let flat = flat_colors(plan, provoking, false);
+    let phong = phong.map(|p| &p[0]);
+    sink.triangle(plan, &sink::Triangle { v: w, snapped: &snapped, flat, back: false, phong });
+}
+
 /// Culls a triangle that lies inside the view volume and hands it to `sink` in the polygon mode of its face, with
 /// the colours of that face; `provoking` gives the flat-shading colours.
 fn clipped_triangle<S: PrimitiveSink>(
@@ -468,6 +493,9 @@ fn clipped_triangle<S: PrimitiveSink>(
     phong: Option<&[lighting::Products; 2]>,
     stipple: &mut u32,
 ) {
+    if !plan.draw_pipeline {
+        return llvmpipe_triangle(plan, sink, w, provoking, phong);
+    }
     let unfilled = plan.polygon_mode != [PolygonMode::Fill; 2];
     let snapped = if unfilled { None } else { Some(setup::snap_triangle(w)) };
     // Facing from the window-space area (GL 1.5 eq. 2.6): the snapped one when filling, as llvmpipe's setup

@@ -136,7 +136,7 @@ fn row_span(edges: &[Edge], j: i32, x0: i32, x1: i32) -> (i32, i32) {
 
 /// Rasterizes the rows of `s` that lie in `band`.
 fn fill_band(f: &FragState, kernel: fragment::SpanFn, band: &mut Band, s: &Setup) {
-    let edges = &s.edges[..s.n_edges];
+    let edges = &s.edges[..s.n_edges as usize];
     let [x0, y0, x1, y1] = s.bbox;
     for j in y0.max(band.j0)..y1.min(band.j1) {
         let (lo, hi) = row_span(edges, j, x0, x1);

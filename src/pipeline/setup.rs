@@ -64,7 +64,7 @@ pub struct Setup {
     /// The edges (3 for triangles, 4 for line and point quads).
     pub edges: [Edge; 4],
     /// How many of `edges` are used.
-    pub n_edges: usize,
+    pub n_edges: u8,
     /// Candidate pixels [x0, y0, x1, y1), already inside the plan's bounds.
     pub bbox: [i32; 4],
     /// Window z.
@@ -86,6 +86,10 @@ pub struct Setup {
     /// A filled triangle: the polygon stipple applies (`FragState::stipple`).
     pub filled: bool,
 }
+
+// The record every primitive's setup writes and the bins keep: 280 bytes (no larger than before the offset, stipple
+// and coverage fields, which take the room `n_edges` gave up).
+const _: () = assert!(std::mem::size_of::<Setup>() == 280);
 
 /// What a primitive's fragments compute beyond the colour planes (`Setup::extra`).
 #[derive(Clone, Debug)]

@@ -120,7 +120,8 @@ mod tests {
             let Some(setup::Extra::Coverage(c)) = s.extra.as_deref() else { panic!("no coverage") };
             for j in s.bbox[1]..s.bbox[3] {
                 for i in s.bbox[0]..s.bbox[2] {
-                    let inside = s.edges[..s.n_edges].iter().all(|e| e.dx * i as i64 + e.dy * j as i64 + e.c > 0);
+                    let inside =
+                        s.edges[..s.n_edges as usize].iter().all(|e| e.dx * i as i64 + e.dy * j as i64 + e.c > 0);
                     if inside {
                         let (f, kept) = c.at(i as f32, j as f32);
                         px.push(((i, j), f, kept));
