@@ -1,4 +1,5 @@
-//! The fragment kernels: every specialised span function (selected by the fragment state's key) gives the same
+//! The fragment kernels: every specialised span function (selected by the fragment state's key: the depth
+//! comparison, the polygon offset of filled triangles and the polygon stipple, each on and off) gives the same
 //! bytes, colour and depth, as the general kernel, on random states and primitives.
 
 use glam::{DVec3, DVec4, Vec4};
@@ -40,6 +41,12 @@ fn scene(c: &mut Context, seed: u64, n: usize) {
         c.light(0, LightParam::Position(Vec4::new(r.f(), r.f(), 1.0, r.pick(&[0.0, 1.0])))).unwrap();
         c.shade_model(r.pick(&[ShadeModel::Smooth, ShadeModel::Flat, ShadeModel::Phong])).unwrap();
         c.polygon_mode(Face::FrontAndBack, r.pick(&[PolygonMode::Fill, PolygonMode::Fill, PolygonMode::Line])).unwrap();
+        // The offset of filled triangles (a kernel stage when llvmpipe's setup applies it: no stipple, filled) and
+        // the polygon stipple, each on half the time.
+        c.set_enabled(Capability::PolygonOffsetFill, r.coin()).unwrap();
+        c.polygon_offset(r.f() * 3.0, r.f() * 400.0).unwrap();
+        c.set_enabled(Capability::PolygonStipple, r.coin()).unwrap();
+        c.polygon_stipple(std::array::from_fn(|_| r.next() as u32)).unwrap();
         let mode = r.pick(&[Primitive::Triangles, Primitive::Triangles, Primitive::Lines, Primitive::Points]);
         c.begin(mode).unwrap();
         for _ in 0..6 {

@@ -77,7 +77,8 @@ pub type SpanFn = fn(&FragState, &mut Band, &Setup, i32, i32, i32);
 
 /// The span function for `key` (looked up once per run of primitives with one fragment state): a kernel with
 /// the key's state compiled in as constants, so that the per-pixel loop has no branch on it, or the general
-/// kernel for keys without one (those with smooth points or lines). Both run compiled for
+/// kernel for keys without one (those with smooth points or lines, and the fragment offset with the polygon stipple,
+/// which no plan has). Both run compiled for
 /// the best instructions the CPU has (`simd::with_best_cpu`, whose detection std caches; same results either way).
 pub fn kernel(key: FragKey) -> SpanFn {
     // Smooth points and lines are rare and costly anyway: their runs take the general kernel.
@@ -88,7 +89,9 @@ pub fn kernel(key: FragKey) -> SpanFn {
         (false, false) => by_depth::<false, false>(key.depth),
         (true, false) => by_depth::<true, false>(key.depth),
         (false, true) => by_depth::<false, true>(key.depth),
-        (true, true) => by_depth::<true, true>(key.depth),
+        // The polygon stipple hands the offset to the draw module's per-vertex stage (`OffsetPlan::per_vertex`),
+        // so no plan has both: no kernel is compiled for them.
+        (true, true) => general,
     }
 }
 
