@@ -370,9 +370,13 @@ mod tests {
             Capability::ColorMaterial,
             Capability::ClipPlane(0),
             Capability::ClipPlane(5),
+            Capability::PointSmooth,
+            Capability::LineSmooth,
+            Capability::PolygonStipple,
+            Capability::PolygonOffsetFill,
         ];
         let v = |r: &mut Rng| DVec3::new(r.f() as f64, r.f() as f64, r.f() as f64 + 1.5);
-        match r.next() % 25 {
+        match r.next() % 27 {
             0 => Command::Translate(v(r)),
             1 => Command::Rotate(r.f() as f64 * 180.0, v(r)),
             2 => Command::Scale(v(r)),
@@ -401,6 +405,15 @@ mod tests {
             21 => Command::LightModel(LightModelParam::TwoSide(r.next().is_multiple_of(2))),
             22 => Command::PushAttrib(crate::enums::GL_ALL_ATTRIB_BITS),
             23 => Command::ClipPlane(r.pick(&[0, 5]), [r.f() as f64, r.f() as f64, r.f() as f64, r.f() as f64 + 0.5]),
+            // Distance attenuation on (random coefficients) or back to the default; the size clamps.
+            24 => {
+                let random = [r.f().abs(), r.f().abs(), 0.5];
+                Command::PointParameter(crate::enums::GL_POINT_DISTANCE_ATTENUATION, r.pick(&[[1.0, 0.0, 0.0], random]))
+            }
+            25 => {
+                let pname = r.pick(&[crate::enums::GL_POINT_SIZE_MIN, crate::enums::GL_POINT_SIZE_MAX]);
+                Command::PointParameter(pname, [1.0 + (r.next() % 6) as f32, 0.0, 0.0])
+            }
             _ => Command::PopAttrib,
         }
     }
