@@ -217,8 +217,10 @@ impl Plane64 {
 pub type FlatColors = (Vec4, Vec4);
 
 /// The planes of the first `C` components of slot `slot` of the vertices `v`, from a plane-fitting function over
-/// (value at v0, at v1, ...), each value times `w[k]` (1/w) when interpolated perspective-correctly. `from_fn`
-/// with plain closures rather than `map` over index arrays and `dyn` getters: this runs for every triangle.
+/// (value at v0, at v1, ...), each value times `w[k]` (1/w) when interpolated perspective-correctly. Plain loops
+/// over fixed-size arrays rather than `array::from_fn` or `map`: this runs for every triangle, and LLVM stops
+/// inlining `from_fn`'s closures once the caller grows (which cost the lit scenes some 150 instructions a
+/// triangle).
 #[inline(always)]
 fn slot_planes<const N: usize, const C: usize>(
     v: [&WindowVertex; N],
@@ -226,13 +228,19 @@ fn slot_planes<const N: usize, const C: usize>(
     w: Option<&[f32; N]>,
     plane: &impl Fn([f32; N]) -> Plane,
 ) -> [Plane; C] {
-    let values: [Vec4; N] = std::array::from_fn(|k| v[k].attrs[slot]);
-    std::array::from_fn(|i| {
-        plane(std::array::from_fn(|k| match w {
-            Some(w) => values[k][i] * w[k],
-            None => values[k][i],
-        }))
-    })
+    let mut out = [Plane::default(); C];
+    for (i, o) in out.iter_mut().enumerate() {
+        let mut a = [0.0f32; N];
+        for k in 0..N {
+            let value = v[k].attrs[slot][i];
+            a[k] = match w {
+                Some(w) => value * w[k],
+                None => value,
+            };
+        }
+        *o = plane(a);
+    }
+    out
 }
 
 /// The colour planes of a primitive (slot `COLOR`, and `SPEC` when the secondary colour is `separate`) from a
@@ -248,7 +256,12 @@ fn color_planes<const N: usize>(
         let spec = separate.then(|| [0, 1, 2].map(|i| Plane::constant(sc[i])));
         return (None, c.to_array().map(Plane::constant), spec);
     }
-    let w: [f32; N] = std::array::from_fn(|k| if perspective { v[k].oow } else { 1.0 });
+    let mut w = [1.0f32; N];
+    if perspective {
+        for k in 0..N {
+            w[k] = v[k].oow;
+        }
+    }
     let ww = perspective.then_some(&w);
     let color = slot_planes(v, COLOR, ww, &plane);
     let spec = separate.then(|| slot_planes(v, SPEC, ww, &plane));
@@ -378,7 +391,6 @@ pub fn triangle<'o>(
     flat: Option<FlatColors>,
     separate: bool,
     precise: bool,
-    offset: Option<&crate::plan::OffsetPlan>,
     out: &'o mut Vec<Setup>,
 ) -> Option<&'o mut Setup> {
     let (mut p, mut v) = (s.p, v);
@@ -393,8 +405,7 @@ pub fn triangle<'o>(
     let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
     let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
     let z64 = precise.then(|| Plane64::through(v));
-    let z_offset = offset.map_or(0.0, |o| fragment_offset(v, o));
-    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, extra: None, z_offset, filled: true });
+    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, extra: None, z_offset: 0.0, filled: true });
     out.last_mut()
 }
 
@@ -418,7 +429,7 @@ pub fn coverage_triangle(
     if s.area == 0 {
         return;
     }
-    let Some(t) = triangle(&s, v, bounds, perspective, flat, separate, precise, None, out) else { return };
+    let Some(t) = triangle(&s, v, bounds, perspective, flat, separate, precise, out) else { return };
     t.filled = false;
     // The planes in the vertex order `triangle` fitted them (v0 and v1 swapped for a clockwise triangle).
     let (v, tex) = if s.area < 0 { ([v[1], v[0], v[2]], [tex[1], tex[0], tex[2]]) } else { (v, tex) };
@@ -432,7 +443,10 @@ pub fn coverage_triangle(
 /// operations): with d01 = v0 − v1 and d20 = v2 − v0 in window coordinates and ooa = 1 / (dx01·dy20 − dy01·dx20),
 /// ∂z/∂x = |(dz20·dy01 − dy20·dz01)·ooa|, ∂z/∂y = |(dx20·dz01 − dz20·dx01)·ooa|, and the offset is
 /// units + factor · max (the larger, or ∂z/∂y unless ∂z/∂x is greater or either is NaN: an unordered compare).
-fn fragment_offset(v: [&WindowVertex; 3], o: &crate::plan::OffsetPlan) -> f32 {
+/// The vertices are taken in the order `triangle` sets them up in (v0 and v1 swapped for a clockwise `s`), so
+/// that the offset is computed apart from the common setup (`Setup::z_offset`), only for scenes that use it.
+pub fn fragment_offset(s: &Snapped, v: [&WindowVertex; 3], o: &crate::plan::OffsetPlan) -> f32 {
+    let v = if s.area < 0 { [v[1], v[0], v[2]] } else { v };
     let (p0, p1, p2) = (v[0].window, v[1].window, v[2].window);
     let d01 = p0 - p1;
     let d20 = p2 - p0;
@@ -717,7 +731,7 @@ mod tests {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
         let mut out = Vec::new();
-        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false, None, &mut out).unwrap();
+        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false, &mut out).unwrap();
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
             let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);

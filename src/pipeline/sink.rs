@@ -73,12 +73,17 @@ impl PrimitiveSink for Rasterizer<'_> {
     #[inline]
     fn triangle(&mut self, plan: &Plan, t: &Triangle) {
         let (precise, separate) = (plan.precise.is_some(), plan.separate_specular);
+        let Some(s) = setup::triangle(t.snapped, t.v, plan.bounds, plan.perspective, t.flat, separate, precise, self.0)
+        else {
+            return;
+        };
         // llvmpipe's setup offsets filled triangles itself unless the draw module did (`OffsetPlan::per_vertex`).
-        let offset = plan.frag.offset.then_some(plan.offset.as_ref()).flatten();
-        if let Some(s) =
-            setup::triangle(t.snapped, t.v, plan.bounds, plan.perspective, t.flat, separate, precise, offset, self.0)
-            && let (Some(products), Some(lp)) = (t.phong, &plan.lighting)
+        if plan.frag.offset
+            && let Some(o) = &plan.offset
         {
+            s.z_offset = setup::fragment_offset(t.snapped, t.v, o);
+        }
+        if let (Some(products), Some(lp)) = (t.phong, &plan.lighting) {
             setup::attach_phong(s, t.v, lp.clone(), *products, t.back);
         }
     }
