@@ -93,6 +93,7 @@ const _: () = assert!(std::mem::size_of::<Setup>() == 280);
 
 /// What a primitive's fragments compute beyond the colour planes (`Setup::extra`).
 #[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // boxed whole in `Setup::extra`
 pub enum Extra {
     /// Per-pixel lighting (GL_PHONG_WIN), replacing the colour planes.
     Phong(PhongSetup),
@@ -140,7 +141,9 @@ impl Coverage {
             CoverageKind::Point => {
                 let d = v[0] * v[0] + v[1] * v[1];
                 let coverage = (1.0 / (v[3] + -v[2])) * (v[3] + -d);
-                (if v[2] >= d { coverage } else { v[3] }, !(v[3] < d))
+                // Discarded where v3 < d (so a NaN distance keeps the fragment, as the shader's compare does).
+                let discarded = v[3] < d;
+                (if v[2] >= d { coverage } else { v[3] }, !discarded)
             }
             CoverageKind::Line => {
                 let across = super::saturate(v[1] + -v[0].abs());
