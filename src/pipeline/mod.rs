@@ -16,6 +16,7 @@ pub mod lighting;
 pub mod rasterize;
 pub mod setup;
 pub mod sink;
+pub mod smooth;
 pub mod transform;
 pub mod vertex;
 pub mod viewport;
@@ -253,7 +254,8 @@ fn resets_stipple(mode: Primitive, k: usize) -> bool {
 }
 
 /// Sends the segment a → b to `sink`, cut into the pieces the line stipple draws when it is enabled (gallium's
-/// draw_pipe_stipple.c): the length is max(|Δx|, |Δy|) in window coordinates, ceil(length) pixels are tested
+/// draw_pipe_stipple.c): the length is max(|Δx|, |Δy|) in window coordinates (√(Δx² + Δy²) for smooth lines),
+/// ceil(length) pixels are tested
 /// against bit (counter / factor) mod 16 of the pattern, counter + i for pixel i, and each run of drawn pixels
 /// [i0, i1) becomes the segment from t = i0 / length to i1 / length (the last to t = 1), its vertices
 /// interpolated linearly in window space; the counter then advances by ceil(length).
@@ -269,9 +271,14 @@ fn stippled_line<S: PrimitiveSink>(
         return sink.line(plan, a, b, flat);
     };
     let (x0, y0, x1, y1) = (a.window.x, a.window.y, b.window.x, b.window.y);
-    let dx = if x0 > x1 { x0 - x1 } else { x1 - x0 };
-    let dy = if y0 > y1 { y0 - y1 } else { y1 - y0 };
-    let length = if dx > dy { dx } else { dy };
+    let length = if st.rectangular {
+        let (dx, dy) = (x1 - x0, y1 - y0);
+        (dx * dx + dy * dy).sqrt()
+    } else {
+        let dx = if x0 > x1 { x0 - x1 } else { x1 - x0 };
+        let dy = if y0 > y1 { y0 - y1 } else { y1 - y0 };
+        if dx > dy { dx } else { dy }
+    };
     // Clipping keeps lines within the guard band; the bound only keeps a hostile length from looping for long.
     let n = if length.is_finite() { length.ceil().min((1u32 << 24) as f32) as u32 } else { 0 };
     let emit = |sink: &mut S, t0: f32, t1: f32| {
@@ -450,6 +457,31 @@ fn triangle<S: PrimitiveSink>(
     }
 }
 
+/// `clipped_triangle` when the draw module's pipeline has no stage for triangles (`Plan::draw_pipeline` false:
+/// both faces filled, no two-sided colours, polygon stipple or per-vertex offset), as llvmpipe's own setup takes
+/// them: snapped, culled by the snapped area and handed to `sink` with the front colours. Decided once per plan, so
+/// that the common scene pays for none of the draw module's stages.
+#[inline]
+fn llvmpipe_triangle<S: PrimitiveSink>(
+    plan: &Plan,
+    sink: &mut S,
+    w: [&WindowVertex; 3],
+    provoking: &ClipVertex,
+    phong: Option<&[lighting::Products; 2]>,
+) {
+    let Some(snapped) = setup::snap_triangle(w) else { return };
+    if snapped.area == 0 {
+        return;
+    }
+    let front = (snapped.area > 0) == plan.ccw_is_front;
+    if (plan.cull == Cull::Front && front) || (plan.cull == Cull::Back && !front) {
+        return;
+    }
+    let flat = flat_colors(plan, provoking, false);
+    let phong = phong.map(|p| &p[0]);
+    sink.triangle(plan, &sink::Triangle { v: w, snapped: &snapped, flat, back: false, phong });
+}
+
 /// Culls a triangle that lies inside the view volume and hands it to `sink` in the polygon mode of its face, with
 /// the colours of that face; `provoking` gives the flat-shading colours.
 fn clipped_triangle<S: PrimitiveSink>(
@@ -461,6 +493,9 @@ fn clipped_triangle<S: PrimitiveSink>(
     phong: Option<&[lighting::Products; 2]>,
     stipple: &mut u32,
 ) {
+    if !plan.draw_pipeline {
+        return llvmpipe_triangle(plan, sink, w, provoking, phong);
+    }
     let unfilled = plan.polygon_mode != [PolygonMode::Fill; 2];
     let snapped = if unfilled { None } else { Some(setup::snap_triangle(w)) };
     // Facing from the window-space area (GL 1.5 eq. 2.6): the snapped one when filling, as llvmpipe's setup
@@ -633,6 +668,8 @@ mod tests {
         state.lighting.model.two_side = true;
         assert_eq!(Plan::build(&state, &fb).slots.live, 4);
         state.lighting.shade_model = crate::state::ShadeModel::Phong;
+        assert_eq!(Plan::build(&state, &fb).slots.live, crate::plan::slots::NORMAL + 1);
+        state.point.distance_attenuation = [1.0, 0.5, 0.0];
         assert_eq!(Plan::build(&state, &fb).slots.live, SLOTS);
     }
 }

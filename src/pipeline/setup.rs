@@ -64,7 +64,7 @@ pub struct Setup {
     /// The edges (3 for triangles, 4 for line and point quads).
     pub edges: [Edge; 4],
     /// How many of `edges` are used.
-    pub n_edges: usize,
+    pub n_edges: u8,
     /// Candidate pixels [x0, y0, x1, y1), already inside the plan's bounds.
     pub bbox: [i32; 4],
     /// Window z.
@@ -77,13 +77,81 @@ pub struct Setup {
     pub spec: Option<[Plane; 3]>,
     /// Window z in f64, for a 32-bit depth buffer (replaces `z` there).
     pub z64: Option<Plane64>,
-    /// Per-pixel lighting (GL_PHONG_WIN), replacing the colour planes.
-    pub phong: Option<Box<PhongSetup>>,
+    /// What the fragments compute beyond the colour planes: per-pixel lighting, or the coverage of a smooth point
+    /// or line. Boxed, as few primitives have it.
+    pub extra: Option<Box<Extra>>,
     /// The polygon offset added to each fragment's depth when the fragment state says so (`FragState::offset`;
     /// 0 for lines and points).
     pub z_offset: f32,
     /// A filled triangle: the polygon stipple applies (`FragState::stipple`).
     pub filled: bool,
+}
+
+// The record every primitive's setup writes and the bins keep: 280 bytes (no larger than before the offset, stipple
+// and coverage fields, which take the room `n_edges` gave up).
+const _: () = assert!(std::mem::size_of::<Setup>() == 280);
+
+/// What a primitive's fragments compute beyond the colour planes (`Setup::extra`).
+#[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // boxed whole in `Setup::extra`
+pub enum Extra {
+    /// Per-pixel lighting (GL_PHONG_WIN), replacing the colour planes.
+    Phong(PhongSetup),
+    /// A triangle of a smooth point or line: its fragments' alpha is scaled by their coverage.
+    Coverage(Coverage),
+}
+
+/// Which of gallium's draw-module antialiasing shaders a triangle's fragments run (the stage appended to the
+/// fragment shader, `nir_lower_aapoint_fs` and `nir_lower_aaline_fs`), over the varying (v0, v1, v2, v3) that the
+/// stage's vertices carry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CoverageKind {
+    /// draw_pipe_aapoint.c: v = (x, y, k, 1), x and y from −1 to 1 across the point's square and k = (1 − 1/r)²
+    /// for radius r. With d = x² + y², a fragment with v3 < d is discarded, and the alpha of the others is
+    /// multiplied by (v3 − d) · (1 / (v3 − k)) where k ≥ d, else by v3. (The NIR pass selects the two the other
+    /// way round from its own comment and from the TGSI shader it replaced: the ring between √k and 1 keeps its
+    /// alpha and the inside is brightened, by up to 1/(1 − k). Mesa 22.3 draws them so, and so does softgl.)
+    Point,
+    /// draw_pipe_aaline.c: v = (±hw, hw, ±hl, hl), hw the half width plus a half pixel and hl the half length
+    /// plus a half pixel (twice the half length for segments shorter than a pixel), across and along the line's
+    /// rectangle. The alpha is multiplied by sat(v1 − |v0|) · sat(v3 − |v2|).
+    Line,
+}
+
+/// The coverage varying of a smooth point's or line's triangle (`CoverageKind`), interpolated perspective-correctly
+/// as llvmpipe interpolates generic varyings: planes of v·(1/w) and of 1/w, v = plane · (1 / (1/w)) per fragment.
+#[derive(Clone, Copy, Debug)]
+pub struct Coverage {
+    /// Point or line.
+    pub kind: CoverageKind,
+    /// The four components, times 1/w.
+    pub v: [Plane; 4],
+    /// 1/w.
+    pub oow: Plane,
+}
+
+impl Coverage {
+    /// The factor the alpha of the fragment at pixel (i, j) is multiplied by, and whether the fragment is kept, in
+    /// f32 as llvmpipe compiles the stage (no fused operations; a division for the reciprocal).
+    #[inline(always)]
+    pub fn at(&self, i: f32, j: f32) -> (f32, bool) {
+        let w = 1.0 / self.oow.at(i, j);
+        let v = self.v.map(|p| p.at(i, j) * w);
+        match self.kind {
+            CoverageKind::Point => {
+                let d = v[0] * v[0] + v[1] * v[1];
+                let coverage = (1.0 / (v[3] + -v[2])) * (v[3] + -d);
+                // Discarded where v3 < d (so a NaN distance keeps the fragment, as the shader's compare does).
+                let discarded = v[3] < d;
+                (if v[2] >= d { coverage } else { v[3] }, !discarded)
+            }
+            CoverageKind::Line => {
+                let across = super::saturate(v[1] + -v[0].abs());
+                let along = super::saturate(v[3] + -v[2].abs());
+                (across * along, true)
+            }
+        }
+    }
 }
 
 /// What a fragment needs to be lit per pixel: interpolated eye position and normal (planes over pixels, holding
@@ -115,7 +183,7 @@ pub fn attach_phong(
     let plane = |a| tp.plane(a);
     let eye = slot_planes(v, EYE, w.as_ref(), &plane);
     let normal = slot_planes(v, NORMAL, w.as_ref(), &plane);
-    s.phong = Some(Box::new(PhongSetup { light, products, flip, eye, normal }));
+    s.extra = Some(Box::new(Extra::Phong(PhongSetup { light, products, flip, eye, normal })));
 }
 
 /// A linear function of pixel indices in f64: value(i, j) = a00 + dadx·i + dady·j.
@@ -152,8 +220,10 @@ impl Plane64 {
 pub type FlatColors = (Vec4, Vec4);
 
 /// The planes of the first `C` components of slot `slot` of the vertices `v`, from a plane-fitting function over
-/// (value at v0, at v1, ...), each value times `w[k]` (1/w) when interpolated perspective-correctly. `from_fn`
-/// with plain closures rather than `map` over index arrays and `dyn` getters: this runs for every triangle.
+/// (value at v0, at v1, ...), each value times `w[k]` (1/w) when interpolated perspective-correctly. Plain loops
+/// over fixed-size arrays rather than `array::from_fn` or `map`: this runs for every triangle, and LLVM stops
+/// inlining `from_fn`'s closures once the caller grows (which cost the lit scenes some 150 instructions a
+/// triangle).
 #[inline(always)]
 fn slot_planes<const N: usize, const C: usize>(
     v: [&WindowVertex; N],
@@ -161,13 +231,19 @@ fn slot_planes<const N: usize, const C: usize>(
     w: Option<&[f32; N]>,
     plane: &impl Fn([f32; N]) -> Plane,
 ) -> [Plane; C] {
-    let values: [Vec4; N] = std::array::from_fn(|k| v[k].attrs[slot]);
-    std::array::from_fn(|i| {
-        plane(std::array::from_fn(|k| match w {
-            Some(w) => values[k][i] * w[k],
-            None => values[k][i],
-        }))
-    })
+    let mut out = [Plane::default(); C];
+    for (i, o) in out.iter_mut().enumerate() {
+        let mut a = [0.0f32; N];
+        for k in 0..N {
+            let value = v[k].attrs[slot][i];
+            a[k] = match w {
+                Some(w) => value * w[k],
+                None => value,
+            };
+        }
+        *o = plane(a);
+    }
+    out
 }
 
 /// The colour planes of a primitive (slot `COLOR`, and `SPEC` when the secondary colour is `separate`) from a
@@ -183,7 +259,12 @@ fn color_planes<const N: usize>(
         let spec = separate.then(|| [0, 1, 2].map(|i| Plane::constant(sc[i])));
         return (None, c.to_array().map(Plane::constant), spec);
     }
-    let w: [f32; N] = std::array::from_fn(|k| if perspective { v[k].oow } else { 1.0 });
+    let mut w = [1.0f32; N];
+    if perspective {
+        for k in 0..N {
+            w[k] = v[k].oow;
+        }
+    }
     let ww = perspective.then_some(&w);
     let color = slot_planes(v, COLOR, ww, &plane);
     let spec = separate.then(|| slot_planes(v, SPEC, ww, &plane));
@@ -313,7 +394,6 @@ pub fn triangle<'o>(
     flat: Option<FlatColors>,
     separate: bool,
     precise: bool,
-    offset: Option<&crate::plan::OffsetPlan>,
     out: &'o mut Vec<Setup>,
 ) -> Option<&'o mut Setup> {
     let (mut p, mut v) = (s.p, v);
@@ -328,16 +408,48 @@ pub fn triangle<'o>(
     let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
     let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
     let z64 = precise.then(|| Plane64::through(v));
-    let z_offset = offset.map_or(0.0, |o| fragment_offset(v, o));
-    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, phong: None, z_offset, filled: true });
+    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, extra: None, z_offset: 0.0, filled: true });
     out.last_mut()
+}
+
+/// Sets up one triangle of a smooth point's or line's rectangle (`pipeline::smooth`) onto the end of `out`, as
+/// llvmpipe draws the triangles gallium's draw module makes of them: like any filled triangle, but with the
+/// rasterizer state the draw module binds for them (no culling, offset or polygon stipple), and with the coverage
+/// varying `tex` at the vertices.
+#[allow(clippy::too_many_arguments)]
+pub fn coverage_triangle(
+    v: [&WindowVertex; 3],
+    tex: [Vec4; 3],
+    kind: CoverageKind,
+    bounds: [i32; 4],
+    perspective: bool,
+    flat: Option<FlatColors>,
+    separate: bool,
+    precise: bool,
+    out: &mut Vec<Setup>,
+) {
+    let Some(s) = snap_triangle(v) else { return };
+    if s.area == 0 {
+        return;
+    }
+    let Some(t) = triangle(&s, v, bounds, perspective, flat, separate, precise, out) else { return };
+    t.filled = false;
+    // The planes in the vertex order `triangle` fitted them (v0 and v1 swapped for a clockwise triangle).
+    let (v, tex) = if s.area < 0 { ([v[1], v[0], v[2]], [tex[1], tex[0], tex[2]]) } else { (v, tex) };
+    let tp = TriPlanes::new(v);
+    let w = v.map(|x| x.oow);
+    let planes = std::array::from_fn(|c| tp.plane(std::array::from_fn(|k| tex[k][c] * w[k])));
+    t.extra = Some(Box::new(Extra::Coverage(Coverage { kind, v: planes, oow: tp.plane(w) })));
 }
 
 /// The polygon offset of a filled triangle as llvmpipe's setup computes it (lp_state_setup.c, in f32 without fused
 /// operations): with d01 = v0 − v1 and d20 = v2 − v0 in window coordinates and ooa = 1 / (dx01·dy20 − dy01·dx20),
 /// ∂z/∂x = |(dz20·dy01 − dy20·dz01)·ooa|, ∂z/∂y = |(dx20·dz01 − dz20·dx01)·ooa|, and the offset is
 /// units + factor · max (the larger, or ∂z/∂y unless ∂z/∂x is greater or either is NaN: an unordered compare).
-fn fragment_offset(v: [&WindowVertex; 3], o: &crate::plan::OffsetPlan) -> f32 {
+/// The vertices are taken in the order `triangle` sets them up in (v0 and v1 swapped for a clockwise `s`), so
+/// that the offset is computed apart from the common setup (`Setup::z_offset`), only for scenes that use it.
+pub fn fragment_offset(s: &Snapped, v: [&WindowVertex; 3], o: &crate::plan::OffsetPlan) -> f32 {
+    let v = if s.area < 0 { [v[1], v[0], v[2]] } else { v };
     let (p0, p1, p2) = (v[0].window, v[1].window, v[2].window);
     let d01 = p0 - p1;
     let d20 = p2 - p0;
@@ -538,7 +650,7 @@ pub fn line(
         let (dadx, dady) = if x_major { (dz, 0.0) } else { (0.0, dz) };
         Plane64 { a00: a.z64 - dadx * x0 - dady * y0, dadx, dady }
     });
-    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, phong: None, z_offset: 0.0, filled: false })
+    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, extra: None, z_offset: 0.0, filled: false })
 }
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
@@ -580,7 +692,7 @@ pub fn point(
         color: (v.attrs[COLOR] * w).to_array().map(Plane::constant),
         spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.attrs[SPEC][i] * w))),
         z64: precise.then_some(Plane64 { a00: v.z64, dadx: 0.0, dady: 0.0 }),
-        phong: None,
+        extra: None,
         z_offset: 0.0,
         filled: false,
     })
@@ -622,7 +734,7 @@ mod tests {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
         let mut out = Vec::new();
-        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false, None, &mut out).unwrap();
+        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false, &mut out).unwrap();
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
             let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);
