@@ -88,6 +88,7 @@ fn main() {
     for f in [
         "build.rs",
         "build/api.rs",
+        "build/pattern.rs",
         "src/api.table",
         "src/enums.rs",
         "src/glu/enums.rs",

@@ -66,6 +66,10 @@
 
 use std::fmt::Write as _;
 
+#[path = "pattern.rs"]
+mod pattern;
+use pattern::expand;
+
 #[derive(Debug)]
 struct Command {
     name: String,
@@ -197,21 +201,6 @@ fn signature(s: &str) -> (String, Vec<Param>, Option<String>) {
         .collect();
     let ret = s[close + 1..].trim().strip_prefix("->").map(|r| r.trim().to_string());
     (name, params, ret)
-}
-
-/// The names a brace pattern stands for: `glColor{3,4}{b,s}[v]` is glColor3b, glColor3bv, glColor3s, ...
-fn expand(pattern: &str) -> Vec<String> {
-    let Some(open) = pattern.find(['{', '[']) else {
-        return vec![pattern.to_string()];
-    };
-    let close = open + pattern[open..].find(['}', ']']).expect("api.table: a closing brace");
-    let options: Vec<&str> = if pattern.as_bytes()[open] == b'[' {
-        vec!["", &pattern[open + 1..close]]
-    } else {
-        pattern[open + 1..close].split(',').collect()
-    };
-    let rest = expand(&pattern[close + 1..]);
-    options.iter().flat_map(|o| rest.iter().map(move |r| format!("{}{o}{r}", &pattern[..open]))).collect()
 }
 
 /// The command an entry point's body builds: the identifier it starts with.

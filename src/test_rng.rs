@@ -1,9 +1,11 @@
-//! The deterministic generator the unit tests share (splitmix64), so that random tests draw the same cases on
-//! every run (the integration tests have the same one in tests/support).
+//! The deterministic generator the tests share (splitmix64), so that random tests draw the same cases on every
+//! run: the unit tests' module, and tests/support's for the integration tests (included by path).
 
 /// splitmix64.
-pub(crate) struct Rng(pub u64);
+pub struct Rng(pub u64);
 
+// Shared by path with the integration tests: each test uses some of the methods.
+#[allow(dead_code)]
 impl Rng {
     /// The next 64 random bits.
     pub fn next(&mut self) -> u64 {
@@ -27,6 +29,11 @@ impl Rng {
     /// A double in [0, 1).
     pub fn unit(&mut self) -> f64 {
         (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// True or false.
+    pub fn coin(&mut self) -> bool {
+        self.next() & 1 == 0
     }
 
     /// An integer below `n`.

@@ -31,20 +31,9 @@ fn every_extern_fn_is_in_the_table_and_every_name_resolves() {
     assert!(lookup("glNoSuchFunction").is_none());
 }
 
-/// The names a CONFORMANCE.md row stands for: `glColor{3,4}{b,s}[v]` is glColor3b, glColor3bv, glColor3s, ...
-fn expand(pattern: &str) -> Vec<String> {
-    let Some(open) = pattern.find(['{', '[']) else {
-        return vec![pattern.to_string()];
-    };
-    let close = open + pattern[open..].find(['}', ']']).expect("a closing brace");
-    let options: Vec<&str> = if pattern.as_bytes()[open] == b'[' {
-        vec!["", &pattern[open + 1..close]]
-    } else {
-        pattern[open + 1..close].split(',').collect()
-    };
-    let rest = expand(&pattern[close + 1..]);
-    options.iter().flat_map(|o| rest.iter().map(move |r| format!("{}{o}{r}", &pattern[..open]))).collect()
-}
+#[path = "../build/pattern.rs"]
+mod pattern;
+use pattern::expand;
 
 #[test]
 fn conformance_lists_every_export() {

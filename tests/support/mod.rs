@@ -10,34 +10,10 @@ use softgl::state::lighting::LightParam;
 use softgl::{Capability, ClearMask, Context, ContextConfig, Precision};
 use std::ptr::null_mut;
 
-/// A deterministic generator (splitmix64), so that random tests draw the same cases on every run.
-pub struct Rng(pub u64);
-
-impl Rng {
-    /// The next 64 random bits.
-    pub fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// A float in [−1, 1).
-    pub fn f(&mut self) -> f32 {
-        (self.next() >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
-    }
-
-    /// One of `v`.
-    pub fn pick<T: Copy>(&mut self, v: &[T]) -> T {
-        v[(self.next() % v.len() as u64) as usize]
-    }
-
-    /// True or false.
-    pub fn coin(&mut self) -> bool {
-        self.next() & 1 == 0
-    }
-}
+#[path = "../../src/test_rng.rs"]
+mod test_rng;
+#[allow(unused_imports)]
+pub use test_rng::Rng;
 
 /// An RGBA context current on this thread, drawing into a buffer of its own; destroyed on drop.
 pub struct Current {
