@@ -15,9 +15,19 @@ use rayon::prelude::*;
 pub const TILE: i32 = 64;
 
 /// Primitives waiting to be rasterized, with the fragment state each was drawn with.
+///
+/// The primitives are kept in segments: a list of set-up primitives handed over by `append` becomes a segment as
+/// it is (its memory moves, its contents are not copied; the caller gets an emptied list back from `spare`), and
+/// `setups` lends the open last segment to set up into directly. A primitive's index is its position in the
+/// whole sequence; `starts[k]` is the index of segment k's first.
 #[derive(Debug, Default)]
 pub struct Bins {
-    prims: Vec<Setup>,
+    segments: Vec<Vec<Setup>>,
+    starts: Vec<u32>,
+    /// Whether the last segment may still grow (lent by `setups`, not handed over by `append`).
+    open: bool,
+    /// Emptied segments, whose memory the next segments reuse.
+    spare: Vec<Vec<Setup>>,
     /// The fragment states, once per run of primitives drawn with the same one: (index of the run's first
     /// primitive, state, the span function its key selects), in primitive order (not one copy per primitive).
     runs: Vec<(u32, FragState, fragment::SpanFn)>,
@@ -31,21 +41,33 @@ pub struct Bins {
 const MAX_BINNED: usize = 1 << 16;
 
 impl Bins {
-    /// Adds the primitives of `setups` (moved in one block, leaving it empty), in order, all drawn with `f`.
+    /// Adds the primitives of `setups` (moved in as a segment, leaving `setups` an empty list), in order, all
+    /// drawn with `f`.
     pub fn append(&mut self, setups: &mut Vec<Setup>, f: FragState) {
-        let start = self.prims.len();
-        self.prims.append(setups);
+        if setups.is_empty() {
+            return;
+        }
+        let start = self.len();
+        let fresh = self.spare.pop().unwrap_or_default();
+        self.starts.push(start as u32);
+        self.segments.push(std::mem::replace(setups, fresh));
+        self.open = false;
         self.commit(start, f);
     }
 
     /// The list primitives can be set up into directly (no move afterwards); `commit` then bins them.
     pub fn setups(&mut self) -> &mut Vec<Setup> {
-        &mut self.prims
+        if !self.open {
+            self.starts.push(self.len() as u32);
+            self.segments.push(self.spare.pop().unwrap_or_default());
+            self.open = true;
+        }
+        self.segments.last_mut().expect("an open segment")
     }
 
-    /// Bins the primitives from index `start` on, all drawn with `f`.
+    /// Bins the primitives from index `start` on (all in the last segment), all drawn with `f`.
     pub fn commit(&mut self, start: usize, f: FragState) {
-        if start == self.prims.len() {
+        if start == self.len() {
             return;
         }
         match self.runs.last() {
@@ -55,36 +77,39 @@ impl Bins {
                 self.runs.push((start as u32, f, kernel));
             }
         }
-        for idx in start..self.prims.len() {
-            let b = self.prims[idx].bbox;
+        let base = *self.starts.last().expect("a segment") as usize;
+        let seg = self.segments.last().expect("a segment");
+        for (k, s) in seg.iter().enumerate().skip(start - base) {
+            let b = s.bbox;
             let (b0, b1) = ((b[1] / TILE) as usize, ((b[3] - 1) / TILE) as usize);
             if self.bands.len() <= b1 {
                 self.bands.resize_with(b1 + 1, Vec::new);
             }
             for band in &mut self.bands[b0..=b1] {
-                band.push(idx as u32);
+                band.push((base + k) as u32);
             }
         }
     }
 
     /// How many primitives wait.
     pub fn len(&self) -> usize {
-        self.prims.len()
+        self.starts.last().map_or(0, |&s| s as usize + self.segments.last().map_or(0, Vec::len))
     }
 
     /// Whether nothing waits.
     pub fn is_empty(&self) -> bool {
-        self.prims.is_empty()
+        self.len() == 0
     }
 
     /// Whether the bins should be rasterized now.
     pub fn full(&self) -> bool {
-        self.prims.len() >= MAX_BINNED
+        self.len() >= MAX_BINNED
     }
 
     /// Rasterizes everything binned into `fb` and empties the bins.
     pub fn flush<C: ColorStorage>(&mut self, fb: &mut Framebuffer<C>) {
-        if self.prims.is_empty() {
+        if self.is_empty() {
+            self.reset();
             return;
         }
         let (w, h) = (fb.width(), fb.height());
@@ -94,22 +119,36 @@ impl Bins {
         let colors: Vec<&mut [[u8; 4]]> = color.rchunks_mut(band_len).collect();
         let mut depths: Vec<&mut [u32]> = depth.rchunks_mut(band_len).collect();
         depths.resize_with(colors.len(), || &mut []);
-        let (prims, runs, bands) = (&self.prims, &self.runs, &self.bands);
+        let (segments, starts, runs, bands) = (&self.segments, &self.starts, &self.runs, &self.bands);
         colors.into_par_iter().zip(depths).enumerate().for_each(|(b, (color, depth))| {
             let Some(list) = bands.get(b) else { return };
             let j0 = b as i32 * TILE;
             let mut band = Band { color, depth, width: w, j0, j1: (j0 + TILE).min(h as i32) };
-            // The band's primitives come in order, so the run of each is found by walking the runs forward.
-            let mut run = 0;
+            // The band's primitives come in order, so the run and the segment of each are found by walking the
+            // runs and the segments forward.
+            let (mut run, mut seg) = (0, 0);
             for &p in list {
                 while run + 1 < runs.len() && runs[run + 1].0 <= p {
                     run += 1;
                 }
+                while seg + 1 < starts.len() && starts[seg + 1] <= p {
+                    seg += 1;
+                }
                 let (_, f, kernel) = &runs[run];
-                fill_band(f, *kernel, &mut band, &prims[p as usize]);
+                fill_band(f, *kernel, &mut band, &segments[seg][(p - starts[seg]) as usize]);
             }
         });
-        self.prims.clear();
+        self.reset();
+    }
+
+    /// Empties the bins, keeping the segments' memory for the next ones.
+    fn reset(&mut self) {
+        for mut seg in self.segments.drain(..) {
+            seg.clear();
+            self.spare.push(seg);
+        }
+        self.starts.clear();
+        self.open = false;
         self.runs.clear();
         for b in &mut self.bands {
             b.clear();
