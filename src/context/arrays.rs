@@ -18,6 +18,7 @@
 //! glEnd commands of its elements, read at compile time (Mesa's vbo_save does the same).
 
 use super::Context;
+use super::draw::BATCH;
 use crate::command::Command;
 use crate::context::buffers::Buffers;
 use crate::enums::*;
@@ -266,14 +267,14 @@ impl<'a> Sources<'a> {
         };
         let color = self.color.as_ref().map_or(cur.color, |c| c.vec4(i, [0.0, 0.0, 0.0, 1.0]));
         let normal = self.normal.as_ref().map_or(cur.normal, |n| n.vec4(i, [0.0; 4]).truncate());
-        let edge = self.edge.as_ref().map_or(cur.edge_flag, |e| e.bytes[(i - e.lo) * e.step] != 0);
+        let edge = self.edge.as_ref().map_or(cur.edge_flag, |e| e.element(i)[0] != 0);
         Some((Vertex { object: p.as_vec4(), color, normal, edge }, p))
     }
 
     /// The commands glArrayElement(i) issues: each enabled attribute, then glVertex (GL 1.5 §2.8).
     fn commands(&self, i: usize, out: &mut Vec<Command>) {
         if let Some(e) = &self.edge {
-            out.push(Command::EdgeFlag(e.bytes[(i - e.lo) * e.step] != 0));
+            out.push(Command::EdgeFlag(e.element(i)[0] != 0));
         }
         if let Some(n) = &self.normal {
             out.push(Command::Normal(n.vec4(i, [0.0; 4]).truncate()));
@@ -301,13 +302,27 @@ impl<'a> Sources<'a> {
     }
 }
 
-/// Batches of independent primitives from arrays hold at most this many indices (a multiple of 1, 2, 3 and 4,
-/// as glBegin's batches).
-const CHUNK: usize = 3 * 4 * 512;
+/// Appends element `i`'s vertex record to `verts` (and its position as given to `verts64` under
+/// `Precision::Double`); `src` has a vertex array.
+#[inline(always)]
+fn push_vertex(
+    src: &Sources,
+    i: usize,
+    cur: &CurrentAttrib,
+    precision: crate::config::Precision,
+    verts: &mut Vec<Vertex>,
+    verts64: &mut Vec<DVec4>,
+) {
+    let (v, p) = src.vertex(i, cur).expect("a vertex array");
+    verts.push(v);
+    if precision == crate::config::Precision::Double {
+        verts64.push(p);
+    }
+}
 
-/// Whether `mode`'s primitives are independent, so a long draw can be cut into chunks of `CHUNK` elements.
-fn independent(mode: Primitive) -> bool {
-    matches!(mode, Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads)
+/// The smallest and the largest of `indices` (u32::MAX and 0 when there are none).
+fn index_range(indices: &[u32]) -> (u32, u32) {
+    indices.iter().fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)))
 }
 
 /// glDrawElements' indices read from `bytes`.
@@ -564,35 +579,18 @@ impl<C: ColorStorage> Context<C> {
         self.submit_all(std::iter::once(Command::Begin(mode)).chain(cmds).chain([Command::End]));
     }
 
-    /// Draws the vertices of elements `lo..=hi` of the arrays (read from `mem`), the primitives taking them in
-    /// the order `elements` gives (relative to `lo`; None: in order). The caller has checked the arguments and
+    /// Draws the vertices of elements `lo..=hi` of the arrays (read from `mem`), the primitives taking them in the
+    /// order `self.elements` gives (relative to `lo`; empty: in order). The caller has checked the arguments and
     /// that no list is compiled.
-    fn draw_vertices(
-        &mut self,
-        mode: Primitive,
-        lo: usize,
-        hi: usize,
-        elements: Option<&[u32]>,
-        mem: &dyn ClientMemory,
-    ) {
+    fn draw_vertices(&mut self, mode: Primitive, lo: usize, hi: usize, mem: &dyn ClientMemory) {
         let Some(src) = Sources::new(&self.state.arrays, lo, hi, &self.buffers, mem) else { return };
         if src.vertex.is_none() {
             return;
         }
-        let double = self.precision == crate::config::Precision::Double;
-        let cur = &self.state.current;
         self.verts.clear();
         self.verts64.clear();
         for i in lo..=hi {
-            let (v, p) = src.vertex(i, cur).expect("a vertex array");
-            self.verts.push(v);
-            if double {
-                self.verts64.push(p);
-            }
-        }
-        if let Some(e) = elements {
-            self.elements.clear();
-            self.elements.extend_from_slice(e);
+            push_vertex(&src, i, &self.state.current, self.precision, &mut self.verts, &mut self.verts64);
         }
         self.draw(mode);
         self.start_batch();
@@ -636,15 +634,15 @@ impl<C: ColorStorage> Context<C> {
         if !self.state.arrays.vertex.enabled || !readable(self) {
             return Ok(());
         }
-        if independent(mode) {
+        if mode.independent() {
             let mut at = first;
             while at <= last {
-                let end = (at + CHUNK - 1).min(last);
-                self.draw_vertices(mode, at, end, None, mem);
+                let end = (at + BATCH - 1).min(last);
+                self.draw_vertices(mode, at, end, mem);
                 at = end + 1;
             }
         } else {
-            self.draw_vertices(mode, first, last, None, mem);
+            self.draw_vertices(mode, first, last, mem);
         }
         Ok(())
     }
@@ -721,11 +719,11 @@ impl<C: ColorStorage> Context<C> {
         }
         let Some(list) = self.indices(count as usize, ty, indices, mem) else { return Ok(()) };
         if self.compiling_list() {
-            let (lo, hi) = list.iter().fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
+            let (lo, hi) = index_range(&list);
             self.compile_draw(mode, lo, hi, list.iter().copied(), mem);
             return Ok(());
         }
-        let chunk = if independent(mode) { CHUNK } else { list.len() };
+        let chunk = if mode.independent() { BATCH } else { list.len() };
         for part in list.chunks(chunk) {
             self.draw_indexed(mode, part, mem);
         }
@@ -735,11 +733,12 @@ impl<C: ColorStorage> Context<C> {
     /// Draws one chunk of indices: the range of vertices they span when it is dense, else each distinct vertex
     /// once.
     fn draw_indexed(&mut self, mode: Primitive, part: &[u32], mem: &dyn ClientMemory) {
-        let (lo, hi) = part.iter().fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
+        let (lo, hi) = index_range(part);
         let span = (hi - lo) as usize + 1;
         if span <= 2 * part.len() + 64 {
-            let rel: Vec<u32> = part.iter().map(|&i| i - lo).collect();
-            self.draw_vertices(mode, lo as usize, hi as usize, Some(&rel), mem);
+            self.elements.clear();
+            self.elements.extend(part.iter().map(|&i| i - lo));
+            self.draw_vertices(mode, lo as usize, hi as usize, mem);
             return;
         }
         // Sparse: gather the distinct vertices (in order of first use) and index those.
@@ -748,18 +747,12 @@ impl<C: ColorStorage> Context<C> {
             return;
         }
         let mut slot = std::collections::HashMap::with_capacity(part.len());
-        let double = self.precision == crate::config::Precision::Double;
-        let cur = &self.state.current;
         self.verts.clear();
         self.verts64.clear();
         self.elements.clear();
         for &i in part {
             let n = *slot.entry(i).or_insert_with(|| {
-                let (v, p) = src.vertex(i as usize, cur).expect("a vertex array");
-                self.verts.push(v);
-                if double {
-                    self.verts64.push(p);
-                }
+                push_vertex(&src, i as usize, &self.state.current, self.precision, &mut self.verts, &mut self.verts64);
                 self.verts.len() as u32 - 1
             });
             self.elements.push(n);

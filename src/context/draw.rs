@@ -7,7 +7,7 @@ use super::*;
 
 /// Independent primitives are drawn in batches of at most this many vertices (a multiple of 1, 2, 3 and 4), so
 /// that a long glBegin(GL_TRIANGLES) does not hold every vertex until glEnd.
-const BATCH: usize = 3 * 4 * 512;
+pub(super) const BATCH: usize = 3 * 4 * 512;
 
 /// Batches of fewer vertices than this are queued and drawn together (`Context::draw_queue`).
 const QUEUE_BELOW: usize = 2048;
@@ -199,9 +199,7 @@ impl<C: ColorStorage> Context<C> {
         if self.precision == Precision::Double {
             self.verts64.push(object);
         }
-        if self.verts.len() >= BATCH
-            && matches!(mode, Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads)
-        {
+        if self.verts.len() >= BATCH && mode.independent() {
             self.draw(mode);
             self.start_batch();
         }
@@ -212,8 +210,7 @@ impl<C: ColorStorage> Context<C> {
     /// positions as given.
     pub(crate) fn append_vertices(&mut self, verts: &[Vertex], pos64: &[DVec4]) {
         let Some(mode) = self.begin else { return };
-        let independent =
-            matches!(mode, Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads);
+        let independent = mode.independent();
         let (mut rest, mut rest64) = (verts, pos64);
         while !rest.is_empty() {
             let n = if independent { (BATCH - self.verts.len().min(BATCH)).max(1).min(rest.len()) } else { rest.len() };

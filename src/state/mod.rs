@@ -55,6 +55,19 @@ gl_enum! {
     }
 }
 
+impl Primitive {
+    /// Whether the primitive's parts are independent of one another (points, lines, triangles, quads), so that
+    /// a long run of vertices can be drawn in batches cut at a multiple of 1, 2, 3 and 4 vertices.
+    ///
+    /// ```
+    /// # use softgl::Primitive;
+    /// assert!(Primitive::Quads.independent() && !Primitive::TriangleStrip.independent());
+    /// ```
+    pub fn independent(self) -> bool {
+        matches!(self, Primitive::Points | Primitive::Lines | Primitive::Triangles | Primitive::Quads)
+    }
+}
+
 gl_enum! {
     /// A depth comparison (glDepthFunc).
     ///
