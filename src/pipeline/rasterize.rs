@@ -37,6 +37,10 @@ pub struct Bins {
     bands: Vec<Vec<u32>>,
 }
 
+/// Lists of at least this many set-up primitives become segments of their own in `Bins::append`; shorter ones
+/// are copied.
+const MOVE_AT_LEAST: usize = 32;
+
 /// Past this many primitives the bins are rasterized, to bound their memory.
 const MAX_BINNED: usize = 1 << 16;
 
@@ -48,6 +52,12 @@ impl Bins {
             return;
         }
         let start = self.len();
+        // A short list is cheaper to copy onto the open segment than to keep as a segment of its own.
+        if setups.len() < MOVE_AT_LEAST {
+            self.setups().append(setups);
+            self.commit(start, f);
+            return;
+        }
         let fresh = self.spare.pop().unwrap_or_default();
         self.starts.push(start as u32);
         self.segments.push(std::mem::replace(setups, fresh));
@@ -127,12 +137,14 @@ impl Bins {
             // The band's primitives come in order, so the run and the segment of each are found by walking the
             // runs and the segments forward.
             let (mut run, mut seg) = (0, 0);
+            let mut next_seg = starts.get(1).copied().unwrap_or(u32::MAX);
             for &p in list {
                 while run + 1 < runs.len() && runs[run + 1].0 <= p {
                     run += 1;
                 }
-                while seg + 1 < starts.len() && starts[seg + 1] <= p {
+                while p >= next_seg {
                     seg += 1;
+                    next_seg = starts.get(seg + 1).copied().unwrap_or(u32::MAX);
                 }
                 let (_, f, kernel) = &runs[run];
                 fill_band(f, *kernel, &mut band, &segments[seg][(p - starts[seg]) as usize]);
