@@ -16,26 +16,32 @@
 //! the same plane order and, for polygons, the same direction (from the outside vertex); attributes are
 //! interpolated in f32 by the f64 fractions.
 
+use super::viewport::WindowVertex;
 use crate::config::Precision;
 use crate::plan::UserClip;
 use crate::plan::slots::{SLOTS, Slots};
 use glam::{DVec4, Vec4};
 
-/// A vertex after transformation and lighting: clip coordinates and the attributes that are interpolated, as
-/// slots (`plan::slots`: the colours, the back colours, Phong's eye position and normal).
+/// A vertex after transformation and lighting: clip coordinates, and the vertex in window coordinates with the
+/// attributes that are interpolated, as slots (`plan::slots`: the colours, the back colours, Phong's eye position
+/// and normal).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct ClipVertex {
     /// Clip coordinates (x, y, z, w).
     pub clip: Vec4,
-    /// The attribute slots, at the indices of `plan::slots` (`COLOR`, `SPEC`, `BACK_COLOR`, ...); only the first
-    /// `Slots::live` of the batch's layout are interpolated and read.
-    pub attrs: [Vec4; SLOTS],
     /// Clip coordinates in f64 when `Plan::precise` is set (see `Precise`); zero otherwise.
     pub clip64: DVec4,
+    /// The attribute slots (`win.attrs`, at the indices of `plan::slots`: `COLOR`, `SPEC`, `BACK_COLOR`, ...;
+    /// only the first `Slots::live` of the batch's layout are interpolated and read) and, for the vertices the
+    /// vertex stage transforms, the window position (`viewport::place`, once per vertex however many primitives
+    /// share it). The vertices the clipper makes carry a stale position until `viewport::to_window_clipped`.
+    pub win: WindowVertex,
+    /// `outcode_all` of `clip` for the vertex stage's vertices (0 for the clipper's).
+    pub code: u16,
 }
 
-// Slots take the room the named attributes had: clip, six four-component slots, clip64.
-const _: () = assert!(std::mem::size_of::<ClipVertex>() == 16 + SLOTS * 16 + 32);
+// The window vertex and the two clip positions, and the outcode in a last 16 bytes.
+const _: () = assert!(std::mem::size_of::<ClipVertex>() == 16 + 32 + std::mem::size_of::<WindowVertex>() + 16);
 
 impl ClipVertex {
     /// `self + t·(other − self)`, for the position and the live slots, with `t64` (t in f64) for `clip64`. The
@@ -46,9 +52,10 @@ impl ClipVertex {
         let mut v = *self;
         v.clip = mix(self.clip, other.clip);
         for s in 0..slots.live.min(SLOTS) {
-            v.attrs[s] = mix(self.attrs[s], other.attrs[s]);
+            v.win.attrs[s] = mix(self.win.attrs[s], other.win.attrs[s]);
         }
         v.clip64 = self.clip64 + (other.clip64 - self.clip64) * t64;
+        v.code = 0;
         v
     }
 }
@@ -253,7 +260,7 @@ fn clip_triangle_screen(
         let c = DVec3::new(e(lines[0], p), e(lines[1], p), e(lines[2], p));
         let beta = c / (c.x + c.y + c.z);
         let mix4 = |s: usize| {
-            let f = |x: &ClipVertex| x.attrs[s].as_dvec4();
+            let f = |x: &ClipVertex| x.win.attrs[s].as_dvec4();
             (f(&v[0]) * beta.x + f(&v[1]) * beta.y + f(&v[2]) * beta.z).as_vec4()
         };
         let w = (0..3).map(|i| beta[i] * pos[i].w).sum::<f64>();
@@ -263,11 +270,11 @@ fn clip_triangle_screen(
             Precision::Double => clip,
             Precision::Single => (0..3).map(|i| v[i].clip64 * beta[i]).sum(),
         };
-        let mut attrs = v[0].attrs;
-        for (s, a) in attrs.iter_mut().enumerate().take(slots.live) {
+        let mut win = v[0].win;
+        for (s, a) in win.attrs.iter_mut().enumerate().take(slots.live) {
             *a = mix4(s);
         }
-        verts.push(ClipVertex { clip: clip.as_vec4(), attrs, clip64 });
+        verts.push(ClipVertex { clip: clip.as_vec4(), clip64, win, code: 0 });
         let flag = src.is_some_and(|k| input[k].1);
         out.push(((verts.len() - 1) as u32, flag));
     }
@@ -556,7 +563,7 @@ mod tests {
         let clip = Vec4::new(x, y, z, w);
         let mut attrs = [Vec4::ZERO; SLOTS];
         attrs[crate::plan::slots::COLOR] = Vec4::ONE;
-        ClipVertex { clip, clip64: clip.as_dvec4(), attrs }
+        ClipVertex { clip, clip64: clip.as_dvec4(), win: WindowVertex { attrs, ..Default::default() }, code: 0 }
     }
 
     #[test]

@@ -466,13 +466,13 @@ pub fn run_range(
             let back = (sides == 2).then(|| shade8(plan, &products[1], &n8.neg(), &eye8));
             for (j, o) in out[k..k + W].iter_mut().enumerate() {
                 if phong {
-                    o.attrs[EYE] = eye[j].extend(0.0);
-                    o.attrs[NORMAL] = n[j].extend(0.0);
+                    o.win.attrs[EYE] = eye[j].extend(0.0);
+                    o.win.attrs[NORMAL] = n[j].extend(0.0);
                 }
-                (o.attrs[COLOR], o.attrs[SPEC]) = finish(&products[0], pri.lane(j), sec.lane(j));
-                (o.attrs[BACK_COLOR], o.attrs[BACK_SPEC]) = match &back {
+                (o.win.attrs[COLOR], o.win.attrs[SPEC]) = finish(&products[0], pri.lane(j), sec.lane(j));
+                (o.win.attrs[BACK_COLOR], o.win.attrs[BACK_SPEC]) = match &back {
                     Some((bp, bs)) => finish(&products[1], bp.lane(j), bs.lane(j)),
-                    None => (o.attrs[COLOR], o.attrs[SPEC]),
+                    None => (o.win.attrs[COLOR], o.win.attrs[SPEC]),
                 };
             }
             k += W;
@@ -481,27 +481,27 @@ pub fn run_range(
         let o = &mut out[k];
         let n = eye_normal(plan, v.normal);
         if phong {
-            o.attrs[EYE] = eye_at(k, v).extend(0.0);
-            o.attrs[NORMAL] = n.extend(0.0);
+            o.win.attrs[EYE] = eye_at(k, v).extend(0.0);
+            o.win.attrs[NORMAL] = n.extend(0.0);
         }
         match plan.path {
             Path::Infinite => {
-                (o.attrs[COLOR], o.attrs[SPEC]) = shade_infinite(plan, &products[0], n);
+                (o.win.attrs[COLOR], o.win.attrs[SPEC]) = shade_infinite(plan, &products[0], n);
                 if sides == 2 {
-                    (o.attrs[BACK_COLOR], o.attrs[BACK_SPEC]) = shade_infinite(plan, &products[1], -n);
+                    (o.win.attrs[BACK_COLOR], o.win.attrs[BACK_SPEC]) = shade_infinite(plan, &products[1], -n);
                 }
             }
             Path::General => {
                 let eye = eye_at(k, v);
-                (o.attrs[COLOR], o.attrs[SPEC]) = shade(plan, &products[0], n, eye);
+                (o.win.attrs[COLOR], o.win.attrs[SPEC]) = shade(plan, &products[0], n, eye);
                 if sides == 2 {
-                    (o.attrs[BACK_COLOR], o.attrs[BACK_SPEC]) = shade(plan, &products[1], -n, eye);
+                    (o.win.attrs[BACK_COLOR], o.win.attrs[BACK_SPEC]) = shade(plan, &products[1], -n, eye);
                 }
             }
         }
         if sides == 1 {
-            o.attrs[BACK_COLOR] = o.attrs[COLOR];
-            o.attrs[BACK_SPEC] = o.attrs[SPEC];
+            o.win.attrs[BACK_COLOR] = o.win.attrs[COLOR];
+            o.win.attrs[BACK_SPEC] = o.win.attrs[SPEC];
         }
         k += 1;
     }
@@ -660,14 +660,14 @@ mod tests {
         run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
         // 0.2·0.2 (scene ambient) + 0.8 (diffuse); specular is black by default.
         let want = 0.2f32 * 0.2 + 0.8;
-        assert!((out[0].attrs[COLOR] - Vec4::new(want, want, want, 1.0)).abs().max_element() < 1e-6);
+        assert!((out[0].win.attrs[COLOR] - Vec4::new(want, want, want, 1.0)).abs().max_element() < 1e-6);
         // A zero normal leaves only the ambient, with or without GL_NORMALIZE.
         for normalize in [false, true] {
             s.transform.normalize = normalize;
             let plan = LightPlan::build(&s).unwrap();
             let v = [Vertex { normal: Vec3::ZERO, ..v[0] }];
             run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
-            assert!((out[0].attrs[COLOR].x - 0.04).abs() < 1e-6);
+            assert!((out[0].win.attrs[COLOR].x - 0.04).abs() < 1e-6);
         }
     }
 
@@ -685,13 +685,13 @@ mod tests {
         let mut out = [ClipVertex::default()];
         run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
         // Cutoff 0 never lights, even on the axis: ambient only.
-        assert!((out[0].attrs[COLOR].x - 0.04).abs() < 1e-6);
+        assert!((out[0].win.attrs[COLOR].x - 0.04).abs() < 1e-6);
         let l = &mut s.lighting.lights[0];
         l.spot_cutoff = 180.0;
         l.attenuation = [0.0, 0.0, 1.0];
         let plan = LightPlan::build(&s).unwrap();
         run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
         // Distance 2: everything from the light scaled by 1/4.
-        assert!((out[0].attrs[COLOR].x - (0.04 + 0.8 / 4.0)).abs() < 1e-6);
+        assert!((out[0].win.attrs[COLOR].x - (0.04 + 0.8 / 4.0)).abs() < 1e-6);
     }
 }

@@ -155,7 +155,7 @@ fn prepare(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex>, prims: &mut V
     vertices(plan, batch, clip);
     prims.clear();
     let quads = batch.mode == Primitive::Quads;
-    let outside = |v: &ClipVertex| clip::outcode_all(v.clip, &plan.user_clip) != 0;
+    let outside = |v: &ClipVertex| v.code != 0;
     // Indexed draws always take the pipeline's split; linear ones when a vertex is outside the view volume.
     let split = if quads && (plan.draw_pipeline || batch.indexed || clip.iter().any(outside)) {
         assembly::Split::Pipeline
@@ -349,13 +349,14 @@ fn point<S: PrimitiveSink>(plan: &Plan, sink: &mut S, v: &ClipVertex, stipple: &
     // A point passing the draw module's stipple stage resets its counter.
     *stipple = 0;
     if clip::point_inside_user(v, &plan.user_clip) {
-        sink.point(plan, &viewport::to_window(plan, v));
+        sink.point(plan, &v.win);
     }
 }
 
 /// The flat-shading colours of the provoking vertex `p` for a front or back face.
 fn flat_colors(plan: &Plan, p: &ClipVertex, back: bool) -> Option<FlatColors> {
-    plan.flat.then_some(if back { (p.attrs[BACK_COLOR], p.attrs[BACK_SPEC]) } else { (p.attrs[COLOR], p.attrs[SPEC]) })
+    let a = &p.win.attrs;
+    plan.flat.then_some(if back { (a[BACK_COLOR], a[BACK_SPEC]) } else { (a[COLOR], a[SPEC]) })
 }
 
 fn line<S: PrimitiveSink>(
@@ -367,15 +368,12 @@ fn line<S: PrimitiveSink>(
     stipple: &mut u32,
 ) {
     let (a, b) = (clip[v[0] as usize], clip[v[1] as usize]);
-    let user = &plan.user_clip;
-    let code = |c| clip::outcode_all(c, user);
-    let (ca, cb) = (code(a.clip), code(b.clip));
-    let Some((na, nb)) = clip::clip_line(a, b, user, plan.precision(), plan.slots) else {
+    let (ca, cb) = (a.code, b.code);
+    let Some((na, nb)) = clip::clip_line(a, b, &plan.user_clip, plan.precision(), plan.slots) else {
         return;
     };
-    let to_win = |v: &ClipVertex, clipped: bool| {
-        if clipped { viewport::to_window_clipped(plan, v) } else { viewport::to_window(plan, v) }
-    };
+    // An endpoint the clipper moved is mapped as gallium's clipper maps it; the others keep the vertex stage's.
+    let to_win = |v: &ClipVertex, clipped: bool| if clipped { viewport::to_window_clipped(plan, v) } else { v.win };
     let (wa, wb) = (to_win(&na, ca != 0), to_win(&nb, cb != 0));
     // Lines always take the front colours (GL 1.5 §2.14.1).
     stippled_line(plan, sink, &wa, &wb, flat_colors(plan, &clip[provoking as usize], false), stipple);
@@ -412,12 +410,10 @@ fn triangle<S: PrimitiveSink>(
     let provoking = &clip[provoking as usize];
     let tri = [&clip[v[0] as usize], &clip[v[1] as usize], &clip[v[2] as usize]];
     let user = &plan.user_clip;
-    let code = |c| clip::outcode_all(c, user);
-    let codes = [code(tri[0].clip), code(tri[1].clip), code(tri[2].clip)];
+    let codes = [tri[0].code, tri[1].code, tri[2].code];
     if codes[0] | codes[1] | codes[2] == 0 {
-        let w =
-            [viewport::to_window(plan, tri[0]), viewport::to_window(plan, tri[1]), viewport::to_window(plan, tri[2])];
-        clipped_triangle(plan, sink, [&w[0], &w[1], &w[2]], edges, provoking, phong, &mut work.stipple);
+        let w = [&tri[0].win, &tri[1].win, &tri[2].win];
+        clipped_triangle(plan, sink, w, edges, provoking, phong, &mut work.stipple);
         return;
     }
     if codes[0] & codes[1] & codes[2] != 0 || tri.iter().any(|t| t.clip.is_nan()) {
@@ -438,7 +434,7 @@ fn triangle<S: PrimitiveSink>(
         let idx = [work.clipped[k - 1], work.clipped[k], work.clipped[0]];
         let w = idx.map(|(i, _)| {
             let cv = &work.verts[i as usize];
-            if i < 3 { viewport::to_window(plan, cv) } else { viewport::to_window_clipped(plan, cv) }
+            if i < 3 { cv.win } else { viewport::to_window_clipped(plan, cv) }
         });
         // Edge flags of (a, b, c): a→b is a piece of the polygon's boundary; b→c only for the last triangle,
         // c→a only for the first.

@@ -8,6 +8,7 @@
 use super::clip::ClipVertex;
 use super::saturate;
 use super::vertex::Vertex;
+use super::viewport::WindowVertex;
 use crate::config::Precision;
 use crate::plan::Plan;
 use crate::plan::slots::{BACK_COLOR, COLOR, POINT_SIZE, SLOTS};
@@ -31,7 +32,8 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
     )
 }
 
-/// Transforms `verts` (starting at index `start` of the batch) into `out` (as long as `verts`): clip position and
+/// Transforms `verts` (starting at index `start` of the batch) into `out` (as long as `verts`): clip position, its
+/// outcode and window position (computed here once per vertex rather than once per primitive using it), and
 /// the clamped current colour as front and back colour (slots `COLOR` and `BACK_COLOR`, the others zero; lighting,
 /// when enabled, overwrites the colours), and the derived point size under distance attenuation. With
 /// `Plan::precise`, also the clip position in f64, from `verts64` (the batch's positions as given) under
@@ -54,7 +56,9 @@ pub fn run_range(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], start: usize,
         if let Some(a) = &plan.point_attenuation {
             attrs[POINT_SIZE] = Vec4::new(a.size(v.object), 0.0, 0.0, 0.0);
         }
-        *o = ClipVertex { clip, attrs, clip64 };
+        let (window, oow, z64) = super::viewport::place(plan, clip, clip64);
+        let code = super::clip::outcode_all(clip, &plan.user_clip);
+        *o = ClipVertex { clip, clip64, win: WindowVertex { window, oow, attrs, z64 }, code };
     }
 }
 

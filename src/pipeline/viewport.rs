@@ -11,10 +11,10 @@ use super::clip::ClipVertex;
 use crate::config::Precision;
 use crate::plan::Plan;
 use crate::plan::slots::{FACED, SLOTS};
-use glam::{Vec3, Vec4};
+use glam::{DVec4, Vec3, Vec4};
 
 /// A vertex in window coordinates, ready for setup.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct WindowVertex {
     /// Window x, y (pixels; y downwards from the top of the framebuffer) and z (in the depth range).
     pub window: Vec3,
@@ -65,48 +65,47 @@ impl WindowVertex {
     }
 }
 
-/// Divides by w and applies the viewport, as the vertex shader does (fused multiply-adds).
-#[inline]
-pub fn to_window(plan: &Plan, v: &ClipVertex) -> WindowVertex {
-    window_vertex(plan, v, |c, s, t| c.mul_add(s, t))
+/// The window position of clip coordinates `clip` (`clip64` in f64): (window x, y, z; 1/w; window z in f64).
+/// Divides by w and applies the viewport as the vertex shader does (fused multiply-adds); the vertex stage
+/// calls it once per vertex (`ClipVertex::win`).
+#[inline(always)]
+pub fn place(plan: &Plan, clip: Vec4, clip64: DVec4) -> (Vec3, f32, f64) {
+    window_position(plan, clip, clip64, |c, s, t| c.mul_add(s, t))
 }
 
-/// Divides by w and applies the viewport with separate multiplies and adds, as gallium's clipper does for the
-/// vertices it makes.
+/// `v` in window coordinates with separate multiplies and adds, as gallium's clipper maps the vertices it makes.
 #[inline]
 pub fn to_window_clipped(plan: &Plan, v: &ClipVertex) -> WindowVertex {
-    window_vertex(plan, v, |c, s, t| c * s + t)
+    let (window, oow, z64) = window_position(plan, v.clip, v.clip64, |c, s, t| c * s + t);
+    WindowVertex { window, oow, z64, ..v.win }
 }
 
-/// The window vertex of `v`, with `map(ndc, scale, translate)` for each coordinate.
+/// The window position of `clip`, with `map(ndc, scale, translate)` for each coordinate.
 #[inline(always)]
-fn window_vertex(plan: &Plan, v: &ClipVertex, map: impl Fn(f32, f32, f32) -> f32) -> WindowVertex {
+fn window_position(plan: &Plan, clip: Vec4, clip64: DVec4, map: impl Fn(f32, f32, f32) -> f32) -> (Vec3, f32, f64) {
     let single = || {
-        let oow = 1.0 / v.clip.w;
+        let oow = 1.0 / clip.w;
         let (s, t) = (plan.vp_scale, plan.vp_translate);
-        (oow, Vec3::new(map(v.clip.x * oow, s.x, t.x), map(v.clip.y * oow, s.y, t.y), map(v.clip.z * oow, s.z, t.z)))
+        (oow, Vec3::new(map(clip.x * oow, s.x, t.x), map(clip.y * oow, s.y, t.y), map(clip.z * oow, s.z, t.z)))
     };
     // With the f64 path: window coordinates in f64 from the f64 clip coordinates, all of them rounded once under
     // Precision::Double, only z (kept in f64) for a 32-bit depth buffer.
-    let (oow, window, z64) = match &plan.precise {
+    match &plan.precise {
         None => {
             let (oow, window) = single();
-            (oow, window, 0.0)
+            (window, oow, 0.0)
         }
         Some(p) => match p.precision {
             Precision::Double => {
-                let w64 = (v.clip64.truncate() / v.clip64.w).mul_add(p.vp_scale, p.vp_translate);
-                ((1.0 / v.clip64.w) as f32, w64.as_vec3(), w64.z)
+                let w64 = (clip64.truncate() / clip64.w).mul_add(p.vp_scale, p.vp_translate);
+                (w64.as_vec3(), (1.0 / clip64.w) as f32, w64.z)
             }
             Precision::Single => {
                 let (oow, window) = single();
-                (oow, window, v.clip64.z / v.clip64.w * p.vp_scale.z + p.vp_translate.z)
+                (window, oow, clip64.z / clip64.w * p.vp_scale.z + p.vp_translate.z)
             }
         },
-    };
-    // The slots are copied whole, live or not: a fixed-size copy with no branch on the layout (the dead ones are
-    // never read).
-    WindowVertex { window, oow, attrs: v.attrs, z64 }
+    }
 }
 
 /// Twice the signed area of a window-space triangle, positive when it is counter-clockwise in GL's window
@@ -133,9 +132,9 @@ mod tests {
         let p = plan.precise.unwrap();
         for (z, w) in [(0xbfd0c3e4u32, 0x40513f3cu32), (0xbfe26de4, 0x407d8e22), (0xbf6040c1, 0x3fe960c2)] {
             let clip = Vec4::new(0.0, 0.0, f32::from_bits(z), f32::from_bits(w));
-            let v = ClipVertex { clip, clip64: clip.as_dvec4(), ..Default::default() };
-            let want = v.clip64.z / v.clip64.w * p.vp_scale.z + p.vp_translate.z;
-            assert_eq!(to_window(&plan, &v).z64.to_bits(), want.to_bits());
+            let clip64 = clip.as_dvec4();
+            let want = clip64.z / clip64.w * p.vp_scale.z + p.vp_translate.z;
+            assert_eq!(place(&plan, clip, clip64).2.to_bits(), want.to_bits());
         }
     }
 }
