@@ -71,11 +71,12 @@ fn depth_f32(z: f32, max: f32) -> u32 {
 /// Pixels shaded together: one AVX register of f32 lanes.
 const LANES: usize = 8;
 
-/// A span function: processes the fragments of pixels [i0, i1) of row `j` (y down from the top row; inside the
-/// band) of a primitive drawn with the fragment state given.
-pub type SpanFn = fn(&FragState, &mut Band, &Setup, i32, i32, i32);
+/// A kernel: processes the fragments of a primitive drawn with the fragment state given, in the rows of the band
+/// (`rasterize::Cover` walks its rows inside the kernel, so that the per-primitive work is paid once per band,
+/// not once per row).
+pub type SpanFn = fn(&FragState, &mut Band, &Setup);
 
-/// The span function for `key` (looked up once per run of primitives with one fragment state): a kernel with
+/// The kernel for `key` (looked up once per run of primitives with one fragment state): a kernel with
 /// the key's state compiled in as constants, so that the per-pixel loop has no branch on it, or the general
 /// kernel for keys without one (those with smooth points or lines, and the fragment offset with the polygon stipple,
 /// which no plan has). Both run compiled for
@@ -100,7 +101,7 @@ fn by_depth<const O: bool, const S: bool>(depth: Option<CompareFunc>) -> SpanFn 
     use CompareFunc::*;
     match depth {
         None => fast::<0, O, S>,
-        Some(Never) => |_, _, _, _, _, _| {},
+        Some(Never) => |_, _, _| {},
         Some(Less) => fast::<GL_LESS, O, S>,
         Some(Equal) => fast::<GL_EQUAL, O, S>,
         Some(LessEqual) => fast::<GL_LEQUAL, O, S>,
@@ -113,30 +114,15 @@ fn by_depth<const O: bool, const S: bool>(depth: Option<CompareFunc>) -> SpanFn 
 
 /// The specialised kernel for the depth comparison `DEPTH` (its GLenum; 0: no test), with the polygon offset
 /// (`O`) and the polygon stipple (`S`) stages or without them.
-fn fast<const DEPTH: u32, const O: bool, const S: bool>(
-    f: &FragState,
-    fb: &mut Band,
-    s: &Setup,
-    j: i32,
-    i0: i32,
-    i1: i32,
-) {
-    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S>, f, fb, s, j, i0, i1 })
+fn fast<const DEPTH: u32, const O: bool, const S: bool>(f: &FragState, fb: &mut Band, s: &Setup) {
+    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S>, f, fb, s })
 }
 
 /// The general kernel: the same stages over the same 8-lane arrays as the specialised kernels, reading every
 /// choice from the state at run time. It serves any fragment state; `tests/kernels.rs` checks that each
 /// specialised kernel gives the same bytes.
-pub fn general(f: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
-    crate::simd::with_best_cpu(Span {
-        depth: Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth),
-        f,
-        fb,
-        s,
-        j,
-        i0,
-        i1,
-    })
+pub fn general(f: &FragState, fb: &mut Band, s: &Setup) {
+    crate::simd::with_best_cpu(Span { depth: Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth), f, fb, s })
 }
 
 /// A kernel's depth comparison and optional stages: constants (`Fixed`) or the state's, read at run time
@@ -217,49 +203,50 @@ impl DepthTest for Runtime {
     }
 }
 
-/// The arguments of `span_body`, as a `Kernel` for `with_best_cpu`.
+/// The arguments of `primitive_body`, as a `Kernel` for `with_best_cpu`.
 struct Span<'a, 'b, D: DepthTest> {
     depth: D,
     f: &'a FragState,
     fb: &'a mut Band<'b>,
     s: &'a Setup,
-    j: i32,
-    i0: i32,
-    i1: i32,
 }
 
 impl<D: DepthTest> crate::simd::Kernel for Span<'_, '_, D> {
     type Output = ();
     #[inline(always)]
     fn run(self) {
-        span_body(self.depth, self.f, self.fb, self.s, self.j, self.i0, self.i1)
+        primitive_body(self.depth, self.f, self.fb, self.s)
     }
 }
 
-/// The fragments of one span, `LANES` pixels at a time: every lane computes exactly the scalar formulas (the
-/// planes' fused multiply-adds, the divide by 1/w, the conversions), so the result does not depend on how the
-/// compiler vectorizes it. Full groups go through `group` with a constant count, so that its loads, tests,
-/// blends and stores are whole vectors; the last, partial group takes the same code with its count.
+/// The fragments of a primitive in the band, span by span (`rasterize::Cover`), `LANES` pixels at a time: every
+/// lane computes exactly the scalar formulas (the planes' fused multiply-adds, the divide by 1/w, the
+/// conversions), so the result does not depend on how the compiler vectorizes it. Full groups go through `group`
+/// with a constant count, so that its loads, tests, blends and stores are whole vectors; the last, partial group
+/// takes the same code with its count.
 #[inline(always)]
-fn span_body<D: DepthTest>(d: D, plan: &FragState, fb: &mut Band, s: &Setup, j: i32, i0: i32, i1: i32) {
-    let row = fb.row(j);
+fn primitive_body<D: DepthTest>(d: D, plan: &FragState, fb: &mut Band, s: &Setup) {
     // The bits of a pixel that glColorMask lets through.
     let write = match plan.color_mask {
         None => u32::MAX,
         Some(m) => (0..4).fold(0u32, |acc, ch| if m[ch] { acc | 0xFF << (8 * ch) } else { acc }),
     };
-    // The stipple row of a filled triangle (bit 31: columns ≡ 0 mod 32); all ones otherwise.
-    let stipple = match (d.stipple() && s.filled, &plan.stipple) {
-        (true, Some(rows)) => rows[(j & 31) as usize],
-        _ => u32::MAX,
-    };
-    let mut i = i0;
-    while i + LANES as i32 <= i1 {
-        group(d, plan, fb, s, row + i as usize, i, j as f32, LANES, write, stipple);
-        i += LANES as i32;
-    }
-    if i < i1 {
-        group(d, plan, fb, s, row + i as usize, i, j as f32, (i1 - i) as usize, write, stipple);
+    let mut rows = super::rasterize::Cover::new(s, fb.j0, fb.j1);
+    while let Some((j, i0, i1)) = rows.next() {
+        let row = fb.row(j);
+        // The stipple row of a filled triangle (bit 31: columns ≡ 0 mod 32); all ones otherwise.
+        let stipple = match (d.stipple() && s.filled, &plan.stipple) {
+            (true, Some(rows)) => rows[(j & 31) as usize],
+            _ => u32::MAX,
+        };
+        let mut i = i0;
+        while i + LANES as i32 <= i1 {
+            group(d, plan, fb, s, row + i as usize, i, j as f32, LANES, write, stipple);
+            i += LANES as i32;
+        }
+        if i < i1 {
+            group(d, plan, fb, s, row + i as usize, i, j as f32, (i1 - i) as usize, write, stipple);
+        }
     }
 }
 

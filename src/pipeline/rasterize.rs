@@ -147,7 +147,7 @@ impl Bins {
                     next_seg = starts.get(seg + 1).copied().unwrap_or(u32::MAX);
                 }
                 let (_, f, kernel) = &runs[run];
-                fill_band(f, *kernel, &mut band, &segments[seg][(p - starts[seg]) as usize]);
+                kernel(f, &mut band, &segments[seg][(p - starts[seg]) as usize]);
             }
         });
         self.reset();
@@ -169,7 +169,7 @@ impl Bins {
 }
 
 /// The pixels [lo, hi) of row `j` inside all `edges`, within [x0, x1).
-#[inline]
+#[inline(always)]
 fn row_span(edges: &[Edge], j: i32, x0: i32, x1: i32) -> (i32, i32) {
     let (mut lo, mut hi) = (x0 as i64, x1 as i64);
     for e in edges {
@@ -185,15 +185,38 @@ fn row_span(edges: &[Edge], j: i32, x0: i32, x1: i32) -> (i32, i32) {
     if lo >= hi { (0, 0) } else { (lo as i32, hi as i32) }
 }
 
-/// Rasterizes the rows of `s` that lie in `band`.
-fn fill_band(f: &FragState, kernel: fragment::SpanFn, band: &mut Band, s: &Setup) {
-    let edges = &s.edges[..s.n_edges as usize];
-    let [x0, y0, x1, y1] = s.bbox;
-    for j in y0.max(band.j0)..y1.min(band.j1) {
-        let (lo, hi) = row_span(edges, j, x0, x1);
-        if lo < hi {
-            kernel(f, band, s, j, lo, hi);
+/// The covered span of each row of a primitive in rows [j0, j1): `next` gives `(j, i0, i1)`, the pixels [i0, i1)
+/// of row j inside the primitive, solved from its edges (`row_span`). A walker with always-inlined methods rather
+/// than a function taking a closure, so that the fragment kernel calling it is compiled as one piece inside its
+/// AVX2 wrapper (a closure's body may be left outside it).
+pub struct Cover<'a> {
+    edges: &'a [Edge],
+    x0: i32,
+    x1: i32,
+    j: i32,
+    jb: i32,
+}
+
+impl<'a> Cover<'a> {
+    /// The rows of `s` in [j0, j1).
+    #[inline(always)]
+    pub fn new(s: &'a Setup, j0: i32, j1: i32) -> Cover<'a> {
+        let [x0, y0, x1, y1] = s.bbox;
+        Cover { edges: &s.edges[..s.n_edges as usize], x0, x1, j: y0.max(j0), jb: y1.min(j1) }
+    }
+
+    /// The next row with covered pixels: (j, i0, i1).
+    #[inline(always)]
+    pub fn next(&mut self) -> Option<(i32, i32, i32)> {
+        while self.j < self.jb {
+            let j = self.j;
+            self.j += 1;
+            let (lo, hi) = row_span(self.edges, j, self.x0, self.x1);
+            if lo < hi {
+                return Some((j, lo, hi));
+            }
         }
+        None
     }
 }
 
