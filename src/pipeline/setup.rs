@@ -279,18 +279,11 @@ const LIMIT: f32 = (1u64 << 30) as f32;
 /// Non-finite or huge values give None.
 #[inline]
 fn snap(v: f32) -> Option<i64> {
-    let f = round_even((v - 0.5) * ONE_F);
-    if f.abs() < LIMIT { Some(f as i64) } else { None }
-}
-
-/// `x.round_ties_even()` without the library call it becomes on CPUs the build does not assume SSE4.1 of: below
-/// 2^23 in magnitude, adding 2^23 leaves no fraction bits, so the addition itself rounds (to nearest, ties to
-/// even) and taking 2^23 away again is exact; from 2^23 on every f32 is an integer; NaN stays NaN.
-#[inline(always)]
-fn round_even(x: f32) -> f32 {
-    const BIG: f32 = 8_388_608.0;
-    let a = x.abs();
-    if a < BIG { ((a + BIG) - BIG).copysign(x) } else { x }
+    let f = (v - 0.5) * ONE_F;
+    // Below 2^30 (where f32s are integers already, so rounding first would not change the test), adding 1.5·2^52
+    // in f64 rounds f to an integer, ties to even, and leaves it in the low mantissa bits: no library rint and
+    // no saturating conversion.
+    if f.abs() < LIMIT { Some((f as f64 + 6_755_399_441_055_744.0).to_bits() as u32 as i32 as i64) } else { None }
 }
 
 /// Round half away from zero to an integer (gallium's iround), None when not finite or huge.
@@ -732,19 +725,21 @@ mod tests {
     use super::*;
 
     #[test]
-    fn round_even_is_round_ties_even() {
+    fn snap_rounds_half_to_even() {
         let mut rng = crate::test_rng::Rng(7);
-        let specials = [0.0f32, -0.0, 0.5, -0.5, 1.5, 2.5, -2.5, 4194303.5, 4194304.5, 8388607.5, 8388608.0, 1e9, -1e9];
+        let specials = [0.5f32, 0.5 + 1.0 / 512.0, 0.5 - 1.0 / 512.0, 0.5 + 3.0 / 512.0, -4.5, 1e6 + 0.25, 4194303.5];
         let randoms = (0..100_000).map(|k| {
             let bits = rng.next() as u32;
-            // Every exponent, and many half-integers.
-            if k % 2 == 0 { f32::from_bits(bits) } else { (bits as i32 >> 6) as f32 * 0.5 }
+            // Every exponent, and many odd multiples of half a sub-pixel step.
+            if k % 2 == 0 { f32::from_bits(bits) } else { (bits as i32 >> 8) as f32 / 512.0 }
         });
-        for x in specials.into_iter().chain(randoms) {
-            let (got, want) = (round_even(x), x.round_ties_even());
-            assert!(got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()), "{x:e}: {got:e} vs {want:e}");
+        for v in specials.into_iter().chain(randoms).chain([f32::NAN, f32::INFINITY, 4.2e6, -4.2e6, 1e30]) {
+            let f = ((v - 0.5) * ONE_F).round_ties_even();
+            let want = if f.abs() < LIMIT { Some(f as i64) } else { None };
+            assert_eq!(snap(v), want, "{v:e}");
         }
     }
+
     use glam::Vec3;
 
     fn wv(x: f32, y: f32) -> WindowVertex {
