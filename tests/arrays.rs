@@ -177,3 +177,113 @@ fn hostile_arrays_draw_nothing() {
         assert!(c.framebuffer().color.iter().all(|&p| p == [255; 4]), "case {case}");
     }
 }
+
+/// A 2_10_10_10_REV word: x in the low 10 bits, w in the top 2.
+fn pack(c: [i32; 4]) -> u32 {
+    (c[0] as u32 & 1023) | (c[1] as u32 & 1023) << 10 | (c[2] as u32 & 1023) << 20 | (c[3] as u32 & 3) << 30
+}
+
+/// The components of a word as the test reads the spec (ARB_vertex_type_2_10_10_10_rev) and llvmpipe's fetch:
+/// sign-extended or not, and normalized by the f32 reciprocal of 2ᵇ⁻¹ − 1 (clamped at −1) or 2ᵇ − 1.
+fn unpack(word: u32, signed: bool, unit: bool) -> [f32; 4] {
+    let mut out = [0.0; 4];
+    for (k, (shift, bits)) in [(0, 10), (10, 10), (20, 10), (30, 2)].into_iter().enumerate() {
+        let raw = (word >> shift) & ((1u32 << bits) - 1);
+        let c = if signed && raw >> (bits - 1) != 0 { raw as i32 - (1 << bits) } else { raw as i32 };
+        let max = if signed { (1 << (bits - 1)) - 1 } else { (1 << bits) - 1 };
+        out[k] = if unit { (c as f32 * (1.0 / max as f32)).max(-1.0) } else { c as f32 };
+    }
+    out
+}
+
+#[test]
+fn packed_arrays_equal_their_decoded_vertices() {
+    let mut r = Rng(29);
+    for case in 0..16 {
+        let signed = case % 2 == 0;
+        let bgra = case % 4 >= 2;
+        let ty = if signed { GL_INT_2_10_10_10_REV } else { GL_UNSIGNED_INT_2_10_10_10_REV };
+        let n = 3 + (r.next() % 20) as usize;
+        // Positions in -511 .. 511 (signed) or 0 .. 1023 (unsigned), w 1 (2 or 3 for some unsigned vertices);
+        // colours anywhere in the range.
+        let mut pos = Vec::new();
+        let mut col = Vec::new();
+        for _ in 0..n {
+            let c = |r: &mut Rng| (r.next() % 1024) as i32 - if signed { 512 } else { 0 };
+            let w = if signed { 1 } else { 1 + (r.next() % 3) as i32 };
+            let xy = |r: &mut Rng| {
+                if signed { (r.next() % 1000) as i32 - 500 } else { (r.next() % (1023 / w as u64)) as i32 * w }
+            };
+            pos.push(pack([xy(&mut r), xy(&mut r), (r.next() % 200) as i32, w]));
+            col.push(pack([c(&mut r), c(&mut r), c(&mut r), (r.next() % 4) as i32]));
+        }
+        let mut mem: Vec<u8> = pos.iter().flat_map(|w| w.to_ne_bytes()).collect();
+        mem.extend(col.iter().flat_map(|w| w.to_ne_bytes()));
+        let colors_at = 4 * n;
+        let setup = |c: &mut Context| {
+            c.matrix_mode(softgl::MatrixMode::Projection).unwrap();
+            if signed {
+                c.ortho(-512.0, 512.0, -512.0, 512.0, -1024.0, 1024.0).unwrap();
+            } else {
+                c.ortho(0.0, 1024.0, 0.0, 1024.0, -1024.0, 1024.0).unwrap();
+            }
+            c.matrix_mode(softgl::MatrixMode::ModelView).unwrap();
+        };
+        let mode = [Primitive::TriangleFan, Primitive::Triangles, Primitive::LineLoop, Primitive::Points][case % 4];
+
+        // The reference: the decoded values one by one.
+        let mut a = Context::with_size(ContextConfig::default(), W, H);
+        setup(&mut a);
+        a.begin(mode).unwrap();
+        for i in 0..n {
+            let mut rgba = unpack(col[i], signed, true);
+            if bgra {
+                rgba.swap(0, 2);
+            }
+            a.color(Vec4::from_array(rgba));
+            a.vertex(Vec4::from_array(unpack(pos[i], signed, false)).as_dvec4());
+        }
+        a.end().unwrap();
+        let reference = a.framebuffer().color.clone();
+        assert!(reference.iter().any(|p| p[..3] != [0, 0, 0]), "case {case}: something is drawn");
+
+        let arrays = |c: &mut Context| {
+            setup(c);
+            c.array_pointer(ArrayKind::Vertex, 4, ty, 0, 0).unwrap();
+            c.array_pointer(ArrayKind::Color, if bgra { GL_BGRA as i32 } else { 4 }, ty, 0, colors_at).unwrap();
+            c.enable_client_state(GL_VERTEX_ARRAY, true).unwrap();
+            c.enable_client_state(GL_COLOR_ARRAY, true).unwrap();
+        };
+        // glDrawArrays.
+        let mut b = Context::with_size(ContextConfig::default(), W, H);
+        arrays(&mut b);
+        b.draw_arrays(mode.into(), 0, n as i32, &SliceMemory(&mem)).unwrap();
+        assert_eq!(b.framebuffer().color, reference, "case {case}: glDrawArrays");
+
+        // A display list compiled from glDrawArrays (Mesa 22 reads packed arrays wrongly there: softgl decodes them
+        // as its draws do).
+        let mut l = Context::with_size(ContextConfig::default(), W, H);
+        arrays(&mut l);
+        l.new_list(1, softgl::context::lists::ListMode::Compile).unwrap();
+        l.draw_arrays(mode.into(), 0, n as i32, &SliceMemory(&mem)).unwrap();
+        l.end_list().unwrap();
+        l.call_list(1).unwrap();
+        assert_eq!(l.framebuffer().color, reference, "case {case}: a display list");
+
+        // glArrayElement between glBegin and glEnd, and the current colour it leaves.
+        let mut e = Context::with_size(ContextConfig::default(), W, H);
+        arrays(&mut e);
+        e.begin(mode).unwrap();
+        for i in 0..n as i32 {
+            e.array_element(i, &SliceMemory(&mem)).unwrap();
+        }
+        e.end().unwrap();
+        assert_eq!(e.framebuffer().color, reference, "case {case}: glArrayElement");
+        let mut last = unpack(col[n - 1], signed, true);
+        if bgra {
+            last.swap(0, 2);
+        }
+        assert_eq!(e.state().current.color, Vec4::from_array(last), "case {case}: the current colour");
+        assert_eq!(e.get_error(), None);
+    }
+}

@@ -1136,6 +1136,8 @@ typedef ptrdiff_t GLintptr;
 
 #define GL_UNSIGNED_INT_2_10_10_10_REV 33640
 
+#define GL_INT_2_10_10_10_REV 36255
+
 #define GL_LIGHT_MODEL_COLOR_CONTROL 33272
 
 #define GL_SINGLE_COLOR 33273
@@ -3872,9 +3874,10 @@ GLAPI GLboolean glIsList(GLuint list);
 
 /**
  * glVertexPointer: the vertex array takes `size` (2–4) components of `type` (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE,
- * GL_HALF_FLOAT) every `stride` bytes (0: packed) from `pointer`: an address the program keeps valid while it
- * draws, or an offset into the buffer bound to GL_ARRAY_BUFFER. Errors in Mesa's order: GL_INVALID_VALUE for a
- * negative stride, GL_INVALID_ENUM for the type, GL_INVALID_VALUE for the size.
+ * GL_HALF_FLOAT; GL_INT_2_10_10_10_REV or GL_UNSIGNED_INT_2_10_10_10_REV with size 4) every `stride` bytes (0:
+ * packed) from `pointer`: an address the program keeps valid while it draws, or an offset into the buffer bound to
+ * GL_ARRAY_BUFFER. Errors in Mesa's order: GL_INVALID_VALUE for a negative stride, GL_INVALID_ENUM for the type,
+ * GL_INVALID_VALUE for the size, GL_INVALID_OPERATION for a packed type with a size other than 4.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertexPointer.xml>.
  */
 GLAPI
@@ -3885,7 +3888,7 @@ void glVertexPointer(GLint size,
 
 /**
  * glNormalPointer: 3 components of GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT (integers map
- * to [−1, 1]); as glVertexPointer.
+ * to [−1, 1]; the packed types give GL_INVALID_OPERATION, their size not being 4, as in Mesa); as glVertexPointer.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNormalPointer.xml>.
  */
 GLAPI
@@ -3894,8 +3897,9 @@ void glNormalPointer(GLenum type,
                      const void *pointer);
 
 /**
- * glColorPointer: 3, 4 or GL_BGRA (GL_UNSIGNED_BYTE only, else GL_INVALID_OPERATION) components of any integer
- * or float type (integers map to [0, 1] or [−1, 1]); as glVertexPointer.
+ * glColorPointer: 3, 4 or GL_BGRA (GL_UNSIGNED_BYTE or a packed type only, else GL_INVALID_OPERATION) components
+ * of any integer or float type, or 4 or GL_BGRA of a packed 2_10_10_10_REV type (integers map to [0, 1] or
+ * [−1, 1]); as glVertexPointer.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorPointer.xml>.
  */
 GLAPI
@@ -3917,8 +3921,8 @@ GLAPI void glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, cons
 GLAPI void glFogCoordPointer(GLenum type, GLsizei stride, const void *pointer);
 
 /**
- * glTexCoordPointer: 1–4 components of GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT for the client
- * active texture unit.
+ * glTexCoordPointer: 1–4 components of GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT (or 4 of a packed
+ * 2_10_10_10_REV type) for the client active texture unit.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoordPointer.xml>.
  */
 GLAPI

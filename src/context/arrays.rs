@@ -138,7 +138,30 @@ fn component(b: &[u8], ty: ArrayType, unit: bool) -> f64 {
         ArrayType::UnsignedInt => read!(u32) as f64,
         ArrayType::Int if unit => ((read!(i32) as f64 / 2147483647.0) as f32).max(-1.0) as f64,
         ArrayType::Int => read!(i32) as f64,
+        ArrayType::Int2101010Rev | ArrayType::UnsignedInt2101010Rev => packed(read!(u32), ty, unit)[0],
     }
+}
+
+/// The four components of a 2_10_10_10_REV word (x in the low 10 bits, w in the top 2): as given, or mapped as
+/// llvmpipe's vertex fetch maps its R10G10B10A2 UNORM and SNORM formats (`unit`): unsigned c · (1/(2ᵇ − 1)),
+/// signed max(c · (1/(2ᵇ⁻¹ − 1)), −1), products by the f32 reciprocal (measured bit for bit on Mesa 22's
+/// feedback).
+fn packed(word: u32, ty: ArrayType, unit: bool) -> [f64; 4] {
+    let signed = ty == ArrayType::Int2101010Rev;
+    let field = |shift: u32, bits: u32| -> f32 {
+        let v = (word >> shift) & ((1 << bits) - 1);
+        match (signed, unit) {
+            // Sign extension: the field's top bit moved to bit 31, then shifted back arithmetically.
+            (true, false) => (((v << (32 - bits)) as i32) >> (32 - bits)) as f32,
+            (true, true) => {
+                let c = ((v << (32 - bits)) as i32) >> (32 - bits);
+                (c as f32 * (1.0 / ((1 << (bits - 1)) - 1) as f32)).max(-1.0)
+            }
+            (false, false) => v as f32,
+            (false, true) => v as f32 * (1.0 / ((1 << bits) - 1) as f32),
+        }
+    };
+    [field(0, 10), field(10, 10), field(20, 10), field(30, 2)].map(|c| c as f64)
 }
 
 /// An IEEE half-precision value as f32 (exact).
@@ -158,7 +181,7 @@ impl Fetch<'_> {
     #[inline(always)]
     fn element(&self, i: usize) -> &[u8] {
         let at = (i - self.lo) * self.step;
-        &self.bytes[at..at + self.size * self.ty.bytes()]
+        &self.bytes[at..at + self.ty.element_bytes(self.size)]
     }
 
     /// Element `i`'s components, the missing ones from `fill`.
@@ -166,8 +189,13 @@ impl Fetch<'_> {
     fn get(&self, i: usize, fill: [f64; 4]) -> [f64; 4] {
         let b = self.element(i);
         let mut v = fill;
-        for (o, c) in v.iter_mut().zip(b.chunks_exact(self.ty.bytes())) {
-            *o = component(c, self.ty, self.unit);
+        if self.ty.packed() {
+            // Size 4 (or GL_BGRA) only: the word holds every component.
+            v = packed(u32::from_ne_bytes([b[0], b[1], b[2], b[3]]), self.ty, self.unit);
+        } else {
+            for (o, c) in v.iter_mut().zip(b.chunks_exact(self.ty.bytes())) {
+                *o = component(c, self.ty, self.unit);
+            }
         }
         if self.bgra {
             v.swap(0, 2);
@@ -342,7 +370,9 @@ impl<C: ColorStorage> Context<C> {
 
     /// gl*Pointer: array `kind` takes `size` components of type `ty` every `stride` bytes (0: packed) from
     /// `pointer`, an address in client memory or, with a buffer bound to GL_ARRAY_BUFFER, an offset into it.
-    /// `size` may be GL_BGRA for colours (GL_UNSIGNED_BYTE only), as Mesa's ARB_vertex_array_bgra.
+    /// `size` may be GL_BGRA for colours (GL_UNSIGNED_BYTE or a packed type), as Mesa's ARB_vertex_array_bgra;
+    /// the packed types GL_INT_2_10_10_10_REV and GL_UNSIGNED_INT_2_10_10_10_REV (vertices, colours, secondary
+    /// colours, texture coordinates) take size 4 or GL_BGRA only.
     ///
     /// ```
     /// # use softgl::{Context, ContextConfig, GlError, enums::*};
@@ -352,12 +382,14 @@ impl<C: ColorStorage> Context<C> {
     /// assert_eq!(ctx.state().arrays.vertex.size, 3);
     /// assert_eq!(ctx.array_pointer(ArrayKind::Vertex, 1, GL_FLOAT, 0, 0), Err(GlError::InvalidValue));
     /// assert_eq!(ctx.array_pointer(ArrayKind::Vertex, 2, GL_BYTE, 0, 0), Err(GlError::InvalidEnum));
+    /// assert_eq!(ctx.array_pointer(ArrayKind::Vertex, 3, GL_INT_2_10_10_10_REV, 0, 0), Err(GlError::InvalidOperation));
     /// ```
     ///
     /// # Errors
     /// In Mesa's order: GL_INVALID_OPERATION between glBegin and glEnd; GL_INVALID_VALUE for a negative stride;
     /// GL_INVALID_ENUM for a type the array does not take; GL_INVALID_OPERATION for GL_BGRA with another type than
-    /// GL_UNSIGNED_BYTE; GL_INVALID_VALUE for a size it does not take.
+    /// GL_UNSIGNED_BYTE or a packed one; GL_INVALID_VALUE for a size it does not take; GL_INVALID_OPERATION for a
+    /// packed type with a size other than 4 (so always for glNormalPointer, as Mesa 22).
     pub fn array_pointer(
         &mut self,
         kind: ArrayKind,
@@ -372,11 +404,14 @@ impl<C: ColorStorage> Context<C> {
             }
             let ty = ArrayType::try_from(ty).ok().filter(|&t| kind.accepts(t)).ok_or(GlError::InvalidEnum)?;
             let bgra = size == GL_BGRA as i32 && matches!(kind, ArrayKind::Color | ArrayKind::SecondaryColor);
-            if bgra && ty != ArrayType::UnsignedByte {
+            if bgra && ty != ArrayType::UnsignedByte && !ty.packed() {
                 return Err(GlError::InvalidOperation);
             }
             if !bgra && !kind.sizes().contains(&size) {
                 return Err(GlError::InvalidValue);
+            }
+            if ty.packed() && !bgra && size != 4 {
+                return Err(GlError::InvalidOperation);
             }
             let buffer = c.state.arrays.array_buffer;
             let a = c.state.arrays.get_mut(kind);
@@ -842,5 +877,22 @@ mod tests {
         assert_eq!(component(&[0x80], ArrayType::Byte, true), -1.0); // −128 clamps
         assert_eq!(component(&[127], ArrayType::Byte, true), 1.0);
         assert_eq!(component(&(-5i16).to_ne_bytes(), ArrayType::Short, false), -5.0);
+    }
+
+    #[test]
+    fn packed_words_decode_as_llvmpipe() {
+        // x = -512 (0x200), y = 511, z = -1 (0x3ff), w = -2 (0b10).
+        let word = 0x200 | 0x1ff << 10 | 0x3ff << 20 | 2 << 30;
+        assert_eq!(packed(word, ArrayType::Int2101010Rev, false), [-512.0, 511.0, -1.0, -2.0]);
+        assert_eq!(packed(word, ArrayType::UnsignedInt2101010Rev, false), [512.0, 511.0, 1023.0, 2.0]);
+        let s = packed(word, ArrayType::Int2101010Rev, true);
+        assert_eq!(s, [-1.0, 1.0, (-(1.0f32 / 511.0)) as f64, -1.0]);
+        let u = packed(word, ArrayType::UnsignedInt2101010Rev, true);
+        assert_eq!(
+            u,
+            [(512.0f32 * (1.0 / 1023.0)) as f64, (511.0f32 * (1.0 / 1023.0)) as f64, 1.0, (2.0f32 / 3.0) as f64]
+        );
+        // 100 · (1/511) in f32, as Mesa's feedback gives it (0.195694715), not (2·100 + 1)/1023.
+        assert_eq!(packed(100, ArrayType::Int2101010Rev, true)[0] as f32, 0.195_694_72);
     }
 }

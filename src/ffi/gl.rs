@@ -2146,9 +2146,10 @@ pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
 // ----- vertex arrays (GL 1.5 §2.8) ---------------------------------------------------------------------------------
 
 /// glVertexPointer: the vertex array takes `size` (2–4) components of `type` (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE,
-/// GL_HALF_FLOAT) every `stride` bytes (0: packed) from `pointer`: an address the program keeps valid while it
-/// draws, or an offset into the buffer bound to GL_ARRAY_BUFFER. Errors in Mesa's order: GL_INVALID_VALUE for a
-/// negative stride, GL_INVALID_ENUM for the type, GL_INVALID_VALUE for the size.
+/// GL_HALF_FLOAT; GL_INT_2_10_10_10_REV or GL_UNSIGNED_INT_2_10_10_10_REV with size 4) every `stride` bytes (0:
+/// packed) from `pointer`: an address the program keeps valid while it draws, or an offset into the buffer bound to
+/// GL_ARRAY_BUFFER. Errors in Mesa's order: GL_INVALID_VALUE for a negative stride, GL_INVALID_ENUM for the type,
+/// GL_INVALID_VALUE for the size, GL_INVALID_OPERATION for a packed type with a size other than 4.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glVertexPointer.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glVertexPointer(size: GLint, r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
@@ -2156,15 +2157,16 @@ pub unsafe extern "C" fn glVertexPointer(size: GLint, r#type: GLenum, stride: GL
 }
 
 /// glNormalPointer: 3 components of GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT (integers map
-/// to [−1, 1]); as glVertexPointer.
+/// to [−1, 1]; the packed types give GL_INVALID_OPERATION, their size not being 4, as in Mesa); as glVertexPointer.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glNormalPointer.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glNormalPointer(r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
     cmd(|c| c.array_pointer(ArrayKind::Normal, 3, r#type, stride, pointer as usize))
 }
 
-/// glColorPointer: 3, 4 or GL_BGRA (GL_UNSIGNED_BYTE only, else GL_INVALID_OPERATION) components of any integer
-/// or float type (integers map to [0, 1] or [−1, 1]); as glVertexPointer.
+/// glColorPointer: 3, 4 or GL_BGRA (GL_UNSIGNED_BYTE or a packed type only, else GL_INVALID_OPERATION) components
+/// of any integer or float type, or 4 or GL_BGRA of a packed 2_10_10_10_REV type (integers map to [0, 1] or
+/// [−1, 1]); as glVertexPointer.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorPointer.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glColorPointer(size: GLint, r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
@@ -2185,8 +2187,8 @@ pub unsafe extern "C" fn glFogCoordPointer(r#type: GLenum, stride: GLsizei, poin
     cmd(|c| c.array_pointer(ArrayKind::FogCoord, 1, r#type, stride, pointer as usize))
 }
 
-/// glTexCoordPointer: 1–4 components of GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT for the client
-/// active texture unit.
+/// glTexCoordPointer: 1–4 components of GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT (or 4 of a packed
+/// 2_10_10_10_REV type) for the client active texture unit.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexCoordPointer.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexCoordPointer(size: GLint, r#type: GLenum, stride: GLsizei, pointer: *const c_void) {

@@ -13,7 +13,8 @@ use crate::enums::*;
 use crate::error::{GlError, gl_enum};
 
 gl_enum! {
-    /// The component type of a vertex array (GL 1.5 Table 2.4; GL_HALF_FLOAT as Mesa accepts it).
+    /// The component type of a vertex array (GL 1.5 Table 2.4; GL_HALF_FLOAT and the packed types of
+    /// ARB_vertex_type_2_10_10_10_rev as Mesa accepts them).
     ///
     /// ```
     /// # use softgl::state::arrays::ArrayType;
@@ -39,18 +40,39 @@ gl_enum! {
         Double = GL_DOUBLE,
         /// GL_HALF_FLOAT (ARB_half_float_vertex, which Mesa exposes)
         HalfFloat = GL_HALF_FLOAT,
+        /// GL_INT_2_10_10_10_REV: four signed components packed in 32 bits, x in the low 10 bits, w in the top 2
+        /// (ARB_vertex_type_2_10_10_10_rev, which Mesa exposes; size 4 or GL_BGRA only)
+        Int2101010Rev = GL_INT_2_10_10_10_REV,
+        /// GL_UNSIGNED_INT_2_10_10_10_REV: as GL_INT_2_10_10_10_REV, unsigned
+        UnsignedInt2101010Rev = GL_UNSIGNED_INT_2_10_10_10_REV,
     }
 }
 
 impl ArrayType {
-    /// The size of one component in bytes.
+    /// The size of one component in bytes (a packed type's: its whole word, which holds all four).
     pub fn bytes(self) -> usize {
         match self {
             ArrayType::Byte | ArrayType::UnsignedByte => 1,
             ArrayType::Short | ArrayType::UnsignedShort | ArrayType::HalfFloat => 2,
             ArrayType::Int | ArrayType::UnsignedInt | ArrayType::Float => 4,
+            ArrayType::Int2101010Rev | ArrayType::UnsignedInt2101010Rev => 4,
             ArrayType::Double => 8,
         }
+    }
+
+    /// Whether the components are packed in one 32-bit word (the 2_10_10_10_REV types).
+    pub fn packed(self) -> bool {
+        matches!(self, ArrayType::Int2101010Rev | ArrayType::UnsignedInt2101010Rev)
+    }
+
+    /// The bytes of one element of `size` components.
+    ///
+    /// ```
+    /// # use softgl::state::arrays::ArrayType;
+    /// assert_eq!((ArrayType::Short.element_bytes(3), ArrayType::Int2101010Rev.element_bytes(4)), (6, 4));
+    /// ```
+    pub fn element_bytes(self, size: usize) -> usize {
+        if self.packed() { 4 } else { size * self.bytes() }
     }
 }
 
@@ -94,12 +116,15 @@ impl ArrayKind {
         })
     }
 
-    /// Whether `ty` is a component type this array accepts (Mesa's legal types of each gl*Pointer).
+    /// Whether `ty` is a component type this array accepts (Mesa's legal types of each gl*Pointer; the packed
+    /// types also for normals, whose size 3 then fails with GL_INVALID_OPERATION, as in Mesa).
     pub fn accepts(self, ty: ArrayType) -> bool {
         use ArrayType::*;
         match self {
-            ArrayKind::Vertex | ArrayKind::TexCoord(_) => matches!(ty, Short | Int | Float | Double | HalfFloat),
-            ArrayKind::Normal => matches!(ty, Byte | Short | Int | Float | Double | HalfFloat),
+            ArrayKind::Vertex | ArrayKind::TexCoord(_) => {
+                matches!(ty, Short | Int | Float | Double | HalfFloat) || ty.packed()
+            }
+            ArrayKind::Normal => matches!(ty, Byte | Short | Int | Float | Double | HalfFloat) || ty.packed(),
             ArrayKind::Color | ArrayKind::SecondaryColor => true,
             ArrayKind::FogCoord => matches!(ty, Float | Double | HalfFloat),
             ArrayKind::Index => matches!(ty, UnsignedByte | Short | Int | Float | Double),
@@ -131,7 +156,7 @@ pub struct ArrayPointer {
     pub enabled: bool,
     /// Components per element (GL_*_ARRAY_SIZE; 4 for GL_BGRA).
     pub size: u8,
-    /// GL_BGRA colour order (size GL_BGRA, GL_UNSIGNED_BYTE only, as Mesa's ARB_vertex_array_bgra).
+    /// GL_BGRA colour order (size GL_BGRA: GL_UNSIGNED_BYTE or a packed type, as Mesa's ARB_vertex_array_bgra).
     pub bgra: bool,
     /// GL_*_ARRAY_TYPE.
     pub ty: ArrayType,
@@ -151,7 +176,7 @@ impl ArrayPointer {
 
     /// The bytes of one element.
     pub fn element_bytes(&self) -> usize {
-        self.size as usize * self.ty.bytes()
+        self.ty.element_bytes(self.size as usize)
     }
 
     /// The distance between elements in bytes: the stride, or the element's size when the stride is 0.
