@@ -856,6 +856,12 @@ pub const GL_HALF_FLOAT: u32 = 0x140B;
 // GL_EXT_compiled_vertex_array (glLockArraysEXT).
 pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: u32 = 0x81A8;
 pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: u32 = 0x81A9;
+pub const GL_VERTEX_ARRAY_COUNT_EXT: u32 = 0x807D;
+pub const GL_NORMAL_ARRAY_COUNT_EXT: u32 = 0x8080;
+pub const GL_COLOR_ARRAY_COUNT_EXT: u32 = 0x8084;
+pub const GL_INDEX_ARRAY_COUNT_EXT: u32 = 0x8087;
+pub const GL_TEXTURE_COORD_ARRAY_COUNT_EXT: u32 = 0x808B;
+pub const GL_EDGE_FLAG_ARRAY_COUNT_EXT: u32 = 0x808D;
 
 // GL_WIN_phong_shading: per-pixel lighting as a shade model.
 pub const GL_PHONG_WIN: u32 = 0x80EA;

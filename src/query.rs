@@ -214,6 +214,13 @@ fn array_value(s: &State, pname: u32) -> Option<Value> {
         GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => int(MAX_ELEMENTS as f64),
         GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => int(s.array_lock.map_or(0, |l| l.0) as f64),
         GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => int(s.array_lock.map_or(0, |l| l.1) as f64),
+        // EXT_vertex_array's counts: 0 whatever gl*PointerEXT was given, as Mesa 22 answers them.
+        GL_VERTEX_ARRAY_COUNT_EXT
+        | GL_NORMAL_ARRAY_COUNT_EXT
+        | GL_COLOR_ARRAY_COUNT_EXT
+        | GL_INDEX_ARRAY_COUNT_EXT
+        | GL_TEXTURE_COORD_ARRAY_COUNT_EXT
+        | GL_EDGE_FLAG_ARRAY_COUNT_EXT => int(0.0),
         _ => None,
     }
 }

@@ -1698,6 +1698,18 @@ typedef ptrdiff_t GLintptr;
 
 #define GL_ARRAY_ELEMENT_LOCK_COUNT_EXT 33193
 
+#define GL_VERTEX_ARRAY_COUNT_EXT 32893
+
+#define GL_NORMAL_ARRAY_COUNT_EXT 32896
+
+#define GL_COLOR_ARRAY_COUNT_EXT 32900
+
+#define GL_INDEX_ARRAY_COUNT_EXT 32903
+
+#define GL_TEXTURE_COORD_ARRAY_COUNT_EXT 32907
+
+#define GL_EDGE_FLAG_ARRAY_COUNT_EXT 32909
+
 #define GL_PHONG_WIN 33002
 
 #define GL_PHONG_HINT_WIN 33003
@@ -5024,6 +5036,58 @@ GLAPI void glDrawArraysEXT(GLenum mode, GLint first, GLsizei count);
 GLAPI
 void glGetPointervEXT(GLenum pname,
                       void **params);
+
+/**
+ * glVertexPointerEXT (EXT_vertex_array): glVertexPointer; `count` is ignored (no error even when negative, as
+ * Mesa).
+ */
+GLAPI
+void glVertexPointerEXT(GLint size,
+                        GLenum type,
+                        GLsizei stride,
+                        GLsizei count,
+                        const void *pointer);
+
+/**
+ * glNormalPointerEXT (EXT_vertex_array): glNormalPointer; `count` is ignored, as Mesa.
+ */
+GLAPI void glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+
+/**
+ * glColorPointerEXT (EXT_vertex_array): glColorPointer (GL_BGRA and the packed types too, as Mesa); `count` is
+ * ignored, as Mesa.
+ */
+GLAPI
+void glColorPointerEXT(GLint size,
+                       GLenum type,
+                       GLsizei stride,
+                       GLsizei count,
+                       const void *pointer);
+
+/**
+ * glIndexPointerEXT (EXT_vertex_array): glIndexPointer; `count` is ignored, as Mesa.
+ */
+GLAPI void glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+
+/**
+ * glTexCoordPointerEXT (EXT_vertex_array): glTexCoordPointer for the client active texture unit; `count` is
+ * ignored, as Mesa.
+ */
+GLAPI
+void glTexCoordPointerEXT(GLint size,
+                          GLenum type,
+                          GLsizei stride,
+                          GLsizei count,
+                          const void *pointer);
+
+/**
+ * glEdgeFlagPointerEXT (EXT_vertex_array): glEdgeFlagPointer, one GLboolean per element; `count` is ignored, as
+ * Mesa.
+ */
+GLAPI
+void glEdgeFlagPointerEXT(GLsizei stride,
+                          GLsizei count,
+                          const GLboolean *pointer);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -3227,3 +3227,62 @@ pub extern "C" fn glDrawArraysEXT(mode: GLenum, first: GLint, count: GLsizei) {
 pub unsafe extern "C" fn glGetPointervEXT(pname: GLenum, params: *mut *mut c_void) {
     unsafe { glGetPointerv(pname, params) }
 }
+
+/// glVertexPointerEXT (EXT_vertex_array): glVertexPointer; `count` is ignored (no error even when negative, as
+/// Mesa).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertexPointerEXT(size: GLint, r#type: GLenum, stride: GLsizei, count: GLsizei, pointer: *const c_void) {
+    cmd(|c| {
+        let _ = count;
+        c.array_pointer(ArrayKind::Vertex, size, r#type, stride, pointer as usize)
+    })
+}
+
+/// glNormalPointerEXT (EXT_vertex_array): glNormalPointer; `count` is ignored, as Mesa.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormalPointerEXT(r#type: GLenum, stride: GLsizei, count: GLsizei, pointer: *const c_void) {
+    cmd(|c| {
+        let _ = count;
+        c.array_pointer(ArrayKind::Normal, 3, r#type, stride, pointer as usize)
+    })
+}
+
+/// glColorPointerEXT (EXT_vertex_array): glColorPointer (GL_BGRA and the packed types too, as Mesa); `count` is
+/// ignored, as Mesa.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColorPointerEXT(size: GLint, r#type: GLenum, stride: GLsizei, count: GLsizei, pointer: *const c_void) {
+    cmd(|c| {
+        let _ = count;
+        c.array_pointer(ArrayKind::Color, size, r#type, stride, pointer as usize)
+    })
+}
+
+/// glIndexPointerEXT (EXT_vertex_array): glIndexPointer; `count` is ignored, as Mesa.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glIndexPointerEXT(r#type: GLenum, stride: GLsizei, count: GLsizei, pointer: *const c_void) {
+    cmd(|c| {
+        let _ = count;
+        c.array_pointer(ArrayKind::Index, 1, r#type, stride, pointer as usize)
+    })
+}
+
+/// glTexCoordPointerEXT (EXT_vertex_array): glTexCoordPointer for the client active texture unit; `count` is
+/// ignored, as Mesa.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexCoordPointerEXT(size: GLint, r#type: GLenum, stride: GLsizei, count: GLsizei, pointer: *const c_void) {
+    cmd(|c| {
+        let _ = count;
+        let unit = c.state().arrays.client_active_texture;
+        c.array_pointer(ArrayKind::TexCoord(unit), size, r#type, stride, pointer as usize)
+    })
+}
+
+/// glEdgeFlagPointerEXT (EXT_vertex_array): glEdgeFlagPointer, one GLboolean per element; `count` is ignored, as
+/// Mesa.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, pointer: *const GLboolean) {
+    cmd(|c| {
+        let _ = count;
+        c.array_pointer(ArrayKind::EdgeFlag, 1, GL_UNSIGNED_BYTE, stride, pointer as usize)
+    })
+}

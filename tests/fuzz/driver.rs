@@ -845,6 +845,12 @@ pub const ENUMS: &[u32] = &[
     GL_HALF_FLOAT,
     GL_ARRAY_ELEMENT_LOCK_FIRST_EXT,
     GL_ARRAY_ELEMENT_LOCK_COUNT_EXT,
+    GL_VERTEX_ARRAY_COUNT_EXT,
+    GL_NORMAL_ARRAY_COUNT_EXT,
+    GL_COLOR_ARRAY_COUNT_EXT,
+    GL_INDEX_ARRAY_COUNT_EXT,
+    GL_TEXTURE_COORD_ARRAY_COUNT_EXT,
+    GL_EDGE_FLAG_ARRAY_COUNT_EXT,
     GL_PHONG_WIN,
     GL_PHONG_HINT_WIN,
     GLU_EXT_object_space_tess,
@@ -1400,6 +1406,12 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glArrayElementEXT", begin: false, call: glArrayElementEXT },
     EntryPoint { name: "glDrawArraysEXT", begin: false, call: glDrawArraysEXT },
     EntryPoint { name: "glGetPointervEXT", begin: false, call: glGetPointervEXT },
+    EntryPoint { name: "glVertexPointerEXT", begin: false, call: glVertexPointerEXT },
+    EntryPoint { name: "glNormalPointerEXT", begin: false, call: glNormalPointerEXT },
+    EntryPoint { name: "glColorPointerEXT", begin: false, call: glColorPointerEXT },
+    EntryPoint { name: "glIndexPointerEXT", begin: false, call: glIndexPointerEXT },
+    EntryPoint { name: "glTexCoordPointerEXT", begin: false, call: glTexCoordPointerEXT },
+    EntryPoint { name: "glEdgeFlagPointerEXT", begin: false, call: glEdgeFlagPointerEXT },
     EntryPoint { name: "gluPerspective", begin: false, call: gluPerspective },
     EntryPoint { name: "gluLookAt", begin: false, call: gluLookAt },
     EntryPoint { name: "gluOrtho2D", begin: false, call: gluOrtho2D },
@@ -7354,6 +7366,104 @@ pub fn glGetPointervEXT(fz: &mut Fuzz) {
         let args = || format!("pname={:?}, params={:?}", pname, params.describe());
         let r = fz.call("glGetPointervEXT", &args, || unsafe { softgl::ffi::gl::glGetPointervEXT(pname, params_ptr) });
         fz.check("glGetPointervEXT", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glVertexPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("size={:?}, r#type={:?}, stride={:?}, count={:?}, pointer={:?}", size, r#type, stride, count, pointer.describe());
+        let r = fz.call("glVertexPointerEXT", &args, || unsafe { softgl::ffi::gl::glVertexPointerEXT(size, r#type, stride, count, pointer_ptr) });
+        fz.check("glVertexPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glNormalPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("r#type={:?}, stride={:?}, count={:?}, pointer={:?}", r#type, stride, count, pointer.describe());
+        let r = fz.call("glNormalPointerEXT", &args, || unsafe { softgl::ffi::gl::glNormalPointerEXT(r#type, stride, count, pointer_ptr) });
+        fz.check("glNormalPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glColorPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("size={:?}, r#type={:?}, stride={:?}, count={:?}, pointer={:?}", size, r#type, stride, count, pointer.describe());
+        let r = fz.call("glColorPointerEXT", &args, || unsafe { softgl::ffi::gl::glColorPointerEXT(size, r#type, stride, count, pointer_ptr) });
+        fz.check("glColorPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("r#type={:?}, stride={:?}, count={:?}, pointer={:?}", r#type, stride, count, pointer.describe());
+        let r = fz.call("glIndexPointerEXT", &args, || unsafe { softgl::ffi::gl::glIndexPointerEXT(r#type, stride, count, pointer_ptr) });
+        fz.check("glIndexPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoordPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("size={:?}, r#type={:?}, stride={:?}, count={:?}, pointer={:?}", size, r#type, stride, count, pointer.describe());
+        let r = fz.call("glTexCoordPointerEXT", &args, || unsafe { softgl::ffi::gl::glTexCoordPointerEXT(size, r#type, stride, count, pointer_ptr) });
+        fz.check("glTexCoordPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEdgeFlagPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const GLboolean;
+        let args = || format!("stride={:?}, count={:?}, pointer={:?}", stride, count, pointer.describe());
+        let r = fz.call("glEdgeFlagPointerEXT", &args, || unsafe { softgl::ffi::gl::glEdgeFlagPointerEXT(stride, count, pointer_ptr) });
+        fz.check("glEdgeFlagPointerEXT", "pointer", &pointer, &args);
         let _ = r;
         return;
     }
