@@ -282,7 +282,7 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         GL_POINT_SIZE => float(&[s.point.size as f64]),
         GL_LINE_WIDTH => float(&[s.line.width as f64]),
         GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE | GL_ALIASED_POINT_SIZE_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => {
-            float(&[1.0, crate::pipeline::MAX_POINT_LINE_SIZE as f64])
+            float(&[1.0, crate::state::MAX_POINT_LINE_SIZE as f64])
         }
         GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => float(&[0.1f32 as f64]),
         GL_POINT_SIZE_MIN => float(&[s.point.size_min as f64]),

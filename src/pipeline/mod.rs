@@ -35,8 +35,6 @@ pub use vertex::Vertex;
 
 /// Bits of sub-pixel precision of window coordinates (GL_SUBPIXEL_BITS), as llvmpipe.
 pub const SUBPIXEL_BITS: u32 = 8;
-/// The largest point size and line width (GL_ALIASED_POINT_SIZE_RANGE's upper end), as llvmpipe.
-pub const MAX_POINT_LINE_SIZE: f32 = 255.0;
 
 /// Clamps to [0, 1] with NaN becoming 0, as Mesa's saturate does (`f32::clamp` would keep NaN). Written with
 /// comparisons rather than `max`/`min` (IEEE maxNum, which x86 has no vector instruction for) so that it

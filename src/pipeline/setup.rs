@@ -509,7 +509,7 @@ pub fn line(
     if len2 == 0.0 || !len2.is_finite() {
         return None;
     }
-    let fw = iround(width.clamp(1.0, super::MAX_POINT_LINE_SIZE))? * ONE;
+    let fw = iround(width.clamp(1.0, crate::state::MAX_POINT_LINE_SIZE))? * ONE;
     let half = fw / 2;
     let x1d = x1 - x1.floor() - 0.5;
     let y1d = y1 - y1.floor() - 0.5;
@@ -663,7 +663,7 @@ pub fn point(
     precise: bool,
     perspective: bool,
 ) -> Option<Setup> {
-    let size = size.min(super::MAX_POINT_LINE_SIZE);
+    let size = size.min(crate::state::MAX_POINT_LINE_SIZE);
     let w = ((iround(size * ONE_F)? + 127) >> SUBPIXEL_BITS).max(1);
     let x = iround(v.window.x * ONE_F)?;
     let y = iround(v.window.y * ONE_F)? - 1;

@@ -56,7 +56,7 @@ pub fn point_radius(size: f32, per_vertex: bool) -> f32 {
 /// The two triangles of a smooth segment a → b of `width` pixels, onto `out`; `flat` the provoking vertex's
 /// colours under flat shading.
 pub fn line(plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>, out: &mut Vec<Setup>) {
-    let width = plan.line_width.clamp(1.0, super::MAX_POINT_LINE_SIZE);
+    let width = plan.line_width.clamp(1.0, crate::state::MAX_POINT_LINE_SIZE);
     let hw = if width <= 1.0 { 1.0 } else { 0.5 * width + 0.5 };
     let dx = b.window.x - a.window.x;
     let dy = b.window.y - a.window.y;

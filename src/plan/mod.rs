@@ -8,10 +8,9 @@ pub mod fragment;
 pub mod lighting;
 pub mod slots;
 
-use crate::pipeline::MAX_POINT_LINE_SIZE;
 pub use crate::state::Dirty;
-use crate::state::MAX_CLIP_PLANES;
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
+use crate::state::{MAX_CLIP_PLANES, MAX_POINT_LINE_SIZE};
 pub use fragment::{DepthPlan, FragKey, FragState};
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use lighting::LightPlan;

@@ -710,6 +710,10 @@ pub struct TransformAttrib {
 /// GL_MAX_CLIP_PLANES, as Mesa's llvmpipe reports it.
 pub const MAX_CLIP_PLANES: usize = 8;
 
+/// The largest point size and line width (GL_ALIASED_POINT_SIZE_RANGE's upper end, GL_POINT_SIZE_MAX's initial
+/// value), as llvmpipe: a limit of the state that the plan clamps to and setup draws at most.
+pub const MAX_POINT_LINE_SIZE: f32 = 255.0;
+
 impl Default for TransformAttrib {
     fn default() -> Self {
         TransformAttrib {
@@ -843,7 +847,7 @@ impl Default for PointAttrib {
         PointAttrib {
             size: 1.0,
             size_min: 0.0,
-            size_max: crate::pipeline::MAX_POINT_LINE_SIZE,
+            size_max: MAX_POINT_LINE_SIZE,
             fade_threshold: 1.0,
             distance_attenuation: [1.0, 0.0, 0.0],
             smooth: false,
