@@ -259,3 +259,34 @@ fn clipped_meshes_are_watertight_in_both_precisions() {
         }
     }
 }
+
+/// Points of attenuated size (glPointParameter's distance attenuation: size / d with d the eye z) at distances
+/// 2 … 9 in front of a camera at `origin`, seen by it.
+fn attenuated_points(precision: Precision, origin: DVec3) -> Vec<[u8; 4]> {
+    let mut ctx = Context::with_size(ContextConfig { precision, ..Default::default() }, W, H);
+    ctx.matrix_mode(MatrixMode::Projection).unwrap();
+    glu::perspective(&mut ctx, 60.0, W as f64 / H as f64, 0.5, 50.0).unwrap();
+    ctx.matrix_mode(MatrixMode::ModelView).unwrap();
+    ctx.translate(-origin).unwrap();
+    ctx.point_size(40.0).unwrap();
+    ctx.point_parameter(GL_POINT_DISTANCE_ATTENUATION, [0.0, 0.0, 1.0]).unwrap();
+    ctx.begin(Primitive::Points).unwrap();
+    for k in 0..8 {
+        let d = 2.0 + k as f64;
+        // Spread across the view, each at eye z = −d (sizes 20 down to 4.4 pixels).
+        let x = (k as f64 - 3.5) * 0.13 * d;
+        ctx.vertex((origin + DVec3::new(x, 0.0, -d)).extend(1.0));
+    }
+    ctx.end().unwrap();
+    assert_eq!(ctx.get_error(), None);
+    ctx.framebuffer().color.clone()
+}
+
+#[test]
+fn double_keeps_attenuated_point_sizes_far_from_the_origin() {
+    let at_origin = attenuated_points(Precision::Double, DVec3::ZERO);
+    assert_eq!(at_origin, attenuated_points(Precision::Single, DVec3::ZERO), "the same sizes as f32 at the origin");
+    let far = attenuated_points(Precision::Double, DVec3::new(3e7, -1e7, 2e7));
+    let (differing, max) = compare(&at_origin, &far);
+    assert!(differing == 0, "{differing} pixels differ, max {max}");
+}

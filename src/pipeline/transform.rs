@@ -33,17 +33,21 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
 
 /// Transforms `verts` (starting at index `start` of the batch) into `out` (as long as `verts`): clip position and
 /// the clamped current colour as front and back colour (slots `COLOR` and `BACK_COLOR`, the others zero; lighting,
-/// when enabled, overwrites the colours), and the derived point size under distance attenuation. With
-/// `Plan::precise`, also the clip position in f64, from `verts64` (the batch's positions as given) under
-/// `Precision::Double`.
+/// when enabled, overwrites the colours), and the derived point size under distance attenuation (its eye z in f64
+/// under `Precision::Double`). With `Plan::precise`, also the clip position in f64, from `verts64` (the batch's
+/// positions as given) under `Precision::Double`.
 #[inline(always)]
 pub fn run_range(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], start: usize, out: &mut [ClipVertex]) {
     for (k, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
         let color = clamp_color(v.color);
+        // The position as given under `Precision::Double`.
+        let mut object64 = None;
         let (clip, clip64) = match &plan.precise {
             None => (transform_point(&plan.mvp, v.object), DVec4::ZERO),
             Some(p) if p.precision == Precision::Double => {
-                let c = p.mvp * verts64.get(start + k).copied().unwrap_or(v.object.as_dvec4());
+                let o = verts64.get(start + k).copied().unwrap_or(v.object.as_dvec4());
+                object64 = Some(o);
+                let c = p.mvp * o;
                 (c.as_vec4(), c)
             }
             Some(p) => (transform_point(&plan.mvp, v.object), p.mvp * v.object.as_dvec4()),
@@ -52,7 +56,8 @@ pub fn run_range(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], start: usize,
         attrs[COLOR] = color;
         attrs[BACK_COLOR] = color;
         if let Some(a) = &plan.point_attenuation {
-            attrs[POINT_SIZE] = Vec4::new(a.size(v.object), 0.0, 0.0, 0.0);
+            let size = object64.map_or_else(|| a.size(v.object), |o| a.size64(o));
+            attrs[POINT_SIZE] = Vec4::new(size, 0.0, 0.0, 0.0);
         }
         *o = ClipVertex { clip, attrs, clip64 };
     }

@@ -105,11 +105,15 @@ pub struct LineStipple {
 /// Distance attenuation of points (glPointParameter, GL 1.4 §3.3) as Mesa's fixed-function vertex program computes
 /// it (ffvertex_prog.c's `build_atten_pointsize`, in f32, no fused operations): with d = |eye z| (not the full eye
 /// distance), derived size = min(max(size · 1/√|a + d·(d·c + b)|, min), max). Only built when the coefficients
-/// are not (1, 0, 0).
+/// are not (1, 0, 0). Under `Precision::Double` the eye z comes from the f64 modelview and the position as given,
+/// as lighting's eye positions do, and the rest runs in f32 as the lighting equation does.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PointAttenuation {
     /// Row 2 of the modelview: eye z = row · object, summed x, y, z, w from left to right (a DP4).
     pub eye_z: Vec4,
+    /// Row 2 of the f64 modelview under `Precision::Double` (None otherwise): eye z = row · the position as
+    /// given, in f64, rounded to f32 once.
+    pub eye_z64: Option<DVec4>,
     /// GL_POINT_DISTANCE_ATTENUATION: a, b, c.
     pub coefficients: [f32; 3],
     /// glPointSize, unclamped.
@@ -126,7 +130,14 @@ impl PointAttenuation {
     /// ```
     /// # use softgl::plan::PointAttenuation;
     /// # use glam::Vec4;
-    /// let a = PointAttenuation { eye_z: Vec4::Z, coefficients: [0.0, 0.0, 1.0], size: 16.0, min: 1.0, max: 255.0 };
+    /// let a = PointAttenuation {
+    ///     eye_z: Vec4::Z,
+    ///     eye_z64: None,
+    ///     coefficients: [0.0, 0.0, 1.0],
+    ///     size: 16.0,
+    ///     min: 1.0,
+    ///     max: 255.0,
+    /// };
     /// // 1/√(d²) = 1/d at d = |−4|.
     /// assert_eq!(a.size(Vec4::new(0.0, 0.0, -4.0, 1.0)), 4.0);
     /// assert_eq!(a.size(Vec4::new(0.0, 0.0, -32.0, 1.0)), 1.0); // clamped to the minimum
@@ -134,7 +145,36 @@ impl PointAttenuation {
     #[inline]
     pub fn size(&self, object: Vec4) -> f32 {
         let r = self.eye_z;
-        let z = r.x * object.x + r.y * object.y + r.z * object.z + r.w * object.w;
+        self.size_at(r.x * object.x + r.y * object.y + r.z * object.z + r.w * object.w)
+    }
+
+    /// The derived size of a point at `object` (the position as given, in f64) under `Precision::Double`: its
+    /// eye z from the f64 row (`eye_z64`, or `eye_z` widened when there is none).
+    ///
+    /// ```
+    /// # use softgl::plan::PointAttenuation;
+    /// # use glam::{DVec4, Vec4};
+    /// // A point 1e9 + 4 in front of a camera 1e9 away: f32 positions could not tell it from 1e9.
+    /// let row = DVec4::new(0.0, 0.0, 1.0, 1e9);
+    /// let a = PointAttenuation {
+    ///     eye_z: row.as_vec4(),
+    ///     eye_z64: Some(row),
+    ///     coefficients: [0.0, 0.0, 1.0],
+    ///     size: 16.0,
+    ///     min: 1.0,
+    ///     max: 255.0,
+    /// };
+    /// assert_eq!(a.size64(DVec4::new(0.0, 0.0, -1e9 - 4.0, 1.0)), 4.0);
+    /// ```
+    #[inline]
+    pub fn size64(&self, object: DVec4) -> f32 {
+        let r = self.eye_z64.unwrap_or(self.eye_z.as_dvec4());
+        self.size_at((r.x * object.x + r.y * object.y + r.z * object.z + r.w * object.w) as f32)
+    }
+
+    /// The derived size at eye z `z`.
+    #[inline]
+    fn size_at(&self, z: f32) -> f32 {
         let d = z.abs();
         let [a, b, c] = self.coefficients;
         let q = d * (d * c + b) + a;
@@ -382,6 +422,7 @@ impl Plan {
             let pt = &state.point;
             self.point_attenuation = (pt.distance_attenuation != [1.0, 0.0, 0.0]).then(|| PointAttenuation {
                 eye_z: m.modelview.top().row(2),
+                eye_z64: m.modelview.top64().map(|t| t.row(2)),
                 coefficients: pt.distance_attenuation,
                 size: pt.size,
                 min: if pt.size_min >= 1.0 { pt.size_min } else { 1.0 },
@@ -411,6 +452,7 @@ impl Plan {
         {
             // A matrix command moves only the eye-z row.
             a.eye_z = m.modelview.top().row(2);
+            a.eye_z64 = m.modelview.top64().map(|t| t.row(2));
         }
         if dirty.any(Dirty::FRAGMENT | Dirty::RASTER) {
             let depth_on = state.depth.test && fb.depth_bits() > 0;
