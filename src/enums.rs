@@ -567,6 +567,7 @@ pub const GL_UNSIGNED_INT_8_8_8_8: u32 = 0x8035;
 pub const GL_UNSIGNED_INT_8_8_8_8_REV: u32 = 0x8367;
 pub const GL_UNSIGNED_INT_10_10_10_2: u32 = 0x8036;
 pub const GL_UNSIGNED_INT_2_10_10_10_REV: u32 = 0x8368;
+pub const GL_INT_2_10_10_10_REV: u32 = 0x8D9F;
 pub const GL_LIGHT_MODEL_COLOR_CONTROL: u32 = 0x81F8;
 pub const GL_SINGLE_COLOR: u32 = 0x81F9;
 pub const GL_SEPARATE_SPECULAR_COLOR: u32 = 0x81FA;
@@ -855,6 +856,12 @@ pub const GL_HALF_FLOAT: u32 = 0x140B;
 // GL_EXT_compiled_vertex_array (glLockArraysEXT).
 pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: u32 = 0x81A8;
 pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: u32 = 0x81A9;
+pub const GL_VERTEX_ARRAY_COUNT_EXT: u32 = 0x807D;
+pub const GL_NORMAL_ARRAY_COUNT_EXT: u32 = 0x8080;
+pub const GL_COLOR_ARRAY_COUNT_EXT: u32 = 0x8084;
+pub const GL_INDEX_ARRAY_COUNT_EXT: u32 = 0x8087;
+pub const GL_TEXTURE_COORD_ARRAY_COUNT_EXT: u32 = 0x808B;
+pub const GL_EDGE_FLAG_ARRAY_COUNT_EXT: u32 = 0x808D;
 
 // GL_WIN_phong_shading: per-pixel lighting as a shade model.
 pub const GL_PHONG_WIN: u32 = 0x80EA;

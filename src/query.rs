@@ -214,6 +214,13 @@ fn array_value(s: &State, pname: u32) -> Option<Value> {
         GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => int(MAX_ELEMENTS as f64),
         GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => int(s.array_lock.map_or(0, |l| l.0) as f64),
         GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => int(s.array_lock.map_or(0, |l| l.1) as f64),
+        // EXT_vertex_array's counts: 0 whatever gl*PointerEXT was given, as Mesa 22 answers them.
+        GL_VERTEX_ARRAY_COUNT_EXT
+        | GL_NORMAL_ARRAY_COUNT_EXT
+        | GL_COLOR_ARRAY_COUNT_EXT
+        | GL_INDEX_ARRAY_COUNT_EXT
+        | GL_TEXTURE_COORD_ARRAY_COUNT_EXT
+        | GL_EDGE_FLAG_ARRAY_COUNT_EXT => int(0.0),
         _ => None,
     }
 }
@@ -275,7 +282,7 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         GL_POINT_SIZE => float(&[s.point.size as f64]),
         GL_LINE_WIDTH => float(&[s.line.width as f64]),
         GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE | GL_ALIASED_POINT_SIZE_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => {
-            float(&[1.0, crate::pipeline::MAX_POINT_LINE_SIZE as f64])
+            float(&[1.0, crate::state::MAX_POINT_LINE_SIZE as f64])
         }
         GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => float(&[0.1f32 as f64]),
         GL_POINT_SIZE_MIN => float(&[s.point.size_min as f64]),
