@@ -283,9 +283,11 @@ pub enum Event {
     TexCoord([f32; 4], u8),
     /// glEnd / GLU_NURBS_END.
     End,
-    /// Around a curve or surface with colour, normal or texture maps: the current values (and the material
-    /// GL_COLOR_MATERIAL makes track the colour) are saved (glPushAttrib(GL_CURRENT_BIT | GL_LIGHTING_BIT)) and
-    /// then restored, since GL's evaluators, which Mesa's GLU draws with, leave them as they were.
+    /// Around a curve or surface with colour, normal or texture maps, or a surface drawn with GL_AUTO_NORMAL: the
+    /// current values (and the material GL_COLOR_MATERIAL makes track the colour) are saved
+    /// (glPushAttrib(GL_CURRENT_BIT | GL_LIGHTING_BIT)) and then restored, since evaluated values do not update
+    /// the current ones (GL 2.1 §5.1; Mesa's GLU draws with GL's evaluators). Mesa 22.3's evaluators break this
+    /// (see CONFORMANCE.md, "GLU's NURBS"); softgl follows the spec.
     SaveCurrent,
     /// See `SaveCurrent`.
     RestoreCurrent,

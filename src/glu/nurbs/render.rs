@@ -642,7 +642,8 @@ pub(super) fn surface(props: &Properties, view: &View, maps: &[SurfaceMap], trim
     let has_normal = attrs.iter().any(|m| m.ty.kind == MapKind::Normal);
     let ev = Evaluator { attrs, auto_normal: view.auto_normal && !has_normal };
     let mut out = Vec::new();
-    let save = ev.attrs.iter().any(|m| m.ty.kind != MapKind::Index);
+    // GL_AUTO_NORMAL's normals are evaluated values too: they do not update the current normal (GL 2.1 §5.1).
+    let save = ev.auto_normal || ev.attrs.iter().any(|m| m.ty.kind != MapKind::Index);
     if save {
         out.push(Event::SaveCurrent);
     }
