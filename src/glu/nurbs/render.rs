@@ -576,6 +576,103 @@ fn trim_loop(curves: &[TrimCurve], density: f64, budget: &mut usize) -> Option<V
     (pts.len() >= 3 && pts.iter().all(|p| p[0].is_finite() && p[1].is_finite())).then_some(pts)
 }
 
+/// How far apart (in u or in v) the end of a trim curve and the start of the next may be: GLU's `ZERO` of its
+/// `Arc::isDisconnected`.
+const TRIM_JOIN: f64 = 1e-5;
+
+/// The first and last points (u, v) of a trim curve.
+fn trim_ends(c: &TrimCurve) -> Option<([f64; 2], [f64; 2])> {
+    match c {
+        TrimCurve::Pwl(p) => Some((*p.first()?, *p.last()?)),
+        TrimCurve::Nurbs(m) => {
+            let spans = m.knots.spans();
+            let point = |i: usize, t: f64| {
+                let bez = BezierCurve { pts: m.knots.bezier(i, 4, &|j| homogeneous(m.ctrl[j], m.ty)) };
+                let p = bez.eval(t);
+                [p[0] / p[3], p[1] / p[3]]
+            };
+            Some((point(spans.first()?.0, 0.0), point(spans.last()?.0, 1.0)))
+        }
+    }
+}
+
+/// GLU's checks of the trim loops, made as gluEndSurface draws (Mesa GLU raises them from its subdivider and
+/// abandons the surface): GLU_NURBS_ERROR31 ("unconnected trim curves") when a NURBS trim curve does not meet the
+/// curve before or after it in its loop within `TRIM_JOIN` (GLU checks only the joins next to a NURBS curve, where
+/// it samples the curve; joins of two gluPwlCurves are not checked); GLU_NURBS_ERROR28 ("intersecting or
+/// misoriented trim curves") when two edges of the sampled loops cross (within a loop or between loops), or when
+/// a loop that no other loop contains runs clockwise.
+fn inconsistent_trims(trims: &[Vec<TrimCurve>], loops: &[Vec<[f64; 2]>]) -> Option<u32> {
+    for t in trims {
+        let ends: Vec<Option<([f64; 2], [f64; 2])>> = t.iter().map(trim_ends).collect();
+        for (i, c) in t.iter().enumerate() {
+            let j = (i + 1) % t.len();
+            if !matches!(c, TrimCurve::Nurbs(_)) && !matches!(t[j], TrimCurve::Nurbs(_)) {
+                continue;
+            }
+            if let (Some((_, end)), Some((start, _))) = (ends[i], ends[j])
+                && ((end[0] - start[0]).abs() > TRIM_JOIN || (end[1] - start[1]).abs() > TRIM_JOIN)
+            {
+                return Some(31);
+            }
+        }
+    }
+    if edges_cross(loops) {
+        return Some(28);
+    }
+    for (i, l) in loops.iter().enumerate() {
+        let inside_another = loops.iter().enumerate().any(|(j, m)| j != i && inside(l[0], m));
+        if !inside_another && signed_area(l) < 0.0 {
+            return Some(28);
+        }
+    }
+    None
+}
+
+/// Twice the signed area of a closed polygon (positive counter-clockwise).
+fn signed_area(l: &[[f64; 2]]) -> f64 {
+    (0..l.len())
+        .map(|i| {
+            let (a, b) = (l[i], l[(i + 1) % l.len()]);
+            a[0] * b[1] - a[1] * b[0]
+        })
+        .sum()
+}
+
+/// Whether `p` lies inside the closed polygon `l` (even-odd rule; a point on an edge may go either way).
+fn inside(p: [f64; 2], l: &[[f64; 2]]) -> bool {
+    let mut odd = false;
+    for i in 0..l.len() {
+        let (a, b) = (l[i], l[(i + 1) % l.len()]);
+        if (a[1] > p[1]) != (b[1] > p[1]) && p[0] < a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]) {
+            odd = !odd;
+        }
+    }
+    odd
+}
+
+/// Whether two edges of the closed polygons properly cross (each edge's end points strictly on either side of
+/// the other's line: touching, shared end points and collinear overlaps do not count). Edges are swept by their
+/// least u, so that only edges whose u ranges overlap are compared.
+fn edges_cross(loops: &[Vec<[f64; 2]>]) -> bool {
+    let mut edges: Vec<([f64; 2], [f64; 2])> =
+        loops.iter().flat_map(|l| (0..l.len()).map(move |i| (l[i], l[(i + 1) % l.len()]))).collect();
+    edges.sort_by(|a, b| a.0[0].min(a.1[0]).total_cmp(&b.0[0].min(b.1[0])));
+    let orient = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    for (i, &(a, b)) in edges.iter().enumerate() {
+        let umax = a[0].max(b[0]);
+        for &(c, d) in &edges[i + 1..] {
+            if c[0].min(d[0]) > umax {
+                break;
+            }
+            if orient(a, b, c) * orient(a, b, d) < 0.0 && orient(c, d, a) * orient(c, d, b) < 0.0 {
+                return true;
+            }
+        }
+    }
+    false
+}
+
 /// gluEndSurface: the events of a NURBS surface.
 pub(super) fn surface(props: &Properties, view: &View, maps: &[SurfaceMap], trims: &[Vec<TrimCurve>]) -> Vec<Event> {
     let Some(vm) = maps.iter().find(|m| m.ty.kind == MapKind::Vertex) else {
@@ -636,6 +733,9 @@ pub(super) fn surface(props: &Properties, view: &View, maps: &[SurfaceMap], trim
             }
             None => {}
         }
+    }
+    if let Some(code) = inconsistent_trims(trims, &loops) {
+        return vec![super::nurbs_error(code)];
     }
     let mut attrs: Vec<&SurfaceMap> = maps.iter().filter(|m| m.ty.kind != MapKind::Vertex).collect();
     attrs.sort_by_key(|m| attribute_order(m.ty.kind));

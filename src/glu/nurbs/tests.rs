@@ -322,3 +322,56 @@ fn render_curve_f64(
         CurveMap { ty: MapType::from_enum(ty).unwrap(), knots: KnotVector { knots: knots.to_vec(), order }, ctrl };
     render::curve(&n.props, &view(), &[map])
 }
+
+/// The trim loops GLU rejects while drawing (GLU_NURBS_ERROR28, 31): the error and nothing drawn.
+#[test]
+fn inconsistent_trim_loops_are_errors_28_and_31() {
+    let view = View::default;
+    let k = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0];
+    let ctrl: Vec<f32> = (0..16).flat_map(|i| [(i / 4) as f32, (i % 4) as f32, 0.0]).collect();
+    let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]];
+    let arch = [0.2f32, 0.5, 0.2, 0.8, 0.8, 0.8, 0.8, 0.5];
+    type Loop<'a> = Vec<(&'a [f32], bool)>;
+    let run = |loops: &[Loop]| -> (Vec<u32>, usize) {
+        let mut n = Nurbs::new();
+        n.props.tessellator = true;
+        let mut out = n.begin_surface(&view);
+        out.extend(n.nurbs_surface(GL_MAP2_VERTEX_3, &k, &k, (12, 3), Some(&ctrl), 4, 4, &view));
+        for l in loops {
+            out.extend(n.begin_trim(&view));
+            for &(pts, nurbs) in l {
+                if nurbs {
+                    out.extend(n.nurbs_curve(GLU_MAP1_TRIM_2, &k, 2, Some(pts), 4, &view));
+                } else {
+                    out.extend(n.pwl_curve(GLU_MAP1_TRIM_2, (pts.len() / 2) as i64, Some(pts), 2, &view));
+                }
+            }
+            out.extend(n.end_trim());
+        }
+        out.extend(n.end_surface(&view));
+        let codes =
+            out.iter().filter_map(|e| if let Event::Error(c) = e { Some(c - GLU_NURBS_ERROR1 + 1) } else { None });
+        (codes.collect(), out.iter().filter(|e| matches!(e, Event::Vertex(_))).count())
+    };
+    let flat = |p: &[[f32; 2]]| p.iter().flatten().copied().collect::<Vec<f32>>();
+    let (sq, sq_cw) = (flat(&square), flat(&[[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]]));
+    let closing = flat(&[[0.8, 0.5], [0.5, 0.2], [0.2, 0.5]]);
+    let gap = flat(&[[0.75, 0.5], [0.5, 0.2], [0.2, 0.5]]);
+    let crossing = flat(&[[0.5, 0.5], [0.5, 1.5], [1.5, 1.5], [1.5, 0.5], [0.5, 0.5]]);
+    let bowtie = flat(&[[0.1, 0.1], [0.9, 0.9], [0.9, 0.1], [0.1, 0.9], [0.1, 0.1]]);
+    let inner_ccw = flat(&[[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8], [0.2, 0.2]]);
+    // Consistent: a square, a square with a NURBS-and-pwl hole, a counter-clockwise loop inside another.
+    let (e, v) = run(&[vec![(&sq, false)]]);
+    assert!(e.is_empty() && v > 0);
+    let (e, v) = run(&[vec![(&sq, false)], vec![(&arch, true), (&closing, false)]]);
+    assert!(e.is_empty() && v > 0, "{e:?}");
+    let (e, v) = run(&[vec![(&sq, false)], vec![(&inner_ccw, false)]]);
+    assert!(e.is_empty() && v > 0, "{e:?}");
+    // 31: a NURBS trim curve and the next one do not meet (0.05 apart), or a lone open NURBS curve.
+    assert_eq!(run(&[vec![(&sq, false)], vec![(&arch, true), (&gap, false)]]), (vec![31], 0));
+    assert_eq!(run(&[vec![(&sq, false)], vec![(&arch, true)]]), (vec![31], 0));
+    // 28: loops crossing each other, a loop crossing itself, a clockwise outermost loop.
+    assert_eq!(run(&[vec![(&sq, false)], vec![(&crossing, false)]]), (vec![28], 0));
+    assert_eq!(run(&[vec![(&bowtie, false)]]), (vec![28], 0));
+    assert_eq!(run(&[vec![(&sq_cw, false)]]), (vec![28], 0));
+}
