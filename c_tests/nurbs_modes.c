@@ -1,11 +1,14 @@
 /* nurbs_modes: the surface's display modes GLU_OUTLINE_POLYGON and GLU_OUTLINE_PATCH, unlit, at 128 x 128.
  *
  * GLU_OUTLINE_PATCH (each Bézier patch's boundary, sampled as GLU samples its border) matches Mesa's image pixel
- * for pixel. KNOWN DEVIATION: GLU_OUTLINE_POLYGON is drawn in polygon mode GL_LINE as GLU does, but the triangles
- * are softgl's (a uniform grid) and Mesa's mesh is finer along v and coarser along u in this view; the cause is
- * not found yet. Measured: outline_polygon PSNR 11.1 dB, 1278 pixels covered by one side only, max-diff 0 where
- * both draw. The tolerance records that measurement so that a regression shows; it is not a claim of agreement.
- * softgl-test: max-diff=1 coverage=1300 psnr=11 */
+ * for pixel. GLU_OUTLINE_POLYGON: Mesa's GLU draws the same samples as in GLU_FILL, its interior grids by
+ * glEvalMesh2(GL_LINE) (grid lines, no diagonals) and the rings joining each piece's boundary samples to its grid
+ * as triangles in polygon mode GL_LINE; softgl draws its grid's lines (a feedback-mode probe of Mesa gave the same
+ * u and v sample sets in both modes). KNOWN DEVIATION: softgl has no boundary rings (see CONFORMANCE.md), so the
+ * ring triangles' edges along the pieces' borders (the surface's edges and the line across its middle where GLU
+ * splits it) are Mesa's only. Measured: outline_polygon PSNR 15.7 dB, 445 pixels covered by one side only,
+ * max-diff 0 where both draw (before grid lines, with softgl's triangles in GL_LINE: 11.1 dB, 1278).
+ * softgl-test: max-diff=1 coverage=450 psnr=15.5 */
 #include "nurbs_common.h"
 
 #define W 128

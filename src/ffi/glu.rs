@@ -932,11 +932,7 @@ unsafe fn replay_nurbs(events: &[nurbs::Event], cb: &NurbsCallbacks, data: usize
                         E::SaveCurrent => {
                             Command::PushAttrib(crate::enums::GL_CURRENT_BIT | crate::enums::GL_LIGHTING_BIT)
                         }
-                        E::RestoreCurrent | E::RestorePolygonMode => Command::PopAttrib,
-                        E::LinePolygonMode => {
-                            let _ = os.ctx.submit(Command::PushAttrib(crate::enums::GL_POLYGON_BIT));
-                            Command::PolygonMode(crate::state::Face::FrontAndBack, crate::state::PolygonMode::Line)
-                        }
+                        E::RestoreCurrent => Command::PopAttrib,
                         E::Error(_) => continue,
                     };
                     let _ = os.ctx.submit(cmd);
@@ -981,7 +977,7 @@ unsafe fn replay_nurbs(events: &[nurbs::Event], cb: &NurbsCallbacks, data: usize
                         let mut v = tex4(t, n);
                         call_array(cb.tex_coord, cb.tex_coord_data, &mut v, ud);
                     }
-                    E::Error(_) | E::SaveCurrent | E::RestoreCurrent | E::LinePolygonMode | E::RestorePolygonMode => {}
+                    E::Error(_) | E::SaveCurrent | E::RestoreCurrent => {}
                 }
             }
         }

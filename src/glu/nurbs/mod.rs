@@ -291,11 +291,6 @@ pub enum Event {
     SaveCurrent,
     /// See `SaveCurrent`.
     RestoreCurrent,
-    /// GLU_OUTLINE_POLYGON in GLU_NURBS_RENDERER mode: the polygon mode is saved and set to GL_LINE for both faces
-    /// (Mesa's GLU draws the tessellation in polygon mode GL_LINE), restored by `RestorePolygonMode`.
-    LinePolygonMode,
-    /// See `LinePolygonMode`.
-    RestorePolygonMode,
 }
 
 /// Where a surface description stands (GLU's inSurface: 0, 1, or 2 for the implicit one).

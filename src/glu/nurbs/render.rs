@@ -757,18 +757,12 @@ pub(super) fn surface(props: &Properties, view: &View, maps: &[SurfaceMap], trim
     let mut tess: Tessellator<usize, ()> = Tessellator::new();
     tess.set_winding_rule(WindingRule::Positive);
     tess.normal(0.0, 0.0, 1.0);
-    // GLU_OUTLINE_POLYGON: the triangles' edges, by polygon mode GL_LINE when drawing through GL; as line
-    // primitives (grid lines, triangle loops) for the tessellator callbacks.
-    let outline = props.display_mode == DisplayMode::OutlinePolygon;
-    let lines = outline && props.tessellator;
-    if outline && !lines {
-        out.push(Event::LinePolygonMode);
-    }
+    // GLU_OUTLINE_POLYGON: line primitives, the grid's lines where GLU draws its interior with glEvalMesh2(GL_LINE)
+    // (no diagonals; Mesa's outline mesh has the same samples as its filled one) and the outlines of the
+    // triangles of the cells a trim loop crosses, where GLU draws triangles in polygon mode GL_LINE.
+    let lines = props.display_mode == DisplayMode::OutlinePolygon;
     for piece in &pieces {
         draw_piece(&ev, piece, (!trims.is_empty()).then_some(&loops[..]), lines, &mut tess, &mut out);
-    }
-    if outline && !lines {
-        out.push(Event::RestorePolygonMode);
     }
     if save {
         out.push(Event::RestoreCurrent);
