@@ -54,6 +54,16 @@ pub enum Command {
     Clear(ClearMask),
     ClearColor(Vec4),
     ClearDepth(f64),
+    ClearStencil(i32),
+    ClearAccum(Vec4),
+    ClearIndex(f32),
+    Accum(crate::framebuffer::Accum, f32),
+    StencilFunc(CompareFunc, i32, u32),
+    StencilOp([StencilOp; 3]),
+    StencilMask(u32),
+    IndexMask(u32),
+    DrawBuffer(BufferName),
+    ReadBuffer(BufferName),
     Enable(Capability, bool),
     DepthFunc(CompareFunc),
     DepthMask(bool),
@@ -124,6 +134,16 @@ impl Command {
             Command::Clear(..) => false,
             Command::ClearColor(..) => false,
             Command::ClearDepth(..) => false,
+            Command::ClearStencil(..) => false,
+            Command::ClearAccum(..) => false,
+            Command::ClearIndex(..) => false,
+            Command::Accum(..) => false,
+            Command::StencilFunc(..) => false,
+            Command::StencilOp(..) => false,
+            Command::StencilMask(..) => false,
+            Command::IndexMask(..) => false,
+            Command::DrawBuffer(..) => false,
+            Command::ReadBuffer(..) => false,
             Command::Enable(..) => false,
             Command::DepthFunc(..) => false,
             Command::DepthMask(..) => false,
@@ -195,6 +215,16 @@ impl Command {
             Command::Clear(a0) => ctx.clear(*a0),
             Command::ClearColor(a0) => ctx.clear_color(*a0),
             Command::ClearDepth(a0) => ctx.clear_depth(*a0),
+            Command::ClearStencil(a0) => ctx.clear_stencil(*a0),
+            Command::ClearAccum(a0) => ctx.clear_accum(*a0),
+            Command::ClearIndex(a0) => ctx.clear_index(*a0),
+            Command::Accum(a0, a1) => ctx.accum(*a0, *a1),
+            Command::StencilFunc(a0, a1, a2) => ctx.stencil_func(*a0, *a1, *a2),
+            Command::StencilOp(a0) => ctx.stencil_op(*a0),
+            Command::StencilMask(a0) => ctx.stencil_mask(*a0),
+            Command::IndexMask(a0) => ctx.index_mask(*a0),
+            Command::DrawBuffer(a0) => ctx.draw_buffer(*a0),
+            Command::ReadBuffer(a0) => ctx.read_buffer(*a0),
             Command::Enable(a0, a1) => ctx.set_enabled(*a0, *a1),
             Command::DepthFunc(a0) => ctx.depth_func(*a0),
             Command::DepthMask(a0) => ctx.depth_mask(*a0),
@@ -267,6 +297,14 @@ pub mod dirty {
     pub const DEPTH_RANGE: Dirty = Dirty::VIEWPORT;
     /// Scissor.
     pub const SCISSOR: Dirty = Dirty::SCISSOR;
+    /// StencilFunc.
+    pub const STENCIL_FUNC: Dirty = Dirty::FRAGMENT;
+    /// StencilOp.
+    pub const STENCIL_OP: Dirty = Dirty::FRAGMENT;
+    /// StencilMask.
+    pub const STENCIL_MASK: Dirty = Dirty::FRAGMENT;
+    /// DrawBuffer.
+    pub const DRAW_BUFFER: Dirty = Dirty::FRAGMENT;
     /// DepthFunc.
     pub const DEPTH_FUNC: Dirty = Dirty::FRAGMENT;
     /// DepthMask.

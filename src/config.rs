@@ -10,18 +10,27 @@
 /// // A request is rounded up to a size OSMesa offers.
 /// let mut ctx = Context::with_size(ContextConfig { depth_bits: 20, ..Default::default() }, 4, 4);
 /// assert_eq!(ctx.framebuffer().depth_bits(), 24);
+/// // Stencil and accumulation buffers when asked for, sized as Mesa sizes them.
+/// let config = ContextConfig { stencil_bits: 1, accum_bits: 8, ..Default::default() };
+/// let mut ctx = Context::with_size(config, 4, 4);
+/// assert_eq!((ctx.framebuffer().stencil_bits(), ctx.framebuffer().accum_bits()), (8, 16));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ContextConfig {
     /// Depth buffer bits: 0, 16, 24 or 32 (requests are rounded up as OSMesa does: 1..=16 → 16, 17..=24 → 24).
     pub depth_bits: u32,
+    /// Stencil buffer bits: 0 for none; any other request gives Mesa's 8-bit stencil buffer.
+    pub stencil_bits: u32,
+    /// Accumulation buffer bits per channel: 0 for none; any other request gives Mesa's signed 16 bits per
+    /// channel (RGBA).
+    pub accum_bits: u32,
     /// The precision of the vertex path.
     pub precision: Precision,
 }
 
 impl Default for ContextConfig {
     fn default() -> Self {
-        ContextConfig { depth_bits: 24, precision: Precision::Single }
+        ContextConfig { depth_bits: 24, stencil_bits: 0, accum_bits: 0, precision: Precision::Single }
     }
 }
 
@@ -57,6 +66,15 @@ pub enum Precision {
     /// normals computed in f64. On the benchmark scenes it costs 0–5% (BENCHMARKS.md); it buys correct positions
     /// for geometry far from the origin and for extreme depth ranges.
     Double,
+}
+
+/// The planes a context is made with: depth as `depth_bits_for`, stencil and accumulation present when asked.
+pub(crate) fn planes_for(config: &ContextConfig) -> crate::framebuffer::Planes {
+    crate::framebuffer::Planes {
+        depth_bits: depth_bits_for(config),
+        stencil_bits: config.stencil_bits,
+        accum_bits: config.accum_bits,
+    }
 }
 
 /// Depth bits as OSMesa rounds a request: 1..=16 → 16, 17..=24 → 24, more → 32 (softgl's extra).

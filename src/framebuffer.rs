@@ -1,4 +1,11 @@
-//! The framebuffer (GL 1.5 §4): an RGBA8 colour buffer and a depth buffer of 16, 24 or 32 bits, bottom row first.
+//! The framebuffer (GL 1.5 §4): an RGBA8 colour buffer, a depth buffer of 16, 24 or 32 bits, an 8-bit stencil
+//! buffer and an accumulation buffer of signed 16-bit RGBA (each of the last three only when the context was
+//! created with it, as Mesa's OSMesa sizes them), every plane bottom row first, `width` pixels per row, so that
+//! one index addresses a pixel in all of them.
+//!
+//! The stencil plane is a separate `Vec<u8>` beside the depth plane (Mesa packs Z24S8 into one word; softgl
+//! packs only for OSMesaGetDepthBuffer, `ffi/osmesa.rs`). glAccum's arithmetic is Mesa's `main/accum.c` on its
+//! RGBA_SNORM16 buffer (`Accum`, below).
 //!
 //! The colour buffer is 8-bit RGBA whatever the caller's layout, since every layout softgl accepts has 8 bits per
 //! channel. It is either owned (a `Vec`, as OSMesa's contexts have: copied into the caller's buffer on glFlush /
@@ -107,6 +114,24 @@ fn zeroed<T: Clone + Default>(n: usize) -> Option<Vec<T>> {
     Some(v)
 }
 
+/// The bits of the buffers besides colour that a framebuffer has: depth 0, 16, 24 or 32; stencil 0 or 8;
+/// accumulation 0 or 16 per channel.
+///
+/// ```
+/// # use softgl::framebuffer::{Framebuffer, Planes};
+/// let fb = Framebuffer::try_with_planes(2, 2, Planes { depth_bits: 24, stencil_bits: 8, accum_bits: 16 }).unwrap();
+/// assert_eq!((fb.stencil.len(), fb.accum.len()), (4, 4));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Planes {
+    /// Depth bits.
+    pub depth_bits: u32,
+    /// Stencil bits.
+    pub stencil_bits: u32,
+    /// Accumulation bits per channel.
+    pub accum_bits: u32,
+}
+
 /// Colour and depth storage for one context. `C` holds the colour pixels: owned by default, or borrowed.
 ///
 /// ```
@@ -129,6 +154,15 @@ pub struct Framebuffer<C = Vec<[u8; 4]>> {
     /// Depth values in [0, depth_max()], row 0 at the bottom; empty when there is no depth buffer.
     pub depth: Vec<u32>,
     depth_bits: u32,
+    /// Stencil indices, row 0 at the bottom, indexed as `depth`; empty when there is no stencil buffer. The
+    /// stencil test (GL 1.5 §4.1.5, between the alpha test and the depth test) will read and write it in the
+    /// fragment stage with `state::StencilAttrib::passes` and `StencilOp::apply`.
+    pub stencil: Vec<u8>,
+    /// The accumulation buffer, RGBA signed normalized 16-bit (v / 32767), row 0 at the bottom; empty when there
+    /// is none.
+    pub accum: Vec<[i16; 4]>,
+    stencil_bits: u32,
+    accum_bits: u32,
 }
 
 impl Framebuffer {
@@ -156,10 +190,21 @@ impl Framebuffer {
     /// assert!(Framebuffer::try_new(usize::MAX, 2, 24).is_none()); // the size overflows
     /// ```
     pub fn try_new(width: usize, height: usize, depth_bits: u32) -> Option<Self> {
+        Self::try_with_planes(width, height, Planes { depth_bits, ..Planes::default() })
+    }
+
+    /// As `try_new`, with the stencil and accumulation buffers `planes` asks for (nonzero bits: present).
+    ///
+    /// ```
+    /// # use softgl::framebuffer::{Framebuffer, Planes};
+    /// let fb = Framebuffer::try_with_planes(3, 1, Planes { stencil_bits: 8, ..Planes::default() }).unwrap();
+    /// assert_eq!((fb.depth_bits(), fb.stencil_bits(), fb.accum_bits()), (0, 8, 0));
+    /// assert!(fb.depth.is_empty() && fb.stencil == vec![0; 3] && fb.accum.is_empty());
+    /// ```
+    pub fn try_with_planes(width: usize, height: usize, planes: Planes) -> Option<Self> {
         let n = width.checked_mul(height)?;
         let color = zeroed(n)?;
-        let depth = if depth_bits > 0 { zeroed(n)? } else { Vec::new() };
-        Some(Framebuffer { width, height, color, depth, depth_bits })
+        Self::with_color(color, width, height, planes)
     }
 
     /// Resizes to `width` x `height`; contents become undefined (zero), as after a resize in Mesa. Returns false
@@ -176,7 +221,7 @@ impl Framebuffer {
     /// ```
     pub fn resize(&mut self, width: usize, height: usize) -> bool {
         if width != self.width || height != self.height {
-            match Framebuffer::try_new(width, height, self.depth_bits) {
+            match Framebuffer::try_with_planes(width, height, self.planes()) {
                 Some(fb) => *self = fb,
                 None => return false,
             }
@@ -198,13 +243,44 @@ impl<'a> Framebuffer<&'a mut [[u8; 4]]> {
     /// assert!(Framebuffer::borrowed(&mut mine, 4, 4, 16).is_none()); // 12 pixels are not 16
     /// ```
     pub fn borrowed(color: &'a mut [[u8; 4]], width: usize, height: usize, depth_bits: u32) -> Option<Self> {
+        Self::borrowed_with_planes(color, width, height, Planes { depth_bits, ..Planes::default() })
+    }
+
+    /// As `borrowed`, with the stencil and accumulation buffers `planes` asks for.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::{Framebuffer, Planes};
+    /// let mut mine = vec![[0u8; 4]; 4];
+    /// let fb = Framebuffer::borrowed_with_planes(&mut mine, 2, 2, Planes { accum_bits: 16, ..Planes::default() });
+    /// assert_eq!(fb.unwrap().accum, vec![[0; 4]; 4]);
+    /// ```
+    pub fn borrowed_with_planes(color: &'a mut [[u8; 4]], width: usize, height: usize, planes: Planes) -> Option<Self> {
         let n = width.checked_mul(height)?;
         if color.len() < n {
             return None;
         }
-        let color = &mut color[..n];
-        let depth = if depth_bits > 0 { zeroed(n)? } else { Vec::new() };
-        Some(Framebuffer { width, height, color, depth, depth_bits })
+        Framebuffer::with_color(&mut color[..n], width, height, planes)
+    }
+}
+
+impl<C: ColorStorage> Framebuffer<C> {
+    /// The framebuffer over `color` (width × height pixels) with the other planes allocated, zero.
+    fn with_color(color: C, width: usize, height: usize, planes: Planes) -> Option<Self> {
+        let n = width * height;
+        fn plane<T: Clone + Default>(bits: u32, n: usize) -> Option<Vec<T>> {
+            if bits > 0 { zeroed(n) } else { Some(Vec::new()) }
+        }
+        Some(Framebuffer {
+            width,
+            height,
+            color,
+            depth: plane(planes.depth_bits, n)?,
+            depth_bits: planes.depth_bits,
+            stencil: plane(planes.stencil_bits, n)?,
+            accum: plane(planes.accum_bits, n)?,
+            stencil_bits: if planes.stencil_bits > 0 { 8 } else { 0 },
+            accum_bits: if planes.accum_bits > 0 { 16 } else { 0 },
+        })
     }
 }
 
@@ -268,6 +344,35 @@ impl<C: ColorStorage> Framebuffer<C> {
     /// ```
     pub fn depth_bits(&self) -> u32 {
         self.depth_bits
+    }
+
+    /// Bits of stencil: 0 (none) or 8.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::{Framebuffer, Planes};
+    /// assert_eq!(Framebuffer::new(1, 1, 24).stencil_bits(), 0);
+    /// let fb = Framebuffer::try_with_planes(1, 1, Planes { stencil_bits: 8, ..Planes::default() }).unwrap();
+    /// assert_eq!(fb.stencil_bits(), 8);
+    /// ```
+    pub fn stencil_bits(&self) -> u32 {
+        self.stencil_bits
+    }
+
+    /// Bits of each accumulation channel: 0 (none) or 16.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::{Framebuffer, Planes};
+    /// assert_eq!(Framebuffer::new(1, 1, 24).accum_bits(), 0);
+    /// let fb = Framebuffer::try_with_planes(0, 0, Planes { accum_bits: 16, ..Planes::default() }).unwrap();
+    /// assert_eq!(fb.accum_bits(), 16); // also before it has a size
+    /// ```
+    pub fn accum_bits(&self) -> u32 {
+        self.accum_bits
+    }
+
+    /// The bits of the planes besides colour.
+    pub fn planes(&self) -> Planes {
+        Planes { depth_bits: self.depth_bits, stencil_bits: self.stencil_bits(), accum_bits: self.accum_bits() }
     }
 
     /// The largest depth value, 2^bits - 1 (0 without a depth buffer).
@@ -339,6 +444,107 @@ impl<C: ColorStorage> Framebuffer<C> {
         }
     }
 
+    /// Clears the stencil indices of `rect` (x0, y0, x1, y1; exclusive ends) to `value`, changing only the bits
+    /// set in `mask` (glStencilMask); nothing without a stencil buffer.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::{Framebuffer, Planes};
+    /// let mut fb = Framebuffer::try_with_planes(3, 1, Planes { stencil_bits: 8, ..Planes::default() }).unwrap();
+    /// fb.clear_stencil([0, 0, 3, 1], 0xA5, 0xFF);
+    /// fb.clear_stencil([1, 0, 2, 1], 0x33, 0x0F); // only the low four bits change
+    /// assert_eq!(fb.stencil, vec![0xA5, 0xA3, 0xA5]);
+    /// ```
+    pub fn clear_stencil(&mut self, rect: [usize; 4], value: u8, mask: u8) {
+        let [x0, y0, x1, y1] = rect;
+        let w = self.width;
+        if self.stencil.is_empty() || y0 >= y1 || x0 >= x1 {
+            return;
+        }
+        for row in self.stencil[y0 * w..y1 * w].chunks_mut(w) {
+            for s in &mut row[x0..x1] {
+                *s = (*s & !mask) | (value & mask);
+            }
+        }
+    }
+
+    /// Clears the accumulation buffer's pixels of `rect` to `value`; nothing without an accumulation buffer.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::{Framebuffer, Planes};
+    /// let mut fb = Framebuffer::try_with_planes(2, 1, Planes { accum_bits: 16, ..Planes::default() }).unwrap();
+    /// fb.clear_accum([1, 0, 2, 1], [1, -2, 3, -4]);
+    /// assert_eq!(fb.accum, vec![[0; 4], [1, -2, 3, -4]]);
+    /// ```
+    pub fn clear_accum(&mut self, rect: [usize; 4], value: [i16; 4]) {
+        let [x0, y0, x1, y1] = rect;
+        let w = self.width;
+        if self.accum.is_empty() || y0 >= y1 || x0 >= x1 {
+            return;
+        }
+        for row in self.accum[y0 * w..y1 * w].chunks_mut(w) {
+            row[x0..x1].fill(value);
+        }
+    }
+
+    /// glAccum's operation `op` with `value` on the pixels of `rect`, in Mesa's arithmetic (`main/accum.c` on an
+    /// RGBA_SNORM16 buffer; `AccumOp` gives each formula). `color_mask` is glColorMask for GL_RETURN. Nothing
+    /// without an accumulation buffer.
+    ///
+    /// ```
+    /// # use softgl::framebuffer::{Accum, Framebuffer, Planes};
+    /// let mut fb = Framebuffer::try_with_planes(1, 1, Planes { accum_bits: 16, ..Planes::default() }).unwrap();
+    /// fb.color[0] = [255, 128, 0, 255];
+    /// fb.accum_op([0, 0, 1, 1], Accum::Load, 0.5, [true; 4]);
+    /// assert_eq!(fb.accum[0], [16383, 8223, 0, 16383]);
+    /// fb.accum_op([0, 0, 1, 1], Accum::Return, 2.0, [true, true, false, true]);
+    /// assert_eq!(fb.color[0], [255, 128, 0, 255]);
+    /// ```
+    pub fn accum_op(&mut self, rect: [usize; 4], op: Accum, value: f32, color_mask: [bool; 4]) {
+        let [x0, y0, x1, y1] = rect;
+        let w = self.width;
+        if self.accum.is_empty() || y0 >= y1 || x0 >= x1 {
+            return;
+        }
+        // Mesa skips the identities (which its arithmetic keeps anyway, but for NaN).
+        match op {
+            Accum::Add | Accum::Accum if value == 0.0 => return,
+            Accum::Mult if value == 1.0 => return,
+            _ => {}
+        }
+        let color = self.color.as_mut();
+        for y in y0..y1 {
+            let row = y * w;
+            let acc = &mut self.accum[row + x0..row + x1];
+            let col = &mut color[row + x0..row + x1];
+            match op {
+                Accum::Add => {
+                    let incr = to_short(value * 32767.0);
+                    acc.iter_mut().flatten().for_each(|a| *a = a.wrapping_add(incr));
+                }
+                Accum::Mult => acc.iter_mut().flatten().for_each(|a| *a = to_short(*a as f32 * value)),
+                Accum::Accum | Accum::Load => {
+                    let scale = value * 32767.0;
+                    for (a, c) in acc.iter_mut().zip(col.iter()) {
+                        for ch in 0..4 {
+                            let v = to_short(unorm8_to_float(c[ch]) * scale);
+                            a[ch] = if op == Accum::Load { v } else { a[ch].wrapping_add(v) };
+                        }
+                    }
+                }
+                Accum::Return => {
+                    let scale = value / 32767.0;
+                    for (a, c) in acc.iter().zip(col.iter_mut()) {
+                        for ch in 0..4 {
+                            if color_mask[ch] {
+                                c[ch] = float_to_unorm8(a[ch] as f32 * scale);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
     /// Copies the colour buffer into `dst` in `layout`, with rows `row_length` pixels apart; row 0 of `dst` is the
     /// bottom row when `y_up`, the top row otherwise.
     ///
@@ -385,6 +591,67 @@ impl<C: ColorStorage> Framebuffer<C> {
             rows.chunks_mut(row_length * bpp).enumerate().for_each(copy);
         }
     }
+}
+
+crate::error::gl_enum! {
+    /// glAccum's operations (GL 1.5 §4.2.4), each as Mesa's `main/accum.c` computes it on signed 16-bit channels
+    /// `a` (a value v in [-1, 1] stored as v·32767), with `short(x)` C's `(GLshort)` cast of a float on x86-64
+    /// (truncation to a 32-bit integer, whose low 16 bits are kept; NaN and values beyond ±2^31 give 0), sums
+    /// wrapping at 16 bits, and colours c read as c / 255 and written as rint(clamp(x, 0, 1) · 255).
+    ///
+    /// ```
+    /// # use softgl::{GlError, framebuffer::Accum, enums::GL_RETURN};
+    /// assert_eq!(Accum::try_from(GL_RETURN), Ok(Accum::Return));
+    /// assert_eq!(Accum::try_from(0x0105), Err(GlError::InvalidEnum));
+    /// ```
+    Accum {
+        /// GL_ACCUM: a += short(c · (value · 32767)).
+        Accum = crate::enums::GL_ACCUM,
+        /// GL_LOAD: a = short(c · (value · 32767)).
+        Load = crate::enums::GL_LOAD,
+        /// GL_RETURN: c = a · (value / 32767), for the channels glColorMask writes.
+        Return = crate::enums::GL_RETURN,
+        /// GL_MULT: a = short(a · value).
+        Mult = crate::enums::GL_MULT,
+        /// GL_ADD: a += short(value · 32767).
+        Add = crate::enums::GL_ADD,
+    }
+}
+
+/// C's `(GLshort) f` as gcc compiles it for x86-64: `cvttss2si` to 32 bits (0x80000000 for NaN and out of range)
+/// and the low 16 bits.
+///
+/// ```
+/// # use softgl::framebuffer::to_short;
+/// assert_eq!((to_short(1.9), to_short(-1.9), to_short(98301.0)), (1, -1, 32765));
+/// assert_eq!((to_short(f32::NAN), to_short(1e10)), (0, 0));
+/// ```
+pub fn to_short(f: f32) -> i16 {
+    if f.abs() < 2147483648.0 { f as i32 as i16 } else { 0 }
+}
+
+/// A colour channel as util_format unpacks an RGBA8 unorm pixel: c · (1 / 255) in f32.
+fn unorm8_to_float(c: u8) -> f32 {
+    c as f32 * (1.0 / 255.0)
+}
+
+/// A float as util_format packs it into an RGBA8 unorm channel: rint(clamp(x, 0, 1) · 255) (NaN: 0).
+fn float_to_unorm8(x: f32) -> u8 {
+    let x = if x > 0.0 { x.min(1.0) } else { 0.0 };
+    (x * 255.0).round_ties_even() as u8
+}
+
+/// Mesa's FLOAT_TO_SHORT, which glClear(GL_ACCUM_BUFFER_BIT) applies to the clear value (in [-1, 1]):
+/// (trunc(65535 · v) − 1) / 2, the division truncating.
+///
+/// ```
+/// # use softgl::framebuffer::float_to_short;
+/// assert_eq!((float_to_short(1.0), float_to_short(0.0), float_to_short(-1.0)), (32767, 0, -32768));
+/// assert_eq!(float_to_short(0.5), 16383);
+/// ```
+pub fn float_to_short(v: f32) -> i16 {
+    let t = if v.abs() < 2147483648.0 { (65535.0f32 * v) as i32 } else { 0 };
+    ((t - 1) / 2) as i16
 }
 
 #[cfg(test)]

@@ -149,6 +149,10 @@ pub struct Source<'a> {
     pub state: &'a State,
     /// GL_DEPTH_BITS.
     pub depth_bits: u32,
+    /// GL_STENCIL_BITS.
+    pub stencil_bits: u32,
+    /// GL_ACCUM_RED_BITS (and green, blue, alpha).
+    pub accum_bits: u32,
     /// GL_LIST_INDEX.
     pub list_index: u32,
     /// GL_LIST_MODE.
@@ -322,6 +326,27 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => int(&[attrib::MAX_CLIENT_ATTRIB_STACK_DEPTH as f64]),
         GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(&[8.0]),
         GL_DEPTH_BITS => int(&[src.depth_bits as f64]),
+        GL_STENCIL_BITS => int(&[src.stencil_bits as f64]),
+        GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+            int(&[src.accum_bits as f64])
+        }
+        GL_INDEX_BITS | GL_AUX_BUFFERS => int(&[0.0]),
+        GL_STENCIL_FUNC => int(&[e(s.stencil.func.into())]),
+        // The reference clamped to the buffer's range, the masks as stored (Mesa's TYPE_UINT: glGetIntegerv
+        // saturates 0xFFFFFFFF to INT_MAX, as `Int`'s conversion does).
+        GL_STENCIL_REF => int(&[s.stencil.reference_for(src.stencil_bits) as f64]),
+        GL_STENCIL_VALUE_MASK => int(&[s.stencil.value_mask as f64]),
+        GL_STENCIL_WRITEMASK => int(&[s.stencil.writemask as f64]),
+        GL_STENCIL_FAIL => int(&[e(s.stencil.fail.into())]),
+        GL_STENCIL_PASS_DEPTH_FAIL => int(&[e(s.stencil.depth_fail.into())]),
+        GL_STENCIL_PASS_DEPTH_PASS => int(&[e(s.stencil.depth_pass.into())]),
+        GL_STENCIL_CLEAR_VALUE => int(&[s.stencil.clear_value as f64]),
+        GL_ACCUM_CLEAR_VALUE => Ok(Value::new(Normalized, &s.accum.clear_value.to_array().map(|v| v as f64))),
+        GL_DRAW_BUFFER => int(&[e(s.color_buffer.draw_buffer.into())]),
+        GL_READ_BUFFER => int(&[e(s.pixel_mode.read_buffer.into())]),
+        GL_INDEX_CLEAR_VALUE => int(&[s.color_buffer.clear_index as f64]),
+        // Mesa returns the unsigned mask through a signed cast (all ones: -1).
+        GL_INDEX_WRITEMASK => int(&[s.color_buffer.index_writemask as i32 as f64]),
         GL_SUBPIXEL_BITS => int(&[crate::pipeline::SUBPIXEL_BITS as f64]),
         GL_RGBA_MODE => boolean(true),
         GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => boolean(false),

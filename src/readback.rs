@@ -1,4 +1,5 @@
-//! glReadPixels (GL 1.5 §4.3.2): reading the colour or depth buffer into client memory under the pack parameters.
+//! glReadPixels (GL 1.5 §4.3.2): reading the colour, depth or stencil buffer into client memory under the pack
+//! parameters.
 //!
 //! The rectangle is clipped to the framebuffer first (`pixel_rect::clip`), so a read costs its overlap with the
 //! framebuffer whatever size it asks for; pixels outside are left untouched in the destination, as Mesa leaves
@@ -39,7 +40,7 @@ pub struct PackLayout {
 
 fn components(format: u32) -> Option<usize> {
     Some(match format {
-        GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_LUMINANCE | GL_DEPTH_COMPONENT => 1,
+        GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_LUMINANCE | GL_DEPTH_COMPONENT | GL_STENCIL_INDEX => 1,
         GL_LUMINANCE_ALPHA => 2,
         GL_RGB | GL_BGR => 3,
         GL_RGBA | GL_BGRA => 4,
@@ -71,8 +72,9 @@ impl PackLayout {
     /// ```
     ///
     /// # Errors
-    /// GL_INVALID_VALUE for a negative size; GL_INVALID_ENUM for an unknown format or type (GL_COLOR_INDEX and
-    /// GL_STENCIL_INDEX are not readable in an RGBA context without stencil: GL_INVALID_OPERATION).
+    /// GL_INVALID_VALUE for a negative size; GL_INVALID_ENUM for an unknown format or type (GL_COLOR_INDEX is
+    /// not readable in an RGBA context: GL_INVALID_OPERATION; whether a depth or stencil buffer exists is the
+    /// caller's check).
     /// GL_INVALID_VALUE also when the packed image ends past `isize::MAX` bytes (no caller's buffer can hold it,
     /// and no slice can describe it); an empty read (width or height 0) touches no byte and is never too big.
     ///
@@ -89,7 +91,7 @@ impl PackLayout {
         if width < 0 || height < 0 {
             return Err(GlError::InvalidValue);
         }
-        if matches!(format, GL_COLOR_INDEX | GL_STENCIL_INDEX) {
+        if format == GL_COLOR_INDEX {
             return Err(GlError::InvalidOperation);
         }
         let components = components(format).ok_or(GlError::InvalidEnum)?;
@@ -204,7 +206,25 @@ pub fn read<C: ColorStorage>(fb: &Framebuffer<C>, layout: &PackLayout, x: i32, y
         let dst_row = &mut out[start..start + o.width * pixel_bytes];
         let first = (o.y + row) * fb.width() + o.x;
         for (i, dst) in (first..first + o.width).zip(dst_row.chunks_exact_mut(pixel_bytes)) {
-            if layout.format == GL_DEPTH_COMPONENT && layout.ty == GL_UNSIGNED_INT {
+            if layout.format == GL_STENCIL_INDEX {
+                // Stencil indices are integers (GL 1.5 §4.3.2): stored as they are, as Mesa's
+                // _mesa_pack_stencil_span does (GL_BYTE keeps the low seven bits; GL_FLOAT the value).
+                let v = fb.stencil[i] as u32;
+                let bits = match layout.ty {
+                    GL_BYTE => v & 0x7F,
+                    GL_FLOAT => (v as f32).to_bits(),
+                    _ => v,
+                };
+                match layout.component_bytes {
+                    1 => dst[0] = bits as u8,
+                    2 => dst.copy_from_slice(&(bits as u16).to_ne_bytes()),
+                    _ => dst.copy_from_slice(&bits.to_ne_bytes()),
+                }
+                if layout.swap {
+                    dst.reverse();
+                }
+                continue;
+            } else if layout.format == GL_DEPTH_COMPONENT && layout.ty == GL_UNSIGNED_INT {
                 // Exact, as Mesa's _mesa_unpack_uint_z_row: the stored bits moved to the top, their top bits
                 // repeated below them.
                 let d = fb.depth[i];

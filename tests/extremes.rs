@@ -26,7 +26,7 @@ thread_local! {
 
 fn context(w: usize, h: usize, depth_bits: u32) -> Context {
     let precision = PRECISION.with(|p| p.get());
-    let mut ctx = Context::with_size(ContextConfig { depth_bits, precision }, w, h);
+    let mut ctx = Context::with_size(ContextConfig { depth_bits, precision, ..Default::default() }, w, h);
     ctx.clear_color(Vec4::new(0.0, 0.0, 0.0, 0.0)).unwrap();
     ctx.clear(ClearMask::COLOR | ClearMask::DEPTH).unwrap();
     ctx

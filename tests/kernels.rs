@@ -66,7 +66,7 @@ fn specialised_kernels_equal_the_general_kernel() {
             .enumerate()
     {
         for seed in 0..6 {
-            let config = ContextConfig { precision, depth_bits };
+            let config = ContextConfig { precision, depth_bits, ..Default::default() };
             let (mut fast, mut general) = (Context::with_size(config, 67, 45), Context::with_size(config, 67, 45));
             general.use_general_fragment_kernel(true);
             scene(&mut fast, seed * 10 + k as u64, 120);

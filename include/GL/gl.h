@@ -3485,8 +3485,9 @@ GLAPI void glRectfv(const GLfloat *v1, const GLfloat *v2);
 GLAPI void glRectdv(const GLdouble *v1, const GLdouble *v2);
 
 /**
- * glClear: GL_COLOR_BUFFER_BIT and GL_DEPTH_BUFFER_BIT clear; GL_STENCIL_BUFFER_BIT and GL_ACCUM_BUFFER_BIT are
- * accepted and do nothing (softgl has neither buffer yet); other bits give GL_INVALID_VALUE.
+ * glClear: GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT and GL_ACCUM_BUFFER_BIT clear inside
+ * the scissor box, honouring the colour, depth and stencil masks (a buffer the context lacks is skipped); other
+ * bits give GL_INVALID_VALUE.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClear.xml>.
  */
 GLAPI
@@ -3505,9 +3506,84 @@ GLAPI void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf al
 GLAPI void glClearDepth(GLclampd depth);
 
 /**
+ * glClearStencil: kept as given; glClear writes its low 8 bits.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClearStencil.xml>.
+ */
+GLAPI void glClearStencil(GLint s);
+
+/**
+ * glClearAccum: each component clamped to [-1, 1] (NaN: -1, as Mesa).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClearAccum.xml>.
+ */
+GLAPI void glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
+
+/**
+ * glClearIndex: stored truncated to an integer (GL_INDEX_CLEAR_VALUE); unused in an RGBA context.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClearIndex.xml>.
+ */
+GLAPI void glClearIndex(GLfloat c);
+
+/**
+ * glAccum: GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT or GL_ADD (others: GL_INVALID_ENUM) on the accumulation buffer
+ * inside the scissor box, in Mesa's arithmetic; GL_INVALID_OPERATION without an accumulation buffer.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glAccum.xml>.
+ */
+GLAPI
+void glAccum(GLenum op,
+             GLfloat value);
+
+/**
+ * glStencilFunc: one of the eight comparisons, the reference (clamped to [0, 255] when used and queried) and
+ * the mask. The stencil test does not yet affect fragments (CONFORMANCE.md).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glStencilFunc.xml>.
+ */
+GLAPI
+void glStencilFunc(GLenum func,
+                   GLint ref,
+                   GLuint mask);
+
+/**
+ * glStencilOp: GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR, GL_INVERT, GL_INCR_WRAP or GL_DECR_WRAP for each
+ * of stencil fail, depth fail and depth pass.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glStencilOp.xml>.
+ */
+GLAPI
+void glStencilOp(GLenum fail,
+                 GLenum zfail,
+                 GLenum zpass);
+
+/**
+ * glStencilMask: the stencil bits drawing and glClear may change.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glStencilMask.xml>.
+ */
+GLAPI void glStencilMask(GLuint mask);
+
+/**
+ * glIndexMask: stored (GL_INDEX_WRITEMASK); unused in an RGBA context.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndexMask.xml>.
+ */
+GLAPI void glIndexMask(GLuint mask);
+
+/**
+ * glDrawBuffer: the single-buffered OSMesa surface takes GL_NONE (nothing drawn), GL_FRONT_LEFT, GL_BACK_LEFT,
+ * GL_FRONT, GL_BACK, GL_LEFT and GL_FRONT_AND_BACK (its one colour buffer), as Mesa's OSMesa; the right,
+ * auxiliary and attachment names give GL_INVALID_OPERATION, other values GL_INVALID_ENUM.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawBuffer.xml>.
+ */
+GLAPI
+void glDrawBuffer(GLenum mode);
+
+/**
+ * glReadBuffer: the names glDrawBuffer takes, with the same errors; GL_NONE makes colour reads
+ * GL_INVALID_OPERATION.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glReadBuffer.xml>.
+ */
+GLAPI void glReadBuffer(GLenum mode);
+
+/**
  * glEnable: GL_DEPTH_TEST, GL_CULL_FACE, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DITHER, GL_SCISSOR_TEST, GL_LIGHTING,
- * GL_LIGHTi, GL_COLOR_MATERIAL, GL_CLIP_PLANEi, GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL; other capabilities give
- * GL_INVALID_ENUM (see CONFORMANCE.md).
+ * GL_LIGHTi, GL_COLOR_MATERIAL, GL_CLIP_PLANEi, GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL, GL_STENCIL_TEST (stored;
+ * not yet applied to fragments); other capabilities give GL_INVALID_ENUM (see CONFORMANCE.md).
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEnable.xml>.
  */
 GLAPI
@@ -3654,7 +3730,7 @@ GLAPI void glFinish(void);
 
 /**
  * glReadPixels: formats GL_RGBA, GL_RGB, GL_BGRA, GL_BGR, GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_LUMINANCE,
- * GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT; types GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
+ * GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX; types GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
  * GL_UNSIGNED_INT, GL_INT, GL_FLOAT; laid out by the GL_PACK_* parameters. `pixels` must hold the whole
  * packed image; a null `pixels` is a no-op after the arguments are checked. Pixels outside the framebuffer are
  * left untouched.

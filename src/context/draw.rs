@@ -404,7 +404,7 @@ mod tests {
     fn updated_plans_equal_built_plans() {
         for (seed, precision) in [(1, Precision::Single), (2, Precision::Double), (3, Precision::Single)] {
             let mut r = Rng(seed);
-            let config = ContextConfig { precision, depth_bits: if seed == 3 { 32 } else { 24 } };
+            let config = ContextConfig { precision, depth_bits: if seed == 3 { 32 } else { 24 }, ..Default::default() };
             let mut c = Context::with_size(config, 40, 32);
             for step in 0..3000 {
                 let _ = c.submit(command(&mut r));

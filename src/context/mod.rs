@@ -15,7 +15,7 @@ pub mod lists;
 mod raster;
 mod transform;
 
-use crate::config::depth_bits_for;
+use crate::config::planes_for;
 pub use crate::config::{ContextConfig, Precision};
 
 use crate::enums::*;
@@ -105,7 +105,10 @@ impl Context {
     /// assert_eq!(ctx.state().viewport.viewport.width, 16);
     /// ```
     pub fn new(config: ContextConfig) -> Context {
-        Context::with_framebuffer(config, Framebuffer::new(0, 0, depth_bits_for(&config)))
+        Context::with_framebuffer(
+            config,
+            Framebuffer::try_with_planes(0, 0, planes_for(&config)).expect("an empty framebuffer"),
+        )
     }
 
     /// A context with a `width` x `height` framebuffer, viewport and scissor covering it.
@@ -185,7 +188,8 @@ impl<'a> Context<&'a mut [[u8; 4]]> {
         if width.checked_mul(height).is_none_or(|n| buffer.len() < n) {
             return Err(GlError::InvalidValue);
         }
-        let fb = Framebuffer::borrowed(buffer, width, height, depth_bits_for(&config)).ok_or(GlError::OutOfMemory)?;
+        let fb = Framebuffer::borrowed_with_planes(buffer, width, height, planes_for(&config))
+            .ok_or(GlError::OutOfMemory)?;
         let mut c = Context::with_framebuffer(config, fb);
         c.sized = true;
         c.flush_on_drop = true;
@@ -400,6 +404,8 @@ impl<C: ColorStorage> Context<C> {
             let src = crate::query::Source {
                 state: &c.state,
                 depth_bits: c.fb.depth_bits(),
+                stencil_bits: c.fb.stencil_bits(),
+                accum_bits: c.fb.accum_bits(),
                 list_index: c.lists.index(),
                 list_mode: c.lists.mode(),
             };

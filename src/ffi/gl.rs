@@ -1691,8 +1691,9 @@ pub unsafe extern "C" fn glRectdv(v1: *const GLdouble, v2: *const GLdouble) {
 
 // ----- framebuffer and raster state (GL 1.5 §3, §4) ----------------------------------------------------------------
 
-/// glClear: GL_COLOR_BUFFER_BIT and GL_DEPTH_BUFFER_BIT clear; GL_STENCIL_BUFFER_BIT and GL_ACCUM_BUFFER_BIT are
-/// accepted and do nothing (softgl has neither buffer yet); other bits give GL_INVALID_VALUE.
+/// glClear: GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT and GL_ACCUM_BUFFER_BIT clear inside
+/// the scissor box, honouring the colour, depth and stencil masks (a buffer the context lacks is skipped); other
+/// bits give GL_INVALID_VALUE.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClear.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glClear(mask: GLbitfield) {
@@ -1713,9 +1714,85 @@ pub extern "C" fn glClearDepth(depth: GLclampd) {
     submit::<false>(|| Ok(Command::ClearDepth(depth)), |ctx| { let a0: &f64 = &(depth); ctx.clear_depth(*a0) })
 }
 
+/// glClearStencil: kept as given; glClear writes its low 8 bits.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClearStencil.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearStencil(s: GLint) {
+    submit::<false>(|| Ok(Command::ClearStencil(s)), |ctx| { let a0: &i32 = &(s); ctx.clear_stencil(*a0) })
+}
+
+/// glClearAccum: each component clamped to [-1, 1] (NaN: -1, as Mesa).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClearAccum.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
+    submit::<false>(|| Ok(Command::ClearAccum(Vec4::new(red, green, blue, alpha))), |ctx| { let a0: &Vec4 = &(Vec4::new(red, green, blue, alpha)); ctx.clear_accum(*a0) })
+}
+
+/// glClearIndex: stored truncated to an integer (GL_INDEX_CLEAR_VALUE); unused in an RGBA context.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glClearIndex.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearIndex(c: GLfloat) {
+    submit::<false>(|| Ok(Command::ClearIndex(c)), |ctx| { let a0: &f32 = &(c); ctx.clear_index(*a0) })
+}
+
+/// glAccum: GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT or GL_ADD (others: GL_INVALID_ENUM) on the accumulation buffer
+/// inside the scissor box, in Mesa's arithmetic; GL_INVALID_OPERATION without an accumulation buffer.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glAccum.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
+    submit::<false>(|| Ok(Command::Accum(dec(op)?, value)), |ctx| { let a0: &crate::framebuffer::Accum = &(dec(op)?); let a1: &f32 = &(value); ctx.accum(*a0, *a1) })
+}
+
+/// glStencilFunc: one of the eight comparisons, the reference (clamped to [0, 255] when used and queried) and
+/// the mask. The stencil test does not yet affect fragments (CONFORMANCE.md).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glStencilFunc.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilFunc(func: GLenum, r#ref: GLint, mask: GLuint) {
+    submit::<false>(|| Ok(Command::StencilFunc(dec(func)?, r#ref, mask)), |ctx| { let a0: &CompareFunc = &(dec(func)?); let a1: &i32 = &(r#ref); let a2: &u32 = &(mask); ctx.stencil_func(*a0, *a1, *a2) })
+}
+
+/// glStencilOp: GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR, GL_INVERT, GL_INCR_WRAP or GL_DECR_WRAP for each
+/// of stencil fail, depth fail and depth pass.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glStencilOp.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
+    submit::<false>(|| Ok(Command::StencilOp([dec(fail)?, dec(zfail)?, dec(zpass)?])), |ctx| { let a0: &[StencilOp; 3] = &([dec(fail)?, dec(zfail)?, dec(zpass)?]); ctx.stencil_op(*a0) })
+}
+
+/// glStencilMask: the stencil bits drawing and glClear may change.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glStencilMask.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilMask(mask: GLuint) {
+    submit::<false>(|| Ok(Command::StencilMask(mask)), |ctx| { let a0: &u32 = &(mask); ctx.stencil_mask(*a0) })
+}
+
+/// glIndexMask: stored (GL_INDEX_WRITEMASK); unused in an RGBA context.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIndexMask.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexMask(mask: GLuint) {
+    submit::<false>(|| Ok(Command::IndexMask(mask)), |ctx| { let a0: &u32 = &(mask); ctx.index_mask(*a0) })
+}
+
+/// glDrawBuffer: the single-buffered OSMesa surface takes GL_NONE (nothing drawn), GL_FRONT_LEFT, GL_BACK_LEFT,
+/// GL_FRONT, GL_BACK, GL_LEFT and GL_FRONT_AND_BACK (its one colour buffer), as Mesa's OSMesa; the right,
+/// auxiliary and attachment names give GL_INVALID_OPERATION, other values GL_INVALID_ENUM.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawBuffer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawBuffer(mode: GLenum) {
+    submit::<false>(|| Ok(Command::DrawBuffer(BufferName::try_from(mode)?)), |ctx| { let a0: &BufferName = &(BufferName::try_from(mode)?); ctx.draw_buffer(*a0) })
+}
+
+/// glReadBuffer: the names glDrawBuffer takes, with the same errors; GL_NONE makes colour reads
+/// GL_INVALID_OPERATION.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glReadBuffer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glReadBuffer(mode: GLenum) {
+    submit::<false>(|| Ok(Command::ReadBuffer(BufferName::try_from(mode)?)), |ctx| { let a0: &BufferName = &(BufferName::try_from(mode)?); ctx.read_buffer(*a0) })
+}
+
 /// glEnable: GL_DEPTH_TEST, GL_CULL_FACE, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DITHER, GL_SCISSOR_TEST, GL_LIGHTING,
-/// GL_LIGHTi, GL_COLOR_MATERIAL, GL_CLIP_PLANEi, GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL; other capabilities give
-/// GL_INVALID_ENUM (see CONFORMANCE.md).
+/// GL_LIGHTi, GL_COLOR_MATERIAL, GL_CLIP_PLANEi, GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL, GL_STENCIL_TEST (stored;
+/// not yet applied to fragments); other capabilities give GL_INVALID_ENUM (see CONFORMANCE.md).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEnable.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnable(cap: GLenum) {
@@ -1914,7 +1991,7 @@ pub extern "C" fn glFinish() {
 }
 
 /// glReadPixels: formats GL_RGBA, GL_RGB, GL_BGRA, GL_BGR, GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_LUMINANCE,
-/// GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT; types GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
+/// GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX; types GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
 /// GL_UNSIGNED_INT, GL_INT, GL_FLOAT; laid out by the GL_PACK_* parameters. `pixels` must hold the whole
 /// packed image; a null `pixels` is a no-op after the arguments are checked. Pixels outside the framebuffer are
 /// left untouched.

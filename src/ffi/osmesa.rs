@@ -84,13 +84,16 @@ fn precision_for(requested: Option<Precision>) -> Precision {
 fn create(format: u32, depth: i32, stencil: i32, accum: i32, precision: Option<Precision>) -> OSMesaContext {
     let r = std::panic::catch_unwind(|| {
         layout_of(format)?;
-        if !(0..=32).contains(&depth) || !(0..=8).contains(&stencil) || !(0..=64).contains(&accum) {
+        // Mesa's OSMesa refuses only negative sizes.
+        if depth < 0 || stencil < 0 || accum < 0 {
             return None;
         }
-        // Depth as Mesa's OSMesa chooses it: at least 24 bits → 24, 16 to 23 → 16, fewer → none. Stencil and
-        // accumulation sizes are accepted; softgl has neither buffer yet (CONFORMANCE.md).
+        // Depth as Mesa's OSMesa chooses it: at least 24 bits → 24, 16 to 23 → 16, fewer → none; with a stencil
+        // buffer any depth buffer is Z24_S8, so 24 bits. Any stencil request gives 8 bits, any accumulation
+        // request 16 bits per channel.
         let mut depth_bits = match depth {
             24.. => 24,
+            16..=23 if stencil > 0 => 24,
             16..=23 => 16,
             _ => 0,
         };
@@ -102,7 +105,12 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32, precision: Option<P
         {
             depth_bits = bits;
         }
-        let ctx = Context::new(ContextConfig { depth_bits, precision: precision_for(precision) });
+        let ctx = Context::new(ContextConfig {
+            depth_bits,
+            stencil_bits: if stencil > 0 { 8 } else { 0 },
+            accum_bits: if accum > 0 { 16 } else { 0 },
+            precision: precision_for(precision),
+        });
         let os = Box::new(OsContext {
             ctx,
             format,
@@ -149,7 +157,8 @@ pub(crate) unsafe fn OSMesaCreateContextAttribs_impl(
     if attribList.is_null() {
         return std::ptr::null_mut();
     }
-    let (mut format, mut depth, mut stencil, mut accum, mut precision) = (OSMESA_RGBA, 24, 8, 0, None);
+    // Mesa's defaults: no depth, stencil or accumulation buffer unless asked for.
+    let (mut format, mut depth, mut stencil, mut accum, mut precision) = (OSMESA_RGBA, 0, 0, 0, None);
     let mut i = 0;
     loop {
         // SAFETY: the list is zero-terminated pairs by contract; we stop at the terminator.
@@ -375,6 +384,9 @@ pub(crate) unsafe fn OSMesaGetDepthBuffer_impl(
             let bytes = if fb.depth_bits() == 16 { 2 } else { 4 };
             let snap: Vec<u8> = if bytes == 2 {
                 fb.depth.iter().flat_map(|&d| (d as u16).to_ne_bytes()).collect()
+            } else if fb.depth_bits() == 24 && !fb.stencil.is_empty() {
+                // Mesa's Z24_S8 word: the stencil index in the top byte.
+                fb.depth.iter().zip(&fb.stencil).flat_map(|(&d, &s)| ((s as u32) << 24 | d).to_ne_bytes()).collect()
             } else {
                 fb.depth.iter().flat_map(|&d| d.to_ne_bytes()).collect()
             };

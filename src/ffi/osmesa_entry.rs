@@ -8,7 +8,8 @@ use super::osmesa::*;
 use super::types::*;
 use libc::{c_char, c_int, c_void};
 
-/// Creates an RGBA-mode context with a 24-bit depth buffer (as Mesa: 24 depth, 8 stencil, no accumulation).
+/// Creates an RGBA-mode context with a 24-bit depth buffer and an 8-bit stencil buffer (as Mesa: 24 depth,
+/// 8 stencil, no accumulation).
 /// `sharelist` is ignored (softgl has no shared objects yet). Returns NULL for an unknown format.
 ///
 /// See <https://docs.mesa3d.org/osmesa.html>.
@@ -17,10 +18,10 @@ pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) 
     OSMesaCreateContext_impl(format, sharelist)
 }
 
-/// Creates a context with the given buffer sizes: depthBits below 16 give no depth buffer, 16-23 a 16-bit one,
-/// 24-32 a 24-bit one (as Mesa's OSMesa).
-/// Stencil and accumulation bits are accepted and recorded; softgl does not implement those buffers yet.
-/// Returns NULL for an unknown format or a negative or too large size.
+/// Creates a context with the given buffer sizes, as Mesa's OSMesa: depthBits below 16 give no depth buffer,
+/// 16-23 a 16-bit one (24-bit with a stencil buffer: Z24_S8), 24 or more a 24-bit one; stencilBits > 0 an
+/// 8-bit stencil buffer; accumBits > 0 an accumulation buffer of 16 signed bits per channel.
+/// Returns NULL for an unknown format or a negative size.
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaCreateContextExt(format: GLenum, depthBits: GLint, stencilBits: GLint, accumBits: GLint, sharelist: OSMesaContext) -> OSMesaContext {
     OSMesaCreateContextExt_impl(format, depthBits, stencilBits, accumBits, sharelist)
@@ -30,7 +31,8 @@ pub extern "C" fn OSMesaCreateContextExt(format: GLenum, depthBits: GLint, stenc
 /// OSMESA_STENCIL_BITS, OSMESA_ACCUM_BITS, OSMESA_PROFILE (OSMESA_COMPAT_PROFILE; a core profile gives NULL, since
 /// softgl is a GL 1.x compatibility implementation), OSMESA_CONTEXT_MAJOR_VERSION / _MINOR_VERSION (accepted), and
 /// softgl's OSMESA_VERTEX_PRECISION_SOFTGL (32 or 64: the vertex path in f32 as Mesa or in f64; without it, the
-/// SOFTGL_PRECISION environment variable decides).
+/// SOFTGL_PRECISION environment variable decides). Buffers not asked for are absent (Mesa's defaults: no depth,
+/// stencil or accumulation buffer); sizes as OSMesaCreateContextExt.
 /// Returns NULL for a null list, an unknown attribute or value.
 ///
 /// # Safety

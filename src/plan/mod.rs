@@ -421,7 +421,8 @@ impl Plan {
                 let h = fb.height() as i64;
                 std::array::from_fn(|k| state.polygon_stipple.pattern[((h - 1 - k as i64) & 31) as usize])
             });
-            let mask = state.color_buffer.writemask;
+            // glDrawBuffer(GL_NONE): fragments still test and write depth, but no colour is written.
+            let mask = if state.color_buffer.draw_buffer.is_none() { [false; 4] } else { state.color_buffer.writemask };
             self.frag = FragState {
                 depth: DepthPlan {
                     func: if depth_on { Some(state.depth.func) } else { None },

@@ -3,7 +3,7 @@
 //! is the mask and the saved group structs.
 //!
 //! Choices where the spec leaves room, checked against Mesa's `main/attrib.c` and the installed OSMesa:
-//! * Every bit is accepted, also those of groups softgl has no state for yet (fog, stencil, texture, ...), which
+//! * Every bit is accepted, also those of groups softgl has no state for yet (fog, texture, ...), which
 //!   save nothing; so are unknown bits, and a mask of 0 still pushes an entry (Mesa pushes a dummy node).
 //! * GL_ENABLE_BIT saves the flag of every capability in the table (`Capability::all`), gathered from the groups
 //!   as Mesa's `gl_enable_attrib` gathers them.
@@ -142,6 +142,9 @@ server_groups! {
     GL_SCISSOR_BIT => scissor: ScissorAttrib,
     GL_LIST_BIT => list: ListAttrib,
     GL_EVAL_BIT => eval: EvalAttrib,
+    GL_STENCIL_BUFFER_BIT => stencil: StencilAttrib,
+    GL_ACCUM_BUFFER_BIT => accum: AccumAttrib,
+    GL_PIXEL_MODE_BIT => pixel_mode: PixelModeAttrib,
 }
 
 /// One entry of the client attribute stack: the mask given to glPushClientAttrib and the client groups it names.

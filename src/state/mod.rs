@@ -8,6 +8,7 @@ pub mod dirty;
 pub use dirty::Dirty;
 pub mod arrays;
 pub mod attrib;
+pub mod buffers;
 pub mod eval;
 pub mod lighting;
 pub mod matrix;
@@ -17,6 +18,7 @@ use crate::error::gl_enum;
 use glam::{Vec3, Vec4};
 
 pub use attrib::{EnableAttrib, SavedAttrib, SavedClientAttrib};
+pub use buffers::{AccumAttrib, BufferName, PixelModeAttrib, StencilAttrib, StencilOp, clamp_signed, index_from_float};
 pub use eval::{EvalAttrib, EvalMaps};
 pub use lighting::LightingAttrib;
 pub use matrix::{Matrices, MatrixArg, MatrixMode};
@@ -432,6 +434,8 @@ capabilities! {
         LineSmooth = GL_LINE_SMOOTH => s.line.smooth, RASTER;
         /// GL_AUTO_NORMAL (eval group)
         AutoNormal = GL_AUTO_NORMAL => s.eval.auto_normal, NONE;
+        /// GL_STENCIL_TEST (stencil group; stored, not yet applied to fragments)
+        StencilTest = GL_STENCIL_TEST => s.stencil.test, FRAGMENT;
     }
     indexed {
         /// GL_LIGHT0 + i, i < GL_MAX_LIGHTS (lighting group)
@@ -485,9 +489,9 @@ impl ClearMask {
     pub const COLOR: ClearMask = ClearMask(GL_COLOR_BUFFER_BIT);
     /// GL_DEPTH_BUFFER_BIT.
     pub const DEPTH: ClearMask = ClearMask(GL_DEPTH_BUFFER_BIT);
-    /// GL_STENCIL_BUFFER_BIT (accepted; softgl has no stencil buffer yet).
+    /// GL_STENCIL_BUFFER_BIT (nothing without a stencil buffer).
     pub const STENCIL: ClearMask = ClearMask(GL_STENCIL_BUFFER_BIT);
-    /// GL_ACCUM_BUFFER_BIT (accepted; softgl has no accumulation buffer yet).
+    /// GL_ACCUM_BUFFER_BIT (nothing without an accumulation buffer).
     pub const ACCUM: ClearMask = ClearMask(GL_ACCUM_BUFFER_BIT);
 
     /// Whether every bit of `other` is set.
@@ -908,8 +912,8 @@ impl Default for DepthAttrib {
     }
 }
 
-/// The colour-buffer group (GL_COLOR_BUFFER_BIT; GL 1.5 tables 6.17 and 6.18, "color-buffer" attribute). Alpha
-/// test, blending, logic op and the draw buffer join it when softgl has them.
+/// The colour-buffer group (GL_COLOR_BUFFER_BIT; GL 1.5 tables 6.17, 6.18 and 6.21, "color-buffer" attribute).
+/// Alpha test, blending and logic op join it when softgl has them.
 ///
 /// ```
 /// # use glam::Vec4;
@@ -929,11 +933,24 @@ pub struct ColorBufferAttrib {
     pub writemask: [bool; 4],
     /// GL_DITHER (glEnable; default on).
     pub dither: bool,
+    /// GL_DRAW_BUFFER (glDrawBuffer): GL_NONE draws nothing into the colour buffer.
+    pub draw_buffer: BufferName,
+    /// GL_INDEX_CLEAR_VALUE (glClearIndex, truncated as Mesa stores it; unused in RGBA).
+    pub clear_index: i32,
+    /// GL_INDEX_WRITEMASK (glIndexMask; unused in RGBA).
+    pub index_writemask: u32,
 }
 
 impl Default for ColorBufferAttrib {
     fn default() -> Self {
-        ColorBufferAttrib { clear_value: Vec4::ZERO, writemask: [true; 4], dither: true }
+        ColorBufferAttrib {
+            clear_value: Vec4::ZERO,
+            writemask: [true; 4],
+            dither: true,
+            draw_buffer: BufferName::FRONT,
+            clear_index: 0,
+            index_writemask: u32::MAX,
+        }
     }
 }
 
@@ -1094,6 +1111,12 @@ pub struct State {
     pub list: ListAttrib,
     /// GL_EVAL_BIT.
     pub eval: EvalAttrib,
+    /// GL_STENCIL_BUFFER_BIT.
+    pub stencil: StencilAttrib,
+    /// GL_ACCUM_BUFFER_BIT.
+    pub accum: AccumAttrib,
+    /// GL_PIXEL_MODE_BIT.
+    pub pixel_mode: PixelModeAttrib,
     /// The evaluator maps of glMap1 and glMap2 (no group).
     pub eval_maps: EvalMaps,
     /// GL_CLIENT_PIXEL_STORE_BIT (client).
@@ -1136,6 +1159,9 @@ impl State {
             scissor: ScissorAttrib { test: false, scissor_box: Scissor { x: 0, y: 0, width, height } },
             list: ListAttrib::default(),
             eval: EvalAttrib::default(),
+            stencil: StencilAttrib::default(),
+            accum: AccumAttrib::default(),
+            pixel_mode: PixelModeAttrib::default(),
             eval_maps: EvalMaps::default(),
             pixel_store: PixelStoreAttrib::default(),
             arrays: arrays::ClientArrays::default(),

@@ -1207,6 +1207,16 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glClear", begin: false, call: glClear },
     EntryPoint { name: "glClearColor", begin: false, call: glClearColor },
     EntryPoint { name: "glClearDepth", begin: false, call: glClearDepth },
+    EntryPoint { name: "glClearStencil", begin: false, call: glClearStencil },
+    EntryPoint { name: "glClearAccum", begin: false, call: glClearAccum },
+    EntryPoint { name: "glClearIndex", begin: false, call: glClearIndex },
+    EntryPoint { name: "glAccum", begin: false, call: glAccum },
+    EntryPoint { name: "glStencilFunc", begin: false, call: glStencilFunc },
+    EntryPoint { name: "glStencilOp", begin: false, call: glStencilOp },
+    EntryPoint { name: "glStencilMask", begin: false, call: glStencilMask },
+    EntryPoint { name: "glIndexMask", begin: false, call: glIndexMask },
+    EntryPoint { name: "glDrawBuffer", begin: false, call: glDrawBuffer },
+    EntryPoint { name: "glReadBuffer", begin: false, call: glReadBuffer },
     EntryPoint { name: "glEnable", begin: false, call: glEnable },
     EntryPoint { name: "glDisable", begin: false, call: glDisable },
     EntryPoint { name: "glIsEnabled", begin: false, call: glIsEnabled },
@@ -4413,6 +4423,124 @@ pub fn glClearDepth(fz: &mut Fuzz) {
         let depth: GLclampd = fz.gl_double();
         let args = || format!("depth={:?}", depth);
         let r = fz.call("glClearDepth", &args, || unsafe { softgl::ffi::gl::glClearDepth(depth) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glClearStencil(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let s: GLint = fz.gl_int();
+        let args = || format!("s={:?}", s);
+        let r = fz.call("glClearStencil", &args, || unsafe { softgl::ffi::gl::glClearStencil(s) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glClearAccum(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLfloat = fz.gl_float();
+        let green: GLfloat = fz.gl_float();
+        let blue: GLfloat = fz.gl_float();
+        let alpha: GLfloat = fz.gl_float();
+        let args = || format!("red={:?}, green={:?}, blue={:?}, alpha={:?}", red, green, blue, alpha);
+        let r = fz.call("glClearAccum", &args, || unsafe { softgl::ffi::gl::glClearAccum(red, green, blue, alpha) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glClearIndex(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let c: GLfloat = fz.gl_float();
+        let args = || format!("c={:?}", c);
+        let r = fz.call("glClearIndex", &args, || unsafe { softgl::ffi::gl::glClearIndex(c) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glAccum(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let op: GLenum = fz.gl_enum();
+        let value: GLfloat = fz.gl_float();
+        let args = || format!("op={:?}, value={:?}", op, value);
+        let r = fz.call("glAccum", &args, || unsafe { softgl::ffi::gl::glAccum(op, value) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glStencilFunc(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let func: GLenum = fz.gl_enum();
+        let r#ref: GLint = fz.gl_int();
+        let mask: GLuint = fz.gl_uint();
+        let args = || format!("func={:?}, r#ref={:?}, mask={:?}", func, r#ref, mask);
+        let r = fz.call("glStencilFunc", &args, || unsafe { softgl::ffi::gl::glStencilFunc(func, r#ref, mask) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glStencilOp(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let fail: GLenum = fz.gl_enum();
+        let zfail: GLenum = fz.gl_enum();
+        let zpass: GLenum = fz.gl_enum();
+        let args = || format!("fail={:?}, zfail={:?}, zpass={:?}", fail, zfail, zpass);
+        let r = fz.call("glStencilOp", &args, || unsafe { softgl::ffi::gl::glStencilOp(fail, zfail, zpass) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glStencilMask(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mask: GLuint = fz.gl_uint();
+        let args = || format!("mask={:?}", mask);
+        let r = fz.call("glStencilMask", &args, || unsafe { softgl::ffi::gl::glStencilMask(mask) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexMask(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mask: GLuint = fz.gl_uint();
+        let args = || format!("mask={:?}", mask);
+        let r = fz.call("glIndexMask", &args, || unsafe { softgl::ffi::gl::glIndexMask(mask) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDrawBuffer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let args = || format!("mode={:?}", mode);
+        let r = fz.call("glDrawBuffer", &args, || unsafe { softgl::ffi::gl::glDrawBuffer(mode) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glReadBuffer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let args = || format!("mode={:?}", mode);
+        let r = fz.call("glReadBuffer", &args, || unsafe { softgl::ffi::gl::glReadBuffer(mode) });
         let _ = r;
         return;
     }
