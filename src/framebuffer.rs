@@ -461,8 +461,10 @@ impl<C: ColorStorage> Framebuffer<C> {
             return;
         }
         for row in self.stencil[y0 * w..y1 * w].chunks_mut(w) {
-            for s in &mut row[x0..x1] {
-                *s = (*s & !mask) | (value & mask);
+            if mask == 0xFF {
+                row[x0..x1].fill(value);
+            } else {
+                row[x0..x1].iter_mut().for_each(|s| *s = (*s & !mask) | (value & mask));
             }
         }
     }
@@ -668,6 +670,41 @@ mod tests {
         assert_eq!(fb.color[4 + 3], [10, 20, 30, 40]);
         assert!(fb.depth.iter().all(|&d| d == 7));
         assert_eq!(fb.depth_max(), 0xFF_FFFF);
+    }
+
+    #[test]
+    fn accum_ops_stay_in_the_rect_wrap_and_truncate() {
+        let planes = Planes { accum_bits: 16, ..Planes::default() };
+        let mut fb = Framebuffer::try_with_planes(3, 2, planes).unwrap();
+        fb.color.fill([255, 51, 0, 128]);
+        fb.accum_op([1, 0, 3, 1], Accum::Load, 1.0, [true; 4]);
+        // 51 · (1/255) · 32767 = 6553.4; 128 · (1/255) · 32767 = 16447.6: truncated.
+        assert_eq!(fb.accum[1], [32767, 6553, 0, 16447]);
+        assert_eq!((fb.accum[0], fb.accum[3]), ([0; 4], [0; 4])); // outside the rectangle
+        fb.accum_op([1, 0, 3, 1], Accum::Add, 0.5, [true; 4]); // 32767 + 16383 wraps
+        assert_eq!(fb.accum[1][0], (32767i32 + 16383 - 65536) as i16);
+        fb.accum_op([0, 0, 3, 2], Accum::Mult, f32::NAN, [true; 4]); // (short) NaN is 0 on x86-64
+        assert!(fb.accum.iter().all(|a| *a == [0; 4]));
+        fb.clear_accum([0, 0, 3, 2], [16383, -16384, 32767, 0]);
+        fb.accum_op([0, 1, 1, 2], Accum::Return, 1.0, [true, true, false, true]);
+        // 16383/32767·255 = 127.496; negative → 0; blue masked; alpha 0.
+        assert_eq!(fb.color[3], [127, 0, 0, 0]);
+        assert_eq!(fb.color[4], [255, 51, 0, 128]);
+    }
+
+    #[test]
+    fn identities_are_skipped_as_mesa_skips_them() {
+        let planes = Planes { accum_bits: 16, ..Planes::default() };
+        let mut fb = Framebuffer::try_with_planes(1, 1, planes).unwrap();
+        fb.accum[0] = [-7, 5, 0, 1];
+        fb.accum_op([0, 0, 1, 1], Accum::Mult, 1.0, [true; 4]);
+        fb.accum_op([0, 0, 1, 1], Accum::Add, 0.0, [true; 4]);
+        fb.accum_op([0, 0, 1, 1], Accum::Accum, 0.0, [true; 4]);
+        assert_eq!(fb.accum[0], [-7, 5, 0, 1]);
+        // Without an accumulation buffer nothing happens (the context reports the error).
+        let mut none = Framebuffer::new(1, 1, 0);
+        none.accum_op([0, 0, 1, 1], Accum::Load, 1.0, [true; 4]);
+        assert!(none.accum.is_empty());
     }
 
     #[test]
