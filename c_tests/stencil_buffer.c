@@ -229,6 +229,26 @@ int main(int argc, char **argv)
         }
     }
 
+    /* glDepthMask(GL_FALSE) keeps the depth but not the stencil from a combined clear. */
+    {
+        GLuint z = 0;
+        glDepthMask(GL_FALSE);
+        glClearDepth(0.25);
+        glClearStencil(0x42);
+        glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        glDepthMask(GL_TRUE);
+        glReadPixels(1, 1, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+        sg_text(OUT, "depth kept under glDepthMask(GL_FALSE): %08x\n", z);
+        dump("stencil cleared under glDepthMask(GL_FALSE)", 0, 0, 4, 1, GL_UNSIGNED_BYTE, 4);
+        glStencilMask(0);
+        glClearStencil(0x99);
+        glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        glStencilMask(0xFF);
+        glReadPixels(1, 1, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+        sg_text(OUT, "depth cleared under glStencilMask(0): %08x\n", z);
+        dump("stencil kept under glStencilMask(0)", 0, 0, 4, 1, GL_UNSIGNED_BYTE, 4);
+    }
+
     /* Display lists record the stencil commands. */
     {
         GLuint l = glGenLists(1);
