@@ -355,9 +355,10 @@ mod tests {
             Capability::LineSmooth,
             Capability::PolygonStipple,
             Capability::PolygonOffsetFill,
+            Capability::StencilTest,
         ];
         let v = |r: &mut Rng| DVec3::new(r.f() as f64, r.f() as f64, r.f() as f64 + 1.5);
-        match r.next() % 27 {
+        match r.next() % 28 {
             0 => Command::Translate(v(r)),
             1 => Command::Rotate(r.f() as f64 * 180.0, v(r)),
             2 => Command::Scale(v(r)),
@@ -395,6 +396,8 @@ mod tests {
                 let pname = r.pick(&[crate::enums::GL_POINT_SIZE_MIN, crate::enums::GL_POINT_SIZE_MAX]);
                 Command::PointParameter(pname, [1.0 + (r.next() % 6) as f32, 0.0, 0.0])
             }
+            // glDrawBuffer(GL_NONE) masks every colour channel in the fragment plan.
+            26 => Command::DrawBuffer(r.pick(&[BufferName::NONE, BufferName::FRONT])),
             _ => Command::PopAttrib,
         }
     }
