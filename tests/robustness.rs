@@ -74,7 +74,12 @@ fn null_pointers_give_invalid_value_or_nothing() {
 fn bad_contexts_and_buffers_are_refused() {
     assert!(OSMesaCreateContext(0x1234, null_mut()).is_null());
     assert!(OSMesaCreateContextExt(OSMESA_RGBA, -1, 0, 0, null_mut()).is_null());
-    assert!(OSMesaCreateContextExt(OSMESA_RGBA, 99, 0, 0, null_mut()).is_null());
+    assert!(OSMesaCreateContextExt(OSMESA_RGBA, 0, -1, 0, null_mut()).is_null());
+    assert!(OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, i32::MIN, null_mut()).is_null());
+    // Mesa's OSMesa refuses only negative sizes: a huge request gets its largest buffers (24, 8, 16).
+    let big = OSMesaCreateContextExt(OSMESA_RGBA, 99, i32::MAX, 1000, null_mut());
+    assert!(!big.is_null());
+    OSMesaDestroyContext(big);
     let core = [OSMESA_PROFILE as i32, OSMESA_CORE_PROFILE as i32, 0];
     assert!(unsafe { OSMesaCreateContextAttribs(core.as_ptr(), null_mut()) }.is_null());
     let unknown = [0x9999, 1, 0];
