@@ -231,8 +231,7 @@ fn primitive_body<D: DepthTest>(d: D, plan: &FragState, fb: &mut Band, s: &Setup
         None => u32::MAX,
         Some(m) => (0..4).fold(0u32, |acc, ch| if m[ch] { acc | 0xFF << (8 * ch) } else { acc }),
     };
-    let mut rows = super::rasterize::Cover::new(s, fb.j0, fb.j1);
-    while let Some((j, i0, i1)) = rows.next() {
+    for (j, i0, i1) in super::rasterize::Cover::new(s, fb.j0, fb.j1) {
         let row = fb.row(j);
         // The stipple row of a filled triangle (bit 31: columns ≡ 0 mod 32); all ones otherwise.
         let stipple = match (d.stipple() && s.filled, &plan.stipple) {

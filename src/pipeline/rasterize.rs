@@ -186,7 +186,7 @@ fn row_span(edges: &[Edge], j: i32, x0: i32, x1: i32) -> (i32, i32) {
 }
 
 /// The covered span of each row of a primitive in rows [j0, j1): `next` gives `(j, i0, i1)`, the pixels [i0, i1)
-/// of row j inside the primitive, solved from its edges (`row_span`). A walker with always-inlined methods rather
+/// of row j inside the primitive, solved from its edges (`row_span`). An iterator with always-inlined methods rather
 /// than a function taking a closure, so that the fragment kernel calling it is compiled as one piece inside its
 /// AVX2 wrapper (a closure's body may be left outside it).
 pub struct Cover<'a> {
@@ -204,10 +204,14 @@ impl<'a> Cover<'a> {
         let [x0, y0, x1, y1] = s.bbox;
         Cover { edges: &s.edges[..s.n_edges as usize], x0, x1, j: y0.max(j0), jb: y1.min(j1) }
     }
+}
+
+impl Iterator for Cover<'_> {
+    type Item = (i32, i32, i32);
 
     /// The next row with covered pixels: (j, i0, i1).
     #[inline(always)]
-    pub fn next(&mut self) -> Option<(i32, i32, i32)> {
+    fn next(&mut self) -> Option<(i32, i32, i32)> {
         while self.j < self.jb {
             let j = self.j;
             self.j += 1;
