@@ -155,8 +155,7 @@ pub struct Framebuffer<C = Vec<[u8; 4]>> {
     pub depth: Vec<u32>,
     depth_bits: u32,
     /// Stencil indices, row 0 at the bottom, indexed as `depth`; empty when there is no stencil buffer. The
-    /// stencil test (GL 1.5 §4.1.5, between the alpha test and the depth test) will read and write it in the
-    /// fragment stage with `state::StencilAttrib::passes` and `StencilOp::apply`.
+    /// stencil test (GL 1.5 §4.1.5, before the depth test) reads and writes it in the fragment stage.
     pub stencil: Vec<u8>,
     /// The accumulation buffer, RGBA signed normalized 16-bit (v / 32767), row 0 at the bottom; empty when there
     /// is none.
@@ -307,18 +306,20 @@ impl<C: ColorStorage> Framebuffer<C> {
         self.height
     }
 
-    /// The colour and depth pixels, for the rasterizer to split into bands.
+    /// The colour, depth and stencil pixels, for the rasterizer to split into bands (depth and stencil empty
+    /// when the buffer has none).
     ///
     /// ```
     /// # use softgl::framebuffer::Framebuffer;
     /// let mut fb = Framebuffer::new(2, 1, 24);
-    /// let (color, depth) = fb.planes_mut();
+    /// let (color, depth, stencil) = fb.planes_mut();
     /// color[1] = [1, 2, 3, 4];
     /// depth[0] = 7;
+    /// assert!(stencil.is_empty());
     /// assert_eq!((fb.color[1], fb.depth[0]), ([1, 2, 3, 4], 7));
     /// ```
-    pub fn planes_mut(&mut self) -> (&mut [[u8; 4]], &mut [u32]) {
-        (self.color.as_mut(), &mut self.depth)
+    pub fn planes_mut(&mut self) -> (&mut [[u8; 4]], &mut [u32], &mut [u8]) {
+        (self.color.as_mut(), &mut self.depth, &mut self.stencil)
     }
 
     /// The colour pixels, row 0 at the bottom.

@@ -1,8 +1,9 @@
 //! The fragment kernels: every specialised span function (selected by the fragment state's key: the depth
-//! comparison, the polygon offset of filled triangles and the polygon stipple, each on and off) gives the same
-//! bytes, colour and depth, as the general kernel, on random states and primitives.
+//! comparison, the polygon offset of filled triangles, the polygon stipple and the stencil test, each on and off)
+//! gives the same bytes, colour, depth and stencil, as the general kernel, on random states and primitives.
 
 use glam::{DVec3, DVec4, Vec4};
+use softgl::state::StencilOp;
 use softgl::state::lighting::LightParam;
 use softgl::{
     Capability, ClearMask, CompareFunc, Context, ContextConfig, Face, PolygonMode, Precision, Primitive, ShadeModel,
@@ -23,11 +24,23 @@ const FUNCS: [CompareFunc; 8] = [
     CompareFunc::Always,
 ];
 
+const OPS: [StencilOp; 8] = [
+    StencilOp::Keep,
+    StencilOp::Zero,
+    StencilOp::Replace,
+    StencilOp::Incr,
+    StencilOp::Decr,
+    StencilOp::Invert,
+    StencilOp::IncrWrap,
+    StencilOp::DecrWrap,
+];
+
 /// Draws a random scene of `n` random states and primitives into `c`, the same for the same seed.
 fn scene(c: &mut Context, seed: u64, n: usize) {
     let mut r = Rng(seed);
     c.clear_depth(0.6).unwrap();
-    c.clear(ClearMask::COLOR | ClearMask::DEPTH).unwrap();
+    c.clear_stencil(0x5A).unwrap();
+    c.clear(ClearMask::COLOR | ClearMask::DEPTH | ClearMask::STENCIL).unwrap();
     c.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 4.0).unwrap();
     c.translate(DVec3::new(0.0, 0.0, -2.0)).unwrap();
     for _ in 0..n {
@@ -47,6 +60,11 @@ fn scene(c: &mut Context, seed: u64, n: usize) {
         c.polygon_offset(r.f() * 3.0, r.f() * 400.0).unwrap();
         c.set_enabled(Capability::PolygonStipple, r.coin()).unwrap();
         c.polygon_stipple(std::array::from_fn(|_| r.next() as u32)).unwrap();
+        // The stencil test a third of the time, with any comparison, reference, masks and ops.
+        c.set_enabled(Capability::StencilTest, r.next().is_multiple_of(3)).unwrap();
+        c.stencil_func(r.pick(&FUNCS), (r.next() % 300) as i32 - 20, r.next() as u32).unwrap();
+        c.stencil_op(std::array::from_fn(|_| r.pick(&OPS))).unwrap();
+        c.stencil_mask(if r.coin() { 0xFF } else { r.next() as u32 }).unwrap();
         let mode = r.pick(&[Primitive::Triangles, Primitive::Triangles, Primitive::Lines, Primitive::Points]);
         c.begin(mode).unwrap();
         for _ in 0..6 {
@@ -66,7 +84,7 @@ fn specialised_kernels_equal_the_general_kernel() {
             .enumerate()
     {
         for seed in 0..6 {
-            let config = ContextConfig { precision, depth_bits, ..Default::default() };
+            let config = ContextConfig { precision, depth_bits, stencil_bits: 8, ..Default::default() };
             let (mut fast, mut general) = (Context::with_size(config, 67, 45), Context::with_size(config, 67, 45));
             general.use_general_fragment_kernel(true);
             scene(&mut fast, seed * 10 + k as u64, 120);
@@ -76,7 +94,13 @@ fn specialised_kernels_equal_the_general_kernel() {
             assert!(ca.iter().filter(|p| p[..3] != [0, 0, 0]).count() > 300, "config {k} seed {seed}: little drawn");
             let colour = ca.iter().zip(&cb).filter(|(x, y)| x != y).count();
             let depth = da.iter().zip(&db).filter(|(x, y)| x != y).count();
-            assert_eq!((colour, depth), (0, 0), "config {k} seed {seed}: pixels that differ (colour, depth)");
+            let stencil = a.stencil.iter().zip(&b.stencil).filter(|(x, y)| x != y).count();
+            assert!(a.stencil.iter().any(|&s| s != 0x5A), "config {k} seed {seed}: no stencil written");
+            assert_eq!(
+                (colour, depth, stencil),
+                (0, 0, 0),
+                "config {k} seed {seed}: pixels that differ (colour, depth, stencil)"
+            );
         }
     }
 }

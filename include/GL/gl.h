@@ -3548,7 +3548,7 @@ void glAccum(GLenum op,
 
 /**
  * glStencilFunc: one of the eight comparisons, the reference (clamped to [0, 255] when used and queried) and
- * the mask. The stencil test does not yet affect fragments (CONFORMANCE.md).
+ * the mask.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glStencilFunc.xml>.
  */
 GLAPI

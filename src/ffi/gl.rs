@@ -1744,7 +1744,7 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
 }
 
 /// glStencilFunc: one of the eight comparisons, the reference (clamped to [0, 255] when used and queried) and
-/// the mask. The stencil test does not yet affect fragments (CONFORMANCE.md).
+/// the mask.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glStencilFunc.xml>.
 #[unsafe(no_mangle)]
 pub extern "C" fn glStencilFunc(func: GLenum, r#ref: GLint, mask: GLuint) {

@@ -1,5 +1,5 @@
-//! Per-fragment operations (GL 1.5 §4.1): depth test, depth write, colour mask, and the conversion of colours to
-//! the 8-bit framebuffer.
+//! Per-fragment operations (GL 1.5 §4.1): the stencil test and its ops, depth test, depth write, colour mask, and
+//! the conversion of colours to the 8-bit framebuffer.
 //!
 //! Colour conversion is Mesa's: rint(clamp(c, 0, 1)·255) in f32, ties to even, NaN to 0. Depth is window z clamped
 //! to [0, 1], scaled to the buffer's range in f32 and rounded to nearest even, as llvmpipe stores it.
@@ -18,6 +18,8 @@ pub struct Band<'a> {
     pub color: &'a mut [[u8; 4]],
     /// Depth values of the band (empty without a depth buffer).
     pub depth: &'a mut [u32],
+    /// Stencil indices of the band, indexed as `depth` (empty without a stencil buffer).
+    pub stencil: &'a mut [u8],
     /// Framebuffer width.
     pub width: usize,
     /// First row (y down).
@@ -86,43 +88,49 @@ pub fn kernel(key: FragKey) -> SpanFn {
     if key.smooth {
         return general;
     }
-    match (key.offset, key.stipple) {
-        (false, false) => by_depth::<false, false>(key.depth),
-        (true, false) => by_depth::<true, false>(key.depth),
-        (false, true) => by_depth::<false, true>(key.depth),
+    match (key.offset, key.stipple, key.stencil) {
+        (false, false, false) => by_depth::<false, false, false>(key.depth),
+        (true, false, false) => by_depth::<true, false, false>(key.depth),
+        (false, true, false) => by_depth::<false, true, false>(key.depth),
+        // The stencil test with neither offset nor stipple (a stencilled mirror, an outline, a masked scene).
+        (false, false, true) => by_depth::<false, false, true>(key.depth),
         // The polygon stipple hands the offset to the draw module's per-vertex stage (`OffsetPlan::per_vertex`),
-        // so no plan has both: no kernel is compiled for them.
-        (true, true) => general,
+        // so no plan has both: no kernel is compiled for them; nor for the stencil with either, rarer still.
+        _ => general,
     }
 }
 
-/// The kernel for a depth comparison, with the polygon offset (`O`) and stipple (`S`) stages compiled in or out.
-fn by_depth<const O: bool, const S: bool>(depth: Option<CompareFunc>) -> SpanFn {
+/// The kernel for a depth comparison, with the polygon offset (`O`), stipple (`S`) and stencil (`T`) stages
+/// compiled in or out.
+fn by_depth<const O: bool, const S: bool, const T: bool>(depth: Option<CompareFunc>) -> SpanFn {
     use CompareFunc::*;
     match depth {
-        None => fast::<0, O, S>,
-        Some(Never) => |_, _, _| {},
-        Some(Less) => fast::<GL_LESS, O, S>,
-        Some(Equal) => fast::<GL_EQUAL, O, S>,
-        Some(LessEqual) => fast::<GL_LEQUAL, O, S>,
-        Some(Greater) => fast::<GL_GREATER, O, S>,
-        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S>,
-        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S>,
-        Some(Always) => fast::<GL_ALWAYS, O, S>,
+        None => fast::<0, O, S, T>,
+        // GL_NEVER draws nothing, but stencil ops still run for the fragments it rejects.
+        Some(Never) if !T => |_, _, _| {},
+        Some(Never) => general,
+        Some(Less) => fast::<GL_LESS, O, S, T>,
+        Some(Equal) => fast::<GL_EQUAL, O, S, T>,
+        Some(LessEqual) => fast::<GL_LEQUAL, O, S, T>,
+        Some(Greater) => fast::<GL_GREATER, O, S, T>,
+        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S, T>,
+        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S, T>,
+        Some(Always) => fast::<GL_ALWAYS, O, S, T>,
     }
 }
 
 /// The specialised kernel for the depth comparison `DEPTH` (its GLenum; 0: no test), with the polygon offset
 /// (`O`) and the polygon stipple (`S`) stages or without them.
-fn fast<const DEPTH: u32, const O: bool, const S: bool>(f: &FragState, fb: &mut Band, s: &Setup) {
-    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S>, f, fb, s })
+fn fast<const DEPTH: u32, const O: bool, const S: bool, const T: bool>(f: &FragState, fb: &mut Band, s: &Setup) {
+    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S, T>, f, fb, s })
 }
 
 /// The general kernel: the same stages over the same 8-lane arrays as the specialised kernels, reading every
 /// choice from the state at run time. It serves any fragment state; `tests/kernels.rs` checks that each
 /// specialised kernel gives the same bytes.
 pub fn general(f: &FragState, fb: &mut Band, s: &Setup) {
-    crate::simd::with_best_cpu(Span { depth: Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth), f, fb, s })
+    let depth = Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth, f.stencil.is_some());
+    crate::simd::with_best_cpu(Span { depth, f, fb, s })
 }
 
 /// A kernel's depth comparison and optional stages: constants (`Fixed`) or the state's, read at run time
@@ -134,18 +142,20 @@ trait DepthTest: Copy {
     fn stipple(self) -> bool;
     /// Whether primitives may carry the coverage of a smooth point or line.
     fn coverage(self) -> bool;
+    /// Whether the stencil test may run (its state read at run time).
+    fn stencil(self) -> bool;
     /// Whether the depth test runs.
     fn enabled(self) -> bool;
     /// Whether an incoming depth passes against the stored one.
     fn passes(self, z: u32, stored: u32) -> bool;
 }
 
-/// The comparison with GLenum `D` compiled in (0: no test), and whether the offset (`O`) and stipple (`S`) stages
-/// run.
+/// The comparison with GLenum `D` compiled in (0: no test), and whether the offset (`O`), stipple (`S`) and
+/// stencil (`T`) stages run.
 #[derive(Clone, Copy)]
-struct Fixed<const D: u32, const O: bool, const S: bool>;
+struct Fixed<const D: u32, const O: bool, const S: bool, const T: bool>;
 
-impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
+impl<const D: u32, const O: bool, const S: bool, const T: bool> DepthTest for Fixed<D, O, S, T> {
     #[inline(always)]
     fn offset(self) -> bool {
         O
@@ -157,6 +167,10 @@ impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
     #[inline(always)]
     fn coverage(self) -> bool {
         false
+    }
+    #[inline(always)]
+    fn stencil(self) -> bool {
+        T
     }
     #[inline(always)]
     fn enabled(self) -> bool {
@@ -176,9 +190,9 @@ impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
     }
 }
 
-/// The state's comparison (None: no test), offset, stipple and coverage, read at run time.
+/// The state's comparison (None: no test), offset, stipple, coverage and stencil, read at run time.
 #[derive(Clone, Copy)]
-struct Runtime(Option<CompareFunc>, bool, bool, bool);
+struct Runtime(Option<CompareFunc>, bool, bool, bool, bool);
 
 impl DepthTest for Runtime {
     #[inline(always)]
@@ -192,6 +206,10 @@ impl DepthTest for Runtime {
     #[inline(always)]
     fn coverage(self) -> bool {
         self.3
+    }
+    #[inline(always)]
+    fn stencil(self) -> bool {
+        self.4
     }
     #[inline(always)]
     fn enabled(self) -> bool {
@@ -293,6 +311,20 @@ fn group<D: DepthTest>(
             return;
         }
     }
+    // The stencil test (GL 1.5 §4.1.5), before the depth test: a failing fragment takes the fail op and goes no
+    // further; the others take the depth-fail or the pass op below. `tested`: the lanes whose index is written
+    // back.
+    let stencil = if d.stencil() { plan.stencil.as_ref() } else { None };
+    let (mut index, tested) = ([0u8; LANES], live);
+    if let Some(st) = stencil {
+        index[..n].copy_from_slice(&fb.stencil[base..base + n]);
+        for k in 0..LANES {
+            if live[k] && !st.passes(index[k]) {
+                index[k] = st.update(0, index[k]);
+                live[k] = false;
+            }
+        }
+    }
     if d.enabled() {
         let depth = plan.depth;
         // The polygon offset is added to the interpolated depth, before the clamp to [0, 1] (llvmpipe).
@@ -320,8 +352,12 @@ fn group<D: DepthTest>(
         } else {
             stored[..n].copy_from_slice(&fb.depth[base..base + n]);
         }
+        let pass: [bool; LANES] = std::array::from_fn(|k| d.passes(z[k], stored[k]));
+        if let Some(st) = stencil {
+            stencil_ops(st, &live, &pass, &tested, &mut index, &mut fb.stencil[base..base + n]);
+        }
         for k in 0..LANES {
-            live[k] &= d.passes(z[k], stored[k]);
+            live[k] &= pass[k];
         }
         if !live.contains(&true) {
             return;
@@ -335,6 +371,12 @@ fn group<D: DepthTest>(
             } else {
                 fb.depth[base..base + n].copy_from_slice(&stored[..n]);
             }
+        }
+    } else if let Some(st) = stencil {
+        // No depth test: the stencil test's survivors take the pass op.
+        stencil_ops(st, &live, &[true; LANES], &tested, &mut index, &mut fb.stencil[base..base + n]);
+        if !live.contains(&true) {
+            return;
         }
     }
     if plan.color_write {
@@ -354,6 +396,30 @@ fn group<D: DepthTest>(
         }
         for k in 0..m {
             out[k] = px[k].to_le_bytes();
+        }
+    }
+}
+
+/// The stencil ops after the depth test: the lanes that passed the stencil test (`live`) take the depth-pass or
+/// the depth-fail op by `pass`, and every lane that reached the stencil test (`tested`) writes its index back to
+/// `out` (the `n` indices from the group's first pixel).
+#[inline(always)]
+fn stencil_ops(
+    st: &crate::plan::StencilPlan,
+    live: &[bool; LANES],
+    pass: &[bool; LANES],
+    tested: &[bool; LANES],
+    index: &mut [u8; LANES],
+    out: &mut [u8],
+) {
+    for k in 0..LANES {
+        if live[k] {
+            index[k] = st.update(if pass[k] { 2 } else { 1 }, index[k]);
+        }
+    }
+    for (k, o) in out.iter_mut().enumerate() {
+        if tested[k] {
+            *o = index[k];
         }
     }
 }

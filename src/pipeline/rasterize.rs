@@ -124,16 +124,18 @@ impl Bins {
         }
         let (w, h) = (fb.width(), fb.height());
         let band_len = TILE as usize * w;
-        let (color, depth) = fb.planes_mut();
+        let (color, depth, stencil) = fb.planes_mut();
         // Memory is bottom-up, so band 0 (the top rows) is the last chunk.
         let colors: Vec<&mut [[u8; 4]]> = color.rchunks_mut(band_len).collect();
         let mut depths: Vec<&mut [u32]> = depth.rchunks_mut(band_len).collect();
         depths.resize_with(colors.len(), || &mut []);
+        let mut stencils: Vec<&mut [u8]> = stencil.rchunks_mut(band_len).collect();
+        stencils.resize_with(colors.len(), || &mut []);
         let (segments, starts, runs, bands) = (&self.segments, &self.starts, &self.runs, &self.bands);
-        colors.into_par_iter().zip(depths).enumerate().for_each(|(b, (color, depth))| {
+        colors.into_par_iter().zip(depths).zip(stencils).enumerate().for_each(|(b, ((color, depth), stencil))| {
             let Some(list) = bands.get(b) else { return };
             let j0 = b as i32 * TILE;
-            let mut band = Band { color, depth, width: w, j0, j1: (j0 + TILE).min(h as i32) };
+            let mut band = Band { color, depth, stencil, width: w, j0, j1: (j0 + TILE).min(h as i32) };
             // The band's primitives come in order, so the run and the segment of each are found by walking the
             // runs and the segments forward.
             let (mut run, mut seg) = (0, 0);

@@ -1,8 +1,42 @@
 //! The fragment part of the plan (GL 1.5 §4.1): what the fragment stage does with a primitive's fragments, fixed
-//! when the primitive is drawn (depth test and write, colour mask, polygon offset and stipple of filled triangles,
-//! the coverage of smooth points and lines).
+//! when the primitive is drawn (stencil test, depth test and write, colour mask, polygon offset and stipple of
+//! filled triangles, the coverage of smooth points and lines).
 
-use crate::state::CompareFunc;
+use crate::state::{CompareFunc, StencilOp};
+
+/// The stencil stage (GL 1.5 §4.1.5), present when the test is enabled and a stencil buffer exists: a fragment
+/// passes when (reference & value_mask) func (stored & value_mask); the stored index then takes `ops[0]` (the
+/// stencil test failed), `ops[1]` (it passed, the depth test failed) or `ops[2]` (both passed, or no depth
+/// test), in the bits of `write_mask`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StencilPlan {
+    /// The comparison.
+    pub func: CompareFunc,
+    /// The reference clamped to [0, 255].
+    pub reference: u8,
+    /// The low 8 bits of glStencilFunc's mask.
+    pub value_mask: u8,
+    /// The low 8 bits of glStencilMask.
+    pub write_mask: u8,
+    /// glStencilOp's fail, depth-fail and depth-pass ops.
+    pub ops: [StencilOp; 3],
+}
+
+impl StencilPlan {
+    /// Whether a fragment passes against the stored index.
+    #[inline(always)]
+    pub fn passes(&self, stored: u8) -> bool {
+        let m = self.value_mask;
+        self.func.passes((self.reference & m) as u32, (stored & m) as u32)
+    }
+
+    /// The stored index after op `k` (0: stencil fail, 1: depth fail, 2: pass), in the bits of the write mask.
+    #[inline(always)]
+    pub fn update(&self, k: usize, stored: u8) -> u8 {
+        let new = self.ops[k].apply(stored, self.reference);
+        (new & self.write_mask) | (stored & !self.write_mask)
+    }
+}
 
 /// The depth stage: what the fragment stage does with depth.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -33,6 +67,8 @@ pub struct FragState {
     pub stipple: Option<[u32; 32]>,
     /// Points or lines are smooth: primitives may carry a coverage stage (`setup::Extra::Coverage`).
     pub smooth: bool,
+    /// The stencil test; None when disabled or without a stencil buffer (fragments then pass it, GL 1.5 §4.1.5).
+    pub stencil: Option<StencilPlan>,
 }
 
 impl FragState {
@@ -48,11 +84,19 @@ impl FragState {
     ///     offset: false,
     ///     stipple: None,
     ///     smooth: false,
+    ///     stencil: None,
     /// };
-    /// assert_eq!(f.key(), FragKey { depth: Some(CompareFunc::Less), offset: false, stipple: false, smooth: false });
+    /// let key = f.key();
+    /// assert_eq!(key, FragKey { depth: Some(CompareFunc::Less), offset: false, stipple: false, smooth: false, stencil: false });
     /// ```
     pub fn key(&self) -> FragKey {
-        FragKey { depth: self.depth.func, offset: self.offset, stipple: self.stipple.is_some(), smooth: self.smooth }
+        FragKey {
+            depth: self.depth.func,
+            offset: self.offset,
+            stipple: self.stipple.is_some(),
+            smooth: self.smooth,
+            stencil: self.stencil.is_some(),
+        }
     }
 }
 
@@ -70,4 +114,6 @@ pub struct FragKey {
     pub stipple: bool,
     /// Smooth points or lines: fragments may take a coverage (kernels: the general one).
     pub smooth: bool,
+    /// The stencil test runs (its state read at run time).
+    pub stencil: bool,
 }

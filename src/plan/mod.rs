@@ -11,7 +11,7 @@ pub mod slots;
 pub use crate::state::Dirty;
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 use crate::state::{MAX_CLIP_PLANES, MAX_POINT_LINE_SIZE};
-pub use fragment::{DepthPlan, FragKey, FragState};
+pub use fragment::{DepthPlan, FragKey, FragState, StencilPlan};
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use lighting::LightPlan;
 pub use slots::Slots;
@@ -303,6 +303,7 @@ impl Plan {
                 offset: false,
                 stipple: None,
                 smooth: false,
+                stencil: None,
             },
             point_size: 1.0,
             point_attenuation: None,
@@ -475,6 +476,16 @@ impl Plan {
                 offset: self.offset.is_some_and(|o| o.modes[0] && !o.per_vertex),
                 stipple,
                 smooth: state.point.smooth || state.line.smooth,
+                stencil: (state.stencil.test && fb.stencil_bits() > 0).then(|| {
+                    let st = &state.stencil;
+                    StencilPlan {
+                        func: st.func,
+                        reference: st.reference_for(8) as u8,
+                        value_mask: st.value_mask as u8,
+                        write_mask: st.writemask as u8,
+                        ops: [st.fail, st.depth_fail, st.depth_pass],
+                    }
+                }),
             };
         }
     }

@@ -69,9 +69,8 @@ impl StencilOp {
 }
 
 /// The stencil group (GL_STENCIL_BUFFER_BIT; GL 1.5 tables 6.17-6.18 and 6.20, "stencil-buffer" attribute), as
-/// glGet returns it. The stencil test itself (GL 1.5 §4.1.5) is not applied to fragments yet: it will sit in the
-/// fragment stage between the alpha test and the depth test, read `Framebuffer::stencil` at the fragment's index,
-/// test with `passes`, and write `write(op.apply(..))` with `fail`, `depth_fail` or `depth_pass`.
+/// glGet returns it. The fragment stage applies the test (GL 1.5 §4.1.5) from its derived form in the plan
+/// (`plan::StencilPlan`: the reference clamped, the masks cut to the buffer's 8 bits).
 ///
 /// ```
 /// # use softgl::state::{StencilAttrib, StencilOp};
@@ -130,34 +129,6 @@ impl StencilAttrib {
     pub fn reference_for(&self, bits: u32) -> i32 {
         let max = if bits >= 31 { i32::MAX } else { (1i32 << bits) - 1 };
         self.reference.clamp(0, max)
-    }
-
-    /// Whether a fragment passes the stencil test against the stored 8-bit index `stored`:
-    /// (ref & mask) func (stored & mask), GL 1.5 §4.1.5.
-    ///
-    /// ```
-    /// # use softgl::state::StencilAttrib;
-    /// # use softgl::CompareFunc;
-    /// let s = StencilAttrib { func: CompareFunc::Less, reference: 2, value_mask: 0x0F, ..Default::default() };
-    /// assert!(s.passes(0x13) && !s.passes(0x12)); // 2 < 3; 2 < 2 fails
-    /// ```
-    #[inline]
-    pub fn passes(&self, stored: u8) -> bool {
-        let mask = self.value_mask & 0xFF;
-        self.func.passes(self.reference_for(8) as u32 & mask, stored as u32 & mask)
-    }
-
-    /// The index written when `new` replaces `stored`: only the bits of the write mask change.
-    ///
-    /// ```
-    /// # use softgl::state::StencilAttrib;
-    /// let s = StencilAttrib { writemask: 0x0F, ..Default::default() };
-    /// assert_eq!(s.write(0xA5, 0x33), 0xA3);
-    /// ```
-    #[inline]
-    pub fn write(&self, stored: u8, new: u8) -> u8 {
-        let mask = self.writemask as u8;
-        (stored & !mask) | (new & mask)
     }
 }
 

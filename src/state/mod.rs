@@ -434,7 +434,7 @@ capabilities! {
         LineSmooth = GL_LINE_SMOOTH => s.line.smooth, RASTER;
         /// GL_AUTO_NORMAL (eval group)
         AutoNormal = GL_AUTO_NORMAL => s.eval.auto_normal, NONE;
-        /// GL_STENCIL_TEST (stencil group; stored, not yet applied to fragments)
+        /// GL_STENCIL_TEST (stencil group)
         StencilTest = GL_STENCIL_TEST => s.stencil.test, FRAGMENT;
     }
     indexed {
