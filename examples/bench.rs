@@ -9,7 +9,8 @@
 //! compiled once into a list, small1000_list calls a list of a small mesh 1000 times where small1000 issues the
 //! same calls immediately. mesh200k_arrays draws mesh200k's triangles with glDrawArrays (three vertices each, as
 //! many as immediate), mesh200k_elements with glDrawElements over the shared vertices (each referenced by up to
-//! six triangles), mesh200k_vbo the same from buffer objects.
+//! six triangles), mesh200k_vbo the same from buffer objects. spheres_stencil is spheres seen through a stencil
+//! mask of 96 discs (GL_EQUAL, GL_KEEP), written each frame with colour writes off.
 //!
 //! Run: `cargo run --release --example bench` (`-- --quick` for one run of each).
 
@@ -20,9 +21,10 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use support::{compile, lib_dir, softgl_args};
 
-const SCENES: [&str; 11] = [
+const SCENES: [&str; 12] = [
     "cubes540",
     "spheres",
+    "spheres_stencil",
     "spotfloor",
     "fill",
     "mesh200k",
@@ -354,6 +356,9 @@ fn main() {
         [181, 137, 0, 255],
         [108, 54, 190, 255],
         [0, 128, 64, 255],
+        [160, 160, 40, 255],
+        [40, 40, 40, 255],
+        [230, 120, 190, 255],
     ];
     for &(si, k, ms, psnr) in &points {
         if !ms.is_finite() || ms <= 0.0 {

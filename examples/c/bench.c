@@ -1,6 +1,6 @@
 /* bench.c: the benchmark scenes, rendered at 1024x768 through the standard OpenGL 1.1 / GLU / OSMesa API.
  * Usage: bench SCENE FRAMES OUT.pam [nicest|fastest|phong]
- *   SCENE: cubes540 | spheres | spotfloor | fill | mesh200k | mesh200k_list | mesh200k_arrays |
+ *   SCENE: cubes540 | spheres | spheres_stencil | spotfloor | fill | mesh200k | mesh200k_list | mesh200k_arrays |
  *          mesh200k_elements | mesh200k_vbo | small1000 | small1000_list
  * Prints one line per frame: "frame N ms", then writes the last frame to OUT.pam (top row first).
  * Built against softgl and against Mesa's OSMesa by examples/bench.rs. */
@@ -128,6 +128,41 @@ static void spheres(void)
             material(0.2f + 0.15f * (float)k, 0.3f + 0.2f * (float)row, 0.6f, 0.6f, 5.0f + 24.0f * (float)k);
             sphere(2.4f * ((float)k - 2.5f), 2.4f * ((float)row - 1.0f), 0.0f, 1.0f, 48, 24);
         }
+}
+
+/* The spheres seen through a stencil mask (GL_EQUAL, GL_KEEP): a 12 x 8 grid of discs written to the stencil
+ * buffer with colour writes off, as a program masks a view (a window, a portal, a mirror). */
+static void spheres_stencil(void)
+{
+    int i, j, k;
+    glDisable(GL_LIGHTING);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, 12.0, 0.0, 8.0, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_STENCIL_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    for (j = 0; j < 8; j++)
+        for (i = 0; i < 12; i++) {
+            glBegin(GL_TRIANGLE_FAN);
+            glVertex2f((float)i + 0.5f, (float)j + 0.5f);
+            for (k = 0; k <= 32; k++) {
+                float a = 6.2831853f * (float)k / 32.0f;
+                glVertex2f((float)i + 0.5f + 0.45f * cosf(a), (float)j + 0.5f + 0.45f * sinf(a));
+            }
+            glEnd();
+        }
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    spheres();
+    glDisable(GL_STENCIL_TEST);
 }
 
 /* A 200 x 200 floor lit by an attenuated spot light. */
@@ -376,6 +411,7 @@ int main(int argc, char **argv)
     }
     if (!strcmp(argv[1], "cubes540")) scene = cubes540;
     else if (!strcmp(argv[1], "spheres")) scene = spheres;
+    else if (!strcmp(argv[1], "spheres_stencil")) scene = spheres_stencil;
     else if (!strcmp(argv[1], "spotfloor")) scene = spotfloor;
     else if (!strcmp(argv[1], "fill")) scene = fill;
     else if (!strcmp(argv[1], "mesh200k")) scene = mesh200k;
@@ -387,7 +423,8 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[1], "small1000_list")) scene = small1000_list;
     if (!scene) { fprintf(stderr, "unknown scene %s\n", argv[1]); return 2; }
     frames = atoi(argv[2]);
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    /* A stencil buffer only for the scenes that use one (both libraries then store depth and stencil). */
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, strstr(argv[1], "stencil") ? 8 : 0, 0, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) { fprintf(stderr, "no context\n"); return 2; }
     if (argc > 4 && !strcmp(argv[4], "fastest"))
         glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST);
