@@ -352,12 +352,16 @@ fn group<D: DepthTest>(
         } else {
             stored[..n].copy_from_slice(&fb.depth[base..base + n]);
         }
-        let pass: [bool; LANES] = std::array::from_fn(|k| d.passes(z[k], stored[k]));
         if let Some(st) = stencil {
+            let pass: [bool; LANES] = std::array::from_fn(|k| d.passes(z[k], stored[k]));
             stencil_ops(st, &live, &pass, &tested, &mut index, &mut fb.stencil[base..base + n]);
-        }
-        for k in 0..LANES {
-            live[k] &= pass[k];
+            for k in 0..LANES {
+                live[k] &= pass[k];
+            }
+        } else {
+            for k in 0..LANES {
+                live[k] &= d.passes(z[k], stored[k]);
+            }
         }
         if !live.contains(&true) {
             return;
