@@ -104,6 +104,17 @@ static SG_UNUSED void sg_snapshot(const char *name, int w, int h)
     free(px);
 }
 
+/* The quad (x0, y0) (x1, y0) (x1, y1) (x0, y1) at depth z, counter-clockwise for x0 < x1, y0 < y1. */
+static SG_UNUSED void sg_quad(GLfloat x0, GLfloat y0, GLfloat x1, GLfloat y1, GLfloat z)
+{
+    glBegin(GL_QUADS);
+    glVertex3f(x0, y0, z);
+    glVertex3f(x1, y0, z);
+    glVertex3f(x1, y1, z);
+    glVertex3f(x0, y1, z);
+    glEnd();
+}
+
 /* Appends printf-formatted text to DIR/NAME.txt. Print floats with %.9g. */
 static SG_UNUSED void sg_text(const char *name, const char *fmt, ...)
 {

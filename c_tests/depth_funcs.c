@@ -8,30 +8,20 @@
 #define W 64
 #define H 64
 
-static void quad(GLfloat x0, GLfloat y0, GLfloat x1, GLfloat y1, GLfloat z)
-{
-    glBegin(GL_QUADS);
-    glVertex3f(x0, y0, z);
-    glVertex3f(x1, y0, z);
-    glVertex3f(x1, y1, z);
-    glVertex3f(x0, y1, z);
-    glEnd();
-}
-
 /* z is eye z; glOrtho(...,-1,1) maps it to window depth (1 - z)/2, so larger z is nearer. */
 static void scene(GLenum func)
 {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDepthFunc(GL_LESS);
     glColor3f(1.0f, 0.0f, 0.0f);
-    quad(16.37f, 10.29f, 47.61f, 53.83f, 0.2f);
+    sg_quad(16.37f, 10.29f, 47.61f, 53.83f, 0.2f);
     glDepthFunc(func);
     glColor3f(0.0f, 1.0f, 0.0f);
-    quad(6.21f, 40.13f, 57.77f, 50.71f, -0.3f); /* behind A */
+    sg_quad(6.21f, 40.13f, 57.77f, 50.71f, -0.3f); /* behind A */
     glColor3f(0.0f, 1.0f, 1.0f);
-    quad(6.21f, 26.13f, 57.77f, 36.71f, 0.2f); /* same depth as A */
+    sg_quad(6.21f, 26.13f, 57.77f, 36.71f, 0.2f); /* same depth as A */
     glColor3f(1.0f, 0.0f, 1.0f);
-    quad(6.21f, 12.13f, 57.77f, 22.71f, 0.6f); /* in front of A */
+    sg_quad(6.21f, 12.13f, 57.77f, 22.71f, 0.6f); /* in front of A */
 }
 
 int main(int argc, char **argv)
@@ -77,26 +67,26 @@ int main(int argc, char **argv)
     glGetBooleanv(GL_DEPTH_WRITEMASK, &mask);
     sg_text("state", "GL_DEPTH_WRITEMASK after glDepthMask(GL_FALSE): %d\n", (int)mask);
     glColor3f(1, 1, 1);
-    quad(8.13f, 8.29f, 40.61f, 40.77f, 0.7f);
+    sg_quad(8.13f, 8.29f, 40.61f, 40.77f, 0.7f);
     glDepthMask(GL_TRUE);
     glGetBooleanv(GL_DEPTH_WRITEMASK, &mask);
     sg_text("state", "GL_DEPTH_WRITEMASK after glDepthMask(GL_TRUE): %d\n", (int)mask);
     glColor3f(1, 1, 0);
-    quad(24.37f, 24.41f, 56.83f, 56.19f, -0.5f);
+    sg_quad(24.37f, 24.41f, 56.83f, 56.19f, -0.5f);
     glColor3f(0, 0, 1);
-    quad(4.17f, 30.23f, 20.59f, 60.71f, 0.7f);
+    sg_quad(4.17f, 30.23f, 20.59f, 60.71f, 0.7f);
     sg_snapshot("depth_mask", W, H);
 
     /* glDepthMask(GL_FALSE) also masks the depth clear: a quad written at depth 0.15 survives a masked
      * glClear(GL_DEPTH_BUFFER_BIT), so the farther magenta quad drawn afterwards fails where they overlap. */
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glColor3f(0, 1, 0);
-    quad(10.43f, 10.37f, 50.29f, 50.61f, 0.7f);
+    sg_quad(10.43f, 10.37f, 50.29f, 50.61f, 0.7f);
     glDepthMask(GL_FALSE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDepthMask(GL_TRUE);
     glColor3f(1, 0, 1);
-    quad(3.21f, 3.19f, 60.77f, 60.83f, 0.1f);
+    sg_quad(3.21f, 3.19f, 60.77f, 60.83f, 0.1f);
     sg_snapshot("masked_depth_clear", W, H);
     return 0;
 }

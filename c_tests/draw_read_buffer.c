@@ -13,16 +13,6 @@
 
 static unsigned char buf[W * H * 4];
 
-static void quad(float x0, float y0, float x1, float y1, float z)
-{
-    glBegin(GL_QUADS);
-    glVertex3f(x0, y0, z);
-    glVertex3f(x1, y0, z);
-    glVertex3f(x1, y1, z);
-    glVertex3f(x0, y1, z);
-    glEnd();
-}
-
 static void geti(const char *label, GLenum e)
 {
     GLint v = -777;
@@ -87,10 +77,10 @@ int main(int argc, char **argv)
     glClearColor(1, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glColor3f(0, 1, 0);
-    quad(4, 4, 20, 20, 0.0f);
+    sg_quad(4, 4, 20, 20, 0.0f);
     glDrawBuffer(GL_FRONT);
     glColor3f(0, 0, 1);
-    quad(10, 10, 28, 28, 0.5f); /* behind the invisible quad where they overlap */
+    sg_quad(10, 10, 28, 28, 0.5f); /* behind the invisible quad where they overlap */
     sg_snapshot("none_then_front", W, H);
     {
         GLuint z = 0;
@@ -112,7 +102,7 @@ int main(int argc, char **argv)
         glClear(GL_COLOR_BUFFER_BIT);
         glDisable(GL_SCISSOR_TEST);
         glColor3f(1, 0.2f * i, 0);
-        quad(8, 8, 24, 24, 0.0f);
+        sg_quad(8, 8, 24, 24, 0.0f);
         glReadBuffer(aliases[i]);
         glReadPixels(7, 12, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
         sg_text(OUT, "alias 0x%x: err 0x%x read %d %d %d %d / %d %d %d %d\n", aliases[i], glGetError(), px[0], px[1],

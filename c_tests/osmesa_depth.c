@@ -33,16 +33,6 @@ static void dump(OSMesaContext ctx, const char *label)
                 value(p, bpv, 5, 5), value(p, bpv, 20, 12), value(p, bpv, 31, 23));
 }
 
-static void quad(GLfloat x0, GLfloat y0, GLfloat x1, GLfloat y1, GLfloat z)
-{
-    glBegin(GL_QUADS);
-    glVertex3f(x0, y0, z);
-    glVertex3f(x1, y0, z);
-    glVertex3f(x1, y1, z);
-    glVertex3f(x0, y1, z);
-    glEnd();
-}
-
 static void exercise(OSMesaContext ctx, const char *label)
 {
     char l[128];
@@ -76,8 +66,8 @@ static void exercise(OSMesaContext ctx, const char *label)
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_ALWAYS);
-    quad(2.3f, 2.3f, 9.7f, 9.7f, 0.0f);
-    quad(16.3f, 8.3f, 24.7f, 16.7f, -1.0f);
+    sg_quad(2.3f, 2.3f, 9.7f, 9.7f, 0.0f);
+    sg_quad(16.3f, 8.3f, 24.7f, 16.7f, -1.0f);
     glDepthFunc(GL_LESS);
     glDisable(GL_DEPTH_TEST);
     snprintf(l, sizeof l, "%s quads at depth 0 and 1", label);

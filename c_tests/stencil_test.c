@@ -30,16 +30,6 @@ static void stencil_image(const char *name)
     sg_write_image_ex(n, W, H, rgba, 0, 0);
 }
 
-static void rect(float x0, float y0, float x1, float y1, float z)
-{
-    glBegin(GL_QUADS);
-    glVertex3f(x0, y0, z);
-    glVertex3f(x1, y0, z);
-    glVertex3f(x1, y1, z);
-    glVertex3f(x0, y1, z);
-    glEnd();
-}
-
 /* Stencil columns of 6 pixels with the values 0, 1, 0x0F, 0x70, 0x80, 0xF0, 0xFE, 0xFF, written by drawing with
  * GL_REPLACE (colour writes off). */
 static const int column_values[8] = {0, 1, 0x0F, 0x70, 0x80, 0xF0, 0xFE, 0xFF};
@@ -57,7 +47,7 @@ static void stripes(void)
     glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE);
     for (c = 0; c < 8; c++) {
         glStencilFunc(GL_ALWAYS, column_values[c], 0xFF);
-        rect((float)(6 * c), 0.0f, (float)(6 * c + 6), (float)H, 0.0f);
+        sg_quad((float)(6 * c), 0.0f, (float)(6 * c + 6), (float)H, 0.0f);
     }
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -76,10 +66,10 @@ static void funcs(void)
         /* Top half: reference 0x70, all bits; bottom half: reference 0x7F under the value mask 0xF0. */
         glStencilFunc(f[i], 0x70, 0xFF);
         glColor3f(1.0f, 0.5f, 0.25f);
-        rect(0.0f, 16.0f, (float)W, (float)H, 0.0f);
+        sg_quad(0.0f, 16.0f, (float)W, (float)H, 0.0f);
         glStencilFunc(f[i], 0x7F, 0xF0);
         glColor3f(0.25f, 0.75f, 1.0f);
-        rect(0.0f, 0.0f, (float)W, 16.0f, 0.0f);
+        sg_quad(0.0f, 0.0f, (float)W, 16.0f, 0.0f);
         snprintf(n, sizeof n, "func_%s", names[i]);
         sg_snapshot(n, W, H);
     }
@@ -87,10 +77,10 @@ static void funcs(void)
     stripes();
     glStencilFunc(GL_EQUAL, 300, 0xFF);
     glColor3f(0.0f, 1.0f, 0.0f);
-    rect(0.0f, 16.0f, (float)W, (float)H, 0.0f);
+    sg_quad(0.0f, 16.0f, (float)W, (float)H, 0.0f);
     glStencilFunc(GL_EQUAL, -5, 0xFF);
     glColor3f(1.0f, 0.0f, 1.0f);
-    rect(0.0f, 0.0f, (float)W, 16.0f, 0.0f);
+    sg_quad(0.0f, 0.0f, (float)W, 16.0f, 0.0f);
     sg_snapshot("func_clamped_ref", W, H);
 }
 
@@ -110,18 +100,18 @@ static void op_tests(void)
         /* The middle band's nearer quad (stencil untouched: KEEP; eye z 0.5 is window depth 0.25). */
         glStencilFunc(GL_ALWAYS, 0, 0xFF);
         glColor3f(0.2f, 0.2f, 0.2f);
-        rect(0.0f, 11.0f, (float)W, 21.0f, 0.5f);
+        sg_quad(0.0f, 11.0f, (float)W, 21.0f, 0.5f);
         for (pass = 0; pass < 3; pass++) {
             glStencilMask(pass == 2 ? 0x3C : 0xFF);
             glColor3f(0.3f * (float)pass, 0.9f, 0.5f);
             glStencilOp(ops[i], GL_KEEP, GL_KEEP);
             glStencilFunc(GL_NEVER, 0x5A, 0xFF);
-            rect(0.0f, 21.0f, (float)W, (float)H, 0.0f);
+            sg_quad(0.0f, 21.0f, (float)W, (float)H, 0.0f);
             glStencilOp(GL_KEEP, ops[i], GL_KEEP);
             glStencilFunc(GL_ALWAYS, 0x5A, 0xFF);
-            rect(0.0f, 11.0f, (float)W, 21.0f, 0.0f);
+            sg_quad(0.0f, 11.0f, (float)W, 21.0f, 0.0f);
             glStencilOp(GL_KEEP, GL_KEEP, ops[i]);
-            rect(0.0f, 0.0f, (float)W, 11.0f, 0.1f * (float)pass);
+            sg_quad(0.0f, 0.0f, (float)W, 11.0f, 0.1f * (float)pass);
         }
         glStencilMask(0xFF);
         snprintf(n, sizeof n, "op_%s", op_names[i]);
@@ -134,7 +124,7 @@ static void op_tests(void)
     glStencilFunc(GL_GEQUAL, 0x70, 0xFF);
     glStencilOp(GL_INVERT, GL_ZERO, GL_INCR);
     glColor3f(1.0f, 1.0f, 0.0f);
-    rect(3.0f, 3.0f, 45.0f, 29.0f, 0.7f);
+    sg_quad(3.0f, 3.0f, 45.0f, 29.0f, 0.7f);
     sg_snapshot("no_depth", W, H);
     stencil_image("no_depth");
     /* GL_NEVER as the depth function: the fragments passing the stencil test take the depth-fail op. */
@@ -143,7 +133,7 @@ static void op_tests(void)
     stripes();
     glStencilFunc(GL_LESS, 0x70, 0xFF);
     glStencilOp(GL_ZERO, GL_REPLACE, GL_INVERT);
-    rect(3.0f, 3.0f, 45.0f, 29.0f, 0.0f);
+    sg_quad(3.0f, 3.0f, 45.0f, 29.0f, 0.0f);
     sg_snapshot("depth_never", W, H);
     stencil_image("depth_never");
     glDepthFunc(GL_LESS);
@@ -160,11 +150,11 @@ static void masks_lines_points(void)
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_FALSE);
     glColor3f(1.0f, 1.0f, 1.0f);
-    rect(4.0f, 4.0f, 20.0f, 28.0f, 0.0f);
+    sg_quad(4.0f, 4.0f, 20.0f, 28.0f, 0.0f);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDrawBuffer(GL_NONE);
     glStencilFunc(GL_ALWAYS, 2, 0xFF);
-    rect(24.0f, 4.0f, 44.0f, 28.0f, 0.0f);
+    sg_quad(24.0f, 4.0f, 44.0f, 28.0f, 0.0f);
     glDrawBuffer(GL_FRONT);
     glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
     glStencilFunc(GL_NOTEQUAL, 0, 0xFF);
@@ -225,7 +215,7 @@ static void programs(void)
     glDepthMask(GL_FALSE);
     glStencilFunc(GL_ALWAYS, 1, 0xFF);
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    rect(6.0f, 2.0f, 42.0f, 13.0f, 0.0f);
+    sg_quad(6.0f, 2.0f, 42.0f, 13.0f, 0.0f);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_TRUE);
     /* The reflection, only inside the mirror. */
