@@ -68,6 +68,11 @@ pub enum Command {
     DepthFunc(CompareFunc),
     DepthMask(bool),
     ColorMask([bool; 4]),
+    AlphaFunc(CompareFunc, f32),
+    BlendFunc([BlendFactor; 4]),
+    BlendEquation([BlendEquation; 2]),
+    BlendColor(Vec4),
+    LogicOp(LogicOp),
     CullFace(Face),
     FrontFace(FrontFace),
     ShadeModel(ShadeModel),
@@ -148,6 +153,11 @@ impl Command {
             Command::DepthFunc(..) => false,
             Command::DepthMask(..) => false,
             Command::ColorMask(..) => false,
+            Command::AlphaFunc(..) => false,
+            Command::BlendFunc(..) => false,
+            Command::BlendEquation(..) => false,
+            Command::BlendColor(..) => false,
+            Command::LogicOp(..) => false,
             Command::CullFace(..) => false,
             Command::FrontFace(..) => false,
             Command::ShadeModel(..) => false,
@@ -229,6 +239,11 @@ impl Command {
             Command::DepthFunc(a0) => ctx.depth_func(*a0),
             Command::DepthMask(a0) => ctx.depth_mask(*a0),
             Command::ColorMask(a0) => ctx.color_mask(*a0),
+            Command::AlphaFunc(a0, a1) => ctx.alpha_func(*a0, *a1),
+            Command::BlendFunc(a0) => ctx.blend_func_separate(*a0),
+            Command::BlendEquation(a0) => ctx.blend_equation_separate(*a0),
+            Command::BlendColor(a0) => ctx.blend_color(*a0),
+            Command::LogicOp(a0) => ctx.logic_op(*a0),
             Command::CullFace(a0) => ctx.cull_face(*a0),
             Command::FrontFace(a0) => ctx.front_face(*a0),
             Command::ShadeModel(a0) => ctx.shade_model(*a0),
@@ -311,6 +326,16 @@ pub mod dirty {
     pub const DEPTH_MASK: Dirty = Dirty::FRAGMENT;
     /// ColorMask.
     pub const COLOR_MASK: Dirty = Dirty::FRAGMENT;
+    /// AlphaFunc.
+    pub const ALPHA_FUNC: Dirty = Dirty::FRAGMENT;
+    /// BlendFunc.
+    pub const BLEND_FUNC: Dirty = Dirty::FRAGMENT;
+    /// BlendEquation.
+    pub const BLEND_EQUATION: Dirty = Dirty::FRAGMENT;
+    /// BlendColor.
+    pub const BLEND_COLOR: Dirty = Dirty::FRAGMENT;
+    /// LogicOp.
+    pub const LOGIC_OP: Dirty = Dirty::FRAGMENT;
     /// CullFace.
     pub const CULL_FACE: Dirty = Dirty::RASTER;
     /// FrontFace.

@@ -768,6 +768,15 @@ pub const GL_BLEND_DST_RGB: u32 = 0x80C8;
 pub const GL_BLEND_SRC_RGB: u32 = 0x80C9;
 pub const GL_BLEND_DST_ALPHA: u32 = 0x80CA;
 pub const GL_BLEND_SRC_ALPHA: u32 = 0x80CB;
+/// GL 2.0's name for GL_BLEND_EQUATION.
+pub const GL_BLEND_EQUATION_RGB: u32 = 0x8009;
+/// GL 2.0 (glBlendEquationSeparate).
+pub const GL_BLEND_EQUATION_ALPHA: u32 = 0x883D;
+/// ARB_blend_func_extended's factors (GL_SRC1_ALPHA is GL_SOURCE1_ALPHA's number), which Mesa's llvmpipe accepts.
+pub const GL_SRC1_ALPHA: u32 = 0x8589;
+pub const GL_SRC1_COLOR: u32 = 0x88F9;
+pub const GL_ONE_MINUS_SRC1_COLOR: u32 = 0x88FA;
+pub const GL_ONE_MINUS_SRC1_ALPHA: u32 = 0x88FB;
 pub const GL_POINT_SIZE_MIN: u32 = 0x8126;
 pub const GL_POINT_SIZE_MAX: u32 = 0x8127;
 pub const GL_POINT_FADE_THRESHOLD_SIZE: u32 = 0x8128;

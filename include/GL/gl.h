@@ -1534,6 +1534,27 @@ typedef ptrdiff_t GLintptr;
 
 #define GL_BLEND_SRC_ALPHA 32971
 
+/**
+ * GL 2.0's name for GL_BLEND_EQUATION.
+ */
+#define GL_BLEND_EQUATION_RGB 32777
+
+/**
+ * GL 2.0 (glBlendEquationSeparate).
+ */
+#define GL_BLEND_EQUATION_ALPHA 34877
+
+/**
+ * ARB_blend_func_extended's factors (GL_SRC1_ALPHA is GL_SOURCE1_ALPHA's number), which Mesa's llvmpipe accepts.
+ */
+#define GL_SRC1_ALPHA 34185
+
+#define GL_SRC1_COLOR 35065
+
+#define GL_ONE_MINUS_SRC1_COLOR 35066
+
+#define GL_ONE_MINUS_SRC1_ALPHA 35067
+
 #define GL_POINT_SIZE_MIN 33062
 
 #define GL_POINT_SIZE_MAX 33063
@@ -3634,6 +3655,63 @@ GLAPI void glDepthMask(GLboolean flag);
 GLAPI void glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboolean alpha);
 
 /**
+ * glAlphaFunc: one of the eight comparisons and the reference, clamped to [0, 1]; the test (GL_ALPHA_TEST)
+ * compares the fragment's alpha and the reference as 8-bit values, as llvmpipe does with an 8-bit buffer.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glAlphaFunc.xml>.
+ */
+GLAPI
+void glAlphaFunc(GLenum func,
+                 GLclampf ref);
+
+/**
+ * glBlendFunc: every factor is legal as source and destination (GL_SRC_ALPHA_SATURATE too), as in Mesa 22
+ * with llvmpipe; other values give GL_INVALID_ENUM.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBlendFunc.xml>.
+ */
+GLAPI
+void glBlendFunc(GLenum sfactor,
+                 GLenum dfactor);
+
+/**
+ * glBlendFuncSeparate (GL 1.4): colour and alpha factors, each checked as glBlendFunc's.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBlendFuncSeparate.xml>.
+ */
+GLAPI
+void glBlendFuncSeparate(GLenum sfactor_rgb,
+                         GLenum dfactor_rgb,
+                         GLenum sfactor_alpha,
+                         GLenum dfactor_alpha);
+
+/**
+ * glBlendColor: the constant colour of the GL_CONSTANT_* factors, clamped to [0, 1].
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBlendColor.xml>.
+ */
+GLAPI void glBlendColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+
+/**
+ * glBlendEquation: GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT, GL_MIN or GL_MAX, for colour and
+ * alpha.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBlendEquation.xml>.
+ */
+GLAPI
+void glBlendEquation(GLenum mode);
+
+/**
+ * glBlendEquationSeparate (GL 2.0, which Mesa's libOSMesa exports): the colour and the alpha equations.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBlendEquationSeparate.xml>.
+ */
+GLAPI
+void glBlendEquationSeparate(GLenum mode_rgb,
+                             GLenum mode_alpha);
+
+/**
+ * glLogicOp: one of the sixteen ops, applied to colour when GL_COLOR_LOGIC_OP is enabled (instead of blending).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLogicOp.xml>.
+ */
+GLAPI
+void glLogicOp(GLenum opcode);
+
+/**
  * glCullFace: GL_FRONT, GL_BACK or GL_FRONT_AND_BACK.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCullFace.xml>.
  */
@@ -5112,6 +5190,26 @@ GLAPI void glDrawArraysEXT(GLenum mode, GLint first, GLsizei count);
 GLAPI
 void glGetPointervEXT(GLenum pname,
                       void **params);
+
+/**
+ * glBlendColorEXT: glBlendColor under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI void glBlendColorEXT(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+
+/**
+ * glBlendEquationEXT: glBlendEquation under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glBlendEquationEXT(GLenum mode);
+
+/**
+ * glBlendFuncSeparateEXT: glBlendFuncSeparate under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glBlendFuncSeparateEXT(GLenum sfactor_rgb,
+                            GLenum dfactor_rgb,
+                            GLenum sfactor_alpha,
+                            GLenum dfactor_alpha);
 
 /**
  * glVertexPointerEXT (EXT_vertex_array): glVertexPointer; `count` is ignored (no error even when negative, as

@@ -106,6 +106,88 @@ impl<C: ColorStorage> Context<C> {
         })
     }
 
+    /// glAlphaFunc: the alpha test's comparison and reference, clamped to [0, 1] (NaN stays NaN, as Mesa's CLAMP
+    /// keeps it; the fragment stage converts it to 8 bits as a colour, NaN → 0).
+    ///
+    /// ```
+    /// # use softgl::{CompareFunc, Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 4, 4);
+    /// ctx.alpha_func(CompareFunc::GreaterEqual, 1.5).unwrap();
+    /// assert_eq!(ctx.state().color_buffer.alpha_ref, 1.0);
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn alpha_func(&mut self, func: CompareFunc, reference: f32) -> Result<(), GlError> {
+        self.command(dirty::ALPHA_FUNC, |c| {
+            let cb = &mut c.state.color_buffer;
+            cb.alpha_func = func;
+            cb.alpha_ref = saturate_keep_nan(reference);
+            Ok(())
+        })
+    }
+
+    /// glBlendFuncSeparate (glBlendFunc passes its two factors twice): source and destination factors for
+    /// colour, then for alpha.
+    ///
+    /// ```
+    /// # use softgl::{Context, ContextConfig, state::BlendFactor::*};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 4, 4);
+    /// ctx.blend_func_separate([SrcAlpha, OneMinusSrcAlpha, One, Zero]).unwrap();
+    /// assert_eq!(ctx.state().color_buffer.blend_func[1], OneMinusSrcAlpha);
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn blend_func_separate(&mut self, factors: [BlendFactor; 4]) -> Result<(), GlError> {
+        self.command(dirty::BLEND_FUNC, |c| {
+            c.state.color_buffer.blend_func = factors;
+            Ok(())
+        })
+    }
+
+    /// glBlendEquationSeparate (glBlendEquation passes its equation twice): the colour and the alpha equations.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn blend_equation_separate(&mut self, eq: [BlendEquation; 2]) -> Result<(), GlError> {
+        self.command(dirty::BLEND_EQUATION, |c| {
+            c.state.color_buffer.blend_equation = eq;
+            Ok(())
+        })
+    }
+
+    /// glBlendColor: the constant colour, clamped to [0, 1] (NaN kept) as Mesa keeps the copy it returns and uses for a
+    /// fixed-point buffer.
+    ///
+    /// ```
+    /// # use glam::Vec4;
+    /// # use softgl::{Context, ContextConfig};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 4, 4);
+    /// ctx.blend_color(Vec4::new(-0.5, 2.0, 0.25, 0.7)).unwrap();
+    /// assert_eq!(ctx.state().color_buffer.blend_color, Vec4::new(0.0, 1.0, 0.25, 0.7));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn blend_color(&mut self, color: Vec4) -> Result<(), GlError> {
+        self.command(dirty::BLEND_COLOR, |c| {
+            c.state.color_buffer.blend_color = Vec4::from_array(color.to_array().map(saturate_keep_nan));
+            Ok(())
+        })
+    }
+
+    /// glLogicOp: the op GL_COLOR_LOGIC_OP applies.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn logic_op(&mut self, op: LogicOp) -> Result<(), GlError> {
+        self.command(dirty::LOGIC_OP, |c| {
+            c.state.color_buffer.logic_op = op;
+            Ok(())
+        })
+    }
+
     /// glCullFace.
     ///
     /// ```
@@ -359,5 +441,16 @@ impl<C: ColorStorage> Context<C> {
             }
             Ok(())
         })
+    }
+}
+
+/// Mesa's SATURATE: clamps to [0, 1] with `x < 0 ? 0 : x > 1 ? 1 : x`, so NaN passes through.
+fn saturate_keep_nan(x: f32) -> f32 {
+    if x < 0.0 {
+        0.0
+    } else if x > 1.0 {
+        1.0
+    } else {
+        x
     }
 }

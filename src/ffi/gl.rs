@@ -1834,6 +1834,58 @@ pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean,
     submit::<false>(|| Ok(Command::ColorMask([red != 0, green != 0, blue != 0, alpha != 0])), |ctx| { let a0: &[bool; 4] = &([red != 0, green != 0, blue != 0, alpha != 0]); ctx.color_mask(*a0) })
 }
 
+/// glAlphaFunc: one of the eight comparisons and the reference, clamped to [0, 1]; the test (GL_ALPHA_TEST)
+/// compares the fragment's alpha and the reference as 8-bit values, as llvmpipe does with an 8-bit buffer.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glAlphaFunc.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glAlphaFunc(func: GLenum, r#ref: GLclampf) {
+    submit::<false>(|| Ok(Command::AlphaFunc(dec(func)?, r#ref)), |ctx| { let a0: &CompareFunc = &(dec(func)?); let a1: &f32 = &(r#ref); ctx.alpha_func(*a0, *a1) })
+}
+
+/// glBlendFunc: every factor is legal as source and destination (GL_SRC_ALPHA_SATURATE too), as in Mesa 22
+/// with llvmpipe; other values give GL_INVALID_ENUM.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBlendFunc.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
+    submit::<false>(|| Ok(Command::BlendFunc({ let (s, d) = (dec(sfactor)?, dec(dfactor)?); [s, d, s, d] })), |ctx| { let a0: &[BlendFactor; 4] = &({ let (s, d) = (dec(sfactor)?, dec(dfactor)?); [s, d, s, d] }); ctx.blend_func_separate(*a0) })
+}
+
+/// glBlendFuncSeparate (GL 1.4): colour and alpha factors, each checked as glBlendFunc's.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBlendFuncSeparate.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFuncSeparate(sfactor_rgb: GLenum, dfactor_rgb: GLenum, sfactor_alpha: GLenum, dfactor_alpha: GLenum) {
+    submit::<false>(|| Ok(Command::BlendFunc([dec(sfactor_rgb)?, dec(dfactor_rgb)?, dec(sfactor_alpha)?, dec(dfactor_alpha)?])), |ctx| { let a0: &[BlendFactor; 4] = &([dec(sfactor_rgb)?, dec(dfactor_rgb)?, dec(sfactor_alpha)?, dec(dfactor_alpha)?]); ctx.blend_func_separate(*a0) })
+}
+
+/// glBlendColor: the constant colour of the GL_CONSTANT_* factors, clamped to [0, 1].
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBlendColor.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    submit::<false>(|| Ok(Command::BlendColor(Vec4::new(red, green, blue, alpha))), |ctx| { let a0: &Vec4 = &(Vec4::new(red, green, blue, alpha)); ctx.blend_color(*a0) })
+}
+
+/// glBlendEquation: GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT, GL_MIN or GL_MAX, for colour and
+/// alpha.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBlendEquation.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquation(mode: GLenum) {
+    submit::<false>(|| Ok(Command::BlendEquation({ let e = dec(mode)?; [e, e] })), |ctx| { let a0: &[BlendEquation; 2] = &({ let e = dec(mode)?; [e, e] }); ctx.blend_equation_separate(*a0) })
+}
+
+/// glBlendEquationSeparate (GL 2.0, which Mesa's libOSMesa exports): the colour and the alpha equations.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBlendEquationSeparate.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquationSeparate(mode_rgb: GLenum, mode_alpha: GLenum) {
+    submit::<false>(|| Ok(Command::BlendEquation([dec(mode_rgb)?, dec(mode_alpha)?])), |ctx| { let a0: &[BlendEquation; 2] = &([dec(mode_rgb)?, dec(mode_alpha)?]); ctx.blend_equation_separate(*a0) })
+}
+
+/// glLogicOp: one of the sixteen ops, applied to colour when GL_COLOR_LOGIC_OP is enabled (instead of blending).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLogicOp.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLogicOp(opcode: GLenum) {
+    submit::<false>(|| Ok(Command::LogicOp(dec(opcode)?)), |ctx| { let a0: &LogicOp = &(dec(opcode)?); ctx.logic_op(*a0) })
+}
+
 /// glCullFace: GL_FRONT, GL_BACK or GL_FRONT_AND_BACK.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCullFace.xml>.
 #[unsafe(no_mangle)]
@@ -2847,7 +2899,7 @@ pub unsafe extern "C" fn glGetMapiv(target: GLenum, query: GLenum, v: *mut GLint
     })
 }
 
-// ----- extension names (ARB_vertex_buffer_object, ARB_multitexture, EXT_draw_range_elements, EXT_multi_draw_arrays, EXT_secondary_color, EXT_fog_coord, ARB/EXT_point_parameters, EXT_vertex_array) 
+// ----- extension names (EXT_blend_color, EXT_blend_minmax, EXT_blend_func_separate, ARB_vertex_buffer_object, ARB_multitexture, EXT_draw_range_elements, EXT_multi_draw_arrays, EXT_secondary_color, EXT_fog_coord, ARB/EXT_point_parameters, EXT_vertex_array) 
 
 /// glGenBuffersARB: glGenBuffers under its ARB extension name, which Mesa's libOSMesa also exports.
 #[unsafe(no_mangle)]
@@ -3303,6 +3355,24 @@ pub extern "C" fn glDrawArraysEXT(mode: GLenum, first: GLint, count: GLsizei) {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetPointervEXT(pname: GLenum, params: *mut *mut c_void) {
     unsafe { glGetPointerv(pname, params) }
+}
+
+/// glBlendColorEXT: glBlendColor under its EXT extension name, which Mesa's libOSMesa also exports.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendColorEXT(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    unsafe { glBlendColor(red, green, blue, alpha) }
+}
+
+/// glBlendEquationEXT: glBlendEquation under its EXT extension name, which Mesa's libOSMesa also exports.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquationEXT(mode: GLenum) {
+    unsafe { glBlendEquation(mode) }
+}
+
+/// glBlendFuncSeparateEXT: glBlendFuncSeparate under its EXT extension name, which Mesa's libOSMesa also exports.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFuncSeparateEXT(sfactor_rgb: GLenum, dfactor_rgb: GLenum, sfactor_alpha: GLenum, dfactor_alpha: GLenum) {
+    unsafe { glBlendFuncSeparate(sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha) }
 }
 
 /// glVertexPointerEXT (EXT_vertex_array): glVertexPointer; `count` is ignored (no error even when negative, as

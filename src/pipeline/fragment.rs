@@ -1,5 +1,6 @@
-//! Per-fragment operations (GL 1.5 §4.1): depth test, depth write, colour mask, and the conversion of colours to
-//! the 8-bit framebuffer.
+//! Per-fragment operations (GL 1.5 §4.1): alpha test, depth test, depth write, blending or logic op, colour mask,
+//! and the conversion of colours to the 8-bit framebuffer (the alpha test's, blending's and the logic op's
+//! arithmetic is in `blend.rs`).
 //!
 //! Colour conversion is Mesa's: rint(clamp(c, 0, 1)·255) in f32, ties to even, NaN to 0. Depth is window z clamped
 //! to [0, 1], scaled to the buffer's range in f32 and rounded to nearest even, as llvmpipe stores it.
@@ -7,7 +8,7 @@
 use super::saturate;
 use super::setup::{Extra, Setup};
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
-pub use crate::plan::fragment::{FragKey, FragState};
+pub use crate::plan::fragment::{ColorOpKey, FragKey, FragState};
 use crate::state::CompareFunc;
 use glam::Vec4;
 
@@ -82,47 +83,66 @@ pub type SpanFn = fn(&FragState, &mut Band, &Setup);
 /// which no plan has). Both run compiled for
 /// the best instructions the CPU has (`simd::with_best_cpu`, whose detection std caches; same results either way).
 pub fn kernel(key: FragKey) -> SpanFn {
-    // Smooth points and lines are rare and costly anyway: their runs take the general kernel.
-    if key.smooth {
+    // Smooth points and lines are rare and costly anyway: their runs take the general kernel, as do the alpha test
+    // and the colour ops other than "over" blending.
+    if key.smooth || key.alpha {
         return general;
     }
+    match key.color_op {
+        ColorOpKey::Replace => by_stages::<COLOR_REPLACE>(key),
+        ColorOpKey::SrcAlphaOver => by_stages::<COLOR_SRC_ALPHA>(key),
+        ColorOpKey::Other => general,
+    }
+}
+
+/// A kernel's colour op (`DepthTest::color_op`): the colour is written as it is.
+const COLOR_REPLACE: u8 = 0;
+/// Blending GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD, compiled in.
+const COLOR_SRC_ALPHA: u8 = 1;
+/// The state's colour op, read at run time.
+const COLOR_RUNTIME: u8 = 2;
+
+/// The kernel for the offset and stipple stages of `key`, with the colour op `C`.
+fn by_stages<const C: u8>(key: FragKey) -> SpanFn {
     match (key.offset, key.stipple) {
-        (false, false) => by_depth::<false, false>(key.depth),
-        (true, false) => by_depth::<true, false>(key.depth),
-        (false, true) => by_depth::<false, true>(key.depth),
+        (false, false) => by_depth::<false, false, C>(key.depth),
+        (true, false) => by_depth::<true, false, C>(key.depth),
+        (false, true) => by_depth::<false, true, C>(key.depth),
         // The polygon stipple hands the offset to the draw module's per-vertex stage (`OffsetPlan::per_vertex`),
         // so no plan has both: no kernel is compiled for them.
         (true, true) => general,
     }
 }
 
-/// The kernel for a depth comparison, with the polygon offset (`O`) and stipple (`S`) stages compiled in or out.
-fn by_depth<const O: bool, const S: bool>(depth: Option<CompareFunc>) -> SpanFn {
+/// The kernel for a depth comparison, with the polygon offset (`O`) and stipple (`S`) stages compiled in or out
+/// and the colour op `C`.
+fn by_depth<const O: bool, const S: bool, const C: u8>(depth: Option<CompareFunc>) -> SpanFn {
     use CompareFunc::*;
     match depth {
-        None => fast::<0, O, S>,
+        None => fast::<0, O, S, C>,
         Some(Never) => |_, _, _| {},
-        Some(Less) => fast::<GL_LESS, O, S>,
-        Some(Equal) => fast::<GL_EQUAL, O, S>,
-        Some(LessEqual) => fast::<GL_LEQUAL, O, S>,
-        Some(Greater) => fast::<GL_GREATER, O, S>,
-        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S>,
-        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S>,
-        Some(Always) => fast::<GL_ALWAYS, O, S>,
+        Some(Less) => fast::<GL_LESS, O, S, C>,
+        Some(Equal) => fast::<GL_EQUAL, O, S, C>,
+        Some(LessEqual) => fast::<GL_LEQUAL, O, S, C>,
+        Some(Greater) => fast::<GL_GREATER, O, S, C>,
+        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S, C>,
+        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S, C>,
+        Some(Always) => fast::<GL_ALWAYS, O, S, C>,
     }
 }
 
 /// The specialised kernel for the depth comparison `DEPTH` (its GLenum; 0: no test), with the polygon offset
-/// (`O`) and the polygon stipple (`S`) stages or without them.
-fn fast<const DEPTH: u32, const O: bool, const S: bool>(f: &FragState, fb: &mut Band, s: &Setup) {
-    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S>, f, fb, s })
+/// (`O`) and the polygon stipple (`S`) stages or without them, and the colour op `C`.
+fn fast<const DEPTH: u32, const O: bool, const S: bool, const C: u8>(f: &FragState, fb: &mut Band, s: &Setup) {
+    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S, C>, f, fb, s })
 }
 
 /// The general kernel: the same stages over the same 8-lane arrays as the specialised kernels, reading every
 /// choice from the state at run time. It serves any fragment state; `tests/kernels.rs` checks that each
 /// specialised kernel gives the same bytes.
 pub fn general(f: &FragState, fb: &mut Band, s: &Setup) {
-    crate::simd::with_best_cpu(Span { depth: Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth), f, fb, s })
+    let stages = Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth, f.alpha.is_some(), f.color_op.is_some());
+    crate::simd::with_best_cpu(Span { depth: stages, f, fb, s })
 }
 
 /// A kernel's depth comparison and optional stages: constants (`Fixed`) or the state's, read at run time
@@ -136,16 +156,20 @@ trait DepthTest: Copy {
     fn coverage(self) -> bool;
     /// Whether the depth test runs.
     fn enabled(self) -> bool;
+    /// Whether the alpha test runs (its comparison is the state's).
+    fn alpha_test(self) -> bool;
+    /// The colour op: `COLOR_REPLACE`, `COLOR_SRC_ALPHA` or `COLOR_RUNTIME` (the state's blending or logic op).
+    fn color_op(self) -> u8;
     /// Whether an incoming depth passes against the stored one.
     fn passes(self, z: u32, stored: u32) -> bool;
 }
 
-/// The comparison with GLenum `D` compiled in (0: no test), and whether the offset (`O`) and stipple (`S`) stages
-/// run.
+/// The comparison with GLenum `D` compiled in (0: no test), whether the offset (`O`) and stipple (`S`) stages
+/// run, and the colour op `C` (no alpha test).
 #[derive(Clone, Copy)]
-struct Fixed<const D: u32, const O: bool, const S: bool>;
+struct Fixed<const D: u32, const O: bool, const S: bool, const C: u8>;
 
-impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
+impl<const D: u32, const O: bool, const S: bool, const C: u8> DepthTest for Fixed<D, O, S, C> {
     #[inline(always)]
     fn offset(self) -> bool {
         O
@@ -163,6 +187,14 @@ impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
         D != 0
     }
     #[inline(always)]
+    fn alpha_test(self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn color_op(self) -> u8 {
+        C
+    }
+    #[inline(always)]
     fn passes(self, z: u32, stored: u32) -> bool {
         match D {
             GL_LESS => z < stored,
@@ -176,9 +208,10 @@ impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
     }
 }
 
-/// The state's comparison (None: no test), offset, stipple and coverage, read at run time.
+/// The state's comparison (None: no test), offset, stipple, coverage, alpha test and colour op, read at run
+/// time.
 #[derive(Clone, Copy)]
-struct Runtime(Option<CompareFunc>, bool, bool, bool);
+struct Runtime(Option<CompareFunc>, bool, bool, bool, bool, bool);
 
 impl DepthTest for Runtime {
     #[inline(always)]
@@ -196,6 +229,14 @@ impl DepthTest for Runtime {
     #[inline(always)]
     fn enabled(self) -> bool {
         self.0.is_some()
+    }
+    #[inline(always)]
+    fn alpha_test(self) -> bool {
+        self.4
+    }
+    #[inline(always)]
+    fn color_op(self) -> u8 {
+        if self.5 { COLOR_RUNTIME } else { COLOR_REPLACE }
     }
     #[inline(always)]
     fn passes(self, z: u32, stored: u32) -> bool {
@@ -293,6 +334,16 @@ fn group<D: DepthTest>(
             return;
         }
     }
+    // ----- alpha test (GL 1.5 §4.1.4): on the colour as it will be written, before the stencil and depth tests.
+    let mut shaded = None;
+    if d.alpha_test() {
+        let c = shade(s, &fi, fj, coverage.map(|_| &factor));
+        if !alpha_test(plan, &c, &mut live) {
+            return;
+        }
+        shaded = Some(c);
+    }
+    // ----- (the stencil test goes here)
     if d.enabled() {
         let depth = plan.depth;
         // The polygon offset is added to the interpolated depth, before the clamp to [0, 1] (llvmpipe).
@@ -338,9 +389,9 @@ fn group<D: DepthTest>(
         }
     }
     if plan.color_write {
-        let c = match s.extra.as_deref() {
-            Some(Extra::Phong(ph)) => phong_colors(s, ph, &fi, fj),
-            _ => colors(s, &fi, fj, coverage.map(|_| &factor)),
+        let mut c = match shaded {
+            Some(c) => c,
+            None => shade(s, &fi, fj, coverage.map(|_| &factor)),
         };
         // As for depth: whole vectors where the band has room.
         let m = if base + LANES <= fb.color.len() { LANES } else { n };
@@ -349,11 +400,55 @@ fn group<D: DepthTest>(
         for k in 0..m {
             px[k] = u32::from_le_bytes(out[k]);
         }
+        // ----- blending or the logic op (GL 1.5 §4.1.8, §4.1.10), then the colour mask.
+        color_op(d, plan, &mut c, &px);
         for k in 0..LANES {
             px[k] = if live[k] { (c[k] & write) | (px[k] & !write) } else { px[k] };
         }
         for k in 0..m {
             out[k] = px[k].to_le_bytes();
+        }
+    }
+}
+
+/// The packed RGBA (R in the low byte) of the `LANES` fragments: lit per pixel (GL_PHONG_WIN) or interpolated,
+/// the alpha times `coverage` for a smooth point or line.
+#[inline(always)]
+fn shade(s: &Setup, fi: &[f32; LANES], fj: f32, coverage: Option<&[f32; LANES]>) -> [u32; LANES] {
+    match s.extra.as_deref() {
+        Some(Extra::Phong(ph)) => phong_colors(s, ph, fi, fj),
+        _ => colors(s, fi, fj, coverage),
+    }
+}
+
+/// The alpha test on the packed colours `c`: clears `live` where it fails; false when no lane is left.
+#[inline(always)]
+fn alpha_test(plan: &FragState, c: &[u32; LANES], live: &mut [bool; LANES]) -> bool {
+    if let Some(a) = &plan.alpha {
+        for k in 0..LANES {
+            live[k] &= super::blend::alpha_passes(a, c[k]);
+        }
+    }
+    live.contains(&true)
+}
+
+/// Blending or the logic op of the fragments' colours `c` with the stored pixels `px` (lanes that are not live
+/// are not written, whatever they hold): compiled in for "over" blending, the state's otherwise.
+#[inline(always)]
+fn color_op<D: DepthTest>(d: D, plan: &FragState, c: &mut [u32; LANES], px: &[u32; LANES]) {
+    match d.color_op() {
+        COLOR_REPLACE => {}
+        COLOR_SRC_ALPHA => {
+            for k in 0..LANES {
+                c[k] = super::blend::blend_src_alpha(c[k], px[k]);
+            }
+        }
+        _ => {
+            if let Some(op) = &plan.color_op {
+                for k in 0..LANES {
+                    c[k] = super::blend::apply(op, c[k], px[k]);
+                }
+            }
         }
     }
 }

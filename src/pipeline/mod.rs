@@ -10,6 +10,7 @@
 //! today the rasterizer's setup.
 
 pub mod assembly;
+pub mod blend;
 pub mod clip;
 pub mod fragment;
 pub mod lighting;

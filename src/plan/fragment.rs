@@ -1,8 +1,8 @@
 //! The fragment part of the plan (GL 1.5 §4.1): what the fragment stage does with a primitive's fragments, fixed
 //! when the primitive is drawn (depth test and write, colour mask, polygon offset and stipple of filled triangles,
-//! the coverage of smooth points and lines).
+//! the coverage of smooth points and lines, the alpha test, blending and the logic op).
 
-use crate::state::CompareFunc;
+use crate::state::{BlendEquation, BlendFactor, ColorBufferAttrib, CompareFunc, LogicOp};
 
 /// The depth stage: what the fragment stage does with depth.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -33,13 +33,71 @@ pub struct FragState {
     pub stipple: Option<[u32; 32]>,
     /// Points or lines are smooth: primitives may carry a coverage stage (`setup::Extra::Coverage`).
     pub smooth: bool,
+    /// The alpha test (GL_ALPHA_TEST); None when disabled or GL_ALWAYS.
+    pub alpha: Option<AlphaPlan>,
+    /// Blending or the logic op (which replaces it); None when the fragment's colour is written as it is (both
+    /// disabled, or blending ONE, ZERO with GL_FUNC_ADD, or the logic op GL_COPY: the same bytes).
+    pub color_op: Option<ColorOp>,
+}
+
+/// The alpha test (GL 1.5 §4.1.4) as llvmpipe runs it with an 8-bit colour buffer: the fragment's alpha converted
+/// to 8 bits as it is written, compared with the reference converted the same way.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct AlphaPlan {
+    /// The comparison (never GL_ALWAYS, which is no test).
+    pub func: CompareFunc,
+    /// rint(ref · 255), the clamped reference as a byte.
+    pub reference: u8,
+}
+
+/// Blending (GL 1.5 §4.1.8) in llvmpipe's 8-bit arithmetic (`pipeline::blend`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BlendPlan {
+    /// Source factors: colour, alpha.
+    pub src: [BlendFactor; 2],
+    /// Destination factors: colour, alpha.
+    pub dst: [BlendFactor; 2],
+    /// Equations: colour, alpha.
+    pub eq: [BlendEquation; 2],
+    /// The blend colour as bytes (rint(c · 255), as llvmpipe converts its constants), R in byte 0.
+    pub color: [u8; 4],
+}
+
+impl BlendPlan {
+    /// Whether this is glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) with GL_FUNC_ADD, the "over" blending
+    /// that has a specialised kernel.
+    pub fn is_src_alpha_over(&self) -> bool {
+        self.src == [BlendFactor::SrcAlpha; 2]
+            && self.dst == [BlendFactor::OneMinusSrcAlpha; 2]
+            && self.eq == [BlendEquation::Add; 2]
+    }
+}
+
+/// What is done with the fragment's colour and the stored one before the colour mask.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColorOp {
+    /// Blending (GL_BLEND without GL_COLOR_LOGIC_OP).
+    Blend(BlendPlan),
+    /// The logic op (GL_COLOR_LOGIC_OP), bitwise on the packed bytes.
+    Logic(LogicOp),
+}
+
+/// The colour op part of the kernel key.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ColorOpKey {
+    /// The colour is written as it is.
+    Replace,
+    /// Blending GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD (a specialised kernel).
+    SrcAlphaOver,
+    /// Any other blending or logic op (the general kernel).
+    Other,
 }
 
 impl FragState {
     /// The key that selects the span function for this state.
     ///
     /// ```
-    /// # use softgl::plan::{DepthPlan, FragKey, FragState};
+    /// # use softgl::plan::{ColorOpKey, DepthPlan, FragState};
     /// # use softgl::CompareFunc;
     /// let f = FragState {
     ///     depth: DepthPlan { func: Some(CompareFunc::Less), write: true, max: 0xFF_FFFF },
@@ -48,11 +106,26 @@ impl FragState {
     ///     offset: false,
     ///     stipple: None,
     ///     smooth: false,
+    ///     alpha: None,
+    ///     color_op: None,
     /// };
-    /// assert_eq!(f.key(), FragKey { depth: Some(CompareFunc::Less), offset: false, stipple: false, smooth: false });
+    /// let key = f.key();
+    /// assert_eq!((key.depth, key.offset, key.stipple, key.smooth), (Some(CompareFunc::Less), false, false, false));
+    /// assert_eq!((key.alpha, key.color_op), (false, ColorOpKey::Replace));
     /// ```
     pub fn key(&self) -> FragKey {
-        FragKey { depth: self.depth.func, offset: self.offset, stipple: self.stipple.is_some(), smooth: self.smooth }
+        FragKey {
+            depth: self.depth.func,
+            offset: self.offset,
+            stipple: self.stipple.is_some(),
+            smooth: self.smooth,
+            alpha: self.alpha.is_some(),
+            color_op: match &self.color_op {
+                None => ColorOpKey::Replace,
+                Some(ColorOp::Blend(b)) if b.is_src_alpha_over() => ColorOpKey::SrcAlphaOver,
+                Some(_) => ColorOpKey::Other,
+            },
+        }
     }
 }
 
@@ -70,4 +143,43 @@ pub struct FragKey {
     pub stipple: bool,
     /// Smooth points or lines: fragments may take a coverage (kernels: the general one).
     pub smooth: bool,
+    /// The alpha test is on (kernels: the general one).
+    pub alpha: bool,
+    /// Blending or the logic op.
+    pub color_op: ColorOpKey,
+}
+
+/// rint(clamp(v, 0, 1) · 255) in f32, ties to even, NaN → 0: how llvmpipe converts the alpha reference and the
+/// blend colour (probed: 0.3 → 76, 0.5 → 128).
+fn byte(v: f32) -> u8 {
+    let v = if v > 0.0 { v.min(1.0) } else { 0.0 };
+    (v * 255.0).round_ties_even() as u8
+}
+
+/// The alpha test of the colour-buffer state: None when disabled or GL_ALWAYS.
+pub fn alpha_plan(cb: &ColorBufferAttrib) -> Option<AlphaPlan> {
+    (cb.alpha_test && cb.alpha_func != CompareFunc::Always)
+        .then(|| AlphaPlan { func: cb.alpha_func, reference: byte(cb.alpha_ref) })
+}
+
+/// Blending or the logic op of the colour-buffer state: the logic op when GL_COLOR_LOGIC_OP is on (it replaces
+/// blending), blending when GL_BLEND is; None when either leaves the colour as it is (GL_COPY; ONE, ZERO with
+/// GL_FUNC_ADD, whose 8-bit products are s·255 → s and d·0 → 0 exactly).
+pub fn color_op(cb: &ColorBufferAttrib) -> Option<ColorOp> {
+    use BlendFactor::{One, Zero};
+    if cb.color_logic_op {
+        return (cb.logic_op != LogicOp::Copy).then_some(ColorOp::Logic(cb.logic_op));
+    }
+    if !cb.blend {
+        return None;
+    }
+    let f = cb.blend_func;
+    let plan = BlendPlan {
+        src: [f[0], f[2]],
+        dst: [f[1], f[3]],
+        eq: cb.blend_equation,
+        color: cb.blend_color.to_array().map(byte),
+    };
+    let copies = plan.src == [One; 2] && plan.dst == [Zero; 2] && plan.eq == [BlendEquation::Add; 2];
+    (!copies).then_some(ColorOp::Blend(plan))
 }

@@ -11,7 +11,7 @@ pub mod slots;
 pub use crate::state::Dirty;
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 use crate::state::{MAX_CLIP_PLANES, MAX_POINT_LINE_SIZE};
-pub use fragment::{DepthPlan, FragKey, FragState};
+pub use fragment::{AlphaPlan, BlendPlan, ColorOp, ColorOpKey, DepthPlan, FragKey, FragState};
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use lighting::LightPlan;
 pub use slots::Slots;
@@ -303,6 +303,8 @@ impl Plan {
                 offset: false,
                 stipple: None,
                 smooth: false,
+                alpha: None,
+                color_op: None,
             },
             point_size: 1.0,
             point_attenuation: None,
@@ -475,6 +477,8 @@ impl Plan {
                 offset: self.offset.is_some_and(|o| o.modes[0] && !o.per_vertex),
                 stipple,
                 smooth: state.point.smooth || state.line.smooth,
+                alpha: fragment::alpha_plan(&state.color_buffer),
+                color_op: fragment::color_op(&state.color_buffer),
             };
         }
     }

@@ -8,6 +8,7 @@ pub mod dirty;
 pub use dirty::Dirty;
 pub mod arrays;
 pub mod attrib;
+pub mod blend;
 pub mod buffers;
 pub mod eval;
 pub mod lighting;
@@ -17,6 +18,7 @@ use crate::enums::*;
 use crate::error::gl_enum;
 use glam::{Vec3, Vec4};
 
+pub use blend::{BlendEquation, BlendFactor, LogicOp};
 pub use attrib::{EnableAttrib, SavedAttrib, SavedClientAttrib};
 pub use buffers::{AccumAttrib, BufferName, PixelModeAttrib, StencilAttrib, StencilOp, clamp_signed, index_from_float};
 pub use eval::{EvalAttrib, EvalMaps};
@@ -410,6 +412,14 @@ capabilities! {
         RescaleNormal = GL_RESCALE_NORMAL => s.transform.rescale_normal, LIGHTING;
         /// GL_DITHER (colour-buffer group; stored, softgl never dithers, as Mesa's llvmpipe)
         Dither = GL_DITHER => s.color_buffer.dither, NONE;
+        /// GL_ALPHA_TEST (colour-buffer group)
+        AlphaTest = GL_ALPHA_TEST => s.color_buffer.alpha_test, FRAGMENT;
+        /// GL_BLEND (colour-buffer group)
+        Blend = GL_BLEND => s.color_buffer.blend, FRAGMENT;
+        /// GL_COLOR_LOGIC_OP (colour-buffer group)
+        ColorLogicOp = GL_COLOR_LOGIC_OP => s.color_buffer.color_logic_op, FRAGMENT;
+        /// GL_INDEX_LOGIC_OP = GL_LOGIC_OP (colour-buffer group; stored, unused in RGBA)
+        IndexLogicOp = GL_INDEX_LOGIC_OP => s.color_buffer.index_logic_op, NONE;
         /// GL_SCISSOR_TEST (scissor group)
         ScissorTest = GL_SCISSOR_TEST => s.scissor.test, SCISSOR;
         /// GL_LIGHTING (lighting group)
@@ -917,7 +927,7 @@ impl Default for DepthAttrib {
 }
 
 /// The colour-buffer group (GL_COLOR_BUFFER_BIT; GL 1.5 tables 6.17, 6.18 and 6.21, "color-buffer" attribute).
-/// Alpha test, blending and logic op join it when softgl has them.
+/// The alpha test, blending and the logic op (`blend.rs`'s types) are in it, as in Mesa's `gl_colorbuffer_attrib`.
 ///
 /// ```
 /// # use glam::Vec4;
@@ -943,6 +953,27 @@ pub struct ColorBufferAttrib {
     pub clear_index: i32,
     /// GL_INDEX_WRITEMASK (glIndexMask; unused in RGBA).
     pub index_writemask: u32,
+    /// GL_ALPHA_TEST (glEnable).
+    pub alpha_test: bool,
+    /// GL_ALPHA_TEST_FUNC (glAlphaFunc).
+    pub alpha_func: CompareFunc,
+    /// GL_ALPHA_TEST_REF (glAlphaFunc), clamped to [0, 1] when set, as Mesa stores it.
+    pub alpha_ref: f32,
+    /// GL_BLEND (glEnable).
+    pub blend: bool,
+    /// GL_BLEND_SRC_RGB, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA, GL_BLEND_DST_ALPHA (glBlendFuncSeparate).
+    pub blend_func: [BlendFactor; 4],
+    /// GL_BLEND_EQUATION_RGB and GL_BLEND_EQUATION_ALPHA (glBlendEquationSeparate).
+    pub blend_equation: [BlendEquation; 2],
+    /// GL_BLEND_COLOR (glBlendColor), clamped to [0, 1] (Mesa's clamped copy, which it returns and uses with a
+    /// fixed-point colour buffer).
+    pub blend_color: Vec4,
+    /// GL_COLOR_LOGIC_OP (glEnable): the logic op replaces blending.
+    pub color_logic_op: bool,
+    /// GL_INDEX_LOGIC_OP, also named GL_LOGIC_OP (glEnable; stored, unused in RGBA).
+    pub index_logic_op: bool,
+    /// GL_LOGIC_OP_MODE (glLogicOp).
+    pub logic_op: LogicOp,
 }
 
 impl Default for ColorBufferAttrib {
@@ -954,6 +985,16 @@ impl Default for ColorBufferAttrib {
             draw_buffer: BufferName::FRONT,
             clear_index: 0,
             index_writemask: u32::MAX,
+            alpha_test: false,
+            alpha_func: CompareFunc::Always,
+            alpha_ref: 0.0,
+            blend: false,
+            blend_func: [BlendFactor::One, BlendFactor::Zero, BlendFactor::One, BlendFactor::Zero],
+            blend_equation: [BlendEquation::Add; 2],
+            blend_color: Vec4::ZERO,
+            color_logic_op: false,
+            index_logic_op: false,
+            logic_op: LogicOp::Copy,
         }
     }
 }

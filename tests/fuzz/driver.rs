@@ -763,6 +763,12 @@ pub const ENUMS: &[u32] = &[
     GL_BLEND_SRC_RGB,
     GL_BLEND_DST_ALPHA,
     GL_BLEND_SRC_ALPHA,
+    GL_BLEND_EQUATION_RGB,
+    GL_BLEND_EQUATION_ALPHA,
+    GL_SRC1_ALPHA,
+    GL_SRC1_COLOR,
+    GL_ONE_MINUS_SRC1_COLOR,
+    GL_ONE_MINUS_SRC1_ALPHA,
     GL_POINT_SIZE_MIN,
     GL_POINT_SIZE_MAX,
     GL_POINT_FADE_THRESHOLD_SIZE,
@@ -1230,6 +1236,13 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glDepthFunc", begin: false, call: glDepthFunc },
     EntryPoint { name: "glDepthMask", begin: false, call: glDepthMask },
     EntryPoint { name: "glColorMask", begin: false, call: glColorMask },
+    EntryPoint { name: "glAlphaFunc", begin: false, call: glAlphaFunc },
+    EntryPoint { name: "glBlendFunc", begin: false, call: glBlendFunc },
+    EntryPoint { name: "glBlendFuncSeparate", begin: false, call: glBlendFuncSeparate },
+    EntryPoint { name: "glBlendColor", begin: false, call: glBlendColor },
+    EntryPoint { name: "glBlendEquation", begin: false, call: glBlendEquation },
+    EntryPoint { name: "glBlendEquationSeparate", begin: false, call: glBlendEquationSeparate },
+    EntryPoint { name: "glLogicOp", begin: false, call: glLogicOp },
     EntryPoint { name: "glCullFace", begin: false, call: glCullFace },
     EntryPoint { name: "glFrontFace", begin: false, call: glFrontFace },
     EntryPoint { name: "glShadeModel", begin: false, call: glShadeModel },
@@ -1416,6 +1429,9 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glArrayElementEXT", begin: false, call: glArrayElementEXT },
     EntryPoint { name: "glDrawArraysEXT", begin: false, call: glDrawArraysEXT },
     EntryPoint { name: "glGetPointervEXT", begin: false, call: glGetPointervEXT },
+    EntryPoint { name: "glBlendColorEXT", begin: false, call: glBlendColorEXT },
+    EntryPoint { name: "glBlendEquationEXT", begin: false, call: glBlendEquationEXT },
+    EntryPoint { name: "glBlendFuncSeparateEXT", begin: false, call: glBlendFuncSeparateEXT },
     EntryPoint { name: "glVertexPointerEXT", begin: false, call: glVertexPointerEXT },
     EntryPoint { name: "glNormalPointerEXT", begin: false, call: glNormalPointerEXT },
     EntryPoint { name: "glColorPointerEXT", begin: false, call: glColorPointerEXT },
@@ -4628,6 +4644,92 @@ pub fn glColorMask(fz: &mut Fuzz) {
     }
 }
 
+pub fn glAlphaFunc(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let func: GLenum = fz.gl_enum();
+        let r#ref: GLclampf = fz.gl_float();
+        let args = || format!("func={:?}, r#ref={:?}", func, r#ref);
+        let r = fz.call("glAlphaFunc", &args, || unsafe { softgl::ffi::gl::glAlphaFunc(func, r#ref) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBlendFunc(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let sfactor: GLenum = fz.gl_enum();
+        let dfactor: GLenum = fz.gl_enum();
+        let args = || format!("sfactor={:?}, dfactor={:?}", sfactor, dfactor);
+        let r = fz.call("glBlendFunc", &args, || unsafe { softgl::ffi::gl::glBlendFunc(sfactor, dfactor) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBlendFuncSeparate(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let sfactor_rgb: GLenum = fz.gl_enum();
+        let dfactor_rgb: GLenum = fz.gl_enum();
+        let sfactor_alpha: GLenum = fz.gl_enum();
+        let dfactor_alpha: GLenum = fz.gl_enum();
+        let args = || format!("sfactor_rgb={:?}, dfactor_rgb={:?}, sfactor_alpha={:?}, dfactor_alpha={:?}", sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha);
+        let r = fz.call("glBlendFuncSeparate", &args, || unsafe { softgl::ffi::gl::glBlendFuncSeparate(sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBlendColor(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLclampf = fz.gl_float();
+        let green: GLclampf = fz.gl_float();
+        let blue: GLclampf = fz.gl_float();
+        let alpha: GLclampf = fz.gl_float();
+        let args = || format!("red={:?}, green={:?}, blue={:?}, alpha={:?}", red, green, blue, alpha);
+        let r = fz.call("glBlendColor", &args, || unsafe { softgl::ffi::gl::glBlendColor(red, green, blue, alpha) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBlendEquation(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let args = || format!("mode={:?}", mode);
+        let r = fz.call("glBlendEquation", &args, || unsafe { softgl::ffi::gl::glBlendEquation(mode) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBlendEquationSeparate(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode_rgb: GLenum = fz.gl_enum();
+        let mode_alpha: GLenum = fz.gl_enum();
+        let args = || format!("mode_rgb={:?}, mode_alpha={:?}", mode_rgb, mode_alpha);
+        let r = fz.call("glBlendEquationSeparate", &args, || unsafe { softgl::ffi::gl::glBlendEquationSeparate(mode_rgb, mode_alpha) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glLogicOp(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let opcode: GLenum = fz.gl_enum();
+        let args = || format!("opcode={:?}", opcode);
+        let r = fz.call("glLogicOp", &args, || unsafe { softgl::ffi::gl::glLogicOp(opcode) });
+        let _ = r;
+        return;
+    }
+}
+
 pub fn glCullFace(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
@@ -7494,6 +7596,45 @@ pub fn glGetPointervEXT(fz: &mut Fuzz) {
         let args = || format!("pname={:?}, params={:?}", pname, params.describe());
         let r = fz.call("glGetPointervEXT", &args, || unsafe { softgl::ffi::gl::glGetPointervEXT(pname, params_ptr) });
         fz.check("glGetPointervEXT", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBlendColorEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLclampf = fz.gl_float();
+        let green: GLclampf = fz.gl_float();
+        let blue: GLclampf = fz.gl_float();
+        let alpha: GLclampf = fz.gl_float();
+        let args = || format!("red={:?}, green={:?}, blue={:?}, alpha={:?}", red, green, blue, alpha);
+        let r = fz.call("glBlendColorEXT", &args, || unsafe { softgl::ffi::gl::glBlendColorEXT(red, green, blue, alpha) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBlendEquationEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let args = || format!("mode={:?}", mode);
+        let r = fz.call("glBlendEquationEXT", &args, || unsafe { softgl::ffi::gl::glBlendEquationEXT(mode) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBlendFuncSeparateEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let sfactor_rgb: GLenum = fz.gl_enum();
+        let dfactor_rgb: GLenum = fz.gl_enum();
+        let sfactor_alpha: GLenum = fz.gl_enum();
+        let dfactor_alpha: GLenum = fz.gl_enum();
+        let args = || format!("sfactor_rgb={:?}, dfactor_rgb={:?}, sfactor_alpha={:?}, dfactor_alpha={:?}", sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha);
+        let r = fz.call("glBlendFuncSeparateEXT", &args, || unsafe { softgl::ffi::gl::glBlendFuncSeparateEXT(sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha) });
         let _ = r;
         return;
     }
