@@ -1,9 +1,11 @@
 //! The fragment kernels: every specialised span function (selected by the fragment state's key: the depth
-//! comparison, the polygon offset of filled triangles and the polygon stipple, each on and off) gives the same
-//! bytes, colour and depth, as the general kernel, on random states and primitives.
+//! comparison, the polygon offset of filled triangles, the polygon stipple and "over" blending, each on and off)
+//! gives the same bytes, colour and depth, as the general kernel, on random states and primitives, with the
+//! alpha test, other blending and the logic op (general-kernel states) on and off between them.
 
 use glam::{DVec3, DVec4, Vec4};
 use softgl::state::lighting::LightParam;
+use softgl::state::{BlendEquation, BlendFactor, LogicOp};
 use softgl::{
     Capability, ClearMask, CompareFunc, Context, ContextConfig, Face, PolygonMode, Precision, Primitive, ShadeModel,
 };
@@ -11,6 +13,37 @@ use softgl::{
 mod support;
 
 use support::Rng;
+
+const FACTORS: [BlendFactor; 15] = {
+    use BlendFactor::*;
+    [
+        Zero,
+        One,
+        SrcColor,
+        OneMinusSrcColor,
+        DstColor,
+        OneMinusDstColor,
+        SrcAlpha,
+        OneMinusSrcAlpha,
+        DstAlpha,
+        OneMinusDstAlpha,
+        SrcAlphaSaturate,
+        ConstantColor,
+        OneMinusConstantColor,
+        ConstantAlpha,
+        OneMinusConstantAlpha,
+    ]
+};
+
+const EQUATIONS: [BlendEquation; 5] = [
+    BlendEquation::Add,
+    BlendEquation::Subtract,
+    BlendEquation::ReverseSubtract,
+    BlendEquation::Min,
+    BlendEquation::Max,
+];
+
+const LOGIC_OPS: [LogicOp; 4] = [LogicOp::Xor, LogicOp::Copy, LogicOp::OrReverse, LogicOp::Equiv];
 
 const FUNCS: [CompareFunc; 8] = [
     CompareFunc::Never,
@@ -47,6 +80,22 @@ fn scene(c: &mut Context, seed: u64, n: usize) {
         c.polygon_offset(r.f() * 3.0, r.f() * 400.0).unwrap();
         c.set_enabled(Capability::PolygonStipple, r.coin()).unwrap();
         c.polygon_stipple(std::array::from_fn(|_| r.next() as u32)).unwrap();
+        // Blending, "over" (a specialised kernel) half the time, any factors and equations otherwise; the alpha test
+        // and the logic op now and then.
+        c.set_enabled(Capability::Blend, r.coin()).unwrap();
+        if r.coin() {
+            use BlendFactor::{OneMinusSrcAlpha, SrcAlpha};
+            c.blend_func_separate([SrcAlpha, OneMinusSrcAlpha, SrcAlpha, OneMinusSrcAlpha]).unwrap();
+            c.blend_equation_separate([BlendEquation::Add; 2]).unwrap();
+        } else {
+            c.blend_func_separate(std::array::from_fn(|_| r.pick(&FACTORS))).unwrap();
+            c.blend_equation_separate([r.pick(&EQUATIONS), r.pick(&EQUATIONS)]).unwrap();
+        }
+        c.blend_color(Vec4::new(r.f().abs(), r.f().abs(), r.f().abs(), r.f().abs())).unwrap();
+        c.set_enabled(Capability::AlphaTest, r.next().is_multiple_of(4)).unwrap();
+        c.alpha_func(r.pick(&FUNCS), r.f().abs()).unwrap();
+        c.set_enabled(Capability::ColorLogicOp, r.next().is_multiple_of(5)).unwrap();
+        c.logic_op(r.pick(&LOGIC_OPS)).unwrap();
         let mode = r.pick(&[Primitive::Triangles, Primitive::Triangles, Primitive::Lines, Primitive::Points]);
         c.begin(mode).unwrap();
         for _ in 0..6 {

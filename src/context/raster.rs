@@ -444,13 +444,7 @@ impl<C: ColorStorage> Context<C> {
     }
 }
 
-/// Mesa's SATURATE: clamps to [0, 1] with `x < 0 ? 0 : x > 1 ? 1 : x`, so NaN passes through.
+/// Mesa's SATURATE: clamps to [0, 1] with `x < 0 ? 0 : x > 1 ? 1 : x`, so NaN passes through (as `f32::clamp`).
 fn saturate_keep_nan(x: f32) -> f32 {
-    if x < 0.0 {
-        0.0
-    } else if x > 1.0 {
-        1.0
-    } else {
-        x
-    }
+    x.clamp(0.0, 1.0)
 }

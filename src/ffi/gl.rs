@@ -1791,7 +1791,8 @@ pub extern "C" fn glReadBuffer(mode: GLenum) {
 }
 
 /// glEnable: GL_DEPTH_TEST, GL_CULL_FACE, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DITHER, GL_SCISSOR_TEST, GL_LIGHTING,
-/// GL_LIGHTi, GL_COLOR_MATERIAL, GL_CLIP_PLANEi, GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL, GL_STENCIL_TEST (stored;
+/// GL_LIGHTi, GL_COLOR_MATERIAL, GL_CLIP_PLANEi, GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL, GL_ALPHA_TEST, GL_BLEND,
+/// GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP (stored), GL_STENCIL_TEST (stored;
 /// not yet applied to fragments); other capabilities give GL_INVALID_ENUM (see CONFORMANCE.md).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glEnable.xml>.
 #[unsafe(no_mangle)]

@@ -115,15 +115,11 @@ mod tests {
     /// The written-out "over" blend equals the general one on every byte pair (and alpha).
     #[test]
     fn src_alpha_over_equals_general() {
-        let p = BlendPlan {
-            src: [SrcAlpha; 2],
-            dst: [OneMinusSrcAlpha; 2],
-            eq: [BlendEquation::Add; 2],
-            color: [0; 4],
-        };
+        let p =
+            BlendPlan { src: [SrcAlpha; 2], dst: [OneMinusSrcAlpha; 2], eq: [BlendEquation::Add; 2], color: [0; 4] };
         for s in 0..256u32 {
             for d in (0..256u32).step_by(3) {
-                let (sp, dp) = (s * 0x0101_0101 ^ 0x0055_AA00, d * 0x0101_0101 ^ 0x00F0_0F00);
+                let (sp, dp) = ((s * 0x0101_0101) ^ 0x0055_AA00, (d * 0x0101_0101) ^ 0x00F0_0F00);
                 assert_eq!(blend_src_alpha(sp, dp), blend(&p, sp, dp), "{sp:08x} over {dp:08x}");
             }
         }

@@ -141,7 +141,8 @@ fn fast<const DEPTH: u32, const O: bool, const S: bool, const C: u8>(f: &FragSta
 /// choice from the state at run time. It serves any fragment state; `tests/kernels.rs` checks that each
 /// specialised kernel gives the same bytes.
 pub fn general(f: &FragState, fb: &mut Band, s: &Setup) {
-    let stages = Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth, f.alpha.is_some(), f.color_op.is_some());
+    let stages =
+        Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth, f.alpha.is_some(), f.color_op.is_some());
     crate::simd::with_best_cpu(Span { depth: stages, f, fb, s })
 }
 

@@ -18,8 +18,8 @@ use crate::enums::*;
 use crate::error::gl_enum;
 use glam::{Vec3, Vec4};
 
-pub use blend::{BlendEquation, BlendFactor, LogicOp};
 pub use attrib::{EnableAttrib, SavedAttrib, SavedClientAttrib};
+pub use blend::{BlendEquation, BlendFactor, LogicOp};
 pub use buffers::{AccumAttrib, BufferName, PixelModeAttrib, StencilAttrib, StencilOp, clamp_signed, index_from_float};
 pub use eval::{EvalAttrib, EvalMaps};
 pub use lighting::LightingAttrib;
