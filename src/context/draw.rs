@@ -356,9 +356,12 @@ mod tests {
             Capability::PolygonStipple,
             Capability::PolygonOffsetFill,
             Capability::StencilTest,
+            Capability::AlphaTest,
+            Capability::Blend,
+            Capability::ColorLogicOp,
         ];
         let v = |r: &mut Rng| DVec3::new(r.f() as f64, r.f() as f64, r.f() as f64 + 1.5);
-        match r.next() % 28 {
+        match r.next() % 33 {
             0 => Command::Translate(v(r)),
             1 => Command::Rotate(r.f() as f64 * 180.0, v(r)),
             2 => Command::Scale(v(r)),
@@ -398,6 +401,16 @@ mod tests {
             }
             // glDrawBuffer(GL_NONE) masks every colour channel in the fragment plan.
             26 => Command::DrawBuffer(r.pick(&[BufferName::NONE, BufferName::FRONT])),
+            // Blending ("over" or another), the alpha test, the logic op.
+            27 => Command::AlphaFunc(r.pick(&[CompareFunc::Always, CompareFunc::Less, CompareFunc::Equal]), r.f()),
+            28 => {
+                use crate::state::BlendFactor::*;
+                let f = r.pick(&[[SrcAlpha, OneMinusSrcAlpha], [One, Zero], [DstColor, SrcAlphaSaturate]]);
+                Command::BlendFunc([f[0], f[1], f[0], f[1]])
+            }
+            29 => Command::BlendEquation([r.pick(&[BlendEquation::Add, BlendEquation::Max]); 2]),
+            30 => Command::BlendColor(Vec4::new(r.f(), 0.5, r.f(), 1.0)),
+            31 => Command::LogicOp(r.pick(&[LogicOp::Copy, LogicOp::Xor])),
             _ => Command::PopAttrib,
         }
     }
