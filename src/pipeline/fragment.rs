@@ -1,5 +1,6 @@
-//! Per-fragment operations (GL 1.5 §4.1): the stencil test and its ops, depth test, depth write, colour mask, and
-//! the conversion of colours to the 8-bit framebuffer.
+//! Per-fragment operations (GL 1.5 §4.1): alpha test, stencil test and ops, depth test, depth write, blending or
+//! logic op, colour mask, and the conversion of colours to the 8-bit framebuffer (the alpha test's, blending's and
+//! the logic op's arithmetic is in `blend.rs`).
 //!
 //! Colour conversion is Mesa's: rint(clamp(c, 0, 1)·255) in f32, ties to even, NaN to 0. Depth is window z clamped
 //! to [0, 1], scaled to the buffer's range in f32 and rounded to nearest even, as llvmpipe stores it.
@@ -7,7 +8,7 @@
 use super::saturate;
 use super::setup::{Extra, Setup};
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
-pub use crate::plan::fragment::{FragKey, FragState};
+pub use crate::plan::fragment::{ColorOpKey, FragKey, FragState};
 use crate::state::CompareFunc;
 use glam::Vec4;
 
@@ -84,16 +85,33 @@ pub type SpanFn = fn(&FragState, &mut Band, &Setup);
 /// which no plan has). Both run compiled for
 /// the best instructions the CPU has (`simd::with_best_cpu`, whose detection std caches; same results either way).
 pub fn kernel(key: FragKey) -> SpanFn {
-    // Smooth points and lines are rare and costly anyway: their runs take the general kernel.
-    if key.smooth {
+    // Smooth points and lines are rare and costly anyway: their runs take the general kernel, as do the alpha test
+    // and the colour ops other than "over" blending.
+    if key.smooth || key.alpha {
         return general;
     }
+    match key.color_op {
+        ColorOpKey::Replace => by_stages::<COLOR_REPLACE>(key),
+        ColorOpKey::SrcAlphaOver => by_stages::<COLOR_SRC_ALPHA>(key),
+        ColorOpKey::Other => general,
+    }
+}
+
+/// A kernel's colour op (`DepthTest::color_op`): the colour is written as it is.
+const COLOR_REPLACE: u8 = 0;
+/// Blending GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD, compiled in.
+const COLOR_SRC_ALPHA: u8 = 1;
+/// The state's colour op, read at run time.
+const COLOR_RUNTIME: u8 = 2;
+
+/// The kernel for the offset, stipple and stencil stages of `key`, with the colour op `C`.
+fn by_stages<const C: u8>(key: FragKey) -> SpanFn {
     match (key.offset, key.stipple, key.stencil) {
-        (false, false, false) => by_depth::<false, false, false>(key.depth),
-        (true, false, false) => by_depth::<true, false, false>(key.depth),
-        (false, true, false) => by_depth::<false, true, false>(key.depth),
+        (false, false, false) => by_depth::<false, false, C, false>(key.depth),
+        (true, false, false) => by_depth::<true, false, C, false>(key.depth),
+        (false, true, false) => by_depth::<false, true, C, false>(key.depth),
         // The stencil test with neither offset nor stipple (a stencilled mirror, an outline, a masked scene).
-        (false, false, true) => by_depth::<false, false, true>(key.depth),
+        (false, false, true) => by_depth::<false, false, C, true>(key.depth),
         // The polygon stipple hands the offset to the draw module's per-vertex stage (`OffsetPlan::per_vertex`),
         // so no plan has both: no kernel is compiled for them; nor for the stencil with either, rarer still.
         _ => general,
@@ -101,36 +119,48 @@ pub fn kernel(key: FragKey) -> SpanFn {
 }
 
 /// The kernel for a depth comparison, with the polygon offset (`O`), stipple (`S`) and stencil (`T`) stages
-/// compiled in or out.
-fn by_depth<const O: bool, const S: bool, const T: bool>(depth: Option<CompareFunc>) -> SpanFn {
+/// compiled in or out and the colour op `C`.
+fn by_depth<const O: bool, const S: bool, const C: u8, const T: bool>(depth: Option<CompareFunc>) -> SpanFn {
     use CompareFunc::*;
     match depth {
-        None => fast::<0, O, S, T>,
+        None => fast::<0, O, S, C, T>,
         // GL_NEVER draws nothing, but stencil ops still run for the fragments it rejects.
         Some(Never) if !T => |_, _, _| {},
         Some(Never) => general,
-        Some(Less) => fast::<GL_LESS, O, S, T>,
-        Some(Equal) => fast::<GL_EQUAL, O, S, T>,
-        Some(LessEqual) => fast::<GL_LEQUAL, O, S, T>,
-        Some(Greater) => fast::<GL_GREATER, O, S, T>,
-        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S, T>,
-        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S, T>,
-        Some(Always) => fast::<GL_ALWAYS, O, S, T>,
+        Some(Less) => fast::<GL_LESS, O, S, C, T>,
+        Some(Equal) => fast::<GL_EQUAL, O, S, C, T>,
+        Some(LessEqual) => fast::<GL_LEQUAL, O, S, C, T>,
+        Some(Greater) => fast::<GL_GREATER, O, S, C, T>,
+        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S, C, T>,
+        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S, C, T>,
+        Some(Always) => fast::<GL_ALWAYS, O, S, C, T>,
     }
 }
 
 /// The specialised kernel for the depth comparison `DEPTH` (its GLenum; 0: no test), with the polygon offset
-/// (`O`) and the polygon stipple (`S`) stages or without them.
-fn fast<const DEPTH: u32, const O: bool, const S: bool, const T: bool>(f: &FragState, fb: &mut Band, s: &Setup) {
-    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S, T>, f, fb, s })
+/// (`O`), polygon stipple (`S`) and stencil (`T`) stages or without them, and the colour op `C`.
+fn fast<const DEPTH: u32, const O: bool, const S: bool, const C: u8, const T: bool>(
+    f: &FragState,
+    fb: &mut Band,
+    s: &Setup,
+) {
+    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S, C, T>, f, fb, s })
 }
 
 /// The general kernel: the same stages over the same 8-lane arrays as the specialised kernels, reading every
 /// choice from the state at run time. It serves any fragment state; `tests/kernels.rs` checks that each
 /// specialised kernel gives the same bytes.
 pub fn general(f: &FragState, fb: &mut Band, s: &Setup) {
-    let depth = Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth, f.stencil.is_some());
-    crate::simd::with_best_cpu(Span { depth, f, fb, s })
+    let stages = Runtime(
+        f.depth.func,
+        f.offset,
+        f.stipple.is_some(),
+        f.smooth,
+        f.alpha.is_some(),
+        f.color_op.is_some(),
+        f.stencil.is_some(),
+    );
+    crate::simd::with_best_cpu(Span { depth: stages, f, fb, s })
 }
 
 /// A kernel's depth comparison and optional stages: constants (`Fixed`) or the state's, read at run time
@@ -142,20 +172,24 @@ trait DepthTest: Copy {
     fn stipple(self) -> bool;
     /// Whether primitives may carry the coverage of a smooth point or line.
     fn coverage(self) -> bool;
-    /// Whether the stencil test may run (its state read at run time).
-    fn stencil(self) -> bool;
     /// Whether the depth test runs.
     fn enabled(self) -> bool;
+    /// Whether the alpha test runs (its comparison is the state's).
+    fn alpha_test(self) -> bool;
+    /// The colour op: `COLOR_REPLACE`, `COLOR_SRC_ALPHA` or `COLOR_RUNTIME` (the state's blending or logic op).
+    fn color_op(self) -> u8;
+    /// Whether the stencil test may run (its state read at run time).
+    fn stencil(self) -> bool;
     /// Whether an incoming depth passes against the stored one.
     fn passes(self, z: u32, stored: u32) -> bool;
 }
 
-/// The comparison with GLenum `D` compiled in (0: no test), and whether the offset (`O`), stipple (`S`) and
-/// stencil (`T`) stages run.
+/// The comparison with GLenum `D` compiled in (0: no test), whether the offset (`O`), stipple (`S`) and stencil
+/// (`T`) stages run, and the colour op `C` (no alpha test).
 #[derive(Clone, Copy)]
-struct Fixed<const D: u32, const O: bool, const S: bool, const T: bool>;
+struct Fixed<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool>;
 
-impl<const D: u32, const O: bool, const S: bool, const T: bool> DepthTest for Fixed<D, O, S, T> {
+impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool> DepthTest for Fixed<D, O, S, C, T> {
     #[inline(always)]
     fn offset(self) -> bool {
         O
@@ -169,12 +203,20 @@ impl<const D: u32, const O: bool, const S: bool, const T: bool> DepthTest for Fi
         false
     }
     #[inline(always)]
-    fn stencil(self) -> bool {
-        T
-    }
-    #[inline(always)]
     fn enabled(self) -> bool {
         D != 0
+    }
+    #[inline(always)]
+    fn alpha_test(self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn color_op(self) -> u8 {
+        C
+    }
+    #[inline(always)]
+    fn stencil(self) -> bool {
+        T
     }
     #[inline(always)]
     fn passes(self, z: u32, stored: u32) -> bool {
@@ -190,9 +232,10 @@ impl<const D: u32, const O: bool, const S: bool, const T: bool> DepthTest for Fi
     }
 }
 
-/// The state's comparison (None: no test), offset, stipple, coverage and stencil, read at run time.
+/// The state's comparison (None: no test), offset, stipple, coverage, alpha test, colour op and stencil test,
+/// read at run time.
 #[derive(Clone, Copy)]
-struct Runtime(Option<CompareFunc>, bool, bool, bool, bool);
+struct Runtime(Option<CompareFunc>, bool, bool, bool, bool, bool, bool);
 
 impl DepthTest for Runtime {
     #[inline(always)]
@@ -208,12 +251,20 @@ impl DepthTest for Runtime {
         self.3
     }
     #[inline(always)]
-    fn stencil(self) -> bool {
+    fn enabled(self) -> bool {
+        self.0.is_some()
+    }
+    #[inline(always)]
+    fn alpha_test(self) -> bool {
         self.4
     }
     #[inline(always)]
-    fn enabled(self) -> bool {
-        self.0.is_some()
+    fn color_op(self) -> u8 {
+        if self.5 { COLOR_RUNTIME } else { COLOR_REPLACE }
+    }
+    #[inline(always)]
+    fn stencil(self) -> bool {
+        self.6
     }
     #[inline(always)]
     fn passes(self, z: u32, stored: u32) -> bool {
@@ -311,6 +362,16 @@ fn group<D: DepthTest>(
             return;
         }
     }
+    // ----- alpha test (GL 1.5 §4.1.4): on the colour as it will be written, before the stencil and depth tests.
+    let mut shaded = None;
+    if d.alpha_test() {
+        let c = shade(s, &fi, fj, coverage.map(|_| &factor));
+        if !alpha_test(plan, &c, &mut live) {
+            return;
+        }
+        shaded = Some(c);
+    }
+    // ----- the stencil test and the depth test (GL 1.5 §4.1.5, §4.1.6).
     // The stencil test (GL 1.5 §4.1.5), before the depth test: a failing fragment takes the fail op and goes no
     // further; the others take the depth-fail or the pass op below. `tested`: the lanes whose index is written
     // back.
@@ -384,9 +445,9 @@ fn group<D: DepthTest>(
         }
     }
     if plan.color_write {
-        let c = match s.extra.as_deref() {
-            Some(Extra::Phong(ph)) => phong_colors(s, ph, &fi, fj),
-            _ => colors(s, &fi, fj, coverage.map(|_| &factor)),
+        let mut c = match shaded {
+            Some(c) => c,
+            None => shade(s, &fi, fj, coverage.map(|_| &factor)),
         };
         // As for depth: whole vectors where the band has room.
         let m = if base + LANES <= fb.color.len() { LANES } else { n };
@@ -395,11 +456,55 @@ fn group<D: DepthTest>(
         for k in 0..m {
             px[k] = u32::from_le_bytes(out[k]);
         }
+        // ----- blending or the logic op (GL 1.5 §4.1.8, §4.1.10), then the colour mask.
+        color_op(d, plan, &mut c, &px);
         for k in 0..LANES {
             px[k] = if live[k] { (c[k] & write) | (px[k] & !write) } else { px[k] };
         }
         for k in 0..m {
             out[k] = px[k].to_le_bytes();
+        }
+    }
+}
+
+/// The packed RGBA (R in the low byte) of the `LANES` fragments: lit per pixel (GL_PHONG_WIN) or interpolated,
+/// the alpha times `coverage` for a smooth point or line.
+#[inline(always)]
+fn shade(s: &Setup, fi: &[f32; LANES], fj: f32, coverage: Option<&[f32; LANES]>) -> [u32; LANES] {
+    match s.extra.as_deref() {
+        Some(Extra::Phong(ph)) => phong_colors(s, ph, fi, fj),
+        _ => colors(s, fi, fj, coverage),
+    }
+}
+
+/// The alpha test on the packed colours `c`: clears `live` where it fails; false when no lane is left.
+#[inline(always)]
+fn alpha_test(plan: &FragState, c: &[u32; LANES], live: &mut [bool; LANES]) -> bool {
+    if let Some(a) = &plan.alpha {
+        for k in 0..LANES {
+            live[k] &= super::blend::alpha_passes(a, c[k]);
+        }
+    }
+    live.contains(&true)
+}
+
+/// Blending or the logic op of the fragments' colours `c` with the stored pixels `px` (lanes that are not live
+/// are not written, whatever they hold): compiled in for "over" blending, the state's otherwise.
+#[inline(always)]
+fn color_op<D: DepthTest>(d: D, plan: &FragState, c: &mut [u32; LANES], px: &[u32; LANES]) {
+    match d.color_op() {
+        COLOR_REPLACE => {}
+        COLOR_SRC_ALPHA => {
+            for k in 0..LANES {
+                c[k] = super::blend::blend_src_alpha(c[k], px[k]);
+            }
+        }
+        _ => {
+            if let Some(op) = &plan.color_op {
+                for k in 0..LANES {
+                    c[k] = super::blend::apply(op, c[k], px[k]);
+                }
+            }
         }
     }
 }

@@ -11,7 +11,7 @@ pub mod slots;
 pub use crate::state::Dirty;
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 use crate::state::{MAX_CLIP_PLANES, MAX_POINT_LINE_SIZE};
-pub use fragment::{DepthPlan, FragKey, FragState, StencilPlan};
+pub use fragment::{AlphaPlan, BlendPlan, ColorOp, ColorOpKey, DepthPlan, FragKey, FragState, StencilPlan};
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use lighting::LightPlan;
 pub use slots::Slots;
@@ -304,6 +304,8 @@ impl Plan {
                 stipple: None,
                 smooth: false,
                 stencil: None,
+                alpha: None,
+                color_op: None,
             },
             point_size: 1.0,
             point_attenuation: None,
@@ -486,6 +488,8 @@ impl Plan {
                         ops: [st.fail, st.depth_fail, st.depth_pass],
                     }
                 }),
+                alpha: fragment::alpha_plan(&state.color_buffer),
+                color_op: fragment::color_op(&state.color_buffer),
             };
         }
     }
