@@ -90,6 +90,7 @@ pub enum Command {
     LineStipple(i32, u16),
     PolygonStipple(Box<[u32; 32]>),
     PointParameter(u32, [f32; 3]),
+    Fog(u32, [f32; 4]),
     Map1(Box<(eval::MapKind, eval::Map1)>),
     Map2(Box<(eval::MapKind, eval::Map2)>),
     MapGrid1(i32, f32, f32),
@@ -170,6 +171,7 @@ impl Command {
             Command::LineStipple(..) => false,
             Command::PolygonStipple(..) => false,
             Command::PointParameter(..) => false,
+            Command::Fog(..) => false,
             Command::Map1(..) => false,
             Command::Map2(..) => false,
             Command::MapGrid1(..) => false,
@@ -251,6 +253,7 @@ impl Command {
             Command::LineStipple(a0, a1) => ctx.line_stipple(*a0, *a1),
             Command::PolygonStipple(a0) => ctx.polygon_stipple(**a0),
             Command::PointParameter(a0, a1) => ctx.point_parameter(*a0, *a1),
+            Command::Fog(a0, a1) => ctx.fog(*a0, *a1),
             Command::Map1(a0) => ctx.map1(a0.0, a0.1.clone()),
             Command::Map2(a0) => ctx.map2(a0.0, a0.1.clone()),
             Command::MapGrid1(a0, a1, a2) => ctx.map_grid1(*a0, *a1, *a2),
@@ -341,4 +344,6 @@ pub mod dirty {
     pub const POLYGON_STIPPLE: Dirty = Dirty::FRAGMENT;
     /// PointParameter.
     pub const POINT_PARAMETER: Dirty = Dirty::RASTER;
+    /// Fog.
+    pub const FOG: Dirty = Dirty::RASTER;
 }

@@ -1,8 +1,9 @@
 //! The fragment kernels: every specialised span function (selected by the fragment state's key: the depth
-//! comparison, the polygon offset of filled triangles and the polygon stipple, each on and off) gives the same
+//! comparison, the polygon offset of filled triangles, the polygon stipple and fog, each on and off) gives the same
 //! bytes, colour and depth, as the general kernel, on random states and primitives.
 
 use glam::{DVec3, DVec4, Vec4};
+use softgl::enums::*;
 use softgl::state::lighting::LightParam;
 use softgl::{
     Capability, ClearMask, CompareFunc, Context, ContextConfig, Face, PolygonMode, Precision, Primitive, ShadeModel,
@@ -47,11 +48,25 @@ fn scene(c: &mut Context, seed: u64, n: usize) {
         c.polygon_offset(r.f() * 3.0, r.f() * 400.0).unwrap();
         c.set_enabled(Capability::PolygonStipple, r.coin()).unwrap();
         c.polygon_stipple(std::array::from_fn(|_| r.next() as u32)).unwrap();
+        // Fog on half the time, mostly linear (the specialised kernel), from depth or the fog coordinate; the
+        // colour sum of the secondary colour on half the time.
+        c.set_enabled(Capability::Fog, r.coin()).unwrap();
+        let fog_mode = r.pick(&[GL_LINEAR, GL_LINEAR, GL_EXP, GL_EXP2]);
+        c.fog(GL_FOG_MODE, [fog_mode as f32, 0.0, 0.0, 0.0]).unwrap();
+        c.fog(GL_FOG_START, [r.f() + 1.0; 4]).unwrap();
+        c.fog(GL_FOG_END, [r.f() * 2.0 + 2.5; 4]).unwrap();
+        c.fog(GL_FOG_DENSITY, [r.f().abs(); 4]).unwrap();
+        c.fog(GL_FOG_COLOR, [r.f().abs(), r.f().abs(), r.f().abs(), 1.0]).unwrap();
+        let src = if r.coin() { GL_FOG_COORD } else { GL_FRAGMENT_DEPTH };
+        c.fog(GL_FOG_COORD_SRC, [src as f32, 0.0, 0.0, 0.0]).unwrap();
+        c.set_enabled(Capability::ColorSum, r.coin()).unwrap();
         let mode = r.pick(&[Primitive::Triangles, Primitive::Triangles, Primitive::Lines, Primitive::Points]);
         c.begin(mode).unwrap();
         for _ in 0..6 {
             c.color(Vec4::new(r.f().abs(), r.f().abs(), r.f().abs(), r.f().abs()));
             c.normal(glam::Vec3::new(r.f(), r.f(), 1.0));
+            c.secondary_color(Vec4::new(r.f().abs(), r.f().abs(), r.f().abs(), 1.0));
+            c.fog_coord(r.f() * 4.0);
             c.vertex(DVec4::new(r.f() as f64 * 1.2, r.f() as f64 * 1.2, r.f() as f64 * 0.9, 1.0));
         }
         c.end().unwrap();

@@ -4305,6 +4305,34 @@ GLAPI void glPointParameteri(GLenum pname, GLint param);
 GLAPI void glPointParameteriv(GLenum pname, const GLint *params);
 
 /**
+ * glFogf: GL_FOG_MODE (GL_LINEAR, GL_EXP, GL_EXP2: the value truncated to an enum), GL_FOG_DENSITY (negative:
+ * GL_INVALID_VALUE), GL_FOG_START, GL_FOG_END, GL_FOG_INDEX, GL_FOG_COORD_SRC (GL_FOG_COORD or
+ * GL_FRAGMENT_DEPTH); like Mesa, GL_FOG_COLOR is accepted and sets (param, 0, 0, 0). Others: GL_INVALID_ENUM.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFog.xml>.
+ */
+GLAPI
+void glFogf(GLenum pname,
+            GLfloat param);
+
+/**
+ * glFogfv: `params` holds 4 values for GL_FOG_COLOR (clamped to [0, 1]), 1 otherwise.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFog.xml>.
+ */
+GLAPI void glFogfv(GLenum pname, const GLfloat *params);
+
+/**
+ * glFogi: as glFogf with the value converted to float (also for GL_FOG_COLOR, as Mesa).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFog.xml>.
+ */
+GLAPI void glFogi(GLenum pname, GLint param);
+
+/**
+ * glFogiv: as glFogfv; the colour maps (2c+1)/(2³²−1), other values convert directly.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFog.xml>.
+ */
+GLAPI void glFogiv(GLenum pname, const GLint *params);
+
+/**
  * glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as
  * in Mesa) on the attribute stack, GL_MAX_ATTRIB_STACK_DEPTH (16) deep: GL_STACK_OVERFLOW when it is full.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushAttrib.xml>.

@@ -299,6 +299,13 @@ impl<'a> Sources<'a> {
         Some((Vertex { object: p.as_vec4(), color, normal, edge }, p))
     }
 
+    /// Element `i`'s secondary colour and fog coordinate: from their arrays when enabled, else the current ones.
+    fn extra(&self, i: usize, cur: &CurrentAttrib) -> crate::pipeline::VertexExtra {
+        let secondary = self.secondary.as_ref().map_or(cur.secondary_color, |c| c.vec4(i, [0.0, 0.0, 0.0, 1.0]));
+        let fog = self.fog.as_ref().map_or(cur.fog_coord, |f| f.get(i, [0.0; 4])[0] as f32);
+        crate::pipeline::VertexExtra { secondary: secondary.truncate().extend(1.0), fog }
+    }
+
     /// The commands glArrayElement(i) issues: each enabled attribute, then glVertex (GL 1.5 §2.8).
     fn commands(&self, i: usize, out: &mut Vec<Command>) {
         if let Some(e) = &self.edge {
@@ -340,11 +347,15 @@ fn push_vertex(
     precision: crate::config::Precision,
     verts: &mut Vec<Vertex>,
     verts64: &mut Vec<DVec4>,
+    extras: Option<&mut Vec<crate::pipeline::VertexExtra>>,
 ) {
     let (v, p) = src.vertex(i, cur).expect("a vertex array");
     verts.push(v);
     if precision == crate::config::Precision::Double {
         verts64.push(p);
+    }
+    if let Some(x) = extras {
+        x.push(src.extra(i, cur));
     }
 }
 
@@ -624,8 +635,12 @@ impl<C: ColorStorage> Context<C> {
         }
         self.verts.clear();
         self.verts64.clear();
+        self.extras.clear();
+        self.keep_extras = self.state.fog.enabled || self.state.fog.color_sum;
+        let mut extras = self.keep_extras.then_some(&mut self.extras);
         for i in lo..=hi {
-            push_vertex(&src, i, &self.state.current, self.precision, &mut self.verts, &mut self.verts64);
+            let x = extras.as_deref_mut();
+            push_vertex(&src, i, &self.state.current, self.precision, &mut self.verts, &mut self.verts64, x);
         }
         self.draw(mode);
         self.start_batch();
@@ -784,10 +799,14 @@ impl<C: ColorStorage> Context<C> {
         let mut slot = std::collections::HashMap::with_capacity(part.len());
         self.verts.clear();
         self.verts64.clear();
+        self.extras.clear();
+        self.keep_extras = self.state.fog.enabled || self.state.fog.color_sum;
         self.elements.clear();
+        let mut extras = self.keep_extras.then_some(&mut self.extras);
         for &i in part {
             let n = *slot.entry(i).or_insert_with(|| {
-                push_vertex(&src, i as usize, &self.state.current, self.precision, &mut self.verts, &mut self.verts64);
+                let (cur, x) = (&self.state.current, extras.as_deref_mut());
+                push_vertex(&src, i as usize, cur, self.precision, &mut self.verts, &mut self.verts64, x);
                 self.verts.len() as u32 - 1
             });
             self.elements.push(n);

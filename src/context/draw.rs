@@ -117,9 +117,17 @@ impl<C: ColorStorage> Context<C> {
     pub(super) fn start_batch(&mut self) {
         self.verts.clear();
         self.verts64.clear();
+        self.reset_extras();
         self.events.clear();
         self.elements.clear();
         self.batch_materials = self.state.lighting.materials;
+    }
+
+    /// Empties the batch's `extras` and decides whether the batch records them: when GL_FOG or GL_COLOR_SUM is
+    /// on (the plan then reads them).
+    pub(super) fn reset_extras(&mut self) {
+        self.extras.clear();
+        self.keep_extras = self.state.fog.enabled || self.state.fog.color_sum;
     }
 
     pub(super) fn draw(&mut self, mode: Primitive) {
@@ -145,6 +153,7 @@ impl<C: ColorStorage> Context<C> {
                 mode,
                 verts: std::mem::replace(&mut self.verts, verts),
                 verts64: std::mem::take(&mut self.verts64),
+                extras: std::mem::take(&mut self.extras),
                 materials: self.batch_materials,
                 events: std::mem::take(&mut self.events),
                 indexed: !self.elements.is_empty() || self.lists.replaying(),
@@ -164,6 +173,7 @@ impl<C: ColorStorage> Context<C> {
             mode,
             verts: &self.verts,
             verts64: &self.verts64,
+            extras: &self.extras,
             materials: &self.batch_materials,
             events: &self.events,
             elements: &self.elements,
@@ -199,6 +209,9 @@ impl<C: ColorStorage> Context<C> {
         if self.precision == Precision::Double {
             self.verts64.push(object);
         }
+        if self.keep_extras {
+            self.extras.push(pipeline::VertexExtra { secondary: cur.secondary_color, fog: cur.fog_coord });
+        }
         if self.verts.len() >= BATCH && mode.independent() {
             self.draw(mode);
             self.start_batch();
@@ -217,6 +230,12 @@ impl<C: ColorStorage> Context<C> {
             self.verts.extend_from_slice(&rest[..n]);
             if self.precision == Precision::Double {
                 self.verts64.extend_from_slice(&rest64[..n]);
+            }
+            if self.keep_extras {
+                // A block holds no secondary colours or fog coordinates: its vertices take the current ones.
+                let cur = &self.state.current;
+                let x = pipeline::VertexExtra { secondary: cur.secondary_color, fog: cur.fog_coord };
+                self.extras.resize(self.verts.len(), x);
             }
             (rest, rest64) = (&rest[n..], &rest64[n..]);
             if independent && self.verts.len() >= BATCH {

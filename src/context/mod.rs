@@ -61,6 +61,11 @@ pub struct Context<C: ColorStorage = Vec<[u8; 4]>> {
     verts: Vec<Vertex>,
     /// The object positions of `verts` as given, in f64 (`Precision::Double` only; empty otherwise).
     verts64: Vec<DVec4>,
+    /// The batch's secondary colours and fog coordinates, recorded only when `keep_extras` (`Batch::extras`).
+    extras: Vec<pipeline::VertexExtra>,
+    /// Whether the open batch records `extras`: GL_FOG or GL_COLOR_SUM was on at its glBegin (neither can change
+    /// before its glEnd).
+    keep_extras: bool,
     precision: Precision,
     /// The materials at the first vertex of `verts`.
     batch_materials: [Material; 2],
@@ -221,6 +226,8 @@ impl<C: ColorStorage> Context<C> {
             begin: None,
             verts: Vec::new(),
             verts64: Vec::new(),
+            extras: Vec::new(),
+            keep_extras: false,
             precision: config.precision,
             batch_materials: [Material::default(); 2],
             events: Vec::new(),

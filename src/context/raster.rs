@@ -360,4 +360,44 @@ impl<C: ColorStorage> Context<C> {
             Ok(())
         })
     }
+
+    /// glFog: `pname` with its values `v` (four for GL_FOG_COLOR, else the first), as Mesa's `_mesa_Fogfv`: the
+    /// mode and the coordinate source are the value truncated to an enum, the colour is clamped to [0, 1].
+    ///
+    /// ```
+    /// # use softgl::enums::*;
+    /// # use softgl::{Context, ContextConfig, GlError, state::FogMode};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.fog(GL_FOG_MODE, [GL_LINEAR as f32, 0.0, 0.0, 0.0]).unwrap();
+    /// assert_eq!(ctx.state().fog.mode, FogMode::Linear);
+    /// assert_eq!(ctx.fog(GL_FOG_DENSITY, [-1.0; 4]), Err(GlError::InvalidValue));
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for an unknown pname, mode or source; GL_INVALID_VALUE for a negative density;
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn fog(&mut self, pname: u32, v: [f32; 4]) -> Result<(), GlError> {
+        self.command(dirty::FOG, |c| {
+            let f = &mut c.state.fog;
+            let as_enum = v[0] as i32 as u32;
+            match pname {
+                GL_FOG_MODE => f.mode = crate::state::FogMode::try_from(as_enum)?,
+                GL_FOG_DENSITY if v[0] < 0.0 => return Err(GlError::InvalidValue),
+                GL_FOG_DENSITY => f.density = v[0],
+                GL_FOG_START => f.start = v[0],
+                GL_FOG_END => f.end = v[0],
+                GL_FOG_INDEX => f.index = v[0],
+                GL_FOG_COLOR => f.color = Vec4::from_array(v.map(pipeline::saturate)),
+                GL_FOG_COORD_SRC => {
+                    f.coord_src_is_coord = match as_enum {
+                        GL_FOG_COORD => true,
+                        GL_FRAGMENT_DEPTH => false,
+                        _ => return Err(GlError::InvalidEnum),
+                    }
+                }
+                _ => return Err(GlError::InvalidEnum),
+            }
+            Ok(())
+        })
+    }
 }

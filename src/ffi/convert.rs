@@ -306,6 +306,20 @@ pub unsafe fn point_values<T: Copy + Default>(
     }
 }
 
+/// The values of glFog{f,i}v: four for GL_FOG_COLOR, one (then 0, 0, 0) otherwise.
+///
+/// # Safety
+/// `p` must be null or hold the pname's count of values.
+pub unsafe fn fog_values<T: Copy>(
+    pname: u32,
+    p: *const T,
+    conv: impl Fn(T, usize) -> f32,
+) -> Result<[f32; 4], GlError> {
+    let n = if pname == GL_FOG_COLOR { 4 } else { 1 };
+    // SAFETY: as the caller guarantees.
+    unsafe { read_params(Some(n), p, conv) }
+}
+
 /// Where row `row` of a 32-pixel-wide bitmap starts under `store` (GL 1.5 §3.6.4 for GL_BITMAP, as Mesa's
 /// `_mesa_image_address`): its byte offset and the bit offset of its first pixel.
 fn bitmap_row(store: &crate::state::PixelStore, row: usize) -> (usize, u32) {

@@ -2607,6 +2607,38 @@ pub unsafe extern "C" fn glPointParameteriv(pname: GLenum, params: *const GLint)
     submit::<false>(|| Ok(Command::PointParameter(point_pname(pname, true)?, unsafe { point_values(pname, params, |v| v as f32) }?)), |ctx| { let a0: &u32 = &(point_pname(pname, true)?); let a1: &[f32; 3] = &(unsafe { point_values(pname, params, |v| v as f32) }?); ctx.point_parameter(*a0, *a1) })
 }
 
+// ----- fog (GL 1.5 §3.10) ------------------------------------------------------------------------------------------
+
+/// glFogf: GL_FOG_MODE (GL_LINEAR, GL_EXP, GL_EXP2: the value truncated to an enum), GL_FOG_DENSITY (negative:
+/// GL_INVALID_VALUE), GL_FOG_START, GL_FOG_END, GL_FOG_INDEX, GL_FOG_COORD_SRC (GL_FOG_COORD or
+/// GL_FRAGMENT_DEPTH); like Mesa, GL_FOG_COLOR is accepted and sets (param, 0, 0, 0). Others: GL_INVALID_ENUM.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFog.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
+    submit::<false>(|| Ok(Command::Fog(pname, [param, 0.0, 0.0, 0.0])), |ctx| { let a0: &u32 = &(pname); let a1: &[f32; 4] = &([param, 0.0, 0.0, 0.0]); ctx.fog(*a0, *a1) })
+}
+
+/// glFogfv: `params` holds 4 values for GL_FOG_COLOR (clamped to [0, 1]), 1 otherwise.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFog.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
+    submit::<false>(|| Ok(Command::Fog(pname, unsafe { fog_values(pname, params, |v, _| v) }?)), |ctx| { let a0: &u32 = &(pname); let a1: &[f32; 4] = &(unsafe { fog_values(pname, params, |v, _| v) }?); ctx.fog(*a0, *a1) })
+}
+
+/// glFogi: as glFogf with the value converted to float (also for GL_FOG_COLOR, as Mesa).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFog.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
+    submit::<false>(|| Ok(Command::Fog(pname, [param as f32, 0.0, 0.0, 0.0])), |ctx| { let a0: &u32 = &(pname); let a1: &[f32; 4] = &([param as f32, 0.0, 0.0, 0.0]); ctx.fog(*a0, *a1) })
+}
+
+/// glFogiv: as glFogfv; the colour maps (2c+1)/(2³²−1), other values convert directly.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFog.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
+    submit::<false>(|| Ok(Command::Fog(pname, unsafe { fog_values(pname, params, int_param(pname == GL_FOG_COLOR)) }?)), |ctx| { let a0: &u32 = &(pname); let a1: &[f32; 4] = &(unsafe { fog_values(pname, params, int_param(pname == GL_FOG_COLOR)) }?); ctx.fog(*a0, *a1) })
+}
+
 // ----- attribute stacks (GL 1.5 §6.1.14) ---------------------------------------------------------------------------
 
 /// glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as

@@ -1,5 +1,9 @@
-//! Per-fragment operations (GL 1.5 §4.1): depth test, depth write, colour mask, and the conversion of colours to
-//! the 8-bit framebuffer.
+//! Per-fragment operations (GL 1.5 §4.1): colour sum and fog (§3.9, §3.10), depth test, depth write, colour mask,
+//! and the conversion of colours to the 8-bit framebuffer.
+//!
+//! Fog is computed per fragment, as Mesa's fragment shader does: the fog coordinate is interpolated (`FogSetup`),
+//! then the factor and the blend follow `FogPlan` in f32 with llvmpipe's fused multiply-adds; 2^x is the f64
+//! exp2 rounded to f32 (llvmpipe's polynomial approximation may differ from it by an ulp).
 //!
 //! Colour conversion is Mesa's: rint(clamp(c, 0, 1)·255) in f32, ties to even, NaN to 0. Depth is window z clamped
 //! to [0, 1], scaled to the buffer's range in f32 and rounded to nearest even, as llvmpipe stores it.
@@ -8,7 +12,7 @@ use super::saturate;
 use super::setup::{Extra, Setup};
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
 pub use crate::plan::fragment::{FragKey, FragState};
-use crate::state::CompareFunc;
+use crate::state::{CompareFunc, FogMode};
 use glam::Vec4;
 
 /// A horizontal band of the framebuffer, rows [j0, j1) in y-down terms, that one thread owns while it
@@ -86,43 +90,53 @@ pub fn kernel(key: FragKey) -> SpanFn {
     if key.smooth {
         return general;
     }
-    match (key.offset, key.stipple) {
-        (false, false) => by_depth::<false, false>(key.depth),
-        (true, false) => by_depth::<true, false>(key.depth),
-        (false, true) => by_depth::<false, true>(key.depth),
+    match (key.offset, key.stipple, key.fog) {
+        (false, false, None) => by_depth::<false, false, NO_FOG>(key.depth),
+        (true, false, None) => by_depth::<true, false, NO_FOG>(key.depth),
+        (false, true, None) => by_depth::<false, true, NO_FOG>(key.depth),
+        // Linear fog (depth cueing, the common fog) without offset or stipple.
+        (false, false, Some(FogMode::Linear)) => by_depth::<false, false, LINEAR_FOG>(key.depth),
         // The polygon stipple hands the offset to the draw module's per-vertex stage (`OffsetPlan::per_vertex`),
-        // so no plan has both: no kernel is compiled for them.
-        (true, true) => general,
+        // so no plan has both: no kernel is compiled for them. Exponential fog and fog with the offset or the
+        // stipple take the general kernel.
+        _ => general,
     }
 }
 
-/// The kernel for a depth comparison, with the polygon offset (`O`) and stipple (`S`) stages compiled in or out.
-fn by_depth<const O: bool, const S: bool>(depth: Option<CompareFunc>) -> SpanFn {
+/// `Fixed`'s fog parameter: no fog.
+const NO_FOG: u8 = 0;
+/// `Fixed`'s fog parameter: GL_LINEAR fog.
+const LINEAR_FOG: u8 = 1;
+
+/// The kernel for a depth comparison, with the polygon offset (`O`), stipple (`S`) and fog (`F`: `NO_FOG`,
+/// `LINEAR_FOG`) stages compiled in or out.
+fn by_depth<const O: bool, const S: bool, const F: u8>(depth: Option<CompareFunc>) -> SpanFn {
     use CompareFunc::*;
     match depth {
-        None => fast::<0, O, S>,
+        None => fast::<0, O, S, F>,
         Some(Never) => |_, _, _| {},
-        Some(Less) => fast::<GL_LESS, O, S>,
-        Some(Equal) => fast::<GL_EQUAL, O, S>,
-        Some(LessEqual) => fast::<GL_LEQUAL, O, S>,
-        Some(Greater) => fast::<GL_GREATER, O, S>,
-        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S>,
-        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S>,
-        Some(Always) => fast::<GL_ALWAYS, O, S>,
+        Some(Less) => fast::<GL_LESS, O, S, F>,
+        Some(Equal) => fast::<GL_EQUAL, O, S, F>,
+        Some(LessEqual) => fast::<GL_LEQUAL, O, S, F>,
+        Some(Greater) => fast::<GL_GREATER, O, S, F>,
+        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S, F>,
+        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S, F>,
+        Some(Always) => fast::<GL_ALWAYS, O, S, F>,
     }
 }
 
 /// The specialised kernel for the depth comparison `DEPTH` (its GLenum; 0: no test), with the polygon offset
-/// (`O`) and the polygon stipple (`S`) stages or without them.
-fn fast<const DEPTH: u32, const O: bool, const S: bool>(f: &FragState, fb: &mut Band, s: &Setup) {
-    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S>, f, fb, s })
+/// (`O`), the polygon stipple (`S`) and the fog (`F`) stages or without them.
+fn fast<const DEPTH: u32, const O: bool, const S: bool, const F: u8>(f: &FragState, fb: &mut Band, s: &Setup) {
+    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S, F>, f, fb, s })
 }
 
 /// The general kernel: the same stages over the same 8-lane arrays as the specialised kernels, reading every
 /// choice from the state at run time. It serves any fragment state; `tests/kernels.rs` checks that each
 /// specialised kernel gives the same bytes.
 pub fn general(f: &FragState, fb: &mut Band, s: &Setup) {
-    crate::simd::with_best_cpu(Span { depth: Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth), f, fb, s })
+    let depth = Runtime(f.depth.func, f.offset, f.stipple.is_some(), f.smooth, f.fog.map(|g| g.mode));
+    crate::simd::with_best_cpu(Span { depth, f, fb, s })
 }
 
 /// A kernel's depth comparison and optional stages: constants (`Fixed`) or the state's, read at run time
@@ -134,18 +148,20 @@ trait DepthTest: Copy {
     fn stipple(self) -> bool;
     /// Whether primitives may carry the coverage of a smooth point or line.
     fn coverage(self) -> bool;
+    /// The fog mode, when fog is on.
+    fn fog(self) -> Option<FogMode>;
     /// Whether the depth test runs.
     fn enabled(self) -> bool;
     /// Whether an incoming depth passes against the stored one.
     fn passes(self, z: u32, stored: u32) -> bool;
 }
 
-/// The comparison with GLenum `D` compiled in (0: no test), and whether the offset (`O`) and stipple (`S`) stages
-/// run.
+/// The comparison with GLenum `D` compiled in (0: no test), whether the offset (`O`) and stipple (`S`) stages
+/// run, and the fog (`F`).
 #[derive(Clone, Copy)]
-struct Fixed<const D: u32, const O: bool, const S: bool>;
+struct Fixed<const D: u32, const O: bool, const S: bool, const F: u8>;
 
-impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
+impl<const D: u32, const O: bool, const S: bool, const F: u8> DepthTest for Fixed<D, O, S, F> {
     #[inline(always)]
     fn offset(self) -> bool {
         O
@@ -157,6 +173,10 @@ impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
     #[inline(always)]
     fn coverage(self) -> bool {
         false
+    }
+    #[inline(always)]
+    fn fog(self) -> Option<FogMode> {
+        if F == LINEAR_FOG { Some(FogMode::Linear) } else { None }
     }
     #[inline(always)]
     fn enabled(self) -> bool {
@@ -176,9 +196,9 @@ impl<const D: u32, const O: bool, const S: bool> DepthTest for Fixed<D, O, S> {
     }
 }
 
-/// The state's comparison (None: no test), offset, stipple and coverage, read at run time.
+/// The state's comparison (None: no test), offset, stipple, coverage and fog, read at run time.
 #[derive(Clone, Copy)]
-struct Runtime(Option<CompareFunc>, bool, bool, bool);
+struct Runtime(Option<CompareFunc>, bool, bool, bool, Option<FogMode>);
 
 impl DepthTest for Runtime {
     #[inline(always)]
@@ -192,6 +212,10 @@ impl DepthTest for Runtime {
     #[inline(always)]
     fn coverage(self) -> bool {
         self.3
+    }
+    #[inline(always)]
+    fn fog(self) -> Option<FogMode> {
+        self.4
     }
     #[inline(always)]
     fn enabled(self) -> bool {
@@ -338,9 +362,11 @@ fn group<D: DepthTest>(
         }
     }
     if plan.color_write {
+        // Fog (GL 1.5 §3.10): the factor of each fragment, which `colors` applies after the colour sum.
+        let fog = fog_factors(d, plan, s, &fi, fj);
         let c = match s.extra.as_deref() {
             Some(Extra::Phong(ph)) => phong_colors(s, ph, &fi, fj),
-            _ => colors(s, &fi, fj, coverage.map(|_| &factor)),
+            _ => colors(s, &fi, fj, coverage.map(|_| &factor), fog.as_ref()),
         };
         // As for depth: whole vectors where the band has room.
         let m = if base + LANES <= fb.color.len() { LANES } else { n };
@@ -381,11 +407,59 @@ fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj:
     })
 }
 
-/// The packed RGBA (R in the low byte) of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and
-/// `unorm8`, lane by lane (plain loops over arrays, which the compiler turns into vector instructions), the alpha
-/// times `coverage` for a smooth point or line.
+/// The fog factors of `LANES` fragments and the fog colour, when the kernel has fog and the primitive its
+/// coordinate: f of `FogPlan` from c = |interpolated fog coordinate|.
 #[inline(always)]
-fn colors(s: &Setup, fi: &[f32; LANES], fj: f32, coverage: Option<&[f32; LANES]>) -> [u32; LANES] {
+fn fog_factors<D: DepthTest>(
+    d: D,
+    plan: &FragState,
+    s: &Setup,
+    fi: &[f32; LANES],
+    fj: f32,
+) -> Option<([f32; LANES], [f32; 3])> {
+    let mode = d.fog()?;
+    let (p, fs) = (plan.fog.as_ref()?, s.fog.as_deref()?);
+    let mut c = [0.0f32; LANES];
+    for k in 0..LANES {
+        c[k] = fs.at(fi[k], fj).abs();
+    }
+    let f = match mode {
+        FogMode::Linear => c.map(|c| saturate(c.mul_add(p.scale, p.bias))),
+        FogMode::Exp => c.map(|c| saturate(exp2(-(c * p.scale)))),
+        FogMode::Exp2 => c.map(|c| {
+            let t = c * p.scale;
+            saturate(exp2(-(t * t)))
+        }),
+    };
+    Some((f, p.color))
+}
+
+/// 2^x in f32: the f64 power rounded.
+#[inline(always)]
+fn exp2(x: f32) -> f32 {
+    (x as f64).exp2() as f32
+}
+
+/// Fog's blend of channel `ch` < 3 of `LANES` colours `v` with the fog colour: fma(f, c, (1 − f) · fog colour).
+#[inline(always)]
+fn fog_blend(v: &mut [f32; LANES], fog: &([f32; LANES], [f32; 3]), ch: usize) {
+    let (f, color) = fog;
+    for k in 0..LANES {
+        v[k] = f[k].mul_add(v[k], (1.0 - f[k]) * color[ch]);
+    }
+}
+
+/// The packed RGBA (R in the low byte) of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and
+/// `unorm8`, lane by lane (plain loops over arrays, which the compiler turns into vector instructions), the R, G,
+/// B blended with the `fog` colour by its factors, the alpha times `coverage` for a smooth point or line.
+#[inline(always)]
+fn colors(
+    s: &Setup,
+    fi: &[f32; LANES],
+    fj: f32,
+    coverage: Option<&[f32; LANES]>,
+    fog: Option<&([f32; LANES], [f32; 3])>,
+) -> [u32; LANES] {
     let mut w = [1.0f32; LANES];
     if let Some(p) = &s.oow {
         for k in 0..LANES {
@@ -416,6 +490,9 @@ fn colors(s: &Setup, fi: &[f32; LANES], fj: f32, coverage: Option<&[f32; LANES]>
             for k in 0..LANES {
                 v[k] *= f[k];
             }
+        }
+        if let (Some(f), true) = (fog, ch < 3) {
+            fog_blend(&mut v, f, ch);
         }
         for k in 0..LANES {
             out[k] |= (unorm8(v[k]) as u32) << (8 * ch);

@@ -31,7 +31,7 @@ use setup::{FlatColors, Setup};
 use sink::{PrimitiveSink, Rasterizer};
 use viewport::WindowVertex;
 
-pub use vertex::Vertex;
+pub use vertex::{Vertex, VertexExtra};
 
 /// Bits of sub-pixel precision of window coordinates (GL_SUBPIXEL_BITS), as llvmpipe.
 pub const SUBPIXEL_BITS: u32 = 8;
@@ -79,6 +79,9 @@ pub struct Batch<'a> {
     pub verts: &'a [Vertex],
     /// Their object positions in f64 (`Precision::Double`; empty otherwise).
     pub verts64: &'a [glam::DVec4],
+    /// Their secondary colours and fog coordinates, in batches begun under GL_FOG or GL_COLOR_SUM (empty
+    /// otherwise).
+    pub extras: &'a [VertexExtra],
     /// The [front, back] materials at the batch's first vertex.
     pub materials: &'a [Material; 2],
     /// glMaterial calls made between its vertices.
@@ -103,6 +106,8 @@ pub struct Queued {
     pub verts: Vec<Vertex>,
     /// Their positions in f64 (`Precision::Double`; empty otherwise).
     pub verts64: Vec<glam::DVec4>,
+    /// Their secondary colours and fog coordinates (`Batch::extras`).
+    pub extras: Vec<VertexExtra>,
     /// The [front, back] materials at the first vertex.
     pub materials: [Material; 2],
     /// glMaterial calls between its vertices.
@@ -128,6 +133,7 @@ pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
                 mode: q.mode,
                 verts: &q.verts,
                 verts64: &q.verts64,
+                extras: &q.extras,
                 materials: &q.materials,
                 events: &q.events,
                 elements: &q.elements,
@@ -336,7 +342,7 @@ impl crate::simd::Kernel for VertexChunk<'_, '_> {
     fn run(self) {
         let (plan, batch, start) = (self.plan, self.batch, self.start);
         let v = &batch.verts[start..start + self.out.len()];
-        transform::run_range(plan, v, batch.verts64, start, self.out);
+        transform::run_range(plan, v, batch.verts64, batch.extras, start, self.out);
         if let Some(lp) = &plan.lighting {
             lighting::run_range(lp, v, batch.verts64, start, batch.materials, batch.events, plan.phong, self.out);
         }
@@ -604,6 +610,7 @@ mod tests {
             mode: Primitive::Triangles,
             verts,
             verts64: &[],
+            extras: &[],
             materials: &state.lighting.materials,
             events: &[],
             elements: &[],

@@ -17,7 +17,7 @@
 
 use super::SUBPIXEL_BITS;
 use super::viewport::WindowVertex;
-use crate::plan::slots::{COLOR, EYE, NORMAL, SPEC};
+use crate::plan::slots::{COLOR, EYE, FOG, NORMAL, SPEC};
 use glam::Vec4;
 
 const ONE: i64 = 1 << SUBPIXEL_BITS;
@@ -80,6 +80,9 @@ pub struct Setup {
     /// What the fragments compute beyond the colour planes: per-pixel lighting, or the coverage of a smooth point
     /// or line. Boxed, as few primitives have it.
     pub extra: Option<Box<Extra>>,
+    /// The fog coordinate's planes under GL_FOG (`FragState::fog`). Boxed, so that fogless primitives pay a
+    /// pointer for it.
+    pub fog: Option<Box<FogSetup>>,
     /// The polygon offset added to each fragment's depth when the fragment state says so (`FragState::offset`;
     /// 0 for lines and points).
     pub z_offset: f32,
@@ -87,9 +90,43 @@ pub struct Setup {
     pub filled: bool,
 }
 
-// The record every primitive's setup writes and the bins keep: 280 bytes (no larger than before the offset, stipple
-// and coverage fields, which take the room `n_edges` gave up).
-const _: () = assert!(std::mem::size_of::<Setup>() == 280);
+// The record every primitive's setup writes and the bins keep: 288 bytes (280 before the fog's pointer; the offset,
+// stipple and coverage fields took the room `n_edges` gave up).
+const _: () = assert!(std::mem::size_of::<Setup>() == 288);
+
+/// The fog coordinate of a primitive's fragments (GL 1.5 §3.10), interpolated as llvmpipe interpolates a generic
+/// varying: perspective-correctly (coord·(1/w) and 1/w planes, c = plane · (1 / (1/w)) per fragment) unless the
+/// colours are interpolated affinely (GL_PERSPECTIVE_CORRECTION_HINT = GL_FASTEST), whatever the shade model.
+#[derive(Clone, Copy, Debug)]
+pub struct FogSetup {
+    /// The fog coordinate (times 1/w when perspective-correct).
+    pub coord: Plane,
+    /// 1/w, when perspective-correct.
+    pub oow: Option<Plane>,
+}
+
+impl FogSetup {
+    /// The interpolated fog coordinate at pixel (i, j).
+    #[inline(always)]
+    pub fn at(&self, i: f32, j: f32) -> f32 {
+        let c = self.coord.at(i, j);
+        match &self.oow {
+            Some(w) => c * (1.0 / w.at(i, j)),
+            None => c,
+        }
+    }
+}
+
+/// The fog planes of a primitive from a plane-fitting function over (value at v0, at v1…), slot `FOG`.
+fn fog_planes<const N: usize>(
+    v: [&WindowVertex; N],
+    perspective: bool,
+    plane: impl Fn([f32; N]) -> Plane,
+) -> Box<FogSetup> {
+    let w: [f32; N] = std::array::from_fn(|k| if perspective { v[k].oow } else { 1.0 });
+    let coord = plane(std::array::from_fn(|k| if perspective { v[k].attrs[FOG].x * w[k] } else { v[k].attrs[FOG].x }));
+    Box::new(FogSetup { coord, oow: perspective.then(|| plane(w)) })
+}
 
 /// What a primitive's fragments compute beyond the colour planes (`Setup::extra`).
 #[derive(Clone, Debug)]
@@ -396,6 +433,7 @@ pub fn triangle<'o>(
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
+    fog: bool,
     precise: bool,
     out: &'o mut Vec<Setup>,
 ) -> Option<&'o mut Setup> {
@@ -411,7 +449,9 @@ pub fn triangle<'o>(
     let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
     let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
     let z64 = precise.then(|| Plane64::through(v));
-    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, extra: None, z_offset: 0.0, filled: true });
+    let fog = fog.then(|| fog_planes(v, perspective, |a| tp.plane(a)));
+    let extra = None;
+    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, extra, fog, z_offset: 0.0, filled: true });
     out.last_mut()
 }
 
@@ -428,6 +468,7 @@ pub fn coverage_triangle(
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
+    fog: bool,
     precise: bool,
     out: &mut Vec<Setup>,
 ) {
@@ -435,7 +476,7 @@ pub fn coverage_triangle(
     if s.area == 0 {
         return;
     }
-    let Some(t) = triangle(&s, v, bounds, perspective, flat, separate, precise, out) else { return };
+    let Some(t) = triangle(&s, v, bounds, perspective, flat, separate, fog, precise, out) else { return };
     t.filled = false;
     // The planes in the vertex order `triangle` fitted them (v0 and v1 swapped for a clockwise triangle).
     let (v, tex) = if s.area < 0 { ([v[1], v[0], v[2]], [tex[1], tex[0], tex[2]]) } else { (v, tex) };
@@ -503,6 +544,7 @@ pub fn line(
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
+    fog: bool,
     precise: bool,
 ) -> Option<Setup> {
     let (x1, y1, x2, y2) = (a.window.x, a.window.y, b.window.x, b.window.y);
@@ -653,7 +695,8 @@ pub fn line(
         let (dadx, dady) = if x_major { (dz, 0.0) } else { (0.0, dz) };
         Plane64 { a00: a.z64 - dadx * x0 - dady * y0, dadx, dady }
     });
-    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, extra: None, z_offset: 0.0, filled: false })
+    let fog = fog.then(|| fog_planes([a, b], perspective, |v| plane(v[0], v[1])));
+    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, extra: None, fog, z_offset: 0.0, filled: false })
 }
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
@@ -663,6 +706,7 @@ pub fn point(
     size: f32,
     bounds: [i32; 4],
     separate: bool,
+    fog: bool,
     precise: bool,
     perspective: bool,
 ) -> Option<Setup> {
@@ -696,6 +740,7 @@ pub fn point(
         spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.attrs[SPEC][i] * w))),
         z64: precise.then_some(Plane64 { a00: v.z64, dadx: 0.0, dady: 0.0 }),
         extra: None,
+        fog: fog.then(|| fog_planes([v], perspective, |a| Plane::constant(a[0]))),
         z_offset: 0.0,
         filled: false,
     })
@@ -754,7 +799,7 @@ mod tests {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
         let mut out = Vec::new();
-        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false, &mut out).unwrap();
+        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false, false, &mut out).unwrap();
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
             let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);
@@ -773,10 +818,10 @@ mod tests {
     #[test]
     fn point_sizes_round_like_llvmpipe() {
         let v = wv(5.0, 5.0);
-        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, false, false).unwrap().bbox, [5, 4, 6, 5]);
-        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, false, false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, false, false, false).unwrap().bbox, [5, 4, 6, 5]);
+        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, false, false, false).unwrap().bbox, [4, 4, 6, 6]);
         // 2.5 rounds down to 2, 3 is odd-sized around the centre pixel.
-        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, false, false).unwrap().bbox, [4, 4, 6, 6]);
-        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, false, false).unwrap().bbox, [4, 3, 7, 6]);
+        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, false, false, false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, false, false, false).unwrap().bbox, [4, 3, 7, 6]);
     }
 }

@@ -94,10 +94,10 @@ fn triangle(
     flat: Option<FlatColors>,
     out: &mut Vec<Setup>,
 ) {
-    let (precise, separate) = (plan.precise.is_some(), plan.separate_specular);
+    let (precise, separate, fog) = (plan.precise.is_some(), plan.secondary, plan.fog.is_some());
     let v = q.map(|c| &c.0);
     let tex = q.map(|c| c.1);
-    setup::coverage_triangle(v, tex, kind, plan.bounds, plan.perspective, flat, separate, precise, out);
+    setup::coverage_triangle(v, tex, kind, plan.bounds, plan.perspective, flat, separate, fog, precise, out);
 }
 
 #[cfg(test)]

@@ -7,11 +7,11 @@
 
 use super::clip::ClipVertex;
 use super::saturate;
-use super::vertex::Vertex;
+use super::vertex::{Vertex, VertexExtra};
 use super::viewport::WindowVertex;
 use crate::config::Precision;
-use crate::plan::Plan;
-use crate::plan::slots::{BACK_COLOR, COLOR, POINT_SIZE, SLOTS};
+use crate::plan::slots::{BACK_COLOR, COLOR, FOG, POINT_SIZE, SLOTS, SPEC};
+use crate::plan::{FogSource, Plan};
 use glam::{DVec4, Mat4, Vec4};
 
 /// Clamps each component to [0, 1]; NaN becomes 0 (`max` drops NaN).
@@ -37,9 +37,17 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
 /// the clamped current colour as front and back colour (slots `COLOR` and `BACK_COLOR`, the others zero; lighting,
 /// when enabled, overwrites the colours), and the derived point size under distance attenuation (its eye z in f64
 /// under `Precision::Double`). With `Plan::precise`, also the clip position in f64, from `verts64` (the batch's
-/// positions as given) under `Precision::Double`.
+/// positions as given) under `Precision::Double`. Under GL_COLOR_SUM without lighting, the clamped secondary
+/// colour from `extras` in slot `SPEC`; under GL_FOG, the fog coordinate in slot `FOG` (`fog_coordinate`).
 #[inline(always)]
-pub fn run_range(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], start: usize, out: &mut [ClipVertex]) {
+pub fn run_range(
+    plan: &Plan,
+    verts: &[Vertex],
+    verts64: &[DVec4],
+    extras: &[VertexExtra],
+    start: usize,
+    out: &mut [ClipVertex],
+) {
     for (k, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
         let color = clamp_color(v.color);
         // The position as given under `Precision::Double`.
@@ -61,9 +69,39 @@ pub fn run_range(plan: &Plan, verts: &[Vertex], verts64: &[DVec4], start: usize,
             let size = object64.map_or_else(|| a.size(v.object), |o| a.size64(o));
             attrs[POINT_SIZE] = Vec4::new(size, 0.0, 0.0, 0.0);
         }
+        if plan.color_sum || plan.fog.is_some() {
+            let x = extras.get(start + k).copied().unwrap_or_default();
+            if plan.color_sum {
+                attrs[SPEC] = clamp_color(x.secondary.truncate().extend(0.0));
+            }
+            if let Some(src) = &plan.fog {
+                let object64 = object64.or_else(|| verts64.get(start + k).copied());
+                attrs[FOG] = Vec4::new(fog_coordinate(src, v.object, object64, x.fog), 0.0, 0.0, 0.0);
+            }
+        }
         let (window, oow, z64) = super::viewport::place(plan, clip, clip64);
         let code = super::clip::outcode_all(clip, &plan.user_clip);
         *o = ClipVertex { clip, clip64, win: WindowVertex { window, oow, attrs, z64 }, code };
+    }
+}
+
+/// The fog coordinate Mesa's fixed-function vertex program outputs: |eye z| for GL_FRAGMENT_DEPTH (eye z = row 2
+/// of the modelview · the position, summed x, y, z, w in f32, as for attenuated points; from the f64 row and
+/// position under `Precision::Double`), or the vertex's fog coordinate `coord` for GL_FOG_COORD.
+#[inline(always)]
+pub fn fog_coordinate(src: &FogSource, object: Vec4, object64: Option<DVec4>, coord: f32) -> f32 {
+    match src {
+        FogSource::Coord => coord,
+        FogSource::Depth { eye_z, eye_z64 } => {
+            let z = match object64 {
+                Some(o) => {
+                    let r = eye_z64.unwrap_or(eye_z.as_dvec4());
+                    (r.x * o.x + r.y * o.y + r.z * o.z + r.w * o.w) as f32
+                }
+                None => eye_z.x * object.x + eye_z.y * object.y + eye_z.z * object.z + eye_z.w * object.w,
+            };
+            z.abs()
+        }
     }
 }
 

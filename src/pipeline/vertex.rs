@@ -14,3 +14,19 @@ pub struct Vertex {
     /// The current edge flag (GL 1.5 §2.6.2): whether the polygon edge that starts here is a boundary edge.
     pub edge: bool,
 }
+
+/// The attributes a vertex carries only in batches begun while something reads them (GL_FOG, GL_COLOR_SUM), kept
+/// beside the batch's `Vertex` records (`Batch::extras`), so that a plain batch's records stay as small as before.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VertexExtra {
+    /// The current secondary colour (glSecondaryColor), unclamped.
+    pub secondary: Vec4,
+    /// The current fog coordinate (glFogCoord).
+    pub fog: f32,
+}
+
+impl Default for VertexExtra {
+    fn default() -> Self {
+        VertexExtra { secondary: Vec4::W, fog: 0.0 }
+    }
+}

@@ -1,8 +1,45 @@
 //! The fragment part of the plan (GL 1.5 §4.1): what the fragment stage does with a primitive's fragments, fixed
 //! when the primitive is drawn (depth test and write, colour mask, polygon offset and stipple of filled triangles,
-//! the coverage of smooth points and lines).
+//! the coverage of smooth points and lines, fog).
 
-use crate::state::CompareFunc;
+use crate::state::{CompareFunc, FogMode};
+
+/// The fog stage (GL 1.5 §3.10) as Mesa's fragment shader computes it from its optimized fog parameters
+/// (`STATE_FOG_PARAMS_OPTIMIZED`): with c = |interpolated fog coordinate|, linear f = sat(fma(c, scale, bias))
+/// (scale = −1/(end − start), or 1 when end = start; bias = end · −scale), exp f = sat(2^−(c · scale)) (scale =
+/// density · log₂e), exp2 f = sat(2^−(c · scale)²) (scale = density / √ln 2); then each of R, G, B becomes
+/// fma(f, colour, (1 − f) · fog colour). Alpha is left alone.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FogPlan {
+    /// GL_FOG_MODE.
+    pub mode: FogMode,
+    /// The factor's scale (see the type).
+    pub scale: f32,
+    /// The linear factor's bias.
+    pub bias: f32,
+    /// GL_FOG_COLOR's R, G, B, clamped.
+    pub color: [f32; 3],
+}
+
+impl FogPlan {
+    /// The plan for glFog's state: `mode`, `density`, `start`, `end` and the clamped `color`.
+    ///
+    /// ```
+    /// # use softgl::plan::FogPlan;
+    /// # use softgl::state::FogMode;
+    /// let f = FogPlan::new(FogMode::Linear, 1.0, 2.0, 6.0, [0.5; 3]);
+    /// assert_eq!((f.scale, f.bias), (-0.25, 1.5)); // f = (6 − c) / 4
+    /// ```
+    pub fn new(mode: FogMode, density: f32, start: f32, end: f32, color: [f32; 3]) -> FogPlan {
+        let linear = if end == start { 1.0 } else { -1.0 / (end - start) };
+        let scale = match mode {
+            FogMode::Linear => linear,
+            FogMode::Exp => (density as f64 * std::f64::consts::LOG2_E) as f32,
+            FogMode::Exp2 => (density as f64 * 1.201_122_408_786_449_8) as f32,
+        };
+        FogPlan { mode, scale, bias: end * -linear, color }
+    }
+}
 
 /// The depth stage: what the fragment stage does with depth.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -17,7 +54,7 @@ pub struct DepthPlan {
 }
 
 /// What the fragment stage does with a primitive's fragments: the per-fragment state in force when it was drawn.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FragState {
     /// Depth test and write.
     pub depth: DepthPlan,
@@ -33,6 +70,8 @@ pub struct FragState {
     pub stipple: Option<[u32; 32]>,
     /// Points or lines are smooth: primitives may carry a coverage stage (`setup::Extra::Coverage`).
     pub smooth: bool,
+    /// Fog (GL_FOG): primitives carry the fog coordinate's plane (`Setup::fog`). None when disabled.
+    pub fog: Option<FogPlan>,
 }
 
 impl FragState {
@@ -48,11 +87,19 @@ impl FragState {
     ///     offset: false,
     ///     stipple: None,
     ///     smooth: false,
+    ///     fog: None,
     /// };
-    /// assert_eq!(f.key(), FragKey { depth: Some(CompareFunc::Less), offset: false, stipple: false, smooth: false });
+    /// let key = FragKey { depth: Some(CompareFunc::Less), offset: false, stipple: false, smooth: false, fog: None };
+    /// assert_eq!(f.key(), key);
     /// ```
     pub fn key(&self) -> FragKey {
-        FragKey { depth: self.depth.func, offset: self.offset, stipple: self.stipple.is_some(), smooth: self.smooth }
+        FragKey {
+            depth: self.depth.func,
+            offset: self.offset,
+            stipple: self.stipple.is_some(),
+            smooth: self.smooth,
+            fog: self.fog.map(|f| f.mode),
+        }
     }
 }
 
@@ -70,4 +117,6 @@ pub struct FragKey {
     pub stipple: bool,
     /// Smooth points or lines: fragments may take a coverage (kernels: the general one).
     pub smooth: bool,
+    /// The fog mode (None: no fog).
+    pub fog: Option<FogMode>,
 }

@@ -11,7 +11,7 @@ pub mod slots;
 pub use crate::state::Dirty;
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 use crate::state::{MAX_CLIP_PLANES, MAX_POINT_LINE_SIZE};
-pub use fragment::{DepthPlan, FragKey, FragState};
+pub use fragment::{DepthPlan, FogPlan, FragKey, FragState};
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use lighting::LightPlan;
 pub use slots::Slots;
@@ -246,9 +246,43 @@ pub struct Plan {
     /// Line stipple, when enabled.
     pub line_stipple: Option<LineStipple>,
     /// The attribute slots the batch's vertices carry through clipping, the viewport and setup (`slots`): the
-    /// colour, the secondary colour when separate, the back colours for two-sided lighting, eye position and
-    /// normal for per-pixel lighting.
+    /// colour, the secondary colour when separate, the back colours for two-sided lighting, the fog coordinate,
+    /// eye position and normal for per-pixel lighting.
     pub slots: Slots,
+    /// GL_COLOR_SUM without lighting: the vertex stage puts the clamped current secondary colour (the batch's
+    /// `VertexExtra::secondary`) in slot `SPEC`.
+    pub color_sum: bool,
+    /// Primitives carry the secondary colour's planes and add it per fragment: `separate_specular` or
+    /// `color_sum`.
+    pub secondary: bool,
+    /// GL_FOG: how the vertex stage forms each vertex's fog coordinate (slot `FOG`).
+    pub fog: Option<FogSource>,
+}
+
+/// Where a vertex's fog coordinate comes from (GL_FOG_COORD_SRC), as Mesa's fixed-function vertex program
+/// (`build_fog`, fog distance mode GL_EYE_PLANE_ABSOLUTE_NV) forms it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FogSource {
+    /// GL_FRAGMENT_DEPTH: |eye z|, eye z = `eye_z` · object summed x, y, z, w in f32 (row 2 of the modelview; in
+    /// f64 from the f64 row and position under `Precision::Double`).
+    Depth {
+        /// Row 2 of the modelview.
+        eye_z: Vec4,
+        /// The same row of the f64 modelview, under `Precision::Double`.
+        eye_z64: Option<DVec4>,
+    },
+    /// GL_FOG_COORD: the vertex's glFogCoord (`VertexExtra::fog`), as given.
+    Coord,
+}
+
+/// The fog coordinate's source for the state's GL_FOG_COORD_SRC and modelview.
+fn fog_source(state: &State) -> FogSource {
+    let m = &state.matrices;
+    if state.fog.coord_src_is_coord {
+        FogSource::Coord
+    } else {
+        FogSource::Depth { eye_z: m.modelview.top().row(2), eye_z64: m.modelview.top64().map(|t| t.row(2)) }
+    }
 }
 
 /// The enabled user clip planes in clip coordinates: eye plane × P⁻¹, with Mesa's f32 inverse
@@ -303,6 +337,7 @@ impl Plan {
                 offset: false,
                 stipple: None,
                 smooth: false,
+                fog: None,
             },
             point_size: 1.0,
             point_attenuation: None,
@@ -316,7 +351,10 @@ impl Plan {
             draw_pipeline: false,
             offset: None,
             line_stipple: None,
-            slots: Slots::new(false, false, false, false),
+            slots: Slots::new(false, false, false, false, false),
+            color_sum: false,
+            secondary: false,
+            fog: None,
         };
         p.update(Dirty::ALL, state, fb);
         p
@@ -429,7 +467,11 @@ impl Plan {
                 max: if pt.size_max <= MAX_POINT_LINE_SIZE { pt.size_max } else { MAX_POINT_LINE_SIZE },
             });
             let attenuated = self.point_attenuation.is_some();
-            self.slots = Slots::new(self.separate_specular, self.two_side, self.phong, attenuated);
+            self.color_sum = state.fog.color_sum && lighting.is_none();
+            self.secondary = self.separate_specular || self.color_sum;
+            self.fog = state.fog.enabled.then(|| fog_source(state));
+            let fog = self.fog.is_some();
+            self.slots = Slots::new(self.secondary, self.two_side, fog, self.phong, attenuated);
             self.ccw_is_front = state.polygon.front_face == FrontFace::CounterClockwise;
             self.polygon_mode = state.polygon.polygon_mode;
             self.flat = state.lighting.shade_model == ShadeModel::Flat;
@@ -454,6 +496,9 @@ impl Plan {
             a.eye_z = m.modelview.top().row(2);
             a.eye_z64 = m.modelview.top64().map(|t| t.row(2));
         }
+        if dirty.any(Dirty::TRANSFORM) && !dirty.any(Dirty::RASTER | Dirty::LIGHTING) && self.fog.is_some() {
+            self.fog = Some(fog_source(state));
+        }
         if dirty.any(Dirty::FRAGMENT | Dirty::RASTER) {
             let depth_on = state.depth.test && fb.depth_bits() > 0;
             // The polygon stipple in y-down rows: row j takes GL row (FBH − 1 − j) mod 32, as Mesa's state tracker
@@ -475,6 +520,10 @@ impl Plan {
                 offset: self.offset.is_some_and(|o| o.modes[0] && !o.per_vertex),
                 stipple,
                 smooth: state.point.smooth || state.line.smooth,
+                fog: state.fog.enabled.then(|| {
+                    let f = &state.fog;
+                    FogPlan::new(f.mode, f.density, f.start, f.end, f.color.truncate().to_array())
+                }),
             };
         }
     }

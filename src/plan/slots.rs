@@ -4,37 +4,42 @@
 //! setup fits planes to the slots by index instead of naming each attribute.
 //!
 //! The indices are ordered so that every layout is a prefix `0..live`: the colour alone (no lighting), the
-//! secondary colour after it (separate specular), the back colours after those (two-sided lighting), Phong's eye
-//! position and normal, and last the point size of distance-attenuated points (glPointParameter), which is only
-//! computed and carried when the attenuation is not the default. Texture coordinates of N units, the secondary
-//! colour of glSecondaryColor and the fog coordinate will be further slots.
+//! secondary colour after it (separate specular, or glSecondaryColor's under GL_COLOR_SUM without lighting), the
+//! back colours after those (two-sided lighting), the fog coordinate (GL_FOG), Phong's eye position and normal,
+//! and last the point size of distance-attenuated points (glPointParameter), which is only computed and carried
+//! when the attenuation is not the default. Texture coordinates of N units will be further slots.
 
 /// How many slots a vertex has room for.
-pub const SLOTS: usize = 7;
+pub const SLOTS: usize = 8;
 
 /// Front primary colour (GL 1.5 §2.14: the lit colour, or the current colour without lighting), clamped to
 /// [0, 1] (§2.14.6).
 pub const COLOR: usize = 0;
-/// Front secondary colour (§2.14.1, GL_SEPARATE_SPECULAR_COLOR: the specular term; alpha 0), clamped.
+/// Front secondary colour (§2.14.1, GL_SEPARATE_SPECULAR_COLOR: the specular term; alpha 0; without lighting,
+/// under GL_COLOR_SUM: the current secondary colour, §2.7), clamped.
 pub const SPEC: usize = 1;
 /// Back primary colour (two-sided lighting, §2.14.1; else the front one).
 pub const BACK_COLOR: usize = 2;
 /// Back secondary colour.
 pub const BACK_SPEC: usize = 3;
+/// The fog coordinate (x; y, z, w = 0) under GL_FOG (§3.10): as Mesa's fixed-function vertex program writes it,
+/// |eye z| for GL_FRAGMENT_DEPTH, or the vertex's glFogCoord for GL_FOG_COORD.
+pub const FOG: usize = 4;
 /// Eye-space position (x, y, z; w = 0), for per-pixel lighting (GL_PHONG_WIN).
-pub const EYE: usize = 4;
+pub const EYE: usize = 5;
 /// Eye-space normal (x, y, z; w = 0) as lighting uses it (§2.14.1: M⁻ᵀ, rescaled, normalized), for GL_PHONG_WIN.
-pub const NORMAL: usize = 5;
+pub const NORMAL: usize = 6;
 /// The derived point size (x; y, z, w = 0) of GL 1.4 §3.3's distance attenuation, computed per vertex (and
 /// interpolated by the clipper for the vertices it makes, which GL_POINT polygon mode draws as points).
-pub const POINT_SIZE: usize = 6;
+pub const POINT_SIZE: usize = 7;
 
 /// The slots that depend on the face drawn: front slot `s < FACED` has its back counterpart at `s + FACED`
 /// (`WindowVertex::back` swaps them in).
 pub const FACED: usize = 2;
 
 // The back slots follow the front ones at `FACED`, and every slot fits.
-const _: () = assert!(BACK_COLOR == COLOR + FACED && BACK_SPEC == SPEC + FACED && POINT_SIZE < SLOTS);
+const _: () =
+    assert!(BACK_COLOR == COLOR + FACED && BACK_SPEC == SPEC + FACED && FOG > BACK_SPEC && POINT_SIZE < SLOTS);
 
 /// Which slots a batch carries: `0..live`. Slots past it hold values no stage reads.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,13 +50,15 @@ pub struct Slots {
 
 impl Slots {
     /// The layout for a batch: the colour always; the secondary colour when it is `separate` (lit with
-    /// GL_SEPARATE_SPECULAR_COLOR); the back colours for `two_side`d lighting; eye position and normal for
-    /// `phong`; the point size for `attenuated` points.
-    pub fn new(separate: bool, two_side: bool, phong: bool, attenuated: bool) -> Slots {
+    /// GL_SEPARATE_SPECULAR_COLOR, or GL_COLOR_SUM without lighting); the back colours for `two_side`d lighting;
+    /// the fog coordinate under `fog`; eye position and normal for `phong`; the point size for `attenuated` points.
+    pub fn new(separate: bool, two_side: bool, fog: bool, phong: bool, attenuated: bool) -> Slots {
         let live = if attenuated {
             POINT_SIZE + 1
         } else if phong {
             NORMAL + 1
+        } else if fog {
+            FOG + 1
         } else if two_side {
             BACK_SPEC + 1
         } else if separate {
@@ -69,12 +76,13 @@ mod tests {
 
     #[test]
     fn layouts_are_prefixes_that_hold_what_they_need() {
-        assert_eq!(Slots::new(false, false, false, false).live, 1);
-        assert_eq!(Slots::new(true, false, false, false).live, 2);
+        assert_eq!(Slots::new(false, false, false, false, false).live, 1);
+        assert_eq!(Slots::new(true, false, false, false, false).live, 2);
         for sep in [false, true] {
-            assert_eq!(Slots::new(sep, true, false, false).live, 4);
-            assert!(Slots::new(sep, false, true, false).live > NORMAL);
-            assert!(Slots::new(sep, true, true, true).live > POINT_SIZE);
+            assert_eq!(Slots::new(sep, true, false, false, false).live, 4);
+            assert_eq!(Slots::new(sep, true, true, false, false).live, FOG + 1);
+            assert!(Slots::new(sep, false, false, true, false).live > NORMAL);
+            assert!(Slots::new(sep, true, true, true, true).live > POINT_SIZE);
         }
     }
 }

@@ -145,6 +145,7 @@ server_groups! {
     GL_STENCIL_BUFFER_BIT => stencil: StencilAttrib,
     GL_ACCUM_BUFFER_BIT => accum: AccumAttrib,
     GL_PIXEL_MODE_BIT => pixel_mode: PixelModeAttrib,
+    GL_FOG_BIT => fog: FogAttrib,
 }
 
 /// One entry of the client attribute stack: the mask given to glPushClientAttrib and the client groups it names.
@@ -212,7 +213,13 @@ impl State {
     pub fn pop_attrib(&mut self) -> Result<(), GlError> {
         let saved = self.attrib_stack.pop().ok_or(GlError::StackUnderflow)?;
         let retrack = saved.mask & (GL_CURRENT_BIT | GL_LIGHTING_BIT | GL_ENABLE_BIT) != 0;
+        // Mesa 22.3 restores GL_COLOR_SUM with GL_ENABLE_BIT only, not with GL_FOG_BIT.
+        let color_sum = self.fog.color_sum;
+        let keep_color_sum = saved.mask & (GL_FOG_BIT | GL_ENABLE_BIT) == GL_FOG_BIT;
         saved.restore(self);
+        if keep_color_sum {
+            self.fog.color_sum = color_sum;
+        }
         if retrack {
             self.track_color_material();
         }

@@ -436,6 +436,10 @@ capabilities! {
         AutoNormal = GL_AUTO_NORMAL => s.eval.auto_normal, NONE;
         /// GL_STENCIL_TEST (stencil group; stored, not yet applied to fragments)
         StencilTest = GL_STENCIL_TEST => s.stencil.test, FRAGMENT;
+        /// GL_FOG (fog group)
+        Fog = GL_FOG => s.fog.enabled, RASTER;
+        /// GL_COLOR_SUM (fog group; saved by GL_ENABLE_BIT only, as Mesa)
+        ColorSum = GL_COLOR_SUM => s.fog.color_sum, RASTER;
     }
     indexed {
         /// GL_LIGHT0 + i, i < GL_MAX_LIGHTS (lighting group)
@@ -1121,6 +1125,8 @@ pub struct State {
     pub accum: AccumAttrib,
     /// GL_PIXEL_MODE_BIT.
     pub pixel_mode: PixelModeAttrib,
+    /// GL_FOG_BIT.
+    pub fog: FogAttrib,
     /// The evaluator maps of glMap1 and glMap2 (no group).
     pub eval_maps: EvalMaps,
     /// GL_CLIENT_PIXEL_STORE_BIT (client).
@@ -1166,6 +1172,7 @@ impl State {
             stencil: StencilAttrib::default(),
             accum: AccumAttrib::default(),
             pixel_mode: PixelModeAttrib::default(),
+            fog: FogAttrib::default(),
             eval_maps: EvalMaps::default(),
             pixel_store: PixelStoreAttrib::default(),
             arrays: arrays::ClientArrays::default(),
@@ -1228,6 +1235,85 @@ impl State {
         let l = &mut self.lighting;
         if l.color_material.enabled {
             l.color_material.track(self.current.color, &mut l.materials);
+        }
+    }
+}
+
+/// GL_FOG_MODE (glFog): the fog factor's equation (GL 1.5 §3.10).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FogMode {
+    /// GL_LINEAR: f = (end − c) / (end − start).
+    Linear,
+    /// GL_EXP: f = exp(−density · c).
+    Exp,
+    /// GL_EXP2: f = exp(−(density · c)²).
+    Exp2,
+}
+
+impl TryFrom<u32> for FogMode {
+    type Error = crate::GlError;
+    fn try_from(v: u32) -> Result<Self, Self::Error> {
+        match v {
+            GL_LINEAR => Ok(FogMode::Linear),
+            GL_EXP => Ok(FogMode::Exp),
+            GL_EXP2 => Ok(FogMode::Exp2),
+            _ => Err(crate::GlError::InvalidEnum),
+        }
+    }
+}
+
+impl From<FogMode> for u32 {
+    fn from(m: FogMode) -> u32 {
+        match m {
+            FogMode::Linear => GL_LINEAR,
+            FogMode::Exp => GL_EXP,
+            FogMode::Exp2 => GL_EXP2,
+        }
+    }
+}
+
+/// The fog group (GL_FOG_BIT, GL 1.5 table 6.9): glFog's parameters, GL_FOG and GL_COLOR_SUM.
+///
+/// ```
+/// # use softgl::state::{FogAttrib, FogMode};
+/// let f = FogAttrib::default();
+/// assert_eq!((f.mode, f.density, f.start, f.end, f.coord_src_is_coord), (FogMode::Exp, 1.0, 0.0, 1.0, false));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FogAttrib {
+    /// GL_FOG.
+    pub enabled: bool,
+    /// GL_COLOR_SUM (GL 1.4 §3.9): the secondary colour is added when lighting is off. Saved by GL_ENABLE_BIT;
+    /// Mesa 22.3's glPopAttrib(GL_FOG_BIT) leaves it as it is (`State::pop_attrib`).
+    pub color_sum: bool,
+    /// GL_FOG_MODE.
+    pub mode: FogMode,
+    /// GL_FOG_DENSITY, ≥ 0.
+    pub density: f32,
+    /// GL_FOG_START.
+    pub start: f32,
+    /// GL_FOG_END.
+    pub end: f32,
+    /// GL_FOG_COLOR, clamped to [0, 1] as Mesa stores it (and as glGet returns it).
+    pub color: Vec4,
+    /// GL_FOG_INDEX.
+    pub index: f32,
+    /// GL_FOG_COORD_SRC is GL_FOG_COORD (else GL_FRAGMENT_DEPTH: the eye-space |z|).
+    pub coord_src_is_coord: bool,
+}
+
+impl Default for FogAttrib {
+    fn default() -> Self {
+        FogAttrib {
+            enabled: false,
+            color_sum: false,
+            mode: FogMode::Exp,
+            density: 1.0,
+            start: 0.0,
+            end: 1.0,
+            color: Vec4::ZERO,
+            index: 0.0,
+            coord_src_is_coord: false,
         }
     }
 }

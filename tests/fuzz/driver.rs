@@ -1313,6 +1313,10 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glPointParameterfv", begin: false, call: glPointParameterfv },
     EntryPoint { name: "glPointParameteri", begin: false, call: glPointParameteri },
     EntryPoint { name: "glPointParameteriv", begin: false, call: glPointParameteriv },
+    EntryPoint { name: "glFogf", begin: false, call: glFogf },
+    EntryPoint { name: "glFogfv", begin: false, call: glFogfv },
+    EntryPoint { name: "glFogi", begin: false, call: glFogi },
+    EntryPoint { name: "glFogiv", begin: false, call: glFogiv },
     EntryPoint { name: "glPushAttrib", begin: false, call: glPushAttrib },
     EntryPoint { name: "glPopAttrib", begin: false, call: glPopAttrib },
     EntryPoint { name: "glPushClientAttrib", begin: false, call: glPushClientAttrib },
@@ -5870,6 +5874,66 @@ pub fn glPointParameteriv(fz: &mut Fuzz) {
         let args = || format!("pname={:?}, params={:?}", pname, params.describe());
         let r = fz.call("glPointParameteriv", &args, || unsafe { softgl::ffi::gl::glPointParameteriv(pname, params_ptr) });
         fz.check("glPointParameteriv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLfloat = fz.gl_float();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glFogf", &args, || unsafe { softgl::ffi::gl::glFogf(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLfloat;
+        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
+        let r = fz.call("glFogfv", &args, || unsafe { softgl::ffi::gl::glFogfv(pname, params_ptr) });
+        fz.check("glFogfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogi(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLint = fz.gl_int();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glFogi", &args, || unsafe { softgl::ffi::gl::glFogi(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogiv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLint;
+        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
+        let r = fz.call("glFogiv", &args, || unsafe { softgl::ffi::gl::glFogiv(pname, params_ptr) });
+        fz.check("glFogiv", "params", &params, &args);
         let _ = r;
         return;
     }
