@@ -408,7 +408,7 @@ fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj:
 }
 
 /// The fog factors of `LANES` fragments and the fog colour, when the kernel has fog and the primitive its
-/// coordinate: f of `FogPlan` from c = |interpolated fog coordinate|.
+/// coordinate: f of `FogPlan` from c = the interpolated fog coordinate (≥ 0: the vertex stage wrote |c|).
 #[inline(always)]
 fn fog_factors<D: DepthTest>(
     d: D,
@@ -421,7 +421,7 @@ fn fog_factors<D: DepthTest>(
     let (p, fs) = (plan.fog.as_ref()?, s.fog.as_deref()?);
     let mut c = [0.0f32; LANES];
     for k in 0..LANES {
-        c[k] = fs.at(fi[k], fj).abs();
+        c[k] = fs.at(fi[k], fj);
     }
     let f = match mode {
         FogMode::Linear => c.map(|c| saturate(c.mul_add(p.scale, p.bias))),

@@ -87,11 +87,13 @@ pub fn run_range(
 
 /// The fog coordinate Mesa's fixed-function vertex program outputs: |eye z| for GL_FRAGMENT_DEPTH (eye z = row 2
 /// of the modelview · the position, summed x, y, z, w in f32, as for attenuated points; from the f64 row and
-/// position under `Precision::Double`), or the vertex's fog coordinate `coord` for GL_FOG_COORD.
+/// position under `Precision::Double`), or |`coord`|, the vertex's fog coordinate, for GL_FOG_COORD.
 #[inline(always)]
 pub fn fog_coordinate(src: &FogSource, object: Vec4, object64: Option<DVec4>, coord: f32) -> f32 {
     match src {
-        FogSource::Coord => coord,
+        // Mesa takes the absolute value per vertex for this source too (c_tests/fog_coord.c: a strip whose
+        // coordinates change sign has no clear band where they cross 0).
+        FogSource::Coord => coord.abs(),
         FogSource::Depth { eye_z, eye_z64 } => {
             let z = match object64 {
                 Some(o) => {

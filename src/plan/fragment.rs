@@ -5,7 +5,7 @@
 use crate::state::{CompareFunc, FogMode};
 
 /// The fog stage (GL 1.5 §3.10) as Mesa's fragment shader computes it from its optimized fog parameters
-/// (`STATE_FOG_PARAMS_OPTIMIZED`): with c = |interpolated fog coordinate|, linear f = sat(fma(c, scale, bias))
+/// (`STATE_FOG_PARAMS_OPTIMIZED`): with c the interpolated fog coordinate (|c| per vertex), linear f = sat(fma(c, scale, bias))
 /// (scale = −1/(end − start), or 1 when end = start; bias = end · −scale), exp f = sat(2^−(c · scale)) (scale =
 /// density · log₂e), exp2 f = sat(2^−(c · scale)²) (scale = density / √ln 2); then each of R, G, B becomes
 /// fma(f, colour, (1 − f) · fog colour). Alpha is left alone.

@@ -271,7 +271,7 @@ pub enum FogSource {
         /// The same row of the f64 modelview, under `Precision::Double`.
         eye_z64: Option<DVec4>,
     },
-    /// GL_FOG_COORD: the vertex's glFogCoord (`VertexExtra::fog`), as given.
+    /// GL_FOG_COORD: |the vertex's glFogCoord| (`VertexExtra::fog`).
     Coord,
 }
 

@@ -3,7 +3,7 @@
 //! is the mask and the saved group structs.
 //!
 //! Choices where the spec leaves room, checked against Mesa's `main/attrib.c` and the installed OSMesa:
-//! * Every bit is accepted, also those of groups softgl has no state for yet (fog, texture, ...), which
+//! * Every bit is accepted, also those of groups softgl has no state for yet (texture, ...), which
 //!   save nothing; so are unknown bits, and a mask of 0 still pushes an entry (Mesa pushes a dummy node).
 //! * GL_ENABLE_BIT saves the flag of every capability in the table (`Capability::all`), gathered from the groups
 //!   as Mesa's `gl_enable_attrib` gathers them.
@@ -213,13 +213,12 @@ impl State {
     pub fn pop_attrib(&mut self) -> Result<(), GlError> {
         let saved = self.attrib_stack.pop().ok_or(GlError::StackUnderflow)?;
         let retrack = saved.mask & (GL_CURRENT_BIT | GL_LIGHTING_BIT | GL_ENABLE_BIT) != 0;
-        // Mesa 22.3 restores GL_COLOR_SUM with GL_ENABLE_BIT only, not with GL_FOG_BIT.
-        let color_sum = self.fog.color_sum;
-        let keep_color_sum = saved.mask & (GL_FOG_BIT | GL_ENABLE_BIT) == GL_FOG_BIT;
+        // Mesa 22.3 restores GL_COLOR_SUM with neither GL_FOG_BIT nor GL_ENABLE_BIT, nor GL_FOG_COORD_SRC with
+        // GL_FOG_BIT (c_tests/fog_state.c): those two stay as they are.
+        let (color_sum, coord_src) = (self.fog.color_sum, self.fog.coord_src_is_coord);
         saved.restore(self);
-        if keep_color_sum {
-            self.fog.color_sum = color_sum;
-        }
+        self.fog.color_sum = color_sum;
+        self.fog.coord_src_is_coord = coord_src;
         if retrack {
             self.track_color_material();
         }

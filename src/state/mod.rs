@@ -438,7 +438,7 @@ capabilities! {
         StencilTest = GL_STENCIL_TEST => s.stencil.test, FRAGMENT;
         /// GL_FOG (fog group)
         Fog = GL_FOG => s.fog.enabled, RASTER;
-        /// GL_COLOR_SUM (fog group; saved by GL_ENABLE_BIT only, as Mesa)
+        /// GL_COLOR_SUM (fog group; glPopAttrib leaves it as it is, as Mesa 22.3)
         ColorSum = GL_COLOR_SUM => s.fog.color_sum, RASTER;
     }
     indexed {
@@ -1283,8 +1283,8 @@ impl From<FogMode> for u32 {
 pub struct FogAttrib {
     /// GL_FOG.
     pub enabled: bool,
-    /// GL_COLOR_SUM (GL 1.4 §3.9): the secondary colour is added when lighting is off. Saved by GL_ENABLE_BIT;
-    /// Mesa 22.3's glPopAttrib(GL_FOG_BIT) leaves it as it is (`State::pop_attrib`).
+    /// GL_COLOR_SUM (GL 1.4 §3.9): the secondary colour is added when lighting is off. Mesa 22.3's glPopAttrib
+    /// leaves it as it is, for GL_FOG_BIT and GL_ENABLE_BIT alike (`State::pop_attrib`).
     pub color_sum: bool,
     /// GL_FOG_MODE.
     pub mode: FogMode,
@@ -1298,7 +1298,8 @@ pub struct FogAttrib {
     pub color: Vec4,
     /// GL_FOG_INDEX.
     pub index: f32,
-    /// GL_FOG_COORD_SRC is GL_FOG_COORD (else GL_FRAGMENT_DEPTH: the eye-space |z|).
+    /// GL_FOG_COORD_SRC is GL_FOG_COORD (else GL_FRAGMENT_DEPTH: the eye-space |z|). Not restored by
+    /// glPopAttrib(GL_FOG_BIT), as Mesa 22.3.
     pub coord_src_is_coord: bool,
 }
 
