@@ -375,9 +375,11 @@ mod tests {
             Capability::PolygonStipple,
             Capability::PolygonOffsetFill,
             Capability::StencilTest,
+            Capability::Fog,
+            Capability::ColorSum,
         ];
         let v = |r: &mut Rng| DVec3::new(r.f() as f64, r.f() as f64, r.f() as f64 + 1.5);
-        match r.next() % 28 {
+        match r.next() % 30 {
             0 => Command::Translate(v(r)),
             1 => Command::Rotate(r.f() as f64 * 180.0, v(r)),
             2 => Command::Scale(v(r)),
@@ -417,6 +419,19 @@ mod tests {
             }
             // glDrawBuffer(GL_NONE) masks every colour channel in the fragment plan.
             26 => Command::DrawBuffer(r.pick(&[BufferName::NONE, BufferName::FRONT])),
+            // Fog's mode, coordinate source and parameters (the plan's fog source follows the modelview).
+            27 => {
+                use crate::enums::*;
+                let mode = r.pick(&[GL_LINEAR, GL_EXP, GL_EXP2, GL_FOG_COORD, GL_FRAGMENT_DEPTH]);
+                let pname =
+                    if mode == GL_FOG_COORD || mode == GL_FRAGMENT_DEPTH { GL_FOG_COORD_SRC } else { GL_FOG_MODE };
+                Command::Fog(pname, [mode as f32, 0.0, 0.0, 0.0])
+            }
+            28 => {
+                use crate::enums::*;
+                let pname = r.pick(&[GL_FOG_START, GL_FOG_END, GL_FOG_DENSITY, GL_FOG_COLOR]);
+                Command::Fog(pname, [r.f().abs(), r.f(), 0.5, 1.0])
+            }
             _ => Command::PopAttrib,
         }
     }

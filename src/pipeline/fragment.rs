@@ -365,7 +365,7 @@ fn group<D: DepthTest>(
         // Fog (GL 1.5 §3.10): the factor of each fragment, which `colors` applies after the colour sum.
         let fog = fog_factors(d, plan, s, &fi, fj);
         let c = match s.extra.as_deref() {
-            Some(Extra::Phong(ph)) => phong_colors(s, ph, &fi, fj),
+            Some(Extra::Phong(ph)) => phong_colors(s, ph, &fi, fj, fog.as_ref()),
             _ => colors(s, &fi, fj, coverage.map(|_| &factor), fog.as_ref()),
         };
         // As for depth: whole vectors where the band has room.
@@ -386,10 +386,17 @@ fn group<D: DepthTest>(
 
 /// The packed RGBA (R in the low byte) of `LANES` pixels lit per pixel (GL_PHONG_WIN): eye position and normal
 /// interpolated (perspective-correctly unless the hint says GL_FASTEST), the normal normalized, and the lighting
-/// equation evaluated on all lanes at once (`lighting::shade8`, the bits of the one-pixel equation). Always
-/// inlined, so that it is compiled inside the AVX2 + FMA kernel (outside it, each `mul_add` is a library call).
+/// equation evaluated on all lanes at once (`lighting::shade8`, the bits of the one-pixel equation), then the
+/// `fog` blend as `colors` does it. Always inlined, so that it is compiled inside the AVX2 + FMA kernel (outside
+/// it, each `mul_add` is a library call).
 #[inline(always)]
-fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj: f32) -> [u32; LANES] {
+fn phong_colors(
+    s: &Setup,
+    ph: &super::setup::PhongSetup,
+    fi: &[f32; LANES],
+    fj: f32,
+    fog: Option<&([f32; LANES], [f32; 3])>,
+) -> [u32; LANES] {
     use super::lighting::V8;
     let w: [f32; LANES] = std::array::from_fn(|k| s.oow.as_ref().map_or(1.0, |p| 1.0 / p.at(fi[k], fj)));
     let get = |p: &[super::setup::Plane; 3], k: usize| {
@@ -403,7 +410,13 @@ fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj:
     let (pri, sec) = super::lighting::shade8(&ph.light, &ph.products, &n, &eye);
     std::array::from_fn(|k| {
         let (pri, sec) = super::lighting::finish(&ph.products, pri.lane(k), sec.lane(k));
-        u32::from_le_bytes(to_unorm8(pri + sec))
+        let mut c = pri + sec;
+        if let Some((f, color)) = fog {
+            for ch in 0..3 {
+                c[ch] = f[k].mul_add(c[ch], (1.0 - f[k]) * color[ch]);
+            }
+        }
+        u32::from_le_bytes(to_unorm8(c))
     })
 }
 
