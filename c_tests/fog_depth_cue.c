@@ -1,7 +1,8 @@
 /* fog_depth_cue: a whole program in the style of the OpenGL Programming Guide's depth-cueing example: a wireframe
  * of lines (a grid floor, a row of wire cubes and a helix receding into the distance) drawn in linear fog whose
  * colour is the background, so that far lines fade into the black; the same scene turned, and with the fog's
- * start and end moved, as a program responding to keys would redraw it; then the helix again with GL_EXP fog.
+ * start and end moved, as a program responding to keys would redraw it; then with GL_EXP fog, flat, and with
+ * antialiased lines.
  * softgl-test: max-diff=1 coverage=0 */
 #include "common.h"
 #include <math.h>
@@ -99,6 +100,12 @@ int main(int argc, char **argv)
     glFogf(GL_FOG_DENSITY, 0.12f);
     display(-20.0f);
     sg_snapshot("cue_exp_flat", W, H);
+    /* Antialiased lines (gallium's draw-module lines: the fog coordinate rides on their triangles). */
+    glShadeModel(GL_SMOOTH);
+    glEnable(GL_LINE_SMOOTH);
+    glLineWidth(1.5f);
+    display(10.0f);
+    sg_snapshot("cue_exp_smooth_lines", W, H);
     sg_destroy_context(&c);
     return 0;
 }

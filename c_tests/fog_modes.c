@@ -1,5 +1,5 @@
 /* fog_modes: GL_FOG in GL_LINEAR, GL_EXP and GL_EXP2 from the fragment depth (GL_FOG_COORD_SRC = GL_FRAGMENT_DEPTH:
- * Mesa's |eye z|) under a perspective projection, on smooth and flat shaded polygons, on lines, and on a lit sphere
+ * Mesa's |eye z|) under a perspective projection, on smooth and flat shaded polygons, on lines and points, and on lit spheres
  * (with GL_SEPARATE_SPECULAR_COLOR in one image, so that fog follows the colour sum). The fog factor is computed per
  * fragment from the interpolated coordinate, as llvmpipe's fragment shader does.
  * softgl-test: max-diff=1 coverage=0 */
@@ -41,6 +41,14 @@ static void scene(void)
         glVertex3f(-2.5f + (float)i, 1.2f, -1.2f);
         glColor3f(0.3f, 1.0f, 0.8f);
         glVertex3f(-2.0f + 0.7f * (float)i, 0.3f, -13.0f);
+    }
+    glEnd();
+    /* Points of 3 pixels at several depths. */
+    glPointSize(3.0f);
+    glBegin(GL_POINTS);
+    for (i = 0; i < 8; i++) {
+        glColor3f(1.0f, 0.9f, 0.1f * (float)i);
+        glVertex3f(2.4f - 0.3f * (float)i, 1.4f, -1.6f - 1.5f * (float)i);
     }
     glEnd();
 }
