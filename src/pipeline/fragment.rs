@@ -1,6 +1,10 @@
-//! Per-fragment operations (GL 1.5 §4.1): alpha test, stencil test and ops, depth test, depth write, blending or
-//! logic op, colour mask, and the conversion of colours to the 8-bit framebuffer (the alpha test's, blending's and
-//! the logic op's arithmetic is in `blend.rs`).
+//! Per-fragment operations (GL 1.5 §4.1): colour sum and fog (§3.9, §3.10), alpha test, stencil test and ops,
+//! depth test, depth write, blending or logic op, colour mask, and the conversion of colours to the 8-bit
+//! framebuffer (the alpha test's, blending's and the logic op's arithmetic is in `blend.rs`).
+//!
+//! Fog is computed per fragment, as Mesa's fragment shader does: the fog coordinate is interpolated (`FogSetup`),
+//! then the factor and the blend follow `FogPlan` in f32 with llvmpipe's fused multiply-adds; 2^x is the f64
+//! exp2 rounded to f32 (llvmpipe's polynomial approximation may differ from it by an ulp).
 //!
 //! Colour conversion is Mesa's: rint(clamp(c, 0, 1)·255) in f32, ties to even, NaN to 0. Depth is window z clamped
 //! to [0, 1], scaled to the buffer's range in f32 and rounded to nearest even, as llvmpipe stores it.
@@ -9,7 +13,7 @@ use super::saturate;
 use super::setup::{Extra, Setup};
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
 pub use crate::plan::fragment::{ColorOpKey, FragKey, FragState};
-use crate::state::CompareFunc;
+use crate::state::{CompareFunc, FogMode};
 use glam::Vec4;
 
 /// A horizontal band of the framebuffer, rows [j0, j1) in y-down terms, that one thread owns while it
@@ -104,47 +108,57 @@ const COLOR_SRC_ALPHA: u8 = 1;
 /// The state's colour op, read at run time.
 const COLOR_RUNTIME: u8 = 2;
 
-/// The kernel for the offset, stipple and stencil stages of `key`, with the colour op `C`.
+/// `Fixed`'s fog parameter: no fog.
+const NO_FOG: u8 = 0;
+/// `Fixed`'s fog parameter: GL_LINEAR fog.
+const LINEAR_FOG: u8 = 1;
+
+/// The kernel for the offset, stipple, stencil and fog stages of `key`, with the colour op `C`.
 fn by_stages<const C: u8>(key: FragKey) -> SpanFn {
-    match (key.offset, key.stipple, key.stencil) {
-        (false, false, false) => by_depth::<false, false, C, false>(key.depth),
-        (true, false, false) => by_depth::<true, false, C, false>(key.depth),
-        (false, true, false) => by_depth::<false, true, C, false>(key.depth),
+    match (key.offset, key.stipple, key.stencil, key.fog) {
+        (false, false, false, None) => by_depth::<false, false, C, false, NO_FOG>(key.depth),
+        (true, false, false, None) => by_depth::<true, false, C, false, NO_FOG>(key.depth),
+        (false, true, false, None) => by_depth::<false, true, C, false, NO_FOG>(key.depth),
         // The stencil test with neither offset nor stipple (a stencilled mirror, an outline, a masked scene).
-        (false, false, true) => by_depth::<false, false, C, true>(key.depth),
+        (false, false, true, None) => by_depth::<false, false, C, true, NO_FOG>(key.depth),
+        // Linear fog (depth cueing, the common fog) without offset, stipple or stencil.
+        (false, false, false, Some(FogMode::Linear)) => by_depth::<false, false, C, false, LINEAR_FOG>(key.depth),
         // The polygon stipple hands the offset to the draw module's per-vertex stage (`OffsetPlan::per_vertex`),
-        // so no plan has both: no kernel is compiled for them; nor for the stencil with either, rarer still.
+        // so no plan has both: no kernel is compiled for them; nor for the stencil or fog with either, or
+        // exponential fog: those take the general kernel.
         _ => general,
     }
 }
 
-/// The kernel for a depth comparison, with the polygon offset (`O`), stipple (`S`) and stencil (`T`) stages
-/// compiled in or out and the colour op `C`.
-fn by_depth<const O: bool, const S: bool, const C: u8, const T: bool>(depth: Option<CompareFunc>) -> SpanFn {
+/// The kernel for a depth comparison, with the polygon offset (`O`), stipple (`S`), stencil (`T`) and fog (`F`:
+/// `NO_FOG`, `LINEAR_FOG`) stages compiled in or out and the colour op `C`.
+fn by_depth<const O: bool, const S: bool, const C: u8, const T: bool, const F: u8>(
+    depth: Option<CompareFunc>,
+) -> SpanFn {
     use CompareFunc::*;
     match depth {
-        None => fast::<0, O, S, C, T>,
+        None => fast::<0, O, S, C, T, F>,
         // GL_NEVER draws nothing, but stencil ops still run for the fragments it rejects.
         Some(Never) if !T => |_, _, _| {},
         Some(Never) => general,
-        Some(Less) => fast::<GL_LESS, O, S, C, T>,
-        Some(Equal) => fast::<GL_EQUAL, O, S, C, T>,
-        Some(LessEqual) => fast::<GL_LEQUAL, O, S, C, T>,
-        Some(Greater) => fast::<GL_GREATER, O, S, C, T>,
-        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S, C, T>,
-        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S, C, T>,
-        Some(Always) => fast::<GL_ALWAYS, O, S, C, T>,
+        Some(Less) => fast::<GL_LESS, O, S, C, T, F>,
+        Some(Equal) => fast::<GL_EQUAL, O, S, C, T, F>,
+        Some(LessEqual) => fast::<GL_LEQUAL, O, S, C, T, F>,
+        Some(Greater) => fast::<GL_GREATER, O, S, C, T, F>,
+        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S, C, T, F>,
+        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S, C, T, F>,
+        Some(Always) => fast::<GL_ALWAYS, O, S, C, T, F>,
     }
 }
 
 /// The specialised kernel for the depth comparison `DEPTH` (its GLenum; 0: no test), with the polygon offset
-/// (`O`), polygon stipple (`S`) and stencil (`T`) stages or without them, and the colour op `C`.
-fn fast<const DEPTH: u32, const O: bool, const S: bool, const C: u8, const T: bool>(
+/// (`O`), polygon stipple (`S`), stencil (`T`) and fog (`F`) stages or without them, and the colour op `C`.
+fn fast<const DEPTH: u32, const O: bool, const S: bool, const C: u8, const T: bool, const F: u8>(
     f: &FragState,
     fb: &mut Band,
     s: &Setup,
 ) {
-    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S, C, T>, f, fb, s })
+    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S, C, T, F>, f, fb, s })
 }
 
 /// The general kernel: the same stages over the same 8-lane arrays as the specialised kernels, reading every
@@ -159,6 +173,7 @@ pub fn general(f: &FragState, fb: &mut Band, s: &Setup) {
         f.alpha.is_some(),
         f.color_op.is_some(),
         f.stencil.is_some(),
+        f.fog.map(|g| g.mode),
     );
     crate::simd::with_best_cpu(Span { depth: stages, f, fb, s })
 }
@@ -172,6 +187,8 @@ trait DepthTest: Copy {
     fn stipple(self) -> bool;
     /// Whether primitives may carry the coverage of a smooth point or line.
     fn coverage(self) -> bool;
+    /// The fog mode, when fog is on.
+    fn fog(self) -> Option<FogMode>;
     /// Whether the depth test runs.
     fn enabled(self) -> bool;
     /// Whether the alpha test runs (its comparison is the state's).
@@ -185,11 +202,13 @@ trait DepthTest: Copy {
 }
 
 /// The comparison with GLenum `D` compiled in (0: no test), whether the offset (`O`), stipple (`S`) and stencil
-/// (`T`) stages run, and the colour op `C` (no alpha test).
+/// (`T`) stages run, the colour op `C` and the fog `F` (no alpha test).
 #[derive(Clone, Copy)]
-struct Fixed<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool>;
+struct Fixed<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool, const F: u8>;
 
-impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool> DepthTest for Fixed<D, O, S, C, T> {
+impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool, const F: u8> DepthTest
+    for Fixed<D, O, S, C, T, F>
+{
     #[inline(always)]
     fn offset(self) -> bool {
         O
@@ -201,6 +220,10 @@ impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool> Dep
     #[inline(always)]
     fn coverage(self) -> bool {
         false
+    }
+    #[inline(always)]
+    fn fog(self) -> Option<FogMode> {
+        if F == LINEAR_FOG { Some(FogMode::Linear) } else { None }
     }
     #[inline(always)]
     fn enabled(self) -> bool {
@@ -232,10 +255,10 @@ impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool> Dep
     }
 }
 
-/// The state's comparison (None: no test), offset, stipple, coverage, alpha test, colour op and stencil test,
-/// read at run time.
+/// The state's comparison (None: no test), offset, stipple, coverage, alpha test, colour op, stencil test and
+/// fog, read at run time.
 #[derive(Clone, Copy)]
-struct Runtime(Option<CompareFunc>, bool, bool, bool, bool, bool, bool);
+struct Runtime(Option<CompareFunc>, bool, bool, bool, bool, bool, bool, Option<FogMode>);
 
 impl DepthTest for Runtime {
     #[inline(always)]
@@ -249,6 +272,10 @@ impl DepthTest for Runtime {
     #[inline(always)]
     fn coverage(self) -> bool {
         self.3
+    }
+    #[inline(always)]
+    fn fog(self) -> Option<FogMode> {
+        self.7
     }
     #[inline(always)]
     fn enabled(self) -> bool {
@@ -365,7 +392,7 @@ fn group<D: DepthTest>(
     // ----- alpha test (GL 1.5 §4.1.4): on the colour as it will be written, before the stencil and depth tests.
     let mut shaded = None;
     if d.alpha_test() {
-        let c = shade(s, &fi, fj, coverage.map(|_| &factor));
+        let c = shade(d, plan, s, &fi, fj, coverage.map(|_| &factor));
         if !alpha_test(plan, &c, &mut live) {
             return;
         }
@@ -447,7 +474,7 @@ fn group<D: DepthTest>(
     if plan.color_write {
         let mut c = match shaded {
             Some(c) => c,
-            None => shade(s, &fi, fj, coverage.map(|_| &factor)),
+            None => shade(d, plan, s, &fi, fj, coverage.map(|_| &factor)),
         };
         // As for depth: whole vectors where the band has room.
         let m = if base + LANES <= fb.color.len() { LANES } else { n };
@@ -468,12 +495,21 @@ fn group<D: DepthTest>(
 }
 
 /// The packed RGBA (R in the low byte) of the `LANES` fragments: lit per pixel (GL_PHONG_WIN) or interpolated,
-/// the alpha times `coverage` for a smooth point or line.
+/// the alpha times `coverage` for a smooth point or line, fogged when fog is on.
 #[inline(always)]
-fn shade(s: &Setup, fi: &[f32; LANES], fj: f32, coverage: Option<&[f32; LANES]>) -> [u32; LANES] {
+fn shade<D: DepthTest>(
+    d: D,
+    plan: &FragState,
+    s: &Setup,
+    fi: &[f32; LANES],
+    fj: f32,
+    coverage: Option<&[f32; LANES]>,
+) -> [u32; LANES] {
+    // Fog (GL 1.5 §3.10): the factor of each fragment, which the colour functions apply after the colour sum.
+    let fog = fog_factors(d, plan, s, fi, fj);
     match s.extra.as_deref() {
-        Some(Extra::Phong(ph)) => phong_colors(s, ph, fi, fj),
-        _ => colors(s, fi, fj, coverage),
+        Some(Extra::Phong(ph)) => phong_colors(s, ph, fi, fj, fog.as_ref()),
+        _ => colors(s, fi, fj, coverage, fog.as_ref()),
     }
 }
 
@@ -535,10 +571,17 @@ fn stencil_ops(
 
 /// The packed RGBA (R in the low byte) of `LANES` pixels lit per pixel (GL_PHONG_WIN): eye position and normal
 /// interpolated (perspective-correctly unless the hint says GL_FASTEST), the normal normalized, and the lighting
-/// equation evaluated on all lanes at once (`lighting::shade8`, the bits of the one-pixel equation). Always
-/// inlined, so that it is compiled inside the AVX2 + FMA kernel (outside it, each `mul_add` is a library call).
+/// equation evaluated on all lanes at once (`lighting::shade8`, the bits of the one-pixel equation), then the
+/// `fog` blend as `colors` does it. Always inlined, so that it is compiled inside the AVX2 + FMA kernel (outside
+/// it, each `mul_add` is a library call).
 #[inline(always)]
-fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj: f32) -> [u32; LANES] {
+fn phong_colors(
+    s: &Setup,
+    ph: &super::setup::PhongSetup,
+    fi: &[f32; LANES],
+    fj: f32,
+    fog: Option<&([f32; LANES], [f32; 3])>,
+) -> [u32; LANES] {
     use super::lighting::V8;
     let w: [f32; LANES] = std::array::from_fn(|k| s.oow.as_ref().map_or(1.0, |p| 1.0 / p.at(fi[k], fj)));
     let get = |p: &[super::setup::Plane; 3], k: usize| {
@@ -552,15 +595,69 @@ fn phong_colors(s: &Setup, ph: &super::setup::PhongSetup, fi: &[f32; LANES], fj:
     let (pri, sec) = super::lighting::shade8(&ph.light, &ph.products, &n, &eye);
     std::array::from_fn(|k| {
         let (pri, sec) = super::lighting::finish(&ph.products, pri.lane(k), sec.lane(k));
-        u32::from_le_bytes(to_unorm8(pri + sec))
+        let mut c = pri + sec;
+        if let Some((f, color)) = fog {
+            for ch in 0..3 {
+                c[ch] = f[k].mul_add(c[ch], (1.0 - f[k]) * color[ch]);
+            }
+        }
+        u32::from_le_bytes(to_unorm8(c))
     })
 }
 
-/// The packed RGBA (R in the low byte) of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and
-/// `unorm8`, lane by lane (plain loops over arrays, which the compiler turns into vector instructions), the alpha
-/// times `coverage` for a smooth point or line.
+/// The fog factors of `LANES` fragments and the fog colour, when the kernel has fog and the primitive its
+/// coordinate: f of `FogPlan` from c = the interpolated fog coordinate (≥ 0: the vertex stage wrote |c|).
 #[inline(always)]
-fn colors(s: &Setup, fi: &[f32; LANES], fj: f32, coverage: Option<&[f32; LANES]>) -> [u32; LANES] {
+fn fog_factors<D: DepthTest>(
+    d: D,
+    plan: &FragState,
+    s: &Setup,
+    fi: &[f32; LANES],
+    fj: f32,
+) -> Option<([f32; LANES], [f32; 3])> {
+    let mode = d.fog()?;
+    let (p, fs) = (plan.fog.as_ref()?, s.fog.as_deref()?);
+    let mut c = [0.0f32; LANES];
+    for k in 0..LANES {
+        c[k] = fs.at(fi[k], fj);
+    }
+    let f = match mode {
+        FogMode::Linear => c.map(|c| saturate(c.mul_add(p.scale, p.bias))),
+        FogMode::Exp => c.map(|c| saturate(exp2(-(c * p.scale)))),
+        FogMode::Exp2 => c.map(|c| {
+            let t = c * p.scale;
+            saturate(exp2(-(t * t)))
+        }),
+    };
+    Some((f, p.color))
+}
+
+/// 2^x in f32: the f64 power rounded.
+#[inline(always)]
+fn exp2(x: f32) -> f32 {
+    (x as f64).exp2() as f32
+}
+
+/// Fog's blend of channel `ch` < 3 of `LANES` colours `v` with the fog colour: fma(f, c, (1 − f) · fog colour).
+#[inline(always)]
+fn fog_blend(v: &mut [f32; LANES], fog: &([f32; LANES], [f32; 3]), ch: usize) {
+    let (f, color) = fog;
+    for k in 0..LANES {
+        v[k] = f[k].mul_add(v[k], (1.0 - f[k]) * color[ch]);
+    }
+}
+
+/// The packed RGBA (R in the low byte) of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and
+/// `unorm8`, lane by lane (plain loops over arrays, which the compiler turns into vector instructions), the R, G,
+/// B blended with the `fog` colour by its factors, the alpha times `coverage` for a smooth point or line.
+#[inline(always)]
+fn colors(
+    s: &Setup,
+    fi: &[f32; LANES],
+    fj: f32,
+    coverage: Option<&[f32; LANES]>,
+    fog: Option<&([f32; LANES], [f32; 3])>,
+) -> [u32; LANES] {
     let mut w = [1.0f32; LANES];
     if let Some(p) = &s.oow {
         for k in 0..LANES {
@@ -591,6 +688,9 @@ fn colors(s: &Setup, fi: &[f32; LANES], fj: f32, coverage: Option<&[f32; LANES]>
             for k in 0..LANES {
                 v[k] *= f[k];
             }
+        }
+        if let (Some(f), true) = (fog, ch < 3) {
+            fog_blend(&mut v, f, ch);
         }
         for k in 0..LANES {
             out[k] |= (unorm8(v[k]) as u32) << (8 * ch);

@@ -1,8 +1,8 @@
 //! The fragment part of the plan (GL 1.5 §4.1): what the fragment stage does with a primitive's fragments, fixed
 //! when the primitive is drawn (stencil test, depth test and write, colour mask, polygon offset and stipple of
-//! filled triangles, the coverage of smooth points and lines, the alpha test, blending and the logic op).
+//! filled triangles, the coverage of smooth points and lines, fog, the alpha test, blending and the logic op).
 
-use crate::state::{BlendEquation, BlendFactor, ColorBufferAttrib, CompareFunc, LogicOp, StencilOp};
+use crate::state::{BlendEquation, BlendFactor, ColorBufferAttrib, CompareFunc, FogMode, LogicOp, StencilOp};
 
 /// The stencil stage (GL 1.5 §4.1.5), present when the test is enabled and a stencil buffer exists: a fragment
 /// passes when (reference & value_mask) func (stored & value_mask); the stored index then takes `ops[0]` (the
@@ -38,6 +38,43 @@ impl StencilPlan {
     }
 }
 
+/// The fog stage (GL 1.5 §3.10) as Mesa's fragment shader computes it from its optimized fog parameters
+/// (`STATE_FOG_PARAMS_OPTIMIZED`): with c the interpolated fog coordinate (|c| per vertex), linear f = sat(fma(c, scale, bias))
+/// (scale = −1/(end − start), or 1 when end = start; bias = end · −scale), exp f = sat(2^−(c · scale)) (scale =
+/// density · log₂e), exp2 f = sat(2^−(c · scale)²) (scale = density / √ln 2); then each of R, G, B becomes
+/// fma(f, colour, (1 − f) · fog colour). Alpha is left alone.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FogPlan {
+    /// GL_FOG_MODE.
+    pub mode: FogMode,
+    /// The factor's scale (see the type).
+    pub scale: f32,
+    /// The linear factor's bias.
+    pub bias: f32,
+    /// GL_FOG_COLOR's R, G, B, clamped.
+    pub color: [f32; 3],
+}
+
+impl FogPlan {
+    /// The plan for glFog's state: `mode`, `density`, `start`, `end` and the clamped `color`.
+    ///
+    /// ```
+    /// # use softgl::plan::FogPlan;
+    /// # use softgl::state::FogMode;
+    /// let f = FogPlan::new(FogMode::Linear, 1.0, 2.0, 6.0, [0.5; 3]);
+    /// assert_eq!((f.scale, f.bias), (-0.25, 1.5)); // f = (6 − c) / 4
+    /// ```
+    pub fn new(mode: FogMode, density: f32, start: f32, end: f32, color: [f32; 3]) -> FogPlan {
+        let linear = if end == start { 1.0 } else { -1.0 / (end - start) };
+        let scale = match mode {
+            FogMode::Linear => linear,
+            FogMode::Exp => (density as f64 * std::f64::consts::LOG2_E) as f32,
+            FogMode::Exp2 => (density as f64 * 1.201_122_408_786_449_8) as f32,
+        };
+        FogPlan { mode, scale, bias: end * -linear, color }
+    }
+}
+
 /// The depth stage: what the fragment stage does with depth.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct DepthPlan {
@@ -51,7 +88,7 @@ pub struct DepthPlan {
 }
 
 /// What the fragment stage does with a primitive's fragments: the per-fragment state in force when it was drawn.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FragState {
     /// Depth test and write.
     pub depth: DepthPlan,
@@ -74,6 +111,8 @@ pub struct FragState {
     /// Blending or the logic op (which replaces it); None when the fragment's colour is written as it is (both
     /// disabled, or blending ONE, ZERO with GL_FUNC_ADD, or the logic op GL_COPY: the same bytes).
     pub color_op: Option<ColorOp>,
+    /// Fog (GL_FOG): primitives carry the fog coordinate's plane (`Setup::fog`). None when disabled.
+    pub fog: Option<FogPlan>,
 }
 
 /// The alpha test (GL 1.5 §4.1.4) as llvmpipe runs it with an 8-bit colour buffer: the fragment's alpha converted
@@ -145,10 +184,11 @@ impl FragState {
     ///     stencil: None,
     ///     alpha: None,
     ///     color_op: None,
+    ///     fog: None,
     /// };
     /// let key = f.key();
     /// assert_eq!((key.depth, key.offset, key.stipple, key.smooth), (Some(CompareFunc::Less), false, false, false));
-    /// assert_eq!((key.stencil, key.alpha, key.color_op), (false, false, ColorOpKey::Replace));
+    /// assert_eq!((key.stencil, key.alpha, key.color_op, key.fog), (false, false, ColorOpKey::Replace, None));
     /// ```
     pub fn key(&self) -> FragKey {
         FragKey {
@@ -163,6 +203,7 @@ impl FragState {
                 Some(ColorOp::Blend(b)) if b.is_src_alpha_over() => ColorOpKey::SrcAlphaOver,
                 Some(_) => ColorOpKey::Other,
             },
+            fog: self.fog.map(|f| f.mode),
         }
     }
 }
@@ -187,6 +228,8 @@ pub struct FragKey {
     pub alpha: bool,
     /// Blending or the logic op.
     pub color_op: ColorOpKey,
+    /// The fog mode (None: no fog).
+    pub fog: Option<FogMode>,
 }
 
 /// rint(clamp(v, 0, 1) · 255) in f32, ties to even, NaN → 0: how llvmpipe converts the alpha reference and the
