@@ -10,7 +10,8 @@
 //! same calls immediately. mesh200k_arrays draws mesh200k's triangles with glDrawArrays (three vertices each, as
 //! many as immediate), mesh200k_elements with glDrawElements over the shared vertices (each referenced by up to
 //! six triangles), mesh200k_vbo the same from buffer objects. spheres_stencil is spheres seen through a stencil
-//! mask of 96 discs (GL_EQUAL, GL_KEEP), written each frame with colour writes off.
+//! mask of 96 discs (GL_EQUAL, GL_KEEP), written each frame with colour writes off; spheres_blend the spheres half
+//! transparent (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, depth writes off); spotfloor_fog the floor in linear fog.
 //!
 //! Run: `cargo run --release --example bench` (`-- --quick` for one run of each).
 
@@ -21,11 +22,13 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use support::{compile, lib_dir, softgl_args};
 
-const SCENES: [&str; 12] = [
+const SCENES: [&str; 14] = [
     "cubes540",
     "spheres",
     "spheres_stencil",
+    "spheres_blend",
     "spotfloor",
+    "spotfloor_fog",
     "fill",
     "mesh200k",
     "mesh200k_list",

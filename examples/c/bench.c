@@ -1,6 +1,7 @@
 /* bench.c: the benchmark scenes, rendered at 1024x768 through the standard OpenGL 1.1 / GLU / OSMesa API.
  * Usage: bench SCENE FRAMES OUT.pam [nicest|fastest|phong]
- *   SCENE: cubes540 | spheres | spheres_stencil | spotfloor | fill | mesh200k | mesh200k_list | mesh200k_arrays |
+ *   SCENE: cubes540 | spheres | spheres_stencil | spheres_blend | spotfloor | spotfloor_fog | fill | mesh200k |
+ *          mesh200k_list | mesh200k_arrays |
  *          mesh200k_elements | mesh200k_vbo | small1000 | small1000_list
  * Prints one line per frame: "frame N ms", then writes the last frame to OUT.pam (top row first).
  * Built against softgl and against Mesa's OSMesa by examples/bench.rs. */
@@ -46,10 +47,13 @@ static void light(GLenum l, float x, float y, float z, float w, float r, float g
     glEnable(l);
 }
 
+/* The diffuse alpha of material(): 1 but in spheres_blend. */
+static float material_alpha = 1.0f;
+
 static void material(float r, float g, float b, float spec, float shininess)
 {
     GLfloat d[4], s[4];
-    d[0] = r; d[1] = g; d[2] = b; d[3] = 1.0f;
+    d[0] = r; d[1] = g; d[2] = b; d[3] = material_alpha;
     s[0] = s[1] = s[2] = spec; s[3] = 1.0f;
     glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, d);
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, s);
@@ -163,6 +167,35 @@ static void spheres_stencil(void)
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     spheres();
     glDisable(GL_STENCIL_TEST);
+}
+
+/* The spheres half transparent: diffuse alpha 0.5, blended GL_SRC_ALPHA / GL_ONE_MINUS_SRC_ALPHA with a read-only
+ * depth buffer, as the Programming Guide draws transparent objects. */
+static void spheres_blend(void)
+{
+    material_alpha = 0.5f;
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    spheres();
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    material_alpha = 1.0f;
+}
+
+static void spotfloor(void);
+
+/* spotfloor in linear fog towards the background colour (depth cueing from the eye distance). */
+static void spotfloor_fog(void)
+{
+    static const GLfloat color[4] = {0.08f, 0.09f, 0.12f, 1.0f};
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 6.0f);
+    glFogf(GL_FOG_END, 22.0f);
+    glFogfv(GL_FOG_COLOR, color);
+    spotfloor();
+    glDisable(GL_FOG);
 }
 
 /* A 200 x 200 floor lit by an attenuated spot light. */
@@ -412,7 +445,9 @@ int main(int argc, char **argv)
     if (!strcmp(argv[1], "cubes540")) scene = cubes540;
     else if (!strcmp(argv[1], "spheres")) scene = spheres;
     else if (!strcmp(argv[1], "spheres_stencil")) scene = spheres_stencil;
+    else if (!strcmp(argv[1], "spheres_blend")) scene = spheres_blend;
     else if (!strcmp(argv[1], "spotfloor")) scene = spotfloor;
+    else if (!strcmp(argv[1], "spotfloor_fog")) scene = spotfloor_fog;
     else if (!strcmp(argv[1], "fill")) scene = fill;
     else if (!strcmp(argv[1], "mesh200k")) scene = mesh200k;
     else if (!strcmp(argv[1], "mesh200k_list")) scene = mesh200k_list;
