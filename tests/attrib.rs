@@ -196,11 +196,10 @@ fn every_group_round_trips() {
 #[test]
 fn groups_without_state_are_accepted_and_save_nothing() {
     for bit in [
+        // (GL_FOG_BIT, GL_ACCUM_BUFFER_BIT and GL_STENCIL_BUFFER_BIT have state now: c_tests/fog_state.c,
+        // accum_state.c and stencil_buffer.c push and pop them against OSMesa.)
         GL_POLYGON_STIPPLE_BIT,
         GL_PIXEL_MODE_BIT,
-        GL_FOG_BIT,
-        GL_ACCUM_BUFFER_BIT,
-        GL_STENCIL_BUFFER_BIT,
         GL_EVAL_BIT,
         GL_LIST_BIT,
         GL_TEXTURE_BIT,
@@ -225,9 +224,12 @@ fn enable_bit_restores_every_enable_and_nothing_else() {
     c.cull_face(Face::Back).unwrap();
     c.pop_attrib().unwrap();
     let after: Vec<bool> = caps.iter().map(|&cap| c.is_enabled(cap).unwrap()).collect();
-    assert_eq!(after, before);
+    // GL_COLOR_SUM is the exception, as in Mesa 22.3: glPopAttrib leaves it as it was set (CONFORMANCE.md).
+    let want: Vec<bool> =
+        caps.iter().zip(&before).map(|(&cap, &on)| if cap == Capability::ColorSum { !on } else { on }).collect();
+    assert_eq!(after, want);
     // glGet of the enables agrees with glIsEnabled.
-    for (&cap, &on) in caps.iter().zip(&before) {
+    for (&cap, &on) in caps.iter().zip(&want) {
         assert_eq!(c.get(u32::from(cap)).unwrap().booleans().next(), Some(on), "{cap:?}");
     }
     assert_eq!(c.state().depth.func, CompareFunc::Always);
