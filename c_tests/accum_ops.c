@@ -19,11 +19,7 @@ static void make(int depth, int stencil, int accum)
     buf = (unsigned char *)calloc(W * H, 4);
     if (!buf || !OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, W, H))
         sg_fail("OSMesaMakeCurrent");
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, W, 0, H, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    sg_ortho_pixels(W, H);
 }
 
 /* A smooth-shaded picture covering the buffer: every channel takes many values, alpha too. */

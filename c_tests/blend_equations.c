@@ -126,11 +126,7 @@ int main(int argc, char **argv)
     int i, j;
     sg_init(argc, argv);
     sg_make_context(W, H);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, W, 0, H, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    sg_ortho_pixels(W, H);
     state("defaults");
 
     /* Each equation (rows) with five factor pairs and blend colours (columns). */

@@ -72,11 +72,7 @@ int main(int argc, char **argv)
 {
     sg_init(argc, argv);
     sg_make_context(W, H);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, W, 0, H, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    sg_ortho_pixels(W, H);
     glBlendColor(0.3f, 0.65f, 0.9f, 0.4f);
 
     grid(0);

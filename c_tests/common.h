@@ -104,6 +104,17 @@ static SG_UNUSED void sg_snapshot(const char *name, int w, int h)
     free(px);
 }
 
+/* Window coordinates as object coordinates: an orthographic projection of [0, w] x [0, h] (depth [-1, 1]) and an
+ * identity modelview, the matrix mode left at GL_MODELVIEW. */
+static SG_UNUSED void sg_ortho_pixels(int w, int h)
+{
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, (double)w, 0.0, (double)h, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
 /* The quad (x0, y0) (x1, y0) (x1, y1) (x0, y1) at depth z, counter-clockwise for x0 < x1, y0 < y1. */
 static SG_UNUSED void sg_quad(GLfloat x0, GLfloat y0, GLfloat x1, GLfloat y1, GLfloat z)
 {

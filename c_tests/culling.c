@@ -68,11 +68,7 @@ int main(int argc, char **argv)
 
     sg_init(argc, argv);
     sg_make_context(W, H);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, W, 0, H, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    sg_ortho_pixels(W, H);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
 
     state("default");

@@ -32,11 +32,7 @@ int main(int argc, char **argv)
     int i, row;
     sg_init(argc, argv);
     sg_make_context(W, H);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, W, 0, H, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    sg_ortho_pixels(W, H);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
     quad(0, 0, W, H, 0);

@@ -15,11 +15,7 @@
 
 static void ortho(void)
 {
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, W, 0, H, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    sg_ortho_pixels(W, H);
 }
 
 /* A star of 16 segments around (cx, cy), every octant, with smooth colours and alpha a. */

@@ -17,11 +17,7 @@ static const GLfloat sizes[9] = {0.5f, 1.0f, 2.0f, 2.5f, 3.0f, 4.7f, 7.0f, 12.0f
 
 static void ortho(void)
 {
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, W, 0, H, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    sg_ortho_pixels(W, H);
 }
 
 /* One point of each size, along a row at height y, with alpha a. */

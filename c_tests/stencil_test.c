@@ -243,11 +243,7 @@ int main(int argc, char **argv)
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H))
         sg_fail("context");
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, W, 0.0, H, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    sg_ortho_pixels(W, H);
     funcs();
     op_tests();
     masks_lines_points();
