@@ -789,6 +789,8 @@ impl<C: ColorStorage> Context<C> {
             self.elements.clear();
             self.elements.extend(part.iter().map(|&i| i - lo));
             self.draw_vertices(mode, lo as usize, hi as usize, mem);
+            // When the arrays could not be read nothing was drawn: the indices must not reach the next batch.
+            self.elements.clear();
             return;
         }
         // Sparse: gather the distinct vertices (in order of first use) and index those.
