@@ -439,12 +439,102 @@ static void gouraud_vs_phong(void)
     save("gouraud_vs_phong");
 }
 
+/* The per-fragment operations together: a floor fading into linear fog, lit spheres on it reflected in a
+ * stencilled mirror (the mirror's pixels are written to the stencil buffer, the flipped spheres drawn only there),
+ * and a half-transparent pane blended over the scene with a read-only depth buffer. */
+static void fog_mirror_glass(void)
+{
+    static const GLfloat light_pos[4] = {-0.5f, 1.0f, 0.8f, 0.0f}, fog_color[4] = {0.08f, 0.09f, 0.12f, 1.0f};
+    static const GLfloat mats[3][4] = {{0.85f, 0.3f, 0.2f, 1.0f}, {0.3f, 0.75f, 0.35f, 1.0f}, {0.25f, 0.4f, 0.9f, 1.0f}};
+    int i, pass;
+    begin_frame();
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(40.0, (double)W / H, 1.0, 40.0);
+    glMatrixMode(GL_MODELVIEW);
+    gluLookAt(0.0, 2.2, 7.0, 0.0, 0.3, 0.0, 0.0, 1.0, 0.0);
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 5.0f);
+    glFogf(GL_FOG_END, 20.0f);
+    glFogfv(GL_FOG_COLOR, fog_color);
+    /* The mirror (the floor's near square) into the stencil only. */
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthMask(GL_FALSE);
+    glBegin(GL_QUADS);
+    glVertex3f(-2.5f, 0.0f, 2.0f);
+    glVertex3f(2.5f, 0.0f, 2.0f);
+    glVertex3f(2.5f, 0.0f, -1.5f);
+    glVertex3f(-2.5f, 0.0f, -1.5f);
+    glEnd();
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_NORMALIZE);
+    /* Pass 0: the reflection, only inside the mirror; pass 1: the spheres themselves. */
+    for (pass = 0; pass < 2; pass++) {
+        glStencilFunc(pass == 0 ? GL_EQUAL : GL_ALWAYS, 1, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        glPushMatrix();
+        if (pass == 0)
+            glScalef(1.0f, -1.0f, 1.0f);
+        glLightfv(GL_LIGHT0, GL_POSITION, light_pos);
+        if (pass == 0)
+            glFrontFace(GL_CW);
+        for (i = 0; i < 3; i++) {
+            glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, mats[i]);
+            glPushMatrix();
+            glTranslatef(-1.6f + 1.6f * (float)i, 0.7f, 0.6f - 1.4f * (float)i);
+            glScalef(0.6f, 0.6f, 0.6f);
+            sphere(24, 12);
+            glPopMatrix();
+        }
+        glFrontFace(GL_CCW);
+        glPopMatrix();
+    }
+    glDisable(GL_LIGHTING);
+    glDisable(GL_STENCIL_TEST);
+    /* The floor: the mirror blended half over its reflection, the rest a chequer running into the fog. */
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glBegin(GL_QUADS);
+    for (i = 0; i < 10 * 12; i++) {
+        float x = -5.0f + (float)(i % 10), z = 2.0f - (float)(i / 10) * 1.75f;
+        int mirror = x >= -2.5f && x + 1.0f <= 2.5f && z <= 2.0f && z - 1.75f >= -1.5f - 0.01f;
+        float c = ((i % 10) + (i / 10)) % 2 ? 0.75f : 0.45f;
+        glColor4f(c, c, c * 1.1f, mirror ? 0.45f : 1.0f);
+        glVertex3f(x, 0.0f, z);
+        glVertex3f(x + 1.0f, 0.0f, z);
+        glVertex3f(x + 1.0f, 0.0f, z - 1.75f);
+        glVertex3f(x, 0.0f, z - 1.75f);
+    }
+    glEnd();
+    /* A pane of tinted glass in front, depth-tested but not written. */
+    glDepthMask(GL_FALSE);
+    glColor4f(0.4f, 0.8f, 1.0f, 0.3f);
+    glBegin(GL_QUADS);
+    glVertex3f(0.4f, 0.0f, 2.6f);
+    glVertex3f(2.6f, 0.0f, 2.0f);
+    glVertex3f(2.6f, 1.9f, 2.0f);
+    glVertex3f(0.4f, 1.9f, 2.6f);
+    glEnd();
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisable(GL_FOG);
+    save("fog_mirror_glass");
+}
+
 int main(int argc, char **argv)
 {
     OSMesaContext ctx;
     if (argc < 2) { fprintf(stderr, "usage: scenes OUTPUT_DIR\n"); return 2; }
     dir = argv[1];
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) { fprintf(stderr, "no context\n"); return 2; }
     projections();
     vanishing_points();
@@ -453,6 +543,7 @@ int main(int argc, char **argv)
     lecture_spheres();
     light_types();
     gouraud_vs_phong();
+    fog_mirror_glass();
     cubes540("cubes540_1_wireframe", 0);
     cubes540("cubes540_2_hidden_surfaces", 1);
     cubes540("cubes540_3_flat", 2);
