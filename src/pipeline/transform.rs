@@ -85,25 +85,15 @@ pub fn run_range(
     }
 }
 
-/// The fog coordinate Mesa's fixed-function vertex program outputs: |eye z| for GL_FRAGMENT_DEPTH (eye z = row 2
-/// of the modelview · the position, summed x, y, z, w in f32, as for attenuated points; from the f64 row and
-/// position under `Precision::Double`), or |`coord`|, the vertex's fog coordinate, for GL_FOG_COORD.
+/// The fog coordinate Mesa's fixed-function vertex program outputs: |eye z| for GL_FRAGMENT_DEPTH (`EyeZ`, as for
+/// attenuated points), or |`coord`|, the vertex's fog coordinate, for GL_FOG_COORD.
 #[inline(always)]
 pub fn fog_coordinate(src: &FogSource, object: Vec4, object64: Option<DVec4>, coord: f32) -> f32 {
     match src {
         // Mesa takes the absolute value per vertex for this source too (c_tests/fog_coord.c: a strip whose
         // coordinates change sign has no clear band where they cross 0).
         FogSource::Coord => coord.abs(),
-        FogSource::Depth { eye_z, eye_z64 } => {
-            let z = match object64 {
-                Some(o) => {
-                    let r = eye_z64.unwrap_or(eye_z.as_dvec4());
-                    (r.x * o.x + r.y * o.y + r.z * o.z + r.w * o.w) as f32
-                }
-                None => eye_z.x * object.x + eye_z.y * object.y + eye_z.z * object.z + eye_z.w * object.w,
-            };
-            z.abs()
-        }
+        FogSource::Depth(e) => object64.map_or_else(|| e.at(object), |o| e.at64(o)).abs(),
     }
 }
 

@@ -102,6 +102,39 @@ pub struct LineStipple {
     pub rectangular: bool,
 }
 
+/// The eye-space z of a vertex, as Mesa's fixed-function vertex program computes it for attenuated points and for
+/// fog from depth: row 2 of the modelview · the object position, summed x, y, z, w from left to right (a DP4) in
+/// f32; under `Precision::Double` from the f64 row and the position as given, rounded to f32 once.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EyeZ {
+    /// Row 2 of the modelview.
+    pub row: Vec4,
+    /// Row 2 of the f64 modelview under `Precision::Double` (None otherwise).
+    pub row64: Option<DVec4>,
+}
+
+impl EyeZ {
+    /// The rows of the state's modelview.
+    fn of(state: &State) -> EyeZ {
+        let m = &state.matrices.modelview;
+        EyeZ { row: m.top().row(2), row64: m.top64().map(|t| t.row(2)) }
+    }
+
+    /// The eye z of `object`, in f32.
+    #[inline(always)]
+    pub fn at(&self, object: Vec4) -> f32 {
+        let r = self.row;
+        r.x * object.x + r.y * object.y + r.z * object.z + r.w * object.w
+    }
+
+    /// The eye z of `object` (the position as given) in f64, from `row64` (or `row` widened), rounded once.
+    #[inline(always)]
+    pub fn at64(&self, object: DVec4) -> f32 {
+        let r = self.row64.unwrap_or(self.row.as_dvec4());
+        (r.x * object.x + r.y * object.y + r.z * object.z + r.w * object.w) as f32
+    }
+}
+
 /// Distance attenuation of points (glPointParameter, GL 1.4 §3.3) as Mesa's fixed-function vertex program computes
 /// it (ffvertex_prog.c's `build_atten_pointsize`, in f32, no fused operations): with d = |eye z| (not the full eye
 /// distance), derived size = min(max(size · 1/√|a + d·(d·c + b)|, min), max). Only built when the coefficients
@@ -109,11 +142,8 @@ pub struct LineStipple {
 /// as lighting's eye positions do, and the rest runs in f32 as the lighting equation does.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PointAttenuation {
-    /// Row 2 of the modelview: eye z = row · object, summed x, y, z, w from left to right (a DP4).
-    pub eye_z: Vec4,
-    /// Row 2 of the f64 modelview under `Precision::Double` (None otherwise): eye z = row · the position as
-    /// given, in f64, rounded to f32 once.
-    pub eye_z64: Option<DVec4>,
+    /// The eye z of a vertex.
+    pub eye_z: EyeZ,
     /// GL_POINT_DISTANCE_ATTENUATION: a, b, c.
     pub coefficients: [f32; 3],
     /// glPointSize, unclamped.
@@ -128,11 +158,10 @@ impl PointAttenuation {
     /// The derived size of a point at `object` (object coordinates).
     ///
     /// ```
-    /// # use softgl::plan::PointAttenuation;
+    /// # use softgl::plan::{EyeZ, PointAttenuation};
     /// # use glam::Vec4;
     /// let a = PointAttenuation {
-    ///     eye_z: Vec4::Z,
-    ///     eye_z64: None,
+    ///     eye_z: EyeZ { row: Vec4::Z, row64: None },
     ///     coefficients: [0.0, 0.0, 1.0],
     ///     size: 16.0,
     ///     min: 1.0,
@@ -144,21 +173,19 @@ impl PointAttenuation {
     /// ```
     #[inline]
     pub fn size(&self, object: Vec4) -> f32 {
-        let r = self.eye_z;
-        self.size_at(r.x * object.x + r.y * object.y + r.z * object.z + r.w * object.w)
+        self.size_at(self.eye_z.at(object))
     }
 
     /// The derived size of a point at `object` (the position as given, in f64) under `Precision::Double`: its
-    /// eye z from the f64 row (`eye_z64`, or `eye_z` widened when there is none).
+    /// eye z from the f64 row (`EyeZ::at64`).
     ///
     /// ```
-    /// # use softgl::plan::PointAttenuation;
+    /// # use softgl::plan::{EyeZ, PointAttenuation};
     /// # use glam::{DVec4, Vec4};
     /// // A point 1e9 + 4 in front of a camera 1e9 away: f32 positions could not tell it from 1e9.
     /// let row = DVec4::new(0.0, 0.0, 1.0, 1e9);
     /// let a = PointAttenuation {
-    ///     eye_z: row.as_vec4(),
-    ///     eye_z64: Some(row),
+    ///     eye_z: EyeZ { row: row.as_vec4(), row64: Some(row) },
     ///     coefficients: [0.0, 0.0, 1.0],
     ///     size: 16.0,
     ///     min: 1.0,
@@ -168,8 +195,7 @@ impl PointAttenuation {
     /// ```
     #[inline]
     pub fn size64(&self, object: DVec4) -> f32 {
-        let r = self.eye_z64.unwrap_or(self.eye_z.as_dvec4());
-        self.size_at((r.x * object.x + r.y * object.y + r.z * object.z + r.w * object.w) as f32)
+        self.size_at(self.eye_z.at64(object))
     }
 
     /// The derived size at eye z `z`.
@@ -263,26 +289,15 @@ pub struct Plan {
 /// (`build_fog`, fog distance mode GL_EYE_PLANE_ABSOLUTE_NV) forms it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum FogSource {
-    /// GL_FRAGMENT_DEPTH: |eye z|, eye z = `eye_z` · object summed x, y, z, w in f32 (row 2 of the modelview; in
-    /// f64 from the f64 row and position under `Precision::Double`).
-    Depth {
-        /// Row 2 of the modelview.
-        eye_z: Vec4,
-        /// The same row of the f64 modelview, under `Precision::Double`.
-        eye_z64: Option<DVec4>,
-    },
+    /// GL_FRAGMENT_DEPTH: |eye z| (`EyeZ`).
+    Depth(EyeZ),
     /// GL_FOG_COORD: |the vertex's glFogCoord| (`VertexExtra::fog`).
     Coord,
 }
 
 /// The fog coordinate's source for the state's GL_FOG_COORD_SRC and modelview.
 fn fog_source(state: &State) -> FogSource {
-    let m = &state.matrices;
-    if state.fog.coord_src_is_coord {
-        FogSource::Coord
-    } else {
-        FogSource::Depth { eye_z: m.modelview.top().row(2), eye_z64: m.modelview.top64().map(|t| t.row(2)) }
-    }
+    if state.fog.coord_src_is_coord { FogSource::Coord } else { FogSource::Depth(EyeZ::of(state)) }
 }
 
 /// The enabled user clip planes in clip coordinates: eye plane × P⁻¹, with Mesa's f32 inverse
@@ -462,8 +477,7 @@ impl Plan {
             self.draw_pipeline = unfilled || self.two_side || poly.stipple || (lp_pipeline && offset_on);
             let pt = &state.point;
             self.point_attenuation = (pt.distance_attenuation != [1.0, 0.0, 0.0]).then(|| PointAttenuation {
-                eye_z: m.modelview.top().row(2),
-                eye_z64: m.modelview.top64().map(|t| t.row(2)),
+                eye_z: EyeZ::of(state),
                 coefficients: pt.distance_attenuation,
                 size: pt.size,
                 min: if pt.size_min >= 1.0 { pt.size_min } else { 1.0 },
@@ -496,8 +510,7 @@ impl Plan {
             && let Some(a) = &mut self.point_attenuation
         {
             // A matrix command moves only the eye-z row.
-            a.eye_z = m.modelview.top().row(2);
-            a.eye_z64 = m.modelview.top64().map(|t| t.row(2));
+            a.eye_z = EyeZ::of(state);
         }
         if dirty.any(Dirty::TRANSFORM) && !dirty.any(Dirty::RASTER | Dirty::LIGHTING) && self.fog.is_some() {
             self.fog = Some(fog_source(state));
