@@ -398,10 +398,9 @@ fn group<D: DepthTest>(
         }
         shaded = Some(c);
     }
-    // ----- the stencil test and the depth test (GL 1.5 §4.1.5, §4.1.6).
-    // The stencil test (GL 1.5 §4.1.5), before the depth test: a failing fragment takes the fail op and goes no
-    // further; the others take the depth-fail or the pass op below. `tested`: the lanes whose index is written
-    // back.
+    // ----- the stencil test (GL 1.5 §4.1.5), before the depth test (§4.1.6): a failing fragment takes the fail op
+    // and goes no further; the others take the depth-fail or the pass op below. `tested`: the lanes whose index is
+    // written back.
     let stencil = if d.stencil() { plan.stencil.as_ref() } else { None };
     let (mut index, tested) = ([0u8; LANES], live);
     if let Some(st) = stencil {
@@ -598,7 +597,7 @@ fn phong_colors(
         let mut c = pri + sec;
         if let Some((f, color)) = fog {
             for ch in 0..3 {
-                c[ch] = f[k].mul_add(c[ch], (1.0 - f[k]) * color[ch]);
+                c[ch] = fog_mix(f[k], c[ch], color[ch]);
             }
         }
         u32::from_le_bytes(to_unorm8(c))
@@ -638,12 +637,19 @@ fn exp2(x: f32) -> f32 {
     (x as f64).exp2() as f32
 }
 
-/// Fog's blend of channel `ch` < 3 of `LANES` colours `v` with the fog colour: fma(f, c, (1 − f) · fog colour).
+/// Fog's blend (GL 1.5 §3.10) of a colour channel `c` with the fog colour's `fog` by the factor `f`, as Mesa's
+/// fragment shader computes it: fma(f, c, (1 − f) · fog).
+#[inline(always)]
+fn fog_mix(f: f32, c: f32, fog: f32) -> f32 {
+    f.mul_add(c, (1.0 - f) * fog)
+}
+
+/// `fog_mix` of channel `ch` < 3 of `LANES` colours `v`.
 #[inline(always)]
 fn fog_blend(v: &mut [f32; LANES], fog: &([f32; LANES], [f32; 3]), ch: usize) {
     let (f, color) = fog;
     for k in 0..LANES {
-        v[k] = f[k].mul_add(v[k], (1.0 - f[k]) * color[ch]);
+        v[k] = fog_mix(f[k], v[k], color[ch]);
     }
 }
 
