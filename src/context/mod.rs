@@ -76,6 +76,10 @@ pub struct Context<C: ColorStorage = Vec<[u8; 4]>> {
     /// Whether dropping the context rasterizes what is still waiting (a borrowed colour buffer).
     flush_on_drop: bool,
     scratch: Scratch,
+    /// The texture objects of the context's share group.
+    pub(crate) textures: crate::state::texture::SharedTextures,
+    /// `textures`' generation when the plan's texturing was last derived.
+    textures_seen: u64,
     /// Small batches waiting to be drawn together (`draw_queue`), and how many vertices they hold.
     queue: Vec<pipeline::Queued>,
     queued: usize,
@@ -234,6 +238,8 @@ impl<C: ColorStorage> Context<C> {
             sized: false,
             flush_on_drop: false,
             scratch: Scratch::default(),
+            textures: Default::default(),
+            textures_seen: 0,
             queue: Vec::new(),
             queued: 0,
             spare: Vec::new(),

@@ -146,6 +146,7 @@ server_groups! {
     GL_ACCUM_BUFFER_BIT => accum: AccumAttrib,
     GL_PIXEL_MODE_BIT => pixel_mode: PixelModeAttrib,
     GL_FOG_BIT => fog: FogAttrib,
+    GL_TEXTURE_BIT => texture: super::texture::TextureAttrib,
 }
 
 /// One entry of the client attribute stack: the mask given to glPushClientAttrib and the client groups it names.

@@ -29,8 +29,11 @@ impl Dirty {
     pub const FRAGMENT: Dirty = Dirty(16);
     /// Lighting state: lights, light model, colour material, GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL.
     pub const LIGHTING: Dirty = Dirty(32);
+    /// Texturing state: the units' enables, bindings, environments, coordinate generation and matrices, and the
+    /// texture objects they sample.
+    pub const TEXTURE: Dirty = Dirty(64);
     /// Everything (a new framebuffer size, a glPopAttrib).
-    pub const ALL: Dirty = Dirty(63);
+    pub const ALL: Dirty = Dirty(127);
 
     /// Both sets of parts (for the table's `dirty(A | B)`).
     pub const fn union(self, other: Dirty) -> Dirty {

@@ -13,6 +13,7 @@ pub mod buffers;
 pub mod eval;
 pub mod lighting;
 pub mod matrix;
+pub mod texture;
 
 use crate::enums::*;
 use crate::error::gl_enum;
@@ -1168,6 +1169,8 @@ pub struct State {
     pub pixel_mode: PixelModeAttrib,
     /// GL_FOG_BIT.
     pub fog: FogAttrib,
+    /// GL_TEXTURE_BIT: the texture units (the objects themselves are the share group's, `Context::textures`).
+    pub texture: texture::TextureAttrib,
     /// The evaluator maps of glMap1 and glMap2 (no group).
     pub eval_maps: EvalMaps,
     /// GL_CLIENT_PIXEL_STORE_BIT (client).
@@ -1214,6 +1217,7 @@ impl State {
             accum: AccumAttrib::default(),
             pixel_mode: PixelModeAttrib::default(),
             fog: FogAttrib::default(),
+            texture: texture::TextureAttrib::default(),
             eval_maps: EvalMaps::default(),
             pixel_store: PixelStoreAttrib::default(),
             arrays: arrays::ClientArrays::default(),
