@@ -238,7 +238,7 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
     let boolean = |v: bool| Ok(Value::new(Bool, &[b(v)]));
     let mat = |mode: MatrixMode| {
         // Under Precision::Double the f64 matrix is the state (glGetDoublev returns it unrounded).
-        let stack = s.matrices.stack(mode);
+        let stack = s.matrices.stack(mode, s.texture.active);
         let m: Vec<f64> = match stack.top64() {
             Some(m) => m.to_cols_array().to_vec(),
             None => stack.top().to_cols_array().iter().map(|&v| v as f64).collect(),
@@ -257,10 +257,12 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         GL_MATRIX_MODE => int(&[e(s.transform.matrix_mode.into())]),
         GL_MODELVIEW_MATRIX => mat(MatrixMode::ModelView),
         GL_PROJECTION_MATRIX => mat(MatrixMode::Projection),
+        GL_TEXTURE_MATRIX if !s.texture.fixed_function() => Err(GlError::InvalidOperation),
         GL_TEXTURE_MATRIX => mat(MatrixMode::Texture),
         GL_MODELVIEW_STACK_DEPTH => int(&[s.matrices.modelview.depth() as f64]),
         GL_PROJECTION_STACK_DEPTH => int(&[s.matrices.projection.depth() as f64]),
-        GL_TEXTURE_STACK_DEPTH => int(&[s.matrices.texture.depth() as f64]),
+        GL_TEXTURE_STACK_DEPTH if !s.texture.fixed_function() => Err(GlError::InvalidOperation),
+        GL_TEXTURE_STACK_DEPTH => int(&[s.matrices.texture[s.texture.active].depth() as f64]),
         GL_MAX_MODELVIEW_STACK_DEPTH => int(&[matrix::MAX_MODELVIEW_DEPTH as f64]),
         GL_MAX_PROJECTION_STACK_DEPTH => int(&[matrix::MAX_PROJECTION_DEPTH as f64]),
         GL_MAX_TEXTURE_STACK_DEPTH => int(&[matrix::MAX_TEXTURE_DEPTH as f64]),
@@ -375,8 +377,13 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         GL_RGBA_MODE => boolean(true),
         GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => boolean(false),
         GL_EDGE_FLAG => boolean(s.current.edge_flag),
-        // The active texture unit is 0 until softgl has glActiveTexture (texturing).
-        GL_CURRENT_TEXTURE_COORDS => float(&s.current.tex_coords[0].to_array().map(|v| v as f64)),
+        // The active unit's (GL_INVALID_OPERATION past the fixed-function units, as Mesa).
+        GL_CURRENT_TEXTURE_COORDS if !s.texture.fixed_function() => Err(GlError::InvalidOperation),
+        GL_CURRENT_TEXTURE_COORDS => float(&s.current.tex_coords[s.texture.active].to_array().map(|v| v as f64)),
+        GL_ACTIVE_TEXTURE => int(&[(GL_TEXTURE0 as usize + s.texture.active) as f64]),
+        GL_MAX_TEXTURE_COORDS => int(&[crate::state::MAX_TEXTURE_COORDS as f64]),
+        GL_MAX_TEXTURE_IMAGE_UNITS => int(&[32.0]),
+        GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS => int(&[crate::state::texture::MAX_COMBINED_TEXTURE_UNITS as f64]),
         GL_CURRENT_SECONDARY_COLOR => {
             Ok(Value::new(Normalized, &s.current.secondary_color.to_array().map(|v| v as f64)))
         }

@@ -1404,6 +1404,12 @@ typedef ptrdiff_t GLintptr;
 
 #define GL_MAX_TEXTURE_UNITS 34018
 
+#define GL_MAX_TEXTURE_COORDS 34929
+
+#define GL_MAX_TEXTURE_IMAGE_UNITS 34930
+
+#define GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS 35661
+
 #define GL_NORMAL_MAP 34065
 
 #define GL_REFLECTION_MAP 34066
@@ -4412,6 +4418,15 @@ GLAPI void glFogi(GLenum pname, GLint param);
 GLAPI void glFogiv(GLenum pname, const GLint *params);
 
 /**
+ * glActiveTexture: the unit whose state glTexEnv, glTexGen, glBindTexture, glEnable(GL_TEXTURE_2D …), the texture
+ * matrix and the texture queries name: GL_TEXTURE0 … GL_TEXTURE191, as Mesa's llvmpipe (units past GL_TEXTURE7
+ * are accepted and draw nothing: softgl has no shaders); GL_INVALID_ENUM otherwise.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glActiveTexture.xml>.
+ */
+GLAPI
+void glActiveTexture(GLenum texture);
+
+/**
  * glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as
  * in Mesa) on the attribute stack, GL_MAX_ATTRIB_STACK_DEPTH (16) deep: GL_STACK_OVERFLOW when it is full.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushAttrib.xml>.
@@ -4746,6 +4761,12 @@ void glGetBufferPointervARB(GLenum target,
  */
 GLAPI
 void glClientActiveTextureARB(GLenum texture);
+
+/**
+ * glActiveTextureARB: glActiveTexture under its ARB extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glActiveTextureARB(GLenum texture);
 
 /**
  * glMultiTexCoord1sARB: glMultiTexCoord1s under its ARB extension name, which Mesa's libOSMesa also exports.

@@ -14,6 +14,7 @@ mod lighting;
 pub mod lists;
 mod raster;
 mod transform;
+mod units;
 
 use crate::config::planes_for;
 pub use crate::config::{ContextConfig, Precision};

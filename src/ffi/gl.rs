@@ -2692,6 +2692,17 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     submit::<false>(|| Ok(Command::Fog(pname, unsafe { fog_values(pname, params, int_param(pname == GL_FOG_COLOR)) }?)), |ctx| { let a0: &u32 = &(pname); let a1: &[f32; 4] = &(unsafe { fog_values(pname, params, int_param(pname == GL_FOG_COLOR)) }?); ctx.fog(*a0, *a1) })
 }
 
+// ----- texture units (GL 1.5 §2.7, §3.8.17) ------------------------------------------------------------------------
+
+/// glActiveTexture: the unit whose state glTexEnv, glTexGen, glBindTexture, glEnable(GL_TEXTURE_2D …), the texture
+/// matrix and the texture queries name: GL_TEXTURE0 … GL_TEXTURE191, as Mesa's llvmpipe (units past GL_TEXTURE7
+/// are accepted and draw nothing: softgl has no shaders); GL_INVALID_ENUM otherwise.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glActiveTexture.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glActiveTexture(texture: GLenum) {
+    submit::<false>(|| Ok(Command::ActiveTexture(texture)), |ctx| { let a0: &u32 = &(texture); ctx.active_texture(*a0) })
+}
+
 // ----- attribute stacks (GL 1.5 §6.1.14) ---------------------------------------------------------------------------
 
 /// glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as
@@ -3004,6 +3015,12 @@ pub unsafe extern "C" fn glGetBufferPointervARB(target: GLenum, pname: GLenum, p
 #[unsafe(no_mangle)]
 pub extern "C" fn glClientActiveTextureARB(texture: GLenum) {
     unsafe { glClientActiveTexture(texture) }
+}
+
+/// glActiveTextureARB: glActiveTexture under its ARB extension name, which Mesa's libOSMesa also exports.
+#[unsafe(no_mangle)]
+pub extern "C" fn glActiveTextureARB(texture: GLenum) {
+    unsafe { glActiveTexture(texture) }
 }
 
 /// glMultiTexCoord1sARB: glMultiTexCoord1s under its ARB extension name, which Mesa's libOSMesa also exports.

@@ -43,6 +43,9 @@ pub const MAX_CLIENT_ATTRIB_STACK_DEPTH: usize = 16;
 pub struct EnableAttrib {
     /// The flags, in `Capability::all` order.
     pub flags: [bool; Capability::COUNT],
+    /// Every texture unit's target enables and S, T, R, Q generation enables (the capability flags hold only the
+    /// active unit's; Mesa's GL_ENABLE_BIT saves all units').
+    pub units: [[bool; 8]; super::texture::MAX_TEXTURE_UNITS + 1],
 }
 
 impl EnableAttrib {
@@ -58,7 +61,12 @@ impl EnableAttrib {
         for (f, cap) in flags.iter_mut().zip(Capability::all()) {
             *f = s.is_enabled(cap).expect("every capability of the table has a flag");
         }
-        EnableAttrib { flags }
+        let units = s.texture.units.map(|u| {
+            let g = u.texgen.map(|g| g.enabled);
+            let e = u.enabled;
+            [e[0], e[1], e[2], e[3], g[0], g[1], g[2], g[3]]
+        });
+        EnableAttrib { flags, units }
     }
 
     /// Writes the flags back into the groups of `s`.
@@ -74,6 +82,12 @@ impl EnableAttrib {
     pub fn restore(&self, s: &mut State) {
         for (&f, cap) in self.flags.iter().zip(Capability::all()) {
             *s.enable_flag(cap).expect("every capability of the table has a flag") = f;
+        }
+        for (u, saved) in s.texture.units.iter_mut().zip(&self.units) {
+            u.enabled.copy_from_slice(&saved[..4]);
+            for (g, &on) in u.texgen.iter_mut().zip(&saved[4..]) {
+                g.enabled = on;
+            }
         }
     }
 }

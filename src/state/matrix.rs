@@ -262,7 +262,7 @@ impl MatrixStack {
     /// ```
     /// # use softgl::state::Matrices;
     /// let m = Matrices::default();
-    /// assert_eq!((m.modelview.max_depth(), m.projection.max_depth(), m.texture.max_depth()), (32, 32, 10));
+    /// assert_eq!((m.modelview.max_depth(), m.projection.max_depth(), m.texture[0].max_depth()), (32, 32, 10));
     /// ```
     pub fn max_depth(&self) -> usize {
         self.max
@@ -274,10 +274,10 @@ impl MatrixStack {
     /// # use softgl::{GlError, state::Matrices};
     /// let mut m = Matrices::default();
     /// for _ in 0..9 {
-    ///     m.texture.push().unwrap();
+    ///     m.texture[0].push().unwrap();
     /// }
-    /// assert_eq!(m.texture.push(), Err(GlError::StackOverflow));
-    /// assert_eq!(m.texture.depth(), 10);
+    /// assert_eq!(m.texture[0].push(), Err(GlError::StackOverflow));
+    /// assert_eq!(m.texture[0].depth(), 10);
     /// ```
     ///
     /// # Errors
@@ -339,8 +339,9 @@ pub struct Matrices {
     pub modelview: MatrixStack,
     /// The projection stack.
     pub projection: MatrixStack,
-    /// The texture stack (kept for glGet and the stack rules; texturing comes later).
-    pub texture: MatrixStack,
+    /// The texture stack of each fixed-function texture unit (glMatrixMode(GL_TEXTURE) names the active unit's),
+    /// then one that the units past them share (`TextureAttrib::units`), which no drawing reads.
+    pub texture: [MatrixStack; crate::state::texture::MAX_TEXTURE_UNITS + 1],
 }
 
 impl Default for Matrices {
@@ -355,7 +356,7 @@ impl Matrices {
     /// ```
     /// # use softgl::{MatrixMode, state::Matrices};
     /// let mut m = Matrices::new(true);
-    /// m.stack_mut(MatrixMode::ModelView).push().unwrap();
+    /// m.stack_mut(MatrixMode::ModelView, 0).push().unwrap();
     /// assert_eq!(m.modelview.top64(), Some(&glam::DMat4::IDENTITY));
     /// assert!(Matrices::new(false).projection.top64().is_none());
     /// ```
@@ -363,23 +364,24 @@ impl Matrices {
         Matrices {
             modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH, precise),
             projection: MatrixStack::new(MAX_PROJECTION_DEPTH, precise),
-            texture: MatrixStack::new(MAX_TEXTURE_DEPTH, precise),
+            texture: std::array::from_fn(|_| MatrixStack::new(MAX_TEXTURE_DEPTH, precise)),
         }
     }
 
-    /// The stack for `mode`, to change (glMatrixMode's choice: `State::current_matrix`).
+    /// The stack for `mode` (texture unit `unit`'s for GL_TEXTURE), to change (glMatrixMode's choice:
+    /// `State::current_matrix`).
     ///
     /// ```
     /// # use softgl::{MatrixMode, state::Matrices};
     /// let mut m = Matrices::default();
-    /// m.stack_mut(MatrixMode::Texture).push().unwrap();
-    /// assert_eq!((m.texture.depth(), m.modelview.depth()), (2, 1));
+    /// m.stack_mut(MatrixMode::Texture, 3).push().unwrap();
+    /// assert_eq!((m.texture[3].depth(), m.texture[0].depth(), m.modelview.depth()), (2, 1, 1));
     /// ```
-    pub fn stack_mut(&mut self, mode: MatrixMode) -> &mut MatrixStack {
+    pub fn stack_mut(&mut self, mode: MatrixMode, unit: usize) -> &mut MatrixStack {
         match mode {
             MatrixMode::ModelView => &mut self.modelview,
             MatrixMode::Projection => &mut self.projection,
-            MatrixMode::Texture => &mut self.texture,
+            MatrixMode::Texture => &mut self.texture[unit.min(crate::state::texture::MAX_TEXTURE_UNITS)],
         }
     }
 
@@ -388,14 +390,14 @@ impl Matrices {
     /// ```
     /// # use softgl::{MatrixMode, state::Matrices};
     /// let m = Matrices::default();
-    /// assert_eq!(m.stack(MatrixMode::Texture).max_depth(), 10);
-    /// assert_eq!(m.stack(MatrixMode::ModelView).max_depth(), 32);
+    /// assert_eq!(m.stack(MatrixMode::Texture, 7).max_depth(), 10);
+    /// assert_eq!(m.stack(MatrixMode::ModelView, 0).max_depth(), 32);
     /// ```
-    pub fn stack(&self, mode: MatrixMode) -> &MatrixStack {
+    pub fn stack(&self, mode: MatrixMode, unit: usize) -> &MatrixStack {
         match mode {
             MatrixMode::ModelView => &self.modelview,
             MatrixMode::Projection => &self.projection,
-            MatrixMode::Texture => &self.texture,
+            MatrixMode::Texture => &self.texture[unit.min(crate::state::texture::MAX_TEXTURE_UNITS)],
         }
     }
 }
@@ -868,18 +870,18 @@ mod tests {
         let mut m = Matrices::default();
         let mv = MatrixMode::ModelView;
         for _ in 0..31 {
-            m.stack_mut(mv).push().unwrap();
+            m.stack_mut(mv, 0).push().unwrap();
         }
         assert_eq!(m.modelview.depth(), 32);
-        assert_eq!(m.stack_mut(mv).push(), Err(GlError::StackOverflow));
+        assert_eq!(m.stack_mut(mv, 0).push(), Err(GlError::StackOverflow));
         for _ in 0..31 {
-            m.stack_mut(mv).pop().unwrap();
+            m.stack_mut(mv, 0).pop().unwrap();
         }
-        assert_eq!(m.stack_mut(mv).pop(), Err(GlError::StackUnderflow));
+        assert_eq!(m.stack_mut(mv, 0).pop(), Err(GlError::StackUnderflow));
         for _ in 0..9 {
-            m.stack_mut(MatrixMode::Texture).push().unwrap();
+            m.stack_mut(MatrixMode::Texture, 0).push().unwrap();
         }
-        assert_eq!(m.stack_mut(MatrixMode::Texture).push(), Err(GlError::StackOverflow));
+        assert_eq!(m.stack_mut(MatrixMode::Texture, 0).push(), Err(GlError::StackOverflow));
     }
 
     #[test]

@@ -451,6 +451,22 @@ capabilities! {
         Fog = GL_FOG => s.fog.enabled, RASTER;
         /// GL_COLOR_SUM (fog group; glPopAttrib leaves it as it is, as Mesa 22.3)
         ColorSum = GL_COLOR_SUM => s.fog.color_sum, RASTER;
+        /// GL_TEXTURE_1D of the active texture unit (texture group)
+        Texture1D = GL_TEXTURE_1D => s.texture.units[s.texture.active_index()].enabled[0], TEXTURE;
+        /// GL_TEXTURE_2D of the active texture unit
+        Texture2D = GL_TEXTURE_2D => s.texture.units[s.texture.active_index()].enabled[1], TEXTURE;
+        /// GL_TEXTURE_3D of the active texture unit (GL 1.2)
+        Texture3D = GL_TEXTURE_3D => s.texture.units[s.texture.active_index()].enabled[2], TEXTURE;
+        /// GL_TEXTURE_CUBE_MAP of the active texture unit (GL 1.3)
+        TextureCubeMap = GL_TEXTURE_CUBE_MAP => s.texture.units[s.texture.active_index()].enabled[3], TEXTURE;
+        /// GL_TEXTURE_GEN_S of the active texture unit (texture group)
+        TextureGenS = GL_TEXTURE_GEN_S => s.texture.units[s.texture.active_index()].texgen[0].enabled, TEXTURE;
+        /// GL_TEXTURE_GEN_T of the active texture unit
+        TextureGenT = GL_TEXTURE_GEN_T => s.texture.units[s.texture.active_index()].texgen[1].enabled, TEXTURE;
+        /// GL_TEXTURE_GEN_R of the active texture unit
+        TextureGenR = GL_TEXTURE_GEN_R => s.texture.units[s.texture.active_index()].texgen[2].enabled, TEXTURE;
+        /// GL_TEXTURE_GEN_Q of the active texture unit
+        TextureGenQ = GL_TEXTURE_GEN_Q => s.texture.units[s.texture.active_index()].texgen[3].enabled, TEXTURE;
     }
     indexed {
         /// GL_LIGHT0 + i, i < GL_MAX_LIGHTS (lighting group)
@@ -1237,7 +1253,7 @@ impl State {
     /// assert_eq!((s.matrices.projection.depth(), s.matrices.modelview.depth()), (2, 1));
     /// ```
     pub fn current_matrix(&mut self) -> &mut matrix::MatrixStack {
-        self.matrices.stack_mut(self.transform.matrix_mode)
+        self.matrices.stack_mut(self.transform.matrix_mode, self.texture.active_index())
     }
 
     /// glEnable / glDisable of `cap`: sets its flag; enabling GL_COLOR_MATERIAL copies the current colour into the

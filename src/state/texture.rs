@@ -350,12 +350,44 @@ impl TexUnit {
     }
 }
 
+/// The units glActiveTexture can select: Mesa 22's llvmpipe accepts GL_TEXTURE0 … GL_TEXTURE191
+/// (GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS), of which the first `MAX_TEXTURE_UNITS` are fixed-function units.
+pub const MAX_COMBINED_TEXTURE_UNITS: usize = 192;
+
 /// The texture group (GL_TEXTURE_BIT; GL 1.5 tables 6.17–6.20): the active unit and every unit's enables,
 /// bindings, environment and coordinate generation.
+///
+/// The units past the fixed-function ones (GL_TEXTURE8 … GL_TEXTURE191, which only shaders sample) share one
+/// record, `units[MAX_TEXTURE_UNITS]`, that no drawing reads: commands there are accepted as in Mesa and have no
+/// effect on rendering (softgl has no shaders), and a binding made there shows on every such unit.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct TextureAttrib {
-    /// GL_ACTIVE_TEXTURE − GL_TEXTURE0.
+    /// GL_ACTIVE_TEXTURE − GL_TEXTURE0 (< `MAX_COMBINED_TEXTURE_UNITS`).
     pub active: usize,
-    /// The units.
-    pub units: [TexUnit; MAX_TEXTURE_UNITS],
+    /// The fixed-function units, then the record shared by the others.
+    pub units: [TexUnit; MAX_TEXTURE_UNITS + 1],
+}
+
+impl TextureAttrib {
+    /// The index in `units` of the active unit's record.
+    pub fn active_index(&self) -> usize {
+        self.active.min(MAX_TEXTURE_UNITS)
+    }
+
+    /// The active unit's record.
+    pub fn unit(&self) -> &TexUnit {
+        &self.units[self.active_index()]
+    }
+
+    /// The active unit's record, to change.
+    pub fn unit_mut(&mut self) -> &mut TexUnit {
+        let i = self.active_index();
+        &mut self.units[i]
+    }
+
+    /// Whether the active unit is a fixed-function unit (glTexGen, GL_CURRENT_TEXTURE_COORDS and the texture
+    /// matrix stack queries are GL_INVALID_OPERATION on the others, as Mesa).
+    pub fn fixed_function(&self) -> bool {
+        self.active < MAX_TEXTURE_UNITS
+    }
 }

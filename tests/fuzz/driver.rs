@@ -698,6 +698,9 @@ pub const ENUMS: &[u32] = &[
     GL_ACTIVE_TEXTURE,
     GL_CLIENT_ACTIVE_TEXTURE,
     GL_MAX_TEXTURE_UNITS,
+    GL_MAX_TEXTURE_COORDS,
+    GL_MAX_TEXTURE_IMAGE_UNITS,
+    GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS,
     GL_NORMAL_MAP,
     GL_REFLECTION_MAP,
     GL_TEXTURE_CUBE_MAP,
@@ -1330,6 +1333,7 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glFogfv", begin: false, call: glFogfv },
     EntryPoint { name: "glFogi", begin: false, call: glFogi },
     EntryPoint { name: "glFogiv", begin: false, call: glFogiv },
+    EntryPoint { name: "glActiveTexture", begin: false, call: glActiveTexture },
     EntryPoint { name: "glPushAttrib", begin: false, call: glPushAttrib },
     EntryPoint { name: "glPopAttrib", begin: false, call: glPopAttrib },
     EntryPoint { name: "glPushClientAttrib", begin: false, call: glPushClientAttrib },
@@ -1369,6 +1373,7 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glGetBufferParameterivARB", begin: false, call: glGetBufferParameterivARB },
     EntryPoint { name: "glGetBufferPointervARB", begin: false, call: glGetBufferPointervARB },
     EntryPoint { name: "glClientActiveTextureARB", begin: false, call: glClientActiveTextureARB },
+    EntryPoint { name: "glActiveTextureARB", begin: false, call: glActiveTextureARB },
     EntryPoint { name: "glMultiTexCoord1sARB", begin: false, call: glMultiTexCoord1sARB },
     EntryPoint { name: "glMultiTexCoord1svARB", begin: false, call: glMultiTexCoord1svARB },
     EntryPoint { name: "glMultiTexCoord1iARB", begin: false, call: glMultiTexCoord1iARB },
@@ -6041,6 +6046,17 @@ pub fn glFogiv(fz: &mut Fuzz) {
     }
 }
 
+pub fn glActiveTexture(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let texture: GLenum = fz.gl_enum();
+        let args = || format!("texture={:?}", texture);
+        let r = fz.call("glActiveTexture", &args, || unsafe { softgl::ffi::gl::glActiveTexture(texture) });
+        let _ = r;
+        return;
+    }
+}
+
 pub fn glPushAttrib(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
@@ -6652,6 +6668,17 @@ pub fn glClientActiveTextureARB(fz: &mut Fuzz) {
         let texture: GLenum = fz.gl_enum();
         let args = || format!("texture={:?}", texture);
         let r = fz.call("glClientActiveTextureARB", &args, || unsafe { softgl::ffi::gl::glClientActiveTextureARB(texture) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glActiveTextureARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let texture: GLenum = fz.gl_enum();
+        let args = || format!("texture={:?}", texture);
+        let r = fz.call("glActiveTextureARB", &args, || unsafe { softgl::ffi::gl::glActiveTextureARB(texture) });
         let _ = r;
         return;
     }
