@@ -299,11 +299,18 @@ impl<'a> Sources<'a> {
         Some((Vertex { object: p.as_vec4(), color, normal, edge }, p))
     }
 
-    /// Element `i`'s secondary colour and fog coordinate: from their arrays when enabled, else the current ones.
+    /// Element `i`'s secondary colour, fog and texture coordinates: from their arrays when enabled, else the
+    /// current ones.
     fn extra(&self, i: usize, cur: &CurrentAttrib) -> crate::pipeline::VertexExtra {
         let secondary = self.secondary.as_ref().map_or(cur.secondary_color, |c| c.vec4(i, [0.0, 0.0, 0.0, 1.0]));
         let fog = self.fog.as_ref().map_or(cur.fog_coord, |f| f.get(i, [0.0; 4])[0] as f32);
-        crate::pipeline::VertexExtra { secondary: secondary.truncate().extend(1.0), fog }
+        let mut tex = cur.tex_coords;
+        for (t, a) in tex.iter_mut().zip(&self.tex) {
+            if let Some(a) = a {
+                *t = a.vec4(i, [0.0, 0.0, 0.0, 1.0]);
+            }
+        }
+        crate::pipeline::VertexExtra { secondary: secondary.truncate().extend(1.0), fog, tex }
     }
 
     /// The commands glArrayElement(i) issues: each enabled attribute, then glVertex (GL 1.5 §2.8).
@@ -636,7 +643,7 @@ impl<C: ColorStorage> Context<C> {
         self.verts.clear();
         self.verts64.clear();
         self.extras.clear();
-        self.keep_extras = self.state.fog.enabled || self.state.fog.color_sum;
+        self.keep_extras = self.wants_extras();
         let mut extras = self.keep_extras.then_some(&mut self.extras);
         for i in lo..=hi {
             let x = extras.as_deref_mut();
@@ -802,7 +809,7 @@ impl<C: ColorStorage> Context<C> {
         self.verts.clear();
         self.verts64.clear();
         self.extras.clear();
-        self.keep_extras = self.state.fog.enabled || self.state.fog.color_sum;
+        self.keep_extras = self.wants_extras();
         self.elements.clear();
         let mut extras = self.keep_extras.then_some(&mut self.extras);
         for &i in part {

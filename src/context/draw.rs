@@ -124,26 +124,39 @@ impl<C: ColorStorage> Context<C> {
     }
 
     /// Empties the batch's `extras` and decides whether the batch records them: when GL_FOG or GL_COLOR_SUM is
-    /// on (the plan then reads them).
+    /// on, or a fixed-function texture unit has a target enabled (the plan then reads them).
     pub(super) fn reset_extras(&mut self) {
         self.extras.clear();
-        self.keep_extras = self.state.fog.enabled || self.state.fog.color_sum;
+        self.keep_extras = self.wants_extras();
+    }
+
+    /// Whether batches begun now record `extras` (`reset_extras`).
+    pub(super) fn wants_extras(&self) -> bool {
+        let s = &self.state;
+        s.fog.enabled || s.fog.color_sum || s.texture.units[..crate::state::texture::MAX_TEXTURE_UNITS].iter().any(|u| u.target().is_some())
     }
 
     pub(super) fn draw(&mut self, mode: Primitive) {
         if self.verts.is_empty() {
             return;
         }
+        let names = self.textures.lock().unwrap_or_else(|e| e.into_inner());
+        // A texture object changed (here or in a context sharing it) since the plan last looked.
+        if names.generation != self.textures_seen {
+            self.textures_seen = names.generation;
+            self.dirty |= Dirty::TEXTURE;
+        }
         if self.dirty != Dirty::NONE || self.plan.is_none() {
             // Mesa analyses the modelview when it validates state for a draw.
             self.state.matrices.modelview.analyse();
             match &mut self.plan {
                 // Shared with queued batches: those keep the plan they were drawn with (copy on write).
-                Some(p) => Arc::make_mut(p).update(self.dirty, &self.state, &self.fb),
-                None => self.plan = Some(Arc::new(Plan::build(&self.state, &self.fb))),
+                Some(p) => Arc::make_mut(p).update(self.dirty, &self.state, &self.fb, &names),
+                None => self.plan = Some(Arc::new(Plan::build(&self.state, &self.fb, &names))),
             }
             self.dirty = Dirty::NONE;
         }
+        drop(names);
         // Small batches wait in a queue and are drawn together on all cores (`draw_queued`); a large one is drawn
         // at once, after the queue, with its own work spread across cores.
         if self.verts.len() < QUEUE_BELOW {
@@ -210,7 +223,7 @@ impl<C: ColorStorage> Context<C> {
             self.verts64.push(object);
         }
         if self.keep_extras {
-            self.extras.push(pipeline::VertexExtra { secondary: cur.secondary_color, fog: cur.fog_coord });
+            self.extras.push(pipeline::VertexExtra::current(cur));
         }
         if self.verts.len() >= BATCH && mode.independent() {
             self.draw(mode);
@@ -232,9 +245,9 @@ impl<C: ColorStorage> Context<C> {
                 self.verts64.extend_from_slice(&rest64[..n]);
             }
             if self.keep_extras {
-                // A block holds no secondary colours or fog coordinates: its vertices take the current ones.
-                let cur = &self.state.current;
-                let x = pipeline::VertexExtra { secondary: cur.secondary_color, fog: cur.fog_coord };
+                // A block holds no secondary colours, fog or texture coordinates: its vertices take the current
+                // ones.
+                let x = pipeline::VertexExtra::current(&self.state.current);
                 self.extras.resize(self.verts.len(), x);
             }
             (rest, rest64) = (&rest[n..], &rest64[n..]);
@@ -464,7 +477,7 @@ mod tests {
                         c.vertex(DVec4::new(r.f() as f64, r.f() as f64, 0.0, 1.0));
                     }
                     c.end().unwrap();
-                    let built = Plan::build(&c.state, &c.fb);
+                    let built = Plan::build(&c.state, &c.fb, &c.textures.lock().unwrap());
                     // Compared as printed, so that NaN fields (a light at w = 0's `at`) compare equal.
                     let kept = format!("{:?}", c.plan.as_deref().expect("drawn"));
                     assert_eq!(kept, format!("{built:?}"), "seed {seed}, step {step}");

@@ -32,3 +32,47 @@ impl<C: ColorStorage> Context<C> {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::state::texture::{TexFormat, TexImage, Target, Texels};
+    use crate::{Capability, ClearMask, Context, ContextConfig, Primitive};
+    use glam::{DVec4, Vec4};
+    use std::sync::Arc;
+
+    /// A 2×2 texture on the default 2D object, drawn over the whole viewport: each quadrant takes its texel.
+    #[test]
+    fn a_textured_quad_takes_its_texels() {
+        let mut c = Context::with_size(ContextConfig::default(), 8, 8);
+        {
+            let mut names = c.textures.lock().unwrap();
+            let o = names.get_mut(Target::Tex2D, 0).unwrap();
+            o.params.min_filter = crate::enums::GL_NEAREST;
+            o.params.mag_filter = crate::enums::GL_NEAREST;
+            let texels = vec![[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255], [255, 255, 255, 255]];
+            o.images[0][0] = Some(Arc::new(TexImage {
+                width: 2,
+                height: 2,
+                depth: 1,
+                border: 0,
+                internal_format: crate::enums::GL_RGBA,
+                format: TexFormat::Rgba8,
+                texels: Texels::Unorm8(texels),
+            }));
+        }
+        c.clear(ClearMask::COLOR).unwrap();
+        c.set_enabled(Capability::Texture2D, true).unwrap();
+        c.begin(Primitive::Quads).unwrap();
+        for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            c.tex_coord(0, Vec4::new((x as f32 + 1.0) / 2.0, (y as f32 + 1.0) / 2.0, 0.0, 1.0));
+            c.vertex(DVec4::new(x, y, 0.0, 1.0));
+        }
+        c.end().unwrap();
+        let fb = c.framebuffer();
+        // Row 0 is the bottom row: t = 0 there.
+        assert_eq!(fb.color[0], [255, 0, 0, 255]);
+        assert_eq!(fb.color[7], [0, 255, 0, 255]);
+        assert_eq!(fb.color[7 * 8], [0, 0, 255, 255]);
+        assert_eq!(fb.color[63], [255, 255, 255, 255]);
+    }
+}

@@ -10,7 +10,9 @@
 //! to [0, 1], scaled to the buffer's range in f32 and rounded to nearest even, as llvmpipe stores it.
 
 use super::saturate;
-use super::setup::{Extra, Setup};
+use super::setup::{Extra, Setup, Varyings};
+use crate::plan::texturing::TexturePlan;
+use crate::state::texture::MAX_TEXTURE_UNITS;
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
 pub use crate::plan::fragment::{ColorOpKey, FragKey, FragState};
 use crate::state::{CompareFunc, FogMode};
@@ -91,7 +93,7 @@ pub type SpanFn = fn(&FragState, &mut Band, &Setup);
 pub fn kernel(key: FragKey) -> SpanFn {
     // Smooth points and lines are rare and costly anyway: their runs take the general kernel, as do the alpha test
     // and the colour ops other than "over" blending.
-    if key.smooth || key.alpha {
+    if key.smooth || key.alpha || key.texture {
         return general;
     }
     match key.color_op {
@@ -508,7 +510,7 @@ fn shade<D: DepthTest>(
     let fog = fog_factors(d, plan, s, fi, fj);
     match s.extra.as_deref() {
         Some(Extra::Phong(ph)) => phong_colors(s, ph, fi, fj, fog.as_ref()),
-        _ => colors(s, fi, fj, coverage, fog.as_ref()),
+        _ => colors(plan, s, fi, fj, coverage, fog.as_ref()),
     }
 }
 
@@ -615,10 +617,10 @@ fn fog_factors<D: DepthTest>(
     fj: f32,
 ) -> Option<([f32; LANES], [f32; 3])> {
     let mode = d.fog()?;
-    let (p, fs) = (plan.fog.as_ref()?, s.fog.as_deref()?);
+    let (p, fs) = (plan.fog.as_ref()?, s.vary.as_deref()?);
     let mut c = [0.0f32; LANES];
     for k in 0..LANES {
-        c[k] = fs.at(fi[k], fj);
+        c[k] = fs.fog_at(fi[k], fj);
     }
     let f = match mode {
         FogMode::Linear => c.map(|c| saturate(c.mul_add(p.scale, p.bias))),
@@ -654,10 +656,12 @@ fn fog_blend(v: &mut [f32; LANES], fog: &([f32; LANES], [f32; 3]), ch: usize) {
 }
 
 /// The packed RGBA (R in the low byte) of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and
-/// `unorm8`, lane by lane (plain loops over arrays, which the compiler turns into vector instructions), the R, G,
-/// B blended with the `fog` colour by its factors, the alpha times `coverage` for a smooth point or line.
+/// `unorm8`, lane by lane (plain loops over arrays, which the compiler turns into vector instructions), textured
+/// when a unit textures (`texture`), the secondary colour added, the R, G, B blended with the `fog` colour by its
+/// factors, the alpha times `coverage` for a smooth point or line.
 #[inline(always)]
 fn colors(
+    plan: &FragState,
     s: &Setup,
     fi: &[f32; LANES],
     fj: f32,
@@ -671,10 +675,9 @@ fn colors(
         }
     }
     let persp = s.oow.is_some();
-    let mut out = [0u32; LANES];
-    for ch in 0..4 {
+    let mut c = [[0.0f32; LANES]; 4];
+    for (ch, v) in c.iter_mut().enumerate() {
         let p = s.color[ch];
-        let mut v = [0.0f32; LANES];
         for k in 0..LANES {
             v[k] = p.at(fi[k], fj);
         }
@@ -683,6 +686,12 @@ fn colors(
                 v[k] *= w[k];
             }
         }
+    }
+    if let (Some(t), Some(vary)) = (&plan.texture, s.vary.as_deref()) {
+        texture(t, vary, fi, fj, &mut c);
+    }
+    let mut out = [0u32; LANES];
+    for (ch, v) in c.iter_mut().enumerate() {
         if let (Some(sp), true) = (&s.spec, ch < 3) {
             let sp = sp[ch];
             for k in 0..LANES {
@@ -696,13 +705,47 @@ fn colors(
             }
         }
         if let (Some(f), true) = (fog, ch < 3) {
-            fog_blend(&mut v, f, ch);
+            fog_blend(v, f, ch);
         }
         for k in 0..LANES {
             out[k] |= (unorm8(v[k]) as u32) << (8 * ch);
         }
     }
     out
+}
+
+/// Texturing (GL 1.5 §3.8) of the `LANES` fragments' colours `c` (by channel, then lane): each texturing unit
+/// samples its texture for the 2×2 quad of pixels the fragment belongs to (llvmpipe's LOD is per quad: the quad's
+/// four coordinates are interpolated whether or not its pixels are covered), and the environments combine the
+/// samples with the colour in unit order (`texenv::apply`).
+#[inline(never)]
+fn texture(t: &TexturePlan, vary: &Varyings, fi: &[f32; LANES], fj: f32, c: &mut [[f32; LANES]; 4]) {
+    let units = t.units.len();
+    let y0 = (fj as i32 & !1) as f32;
+    // The samples of the quad the previous lane belonged to, per unit.
+    let mut quad_x = f32::NAN;
+    let mut quad = [[[0.0f32; 4]; 4]; MAX_TEXTURE_UNITS];
+    let mut tex = [[0.0f32; 4]; MAX_TEXTURE_UNITS];
+    for k in 0..LANES {
+        let x0 = (fi[k] as i32 & !1) as f32;
+        if x0 != quad_x {
+            quad_x = x0;
+            let px = [(x0, y0), (x0 + 1.0, y0), (x0, y0 + 1.0), (x0 + 1.0, y0 + 1.0)];
+            let w = px.map(|(i, j)| vary.w_at(i, j));
+            for (u, plan) in t.units.iter().enumerate() {
+                let coords = std::array::from_fn(|q| vary.tex_at(u, px[q].0, px[q].1, w[q]));
+                super::sample::sample_quad(&plan.sampler, &coords, &mut quad[u]);
+            }
+        }
+        let q = (fi[k] - x0) as usize + 2 * (fj - y0) as usize;
+        for u in 0..units {
+            tex[u] = quad[u][q];
+        }
+        let out = super::texenv::apply(&t.stages, [c[0][k], c[1][k], c[2][k], c[3][k]], &tex[..units]);
+        for ch in 0..4 {
+            c[ch][k] = out[ch];
+        }
+    }
 }
 
 #[cfg(test)]

@@ -15,9 +15,12 @@ pub mod clip;
 pub mod fragment;
 pub mod lighting;
 pub mod rasterize;
+pub mod sample;
 pub mod setup;
 pub mod sink;
 pub mod smooth;
+pub mod texenv;
+pub mod texgen;
 pub mod transform;
 pub mod vertex;
 pub mod viewport;
@@ -147,7 +150,7 @@ pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
         },
     );
     for q in queue {
-        bins.append(&mut q.out, q.plan.frag);
+        bins.append(&mut q.out, &q.plan.frag);
     }
 }
 
@@ -205,13 +208,13 @@ pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
             })
             .collect();
         for mut list in lists {
-            s.bins.append(&mut list, plan.frag);
+            s.bins.append(&mut list, &plan.frag);
         }
     } else {
         // Set up straight into the bins' list.
         let start = s.bins.len();
         set_up(plan, &batch, clip, &s.prims, &mut s.work, &mut Rasterizer(s.bins.setups()));
-        s.bins.commit(start, plan.frag);
+        s.bins.commit(start, &plan.frag);
     }
 }
 
@@ -606,7 +609,7 @@ mod tests {
     }
 
     fn record(state: &State, verts: &[Vertex]) -> Record {
-        let plan = Plan::build(state, &Framebuffer::new(8, 8, 16));
+        let plan = Plan::build(state, &Framebuffer::new(8, 8, 16), &Default::default());
         let batch = Batch {
             mode: Primitive::Triangles,
             verts,
@@ -664,14 +667,14 @@ mod tests {
     fn the_plan_lays_out_the_slots_the_state_needs() {
         let fb = Framebuffer::new(4, 4, 16);
         let mut state = State::new(4, 4);
-        assert_eq!(Plan::build(&state, &fb).slots.live, 1);
+        assert_eq!(Plan::build(&state, &fb, &Default::default()).slots.live, 1);
         state.lighting.enabled = true;
-        assert_eq!(Plan::build(&state, &fb).slots.live, 1);
+        assert_eq!(Plan::build(&state, &fb, &Default::default()).slots.live, 1);
         state.lighting.model.two_side = true;
-        assert_eq!(Plan::build(&state, &fb).slots.live, 4);
+        assert_eq!(Plan::build(&state, &fb, &Default::default()).slots.live, 4);
         state.lighting.shade_model = crate::state::ShadeModel::Phong;
-        assert_eq!(Plan::build(&state, &fb).slots.live, crate::plan::slots::NORMAL + 1);
+        assert_eq!(Plan::build(&state, &fb, &Default::default()).slots.live, crate::plan::slots::NORMAL + 1);
         state.point.distance_attenuation = [1.0, 0.5, 0.0];
-        assert_eq!(Plan::build(&state, &fb).slots.live, SLOTS);
+        assert_eq!(Plan::build(&state, &fb, &Default::default()).slots.live, SLOTS);
     }
 }

@@ -47,7 +47,7 @@ const MAX_BINNED: usize = 1 << 16;
 impl Bins {
     /// Adds the primitives of `setups` (moved in as a segment, leaving `setups` an empty list), in order, all
     /// drawn with `f`.
-    pub fn append(&mut self, setups: &mut Vec<Setup>, f: FragState) {
+    pub fn append(&mut self, setups: &mut Vec<Setup>, f: &FragState) {
         if setups.is_empty() {
             return;
         }
@@ -76,15 +76,15 @@ impl Bins {
     }
 
     /// Bins the primitives from index `start` on (all in the last segment), all drawn with `f`.
-    pub fn commit(&mut self, start: usize, f: FragState) {
+    pub fn commit(&mut self, start: usize, f: &FragState) {
         if start == self.len() {
             return;
         }
         match self.runs.last() {
-            Some(&(_, last, _)) if last == f => {}
+            Some((_, last, _)) if last == f => {}
             _ => {
                 let kernel = if self.general { fragment::general } else { fragment::kernel(f.key()) };
-                self.runs.push((start as u32, f, kernel));
+                self.runs.push((start as u32, f.clone(), kernel));
             }
         }
         let base = *self.starts.last().expect("a segment") as usize;

@@ -80,9 +80,9 @@ pub struct Setup {
     /// What the fragments compute beyond the colour planes: per-pixel lighting, or the coverage of a smooth point
     /// or line. Boxed, as few primitives have it.
     pub extra: Option<Box<Extra>>,
-    /// The fog coordinate's planes under GL_FOG (`FragState::fog`). Boxed, so that fogless primitives pay a
-    /// pointer for it.
-    pub fog: Option<Box<FogSetup>>,
+    /// The fog and texture coordinates' planes under GL_FOG (`FragState::fog`) or texturing
+    /// (`FragState::texture`). Boxed, so that other primitives pay a pointer for them.
+    pub vary: Option<Box<Varyings>>,
     /// The polygon offset added to each fragment's depth when the fragment state says so (`FragState::offset`;
     /// 0 for lines and points).
     pub z_offset: f32,
@@ -90,42 +90,87 @@ pub struct Setup {
     pub filled: bool,
 }
 
-// The record every primitive's setup writes and the bins keep: 288 bytes (280 before the fog's pointer; the offset,
+// The record every primitive's setup writes and the bins keep: 288 bytes (280 before the generics' pointer; the offset,
 // stipple and coverage fields took the room `n_edges` gave up).
 const _: () = assert!(std::mem::size_of::<Setup>() == 288);
 
-/// The fog coordinate of a primitive's fragments (GL 1.5 §3.10), interpolated as llvmpipe interpolates a generic
-/// varying: perspective-correctly (coord·(1/w) and 1/w planes, c = plane · (1 / (1/w)) per fragment) unless the
-/// colours are interpolated affinely (GL_PERSPECTIVE_CORRECTION_HINT = GL_FASTEST), whatever the shade model.
-#[derive(Clone, Copy, Debug)]
-pub struct FogSetup {
-    /// The fog coordinate (times 1/w when perspective-correct).
-    pub coord: Plane,
-    /// 1/w, when perspective-correct.
-    pub oow: Option<Plane>,
+/// Which generic attributes a primitive's fragments interpolate beyond the colours: the fog coordinate (GL_FOG)
+/// and the texture coordinates of the texturing units (`plan::texturing::TexturePlan`: `tex` units from slot
+/// `tex_base`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Generics {
+    /// The fog coordinate (slot `FOG`).
+    pub fog: bool,
+    /// The slot of the first unit's texture coordinates.
+    pub tex_base: u8,
+    /// How many units' coordinates (s, t, r, q each).
+    pub tex: u8,
 }
 
-impl FogSetup {
+impl Generics {
+    /// Whether there is any.
+    pub fn any(self) -> bool {
+        self.fog || self.tex > 0
+    }
+}
+
+/// The generic attributes of a primitive's fragments (`Generics`), interpolated as llvmpipe interpolates generic
+/// varyings: perspective-correctly (value·(1/w) and 1/w planes, value = plane · (1 / (1/w)) per fragment) unless
+/// the colours are interpolated affinely (GL_PERSPECTIVE_CORRECTION_HINT = GL_FASTEST), whatever the shade model.
+#[derive(Clone, Debug)]
+pub struct Varyings {
+    /// 1/w, when perspective-correct.
+    pub oow: Option<Plane>,
+    /// The fog coordinate (times 1/w when perspective-correct), under GL_FOG (GL 1.5 §3.10).
+    pub fog: Plane,
+    /// Each texturing unit's s, t, r, q (times 1/w when perspective-correct; GL 1.5 §3.8).
+    pub tex: Vec<[Plane; 4]>,
+}
+
+impl Varyings {
+    /// 1 / (1/w) at pixel (i, j), or 1 when affine.
+    #[inline(always)]
+    pub fn w_at(&self, i: f32, j: f32) -> f32 {
+        match &self.oow {
+            Some(w) => 1.0 / w.at(i, j),
+            None => 1.0,
+        }
+    }
+
     /// The interpolated fog coordinate at pixel (i, j).
     #[inline(always)]
-    pub fn at(&self, i: f32, j: f32) -> f32 {
-        let c = self.coord.at(i, j);
+    pub fn fog_at(&self, i: f32, j: f32) -> f32 {
+        let c = self.fog.at(i, j);
         match &self.oow {
             Some(w) => c * (1.0 / w.at(i, j)),
             None => c,
         }
     }
+
+    /// Unit `k`'s interpolated (s, t, r, q) at pixel (i, j), with `w` = `w_at(i, j)`.
+    #[inline(always)]
+    pub fn tex_at(&self, k: usize, i: f32, j: f32, w: f32) -> [f32; 4] {
+        let p = &self.tex[k];
+        if self.oow.is_some() { std::array::from_fn(|c| p[c].at(i, j) * w) } else { std::array::from_fn(|c| p[c].at(i, j)) }
+    }
 }
 
-/// The fog planes of a primitive from a plane-fitting function over (value at v0, at v1…), slot `FOG`.
-fn fog_planes<const N: usize>(
+/// The generic planes of a primitive from a plane-fitting function over (value at v0, at v1…); None when it has
+/// none.
+fn varyings<const N: usize>(
     v: [&WindowVertex; N],
     perspective: bool,
+    g: Generics,
     plane: impl Fn([f32; N]) -> Plane,
-) -> Box<FogSetup> {
+) -> Option<Box<Varyings>> {
+    if !g.any() {
+        return None;
+    }
     let w: [f32; N] = std::array::from_fn(|k| if perspective { v[k].oow } else { 1.0 });
-    let coord = plane(std::array::from_fn(|k| if perspective { v[k].attrs[FOG].x * w[k] } else { v[k].attrs[FOG].x }));
-    Box::new(FogSetup { coord, oow: perspective.then(|| plane(w)) })
+    let fit = |slot: usize, c: usize| plane(std::array::from_fn(|k| v[k].attrs[slot][c] * w[k]));
+    let fog = if g.fog { fit(FOG, 0) } else { Plane::default() };
+    let tex = (0..g.tex as usize).map(|k| std::array::from_fn(|c| fit(g.tex_base as usize + k, c))).collect();
+    Some(Box::new(Varyings { oow: perspective.then(|| plane(w)), fog, tex }))
 }
 
 /// What a primitive's fragments compute beyond the colour planes (`Setup::extra`).
@@ -433,7 +478,7 @@ pub fn triangle<'o>(
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
-    fog: bool,
+    vary: Generics,
     precise: bool,
     out: &'o mut Vec<Setup>,
 ) -> Option<&'o mut Setup> {
@@ -449,9 +494,9 @@ pub fn triangle<'o>(
     let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
     let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
     let z64 = precise.then(|| Plane64::through(v));
-    let fog = fog.then(|| fog_planes(v, perspective, |a| tp.plane(a)));
+    let vary = varyings(v, perspective, vary, |a| tp.plane(a));
     let extra = None;
-    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, extra, fog, z_offset: 0.0, filled: true });
+    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, extra, vary, z_offset: 0.0, filled: true });
     out.last_mut()
 }
 
@@ -468,7 +513,7 @@ pub fn coverage_triangle(
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
-    fog: bool,
+    vary: Generics,
     precise: bool,
     out: &mut Vec<Setup>,
 ) {
@@ -476,7 +521,7 @@ pub fn coverage_triangle(
     if s.area == 0 {
         return;
     }
-    let Some(t) = triangle(&s, v, bounds, perspective, flat, separate, fog, precise, out) else { return };
+    let Some(t) = triangle(&s, v, bounds, perspective, flat, separate, vary, precise, out) else { return };
     t.filled = false;
     // The planes in the vertex order `triangle` fitted them (v0 and v1 swapped for a clockwise triangle).
     let (v, tex) = if s.area < 0 { ([v[1], v[0], v[2]], [tex[1], tex[0], tex[2]]) } else { (v, tex) };
@@ -544,7 +589,7 @@ pub fn line(
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
-    fog: bool,
+    vary: Generics,
     precise: bool,
 ) -> Option<Setup> {
     let (x1, y1, x2, y2) = (a.window.x, a.window.y, b.window.x, b.window.y);
@@ -695,8 +740,8 @@ pub fn line(
         let (dadx, dady) = if x_major { (dz, 0.0) } else { (0.0, dz) };
         Plane64 { a00: a.z64 - dadx * x0 - dady * y0, dadx, dady }
     });
-    let fog = fog.then(|| fog_planes([a, b], perspective, |v| plane(v[0], v[1])));
-    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, extra: None, fog, z_offset: 0.0, filled: false })
+    let vary = varyings([a, b], perspective, vary, |v| plane(v[0], v[1]));
+    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, extra: None, vary, z_offset: 0.0, filled: false })
 }
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
@@ -706,7 +751,7 @@ pub fn point(
     size: f32,
     bounds: [i32; 4],
     separate: bool,
-    fog: bool,
+    vary: Generics,
     precise: bool,
     perspective: bool,
 ) -> Option<Setup> {
@@ -740,7 +785,7 @@ pub fn point(
         spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.attrs[SPEC][i] * w))),
         z64: precise.then_some(Plane64 { a00: v.z64, dadx: 0.0, dady: 0.0 }),
         extra: None,
-        fog: fog.then(|| fog_planes([v], perspective, |a| Plane::constant(a[0]))),
+        vary: varyings([v], perspective, vary, |a| Plane::constant(a[0])),
         z_offset: 0.0,
         filled: false,
     })
@@ -799,7 +844,7 @@ mod tests {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
         let mut out = Vec::new();
-        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, false, false, &mut out).unwrap();
+        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, Generics::default(), false, &mut out).unwrap();
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
             let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);
@@ -818,10 +863,10 @@ mod tests {
     #[test]
     fn point_sizes_round_like_llvmpipe() {
         let v = wv(5.0, 5.0);
-        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, false, false, false).unwrap().bbox, [5, 4, 6, 5]);
-        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, false, false, false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox, [5, 4, 6, 5]);
+        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox, [4, 4, 6, 6]);
         // 2.5 rounds down to 2, 3 is odd-sized around the centre pixel.
-        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, false, false, false).unwrap().bbox, [4, 4, 6, 6]);
-        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, false, false, false).unwrap().bbox, [4, 3, 7, 6]);
+        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox, [4, 3, 7, 6]);
     }
 }

@@ -52,7 +52,7 @@ impl PrimitiveSink for Rasterizer<'_> {
         }
         let perspective = plan.perspective && !plan.flat;
         let precise = plan.precise.is_some();
-        if let Some(s) = setup::point(v, size, plan.bounds, plan.secondary, plan.fog.is_some(), precise, perspective) {
+        if let Some(s) = setup::point(v, size, plan.bounds, plan.secondary, plan.generics(), precise, perspective) {
             self.0.push(s);
         }
     }
@@ -63,7 +63,7 @@ impl PrimitiveSink for Rasterizer<'_> {
             return smooth::line(plan, a, b, flat, self.0);
         }
         let precise = plan.precise.is_some();
-        let (separate, fog) = (plan.secondary, plan.fog.is_some());
+        let (separate, fog) = (plan.secondary, plan.generics());
         if let Some(s) = setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, separate, fog, precise)
         {
             self.0.push(s);
@@ -72,7 +72,7 @@ impl PrimitiveSink for Rasterizer<'_> {
 
     #[inline]
     fn triangle(&mut self, plan: &Plan, t: &Triangle) {
-        let (precise, separate, fog) = (plan.precise.is_some(), plan.secondary, plan.fog.is_some());
+        let (precise, separate, fog) = (plan.precise.is_some(), plan.secondary, plan.generics());
         let (bounds, perspective) = (plan.bounds, plan.perspective);
         let Some(s) = setup::triangle(t.snapped, t.v, bounds, perspective, t.flat, separate, fog, precise, self.0)
         else {

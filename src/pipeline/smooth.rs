@@ -94,7 +94,7 @@ fn triangle(
     flat: Option<FlatColors>,
     out: &mut Vec<Setup>,
 ) {
-    let (precise, separate, fog) = (plan.precise.is_some(), plan.secondary, plan.fog.is_some());
+    let (precise, separate, fog) = (plan.precise.is_some(), plan.secondary, plan.generics());
     let v = q.map(|c| &c.0);
     let tex = q.map(|c| c.1);
     setup::coverage_triangle(v, tex, kind, plan.bounds, plan.perspective, flat, separate, fog, precise, out);
@@ -136,7 +136,7 @@ mod tests {
     /// and the middle four brightened by (1 − d)/(1 − k) (the alpha factors Mesa 22.3 gives: 0.5 → 250/255).
     #[test]
     fn smooth_point_coverage() {
-        let plan = Plan::build(&State::new(16, 16), &Framebuffer::new(16, 16, 24));
+        let plan = Plan::build(&State::new(16, 16), &Framebuffer::new(16, 16, 24), &Default::default());
         let mut out = Vec::new();
         point(&plan, &at(8.0, 8.0), point_radius(7.0, false), &mut out);
         let px = coverage(&out);
@@ -152,7 +152,7 @@ mod tests {
     /// (half a pixel before the start), the rest full along the line.
     #[test]
     fn smooth_line_coverage() {
-        let plan = Plan::build(&State::new(16, 12), &Framebuffer::new(16, 12, 24));
+        let plan = Plan::build(&State::new(16, 12), &Framebuffer::new(16, 12, 24), &Default::default());
         let mut out = Vec::new();
         line(&plan, &at(2.0, 6.0), &at(14.0, 6.0), None, &mut out);
         let px = coverage(&out);

@@ -11,8 +11,9 @@ use super::vertex::{Vertex, VertexExtra};
 use super::viewport::WindowVertex;
 use crate::config::Precision;
 use crate::plan::slots::{BACK_COLOR, COLOR, FOG, POINT_SIZE, SLOTS, SPEC};
+use crate::plan::texturing::TexturePlan;
 use crate::plan::{FogSource, Plan};
-use glam::{DVec4, Mat4, Vec4};
+use glam::{DVec4, Mat4, Vec3, Vec4};
 
 /// Clamps each component to [0, 1]; NaN becomes 0 (`max` drops NaN).
 #[inline]
@@ -69,8 +70,11 @@ pub fn run_range(
             let size = object64.map_or_else(|| a.size(v.object), |o| a.size64(o));
             attrs[POINT_SIZE] = Vec4::new(size, 0.0, 0.0, 0.0);
         }
-        if plan.color_sum || plan.fog.is_some() {
+        if plan.color_sum || plan.fog.is_some() || plan.texture.is_some() {
             let x = extras.get(start + k).copied().unwrap_or_default();
+            if let Some(t) = &plan.texture {
+                texture_coordinates(plan, t, v, &x, &mut attrs);
+            }
             if plan.color_sum {
                 attrs[SPEC] = clamp_color(x.secondary.truncate().extend(0.0));
             }
@@ -82,6 +86,30 @@ pub fn run_range(
         let (window, oow, z64) = super::viewport::place(plan, clip, clip64);
         let code = super::clip::outcode_all(clip, &plan.user_clip);
         *o = ClipVertex { clip, clip64, win: WindowVertex { window, oow, attrs, z64 }, code };
+    }
+}
+
+/// The texturing units' coordinates of vertex `v` into their slots (GL 1.5 §2.11.4, §2.11.2): generated where
+/// glTexGen says, else the vertex's, then times the unit's texture matrix.
+#[inline(always)]
+fn texture_coordinates(plan: &Plan, t: &TexturePlan, v: &Vertex, x: &VertexExtra, attrs: &mut [Vec4; SLOTS]) {
+    // The eye position and normal, for the generation modes that read them.
+    let (eye, normal) = match &plan.eye {
+        Some(e) => {
+            let n = e.normal * v.normal;
+            (transform_point(&e.modelview, v.object), if e.normalize { n.normalize_or_zero() } else { n })
+        }
+        None => (Vec4::ZERO, Vec3::ZERO),
+    };
+    for (k, u) in t.units.iter().enumerate() {
+        let mut c = x.tex[u.unit];
+        if let Some(g) = &u.texgen {
+            c = super::texgen::generate(g, v.object, eye, normal, c);
+        }
+        if let Some(m) = &u.matrix {
+            c = transform_point(m, c);
+        }
+        attrs[t.base + k] = c;
     }
 }
 

@@ -128,7 +128,7 @@ mod tests {
     fn single_precision_f64_depth_is_unfused() {
         let mut state = State::new(8, 8);
         state.viewport.depth_range = [0.1, 0.7];
-        let plan = Plan::build(&state, &Framebuffer::new(8, 8, 32));
+        let plan = Plan::build(&state, &Framebuffer::new(8, 8, 32), &Default::default());
         let p = plan.precise.unwrap();
         for (z, w) in [(0xbfd0c3e4u32, 0x40513f3cu32), (0xbfe26de4, 0x407d8e22), (0xbf6040c1, 0x3fe960c2)] {
             let clip = Vec4::new(0.0, 0.0, f32::from_bits(z), f32::from_bits(w));

@@ -88,7 +88,7 @@ pub struct DepthPlan {
 }
 
 /// What the fragment stage does with a primitive's fragments: the per-fragment state in force when it was drawn.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct FragState {
     /// Depth test and write.
     pub depth: DepthPlan,
@@ -111,8 +111,11 @@ pub struct FragState {
     /// Blending or the logic op (which replaces it); None when the fragment's colour is written as it is (both
     /// disabled, or blending ONE, ZERO with GL_FUNC_ADD, or the logic op GL_COPY: the same bytes).
     pub color_op: Option<ColorOp>,
-    /// Fog (GL_FOG): primitives carry the fog coordinate's plane (`Setup::fog`). None when disabled.
+    /// Fog (GL_FOG): primitives carry the fog coordinate's plane (`Setup::vary`). None when disabled.
     pub fog: Option<FogPlan>,
+    /// Texturing (GL 1.5 §3.8): the units' samplers and environments; primitives carry their coordinates' planes
+    /// (`Setup::vary`). None when no unit textures.
+    pub texture: Option<super::texturing::TextureRef>,
 }
 
 /// The alpha test (GL 1.5 §4.1.4) as llvmpipe runs it with an 8-bit colour buffer: the fragment's alpha converted
@@ -204,6 +207,7 @@ impl FragState {
                 Some(_) => ColorOpKey::Other,
             },
             fog: self.fog.map(|f| f.mode),
+            texture: self.texture.is_some(),
         }
     }
 }
@@ -230,6 +234,8 @@ pub struct FragKey {
     pub color_op: ColorOpKey,
     /// The fog mode (None: no fog).
     pub fog: Option<FogMode>,
+    /// A unit textures (kernels: the general one).
+    pub texture: bool,
 }
 
 /// rint(clamp(v, 0, 1) · 255) in f32, ties to even, NaN → 0: how llvmpipe converts the alpha reference and the

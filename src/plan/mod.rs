@@ -7,10 +7,13 @@ use crate::framebuffer::{ColorStorage, Framebuffer};
 pub mod fragment;
 pub mod lighting;
 pub mod slots;
+pub mod texture;
+pub mod texturing;
 
 pub use crate::state::Dirty;
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 use crate::state::{MAX_CLIP_PLANES, MAX_POINT_LINE_SIZE};
+use crate::state::texture::TextureNames;
 pub use fragment::{AlphaPlan, BlendPlan, ColorOp, ColorOpKey, DepthPlan, FogPlan, FragKey, FragState, StencilPlan};
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use lighting::LightPlan;
@@ -283,6 +286,26 @@ pub struct Plan {
     pub secondary: bool,
     /// GL_FOG: how the vertex stage forms each vertex's fog coordinate (slot `FOG`).
     pub fog: Option<FogSource>,
+    /// Texturing: the units that texture, their coordinates' slots (after the others, from `tex_base`), their
+    /// generation, matrices, samplers and environments; the same plan as `frag.texture`. None when no unit
+    /// textures.
+    pub texture: Option<texturing::TextureRef>,
+    /// The slot count without texture coordinates: where the first texturing unit's are.
+    pub tex_base: usize,
+    /// The modelview matrix and its normal matrix (M⁻ᵀ's upper 3×3), when a unit generates coordinates from eye
+    /// positions or normals (glTexGen's GL_EYE_LINEAR, GL_SPHERE_MAP, GL_REFLECTION_MAP, GL_NORMAL_MAP).
+    pub eye: Option<EyeTransform>,
+}
+
+/// The modelview transform of positions and normals, for texture coordinate generation (GL 1.5 §2.11.4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EyeTransform {
+    /// The modelview matrix.
+    pub modelview: Mat4,
+    /// M⁻ᵀ's upper 3×3 (the identity for a singular M).
+    pub normal: glam::Mat3,
+    /// GL_NORMALIZE: eye normals are normalized.
+    pub normalize: bool,
 }
 
 /// Where a vertex's fog coordinate comes from (GL_FOG_COORD_SRC), as Mesa's fixed-function vertex program
@@ -331,8 +354,8 @@ impl Plan {
         self.precise.map_or(Precision::Single, |p| p.precision)
     }
 
-    /// Derives the plan from `state` for drawing into `fb`.
-    pub fn build<C: ColorStorage>(state: &State, fb: &Framebuffer<C>) -> Plan {
+    /// Derives the plan from `state` for drawing into `fb` with the texture objects of `names`.
+    pub fn build<C: ColorStorage>(state: &State, fb: &Framebuffer<C>, names: &TextureNames) -> Plan {
         let mut p = Plan {
             mvp: Mat4::IDENTITY,
             user_clip: UserClip::default(),
@@ -356,6 +379,7 @@ impl Plan {
                 alpha: None,
                 color_op: None,
                 fog: None,
+                texture: None,
             },
             point_size: 1.0,
             point_attenuation: None,
@@ -373,14 +397,26 @@ impl Plan {
             color_sum: false,
             secondary: false,
             fog: None,
+            texture: None,
+            tex_base: 1,
+            eye: None,
         };
-        p.update(Dirty::ALL, state, fb);
+        p.update(Dirty::ALL, state, fb, names);
         p
+    }
+
+    /// The generic attributes primitives carry for the fragment stage (fog and texture coordinates).
+    pub fn generics(&self) -> crate::pipeline::setup::Generics {
+        crate::pipeline::setup::Generics {
+            fog: self.fog.is_some(),
+            tex_base: self.tex_base as u8,
+            tex: self.texture.as_ref().map_or(0, |t| t.units.len() as u8),
+        }
     }
 
     /// Re-derives the parts of the plan that `dirty` names from `state`, keeping the others: the same plan as
     /// `build` when `dirty` covers every change since the plan was derived.
-    pub fn update<C: ColorStorage>(&mut self, dirty: Dirty, state: &State, fb: &Framebuffer<C>) {
+    pub fn update<C: ColorStorage>(&mut self, dirty: Dirty, state: &State, fb: &Framebuffer<C>, names: &TextureNames) {
         let m = &state.matrices;
         let vp = state.viewport.viewport;
         let [n, f] = state.viewport.depth_range;
@@ -489,6 +525,7 @@ impl Plan {
             self.fog = state.fog.enabled.then(|| fog_source(state));
             let fog = self.fog.is_some();
             self.slots = Slots::new(self.secondary, self.two_side, fog, self.phong, attenuated);
+            self.tex_base = self.slots.live;
             self.ccw_is_front = state.polygon.front_face == FrontFace::CounterClockwise;
             self.polygon_mode = state.polygon.polygon_mode;
             self.flat = state.lighting.shade_model == ShadeModel::Flat;
@@ -514,6 +551,21 @@ impl Plan {
         }
         if dirty.any(Dirty::TRANSFORM) && !dirty.any(Dirty::RASTER | Dirty::LIGHTING) && self.fog.is_some() {
             self.fog = Some(fog_source(state));
+        }
+        let textures_changed = dirty.any(Dirty::TEXTURE | Dirty::TRANSFORM | Dirty::RASTER | Dirty::LIGHTING);
+        if textures_changed {
+            self.texture = texturing::TexturePlan::build(state, names, self.tex_base)
+                .map(|t| texturing::TextureRef(Arc::new(t)));
+            let units = self.texture.as_ref().map_or(0, |t| t.units.len());
+            self.slots.live = self.tex_base + units;
+            let eye_needed = self.texture.as_ref().is_some_and(|t| t.units.iter().any(|u| u.texgen.is_some()));
+            self.eye = eye_needed.then(|| {
+                let mv = *state.matrices.modelview.top();
+                let normal = glam::Mat3::from_mat4(mv).inverse().transpose();
+                let normal = if normal.is_finite() { normal } else { glam::Mat3::IDENTITY };
+                EyeTransform { modelview: mv, normal, normalize: state.transform.normalize }
+            });
+            self.frag.texture = self.texture.clone();
         }
         if dirty.any(Dirty::FRAGMENT | Dirty::RASTER) {
             let depth_on = state.depth.test && fb.depth_bits() > 0;
@@ -552,6 +604,7 @@ impl Plan {
                     let f = &state.fog;
                     FogPlan::new(f.mode, f.density, f.start, f.end, f.color.truncate().to_array())
                 }),
+                texture: self.texture.clone(),
             };
         }
     }

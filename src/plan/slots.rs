@@ -10,7 +10,7 @@
 //! when the attenuation is not the default. Texture coordinates of N units will be further slots.
 
 /// How many slots a vertex has room for.
-pub const SLOTS: usize = 8;
+pub const SLOTS: usize = 8 + crate::state::texture::MAX_TEXTURE_UNITS;
 
 /// Front primary colour (GL 1.5 §2.14: the lit colour, or the current colour without lighting), clamped to
 /// [0, 1] (§2.14.6).
