@@ -96,6 +96,13 @@ pub enum Command {
     PolygonStipple(Box<[u32; 32]>),
     PointParameter(u32, [f32; 3]),
     Fog(u32, [f32; 4]),
+    BindTexture(u32, u32),
+    TexParameter(u32, u32, crate::context::texture::TexParamValue, bool),
+    TexImage(Box<crate::context::texture::TexImageArgs>),
+    TexSubImage(Box<crate::context::texture::TexSubImageArgs>),
+    CopyTexImage(crate::context::texture::CopyTexArgs),
+    CopyTexSubImage(crate::context::texture::CopyTexArgs),
+    PrioritizeTextures(Box<[(u32, f32)]>),
     Map1(Box<(eval::MapKind, eval::Map1)>),
     Map2(Box<(eval::MapKind, eval::Map2)>),
     MapGrid1(i32, f32, f32),
@@ -182,6 +189,13 @@ impl Command {
             Command::PolygonStipple(..) => false,
             Command::PointParameter(..) => false,
             Command::Fog(..) => false,
+            Command::BindTexture(..) => false,
+            Command::TexParameter(..) => false,
+            Command::TexImage(..) => false,
+            Command::TexSubImage(..) => false,
+            Command::CopyTexImage(..) => false,
+            Command::CopyTexSubImage(..) => false,
+            Command::PrioritizeTextures(..) => false,
             Command::Map1(..) => false,
             Command::Map2(..) => false,
             Command::MapGrid1(..) => false,
@@ -269,6 +283,13 @@ impl Command {
             Command::PolygonStipple(a0) => ctx.polygon_stipple(**a0),
             Command::PointParameter(a0, a1) => ctx.point_parameter(*a0, *a1),
             Command::Fog(a0, a1) => ctx.fog(*a0, *a1),
+            Command::BindTexture(a0, a1) => ctx.bind_texture(*a0, *a1),
+            Command::TexParameter(a0, a1, a2, a3) => ctx.tex_parameter(*a0, *a1, *a2, *a3),
+            Command::TexImage(a0) => ctx.tex_image(a0),
+            Command::TexSubImage(a0) => ctx.tex_sub_image(a0),
+            Command::CopyTexImage(a0) => ctx.copy_tex_image(a0),
+            Command::CopyTexSubImage(a0) => ctx.copy_tex_sub_image(a0),
+            Command::PrioritizeTextures(a0) => ctx.prioritize_textures(a0),
             Command::Map1(a0) => ctx.map1(a0.0, a0.1.clone()),
             Command::Map2(a0) => ctx.map2(a0.0, a0.1.clone()),
             Command::MapGrid1(a0, a1, a2) => ctx.map_grid1(*a0, *a1, *a2),
@@ -371,4 +392,18 @@ pub mod dirty {
     pub const POINT_PARAMETER: Dirty = Dirty::RASTER;
     /// Fog.
     pub const FOG: Dirty = Dirty::RASTER;
+    /// BindTexture.
+    pub const BIND_TEXTURE: Dirty = Dirty::TEXTURE;
+    /// TexParameter.
+    pub const TEX_PARAMETER: Dirty = Dirty::TEXTURE;
+    /// TexImage.
+    pub const TEX_IMAGE: Dirty = Dirty::TEXTURE;
+    /// TexSubImage.
+    pub const TEX_SUB_IMAGE: Dirty = Dirty::TEXTURE;
+    /// CopyTexImage.
+    pub const COPY_TEX_IMAGE: Dirty = Dirty::TEXTURE;
+    /// CopyTexSubImage.
+    pub const COPY_TEX_SUB_IMAGE: Dirty = Dirty::TEXTURE;
+    /// PrioritizeTextures.
+    pub const PRIORITIZE_TEXTURES: Dirty = Dirty::TEXTURE;
 }

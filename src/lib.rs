@@ -45,6 +45,7 @@ pub mod query;
 pub mod readback;
 pub(crate) mod simd;
 pub mod state;
+pub mod teximage;
 #[cfg(test)]
 mod test_rng;
 

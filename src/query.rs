@@ -53,7 +53,7 @@ pub struct Value {
 }
 
 impl Value {
-    fn new(kind: Kind, v: &[f64]) -> Value {
+    pub(crate) fn new(kind: Kind, v: &[f64]) -> Value {
         let mut data = [0.0; 16];
         data[..v.len()].copy_from_slice(v);
         Value { kind, data, len: v.len() }
@@ -334,6 +334,21 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         GL_UNPACK_SKIP_ROWS => int(&[s.pixel_store.unpack.skip_rows as f64]),
         GL_UNPACK_SWAP_BYTES => boolean(s.pixel_store.unpack.swap_bytes),
         GL_UNPACK_LSB_FIRST => boolean(s.pixel_store.unpack.lsb_first),
+        GL_PACK_IMAGE_HEIGHT => int(&[s.pixel_store.pack.image_height as f64]),
+        GL_PACK_SKIP_IMAGES => int(&[s.pixel_store.pack.skip_images as f64]),
+        GL_UNPACK_IMAGE_HEIGHT => int(&[s.pixel_store.unpack.image_height as f64]),
+        GL_UNPACK_SKIP_IMAGES => int(&[s.pixel_store.unpack.skip_images as f64]),
+        GL_TEXTURE_BINDING_1D | GL_TEXTURE_BINDING_2D | GL_TEXTURE_BINDING_3D | GL_TEXTURE_BINDING_CUBE_MAP => {
+            let t = match pname {
+                GL_TEXTURE_BINDING_1D => crate::state::texture::Target::Tex1D,
+                GL_TEXTURE_BINDING_2D => crate::state::texture::Target::Tex2D,
+                GL_TEXTURE_BINDING_3D => crate::state::texture::Target::Tex3D,
+                _ => crate::state::texture::Target::Cube,
+            };
+            int(&[s.texture.units[s.texture.active].bound[t.index()] as f64])
+        }
+        GL_MAX_TEXTURE_SIZE | GL_MAX_CUBE_MAP_TEXTURE_SIZE => int(&[crate::teximage::MAX_TEXTURE_SIZE as f64]),
+        GL_MAX_3D_TEXTURE_SIZE => int(&[crate::teximage::MAX_3D_TEXTURE_SIZE as f64]),
         GL_MAX_LIGHTS => int(&[MAX_LIGHTS as f64]),
         GL_MAX_CLIP_PLANES => int(&[crate::state::MAX_CLIP_PLANES as f64]),
         GL_COLOR_MATERIAL_FACE => int(&[e(s.lighting.color_material.face.into())]),

@@ -4412,6 +4412,295 @@ GLAPI void glFogi(GLenum pname, GLint param);
 GLAPI void glFogiv(GLenum pname, const GLint *params);
 
 /**
+ * glGenTextures: `n` unused texture names into `textures`, each after the largest name ever used (Mesa does not
+ * reuse deleted names); GL_INVALID_VALUE for n < 0; a null `textures` does nothing.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGenTextures.xml>.
+ */
+GLAPI
+void glGenTextures(GLsizei n,
+                   GLuint *textures);
+
+/**
+ * glDeleteTextures: deletes the `n` objects named in `textures` (0 and unused names are ignored); bindings to
+ * them in every unit revert to 0 (GL_INVALID_VALUE for n < 0).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDeleteTextures.xml>.
+ */
+GLAPI
+void glDeleteTextures(GLsizei n,
+                      const GLuint *textures);
+
+/**
+ * glIsTexture: whether `texture` names an object that has been bound (not a generated name never bound).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIsTexture.xml>.
+ */
+GLAPI
+GLboolean glIsTexture(GLuint texture);
+
+/**
+ * glBindTexture: binds object `texture` (0: the target's default) to GL_TEXTURE_1D, _2D, _3D or _CUBE_MAP of the
+ * active unit; the first bind fixes an object's target (GL_INVALID_OPERATION for another target later).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBindTexture.xml>.
+ */
+GLAPI
+void glBindTexture(GLenum target,
+                   GLuint texture);
+
+/**
+ * glPrioritizeTextures: GL_TEXTURE_PRIORITY (clamped to [0, 1]) of the `n` objects in `textures` from
+ * `priorities` (GL_INVALID_VALUE for n < 0; unknown names are skipped).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPrioritizeTextures.xml>.
+ */
+GLAPI
+void glPrioritizeTextures(GLsizei n,
+                          const GLuint *textures,
+                          const GLclampf *priorities);
+
+/**
+ * glAreTexturesResident: GL_TRUE (every texture is resident; `residences` is left alone), or GL_FALSE with
+ * GL_INVALID_VALUE when a name is 0 or no texture; GL_INVALID_VALUE for n < 0.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glAreTexturesResident.xml>.
+ */
+GLAPI
+GLboolean glAreTexturesResident(GLsizei n,
+                                const GLuint *textures,
+                                GLboolean *residences);
+
+/**
+ * glTexParameterf: a scalar parameter of the bound object (enum parameters truncated to integers).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexParameter.xml>.
+ */
+GLAPI void glTexParameterf(GLenum target, GLenum pname, GLfloat param);
+
+/**
+ * glTexParameteri: as glTexParameterf with an integer (float parameters converted).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexParameter.xml>.
+ */
+GLAPI void glTexParameteri(GLenum target, GLenum pname, GLint param);
+
+/**
+ * glTexParameterfv: `params` holds 4 values for GL_TEXTURE_BORDER_COLOR (kept unclamped, as Mesa with
+ * ARB_texture_float), 1 otherwise.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexParameter.xml>.
+ */
+GLAPI
+void glTexParameterfv(GLenum target,
+                      GLenum pname,
+                      const GLfloat *params);
+
+/**
+ * glTexParameteriv: as glTexParameterfv; the border colour's integers map to [−1, 1] as (2c + 1) / (2³² − 1).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexParameter.xml>.
+ */
+GLAPI
+void glTexParameteriv(GLenum target,
+                      GLenum pname,
+                      const GLint *params);
+
+/**
+ * glGetTexParameterfv: `params` must have room for 4 values (GL_TEXTURE_BORDER_COLOR), 1 for the others.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexParameter.xml>.
+ */
+GLAPI
+void glGetTexParameterfv(GLenum target,
+                         GLenum pname,
+                         GLfloat *params);
+
+/**
+ * glGetTexParameteriv: as glGetTexParameterfv, the border colour and priority mapped to the integer range.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexParameter.xml>.
+ */
+GLAPI
+void glGetTexParameteriv(GLenum target,
+                         GLenum pname,
+                         GLint *params);
+
+/**
+ * glGetTexLevelParameterfv: one value of image `level` of `target` (any image target or proxy).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexLevelParameter.xml>.
+ */
+GLAPI void glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat *params);
+
+/**
+ * glGetTexLevelParameteriv: as glGetTexLevelParameterfv.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexLevelParameter.xml>.
+ */
+GLAPI void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params);
+
+/**
+ * glTexImage1D: image `level` of GL_TEXTURE_1D (or the proxy) from `pixels` laid out by the GL_UNPACK_* modes,
+ * read when the call is made (also into a display list; proxies run at once, as Mesa); null pixels give zero
+ * texels. See `Context::tex_image` for the checks and formats.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexImage1D.xml>.
+ */
+GLAPI
+void glTexImage1D(GLenum target,
+                  GLint level,
+                  GLint internalformat,
+                  GLsizei width,
+                  GLint border,
+                  GLenum format,
+                  GLenum type,
+                  const void *pixels);
+
+/**
+ * glTexImage2D: as glTexImage1D for GL_TEXTURE_2D, the cube-map faces and their proxies.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexImage2D.xml>.
+ */
+GLAPI
+void glTexImage2D(GLenum target,
+                  GLint level,
+                  GLint internalformat,
+                  GLsizei width,
+                  GLsizei height,
+                  GLint border,
+                  GLenum format,
+                  GLenum type,
+                  const void *pixels);
+
+/**
+ * glTexImage3D (GL 1.2): as glTexImage1D for GL_TEXTURE_3D, with GL_UNPACK_IMAGE_HEIGHT and GL_UNPACK_SKIP_IMAGES.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexImage3D.xml>.
+ */
+GLAPI
+void glTexImage3D(GLenum target,
+                  GLint level,
+                  GLint internalformat,
+                  GLsizei width,
+                  GLsizei height,
+                  GLsizei depth,
+                  GLint border,
+                  GLenum format,
+                  GLenum type,
+                  const void *pixels);
+
+/**
+ * glTexSubImage1D: replaces texels [xoffset, xoffset + width) of an existing image (pixels read as for
+ * glTexImage1D).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexSubImage1D.xml>.
+ */
+GLAPI
+void glTexSubImage1D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLsizei width,
+                     GLenum format,
+                     GLenum type,
+                     const void *pixels);
+
+/**
+ * glTexSubImage2D: as glTexSubImage1D for a rectangle of a 2D image or cube face.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexSubImage2D.xml>.
+ */
+GLAPI
+void glTexSubImage2D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLint yoffset,
+                     GLsizei width,
+                     GLsizei height,
+                     GLenum format,
+                     GLenum type,
+                     const void *pixels);
+
+/**
+ * glTexSubImage3D (GL 1.2): as glTexSubImage1D for a box of a 3D image.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexSubImage3D.xml>.
+ */
+GLAPI
+void glTexSubImage3D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLint yoffset,
+                     GLint zoffset,
+                     GLsizei width,
+                     GLsizei height,
+                     GLsizei depth,
+                     GLenum format,
+                     GLenum type,
+                     const void *pixels);
+
+/**
+ * glCopyTexImage1D: image `level` of GL_TEXTURE_1D from `width` pixels of the read buffer's row `y` (read when
+ * the command executes; pending drawing is rasterized first).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyTexImage1D.xml>.
+ */
+GLAPI
+void glCopyTexImage1D(GLenum target,
+                      GLint level,
+                      GLenum internalformat,
+                      GLint x,
+                      GLint y,
+                      GLsizei width,
+                      GLint border);
+
+/**
+ * glCopyTexImage2D: as glCopyTexImage1D for a rectangle into GL_TEXTURE_2D or a cube face.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyTexImage2D.xml>.
+ */
+GLAPI
+void glCopyTexImage2D(GLenum target,
+                      GLint level,
+                      GLenum internalformat,
+                      GLint x,
+                      GLint y,
+                      GLsizei width,
+                      GLsizei height,
+                      GLint border);
+
+/**
+ * glCopyTexSubImage1D: replaces texels of an existing 1D image with read-buffer pixels.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyTexSubImage1D.xml>.
+ */
+GLAPI
+void glCopyTexSubImage1D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width);
+
+/**
+ * glCopyTexSubImage2D: replaces a rectangle of an existing 2D image or cube face with read-buffer pixels.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyTexSubImage2D.xml>.
+ */
+GLAPI
+void glCopyTexSubImage2D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint yoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLsizei height);
+
+/**
+ * glCopyTexSubImage3D (GL 1.2): replaces a rectangle of slice `zoffset` of an existing 3D image.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyTexSubImage3D.xml>.
+ */
+GLAPI
+void glCopyTexSubImage3D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint yoffset,
+                         GLint zoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLsizei height);
+
+/**
+ * glGetTexImage: image `level` of `target` (a face for cube maps) into `pixels` as `format` / `type` under the
+ * GL_PACK_* modes, with Mesa's conversions; nothing for a missing image or null `pixels`.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexImage.xml>.
+ */
+GLAPI
+void glGetTexImage(GLenum target,
+                   GLint level,
+                   GLenum format,
+                   GLenum type,
+                   void *pixels);
+
+/**
  * glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as
  * in Mesa) on the attribute stack, GL_MAX_ATTRIB_STACK_DEPTH (16) deep: GL_STACK_OVERFLOW when it is full.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushAttrib.xml>.

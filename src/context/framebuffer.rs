@@ -332,6 +332,21 @@ impl<C: ColorStorage> Context<C> {
     /// 1, 2, 4, 8; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn pixel_store(&mut self, pname: u32, value: i32) -> Result<(), GlError> {
         self.command(Dirty::NONE, |c| {
+            let images = match pname {
+                GL_PACK_IMAGE_HEIGHT | GL_PACK_SKIP_IMAGES => Some(&mut c.state.pixel_store.pack),
+                GL_UNPACK_IMAGE_HEIGHT | GL_UNPACK_SKIP_IMAGES => Some(&mut c.state.pixel_store.unpack),
+                _ => None,
+            };
+            if let Some(store) = images {
+                if value < 0 {
+                    return Err(GlError::InvalidValue);
+                }
+                match pname {
+                    GL_PACK_IMAGE_HEIGHT | GL_UNPACK_IMAGE_HEIGHT => store.image_height = value,
+                    _ => store.skip_images = value,
+                }
+                return Ok(());
+            }
             let (store, which) = match pname {
                 GL_PACK_ALIGNMENT | GL_PACK_ROW_LENGTH | GL_PACK_SKIP_PIXELS | GL_PACK_SKIP_ROWS
                 | GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST => (&mut c.state.pixel_store.pack, pname - 0x0D00),

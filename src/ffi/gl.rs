@@ -2692,6 +2692,290 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     submit::<false>(|| Ok(Command::Fog(pname, unsafe { fog_values(pname, params, int_param(pname == GL_FOG_COLOR)) }?)), |ctx| { let a0: &u32 = &(pname); let a1: &[f32; 4] = &(unsafe { fog_values(pname, params, int_param(pname == GL_FOG_COLOR)) }?); ctx.fog(*a0, *a1) })
 }
 
+// ----- texture images and objects (GL 1.5 §3.8) --------------------------------------------------------------------
+
+/// glGenTextures: `n` unused texture names into `textures`, each after the largest name ever used (Mesa does not
+/// reuse deleted names); GL_INVALID_VALUE for n < 0; a null `textures` does nothing.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGenTextures.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
+    cmd(|c| {
+        if textures.is_null() {
+            return if n < 0 { Err(GlError::InvalidValue) } else { Ok(()) };
+        }
+        let names = c.gen_textures(n)?;
+        // SAFETY: the caller provides room for n names.
+        unsafe { write_values(textures, names.into_iter()) }
+    })
+}
+
+/// glDeleteTextures: deletes the `n` objects named in `textures` (0 and unused names are ignored); bindings to
+/// them in every unit revert to 0 (GL_INVALID_VALUE for n < 0).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDeleteTextures.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
+    cmd(|c| {
+        if n < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        // SAFETY: the caller provides n names, or null (then nothing is deleted).
+        let names = unsafe { read_vec(textures, n) }.unwrap_or_default();
+        c.delete_textures(&names)
+    })
+}
+
+/// glIsTexture: whether `texture` names an object that has been bound (not a generated name never bound).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIsTexture.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsTexture(texture: GLuint) -> GLboolean {
+    cmd(|c| Ok(c.is_texture(texture)? as GLboolean))
+}
+
+/// glBindTexture: binds object `texture` (0: the target's default) to GL_TEXTURE_1D, _2D, _3D or _CUBE_MAP of the
+/// active unit; the first bind fixes an object's target (GL_INVALID_OPERATION for another target later).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBindTexture.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
+    submit::<false>(|| Ok(Command::BindTexture(target, texture)), |ctx| { let a0: &u32 = &(target); let a1: &u32 = &(texture); ctx.bind_texture(*a0, *a1) })
+}
+
+/// glPrioritizeTextures: GL_TEXTURE_PRIORITY (clamped to [0, 1]) of the `n` objects in `textures` from
+/// `priorities` (GL_INVALID_VALUE for n < 0; unknown names are skipped).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPrioritizeTextures.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
+    submit::<false>(|| Ok(Command::PrioritizeTextures({
+        // SAFETY: the caller provides n names and n priorities.
+        let names = unsafe { read_vec(textures, n) }?;
+        let p = unsafe { read_vec(priorities, n) }?;
+        names.into_iter().zip(p).collect::<Vec<_>>().into_boxed_slice()
+    })), |ctx| { let a0: &[(u32, f32)] = &({
+        // SAFETY: the caller provides n names and n priorities.
+        let names = unsafe { read_vec(textures, n) }?;
+        let p = unsafe { read_vec(priorities, n) }?;
+        names.into_iter().zip(p).collect::<Vec<_>>().into_boxed_slice()
+    }); ctx.prioritize_textures(a0) })
+}
+
+/// glAreTexturesResident: GL_TRUE (every texture is resident; `residences` is left alone), or GL_FALSE with
+/// GL_INVALID_VALUE when a name is 0 or no texture; GL_INVALID_VALUE for n < 0.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glAreTexturesResident.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glAreTexturesResident(n: GLsizei, textures: *const GLuint, residences: *mut GLboolean) -> GLboolean {
+    let _ = residences;
+    cmd(|c| {
+        // SAFETY: the caller provides n names.
+        let names = unsafe { read_vec(textures, n) }?;
+        Ok(c.are_textures_resident(&names)? as GLboolean)
+    })
+}
+
+/// glTexParameterf: a scalar parameter of the bound object (enum parameters truncated to integers).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexParameter.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
+    submit::<false>(|| Ok(Command::TexParameter(target, pname, crate::context::texture::TexParamValue::Float([param, 0.0, 0.0, 0.0]), false)), |ctx| { let a0: &u32 = &(target); let a1: &u32 = &(pname); let a2: &crate::context::texture::TexParamValue = &(crate::context::texture::TexParamValue::Float([param, 0.0, 0.0, 0.0])); let a3: &bool = &(false); ctx.tex_parameter(*a0, *a1, *a2, *a3) })
+}
+
+/// glTexParameteri: as glTexParameterf with an integer (float parameters converted).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexParameter.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
+    submit::<false>(|| Ok(Command::TexParameter(target, pname, crate::context::texture::TexParamValue::Int([param, 0, 0, 0]), false)), |ctx| { let a0: &u32 = &(target); let a1: &u32 = &(pname); let a2: &crate::context::texture::TexParamValue = &(crate::context::texture::TexParamValue::Int([param, 0, 0, 0])); let a3: &bool = &(false); ctx.tex_parameter(*a0, *a1, *a2, *a3) })
+}
+
+/// glTexParameterfv: `params` holds 4 values for GL_TEXTURE_BORDER_COLOR (kept unclamped, as Mesa with
+/// ARB_texture_float), 1 otherwise.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    submit::<false>(|| Ok(Command::TexParameter(target, pname, crate::context::texture::TexParamValue::Float(if pname == GL_TEXTURE_BORDER_COLOR { unsafe { read_array::<f32, 4>(params) }? } else { [unsafe { read_array::<f32, 1>(params) }?[0], 0.0, 0.0, 0.0] }), true)), |ctx| { let a0: &u32 = &(target); let a1: &u32 = &(pname); let a2: &crate::context::texture::TexParamValue = &(crate::context::texture::TexParamValue::Float(if pname == GL_TEXTURE_BORDER_COLOR { unsafe { read_array::<f32, 4>(params) }? } else { [unsafe { read_array::<f32, 1>(params) }?[0], 0.0, 0.0, 0.0] })); let a3: &bool = &(true); ctx.tex_parameter(*a0, *a1, *a2, *a3) })
+}
+
+/// glTexParameteriv: as glTexParameterfv; the border colour's integers map to [−1, 1] as (2c + 1) / (2³² − 1).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    submit::<false>(|| Ok(Command::TexParameter(target, pname, crate::context::texture::TexParamValue::Int(if pname == GL_TEXTURE_BORDER_COLOR { unsafe { read_array::<i32, 4>(params) }? } else { [unsafe { read_array::<i32, 1>(params) }?[0], 0, 0, 0] }), true)), |ctx| { let a0: &u32 = &(target); let a1: &u32 = &(pname); let a2: &crate::context::texture::TexParamValue = &(crate::context::texture::TexParamValue::Int(if pname == GL_TEXTURE_BORDER_COLOR { unsafe { read_array::<i32, 4>(params) }? } else { [unsafe { read_array::<i32, 1>(params) }?[0], 0, 0, 0] })); let a3: &bool = &(true); ctx.tex_parameter(*a0, *a1, *a2, *a3) })
+}
+
+/// glGetTexParameterfv: `params` must have room for 4 values (GL_TEXTURE_BORDER_COLOR), 1 for the others.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    cmd(|c| {
+        let v = c.get_tex_parameter(target, pname)?;
+        // SAFETY: the caller provides room for the value or null.
+        unsafe { write_values(params, v.floats()) }
+    })
+}
+
+/// glGetTexParameteriv: as glGetTexParameterfv, the border colour and priority mapped to the integer range.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    cmd(|c| {
+        let v = c.get_tex_parameter(target, pname)?;
+        // SAFETY: the caller provides room for the value or null.
+        unsafe { write_values(params, v.integers()) }
+    })
+}
+
+/// glGetTexLevelParameterfv: one value of image `level` of `target` (any image target or proxy).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexLevelParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLfloat) {
+    cmd(|c| {
+        let v = c.get_tex_level_parameter(target, level, pname)?;
+        // SAFETY: the caller provides room for one value or null.
+        unsafe { write_values(params, v.floats()) }
+    })
+}
+
+/// glGetTexLevelParameteriv: as glGetTexLevelParameterfv.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexLevelParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint) {
+    cmd(|c| {
+        let v = c.get_tex_level_parameter(target, level, pname)?;
+        // SAFETY: the caller provides room for one value or null.
+        unsafe { write_values(params, v.integers()) }
+    })
+}
+
+/// glTexImage1D: image `level` of GL_TEXTURE_1D (or the proxy) from `pixels` laid out by the GL_UNPACK_* modes,
+/// read when the call is made (also into a display list; proxies run at once, as Mesa); null pixels give zero
+/// texels. See `Context::tex_image` for the checks and formats.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexImage1D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexImage1D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, border: GLint, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    with_current(|os| {
+        let layout = crate::teximage::unpack_layout(&os.ctx.state().pixel_store.unpack, 1, [width, 1, 1], format, r#type);
+        // SAFETY: the caller provides the image the unpack modes describe, or null.
+        let data = layout.and_then(|l| unsafe { byte_slice(pixels, l.extent as isize) }.map(|s| l.read_tight(s).into()));
+        let args = crate::context::texture::TexImageArgs { dims: 1, target, level, internal_format: internalformat, size: [width, 1, 1], border, format, ty: r#type, pixels: data };
+        os.ctx.submit_tex_image(args);
+    })
+}
+
+/// glTexImage2D: as glTexImage1D for GL_TEXTURE_2D, the cube-map faces and their proxies.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexImage2D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexImage2D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, border: GLint, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    with_current(|os| {
+        let layout = crate::teximage::unpack_layout(&os.ctx.state().pixel_store.unpack, 2, [width, height, 1], format, r#type);
+        // SAFETY: the caller provides the image the unpack modes describe, or null.
+        let data = layout.and_then(|l| unsafe { byte_slice(pixels, l.extent as isize) }.map(|s| l.read_tight(s).into()));
+        let args = crate::context::texture::TexImageArgs { dims: 2, target, level, internal_format: internalformat, size: [width, height, 1], border, format, ty: r#type, pixels: data };
+        os.ctx.submit_tex_image(args);
+    })
+}
+
+/// glTexImage3D (GL 1.2): as glTexImage1D for GL_TEXTURE_3D, with GL_UNPACK_IMAGE_HEIGHT and GL_UNPACK_SKIP_IMAGES.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexImage3D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexImage3D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    with_current(|os| {
+        let layout = crate::teximage::unpack_layout(&os.ctx.state().pixel_store.unpack, 3, [width, height, depth], format, r#type);
+        // SAFETY: the caller provides the image the unpack modes describe, or null.
+        let data = layout.and_then(|l| unsafe { byte_slice(pixels, l.extent as isize) }.map(|s| l.read_tight(s).into()));
+        let args = crate::context::texture::TexImageArgs { dims: 3, target, level, internal_format: internalformat, size: [width, height, depth], border, format, ty: r#type, pixels: data };
+        os.ctx.submit_tex_image(args);
+    })
+}
+
+/// glTexSubImage1D: replaces texels [xoffset, xoffset + width) of an existing image (pixels read as for
+/// glTexImage1D).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexSubImage1D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    with_current(|os| {
+        let layout = crate::teximage::unpack_layout(&os.ctx.state().pixel_store.unpack, 1, [width, 1, 1], format, r#type);
+        // SAFETY: the caller provides the image the unpack modes describe, or null.
+        let data = layout.and_then(|l| unsafe { byte_slice(pixels, l.extent as isize) }.map(|s| l.read_tight(s).into()));
+        let args = crate::context::texture::TexSubImageArgs { dims: 1, target, level, offset: [xoffset, 0, 0], size: [width, 1, 1], format, ty: r#type, pixels: data };
+        os.ctx.submit_decoded(Ok(Command::TexSubImage(Box::new(args))), false);
+    })
+}
+
+/// glTexSubImage2D: as glTexSubImage1D for a rectangle of a 2D image or cube face.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexSubImage2D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, width: GLsizei, height: GLsizei, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    with_current(|os| {
+        let layout = crate::teximage::unpack_layout(&os.ctx.state().pixel_store.unpack, 2, [width, height, 1], format, r#type);
+        // SAFETY: the caller provides the image the unpack modes describe, or null.
+        let data = layout.and_then(|l| unsafe { byte_slice(pixels, l.extent as isize) }.map(|s| l.read_tight(s).into()));
+        let args = crate::context::texture::TexSubImageArgs { dims: 2, target, level, offset: [xoffset, yoffset, 0], size: [width, height, 1], format, ty: r#type, pixels: data };
+        os.ctx.submit_decoded(Ok(Command::TexSubImage(Box::new(args))), false);
+    })
+}
+
+/// glTexSubImage3D (GL 1.2): as glTexSubImage1D for a box of a 3D image.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexSubImage3D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    with_current(|os| {
+        let layout = crate::teximage::unpack_layout(&os.ctx.state().pixel_store.unpack, 3, [width, height, depth], format, r#type);
+        // SAFETY: the caller provides the image the unpack modes describe, or null.
+        let data = layout.and_then(|l| unsafe { byte_slice(pixels, l.extent as isize) }.map(|s| l.read_tight(s).into()));
+        let args = crate::context::texture::TexSubImageArgs { dims: 3, target, level, offset: [xoffset, yoffset, zoffset], size: [width, height, depth], format, ty: r#type, pixels: data };
+        os.ctx.submit_decoded(Ok(Command::TexSubImage(Box::new(args))), false);
+    })
+}
+
+/// glCopyTexImage1D: image `level` of GL_TEXTURE_1D from `width` pixels of the read buffer's row `y` (read when
+/// the command executes; pending drawing is rasterized first).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyTexImage1D.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexImage1D(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, border: GLint) {
+    submit::<false>(|| Ok(Command::CopyTexImage(crate::context::texture::CopyTexArgs { dims: 1, target, level, internal_format: internalformat, offset: [0; 3], x, y, width, height: 1, border })), |ctx| { let a0: &crate::context::texture::CopyTexArgs = &(crate::context::texture::CopyTexArgs { dims: 1, target, level, internal_format: internalformat, offset: [0; 3], x, y, width, height: 1, border }); ctx.copy_tex_image(a0) })
+}
+
+/// glCopyTexImage2D: as glCopyTexImage1D for a rectangle into GL_TEXTURE_2D or a cube face.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyTexImage2D.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexImage2D(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, height: GLsizei, border: GLint) {
+    submit::<false>(|| Ok(Command::CopyTexImage(crate::context::texture::CopyTexArgs { dims: 2, target, level, internal_format: internalformat, offset: [0; 3], x, y, width, height, border })), |ctx| { let a0: &crate::context::texture::CopyTexArgs = &(crate::context::texture::CopyTexArgs { dims: 2, target, level, internal_format: internalformat, offset: [0; 3], x, y, width, height, border }); ctx.copy_tex_image(a0) })
+}
+
+/// glCopyTexSubImage1D: replaces texels of an existing 1D image with read-buffer pixels.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyTexSubImage1D.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, x: GLint, y: GLint, width: GLsizei) {
+    submit::<false>(|| Ok(Command::CopyTexSubImage(crate::context::texture::CopyTexArgs { dims: 1, target, level, internal_format: 0, offset: [xoffset, 0, 0], x, y, width, height: 1, border: 0 })), |ctx| { let a0: &crate::context::texture::CopyTexArgs = &(crate::context::texture::CopyTexArgs { dims: 1, target, level, internal_format: 0, offset: [xoffset, 0, 0], x, y, width, height: 1, border: 0 }); ctx.copy_tex_sub_image(a0) })
+}
+
+/// glCopyTexSubImage2D: replaces a rectangle of an existing 2D image or cube face with read-buffer pixels.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyTexSubImage2D.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    submit::<false>(|| Ok(Command::CopyTexSubImage(crate::context::texture::CopyTexArgs { dims: 2, target, level, internal_format: 0, offset: [xoffset, yoffset, 0], x, y, width, height, border: 0 })), |ctx| { let a0: &crate::context::texture::CopyTexArgs = &(crate::context::texture::CopyTexArgs { dims: 2, target, level, internal_format: 0, offset: [xoffset, yoffset, 0], x, y, width, height, border: 0 }); ctx.copy_tex_sub_image(a0) })
+}
+
+/// glCopyTexSubImage3D (GL 1.2): replaces a rectangle of slice `zoffset` of an existing 3D image.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyTexSubImage3D.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    submit::<false>(|| Ok(Command::CopyTexSubImage(crate::context::texture::CopyTexArgs { dims: 3, target, level, internal_format: 0, offset: [xoffset, yoffset, zoffset], x, y, width, height, border: 0 })), |ctx| { let a0: &crate::context::texture::CopyTexArgs = &(crate::context::texture::CopyTexArgs { dims: 3, target, level, internal_format: 0, offset: [xoffset, yoffset, zoffset], x, y, width, height, border: 0 }); ctx.copy_tex_sub_image(a0) })
+}
+
+/// glGetTexImage: image `level` of `target` (a face for cube maps) into `pixels` as `format` / `type` under the
+/// GL_PACK_* modes, with Mesa's conversions; nothing for a missing image or null `pixels`.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexImage.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLenum, r#type: GLenum, pixels: *mut c_void) {
+    cmd(|c| {
+        let size = c.get_tex_image_size(target, level, format, r#type)?;
+        if pixels.is_null() || size == 0 {
+            return Ok(());
+        }
+        // SAFETY: the caller's buffer holds the packed image, whose extent `get_tex_image_size` computed.
+        let out = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, size) };
+        c.get_tex_image(target, level, format, r#type, out)
+    })
+}
+
 // ----- attribute stacks (GL 1.5 §6.1.14) ---------------------------------------------------------------------------
 
 /// glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as

@@ -81,8 +81,27 @@ fn precision_for(requested: Option<Precision>) -> Precision {
     })
 }
 
-fn create(format: u32, depth: i32, stencil: i32, accum: i32, precision: Option<Precision>) -> OSMesaContext {
-    let r = std::panic::catch_unwind(|| {
+/// The texture objects of a share context (OSMesaCreateContextExt's `sharelist`): None for null or a pointer
+/// that is no live context.
+fn shared_textures(sharelist: OSMesaContext) -> Option<crate::state::texture::SharedTextures> {
+    if sharelist.is_null() || !registry(|r| r.contains_key(&(sharelist as usize))) {
+        return None;
+    }
+    // SAFETY: a registered context lives until OSMesaDestroyContext removes it from the registry; its `textures`
+    // Arc is set when it is created and never reassigned, so this read races with nothing another thread does.
+    Some(unsafe { (*(sharelist as *mut OsContext)).ctx.textures.clone() })
+}
+
+fn create(
+    format: u32,
+    depth: i32,
+    stencil: i32,
+    accum: i32,
+    precision: Option<Precision>,
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
+    let share = shared_textures(sharelist);
+    let r = std::panic::catch_unwind(move || {
         layout_of(format)?;
         // Mesa's OSMesa refuses only negative sizes.
         if depth < 0 || stencil < 0 || accum < 0 {
@@ -105,12 +124,16 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32, precision: Option<P
         {
             depth_bits = bits;
         }
-        let ctx = Context::new(ContextConfig {
+        let mut ctx = Context::new(ContextConfig {
             depth_bits,
             stencil_bits: if stencil > 0 { 8 } else { 0 },
             accum_bits: if accum > 0 { 16 } else { 0 },
             precision: precision_for(precision),
         });
+        if let Some(t) = share {
+            // Contexts created with a share context share its texture objects.
+            ctx.textures = t;
+        }
         let os = Box::new(OsContext {
             ctx,
             format,
@@ -129,8 +152,7 @@ fn create(format: u32, depth: i32, stencil: i32, accum: i32, precision: Option<P
 
 /// The body of `OSMesaCreateContext`, whose entry point `src/api.table` declares (with its documentation).
 pub(crate) fn OSMesaCreateContext_impl(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
-    let _ = sharelist;
-    create(format, 24, 8, 0, None)
+    create(format, 24, 8, 0, None, sharelist)
 }
 
 /// The body of `OSMesaCreateContextExt`, whose entry point `src/api.table` declares (with its documentation).
@@ -141,8 +163,7 @@ pub(crate) fn OSMesaCreateContextExt_impl(
     accumBits: GLint,
     sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    let _ = sharelist;
-    create(format, depthBits, stencilBits, accumBits, None)
+    create(format, depthBits, stencilBits, accumBits, None, sharelist)
 }
 
 /// The body of `OSMesaCreateContextAttribs`, whose entry point `src/api.table` declares (with its documentation).
@@ -153,7 +174,6 @@ pub(crate) unsafe fn OSMesaCreateContextAttribs_impl(
     attribList: *const c_int,
     sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    let _ = sharelist;
     if attribList.is_null() {
         return std::ptr::null_mut();
     }
@@ -184,7 +204,7 @@ pub(crate) unsafe fn OSMesaCreateContextAttribs_impl(
             return std::ptr::null_mut();
         }
     }
-    create(format, depth, stencil, accum, precision)
+    create(format, depth, stencil, accum, precision, sharelist)
 }
 
 /// The body of `OSMesaDestroyContext`, whose entry point `src/api.table` declares (with its documentation).

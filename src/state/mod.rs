@@ -618,11 +618,24 @@ pub struct PixelStore {
     pub swap_bytes: bool,
     /// GL_*_LSB_FIRST.
     pub lsb_first: bool,
+    /// GL_*_IMAGE_HEIGHT (GL 1.2; 3D images): 0 means the image height.
+    pub image_height: i32,
+    /// GL_*_SKIP_IMAGES (GL 1.2; 3D images).
+    pub skip_images: i32,
 }
 
 impl Default for PixelStore {
     fn default() -> Self {
-        PixelStore { alignment: 4, row_length: 0, skip_pixels: 0, skip_rows: 0, swap_bytes: false, lsb_first: false }
+        PixelStore {
+            alignment: 4,
+            row_length: 0,
+            skip_pixels: 0,
+            skip_rows: 0,
+            swap_bytes: false,
+            lsb_first: false,
+            image_height: 0,
+            skip_images: 0,
+        }
     }
 }
 

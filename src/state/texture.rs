@@ -66,21 +66,56 @@ impl Target {
 
 /// The stored format of an image: the format llvmpipe keeps for the requested internal format (Mesa's
 /// `st_choose_format`), which fixes how the texels are quantised and what glGetTexLevelParameter reports as the
-/// component sizes.
+/// component sizes (`teximage::choose_format` maps internal formats to these; `TexFormat::channels` gives the
+/// bits). "X" formats keep no alpha (it reads as 1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum TexFormat {
-    /// RGBA, 8 bits each.
+    /// RGBA, 8 bits each (4, GL_RGBA, GL_RGBA8).
     Rgba8,
-    /// RGB, 8 bits each; alpha reads as 1.
+    /// RGB, 8 bits each; alpha reads as 1 (3, GL_RGB, GL_RGB8).
     Rgb8,
-    /// Alpha, 8 bits; colour reads as 0.
+    /// Alpha, 8 bits; colour reads as 0 (GL_ALPHA, GL_ALPHA4, GL_ALPHA8).
     A8,
-    /// Luminance, 8 bits: (L, L, L, 1).
+    /// Luminance, 8 bits: (L, L, L, 1) (1, GL_LUMINANCE, GL_LUMINANCE4, GL_LUMINANCE8).
     L8,
-    /// Luminance and alpha, 8 bits each: (L, L, L, A).
+    /// Luminance and alpha, 8 bits each: (L, L, L, A) (2, GL_LUMINANCE_ALPHA, GL_LUMINANCE6_ALPHA2, _8_ALPHA8).
     La8,
-    /// Intensity, 8 bits: (I, I, I, I).
+    /// Intensity, 8 bits: (I, I, I, I) (GL_INTENSITY, GL_INTENSITY4, GL_INTENSITY8).
     I8,
+    /// Alpha, 16 bits (GL_ALPHA12, GL_ALPHA16).
+    A16,
+    /// Luminance, 16 bits (GL_LUMINANCE12, GL_LUMINANCE16).
+    L16,
+    /// Luminance and alpha, 16 bits each (GL_LUMINANCE12_ALPHA4, _12_ALPHA12, _16_ALPHA16).
+    La16,
+    /// Intensity, 16 bits (GL_INTENSITY12, GL_INTENSITY16).
+    I16,
+    /// Luminance and alpha, 4 bits each (GL_LUMINANCE4_ALPHA4).
+    L4A4,
+    /// RGB 3-3-2 (GL_R3_G3_B2).
+    R3G3B2,
+    /// RGB 4 bits each, no alpha (GL_RGB4).
+    Rgb4,
+    /// RGB 5 bits each, no alpha (GL_RGB5).
+    Rgb5,
+    /// RGB 10 bits each, no alpha (GL_RGB10).
+    Rgb10,
+    /// RGB 16 bits each, no alpha (GL_RGB12, GL_RGB16).
+    Rgb16,
+    /// RGBA 4 bits each (GL_RGBA2, GL_RGBA4).
+    Rgba4,
+    /// RGB 5 bits each and 1 bit of alpha (GL_RGB5_A1).
+    Rgb5A1,
+    /// RGB 10 bits each and 2 bits of alpha (GL_RGB10_A2).
+    Rgb10A2,
+    /// RGBA 16 bits each (GL_RGBA12, GL_RGBA16).
+    Rgba16,
+    /// Depth, 16 bits (GL_DEPTH_COMPONENT16).
+    Z16,
+    /// Depth, 24 bits (GL_DEPTH_COMPONENT, GL_DEPTH_COMPONENT24).
+    Z24,
+    /// Depth, 32 bits (GL_DEPTH_COMPONENT32).
+    Z32,
 }
 
 /// The texels of one image as the sampler reads them, x fastest, then y, then z (the cube face is an image of its
@@ -89,8 +124,9 @@ pub enum TexFormat {
 pub enum Texels {
     /// Formats of at most 8 bits per channel, which llvmpipe samples as 8-bit unsigned normalized values.
     Unorm8(Vec<[u8; 4]>),
-    /// Everything else (more than 8 bits, packed formats llvmpipe samples in float, depth): the value llvmpipe's
-    /// fetch gives, in [0, 1] for normalized formats.
+    /// Everything else (fewer or more than 8 bits per channel, depth): each stored value k of n bits as
+    /// k / (2^n − 1) correctly rounded to f32 (exact enough to give k back), after the same swizzle; depth as
+    /// (D, D, D, 1).
     Float(Vec<[f32; 4]>),
 }
 
@@ -226,6 +262,12 @@ pub struct TextureNames {
     /// Incremented by every change to an object or a name, so that each context sharing them knows its texturing
     /// plan is stale.
     pub generation: u64,
+    /// The largest name ever created (glGenTextures hands out the names after it, as Mesa's hash table does:
+    /// deleted names are not reused).
+    pub max_name: u32,
+    /// The proxy objects (GL_PROXY_TEXTURE_1D … _CUBE_MAP, `TARGETS` order): images without texels, whose level
+    /// parameters say whether a glTexImage would succeed (kept per share group rather than per context).
+    pub proxies: [TexObject; 4],
 }
 
 impl Default for TextureNames {
@@ -234,6 +276,8 @@ impl Default for TextureNames {
             objects: HashMap::new(),
             defaults: TARGETS.map(|t| Arc::new(TexObject::new(0, t))),
             generation: 0,
+            max_name: 0,
+            proxies: TARGETS.map(|t| TexObject::new(0, t)),
         }
     }
 }

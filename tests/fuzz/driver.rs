@@ -1330,6 +1330,32 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glFogfv", begin: false, call: glFogfv },
     EntryPoint { name: "glFogi", begin: false, call: glFogi },
     EntryPoint { name: "glFogiv", begin: false, call: glFogiv },
+    EntryPoint { name: "glGenTextures", begin: false, call: glGenTextures },
+    EntryPoint { name: "glDeleteTextures", begin: false, call: glDeleteTextures },
+    EntryPoint { name: "glIsTexture", begin: false, call: glIsTexture },
+    EntryPoint { name: "glBindTexture", begin: false, call: glBindTexture },
+    EntryPoint { name: "glPrioritizeTextures", begin: false, call: glPrioritizeTextures },
+    EntryPoint { name: "glAreTexturesResident", begin: false, call: glAreTexturesResident },
+    EntryPoint { name: "glTexParameterf", begin: false, call: glTexParameterf },
+    EntryPoint { name: "glTexParameteri", begin: false, call: glTexParameteri },
+    EntryPoint { name: "glTexParameterfv", begin: false, call: glTexParameterfv },
+    EntryPoint { name: "glTexParameteriv", begin: false, call: glTexParameteriv },
+    EntryPoint { name: "glGetTexParameterfv", begin: false, call: glGetTexParameterfv },
+    EntryPoint { name: "glGetTexParameteriv", begin: false, call: glGetTexParameteriv },
+    EntryPoint { name: "glGetTexLevelParameterfv", begin: false, call: glGetTexLevelParameterfv },
+    EntryPoint { name: "glGetTexLevelParameteriv", begin: false, call: glGetTexLevelParameteriv },
+    EntryPoint { name: "glTexImage1D", begin: false, call: glTexImage1D },
+    EntryPoint { name: "glTexImage2D", begin: false, call: glTexImage2D },
+    EntryPoint { name: "glTexImage3D", begin: false, call: glTexImage3D },
+    EntryPoint { name: "glTexSubImage1D", begin: false, call: glTexSubImage1D },
+    EntryPoint { name: "glTexSubImage2D", begin: false, call: glTexSubImage2D },
+    EntryPoint { name: "glTexSubImage3D", begin: false, call: glTexSubImage3D },
+    EntryPoint { name: "glCopyTexImage1D", begin: false, call: glCopyTexImage1D },
+    EntryPoint { name: "glCopyTexImage2D", begin: false, call: glCopyTexImage2D },
+    EntryPoint { name: "glCopyTexSubImage1D", begin: false, call: glCopyTexSubImage1D },
+    EntryPoint { name: "glCopyTexSubImage2D", begin: false, call: glCopyTexSubImage2D },
+    EntryPoint { name: "glCopyTexSubImage3D", begin: false, call: glCopyTexSubImage3D },
+    EntryPoint { name: "glGetTexImage", begin: false, call: glGetTexImage },
     EntryPoint { name: "glPushAttrib", begin: false, call: glPushAttrib },
     EntryPoint { name: "glPopAttrib", begin: false, call: glPopAttrib },
     EntryPoint { name: "glPushClientAttrib", begin: false, call: glPushClientAttrib },
@@ -6036,6 +6062,516 @@ pub fn glFogiv(fz: &mut Fuzz) {
         let args = || format!("pname={:?}, params={:?}", pname, params.describe());
         let r = fz.call("glFogiv", &args, || unsafe { softgl::ffi::gl::glFogiv(pname, params_ptr) });
         fz.check("glFogiv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGenTextures(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut textures) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let textures_ptr = textures.ptr() as *mut GLuint;
+        let args = || format!("n={:?}, textures={:?}", n, textures.describe());
+        let r = fz.call("glGenTextures", &args, || unsafe { softgl::ffi::gl::glGenTextures(n, textures_ptr) });
+        fz.check("glGenTextures", "textures", &textures, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDeleteTextures(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut textures) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let textures_ptr = textures.ptr() as *const GLuint;
+        let args = || format!("n={:?}, textures={:?}", n, textures.describe());
+        let r = fz.call("glDeleteTextures", &args, || unsafe { softgl::ffi::gl::glDeleteTextures(n, textures_ptr) });
+        fz.check("glDeleteTextures", "textures", &textures, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIsTexture(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let texture: GLuint = fz.gl_uint();
+        let args = || format!("texture={:?}", texture);
+        let r = fz.call("glIsTexture", &args, || unsafe { softgl::ffi::gl::glIsTexture(texture) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBindTexture(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let texture: GLuint = fz.gl_uint();
+        let args = || format!("target={:?}, texture={:?}", target, texture);
+        let r = fz.call("glBindTexture", &args, || unsafe { softgl::ffi::gl::glBindTexture(target, texture) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPrioritizeTextures(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut textures) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { n } as i128;
+        let Some(mut priorities) = fz.buffer::<GLclampf>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let textures_ptr = textures.ptr() as *const GLuint;
+        let priorities_ptr = priorities.ptr() as *const GLclampf;
+        let args = || format!("n={:?}, textures={:?}, priorities={:?}", n, textures.describe(), priorities.describe());
+        let r = fz.call("glPrioritizeTextures", &args, || unsafe { softgl::ffi::gl::glPrioritizeTextures(n, textures_ptr, priorities_ptr) });
+        fz.check("glPrioritizeTextures", "textures", &textures, &args);
+        fz.check("glPrioritizeTextures", "priorities", &priorities, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glAreTexturesResident(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut textures) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { n } as i128;
+        let Some(mut residences) = fz.buffer::<GLboolean>(attempt, len_, Fuzz::gl_boolean) else {
+            attempt += 1;
+            continue;
+        };
+        let textures_ptr = textures.ptr() as *const GLuint;
+        let residences_ptr = residences.ptr() as *mut GLboolean;
+        let args = || format!("n={:?}, textures={:?}, residences={:?}", n, textures.describe(), residences.describe());
+        let r = fz.call("glAreTexturesResident", &args, || unsafe { softgl::ffi::gl::glAreTexturesResident(n, textures_ptr, residences_ptr) });
+        fz.check("glAreTexturesResident", "textures", &textures, &args);
+        fz.check("glAreTexturesResident", "residences", &residences, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexParameterf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let param: GLfloat = fz.gl_float();
+        let args = || format!("target={:?}, pname={:?}, param={:?}", target, pname, param);
+        let r = fz.call("glTexParameterf", &args, || unsafe { softgl::ffi::gl::glTexParameterf(target, pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexParameteri(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let param: GLint = fz.gl_int();
+        let args = || format!("target={:?}, pname={:?}, param={:?}", target, pname, param);
+        let r = fz.call("glTexParameteri", &args, || unsafe { softgl::ffi::gl::glTexParameteri(target, pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexParameterfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glTexParameterfv", &args, || unsafe { softgl::ffi::gl::glTexParameterfv(target, pname, params_ptr) });
+        fz.check("glTexParameterfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexParameteriv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glTexParameteriv", &args, || unsafe { softgl::ffi::gl::glTexParameteriv(target, pname, params_ptr) });
+        fz.check("glTexParameteriv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetTexParameterfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLfloat;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetTexParameterfv", &args, || unsafe { softgl::ffi::gl::glGetTexParameterfv(target, pname, params_ptr) });
+        fz.check("glGetTexParameterfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetTexParameteriv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetTexParameteriv", &args, || unsafe { softgl::ffi::gl::glGetTexParameteriv(target, pname, params_ptr) });
+        fz.check("glGetTexParameteriv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetTexLevelParameterfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLfloat;
+        let args = || format!("target={:?}, level={:?}, pname={:?}, params={:?}", target, level, pname, params.describe());
+        let r = fz.call("glGetTexLevelParameterfv", &args, || unsafe { softgl::ffi::gl::glGetTexLevelParameterfv(target, level, pname, params_ptr) });
+        fz.check("glGetTexLevelParameterfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetTexLevelParameteriv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("target={:?}, level={:?}, pname={:?}, params={:?}", target, level, pname, params.describe());
+        let r = fz.call("glGetTexLevelParameteriv", &args, || unsafe { softgl::ffi::gl::glGetTexLevelParameteriv(target, level, pname, params_ptr) });
+        fz.check("glGetTexLevelParameteriv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexImage1D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let internalformat: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let border: GLint = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(1, width, 1, 1, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, internalformat={:?}, width={:?}, border={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, internalformat, width, border, format, r#type, pixels.describe());
+        let r = fz.call("glTexImage1D", &args, || unsafe { softgl::ffi::gl::glTexImage1D(target, level, internalformat, width, border, format, r#type, pixels_ptr) });
+        fz.check("glTexImage1D", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexImage2D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let internalformat: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let border: GLint = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(2, width, height, 1, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, internalformat={:?}, width={:?}, height={:?}, border={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, internalformat, width, height, border, format, r#type, pixels.describe());
+        let r = fz.call("glTexImage2D", &args, || unsafe { softgl::ffi::gl::glTexImage2D(target, level, internalformat, width, height, border, format, r#type, pixels_ptr) });
+        fz.check("glTexImage2D", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexImage3D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let internalformat: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let border: GLint = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(3, width, height, depth, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, internalformat={:?}, width={:?}, height={:?}, depth={:?}, border={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, internalformat, width, height, depth, border, format, r#type, pixels.describe());
+        let r = fz.call("glTexImage3D", &args, || unsafe { softgl::ffi::gl::glTexImage3D(target, level, internalformat, width, height, depth, border, format, r#type, pixels_ptr) });
+        fz.check("glTexImage3D", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexSubImage1D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(1, width, 1, 1, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, width={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, xoffset, width, format, r#type, pixels.describe());
+        let r = fz.call("glTexSubImage1D", &args, || unsafe { softgl::ffi::gl::glTexSubImage1D(target, level, xoffset, width, format, r#type, pixels_ptr) });
+        fz.check("glTexSubImage1D", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexSubImage2D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(2, width, height, 1, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, width={:?}, height={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, xoffset, yoffset, width, height, format, r#type, pixels.describe());
+        let r = fz.call("glTexSubImage2D", &args, || unsafe { softgl::ffi::gl::glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, r#type, pixels_ptr) });
+        fz.check("glTexSubImage2D", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexSubImage3D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let zoffset: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(3, width, height, depth, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, zoffset={:?}, width={:?}, height={:?}, depth={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels.describe());
+        let r = fz.call("glTexSubImage3D", &args, || unsafe { softgl::ffi::gl::glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels_ptr) });
+        fz.check("glTexSubImage3D", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyTexImage1D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let internalformat: GLenum = fz.gl_enum();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let border: GLint = fz.gl_int();
+        let args = || format!("target={:?}, level={:?}, internalformat={:?}, x={:?}, y={:?}, width={:?}, border={:?}", target, level, internalformat, x, y, width, border);
+        let r = fz.call("glCopyTexImage1D", &args, || unsafe { softgl::ffi::gl::glCopyTexImage1D(target, level, internalformat, x, y, width, border) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyTexImage2D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let internalformat: GLenum = fz.gl_enum();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let border: GLint = fz.gl_int();
+        let args = || format!("target={:?}, level={:?}, internalformat={:?}, x={:?}, y={:?}, width={:?}, height={:?}, border={:?}", target, level, internalformat, x, y, width, height, border);
+        let r = fz.call("glCopyTexImage2D", &args, || unsafe { softgl::ffi::gl::glCopyTexImage2D(target, level, internalformat, x, y, width, height, border) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyTexSubImage1D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, x={:?}, y={:?}, width={:?}", target, level, xoffset, x, y, width);
+        let r = fz.call("glCopyTexSubImage1D", &args, || unsafe { softgl::ffi::gl::glCopyTexSubImage1D(target, level, xoffset, x, y, width) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyTexSubImage2D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, x={:?}, y={:?}, width={:?}, height={:?}", target, level, xoffset, yoffset, x, y, width, height);
+        let r = fz.call("glCopyTexSubImage2D", &args, || unsafe { softgl::ffi::gl::glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyTexSubImage3D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let zoffset: GLint = fz.gl_int();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, zoffset={:?}, x={:?}, y={:?}, width={:?}, height={:?}", target, level, xoffset, yoffset, zoffset, x, y, width, height);
+        let r = fz.call("glCopyTexSubImage3D", &args, || unsafe { softgl::ffi::gl::glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetTexImage(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_pack_bytes(target, level, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *mut c_void;
+        let args = || format!("target={:?}, level={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, format, r#type, pixels.describe());
+        let r = fz.call("glGetTexImage", &args, || unsafe { softgl::ffi::gl::glGetTexImage(target, level, format, r#type, pixels_ptr) });
+        fz.check("glGetTexImage", "pixels", &pixels, &args);
         let _ = r;
         return;
     }

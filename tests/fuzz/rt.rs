@@ -799,3 +799,97 @@ pub fn nurbs_surface_len(sk: GLint, tk: GLint, ss: GLint, ts: GLint, so: GLint, 
 pub fn nurbs_pwl_len(count: GLint, stride: GLint, ty: GLenum) -> i128 {
     softgl::glu::nurbs::pwl_len(ty, count as i64, stride as i64) as i128
 }
+
+/// The current context's GL_UNPACK_* parameter (the default without a context).
+fn unpack_param(pname: u32, default: i32) -> i32 {
+    pack_param(pname, default)
+}
+
+/// The bytes of one pixel of `format` / `ty` as glTexImage reads it (0 for what it never reads: invalid pairs,
+/// colour indices, bitmaps).
+fn tex_pixel_bytes(format: GLenum, ty: GLenum) -> i128 {
+    let n: i128 = match format {
+        GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_LUMINANCE | GL_DEPTH_COMPONENT => 1,
+        GL_LUMINANCE_ALPHA => 2,
+        GL_RGB | GL_BGR => 3,
+        GL_RGBA | GL_BGRA => 4,
+        _ => return 0,
+    };
+    match ty {
+        GL_UNSIGNED_BYTE | GL_BYTE => n,
+        GL_UNSIGNED_SHORT | GL_SHORT => 2 * n,
+        GL_UNSIGNED_INT | GL_INT | GL_FLOAT => 4 * n,
+        GL_UNSIGNED_BYTE_3_3_2 | GL_UNSIGNED_BYTE_2_3_3_REV if format == GL_RGB => 1,
+        GL_UNSIGNED_SHORT_5_6_5 | GL_UNSIGNED_SHORT_5_6_5_REV if format == GL_RGB => 2,
+        GL_UNSIGNED_SHORT_4_4_4_4
+        | GL_UNSIGNED_SHORT_4_4_4_4_REV
+        | GL_UNSIGNED_SHORT_5_5_5_1
+        | GL_UNSIGNED_SHORT_1_5_5_5_REV
+            if format == GL_RGBA || format == GL_BGRA =>
+        {
+            2
+        }
+        GL_UNSIGNED_INT_8_8_8_8
+        | GL_UNSIGNED_INT_8_8_8_8_REV
+        | GL_UNSIGNED_INT_10_10_10_2
+        | GL_UNSIGNED_INT_2_10_10_10_REV
+            if format == GL_RGBA || format == GL_BGRA =>
+        {
+            4
+        }
+        _ => 0,
+    }
+}
+
+/// The bytes of a `w` x `h` x `d` image of `format` / `ty` under the pixel store whose GL_*_ALIGNMENT is `base`
+/// (the other parameters at their fixed offsets from it; image height and skipped images for 3D only).
+fn image_bytes(base: u32, images: [u32; 2], dims: i32, w: i128, h: i128, d: i128, format: GLenum, ty: GLenum) -> i128 {
+    let px = tex_pixel_bytes(format, ty);
+    if px == 0 || w <= 0 || h <= 0 || d <= 0 {
+        return 0;
+    }
+    let a = unpack_param(base, 4).max(1) as i128;
+    let row_length = unpack_param(base - 3, 0) as i128;
+    let skip_rows = unpack_param(base - 2, 0).max(0) as i128;
+    let skip_pixels = unpack_param(base - 1, 0).max(0) as i128;
+    let l = if row_length > 0 { row_length } else { w };
+    let row = (l * px + a - 1) / a * a;
+    let (image_height, skip_images) = if dims == 3 {
+        (unpack_param(images[0], 0) as i128, unpack_param(images[1], 0).max(0) as i128)
+    } else {
+        (0, 0)
+    };
+    let rows = if image_height > 0 { image_height } else { h };
+    (skip_images + d - 1) * rows * row + (skip_rows + h - 1) * row + (skip_pixels + w) * px
+}
+
+/// glTexImage / glTexSubImage: the bytes of the `dims`-dimensional image the call reads under the current
+/// GL_UNPACK_* state (GL 1.5 §3.6.4, §3.8.1); 0 when it reads nothing (an invalid format / type pair, colour
+/// indices or bitmaps, a size past the largest texture and its border).
+pub fn tex_unpack_bytes(dims: i32, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, ty: GLenum) -> i128 {
+    let max = if dims == 3 { 2048 + 2 } else { 16384 + 2 };
+    if width > max || height > max || depth > max {
+        return 0;
+    }
+    let images = [GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_IMAGES];
+    image_bytes(GL_UNPACK_ALIGNMENT, images, dims, width as i128, height as i128, depth as i128, format, ty)
+}
+
+/// glGetTexImage: the bytes of image `level` of `target` of the current context packed as `format` / `ty` under
+/// the GL_PACK_* state; 0 when there is no such image.
+pub fn tex_pack_bytes(target: GLenum, level: GLint, format: GLenum, ty: GLenum) -> i128 {
+    let p = softgl::ffi::current_ptr();
+    if p.is_null() {
+        return 0;
+    }
+    // SAFETY (test code): the current context, on this thread, outside any softgl call.
+    let ctx = unsafe { &mut (*p).ctx };
+    let mut q = |pname| ctx.get_tex_level_parameter(target, level, pname).ok().and_then(|v| v.integers().next());
+    let (Some(w), Some(h), Some(d)) = (q(GL_TEXTURE_WIDTH), q(GL_TEXTURE_HEIGHT), q(GL_TEXTURE_DEPTH)) else {
+        return 0;
+    };
+    let _ = ctx.get_error();
+    let dims = if target == GL_TEXTURE_3D { 3 } else { 2 };
+    let images = [GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_IMAGES];
+    image_bytes(GL_PACK_ALIGNMENT, images, dims, w as i128, h as i128, d as i128, format, ty)
+}
