@@ -57,6 +57,7 @@ impl TexFormat {
             R3G3B2 => &[(R, 3), (G, 3), (B, 2)],
             Rgb4 => &[(R, 4), (G, 4), (B, 4)],
             Rgb5 => &[(R, 5), (G, 5), (B, 5)],
+            Rgb565 => &[(R, 5), (G, 6), (B, 5)],
             Rgb10 => &[(R, 10), (G, 10), (B, 10)],
             Rgb16 => &[(R, 16), (G, 16), (B, 16)],
             Rgba4 => &[(R, 4), (G, 4), (B, 4), (A, 4)],
@@ -72,7 +73,7 @@ impl TexFormat {
     /// Whether Mesa describes the format as packed bit fields rather than an array of 8- or 16-bit channels.
     fn packed(self) -> bool {
         use TexFormat::*;
-        matches!(self, L4A4 | R3G3B2 | Rgb4 | Rgb5 | Rgb10 | Rgba4 | Rgb5A1 | Rgb10A2)
+        matches!(self, L4A4 | R3G3B2 | Rgb4 | Rgb5 | Rgb565 | Rgb10 | Rgba4 | Rgb5A1 | Rgb10A2)
     }
 
     /// The widest channel.
@@ -85,7 +86,7 @@ impl TexFormat {
         use TexFormat::*;
         match self {
             Rgba8 | Rgba4 | Rgb5A1 | Rgb10A2 | Rgba16 => GL_RGBA,
-            Rgb8 | R3G3B2 | Rgb4 | Rgb5 | Rgb10 | Rgb16 => GL_RGB,
+            Rgb8 | R3G3B2 | Rgb4 | Rgb5 | Rgb565 | Rgb10 | Rgb16 => GL_RGB,
             A8 | A16 => GL_ALPHA,
             L8 | L16 => GL_LUMINANCE,
             La8 | La16 | L4A4 => GL_LUMINANCE_ALPHA,
@@ -127,15 +128,49 @@ impl TexFormat {
         use TexFormat::*;
         match self {
             A8 | L8 | I8 | R3G3B2 | L4A4 => 1,
-            La8 | A16 | L16 | I16 | Rgb4 | Rgb5 | Rgba4 | Rgb5A1 | Z16 => 2,
+            La8 | A16 | L16 | I16 | Rgb4 | Rgb5 | Rgb565 | Rgba4 | Rgb5A1 | Z16 => 2,
             Rgba8 | Rgb8 | La16 | Rgb10 | Rgb10A2 | Z24 | Z32 => 4,
             Rgb16 | Rgba16 => 8,
         }
     }
 }
 
-/// The stored format of an internal format (Mesa 22's `st_choose_format` on llvmpipe, as its
-/// glGetTexLevelParameter sizes show); None for an internal format GL 1.5 does not have (GL_INVALID_VALUE).
+/// The stored format of an internal format given client data of `format` / `ty` (Mesa 22's
+/// `st_ChooseTextureFormat` on llvmpipe, as its glGetTexLevelParameter sizes show: the unsized GL_ALPHA,
+/// GL_LUMINANCE, GL_LUMINANCE_ALPHA and GL_RGBA take 16 bits from GL_UNSIGNED_SHORT data of the same format,
+/// GL_RGB and GL_RGBA the packed format of a packed type, GL_DEPTH_COMPONENT 16 or 32 bits from unsigned short
+/// or int data); None for an internal format GL 1.5 does not have (GL_INVALID_VALUE).
+///
+/// ```
+/// # use softgl::enums::*;
+/// # use softgl::{state::texture::TexFormat, teximage::choose_format_for};
+/// assert_eq!(choose_format_for(GL_RGB as i32, GL_RGB, GL_UNSIGNED_SHORT_5_6_5), Some(TexFormat::Rgb565));
+/// assert_eq!(choose_format_for(GL_RGBA as i32, GL_RGBA, GL_UNSIGNED_SHORT), Some(TexFormat::Rgba16));
+/// assert_eq!(choose_format_for(4, GL_RGBA, GL_UNSIGNED_SHORT), Some(TexFormat::Rgba8));
+/// ```
+pub fn choose_format_for(internal: i32, format: u32, ty: u32) -> Option<TexFormat> {
+    use TexFormat::*;
+    let by_type = match (internal as u32, ty) {
+        (GL_ALPHA, GL_UNSIGNED_SHORT) if format == GL_ALPHA => Some(A16),
+        (GL_LUMINANCE, GL_UNSIGNED_SHORT) if format == GL_LUMINANCE => Some(L16),
+        (GL_LUMINANCE_ALPHA, GL_UNSIGNED_SHORT) if format == GL_LUMINANCE_ALPHA => Some(La16),
+        (GL_RGBA, GL_UNSIGNED_SHORT) if format == GL_RGBA => Some(Rgba16),
+        (GL_RGB, GL_UNSIGNED_BYTE_3_3_2 | GL_UNSIGNED_BYTE_2_3_3_REV) => Some(R3G3B2),
+        (GL_RGB, GL_UNSIGNED_SHORT_5_6_5 | GL_UNSIGNED_SHORT_5_6_5_REV) => Some(Rgb565),
+        (GL_RGB, GL_UNSIGNED_SHORT_5_5_5_1) => Some(Rgb5),
+        (GL_RGB, GL_UNSIGNED_INT_2_10_10_10_REV) => Some(Rgb10),
+        (GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4 | GL_UNSIGNED_SHORT_4_4_4_4_REV) => Some(Rgba4),
+        (GL_RGBA, GL_UNSIGNED_SHORT_5_5_5_1 | GL_UNSIGNED_SHORT_1_5_5_5_REV) => Some(Rgb5A1),
+        (GL_RGBA, GL_UNSIGNED_INT_10_10_10_2 | GL_UNSIGNED_INT_2_10_10_10_REV) => Some(Rgb10A2),
+        (GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT) => Some(Z16),
+        (GL_DEPTH_COMPONENT, GL_UNSIGNED_INT) => Some(Z32),
+        _ => None,
+    };
+    by_type.or_else(|| choose_format(internal))
+}
+
+/// The stored format of an internal format for 8-bit data (`choose_format_for` with GL_RGBA /
+/// GL_UNSIGNED_BYTE): what a sized internal format always gets.
 ///
 /// ```
 /// # use softgl::enums::*;

@@ -507,9 +507,22 @@ impl<C: ColorStorage> Context<C> {
             return Err(GlError::InvalidValue);
         }
         teximage::check_format_type(a.format, a.ty)?;
-        let fmt = teximage::choose_format(a.internal_format).ok_or(GlError::InvalidValue)?;
+        let mut fmt = teximage::choose_format_for(a.internal_format, a.format, a.ty).ok_or(GlError::InvalidValue)?;
         if !formats_agree(fmt, a.format) || (fmt.is_depth() && it.target == Target::Tex3D) {
             return Err(GlError::InvalidOperation);
+        }
+        // Mesa keeps the previous level's format when its internal format is the same
+        // (`_mesa_choose_texture_format`).
+        if a.level > 0 {
+            let prev = if it.proxy {
+                let names = self.textures.lock().unwrap_or_else(|p| p.into_inner());
+                names.proxies[it.target.index()].images[0][a.level as usize - 1].clone()
+            } else {
+                self.bound_object(it.target).images[it.face][a.level as usize - 1].clone()
+            };
+            if let Some(p) = prev.filter(|p| p.internal_format == a.internal_format as u32) {
+                fmt = p.format;
+            }
         }
         let dims_ok = legal_dimensions(it.target, a.dims, a.level, a.size, a.border);
         let size_ok = fits_llvmpipe(it.target, fmt, a.size);

@@ -96,8 +96,10 @@ pub enum TexFormat {
     R3G3B2,
     /// RGB 4 bits each, no alpha (GL_RGB4).
     Rgb4,
-    /// RGB 5 bits each, no alpha (GL_RGB5).
+    /// RGB 5 bits each, no alpha (GL_RGB5; GL_RGB with GL_UNSIGNED_SHORT_5_5_5_1 data).
     Rgb5,
+    /// RGB 5-6-5 (GL_RGB with GL_UNSIGNED_SHORT_5_6_5 or _REV data).
+    Rgb565,
     /// RGB 10 bits each, no alpha (GL_RGB10).
     Rgb10,
     /// RGB 16 bits each, no alpha (GL_RGB12, GL_RGB16).
