@@ -721,15 +721,32 @@ pub fn store(fmt: TexFormat, format: u32, ty: u32, tight: &[u8], n: usize) -> Ra
     raw
 }
 
-/// A depth value into a `bits`-bit depth texel (`_mesa_unpack_depth_span`: normalized to float, then scaled by
-/// the maximum in double and truncated; unsigned ints of 32 bits exactly, 24 bits by a shift).
+/// A depth value into a `bits`-bit depth texel (`_mesa_unpack_depth_span`): unsigned ints into 16 bits by a shift,
+/// unsigned shorts into 32 bits by repetition, equal widths copied; otherwise normalized to f32 (signed values
+/// by the old rule (2c + 1) / (2^n − 1), clamped), then scaled by the maximum (in f32 up to 24 bits, in double for
+/// 32) and truncated.
 fn depth_store(v: Val, bits: u8) -> u32 {
-    if let Val::Unorm(x, 32) = v {
-        return if bits == 32 { x } else { x >> (32 - bits) };
+    match v {
+        Val::Unorm(x, 32) if bits == 16 => return x >> 16,
+        Val::Unorm(x, 16) if bits == 32 => return x | x << 16,
+        Val::Unorm(x, b) if b == bits => return x,
+        _ => {}
     }
-    let f = v.float();
+    let f = match v {
+        Val::Unorm(x, 32) => (x as f64 * (1.0 / 4294967295.0)) as f32,
+        Val::Unorm(x, 8) => x as f32 / 255.0,
+        Val::Unorm(x, b) => x as f32 * (1.0f32 / max_u(b) as f32),
+        Val::Snorm(x, 32) => ((2.0f32 * x as f32 + 1.0) as f64 * (1.0 / 4294967294.0)) as f32,
+        Val::Snorm(x, b) => (2.0f32 * x as f32 + 1.0) * (1.0f32 / max_u(b) as f32),
+        v => v.float(),
+    };
     let f = if f.is_nan() { 0.0 } else { f.clamp(0.0, 1.0) };
-    (f as f64 * max_u(bits) as f64) as u32
+    if bits == 32 {
+        let z = f as f64 * 4294967295.0;
+        if z >= 4294967295.0 { u32::MAX } else { z as u32 }
+    } else {
+        (f * max_u(bits) as f32) as u32
+    }
 }
 
 /// The texels the sampler reads for raw stored values: Unorm8 bytes for the 8-bit formats, the values divided
@@ -768,6 +785,19 @@ pub fn texels(fmt: TexFormat, raw: &[[u32; 4]]) -> Texels {
             })
             .collect(),
     )
+}
+
+/// The exact 32-bit depth values `TexImage::depth32` keeps for a `TexFormat::Z32` image (empty otherwise).
+pub fn depth32(fmt: TexFormat, raw: &[[u32; 4]]) -> Vec<u32> {
+    if fmt == TexFormat::Z32 { raw.iter().map(|v| v[0]).collect() } else { Vec::new() }
+}
+
+/// The raw stored values of an image (its exact depth values for 32-bit depth, else from its texels).
+pub fn image_raw(img: &crate::state::texture::TexImage) -> Raw {
+    if img.format == TexFormat::Z32 && img.depth32.len() == img.texels.len() {
+        return img.depth32.iter().map(|&z| [z, 0, 0, 0]).collect();
+    }
+    raw(img.format, &img.texels)
 }
 
 /// The raw stored values back from the texels (`texels`' inverse: exact, the values were k / (2^n − 1)).
@@ -822,7 +852,8 @@ pub fn pack(fmt: TexFormat, raw: &[[u32; 4]], format: u32, ty: u32, layout: &Cli
     let (dst_bits, dst_signed) = t.dst_bits();
     let path = if fmt.is_depth() || clamp_path {
         Path::ViaF32
-    } else if !fmt.packed() && !matches!(t, CType::Packed(_)) {
+    } else if fmt == TexFormat::Rgba8 || (!fmt.packed() && !matches!(t, CType::Packed(_))) {
+        // Array to array, or Mesa's RGBA8 (its RGBA8_UBYTE array format) packed straight from bytes.
         Path::Direct
     } else if fmt.packed() && (format == GL_RGBA && matches!(t, CType::U8 | CType::F32)) {
         Path::Direct
@@ -846,10 +877,12 @@ pub fn pack(fmt: TexFormat, raw: &[[u32; 4]], format: u32, ty: u32, layout: &Cli
                 let src = &raw[(z * h + y) * w + x];
                 let at = row + x * layout.pixel;
                 let px = &mut out[at..at + layout.pixel];
-                if fmt.is_depth() {
-                    let bits = fmt.max_bits();
-                    let f = depth_float(src[0], bits);
-                    write_comp(px, 0, t, Val::Float(f), e);
+                if fmt == TexFormat::Z32 && t == CType::U32 {
+                    // Mesa copies the stored values (`get_tex_memcpy`).
+                    px.copy_from_slice(&src[0].to_ne_bytes());
+                } else if fmt.is_depth() {
+                    let f = depth_float(src[0], fmt.max_bits());
+                    write_depth(px, t, f);
                 } else {
                     let c = vals(src);
                     let comps: Vec<Val> = sl.iter().map(|&s| through(if s == 4 || s == 5 { c[0] } else { c[s] })).collect();
@@ -882,8 +915,25 @@ pub fn pack(fmt: TexFormat, raw: &[[u32; 4]], format: u32, ty: u32, layout: &Cli
     }
 }
 
+/// Writes a depth value as Mesa's `_mesa_pack_depth_span` does: truncated except for unsigned shorts.
+fn write_depth(px: &mut [u8], t: CType, f: f32) {
+    match t {
+        CType::U8 => px[0] = (f * 255.0) as i32 as u8,
+        // The old GL rule for signed integers: ((2^n − 1)·f − 1) / 2.
+        CType::I8 => px[0] = (((255.0 * f) as i32 - 1) / 2) as i8 as u8,
+        CType::U16 => px[..2].copy_from_slice(&(round_even(f * 65535.0) as u16).to_ne_bytes()),
+        CType::I16 => px[..2].copy_from_slice(&((((65535.0 * f) as i32 - 1) / 2) as i16).to_ne_bytes()),
+        CType::U32 => px[..4].copy_from_slice(&((f as f64 * 4294967295.0) as u32).to_ne_bytes()),
+        CType::I32 => px[..4].copy_from_slice(&((2147483647.0 * f as f64) as i32).to_ne_bytes()),
+        _ => px[..4].copy_from_slice(&f.to_ne_bytes()),
+    }
+}
+
 /// A stored depth value as a float (`_mesa_unpack_float_z_row`: in double, rounded to f32).
 fn depth_float(z: u32, bits: u8) -> f32 {
+    if bits == 16 {
+        return z as f32 * (1.0f32 / 65535.0);
+    }
     (z as f64 * (1.0 / max_u(bits) as f64)) as f32
 }
 

@@ -537,6 +537,7 @@ impl<C: ColorStorage> Context<C> {
                     internal_format: a.internal_format as u32,
                     format: fmt,
                     texels: teximage::texels(fmt, &[]),
+                    depth32: Vec::new(),
                 })
             });
             names.proxies[it.target.index()].images[0][a.level as usize] = img;
@@ -572,9 +573,9 @@ impl<C: ColorStorage> Context<C> {
             _ => None,
         };
         let img = (n > 0).then(|| {
-            let texels = match &raw {
-                Some(r) => teximage::texels(fmt, r),
-                None => zero_texels(fmt, n),
+            let (texels, depth32) = match &raw {
+                Some(r) => (teximage::texels(fmt, r), teximage::depth32(fmt, r)),
+                None => (zero_texels(fmt, n), teximage::depth32(fmt, &vec![[0; 4]; if fmt.is_depth() { n } else { 0 }])),
             };
             Arc::new(TexImage {
                 width: inner[0] as u32,
@@ -584,6 +585,7 @@ impl<C: ColorStorage> Context<C> {
                 internal_format: a.internal_format as u32,
                 format: fmt,
                 texels,
+                depth32,
             })
         });
         let level = a.level as usize;
@@ -685,6 +687,7 @@ impl<C: ColorStorage> Context<C> {
                     internal_format: a.internal_format,
                     format: fmt,
                     texels: teximage::texels(fmt, &raw),
+                    depth32: teximage::depth32(fmt, &raw),
                 })
             });
             let level = a.level as usize;
@@ -819,7 +822,7 @@ impl<C: ColorStorage> Context<C> {
         if out.len() < layout.extent {
             return self.record(Err(GlError::InvalidValue));
         }
-        let raw = teximage::raw(img.format, &img.texels);
+        let raw = teximage::image_raw(&img);
         teximage::pack(img.format, &raw, format, ty, &layout, out);
         Ok(())
     }
@@ -858,7 +861,7 @@ fn check_sub_rect(dims: u8, offset: [i32; 3], size: [i32; 3], image: [i64; 3]) -
 
 /// A copy of `img` with the `size` rectangle at `offset` replaced by `src` (raw values, x fastest).
 fn replace_rect(img: &TexImage, offset: [i32; 3], size: [usize; 3], src: &[[u32; 4]]) -> TexImage {
-    let mut raw = teximage::raw(img.format, &img.texels);
+    let mut raw = teximage::image_raw(img);
     let (w, h) = (img.width as usize, img.height as usize);
     let o = offset.map(|v| v.max(0) as usize);
     for z in 0..size[2] {
@@ -871,7 +874,11 @@ fn replace_rect(img: &TexImage, offset: [i32; 3], size: [usize; 3], src: &[[u32;
             }
         }
     }
-    TexImage { texels: teximage::texels(img.format, &raw), ..img.clone() }
+    TexImage {
+        texels: teximage::texels(img.format, &raw),
+        depth32: teximage::depth32(img.format, &raw),
+        ..img.clone()
+    }
 }
 
 /// GL_GENERATE_MIPMAP (Mesa's `check_gen_mipmap`): when the object has it on and `level` is its base level below
@@ -883,7 +890,7 @@ fn generate_if_base(o: &mut TexObject, face: usize, level: usize) {
     }
     let Some(base) = o.images[face][level].clone() else { return };
     let mut size = [base.width as usize, base.height as usize, base.depth as usize];
-    let mut raw = teximage::raw(base.format, &base.texels);
+    let mut raw = teximage::image_raw(&base);
     let max_dim = size.iter().copied().max().unwrap_or(1).max(1);
     let levels = (usize::BITS - max_dim.leading_zeros()) as usize - 1;
     let last = (level + levels).min(p.max_level.max(0) as usize).min(MAX_TEXTURE_LEVELS - 1);
@@ -899,6 +906,7 @@ fn generate_if_base(o: &mut TexObject, face: usize, level: usize) {
             internal_format: base.internal_format,
             format: base.format,
             texels: teximage::texels(base.format, &raw),
+            depth32: teximage::depth32(base.format, &raw),
         }));
     }
     let _ = minify;

@@ -164,6 +164,9 @@ pub struct TexImage {
     pub format: TexFormat,
     /// width × height × depth texels.
     pub texels: Texels,
+    /// The exact stored values of a 32-bit depth image (`TexFormat::Z32`), which the f32 texels round (for
+    /// glGetTexImage); empty for every other format.
+    pub depth32: Vec<u32>,
 }
 
 /// A texture object's parameters (glTexParameter; GL 1.5 table 6.18), with the spec's initial values.
