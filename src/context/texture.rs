@@ -350,7 +350,7 @@ impl<C: ColorStorage> Context<C> {
     }
 
     /// glAreTexturesResident: every texture is resident in llvmpipe, so GL_TRUE when every name is an object
-    /// (and `residences` is left untouched, as Mesa leaves it).
+    /// (generated names too; `residences` is left untouched, as Mesa leaves it).
     ///
     /// # Errors
     /// GL_INVALID_VALUE for a name 0 or one that is no texture (the result is then GL_FALSE);
@@ -359,7 +359,7 @@ impl<C: ColorStorage> Context<C> {
         self.query(|c| {
             let names = c.textures.lock().unwrap_or_else(|p| p.into_inner());
             for &n in list {
-                if n == 0 || !matches!(names.objects.get(&n), Some(Some(_))) {
+                if n == 0 || !names.objects.contains_key(&n) {
                     return Err(GlError::InvalidValue);
                 }
             }
@@ -917,9 +917,16 @@ fn set_param(p: &mut TexParams, pname: u32, v: TexParamValue, vector: bool) -> R
     // Enum and integer pnames take an int (floats truncated); float pnames a float (ints converted).
     let as_int = || match v {
         TexParamValue::Int(i) => i[0],
+        // Rounded half away from zero, saturating (Mesa's conversion of a float parameter to an integer one).
         TexParamValue::Float(f) => {
             let f = f[0];
-            if f.is_nan() { 0 } else { f as i32 }
+            if f.is_nan() {
+                0
+            } else if f > 0.0 {
+                (f as f64 + 0.5) as i32
+            } else {
+                (f as f64 - 0.5) as i32
+            }
         }
     };
     let as_float = || match v {
@@ -999,10 +1006,12 @@ fn set_param(p: &mut TexParams, pname: u32, v: TexParamValue, vector: bool) -> R
         GL_TEXTURE_MAX_LOD => p.max_lod = as_float(),
         GL_TEXTURE_LOD_BIAS => p.lod_bias = as_float(),
         GL_TEXTURE_BORDER_COLOR if vector => {
-            p.border_color = match v {
+            // Clamped to [0, 1], as Mesa stores it for fixed-point textures.
+            let c = match v {
                 TexParamValue::Float(f) => f,
                 TexParamValue::Int(i) => i.map(|c| ((2.0 * c as f64 + 1.0) / 4294967295.0) as f32),
             };
+            p.border_color = c.map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
         }
         _ => return Err(GlError::InvalidEnum),
     }
