@@ -446,6 +446,25 @@ impl<C: ColorStorage> Context<C> {
                 c.bound_object(it.target).images[it.face][level as usize].clone()
             };
             let int = |v: u32| Ok(Value::new(Kind::Int, &[v as f64]));
+            if !matches!(
+                pname,
+                GL_TEXTURE_WIDTH
+                    | GL_TEXTURE_HEIGHT
+                    | GL_TEXTURE_DEPTH
+                    | GL_TEXTURE_BORDER
+                    | GL_TEXTURE_INTERNAL_FORMAT
+                    | GL_TEXTURE_RED_SIZE
+                    | GL_TEXTURE_GREEN_SIZE
+                    | GL_TEXTURE_BLUE_SIZE
+                    | GL_TEXTURE_ALPHA_SIZE
+                    | GL_TEXTURE_LUMINANCE_SIZE
+                    | GL_TEXTURE_INTENSITY_SIZE
+                    | GL_TEXTURE_DEPTH_SIZE
+                    | GL_TEXTURE_COMPRESSED
+                    | GL_TEXTURE_COMPRESSED_IMAGE_SIZE
+            ) {
+                return Err(GlError::InvalidEnum);
+            }
             let Some(img) = img else {
                 return int(if pname == GL_TEXTURE_INTERNAL_FORMAT { GL_RGBA } else { 0 });
             };
@@ -572,7 +591,7 @@ impl<C: ColorStorage> Context<C> {
             }
             _ => None,
         };
-        let img = (n > 0).then(|| {
+        let img = Some({
             let (texels, depth32) = match &raw {
                 Some(r) => (teximage::texels(fmt, r), teximage::depth32(fmt, r)),
                 None => (zero_texels(fmt, n), teximage::depth32(fmt, &vec![[0; 4]; if fmt.is_depth() { n } else { 0 }])),
@@ -655,9 +674,10 @@ impl<C: ColorStorage> Context<C> {
             if a.level < 0 || a.level >= max_levels(it.target) {
                 return Err(GlError::InvalidValue);
             }
+            // GL 1.5 §3.8.2: not 1, 2, 3 or 4 (Mesa: GL_INVALID_ENUM, as for an unknown format).
             let fmt = teximage::choose_format(a.internal_format as i32)
                 .filter(|_| a.internal_format > 4)
-                .ok_or(GlError::InvalidValue)?;
+                .ok_or(GlError::InvalidEnum)?;
             if a.border < 0 || a.border > 1 {
                 return Err(GlError::InvalidValue);
             }
@@ -676,8 +696,7 @@ impl<C: ColorStorage> Context<C> {
             let (x, y) = (a.x + b, if a.dims == 1 { a.y } else { a.y + b });
             let w = size[0] - 2 * b;
             let h = if a.dims == 1 { 1 } else { size[1] - 2 * b };
-            let n = (w.max(0) * h.max(0)) as usize;
-            let img = (n > 0).then(|| {
+            let img = Some({
                 let raw = c.read_framebuffer(fmt, x, y, w as usize, h as usize);
                 Arc::new(TexImage {
                     width: w as u32,

@@ -239,7 +239,8 @@ pub struct TexObject {
     /// Its parameters.
     pub params: TexParams,
     /// `images[face][level]`, `target.faces()` faces of `MAX_TEXTURE_LEVELS` levels; `None` where no image was
-    /// specified (or one of zero size).
+    /// specified. An image of zero width, height or depth is kept (its level parameters are Mesa's) with no
+    /// texels: it makes the texture incomplete.
     pub images: Vec<Vec<Option<Arc<TexImage>>>>,
 }
 
