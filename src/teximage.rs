@@ -965,48 +965,95 @@ pub fn store_rgba8(fmt: TexFormat, px: &[[u8; 4]]) -> Raw {
     store(fmt, GL_RGBA, GL_UNSIGNED_BYTE, &tight, px.len())
 }
 
-/// Raw stored depth values from depth buffer values of `src_bits` bits.
+/// Raw stored depth values from depth buffer values of `src_bits` bits (llvmpipe's blit: copied at equal
+/// widths, otherwise rescaled with rounding).
 pub fn store_depth(fmt: TexFormat, z: &[u32], src_bits: u8) -> Raw {
     let bits = fmt.max_bits();
-    z.iter().map(|&v| [depth_store(Val::Float(depth_float(v, src_bits)), bits), 0, 0, 0]).collect()
+    let conv = |v: u32| -> u32 {
+        if bits == src_bits {
+            v
+        } else {
+            (v as f64 / max_u(src_bits) as f64 * max_u(bits) as f64).round() as u32
+        }
+    };
+    z.iter().map(|&v| [conv(v), 0, 0, 0]).collect()
 }
 
 // ----- GL_GENERATE_MIPMAP --------------------------------------------------------------------------------------
 
-/// The next smaller mipmap level of a `w` × `h` × `d` image (Mesa's `_mesa_generate_mipmap` box filter: each
-/// texel the truncated mean of the 2 × 2 (× 2) block of the larger level, or of the pair along a dimension of
-/// size 1), with its size.
-pub fn downsample(raw: &[[u32; 4]], size: [usize; 3]) -> (Raw, [usize; 3]) {
+/// Where a destination texel of a level `n` texels long samples the level above it, `size` texels long, in
+/// llvmpipe's linear blit (Mesa's `util_gen_mipmap`): the texel centre (x + 0.5) / n in f32, scaled to 8-bit
+/// sub-texel steps and rounded, half a texel back; the two texels (clamped to the edge) and the weight of the
+/// second in 1/256.
+fn blit_coord(x: usize, n: usize, size: usize) -> (usize, usize, i64) {
+    let u = (x as f32 + 0.5) / n as f32;
+    let s = (u as f64 * size as f64 * 256.0).round() as i64 - 128;
+    let i0 = s >> 8;
+    let w = s & 0xFF;
+    let clamp = |i: i64| i.clamp(0, size as i64 - 1) as usize;
+    (clamp(i0), clamp(i0 + 1), w)
+}
+
+/// llvmpipe's 8-bit lerp: (a·256 + (b − a)·w + 128) >> 8.
+fn lerp8(a: i64, b: i64, w: i64) -> i64 {
+    (a * 256 + (b - a) * w + 128) >> 8
+}
+
+/// The next smaller mipmap level of a `w` × `h` × `d` image and its size (each dimension halved, at least 1), as
+/// GL_GENERATE_MIPMAP makes it on llvmpipe: Mesa's `st_generate_mipmap` blits each level into the next with
+/// linear filtering (`util_gen_mipmap`), so each texel is llvmpipe's bilinear (trilinear for 3D) sample at its
+/// centre. Formats of at most 8 bits per channel are filtered as 8-bit values (the channels widened to 8 bits,
+/// `lerp8`, narrowed back with rounding); wider formats in float; depth formats take the nearest texel.
+pub fn downsample(fmt: TexFormat, raw: &[[u32; 4]], size: [usize; 3]) -> (Raw, [usize; 3]) {
     let [w, h, d] = size;
-    let nw = (w / 2).max(1);
-    let nh = (h / 2).max(1);
-    let nd = (d / 2).max(1);
+    let next = [(w / 2).max(1), (h / 2).max(1), (d / 2).max(1)];
+    let [nw, nh, nd] = next;
     let mut out = Vec::with_capacity(nw * nh * nd);
     let at = |x: usize, y: usize, z: usize| raw[(z * h + y) * w + x];
+    let chans = fmt.channels();
+    let narrow = fmt.max_bits() <= 8;
     for z in 0..nd {
-        let zs: &[usize] = &if d > 1 { [2 * z, 2 * z + 1] } else { [0, 0] };
+        let (z0, z1, wz) = if d > 1 { blit_coord(z, nd, d) } else { (0, 0, 0) };
         for y in 0..nh {
-            let ys = if h > 1 { [2 * y, 2 * y + 1] } else { [0, 0] };
+            let (y0, y1, wy) = blit_coord(y, nh, h);
             for x in 0..nw {
-                let xs = if w > 1 { [2 * x, 2 * x + 1] } else { [0, 0] };
-                let mut sum = [0u64; 4];
-                let mut n = 0u64;
-                for &zz in zs.iter().take(if d > 1 { 2 } else { 1 }) {
-                    for &yy in ys.iter().take(if h > 1 { 2 } else { 1 }) {
-                        for &xx in xs.iter().take(if w > 1 { 2 } else { 1 }) {
-                            let v = at(xx, yy, zz);
-                            for c in 0..4 {
-                                sum[c] += v[c] as u64;
-                            }
-                            n += 1;
-                        }
-                    }
+                let (x0, x1, wx) = blit_coord(x, nw, w);
+                let mut texel = [0u32; 4];
+                if fmt.is_depth() {
+                    let near = |i0: usize, i1: usize, wt: i64| if wt >= 128 { i1 } else { i0 };
+                    texel = at(near(x0, x1, wx), near(y0, y1, wy), near(z0, z1, wz));
+                    out.push(texel);
+                    continue;
                 }
-                out.push(sum.map(|s| (s / n) as u32));
+                for &(slot, bits) in chans {
+                    let c = |xx: usize, yy: usize, zz: usize| at(xx, yy, zz)[slot];
+                    texel[slot] = if narrow {
+                        let e = |xx, yy, zz| unorm_to_unorm(c(xx, yy, zz), bits, 8) as i64;
+                        let plane = |zz| {
+                            let top = lerp8(e(x0, y0, zz), e(x1, y0, zz), wx);
+                            let bottom = lerp8(e(x0, y1, zz), e(x1, y1, zz), wx);
+                            lerp8(top, bottom, wy)
+                        };
+                        let v = if d > 1 { lerp8(plane(z0), plane(z1), wz) } else { plane(z0) };
+                        unorm_to_unorm(v.clamp(0, 255) as u32, 8, bits)
+                    } else {
+                        let m = max_u(bits) as f32;
+                        let e = |xx, yy, zz| c(xx, yy, zz) as f32 / m;
+                        let lerp = |a: f32, b: f32, wt: i64| a + (b - a) * (wt as f32 / 256.0);
+                        let plane = |zz| {
+                            let top = lerp(e(x0, y0, zz), e(x1, y0, zz), wx);
+                            let bottom = lerp(e(x0, y1, zz), e(x1, y1, zz), wx);
+                            lerp(top, bottom, wy)
+                        };
+                        let v = if d > 1 { lerp(plane(z0), plane(z1), wz) } else { plane(z0) };
+                        float_to_unorm(v, bits)
+                    };
+                }
+                out.push(texel);
             }
         }
     }
-    (out, [nw, nh, nd])
+    (out, next)
 }
 
 #[cfg(test)]
@@ -1093,10 +1140,14 @@ mod tests {
     }
 
     #[test]
-    fn box_filter_truncates_the_mean() {
-        let raw: Raw = vec![[1, 0, 0, 0], [2, 0, 0, 0], [2, 0, 0, 0], [2, 0, 0, 0]];
-        assert_eq!(downsample(&raw, [2, 2, 1]), (vec![[1, 0, 0, 0]], [1, 1, 1]));
+    fn mipmaps_are_llvmpipes_bilinear_blit() {
+        // 2×2 → 1: lerp8 at weight 128 rounds each half up: ((1 + 0 + 1) >> 1 = 1, (2 + 1 + 1) >> 1 = 2) → 2.
+        let raw: Raw = vec![[1, 0, 0, 0], [0, 0, 0, 0], [2, 0, 0, 0], [1, 0, 0, 0]];
+        assert_eq!(downsample(TexFormat::L8, &raw, [2, 2, 1]), (vec![[2, 0, 0, 0]], [1, 1, 1]));
+        // A box filter would give (1 + 0 + 2 + 1 + 2) / 4 = 1.
+        // 3 → 1 samples the middle texel only (weight 0 after rounding: u·3·256 − 128 = 256).
         let row: Raw = vec![[10, 0, 0, 0], [21, 0, 0, 0], [4, 0, 0, 0]];
-        assert_eq!(downsample(&row, [3, 1, 1]), (vec![[15, 0, 0, 0]], [1, 1, 1]));
+        assert_eq!(downsample(TexFormat::L8, &row, [3, 1, 1]), (vec![[21, 0, 0, 0]], [1, 1, 1]));
+        assert_eq!(blit_coord(0, 1, 2), (0, 1, 128));
     }
 }

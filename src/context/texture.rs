@@ -914,7 +914,7 @@ fn generate_if_base(o: &mut TexObject, face: usize, level: usize) {
     let levels = (usize::BITS - max_dim.leading_zeros()) as usize - 1;
     let last = (level + levels).min(p.max_level.max(0) as usize).min(MAX_TEXTURE_LEVELS - 1);
     for l in level + 1..=last {
-        let (next, nsize) = teximage::downsample(&raw, size);
+        let (next, nsize) = teximage::downsample(base.format, &raw, size);
         raw = next;
         size = nsize;
         o.images[face][l] = Some(Arc::new(TexImage {
