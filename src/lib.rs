@@ -45,9 +45,9 @@ pub mod query;
 pub mod readback;
 pub(crate) mod simd;
 pub mod state;
-pub mod teximage;
 #[cfg(test)]
 mod test_rng;
+pub mod teximage;
 
 /// The C ABI (`gl*`, `glu*`, `OSMesa*`), also callable from Rust (as `unsafe` calls with C's contracts).
 // Hidden from the docs: C users read the generated headers include/GL/*.h, and Rust code uses `Context`.

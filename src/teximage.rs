@@ -885,7 +885,8 @@ pub fn pack(fmt: TexFormat, raw: &[[u32; 4]], format: u32, ty: u32, layout: &Cli
                     write_depth(px, t, f);
                 } else {
                     let c = vals(src);
-                    let comps: Vec<Val> = sl.iter().map(|&s| through(if s == 4 || s == 5 { c[0] } else { c[s] })).collect();
+                    let comps: Vec<Val> =
+                        sl.iter().map(|&s| through(if s == 4 || s == 5 { c[0] } else { c[s] })).collect();
                     match t {
                         CType::Packed(pk) => {
                             let mut word = 0u32;
@@ -970,11 +971,7 @@ pub fn store_rgba8(fmt: TexFormat, px: &[[u8; 4]]) -> Raw {
 pub fn store_depth(fmt: TexFormat, z: &[u32], src_bits: u8) -> Raw {
     let bits = fmt.max_bits();
     let conv = |v: u32| -> u32 {
-        if bits == src_bits {
-            v
-        } else {
-            (v as f64 / max_u(src_bits) as f64 * max_u(bits) as f64).round() as u32
-        }
+        if bits == src_bits { v } else { (v as f64 / max_u(src_bits) as f64 * max_u(bits) as f64).round() as u32 }
     };
     z.iter().map(|&v| [conv(v), 0, 0, 0]).collect()
 }

@@ -14,7 +14,7 @@ use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::ColorStorage;
 use crate::query::{Kind, Value};
-use crate::state::texture::{MAX_TEXTURE_LEVELS, TexImage, TexObject, TexParams, Target};
+use crate::state::texture::{MAX_TEXTURE_LEVELS, Target, TexImage, TexObject, TexParams};
 use crate::teximage::{self, ClientLayout, Raw};
 use std::sync::Arc;
 
@@ -154,7 +154,7 @@ fn legal_dimensions(t: Target, dims: u8, level: i32, size: [i32; 3], border: i32
 /// `st_TestProxyTexImage` asks for: the proxy object's GL_NEAREST_MIPMAP_LINEAR minification filter): rows of
 /// 4-aligned widths padded to 64 bytes, 4-aligned heights (1D: not), every level at most 2^31 bytes in total.
 fn fits_llvmpipe(t: Target, fmt: crate::state::texture::TexFormat, size: [i32; 3]) -> bool {
-    if size.iter().any(|&s| s == 0) {
+    if size.contains(&0) {
         return true;
     }
     let [mut w, mut h, mut d] = size.map(|s| s.max(1) as u64);
@@ -181,7 +181,16 @@ fn fits_llvmpipe(t: Target, fmt: crate::state::texture::TexFormat, size: [i32; 3
 fn is_color_format(format: u32) -> bool {
     matches!(
         format,
-        GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_LUMINANCE | GL_LUMINANCE_ALPHA | GL_RGB | GL_BGR | GL_RGBA | GL_BGRA
+        GL_RED
+            | GL_GREEN
+            | GL_BLUE
+            | GL_ALPHA
+            | GL_LUMINANCE
+            | GL_LUMINANCE_ALPHA
+            | GL_RGB
+            | GL_BGR
+            | GL_RGBA
+            | GL_BGRA
     )
 }
 
@@ -193,11 +202,6 @@ fn formats_agree(fmt: crate::state::texture::TexFormat, format: u32) -> bool {
         return false;
     }
     depth_internal == (format == GL_DEPTH_COMPONENT)
-}
-
-/// The size of mipmap level `level` below a base of `size`.
-fn minify(size: [usize; 3], levels: i32) -> [usize; 3] {
-    size.map(|s| (s >> levels.clamp(0, 31)).max(1))
 }
 
 impl<C: ColorStorage> Context<C> {
@@ -414,8 +418,8 @@ impl<C: ColorStorage> Context<C> {
                 GL_TEXTURE_PRIORITY => Ok(Value::new(Kind::Normalized, &[p.priority as f64])),
                 GL_TEXTURE_MIN_LOD => f(p.min_lod),
                 GL_TEXTURE_MAX_LOD => f(p.max_lod),
-                GL_TEXTURE_BASE_LEVEL => e(p.base_level as u32),
-                GL_TEXTURE_MAX_LEVEL => e(p.max_level as u32),
+                GL_TEXTURE_BASE_LEVEL => Ok(Value::new(Kind::Int, &[p.base_level as f64])),
+                GL_TEXTURE_MAX_LEVEL => Ok(Value::new(Kind::Int, &[p.max_level as f64])),
                 GL_TEXTURE_LOD_BIAS => f(p.lod_bias),
                 GL_TEXTURE_COMPARE_MODE => e(p.compare_mode),
                 GL_TEXTURE_COMPARE_FUNC => e(p.compare_func),
@@ -423,7 +427,6 @@ impl<C: ColorStorage> Context<C> {
                 GL_GENERATE_MIPMAP => e(p.generate_mipmap as u32),
                 _ => Err(GlError::InvalidEnum),
             }
-            .map(|v| if matches!(pname, GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL) { signed(v) } else { v })
         })
     }
 
@@ -594,7 +597,9 @@ impl<C: ColorStorage> Context<C> {
         let img = Some({
             let (texels, depth32) = match &raw {
                 Some(r) => (teximage::texels(fmt, r), teximage::depth32(fmt, r)),
-                None => (zero_texels(fmt, n), teximage::depth32(fmt, &vec![[0; 4]; if fmt.is_depth() { n } else { 0 }])),
+                None => {
+                    (zero_texels(fmt, n), teximage::depth32(fmt, &vec![[0; 4]; if fmt.is_depth() { n } else { 0 }]))
+                }
             };
             Arc::new(TexImage {
                 width: inner[0] as u32,
@@ -835,7 +840,14 @@ impl<C: ColorStorage> Context<C> {
     /// the level, or when `out` is shorter than `get_tex_image_size` says; GL_INVALID_OPERATION for
     /// GL_COLOR_INDEX, GL_STENCIL_INDEX, a packed type of another format's size, depth data of a colour image or
     /// colour data of a depth one, or between glBegin and glEnd.
-    pub fn get_tex_image(&mut self, target: u32, level: i32, format: u32, ty: u32, out: &mut [u8]) -> Result<(), GlError> {
+    pub fn get_tex_image(
+        &mut self,
+        target: u32,
+        level: i32,
+        format: u32,
+        ty: u32,
+        out: &mut [u8],
+    ) -> Result<(), GlError> {
         let (img, layout) = self.get_tex_image_check(target, level, format, ty)?;
         let (Some(img), Some(layout)) = (img, layout) else { return Ok(()) };
         if out.len() < layout.extent {
@@ -845,11 +857,6 @@ impl<C: ColorStorage> Context<C> {
         teximage::pack(img.format, &raw, format, ty, &layout, out);
         Ok(())
     }
-}
-
-/// glGetTexParameteriv's levels are signed.
-fn signed(v: Value) -> Value {
-    v
 }
 
 /// An image's texels all zero (null pixels: Mesa's new storage is zeroed), with the format's swizzle.
@@ -872,9 +879,6 @@ fn check_sub_rect(dims: u8, offset: [i32; 3], size: [i32; 3], image: [i64; 3]) -
             return Err(GlError::InvalidValue);
         }
     }
-    if dims < 3 && (offset[2] as i64) < 0 || (dims < 3 && offset[2] as i64 >= image[2].max(1) && dims == 2 && false) {
-        return Err(GlError::InvalidValue);
-    }
     Ok(())
 }
 
@@ -893,11 +897,7 @@ fn replace_rect(img: &TexImage, offset: [i32; 3], size: [usize; 3], src: &[[u32;
             }
         }
     }
-    TexImage {
-        texels: teximage::texels(img.format, &raw),
-        depth32: teximage::depth32(img.format, &raw),
-        ..img.clone()
-    }
+    TexImage { texels: teximage::texels(img.format, &raw), depth32: teximage::depth32(img.format, &raw), ..img.clone() }
 }
 
 /// GL_GENERATE_MIPMAP (Mesa's `check_gen_mipmap`): when the object has it on and `level` is its base level below
@@ -928,7 +928,6 @@ fn generate_if_base(o: &mut TexObject, face: usize, level: usize) {
             depth32: teximage::depth32(base.format, &raw),
         }));
     }
-    let _ = minify;
 }
 
 /// One glTexParameter into `p` (Mesa's `set_tex_parameteri` / `set_tex_parameterf`).

@@ -843,7 +843,8 @@ fn tex_pixel_bytes(format: GLenum, ty: GLenum) -> i128 {
 
 /// The bytes of a `w` x `h` x `d` image of `format` / `ty` under the pixel store whose GL_*_ALIGNMENT is `base`
 /// (the other parameters at their fixed offsets from it; image height and skipped images for 3D only).
-fn image_bytes(base: u32, images: [u32; 2], dims: i32, w: i128, h: i128, d: i128, format: GLenum, ty: GLenum) -> i128 {
+fn image_bytes(base: u32, images: [u32; 2], dims: i32, size: [i128; 3], format: GLenum, ty: GLenum) -> i128 {
+    let [w, h, d] = size;
     let px = tex_pixel_bytes(format, ty);
     if px == 0 || w <= 0 || h <= 0 || d <= 0 {
         return 0;
@@ -866,13 +867,20 @@ fn image_bytes(base: u32, images: [u32; 2], dims: i32, w: i128, h: i128, d: i128
 /// glTexImage / glTexSubImage: the bytes of the `dims`-dimensional image the call reads under the current
 /// GL_UNPACK_* state (GL 1.5 §3.6.4, §3.8.1); 0 when it reads nothing (an invalid format / type pair, colour
 /// indices or bitmaps, a size past the largest texture and its border).
-pub fn tex_unpack_bytes(dims: i32, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, ty: GLenum) -> i128 {
+pub fn tex_unpack_bytes(
+    dims: i32,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+) -> i128 {
     let max = if dims == 3 { 2048 + 2 } else { 16384 + 2 };
     if width > max || height > max || depth > max {
         return 0;
     }
     let images = [GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_IMAGES];
-    image_bytes(GL_UNPACK_ALIGNMENT, images, dims, width as i128, height as i128, depth as i128, format, ty)
+    image_bytes(GL_UNPACK_ALIGNMENT, images, dims, [width as i128, height as i128, depth as i128], format, ty)
 }
 
 /// glGetTexImage: the bytes of image `level` of `target` of the current context packed as `format` / `ty` under
@@ -891,5 +899,5 @@ pub fn tex_pack_bytes(target: GLenum, level: GLint, format: GLenum, ty: GLenum) 
     let _ = ctx.get_error();
     let dims = if target == GL_TEXTURE_3D { 3 } else { 2 };
     let images = [GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_IMAGES];
-    image_bytes(GL_PACK_ALIGNMENT, images, dims, w as i128, h as i128, d as i128, format, ty)
+    image_bytes(GL_PACK_ALIGNMENT, images, dims, [w as i128, h as i128, d as i128], format, ty)
 }
