@@ -622,21 +622,20 @@ fn read_elem(b: &[u8], n: usize) -> u32 {
     }
 }
 
-/// Decodes tightly packed client pixels (native order) into per-pixel RGBA values: (missing channels 0, alpha
-/// 1; luminance into R, G and B; depth / colour index in slot 0 of `[Val; 4]`).
-fn decode(format: u32, ty: u32, tight: &[u8], n: usize) -> Vec<[Val; 4]> {
+/// Decodes tightly packed client pixels (native order) one by one into RGBA values (missing channels 0, alpha
+/// 1; luminance into R, G and B; depth / colour index in slot 0) and hands each to `f`.
+fn decode(format: u32, ty: u32, tight: &[u8], n: usize, mut f: impl FnMut([Val; 4])) {
     let (Some(t), Some(sl)) = (ctype(ty), slots(format)) else {
-        return Vec::new();
+        return;
     };
-    let mut out = Vec::with_capacity(n);
     let pixel = match t {
         CType::Packed(p) => p.bytes,
         _ => t.bytes() * sl.len(),
     };
-    if format == GL_COLOR_INDEX || t == CType::Bitmap || tight.len() < n * pixel {
+    if format == GL_COLOR_INDEX || t == CType::Bitmap || pixel == 0 || tight.len() < n * pixel {
         // Colour indices map through the initial pixel maps (one entry, 0.0): every component is 0.
-        out.resize(n, [Val::Zero; 4]);
-        return out;
+        (0..n).for_each(|_| f([Val::Zero; 4]));
+        return;
     }
     for p in tight.chunks_exact(pixel).take(n) {
         let mut v = [Val::Zero, Val::Zero, Val::Zero, Val::One];
@@ -674,22 +673,23 @@ fn decode(format: u32, ty: u32, tight: &[u8], n: usize) -> Vec<[Val; 4]> {
                 s => v[s] = comps[i],
             }
         }
-        out.push(v);
+        f(v);
     }
-    out
 }
 
-/// Converts tightly packed client pixels into an image's raw stored values (Mesa's `texstore_rgba` and its
-/// `_mesa_format_convert` path; depth as `_mesa_unpack_depth_span`).
-pub fn store(fmt: TexFormat, format: u32, ty: u32, tight: &[u8], n: usize) -> Raw {
-    let vals = decode(format, ty, tight, n);
-    let mut raw = vec![[0u32; 4]; n];
+/// Converts tightly packed client pixels (`n` of them) into an image's raw stored values (Mesa's
+/// `texstore_rgba` and its `_mesa_format_convert` path; depth as `_mesa_unpack_depth_span`).
+///
+/// # Errors
+/// GL_OUT_OF_MEMORY when the values cannot be allocated.
+pub fn store(fmt: TexFormat, format: u32, ty: u32, tight: &[u8], n: usize) -> Result<Raw, GlError> {
+    let mut raw: Raw = Vec::new();
+    raw.try_reserve_exact(n).map_err(|_| GlError::OutOfMemory)?;
     if fmt.is_depth() {
         let bits = fmt.max_bits();
-        for (r, v) in raw.iter_mut().zip(&vals) {
-            r[0] = depth_store(v[0], bits);
-        }
-        return raw;
+        decode(format, ty, tight, n, |v| raw.push([depth_store(v[0], bits), 0, 0, 0]));
+        raw.resize(n, [0; 4]);
+        return Ok(raw);
     }
     let t = ctype(ty);
     let src_packed = matches!(t, Some(CType::Packed(_)));
@@ -708,7 +708,8 @@ pub fn store(fmt: TexFormat, format: u32, ty: u32, tight: &[u8], n: usize) -> Ra
         Path::Direct
     };
     let chans = fmt.channels();
-    for (r, v) in raw.iter_mut().zip(&vals) {
+    decode(format, ty, tight, n, |v| {
+        let mut r = [0u32; 4];
         for &(slot, bits) in chans {
             let x = v[slot];
             r[slot] = match path {
@@ -717,8 +718,10 @@ pub fn store(fmt: TexFormat, format: u32, ty: u32, tight: &[u8], n: usize) -> Ra
                 Path::ViaF32 => float_to_unorm(x.float(), bits),
             };
         }
-    }
-    raw
+        raw.push(r);
+    });
+    raw.resize(n, [0; 4]);
+    Ok(raw)
 }
 
 /// A depth value into a `bits`-bit depth texel (`_mesa_unpack_depth_span`): unsigned ints into 16 bits by a shift,
@@ -963,7 +966,7 @@ fn write_comp(px: &mut [u8], i: usize, t: CType, v: Val, e: usize) {
 /// RGBA/UNSIGNED_BYTE and stores it as glTexImage would, or for depth formats the depth buffer as floats).
 pub fn store_rgba8(fmt: TexFormat, px: &[[u8; 4]]) -> Raw {
     let tight: Vec<u8> = px.iter().flatten().copied().collect();
-    store(fmt, GL_RGBA, GL_UNSIGNED_BYTE, &tight, px.len())
+    store(fmt, GL_RGBA, GL_UNSIGNED_BYTE, &tight, px.len()).unwrap_or_default()
 }
 
 /// Raw stored depth values from depth buffer values of `src_bits` bits (llvmpipe's blit: copied at equal
@@ -1080,16 +1083,16 @@ mod tests {
 
     #[test]
     fn rgb5_from_bytes_and_floats() {
-        let raw = store(TexFormat::Rgb5, GL_RGBA, GL_UNSIGNED_BYTE, &[255, 4, 5, 9], 1);
+        let raw = store(TexFormat::Rgb5, GL_RGBA, GL_UNSIGNED_BYTE, &[255, 4, 5, 9], 1).unwrap();
         assert_eq!(raw[0], [31, 0, 1, 0]);
         // GL_RGB floats pass through bytes first (Mesa's 8-bit intermediate): 0.0161 → 4 → 0.
         let f: Vec<u8> = [0.0161f32, 1.0, 0.5].iter().flat_map(|v| v.to_ne_bytes()).collect();
-        assert_eq!(store(TexFormat::Rgb5, GL_RGB, GL_FLOAT, &f, 1)[0][..3], [0, 31, 16]);
+        assert_eq!(store(TexFormat::Rgb5, GL_RGB, GL_FLOAT, &f, 1).unwrap()[0][..3], [0, 31, 16]);
     }
 
     #[test]
     fn luminance_takes_red_and_reads_back_with_zero_green() {
-        let raw = store(TexFormat::L8, GL_RGBA, GL_UNSIGNED_BYTE, &[10, 20, 30, 40], 1);
+        let raw = store(TexFormat::L8, GL_RGBA, GL_UNSIGNED_BYTE, &[10, 20, 30, 40], 1).unwrap();
         assert_eq!(raw[0][0], 10);
         let layout = ClientLayout::tight(GL_RGBA, GL_UNSIGNED_BYTE, [1, 1, 1]).unwrap();
         let mut out = [0u8; 4];
@@ -1102,7 +1105,7 @@ mod tests {
     fn packed_client_types_unpack_by_fields() {
         // 5_6_5: R in the top five bits.
         let px = (0b10000u16 << 11 | 0b111111 << 5 | 0b00001).to_ne_bytes();
-        let raw = store(TexFormat::Rgba8, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, &px, 1);
+        let raw = store(TexFormat::Rgba8, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, &px, 1).unwrap();
         assert_eq!(raw[0], [unorm_to_unorm(16, 5, 8), 255, 8, 255]);
     }
 

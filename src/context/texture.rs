@@ -580,7 +580,7 @@ impl<C: ColorStorage> Context<C> {
         let raw: Option<Raw> = match &a.pixels {
             Some(p) if n > 0 => {
                 let total = full.iter().product::<usize>();
-                let all = teximage::store(fmt, a.format, a.ty, p, total);
+                let all = teximage::store(fmt, a.format, a.ty, p, total)?;
                 let lo = [0, 1, 2].map(|i| strip(i) as usize);
                 let mut out = Vec::new();
                 out.try_reserve_exact(n).map_err(|_| GlError::OutOfMemory)?;
@@ -598,7 +598,8 @@ impl<C: ColorStorage> Context<C> {
             let (texels, depth32) = match &raw {
                 Some(r) => (teximage::texels(fmt, r), teximage::depth32(fmt, r)),
                 None => {
-                    (zero_texels(fmt, n), teximage::depth32(fmt, &vec![[0; 4]; if fmt.is_depth() { n } else { 0 }]))
+                    let zeros = if fmt == crate::state::texture::TexFormat::Z32 { vec![0; n] } else { Vec::new() };
+                    (zero_texels(fmt, n)?, zeros)
                 }
             };
             Arc::new(TexImage {
@@ -651,7 +652,7 @@ impl<C: ColorStorage> Context<C> {
             let Some(p) = &a.pixels else {
                 return Ok(());
             };
-            let src = teximage::store(img.format, a.format, a.ty, p, n);
+            let src = teximage::store(img.format, a.format, a.ty, p, n)?;
             let new = replace_rect(&img, a.offset, size, &src);
             let level = a.level as usize;
             c.with_bound(it.target, |o| {
@@ -793,6 +794,22 @@ impl<C: ColorStorage> Context<C> {
         out
     }
 
+    /// The width, height and depth of image `level` of `target` (a face or a proxy) on the active unit, if it
+    /// exists; a query that records no error (for callers sizing buffers, as the fuzz driver does).
+    pub fn tex_level_size(&self, target: u32, level: i32) -> Option<[u32; 3]> {
+        let it = level_query_target(target)?;
+        if level < 0 || level >= max_levels(it.target) {
+            return None;
+        }
+        let img = if it.proxy {
+            let names = self.textures.lock().unwrap_or_else(|p| p.into_inner());
+            names.proxies[it.target.index()].images[0][level as usize].clone()
+        } else {
+            self.bound_object(it.target).images[it.face][level as usize].clone()
+        }?;
+        Some([img.width, img.height, img.depth])
+    }
+
     /// The bytes glGetTexImage writes for image `level` of `target` in `format` / `ty` under the pack parameters
     /// (0 when there is no image).
     ///
@@ -860,14 +877,21 @@ impl<C: ColorStorage> Context<C> {
 }
 
 /// An image's texels all zero (null pixels: Mesa's new storage is zeroed), with the format's swizzle.
-fn zero_texels(fmt: crate::state::texture::TexFormat, n: usize) -> crate::state::texture::Texels {
+fn zero_texels(fmt: crate::state::texture::TexFormat, n: usize) -> Result<crate::state::texture::Texels, GlError> {
     use crate::state::texture::Texels;
     let one = !matches!(fmt.base(), GL_RGBA | GL_ALPHA | GL_LUMINANCE_ALPHA | GL_INTENSITY);
-    if fmt.is_unorm8() {
-        Texels::Unorm8(vec![[0, 0, 0, if one { 255 } else { 0 }]; n])
+    let oom = |_| GlError::OutOfMemory;
+    Ok(if fmt.is_unorm8() {
+        let mut v = Vec::new();
+        v.try_reserve_exact(n).map_err(oom)?;
+        v.resize(n, [0, 0, 0, if one { 255 } else { 0 }]);
+        Texels::Unorm8(v)
     } else {
-        Texels::Float(vec![[0.0, 0.0, 0.0, if one { 1.0 } else { 0.0 }]; n])
-    }
+        let mut v = Vec::new();
+        v.try_reserve_exact(n).map_err(oom)?;
+        v.resize(n, [0.0, 0.0, 0.0, if one { 1.0 } else { 0.0 }]);
+        Texels::Float(v)
+    })
 }
 
 /// Mesa's `error_check_subtexture_dimensions`: offsets and sizes within the image (negative offsets only as far

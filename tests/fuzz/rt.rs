@@ -891,12 +891,10 @@ pub fn tex_pack_bytes(target: GLenum, level: GLint, format: GLenum, ty: GLenum) 
         return 0;
     }
     // SAFETY (test code): the current context, on this thread, outside any softgl call.
-    let ctx = unsafe { &mut (*p).ctx };
-    let mut q = |pname| ctx.get_tex_level_parameter(target, level, pname).ok().and_then(|v| v.integers().next());
-    let (Some(w), Some(h), Some(d)) = (q(GL_TEXTURE_WIDTH), q(GL_TEXTURE_HEIGHT), q(GL_TEXTURE_DEPTH)) else {
+    let ctx = unsafe { &(*p).ctx };
+    let Some([w, h, d]) = ctx.tex_level_size(target, level) else {
         return 0;
     };
-    let _ = ctx.get_error();
     let dims = if target == GL_TEXTURE_3D { 3 } else { 2 };
     let images = [GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_IMAGES];
     image_bytes(GL_PACK_ALIGNMENT, images, dims, [w as i128, h as i128, d as i128], format, ty)
