@@ -47,6 +47,7 @@ pub(crate) mod simd;
 pub mod state;
 #[cfg(test)]
 mod test_rng;
+pub mod teximage;
 
 /// The C ABI (`gl*`, `glu*`, `OSMesa*`), also callable from Rust (as `unsafe` calls with C's contracts).
 // Hidden from the docs: C users read the generated headers include/GL/*.h, and Rust code uses `Context`.

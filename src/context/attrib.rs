@@ -26,7 +26,31 @@ impl<C: ColorStorage> Context<C> {
     /// GL_STACK_OVERFLOW with GL_MAX_ATTRIB_STACK_DEPTH (16) entries on the stack; GL_INVALID_OPERATION between
     /// glBegin and glEnd. Nothing changes on error.
     pub fn push_attrib(&mut self, mask: u32) -> Result<(), GlError> {
-        self.command(Dirty::NONE, |c| c.state.push_attrib(mask))
+        self.command(Dirty::NONE, |c| {
+            c.state.push_attrib(mask)?;
+            // GL_TEXTURE_BIT also saves the parameters of every unit's bound objects (Mesa's attrib.c).
+            let saved = (mask & crate::enums::GL_TEXTURE_BIT != 0).then(|| c.bound_texture_params());
+            c.texture_attrib_stack.push(saved);
+            Ok(())
+        })
+    }
+
+    /// The parameters of the objects bound to each fixed-function unit's targets: (name, target, parameters).
+    fn bound_texture_params(&self) -> Vec<(u32, crate::state::texture::Target, crate::state::texture::TexParams)> {
+        use crate::state::texture::{MAX_TEXTURE_UNITS, TARGETS};
+        let names = self.textures.lock().unwrap_or_else(|e| e.into_inner());
+        let mut out = Vec::new();
+        for u in &self.state.texture.units[..MAX_TEXTURE_UNITS] {
+            for t in TARGETS {
+                let name = u.bound[t.index()];
+                if let Some(o) = names.get(t, name)
+                    && !out.iter().any(|&(n, tt, _)| n == name && tt == t)
+                {
+                    out.push((name, t, o.params));
+                }
+            }
+        }
+        out
     }
 
     /// glPopAttrib: restores the groups saved by the matching glPushAttrib, and only those.
@@ -46,7 +70,19 @@ impl<C: ColorStorage> Context<C> {
     /// GL_STACK_UNDERFLOW with an empty stack; GL_INVALID_OPERATION between glBegin and glEnd. Nothing changes on
     /// error.
     pub fn pop_attrib(&mut self) -> Result<(), GlError> {
-        self.command(dirty::POP_ATTRIB, |c| c.state.pop_attrib())
+        self.command(dirty::POP_ATTRIB, |c| {
+            c.state.pop_attrib()?;
+            if let Some(Some(saved)) = c.texture_attrib_stack.pop() {
+                // The objects still there take their saved parameters back.
+                let mut names = c.textures.lock().unwrap_or_else(|e| e.into_inner());
+                for (name, target, params) in saved {
+                    if let Some(o) = names.get_mut(target, name) {
+                        o.params = params;
+                    }
+                }
+            }
+            Ok(())
+        })
     }
 
     /// glPushClientAttrib: saves the client groups `mask` names (GL_CLIENT_PIXEL_STORE_BIT,

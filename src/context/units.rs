@@ -58,6 +58,7 @@ mod tests {
                 internal_format: crate::enums::GL_RGBA,
                 format: TexFormat::Rgba8,
                 texels: Texels::Unorm8(texels),
+                depth32: Vec::new(),
             }));
         }
         c.clear(ClearMask::COLOR).unwrap();

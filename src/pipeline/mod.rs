@@ -584,7 +584,6 @@ fn clipped_triangle<S: PrimitiveSink>(
 mod tests {
     use super::*;
     use crate::framebuffer::Framebuffer;
-    use crate::plan::slots::SLOTS;
     use crate::state::State;
     use glam::{Vec3, Vec4};
     use sink::Triangle;
@@ -675,6 +674,6 @@ mod tests {
         state.lighting.shade_model = crate::state::ShadeModel::Phong;
         assert_eq!(Plan::build(&state, &fb, &Default::default()).slots.live, crate::plan::slots::NORMAL + 1);
         state.point.distance_attenuation = [1.0, 0.5, 0.0];
-        assert_eq!(Plan::build(&state, &fb, &Default::default()).slots.live, SLOTS);
+        assert_eq!(Plan::build(&state, &fb, &Default::default()).slots.live, crate::plan::slots::POINT_SIZE + 1);
     }
 }
