@@ -15,6 +15,7 @@ pub mod clip;
 pub mod fragment;
 pub mod lighting;
 pub mod rasterize;
+pub mod sample;
 pub mod setup;
 pub mod sink;
 pub mod smooth;

@@ -7,6 +7,7 @@ use crate::framebuffer::{ColorStorage, Framebuffer};
 pub mod fragment;
 pub mod lighting;
 pub mod slots;
+pub mod texture;
 
 pub use crate::state::Dirty;
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
