@@ -18,6 +18,8 @@ pub mod rasterize;
 pub mod setup;
 pub mod sink;
 pub mod smooth;
+pub mod texenv;
+pub mod texgen;
 pub mod transform;
 pub mod vertex;
 pub mod viewport;

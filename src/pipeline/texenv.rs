@@ -1,0 +1,564 @@
+//! The texture environment (GL 1.5 §3.8.13, tables 3.22–3.24; ARB_texture_env_combine, _dot3, _crossbar,
+//! ATI_texture_env_combine3): how each enabled texture unit combines its texel with the colour of the previous
+//! unit (the primary colour for the first), as Mesa 22's fixed-function fragment shader computes it on llvmpipe.
+//!
+//! Mesa first turns the legacy modes into COMBINE state per base format of the texture (texstate.c,
+//! `calculate_derived_texenv`): REPLACE and MODULATE keep their name (an ALPHA texture keeps the previous RGB);
+//! DECAL is INTERPOLATE(texture, previous, texture alpha) on RGBA, REPLACE on RGB and the previous colour
+//! otherwise, always with the previous alpha; BLEND is INTERPOLATE(constant, previous, texture colour) with
+//! alpha MODULATE (INTERPOLATE with the texture alpha for INTENSITY, the previous RGB for ALPHA); ADD is ADD
+//! (alpha MODULATE, ADD for INTENSITY); a term whose first source would be GL_PREVIOUS is REPLACE(previous)
+//! (LUMINANCE and RGB keep the previous alpha, ALPHA the previous RGB). Depth textures take the base format of
+//! their GL_DEPTH_TEXTURE_MODE.
+//!
+//! Then `ff_fragment_shader.cpp` emits, per unit, in f32 (`EnvStage::apply`), with no fused multiply-add
+//! (llvmpipe lowers ffma, and nothing fuses the separate multiply and add):
+//!
+//! ```text
+//! operand   SRC_COLOR: s   ONE_MINUS_SRC_COLOR: 1 − s   SRC_ALPHA: s.a   ONE_MINUS_SRC_ALPHA: 1 − s.a
+//! REPLACE a0        MODULATE a0·a1        ADD a0 + a1        ADD_SIGNED (a0 + a1) + (−0.5)
+//! INTERPOLATE a0·a2 + a1·(1 − a2)         SUBTRACT a0 − a1
+//! DOT3_RGB(A) (2·a0.r − 1)(2·a1.r − 1) + (… g) + (… b), summed r, g, b, in every channel (alpha too for _RGBA)
+//! MODULATE_ADD_ATI a0·a2 + a1   MODULATE_SIGNED_ADD_ATI (a0·a2 + a1) + (−0.5)   MODULATE_SUBTRACT_ATI a0·a2 − a1
+//! ```
+//!
+//! The result is clamped to [0, 1] (NaN to 0) when the function can leave the range (not after REPLACE,
+//! MODULATE or INTERPOLATE) and, with a scale of 2 or 4, multiplied by the scale and clamped (so with a scale it
+//! is clamped once, after the multiply; the EXT dot3 functions ignore the scales). Sources: GL_TEXTURE is the
+//! unit's texel, GL_TEXTUREn unit n's texel ((0, 0, 0, 0) when unit n is not enabled: Mesa's `dummy_tex`),
+//! GL_CONSTANT the unit's GL_TEXTURE_ENV_COLOR (clamped when set), GL_PRIMARY_COLOR the fragment's colour,
+//! GL_PREVIOUS the previous enabled unit's result, GL_ZERO and GL_ONE (ATI_texture_env_combine3) 0 and 1.
+//! Units that are disabled or whose texture is incomplete are skipped: the next unit's GL_PREVIOUS is the last
+//! enabled unit's result.
+//!
+//! After the last unit the fragment stage adds the secondary colour's RGB (colour sum, unclamped; Mesa adds it
+//! only when GL_COLOR_SUM is on or lighting is on with GL_SEPARATE_SPECULAR_COLOR), then applies fog, then the
+//! framebuffer conversion clamps.
+
+use crate::enums::*;
+use crate::state::texture::TexEnv;
+
+/// GL_DOT3_RGB_EXT (EXT_texture_env_dot3: as GL_DOT3_RGB, ignoring GL_RGB_SCALE).
+pub const GL_DOT3_RGB_EXT: u32 = 0x8740;
+/// GL_DOT3_RGBA_EXT (EXT_texture_env_dot3: as GL_DOT3_RGBA, ignoring both scales).
+pub const GL_DOT3_RGBA_EXT: u32 = 0x8741;
+/// GL_MODULATE_ADD_ATI (ATI_texture_env_combine3): a0·a2 + a1.
+pub const GL_MODULATE_ADD_ATI: u32 = 0x8744;
+/// GL_MODULATE_SIGNED_ADD_ATI: a0·a2 + a1 − 0.5.
+pub const GL_MODULATE_SIGNED_ADD_ATI: u32 = 0x8745;
+/// GL_MODULATE_SUBTRACT_ATI: a0·a2 − a1.
+pub const GL_MODULATE_SUBTRACT_ATI: u32 = 0x8746;
+
+/// A combiner function (GL_COMBINE_RGB / GL_COMBINE_ALPHA).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Func {
+    /// a0
+    Replace,
+    /// a0·a1
+    Modulate,
+    /// a0 + a1
+    Add,
+    /// a0 + a1 − 0.5
+    AddSigned,
+    /// a0·a2 + a1·(1 − a2)
+    Interpolate,
+    /// a0 − a1
+    Subtract,
+    /// 4·((a0.r − ½)(a1.r − ½) + …) in the RGB channels.
+    Dot3Rgb,
+    /// The same in all four channels.
+    Dot3Rgba,
+    /// a0·a2 + a1
+    ModulateAdd,
+    /// a0·a2 + a1 − 0.5
+    ModulateSignedAdd,
+    /// a0·a2 − a1
+    ModulateSubtract,
+}
+
+impl Func {
+    /// The function a GL_COMBINE_RGB / _ALPHA value names (the EXT dot3 values as the ARB ones).
+    pub fn from_gl(v: u32) -> Option<Func> {
+        Some(match v {
+            GL_REPLACE => Func::Replace,
+            GL_MODULATE => Func::Modulate,
+            GL_ADD => Func::Add,
+            GL_ADD_SIGNED => Func::AddSigned,
+            GL_INTERPOLATE => Func::Interpolate,
+            GL_SUBTRACT => Func::Subtract,
+            GL_DOT3_RGB | GL_DOT3_RGB_EXT => Func::Dot3Rgb,
+            GL_DOT3_RGBA | GL_DOT3_RGBA_EXT => Func::Dot3Rgba,
+            GL_MODULATE_ADD_ATI => Func::ModulateAdd,
+            GL_MODULATE_SIGNED_ADD_ATI => Func::ModulateSignedAdd,
+            GL_MODULATE_SUBTRACT_ATI => Func::ModulateSubtract,
+            _ => return None,
+        })
+    }
+
+    /// The number of arguments the function reads.
+    pub fn args(self) -> usize {
+        match self {
+            Func::Replace => 1,
+            Func::Interpolate | Func::ModulateAdd | Func::ModulateSignedAdd | Func::ModulateSubtract => 3,
+            _ => 2,
+        }
+    }
+
+    /// Whether the result can leave [0, 1] and Mesa clamps it (`need_saturate`).
+    fn saturates(self) -> bool {
+        !matches!(self, Func::Replace | Func::Modulate | Func::Interpolate)
+    }
+}
+
+/// Where an argument comes from (GL_SOURCEn_RGB / _ALPHA).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Source {
+    /// The texel of unit n (GL_TEXTURE: the stage's own unit; GL_TEXTUREn: the crossbar).
+    Texture(usize),
+    /// GL_CONSTANT: the unit's environment colour.
+    Constant,
+    /// GL_PRIMARY_COLOR: the fragment's colour.
+    Primary,
+    /// GL_PREVIOUS: the previous enabled unit's result (the primary colour for the first).
+    Previous,
+    /// GL_ZERO (ATI_texture_env_combine3).
+    Zero,
+    /// GL_ONE (ATI_texture_env_combine3).
+    One,
+}
+
+impl Source {
+    /// The source a GL_SOURCEn value names for unit `unit`.
+    pub fn from_gl(v: u32, unit: usize) -> Option<Source> {
+        Some(match v {
+            GL_TEXTURE => Source::Texture(unit),
+            GL_CONSTANT => Source::Constant,
+            GL_PRIMARY_COLOR => Source::Primary,
+            GL_PREVIOUS => Source::Previous,
+            GL_ZERO => Source::Zero,
+            GL_ONE => Source::One,
+            t if (GL_TEXTURE0..GL_TEXTURE0 + 8).contains(&t) => Source::Texture((t - GL_TEXTURE0) as usize),
+            _ => return None,
+        })
+    }
+}
+
+/// What is taken of the source (GL_OPERANDn_RGB / _ALPHA).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Operand {
+    /// GL_SRC_COLOR: the channel itself.
+    Color,
+    /// GL_ONE_MINUS_SRC_COLOR: 1 − the channel.
+    OneMinusColor,
+    /// GL_SRC_ALPHA: the source's alpha.
+    Alpha,
+    /// GL_ONE_MINUS_SRC_ALPHA: 1 − the source's alpha.
+    OneMinusAlpha,
+}
+
+impl Operand {
+    /// The operand a GL_OPERANDn value names.
+    pub fn from_gl(v: u32) -> Option<Operand> {
+        Some(match v {
+            GL_SRC_COLOR => Operand::Color,
+            GL_ONE_MINUS_SRC_COLOR => Operand::OneMinusColor,
+            GL_SRC_ALPHA => Operand::Alpha,
+            GL_ONE_MINUS_SRC_ALPHA => Operand::OneMinusAlpha,
+            _ => return None,
+        })
+    }
+}
+
+/// One argument: a source and what is taken of it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Arg {
+    /// The source.
+    pub source: Source,
+    /// The operand.
+    pub operand: Operand,
+}
+
+/// One enabled unit's environment as the fragment stage applies it, derived once per plan from `TexEnv` and the
+/// bound texture's base format (the legacy modes turned into their COMBINE equivalents, as Mesa does).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnvStage {
+    /// The texture unit (whose texel GL_TEXTURE reads).
+    pub unit: usize,
+    /// The RGB function and its three arguments (those past the function's count unused).
+    pub rgb: (Func, [Arg; 3]),
+    /// The alpha function and its arguments.
+    pub alpha: (Func, [Arg; 3]),
+    /// The RGB and alpha scales (1, 2 or 4; 1 for the channels of an EXT dot3 function).
+    pub scale: [f32; 2],
+    /// GL_TEXTURE_ENV_COLOR, clamped.
+    pub constant: [f32; 4],
+}
+
+/// The texture's base format as the environment sees it: depth textures (GL_DEPTH_COMPONENT) as GL_LUMINANCE,
+/// the default GL_DEPTH_TEXTURE_MODE (a caller with another mode passes it instead), GL_RED and GL_RG as GL_RGB.
+fn env_format(base_format: u32) -> u32 {
+    match base_format {
+        GL_ALPHA | GL_LUMINANCE | GL_LUMINANCE_ALPHA | GL_INTENSITY | GL_RGBA => base_format,
+        GL_DEPTH_COMPONENT => GL_LUMINANCE,
+        _ => GL_RGB,
+    }
+}
+
+impl EnvStage {
+    /// The stage of unit `unit` with environment `env`, texturing from an image of base format `base_format`
+    /// (GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA; for a depth texture its
+    /// GL_DEPTH_TEXTURE_MODE, or GL_DEPTH_COMPONENT for the default GL_LUMINANCE).
+    ///
+    /// ```
+    /// use softgl::enums::*;
+    /// use softgl::pipeline::texenv::{EnvStage, Func, apply};
+    /// use softgl::state::texture::TexEnv;
+    /// let env = TexEnv { mode: GL_DECAL, ..TexEnv::default() };
+    /// let s = EnvStage::new(0, &env, GL_RGBA);
+    /// assert_eq!(s.rgb.0, Func::Interpolate);
+    /// // DECAL on RGBA: the texture over the fragment by the texture's alpha, the fragment's alpha.
+    /// let c = apply(&[s], [0.0, 0.0, 1.0, 0.25], &[[1.0, 0.0, 0.0, 0.5]]);
+    /// assert_eq!(c, [0.5, 0.0, 0.5, 0.25]);
+    /// ```
+    pub fn new(unit: usize, env: &TexEnv, base_format: u32) -> EnvStage {
+        let arg = |source: u32, operand: u32| Arg {
+            source: Source::from_gl(source, unit).unwrap_or(Source::Texture(unit)),
+            operand: Operand::from_gl(operand).unwrap_or(Operand::Color),
+        };
+        let constant = env.color.map(crate::pipeline::saturate);
+        if env.mode == GL_COMBINE {
+            let term = |i: usize| {
+                let f = Func::from_gl(env.combine[i]).unwrap_or(Func::Modulate);
+                (f, [0, 1, 2].map(|k| arg(env.source[i][k], env.operand[i][k])))
+            };
+            let mut scale = env.scale;
+            match env.combine[0] {
+                GL_DOT3_RGB_EXT => scale[0] = 1.0,
+                GL_DOT3_RGBA_EXT => scale = [1.0, 1.0],
+                _ => {}
+            }
+            return EnvStage { unit, rgb: term(0), alpha: term(1), scale, constant };
+        }
+        // Mesa's calculate_derived_texenv, from the default combine state.
+        let format = env_format(base_format);
+        let mut src_rgb = [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT];
+        let mut src_a = src_rgb;
+        let mut op_rgb = [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA];
+        let op_a = [GL_SRC_ALPHA; 3];
+        match format {
+            GL_ALPHA => src_rgb[0] = GL_PREVIOUS,
+            GL_LUMINANCE | GL_RGB => src_a[0] = GL_PREVIOUS,
+            _ => {}
+        }
+        let mode = if env.mode == GL_REPLACE_EXT { GL_REPLACE } else { env.mode };
+        let (mode_rgb, mode_a) = match mode {
+            GL_REPLACE | GL_MODULATE => (if format == GL_ALPHA { GL_REPLACE } else { mode }, mode),
+            GL_DECAL => {
+                src_a[0] = GL_PREVIOUS;
+                let mut m = GL_INTERPOLATE;
+                match format {
+                    GL_RGB => m = GL_REPLACE,
+                    GL_RGBA => src_rgb[2] = GL_TEXTURE,
+                    _ => src_rgb[0] = GL_PREVIOUS,
+                }
+                (m, GL_REPLACE)
+            }
+            GL_BLEND => {
+                let (mut m_rgb, mut m_a) = (GL_INTERPOLATE, GL_MODULATE);
+                if format == GL_ALPHA {
+                    m_rgb = GL_REPLACE;
+                } else {
+                    if format == GL_INTENSITY {
+                        m_a = GL_INTERPOLATE;
+                        src_a[0] = GL_CONSTANT;
+                    }
+                    src_rgb[2] = GL_TEXTURE;
+                    src_a[2] = GL_TEXTURE;
+                    src_rgb[0] = GL_CONSTANT;
+                    op_rgb[2] = GL_SRC_COLOR;
+                }
+                (m_rgb, m_a)
+            }
+            // GL_ADD (and, defensively, anything else).
+            _ => (
+                if format == GL_ALPHA { GL_REPLACE } else { GL_ADD },
+                if format == GL_INTENSITY { GL_ADD } else { GL_MODULATE },
+            ),
+        };
+        let mode_rgb = if src_rgb[0] != GL_PREVIOUS { mode_rgb } else { GL_REPLACE };
+        let mode_a = if src_a[0] != GL_PREVIOUS { mode_a } else { GL_REPLACE };
+        let f = |m: u32| Func::from_gl(m).unwrap_or(Func::Replace);
+        EnvStage {
+            unit,
+            rgb: (f(mode_rgb), [0, 1, 2].map(|k| arg(src_rgb[k], op_rgb[k]))),
+            alpha: (f(mode_a), [0, 1, 2].map(|k| arg(src_a[k], op_a[k]))),
+            scale: [1.0; 2],
+            constant,
+        }
+    }
+
+    /// The units whose texels the stage reads (bit u for unit u): its own for GL_TEXTURE, the crossbar's.
+    /// A stage reading a unit that is not enabled reads (0, 0, 0, 0) here; in Mesa only the red channel of
+    /// such a texel is defined (0: `dummy_tex` is assigned a scalar), the others are undefined values that LLVM
+    /// may replace by anything (the spec leaves the result undefined).
+    pub fn texture_units(&self) -> u32 {
+        let mut mask = 0;
+        let alpha_used = self.rgb.0 != Func::Dot3Rgba;
+        for (f, args, used) in [(self.rgb.0, &self.rgb.1, true), (self.alpha.0, &self.alpha.1, alpha_used)] {
+            for a in args.iter().take(if used { f.args() } else { 0 }) {
+                if let Source::Texture(u) = a.source {
+                    mask |= 1 << u;
+                }
+            }
+        }
+        mask
+    }
+
+    /// Which channels of the stage's result are a bare product in Mesa's shader (MODULATE without a scale, or
+    /// REPLACE of such a channel of the previous result), given which of the previous result's are
+    /// (`previous_products`; none for the primary colour). NIR's reassociation of ADD_SIGNED's constant
+    /// depends on it (`EnvStage::apply`).
+    pub fn products(&self, previous_products: [bool; 4]) -> [bool; 4] {
+        let scaled = self.scale != [1.0, 1.0];
+        let dot3_rgba = self.rgb.0 == Func::Dot3Rgba;
+        std::array::from_fn(|c| {
+            let (f, args) = if c < 3 || dot3_rgba { &self.rgb } else { &self.alpha };
+            match f {
+                Func::Modulate => !scaled,
+                Func::Replace => {
+                    !scaled
+                        && args[0].source == Source::Previous
+                        && match args[0].operand {
+                            Operand::Color => previous_products[c],
+                            Operand::Alpha => previous_products[3],
+                            _ => false,
+                        }
+                }
+                _ => false,
+            }
+        })
+    }
+
+    /// The stage's result for a fragment whose previous colour is `previous` (with `previous_products` from
+    /// `products` of the stage before), primary colour `primary`, and whose units sampled `tex` (indexed by
+    /// unit; (0, 0, 0, 0) for a unit that is not enabled or past the end).
+    pub fn apply(
+        &self,
+        previous: [f32; 4],
+        previous_products: [bool; 4],
+        primary: [f32; 4],
+        tex: &[[f32; 4]],
+    ) -> [f32; 4] {
+        // Whether an argument is, in the shader, a bare product (a channel of a previous MODULATE).
+        let is_product = |a: &Arg, c: usize| {
+            a.source == Source::Previous
+                && match a.operand {
+                    Operand::Color => previous_products[c],
+                    Operand::Alpha => previous_products[3],
+                    _ => false,
+                }
+        };
+        let source = |s: Source| -> [f32; 4] {
+            match s {
+                Source::Texture(u) => tex.get(u).copied().unwrap_or([0.0; 4]),
+                Source::Constant => self.constant,
+                Source::Primary => primary,
+                Source::Previous => previous,
+                Source::Zero => [0.0; 4],
+                Source::One => [1.0; 4],
+            }
+        };
+        // The value of argument `a` in channel `c`.
+        // The channel an argument takes of its source, and whether the argument is 1 − that channel.
+        let channel = |a: &Arg, c: usize| -> (f32, bool) {
+            let s = source(a.source);
+            match a.operand {
+                Operand::Color => (s[c], false),
+                Operand::OneMinusColor => (s[c], true),
+                Operand::Alpha => (s[3], false),
+                Operand::OneMinusAlpha => (s[3], true),
+            }
+        };
+        let value = |a: &Arg, c: usize| -> f32 {
+            let (x, inverted) = channel(a, c);
+            if inverted { 1.0 + -x } else { x }
+        };
+        let combine = |f: Func, args: &[Arg; 3], c: usize| -> f32 {
+            let a = |i: usize| value(&args[i], c);
+            match f {
+                Func::Replace => a(0),
+                Func::Modulate => a(0) * a(1),
+                Func::Add => a(0) + a(1),
+                // NIR moves the constant into one term, (a0 + −0.5) + a1 (and 1 − x + −0.5 is 0.5 − x), into a1
+                // when a0 is a product and a1 is not ("moving out a multiplication" for a MAD).
+                Func::AddSigned => {
+                    if is_product(&args[0], c) && !is_product(&args[1], c) {
+                        signed(channel(&args[1], c)) + a(0)
+                    } else {
+                        signed(channel(&args[0], c)) + a(1)
+                    }
+                }
+                // NIR turns 1 − (1 − x) into x.
+                Func::Interpolate => {
+                    let (x, inverted) = channel(&args[2], c);
+                    let (t, u) = if inverted { (1.0 + -x, x) } else { (x, 1.0 + -x) };
+                    a(0) * t + a(1) * u
+                }
+                Func::Subtract => a(0) - a(1),
+                Func::Dot3Rgb | Func::Dot3Rgba => {
+                    let t = |i: usize, c: usize| value(&args[i], c) * 2.0 + -1.0;
+                    // The three products summed from the last (NIR's reduction): (b + g) + r.
+                    (t(0, 2) * t(1, 2) + t(0, 1) * t(1, 1)) + t(0, 0) * t(1, 0)
+                }
+                Func::ModulateAdd => a(0) * a(2) + a(1),
+                Func::ModulateSignedAdd => (a(0) * a(2) + -0.5) + a(1),
+                Func::ModulateSubtract => a(0) * a(2) - a(1),
+            }
+        };
+        let (frgb, args_rgb) = &self.rgb;
+        let (fa, args_a) = &self.alpha;
+        let dot3_rgba = *frgb == Func::Dot3Rgba;
+        // With a scale Mesa clamps every channel after the multiply (a clamp before it, when the function
+        // needs one, changes nothing: the scales are powers of two); without, only after the functions that
+        // can leave [0, 1].
+        let scaled = self.scale != [1.0, 1.0];
+        let mut out = [0.0; 4];
+        for (c, o) in out.iter_mut().enumerate() {
+            let (f, args) = if c < 3 || dot3_rgba { (*frgb, args_rgb) } else { (*fa, args_a) };
+            let v = combine(f, args, c) * self.scale[(c == 3) as usize];
+            *o = if scaled || f.saturates() { crate::pipeline::saturate(v) } else { v };
+        }
+        out
+    }
+}
+
+/// GL_REPLACE_EXT (EXT_texture: Mesa takes it as GL_REPLACE).
+pub const GL_REPLACE_EXT: u32 = 0x8062;
+
+/// x − 0.5 as NIR leaves it: (x + −0.5), or (0.5 + −y) when x is 1 − y.
+#[inline]
+fn signed((x, inverted): (f32, bool)) -> f32 {
+    if inverted { 0.5 + -x } else { x + -0.5 }
+}
+
+/// Applies the enabled units' stages in order to a fragment: `primary` its primary colour (clamped, as the
+/// fragment shader receives it), `tex[u]` unit u's sampled texel ((0, 0, 0, 0) for units that are not enabled,
+/// which GL_TEXTUREn crossbar sources then read); returns the colour after the last stage (`primary` when there
+/// is none).
+pub fn apply(stages: &[EnvStage], primary: [f32; 4], tex: &[[f32; 4]]) -> [f32; 4] {
+    let mut products = [false; 4];
+    let mut colour = primary;
+    for s in stages {
+        colour = s.apply(colour, products, primary, tex);
+        products = s.products(products);
+    }
+    colour
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn env(mode: u32) -> TexEnv {
+        TexEnv { mode, color: [0.25, 0.5, 0.75, 1.0], ..TexEnv::default() }
+    }
+
+    const PRIMARY: [f32; 4] = [0.5, 0.25, 1.0, 0.5];
+    const TEXEL: [f32; 4] = [0.5, 1.0, 0.0, 0.25];
+
+    fn one(mode: u32, format: u32, texel: [f32; 4]) -> [f32; 4] {
+        apply(&[EnvStage::new(0, &env(mode), format)], PRIMARY, &[texel])
+    }
+
+    #[test]
+    fn legacy_modes_follow_table_3_22() {
+        // RGBA: REPLACE Ct At; MODULATE Cf·Ct Af·At; DECAL Cf(1−At)+Ct·At Af; BLEND Cf(1−Ct)+Cc·Ct Af·At;
+        // ADD Cf+Ct Af·At.
+        assert_eq!(one(GL_REPLACE, GL_RGBA, TEXEL), TEXEL);
+        assert_eq!(one(GL_MODULATE, GL_RGBA, TEXEL), [0.25, 0.25, 0.0, 0.125]);
+        assert_eq!(one(GL_DECAL, GL_RGBA, TEXEL), [0.5, 0.4375, 0.75, 0.5]);
+        assert_eq!(one(GL_BLEND, GL_RGBA, TEXEL), [0.375, 0.5, 1.0, 0.125]);
+        assert_eq!(one(GL_ADD, GL_RGBA, TEXEL), [1.0, 1.0, 1.0, 0.125]);
+        // RGB: alpha is the fragment's.
+        let rgb = [0.5, 1.0, 0.0, 1.0];
+        assert_eq!(one(GL_REPLACE, GL_RGB, rgb), [0.5, 1.0, 0.0, 0.5]);
+        assert_eq!(one(GL_DECAL, GL_RGB, rgb), [0.5, 1.0, 0.0, 0.5]);
+        // ALPHA: colour is the fragment's.
+        let a = [0.0, 0.0, 0.0, 0.25];
+        assert_eq!(one(GL_REPLACE, GL_ALPHA, a), [0.5, 0.25, 1.0, 0.25]);
+        assert_eq!(one(GL_MODULATE, GL_ALPHA, a), [0.5, 0.25, 1.0, 0.125]);
+        assert_eq!(one(GL_BLEND, GL_ALPHA, a), [0.5, 0.25, 1.0, 0.125]);
+        assert_eq!(one(GL_ADD, GL_ALPHA, a), [0.5, 0.25, 1.0, 0.125]);
+        // Mesa: DECAL on ALPHA, LUMINANCE and INTENSITY passes the fragment through.
+        assert_eq!(one(GL_DECAL, GL_ALPHA, a), PRIMARY);
+        assert_eq!(one(GL_DECAL, GL_INTENSITY, [0.5; 4]), PRIMARY);
+        // INTENSITY: BLEND's alpha is Af(1−It)+Ac·It, ADD's Af+It.
+        let i = [0.5; 4];
+        assert_eq!(one(GL_BLEND, GL_INTENSITY, i), [0.375, 0.375, 0.875, 0.75]);
+        assert_eq!(one(GL_ADD, GL_INTENSITY, i), [1.0, 0.75, 1.0, 1.0]);
+        // LUMINANCE keeps the fragment's alpha; LUMINANCE_ALPHA modulates it.
+        assert_eq!(one(GL_MODULATE, GL_LUMINANCE, [0.5, 0.5, 0.5, 1.0]), [0.25, 0.125, 0.5, 0.5]);
+        assert_eq!(one(GL_MODULATE, GL_LUMINANCE_ALPHA, [0.5, 0.5, 0.5, 0.5]), [0.25, 0.125, 0.5, 0.25]);
+    }
+
+    fn combine(rgb: u32, alpha: u32, source: [[u32; 3]; 2], operand: [[u32; 3]; 2], scale: [f32; 2]) -> EnvStage {
+        let e = TexEnv { mode: GL_COMBINE, combine: [rgb, alpha], source, operand, scale, ..env(GL_COMBINE) };
+        EnvStage::new(0, &e, GL_RGBA)
+    }
+
+    const SRC: [[u32; 3]; 2] = [[GL_TEXTURE, GL_PRIMARY_COLOR, GL_CONSTANT]; 2];
+    const OPS: [[u32; 3]; 2] = [[GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA], [GL_SRC_ALPHA; 3]];
+
+    #[test]
+    fn combine_functions_scales_and_clamps() {
+        let run = |s: EnvStage| apply(&[s], PRIMARY, &[TEXEL]);
+        // ADD_SIGNED: t + p − 0.5, clamped; alpha 0.25 + 0.5 − 0.5.
+        let s = combine(GL_ADD_SIGNED, GL_ADD_SIGNED, SRC, OPS, [1.0; 2]);
+        assert_eq!(run(s), [0.5, 0.75, 0.5, 0.25]);
+        // Scale 2 after the function, then clamped: (1, 1.5, 1) → 1; alpha scale 4: 1.0.
+        let s = combine(GL_ADD_SIGNED, GL_ADD_SIGNED, SRC, OPS, [2.0, 4.0]);
+        assert_eq!(run(s), [1.0, 1.0, 1.0, 1.0]);
+        // SUBTRACT clamps at 0.
+        let s = combine(GL_SUBTRACT, GL_SUBTRACT, SRC, OPS, [1.0; 2]);
+        assert_eq!(run(s), [0.0, 0.75, 0.0, 0.0]);
+        // INTERPOLATE t·c.a + p·(1 − c.a) with the constant's alpha 1: the texel.
+        let s = combine(GL_INTERPOLATE, GL_INTERPOLATE, SRC, OPS, [1.0; 2]);
+        assert_eq!(run(s), TEXEL);
+        // DOT3_RGB: (0, 1, −1)·(0, −0.5, 1) = −1.5 → 0 in RGB; alpha from the alpha function (MODULATE).
+        let s = combine(GL_DOT3_RGB, GL_MODULATE, SRC, OPS, [1.0; 2]);
+        assert_eq!(run(s), [0.0, 0.0, 0.0, 0.125]);
+        // DOT3_RGBA with the texel against itself: (0, 1, −1)·(0, 1, −1) = 2 → 1 everywhere.
+        let same = [[GL_TEXTURE, GL_TEXTURE, GL_CONSTANT]; 2];
+        assert_eq!(run(combine(GL_DOT3_RGBA, GL_REPLACE, same, OPS, [1.0; 2])), [1.0; 4]);
+        // Operands: 1 − colour, alpha, 1 − alpha.
+        let ops = [[GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_SRC_ALPHA], [GL_ONE_MINUS_SRC_ALPHA; 3]];
+        let s = combine(GL_MODULATE, GL_REPLACE, SRC, ops, [1.0; 2]);
+        assert_eq!(run(s), [0.25, 0.0, 0.5, 0.75]);
+    }
+
+    #[test]
+    fn units_chain_and_crossbar() {
+        // Unit 0 MODULATE, unit 1 ADD: (p·t0) + t1.
+        let s0 = EnvStage::new(0, &env(GL_MODULATE), GL_RGBA);
+        let s1 = EnvStage::new(1, &env(GL_ADD), GL_RGBA);
+        let t1 = [0.25, 0.0, 0.5, 0.5];
+        assert_eq!(apply(&[s0, s1], PRIMARY, &[TEXEL, t1]), [0.5, 0.25, 0.5, 0.0625]);
+        // Unit 1 reading unit 0's texel through GL_TEXTURE0, and a disabled unit 2 (zeros) through GL_TEXTURE2.
+        let e = TexEnv {
+            mode: GL_COMBINE,
+            combine: [GL_ADD, GL_REPLACE],
+            source: [[GL_TEXTURE0, GL_TEXTURE2, GL_CONSTANT], [GL_TEXTURE0; 3]],
+            ..TexEnv::default()
+        };
+        let s = EnvStage::new(1, &e, GL_RGBA);
+        assert_eq!(apply(&[s], PRIMARY, &[TEXEL, t1, [0.0; 4]]), TEXEL);
+        // No stage: the primary colour.
+        assert_eq!(apply(&[], PRIMARY, &[]), PRIMARY);
+    }
+
+    #[test]
+    fn env_color_is_clamped() {
+        let e = TexEnv { mode: GL_BLEND, color: [2.0, -1.0, f32::NAN, 0.5], ..TexEnv::default() };
+        assert_eq!(EnvStage::new(0, &e, GL_RGB).constant, [1.0, 0.0, 0.0, 0.5]);
+    }
+}
