@@ -720,7 +720,6 @@ fn colors(
 /// samples with the colour in unit order (`texenv::apply`).
 #[inline(never)]
 fn texture(t: &TexturePlan, vary: &Varyings, fi: &[f32; LANES], fj: f32, c: &mut [[f32; LANES]; 4]) {
-    let units = t.units.len();
     let y0 = (fj as i32 & !1) as f32;
     // The samples of the quad the previous lane belonged to, per unit.
     let mut quad_x = f32::NAN;
@@ -738,10 +737,12 @@ fn texture(t: &TexturePlan, vary: &Varyings, fi: &[f32; LANES], fj: f32, c: &mut
             }
         }
         let q = (fi[k] - x0) as usize + 2 * (fj - y0) as usize;
-        for u in 0..units {
-            tex[u] = quad[u][q];
+        for (u, plan) in t.units.iter().enumerate() {
+            tex[plan.unit] = quad[u][q];
         }
-        let out = super::texenv::apply(&t.stages, [c[0][k], c[1][k], c[2][k], c[3][k]], &tex[..units]);
+        // The fragment program receives the primary colour clamped.
+        let primary = [c[0][k], c[1][k], c[2][k], c[3][k]].map(saturate);
+        let out = super::texenv::apply(&t.stages, primary, &tex);
         for ch in 0..4 {
             c[ch][k] = out[ch];
         }

@@ -95,10 +95,10 @@ pub fn run_range(
 fn texture_coordinates(plan: &Plan, t: &TexturePlan, v: &Vertex, x: &VertexExtra, attrs: &mut [Vec4; SLOTS]) {
     // The eye position and normal, for the generation modes that read them.
     let (eye, normal) = match &plan.eye {
-        Some(e) => {
-            let n = e.normal * v.normal;
-            (transform_point(&e.modelview, v.object), if e.normalize { n.normalize_or_zero() } else { n })
-        }
+        Some(e) => (
+            transform_point(&e.modelview, v.object),
+            super::texgen::eye_normal(&e.inverse, v.normal, e.normalize, e.rescale),
+        ),
         None => (Vec4::ZERO, Vec3::ZERO),
     };
     for (k, u) in t.units.iter().enumerate() {

@@ -297,15 +297,18 @@ pub struct Plan {
     pub eye: Option<EyeTransform>,
 }
 
-/// The modelview transform of positions and normals, for texture coordinate generation (GL 1.5 §2.11.4).
+/// The modelview transform of positions and normals, for texture coordinate generation (GL 1.5 §2.11.4), as
+/// Mesa's fixed-function vertex program has them (`texgen::eye_normal`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EyeTransform {
     /// The modelview matrix.
     pub modelview: Mat4,
-    /// M⁻ᵀ's upper 3×3 (the identity for a singular M).
-    pub normal: glam::Mat3,
+    /// Its inverse as Mesa computes it (`matrix::invert`; the identity when singular).
+    pub inverse: Mat4,
     /// GL_NORMALIZE: eye normals are normalized.
     pub normalize: bool,
+    /// GL_RESCALE_NORMAL's factor (1 when off): 1 / |the third row of the inverse's upper 3×3|.
+    pub rescale: f32,
 }
 
 /// Where a vertex's fog coordinate comes from (GL_FOG_COORD_SRC), as Mesa's fixed-function vertex program
@@ -561,9 +564,14 @@ impl Plan {
             let eye_needed = self.texture.as_ref().is_some_and(|t| t.units.iter().any(|u| u.texgen.is_some()));
             self.eye = eye_needed.then(|| {
                 let mv = *state.matrices.modelview.top();
-                let normal = glam::Mat3::from_mat4(mv).inverse().transpose();
-                let normal = if normal.is_finite() { normal } else { glam::Mat3::IDENTITY };
-                EyeTransform { modelview: mv, normal, normalize: state.transform.normalize }
+                let inverse = matrix::invert(&mv).unwrap_or(Mat4::IDENTITY);
+                let rescale = if state.transform.rescale_normal {
+                    let r = glam::Mat3::from_mat4(inverse).row(2);
+                    1.0 / r.dot(r).sqrt()
+                } else {
+                    1.0
+                };
+                EyeTransform { modelview: mv, inverse, normalize: state.transform.normalize, rescale }
             });
             self.frag.texture = self.texture.clone();
         }

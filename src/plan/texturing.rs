@@ -99,8 +99,8 @@ impl TexturePlan {
             units.push(UnitPlan {
                 unit,
                 sampler,
-                env: EnvStage::new(&u.env, base_format(internal)),
-                texgen: TexGenPlan::new(&u.texgen),
+                env: EnvStage::new(unit, &u.env, base_format(internal)),
+                texgen: Some(TexGenPlan::new(&u.texgen)).filter(|g| g.active()),
                 matrix: (m != Mat4::IDENTITY).then_some(m),
                 uses_r: target.index() >= 2 || obj.params.compare_mode != GL_NONE,
             });
