@@ -11,7 +11,9 @@
 //! many as immediate), mesh200k_elements with glDrawElements over the shared vertices (each referenced by up to
 //! six triangles), mesh200k_vbo the same from buffer objects. spheres_stencil is spheres seen through a stencil
 //! mask of 96 discs (GL_EQUAL, GL_KEEP), written each frame with colour writes off; spheres_blend the spheres half
-//! transparent (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, depth writes off); spotfloor_fog the floor in linear fog.
+//! transparent (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, depth writes off); spotfloor_fog the floor in linear fog. tex_fill is fill's quads textured (a 256×256 RGBA texture, GL_LINEAR,
+//! GL_MODULATE), tex_mesh mesh200k_elements with texture coordinates and a mipmapped texture
+//! (GL_LINEAR_MIPMAP_LINEAR, GL_MODULATE over the lighting).
 //!
 //! Run: `cargo run --release --example bench` (`-- --quick` for one run of each).
 
@@ -22,7 +24,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use support::{compile, lib_dir, softgl_args};
 
-const SCENES: [&str; 14] = [
+const SCENES: [&str; 16] = [
     "cubes540",
     "spheres",
     "spheres_stencil",
@@ -35,6 +37,8 @@ const SCENES: [&str; 14] = [
     "mesh200k_arrays",
     "mesh200k_elements",
     "mesh200k_vbo",
+    "tex_fill",
+    "tex_mesh",
     "small1000",
     "small1000_list",
 ];

@@ -2,7 +2,7 @@
  * Usage: bench SCENE FRAMES OUT.pam [nicest|fastest|phong]
  *   SCENE: cubes540 | spheres | spheres_stencil | spheres_blend | spotfloor | spotfloor_fog | fill | mesh200k |
  *          mesh200k_list | mesh200k_arrays |
- *          mesh200k_elements | mesh200k_vbo | small1000 | small1000_list
+ *          mesh200k_elements | mesh200k_vbo | tex_fill | tex_mesh | small1000 | small1000_list
  * Prints one line per frame: "frame N ms", then writes the last frame to OUT.pam (top row first).
  * Built against softgl and against Mesa's OSMesa by examples/bench.rs. */
 #define _POSIX_C_SOURCE 199309L
@@ -248,6 +248,63 @@ static void fill(void)
     glEnd();
 }
 
+/* The texture of the textured scenes: 256×256 RGBA, a checkerboard of 16-texel squares over a colour gradient,
+ * uploaded once (its mipmaps with gluBuild2DMipmaps when `mipmapped`). */
+static GLuint bench_texture(int mipmapped)
+{
+    static GLuint tex[2];
+    static unsigned char img[256 * 256 * 4];
+    if (!tex[mipmapped]) {
+        int i;
+        for (i = 0; i < 256 * 256; i++) {
+            int x = i % 256, y = i / 256, on = ((x >> 4) ^ (y >> 4)) & 1;
+            img[4 * i + 0] = (unsigned char)(on ? 255 - x / 2 : x / 2);
+            img[4 * i + 1] = (unsigned char)(on ? y : 255 - y);
+            img[4 * i + 2] = (unsigned char)(on ? 200 : 40);
+            img[4 * i + 3] = 255;
+        }
+        glGenTextures(1, &tex[mipmapped]);
+        glBindTexture(GL_TEXTURE_2D, tex[mipmapped]);
+        if (mipmapped) {
+            gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA, 256, 256, GL_RGBA, GL_UNSIGNED_BYTE, img);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        } else {
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 256, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        }
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    }
+    glBindTexture(GL_TEXTURE_2D, tex[mipmapped]);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    return tex[mipmapped];
+}
+
+/* fill's 20 overlapping quads, textured (GL_LINEAR, GL_MODULATE), each with the texture repeated twice. */
+static void tex_fill(void)
+{
+    int i;
+    bench_texture(0);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glBegin(GL_QUADS);
+    for (i = 0; i < 20; i++) {
+        float z = 0.9f - 0.09f * (float)i, t = (float)i / 20.0f;
+        glColor3f(t, 1.0f - t, 0.5f);
+        glTexCoord2f(0.0f, 0.0f); glVertex3f(-0.97f, -0.96f, z);
+        glColor3f(1.0f, 0.2f, t);
+        glTexCoord2f(2.0f + t, 0.0f); glVertex3f(0.96f, -0.95f, z);
+        glColor3f(0.1f, 1.0f, 1.0f);
+        glTexCoord2f(2.0f + t, 2.0f); glVertex3f(0.95f, 0.97f, z);
+        glColor3f(1.0f, 1.0f, 0.1f);
+        glTexCoord2f(0.0f, 2.0f); glVertex3f(-0.96f, 0.94f, z);
+    }
+    glEnd();
+}
+
+
 /* The rippled surface of mesh200k: nx x ny cells of two triangles each over [-6, 6]^2, with normals. */
 static void ripple(int nx, int ny)
 {
@@ -397,6 +454,32 @@ static void mesh200k_vbo(void)
     glDrawElements(GL_TRIANGLES, MNX * MNY * 6, GL_UNSIGNED_INT, (const GLvoid *)0);
 }
 
+/* mesh200k_elements textured: the shared vertices with texture coordinates from their x and z (the 256×256
+ * texture repeated 6 times across the mesh), mipmapped (GL_LINEAR_MIPMAP_LINEAR), GL_MODULATE over the lighting. */
+static void tex_mesh(void)
+{
+    static float t[(MNX + 1) * (MNY + 1)][2];
+    static int built;
+    mesh_setup();
+    mesh_arrays_build();
+    if (!built) {
+        int k;
+        built = 1;
+        for (k = 0; k < (MNX + 1) * (MNY + 1); k++) {
+            t[k][0] = (mesh_v[k][3] + 6.0f) * 0.5f;
+            t[k][1] = (mesh_v[k][5] + 6.0f) * 0.5f;
+        }
+    }
+    bench_texture(1);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glNormalPointer(GL_FLOAT, 24, mesh_v[0]);
+    glVertexPointer(3, GL_FLOAT, 24, mesh_v[0] + 3);
+    glTexCoordPointer(2, GL_FLOAT, 0, t[0]);
+    glDrawElements(GL_TRIANGLES, MNX * MNY * 6, GL_UNSIGNED_INT, mesh_i);
+}
+
 /* 1000 small meshes (16 x 16 cells, 512 triangles each) in a 40 x 25 grid, each with its own modelview. */
 static void small1000_draw(GLuint list)
 {
@@ -454,6 +537,8 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[1], "mesh200k_arrays")) scene = mesh200k_arrays;
     else if (!strcmp(argv[1], "mesh200k_elements")) scene = mesh200k_elements;
     else if (!strcmp(argv[1], "mesh200k_vbo")) scene = mesh200k_vbo;
+    else if (!strcmp(argv[1], "tex_fill")) scene = tex_fill;
+    else if (!strcmp(argv[1], "tex_mesh")) scene = tex_mesh;
     else if (!strcmp(argv[1], "small1000")) scene = small1000;
     else if (!strcmp(argv[1], "small1000_list")) scene = small1000_list;
     if (!scene) { fprintf(stderr, "unknown scene %s\n", argv[1]); return 2; }
