@@ -15,6 +15,7 @@ use crate::state::MatrixArg;
 use glam::{DMat4, DVec3, Mat4, Vec3};
 
 pub mod enums;
+pub mod mipmap;
 pub mod nurbs;
 pub mod quadric;
 
