@@ -58,7 +58,7 @@
 //! let src = [0u8, 255, 255, 0]; // a 2×2 luminance checkerboard
 //! let mut dst = [0u8; 1];
 //! scale_image(GL_LUMINANCE, 2, 2, GL_UNSIGNED_BYTE, &src, 1, 1, GL_UNSIGNED_BYTE, &mut dst, &ps, &ps).unwrap();
-//! assert_eq!(dst, [127]); // (0 + 65535 + 65535 + 0 + 2) / 4 = 32768, then >> 8
+//! assert_eq!(dst, [128]); // (0 + 65535 + 65535 + 0 + 2) / 4 = 32768, then >> 8
 //! ```
 
 use super::enums::{GLU_INVALID_ENUM, GLU_INVALID_OPERATION, GLU_INVALID_VALUE, GLU_OUT_OF_MEMORY};
