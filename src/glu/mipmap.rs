@@ -130,6 +130,101 @@ pub trait TexCalls {
     fn get_tex_level_parameter(&mut self, target: u32, level: i32, pname: u32) -> i32;
 }
 
+/// The calls as a program's would reach the context: glTexImage reads `pixels` under the unpack state GLU has set
+/// and is recorded in a display list being compiled (a proxy runs at once), as the C entry points do.
+impl<C: crate::framebuffer::ColorStorage> TexCalls for crate::Context<C> {
+    fn get_integer(&mut self, pname: u32) -> i32 {
+        self.get(pname).ok().and_then(|v| v.integers().next()).map_or(0, |v| v as i32)
+    }
+    fn get_string(&mut self, name: u32) -> Option<Vec<u8>> {
+        (name == GL_VERSION).then(|| crate::VERSION_STRING.to_bytes().to_vec())
+    }
+    fn pixel_store(&mut self, pname: u32, param: i32) {
+        let _ = crate::Context::pixel_store(self, pname, param);
+    }
+    fn tex_image_1d(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        border: i32,
+        format: u32,
+        ty: u32,
+        pixels: Option<&[u8]>,
+    ) {
+        self.glu_tex_image(1, target, level, internal_format, [width, 1, 1], border, format, ty, pixels);
+    }
+    fn tex_image_2d(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        height: i32,
+        border: i32,
+        format: u32,
+        ty: u32,
+        pixels: Option<&[u8]>,
+    ) {
+        self.glu_tex_image(2, target, level, internal_format, [width, height, 1], border, format, ty, pixels);
+    }
+    fn tex_image_3d(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        border: i32,
+        format: u32,
+        ty: u32,
+        pixels: Option<&[u8]>,
+    ) {
+        self.glu_tex_image(3, target, level, internal_format, [width, height, depth], border, format, ty, pixels);
+    }
+    fn get_tex_level_parameter(&mut self, target: u32, level: i32, pname: u32) -> i32 {
+        self.get_tex_level_parameter(target, level, pname).ok().and_then(|v| v.integers().next()).map_or(0, |v| v as i32)
+    }
+}
+
+impl<C: crate::framebuffer::ColorStorage> crate::Context<C> {
+    /// glTexImage{1,2,3}D as GLU calls it: `pixels` read under the current unpack state (too short a buffer
+    /// specifies no pixels).
+    #[allow(clippy::too_many_arguments)]
+    fn glu_tex_image(
+        &mut self,
+        dims: u32,
+        target: u32,
+        level: i32,
+        internal_format: i32,
+        size: [i32; 3],
+        border: i32,
+        format: u32,
+        ty: u32,
+        pixels: Option<&[u8]>,
+    ) {
+        let layout = crate::teximage::unpack_layout(&self.state().pixel_store.unpack, dims, size, format, ty);
+        let data = match (layout, pixels) {
+            (Some(l), Some(p)) if p.len() >= l.extent => Some(l.read_tight(p).into()),
+            _ => None,
+        };
+        let args = crate::context::texture::TexImageArgs {
+            dims: dims as u8,
+            target,
+            level,
+            internal_format,
+            size,
+            border,
+            format,
+            ty,
+            pixels: data,
+        };
+        self.submit_tex_image(args);
+    }
+}
+
 // ---------------------------------------------------------------------------------------------------------------
 // C's conversions as x86-64 compiles them (cvttss2si / cvttsd2si: NaN and out-of-range values give the "integer
 // indefinite" 0x80000000…; narrower targets keep the low bits of the 32-bit result; unsigned int goes through a
