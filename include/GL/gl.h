@@ -4701,6 +4701,59 @@ void glGetTexImage(GLenum target,
                    void *pixels);
 
 /**
+ * glTexImage3DEXT: glTexImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glTexImage3DEXT(GLenum target,
+                     GLint level,
+                     GLint internalformat,
+                     GLsizei width,
+                     GLsizei height,
+                     GLsizei depth,
+                     GLint border,
+                     GLenum format,
+                     GLenum type,
+                     const void *pixels);
+
+/**
+ * glTexSubImage3DEXT: glTexSubImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glTexSubImage3DEXT(GLenum target,
+                        GLint level,
+                        GLint xoffset,
+                        GLint yoffset,
+                        GLint zoffset,
+                        GLsizei width,
+                        GLsizei height,
+                        GLsizei depth,
+                        GLenum format,
+                        GLenum type,
+                        const void *pixels);
+
+/**
+ * glCopyTexSubImage3DEXT: glCopyTexSubImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glCopyTexSubImage3DEXT(GLenum target,
+                            GLint level,
+                            GLint xoffset,
+                            GLint yoffset,
+                            GLint zoffset,
+                            GLint x,
+                            GLint y,
+                            GLsizei width,
+                            GLsizei height);
+
+/**
+ * glPrioritizeTexturesEXT: glPrioritizeTextures under its EXT extension name, which Mesa's libOSMesa also exports.
+ */
+GLAPI
+void glPrioritizeTexturesEXT(GLsizei n,
+                             const GLuint *textures,
+                             const GLclampf *priorities);
+
+/**
  * glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as
  * in Mesa) on the attribute stack, GL_MAX_ATTRIB_STACK_DEPTH (16) deep: GL_STACK_OVERFLOW when it is full.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushAttrib.xml>.

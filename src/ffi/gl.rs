@@ -2976,6 +2976,30 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
     })
 }
 
+/// glTexImage3DEXT: glTexImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexImage3DEXT(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    unsafe { glTexImage3D(target, level, internalformat, width, height, depth, border, format, r#type, pixels) }
+}
+
+/// glTexSubImage3DEXT: glTexSubImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    unsafe { glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels) }
+}
+
+/// glCopyTexSubImage3DEXT: glCopyTexSubImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    unsafe { glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height) }
+}
+
+/// glPrioritizeTexturesEXT: glPrioritizeTextures under its EXT extension name, which Mesa's libOSMesa also exports.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPrioritizeTexturesEXT(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
+    unsafe { glPrioritizeTextures(n, textures, priorities) }
+}
+
 // ----- attribute stacks (GL 1.5 §6.1.14) ---------------------------------------------------------------------------
 
 /// glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as

@@ -1356,6 +1356,10 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glCopyTexSubImage2D", begin: false, call: glCopyTexSubImage2D },
     EntryPoint { name: "glCopyTexSubImage3D", begin: false, call: glCopyTexSubImage3D },
     EntryPoint { name: "glGetTexImage", begin: false, call: glGetTexImage },
+    EntryPoint { name: "glTexImage3DEXT", begin: false, call: glTexImage3DEXT },
+    EntryPoint { name: "glTexSubImage3DEXT", begin: false, call: glTexSubImage3DEXT },
+    EntryPoint { name: "glCopyTexSubImage3DEXT", begin: false, call: glCopyTexSubImage3DEXT },
+    EntryPoint { name: "glPrioritizeTexturesEXT", begin: false, call: glPrioritizeTexturesEXT },
     EntryPoint { name: "glPushAttrib", begin: false, call: glPushAttrib },
     EntryPoint { name: "glPopAttrib", begin: false, call: glPopAttrib },
     EntryPoint { name: "glPushClientAttrib", begin: false, call: glPushClientAttrib },
@@ -6572,6 +6576,103 @@ pub fn glGetTexImage(fz: &mut Fuzz) {
         let args = || format!("target={:?}, level={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, format, r#type, pixels.describe());
         let r = fz.call("glGetTexImage", &args, || unsafe { softgl::ffi::gl::glGetTexImage(target, level, format, r#type, pixels_ptr) });
         fz.check("glGetTexImage", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexImage3DEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let internalformat: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let border: GLint = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(3, width, height, depth, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, internalformat={:?}, width={:?}, height={:?}, depth={:?}, border={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, internalformat, width, height, depth, border, format, r#type, pixels.describe());
+        let r = fz.call("glTexImage3DEXT", &args, || unsafe { softgl::ffi::gl::glTexImage3DEXT(target, level, internalformat, width, height, depth, border, format, r#type, pixels_ptr) });
+        fz.check("glTexImage3DEXT", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexSubImage3DEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let zoffset: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(3, width, height, depth, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, zoffset={:?}, width={:?}, height={:?}, depth={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels.describe());
+        let r = fz.call("glTexSubImage3DEXT", &args, || unsafe { softgl::ffi::gl::glTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels_ptr) });
+        fz.check("glTexSubImage3DEXT", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyTexSubImage3DEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let zoffset: GLint = fz.gl_int();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, zoffset={:?}, x={:?}, y={:?}, width={:?}, height={:?}", target, level, xoffset, yoffset, zoffset, x, y, width, height);
+        let r = fz.call("glCopyTexSubImage3DEXT", &args, || unsafe { softgl::ffi::gl::glCopyTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, x, y, width, height) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPrioritizeTexturesEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut textures) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { n } as i128;
+        let Some(mut priorities) = fz.buffer::<GLclampf>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let textures_ptr = textures.ptr() as *const GLuint;
+        let priorities_ptr = priorities.ptr() as *const GLclampf;
+        let args = || format!("n={:?}, textures={:?}, priorities={:?}", n, textures.describe(), priorities.describe());
+        let r = fz.call("glPrioritizeTexturesEXT", &args, || unsafe { softgl::ffi::gl::glPrioritizeTexturesEXT(n, textures_ptr, priorities_ptr) });
+        fz.check("glPrioritizeTexturesEXT", "textures", &textures, &args);
+        fz.check("glPrioritizeTexturesEXT", "priorities", &priorities, &args);
         let _ = r;
         return;
     }
