@@ -345,7 +345,7 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
                 GL_TEXTURE_BINDING_3D => crate::state::texture::Target::Tex3D,
                 _ => crate::state::texture::Target::Cube,
             };
-            int(&[s.texture.units[s.texture.active].bound[t.index()] as f64])
+            int(&[s.texture.units[crate::context::texture::active_unit(&s.texture)].bound[t.index()] as f64])
         }
         GL_MAX_TEXTURE_SIZE | GL_MAX_CUBE_MAP_TEXTURE_SIZE => int(&[crate::teximage::MAX_TEXTURE_SIZE as f64]),
         GL_MAX_3D_TEXTURE_SIZE => int(&[crate::teximage::MAX_3D_TEXTURE_SIZE as f64]),

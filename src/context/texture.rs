@@ -177,6 +177,11 @@ fn fits_llvmpipe(t: Target, fmt: crate::state::texture::TexFormat, size: [i32; 3
     true
 }
 
+/// The index in `units` of the active unit's record (units past the last record share it).
+pub(crate) fn active_unit(t: &crate::state::texture::TextureAttrib) -> usize {
+    t.active.min(t.units.len() - 1)
+}
+
 /// Whether a client format is a colour format (`_mesa_is_color_format`).
 fn is_color_format(format: u32) -> bool {
     matches!(
@@ -207,7 +212,7 @@ fn formats_agree(fmt: crate::state::texture::TexFormat, format: u32) -> bool {
 impl<C: ColorStorage> Context<C> {
     /// The name bound to `target` on the active unit.
     fn bound_name(&self, t: Target) -> u32 {
-        self.state.texture.units[self.state.texture.active].bound[t.index()]
+        self.state.texture.units[active_unit(&self.state.texture)].bound[t.index()]
     }
 
     /// A copy of the object bound to `t` on the active unit (its default when the binding's object is gone).
@@ -288,7 +293,7 @@ impl<C: ColorStorage> Context<C> {
                 }
                 names.generation += 1;
             }
-            let active = c.state.texture.active;
+            let active = active_unit(&c.state.texture);
             c.state.texture.units[active].bound[t.index()] = name;
             Ok(())
         })
