@@ -169,6 +169,7 @@ fn store(s: &[i32; 6]) -> PixelStore {
         skip_pixels: s[3],
         swap_bytes: s[4] != 0,
         lsb_first: s[5] != 0,
+        ..PixelStore::default()
     }
 }
 

@@ -480,6 +480,82 @@ GLint gluUnProject4(GLdouble winX,
                     GLdouble *objW);
 
 /**
+ * gluScaleImage: scales an image of `format` from `wIn` × `hIn` of `typeIn` (read under the GL_UNPACK_* modes) to
+ * `wOut` × `hOut` of `typeOut` (written under the GL_PACK_* modes) with GLU 9.0.2's box filter and arithmetic;
+ * returns 0 or a GLU error code (GLU_INVALID_VALUE, GLU_INVALID_ENUM, GLU_INVALID_OPERATION). A null pointer
+ * reads as zeros / writes nothing (Mesa's GLU dereferences it).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluScaleImage.xml>.
+ */
+GLAPI
+GLint gluScaleImage(GLenum format,
+                    GLsizei wIn,
+                    GLsizei hIn,
+                    GLenum typeIn,
+                    const void *dataIn,
+                    GLsizei wOut,
+                    GLsizei hOut,
+                    GLenum typeOut,
+                    void *dataOut);
+
+/**
+ * gluBuild1DMipmaps: the image scaled to the nearest power of two that fits and every level down to 1, each
+ * passed to glTexImage1D as Mesa's GLU passes it; returns 0 or a GLU error code. A null `data` reads as zeros.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild1DMipmaps.xml>.
+ */
+GLAPI
+GLint gluBuild1DMipmaps(GLenum target,
+                        GLint internalFormat,
+                        GLsizei width,
+                        GLenum format,
+                        GLenum type,
+                        const void *data);
+
+/**
+ * gluBuild2DMipmaps: as gluBuild1DMipmaps, in two dimensions (glTexImage2D).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild2DMipmaps.xml>.
+ */
+GLAPI
+GLint gluBuild2DMipmaps(GLenum target,
+                        GLint internalFormat,
+                        GLsizei width,
+                        GLsizei height,
+                        GLenum format,
+                        GLenum type,
+                        const void *data);
+
+/**
+ * gluBuild1DMipmapLevels: levels `base` … `max` of the chain whose level `level` is the image as given (no
+ * scaling); GLU_INVALID_VALUE unless level ≤ base ≤ max ≤ level + log2(width).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild1DMipmapLevels.xml>.
+ */
+GLAPI
+GLint gluBuild1DMipmapLevels(GLenum target,
+                             GLint internalFormat,
+                             GLsizei width,
+                             GLenum format,
+                             GLenum type,
+                             GLint level,
+                             GLint base,
+                             GLint max,
+                             const void *data);
+
+/**
+ * gluBuild2DMipmapLevels: as gluBuild1DMipmapLevels, in two dimensions.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild2DMipmapLevels.xml>.
+ */
+GLAPI
+GLint gluBuild2DMipmapLevels(GLenum target,
+                             GLint internalFormat,
+                             GLsizei width,
+                             GLsizei height,
+                             GLenum format,
+                             GLenum type,
+                             GLint level,
+                             GLint base,
+                             GLint max,
+                             const void *data);
+
+/**
  * gluNewQuadric: a new quadric object (GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, no texture coordinates, no error
  * callback), to be freed by gluDeleteQuadric. Needs no current context.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNewQuadric.xml>.

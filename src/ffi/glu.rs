@@ -1259,3 +1259,151 @@ pub(crate) unsafe fn gluPwlCurve_impl(n: *mut GLUnurbs, count: GLint, data: *mut
     // SAFETY: the caller's contract on the callbacks.
     unsafe { with_nurbs(n, |o| o.pwl_curve(ty, count as i64, pts, stride as i64, &gl_view)) }
 }
+
+// ----- GLU's images (GLU 1.3 §3): glu::mipmap ---------------------------------------------------------------------
+
+/// The client pixel store of the current context (the initial one without a context): (unpack, pack).
+fn pixel_stores() -> (crate::state::PixelStore, crate::state::PixelStore) {
+    with_current(|os| {
+        let p = &os.ctx.state().pixel_store;
+        Some((p.unpack, p.pack))
+    })
+    .unwrap_or_default()
+}
+
+/// A GLU image function's result as its C return value: 0, or the GLU error code.
+fn glu_code(r: Result<(), glu::mipmap::GluError>) -> GLint {
+    r.map_or_else(|e| e.code() as GLint, |()| 0)
+}
+
+/// gluScaleImage's work: `dataIn` holds the input image the unpack modes describe and `dataOut` room for the
+/// output the pack modes describe (each null: no bytes).
+///
+/// # Safety
+/// The pointers are null or hold those bytes.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn gluScaleImage_impl(
+    format: GLenum,
+    wIn: GLsizei,
+    hIn: GLsizei,
+    typeIn: GLenum,
+    dataIn: *const c_void,
+    wOut: GLsizei,
+    hOut: GLsizei,
+    typeOut: GLenum,
+    dataOut: *mut c_void,
+) -> GLint {
+    let (unpack, pack) = pixel_stores();
+    let n_in = glu::mipmap::image_bytes(wIn, hIn, format, typeIn, &unpack).unwrap_or(0);
+    let n_out = glu::mipmap::image_bytes(wOut, hOut, format, typeOut, &pack).unwrap_or(0);
+    // SAFETY: the caller provides the bytes the pixel store describes, or null.
+    let input = unsafe { super::byte_slice(dataIn, n_in as isize) }.unwrap_or(&[]);
+    // SAFETY: as above, for writing.
+    let output = unsafe { super::byte_slice_mut(dataOut, n_out as isize) }.unwrap_or(&mut []);
+    catch_unwind(AssertUnwindSafe(|| {
+        glu_code(glu::mipmap::scale_image(
+            format, wIn, hIn, typeIn, input, wOut, hOut, typeOut, output, &unpack, &pack,
+        ))
+    }))
+    .unwrap_or(GLU_OUT_OF_MEMORY as GLint)
+}
+
+/// The client image of a gluBuild*Mipmap* call (`size` pixels under the current unpack modes) as bytes; empty for
+/// a null `data` (read as zeros).
+///
+/// # Safety
+/// `data` is null or holds that image.
+unsafe fn glu_image<'a>(size: [i32; 3], format: GLenum, ty: GLenum, data: *const c_void) -> &'a [u8] {
+    let (unpack, _) = pixel_stores();
+    let n = glu::mipmap::image_bytes(size[0], size[1], format, ty, &unpack);
+    // SAFETY: as the caller guarantees.
+    unsafe { super::byte_slice(data, n.unwrap_or(0) as isize) }.unwrap_or(&[])
+}
+
+/// Runs a mipmap builder on the current context (0 without one, as its GL calls would do nothing).
+fn with_glu_context(f: impl FnOnce(&mut crate::Context) -> Result<(), glu::mipmap::GluError>) -> GLint {
+    with_current(|os| Some(glu_code(f(&mut os.ctx)))).unwrap_or(0)
+}
+
+/// gluBuild1DMipmaps' work.
+///
+/// # Safety
+/// `data` is null or holds the image the unpack modes describe.
+pub(crate) unsafe fn gluBuild1DMipmaps_impl(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    format: GLenum,
+    r#type: GLenum,
+    data: *const c_void,
+) -> GLint {
+    // SAFETY: as the caller guarantees.
+    let d = unsafe { glu_image([width, 1, 1], format, r#type, data) };
+    with_glu_context(|c| glu::mipmap::build_1d_mipmaps(c, target, internalFormat, width, format, r#type, d))
+}
+
+/// gluBuild2DMipmaps' work.
+///
+/// # Safety
+/// As `gluBuild1DMipmaps_impl`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn gluBuild2DMipmaps_impl(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    r#type: GLenum,
+    data: *const c_void,
+) -> GLint {
+    // SAFETY: as the caller guarantees.
+    let d = unsafe { glu_image([width, height, 1], format, r#type, data) };
+    with_glu_context(|c| glu::mipmap::build_2d_mipmaps(c, target, internalFormat, width, height, format, r#type, d))
+}
+
+/// gluBuild1DMipmapLevels' work.
+///
+/// # Safety
+/// As `gluBuild1DMipmaps_impl`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn gluBuild1DMipmapLevels_impl(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    format: GLenum,
+    r#type: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const c_void,
+) -> GLint {
+    // SAFETY: as the caller guarantees.
+    let d = unsafe { glu_image([width, 1, 1], format, r#type, data) };
+    with_glu_context(|c| {
+        glu::mipmap::build_1d_mipmap_levels(c, target, internalFormat, width, format, r#type, level, base, max, d)
+    })
+}
+
+/// gluBuild2DMipmapLevels' work.
+///
+/// # Safety
+/// As `gluBuild1DMipmaps_impl`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn gluBuild2DMipmapLevels_impl(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    r#type: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const c_void,
+) -> GLint {
+    // SAFETY: as the caller guarantees.
+    let d = unsafe { glu_image([width, height, 1], format, r#type, data) };
+    with_glu_context(|c| {
+        glu::mipmap::build_2d_mipmap_levels(c, target, internalFormat, width, height, format, r#type, level, base, max, d)
+    })
+}

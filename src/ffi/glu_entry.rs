@@ -85,6 +85,46 @@ pub unsafe extern "C" fn gluUnProject4(winX: GLdouble, winY: GLdouble, winZ: GLd
     unsafe { gluUnProject4_impl(winX, winY, winZ, clipW, model, proj, view, nearVal, farVal, objX, objY, objZ, objW) }
 }
 
+/// gluScaleImage: scales an image of `format` from `wIn` × `hIn` of `typeIn` (read under the GL_UNPACK_* modes) to
+/// `wOut` × `hOut` of `typeOut` (written under the GL_PACK_* modes) with GLU 9.0.2's box filter and arithmetic;
+/// returns 0 or a GLU error code (GLU_INVALID_VALUE, GLU_INVALID_ENUM, GLU_INVALID_OPERATION). A null pointer
+/// reads as zeros / writes nothing (Mesa's GLU dereferences it).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluScaleImage.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluScaleImage(format: GLenum, wIn: GLsizei, hIn: GLsizei, typeIn: GLenum, dataIn: *const c_void, wOut: GLsizei, hOut: GLsizei, typeOut: GLenum, dataOut: *mut c_void) -> GLint {
+    unsafe { gluScaleImage_impl(format, wIn, hIn, typeIn, dataIn, wOut, hOut, typeOut, dataOut) }
+}
+
+/// gluBuild1DMipmaps: the image scaled to the nearest power of two that fits and every level down to 1, each
+/// passed to glTexImage1D as Mesa's GLU passes it; returns 0 or a GLU error code. A null `data` reads as zeros.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild1DMipmaps.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild1DMipmaps(target: GLenum, internalFormat: GLint, width: GLsizei, format: GLenum, r#type: GLenum, data: *const c_void) -> GLint {
+    unsafe { gluBuild1DMipmaps_impl(target, internalFormat, width, format, r#type, data) }
+}
+
+/// gluBuild2DMipmaps: as gluBuild1DMipmaps, in two dimensions (glTexImage2D).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild2DMipmaps.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild2DMipmaps(target: GLenum, internalFormat: GLint, width: GLsizei, height: GLsizei, format: GLenum, r#type: GLenum, data: *const c_void) -> GLint {
+    unsafe { gluBuild2DMipmaps_impl(target, internalFormat, width, height, format, r#type, data) }
+}
+
+/// gluBuild1DMipmapLevels: levels `base` … `max` of the chain whose level `level` is the image as given (no
+/// scaling); GLU_INVALID_VALUE unless level ≤ base ≤ max ≤ level + log2(width).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild1DMipmapLevels.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild1DMipmapLevels(target: GLenum, internalFormat: GLint, width: GLsizei, format: GLenum, r#type: GLenum, level: GLint, base: GLint, max: GLint, data: *const c_void) -> GLint {
+    unsafe { gluBuild1DMipmapLevels_impl(target, internalFormat, width, format, r#type, level, base, max, data) }
+}
+
+/// gluBuild2DMipmapLevels: as gluBuild1DMipmapLevels, in two dimensions.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild2DMipmapLevels.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild2DMipmapLevels(target: GLenum, internalFormat: GLint, width: GLsizei, height: GLsizei, format: GLenum, r#type: GLenum, level: GLint, base: GLint, max: GLint, data: *const c_void) -> GLint {
+    unsafe { gluBuild2DMipmapLevels_impl(target, internalFormat, width, height, format, r#type, level, base, max, data) }
+}
+
 /// gluNewQuadric: a new quadric object (GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, no texture coordinates, no error
 /// callback), to be freed by gluDeleteQuadric. Needs no current context.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNewQuadric.xml>.

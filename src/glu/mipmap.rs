@@ -169,21 +169,6 @@ impl<C: crate::framebuffer::ColorStorage> TexCalls for crate::Context<C> {
     ) {
         self.glu_tex_image(2, target, level, internal_format, [width, height, 1], border, format, ty, pixels);
     }
-    fn tex_image_3d(
-        &mut self,
-        target: u32,
-        level: i32,
-        internal_format: i32,
-        width: i32,
-        height: i32,
-        depth: i32,
-        border: i32,
-        format: u32,
-        ty: u32,
-        pixels: Option<&[u8]>,
-    ) {
-        self.glu_tex_image(3, target, level, internal_format, [width, height, depth], border, format, ty, pixels);
-    }
     fn get_tex_level_parameter(&mut self, target: u32, level: i32, pname: u32) -> i32 {
         self.get_tex_level_parameter(target, level, pname).ok().and_then(|v| v.integers().next()).map_or(0, |v| v as i32)
     }
@@ -927,6 +912,7 @@ fn retrieve(gl: &mut impl TexCalls) -> Saved {
             skip_rows: sr,
             swap_bytes: swap != 0,
             lsb_first: lsb != 0,
+            ..PixelStore::default()
         },
     }
 }

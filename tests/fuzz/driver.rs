@@ -1360,6 +1360,10 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glCopyTexSubImage2D", begin: false, call: glCopyTexSubImage2D },
     EntryPoint { name: "glCopyTexSubImage3D", begin: false, call: glCopyTexSubImage3D },
     EntryPoint { name: "glGetTexImage", begin: false, call: glGetTexImage },
+    EntryPoint { name: "glTexImage3DEXT", begin: false, call: glTexImage3DEXT },
+    EntryPoint { name: "glTexSubImage3DEXT", begin: false, call: glTexSubImage3DEXT },
+    EntryPoint { name: "glCopyTexSubImage3DEXT", begin: false, call: glCopyTexSubImage3DEXT },
+    EntryPoint { name: "glPrioritizeTexturesEXT", begin: false, call: glPrioritizeTexturesEXT },
     EntryPoint { name: "glPushAttrib", begin: false, call: glPushAttrib },
     EntryPoint { name: "glPopAttrib", begin: false, call: glPopAttrib },
     EntryPoint { name: "glPushClientAttrib", begin: false, call: glPushClientAttrib },
@@ -1483,6 +1487,11 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "gluGetString", begin: false, call: gluGetString },
     EntryPoint { name: "gluCheckExtension", begin: false, call: gluCheckExtension },
     EntryPoint { name: "gluUnProject4", begin: false, call: gluUnProject4 },
+    EntryPoint { name: "gluScaleImage", begin: false, call: gluScaleImage },
+    EntryPoint { name: "gluBuild1DMipmaps", begin: false, call: gluBuild1DMipmaps },
+    EntryPoint { name: "gluBuild2DMipmaps", begin: false, call: gluBuild2DMipmaps },
+    EntryPoint { name: "gluBuild1DMipmapLevels", begin: false, call: gluBuild1DMipmapLevels },
+    EntryPoint { name: "gluBuild2DMipmapLevels", begin: false, call: gluBuild2DMipmapLevels },
     EntryPoint { name: "gluNewQuadric", begin: false, call: gluNewQuadric },
     EntryPoint { name: "gluDeleteQuadric", begin: false, call: gluDeleteQuadric },
     EntryPoint { name: "gluQuadricDrawStyle", begin: false, call: gluQuadricDrawStyle },
@@ -6593,6 +6602,103 @@ pub fn glGetTexImage(fz: &mut Fuzz) {
     }
 }
 
+pub fn glTexImage3DEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let internalformat: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let border: GLint = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(3, width, height, depth, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, internalformat={:?}, width={:?}, height={:?}, depth={:?}, border={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, internalformat, width, height, depth, border, format, r#type, pixels.describe());
+        let r = fz.call("glTexImage3DEXT", &args, || unsafe { softgl::ffi::gl::glTexImage3DEXT(target, level, internalformat, width, height, depth, border, format, r#type, pixels_ptr) });
+        fz.check("glTexImage3DEXT", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexSubImage3DEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let zoffset: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(3, width, height, depth, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, zoffset={:?}, width={:?}, height={:?}, depth={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels.describe());
+        let r = fz.call("glTexSubImage3DEXT", &args, || unsafe { softgl::ffi::gl::glTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels_ptr) });
+        fz.check("glTexSubImage3DEXT", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyTexSubImage3DEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let zoffset: GLint = fz.gl_int();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, zoffset={:?}, x={:?}, y={:?}, width={:?}, height={:?}", target, level, xoffset, yoffset, zoffset, x, y, width, height);
+        let r = fz.call("glCopyTexSubImage3DEXT", &args, || unsafe { softgl::ffi::gl::glCopyTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, x, y, width, height) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPrioritizeTexturesEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut textures) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { n } as i128;
+        let Some(mut priorities) = fz.buffer::<GLclampf>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let textures_ptr = textures.ptr() as *const GLuint;
+        let priorities_ptr = priorities.ptr() as *const GLclampf;
+        let args = || format!("n={:?}, textures={:?}, priorities={:?}", n, textures.describe(), priorities.describe());
+        let r = fz.call("glPrioritizeTexturesEXT", &args, || unsafe { softgl::ffi::gl::glPrioritizeTexturesEXT(n, textures_ptr, priorities_ptr) });
+        fz.check("glPrioritizeTexturesEXT", "textures", &textures, &args);
+        fz.check("glPrioritizeTexturesEXT", "priorities", &priorities, &args);
+        let _ = r;
+        return;
+    }
+}
+
 pub fn glPushAttrib(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
@@ -8641,6 +8747,168 @@ pub fn gluUnProject4(fz: &mut Fuzz) {
         fz.check("gluUnProject4", "objY", &objY, &args);
         fz.check("gluUnProject4", "objZ", &objZ, &args);
         fz.check("gluUnProject4", "objW", &objW, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluScaleImage(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let format: GLenum = fz.gl_enum();
+        let wIn: GLsizei = fz.gl_int();
+        let hIn: GLsizei = fz.gl_int();
+        let typeIn: GLenum = fz.gl_enum();
+        let wOut: GLsizei = fz.gl_int();
+        let hOut: GLsizei = fz.gl_int();
+        let typeOut: GLenum = fz.gl_enum();
+        let len_: i128 = { glu_image_bytes(wIn, hIn, format, typeIn, false) } as i128;
+        let Some(mut dataIn) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { glu_image_bytes(wOut, hOut, format, typeOut, true) } as i128;
+        let Some(mut dataOut) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !((wIn as i64) * (hIn as i64) <= 1 << 14 && (wOut as i64) * (hOut as i64) <= 1 << 14) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let dataIn_ptr = dataIn.ptr() as *const c_void;
+        let dataOut_ptr = dataOut.ptr() as *mut c_void;
+        let args = || format!("format={:?}, wIn={:?}, hIn={:?}, typeIn={:?}, dataIn={:?}, wOut={:?}, hOut={:?}, typeOut={:?}, dataOut={:?}", format, wIn, hIn, typeIn, dataIn.describe(), wOut, hOut, typeOut, dataOut.describe());
+        let r = fz.call("gluScaleImage", &args, || unsafe { softgl::ffi::glu::gluScaleImage(format, wIn, hIn, typeIn, dataIn_ptr, wOut, hOut, typeOut, dataOut_ptr) });
+        fz.check("gluScaleImage", "dataIn", &dataIn, &args);
+        fz.check("gluScaleImage", "dataOut", &dataOut, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluBuild1DMipmaps(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalFormat: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { glu_image_bytes(width, 1, format, r#type, false) } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !(width <= 1 << 12) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, internalFormat={:?}, width={:?}, format={:?}, r#type={:?}, data={:?}", target, internalFormat, width, format, r#type, data.describe());
+        let r = fz.call("gluBuild1DMipmaps", &args, || unsafe { softgl::ffi::glu::gluBuild1DMipmaps(target, internalFormat, width, format, r#type, data_ptr) });
+        fz.check("gluBuild1DMipmaps", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluBuild2DMipmaps(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalFormat: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { glu_image_bytes(width, height, format, r#type, false) } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !((width as i64) * (height as i64) <= 1 << 14) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, internalFormat={:?}, width={:?}, height={:?}, format={:?}, r#type={:?}, data={:?}", target, internalFormat, width, height, format, r#type, data.describe());
+        let r = fz.call("gluBuild2DMipmaps", &args, || unsafe { softgl::ffi::glu::gluBuild2DMipmaps(target, internalFormat, width, height, format, r#type, data_ptr) });
+        fz.check("gluBuild2DMipmaps", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluBuild1DMipmapLevels(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalFormat: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let base: GLint = fz.gl_int();
+        let max: GLint = fz.gl_int();
+        let len_: i128 = { glu_image_bytes(width, 1, format, r#type, false) } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !(width <= 1 << 12) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, internalFormat={:?}, width={:?}, format={:?}, r#type={:?}, level={:?}, base={:?}, max={:?}, data={:?}", target, internalFormat, width, format, r#type, level, base, max, data.describe());
+        let r = fz.call("gluBuild1DMipmapLevels", &args, || unsafe { softgl::ffi::glu::gluBuild1DMipmapLevels(target, internalFormat, width, format, r#type, level, base, max, data_ptr) });
+        fz.check("gluBuild1DMipmapLevels", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluBuild2DMipmapLevels(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalFormat: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let base: GLint = fz.gl_int();
+        let max: GLint = fz.gl_int();
+        let len_: i128 = { glu_image_bytes(width, height, format, r#type, false) } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !((width as i64) * (height as i64) <= 1 << 14) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, internalFormat={:?}, width={:?}, height={:?}, format={:?}, r#type={:?}, level={:?}, base={:?}, max={:?}, data={:?}", target, internalFormat, width, height, format, r#type, level, base, max, data.describe());
+        let r = fz.call("gluBuild2DMipmapLevels", &args, || unsafe { softgl::ffi::glu::gluBuild2DMipmapLevels(target, internalFormat, width, height, format, r#type, level, base, max, data_ptr) });
+        fz.check("gluBuild2DMipmapLevels", "data", &data, &args);
         let _ = r;
         return;
     }

@@ -899,3 +899,18 @@ pub fn tex_pack_bytes(target: GLenum, level: GLint, format: GLenum, ty: GLenum) 
     let images = [GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_IMAGES];
     image_bytes(GL_PACK_ALIGNMENT, images, dims, [w as i128, h as i128, d as i128], format, ty)
 }
+
+/// gluScaleImage's and the mipmap builders' images: `width` × `height` of `format` / `ty` under the current
+/// context's GL_UNPACK_* (or, for `pack`, GL_PACK_*) state (the initial state without a context), as GLU reads
+/// them.
+pub fn glu_image_bytes(width: GLsizei, height: GLsizei, format: GLenum, ty: GLenum, pack: bool) -> i128 {
+    let p = softgl::ffi::current_ptr();
+    let store = if p.is_null() {
+        softgl::state::PixelStore::default()
+    } else {
+        // SAFETY (test code): the current context, on this thread, outside any softgl call.
+        let s = unsafe { &(*p).ctx }.state().pixel_store;
+        if pack { s.pack } else { s.unpack }
+    };
+    softgl::glu::mipmap::image_bytes(width, height, format, ty, &store).map_or(0, |n| n as i128)
+}
