@@ -16,7 +16,10 @@
 //! odd width reading past the halved image) are zeros on both sides: the tracer runs with glibc's M_PERTURB
 //! filling allocated blocks with 0. The client image is followed by zeros in the tracer: GLU's scalers read a pixel
 //! past its end with weight 0 (which matters for floats, NaN · 0 being NaN), and softgl reads bytes outside the
-//! client's slice as 0.
+//! client's slice as 0. Left out: a packed type's 3D image 1 pixel wide or high but not both (Mesa's packed
+//! slice halver steps two images per pixel and reads heap memory past its buffer), and 3D scaling under pack
+//! states with padding or skips (Mesa's internal 3D scaler packs under the caller's pack state into a buffer of
+//! the unpadded size and overruns the heap).
 
 use softgl::enums::*;
 use softgl::glu::mipmap::{self, TexCalls};
@@ -29,7 +32,7 @@ use std::process::{Command, Stdio};
 /// The simulated GL, printing each call as the tracer does.
 struct Sim {
     state: HashMap<u32, i32>,
-    proxy: (i32, i32),
+    proxy: (i32, i32, i32),
     version: bool,
     out: Vec<String>,
 }
@@ -58,37 +61,44 @@ fn group_bytes(format: u32, ty: u32) -> usize {
 }
 
 impl Sim {
-    fn new(max: i32, version: bool, unpack: &[i32; 6]) -> Sim {
+    fn new(max: i32, version: bool, unpack: &[i32; 8], pack: &[i32; 8]) -> Sim {
         let mut state = HashMap::new();
-        for (p, v) in UNPACK.iter().zip(unpack) {
+        for (p, v) in UNPACK.iter().zip(unpack).chain(PACK.iter().zip(pack)) {
             state.insert(*p, *v);
         }
-        state.insert(GL_PACK_ALIGNMENT, 4);
         state.insert(GL_MAX_TEXTURE_SIZE, max);
-        Sim { state, proxy: (0, 0), version, out: Vec::new() }
+        Sim { state, proxy: (0, 0, 0), version, out: Vec::new() }
     }
 
     fn get(&self, p: u32) -> i32 {
         self.state.get(&p).copied().unwrap_or(0)
     }
 
-    fn image(&self, w: i32, h: i32, format: u32, ty: u32, pixels: Option<&[u8]>) -> String {
+    fn image(&self, (w, h, d): (i32, i32, i32), format: u32, ty: u32, pixels: Option<&[u8]>) -> String {
         let Some(p) = pixels else { return "null".into() };
         let gs = group_bytes(format, ty);
         let len = if self.get(GL_UNPACK_ROW_LENGTH) > 0 { self.get(GL_UNPACK_ROW_LENGTH) } else { w } as usize;
         let align = self.get(GL_UNPACK_ALIGNMENT).max(1) as usize;
         let stride = (len * gs).div_ceil(align) * align;
+        let rows =
+            if d > 0 && self.get(GL_UNPACK_IMAGE_HEIGHT) > 0 { self.get(GL_UNPACK_IMAGE_HEIGHT) } else { h } as usize;
         let mut s = String::new();
-        for r in 0..h.max(0) as usize {
-            if r > 0 {
-                s.push('|');
+        for z in 0..d.max(1) as usize {
+            if z > 0 {
+                s.push('/');
             }
-            let start =
-                (self.get(GL_UNPACK_SKIP_ROWS) as usize + r) * stride + self.get(GL_UNPACK_SKIP_PIXELS) as usize * gs;
-            for i in 0..w.max(0) as usize * gs {
-                match p.get(start + i) {
-                    Some(b) => s.push_str(&format!("{b:02x}")),
-                    None => s.push_str("??"),
+            let image = if d > 0 { (self.get(GL_UNPACK_SKIP_IMAGES) as usize + z) * rows } else { 0 };
+            for r in 0..h.max(0) as usize {
+                if r > 0 {
+                    s.push('|');
+                }
+                let start = (image + self.get(GL_UNPACK_SKIP_ROWS) as usize + r) * stride
+                    + self.get(GL_UNPACK_SKIP_PIXELS) as usize * gs;
+                for i in 0..w.max(0) as usize * gs {
+                    match p.get(start + i) {
+                        Some(b) => s.push_str(&format!("{b:02x}")),
+                        None => s.push_str("??"),
+                    }
                 }
             }
         }
@@ -121,9 +131,9 @@ impl TexCalls for Sim {
         pixels: Option<&[u8]>,
     ) {
         if target == GL_PROXY_TEXTURE_1D {
-            self.proxy = (w, 1);
+            self.proxy = (w, 1, 1);
         }
-        let img = self.image(w, 1, format, ty, pixels);
+        let img = self.image((w, 1, 0), format, ty, pixels);
         self.out.push(format!("TI1 {target} {level} {ifmt} {w} {border} {format} {ty} {img}"));
     }
     fn tex_image_2d(
@@ -139,29 +149,67 @@ impl TexCalls for Sim {
         pixels: Option<&[u8]>,
     ) {
         if target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP {
-            self.proxy = (w, h);
+            self.proxy = (w, h, 1);
         }
-        let img = self.image(w, h, format, ty, pixels);
+        let img = self.image((w, h, 0), format, ty, pixels);
         self.out.push(format!("TI2 {target} {level} {ifmt} {w} {h} {border} {format} {ty} {img}"));
+    }
+    fn tex_image_3d(
+        &mut self,
+        target: u32,
+        level: i32,
+        ifmt: i32,
+        w: i32,
+        h: i32,
+        d: i32,
+        border: i32,
+        format: u32,
+        ty: u32,
+        pixels: Option<&[u8]>,
+    ) {
+        if target == GL_PROXY_TEXTURE_3D {
+            self.proxy = (w, h, d);
+        }
+        let img = self.image((w, h, d), format, ty, pixels);
+        self.out.push(format!("TI3 {target} {level} {ifmt} {w} {h} {d} {border} {format} {ty} {img}"));
     }
     fn get_tex_level_parameter(&mut self, target: u32, level: i32, pname: u32) -> i32 {
         self.out.push(format!("GTLP {target} {level} {pname}"));
         let lim = self.get(GL_MAX_TEXTURE_SIZE) >> level;
-        let (w, h) = self.proxy;
-        if w >= 0 && h >= 0 && w <= lim && h <= lim { w } else { 0 }
+        let (w, h, d) = self.proxy;
+        if w >= 0 && h >= 0 && d >= 0 && w <= lim && h <= lim && d <= lim { w } else { 0 }
     }
 }
 
-const UNPACK: [u32; 6] = [
+const UNPACK: [u32; 8] = [
     GL_UNPACK_ALIGNMENT,
     GL_UNPACK_ROW_LENGTH,
     GL_UNPACK_SKIP_ROWS,
     GL_UNPACK_SKIP_PIXELS,
     GL_UNPACK_SWAP_BYTES,
     GL_UNPACK_LSB_FIRST,
+    GL_UNPACK_SKIP_IMAGES,
+    GL_UNPACK_IMAGE_HEIGHT,
 ];
 
-fn store(s: &[i32; 6]) -> PixelStore {
+const PACK: [u32; 8] = [
+    GL_PACK_ALIGNMENT,
+    GL_PACK_ROW_LENGTH,
+    GL_PACK_SKIP_ROWS,
+    GL_PACK_SKIP_PIXELS,
+    GL_PACK_SWAP_BYTES,
+    GL_PACK_LSB_FIRST,
+    GL_PACK_SKIP_IMAGES,
+    GL_PACK_IMAGE_HEIGHT,
+];
+
+/// The 2D store padded with no image height and no skipped images, and the default pack state.
+fn with3(s: [i32; 6]) -> [i32; 8] {
+    [s[0], s[1], s[2], s[3], s[4], s[5], 0, 0]
+}
+const PACK_DEFAULT: [i32; 8] = [4, 0, 0, 0, 0, 0, 0, 0];
+
+fn store(s: &[i32]) -> PixelStore {
     PixelStore {
         alignment: s[0],
         row_length: s[1],
@@ -190,14 +238,14 @@ enum Case {
         kind: i32,
         target: u32,
         ifmt: i32,
-        w: i32,
-        h: i32,
+        size: (i32, i32, i32),
         format: u32,
         ty: u32,
         levels: [i32; 3],
         max: i32,
         version: bool,
-        unpack: [i32; 6],
+        unpack: [i32; 8],
+        pack: [i32; 8],
         data: Vec<u8>,
     },
 }
@@ -206,7 +254,7 @@ fn hex(b: &[u8]) -> String {
     b.iter().map(|v| format!("{v:02x}")).collect()
 }
 
-fn join(s: &[i32; 6]) -> String {
+fn join(s: &[i32]) -> String {
     s.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(" ")
 }
 
@@ -219,15 +267,18 @@ impl Case {
                 join(pack),
                 hex(data)
             ),
-            Case::Mip { kind, target, ifmt, w, h, format, ty, levels, max, version, unpack, data } => format!(
-                "M {kind} {target} {ifmt} {w} {h} {format} {ty} {} {} {} {max} {} {} {}",
-                levels[0],
-                levels[1],
-                levels[2],
-                *version as i32,
-                join(unpack),
-                hex(data)
-            ),
+            Case::Mip { kind, target, ifmt, size: (w, h, d), format, ty, levels, max, version, unpack, pack, data } => {
+                format!(
+                    "M {kind} {target} {ifmt} {w} {h} {d} {format} {ty} {} {} {} {max} {} {} {} {}",
+                    levels[0],
+                    levels[1],
+                    levels[2],
+                    *version as i32,
+                    join(unpack),
+                    join(pack),
+                    hex(data)
+                )
+            }
         }
     }
 
@@ -250,14 +301,18 @@ impl Case {
                 );
                 vec![format!("RET {}", r.err().map_or(0, |e| e.code())), format!("OUT {}", hex(&out))]
             }
-            Case::Mip { kind, target, ifmt, w, h, format, ty, levels, max, version, unpack, data } => {
-                let mut sim = Sim::new(*max, *version, unpack);
+            Case::Mip { kind, target, ifmt, size: (w, h, d), format, ty, levels, max, version, unpack, pack, data } => {
+                let mut sim = Sim::new(*max, *version, unpack, pack);
                 let [u, b, m] = *levels;
+                let (t, i, f, y) = (*target, *ifmt, *format, *ty);
+                let (w, h, d) = (*w, *h, *d);
                 let r = match kind {
-                    1 => mipmap::build_1d_mipmaps(&mut sim, *target, *ifmt, *w, *format, *ty, data),
-                    2 => mipmap::build_2d_mipmaps(&mut sim, *target, *ifmt, *w, *h, *format, *ty, data),
-                    11 => mipmap::build_1d_mipmap_levels(&mut sim, *target, *ifmt, *w, *format, *ty, u, b, m, data),
-                    _ => mipmap::build_2d_mipmap_levels(&mut sim, *target, *ifmt, *w, *h, *format, *ty, u, b, m, data),
+                    1 => mipmap::build_1d_mipmaps(&mut sim, t, i, w, f, y, data),
+                    2 => mipmap::build_2d_mipmaps(&mut sim, t, i, w, h, f, y, data),
+                    3 => mipmap::build_3d_mipmaps(&mut sim, t, i, w, h, d, f, y, data),
+                    11 => mipmap::build_1d_mipmap_levels(&mut sim, t, i, w, f, y, u, b, m, data),
+                    12 => mipmap::build_2d_mipmap_levels(&mut sim, t, i, w, h, f, y, u, b, m, data),
+                    _ => mipmap::build_3d_mipmap_levels(&mut sim, t, i, w, h, d, f, y, u, b, m, data),
                 };
                 sim.out.push(format!("RET {}", r.err().map_or(0, |e| e.code())));
                 sim.out
@@ -421,14 +476,14 @@ fn cases() -> Vec<Case> {
                     kind: 2,
                     target,
                     ifmt: 4,
-                    w,
-                    h,
+                    size: (w, h, 1),
                     format,
                     ty,
                     levels: [0; 3],
                     max,
                     version,
-                    unpack,
+                    unpack: with3(unpack),
+                    pack: PACK_DEFAULT,
                     data,
                 });
             }
@@ -441,14 +496,14 @@ fn cases() -> Vec<Case> {
                     kind: 1,
                     target: GL_TEXTURE_1D,
                     ifmt: 3,
-                    w,
-                    h: 1,
+                    size: (w, 1, 1),
                     format,
                     ty,
                     levels: [0; 3],
                     max,
                     version: si != 4,
-                    unpack,
+                    unpack: with3(unpack),
+                    pack: PACK_DEFAULT,
                     data,
                 });
             }
@@ -469,14 +524,14 @@ fn cases() -> Vec<Case> {
                     kind: 12,
                     target: GL_TEXTURE_2D,
                     ifmt: 4,
-                    w,
-                    h,
+                    size: (w, h, 1),
                     format,
                     ty,
                     levels,
                     max: 64,
                     version: true,
-                    unpack,
+                    unpack: with3(unpack),
+                    pack: PACK_DEFAULT,
                     data: data.clone(),
                 });
                 let n = mipmap::image_bytes(w, 1, format, ty, &store(&unpack)).unwrap();
@@ -485,15 +540,70 @@ fn cases() -> Vec<Case> {
                     kind: 11,
                     target: GL_TEXTURE_1D,
                     ifmt: 4,
-                    w,
-                    h: 1,
+                    size: (w, 1, 1),
                     format,
                     ty,
                     levels,
                     max: 64,
                     version: true,
-                    unpack,
+                    unpack: with3(unpack),
+                    pack: PACK_DEFAULT,
                     data: data1,
+                });
+            }
+        }
+    }
+    // The 3D builders: power-of-two, scaled (through GLU's 16-bit 3D scaler, under the caller's pack state),
+    // above the maximum, slices and columns, and the Levels variant; under 3D unpack states.
+    let sizes_3d = [(4, 4, 4), (3, 5, 2), (1, 1, 8), (8, 1, 4), (1, 4, 4), (5, 4, 1), (16, 8, 2), (2, 2, 3)];
+    let stores_3d: [[i32; 8]; 4] =
+        [[4, 0, 0, 0, 0, 0, 0, 0], [1, 9, 1, 2, 1, 0, 1, 7], [8, 0, 2, 1, 0, 0, 0, 0], [2, 5, 0, 0, 1, 0, 2, 0]];
+    // Pack states that keep Mesa inside its scratch image (its internal gluScaleImage3D packs the scaled image
+    // under the caller's pack state into a buffer of the unpadded size: padding or skips overrun the heap).
+    let packs_3d: [[i32; 8]; 3] = [[1, 0, 0, 0, 0, 0, 0, 0], [1, 0, 0, 0, 1, 0, 0, 0], [1, 0, 0, 0, 0, 1, 0, 0]];
+    for (fi, &format) in FORMATS.iter().enumerate() {
+        for (ti, &ty) in TYPES.iter().enumerate() {
+            if ty == GL_BITMAP || !fits(format, ty) {
+                continue;
+            }
+            for (si, &(w, h, d)) in sizes_3d.iter().enumerate() {
+                if is_packed(ty) && (w == 1) != (h == 1) {
+                    // Mesa's packed slice halver steps two images per pixel and reads past its buffer.
+                    continue;
+                }
+                let unpack = stores_3d[(fi + ti + si) % 4];
+                let pack = packs_3d[(fi + 2 * ti + si) % 3];
+                let n = mipmap::image_bytes_3d(w, h, d, format, ty, &store(&unpack), unpack[7], unpack[6]).unwrap();
+                let data = data(&mut rng, ty, n);
+                let max = if si == 6 { 8 } else { 64 };
+                v.push(Case::Mip {
+                    kind: 3,
+                    target: GL_TEXTURE_3D,
+                    ifmt: 4,
+                    size: (w, h, d),
+                    format,
+                    ty,
+                    levels: [0; 3],
+                    max,
+                    version: true,
+                    unpack,
+                    pack,
+                    data: data.clone(),
+                });
+                let levels = if w * h * d > 16 { [1, 1, 4] } else { [0, 0, 3] };
+                v.push(Case::Mip {
+                    kind: 13,
+                    target: GL_TEXTURE_3D,
+                    ifmt: 4,
+                    size: (w, h, d),
+                    format,
+                    ty,
+                    levels,
+                    max,
+                    version: true,
+                    unpack,
+                    pack,
+                    data,
                 });
             }
         }
@@ -512,19 +622,23 @@ fn cases() -> Vec<Case> {
         (12, 6, 5, GL_RGB, GL_UNSIGNED_BYTE, [0, 0, 0]),
         (11, 4, 1, GL_RGB, GL_UNSIGNED_BYTE, [0, 2, 1]),
         (12, -4, 4, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, [0, 0, 2]),
+        (3, 4, 4, GL_RGB, GL_BITMAP, [0; 3]),
+        (3, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, [0; 3]),
+        (13, 4, 4, GL_RGB, GL_UNSIGNED_BYTE, [0, 0, 3]),
+        (13, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE_3_3_2, [0, 0, 1]),
     ] {
         v.push(Case::Mip {
             kind,
             target: GL_TEXTURE_2D,
             ifmt: 3,
-            w,
-            h,
+            size: (w, h, 1),
             format,
             ty,
             levels,
             max: 64,
             version: true,
-            unpack: d,
+            unpack: with3(d),
+            pack: PACK_DEFAULT,
             data: vec![1; 256],
         });
     }

@@ -1,6 +1,6 @@
-//! GLU 1.3's image functions (GLU 1.3 §3): gluScaleImage and the gluBuild{1,2}DMipmaps / gluBuild{1,2}DMipmapLevels
-//! family, computing the bytes Mesa's GLU 9.0.2 (`src/libutil/mipmap.c`) computes, for every format and type, and
-//! issuing its GL calls in its order through a [`TexCalls`].
+//! GLU 1.3's image functions (GLU 1.3 §3): gluScaleImage and the gluBuild{1,2,3}DMipmaps /
+//! gluBuild{1,2,3}DMipmapLevels family, computing the bytes Mesa's GLU 9.0.2 (`src/libutil/mipmap.c`) computes, for
+//! every format and type, and issuing its GL calls in its order through a [`TexCalls`].
 //!
 //! How GLU works, which this module follows operation by operation (f32 where GLU computes in float, f64 where C
 //! promotes to double, C's truncating conversions):
@@ -20,6 +20,12 @@
 //!   the f32 or f64 mean for int, unsigned int and float, the mean of the unpacked fields for packed types, and
 //!   a mean of two where a side is 1 pixel. Rows are re-padded to the caller's GL_UNPACK_ALIGNMENT before each
 //!   glTexImage2D after the first.
+//! * The **3D** builders work as the 2D ones, with these differences: the proxy check always runs (no
+//!   glGetString); a non-power-of-two image is scaled through GLU's 16-bit 3D box filter (`gluScaleImage3D`, which
+//!   reads the pixel store from GL again: the unpack values GLU has just cleared and the caller's pack values); the
+//!   halving of a box of eight (four or two on a slice or column) is computed in f64 (f32 for packed types); a
+//!   depth of 1 halves as in 2D; rows are never re-padded; GL_UNPACK_SKIP_IMAGES and GL_UNPACK_IMAGE_HEIGHT are
+//!   read, cleared and restored with the others, GL_BITMAP is GLU_INVALID_ENUM.
 //! * Errors in GLU's order: a format or type GLU does not know, or GL_STENCIL_INDEX, is GLU_INVALID_ENUM; a
 //!   packed type with a format it cannot hold is GLU_INVALID_OPERATION; a size below 1 is GLU_INVALID_VALUE
 //!   (gluScaleImage: any zero size first returns 0 doing nothing, then a negative one is GLU_INVALID_VALUE); the
@@ -41,14 +47,23 @@
 //! * The *Levels variants halve a non-power-of-two side by dropping its last pixel, and after an odd width the
 //!   halving's row pointer and row size lose a pixel per row.
 //! * The 1D and bitmap builders scale a packed type's image as if it had one component per pixel.
+//! * GL_BITMAP images go through GLU's bitmap builder from level 0 whatever levels gluBuild2DMipmapLevels asked,
+//!   and gluBuild2DMipmaps checks the proxy size twice for them.
+//! * The 3D halvers' image stride ignores row padding, and a width-only halving leaves the image stride as it was;
+//!   the first 3D level goes to GL with the caller's alignment but row length and image height 0.
 //!
 //! Where Mesa's GLU is not deterministic softgl follows the spec's intent and says so: bytes GLU reads past its
 //! own buffers (heap garbage in Mesa) are read as 0 here; a row GL reads past the end of the buffer GLU hands
 //! over (the first scaled 2D level goes to GL with the caller's alignment but unpadded rows) is cut at the
 //! buffer's end (the slice given to [`TexCalls`] is the whole buffer); bytes of GLU's scratch images it never
-//! writes are 0. Sizes whose images need more than `i32::MAX` bytes (where Mesa's `int` sizes overflow) return
-//! GLU_OUT_OF_MEMORY before any allocation, and a size whose nearest power of two overflows an `int` (Mesa loops
-//! forever) is clamped to 2^30. A GL_UNPACK_ALIGNMENT below 1 (Mesa divides by it) is taken as 1.
+//! writes are 0. Not reproduced, because Mesa overruns its heap there: packed 3D slices (1 pixel wide or high)
+//! are halved as GLU's code says, stepping two images per pixel, reading 0 past the buffer; a 3D image scaled
+//! under a pack state with padding or skips is packed into the scratch image with out-of-bounds writes dropped.
+//! Images (or scratch images) over 256 MiB, and client images whose extent under the pixel store passes
+//! `i32::MAX` bytes (where Mesa's `int` offsets overflow), return GLU_OUT_OF_MEMORY before any allocation (for
+//! the builders, right after GLU's glGetIntegerv calls); a size whose nearest power of two overflows an `int`
+//! (Mesa loops forever) is clamped to 2^30. Negative pixel store values (which GL refuses) are read as 0 and a
+//! GL_UNPACK_ALIGNMENT below 1 (Mesa divides by it) as 1, though GLU restores the values it read.
 //!
 //! ```
 //! use softgl::enums::*;
@@ -121,6 +136,21 @@ pub trait TexCalls {
         internal_format: i32,
         width: i32,
         height: i32,
+        border: i32,
+        format: u32,
+        ty: u32,
+        pixels: Option<&[u8]>,
+    );
+    /// glTexImage3D.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_3d(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
         border: i32,
         format: u32,
         ty: u32,
@@ -356,8 +386,31 @@ fn is_index(format: u32) -> bool {
     format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX
 }
 
-/// The largest image (in bytes) softgl allocates: Mesa's sizes are `int`s.
-const MAX_BYTES: u64 = i32::MAX as u64;
+/// The largest image (in bytes) softgl allocates (256 MiB; Mesa's sizes are `int`s, and images this large take
+/// seconds to filter).
+const MAX_BYTES: u64 = 1 << 28;
+
+/// Whether the client image's extent under `st` stays within `i32::MAX` bytes (beyond, Mesa's `int` offsets
+/// overflow; softgl refuses with GLU_OUT_OF_MEMORY).
+fn extent_ok(st: &Store3, w: i32, h: i32, d: i32, format: u32, ty: u32) -> bool {
+    let n = if d > 1 || st.skip_images > 0 {
+        image_bytes_3d(w, h, d, format, ty, &st.ps, st.image_height, st.skip_images)
+    } else {
+        image_bytes(w, h, format, ty, &st.ps)
+    };
+    n.is_some_and(|n| n as u64 <= i32::MAX as u64)
+}
+
+/// GL's pixel store values as GLU may use them: negative values (which GL refuses) read as 0.
+fn sane(mut st: Store3) -> Store3 {
+    for v in
+        [&mut st.ps.row_length, &mut st.ps.skip_rows, &mut st.ps.skip_pixels, &mut st.image_height, &mut st.skip_images]
+    {
+        *v = (*v).max(0);
+    }
+    st.ps.alignment = st.ps.alignment.max(1);
+    st
+}
 
 /// GLU's `image_size`: the bytes of a `width` × `height` image without padding; None beyond [`MAX_BYTES`].
 fn image_size(width: i64, height: i64, format: u32, ty: u32) -> Option<usize> {
@@ -402,7 +455,7 @@ pub fn image_bytes(width: i32, height: i32, format: u32, ty: u32, unpack: &Pixel
         let row = gpl.checked_mul(gs)?.div_ceil(align) * align;
         row.checked_mul(skip_rows + h - 1)?.checked_add((skip_pixels + w).checked_mul(gs)?)?
     };
-    (n <= MAX_BYTES * 4).then_some(n as usize)
+    (n <= i32::MAX as u64).then_some(n as usize)
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -505,15 +558,37 @@ impl Kind {
 // ---------------------------------------------------------------------------------------------------------------
 // The 16-bit path: fill_image, scale_internal, empty_image.
 
+/// A direction's pixel store with the 3D values GLU reads for gluBuild3DMipmaps.
+#[derive(Clone, Copy, Debug, Default)]
+struct Store3 {
+    ps: PixelStore,
+    image_height: i32,
+    skip_images: i32,
+}
+
 /// GLU's `fill_image`: the client image as 16-bit components under the unpack state.
 fn fill_image(ps: &PixelStore, width: usize, height: usize, format: u32, ty: u32, data: &[u8]) -> Vec<u16> {
+    fill_image_3d(&Store3 { ps: *ps, image_height: 0, skip_images: 0 }, width, height, 1, format, ty, data)
+}
+
+/// GLU's `fill_image` and `fillImage3D` (`depth` images of `image_height` rows or `height`; GL_BITMAP in 2D).
+fn fill_image_3d(
+    st: &Store3,
+    width: usize,
+    height: usize,
+    depth: usize,
+    format: u32,
+    ty: u32,
+    data: &[u8],
+) -> Vec<u16> {
+    let ps = &st.ps;
     let index = is_index(format);
     let comps = elements_per_group(format, ty);
     let gpl = if ps.row_length > 0 { ps.row_length as i64 } else { width as i64 };
     let align = ps.alignment.max(1) as i64;
     let pad = |row: i64| if row % align != 0 { row + align - row % align } else { row };
     let per_line = width * comps;
-    let mut out = Vec::with_capacity(width * height * packed(ty).map_or(comps, Packed::comps));
+    let mut out = Vec::with_capacity(width * height * depth * packed(ty).map_or(comps, Packed::comps));
     if ty == GL_BITMAP {
         let rowsize = pad((gpl * comps as i64 + 7) / 8);
         let mut start = ps.skip_rows as i64 * rowsize + ps.skip_pixels as i64 * comps as i64 / 8;
@@ -544,56 +619,79 @@ fn fill_image(ps: &PixelStore, width: usize, height: usize, format: u32, ty: u32
     let swap = ps.swap_bytes && es != 1;
     let gs = (es * comps) as i64;
     let rowsize = pad(gpl * gs);
-    let mut start = ps.skip_rows as i64 * rowsize + ps.skip_pixels as i64 * gs;
+    let rows_per_image = if st.image_height > 0 { st.image_height as i64 } else { height as i64 };
+    let image = rows_per_image * rowsize;
+    let mut image_start = ps.skip_rows as i64 * rowsize + ps.skip_pixels as i64 * gs + st.skip_images as i64 * image;
     let get = |off: i64, n: usize| {
         if swap { (0..n).fold(0u32, |v, i| v << 8 | byte(data, off + i as i64) as u32) } else { read_le(data, off, n) }
     };
-    for _ in 0..height {
-        let mut iter = start;
-        for _ in 0..per_line {
-            if let Some(p) = packed(ty) {
-                for c in &p.extract(data, iter)[..p.comps()] {
-                    out.push(c_u16((c * 65535.0) as f64));
+    for _ in 0..depth {
+        let mut start = image_start;
+        for _ in 0..height {
+            let mut iter = start;
+            for _ in 0..per_line {
+                if let Some(p) = packed(ty) {
+                    for c in &p.extract(data, iter)[..p.comps()] {
+                        out.push(c_u16((c * 65535.0) as f64));
+                    }
+                } else {
+                    let v = match ty {
+                        GL_UNSIGNED_BYTE => {
+                            let b = byte(data, iter) as u16;
+                            if index { b } else { b.wrapping_mul(257) }
+                        }
+                        GL_BYTE => {
+                            let b = byte(data, iter) as i8 as i32;
+                            if index { b as u16 } else { (b * 516) as u16 }
+                        }
+                        GL_UNSIGNED_SHORT => get(iter, 2) as u16,
+                        GL_SHORT => {
+                            let s = get(iter, 2) as u16 as i16 as i32;
+                            if index { s as u16 } else { (s * 2) as u16 }
+                        }
+                        GL_UNSIGNED_INT => {
+                            let u = get(iter, 4);
+                            if index { u as u16 } else { (u >> 16) as u16 }
+                        }
+                        GL_INT => {
+                            let i = get(iter, 4) as i32;
+                            if index { i as u16 } else { (i >> 15) as u16 }
+                        }
+                        _ => {
+                            let f = f32::from_bits(get(iter, 4));
+                            if index { c_u16(f as f64) } else { c_u16((65535.0 * f) as f64) }
+                        }
+                    };
+                    out.push(v);
                 }
-            } else {
-                let v = match ty {
-                    GL_UNSIGNED_BYTE => {
-                        let b = byte(data, iter) as u16;
-                        if index { b } else { b.wrapping_mul(257) }
-                    }
-                    GL_BYTE => {
-                        let b = byte(data, iter) as i8 as i32;
-                        if index { b as u16 } else { (b * 516) as u16 }
-                    }
-                    GL_UNSIGNED_SHORT => get(iter, 2) as u16,
-                    GL_SHORT => {
-                        let s = get(iter, 2) as u16 as i16 as i32;
-                        if index { s as u16 } else { (s * 2) as u16 }
-                    }
-                    GL_UNSIGNED_INT => {
-                        let u = get(iter, 4);
-                        if index { u as u16 } else { (u >> 16) as u16 }
-                    }
-                    GL_INT => {
-                        let i = get(iter, 4) as i32;
-                        if index { i as u16 } else { (i >> 15) as u16 }
-                    }
-                    _ => {
-                        let f = f32::from_bits(get(iter, 4));
-                        if index { c_u16(f as f64) } else { c_u16((65535.0 * f) as f64) }
-                    }
-                };
-                out.push(v);
+                iter += es as i64;
             }
-            iter += es as i64;
+            start += rowsize;
         }
-        start += rowsize;
+        image_start += image;
     }
     out
 }
 
 /// GLU's `empty_image`: the 16-bit image packed into the client's buffer under the pack state.
 fn empty_image(ps: &PixelStore, width: usize, height: usize, format: u32, ty: u32, img: &[u16], out: &mut [u8]) {
+    let st = Store3 { ps: *ps, image_height: 0, skip_images: 0 };
+    empty_image_3d(&st, width, height, 1, format, ty, img, out)
+}
+
+/// GLU's `empty_image` and `emptyImage3D`.
+#[allow(clippy::too_many_arguments)]
+fn empty_image_3d(
+    st: &Store3,
+    width: usize,
+    height: usize,
+    depth: usize,
+    format: u32,
+    ty: u32,
+    img: &[u16],
+    out: &mut [u8],
+) {
+    let ps = &st.ps;
     let index = is_index(format);
     let comps = elements_per_group(format, ty);
     let gpl = if ps.row_length > 0 { ps.row_length as i64 } else { width as i64 };
@@ -633,53 +731,59 @@ fn empty_image(ps: &PixelStore, width: usize, height: usize, format: u32, ty: u3
     let swap = ps.swap_bytes && es != 1;
     let gs = (es * comps) as i64;
     let rowsize = pad(gpl * gs);
-    let mut start = ps.skip_rows as i64 * rowsize + ps.skip_pixels as i64 * gs;
-    for _ in 0..height {
-        let mut iter = start;
-        for _ in 0..per_line {
-            let v = if let Some(p) = packed(ty) {
-                let mut c = [0.0f32; 4];
-                for x in &mut c[..p.comps()] {
-                    *x = (next() as f64 / 65535.0) as f32;
-                }
-                p.shove(&c)
-            } else {
-                let u = next();
-                match ty {
-                    GL_UNSIGNED_BYTE => (if index { u } else { u >> 8 }) as u8 as u32,
-                    GL_BYTE => (if index { u } else { u >> 9 }) as u8 as u32,
-                    GL_UNSIGNED_SHORT => u as u32,
-                    GL_SHORT => (if index { u } else { u >> 1 }) as u32,
-                    GL_UNSIGNED_INT => {
-                        if index {
-                            u as u32
-                        } else {
-                            (u as u32).wrapping_mul(65537)
-                        }
+    let rows_per_image = if st.image_height > 0 { st.image_height as i64 } else { height as i64 };
+    let image = rows_per_image * rowsize;
+    let mut image_start = ps.skip_rows as i64 * rowsize + ps.skip_pixels as i64 * gs + st.skip_images as i64 * image;
+    for _ in 0..depth {
+        let mut start = image_start;
+        for _ in 0..height {
+            let mut iter = start;
+            for _ in 0..per_line {
+                let v = if let Some(p) = packed(ty) {
+                    let mut c = [0.0f32; 4];
+                    for x in &mut c[..p.comps()] {
+                        *x = (next() as f64 / 65535.0) as f32;
                     }
-                    GL_INT => {
-                        if index {
-                            u as u32
-                        } else {
-                            (u as u32).wrapping_mul(65537) / 2
+                    p.shove(&c)
+                } else {
+                    let u = next();
+                    match ty {
+                        GL_UNSIGNED_BYTE => (if index { u } else { u >> 8 }) as u8 as u32,
+                        GL_BYTE => (if index { u } else { u >> 9 }) as u8 as u32,
+                        GL_UNSIGNED_SHORT => u as u32,
+                        GL_SHORT => (if index { u } else { u >> 1 }) as u32,
+                        GL_UNSIGNED_INT => {
+                            if index {
+                                u as u32
+                            } else {
+                                (u as u32).wrapping_mul(65537)
+                            }
                         }
+                        GL_INT => {
+                            if index {
+                                u as u32
+                            } else {
+                                (u as u32).wrapping_mul(65537) / 2
+                            }
+                        }
+                        _ => (if index { u as f32 } else { u as f32 / 65535.0f32 }).to_bits(),
                     }
-                    _ => (if index { u as f32 } else { u as f32 / 65535.0f32 }).to_bits(),
-                }
-            };
-            if swap {
-                let swapped = match es {
-                    2 => (v as u16).swap_bytes() as u32,
-                    4 => v.swap_bytes(),
-                    _ => v,
                 };
-                write_le(out, iter, es, swapped);
-            } else {
-                write_le(out, iter, es, v);
+                if swap {
+                    let swapped = match es {
+                        2 => (v as u16).swap_bytes() as u32,
+                        4 => v.swap_bytes(),
+                        _ => v,
+                    };
+                    write_le(out, iter, es, swapped);
+                } else {
+                    write_le(out, iter, es, v);
+                }
+                iter += es as i64;
             }
-            iter += es as i64;
+            start += rowsize;
         }
-        start += rowsize;
+        image_start += image;
     }
 }
 
@@ -787,6 +891,12 @@ pub fn scale_image(
     if !legal_format_for_type(format, type_in) || !legal_format_for_type(format, type_out) {
         return Err(GluError::InvalidOperation);
     }
+    let (unpack, pack) =
+        (sane(Store3 { ps: *unpack, ..Store3::default() }), sane(Store3 { ps: *pack, ..Store3::default() }));
+    if !extent_ok(&unpack, w_in, h_in, 1, format, type_in) || !extent_ok(&pack, w_out, h_out, 1, format, type_out) {
+        return Err(GluError::OutOfMemory);
+    }
+    let (unpack, pack) = (&unpack.ps, &pack.ps);
     let before = image_size(w_in as i64, h_in as i64, format, GL_UNSIGNED_SHORT).ok_or(GluError::OutOfMemory)?;
     let after = image_size(w_out as i64, h_out as i64, format, GL_UNSIGNED_SHORT).ok_or(GluError::OutOfMemory)?;
     let (wi, hi, wo, ho) = (w_in as usize, h_in as usize, w_out as usize, h_out as usize);
@@ -824,16 +934,15 @@ fn retrieve(gl: &mut impl TexCalls) -> Saved {
     ] {
         gl.get_integer(p);
     }
-    Saved {
-        unpack: PixelStore {
-            alignment: a,
-            row_length: rl,
-            skip_pixels: sp,
-            skip_rows: sr,
-            swap_bytes: swap != 0,
-            lsb_first: lsb != 0,
-        },
-    }
+    let ps = PixelStore {
+        alignment: a,
+        row_length: rl,
+        skip_pixels: sp,
+        skip_rows: sr,
+        swap_bytes: swap != 0,
+        lsb_first: lsb != 0,
+    };
+    Saved { unpack: ps }
 }
 
 /// Puts back the five unpack values GLU changes.
@@ -951,8 +1060,12 @@ fn build_1d_core(
     let mut newwidth = width_pow2;
     let levels = compute_log(newwidth as i64) + user;
     let saved = retrieve(gl);
+    let st = sane(Store3 { ps: saved.unpack, ..Store3::default() });
+    if !extent_ok(&st, width, 1, 1, format, ty) {
+        return Err(GluError::OutOfMemory);
+    }
     let size = image_size(width as i64, 1, format, GL_UNSIGNED_SHORT).ok_or(GluError::OutOfMemory)?;
-    let mut img = fill_image(&saved.unpack, width as usize, 1, format, ty, data);
+    let mut img = fill_image(&st.ps, width as usize, 1, format, ty, data);
     img.resize(size / 2, 0);
     let cmpts = elements_per_group(format, ty);
     set_unpack_for_16bit(gl);
@@ -1070,8 +1183,12 @@ fn bitmap_build_2d(
     let saved = retrieve(gl);
     let (mut newwidth, mut newheight) = closest_fit(gl, target, width, height, internal_format, format, ty);
     let levels = compute_log(newwidth as i64).max(compute_log(newheight as i64));
+    let st = sane(Store3 { ps: saved.unpack, ..Store3::default() });
+    if !extent_ok(&st, width, height, 1, format, ty) {
+        return Err(GluError::OutOfMemory);
+    }
     let size = image_size(width as i64, height as i64, format, GL_UNSIGNED_SHORT).ok_or(GluError::OutOfMemory)?;
-    let mut img = fill_image(&saved.unpack, width as usize, height as usize, format, ty, data);
+    let mut img = fill_image(&st.ps, width as usize, height as usize, format, ty, data);
     img.resize(size / 2, 0);
     let cmpts = elements_per_group(format, ty);
     set_unpack_for_16bit(gl);
@@ -1441,7 +1558,11 @@ fn build_2d_core(
     let (mut newwidth, mut newheight) = (width_pow2 as i64, height_pow2 as i64);
     let levels = compute_log(newwidth).max(compute_log(newheight)) + user;
     let saved = retrieve(gl);
-    let ps = saved.unpack;
+    let st = sane(Store3 { ps: saved.unpack, ..Store3::default() });
+    if !extent_ok(&st, width, height, 1, format, ty) {
+        return Err(GluError::OutOfMemory);
+    }
+    let ps = st.ps;
     let cmpts = elements_per_group(format, ty);
     let gpl = if ps.row_length > 0 { ps.row_length as i64 } else { width as i64 };
     let es = element_size(ty) as i64;
@@ -1465,7 +1586,7 @@ fn build_2d_core(
     let (mut src, mut dst): (Vec<u8>, Option<Vec<u8>>);
     if w == newwidth && h == newheight {
         if base <= level && level <= max {
-            gl.pixel_store(GL_UNPACK_ROW_LENGTH, ps.row_length);
+            gl.pixel_store(GL_UNPACK_ROW_LENGTH, saved.unpack.row_length);
             let from = usize::try_from(user_off).unwrap_or(usize::MAX).min(data.len());
             gl.tex_image_2d(target, level, internal_format, width, height, 0, format, ty, Some(&data[from..]));
         }
@@ -1625,9 +1746,671 @@ pub fn build_2d_mipmaps(
     build_2d_core(gl, target, internal_format, width, height, w, h, format, ty, 0, 0, levels, data)
 }
 
+// ---------------------------------------------------------------------------------------------------------------
+// The 3D builders.
+
+/// GLU's `retrieveStoreModes3D`: the eight unpack and eight pack values.
+fn retrieve_3d(gl: &mut impl TexCalls) -> (Store3, Store3) {
+    let mut read = |names: [u32; 8]| {
+        let v = names.map(|n| gl.get_integer(n));
+        Store3 {
+            ps: PixelStore {
+                alignment: v[0],
+                row_length: v[1],
+                skip_rows: v[2],
+                skip_pixels: v[3],
+                lsb_first: v[4] != 0,
+                swap_bytes: v[5] != 0,
+            },
+            skip_images: v[6],
+            image_height: v[7],
+        }
+    };
+    let unpack = read([
+        GL_UNPACK_ALIGNMENT,
+        GL_UNPACK_ROW_LENGTH,
+        GL_UNPACK_SKIP_ROWS,
+        GL_UNPACK_SKIP_PIXELS,
+        GL_UNPACK_LSB_FIRST,
+        GL_UNPACK_SWAP_BYTES,
+        GL_UNPACK_SKIP_IMAGES,
+        GL_UNPACK_IMAGE_HEIGHT,
+    ]);
+    let pack = read([
+        GL_PACK_ALIGNMENT,
+        GL_PACK_ROW_LENGTH,
+        GL_PACK_SKIP_ROWS,
+        GL_PACK_SKIP_PIXELS,
+        GL_PACK_LSB_FIRST,
+        GL_PACK_SWAP_BYTES,
+        GL_PACK_SKIP_IMAGES,
+        GL_PACK_IMAGE_HEIGHT,
+    ]);
+    (unpack, pack)
+}
+
+/// Puts back the seven unpack values the 3D builders change.
+fn restore_3d(gl: &mut impl TexCalls, s: &Store3) {
+    restore(gl, &Saved { unpack: s.ps });
+    gl.pixel_store(GL_UNPACK_SKIP_IMAGES, s.skip_images);
+    gl.pixel_store(GL_UNPACK_IMAGE_HEIGHT, s.image_height);
+}
+
+/// GLU's `imageSize3D`.
+fn image_size_3d(w: i64, h: i64, d: i64, format: u32, ty: u32) -> Option<usize> {
+    let n = image_size(w, h, format, ty)? as u64;
+    let n = n.checked_mul(d.max(0) as u64)?;
+    (n <= MAX_BYTES).then_some(n as usize)
+}
+
+/// GLU's `scaleInternal3D` on 16-bit images (no halving shortcut).
+#[allow(clippy::too_many_arguments)]
+fn scale_internal_3d(
+    comps: usize,
+    win: usize,
+    hin: usize,
+    din: usize,
+    src: &[u16],
+    wout: usize,
+    hout: usize,
+    dout: usize,
+    dst: &mut [u16],
+) {
+    let get = |i: i64| usize::try_from(i).ok().and_then(|i| src.get(i)).copied().unwrap_or(0);
+    let conv = |a: usize, b: usize| a as f32 / b as f32;
+    let (convz, convy, convx) = (conv(din, dout), conv(hin, hout), conv(win, wout));
+    let range = |c: f32, n: usize, nin: usize, nout: usize| {
+        let v = (c as f64 * (n as f64 + 0.5)) as f32;
+        if nin > nout { (v - c / 2.0, v + c / 2.0) } else { ((v as f64 - 0.5) as f32, (v as f64 + 0.5) as f32) }
+    };
+    let percent = |lo: f32, hi: f32, i: i64| if hi < (i + 1) as f32 { hi - lo } else { (i + 1) as f32 - lo };
+    let (wi, hi, di) = (win as i64, hin as i64, din as i64);
+    for d in 0..dout {
+        let (lowz, highz) = range(convz, d, din, dout);
+        for i in 0..hout {
+            let (lowy, highy) = range(convy, i, hin, hout);
+            for j in 0..wout {
+                let (lowx, highx) = range(convx, j, win, wout);
+                let mut totals = [0.0f32; 4];
+                let mut volume = 0.0f32;
+                let mut z = lowz;
+                let mut zint = (z as f64).floor() as i64;
+                while z < highz {
+                    let zindex = (zint + di) % di;
+                    let zpercent = percent(z, highz, zint);
+                    let mut y = lowy;
+                    let mut yint = (y as f64).floor() as i64;
+                    while y < highy {
+                        let yindex = (yint + hi) % hi;
+                        let ypercent = percent(y, highy, yint);
+                        let mut x = lowx;
+                        let mut xint = (x as f64).floor() as i64;
+                        while x < highx {
+                            let xindex = (xint + wi) % wi;
+                            let p = percent(x, highx, xint) * ypercent * zpercent;
+                            volume += p;
+                            let temp = (xindex + yindex * wi + zindex * wi * hi) * comps as i64;
+                            for (k, t) in totals.iter_mut().enumerate().take(comps) {
+                                *t += get(temp + k as i64) as f32 * p;
+                            }
+                            xint += 1;
+                            x = xint as f32;
+                        }
+                        yint += 1;
+                        y = yint as f32;
+                    }
+                    zint += 1;
+                    z = zint as f32;
+                }
+                let temp = (j + i * wout + d * wout * hout) * comps;
+                for (k, t) in totals.iter().enumerate().take(comps) {
+                    if let Some(o) = dst.get_mut(temp + k) {
+                        *o = c_u16((*t as f64 + 0.5) / volume as f64);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// GLU's internal `gluScaleImage3D` (from one type to the same), with the pixel stores it reads from GL.
+#[allow(clippy::too_many_arguments)]
+fn scale_image_3d(
+    unpack: &Store3,
+    pack: &Store3,
+    format: u32,
+    (w, h, d): (usize, usize, usize),
+    ty: u32,
+    src: &[u8],
+    (wo, ho, dout): (usize, usize, usize),
+    dst: &mut [u8],
+) {
+    let (Some(before), Some(after)) = (
+        image_size_3d(w as i64, h as i64, d as i64, format, GL_UNSIGNED_SHORT),
+        image_size_3d(wo as i64, ho as i64, dout as i64, format, GL_UNSIGNED_SHORT),
+    ) else {
+        return;
+    };
+    let mut img = fill_image_3d(unpack, w, h, d, format, ty, src);
+    img.resize(before / 2, 0);
+    let mut out = vec![0u16; after / 2];
+    scale_internal_3d(elements_per_group(format, 0), w, h, d, &img, wo, ho, dout, &mut out);
+    empty_image_3d(pack, wo, ho, dout, format, ty, &out, dst);
+}
+
+/// GLU's `extract*` / `shove*` of the 3D halvers: an element as f64, and back with C's conversion.
+fn extract_f64(kind: Kind, m: &[u8], off: i64, swap: bool) -> f64 {
+    let b = kind.bits(m, off);
+    match kind {
+        Kind::U8 | Kind::U16 | Kind::U32 => b as f64,
+        Kind::I8 => b as u8 as i8 as f64,
+        Kind::I16 => b as u16 as i16 as f64,
+        Kind::I32 => b as i32 as f64,
+        // With swap bytes GLU converts the element's bits, as an integer, to float.
+        Kind::F32 => (if swap { b as f32 } else { f32::from_bits(b) }) as f64,
+        Kind::Packed(_) => 0.0,
+    }
+}
+
+fn shove_f64(kind: Kind, m: &mut [u8], index: i64, v: f64) {
+    let bits = match kind {
+        Kind::U8 | Kind::I8 => c_i32(v) as u8 as u32,
+        Kind::U16 | Kind::I16 => c_i32(v) as u16 as u32,
+        Kind::U32 => c_u32(v),
+        Kind::I32 => c_i32(v) as u32,
+        Kind::F32 => (v as f32).to_bits(),
+        Kind::Packed(_) => return,
+    };
+    write_le(m, index * kind.size() as i64, kind.size(), bits);
+}
+
+/// GLU's `halveImage3D` / `halveImageSlice` (depth > 1) and `halveImagePackedPixel3D` / `…Slice`; a depth of 1
+/// goes to the 2D halvers.
+#[allow(clippy::too_many_arguments)]
+fn halve_3d(
+    kind: Kind,
+    cmpts: usize,
+    (w, h, d): (i64, i64, i64),
+    src: &[u8],
+    off: i64,
+    dst: &mut [u8],
+    (es, gs, row, image): (i64, i64, i64, i64),
+    swap: bool,
+) {
+    if d == 1 {
+        halve(kind, cmpts, w, h, src, off, dst, es, row, gs, swap);
+        return;
+    }
+    let mut t = off;
+    let mut out = 0i64;
+    if let Kind::Packed(p) = kind {
+        let ps = gs;
+        let mut put = |out: &mut i64, e: &[[f32; 4]]| {
+            let mut totals = [0.0f32; 4];
+            for (cc, tot) in totals.iter_mut().enumerate().take(p.comps()) {
+                let mut s = 0.0f32;
+                for e in e {
+                    s += e[cc];
+                }
+                *tot = s / e.len() as f32;
+            }
+            write_le(dst, *out * p.size as i64, p.size, p.shove(&totals));
+            *out += 1;
+        };
+        let x = |o: i64| p.extract(src, o);
+        if w == 1 && h == 1 {
+            for _ in 0..d / 2 {
+                put(&mut out, &[x(t), x(t + image)]);
+                t += 2 * image;
+            }
+        } else if h == 1 {
+            for _ in 0..d / 2 {
+                for _ in 0..w / 2 {
+                    put(&mut out, &[x(t), x(t + ps), x(t + image), x(t + image + ps)]);
+                    t += 2 * image;
+                }
+            }
+        } else if w == 1 {
+            for _ in 0..d / 2 {
+                for _ in 0..h / 2 {
+                    put(&mut out, &[x(t), x(t + row), x(t + image), x(t + image + row)]);
+                    t += 2 * image;
+                }
+            }
+        } else {
+            let pad = row - w * ps;
+            for _ in 0..d / 2 {
+                for _ in 0..h / 2 {
+                    for _ in 0..w / 2 {
+                        let e = [
+                            x(t),
+                            x(t + ps),
+                            x(t + row),
+                            x(t + row + ps),
+                            x(t + image),
+                            x(t + ps + image),
+                            x(t + row + image),
+                            x(t + row + ps + image),
+                        ];
+                        put(&mut out, &e);
+                        t += 2 * ps;
+                    }
+                    t += pad + row;
+                }
+                t += image;
+            }
+        }
+        return;
+    }
+    let x = |o: i64| extract_f64(kind, src, o, swap);
+    let mut put = |out: &mut i64, e: &[f64]| {
+        let mut s = 0.0f64;
+        for v in e {
+            s += v;
+        }
+        shove_f64(kind, dst, *out, s / e.len() as f64);
+        *out += 1;
+    };
+    let row_pad = row - w * gs;
+    let image_pad = image - w * h * gs;
+    let cmpts = cmpts as i64;
+    if w == 1 && h == 1 {
+        for _ in 0..d / 2 {
+            for _ in 0..cmpts {
+                put(&mut out, &[x(t), x(t + image)]);
+                t += es;
+            }
+            t += row;
+        }
+    } else if h == 1 {
+        for _ in 0..d / 2 {
+            for _ in 0..w / 2 {
+                for _ in 0..cmpts {
+                    put(&mut out, &[x(t), x(t + gs), x(t + image), x(t + image + gs)]);
+                    t += es;
+                }
+                t += gs;
+            }
+            t += row_pad + row;
+        }
+    } else if w == 1 {
+        for _ in 0..d / 2 {
+            for _ in 0..h / 2 {
+                for _ in 0..cmpts {
+                    put(&mut out, &[x(t), x(t + row), x(t + image), x(t + image + row)]);
+                    t += es;
+                }
+                t += row_pad + row;
+            }
+            t += image_pad + image;
+        }
+    } else {
+        for _ in 0..d / 2 {
+            for _ in 0..h / 2 {
+                for _ in 0..w / 2 {
+                    for _ in 0..cmpts {
+                        let e = [
+                            x(t),
+                            x(t + gs),
+                            x(t + row),
+                            x(t + row + gs),
+                            x(t + image),
+                            x(t + gs + image),
+                            x(t + row + image),
+                            x(t + row + gs + image),
+                        ];
+                        put(&mut out, &e);
+                        t += es;
+                    }
+                    t += gs;
+                }
+                t += row_pad + row;
+            }
+            t += image_pad + image;
+        }
+    }
+}
+
+/// GLU's `closestFit3D` (always through the proxy texture).
+fn closest_fit_3d(
+    gl: &mut impl TexCalls,
+    size: (i32, i32, i32),
+    internal_format: i32,
+    format: u32,
+    ty: u32,
+) -> (i32, i32, i32) {
+    let np = |v: i32| nearest_power(v as i64) as i32;
+    let (mut w, mut h, mut d) = (np(size.0), np(size.1), np(size.2));
+    loop {
+        let half = |v: i32| if v > 1 { v >> 1 } else { v };
+        let (w1, h1, d1) = (half(w), half(h), half(d));
+        gl.tex_image_3d(GL_PROXY_TEXTURE_3D, 1, internal_format, w1, h1, d1, 0, format, ty, None);
+        if gl.get_tex_level_parameter(GL_PROXY_TEXTURE_3D, 1, GL_TEXTURE_WIDTH) != 0 {
+            return (w, h, d);
+        }
+        if w == 1 && h == 1 && d == 1 {
+            return (1, 1, 1);
+        }
+        (w, h, d) = (w1, h1, d1);
+    }
+}
+
+/// GLU's `gluBuild3DMipmapLevelsCore`.
+#[allow(clippy::too_many_arguments)]
+fn build_3d_core(
+    gl: &mut impl TexCalls,
+    target: u32,
+    internal_format: i32,
+    (width, height, depth): (i32, i32, i32),
+    pow2: (i32, i32, i32),
+    format: u32,
+    ty: u32,
+    (user, base, max): (i32, i32, i32),
+    data: &[u8],
+) -> Result<(), GluError> {
+    let kind = Kind::of(ty).ok_or(GluError::InvalidEnum)?;
+    let (mut nw, mut nh, mut nd) = (pow2.0 as i64, pow2.1 as i64, pow2.2 as i64);
+    let levels = compute_log(nw).max(compute_log(nh)).max(compute_log(nd)) + user;
+    let (unpack, _) = retrieve_3d(gl);
+    let st = sane(unpack);
+    if !extent_ok(&st, width, height, depth, format, ty) {
+        return Err(GluError::OutOfMemory);
+    }
+    let ps = st.ps;
+    let cmpts = elements_per_group(format, ty);
+    let gpl = if ps.row_length > 0 { ps.row_length as i64 } else { width as i64 };
+    let es = element_size(ty) as i64;
+    let gs = es * cmpts as i64;
+    let mut swap = ps.swap_bytes && es != 1;
+    let rows_per_image = if st.image_height > 0 { st.image_height as i64 } else { height as i64 };
+    let align = ps.alignment.max(1) as i64;
+    let mut row = gpl * gs;
+    if row % align != 0 {
+        row += align - row % align;
+    }
+    let mut image = rows_per_image * row;
+    let user_off = ps.skip_rows as i64 * row + ps.skip_pixels as i64 * gs + st.skip_images as i64 * image;
+    for p in [
+        GL_UNPACK_SKIP_ROWS,
+        GL_UNPACK_SKIP_PIXELS,
+        GL_UNPACK_ROW_LENGTH,
+        GL_UNPACK_SKIP_IMAGES,
+        GL_UNPACK_IMAGE_HEIGHT,
+    ] {
+        gl.pixel_store(p, 0);
+    }
+    let (w, h, d) = (width as i64, height as i64, depth as i64);
+    let oom = |gl: &mut _| {
+        restore_3d(gl, &unpack);
+        Err(GluError::OutOfMemory)
+    };
+    let next = |v: i64| (v / 2).max(1);
+    let mut level = user;
+    let (mut src, mut dst): (Vec<u8>, Option<Vec<u8>>);
+    if w == nw && h == nh && d == nd {
+        if base <= level && level <= max {
+            let from = usize::try_from(user_off).unwrap_or(usize::MAX).min(data.len());
+            gl.tex_image_3d(target, level, internal_format, width, height, depth, 0, format, ty, Some(&data[from..]));
+        }
+        if levels == 0 {
+            restore_3d(gl, &unpack);
+            return Ok(());
+        }
+        let Ok(mut dd) = alloc(image_size_3d(next(nw), next(nh), next(nd), format, ty)) else {
+            return oom(gl);
+        };
+        halve_3d(kind, cmpts, (w, h, d), data, user_off, &mut dd, (es, gs, row, image), swap);
+        (nw, nh, nd) = (next(w), next(h), next(d));
+        swap = false;
+        row = nw * gs;
+        image = row * nh;
+        src = dd;
+        let Ok(dd) = alloc(image_size_3d(nw, nh, nd, format, ty)) else {
+            return oom(gl);
+        };
+        dst = Some(dd);
+        level = user + 1;
+    } else {
+        let Ok(mut dd) = alloc(image_size_3d(nw, nh, nd, format, ty)) else {
+            return oom(gl);
+        };
+        // GLU's gluScaleImage3D reads the pixel store again: the unpack values it has just set, and the pack ones.
+        let (un2, pack2) = retrieve_3d(gl);
+        let (un2, pack2) = (sane(un2), sane(pack2));
+        let nsize = (nw as i32, nh as i32, nd as i32);
+        if !extent_ok(&un2, width, height, depth, format, ty)
+            || !extent_ok(&pack2, nsize.0, nsize.1, nsize.2, format, ty)
+        {
+            return oom(gl);
+        }
+        let from = usize::try_from(user_off).unwrap_or(usize::MAX).min(data.len());
+        let sizes = ((w as usize, h as usize, d as usize), (nw as usize, nh as usize, nd as usize));
+        scale_image_3d(&un2, &pack2, format, sizes.0, ty, &data[from..], sizes.1, &mut dd);
+        swap = false;
+        row = nw * gs;
+        image = row * nh;
+        src = dd;
+        dst = None;
+        if levels != 0 {
+            let Ok(dd) = alloc(image_size_3d(next(nw), next(nh), next(nd), format, ty)) else {
+                return oom(gl);
+            };
+            dst = Some(dd);
+        }
+    }
+    gl.pixel_store(GL_UNPACK_SWAP_BYTES, 0);
+    let (iw, ih, id) = (nw as i32, nh as i32, nd as i32);
+    if base <= level && level <= max {
+        gl.tex_image_3d(target, level, internal_format, iw, ih, id, 0, format, ty, Some(&src));
+    }
+    level += 1;
+    while level <= levels {
+        let mut dd = dst.take().unwrap_or_default();
+        halve_3d(kind, cmpts, (nw, nh, nd), &src, 0, &mut dd, (es, gs, row, image), swap);
+        dst = Some(std::mem::replace(&mut src, dd));
+        if nw > 1 {
+            nw /= 2;
+            row /= 2;
+        }
+        if nh > 1 {
+            nh /= 2;
+            image = row * nh;
+        }
+        if nd > 1 {
+            nd /= 2;
+        }
+        if base <= level && level <= max {
+            gl.tex_image_3d(target, level, internal_format, nw as i32, nh as i32, nd as i32, 0, format, ty, Some(&src));
+        }
+        level += 1;
+    }
+    restore_3d(gl, &unpack);
+    Ok(())
+}
+
+/// gluBuild3DMipmapLevels: levels `user`..=`user + log2(max side)` of the image as it is, loaded for
+/// `base..=max`.
+///
+/// # Errors
+/// GLU_INVALID_ENUM / GLU_INVALID_OPERATION for the format and type, GLU_INVALID_VALUE for a size below 1,
+/// GLU_INVALID_ENUM for GL_BITMAP, GLU_INVALID_VALUE for illegal levels, GLU_OUT_OF_MEMORY for an image over
+/// `i32::MAX` bytes.
+#[allow(clippy::too_many_arguments)]
+pub fn build_3d_mipmap_levels(
+    gl: &mut impl TexCalls,
+    target: u32,
+    internal_format: i32,
+    width: i32,
+    height: i32,
+    depth: i32,
+    format: u32,
+    ty: u32,
+    user: i32,
+    base: i32,
+    max: i32,
+    data: &[u8],
+) -> Result<(), GluError> {
+    check_mipmap_args(format, ty)?;
+    if width < 1 || height < 1 || depth < 1 {
+        return Err(GluError::InvalidValue);
+    }
+    if ty == GL_BITMAP {
+        return Err(GluError::InvalidEnum);
+    }
+    let levels =
+        compute_log(width as i64).max(compute_log(height as i64)).max(compute_log(depth as i64)).saturating_add(user);
+    if !legal_levels(user, base, max, levels) {
+        return Err(GluError::InvalidValue);
+    }
+    if image_size_3d(width as i64, height as i64, depth as i64, format, ty).is_none() {
+        return Err(GluError::OutOfMemory);
+    }
+    let size = (width, height, depth);
+    build_3d_core(gl, target, internal_format, size, size, format, ty, (user, base, max), data)
+}
+
+/// gluBuild3DMipmaps: the image scaled to the nearest power-of-two size the proxy texture accepts, and all its
+/// levels.
+///
+/// # Errors
+/// As [`build_3d_mipmap_levels`], without the levels' check.
+#[allow(clippy::too_many_arguments)]
+pub fn build_3d_mipmaps(
+    gl: &mut impl TexCalls,
+    target: u32,
+    internal_format: i32,
+    width: i32,
+    height: i32,
+    depth: i32,
+    format: u32,
+    ty: u32,
+    data: &[u8],
+) -> Result<(), GluError> {
+    check_mipmap_args(format, ty)?;
+    if width < 1 || height < 1 || depth < 1 {
+        return Err(GluError::InvalidValue);
+    }
+    if ty == GL_BITMAP {
+        return Err(GluError::InvalidEnum);
+    }
+    let p = closest_fit_3d(gl, (width, height, depth), internal_format, format, ty);
+    let levels = compute_log(p.0 as i64).max(compute_log(p.1 as i64)).max(compute_log(p.2 as i64));
+    if image_size_3d(p.0 as i64, p.1 as i64, p.2 as i64, format, ty).is_none() {
+        return Err(GluError::OutOfMemory);
+    }
+    build_3d_core(gl, target, internal_format, (width, height, depth), p, format, ty, (0, 0, levels), data)
+}
+
+/// The bytes gluBuild3DMipmaps* read from the client image of `width` × `height` × `depth` pixels under `unpack`
+/// with GL_UNPACK_IMAGE_HEIGHT `image_height` and GL_UNPACK_SKIP_IMAGES `skip_images`; None when a size is not
+/// positive or the size overflows.
+///
+/// ```
+/// use softgl::enums::*;
+/// use softgl::glu::mipmap::image_bytes_3d;
+/// use softgl::state::PixelStore;
+/// let ps = PixelStore::default();
+/// assert_eq!(image_bytes_3d(2, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, &ps, 0, 0), Some(32));
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn image_bytes_3d(
+    width: i32,
+    height: i32,
+    depth: i32,
+    format: u32,
+    ty: u32,
+    unpack: &PixelStore,
+    image_height: i32,
+    skip_images: i32,
+) -> Option<usize> {
+    if depth <= 0 || ty == GL_BITMAP {
+        return None;
+    }
+    let rows = if image_height > 0 { image_height } else { height };
+    let slice = image_bytes(width, height, format, ty, unpack)? as u64;
+    let gpl = if unpack.row_length > 0 { unpack.row_length as u64 } else { width as u64 };
+    let gs = (element_size(ty) * elements_per_group(format, ty)) as u64;
+    let align = unpack.alignment.max(1) as u64;
+    let row = gpl.checked_mul(gs)?.div_ceil(align) * align;
+    let image = row.checked_mul(rows.max(0) as u64)?;
+    let n = image.checked_mul(skip_images.max(0) as u64 + depth as u64 - 1)?.checked_add(slice)?;
+    (n <= i32::MAX as u64).then_some(n as usize)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A GL answering every query with one value and counting the images it is handed.
+    struct Odd(i32, usize);
+    impl TexCalls for Odd {
+        fn get_integer(&mut self, _: u32) -> i32 {
+            self.0
+        }
+        fn get_string(&mut self, _: u32) -> Option<Vec<u8>> {
+            Some(b"2.1".to_vec())
+        }
+        fn pixel_store(&mut self, _: u32, _: i32) {}
+        fn tex_image_1d(&mut self, _: u32, _: i32, _: i32, _: i32, _: i32, _: u32, _: u32, p: Option<&[u8]>) {
+            self.1 += p.is_some() as usize;
+        }
+        fn tex_image_2d(&mut self, _: u32, _: i32, _: i32, _: i32, _: i32, _: i32, _: u32, _: u32, p: Option<&[u8]>) {
+            self.1 += p.is_some() as usize;
+        }
+        fn tex_image_3d(
+            &mut self,
+            _: u32,
+            _: i32,
+            _: i32,
+            _: i32,
+            _: i32,
+            _: i32,
+            _: i32,
+            _: u32,
+            _: u32,
+            p: Option<&[u8]>,
+        ) {
+            self.1 += p.is_some() as usize;
+        }
+        fn get_tex_level_parameter(&mut self, _: u32, _: i32, _: u32) -> i32 {
+            self.0
+        }
+    }
+
+    #[test]
+    fn no_input_panics() {
+        let data = [0x5au8; 64];
+        let m = i32::MAX;
+        for answer in [0, -7, 1, 4, m] {
+            for (w, h, d) in [(m, m, m), (m, 1, 1), (1, m, 2), (3, 5, 7), (1, 1, 1), (-1, 2, 2), (1 << 20, 1 << 20, 1)]
+            {
+                for (format, ty) in [(GL_RGBA, GL_FLOAT), (GL_RGB, GL_UNSIGNED_SHORT_5_6_5), (GL_LUMINANCE, GL_BITMAP)]
+                {
+                    let mut gl = Odd(answer, 0);
+                    let _ = build_1d_mipmaps(&mut gl, GL_TEXTURE_1D, 4, w, format, ty, &data);
+                    let _ = build_2d_mipmaps(&mut gl, GL_TEXTURE_2D, 4, w, h, format, ty, &data);
+                    let _ = build_2d_mipmap_levels(&mut gl, GL_TEXTURE_2D, 4, w, h, format, ty, 0, 0, 2, &data);
+                    let _ = build_3d_mipmaps(&mut gl, GL_TEXTURE_3D, 4, w, h, d, format, ty, &data);
+                    let _ = build_3d_mipmap_levels(&mut gl, GL_TEXTURE_3D, 4, w, h, d, format, ty, 1, 1, 3, &data);
+                    let ps = PixelStore {
+                        alignment: answer,
+                        row_length: answer,
+                        skip_rows: answer,
+                        ..PixelStore::default()
+                    };
+                    let mut out = [0u8; 16];
+                    let _ = scale_image(format, w, h, ty, &data, h, w, ty, &mut out, &ps, &ps);
+                    let _ = image_bytes(w, h, format, ty, &ps);
+                    let _ = image_bytes_3d(w, h, d, format, ty, &ps, answer, answer);
+                }
+            }
+        }
+        // Too large images are refused before any allocation.
+        let mut gl = Odd(4, 0);
+        let r = build_2d_mipmap_levels(&mut gl, GL_TEXTURE_2D, 4, 1 << 20, 1 << 20, GL_RGBA, GL_FLOAT, 0, 0, 20, &data);
+        assert_eq!(r, Err(GluError::OutOfMemory));
+        assert_eq!(gl.1, 0);
+    }
 
     #[test]
     fn nearest_power_rounds_as_glu() {

@@ -1,20 +1,22 @@
 /* mipmap_trace: the GL calls and bytes of Mesa's GLU image functions, for tests/glu_mipmap_trace.rs.
  *
  * Linked against the system's libGLU only: this program defines the GL functions GLU's mipmap.c calls
- * (glGetIntegerv, glGetString, glPixelStorei, glTexImage1D/2D, glGetTexLevelParameteriv) over a simulated state
+ * (glGetIntegerv, glGetString, glPixelStorei, glTexImage1D/2D/3D, glGetTexLevelParameteriv) over a simulated state
  * set per case, so that libGLU's calls land here and are printed, one line each:
  *     GI pname | GS name | PS pname value | GTLP target level pname
  *     TI1 target level ifmt w border format type BYTES | TI2 target level ifmt w h border format type BYTES
+ *     TI3 target level ifmt w h d border format type BYTES
  * where BYTES is "null" or the image's rows as GL would read them under the unpack state GLU has set at that
- * moment (row length, skip rows / pixels, alignment), each row's w pixels in hex, rows separated by '|'.
- * The simulated proxy texture accepts a level-l image when both sides are at most (max texture size >> l).
+ * moment (row length, skip rows / pixels, alignment; image height and skip images in 3D), each row's w pixels in
+ * hex, rows separated by '|', images by '/'. The simulated proxy texture accepts a level-l image when every side
+ * is at most (max texture size >> l).
  *
  * Each input line is a case:
  *     S format win hin typein wout hout typeout outlen UNPACK6 PACK6 HEX       (gluScaleImage)
- *     M kind target ifmt w h format type user base max maxsize version UNPACK6 HEX
- * with kind 1 gluBuild1DMipmaps, 2 gluBuild2DMipmaps, 11 gluBuild1DMipmapLevels, 12 gluBuild2DMipmapLevels,
- * version 0 ("1.0") or 1 ("2.1 Mesa"), UNPACK6 / PACK6 = alignment row_length skip_rows skip_pixels swap_bytes
- * lsb_first, HEX the client image. The output of a case starts with "CASE n", ends with "RET code" and, for S,
+ *     M kind target ifmt w h d format type user base max maxsize version UNPACK8 PACK8 HEX
+ * with kind 1 / 2 / 3 gluBuild{1,2,3}DMipmaps, 11 / 12 / 13 gluBuild{1,2,3}DMipmapLevels, version 0 ("1.0") or
+ * 1 ("2.1 Mesa"), UNPACK6 / PACK6 = alignment row_length skip_rows skip_pixels swap_bytes lsb_first (UNPACK8 /
+ * PACK8 then skip_images image_height), HEX the client image. The output of a case starts with "CASE n", ends with "RET code" and, for S,
  * "OUT hex" (the output buffer, first filled with 0xA5). Blocks GLU allocates start as zeros (glibc's M_PERTURB), as
  * softgl's scratch images do. */
 #define GL_GLEXT_PROTOTYPES
@@ -26,7 +28,7 @@
 #include <string.h>
 
 static GLint state[0x10000];
-static GLint proxy_w, proxy_h;
+static GLint proxy_w, proxy_h, proxy_d;
 static int version;
 
 static int comps(GLenum format)
@@ -52,10 +54,10 @@ static int group_bytes(GLenum format, GLenum type)
     }
 }
 
-static void print_image(GLsizei w, GLsizei h, GLenum format, GLenum type, const void *pixels)
+static void print_image(GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type, const void *pixels)
 {
     const unsigned char *p = pixels;
-    int gs, len, stride, align, r, i;
+    int gs, len, stride, align, r, i, z, rows;
     if (!pixels) {
         printf(" null\n");
         return;
@@ -66,14 +68,20 @@ static void print_image(GLsizei w, GLsizei h, GLenum format, GLenum type, const 
     stride = len * gs;
     if (stride % align)
         stride += align - stride % align;
+    rows = d > 0 && state[GL_UNPACK_IMAGE_HEIGHT] > 0 ? state[GL_UNPACK_IMAGE_HEIGHT] : h;
     putchar(' ');
-    for (r = 0; r < h; r++) {
-        const unsigned char *row = p + (size_t)(state[GL_UNPACK_SKIP_ROWS] + r) * stride
-                                   + (size_t)state[GL_UNPACK_SKIP_PIXELS] * gs;
-        if (r)
-            putchar('|');
-        for (i = 0; i < w * gs; i++)
-            printf("%02x", row[i]);
+    for (z = 0; z < (d > 0 ? d : 1); z++) {
+        int image = d > 0 ? (state[GL_UNPACK_SKIP_IMAGES] + z) * rows : 0;
+        if (z)
+            putchar('/');
+        for (r = 0; r < h; r++) {
+            const unsigned char *row = p + (size_t)(image + state[GL_UNPACK_SKIP_ROWS] + r) * stride
+                                       + (size_t)state[GL_UNPACK_SKIP_PIXELS] * gs;
+            if (r)
+                putchar('|');
+            for (i = 0; i < w * gs; i++)
+                printf("%02x", row[i]);
+        }
     }
     putchar('\n');
 }
@@ -103,9 +111,9 @@ void glTexImage1D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLint borde
     printf("TI1 %u %d %d %d %d %u %u", target, level, ifmt, w, border, format, type);
     if (target == GL_PROXY_TEXTURE_1D) {
         proxy_w = w;
-        proxy_h = 1;
+        proxy_h = proxy_d = 1;
     }
-    print_image(w, 1, format, type, pixels);
+    print_image(w, 1, 0, format, type, pixels);
 }
 
 void glTexImage2D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, GLint border, GLenum format,
@@ -115,15 +123,29 @@ void glTexImage2D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, 
     if (target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP) {
         proxy_w = w;
         proxy_h = h;
+        proxy_d = 1;
     }
-    print_image(w, h, format, type, pixels);
+    print_image(w, h, 0, format, type, pixels);
+}
+
+void glTexImage3D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsizei h, GLsizei d, GLint border,
+                  GLenum format, GLenum type, const void *pixels)
+{
+    printf("TI3 %u %d %d %d %d %d %d %u %u", target, level, ifmt, w, h, d, border, format, type);
+    if (target == GL_PROXY_TEXTURE_3D) {
+        proxy_w = w;
+        proxy_h = h;
+        proxy_d = d;
+    }
+    print_image(w, h, d, format, type, pixels);
 }
 
 void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *v)
 {
     GLint lim = state[GL_MAX_TEXTURE_SIZE] >> level;
     printf("GTLP %u %d %u\n", target, level, pname);
-    *v = (proxy_w >= 0 && proxy_h >= 0 && proxy_w <= lim && proxy_h <= lim) ? proxy_w : 0;
+    *v = (proxy_w >= 0 && proxy_h >= 0 && proxy_d >= 0 && proxy_w <= lim && proxy_h <= lim && proxy_d <= lim) ? proxy_w
+                                                                                                        : 0;
 }
 
 static unsigned char *hex(const char *s, size_t *n)
@@ -141,17 +163,17 @@ static unsigned char *hex(const char *s, size_t *n)
     return b;
 }
 
-static const GLenum store[2][6] = {
+static const GLenum store[2][8] = {
     {GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SWAP_BYTES,
-     GL_UNPACK_LSB_FIRST},
+     GL_UNPACK_LSB_FIRST, GL_UNPACK_SKIP_IMAGES, GL_UNPACK_IMAGE_HEIGHT},
     {GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS, GL_PACK_SWAP_BYTES,
-     GL_PACK_LSB_FIRST},
+     GL_PACK_LSB_FIRST, GL_PACK_SKIP_IMAGES, GL_PACK_IMAGE_HEIGHT},
 };
 
-static char *read_store(char *p, int which)
+static char *read_store(char *p, int which, int n)
 {
     int k;
-    for (k = 0; k < 6; k++)
+    for (k = 0; k < n; k++)
         state[store[which][k]] = (GLint)strtol(p, &p, 10);
     return p;
 }
@@ -184,8 +206,8 @@ int main(void)
             hout = (int)strtol(p, &p, 10);
             tout = (GLenum)strtol(p, &p, 10);
             outlen = (int)strtol(p, &p, 10);
-            p = read_store(p, 0);
-            p = read_store(p, 1);
+            p = read_store(p, 0, 6);
+            p = read_store(p, 1, 6);
             data = hex(p + strspn(p, " "), &len);
             out = malloc((size_t)outlen + 1);
             memset(out, 0xa5, (size_t)outlen);
@@ -196,7 +218,7 @@ int main(void)
             putchar('\n');
             free(out);
         } else {
-            int kind, w, h, user, base, max, rc = -1;
+            int kind, w, h, d, user, base, max, rc = -1;
             GLenum target, format, type;
             GLint ifmt;
             kind = (int)strtol(p, &p, 10);
@@ -204,6 +226,7 @@ int main(void)
             ifmt = (GLint)strtol(p, &p, 10);
             w = (int)strtol(p, &p, 10);
             h = (int)strtol(p, &p, 10);
+            d = (int)strtol(p, &p, 10);
             format = (GLenum)strtol(p, &p, 10);
             type = (GLenum)strtol(p, &p, 10);
             user = (int)strtol(p, &p, 10);
@@ -211,7 +234,8 @@ int main(void)
             max = (int)strtol(p, &p, 10);
             state[GL_MAX_TEXTURE_SIZE] = (GLint)strtol(p, &p, 10);
             version = (int)strtol(p, &p, 10);
-            p = read_store(p, 0);
+            p = read_store(p, 0, 8);
+            p = read_store(p, 1, 8);
             data = hex(p + strspn(p, " "), &len);
             if (kind == 1)
                 rc = gluBuild1DMipmaps(target, ifmt, w, format, type, data);
@@ -221,6 +245,10 @@ int main(void)
                 rc = gluBuild1DMipmapLevels(target, ifmt, w, format, type, user, base, max, data);
             else if (kind == 12)
                 rc = gluBuild2DMipmapLevels(target, ifmt, w, h, format, type, user, base, max, data);
+            else if (kind == 3)
+                rc = gluBuild3DMipmaps(target, ifmt, w, h, d, format, type, data);
+            else if (kind == 13)
+                rc = gluBuild3DMipmapLevels(target, ifmt, w, h, d, format, type, user, base, max, data);
             printf("RET %d\n", rc);
         }
         free(data);
