@@ -556,6 +556,38 @@ GLint gluBuild2DMipmapLevels(GLenum target,
                              const void *data);
 
 /**
+ * gluBuild3DMipmaps: as gluBuild2DMipmaps, in three dimensions (glTexImage3D; the image read with
+ * GL_UNPACK_IMAGE_HEIGHT and GL_UNPACK_SKIP_IMAGES).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild3DMipmaps.xml>.
+ */
+GLAPI
+GLint gluBuild3DMipmaps(GLenum target,
+                        GLint internalFormat,
+                        GLsizei width,
+                        GLsizei height,
+                        GLsizei depth,
+                        GLenum format,
+                        GLenum type,
+                        const void *data);
+
+/**
+ * gluBuild3DMipmapLevels: as gluBuild2DMipmapLevels, in three dimensions.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild3DMipmapLevels.xml>.
+ */
+GLAPI
+GLint gluBuild3DMipmapLevels(GLenum target,
+                             GLint internalFormat,
+                             GLsizei width,
+                             GLsizei height,
+                             GLsizei depth,
+                             GLenum format,
+                             GLenum type,
+                             GLint level,
+                             GLint base,
+                             GLint max,
+                             const void *data);
+
+/**
  * gluNewQuadric: a new quadric object (GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, no texture coordinates, no error
  * callback), to be freed by gluDeleteQuadric. Needs no current context.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNewQuadric.xml>.

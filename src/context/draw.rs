@@ -133,7 +133,9 @@ impl<C: ColorStorage> Context<C> {
     /// Whether batches begun now record `extras` (`reset_extras`).
     pub(super) fn wants_extras(&self) -> bool {
         let s = &self.state;
-        s.fog.enabled || s.fog.color_sum || s.texture.units[..crate::state::texture::MAX_TEXTURE_UNITS].iter().any(|u| u.target().is_some())
+        s.fog.enabled
+            || s.fog.color_sum
+            || s.texture.units[..crate::state::texture::MAX_TEXTURE_UNITS].iter().any(|u| u.target().is_some())
     }
 
     pub(super) fn draw(&mut self, mode: Primitive) {

@@ -35,7 +35,7 @@ impl<C: ColorStorage> Context<C> {
 
 #[cfg(test)]
 mod tests {
-    use crate::state::texture::{TexFormat, TexImage, Target, Texels};
+    use crate::state::texture::{Target, TexFormat, TexImage, Texels};
     use crate::{Capability, ClearMask, Context, ContextConfig, Primitive};
     use glam::{DVec4, Vec4};
     use std::sync::Arc;

@@ -1301,9 +1301,7 @@ pub(crate) unsafe fn gluScaleImage_impl(
     // SAFETY: as above, for writing.
     let output = unsafe { super::byte_slice_mut(dataOut, n_out as isize) }.unwrap_or(&mut []);
     catch_unwind(AssertUnwindSafe(|| {
-        glu_code(glu::mipmap::scale_image(
-            format, wIn, hIn, typeIn, input, wOut, hOut, typeOut, output, &unpack, &pack,
-        ))
+        glu_code(glu::mipmap::scale_image(format, wIn, hIn, typeIn, input, wOut, hOut, typeOut, output, &unpack, &pack))
     }))
     .unwrap_or(GLU_OUT_OF_MEMORY as GLint)
 }
@@ -1313,9 +1311,14 @@ pub(crate) unsafe fn gluScaleImage_impl(
 ///
 /// # Safety
 /// `data` is null or holds that image.
-unsafe fn glu_image<'a>(size: [i32; 3], format: GLenum, ty: GLenum, data: *const c_void) -> &'a [u8] {
+unsafe fn glu_image<'a>(dims: u32, size: [i32; 3], format: GLenum, ty: GLenum, data: *const c_void) -> &'a [u8] {
     let (unpack, _) = pixel_stores();
-    let n = glu::mipmap::image_bytes(size[0], size[1], format, ty, &unpack);
+    let n = if dims == 3 {
+        let (h, skip) = (unpack.image_height, unpack.skip_images);
+        glu::mipmap::image_bytes_3d(size[0], size[1], size[2], format, ty, &unpack, h, skip)
+    } else {
+        glu::mipmap::image_bytes(size[0], size[1], format, ty, &unpack)
+    };
     // SAFETY: as the caller guarantees.
     unsafe { super::byte_slice(data, n.unwrap_or(0) as isize) }.unwrap_or(&[])
 }
@@ -1338,7 +1341,7 @@ pub(crate) unsafe fn gluBuild1DMipmaps_impl(
     data: *const c_void,
 ) -> GLint {
     // SAFETY: as the caller guarantees.
-    let d = unsafe { glu_image([width, 1, 1], format, r#type, data) };
+    let d = unsafe { glu_image(1, [width, 1, 1], format, r#type, data) };
     with_glu_context(|c| glu::mipmap::build_1d_mipmaps(c, target, internalFormat, width, format, r#type, d))
 }
 
@@ -1357,7 +1360,7 @@ pub(crate) unsafe fn gluBuild2DMipmaps_impl(
     data: *const c_void,
 ) -> GLint {
     // SAFETY: as the caller guarantees.
-    let d = unsafe { glu_image([width, height, 1], format, r#type, data) };
+    let d = unsafe { glu_image(2, [width, height, 1], format, r#type, data) };
     with_glu_context(|c| glu::mipmap::build_2d_mipmaps(c, target, internalFormat, width, height, format, r#type, d))
 }
 
@@ -1378,7 +1381,7 @@ pub(crate) unsafe fn gluBuild1DMipmapLevels_impl(
     data: *const c_void,
 ) -> GLint {
     // SAFETY: as the caller guarantees.
-    let d = unsafe { glu_image([width, 1, 1], format, r#type, data) };
+    let d = unsafe { glu_image(1, [width, 1, 1], format, r#type, data) };
     with_glu_context(|c| {
         glu::mipmap::build_1d_mipmap_levels(c, target, internalFormat, width, format, r#type, level, base, max, d)
     })
@@ -1402,8 +1405,81 @@ pub(crate) unsafe fn gluBuild2DMipmapLevels_impl(
     data: *const c_void,
 ) -> GLint {
     // SAFETY: as the caller guarantees.
-    let d = unsafe { glu_image([width, height, 1], format, r#type, data) };
+    let d = unsafe { glu_image(2, [width, height, 1], format, r#type, data) };
     with_glu_context(|c| {
-        glu::mipmap::build_2d_mipmap_levels(c, target, internalFormat, width, height, format, r#type, level, base, max, d)
+        glu::mipmap::build_2d_mipmap_levels(
+            c,
+            target,
+            internalFormat,
+            width,
+            height,
+            format,
+            r#type,
+            level,
+            base,
+            max,
+            d,
+        )
+    })
+}
+
+/// gluBuild3DMipmaps' work.
+///
+/// # Safety
+/// `data` is null or holds the image the unpack modes describe (with GL_UNPACK_IMAGE_HEIGHT and
+/// GL_UNPACK_SKIP_IMAGES).
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn gluBuild3DMipmaps_impl(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    r#type: GLenum,
+    data: *const c_void,
+) -> GLint {
+    // SAFETY: as the caller guarantees.
+    let d = unsafe { glu_image(3, [width, height, depth], format, r#type, data) };
+    with_glu_context(|c| {
+        glu::mipmap::build_3d_mipmaps(c, target, internalFormat, width, height, depth, format, r#type, d)
+    })
+}
+
+/// gluBuild3DMipmapLevels' work.
+///
+/// # Safety
+/// As `gluBuild3DMipmaps_impl`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn gluBuild3DMipmapLevels_impl(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    r#type: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const c_void,
+) -> GLint {
+    // SAFETY: as the caller guarantees.
+    let d = unsafe { glu_image(3, [width, height, depth], format, r#type, data) };
+    with_glu_context(|c| {
+        glu::mipmap::build_3d_mipmap_levels(
+            c,
+            target,
+            internalFormat,
+            width,
+            height,
+            depth,
+            format,
+            r#type,
+            level,
+            base,
+            max,
+            d,
+        )
     })
 }

@@ -125,6 +125,21 @@ pub unsafe extern "C" fn gluBuild2DMipmapLevels(target: GLenum, internalFormat: 
     unsafe { gluBuild2DMipmapLevels_impl(target, internalFormat, width, height, format, r#type, level, base, max, data) }
 }
 
+/// gluBuild3DMipmaps: as gluBuild2DMipmaps, in three dimensions (glTexImage3D; the image read with
+/// GL_UNPACK_IMAGE_HEIGHT and GL_UNPACK_SKIP_IMAGES).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild3DMipmaps.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild3DMipmaps(target: GLenum, internalFormat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, r#type: GLenum, data: *const c_void) -> GLint {
+    unsafe { gluBuild3DMipmaps_impl(target, internalFormat, width, height, depth, format, r#type, data) }
+}
+
+/// gluBuild3DMipmapLevels: as gluBuild2DMipmapLevels, in three dimensions.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluBuild3DMipmapLevels.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild3DMipmapLevels(target: GLenum, internalFormat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, r#type: GLenum, level: GLint, base: GLint, max: GLint, data: *const c_void) -> GLint {
+    unsafe { gluBuild3DMipmapLevels_impl(target, internalFormat, width, height, depth, format, r#type, level, base, max, data) }
+}
+
 /// gluNewQuadric: a new quadric object (GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, no texture coordinates, no error
 /// callback), to be freed by gluDeleteQuadric. Needs no current context.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/gluNewQuadric.xml>.

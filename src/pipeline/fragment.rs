@@ -11,10 +11,10 @@
 
 use super::saturate;
 use super::setup::{Extra, Setup, Varyings};
-use crate::plan::texturing::TexturePlan;
-use crate::state::texture::MAX_TEXTURE_UNITS;
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
 pub use crate::plan::fragment::{ColorOpKey, FragKey, FragState};
+use crate::plan::texturing::TexturePlan;
+use crate::state::texture::MAX_TEXTURE_UNITS;
 use crate::state::{CompareFunc, FogMode};
 use glam::Vec4;
 

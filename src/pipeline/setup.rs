@@ -151,7 +151,11 @@ impl Varyings {
     #[inline(always)]
     pub fn tex_at(&self, k: usize, i: f32, j: f32, w: f32) -> [f32; 4] {
         let p = &self.tex[k];
-        if self.oow.is_some() { std::array::from_fn(|c| p[c].at(i, j) * w) } else { std::array::from_fn(|c| p[c].at(i, j)) }
+        if self.oow.is_some() {
+            std::array::from_fn(|c| p[c].at(i, j) * w)
+        } else {
+            std::array::from_fn(|c| p[c].at(i, j))
+        }
     }
 }
 
@@ -844,7 +848,8 @@ mod tests {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
         let mut out = Vec::new();
-        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, Generics::default(), false, &mut out).unwrap();
+        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, Generics::default(), false, &mut out)
+            .unwrap();
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
             let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);
@@ -863,10 +868,22 @@ mod tests {
     #[test]
     fn point_sizes_round_like_llvmpipe() {
         let v = wv(5.0, 5.0);
-        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox, [5, 4, 6, 5]);
-        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(
+            point(&v, 1.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox,
+            [5, 4, 6, 5]
+        );
+        assert_eq!(
+            point(&v, 2.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox,
+            [4, 4, 6, 6]
+        );
         // 2.5 rounds down to 2, 3 is odd-sized around the centre pixel.
-        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox, [4, 4, 6, 6]);
-        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox, [4, 3, 7, 6]);
+        assert_eq!(
+            point(&v, 2.5, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox,
+            [4, 4, 6, 6]
+        );
+        assert_eq!(
+            point(&v, 3.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox,
+            [4, 3, 7, 6]
+        );
     }
 }

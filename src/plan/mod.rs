@@ -11,9 +11,9 @@ pub mod texture;
 pub mod texturing;
 
 pub use crate::state::Dirty;
+use crate::state::texture::TextureNames;
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 use crate::state::{MAX_CLIP_PLANES, MAX_POINT_LINE_SIZE};
-use crate::state::texture::TextureNames;
 pub use fragment::{AlphaPlan, BlendPlan, ColorOp, ColorOpKey, DepthPlan, FogPlan, FragKey, FragState, StencilPlan};
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use lighting::LightPlan;
@@ -557,8 +557,8 @@ impl Plan {
         }
         let textures_changed = dirty.any(Dirty::TEXTURE | Dirty::TRANSFORM | Dirty::RASTER | Dirty::LIGHTING);
         if textures_changed {
-            self.texture = texturing::TexturePlan::build(state, names, self.tex_base)
-                .map(|t| texturing::TextureRef(Arc::new(t)));
+            self.texture =
+                texturing::TexturePlan::build(state, names, self.tex_base).map(|t| texturing::TextureRef(Arc::new(t)));
             let units = self.texture.as_ref().map_or(0, |t| t.units.len());
             self.slots.live = self.tex_base + units;
             let eye_needed = self.texture.as_ref().is_some_and(|t| t.units.iter().any(|u| u.texgen.is_some()));

@@ -69,7 +69,8 @@ pub fn base_format(internal: u32) -> u32 {
     match internal {
         GL_ALPHA | GL_ALPHA4 | GL_ALPHA8 | GL_ALPHA12 | GL_ALPHA16 => GL_ALPHA,
         1 | GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 | GL_LUMINANCE12 | GL_LUMINANCE16 => GL_LUMINANCE,
-        2 | GL_LUMINANCE_ALPHA
+        2
+        | GL_LUMINANCE_ALPHA
         | GL_LUMINANCE4_ALPHA4
         | GL_LUMINANCE6_ALPHA2
         | GL_LUMINANCE8_ALPHA8

@@ -1492,6 +1492,8 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "gluBuild2DMipmaps", begin: false, call: gluBuild2DMipmaps },
     EntryPoint { name: "gluBuild1DMipmapLevels", begin: false, call: gluBuild1DMipmapLevels },
     EntryPoint { name: "gluBuild2DMipmapLevels", begin: false, call: gluBuild2DMipmapLevels },
+    EntryPoint { name: "gluBuild3DMipmaps", begin: false, call: gluBuild3DMipmaps },
+    EntryPoint { name: "gluBuild3DMipmapLevels", begin: false, call: gluBuild3DMipmapLevels },
     EntryPoint { name: "gluNewQuadric", begin: false, call: gluNewQuadric },
     EntryPoint { name: "gluDeleteQuadric", begin: false, call: gluDeleteQuadric },
     EntryPoint { name: "gluQuadricDrawStyle", begin: false, call: gluQuadricDrawStyle },
@@ -8909,6 +8911,71 @@ pub fn gluBuild2DMipmapLevels(fz: &mut Fuzz) {
         let args = || format!("target={:?}, internalFormat={:?}, width={:?}, height={:?}, format={:?}, r#type={:?}, level={:?}, base={:?}, max={:?}, data={:?}", target, internalFormat, width, height, format, r#type, level, base, max, data.describe());
         let r = fz.call("gluBuild2DMipmapLevels", &args, || unsafe { softgl::ffi::glu::gluBuild2DMipmapLevels(target, internalFormat, width, height, format, r#type, level, base, max, data_ptr) });
         fz.check("gluBuild2DMipmapLevels", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluBuild3DMipmaps(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalFormat: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { glu_image_bytes_3d(width, height, depth, format, r#type) } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !((width as i64) * (height as i64) * (depth as i64) <= 1 << 12) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, internalFormat={:?}, width={:?}, height={:?}, depth={:?}, format={:?}, r#type={:?}, data={:?}", target, internalFormat, width, height, depth, format, r#type, data.describe());
+        let r = fz.call("gluBuild3DMipmaps", &args, || unsafe { softgl::ffi::glu::gluBuild3DMipmaps(target, internalFormat, width, height, depth, format, r#type, data_ptr) });
+        fz.check("gluBuild3DMipmaps", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn gluBuild3DMipmapLevels(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalFormat: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let base: GLint = fz.gl_int();
+        let max: GLint = fz.gl_int();
+        let len_: i128 = { glu_image_bytes_3d(width, height, depth, format, r#type) } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !((width as i64) * (height as i64) * (depth as i64) <= 1 << 12) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, internalFormat={:?}, width={:?}, height={:?}, depth={:?}, format={:?}, r#type={:?}, level={:?}, base={:?}, max={:?}, data={:?}", target, internalFormat, width, height, depth, format, r#type, level, base, max, data.describe());
+        let r = fz.call("gluBuild3DMipmapLevels", &args, || unsafe { softgl::ffi::glu::gluBuild3DMipmapLevels(target, internalFormat, width, height, depth, format, r#type, level, base, max, data_ptr) });
+        fz.check("gluBuild3DMipmapLevels", "data", &data, &args);
         let _ = r;
         return;
     }

@@ -914,3 +914,16 @@ pub fn glu_image_bytes(width: GLsizei, height: GLsizei, format: GLenum, ty: GLen
     };
     softgl::glu::mipmap::image_bytes(width, height, format, ty, &store).map_or(0, |n| n as i128)
 }
+
+/// The mipmap builders' 3D images, as `glu_image_bytes` (with GL_UNPACK_IMAGE_HEIGHT and GL_UNPACK_SKIP_IMAGES).
+pub fn glu_image_bytes_3d(width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, ty: GLenum) -> i128 {
+    let p = softgl::ffi::current_ptr();
+    let s = if p.is_null() {
+        softgl::state::PixelStore::default()
+    } else {
+        // SAFETY (test code): the current context, on this thread, outside any softgl call.
+        unsafe { &(*p).ctx }.state().pixel_store.unpack
+    };
+    let n = softgl::glu::mipmap::image_bytes_3d(width, height, depth, format, ty, &s, s.image_height, s.skip_images);
+    n.map_or(0, |n| n as i128)
+}
