@@ -96,6 +96,8 @@ pub enum Command {
     PolygonStipple(Box<[u32; 32]>),
     PointParameter(u32, [f32; 3]),
     Fog(u32, [f32; 4]),
+    TexEnv(u32, u32, [f32; 4]),
+    TexGen(u32, u32, [f32; 4]),
     Map1(Box<(eval::MapKind, eval::Map1)>),
     Map2(Box<(eval::MapKind, eval::Map2)>),
     MapGrid1(i32, f32, f32),
@@ -182,6 +184,8 @@ impl Command {
             Command::PolygonStipple(..) => false,
             Command::PointParameter(..) => false,
             Command::Fog(..) => false,
+            Command::TexEnv(..) => false,
+            Command::TexGen(..) => false,
             Command::Map1(..) => false,
             Command::Map2(..) => false,
             Command::MapGrid1(..) => false,
@@ -269,6 +273,8 @@ impl Command {
             Command::PolygonStipple(a0) => ctx.polygon_stipple(**a0),
             Command::PointParameter(a0, a1) => ctx.point_parameter(*a0, *a1),
             Command::Fog(a0, a1) => ctx.fog(*a0, *a1),
+            Command::TexEnv(a0, a1, a2) => ctx.tex_env(*a0, *a1, *a2),
+            Command::TexGen(a0, a1, a2) => ctx.tex_gen(*a0, *a1, *a2),
             Command::Map1(a0) => ctx.map1(a0.0, a0.1.clone()),
             Command::Map2(a0) => ctx.map2(a0.0, a0.1.clone()),
             Command::MapGrid1(a0, a1, a2) => ctx.map_grid1(*a0, *a1, *a2),
@@ -371,4 +377,8 @@ pub mod dirty {
     pub const POINT_PARAMETER: Dirty = Dirty::RASTER;
     /// Fog.
     pub const FOG: Dirty = Dirty::RASTER;
+    /// TexEnv.
+    pub const TEX_ENV: Dirty = Dirty::TEXTURE;
+    /// TexGen.
+    pub const TEX_GEN: Dirty = Dirty::TEXTURE;
 }

@@ -4412,6 +4412,114 @@ GLAPI void glFogi(GLenum pname, GLint param);
 GLAPI void glFogiv(GLenum pname, const GLint *params);
 
 /**
+ * glTexEnvf: `target` GL_TEXTURE_ENV (pnames GL_TEXTURE_ENV_MODE, GL_COMBINE_RGB, GL_COMBINE_ALPHA,
+ * GL_SOURCEn_RGB/ALPHA, GL_OPERANDn_RGB/ALPHA (n = 0..2), GL_RGB_SCALE, GL_ALPHA_SCALE: enums as the value
+ * truncated), GL_TEXTURE_FILTER_CONTROL (GL_TEXTURE_LOD_BIAS) or GL_POINT_SPRITE (GL_COORD_REPLACE), for the
+ * active texture unit. Bad target, pname or enum: GL_INVALID_ENUM; a scale other than 1, 2, 4: GL_INVALID_VALUE.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexEnv.xml>.
+ */
+GLAPI
+void glTexEnvf(GLenum target,
+               GLenum pname,
+               GLfloat param);
+
+/**
+ * glTexEnvfv: as glTexEnvf; `params` holds 4 values for GL_TEXTURE_ENV_COLOR (clamped to [0, 1]), 1 otherwise.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexEnv.xml>.
+ */
+GLAPI
+void glTexEnvfv(GLenum target,
+                GLenum pname,
+                const GLfloat *params);
+
+/**
+ * glTexEnvi: as glTexEnvf with the value converted to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexEnv.xml>.
+ */
+GLAPI void glTexEnvi(GLenum target, GLenum pname, GLint param);
+
+/**
+ * glTexEnviv: as glTexEnvfv; the colour maps (2c+1)/(2³²−1), other values convert directly.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexEnv.xml>.
+ */
+GLAPI void glTexEnviv(GLenum target, GLenum pname, const GLint *params);
+
+/**
+ * glGetTexEnvfv: `params` must have room for 4 values (GL_TEXTURE_ENV_COLOR, clamped) or 1.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexEnv.xml>.
+ */
+GLAPI void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
+
+/**
+ * glGetTexEnviv: the colour maps [0, 1] onto [0, 2³¹ − 1] (truncated), the LOD bias truncates.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexEnv.xml>.
+ */
+GLAPI void glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
+
+/**
+ * glTexGeni: `coord` GL_S, GL_T, GL_R or GL_Q of the active unit; `pname` GL_TEXTURE_GEN_MODE (GL_OBJECT_LINEAR,
+ * GL_EYE_LINEAR, GL_SPHERE_MAP for S and T, GL_REFLECTION_MAP and GL_NORMAL_MAP for S, T, R; others
+ * GL_INVALID_ENUM). The plane pnames take vectors (glTexGen*v).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+ */
+GLAPI
+void glTexGeni(GLenum coord,
+               GLenum pname,
+               GLint param);
+
+/**
+ * glTexGenf: as glTexGeni.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+ */
+GLAPI void glTexGenf(GLenum coord, GLenum pname, GLfloat param);
+
+/**
+ * glTexGend: as glTexGeni, the value converted to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+ */
+GLAPI void glTexGend(GLenum coord, GLenum pname, GLdouble param);
+
+/**
+ * glTexGenfv: `params` holds 1 value for GL_TEXTURE_GEN_MODE, 4 for GL_OBJECT_PLANE and GL_EYE_PLANE (the eye
+ * plane is stored times the inverse of the current modelview).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+ */
+GLAPI
+void glTexGenfv(GLenum coord,
+                GLenum pname,
+                const GLfloat *params);
+
+/**
+ * glTexGeniv: as glTexGenfv with the values converted to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+ */
+GLAPI void glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
+
+/**
+ * glTexGendv: as glTexGenfv with the values converted to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+ */
+GLAPI void glTexGendv(GLenum coord, GLenum pname, const GLdouble *params);
+
+/**
+ * glGetTexGenfv: `params` must have room for 4 values (planes) or 1 (the mode).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexGen.xml>.
+ */
+GLAPI void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
+
+/**
+ * glGetTexGeniv: planes truncated to integers (a C cast).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexGen.xml>.
+ */
+GLAPI void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
+
+/**
+ * glGetTexGendv: as glGetTexGenfv, in double.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexGen.xml>.
+ */
+GLAPI void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
+
+/**
  * glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as
  * in Mesa) on the attribute stack, GL_MAX_ATTRIB_STACK_DEPTH (16) deep: GL_STACK_OVERFLOW when it is full.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushAttrib.xml>.

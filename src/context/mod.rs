@@ -13,6 +13,7 @@ mod framebuffer;
 mod lighting;
 pub mod lists;
 mod raster;
+mod texenv;
 mod transform;
 
 use crate::config::planes_for;

@@ -2692,6 +2692,139 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     submit::<false>(|| Ok(Command::Fog(pname, unsafe { fog_values(pname, params, int_param(pname == GL_FOG_COLOR)) }?)), |ctx| { let a0: &u32 = &(pname); let a1: &[f32; 4] = &(unsafe { fog_values(pname, params, int_param(pname == GL_FOG_COLOR)) }?); ctx.fog(*a0, *a1) })
 }
 
+// ----- texture environment and coordinate generation (GL 1.5 §3.8.13, §2.11.4) -------------------------------------
+
+/// glTexEnvf: `target` GL_TEXTURE_ENV (pnames GL_TEXTURE_ENV_MODE, GL_COMBINE_RGB, GL_COMBINE_ALPHA,
+/// GL_SOURCEn_RGB/ALPHA, GL_OPERANDn_RGB/ALPHA (n = 0..2), GL_RGB_SCALE, GL_ALPHA_SCALE: enums as the value
+/// truncated), GL_TEXTURE_FILTER_CONTROL (GL_TEXTURE_LOD_BIAS) or GL_POINT_SPRITE (GL_COORD_REPLACE), for the
+/// active texture unit. Bad target, pname or enum: GL_INVALID_ENUM; a scale other than 1, 2, 4: GL_INVALID_VALUE.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexEnv.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
+    submit::<false>(|| Ok(Command::TexEnv(target, pname, [param, 0.0, 0.0, 0.0])), |ctx| { let a0: &u32 = &(target); let a1: &u32 = &(pname); let a2: &[f32; 4] = &([param, 0.0, 0.0, 0.0]); ctx.tex_env(*a0, *a1, *a2) })
+}
+
+/// glTexEnvfv: as glTexEnvf; `params` holds 4 values for GL_TEXTURE_ENV_COLOR (clamped to [0, 1]), 1 otherwise.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexEnv.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    submit::<false>(|| Ok(Command::TexEnv(target, pname, unsafe { if pname == GL_TEXTURE_ENV_COLOR { read_array::<GLfloat, 4>(params)? } else { let [x] = read_array::<GLfloat, 1>(params)?; [x, 0.0, 0.0, 0.0] } })), |ctx| { let a0: &u32 = &(target); let a1: &u32 = &(pname); let a2: &[f32; 4] = &(unsafe { if pname == GL_TEXTURE_ENV_COLOR { read_array::<GLfloat, 4>(params)? } else { let [x] = read_array::<GLfloat, 1>(params)?; [x, 0.0, 0.0, 0.0] } }); ctx.tex_env(*a0, *a1, *a2) })
+}
+
+/// glTexEnvi: as glTexEnvf with the value converted to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexEnv.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
+    submit::<false>(|| Ok(Command::TexEnv(target, pname, [param as f32, 0.0, 0.0, 0.0])), |ctx| { let a0: &u32 = &(target); let a1: &u32 = &(pname); let a2: &[f32; 4] = &([param as f32, 0.0, 0.0, 0.0]); ctx.tex_env(*a0, *a1, *a2) })
+}
+
+/// glTexEnviv: as glTexEnvfv; the colour maps (2c+1)/(2³²−1), other values convert directly.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexEnv.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) {
+    submit::<false>(|| Ok(Command::TexEnv(target, pname, unsafe { let f = int_param(true); if pname == GL_TEXTURE_ENV_COLOR { read_array::<GLint, 4>(params)?.map(|x| f(x, 4)) } else { let [x] = read_array::<GLint, 1>(params)?; [x as f32, 0.0, 0.0, 0.0] } })), |ctx| { let a0: &u32 = &(target); let a1: &u32 = &(pname); let a2: &[f32; 4] = &(unsafe { let f = int_param(true); if pname == GL_TEXTURE_ENV_COLOR { read_array::<GLint, 4>(params)?.map(|x| f(x, 4)) } else { let [x] = read_array::<GLint, 1>(params)?; [x as f32, 0.0, 0.0, 0.0] } }); ctx.tex_env(*a0, *a1, *a2) })
+}
+
+/// glGetTexEnvfv: `params` must have room for 4 values (GL_TEXTURE_ENV_COLOR, clamped) or 1.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexEnv.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    cmd(|c| {
+        let v = c.get_tex_env(target, pname)?;
+        // SAFETY: the caller provides room for the value or null.
+        unsafe { write_values(params, v.floats()) }
+    })
+}
+
+/// glGetTexEnviv: the colour maps [0, 1] onto [0, 2³¹ − 1] (truncated), the LOD bias truncates.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexEnv.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    cmd(|c| {
+        let v = c.get_tex_env(target, pname)?;
+        // SAFETY: the caller provides room for the value or null.
+        unsafe { write_values(params, v.integers()) }
+    })
+}
+
+/// glTexGeni: `coord` GL_S, GL_T, GL_R or GL_Q of the active unit; `pname` GL_TEXTURE_GEN_MODE (GL_OBJECT_LINEAR,
+/// GL_EYE_LINEAR, GL_SPHERE_MAP for S and T, GL_REFLECTION_MAP and GL_NORMAL_MAP for S, T, R; others
+/// GL_INVALID_ENUM). The plane pnames take vectors (glTexGen*v).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGeni(coord: GLenum, pname: GLenum, param: GLint) {
+    submit::<false>(|| Ok(Command::TexGen(coord, pname, [param as f32, 0.0, 0.0, 0.0])), |ctx| { let a0: &u32 = &(coord); let a1: &u32 = &(pname); let a2: &[f32; 4] = &([param as f32, 0.0, 0.0, 0.0]); ctx.tex_gen(*a0, *a1, *a2) })
+}
+
+/// glTexGenf: as glTexGeni.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGenf(coord: GLenum, pname: GLenum, param: GLfloat) {
+    submit::<false>(|| Ok(Command::TexGen(coord, pname, [param, 0.0, 0.0, 0.0])), |ctx| { let a0: &u32 = &(coord); let a1: &u32 = &(pname); let a2: &[f32; 4] = &([param, 0.0, 0.0, 0.0]); ctx.tex_gen(*a0, *a1, *a2) })
+}
+
+/// glTexGend: as glTexGeni, the value converted to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
+    submit::<false>(|| Ok(Command::TexGen(coord, pname, [param as f32, 0.0, 0.0, 0.0])), |ctx| { let a0: &u32 = &(coord); let a1: &u32 = &(pname); let a2: &[f32; 4] = &([param as f32, 0.0, 0.0, 0.0]); ctx.tex_gen(*a0, *a1, *a2) })
+}
+
+/// glTexGenfv: `params` holds 1 value for GL_TEXTURE_GEN_MODE, 4 for GL_OBJECT_PLANE and GL_EYE_PLANE (the eye
+/// plane is stored times the inverse of the current modelview).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexGenfv(coord: GLenum, pname: GLenum, params: *const GLfloat) {
+    submit::<false>(|| Ok(Command::TexGen(coord, pname, unsafe { if pname == GL_TEXTURE_GEN_MODE { let [x] = read_array::<GLfloat, 1>(params)?; [x, 0.0, 0.0, 0.0] } else { read_array::<GLfloat, 4>(params)? } })), |ctx| { let a0: &u32 = &(coord); let a1: &u32 = &(pname); let a2: &[f32; 4] = &(unsafe { if pname == GL_TEXTURE_GEN_MODE { let [x] = read_array::<GLfloat, 1>(params)?; [x, 0.0, 0.0, 0.0] } else { read_array::<GLfloat, 4>(params)? } }); ctx.tex_gen(*a0, *a1, *a2) })
+}
+
+/// glTexGeniv: as glTexGenfv with the values converted to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexGeniv(coord: GLenum, pname: GLenum, params: *const GLint) {
+    submit::<false>(|| Ok(Command::TexGen(coord, pname, unsafe { if pname == GL_TEXTURE_GEN_MODE { let [x] = read_array::<GLint, 1>(params)?; [x as f32, 0.0, 0.0, 0.0] } else { read_array::<GLint, 4>(params)?.map(|x| x as f32) } })), |ctx| { let a0: &u32 = &(coord); let a1: &u32 = &(pname); let a2: &[f32; 4] = &(unsafe { if pname == GL_TEXTURE_GEN_MODE { let [x] = read_array::<GLint, 1>(params)?; [x as f32, 0.0, 0.0, 0.0] } else { read_array::<GLint, 4>(params)?.map(|x| x as f32) } }); ctx.tex_gen(*a0, *a1, *a2) })
+}
+
+/// glTexGendv: as glTexGenfv with the values converted to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexGen.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const GLdouble) {
+    submit::<false>(|| Ok(Command::TexGen(coord, pname, unsafe { if pname == GL_TEXTURE_GEN_MODE { let [x] = read_array::<GLdouble, 1>(params)?; [x as f32, 0.0, 0.0, 0.0] } else { read_array::<GLdouble, 4>(params)?.map(|x| x as f32) } })), |ctx| { let a0: &u32 = &(coord); let a1: &u32 = &(pname); let a2: &[f32; 4] = &(unsafe { if pname == GL_TEXTURE_GEN_MODE { let [x] = read_array::<GLdouble, 1>(params)?; [x as f32, 0.0, 0.0, 0.0] } else { read_array::<GLdouble, 4>(params)?.map(|x| x as f32) } }); ctx.tex_gen(*a0, *a1, *a2) })
+}
+
+/// glGetTexGenfv: `params` must have room for 4 values (planes) or 1 (the mode).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexGen.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexGenfv(coord: GLenum, pname: GLenum, params: *mut GLfloat) {
+    cmd(|c| {
+        let v = c.get_tex_gen(coord, pname)?;
+        // SAFETY: the caller provides room for the value or null.
+        unsafe { write_values(params, v.floats()) }
+    })
+}
+
+/// glGetTexGeniv: planes truncated to integers (a C cast).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexGen.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint) {
+    cmd(|c| {
+        let v = c.get_tex_gen(coord, pname)?;
+        // SAFETY: the caller provides room for the value or null.
+        unsafe { write_values(params, v.integers()) }
+    })
+}
+
+/// glGetTexGendv: as glGetTexGenfv, in double.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetTexGen.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mut GLdouble) {
+    cmd(|c| {
+        let v = c.get_tex_gen(coord, pname)?;
+        // SAFETY: the caller provides room for the value or null.
+        unsafe { write_values(params, v.doubles()) }
+    })
+}
+
 // ----- attribute stacks (GL 1.5 §6.1.14) ---------------------------------------------------------------------------
 
 /// glPushAttrib: saves the attribute groups named by `mask` (GL_ALL_ATTRIB_BITS for all; any mask is accepted, as

@@ -1330,6 +1330,21 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glFogfv", begin: false, call: glFogfv },
     EntryPoint { name: "glFogi", begin: false, call: glFogi },
     EntryPoint { name: "glFogiv", begin: false, call: glFogiv },
+    EntryPoint { name: "glTexEnvf", begin: false, call: glTexEnvf },
+    EntryPoint { name: "glTexEnvfv", begin: false, call: glTexEnvfv },
+    EntryPoint { name: "glTexEnvi", begin: false, call: glTexEnvi },
+    EntryPoint { name: "glTexEnviv", begin: false, call: glTexEnviv },
+    EntryPoint { name: "glGetTexEnvfv", begin: false, call: glGetTexEnvfv },
+    EntryPoint { name: "glGetTexEnviv", begin: false, call: glGetTexEnviv },
+    EntryPoint { name: "glTexGeni", begin: false, call: glTexGeni },
+    EntryPoint { name: "glTexGenf", begin: false, call: glTexGenf },
+    EntryPoint { name: "glTexGend", begin: false, call: glTexGend },
+    EntryPoint { name: "glTexGenfv", begin: false, call: glTexGenfv },
+    EntryPoint { name: "glTexGeniv", begin: false, call: glTexGeniv },
+    EntryPoint { name: "glTexGendv", begin: false, call: glTexGendv },
+    EntryPoint { name: "glGetTexGenfv", begin: false, call: glGetTexGenfv },
+    EntryPoint { name: "glGetTexGeniv", begin: false, call: glGetTexGeniv },
+    EntryPoint { name: "glGetTexGendv", begin: false, call: glGetTexGendv },
     EntryPoint { name: "glPushAttrib", begin: false, call: glPushAttrib },
     EntryPoint { name: "glPopAttrib", begin: false, call: glPopAttrib },
     EntryPoint { name: "glPushClientAttrib", begin: false, call: glPushClientAttrib },
@@ -6036,6 +6051,261 @@ pub fn glFogiv(fz: &mut Fuzz) {
         let args = || format!("pname={:?}, params={:?}", pname, params.describe());
         let r = fz.call("glFogiv", &args, || unsafe { softgl::ffi::gl::glFogiv(pname, params_ptr) });
         fz.check("glFogiv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexEnvf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let param: GLfloat = fz.gl_float();
+        let args = || format!("target={:?}, pname={:?}, param={:?}", target, pname, param);
+        let r = fz.call("glTexEnvf", &args, || unsafe { softgl::ffi::gl::glTexEnvf(target, pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexEnvfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glTexEnvfv", &args, || unsafe { softgl::ffi::gl::glTexEnvfv(target, pname, params_ptr) });
+        fz.check("glTexEnvfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexEnvi(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let param: GLint = fz.gl_int();
+        let args = || format!("target={:?}, pname={:?}, param={:?}", target, pname, param);
+        let r = fz.call("glTexEnvi", &args, || unsafe { softgl::ffi::gl::glTexEnvi(target, pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexEnviv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glTexEnviv", &args, || unsafe { softgl::ffi::gl::glTexEnviv(target, pname, params_ptr) });
+        fz.check("glTexEnviv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetTexEnvfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLfloat;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetTexEnvfv", &args, || unsafe { softgl::ffi::gl::glGetTexEnvfv(target, pname, params_ptr) });
+        fz.check("glGetTexEnvfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetTexEnviv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetTexEnviv", &args, || unsafe { softgl::ffi::gl::glGetTexEnviv(target, pname, params_ptr) });
+        fz.check("glGetTexEnviv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexGeni(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let param: GLint = fz.gl_int();
+        let args = || format!("coord={:?}, pname={:?}, param={:?}", coord, pname, param);
+        let r = fz.call("glTexGeni", &args, || unsafe { softgl::ffi::gl::glTexGeni(coord, pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexGenf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let param: GLfloat = fz.gl_float();
+        let args = || format!("coord={:?}, pname={:?}, param={:?}", coord, pname, param);
+        let r = fz.call("glTexGenf", &args, || unsafe { softgl::ffi::gl::glTexGenf(coord, pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexGend(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let param: GLdouble = fz.gl_double();
+        let args = || format!("coord={:?}, pname={:?}, param={:?}", coord, pname, param);
+        let r = fz.call("glTexGend", &args, || unsafe { softgl::ffi::gl::glTexGend(coord, pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexGenfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLfloat;
+        let args = || format!("coord={:?}, pname={:?}, params={:?}", coord, pname, params.describe());
+        let r = fz.call("glTexGenfv", &args, || unsafe { softgl::ffi::gl::glTexGenfv(coord, pname, params_ptr) });
+        fz.check("glTexGenfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexGeniv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLint;
+        let args = || format!("coord={:?}, pname={:?}, params={:?}", coord, pname, params.describe());
+        let r = fz.call("glTexGeniv", &args, || unsafe { softgl::ffi::gl::glTexGeniv(coord, pname, params_ptr) });
+        fz.check("glTexGeniv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexGendv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLdouble;
+        let args = || format!("coord={:?}, pname={:?}, params={:?}", coord, pname, params.describe());
+        let r = fz.call("glTexGendv", &args, || unsafe { softgl::ffi::gl::glTexGendv(coord, pname, params_ptr) });
+        fz.check("glTexGendv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetTexGenfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLfloat;
+        let args = || format!("coord={:?}, pname={:?}, params={:?}", coord, pname, params.describe());
+        let r = fz.call("glGetTexGenfv", &args, || unsafe { softgl::ffi::gl::glGetTexGenfv(coord, pname, params_ptr) });
+        fz.check("glGetTexGenfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetTexGeniv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("coord={:?}, pname={:?}, params={:?}", coord, pname, params.describe());
+        let r = fz.call("glGetTexGeniv", &args, || unsafe { softgl::ffi::gl::glGetTexGeniv(coord, pname, params_ptr) });
+        fz.check("glGetTexGeniv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetTexGendv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let coord: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLdouble;
+        let args = || format!("coord={:?}, pname={:?}, params={:?}", coord, pname, params.describe());
+        let r = fz.call("glGetTexGendv", &args, || unsafe { softgl::ffi::gl::glGetTexGendv(coord, pname, params_ptr) });
+        fz.check("glGetTexGendv", "params", &params, &args);
         let _ = r;
         return;
     }
