@@ -104,6 +104,8 @@ pub enum Command {
     CopyTexImage(crate::context::texture::CopyTexArgs),
     CopyTexSubImage(crate::context::texture::CopyTexArgs),
     PrioritizeTextures(Box<[(u32, f32)]>),
+    TexEnv(u32, u32, [f32; 4]),
+    TexGen(u32, u32, [f32; 4]),
     Map1(Box<(eval::MapKind, eval::Map1)>),
     Map2(Box<(eval::MapKind, eval::Map2)>),
     MapGrid1(i32, f32, f32),
@@ -198,6 +200,8 @@ impl Command {
             Command::CopyTexImage(..) => false,
             Command::CopyTexSubImage(..) => false,
             Command::PrioritizeTextures(..) => false,
+            Command::TexEnv(..) => false,
+            Command::TexGen(..) => false,
             Command::Map1(..) => false,
             Command::Map2(..) => false,
             Command::MapGrid1(..) => false,
@@ -293,6 +297,8 @@ impl Command {
             Command::CopyTexImage(a0) => ctx.copy_tex_image(a0),
             Command::CopyTexSubImage(a0) => ctx.copy_tex_sub_image(a0),
             Command::PrioritizeTextures(a0) => ctx.prioritize_textures(a0),
+            Command::TexEnv(a0, a1, a2) => ctx.tex_env(*a0, *a1, *a2),
+            Command::TexGen(a0, a1, a2) => ctx.tex_gen(*a0, *a1, *a2),
             Command::Map1(a0) => ctx.map1(a0.0, a0.1.clone()),
             Command::Map2(a0) => ctx.map2(a0.0, a0.1.clone()),
             Command::MapGrid1(a0, a1, a2) => ctx.map_grid1(*a0, *a1, *a2),
@@ -409,4 +415,8 @@ pub mod dirty {
     pub const COPY_TEX_SUB_IMAGE: Dirty = Dirty::TEXTURE;
     /// PrioritizeTextures.
     pub const PRIORITIZE_TEXTURES: Dirty = Dirty::TEXTURE;
+    /// TexEnv.
+    pub const TEX_ENV: Dirty = Dirty::TEXTURE;
+    /// TexGen.
+    pub const TEX_GEN: Dirty = Dirty::TEXTURE;
 }

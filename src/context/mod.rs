@@ -14,6 +14,7 @@ mod lighting;
 pub mod lists;
 mod raster;
 pub mod texture;
+mod texenv;
 mod transform;
 mod units;
 
