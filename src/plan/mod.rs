@@ -528,7 +528,10 @@ impl Plan {
             self.fog = state.fog.enabled.then(|| fog_source(state));
             let fog = self.fog.is_some();
             self.slots = Slots::new(self.secondary, self.two_side, fog, self.phong, attenuated);
-            self.tex_base = self.slots.live;
+            // The lighting stage writes the front and back colours whether or not they are live: texture
+            // coordinates go past them.
+            self.tex_base =
+                if lighting.is_some() { self.slots.live.max(slots::BACK_SPEC + 1) } else { self.slots.live };
             self.ccw_is_front = state.polygon.front_face == FrontFace::CounterClockwise;
             self.polygon_mode = state.polygon.polygon_mode;
             self.flat = state.lighting.shade_model == ShadeModel::Flat;
