@@ -12,8 +12,10 @@
 //!    the target's coordinates (t for 1D, r for 2D) times the same reciprocal, then clamped to [0, 1].
 //! 2. Cube maps (`lp_build_cube_lookup`): per pixel, the major axis (z if |r| ≥ max(|s|, |t|), else x if
 //!    |s| > |t|, else y), the face, and face coordinates sc · |0.5 / ma| + 0.5. When a LOD is needed the scale is
-//!    |0.5 · (1 / ma)| and the derivatives of the face coordinates come from the quad's differences by the
-//!    quotient rule; the quad's LOD is its top-left pixel's. s and t wrap CLAMP_TO_EDGE whatever was set.
+//!    |0.5 · (1 / ma)| and the derivatives of the face coordinates come from the quad's differences (each pixel's
+//!    own row and column) by the quotient rule. With a mipmap filter the LOD is per pixel (measured: the two rows
+//!    of a quad get different levels), otherwise the top-left pixel's. s and t wrap CLAMP_TO_EDGE whatever was
+//!    set.
 //! 3. The LOD, once per quad, only when the filters differ or a mipmap filter is set (`lp_build_lod_selector`):
 //!    ρ² = max((ds/dx·w)² + (dt/dx·h)² [+ (dr/dx·d)²], the same in y) from the top-right − top-left and bottom-left −
 //!    top-left differences (1D: ρ = max(|ds/dx|, |ds/dy|)·w, squared afterwards); λ = ½·fastlog2(ρ²), where
@@ -43,8 +45,14 @@
 //! scaled coordinate is exactly k + ½ and the border for GL_CLAMP at exactly 0; here each quad uses its own
 //! filter. That needs the other quad, which `sample_quad` does not see.
 //!
-//! Cost: one call is a few hundred nanoseconds for bilinear RGBA8 (four pixels, four texels each; no allocation,
-//! no division but the projection's reciprocal).
+//! Measured against OSMesa by `tests/sample_llvmpipe.rs` (69 cases: every filter and wrap mode, npot sizes,
+//! minified chains, projective LOD, bias, LOD and level clamps, 1D, 3D, cube maps, the 8-bit formats' border
+//! colours, depth comparison and modes): every pixel equal.
+//!
+//! Cost (`cost_per_quad` in that test, on a loaded 2-core machine): roughly 0.5 µs a quad for NEAREST, 1 µs
+//! for bilinear and 2 µs for trilinear on the 8-bit path, twice that on the float path; no allocation. The
+//! fused multiply-add is a library call without the `fma` target feature, and each texel fetch matches the
+//! storage; a fragment kernel specialised per sampler key is the place to make this fast.
 
 use crate::plan::texture::{DepthMode, Filter, Level, MipFilter, Sampler, Wrap, max_sse, min_sse};
 use crate::state::texture::Texels;
@@ -60,26 +68,46 @@ fn cvtt(x: f32) -> i32 {
     if (-2147483648.0..2147483648.0).contains(&x) { x as i32 } else { i32::MIN }
 }
 
+/// `f32::floor` without the library call the baseline x86-64 target makes of it (no SSE4.1 `roundps`): the
+/// same value for every input, signed zeros and NaN included.
+#[inline]
+fn floor(x: f32) -> f32 {
+    if x.abs() < 8388608.0 {
+        let t = (x as i32) as f32;
+        let f = if t > x { t - 1.0 } else { t };
+        f.copysign(x)
+    } else {
+        x
+    }
+}
+
+/// Rounding to nearest-even (the sign of a zero result may differ from `round_ties_even`; every use here
+/// converts or subtracts it, where that cannot show).
+#[inline]
+fn round_even(x: f32) -> f32 {
+    if x.abs() < 4194304.0 { (x + 12582912.0) - 12582912.0 } else { x.round_ties_even() }
+}
+
 /// x86's cvtps2dq under the default rounding: nearest-even, NaN and out-of-range i32::MIN.
 #[inline]
 fn cvt_round(x: f32) -> i32 {
-    cvtt(x.round_ties_even())
+    cvtt(round_even(x))
 }
 
 #[inline]
 fn ifloor(x: f32) -> i32 {
-    cvtt(x.floor())
+    cvtt(floor(x))
 }
 
 #[inline]
 fn ifloor_fract(x: f32) -> (i32, f32) {
-    let f = x.floor();
+    let f = floor(x);
     (cvtt(f), x - f)
 }
 
 #[inline]
 fn fract(x: f32) -> f32 {
-    x - x.floor()
+    x - floor(x)
 }
 
 #[inline]
@@ -115,7 +143,7 @@ fn lerp8x4(w: i32, a: [u8; 4], b: [u8; 4]) -> [u8; 4] {
 #[inline]
 fn mirror(c: f32) -> f32 {
     let h = c * 0.5;
-    let f = h - h.round_ties_even();
+    let f = h - round_even(h);
     max_sse((f + f).abs(), 0.0)
 }
 
@@ -436,9 +464,10 @@ impl Sampler {
         }
     }
 
-    /// Face selection and face coordinates for a cube map; the quad's ρ² from its top-left pixel when `derivs`.
-    fn cube(&self, pc: &[[f32; 3]; 4], px: &mut [Pixel; 4], derivs: bool) -> f32 {
-        let mut rho = 0.0;
+    /// Face selection and face coordinates for a cube map; with `derivs`, each pixel's ρ² (llvmpipe takes a LOD
+    /// per pixel for cube maps: derivatives along its row and column of the quad, through its own face).
+    fn cube(&self, pc: &[[f32; 3]; 4], px: &mut [Pixel; 4], derivs: bool) -> [f32; 4] {
+        let mut rho = [0.0; 4];
         for (i, p) in px.iter_mut().enumerate() {
             let [s, t, r] = pc[i];
             let (as_, at, ar) = (s.abs(), t.abs(), r.abs());
@@ -463,23 +492,24 @@ impl Sampler {
             let scale = if derivs {
                 let ima = 1.0 / ma;
                 let imahalf = 0.5 * ima;
-                if i == 0 {
-                    let ddx = [pc[1][0] - pc[0][0], pc[1][1] - pc[0][1], pc[1][2] - pc[0][2]];
-                    let ddy = [pc[2][0] - pc[0][0], pc[2][1] - pc[0][1], pc[2][2] - pc[0][2]];
-                    let (sdx, tdx) = minor(ddx);
-                    let (sdy, tdy) = minor(ddy);
-                    let madx = ddx[axis] * ima;
-                    let mady = ddy[axis] * ima;
-                    let dsdx = (sdx - madx * sc) * imahalf;
-                    let dtdx = (tdx - madx * tc) * imahalf;
-                    let dsdy = (sdy - mady * sc) * imahalf;
-                    let dtdy = (tdy - mady * tc) * imahalf;
-                    let (w, h) = (self.levels[0].size_f[0], self.levels[0].size_f[1]);
-                    let sq = |v: f32| v * v;
-                    let rx = sq(w * dsdx) + sq(h * dtdx);
-                    let ry = sq(w * dsdy) + sq(h * dtdy);
-                    rho = max_sse(rx, ry);
-                }
+                // lp_build_ddx: right − left in the pixel's row; lp_build_ddy: bottom − top in its column.
+                let (l, rt) = if i < 2 { (0, 1) } else { (2, 3) };
+                let (tp, b) = if i % 2 == 0 { (0, 2) } else { (1, 3) };
+                let d = |a: usize, b: usize| [pc[b][0] - pc[a][0], pc[b][1] - pc[a][1], pc[b][2] - pc[a][2]];
+                let (ddx, ddy) = (d(l, rt), d(tp, b));
+                let (sdx, tdx) = minor(ddx);
+                let (sdy, tdy) = minor(ddy);
+                let madx = ddx[axis] * ima;
+                let mady = ddy[axis] * ima;
+                let dsdx = (sdx - madx * sc) * imahalf;
+                let dtdx = (tdx - madx * tc) * imahalf;
+                let dsdy = (sdy - mady * sc) * imahalf;
+                let dtdy = (tdy - mady * tc) * imahalf;
+                let (w, h) = (self.levels[0].size_f[0], self.levels[0].size_f[1]);
+                let sq = |v: f32| v * v;
+                let rx = sq(w * dsdx) + sq(h * dtdx);
+                let ry = sq(w * dsdy) + sq(h * dtdy);
+                rho[i] = max_sse(rx, ry);
                 imahalf.abs()
             } else {
                 let a = ma.abs();
@@ -538,43 +568,55 @@ pub fn sample_quad(s: &Sampler, coords: &[[f32; 4]; 4], out: &mut [[f32; 4]; 4])
         px[i].reference = max_sse(min_sse(coords[i][cmp] * inv, 1.0), 0.0);
     }
     let needs_lod = s.needs_lod();
-    let (minified, ipart, fpart) = if s.cube {
+    let mut lods = [(false, 0, 0.0); 4];
+    if s.cube {
         let derivs = needs_lod && !s.min_max_lod_equal;
         let rho = s.cube(&pc, &mut px, derivs);
-        if needs_lod { s.lod(rho, true) } else { (false, 0, 0.0) }
+        if needs_lod {
+            // Cube maps: one LOD per pixel (with a mipmap filter llvmpipe samples per-element levels).
+            for (l, r) in lods.iter_mut().zip(rho) {
+                *l = s.lod(r, true);
+            }
+            if s.mip_filter == MipFilter::None {
+                lods = [lods[0]; 4];
+            }
+        }
     } else if needs_lod {
-        s.lod(s.rho(&pc), s.dims > 1)
-    } else {
-        (false, 0, 0.0)
-    };
-    let (filter, mip) = if s.min_filter == s.mag_filter || minified {
-        (s.min_filter, s.mip_filter)
-    } else {
-        (s.mag_filter, MipFilter::None)
-    };
-    let (l0, l1, f) = s.levels_for(ipart, fpart);
-    let (l0, l1, f) =
-        if mip == MipFilter::None && s.mip_filter != MipFilter::None { (l0, l0, 0.0) } else { (l0, l1, f) };
-    let level0 = &s.levels[l0.min(s.levels.len() - 1)];
-    let level1 = &s.levels[l1.min(s.levels.len() - 1)];
-    let blend = mip == MipFilter::Linear && f > 0.0;
-    if s.aos {
-        let w8 = cvtt(f * 256.0);
-        for (o, p) in out.iter_mut().zip(&px) {
+        lods = [s.lod(s.rho(&pc), s.dims > 1); 4];
+    }
+    for ((o, p), &(minified, ipart, fpart)) in out.iter_mut().zip(&px).zip(&lods) {
+        *o = s.sample_pixel(p, minified, ipart, fpart);
+    }
+}
+
+impl Sampler {
+    /// One pixel, given its (quad's) LOD.
+    #[inline]
+    fn sample_pixel(&self, p: &Pixel, minified: bool, ipart: i32, fpart: f32) -> [f32; 4] {
+        let s = self;
+        let (filter, mip) = if s.min_filter == s.mag_filter || minified {
+            (s.min_filter, s.mip_filter)
+        } else {
+            (s.mag_filter, MipFilter::None)
+        };
+        let (l0, l1, f) = s.levels_for(ipart, fpart);
+        let (l0, l1, f) = if mip == MipFilter::None { (l0, l0, 0.0) } else { (l0, l1, f) };
+        let level0 = &s.levels[l0.min(s.levels.len() - 1)];
+        let level1 = &s.levels[l1.min(s.levels.len() - 1)];
+        let blend = mip == MipFilter::Linear && f > 0.0;
+        if s.aos {
+            let w8 = cvtt(f * 256.0);
             let mut c = s.filter_aos(filter, level0, p);
             if blend && w8 > 0 {
                 c = lerp8x4(w8, c, s.filter_aos(filter, level1, p));
             }
-            *o = c.map(|v| v as f32 * INV_255);
+            return c.map(|v| v as f32 * INV_255);
         }
-        return;
-    }
-    for (o, p) in out.iter_mut().zip(&px) {
         let mut c = s.filter_soa(filter, level0, p);
         if blend {
             c = lerp4(f, c, s.filter_soa(filter, level1, p));
         }
-        *o = if s.depth { s.depth_swizzle(c[0]) } else { c };
+        if s.depth { s.depth_swizzle(c[0]) } else { c }
     }
 }
 
@@ -631,6 +673,23 @@ mod tests {
         assert_eq!(lerp8(0, 7, 200), 7);
         assert_eq!(lerp8(255, 0, 255), 254); // never reaches the second value
         assert_eq!(lerp8(1, 0, 255), 1);
+    }
+
+    #[test]
+    fn floor_and_rounding_without_library_calls() {
+        let mut rng = 0x1234_5678u32;
+        let special =
+            [0.0, -0.0, 0.5, -0.5, 1.5, 2.5, -2.5, 8388607.5, -8388607.5, 4194303.5, 1e20, -1e20, f32::MIN_POSITIVE];
+        for i in 0..200_000 {
+            rng = rng.wrapping_mul(1664525).wrapping_add(1013904223);
+            let x = if i < special.len() { special[i] } else { f32::from_bits(rng) };
+            if x.is_nan() {
+                assert!(floor(x).is_nan() && round_even(x).is_nan());
+                continue;
+            }
+            assert_eq!(floor(x).to_bits(), x.floor().to_bits(), "floor({x:e})");
+            assert_eq!(round_even(x), x.round_ties_even(), "round({x:e})");
+        }
     }
 
     #[test]
