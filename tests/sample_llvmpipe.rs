@@ -112,7 +112,7 @@ impl Case {
     }
 
     fn line(&self) -> String {
-        let mut v: Vec<String> = vec![
+        let mut v: Vec<String> = [
             self.target,
             self.fmt,
             self.size[0],
