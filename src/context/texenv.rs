@@ -195,7 +195,9 @@ impl<C: ColorStorage> Context<C> {
                 GL_TEXTURE_FILTER_CONTROL if pname == GL_TEXTURE_LOD_BIAS => {
                     return Ok(TexValue::one(unit.lod_bias as f64));
                 }
-                GL_POINT_SPRITE if pname == GL_COORD_REPLACE => return Ok(TexValue::one(env.coord_replace as u8 as f64)),
+                GL_POINT_SPRITE if pname == GL_COORD_REPLACE => {
+                    return Ok(TexValue::one(env.coord_replace as u8 as f64));
+                }
                 _ => return Err(GlError::InvalidEnum),
             }
             let e = |v: u32| Ok(TexValue::one(v as f64));
