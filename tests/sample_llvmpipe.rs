@@ -192,6 +192,7 @@ impl Case {
                     internal_format: ifmt,
                     format,
                     texels,
+                    depth32: Vec::new(),
                 }));
             }
         }

@@ -13,8 +13,8 @@ mod framebuffer;
 mod lighting;
 pub mod lists;
 mod raster;
-pub mod texture;
 mod texenv;
+pub mod texture;
 mod transform;
 mod units;
 

@@ -13,7 +13,7 @@ use crate::enums::*;
 use crate::pipeline::texenv::EnvStage;
 use crate::pipeline::texgen::TexGenPlan;
 use crate::state::State;
-use crate::state::texture::{MAX_TEXTURE_UNITS, TextureNames};
+use crate::state::texture::{MAX_TEXTURE_UNITS, TARGETS, TextureNames};
 use glam::Mat4;
 use std::sync::Arc;
 
@@ -90,9 +90,13 @@ impl TexturePlan {
     pub fn build(state: &State, names: &TextureNames, base: usize) -> Option<TexturePlan> {
         let mut units = Vec::new();
         for (unit, u) in state.texture.units[..MAX_TEXTURE_UNITS].iter().enumerate() {
-            let Some(target) = u.target() else { continue };
-            let Some(obj) = names.get(target, u.bound[target.index()]) else { continue };
-            let Some(sampler) = Sampler::new(obj, u.lod_bias) else { continue };
+            // The enabled target of highest priority whose texture is complete (§3.8.15; an incomplete one is
+            // passed over for the next, as Mesa's texture state validation does).
+            let complete = TARGETS.iter().rev().filter(|t| u.enabled[t.index()]).find_map(|&t| {
+                let obj = names.get(t, u.bound[t.index()])?;
+                Some((t, obj, Sampler::new(obj, u.lod_bias)?))
+            });
+            let Some((target, obj, sampler)) = complete else { continue };
             let internal = obj.images[0][obj.params.base_level.clamp(0, 14) as usize]
                 .as_ref()
                 .map_or(GL_RGBA, |im| im.internal_format);
