@@ -4716,21 +4716,6 @@ void glGetTexImage(GLenum target,
                    void *pixels);
 
 /**
- * glTexImage3DEXT: glTexImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glTexImage3DEXT(GLenum target,
-                     GLint level,
-                     GLint internalformat,
-                     GLsizei width,
-                     GLsizei height,
-                     GLsizei depth,
-                     GLint border,
-                     GLenum format,
-                     GLenum type,
-                     const void *pixels);
-
-/**
  * glTexSubImage3DEXT: glTexSubImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
  */
 GLAPI
@@ -4767,6 +4752,23 @@ GLAPI
 void glPrioritizeTexturesEXT(GLsizei n,
                              const GLuint *textures,
                              const GLclampf *priorities);
+
+/**
+ * glTexImage3DEXT (EXT_texture3D): glTexImage3D, with the internal format as the GLenum EXT_texture3D's
+ * prototype declares (glext.h).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexImage3D.xml>.
+ */
+GLAPI
+void glTexImage3DEXT(GLenum target,
+                     GLint level,
+                     GLenum internalformat,
+                     GLsizei width,
+                     GLsizei height,
+                     GLsizei depth,
+                     GLint border,
+                     GLenum format,
+                     GLenum type,
+                     const void *pixels);
 
 /**
  * glTexEnvf: `target` GL_TEXTURE_ENV (pnames GL_TEXTURE_ENV_MODE, GL_COMBINE_RGB, GL_COMBINE_ALPHA,

@@ -15,7 +15,7 @@ impl<C: ColorStorage> Context<C> {
     /// # use softgl::{Context, ContextConfig, GlError, enums::*};
     /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
     /// ctx.active_texture(GL_TEXTURE0 + 3).unwrap();
-    /// assert_eq!(ctx.get(GL_ACTIVE_TEXTURE).unwrap().integers().next(), Some((GL_TEXTURE0 + 3) as i64));
+    /// assert_eq!(ctx.get(GL_ACTIVE_TEXTURE).unwrap().integers().next(), Some((GL_TEXTURE0 + 3) as i32));
     /// assert_eq!(ctx.active_texture(GL_TEXTURE0 + 192), Err(GlError::InvalidEnum));
     /// ```
     ///

@@ -2987,12 +2987,6 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
     })
 }
 
-/// glTexImage3DEXT: glTexImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glTexImage3DEXT(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, r#type: GLenum, pixels: *const c_void) {
-    unsafe { glTexImage3D(target, level, internalformat, width, height, depth, border, format, r#type, pixels) }
-}
-
 /// glTexSubImage3DEXT: glTexSubImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, r#type: GLenum, pixels: *const c_void) {
@@ -3009,6 +3003,14 @@ pub extern "C" fn glCopyTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPrioritizeTexturesEXT(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
     unsafe { glPrioritizeTextures(n, textures, priorities) }
+}
+
+/// glTexImage3DEXT (EXT_texture3D): glTexImage3D, with the internal format as the GLenum EXT_texture3D's
+/// prototype declares (glext.h).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexImage3D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexImage3DEXT(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    glTexImage3D(target, level, internalformat as GLint, width, height, depth, border, format, r#type, pixels)
 }
 
 // ----- texture environment and coordinate generation (GL 1.5 §3.8.13, §2.11.4) -------------------------------------

@@ -188,6 +188,7 @@ impl FragState {
     ///     alpha: None,
     ///     color_op: None,
     ///     fog: None,
+    ///     texture: None,
     /// };
     /// let key = f.key();
     /// assert_eq!((key.depth, key.offset, key.stipple, key.smooth), (Some(CompareFunc::Less), false, false, false));

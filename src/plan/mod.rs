@@ -290,8 +290,10 @@ pub struct Plan {
     /// generation, matrices, samplers and environments; the same plan as `frag.texture`. None when no unit
     /// textures.
     pub texture: Option<texturing::TextureRef>,
-    /// The slot count without texture coordinates: where the first texturing unit's are.
+    /// Where the first texturing unit's coordinates are: past the other live slots and those lighting writes.
     pub tex_base: usize,
+    /// The slot count without texture coordinates.
+    pub plain_slots: usize,
     /// The modelview matrix and its normal matrix (M⁻ᵀ's upper 3×3), when a unit generates coordinates from eye
     /// positions or normals (glTexGen's GL_EYE_LINEAR, GL_SPHERE_MAP, GL_REFLECTION_MAP, GL_NORMAL_MAP).
     pub eye: Option<EyeTransform>,
@@ -402,6 +404,7 @@ impl Plan {
             fog: None,
             texture: None,
             tex_base: 1,
+            plain_slots: 1,
             eye: None,
         };
         p.update(Dirty::ALL, state, fb, names);
@@ -528,6 +531,7 @@ impl Plan {
             self.fog = state.fog.enabled.then(|| fog_source(state));
             let fog = self.fog.is_some();
             self.slots = Slots::new(self.secondary, self.two_side, fog, self.phong, attenuated);
+            self.plain_slots = self.slots.live;
             // The lighting stage writes the front and back colours whether or not they are live: texture
             // coordinates go past them.
             self.tex_base =
@@ -563,7 +567,7 @@ impl Plan {
             self.texture =
                 texturing::TexturePlan::build(state, names, self.tex_base).map(|t| texturing::TextureRef(Arc::new(t)));
             let units = self.texture.as_ref().map_or(0, |t| t.units.len());
-            self.slots.live = self.tex_base + units;
+            self.slots.live = if units > 0 { self.tex_base + units } else { self.plain_slots };
             let eye_needed = self.texture.as_ref().is_some_and(|t| t.units.iter().any(|u| u.texgen.is_some()));
             self.eye = eye_needed.then(|| {
                 let mv = *state.matrices.modelview.top();

@@ -104,7 +104,15 @@ impl TexturePlan {
             units.push(UnitPlan {
                 unit,
                 sampler,
-                env: EnvStage::new(unit, &u.env, base_format(internal)),
+                // A depth texture's base format is the one GL_DEPTH_TEXTURE_MODE gives its value (GL 1.4 §3.8.14).
+                env: EnvStage::new(
+                    unit,
+                    &u.env,
+                    match base_format(internal) {
+                        GL_DEPTH_COMPONENT => obj.params.depth_mode,
+                        b => b,
+                    },
+                ),
                 texgen: Some(TexGenPlan::new(&u.texgen)).filter(|g| g.active()),
                 matrix: (m != Mat4::IDENTITY).then_some(m),
                 uses_r: target.index() >= 2 || obj.params.compare_mode != GL_NONE,

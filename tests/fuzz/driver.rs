@@ -1360,10 +1360,10 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glCopyTexSubImage2D", begin: false, call: glCopyTexSubImage2D },
     EntryPoint { name: "glCopyTexSubImage3D", begin: false, call: glCopyTexSubImage3D },
     EntryPoint { name: "glGetTexImage", begin: false, call: glGetTexImage },
-    EntryPoint { name: "glTexImage3DEXT", begin: false, call: glTexImage3DEXT },
     EntryPoint { name: "glTexSubImage3DEXT", begin: false, call: glTexSubImage3DEXT },
     EntryPoint { name: "glCopyTexSubImage3DEXT", begin: false, call: glCopyTexSubImage3DEXT },
     EntryPoint { name: "glPrioritizeTexturesEXT", begin: false, call: glPrioritizeTexturesEXT },
+    EntryPoint { name: "glTexImage3DEXT", begin: false, call: glTexImage3DEXT },
     EntryPoint { name: "glTexEnvf", begin: false, call: glTexEnvf },
     EntryPoint { name: "glTexEnvfv", begin: false, call: glTexEnvfv },
     EntryPoint { name: "glTexEnvi", begin: false, call: glTexEnvi },
@@ -6619,32 +6619,6 @@ pub fn glGetTexImage(fz: &mut Fuzz) {
     }
 }
 
-pub fn glTexImage3DEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let target: GLenum = fz.gl_enum();
-        let level: GLint = fz.gl_int();
-        let internalformat: GLint = fz.gl_int();
-        let width: GLsizei = fz.gl_int();
-        let height: GLsizei = fz.gl_int();
-        let depth: GLsizei = fz.gl_int();
-        let border: GLint = fz.gl_int();
-        let format: GLenum = fz.gl_enum();
-        let r#type: GLenum = fz.gl_enum();
-        let len_: i128 = { tex_unpack_bytes(3, width, height, depth, format, r#type) } as i128;
-        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
-            attempt += 1;
-            continue;
-        };
-        let pixels_ptr = pixels.ptr() as *const c_void;
-        let args = || format!("target={:?}, level={:?}, internalformat={:?}, width={:?}, height={:?}, depth={:?}, border={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, internalformat, width, height, depth, border, format, r#type, pixels.describe());
-        let r = fz.call("glTexImage3DEXT", &args, || unsafe { softgl::ffi::gl::glTexImage3DEXT(target, level, internalformat, width, height, depth, border, format, r#type, pixels_ptr) });
-        fz.check("glTexImage3DEXT", "pixels", &pixels, &args);
-        let _ = r;
-        return;
-    }
-}
-
 pub fn glTexSubImage3DEXT(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
@@ -6711,6 +6685,32 @@ pub fn glPrioritizeTexturesEXT(fz: &mut Fuzz) {
         let r = fz.call("glPrioritizeTexturesEXT", &args, || unsafe { softgl::ffi::gl::glPrioritizeTexturesEXT(n, textures_ptr, priorities_ptr) });
         fz.check("glPrioritizeTexturesEXT", "textures", &textures, &args);
         fz.check("glPrioritizeTexturesEXT", "priorities", &priorities, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexImage3DEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let internalformat: GLenum = fz.gl_enum();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let border: GLint = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(3, width, height, depth, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, internalformat={:?}, width={:?}, height={:?}, depth={:?}, border={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, internalformat, width, height, depth, border, format, r#type, pixels.describe());
+        let r = fz.call("glTexImage3DEXT", &args, || unsafe { softgl::ffi::gl::glTexImage3DEXT(target, level, internalformat, width, height, depth, border, format, r#type, pixels_ptr) });
+        fz.check("glTexImage3DEXT", "pixels", &pixels, &args);
         let _ = r;
         return;
     }
