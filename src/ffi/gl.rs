@@ -3010,7 +3010,8 @@ pub unsafe extern "C" fn glPrioritizeTexturesEXT(n: GLsizei, textures: *const GL
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexImage3D.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexImage3DEXT(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, r#type: GLenum, pixels: *const c_void) {
-    glTexImage3D(target, level, internalformat as GLint, width, height, depth, border, format, r#type, pixels)
+    // SAFETY: the caller's contract is glTexImage3D's.
+    unsafe { glTexImage3D(target, level, internalformat as GLint, width, height, depth, border, format, r#type, pixels) }
 }
 
 // ----- texture environment and coordinate generation (GL 1.5 §3.8.13, §2.11.4) -------------------------------------

@@ -164,7 +164,7 @@ pub trait TexCalls {
 /// and is recorded in a display list being compiled (a proxy runs at once), as the C entry points do.
 impl<C: crate::framebuffer::ColorStorage> TexCalls for crate::Context<C> {
     fn get_integer(&mut self, pname: u32) -> i32 {
-        self.get(pname).ok().and_then(|v| v.integers().next()).map_or(0, |v| v as i32)
+        self.get(pname).ok().and_then(|v| v.integers().next()).unwrap_or(0)
     }
     fn get_string(&mut self, name: u32) -> Option<Vec<u8>> {
         (name == GL_VERSION).then(|| crate::VERSION_STRING.to_bytes().to_vec())
@@ -215,10 +215,7 @@ impl<C: crate::framebuffer::ColorStorage> TexCalls for crate::Context<C> {
         self.glu_tex_image(3, target, level, internal_format, [width, height, depth], border, format, ty, pixels);
     }
     fn get_tex_level_parameter(&mut self, target: u32, level: i32, pname: u32) -> i32 {
-        self.get_tex_level_parameter(target, level, pname)
-            .ok()
-            .and_then(|v| v.integers().next())
-            .map_or(0, |v| v as i32)
+        self.get_tex_level_parameter(target, level, pname).ok().and_then(|v| v.integers().next()).unwrap_or(0)
     }
 }
 

@@ -121,7 +121,7 @@ impl TexturePlan {
         if units.is_empty() {
             return None;
         }
-        let stages = units.iter().map(|u| u.env.clone()).collect();
+        let stages = units.iter().map(|u| u.env).collect();
         Some(TexturePlan { base, units, stages })
     }
 }
