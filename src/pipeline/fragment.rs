@@ -731,9 +731,11 @@ fn texture(t: &TexturePlan, vary: &Varyings, fi: &[f32; LANES], fj: f32, c: &mut
             quad_x = x0;
             let px = [(x0, y0), (x0 + 1.0, y0), (x0, y0 + 1.0), (x0 + 1.0, y0 + 1.0)];
             let w = px.map(|(i, j)| vary.w_at(i, j));
+            // Only this row's two pixels are sampled (the LOD still comes from the whole quad).
+            let row = if fj == y0 { 0b0011 } else { 0b1100 };
             for (u, plan) in t.units.iter().enumerate() {
                 let coords = std::array::from_fn(|q| vary.tex_at(u, px[q].0, px[q].1, w[q]));
-                super::sample::sample_quad(&plan.sampler, &coords, &mut quad[u]);
+                super::sample::sample_quad_masked(&plan.sampler, &coords, row, &mut quad[u]);
             }
         }
         let q = (fi[k] - x0) as usize + 2 * (fj - y0) as usize;

@@ -557,6 +557,12 @@ impl Sampler {
 /// fragment's filtered RGBA (after the format swizzle; for depth textures the comparison result through the
 /// depth texture mode) in [0, 1].
 pub fn sample_quad(s: &Sampler, coords: &[[f32; 4]; 4], out: &mut [[f32; 4]; 4]) {
+    sample_quad_masked(s, coords, 0b1111, out);
+}
+
+/// `sample_quad` for the pixels whose bit is set in `mask` (bit i: pixel i of the quad); the LOD is the quad's
+/// whatever the mask, and the other pixels of `out` are left as they are.
+pub fn sample_quad_masked(s: &Sampler, coords: &[[f32; 4]; 4], mask: u8, out: &mut [[f32; 4]; 4]) {
     // TXP: coordinates times 1/q; the comparator is the component after the target's coordinates.
     let cmp = if s.dims == 1 { 1 } else { 2 };
     let mut pc = [[0.0f32; 3]; 4];
@@ -584,8 +590,10 @@ pub fn sample_quad(s: &Sampler, coords: &[[f32; 4]; 4], out: &mut [[f32; 4]; 4])
     } else if needs_lod {
         lods = [s.lod(s.rho(&pc), s.dims > 1); 4];
     }
-    for ((o, p), &(minified, ipart, fpart)) in out.iter_mut().zip(&px).zip(&lods) {
-        *o = s.sample_pixel(p, minified, ipart, fpart);
+    for (i, ((o, p), &(minified, ipart, fpart))) in out.iter_mut().zip(&px).zip(&lods).enumerate() {
+        if mask & (1 << i) != 0 {
+            *o = s.sample_pixel(p, minified, ipart, fpart);
+        }
     }
 }
 
