@@ -9201,7 +9201,7 @@ pub fn gluBuild3DMipmaps(fz: &mut Fuzz) {
             attempt += 1;
             continue;
         };
-        if !((width as i64) * (height as i64) * (depth as i64) <= 1 << 12) {
+        if !((width as i128) * (height as i128) * (depth as i128) <= 1 << 12) {
             attempt += 1;
             if attempt > 8 {
                 return;
@@ -9235,7 +9235,7 @@ pub fn gluBuild3DMipmapLevels(fz: &mut Fuzz) {
             attempt += 1;
             continue;
         };
-        if !((width as i64) * (height as i64) * (depth as i64) <= 1 << 12) {
+        if !((width as i128) * (height as i128) * (depth as i128) <= 1 << 12) {
             attempt += 1;
             if attempt > 8 {
                 return;

@@ -37,6 +37,8 @@ pub fn install_panic_hook() {
             PANICS.fetch_add(1, Ordering::SeqCst);
             let mut m = PANIC_MESSAGES.lock().unwrap_or_else(|p| p.into_inner());
             if m.len() < 20 {
+                // Also on stderr: a panic of the driver itself ends the campaign before the report.
+                eprintln!("fuzz: panic: {info}");
                 m.push(format!("{info}"));
             }
         }));
