@@ -13,7 +13,7 @@ use super::saturate;
 use super::setup::{Extra, Setup, Varyings};
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
 pub use crate::plan::fragment::{ColorOpKey, FragKey, FragState};
-use crate::plan::texturing::TexturePlan;
+use crate::plan::texturing::{TexturePlan, TextureRef};
 use crate::state::texture::MAX_TEXTURE_UNITS;
 use crate::state::{CompareFunc, FogMode};
 use glam::Vec4;
@@ -176,6 +176,7 @@ pub fn general(f: &FragState, fb: &mut Band, s: &Setup) {
         f.color_op.is_some(),
         f.stencil.is_some(),
         f.fog.map(|g| g.mode),
+        f.texture.is_some(),
     );
     crate::simd::with_best_cpu(Span { depth: stages, f, fb, s })
 }
@@ -199,6 +200,8 @@ trait DepthTest: Copy {
     fn color_op(self) -> u8;
     /// Whether the stencil test may run (its state read at run time).
     fn stencil(self) -> bool;
+    /// Whether texturing can run (the general kernel only: no specialised kernel textures yet).
+    fn textured(self) -> bool;
     /// Whether an incoming depth passes against the stored one.
     fn passes(self, z: u32, stored: u32) -> bool;
 }
@@ -244,6 +247,10 @@ impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool, con
         T
     }
     #[inline(always)]
+    fn textured(self) -> bool {
+        false
+    }
+    #[inline(always)]
     fn passes(self, z: u32, stored: u32) -> bool {
         match D {
             GL_LESS => z < stored,
@@ -260,7 +267,7 @@ impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool, con
 /// The state's comparison (None: no test), offset, stipple, coverage, alpha test, colour op, stencil test and
 /// fog, read at run time.
 #[derive(Clone, Copy)]
-struct Runtime(Option<CompareFunc>, bool, bool, bool, bool, bool, bool, Option<FogMode>);
+struct Runtime(Option<CompareFunc>, bool, bool, bool, bool, bool, bool, Option<FogMode>, bool);
 
 impl DepthTest for Runtime {
     #[inline(always)]
@@ -294,6 +301,10 @@ impl DepthTest for Runtime {
     #[inline(always)]
     fn stencil(self) -> bool {
         self.6
+    }
+    #[inline(always)]
+    fn textured(self) -> bool {
+        self.8
     }
     #[inline(always)]
     fn passes(self, z: u32, stored: u32) -> bool {
@@ -510,7 +521,7 @@ fn shade<D: DepthTest>(
     let fog = fog_factors(d, plan, s, fi, fj);
     match s.extra.as_deref() {
         Some(Extra::Phong(ph)) => phong_colors(s, ph, fi, fj, fog.as_ref()),
-        _ => colors(plan, s, fi, fj, coverage, fog.as_ref()),
+        _ => colors(d.textured().then_some(plan).and_then(|p| p.texture.as_ref()), s, fi, fj, coverage, fog.as_ref()),
     }
 }
 
@@ -661,7 +672,7 @@ fn fog_blend(v: &mut [f32; LANES], fog: &([f32; LANES], [f32; 3]), ch: usize) {
 /// factors, the alpha times `coverage` for a smooth point or line.
 #[inline(always)]
 fn colors(
-    plan: &FragState,
+    texturing: Option<&TextureRef>,
     s: &Setup,
     fi: &[f32; LANES],
     fj: f32,
@@ -674,44 +685,74 @@ fn colors(
             w[k] = 1.0 / p.at(fi[k], fj);
         }
     }
-    let persp = s.oow.is_some();
-    let mut c = [[0.0f32; LANES]; 4];
-    for (ch, v) in c.iter_mut().enumerate() {
-        let p = s.color[ch];
-        for k in 0..LANES {
-            v[k] = p.at(fi[k], fj);
-        }
-        if persp {
-            for k in 0..LANES {
-                v[k] *= w[k];
-            }
-        }
-    }
-    if let (Some(t), Some(vary)) = (&plan.texture, s.vary.as_deref()) {
-        texture(t, vary, fi, fj, &mut c);
-    }
     let mut out = [0u32; LANES];
-    for (ch, v) in c.iter_mut().enumerate() {
-        if let (Some(sp), true) = (&s.spec, ch < 3) {
-            let sp = sp[ch];
-            for k in 0..LANES {
-                let sv = sp.at(fi[k], fj);
-                v[k] += if persp { sv * w[k] } else { sv };
-            }
+    if let (Some(t), Some(vary)) = (texturing, s.vary.as_deref()) {
+        // Texturing needs all four channels of the primary colour at once.
+        let mut c: [[f32; LANES]; 4] = std::array::from_fn(|ch| primary(s, ch, fi, fj, &w));
+        texture(t, vary, fi, fj, &mut c);
+        for (ch, v) in c.iter_mut().enumerate() {
+            out_channel(s, ch, v, fi, fj, &w, coverage, fog, &mut out);
         }
-        if let (Some(f), 3) = (coverage, ch) {
-            for k in 0..LANES {
-                v[k] *= f[k];
-            }
-        }
-        if let (Some(f), true) = (fog, ch < 3) {
-            fog_blend(v, f, ch);
-        }
-        for k in 0..LANES {
-            out[k] |= (unorm8(v[k]) as u32) << (8 * ch);
+    } else {
+        // One channel at a time, start to finish.
+        for ch in 0..4 {
+            let mut v = primary(s, ch, fi, fj, &w);
+            out_channel(s, ch, &mut v, fi, fj, &w, coverage, fog, &mut out);
         }
     }
     out
+}
+
+/// Channel `ch` of the interpolated primary colour (times `w` when perspective-correct).
+#[inline(always)]
+fn primary(s: &Setup, ch: usize, fi: &[f32; LANES], fj: f32, w: &[f32; LANES]) -> [f32; LANES] {
+    let p = s.color[ch];
+    let mut v = [0.0f32; LANES];
+    for k in 0..LANES {
+        v[k] = p.at(fi[k], fj);
+    }
+    if s.oow.is_some() {
+        for k in 0..LANES {
+            v[k] *= w[k];
+        }
+    }
+    v
+}
+
+/// The rest of channel `ch` after texturing: the secondary colour added, the alpha times `coverage`, the fog
+/// blend, and the conversion into byte `ch` of `out`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn out_channel(
+    s: &Setup,
+    ch: usize,
+    v: &mut [f32; LANES],
+    fi: &[f32; LANES],
+    fj: f32,
+    w: &[f32; LANES],
+    coverage: Option<&[f32; LANES]>,
+    fog: Option<&([f32; LANES], [f32; 3])>,
+    out: &mut [u32; LANES],
+) {
+    let persp = s.oow.is_some();
+    if let (Some(sp), true) = (&s.spec, ch < 3) {
+        let sp = sp[ch];
+        for k in 0..LANES {
+            let sv = sp.at(fi[k], fj);
+            v[k] += if persp { sv * w[k] } else { sv };
+        }
+    }
+    if let (Some(f), 3) = (coverage, ch) {
+        for k in 0..LANES {
+            v[k] *= f[k];
+        }
+    }
+    if let (Some(f), true) = (fog, ch < 3) {
+        fog_blend(v, f, ch);
+    }
+    for k in 0..LANES {
+        out[k] |= (unorm8(v[k]) as u32) << (8 * ch);
+    }
 }
 
 /// Texturing (GL 1.5 §3.8) of the `LANES` fragments' colours `c` (by channel, then lane): each texturing unit
