@@ -29,8 +29,12 @@ impl<C: ColorStorage> Context<C> {
         self.command(Dirty::NONE, |c| {
             c.state.push_attrib(mask)?;
             // GL_TEXTURE_BIT also saves the parameters of every unit's bound objects (Mesa's attrib.c).
-            let saved = (mask & crate::enums::GL_TEXTURE_BIT != 0).then(|| c.bound_texture_params());
-            c.texture_attrib_stack.push(saved);
+            if mask & crate::enums::GL_TEXTURE_BIT != 0 {
+                let saved = c.bound_texture_params();
+                if let Some(top) = c.state.attrib_stack.last_mut() {
+                    top.texture_objects = Some(saved);
+                }
+            }
             Ok(())
         })
     }
@@ -71,8 +75,9 @@ impl<C: ColorStorage> Context<C> {
     /// error.
     pub fn pop_attrib(&mut self) -> Result<(), GlError> {
         self.command(dirty::POP_ATTRIB, |c| {
+            let objects = c.state.attrib_stack.last_mut().and_then(|top| top.texture_objects.take());
             c.state.pop_attrib()?;
-            if let Some(Some(saved)) = c.texture_attrib_stack.pop() {
+            if let Some(saved) = objects {
                 // The objects still there take their saved parameters back.
                 let mut names = c.textures.lock().unwrap_or_else(|e| e.into_inner());
                 for (name, target, params) in saved {
@@ -121,5 +126,33 @@ impl<C: ColorStorage> Context<C> {
     /// error.
     pub fn pop_client_attrib(&mut self) -> Result<(), GlError> {
         self.command(Dirty::NONE, |c| c.state.pop_client_attrib())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::context::texture::TexParamValue;
+    use crate::enums::*;
+    use crate::{Context, ContextConfig};
+
+    /// GL_TEXTURE_BIT brings back the bound object's parameters (Mesa's attrib.c), and other masks leave them.
+    #[test]
+    fn texture_bit_restores_the_bound_objects_parameters() {
+        let mut c = Context::with_size(ContextConfig::default(), 4, 4);
+        let filter = |c: &mut Context| {
+            c.get_tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER).unwrap().integers().next().unwrap() as u32
+        };
+        let set = |c: &mut Context, f: u32| {
+            c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, TexParamValue::Int([f as i32, 0, 0, 0]), false)
+                .unwrap()
+        };
+        c.push_attrib(GL_TEXTURE_BIT).unwrap();
+        set(&mut c, GL_NEAREST);
+        c.pop_attrib().unwrap();
+        assert_eq!(filter(&mut c), GL_NEAREST_MIPMAP_LINEAR);
+        c.push_attrib(GL_DEPTH_BUFFER_BIT).unwrap();
+        set(&mut c, GL_LINEAR);
+        c.pop_attrib().unwrap();
+        assert_eq!(filter(&mut c), GL_LINEAR);
     }
 }

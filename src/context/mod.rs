@@ -83,8 +83,6 @@ pub struct Context<C: ColorStorage = Vec<[u8; 4]>> {
     pub(crate) textures: crate::state::texture::SharedTextures,
     /// `textures`' generation when the plan's texturing was last derived.
     textures_seen: u64,
-    /// Beside each attribute stack entry: under GL_TEXTURE_BIT, the parameters of the objects bound then.
-    texture_attrib_stack: Vec<Option<Vec<(u32, crate::state::texture::Target, crate::state::texture::TexParams)>>>,
     /// Small batches waiting to be drawn together (`draw_queue`), and how many vertices they hold.
     queue: Vec<pipeline::Queued>,
     queued: usize,
@@ -245,7 +243,6 @@ impl<C: ColorStorage> Context<C> {
             scratch: Scratch::default(),
             textures: Default::default(),
             textures_seen: 0,
-            texture_attrib_stack: Vec::new(),
             queue: Vec::new(),
             queued: 0,
             spare: Vec::new(),

@@ -2,7 +2,7 @@
 //! depth test, depth write, blending or logic op, colour mask, and the conversion of colours to the 8-bit
 //! framebuffer (the alpha test's, blending's and the logic op's arithmetic is in `blend.rs`).
 //!
-//! Fog is computed per fragment, as Mesa's fragment shader does: the fog coordinate is interpolated (`FogSetup`),
+//! Fog is computed per fragment, as Mesa's fragment shader does: the fog coordinate is interpolated (`setup::Varyings`),
 //! then the factor and the blend follow `FogPlan` in f32 with llvmpipe's fused multiply-adds; 2^x is the f64
 //! exp2 rounded to f32 (llvmpipe's polynomial approximation may differ from it by an ulp).
 //!

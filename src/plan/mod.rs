@@ -294,7 +294,7 @@ pub struct Plan {
     pub tex_base: usize,
     /// The slot count without texture coordinates.
     pub plain_slots: usize,
-    /// The modelview matrix and its normal matrix (M⁻ᵀ's upper 3×3), when a unit generates coordinates from eye
+    /// The modelview matrix and Mesa's inverse of it, when a unit generates coordinates from eye
     /// positions or normals (glTexGen's GL_EYE_LINEAR, GL_SPHERE_MAP, GL_REFLECTION_MAP, GL_NORMAL_MAP).
     pub eye: Option<EyeTransform>,
 }
@@ -568,7 +568,10 @@ impl Plan {
                 texturing::TexturePlan::build(state, names, self.tex_base).map(|t| texturing::TextureRef(Arc::new(t)));
             let units = self.texture.as_ref().map_or(0, |t| t.units.len());
             self.slots.live = if units > 0 { self.tex_base + units } else { self.plain_slots };
-            let eye_needed = self.texture.as_ref().is_some_and(|t| t.units.iter().any(|u| u.texgen.is_some()));
+            // Only the modes that read eye positions or normals need them (not GL_OBJECT_LINEAR).
+            let reads_eye = |g: &crate::pipeline::texgen::TexGenPlan| g.needs_eye() || g.needs_normal();
+            let eye_needed =
+                self.texture.as_ref().is_some_and(|t| t.units.iter().any(|u| u.texgen.as_ref().is_some_and(reads_eye)));
             self.eye = eye_needed.then(|| {
                 let mv = *state.matrices.modelview.top();
                 let inverse = matrix::invert(&mv).unwrap_or(Mat4::IDENTITY);

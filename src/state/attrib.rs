@@ -118,6 +118,10 @@ macro_rules! server_groups {
             )*
             /// The enable flags of every group (GL_ENABLE_BIT), when the mask names it.
             pub enable: Option<EnableAttrib>,
+            /// Under GL_TEXTURE_BIT, the parameters of the objects bound to the units' targets then, as (name,
+            /// target, parameters): the objects live in the share group, so `Context::push_attrib` fills this and
+            /// `Context::pop_attrib` restores it (Mesa's attrib.c saves them with the texture group).
+            pub texture_objects: Option<Vec<(u32, super::texture::Target, super::texture::TexParams)>>,
         }
 
         impl SavedAttrib {
@@ -127,6 +131,7 @@ macro_rules! server_groups {
                     mask,
                     $( $field: (mask & $bit != 0).then(|| s.$field.clone()), )*
                     enable: (mask & GL_ENABLE_BIT != 0).then(|| EnableAttrib::gather(s)),
+                    texture_objects: None,
                 }
             }
 
