@@ -2,9 +2,12 @@
 //! comparison, the polygon offset of filled triangles, the polygon stipple, the stencil test, "over" blending and
 //! linear fog, each on and off) gives the same bytes, colour, depth and stencil, as the general kernel, on random
 //! states and primitives, with the alpha test, other blending, the logic op and exponential fog (general-kernel
-//! states) on and off between them.
+//! states) on and off between them; and with texturing: the textured kernels (one unit, a 2D 8-bit texture,
+//! GL_NEAREST or GL_LINEAR for both filters, REPEAT or CLAMP_TO_EDGE, REPLACE or MODULATE) against the general
+//! kernel's texturing, with other filters, wraps, formats and environments (general-kernel states) between them.
 
 use glam::{DVec3, DVec4, Vec4};
+use softgl::context::texture::{TexImageArgs, TexParamValue};
 use softgl::enums::*;
 use softgl::state::StencilOp;
 use softgl::state::lighting::LightParam;
@@ -12,6 +15,7 @@ use softgl::state::{BlendEquation, BlendFactor, LogicOp};
 use softgl::{
     Capability, ClearMask, CompareFunc, Context, ContextConfig, Face, PolygonMode, Precision, Primitive, ShadeModel,
 };
+use std::sync::Arc;
 
 mod support;
 
@@ -70,9 +74,61 @@ const OPS: [StencilOp; 8] = [
     StencilOp::DecrWrap,
 ];
 
+/// Random 2D textures bound to names 1 … 4: sizes powers of two or not, 8-bit formats (the fast form) and
+/// others, texels random.
+fn textures(c: &mut Context, r: &mut Rng) {
+    let names = c.gen_textures(4).unwrap();
+    let formats = [GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGBA8, GL_RGB5];
+    for (k, &name) in names.iter().enumerate() {
+        c.bind_texture(GL_TEXTURE_2D, name).unwrap();
+        let (w, h) = (r.pick(&[1, 2, 8, 16, 5, 13]), r.pick(&[1, 4, 16, 3, 7]));
+        let pixels: Arc<[u8]> = (0..w * h * 4).map(|_| r.next() as u8).collect();
+        let internal = if k == 0 { GL_RGBA } else { r.pick(&formats) };
+        let args = TexImageArgs {
+            dims: 2,
+            target: GL_TEXTURE_2D,
+            level: 0,
+            internal_format: internal as i32,
+            size: [w, h, 1],
+            border: 0,
+            format: GL_RGBA,
+            ty: GL_UNSIGNED_BYTE,
+            pixels: Some(pixels),
+        };
+        c.tex_image(&args).unwrap();
+    }
+}
+
+/// Sets random texturing state: unit 0's 2D texture on two times in three, one of `textures`' objects with
+/// filters, wraps and environment mostly of the fast form, a second unit now and then (the general kernel).
+fn texturing(c: &mut Context, r: &mut Rng) {
+    let int = |v: u32| TexParamValue::Int([v as i32, 0, 0, 0]);
+    for unit in 0..2 {
+        c.active_texture(GL_TEXTURE0 + unit).unwrap();
+        let on = if unit == 0 { !r.next().is_multiple_of(3) } else { r.next().is_multiple_of(5) };
+        c.set_enabled(Capability::Texture2D, on).unwrap();
+        c.bind_texture(GL_TEXTURE_2D, 1 + (r.next() % 4) as u32).unwrap();
+        let (min, mag) = match r.next() % 8 {
+            0..3 => (GL_NEAREST, GL_NEAREST),
+            3..6 => (GL_LINEAR, GL_LINEAR),
+            6 => (GL_NEAREST, GL_LINEAR),
+            _ => (GL_LINEAR, GL_NEAREST),
+        };
+        c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, int(min), false).unwrap();
+        c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, int(mag), false).unwrap();
+        let wraps = [GL_REPEAT, GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE, GL_CLAMP, GL_MIRRORED_REPEAT];
+        c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, int(r.pick(&wraps)), false).unwrap();
+        c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, int(r.pick(&wraps)), false).unwrap();
+        let mode = r.pick(&[GL_MODULATE, GL_MODULATE, GL_REPLACE, GL_REPLACE, GL_DECAL, GL_ADD]);
+        c.tex_env(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, [mode as f32, 0.0, 0.0, 0.0]).unwrap();
+    }
+    c.active_texture(GL_TEXTURE0).unwrap();
+}
+
 /// Draws a random scene of `n` random states and primitives into `c`, the same for the same seed.
 fn scene(c: &mut Context, seed: u64, n: usize) {
     let mut r = Rng(seed);
+    textures(c, &mut r);
     c.clear_depth(0.6).unwrap();
     c.clear_stencil(0x5A).unwrap();
     c.clear(ClearMask::COLOR | ClearMask::DEPTH | ClearMask::STENCIL).unwrap();
@@ -128,6 +184,7 @@ fn scene(c: &mut Context, seed: u64, n: usize) {
         let src = if r.coin() { GL_FOG_COORD } else { GL_FRAGMENT_DEPTH };
         c.fog(GL_FOG_COORD_SRC, [src as f32, 0.0, 0.0, 0.0]).unwrap();
         c.set_enabled(Capability::ColorSum, r.coin()).unwrap();
+        texturing(c, &mut r);
         let mode = r.pick(&[Primitive::Triangles, Primitive::Triangles, Primitive::Lines, Primitive::Points]);
         c.begin(mode).unwrap();
         for _ in 0..6 {
@@ -135,6 +192,10 @@ fn scene(c: &mut Context, seed: u64, n: usize) {
             c.normal(glam::Vec3::new(r.f(), r.f(), 1.0));
             c.secondary_color(Vec4::new(r.f().abs(), r.f().abs(), r.f().abs(), 1.0));
             c.fog_coord(r.f() * 4.0);
+            // Coordinates across a few repeats, q mostly 1.
+            let q = if r.next().is_multiple_of(4) { 0.5 + r.f().abs() } else { 1.0 };
+            c.tex_coord(0, Vec4::new(r.f() * 3.0, r.f() * 3.0, 0.0, q));
+            c.tex_coord(1, Vec4::new(r.f(), r.f(), 0.0, 1.0));
             c.vertex(DVec4::new(r.f() as f64 * 1.2, r.f() as f64 * 1.2, r.f() as f64 * 0.9, 1.0));
         }
         c.end().unwrap();

@@ -12,8 +12,8 @@
 use super::saturate;
 use super::setup::{Extra, Setup, Varyings};
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
-pub use crate::plan::fragment::{ColorOpKey, FragKey, FragState};
-use crate::plan::texturing::{TexturePlan, TextureRef};
+pub use crate::plan::fragment::{ColorOpKey, FragKey, FragState, TexKey};
+use crate::plan::texturing::{ChannelOp, FastTexture, TexturePlan, TextureRef};
 use crate::state::texture::MAX_TEXTURE_UNITS;
 use crate::state::{CompareFunc, FogMode};
 use glam::Vec4;
@@ -93,8 +93,14 @@ pub type SpanFn = fn(&FragState, &mut Band, &Setup);
 pub fn kernel(key: FragKey) -> SpanFn {
     // Smooth points and lines are rare and costly anyway: their runs take the general kernel, as do the alpha test
     // and the colour ops other than "over" blending.
-    if key.smooth || key.alpha || key.texture {
+    if key.smooth || key.alpha {
         return general;
+    }
+    match key.texture {
+        None => {}
+        Some(TexKey::Other) => return general,
+        Some(TexKey::Nearest) => return textured::<TEX_NEAREST>(key),
+        Some(TexKey::Linear) => return textured::<TEX_LINEAR>(key),
     }
     match key.color_op {
         ColorOpKey::Replace => by_stages::<COLOR_REPLACE>(key),
@@ -114,6 +120,44 @@ const COLOR_RUNTIME: u8 = 2;
 const NO_FOG: u8 = 0;
 /// `Fixed`'s fog parameter: GL_LINEAR fog.
 const LINEAR_FOG: u8 = 1;
+
+/// `Fixed`'s texturing parameter: none.
+const NO_TEX: u8 = 0;
+/// Texturing as the state says (the general kernel).
+const TEX_RUNTIME: u8 = 1;
+/// The plan's `FastTexture` with GL_NEAREST.
+const TEX_NEAREST: u8 = 2;
+/// The plan's `FastTexture` with GL_LINEAR.
+const TEX_LINEAR: u8 = 3;
+
+/// The textured kernel for `key` (the fast texture form with filter `X`): with neither offset, stipple nor
+/// stencil, the colour written as it is or blended "over", no fog or linear fog, and no depth test or GL_LESS,
+/// GL_LEQUAL or GL_EQUAL (a multi-pass light map's second pass); any other textured state takes the general kernel.
+fn textured<const X: u8>(key: FragKey) -> SpanFn {
+    if key.offset || key.stipple || key.stencil {
+        return general;
+    }
+    match (key.color_op, key.fog) {
+        (ColorOpKey::Replace, None) => textured_depth::<COLOR_REPLACE, NO_FOG, X>(key.depth),
+        (ColorOpKey::Replace, Some(FogMode::Linear)) => textured_depth::<COLOR_REPLACE, LINEAR_FOG, X>(key.depth),
+        (ColorOpKey::SrcAlphaOver, None) => textured_depth::<COLOR_SRC_ALPHA, NO_FOG, X>(key.depth),
+        (ColorOpKey::SrcAlphaOver, Some(FogMode::Linear)) => {
+            textured_depth::<COLOR_SRC_ALPHA, LINEAR_FOG, X>(key.depth)
+        }
+        _ => general,
+    }
+}
+
+/// `textured`'s depth comparisons.
+fn textured_depth<const C: u8, const F: u8, const X: u8>(depth: Option<CompareFunc>) -> SpanFn {
+    match depth {
+        None => fast::<0, false, false, C, false, F, X>,
+        Some(CompareFunc::Less) => fast::<GL_LESS, false, false, C, false, F, X>,
+        Some(CompareFunc::LessEqual) => fast::<GL_LEQUAL, false, false, C, false, F, X>,
+        Some(CompareFunc::Equal) => fast::<GL_EQUAL, false, false, C, false, F, X>,
+        _ => general,
+    }
+}
 
 /// The kernel for the offset, stipple, stencil and fog stages of `key`, with the colour op `C`.
 fn by_stages<const C: u8>(key: FragKey) -> SpanFn {
@@ -139,28 +183,29 @@ fn by_depth<const O: bool, const S: bool, const C: u8, const T: bool, const F: u
 ) -> SpanFn {
     use CompareFunc::*;
     match depth {
-        None => fast::<0, O, S, C, T, F>,
+        None => fast::<0, O, S, C, T, F, NO_TEX>,
         // GL_NEVER draws nothing, but stencil ops still run for the fragments it rejects.
         Some(Never) if !T => |_, _, _| {},
         Some(Never) => general,
-        Some(Less) => fast::<GL_LESS, O, S, C, T, F>,
-        Some(Equal) => fast::<GL_EQUAL, O, S, C, T, F>,
-        Some(LessEqual) => fast::<GL_LEQUAL, O, S, C, T, F>,
-        Some(Greater) => fast::<GL_GREATER, O, S, C, T, F>,
-        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S, C, T, F>,
-        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S, C, T, F>,
-        Some(Always) => fast::<GL_ALWAYS, O, S, C, T, F>,
+        Some(Less) => fast::<GL_LESS, O, S, C, T, F, NO_TEX>,
+        Some(Equal) => fast::<GL_EQUAL, O, S, C, T, F, NO_TEX>,
+        Some(LessEqual) => fast::<GL_LEQUAL, O, S, C, T, F, NO_TEX>,
+        Some(Greater) => fast::<GL_GREATER, O, S, C, T, F, NO_TEX>,
+        Some(NotEqual) => fast::<GL_NOTEQUAL, O, S, C, T, F, NO_TEX>,
+        Some(GreaterEqual) => fast::<GL_GEQUAL, O, S, C, T, F, NO_TEX>,
+        Some(Always) => fast::<GL_ALWAYS, O, S, C, T, F, NO_TEX>,
     }
 }
 
 /// The specialised kernel for the depth comparison `DEPTH` (its GLenum; 0: no test), with the polygon offset
-/// (`O`), polygon stipple (`S`), stencil (`T`) and fog (`F`) stages or without them, and the colour op `C`.
-fn fast<const DEPTH: u32, const O: bool, const S: bool, const C: u8, const T: bool, const F: u8>(
+/// (`O`), polygon stipple (`S`), stencil (`T`) and fog (`F`) stages or without them, the colour op `C` and the
+/// texturing `X` (`NO_TEX`, `TEX_NEAREST`, `TEX_LINEAR`).
+fn fast<const DEPTH: u32, const O: bool, const S: bool, const C: u8, const T: bool, const F: u8, const X: u8>(
     f: &FragState,
     fb: &mut Band,
     s: &Setup,
 ) {
-    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S, C, T, F>, f, fb, s })
+    crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S, C, T, F, X>, f, fb, s })
 }
 
 /// The general kernel: the same stages over the same 8-lane arrays as the specialised kernels, reading every
@@ -200,19 +245,20 @@ trait DepthTest: Copy {
     fn color_op(self) -> u8;
     /// Whether the stencil test may run (its state read at run time).
     fn stencil(self) -> bool;
-    /// Whether texturing can run (the general kernel only: no specialised kernel textures yet).
-    fn textured(self) -> bool;
+    /// The texturing: `NO_TEX`, `TEX_RUNTIME` (the state's units, the general stage) or the fast texture form
+    /// with a filter compiled in (`TEX_NEAREST`, `TEX_LINEAR`).
+    fn texture(self) -> u8;
     /// Whether an incoming depth passes against the stored one.
     fn passes(self, z: u32, stored: u32) -> bool;
 }
 
 /// The comparison with GLenum `D` compiled in (0: no test), whether the offset (`O`), stipple (`S`) and stencil
-/// (`T`) stages run, the colour op `C` and the fog `F` (no alpha test).
+/// (`T`) stages run, the colour op `C`, the fog `F` and the texturing `X` (no alpha test).
 #[derive(Clone, Copy)]
-struct Fixed<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool, const F: u8>;
+struct Fixed<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool, const F: u8, const X: u8>;
 
-impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool, const F: u8> DepthTest
-    for Fixed<D, O, S, C, T, F>
+impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool, const F: u8, const X: u8> DepthTest
+    for Fixed<D, O, S, C, T, F, X>
 {
     #[inline(always)]
     fn offset(self) -> bool {
@@ -247,8 +293,8 @@ impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool, con
         T
     }
     #[inline(always)]
-    fn textured(self) -> bool {
-        false
+    fn texture(self) -> u8 {
+        X
     }
     #[inline(always)]
     fn passes(self, z: u32, stored: u32) -> bool {
@@ -303,8 +349,8 @@ impl DepthTest for Runtime {
         self.6
     }
     #[inline(always)]
-    fn textured(self) -> bool {
-        self.8
+    fn texture(self) -> u8 {
+        if self.8 { TEX_RUNTIME } else { NO_TEX }
     }
     #[inline(always)]
     fn passes(self, z: u32, stored: u32) -> bool {
@@ -405,7 +451,7 @@ fn group<D: DepthTest>(
     // ----- alpha test (GL 1.5 §4.1.4): on the colour as it will be written, before the stencil and depth tests.
     let mut shaded = None;
     if d.alpha_test() {
-        let c = shade(d, plan, s, &fi, fj, coverage.map(|_| &factor));
+        let c = shade(d, plan, s, &fi, fj, &live, coverage.map(|_| &factor));
         if !alpha_test(plan, &c, &mut live) {
             return;
         }
@@ -486,7 +532,7 @@ fn group<D: DepthTest>(
     if plan.color_write {
         let mut c = match shaded {
             Some(c) => c,
-            None => shade(d, plan, s, &fi, fj, coverage.map(|_| &factor)),
+            None => shade(d, plan, s, &fi, fj, &live, coverage.map(|_| &factor)),
         };
         // As for depth: whole vectors where the band has room.
         let m = if base + LANES <= fb.color.len() { LANES } else { n };
@@ -506,22 +552,31 @@ fn group<D: DepthTest>(
     }
 }
 
-/// The packed RGBA (R in the low byte) of the `LANES` fragments: lit per pixel (GL_PHONG_WIN) or interpolated,
-/// the alpha times `coverage` for a smooth point or line, fogged when fog is on.
+/// The packed RGBA (R in the low byte) of the `LANES` fragments (those not `live` are computed only where it
+/// costs nothing): lit per pixel (GL_PHONG_WIN) or interpolated, textured, the alpha times `coverage` for a
+/// smooth point or line, fogged when fog is on.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn shade<D: DepthTest>(
     d: D,
     plan: &FragState,
     s: &Setup,
     fi: &[f32; LANES],
     fj: f32,
+    live: &[bool; LANES],
     coverage: Option<&[f32; LANES]>,
 ) -> [u32; LANES] {
     // Fog (GL 1.5 §3.10): the factor of each fragment, which the colour functions apply after the colour sum.
     let fog = fog_factors(d, plan, s, fi, fj);
     match s.extra.as_deref() {
         Some(Extra::Phong(ph)) => phong_colors(s, ph, fi, fj, fog.as_ref()),
-        _ => colors(d.textured().then_some(plan).and_then(|p| p.texture.as_ref()), s, fi, fj, coverage, fog.as_ref()),
+        _ => {
+            let texturing = match (d.texture(), &plan.texture) {
+                (NO_TEX, _) | (_, None) => None,
+                (x, Some(t)) => Some((x, t)),
+            };
+            colors(texturing, s, fi, fj, live, coverage, fog.as_ref())
+        }
     }
 }
 
@@ -668,14 +723,16 @@ fn fog_blend(v: &mut [f32; LANES], fog: &([f32; LANES], [f32; 3]), ch: usize) {
 
 /// The packed RGBA (R in the low byte) of `LANES` pixels of row `fj` at columns `fi`: `setup::color_at` and
 /// `unorm8`, lane by lane (plain loops over arrays, which the compiler turns into vector instructions), textured
-/// when a unit textures (`texture`), the secondary colour added, the R, G, B blended with the `fog` colour by its
-/// factors, the alpha times `coverage` for a smooth point or line.
+/// when a unit textures (`texturing`: the kernel's texturing constant and the plan; the `live` lanes only), the
+/// secondary colour added, the R, G, B blended with the `fog` colour by its factors, the alpha times `coverage`
+/// for a smooth point or line.
 #[inline(always)]
 fn colors(
-    texturing: Option<&TextureRef>,
+    texturing: Option<(u8, &TextureRef)>,
     s: &Setup,
     fi: &[f32; LANES],
     fj: f32,
+    live: &[bool; LANES],
     coverage: Option<&[f32; LANES]>,
     fog: Option<&([f32; LANES], [f32; 3])>,
 ) -> [u32; LANES] {
@@ -686,10 +743,19 @@ fn colors(
         }
     }
     let mut out = [0u32; LANES];
-    if let (Some(t), Some(vary)) = (texturing, s.vary.as_deref()) {
+    if let (Some((x, t)), Some(vary)) = (texturing, s.vary.as_deref()) {
         // Texturing needs all four channels of the primary colour at once.
-        let mut c: [[f32; LANES]; 4] = std::array::from_fn(|ch| primary(s, ch, fi, fj, &w));
-        texture(t, vary, fi, fj, &mut c);
+        // (A loop rather than `array::from_fn`, whose closure is not always inlined into the kernel: outside it,
+        // each plane's fused multiply-add is a library call.)
+        let mut c = [[0.0f32; LANES]; 4];
+        for (ch, v) in c.iter_mut().enumerate() {
+            *v = primary(s, ch, fi, fj, &w);
+        }
+        match (x, &t.fast) {
+            (TEX_NEAREST, Some(f)) => texture_fast::<false>(f, vary, fi, fj, &mut c),
+            (TEX_LINEAR, Some(f)) => texture_fast::<true>(f, vary, fi, fj, &mut c),
+            _ => texture(t, vary, fi, fj, live, &mut c),
+        }
         for (ch, v) in c.iter_mut().enumerate() {
             out_channel(s, ch, v, fi, fj, &w, coverage, fog, &mut out);
         }
@@ -755,18 +821,28 @@ fn out_channel(
     }
 }
 
-/// Texturing (GL 1.5 §3.8) of the `LANES` fragments' colours `c` (by channel, then lane): each texturing unit
-/// samples its texture for the 2×2 quad of pixels the fragment belongs to (llvmpipe's LOD is per quad: the quad's
-/// four coordinates are interpolated whether or not its pixels are covered), and the environments combine the
-/// samples with the colour in unit order (`texenv::apply`).
+/// Texturing (GL 1.5 §3.8) of the `live` ones of the `LANES` fragments' colours `c` (by channel, then lane):
+/// each texturing unit samples its texture for the 2×2 quad of pixels the fragment belongs to (llvmpipe's LOD is
+/// per quad: the quad's four coordinates are interpolated whether or not its pixels are covered), and the
+/// environments combine the samples with the colour in unit order (`texenv::apply`).
 #[inline(never)]
-fn texture(t: &TexturePlan, vary: &Varyings, fi: &[f32; LANES], fj: f32, c: &mut [[f32; LANES]; 4]) {
+fn texture(
+    t: &TexturePlan,
+    vary: &Varyings,
+    fi: &[f32; LANES],
+    fj: f32,
+    live: &[bool; LANES],
+    c: &mut [[f32; LANES]; 4],
+) {
     let y0 = (fj as i32 & !1) as f32;
     // The samples of the quad the previous lane belonged to, per unit.
     let mut quad_x = f32::NAN;
     let mut quad = [[[0.0f32; 4]; 4]; MAX_TEXTURE_UNITS];
     let mut tex = [[0.0f32; 4]; MAX_TEXTURE_UNITS];
     for k in 0..LANES {
+        if !live[k] {
+            continue;
+        }
         let x0 = (fi[k] as i32 & !1) as f32;
         if x0 != quad_x {
             quad_x = x0;
@@ -788,6 +864,65 @@ fn texture(t: &TexturePlan, vary: &Varyings, fi: &[f32; LANES], fj: f32, c: &mut
         let out = super::texenv::apply(&t.stages, primary, &tex);
         for ch in 0..4 {
             c[ch][k] = out[ch];
+        }
+    }
+}
+
+/// Texturing of the `LANES` fragments' colours `c` by the plan's fast texture form `f` (`LINEAR`: its filter):
+/// each fragment's (s, t, q) interpolated and s, t times 1/q as `texture` computes them, the texel filtered on
+/// its own (no LOD: `sample::fast_nearest`, `fast_linear`), converted as the 8-bit path converts it, and the
+/// environment's channel ops applied to the clamped primary colour, with the bits of `texenv::apply` for such a
+/// stage. All lanes, covered or not (their coordinates are clamped into the image): always inlined, the whole
+/// stage is vector code in the kernel, the fetches gathers.
+#[inline(always)]
+fn texture_fast<const LINEAR: bool>(
+    f: &FastTexture,
+    vary: &Varyings,
+    fi: &[f32; LANES],
+    fj: f32,
+    c: &mut [[f32; LANES]; 4],
+) {
+    let Some(p) = vary.tex.first() else { return };
+    // The perspective division (when the varyings are perspective-correct) and TXP's 1/q.
+    let mut w = [1.0f32; LANES];
+    if let Some(oow) = &vary.oow {
+        for k in 0..LANES {
+            w[k] = 1.0 / oow.at(fi[k], fj);
+        }
+    }
+    let (mut s, mut t) = ([0.0f32; LANES], [0.0f32; LANES]);
+    for k in 0..LANES {
+        let (sv, tv, qv) = (p[0].at(fi[k], fj), p[1].at(fi[k], fj), p[3].at(fi[k], fj));
+        let (sv, tv, qv) = if vary.oow.is_some() { (sv * w[k], tv * w[k], qv * w[k]) } else { (sv, tv, qv) };
+        let inv = 1.0 / qv;
+        s[k] = sv * inv;
+        t[k] = tv * inv;
+    }
+    let texels = f.texels();
+    let texel = if LINEAR {
+        super::sample::fast_linear(f, texels, &s, &t)
+    } else {
+        super::sample::fast_nearest(f, texels, &s, &t)
+    };
+    for (ch, v) in c.iter_mut().enumerate() {
+        let op = if ch < 3 { f.rgb } else { f.alpha };
+        let mut tex = [0.0f32; LANES];
+        for k in 0..LANES {
+            tex[k] = (texel[k] >> (8 * ch) & 0xFF) as f32 * super::sample::INV_255;
+        }
+        // (Plain loops: iterator adaptors' closures are not always inlined into the kernel.)
+        match op {
+            ChannelOp::Texture => *v = tex,
+            ChannelOp::Previous => {
+                for x in v.iter_mut() {
+                    *x = saturate(*x);
+                }
+            }
+            ChannelOp::Modulate => {
+                for k in 0..LANES {
+                    v[k] = tex[k] * saturate(v[k]);
+                }
+            }
         }
     }
 }

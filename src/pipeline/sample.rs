@@ -55,22 +55,23 @@
 //! storage; a fragment kernel specialised per sampler key is the place to make this fast.
 
 use crate::plan::texture::{DepthMode, Filter, Level, MipFilter, Sampler, Wrap, max_sse, min_sse};
+use crate::plan::texturing::FastTexture;
 use crate::state::texture::Texels;
 
 /// 1/255 as llvmpipe's unorm8 → float conversion multiplies by it.
-const INV_255: f32 = (1.0f64 / 255.0) as f32;
+pub(crate) const INV_255: f32 = (1.0f64 / 255.0) as f32;
 /// The largest float below 1 (`lp_build_fract_safe`).
 const ONE_MINUS: f32 = 1.0 - 1.0 / (1u32 << 24) as f32;
 
 /// x86's cvttps2dq: truncation, with NaN and out-of-range values giving i32::MIN.
-#[inline]
+#[inline(always)]
 fn cvtt(x: f32) -> i32 {
     if (-2147483648.0..2147483648.0).contains(&x) { x as i32 } else { i32::MIN }
 }
 
 /// `f32::floor` without the library call the baseline x86-64 target makes of it (no SSE4.1 `roundps`): the
 /// same value for every input, signed zeros and NaN included.
-#[inline]
+#[inline(always)]
 fn floor(x: f32) -> f32 {
     if x.abs() < 8388608.0 {
         let t = (x as i32) as f32;
@@ -83,18 +84,18 @@ fn floor(x: f32) -> f32 {
 
 /// Rounding to nearest-even (the sign of a zero result may differ from `round_ties_even`; every use here
 /// converts or subtracts it, where that cannot show).
-#[inline]
+#[inline(always)]
 fn round_even(x: f32) -> f32 {
     if x.abs() < 4194304.0 { (x + 12582912.0) - 12582912.0 } else { x.round_ties_even() }
 }
 
 /// x86's cvtps2dq under the default rounding: nearest-even, NaN and out-of-range i32::MIN.
-#[inline]
+#[inline(always)]
 fn cvt_round(x: f32) -> i32 {
     cvtt(round_even(x))
 }
 
-#[inline]
+#[inline(always)]
 fn ifloor(x: f32) -> i32 {
     cvtt(floor(x))
 }
@@ -105,12 +106,12 @@ fn ifloor_fract(x: f32) -> (i32, f32) {
     (cvtt(f), x - f)
 }
 
-#[inline]
+#[inline(always)]
 fn fract(x: f32) -> f32 {
     x - floor(x)
 }
 
-#[inline]
+#[inline(always)]
 fn fract_safe(x: f32) -> f32 {
     min_sse(fract(x), ONE_MINUS)
 }
@@ -238,7 +239,7 @@ fn wrap_linear(c: f32, len: i32, len_f: f32, pot: bool, mode: Wrap) -> (i32, i32
 }
 
 /// One axis of the 8-bit path's NEAREST wrap.
-#[inline]
+#[inline(always)]
 fn wrap_nearest_aos(c: f32, len: i32, len_f: f32, pot: bool, mode: Wrap) -> i32 {
     let last = len - 1;
     let i = ifloor(c * len_f);
@@ -250,7 +251,7 @@ fn wrap_nearest_aos(c: f32, len: i32, len_f: f32, pot: bool, mode: Wrap) -> i32 
 }
 
 /// One axis of the 8-bit path's LINEAR wrap: indices and the 8-bit weight.
-#[inline]
+#[inline(always)]
 fn wrap_linear_aos(c: f32, len: i32, len_f: f32, pot: bool, mode: Wrap) -> (i32, i32, i32) {
     let last = len - 1;
     // s · (size << 8), rounded, minus a half texel.
@@ -628,6 +629,129 @@ impl Sampler {
     }
 }
 
+/// Fragments the fast kernels sample at once (one AVX register of f32 lanes).
+pub const FAST_LANES: usize = 8;
+
+/// `lerp8x4` on packed RGBA: per channel ((256 − w)·a + w·b + 128) >> 8, which is `lerp8`'s
+/// a + ((w·(b − a) + 128) >> 8) (both are ⌊(256·a + w·(b − a) + 128) / 256⌋, in [0, 255]), two channels in
+/// the 16-bit halves of each of two words (no half can carry: at most 255·256 + 128).
+#[inline(always)]
+fn lerp8_packed(w: u32, a: u32, b: u32) -> u32 {
+    let iw = 256 - w;
+    let rb = (((a & 0x00FF_00FF) * iw + (b & 0x00FF_00FF) * w + 0x0080_0080) >> 8) & 0x00FF_00FF;
+    let ag = (((a >> 8) & 0x00FF_00FF) * iw + ((b >> 8) & 0x00FF_00FF) * w + 0x0080_0080) & 0xFF00_FF00;
+    rb | ag
+}
+
+/// The texels of a `FastTexture` at (x, y) per lane, each coordinate clamped into the image as `index` clamps
+/// (so every index is inside `texels`, which holds the whole image: `FastTexture::new`), packed (R in the low
+/// byte).
+#[inline(always)]
+fn fast_fetch(f: &FastTexture, texels: &[[u8; 4]], x: &[i32; FAST_LANES], y: &[i32; FAST_LANES]) -> [u32; FAST_LANES] {
+    let mut out = [0u32; FAST_LANES];
+    let Some(last) = texels.len().checked_sub(1) else { return out };
+    let (w, h) = (f.size[0], f.size[1]);
+    for k in 0..FAST_LANES {
+        let i = y[k].max(0).min(h - 1) as usize * w as usize + x[k].max(0).min(w - 1) as usize;
+        out[k] = u32::from_le_bytes(texels[i.min(last)]);
+    }
+    out
+}
+
+/// Axis `a`'s NEAREST wrap (`wrap_nearest_aos`) of every lane's coordinate `c`, with the wrap mode and whether
+/// the size is a power of two as constants in each arm (the scalar function inlined: each arm's loop is that
+/// mode's arithmetic alone, as vector code).
+#[inline(always)]
+fn fast_axis_nearest(f: &FastTexture, c: &[f32; FAST_LANES], a: usize) -> [i32; FAST_LANES] {
+    let (len, len_f) = (f.size[a], f.size_f[a]);
+    let mut i = [0; FAST_LANES];
+    match (f.wrap[a], f.pot[a]) {
+        (Wrap::Repeat, true) => {
+            for k in 0..FAST_LANES {
+                i[k] = wrap_nearest_aos(c[k], len, len_f, true, Wrap::Repeat);
+            }
+        }
+        (Wrap::Repeat, false) => {
+            for k in 0..FAST_LANES {
+                i[k] = wrap_nearest_aos(c[k], len, len_f, false, Wrap::Repeat);
+            }
+        }
+        _ => {
+            for k in 0..FAST_LANES {
+                i[k] = wrap_nearest_aos(c[k], len, len_f, false, Wrap::ClampToEdge);
+            }
+        }
+    }
+    i
+}
+
+/// Axis `a`'s LINEAR wrap (`wrap_linear_aos`) of every lane, as `fast_axis_nearest`: the two indices and the
+/// 8-bit weight of the second.
+#[inline(always)]
+fn fast_axis_linear(f: &FastTexture, c: &[f32; FAST_LANES], a: usize) -> [(i32, i32, i32); FAST_LANES] {
+    let (len, len_f) = (f.size[a], f.size_f[a]);
+    let mut i = [(0, 0, 0); FAST_LANES];
+    match (f.wrap[a], f.pot[a]) {
+        (Wrap::Repeat, true) => {
+            for k in 0..FAST_LANES {
+                i[k] = wrap_linear_aos(c[k], len, len_f, true, Wrap::Repeat);
+            }
+        }
+        (Wrap::Repeat, false) => {
+            for k in 0..FAST_LANES {
+                i[k] = wrap_linear_aos(c[k], len, len_f, false, Wrap::Repeat);
+            }
+        }
+        _ => {
+            for k in 0..FAST_LANES {
+                i[k] = wrap_linear_aos(c[k], len, len_f, false, Wrap::ClampToEdge);
+            }
+        }
+    }
+    i
+}
+
+/// A `FastTexture`'s GL_NEAREST samples at (s, t) per lane (already times 1/q), from its `texels`: what
+/// `sample_quad` gives for a pixel of such a sampler (the 8-bit path on level 0, no LOD), packed, before the
+/// conversion to floats. Lane by lane over arrays, so that the coordinates are vector code and the fetches
+/// gathers where the CPU has them.
+#[inline(always)]
+pub fn fast_nearest(
+    f: &FastTexture,
+    texels: &[[u8; 4]],
+    s: &[f32; FAST_LANES],
+    t: &[f32; FAST_LANES],
+) -> [u32; FAST_LANES] {
+    fast_fetch(f, texels, &fast_axis_nearest(f, s, 0), &fast_axis_nearest(f, t, 1))
+}
+
+/// A `FastTexture`'s GL_LINEAR samples, as `fast_nearest`: the 8-bit path's bilinear filter.
+#[inline(always)]
+pub fn fast_linear(
+    f: &FastTexture,
+    texels: &[[u8; 4]],
+    s: &[f32; FAST_LANES],
+    t: &[f32; FAST_LANES],
+) -> [u32; FAST_LANES] {
+    let (x, y) = (fast_axis_linear(f, s, 0), fast_axis_linear(f, t, 1));
+    let (mut x0, mut x1, mut y0, mut y1) = ([0; FAST_LANES], [0; FAST_LANES], [0; FAST_LANES], [0; FAST_LANES]);
+    for k in 0..FAST_LANES {
+        (x0[k], x1[k], y0[k], y1[k]) = (x[k].0, x[k].1, y[k].0, y[k].1);
+    }
+    let t00 = fast_fetch(f, texels, &x0, &y0);
+    let t01 = fast_fetch(f, texels, &x1, &y0);
+    let t10 = fast_fetch(f, texels, &x0, &y1);
+    let t11 = fast_fetch(f, texels, &x1, &y1);
+    let mut out = [0u32; FAST_LANES];
+    for k in 0..FAST_LANES {
+        let (wx, wy) = (x[k].2 as u32, y[k].2 as u32);
+        let row0 = lerp8_packed(wx, t00[k], t01[k]);
+        let row1 = lerp8_packed(wx, t10[k], t11[k]);
+        out[k] = lerp8_packed(wy, row0, row1);
+    }
+    out
+}
+
 /// `lp_build_masklerp`: the weights of the texels whose comparison passed, summed.
 #[inline]
 fn masklerp(w: f32, m0: f32, m1: f32) -> f32 {
@@ -673,6 +797,20 @@ mod tests {
 
     fn quad(s0: f32, t0: f32, ds: f32, dt: f32) -> [[f32; 4]; 4] {
         [[s0, t0, 0.0, 1.0], [s0 + ds, t0, 0.0, 1.0], [s0, t0 + dt, 0.0, 1.0], [s0 + ds, t0 + dt, 0.0, 1.0]]
+    }
+
+    #[test]
+    fn packed_lerp_equals_lerp8() {
+        for w in 0..256u32 {
+            for a in 0..256u32 {
+                for b in (0..256u32).step_by(5).chain([254, 255]) {
+                    let (pa, pb) =
+                        (a | (255 - a) << 8 | b << 16 | (a ^ b) << 24, b | (255 - b) << 8 | a << 16 | w << 24);
+                    let want = lerp8x4(w as i32, pa.to_le_bytes(), pb.to_le_bytes());
+                    assert_eq!(lerp8_packed(w, pa, pb).to_le_bytes(), want, "w {w} a {a} b {b}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -208,7 +208,11 @@ impl FragState {
                 Some(_) => ColorOpKey::Other,
             },
             fog: self.fog.map(|f| f.mode),
-            texture: self.texture.is_some(),
+            texture: self.texture.as_ref().map(|t| match &t.fast {
+                Some(f) if f.filter == super::texture::Filter::Nearest => TexKey::Nearest,
+                Some(_) => TexKey::Linear,
+                None => TexKey::Other,
+            }),
         }
     }
 }
@@ -235,8 +239,19 @@ pub struct FragKey {
     pub color_op: ColorOpKey,
     /// The fog mode (None: no fog).
     pub fog: Option<FogMode>,
-    /// A unit textures (kernels: the general one).
-    pub texture: bool,
+    /// How the units texture (None: no unit textures).
+    pub texture: Option<TexKey>,
+}
+
+/// The texturing part of the kernel key.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TexKey {
+    /// One unit, the fast form (`texturing::FastTexture`) with GL_NEAREST: a specialised kernel.
+    Nearest,
+    /// The fast form with GL_LINEAR: a specialised kernel.
+    Linear,
+    /// Any other texturing (the general kernel).
+    Other,
 }
 
 /// rint(clamp(v, 0, 1) · 255) in f32, ties to even, NaN → 0: how llvmpipe converts the alpha reference and the

@@ -14,7 +14,9 @@ pub use crate::state::Dirty;
 use crate::state::texture::TextureNames;
 use crate::state::{Face, FrontFace, HintMode, PolygonMode, ShadeModel, State, matrix};
 use crate::state::{MAX_CLIP_PLANES, MAX_POINT_LINE_SIZE};
-pub use fragment::{AlphaPlan, BlendPlan, ColorOp, ColorOpKey, DepthPlan, FogPlan, FragKey, FragState, StencilPlan};
+pub use fragment::{
+    AlphaPlan, BlendPlan, ColorOp, ColorOpKey, DepthPlan, FogPlan, FragKey, FragState, StencilPlan, TexKey,
+};
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 use lighting::LightPlan;
 pub use slots::Slots;

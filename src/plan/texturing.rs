@@ -8,12 +8,12 @@
 //! primitives drawn with it (`FragState::texture`), so a texture changed after a draw does not change the
 //! primitives already binned: they hold the images they sample.
 
-use super::texture::Sampler;
+use super::texture::{Filter, Sampler, Wrap};
 use crate::enums::*;
-use crate::pipeline::texenv::EnvStage;
+use crate::pipeline::texenv::{Arg, EnvStage, Func, Operand, Source};
 use crate::pipeline::texgen::TexGenPlan;
 use crate::state::State;
-use crate::state::texture::{MAX_TEXTURE_UNITS, TARGETS, TextureNames};
+use crate::state::texture::{MAX_TEXTURE_UNITS, TARGETS, TexImage, Texels, TextureNames};
 use glam::Mat4;
 use std::sync::Arc;
 
@@ -44,6 +44,107 @@ pub struct TexturePlan {
     pub units: Vec<UnitPlan>,
     /// The environment stages of `units`, in order (for `texenv::apply`).
     pub stages: Vec<EnvStage>,
+    /// The form the specialised textured kernels sample, when the plan has it (`FastTexture::new`).
+    pub fast: Option<FastTexture>,
+}
+
+/// What a single unit's REPLACE or MODULATE environment makes of one channel (RGB or alpha), for the
+/// specialised kernels: the legacy modes on every base format come to one of these (`EnvStage::new`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ChannelOp {
+    /// The texel's channel (REPLACE).
+    Texture,
+    /// The fragment's clamped primary colour (REPLACE of GL_PREVIOUS: an ALPHA texture's RGB, an RGB
+    /// texture's alpha).
+    Previous,
+    /// texel · clamped primary (MODULATE, one rounding).
+    Modulate,
+}
+
+/// The one texturing unit of a plan as the specialised textured kernels sample it (GL 1.5 §3.8.8): a 2D texture
+/// of 8-bit texels on llvmpipe's 8-bit path (`Sampler::aos`: REPEAT or CLAMP_TO_EDGE, no comparison), with one
+/// filter for minification and magnification and no mipmapping, so that no LOD is computed and each fragment
+/// samples on its own (`pipeline::sample::fast_nearest`, `fast_linear`: the same operations as `sample_quad`
+/// for such a sampler); its environment REPLACE or MODULATE on each channel. Kept only when every part holds;
+/// any other texturing takes the general kernel.
+#[derive(Clone, Debug)]
+pub struct FastTexture {
+    /// The filter (both of them).
+    pub filter: Filter,
+    /// The environment's RGB channels.
+    pub rgb: ChannelOp,
+    /// The environment's alpha channel.
+    pub alpha: ChannelOp,
+    /// Width and height of the base level.
+    pub size: [i32; 2],
+    /// The same as floats.
+    pub size_f: [f32; 2],
+    /// Whether the resource's width and height are powers of two (REPEAT's arithmetic).
+    pub pot: [bool; 2],
+    /// s's and t's wrap modes (REPEAT or CLAMP_TO_EDGE).
+    pub wrap: [Wrap; 2],
+    /// The base level's image, whose texels are `Texels::Unorm8`.
+    pub image: Arc<TexImage>,
+}
+
+impl FastTexture {
+    /// The fast form of a plan's units, when there is one unit and it qualifies (see the type).
+    pub fn new(units: &[UnitPlan]) -> Option<FastTexture> {
+        let [u] = units else { return None };
+        let s = &u.sampler;
+        if s.dims != 2 || s.cube || !s.aos || s.needs_lod() || s.compare.is_some() || s.depth {
+            return None;
+        }
+        let level = s.levels.first()?;
+        let image = level.faces.first()?.clone();
+        let whole = match &image.texels {
+            Texels::Unorm8(t) => t.len() >= (level.size[0] as usize) * (level.size[1] as usize),
+            Texels::Float(_) => false,
+        };
+        if !whole || !s.wrap[0].is_simple() || !s.wrap[1].is_simple() {
+            return None;
+        }
+        let env = &u.env;
+        if env.scale != [1.0, 1.0] {
+            return None;
+        }
+        Some(FastTexture {
+            filter: s.min_filter,
+            rgb: channel_op(env.rgb, u.unit, false)?,
+            alpha: channel_op(env.alpha, u.unit, true)?,
+            size: [level.size[0], level.size[1]],
+            size_f: [level.size_f[0], level.size_f[1]],
+            pot: [s.pot[0], s.pot[1]],
+            wrap: [s.wrap[0], s.wrap[1]],
+            image,
+        })
+    }
+
+    /// The base level's texels (empty if they are not 8-bit, which `new` rules out).
+    #[inline(always)]
+    pub fn texels(&self) -> &[[u8; 4]] {
+        match &self.image.texels {
+            Texels::Unorm8(t) => t,
+            Texels::Float(_) => &[],
+        }
+    }
+}
+
+/// The channel op of one term of a single unit's environment (`alpha`: the alpha term, whose arguments take
+/// their source's alpha with SRC_COLOR or SRC_ALPHA alike); None for anything but REPLACE of the texture or of
+/// the previous (= primary) colour and MODULATE of the two.
+fn channel_op((f, args): (Func, [Arg; 3]), unit: usize, alpha: bool) -> Option<ChannelOp> {
+    let taken = |a: &Arg| a.operand == Operand::Color || (alpha && a.operand == Operand::Alpha);
+    let texture = |a: &Arg| taken(a) && a.source == Source::Texture(unit);
+    let previous = |a: &Arg| taken(a) && matches!(a.source, Source::Previous | Source::Primary);
+    match f {
+        Func::Replace if texture(&args[0]) => Some(ChannelOp::Texture),
+        Func::Replace if previous(&args[0]) => Some(ChannelOp::Previous),
+        Func::Modulate if (texture(&args[0]) && previous(&args[1])) || (previous(&args[0]) && texture(&args[1])) => {
+            Some(ChannelOp::Modulate)
+        }
+        _ => None,
+    }
 }
 
 /// A shared texturing plan, compared by identity (two fragment states with the same plan are one run).
@@ -122,6 +223,7 @@ impl TexturePlan {
             return None;
         }
         let stages = units.iter().map(|u| u.env).collect();
-        Some(TexturePlan { base, units, stages })
+        let fast = FastTexture::new(&units);
+        Some(TexturePlan { base, units, stages, fast })
     }
 }
