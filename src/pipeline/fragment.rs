@@ -13,7 +13,7 @@ use super::saturate;
 use super::setup::{Extra, Setup, Varyings};
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
 pub use crate::plan::fragment::{ColorOpKey, FragKey, FragState, TexKey};
-use crate::plan::texturing::{ChannelOp, FastTexture, TexturePlan, TextureRef};
+use crate::plan::texturing::{ChannelOp, FastTexture, TextureRef, TextureSampling};
 use crate::state::texture::MAX_TEXTURE_UNITS;
 use crate::state::{CompareFunc, FogMode};
 use glam::Vec4;
@@ -568,15 +568,13 @@ fn shade<D: DepthTest>(
 ) -> [u32; LANES] {
     // Fog (GL 1.5 §3.10): the factor of each fragment, which the colour functions apply after the colour sum.
     let fog = fog_factors(d, plan, s, fi, fj);
+    let texturing = match (d.texture(), &plan.texture) {
+        (NO_TEX, _) | (_, None) => None,
+        (x, Some(t)) => Some((x, t)),
+    };
     match s.extra.as_deref() {
-        Some(Extra::Phong(ph)) => phong_colors(s, ph, fi, fj, fog.as_ref()),
-        _ => {
-            let texturing = match (d.texture(), &plan.texture) {
-                (NO_TEX, _) | (_, None) => None,
-                (x, Some(t)) => Some((x, t)),
-            };
-            colors(texturing, s, fi, fj, live, coverage, fog.as_ref())
-        }
+        Some(Extra::Phong(ph)) => phong_colors(texturing, s, ph, fi, fj, live, fog.as_ref()),
+        _ => colors(texturing, s, fi, fj, live, coverage, fog.as_ref()),
     }
 }
 
@@ -638,15 +636,18 @@ fn stencil_ops(
 
 /// The packed RGBA (R in the low byte) of `LANES` pixels lit per pixel (GL_PHONG_WIN): eye position and normal
 /// interpolated (perspective-correctly unless the hint says GL_FASTEST), the normal normalized, and the lighting
-/// equation evaluated on all lanes at once (`lighting::shade8`, the bits of the one-pixel equation), then the
-/// `fog` blend as `colors` does it. Always inlined, so that it is compiled inside the AVX2 + FMA kernel (outside
-/// it, each `mul_add` is a library call).
+/// equation evaluated on all lanes at once (`lighting::shade8`, the bits of the one-pixel equation); the lit
+/// primary colour textured as `colors` textures the interpolated one, then the secondary colour added and the
+/// `fog` blend as `colors` does them. Always inlined, so that it is compiled inside the AVX2 + FMA kernel
+/// (outside it, each `mul_add` is a library call).
 #[inline(always)]
 fn phong_colors(
+    texturing: Option<(u8, &TextureRef)>,
     s: &Setup,
     ph: &super::setup::PhongSetup,
     fi: &[f32; LANES],
     fj: f32,
+    live: &[bool; LANES],
     fog: Option<&([f32; LANES], [f32; 3])>,
 ) -> [u32; LANES] {
     use super::lighting::V8;
@@ -660,9 +661,20 @@ fn phong_colors(
     });
     let eye = V8::from_fn(|k| get(&ph.eye, k));
     let (pri, sec) = super::lighting::shade8(&ph.light, &ph.products, &n, &eye);
+    let mut c = [[0.0f32; LANES]; 4];
+    let mut secondary = [Vec4::ZERO; LANES];
+    for k in 0..LANES {
+        let (p, sc) = super::lighting::finish(&ph.products, pri.lane(k), sec.lane(k));
+        for ch in 0..4 {
+            c[ch][k] = p[ch];
+        }
+        secondary[k] = sc;
+    }
+    if let (Some((x, t)), Some(vary)) = (texturing, s.vary.as_deref()) {
+        apply_texture(x, t, vary, fi, fj, live, &mut c);
+    }
     std::array::from_fn(|k| {
-        let (pri, sec) = super::lighting::finish(&ph.products, pri.lane(k), sec.lane(k));
-        let mut c = pri + sec;
+        let mut c = Vec4::new(c[0][k], c[1][k], c[2][k], c[3][k]) + secondary[k];
         if let Some((f, color)) = fog {
             for ch in 0..3 {
                 c[ch] = fog_mix(f[k], c[ch], color[ch]);
@@ -670,6 +682,25 @@ fn phong_colors(
         }
         u32::from_le_bytes(to_unorm8(c))
     })
+}
+
+/// Texturing of the `LANES` fragments' colours `c` (by channel, then lane): by the kernel's fast texture form
+/// (`x`: `TEX_NEAREST`, `TEX_LINEAR`) when it has one, else by the units' general stage (the `live` lanes).
+#[inline(always)]
+fn apply_texture(
+    x: u8,
+    t: &TextureRef,
+    vary: &Varyings,
+    fi: &[f32; LANES],
+    fj: f32,
+    live: &[bool; LANES],
+    c: &mut [[f32; LANES]; 4],
+) {
+    match (x, &t.fast) {
+        (TEX_NEAREST, Some(f)) => texture_fast::<false>(f, vary, fi, fj, c),
+        (TEX_LINEAR, Some(f)) => texture_fast::<true>(f, vary, fi, fj, c),
+        _ => texture(t, vary, fi, fj, live, c),
+    }
 }
 
 /// The fog factors of `LANES` fragments and the fog colour, when the kernel has fog and the primitive its
@@ -751,11 +782,7 @@ fn colors(
         for (ch, v) in c.iter_mut().enumerate() {
             *v = primary(s, ch, fi, fj, &w);
         }
-        match (x, &t.fast) {
-            (TEX_NEAREST, Some(f)) => texture_fast::<false>(f, vary, fi, fj, &mut c),
-            (TEX_LINEAR, Some(f)) => texture_fast::<true>(f, vary, fi, fj, &mut c),
-            _ => texture(t, vary, fi, fj, live, &mut c),
-        }
+        apply_texture(x, t, vary, fi, fj, live, &mut c);
         for (ch, v) in c.iter_mut().enumerate() {
             out_channel(s, ch, v, fi, fj, &w, coverage, fog, &mut out);
         }
@@ -827,7 +854,7 @@ fn out_channel(
 /// environments combine the samples with the colour in unit order (`texenv::apply`).
 #[inline(never)]
 fn texture(
-    t: &TexturePlan,
+    t: &TextureSampling,
     vary: &Varyings,
     fi: &[f32; LANES],
     fj: f32,

@@ -288,10 +288,11 @@ pub struct Plan {
     pub secondary: bool,
     /// GL_FOG: how the vertex stage forms each vertex's fog coordinate (slot `FOG`).
     pub fog: Option<FogSource>,
-    /// Texturing: the units that texture, their coordinates' slots (after the others, from `tex_base`), their
-    /// generation, matrices, samplers and environments; the same plan as `frag.texture`. None when no unit
-    /// textures.
-    pub texture: Option<texturing::TextureRef>,
+    /// Texturing's vertex part: the coordinates of the units that texture, their slots (after the others, from
+    /// `tex_base`), generation and matrices. None when no unit textures.
+    pub texture: Option<texturing::TexturePlan>,
+    /// Texturing's fragment part: the units' samplers and environments; the same as `frag.texture`.
+    pub sampling: Option<texturing::TextureRef>,
     /// Where the first texturing unit's coordinates are: past the other live slots and those lighting writes.
     pub tex_base: usize,
     /// The slot count without texture coordinates.
@@ -405,6 +406,7 @@ impl Plan {
             secondary: false,
             fog: None,
             texture: None,
+            sampling: None,
             tex_base: 1,
             plain_slots: 1,
             eye: None,
@@ -564,10 +566,12 @@ impl Plan {
         if dirty.any(Dirty::TRANSFORM) && !dirty.any(Dirty::RASTER | Dirty::LIGHTING) && self.fog.is_some() {
             self.fog = Some(fog_source(state));
         }
-        let textures_changed = dirty.any(Dirty::TEXTURE | Dirty::TRANSFORM | Dirty::RASTER | Dirty::LIGHTING);
-        if textures_changed {
-            self.texture =
-                texturing::TexturePlan::build(state, names, self.tex_base).map(|t| texturing::TextureRef(Arc::new(t)));
+        if dirty.any(Dirty::TEXTURE) {
+            self.sampling = texturing::TextureSampling::build(state, names).map(|t| texturing::TextureRef(Arc::new(t)));
+            self.frag.texture = self.sampling.clone();
+        }
+        if dirty.any(Dirty::TEXTURE | Dirty::TRANSFORM | Dirty::RASTER | Dirty::LIGHTING) {
+            self.texture = self.sampling.as_ref().map(|t| texturing::TexturePlan::build(state, t, self.tex_base));
             let units = self.texture.as_ref().map_or(0, |t| t.units.len());
             self.slots.live = if units > 0 { self.tex_base + units } else { self.plain_slots };
             // Only the modes that read eye positions or normals need them (not GL_OBJECT_LINEAR).
@@ -585,7 +589,6 @@ impl Plan {
                 };
                 EyeTransform { modelview: mv, inverse, normalize: state.transform.normalize, rescale }
             });
-            self.frag.texture = self.texture.clone();
         }
         if dirty.any(Dirty::FRAGMENT | Dirty::RASTER) {
             let depth_on = state.depth.test && fb.depth_bits() > 0;
@@ -624,7 +627,7 @@ impl Plan {
                     let f = &state.fog;
                     FogPlan::new(f.mode, f.density, f.start, f.end, f.color.truncate().to_array())
                 }),
-                texture: self.texture.clone(),
+                texture: self.sampling.clone(),
             };
         }
     }

@@ -1,12 +1,14 @@
 //! The texturing part of the plan (GL 1.5 §2.11.4, §3.8): for each fixed-function unit that textures (a target
-//! enabled, §3.8.15, and its texture complete, §3.8.10), what the vertex stage does to its coordinates
-//! (generation, the texture matrix) and what the fragment stage samples and how it combines the sample (the
-//! environment, §3.8.13). Units that are off, or whose texture is incomplete, are left out: the spec has them
-//! pass the colour through, and their coordinates are not carried.
+//! enabled, §3.8.15, and its texture complete, §3.8.10), what the fragment stage samples and how it combines the
+//! sample (`TextureSampling`: the samplers and environments, §3.8.13) and what the vertex stage does to its
+//! coordinates (`TexturePlan`: generation, the texture matrix, the slots). Units that are off, or whose texture is
+//! incomplete, are left out: the spec has them pass the colour through, and their coordinates are not carried.
 //!
-//! The plan is shared by `Arc` between the vertex stage (`Plan::texture`) and the fragment state of the
-//! primitives drawn with it (`FragState::texture`), so a texture changed after a draw does not change the
-//! primitives already binned: they hold the images they sample.
+//! The two parts change for different commands: the sampling only when texture state or a texture object does
+//! (`Dirty::TEXTURE`), the coordinates also on every matrix command and when the slots before them move. So a
+//! matrix command neither rebuilds the samplers nor starts a new run of primitives in the bins. The sampling part
+//! is shared by `Arc` with the fragment state of the primitives drawn with it (`FragState::texture`), so a
+//! texture changed after a draw does not change the primitives already binned: they hold the images they sample.
 
 use super::texture::{Filter, Sampler, Wrap};
 use crate::enums::*;
@@ -17,35 +19,67 @@ use crate::state::texture::{MAX_TEXTURE_UNITS, TARGETS, TexImage, Texels, Textur
 use glam::Mat4;
 use std::sync::Arc;
 
-/// One texturing unit's plan.
+/// One texturing unit's sampling.
 #[derive(Clone, Debug)]
-pub struct UnitPlan {
+pub struct UnitSampler {
     /// The unit's index (its coordinates are `CurrentAttrib::tex_coords[unit]` and its environment's
     /// GL_TEXTUREn sources name it).
     pub unit: usize,
     /// The texture it samples.
     pub sampler: Sampler,
-    /// Its environment, for the texture's base format.
-    pub env: EnvStage,
+}
+
+/// The fragment part: the units that texture, in unit order, with their samplers and environments.
+#[derive(Clone, Debug)]
+pub struct TextureSampling {
+    /// The units.
+    pub units: Vec<UnitSampler>,
+    /// The environment stages of `units`, in order (for `texenv::apply`; each unit's for its texture's base
+    /// format).
+    pub stages: Vec<EnvStage>,
+    /// The form the specialised textured kernels sample, when the units have it (`FastTexture::new`).
+    pub fast: Option<FastTexture>,
+}
+
+/// One texturing unit's coordinates.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UnitCoords {
+    /// The unit's index.
+    pub unit: usize,
     /// Its coordinate generation, when a coordinate is generated.
     pub texgen: Option<TexGenPlan>,
     /// Its texture matrix, when not the identity.
     pub matrix: Option<Mat4>,
-    /// Whether the sampler reads the r coordinate (3D and cube maps, depth comparisons); s, t and q always.
-    pub uses_r: bool,
 }
 
-/// The units that texture, in unit order, and where their coordinates are in a vertex's slots.
-#[derive(Clone, Debug)]
+/// The vertex part: what the vertex stage does to the texturing units' coordinates (those of
+/// `TextureSampling::units`, in the same order), and where they go in a vertex's slots.
+#[derive(Clone, Debug, PartialEq)]
 pub struct TexturePlan {
     /// The slot of the first unit's coordinates; unit k of `units` is at `base + k`.
     pub base: usize,
     /// The units.
-    pub units: Vec<UnitPlan>,
-    /// The environment stages of `units`, in order (for `texenv::apply`).
-    pub stages: Vec<EnvStage>,
-    /// The form the specialised textured kernels sample, when the plan has it (`FastTexture::new`).
-    pub fast: Option<FastTexture>,
+    pub units: Vec<UnitCoords>,
+}
+
+impl TexturePlan {
+    /// The coordinates' plan for the units of `sampling` under `state`'s texture generation and matrices, from
+    /// slot `base` on.
+    pub fn build(state: &State, sampling: &TextureSampling, base: usize) -> TexturePlan {
+        let units = sampling
+            .units
+            .iter()
+            .map(|u| {
+                let m = *state.matrices.texture[u.unit].top();
+                UnitCoords {
+                    unit: u.unit,
+                    texgen: Some(TexGenPlan::new(&state.texture.units[u.unit].texgen)).filter(|g| g.active()),
+                    matrix: (m != Mat4::IDENTITY).then_some(m),
+                }
+            })
+            .collect();
+        TexturePlan { base, units }
+    }
 }
 
 /// What a single unit's REPLACE or MODULATE environment makes of one channel (RGB or alpha), for the
@@ -88,8 +122,9 @@ pub struct FastTexture {
 }
 
 impl FastTexture {
-    /// The fast form of a plan's units, when there is one unit and it qualifies (see the type).
-    pub fn new(units: &[UnitPlan]) -> Option<FastTexture> {
+    /// The fast form of the units, when there is one unit and it qualifies (see the type), with its environment
+    /// stage `env`.
+    pub fn new(units: &[UnitSampler], env: &EnvStage) -> Option<FastTexture> {
         let [u] = units else { return None };
         let s = &u.sampler;
         if s.dims != 2 || s.cube || !s.aos || s.needs_lod() || s.compare.is_some() || s.depth {
@@ -104,7 +139,6 @@ impl FastTexture {
         if !whole || !s.wrap[0].is_simple() || !s.wrap[1].is_simple() {
             return None;
         }
-        let env = &u.env;
         if env.scale != [1.0, 1.0] {
             return None;
         }
@@ -147,9 +181,9 @@ fn channel_op((f, args): (Func, [Arg; 3]), unit: usize, alpha: bool) -> Option<C
     }
 }
 
-/// A shared texturing plan, compared by identity (two fragment states with the same plan are one run).
+/// A shared sampling part, compared by identity (two fragment states with the same plan are one run).
 #[derive(Clone, Debug)]
-pub struct TextureRef(pub Arc<TexturePlan>);
+pub struct TextureRef(pub Arc<TextureSampling>);
 
 impl PartialEq for TextureRef {
     fn eq(&self, other: &Self) -> bool {
@@ -158,8 +192,8 @@ impl PartialEq for TextureRef {
 }
 
 impl std::ops::Deref for TextureRef {
-    type Target = TexturePlan;
-    fn deref(&self) -> &TexturePlan {
+    type Target = TextureSampling;
+    fn deref(&self) -> &TextureSampling {
         &self.0
     }
 }
@@ -185,11 +219,11 @@ pub fn base_format(internal: u32) -> u32 {
     }
 }
 
-impl TexturePlan {
-    /// The plan for `state`'s units sampling `names`' objects, with unit coordinates from slot `base` on; None
-    /// when no unit textures.
-    pub fn build(state: &State, names: &TextureNames, base: usize) -> Option<TexturePlan> {
+impl TextureSampling {
+    /// The sampling of `state`'s units from `names`' objects; None when no unit textures.
+    pub fn build(state: &State, names: &TextureNames) -> Option<TextureSampling> {
         let mut units = Vec::new();
+        let mut stages = Vec::new();
         for (unit, u) in state.texture.units[..MAX_TEXTURE_UNITS].iter().enumerate() {
             // The enabled target of highest priority whose texture is complete (§3.8.15; an incomplete one is
             // passed over for the next, as Mesa's texture state validation does).
@@ -197,33 +231,22 @@ impl TexturePlan {
                 let obj = names.get(t, u.bound[t.index()])?;
                 Some((t, obj, Sampler::new(obj, u.lod_bias)?))
             });
-            let Some((target, obj, sampler)) = complete else { continue };
+            let Some((_, obj, sampler)) = complete else { continue };
             let internal = obj.images[0][obj.params.base_level.clamp(0, 14) as usize]
                 .as_ref()
                 .map_or(GL_RGBA, |im| im.internal_format);
-            let m = *state.matrices.texture[unit].top();
-            units.push(UnitPlan {
-                unit,
-                sampler,
-                // A depth texture's base format is the one GL_DEPTH_TEXTURE_MODE gives its value (GL 1.4 §3.8.14).
-                env: EnvStage::new(
-                    unit,
-                    &u.env,
-                    match base_format(internal) {
-                        GL_DEPTH_COMPONENT => obj.params.depth_mode,
-                        b => b,
-                    },
-                ),
-                texgen: Some(TexGenPlan::new(&u.texgen)).filter(|g| g.active()),
-                matrix: (m != Mat4::IDENTITY).then_some(m),
-                uses_r: target.index() >= 2 || obj.params.compare_mode != GL_NONE,
-            });
+            // A depth texture's base format is the one GL_DEPTH_TEXTURE_MODE gives its value (GL 1.4 §3.8.14).
+            let format = match base_format(internal) {
+                GL_DEPTH_COMPONENT => obj.params.depth_mode,
+                b => b,
+            };
+            stages.push(EnvStage::new(unit, &u.env, format));
+            units.push(UnitSampler { unit, sampler });
         }
         if units.is_empty() {
             return None;
         }
-        let stages = units.iter().map(|u| u.env).collect();
-        let fast = FastTexture::new(&units);
-        Some(TexturePlan { base, units, stages, fast })
+        let fast = FastTexture::new(&units, &stages[0]);
+        Some(TextureSampling { units, stages, fast })
     }
 }
