@@ -100,11 +100,26 @@ impl TexFormat {
         self.base() == GL_DEPTH_COMPONENT
     }
 
-    /// Whether the sampler reads it as 8-bit unsigned normalized values (`Texels::Unorm8`): the formats whose
-    /// channels are all exactly 8 bits.
+    /// Whether the sampler reads it as 8-bit unsigned normalized values (`Texels::Unorm8`): the colour formats
+    /// whose channels all have at most 8 bits (gallium's `util_format_fits_8unorm`), the packed ones with their
+    /// bits replicated into bytes as llvmpipe's 8-bit texel fetch widens them.
     pub fn is_unorm8(self) -> bool {
-        use TexFormat::*;
-        matches!(self, Rgba8 | Rgb8 | A8 | L8 | La8 | I8)
+        !self.is_depth() && self.max_bits() <= 8
+    }
+
+    /// The bits of the stored channel in each RGBA slot after the base format's swizzle (`texels`), 8 for the
+    /// constant slots (a missing alpha reads 255 / 1, the zeros 0).
+    pub fn slot_bits(self) -> [u8; 4] {
+        let chans = self.channels();
+        let bits_of = |slot: usize| chans.iter().find(|c| c.0 == slot).map_or(8, |c| c.1);
+        match self.base() {
+            GL_RGBA => [bits_of(R), bits_of(G), bits_of(B), bits_of(A)],
+            GL_RGB => [bits_of(R), bits_of(G), bits_of(B), 8],
+            GL_ALPHA => [8, 8, 8, bits_of(A)],
+            GL_LUMINANCE | GL_DEPTH_COMPONENT => [bits_of(R), bits_of(R), bits_of(R), 8],
+            GL_LUMINANCE_ALPHA => [bits_of(R), bits_of(R), bits_of(R), bits_of(A)],
+            _ => [bits_of(R); 4],
+        }
     }
 
     /// GL_TEXTURE_RED_SIZE, _GREEN_, _BLUE_, _ALPHA_, _LUMINANCE_, _INTENSITY_, _DEPTH_SIZE.
@@ -752,11 +767,41 @@ fn depth_store(v: Val, bits: u8) -> u32 {
     }
 }
 
-/// The texels the sampler reads for raw stored values: Unorm8 bytes for the 8-bit formats, the values divided
-/// by their maximum otherwise; after the base format's swizzle (L → (L, L, L, 1), A → (0, 0, 0, A),
-/// I → (I, I, I, I), RGB → (R, G, B, 1), depth → (D, D, D, 1)).
+/// llvmpipe's 8-bit widening of an n-bit unorm value (`scale_bits_up` in gallivm's AoS texel fetch): the bits
+/// shifted up and repeated below (a 1-bit value becomes 0 or 255).
+fn widen8(k: u32, bits: u8) -> u8 {
+    match bits {
+        0 => 0,
+        1 => {
+            if k != 0 {
+                255
+            } else {
+                0
+            }
+        }
+        8.. => k as u8,
+        _ => {
+            let mut v = k << (8 - bits);
+            let mut n = bits;
+            while n < 8 {
+                v |= v >> n;
+                n *= 2;
+            }
+            v as u8
+        }
+    }
+}
+
+/// The texels the sampler reads for raw stored values: bytes for the formats of at most 8 bits a channel (the
+/// narrower channels widened as llvmpipe's 8-bit fetch widens them, `widen8`), otherwise each value k of n bits
+/// as k · (1 / (2^n − 1)) in f32 (gallivm's `lp_build_unsigned_norm_to_float`; depth values as k / (2^n − 1)
+/// correctly rounded); after the base format's swizzle
+/// (L → (L, L, L, 1), A → (0, 0, 0, A), I → (I, I, I, I), RGB → (R, G, B, 1), depth → (D, D, D, 1)).
 pub fn texels(fmt: TexFormat, raw: &[[u32; 4]]) -> Texels {
     let base = fmt.base();
+    let chans = fmt.channels();
+    let bits_of = |slot: usize| chans.iter().find(|c| c.0 == slot).map_or(chans[0].1, |c| c.1);
+    let bits: [u8; 4] = [0, 1, 2, 3].map(bits_of);
     let swz = |v: [u32; 4], one: u32| -> [u32; 4] {
         match base {
             GL_RGBA => v,
@@ -768,15 +813,23 @@ pub fn texels(fmt: TexFormat, raw: &[[u32; 4]]) -> Texels {
         }
     };
     if fmt.is_unorm8() {
-        return Texels::Unorm8(raw.iter().map(|&v| swz(v, 255).map(|c| c as u8)).collect());
+        return Texels::Unorm8(
+            raw.iter()
+                .map(|&v| {
+                    let b = [0, 1, 2, 3].map(|s| widen8(v[s], bits[s]) as u32);
+                    swz(b, 255).map(|c| c as u8)
+                })
+                .collect(),
+        );
     }
-    let chans = fmt.channels();
-    let bits_of = |slot: usize| chans.iter().find(|c| c.0 == slot).map_or(chans[0].1, |c| c.1);
-    let scale: [f64; 4] = [0, 1, 2, 3].map(|s| max_u(bits_of(s)) as f64);
+    let scale: [f32; 4] = bits.map(|b| (1.0f64 / max_u(b) as f64) as f32);
+    let depth = fmt.is_depth();
     Texels::Float(
         raw.iter()
             .map(|&v| {
-                let f = [0, 1, 2, 3].map(|s| (v[s] as f64 / scale[s]) as f32);
+                // Depth values (up to 32 bits) as k / (2^n − 1) correctly rounded, which gives k back.
+                let f = [0, 1, 2, 3]
+                    .map(|s| if depth { (v[s] as f64 / max_u(bits[s]) as f64) as f32 } else { v[s] as f32 * scale[s] });
                 match base {
                     GL_RGBA => f,
                     GL_RGB => [f[0], f[1], f[2], 1.0],
@@ -806,6 +859,8 @@ pub fn image_raw(img: &crate::state::texture::TexImage) -> Raw {
 /// The raw stored values back from the texels (`texels`' inverse: exact, the values were k / (2^n − 1)).
 pub fn raw(fmt: TexFormat, t: &Texels) -> Raw {
     let base = fmt.base();
+    let chans = fmt.channels();
+    let bits_of = |slot: usize| chans.iter().find(|c| c.0 == slot).map_or(chans[0].1, |c| c.1);
     let unswz = |v: [u32; 4]| -> [u32; 4] {
         match base {
             GL_ALPHA => [0, 0, 0, v[3]],
@@ -816,10 +871,12 @@ pub fn raw(fmt: TexFormat, t: &Texels) -> Raw {
         }
     };
     match t {
-        Texels::Unorm8(v) => v.iter().map(|p| unswz(p.map(|c| c as u32))).collect(),
+        Texels::Unorm8(v) => {
+            // The widened bytes keep the stored value in their top bits.
+            let shift = [0, 1, 2, 3].map(|s| 8 - bits_of(s).min(8));
+            v.iter().map(|p| unswz([0, 1, 2, 3].map(|s| (p[s] >> shift[s]) as u32))).collect()
+        }
         Texels::Float(v) => {
-            let chans = fmt.channels();
-            let bits_of = |slot: usize| chans.iter().find(|c| c.0 == slot).map_or(chans[0].1, |c| c.1);
             let scale: [f64; 4] = [0, 1, 2, 3].map(|s| max_u(bits_of(s)) as f64);
             v.iter().map(|p| unswz([0, 1, 2, 3].map(|s| (p[s] as f64 * scale[s]).round() as u32))).collect()
         }
@@ -1107,6 +1164,21 @@ mod tests {
         let px = (0b10000u16 << 11 | 0b111111 << 5 | 0b00001).to_ne_bytes();
         let raw = store(TexFormat::Rgba8, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, &px, 1).unwrap();
         assert_eq!(raw[0], [unorm_to_unorm(16, 5, 8), 255, 8, 255]);
+    }
+
+    #[test]
+    fn packed_channels_widen_to_bytes_as_llvmpipe() {
+        assert_eq!([widen8(1, 5), widen8(31, 5), widen8(16, 5)], [8, 255, 132]);
+        assert_eq!([widen8(1, 3), widen8(5, 3), widen8(1, 2), widen8(1, 1), widen8(9, 4)], [36, 182, 85, 255, 153]);
+        let raw = vec![[3, 40, 17, 0]];
+        assert_eq!(texels(TexFormat::Rgb565, &raw), Texels::Unorm8(vec![[24, 162, 140, 255]]));
+        assert_eq!(super::raw(TexFormat::Rgb565, &texels(TexFormat::Rgb565, &raw)), vec![[3, 40, 17, 0]]);
+        let la = vec![[9, 0, 0, 1]];
+        assert_eq!(texels(TexFormat::L4A4, &la), Texels::Unorm8(vec![[153, 153, 153, 17]]));
+        assert_eq!(super::raw(TexFormat::L4A4, &texels(TexFormat::L4A4, &la)), la);
+        assert_eq!(TexFormat::L4A4.slot_bits(), [4, 4, 4, 4]);
+        assert_eq!(TexFormat::Rgb5A1.slot_bits(), [5, 5, 5, 1]);
+        assert!(TexFormat::R3G3B2.is_unorm8() && !TexFormat::Rgb10A2.is_unorm8() && !TexFormat::Z16.is_unorm8());
     }
 
     #[test]

@@ -293,7 +293,10 @@ fn index(level: &Level, x: i32, y: i32, z: i32) -> usize {
 fn texel_f(level: &Level, face: usize, x: i32, y: i32, z: i32) -> [f32; 4] {
     let i = index(level, x, y, z);
     match &level.faces[face.min(level.faces.len() - 1)].texels {
-        Texels::Unorm8(t) => t.get(i).map_or([0.0; 4], |v| v.map(|c| c as f32 * INV_255)),
+        Texels::Unorm8(t) => {
+            let u = &level.unpack;
+            t.get(i).map_or([0.0; 4], |v| [0, 1, 2, 3].map(|c| (v[c] as u32 >> u[c].0) as f32 * u[c].1))
+        }
         Texels::Float(t) => t.get(i).copied().unwrap_or([0.0; 4]),
     }
 }

@@ -23,7 +23,8 @@
 //! * Depth textures (internal format DEPTH_COMPONENT*): GL_TEXTURE_COMPARE_MODE = COMPARE_R_TO_TEXTURE compares;
 //!   GL_DEPTH_TEXTURE_MODE is the sampler view's swizzle of the result (or of the depth value without comparison).
 //! * The 8-bit "AoS" path (`lp_bld_sample_aos.c`, fixed-point coordinates and weights) is used when the texels are
-//!   8-bit unorm, there is no comparison and every wrap mode used is REPEAT or CLAMP_TO_EDGE; everything else takes
+//!   unorm of at most 8 bits a channel (`util_format_fits_8unorm`: the 8-bit formats and the packed RGB565, RGBA4,
+//!   RGB5_A1, RGB5, RGB4, R3_G3_B2, L4_A4, read as their widened bytes), there is no comparison and every wrap mode used is REPEAT or CLAMP_TO_EDGE; everything else takes
 //!   the float "SoA" path (`lp_bld_sample_soa.c`).
 
 use crate::enums::*;
@@ -182,6 +183,10 @@ pub struct Level {
     pub size_f: [f32; 3],
     /// The images, one per face.
     pub faces: Vec<Arc<TexImage>>,
+    /// How the float path reads each RGBA slot of `Texels::Unorm8` texels: the byte shifted right by `.0` (back to
+    /// the stored n-bit value of a widened packed channel) times `.1` = 1 / (2^n − 1) in f32, as gallivm's SoA
+    /// fetch converts the stored value (`lp_build_unsigned_norm_to_float`); (0, 1/255) for 8-bit slots.
+    pub unpack: [(u32, f32); 4],
 }
 
 /// A complete texture object's images and parameters as one unit samples them (GL 1.5 §3.8.8–§3.8.10).
@@ -222,7 +227,7 @@ pub struct Sampler {
     pub apply_max_lod: bool,
     /// See `min_max_lod_equal`.
     pub bias_non_zero: bool,
-    /// Whether the texels are 8-bit unorm (`Texels::Unorm8`).
+    /// Whether the texels are bytes (`Texels::Unorm8`: formats of at most 8 bits a channel).
     pub unorm8: bool,
     /// The 8-bit fixed-point path (see the module doc).
     pub aos: bool,
@@ -357,7 +362,11 @@ impl Sampler {
                 }
                 level_faces.push(i.clone());
             }
-            levels.push(Level { size: want, size_f: want.map(|v| v as f32), faces: level_faces });
+            let unpack = base_img.format.slot_bits().map(|b| {
+                let b = b.clamp(1, 8);
+                (8 - b as u32, (1.0f64 / ((1u32 << b) - 1) as f64) as f32)
+            });
+            levels.push(Level { size: want, size_f: want.map(|v| v as f32), faces: level_faces, unpack });
         }
 
         let mut wrap = p.wrap.map(Wrap::from_gl);

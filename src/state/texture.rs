@@ -124,11 +124,12 @@ pub enum TexFormat {
 /// own): RGBA after the format's swizzle (L → (L, L, L, 1), A → (0, 0, 0, A), ...).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Texels {
-    /// Formats of at most 8 bits per channel, which llvmpipe samples as 8-bit unsigned normalized values.
+    /// Colour formats of at most 8 bits per channel, which llvmpipe's 8-bit path samples as bytes: a narrower
+    /// channel widened by repeating its bits (5-bit k → k << 3 | k >> 2; 1-bit → 0 or 255), as gallivm widens it.
     Unorm8(Vec<[u8; 4]>),
-    /// Everything else (fewer or more than 8 bits per channel, depth): each stored value k of n bits as
-    /// k / (2^n − 1) correctly rounded to f32 (exact enough to give k back), after the same swizzle; depth as
-    /// (D, D, D, 1).
+    /// Everything else (more than 8 bits per channel, depth): each stored value k of n bits as k · (1 / (2^n − 1))
+    /// in f32, as gallivm converts it (exact enough to give k back), after the same swizzle; depth as k / (2^n − 1)
+    /// correctly rounded, (D, D, D, 1).
     Float(Vec<[f32; 4]>),
 }
 
