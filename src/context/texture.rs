@@ -13,6 +13,7 @@ use crate::command::dirty;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::ColorStorage;
+use crate::plan::texture::{GL_MIRROR_CLAMP_EXT, GL_MIRROR_CLAMP_TO_BORDER_EXT, GL_MIRROR_CLAMP_TO_EDGE_EXT};
 use crate::query::{Kind, Value};
 use crate::state::texture::{MAX_TEXTURE_LEVELS, Target, TexImage, TexObject, TexParams};
 use crate::teximage::{self, ClientLayout, Raw};
@@ -999,7 +1000,18 @@ fn set_param(p: &mut TexParams, pname: u32, v: TexParamValue, vector: bool) -> R
         }
         GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R => {
             let w = as_int() as u32;
-            if !matches!(w, GL_CLAMP | GL_REPEAT | GL_CLAMP_TO_EDGE | GL_CLAMP_TO_BORDER | GL_MIRRORED_REPEAT) {
+            // EXT_texture_mirror_clamp's three modes too, which Mesa accepts for llvmpipe on every target.
+            if !matches!(
+                w,
+                GL_CLAMP
+                    | GL_REPEAT
+                    | GL_CLAMP_TO_EDGE
+                    | GL_CLAMP_TO_BORDER
+                    | GL_MIRRORED_REPEAT
+                    | GL_MIRROR_CLAMP_EXT
+                    | GL_MIRROR_CLAMP_TO_EDGE_EXT
+                    | GL_MIRROR_CLAMP_TO_BORDER_EXT
+            ) {
                 return Err(GlError::InvalidEnum);
             }
             let i = match pname {
