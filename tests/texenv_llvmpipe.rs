@@ -93,8 +93,8 @@ fn texture_environment_matches_llvmpipe() {
                     mode: n(3),
                     color: [float(w[20]), float(w[21]), float(w[22]), float(w[23])],
                     combine: [n(4), n(5)],
-                    source: [[n(6), n(7), n(8)], [n(9), n(10), n(11)]],
-                    operand: [[n(12), n(13), n(14)], [n(15), n(16), n(17)]],
+                    source: [[n(6), n(7), n(8), GL_CONSTANT], [n(9), n(10), n(11), GL_CONSTANT]],
+                    operand: [[n(12), n(13), n(14), GL_SRC_ALPHA], [n(15), n(16), n(17), GL_SRC_ALPHA]],
                     scale: [n(18) as f32, n(19) as f32],
                     coord_replace: false,
                 };

@@ -6,14 +6,15 @@
 //! _dot3, _crossbar, EXT_texture_env_dot3 and ATI_texture_env_combine3's values), GL_TEXTURE_FILTER_CONTROL
 //! (GL_TEXTURE_LOD_BIAS) and GL_POINT_SPRITE (GL_COORD_REPLACE); an enum parameter is the float value
 //! truncated to an integer; the environment colour is stored clamped (what glGetTexEnv returns with a
-//! fixed-point colour buffer). Deviation: NV_texture_env_combine4 (GL_COMBINE4_NV and the fourth source and
-//! operand) is not there: GL_INVALID_ENUM.
+//! fixed-point colour buffer). NV_texture_env_combine4, which Mesa exposes on llvmpipe, adds the mode
+//! GL_COMBINE4_NV and the fourth source and operand (GL_SOURCE3_RGB_NV … GL_OPERAND3_ALPHA_NV), set and read
+//! back whatever the mode, with the same values allowed as for the other three.
 
 use super::*;
 use crate::command::dirty;
 use crate::pipeline::texenv::{
-    GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT, GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI, GL_MODULATE_SUBTRACT_ATI,
-    GL_REPLACE_EXT,
+    GL_COMBINE4_NV, GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT, GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI,
+    GL_MODULATE_SUBTRACT_ATI, GL_REPLACE_EXT,
 };
 use crate::state::texture::MAX_TEXTURE_UNITS;
 
@@ -81,11 +82,12 @@ fn source_ok(v: u32) -> bool {
 }
 
 /// The index (term, RGB 0 / alpha 1) of a GL_SOURCEn_* or GL_OPERANDn_* pname relative to `base_rgb` and
-/// `base_alpha` (GL_SOURCE0_RGB, GL_SOURCE0_ALPHA or the operands').
+/// `base_alpha` (GL_SOURCE0_RGB, GL_SOURCE0_ALPHA or the operands'), n up to 3 (NV_texture_env_combine4's
+/// GL_SOURCE3_RGB_NV … follow the others).
 fn term(pname: u32, base_rgb: u32, base_alpha: u32) -> Option<(usize, usize)> {
-    if (base_rgb..base_rgb + 3).contains(&pname) {
+    if (base_rgb..base_rgb + 4).contains(&pname) {
         Some(((pname - base_rgb) as usize, 0))
-    } else if (base_alpha..base_alpha + 3).contains(&pname) {
+    } else if (base_alpha..base_alpha + 4).contains(&pname) {
         Some(((pname - base_alpha) as usize, 1))
     } else {
         None
@@ -137,7 +139,7 @@ impl<C: ColorStorage> Context<C> {
             match pname {
                 GL_TEXTURE_ENV_MODE => {
                     env.mode = match e {
-                        GL_MODULATE | GL_BLEND | GL_DECAL | GL_REPLACE | GL_ADD | GL_COMBINE => e,
+                        GL_MODULATE | GL_BLEND | GL_DECAL | GL_REPLACE | GL_ADD | GL_COMBINE | GL_COMBINE4_NV => e,
                         GL_REPLACE_EXT => GL_REPLACE,
                         _ => return Err(GlError::InvalidEnum),
                     }

@@ -1,5 +1,5 @@
 //! The texture environment (GL 1.5 §3.8.13, tables 3.22–3.24; ARB_texture_env_combine, _dot3, _crossbar,
-//! ATI_texture_env_combine3): how each enabled texture unit combines its texel with the colour of the previous
+//! ATI_texture_env_combine3, NV_texture_env_combine4): how each enabled texture unit combines its texel with the colour of the previous
 //! unit (the primary colour for the first), as Mesa 22's fixed-function fragment shader computes it on llvmpipe.
 //!
 //! Mesa first turns the legacy modes into COMBINE state per base format of the texture (texstate.c,
@@ -20,6 +20,8 @@
 //! INTERPOLATE a0·a2 + a1·(1 − a2)         SUBTRACT a0 − a1
 //! DOT3_RGB(A) (2·a0.r − 1)(2·a1.r − 1) + (… g) + (… b), summed r, g, b, in every channel (alpha too for _RGBA)
 //! MODULATE_ADD_ATI a0·a2 + a1   MODULATE_SIGNED_ADD_ATI (a0·a2 + a1) + (−0.5)   MODULATE_SUBTRACT_ATI a0·a2 − a1
+//! GL_COMBINE4_NV (the same state, a fourth source and operand): ADD a0·a1 + a2·a3, ADD_SIGNED
+//! (a0·a1 + −0.5) + a2·a3 (NIR's reassociation again); the other functions as under GL_COMBINE
 //! ```
 //!
 //! The result is clamped to [0, 1] (NaN to 0) when the function can leave the range (not after REPLACE,
@@ -48,6 +50,17 @@ pub const GL_MODULATE_ADD_ATI: u32 = 0x8744;
 pub const GL_MODULATE_SIGNED_ADD_ATI: u32 = 0x8745;
 /// GL_MODULATE_SUBTRACT_ATI: a0·a2 − a1.
 pub const GL_MODULATE_SUBTRACT_ATI: u32 = 0x8746;
+/// GL_COMBINE4_NV (NV_texture_env_combine4), a GL_TEXTURE_ENV_MODE: COMBINE with ADD and ADD_SIGNED of two
+/// products.
+pub const GL_COMBINE4_NV: u32 = 0x8503;
+/// GL_SOURCE3_RGB_NV.
+pub const GL_SOURCE3_RGB_NV: u32 = 0x8583;
+/// GL_SOURCE3_ALPHA_NV.
+pub const GL_SOURCE3_ALPHA_NV: u32 = 0x858B;
+/// GL_OPERAND3_RGB_NV.
+pub const GL_OPERAND3_RGB_NV: u32 = 0x8593;
+/// GL_OPERAND3_ALPHA_NV.
+pub const GL_OPERAND3_ALPHA_NV: u32 = 0x859B;
 
 /// A combiner function (GL_COMBINE_RGB / GL_COMBINE_ALPHA).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -74,6 +87,10 @@ pub enum Func {
     ModulateSignedAdd,
     /// a0·a2 − a1
     ModulateSubtract,
+    /// a0·a1 + a2·a3 (GL_ADD under GL_COMBINE4_NV).
+    AddProducts,
+    /// a0·a1 + a2·a3 − 0.5 (GL_ADD_SIGNED under GL_COMBINE4_NV).
+    AddProductsSigned,
 }
 
 impl Func {
@@ -99,6 +116,7 @@ impl Func {
     pub fn args(self) -> usize {
         match self {
             Func::Replace => 1,
+            Func::AddProducts | Func::AddProductsSigned => 4,
             Func::Interpolate | Func::ModulateAdd | Func::ModulateSignedAdd | Func::ModulateSubtract => 3,
             _ => 2,
         }
@@ -184,10 +202,10 @@ pub struct Arg {
 pub struct EnvStage {
     /// The texture unit (whose texel GL_TEXTURE reads).
     pub unit: usize,
-    /// The RGB function and its three arguments (those past the function's count unused).
-    pub rgb: (Func, [Arg; 3]),
+    /// The RGB function and its four arguments (those past the function's count unused).
+    pub rgb: (Func, [Arg; 4]),
     /// The alpha function and its arguments.
-    pub alpha: (Func, [Arg; 3]),
+    pub alpha: (Func, [Arg; 4]),
     /// The RGB and alpha scales (1, 2 or 4; 1 for the channels of an EXT dot3 function).
     pub scale: [f32; 2],
     /// GL_TEXTURE_ENV_COLOR, clamped.
@@ -226,10 +244,15 @@ impl EnvStage {
             operand: Operand::from_gl(operand).unwrap_or(Operand::Color),
         };
         let constant = env.color.map(crate::pipeline::saturate);
-        if env.mode == GL_COMBINE {
+        if env.mode == GL_COMBINE || env.mode == GL_COMBINE4_NV {
+            let four = env.mode == GL_COMBINE4_NV;
             let term = |i: usize| {
-                let f = Func::from_gl(env.combine[i]).unwrap_or(Func::Modulate);
-                (f, [0, 1, 2].map(|k| arg(env.source[i][k], env.operand[i][k])))
+                let f = match (Func::from_gl(env.combine[i]).unwrap_or(Func::Modulate), four) {
+                    (Func::Add, true) => Func::AddProducts,
+                    (Func::AddSigned, true) => Func::AddProductsSigned,
+                    (f, _) => f,
+                };
+                (f, [0, 1, 2, 3].map(|k| arg(env.source[i][k], env.operand[i][k])))
             };
             let mut scale = env.scale;
             match env.combine[0] {
@@ -241,10 +264,10 @@ impl EnvStage {
         }
         // Mesa's calculate_derived_texenv, from the default combine state.
         let format = env_format(base_format);
-        let mut src_rgb = [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT];
+        let mut src_rgb = [GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT, GL_CONSTANT];
         let mut src_a = src_rgb;
-        let mut op_rgb = [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA];
-        let op_a = [GL_SRC_ALPHA; 3];
+        let mut op_rgb = [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA, GL_SRC_ALPHA];
+        let op_a = [GL_SRC_ALPHA; 4];
         match format {
             GL_ALPHA => src_rgb[0] = GL_PREVIOUS,
             GL_LUMINANCE | GL_RGB => src_a[0] = GL_PREVIOUS,
@@ -290,8 +313,8 @@ impl EnvStage {
         let f = |m: u32| Func::from_gl(m).unwrap_or(Func::Replace);
         EnvStage {
             unit,
-            rgb: (f(mode_rgb), [0, 1, 2].map(|k| arg(src_rgb[k], op_rgb[k]))),
-            alpha: (f(mode_a), [0, 1, 2].map(|k| arg(src_a[k], op_a[k]))),
+            rgb: (f(mode_rgb), [0, 1, 2, 3].map(|k| arg(src_rgb[k], op_rgb[k]))),
+            alpha: (f(mode_a), [0, 1, 2, 3].map(|k| arg(src_a[k], op_a[k]))),
             scale: [1.0; 2],
             constant,
         }
@@ -383,7 +406,7 @@ impl EnvStage {
             let (x, inverted) = channel(a, c);
             if inverted { 1.0 + -x } else { x }
         };
-        let combine = |f: Func, args: &[Arg; 3], c: usize| -> f32 {
+        let combine = |f: Func, args: &[Arg; 4], c: usize| -> f32 {
             let a = |i: usize| value(&args[i], c);
             match f {
                 Func::Replace => a(0),
@@ -413,6 +436,8 @@ impl EnvStage {
                 Func::ModulateAdd => a(0) * a(2) + a(1),
                 Func::ModulateSignedAdd => (a(0) * a(2) + -0.5) + a(1),
                 Func::ModulateSubtract => a(0) * a(2) - a(1),
+                Func::AddProducts => a(0) * a(1) + a(2) * a(3),
+                Func::AddProductsSigned => (a(0) * a(1) + -0.5) + a(2) * a(3),
             }
         };
         let (frgb, args_rgb) = &self.rgb;
@@ -501,13 +526,13 @@ mod tests {
         assert_eq!(one(GL_MODULATE, GL_LUMINANCE_ALPHA, [0.5, 0.5, 0.5, 0.5]), [0.25, 0.125, 0.5, 0.25]);
     }
 
-    fn combine(rgb: u32, alpha: u32, source: [[u32; 3]; 2], operand: [[u32; 3]; 2], scale: [f32; 2]) -> EnvStage {
+    fn combine(rgb: u32, alpha: u32, source: [[u32; 4]; 2], operand: [[u32; 4]; 2], scale: [f32; 2]) -> EnvStage {
         let e = TexEnv { mode: GL_COMBINE, combine: [rgb, alpha], source, operand, scale, ..env(GL_COMBINE) };
         EnvStage::new(0, &e, GL_RGBA)
     }
 
-    const SRC: [[u32; 3]; 2] = [[GL_TEXTURE, GL_PRIMARY_COLOR, GL_CONSTANT]; 2];
-    const OPS: [[u32; 3]; 2] = [[GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA], [GL_SRC_ALPHA; 3]];
+    const SRC: [[u32; 4]; 2] = [[GL_TEXTURE, GL_PRIMARY_COLOR, GL_CONSTANT, GL_CONSTANT]; 2];
+    const OPS: [[u32; 4]; 2] = [[GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA, GL_SRC_ALPHA], [GL_SRC_ALPHA; 4]];
 
     #[test]
     fn combine_functions_scales_and_clamps() {
@@ -528,12 +553,32 @@ mod tests {
         let s = combine(GL_DOT3_RGB, GL_MODULATE, SRC, OPS, [1.0; 2]);
         assert_eq!(run(s), [0.0, 0.0, 0.0, 0.125]);
         // DOT3_RGBA with the texel against itself: (0, 1, −1)·(0, 1, −1) = 2 → 1 everywhere.
-        let same = [[GL_TEXTURE, GL_TEXTURE, GL_CONSTANT]; 2];
+        let same = [[GL_TEXTURE, GL_TEXTURE, GL_CONSTANT, GL_CONSTANT]; 2];
         assert_eq!(run(combine(GL_DOT3_RGBA, GL_REPLACE, same, OPS, [1.0; 2])), [1.0; 4]);
         // Operands: 1 − colour, alpha, 1 − alpha.
-        let ops = [[GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_SRC_ALPHA], [GL_ONE_MINUS_SRC_ALPHA; 3]];
+        let ops = [[GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA], [GL_ONE_MINUS_SRC_ALPHA; 4]];
         let s = combine(GL_MODULATE, GL_REPLACE, SRC, ops, [1.0; 2]);
         assert_eq!(run(s), [0.25, 0.0, 0.5, 0.75]);
+    }
+
+    #[test]
+    fn combine4_adds_two_products() {
+        let src = [[GL_TEXTURE, GL_PRIMARY_COLOR, GL_CONSTANT, GL_ZERO]; 2];
+        let ops = [[GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR], [GL_SRC_ALPHA; 4]];
+        let e = |rgb: u32, alpha: u32| TexEnv {
+            mode: GL_COMBINE4_NV,
+            combine: [rgb, alpha],
+            source: src,
+            operand: ops,
+            ..env(GL_COMBINE4_NV)
+        };
+        // t·p + c·(1 − 0): (0.25 + 0.25, 0.25 + 0.5, 0 + 0.75); alpha t·p + c·0.
+        let s = EnvStage::new(0, &e(GL_ADD, GL_ADD), GL_RGBA);
+        assert_eq!((s.rgb.0, s.texture_units()), (Func::AddProducts, 1));
+        assert_eq!(apply(&[s], PRIMARY, &[TEXEL]), [0.5, 0.75, 0.75, 0.125]);
+        // ADD_SIGNED: − 0.5, clamped; MODULATE stays a0·a1.
+        let s = EnvStage::new(0, &e(GL_ADD_SIGNED, GL_MODULATE), GL_RGBA);
+        assert_eq!(apply(&[s], PRIMARY, &[TEXEL]), [0.0, 0.25, 0.25, 0.125]);
     }
 
     #[test]
@@ -547,7 +592,7 @@ mod tests {
         let e = TexEnv {
             mode: GL_COMBINE,
             combine: [GL_ADD, GL_REPLACE],
-            source: [[GL_TEXTURE0, GL_TEXTURE2, GL_CONSTANT], [GL_TEXTURE0; 3]],
+            source: [[GL_TEXTURE0, GL_TEXTURE2, GL_CONSTANT, GL_CONSTANT], [GL_TEXTURE0; 4]],
             ..TexEnv::default()
         };
         let s = EnvStage::new(1, &e, GL_RGBA);

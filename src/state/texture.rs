@@ -319,16 +319,18 @@ pub const MAX_TEXTURE_UNITS: usize = 8;
 /// A unit's texture environment (glTexEnv, GL 1.5 §3.8.13, table 6.19), with the initial values.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TexEnv {
-    /// GL_TEXTURE_ENV_MODE (GL_MODULATE).
+    /// GL_TEXTURE_ENV_MODE (GL_MODULATE; GL_COMBINE4_NV too).
     pub mode: u32,
     /// GL_TEXTURE_ENV_COLOR ((0, 0, 0, 0)).
     pub color: [f32; 4],
     /// GL_COMBINE_RGB and GL_COMBINE_ALPHA (GL_MODULATE).
     pub combine: [u32; 2],
-    /// GL_SOURCE0_RGB … GL_SOURCE2_RGB (GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT), then the alpha ones.
-    pub source: [[u32; 3]; 2],
-    /// GL_OPERAND0_RGB … (GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA), then the alpha ones (all GL_SRC_ALPHA).
-    pub operand: [[u32; 3]; 2],
+    /// GL_SOURCE0_RGB … GL_SOURCE2_RGB and NV_texture_env_combine4's GL_SOURCE3_RGB_NV (GL_TEXTURE, GL_PREVIOUS,
+    /// GL_CONSTANT, GL_CONSTANT: Mesa's initial values), then the alpha ones.
+    pub source: [[u32; 4]; 2],
+    /// GL_OPERAND0_RGB … GL_OPERAND3_RGB_NV (GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA, GL_SRC_ALPHA), then the
+    /// alpha ones (all GL_SRC_ALPHA).
+    pub operand: [[u32; 4]; 2],
     /// GL_RGB_SCALE and GL_ALPHA_SCALE (1; 1, 2 or 4).
     pub scale: [f32; 2],
     /// GL_COORD_REPLACE (glTexEnv(GL_POINT_SPRITE, ...), ARB_point_sprite; false). Mesa keeps it in the point
@@ -342,8 +344,8 @@ impl Default for TexEnv {
             mode: GL_MODULATE,
             color: [0.0; 4],
             combine: [GL_MODULATE; 2],
-            source: [[GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT]; 2],
-            operand: [[GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA], [GL_SRC_ALPHA; 3]],
+            source: [[GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT, GL_CONSTANT]; 2],
+            operand: [[GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA, GL_SRC_ALPHA], [GL_SRC_ALPHA; 4]],
             scale: [1.0; 2],
             coord_replace: false,
         }
