@@ -13,8 +13,10 @@
 //! multiplication by the reciprocal in f32, `_mesa_snorm_to_unorm`, ...), so that the stored values and what
 //! glGetTexImage returns are Mesa's bytes.
 //!
-//! Deviations: GL_HALF_FLOAT client data, and the internal formats outside GL 1.5's tables 3.16/3.17 that Mesa
-//! also accepts (GL_RED, GL_RG, float, sRGB and compressed ones), are refused (GL_INVALID_ENUM / GL_INVALID_VALUE).
+//! GL_HALF_FLOAT client data (ARB_half_float_pixel) reads and writes as the floats it holds, as Mesa's.
+//!
+//! Deviations: the internal formats outside GL 1.5's tables 3.16/3.17 that Mesa also accepts (GL_RED, GL_RG,
+//! float, sRGB and compressed ones) are refused (GL_INVALID_VALUE).
 
 use crate::enums::*;
 use crate::error::GlError;
@@ -285,6 +287,58 @@ pub fn unorm_to_float(x: u32, bits: u8) -> f32 {
     x as f32 * (1.0f32 / max_u(bits) as f32)
 }
 
+/// An IEEE binary16 value as the f32 it is exactly.
+pub fn half_to_f32(h: u16) -> f32 {
+    let sign = ((h >> 15) as u32) << 31;
+    let exp = ((h >> 10) & 0x1f) as u32;
+    let man = (h & 0x3ff) as u32;
+    let bits = match exp {
+        0 if man == 0 => sign,
+        // Subnormal: man · 2^−24, exact in f32.
+        0 => {
+            let v = man as f32 * (1.0 / 16777216.0);
+            return if sign != 0 { -v } else { v };
+        }
+        0x1f => sign | 0x7f80_0000 | (man << 13),
+        _ => sign | ((exp + 112) << 23) | (man << 13),
+    };
+    f32::from_bits(bits)
+}
+
+/// An f32 as IEEE binary16, rounded to nearest even (x86's `vcvtps2ph` with rounding mode 0, which Mesa's
+/// `_mesa_float_to_half` uses): overflow to infinity, NaN kept quiet.
+pub fn f32_to_half(f: f32) -> u16 {
+    let x = f.to_bits();
+    let sign = ((x >> 16) & 0x8000) as u16;
+    let exp = ((x >> 23) & 0xff) as i32;
+    let man = x & 0x007f_ffff;
+    if exp == 0xff {
+        return sign | 0x7c00 | if man != 0 { 0x200 | (man >> 13) as u16 } else { 0 };
+    }
+    let e = exp - 127 + 15;
+    if e >= 0x1f {
+        return sign | 0x7c00;
+    }
+    // The value's significand with the implicit bit, and how far to shift it down to units of the half's last place.
+    let (m, shift) = if e <= 0 {
+        if e < -10 {
+            return sign;
+        }
+        (man | 0x0080_0000, (14 - e) as u32)
+    } else {
+        (man, 13)
+    };
+    let half_ulp = 1u32 << (shift - 1);
+    let rest = m & ((1u32 << shift) - 1);
+    let mut q = m >> shift;
+    if rest > half_ulp || (rest == half_ulp && q & 1 == 1) {
+        q += 1;
+    }
+    // A carry out of the mantissa moves into the exponent, as in the bit layout.
+    let base = if e <= 0 { 0 } else { (e as u32) << 10 };
+    sign | (base + q) as u16
+}
+
 /// A client channel value before conversion.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Val {
@@ -383,6 +437,9 @@ enum CType {
     U32,
     I32,
     F32,
+    /// GL_HALF_FLOAT (ARB_half_float_pixel): IEEE binary16, read as the float it is, written rounded to nearest
+    /// even (Mesa's `_mesa_half_to_float`, `_mesa_float_to_half`).
+    F16,
     Bitmap,
     Packed(Packed),
 }
@@ -400,6 +457,7 @@ fn ctype(ty: u32) -> Option<CType> {
         GL_UNSIGNED_INT => CType::U32,
         GL_INT => CType::I32,
         GL_FLOAT => CType::F32,
+        GL_HALF_FLOAT => CType::F16,
         GL_BITMAP => CType::Bitmap,
         GL_UNSIGNED_BYTE_3_3_2 => packed(1, [(5, 3), (2, 3), (0, 2), (0, 0)], 3),
         GL_UNSIGNED_BYTE_2_3_3_REV => packed(1, [(0, 3), (3, 3), (6, 2), (0, 0)], 3),
@@ -422,7 +480,7 @@ impl CType {
     fn bytes(self) -> usize {
         match self {
             CType::U8 | CType::I8 => 1,
-            CType::U16 | CType::I16 => 2,
+            CType::U16 | CType::I16 | CType::F16 => 2,
             CType::U32 | CType::I32 | CType::F32 => 4,
             CType::Bitmap => 0,
             CType::Packed(p) => p.bytes,
@@ -435,7 +493,7 @@ impl CType {
             CType::U8 => (8, false),
             CType::U16 => (16, false),
             CType::U32 => (32, false),
-            CType::I8 | CType::I16 | CType::I32 | CType::F32 => (32, true),
+            CType::I8 | CType::I16 | CType::I32 | CType::F32 | CType::F16 => (32, true),
             CType::Packed(p) => (p.fields[..p.n].iter().map(|f| f.1).max().unwrap_or(8), false),
             CType::Bitmap => (8, false),
         }
@@ -675,6 +733,7 @@ fn decode(format: u32, ty: u32, tight: &[u8], n: usize, mut f: impl FnMut([Val; 
                         CType::I16 => Val::Snorm(x as u16 as i16 as i32, 16),
                         CType::U32 => Val::Unorm(x, 32),
                         CType::I32 => Val::Snorm(x as i32, 32),
+                        CType::F16 => Val::Float(half_to_f32(x as u16)),
                         _ => Val::Float(f32::from_bits(x)),
                     };
                 }
@@ -986,6 +1045,7 @@ fn write_depth(px: &mut [u8], t: CType, f: f32) {
         CType::I16 => px[..2].copy_from_slice(&((((65535.0 * f) as i32 - 1) / 2) as i16).to_ne_bytes()),
         CType::U32 => px[..4].copy_from_slice(&((f as f64 * 4294967295.0) as u32).to_ne_bytes()),
         CType::I32 => px[..4].copy_from_slice(&((2147483647.0 * f as f64) as i32).to_ne_bytes()),
+        CType::F16 => px[..2].copy_from_slice(&f32_to_half(f).to_ne_bytes()),
         _ => px[..4].copy_from_slice(&f.to_ne_bytes()),
     }
 }
@@ -1007,6 +1067,7 @@ fn write_comp(px: &mut [u8], i: usize, t: CType, v: Val, e: usize) {
         CType::I8 => v.snorm(8) as u32,
         CType::I16 => v.snorm(16) as u32,
         CType::I32 => v.snorm(32) as u32,
+        CType::F16 => f32_to_half(v.float()) as u32,
         _ => v.float().to_bits(),
     };
     let o = &mut px[i * e..(i + 1) * e];
@@ -1179,6 +1240,32 @@ mod tests {
         assert_eq!(TexFormat::L4A4.slot_bits(), [4, 4, 4, 4]);
         assert_eq!(TexFormat::Rgb5A1.slot_bits(), [5, 5, 5, 1]);
         assert!(TexFormat::R3G3B2.is_unorm8() && !TexFormat::Rgb10A2.is_unorm8() && !TexFormat::Z16.is_unorm8());
+    }
+
+    #[test]
+    fn half_floats_convert_exactly_and_round_to_even() {
+        assert_eq!(
+            [half_to_f32(0x3c00), half_to_f32(0xc000), half_to_f32(0x0001), half_to_f32(0x7bff)],
+            [1.0, -2.0, 1.0 / 16777216.0, 65504.0]
+        );
+        assert_eq!(half_to_f32(0x8000).to_bits(), 0x8000_0000);
+        assert!(half_to_f32(0x7e00).is_nan() && half_to_f32(0x7c00).is_infinite());
+        // Every half converts to f32 and back unchanged (NaNs quieted).
+        for h in 0..=u16::MAX {
+            let back = f32_to_half(half_to_f32(h));
+            let want = if h & 0x7c00 == 0x7c00 && h & 0x3ff != 0 { h | 0x200 } else { h };
+            assert_eq!(back, want, "{h:#06x}");
+        }
+        // Ties to even: 1 + 2^−11 between 1 and 1 + 2^−10 goes down, 1 + 3·2^−11 up; overflow to infinity.
+        assert_eq!(f32_to_half(1.0 + 1.0 / 2048.0), 0x3c00);
+        assert_eq!(f32_to_half(1.0 + 3.0 / 2048.0), 0x3c02);
+        assert_eq!(f32_to_half(65520.0), 0x7c00);
+        assert_eq!(f32_to_half(65519.0), 0x7bff);
+        assert_eq!(f32_to_half(1.0 / 33554432.0), 0, "2^−25 ties to 0");
+        assert_eq!(f32_to_half(1.5 / 33554432.0), 1);
+        // Client data: RGBA halves into RGBA8 as the floats they are (0.5 → 128, rounded half to even: 127.5).
+        let px: Vec<u8> = [0x3800u16, 0x3c00, 0xbc00, 0x4000].iter().flat_map(|h| h.to_ne_bytes()).collect();
+        assert_eq!(store(TexFormat::Rgba8, GL_RGBA, GL_HALF_FLOAT, &px, 1).unwrap(), vec![[128, 255, 0, 255]]);
     }
 
     #[test]
