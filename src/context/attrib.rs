@@ -75,19 +75,66 @@ impl<C: ColorStorage> Context<C> {
     /// error.
     pub fn pop_attrib(&mut self) -> Result<(), GlError> {
         self.command(dirty::POP_ATTRIB, |c| {
+            let mask = c.state.attrib_stack.last().map_or(0, |top| top.mask);
             let objects = c.state.attrib_stack.last_mut().and_then(|top| top.texture_objects.take());
+            let before = c.state.texture;
             c.state.pop_attrib()?;
-            if let Some(saved) = objects {
-                // The objects still there take their saved parameters back.
-                let mut names = c.textures.lock().unwrap_or_else(|e| e.into_inner());
-                for (name, target, params) in saved {
-                    if let Some(o) = names.get_mut(target, name) {
-                        o.params = params;
-                    }
-                }
+            if mask & crate::enums::GL_TEXTURE_BIT != 0 {
+                c.texture_group_popped(&before, mask, objects.unwrap_or_default());
             }
             Ok(())
         })
+    }
+
+    /// What glPopAttrib does to the texture group beyond restoring it, as Mesa 22's attrib.c: when no texture
+    /// command changed anything since the push (Mesa's `PopAttribState`), nothing; otherwise the objects still
+    /// there take their saved parameters back and the fixed-function units at or above the count of units used
+    /// at the push (`TextureAttrib::units_used`, below which alone the push saved the LOD biases) get a bias of 0
+    /// (the attribute node's never-written value). The units past the fixed-function ones keep their bias,
+    /// GL_COORD_REPLACE stays unless GL_POINT_BIT was popped too (Mesa keeps it in the point group), and the
+    /// counts are the current ones.
+    fn texture_group_popped(
+        &mut self,
+        before: &crate::state::texture::TextureAttrib,
+        mask: u32,
+        objects: Vec<(u32, crate::state::texture::Target, crate::state::texture::TexParams)>,
+    ) {
+        use crate::state::texture::MAX_TEXTURE_UNITS;
+        let tex = &mut self.state.texture;
+        let saved_units = tex.units_used;
+        let changed = before.changes != tex.changes || {
+            // Commands outside the texture files (glEnable, glActiveTexture) change the group without counting.
+            let mut b = *before;
+            for (bu, u) in b.units.iter_mut().zip(&tex.units) {
+                bu.env.coord_replace = u.env.coord_replace;
+            }
+            (b.units_used, b.changes) = (tex.units_used, tex.changes);
+            b != *tex
+        };
+        if mask & crate::enums::GL_POINT_BIT == 0 {
+            for (u, b) in tex.units.iter_mut().zip(&before.units) {
+                u.env.coord_replace = b.env.coord_replace;
+            }
+        }
+        tex.units_used = before.units_used;
+        tex.changes = before.changes.wrapping_add(changed as u64);
+        if !changed {
+            return;
+        }
+        for (i, u) in tex.units.iter_mut().enumerate() {
+            if i >= MAX_TEXTURE_UNITS {
+                u.lod_bias = before.units[i].lod_bias;
+            } else if i >= saved_units {
+                u.lod_bias = 0.0;
+            }
+        }
+        // The objects still there take their saved parameters back.
+        let mut names = self.textures.lock().unwrap_or_else(|e| e.into_inner());
+        for (name, target, params) in objects {
+            if let Some(o) = names.get_mut(target, name) {
+                o.params = params;
+            }
+        }
     }
 
     /// glPushClientAttrib: saves the client groups `mask` names (GL_CLIENT_PIXEL_STORE_BIT,
@@ -154,5 +201,33 @@ mod tests {
         set(&mut c, GL_LINEAR);
         c.pop_attrib().unwrap();
         assert_eq!(filter(&mut c), GL_LINEAR);
+    }
+
+    /// Mesa 22 saves the units' LOD biases only below the highest unit a binding changed on; a pop after a
+    /// change sets the others' to 0, a pop after no change keeps them, and GL_COORD_REPLACE is not the group's.
+    #[test]
+    fn texture_bit_resets_the_biases_of_units_never_bound() {
+        let mut c = Context::with_size(ContextConfig::default(), 4, 4);
+        let bias = |c: &mut Context| {
+            c.get_tex_env(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS).unwrap().floats().next().unwrap()
+        };
+        let env = |c: &mut Context, p: u32, v: u32| c.tex_env(GL_TEXTURE_ENV, p, [v as f32, 0.0, 0.0, 0.0]).unwrap();
+        c.tex_env(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, [1.5, 0.0, 0.0, 0.0]).unwrap();
+        c.push_attrib(GL_TEXTURE_BIT).unwrap();
+        c.pop_attrib().unwrap();
+        assert_eq!(bias(&mut c), 1.5, "nothing changed: nothing restored");
+        c.push_attrib(GL_TEXTURE_BIT).unwrap();
+        env(&mut c, GL_TEXTURE_ENV_MODE, GL_DECAL);
+        env(&mut c, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        c.tex_env(crate::context::texenv::GL_POINT_SPRITE, crate::context::texenv::GL_COORD_REPLACE, [1.0; 4]).unwrap();
+        c.pop_attrib().unwrap();
+        assert_eq!(bias(&mut c), 0.0, "changed (and changed back): the unsaved bias is 0");
+        assert!(c.state().texture.units[0].env.coord_replace);
+        c.bind_texture(GL_TEXTURE_2D, 3).unwrap();
+        c.tex_env(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, [1.5, 0.0, 0.0, 0.0]).unwrap();
+        c.push_attrib(GL_TEXTURE_BIT).unwrap();
+        c.tex_env(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, [-1.0, 0.0, 0.0, 0.0]).unwrap();
+        c.pop_attrib().unwrap();
+        assert_eq!(bias(&mut c), 1.5, "a unit with a binding has its bias saved");
     }
 }

@@ -8,7 +8,9 @@
 //! truncated to an integer; the environment colour is stored clamped (what glGetTexEnv returns with a
 //! fixed-point colour buffer). NV_texture_env_combine4, which Mesa exposes on llvmpipe, adds the mode
 //! GL_COMBINE4_NV and the fourth source and operand (GL_SOURCE3_RGB_NV … GL_OPERAND3_ALPHA_NV), set and read
-//! back whatever the mode, with the same values allowed as for the other three.
+//! back whatever the mode, with the same values allowed as for the other three. On the units past the
+//! fixed-function ones (GL_TEXTURE8 …) Mesa ignores GL_TEXTURE_ENV (its query writes nothing) and refuses
+//! GL_COORD_REPLACE and glTexGen (GL_INVALID_OPERATION); their LOD bias is kept in the record they share.
 
 use super::*;
 use crate::command::dirty;
@@ -16,7 +18,7 @@ use crate::pipeline::texenv::{
     GL_COMBINE4_NV, GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT, GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI,
     GL_MODULATE_SUBTRACT_ATI, GL_REPLACE_EXT,
 };
-use crate::state::texture::MAX_TEXTURE_UNITS;
+use crate::state::texture::{MAX_TEXTURE_UNITS, TexEnv, TexUnit};
 
 /// GL_POINT_SPRITE (ARB_point_sprite, GL 2.0), a glTexEnv target.
 pub const GL_POINT_SPRITE: u32 = 0x8861;
@@ -94,6 +96,63 @@ fn term(pname: u32, base_rgb: u32, base_alpha: u32) -> Option<(usize, usize)> {
     }
 }
 
+/// Sets `pname` of a fixed-function unit's environment (glTexEnv(GL_TEXTURE_ENV, ...)); `e` is `v[0]` as an enum.
+fn set_env(env: &mut TexEnv, pname: u32, e: u32, v: [f32; 4]) -> Result<(), GlError> {
+    match pname {
+        GL_TEXTURE_ENV_MODE => {
+            env.mode = match e {
+                GL_MODULATE | GL_BLEND | GL_DECAL | GL_REPLACE | GL_ADD | GL_COMBINE | GL_COMBINE4_NV => e,
+                GL_REPLACE_EXT => GL_REPLACE,
+                _ => return Err(GlError::InvalidEnum),
+            }
+        }
+        // Mesa's CLAMP: NaN is kept (the shader's saturate then makes it 0).
+        GL_TEXTURE_ENV_COLOR => env.color = v.map(|x| x.clamp(0.0, 1.0)),
+        GL_COMBINE_RGB | GL_COMBINE_ALPHA => {
+            let rgb = pname == GL_COMBINE_RGB;
+            if !combine_ok(e, rgb) {
+                return Err(GlError::InvalidEnum);
+            }
+            env.combine[!rgb as usize] = e;
+        }
+        GL_RGB_SCALE | GL_ALPHA_SCALE => {
+            if v[0] != 1.0 && v[0] != 2.0 && v[0] != 4.0 {
+                return Err(GlError::InvalidValue);
+            }
+            env.scale[(pname == GL_ALPHA_SCALE) as usize] = v[0];
+        }
+        _ => {
+            if let Some((k, a)) = term(pname, GL_SOURCE0_RGB, GL_SOURCE0_ALPHA) {
+                if !source_ok(e) {
+                    return Err(GlError::InvalidEnum);
+                }
+                env.source[a][k] = e;
+            } else if let Some((k, a)) = term(pname, GL_OPERAND0_RGB, GL_OPERAND0_ALPHA) {
+                let ok = match e {
+                    GL_SRC_COLOR | GL_ONE_MINUS_SRC_COLOR => a == 0,
+                    GL_SRC_ALPHA | GL_ONE_MINUS_SRC_ALPHA => true,
+                    _ => false,
+                };
+                if !ok {
+                    return Err(GlError::InvalidEnum);
+                }
+                env.operand[a][k] = e;
+            } else {
+                return Err(GlError::InvalidEnum);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Whether a command changed the unit's state (what Mesa's `FLUSH_VERTICES(..., GL_TEXTURE_BIT)` flags for
+/// glPopAttrib; GL_COORD_REPLACE is the point group's).
+fn unit_changed(before: &TexUnit, after: &TexUnit) -> bool {
+    let mut b = *before;
+    b.env.coord_replace = after.env.coord_replace;
+    b != *after
+}
+
 impl<C: ColorStorage> Context<C> {
     // ----- texture environment (GL 1.5 §3.8.13) ------------------------------------------------------------------
 
@@ -117,14 +176,20 @@ impl<C: ColorStorage> Context<C> {
     /// other than GL_TRUE or GL_FALSE; GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn tex_env(&mut self, target: u32, pname: u32, v: [f32; 4]) -> Result<(), GlError> {
         self.command(dirty::TEX_ENV, |c| {
-            let unit = &mut c.state.texture.units[c.state.texture.active % MAX_TEXTURE_UNITS];
+            let fixed = c.state.texture.fixed_function();
+            let before = *c.state.texture.unit();
+            let unit = c.state.texture.unit_mut();
             let e = v[0] as i32 as u32;
             match target {
+                // Mesa ignores the environment of the units past the fixed-function ones.
+                GL_TEXTURE_ENV if !fixed => return Ok(()),
                 GL_TEXTURE_ENV => {}
                 GL_TEXTURE_FILTER_CONTROL if pname == GL_TEXTURE_LOD_BIAS => {
                     unit.lod_bias = v[0];
+                    c.state.texture.note_change(unit_changed(&before, c.state.texture.unit()));
                     return Ok(());
                 }
+                GL_POINT_SPRITE if pname == GL_COORD_REPLACE && !fixed => return Err(GlError::InvalidOperation),
                 GL_POINT_SPRITE if pname == GL_COORD_REPLACE => {
                     unit.env.coord_replace = match v[0] as i32 {
                         0 => false,
@@ -135,68 +200,30 @@ impl<C: ColorStorage> Context<C> {
                 }
                 _ => return Err(GlError::InvalidEnum),
             }
-            let env = &mut unit.env;
-            match pname {
-                GL_TEXTURE_ENV_MODE => {
-                    env.mode = match e {
-                        GL_MODULATE | GL_BLEND | GL_DECAL | GL_REPLACE | GL_ADD | GL_COMBINE | GL_COMBINE4_NV => e,
-                        GL_REPLACE_EXT => GL_REPLACE,
-                        _ => return Err(GlError::InvalidEnum),
-                    }
-                }
-                // Mesa's CLAMP: NaN is kept (the shader's saturate then makes it 0).
-                GL_TEXTURE_ENV_COLOR => env.color = v.map(|x| x.clamp(0.0, 1.0)),
-                GL_COMBINE_RGB | GL_COMBINE_ALPHA => {
-                    let rgb = pname == GL_COMBINE_RGB;
-                    if !combine_ok(e, rgb) {
-                        return Err(GlError::InvalidEnum);
-                    }
-                    env.combine[!rgb as usize] = e;
-                }
-                GL_RGB_SCALE | GL_ALPHA_SCALE => {
-                    if v[0] != 1.0 && v[0] != 2.0 && v[0] != 4.0 {
-                        return Err(GlError::InvalidValue);
-                    }
-                    env.scale[(pname == GL_ALPHA_SCALE) as usize] = v[0];
-                }
-                _ => {
-                    if let Some((k, a)) = term(pname, GL_SOURCE0_RGB, GL_SOURCE0_ALPHA) {
-                        if !source_ok(e) {
-                            return Err(GlError::InvalidEnum);
-                        }
-                        env.source[a][k] = e;
-                    } else if let Some((k, a)) = term(pname, GL_OPERAND0_RGB, GL_OPERAND0_ALPHA) {
-                        let ok = match e {
-                            GL_SRC_COLOR | GL_ONE_MINUS_SRC_COLOR => a == 0,
-                            GL_SRC_ALPHA | GL_ONE_MINUS_SRC_ALPHA => true,
-                            _ => false,
-                        };
-                        if !ok {
-                            return Err(GlError::InvalidEnum);
-                        }
-                        env.operand[a][k] = e;
-                    } else {
-                        return Err(GlError::InvalidEnum);
-                    }
-                }
-            }
-            Ok(())
+            let r = set_env(&mut unit.env, pname, e, v);
+            c.state.texture.note_change(unit_changed(&before, c.state.texture.unit()));
+            r
         })
     }
 
-    /// glGetTexEnv: `pname` of `target` for the active unit.
+    /// glGetTexEnv: `pname` of `target` for the active unit (nothing, no value, for GL_TEXTURE_ENV on the units
+    /// past the fixed-function ones, as Mesa leaves the caller's memory untouched there).
     ///
     /// # Errors
-    /// GL_INVALID_ENUM for an unknown target or pname; GL_INVALID_OPERATION between glBegin and glEnd.
+    /// GL_INVALID_ENUM for an unknown target or pname; GL_INVALID_OPERATION for GL_COORD_REPLACE on a unit past
+    /// the fixed-function ones, or between glBegin and glEnd.
     pub fn get_tex_env(&mut self, target: u32, pname: u32) -> Result<TexValue, GlError> {
         self.query(|c| {
-            let unit = &c.state.texture.units[c.state.texture.active % MAX_TEXTURE_UNITS];
+            let fixed = c.state.texture.fixed_function();
+            let unit = c.state.texture.unit();
             let env = &unit.env;
             match target {
+                GL_TEXTURE_ENV if !fixed => return Ok(TexValue { values: [0.0; 4], len: 0, normalized: false }),
                 GL_TEXTURE_ENV => {}
                 GL_TEXTURE_FILTER_CONTROL if pname == GL_TEXTURE_LOD_BIAS => {
                     return Ok(TexValue::one(unit.lod_bias as f64));
                 }
+                GL_POINT_SPRITE if pname == GL_COORD_REPLACE && !fixed => return Err(GlError::InvalidOperation),
                 GL_POINT_SPRITE if pname == GL_COORD_REPLACE => {
                     return Ok(TexValue::one(env.coord_replace as u8 as f64));
                 }
@@ -251,8 +278,12 @@ impl<C: ColorStorage> Context<C> {
             if i >= 4 {
                 return Err(GlError::InvalidEnum);
             }
+            if !c.state.texture.fixed_function() {
+                return Err(GlError::InvalidOperation);
+            }
             let modelview = *c.state.matrices.modelview.top();
-            let g = &mut c.state.texture.units[c.state.texture.active % MAX_TEXTURE_UNITS].texgen[i];
+            let before = *c.state.texture.unit();
+            let g = &mut c.state.texture.unit_mut().texgen[i];
             match pname {
                 GL_TEXTURE_GEN_MODE => {
                     let mode = v[0] as i32 as u32;
@@ -274,6 +305,7 @@ impl<C: ColorStorage> Context<C> {
                 }
                 _ => return Err(GlError::InvalidEnum),
             }
+            c.state.texture.note_change(unit_changed(&before, c.state.texture.unit()));
             Ok(())
         })
     }
@@ -285,10 +317,10 @@ impl<C: ColorStorage> Context<C> {
     pub fn get_tex_gen(&mut self, coord: u32, pname: u32) -> Result<TexValue, GlError> {
         self.query(|c| {
             let i = coord.wrapping_sub(GL_S) as usize;
-            let g = c.state.texture.units[c.state.texture.active % MAX_TEXTURE_UNITS]
-                .texgen
-                .get(i)
-                .ok_or(GlError::InvalidEnum)?;
+            if !c.state.texture.fixed_function() {
+                return Err(GlError::InvalidOperation);
+            }
+            let g = c.state.texture.units[c.state.texture.active_index()].texgen.get(i).ok_or(GlError::InvalidEnum)?;
             match pname {
                 GL_TEXTURE_GEN_MODE => Ok(TexValue::one(g.mode as f64)),
                 GL_OBJECT_PLANE => Ok(TexValue::four(g.object_plane, false)),

@@ -289,7 +289,16 @@ impl<C: ColorStorage> Context<C> {
                 }
                 names.generation += 1;
             }
-            c.state.texture.unit_mut().bound[t.index()] = name;
+            // Mesa's bind_texture_object returns early when the object is bound already and no other context
+            // shares it; otherwise it counts the unit in NumCurrentTexUsed (see `TextureAttrib::units_used`).
+            let unit = c.state.texture.unit_mut();
+            let early = unit.bound[t.index()] == name && Arc::strong_count(&c.textures) == 1;
+            unit.bound[t.index()] = name;
+            if !early {
+                let tex = &mut c.state.texture;
+                tex.units_used = tex.units_used.max(tex.active + 1);
+                tex.note_change(true);
+            }
             Ok(())
         })
     }
@@ -306,13 +315,16 @@ impl<C: ColorStorage> Context<C> {
                 if name == 0 || table.objects.remove(&name).is_none() {
                     continue;
                 }
+                let mut unbound = false;
                 for unit in c.state.texture.units.iter_mut() {
                     for b in unit.bound.iter_mut() {
                         if *b == name {
                             *b = 0;
+                            unbound = true;
                         }
                     }
                 }
+                c.state.texture.note_change(unbound);
             }
             table.generation += 1;
             Ok(())
@@ -389,9 +401,11 @@ impl<C: ColorStorage> Context<C> {
     pub fn tex_parameter(&mut self, target: u32, pname: u32, v: TexParamValue, vector: bool) -> Result<(), GlError> {
         self.command(dirty::TEX_PARAMETER, |c| {
             let t = Target::from_gl(target).ok_or(GlError::InvalidEnum)?;
-            let mut p = c.bound_object(t).params;
+            let before = c.bound_object(t).params;
+            let mut p = before;
             set_param(&mut p, pname, v, vector)?;
             c.with_bound(t, |o| o.params = p);
+            c.state.texture.note_change(p != before);
             Ok(())
         })
     }

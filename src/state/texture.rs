@@ -423,6 +423,14 @@ pub struct TextureAttrib {
     pub active: usize,
     /// The fixed-function units, then the record shared by the others.
     pub units: [TexUnit; MAX_TEXTURE_UNITS + 1],
+    /// Mesa's `NumCurrentTexUsed`: one past the highest unit glBindTexture ever changed a binding of (it never
+    /// decreases). glPushAttrib(GL_TEXTURE_BIT) saves the units' LOD biases below it only, and the pop sets the
+    /// others' to 0 (Mesa 22's attrib.c). Not state of the group: `Context::pop_attrib` keeps the current value.
+    pub units_used: usize,
+    /// Counts the texture commands that changed the group's state or a bound object's parameters (what Mesa's
+    /// `PopAttribState` records): a pop with the count unchanged restores nothing (and so resets no bias). Not
+    /// state of the group either.
+    pub changes: u64,
 }
 
 impl TextureAttrib {
@@ -440,6 +448,13 @@ impl TextureAttrib {
     pub fn unit_mut(&mut self) -> &mut TexUnit {
         let i = self.active_index();
         &mut self.units[i]
+    }
+
+    /// Counts a change of the group's state when `changed` (see `changes`).
+    pub fn note_change(&mut self, changed: bool) {
+        if changed {
+            self.changes = self.changes.wrapping_add(1);
+        }
     }
 
     /// Whether the active unit is a fixed-function unit (glTexGen, GL_CURRENT_TEXTURE_COORDS and the texture
