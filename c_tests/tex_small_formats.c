@@ -1,6 +1,7 @@
 /* tex_small_formats: the packed and the 16-bit internal formats (GL_RGB565 from GL_RGB + GL_UNSIGNED_SHORT_5_6_5,
  * GL_RGBA4, GL_RGB5_A1, GL_RGB5, GL_R3_G3_B2, GL_LUMINANCE4_ALPHA4, GL_LUMINANCE4, GL_ALPHA4, GL_INTENSITY4,
- * GL_RGB10_A2, GL_RGBA16, GL_LUMINANCE16) minified, magnified and in perspective, with GL_NEAREST, GL_LINEAR,
+ * GL_RGB10_A2, GL_RGBA16, GL_LUMINANCE16, and GL_RGB4, GL_RGB10, GL_RGB16, GL_LUMINANCE12_ALPHA4, GL_ALPHA16,
+ * GL_INTENSITY16) minified, magnified and in perspective, with GL_NEAREST, GL_LINEAR,
  * GL_NEAREST_MIPMAP_NEAREST and GL_LINEAR_MIPMAP_LINEAR, wraps GL_REPEAT and GL_CLAMP_TO_EDGE (llvmpipe's 8-bit
  * fixed-point path for the formats of at most 8 bits a channel, its float path for the others), and GL_CLAMP_TO_BORDER
  * with GL_LINEAR (the float path for every format). A 16×16 texture of pseudo-random client values with a full
@@ -66,6 +67,12 @@ int main(int argc, char **argv)
         {"rgb10_a2", GL_RGB10_A2, GL_RGBA, GL_UNSIGNED_INT_2_10_10_10_REV, 4},
         {"rgba16", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 8},
         {"luminance16", GL_LUMINANCE16, GL_LUMINANCE, GL_UNSIGNED_SHORT, 2},
+        {"rgb4", GL_RGB4, GL_RGBA, GL_UNSIGNED_BYTE, 4},
+        {"rgb10", GL_RGB10, GL_RGBA, GL_UNSIGNED_SHORT, 8},
+        {"rgb16", GL_RGB16, GL_RGB, GL_UNSIGNED_SHORT, 6},
+        {"luminance12_alpha4", GL_LUMINANCE12_ALPHA4, GL_LUMINANCE_ALPHA, GL_UNSIGNED_SHORT, 4},
+        {"alpha16", GL_ALPHA16, GL_ALPHA, GL_UNSIGNED_SHORT, 2},
+        {"intensity16", GL_INTENSITY16, GL_LUMINANCE, GL_UNSIGNED_SHORT, 2},
     };
     static const GLenum mins[4] = {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR};
     static const GLfloat border[4] = {0.9f, 0.2f, 0.6f, 0.4f};
