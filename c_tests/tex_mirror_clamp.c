@@ -1,7 +1,8 @@
 /* tex_mirror_clamp: EXT_texture_mirror_clamp's wrap modes (GL_MIRROR_CLAMP_EXT, GL_MIRROR_CLAMP_TO_EDGE_EXT,
  * GL_MIRROR_CLAMP_TO_BORDER_EXT, which Mesa 22 accepts for llvmpipe and lists in GL_EXTENSIONS) on s and t, with
  * GL_NEAREST and GL_LINEAR, on a magnified, a minified and a perspective plane whose coordinates run over
- * [-2, 2], for a 16×16 and a 12×10 texture with a border colour; and the wrap modes read back.
+ * [-2, 2], for a 16×16 and a 12×10 texture with a border colour, and mipmapped (NEAREST_MIPMAP_NEAREST,
+ * LINEAR_MIPMAP_LINEAR); and the wrap modes read back.
  * softgl-test: max-diff=0 coverage=0 */
 #define GL_GLEXT_PROTOTYPES
 #include "common.h"
@@ -85,6 +86,30 @@ int main(int argc, char **argv)
         snprintf(name, sizeof name, "mirror_%dx%d", tw, th);
         sg_snapshot(name, W, H);
     }
+    /* Mipmapped (generated levels of the 16×16 image): GL_NEAREST_MIPMAP_NEAREST and GL_LINEAR_MIPMAP_LINEAR. */
+    for (i = 0; i < 16 * 16; i++) {
+        int x = i % 16, y = i / 16;
+        image[4 * i + 0] = (GLubyte)(x * 17);
+        image[4 * i + 1] = (GLubyte)(y * 17);
+        image[4 * i + 2] = (GLubyte)(((x + y) & 1) ? 230 : 20);
+        image[4 * i + 3] = (GLubyte)(255 - x * 7);
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, image);
+    glEnable(GL_TEXTURE_2D);
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (w = 0; w < 3; w++) {
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, (GLint)wraps[w]);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, (GLint)wraps[w]);
+        for (f = 0; f < 2; f++) {
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, f ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, f ? GL_LINEAR : GL_NEAREST);
+            for (r = 0; r < 3; r++)
+                plane(w * 2 + f, r);
+        }
+    }
+    glDisable(GL_TEXTURE_2D);
+    sg_snapshot("mirror_mipmap", W, H);
     /* The modes on GL_TEXTURE_WRAP_R of a 3D texture, and a bad mode, read back. */
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_MIRROR_CLAMP_TO_BORDER_EXT);
     sg_err("wraps", "3d wrap r");
