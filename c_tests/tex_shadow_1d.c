@@ -2,7 +2,7 @@
  * GL_TEXTURE_COMPARE_FUNC, GL_DEPTH_TEXTURE_MODE GL_LUMINANCE / GL_INTENSITY / GL_ALPHA, GL_NEAREST and GL_LINEAR,
  * s running across each cell (past [0, 1], GL_REPEAT) and the reference coordinates t and r running up and down
  * it (which of them Mesa's fixed-function shader compares shows), magnified and minified; and the same texture
- * without comparison. GL_REPLACE over a fixed fragment colour, the alpha kept in the image.
+ * without comparison; and mipmapped. GL_REPLACE over a fixed fragment colour, the alpha kept in the image.
  * softgl-test: max-diff=0 coverage=0 */
 #define GL_GLEXT_PROTOTYPES
 #include "common.h"
@@ -74,6 +74,28 @@ int main(int argc, char **argv)
         }
     glDisable(GL_TEXTURE_1D);
     sg_snapshot("shadow_1d", W, H);
+
+    /* Mipmapped: uploaded levels of their own values, compared under NEAREST_MIPMAP_NEAREST and
+     * LINEAR_MIPMAP_LINEAR, minified more and more along the row. */
+    for (l = 0, i = 64; i >= 1; l++, i /= 2) {
+        int k;
+        for (k = 0; k < i; k++)
+            depth[k] = (float)((k * 13 + l * 11) % 32) / 31.0f;
+        glTexImage1D(GL_TEXTURE_1D, l, GL_DEPTH_COMPONENT, i, 0, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+    }
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glTexParameteri(GL_TEXTURE_1D, GL_DEPTH_TEXTURE_MODE, GL_INTENSITY);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glEnable(GL_TEXTURE_1D);
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (l = 0; l < 2; l++) {
+        glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, l ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_NEAREST);
+        for (f = 0; f < 8; f++)
+            cell(f, l, 0.0f, 0.5f * (float)(f + 1));
+    }
+    glDisable(GL_TEXTURE_1D);
+    sg_snapshot("shadow_1d_mipmap", W, 2 * CELL);
     sg_err("errors", "end");
     sg_destroy_context(&c);
     return 0;
