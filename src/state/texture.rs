@@ -124,11 +124,12 @@ pub enum TexFormat {
 /// own): RGBA after the format's swizzle (L → (L, L, L, 1), A → (0, 0, 0, A), ...).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Texels {
-    /// Formats of at most 8 bits per channel, which llvmpipe samples as 8-bit unsigned normalized values.
+    /// Colour formats of at most 8 bits per channel, which llvmpipe's 8-bit path samples as bytes: a narrower
+    /// channel widened by repeating its bits (5-bit k → k << 3 | k >> 2; 1-bit → 0 or 255), as gallivm widens it.
     Unorm8(Vec<[u8; 4]>),
-    /// Everything else (fewer or more than 8 bits per channel, depth): each stored value k of n bits as
-    /// k / (2^n − 1) correctly rounded to f32 (exact enough to give k back), after the same swizzle; depth as
-    /// (D, D, D, 1).
+    /// Everything else (more than 8 bits per channel, depth): each stored value k of n bits as k · (1 / (2^n − 1))
+    /// in f32, as gallivm converts it (exact enough to give k back), after the same swizzle; depth as k / (2^n − 1)
+    /// correctly rounded, (D, D, D, 1).
     Float(Vec<[f32; 4]>),
 }
 
@@ -318,16 +319,18 @@ pub const MAX_TEXTURE_UNITS: usize = 8;
 /// A unit's texture environment (glTexEnv, GL 1.5 §3.8.13, table 6.19), with the initial values.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TexEnv {
-    /// GL_TEXTURE_ENV_MODE (GL_MODULATE).
+    /// GL_TEXTURE_ENV_MODE (GL_MODULATE; GL_COMBINE4_NV too).
     pub mode: u32,
     /// GL_TEXTURE_ENV_COLOR ((0, 0, 0, 0)).
     pub color: [f32; 4],
     /// GL_COMBINE_RGB and GL_COMBINE_ALPHA (GL_MODULATE).
     pub combine: [u32; 2],
-    /// GL_SOURCE0_RGB … GL_SOURCE2_RGB (GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT), then the alpha ones.
-    pub source: [[u32; 3]; 2],
-    /// GL_OPERAND0_RGB … (GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA), then the alpha ones (all GL_SRC_ALPHA).
-    pub operand: [[u32; 3]; 2],
+    /// GL_SOURCE0_RGB … GL_SOURCE2_RGB and NV_texture_env_combine4's GL_SOURCE3_RGB_NV (GL_TEXTURE, GL_PREVIOUS,
+    /// GL_CONSTANT, GL_CONSTANT: Mesa's initial values), then the alpha ones.
+    pub source: [[u32; 4]; 2],
+    /// GL_OPERAND0_RGB … GL_OPERAND3_RGB_NV (GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA, GL_SRC_ALPHA), then the
+    /// alpha ones (all GL_SRC_ALPHA).
+    pub operand: [[u32; 4]; 2],
     /// GL_RGB_SCALE and GL_ALPHA_SCALE (1; 1, 2 or 4).
     pub scale: [f32; 2],
     /// GL_COORD_REPLACE (glTexEnv(GL_POINT_SPRITE, ...), ARB_point_sprite; false). Mesa keeps it in the point
@@ -341,8 +344,8 @@ impl Default for TexEnv {
             mode: GL_MODULATE,
             color: [0.0; 4],
             combine: [GL_MODULATE; 2],
-            source: [[GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT]; 2],
-            operand: [[GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA], [GL_SRC_ALPHA; 3]],
+            source: [[GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT, GL_CONSTANT]; 2],
+            operand: [[GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA, GL_SRC_ALPHA], [GL_SRC_ALPHA; 4]],
             scale: [1.0; 2],
             coord_replace: false,
         }
@@ -420,6 +423,14 @@ pub struct TextureAttrib {
     pub active: usize,
     /// The fixed-function units, then the record shared by the others.
     pub units: [TexUnit; MAX_TEXTURE_UNITS + 1],
+    /// Mesa's `NumCurrentTexUsed`: one past the highest unit glBindTexture ever changed a binding of (it never
+    /// decreases). glPushAttrib(GL_TEXTURE_BIT) saves the units' LOD biases below it only, and the pop sets the
+    /// others' to 0 (Mesa 22's attrib.c). Not state of the group: `Context::pop_attrib` keeps the current value.
+    pub units_used: usize,
+    /// Counts the texture commands that changed the group's state or a bound object's parameters (what Mesa's
+    /// `PopAttribState` records): a pop with the count unchanged restores nothing (and so resets no bias). Not
+    /// state of the group either.
+    pub changes: u64,
 }
 
 impl TextureAttrib {
@@ -437,6 +448,13 @@ impl TextureAttrib {
     pub fn unit_mut(&mut self) -> &mut TexUnit {
         let i = self.active_index();
         &mut self.units[i]
+    }
+
+    /// Counts a change of the group's state when `changed` (see `changes`).
+    pub fn note_change(&mut self, changed: bool) {
+        if changed {
+            self.changes = self.changes.wrapping_add(1);
+        }
     }
 
     /// Whether the active unit is a fixed-function unit (glTexGen, GL_CURRENT_TEXTURE_COORDS and the texture
