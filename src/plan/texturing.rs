@@ -167,7 +167,7 @@ impl FastTexture {
 /// The channel op of one term of a single unit's environment (`alpha`: the alpha term, whose arguments take
 /// their source's alpha with SRC_COLOR or SRC_ALPHA alike); None for anything but REPLACE of the texture or of
 /// the previous (= primary) colour and MODULATE of the two.
-fn channel_op((f, args): (Func, [Arg; 3]), unit: usize, alpha: bool) -> Option<ChannelOp> {
+fn channel_op((f, args): (Func, [Arg; 4]), unit: usize, alpha: bool) -> Option<ChannelOp> {
     let taken = |a: &Arg| a.operand == Operand::Color || (alpha && a.operand == Operand::Alpha);
     let texture = |a: &Arg| taken(a) && a.source == Source::Texture(unit);
     let previous = |a: &Arg| taken(a) && matches!(a.source, Source::Previous | Source::Primary);
