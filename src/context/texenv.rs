@@ -14,7 +14,7 @@
 
 use super::*;
 use crate::command::dirty;
-use crate::pipeline::texenv::{
+use crate::plan::texenv::{
     GL_COMBINE4_NV, GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT, GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI,
     GL_MODULATE_SUBTRACT_ATI, GL_REPLACE_EXT,
 };

@@ -7,6 +7,8 @@ use crate::framebuffer::{ColorStorage, Framebuffer};
 pub mod fragment;
 pub mod lighting;
 pub mod slots;
+pub mod texenv;
+pub mod texgen;
 pub mod texture;
 pub mod texturing;
 
@@ -575,7 +577,7 @@ impl Plan {
             let units = self.texture.as_ref().map_or(0, |t| t.units.len());
             self.slots.live = if units > 0 { self.tex_base + units } else { self.plain_slots };
             // Only the modes that read eye positions or normals need them (not GL_OBJECT_LINEAR).
-            let reads_eye = |g: &crate::pipeline::texgen::TexGenPlan| g.needs_eye() || g.needs_normal();
+            let reads_eye = |g: &texgen::TexGenPlan| g.needs_eye() || g.needs_normal();
             let eye_needed =
                 self.texture.as_ref().is_some_and(|t| t.units.iter().any(|u| u.texgen.as_ref().is_some_and(reads_eye)));
             self.eye = eye_needed.then(|| {

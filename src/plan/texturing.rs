@@ -10,10 +10,10 @@
 //! is shared by `Arc` with the fragment state of the primitives drawn with it (`FragState::texture`), so a
 //! texture changed after a draw does not change the primitives already binned: they hold the images they sample.
 
+use super::texenv::{Arg, EnvStage, Func, Operand, Source};
+use super::texgen::TexGenPlan;
 use super::texture::{Filter, Sampler, Wrap};
 use crate::enums::*;
-use crate::pipeline::texenv::{Arg, EnvStage, Func, Operand, Source};
-use crate::pipeline::texgen::TexGenPlan;
 use crate::state::State;
 use crate::state::texture::{MAX_TEXTURE_UNITS, TARGETS, TexImage, Texels, TextureNames};
 use glam::Mat4;
