@@ -75,7 +75,7 @@ const OPS: [StencilOp; 8] = [
 ];
 
 /// Random 2D textures bound to names 1 … 4: sizes powers of two or not, 8-bit formats (the fast form) and
-/// others, texels random.
+/// others, texels random, every level of the mipmap chain given to names 1 and 2.
 fn textures(c: &mut Context, r: &mut Rng) {
     let names = c.gen_textures(4).unwrap();
     let formats = [GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGBA8, GL_RGB5];
@@ -96,6 +96,12 @@ fn textures(c: &mut Context, r: &mut Rng) {
             pixels: Some(pixels),
         };
         c.tex_image(&args).unwrap();
+        let (mut lw, mut lh, mut level) = (w, h, 0);
+        while k < 2 && (lw > 1 || lh > 1) {
+            (lw, lh, level) = ((lw / 2).max(1), (lh / 2).max(1), level + 1);
+            let pixels: Arc<[u8]> = (0..lw * lh * 4).map(|_| r.next() as u8).collect();
+            c.tex_image(&TexImageArgs { level, size: [lw, lh, 1], pixels: Some(pixels), ..args.clone() }).unwrap();
+        }
     }
 }
 
@@ -108,12 +114,21 @@ fn texturing(c: &mut Context, r: &mut Rng) {
         let on = if unit == 0 { !r.next().is_multiple_of(3) } else { r.next().is_multiple_of(5) };
         c.set_enabled(Capability::Texture2D, on).unwrap();
         c.bind_texture(GL_TEXTURE_2D, 1 + (r.next() % 4) as u32).unwrap();
-        let (min, mag) = match r.next() % 8 {
+        let (min, mag) = match r.next() % 12 {
             0..3 => (GL_NEAREST, GL_NEAREST),
             3..6 => (GL_LINEAR, GL_LINEAR),
             6 => (GL_NEAREST, GL_LINEAR),
-            _ => (GL_LINEAR, GL_NEAREST),
+            7 => (GL_LINEAR, GL_NEAREST),
+            8 => (GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR),
+            9 => (GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST),
+            10 => (GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR),
+            _ => (GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST),
         };
+        // LOD bias and clamps now and then (llvmpipe's LOD takes other steps with them).
+        let lod = |r: &mut Rng, v: f32| TexParamValue::Float([if r.coin() { v } else { r.f() * 4.0 }, 0.0, 0.0, 0.0]);
+        c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, lod(r, -1000.0), false).unwrap();
+        c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, lod(r, 1000.0), false).unwrap();
+        c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, lod(r, 0.0), false).unwrap();
         c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, int(min), false).unwrap();
         c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, int(mag), false).unwrap();
         let wraps = [GL_REPEAT, GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE, GL_CLAMP, GL_MIRRORED_REPEAT];

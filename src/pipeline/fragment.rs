@@ -101,6 +101,7 @@ pub fn kernel(key: FragKey) -> SpanFn {
         Some(TexKey::Other) => return general,
         Some(TexKey::Nearest) => return textured::<TEX_NEAREST>(key),
         Some(TexKey::Linear) => return textured::<TEX_LINEAR>(key),
+        Some(TexKey::Mipmapped) => return textured::<TEX_MIPMAP>(key),
     }
     match key.color_op {
         ColorOpKey::Replace => by_stages::<COLOR_REPLACE>(key),
@@ -129,6 +130,8 @@ const TEX_RUNTIME: u8 = 1;
 const TEX_NEAREST: u8 = 2;
 /// The plan's `FastTexture` with GL_LINEAR.
 const TEX_LINEAR: u8 = 3;
+/// The plan's `FastTexture` with a mipmap filter.
+const TEX_MIPMAP: u8 = 4;
 
 /// The textured kernel for `key` (the fast texture form with filter `X`): with neither offset, stipple nor
 /// stencil, the colour written as it is or blended "over", no fog or linear fog, and no depth test or GL_LESS,
@@ -697,8 +700,9 @@ fn apply_texture(
     c: &mut [[f32; LANES]; 4],
 ) {
     match (x, &t.fast) {
-        (TEX_NEAREST, Some(f)) => texture_fast::<false>(f, vary, fi, fj, c),
-        (TEX_LINEAR, Some(f)) => texture_fast::<true>(f, vary, fi, fj, c),
+        (TEX_NEAREST, Some(f)) => texture_fast::<TEX_NEAREST>(f, t, vary, fi, fj, live, c),
+        (TEX_LINEAR, Some(f)) => texture_fast::<TEX_LINEAR>(f, t, vary, fi, fj, live, c),
+        (TEX_MIPMAP, Some(f)) => texture_fast::<TEX_MIPMAP>(f, t, vary, fi, fj, live, c),
         _ => texture(t, vary, fi, fj, live, c),
     }
 }
@@ -895,41 +899,75 @@ fn texture(
     }
 }
 
-/// Texturing of the `LANES` fragments' colours `c` by the plan's fast texture form `f` (`LINEAR`: its filter):
-/// each fragment's (s, t, q) interpolated and s, t times 1/q as `texture` computes them, the texel filtered on
-/// its own (no LOD: `sample::fast_nearest`, `fast_linear`), converted as the 8-bit path converts it, and the
-/// environment's channel ops applied to the clamped primary colour, with the bits of `texenv::apply` for such a
-/// stage. All lanes, covered or not (their coordinates are clamped into the image): always inlined, the whole
-/// stage is vector code in the kernel, the fetches gathers.
+/// The s and t of the `LANES` fragments at columns `xs` of row `y` as the texture stage computes them:
+/// interpolated (times `w`, 1 / (1/w), when perspective-correct), then times 1/q (TXP).
 #[inline(always)]
-fn texture_fast<const LINEAR: bool>(
-    f: &FastTexture,
+fn projected_at(
     vary: &Varyings,
-    fi: &[f32; LANES],
-    fj: f32,
-    c: &mut [[f32; LANES]; 4],
-) {
-    let Some(p) = vary.tex.first() else { return };
-    // The perspective division (when the varyings are perspective-correct) and TXP's 1/q.
+    p: &[super::setup::Plane; 4],
+    xs: &[f32; LANES],
+    y: f32,
+    w: &[f32; LANES],
+) -> [[f32; LANES]; 2] {
+    let mut st = [[0.0f32; LANES]; 2];
+    for k in 0..LANES {
+        let (sv, tv, qv) = (p[0].at(xs[k], y), p[1].at(xs[k], y), p[3].at(xs[k], y));
+        let (sv, tv, qv) = if vary.oow.is_some() { (sv * w[k], tv * w[k], qv * w[k]) } else { (sv, tv, qv) };
+        let inv = 1.0 / qv;
+        st[0][k] = sv * inv;
+        st[1][k] = tv * inv;
+    }
+    st
+}
+
+/// `projected_at` with the fragments' own 1 / (1/w).
+#[inline(always)]
+fn corner(vary: &Varyings, p: &[super::setup::Plane; 4], xs: &[f32; LANES], y: f32) -> [[f32; LANES]; 2] {
     let mut w = [1.0f32; LANES];
     if let Some(oow) = &vary.oow {
         for k in 0..LANES {
-            w[k] = 1.0 / oow.at(fi[k], fj);
+            w[k] = 1.0 / oow.at(xs[k], y);
         }
     }
-    let (mut s, mut t) = ([0.0f32; LANES], [0.0f32; LANES]);
-    for k in 0..LANES {
-        let (sv, tv, qv) = (p[0].at(fi[k], fj), p[1].at(fi[k], fj), p[3].at(fi[k], fj));
-        let (sv, tv, qv) = if vary.oow.is_some() { (sv * w[k], tv * w[k], qv * w[k]) } else { (sv, tv, qv) };
-        let inv = 1.0 / qv;
-        s[k] = sv * inv;
-        t[k] = tv * inv;
-    }
-    let texels = f.texels();
-    let texel = if LINEAR {
-        super::sample::fast_linear(f, texels, &s, &t)
-    } else {
-        super::sample::fast_nearest(f, texels, &s, &t)
+    projected_at(vary, p, xs, y, &w)
+}
+
+/// Texturing of the `LANES` fragments' colours `c` by the fast texture form `f` of the sampling `t` (`X`: its
+/// filter): each fragment's (s, t, q) interpolated and s, t times 1/q as `texture` computes them, the texel
+/// filtered on its own (no LOD: `sample::fast_nearest`, `fast_linear`) or with its quad's LOD from the quad's
+/// corners (`fast_mipmapped`), converted as the 8-bit path converts it, and the environment's channel ops
+/// applied to the clamped primary colour, with the bits of `texenv::apply` for such a stage (the texels fetched
+/// for the `live` lanes only). Always inlined, so that the coordinates and the environment are vector code in
+/// the kernel.
+#[inline(always)]
+fn texture_fast<const X: u8>(
+    f: &FastTexture,
+    t: &TextureSampling,
+    vary: &Varyings,
+    fi: &[f32; LANES],
+    fj: f32,
+    live: &[bool; LANES],
+    c: &mut [[f32; LANES]; 4],
+) {
+    let Some(p) = vary.tex.first() else { return };
+    let [s, tc] = corner(vary, p, fi, fj);
+    let texel = match X {
+        TEX_NEAREST => super::sample::fast_nearest(f, f.texels(), live, &s, &tc),
+        TEX_LINEAR => super::sample::fast_linear(f, f.texels(), live, &s, &tc),
+        _ => {
+            // The projected coordinates of each lane's quad's top-left, top-right and bottom-left pixels, for
+            // its LOD.
+            let y0 = (fj as i32 & !1) as f32;
+            let mut x0 = [0.0f32; LANES];
+            let mut x1 = [0.0f32; LANES];
+            for k in 0..LANES {
+                x0[k] = (fi[k] as i32 & !1) as f32;
+                x1[k] = x0[k] + 1.0;
+            }
+            let quad = [corner(vary, p, &x0, y0), corner(vary, p, &x1, y0), corner(vary, p, &x0, y0 + 1.0)];
+            let Some(u) = t.units.first() else { return };
+            super::sample::fast_mipmapped(&u.sampler, live, &s, &tc, &quad)
+        }
     };
     for (ch, v) in c.iter_mut().enumerate() {
         let op = if ch < 3 { f.rgb } else { f.alpha };

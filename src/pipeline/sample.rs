@@ -414,6 +414,7 @@ impl Sampler {
     }
 
     /// The quad's LOD (`lp_build_lod_selector`): (minified, integer part, fraction for linear mipmapping).
+    #[inline(always)]
     fn lod(&self, rho: f32, squared: bool) -> (bool, i32, f32) {
         let lod = if self.min_max_lod_equal {
             self.min_lod
@@ -447,6 +448,7 @@ impl Sampler {
     }
 
     /// The levels (relative to the base) and the weight of the second (`lp_build_{nearest,linear}_mip_level`).
+    #[inline(always)]
     fn levels_for(&self, ipart: i32, fpart: f32) -> (usize, usize, f32) {
         let last = self.levels.len() as i32 - 1;
         match self.mip_filter {
@@ -602,9 +604,10 @@ pub fn sample_quad_masked(s: &Sampler, coords: &[[f32; 4]; 4], mask: u8, out: &m
 }
 
 impl Sampler {
-    /// One pixel, given its (quad's) LOD.
-    #[inline]
-    fn sample_pixel(&self, p: &Pixel, minified: bool, ipart: i32, fpart: f32) -> [f32; 4] {
+    /// What a pixel with the LOD (`minified`, `ipart`, `fpart`) samples: the filter, the two levels and whether
+    /// and by how much the second is blended in.
+    #[inline(always)]
+    fn choose(&self, minified: bool, ipart: i32, fpart: f32) -> (Filter, &Level, &Level, bool, f32) {
         let s = self;
         let (filter, mip) = if s.min_filter == s.mag_filter || minified {
             (s.min_filter, s.mip_filter)
@@ -615,21 +618,62 @@ impl Sampler {
         let (l0, l1, f) = if mip == MipFilter::None { (l0, l0, 0.0) } else { (l0, l1, f) };
         let level0 = &s.levels[l0.min(s.levels.len() - 1)];
         let level1 = &s.levels[l1.min(s.levels.len() - 1)];
-        let blend = mip == MipFilter::Linear && f > 0.0;
-        if s.aos {
-            let w8 = cvtt(f * 256.0);
-            let mut c = s.filter_aos(filter, level0, p);
-            if blend && w8 > 0 {
-                c = lerp8x4(w8, c, s.filter_aos(filter, level1, p));
-            }
-            return c.map(|v| v as f32 * INV_255);
-        }
-        let mut c = s.filter_soa(filter, level0, p);
-        if blend {
-            c = lerp4(f, c, s.filter_soa(filter, level1, p));
-        }
-        if s.depth { s.depth_swizzle(c[0]) } else { c }
+        (filter, level0, level1, mip == MipFilter::Linear && f > 0.0, f)
     }
+
+    /// One pixel of the 8-bit path, given its (quad's) LOD, as bytes.
+    #[inline(always)]
+    fn sample_aos(&self, p: &Pixel, minified: bool, ipart: i32, fpart: f32) -> [u8; 4] {
+        let (filter, level0, level1, blend, f) = self.choose(minified, ipart, fpart);
+        let w8 = cvtt(f * 256.0);
+        let c = self.filter_aos(filter, level0, p);
+        if blend && w8 > 0 { lerp8x4(w8, c, self.filter_aos(filter, level1, p)) } else { c }
+    }
+
+    /// One pixel, given its (quad's) LOD.
+    #[inline]
+    fn sample_pixel(&self, p: &Pixel, minified: bool, ipart: i32, fpart: f32) -> [f32; 4] {
+        if self.aos {
+            return self.sample_aos(p, minified, ipart, fpart).map(|v| v as f32 * INV_255);
+        }
+        let (filter, level0, level1, blend, f) = self.choose(minified, ipart, fpart);
+        let mut c = self.filter_soa(filter, level0, p);
+        if blend {
+            c = lerp4(f, c, self.filter_soa(filter, level1, p));
+        }
+        if self.depth { self.depth_swizzle(c[0]) } else { c }
+    }
+}
+
+/// A 2D sampler on the 8-bit path (`Sampler::aos`, not a cube map) sampled with a LOD, for the fast kernels'
+/// mipmapped form: each lane's (s, t) (times 1/q) and the projected (s, t) of its quad's top-left, top-right and
+/// bottom-left pixels (`quad`), from which the LOD comes as `sample_quad` computes it (`rho`, `lod`); the
+/// filtered texels packed (R in the low byte) of the `live` lanes (0 in the others).
+#[inline(always)]
+pub fn fast_mipmapped(
+    sm: &Sampler,
+    live: &[bool; FAST_LANES],
+    s: &[f32; FAST_LANES],
+    t: &[f32; FAST_LANES],
+    quad: &[[[f32; FAST_LANES]; 2]; 3],
+) -> [u32; FAST_LANES] {
+    let size = sm.levels[0].size_f;
+    let sq = |v: f32| v * v;
+    let mut rho = [0.0f32; FAST_LANES];
+    for k in 0..FAST_LANES {
+        let d = |c: usize, a: usize| (quad[c][a][k] - quad[0][a][k]) * size[a];
+        rho[k] = max_sse(sq(d(1, 0)) + sq(d(1, 1)), sq(d(2, 0)) + sq(d(2, 1)));
+    }
+    let mut out = [0u32; FAST_LANES];
+    for k in 0..FAST_LANES {
+        if !live[k] {
+            continue;
+        }
+        let (minified, ipart, fpart) = sm.lod(rho[k], true);
+        let p = Pixel { c: [s[k], t[k], 0.0], face: 0, reference: 0.0 };
+        out[k] = u32::from_le_bytes(sm.sample_aos(&p, minified, ipart, fpart));
+    }
+    out
 }
 
 /// Fragments the fast kernels sample at once (one AVX register of f32 lanes).
@@ -650,11 +694,20 @@ fn lerp8_packed(w: u32, a: u32, b: u32) -> u32 {
 /// (so every index is inside `texels`, which holds the whole image: `FastTexture::new`), packed (R in the low
 /// byte).
 #[inline(always)]
-fn fast_fetch(f: &FastTexture, texels: &[[u8; 4]], x: &[i32; FAST_LANES], y: &[i32; FAST_LANES]) -> [u32; FAST_LANES] {
+fn fast_fetch(
+    f: &FastTexture,
+    texels: &[[u8; 4]],
+    live: &[bool; FAST_LANES],
+    x: &[i32; FAST_LANES],
+    y: &[i32; FAST_LANES],
+) -> [u32; FAST_LANES] {
     let mut out = [0u32; FAST_LANES];
     let Some(last) = texels.len().checked_sub(1) else { return out };
     let (w, h) = (f.size[0], f.size[1]);
     for k in 0..FAST_LANES {
+        if !live[k] {
+            continue;
+        }
         let i = y[k].max(0).min(h - 1) as usize * w as usize + x[k].max(0).min(w - 1) as usize;
         out[k] = u32::from_le_bytes(texels[i.min(last)]);
     }
@@ -716,16 +769,17 @@ fn fast_axis_linear(f: &FastTexture, c: &[f32; FAST_LANES], a: usize) -> [(i32, 
 
 /// A `FastTexture`'s GL_NEAREST samples at (s, t) per lane (already times 1/q), from its `texels`: what
 /// `sample_quad` gives for a pixel of such a sampler (the 8-bit path on level 0, no LOD), packed, before the
-/// conversion to floats. Lane by lane over arrays, so that the coordinates are vector code and the fetches
-/// gathers where the CPU has them.
+/// conversion to floats; the texels of the lanes not `live` are left 0. Lane by lane over arrays, so that the
+/// coordinates are vector code.
 #[inline(always)]
 pub fn fast_nearest(
     f: &FastTexture,
     texels: &[[u8; 4]],
+    live: &[bool; FAST_LANES],
     s: &[f32; FAST_LANES],
     t: &[f32; FAST_LANES],
 ) -> [u32; FAST_LANES] {
-    fast_fetch(f, texels, &fast_axis_nearest(f, s, 0), &fast_axis_nearest(f, t, 1))
+    fast_fetch(f, texels, live, &fast_axis_nearest(f, s, 0), &fast_axis_nearest(f, t, 1))
 }
 
 /// A `FastTexture`'s GL_LINEAR samples, as `fast_nearest`: the 8-bit path's bilinear filter.
@@ -733,6 +787,7 @@ pub fn fast_nearest(
 pub fn fast_linear(
     f: &FastTexture,
     texels: &[[u8; 4]],
+    live: &[bool; FAST_LANES],
     s: &[f32; FAST_LANES],
     t: &[f32; FAST_LANES],
 ) -> [u32; FAST_LANES] {
@@ -741,10 +796,10 @@ pub fn fast_linear(
     for k in 0..FAST_LANES {
         (x0[k], x1[k], y0[k], y1[k]) = (x[k].0, x[k].1, y[k].0, y[k].1);
     }
-    let t00 = fast_fetch(f, texels, &x0, &y0);
-    let t01 = fast_fetch(f, texels, &x1, &y0);
-    let t10 = fast_fetch(f, texels, &x0, &y1);
-    let t11 = fast_fetch(f, texels, &x1, &y1);
+    let t00 = fast_fetch(f, texels, live, &x0, &y0);
+    let t01 = fast_fetch(f, texels, live, &x1, &y0);
+    let t10 = fast_fetch(f, texels, live, &x0, &y1);
+    let t11 = fast_fetch(f, texels, live, &x1, &y1);
     let mut out = [0u32; FAST_LANES];
     for k in 0..FAST_LANES {
         let (wx, wy) = (x[k].2 as u32, y[k].2 as u32);

@@ -209,6 +209,7 @@ impl FragState {
             },
             fog: self.fog.map(|f| f.mode),
             texture: self.texture.as_ref().map(|t| match &t.fast {
+                Some(f) if f.mipmapped => TexKey::Mipmapped,
                 Some(f) if f.filter == super::texture::Filter::Nearest => TexKey::Nearest,
                 Some(_) => TexKey::Linear,
                 None => TexKey::Other,
@@ -250,6 +251,8 @@ pub enum TexKey {
     Nearest,
     /// The fast form with GL_LINEAR: a specialised kernel.
     Linear,
+    /// The fast form with a mipmap filter: a specialised kernel (the LOD per quad).
+    Mipmapped,
     /// Any other texturing (the general kernel).
     Other,
 }

@@ -97,14 +97,17 @@ pub enum ChannelOp {
 
 /// The one texturing unit of a plan as the specialised textured kernels sample it (GL 1.5 §3.8.8): a 2D texture
 /// of 8-bit texels on llvmpipe's 8-bit path (`Sampler::aos`: REPEAT or CLAMP_TO_EDGE, no comparison), with one
-/// filter for minification and magnification and no mipmapping, so that no LOD is computed and each fragment
+/// image filter for minification and magnification; without mipmapping no LOD is computed and each fragment
 /// samples on its own (`pipeline::sample::fast_nearest`, `fast_linear`: the same operations as `sample_quad`
-/// for such a sampler); its environment REPLACE or MODULATE on each channel. Kept only when every part holds;
-/// any other texturing takes the general kernel.
+/// for such a sampler), with mipmapping each fragment takes its quad's LOD (`fast_mipmapped`); its environment
+/// REPLACE or MODULATE on each channel. Kept only when every part holds; any other texturing takes the general
+/// kernel.
 #[derive(Clone, Debug)]
 pub struct FastTexture {
-    /// The filter (both of them).
+    /// The image filter (both of them).
     pub filter: Filter,
+    /// Whether the minification filter mipmaps (the sampler's LOD chooses the levels).
+    pub mipmapped: bool,
     /// The environment's RGB channels.
     pub rgb: ChannelOp,
     /// The environment's alpha channel.
@@ -127,7 +130,7 @@ impl FastTexture {
     pub fn new(units: &[UnitSampler], env: &EnvStage) -> Option<FastTexture> {
         let [u] = units else { return None };
         let s = &u.sampler;
-        if s.dims != 2 || s.cube || !s.aos || s.needs_lod() || s.compare.is_some() || s.depth {
+        if s.dims != 2 || s.cube || !s.aos || s.min_filter != s.mag_filter || s.compare.is_some() || s.depth {
             return None;
         }
         let level = s.levels.first()?;
@@ -144,6 +147,7 @@ impl FastTexture {
         }
         Some(FastTexture {
             filter: s.min_filter,
+            mipmapped: s.needs_lod(),
             rgb: channel_op(env.rgb, u.unit, false)?,
             alpha: channel_op(env.alpha, u.unit, true)?,
             size: [level.size[0], level.size[1]],
