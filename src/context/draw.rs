@@ -233,26 +233,20 @@ impl<C: ColorStorage> Context<C> {
         }
     }
 
-    /// Appends vertex records made elsewhere (a display list's vertex block) to the open primitive, as that many
-    /// `vertex` calls would: independent primitives are drawn every `BATCH` vertices. `pos64` holds their
-    /// positions as given.
-    pub(crate) fn append_vertices(&mut self, verts: &[Vertex], pos64: &[DVec4]) {
+    /// Appends a display list's vertex block to the open primitive, as its commands would: independent
+    /// primitives are drawn every `BATCH` vertices (`VertexBlock::append` makes the records).
+    pub(crate) fn append_block(&mut self, b: &super::lists::VertexBlock) {
         let Some(mode) = self.begin else { return };
         let independent = mode.independent();
-        let (mut rest, mut rest64) = (verts, pos64);
-        while !rest.is_empty() {
-            let n = if independent { (BATCH - self.verts.len().min(BATCH)).max(1).min(rest.len()) } else { rest.len() };
-            self.verts.extend_from_slice(&rest[..n]);
-            if self.precision == Precision::Double {
-                self.verts64.extend_from_slice(&rest64[..n]);
-            }
-            if self.keep_extras {
-                // A block holds no secondary colours, fog or texture coordinates: its vertices take the current
-                // ones.
-                let x = pipeline::VertexExtra::current(&self.state.current);
-                self.extras.resize(self.verts.len(), x);
-            }
-            (rest, rest64) = (&rest[n..], &rest64[n..]);
+        let len = b.len();
+        let mut done = 0;
+        while done < len {
+            let left = len - done;
+            let n = if independent { (BATCH - self.verts.len().min(BATCH)).max(1).min(left) } else { left };
+            let verts64 = (self.precision == Precision::Double).then_some(&mut self.verts64);
+            let extras = self.keep_extras.then_some(&mut self.extras);
+            b.append(done..done + n, &self.state.current, &mut self.verts, verts64, extras);
+            done += n;
             if independent && self.verts.len() >= BATCH {
                 self.draw(mode);
                 self.start_batch();

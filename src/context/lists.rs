@@ -16,8 +16,9 @@ use crate::command::Command;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::ColorStorage;
-use crate::pipeline::Vertex;
-use crate::state::Primitive;
+use crate::pipeline::vertex::EXTRA_ATTRS;
+use crate::pipeline::{Vertex, VertexExtra};
+use crate::state::{CurrentAttrib, MAX_TEXTURE_COORDS, Primitive};
 use glam::{DVec4, Vec3, Vec4};
 use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
@@ -67,9 +68,9 @@ impl From<ListMode> for u32 {
     }
 }
 
-/// A glBegin … glEnd run of a display list that holds only glVertex, glColor and glNormal, compiled at glEndList
-/// into the vertex records the commands would make, so that it replays as one append instead of a command per
-/// attribute.
+/// A glBegin … glEnd run of a display list that holds only glVertex and the vertex attributes (glColor,
+/// glNormal, glTexCoord, glMultiTexCoord, glSecondaryColor, glFogCoord), compiled at glEndList into the vertex
+/// records the commands would make, so that it replays as one append instead of a command per attribute.
 // Hidden from the docs: made by glEndList only, public because `Command::Block` carries it.
 #[doc(hidden)]
 #[derive(Debug, PartialEq)]
@@ -85,10 +86,109 @@ pub struct VertexBlock {
     /// The colour and normal the block leaves current (its last glColor / glNormal), if it sets them.
     last_color: Option<Vec4>,
     last_normal: Option<Vec3>,
+    /// The secondary colours, fog and texture coordinates, if the block sets any (`Batch::extras`).
+    extras: Option<Box<BlockExtras>>,
+}
+
+/// A vertex block's `VertexExtra` records: what its glSecondaryColor, glFogCoord, glTexCoord and glMultiTexCoord
+/// commands make. Each attribute (numbered as `EXTRA_ATTRS` says) is the block's own from the first vertex that
+/// follows a command setting it; the vertices before take the value current when the block runs.
+#[derive(Debug, PartialEq)]
+pub(crate) struct BlockExtras {
+    /// One per vertex; attribute a of the vertices before `own[a]` holds `VertexExtra::default()`'s value, which
+    /// `append` replaces by the current one.
+    recs: Vec<VertexExtra>,
+    /// Per attribute, the first vertex after a command in the block setting it (the vertex count if none does).
+    own: [usize; EXTRA_ATTRS],
+    /// Bit a: the block sets attribute a, and leaves `last`'s value current.
+    sets: u16,
+    last: VertexExtra,
+}
+
+impl BlockExtras {
+    /// Appends the records of the block's vertices `range` to `out`, as glVertex calls would have made them:
+    /// the attributes the block has not set yet at a vertex take `cur`'s values.
+    pub(crate) fn append(&self, range: std::ops::Range<usize>, cur: &VertexExtra, out: &mut Vec<VertexExtra>) {
+        let start = out.len();
+        out.extend_from_slice(&self.recs[range.clone()]);
+        let placeholder = VertexExtra::default();
+        for a in 0..EXTRA_ATTRS {
+            let end = self.own[a].min(range.end);
+            // Nothing to replace when the current value is the placeholder's (the common case: units the block
+            // does not use keep (0, 0, 0, 1)).
+            if end <= range.start || cur.same_attr(&placeholder, a) {
+                continue;
+            }
+            for x in &mut out[start..start + (end - range.start)] {
+                x.copy_attr(cur, a);
+            }
+        }
+    }
+
+    /// Leaves current in `cur` the values the block's last commands set.
+    fn leave_current(&self, cur: &mut CurrentAttrib) {
+        for a in (0..EXTRA_ATTRS).filter(|a| self.sets & (1 << a) != 0) {
+            self.last.store_attr(cur, a);
+        }
+    }
 }
 
 impl VertexBlock {
-    /// The block of `cmds` if they are Begin, then only Vertex, Color and Normal, then End.
+    /// How many vertices the block holds.
+    pub(crate) fn len(&self) -> usize {
+        self.verts.len()
+    }
+
+    /// Appends the records of the block's vertices `range` as glVertex calls would make them, the attributes
+    /// the block has not set yet at a vertex taking the values current in `cur`: to `verts`, their positions as
+    /// given to `verts64` (the f64 vertex path) and their extras to `extras` (a batch that records them).
+    pub(crate) fn append(
+        &self,
+        range: std::ops::Range<usize>,
+        cur: &CurrentAttrib,
+        verts: &mut Vec<Vertex>,
+        verts64: Option<&mut Vec<DVec4>>,
+        extras: Option<&mut Vec<VertexExtra>>,
+    ) {
+        let start = verts.len();
+        verts.extend_from_slice(&self.verts[range.clone()]);
+        // The vertices before the block's first glColor (glNormal) take the current colour (normal).
+        let own = |o: usize| start..start + o.clamp(range.start, range.end) - range.start;
+        for v in &mut verts[own(self.own_color)] {
+            v.color = cur.color;
+        }
+        for v in &mut verts[own(self.own_normal)] {
+            v.normal = cur.normal;
+        }
+        if let Some(p) = verts64 {
+            p.extend_from_slice(&self.pos64[range.clone()]);
+        }
+        if let Some(out) = extras {
+            let cur = VertexExtra::current(cur);
+            match &self.extras {
+                Some(x) => x.append(range, &cur, out),
+                None => out.resize(out.len() + range.len(), cur),
+            }
+        }
+    }
+}
+
+/// Whether a `VertexBlock` can hold `c` between its glBegin and glEnd.
+fn block_command(c: &Command) -> bool {
+    matches!(
+        c,
+        Command::Vertex(_)
+            | Command::Color(_)
+            | Command::Normal(_)
+            | Command::TexCoord(..)
+            | Command::SecondaryColor(_)
+            | Command::FogCoord(_)
+    )
+}
+
+impl VertexBlock {
+    /// The block of `cmds` if they are Begin, then only vertices and the attributes `block_command` accepts,
+    /// then End.
     fn compile(cmds: &[Command]) -> Option<VertexBlock> {
         let (Command::Begin(mode), Some(Command::End)) = (cmds.first()?, cmds.last()) else {
             return None;
@@ -101,29 +201,57 @@ impl VertexBlock {
             own_normal: usize::MAX,
             last_color: None,
             last_normal: None,
+            extras: None,
         };
         let (mut color, mut normal) = (Vec4::ONE, Vec3::Z);
+        let mut x =
+            BlockExtras { recs: Vec::new(), own: [usize::MAX; EXTRA_ATTRS], sets: 0, last: VertexExtra::default() };
+        let set = |x: &mut BlockExtras, a: usize, n: usize| {
+            x.sets |= 1 << a;
+            x.own[a] = x.own[a].min(n);
+        };
         for c in &cmds[1..cmds.len() - 1] {
+            let n = b.verts.len();
             match c {
                 Command::Color(v) => {
                     color = *v;
                     b.last_color = Some(*v);
-                    b.own_color = b.own_color.min(b.verts.len());
+                    b.own_color = b.own_color.min(n);
                 }
                 Command::Normal(v) => {
                     normal = *v;
                     b.last_normal = Some(*v);
-                    b.own_normal = b.own_normal.min(b.verts.len());
+                    b.own_normal = b.own_normal.min(n);
+                }
+                // As `Context::tex_coord`, `secondary_color` and `fog_coord` store them.
+                Command::TexCoord(u, t) => {
+                    let u = *u as usize % MAX_TEXTURE_COORDS;
+                    x.last.tex[u] = *t;
+                    set(&mut x, 2 + u, n);
+                }
+                Command::SecondaryColor(v) => {
+                    x.last.secondary = v.truncate().extend(1.0);
+                    set(&mut x, 0, n);
+                }
+                Command::FogCoord(f) => {
+                    x.last.fog = *f;
+                    set(&mut x, 1, n);
                 }
                 Command::Vertex(p) => {
                     b.verts.push(Vertex { object: p.as_vec4(), color, normal, edge: true });
                     b.pos64.push(*p);
+                    x.recs.push(x.last);
                 }
                 _ => return None,
             }
         }
-        b.own_color = b.own_color.min(b.verts.len());
-        b.own_normal = b.own_normal.min(b.verts.len());
+        let n = b.verts.len();
+        b.own_color = b.own_color.min(n);
+        b.own_normal = b.own_normal.min(n);
+        if x.sets != 0 {
+            x.own = x.own.map(|o| o.min(n));
+            b.extras = Some(Box::new(x));
+        }
         Some(b)
     }
 }
@@ -134,14 +262,7 @@ fn compile_blocks(cmds: Vec<Command>) -> Vec<Command> {
     let mut i = 0;
     while i < cmds.len() {
         if matches!(cmds[i], Command::Begin(_))
-            && let Some(len) = cmds[i..]
-                .iter()
-                .position(|c| {
-                    !matches!(c, Command::Vertex(_) | Command::Color(_) | Command::Normal(_))
-                        && !matches!(c, Command::Begin(_))
-                })
-                .map(|p| p + 1)
-                .filter(|&p| p > 1)
+            && let Some(len) = cmds[i + 1..].iter().position(|c| !block_command(c)).map(|p| p + 2)
             && let Some(b) = VertexBlock::compile(&cmds[i..i + len])
             && b.verts.len() >= 3
         {
@@ -534,15 +655,14 @@ impl<C: ColorStorage> Context<C> {
             || self.lists.reserved.range(..=name).next_back().is_some_and(|(_, &b)| b >= name)
     }
 
-    /// Replays a vertex block: the records are appended as they are when nothing can tell them from the commands
-    /// they came from (no glBegin open, no colour material tracking the colour, the block sets its own colour and
-    /// normal before its first vertex); otherwise the commands are replayed one by one.
+    /// Replays a vertex block: the records are appended as they are (the attributes the block has not set yet at
+    /// a vertex being the current ones, `VertexBlock::append`) when nothing can tell them from the commands they
+    /// came from: no glBegin open, the current edge flag true, no colour material tracking the block's colours.
+    /// Otherwise the commands are replayed one by one.
     pub(crate) fn replay_block(&mut self, b: &VertexBlock) -> Result<(), GlError> {
         let fast = self.begin.is_none()
             && self.state.current.edge_flag
-            && !self.state.lighting.color_material.enabled
-            && b.own_color == 0
-            && b.own_normal == 0;
+            && !(self.state.lighting.color_material.enabled && b.last_color.is_some());
         if !fast {
             let _ = self.begin(b.mode);
             for (i, v) in b.verts.iter().enumerate() {
@@ -552,11 +672,16 @@ impl<C: ColorStorage> Context<C> {
                 if i >= b.own_normal {
                     self.normal(v.normal);
                 }
+                if let Some(x) = &b.extras {
+                    for a in (0..EXTRA_ATTRS).filter(|&a| i >= x.own[a]) {
+                        x.recs[i].store_attr(&mut self.state.current, a);
+                    }
+                }
                 self.vertex(b.pos64[i]);
             }
         } else {
             self.begin(b.mode)?;
-            self.append_vertices(&b.verts, &b.pos64);
+            self.append_block(b);
         }
         if let Some(c) = b.last_color {
             self.color(c);
@@ -564,11 +689,152 @@ impl<C: ColorStorage> Context<C> {
         if let Some(n) = b.last_normal {
             self.normal(n);
         }
+        if let Some(x) = &b.extras {
+            x.leave_current(&mut self.state.current);
+        }
         self.end()
     }
 
     /// The display lists (GL_LIST_INDEX, GL_LIST_MODE).
     pub fn lists(&self) -> &Lists {
         &self.lists
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ContextConfig;
+    use crate::config::Precision;
+    use crate::state::Capability;
+    use glam::DVec4;
+
+    /// A glBegin … glEnd run from `seed`: each vertex preceded by a random choice of attribute commands, some
+    /// attributes first set only after a few vertices (or never, or only after the last vertex).
+    fn run(seed: u64, mode: Primitive) -> Vec<Command> {
+        let mut r = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+        let mut next = move || {
+            r ^= r << 13;
+            r ^= r >> 7;
+            r ^= r << 17;
+            r
+        };
+        let f = |next: &mut dyn FnMut() -> u64| (next() % 1000) as f32 / 250.0 - 2.0;
+        let mut cmds = vec![Command::Begin(mode)];
+        let n = 3 + (next() % 14) as usize;
+        let first: Vec<u64> = (0..12).map(|_| next() % (n as u64 + 2)).collect();
+        for i in 0..=n {
+            let mut attrs = Vec::new();
+            let on = |k: usize, next: &mut dyn FnMut() -> u64| i as u64 >= first[k] && next() % 3 != 0;
+            if on(0, &mut next) {
+                attrs.push(Command::Color(Vec4::new(f(&mut next), f(&mut next), 0.5, 1.0)));
+            }
+            if on(1, &mut next) {
+                attrs.push(Command::Normal(Vec3::new(f(&mut next), 0.0, f(&mut next))));
+            }
+            if on(2, &mut next) {
+                attrs.push(Command::SecondaryColor(Vec4::new(f(&mut next), 0.25, f(&mut next), f(&mut next))));
+            }
+            if on(3, &mut next) {
+                attrs.push(Command::FogCoord(f(&mut next)));
+            }
+            for u in 0..MAX_TEXTURE_COORDS as u8 {
+                if on(4 + u as usize, &mut next) {
+                    attrs.push(Command::TexCoord(u, Vec4::new(f(&mut next), f(&mut next), 0.0, 1.0)));
+                }
+            }
+            // Shuffled: the order of attribute commands before a vertex does not matter.
+            for k in (1..attrs.len()).rev() {
+                attrs.swap(k, (next() % (k as u64 + 1)) as usize);
+            }
+            cmds.extend(attrs);
+            if i < n {
+                cmds.push(Command::Vertex(DVec4::new(f(&mut next) as f64, f(&mut next) as f64, 0.0, 1.0)));
+            }
+        }
+        cmds.push(Command::End);
+        cmds
+    }
+
+    /// What a context's queued batches and current attributes hold.
+    fn outcome(ctx: &Context) -> (Vec<(Primitive, Vec<Vertex>, Vec<DVec4>, Vec<VertexExtra>, bool)>, CurrentAttrib) {
+        let batches =
+            ctx.queue.iter().map(|q| (q.mode, q.verts.clone(), q.verts64.clone(), q.extras.clone(), q.indexed));
+        (batches.collect(), ctx.state.current)
+    }
+
+    /// A context in the given state, with current attributes that differ from the defaults in some tests.
+    fn context(precision: Precision, texturing: bool, fog: bool, color_material: bool, odd_current: bool) -> Context {
+        let mut ctx = Context::with_size(ContextConfig { precision, ..ContextConfig::default() }, 16, 16);
+        if texturing {
+            ctx.active_texture(GL_TEXTURE1).unwrap();
+            ctx.set_enabled(Capability::Texture2D, true).unwrap();
+            ctx.active_texture(GL_TEXTURE0).unwrap();
+        }
+        ctx.set_enabled(Capability::Fog, fog).unwrap();
+        ctx.set_enabled(Capability::ColorMaterial, color_material).unwrap();
+        if odd_current {
+            ctx.tex_coord(1, Vec4::new(0.5, -0.25, 2.0, 1.0));
+            ctx.tex_coord(7, Vec4::new(-0.0, 0.0, 0.0, 1.0));
+            ctx.secondary_color(Vec4::new(0.75, 0.5, 0.25, 1.0));
+            ctx.fog_coord(3.5);
+            ctx.color(Vec4::new(0.25, 0.5, 0.75, 1.0));
+            ctx.normal(Vec3::new(0.0, 1.0, 0.0));
+        }
+        ctx
+    }
+
+    #[test]
+    fn blocks_make_the_records_of_the_commands() {
+        let modes = [Primitive::TriangleStrip, Primitive::Triangles, Primitive::Quads, Primitive::Polygon];
+        let (mut blocks, mut with_extras) = (0, 0);
+        for seed in 0..400u64 {
+            let cmds = run(seed, modes[seed as usize % modes.len()]);
+            let b = VertexBlock::compile(&cmds).expect("a run of vertex commands compiles");
+            blocks += 1;
+            with_extras += b.extras.is_some() as u32;
+            for state in 0..32u32 {
+                let precision = if state & 1 != 0 { Precision::Double } else { Precision::Single };
+                let make = || context(precision, state & 2 != 0, state & 4 != 0, state & 8 != 0, state & 16 != 0);
+                // The list as glEndList compiles it (a block), and the same commands replayed one by one.
+                let (mut fast, mut slow) = (make(), make());
+                fast.new_list(1, ListMode::Compile).unwrap();
+                for c in &cmds {
+                    fast.submit(c.clone()).unwrap();
+                }
+                fast.end_list().unwrap();
+                assert!(matches!(fast.lists.table[&1][..], [Command::Block(_)]), "seed {seed}");
+                slow.lists.table.insert(1, cmds.clone().into());
+                for _ in 0..2 {
+                    fast.call_list(1).unwrap();
+                    slow.call_list(1).unwrap();
+                }
+                assert_eq!(fast.error, None);
+                assert_eq!(outcome(&fast), outcome(&slow), "seed {seed}, state {state:05b}");
+            }
+        }
+        assert!(with_extras > blocks * 9 / 10, "{with_extras} of {blocks} blocks carry extras");
+    }
+
+    #[test]
+    fn a_block_inside_an_open_primitive_replays_command_by_command() {
+        let cmds = run(7, Primitive::Triangles);
+        let (mut fast, mut slow) =
+            (context(Precision::Single, true, true, false, true), context(Precision::Single, true, true, false, true));
+        fast.new_list(1, ListMode::Compile).unwrap();
+        for c in &cmds {
+            fast.submit(c.clone()).unwrap();
+        }
+        fast.end_list().unwrap();
+        slow.lists.table.insert(1, cmds.into());
+        for ctx in [&mut fast, &mut slow] {
+            ctx.begin(Primitive::Triangles).unwrap();
+            ctx.vertex(DVec4::new(0.0, 0.0, 0.0, 1.0));
+            ctx.call_list(1).unwrap();
+            assert_eq!(ctx.error.take(), Some(GlError::InvalidOperation)); // the list's glBegin
+        }
+        assert_eq!(outcome(&fast), outcome(&slow));
+        assert_eq!(fast.verts, slow.verts);
+        assert_eq!(fast.extras, slow.extras);
     }
 }
