@@ -725,7 +725,7 @@ mod tests {
         let first: Vec<u64> = (0..12).map(|_| next() % (n as u64 + 2)).collect();
         for i in 0..=n {
             let mut attrs = Vec::new();
-            let on = |k: usize, next: &mut dyn FnMut() -> u64| i as u64 >= first[k] && next() % 3 != 0;
+            let on = |k: usize, next: &mut dyn FnMut() -> u64| i as u64 >= first[k] && !next().is_multiple_of(3);
             if on(0, &mut next) {
                 attrs.push(Command::Color(Vec4::new(f(&mut next), f(&mut next), 0.5, 1.0)));
             }
@@ -756,8 +756,11 @@ mod tests {
         cmds
     }
 
+    /// A queued batch: its primitive, vertices, f64 positions, extras and whether it is indexed.
+    type Batch = (Primitive, Vec<Vertex>, Vec<DVec4>, Vec<VertexExtra>, bool);
+
     /// What a context's queued batches and current attributes hold.
-    fn outcome(ctx: &Context) -> (Vec<(Primitive, Vec<Vertex>, Vec<DVec4>, Vec<VertexExtra>, bool)>, CurrentAttrib) {
+    fn outcome(ctx: &Context) -> (Vec<Batch>, CurrentAttrib) {
         let batches =
             ctx.queue.iter().map(|q| (q.mode, q.verts.clone(), q.verts64.clone(), q.extras.clone(), q.indexed));
         (batches.collect(), ctx.state.current)
