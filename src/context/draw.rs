@@ -149,8 +149,14 @@ impl<C: ColorStorage> Context<C> {
             self.dirty |= Dirty::TEXTURE;
         }
         if self.dirty != Dirty::NONE || self.plan.is_none() {
-            // Mesa analyses the modelview when it validates state for a draw.
-            self.state.matrices.modelview.analyse();
+            // Mesa analyses the dirty matrices when it validates state for a draw: the modelview, the texture
+            // matrices of the units with coordinates, and the projection when a user clip plane needs its inverse.
+            let m = &mut self.state.matrices;
+            m.modelview.analyse();
+            m.texture[..crate::state::MAX_TEXTURE_COORDS].iter_mut().for_each(|t| t.analyse());
+            if self.state.transform.clip_plane_enabled.contains(&true) {
+                m.projection.analyse();
+            }
             match &mut self.plan {
                 // Shared with queued batches: those keep the plan they were drawn with (copy on write).
                 Some(p) => Arc::make_mut(p).update(self.dirty, &self.state, &self.fb, &names),

@@ -249,7 +249,8 @@ impl<C: ColorStorage> Context<C> {
             if i >= 4 {
                 return Err(GlError::InvalidEnum);
             }
-            let modelview = *c.state.matrices.modelview.top();
+            // Mesa analyses a dirty modelview for an eye plane (its inverse is the identity when singular).
+            let inverse = (pname == GL_EYE_PLANE).then(|| c.state.matrices.modelview.inverse());
             let g = &mut c.state.texture.units[c.state.texture.active % MAX_TEXTURE_UNITS].texgen[i];
             match pname {
                 GL_TEXTURE_GEN_MODE => {
@@ -267,8 +268,7 @@ impl<C: ColorStorage> Context<C> {
                 }
                 GL_OBJECT_PLANE => g.object_plane = v,
                 GL_EYE_PLANE => {
-                    let inv = crate::state::matrix::invert(&modelview).unwrap_or(glam::Mat4::IDENTITY);
-                    g.eye_plane = crate::state::matrix::plane_times(v, &inv);
+                    g.eye_plane = crate::state::matrix::plane_times(v, &inverse.unwrap_or(glam::Mat4::IDENTITY));
                 }
                 _ => return Err(GlError::InvalidEnum),
             }

@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::command::dirty;
+use crate::state::matrix::flags;
 
 impl<C: ColorStorage> Context<C> {
     // ----- matrices (GL 1.5 §2.11.2) ----------------------------------------------------------------------------
@@ -26,10 +27,12 @@ impl<C: ColorStorage> Context<C> {
         })
     }
 
-    /// Changes the current matrix with `f` and its f64 copy (if kept) with `f64`.
+    /// Changes the current matrix with `f`, recording Mesa's `flags` for it (`MatrixStack::multiplied`), and its
+    /// f64 copy (if kept) with `f64`.
     fn edit_matrix(
         &mut self,
         dirty: Dirty,
+        flags: u32,
         f: impl FnOnce(&mut Mat4),
         f64: impl FnOnce(&mut DMat4),
     ) -> Result<(), GlError> {
@@ -37,20 +40,21 @@ impl<C: ColorStorage> Context<C> {
             let stack = c.state.current_matrix();
             f(stack.top_mut());
             stack.edit64(f64);
-            stack.touched(false);
+            stack.multiplied(flags);
             Ok(())
         })
     }
 
-    /// Multiplies the current matrix by the affine `b` (glOrtho, glRotate) the way Mesa does for its type, and
-    /// its f64 copy by `b64`.
-    fn mult_affine(&mut self, b: Mat4, b64: impl FnOnce() -> DMat4) {
+    /// Multiplies the current matrix by `b` (glOrtho, glRotate, glFrustum), described by Mesa's `flags`, as
+    /// Mesa's `matrix_multf` does: the flags join first, then the product is the affine one (`mul_affine`) while
+    /// the flags are all affine, the full one otherwise; its f64 copy by `b64`.
+    fn mult_typed(&mut self, b: Mat4, flags: u32, b64: impl FnOnce() -> DMat4) {
         let stack = self.state.current_matrix();
+        stack.multiplied(flags);
         let product =
             if stack.is_general() { matrix::mul(stack.top(), &b) } else { matrix::mul_affine(stack.top(), &b) };
         *stack.top_mut() = product;
         stack.edit64(|m| *m *= b64());
-        stack.touched(false);
     }
 
     /// glLoadIdentity.
@@ -98,7 +102,7 @@ impl<C: ColorStorage> Context<C> {
             // Mesa skips loading the matrix that is already current (its type flags stay).
             if *stack.top() != m.single {
                 *stack.top_mut() = m.single;
-                stack.touched(true);
+                stack.loaded();
             }
             Ok(())
         })
@@ -128,7 +132,7 @@ impl<C: ColorStorage> Context<C> {
             }
             if m.single != Mat4::IDENTITY {
                 *stack.top_mut() = matrix::mul(stack.top(), &m.single);
-                stack.touched(true);
+                stack.multiplied(flags::GENERAL | flags::DIRTY_FLAGS);
             }
             Ok(())
         })
@@ -191,6 +195,7 @@ impl<C: ColorStorage> Context<C> {
         // The f64 copy changes as the f32 matrix does: only the last column (no inf · 0 from a full product).
         self.edit_matrix(
             dirty::TRANSLATE,
+            flags::TRANSLATION,
             |m| matrix::translate(m, s.x, s.y, s.z),
             |m| m.w_axis += m.x_axis * v.x + m.y_axis * v.y + m.z_axis * v.z,
         )
@@ -213,15 +218,18 @@ impl<C: ColorStorage> Context<C> {
         let v = v.into();
         let s = v.as_vec3();
         // Column by column, as the f32 matrix.
+        // Mesa: a uniform scale when the factors agree within 1e-8.
+        let uniform = (s.x - s.y).abs() < 1e-8 && (s.x - s.z).abs() < 1e-8;
         self.edit_matrix(
             dirty::SCALE,
+            if uniform { flags::UNIFORM_SCALE } else { flags::GENERAL_SCALE },
             |m| matrix::scale(m, s.x, s.y, s.z),
             |m| (m.x_axis, m.y_axis, m.z_axis) = (m.x_axis * v.x, m.y_axis * v.y, m.z_axis * v.z),
         )
     }
 
     /// glClipPlane: user clip plane `plane` (0-based) is `equation` (converted to f32, as Mesa keeps it) times
-    /// the inverse of the current modelview (Mesa's inverse, `matrix::invert`; the identity when singular): the
+    /// the inverse of the current modelview (Mesa's inverse, `MatrixStack::inverse`; the identity when singular): the
     /// plane in eye coordinates, which glGetClipPlane returns.
     ///
     /// ```
@@ -241,7 +249,8 @@ impl<C: ColorStorage> Context<C> {
             if plane >= crate::state::MAX_CLIP_PLANES {
                 return Err(GlError::InvalidEnum);
             }
-            let inv = matrix::invert(c.state.matrices.modelview.top()).unwrap_or(glam::Mat4::IDENTITY);
+            // Mesa analyses a dirty modelview here (its inverse is the identity when singular).
+            let inv = c.state.matrices.modelview.inverse();
             c.state.transform.clip_planes[plane] = matrix::plane_times(equation.map(|x| x as f32), &inv);
             Ok(())
         })
@@ -276,8 +285,10 @@ impl<C: ColorStorage> Context<C> {
         let (angle64, axis64) = (angle.into(), axis.into());
         let (angle, axis) = (angle64 as f32, axis64.as_vec3());
         self.command(dirty::ROTATE, |c| {
-            if angle != 0.0 {
-                c.mult_affine(matrix::rotate(angle, axis.x, axis.y, axis.z), || matrix::rotate64(angle64, axis64));
+            // Mesa leaves the matrix (and its flags) alone for a zero angle or an axis too short to normalise.
+            if angle != 0.0 && !matrix::rotation_is_identity(axis.x, axis.y, axis.z) {
+                let m = matrix::rotate(angle, axis.x, axis.y, axis.z);
+                c.mult_typed(m, flags::ROTATION, || matrix::rotate64(angle64, axis64));
             }
             Ok(())
         })
@@ -309,7 +320,7 @@ impl<C: ColorStorage> Context<C> {
             if invalid {
                 return Err(GlError::InvalidValue);
             }
-            c.mult_affine(matrix::ortho(l, r, b, t, n, f), exact);
+            c.mult_typed(matrix::ortho(l, r, b, t, n, f), flags::GENERAL_SCALE | flags::TRANSLATION, exact);
             Ok(())
         })
     }
@@ -338,10 +349,7 @@ impl<C: ColorStorage> Context<C> {
             if invalid {
                 return Err(GlError::InvalidValue);
             }
-            let stack = c.state.current_matrix();
-            *stack.top_mut() = matrix::mul(stack.top(), &matrix::frustum(l, r, b, t, n, f));
-            stack.edit64(|m| *m *= exact);
-            stack.touched(true);
+            c.mult_typed(matrix::frustum(l, r, b, t, n, f), flags::PERSPECTIVE, || exact);
             Ok(())
         })
     }

@@ -130,9 +130,11 @@ impl LightPlan {
         let mv = *state.matrices.modelview.top();
         let mv64 = state.matrices.modelview.top64().copied();
         // Under Precision::Double the normal matrix comes from the f64 modelview, rounded once.
+        // Otherwise the upper 3×3 of Mesa's inverse of the modelview (STATE_MODELVIEW_MATRIX_INVTRANS), as the
+        // draw's analysis gives it.
         let inverse = match mv64 {
             Some(m) => glam::DMat3::from_mat4(m).inverse().as_mat3(),
-            None => Mat3::from_mat4(mv).inverse(),
+            None => Mat3::from_mat4(state.matrices.modelview.current_inverse()),
         };
         // Row vector n · M_u⁻¹ is the column vector (M_u⁻¹)ᵀ · n.
         self.normal_matrix = inverse.transpose();

@@ -305,7 +305,7 @@ pub struct Plan {
 pub struct EyeTransform {
     /// The modelview matrix.
     pub modelview: Mat4,
-    /// Its inverse as Mesa computes it (`matrix::invert`; the identity when singular).
+    /// Its inverse as Mesa computes it (`MatrixStack::current_inverse`; the identity when singular).
     pub inverse: Mat4,
     /// GL_NORMALIZE: eye normals are normalized.
     pub normalize: bool,
@@ -328,8 +328,9 @@ fn fog_source(state: &State) -> FogSource {
     if state.fog.coord_src_is_coord { FogSource::Coord } else { FogSource::Depth(EyeZ::of(state)) }
 }
 
-/// The enabled user clip planes in clip coordinates: eye plane × P⁻¹, with Mesa's f32 inverse
-/// (`matrix::invert`, the identity when singular) and `_mesa_transform_vector`.
+/// The enabled user clip planes in clip coordinates: eye plane × P⁻¹, with Mesa's f32 inverse of the projection
+/// as its analysis at the draw gives it (`MatrixStack::current_inverse`, the identity when singular) and
+/// `_mesa_transform_vector`.
 fn user_clip(state: &State) -> UserClip {
     let t = &state.transform;
     let mut u = UserClip::default();
@@ -337,7 +338,7 @@ fn user_clip(state: &State) -> UserClip {
         return u;
     }
     let m = &state.matrices;
-    let inv = matrix::invert(m.projection.top()).unwrap_or(Mat4::IDENTITY);
+    let inv = m.projection.current_inverse();
     let inv64 = m.projection.top64().map(|p| if p.determinant() != 0.0 { p.inverse() } else { DMat4::IDENTITY });
     for (i, eye) in t.clip_planes.iter().enumerate() {
         if t.clip_plane_enabled[i] {
@@ -574,7 +575,7 @@ impl Plan {
                 self.texture.as_ref().is_some_and(|t| t.units.iter().any(|u| u.texgen.as_ref().is_some_and(reads_eye)));
             self.eye = eye_needed.then(|| {
                 let mv = *state.matrices.modelview.top();
-                let inverse = matrix::invert(&mv).unwrap_or(Mat4::IDENTITY);
+                let inverse = state.matrices.modelview.current_inverse();
                 let rescale = if state.transform.rescale_normal {
                     let r = glam::Mat3::from_mat4(inverse).row(2);
                     1.0 / r.dot(r).sqrt()

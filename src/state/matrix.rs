@@ -6,6 +6,14 @@
 //! A context of `Precision::Double` keeps an f64 copy of every stack entry beside it (`MatrixStack::top64`),
 //! changed by the same commands computed in f64 from the arguments as given (glTranslated's doubles are not
 //! rounded to float first): the f64 vertex path reads those.
+//!
+//! Each entry carries Mesa's analysis of it (`Analysis`, m_matrix.c's `GLmatrix` flags, type and inverse), kept
+//! as Mesa keeps it: the commands add flags, and the matrix is analysed where Mesa analyses it (a draw,
+//! glPushMatrix, glTexGen's eye plane, glClipPlane), its type found from the flags or, after glLoadMatrix and
+//! glMultMatrix, from the values, and its inverse computed by the type's method in Mesa's f32 operation order:
+//! the eye planes, the user clip planes and the normal matrix take that inverse bit for bit. Mesa's affine
+//! inversions write only the inverse's top three rows, so its last row can be a previous inversion's; that is
+//! kept too (`c_tests/matrix_inverse.c` reads it back).
 
 use crate::error::{GlError, gl_enum};
 use glam::{DMat4, DVec3, Mat4};
@@ -41,11 +49,13 @@ pub const MAX_TEXTURE_DEPTH: usize = 10;
 
 /// One matrix stack. Never empty: the top is the current matrix.
 ///
-/// Each entry also carries Mesa's type flags, which decide how glOrtho and glRotate multiply (see `mul_affine`):
-/// `general` is set by glLoadMatrix, glMultMatrix and glFrustum and recomputed (general unless the last row is
-/// (0, 0, 0, 1)) when a draw analyses a matrix whose type is `dirty`. Every matrix command but glLoadIdentity
-/// makes the type dirty; glLoadIdentity keeps the flags and clears `dirty`, as Mesa's does, so a general matrix
-/// reset to the identity stays general until it changes and is drawn with.
+/// Each entry also carries Mesa's analysis of it (`Analysis`: its `GLmatrix` flags, type and inverse), kept as
+/// Mesa keeps it: every matrix command adds the flags that describe what it multiplied by (glRotate
+/// `ROTATION`, glTranslate `TRANSLATION`, glScale a scale, glOrtho a scale and a translation, glFrustum
+/// `PERSPECTIVE`, glLoadMatrix and glMultMatrix `GENERAL` and "analyse from the values") and makes the type and
+/// inverse dirty; glLoadIdentity keeps the flags and clears the dirt. The flags decide how glOrtho and glRotate
+/// multiply (see `mul_affine`) and, when the matrix is analysed (at a draw, glPushMatrix, glTexGen's and
+/// glClipPlane's planes), which inverse Mesa computes.
 ///
 /// ```
 /// # use glam::{Mat4, Vec3};
@@ -60,7 +70,7 @@ pub const MAX_TEXTURE_DEPTH: usize = 10;
 #[derive(Clone, Debug)]
 pub struct MatrixStack {
     entries: Vec<Mat4>,
-    flags: Vec<TypeFlags>,
+    flags: Vec<Analysis>,
     /// The f64 copies of `entries` (same length), or empty when the context does not keep them.
     precise: Vec<DMat4>,
     max: usize,
@@ -97,17 +107,246 @@ impl From<DMat4> for MatrixArg {
     }
 }
 
-/// Mesa's matrix type flags that matter here.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-struct TypeFlags {
-    general: bool,
-    dirty: bool,
+/// Mesa's matrix flags (m_matrix.c's `MAT_FLAG_*` and `MAT_DIRTY_*` bits): what the commands that built a
+/// matrix say about it, or what the analysis of its values found.
+pub mod flags {
+    /// A general 4×4 matrix (glLoadMatrix, glMultMatrix, or analysed as general or perspective).
+    pub const GENERAL: u32 = 0x1;
+    /// A rotation (glRotate).
+    pub const ROTATION: u32 = 0x2;
+    /// A translation (glTranslate, glOrtho).
+    pub const TRANSLATION: u32 = 0x4;
+    /// A uniform scale (glScale with equal factors).
+    pub const UNIFORM_SCALE: u32 = 0x8;
+    /// Another scale (glScale, glOrtho).
+    pub const GENERAL_SCALE: u32 = 0x10;
+    /// An affine matrix with shear.
+    pub const GENERAL_3D: u32 = 0x20;
+    /// A perspective projection (glFrustum).
+    pub const PERSPECTIVE: u32 = 0x40;
+    /// The last inversion failed.
+    pub const SINGULAR: u32 = 0x80;
+    /// The type is to be recomputed.
+    pub const DIRTY_TYPE: u32 = 0x100;
+    /// The flags are to be recomputed from the values.
+    pub const DIRTY_FLAGS: u32 = 0x200;
+    /// The inverse is to be recomputed.
+    pub const DIRTY_INVERSE: u32 = 0x400;
+    /// All three dirty bits.
+    pub const DIRTY: u32 = DIRTY_TYPE | DIRTY_FLAGS | DIRTY_INVERSE;
+    /// The flags that describe the matrix (not its dirt).
+    pub const GEOMETRY: u32 = 0xff;
+    /// The flags of an angle-preserving matrix.
+    pub const ANGLE_PRESERVING: u32 = ROTATION | TRANSLATION | UNIFORM_SCALE;
+    /// The flags of an affine (non-perspective) matrix.
+    pub const THREE_D: u32 = ROTATION | TRANSLATION | UNIFORM_SCALE | GENERAL_SCALE | GENERAL_3D;
+}
+
+/// Whether the geometry flags of `f` are all within `mask` (Mesa's `TEST_MAT_FLAGS`).
+fn within(f: u32, mask: u32) -> bool {
+    f & flags::GEOMETRY & !mask == 0
+}
+
+/// Mesa's matrix type (`enum GLmatrixtype`), which picks the inversion.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MatrixType {
+    /// MATRIX_GENERAL: Gauss–Jordan elimination.
+    General,
+    /// MATRIX_IDENTITY.
+    Identity,
+    /// MATRIX_3D_NO_ROT: scales and translations, inverted by reciprocals.
+    NoRot3D,
+    /// MATRIX_PERSPECTIVE: inverted as a general matrix (Mesa's own perspective inverse is disabled).
+    Perspective,
+    /// MATRIX_2D: affine in x and y only, inverted as a 3D matrix.
+    TwoD,
+    /// MATRIX_2D_NO_ROT: scales and translations in x and y.
+    NoRot2D,
+    /// MATRIX_3D: affine.
+    ThreeD,
+}
+
+/// Mesa's analysis of a matrix (the part of its `GLmatrix` beside the values): flags, type and inverse. The
+/// inverse is kept between analyses as Mesa keeps `GLmatrix::inv`: the affine inversions write only its top
+/// three rows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Analysis {
+    /// `flags::*` bits.
+    pub flags: u32,
+    /// The type found by the last analysis.
+    pub kind: MatrixType,
+    /// The inverse found by the last analysis (the identity when the matrix was singular).
+    pub inverse: Mat4,
+}
+
+impl Default for Analysis {
+    /// A new matrix's (`_math_matrix_ctr`): the identity, not dirty.
+    fn default() -> Self {
+        Analysis { flags: 0, kind: MatrixType::Identity, inverse: Mat4::IDENTITY }
+    }
+}
+
+impl Analysis {
+    /// Whether a multiplication takes the affine product (`mul_affine`, Mesa's matmul34): no flag beyond the
+    /// affine ones.
+    pub fn affine(&self) -> bool {
+        within(self.flags, flags::THREE_D)
+    }
+
+    /// Whether the matrix is to be analysed again.
+    pub fn dirty(&self) -> bool {
+        self.flags & flags::DIRTY != 0
+    }
+
+    /// Mesa's `_math_matrix_analyse` of `m`: a dirty type is recomputed from the values (when the flags are
+    /// dirty too) or from the flags, then a dirty inverse by the type's method.
+    ///
+    /// ```
+    /// # use glam::{Mat4, Vec3};
+    /// # use softgl::state::matrix::{Analysis, MatrixType, flags};
+    /// let m = Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0)) * Mat4::from_scale(Vec3::splat(2.0));
+    /// let mut a = Analysis { flags: flags::GENERAL | flags::DIRTY, ..Analysis::default() }; // glLoadMatrix
+    /// a.analyse(&m);
+    /// assert_eq!((a.kind, a.flags), (MatrixType::NoRot3D, flags::TRANSLATION | flags::UNIFORM_SCALE));
+    /// assert_eq!(a.inverse * m, Mat4::IDENTITY);
+    /// ```
+    pub fn analyse(&mut self, m: &Mat4) {
+        let a = m.to_cols_array();
+        if self.flags & flags::DIRTY_TYPE != 0 {
+            if self.flags & flags::DIRTY_FLAGS != 0 {
+                self.analyse_values(&a);
+            } else {
+                self.analyse_flags(&a);
+            }
+        }
+        if self.flags & flags::DIRTY_INVERSE != 0 {
+            let mut out = self.inverse.to_cols_array();
+            if invert_typed(&a, self.kind, self.flags, &mut out) {
+                self.inverse = Mat4::from_cols_array(&out);
+                self.flags &= !flags::SINGULAR;
+            } else {
+                self.inverse = Mat4::IDENTITY;
+                self.flags |= flags::SINGULAR;
+            }
+            self.flags &= !flags::DIRTY_INVERSE;
+        }
+        self.flags &= !(flags::DIRTY_FLAGS | flags::DIRTY_TYPE);
+    }
+
+    /// Mesa's `analyse_from_scratch`: the flags and type from which entries are exactly 0 or 1, and, for
+    /// affine matrices, from the columns' lengths and angles within 1e-6 (all in f32, as Mesa's float code).
+    fn analyse_values(&mut self, m: &[f32; 16]) {
+        use flags::*;
+        let zero = |i: usize| 1u32 << i;
+        let one = |i: usize| 1u32 << (i + 16);
+        let mut mask = 0u32;
+        for (i, &v) in m.iter().enumerate() {
+            if v == 0.0 {
+                mask |= zero(i);
+            }
+        }
+        for i in [0, 5, 10, 15] {
+            if m[i] == 1.0 {
+                mask |= one(i);
+            }
+        }
+        let zeros = |ix: &[usize]| ix.iter().fold(0, |b, &i| b | zero(i));
+        let last_row = zeros(&[3, 7, 11]) | one(15);
+        let no_trx = zeros(&[12, 13, 14]);
+        let no_2d_scale = one(0) | one(5);
+        let identity = one(0) | one(5) | one(10) | one(15) | zeros(&[1, 2, 3, 4, 6, 7, 8, 9, 11, 12, 13, 14]);
+        let no_rot_2d = zeros(&[4, 8, 1, 9, 2, 6, 14]) | one(10) | last_row;
+        let two_d = zeros(&[8, 9, 2, 6, 14]) | one(10) | last_row;
+        let no_rot_3d = zeros(&[4, 8, 1, 9, 2, 6]) | last_row;
+        let perspective = zeros(&[4, 12, 1, 13, 2, 6, 3, 7, 15]);
+        let has = |bits: u32| mask & bits == bits;
+        // SQ(x) and SQ(1e-6F), in f32.
+        let sq = |x: f32| x * x;
+        let eps = sq(1e-6);
+        let dot2 = |a: usize, b: usize| m[a] * m[b] + m[a + 1] * m[b + 1];
+        let dot3 = |a: usize, b: usize| m[a] * m[b] + m[a + 1] * m[b + 1] + m[a + 2] * m[b + 2];
+
+        self.flags &= !GEOMETRY;
+        if !has(no_trx) {
+            self.flags |= TRANSLATION;
+        }
+        if mask == identity {
+            self.kind = MatrixType::Identity;
+        } else if has(no_rot_2d) {
+            self.kind = MatrixType::NoRot2D;
+            if !has(no_2d_scale) {
+                self.flags |= GENERAL_SCALE;
+            }
+        } else if has(two_d) {
+            self.kind = MatrixType::TwoD;
+            let (mm, m4m4, mm4) = (dot2(0, 0), dot2(4, 4), dot2(0, 4));
+            if sq(mm - 1.0) > eps || sq(m4m4 - 1.0) > eps {
+                self.flags |= GENERAL_SCALE;
+            }
+            self.flags |= if sq(mm4) > eps { GENERAL_3D } else { ROTATION };
+        } else if has(no_rot_3d) {
+            self.kind = MatrixType::NoRot3D;
+            if sq(m[0] - m[5]) < eps && sq(m[0] - m[10]) < eps {
+                if sq(m[0] - 1.0) > eps {
+                    self.flags |= UNIFORM_SCALE;
+                }
+            } else {
+                self.flags |= GENERAL_SCALE;
+            }
+        } else if has(last_row) {
+            self.kind = MatrixType::ThreeD;
+            let (c1, c2, c3, d1) = (dot3(0, 0), dot3(4, 4), dot3(8, 8), dot3(0, 4));
+            if sq(c1 - c2) < eps && sq(c1 - c3) < eps {
+                if sq(c1 - 1.0) > eps {
+                    self.flags |= UNIFORM_SCALE;
+                }
+            } else {
+                self.flags |= GENERAL_SCALE;
+            }
+            if sq(d1) < eps {
+                // Column 0 × column 1 − column 2: a rotation's third column is the cross product of the others.
+                let cp = [
+                    m[1] * m[6] - m[2] * m[5] - m[8],
+                    m[2] * m[4] - m[0] * m[6] - m[9],
+                    m[0] * m[5] - m[1] * m[4] - m[10],
+                ];
+                let len2 = cp[0] * cp[0] + cp[1] * cp[1] + cp[2] * cp[2];
+                self.flags |= if len2 < eps { ROTATION } else { GENERAL_3D };
+            } else {
+                self.flags |= GENERAL_3D;
+            }
+        } else if has(perspective) && m[11] == -1.0 {
+            self.kind = MatrixType::Perspective;
+            self.flags |= GENERAL;
+        } else {
+            self.kind = MatrixType::General;
+            self.flags |= GENERAL;
+        }
+    }
+
+    /// Mesa's `analyse_from_flags`: the type from the accumulated flags and a few entries.
+    fn analyse_flags(&mut self, m: &[f32; 16]) {
+        use flags::*;
+        let f = self.flags;
+        self.kind = if within(f, 0) {
+            MatrixType::Identity
+        } else if within(f, TRANSLATION | UNIFORM_SCALE | GENERAL_SCALE) {
+            if m[10] == 1.0 && m[14] == 0.0 { MatrixType::NoRot2D } else { MatrixType::NoRot3D }
+        } else if within(f, THREE_D) {
+            let flat = m[8] == 0.0 && m[9] == 0.0 && m[2] == 0.0 && m[6] == 0.0 && m[10] == 1.0 && m[14] == 0.0;
+            if flat { MatrixType::TwoD } else { MatrixType::ThreeD }
+        } else if [4, 12, 1, 13, 2, 6, 3, 7, 15].iter().all(|&i| m[i] == 0.0) && m[11] == -1.0 {
+            MatrixType::Perspective
+        } else {
+            MatrixType::General
+        };
+    }
 }
 
 impl MatrixStack {
     fn new(max: usize, precise: bool) -> Self {
         let precise = if precise { vec![DMat4::IDENTITY] } else { Vec::new() };
-        MatrixStack { entries: vec![Mat4::IDENTITY], flags: vec![TypeFlags::default()], precise, max }
+        MatrixStack { entries: vec![Mat4::IDENTITY], flags: vec![Analysis::default()], precise, max }
     }
 
     /// The f64 copy of the current matrix, when the context keeps one (`Precision::Double`).
@@ -156,7 +395,7 @@ impl MatrixStack {
         self.entries.last().expect("a matrix stack is never empty")
     }
 
-    /// The current matrix, for changing it.
+    /// The current matrix, for changing it (the caller records how with `multiplied` or `loaded`).
     ///
     /// ```
     /// # use glam::{Mat4, Vec3};
@@ -171,11 +410,17 @@ impl MatrixStack {
         self.entries.last_mut().expect("a matrix stack is never empty")
     }
 
-    fn flags_mut(&mut self) -> &mut TypeFlags {
+    fn flags_mut(&mut self) -> &mut Analysis {
         self.flags.last_mut().expect("a matrix stack is never empty")
     }
 
-    /// Whether the current matrix carries Mesa's general type flag (see the type's doc).
+    /// Mesa's analysis of the current matrix (as of the last `analyse`).
+    pub fn analysis(&self) -> &Analysis {
+        self.flags.last().expect("a matrix stack is never empty")
+    }
+
+    /// Whether a multiplication of the current matrix takes the full product (`mul`) rather than the affine one
+    /// (`mul_affine`): some flag beyond the affine ones (general, perspective, singular).
     ///
     /// ```
     /// # use softgl::{Context, ContextConfig};
@@ -186,62 +431,97 @@ impl MatrixStack {
     /// assert!(ctx.state().matrices.modelview.is_general());
     /// ```
     pub fn is_general(&self) -> bool {
-        self.flags.last().expect("a matrix stack is never empty").general
+        !self.analysis().affine()
     }
 
-    /// Records a matrix command: `general` for glLoadMatrix, glMultMatrix and glFrustum; the type becomes dirty.
+    /// Records a matrix command that multiplied the current matrix by a matrix described by `f` (`flags::*`,
+    /// Mesa's `matrix_multf`, `_math_matrix_scale` and `_math_matrix_translate`): the flags join, the type and
+    /// inverse become dirty. For glMultMatrix, `f` holds `GENERAL` and `DIRTY_FLAGS` (analysed from the values).
     ///
     /// ```
-    /// # use softgl::state::Matrices;
+    /// # use softgl::state::{Matrices, matrix::flags};
     /// let mut s = Matrices::default().modelview;
-    /// s.touched(false);
+    /// s.multiplied(flags::ROTATION);
     /// assert!(!s.is_general());
-    /// s.touched(true);
-    /// s.touched(false); // the general flag stays until a draw analyses the matrix
+    /// s.multiplied(flags::GENERAL | flags::DIRTY_FLAGS);
+    /// s.multiplied(flags::TRANSLATION); // the general flag stays until the matrix is analysed
     /// assert!(s.is_general());
     /// ```
-    pub fn touched(&mut self, general: bool) {
-        let f = self.flags_mut();
-        f.general |= general;
-        f.dirty = true;
+    pub fn multiplied(&mut self, f: u32) {
+        self.flags_mut().flags |= f | flags::DIRTY_TYPE | flags::DIRTY_INVERSE;
     }
 
-    /// Records glLoadIdentity: the type flags stay, and are no longer dirty.
+    /// Records glLoadMatrix of a matrix other than the current one (Mesa's `_math_matrix_loadf`): general, all
+    /// dirty.
+    pub fn loaded(&mut self) {
+        self.flags_mut().flags = flags::GENERAL | flags::DIRTY;
+    }
+
+    /// Records glLoadIdentity (Mesa's `_math_matrix_set_identity`): the identity type and inverse; the other
+    /// flags stay, and are no longer dirty.
     ///
     /// ```
-    /// # use softgl::state::Matrices;
+    /// # use softgl::state::{Matrices, matrix::flags};
     /// let mut s = Matrices::default().modelview;
-    /// s.touched(true);
+    /// s.loaded();
     /// s.identity_loaded();
     /// s.analyse(); // no longer dirty: not re-analysed
     /// assert!(s.is_general()); // still general, as in Mesa
     /// ```
     pub fn identity_loaded(&mut self) {
-        self.flags_mut().dirty = false;
+        let a = self.flags_mut();
+        a.inverse = Mat4::IDENTITY;
+        a.kind = MatrixType::Identity;
+        a.flags &= !flags::DIRTY;
     }
 
-    /// Mesa's analysis of the current matrix at a draw: a dirty type is recomputed, general unless affine with
-    /// an invertible upper 3×3 (Mesa's singular flag also forces the full product).
+    /// Mesa's `_math_matrix_analyse` of the current matrix (at a draw, glPushMatrix, glTexGen and glClipPlane):
+    /// nothing when it is not dirty.
     ///
     /// ```
     /// # use softgl::state::{Matrices, matrix};
     /// let mut s = Matrices::default().modelview;
-    /// s.touched(true);
-    /// s.analyse(); // the identity is affine and invertible
+    /// s.loaded();
+    /// s.analyse(); // the identity
     /// assert!(!s.is_general());
     /// matrix::scale(s.top_mut(), 1.0, 0.0, 1.0);
-    /// s.touched(false);
-    /// s.analyse(); // a singular upper 3x3
+    /// s.multiplied(matrix::flags::GENERAL_SCALE);
+    /// s.analyse(); // singular: inverted as the identity, and multiplied in full from now on
     /// assert!(s.is_general());
+    /// assert_eq!(s.analysis().inverse, glam::Mat4::IDENTITY);
     /// ```
     pub fn analyse(&mut self) {
-        let top = self.top();
-        let affine = top.row(3) == glam::Vec4::new(0.0, 0.0, 0.0, 1.0);
-        let singular = glam::Mat3::from_mat4(*top).determinant() == 0.0;
-        let f = self.flags_mut();
-        if f.dirty {
-            *f = TypeFlags { general: !affine || singular, dirty: false };
+        let top = *self.top();
+        let a = self.flags_mut();
+        if a.dirty() {
+            a.analyse(&top);
         }
+    }
+
+    /// The inverse the next analysis of the current matrix gives (the last one's when it is not dirty), without
+    /// recording that analysis: for derived state built after the draw's analysis.
+    pub fn current_inverse(&self) -> Mat4 {
+        let mut a = *self.analysis();
+        if a.dirty() {
+            a.analyse(self.top());
+        }
+        a.inverse
+    }
+
+    /// The inverse of the current matrix as Mesa computes it, analysing the matrix first if it is dirty (Mesa's
+    /// glTexGen(GL_EYE_PLANE) and glClipPlane).
+    ///
+    /// ```
+    /// # use glam::{Mat4, Vec3};
+    /// # use softgl::state::{Matrices, matrix};
+    /// let mut s = Matrices::default().modelview;
+    /// matrix::translate(s.top_mut(), 1.0, 2.0, 3.0);
+    /// s.multiplied(matrix::flags::TRANSLATION);
+    /// assert_eq!(s.inverse(), Mat4::from_translation(Vec3::new(-1.0, -2.0, -3.0)));
+    /// ```
+    pub fn inverse(&mut self) -> Mat4 {
+        self.analyse();
+        self.analysis().inverse
     }
 
     /// Number of matrices on the stack (GL_*_STACK_DEPTH), at least 1.
@@ -286,8 +566,10 @@ impl MatrixStack {
         if self.entries.len() >= self.max {
             return Err(GlError::StackOverflow);
         }
+        // Mesa's _math_matrix_push_copy: the matrix is analysed first, so both copies are up to date.
+        self.analyse();
         let top = *self.top();
-        let flags = *self.flags.last().expect("a matrix stack is never empty");
+        let flags = *self.analysis();
         self.entries.push(top);
         self.flags.push(flags);
         if let Some(&m) = self.precise.last() {
@@ -580,6 +862,19 @@ pub fn rotate(angle: f32, x: f32, y: f32, z: f32) -> Mat4 {
     Mat4::from_cols_array(&m)
 }
 
+/// Whether glRotate about (x, y, z) leaves the matrix alone, as Mesa's `_math_matrix_rotate` does: an axis
+/// that is not a coordinate axis and shorter than 1e-4.
+///
+/// ```
+/// # use softgl::state::matrix::rotation_is_identity;
+/// assert!(rotation_is_identity(1e-5, 1e-5, 0.0) && !rotation_is_identity(0.0, 1e-9, 0.0));
+/// ```
+pub fn rotation_is_identity(x: f32, y: f32, z: f32) -> bool {
+    let axis =
+        (x == 0.0 && y == 0.0 && z != 0.0) || (x == 0.0 && y != 0.0 && z == 0.0) || (x != 0.0 && y == 0.0 && z == 0.0);
+    !axis && (x * x + y * y + z * z).sqrt() <= 1.0e-4
+}
+
 /// The matrix of glRotate in f64 for the f64 stacks: `angle` degrees about (x, y, z), sine and cosine in f64. The
 /// axis rules are `rotate`'s: an axis along a coordinate axis is taken by its sign alone, another axis shorter
 /// than 1e-4 gives the identity.
@@ -651,10 +946,8 @@ pub fn scale(m: &mut Mat4, x: f32, y: f32, z: f32) {
     *m = Mat4::from_cols_array(&a);
 }
 
-/// The inverse of `m` in f32 as Mesa's matrix module computes it (None when singular): the identity for the
-/// identity, the reciprocal diagonal for scales and translations (`invert_matrix_3d_no_rot`), Mesa's perspective
-/// inverse for glFrustum's pattern, `invert_affine` for other affine matrices, and Gauss–Jordan elimination with
-/// partial pivoting (`util_invert_mat4x4`, Mesa's general case) otherwise.
+/// The inverse of `m` in f32 as Mesa computes it for a matrix given by glLoadMatrix (None when singular): `m`
+/// analysed from its values (`Analysis::analyse`), then inverted by its type's method.
 ///
 /// ```
 /// # use glam::{Mat4, Vec3};
@@ -663,50 +956,143 @@ pub fn scale(m: &mut Mat4, x: f32, y: f32, z: f32) {
 /// assert_eq!(matrix::invert(&m), Some(Mat4::from_translation(Vec3::new(-1.0, -2.0, -3.0))));
 /// assert_eq!(matrix::invert(&Mat4::ZERO), None);
 /// ```
+pub fn invert(m: &Mat4) -> Option<Mat4> {
+    let mut a = Analysis { flags: flags::GENERAL | flags::DIRTY, ..Analysis::default() };
+    a.analyse(m);
+    (a.flags & flags::SINGULAR == 0).then_some(a.inverse)
+}
+
+/// Mesa's `matrix_invert` by type (`inv_mat_tab`): writes the inverse of the column-major `m` into `out` (only
+/// the entries Mesa's method writes: the affine ones leave the last row as it was) and returns true, or false
+/// when `m` is singular (`out` then unspecified).
+fn invert_typed(m: &[f32; 16], kind: MatrixType, f: u32, out: &mut [f32; 16]) -> bool {
+    match kind {
+        MatrixType::General | MatrixType::Perspective => match invert_general(m) {
+            Some(inv) => {
+                *out = inv;
+                true
+            }
+            None => false,
+        },
+        MatrixType::Identity => {
+            *out = Mat4::IDENTITY.to_cols_array();
+            true
+        }
+        MatrixType::NoRot3D => invert_no_rot(m, 3, f, out),
+        MatrixType::NoRot2D => invert_no_rot(m, 2, f, out),
+        MatrixType::TwoD | MatrixType::ThreeD => invert_3d(m, f, out),
+    }
+}
+
+/// Mesa's `invert_matrix_3d_no_rot` (`n` = 3) and `invert_matrix_2d_no_rot` (`n` = 2): reciprocals of the
+/// diagonal, and the translation through them when the flags say there is one.
+fn invert_no_rot(m: &[f32; 16], n: usize, f: u32, out: &mut [f32; 16]) -> bool {
+    if (0..n).any(|k| m[k * 5] == 0.0) {
+        return false;
+    }
+    *out = Mat4::IDENTITY.to_cols_array();
+    for k in 0..n {
+        out[k * 5] = 1.0 / m[k * 5];
+    }
+    if f & flags::TRANSLATION != 0 {
+        for k in 0..n {
+            out[12 + k] = -(m[12 + k] * out[k * 5]);
+        }
+    }
+    true
+}
+
+/// Mesa's `invert_matrix_3d`: an angle-preserving matrix by its transposed upper 3×3 (scaled by 1 / |row 0|²
+/// for a uniform scale), a pure translation by negation, any other by `invert_3d_general`; then the
+/// translation moved back through the result. Writes the top three rows of `out` only.
+fn invert_3d(m: &[f32; 16], f: u32, out: &mut [f32; 16]) -> bool {
+    let at = |r: usize, c: usize| m[c * 4 + r];
+    if !within(f, flags::ANGLE_PRESERVING) {
+        return invert_3d_general(m, out);
+    }
+    if f & flags::UNIFORM_SCALE != 0 {
+        let s = at(0, 0) * at(0, 0) + at(0, 1) * at(0, 1) + at(0, 2) * at(0, 2);
+        if s == 0.0 {
+            return false;
+        }
+        let s = 1.0 / s;
+        for r in 0..3 {
+            for c in 0..3 {
+                out[c * 4 + r] = s * at(c, r);
+            }
+        }
+    } else if f & flags::ROTATION != 0 {
+        for r in 0..3 {
+            for c in 0..3 {
+                out[c * 4 + r] = at(c, r);
+            }
+        }
+    } else {
+        *out = Mat4::IDENTITY.to_cols_array();
+        for r in 0..3 {
+            out[12 + r] = -at(r, 3);
+        }
+        return true;
+    }
+    if f & flags::TRANSLATION != 0 {
+        translation_back(m, out);
+    } else {
+        out[12..15].fill(0.0);
+    }
+    true
+}
+
+/// The translation column of an affine inverse: −(t · the inverse's rows), as Mesa writes it.
+fn translation_back(m: &[f32; 16], out: &mut [f32; 16]) {
+    for r in 0..3 {
+        out[12 + r] = -(m[12] * out[r] + m[13] * out[4 + r] + m[14] * out[8 + r]);
+    }
+}
+
+/// Mesa's `invert_matrix_3d_general`: the upper 3×3 by its adjugate over a determinant summed in positive and
+/// negative parts (singular below 1e-25), then the translation. Writes the top three rows of `out` only.
+fn invert_3d_general(m: &[f32; 16], out: &mut [f32; 16]) -> bool {
+    let at = |r: usize, c: usize| m[c * 4 + r];
+    let (mut pos, mut neg) = (0.0f32, 0.0f32);
+    for t in [
+        at(0, 0) * at(1, 1) * at(2, 2),
+        at(1, 0) * at(2, 1) * at(0, 2),
+        at(2, 0) * at(0, 1) * at(1, 2),
+        -at(2, 0) * at(1, 1) * at(0, 2),
+        -at(1, 0) * at(0, 1) * at(2, 2),
+        -at(0, 0) * at(2, 1) * at(1, 2),
+    ] {
+        if t >= 0.0 {
+            pos += t;
+        } else {
+            neg += t;
+        }
+    }
+    let det = pos + neg;
+    if det.abs() < 1e-25 {
+        return false;
+    }
+    let det = 1.0 / det;
+    let mut set = |r: usize, c: usize, v: f32| out[c * 4 + r] = v;
+    set(0, 0, (at(1, 1) * at(2, 2) - at(2, 1) * at(1, 2)) * det);
+    set(0, 1, -(at(0, 1) * at(2, 2) - at(2, 1) * at(0, 2)) * det);
+    set(0, 2, (at(0, 1) * at(1, 2) - at(1, 1) * at(0, 2)) * det);
+    set(1, 0, -(at(1, 0) * at(2, 2) - at(2, 0) * at(1, 2)) * det);
+    set(1, 1, (at(0, 0) * at(2, 2) - at(2, 0) * at(0, 2)) * det);
+    set(1, 2, -(at(0, 0) * at(1, 2) - at(1, 0) * at(0, 2)) * det);
+    set(2, 0, (at(1, 0) * at(2, 1) - at(2, 0) * at(1, 1)) * det);
+    set(2, 1, -(at(0, 0) * at(2, 1) - at(2, 0) * at(0, 1)) * det);
+    set(2, 2, (at(0, 0) * at(1, 1) - at(1, 0) * at(0, 1)) * det);
+    translation_back(m, out);
+    true
+}
+
+/// Mesa's general inverse (`util_invert_mat4x4`): Gauss–Jordan elimination with partial pivoting on the rows
+/// [m | I] of the column-major `m`, None when a pivot is 0.
 // Index loops, as the elimination is written in Mesa (the operation order is what gives its bits).
 #[allow(clippy::needless_range_loop)]
-pub fn invert(m: &Mat4) -> Option<Mat4> {
-    if *m == Mat4::IDENTITY {
-        return Some(Mat4::IDENTITY);
-    }
-    let a = m.to_cols_array();
+fn invert_general(a: &[f32; 16]) -> Option<[f32; 16]> {
     let at = |r: usize, c: usize| a[c * 4 + r];
-    let affine = at(3, 0) == 0.0 && at(3, 1) == 0.0 && at(3, 2) == 0.0 && at(3, 3) == 1.0;
-    let no_rot = affine && [(0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)].iter().all(|&(r, c)| at(r, c) == 0.0);
-    if no_rot {
-        // Mesa's invert_matrix_3d_no_rot (glOrtho, glScale and glTranslate).
-        if at(0, 0) == 0.0 || at(1, 1) == 0.0 || at(2, 2) == 0.0 {
-            return None;
-        }
-        let mut out = Mat4::IDENTITY.to_cols_array();
-        for k in 0..3 {
-            out[k * 5] = 1.0 / at(k, k);
-            out[12 + k] = -(at(k, 3) * out[k * 5]);
-        }
-        return Some(Mat4::from_cols_array(&out));
-    }
-    let perspective =
-        [(0, 1), (0, 3), (1, 0), (1, 3), (2, 0), (2, 1), (3, 0), (3, 1), (3, 3)].iter().all(|&(r, c)| at(r, c) == 0.0)
-            && at(3, 2) == -1.0;
-    if perspective {
-        // Mesa's invert_matrix_perspective (glFrustum, gluPerspective), its off-centre terms as Mesa writes them.
-        if at(2, 3) == 0.0 {
-            return None;
-        }
-        let mut out = Mat4::IDENTITY.to_cols_array();
-        out[0] = 1.0 / at(0, 0);
-        out[5] = 1.0 / at(1, 1);
-        out[12] = at(0, 2);
-        out[13] = at(1, 2);
-        out[10] = 0.0;
-        out[14] = -1.0;
-        out[11] = 1.0 / at(2, 3);
-        out[15] = at(2, 2) * out[11];
-        return Some(Mat4::from_cols_array(&out));
-    }
-    if affine {
-        return invert_affine(&a);
-    }
     // Rows [m | I], eliminated column by column with the pivot bubbled up from the bottom row.
     let mut rows: [[f32; 8]; 4] = std::array::from_fn(|r| {
         let mut row = [0.0; 8];
@@ -729,7 +1115,8 @@ pub fn invert(m: &Mat4) -> Option<Mat4> {
             let f = rows[i][p] / rows[p][p];
             for c in p + 1..8 {
                 let s = rows[p][c];
-                if c < 4 || s != 0.0 {
+                // The first two eliminations skip zero terms of the right half; the third does not.
+                if c < 4 || s != 0.0 || p == 2 {
                     rows[i][c] -= f * s;
                 }
             }
@@ -761,96 +1148,7 @@ pub fn invert(m: &Mat4) -> Option<Mat4> {
             out[c * 4 + r] = row[4 + c];
         }
     }
-    Some(Mat4::from_cols_array(&out))
-}
-
-/// Mesa's `invert_matrix_3d` for an affine matrix (column-major `a`) with a rotation part: classified as Mesa's
-/// `analyse_from_scratch` does (2D when z is untouched; scale and rotation by dot products within 1e-6), the
-/// angle-preserving ones (rotation, uniform scale) inverted by transposition, the others by the 3×3 adjugate
-/// over a determinant summed in positive and negative parts (`invert_matrix_3d_general`); the translation moved
-/// back through the result.
-fn invert_affine(a: &[f32; 16]) -> Option<Mat4> {
-    let at = |r: usize, c: usize| a[c * 4 + r];
-    let sq = |x: f32| (x * x) as f64;
-    let eps = 1e-6f64 * 1e-6;
-    use glam::Vec3;
-    let col = |c: usize| Vec3::new(a[c * 4], a[c * 4 + 1], a[c * 4 + 2]);
-    let dot3 = |x: Vec3, y: Vec3| x.x * y.x + x.y * y.y + x.z * y.z;
-    let two_d = at(2, 0) == 0.0 && at(2, 1) == 0.0 && at(0, 2) == 0.0 && at(1, 2) == 0.0 && at(2, 2) == 1.0;
-    let two_d = two_d && at(2, 3) == 0.0;
-    // (uniform scale, angle preserving)
-    let (uniform, angle) = if two_d {
-        let mm = a[0] * a[0] + a[1] * a[1];
-        let m4m4 = a[4] * a[4] + a[5] * a[5];
-        let mm4 = a[0] * a[4] + a[1] * a[5];
-        let general_scale = sq(mm - 1.0) > eps || sq(m4m4 - 1.0) > eps;
-        (false, !general_scale && sq(mm4) <= eps)
-    } else {
-        let (c0, c1, c2) = (col(0), col(1), col(2));
-        let (s1, s2, s3, d1) = (dot3(c0, c0), dot3(c1, c1), dot3(c2, c2), dot3(c0, c1));
-        let same = sq(s1 - s2) < eps && sq(s1 - s3) < eps;
-        let uniform = same && sq(s1 - 1.0) > eps;
-        let cp = c0.cross(c1) - c2;
-        let rotation = sq(d1) < eps && ((cp.x * cp.x + cp.y * cp.y + cp.z * cp.z) as f64) < eps;
-        (uniform, same && rotation)
-    };
-    let mut out = Mat4::IDENTITY.to_cols_array();
-    let mut set = |r: usize, c: usize, v: f32| out[c * 4 + r] = v;
-    if angle {
-        let scale = if uniform {
-            let s = at(0, 0) * at(0, 0) + at(0, 1) * at(0, 1) + at(0, 2) * at(0, 2);
-            if s == 0.0 {
-                return None;
-            }
-            Some(1.0 / s)
-        } else {
-            None
-        };
-        for r in 0..3 {
-            for c in 0..3 {
-                set(r, c, scale.map_or(at(c, r), |s| s * at(c, r)));
-            }
-        }
-    } else {
-        let mut pos = 0.0f32;
-        let mut neg = 0.0f32;
-        for t in [
-            at(0, 0) * at(1, 1) * at(2, 2),
-            at(1, 0) * at(2, 1) * at(0, 2),
-            at(2, 0) * at(0, 1) * at(1, 2),
-            -at(2, 0) * at(1, 1) * at(0, 2),
-            -at(1, 0) * at(0, 1) * at(2, 2),
-            -at(0, 0) * at(2, 1) * at(1, 2),
-        ] {
-            if t >= 0.0 {
-                pos += t;
-            } else {
-                neg += t;
-            }
-        }
-        let det = pos + neg;
-        if det.abs() < 1e-25 {
-            return None;
-        }
-        let det = 1.0 / det;
-        set(0, 0, (at(1, 1) * at(2, 2) - at(2, 1) * at(1, 2)) * det);
-        set(0, 1, -(at(0, 1) * at(2, 2) - at(2, 1) * at(0, 2)) * det);
-        set(0, 2, (at(0, 1) * at(1, 2) - at(1, 1) * at(0, 2)) * det);
-        set(1, 0, -(at(1, 0) * at(2, 2) - at(2, 0) * at(1, 2)) * det);
-        set(1, 1, (at(0, 0) * at(2, 2) - at(2, 0) * at(0, 2)) * det);
-        set(1, 2, -(at(0, 0) * at(1, 2) - at(1, 0) * at(0, 2)) * det);
-        set(2, 0, (at(1, 0) * at(2, 1) - at(2, 0) * at(1, 1)) * det);
-        set(2, 1, -(at(0, 0) * at(2, 1) - at(2, 0) * at(0, 1)) * det);
-        set(2, 2, (at(0, 0) * at(1, 1) - at(1, 0) * at(0, 1)) * det);
-    }
-    let translation = at(0, 3) != 0.0 || at(1, 3) != 0.0 || at(2, 3) != 0.0;
-    if translation || !angle {
-        let o = out;
-        for r in 0..3 {
-            out[12 + r] = -(at(0, 3) * o[r] + at(1, 3) * o[4 + r] + at(2, 3) * o[8 + r]);
-        }
-    }
-    Some(Mat4::from_cols_array(&out))
+    Some(out)
 }
 
 /// `v` (a row vector, a plane) times `m`, in f32 as Mesa's `_mesa_transform_vector`: u_j = Σ_i v_i·m_ij, left
@@ -863,7 +1161,95 @@ pub fn plane_times(v: [f32; 4], m: &Mat4) -> [f32; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::Vec4;
+    use glam::{Mat3, Vec4};
+
+    /// A stack after `f` (a sequence of commands on it), analysed.
+    fn analysed(f: impl FnOnce(&mut MatrixStack)) -> Analysis {
+        let mut s = Matrices::default().modelview;
+        f(&mut s);
+        s.analyse();
+        *s.analysis()
+    }
+
+    #[test]
+    fn the_type_follows_the_commands_and_picks_the_inversion() {
+        // glRotate: a rotation by its flags, inverted by transposition (exactly the transpose).
+        let a = analysed(|s| {
+            let r = rotate(37.0, 1.0, 2.0, 3.0);
+            *s.top_mut() = mul_affine(s.top(), &r);
+            s.multiplied(flags::ROTATION);
+        });
+        assert_eq!((a.kind, a.flags), (MatrixType::ThreeD, flags::ROTATION));
+        let r = rotate(37.0, 1.0, 2.0, 3.0);
+        assert_eq!(Mat3::from_mat4(a.inverse), Mat3::from_mat4(r).transpose());
+        // The same values loaded: analysed from them (columns orthonormal within 1e-6: a rotation again).
+        let b = analysed(|s| {
+            *s.top_mut() = r;
+            s.loaded();
+        });
+        assert_eq!((b.kind, b.flags & flags::GEOMETRY), (MatrixType::ThreeD, flags::ROTATION));
+        // A non-uniform scale after it: the adjugate over the determinant (not the transpose).
+        let c = analysed(|s| {
+            *s.top_mut() = r;
+            s.multiplied(flags::ROTATION);
+            scale(s.top_mut(), 1.0, 2.0, 3.0);
+            s.multiplied(flags::GENERAL_SCALE);
+        });
+        assert_eq!(c.kind, MatrixType::ThreeD);
+        let m = r * Mat4::from_scale(glam::Vec3::new(1.0, 2.0, 3.0));
+        assert!((c.inverse * m).abs_diff_eq(Mat4::IDENTITY, 1e-6));
+        // glFrustum: perspective, inverted as a general matrix (Mesa's perspective inverse is disabled).
+        let p = frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+        let d = analysed(|s| {
+            *s.top_mut() = mul(s.top(), &p);
+            s.multiplied(flags::PERSPECTIVE);
+        });
+        assert_eq!(d.kind, MatrixType::Perspective);
+        assert_eq!(Some(d.inverse), invert_general(&p.to_cols_array()).map(|a| Mat4::from_cols_array(&a)));
+        // Scales and translations in x and y only: reciprocals.
+        let e = analysed(|s| {
+            scale(s.top_mut(), 4.0, 0.5, 1.0);
+            s.multiplied(flags::GENERAL_SCALE);
+            translate(s.top_mut(), 1.0, 2.0, 0.0);
+            s.multiplied(flags::TRANSLATION);
+        });
+        assert_eq!(e.kind, MatrixType::NoRot2D);
+        assert_eq!(e.inverse * Vec4::new(4.0, 1.0, 0.0, 1.0), Vec4::new(0.0, 0.0, 0.0, 1.0));
+    }
+
+    #[test]
+    fn glload_identity_keeps_the_flags_and_a_failed_inversion_sets_singular() {
+        let mut s = Matrices::default().modelview;
+        *s.top_mut() = frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+        s.loaded();
+        s.identity_loaded();
+        // Still "general": a glRotate now takes the full product, as in Mesa.
+        assert!(s.is_general());
+        scale(s.top_mut(), 0.0, 1.0, 1.0);
+        s.multiplied(flags::GENERAL_SCALE);
+        s.analyse();
+        assert_ne!(s.analysis().flags & flags::SINGULAR, 0);
+        assert_eq!(s.analysis().inverse, Mat4::IDENTITY);
+    }
+
+    #[test]
+    fn affine_inversions_keep_the_last_row_of_the_previous_inverse() {
+        // Mesa's invert_matrix_3d writes the top three rows of GLmatrix::inv only (observed through
+        // glGetTexGenfv(GL_EYE_PLANE) of (0, 0, 0, 1): c_tests/matrix_inverse.c).
+        let persp = Mat4::from_cols_array(&[1., 0., 0., 0., 0., 1., 0., 0., 0.5, 0.25, -1.2, -1., 0., 0., -2., 0.]);
+        let mut s = Matrices::default().modelview;
+        *s.top_mut() = persp;
+        s.loaded();
+        let row = s.inverse().row(3);
+        assert_ne!(row, Vec4::W);
+        *s.top_mut() =
+            Mat4::from_translation(glam::Vec3::new(1.0, 2.0, 3.0)) * Mat4::from_scale(glam::Vec3::new(2.0, 1.0, 1.0));
+        s.loaded();
+        let r = rotate(30.0, 1.0, 1.0, 0.0);
+        *s.top_mut() = mul_affine(s.top(), &r);
+        s.multiplied(flags::ROTATION);
+        assert_eq!(s.inverse().row(3), row);
+    }
 
     #[test]
     fn push_pop_limits() {
