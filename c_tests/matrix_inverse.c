@@ -1,8 +1,9 @@
 /* matrix_inverse: Mesa's inverse of the modelview, read back exactly. For 1600 modelviews built by random
  * sequences of glRotatef (random and coordinate axes, zero angles, axes too short to normalise), glTranslatef,
- * glScalef (uniform and not, zero factors), glOrthof-like glOrtho, glFrustum, glLoadMatrixf (general, affine,
+ * glScalef (uniform and not, zero factors), glOrtho, glFrustum, glLoadMatrixf (general, affine,
  * rotation-like, perspective-like and 2D matrices, some singular) and glMultMatrixf, with glLoadIdentity,
- * glPushMatrix/glPopMatrix and drawing (which analyse the matrix in Mesa) between them, the program prints, as
+ * glPushMatrix/glPopMatrix, drawing, an empty glBegin/glEnd, glDrawArrays of no vertex, glReadPixels and
+ * glLightfv(GL_SPOT_DIRECTION) (which analyse the matrix in Mesa) between them, the program prints, as
  * exact hex floats, glGetTexGenfv(GL_EYE_PLANE) and glGetClipPlane after setting a plane: both are the plane
  * times Mesa's inverse, which Mesa computes by a method chosen from the matrix's type (m_matrix.c). Then lit,
  * smooth spheres (normals through the inverse's transpose) under modelviews of each type: accumulated and loaded
@@ -139,10 +140,30 @@ static void command(void)
     case 11:
         glLoadIdentity();
         break;
-    case 12:
-        /* Drawing analyses the matrix in Mesa. */
-        point();
+    case 12: {
+        /* Commands that validate Mesa's state, which analyses the matrix. */
+        static const GLfloat dir[4] = {0.0f, 0.0f, -1.0f, 0.0f};
+        GLubyte px[4];
+        switch (next() % 5) {
+        case 0:
+            point();
+            break;
+        case 1:
+            glBegin(GL_TRIANGLES);
+            glEnd();
+            break;
+        case 2:
+            glDrawArrays(GL_POINTS, 0, 0);
+            break;
+        case 3:
+            glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+            break;
+        default:
+            glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, dir);
+            break;
+        }
         break;
+    }
     default:
         /* Pushing analyses it too. */
         glPushMatrix();

@@ -671,6 +671,8 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_VALUE for count < 0, then GL_INVALID_ENUM for a bad mode; GL_INVALID_OPERATION between glBegin
     /// and glEnd. A negative `first` draws nothing.
     pub fn draw_arrays(&mut self, mode: u32, first: i32, count: i32, mem: &dyn ClientMemory) -> Result<(), GlError> {
+        // Mesa validates its state (analysing the matrices) before it checks the arguments.
+        self.analyse_matrices();
         let r = self.check_draw(mode, count);
         let mode = match r {
             Ok(m) => m,
@@ -766,6 +768,8 @@ impl<C: ColorStorage> Context<C> {
         indices: usize,
         mem: &dyn ClientMemory,
     ) -> Result<(), GlError> {
+        // Mesa validates its state (analysing the matrices) before it checks the arguments.
+        self.analyse_matrices();
         let checked = self.check_draw(mode, count).and_then(|m| Ok((m, IndexType::try_from(ty)?)));
         let (mode, ty) = match checked {
             Ok(v) => v,

@@ -80,6 +80,8 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION when a glBegin is already open (the open primitive continues).
     pub fn begin(&mut self, mode: Primitive) -> Result<(), GlError> {
+        // Mesa validates its state (analysing the matrices) at glBegin, even for a primitive without vertices.
+        self.analyse_matrices();
         if self.begin.is_some() {
             return self.record(Err(GlError::InvalidOperation));
         }
@@ -142,6 +144,8 @@ impl<C: ColorStorage> Context<C> {
         if self.verts.is_empty() {
             return;
         }
+        // Mesa analyses the dirty matrices when it validates state for a draw (before the plan reads their inverses).
+        self.analyse_matrices();
         let names = self.textures.lock().unwrap_or_else(|e| e.into_inner());
         // A texture object changed (here or in a context sharing it) since the plan last looked.
         if names.generation != self.textures_seen {
@@ -149,14 +153,6 @@ impl<C: ColorStorage> Context<C> {
             self.dirty |= Dirty::TEXTURE;
         }
         if self.dirty != Dirty::NONE || self.plan.is_none() {
-            // Mesa analyses the dirty matrices when it validates state for a draw: the modelview, the texture
-            // matrices of the units with coordinates, and the projection when a user clip plane needs its inverse.
-            let m = &mut self.state.matrices;
-            m.modelview.analyse();
-            m.texture[..crate::state::MAX_TEXTURE_COORDS].iter_mut().for_each(|t| t.analyse());
-            if self.state.transform.clip_plane_enabled.contains(&true) {
-                m.projection.analyse();
-            }
             match &mut self.plan {
                 // Shared with queued batches: those keep the plan they were drawn with (copy on write).
                 Some(p) => Arc::make_mut(p).update(self.dirty, &self.state, &self.fb, &names),

@@ -423,6 +423,8 @@ impl<C: ColorStorage> Context<C> {
         out: &mut [u8],
     ) -> Result<(), GlError> {
         if self.begin.is_none() {
+            // Mesa validates its state (analysing the matrices) first, whatever the arguments.
+            self.analyse_matrices();
             self.flush_raster();
         }
         self.query(|c| {

@@ -29,6 +29,10 @@ impl<C: ColorStorage> Context<C> {
             if light >= MAX_LIGHTS {
                 return Err(GlError::InvalidEnum);
             }
+            // Mesa analyses a dirty modelview for a spot direction (which it moves by the matrix, not its inverse).
+            if matches!(param, LightParam::SpotDirection(_)) {
+                c.state.matrices.modelview.analyse();
+            }
             let mv = *c.state.matrices.modelview.top();
             // Under Precision::Double the f64 modelview moves positions, rounded to f32 once.
             let mv64 = c.state.matrices.modelview.top64().copied();

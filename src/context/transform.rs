@@ -57,6 +57,22 @@ impl<C: ColorStorage> Context<C> {
         stack.edit64(|m| *m *= b64());
     }
 
+    /// Mesa's analysis of the matrices when it validates state (`_mesa_update_state`: glBegin, the array draws,
+    /// glReadPixels, a draw): the modelview, the texture matrices of the units with coordinates, and the
+    /// projection when a user clip plane is on (its inverse moves the planes to clip space); each only when
+    /// dirty. Not while a list is compiled (nothing executes).
+    pub(crate) fn analyse_matrices(&mut self) {
+        if self.lists.mode() == u32::from(super::lists::ListMode::Compile) {
+            return;
+        }
+        let m = &mut self.state.matrices;
+        m.modelview.analyse();
+        m.texture[..crate::state::MAX_TEXTURE_COORDS].iter_mut().for_each(|t| t.analyse());
+        if self.state.transform.clip_plane_enabled.contains(&true) {
+            m.projection.analyse();
+        }
+    }
+
     /// glLoadIdentity.
     ///
     /// ```
