@@ -9,7 +9,8 @@
  * smooth spheres (normals through the inverse's transpose) under modelviews of each type: accumulated and loaded
  * rotations, uniform and non-uniform scales, shear, a glOrtho on the modelview, 2D, and a general matrix with a
  * small perspective row, with GL_NORMALIZE and GL_RESCALE_NORMAL. First, the inverse's stale last row: Mesa's
- * affine inversions leave it as the previous (general) inversion wrote it.
+ * affine inversions leave it as the previous (general) inversion wrote it; last, a quad clipped by a user plane
+ * whose clip-space plane shows when the projection was analysed (glEnable(GL_CLIP_PLANE0) does it).
  * softgl-test: max-diff=1 coverage=0 */
 #include "common.h"
 
@@ -243,6 +244,46 @@ static void recipe(int k)
     }
 }
 
+/* A quad clipped by a user plane under a projection loaded after a perspective one: Mesa moves an enabled
+ * plane to clip space by the projection's inverse, analysing the projection when the plane is enabled (or set)
+ * and at a draw; an affine inverse keeps the last row of the perspective one only if that one was computed,
+ * which moves the clipping edge. Left: enabled before the projection changes; right: after. */
+static void clip_scene(void)
+{
+    static const GLfloat persp[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0.05f, 0.025f, -1.2f, -1, 0, 0, -2, 0};
+    static const GLfloat identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    static const GLdouble eq[4] = {1.0, 0.3, 0.0, 0.2};
+    int side;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (side = 0; side < 2; side++) {
+        glViewport(side * TILE * COLS / 2, 0, TILE * COLS / 2, TILE * ROWS);
+        glDisable(GL_CLIP_PLANE0);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glLoadMatrixf(persp);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glClipPlane(GL_CLIP_PLANE0, eq);
+        if (side == 0)
+            glEnable(GL_CLIP_PLANE0);
+        glMatrixMode(GL_PROJECTION);
+        glLoadMatrixf(identity); /* unlike glLoadIdentity, this leaves the inverse alone */
+        glRotatef(10.0f, 0.0f, 0.0f, 1.0f);
+        glScalef(0.9f, 0.9f, 0.9f);
+        glMatrixMode(GL_MODELVIEW);
+        if (side == 1)
+            glEnable(GL_CLIP_PLANE0);
+        glColor3f(0.9f, 0.6f, 0.2f);
+        glBegin(GL_QUADS);
+        glVertex2f(-1.0f, -1.0f);
+        glVertex2f(1.0f, -1.0f);
+        glVertex2f(1.0f, 1.0f);
+        glVertex2f(-1.0f, 1.0f);
+        glEnd();
+    }
+    glDisable(GL_CLIP_PLANE0);
+}
+
 /* The lit spheres, one per recipe, each in its own cleared tile. */
 static void lit_scene(GLUquadric *q)
 {
@@ -325,8 +366,10 @@ int main(int argc, char **argv)
                 (double)eye[3], clip[0], clip[1], clip[2], clip[3]);
     }
     lit_scene(q);
-    sg_err(OUT, "errors");
     sg_snapshot("lit", TILE * COLS, TILE * ROWS);
+    clip_scene();
+    sg_snapshot("clip", TILE * COLS, TILE * ROWS);
+    sg_err(OUT, "errors");
     gluDeleteQuadric(q);
     sg_destroy_context(&ctx);
     return 0;

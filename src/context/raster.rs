@@ -23,7 +23,17 @@ impl<C: ColorStorage> Context<C> {
     /// glEnd.
     pub fn set_enabled(&mut self, cap: Capability, on: bool) -> Result<(), GlError> {
         // Enabling colour material copies the current colour into the tracked attributes at once.
-        self.command(cap.dirty(), |c| c.state.set_enabled(cap, on))
+        self.command(cap.dirty(), |c| {
+            // Mesa moves a newly enabled user clip plane to clip space at once (_mesa_update_clip_plane),
+            // analysing a dirty projection.
+            if let Capability::ClipPlane(i) = cap
+                && on
+                && !c.state.transform.clip_plane_enabled.get(i as usize).copied().unwrap_or(true)
+            {
+                c.state.matrices.projection.analyse();
+            }
+            c.state.set_enabled(cap, on)
+        })
     }
 
     /// glIsEnabled.

@@ -268,6 +268,10 @@ impl<C: ColorStorage> Context<C> {
             // Mesa analyses a dirty modelview here (its inverse is the identity when singular).
             let inv = c.state.matrices.modelview.inverse();
             c.state.transform.clip_planes[plane] = matrix::plane_times(equation.map(|x| x as f32), &inv);
+            // An enabled plane is moved to clip space at once in Mesa, which analyses a dirty projection.
+            if c.state.transform.clip_plane_enabled[plane] {
+                c.state.matrices.projection.analyse();
+            }
             Ok(())
         })
     }
