@@ -115,8 +115,8 @@ impl<C: ColorStorage> Context<C> {
         self.command(dirty::LOAD_MATRIX, |c| {
             let stack = c.state.current_matrix();
             stack.edit64(|t| *t = m.double);
-            // Mesa skips loading the matrix that is already current (its type flags stay).
-            if *stack.top() != m.single {
+            // Mesa skips loading the matrix that is already current, compared bit for bit (its type flags stay).
+            if !matrix::same_bits(stack.top(), &m.single) {
                 *stack.top_mut() = m.single;
                 stack.loaded();
             }
@@ -146,7 +146,7 @@ impl<C: ColorStorage> Context<C> {
             if m.double != DMat4::IDENTITY {
                 stack.edit64(|t| *t *= m.double);
             }
-            if m.single != Mat4::IDENTITY {
+            if !matrix::same_bits(&m.single, &Mat4::IDENTITY) {
                 *stack.top_mut() = matrix::mul(stack.top(), &m.single);
                 stack.multiplied(flags::GENERAL | flags::DIRTY_FLAGS);
             }

@@ -491,10 +491,9 @@ impl MatrixStack {
     /// assert_eq!(s.analysis().inverse, glam::Mat4::IDENTITY);
     /// ```
     pub fn analyse(&mut self) {
-        let top = *self.top();
-        let a = self.flags_mut();
-        if a.dirty() {
-            a.analyse(&top);
+        if self.analysis().dirty() {
+            let top = *self.top();
+            self.flags_mut().analyse(&top);
         }
     }
 
@@ -1149,6 +1148,19 @@ fn invert_general(a: &[f32; 16]) -> Option<[f32; 16]> {
         }
     }
     Some(out)
+}
+
+/// Whether `a` and `b` have the same bits (Mesa's memcmp of matrices: −0 differs from 0, a NaN equals itself).
+///
+/// ```
+/// # use glam::Mat4;
+/// # use softgl::state::matrix::same_bits;
+/// let mut m = Mat4::IDENTITY;
+/// m.x_axis.y = -0.0;
+/// assert!(m == Mat4::IDENTITY && !same_bits(&m, &Mat4::IDENTITY));
+/// ```
+pub fn same_bits(a: &Mat4, b: &Mat4) -> bool {
+    a.to_cols_array().map(f32::to_bits) == b.to_cols_array().map(f32::to_bits)
 }
 
 /// `v` (a row vector, a plane) times `m`, in f32 as Mesa's `_mesa_transform_vector`: u_j = Σ_i v_i·m_ij, left
