@@ -61,8 +61,11 @@ impl<C: ColorStorage> Context<C> {
     /// glReadPixels, a draw): the modelview, the texture matrices of the units with coordinates, and the
     /// projection when a user clip plane is on (its inverse moves the planes to clip space); each only when
     /// dirty. Not while a list is compiled (nothing executes).
+    #[inline]
     pub(crate) fn analyse_matrices(&mut self) {
-        if self.lists.mode() == u32::from(super::lists::ListMode::Compile) {
+        // Every matrix command marks TRANSFORM, which stays until the draw that rebuilds the plan (after this
+        // analysis): without it no matrix is dirty.
+        if !self.dirty.any(Dirty::TRANSFORM) || self.lists.mode() == u32::from(super::lists::ListMode::Compile) {
             return;
         }
         let m = &mut self.state.matrices;
