@@ -80,6 +80,8 @@ impl<C: ColorStorage> Context<C> {
     /// # Errors
     /// GL_INVALID_OPERATION when a glBegin is already open (the open primitive continues).
     pub fn begin(&mut self, mode: Primitive) -> Result<(), GlError> {
+        // Mesa validates its state (analysing the matrices) at glBegin, even for a primitive without vertices.
+        self.analyse_matrices();
         if self.begin.is_some() {
             return self.record(Err(GlError::InvalidOperation));
         }
@@ -142,6 +144,8 @@ impl<C: ColorStorage> Context<C> {
         if self.verts.is_empty() {
             return;
         }
+        // Mesa analyses the dirty matrices when it validates state for a draw (before the plan reads their inverses).
+        self.analyse_matrices();
         let names = self.textures.lock().unwrap_or_else(|e| e.into_inner());
         // A texture object changed (here or in a context sharing it) since the plan last looked.
         if names.generation != self.textures_seen {
@@ -149,8 +153,6 @@ impl<C: ColorStorage> Context<C> {
             self.dirty |= Dirty::TEXTURE;
         }
         if self.dirty != Dirty::NONE || self.plan.is_none() {
-            // Mesa analyses the modelview when it validates state for a draw.
-            self.state.matrices.modelview.analyse();
             match &mut self.plan {
                 // Shared with queued batches: those keep the plan they were drawn with (copy on write).
                 Some(p) => Arc::make_mut(p).update(self.dirty, &self.state, &self.fb, &names),
@@ -233,26 +235,20 @@ impl<C: ColorStorage> Context<C> {
         }
     }
 
-    /// Appends vertex records made elsewhere (a display list's vertex block) to the open primitive, as that many
-    /// `vertex` calls would: independent primitives are drawn every `BATCH` vertices. `pos64` holds their
-    /// positions as given.
-    pub(crate) fn append_vertices(&mut self, verts: &[Vertex], pos64: &[DVec4]) {
+    /// Appends a display list's vertex block to the open primitive, as its commands would: independent
+    /// primitives are drawn every `BATCH` vertices (`VertexBlock::append` makes the records).
+    pub(crate) fn append_block(&mut self, b: &super::lists::VertexBlock) {
         let Some(mode) = self.begin else { return };
         let independent = mode.independent();
-        let (mut rest, mut rest64) = (verts, pos64);
-        while !rest.is_empty() {
-            let n = if independent { (BATCH - self.verts.len().min(BATCH)).max(1).min(rest.len()) } else { rest.len() };
-            self.verts.extend_from_slice(&rest[..n]);
-            if self.precision == Precision::Double {
-                self.verts64.extend_from_slice(&rest64[..n]);
-            }
-            if self.keep_extras {
-                // A block holds no secondary colours, fog or texture coordinates: its vertices take the current
-                // ones.
-                let x = pipeline::VertexExtra::current(&self.state.current);
-                self.extras.resize(self.verts.len(), x);
-            }
-            (rest, rest64) = (&rest[n..], &rest64[n..]);
+        let len = b.len();
+        let mut done = 0;
+        while done < len {
+            let left = len - done;
+            let n = if independent { (BATCH - self.verts.len().min(BATCH)).max(1).min(left) } else { left };
+            let verts64 = (self.precision == Precision::Double).then_some(&mut self.verts64);
+            let extras = self.keep_extras.then_some(&mut self.extras);
+            b.append(done..done + n, &self.state.current, &mut self.verts, verts64, extras);
+            done += n;
             if independent && self.verts.len() >= BATCH {
                 self.draw(mode);
                 self.start_batch();

@@ -281,7 +281,8 @@ impl<C: ColorStorage> Context<C> {
             if !c.state.texture.fixed_function() {
                 return Err(GlError::InvalidOperation);
             }
-            let modelview = *c.state.matrices.modelview.top();
+            // Mesa analyses a dirty modelview for an eye plane (its inverse is the identity when singular).
+            let inverse = (pname == GL_EYE_PLANE).then(|| c.state.matrices.modelview.inverse());
             let before = *c.state.texture.unit();
             let g = &mut c.state.texture.unit_mut().texgen[i];
             match pname {
@@ -300,8 +301,7 @@ impl<C: ColorStorage> Context<C> {
                 }
                 GL_OBJECT_PLANE => g.object_plane = v,
                 GL_EYE_PLANE => {
-                    let inv = crate::state::matrix::invert(&modelview).unwrap_or(glam::Mat4::IDENTITY);
-                    g.eye_plane = crate::state::matrix::plane_times(v, &inv);
+                    g.eye_plane = crate::state::matrix::plane_times(v, &inverse.unwrap_or(glam::Mat4::IDENTITY));
                 }
                 _ => return Err(GlError::InvalidEnum),
             }
