@@ -6,7 +6,7 @@
  * _BASE_LEVEL, _MAX_LEVEL) and biases (the object's GL_TEXTURE_LOD_BIAS and the unit's), and colour textures of
  * the formats llvmpipe stores in fewer than 8 bits or more (RGB565, RGBA4, RGB5_A1, R3_G3_B2, L4_A4, L16, I16)
  * magnified with GL_LINEAR.
- * softgl-test: max-diff=1 coverage=0 */
+ * softgl-test: max-diff=0 coverage=0 */
 #define GL_GLEXT_PROTOTYPES
 #include "common.h"
 

@@ -235,7 +235,11 @@ fn texture_coordinate_generation_matches_llvmpipe() {
             _ => panic!("unexpected line {line}"),
         }
     }
-    eprintln!("texgen: {matrices} modelviews, matrix::invert differs from Mesa's inverse for {inverses_wrong}");
+    // (Mesa picks the inverse's method from how a matrix was built; this probe builds its matrices by commands,
+    // while `matrix::invert` inverts a matrix as if it were loaded with glLoadMatrix: the count is not 0 by design.)
+    eprintln!(
+        "texgen: {matrices} modelviews, matrix::invert of the values differs from Mesa's inverse for {inverses_wrong}"
+    );
     eprintln!(
         "texgen: {planes} eye planes ({planes_wrong} differ), {coords} coordinates ({sphere_coords} sphere-mapped), \
          {wrong} differ, {sphere_ulp} sphere-mapped ones by at most 1.2e-7"

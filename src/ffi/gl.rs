@@ -2016,7 +2016,7 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
             GL_VENDOR => c"softgl",
             GL_RENDERER => c"softgl software rasterizer",
             GL_VERSION => crate::VERSION_STRING,
-            GL_EXTENSIONS => c"GL_EXT_bgra GL_EXT_compiled_vertex_array GL_WIN_phong_shading",
+            GL_EXTENSIONS => crate::EXTENSIONS_STRING,
             _ => return Err(GlError::InvalidEnum),
         }))
     });
