@@ -714,57 +714,35 @@ fn fast_fetch(
     out
 }
 
-/// Axis `a`'s NEAREST wrap (`wrap_nearest_aos`) of every lane's coordinate `c`, with the wrap mode and whether
-/// the size is a power of two as constants in each arm (the scalar function inlined: each arm's loop is that
-/// mode's arithmetic alone, as vector code).
-#[inline(always)]
-fn fast_axis_nearest(f: &FastTexture, c: &[f32; FAST_LANES], a: usize) -> [i32; FAST_LANES] {
-    let (len, len_f) = (f.size[a], f.size_f[a]);
-    let mut i = [0; FAST_LANES];
-    match (f.wrap[a], f.pot[a]) {
-        (Wrap::Repeat, true) => {
-            for k in 0..FAST_LANES {
-                i[k] = wrap_nearest_aos(c[k], len, len_f, true, Wrap::Repeat);
+/// Axis `$a` of every lane's coordinate `$c` through the scalar wrap function `$wrap` (`wrap_nearest_aos`,
+/// `wrap_linear_aos`) of the `FastTexture` `$f`, with the wrap mode and whether the size is a power of two as
+/// constants in each arm: the function is inlined, so each arm's loop is that mode's arithmetic alone, as vector
+/// code. (A macro, not a function taking the wrap as a closure: such a closure is not always inlined into the
+/// kernel.)
+macro_rules! fast_axis {
+    ($f:expr, $c:expr, $a:expr, $wrap:ident) => {{
+        let (f, c, a) = ($f, $c, $a);
+        let (len, len_f) = (f.size[a], f.size_f[a]);
+        let mut i = [Default::default(); FAST_LANES];
+        match (f.wrap[a], f.pot[a]) {
+            (Wrap::Repeat, true) => {
+                for k in 0..FAST_LANES {
+                    i[k] = $wrap(c[k], len, len_f, true, Wrap::Repeat);
+                }
+            }
+            (Wrap::Repeat, false) => {
+                for k in 0..FAST_LANES {
+                    i[k] = $wrap(c[k], len, len_f, false, Wrap::Repeat);
+                }
+            }
+            _ => {
+                for k in 0..FAST_LANES {
+                    i[k] = $wrap(c[k], len, len_f, false, Wrap::ClampToEdge);
+                }
             }
         }
-        (Wrap::Repeat, false) => {
-            for k in 0..FAST_LANES {
-                i[k] = wrap_nearest_aos(c[k], len, len_f, false, Wrap::Repeat);
-            }
-        }
-        _ => {
-            for k in 0..FAST_LANES {
-                i[k] = wrap_nearest_aos(c[k], len, len_f, false, Wrap::ClampToEdge);
-            }
-        }
-    }
-    i
-}
-
-/// Axis `a`'s LINEAR wrap (`wrap_linear_aos`) of every lane, as `fast_axis_nearest`: the two indices and the
-/// 8-bit weight of the second.
-#[inline(always)]
-fn fast_axis_linear(f: &FastTexture, c: &[f32; FAST_LANES], a: usize) -> [(i32, i32, i32); FAST_LANES] {
-    let (len, len_f) = (f.size[a], f.size_f[a]);
-    let mut i = [(0, 0, 0); FAST_LANES];
-    match (f.wrap[a], f.pot[a]) {
-        (Wrap::Repeat, true) => {
-            for k in 0..FAST_LANES {
-                i[k] = wrap_linear_aos(c[k], len, len_f, true, Wrap::Repeat);
-            }
-        }
-        (Wrap::Repeat, false) => {
-            for k in 0..FAST_LANES {
-                i[k] = wrap_linear_aos(c[k], len, len_f, false, Wrap::Repeat);
-            }
-        }
-        _ => {
-            for k in 0..FAST_LANES {
-                i[k] = wrap_linear_aos(c[k], len, len_f, false, Wrap::ClampToEdge);
-            }
-        }
-    }
-    i
+        i
+    }};
 }
 
 /// A `FastTexture`'s GL_NEAREST samples at (s, t) per lane (already times 1/q), from its `texels`: what
@@ -779,7 +757,9 @@ pub fn fast_nearest(
     s: &[f32; FAST_LANES],
     t: &[f32; FAST_LANES],
 ) -> [u32; FAST_LANES] {
-    fast_fetch(f, texels, live, &fast_axis_nearest(f, s, 0), &fast_axis_nearest(f, t, 1))
+    let x: [i32; FAST_LANES] = fast_axis!(f, s, 0, wrap_nearest_aos);
+    let y: [i32; FAST_LANES] = fast_axis!(f, t, 1, wrap_nearest_aos);
+    fast_fetch(f, texels, live, &x, &y)
 }
 
 /// A `FastTexture`'s GL_LINEAR samples, as `fast_nearest`: the 8-bit path's bilinear filter.
@@ -791,7 +771,8 @@ pub fn fast_linear(
     s: &[f32; FAST_LANES],
     t: &[f32; FAST_LANES],
 ) -> [u32; FAST_LANES] {
-    let (x, y) = (fast_axis_linear(f, s, 0), fast_axis_linear(f, t, 1));
+    let x: [(i32, i32, i32); FAST_LANES] = fast_axis!(f, s, 0, wrap_linear_aos);
+    let y: [(i32, i32, i32); FAST_LANES] = fast_axis!(f, t, 1, wrap_linear_aos);
     let (mut x0, mut x1, mut y0, mut y1) = ([0; FAST_LANES], [0; FAST_LANES], [0; FAST_LANES], [0; FAST_LANES]);
     for k in 0..FAST_LANES {
         (x0[k], x1[k], y0[k], y1[k]) = (x[k].0, x[k].1, y[k].0, y[k].1);
