@@ -42,7 +42,7 @@ fn main() {
         let fast = LightPlan::build(&s).expect("lighting is on");
         assert_eq!(fast.path, Path::Infinite);
         let general = LightPlan { path: Path::General, ..fast.clone() };
-        let mut out = vec![ClipVertex::default(); n];
+        let mut out = vec![ClipVertex::<4>::default(); n];
         let (mut tf, mut tg) = (Vec::new(), Vec::new());
         for _ in 0..9 {
             for (plan, times) in [(&fast, &mut tf), (&general, &mut tg)] {

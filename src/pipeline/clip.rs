@@ -19,14 +19,14 @@
 use super::viewport::WindowVertex;
 use crate::config::Precision;
 use crate::plan::UserClip;
-use crate::plan::slots::{SLOTS, Slots};
+use crate::plan::slots::Slots;
 use glam::{DVec4, Vec4};
 
 /// A vertex after transformation and lighting: clip coordinates, and the vertex in window coordinates with the
 /// attributes that are interpolated, as slots (`plan::slots`: the colours, the back colours, Phong's eye position
-/// and normal).
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct ClipVertex {
+/// and normal), `N` of them (`plan::slots::Width`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClipVertex<const N: usize> {
     /// Clip coordinates (x, y, z, w).
     pub clip: Vec4,
     /// Clip coordinates in f64 when `Plan::precise` is set (see `Precise`); zero otherwise.
@@ -35,23 +35,30 @@ pub struct ClipVertex {
     /// only the first `Slots::live` of the batch's layout are interpolated and read) and, for the vertices the
     /// vertex stage transforms, the window position (`viewport::place`, once per vertex however many primitives
     /// share it). The vertices the clipper makes carry a stale position until `viewport::to_window_clipped`.
-    pub win: WindowVertex,
+    pub win: WindowVertex<N>,
     /// `outcode_all` of `clip` for the vertex stage's vertices (0 for the clipper's).
     pub code: u16,
 }
 
-// The window vertex and the two clip positions, and the outcode in a last 16 bytes.
-const _: () = assert!(std::mem::size_of::<ClipVertex>() == 16 + 32 + std::mem::size_of::<WindowVertex>() + 16);
+// The window vertex and the two clip positions, and the outcode in a last 16 bytes: 160 bytes for 4 slots.
+const _: () = assert!(std::mem::size_of::<ClipVertex<4>>() == 16 + 32 + std::mem::size_of::<WindowVertex<4>>() + 16);
+const _: () = assert!(std::mem::size_of::<ClipVertex<4>>() == 160);
 
-impl ClipVertex {
+impl<const N: usize> Default for ClipVertex<N> {
+    fn default() -> Self {
+        ClipVertex { clip: Vec4::ZERO, clip64: DVec4::ZERO, win: WindowVertex::default(), code: 0 }
+    }
+}
+
+impl<const N: usize> ClipVertex<N> {
     /// `self + t·(other − self)`, for the position and the live slots, with `t64` (t in f64) for `clip64`. The
     /// slots past `slots.live` keep `self`'s values (no stage reads them).
     #[inline]
-    fn lerp(&self, other: &ClipVertex, t: f32, t64: f64, slots: Slots) -> ClipVertex {
+    fn lerp(&self, other: &ClipVertex<N>, t: f32, t64: f64, slots: Slots) -> ClipVertex<N> {
         let mix = |a: Vec4, b: Vec4| a + (b - a) * t;
         let mut v = *self;
         v.clip = mix(self.clip, other.clip);
-        for s in 0..slots.live.min(SLOTS) {
+        for s in 0..slots.live.min(N) {
             v.win.attrs[s] = mix(self.win.attrs[s], other.win.attrs[s]);
         }
         v.clip64 = self.clip64 + (other.clip64 - self.clip64) * t64;
@@ -73,7 +80,7 @@ pub fn outcode(c: Vec4) -> u8 {
 }
 
 /// Whether a point primitive survives clipping: inside all six planes.
-pub fn point_inside(v: &ClipVertex) -> bool {
+pub fn point_inside<const N: usize>(v: &ClipVertex<N>) -> bool {
     !v.clip.is_nan() && outcode(v.clip) == 0
 }
 
@@ -145,7 +152,7 @@ fn distances_all64(c: DVec4, user: &UserClip) -> [f64; PLANES] {
 
 /// Whether a point survives the user planes too.
 #[inline]
-pub fn point_inside_user(v: &ClipVertex, user: &UserClip) -> bool {
+pub fn point_inside_user<const N: usize>(v: &ClipVertex<N>, user: &UserClip) -> bool {
     point_inside(v) && (user.mask == 0 || user_outcode(v.clip, user) == 0)
 }
 
@@ -154,8 +161,8 @@ pub fn point_inside_user(v: &ClipVertex, user: &UserClip) -> bool {
 /// when nothing remains. Polygons with coordinates beyond `LONG` go to `clip_triangle_screen` or
 /// `clip_polygon_scaled`, as do all polygons under `Precision::Double`.
 #[allow(clippy::too_many_arguments)]
-pub fn clip_polygon(
-    verts: &mut Vec<ClipVertex>,
+pub fn clip_polygon<const N: usize>(
+    verts: &mut Vec<ClipVertex<N>>,
     input: &[(u32, bool)],
     mask: u16,
     user: &UserClip,
@@ -180,7 +187,7 @@ pub fn clip_polygon(
 
 /// The clip coordinates the clipper works on: the f64 ones under `Precision::Double`, else the f32 ones.
 #[inline]
-fn position(v: &ClipVertex, precision: Precision) -> DVec4 {
+fn position<const N: usize>(v: &ClipVertex<N>, precision: Precision) -> DVec4 {
     match precision {
         Precision::Double => v.clip64,
         Precision::Single => v.clip.as_dvec4(),
@@ -201,8 +208,8 @@ fn line(a: DVec4, b: DVec4) -> glam::DVec3 {
 /// 1e10 on). The corners of what remains become clip vertices through the triangle's homogeneous barycentric
 /// weights β_i ∝ E_i(p): w = Σβ·w_i and attributes Σβ·a_i, so perspective-correct interpolation is kept.
 /// None when the triangle is not of that kind (a w ≤ 0, NaN, or no area), for the other clippers.
-fn clip_triangle_screen(
-    verts: &mut Vec<ClipVertex>,
+fn clip_triangle_screen<const N: usize>(
+    verts: &mut Vec<ClipVertex<N>>,
     input: &[(u32, bool)],
     precision: Precision,
     slots: Slots,
@@ -212,7 +219,7 @@ fn clip_triangle_screen(
     if input.len() != 3 {
         return None;
     }
-    let v: [ClipVertex; 3] = std::array::from_fn(|k| verts[input[k].0 as usize]);
+    let v: [ClipVertex<N>; 3] = std::array::from_fn(|k| verts[input[k].0 as usize]);
     let pos = v.map(|x| position(&x, precision));
     if pos.iter().any(|x| x.w <= 0.0 || !x.is_finite()) {
         return None;
@@ -260,7 +267,7 @@ fn clip_triangle_screen(
         let c = DVec3::new(e(lines[0], p), e(lines[1], p), e(lines[2], p));
         let beta = c / (c.x + c.y + c.z);
         let mix4 = |s: usize| {
-            let f = |x: &ClipVertex| x.win.attrs[s].as_dvec4();
+            let f = |x: &ClipVertex<N>| x.win.attrs[s].as_dvec4();
             (f(&v[0]) * beta.x + f(&v[1]) * beta.y + f(&v[2]) * beta.z).as_vec4()
         };
         let w = (0..3).map(|i| beta[i] * pos[i].w).sum::<f64>();
@@ -284,10 +291,10 @@ fn clip_triangle_screen(
 /// One vertex of `clip_polygon_scaled`: scaled homogeneous coordinates p = λ·(the vertex), λ, and the vertex's
 /// attributes.
 #[derive(Clone, Copy)]
-struct Scaled {
+struct Scaled<const N: usize> {
     p: glam::DVec4,
     lambda: f64,
-    v: ClipVertex,
+    v: ClipVertex<N>,
     flag: bool,
     index: Option<u32>,
 }
@@ -297,8 +304,8 @@ struct Scaled {
 /// first scaled by a positive factor so that its largest coordinate is 1 (the same projective point), the planes
 /// are applied in f64 to the scaled points, and each new vertex is taken back to the unscaled homogeneous form
 /// that perspective-correct interpolation needs: P = (1−t)·A + t·B with t = t'·λ_B / ((1−t')·λ_A + t'·λ_B).
-fn clip_polygon_scaled(
-    verts: &mut Vec<ClipVertex>,
+fn clip_polygon_scaled<const N: usize>(
+    verts: &mut Vec<ClipVertex<N>>,
     input: &[(u32, bool)],
     mask: u16,
     user: &UserClip,
@@ -316,7 +323,7 @@ fn clip_polygon_scaled(
         // Scaling by λ > 0 keeps the sign of plane · p.
         _ => p.dot(user.planes64[plane - 6]),
     };
-    let mut poly: Vec<Scaled> = input
+    let mut poly: Vec<Scaled<N>> = input
         .iter()
         .map(|&(i, flag)| {
             let v = verts[i as usize];
@@ -379,8 +386,8 @@ fn clip_polygon_scaled(
 }
 
 /// Sutherland–Hodgman in f32, as gallium's draw module clips (Mesa's bits).
-fn clip_polygon_f32(
-    verts: &mut Vec<ClipVertex>,
+fn clip_polygon_f32<const N: usize>(
+    verts: &mut Vec<ClipVertex<N>>,
     input: &[(u32, bool)],
     mask: u16,
     user: &UserClip,
@@ -441,7 +448,7 @@ const LONG: f32 = 1.0e4;
 /// would swamp the result and it is computed from the other end instead (`b + u·(a − b)`). Below `LONG` this
 /// gives Mesa's bits; beyond, Mesa's clipper loses the primitive (it draws nothing for a line to x = 1e10).
 #[inline]
-fn far_lerp(a: &ClipVertex, b: &ClipVertex, t: f32, u: f32, slots: Slots) -> ClipVertex {
+fn far_lerp<const N: usize>(a: &ClipVertex<N>, b: &ClipVertex<N>, t: f32, u: f32, slots: Slots) -> ClipVertex<N> {
     if t > 0.5 && (b.clip - a.clip).abs().max_element() > LONG {
         b.lerp(a, u, u as f64, slots)
     } else {
@@ -473,13 +480,13 @@ where
 }
 
 /// Clips the segment a-b; None when nothing remains.
-pub fn clip_line(
-    a: ClipVertex,
-    b: ClipVertex,
+pub fn clip_line<const N: usize>(
+    a: ClipVertex<N>,
+    b: ClipVertex<N>,
     user: &UserClip,
     precision: Precision,
     slots: Slots,
-) -> Option<(ClipVertex, ClipVertex)> {
+) -> Option<(ClipVertex<N>, ClipVertex<N>)> {
     if precision == Precision::Double {
         return clip_line_f64(a, b, user, slots);
     }
@@ -504,7 +511,12 @@ pub fn clip_line(
 
 /// `clip_line` against the view volume and the user planes together, in f32 (gallium's draw module: each plane
 /// in the clip mask moves the entry or the exit parameter, plane · clip as `dot4`).
-fn clip_line_user(a: ClipVertex, b: ClipVertex, user: &UserClip, slots: Slots) -> Option<(ClipVertex, ClipVertex)> {
+fn clip_line_user<const N: usize>(
+    a: ClipVertex<N>,
+    b: ClipVertex<N>,
+    user: &UserClip,
+    slots: Slots,
+) -> Option<(ClipVertex<N>, ClipVertex<N>)> {
     let (ca, cb) = (outcode_all(a.clip, user), outcode_all(b.clip, user));
     if ca & cb != 0 {
         return None;
@@ -521,7 +533,12 @@ fn clip_line_user(a: ClipVertex, b: ClipVertex, user: &UserClip, slots: Slots) -
 /// `clip_line` in f64 on `clip64` (`Precision::Double`). Each crossing is kept as a fraction from a (s) and,
 /// computed apart, from b (u = 1 − s), and each new end is interpolated from the nearer original end, so that a
 /// segment to x = 1e38 keeps its digits near the view.
-fn clip_line_f64(a: ClipVertex, b: ClipVertex, user: &UserClip, slots: Slots) -> Option<(ClipVertex, ClipVertex)> {
+fn clip_line_f64<const N: usize>(
+    a: ClipVertex<N>,
+    b: ClipVertex<N>,
+    user: &UserClip,
+    slots: Slots,
+) -> Option<(ClipVertex<N>, ClipVertex<N>)> {
     let dist = distances64;
     let (pa, pb) = (a.clip64, b.clip64);
     if pa.is_nan() || pb.is_nan() {
@@ -555,11 +572,12 @@ fn clip_line_f64(a: ClipVertex, b: ClipVertex, user: &UserClip, slots: Slots) ->
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::plan::slots::SLOTS;
 
     const ALL: Slots = Slots { live: SLOTS };
     const U: UserClip = UserClip { mask: 0, planes: [Vec4::ZERO; 8], planes64: [DVec4::ZERO; 8] };
 
-    fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
+    fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex<SLOTS> {
         let clip = Vec4::new(x, y, z, w);
         let mut attrs = [Vec4::ZERO; SLOTS];
         attrs[crate::plan::slots::COLOR] = Vec4::ONE;

@@ -380,14 +380,14 @@ fn eye_normal(plan: &LightPlan, n: Vec3) -> Vec3 {
 
 /// Lights the batch: writes the front (and, two-sided, back) colours of `out[i]` for `verts[i]`, starting from
 /// `materials` and applying `events` at their vertices.
-pub fn run(
+pub fn run<const N: usize>(
     plan: &LightPlan,
     verts: &[Vertex],
     verts64: &[glam::DVec4],
     materials: &[Material; 2],
     events: &[MaterialEvent],
     phong: bool,
-    out: &mut [ClipVertex],
+    out: &mut [ClipVertex<N>],
 ) {
     run_range(plan, verts, verts64, 0, materials, events, phong, out);
 }
@@ -397,7 +397,7 @@ pub fn run(
 /// ranges lit in parallel give the same bits.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-pub fn run_range(
+pub fn run_range<const N: usize>(
     plan: &LightPlan,
     verts: &[Vertex],
     verts64: &[glam::DVec4],
@@ -405,7 +405,7 @@ pub fn run_range(
     materials: &[Material; 2],
     events: &[MaterialEvent],
     phong: bool,
-    out: &mut [ClipVertex],
+    out: &mut [ClipVertex<N>],
 ) {
     let mut mats = *materials;
     let mut next_event = 0;
@@ -641,7 +641,7 @@ mod tests {
             let verts: Vec<Vertex> = (0..16)
                 .map(|_| Vertex { object: rng.v3().extend(1.0), color: rng.c(), normal: rng.v3(), edge: true })
                 .collect();
-            let blank = ClipVertex::default();
+            let blank = ClipVertex::<4>::default();
             let (mut a, mut b) = (vec![blank; verts.len()], vec![blank; verts.len()]);
             run(&fast, &verts, &[], &s.lighting.materials, &[], false, &mut a);
             run(&general, &verts, &[], &s.lighting.materials, &[], false, &mut b);
@@ -656,7 +656,7 @@ mod tests {
         s.lighting.lights[0].enabled = true;
         let plan = LightPlan::build(&s).unwrap();
         let v = [Vertex { object: Vec4::new(0.0, 0.0, -1.0, 1.0), color: Vec4::ONE, normal: Vec3::Z, edge: true }];
-        let mut out = [ClipVertex::default()];
+        let mut out = [ClipVertex::<4>::default()];
         run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
         // 0.2·0.2 (scene ambient) + 0.8 (diffuse); specular is black by default.
         let want = 0.2f32 * 0.2 + 0.8;
@@ -682,7 +682,7 @@ mod tests {
         let plan = LightPlan::build(&s).unwrap();
         assert_eq!(plan.path, Path::General);
         let v = [Vertex { object: Vec4::new(0.0, 0.0, -2.0, 1.0), color: Vec4::ONE, normal: Vec3::Z, edge: true }];
-        let mut out = [ClipVertex::default()];
+        let mut out = [ClipVertex::<4>::default()];
         run(&plan, &v, &[], &s.lighting.materials, &[], false, &mut out);
         // Cutoff 0 never lights, even on the axis: ambient only.
         assert!((out[0].win.attrs[COLOR].x - 0.04).abs() < 1e-6);

@@ -6,8 +6,9 @@
 //!
 //! `draw` runs one batch (the vertices of one glBegin/glEnd, or a slice of a long one) through every stage, with
 //! lighting (GL 1.5 §2.14) between transform and assembly when it is enabled. Vertices carry their attributes as
-//! the slots `Plan::slots` lays out (`plan::slots`); the window-space primitives go to a `sink::PrimitiveSink`,
-//! today the rasterizer's setup.
+//! the slots `Plan::slots` lays out (`plan::slots`), in records as wide as the layout needs (`Width`: the
+//! stages are generic over the slot count N, chosen once per batch); the window-space primitives go to a
+//! `sink::PrimitiveSink`, today the rasterizer's setup.
 
 pub mod assembly;
 pub mod blend;
@@ -25,7 +26,7 @@ pub mod transform;
 pub mod vertex;
 pub mod viewport;
 
-use crate::plan::slots::{BACK_COLOR, BACK_SPEC, COLOR, SPEC};
+use crate::plan::slots::{BACK_COLOR, BACK_SPEC, COLOR, SPEC, Width};
 use crate::plan::{Cull, Plan};
 use crate::state::lighting::Material;
 use crate::state::{PolygonMode, Primitive};
@@ -55,16 +56,51 @@ pub fn saturate(v: f32) -> f32 {
 pub struct Scratch {
     /// Set-up primitives not yet rasterized.
     pub bins: rasterize::Bins,
-    clip: Vec<ClipVertex>,
+    records: Records,
+}
+
+/// A batch's buffers: its primitives, and its vertex records in the width its plan takes (`Width`).
+#[derive(Debug, Default)]
+struct Records {
     prims: Vec<Prim>,
-    work: Work,
+    four: Buffers<4>,
+    eight: Buffers<8>,
+    sixteen: Buffers<16>,
+}
+
+impl Records {
+    /// Transforms, lights, assembles, clips and sets up `batch` into `sink`, its primitives one after another on
+    /// this thread, with vertex records of the width `plan` takes.
+    fn draw_into<S: PrimitiveSink>(&mut self, plan: &Plan, batch: &Batch, sink: &mut S) {
+        let prims = &mut self.prims;
+        match plan.slots.width() {
+            Width::Four => self.four.draw_into(plan, batch, prims, sink),
+            Width::Eight => self.eight.draw_into(plan, batch, prims, sink),
+            Width::Sixteen => self.sixteen.draw_into(plan, batch, prims, sink),
+        }
+    }
+}
+
+/// A batch's vertex records of `N` slots, and the clipper's work on them.
+#[derive(Debug, Default)]
+struct Buffers<const N: usize> {
+    clip: Vec<ClipVertex<N>>,
+    work: Work<N>,
+}
+
+impl<const N: usize> Buffers<N> {
+    fn draw_into<S: PrimitiveSink>(&mut self, plan: &Plan, batch: &Batch, prims: &mut Vec<Prim>, sink: &mut S) {
+        if prepare(plan, batch, &mut self.clip, prims) {
+            set_up(plan, batch, &self.clip, prims, &mut self.work, sink);
+        }
+    }
 }
 
 /// What setting up a run of primitives needs besides the batch: the clipper's vertices and polygons.
 #[derive(Debug, Default)]
-struct Work {
+struct Work<const N: usize> {
     /// The vertices of the triangle being clipped (0, 1, 2), then those the clipper makes.
-    verts: Vec<ClipVertex>,
+    verts: Vec<ClipVertex<N>>,
     clipped: Vec<(u32, bool)>,
     tmp: Vec<(u32, bool)>,
     /// The line stipple counter (gallium's draw module: pixels along the lines since the last reset).
@@ -130,25 +166,20 @@ pub struct Queued {
 /// so the bins are the same as drawing them one by one.
 pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
     use rayon::prelude::*;
-    queue.par_iter_mut().for_each_init(
-        || (Vec::new(), Vec::new(), Work::default()),
-        |(clip, prims, work), q| {
-            let batch = Batch {
-                mode: q.mode,
-                verts: &q.verts,
-                verts64: &q.verts64,
-                extras: &q.extras,
-                materials: &q.materials,
-                events: &q.events,
-                elements: &q.elements,
-                indexed: q.indexed,
-            };
-            q.out.clear();
-            if prepare(&q.plan, &batch, clip, prims) {
-                set_up(&q.plan, &batch, clip, prims, work, &mut Rasterizer(&mut q.out));
-            }
-        },
-    );
+    queue.par_iter_mut().for_each_init(Records::default, |records, q| {
+        let batch = Batch {
+            mode: q.mode,
+            verts: &q.verts,
+            verts64: &q.verts64,
+            extras: &q.extras,
+            materials: &q.materials,
+            events: &q.events,
+            elements: &q.elements,
+            indexed: q.indexed,
+        };
+        q.out.clear();
+        records.draw_into(&q.plan, &batch, &mut Rasterizer(&mut q.out));
+    });
     for q in queue {
         bins.append(&mut q.out, &q.plan.frag);
     }
@@ -156,14 +187,14 @@ pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
 
 /// Transforms and lights the batch into `clip` and assembles its primitives into `prims`; false when nothing
 /// can be drawn (an empty scissor box).
-fn prepare(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex>, prims: &mut Vec<Prim>) -> bool {
+fn prepare<const N: usize>(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex<N>>, prims: &mut Vec<Prim>) -> bool {
     if plan.bounds[0] >= plan.bounds[2] || plan.bounds[1] >= plan.bounds[3] {
         return false;
     }
     vertices(plan, batch, clip);
     prims.clear();
     let quads = batch.mode == Primitive::Quads;
-    let outside = |v: &ClipVertex| v.code != 0;
+    let outside = |v: &ClipVertex<N>| v.code != 0;
     // Indexed draws always take the pipeline's split; linear ones when a vertex is outside the view volume.
     let split = if quads && (plan.draw_pipeline || batch.indexed || clip.iter().any(outside)) {
         assembly::Split::Pipeline
@@ -188,52 +219,65 @@ fn prepare(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex>, prims: &mut V
 
 /// Draws a batch: its primitives go to `s.bins`, to be rasterized by `Bins::flush`.
 pub fn draw(plan: &Plan, batch: Batch, s: &mut Scratch) {
-    if !prepare(plan, &batch, &mut s.clip, &mut s.prims) {
+    let r = &mut s.records;
+    match plan.slots.width() {
+        Width::Four => draw_with(plan, &batch, &mut r.four, &mut r.prims, &mut s.bins),
+        Width::Eight => draw_with(plan, &batch, &mut r.eight, &mut r.prims, &mut s.bins),
+        Width::Sixteen => draw_with(plan, &batch, &mut r.sixteen, &mut r.prims, &mut s.bins),
+    }
+}
+
+/// `draw` with vertex records of `N` slots.
+fn draw_with<const N: usize>(
+    plan: &Plan,
+    batch: &Batch,
+    b: &mut Buffers<N>,
+    prims: &mut Vec<Prim>,
+    bins: &mut rasterize::Bins,
+) {
+    if !prepare(plan, batch, &mut b.clip, prims) {
         return;
     }
     // Primitives are set up in order into lists that go to the bins in order, so that the image does not depend
     // on how many run at once.
-    let clip = &s.clip[..];
+    let clip = &b.clip[..];
     // The line stipple counter runs on from primitive to primitive, so stippled batches are set up in one run.
-    if s.prims.len() > 2 * SETUP_CHUNK && plan.line_stipple.is_none() {
+    if prims.len() > 2 * SETUP_CHUNK && plan.line_stipple.is_none() {
         use rayon::prelude::*;
-        let lists: Vec<Vec<Setup>> = s
-            .prims
+        let lists: Vec<Vec<Setup>> = prims
             .par_chunks(SETUP_CHUNK)
             .map(|prims| {
                 let mut out = Vec::with_capacity(prims.len() * 2);
                 let mut work = Work::default();
-                set_up(plan, &batch, clip, prims, &mut work, &mut Rasterizer(&mut out));
+                set_up(plan, batch, clip, prims, &mut work, &mut Rasterizer(&mut out));
                 out
             })
             .collect();
         for mut list in lists {
-            s.bins.append(&mut list, &plan.frag);
+            bins.append(&mut list, &plan.frag);
         }
     } else {
         // Set up straight into the bins' list.
-        let start = s.bins.len();
-        set_up(plan, &batch, clip, &s.prims, &mut s.work, &mut Rasterizer(s.bins.setups()));
-        s.bins.commit(start, &plan.frag);
+        let start = bins.len();
+        set_up(plan, batch, clip, prims, &mut b.work, &mut Rasterizer(bins.setups()));
+        bins.commit(start, &plan.frag);
     }
 }
 
 /// Draws a batch into any sink, its primitives one after another on this thread, in order (the way feedback and
 /// selection will take them); `draw` is this with the rasterizer's sink, set up in parallel for large batches.
 pub fn draw_into<S: PrimitiveSink>(plan: &Plan, batch: Batch, s: &mut Scratch, sink: &mut S) {
-    if prepare(plan, &batch, &mut s.clip, &mut s.prims) {
-        set_up(plan, &batch, &s.clip, &s.prims, &mut s.work, sink);
-    }
+    s.records.draw_into(plan, &batch, sink);
 }
 
 /// Clips and culls `prims` (indices into the batch's vertices `clip`) and hands them to `sink` in window
 /// coordinates.
-fn set_up<S: PrimitiveSink>(
+fn set_up<const N: usize, S: PrimitiveSink>(
     plan: &Plan,
     batch: &Batch,
-    clip: &[ClipVertex],
+    clip: &[ClipVertex<N>],
     prims: &[Prim],
-    work: &mut Work,
+    work: &mut Work<N>,
     sink: &mut S,
 ) {
     work.stipple = 0;
@@ -267,11 +311,11 @@ fn resets_stipple(mode: Primitive, k: usize) -> bool {
 /// against bit (counter / factor) mod 16 of the pattern, counter + i for pixel i, and each run of drawn pixels
 /// [i0, i1) becomes the segment from t = i0 / length to i1 / length (the last to t = 1), its vertices
 /// interpolated linearly in window space; the counter then advances by ceil(length).
-fn stippled_line<S: PrimitiveSink>(
+fn stippled_line<const N: usize, S: PrimitiveSink>(
     plan: &Plan,
     sink: &mut S,
-    a: &WindowVertex,
-    b: &WindowVertex,
+    a: &WindowVertex<N>,
+    b: &WindowVertex<N>,
     flat: Option<FlatColors>,
     counter: &mut u32,
 ) {
@@ -315,13 +359,13 @@ fn stippled_line<S: PrimitiveSink>(
 
 /// Transforms (and lights) the batch's vertices into `out`, in chunks that run in parallel for large batches:
 /// one pass over each chunk's records, and one fork-join per batch.
-fn vertices(plan: &Plan, batch: &Batch, out: &mut Vec<ClipVertex>) {
+fn vertices<const N: usize>(plan: &Plan, batch: &Batch, out: &mut Vec<ClipVertex<N>>) {
     use rayon::prelude::*;
     const CHUNK: usize = 2048;
     let verts = batch.verts;
     // Every record is written below: the list only changes length (no clearing of the records it keeps).
     out.resize(verts.len(), ClipVertex::default());
-    let chunk = |(c, o): (usize, &mut [ClipVertex])| {
+    let chunk = |(c, o): (usize, &mut [ClipVertex<N>])| {
         crate::simd::with_best_cpu(VertexChunk { plan, batch, start: c * CHUNK, out: o });
     };
     if verts.len() > CHUNK {
@@ -333,14 +377,14 @@ fn vertices(plan: &Plan, batch: &Batch, out: &mut Vec<ClipVertex>) {
 
 /// The vertices of one chunk of a batch, as a `Kernel` (compiled for AVX2 where the CPU has it; the vertex
 /// stage has no fused multiply-add, so the bits are the same either way).
-struct VertexChunk<'a, 'b> {
+struct VertexChunk<'a, 'b, const N: usize> {
     plan: &'a Plan,
     batch: &'a Batch<'b>,
     start: usize,
-    out: &'a mut [ClipVertex],
+    out: &'a mut [ClipVertex<N>],
 }
 
-impl crate::simd::Kernel for VertexChunk<'_, '_> {
+impl<const N: usize> crate::simd::Kernel for VertexChunk<'_, '_, N> {
     type Output = ();
     #[inline(always)]
     fn run(self) {
@@ -353,7 +397,7 @@ impl crate::simd::Kernel for VertexChunk<'_, '_> {
     }
 }
 
-fn point<S: PrimitiveSink>(plan: &Plan, sink: &mut S, v: &ClipVertex, stipple: &mut u32) {
+fn point<const N: usize, S: PrimitiveSink>(plan: &Plan, sink: &mut S, v: &ClipVertex<N>, stipple: &mut u32) {
     // A point passing the draw module's stipple stage resets its counter.
     *stipple = 0;
     if clip::point_inside_user(v, &plan.user_clip) {
@@ -362,15 +406,15 @@ fn point<S: PrimitiveSink>(plan: &Plan, sink: &mut S, v: &ClipVertex, stipple: &
 }
 
 /// The flat-shading colours of the provoking vertex `p` for a front or back face.
-fn flat_colors(plan: &Plan, p: &ClipVertex, back: bool) -> Option<FlatColors> {
+fn flat_colors<const N: usize>(plan: &Plan, p: &ClipVertex<N>, back: bool) -> Option<FlatColors> {
     let a = &p.win.attrs;
     plan.flat.then_some(if back { (a[BACK_COLOR], a[BACK_SPEC]) } else { (a[COLOR], a[SPEC]) })
 }
 
-fn line<S: PrimitiveSink>(
+fn line<const N: usize, S: PrimitiveSink>(
     plan: &Plan,
     sink: &mut S,
-    clip: &[ClipVertex],
+    clip: &[ClipVertex<N>],
     v: [u32; 2],
     provoking: u32,
     stipple: &mut u32,
@@ -381,7 +425,7 @@ fn line<S: PrimitiveSink>(
         return;
     };
     // An endpoint the clipper moved is mapped as gallium's clipper maps it; the others keep the vertex stage's.
-    let to_win = |v: &ClipVertex, clipped: bool| if clipped { viewport::to_window_clipped(plan, v) } else { v.win };
+    let to_win = |v: &ClipVertex<N>, clipped: bool| if clipped { viewport::to_window_clipped(plan, v) } else { v.win };
     let (wa, wb) = (to_win(&na, ca != 0), to_win(&nb, cb != 0));
     // Lines always take the front colours (GL 1.5 §2.14.1).
     stippled_line(plan, sink, &wa, &wb, flat_colors(plan, &clip[provoking as usize], false), stipple);
@@ -389,11 +433,11 @@ fn line<S: PrimitiveSink>(
 
 /// Clips, culls and sets up one triangle of the batch.
 #[allow(clippy::too_many_arguments)]
-fn triangle<S: PrimitiveSink>(
+fn triangle<const N: usize, S: PrimitiveSink>(
     plan: &Plan,
     sink: &mut S,
-    clip: &[ClipVertex],
-    work: &mut Work,
+    clip: &[ClipVertex<N>],
+    work: &mut Work<N>,
     v: [u32; 3],
     provoking: u32,
     edges: u8,
@@ -466,11 +510,11 @@ fn triangle<S: PrimitiveSink>(
 /// them: snapped, culled by the snapped area and handed to `sink` with the front colours. Decided once per plan, so
 /// that the common scene pays for none of the draw module's stages.
 #[inline]
-fn llvmpipe_triangle<S: PrimitiveSink>(
+fn llvmpipe_triangle<const N: usize, S: PrimitiveSink>(
     plan: &Plan,
     sink: &mut S,
-    w: [&WindowVertex; 3],
-    provoking: &ClipVertex,
+    w: [&WindowVertex<N>; 3],
+    provoking: &ClipVertex<N>,
     phong: Option<&[lighting::Products; 2]>,
 ) {
     let Some(snapped) = setup::snap_triangle(w) else { return };
@@ -488,12 +532,12 @@ fn llvmpipe_triangle<S: PrimitiveSink>(
 
 /// Culls a triangle that lies inside the view volume and hands it to `sink` in the polygon mode of its face, with
 /// the colours of that face; `provoking` gives the flat-shading colours.
-fn clipped_triangle<S: PrimitiveSink>(
+fn clipped_triangle<const N: usize, S: PrimitiveSink>(
     plan: &Plan,
     sink: &mut S,
-    w: [&WindowVertex; 3],
+    w: [&WindowVertex<N>; 3],
     edges: u8,
-    provoking: &ClipVertex,
+    provoking: &ClipVertex<N>,
     phong: Option<&[lighting::Products; 2]>,
     stipple: &mut u32,
 ) {
@@ -524,14 +568,14 @@ fn clipped_triangle<S: PrimitiveSink>(
     let back = !front && plan.two_side;
     let flat = flat_colors(plan, provoking, back);
     // Copies with the back colours only for a back face that takes them.
-    let faced: Option<[WindowVertex; 3]> = back.then(|| [w[0].back(), w[1].back(), w[2].back()]);
+    let faced: Option<[WindowVertex<N>; 3]> = back.then(|| [w[0].back(), w[1].back(), w[2].back()]);
     let w = match &faced {
         Some(f) => [&f[0], &f[1], &f[2]],
         None => w,
     };
     let mode = plan.polygon_mode[if front { 0 } else { 1 }];
     // The draw module's offset stage: the three vertices' depths move by the triangle's offset, saturated.
-    let offset: Option<[WindowVertex; 3]> = match &plan.offset {
+    let offset: Option<[WindowVertex<N>; 3]> = match &plan.offset {
         Some(o) if o.per_vertex && o.applies(mode) => {
             let dz = setup::vertex_offset(w, o);
             Some([w[0].offset_depth(dz), w[1].offset_depth(dz), w[2].offset_depth(dz)])
@@ -596,13 +640,13 @@ mod tests {
     struct Record(Vec<Recorded>);
 
     impl PrimitiveSink for Record {
-        fn point(&mut self, _: &Plan, v: &WindowVertex) {
+        fn point<const N: usize>(&mut self, _: &Plan, v: &WindowVertex<N>) {
             self.0.push(("point", vec![(v.window.x, v.window.y)], v.attrs[COLOR]));
         }
-        fn line(&mut self, _: &Plan, a: &WindowVertex, b: &WindowVertex, _: Option<FlatColors>) {
+        fn line<const N: usize>(&mut self, _: &Plan, a: &WindowVertex<N>, b: &WindowVertex<N>, _: Option<FlatColors>) {
             self.0.push(("line", vec![(a.window.x, a.window.y), (b.window.x, b.window.y)], a.attrs[COLOR]));
         }
-        fn triangle(&mut self, _: &Plan, t: &Triangle) {
+        fn triangle<const N: usize>(&mut self, _: &Plan, t: &Triangle<N>) {
             self.0.push(("triangle", t.v.iter().map(|v| (v.window.x, v.window.y)).collect(), t.v[0].attrs[COLOR]));
         }
     }

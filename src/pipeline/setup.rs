@@ -161,16 +161,16 @@ impl Varyings {
 
 /// The generic planes of a primitive from a plane-fitting function over (value at v0, at v1…); None when it has
 /// none.
-fn varyings<const N: usize>(
-    v: [&WindowVertex; N],
+fn varyings<const V: usize, const N: usize>(
+    v: [&WindowVertex<N>; V],
     perspective: bool,
     g: Generics,
-    plane: impl Fn([f32; N]) -> Plane,
+    plane: impl Fn([f32; V]) -> Plane,
 ) -> Option<Box<Varyings>> {
     if !g.any() {
         return None;
     }
-    let w: [f32; N] = std::array::from_fn(|k| if perspective { v[k].oow } else { 1.0 });
+    let w: [f32; V] = std::array::from_fn(|k| if perspective { v[k].oow } else { 1.0 });
     let fit = |slot: usize, c: usize| plane(std::array::from_fn(|k| v[k].attrs[slot][c] * w[k]));
     let fog = if g.fog { fit(FOG, 0) } else { Plane::default() };
     let tex = (0..g.tex as usize).map(|k| std::array::from_fn(|c| fit(g.tex_base as usize + k, c))).collect();
@@ -257,9 +257,9 @@ pub struct PhongSetup {
 }
 
 /// Attaches per-pixel lighting to a triangle set up from `v`: planes of the `EYE` and `NORMAL` slots.
-pub fn attach_phong(
+pub fn attach_phong<const N: usize>(
     s: &mut Setup,
-    v: [&WindowVertex; 3],
+    v: [&WindowVertex<N>; 3],
     light: std::sync::Arc<super::lighting::LightPlan>,
     products: super::lighting::Products,
     flip: bool,
@@ -291,7 +291,7 @@ impl Plane64 {
     }
 
     /// The plane through the values `z` at the window positions of `v` (pixel centres at i + 0.5).
-    fn through(v: [&WindowVertex; 3]) -> Plane64 {
+    fn through<const N: usize>(v: [&WindowVertex<N>; 3]) -> Plane64 {
         let p = v.map(|w| (w.window.x as f64 - 0.5, w.window.y as f64 - 0.5, w.z64));
         let (dx01, dy01, dx20, dy20) = (p[0].0 - p[1].0, p[0].1 - p[1].1, p[2].0 - p[0].0, p[2].1 - p[0].1);
         let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
@@ -305,22 +305,22 @@ impl Plane64 {
 /// The constant colours of a flat-shaded primitive: primary and secondary.
 pub type FlatColors = (Vec4, Vec4);
 
-/// The planes of the first `C` components of slot `slot` of the vertices `v`, from a plane-fitting function over
-/// (value at v0, at v1, ...), each value times `w[k]` (1/w) when interpolated perspective-correctly. Plain loops
+/// The planes of the first `C` components of slot `slot` of the `V` vertices `v`, from a plane-fitting function
+/// over (value at v0, at v1, ...), each value times `w[k]` (1/w) when interpolated perspective-correctly. Plain loops
 /// over fixed-size arrays rather than `array::from_fn` or `map`: this runs for every triangle, and LLVM stops
 /// inlining `from_fn`'s closures once the caller grows (which cost the lit scenes some 150 instructions a
 /// triangle).
 #[inline(always)]
-fn slot_planes<const N: usize, const C: usize>(
-    v: [&WindowVertex; N],
+fn slot_planes<const V: usize, const C: usize, const N: usize>(
+    v: [&WindowVertex<N>; V],
     slot: usize,
-    w: Option<&[f32; N]>,
-    plane: &impl Fn([f32; N]) -> Plane,
+    w: Option<&[f32; V]>,
+    plane: &impl Fn([f32; V]) -> Plane,
 ) -> [Plane; C] {
     let mut out = [Plane::default(); C];
     for (i, o) in out.iter_mut().enumerate() {
-        let mut a = [0.0f32; N];
-        for k in 0..N {
+        let mut a = [0.0f32; V];
+        for k in 0..V {
             let value = v[k].attrs[slot][i];
             a[k] = match w {
                 Some(w) => value * w[k],
@@ -334,20 +334,20 @@ fn slot_planes<const N: usize, const C: usize>(
 
 /// The colour planes of a primitive (slot `COLOR`, and `SPEC` when the secondary colour is `separate`) from a
 /// plane-fitting function over (value at v0, at v1…), with the 1/w plane when `perspective`.
-fn color_planes<const N: usize>(
-    v: [&WindowVertex; N],
+fn color_planes<const V: usize, const N: usize>(
+    v: [&WindowVertex<N>; V],
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
-    plane: impl Fn([f32; N]) -> Plane,
+    plane: impl Fn([f32; V]) -> Plane,
 ) -> (Option<Plane>, [Plane; 4], Option<[Plane; 3]>) {
     if let Some((c, sc)) = flat {
         let spec = separate.then(|| [0, 1, 2].map(|i| Plane::constant(sc[i])));
         return (None, c.to_array().map(Plane::constant), spec);
     }
-    let mut w = [1.0f32; N];
+    let mut w = [1.0f32; V];
     if perspective {
-        for k in 0..N {
+        for k in 0..V {
             w[k] = v[k].oow;
         }
     }
@@ -426,7 +426,7 @@ pub struct Snapped {
 }
 
 /// Snaps a triangle's positions. None for non-finite positions.
-pub fn snap_triangle(v: [&WindowVertex; 3]) -> Option<Snapped> {
+pub fn snap_triangle<const N: usize>(v: [&WindowVertex<N>; 3]) -> Option<Snapped> {
     let mut p = [(0i64, 0i64); 3];
     for k in 0..3 {
         p[k] = (snap(v[k].window.x)?, snap(v[k].window.y)?);
@@ -446,7 +446,7 @@ struct TriPlanes {
 }
 
 impl TriPlanes {
-    fn new(v: [&WindowVertex; 3]) -> TriPlanes {
+    fn new<const N: usize>(v: [&WindowVertex<N>; 3]) -> TriPlanes {
         let (p0, p1, p2) = (v[0].window, v[1].window, v[2].window);
         let dx01 = p0.x - p1.x;
         let dy01 = p0.y - p1.y;
@@ -475,9 +475,9 @@ impl TriPlanes {
 /// Sets up a filled triangle from its snapped positions onto the end of `out` (built there, not moved) and
 /// returns it; None when it covers no candidate pixel. `flat` gives the constant colour of flat shading.
 #[allow(clippy::too_many_arguments)]
-pub fn triangle<'o>(
+pub fn triangle<'o, const N: usize>(
     s: &Snapped,
-    v: [&WindowVertex; 3],
+    v: [&WindowVertex<N>; 3],
     bounds: [i32; 4],
     perspective: bool,
     flat: Option<FlatColors>,
@@ -509,8 +509,8 @@ pub fn triangle<'o>(
 /// rasterizer state the draw module binds for them (no culling, offset or polygon stipple), and with the coverage
 /// varying `tex` at the vertices.
 #[allow(clippy::too_many_arguments)]
-pub fn coverage_triangle(
-    v: [&WindowVertex; 3],
+pub fn coverage_triangle<const N: usize>(
+    v: [&WindowVertex<N>; 3],
     tex: [Vec4; 3],
     kind: CoverageKind,
     bounds: [i32; 4],
@@ -541,7 +541,7 @@ pub fn coverage_triangle(
 /// units + factor · max (the larger, or ∂z/∂y unless ∂z/∂x is greater or either is NaN: an unordered compare).
 /// The vertices are taken in the order `triangle` sets them up in (v0 and v1 swapped for a clockwise `s`), so
 /// that the offset is computed apart from the common setup (`Setup::z_offset`), only for scenes that use it.
-pub fn fragment_offset(s: &Snapped, v: [&WindowVertex; 3], o: &crate::plan::OffsetPlan) -> f32 {
+pub fn fragment_offset<const N: usize>(s: &Snapped, v: [&WindowVertex<N>; 3], o: &crate::plan::OffsetPlan) -> f32 {
     let v = if s.area < 0 { [v[1], v[0], v[2]] } else { v };
     let (p0, p1, p2) = (v[0].window, v[1].window, v[2].window);
     let d01 = p0 - p1;
@@ -558,7 +558,7 @@ pub fn fragment_offset(s: &Snapped, v: [&WindowVertex; 3], o: &crate::plan::Offs
 /// (draw_pipe_offset.c, f32 without fused operations): with e = v0 − v2, f = v1 − v2, det = ex·fy − ey·fx,
 /// ∂z/∂x = |(ey·fz − ez·fy) / det|, ∂z/∂y = |(ez·fx − ex·fz) / det| (as products with 1/det), and the offset is
 /// units + max(∂z/∂x, ∂z/∂y) · factor.
-pub fn vertex_offset(v: [&WindowVertex; 3], o: &crate::plan::OffsetPlan) -> f32 {
+pub fn vertex_offset<const N: usize>(v: [&WindowVertex<N>; 3], o: &crate::plan::OffsetPlan) -> f32 {
     let (v0, v1, v2) = (v[0].window, v[1].window, v[2].window);
     let e = v0 - v2;
     let f = v1 - v2;
@@ -585,9 +585,9 @@ fn frac(t: f32) -> f32 {
 /// Sets up a line segment from `a` to `b` of `width` pixels (rounded to a whole number, at least 1), with the
 /// diamond-exit endpoint rules; None when it has no length or covers no candidate pixel.
 #[allow(clippy::too_many_arguments)]
-pub fn line(
-    a: &WindowVertex,
-    b: &WindowVertex,
+pub fn line<const N: usize>(
+    a: &WindowVertex<N>,
+    b: &WindowVertex<N>,
     width: f32,
     bounds: [i32; 4],
     perspective: bool,
@@ -750,8 +750,8 @@ pub fn line(
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
 /// to the nearest whole number, halves down, at least 1).
-pub fn point(
-    v: &WindowVertex,
+pub fn point<const N: usize>(
+    v: &WindowVertex<N>,
     size: f32,
     bounds: [i32; 4],
     separate: bool,
@@ -836,9 +836,9 @@ mod tests {
 
     use glam::Vec3;
 
-    fn wv(x: f32, y: f32) -> WindowVertex {
+    fn wv(x: f32, y: f32) -> WindowVertex<8> {
         let color = Vec4::new(x / 10.0, y / 10.0, 0.0, 1.0);
-        let mut attrs = [Vec4::ZERO; crate::plan::slots::SLOTS];
+        let mut attrs = [Vec4::ZERO; 8];
         (attrs[COLOR], attrs[crate::plan::slots::BACK_COLOR], attrs[NORMAL]) = (color, color, Vec4::Z);
         WindowVertex { window: Vec3::new(x, y, 0.5), oow: 1.0, attrs, z64: 0.5 }
     }

@@ -13,9 +13,9 @@ use crate::plan::slots::POINT_SIZE;
 
 /// A filled triangle as it reaches the sink: window vertices with the slots of the face drawn in front
 /// (`WindowVertex::back` applied for a back face of two-sided lighting).
-pub struct Triangle<'a> {
+pub struct Triangle<'a, const N: usize> {
     /// The vertices, in the order of the primitive.
-    pub v: [&'a WindowVertex; 3],
+    pub v: [&'a WindowVertex<N>; 3],
     /// Their snapped fixed-point positions (non-zero area), as culling computed them.
     pub snapped: &'a Snapped,
     /// The provoking vertex's colours under flat shading (`Plan::flat`) for the face drawn.
@@ -26,16 +26,17 @@ pub struct Triangle<'a> {
     pub phong: Option<&'a Products>,
 }
 
-/// The receiver of window-space primitives (see the module's documentation).
+/// The receiver of window-space primitives (see the module's documentation), whose vertices have room for `N`
+/// slots (`plan::slots::Width`, chosen per batch).
 pub trait PrimitiveSink {
     /// A point: a point primitive inside the view volume, or a vertex of a polygon drawn in GL_POINT mode (with
     /// its flat colours already in its slots).
-    fn point(&mut self, plan: &Plan, v: &WindowVertex);
+    fn point<const N: usize>(&mut self, plan: &Plan, v: &WindowVertex<N>);
     /// A segment from `a` to `b`: a clipped line primitive (front colours, §2.14.1) or a boundary edge of a
     /// polygon drawn in GL_LINE mode; `flat` the provoking vertex's colours under flat shading.
-    fn line(&mut self, plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>);
+    fn line<const N: usize>(&mut self, plan: &Plan, a: &WindowVertex<N>, b: &WindowVertex<N>, flat: Option<FlatColors>);
     /// A filled triangle (of a polygon drawn in GL_FILL mode, after clipping and culling).
-    fn triangle(&mut self, plan: &Plan, t: &Triangle);
+    fn triangle<const N: usize>(&mut self, plan: &Plan, t: &Triangle<N>);
 }
 
 /// The rasterizer's sink: each primitive is set up (`setup`) onto the end of a list for the bins.
@@ -43,7 +44,7 @@ pub struct Rasterizer<'a>(pub &'a mut Vec<Setup>);
 
 impl PrimitiveSink for Rasterizer<'_> {
     #[inline]
-    fn point(&mut self, plan: &Plan, v: &WindowVertex) {
+    fn point<const N: usize>(&mut self, plan: &Plan, v: &WindowVertex<N>) {
         // The derived size of distance attenuation, per vertex, or glPointSize clamped.
         let per_vertex = plan.point_attenuation.is_some();
         let size = if per_vertex { v.attrs[POINT_SIZE].x } else { plan.point_size };
@@ -58,7 +59,13 @@ impl PrimitiveSink for Rasterizer<'_> {
     }
 
     #[inline]
-    fn line(&mut self, plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
+    fn line<const N: usize>(
+        &mut self,
+        plan: &Plan,
+        a: &WindowVertex<N>,
+        b: &WindowVertex<N>,
+        flat: Option<FlatColors>,
+    ) {
         if plan.line_smooth {
             return smooth::line(plan, a, b, flat, self.0);
         }
@@ -71,7 +78,7 @@ impl PrimitiveSink for Rasterizer<'_> {
     }
 
     #[inline]
-    fn triangle(&mut self, plan: &Plan, t: &Triangle) {
+    fn triangle<const N: usize>(&mut self, plan: &Plan, t: &Triangle<N>) {
         let (precise, separate, fog) = (plan.precise.is_some(), plan.secondary, plan.generics());
         let (bounds, perspective) = (plan.bounds, plan.perspective);
         let Some(s) = setup::triangle(t.snapped, t.v, bounds, perspective, t.flat, separate, fog, precise, self.0)

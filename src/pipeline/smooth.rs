@@ -31,7 +31,7 @@ use crate::plan::slots::{COLOR, SPEC};
 use glam::Vec4;
 
 /// The two triangles of a smooth point at `v` of radius `radius`, onto `out`.
-pub fn point(plan: &Plan, v: &WindowVertex, radius: f32, out: &mut Vec<Setup>) {
+pub fn point<const N: usize>(plan: &Plan, v: &WindowVertex<N>, radius: f32, out: &mut Vec<Setup>) {
     let k = 1.0 / radius;
     let k = 1.0 - 2.0 * k + k * k;
     let corner = |dx: f32, dy: f32| {
@@ -55,7 +55,13 @@ pub fn point_radius(size: f32, per_vertex: bool) -> f32 {
 
 /// The two triangles of a smooth segment a → b of `width` pixels, onto `out`; `flat` the provoking vertex's
 /// colours under flat shading.
-pub fn line(plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>, out: &mut Vec<Setup>) {
+pub fn line<const N: usize>(
+    plan: &Plan,
+    a: &WindowVertex<N>,
+    b: &WindowVertex<N>,
+    flat: Option<FlatColors>,
+    out: &mut Vec<Setup>,
+) {
     let width = plan.line_width.clamp(1.0, crate::state::MAX_POINT_LINE_SIZE);
     let hw = if width <= 1.0 { 1.0 } else { 0.5 * width + 0.5 };
     let dx = b.window.x - a.window.x;
@@ -69,7 +75,7 @@ pub fn line(plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatCo
     let hl = if hl < 0.5 { 2.0 * hl } else { hl + 0.5 };
     let tl = 0.5f32;
     // Each corner written as the draw module writes it: pos += (±t_l·c − ±t_w·s, ±t_l·s + ±t_w·c).
-    let corner = |v: &WindowVertex, l: f32, w: f32, tex: Vec4| {
+    let corner = |v: &WindowVertex<N>, l: f32, w: f32, tex: Vec4| {
         let mut p = *v;
         p.window.x += l * c - w * s;
         p.window.y += l * s + w * c;
@@ -87,9 +93,9 @@ pub fn line(plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatCo
 }
 
 /// One triangle of corners `q` (window vertex and coverage varying).
-fn triangle(
+fn triangle<const N: usize>(
     plan: &Plan,
-    q: [&(WindowVertex, Vec4); 3],
+    q: [&(WindowVertex<N>, Vec4); 3],
     kind: CoverageKind,
     flat: Option<FlatColors>,
     out: &mut Vec<Setup>,
@@ -107,8 +113,8 @@ mod tests {
     use crate::state::State;
     use glam::Vec3;
 
-    fn at(x: f32, y: f32) -> WindowVertex {
-        let mut attrs = [Vec4::ZERO; crate::plan::slots::SLOTS];
+    fn at(x: f32, y: f32) -> WindowVertex<4> {
+        let mut attrs = [Vec4::ZERO; 4];
         attrs[COLOR] = Vec4::new(1.0, 0.5, 0.25, 0.5);
         WindowVertex { window: Vec3::new(x, y, 0.5), oow: 1.0, attrs, z64: 0.5 }
     }

@@ -10,7 +10,7 @@ use super::saturate;
 use super::vertex::{Vertex, VertexExtra};
 use super::viewport::WindowVertex;
 use crate::config::Precision;
-use crate::plan::slots::{BACK_COLOR, COLOR, FOG, POINT_SIZE, SLOTS, SPEC};
+use crate::plan::slots::{BACK_COLOR, COLOR, FOG, POINT_SIZE, SPEC};
 use crate::plan::texturing::TexturePlan;
 use crate::plan::{FogSource, Plan};
 use glam::{DVec4, Mat4, Vec3, Vec4};
@@ -41,13 +41,13 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> Vec4 {
 /// positions as given) under `Precision::Double`. Under GL_COLOR_SUM without lighting, the clamped secondary
 /// colour from `extras` in slot `SPEC`; under GL_FOG, the fog coordinate in slot `FOG` (`fog_coordinate`).
 #[inline(always)]
-pub fn run_range(
+pub fn run_range<const N: usize>(
     plan: &Plan,
     verts: &[Vertex],
     verts64: &[DVec4],
     extras: &[VertexExtra],
     start: usize,
-    out: &mut [ClipVertex],
+    out: &mut [ClipVertex<N>],
 ) {
     for (k, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
         let color = clamp_color(v.color);
@@ -63,7 +63,7 @@ pub fn run_range(
             }
             Some(p) => (transform_point(&plan.mvp, v.object), p.mvp * v.object.as_dvec4()),
         };
-        let mut attrs = [Vec4::ZERO; SLOTS];
+        let mut attrs = [Vec4::ZERO; N];
         attrs[COLOR] = color;
         attrs[BACK_COLOR] = color;
         if let Some(a) = &plan.point_attenuation {
@@ -92,7 +92,13 @@ pub fn run_range(
 /// The texturing units' coordinates of vertex `v` into their slots (GL 1.5 §2.11.4, §2.11.2): generated where
 /// glTexGen says, else the vertex's, then times the unit's texture matrix.
 #[inline(always)]
-fn texture_coordinates(plan: &Plan, t: &TexturePlan, v: &Vertex, x: &VertexExtra, attrs: &mut [Vec4; SLOTS]) {
+fn texture_coordinates<const N: usize>(
+    plan: &Plan,
+    t: &TexturePlan,
+    v: &Vertex,
+    x: &VertexExtra,
+    attrs: &mut [Vec4; N],
+) {
     // The eye position and normal, for the generation modes that read them.
     let (eye, normal) = match &plan.eye {
         Some(e) => (

@@ -10,40 +10,44 @@
 use super::clip::ClipVertex;
 use crate::config::Precision;
 use crate::plan::Plan;
-use crate::plan::slots::{FACED, SLOTS};
+use crate::plan::slots::FACED;
 use glam::{DVec4, Vec3, Vec4};
 
-/// A vertex in window coordinates, ready for setup.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct WindowVertex {
+/// A vertex in window coordinates, ready for setup, with room for `N` attribute slots (`plan::slots::Width`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindowVertex<const N: usize> {
     /// Window x, y (pixels; y downwards from the top of the framebuffer) and z (in the depth range).
     pub window: Vec3,
     /// 1 / w_c.
     pub oow: f32,
     /// The attribute slots of the clip vertex (`plan::slots`), the front colours in `COLOR` and `SPEC` (`back`
     /// swaps in the back ones).
-    pub attrs: [Vec4; SLOTS],
+    pub attrs: [Vec4; N],
     /// Window z in f64, for a 32-bit depth buffer (0 otherwise).
     pub z64: f64,
 }
 
-impl WindowVertex {
+impl<const N: usize> Default for WindowVertex<N> {
+    fn default() -> Self {
+        WindowVertex { window: Vec3::ZERO, oow: 0.0, attrs: [Vec4::ZERO; N], z64: 0.0 }
+    }
+}
+
+impl<const N: usize> WindowVertex<N> {
     /// The vertex with the slots of a back face in place of the front ones (`slots::FACED`).
     #[inline]
-    pub fn back(&self) -> WindowVertex {
+    pub fn back(&self) -> WindowVertex<N> {
         let mut w = *self;
         for s in 0..FACED {
             w.attrs[s] = self.attrs[s + FACED];
         }
         w
     }
-}
 
-impl WindowVertex {
     /// The vertex at t of the way to `b`, every component a + t·(b − a) in window space (gallium's
     /// `screen_interp`, for the pieces of a stippled line).
     #[inline]
-    pub fn lerp(&self, b: &WindowVertex, t: f32) -> WindowVertex {
+    pub fn lerp(&self, b: &WindowVertex<N>, t: f32) -> WindowVertex<N> {
         let l = |x: f32, y: f32| x + t * (y - x);
         let window =
             Vec3::new(l(self.window.x, b.window.x), l(self.window.y, b.window.y), l(self.window.z, b.window.z));
@@ -57,7 +61,7 @@ impl WindowVertex {
 
     /// The vertex with its depth moved by a polygon offset `dz` and saturated (the draw module's offset stage).
     #[inline]
-    pub fn offset_depth(&self, dz: f32) -> WindowVertex {
+    pub fn offset_depth(&self, dz: f32) -> WindowVertex<N> {
         let mut v = *self;
         v.window.z = super::saturate(self.window.z + dz);
         v.z64 = (self.z64 + dz as f64).clamp(0.0, 1.0);
@@ -75,7 +79,7 @@ pub fn place(plan: &Plan, clip: Vec4, clip64: DVec4) -> (Vec3, f32, f64) {
 
 /// `v` in window coordinates with separate multiplies and adds, as gallium's clipper maps the vertices it makes.
 #[inline]
-pub fn to_window_clipped(plan: &Plan, v: &ClipVertex) -> WindowVertex {
+pub fn to_window_clipped<const N: usize>(plan: &Plan, v: &ClipVertex<N>) -> WindowVertex<N> {
     let (window, oow, z64) = window_position(plan, v.clip, v.clip64, |c, s, t| c * s + t);
     WindowVertex { window, oow, z64, ..v.win }
 }
@@ -111,7 +115,7 @@ fn window_position(plan: &Plan, clip: Vec4, clip64: DVec4, map: impl Fn(f32, f32
 /// Twice the signed area of a window-space triangle, positive when it is counter-clockwise in GL's window
 /// coordinates (y up), i.e. clockwise in these y-down coordinates.
 #[inline]
-pub fn signed_area(a: &WindowVertex, b: &WindowVertex, c: &WindowVertex) -> f32 {
+pub fn signed_area<const N: usize>(a: &WindowVertex<N>, b: &WindowVertex<N>, c: &WindowVertex<N>) -> f32 {
     let (a, b, c) = (a.window, b.window, c.window);
     (a.x - b.x) * (c.y - a.y) - (c.x - a.x) * (a.y - b.y)
 }

@@ -1,15 +1,19 @@
-//! The per-vertex attributes as slots: each vertex after transformation carries `SLOTS` four-component values,
+//! The per-vertex attributes as slots: each vertex after transformation carries N four-component values,
 //! `ClipVertex::attrs` and `WindowVertex::attrs`, at the fixed indices below, and the plan says how many of them
 //! a batch carries (`Slots`). Clipping interpolates, the viewport stage copies, the back-face swap exchanges and
 //! setup fits planes to the slots by index instead of naming each attribute.
+//!
+//! The records come in the widths of `Width`, N = 4, 8 or 16 slots: each batch's vertices take the narrowest that
+//! holds its layout (`Slots::width`), and the stages from the vertex stage to setup are generic over N, so that a
+//! batch without texturing (or with a unit or two) copies only the slots it has room for.
 //!
 //! The indices are ordered so that every layout is a prefix `0..live`: the colour alone (no lighting), the
 //! secondary colour after it (separate specular, or glSecondaryColor's under GL_COLOR_SUM without lighting), the
 //! back colours after those (two-sided lighting), the fog coordinate (GL_FOG), Phong's eye position and normal,
 //! and last the point size of distance-attenuated points (glPointParameter), which is only computed and carried
-//! when the attenuation is not the default. Texture coordinates of N units will be further slots.
+//! when the attenuation is not the default. The texturing units' coordinates follow, from `Plan::tex_base`.
 
-/// How many slots a vertex has room for.
+/// How many slots the widest vertex record has room for: the eight above, then a texture unit's coordinates each.
 pub const SLOTS: usize = 8 + crate::state::texture::MAX_TEXTURE_UNITS;
 
 /// Front primary colour (GL 1.5 §2.14: the lit colour, or the current colour without lighting), clamped to
@@ -41,6 +45,23 @@ pub const FACED: usize = 2;
 const _: () =
     assert!(BACK_COLOR == COLOR + FACED && BACK_SPEC == SPEC + FACED && FOG > BACK_SPEC && POINT_SIZE < SLOTS);
 
+/// The slots the vertex stage writes whatever the layout: the front and back colours (the back ones copied from
+/// the front when not two-sided, and the secondary colours under lighting), so that no record is narrower.
+pub const WRITTEN: usize = BACK_SPEC + 1;
+
+/// The widths vertex records come in (`ClipVertex<N>`, `WindowVertex<N>`): the narrowest that holds a batch's
+/// slots is chosen once per batch (`Slots::width`), and every stage after it is compiled for that N.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Width {
+    /// 4 slots: the colours and back colours; no fog, Phong, attenuated points or texturing beyond a unit drawn
+    /// unlit.
+    Four,
+    /// 8 slots: any layout without texturing, or with the units that fit after it.
+    Eight,
+    /// `SLOTS` slots: everything, up to all eight units after fog, Phong and attenuated points.
+    Sixteen,
+}
+
 /// Which slots a batch carries: `0..live`. Slots past it hold values no stage reads.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Slots {
@@ -68,6 +89,15 @@ impl Slots {
         };
         Slots { live }
     }
+
+    /// The narrowest record width that holds the live slots and those the vertex stage always writes.
+    pub fn width(self) -> Width {
+        match self.live.max(WRITTEN) {
+            ..=4 => Width::Four,
+            ..=8 => Width::Eight,
+            _ => Width::Sixteen,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -84,5 +114,15 @@ mod tests {
             assert!(Slots::new(sep, false, false, true, false).live > NORMAL);
             assert!(Slots::new(sep, true, true, true, true).live > POINT_SIZE);
         }
+    }
+
+    #[test]
+    fn widths_hold_the_live_slots() {
+        assert_eq!(Slots { live: 1 }.width(), Width::Four);
+        assert_eq!(Slots { live: WRITTEN }.width(), Width::Four);
+        assert_eq!(Slots { live: WRITTEN + 1 }.width(), Width::Eight);
+        assert_eq!(Slots::new(true, true, true, true, true).width(), Width::Eight);
+        assert_eq!(Slots { live: 9 }.width(), Width::Sixteen);
+        assert_eq!(Slots { live: SLOTS }.width(), Width::Sixteen);
     }
 }
