@@ -91,7 +91,7 @@ struct Buffers<const N: usize> {
 impl<const N: usize> Buffers<N> {
     fn draw_into<S: PrimitiveSink>(&mut self, plan: &Plan, batch: &Batch, prims: &mut Vec<Prim>, sink: &mut S) {
         if prepare(plan, batch, &mut self.clip, prims) {
-            set_up(plan, batch, &self.clip, prims, &mut self.work, sink);
+            set_up(plan, batch, &self.clip[..batch.verts.len()], prims, &mut self.work, sink);
         }
     }
 }
@@ -178,20 +178,21 @@ pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
             indexed: q.indexed,
         };
         q.out.clear();
-        records.draw_into(&q.plan, &batch, &mut Rasterizer(&mut q.out));
+        records.draw_into(&q.plan, &batch, &mut Rasterizer::new(&q.plan, &mut q.out));
     });
     for q in queue {
         bins.append(&mut q.out, &q.plan.frag);
     }
 }
 
-/// Transforms and lights the batch into `clip` and assembles its primitives into `prims`; false when nothing
+/// Transforms and lights the batch into `clip[..batch.verts.len()]` and assembles its primitives into `prims`; false when nothing
 /// can be drawn (an empty scissor box).
 fn prepare<const N: usize>(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex<N>>, prims: &mut Vec<Prim>) -> bool {
     if plan.bounds[0] >= plan.bounds[2] || plan.bounds[1] >= plan.bounds[3] {
         return false;
     }
     vertices(plan, batch, clip);
+    let clip = &clip[..batch.verts.len()];
     prims.clear();
     let quads = batch.mode == Primitive::Quads;
     let outside = |v: &ClipVertex<N>| v.code != 0;
@@ -240,7 +241,7 @@ fn draw_with<const N: usize>(
     }
     // Primitives are set up in order into lists that go to the bins in order, so that the image does not depend
     // on how many run at once.
-    let clip = &b.clip[..];
+    let clip = &b.clip[..batch.verts.len()];
     // The line stipple counter runs on from primitive to primitive, so stippled batches are set up in one run.
     if prims.len() > 2 * SETUP_CHUNK && plan.line_stipple.is_none() {
         use rayon::prelude::*;
@@ -249,7 +250,7 @@ fn draw_with<const N: usize>(
             .map(|prims| {
                 let mut out = Vec::with_capacity(prims.len() * 2);
                 let mut work = Work::default();
-                set_up(plan, batch, clip, prims, &mut work, &mut Rasterizer(&mut out));
+                set_up(plan, batch, clip, prims, &mut work, &mut Rasterizer::new(plan, &mut out));
                 out
             })
             .collect();
@@ -259,7 +260,7 @@ fn draw_with<const N: usize>(
     } else {
         // Set up straight into the bins' list.
         let start = bins.len();
-        set_up(plan, batch, clip, prims, &mut b.work, &mut Rasterizer(bins.setups()));
+        set_up(plan, batch, clip, prims, &mut b.work, &mut Rasterizer::new(plan, bins.setups()));
         bins.commit(start, &plan.frag);
     }
 }
@@ -363,8 +364,12 @@ fn vertices<const N: usize>(plan: &Plan, batch: &Batch, out: &mut Vec<ClipVertex
     use rayon::prelude::*;
     const CHUNK: usize = 2048;
     let verts = batch.verts;
-    // Every record is written below: the list only changes length (no clearing of the records it keeps).
-    out.resize(verts.len(), ClipVertex::default());
+    // Every record is written below, so the list only grows, with default records once (its records past the
+    // batch's are stale: `prepare`'s callers read `clip[..verts.len()]`).
+    if out.len() < verts.len() {
+        out.resize(verts.len(), ClipVertex::default());
+    }
+    let out = &mut out[..verts.len()];
     let chunk = |(c, o): (usize, &mut [ClipVertex<N>])| {
         crate::simd::with_best_cpu(VertexChunk { plan, batch, start: c * CHUNK, out: o });
     };
@@ -703,6 +708,118 @@ mod tests {
         state.polygon.cull_face = true;
         state.polygon.cull_face_mode = crate::state::Face::Front;
         assert!(record(&state, &tri).0.is_empty());
+    }
+
+    /// What reached a sink, with every live slot of every vertex: kind, (window position, live slots) per vertex.
+    type Full = Vec<(&'static str, Vec<(glam::Vec3, Vec<Vec4>)>)>;
+
+    /// A sink that records primitives with their live slots, whatever the record width.
+    struct RecordSlots {
+        live: usize,
+        got: Full,
+    }
+
+    impl RecordSlots {
+        fn push<const N: usize>(&mut self, kind: &'static str, v: &[&WindowVertex<N>]) {
+            let vs = v.iter().map(|w| (w.window, w.attrs[..self.live].to_vec())).collect();
+            self.got.push((kind, vs));
+        }
+    }
+
+    impl PrimitiveSink for RecordSlots {
+        fn point<const N: usize>(&mut self, _: &Plan, v: &WindowVertex<N>) {
+            self.push("point", &[v]);
+        }
+        fn line<const N: usize>(&mut self, _: &Plan, a: &WindowVertex<N>, b: &WindowVertex<N>, _: Option<FlatColors>) {
+            self.push("line", &[a, b]);
+        }
+        fn triangle<const N: usize>(&mut self, _: &Plan, t: &Triangle<N>) {
+            self.push("triangle", &t.v);
+        }
+    }
+
+    /// The primitives of `batch` drawn with records of `N` slots.
+    fn with_width<const N: usize>(plan: &Plan, batch: &Batch) -> Full {
+        let mut sink = RecordSlots { live: plan.slots.live, got: Vec::new() };
+        Buffers::<N>::default().draw_into(plan, batch, &mut Vec::new(), &mut sink);
+        sink.got
+    }
+
+    /// Every record width that holds a batch's slots gives the same primitives with the same slots (the width is
+    /// only room), through clipping, two-sided lighting, fog, Phong, attenuated points and the polygon modes; the
+    /// plan picks the narrowest.
+    #[test]
+    fn record_widths_carry_the_same_slots() {
+        let v = |x: f32, y: f32, z: f32, k: f32| Vertex {
+            object: Vec4::new(x, y, z, 1.0),
+            color: Vec4::new(0.25 + k, 0.5, 0.75 - k, 1.0),
+            normal: Vec3::new(k, 0.3, 1.0),
+            edge: true,
+        };
+        // A strip through the near plane (the clipper makes vertices) and a triangle inside.
+        let verts = [
+            v(-0.9, -0.5, 0.0, 0.0),
+            v(0.5, -0.7, -3.0, 0.1),
+            v(0.0, 0.8, 0.2, 0.2),
+            v(-0.3, -0.2, 0.1, 0.3),
+            v(0.4, -0.1, 0.3, 0.2),
+            v(0.1, 0.4, 0.0, 0.1),
+        ];
+        let extras: Vec<VertexExtra> = (0..verts.len())
+            .map(|k| VertexExtra {
+                fog: 0.1 * k as f32,
+                secondary: Vec4::new(0.1, 0.2, 0.3, 1.0),
+                ..Default::default()
+            })
+            .collect();
+        type Setter = fn(&mut State);
+        let states: [(Setter, Width); 6] = [
+            (|_| {}, Width::Four),
+            (|s| s.lighting.enabled = true, Width::Four),
+            (|s| (s.lighting.enabled, s.lighting.model.two_side) = (true, true), Width::Four),
+            (|s| (s.lighting.enabled, s.lighting.model.two_side, s.fog.enabled) = (true, true, true), Width::Eight),
+            (
+                |s| {
+                    (s.lighting.enabled, s.lighting.shade_model) = (true, crate::state::ShadeModel::Phong);
+                    s.point.distance_attenuation = [1.0, 0.5, 0.25];
+                    s.polygon.polygon_mode = [PolygonMode::Point; 2];
+                },
+                Width::Eight,
+            ),
+            (
+                |s| {
+                    (s.fog.enabled, s.fog.color_sum) = (true, true);
+                    s.polygon.polygon_mode = [PolygonMode::Line, PolygonMode::Fill];
+                },
+                Width::Eight,
+            ),
+        ];
+        let fb = Framebuffer::new(16, 16, 16);
+        for (k, (set, width)) in states.into_iter().enumerate() {
+            let mut state = State::new(16, 16);
+            state.lighting.lights[0].enabled = true;
+            set(&mut state);
+            let plan = Plan::build(&state, &fb, &Default::default());
+            assert_eq!(plan.slots.width(), width, "state {k}");
+            for mode in [Primitive::Triangles, Primitive::TriangleStrip, Primitive::Points, Primitive::LineLoop] {
+                let batch = Batch {
+                    mode,
+                    verts: &verts,
+                    verts64: &[],
+                    extras: &extras,
+                    materials: &state.lighting.materials,
+                    events: &[],
+                    elements: &[],
+                    indexed: false,
+                };
+                let wide = with_width::<16>(&plan, &batch);
+                assert!(!wide.is_empty(), "state {k}, {mode:?}");
+                assert_eq!(with_width::<8>(&plan, &batch), wide, "state {k}, {mode:?}");
+                if width == Width::Four {
+                    assert_eq!(with_width::<4>(&plan, &batch), wide, "state {k}, {mode:?}");
+                }
+            }
+        }
     }
 
     /// The layouts the plan gives: the colour alone unlit, more slots with lighting's extras.

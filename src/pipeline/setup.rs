@@ -112,6 +112,12 @@ impl Generics {
     pub fn any(self) -> bool {
         self.fog || self.tex > 0
     }
+
+    /// These generics when there is any, as the setup functions take them (decided once per batch, so that a
+    /// primitive without any pays one test of an `Option`).
+    pub fn live(self) -> Option<Generics> {
+        self.any().then_some(self)
+    }
 }
 
 /// The generic attributes of a primitive's fragments (`Generics`), interpolated as llvmpipe interpolates generic
@@ -159,17 +165,15 @@ impl Varyings {
     }
 }
 
-/// The generic planes of a primitive from a plane-fitting function over (value at v0, at v1…); None when it has
-/// none.
+/// The generic planes `g` of a primitive from a plane-fitting function over (value at v0, at v1…); None when it
+/// has none.
 fn varyings<const V: usize, const N: usize>(
     v: [&WindowVertex<N>; V],
     perspective: bool,
-    g: Generics,
+    g: Option<Generics>,
     plane: impl Fn([f32; V]) -> Plane,
 ) -> Option<Box<Varyings>> {
-    if !g.any() {
-        return None;
-    }
+    let g = g?;
     let w: [f32; V] = std::array::from_fn(|k| if perspective { v[k].oow } else { 1.0 });
     let fit = |slot: usize, c: usize| plane(std::array::from_fn(|k| v[k].attrs[slot][c] * w[k]));
     let fog = if g.fog { fit(FOG, 0) } else { Plane::default() };
@@ -482,7 +486,7 @@ pub fn triangle<'o, const N: usize>(
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
-    vary: Generics,
+    vary: Option<Generics>,
     precise: bool,
     out: &'o mut Vec<Setup>,
 ) -> Option<&'o mut Setup> {
@@ -517,7 +521,7 @@ pub fn coverage_triangle<const N: usize>(
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
-    vary: Generics,
+    vary: Option<Generics>,
     precise: bool,
     out: &mut Vec<Setup>,
 ) {
@@ -593,7 +597,7 @@ pub fn line<const N: usize>(
     perspective: bool,
     flat: Option<FlatColors>,
     separate: bool,
-    vary: Generics,
+    vary: Option<Generics>,
     precise: bool,
 ) -> Option<Setup> {
     let (x1, y1, x2, y2) = (a.window.x, a.window.y, b.window.x, b.window.y);
@@ -755,7 +759,7 @@ pub fn point<const N: usize>(
     size: f32,
     bounds: [i32; 4],
     separate: bool,
-    vary: Generics,
+    vary: Option<Generics>,
     precise: bool,
     perspective: bool,
 ) -> Option<Setup> {
@@ -848,8 +852,7 @@ mod tests {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
         let mut out = Vec::new();
-        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, Generics::default(), false, &mut out)
-            .unwrap();
+        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, None, false, &mut out).unwrap();
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
             let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);
@@ -868,22 +871,10 @@ mod tests {
     #[test]
     fn point_sizes_round_like_llvmpipe() {
         let v = wv(5.0, 5.0);
-        assert_eq!(
-            point(&v, 1.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox,
-            [5, 4, 6, 5]
-        );
-        assert_eq!(
-            point(&v, 2.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox,
-            [4, 4, 6, 6]
-        );
+        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [5, 4, 6, 5]);
+        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 4, 6, 6]);
         // 2.5 rounds down to 2, 3 is odd-sized around the centre pixel.
-        assert_eq!(
-            point(&v, 2.5, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox,
-            [4, 4, 6, 6]
-        );
-        assert_eq!(
-            point(&v, 3.0, [0, 0, 16, 16], false, Generics::default(), false, false).unwrap().bbox,
-            [4, 3, 7, 6]
-        );
+        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 3, 7, 6]);
     }
 }

@@ -5,7 +5,7 @@
 //! dynamic dispatch on the rasterizer's path).
 
 use super::lighting::Products;
-use super::setup::{self, FlatColors, Setup, Snapped};
+use super::setup::{self, FlatColors, Generics, Setup, Snapped};
 use super::smooth;
 use super::viewport::WindowVertex;
 use crate::plan::Plan;
@@ -40,7 +40,18 @@ pub trait PrimitiveSink {
 }
 
 /// The rasterizer's sink: each primitive is set up (`setup`) onto the end of a list for the bins.
-pub struct Rasterizer<'a>(pub &'a mut Vec<Setup>);
+pub struct Rasterizer<'a> {
+    out: &'a mut Vec<Setup>,
+    /// The plan's generic attributes (`Plan::generics`), when there are any.
+    vary: Option<Generics>,
+}
+
+impl<'a> Rasterizer<'a> {
+    /// The sink that sets up the primitives of batches drawn under `plan` onto `out`.
+    pub fn new(plan: &Plan, out: &'a mut Vec<Setup>) -> Rasterizer<'a> {
+        Rasterizer { out, vary: plan.generics().live() }
+    }
+}
 
 impl PrimitiveSink for Rasterizer<'_> {
     #[inline]
@@ -49,12 +60,12 @@ impl PrimitiveSink for Rasterizer<'_> {
         let per_vertex = plan.point_attenuation.is_some();
         let size = if per_vertex { v.attrs[POINT_SIZE].x } else { plan.point_size };
         if plan.point_smooth {
-            return smooth::point(plan, v, smooth::point_radius(size, per_vertex), self.0);
+            return smooth::point(plan, v, smooth::point_radius(size, per_vertex), self.out);
         }
         let perspective = plan.perspective && !plan.flat;
         let precise = plan.precise.is_some();
-        if let Some(s) = setup::point(v, size, plan.bounds, plan.secondary, plan.generics(), precise, perspective) {
-            self.0.push(s);
+        if let Some(s) = setup::point(v, size, plan.bounds, plan.secondary, self.vary, precise, perspective) {
+            self.out.push(s);
         }
     }
 
@@ -67,21 +78,22 @@ impl PrimitiveSink for Rasterizer<'_> {
         flat: Option<FlatColors>,
     ) {
         if plan.line_smooth {
-            return smooth::line(plan, a, b, flat, self.0);
+            return smooth::line(plan, a, b, flat, self.out);
         }
         let precise = plan.precise.is_some();
-        let (separate, fog) = (plan.secondary, plan.generics());
-        if let Some(s) = setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, separate, fog, precise)
+        let (separate, vary) = (plan.secondary, self.vary);
+        if let Some(s) =
+            setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, separate, vary, precise)
         {
-            self.0.push(s);
+            self.out.push(s);
         }
     }
 
     #[inline]
     fn triangle<const N: usize>(&mut self, plan: &Plan, t: &Triangle<N>) {
-        let (precise, separate, fog) = (plan.precise.is_some(), plan.secondary, plan.generics());
+        let (precise, separate, vary) = (plan.precise.is_some(), plan.secondary, self.vary);
         let (bounds, perspective) = (plan.bounds, plan.perspective);
-        let Some(s) = setup::triangle(t.snapped, t.v, bounds, perspective, t.flat, separate, fog, precise, self.0)
+        let Some(s) = setup::triangle(t.snapped, t.v, bounds, perspective, t.flat, separate, vary, precise, self.out)
         else {
             return;
         };
