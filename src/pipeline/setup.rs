@@ -476,20 +476,45 @@ impl TriPlanes {
     }
 }
 
+/// What the primitives of a batch are set up with, gathered from its plan once (`Params::of`) rather than
+/// passed one by one to every triangle's setup (lines and points take its fields).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// The pixels that may be drawn (`Plan::bounds`).
+    pub bounds: [i32; 4],
+    /// Colours and generics interpolated perspective-correctly (`Plan::perspective`).
+    pub perspective: bool,
+    /// The secondary colour's planes (`Plan::secondary`).
+    pub separate: bool,
+    /// The generic attributes, when there are any (`Plan::generics`).
+    pub vary: Option<Generics>,
+    /// Window z in f64 too (`Plan::precise`).
+    pub precise: bool,
+}
+
+impl Params {
+    /// The parameters of `plan`.
+    pub fn of(plan: &crate::plan::Plan) -> Params {
+        Params {
+            bounds: plan.bounds,
+            perspective: plan.perspective,
+            separate: plan.secondary,
+            vary: plan.generics().live(),
+            precise: plan.precise.is_some(),
+        }
+    }
+}
+
 /// Sets up a filled triangle from its snapped positions onto the end of `out` (built there, not moved) and
 /// returns it; None when it covers no candidate pixel. `flat` gives the constant colour of flat shading.
-#[allow(clippy::too_many_arguments)]
 pub fn triangle<'o, const N: usize>(
     s: &Snapped,
     v: [&WindowVertex<N>; 3],
-    bounds: [i32; 4],
-    perspective: bool,
     flat: Option<FlatColors>,
-    separate: bool,
-    vary: Option<Generics>,
-    precise: bool,
+    params: &Params,
     out: &'o mut Vec<Setup>,
 ) -> Option<&'o mut Setup> {
+    let Params { bounds, perspective, separate, vary, precise } = *params;
     let (mut p, mut v) = (s.p, v);
     if s.area < 0 {
         p.swap(0, 1);
@@ -512,24 +537,19 @@ pub fn triangle<'o, const N: usize>(
 /// llvmpipe draws the triangles gallium's draw module makes of them: like any filled triangle, but with the
 /// rasterizer state the draw module binds for them (no culling, offset or polygon stipple), and with the coverage
 /// varying `tex` at the vertices.
-#[allow(clippy::too_many_arguments)]
 pub fn coverage_triangle<const N: usize>(
     v: [&WindowVertex<N>; 3],
     tex: [Vec4; 3],
     kind: CoverageKind,
-    bounds: [i32; 4],
-    perspective: bool,
     flat: Option<FlatColors>,
-    separate: bool,
-    vary: Option<Generics>,
-    precise: bool,
+    params: &Params,
     out: &mut Vec<Setup>,
 ) {
     let Some(s) = snap_triangle(v) else { return };
     if s.area == 0 {
         return;
     }
-    let Some(t) = triangle(&s, v, bounds, perspective, flat, separate, vary, precise, out) else { return };
+    let Some(t) = triangle(&s, v, flat, params, out) else { return };
     t.filled = false;
     // The planes in the vertex order `triangle` fitted them (v0 and v1 swapped for a clockwise triangle).
     let (v, tex) = if s.area < 0 { ([v[1], v[0], v[2]], [tex[1], tex[0], tex[2]]) } else { (v, tex) };
@@ -852,7 +872,8 @@ mod tests {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
         let mut out = Vec::new();
-        let t = triangle(&s, [&a, &b, &c], [0, 0, 16, 16], true, None, false, None, false, &mut out).unwrap();
+        let params = Params { bounds: [0, 0, 16, 16], perspective: true, separate: false, vary: None, precise: false };
+        let t = triangle(&s, [&a, &b, &c], None, &params, &mut out).unwrap();
         for v in [a, b, c] {
             // Pixel index i samples at window x = i + 0.5.
             let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);

@@ -5,7 +5,7 @@
 //! dynamic dispatch on the rasterizer's path).
 
 use super::lighting::Products;
-use super::setup::{self, FlatColors, Generics, Setup, Snapped};
+use super::setup::{self, FlatColors, Params, Setup, Snapped};
 use super::smooth;
 use super::viewport::WindowVertex;
 use crate::plan::Plan;
@@ -42,14 +42,14 @@ pub trait PrimitiveSink {
 /// The rasterizer's sink: each primitive is set up (`setup`) onto the end of a list for the bins.
 pub struct Rasterizer<'a> {
     out: &'a mut Vec<Setup>,
-    /// The plan's generic attributes (`Plan::generics`), when there are any.
-    vary: Option<Generics>,
+    /// The plan's setup parameters, taken once.
+    params: Params,
 }
 
 impl<'a> Rasterizer<'a> {
     /// The sink that sets up the primitives of batches drawn under `plan` onto `out`.
     pub fn new(plan: &Plan, out: &'a mut Vec<Setup>) -> Rasterizer<'a> {
-        Rasterizer { out, vary: plan.generics().live() }
+        Rasterizer { out, params: Params::of(plan) }
     }
 }
 
@@ -63,8 +63,8 @@ impl PrimitiveSink for Rasterizer<'_> {
             return smooth::point(plan, v, smooth::point_radius(size, per_vertex), self.out);
         }
         let perspective = plan.perspective && !plan.flat;
-        let precise = plan.precise.is_some();
-        if let Some(s) = setup::point(v, size, plan.bounds, plan.secondary, self.vary, precise, perspective) {
+        let Params { bounds, separate, vary, precise, .. } = self.params;
+        if let Some(s) = setup::point(v, size, bounds, separate, vary, precise, perspective) {
             self.out.push(s);
         }
     }
@@ -80,21 +80,15 @@ impl PrimitiveSink for Rasterizer<'_> {
         if plan.line_smooth {
             return smooth::line(plan, a, b, flat, self.out);
         }
-        let precise = plan.precise.is_some();
-        let (separate, vary) = (plan.secondary, self.vary);
-        if let Some(s) =
-            setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, separate, vary, precise)
-        {
+        let Params { bounds, perspective, separate, vary, precise } = self.params;
+        if let Some(s) = setup::line(a, b, plan.line_width, bounds, perspective, flat, separate, vary, precise) {
             self.out.push(s);
         }
     }
 
     #[inline]
     fn triangle<const N: usize>(&mut self, plan: &Plan, t: &Triangle<N>) {
-        let (precise, separate, vary) = (plan.precise.is_some(), plan.secondary, self.vary);
-        let (bounds, perspective) = (plan.bounds, plan.perspective);
-        let Some(s) = setup::triangle(t.snapped, t.v, bounds, perspective, t.flat, separate, vary, precise, self.out)
-        else {
+        let Some(s) = setup::triangle(t.snapped, t.v, t.flat, &self.params, self.out) else {
             return;
         };
         // llvmpipe's setup offsets filled triangles itself unless the draw module did (`OffsetPlan::per_vertex`).

@@ -100,10 +100,9 @@ fn triangle<const N: usize>(
     flat: Option<FlatColors>,
     out: &mut Vec<Setup>,
 ) {
-    let (precise, separate, vary) = (plan.precise.is_some(), plan.secondary, plan.generics().live());
     let v = q.map(|c| &c.0);
     let tex = q.map(|c| c.1);
-    setup::coverage_triangle(v, tex, kind, plan.bounds, plan.perspective, flat, separate, vary, precise, out);
+    setup::coverage_triangle(v, tex, kind, flat, &setup::Params::of(plan), out);
 }
 
 #[cfg(test)]

@@ -94,7 +94,7 @@ impl Slots {
     pub fn width(self) -> Width {
         match self.live.max(WRITTEN) {
             ..=4 => Width::Four,
-            ..=8 => Width::Eight,
+            5..=8 => Width::Eight,
             _ => Width::Sixteen,
         }
     }
