@@ -49,6 +49,8 @@ pub fn run_range<const N: usize>(
     start: usize,
     out: &mut [ClipVertex<N>],
 ) {
+    // Tested once per range rather than per vertex.
+    let reads_extras = plan.color_sum || plan.fog.is_some() || plan.texture.is_some();
     for (k, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
         let color = clamp_color(v.color);
         // The position as given under `Precision::Double`.
@@ -70,7 +72,7 @@ pub fn run_range<const N: usize>(
             let size = object64.map_or_else(|| a.size(v.object), |o| a.size64(o));
             attrs[POINT_SIZE] = Vec4::new(size, 0.0, 0.0, 0.0);
         }
-        if plan.color_sum || plan.fog.is_some() || plan.texture.is_some() {
+        if reads_extras {
             let x = extras.get(start + k).copied().unwrap_or_default();
             if let Some(t) = &plan.texture {
                 texture_coordinates(plan, t, v, &x, &mut attrs);

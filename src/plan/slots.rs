@@ -53,10 +53,10 @@ pub const WRITTEN: usize = BACK_SPEC + 1;
 /// slots is chosen once per batch (`Slots::width`), and every stage after it is compiled for that N.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Width {
-    /// 4 slots: the colours and back colours; no fog, Phong, attenuated points or texturing beyond a unit drawn
-    /// unlit.
+    /// 4 slots: the colours and back colours (`WRITTEN`): lit or unlit without fog, Phong or attenuated points,
+    /// untextured, or unlit with up to three units (two under GL_COLOR_SUM).
     Four,
-    /// 8 slots: any layout without texturing, or with the units that fit after it.
+    /// 8 slots: any layout without texturing, or with the units that fit after it (lit: up to four).
     Eight,
     /// `SLOTS` slots: everything, up to all eight units after fog, Phong and attenuated points.
     Sixteen,
