@@ -5,7 +5,7 @@
 //! dynamic dispatch on the rasterizer's path).
 
 use super::lighting::Products;
-use super::setup::{self, FlatColors, Setup, Snapped};
+use super::setup::{self, FlatColors, Params, Setup, Snapped};
 use super::smooth;
 use super::viewport::WindowVertex;
 use crate::plan::Plan;
@@ -13,9 +13,9 @@ use crate::plan::slots::POINT_SIZE;
 
 /// A filled triangle as it reaches the sink: window vertices with the slots of the face drawn in front
 /// (`WindowVertex::back` applied for a back face of two-sided lighting).
-pub struct Triangle<'a> {
+pub struct Triangle<'a, const N: usize> {
     /// The vertices, in the order of the primitive.
-    pub v: [&'a WindowVertex; 3],
+    pub v: [&'a WindowVertex<N>; 3],
     /// Their snapped fixed-point positions (non-zero area), as culling computed them.
     pub snapped: &'a Snapped,
     /// The provoking vertex's colours under flat shading (`Plan::flat`) for the face drawn.
@@ -26,56 +26,69 @@ pub struct Triangle<'a> {
     pub phong: Option<&'a Products>,
 }
 
-/// The receiver of window-space primitives (see the module's documentation).
+/// The receiver of window-space primitives (see the module's documentation), whose vertices have room for `N`
+/// slots (`plan::slots::Width`, chosen per batch).
 pub trait PrimitiveSink {
     /// A point: a point primitive inside the view volume, or a vertex of a polygon drawn in GL_POINT mode (with
     /// its flat colours already in its slots).
-    fn point(&mut self, plan: &Plan, v: &WindowVertex);
+    fn point<const N: usize>(&mut self, plan: &Plan, v: &WindowVertex<N>);
     /// A segment from `a` to `b`: a clipped line primitive (front colours, §2.14.1) or a boundary edge of a
     /// polygon drawn in GL_LINE mode; `flat` the provoking vertex's colours under flat shading.
-    fn line(&mut self, plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>);
+    fn line<const N: usize>(&mut self, plan: &Plan, a: &WindowVertex<N>, b: &WindowVertex<N>, flat: Option<FlatColors>);
     /// A filled triangle (of a polygon drawn in GL_FILL mode, after clipping and culling).
-    fn triangle(&mut self, plan: &Plan, t: &Triangle);
+    fn triangle<const N: usize>(&mut self, plan: &Plan, t: &Triangle<N>);
 }
 
 /// The rasterizer's sink: each primitive is set up (`setup`) onto the end of a list for the bins.
-pub struct Rasterizer<'a>(pub &'a mut Vec<Setup>);
+pub struct Rasterizer<'a> {
+    out: &'a mut Vec<Setup>,
+    /// The plan's setup parameters, taken once.
+    params: Params,
+}
+
+impl<'a> Rasterizer<'a> {
+    /// The sink that sets up the primitives of batches drawn under `plan` onto `out`.
+    pub fn new(plan: &Plan, out: &'a mut Vec<Setup>) -> Rasterizer<'a> {
+        Rasterizer { out, params: Params::of(plan) }
+    }
+}
 
 impl PrimitiveSink for Rasterizer<'_> {
     #[inline]
-    fn point(&mut self, plan: &Plan, v: &WindowVertex) {
+    fn point<const N: usize>(&mut self, plan: &Plan, v: &WindowVertex<N>) {
         // The derived size of distance attenuation, per vertex, or glPointSize clamped.
         let per_vertex = plan.point_attenuation.is_some();
         let size = if per_vertex { v.attrs[POINT_SIZE].x } else { plan.point_size };
         if plan.point_smooth {
-            return smooth::point(plan, v, smooth::point_radius(size, per_vertex), self.0);
+            return smooth::point(plan, v, smooth::point_radius(size, per_vertex), self.out);
         }
         let perspective = plan.perspective && !plan.flat;
-        let precise = plan.precise.is_some();
-        if let Some(s) = setup::point(v, size, plan.bounds, plan.secondary, plan.generics(), precise, perspective) {
-            self.0.push(s);
+        let Params { bounds, separate, vary, precise, .. } = self.params;
+        if let Some(s) = setup::point(v, size, bounds, separate, vary, precise, perspective) {
+            self.out.push(s);
         }
     }
 
     #[inline]
-    fn line(&mut self, plan: &Plan, a: &WindowVertex, b: &WindowVertex, flat: Option<FlatColors>) {
+    fn line<const N: usize>(
+        &mut self,
+        plan: &Plan,
+        a: &WindowVertex<N>,
+        b: &WindowVertex<N>,
+        flat: Option<FlatColors>,
+    ) {
         if plan.line_smooth {
-            return smooth::line(plan, a, b, flat, self.0);
+            return smooth::line(plan, a, b, flat, self.out);
         }
-        let precise = plan.precise.is_some();
-        let (separate, fog) = (plan.secondary, plan.generics());
-        if let Some(s) = setup::line(a, b, plan.line_width, plan.bounds, plan.perspective, flat, separate, fog, precise)
-        {
-            self.0.push(s);
+        let Params { bounds, perspective, separate, vary, precise } = self.params;
+        if let Some(s) = setup::line(a, b, plan.line_width, bounds, perspective, flat, separate, vary, precise) {
+            self.out.push(s);
         }
     }
 
     #[inline]
-    fn triangle(&mut self, plan: &Plan, t: &Triangle) {
-        let (precise, separate, fog) = (plan.precise.is_some(), plan.secondary, plan.generics());
-        let (bounds, perspective) = (plan.bounds, plan.perspective);
-        let Some(s) = setup::triangle(t.snapped, t.v, bounds, perspective, t.flat, separate, fog, precise, self.0)
-        else {
+    fn triangle<const N: usize>(&mut self, plan: &Plan, t: &Triangle<N>) {
+        let Some(s) = setup::triangle(t.snapped, t.v, t.flat, &self.params, self.out) else {
             return;
         };
         // llvmpipe's setup offsets filled triangles itself unless the draw module did (`OffsetPlan::per_vertex`).
