@@ -366,6 +366,8 @@ fn main() {
         [160, 160, 40, 255],
         [40, 40, 40, 255],
         [230, 120, 190, 255],
+        [120, 60, 20, 255],
+        [0, 90, 160, 255],
     ];
     for &(si, k, ms, psnr) in &points {
         if !ms.is_finite() || ms <= 0.0 {
@@ -375,7 +377,7 @@ fn main() {
         let p = if psnr.is_nan() { 20.0 } else { psnr.clamp(20.0, 100.0) };
         let y = (h - 30) as f64 - (p - 20.0) / 80.0 * (h - 50) as f64;
         // Marker size tells the setting apart: bigger for softgl's settings.
-        mark(&mut plot, x as i64, y as i64, 2 + k as i64, scene_colors[si]);
+        mark(&mut plot, x as i64, y as i64, 2 + k as i64, scene_colors[si % scene_colors.len()]);
     }
     for scene in ["spheres", "spotfloor"] {
         if let Some(t) = exact(scene) {
@@ -385,7 +387,7 @@ fn main() {
     // Legend: one colour per scene.
     for (si, name) in SCENES.iter().enumerate() {
         let y = 20 + si as i64 * 14;
-        mark(&mut plot, (w - 120) as i64, y + 4, 3, scene_colors[si]);
+        mark(&mut plot, (w - 120) as i64, y + 4, 3, scene_colors[si % scene_colors.len()]);
         text(&mut plot, (w - 110) as i64, y, name, 2, black);
     }
     let plot_path = work.join("tradeoff.png");
