@@ -138,14 +138,19 @@ impl LightPlan {
         };
         // Row vector n · M_u⁻¹ is the column vector (M_u⁻¹)ᵀ · n.
         self.normal_matrix = inverse.transpose();
-        self.rescale = if state.transform.rescale_normal {
-            // The third row of M_u⁻¹: (m31, m32, m33).
-            let row = inverse.row(2);
-            1.0 / row.dot(row).sqrt()
-        } else {
-            1.0
-        };
+        self.rescale = rescale_factor(state.transform.rescale_normal, &inverse);
         self.modelview = mv;
         self.modelview64 = mv64;
+    }
+}
+
+/// GL_RESCALE_NORMAL's factor (GL 1.5 §2.11.3) from the inverse `inverse` of the modelview's upper 3×3:
+/// 1 / |its third row (m31, m32, m33)| when `on`, else 1.
+pub fn rescale_factor(on: bool, inverse: &Mat3) -> f32 {
+    if on {
+        let row = inverse.row(2);
+        1.0 / row.dot(row).sqrt()
+    } else {
+        1.0
     }
 }

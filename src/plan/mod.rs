@@ -584,12 +584,7 @@ impl Plan {
             self.eye = eye_needed.then(|| {
                 let mv = *state.matrices.modelview.top();
                 let inverse = state.matrices.modelview.current_inverse();
-                let rescale = if state.transform.rescale_normal {
-                    let r = glam::Mat3::from_mat4(inverse).row(2);
-                    1.0 / r.dot(r).sqrt()
-                } else {
-                    1.0
-                };
+                let rescale = lighting::rescale_factor(state.transform.rescale_normal, &glam::Mat3::from_mat4(inverse));
                 EyeTransform { modelview: mv, inverse, normalize: state.transform.normalize, rescale }
             });
         }
