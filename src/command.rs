@@ -106,6 +106,8 @@ pub enum Command {
     PrioritizeTextures(Box<[(u32, f32)]>),
     TexEnv(u32, u32, [f32; 4]),
     TexGen(u32, u32, [f32; 4]),
+    BeginQuery(u32, u32),
+    EndQuery(u32),
     Map1(Box<(eval::MapKind, eval::Map1)>),
     Map2(Box<(eval::MapKind, eval::Map2)>),
     MapGrid1(i32, f32, f32),
@@ -202,6 +204,8 @@ impl Command {
             Command::PrioritizeTextures(..) => false,
             Command::TexEnv(..) => false,
             Command::TexGen(..) => false,
+            Command::BeginQuery(..) => false,
+            Command::EndQuery(..) => false,
             Command::Map1(..) => false,
             Command::Map2(..) => false,
             Command::MapGrid1(..) => false,
@@ -299,6 +303,8 @@ impl Command {
             Command::PrioritizeTextures(a0) => ctx.prioritize_textures(a0),
             Command::TexEnv(a0, a1, a2) => ctx.tex_env(*a0, *a1, *a2),
             Command::TexGen(a0, a1, a2) => ctx.tex_gen(*a0, *a1, *a2),
+            Command::BeginQuery(a0, a1) => ctx.begin_query(*a0, *a1),
+            Command::EndQuery(a0) => ctx.end_query(*a0),
             Command::Map1(a0) => ctx.map1(a0.0, a0.1.clone()),
             Command::Map2(a0) => ctx.map2(a0.0, a0.1.clone()),
             Command::MapGrid1(a0, a1, a2) => ctx.map_grid1(*a0, *a1, *a2),
@@ -419,4 +425,8 @@ pub mod dirty {
     pub const TEX_ENV: Dirty = Dirty::TEXTURE;
     /// TexGen.
     pub const TEX_GEN: Dirty = Dirty::TEXTURE;
+    /// BeginQuery.
+    pub const BEGIN_QUERY: Dirty = Dirty::FRAGMENT;
+    /// EndQuery.
+    pub const END_QUERY: Dirty = Dirty::FRAGMENT;
 }

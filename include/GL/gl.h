@@ -4910,6 +4910,71 @@ void glPushClientAttrib(GLbitfield mask);
 GLAPI void glPopClientAttrib(void);
 
 /**
+ * glGenQueries: `n` unused query names into `ids`, each after the largest name used (GL_INVALID_VALUE for
+ * n < 0; a null `ids` does nothing).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGenQueries.xml>.
+ */
+GLAPI
+void glGenQueries(GLsizei n,
+                  GLuint *ids);
+
+/**
+ * glDeleteQueries: deletes the `n` query objects named in `ids` (0 and unused names are ignored; the active
+ * query ends); GL_INVALID_VALUE for n < 0.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDeleteQueries.xml>.
+ */
+GLAPI
+void glDeleteQueries(GLsizei n,
+                     const GLuint *ids);
+
+/**
+ * glIsQuery: whether `id` names a query object that has been begun.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIsQuery.xml>.
+ */
+GLAPI GLboolean glIsQuery(GLuint id);
+
+/**
+ * glBeginQuery: counts the samples that pass the depth and stencil tests into query `id` (GL_SAMPLES_PASSED;
+ * GL_ANY_SAMPLES_PASSED and _CONSERVATIVE: whether any passes).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBeginQuery.xml>.
+ */
+GLAPI
+void glBeginQuery(GLenum target,
+                  GLuint id);
+
+/**
+ * glEndQuery: ends the active query of `target`.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBeginQuery.xml>.
+ */
+GLAPI void glEndQuery(GLenum target);
+
+/**
+ * glGetQueryiv: GL_CURRENT_QUERY or GL_QUERY_COUNTER_BITS of `target` into `params` (room for 1 value; null:
+ * nothing is written).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetQueryiv.xml>.
+ */
+GLAPI
+void glGetQueryiv(GLenum target,
+                  GLenum pname,
+                  GLint *params);
+
+/**
+ * glGetQueryObjectiv: GL_QUERY_RESULT (rasterizing what was drawn under the query first; clamped to INT_MAX)
+ * or GL_QUERY_RESULT_AVAILABLE of query `id` into `params` (room for 1 value; null: nothing is written).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetQueryObject.xml>.
+ */
+GLAPI
+void glGetQueryObjectiv(GLuint id,
+                        GLenum pname,
+                        GLint *params);
+
+/**
+ * glGetQueryObjectuiv: as glGetQueryObjectiv, clamped to UINT_MAX.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetQueryObject.xml>.
+ */
+GLAPI void glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
+
+/**
  * glMap1f: the one-dimensional map `target` (GL_MAP1_VERTEX_3, _VERTEX_4, _INDEX, _COLOR_4, _NORMAL,
  * _TEXTURE_COORD_1 … _4) of `order` (1 … GL_MAX_EVAL_ORDER = 30) control points over [u1, u2], point i at
  * `points + i·stride`; `points` holds (order − 1)·stride + k values, k the target's components. The points are

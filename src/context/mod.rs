@@ -12,6 +12,7 @@ mod eval;
 mod framebuffer;
 mod lighting;
 pub mod lists;
+pub mod query_objects;
 mod raster;
 mod texenv;
 pub mod texture;
@@ -92,6 +93,8 @@ pub struct Context<C: ColorStorage = Vec<[u8; 4]>> {
     lists: lists::Lists,
     /// Buffer objects.
     buffers: buffers::Buffers,
+    /// Query objects.
+    queries: query_objects::Queries,
     /// The order in which the primitives of `verts` take them (glDrawElements' indices relative to the batch);
     /// empty: in order.
     elements: Vec<u32>,
@@ -248,6 +251,7 @@ impl<C: ColorStorage> Context<C> {
             spare: Vec::new(),
             lists: lists::Lists::default(),
             buffers: buffers::Buffers::default(),
+            queries: query_objects::Queries::default(),
             elements: Vec::new(),
             _not_sync: std::marker::PhantomData,
         }

@@ -3181,6 +3181,95 @@ pub extern "C" fn glPopClientAttrib() {
     cmd(|c| c.pop_client_attrib())
 }
 
+// ----- occlusion queries (GL 1.5 §4.1.6.1, §6.1.12): context/query_objects.rs --------------------------------------
+
+/// glGenQueries: `n` unused query names into `ids`, each after the largest name used (GL_INVALID_VALUE for
+/// n < 0; a null `ids` does nothing).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGenQueries.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGenQueries(n: GLsizei, ids: *mut GLuint) {
+    cmd(|c| {
+        if ids.is_null() {
+            return if n < 0 { Err(GlError::InvalidValue) } else { Ok(()) };
+        }
+        let names = c.gen_queries(n)?;
+        // SAFETY: the caller provides room for n names.
+        unsafe { write_values(ids, names.into_iter()) }
+    })
+}
+
+/// glDeleteQueries: deletes the `n` query objects named in `ids` (0 and unused names are ignored; the active
+/// query ends); GL_INVALID_VALUE for n < 0.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDeleteQueries.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDeleteQueries(n: GLsizei, ids: *const GLuint) {
+    cmd(|c| {
+        if n < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        // SAFETY: the caller provides n names, or null (then nothing is deleted).
+        let names = unsafe { read_vec(ids, n) }.unwrap_or_default();
+        c.delete_queries(&names)
+    })
+}
+
+/// glIsQuery: whether `id` names a query object that has been begun.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glIsQuery.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsQuery(id: GLuint) -> GLboolean {
+    cmd(|c| Ok(c.is_query(id)? as GLboolean))
+}
+
+/// glBeginQuery: counts the samples that pass the depth and stencil tests into query `id` (GL_SAMPLES_PASSED;
+/// GL_ANY_SAMPLES_PASSED and _CONSERVATIVE: whether any passes).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBeginQuery.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBeginQuery(target: GLenum, id: GLuint) {
+    submit::<false>(|| Ok(Command::BeginQuery(target, id)), |ctx| { let a0: &u32 = &(target); let a1: &u32 = &(id); ctx.begin_query(*a0, *a1) })
+}
+
+/// glEndQuery: ends the active query of `target`.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBeginQuery.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEndQuery(target: GLenum) {
+    submit::<false>(|| Ok(Command::EndQuery(target)), |ctx| { let a0: &u32 = &(target); ctx.end_query(*a0) })
+}
+
+/// glGetQueryiv: GL_CURRENT_QUERY or GL_QUERY_COUNTER_BITS of `target` into `params` (room for 1 value; null:
+/// nothing is written).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetQueryiv.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetQueryiv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    cmd(|c| {
+        let v = c.get_query(target, pname)?;
+        // SAFETY: the caller provides room for one value, or null.
+        unsafe { write_values(params, std::iter::once(v)) }
+    })
+}
+
+/// glGetQueryObjectiv: GL_QUERY_RESULT (rasterizing what was drawn under the query first; clamped to INT_MAX)
+/// or GL_QUERY_RESULT_AVAILABLE of query `id` into `params` (room for 1 value; null: nothing is written).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetQueryObject.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetQueryObjectiv(id: GLuint, pname: GLenum, params: *mut GLint) {
+    cmd(|c| {
+        let v = c.get_query_object(id, pname)?;
+        // SAFETY: the caller provides room for one value, or null.
+        unsafe { write_values(params, std::iter::once(v.min(i32::MAX as u64) as GLint)) }
+    })
+}
+
+/// glGetQueryObjectuiv: as glGetQueryObjectiv, clamped to UINT_MAX.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetQueryObject.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: *mut GLuint) {
+    cmd(|c| {
+        let v = c.get_query_object(id, pname)?;
+        // SAFETY: the caller provides room for one value, or null.
+        unsafe { write_values(params, std::iter::once(v.min(u32::MAX as u64) as GLuint)) }
+    })
+}
+
 // ----- evaluators (GL 1.5 §5.1) ------------------------------------------------------------------------------------
 
 /// glMap1f: the one-dimensional map `target` (GL_MAP1_VERTEX_3, _VERTEX_4, _INDEX, _COLOR_4, _NORMAL,

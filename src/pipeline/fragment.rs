@@ -92,8 +92,8 @@ pub type SpanFn = fn(&FragState, &mut Band, &Setup);
 /// the best instructions the CPU has (`simd::with_best_cpu`, whose detection std caches; same results either way).
 pub fn kernel(key: FragKey) -> SpanFn {
     // Smooth points and lines are rare and costly anyway: their runs take the general kernel, as do the alpha test
-    // and the colour ops other than "over" blending.
-    if key.smooth || key.alpha {
+    // and the colour ops other than "over" blending; so do primitives drawn while an occlusion query counts.
+    if key.smooth || key.alpha || key.count {
         return general;
     }
     match key.texture {
@@ -225,6 +225,7 @@ pub fn general(f: &FragState, fb: &mut Band, s: &Setup) {
         f.stencil.is_some(),
         f.fog.map(|g| g.mode),
         f.texture.is_some(),
+        f.count.is_some(),
     );
     crate::simd::with_best_cpu(Span { depth: stages, f, fb, s })
 }
@@ -253,6 +254,10 @@ trait DepthTest: Copy {
     fn texture(self) -> u8;
     /// Whether an incoming depth passes against the stored one.
     fn passes(self, z: u32, stored: u32) -> bool;
+    /// Whether the fragments that pass the tests are counted (an occlusion query: the state's counter).
+    fn count(self) -> bool {
+        false
+    }
 }
 
 /// The comparison with GLenum `D` compiled in (0: no test), whether the offset (`O`), stipple (`S`) and stencil
@@ -314,9 +319,9 @@ impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool, con
 }
 
 /// The state's comparison (None: no test), offset, stipple, coverage, alpha test, colour op, stencil test and
-/// fog, read at run time.
+/// fog, texturing and counting, read at run time.
 #[derive(Clone, Copy)]
-struct Runtime(Option<CompareFunc>, bool, bool, bool, bool, bool, bool, Option<FogMode>, bool);
+struct Runtime(Option<CompareFunc>, bool, bool, bool, bool, bool, bool, Option<FogMode>, bool, bool);
 
 impl DepthTest for Runtime {
     #[inline(always)]
@@ -358,6 +363,10 @@ impl DepthTest for Runtime {
     #[inline(always)]
     fn passes(self, z: u32, stored: u32) -> bool {
         self.0.is_none_or(|f| f.passes(z, stored))
+    }
+    #[inline(always)]
+    fn count(self) -> bool {
+        self.9
     }
 }
 
@@ -531,6 +540,11 @@ fn group<D: DepthTest>(
         if !live.contains(&true) {
             return;
         }
+    }
+    // ----- the occlusion query's count (GL 1.5 §4.1.6.1): the fragments that passed the alpha, stencil and depth
+    // tests.
+    if let (true, Some(q)) = (d.count(), &plan.count) {
+        q.add(live.iter().filter(|&&l| l).count() as u64);
     }
     if plan.color_write {
         let mut c = match shaded {

@@ -116,6 +116,9 @@ pub struct FragState {
     /// Texturing (GL 1.5 §3.8): the units' samplers and environments; primitives carry their coordinates' planes
     /// (`Setup::vary`). None when no unit textures.
     pub texture: Option<super::texturing::TextureRef>,
+    /// The active occlusion query's counter (GL 1.5 §4.1.6.1), which the fragments that pass the depth and
+    /// stencil tests add to (the general kernel counts them); None when no query is active.
+    pub count: Option<crate::state::SampleCounter>,
 }
 
 /// The alpha test (GL 1.5 §4.1.4) as llvmpipe runs it with an 8-bit colour buffer: the fragment's alpha converted
@@ -189,6 +192,7 @@ impl FragState {
     ///     color_op: None,
     ///     fog: None,
     ///     texture: None,
+    ///     count: None,
     /// };
     /// let key = f.key();
     /// assert_eq!((key.depth, key.offset, key.stipple, key.smooth), (Some(CompareFunc::Less), false, false, false));
@@ -214,6 +218,7 @@ impl FragState {
                 Some(_) => TexKey::Linear,
                 None => TexKey::Other,
             }),
+            count: self.count.is_some(),
         }
     }
 }
@@ -242,6 +247,8 @@ pub struct FragKey {
     pub fog: Option<FogMode>,
     /// How the units texture (None: no unit textures).
     pub texture: Option<TexKey>,
+    /// An occlusion query counts the passing fragments (kernels: the general one).
+    pub count: bool,
 }
 
 /// The texturing part of the kernel key.

@@ -391,6 +391,7 @@ impl Plan {
                 color_op: None,
                 fog: None,
                 texture: None,
+                count: None,
             },
             point_size: 1.0,
             point_attenuation: None,
@@ -626,6 +627,7 @@ impl Plan {
                     FogPlan::new(f.mode, f.density, f.start, f.end, f.color.truncate().to_array())
                 }),
                 texture: self.sampling.clone(),
+                count: state.occlusion.clone(),
             };
         }
     }

@@ -1212,6 +1212,35 @@ pub struct State {
     pub attrib_stack: Vec<attrib::SavedAttrib>,
     /// The client attribute stack (glPushClientAttrib; no group).
     pub client_attrib_stack: Vec<attrib::SavedClientAttrib>,
+    /// The counter of the active occlusion query (glBeginQuery(GL_SAMPLES_PASSED); no group), None when none is
+    /// active: the fragments drawn while it is set add the ones that pass the depth and stencil tests.
+    pub occlusion: Option<SampleCounter>,
+}
+
+/// The samples-passed counter of one glBeginQuery … glEndQuery (GL 1.5 §4.1.6.1): the fragment stage adds to it
+/// the fragments (one sample per pixel) that pass the alpha, stencil and depth tests, from any band's thread.
+/// Equal only to itself (each glBeginQuery makes a new one), so that the bins start a new run of primitives with
+/// it.
+#[derive(Clone, Debug, Default)]
+pub struct SampleCounter(pub std::sync::Arc<std::sync::atomic::AtomicU64>);
+
+impl SampleCounter {
+    /// Adds `n` passed samples.
+    #[inline]
+    pub fn add(&self, n: u64) {
+        self.0.fetch_add(n, std::sync::atomic::Ordering::Relaxed);
+    }
+
+    /// The samples counted so far.
+    pub fn get(&self) -> u64 {
+        self.0.load(std::sync::atomic::Ordering::Relaxed)
+    }
+}
+
+impl PartialEq for SampleCounter {
+    fn eq(&self, other: &Self) -> bool {
+        std::sync::Arc::ptr_eq(&self.0, &other.0)
+    }
 }
 
 impl State {
@@ -1253,6 +1282,7 @@ impl State {
             array_lock: None,
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
+            occlusion: None,
         }
     }
 

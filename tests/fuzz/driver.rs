@@ -1383,6 +1383,14 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glPopAttrib", begin: false, call: glPopAttrib },
     EntryPoint { name: "glPushClientAttrib", begin: false, call: glPushClientAttrib },
     EntryPoint { name: "glPopClientAttrib", begin: false, call: glPopClientAttrib },
+    EntryPoint { name: "glGenQueries", begin: false, call: glGenQueries },
+    EntryPoint { name: "glDeleteQueries", begin: false, call: glDeleteQueries },
+    EntryPoint { name: "glIsQuery", begin: false, call: glIsQuery },
+    EntryPoint { name: "glBeginQuery", begin: false, call: glBeginQuery },
+    EntryPoint { name: "glEndQuery", begin: false, call: glEndQuery },
+    EntryPoint { name: "glGetQueryiv", begin: false, call: glGetQueryiv },
+    EntryPoint { name: "glGetQueryObjectiv", begin: false, call: glGetQueryObjectiv },
+    EntryPoint { name: "glGetQueryObjectuiv", begin: false, call: glGetQueryObjectuiv },
     EntryPoint { name: "glMap1f", begin: false, call: glMap1f },
     EntryPoint { name: "glMap1d", begin: false, call: glMap1d },
     EntryPoint { name: "glMap2f", begin: false, call: glMap2f },
@@ -7008,6 +7016,133 @@ pub fn glPopClientAttrib(fz: &mut Fuzz) {
     loop {
         let args = String::new;
         let r = fz.call("glPopClientAttrib", &args, || unsafe { softgl::ffi::gl::glPopClientAttrib() });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGenQueries(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut ids) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let ids_ptr = ids.ptr() as *mut GLuint;
+        let args = || format!("n={:?}, ids={:?}", n, ids.describe());
+        let r = fz.call("glGenQueries", &args, || unsafe { softgl::ffi::gl::glGenQueries(n, ids_ptr) });
+        fz.check("glGenQueries", "ids", &ids, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDeleteQueries(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut ids) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let ids_ptr = ids.ptr() as *const GLuint;
+        let args = || format!("n={:?}, ids={:?}", n, ids.describe());
+        let r = fz.call("glDeleteQueries", &args, || unsafe { softgl::ffi::gl::glDeleteQueries(n, ids_ptr) });
+        fz.check("glDeleteQueries", "ids", &ids, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIsQuery(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let id: GLuint = fz.gl_uint();
+        let args = || format!("id={:?}", id);
+        let r = fz.call("glIsQuery", &args, || unsafe { softgl::ffi::gl::glIsQuery(id) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBeginQuery(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let id: GLuint = fz.gl_uint();
+        let args = || format!("target={:?}, id={:?}", target, id);
+        let r = fz.call("glBeginQuery", &args, || unsafe { softgl::ffi::gl::glBeginQuery(target, id) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEndQuery(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let args = || format!("target={:?}", target);
+        let r = fz.call("glEndQuery", &args, || unsafe { softgl::ffi::gl::glEndQuery(target) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetQueryiv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetQueryiv", &args, || unsafe { softgl::ffi::gl::glGetQueryiv(target, pname, params_ptr) });
+        fz.check("glGetQueryiv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetQueryObjectiv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let id: GLuint = fz.gl_uint();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("id={:?}, pname={:?}, params={:?}", id, pname, params.describe());
+        let r = fz.call("glGetQueryObjectiv", &args, || unsafe { softgl::ffi::gl::glGetQueryObjectiv(id, pname, params_ptr) });
+        fz.check("glGetQueryObjectiv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetQueryObjectuiv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let id: GLuint = fz.gl_uint();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLuint;
+        let args = || format!("id={:?}, pname={:?}, params={:?}", id, pname, params.describe());
+        let r = fz.call("glGetQueryObjectuiv", &args, || unsafe { softgl::ffi::gl::glGetQueryObjectuiv(id, pname, params_ptr) });
+        fz.check("glGetQueryObjectuiv", "params", &params, &args);
         let _ = r;
         return;
     }
