@@ -108,6 +108,8 @@ pub enum Command {
     TexGen(u32, u32, [f32; 4]),
     BeginQuery(u32, u32),
     EndQuery(u32),
+    CompressedTexImage(Box<crate::context::texture::CompressedTexArgs>),
+    CompressedTexSubImage(Box<crate::context::texture::CompressedTexArgs>),
     Map1(Box<(eval::MapKind, eval::Map1)>),
     Map2(Box<(eval::MapKind, eval::Map2)>),
     MapGrid1(i32, f32, f32),
@@ -206,6 +208,8 @@ impl Command {
             Command::TexGen(..) => false,
             Command::BeginQuery(..) => false,
             Command::EndQuery(..) => false,
+            Command::CompressedTexImage(..) => false,
+            Command::CompressedTexSubImage(..) => false,
             Command::Map1(..) => false,
             Command::Map2(..) => false,
             Command::MapGrid1(..) => false,
@@ -305,6 +309,8 @@ impl Command {
             Command::TexGen(a0, a1, a2) => ctx.tex_gen(*a0, *a1, *a2),
             Command::BeginQuery(a0, a1) => ctx.begin_query(*a0, *a1),
             Command::EndQuery(a0) => ctx.end_query(*a0),
+            Command::CompressedTexImage(a0) => ctx.compressed_tex_image(a0),
+            Command::CompressedTexSubImage(a0) => ctx.compressed_tex_sub_image(a0),
             Command::Map1(a0) => ctx.map1(a0.0, a0.1.clone()),
             Command::Map2(a0) => ctx.map2(a0.0, a0.1.clone()),
             Command::MapGrid1(a0, a1, a2) => ctx.map_grid1(*a0, *a1, *a2),
@@ -429,4 +435,8 @@ pub mod dirty {
     pub const BEGIN_QUERY: Dirty = Dirty::FRAGMENT;
     /// EndQuery.
     pub const END_QUERY: Dirty = Dirty::FRAGMENT;
+    /// CompressedTexImage.
+    pub const COMPRESSED_TEX_IMAGE: Dirty = Dirty::TEXTURE;
+    /// CompressedTexSubImage.
+    pub const COMPRESSED_TEX_SUB_IMAGE: Dirty = Dirty::TEXTURE;
 }

@@ -47,6 +47,7 @@ pub(crate) mod simd;
 pub mod state;
 #[cfg(test)]
 mod test_rng;
+pub mod texcompress;
 pub mod teximage;
 
 /// The C ABI (`gl*`, `glu*`, `OSMesa*`), also callable from Rust (as `unsafe` calls with C's contracts).

@@ -350,6 +350,9 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
             int(&[s.texture.unit().bound[t.index()] as f64])
         }
         GL_MAX_TEXTURE_SIZE | GL_MAX_CUBE_MAP_TEXTURE_SIZE => int(&[crate::teximage::MAX_TEXTURE_SIZE as f64]),
+        GL_NUM_COMPRESSED_TEXTURE_FORMATS => int(&[crate::texcompress::LISTED.len() as f64]),
+        GL_COMPRESSED_TEXTURE_FORMATS => int(&crate::texcompress::LISTED.map(|f| f as f64)),
+        GL_TEXTURE_COMPRESSION_HINT => int(&[e(s.hint.texture_compression.into())]),
         GL_MAX_3D_TEXTURE_SIZE => int(&[crate::teximage::MAX_3D_TEXTURE_SIZE as f64]),
         GL_MAX_LIGHTS => int(&[MAX_LIGHTS as f64]),
         GL_MAX_CLIP_PLANES => int(&[crate::state::MAX_CLIP_PLANES as f64]),

@@ -193,6 +193,7 @@ impl Case {
                     format,
                     texels,
                     depth32: Vec::new(),
+                    compressed: None,
                 }));
             }
         }

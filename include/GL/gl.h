@@ -4975,6 +4975,109 @@ void glGetQueryObjectiv(GLuint id,
 GLAPI void glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
 
 /**
+ * glCompressedTexImage1D: no compressed format softgl has takes 1D images (GL_INVALID_ENUM, as Mesa); `data`
+ * holds `imageSize` bytes.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexImage1D.xml>.
+ */
+GLAPI
+void glCompressedTexImage1D(GLenum target,
+                            GLint level,
+                            GLenum internalformat,
+                            GLsizei width,
+                            GLint border,
+                            GLsizei imageSize,
+                            const void *data);
+
+/**
+ * glCompressedTexImage2D: image `level` of GL_TEXTURE_2D, a cube face or their proxies from `imageSize` bytes of
+ * blocks of `internalformat` (S3TC, RGTC), decoded as llvmpipe samples them and kept for
+ * glGetCompressedTexImage (null `data`: zero blocks).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexImage2D.xml>.
+ */
+GLAPI
+void glCompressedTexImage2D(GLenum target,
+                            GLint level,
+                            GLenum internalformat,
+                            GLsizei width,
+                            GLsizei height,
+                            GLint border,
+                            GLsizei imageSize,
+                            const void *data);
+
+/**
+ * glCompressedTexImage3D: no 3D target softgl has takes a compressed format (GL_INVALID_ENUM, as Mesa's
+ * GL_TEXTURE_3D).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexImage3D.xml>.
+ */
+GLAPI
+void glCompressedTexImage3D(GLenum target,
+                            GLint level,
+                            GLenum internalformat,
+                            GLsizei width,
+                            GLsizei height,
+                            GLsizei depth,
+                            GLint border,
+                            GLsizei imageSize,
+                            const void *data);
+
+/**
+ * glCompressedTexSubImage1D: GL_INVALID_ENUM (no 1D image is compressed).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexSubImage1D.xml>.
+ */
+GLAPI
+void glCompressedTexSubImage1D(GLenum target,
+                               GLint level,
+                               GLint xoffset,
+                               GLsizei width,
+                               GLenum format,
+                               GLsizei imageSize,
+                               const void *data);
+
+/**
+ * glCompressedTexSubImage2D: replaces whole blocks of a compressed image (offsets on block boundaries, sizes of
+ * whole blocks unless they reach the image's edge); `data` holds `imageSize` bytes.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexSubImage2D.xml>.
+ */
+GLAPI
+void glCompressedTexSubImage2D(GLenum target,
+                               GLint level,
+                               GLint xoffset,
+                               GLint yoffset,
+                               GLsizei width,
+                               GLsizei height,
+                               GLenum format,
+                               GLsizei imageSize,
+                               const void *data);
+
+/**
+ * glCompressedTexSubImage3D: GL_INVALID_OPERATION for GL_TEXTURE_3D (no 3D image is compressed), else
+ * GL_INVALID_ENUM.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexSubImage3D.xml>.
+ */
+GLAPI
+void glCompressedTexSubImage3D(GLenum target,
+                               GLint level,
+                               GLint xoffset,
+                               GLint yoffset,
+                               GLint zoffset,
+                               GLsizei width,
+                               GLsizei height,
+                               GLsizei depth,
+                               GLenum format,
+                               GLsizei imageSize,
+                               const void *data);
+
+/**
+ * glGetCompressedTexImage: the blocks of compressed image `level` of `target` (a face for cube maps) as given,
+ * GL_TEXTURE_COMPRESSED_IMAGE_SIZE bytes into `img` (null: nothing is written).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetCompressedTexImage.xml>.
+ */
+GLAPI
+void glGetCompressedTexImage(GLenum target,
+                             GLint level,
+                             void *img);
+
+/**
  * glMap1f: the one-dimensional map `target` (GL_MAP1_VERTEX_3, _VERTEX_4, _INDEX, _COLOR_4, _NORMAL,
  * _TEXTURE_COORD_1 … _4) of `order` (1 … GL_MAX_EVAL_ORDER = 30) control points over [u1, u2], point i at
  * `points + i·stride`; `points` holds (order − 1)·stride + k values, k the target's components. The points are

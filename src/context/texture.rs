@@ -485,7 +485,7 @@ impl<C: ColorStorage> Context<C> {
             let Some(img) = img else {
                 return int(if pname == GL_TEXTURE_INTERNAL_FORMAT { GL_RGBA } else { 0 });
             };
-            let sizes = img.format.sizes();
+            let sizes = img.compressed.as_ref().map_or_else(|| img.format.sizes(), |z| z.format.sizes());
             match pname {
                 GL_TEXTURE_WIDTH => int(img.width),
                 GL_TEXTURE_HEIGHT => int(img.height),
@@ -499,8 +499,11 @@ impl<C: ColorStorage> Context<C> {
                 GL_TEXTURE_LUMINANCE_SIZE => int(sizes[4]),
                 GL_TEXTURE_INTENSITY_SIZE => int(sizes[5]),
                 GL_TEXTURE_DEPTH_SIZE => int(sizes[6]),
-                GL_TEXTURE_COMPRESSED => int(0),
-                GL_TEXTURE_COMPRESSED_IMAGE_SIZE => Err(GlError::InvalidOperation),
+                GL_TEXTURE_COMPRESSED => int(img.compressed.is_some() as u32),
+                GL_TEXTURE_COMPRESSED_IMAGE_SIZE => match &img.compressed {
+                    Some(z) => int(z.format.image_bytes(img.width as usize, img.height as usize, 1) as u32),
+                    None => Err(GlError::InvalidOperation),
+                },
                 _ => Err(GlError::InvalidEnum),
             }
         })
@@ -536,6 +539,8 @@ impl<C: ColorStorage> Context<C> {
 
     fn tex_image_inner(&mut self, a: &TexImageArgs) -> Result<(), GlError> {
         let it = image_target(a.dims, a.target, true).ok_or(GlError::InvalidEnum)?;
+        // A compressed internal format is stored uncompressed (softgl has no compressor; see `texcompress`).
+        let internal = uncompressed_equivalent(a.internal_format as u32).map_or(a.internal_format, |e| e as i32);
         if a.level < 0 || a.level >= max_levels(it.target) {
             return Err(GlError::InvalidValue);
         }
@@ -543,7 +548,7 @@ impl<C: ColorStorage> Context<C> {
             return Err(GlError::InvalidValue);
         }
         teximage::check_format_type(a.format, a.ty)?;
-        let mut fmt = teximage::choose_format_for(a.internal_format, a.format, a.ty).ok_or(GlError::InvalidValue)?;
+        let mut fmt = teximage::choose_format_for(internal, a.format, a.ty).ok_or(GlError::InvalidValue)?;
         if !formats_agree(fmt, a.format) || (fmt.is_depth() && it.target == Target::Tex3D) {
             return Err(GlError::InvalidOperation);
         }
@@ -556,7 +561,7 @@ impl<C: ColorStorage> Context<C> {
             } else {
                 self.bound_object(it.target).images[it.face][a.level as usize - 1].clone()
             };
-            if let Some(p) = prev.filter(|p| p.internal_format == a.internal_format as u32) {
+            if let Some(p) = prev.filter(|p| p.internal_format == internal as u32) {
                 fmt = p.format;
             }
         }
@@ -570,10 +575,11 @@ impl<C: ColorStorage> Context<C> {
                     height: a.size[1] as u32,
                     depth: a.size[2] as u32,
                     border: a.border as u32,
-                    internal_format: a.internal_format as u32,
+                    internal_format: internal as u32,
                     format: fmt,
                     texels: teximage::texels(fmt, &[]),
                     depth32: Vec::new(),
+                    compressed: None,
                 })
             });
             names.proxies[it.target.index()].images[0][a.level as usize] = img;
@@ -621,10 +627,11 @@ impl<C: ColorStorage> Context<C> {
                 height: inner[1] as u32,
                 depth: inner[2] as u32,
                 border: 0,
-                internal_format: a.internal_format as u32,
+                internal_format: internal as u32,
                 format: fmt,
                 texels,
                 depth32,
+                compressed: None,
             })
         });
         let level = a.level as usize;
@@ -654,6 +661,10 @@ impl<C: ColorStorage> Context<C> {
             let img = obj.images[it.face][a.level as usize].clone().ok_or(GlError::InvalidOperation)?;
             teximage::check_format_type(a.format, a.ty)?;
             if !formats_agree(img.format, a.format) {
+                return Err(GlError::InvalidOperation);
+            }
+            // Mesa compresses the rectangle into the image's blocks; softgl has no compressor.
+            if img.compressed.is_some() {
                 return Err(GlError::InvalidOperation);
             }
             let dims = [img.width, img.height, img.depth].map(|v| v as i64);
@@ -694,8 +705,10 @@ impl<C: ColorStorage> Context<C> {
             if a.level < 0 || a.level >= max_levels(it.target) {
                 return Err(GlError::InvalidValue);
             }
-            // GL 1.5 §3.8.2: not 1, 2, 3 or 4 (Mesa: GL_INVALID_ENUM, as for an unknown format).
-            let fmt = teximage::choose_format(a.internal_format as i32)
+            // GL 1.5 §3.8.2: not 1, 2, 3 or 4 (Mesa: GL_INVALID_ENUM, as for an unknown format). A compressed
+            // internal format is stored uncompressed.
+            let internal = uncompressed_equivalent(a.internal_format).unwrap_or(a.internal_format);
+            let fmt = teximage::choose_format(internal as i32)
                 .filter(|_| a.internal_format > 4)
                 .ok_or(GlError::InvalidEnum)?;
             if a.border < 0 || a.border > 1 {
@@ -723,10 +736,11 @@ impl<C: ColorStorage> Context<C> {
                     height: h as u32,
                     depth: 1,
                     border: 0,
-                    internal_format: a.internal_format,
+                    internal_format: internal,
                     format: fmt,
                     texels: teximage::texels(fmt, &raw),
                     depth32: teximage::depth32(fmt, &raw),
+                    compressed: None,
                 })
             });
             let level = a.level as usize;
@@ -762,6 +776,10 @@ impl<C: ColorStorage> Context<C> {
             }
             let dims = [img.width, img.height, img.depth].map(|v| v as i64);
             check_sub_rect(a.dims, a.offset, size, dims)?;
+            // Mesa compresses the rectangle into the image's blocks; softgl has no compressor.
+            if img.compressed.is_some() {
+                return Err(GlError::InvalidOperation);
+            }
             if img.format.is_depth() && c.fb.depth_bits() == 0 {
                 return Err(GlError::InvalidOperation);
             }
@@ -964,6 +982,7 @@ fn generate_if_base(o: &mut TexObject, face: usize, level: usize) {
             format: base.format,
             texels: teximage::texels(base.format, &raw),
             depth32: teximage::depth32(base.format, &raw),
+            compressed: None,
         }));
     }
 }
@@ -1083,4 +1102,271 @@ fn set_param(p: &mut TexParams, pname: u32, v: TexParamValue, vector: bool) -> R
         _ => return Err(GlError::InvalidEnum),
     }
     Ok(())
+}
+
+/// The uncompressed internal format softgl stores for a compressed one given to glTexImage or glCopyTexImage:
+/// the generic formats' base formats (Mesa stores GL_COMPRESSED_ALPHA and _INTENSITY so, and compresses the
+/// others) and S3TC's RGB / RGBA (Mesa compresses them); None for the other formats.
+fn uncompressed_equivalent(internal: u32) -> Option<u32> {
+    use crate::texcompress::*;
+    Some(match internal {
+        GL_COMPRESSED_ALPHA => GL_ALPHA,
+        GL_COMPRESSED_LUMINANCE => GL_LUMINANCE,
+        GL_COMPRESSED_LUMINANCE_ALPHA => GL_LUMINANCE_ALPHA,
+        GL_COMPRESSED_INTENSITY => GL_INTENSITY,
+        GL_COMPRESSED_RGB | GL_COMPRESSED_RGB_S3TC_DXT1_EXT => GL_RGB,
+        GL_COMPRESSED_RGBA
+        | GL_COMPRESSED_RGBA_S3TC_DXT1_EXT
+        | GL_COMPRESSED_RGBA_S3TC_DXT3_EXT
+        | GL_COMPRESSED_RGBA_S3TC_DXT5_EXT => GL_RGBA,
+        _ => return None,
+    })
+}
+
+/// glCompressedTexImage{1,2,3}D's and glCompressedTexSubImage{1,2,3}D's arguments, the blocks copied (as a display
+/// list keeps them).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CompressedTexArgs {
+    /// 1, 2 or 3: which entry point.
+    pub dims: u8,
+    /// The target as given.
+    pub target: u32,
+    /// The mipmap level.
+    pub level: i32,
+    /// The internal format (glCompressedTexImage) or the format (glCompressedTexSubImage).
+    pub format: u32,
+    /// The sub-image's offsets (0 for glCompressedTexImage).
+    pub offset: [i32; 3],
+    /// Width, height, depth (1 for the dimensions the entry point lacks).
+    pub size: [i32; 3],
+    /// The border (glCompressedTexImage).
+    pub border: i32,
+    /// imageSize as given.
+    pub image_size: i32,
+    /// The `image_size` bytes, None for a null pointer (or a negative size).
+    pub data: Option<Arc<[u8]>>,
+}
+
+/// The stored format of a compressed format's decoded texels: bytes (RGB, RGBA) or, for the signed formats, 16-bit
+/// channels that the sampler reads as floats.
+fn decoded_format(b: crate::texcompress::Block) -> crate::state::texture::TexFormat {
+    use crate::state::texture::TexFormat;
+    use crate::texcompress::Block;
+    match b {
+        Block::Dxt1Rgba | Block::Dxt3 | Block::Dxt5 => TexFormat::Rgba8,
+        Block::Dxt1Rgb | Block::Rgtc1 | Block::Rgtc2 => TexFormat::Rgb8,
+        Block::SignedRgtc1 | Block::SignedRgtc2 => TexFormat::Rgb16,
+    }
+}
+
+/// The 2D targets a compressed image may have: GL_TEXTURE_2D, the cube faces, their proxies (`with_proxy`). 1D and
+/// 3D textures take no compressed format softgl has (Mesa: GL_INVALID_ENUM; its S3TC and RGTC 3D images are 2D
+/// arrays, which GL 1.5 lacks).
+fn compressed_target(dims: u8, target: u32, with_proxy: bool) -> Option<ImageTarget> {
+    if dims != 2 {
+        return None;
+    }
+    image_target(2, target, with_proxy)
+}
+
+impl<C: ColorStorage> Context<C> {
+    /// Submits a glCompressedTexImage: executed at once for a proxy target (never compiled, as glTexImage's),
+    /// otherwise executed or compiled as any recorded command.
+    pub fn submit_compressed_tex_image(&mut self, args: CompressedTexArgs) {
+        let proxy = image_target(args.dims, args.target, true).is_some_and(|t| t.proxy);
+        if proxy {
+            let _ = self.compressed_tex_image(&args);
+        } else {
+            self.submit_decoded(Ok(crate::command::Command::CompressedTexImage(Box::new(args))), false);
+        }
+    }
+
+    /// glCompressedTexImage{1,2,3}D: image `level` of the bound object's face (or a proxy) from blocks of a
+    /// compressed format (`texcompress::Block`), decoded as llvmpipe samples them; the blocks are kept for
+    /// glGetCompressedTexImage. Null data gives zero blocks. Mesa's checks in Mesa's order: the target and then
+    /// the format (GL_INVALID_ENUM; no 1D or 3D target takes a compressed format), a border (GL_INVALID_OPERATION),
+    /// the level, `image_size` against the blocks the size needs, the size (GL_INVALID_VALUE; a proxy's level
+    /// is cleared instead).
+    ///
+    /// ```
+    /// # use softgl::context::texture::CompressedTexArgs;
+    /// # use softgl::enums::*;
+    /// # use softgl::{Context, ContextConfig, GlError};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// let mut a = CompressedTexArgs {
+    ///     dims: 2, target: GL_TEXTURE_2D, level: 0, format: 0x83F0, offset: [0; 3], size: [8, 4, 1], border: 0,
+    ///     image_size: 16, data: Some(vec![0xFF; 16].into()),
+    /// };
+    /// ctx.compressed_tex_image(&a).unwrap();
+    /// a.image_size = 15;
+    /// assert_eq!(ctx.compressed_tex_image(&a), Err(GlError::InvalidValue));
+    /// ```
+    ///
+    /// # Errors
+    /// As above; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn compressed_tex_image(&mut self, a: &CompressedTexArgs) -> Result<(), GlError> {
+        self.command(dirty::COMPRESSED_TEX_IMAGE, |c| {
+            let it = compressed_target(a.dims, a.target, true).ok_or(GlError::InvalidEnum)?;
+            let block = crate::texcompress::Block::from_gl(a.format).ok_or(GlError::InvalidEnum)?;
+            if a.border != 0 {
+                return Err(GlError::InvalidOperation);
+            }
+            if a.level < 0 || a.level >= max_levels(it.target) {
+                return Err(GlError::InvalidValue);
+            }
+            let [w, h, _] = a.size;
+            let expected = (w >= 0 && h >= 0).then(|| block.image_bytes(w as usize, h as usize, 1));
+            if expected != Some(a.image_size as usize) || a.image_size < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            let size = [w, h, 1];
+            let fmt = decoded_format(block);
+            let ok = legal_dimensions(it.target, 2, a.level, size, 0);
+            let fits = fits_llvmpipe(it.target, fmt, size);
+            let level = a.level as usize;
+            let blocks: Vec<u8> = match &a.data {
+                Some(d) if !it.proxy => d.to_vec(),
+                _ if !it.proxy && ok && fits => {
+                    let mut v = Vec::new();
+                    v.try_reserve_exact(a.image_size as usize).map_err(|_| GlError::OutOfMemory)?;
+                    v.resize(a.image_size as usize, 0);
+                    v
+                }
+                _ => Vec::new(),
+            };
+            let image = |blocks: Vec<u8>| -> Result<Arc<TexImage>, GlError> {
+                let (w, h) = (w as usize, h as usize);
+                let texels = if it.proxy {
+                    teximage::texels(fmt, &[])
+                } else {
+                    block.decode(&blocks, w, h).ok_or(GlError::OutOfMemory)?
+                };
+                Ok(Arc::new(TexImage {
+                    width: w as u32,
+                    height: h as u32,
+                    depth: 1,
+                    border: 0,
+                    internal_format: a.format,
+                    format: fmt,
+                    texels,
+                    depth32: Vec::new(),
+                    compressed: Some(crate::texcompress::Compressed { format: block, blocks: Arc::new(blocks) }),
+                }))
+            };
+            if it.proxy {
+                let img = if ok && fits { Some(image(blocks)?) } else { None };
+                let mut names = c.textures.lock().unwrap_or_else(|p| p.into_inner());
+                names.proxies[it.target.index()].images[0][level] = img;
+                return Ok(());
+            }
+            if !ok {
+                return Err(GlError::InvalidValue);
+            }
+            if !fits {
+                return Err(GlError::OutOfMemory);
+            }
+            let img = Some(image(blocks)?);
+            c.with_bound(it.target, |o| {
+                o.images[it.face][level] = img;
+                generate_if_base(o, it.face, level);
+            });
+            Ok(())
+        })
+    }
+
+    /// glCompressedTexSubImage{1,2,3}D: replaces whole blocks of a compressed image, with Mesa's checks: the
+    /// target (GL_INVALID_ENUM; GL_TEXTURE_3D: GL_INVALID_OPERATION, no 3D image is compressed), the level
+    /// (GL_INVALID_VALUE), a missing or uncompressed image or another format (GL_INVALID_OPERATION), the rectangle
+    /// within the image (GL_INVALID_VALUE), offsets on block boundaries and sizes of whole blocks unless they
+    /// reach the image's edge (GL_INVALID_OPERATION), `image_size` (GL_INVALID_VALUE). Null data changes nothing.
+    ///
+    /// # Errors
+    /// As above; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn compressed_tex_sub_image(&mut self, a: &CompressedTexArgs) -> Result<(), GlError> {
+        self.command(dirty::COMPRESSED_TEX_SUB_IMAGE, |c| {
+            if a.dims == 3 && a.target == GL_TEXTURE_3D {
+                return Err(GlError::InvalidOperation);
+            }
+            let it = compressed_target(a.dims, a.target, false).ok_or(GlError::InvalidEnum)?;
+            if a.level < 0 || a.level >= max_levels(it.target) {
+                return Err(GlError::InvalidValue);
+            }
+            let level = a.level as usize;
+            let img = c.bound_object(it.target).images[it.face][level].clone().ok_or(GlError::InvalidOperation)?;
+            let z = img.compressed.as_ref().filter(|z| z.format.gl() == a.format).ok_or(GlError::InvalidOperation)?;
+            let block = z.format;
+            let [w, h, _] = a.size;
+            if w < 0 || h < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            check_sub_rect(2, a.offset, a.size, [img.width as i64, img.height as i64, 1])?;
+            let (bw, bh) = block.block_size();
+            let [x, y, _] = a.offset;
+            let aligned = |o: i32, s: i32, b: usize, full: u32| {
+                o as usize % b == 0 && (s as usize % b == 0 || (o + s) as u32 == full)
+            };
+            if !aligned(x, w, bw, img.width) || !aligned(y, h, bh, img.height) {
+                return Err(GlError::InvalidOperation);
+            }
+            if a.image_size < 0 || block.image_bytes(w as usize, h as usize, 1) != a.image_size as usize {
+                return Err(GlError::InvalidValue);
+            }
+            let Some(data) = &a.data else { return Ok(()) };
+            if w == 0 || h == 0 {
+                return Ok(());
+            }
+            // Copy the blocks' rows into place, then decode the image again.
+            let bb = block.block_bytes();
+            let (per_row, sub_row) = ((img.width as usize).div_ceil(bw), (w as usize).div_ceil(bw));
+            let (bx, by) = (x as usize / bw, y as usize / bh);
+            let mut blocks = z.blocks.as_ref().clone();
+            for r in 0..(h as usize).div_ceil(bh) {
+                let dst = ((by + r) * per_row + bx) * bb;
+                let src = r * sub_row * bb;
+                if let (Some(d), Some(s)) = (blocks.get_mut(dst..dst + sub_row * bb), data.get(src..src + sub_row * bb))
+                {
+                    d.copy_from_slice(s);
+                }
+            }
+            let texels = block.decode(&blocks, img.width as usize, img.height as usize).ok_or(GlError::OutOfMemory)?;
+            let new = TexImage {
+                texels,
+                compressed: Some(crate::texcompress::Compressed { format: block, blocks: Arc::new(blocks) }),
+                ..(*img).clone()
+            };
+            c.with_bound(it.target, |o| {
+                o.images[it.face][level] = Some(Arc::new(new));
+                generate_if_base(o, it.face, level);
+            });
+            Ok(())
+        })
+    }
+
+    /// The blocks of compressed image `level` of `target` (glGetCompressedTexImage), as given.
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for a target without images (proxies and GL_TEXTURE_CUBE_MAP included); GL_INVALID_VALUE
+    /// for the level or a missing image; GL_INVALID_OPERATION for an uncompressed image, or between glBegin and
+    /// glEnd.
+    pub fn get_compressed_tex_image(&mut self, target: u32, level: i32) -> Result<Arc<Vec<u8>>, GlError> {
+        self.query(|c| {
+            let it = [1u8, 2, 3].iter().find_map(|&d| image_target(d, target, false)).ok_or(GlError::InvalidEnum)?;
+            if level < 0 || level >= max_levels(it.target) {
+                return Err(GlError::InvalidValue);
+            }
+            let img = c.bound_object(it.target).images[it.face][level as usize].clone().ok_or(GlError::InvalidValue)?;
+            img.compressed.as_ref().map(|z| z.blocks.clone()).ok_or(GlError::InvalidOperation)
+        })
+    }
+
+    /// The bytes glGetCompressedTexImage writes for `target` and `level` (0 without a compressed image); a query
+    /// that records no error (for callers sizing buffers, as the fuzz driver does).
+    pub fn compressed_image_bytes(&self, target: u32, level: i32) -> usize {
+        let Some(it) = [1u8, 2, 3].iter().find_map(|&d| image_target(d, target, false)) else { return 0 };
+        if level < 0 || level >= max_levels(it.target) {
+            return 0;
+        }
+        let img = self.bound_object(it.target).images[it.face][level as usize].clone();
+        img.and_then(|i| i.compressed.as_ref().map(|z| z.blocks.len())).unwrap_or(0)
+    }
 }

@@ -59,6 +59,7 @@ mod tests {
                 format: TexFormat::Rgba8,
                 texels: Texels::Unorm8(texels),
                 depth32: Vec::new(),
+                compressed: None,
             }));
         }
         c.clear(ClearMask::COLOR).unwrap();

@@ -3270,6 +3270,86 @@ pub unsafe extern "C" fn glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: 
     })
 }
 
+// ----- compressed textures (GL 1.5 §3.8.3, ARB_texture_compression, EXT_texture_compression_s3tc, ARB_texture_compression_rgtc): context/texture.rs, texcompress.rs 
+
+/// glCompressedTexImage1D: no compressed format softgl has takes 1D images (GL_INVALID_ENUM, as Mesa); `data`
+/// holds `imageSize` bytes.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexImage1D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexImage1D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, border: GLint, imageSize: GLsizei, data: *const c_void) {
+    with_current(|os| {
+        // SAFETY: the caller provides `imageSize` bytes, or null.
+        let data = unsafe { byte_slice(data, imageSize as isize) }.map(Into::into);
+        let args = crate::context::texture::CompressedTexArgs { dims: 1, target, level, format: internalformat, offset: [0; 3], size: [width, 1, 1], border, image_size: imageSize, data };
+        os.ctx.submit_compressed_tex_image(args);
+    })
+}
+
+/// glCompressedTexImage2D: image `level` of GL_TEXTURE_2D, a cube face or their proxies from `imageSize` bytes of
+/// blocks of `internalformat` (S3TC, RGTC), decoded as llvmpipe samples them and kept for
+/// glGetCompressedTexImage (null `data`: zero blocks).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexImage2D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexImage2D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, border: GLint, imageSize: GLsizei, data: *const c_void) {
+    with_current(|os| {
+        // SAFETY: the caller provides `imageSize` bytes, or null.
+        let data = unsafe { byte_slice(data, imageSize as isize) }.map(Into::into);
+        let args = crate::context::texture::CompressedTexArgs { dims: 2, target, level, format: internalformat, offset: [0; 3], size: [width, height, 1], border, image_size: imageSize, data };
+        os.ctx.submit_compressed_tex_image(args);
+    })
+}
+
+/// glCompressedTexImage3D: no 3D target softgl has takes a compressed format (GL_INVALID_ENUM, as Mesa's
+/// GL_TEXTURE_3D).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexImage3D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexImage3D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, imageSize: GLsizei, data: *const c_void) {
+    with_current(|os| {
+        // SAFETY: the caller provides `imageSize` bytes, or null.
+        let data = unsafe { byte_slice(data, imageSize as isize) }.map(Into::into);
+        let args = crate::context::texture::CompressedTexArgs { dims: 3, target, level, format: internalformat, offset: [0; 3], size: [width, height, depth], border, image_size: imageSize, data };
+        os.ctx.submit_compressed_tex_image(args);
+    })
+}
+
+/// glCompressedTexSubImage1D: GL_INVALID_ENUM (no 1D image is compressed).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexSubImage1D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, imageSize: GLsizei, data: *const c_void) {
+    submit::<false>(|| Ok(Command::CompressedTexSubImage(Box::new(crate::context::texture::CompressedTexArgs { dims: 1, target, level, format, offset: [xoffset, 0, 0], size: [width, 1, 1], border: 0, image_size: imageSize, data: unsafe { byte_slice(data, imageSize as isize) }.map(Into::into) }))), |ctx| { let a0: &&crate::context::texture::CompressedTexArgs = &&(crate::context::texture::CompressedTexArgs { dims: 1, target, level, format, offset: [xoffset, 0, 0], size: [width, 1, 1], border: 0, image_size: imageSize, data: unsafe { byte_slice(data, imageSize as isize) }.map(Into::into) }); ctx.compressed_tex_sub_image(a0) })
+}
+
+/// glCompressedTexSubImage2D: replaces whole blocks of a compressed image (offsets on block boundaries, sizes of
+/// whole blocks unless they reach the image's edge); `data` holds `imageSize` bytes.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexSubImage2D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, width: GLsizei, height: GLsizei, format: GLenum, imageSize: GLsizei, data: *const c_void) {
+    submit::<false>(|| Ok(Command::CompressedTexSubImage(Box::new(crate::context::texture::CompressedTexArgs { dims: 2, target, level, format, offset: [xoffset, yoffset, 0], size: [width, height, 1], border: 0, image_size: imageSize, data: unsafe { byte_slice(data, imageSize as isize) }.map(Into::into) }))), |ctx| { let a0: &&crate::context::texture::CompressedTexArgs = &&(crate::context::texture::CompressedTexArgs { dims: 2, target, level, format, offset: [xoffset, yoffset, 0], size: [width, height, 1], border: 0, image_size: imageSize, data: unsafe { byte_slice(data, imageSize as isize) }.map(Into::into) }); ctx.compressed_tex_sub_image(a0) })
+}
+
+/// glCompressedTexSubImage3D: GL_INVALID_OPERATION for GL_TEXTURE_3D (no 3D image is compressed), else
+/// GL_INVALID_ENUM.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCompressedTexSubImage3D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCompressedTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, imageSize: GLsizei, data: *const c_void) {
+    submit::<false>(|| Ok(Command::CompressedTexSubImage(Box::new(crate::context::texture::CompressedTexArgs { dims: 3, target, level, format, offset: [xoffset, yoffset, zoffset], size: [width, height, depth], border: 0, image_size: imageSize, data: unsafe { byte_slice(data, imageSize as isize) }.map(Into::into) }))), |ctx| { let a0: &&crate::context::texture::CompressedTexArgs = &&(crate::context::texture::CompressedTexArgs { dims: 3, target, level, format, offset: [xoffset, yoffset, zoffset], size: [width, height, depth], border: 0, image_size: imageSize, data: unsafe { byte_slice(data, imageSize as isize) }.map(Into::into) }); ctx.compressed_tex_sub_image(a0) })
+}
+
+/// glGetCompressedTexImage: the blocks of compressed image `level` of `target` (a face for cube maps) as given,
+/// GL_TEXTURE_COMPRESSED_IMAGE_SIZE bytes into `img` (null: nothing is written).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetCompressedTexImage.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, img: *mut c_void) {
+    cmd(|c| {
+        let blocks = c.get_compressed_tex_image(target, level)?;
+        // SAFETY: the caller provides room for the image's bytes, or null.
+        if let Some(out) = unsafe { byte_slice_mut(img, blocks.len() as isize) } {
+            out.copy_from_slice(&blocks);
+        }
+        Ok(())
+    })
+}
+
 // ----- evaluators (GL 1.5 §5.1) ------------------------------------------------------------------------------------
 
 /// glMap1f: the one-dimensional map `target` (GL_MAP1_VERTEX_3, _VERTEX_4, _INDEX, _COLOR_4, _NORMAL,

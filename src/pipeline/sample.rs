@@ -822,6 +822,7 @@ mod tests {
             format: TexFormat::Rgba8,
             texels: Texels::Unorm8(t),
             depth32: Vec::new(),
+            compressed: None,
         })
     }
 

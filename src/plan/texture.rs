@@ -469,6 +469,7 @@ mod tests {
             format: TexFormat::Rgba8,
             texels: Texels::Unorm8(vec![[0; 4]; (w * h) as usize]),
             depth32: Vec::new(),
+            compressed: None,
         })
     }
 

@@ -225,6 +225,8 @@ gl_enum! {
         Fog = GL_FOG_HINT,
         /// GL_PHONG_HINT_WIN (stored; softgl always evaluates the full equation per fragment)
         Phong = GL_PHONG_HINT_WIN,
+        /// GL_TEXTURE_COMPRESSION_HINT (stored; softgl compresses nothing)
+        TextureCompression = GL_TEXTURE_COMPRESSION_HINT,
     }
 }
 
@@ -1058,12 +1060,22 @@ pub struct HintAttrib {
     pub fog: HintMode,
     /// GL_PHONG_HINT_WIN
     pub phong: HintMode,
+    /// GL_TEXTURE_COMPRESSION_HINT
+    pub texture_compression: HintMode,
 }
 
 impl Default for HintAttrib {
     fn default() -> Self {
         let d = HintMode::DontCare;
-        HintAttrib { perspective_correction: d, point_smooth: d, line_smooth: d, polygon_smooth: d, fog: d, phong: d }
+        HintAttrib {
+            perspective_correction: d,
+            point_smooth: d,
+            line_smooth: d,
+            polygon_smooth: d,
+            fog: d,
+            phong: d,
+            texture_compression: d,
+        }
     }
 }
 
@@ -1086,6 +1098,7 @@ impl HintAttrib {
             HintTarget::PolygonSmooth => &mut self.polygon_smooth,
             HintTarget::Fog => &mut self.fog,
             HintTarget::Phong => &mut self.phong,
+            HintTarget::TextureCompression => &mut self.texture_compression,
         }
     }
 }

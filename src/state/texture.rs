@@ -168,6 +168,9 @@ pub struct TexImage {
     /// The exact stored values of a 32-bit depth image (`TexFormat::Z32`), which the f32 texels round (for
     /// glGetTexImage); empty for every other format.
     pub depth32: Vec<u32>,
+    /// The blocks of a compressed image as given (glCompressedTexImage; `format` then holds the decoded
+    /// texels), None for an uncompressed one.
+    pub compressed: Option<crate::texcompress::Compressed>,
 }
 
 /// A texture object's parameters (glTexParameter; GL 1.5 table 6.18), with the spec's initial values.

@@ -1391,6 +1391,13 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glGetQueryiv", begin: false, call: glGetQueryiv },
     EntryPoint { name: "glGetQueryObjectiv", begin: false, call: glGetQueryObjectiv },
     EntryPoint { name: "glGetQueryObjectuiv", begin: false, call: glGetQueryObjectuiv },
+    EntryPoint { name: "glCompressedTexImage1D", begin: false, call: glCompressedTexImage1D },
+    EntryPoint { name: "glCompressedTexImage2D", begin: false, call: glCompressedTexImage2D },
+    EntryPoint { name: "glCompressedTexImage3D", begin: false, call: glCompressedTexImage3D },
+    EntryPoint { name: "glCompressedTexSubImage1D", begin: false, call: glCompressedTexSubImage1D },
+    EntryPoint { name: "glCompressedTexSubImage2D", begin: false, call: glCompressedTexSubImage2D },
+    EntryPoint { name: "glCompressedTexSubImage3D", begin: false, call: glCompressedTexSubImage3D },
+    EntryPoint { name: "glGetCompressedTexImage", begin: false, call: glGetCompressedTexImage },
     EntryPoint { name: "glMap1f", begin: false, call: glMap1f },
     EntryPoint { name: "glMap1d", begin: false, call: glMap1d },
     EntryPoint { name: "glMap2f", begin: false, call: glMap2f },
@@ -7143,6 +7150,214 @@ pub fn glGetQueryObjectuiv(fz: &mut Fuzz) {
         let args = || format!("id={:?}, pname={:?}, params={:?}", id, pname, params.describe());
         let r = fz.call("glGetQueryObjectuiv", &args, || unsafe { softgl::ffi::gl::glGetQueryObjectuiv(id, pname, params_ptr) });
         fz.check("glGetQueryObjectuiv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCompressedTexImage1D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let internalformat: GLenum = fz.gl_enum();
+        let width: GLsizei = fz.gl_int();
+        let border: GLint = fz.gl_int();
+        let imageSize: GLsizei = fz.gl_int();
+        let len_: i128 = { imageSize } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !(imageSize <= 1 << 16) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, internalformat={:?}, width={:?}, border={:?}, imageSize={:?}, data={:?}", target, level, internalformat, width, border, imageSize, data.describe());
+        let r = fz.call("glCompressedTexImage1D", &args, || unsafe { softgl::ffi::gl::glCompressedTexImage1D(target, level, internalformat, width, border, imageSize, data_ptr) });
+        fz.check("glCompressedTexImage1D", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCompressedTexImage2D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let internalformat: GLenum = fz.gl_enum();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let border: GLint = fz.gl_int();
+        let imageSize: GLsizei = fz.gl_int();
+        let len_: i128 = { imageSize } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !(imageSize <= 1 << 16) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, internalformat={:?}, width={:?}, height={:?}, border={:?}, imageSize={:?}, data={:?}", target, level, internalformat, width, height, border, imageSize, data.describe());
+        let r = fz.call("glCompressedTexImage2D", &args, || unsafe { softgl::ffi::gl::glCompressedTexImage2D(target, level, internalformat, width, height, border, imageSize, data_ptr) });
+        fz.check("glCompressedTexImage2D", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCompressedTexImage3D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let internalformat: GLenum = fz.gl_enum();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let border: GLint = fz.gl_int();
+        let imageSize: GLsizei = fz.gl_int();
+        let len_: i128 = { imageSize } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !(imageSize <= 1 << 16) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, internalformat={:?}, width={:?}, height={:?}, depth={:?}, border={:?}, imageSize={:?}, data={:?}", target, level, internalformat, width, height, depth, border, imageSize, data.describe());
+        let r = fz.call("glCompressedTexImage3D", &args, || unsafe { softgl::ffi::gl::glCompressedTexImage3D(target, level, internalformat, width, height, depth, border, imageSize, data_ptr) });
+        fz.check("glCompressedTexImage3D", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCompressedTexSubImage1D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let imageSize: GLsizei = fz.gl_int();
+        let len_: i128 = { imageSize } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !(imageSize <= 1 << 16) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, width={:?}, format={:?}, imageSize={:?}, data={:?}", target, level, xoffset, width, format, imageSize, data.describe());
+        let r = fz.call("glCompressedTexSubImage1D", &args, || unsafe { softgl::ffi::gl::glCompressedTexSubImage1D(target, level, xoffset, width, format, imageSize, data_ptr) });
+        fz.check("glCompressedTexSubImage1D", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCompressedTexSubImage2D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let imageSize: GLsizei = fz.gl_int();
+        let len_: i128 = { imageSize } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !(imageSize <= 1 << 16) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, width={:?}, height={:?}, format={:?}, imageSize={:?}, data={:?}", target, level, xoffset, yoffset, width, height, format, imageSize, data.describe());
+        let r = fz.call("glCompressedTexSubImage2D", &args, || unsafe { softgl::ffi::gl::glCompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, format, imageSize, data_ptr) });
+        fz.check("glCompressedTexSubImage2D", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCompressedTexSubImage3D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let zoffset: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let imageSize: GLsizei = fz.gl_int();
+        let len_: i128 = { imageSize } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !(imageSize <= 1 << 16) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, zoffset={:?}, width={:?}, height={:?}, depth={:?}, format={:?}, imageSize={:?}, data={:?}", target, level, xoffset, yoffset, zoffset, width, height, depth, format, imageSize, data.describe());
+        let r = fz.call("glCompressedTexSubImage3D", &args, || unsafe { softgl::ffi::gl::glCompressedTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, imageSize, data_ptr) });
+        fz.check("glCompressedTexSubImage3D", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetCompressedTexImage(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let len_: i128 = { compressed_tex_bytes(target, level) } as i128;
+        let Some(mut img) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let img_ptr = img.ptr() as *mut c_void;
+        let args = || format!("target={:?}, level={:?}, img={:?}", target, level, img.describe());
+        let r = fz.call("glGetCompressedTexImage", &args, || unsafe { softgl::ffi::gl::glGetCompressedTexImage(target, level, img_ptr) });
+        fz.check("glGetCompressedTexImage", "img", &img, &args);
         let _ = r;
         return;
     }

@@ -902,6 +902,17 @@ pub fn tex_pack_bytes(target: GLenum, level: GLint, format: GLenum, ty: GLenum) 
     image_bytes(GL_PACK_ALIGNMENT, images, dims, [w as i128, h as i128, d as i128], format, ty)
 }
 
+/// glGetCompressedTexImage: the bytes of compressed image `level` of `target` of the current context; 0 when
+/// there is none.
+pub fn compressed_tex_bytes(target: GLenum, level: GLint) -> i128 {
+    let p = softgl::ffi::current_ptr();
+    if p.is_null() {
+        return 0;
+    }
+    // SAFETY (test code): the current context, on this thread, outside any softgl call.
+    unsafe { &(*p).ctx }.compressed_image_bytes(target, level) as i128
+}
+
 /// gluScaleImage's and the mipmap builders' images: `width` × `height` of `format` / `ty` under the current
 /// context's GL_UNPACK_* (or, for `pack`, GL_PACK_*) state (the initial state without a context), as GLU reads
 /// them.

@@ -1,0 +1,351 @@
+//! Compressed texture formats (GL 1.5 §3.8.3, ARB_texture_compression): the block formats softgl decodes, their
+//! sizes, and their decoders, which give the texels Mesa 22.3's llvmpipe samples (probed: its glGetTexImage and
+//! its drawing agree, byte for byte, with the arithmetic below on random blocks).
+//!
+//! S3TC (EXT_texture_compression_s3tc): 4×4 blocks of two RGB 5-6-5 end points, widened by repeating their top
+//! bits, and 2-bit indices. The colours between the end points are 8-bit lerps c0 + ((c1 − c0) · w >> 8) (an
+//! arithmetic shift, so it rounds down), w = 85 for 1/3 and 170 for 2/3; DXT1 blocks whose first end point is not
+//! larger take the rounded mean (c0 + c1 + 1) / 2 and black (transparent in the RGBA form) instead. DXT3 adds 4-bit
+//! alphas (k · 17); DXT5 (and RGTC, EXT/ARB_texture_compression_rgtc) 8-bit end points with 3-bit indices into
+//! six lerps (w = ⌊k · 255 / 7⌋) or four (w = ⌊k · 255 / 5⌋) and 0, 255. The signed RGTC forms take signed end
+//! points, −127 and 127 for the two constants, and read as max(v / 127, −1).
+//!
+//! Deviations: softgl has no compressor. Mesa compresses images given to glTexImage with a compressed internal
+//! format and sub-images given to glTexSubImage and glCopyTexSubImage; softgl stores the generic formats
+//! (GL_COMPRESSED_RGB, ...) uncompressed, and refuses specific compressed formats in glTexImage / glCopyTexImage
+//! and uncompressed updates of compressed images (GL_INVALID_OPERATION).
+
+use crate::state::texture::Texels;
+
+/// GL_COMPRESSED_RGB_S3TC_DXT1_EXT.
+pub const GL_COMPRESSED_RGB_S3TC_DXT1_EXT: u32 = 0x83F0;
+/// GL_COMPRESSED_RGBA_S3TC_DXT1_EXT.
+pub const GL_COMPRESSED_RGBA_S3TC_DXT1_EXT: u32 = 0x83F1;
+/// GL_COMPRESSED_RGBA_S3TC_DXT3_EXT.
+pub const GL_COMPRESSED_RGBA_S3TC_DXT3_EXT: u32 = 0x83F2;
+/// GL_COMPRESSED_RGBA_S3TC_DXT5_EXT.
+pub const GL_COMPRESSED_RGBA_S3TC_DXT5_EXT: u32 = 0x83F3;
+/// GL_COMPRESSED_RED_RGTC1.
+pub const GL_COMPRESSED_RED_RGTC1: u32 = 0x8DBB;
+/// GL_COMPRESSED_SIGNED_RED_RGTC1.
+pub const GL_COMPRESSED_SIGNED_RED_RGTC1: u32 = 0x8DBC;
+/// GL_COMPRESSED_RG_RGTC2.
+pub const GL_COMPRESSED_RG_RGTC2: u32 = 0x8DBD;
+/// GL_COMPRESSED_SIGNED_RG_RGTC2.
+pub const GL_COMPRESSED_SIGNED_RG_RGTC2: u32 = 0x8DBE;
+
+/// A block-compressed format softgl decodes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Block {
+    /// DXT1 without alpha.
+    Dxt1Rgb,
+    /// DXT1 with its 1-bit alpha.
+    Dxt1Rgba,
+    /// DXT3: explicit 4-bit alpha.
+    Dxt3,
+    /// DXT5: interpolated alpha.
+    Dxt5,
+    /// RGTC1 (red).
+    Rgtc1,
+    /// Signed RGTC1.
+    SignedRgtc1,
+    /// RGTC2 (red, green).
+    Rgtc2,
+    /// Signed RGTC2.
+    SignedRgtc2,
+}
+
+/// What GL_COMPRESSED_TEXTURE_FORMATS lists: the formats of Mesa's list (llvmpipe's, in its order) that softgl
+/// decodes. Mesa lists neither the RGBA form of DXT1 nor RGTC, though it takes them.
+pub const LISTED: [u32; 3] =
+    [GL_COMPRESSED_RGB_S3TC_DXT1_EXT, GL_COMPRESSED_RGBA_S3TC_DXT3_EXT, GL_COMPRESSED_RGBA_S3TC_DXT5_EXT];
+
+impl Block {
+    /// The format of a GLenum, None for anything else (generic compressed formats included).
+    ///
+    /// ```
+    /// # use softgl::texcompress::Block;
+    /// assert_eq!(Block::from_gl(0x83F3), Some(Block::Dxt5));
+    /// assert_eq!(Block::from_gl(0x84ED), None); // GL_COMPRESSED_RGB
+    /// ```
+    pub fn from_gl(e: u32) -> Option<Block> {
+        Some(match e {
+            GL_COMPRESSED_RGB_S3TC_DXT1_EXT => Block::Dxt1Rgb,
+            GL_COMPRESSED_RGBA_S3TC_DXT1_EXT => Block::Dxt1Rgba,
+            GL_COMPRESSED_RGBA_S3TC_DXT3_EXT => Block::Dxt3,
+            GL_COMPRESSED_RGBA_S3TC_DXT5_EXT => Block::Dxt5,
+            GL_COMPRESSED_RED_RGTC1 => Block::Rgtc1,
+            GL_COMPRESSED_SIGNED_RED_RGTC1 => Block::SignedRgtc1,
+            GL_COMPRESSED_RG_RGTC2 => Block::Rgtc2,
+            GL_COMPRESSED_SIGNED_RG_RGTC2 => Block::SignedRgtc2,
+            _ => return None,
+        })
+    }
+
+    /// The GLenum (GL_TEXTURE_INTERNAL_FORMAT).
+    pub fn gl(self) -> u32 {
+        match self {
+            Block::Dxt1Rgb => GL_COMPRESSED_RGB_S3TC_DXT1_EXT,
+            Block::Dxt1Rgba => GL_COMPRESSED_RGBA_S3TC_DXT1_EXT,
+            Block::Dxt3 => GL_COMPRESSED_RGBA_S3TC_DXT3_EXT,
+            Block::Dxt5 => GL_COMPRESSED_RGBA_S3TC_DXT5_EXT,
+            Block::Rgtc1 => GL_COMPRESSED_RED_RGTC1,
+            Block::SignedRgtc1 => GL_COMPRESSED_SIGNED_RED_RGTC1,
+            Block::Rgtc2 => GL_COMPRESSED_RG_RGTC2,
+            Block::SignedRgtc2 => GL_COMPRESSED_SIGNED_RG_RGTC2,
+        }
+    }
+
+    /// Bytes per 4×4 block.
+    pub fn block_bytes(self) -> usize {
+        match self {
+            Block::Dxt1Rgb | Block::Dxt1Rgba | Block::Rgtc1 | Block::SignedRgtc1 => 8,
+            _ => 16,
+        }
+    }
+
+    /// Block width and height in texels.
+    pub fn block_size(self) -> (usize, usize) {
+        (4, 4)
+    }
+
+    /// The bytes of a `width` × `height` × `depth` image: whole blocks, ⌈w / 4⌉ · ⌈h / 4⌉ · depth of them.
+    ///
+    /// ```
+    /// # use softgl::texcompress::Block;
+    /// assert_eq!(Block::Dxt1Rgb.image_bytes(5, 3, 1), 16);
+    /// assert_eq!(Block::Dxt5.image_bytes(0, 3, 1), 0);
+    /// ```
+    pub fn image_bytes(self, width: usize, height: usize, depth: usize) -> usize {
+        let (bw, bh) = self.block_size();
+        width.div_ceil(bw) * height.div_ceil(bh) * depth * self.block_bytes()
+    }
+
+    /// GL_TEXTURE_RED_SIZE … _DEPTH_SIZE as Mesa reports them (4 bits for S3TC's colours and alphas, 8 for RGTC).
+    pub fn sizes(self) -> [u32; 7] {
+        match self {
+            Block::Dxt1Rgb => [4, 4, 4, 0, 0, 0, 0],
+            Block::Dxt1Rgba | Block::Dxt3 | Block::Dxt5 => [4, 4, 4, 4, 0, 0, 0],
+            Block::Rgtc1 | Block::SignedRgtc1 => [8, 0, 0, 0, 0, 0, 0],
+            Block::Rgtc2 | Block::SignedRgtc2 => [8, 8, 0, 0, 0, 0, 0],
+        }
+    }
+
+    /// Whether the texels are signed (sampled as floats).
+    pub fn signed(self) -> bool {
+        matches!(self, Block::SignedRgtc1 | Block::SignedRgtc2)
+    }
+
+    /// The decoded texels of a `width` × `height` image from its blocks (rows of blocks, top-down as GL's rows
+    /// go: block row 0 holds texel rows 0–3). Missing bytes decode as zeros. None when the texels cannot be
+    /// allocated.
+    pub fn decode(self, blocks: &[u8], width: usize, height: usize) -> Option<Texels> {
+        let n = width.checked_mul(height)?;
+        let per_row = width.div_ceil(4);
+        let bb = self.block_bytes();
+        let block = |bx: usize, by: usize| -> [u8; 16] {
+            let mut b = [0u8; 16];
+            let at = (by * per_row + bx) * bb;
+            if let Some(src) = blocks.get(at..at + bb) {
+                b[..bb].copy_from_slice(src);
+            }
+            b
+        };
+        if self.signed() {
+            let mut out = Vec::new();
+            out.try_reserve_exact(n).ok()?;
+            out.resize(n, [0.0f32, 0.0, 0.0, 1.0]);
+            for by in 0..height.div_ceil(4) {
+                for bx in 0..per_row {
+                    let b = block(bx, by);
+                    let r = signed_channel(&b[0..8]);
+                    let g = (self == Block::SignedRgtc2).then(|| signed_channel(&b[8..16]));
+                    for t in 0..16 {
+                        let (x, y) = (bx * 4 + t % 4, by * 4 + t / 4);
+                        if x < width && y < height {
+                            let p = &mut out[y * width + x];
+                            p[0] = snorm8(r[t]);
+                            if let Some(g) = &g {
+                                p[1] = snorm8(g[t]);
+                            }
+                        }
+                    }
+                }
+            }
+            return Some(Texels::Float(out));
+        }
+        let mut out = Vec::new();
+        out.try_reserve_exact(n).ok()?;
+        out.resize(n, [0u8; 4]);
+        for by in 0..height.div_ceil(4) {
+            for bx in 0..per_row {
+                let b = block(bx, by);
+                let texels = self.decode_block(&b);
+                for (t, px) in texels.iter().enumerate() {
+                    let (x, y) = (bx * 4 + t % 4, by * 4 + t / 4);
+                    if x < width && y < height {
+                        out[y * width + x] = *px;
+                    }
+                }
+            }
+        }
+        Some(Texels::Unorm8(out))
+    }
+
+    /// The 16 RGBA texels of one block of an unsigned format, row by row.
+    fn decode_block(self, b: &[u8; 16]) -> [[u8; 4]; 16] {
+        match self {
+            Block::Dxt1Rgb | Block::Dxt1Rgba => s3tc_colors(&b[0..8], false, self == Block::Dxt1Rgba),
+            Block::Dxt3 => {
+                let mut c = s3tc_colors(&b[8..16], true, false);
+                for (t, p) in c.iter_mut().enumerate() {
+                    p[3] = ((b[t / 2] >> (4 * (t % 2))) & 15) * 17;
+                }
+                c
+            }
+            Block::Dxt5 => {
+                let mut c = s3tc_colors(&b[8..16], true, false);
+                let a = unsigned_channel(&b[0..8]);
+                for (p, a) in c.iter_mut().zip(a) {
+                    p[3] = a;
+                }
+                c
+            }
+            Block::Rgtc1 => unsigned_channel(&b[0..8]).map(|r| [r, 0, 0, 255]),
+            Block::Rgtc2 => {
+                let (r, g) = (unsigned_channel(&b[0..8]), unsigned_channel(&b[8..16]));
+                std::array::from_fn(|t| [r[t], g[t], 0, 255])
+            }
+            Block::SignedRgtc1 | Block::SignedRgtc2 => [[0; 4]; 16],
+        }
+    }
+}
+
+/// A compressed image's blocks as given (glGetCompressedTexImage returns them), with its format.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Compressed {
+    /// The block format.
+    pub format: Block,
+    /// The blocks, ⌈w / 4⌉ · ⌈h / 4⌉ of them, row by row.
+    pub blocks: std::sync::Arc<Vec<u8>>,
+}
+
+/// The 8-bit lerp a + ((b − a) · w >> 8), rounding down.
+fn lerp(a: i32, b: i32, w: i32) -> i32 {
+    a + (((b - a) * w) >> 8)
+}
+
+/// 5 or 6 bits widened to 8 by repeating the top bits.
+fn widen(v: u16, bits: u32) -> i32 {
+    let v = v as i32;
+    (v << (8 - bits)) | (v >> (2 * bits - 8))
+}
+
+/// The RGB of a 5-6-5 end point.
+fn rgb565(c: u16) -> [i32; 3] {
+    [widen(c >> 11, 5), widen((c >> 5) & 63, 6), widen(c & 31, 5)]
+}
+
+/// An S3TC colour block's texels: four colours always (`four`, DXT3/5), or by the end points' order (DXT1); the
+/// DXT1 RGBA form's fourth colour transparent.
+fn s3tc_colors(b: &[u8], four: bool, alpha: bool) -> [[u8; 4]; 16] {
+    let c0 = u16::from_le_bytes([b[0], b[1]]);
+    let c1 = u16::from_le_bytes([b[2], b[3]]);
+    let bits = u32::from_le_bytes([b[4], b[5], b[6], b[7]]);
+    let (e0, e1) = (rgb565(c0), rgb565(c1));
+    let opaque = |c: [i32; 3]| [c[0] as u8, c[1] as u8, c[2] as u8, 255];
+    let palette: [[u8; 4]; 4] = if four || c0 > c1 {
+        [
+            opaque(e0),
+            opaque(e1),
+            opaque(std::array::from_fn(|i| lerp(e0[i], e1[i], 85))),
+            opaque(std::array::from_fn(|i| lerp(e0[i], e1[i], 170))),
+        ]
+    } else {
+        [
+            opaque(e0),
+            opaque(e1),
+            opaque(std::array::from_fn(|i| (e0[i] + e1[i] + 1) / 2)),
+            [0, 0, 0, if alpha { 0 } else { 255 }],
+        ]
+    };
+    std::array::from_fn(|t| palette[((bits >> (2 * t)) & 3) as usize])
+}
+
+/// The 16 values of a DXT5 alpha / RGTC channel block with end points `a0`, `a1` (signed or not) and 3-bit indices:
+/// index 0 and 1 the end points, then six lerps when a0 > a1, else four and `lo`, `hi`.
+fn channel(a0: i32, a1: i32, bits: u64, lo: i32, hi: i32) -> [i32; 16] {
+    std::array::from_fn(|t| {
+        let k = ((bits >> (3 * t)) & 7) as i32;
+        match k {
+            0 => a0,
+            1 => a1,
+            _ if a0 > a1 => lerp(a0, a1, (k - 1) * 255 / 7),
+            6 => lo,
+            7 => hi,
+            _ => lerp(a0, a1, (k - 1) * 255 / 5),
+        }
+    })
+}
+
+/// The 48 index bits of a channel block.
+fn index_bits(b: &[u8]) -> u64 {
+    let mut v = [0u8; 8];
+    v[..6].copy_from_slice(&b[2..8]);
+    u64::from_le_bytes(v)
+}
+
+/// An unsigned channel block's bytes.
+fn unsigned_channel(b: &[u8]) -> [u8; 16] {
+    channel(b[0] as i32, b[1] as i32, index_bits(b), 0, 255).map(|v| v as u8)
+}
+
+/// A signed channel block's values in [−128, 127].
+fn signed_channel(b: &[u8]) -> [i32; 16] {
+    channel(b[0] as i8 as i32, b[1] as i8 as i32, index_bits(b), -127, 127)
+}
+
+/// A signed 8-bit normalized value as gallivm reads it: max(v · (1 / 127), −1) in f32.
+fn snorm8(v: i32) -> f32 {
+    (v as f32 * (1.0f32 / 127.0)).max(-1.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dxt1_palettes() {
+        // c0 = pure red (0xF800) > c1 = pure blue (0x001F): four colours, indices 0, 1, 2, 3 in the first row.
+        let b = [0x00, 0xF8, 0x1F, 0x00, 0b1110_0100, 0, 0, 0];
+        let c = s3tc_colors(&b, false, true);
+        assert_eq!(c[0], [255, 0, 0, 255]);
+        assert_eq!(c[1], [0, 0, 255, 255]);
+        assert_eq!(c[2], [170, 0, 84, 255]); // 255 + (−255 · 85 >> 8) = 170; 85·255 >> 8 = 84
+        assert_eq!(c[3], [85, 0, 169, 255]);
+        // c0 ≤ c1: the mean and transparent black.
+        let b = [0x1F, 0x00, 0x00, 0xF8, 0b1110_0100, 0, 0, 0];
+        let c = s3tc_colors(&b, false, true);
+        assert_eq!(c[2], [128, 0, 128, 255]);
+        assert_eq!(c[3], [0, 0, 0, 0]);
+        assert_eq!(s3tc_colors(&b, false, false)[3], [0, 0, 0, 255]);
+    }
+
+    #[test]
+    fn alpha_lerps() {
+        // a0 = 255 > a1 = 0: index 2 is 255 + (−255 · 36 >> 8) = 219.
+        let v = channel(255, 0, 2, 0, 255);
+        assert_eq!(v[0], 219);
+        let v = channel(0, 255, 6 | 7 << 3, 0, 255);
+        assert_eq!((v[0], v[1]), (0, 255));
+        assert_eq!(signed_channel(&[0x80, 0x7F, 0, 0, 0, 0, 0, 0])[0], -128);
+        assert_eq!(snorm8(-128), -1.0);
+    }
+
+    #[test]
+    fn partial_blocks_decode_inside_the_image() {
+        let blocks = vec![0xFFu8; 16];
+        let Some(Texels::Unorm8(t)) = Block::Dxt1Rgb.decode(&blocks, 5, 2) else { panic!() };
+        assert_eq!(t.len(), 10);
+    }
+}
