@@ -482,6 +482,10 @@ impl<C: ColorStorage> Context<C> {
             ) {
                 return Err(GlError::InvalidEnum);
             }
+            // Mesa answers the compressed size of no proxy.
+            if pname == GL_TEXTURE_COMPRESSED_IMAGE_SIZE && it.proxy {
+                return Err(GlError::InvalidOperation);
+            }
             let Some(img) = img else {
                 return int(if pname == GL_TEXTURE_INTERNAL_FORMAT { GL_RGBA } else { 0 });
             };
