@@ -245,6 +245,12 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         };
         Ok(Value::new(Float, &m))
     };
+    let transposed = |m: Result<Value, GlError>| {
+        m.map(|v| {
+            let r = v.raw();
+            Value::new(Float, &std::array::from_fn::<f64, 16, _>(|i| r[(i % 4) * 4 + i / 4]))
+        })
+    };
     let e = |v: u32| v as f64;
     // glGet of every capability (GL_DEPTH_TEST, GL_LIGHT3, ...) comes from the capability table in `state/mod.rs`.
     if let Some(on) = Capability::try_from(pname).ok().and_then(|cap| s.is_enabled(cap)) {
@@ -259,6 +265,11 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         GL_PROJECTION_MATRIX => mat(MatrixMode::Projection),
         GL_TEXTURE_MATRIX if !s.texture.fixed_function() => Err(GlError::InvalidOperation),
         GL_TEXTURE_MATRIX => mat(MatrixMode::Texture),
+        // GL 1.3: the same matrices, row-major.
+        GL_TRANSPOSE_MODELVIEW_MATRIX => transposed(mat(MatrixMode::ModelView)),
+        GL_TRANSPOSE_PROJECTION_MATRIX => transposed(mat(MatrixMode::Projection)),
+        GL_TRANSPOSE_TEXTURE_MATRIX if !s.texture.fixed_function() => Err(GlError::InvalidOperation),
+        GL_TRANSPOSE_TEXTURE_MATRIX => transposed(mat(MatrixMode::Texture)),
         GL_MODELVIEW_STACK_DEPTH => int(&[s.matrices.modelview.depth() as f64]),
         GL_PROJECTION_STACK_DEPTH => int(&[s.matrices.projection.depth() as f64]),
         GL_TEXTURE_STACK_DEPTH if !s.texture.fixed_function() => Err(GlError::InvalidOperation),
@@ -350,6 +361,9 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
             int(&[s.texture.unit().bound[t.index()] as f64])
         }
         GL_MAX_TEXTURE_SIZE | GL_MAX_CUBE_MAP_TEXTURE_SIZE => int(&[crate::teximage::MAX_TEXTURE_SIZE as f64]),
+        GL_SAMPLE_COVERAGE_VALUE => float(&[s.multisample.coverage_value as f64]),
+        GL_SAMPLE_COVERAGE_INVERT => boolean(s.multisample.coverage_invert),
+        GL_SAMPLE_BUFFERS | GL_SAMPLES => int(&[0.0]),
         GL_NUM_COMPRESSED_TEXTURE_FORMATS => int(&[crate::texcompress::LISTED.len() as f64]),
         GL_COMPRESSED_TEXTURE_FORMATS => int(&crate::texcompress::LISTED.map(|f| f as f64)),
         GL_TEXTURE_COMPRESSION_HINT => int(&[e(s.hint.texture_compression.into())]),

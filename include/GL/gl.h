@@ -5078,6 +5078,43 @@ void glGetCompressedTexImage(GLenum target,
                              void *img);
 
 /**
+ * glLoadTransposeMatrixf (GL 1.3): glLoadMatrixf of the transpose of `m` (16 floats, row-major; null:
+ * GL_INVALID_VALUE); display lists record the glLoadMatrix, as Mesa's.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadTransposeMatrix.xml>.
+ */
+GLAPI
+void glLoadTransposeMatrixf(const GLfloat *m);
+
+/**
+ * glLoadTransposeMatrixd (GL 1.3): as glLoadTransposeMatrixf with doubles, as glLoadMatrixd takes them.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadTransposeMatrix.xml>.
+ */
+GLAPI
+void glLoadTransposeMatrixd(const GLdouble *m);
+
+/**
+ * glMultTransposeMatrixf (GL 1.3): glMultMatrixf of the transpose of `m` (16 floats, row-major).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultTransposeMatrix.xml>.
+ */
+GLAPI void glMultTransposeMatrixf(const GLfloat *m);
+
+/**
+ * glMultTransposeMatrixd (GL 1.3): as glMultTransposeMatrixf with doubles, as glMultMatrixd takes them.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultTransposeMatrix.xml>.
+ */
+GLAPI
+void glMultTransposeMatrixd(const GLdouble *m);
+
+/**
+ * glSampleCoverage (GL 1.3): GL_SAMPLE_COVERAGE_VALUE (clamped to [0, 1]) and GL_SAMPLE_COVERAGE_INVERT; no
+ * effect on drawing (no multisample buffer, as Mesa's OSMesa).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSampleCoverage.xml>.
+ */
+GLAPI
+void glSampleCoverage(GLclampf value,
+                      GLboolean invert);
+
+/**
  * glMap1f: the one-dimensional map `target` (GL_MAP1_VERTEX_3, _VERTEX_4, _INDEX, _COLOR_4, _NORMAL,
  * _TEXTURE_COORD_1 … _4) of `order` (1 … GL_MAX_EVAL_ORDER = 30) control points over [u1, u2], point i at
  * `points + i·stride`; `points` holds (order − 1)·stride + k values, k the target's components. The points are

@@ -12,6 +12,7 @@ mod eval;
 mod framebuffer;
 mod lighting;
 pub mod lists;
+mod multisample;
 pub mod query_objects;
 mod raster;
 mod texenv;

@@ -3350,6 +3350,45 @@ pub unsafe extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, i
     })
 }
 
+// ----- transpose matrices and multisampling (GL 1.3 §2.11.2, §3.2.1): context/transform.rs, context/multisample.rs -
+
+/// glLoadTransposeMatrixf (GL 1.3): glLoadMatrixf of the transpose of `m` (16 floats, row-major; null:
+/// GL_INVALID_VALUE); display lists record the glLoadMatrix, as Mesa's.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadTransposeMatrix.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
+    submit::<false>(|| Ok(Command::LoadMatrix(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).transpose().into()))), |ctx| { let a0: &&matrix::MatrixArg = &&(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).transpose().into()); ctx.load_matrix(**a0) })
+}
+
+/// glLoadTransposeMatrixd (GL 1.3): as glLoadTransposeMatrixf with doubles, as glLoadMatrixd takes them.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadTransposeMatrix.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
+    submit::<false>(|| Ok(Command::LoadMatrix(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).transpose().into()))), |ctx| { let a0: &&matrix::MatrixArg = &&(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).transpose().into()); ctx.load_matrix(**a0) })
+}
+
+/// glMultTransposeMatrixf (GL 1.3): glMultMatrixf of the transpose of `m` (16 floats, row-major).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultTransposeMatrix.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
+    submit::<false>(|| Ok(Command::MultMatrix(Box::new(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).transpose().into()))), |ctx| { let a0: &&matrix::MatrixArg = &&(Mat4::from_cols_array(&unsafe { read_array::<f32, 16>(m) }?).transpose().into()); ctx.mult_matrix(**a0) })
+}
+
+/// glMultTransposeMatrixd (GL 1.3): as glMultTransposeMatrixf with doubles, as glMultMatrixd takes them.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMultTransposeMatrix.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
+    submit::<false>(|| Ok(Command::MultMatrix(Box::new(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).transpose().into()))), |ctx| { let a0: &&matrix::MatrixArg = &&(DMat4::from_cols_array(&unsafe { read_array::<f64, 16>(m) }?).transpose().into()); ctx.mult_matrix(**a0) })
+}
+
+/// glSampleCoverage (GL 1.3): GL_SAMPLE_COVERAGE_VALUE (clamped to [0, 1]) and GL_SAMPLE_COVERAGE_INVERT; no
+/// effect on drawing (no multisample buffer, as Mesa's OSMesa).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSampleCoverage.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
+    submit::<false>(|| Ok(Command::SampleCoverage(value, invert != 0)), |ctx| { let a0: &f32 = &(value); let a1: &bool = &(invert != 0); ctx.sample_coverage(*a0, *a1) })
+}
+
 // ----- evaluators (GL 1.5 §5.1) ------------------------------------------------------------------------------------
 
 /// glMap1f: the one-dimensional map `target` (GL_MAP1_VERTEX_3, _VERTEX_4, _INDEX, _COLOR_4, _NORMAL,

@@ -54,7 +54,7 @@ impl EnableAttrib {
     /// ```
     /// # use softgl::state::{EnableAttrib, State};
     /// let e = EnableAttrib::gather(&State::new(8, 8));
-    /// assert_eq!(e.flags.iter().filter(|&&on| on).count(), 1); // only GL_DITHER is on initially
+    /// assert_eq!(e.flags.iter().filter(|&&on| on).count(), 2); // only GL_DITHER and GL_MULTISAMPLE are on initially
     /// ```
     pub fn gather(s: &State) -> EnableAttrib {
         let mut flags = [false; Capability::COUNT];
@@ -166,6 +166,7 @@ server_groups! {
     GL_PIXEL_MODE_BIT => pixel_mode: PixelModeAttrib,
     GL_FOG_BIT => fog: FogAttrib,
     GL_TEXTURE_BIT => texture: super::texture::TextureAttrib,
+    GL_MULTISAMPLE_BIT => multisample: MultisampleAttrib,
 }
 
 /// One entry of the client attribute stack: the mask given to glPushClientAttrib and the client groups it names.

@@ -453,6 +453,14 @@ capabilities! {
         Fog = GL_FOG => s.fog.enabled, RASTER;
         /// GL_COLOR_SUM (fog group; glPopAttrib leaves it as it is, as Mesa 22.3)
         ColorSum = GL_COLOR_SUM => s.fog.color_sum, RASTER;
+        /// GL_MULTISAMPLE (multisample group; default on, as Mesa; no effect: OSMesa has no multisample buffer)
+        Multisample = GL_MULTISAMPLE => s.multisample.enabled, NONE;
+        /// GL_SAMPLE_ALPHA_TO_COVERAGE (multisample group; no effect without a multisample buffer)
+        SampleAlphaToCoverage = GL_SAMPLE_ALPHA_TO_COVERAGE => s.multisample.alpha_to_coverage, NONE;
+        /// GL_SAMPLE_ALPHA_TO_ONE (multisample group; no effect without a multisample buffer)
+        SampleAlphaToOne = GL_SAMPLE_ALPHA_TO_ONE => s.multisample.alpha_to_one, NONE;
+        /// GL_SAMPLE_COVERAGE (multisample group; no effect without a multisample buffer)
+        SampleCoverage = GL_SAMPLE_COVERAGE => s.multisample.sample_coverage, NONE;
         /// GL_TEXTURE_1D of the active texture unit (texture group)
         Texture1D = GL_TEXTURE_1D => s.texture.units[s.texture.active_index()].enabled[0], TEXTURE;
         /// GL_TEXTURE_2D of the active texture unit
@@ -1228,6 +1236,8 @@ pub struct State {
     /// The counter of the active occlusion query (glBeginQuery(GL_SAMPLES_PASSED); no group), None when none is
     /// active: the fragments drawn while it is set add the ones that pass the depth and stencil tests.
     pub occlusion: Option<SampleCounter>,
+    /// GL_MULTISAMPLE_BIT.
+    pub multisample: MultisampleAttrib,
 }
 
 /// The samples-passed counter of one glBeginQuery … glEndQuery (GL 1.5 §4.1.6.1): the fragment stage adds to it
@@ -1296,6 +1306,7 @@ impl State {
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             occlusion: None,
+            multisample: MultisampleAttrib::default(),
         }
     }
 
@@ -1385,6 +1396,44 @@ impl From<FogMode> for u32 {
             FogMode::Linear => GL_LINEAR,
             FogMode::Exp => GL_EXP,
             FogMode::Exp2 => GL_EXP2,
+        }
+    }
+}
+
+/// The multisample group (GL_MULTISAMPLE_BIT, GL 1.5 table 6.16): its enables and glSampleCoverage's value and
+/// invert flag. Stored and queried only: OSMesa's buffers have one sample per pixel (GL_SAMPLE_BUFFERS 0), so
+/// none of it changes what is drawn (GL 1.5 §3.2.1), as in Mesa.
+///
+/// ```
+/// # use softgl::state::MultisampleAttrib;
+/// let m = MultisampleAttrib::default();
+/// assert_eq!((m.enabled, m.sample_coverage, m.coverage_value, m.coverage_invert), (true, false, 1.0, false));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MultisampleAttrib {
+    /// GL_MULTISAMPLE (initially on).
+    pub enabled: bool,
+    /// GL_SAMPLE_ALPHA_TO_COVERAGE.
+    pub alpha_to_coverage: bool,
+    /// GL_SAMPLE_ALPHA_TO_ONE.
+    pub alpha_to_one: bool,
+    /// GL_SAMPLE_COVERAGE.
+    pub sample_coverage: bool,
+    /// GL_SAMPLE_COVERAGE_VALUE, clamped to [0, 1] (initially 1).
+    pub coverage_value: f32,
+    /// GL_SAMPLE_COVERAGE_INVERT.
+    pub coverage_invert: bool,
+}
+
+impl Default for MultisampleAttrib {
+    fn default() -> Self {
+        MultisampleAttrib {
+            enabled: true,
+            alpha_to_coverage: false,
+            alpha_to_one: false,
+            sample_coverage: false,
+            coverage_value: 1.0,
+            coverage_invert: false,
         }
     }
 }

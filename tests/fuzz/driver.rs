@@ -1398,6 +1398,11 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glCompressedTexSubImage2D", begin: false, call: glCompressedTexSubImage2D },
     EntryPoint { name: "glCompressedTexSubImage3D", begin: false, call: glCompressedTexSubImage3D },
     EntryPoint { name: "glGetCompressedTexImage", begin: false, call: glGetCompressedTexImage },
+    EntryPoint { name: "glLoadTransposeMatrixf", begin: false, call: glLoadTransposeMatrixf },
+    EntryPoint { name: "glLoadTransposeMatrixd", begin: false, call: glLoadTransposeMatrixd },
+    EntryPoint { name: "glMultTransposeMatrixf", begin: false, call: glMultTransposeMatrixf },
+    EntryPoint { name: "glMultTransposeMatrixd", begin: false, call: glMultTransposeMatrixd },
+    EntryPoint { name: "glSampleCoverage", begin: false, call: glSampleCoverage },
     EntryPoint { name: "glMap1f", begin: false, call: glMap1f },
     EntryPoint { name: "glMap1d", begin: false, call: glMap1d },
     EntryPoint { name: "glMap2f", begin: false, call: glMap2f },
@@ -7358,6 +7363,86 @@ pub fn glGetCompressedTexImage(fz: &mut Fuzz) {
         let args = || format!("target={:?}, level={:?}, img={:?}", target, level, img.describe());
         let r = fz.call("glGetCompressedTexImage", &args, || unsafe { softgl::ffi::gl::glGetCompressedTexImage(target, level, img_ptr) });
         fz.check("glGetCompressedTexImage", "img", &img, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glLoadTransposeMatrixf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut m) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let m_ptr = m.ptr() as *const GLfloat;
+        let args = || format!("m={:?}", m.describe());
+        let r = fz.call("glLoadTransposeMatrixf", &args, || unsafe { softgl::ffi::gl::glLoadTransposeMatrixf(m_ptr) });
+        fz.check("glLoadTransposeMatrixf", "m", &m, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glLoadTransposeMatrixd(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut m) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let m_ptr = m.ptr() as *const GLdouble;
+        let args = || format!("m={:?}", m.describe());
+        let r = fz.call("glLoadTransposeMatrixd", &args, || unsafe { softgl::ffi::gl::glLoadTransposeMatrixd(m_ptr) });
+        fz.check("glLoadTransposeMatrixd", "m", &m, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultTransposeMatrixf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut m) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let m_ptr = m.ptr() as *const GLfloat;
+        let args = || format!("m={:?}", m.describe());
+        let r = fz.call("glMultTransposeMatrixf", &args, || unsafe { softgl::ffi::gl::glMultTransposeMatrixf(m_ptr) });
+        fz.check("glMultTransposeMatrixf", "m", &m, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMultTransposeMatrixd(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 16 } as i128;
+        let Some(mut m) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let m_ptr = m.ptr() as *const GLdouble;
+        let args = || format!("m={:?}", m.describe());
+        let r = fz.call("glMultTransposeMatrixd", &args, || unsafe { softgl::ffi::gl::glMultTransposeMatrixd(m_ptr) });
+        fz.check("glMultTransposeMatrixd", "m", &m, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSampleCoverage(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let value: GLclampf = fz.gl_float();
+        let invert: GLboolean = fz.gl_boolean();
+        let args = || format!("value={:?}, invert={:?}", value, invert);
+        let r = fz.call("glSampleCoverage", &args, || unsafe { softgl::ffi::gl::glSampleCoverage(value, invert) });
         let _ = r;
         return;
     }
