@@ -5115,6 +5115,359 @@ void glSampleCoverage(GLclampf value,
                       GLboolean invert);
 
 /**
+ * glColorTable: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorTable.xml>.
+ */
+GLAPI
+void glColorTable(GLenum target,
+                  GLenum internalformat,
+                  GLsizei width,
+                  GLenum format,
+                  GLenum type,
+                  const void *table);
+
+/**
+ * glColorSubTable: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorSubTable.xml>.
+ */
+GLAPI
+void glColorSubTable(GLenum target,
+                     GLsizei start,
+                     GLsizei count,
+                     GLenum format,
+                     GLenum type,
+                     const void *data);
+
+/**
+ * glColorTableParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorTableParameter.xml>.
+ */
+GLAPI
+void glColorTableParameterfv(GLenum target,
+                             GLenum pname,
+                             const GLfloat *params);
+
+/**
+ * glColorTableParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorTableParameter.xml>.
+ */
+GLAPI
+void glColorTableParameteriv(GLenum target,
+                             GLenum pname,
+                             const GLint *params);
+
+/**
+ * glCopyColorTable: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyColorTable.xml>.
+ */
+GLAPI
+void glCopyColorTable(GLenum target,
+                      GLenum internalformat,
+                      GLint x,
+                      GLint y,
+                      GLsizei width);
+
+/**
+ * glCopyColorSubTable: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyColorSubTable.xml>.
+ */
+GLAPI
+void glCopyColorSubTable(GLenum target,
+                         GLsizei start,
+                         GLint x,
+                         GLint y,
+                         GLsizei width);
+
+/**
+ * glGetColorTable: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetColorTable.xml>.
+ */
+GLAPI
+void glGetColorTable(GLenum target,
+                     GLenum format,
+                     GLenum type,
+                     void *table);
+
+/**
+ * glGetColorTableParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetColorTableParameter.xml>.
+ */
+GLAPI
+void glGetColorTableParameterfv(GLenum target,
+                                GLenum pname,
+                                GLfloat *params);
+
+/**
+ * glGetColorTableParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetColorTableParameter.xml>.
+ */
+GLAPI
+void glGetColorTableParameteriv(GLenum target,
+                                GLenum pname,
+                                GLint *params);
+
+/**
+ * glConvolutionFilter1D: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionFilter1D.xml>.
+ */
+GLAPI
+void glConvolutionFilter1D(GLenum target,
+                           GLenum internalformat,
+                           GLsizei width,
+                           GLenum format,
+                           GLenum type,
+                           const void *image);
+
+/**
+ * glConvolutionFilter2D: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionFilter2D.xml>.
+ */
+GLAPI
+void glConvolutionFilter2D(GLenum target,
+                           GLenum internalformat,
+                           GLsizei width,
+                           GLsizei height,
+                           GLenum format,
+                           GLenum type,
+                           const void *image);
+
+/**
+ * glConvolutionParameterf: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionParameter.xml>.
+ */
+GLAPI
+void glConvolutionParameterf(GLenum target,
+                             GLenum pname,
+                             GLfloat params);
+
+/**
+ * glConvolutionParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionParameter.xml>.
+ */
+GLAPI
+void glConvolutionParameterfv(GLenum target,
+                              GLenum pname,
+                              const GLfloat *params);
+
+/**
+ * glConvolutionParameteri: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionParameter.xml>.
+ */
+GLAPI
+void glConvolutionParameteri(GLenum target,
+                             GLenum pname,
+                             GLint params);
+
+/**
+ * glConvolutionParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionParameter.xml>.
+ */
+GLAPI
+void glConvolutionParameteriv(GLenum target,
+                              GLenum pname,
+                              const GLint *params);
+
+/**
+ * glCopyConvolutionFilter1D: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyConvolutionFilter1D.xml>.
+ */
+GLAPI
+void glCopyConvolutionFilter1D(GLenum target,
+                               GLenum internalformat,
+                               GLint x,
+                               GLint y,
+                               GLsizei width);
+
+/**
+ * glCopyConvolutionFilter2D: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyConvolutionFilter2D.xml>.
+ */
+GLAPI
+void glCopyConvolutionFilter2D(GLenum target,
+                               GLenum internalformat,
+                               GLint x,
+                               GLint y,
+                               GLsizei width,
+                               GLsizei height);
+
+/**
+ * glGetConvolutionFilter: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetConvolutionFilter.xml>.
+ */
+GLAPI
+void glGetConvolutionFilter(GLenum target,
+                            GLenum format,
+                            GLenum type,
+                            void *image);
+
+/**
+ * glGetConvolutionParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetConvolutionParameter.xml>.
+ */
+GLAPI
+void glGetConvolutionParameterfv(GLenum target,
+                                 GLenum pname,
+                                 GLfloat *params);
+
+/**
+ * glGetConvolutionParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetConvolutionParameter.xml>.
+ */
+GLAPI
+void glGetConvolutionParameteriv(GLenum target,
+                                 GLenum pname,
+                                 GLint *params);
+
+/**
+ * glGetSeparableFilter: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetSeparableFilter.xml>.
+ */
+GLAPI
+void glGetSeparableFilter(GLenum target,
+                          GLenum format,
+                          GLenum type,
+                          void *row,
+                          void *column,
+                          void *span);
+
+/**
+ * glSeparableFilter2D: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSeparableFilter2D.xml>.
+ */
+GLAPI
+void glSeparableFilter2D(GLenum target,
+                         GLenum internalformat,
+                         GLsizei width,
+                         GLsizei height,
+                         GLenum format,
+                         GLenum type,
+                         const void *row,
+                         const void *column);
+
+/**
+ * glHistogram: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glHistogram.xml>.
+ */
+GLAPI
+void glHistogram(GLenum target,
+                 GLsizei width,
+                 GLenum internalformat,
+                 GLboolean sink);
+
+/**
+ * glGetHistogram: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetHistogram.xml>.
+ */
+GLAPI
+void glGetHistogram(GLenum target,
+                    GLboolean reset,
+                    GLenum format,
+                    GLenum type,
+                    void *values);
+
+/**
+ * glGetHistogramParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetHistogramParameter.xml>.
+ */
+GLAPI
+void glGetHistogramParameterfv(GLenum target,
+                               GLenum pname,
+                               GLfloat *params);
+
+/**
+ * glGetHistogramParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetHistogramParameter.xml>.
+ */
+GLAPI
+void glGetHistogramParameteriv(GLenum target,
+                               GLenum pname,
+                               GLint *params);
+
+/**
+ * glResetHistogram: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glResetHistogram.xml>.
+ */
+GLAPI
+void glResetHistogram(GLenum target);
+
+/**
+ * glMinmax: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMinmax.xml>.
+ */
+GLAPI
+void glMinmax(GLenum target,
+              GLenum internalformat,
+              GLboolean sink);
+
+/**
+ * glGetMinmax: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMinmax.xml>.
+ */
+GLAPI
+void glGetMinmax(GLenum target,
+                 GLboolean reset,
+                 GLenum format,
+                 GLenum type,
+                 void *values);
+
+/**
+ * glGetMinmaxParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMinmaxParameter.xml>.
+ */
+GLAPI
+void glGetMinmaxParameterfv(GLenum target,
+                            GLenum pname,
+                            GLfloat *params);
+
+/**
+ * glGetMinmaxParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMinmaxParameter.xml>.
+ */
+GLAPI
+void glGetMinmaxParameteriv(GLenum target,
+                            GLenum pname,
+                            GLint *params);
+
+/**
+ * glResetMinmax: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+ * written or recorded).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glResetMinmax.xml>.
+ */
+GLAPI
+void glResetMinmax(GLenum target);
+
+/**
  * glMap1f: the one-dimensional map `target` (GL_MAP1_VERTEX_3, _VERTEX_4, _INDEX, _COLOR_4, _NORMAL,
  * _TEXTURE_COORD_1 … _4) of `order` (1 … GL_MAX_EVAL_ORDER = 30) control points over [u1, u2], point i at
  * `points + i·stride`; `points` holds (order − 1)·stride + k values, k the target's components. The points are

@@ -10,6 +10,7 @@ pub mod buffers;
 mod draw;
 mod eval;
 mod framebuffer;
+mod imaging;
 mod lighting;
 pub mod lists;
 mod multisample;

@@ -3389,6 +3389,296 @@ pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
     submit::<false>(|| Ok(Command::SampleCoverage(value, invert != 0)), |ctx| { let a0: &f32 = &(value); let a1: &bool = &(invert != 0); ctx.sample_coverage(*a0, *a1) })
 }
 
+// ----- the imaging subset (GL 1.5 §3.6.3, ARB_imaging, not exposed): context/imaging.rs ----------------------------
+
+/// glColorTable: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorTable.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColorTable(target: GLenum, internalformat: GLenum, width: GLsizei, format: GLenum, r#type: GLenum, table: *const c_void) {
+    let _ = (target, internalformat, width, format, r#type, table);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glColorSubTable: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorSubTable.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColorSubTable(target: GLenum, start: GLsizei, count: GLsizei, format: GLenum, r#type: GLenum, data: *const c_void) {
+    let _ = (target, start, count, format, r#type, data);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glColorTableParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorTableParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColorTableParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glColorTableParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glColorTableParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColorTableParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glCopyColorTable: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyColorTable.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyColorTable(target: GLenum, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei) {
+    let _ = (target, internalformat, x, y, width);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glCopyColorSubTable: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyColorSubTable.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyColorSubTable(target: GLenum, start: GLsizei, x: GLint, y: GLint, width: GLsizei) {
+    let _ = (target, start, x, y, width);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetColorTable: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetColorTable.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetColorTable(target: GLenum, format: GLenum, r#type: GLenum, table: *mut c_void) {
+    let _ = (target, format, r#type, table);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetColorTableParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetColorTableParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetColorTableParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetColorTableParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetColorTableParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetColorTableParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glConvolutionFilter1D: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionFilter1D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glConvolutionFilter1D(target: GLenum, internalformat: GLenum, width: GLsizei, format: GLenum, r#type: GLenum, image: *const c_void) {
+    let _ = (target, internalformat, width, format, r#type, image);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glConvolutionFilter2D: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionFilter2D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glConvolutionFilter2D(target: GLenum, internalformat: GLenum, width: GLsizei, height: GLsizei, format: GLenum, r#type: GLenum, image: *const c_void) {
+    let _ = (target, internalformat, width, height, format, r#type, image);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glConvolutionParameterf: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionParameter.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glConvolutionParameterf(target: GLenum, pname: GLenum, params: GLfloat) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glConvolutionParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glConvolutionParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glConvolutionParameteri: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionParameter.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glConvolutionParameteri(target: GLenum, pname: GLenum, params: GLint) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glConvolutionParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glConvolutionParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glConvolutionParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glCopyConvolutionFilter1D: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyConvolutionFilter1D.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyConvolutionFilter1D(target: GLenum, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei) {
+    let _ = (target, internalformat, x, y, width);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glCopyConvolutionFilter2D: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyConvolutionFilter2D.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyConvolutionFilter2D(target: GLenum, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    let _ = (target, internalformat, x, y, width, height);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetConvolutionFilter: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetConvolutionFilter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetConvolutionFilter(target: GLenum, format: GLenum, r#type: GLenum, image: *mut c_void) {
+    let _ = (target, format, r#type, image);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetConvolutionParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetConvolutionParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetConvolutionParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetConvolutionParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetConvolutionParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetConvolutionParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetSeparableFilter: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetSeparableFilter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetSeparableFilter(target: GLenum, format: GLenum, r#type: GLenum, row: *mut c_void, column: *mut c_void, span: *mut c_void) {
+    let _ = (target, format, r#type, row, column, span);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glSeparableFilter2D: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSeparableFilter2D.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSeparableFilter2D(target: GLenum, internalformat: GLenum, width: GLsizei, height: GLsizei, format: GLenum, r#type: GLenum, row: *const c_void, column: *const c_void) {
+    let _ = (target, internalformat, width, height, format, r#type, row, column);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glHistogram: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glHistogram.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glHistogram(target: GLenum, width: GLsizei, internalformat: GLenum, sink: GLboolean) {
+    let _ = (target, width, internalformat, sink);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetHistogram: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetHistogram.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetHistogram(target: GLenum, reset: GLboolean, format: GLenum, r#type: GLenum, values: *mut c_void) {
+    let _ = (target, reset, format, r#type, values);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetHistogramParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetHistogramParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetHistogramParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetHistogramParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetHistogramParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetHistogramParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glResetHistogram: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glResetHistogram.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glResetHistogram(target: GLenum) {
+    let _ = target;
+    cmd(|c| c.imaging_subset())
+}
+
+/// glMinmax: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glMinmax.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMinmax(target: GLenum, internalformat: GLenum, sink: GLboolean) {
+    let _ = (target, internalformat, sink);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetMinmax: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMinmax.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMinmax(target: GLenum, reset: GLboolean, format: GLenum, r#type: GLenum, values: *mut c_void) {
+    let _ = (target, reset, format, r#type, values);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetMinmaxParameterfv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMinmaxParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMinmaxParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glGetMinmaxParameteriv: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMinmaxParameter.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMinmaxParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let _ = (target, pname, params);
+    cmd(|c| c.imaging_subset())
+}
+
+/// glResetMinmax: GL_INVALID_OPERATION, as in Mesa 22.3, which does not expose ARB_imaging (nothing is read,
+/// written or recorded).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glResetMinmax.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glResetMinmax(target: GLenum) {
+    let _ = target;
+    cmd(|c| c.imaging_subset())
+}
+
 // ----- evaluators (GL 1.5 §5.1) ------------------------------------------------------------------------------------
 
 /// glMap1f: the one-dimensional map `target` (GL_MAP1_VERTEX_3, _VERTEX_4, _INDEX, _COLOR_4, _NORMAL,

@@ -1403,6 +1403,38 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glMultTransposeMatrixf", begin: false, call: glMultTransposeMatrixf },
     EntryPoint { name: "glMultTransposeMatrixd", begin: false, call: glMultTransposeMatrixd },
     EntryPoint { name: "glSampleCoverage", begin: false, call: glSampleCoverage },
+    EntryPoint { name: "glColorTable", begin: false, call: glColorTable },
+    EntryPoint { name: "glColorSubTable", begin: false, call: glColorSubTable },
+    EntryPoint { name: "glColorTableParameterfv", begin: false, call: glColorTableParameterfv },
+    EntryPoint { name: "glColorTableParameteriv", begin: false, call: glColorTableParameteriv },
+    EntryPoint { name: "glCopyColorTable", begin: false, call: glCopyColorTable },
+    EntryPoint { name: "glCopyColorSubTable", begin: false, call: glCopyColorSubTable },
+    EntryPoint { name: "glGetColorTable", begin: false, call: glGetColorTable },
+    EntryPoint { name: "glGetColorTableParameterfv", begin: false, call: glGetColorTableParameterfv },
+    EntryPoint { name: "glGetColorTableParameteriv", begin: false, call: glGetColorTableParameteriv },
+    EntryPoint { name: "glConvolutionFilter1D", begin: false, call: glConvolutionFilter1D },
+    EntryPoint { name: "glConvolutionFilter2D", begin: false, call: glConvolutionFilter2D },
+    EntryPoint { name: "glConvolutionParameterf", begin: false, call: glConvolutionParameterf },
+    EntryPoint { name: "glConvolutionParameterfv", begin: false, call: glConvolutionParameterfv },
+    EntryPoint { name: "glConvolutionParameteri", begin: false, call: glConvolutionParameteri },
+    EntryPoint { name: "glConvolutionParameteriv", begin: false, call: glConvolutionParameteriv },
+    EntryPoint { name: "glCopyConvolutionFilter1D", begin: false, call: glCopyConvolutionFilter1D },
+    EntryPoint { name: "glCopyConvolutionFilter2D", begin: false, call: glCopyConvolutionFilter2D },
+    EntryPoint { name: "glGetConvolutionFilter", begin: false, call: glGetConvolutionFilter },
+    EntryPoint { name: "glGetConvolutionParameterfv", begin: false, call: glGetConvolutionParameterfv },
+    EntryPoint { name: "glGetConvolutionParameteriv", begin: false, call: glGetConvolutionParameteriv },
+    EntryPoint { name: "glGetSeparableFilter", begin: false, call: glGetSeparableFilter },
+    EntryPoint { name: "glSeparableFilter2D", begin: false, call: glSeparableFilter2D },
+    EntryPoint { name: "glHistogram", begin: false, call: glHistogram },
+    EntryPoint { name: "glGetHistogram", begin: false, call: glGetHistogram },
+    EntryPoint { name: "glGetHistogramParameterfv", begin: false, call: glGetHistogramParameterfv },
+    EntryPoint { name: "glGetHistogramParameteriv", begin: false, call: glGetHistogramParameteriv },
+    EntryPoint { name: "glResetHistogram", begin: false, call: glResetHistogram },
+    EntryPoint { name: "glMinmax", begin: false, call: glMinmax },
+    EntryPoint { name: "glGetMinmax", begin: false, call: glGetMinmax },
+    EntryPoint { name: "glGetMinmaxParameterfv", begin: false, call: glGetMinmaxParameterfv },
+    EntryPoint { name: "glGetMinmaxParameteriv", begin: false, call: glGetMinmaxParameteriv },
+    EntryPoint { name: "glResetMinmax", begin: false, call: glResetMinmax },
     EntryPoint { name: "glMap1f", begin: false, call: glMap1f },
     EntryPoint { name: "glMap1d", begin: false, call: glMap1d },
     EntryPoint { name: "glMap2f", begin: false, call: glMap2f },
@@ -7443,6 +7475,605 @@ pub fn glSampleCoverage(fz: &mut Fuzz) {
         let invert: GLboolean = fz.gl_boolean();
         let args = || format!("value={:?}, invert={:?}", value, invert);
         let r = fz.call("glSampleCoverage", &args, || unsafe { softgl::ffi::gl::glSampleCoverage(value, invert) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glColorTable(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalformat: GLenum = fz.gl_enum();
+        let width: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { 0 } as i128;
+        let Some(mut table) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let table_ptr = table.ptr() as *const c_void;
+        let args = || format!("target={:?}, internalformat={:?}, width={:?}, format={:?}, r#type={:?}, table={:?}", target, internalformat, width, format, r#type, table.describe());
+        let r = fz.call("glColorTable", &args, || unsafe { softgl::ffi::gl::glColorTable(target, internalformat, width, format, r#type, table_ptr) });
+        fz.check("glColorTable", "table", &table, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glColorSubTable(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let start: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { 0 } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, start={:?}, count={:?}, format={:?}, r#type={:?}, data={:?}", target, start, count, format, r#type, data.describe());
+        let r = fz.call("glColorSubTable", &args, || unsafe { softgl::ffi::gl::glColorSubTable(target, start, count, format, r#type, data_ptr) });
+        fz.check("glColorSubTable", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glColorTableParameterfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glColorTableParameterfv", &args, || unsafe { softgl::ffi::gl::glColorTableParameterfv(target, pname, params_ptr) });
+        fz.check("glColorTableParameterfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glColorTableParameteriv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glColorTableParameteriv", &args, || unsafe { softgl::ffi::gl::glColorTableParameteriv(target, pname, params_ptr) });
+        fz.check("glColorTableParameteriv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyColorTable(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalformat: GLenum = fz.gl_enum();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let args = || format!("target={:?}, internalformat={:?}, x={:?}, y={:?}, width={:?}", target, internalformat, x, y, width);
+        let r = fz.call("glCopyColorTable", &args, || unsafe { softgl::ffi::gl::glCopyColorTable(target, internalformat, x, y, width) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyColorSubTable(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let start: GLsizei = fz.gl_int();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let args = || format!("target={:?}, start={:?}, x={:?}, y={:?}, width={:?}", target, start, x, y, width);
+        let r = fz.call("glCopyColorSubTable", &args, || unsafe { softgl::ffi::gl::glCopyColorSubTable(target, start, x, y, width) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetColorTable(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { 0 } as i128;
+        let Some(mut table) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let table_ptr = table.ptr() as *mut c_void;
+        let args = || format!("target={:?}, format={:?}, r#type={:?}, table={:?}", target, format, r#type, table.describe());
+        let r = fz.call("glGetColorTable", &args, || unsafe { softgl::ffi::gl::glGetColorTable(target, format, r#type, table_ptr) });
+        fz.check("glGetColorTable", "table", &table, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetColorTableParameterfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLfloat;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetColorTableParameterfv", &args, || unsafe { softgl::ffi::gl::glGetColorTableParameterfv(target, pname, params_ptr) });
+        fz.check("glGetColorTableParameterfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetColorTableParameteriv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetColorTableParameteriv", &args, || unsafe { softgl::ffi::gl::glGetColorTableParameteriv(target, pname, params_ptr) });
+        fz.check("glGetColorTableParameteriv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glConvolutionFilter1D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalformat: GLenum = fz.gl_enum();
+        let width: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { 0 } as i128;
+        let Some(mut image) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let image_ptr = image.ptr() as *const c_void;
+        let args = || format!("target={:?}, internalformat={:?}, width={:?}, format={:?}, r#type={:?}, image={:?}", target, internalformat, width, format, r#type, image.describe());
+        let r = fz.call("glConvolutionFilter1D", &args, || unsafe { softgl::ffi::gl::glConvolutionFilter1D(target, internalformat, width, format, r#type, image_ptr) });
+        fz.check("glConvolutionFilter1D", "image", &image, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glConvolutionFilter2D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalformat: GLenum = fz.gl_enum();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { 0 } as i128;
+        let Some(mut image) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let image_ptr = image.ptr() as *const c_void;
+        let args = || format!("target={:?}, internalformat={:?}, width={:?}, height={:?}, format={:?}, r#type={:?}, image={:?}", target, internalformat, width, height, format, r#type, image.describe());
+        let r = fz.call("glConvolutionFilter2D", &args, || unsafe { softgl::ffi::gl::glConvolutionFilter2D(target, internalformat, width, height, format, r#type, image_ptr) });
+        fz.check("glConvolutionFilter2D", "image", &image, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glConvolutionParameterf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let params: GLfloat = fz.gl_float();
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params);
+        let r = fz.call("glConvolutionParameterf", &args, || unsafe { softgl::ffi::gl::glConvolutionParameterf(target, pname, params) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glConvolutionParameterfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLfloat;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glConvolutionParameterfv", &args, || unsafe { softgl::ffi::gl::glConvolutionParameterfv(target, pname, params_ptr) });
+        fz.check("glConvolutionParameterfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glConvolutionParameteri(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let params: GLint = fz.gl_int();
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params);
+        let r = fz.call("glConvolutionParameteri", &args, || unsafe { softgl::ffi::gl::glConvolutionParameteri(target, pname, params) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glConvolutionParameteriv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glConvolutionParameteriv", &args, || unsafe { softgl::ffi::gl::glConvolutionParameteriv(target, pname, params_ptr) });
+        fz.check("glConvolutionParameteriv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyConvolutionFilter1D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalformat: GLenum = fz.gl_enum();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let args = || format!("target={:?}, internalformat={:?}, x={:?}, y={:?}, width={:?}", target, internalformat, x, y, width);
+        let r = fz.call("glCopyConvolutionFilter1D", &args, || unsafe { softgl::ffi::gl::glCopyConvolutionFilter1D(target, internalformat, x, y, width) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyConvolutionFilter2D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalformat: GLenum = fz.gl_enum();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let args = || format!("target={:?}, internalformat={:?}, x={:?}, y={:?}, width={:?}, height={:?}", target, internalformat, x, y, width, height);
+        let r = fz.call("glCopyConvolutionFilter2D", &args, || unsafe { softgl::ffi::gl::glCopyConvolutionFilter2D(target, internalformat, x, y, width, height) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetConvolutionFilter(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { 0 } as i128;
+        let Some(mut image) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let image_ptr = image.ptr() as *mut c_void;
+        let args = || format!("target={:?}, format={:?}, r#type={:?}, image={:?}", target, format, r#type, image.describe());
+        let r = fz.call("glGetConvolutionFilter", &args, || unsafe { softgl::ffi::gl::glGetConvolutionFilter(target, format, r#type, image_ptr) });
+        fz.check("glGetConvolutionFilter", "image", &image, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetConvolutionParameterfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLfloat;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetConvolutionParameterfv", &args, || unsafe { softgl::ffi::gl::glGetConvolutionParameterfv(target, pname, params_ptr) });
+        fz.check("glGetConvolutionParameterfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetConvolutionParameteriv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 4 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetConvolutionParameteriv", &args, || unsafe { softgl::ffi::gl::glGetConvolutionParameteriv(target, pname, params_ptr) });
+        fz.check("glGetConvolutionParameteriv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetSeparableFilter(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { 0 } as i128;
+        let Some(mut row) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { 0 } as i128;
+        let Some(mut column) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { 0 } as i128;
+        let Some(mut span) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let row_ptr = row.ptr() as *mut c_void;
+        let column_ptr = column.ptr() as *mut c_void;
+        let span_ptr = span.ptr() as *mut c_void;
+        let args = || format!("target={:?}, format={:?}, r#type={:?}, row={:?}, column={:?}, span={:?}", target, format, r#type, row.describe(), column.describe(), span.describe());
+        let r = fz.call("glGetSeparableFilter", &args, || unsafe { softgl::ffi::gl::glGetSeparableFilter(target, format, r#type, row_ptr, column_ptr, span_ptr) });
+        fz.check("glGetSeparableFilter", "row", &row, &args);
+        fz.check("glGetSeparableFilter", "column", &column, &args);
+        fz.check("glGetSeparableFilter", "span", &span, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSeparableFilter2D(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalformat: GLenum = fz.gl_enum();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { 0 } as i128;
+        let Some(mut row) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let len_: i128 = { 0 } as i128;
+        let Some(mut column) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let row_ptr = row.ptr() as *const c_void;
+        let column_ptr = column.ptr() as *const c_void;
+        let args = || format!("target={:?}, internalformat={:?}, width={:?}, height={:?}, format={:?}, r#type={:?}, row={:?}, column={:?}", target, internalformat, width, height, format, r#type, row.describe(), column.describe());
+        let r = fz.call("glSeparableFilter2D", &args, || unsafe { softgl::ffi::gl::glSeparableFilter2D(target, internalformat, width, height, format, r#type, row_ptr, column_ptr) });
+        fz.check("glSeparableFilter2D", "row", &row, &args);
+        fz.check("glSeparableFilter2D", "column", &column, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glHistogram(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let width: GLsizei = fz.gl_int();
+        let internalformat: GLenum = fz.gl_enum();
+        let sink: GLboolean = fz.gl_boolean();
+        let args = || format!("target={:?}, width={:?}, internalformat={:?}, sink={:?}", target, width, internalformat, sink);
+        let r = fz.call("glHistogram", &args, || unsafe { softgl::ffi::gl::glHistogram(target, width, internalformat, sink) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetHistogram(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let reset: GLboolean = fz.gl_boolean();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { 0 } as i128;
+        let Some(mut values) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *mut c_void;
+        let args = || format!("target={:?}, reset={:?}, format={:?}, r#type={:?}, values={:?}", target, reset, format, r#type, values.describe());
+        let r = fz.call("glGetHistogram", &args, || unsafe { softgl::ffi::gl::glGetHistogram(target, reset, format, r#type, values_ptr) });
+        fz.check("glGetHistogram", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetHistogramParameterfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLfloat;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetHistogramParameterfv", &args, || unsafe { softgl::ffi::gl::glGetHistogramParameterfv(target, pname, params_ptr) });
+        fz.check("glGetHistogramParameterfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetHistogramParameteriv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetHistogramParameteriv", &args, || unsafe { softgl::ffi::gl::glGetHistogramParameteriv(target, pname, params_ptr) });
+        fz.check("glGetHistogramParameteriv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glResetHistogram(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let args = || format!("target={:?}", target);
+        let r = fz.call("glResetHistogram", &args, || unsafe { softgl::ffi::gl::glResetHistogram(target) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMinmax(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let internalformat: GLenum = fz.gl_enum();
+        let sink: GLboolean = fz.gl_boolean();
+        let args = || format!("target={:?}, internalformat={:?}, sink={:?}", target, internalformat, sink);
+        let r = fz.call("glMinmax", &args, || unsafe { softgl::ffi::gl::glMinmax(target, internalformat, sink) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetMinmax(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let reset: GLboolean = fz.gl_boolean();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { 0 } as i128;
+        let Some(mut values) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *mut c_void;
+        let args = || format!("target={:?}, reset={:?}, format={:?}, r#type={:?}, values={:?}", target, reset, format, r#type, values.describe());
+        let r = fz.call("glGetMinmax", &args, || unsafe { softgl::ffi::gl::glGetMinmax(target, reset, format, r#type, values_ptr) });
+        fz.check("glGetMinmax", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetMinmaxParameterfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLfloat;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetMinmaxParameterfv", &args, || unsafe { softgl::ffi::gl::glGetMinmaxParameterfv(target, pname, params_ptr) });
+        fz.check("glGetMinmaxParameterfv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetMinmaxParameteriv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetMinmaxParameteriv", &args, || unsafe { softgl::ffi::gl::glGetMinmaxParameteriv(target, pname, params_ptr) });
+        fz.check("glGetMinmaxParameteriv", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glResetMinmax(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let args = || format!("target={:?}", target);
+        let r = fz.call("glResetMinmax", &args, || unsafe { softgl::ffi::gl::glResetMinmax(target) });
         let _ = r;
         return;
     }
