@@ -33,6 +33,20 @@ pub const GL_COMPRESSED_SIGNED_RED_RGTC1: u32 = 0x8DBC;
 pub const GL_COMPRESSED_RG_RGTC2: u32 = 0x8DBD;
 /// GL_COMPRESSED_SIGNED_RG_RGTC2.
 pub const GL_COMPRESSED_SIGNED_RG_RGTC2: u32 = 0x8DBE;
+/// GL_COMPRESSED_R11_EAC.
+pub const GL_COMPRESSED_R11_EAC: u32 = 0x9270;
+/// GL_COMPRESSED_SIGNED_R11_EAC.
+pub const GL_COMPRESSED_SIGNED_R11_EAC: u32 = 0x9271;
+/// GL_COMPRESSED_RG11_EAC.
+pub const GL_COMPRESSED_RG11_EAC: u32 = 0x9272;
+/// GL_COMPRESSED_SIGNED_RG11_EAC.
+pub const GL_COMPRESSED_SIGNED_RG11_EAC: u32 = 0x9273;
+/// GL_COMPRESSED_RGB8_ETC2.
+pub const GL_COMPRESSED_RGB8_ETC2: u32 = 0x9274;
+/// GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2.
+pub const GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2: u32 = 0x9276;
+/// GL_COMPRESSED_RGBA8_ETC2_EAC.
+pub const GL_COMPRESSED_RGBA8_ETC2_EAC: u32 = 0x9278;
 
 /// A block-compressed format softgl decodes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -53,12 +67,37 @@ pub enum Block {
     Rgtc2,
     /// Signed RGTC2.
     SignedRgtc2,
+    /// ETC2 RGB (ETC1's modes and T, H, planar).
+    Etc2Rgb8,
+    /// ETC2 RGB with punch-through alpha.
+    Etc2Rgb8A1,
+    /// ETC2 RGB with an EAC alpha block.
+    Etc2Rgba8,
+    /// EAC R11.
+    R11,
+    /// Signed EAC R11.
+    SignedR11,
+    /// EAC RG11.
+    Rg11,
+    /// Signed EAC RG11.
+    SignedRg11,
 }
 
 /// What GL_COMPRESSED_TEXTURE_FORMATS lists: the formats of Mesa's list (llvmpipe's, in its order) that softgl
-/// decodes. Mesa lists neither the RGBA form of DXT1 nor RGTC, though it takes them.
-pub const LISTED: [u32; 3] =
-    [GL_COMPRESSED_RGB_S3TC_DXT1_EXT, GL_COMPRESSED_RGBA_S3TC_DXT3_EXT, GL_COMPRESSED_RGBA_S3TC_DXT5_EXT];
+/// decodes, which is all of them but FXT1's two. Mesa lists neither the RGBA form of DXT1 nor RGTC, though it
+/// takes them.
+pub const LISTED: [u32; 10] = [
+    GL_COMPRESSED_RGB_S3TC_DXT1_EXT,
+    GL_COMPRESSED_RGBA_S3TC_DXT3_EXT,
+    GL_COMPRESSED_RGBA_S3TC_DXT5_EXT,
+    GL_COMPRESSED_RGB8_ETC2,
+    GL_COMPRESSED_RGBA8_ETC2_EAC,
+    GL_COMPRESSED_R11_EAC,
+    GL_COMPRESSED_RG11_EAC,
+    GL_COMPRESSED_SIGNED_R11_EAC,
+    GL_COMPRESSED_SIGNED_RG11_EAC,
+    GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2,
+];
 
 impl Block {
     /// The format of a GLenum, None for anything else (generic compressed formats included).
@@ -78,6 +117,13 @@ impl Block {
             GL_COMPRESSED_SIGNED_RED_RGTC1 => Block::SignedRgtc1,
             GL_COMPRESSED_RG_RGTC2 => Block::Rgtc2,
             GL_COMPRESSED_SIGNED_RG_RGTC2 => Block::SignedRgtc2,
+            GL_COMPRESSED_RGB8_ETC2 => Block::Etc2Rgb8,
+            GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2 => Block::Etc2Rgb8A1,
+            GL_COMPRESSED_RGBA8_ETC2_EAC => Block::Etc2Rgba8,
+            GL_COMPRESSED_R11_EAC => Block::R11,
+            GL_COMPRESSED_SIGNED_R11_EAC => Block::SignedR11,
+            GL_COMPRESSED_RG11_EAC => Block::Rg11,
+            GL_COMPRESSED_SIGNED_RG11_EAC => Block::SignedRg11,
             _ => return None,
         })
     }
@@ -93,13 +139,27 @@ impl Block {
             Block::SignedRgtc1 => GL_COMPRESSED_SIGNED_RED_RGTC1,
             Block::Rgtc2 => GL_COMPRESSED_RG_RGTC2,
             Block::SignedRgtc2 => GL_COMPRESSED_SIGNED_RG_RGTC2,
+            Block::Etc2Rgb8 => GL_COMPRESSED_RGB8_ETC2,
+            Block::Etc2Rgb8A1 => GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2,
+            Block::Etc2Rgba8 => GL_COMPRESSED_RGBA8_ETC2_EAC,
+            Block::R11 => GL_COMPRESSED_R11_EAC,
+            Block::SignedR11 => GL_COMPRESSED_SIGNED_R11_EAC,
+            Block::Rg11 => GL_COMPRESSED_RG11_EAC,
+            Block::SignedRg11 => GL_COMPRESSED_SIGNED_RG11_EAC,
         }
     }
 
     /// Bytes per 4×4 block.
     pub fn block_bytes(self) -> usize {
         match self {
-            Block::Dxt1Rgb | Block::Dxt1Rgba | Block::Rgtc1 | Block::SignedRgtc1 => 8,
+            Block::Dxt1Rgb
+            | Block::Dxt1Rgba
+            | Block::Rgtc1
+            | Block::SignedRgtc1
+            | Block::Etc2Rgb8
+            | Block::Etc2Rgb8A1
+            | Block::R11
+            | Block::SignedR11 => 8,
             _ => 16,
         }
     }
@@ -128,12 +188,43 @@ impl Block {
             Block::Dxt1Rgba | Block::Dxt3 | Block::Dxt5 => [4, 4, 4, 4, 0, 0, 0],
             Block::Rgtc1 | Block::SignedRgtc1 => [8, 0, 0, 0, 0, 0, 0],
             Block::Rgtc2 | Block::SignedRgtc2 => [8, 8, 0, 0, 0, 0, 0],
+            Block::Etc2Rgb8 => [8, 8, 8, 0, 0, 0, 0],
+            Block::Etc2Rgb8A1 => [8, 8, 8, 1, 0, 0, 0],
+            Block::Etc2Rgba8 => [8, 8, 8, 8, 0, 0, 0],
+            Block::R11 | Block::SignedR11 => [11, 0, 0, 0, 0, 0, 0],
+            Block::Rg11 | Block::SignedRg11 => [11, 11, 0, 0, 0, 0, 0],
         }
     }
 
     /// Whether the texels are signed (sampled as floats).
     pub fn signed(self) -> bool {
-        matches!(self, Block::SignedRgtc1 | Block::SignedRgtc2)
+        matches!(self, Block::SignedRgtc1 | Block::SignedRgtc2 | Block::SignedR11 | Block::SignedRg11)
+    }
+
+    /// Whether the texels are sampled as floats: the signed formats and the 11-bit EAC ones (which Mesa keeps
+    /// as 16-bit channels).
+    pub fn float(self) -> bool {
+        self.signed() || matches!(self, Block::R11 | Block::Rg11)
+    }
+
+    /// A float format's block: its red and (RG forms) green channels, row by row.
+    fn float_block(self, b: &[u8; 16]) -> ([f32; 16], Option<[f32; 16]>) {
+        let two = matches!(self, Block::SignedRgtc2 | Block::Rg11 | Block::SignedRg11);
+        let chan = |b: &[u8]| -> [f32; 16] {
+            match self {
+                Block::SignedRgtc1 | Block::SignedRgtc2 => signed_channel(b).map(snorm8),
+                Block::R11 | Block::Rg11 => eac11(b, false).map(|v| {
+                    let u16 = (v << 5) | (v >> 6);
+                    u16 as f32 * (1.0f64 / 65535.0) as f32
+                }),
+                _ => eac11(b, true).map(|v| {
+                    let m = v.abs();
+                    let s16 = ((m << 5) | (m >> 5)) * v.signum();
+                    (s16 as f32 * (1.0f32 / 32767.0)).max(-1.0)
+                }),
+            }
+        };
+        (chan(&b[0..8]), two.then(|| chan(&b[8..16])))
     }
 
     /// The decoded texels of a `width` × `height` image from its blocks (rows of blocks, top-down as GL's rows
@@ -151,22 +242,20 @@ impl Block {
             }
             b
         };
-        if self.signed() {
+        if self.float() {
             let mut out = Vec::new();
             out.try_reserve_exact(n).ok()?;
             out.resize(n, [0.0f32, 0.0, 0.0, 1.0]);
             for by in 0..height.div_ceil(4) {
                 for bx in 0..per_row {
-                    let b = block(bx, by);
-                    let r = signed_channel(&b[0..8]);
-                    let g = (self == Block::SignedRgtc2).then(|| signed_channel(&b[8..16]));
+                    let (r, g) = self.float_block(&block(bx, by));
                     for t in 0..16 {
                         let (x, y) = (bx * 4 + t % 4, by * 4 + t / 4);
                         if x < width && y < height {
                             let p = &mut out[y * width + x];
-                            p[0] = snorm8(r[t]);
+                            p[0] = r[t];
                             if let Some(g) = &g {
-                                p[1] = snorm8(g[t]);
+                                p[1] = g[t];
                             }
                         }
                     }
@@ -216,7 +305,17 @@ impl Block {
                 let (r, g) = (unsigned_channel(&b[0..8]), unsigned_channel(&b[8..16]));
                 std::array::from_fn(|t| [r[t], g[t], 0, 255])
             }
-            Block::SignedRgtc1 | Block::SignedRgtc2 => [[0; 4]; 16],
+            Block::Etc2Rgb8 => etc2(&b[0..8], false),
+            Block::Etc2Rgb8A1 => etc2(&b[0..8], true),
+            Block::Etc2Rgba8 => {
+                let mut c = etc2(&b[8..16], false);
+                let a = eac8(&b[0..8]);
+                for (p, a) in c.iter_mut().zip(a) {
+                    p[3] = a;
+                }
+                c
+            }
+            _ => [[0; 4]; 16],
         }
     }
 }
@@ -308,6 +407,168 @@ fn signed_channel(b: &[u8]) -> [i32; 16] {
 /// A signed 8-bit normalized value as gallivm reads it: max(v · (1 / 127), −1) in f32.
 fn snorm8(v: i32) -> f32 {
     (v as f32 * (1.0f32 / 127.0)).max(-1.0)
+}
+
+// ----- ETC2 and EAC (OpenGL 4.3 / ES 3.0 Annex C) ----------------------------------------------------------
+
+/// ETC1's intensity modifiers per table: index (MSB, LSB) 0 → +a, 1 → +b, 2 → −a, 3 → −b.
+const ETC_MODIFIERS: [[i32; 2]; 8] = [[2, 8], [5, 17], [9, 29], [13, 42], [18, 60], [24, 80], [33, 106], [47, 183]];
+/// The T and H modes' distances.
+const ETC_DISTANCES: [i32; 8] = [3, 6, 11, 16, 23, 32, 41, 64];
+/// EAC's modifiers per table, by the 3-bit index.
+const EAC_MODIFIERS: [[i32; 8]; 16] = [
+    [-3, -6, -9, -15, 2, 5, 8, 14],
+    [-3, -7, -10, -13, 2, 6, 9, 12],
+    [-2, -5, -8, -13, 1, 4, 7, 12],
+    [-2, -4, -6, -13, 1, 3, 5, 12],
+    [-3, -6, -8, -12, 2, 5, 7, 11],
+    [-3, -7, -9, -11, 2, 6, 8, 10],
+    [-4, -7, -8, -11, 3, 6, 7, 10],
+    [-3, -5, -8, -11, 2, 4, 7, 10],
+    [-2, -6, -8, -10, 1, 5, 7, 9],
+    [-2, -5, -8, -10, 1, 4, 7, 9],
+    [-2, -4, -8, -10, 1, 3, 7, 9],
+    [-2, -5, -7, -10, 1, 4, 6, 9],
+    [-3, -4, -7, -10, 2, 3, 6, 9],
+    [-1, -2, -3, -10, 0, 1, 2, 9],
+    [-4, -6, -8, -9, 3, 5, 7, 8],
+    [-3, -5, -7, -9, 2, 4, 6, 8],
+];
+
+/// Bits `hi` down to `lo` of a big-endian 64-bit block.
+fn field(v: u64, hi: u32, lo: u32) -> i32 {
+    ((v >> lo) & ((1u64 << (hi - lo + 1)) - 1)) as i32
+}
+
+/// `bits` bits widened to 8 by repeating the top ones.
+fn extend(x: i32, bits: u32) -> i32 {
+    (x << (8 - bits)) | (x >> (2 * bits - 8))
+}
+
+/// An ETC2 RGB block (ETC1's individual and differential modes, T, H, planar), or with punch-through alpha
+/// (`punch`: the differential bit says opaque; when it does not, index 2 is transparent black and index 0 adds no
+/// modifier). Texels row by row (the block's indices go down columns).
+fn etc2(b: &[u8], punch: bool) -> [[u8; 4]; 16] {
+    let v = u64::from_be_bytes(b[..8].try_into().expect("8 bytes"));
+    let index = |i: usize| (((v >> (i + 16)) & 1) << 1 | ((v >> i) & 1)) as usize;
+    let diff = field(v, 33, 33) == 1;
+    let opaque = !punch || diff;
+    let flip = field(v, 32, 32) == 1;
+    let clamp = |c: i32| c.clamp(0, 255);
+    let px = |c: [i32; 3]| [c[0] as u8, c[1] as u8, c[2] as u8, 255];
+    let mut out = [[0u8; 4]; 16];
+    let mut put = |i: usize, p: [u8; 4]| out[(i % 4) * 4 + i / 4] = p;
+    // The base colours of ETC1's two sub-blocks, or the mode when the differential colours overflow.
+    let (r, g, bl) = (field(v, 63, 59), field(v, 55, 51), field(v, 47, 43));
+    let d = |hi, lo| {
+        let x = field(v, hi, lo);
+        if x & 4 != 0 { x - 8 } else { x }
+    };
+    let (dr, dg, db) = (d(58, 56), d(50, 48), d(42, 40));
+    let individual = !diff && !punch;
+    if individual || ((0..32).contains(&(r + dr)) && (0..32).contains(&(g + dg)) && (0..32).contains(&(bl + db))) {
+        let (c1, c2) = if individual {
+            let e = |hi, lo| field(v, hi, lo) * 17;
+            ([e(63, 60), e(55, 52), e(47, 44)], [e(59, 56), e(51, 48), e(43, 40)])
+        } else {
+            let e = |x| extend(x, 5);
+            ([e(r), e(g), e(bl)], [e(r + dr), e(g + dg), e(bl + db)])
+        };
+        let tables = [field(v, 39, 37) as usize, field(v, 36, 34) as usize];
+        for i in 0..16 {
+            let (x, y) = (i / 4, i % 4);
+            let second = if flip { y >= 2 } else { x >= 2 };
+            let (base, t) = if second { (c2, tables[1]) } else { (c1, tables[0]) };
+            let k = index(i);
+            if !opaque && k == 2 {
+                put(i, [0; 4]);
+                continue;
+            }
+            let m = ETC_MODIFIERS[t][k & 1] * if k >= 2 { -1 } else { 1 };
+            let m = if !opaque && k == 0 { 0 } else { m };
+            put(i, px(base.map(|c| clamp(c + m))));
+        }
+    } else if !(0..32).contains(&(r + dr)) {
+        // T mode.
+        let c1 = [(field(v, 60, 59) << 2 | field(v, 57, 56)) * 17, field(v, 55, 52) * 17, field(v, 51, 48) * 17];
+        let c2 = [field(v, 47, 44) * 17, field(v, 43, 40) * 17, field(v, 39, 36) * 17];
+        let dist = ETC_DISTANCES[(field(v, 35, 34) << 1 | field(v, 32, 32)) as usize];
+        let paint = [c1, c2.map(|c| clamp(c + dist)), c2, c2.map(|c| clamp(c - dist))];
+        for i in 0..16 {
+            let k = index(i);
+            put(i, if !opaque && k == 2 { [0; 4] } else { px(paint[k]) });
+        }
+    } else if !(0..32).contains(&(g + dg)) {
+        // H mode.
+        let (r1, g1, b1) =
+            (field(v, 62, 59), field(v, 58, 56) << 1 | field(v, 52, 52), field(v, 51, 51) << 3 | field(v, 49, 47));
+        let (r2, g2, b2) = (field(v, 46, 43), field(v, 42, 39), field(v, 38, 35));
+        let order = ((r1 << 8 | g1 << 4 | b1) >= (r2 << 8 | g2 << 4 | b2)) as i32;
+        let dist = ETC_DISTANCES[(field(v, 34, 34) << 2 | field(v, 32, 32) << 1 | order) as usize];
+        let (c1, c2) = ([r1 * 17, g1 * 17, b1 * 17], [r2 * 17, g2 * 17, b2 * 17]);
+        let paint = [
+            c1.map(|c| clamp(c + dist)),
+            c1.map(|c| clamp(c - dist)),
+            c2.map(|c| clamp(c + dist)),
+            c2.map(|c| clamp(c - dist)),
+        ];
+        for i in 0..16 {
+            let k = index(i);
+            put(i, if !opaque && k == 2 { [0; 4] } else { px(paint[k]) });
+        }
+    } else {
+        // Planar mode: three colours (origin, horizontal, vertical) extrapolated.
+        let o = [
+            extend(field(v, 62, 57), 6),
+            extend(field(v, 56, 56) << 6 | field(v, 54, 49), 7),
+            extend(field(v, 48, 48) << 5 | field(v, 44, 43) << 3 | field(v, 41, 39), 6),
+        ];
+        let h = [
+            extend(field(v, 38, 34) << 1 | field(v, 32, 32), 6),
+            extend(field(v, 31, 25), 7),
+            extend(field(v, 24, 19), 6),
+        ];
+        let vv = [extend(field(v, 18, 13), 6), extend(field(v, 12, 6), 7), extend(field(v, 5, 0), 6)];
+        for i in 0..16 {
+            let (x, y) = ((i / 4) as i32, (i % 4) as i32);
+            put(i, px(std::array::from_fn(|c| clamp((x * (h[c] - o[c]) + y * (vv[c] - o[c]) + 4 * o[c] + 2) >> 2))));
+        }
+    }
+    out
+}
+
+/// An EAC block's base, multiplier, table and 3-bit index of texel i (down the columns).
+fn eac_fields(b: &[u8]) -> (i32, i32, usize, impl Fn(usize) -> usize) {
+    let v = u64::from_be_bytes(b[..8].try_into().expect("8 bytes"));
+    (field(v, 63, 56), field(v, 55, 52), field(v, 51, 48) as usize, move |i: usize| ((v >> (45 - 3 * i)) & 7) as usize)
+}
+
+/// An EAC alpha block (ETC2 RGBA8): base + modifier · multiplier, clamped to [0, 255]; row by row.
+fn eac8(b: &[u8]) -> [u8; 16] {
+    let (base, mul, table, index) = eac_fields(b);
+    let mut out = [0u8; 16];
+    for i in 0..16 {
+        out[(i % 4) * 4 + i / 4] = (base + EAC_MODIFIERS[table][index(i)] * mul).clamp(0, 255) as u8;
+    }
+    out
+}
+
+/// An 11-bit EAC block (R11, RG11): 8 · base + 4 + 8 · modifier · multiplier (the modifier alone when the
+/// multiplier is 0) in [0, 2047]; signed: 8 · base (−128 as −127) + the same, in [−1023, 1023]. Row by row.
+fn eac11(b: &[u8], signed: bool) -> [i32; 16] {
+    let (base, mul, table, index) = eac_fields(b);
+    let mut out = [0i32; 16];
+    for i in 0..16 {
+        let m = EAC_MODIFIERS[table][index(i)];
+        let m = if mul == 0 { m } else { m * mul * 8 };
+        out[(i % 4) * 4 + i / 4] = if signed {
+            let base = (base as u8 as i8 as i32).max(-127);
+            (base * 8 + m).clamp(-1023, 1023)
+        } else {
+            (base * 8 + 4 + m).clamp(0, 2047)
+        };
+    }
+    out
 }
 
 #[cfg(test)]
