@@ -1310,7 +1310,7 @@ impl<C: ColorStorage> Context<C> {
             let (bw, bh) = block.block_size();
             let [x, y, _] = a.offset;
             let aligned = |o: i32, s: i32, b: usize, full: u32| {
-                o as usize % b == 0 && (s as usize % b == 0 || (o + s) as u32 == full)
+                (o as usize).is_multiple_of(b) && ((s as usize).is_multiple_of(b) || (o + s) as u32 == full)
             };
             if !aligned(x, w, bw, img.width) || !aligned(y, h, bh, img.height) {
                 return Err(GlError::InvalidOperation);
