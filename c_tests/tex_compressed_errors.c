@@ -130,6 +130,17 @@ int main(int argc, char **argv)
     E(glTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_INTENSITY, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, d));
     level_params("GL_COMPRESSED_INTENSITY", GL_TEXTURE_2D, 0);
 
+    {
+        GLint formats[32], n = -7;
+        glGetIntegerv(GL_NUM_COMPRESSED_TEXTURE_FORMATS, &n);
+        sg_text(T, "GL_NUM_COMPRESSED_TEXTURE_FORMATS %d:", n);
+        if (n > 0 && n <= 32) {
+            glGetIntegerv(GL_COMPRESSED_TEXTURE_FORMATS, formats);
+            for (i = 0; i < n; i++)
+                sg_text(T, " 0x%x", formats[i]);
+        }
+        sg_text(T, " (0x%x)\n", glGetError());
+    }
     E(glGetIntegerv(GL_TEXTURE_COMPRESSION_HINT, &v));
     sg_text(T, "hint 0x%x\n", v);
     E(glHint(GL_TEXTURE_COMPRESSION_HINT, GL_NICEST));

@@ -10,6 +10,12 @@
 //! six lerps (w = ⌊k · 255 / 7⌋) or four (w = ⌊k · 255 / 5⌋) and 0, 255. The signed RGTC forms take signed end
 //! points, −127 and 127 for the two constants, and read as max(v / 127, −1).
 //!
+//! ETC2 and EAC (GL 4.3 / ES 3.0 Annex C): ETC1's individual and differential modes and ETC2's T, H and planar
+//! modes, the punch-through alpha form, EAC's 8-bit alpha and 11-bit R / RG channels (kept as 16 bits, (v << 5) |
+//! (v >> 6), and read as floats, as Mesa keeps them). FXT1 (3DFX_texture_compression_FXT1): 8×4 blocks in four
+//! modes, 5-bit colours widened by rounding (c · 255 / 31, not by repeating bits) and lerps rounded to nearest;
+//! llvmpipe fetches FXT1 texels one by one as floats and filters them in floats, so softgl samples them so too.
+//!
 //! Deviations: softgl has no compressor. Mesa compresses images given to glTexImage with a compressed internal
 //! format and sub-images given to glTexSubImage and glCopyTexSubImage; softgl stores the generic formats
 //! (GL_COMPRESSED_RGB, ...) uncompressed, and refuses specific compressed formats in glTexImage / glCopyTexImage
@@ -47,6 +53,10 @@ pub const GL_COMPRESSED_RGB8_ETC2: u32 = 0x9274;
 pub const GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2: u32 = 0x9276;
 /// GL_COMPRESSED_RGBA8_ETC2_EAC.
 pub const GL_COMPRESSED_RGBA8_ETC2_EAC: u32 = 0x9278;
+/// GL_COMPRESSED_RGB_FXT1_3DFX.
+pub const GL_COMPRESSED_RGB_FXT1_3DFX: u32 = 0x86B0;
+/// GL_COMPRESSED_RGBA_FXT1_3DFX.
+pub const GL_COMPRESSED_RGBA_FXT1_3DFX: u32 = 0x86B1;
 
 /// A block-compressed format softgl decodes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -81,12 +91,17 @@ pub enum Block {
     Rg11,
     /// Signed EAC RG11.
     SignedRg11,
+    /// FXT1 (3DFX_texture_compression_FXT1), 8×4 blocks, alpha read as 1.
+    Fxt1Rgb,
+    /// FXT1 with alpha.
+    Fxt1Rgba,
 }
 
-/// What GL_COMPRESSED_TEXTURE_FORMATS lists: the formats of Mesa's list (llvmpipe's, in its order) that softgl
-/// decodes, which is all of them but FXT1's two. Mesa lists neither the RGBA form of DXT1 nor RGTC, though it
-/// takes them.
-pub const LISTED: [u32; 10] = [
+/// What GL_COMPRESSED_TEXTURE_FORMATS lists: Mesa's list for llvmpipe, in its order. Mesa lists neither the RGBA
+/// form of DXT1 nor RGTC, though it takes them.
+pub const LISTED: [u32; 12] = [
+    GL_COMPRESSED_RGB_FXT1_3DFX,
+    GL_COMPRESSED_RGBA_FXT1_3DFX,
     GL_COMPRESSED_RGB_S3TC_DXT1_EXT,
     GL_COMPRESSED_RGBA_S3TC_DXT3_EXT,
     GL_COMPRESSED_RGBA_S3TC_DXT5_EXT,
@@ -124,6 +139,8 @@ impl Block {
             GL_COMPRESSED_SIGNED_R11_EAC => Block::SignedR11,
             GL_COMPRESSED_RG11_EAC => Block::Rg11,
             GL_COMPRESSED_SIGNED_RG11_EAC => Block::SignedRg11,
+            GL_COMPRESSED_RGB_FXT1_3DFX => Block::Fxt1Rgb,
+            GL_COMPRESSED_RGBA_FXT1_3DFX => Block::Fxt1Rgba,
             _ => return None,
         })
     }
@@ -146,6 +163,8 @@ impl Block {
             Block::SignedR11 => GL_COMPRESSED_SIGNED_R11_EAC,
             Block::Rg11 => GL_COMPRESSED_RG11_EAC,
             Block::SignedRg11 => GL_COMPRESSED_SIGNED_RG11_EAC,
+            Block::Fxt1Rgb => GL_COMPRESSED_RGB_FXT1_3DFX,
+            Block::Fxt1Rgba => GL_COMPRESSED_RGBA_FXT1_3DFX,
         }
     }
 
@@ -166,7 +185,7 @@ impl Block {
 
     /// Block width and height in texels.
     pub fn block_size(self) -> (usize, usize) {
-        (4, 4)
+        if matches!(self, Block::Fxt1Rgb | Block::Fxt1Rgba) { (8, 4) } else { (4, 4) }
     }
 
     /// The bytes of a `width` × `height` × `depth` image: whole blocks, ⌈w / 4⌉ · ⌈h / 4⌉ · depth of them.
@@ -193,6 +212,8 @@ impl Block {
             Block::Etc2Rgba8 => [8, 8, 8, 8, 0, 0, 0],
             Block::R11 | Block::SignedR11 => [11, 0, 0, 0, 0, 0, 0],
             Block::Rg11 | Block::SignedRg11 => [11, 11, 0, 0, 0, 0, 0],
+            Block::Fxt1Rgb => [4, 4, 4, 0, 0, 0, 0],
+            Block::Fxt1Rgba => [4, 4, 4, 1, 0, 0, 0],
         }
     }
 
@@ -201,10 +222,11 @@ impl Block {
         matches!(self, Block::SignedRgtc1 | Block::SignedRgtc2 | Block::SignedR11 | Block::SignedRg11)
     }
 
-    /// Whether the texels are sampled as floats: the signed formats and the 11-bit EAC ones (which Mesa keeps
-    /// as 16-bit channels).
+    /// Whether the texels are sampled as floats: the signed formats, the 11-bit EAC ones (which Mesa keeps as
+    /// 16-bit channels) and FXT1 (which llvmpipe fetches texel by texel as floats, b · (1 / 255), and filters in
+    /// floats).
     pub fn float(self) -> bool {
-        self.signed() || matches!(self, Block::R11 | Block::Rg11)
+        self.signed() || matches!(self, Block::R11 | Block::Rg11 | Block::Fxt1Rgb | Block::Fxt1Rgba)
     }
 
     /// A float format's block: its red and (RG forms) green channels, row by row.
@@ -232,17 +254,24 @@ impl Block {
     /// allocated.
     pub fn decode(self, blocks: &[u8], width: usize, height: usize) -> Option<Texels> {
         let n = width.checked_mul(height)?;
-        let per_row = width.div_ceil(4);
-        let bb = self.block_bytes();
-        let block = |bx: usize, by: usize| -> [u8; 16] {
-            let mut b = [0u8; 16];
-            let at = (by * per_row + bx) * bb;
-            if let Some(src) = blocks.get(at..at + bb) {
-                b[..bb].copy_from_slice(src);
-            }
-            b
-        };
+        if let Block::Fxt1Rgb | Block::Fxt1Rgba = self {
+            let Texels::Unorm8(bytes) = self.decode_bytes(blocks, width, height, n)? else { return None };
+            let mut out = Vec::new();
+            out.try_reserve_exact(n).ok()?;
+            out.extend(bytes.iter().map(|p| p.map(|c| c as f32 * (1.0f32 / 255.0))));
+            return Some(Texels::Float(out));
+        }
         if self.float() {
+            // 4×4 blocks (the float formats other than FXT1).
+            let (per_row, bb) = (width.div_ceil(4), self.block_bytes());
+            let block = |bx: usize, by: usize| -> [u8; 16] {
+                let mut b = [0u8; 16];
+                let at = (by * per_row + bx) * bb;
+                if let Some(src) = blocks.get(at..at + bb) {
+                    b[..bb].copy_from_slice(src);
+                }
+                b
+            };
             let mut out = Vec::new();
             out.try_reserve_exact(n).ok()?;
             out.resize(n, [0.0f32, 0.0, 0.0, 1.0]);
@@ -263,15 +292,34 @@ impl Block {
             }
             return Some(Texels::Float(out));
         }
+        self.decode_bytes(blocks, width, height, n)
+    }
+
+    /// `decode` of the formats decoded to bytes (`n` = width × height texels).
+    fn decode_bytes(self, blocks: &[u8], width: usize, height: usize, n: usize) -> Option<Texels> {
+        let (bw, bh) = self.block_size();
+        let per_row = width.div_ceil(bw);
+        let bb = self.block_bytes();
+        let block = |bx: usize, by: usize| -> [u8; 16] {
+            let mut b = [0u8; 16];
+            let at = (by * per_row + bx) * bb;
+            if let Some(src) = blocks.get(at..at + bb) {
+                b[..bb].copy_from_slice(src);
+            }
+            b
+        };
         let mut out = Vec::new();
         out.try_reserve_exact(n).ok()?;
         out.resize(n, [0u8; 4]);
-        for by in 0..height.div_ceil(4) {
+        for by in 0..height.div_ceil(bh) {
             for bx in 0..per_row {
                 let b = block(bx, by);
-                let texels = self.decode_block(&b);
+                let texels: Vec<[u8; 4]> = match self {
+                    Block::Fxt1Rgb | Block::Fxt1Rgba => fxt1(&b, self == Block::Fxt1Rgba).to_vec(),
+                    _ => self.decode_block(&b).to_vec(),
+                };
                 for (t, px) in texels.iter().enumerate() {
-                    let (x, y) = (bx * 4 + t % 4, by * 4 + t / 4);
+                    let (x, y) = (bx * bw + t % bw, by * bh + t / bw);
                     if x < width && y < height {
                         out[y * width + x] = *px;
                     }
@@ -407,6 +455,98 @@ fn signed_channel(b: &[u8]) -> [i32; 16] {
 /// A signed 8-bit normalized value as gallivm reads it: max(v · (1 / 127), −1) in f32.
 fn snorm8(v: i32) -> f32 {
     (v as f32 * (1.0f32 / 127.0)).max(-1.0)
+}
+
+// ----- FXT1 (3DFX_texture_compression_FXT1) -------------------------------------------------------------------
+
+/// A 5-bit value widened to 8 as Mesa's FXT1 decoder does: rounded, c · 255 / 31 (not by repeating bits: 3 → 25).
+fn up5(c: u128) -> i32 {
+    let c = (c & 31) as i32;
+    (c * 255 + 15) / 31
+}
+
+/// A 6-bit green (5 bits and a low bit) widened to 8, rounded: c · 255 / 63.
+fn up6(c: u128, low: u128) -> i32 {
+    let c = (((c & 31) << 1) | (low & 1)) as i32;
+    (c * 255 + 31) / 63
+}
+
+/// FXT1's interpolation: ((n − t) · c0 + t · c1 + n / 2) / n.
+fn lerp_n(n: i32, t: i32, c0: i32, c1: i32) -> i32 {
+    ((n - t) * c0 + t * c1 + n / 2) / n
+}
+
+/// An FXT1 block's 32 texels, 8 per row (the block's left 4×4 half holds texel indices 0–15, the right one
+/// 16–31), in its mode: CC_HI (two RGB 5-5-5 colours, seven lerps and transparent black), CC_CHROMA (four
+/// colours), CC_MIXED (two colour pairs, one per half, with 6-bit greens; four lerps, or three and transparent
+/// black) or CC_ALPHA (three RGBA 5-5-5-5 colours: indexed, or lerped per half). `alpha`: the RGBA format (the
+/// RGB one reads alpha as 1).
+fn fxt1(b: &[u8; 16], alpha: bool) -> [[u8; 4]; 32] {
+    let v = u128::from_le_bytes(*b);
+    let at = |bit: u32| v >> bit;
+    let word = |i: u32| (v >> (32 * i)) & 0xFFFF_FFFF;
+    let rgba = |c: [i32; 4]| [c[0] as u8, c[1] as u8, c[2] as u8, if alpha { c[3] as u8 } else { 255 }];
+    let mode = (v >> 125) & 7;
+    let texel = |t: usize| -> [u8; 4] {
+        let half = t & 16 != 0;
+        let index2 = ((if half { word(1) } else { word(0) }) >> ((t & 15) * 2)) & 3;
+        match mode {
+            0 | 1 => {
+                let k = ((v >> (3 * t)) & 7) as i32;
+                if k == 7 {
+                    return rgba([0; 4]);
+                }
+                let c0 = [up5(at(106)), up5(at(101)), up5(at(96))];
+                let c1 = [up5(at(121)), up5(at(116)), up5(at(111))];
+                let c: [i32; 3] = std::array::from_fn(|i| lerp_n(6, k, c0[i], c1[i]));
+                rgba([c[0], c[1], c[2], 255])
+            }
+            2 => {
+                let kk = at(64 + 15 * index2 as u32);
+                rgba([up5(kk >> 10), up5(kk >> 5), up5(kk), 255])
+            }
+            3 if at(124) & 1 == 1 => {
+                // Lerped: the half's own first colour towards the shared second one.
+                let c0 =
+                    if half { [at(104), at(99), at(94), at(119)] } else { [at(74), at(69), at(64), at(109)] }.map(up5);
+                let c1 = [at(89), at(84), at(79), at(114)].map(up5);
+                rgba(std::array::from_fn(|i| lerp_n(3, index2 as i32, c0[i], c1[i])))
+            }
+            3 => {
+                if index2 == 3 {
+                    return rgba([0; 4]);
+                }
+                let kk = at(64 + 15 * index2 as u32);
+                rgba([up5(kk >> 10), up5(kk >> 5), up5(kk), up5(word(3) >> (index2 * 5 + 13))])
+            }
+            _ => {
+                let (c0, c1, glsb, selb) = if half {
+                    ([at(104), at(99), at(94)], [at(119), at(114), at(109)], at(126), at(33))
+                } else {
+                    ([at(74), at(69), at(64)], [at(89), at(84), at(79)], at(125), at(1))
+                };
+                let k = index2 as i32;
+                if at(124) & 1 == 1 {
+                    // Three colours and transparent black.
+                    let (a, bb) = ([up5(c0[0]), up5(c0[1]), up5(c0[2])], [up5(c1[0]), up6(c1[1], glsb), up5(c1[2])]);
+                    return match k {
+                        3 => rgba([0; 4]),
+                        0 => rgba([a[0], a[1], a[2], 255]),
+                        2 => rgba([bb[0], bb[1], bb[2], 255]),
+                        _ => rgba([(a[0] + bb[0]) / 2, (a[1] + bb[1]) / 2, (a[2] + bb[2]) / 2, 255]),
+                    };
+                }
+                let a = [up5(c0[0]), up6(c0[1], glsb ^ selb), up5(c0[2])];
+                let bb = [up5(c1[0]), up6(c1[1], glsb), up5(c1[2])];
+                let c: [i32; 3] = std::array::from_fn(|i| lerp_n(3, k, a[i], bb[i]));
+                rgba([c[0], c[1], c[2], 255])
+            }
+        }
+    };
+    std::array::from_fn(|i| {
+        let (x, y) = (i % 8, i / 8);
+        texel(if x < 4 { y * 4 + x } else { 16 + y * 4 + x - 4 })
+    })
 }
 
 // ----- ETC2 and EAC (OpenGL 4.3 / ES 3.0 Annex C) ----------------------------------------------------------

@@ -1152,14 +1152,16 @@ pub struct CompressedTexArgs {
 }
 
 /// The stored format of a compressed format's decoded texels: bytes (RGB, RGBA) or, for the signed formats, 16-bit
-/// channels that the sampler reads as floats (the 11-bit EAC formats, which Mesa keeps in 16 bits, and the signed
-/// formats).
+/// channels that the sampler reads as floats (the 11-bit EAC formats, which Mesa keeps in 16 bits, the signed
+/// formats, and FXT1, which llvmpipe filters in floats).
 fn decoded_format(b: crate::texcompress::Block) -> crate::state::texture::TexFormat {
     use crate::state::texture::TexFormat;
     use crate::texcompress::Block;
     match b {
         Block::Dxt1Rgba | Block::Dxt3 | Block::Dxt5 | Block::Etc2Rgb8A1 | Block::Etc2Rgba8 => TexFormat::Rgba8,
         Block::Dxt1Rgb | Block::Rgtc1 | Block::Rgtc2 | Block::Etc2Rgb8 => TexFormat::Rgb8,
+        Block::Fxt1Rgba => TexFormat::Rgba16,
+        Block::Fxt1Rgb => TexFormat::Rgb16,
         Block::SignedRgtc1 | Block::SignedRgtc2 | Block::R11 | Block::SignedR11 | Block::Rg11 | Block::SignedRg11 => {
             TexFormat::Rgb16
         }
