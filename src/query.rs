@@ -404,6 +404,18 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         }
         GL_CURRENT_FOG_COORD => float(&[s.current.fog_coord as f64]),
         GL_CURRENT_INDEX => float(&[s.current.index as f64]),
+        GL_CURRENT_RASTER_POSITION => float(&s.current.raster.position.to_array().map(|v| v as f64)),
+        GL_CURRENT_RASTER_POSITION_VALID => boolean(s.current.raster.valid),
+        GL_CURRENT_RASTER_COLOR => Ok(Value::new(Normalized, &s.current.raster.color.to_array().map(|v| v as f64))),
+        GL_CURRENT_RASTER_SECONDARY_COLOR => {
+            Ok(Value::new(Normalized, &s.current.raster.secondary.to_array().map(|v| v as f64)))
+        }
+        GL_CURRENT_RASTER_TEXTURE_COORDS if !s.texture.fixed_function() => Err(GlError::InvalidOperation),
+        GL_CURRENT_RASTER_TEXTURE_COORDS => {
+            float(&s.current.raster.tex_coords[s.texture.active].to_array().map(|v| v as f64))
+        }
+        GL_CURRENT_RASTER_DISTANCE => float(&[s.current.raster.distance as f64]),
+        GL_CURRENT_RASTER_INDEX => float(&[s.current.raster.index as f64]),
         GL_MAX_TEXTURE_UNITS => int(&[crate::state::MAX_TEXTURE_COORDS as f64]),
         GL_LIST_INDEX => int(&[src.list_index as f64]),
         GL_LIST_MODE => int(&[e(src.list_mode)]),

@@ -666,6 +666,8 @@ typedef ptrdiff_t GLintptr;
 
 #define GL_CURRENT_RASTER_POSITION_VALID 2824
 
+#define GL_CURRENT_RASTER_SECONDARY_COLOR 33887
+
 #define GL_CURRENT_TEXTURE_COORDS 2819
 
 #define GL_INDEX_CLEAR_VALUE 3104
@@ -3772,6 +3774,402 @@ GLAPI void glPixelStorei(GLenum pname, GLint param);
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelStore.xml>.
  */
 GLAPI void glPixelStoref(GLenum pname, GLfloat param);
+
+/**
+ * glRasterPos2s: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos2s(GLshort x,
+                   GLshort y);
+
+/**
+ * glRasterPos2sv: as glRasterPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glRasterPos2sv(const GLshort *v);
+
+/**
+ * glRasterPos2i: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos2i(GLint x,
+                   GLint y);
+
+/**
+ * glRasterPos2iv: as glRasterPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glRasterPos2iv(const GLint *v);
+
+/**
+ * glRasterPos2f: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos2f(GLfloat x,
+                   GLfloat y);
+
+/**
+ * glRasterPos2fv: as glRasterPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glRasterPos2fv(const GLfloat *v);
+
+/**
+ * glRasterPos2d: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos2d(GLdouble x,
+                   GLdouble y);
+
+/**
+ * glRasterPos2dv: as glRasterPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glRasterPos2dv(const GLdouble *v);
+
+/**
+ * glRasterPos3s: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos3s(GLshort x,
+                   GLshort y,
+                   GLshort z);
+
+/**
+ * glRasterPos3sv: as glRasterPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glRasterPos3sv(const GLshort *v);
+
+/**
+ * glRasterPos3i: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos3i(GLint x,
+                   GLint y,
+                   GLint z);
+
+/**
+ * glRasterPos3iv: as glRasterPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glRasterPos3iv(const GLint *v);
+
+/**
+ * glRasterPos3f: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos3f(GLfloat x,
+                   GLfloat y,
+                   GLfloat z);
+
+/**
+ * glRasterPos3fv: as glRasterPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glRasterPos3fv(const GLfloat *v);
+
+/**
+ * glRasterPos3d: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos3d(GLdouble x,
+                   GLdouble y,
+                   GLdouble z);
+
+/**
+ * glRasterPos3dv: as glRasterPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glRasterPos3dv(const GLdouble *v);
+
+/**
+ * glRasterPos4s: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos4s(GLshort x,
+                   GLshort y,
+                   GLshort z,
+                   GLshort w);
+
+/**
+ * glRasterPos4sv: as glRasterPos4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glRasterPos4sv(const GLshort *v);
+
+/**
+ * glRasterPos4i: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos4i(GLint x,
+                   GLint y,
+                   GLint z,
+                   GLint w);
+
+/**
+ * glRasterPos4iv: as glRasterPos4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glRasterPos4iv(const GLint *v);
+
+/**
+ * glRasterPos4f: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos4f(GLfloat x,
+                   GLfloat y,
+                   GLfloat z,
+                   GLfloat w);
+
+/**
+ * glRasterPos4fv: as glRasterPos4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glRasterPos4fv(const GLfloat *v);
+
+/**
+ * glRasterPos4d: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos4d(GLdouble x,
+                   GLdouble y,
+                   GLdouble z,
+                   GLdouble w);
+
+/**
+ * glRasterPos4dv: as glRasterPos4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glRasterPos4dv(const GLdouble *v);
+
+/**
+ * glWindowPos2s: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos2s(GLshort x,
+                   GLshort y);
+
+/**
+ * glWindowPos2sv: as glWindowPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glWindowPos2sv(const GLshort *v);
+
+/**
+ * glWindowPos2i: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos2i(GLint x,
+                   GLint y);
+
+/**
+ * glWindowPos2iv: as glWindowPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glWindowPos2iv(const GLint *v);
+
+/**
+ * glWindowPos2f: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos2f(GLfloat x,
+                   GLfloat y);
+
+/**
+ * glWindowPos2fv: as glWindowPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glWindowPos2fv(const GLfloat *v);
+
+/**
+ * glWindowPos2d: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos2d(GLdouble x,
+                   GLdouble y);
+
+/**
+ * glWindowPos2dv: as glWindowPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glWindowPos2dv(const GLdouble *v);
+
+/**
+ * glWindowPos3s: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos3s(GLshort x,
+                   GLshort y,
+                   GLshort z);
+
+/**
+ * glWindowPos3sv: as glWindowPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glWindowPos3sv(const GLshort *v);
+
+/**
+ * glWindowPos3i: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos3i(GLint x,
+                   GLint y,
+                   GLint z);
+
+/**
+ * glWindowPos3iv: as glWindowPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glWindowPos3iv(const GLint *v);
+
+/**
+ * glWindowPos3f: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos3f(GLfloat x,
+                   GLfloat y,
+                   GLfloat z);
+
+/**
+ * glWindowPos3fv: as glWindowPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glWindowPos3fv(const GLfloat *v);
+
+/**
+ * glWindowPos3d: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos3d(GLdouble x,
+                   GLdouble y,
+                   GLdouble z);
+
+/**
+ * glWindowPos3dv: as glWindowPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glWindowPos3dv(const GLdouble *v);
 
 /**
  * glGetError: the first error recorded since the last call, then GL_NO_ERROR. Between glBegin and glEnd it

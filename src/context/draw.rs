@@ -140,10 +140,9 @@ impl<C: ColorStorage> Context<C> {
             || s.texture.units[..crate::state::texture::MAX_TEXTURE_UNITS].iter().any(|u| u.target().is_some())
     }
 
-    pub(super) fn draw(&mut self, mode: Primitive) {
-        if self.verts.is_empty() {
-            return;
-        }
+    /// Brings the plan up to date with the state (as Mesa validates its state for a draw): the matrices analysed,
+    /// the dirty parts re-derived.
+    pub(super) fn update_plan(&mut self) {
         // Mesa analyses the dirty matrices when it validates state for a draw (before the plan reads their inverses).
         self.analyse_matrices();
         let names = self.textures.lock().unwrap_or_else(|e| e.into_inner());
@@ -161,6 +160,13 @@ impl<C: ColorStorage> Context<C> {
             self.dirty = Dirty::NONE;
         }
         drop(names);
+    }
+
+    pub(super) fn draw(&mut self, mode: Primitive) {
+        if self.verts.is_empty() {
+            return;
+        }
+        self.update_plan();
         // Small batches wait in a queue and are drawn together on all cores (`draw_queued`); a large one is drawn
         // at once, after the queue, with its own work spread across cores.
         if self.verts.len() < QUEUE_BELOW {

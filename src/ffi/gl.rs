@@ -1952,6 +1952,388 @@ pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
     cmd(|c| c.pixel_store(pname, v))
 }
 
+// ----- raster position and pixel rectangles (GL 1.5 §2.13, §3.6, §3.7, §4.3): src/context/pixels.rs ----------------
+
+/// glRasterPos2s: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2s(x: GLshort, y: GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2sv: as glRasterPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLshort, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLshort, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2i: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2i(x: GLint, y: GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2iv: as glRasterPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLint, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLint, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2f: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2f(x: GLfloat, y: GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2fv: as glRasterPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2d: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2d(x: GLdouble, y: GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2dv: as glRasterPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3s: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3sv: as glRasterPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLshort, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLshort, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3i: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3i(x: GLint, y: GLint, z: GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3iv: as glRasterPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLint, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLint, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3f: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3fv: as glRasterPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3d: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3dv: as glRasterPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4s: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4sv: as glRasterPos4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLshort, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLshort, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4i: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4i(x: GLint, y: GLint, z: GLint, w: GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4iv: as glRasterPos4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLint, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLint, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4f: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4fv: as glRasterPos4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLfloat, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLfloat, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4d: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4dv: as glRasterPos4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLdouble, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLdouble, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glWindowPos2s: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2s(x: GLshort, y: GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2sv: as glWindowPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLshort, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLshort, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2i: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2i(x: GLint, y: GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2iv: as glWindowPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLint, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLint, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2f: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2f(x: GLfloat, y: GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2fv: as glWindowPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2d: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2d(x: GLdouble, y: GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2dv: as glWindowPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3s: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3sv: as glWindowPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLshort, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLshort, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3i: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3i(x: GLint, y: GLint, z: GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3iv: as glWindowPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLint, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLint, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3f: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3fv: as glWindowPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3d: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3dv: as glWindowPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
 // ----- queries (GL 1.5 §6) -----------------------------------------------------------------------------------------
 
 /// glGetError: the first error recorded since the last call, then GL_NO_ERROR. Between glBegin and glEnd it

@@ -355,6 +355,22 @@ pub fn shade_fragment(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> Vec
     pri + sec
 }
 
+/// The lit front colours (primary, secondary) of one vertex: the raster position's (GL 1.5 §2.13), lit as a
+/// vertex with normal `normal` (object space, as given) at eye position `eye`, the current colour `color`
+/// tracked by GL_COLOR_MATERIAL into a copy of `materials` ([front, back]).
+pub fn shade_vertex(plan: &LightPlan, materials: &[Material; 2], color: Vec4, normal: Vec3, eye: Vec3) -> (Vec4, Vec4) {
+    let mut m = *materials;
+    if let Some(cm) = &plan.color_material {
+        cm.track(color, &mut m);
+    }
+    let p = Products::new(plan, &m[0]);
+    let n = eye_normal(plan, normal);
+    match plan.path {
+        Path::Infinite => shade_infinite(plan, &p, n),
+        Path::General => shade(plan, &p, n, eye),
+    }
+}
+
 /// The materials at vertex `at` of a batch that started with `materials`, after the `events` before it.
 pub fn materials_at(materials: &[Material; 2], events: &[MaterialEvent], at: u32) -> [Material; 2] {
     let mut m = *materials;

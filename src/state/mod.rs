@@ -679,7 +679,7 @@ pub struct Scissor {
 
 /// The current group (GL_CURRENT_BIT; GL 1.5 table 6.5, "current" attribute): the current vertex attributes
 /// (§2.7): colour, secondary colour, normal, texture coordinates of each unit, fog coordinate, colour index and
-/// edge flag. The raster position joins it when softgl keeps it.
+/// edge flag, and the current raster position (§2.13, `RasterPos`).
 ///
 /// ```
 /// # use glam::{Vec3, Vec4};
@@ -707,6 +707,51 @@ pub struct CurrentAttrib {
     pub fog_coord: f32,
     /// GL_CURRENT_INDEX (glIndex; no effect in RGBA mode).
     pub index: f32,
+    /// The current raster position and what glRasterPos derived with it (GL 1.5 §2.13).
+    pub raster: RasterPos,
+}
+
+/// The current raster position (GL 1.5 §2.13): where glBitmap, glDrawPixels and glCopyPixels draw, with the
+/// colour, texture coordinates and distance their fragments take. Part of the current group.
+///
+/// ```
+/// # use glam::Vec4;
+/// # use softgl::state::RasterPos;
+/// let r = RasterPos::default();
+/// assert_eq!((r.position, r.valid, r.color, r.distance), (Vec4::W, true, Vec4::ONE, 0.0));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterPos {
+    /// GL_CURRENT_RASTER_POSITION: window x, y (GL's, y up from the bottom row), z in the depth range, and the
+    /// clip w.
+    pub position: Vec4,
+    /// GL_CURRENT_RASTER_POSITION_VALID.
+    pub valid: bool,
+    /// GL_CURRENT_RASTER_COLOR (clamped; lit when lighting is on).
+    pub color: Vec4,
+    /// GL_CURRENT_RASTER_SECONDARY_COLOR.
+    pub secondary: Vec4,
+    /// GL_CURRENT_RASTER_TEXTURE_COORDS of each unit (generated and transformed by the texture matrix).
+    pub tex_coords: [Vec4; MAX_TEXTURE_COORDS],
+    /// GL_CURRENT_RASTER_DISTANCE: the eye distance √(x² + y² + z²) (or the fog coordinate when it is the fog
+    /// source), what fog uses for the pixels drawn there.
+    pub distance: f32,
+    /// GL_CURRENT_RASTER_INDEX (no effect in RGBA mode).
+    pub index: f32,
+}
+
+impl Default for RasterPos {
+    fn default() -> Self {
+        RasterPos {
+            position: Vec4::W,
+            valid: true,
+            color: Vec4::ONE,
+            secondary: Vec4::W,
+            tex_coords: [Vec4::W; MAX_TEXTURE_COORDS],
+            distance: 0.0,
+            index: 1.0,
+        }
+    }
 }
 
 /// Texture coordinate sets and fixed-function texture units (GL_MAX_TEXTURE_UNITS), as llvmpipe.
@@ -722,6 +767,7 @@ impl Default for CurrentAttrib {
             secondary_color: Vec4::W,
             fog_coord: 0.0,
             index: 1.0,
+            raster: RasterPos::default(),
         }
     }
 }

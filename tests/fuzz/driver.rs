@@ -329,6 +329,7 @@ pub const ENUMS: &[u32] = &[
     GL_CURRENT_RASTER_POSITION,
     GL_CURRENT_RASTER_TEXTURE_COORDS,
     GL_CURRENT_RASTER_POSITION_VALID,
+    GL_CURRENT_RASTER_SECONDARY_COLOR,
     GL_CURRENT_TEXTURE_COORDS,
     GL_INDEX_CLEAR_VALUE,
     GL_INDEX_MODE,
@@ -1255,6 +1256,46 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glHint", begin: false, call: glHint },
     EntryPoint { name: "glPixelStorei", begin: false, call: glPixelStorei },
     EntryPoint { name: "glPixelStoref", begin: false, call: glPixelStoref },
+    EntryPoint { name: "glRasterPos2s", begin: false, call: glRasterPos2s },
+    EntryPoint { name: "glRasterPos2sv", begin: false, call: glRasterPos2sv },
+    EntryPoint { name: "glRasterPos2i", begin: false, call: glRasterPos2i },
+    EntryPoint { name: "glRasterPos2iv", begin: false, call: glRasterPos2iv },
+    EntryPoint { name: "glRasterPos2f", begin: false, call: glRasterPos2f },
+    EntryPoint { name: "glRasterPos2fv", begin: false, call: glRasterPos2fv },
+    EntryPoint { name: "glRasterPos2d", begin: false, call: glRasterPos2d },
+    EntryPoint { name: "glRasterPos2dv", begin: false, call: glRasterPos2dv },
+    EntryPoint { name: "glRasterPos3s", begin: false, call: glRasterPos3s },
+    EntryPoint { name: "glRasterPos3sv", begin: false, call: glRasterPos3sv },
+    EntryPoint { name: "glRasterPos3i", begin: false, call: glRasterPos3i },
+    EntryPoint { name: "glRasterPos3iv", begin: false, call: glRasterPos3iv },
+    EntryPoint { name: "glRasterPos3f", begin: false, call: glRasterPos3f },
+    EntryPoint { name: "glRasterPos3fv", begin: false, call: glRasterPos3fv },
+    EntryPoint { name: "glRasterPos3d", begin: false, call: glRasterPos3d },
+    EntryPoint { name: "glRasterPos3dv", begin: false, call: glRasterPos3dv },
+    EntryPoint { name: "glRasterPos4s", begin: false, call: glRasterPos4s },
+    EntryPoint { name: "glRasterPos4sv", begin: false, call: glRasterPos4sv },
+    EntryPoint { name: "glRasterPos4i", begin: false, call: glRasterPos4i },
+    EntryPoint { name: "glRasterPos4iv", begin: false, call: glRasterPos4iv },
+    EntryPoint { name: "glRasterPos4f", begin: false, call: glRasterPos4f },
+    EntryPoint { name: "glRasterPos4fv", begin: false, call: glRasterPos4fv },
+    EntryPoint { name: "glRasterPos4d", begin: false, call: glRasterPos4d },
+    EntryPoint { name: "glRasterPos4dv", begin: false, call: glRasterPos4dv },
+    EntryPoint { name: "glWindowPos2s", begin: false, call: glWindowPos2s },
+    EntryPoint { name: "glWindowPos2sv", begin: false, call: glWindowPos2sv },
+    EntryPoint { name: "glWindowPos2i", begin: false, call: glWindowPos2i },
+    EntryPoint { name: "glWindowPos2iv", begin: false, call: glWindowPos2iv },
+    EntryPoint { name: "glWindowPos2f", begin: false, call: glWindowPos2f },
+    EntryPoint { name: "glWindowPos2fv", begin: false, call: glWindowPos2fv },
+    EntryPoint { name: "glWindowPos2d", begin: false, call: glWindowPos2d },
+    EntryPoint { name: "glWindowPos2dv", begin: false, call: glWindowPos2dv },
+    EntryPoint { name: "glWindowPos3s", begin: false, call: glWindowPos3s },
+    EntryPoint { name: "glWindowPos3sv", begin: false, call: glWindowPos3sv },
+    EntryPoint { name: "glWindowPos3i", begin: false, call: glWindowPos3i },
+    EntryPoint { name: "glWindowPos3iv", begin: false, call: glWindowPos3iv },
+    EntryPoint { name: "glWindowPos3f", begin: false, call: glWindowPos3f },
+    EntryPoint { name: "glWindowPos3fv", begin: false, call: glWindowPos3fv },
+    EntryPoint { name: "glWindowPos3d", begin: false, call: glWindowPos3d },
+    EntryPoint { name: "glWindowPos3dv", begin: false, call: glWindowPos3dv },
     EntryPoint { name: "glGetError", begin: false, call: glGetError },
     EntryPoint { name: "glGetBooleanv", begin: false, call: glGetBooleanv },
     EntryPoint { name: "glGetIntegerv", begin: false, call: glGetIntegerv },
@@ -4889,6 +4930,602 @@ pub fn glPixelStoref(fz: &mut Fuzz) {
         let param: GLfloat = fz.gl_float();
         let args = || format!("pname={:?}, param={:?}", pname, param);
         let r = fz.call("glPixelStoref", &args, || unsafe { softgl::ffi::gl::glPixelStoref(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glRasterPos2s", &args, || unsafe { softgl::ffi::gl::glRasterPos2s(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos2sv", &args, || unsafe { softgl::ffi::gl::glRasterPos2sv(v_ptr) });
+        fz.check("glRasterPos2sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glRasterPos2i", &args, || unsafe { softgl::ffi::gl::glRasterPos2i(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos2iv", &args, || unsafe { softgl::ffi::gl::glRasterPos2iv(v_ptr) });
+        fz.check("glRasterPos2iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glRasterPos2f", &args, || unsafe { softgl::ffi::gl::glRasterPos2f(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos2fv", &args, || unsafe { softgl::ffi::gl::glRasterPos2fv(v_ptr) });
+        fz.check("glRasterPos2fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glRasterPos2d", &args, || unsafe { softgl::ffi::gl::glRasterPos2d(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos2dv", &args, || unsafe { softgl::ffi::gl::glRasterPos2dv(v_ptr) });
+        fz.check("glRasterPos2dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let z: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glRasterPos3s", &args, || unsafe { softgl::ffi::gl::glRasterPos3s(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos3sv", &args, || unsafe { softgl::ffi::gl::glRasterPos3sv(v_ptr) });
+        fz.check("glRasterPos3sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let z: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glRasterPos3i", &args, || unsafe { softgl::ffi::gl::glRasterPos3i(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos3iv", &args, || unsafe { softgl::ffi::gl::glRasterPos3iv(v_ptr) });
+        fz.check("glRasterPos3iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let z: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glRasterPos3f", &args, || unsafe { softgl::ffi::gl::glRasterPos3f(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos3fv", &args, || unsafe { softgl::ffi::gl::glRasterPos3fv(v_ptr) });
+        fz.check("glRasterPos3fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let z: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glRasterPos3d", &args, || unsafe { softgl::ffi::gl::glRasterPos3d(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos3dv", &args, || unsafe { softgl::ffi::gl::glRasterPos3dv(v_ptr) });
+        fz.check("glRasterPos3dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let z: GLshort = fz.gl_short();
+        let w: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}, z={:?}, w={:?}", x, y, z, w);
+        let r = fz.call("glRasterPos4s", &args, || unsafe { softgl::ffi::gl::glRasterPos4s(x, y, z, w) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos4sv", &args, || unsafe { softgl::ffi::gl::glRasterPos4sv(v_ptr) });
+        fz.check("glRasterPos4sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let z: GLint = fz.gl_int();
+        let w: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}, z={:?}, w={:?}", x, y, z, w);
+        let r = fz.call("glRasterPos4i", &args, || unsafe { softgl::ffi::gl::glRasterPos4i(x, y, z, w) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos4iv", &args, || unsafe { softgl::ffi::gl::glRasterPos4iv(v_ptr) });
+        fz.check("glRasterPos4iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let z: GLfloat = fz.gl_float();
+        let w: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}, z={:?}, w={:?}", x, y, z, w);
+        let r = fz.call("glRasterPos4f", &args, || unsafe { softgl::ffi::gl::glRasterPos4f(x, y, z, w) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos4fv", &args, || unsafe { softgl::ffi::gl::glRasterPos4fv(v_ptr) });
+        fz.check("glRasterPos4fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let z: GLdouble = fz.gl_double();
+        let w: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}, z={:?}, w={:?}", x, y, z, w);
+        let r = fz.call("glRasterPos4d", &args, || unsafe { softgl::ffi::gl::glRasterPos4d(x, y, z, w) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos4dv", &args, || unsafe { softgl::ffi::gl::glRasterPos4dv(v_ptr) });
+        fz.check("glRasterPos4dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2s", &args, || unsafe { softgl::ffi::gl::glWindowPos2s(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2sv", &args, || unsafe { softgl::ffi::gl::glWindowPos2sv(v_ptr) });
+        fz.check("glWindowPos2sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2i", &args, || unsafe { softgl::ffi::gl::glWindowPos2i(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2iv", &args, || unsafe { softgl::ffi::gl::glWindowPos2iv(v_ptr) });
+        fz.check("glWindowPos2iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2f", &args, || unsafe { softgl::ffi::gl::glWindowPos2f(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2fv", &args, || unsafe { softgl::ffi::gl::glWindowPos2fv(v_ptr) });
+        fz.check("glWindowPos2fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2d", &args, || unsafe { softgl::ffi::gl::glWindowPos2d(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2dv", &args, || unsafe { softgl::ffi::gl::glWindowPos2dv(v_ptr) });
+        fz.check("glWindowPos2dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let z: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3s", &args, || unsafe { softgl::ffi::gl::glWindowPos3s(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3sv", &args, || unsafe { softgl::ffi::gl::glWindowPos3sv(v_ptr) });
+        fz.check("glWindowPos3sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let z: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3i", &args, || unsafe { softgl::ffi::gl::glWindowPos3i(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3iv", &args, || unsafe { softgl::ffi::gl::glWindowPos3iv(v_ptr) });
+        fz.check("glWindowPos3iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let z: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3f", &args, || unsafe { softgl::ffi::gl::glWindowPos3f(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3fv", &args, || unsafe { softgl::ffi::gl::glWindowPos3fv(v_ptr) });
+        fz.check("glWindowPos3fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let z: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3d", &args, || unsafe { softgl::ffi::gl::glWindowPos3d(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3dv", &args, || unsafe { softgl::ffi::gl::glWindowPos3dv(v_ptr) });
+        fz.check("glWindowPos3dv", "v", &v, &args);
         let _ = r;
         return;
     }
