@@ -38,6 +38,7 @@ pub mod image;
 #[doc(hidden)]
 pub mod pipeline;
 pub mod pixel_rect;
+pub mod pixels;
 // Hidden from the docs: an internal, public only for the integration tests and benchmarks.
 #[doc(hidden)]
 pub mod plan;

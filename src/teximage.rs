@@ -574,8 +574,10 @@ pub struct ClientLayout {
     pub row_stride: usize,
     /// See `row_stride`.
     pub image_stride: usize,
-    /// Byte offset of the first pixel, and for GL_BITMAP the bit offset within that byte.
+    /// Byte offset of the first pixel (for GL_BITMAP, of the byte holding its bit).
     pub offset: usize,
+    /// GL_BITMAP: the first pixel's bit within its byte (GL_*_SKIP_PIXELS mod 8); 0 otherwise.
+    pub skip_bits: usize,
     /// Bytes from the start of the client memory to the end of the last pixel.
     pub extent: usize,
     /// Bytes of one element to swap (GL_*_SWAP_BYTES), or 1.
@@ -632,7 +634,8 @@ impl ClientLayout {
             CType::Packed(p) => p.bytes,
             t => t.bytes().max(1),
         };
-        Some(ClientLayout { size: [w, h, d], pixel, row_stride, image_stride, offset, extent, swap })
+        let skip_bits = if pixel == 0 { skip_pixels % 8 } else { 0 };
+        Some(ClientLayout { size: [w, h, d], pixel, row_stride, image_stride, offset, skip_bits, extent, swap })
     }
 
     /// Copies the image's pixels out of `src` (at least `extent` bytes) into a tightly packed buffer in native
@@ -669,6 +672,7 @@ impl ClientLayout {
             row_stride: row,
             image_stride: row * size[1],
             offset: 0,
+            skip_bits: 0,
             extent: row * size[1] * size[2],
             swap: 1,
         })

@@ -44,7 +44,7 @@ impl<C: ColorStorage> Context<C> {
     }
 
     /// Draws the batches waiting in the queue into the bins (rasterizing the bins when they are full).
-    fn draw_queue(&mut self) {
+    pub(super) fn draw_queue(&mut self) {
         if self.queue.is_empty() {
             return;
         }

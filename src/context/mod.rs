@@ -12,7 +12,7 @@ mod eval;
 mod framebuffer;
 mod lighting;
 pub mod lists;
-mod pixels;
+pub mod pixels;
 mod raster;
 mod texenv;
 pub mod texture;

@@ -11,6 +11,7 @@
 //! normal's rescaling; the two agree whenever the modelview is the identity for local lights.
 
 use super::*;
+use crate::pipeline::setup::{self, PixelData, PixelRect};
 use crate::pipeline::transform::clamp_color;
 use crate::pipeline::{lighting, texgen};
 use crate::plan::texgen::TexGenPlan;
@@ -150,5 +151,111 @@ impl<C: ColorStorage> Context<C> {
             };
             Ok(())
         })
+    }
+}
+
+/// glBitmap's arguments, its bits unpacked from client memory (as a display list keeps them).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BitmapArgs {
+    /// Width and height in pixels.
+    pub size: [i32; 2],
+    /// The origin (xorig, yorig): the raster position's place in the bitmap.
+    pub origin: [f32; 2],
+    /// How far the raster position moves (xmove, ymove).
+    pub moves: [f32; 2],
+    /// The bits, bottom row first (`pixels::unpack_bitmap`); None when the program passed none (the raster
+    /// position still moves).
+    pub bits: Option<std::sync::Arc<[bool]>>,
+}
+
+impl<C: ColorStorage> Context<C> {
+    /// glBitmap (GL 1.5 §3.7): draws the set bits of the bitmap with its origin at the raster position, each a
+    /// fragment with the raster position's depth, colours, texture coordinates and fog distance, through the whole
+    /// fragment pipeline; then moves the raster position by `moves`. With an invalid raster position it does
+    /// nothing (not even the move). The bitmap's corner is floor(raster position + 10⁻⁴ − origin), Mesa's
+    /// rounding (its epsilon keeps a raster position a rounding error below a whole pixel on that pixel).
+    ///
+    /// ```
+    /// # use glam::Vec3;
+    /// # use softgl::{Context, ContextConfig, context::pixels::BitmapArgs};
+    /// let mut ctx = Context::with_size(ContextConfig::default(), 8, 8);
+    /// ctx.window_pos(Vec3::new(2.0, 3.0, 0.0)).unwrap();
+    /// let bits = vec![true, false, false, true]; // 2 × 2, bottom row first
+    /// ctx.bitmap(&BitmapArgs { size: [2, 2], origin: [0.0; 2], moves: [5.0, 0.0], bits: Some(bits.into()) }).unwrap();
+    /// let fb = ctx.framebuffer();
+    /// assert_eq!((fb.color[3 * 8 + 2], fb.color[3 * 8 + 3], fb.color[4 * 8 + 3]), ([255; 4], [0; 4], [255; 4]));
+    /// assert_eq!(ctx.state().current.raster.position.x, 7.0);
+    /// ```
+    ///
+    /// # Errors
+    /// GL_INVALID_VALUE for a negative size; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn bitmap(&mut self, b: &BitmapArgs) -> Result<(), GlError> {
+        self.command(Dirty::NONE, |c| {
+            let [w, h] = b.size;
+            if w < 0 || h < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            let r = c.state.current.raster;
+            if !r.valid {
+                return Ok(());
+            }
+            if let (true, Some(bits)) = (w > 0 && h > 0, &b.bits) {
+                // (Clamped far outside any window, so that the rectangle's far corner cannot overflow.)
+                let corner = |p: f32, o: f32| (((p + 1e-4) - o).floor() as i64).clamp(-1 << 40, 1 << 40);
+                let (x, y) = (corner(r.position.x, b.origin[0]), corner(r.position.y, b.origin[1]));
+                let cols = |box_x: i64| (box_x - x) as u32;
+                let rows = |gl_y: i64| (gl_y - y) as u32;
+                let data = PixelData::Mask(bits.clone());
+                c.draw_pixel_rect([x, y, x + w as i64, y + h as i64], cols, rows, w as usize, data, &r);
+            }
+            let p = &mut c.state.current.raster.position;
+            p.x += b.moves[0];
+            p.y += b.moves[1];
+            Ok(())
+        })
+    }
+
+    /// Queues a pixel rectangle's fragments for the bins: the window pixels of `rect` ([x0, y0, x1, y1) in GL
+    /// window coordinates, y up) inside the plan's bounds, the pixel at column x and row y taking source pixel
+    /// (`cols(x)`, `rows(y)`) of `data` (rows `width` pixels long), the raster position `r`'s depth, colours,
+    /// texture coordinates and distance. The maps are built only over the visible part.
+    fn draw_pixel_rect(
+        &mut self,
+        rect: [i64; 4],
+        cols: impl Fn(i64) -> u32,
+        rows: impl Fn(i64) -> u32,
+        width: usize,
+        data: PixelData,
+        r: &RasterPos,
+    ) {
+        self.update_plan();
+        self.draw_queue();
+        let plan = self.plan.clone().expect("updated");
+        let fb_h = self.fb.height() as i64;
+        // In y-down rows, cut to the plan's bounds.
+        let b = plan.bounds.map(|v| v as i64);
+        let (x0, x1) = (rect[0].max(b[0]), rect[2].min(b[2]));
+        let (j0, j1) = ((fb_h - rect[3]).max(b[1]), (fb_h - rect[1]).min(b[3]));
+        if x0 >= x1 || j0 >= j1 {
+            return;
+        }
+        let col_map: Arc<[u32]> = (x0..x1).map(cols).collect();
+        let row_map: Arc<[u32]> = (j0..j1).map(|j| rows(fb_h - 1 - j)).collect();
+        let pixels = PixelRect { origin: [x0 as i32, j0 as i32], cols: col_map, rows: row_map, width, data };
+        let tex: Vec<Vec4> =
+            plan.texture.as_ref().map_or(Vec::new(), |t| t.units.iter().map(|u| r.tex_coords[u.unit]).collect());
+        let params = crate::pipeline::setup::Params::of(&plan);
+        let bbox = [x0 as i32, j0 as i32, x1 as i32, j1 as i32];
+        let z = r.position.z;
+        let Some(s) = setup::pixel_rect(&params, bbox, z, r.color, r.secondary, r.distance, &tex, pixels) else {
+            return;
+        };
+        let bins = &mut self.scratch.bins;
+        let start = bins.len();
+        bins.setups().push(s);
+        bins.commit_general(start, &plan.frag);
+        if bins.full() {
+            bins.flush(&mut self.fb);
+        }
     }
 }

@@ -1954,6 +1954,25 @@ pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
 
 // ----- raster position and pixel rectangles (GL 1.5 §2.13, §3.6, §3.7, §4.3): src/context/pixels.rs ----------------
 
+/// glBitmap: draws the `width` × `height` bitmap at `bitmap` (laid out by the GL_UNPACK_* modes: rows from a
+/// byte boundary, GL_UNPACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS in bits, _LSB_FIRST) with its origin
+/// (`xorig`, `yorig`) at the raster position, then moves the raster position by (`xmove`, `ymove`) (GL 1.5
+/// §3.7). A null `bitmap`, or one wider or taller than 16384 (llvmpipe's largest texture, past which Mesa draws
+/// nothing), draws nothing but still moves. GL_INVALID_VALUE for a negative size; nothing at all with an invalid
+/// raster position. Display lists keep the bits unpacked at compile time.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBitmap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBitmap(width: GLsizei, height: GLsizei, xorig: GLfloat, yorig: GLfloat, xmove: GLfloat, ymove: GLfloat, bitmap: *const GLubyte) {
+    with_current(|os| {
+        let store = os.ctx.state().pixel_store.unpack;
+        let layout = crate::pixels::bitmap_layout(&store, width, height).filter(|l| l.extent > 0 && width <= 16384 && height <= 16384);
+        // SAFETY: the caller provides the bitmap the unpack modes describe, or null.
+        let bits = layout.and_then(|l| unsafe { byte_slice(bitmap as *const c_void, l.extent as isize) }.map(|s| crate::pixels::unpack_bitmap(&l, store.lsb_first, s).into()));
+        let args = crate::context::pixels::BitmapArgs { size: [width, height], origin: [xorig, yorig], moves: [xmove, ymove], bits };
+        os.ctx.submit_decoded(Ok(crate::command::Command::Bitmap(Box::new(args))), false);
+    })
+}
+
 /// glRasterPos2s: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
 /// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
 /// glEnd.

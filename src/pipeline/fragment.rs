@@ -10,7 +10,7 @@
 //! to [0, 1], scaled to the buffer's range in f32 and rounded to nearest even, as llvmpipe stores it.
 
 use super::saturate;
-use super::setup::{Extra, Setup, Varyings};
+use super::setup::{Extra, PixelData, Setup, Varyings};
 use crate::enums::{GL_ALWAYS, GL_EQUAL, GL_GEQUAL, GL_GREATER, GL_LEQUAL, GL_LESS, GL_NOTEQUAL};
 pub use crate::plan::fragment::{ColorOpKey, FragKey, FragState, TexKey};
 use crate::plan::texturing::{ChannelOp, FastTexture, TextureRef, TextureSampling};
@@ -238,6 +238,8 @@ trait DepthTest: Copy {
     fn stipple(self) -> bool;
     /// Whether primitives may carry the coverage of a smooth point or line.
     fn coverage(self) -> bool;
+    /// Whether primitives may be pixel rectangles (`setup::Extra::Pixels`: the general kernel only).
+    fn pixels(self) -> bool;
     /// The fog mode, when fog is on.
     fn fog(self) -> Option<FogMode>;
     /// Whether the depth test runs.
@@ -273,6 +275,10 @@ impl<const D: u32, const O: bool, const S: bool, const C: u8, const T: bool, con
     }
     #[inline(always)]
     fn coverage(self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn pixels(self) -> bool {
         false
     }
     #[inline(always)]
@@ -330,6 +336,10 @@ impl DepthTest for Runtime {
     #[inline(always)]
     fn coverage(self) -> bool {
         self.3
+    }
+    #[inline(always)]
+    fn pixels(self) -> bool {
+        true
     }
     #[inline(always)]
     fn fog(self) -> Option<FogMode> {
@@ -434,6 +444,41 @@ fn group<D: DepthTest>(
             return;
         }
     }
+    // A pixel rectangle's fragments (glBitmap, glDrawPixels, glCopyPixels): each lane's source pixel masks it
+    // (a bitmap) or gives its colour or its depth.
+    let (mut image, mut image_z) = (None, None);
+    if d.pixels()
+        && let Some(Extra::Pixels(p)) = s.extra.as_deref()
+    {
+        let j = fj as i32;
+        match &p.data {
+            PixelData::Mask(m) => {
+                for (k, l) in live.iter_mut().enumerate().take(n) {
+                    *l &= m[p.index(i + k as i32, j)];
+                }
+                if !live.contains(&true) {
+                    return;
+                }
+            }
+            PixelData::Color(c) => {
+                let mut v = [[0.0f32; LANES]; 4];
+                for k in 0..n {
+                    let px = c[p.index(i + k as i32, j)];
+                    for ch in 0..4 {
+                        v[ch][k] = px[ch];
+                    }
+                }
+                image = Some(v);
+            }
+            PixelData::Depth(z) => {
+                let mut v = [0.0f32; LANES];
+                for (k, o) in v.iter_mut().enumerate().take(n) {
+                    *o = z[p.index(i + k as i32, j)];
+                }
+                image_z = Some(v);
+            }
+        }
+    }
     // A smooth point's or line's fragment: the alpha factor, and the point shader's discard (before the depth test,
     // so that discarded fragments write no depth).
     let coverage = match (d.coverage(), s.extra.as_deref()) {
@@ -454,7 +499,7 @@ fn group<D: DepthTest>(
     // ----- alpha test (GL 1.5 §4.1.4): on the colour as it will be written, before the stencil and depth tests.
     let mut shaded = None;
     if d.alpha_test() {
-        let c = shade(d, plan, s, &fi, fj, &live, coverage.map(|_| &factor));
+        let c = shade(d, plan, s, &fi, fj, &live, coverage.map(|_| &factor), image.as_ref());
         if !alpha_test(plan, &c, &mut live) {
             return;
         }
@@ -478,11 +523,15 @@ fn group<D: DepthTest>(
         let depth = plan.depth;
         // The polygon offset is added to the interpolated depth, before the clamp to [0, 1] (llvmpipe).
         let off = if d.offset() { s.z_offset } else { 0.0 };
-        let z_at = |k: usize| if d.offset() { s.z.at(fi[k], fj) + off } else { s.z.at(fi[k], fj) };
+        let z_at = |k: usize| match &image_z {
+            Some(v) => v[k],
+            None if d.offset() => s.z.at(fi[k], fj) + off,
+            None => s.z.at(fi[k], fj),
+        };
         let z: [u32; LANES] = if let Some(p) = &s.z64 {
             let max = depth.max as f64;
             std::array::from_fn(|k| {
-                let v = p.at(fi[k] as f64, fj as f64);
+                let v = image_z.map_or_else(|| p.at(fi[k] as f64, fj as f64), |v| v[k] as f64);
                 let v = if d.offset() { v + off as f64 } else { v };
                 rint_u32(if v > 0.0 { v.min(1.0) } else { 0.0 } * max)
             })
@@ -535,7 +584,7 @@ fn group<D: DepthTest>(
     if plan.color_write {
         let mut c = match shaded {
             Some(c) => c,
-            None => shade(d, plan, s, &fi, fj, &live, coverage.map(|_| &factor)),
+            None => shade(d, plan, s, &fi, fj, &live, coverage.map(|_| &factor), image.as_ref()),
         };
         // As for depth: whole vectors where the band has room.
         let m = if base + LANES <= fb.color.len() { LANES } else { n };
@@ -568,6 +617,7 @@ fn shade<D: DepthTest>(
     fj: f32,
     live: &[bool; LANES],
     coverage: Option<&[f32; LANES]>,
+    image: Option<&[[f32; LANES]; 4]>,
 ) -> [u32; LANES] {
     // Fog (GL 1.5 §3.10): the factor of each fragment, which the colour functions apply after the colour sum.
     let fog = fog_factors(d, plan, s, fi, fj);
@@ -577,7 +627,7 @@ fn shade<D: DepthTest>(
     };
     match s.extra.as_deref() {
         Some(Extra::Phong(ph)) => phong_colors(texturing, s, ph, fi, fj, live, fog.as_ref()),
-        _ => colors(texturing, s, fi, fj, live, coverage, fog.as_ref()),
+        _ => colors(texturing, s, fi, fj, live, coverage, fog.as_ref(), image),
     }
 }
 
@@ -761,6 +811,7 @@ fn fog_blend(v: &mut [f32; LANES], fog: &([f32; LANES], [f32; 3]), ch: usize) {
 /// when a unit textures (`texturing`: the kernel's texturing constant and the plan; the `live` lanes only), the
 /// secondary colour added, the R, G, B blended with the `fog` colour by its factors, the alpha times `coverage`
 /// for a smooth point or line.
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn colors(
     texturing: Option<(u8, &TextureRef)>,
@@ -770,6 +821,7 @@ fn colors(
     live: &[bool; LANES],
     coverage: Option<&[f32; LANES]>,
     fog: Option<&([f32; LANES], [f32; 3])>,
+    image: Option<&[[f32; LANES]; 4]>,
 ) -> [u32; LANES] {
     let mut w = [1.0f32; LANES];
     if let Some(p) = &s.oow {
@@ -784,7 +836,7 @@ fn colors(
         // each plane's fused multiply-add is a library call.)
         let mut c = [[0.0f32; LANES]; 4];
         for (ch, v) in c.iter_mut().enumerate() {
-            *v = primary(s, ch, fi, fj, &w);
+            *v = image.map_or_else(|| primary(s, ch, fi, fj, &w), |m| m[ch]);
         }
         apply_texture(x, t, vary, fi, fj, live, &mut c);
         for (ch, v) in c.iter_mut().enumerate() {
@@ -793,7 +845,7 @@ fn colors(
     } else {
         // One channel at a time, start to finish.
         for ch in 0..4 {
-            let mut v = primary(s, ch, fi, fj, &w);
+            let mut v = image.map_or_else(|| primary(s, ch, fi, fj, &w), |m| m[ch]);
             out_channel(s, ch, &mut v, fi, fj, &w, coverage, fog, &mut out);
         }
     }

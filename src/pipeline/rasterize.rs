@@ -29,8 +29,9 @@ pub struct Bins {
     /// Emptied segments, whose memory the next segments reuse.
     spare: Vec<Vec<Setup>>,
     /// The fragment states, once per run of primitives drawn with the same one: (index of the run's first
-    /// primitive, state, the span function its key selects), in primitive order (not one copy per primitive).
-    runs: Vec<(u32, FragState, fragment::SpanFn)>,
+    /// primitive, state, the span function its key selects, whether that is the general kernel), in primitive
+    /// order (not one copy per primitive).
+    runs: Vec<(u32, FragState, fragment::SpanFn, bool)>,
     /// Every run takes the general fragment kernel (`Context::use_general_fragment_kernel`, for tests).
     pub general: bool,
     /// Per band, the indices of the primitives touching it, in order.
@@ -77,14 +78,24 @@ impl Bins {
 
     /// Bins the primitives from index `start` on (all in the last segment), all drawn with `f`.
     pub fn commit(&mut self, start: usize, f: &FragState) {
+        self.commit_with(start, f, self.general);
+    }
+
+    /// Bins the primitives from index `start` on as `commit` does, with the general fragment kernel (pixel
+    /// rectangles, whose fragments only it draws).
+    pub fn commit_general(&mut self, start: usize, f: &FragState) {
+        self.commit_with(start, f, true);
+    }
+
+    fn commit_with(&mut self, start: usize, f: &FragState, general: bool) {
         if start == self.len() {
             return;
         }
         match self.runs.last() {
-            Some((_, last, _)) if last == f => {}
+            Some((_, last, _, g)) if last == f && *g == general => {}
             _ => {
-                let kernel = if self.general { fragment::general } else { fragment::kernel(f.key()) };
-                self.runs.push((start as u32, f.clone(), kernel));
+                let kernel = if general { fragment::general } else { fragment::kernel(f.key()) };
+                self.runs.push((start as u32, f.clone(), kernel, general));
             }
         }
         let base = *self.starts.last().expect("a segment") as usize;
@@ -148,7 +159,7 @@ impl Bins {
                     seg += 1;
                     next_seg = starts.get(seg + 1).copied().unwrap_or(u32::MAX);
                 }
-                let (_, f, kernel) = &runs[run];
+                let (_, f, kernel, _) = &runs[run];
                 kernel(f, &mut band, &segments[seg][(p - starts[seg]) as usize]);
             }
         });

@@ -189,6 +189,98 @@ pub enum Extra {
     Phong(PhongSetup),
     /// A triangle of a smooth point or line: its fragments' alpha is scaled by their coverage.
     Coverage(Coverage),
+    /// A pixel rectangle (glBitmap, glDrawPixels, glCopyPixels): which pixels it draws and with what.
+    Pixels(PixelRect),
+}
+
+/// The fragments of a pixel rectangle (GL 1.5 §3.6.5, §3.7): the rectangle's pixels (the primitive's `bbox`)
+/// each take one pixel of a source image, by column and row maps (the pixel zoom; the identity for bitmaps).
+#[derive(Clone, Debug)]
+pub struct PixelRect {
+    /// The first column and (y-down) row of the primitive's bounding box, where `cols` and `rows` start.
+    pub origin: [i32; 2],
+    /// For each column of the box from `origin`, the source column its pixels take.
+    pub cols: std::sync::Arc<[u32]>,
+    /// For each row of the box from `origin`, the source row.
+    pub rows: std::sync::Arc<[u32]>,
+    /// The source image's width.
+    pub width: usize,
+    /// The source pixels.
+    pub data: PixelData,
+}
+
+/// What each source pixel of a pixel rectangle gives its fragment.
+#[derive(Clone, Debug)]
+pub enum PixelData {
+    /// glBitmap: a fragment (with the raster position's colour) where the bit is set, none where it is clear.
+    Mask(std::sync::Arc<[bool]>),
+    /// glDrawPixels and glCopyPixels of colours: the fragment's colour (RGBA in [0, 1]), replacing the primary
+    /// colour.
+    Color(std::sync::Arc<[[f32; 4]]>),
+    /// glDrawPixels and glCopyPixels of depth: the fragment's window z (in [0, 1]), with the raster colour.
+    Depth(std::sync::Arc<[f32]>),
+}
+
+impl PixelRect {
+    /// The index into the source image of the pixel at column `i`, y-down row `j` of the box.
+    #[inline(always)]
+    pub fn index(&self, i: i32, j: i32) -> usize {
+        let c = self.cols[(i - self.origin[0]) as usize] as usize;
+        self.rows[(j - self.origin[1]) as usize] as usize * self.width + c
+    }
+}
+
+/// A pixel rectangle's primitive: the pixels of `rect` ([x0, y0, x1, y1) in y-down rows) inside the plan's
+/// bounds, each fragment at window depth `z` (the raster position's, through the [−1, 1] clip depth of
+/// Mesa's quad), with the raster position's `color` and `secondary` colour, fog coordinate `distance` and
+/// texture coordinates `tex` (of each unit, constant over the rectangle), and the per-pixel `pixels`; None when
+/// nothing of it is inside the bounds. `pixels.origin` is set to the clipped box's corner (its maps must cover
+/// `rect` from `rect`'s corner).
+#[allow(clippy::too_many_arguments)]
+pub fn pixel_rect(
+    params: &Params,
+    rect: [i32; 4],
+    z: f32,
+    color: Vec4,
+    secondary: Vec4,
+    distance: f32,
+    tex: &[Vec4],
+    mut pixels: PixelRect,
+) -> Option<Setup> {
+    let b = params.bounds;
+    let bbox = [rect[0].max(b[0]), rect[1].max(b[1]), rect[2].min(b[2]), rect[3].min(b[3])];
+    if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
+        return None;
+    }
+    // Drop the map entries of the columns and rows cut off.
+    let (dx, dy) = ((bbox[0] - rect[0]) as usize, (bbox[1] - rect[1]) as usize);
+    if dx > 0 {
+        pixels.cols = pixels.cols[dx..].into();
+    }
+    if dy > 0 {
+        pixels.rows = pixels.rows[dy..].into();
+    }
+    pixels.origin = [bbox[0], bbox[1]];
+    let z = (z * 2.0 - 1.0) * 0.5 + 0.5;
+    let c = Plane::constant;
+    let vary = params.vary.map(|g| {
+        let tex = (0..g.tex as usize).map(|k| tex.get(k).copied().unwrap_or(Vec4::W).to_array().map(c)).collect();
+        Box::new(Varyings { oow: None, fog: c(distance), tex })
+    });
+    Some(Setup {
+        edges: [Edge::default(); 4],
+        n_edges: 0,
+        bbox,
+        z: c(z),
+        oow: None,
+        color: color.to_array().map(c),
+        spec: params.separate.then(|| [c(secondary.x), c(secondary.y), c(secondary.z)]),
+        z64: params.precise.then_some(Plane64 { a00: z as f64, dadx: 0.0, dady: 0.0 }),
+        extra: Some(Box::new(Extra::Pixels(pixels))),
+        vary,
+        z_offset: 0.0,
+        filled: false,
+    })
 }
 
 /// Which of gallium's draw-module antialiasing shaders a triangle's fragments run (the stage appended to the

@@ -1256,6 +1256,7 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glHint", begin: false, call: glHint },
     EntryPoint { name: "glPixelStorei", begin: false, call: glPixelStorei },
     EntryPoint { name: "glPixelStoref", begin: false, call: glPixelStoref },
+    EntryPoint { name: "glBitmap", begin: false, call: glBitmap },
     EntryPoint { name: "glRasterPos2s", begin: false, call: glRasterPos2s },
     EntryPoint { name: "glRasterPos2sv", begin: false, call: glRasterPos2sv },
     EntryPoint { name: "glRasterPos2i", begin: false, call: glRasterPos2i },
@@ -4930,6 +4931,29 @@ pub fn glPixelStoref(fz: &mut Fuzz) {
         let param: GLfloat = fz.gl_float();
         let args = || format!("pname={:?}, param={:?}", pname, param);
         let r = fz.call("glPixelStoref", &args, || unsafe { softgl::ffi::gl::glPixelStoref(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBitmap(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let xorig: GLfloat = fz.gl_float();
+        let yorig: GLfloat = fz.gl_float();
+        let xmove: GLfloat = fz.gl_float();
+        let ymove: GLfloat = fz.gl_float();
+        let len_: i128 = { bitmap_bytes(width, height) } as i128;
+        let Some(mut bitmap) = fz.buffer::<GLubyte>(attempt, len_, Fuzz::gl_ubyte) else {
+            attempt += 1;
+            continue;
+        };
+        let bitmap_ptr = bitmap.ptr() as *const GLubyte;
+        let args = || format!("width={:?}, height={:?}, xorig={:?}, yorig={:?}, xmove={:?}, ymove={:?}, bitmap={:?}", width, height, xorig, yorig, xmove, ymove, bitmap.describe());
+        let r = fz.call("glBitmap", &args, || unsafe { softgl::ffi::gl::glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap_ptr) });
+        fz.check("glBitmap", "bitmap", &bitmap, &args);
         let _ = r;
         return;
     }

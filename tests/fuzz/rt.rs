@@ -929,3 +929,20 @@ pub fn glu_image_bytes_3d(width: GLsizei, height: GLsizei, depth: GLsizei, forma
     let n = softgl::glu::mipmap::image_bytes_3d(width, height, depth, format, ty, &s, s.image_height, s.skip_images);
     n.map_or(0, |n| n as i128)
 }
+
+/// glBitmap: the bytes of a `width` × `height` bitmap under the current GL_UNPACK_* state (GL 1.5 §3.7); 0 when it
+/// reads nothing (a negative size, or one past 16384).
+pub fn bitmap_bytes(width: GLsizei, height: GLsizei) -> i128 {
+    if width <= 0 || height <= 0 || width > 16384 || height > 16384 {
+        return 0;
+    }
+    let a = unpack_param(GL_UNPACK_ALIGNMENT, 4).max(1) as i128;
+    let row_length = unpack_param(GL_UNPACK_ROW_LENGTH, 0) as i128;
+    let skip_rows = unpack_param(GL_UNPACK_SKIP_ROWS, 0).max(0) as i128;
+    let skip_pixels = unpack_param(GL_UNPACK_SKIP_PIXELS, 0).max(0) as i128;
+    let (w, h) = (width as i128, height as i128);
+    let l = if row_length > 0 { row_length } else { w };
+    let row = (l + 7) / 8;
+    let row = (row + a - 1) / a * a;
+    (skip_rows + h - 1) * row + skip_pixels / 8 + (skip_pixels % 8 + w + 7) / 8
+}
