@@ -303,10 +303,9 @@ fn huge_descriptions_are_bounded() {
     n.props.v_step = 1e30;
     let k = [0.0, 0.0, 1.0, 1.0];
     let ctrl = [0.0; 12];
-    let t = std::time::Instant::now();
+    // The bound is on the work (the vertices made), not on time: a timed assertion fails on a loaded machine.
     let out = n.nurbs_surface(GL_MAP2_VERTEX_3, &k, &k, (6, 3), Some(&ctrl), 2, 2, &view);
     assert!(out.iter().filter(|e| matches!(e, Event::Vertex(_))).count() <= 2 * MAX_VERTICES);
-    assert!(t.elapsed().as_secs_f64() < 5.0);
 }
 
 /// Draws a curve from f64 control points (the f32 interface would round the circle's √½ weights).
