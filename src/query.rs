@@ -404,6 +404,26 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         }
         GL_CURRENT_FOG_COORD => float(&[s.current.fog_coord as f64]),
         GL_CURRENT_INDEX => float(&[s.current.index as f64]),
+        GL_MAP_COLOR => boolean(s.pixel_mode.map_color),
+        GL_MAP_STENCIL => boolean(s.pixel_mode.map_stencil),
+        GL_INDEX_SHIFT => int(&[s.pixel_mode.index_shift as f64]),
+        GL_INDEX_OFFSET => int(&[s.pixel_mode.index_offset as f64]),
+        GL_RED_SCALE | GL_GREEN_SCALE | GL_BLUE_SCALE | GL_ALPHA_SCALE => {
+            let k = [GL_RED_SCALE, GL_GREEN_SCALE, GL_BLUE_SCALE, GL_ALPHA_SCALE].iter().position(|&e| e == pname);
+            float(&[s.pixel_mode.scale[k.unwrap_or(0)] as f64])
+        }
+        GL_RED_BIAS | GL_GREEN_BIAS | GL_BLUE_BIAS | GL_ALPHA_BIAS => {
+            let k = [GL_RED_BIAS, GL_GREEN_BIAS, GL_BLUE_BIAS, GL_ALPHA_BIAS].iter().position(|&e| e == pname);
+            float(&[s.pixel_mode.bias[k.unwrap_or(0)] as f64])
+        }
+        GL_DEPTH_SCALE => float(&[s.pixel_mode.depth_scale as f64]),
+        GL_DEPTH_BIAS => float(&[s.pixel_mode.depth_bias as f64]),
+        GL_ZOOM_X => float(&[s.pixel_mode.zoom[0] as f64]),
+        GL_ZOOM_Y => float(&[s.pixel_mode.zoom[1] as f64]),
+        GL_MAX_PIXEL_MAP_TABLE => int(&[crate::state::MAX_PIXEL_MAP_TABLE as f64]),
+        GL_PIXEL_MAP_I_TO_I_SIZE..=GL_PIXEL_MAP_A_TO_A_SIZE => {
+            int(&[s.pixel_maps.maps[(pname - GL_PIXEL_MAP_I_TO_I_SIZE) as usize].len() as f64])
+        }
         GL_CURRENT_RASTER_POSITION => float(&s.current.raster.position.to_array().map(|v| v as f64)),
         GL_CURRENT_RASTER_POSITION_VALID => boolean(s.current.raster.valid),
         GL_CURRENT_RASTER_COLOR => Ok(Value::new(Normalized, &s.current.raster.color.to_array().map(|v| v as f64))),

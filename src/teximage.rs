@@ -341,7 +341,7 @@ pub fn f32_to_half(f: f32) -> u16 {
 
 /// A client channel value before conversion.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Val {
+pub(crate) enum Val {
     /// An unsigned normalized integer of so many bits.
     Unorm(u32, u8),
     /// A signed normalized integer of so many bits.
@@ -355,6 +355,20 @@ enum Val {
 }
 
 impl Val {
+    /// As a float the way Mesa's glDrawPixels texture holds it: signed normalized values as the snorm texture
+    /// formats it picks (8 and 16 bits: max(x / (2^(b−1) − 1), −1); 32-bit integers through 16-bit snorm),
+    /// floats as they are (unsigned values go through `store` and `texels` instead).
+    pub(crate) fn drawpix_float(self) -> f32 {
+        match self {
+            Val::Unorm(x, b) => unorm_to_float(x, b),
+            Val::Snorm(x, 32) => ((x >> 16) as f32 * (1.0 / 32767.0)).max(-1.0),
+            Val::Snorm(x, b) => (x as f32 * (1.0 / max_u(b - 1) as f32)).max(-1.0),
+            Val::Float(f) => f,
+            Val::Zero => 0.0,
+            Val::One => 1.0,
+        }
+    }
+
     /// To an unsigned normalized integer of `bits` bits (`_mesa_swizzle_and_convert`'s conversions).
     fn unorm(self, bits: u8) -> u32 {
         match self {
@@ -701,7 +715,7 @@ fn read_elem(b: &[u8], n: usize) -> u32 {
 
 /// Decodes tightly packed client pixels (native order) one by one into RGBA values (missing channels 0, alpha
 /// 1; luminance into R, G and B; depth / colour index in slot 0) and hands each to `f`.
-fn decode(format: u32, ty: u32, tight: &[u8], n: usize, mut f: impl FnMut([Val; 4])) {
+pub(crate) fn decode(format: u32, ty: u32, tight: &[u8], n: usize, mut f: impl FnMut([Val; 4])) {
     let (Some(t), Some(sl)) = (ctype(ty), slots(format)) else {
         return;
     };

@@ -3794,6 +3794,99 @@ void glBitmap(GLsizei width,
               const GLubyte *bitmap);
 
 /**
+ * glDrawPixels: draws the `width` × `height` image at `pixels` (laid out by the GL_UNPACK_* modes) at the raster
+ * position through the pixel transfer and zoom (GL 1.5 §3.6.4, §3.6.5): colour formats (and colour indices,
+ * through the I_TO_* maps) as fragments with the raster depth, GL_DEPTH_COMPONENT as fragments with that depth
+ * and the raster colour, GL_STENCIL_INDEX written to the stencil buffer. A null `pixels`, or a side past 16384
+ * (where Mesa draws a part), draws nothing. Errors as Mesa's (`Context::draw_pixels`). Display lists keep the
+ * pixels read at compile time.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawPixels.xml>.
+ */
+GLAPI
+void glDrawPixels(GLsizei width,
+                  GLsizei height,
+                  GLenum format,
+                  GLenum type,
+                  const void *pixels);
+
+/**
+ * glPixelTransferf: sets a pixel transfer mode (GL 1.5 §3.6.3): GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT,
+ * GL_INDEX_OFFSET (truncated), GL_{RED,GREEN,BLUE,ALPHA,DEPTH}_{SCALE,BIAS}; GL_INVALID_ENUM otherwise.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+ */
+GLAPI
+void glPixelTransferf(GLenum pname,
+                      GLfloat param);
+
+/**
+ * glPixelTransferi: as glPixelTransferf with the value converted to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+ */
+GLAPI void glPixelTransferi(GLenum pname, GLint param);
+
+/**
+ * glPixelZoom: the zoom factors of glDrawPixels and glCopyPixels (negative: mirrored).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelZoom.xml>.
+ */
+GLAPI void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
+
+/**
+ * glPixelMapfv: map `map` takes the `mapsize` values at `values` (GL 1.5 §3.6.3; errors as Mesa: the size
+ * first, GL_INVALID_VALUE outside [1, 256] or not a power of two for S_TO_S and I_TO_R .. I_TO_A, then
+ * GL_INVALID_ENUM for another map). A null `values` is GL_INVALID_VALUE.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+ */
+GLAPI
+void glPixelMapfv(GLenum map,
+                  GLsizei mapsize,
+                  const GLfloat *values);
+
+/**
+ * glPixelMapuiv: as glPixelMapfv; the index maps (I_TO_I, S_TO_S) take the values as they are, the colour maps
+ * v / (2³² − 1).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+ */
+GLAPI
+void glPixelMapuiv(GLenum map,
+                   GLsizei mapsize,
+                   const GLuint *values);
+
+/**
+ * glPixelMapusv: as glPixelMapfv; the index maps take the values as they are, the colour maps v / 65535.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+ */
+GLAPI
+void glPixelMapusv(GLenum map,
+                   GLsizei mapsize,
+                   const GLushort *values);
+
+/**
+ * glGetPixelMapfv: the values of map `map` (`values` must hold GL_PIXEL_MAP_*_SIZE of them, at most 256).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+ */
+GLAPI
+void glGetPixelMapfv(GLenum map,
+                     GLfloat *values);
+
+/**
+ * glGetPixelMapuiv: as glGetPixelMapfv, the colour maps' values as v · (2³² − 1) truncated, the index maps'
+ * as integers (Mesa returns S_TO_S's float bits there; softgl the values).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+ */
+GLAPI
+void glGetPixelMapuiv(GLenum map,
+                      GLuint *values);
+
+/**
+ * glGetPixelMapusv: as glGetPixelMapfv, the colour maps' values as rint(v · 65535), the index maps' as integers
+ * clamped to [0, 65535].
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+ */
+GLAPI
+void glGetPixelMapusv(GLenum map,
+                      GLushort *values);
+
+/**
  * glRasterPos2s: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
  * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
  * glEnd.

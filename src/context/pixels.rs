@@ -259,3 +259,217 @@ impl<C: ColorStorage> Context<C> {
         }
     }
 }
+
+/// glDrawPixels' arguments, the image read out of client memory tightly packed (as a display list keeps it;
+/// GL_BITMAP images one byte per pixel, 0 or 1, with `ty` GL_BITMAP).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DrawPixelsArgs {
+    /// Width and height.
+    pub size: [i32; 2],
+    /// The format.
+    pub format: u32,
+    /// The type.
+    pub ty: u32,
+    /// The pixels; None when the program passed none (nothing is drawn).
+    pub pixels: Option<Arc<[u8]>>,
+}
+
+impl<C: ColorStorage> Context<C> {
+    /// glPixelTransfer (GL 1.5 §3.6.3): GL_MAP_COLOR and GL_MAP_STENCIL (non-zero: on), GL_INDEX_SHIFT and
+    /// GL_INDEX_OFFSET (truncated to integers, as Mesa), the colour and depth scales and biases.
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for another pname (the imaging subset's post-convolution and colour-matrix scales and
+    /// biases included, as Mesa 22.3); GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn pixel_transfer(&mut self, pname: u32, param: f32) -> Result<(), GlError> {
+        self.command(Dirty::NONE, |c| {
+            let m = &mut c.state.pixel_mode;
+            match pname {
+                GL_MAP_COLOR => m.map_color = param != 0.0,
+                GL_MAP_STENCIL => m.map_stencil = param != 0.0,
+                GL_INDEX_SHIFT => m.index_shift = param as i32,
+                GL_INDEX_OFFSET => m.index_offset = param as i32,
+                GL_RED_SCALE => m.scale[0] = param,
+                GL_GREEN_SCALE => m.scale[1] = param,
+                GL_BLUE_SCALE => m.scale[2] = param,
+                GL_ALPHA_SCALE => m.scale[3] = param,
+                GL_RED_BIAS => m.bias[0] = param,
+                GL_GREEN_BIAS => m.bias[1] = param,
+                GL_BLUE_BIAS => m.bias[2] = param,
+                GL_ALPHA_BIAS => m.bias[3] = param,
+                GL_DEPTH_SCALE => m.depth_scale = param,
+                GL_DEPTH_BIAS => m.depth_bias = param,
+                _ => return Err(GlError::InvalidEnum),
+            }
+            Ok(())
+        })
+    }
+
+    /// glPixelZoom (GL 1.5 §3.6.5): the zoom factors of glDrawPixels and glCopyPixels.
+    ///
+    /// # Errors
+    /// GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn pixel_zoom(&mut self, x: f32, y: f32) -> Result<(), GlError> {
+        self.command(Dirty::NONE, |c| {
+            c.state.pixel_mode.zoom = [x, y];
+            Ok(())
+        })
+    }
+
+    /// glPixelMap (GL 1.5 §3.6.3): map `map` (GL_PIXEL_MAP_I_TO_I .. GL_PIXEL_MAP_A_TO_A) takes `values`, as
+    /// Mesa stores them: S_TO_S rounded to integers (half away from zero), I_TO_I as given, the colour maps
+    /// clamped to [0, 1].
+    ///
+    /// # Errors
+    /// As Mesa, in its order: GL_INVALID_VALUE for a size outside [1, GL_MAX_PIXEL_MAP_TABLE], or one that is not
+    /// a power of two for S_TO_S and the I_TO_R .. I_TO_A maps (not I_TO_I); then GL_INVALID_ENUM for another
+    /// map; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn pixel_map(&mut self, map: u32, values: &[f32]) -> Result<(), GlError> {
+        self.command(Dirty::NONE, |c| {
+            let n = values.len();
+            if n < 1 || n > crate::state::MAX_PIXEL_MAP_TABLE {
+                return Err(GlError::InvalidValue);
+            }
+            if (GL_PIXEL_MAP_S_TO_S..=GL_PIXEL_MAP_I_TO_A).contains(&map) && !n.is_power_of_two() {
+                return Err(GlError::InvalidValue);
+            }
+            let k = pixel_map_index(map)?;
+            c.state.pixel_maps.maps[k] = values
+                .iter()
+                .map(|&v| match map {
+                    GL_PIXEL_MAP_S_TO_S => v.round(),
+                    GL_PIXEL_MAP_I_TO_I => v,
+                    _ => v.clamp(0.0, 1.0),
+                })
+                .collect();
+            Ok(())
+        })
+    }
+
+    /// glGetPixelMap: the values of map `map`.
+    ///
+    /// # Errors
+    /// GL_INVALID_ENUM for another map; GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn get_pixel_map(&mut self, map: u32) -> Result<Vec<f32>, GlError> {
+        self.query(|c| Ok(c.state.pixel_maps.maps[pixel_map_index(map)?].clone()))
+    }
+
+    /// glDrawPixels (GL 1.5 §3.6.4, §3.6.5): the image drawn at the raster position (rounded to the nearest
+    /// pixel, as Mesa) through the pixel transfer and zoom, each pixel a fragment with the raster position's
+    /// depth (colour formats; GL_DEPTH_COMPONENT gives its depth and takes the raster colour) through the whole
+    /// fragment pipeline; GL_STENCIL_INDEX writes the stencil buffer directly (the scissor box and the stencil
+    /// writemask apply, as Mesa draws it with the stencil test always passing and colour writes off).
+    ///
+    /// # Errors
+    /// As Mesa: GL_INVALID_VALUE for a negative size; the format and type's errors (`teximage::check_format_type`);
+    /// GL_INVALID_OPERATION for depth or stencil without that buffer; GL_OUT_OF_MEMORY for a null image with a
+    /// valid raster position (Mesa's texture of it fails); GL_INVALID_OPERATION between glBegin and glEnd.
+    /// Nothing is drawn with an invalid raster position.
+    pub fn draw_pixels(&mut self, a: &DrawPixelsArgs) -> Result<(), GlError> {
+        self.command(Dirty::NONE, |c| {
+            let [w, h] = a.size;
+            if w < 0 || h < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            crate::teximage::check_format_type(a.format, a.ty)?;
+            let missing = match a.format {
+                GL_DEPTH_COMPONENT => c.fb.depth_bits() == 0,
+                GL_STENCIL_INDEX => c.fb.stencil_bits() == 0,
+                _ => false,
+            };
+            if missing {
+                return Err(GlError::InvalidOperation);
+            }
+            let r = c.state.current.raster;
+            if !r.valid || w == 0 || h == 0 {
+                return Ok(());
+            }
+            // Mesa cannot make its texture of a null image: GL_OUT_OF_MEMORY.
+            let Some(tight) = a.pixels.as_deref() else {
+                return Err(GlError::OutOfMemory);
+            };
+            let (x, y) = (r.position.x.round() as i64, r.position.y.round() as i64);
+            let n = (w as usize) * (h as usize);
+            let mode = c.state.pixel_mode;
+            let data = match a.format {
+                GL_STENCIL_INDEX => {
+                    let idx = crate::pixels::image_indices(a.ty, tight, n);
+                    let st = crate::pixels::transfer_stencil(&mode, &c.state.pixel_maps, &idx);
+                    c.write_stencil_rect(x, y, w as usize, h as usize, &st);
+                    return Ok(());
+                }
+                GL_DEPTH_COMPONENT => {
+                    let mut d = crate::pixels::image_depths(a.ty, tight, n);
+                    crate::pixels::transfer_depths(&mode, &mut d);
+                    PixelData::Depth(d.into())
+                }
+                GL_COLOR_INDEX => {
+                    let idx = crate::pixels::image_indices(a.ty, tight, n);
+                    PixelData::Color(crate::pixels::index_colors(&mode, &c.state.pixel_maps, &idx).into())
+                }
+                _ => {
+                    let mut v = crate::pixels::image_colors(a.format, a.ty, tight, n)?;
+                    crate::pixels::transfer_colors(&mode, &c.state.pixel_maps, &mut v);
+                    PixelData::Color(v.into())
+                }
+            };
+            c.draw_zoomed(x, y, w as usize, h as usize, data, &r);
+            Ok(())
+        })
+    }
+
+    /// Draws a `w` × `h` source image `data` at window pixel (x, y) under the pixel zoom, placed as Mesa's state
+    /// tracker places its quad: columns from x, rows ending at trunc(y + h · zoom_y).
+    fn draw_zoomed(&mut self, x: i64, y: i64, w: usize, h: usize, data: PixelData, r: &RasterPos) {
+        let [zx, zy] = self.state.pixel_mode.zoom;
+        let (fw, fh) = (self.fb.width() as i64, self.fb.height() as i64);
+        let (x0, cols) = crate::pixels::zoom_map(x as f64, zx as f64, w, 0, fw);
+        let top = ((y as f32 + h as f32 * zy) as i64) as f64;
+        let bottom = top - (h as f32 * zy) as f64;
+        let (y0, rows) = crate::pixels::zoom_map(bottom, zy as f64, h, 0, fh);
+        if cols.is_empty() || rows.is_empty() {
+            return;
+        }
+        let rect = [x0, y0, x0 + cols.len() as i64, y0 + rows.len() as i64];
+        let col = |px: i64| cols[(px - x0) as usize];
+        let row = |py: i64| rows[(py - y0) as usize];
+        self.draw_pixel_rect(rect, col, row, w, data, r);
+    }
+
+    /// Writes stencil indices `st` (a `w` × `h` image) at window pixel (x, y) under the pixel zoom: inside the
+    /// scissor box, through the stencil writemask, after everything drawn before (the bins are drawn first).
+    fn write_stencil_rect(&mut self, x: i64, y: i64, w: usize, h: usize, st: &[u8]) {
+        self.update_plan();
+        self.flush_raster();
+        let [zx, zy] = self.state.pixel_mode.zoom;
+        let plan = self.plan.clone().expect("updated");
+        let (fw, fh) = (self.fb.width() as i64, self.fb.height() as i64);
+        // The plan's bounds in GL rows.
+        let b = plan.bounds.map(|v| v as i64);
+        let (gy0, gy1) = (fh - b[3], fh - b[1]);
+        let (x0, cols) = crate::pixels::zoom_map(x as f64, zx as f64, w, b[0].max(0), b[2].min(fw));
+        let top = ((y as f32 + h as f32 * zy) as i64) as f64;
+        let bottom = top - (h as f32 * zy) as f64;
+        let (y0, rows) = crate::pixels::zoom_map(bottom, zy as f64, h, gy0.max(0), gy1.min(fh));
+        let mask = self.state.stencil.writemask as u8;
+        let width = fw as usize;
+        let stencil = &mut self.fb.stencil;
+        for (dy, &sr) in rows.iter().enumerate() {
+            let row = (y0 as usize + dy) * width;
+            for (dx, &sc) in cols.iter().enumerate() {
+                let v = st[sr as usize * w + sc as usize];
+                let p = &mut stencil[row + x0 as usize + dx];
+                *p = (*p & !mask) | (v & mask);
+            }
+        }
+    }
+}
+
+/// The index of a pixel map's GLenum in `PixelMaps::maps`.
+fn pixel_map_index(map: u32) -> Result<usize, GlError> {
+    if (GL_PIXEL_MAP_I_TO_I..=GL_PIXEL_MAP_A_TO_A).contains(&map) {
+        Ok((map - GL_PIXEL_MAP_I_TO_I) as usize)
+    } else {
+        Err(GlError::InvalidEnum)
+    }
+}

@@ -1973,6 +1973,109 @@ pub unsafe extern "C" fn glBitmap(width: GLsizei, height: GLsizei, xorig: GLfloa
     })
 }
 
+/// glDrawPixels: draws the `width` × `height` image at `pixels` (laid out by the GL_UNPACK_* modes) at the raster
+/// position through the pixel transfer and zoom (GL 1.5 §3.6.4, §3.6.5): colour formats (and colour indices,
+/// through the I_TO_* maps) as fragments with the raster depth, GL_DEPTH_COMPONENT as fragments with that depth
+/// and the raster colour, GL_STENCIL_INDEX written to the stencil buffer. A null `pixels`, or a side past 16384
+/// (where Mesa draws a part), draws nothing. Errors as Mesa's (`Context::draw_pixels`). Display lists keep the
+/// pixels read at compile time.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawPixels.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    with_current(|os| {
+        let store = os.ctx.state().pixel_store.unpack;
+        let data = crate::pixels::read_client_image(&store, width, height, format, r#type, |extent| {
+            // SAFETY: the caller provides the image the unpack modes describe, or null.
+            unsafe { byte_slice(pixels, extent as isize) }
+        });
+        let args = crate::context::pixels::DrawPixelsArgs { size: [width, height], format, ty: r#type, pixels: data };
+        os.ctx.submit_decoded(Ok(crate::command::Command::DrawPixels(Box::new(args))), false);
+    })
+}
+
+/// glPixelTransferf: sets a pixel transfer mode (GL 1.5 §3.6.3): GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT,
+/// GL_INDEX_OFFSET (truncated), GL_{RED,GREEN,BLUE,ALPHA,DEPTH}_{SCALE,BIAS}; GL_INVALID_ENUM otherwise.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelTransferf(pname: GLenum, param: GLfloat) {
+    submit::<false>(|| Ok(Command::PixelTransfer(pname, param)), |ctx| { let a0: &u32 = &(pname); let a1: &f32 = &(param); ctx.pixel_transfer(*a0, *a1) })
+}
+
+/// glPixelTransferi: as glPixelTransferf with the value converted to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelTransferi(pname: GLenum, param: GLint) {
+    submit::<false>(|| Ok(Command::PixelTransfer(pname, param as f32)), |ctx| { let a0: &u32 = &(pname); let a1: &f32 = &(param as f32); ctx.pixel_transfer(*a0, *a1) })
+}
+
+/// glPixelZoom: the zoom factors of glDrawPixels and glCopyPixels (negative: mirrored).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelZoom.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
+    submit::<false>(|| Ok(Command::PixelZoom(xfactor, yfactor)), |ctx| { let a0: &f32 = &(xfactor); let a1: &f32 = &(yfactor); ctx.pixel_zoom(*a0, *a1) })
+}
+
+/// glPixelMapfv: map `map` takes the `mapsize` values at `values` (GL 1.5 §3.6.3; errors as Mesa: the size
+/// first, GL_INVALID_VALUE outside [1, 256] or not a power of two for S_TO_S and I_TO_R .. I_TO_A, then
+/// GL_INVALID_ENUM for another map). A null `values` is GL_INVALID_VALUE.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *const GLfloat) {
+    submit::<false>(|| Ok(Command::PixelMap(map, unsafe { pixel_map_values(mapsize, values, |v| v) }?)), |ctx| { let a0: &u32 = &(map); let a1: &Vec<f32> = &(unsafe { pixel_map_values(mapsize, values, |v| v) }?); ctx.pixel_map(*a0, a1) })
+}
+
+/// glPixelMapuiv: as glPixelMapfv; the index maps (I_TO_I, S_TO_S) take the values as they are, the colour maps
+/// v / (2³² − 1).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
+    submit::<false>(|| Ok(Command::PixelMap(map, unsafe { pixel_map_values(mapsize, values, |v: GLuint| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 4294967295.0) }) }?)), |ctx| { let a0: &u32 = &(map); let a1: &Vec<f32> = &(unsafe { pixel_map_values(mapsize, values, |v: GLuint| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 4294967295.0) }) }?); ctx.pixel_map(*a0, a1) })
+}
+
+/// glPixelMapusv: as glPixelMapfv; the index maps take the values as they are, the colour maps v / 65535.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
+    submit::<false>(|| Ok(Command::PixelMap(map, unsafe { pixel_map_values(mapsize, values, |v: GLushort| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 65535.0) }) }?)), |ctx| { let a0: &u32 = &(map); let a1: &Vec<f32> = &(unsafe { pixel_map_values(mapsize, values, |v: GLushort| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 65535.0) }) }?); ctx.pixel_map(*a0, a1) })
+}
+
+/// glGetPixelMapfv: the values of map `map` (`values` must hold GL_PIXEL_MAP_*_SIZE of them, at most 256).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapfv(map: GLenum, values: *mut GLfloat) {
+    cmd(|c| {
+        let v = c.get_pixel_map(map)?;
+        // SAFETY: the caller provides room for the map's values, or null.
+        unsafe { write_values(values, v.into_iter()) }
+    })
+}
+
+/// glGetPixelMapuiv: as glGetPixelMapfv, the colour maps' values as v · (2³² − 1) truncated, the index maps'
+/// as integers (Mesa returns S_TO_S's float bits there; softgl the values).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapuiv(map: GLenum, values: *mut GLuint) {
+    cmd(|c| {
+        let v = c.get_pixel_map(map)?;
+        let v: Vec<GLuint> = v.iter().map(|&x| if index_map(map) { x as GLuint } else { (x as f64 * 4294967295.0) as GLuint }).collect();
+        // SAFETY: the caller provides room for the map's values, or null.
+        unsafe { write_values(values, v.into_iter()) }
+    })
+}
+
+/// glGetPixelMapusv: as glGetPixelMapfv, the colour maps' values as rint(v · 65535), the index maps' as integers
+/// clamped to [0, 65535].
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
+    cmd(|c| {
+        let v = c.get_pixel_map(map)?;
+        let v: Vec<GLushort> = v.iter().map(|&x| if index_map(map) { x.clamp(0.0, 65535.0) as GLushort } else { (x * 65535.0).round() as GLushort }).collect();
+        // SAFETY: the caller provides room for the map's values, or null.
+        unsafe { write_values(values, v.into_iter()) }
+    })
+}
+
 /// glRasterPos2s: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
 /// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
 /// glEnd.

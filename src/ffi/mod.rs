@@ -278,3 +278,21 @@ pub unsafe fn write_values<T>(p: *mut T, values: impl Iterator<Item = T>) -> Res
     }
     Ok(())
 }
+
+/// glPixelMap's `n` values at `p`, each converted by `f`: GL_INVALID_VALUE for a size outside [1,
+/// GL_MAX_PIXEL_MAP_TABLE] (read nothing then) or a null pointer.
+///
+/// # Safety
+/// `p` must be null or point to `n` readable values.
+pub unsafe fn pixel_map_values<T: Copy>(n: i32, p: *const T, f: impl Fn(T) -> f32) -> Result<Vec<f32>, GlError> {
+    if n < 1 || n as usize > crate::state::MAX_PIXEL_MAP_TABLE {
+        return Err(GlError::InvalidValue);
+    }
+    // SAFETY: as the caller guarantees.
+    Ok(unsafe { read_vec(p, n) }?.into_iter().map(f).collect())
+}
+
+/// Whether a pixel map holds indices (GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_S_TO_S) rather than colours.
+pub fn index_map(map: u32) -> bool {
+    matches!(map, crate::enums::GL_PIXEL_MAP_I_TO_I | crate::enums::GL_PIXEL_MAP_S_TO_S)
+}

@@ -212,22 +212,76 @@ impl From<BufferName> for u32 {
     }
 }
 
-/// The pixel-mode group (GL_PIXEL_MODE_BIT; GL 1.5 tables 6.21-6.24): today only the read buffer; the pixel
-/// transfer and pixel map state will join it with glDrawPixels and glPixelTransfer.
+/// The pixel-mode group (GL_PIXEL_MODE_BIT; GL 1.5 tables 6.17-6.19): the read buffer, the pixel transfer modes
+/// (glPixelTransfer: colour scales and biases, depth scale and bias, index shift and offset, GL_MAP_COLOR,
+/// GL_MAP_STENCIL) and the pixel zoom (glPixelZoom). The pixel maps are in no group (`State::pixel_maps`).
 ///
 /// ```
 /// # use softgl::state::{BufferName, PixelModeAttrib};
-/// assert_eq!(PixelModeAttrib::default().read_buffer, BufferName::FRONT);
+/// let p = PixelModeAttrib::default();
+/// assert_eq!((p.read_buffer, p.scale, p.bias, p.zoom), (BufferName::FRONT, [1.0; 4], [0.0; 4], [1.0; 2]));
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PixelModeAttrib {
     /// GL_READ_BUFFER (glReadBuffer).
     pub read_buffer: BufferName,
+    /// GL_RED_SCALE, GL_GREEN_SCALE, GL_BLUE_SCALE, GL_ALPHA_SCALE.
+    pub scale: [f32; 4],
+    /// GL_RED_BIAS .. GL_ALPHA_BIAS.
+    pub bias: [f32; 4],
+    /// GL_DEPTH_SCALE.
+    pub depth_scale: f32,
+    /// GL_DEPTH_BIAS.
+    pub depth_bias: f32,
+    /// GL_INDEX_SHIFT.
+    pub index_shift: i32,
+    /// GL_INDEX_OFFSET.
+    pub index_offset: i32,
+    /// GL_MAP_COLOR.
+    pub map_color: bool,
+    /// GL_MAP_STENCIL.
+    pub map_stencil: bool,
+    /// GL_ZOOM_X, GL_ZOOM_Y (glPixelZoom).
+    pub zoom: [f32; 2],
 }
 
 impl Default for PixelModeAttrib {
     fn default() -> Self {
-        PixelModeAttrib { read_buffer: BufferName::FRONT }
+        PixelModeAttrib {
+            read_buffer: BufferName::FRONT,
+            scale: [1.0; 4],
+            bias: [0.0; 4],
+            depth_scale: 1.0,
+            depth_bias: 0.0,
+            index_shift: 0,
+            index_offset: 0,
+            map_color: false,
+            map_stencil: false,
+            zoom: [1.0; 2],
+        }
+    }
+}
+
+/// GL_MAX_PIXEL_MAP_TABLE, as Mesa.
+pub const MAX_PIXEL_MAP_TABLE: usize = 256;
+
+/// The pixel maps (glPixelMap, GL 1.5 §3.6.3, table 6.18), GL_PIXEL_MAP_I_TO_I (index 0) to GL_PIXEL_MAP_A_TO_A
+/// (index 9) in GLenum order; each starts with one entry, 0.
+///
+/// ```
+/// # use softgl::state::PixelMaps;
+/// let m = PixelMaps::default();
+/// assert!(m.maps.iter().all(|v| v.as_slice() == [0.0]));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct PixelMaps {
+    /// The tables, by GLenum − GL_PIXEL_MAP_I_TO_I.
+    pub maps: [Vec<f32>; 10],
+}
+
+impl Default for PixelMaps {
+    fn default() -> Self {
+        PixelMaps { maps: std::array::from_fn(|_| vec![0.0]) }
     }
 }
 

@@ -21,7 +21,10 @@ use glam::{Vec3, Vec4};
 
 pub use attrib::{EnableAttrib, SavedAttrib, SavedClientAttrib};
 pub use blend::{BlendEquation, BlendFactor, LogicOp};
-pub use buffers::{AccumAttrib, BufferName, PixelModeAttrib, StencilAttrib, StencilOp, clamp_signed, index_from_float};
+pub use buffers::{
+    AccumAttrib, BufferName, MAX_PIXEL_MAP_TABLE, PixelMaps, PixelModeAttrib, StencilAttrib, StencilOp, clamp_signed,
+    index_from_float,
+};
 pub use eval::{EvalAttrib, EvalMaps};
 pub use lighting::LightingAttrib;
 pub use matrix::{Matrices, MatrixArg, MatrixMode};
@@ -1242,6 +1245,8 @@ pub struct State {
     pub accum: AccumAttrib,
     /// GL_PIXEL_MODE_BIT.
     pub pixel_mode: PixelModeAttrib,
+    /// The pixel maps (glPixelMap; in no attribute group).
+    pub pixel_maps: PixelMaps,
     /// GL_FOG_BIT.
     pub fog: FogAttrib,
     /// GL_TEXTURE_BIT: the texture units (the objects themselves are the share group's, `Context::textures`).
@@ -1291,6 +1296,7 @@ impl State {
             stencil: StencilAttrib::default(),
             accum: AccumAttrib::default(),
             pixel_mode: PixelModeAttrib::default(),
+            pixel_maps: PixelMaps::default(),
             fog: FogAttrib::default(),
             texture: texture::TextureAttrib::default(),
             eval_maps: EvalMaps::default(),

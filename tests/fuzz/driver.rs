@@ -1257,6 +1257,16 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glPixelStorei", begin: false, call: glPixelStorei },
     EntryPoint { name: "glPixelStoref", begin: false, call: glPixelStoref },
     EntryPoint { name: "glBitmap", begin: false, call: glBitmap },
+    EntryPoint { name: "glDrawPixels", begin: false, call: glDrawPixels },
+    EntryPoint { name: "glPixelTransferf", begin: false, call: glPixelTransferf },
+    EntryPoint { name: "glPixelTransferi", begin: false, call: glPixelTransferi },
+    EntryPoint { name: "glPixelZoom", begin: false, call: glPixelZoom },
+    EntryPoint { name: "glPixelMapfv", begin: false, call: glPixelMapfv },
+    EntryPoint { name: "glPixelMapuiv", begin: false, call: glPixelMapuiv },
+    EntryPoint { name: "glPixelMapusv", begin: false, call: glPixelMapusv },
+    EntryPoint { name: "glGetPixelMapfv", begin: false, call: glGetPixelMapfv },
+    EntryPoint { name: "glGetPixelMapuiv", begin: false, call: glGetPixelMapuiv },
+    EntryPoint { name: "glGetPixelMapusv", begin: false, call: glGetPixelMapusv },
     EntryPoint { name: "glRasterPos2s", begin: false, call: glRasterPos2s },
     EntryPoint { name: "glRasterPos2sv", begin: false, call: glRasterPos2sv },
     EntryPoint { name: "glRasterPos2i", begin: false, call: glRasterPos2i },
@@ -4954,6 +4964,174 @@ pub fn glBitmap(fz: &mut Fuzz) {
         let args = || format!("width={:?}, height={:?}, xorig={:?}, yorig={:?}, xmove={:?}, ymove={:?}, bitmap={:?}", width, height, xorig, yorig, xmove, ymove, bitmap.describe());
         let r = fz.call("glBitmap", &args, || unsafe { softgl::ffi::gl::glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap_ptr) });
         fz.check("glBitmap", "bitmap", &bitmap, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDrawPixels(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { draw_pixels_bytes(width, height, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("width={:?}, height={:?}, format={:?}, r#type={:?}, pixels={:?}", width, height, format, r#type, pixels.describe());
+        let r = fz.call("glDrawPixels", &args, || unsafe { softgl::ffi::gl::glDrawPixels(width, height, format, r#type, pixels_ptr) });
+        fz.check("glDrawPixels", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelTransferf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLfloat = fz.gl_float();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glPixelTransferf", &args, || unsafe { softgl::ffi::gl::glPixelTransferf(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelTransferi(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLint = fz.gl_int();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glPixelTransferi", &args, || unsafe { softgl::ffi::gl::glPixelTransferi(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelZoom(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let xfactor: GLfloat = fz.gl_float();
+        let yfactor: GLfloat = fz.gl_float();
+        let args = || format!("xfactor={:?}, yfactor={:?}", xfactor, yfactor);
+        let r = fz.call("glPixelZoom", &args, || unsafe { softgl::ffi::gl::glPixelZoom(xfactor, yfactor) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelMapfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let mapsize: GLsizei = fz.gl_int();
+        let len_: i128 = { mapsize } as i128;
+        let Some(mut values) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *const GLfloat;
+        let args = || format!("map={:?}, mapsize={:?}, values={:?}", map, mapsize, values.describe());
+        let r = fz.call("glPixelMapfv", &args, || unsafe { softgl::ffi::gl::glPixelMapfv(map, mapsize, values_ptr) });
+        fz.check("glPixelMapfv", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelMapuiv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let mapsize: GLsizei = fz.gl_int();
+        let len_: i128 = { mapsize } as i128;
+        let Some(mut values) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *const GLuint;
+        let args = || format!("map={:?}, mapsize={:?}, values={:?}", map, mapsize, values.describe());
+        let r = fz.call("glPixelMapuiv", &args, || unsafe { softgl::ffi::gl::glPixelMapuiv(map, mapsize, values_ptr) });
+        fz.check("glPixelMapuiv", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelMapusv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let mapsize: GLsizei = fz.gl_int();
+        let len_: i128 = { mapsize } as i128;
+        let Some(mut values) = fz.buffer::<GLushort>(attempt, len_, Fuzz::gl_ushort) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *const GLushort;
+        let args = || format!("map={:?}, mapsize={:?}, values={:?}", map, mapsize, values.describe());
+        let r = fz.call("glPixelMapusv", &args, || unsafe { softgl::ffi::gl::glPixelMapusv(map, mapsize, values_ptr) });
+        fz.check("glPixelMapusv", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetPixelMapfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let len_: i128 = { 256 } as i128;
+        let Some(mut values) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *mut GLfloat;
+        let args = || format!("map={:?}, values={:?}", map, values.describe());
+        let r = fz.call("glGetPixelMapfv", &args, || unsafe { softgl::ffi::gl::glGetPixelMapfv(map, values_ptr) });
+        fz.check("glGetPixelMapfv", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetPixelMapuiv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let len_: i128 = { 256 } as i128;
+        let Some(mut values) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *mut GLuint;
+        let args = || format!("map={:?}, values={:?}", map, values.describe());
+        let r = fz.call("glGetPixelMapuiv", &args, || unsafe { softgl::ffi::gl::glGetPixelMapuiv(map, values_ptr) });
+        fz.check("glGetPixelMapuiv", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetPixelMapusv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let len_: i128 = { 256 } as i128;
+        let Some(mut values) = fz.buffer::<GLushort>(attempt, len_, Fuzz::gl_ushort) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *mut GLushort;
+        let args = || format!("map={:?}, values={:?}", map, values.describe());
+        let r = fz.call("glGetPixelMapusv", &args, || unsafe { softgl::ffi::gl::glGetPixelMapusv(map, values_ptr) });
+        fz.check("glGetPixelMapusv", "values", &values, &args);
         let _ = r;
         return;
     }

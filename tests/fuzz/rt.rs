@@ -946,3 +946,38 @@ pub fn bitmap_bytes(width: GLsizei, height: GLsizei) -> i128 {
     let row = (row + a - 1) / a * a;
     (skip_rows + h - 1) * row + skip_pixels / 8 + (skip_pixels % 8 + w + 7) / 8
 }
+
+/// glDrawPixels: the bytes of a `width` × `height` image of `format` / `ty` under the current GL_UNPACK_* state
+/// (GL 1.5 §3.6.4); 0 when it reads nothing (an invalid pair, a negative size, or one past 16384).
+pub fn draw_pixels_bytes(width: GLsizei, height: GLsizei, format: GLenum, ty: GLenum) -> i128 {
+    if width <= 0 || height <= 0 || width > 16384 || height > 16384 {
+        return 0;
+    }
+    let index = matches!(format, GL_COLOR_INDEX | GL_STENCIL_INDEX);
+    if ty == GL_BITMAP {
+        return if index { bitmap_bytes(width, height) } else { 0 };
+    }
+    let px = if index {
+        match ty {
+            GL_UNSIGNED_BYTE | GL_BYTE => 1,
+            GL_UNSIGNED_SHORT | GL_SHORT | GL_HALF_FLOAT => 2,
+            GL_UNSIGNED_INT | GL_INT | GL_FLOAT => 4,
+            _ => 0,
+        }
+    } else if ty == GL_HALF_FLOAT {
+        2 * tex_pixel_bytes(format, GL_UNSIGNED_BYTE)
+    } else {
+        tex_pixel_bytes(format, ty)
+    };
+    if px == 0 {
+        return 0;
+    }
+    let a = unpack_param(GL_UNPACK_ALIGNMENT, 4).max(1) as i128;
+    let row_length = unpack_param(GL_UNPACK_ROW_LENGTH, 0) as i128;
+    let skip_rows = unpack_param(GL_UNPACK_SKIP_ROWS, 0).max(0) as i128;
+    let skip_pixels = unpack_param(GL_UNPACK_SKIP_PIXELS, 0).max(0) as i128;
+    let (w, h) = (width as i128, height as i128);
+    let l = if row_length > 0 { row_length } else { w };
+    let row = (l * px + a - 1) / a * a;
+    (skip_rows + h - 1) * row + (skip_pixels + w) * px
+}
