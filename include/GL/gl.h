@@ -3798,8 +3798,8 @@ void glBitmap(GLsizei width,
  * position through the pixel transfer and zoom (GL 1.5 §3.6.4, §3.6.5): colour formats (and colour indices,
  * through the I_TO_* maps) as fragments with the raster depth, GL_DEPTH_COMPONENT as fragments with that depth
  * and the raster colour, GL_STENCIL_INDEX written to the stencil buffer. A null `pixels`, or a side past 16384
- * (where Mesa draws a part), draws nothing. Errors as Mesa's (`Context::draw_pixels`). Display lists keep the
- * pixels read at compile time.
+ * (where Mesa draws a part), draws nothing and gives GL_OUT_OF_MEMORY, as Mesa for a null image. Errors as
+ * Mesa's (`Context::draw_pixels`). Display lists keep the pixels read at compile time.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawPixels.xml>.
  */
 GLAPI

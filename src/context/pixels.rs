@@ -418,49 +418,63 @@ impl<C: ColorStorage> Context<C> {
         })
     }
 
-    /// Draws a `w` × `h` source image `data` at window pixel (x, y) under the pixel zoom, placed as Mesa's state
-    /// tracker places its quad: columns from x, rows ending at trunc(y + h · zoom_y).
-    fn draw_zoomed(&mut self, x: i64, y: i64, w: usize, h: usize, data: PixelData, r: &RasterPos) {
+    /// Where a `w` × `h` image drawn at window pixel (x, y) lands under the pixel zoom, as Mesa's state tracker
+    /// draws it (a quad from (x, y) to (x + w · zoom_x, y + h · zoom_y)): the box of window pixels it covers
+    /// inside the plan's bounds (y-down rows) and each pixel's source index, row by row. Whole zoom factors give
+    /// each pixel the source pixel whose zoomed rectangle holds its centre (`pixels::zoom_map`); fractional ones
+    /// take the texel llvmpipe samples there (`setup::quad_samples`: its interpolation puts centres that fall
+    /// exactly between two source pixels on either side, as llvmpipe's arithmetic rounds).
+    fn zoomed(&mut self, x: i64, y: i64, w: usize, h: usize) -> Option<([i32; 4], Vec<u32>)> {
+        self.update_plan();
+        let b = self.plan.as_ref().expect("updated").bounds;
         let [zx, zy] = self.state.pixel_mode.zoom;
-        let (fw, fh) = (self.fb.width() as i64, self.fb.height() as i64);
-        let (x0, cols) = crate::pixels::zoom_map(x as f64, zx as f64, w, 0, fw);
-        let top = ((y as f32 + h as f32 * zy) as i64) as f64;
-        let bottom = top - (h as f32 * zy) as f64;
-        let (y0, rows) = crate::pixels::zoom_map(bottom, zy as f64, h, 0, fh);
-        if cols.is_empty() || rows.is_empty() {
-            return;
+        let (fw, fh) = (self.fb.width(), self.fb.height());
+        if zx.fract() != 0.0 || zy.fract() != 0.0 {
+            let (x, y) = (x as f32, y as f32);
+            let corners = [x, y, x + w as f32 * zx, y + h as f32 * zy];
+            return setup::quad_samples(corners, [fw, fh], [w, h], b);
         }
-        let rect = [x0, y0, x0 + cols.len() as i64, y0 + rows.len() as i64];
-        let col = |px: i64| cols[(px - x0) as usize];
-        let row = |py: i64| rows[(py - y0) as usize];
-        self.draw_pixel_rect(rect, col, row, w, data, r);
+        let (fw, fh) = (fw as i64, fh as i64);
+        let (x0, cols) = crate::pixels::zoom_map(x as f64, zx as f64, w, b[0] as i64, b[2] as i64);
+        let (gy0, rows) = crate::pixels::zoom_map(y as f64, zy as f64, h, fh - b[3] as i64, fh - b[1] as i64);
+        if cols.is_empty() || rows.is_empty() || x0 < 0 || x0 + cols.len() as i64 > fw {
+            return None;
+        }
+        let (j0, j1) = (fh - (gy0 + rows.len() as i64), fh - gy0);
+        let mut index = Vec::with_capacity(cols.len() * rows.len());
+        for j in j0..j1 {
+            let r = rows[(fh - 1 - j - gy0) as usize] as usize;
+            index.extend(cols.iter().map(|&c| (r * w + c as usize) as u32));
+        }
+        Some(([x0 as i32, j0 as i32, (x0 + cols.len() as i64) as i32, j1 as i32], index))
     }
 
-    /// Writes stencil indices `st` (a `w` × `h` image) at window pixel (x, y) under the pixel zoom: inside the
-    /// scissor box, through the stencil writemask, after everything drawn before (the bins are drawn first).
+    /// Draws a `w` × `h` source image `data` at window pixel (x, y) under the pixel zoom (`zoomed`).
+    fn draw_zoomed(&mut self, x: i64, y: i64, w: usize, h: usize, data: PixelData, r: &RasterPos) {
+        let Some((bbox, index)) = self.zoomed(x, y, w, h) else { return };
+        let fh = self.fb.height() as i64;
+        let bw = (bbox[2] - bbox[0]) as usize;
+        let data = data.resample(&index);
+        let rect = [bbox[0] as i64, fh - bbox[3] as i64, bbox[2] as i64, fh - bbox[1] as i64];
+        let cols = |px: i64| (px - bbox[0] as i64) as u32;
+        let rows = |gl_y: i64| (fh - 1 - gl_y - bbox[1] as i64) as u32;
+        self.draw_pixel_rect(rect, cols, rows, bw, data, r);
+    }
+
+    /// Writes stencil indices `st` (a `w` × `h` image) at window pixel (x, y) under the pixel zoom (`zoomed`):
+    /// inside the scissor box, through the stencil writemask, after everything drawn before (the bins are drawn
+    /// first).
     fn write_stencil_rect(&mut self, x: i64, y: i64, w: usize, h: usize, st: &[u8]) {
-        self.update_plan();
+        let Some((bbox, index)) = self.zoomed(x, y, w, h) else { return };
         self.flush_raster();
-        let [zx, zy] = self.state.pixel_mode.zoom;
-        let plan = self.plan.clone().expect("updated");
-        let (fw, fh) = (self.fb.width() as i64, self.fb.height() as i64);
-        // The plan's bounds in GL rows.
-        let b = plan.bounds.map(|v| v as i64);
-        let (gy0, gy1) = (fh - b[3], fh - b[1]);
-        let (x0, cols) = crate::pixels::zoom_map(x as f64, zx as f64, w, b[0].max(0), b[2].min(fw));
-        let top = ((y as f32 + h as f32 * zy) as i64) as f64;
-        let bottom = top - (h as f32 * zy) as f64;
-        let (y0, rows) = crate::pixels::zoom_map(bottom, zy as f64, h, gy0.max(0), gy1.min(fh));
         let mask = self.state.stencil.writemask as u8;
-        let width = fw as usize;
-        let stencil = &mut self.fb.stencil;
-        for (dy, &sr) in rows.iter().enumerate() {
-            let row = (y0 as usize + dy) * width;
-            for (dx, &sc) in cols.iter().enumerate() {
-                let v = st[sr as usize * w + sc as usize];
-                let p = &mut stencil[row + x0 as usize + dx];
-                *p = (*p & !mask) | (v & mask);
-            }
+        let (width, fh) = (self.fb.width(), self.fb.height());
+        let bw = (bbox[2] - bbox[0]) as usize;
+        for (k, &src) in index.iter().enumerate() {
+            let Some(&v) = st.get(src as usize) else { continue };
+            let (i, j) = (bbox[0] as usize + k % bw, bbox[1] as usize + k / bw);
+            let p = &mut self.fb.stencil[(fh - 1 - j) * width + i];
+            *p = (*p & !mask) | (v & mask);
         }
     }
 }

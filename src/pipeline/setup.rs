@@ -18,7 +18,7 @@
 use super::SUBPIXEL_BITS;
 use super::viewport::WindowVertex;
 use crate::plan::slots::{COLOR, EYE, FOG, NORMAL, SPEC};
-use glam::Vec4;
+use glam::{Vec3, Vec4};
 
 const ONE: i64 = 1 << SUBPIXEL_BITS;
 const ONE_F: f32 = ONE as f32;
@@ -219,6 +219,20 @@ pub enum PixelData {
     Color(std::sync::Arc<[[f32; 4]]>),
     /// glDrawPixels and glCopyPixels of depth: the fragment's window z (in [0, 1]), with the raster colour.
     Depth(std::sync::Arc<[f32]>),
+}
+
+impl PixelData {
+    /// The source pixels at `index` (`u32::MAX`: none, a clear bit or a zero value), in that order.
+    pub fn resample(&self, index: &[u32]) -> PixelData {
+        fn pick<T: Copy>(v: &[T], index: &[u32], none: T) -> std::sync::Arc<[T]> {
+            index.iter().map(|&k| v.get(k as usize).copied().unwrap_or(none)).collect()
+        }
+        match self {
+            PixelData::Mask(m) => PixelData::Mask(pick(m, index, false)),
+            PixelData::Color(c) => PixelData::Color(pick(c, index, [0.0; 4])),
+            PixelData::Depth(d) => PixelData::Depth(pick(d, index, 0.0)),
+        }
+    }
 }
 
 impl PixelRect {
@@ -990,4 +1004,67 @@ mod tests {
         assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 4, 6, 6]);
         assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 3, 7, 6]);
     }
+}
+
+/// The source pixel of each window pixel of a `size` image drawn as Mesa's state tracker draws glDrawPixels'
+/// quad: the window rectangle from (x0, y0) to (x1, y1) (GL window coordinates, y up; x1 = x0 + width · zoom_x,
+/// y1 = y0 + height · zoom_y) through clip coordinates (x / fb · 2 − 1, in f32 as the state tracker computes
+/// them) and llvmpipe's inverted viewport, drawn as a fan of two triangles with texture coordinates (0, 1),
+/// (1, 1), (1, 0), (0, 0) at (x0, y1), (x1, y1), (x1, y0), (x0, y0), set up and interpolated as llvmpipe does
+/// (`triangle`), each covered pixel taking texel (⌊s · width⌋, ⌊t · height⌋) clamped to the image (nearest
+/// filtering, CLAMP_TO_EDGE). Returns the covered pixels' box within `bounds` (y-down) and, for each pixel of it,
+/// row by row, its source pixel's index (row · width + column), `u32::MAX` where no triangle covers it.
+pub fn quad_samples(
+    corners: [f32; 4],
+    fb: [usize; 2],
+    size: [usize; 2],
+    bounds: [i32; 4],
+) -> Option<([i32; 4], Vec<u32>)> {
+    let [x0, y0, x1, y1] = corners;
+    let (fw, fh) = (fb[0] as f32, fb[1] as f32);
+    let vertex = |x: f32, y: f32, s: f32, t: f32| {
+        let (cx, cy) = (x / fw * 2.0 - 1.0, y / fh * 2.0 - 1.0);
+        let window = Vec3::new(cx.mul_add(fw * 0.5, fw * 0.5), cy.mul_add(fh * -0.5, fh * 0.5), 0.0);
+        WindowVertex::<4> {
+            window,
+            oow: 1.0,
+            attrs: [Vec4::new(s, t, 0.0, 1.0), Vec4::ZERO, Vec4::ZERO, Vec4::ZERO],
+            z64: 0.0,
+        }
+    };
+    let v = [vertex(x0, y1, 0.0, 1.0), vertex(x1, y1, 1.0, 1.0), vertex(x1, y0, 1.0, 0.0), vertex(x0, y0, 0.0, 0.0)];
+    let params = Params {
+        bounds,
+        perspective: false,
+        separate: false,
+        vary: Some(Generics { fog: false, tex_base: 0, tex: 1 }),
+        precise: false,
+    };
+    let mut setups = Vec::new();
+    for t in [[&v[0], &v[1], &v[2]], [&v[0], &v[2], &v[3]]] {
+        if let Some(s) = snap_triangle(t).filter(|s| s.area != 0) {
+            triangle(&s, t, None, &params, &mut setups);
+        }
+    }
+    let mut bbox = [i32::MAX, i32::MAX, i32::MIN, i32::MIN];
+    for s in &setups {
+        bbox = [bbox[0].min(s.bbox[0]), bbox[1].min(s.bbox[1]), bbox[2].max(s.bbox[2]), bbox[3].max(s.bbox[3])];
+    }
+    if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
+        return None;
+    }
+    let bw = (bbox[2] - bbox[0]) as usize;
+    let mut index = vec![u32::MAX; bw * (bbox[3] - bbox[1]) as usize];
+    let texel = |c: f32, n: usize| ((c * n as f32).floor().max(0.0) as usize).min(n - 1);
+    for s in &setups {
+        let vary = s.vary.as_deref()?;
+        for (j, i0, i1) in super::rasterize::Cover::new(s, bbox[1], bbox[3]) {
+            for i in i0..i1 {
+                let [sc, tc, _, _] = vary.tex_at(0, i as f32, j as f32, 1.0);
+                let k = texel(tc, size[1]) * size[0] + texel(sc, size[0]);
+                index[(j - bbox[1]) as usize * bw + (i - bbox[0]) as usize] = k as u32;
+            }
+        }
+    }
+    Some((bbox, index))
 }
