@@ -3810,6 +3810,19 @@ void glDrawPixels(GLsizei width,
                   const void *pixels);
 
 /**
+ * glCopyPixels: copies the `width` × `height` rectangle at window (`x`, `y`) of the colour (GL_COLOR, from
+ * the read buffer), depth (GL_DEPTH) or stencil (GL_STENCIL) buffer to the raster position, through the pixel
+ * transfer and zoom, as glDrawPixels draws (GL 1.5 §4.3.3). Errors as Mesa's (`Context::copy_pixels`).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyPixels.xml>.
+ */
+GLAPI
+void glCopyPixels(GLint x,
+                  GLint y,
+                  GLsizei width,
+                  GLsizei height,
+                  GLenum type);
+
+/**
  * glPixelTransferf: sets a pixel transfer mode (GL 1.5 §3.6.3): GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT,
  * GL_INDEX_OFFSET (truncated), GL_{RED,GREEN,BLUE,ALPHA,DEPTH}_{SCALE,BIAS}; GL_INVALID_ENUM otherwise.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.

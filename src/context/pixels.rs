@@ -395,7 +395,7 @@ impl<C: ColorStorage> Context<C> {
                 GL_STENCIL_INDEX => {
                     let idx = crate::pixels::image_indices(a.ty, tight, n);
                     let st = crate::pixels::transfer_stencil(&mode, &c.state.pixel_maps, &idx);
-                    c.write_stencil_rect(x, y, w as usize, h as usize, &st);
+                    c.write_stencil_rect(x, y, w as usize, h as usize, &st, false);
                     return Ok(());
                 }
                 GL_DEPTH_COMPONENT => {
@@ -413,7 +413,76 @@ impl<C: ColorStorage> Context<C> {
                     PixelData::Color(v.into())
                 }
             };
-            c.draw_zoomed(x, y, w as usize, h as usize, data, &r);
+            c.draw_zoomed(x, y, w as usize, h as usize, data, &r, false);
+            Ok(())
+        })
+    }
+
+    /// glCopyPixels (GL 1.5 §4.3.3): the `width` × `height` rectangle at window (x, y) of the read buffer
+    /// (GL_COLOR), the depth buffer (GL_DEPTH) or the stencil buffer (GL_STENCIL) drawn at the raster position
+    /// as glDrawPixels draws an image of it: read whole before anything is written (so source and destination may
+    /// overlap), through the pixel transfer and zoom, colours and depths as fragments, stencil indices written
+    /// directly. Source pixels outside the framebuffer read as zero (GL leaves them undefined).
+    ///
+    /// # Errors
+    /// As Mesa: GL_INVALID_VALUE for a negative size, GL_INVALID_ENUM for another `type`, GL_INVALID_OPERATION
+    /// when the source buffer is missing (GL_COLOR with glReadBuffer(GL_NONE), depth or stencil without that
+    /// buffer); GL_INVALID_OPERATION between glBegin and glEnd.
+    pub fn copy_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, ty: u32) -> Result<(), GlError> {
+        self.command(Dirty::NONE, |c| {
+            if width < 0 || height < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            let missing = match ty {
+                // (Mesa checks no draw buffer: with glDrawBuffer(GL_NONE) the copy writes no colour.)
+                GL_COLOR => c.state.pixel_mode.read_buffer.is_none(),
+                GL_DEPTH => c.fb.depth_bits() == 0,
+                GL_STENCIL => c.fb.stencil_bits() == 0,
+                _ => return Err(GlError::InvalidEnum),
+            };
+            if missing {
+                return Err(GlError::InvalidOperation);
+            }
+            let r = c.state.current.raster;
+            if !r.valid || width == 0 || height == 0 {
+                return Ok(());
+            }
+            let (w, h) = (width as usize, height as usize);
+            if w.saturating_mul(h) > 1 << 28 {
+                return Err(GlError::OutOfMemory);
+            }
+            c.flush_raster();
+            let (dx, dy) = (r.position.x.round() as i64, r.position.y.round() as i64);
+            let (fw, fh) = (c.fb.width() as i64, c.fb.height() as i64);
+            // The source pixel at (col, row) of the rectangle: its framebuffer index, None outside.
+            let at = |k: usize| {
+                let (sx, sy) = (x as i64 + (k % w) as i64, y as i64 + (k / w) as i64);
+                (sx >= 0 && sy >= 0 && sx < fw && sy < fh).then(|| (sy * fw + sx) as usize)
+            };
+            let mode = c.state.pixel_mode;
+            let data = match ty {
+                GL_STENCIL => {
+                    let idx: Vec<i64> = (0..w * h).map(|k| at(k).map_or(0, |i| c.fb.stencil[i] as i64)).collect();
+                    let st = crate::pixels::transfer_stencil(&mode, &c.state.pixel_maps, &idx);
+                    c.write_stencil_rect(dx, dy, w, h, &st, true);
+                    return Ok(());
+                }
+                GL_DEPTH => {
+                    let max = c.fb.depth_max().max(1) as f64;
+                    let mut d: Vec<f32> =
+                        (0..w * h).map(|k| at(k).map_or(0.0, |i| (c.fb.depth[i] as f64 / max) as f32)).collect();
+                    crate::pixels::transfer_depths(&mode, &mut d);
+                    PixelData::Depth(d.into())
+                }
+                _ => {
+                    let px = c.fb.pixels();
+                    let f = |b: u8| crate::teximage::unorm_to_float(b as u32, 8);
+                    let mut v: Vec<[f32; 4]> = (0..w * h).map(|k| at(k).map_or([0.0; 4], |i| px[i].map(f))).collect();
+                    crate::pixels::transfer_colors(&mode, &c.state.pixel_maps, &mut v);
+                    PixelData::Color(v.into())
+                }
+            };
+            c.draw_zoomed(dx, dy, w, h, data, &r, true);
             Ok(())
         })
     }
@@ -424,7 +493,7 @@ impl<C: ColorStorage> Context<C> {
     /// each pixel the source pixel whose zoomed rectangle holds its centre (`pixels::zoom_map`); fractional ones
     /// take the texel llvmpipe samples there (`setup::quad_samples`: its interpolation puts centres that fall
     /// exactly between two source pixels on either side, as llvmpipe's arithmetic rounds).
-    fn zoomed(&mut self, x: i64, y: i64, w: usize, h: usize) -> Option<([i32; 4], Vec<u32>)> {
+    fn zoomed(&mut self, x: i64, y: i64, w: usize, h: usize, invert: bool) -> Option<([i32; 4], Vec<u32>)> {
         self.update_plan();
         let b = self.plan.as_ref().expect("updated").bounds;
         let [zx, zy] = self.state.pixel_mode.zoom;
@@ -432,7 +501,7 @@ impl<C: ColorStorage> Context<C> {
         if zx.fract() != 0.0 || zy.fract() != 0.0 {
             let (x, y) = (x as f32, y as f32);
             let corners = [x, y, x + w as f32 * zx, y + h as f32 * zy];
-            return setup::quad_samples(corners, [fw, fh], [w, h], b);
+            return setup::quad_samples(corners, [fw, fh], [w, h], b, invert);
         }
         let (fw, fh) = (fw as i64, fh as i64);
         let (x0, cols) = crate::pixels::zoom_map(x as f64, zx as f64, w, b[0] as i64, b[2] as i64);
@@ -449,9 +518,10 @@ impl<C: ColorStorage> Context<C> {
         Some(([x0 as i32, j0 as i32, (x0 + cols.len() as i64) as i32, j1 as i32], index))
     }
 
-    /// Draws a `w` × `h` source image `data` at window pixel (x, y) under the pixel zoom (`zoomed`).
-    fn draw_zoomed(&mut self, x: i64, y: i64, w: usize, h: usize, data: PixelData, r: &RasterPos) {
-        let Some((bbox, index)) = self.zoomed(x, y, w, h) else { return };
+    /// Draws a `w` × `h` source image `data` at window pixel (x, y) under the pixel zoom (`zoomed`; `invert`
+    /// for glCopyPixels' texture).
+    fn draw_zoomed(&mut self, x: i64, y: i64, w: usize, h: usize, data: PixelData, r: &RasterPos, invert: bool) {
+        let Some((bbox, index)) = self.zoomed(x, y, w, h, invert) else { return };
         let fh = self.fb.height() as i64;
         let bw = (bbox[2] - bbox[0]) as usize;
         let data = data.resample(&index);
@@ -464,8 +534,8 @@ impl<C: ColorStorage> Context<C> {
     /// Writes stencil indices `st` (a `w` × `h` image) at window pixel (x, y) under the pixel zoom (`zoomed`):
     /// inside the scissor box, through the stencil writemask, after everything drawn before (the bins are drawn
     /// first).
-    fn write_stencil_rect(&mut self, x: i64, y: i64, w: usize, h: usize, st: &[u8]) {
-        let Some((bbox, index)) = self.zoomed(x, y, w, h) else { return };
+    fn write_stencil_rect(&mut self, x: i64, y: i64, w: usize, h: usize, st: &[u8], invert: bool) {
+        let Some((bbox, index)) = self.zoomed(x, y, w, h, invert) else { return };
         self.flush_raster();
         let mask = self.state.stencil.writemask as u8;
         let (width, fh) = (self.fb.width(), self.fb.height());

@@ -1993,6 +1993,15 @@ pub unsafe extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: G
     })
 }
 
+/// glCopyPixels: copies the `width` × `height` rectangle at window (`x`, `y`) of the colour (GL_COLOR, from
+/// the read buffer), depth (GL_DEPTH) or stencil (GL_STENCIL) buffer to the raster position, through the pixel
+/// transfer and zoom, as glDrawPixels draws (GL 1.5 §4.3.3). Errors as Mesa's (`Context::copy_pixels`).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyPixels.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, r#type: GLenum) {
+    submit::<false>(|| Ok(Command::CopyPixels([x, y, width, height], r#type)), |ctx| { let a0: &[i32; 4] = &([x, y, width, height]); let a1: &u32 = &(r#type); ctx.copy_pixels(a0[0], a0[1], a0[2], a0[3], *a1) })
+}
+
 /// glPixelTransferf: sets a pixel transfer mode (GL 1.5 §3.6.3): GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT,
 /// GL_INDEX_OFFSET (truncated), GL_{RED,GREEN,BLUE,ALPHA,DEPTH}_{SCALE,BIAS}; GL_INVALID_ENUM otherwise.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.

@@ -1010,15 +1010,17 @@ mod tests {
 /// quad: the window rectangle from (x0, y0) to (x1, y1) (GL window coordinates, y up; x1 = x0 + width · zoom_x,
 /// y1 = y0 + height · zoom_y) through clip coordinates (x / fb · 2 − 1, in f32 as the state tracker computes
 /// them) and llvmpipe's inverted viewport, drawn as a fan of two triangles with texture coordinates (0, 1),
-/// (1, 1), (1, 0), (0, 0) at (x0, y1), (x1, y1), (x1, y0), (x0, y0), set up and interpolated as llvmpipe does
-/// (`triangle`), each covered pixel taking texel (⌊s · width⌋, ⌊t · height⌋) clamped to the image (nearest
-/// filtering, CLAMP_TO_EDGE). Returns the covered pixels' box within `bounds` (y-down) and, for each pixel of it,
+/// (1, 1), (1, 0), (0, 0) at (x0, y1), (x1, y1), (x1, y0), (x0, y0) (t the other way round, `invert`, for
+/// glCopyPixels, whose texture Mesa copies from the y-down framebuffer top row first), set up and interpolated as
+/// llvmpipe does (`triangle`), each covered pixel taking texel (⌊s · width⌋, ⌊t · height⌋) clamped to the image
+/// (nearest filtering, CLAMP_TO_EDGE; the texel row counted from the top when inverted). Returns the covered pixels' box within `bounds` (y-down) and, for each pixel of it,
 /// row by row, its source pixel's index (row · width + column), `u32::MAX` where no triangle covers it.
 pub fn quad_samples(
     corners: [f32; 4],
     fb: [usize; 2],
     size: [usize; 2],
     bounds: [i32; 4],
+    invert: bool,
 ) -> Option<([i32; 4], Vec<u32>)> {
     let [x0, y0, x1, y1] = corners;
     let (fw, fh) = (fb[0] as f32, fb[1] as f32);
@@ -1032,7 +1034,9 @@ pub fn quad_samples(
             z64: 0.0,
         }
     };
-    let v = [vertex(x0, y1, 0.0, 1.0), vertex(x1, y1, 1.0, 1.0), vertex(x1, y0, 1.0, 0.0), vertex(x0, y0, 0.0, 0.0)];
+    let (top, bottom) = if invert { (0.0, 1.0) } else { (1.0, 0.0) };
+    let v =
+        [vertex(x0, y1, 0.0, top), vertex(x1, y1, 1.0, top), vertex(x1, y0, 1.0, bottom), vertex(x0, y0, 0.0, bottom)];
     let params = Params {
         bounds,
         perspective: false,
@@ -1061,7 +1065,8 @@ pub fn quad_samples(
         for (j, i0, i1) in super::rasterize::Cover::new(s, bbox[1], bbox[3]) {
             for i in i0..i1 {
                 let [sc, tc, _, _] = vary.tex_at(0, i as f32, j as f32, 1.0);
-                let k = texel(tc, size[1]) * size[0] + texel(sc, size[0]);
+                let row = if invert { size[1] - 1 - texel(tc, size[1]) } else { texel(tc, size[1]) };
+                let k = row * size[0] + texel(sc, size[0]);
                 index[(j - bbox[1]) as usize * bw + (i - bbox[0]) as usize] = k as u32;
             }
         }

@@ -1258,6 +1258,7 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glPixelStoref", begin: false, call: glPixelStoref },
     EntryPoint { name: "glBitmap", begin: false, call: glBitmap },
     EntryPoint { name: "glDrawPixels", begin: false, call: glDrawPixels },
+    EntryPoint { name: "glCopyPixels", begin: false, call: glCopyPixels },
     EntryPoint { name: "glPixelTransferf", begin: false, call: glPixelTransferf },
     EntryPoint { name: "glPixelTransferi", begin: false, call: glPixelTransferi },
     EntryPoint { name: "glPixelZoom", begin: false, call: glPixelZoom },
@@ -4985,6 +4986,21 @@ pub fn glDrawPixels(fz: &mut Fuzz) {
         let args = || format!("width={:?}, height={:?}, format={:?}, r#type={:?}, pixels={:?}", width, height, format, r#type, pixels.describe());
         let r = fz.call("glDrawPixels", &args, || unsafe { softgl::ffi::gl::glDrawPixels(width, height, format, r#type, pixels_ptr) });
         fz.check("glDrawPixels", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyPixels(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let args = || format!("x={:?}, y={:?}, width={:?}, height={:?}, r#type={:?}", x, y, width, height, r#type);
+        let r = fz.call("glCopyPixels", &args, || unsafe { softgl::ffi::gl::glCopyPixels(x, y, width, height, r#type) });
         let _ = r;
         return;
     }
