@@ -115,6 +115,11 @@ pub enum Command {
     EvalPoint2(i32, i32),
     EvalMesh1(PolygonMode, i32, i32),
     EvalMesh2(PolygonMode, i32, i32, i32, i32),
+    InitNames,
+    LoadName(u32),
+    PushName(u32),
+    PopName,
+    PassThrough(f32),
 }
 
 impl Command {
@@ -211,6 +216,11 @@ impl Command {
             Command::EvalPoint2(..) => true,
             Command::EvalMesh1(..) => false,
             Command::EvalMesh2(..) => false,
+            Command::InitNames => false,
+            Command::LoadName(..) => false,
+            Command::PushName(..) => false,
+            Command::PopName => false,
+            Command::PassThrough(..) => false,
         }
     }
 
@@ -308,6 +318,11 @@ impl Command {
             Command::EvalPoint2(a0, a1) => { ctx.eval_point2(*a0, *a1); Ok(()) },
             Command::EvalMesh1(a0, a1, a2) => ctx.eval_mesh1(*a0, *a1, *a2),
             Command::EvalMesh2(a0, a1, a2, a3, a4) => ctx.eval_mesh2(*a0, *a1, *a2, *a3, *a4),
+            Command::InitNames => ctx.init_names(),
+            Command::LoadName(a0) => ctx.load_name(*a0),
+            Command::PushName(a0) => ctx.push_name(*a0),
+            Command::PopName => ctx.pop_name(),
+            Command::PassThrough(a0) => ctx.pass_through(*a0),
         }
     }
 }

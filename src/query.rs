@@ -410,6 +410,12 @@ pub(crate) fn get(src: Source, pname: u32) -> Result<Value, GlError> {
         // Mesa returns the unsigned base through a signed cast.
         GL_LIST_BASE => int(&[s.list.base as i32 as f64]),
         GL_MAX_LIST_NESTING => int(&[crate::state::MAX_LIST_NESTING as f64]),
+        GL_RENDER_MODE => int(&[e(s.select.mode.into())]),
+        GL_NAME_STACK_DEPTH => int(&[s.select.names.len() as f64]),
+        GL_MAX_NAME_STACK_DEPTH => int(&[crate::state::select::MAX_NAME_STACK_DEPTH as f64]),
+        GL_SELECTION_BUFFER_SIZE => int(&[s.select.select.size as f64]),
+        GL_FEEDBACK_BUFFER_SIZE => int(&[s.select.feedback.size as f64]),
+        GL_FEEDBACK_BUFFER_TYPE => int(&[e(s.select.feedback.ty.into())]),
         GL_MAX_EVAL_ORDER => int(&[crate::state::eval::MAX_EVAL_ORDER as f64]),
         GL_MAP1_GRID_DOMAIN => float(&[s.eval.grid1.u1 as f64, s.eval.grid1.u2 as f64]),
         GL_MAP1_GRID_SEGMENTS => int(&[s.eval.grid1.un as f64]),

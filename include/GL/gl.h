@@ -4217,7 +4217,8 @@ void glInterleavedArrays(GLenum format,
                          const void *pointer);
 
 /**
- * glGetPointerv: an array's pointer as given (GL_VERTEX_ARRAY_POINTER … GL_FOG_COORD_ARRAY_POINTER);
+ * glGetPointerv: an array's pointer as given (GL_VERTEX_ARRAY_POINTER … GL_FOG_COORD_ARRAY_POINTER), or the
+ * buffer given to glSelectBuffer or glFeedbackBuffer (GL_SELECTION_BUFFER_POINTER, GL_FEEDBACK_BUFFER_POINTER);
  * GL_INVALID_ENUM for another pname.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPointerv.xml>.
  */
@@ -5135,6 +5136,79 @@ GLAPI void glGetMapdv(GLenum target, GLenum query, GLdouble *v);
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMap.xml>.
  */
 GLAPI void glGetMapiv(GLenum target, GLenum query, GLint *v);
+
+/**
+ * glRenderMode: leaves the current mode and enters `mode` (GL_RENDER, GL_SELECT, GL_FEEDBACK). Returns 0 leaving
+ * GL_RENDER, the number of hit records leaving GL_SELECT, the number of values written leaving GL_FEEDBACK, −1
+ * when the buffer overflowed (it then holds the values that fitted); the records are written into the buffer
+ * given to glSelectBuffer or glFeedbackBuffer as the mode is left. GL_INVALID_ENUM for another mode (after the
+ * current mode has been left, which it stays in; returns 0); entering GL_SELECT or GL_FEEDBACK with no buffer
+ * records GL_INVALID_OPERATION and enters it all the same (Mesa); GL_INVALID_OPERATION and 0 between glBegin and
+ * glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRenderMode.xml>.
+ */
+GLAPI
+GLint glRenderMode(GLenum mode);
+
+/**
+ * glSelectBuffer: `buffer` receives up to `size` values of hit records while in GL_SELECT mode (the caller keeps
+ * it valid until glRenderMode leaves the mode; a NULL buffer is accepted as in Mesa, and its records go
+ * nowhere). GL_INVALID_VALUE for size < 0; GL_INVALID_OPERATION in GL_SELECT mode or between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSelectBuffer.xml>.
+ */
+GLAPI
+void glSelectBuffer(GLsizei size,
+                    GLuint *buffer);
+
+/**
+ * glFeedbackBuffer: `buffer` receives up to `size` floats of tokens and vertices of `type` (GL_2D, GL_3D,
+ * GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE) while in GL_FEEDBACK mode (the caller keeps it valid
+ * until glRenderMode leaves the mode). Errors in Mesa's order: GL_INVALID_OPERATION in GL_FEEDBACK mode (or
+ * between glBegin and glEnd), GL_INVALID_VALUE for size < 0 or a NULL buffer with size > 0 (which also sets
+ * GL_FEEDBACK_BUFFER_SIZE to 0), GL_INVALID_ENUM for another type.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFeedbackBuffer.xml>.
+ */
+GLAPI
+void glFeedbackBuffer(GLsizei size,
+                      GLenum type,
+                      GLfloat *buffer);
+
+/**
+ * glInitNames: empties the name stack. GL_INVALID_OPERATION between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glInitNames.xml>.
+ */
+GLAPI void glInitNames(void);
+
+/**
+ * glLoadName: replaces the name on top of the stack, in GL_SELECT mode (ignored in the others).
+ * GL_INVALID_OPERATION when the stack is empty or between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadName.xml>.
+ */
+GLAPI void glLoadName(GLuint name);
+
+/**
+ * glPushName: pushes `name`, in GL_SELECT mode (ignored in the others). GL_STACK_OVERFLOW when the stack holds
+ * GL_MAX_NAME_STACK_DEPTH (64) names; GL_INVALID_OPERATION between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushName.xml>.
+ */
+GLAPI
+void glPushName(GLuint name);
+
+/**
+ * glPopName: pops a name, in GL_SELECT mode (ignored in the others). GL_STACK_UNDERFLOW when the stack is empty;
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushName.xml>.
+ */
+GLAPI
+void glPopName(void);
+
+/**
+ * glPassThrough: in GL_FEEDBACK mode writes GL_PASS_THROUGH_TOKEN and `token` into the feedback buffer; nothing
+ * in the other modes. GL_INVALID_OPERATION between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPassThrough.xml>.
+ */
+GLAPI
+void glPassThrough(GLfloat token);
 
 /**
  * glGenBuffersARB: glGenBuffers under its ARB extension name, which Mesa's libOSMesa also exports.

@@ -4,6 +4,7 @@
 //! vertex blocks, and later vertex arrays and evaluators all feed the same batch.
 
 use super::*;
+use crate::state::select::RenderMode;
 
 /// Independent primitives are drawn in batches of at most this many vertices (a multiple of 1, 2, 3 and 4), so
 /// that a long glBegin(GL_TRIANGLES) does not hold every vertex until glEnd.
@@ -41,6 +42,11 @@ impl<C: ColorStorage> Context<C> {
     pub fn use_general_fragment_kernel(&mut self, on: bool) {
         self.flush_raster();
         self.scratch.bins.general = on;
+    }
+
+    /// Draws the batches waiting in the queue into the bins, before a change of render mode (glRenderMode).
+    pub(super) fn flush_queue(&mut self) {
+        self.draw_queue();
     }
 
     /// Draws the batches waiting in the queue into the bins (rasterizing the bins when they are full).
@@ -137,6 +143,7 @@ impl<C: ColorStorage> Context<C> {
         let s = &self.state;
         s.fog.enabled
             || s.fog.color_sum
+            || s.select.mode == RenderMode::Feedback
             || s.texture.units[..crate::state::texture::MAX_TEXTURE_UNITS].iter().any(|u| u.target().is_some())
     }
 
@@ -161,6 +168,9 @@ impl<C: ColorStorage> Context<C> {
             self.dirty = Dirty::NONE;
         }
         drop(names);
+        if self.state.select.mode != RenderMode::Render {
+            return self.draw_unrasterized(mode);
+        }
         // Small batches wait in a queue and are drawn together on all cores (`draw_queued`); a large one is drawn
         // at once, after the queue, with its own work spread across cores.
         if self.verts.len() < QUEUE_BELOW {
@@ -199,6 +209,30 @@ impl<C: ColorStorage> Context<C> {
         pipeline::draw(plan, batch, &mut self.scratch);
         if self.scratch.bins.full() {
             self.flush_raster();
+        }
+    }
+
+    /// Draws the batch into the feedback or selection sink (GL_FEEDBACK, GL_SELECT render modes), at once and in
+    /// order, so that the records follow the commands; nothing is rasterized.
+    fn draw_unrasterized(&mut self, mode: Primitive) {
+        let plan = self.plan.as_ref().expect("built before");
+        let batch = Batch {
+            mode,
+            verts: &self.verts,
+            verts64: &self.verts64,
+            extras: &self.extras,
+            materials: &self.batch_materials,
+            events: &self.events,
+            elements: &self.elements,
+            indexed: !self.elements.is_empty() || self.lists.replaying(),
+        };
+        let select = &mut self.state.select;
+        if select.mode == RenderMode::Select {
+            pipeline::draw_into(plan, batch, &mut self.scratch, &mut pipeline::feedback::Select::new(select));
+        } else {
+            let tex = self.state.current.tex_coords[0];
+            let mut sink = pipeline::feedback::Feedback::new(plan, select, self.fb.height(), tex);
+            pipeline::draw_into(plan, batch, &mut self.scratch, &mut sink);
         }
     }
 

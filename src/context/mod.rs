@@ -13,6 +13,7 @@ mod framebuffer;
 mod lighting;
 pub mod lists;
 mod raster;
+pub mod select;
 mod texenv;
 pub mod texture;
 mod transform;

@@ -2430,13 +2430,17 @@ pub unsafe extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, po
     cmd(|c| c.interleaved_arrays(format, stride, pointer as usize))
 }
 
-/// glGetPointerv: an array's pointer as given (GL_VERTEX_ARRAY_POINTER … GL_FOG_COORD_ARRAY_POINTER);
+/// glGetPointerv: an array's pointer as given (GL_VERTEX_ARRAY_POINTER … GL_FOG_COORD_ARRAY_POINTER), or the
+/// buffer given to glSelectBuffer or glFeedbackBuffer (GL_SELECTION_BUFFER_POINTER, GL_FEEDBACK_BUFFER_POINTER);
 /// GL_INVALID_ENUM for another pname.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPointerv.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
     gl(|c| {
-        let p = c.get_array_pointer(pname)?;
+        let p = match c.select_pointer(pname) {
+            Some(p) => p,
+            None => c.get_array_pointer(pname)?,
+        };
         // SAFETY: the caller provides room for one pointer, or null.
         unsafe { write_values(params, std::iter::once(p as *mut c_void)) }
     })
@@ -3385,6 +3389,95 @@ pub unsafe extern "C" fn glGetMapiv(target: GLenum, query: GLenum, v: *mut GLint
         // SAFETY: the caller provides room for the values or null.
         unsafe { write_values(v, m.integers()) }
     })
+}
+
+// ----- selection and feedback (GL 1.5 §5.2, §5.3): context/select.rs, pipeline/feedback.rs -------------------------
+
+/// glRenderMode: leaves the current mode and enters `mode` (GL_RENDER, GL_SELECT, GL_FEEDBACK). Returns 0 leaving
+/// GL_RENDER, the number of hit records leaving GL_SELECT, the number of values written leaving GL_FEEDBACK, −1
+/// when the buffer overflowed (it then holds the values that fitted); the records are written into the buffer
+/// given to glSelectBuffer or glFeedbackBuffer as the mode is left. GL_INVALID_ENUM for another mode (after the
+/// current mode has been left, which it stays in; returns 0); entering GL_SELECT or GL_FEEDBACK with no buffer
+/// records GL_INVALID_OPERATION and enters it all the same (Mesa); GL_INVALID_OPERATION and 0 between glBegin and
+/// glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRenderMode.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
+    gl(|c| {
+        let end = c.render_mode_gl(mode)?;
+        match end.records {
+            // SAFETY: glSelectBuffer's contract: the buffer holds its size (at least the values kept) and stays
+            // valid until the mode is left.
+            crate::context::select::Records::Select { address, values } if address != 0 => unsafe {
+                write_values(address as *mut GLuint, values.into_iter())?
+            },
+            // SAFETY: as above, for glFeedbackBuffer's buffer.
+            crate::context::select::Records::Feedback { address, values } if address != 0 => unsafe {
+                write_values(address as *mut GLfloat, values.into_iter())?
+            },
+            _ => {}
+        }
+        Ok(end.value)
+    })
+}
+
+/// glSelectBuffer: `buffer` receives up to `size` values of hit records while in GL_SELECT mode (the caller keeps
+/// it valid until glRenderMode leaves the mode; a NULL buffer is accepted as in Mesa, and its records go
+/// nowhere). GL_INVALID_VALUE for size < 0; GL_INVALID_OPERATION in GL_SELECT mode or between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSelectBuffer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
+    cmd(|c| c.select_buffer_at(size, buffer as usize))
+}
+
+/// glFeedbackBuffer: `buffer` receives up to `size` floats of tokens and vertices of `type` (GL_2D, GL_3D,
+/// GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE) while in GL_FEEDBACK mode (the caller keeps it valid
+/// until glRenderMode leaves the mode). Errors in Mesa's order: GL_INVALID_OPERATION in GL_FEEDBACK mode (or
+/// between glBegin and glEnd), GL_INVALID_VALUE for size < 0 or a NULL buffer with size > 0 (which also sets
+/// GL_FEEDBACK_BUFFER_SIZE to 0), GL_INVALID_ENUM for another type.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFeedbackBuffer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFeedbackBuffer(size: GLsizei, r#type: GLenum, buffer: *mut GLfloat) {
+    cmd(|c| c.feedback_buffer_at(size, r#type, buffer as usize))
+}
+
+/// glInitNames: empties the name stack. GL_INVALID_OPERATION between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glInitNames.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glInitNames() {
+    submit::<false>(|| Ok(Command::InitNames), |ctx| { ctx.init_names() })
+}
+
+/// glLoadName: replaces the name on top of the stack, in GL_SELECT mode (ignored in the others).
+/// GL_INVALID_OPERATION when the stack is empty or between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadName.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLoadName(name: GLuint) {
+    submit::<false>(|| Ok(Command::LoadName(name)), |ctx| { let a0: &u32 = &(name); ctx.load_name(*a0) })
+}
+
+/// glPushName: pushes `name`, in GL_SELECT mode (ignored in the others). GL_STACK_OVERFLOW when the stack holds
+/// GL_MAX_NAME_STACK_DEPTH (64) names; GL_INVALID_OPERATION between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushName.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushName(name: GLuint) {
+    submit::<false>(|| Ok(Command::PushName(name)), |ctx| { let a0: &u32 = &(name); ctx.push_name(*a0) })
+}
+
+/// glPopName: pops a name, in GL_SELECT mode (ignored in the others). GL_STACK_UNDERFLOW when the stack is empty;
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushName.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopName() {
+    submit::<false>(|| Ok(Command::PopName), |ctx| { ctx.pop_name() })
+}
+
+/// glPassThrough: in GL_FEEDBACK mode writes GL_PASS_THROUGH_TOKEN and `token` into the feedback buffer; nothing
+/// in the other modes. GL_INVALID_OPERATION between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPassThrough.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPassThrough(token: GLfloat) {
+    submit::<false>(|| Ok(Command::PassThrough(token)), |ctx| { let a0: &f32 = &(token); ctx.pass_through(*a0) })
 }
 
 // ----- extension names (EXT_blend_color, EXT_blend_minmax, EXT_blend_func_separate, ARB_vertex_buffer_object, ARB_multitexture, EXT_draw_range_elements, EXT_multi_draw_arrays, EXT_secondary_color, EXT_fog_coord, ARB/EXT_point_parameters, EXT_vertex_array) 

@@ -8,11 +8,12 @@
 //! lighting (GL 1.5 §2.14) between transform and assembly when it is enabled. Vertices carry their attributes as
 //! the slots `Plan::slots` lays out (`plan::slots`), in records as wide as the layout needs (`Width`: the
 //! stages are generic over the slot count N, chosen once per batch); the window-space primitives go to a
-//! `sink::PrimitiveSink`, today the rasterizer's setup.
+//! `sink::PrimitiveSink`: the rasterizer's setup, or in GL_FEEDBACK and GL_SELECT modes the sinks of `feedback`.
 
 pub mod assembly;
 pub mod blend;
 pub mod clip;
+pub mod feedback;
 pub mod fragment;
 pub mod lighting;
 pub mod rasterize;
@@ -90,7 +91,7 @@ struct Buffers<const N: usize> {
 
 impl<const N: usize> Buffers<N> {
     fn draw_into<S: PrimitiveSink>(&mut self, plan: &Plan, batch: &Batch, prims: &mut Vec<Prim>, sink: &mut S) {
-        if prepare(plan, batch, &mut self.clip, prims) {
+        if prepare(plan, batch, &mut self.clip, prims, S::DRAW_MODULE) {
             set_up(plan, batch, &self.clip[..batch.verts.len()], prims, &mut self.work, sink);
         }
     }
@@ -105,6 +106,9 @@ struct Work<const N: usize> {
     tmp: Vec<(u32, bool)>,
     /// The line stipple counter (gallium's draw module: pixels along the lines since the last reset).
     stipple: u32,
+    /// Whether the primitive being set up carries the draw module's DRAW_PIPE_RESET_STIPPLE flag (for
+    /// `PrimitiveSink::DRAW_MODULE` sinks).
+    reset: bool,
 }
 
 /// Batches with more primitives than this are set up in parallel, this many at a time.
@@ -186,9 +190,16 @@ pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
 }
 
 /// Transforms and lights the batch into `clip[..batch.verts.len()]` and assembles its primitives into `prims`; false when nothing
-/// can be drawn (an empty scissor box).
-fn prepare<const N: usize>(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex<N>>, prims: &mut Vec<Prim>) -> bool {
-    if plan.bounds[0] >= plan.bounds[2] || plan.bounds[1] >= plan.bounds[3] {
+/// can be drawn (an empty scissor box). `module`: for a `PrimitiveSink::DRAW_MODULE` sink, which takes every
+/// primitive through the draw pipeline's decomposition (and is not scissored).
+fn prepare<const N: usize>(
+    plan: &Plan,
+    batch: &Batch,
+    clip: &mut Vec<ClipVertex<N>>,
+    prims: &mut Vec<Prim>,
+    module: bool,
+) -> bool {
+    if !module && (plan.bounds[0] >= plan.bounds[2] || plan.bounds[1] >= plan.bounds[3]) {
         return false;
     }
     vertices(plan, batch, clip);
@@ -197,15 +208,18 @@ fn prepare<const N: usize>(plan: &Plan, batch: &Batch, clip: &mut Vec<ClipVertex
     let quads = batch.mode == Primitive::Quads;
     let outside = |v: &ClipVertex<N>| v.code != 0;
     // Indexed draws always take the pipeline's split; linear ones when a vertex is outside the view volume.
-    let split = if quads && (plan.draw_pipeline || batch.indexed || clip.iter().any(outside)) {
+    let split = if quads && (module || plan.draw_pipeline || batch.indexed || clip.iter().any(outside)) {
         assembly::Split::Pipeline
     } else {
         assembly::Split::Direct
     };
-    if batch.elements.is_empty() {
-        assembly::assemble(batch.mode, batch.verts.len(), split, prims);
+    let n = if batch.elements.is_empty() { batch.verts.len() } else { batch.elements.len() };
+    if module && batch.mode == Primitive::QuadStrip {
+        module_quad_strip(n, prims);
     } else {
-        assembly::assemble(batch.mode, batch.elements.len(), split, prims);
+        assembly::assemble(batch.mode, n, split, prims);
+    }
+    if !batch.elements.is_empty() {
         assembly::index(prims, batch.elements);
     }
     // Edge flags only change unfilled polygons: independent triangles, quads and polygons (§2.6.2).
@@ -236,7 +250,7 @@ fn draw_with<const N: usize>(
     prims: &mut Vec<Prim>,
     bins: &mut rasterize::Bins,
 ) {
-    if !prepare(plan, batch, &mut b.clip, prims) {
+    if !prepare(plan, batch, &mut b.clip, prims, false) {
         return;
     }
     // Primitives are set up in order into lists that go to the bins in order, so that the image does not depend
@@ -287,6 +301,9 @@ fn set_up<const N: usize, S: PrimitiveSink>(
         if stipple && resets_stipple(batch.mode, k) {
             work.stipple = 0;
         }
+        if S::DRAW_MODULE {
+            work.reset = resets_stipple(batch.mode, k);
+        }
         match p {
             Prim::Point(v) => point(plan, sink, &clip[v as usize], &mut work.stipple),
             Prim::Line(v, provoking) => line(plan, sink, clip, v, provoking, &mut work.stipple),
@@ -303,6 +320,17 @@ fn resets_stipple(mode: Primitive, k: usize) -> bool {
         Primitive::LineStrip | Primitive::LineLoop | Primitive::Polygon => k == 0,
         Primitive::Quads | Primitive::QuadStrip => k.is_multiple_of(2),
         _ => true,
+    }
+}
+
+/// The triangles of a quad strip of `n` vertices as the draw pipeline decomposes it (Mesa 22.3's feedback shows
+/// it): quad i is (v2i+2, v2i, v2i+3) + (v2i, v2i+1, v2i+3), v2i+3 provoking, the diagonal v2i-v2i+3 no edge.
+fn module_quad_strip(n: usize, out: &mut Vec<Prim>) {
+    let n = n as u32;
+    for q in 0..(n / 2).saturating_sub(1) {
+        let (a, b, c, d) = (2 * q, 2 * q + 1, 2 * q + 2, 2 * q + 3);
+        out.push(Prim::Triangle([c, a, d], d, 0b101));
+        out.push(Prim::Triangle([a, b, d], d, 0b011));
     }
 }
 
@@ -431,9 +459,23 @@ fn line<const N: usize, S: PrimitiveSink>(
     };
     // An endpoint the clipper moved is mapped as gallium's clipper maps it; the others keep the vertex stage's.
     let to_win = |v: &ClipVertex<N>, clipped: bool| if clipped { viewport::to_window_clipped(plan, v) } else { v.win };
-    let (wa, wb) = (to_win(&na, ca != 0), to_win(&nb, cb != 0));
+    let (mut wa, mut wb) = (to_win(&na, ca != 0), to_win(&nb, cb != 0));
     // Lines always take the front colours (GL 1.5 §2.14.1).
-    stippled_line(plan, sink, &wa, &wb, flat_colors(plan, &clip[provoking as usize], false), stipple);
+    let flat = flat_colors(plan, &clip[provoking as usize], false);
+    if S::DRAW_MODULE {
+        // No stipple stage; the clipper gives the endpoints it moves the provoking colours, and the flat-shading
+        // stage, there only with an unfilled polygon mode, gives them to both.
+        if let Some((c, sc)) = flat {
+            for (w, moved) in [(&mut wa, ca != 0), (&mut wb, cb != 0)] {
+                if moved {
+                    (w.attrs[COLOR], w.attrs[SPEC]) = (c, sc);
+                }
+            }
+        }
+        let flat = flat.filter(|_| plan.polygon_mode != [PolygonMode::Fill; 2]);
+        return sink.line(plan, &wa, &wb, flat);
+    }
+    stippled_line(plan, sink, &wa, &wb, flat, stipple);
 }
 
 /// Clips, culls and sets up one triangle of the batch.
@@ -470,7 +512,7 @@ fn triangle<const N: usize, S: PrimitiveSink>(
     let codes = [tri[0].code, tri[1].code, tri[2].code];
     if codes[0] | codes[1] | codes[2] == 0 {
         let w = [&tri[0].win, &tri[1].win, &tri[2].win];
-        clipped_triangle(plan, sink, w, edges, provoking, phong, &mut work.stipple);
+        clipped_triangle(plan, sink, w, edges, provoking, phong, &mut work.stipple, work.reset);
         return;
     }
     if codes[0] & codes[1] & codes[2] != 0 || tri.iter().any(|t| t.clip.is_nan()) {
@@ -489,10 +531,18 @@ fn triangle<const N: usize, S: PrimitiveSink>(
     let n = work.clipped.len();
     for k in 2..n {
         let idx = [work.clipped[k - 1], work.clipped[k], work.clipped[0]];
-        let w = idx.map(|(i, _)| {
+        let mut w = idx.map(|(i, _)| {
             let cv = &work.verts[i as usize];
             if i < 3 { cv.win } else { viewport::to_window_clipped(plan, cv) }
         });
+        // Gallium's clipper gives the polygon's first vertex the provoking vertex's colours under flat shading.
+        if S::DRAW_MODULE && plan.flat {
+            for s in 0..crate::plan::slots::FACED * 2 {
+                if s < N {
+                    w[2].attrs[s] = provoking.win.attrs[s];
+                }
+            }
+        }
         // Edge flags of (a, b, c): a→b is a piece of the polygon's boundary; b→c only for the last triangle,
         // c→a only for the first.
         let mut e = if idx[0].1 { 1 } else { 0 };
@@ -506,7 +556,7 @@ fn triangle<const N: usize, S: PrimitiveSink>(
         if k == 2 {
             work.stipple = 0;
         }
-        clipped_triangle(plan, sink, [&w[0], &w[1], &w[2]], e, provoking, phong, &mut work.stipple);
+        clipped_triangle(plan, sink, [&w[0], &w[1], &w[2]], e, provoking, phong, &mut work.stipple, k == 2);
     }
 }
 
@@ -535,8 +585,80 @@ fn llvmpipe_triangle<const N: usize, S: PrimitiveSink>(
     sink.triangle(plan, &sink::Triangle { v: w, snapped: &snapped, flat, back: false, phong });
 }
 
+/// `clipped_triangle` for a `PrimitiveSink::DRAW_MODULE` sink: the stages of the draw module Mesa's state tracker
+/// builds for feedback and selection (`pipeline::feedback`). The facing comes from the float determinant
+/// (e = v0 − v2, f = v1 − v2, det = ex·fy − ey·fx in the y-down window coordinates: negative is counter-clockwise
+/// in GL's); with GL_CULL_FACE the cull stage drops the culled face and zero determinants (Mesa 22.3 writes
+/// zero-area triangles when not culling, as clockwise ones); then the back colours of a two-sided back face, the
+/// offset, the flat-shading stage (only with an unfilled mode) and the polygon mode.
+fn module_triangle<const N: usize, S: PrimitiveSink>(
+    plan: &Plan,
+    sink: &mut S,
+    w: [&WindowVertex<N>; 3],
+    edges: u8,
+    provoking: &ClipVertex<N>,
+    reset: bool,
+) {
+    let unfilled = plan.polygon_mode != [PolygonMode::Fill; 2];
+    let (v0, v1, v2) = (w[0].window, w[1].window, w[2].window);
+    let (ex, ey, fx, fy) = (v0.x - v2.x, v0.y - v2.y, v1.x - v2.x, v1.y - v2.y);
+    let det = ex * fy - ey * fx;
+    let front = (det < 0.0) == plan.ccw_is_front;
+    // Zero-area triangles go on (taken as clockwise) unless a face is culled, as Mesa 22.3 shows.
+    if plan.cull != Cull::None
+        && (det == 0.0 || (plan.cull == Cull::Front && front) || (plan.cull == Cull::Back && !front))
+    {
+        return;
+    }
+    let back = !front && plan.two_side;
+    let faced: Option<[WindowVertex<N>; 3]> = back.then(|| [w[0].back(), w[1].back(), w[2].back()]);
+    let w = match &faced {
+        Some(f) => [&f[0], &f[1], &f[2]],
+        None => w,
+    };
+    let mode = plan.polygon_mode[if front { 0 } else { 1 }];
+    let offset: Option<[WindowVertex<N>; 3]> = match &plan.offset {
+        Some(o) if o.applies(mode) => {
+            let dz = setup::vertex_offset(w, o);
+            Some([w[0].offset_depth(dz), w[1].offset_depth(dz), w[2].offset_depth(dz)])
+        }
+        _ => None,
+    };
+    let w = match &offset {
+        Some(f) => [&f[0], &f[1], &f[2]],
+        None => w,
+    };
+    let flat = if unfilled { flat_colors(plan, provoking, back) } else { None };
+    match mode {
+        PolygonMode::Fill => sink.polygon(plan, w, flat),
+        PolygonMode::Line => {
+            if reset {
+                sink.reset_stipple();
+            }
+            for (k, a, b) in [(2usize, 2usize, 0usize), (0, 0, 1), (1, 1, 2)] {
+                if edges & (1 << k) != 0 {
+                    sink.line(plan, w[a], w[b], flat);
+                }
+            }
+        }
+        PolygonMode::Point => {
+            for (k, &v) in w.iter().enumerate() {
+                if edges & (1 << k) != 0 {
+                    let mut p = *v;
+                    if let Some((c, sc)) = flat {
+                        (p.attrs[COLOR], p.attrs[SPEC]) = (c, sc);
+                    }
+                    sink.point(plan, &p);
+                }
+            }
+        }
+    }
+}
+
 /// Culls a triangle that lies inside the view volume and hands it to `sink` in the polygon mode of its face, with
-/// the colours of that face; `provoking` gives the flat-shading colours.
+/// the colours of that face; `provoking` gives the flat-shading colours; `reset`: the triangle carries the draw
+/// module's DRAW_PIPE_RESET_STIPPLE flag.
+#[allow(clippy::too_many_arguments)]
 fn clipped_triangle<const N: usize, S: PrimitiveSink>(
     plan: &Plan,
     sink: &mut S,
@@ -545,7 +667,11 @@ fn clipped_triangle<const N: usize, S: PrimitiveSink>(
     provoking: &ClipVertex<N>,
     phong: Option<&[lighting::Products; 2]>,
     stipple: &mut u32,
+    reset: bool,
 ) {
+    if S::DRAW_MODULE {
+        return module_triangle(plan, sink, w, edges, provoking, reset);
+    }
     if !plan.draw_pipeline {
         return llvmpipe_triangle(plan, sink, w, provoking, phong);
     }

@@ -1,8 +1,9 @@
 //! Where primitives go after the viewport stage: the clipped, window-space points, lines and triangles, after
 //! culling and the polygon mode (GL 1.5 §3.5.4), with their window vertices. Rasterization (`Rasterizer`, setup
-//! into the bins' list) is one sink; feedback and selection (§5.2, §5.3) will be others, taking the same
-//! primitives instead of the rasterizer. The stages are generic over the sink, so each is compiled for it (no
-//! dynamic dispatch on the rasterizer's path).
+//! into the bins' list) is one sink; feedback and selection (§5.2, §5.3, `feedback::Feedback` and
+//! `feedback::Select`) are others, taking the same primitives instead of the rasterizer, through the stages of
+//! the draw module Mesa's state tracker gives them (`PrimitiveSink::DRAW_MODULE`). The stages are generic over
+//! the sink, so each is compiled for it (no dynamic dispatch on the rasterizer's path).
 
 use super::lighting::Products;
 use super::setup::{self, FlatColors, Params, Setup, Snapped};
@@ -29,6 +30,11 @@ pub struct Triangle<'a, const N: usize> {
 /// The receiver of window-space primitives (see the module's documentation), whose vertices have room for `N`
 /// slots (`plan::slots::Width`, chosen per batch).
 pub trait PrimitiveSink {
+    /// Whether the primitives come as Mesa's state tracker's private draw module hands them to its feedback and
+    /// selection stages (`pipeline::feedback`): no line stipple, every quad split by the draw pipeline,
+    /// triangles culled by their float determinant only when a cull stage is there, flat colours only with an
+    /// unfilled polygon mode, and filled triangles as `polygon` (unsnapped). False: as llvmpipe rasterizes them.
+    const DRAW_MODULE: bool = false;
     /// A point: a point primitive inside the view volume, or a vertex of a polygon drawn in GL_POINT mode (with
     /// its flat colours already in its slots).
     fn point<const N: usize>(&mut self, plan: &Plan, v: &WindowVertex<N>);
@@ -37,6 +43,13 @@ pub trait PrimitiveSink {
     fn line<const N: usize>(&mut self, plan: &Plan, a: &WindowVertex<N>, b: &WindowVertex<N>, flat: Option<FlatColors>);
     /// A filled triangle (of a polygon drawn in GL_FILL mode, after clipping and culling).
     fn triangle<const N: usize>(&mut self, plan: &Plan, t: &Triangle<N>);
+    /// A filled triangle as the draw module hands it on (`DRAW_MODULE` sinks only): its window vertices (the
+    /// back colours in front for a back face of two-sided lighting) and, when the flat-shading stage runs, the
+    /// provoking vertex's colours.
+    fn polygon<const N: usize>(&mut self, _plan: &Plan, _v: [&WindowVertex<N>; 3], _flat: Option<FlatColors>) {}
+    /// The draw module's reset_stipple_counter, which its unfilled stage calls before the edges of a polygon that
+    /// starts a new stipple (`DRAW_MODULE` sinks only).
+    fn reset_stipple(&mut self) {}
 }
 
 /// The rasterizer's sink: each primitive is set up (`setup`) onto the end of a list for the bins.

@@ -13,6 +13,7 @@ pub mod buffers;
 pub mod eval;
 pub mod lighting;
 pub mod matrix;
+pub mod select;
 pub mod texture;
 
 use crate::enums::*;
@@ -1212,6 +1213,8 @@ pub struct State {
     pub attrib_stack: Vec<attrib::SavedAttrib>,
     /// The client attribute stack (glPushClientAttrib; no group).
     pub client_attrib_stack: Vec<attrib::SavedClientAttrib>,
+    /// Selection and feedback (glRenderMode, the name stack, the buffers; no group).
+    pub select: select::SelectState,
 }
 
 impl State {
@@ -1253,6 +1256,7 @@ impl State {
             array_lock: None,
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
+            select: select::SelectState::default(),
         }
     }
 

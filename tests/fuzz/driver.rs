@@ -1406,6 +1406,14 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glGetMapfv", begin: false, call: glGetMapfv },
     EntryPoint { name: "glGetMapdv", begin: false, call: glGetMapdv },
     EntryPoint { name: "glGetMapiv", begin: false, call: glGetMapiv },
+    EntryPoint { name: "glRenderMode", begin: false, call: glRenderMode },
+    EntryPoint { name: "glSelectBuffer", begin: false, call: glSelectBuffer },
+    EntryPoint { name: "glFeedbackBuffer", begin: false, call: glFeedbackBuffer },
+    EntryPoint { name: "glInitNames", begin: false, call: glInitNames },
+    EntryPoint { name: "glLoadName", begin: false, call: glLoadName },
+    EntryPoint { name: "glPushName", begin: false, call: glPushName },
+    EntryPoint { name: "glPopName", begin: false, call: glPopName },
+    EntryPoint { name: "glPassThrough", begin: false, call: glPassThrough },
     EntryPoint { name: "glGenBuffersARB", begin: false, call: glGenBuffersARB },
     EntryPoint { name: "glBindBufferARB", begin: false, call: glBindBufferARB },
     EntryPoint { name: "glBufferDataARB", begin: false, call: glBufferDataARB },
@@ -7384,6 +7392,109 @@ pub fn glGetMapiv(fz: &mut Fuzz) {
         let args = || format!("target={:?}, query={:?}, v={:?}", target, query, v.describe());
         let r = fz.call("glGetMapiv", &args, || unsafe { softgl::ffi::gl::glGetMapiv(target, query, v_ptr) });
         fz.check("glGetMapiv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRenderMode(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let args = || format!("mode={:?}", mode);
+        let r = fz.call("glRenderMode", &args, || unsafe { softgl::ffi::gl::glRenderMode(mode) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glSelectBuffer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLsizei = fz.gl_int();
+        let len_: i128 = { size } as i128;
+        let Some(mut buffer) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let buffer_ptr = buffer.ptr() as *mut GLuint;
+        let args = || format!("size={:?}, buffer={:?}", size, buffer.describe());
+        let r = fz.call("glSelectBuffer", &args, || unsafe { softgl::ffi::gl::glSelectBuffer(size, buffer_ptr) });
+        fz.check("glSelectBuffer", "buffer", &buffer, &args);
+        fz.hold(buffer);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFeedbackBuffer(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLsizei = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { size } as i128;
+        let Some(mut buffer) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let buffer_ptr = buffer.ptr() as *mut GLfloat;
+        let args = || format!("size={:?}, r#type={:?}, buffer={:?}", size, r#type, buffer.describe());
+        let r = fz.call("glFeedbackBuffer", &args, || unsafe { softgl::ffi::gl::glFeedbackBuffer(size, r#type, buffer_ptr) });
+        fz.check("glFeedbackBuffer", "buffer", &buffer, &args);
+        fz.hold(buffer);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glInitNames(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let args = String::new;
+        let r = fz.call("glInitNames", &args, || unsafe { softgl::ffi::gl::glInitNames() });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glLoadName(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let name: GLuint = fz.gl_uint();
+        let args = || format!("name={:?}", name);
+        let r = fz.call("glLoadName", &args, || unsafe { softgl::ffi::gl::glLoadName(name) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPushName(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let name: GLuint = fz.gl_uint();
+        let args = || format!("name={:?}", name);
+        let r = fz.call("glPushName", &args, || unsafe { softgl::ffi::gl::glPushName(name) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPopName(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let args = String::new;
+        let r = fz.call("glPopName", &args, || unsafe { softgl::ffi::gl::glPopName() });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPassThrough(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let token: GLfloat = fz.gl_float();
+        let args = || format!("token={:?}", token);
+        let r = fz.call("glPassThrough", &args, || unsafe { softgl::ffi::gl::glPassThrough(token) });
         let _ = r;
         return;
     }
