@@ -2,8 +2,9 @@
 //! −w ≤ x, y, z ≤ w, as gallium's draw module clips for llvmpipe.
 //!
 //! Polygons are clipped plane by plane (Sutherland–Hodgman) in the order x ≤ w, x ≥ −w, y ≤ w, y ≥ −w, z ≥ −w,
-//! z ≤ w; each new vertex is interpolated from the outside vertex towards the inside one, so two triangles sharing
-//! an edge get the same new vertex on it. Lines move each clipped endpoint towards the other. Points are kept only
+//! z ≤ w; each new vertex is interpolated from whichever end of the edge is nearer the plane (the outside vertex
+//! when |d_out| < d_in, else the inside one), as Mesa 22.3's draw_pipe_clip.c does (the hit depths of selection
+//! show the bits: c_tests/select_pick.c), so two triangles sharing an edge get the same new vertex on it. Lines move each clipped endpoint towards the other. Points are kept only
 //! when inside. A primitive with a NaN coordinate is discarded.
 //!
 //! User clip planes (`plan::UserClip`, in clip coordinates: the eye plane times Mesa's inverse projection) join
@@ -419,12 +420,14 @@ fn clip_polygon_f32<const N: usize>(
                 out.push((i, flag));
             }
             if in_i != in_j {
-                // From the outside vertex towards the inside one: out + t·(in − out), t = d_out / (d_out − d_in)
-                // (from the inside vertex for long edges, see `far_lerp`).
-                let new = if in_i {
-                    far_lerp(&vj, &vi, dj / (dj - di), di / (di - dj), slots)
+                // From the end nearer the plane, as gallium's clipper: out + t·(in − out), t = d_out / (d_out − d_in)
+                // when |d_out| < d_in, else in + t·(out − in), t = d_in / (d_in − d_out) (and from the other end
+                // for long edges, see `far_lerp`).
+                let (o, io, d_o, d_i) = if in_i { (&vj, &vi, dj, di) } else { (&vi, &vj, di, dj) };
+                let new = if -d_o < d_i {
+                    far_lerp(o, io, d_o / (d_o - d_i), d_i / (d_i - d_o), slots)
                 } else {
-                    far_lerp(&vi, &vj, di / (di - dj), dj / (dj - di), slots)
+                    far_lerp(io, o, d_i / (d_i - d_o), d_o / (d_o - d_i), slots)
                 };
                 verts.push(new);
                 let idx = (verts.len() - 1) as u32;
