@@ -575,6 +575,16 @@ impl Plan {
         }
         if dirty.any(Dirty::TEXTURE | Dirty::TRANSFORM | Dirty::RASTER | Dirty::LIGHTING) {
             self.texture = self.sampling.as_ref().map(|t| texturing::TexturePlan::build(state, t, self.tex_base));
+            // GL_FEEDBACK writes unit 0's coordinates, which Mesa's fixed-function vertex program then always
+            // outputs: generated as glTexGen says, without the texture matrix unless the unit textures.
+            if state.select.mode == crate::state::select::RenderMode::Feedback
+                && !self.texture.as_ref().is_some_and(|t| t.units.iter().any(|u| u.unit == 0))
+            {
+                let base = self.tex_base;
+                let t = self.texture.get_or_insert_with(|| texturing::TexturePlan { base, units: Vec::new() });
+                let texgen = Some(texgen::TexGenPlan::new(&state.texture.units[0].texgen)).filter(|g| g.active());
+                t.units.push(texturing::UnitCoords { unit: 0, texgen, matrix: None });
+            }
             let units = self.texture.as_ref().map_or(0, |t| t.units.len());
             self.slots.live = if units > 0 { self.tex_base + units } else { self.plain_slots };
             // Only the modes that read eye positions or normals need them (not GL_OBJECT_LINEAR).
