@@ -617,9 +617,11 @@ fn module_triangle<const N: usize, S: PrimitiveSink>(
         None => w,
     };
     let mode = plan.polygon_mode[if front { 0 } else { 1 }];
+    // The state tracker's draw module is never told the depth buffer's resolution (its mrd stays 0): only the
+    // slope term of the offset moves the depths.
     let offset: Option<[WindowVertex<N>; 3]> = match &plan.offset {
         Some(o) if o.applies(mode) => {
-            let dz = setup::vertex_offset(w, o);
+            let dz = setup::vertex_offset(w, &crate::plan::OffsetPlan { units: 0.0, ..*o });
             Some([w[0].offset_depth(dz), w[1].offset_depth(dz), w[2].offset_depth(dz)])
         }
         _ => None,
