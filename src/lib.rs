@@ -74,7 +74,9 @@ GL_SGIS_generate_mipmap GL_ARB_depth_texture GL_ARB_shadow GL_ARB_half_float_pix
 
 pub use config::{ContextConfig, Precision};
 pub use context::Context;
+pub use context::select::{RasterToken, Records, RenderModeEnd};
 pub use error::GlError;
+pub use state::select::{FeedbackType, RenderMode};
 pub use state::{
     Capability, ClearMask, CompareFunc, Face, FrontFace, HintMode, HintTarget, MatrixMode, PolygonMode, Primitive,
     ShadeModel,

@@ -203,6 +203,39 @@ mod tests {
         assert_eq!(tokens, vec![reset, line, line, line]);
     }
 
+    /// Quad strips come split as the draw module splits them: (v2, v0, v3) + (v0, v1, v3) per quad.
+    #[test]
+    fn quad_strips_take_the_draw_module_split() {
+        let c = Vec4::ONE;
+        let strip = [
+            vertex(-0.5, -0.5, 0.0, c),
+            vertex(-0.5, 0.5, 0.0, c),
+            vertex(0.5, -0.5, 0.0, c),
+            vertex(0.5, 0.5, 0.0, c),
+        ];
+        let mut state = State::new(8, 8);
+        state.polygon.polygon_mode = [PolygonMode::Fill; 2];
+        let v = feedback(&state, Primitive::QuadStrip, &strip);
+        // x, y of each vertex of the two polygons (7 values a vertex, after the token and the count).
+        let xy: Vec<(f32, f32)> = [2usize, 9, 16, 25, 32, 39].iter().map(|&i| (v[i], v[i + 1])).collect();
+        assert_eq!(xy, vec![(6.0, 2.0), (2.0, 2.0), (6.0, 6.0), (2.0, 2.0), (2.0, 6.0), (6.0, 6.0)]);
+    }
+
+    /// Under GL_FLAT filled polygons keep their vertices' colours; with an unfilled mode every vertex takes the
+    /// provoking one's (the draw module's flat-shading stage).
+    #[test]
+    fn flat_colours_need_an_unfilled_mode() {
+        let (r, g, b) = (Vec4::new(1.0, 0.0, 0.0, 1.0), Vec4::new(0.0, 1.0, 0.0, 1.0), Vec4::new(0.0, 0.0, 1.0, 1.0));
+        let tri = [vertex(-0.5, -0.5, 0.0, r), vertex(0.5, -0.5, 0.0, g), vertex(0.0, 0.5, 0.0, b)];
+        let mut state = State::new(8, 8);
+        state.lighting.shade_model = crate::state::ShadeModel::Flat;
+        let v = feedback(&state, Primitive::Triangles, &tri);
+        assert_eq!((v[5..9].to_vec(), v[12..16].to_vec()), (r.to_array().to_vec(), g.to_array().to_vec()));
+        state.polygon.polygon_mode = [PolygonMode::Fill, PolygonMode::Line];
+        let v = feedback(&state, Primitive::Triangles, &tri);
+        assert_eq!((v[5..9].to_vec(), v[12..16].to_vec()), (b.to_array().to_vec(), b.to_array().to_vec()));
+    }
+
     /// Selection records the least and greatest window z of what survives clipping.
     #[test]
     fn selection_takes_window_depths() {
