@@ -280,7 +280,8 @@ fn draw_with<const N: usize>(
 }
 
 /// Draws a batch into any sink, its primitives one after another on this thread, in order (the way feedback and
-/// selection will take them); `draw` is this with the rasterizer's sink, set up in parallel for large batches.
+/// selection take them, `feedback`); `draw` is this with the rasterizer's sink, set up in parallel for large
+/// batches.
 pub fn draw_into<S: PrimitiveSink>(plan: &Plan, batch: Batch, s: &mut Scratch, sink: &mut S) {
     s.records.draw_into(plan, &batch, sink);
 }
