@@ -2,7 +2,8 @@
  * (glDrawArrays, glDrawElements with GL_QUADS), a display list of quads and lines, an evaluator mesh (glEvalMesh2
  * in GL_FILL and GL_LINE), a user clip plane, smooth and wide points and lines and the polygon stipple (no stage
  * in Mesa's feedback draw module: plain tokens), polygon offset (fill, and line with an unfilled mode: the depths
- * move), GL_COLOR_MATERIAL with separate specular (the primary colour only), and hit records of the same paths in
+ * move), texture coordinates from arrays, lists and the evaluator's current ones, GL_COLOR_MATERIAL with
+ * separate specular (the primary colour only), and hit records of the same paths in
  * GL_SELECT, with unfilled polygons. Printed with %.9g. The list's two glBegin/glEnd blocks are kept apart by a
  * glPassThrough: Mesa 22.3 draws only the first of the blocks it compiles into one node in feedback and selection.
  * softgl-test: max-diff=1 coverage=0 */
@@ -28,6 +29,8 @@ static const GLfloat verts[] = {-0.8f, -0.8f, 0.1f, -0.2f, -0.7f, 0.2f, -0.3f, -
                                 0.1f,  0.1f,  -0.4f, 0.7f, 0.2f, -0.5f, 0.6f, 0.8f, -0.6f, 0.2f, 0.7f, -0.3f};
 static const GLubyte colors[] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255,
                                  0, 255, 255, 255, 255, 0, 255, 255, 128, 128, 128, 255, 64, 32, 16, 255};
+static const GLfloat texcoords[] = {0.0f, 0.0f, 1.0f, 0.0f, 1.0f, 1.0f, 0.0f, 1.0f,
+                                    0.25f, 0.5f, 0.75f, 0.5f, 0.5f, 0.125f, 0.5f, 0.875f};
 static const GLushort elements[] = {4, 5, 6, 7, 0, 1, 2, 3};
 static const GLfloat ctrl[2][2][3] = {{{-0.5f, -0.5f, 0.0f}, {0.5f, -0.5f, 0.2f}}, {{-0.5f, 0.5f, -0.2f}, {0.5f, 0.5f, 0.4f}}};
 
@@ -42,12 +45,17 @@ static void paths(GLuint list)
     glEvalMesh2(GL_LINE, 0, 1, 0, 1);
 }
 
-static void run(const char *label, GLuint list)
+static void run_type(const char *label, GLuint list, GLenum type)
 {
-    glFeedbackBuffer(N, GL_3D_COLOR, fb);
+    glFeedbackBuffer(N, type, fb);
     glRenderMode(GL_FEEDBACK);
     paths(list);
     dump(label, glRenderMode(GL_RENDER));
+}
+
+static void run(const char *label, GLuint list)
+{
+    run_type(label, list, GL_3D_COLOR);
 }
 
 static void pick(const char *label, GLuint list)
@@ -101,7 +109,9 @@ int main(int argc, char **argv)
     glNewList(list, GL_COMPILE);
     glBegin(GL_QUADS);
     glColor3f(1.0f, 0.5f, 0.0f);
+    glTexCoord2f(0.5f, 0.25f);
     glVertex3f(-0.4f, 0.2f, 0.5f);
+    glTexCoord3f(0.75f, 0.125f, 2.0f);
     glVertex3f(0.4f, 0.3f, 0.5f);
     glColor3f(0.0f, 0.5f, 1.0f);
     glVertex3f(0.5f, 0.9f, 0.4f);
@@ -116,6 +126,10 @@ int main(int argc, char **argv)
     glEndList();
 
     run("plain", list);
+    glTexCoordPointer(2, GL_FLOAT, 0, texcoords);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    run_type("texture coordinates", list, GL_3D_COLOR_TEXTURE);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glEnable(GL_CLIP_PLANE0);
     glClipPlane(GL_CLIP_PLANE0, plane);
     run("clip plane", list);
