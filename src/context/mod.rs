@@ -14,6 +14,7 @@ mod lighting;
 pub mod lists;
 pub mod pixels;
 mod raster;
+pub mod select;
 mod texenv;
 pub mod texture;
 mod transform;
