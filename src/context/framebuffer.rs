@@ -26,6 +26,10 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn clear(&mut self, mask: ClearMask) -> Result<(), GlError> {
         self.query(|_| Ok(()))?;
+        // In selection and feedback mode nothing is drawn (Mesa's _mesa_Clear clears only in GL_RENDER).
+        if self.state.select.mode != crate::state::select::RenderMode::Render {
+            return Ok(());
+        }
         self.flush_raster();
         let Some(rect) = self.draw_rect() else {
             return Ok(());
@@ -83,6 +87,10 @@ impl<C: ColorStorage> Context<C> {
     /// GL_INVALID_OPERATION without an accumulation buffer, or between glBegin and glEnd.
     pub fn accum(&mut self, op: Accum, value: f32) -> Result<(), GlError> {
         self.query(|c| if c.fb.accum_bits() == 0 { Err(GlError::InvalidOperation) } else { Ok(()) })?;
+        // As glClear: nothing in selection and feedback mode (Mesa's _mesa_Accum works only in GL_RENDER).
+        if self.state.select.mode != crate::state::select::RenderMode::Render {
+            return Ok(());
+        }
         self.flush_raster();
         let Some(rect) = self.draw_rect() else {
             return Ok(());

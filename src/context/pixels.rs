@@ -10,12 +10,14 @@
 //! vertex"), where Mesa's `shade_rastpos` takes the object position for the eye position and ignores the
 //! normal's rescaling; the two agree whenever the modelview is the identity for local lights.
 
+use super::select::RasterToken;
 use super::*;
 use crate::pipeline::setup::{self, PixelData, PixelRect};
 use crate::pipeline::transform::clamp_color;
 use crate::pipeline::{lighting, texgen};
 use crate::plan::texgen::TexGenPlan;
 use crate::state::RasterPos;
+use crate::state::select::RenderMode;
 use crate::state::texture::MAX_TEXTURE_UNITS;
 
 /// `m · v` as Mesa's TRANSFORM_POINT writes it: each row summed left to right, in f32 without fused operations.
@@ -46,6 +48,7 @@ impl<C: ColorStorage> Context<C> {
             c.update_plan();
             if let Some(r) = c.compute_raster_pos(v) {
                 c.state.current.raster = r;
+                c.select_raster(r.position.z);
             } else {
                 c.state.current.raster.valid = false;
             }
@@ -149,6 +152,7 @@ impl<C: ColorStorage> Context<C> {
                 distance: if s.fog.coord_src_is_coord { cur.fog_coord } else { 0.0 },
                 index: cur.index,
             };
+            c.select_raster(z);
             Ok(())
         })
     }
@@ -199,7 +203,12 @@ impl<C: ColorStorage> Context<C> {
             if !r.valid {
                 return Ok(());
             }
-            if let (true, Some(bits)) = (w > 0 && h > 0, &b.bits) {
+            // Feedback mode writes the raster position instead of drawing; selection mode draws nothing.
+            let mode = c.state.select.mode;
+            if mode == RenderMode::Feedback {
+                c.feedback_raster(RasterToken::Bitmap, r.position, r.color, r.tex_coords[0]);
+            }
+            if let (RenderMode::Render, true, Some(bits)) = (mode, w > 0 && h > 0, &b.bits) {
                 // (Clamped far outside any window, so that the rectangle's far corner cannot overflow.)
                 let corner = |p: f32, o: f32| (((p + 1e-4) - o).floor() as i64).clamp(-1 << 40, 1 << 40);
                 let (x, y) = (corner(r.position.x, b.origin[0]), corner(r.position.y, b.origin[1]));
@@ -381,7 +390,7 @@ impl<C: ColorStorage> Context<C> {
                 return Err(GlError::InvalidOperation);
             }
             let r = c.state.current.raster;
-            if !r.valid || w == 0 || h == 0 {
+            if !r.valid || !c.rendering(RasterToken::DrawPixel, &r) || w == 0 || h == 0 {
                 return Ok(());
             }
             // Mesa cannot make its texture of a null image: GL_OUT_OF_MEMORY.
@@ -444,7 +453,7 @@ impl<C: ColorStorage> Context<C> {
                 return Err(GlError::InvalidOperation);
             }
             let r = c.state.current.raster;
-            if !r.valid || width == 0 || height == 0 {
+            if !r.valid || !c.rendering(RasterToken::CopyPixel, &r) || width == 0 || height == 0 {
                 return Ok(());
             }
             let (w, h) = (width as usize, height as usize);
@@ -485,6 +494,19 @@ impl<C: ColorStorage> Context<C> {
             c.draw_zoomed(dx, dy, w, h, data, &r, true);
             Ok(())
         })
+    }
+
+    /// Whether a pixel command draws (GL_RENDER); in feedback mode it writes `token` and the raster position `r`
+    /// instead, in selection mode nothing (Mesa's drawpix.c).
+    fn rendering(&mut self, token: RasterToken, r: &RasterPos) -> bool {
+        match self.state.select.mode {
+            RenderMode::Render => true,
+            RenderMode::Feedback => {
+                self.feedback_raster(token, r.position, r.color, r.tex_coords[0]);
+                false
+            }
+            RenderMode::Select => false,
+        }
     }
 
     /// Where a `w` × `h` image drawn at window pixel (x, y) lands under the pixel zoom, as Mesa's state tracker
