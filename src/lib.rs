@@ -38,6 +38,7 @@ pub mod image;
 #[doc(hidden)]
 pub mod pipeline;
 pub mod pixel_rect;
+pub mod pixels;
 // Hidden from the docs: an internal, public only for the integration tests and benchmarks.
 #[doc(hidden)]
 pub mod plan;
@@ -75,7 +76,9 @@ GL_SGIS_generate_mipmap GL_ARB_depth_texture GL_ARB_shadow GL_ARB_half_float_pix
 
 pub use config::{ContextConfig, Precision};
 pub use context::Context;
+pub use context::select::{RasterToken, Records, RenderModeEnd};
 pub use error::GlError;
+pub use state::select::{FeedbackType, RenderMode};
 pub use state::{
     Capability, ClearMask, CompareFunc, Face, FrontFace, HintMode, HintTarget, MatrixMode, PolygonMode, Primitive,
     ShadeModel,

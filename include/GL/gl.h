@@ -666,6 +666,8 @@ typedef ptrdiff_t GLintptr;
 
 #define GL_CURRENT_RASTER_POSITION_VALID 2824
 
+#define GL_CURRENT_RASTER_SECONDARY_COLOR 33887
+
 #define GL_CURRENT_TEXTURE_COORDS 2819
 
 #define GL_INDEX_CLEAR_VALUE 3104
@@ -3774,6 +3776,526 @@ GLAPI void glPixelStorei(GLenum pname, GLint param);
 GLAPI void glPixelStoref(GLenum pname, GLfloat param);
 
 /**
+ * glBitmap: draws the `width` × `height` bitmap at `bitmap` (laid out by the GL_UNPACK_* modes: rows from a
+ * byte boundary, GL_UNPACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS in bits, _LSB_FIRST) with its origin
+ * (`xorig`, `yorig`) at the raster position, then moves the raster position by (`xmove`, `ymove`) (GL 1.5
+ * §3.7). A null `bitmap`, or one wider or taller than 16384 (llvmpipe's largest texture, past which Mesa draws
+ * nothing), draws nothing but still moves. GL_INVALID_VALUE for a negative size; nothing at all with an invalid
+ * raster position. Display lists keep the bits unpacked at compile time.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBitmap.xml>.
+ */
+GLAPI
+void glBitmap(GLsizei width,
+              GLsizei height,
+              GLfloat xorig,
+              GLfloat yorig,
+              GLfloat xmove,
+              GLfloat ymove,
+              const GLubyte *bitmap);
+
+/**
+ * glDrawPixels: draws the `width` × `height` image at `pixels` (laid out by the GL_UNPACK_* modes) at the raster
+ * position through the pixel transfer and zoom (GL 1.5 §3.6.4, §3.6.5): colour formats (and colour indices,
+ * through the I_TO_* maps) as fragments with the raster depth, GL_DEPTH_COMPONENT as fragments with that depth
+ * and the raster colour, GL_STENCIL_INDEX written to the stencil buffer. A null `pixels`, or a side past 16384
+ * (where Mesa draws a part), draws nothing and gives GL_OUT_OF_MEMORY, as Mesa for a null image. Errors as
+ * Mesa's (`Context::draw_pixels`). Display lists keep the pixels read at compile time.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawPixels.xml>.
+ */
+GLAPI
+void glDrawPixels(GLsizei width,
+                  GLsizei height,
+                  GLenum format,
+                  GLenum type,
+                  const void *pixels);
+
+/**
+ * glCopyPixels: copies the `width` × `height` rectangle at window (`x`, `y`) of the colour (GL_COLOR, from
+ * the read buffer), depth (GL_DEPTH) or stencil (GL_STENCIL) buffer to the raster position, through the pixel
+ * transfer and zoom, as glDrawPixels draws (GL 1.5 §4.3.3). Errors as Mesa's (`Context::copy_pixels`).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyPixels.xml>.
+ */
+GLAPI
+void glCopyPixels(GLint x,
+                  GLint y,
+                  GLsizei width,
+                  GLsizei height,
+                  GLenum type);
+
+/**
+ * glPixelTransferf: sets a pixel transfer mode (GL 1.5 §3.6.3): GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT,
+ * GL_INDEX_OFFSET (truncated), GL_{RED,GREEN,BLUE,ALPHA,DEPTH}_{SCALE,BIAS}; GL_INVALID_ENUM otherwise.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+ */
+GLAPI
+void glPixelTransferf(GLenum pname,
+                      GLfloat param);
+
+/**
+ * glPixelTransferi: as glPixelTransferf with the value converted to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+ */
+GLAPI void glPixelTransferi(GLenum pname, GLint param);
+
+/**
+ * glPixelZoom: the zoom factors of glDrawPixels and glCopyPixels (negative: mirrored).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelZoom.xml>.
+ */
+GLAPI void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
+
+/**
+ * glPixelMapfv: map `map` takes the `mapsize` values at `values` (GL 1.5 §3.6.3; errors as Mesa: the size
+ * first, GL_INVALID_VALUE outside [1, 256] or not a power of two for S_TO_S and I_TO_R .. I_TO_A, then
+ * GL_INVALID_ENUM for another map). A null `values` is GL_INVALID_VALUE.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+ */
+GLAPI
+void glPixelMapfv(GLenum map,
+                  GLsizei mapsize,
+                  const GLfloat *values);
+
+/**
+ * glPixelMapuiv: as glPixelMapfv; the index maps (I_TO_I, S_TO_S) take the values as they are, the colour maps
+ * v / (2³² − 1).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+ */
+GLAPI
+void glPixelMapuiv(GLenum map,
+                   GLsizei mapsize,
+                   const GLuint *values);
+
+/**
+ * glPixelMapusv: as glPixelMapfv; the index maps take the values as they are, the colour maps v / 65535.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+ */
+GLAPI
+void glPixelMapusv(GLenum map,
+                   GLsizei mapsize,
+                   const GLushort *values);
+
+/**
+ * glGetPixelMapfv: the values of map `map` (`values` must hold GL_PIXEL_MAP_*_SIZE of them, at most 256).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+ */
+GLAPI
+void glGetPixelMapfv(GLenum map,
+                     GLfloat *values);
+
+/**
+ * glGetPixelMapuiv: as glGetPixelMapfv, the colour maps' values as v · (2³² − 1) truncated, the index maps'
+ * as integers (Mesa returns S_TO_S's float bits there; softgl the values).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+ */
+GLAPI
+void glGetPixelMapuiv(GLenum map,
+                      GLuint *values);
+
+/**
+ * glGetPixelMapusv: as glGetPixelMapfv, the colour maps' values as rint(v · 65535), the index maps' as integers
+ * clamped to [0, 65535].
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+ */
+GLAPI
+void glGetPixelMapusv(GLenum map,
+                      GLushort *values);
+
+/**
+ * glRasterPos2s: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos2s(GLshort x,
+                   GLshort y);
+
+/**
+ * glRasterPos2sv: as glRasterPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glRasterPos2sv(const GLshort *v);
+
+/**
+ * glRasterPos2i: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos2i(GLint x,
+                   GLint y);
+
+/**
+ * glRasterPos2iv: as glRasterPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glRasterPos2iv(const GLint *v);
+
+/**
+ * glRasterPos2f: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos2f(GLfloat x,
+                   GLfloat y);
+
+/**
+ * glRasterPos2fv: as glRasterPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glRasterPos2fv(const GLfloat *v);
+
+/**
+ * glRasterPos2d: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos2d(GLdouble x,
+                   GLdouble y);
+
+/**
+ * glRasterPos2dv: as glRasterPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glRasterPos2dv(const GLdouble *v);
+
+/**
+ * glRasterPos3s: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos3s(GLshort x,
+                   GLshort y,
+                   GLshort z);
+
+/**
+ * glRasterPos3sv: as glRasterPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glRasterPos3sv(const GLshort *v);
+
+/**
+ * glRasterPos3i: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos3i(GLint x,
+                   GLint y,
+                   GLint z);
+
+/**
+ * glRasterPos3iv: as glRasterPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glRasterPos3iv(const GLint *v);
+
+/**
+ * glRasterPos3f: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos3f(GLfloat x,
+                   GLfloat y,
+                   GLfloat z);
+
+/**
+ * glRasterPos3fv: as glRasterPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glRasterPos3fv(const GLfloat *v);
+
+/**
+ * glRasterPos3d: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos3d(GLdouble x,
+                   GLdouble y,
+                   GLdouble z);
+
+/**
+ * glRasterPos3dv: as glRasterPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glRasterPos3dv(const GLdouble *v);
+
+/**
+ * glRasterPos4s: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos4s(GLshort x,
+                   GLshort y,
+                   GLshort z,
+                   GLshort w);
+
+/**
+ * glRasterPos4sv: as glRasterPos4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glRasterPos4sv(const GLshort *v);
+
+/**
+ * glRasterPos4i: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos4i(GLint x,
+                   GLint y,
+                   GLint z,
+                   GLint w);
+
+/**
+ * glRasterPos4iv: as glRasterPos4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glRasterPos4iv(const GLint *v);
+
+/**
+ * glRasterPos4f: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos4f(GLfloat x,
+                   GLfloat y,
+                   GLfloat z,
+                   GLfloat w);
+
+/**
+ * glRasterPos4fv: as glRasterPos4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glRasterPos4fv(const GLfloat *v);
+
+/**
+ * glRasterPos4d: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI
+void glRasterPos4d(GLdouble x,
+                   GLdouble y,
+                   GLdouble z,
+                   GLdouble w);
+
+/**
+ * glRasterPos4dv: as glRasterPos4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void glRasterPos4dv(const GLdouble *v);
+
+/**
+ * glWindowPos2s: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos2s(GLshort x,
+                   GLshort y);
+
+/**
+ * glWindowPos2sv: as glWindowPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glWindowPos2sv(const GLshort *v);
+
+/**
+ * glWindowPos2i: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos2i(GLint x,
+                   GLint y);
+
+/**
+ * glWindowPos2iv: as glWindowPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glWindowPos2iv(const GLint *v);
+
+/**
+ * glWindowPos2f: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos2f(GLfloat x,
+                   GLfloat y);
+
+/**
+ * glWindowPos2fv: as glWindowPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glWindowPos2fv(const GLfloat *v);
+
+/**
+ * glWindowPos2d: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos2d(GLdouble x,
+                   GLdouble y);
+
+/**
+ * glWindowPos2dv: as glWindowPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void glWindowPos2dv(const GLdouble *v);
+
+/**
+ * glWindowPos3s: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos3s(GLshort x,
+                   GLshort y,
+                   GLshort z);
+
+/**
+ * glWindowPos3sv: as glWindowPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glWindowPos3sv(const GLshort *v);
+
+/**
+ * glWindowPos3i: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos3i(GLint x,
+                   GLint y,
+                   GLint z);
+
+/**
+ * glWindowPos3iv: as glWindowPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glWindowPos3iv(const GLint *v);
+
+/**
+ * glWindowPos3f: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos3f(GLfloat x,
+                   GLfloat y,
+                   GLfloat z);
+
+/**
+ * glWindowPos3fv: as glWindowPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glWindowPos3fv(const GLfloat *v);
+
+/**
+ * glWindowPos3d: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI
+void glWindowPos3d(GLdouble x,
+                   GLdouble y,
+                   GLdouble z);
+
+/**
+ * glWindowPos3dv: as glWindowPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void glWindowPos3dv(const GLdouble *v);
+
+/**
  * glGetError: the first error recorded since the last call, then GL_NO_ERROR. Between glBegin and glEnd it
  * returns 0 and records GL_INVALID_OPERATION (as Mesa). 0 with no current context.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetError.xml>.
@@ -4217,7 +4739,8 @@ void glInterleavedArrays(GLenum format,
                          const void *pointer);
 
 /**
- * glGetPointerv: an array's pointer as given (GL_VERTEX_ARRAY_POINTER … GL_FOG_COORD_ARRAY_POINTER);
+ * glGetPointerv: an array's pointer as given (GL_VERTEX_ARRAY_POINTER … GL_FOG_COORD_ARRAY_POINTER), or the
+ * buffer given to glSelectBuffer or glFeedbackBuffer (GL_SELECTION_BUFFER_POINTER, GL_FEEDBACK_BUFFER_POINTER);
  * GL_INVALID_ENUM for another pname.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPointerv.xml>.
  */
@@ -5693,6 +6216,79 @@ GLAPI void glGetMapdv(GLenum target, GLenum query, GLdouble *v);
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetMap.xml>.
  */
 GLAPI void glGetMapiv(GLenum target, GLenum query, GLint *v);
+
+/**
+ * glRenderMode: leaves the current mode and enters `mode` (GL_RENDER, GL_SELECT, GL_FEEDBACK). Returns 0 leaving
+ * GL_RENDER, the number of hit records leaving GL_SELECT, the number of values written leaving GL_FEEDBACK, −1
+ * when the buffer overflowed (it then holds the values that fitted); the records are written into the buffer
+ * given to glSelectBuffer or glFeedbackBuffer as the mode is left. GL_INVALID_ENUM for another mode (after the
+ * current mode has been left, which it stays in; returns 0); entering GL_SELECT or GL_FEEDBACK with no buffer
+ * records GL_INVALID_OPERATION and enters it all the same (Mesa); GL_INVALID_OPERATION and 0 between glBegin and
+ * glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRenderMode.xml>.
+ */
+GLAPI
+GLint glRenderMode(GLenum mode);
+
+/**
+ * glSelectBuffer: `buffer` receives up to `size` values of hit records while in GL_SELECT mode (the caller keeps
+ * it valid until glRenderMode leaves the mode; a NULL buffer is accepted as in Mesa, and its records go
+ * nowhere). GL_INVALID_VALUE for size < 0; GL_INVALID_OPERATION in GL_SELECT mode or between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSelectBuffer.xml>.
+ */
+GLAPI
+void glSelectBuffer(GLsizei size,
+                    GLuint *buffer);
+
+/**
+ * glFeedbackBuffer: `buffer` receives up to `size` floats of tokens and vertices of `type` (GL_2D, GL_3D,
+ * GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE) while in GL_FEEDBACK mode (the caller keeps it valid
+ * until glRenderMode leaves the mode). Errors in Mesa's order: GL_INVALID_OPERATION in GL_FEEDBACK mode (or
+ * between glBegin and glEnd), GL_INVALID_VALUE for size < 0 or a NULL buffer with size > 0 (which also sets
+ * GL_FEEDBACK_BUFFER_SIZE to 0), GL_INVALID_ENUM for another type.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFeedbackBuffer.xml>.
+ */
+GLAPI
+void glFeedbackBuffer(GLsizei size,
+                      GLenum type,
+                      GLfloat *buffer);
+
+/**
+ * glInitNames: empties the name stack. GL_INVALID_OPERATION between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glInitNames.xml>.
+ */
+GLAPI void glInitNames(void);
+
+/**
+ * glLoadName: replaces the name on top of the stack, in GL_SELECT mode (ignored in the others).
+ * GL_INVALID_OPERATION when the stack is empty or between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadName.xml>.
+ */
+GLAPI void glLoadName(GLuint name);
+
+/**
+ * glPushName: pushes `name`, in GL_SELECT mode (ignored in the others). GL_STACK_OVERFLOW when the stack holds
+ * GL_MAX_NAME_STACK_DEPTH (64) names; GL_INVALID_OPERATION between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushName.xml>.
+ */
+GLAPI
+void glPushName(GLuint name);
+
+/**
+ * glPopName: pops a name, in GL_SELECT mode (ignored in the others). GL_STACK_UNDERFLOW when the stack is empty;
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushName.xml>.
+ */
+GLAPI
+void glPopName(void);
+
+/**
+ * glPassThrough: in GL_FEEDBACK mode writes GL_PASS_THROUGH_TOKEN and `token` into the feedback buffer; nothing
+ * in the other modes. GL_INVALID_OPERATION between glBegin and glEnd.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPassThrough.xml>.
+ */
+GLAPI
+void glPassThrough(GLfloat token);
 
 /**
  * glGenBuffersARB: glGenBuffers under its ARB extension name, which Mesa's libOSMesa also exports.

@@ -1952,6 +1952,519 @@ pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
     cmd(|c| c.pixel_store(pname, v))
 }
 
+// ----- raster position and pixel rectangles (GL 1.5 §2.13, §3.6, §3.7, §4.3): src/context/pixels.rs ----------------
+
+/// glBitmap: draws the `width` × `height` bitmap at `bitmap` (laid out by the GL_UNPACK_* modes: rows from a
+/// byte boundary, GL_UNPACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS in bits, _LSB_FIRST) with its origin
+/// (`xorig`, `yorig`) at the raster position, then moves the raster position by (`xmove`, `ymove`) (GL 1.5
+/// §3.7). A null `bitmap`, or one wider or taller than 16384 (llvmpipe's largest texture, past which Mesa draws
+/// nothing), draws nothing but still moves. GL_INVALID_VALUE for a negative size; nothing at all with an invalid
+/// raster position. Display lists keep the bits unpacked at compile time.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBitmap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBitmap(width: GLsizei, height: GLsizei, xorig: GLfloat, yorig: GLfloat, xmove: GLfloat, ymove: GLfloat, bitmap: *const GLubyte) {
+    with_current(|os| {
+        let store = os.ctx.state().pixel_store.unpack;
+        let layout = crate::pixels::bitmap_layout(&store, width, height).filter(|l| l.extent > 0 && width <= 16384 && height <= 16384);
+        // SAFETY: the caller provides the bitmap the unpack modes describe, or null.
+        let bits = layout.and_then(|l| unsafe { byte_slice(bitmap as *const c_void, l.extent as isize) }.map(|s| crate::pixels::unpack_bitmap(&l, store.lsb_first, s).into()));
+        let args = crate::context::pixels::BitmapArgs { size: [width, height], origin: [xorig, yorig], moves: [xmove, ymove], bits };
+        os.ctx.submit_decoded(Ok(crate::command::Command::Bitmap(Box::new(args))), false);
+    })
+}
+
+/// glDrawPixels: draws the `width` × `height` image at `pixels` (laid out by the GL_UNPACK_* modes) at the raster
+/// position through the pixel transfer and zoom (GL 1.5 §3.6.4, §3.6.5): colour formats (and colour indices,
+/// through the I_TO_* maps) as fragments with the raster depth, GL_DEPTH_COMPONENT as fragments with that depth
+/// and the raster colour, GL_STENCIL_INDEX written to the stencil buffer. A null `pixels`, or a side past 16384
+/// (where Mesa draws a part), draws nothing and gives GL_OUT_OF_MEMORY, as Mesa for a null image. Errors as
+/// Mesa's (`Context::draw_pixels`). Display lists keep the pixels read at compile time.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawPixels.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    with_current(|os| {
+        let store = os.ctx.state().pixel_store.unpack;
+        let data = crate::pixels::read_client_image(&store, width, height, format, r#type, |extent| {
+            // SAFETY: the caller provides the image the unpack modes describe, or null.
+            unsafe { byte_slice(pixels, extent as isize) }
+        });
+        let args = crate::context::pixels::DrawPixelsArgs { size: [width, height], format, ty: r#type, pixels: data };
+        os.ctx.submit_decoded(Ok(crate::command::Command::DrawPixels(Box::new(args))), false);
+    })
+}
+
+/// glCopyPixels: copies the `width` × `height` rectangle at window (`x`, `y`) of the colour (GL_COLOR, from
+/// the read buffer), depth (GL_DEPTH) or stencil (GL_STENCIL) buffer to the raster position, through the pixel
+/// transfer and zoom, as glDrawPixels draws (GL 1.5 §4.3.3). Errors as Mesa's (`Context::copy_pixels`).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glCopyPixels.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, r#type: GLenum) {
+    submit::<false>(|| Ok(Command::CopyPixels([x, y, width, height], r#type)), |ctx| { let a0: &[i32; 4] = &([x, y, width, height]); let a1: &u32 = &(r#type); ctx.copy_pixels(a0[0], a0[1], a0[2], a0[3], *a1) })
+}
+
+/// glPixelTransferf: sets a pixel transfer mode (GL 1.5 §3.6.3): GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT,
+/// GL_INDEX_OFFSET (truncated), GL_{RED,GREEN,BLUE,ALPHA,DEPTH}_{SCALE,BIAS}; GL_INVALID_ENUM otherwise.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelTransferf(pname: GLenum, param: GLfloat) {
+    submit::<false>(|| Ok(Command::PixelTransfer(pname, param)), |ctx| { let a0: &u32 = &(pname); let a1: &f32 = &(param); ctx.pixel_transfer(*a0, *a1) })
+}
+
+/// glPixelTransferi: as glPixelTransferf with the value converted to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelTransferi(pname: GLenum, param: GLint) {
+    submit::<false>(|| Ok(Command::PixelTransfer(pname, param as f32)), |ctx| { let a0: &u32 = &(pname); let a1: &f32 = &(param as f32); ctx.pixel_transfer(*a0, *a1) })
+}
+
+/// glPixelZoom: the zoom factors of glDrawPixels and glCopyPixels (negative: mirrored).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelZoom.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
+    submit::<false>(|| Ok(Command::PixelZoom(xfactor, yfactor)), |ctx| { let a0: &f32 = &(xfactor); let a1: &f32 = &(yfactor); ctx.pixel_zoom(*a0, *a1) })
+}
+
+/// glPixelMapfv: map `map` takes the `mapsize` values at `values` (GL 1.5 §3.6.3; errors as Mesa: the size
+/// first, GL_INVALID_VALUE outside [1, 256] or not a power of two for S_TO_S and I_TO_R .. I_TO_A, then
+/// GL_INVALID_ENUM for another map). A null `values` is GL_INVALID_VALUE.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *const GLfloat) {
+    submit::<false>(|| Ok(Command::PixelMap(map, unsafe { pixel_map_values(mapsize, values, |v| v) }?)), |ctx| { let a0: &u32 = &(map); let a1: &Vec<f32> = &(unsafe { pixel_map_values(mapsize, values, |v| v) }?); ctx.pixel_map(*a0, a1) })
+}
+
+/// glPixelMapuiv: as glPixelMapfv; the index maps (I_TO_I, S_TO_S) take the values as they are, the colour maps
+/// v / (2³² − 1).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
+    submit::<false>(|| Ok(Command::PixelMap(map, unsafe { pixel_map_values(mapsize, values, |v: GLuint| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 4294967295.0) }) }?)), |ctx| { let a0: &u32 = &(map); let a1: &Vec<f32> = &(unsafe { pixel_map_values(mapsize, values, |v: GLuint| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 4294967295.0) }) }?); ctx.pixel_map(*a0, a1) })
+}
+
+/// glPixelMapusv: as glPixelMapfv; the index maps take the values as they are, the colour maps v / 65535.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
+    submit::<false>(|| Ok(Command::PixelMap(map, unsafe { pixel_map_values(mapsize, values, |v: GLushort| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 65535.0) }) }?)), |ctx| { let a0: &u32 = &(map); let a1: &Vec<f32> = &(unsafe { pixel_map_values(mapsize, values, |v: GLushort| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 65535.0) }) }?); ctx.pixel_map(*a0, a1) })
+}
+
+/// glGetPixelMapfv: the values of map `map` (`values` must hold GL_PIXEL_MAP_*_SIZE of them, at most 256).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapfv(map: GLenum, values: *mut GLfloat) {
+    cmd(|c| {
+        let v = c.get_pixel_map(map)?;
+        // SAFETY: the caller provides room for the map's values, or null.
+        unsafe { write_values(values, v.into_iter()) }
+    })
+}
+
+/// glGetPixelMapuiv: as glGetPixelMapfv, the colour maps' values as v · (2³² − 1) truncated, the index maps'
+/// as integers (Mesa returns S_TO_S's float bits there; softgl the values).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapuiv(map: GLenum, values: *mut GLuint) {
+    cmd(|c| {
+        let v = c.get_pixel_map(map)?;
+        let v: Vec<GLuint> = v.iter().map(|&x| if index_map(map) { x as GLuint } else { (x as f64 * 4294967295.0) as GLuint }).collect();
+        // SAFETY: the caller provides room for the map's values, or null.
+        unsafe { write_values(values, v.into_iter()) }
+    })
+}
+
+/// glGetPixelMapusv: as glGetPixelMapfv, the colour maps' values as rint(v · 65535), the index maps' as integers
+/// clamped to [0, 65535].
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
+    cmd(|c| {
+        let v = c.get_pixel_map(map)?;
+        let v: Vec<GLushort> = v.iter().map(|&x| if index_map(map) { x.clamp(0.0, 65535.0) as GLushort } else { (x * 65535.0).round() as GLushort }).collect();
+        // SAFETY: the caller provides room for the map's values, or null.
+        unsafe { write_values(values, v.into_iter()) }
+    })
+}
+
+/// glRasterPos2s: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2s(x: GLshort, y: GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2sv: as glRasterPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLshort, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLshort, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2i: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2i(x: GLint, y: GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2iv: as glRasterPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLint, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLint, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2f: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2f(x: GLfloat, y: GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2fv: as glRasterPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2d: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2d(x: GLdouble, y: GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2dv: as glRasterPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3s: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3sv: as glRasterPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLshort, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLshort, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3i: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3i(x: GLint, y: GLint, z: GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3iv: as glRasterPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLint, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLint, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3f: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3fv: as glRasterPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3d: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3dv: as glRasterPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4s: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4sv: as glRasterPos4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLshort, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLshort, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4i: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4i(x: GLint, y: GLint, z: GLint, w: GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4iv: as glRasterPos4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLint, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLint, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4f: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4fv: as glRasterPos4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLfloat, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLfloat, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4d: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4dv: as glRasterPos4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLdouble, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLdouble, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glWindowPos2s: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2s(x: GLshort, y: GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2sv: as glWindowPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLshort, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLshort, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2i: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2i(x: GLint, y: GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2iv: as glWindowPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLint, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLint, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2f: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2f(x: GLfloat, y: GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2fv: as glWindowPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2d: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2d(x: GLdouble, y: GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2dv: as glWindowPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3s: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3sv: as glWindowPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLshort, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLshort, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3i: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3i(x: GLint, y: GLint, z: GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3iv: as glWindowPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLint, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLint, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3f: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3fv: as glWindowPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3d: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3dv: as glWindowPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
 // ----- queries (GL 1.5 §6) -----------------------------------------------------------------------------------------
 
 /// glGetError: the first error recorded since the last call, then GL_NO_ERROR. Between glBegin and glEnd it
@@ -2430,13 +2943,17 @@ pub unsafe extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, po
     cmd(|c| c.interleaved_arrays(format, stride, pointer as usize))
 }
 
-/// glGetPointerv: an array's pointer as given (GL_VERTEX_ARRAY_POINTER … GL_FOG_COORD_ARRAY_POINTER);
+/// glGetPointerv: an array's pointer as given (GL_VERTEX_ARRAY_POINTER … GL_FOG_COORD_ARRAY_POINTER), or the
+/// buffer given to glSelectBuffer or glFeedbackBuffer (GL_SELECTION_BUFFER_POINTER, GL_FEEDBACK_BUFFER_POINTER);
 /// GL_INVALID_ENUM for another pname.
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPointerv.xml>.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
     gl(|c| {
-        let p = c.get_array_pointer(pname)?;
+        let p = match c.select_pointer(pname) {
+            Some(p) => p,
+            None => c.get_array_pointer(pname)?,
+        };
         // SAFETY: the caller provides room for one pointer, or null.
         unsafe { write_values(params, std::iter::once(p as *mut c_void)) }
     })
@@ -3883,6 +4400,95 @@ pub unsafe extern "C" fn glGetMapiv(target: GLenum, query: GLenum, v: *mut GLint
         // SAFETY: the caller provides room for the values or null.
         unsafe { write_values(v, m.integers()) }
     })
+}
+
+// ----- selection and feedback (GL 1.5 §5.2, §5.3): context/select.rs, pipeline/feedback.rs -------------------------
+
+/// glRenderMode: leaves the current mode and enters `mode` (GL_RENDER, GL_SELECT, GL_FEEDBACK). Returns 0 leaving
+/// GL_RENDER, the number of hit records leaving GL_SELECT, the number of values written leaving GL_FEEDBACK, −1
+/// when the buffer overflowed (it then holds the values that fitted); the records are written into the buffer
+/// given to glSelectBuffer or glFeedbackBuffer as the mode is left. GL_INVALID_ENUM for another mode (after the
+/// current mode has been left, which it stays in; returns 0); entering GL_SELECT or GL_FEEDBACK with no buffer
+/// records GL_INVALID_OPERATION and enters it all the same (Mesa); GL_INVALID_OPERATION and 0 between glBegin and
+/// glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRenderMode.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
+    gl(|c| {
+        let end = c.render_mode_gl(mode)?;
+        match end.records {
+            // SAFETY: glSelectBuffer's contract: the buffer holds its size (at least the values kept) and stays
+            // valid until the mode is left.
+            crate::context::select::Records::Select { address, values } if address != 0 => unsafe {
+                write_values(address as *mut GLuint, values.into_iter())?
+            },
+            // SAFETY: as above, for glFeedbackBuffer's buffer.
+            crate::context::select::Records::Feedback { address, values } if address != 0 => unsafe {
+                write_values(address as *mut GLfloat, values.into_iter())?
+            },
+            _ => {}
+        }
+        Ok(end.value)
+    })
+}
+
+/// glSelectBuffer: `buffer` receives up to `size` values of hit records while in GL_SELECT mode (the caller keeps
+/// it valid until glRenderMode leaves the mode; a NULL buffer is accepted as in Mesa, and its records go
+/// nowhere). GL_INVALID_VALUE for size < 0; GL_INVALID_OPERATION in GL_SELECT mode or between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSelectBuffer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
+    cmd(|c| c.select_buffer_at(size, buffer as usize))
+}
+
+/// glFeedbackBuffer: `buffer` receives up to `size` floats of tokens and vertices of `type` (GL_2D, GL_3D,
+/// GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE) while in GL_FEEDBACK mode (the caller keeps it valid
+/// until glRenderMode leaves the mode). Errors in Mesa's order: GL_INVALID_OPERATION in GL_FEEDBACK mode (or
+/// between glBegin and glEnd), GL_INVALID_VALUE for size < 0 or a NULL buffer with size > 0 (which also sets
+/// GL_FEEDBACK_BUFFER_SIZE to 0), GL_INVALID_ENUM for another type.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glFeedbackBuffer.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFeedbackBuffer(size: GLsizei, r#type: GLenum, buffer: *mut GLfloat) {
+    cmd(|c| c.feedback_buffer_at(size, r#type, buffer as usize))
+}
+
+/// glInitNames: empties the name stack. GL_INVALID_OPERATION between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glInitNames.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glInitNames() {
+    submit::<false>(|| Ok(Command::InitNames), |ctx| { ctx.init_names() })
+}
+
+/// glLoadName: replaces the name on top of the stack, in GL_SELECT mode (ignored in the others).
+/// GL_INVALID_OPERATION when the stack is empty or between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glLoadName.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLoadName(name: GLuint) {
+    submit::<false>(|| Ok(Command::LoadName(name)), |ctx| { let a0: &u32 = &(name); ctx.load_name(*a0) })
+}
+
+/// glPushName: pushes `name`, in GL_SELECT mode (ignored in the others). GL_STACK_OVERFLOW when the stack holds
+/// GL_MAX_NAME_STACK_DEPTH (64) names; GL_INVALID_OPERATION between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushName.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushName(name: GLuint) {
+    submit::<false>(|| Ok(Command::PushName(name)), |ctx| { let a0: &u32 = &(name); ctx.push_name(*a0) })
+}
+
+/// glPopName: pops a name, in GL_SELECT mode (ignored in the others). GL_STACK_UNDERFLOW when the stack is empty;
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPushName.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopName() {
+    submit::<false>(|| Ok(Command::PopName), |ctx| { ctx.pop_name() })
+}
+
+/// glPassThrough: in GL_FEEDBACK mode writes GL_PASS_THROUGH_TOKEN and `token` into the feedback buffer; nothing
+/// in the other modes. GL_INVALID_OPERATION between glBegin and glEnd.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPassThrough.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPassThrough(token: GLfloat) {
+    submit::<false>(|| Ok(Command::PassThrough(token)), |ctx| { let a0: &f32 = &(token); ctx.pass_through(*a0) })
 }
 
 // ----- extension names (EXT_blend_color, EXT_blend_minmax, EXT_blend_func_separate, ARB_vertex_buffer_object, ARB_multitexture, EXT_draw_range_elements, EXT_multi_draw_arrays, EXT_secondary_color, EXT_fog_coord, ARB/EXT_point_parameters, EXT_vertex_array) 
