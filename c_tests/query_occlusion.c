@@ -233,6 +233,24 @@ int main(int argc, char **argv)
     glGetQueryObjectuiv(500, GL_QUERY_RESULT, &r);
     sg_text("counts", "any visible: %u\n", r);
 
+    /* Pixel rectangles: glDrawPixels' and glBitmap's fragments are counted too (behind and in front of the wall). */
+    {
+        static unsigned char img[12 * 9 * 4], bits[4 * 12];
+        for (i = 0; i < (int)sizeof img; i++)
+            img[i] = (unsigned char)(i * 29);
+        for (i = 0; i < (int)sizeof bits; i++)
+            bits[i] = (unsigned char)(0x5A ^ (i * 37));
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        id = begin();
+        glRasterPos3f(78.5f, 44.5f, 0.0f);
+        glDrawPixels(12, 9, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        report("glDrawPixels partly behind a fan", id);
+        id = begin();
+        glRasterPos3f(60.5f, 5.5f, 0.5f);
+        glBitmap(32, 12, 0, 0, 0, 0, bits);
+        report("glBitmap", id);
+    }
+
     /* In a display list: glBeginQuery and glEndQuery are recorded and run with the list. */
     list = glGenLists(1);
     glNewList(list, GL_COMPILE);
