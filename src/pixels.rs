@@ -133,8 +133,9 @@ pub fn image_depths(ty: u32, tight: &[u8], n: usize) -> Vec<f32> {
 
 /// The pixel transfer of colours (GL 1.5 §3.6.5, without the imaging subset): each component scaled and biased
 /// (c · scale + bias, fused as the fragment shader's MAD), then, under GL_MAP_COLOR, clamped and looked up in its
-/// map (R_TO_R .. A_TO_A: entry rint(c · (size − 1))), and finally clamped to [0, 1].
-pub fn transfer_colors(mode: &PixelModeAttrib, maps: &PixelMaps, colors: &mut [[f32; 4]]) {
+/// map (R_TO_R .. A_TO_A: entry rint(c · (size − 1))), and finally clamped to [0, 1] when `clamp` (everything
+/// but glReadPixels into GL_FLOAT, GL 1.5 §4.3.2's final conversion).
+pub fn transfer_colors(mode: &PixelModeAttrib, maps: &PixelMaps, colors: &mut [[f32; 4]], clamp: bool) {
     let scaled = mode.scale != [1.0; 4] || mode.bias != [0.0; 4];
     for c in colors.iter_mut() {
         for ch in 0..4 {
@@ -147,7 +148,7 @@ pub fn transfer_colors(mode: &PixelModeAttrib, maps: &PixelMaps, colors: &mut [[
                 let i = (v.clamp(0.0, 1.0) * (map.len() - 1) as f32).round_ties_even() as usize;
                 v = map[i.min(map.len() - 1)];
             }
-            c[ch] = v.clamp(0.0, 1.0);
+            c[ch] = if clamp { v.clamp(0.0, 1.0) } else { v };
         }
     }
 }

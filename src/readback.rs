@@ -193,6 +193,49 @@ fn store(v: &[f32], ty: u32, swap: bool, out: &mut [u8]) {
 /// assert_eq!(out, [7, 6, 5, 0xAA, 0xAA, 0xAA]); // left untouched there
 /// ```
 pub fn read<C: ColorStorage>(fb: &Framebuffer<C>, layout: &PackLayout, x: i32, y: i32, out: &mut [u8]) {
+    read_with(fb, layout, x, y, None, out)
+}
+
+/// The pixel transfer glReadPixels applies (GL 1.5 §4.3.2, §3.6.5): the pixel-mode state and the pixel maps.
+#[derive(Clone, Copy, Debug)]
+pub struct Transfer<'a> {
+    /// Scales, biases, shifts, offsets and the map flags.
+    pub mode: &'a crate::state::PixelModeAttrib,
+    /// The pixel maps.
+    pub maps: &'a crate::state::PixelMaps,
+}
+
+impl Transfer<'_> {
+    /// Whether colours are changed (scale and bias other than the identity, or GL_MAP_COLOR).
+    fn colors(&self) -> bool {
+        self.mode.scale != [1.0; 4] || self.mode.bias != [0.0; 4] || self.mode.map_color
+    }
+
+    /// Whether depths are changed.
+    fn depths(&self) -> bool {
+        self.mode.depth_scale != 1.0 || self.mode.depth_bias != 0.0
+    }
+
+    /// Whether stencil indices are changed.
+    fn stencil(&self) -> bool {
+        self.mode.index_shift != 0 || self.mode.index_offset != 0 || self.mode.map_stencil
+    }
+}
+
+/// `read` through the pixel transfer `transfer` (None: none): colours scaled, biased and mapped before the
+/// format's conversion (luminance is R + G + B of the transferred colour), depths scaled and biased, stencil
+/// indices shifted, offset and mapped, as Mesa's software glReadPixels path does.
+pub fn read_with<C: ColorStorage>(
+    fb: &Framebuffer<C>,
+    layout: &PackLayout,
+    x: i32,
+    y: i32,
+    transfer: Option<Transfer>,
+    out: &mut [u8],
+) {
+    let colors = transfer.filter(|t| t.colors());
+    let depths = transfer.filter(|t| t.depths());
+    let stencil = transfer.filter(|t| t.stencil());
     // `PackLayout::new` took the size from non-negative i32s, so the casts back are exact.
     let Some(o) = pixel_rect::clip(x, y, layout.width as i32, layout.height as i32, fb.width(), fb.height()) else {
         return;
@@ -209,7 +252,10 @@ pub fn read<C: ColorStorage>(fb: &Framebuffer<C>, layout: &PackLayout, x: i32, y
             if layout.format == GL_STENCIL_INDEX {
                 // Stencil indices are integers (GL 1.5 §4.3.2): stored as they are, as Mesa's
                 // _mesa_pack_stencil_span does (GL_BYTE keeps the low seven bits; GL_FLOAT the value).
-                let v = fb.stencil[i] as u32;
+                let v = match stencil {
+                    Some(t) => crate::pixels::transfer_stencil(t.mode, t.maps, &[fb.stencil[i] as i64])[0] as u32,
+                    None => fb.stencil[i] as u32,
+                };
                 let bits = match layout.ty {
                     GL_BYTE => v & 0x7F,
                     GL_FLOAT => (v as f32).to_bits(),
@@ -224,7 +270,7 @@ pub fn read<C: ColorStorage>(fb: &Framebuffer<C>, layout: &PackLayout, x: i32, y
                     dst.reverse();
                 }
                 continue;
-            } else if layout.format == GL_DEPTH_COMPONENT && layout.ty == GL_UNSIGNED_INT {
+            } else if layout.format == GL_DEPTH_COMPONENT && layout.ty == GL_UNSIGNED_INT && depths.is_none() {
                 // Exact, as Mesa's _mesa_unpack_uint_z_row: the stored bits moved to the top, their top bits
                 // repeated below them.
                 let d = fb.depth[i];
@@ -240,8 +286,15 @@ pub fn read<C: ColorStorage>(fb: &Framebuffer<C>, layout: &PackLayout, x: i32, y
                 continue;
             } else if layout.format == GL_DEPTH_COMPONENT {
                 vals[0] = (fb.depth[i] as f64 * depth_scale) as f32;
+                if let Some(t) = depths {
+                    crate::pixels::transfer_depths(t.mode, &mut vals[..1]);
+                }
             } else {
-                let [r, g, b, a] = fb.pixels()[i].map(|c| c as f32 / 255.0);
+                let mut c = [fb.pixels()[i].map(|c| c as f32 / 255.0)];
+                if let Some(t) = colors {
+                    crate::pixels::transfer_colors(t.mode, t.maps, &mut c, layout.ty != GL_FLOAT);
+                }
+                let [r, g, b, a] = c[0];
                 let n = match layout.format {
                     GL_RED => {
                         vals[0] = r;

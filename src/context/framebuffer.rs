@@ -448,7 +448,8 @@ impl<C: ColorStorage> Context<C> {
             if out.len() < layout.size() {
                 return Err(GlError::InvalidValue);
             }
-            crate::readback::read(&c.fb, &layout, x, y, out);
+            let transfer = crate::readback::Transfer { mode: &c.state.pixel_mode, maps: &c.state.pixel_maps };
+            crate::readback::read_with(&c.fb, &layout, x, y, Some(transfer), out);
             Ok(())
         })
     }

@@ -418,7 +418,7 @@ impl<C: ColorStorage> Context<C> {
                 }
                 _ => {
                     let mut v = crate::pixels::image_colors(a.format, a.ty, tight, n)?;
-                    crate::pixels::transfer_colors(&mode, &c.state.pixel_maps, &mut v);
+                    crate::pixels::transfer_colors(&mode, &c.state.pixel_maps, &mut v, true);
                     PixelData::Color(v.into())
                 }
             };
@@ -487,7 +487,7 @@ impl<C: ColorStorage> Context<C> {
                     let px = c.fb.pixels();
                     let f = |b: u8| crate::teximage::unorm_to_float(b as u32, 8);
                     let mut v: Vec<[f32; 4]> = (0..w * h).map(|k| at(k).map_or([0.0; 4], |i| px[i].map(f))).collect();
-                    crate::pixels::transfer_colors(&mode, &c.state.pixel_maps, &mut v);
+                    crate::pixels::transfer_colors(&mode, &c.state.pixel_maps, &mut v, true);
                     PixelData::Color(v.into())
                 }
             };
