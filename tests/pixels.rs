@@ -185,7 +185,8 @@ fn swapped_16_bit_images_are_drawn_swapped() {
     ctx.window_pos(Vec3::new(0.0, 0.0, 0.0)).unwrap();
     // One RGBA pixel of 16-bit components in the opposite byte order: 0x8000 (0.50001), 0xFFFF, 0x0000, 0xFFFF,
     // read under GL_UNPACK_SWAP_BYTES as the C entry point reads client memory.
-    let swapped: Vec<u8> = [0x8000u16, 0xFFFF, 0x0000, 0xFFFF].iter().flat_map(|c| c.swap_bytes().to_ne_bytes()).collect();
+    let swapped: Vec<u8> =
+        [0x8000u16, 0xFFFF, 0x0000, 0xFFFF].iter().flat_map(|c| c.swap_bytes().to_ne_bytes()).collect();
     let store = softgl::state::PixelStore { swap_bytes: true, ..Default::default() };
     let tight = softgl::pixels::read_client_image(&store, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT, |n| swapped.get(..n));
     let args = DrawPixelsArgs { size: [1, 1], format: GL_RGBA, ty: GL_UNSIGNED_SHORT, pixels: tight };
