@@ -70,6 +70,10 @@ use std::fmt::Write as _;
 mod pattern;
 use pattern::expand;
 
+#[path = "mesa.rs"]
+pub mod mesa;
+use mesa::Mesa;
+
 #[derive(Debug)]
 struct Command {
     name: String,
@@ -125,6 +129,9 @@ struct Extern {
 enum Item {
     Section(String),
     Entry(Entry),
+    /// An `alias` row's name and the entry point it forwards to, until `resolve_aliases` makes it an `Entry`
+    /// (or drops it while its target is not in the table yet).
+    Alias { name: String, target: String },
 }
 
 #[derive(Debug, Default)]
@@ -133,6 +140,10 @@ struct Table {
     items: Vec<Item>,
     /// Hand-written entry points.
     externs: Vec<Extern>,
+    /// The `extension` rows: the extensions softgl implements, in GL_EXTENSIONS' order.
+    extensions: Vec<String>,
+    /// The `alias` rows whose target is not in the table yet (name, target).
+    pending: Vec<(String, String)>,
 }
 
 /// The C type of a type suffix (GL 1.5 Table 2.2's letters).
@@ -267,33 +278,27 @@ fn parse(text: &str) -> Table {
             let doc = std::mem::take(&mut doc);
             t.items.push(Item::Entry(Entry { name, doc, params, ret, command, body: expr, guard }));
         } else if let Some(rest) = head.strip_prefix("alias ") {
-            // `alias SUFFIX PATTERN..`: each entry point the patterns name (glFoo{1,2}[v]) under the name with
-            // SUFFIX, forwarding to it.
-            let mut words = rest.split_whitespace();
-            let suffix = words.next().expect("api.table: alias SUFFIX NAMES");
-            for target in words.flat_map(expand) {
-                let e = t
-                    .items
-                    .iter()
-                    .find_map(|i| match i {
-                        Item::Entry(e) if e.name == target => Some(e),
-                        _ => None,
-                    })
-                    .unwrap_or_else(|| panic!("api.table: alias of {target}, which no row above declares"));
-                let args: Vec<&str> = e.params.iter().map(|p| p.name.as_str()).collect();
-                let alias = Entry {
-                    name: format!("{target}{suffix}"),
-                    doc: vec![format!(
-                        "{target}{suffix}: {target} under its {suffix} extension name, which Mesa's libOSMesa also exports."
-                    )],
-                    params: e.params.clone(),
-                    ret: e.ret.clone(),
-                    command: None,
-                    body: format!("unsafe {{ {target}({}) }}", args.join(", ")),
-                    guard: e.guard.clone(),
-                };
-                t.items.push(Item::Entry(alias));
+            // `alias NAME = TARGET` (NAME and TARGET brace patterns of the same names in the same order), or
+            // `alias SUFFIX PATTERN..`: each name the patterns give, under that name with SUFFIX. Resolved after
+            // the whole table is read (`resolve_aliases`).
+            let pairs: Vec<(String, String)> = match rest.split_once('=') {
+                Some((names, targets)) => {
+                    let names: Vec<String> = names.split_whitespace().flat_map(expand).collect();
+                    let targets: Vec<String> = targets.split_whitespace().flat_map(expand).collect();
+                    assert_eq!(names.len(), targets.len(), "api.table: alias {rest}: as many names as targets");
+                    names.into_iter().zip(targets).collect()
+                }
+                None => {
+                    let mut words = rest.split_whitespace();
+                    let suffix = words.next().expect("api.table: alias SUFFIX NAMES");
+                    words.flat_map(expand).map(|t| (format!("{t}{suffix}"), t)).collect()
+                }
+            };
+            for (name, target) in pairs {
+                t.items.push(Item::Alias { name, target });
             }
+        } else if let Some(rest) = head.strip_prefix("extension ") {
+            t.extensions.push(rest.trim().to_string());
         } else if let Some(rest) = head.strip_prefix("family ") {
             // `glName(p: CType, ..)`: parameters that come before the components (glMultiTexCoord's target).
             let name_end = rest.find(char::is_whitespace).unwrap_or(rest.len());
@@ -388,6 +393,54 @@ fn parse(text: &str) -> Table {
     t
 }
 
+/// Turns each `alias` row into an entry point that calls its target with the target's signature, where the target
+/// is in the table; the others wait in `Table::pending` (tests/exports.rs reports them). An alias must be one that
+/// Mesa's libOSMesa exports at its target's address (build/mesa_api.txt), and its name no other row's.
+fn resolve_aliases(t: &mut Table, mesa: &Mesa) {
+    let items = std::mem::take(&mut t.items);
+    let declared: Vec<String> = items
+        .iter()
+        .filter_map(|i| match i {
+            Item::Entry(e) => Some(e.name.clone()),
+            _ => None,
+        })
+        .collect();
+    for item in items {
+        let Item::Alias { name, target } = item else {
+            t.items.push(item);
+            continue;
+        };
+        let Some((_, _, ext)) = mesa.aliases.iter().find(|a| a.0 == name && a.1 == target) else {
+            panic!("api.table: alias {name} = {target}: Mesa's libOSMesa exports no such alias (build/mesa_api.txt)")
+        };
+        assert!(!declared.contains(&name), "api.table: {name} is both an alias and an entry point");
+        let Some(e) = t.items.iter().find_map(|i| match i {
+            Item::Entry(e) if e.name == target => Some(e),
+            _ => None,
+        }) else {
+            t.pending.push((name, target));
+            continue;
+        };
+        let args: Vec<&str> = e.params.iter().map(|p| p.name.as_str()).collect();
+        let alias = Entry {
+            doc: vec![format!("{name} ({ext}): {target} under its extension name, which Mesa's libOSMesa exports too.")],
+            name,
+            params: e.params.clone(),
+            ret: e.ret.clone(),
+            command: None,
+            body: format!("unsafe {{ {target}({}) }}", args.join(", ")),
+            guard: e.guard.clone(),
+        };
+        t.items.push(Item::Entry(alias));
+    }
+    let mut seen = std::collections::HashSet::new();
+    for i in &t.items {
+        if let Item::Entry(e) = i {
+            assert!(seen.insert(e.name.clone()), "api.table: {} is declared twice", e.name);
+        }
+    }
+}
+
 const NOTICE: &str = "Generated by build.rs from src/api.table: do not edit; change the table.";
 
 fn gl_rs(t: &Table) -> String {
@@ -406,6 +459,7 @@ fn gl_rs(t: &Table) -> String {
         match item {
             // A section of hand-written entry points only (GLU's, OSMesa's) has no line here.
             Item::Section(_) if !matches!(t.items.get(k + 1), Some(Item::Entry(_))) => {}
+            Item::Alias { .. } => unreachable!("resolve_aliases leaves no alias rows"),
             Item::Section(title) => {
                 let line = format!("// ----- {title} ");
                 writeln!(s, "\n{line}{}", "-".repeat(118usize.saturating_sub(line.chars().count()))).unwrap();
@@ -579,9 +633,23 @@ fn entry_rs(t: &Table, module: &str) -> String {
     s
 }
 
-fn procs_rs(t: &Table) -> String {
+/// The table's `extension` rows that GL_EXTENSIONS lists: those every entry point of which, as Mesa's libOSMesa
+/// exports them (build/mesa_api.txt), the table exports; and the others, with the first entry point missing.
+fn extensions(t: &Table, mesa: &Mesa, names: &[(String, String)]) -> (Vec<String>, Vec<(String, String)>) {
+    let (mut listed, mut pending) = (Vec::new(), Vec::new());
+    for x in &t.extensions {
+        match mesa.entry_points(x).iter().find(|n| !names.iter().any(|(_, e)| e == *n)) {
+            None => listed.push(x.clone()),
+            Some(missing) => pending.push((x.clone(), missing.clone())),
+        }
+    }
+    (listed, pending)
+}
+
+fn procs_rs(t: &Table, mesa: &Mesa) -> String {
     let mut s = String::new();
-    writeln!(s, "//! OSMesaGetProcAddress's table: every exported entry point by name. {NOTICE}\n").unwrap();
+    writeln!(s, "//! OSMesaGetProcAddress's table: every exported entry point by name, and GL_EXTENSIONS. {NOTICE}\n")
+        .unwrap();
     s.push_str("use super::osmesa::OSMESAproc;\nuse super::{gl, glu, osmesa};\n\n");
     let mut names: Vec<(String, String)> = Vec::new();
     for item in &t.items {
@@ -590,6 +658,23 @@ fn procs_rs(t: &Table) -> String {
         }
     }
     names.extend(t.externs.iter().map(|e| (e.module.clone(), e.name.clone())));
+    let (listed, pending) = extensions(t, mesa, &names);
+    s.push_str(
+        "/// GL_EXTENSIONS: the table's `extension` rows whose entry points (those of the extension's header block\n\
+         /// that Mesa's libOSMesa exports, build/mesa_api.txt) are all exported, in the rows' order.\n",
+    );
+    writeln!(s, "pub const EXTENSIONS: &std::ffi::CStr = c\"{}\";\n", listed.join(" ")).unwrap();
+    s.push_str("/// The `extension` rows not listed yet, each with an entry point of it that is not exported.\n");
+    s.push_str("pub const PENDING_EXTENSIONS: &[(&str, &str)] = &[\n");
+    for (x, n) in &pending {
+        writeln!(s, "    (\"{x}\", \"{n}\"),").unwrap();
+    }
+    s.push_str("];\n\n/// The `alias` rows whose target is not in the table yet: (alias, target).\n");
+    s.push_str("pub const PENDING_ALIASES: &[(&str, &str)] = &[\n");
+    for (a, x) in &t.pending {
+        writeln!(s, "    (\"{a}\", \"{x}\"),").unwrap();
+    }
+    s.push_str("];\n\n");
     s.push_str("/// Every exported entry point, in the table's order.\npub const EXPORTS: &[&str] = &[\n");
     for (_, n) in &names {
         writeln!(s, "    \"{n}\",").unwrap();
@@ -866,7 +951,9 @@ fn write_if_changed(path: &str, text: &str) {
 /// Reads the table and writes the generated files.
 pub fn generate(table: &str) {
     let text = std::fs::read_to_string(table).unwrap_or_else(|e| panic!("read {table}: {e}"));
-    let t = parse(&text);
+    let mut t = parse(&text);
+    let mesa = Mesa::read("build/mesa_api.txt");
+    resolve_aliases(&mut t, &mesa);
     for item in &t.items {
         if let Item::Entry(e) = item
             && let Some(c) = &e.command
@@ -877,7 +964,7 @@ pub fn generate(table: &str) {
     }
     write_if_changed("src/ffi/gl.rs", &gl_rs(&t));
     write_if_changed("src/command.rs", &command_rs(&t));
-    write_if_changed("src/ffi/procs.rs", &procs_rs(&t));
+    write_if_changed("src/ffi/procs.rs", &procs_rs(&t, &mesa));
     write_if_changed("src/ffi/glu_entry.rs", &entry_rs(&t, "glu"));
     write_if_changed("src/ffi/osmesa_entry.rs", &entry_rs(&t, "osmesa"));
     let mut enums = std::fs::read_to_string("src/enums.rs").expect("read src/enums.rs");

@@ -58,19 +58,12 @@ pub mod ffi;
 /// still missing).
 pub const VERSION_STRING: &std::ffi::CStr = c"1.1 softgl 0.1.0";
 
-/// GL_EXTENSIONS: the extensions softgl implements whole, entry points included (an extension whose entry
-/// points go by suffixed names, GL_ARB_multitexture's glActiveTextureARB say, is listed once those names are
-/// exported; GL_EXT_texture3D once glTexSubImage3DEXT is). Besides softgl's own GL_WIN_phong_shading: the GL
-/// 1.3–1.4 texture features that need no entry point of their own, under their extension names as Mesa's
-/// llvmpipe lists them, BGRA, packed pixels and compiled vertex arrays.
-pub const EXTENSIONS_STRING: &std::ffi::CStr = c"GL_EXT_bgra GL_EXT_compiled_vertex_array GL_EXT_packed_pixels \
-GL_ARB_texture_cube_map GL_EXT_texture_cube_map GL_ARB_texture_non_power_of_two \
-GL_ARB_texture_env_add GL_EXT_texture_env_add GL_ARB_texture_env_combine GL_EXT_texture_env_combine \
-GL_ARB_texture_env_dot3 GL_EXT_texture_env_dot3 GL_ARB_texture_env_crossbar GL_ATI_texture_env_combine3 \
-GL_NV_texture_env_combine4 GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat \
-GL_ARB_texture_mirror_clamp_to_edge GL_EXT_texture_mirror_clamp GL_ATI_texture_mirror_once \
-GL_SGIS_texture_edge_clamp GL_EXT_texture_edge_clamp GL_SGIS_texture_lod GL_EXT_texture_lod_bias \
-GL_SGIS_generate_mipmap GL_ARB_depth_texture GL_ARB_shadow GL_ARB_half_float_pixel GL_WIN_phong_shading";
+/// GL_EXTENSIONS: the extensions softgl implements, each listed only once every entry point of it that Mesa's
+/// libOSMesa exports is exported (glActiveTextureARB and the rest for GL_ARB_multitexture): generated from the
+/// `extension` rows of `src/api.table` and the list of Mesa's exports (`build/mesa_api.txt`), in Mesa's order.
+/// Besides softgl's own GL_WIN_phong_shading, they are extensions of GL 1.1–1.5 features under the names Mesa's
+/// llvmpipe lists them by.
+pub const EXTENSIONS_STRING: &std::ffi::CStr = ffi::procs::EXTENSIONS;
 
 pub use config::{ContextConfig, Precision};
 pub use context::Context;

@@ -4716,44 +4716,6 @@ void glGetTexImage(GLenum target,
                    void *pixels);
 
 /**
- * glTexSubImage3DEXT: glTexSubImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glTexSubImage3DEXT(GLenum target,
-                        GLint level,
-                        GLint xoffset,
-                        GLint yoffset,
-                        GLint zoffset,
-                        GLsizei width,
-                        GLsizei height,
-                        GLsizei depth,
-                        GLenum format,
-                        GLenum type,
-                        const void *pixels);
-
-/**
- * glCopyTexSubImage3DEXT: glCopyTexSubImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glCopyTexSubImage3DEXT(GLenum target,
-                            GLint level,
-                            GLint xoffset,
-                            GLint yoffset,
-                            GLint zoffset,
-                            GLint x,
-                            GLint y,
-                            GLsizei width,
-                            GLsizei height);
-
-/**
- * glPrioritizeTexturesEXT: glPrioritizeTextures under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glPrioritizeTexturesEXT(GLsizei n,
-                             const GLuint *textures,
-                             const GLclampf *priorities);
-
-/**
  * glTexImage3DEXT (EXT_texture3D): glTexImage3D, with the internal format as the GLenum EXT_texture3D's
  * prototype declares (glext.h).
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexImage3D.xml>.
@@ -5137,583 +5099,6 @@ GLAPI void glGetMapdv(GLenum target, GLenum query, GLdouble *v);
 GLAPI void glGetMapiv(GLenum target, GLenum query, GLint *v);
 
 /**
- * glGenBuffersARB: glGenBuffers under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI void glGenBuffersARB(GLsizei n, GLuint *buffers);
-
-/**
- * glBindBufferARB: glBindBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI void glBindBufferARB(GLenum target, GLuint buffer);
-
-/**
- * glBufferDataARB: glBufferData under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI void glBufferDataARB(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
-
-/**
- * glBufferSubDataARB: glBufferSubData under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glBufferSubDataARB(GLenum target,
-                        GLintptr offset,
-                        GLsizeiptr size,
-                        const void *data);
-
-/**
- * glGetBufferSubDataARB: glGetBufferSubData under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glGetBufferSubDataARB(GLenum target,
-                           GLintptr offset,
-                           GLsizeiptr size,
-                           void *data);
-
-/**
- * glMapBufferARB: glMapBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI void *glMapBufferARB(GLenum target, GLenum access);
-
-/**
- * glUnmapBufferARB: glUnmapBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-GLboolean glUnmapBufferARB(GLenum target);
-
-/**
- * glDeleteBuffersARB: glDeleteBuffers under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glDeleteBuffersARB(GLsizei n,
-                        const GLuint *buffers);
-
-/**
- * glIsBufferARB: glIsBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI GLboolean glIsBufferARB(GLuint buffer);
-
-/**
- * glGetBufferParameterivARB: glGetBufferParameteriv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glGetBufferParameterivARB(GLenum target,
-                               GLenum pname,
-                               GLint *params);
-
-/**
- * glGetBufferPointervARB: glGetBufferPointerv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glGetBufferPointervARB(GLenum target,
-                            GLenum pname,
-                            void **params);
-
-/**
- * glClientActiveTextureARB: glClientActiveTexture under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glClientActiveTextureARB(GLenum texture);
-
-/**
- * glActiveTextureARB: glActiveTexture under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glActiveTextureARB(GLenum texture);
-
-/**
- * glMultiTexCoord1sARB: glMultiTexCoord1s under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord1sARB(GLenum target,
-                          GLshort s);
-
-/**
- * glMultiTexCoord1svARB: glMultiTexCoord1sv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord1svARB(GLenum target,
-                           const GLshort *v);
-
-/**
- * glMultiTexCoord1iARB: glMultiTexCoord1i under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord1iARB(GLenum target,
-                          GLint s);
-
-/**
- * glMultiTexCoord1ivARB: glMultiTexCoord1iv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord1ivARB(GLenum target,
-                           const GLint *v);
-
-/**
- * glMultiTexCoord1fARB: glMultiTexCoord1f under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord1fARB(GLenum target,
-                          GLfloat s);
-
-/**
- * glMultiTexCoord1fvARB: glMultiTexCoord1fv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord1fvARB(GLenum target,
-                           const GLfloat *v);
-
-/**
- * glMultiTexCoord1dARB: glMultiTexCoord1d under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord1dARB(GLenum target,
-                          GLdouble s);
-
-/**
- * glMultiTexCoord1dvARB: glMultiTexCoord1dv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord1dvARB(GLenum target,
-                           const GLdouble *v);
-
-/**
- * glMultiTexCoord2sARB: glMultiTexCoord2s under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord2sARB(GLenum target,
-                          GLshort s,
-                          GLshort t);
-
-/**
- * glMultiTexCoord2svARB: glMultiTexCoord2sv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord2svARB(GLenum target,
-                           const GLshort *v);
-
-/**
- * glMultiTexCoord2iARB: glMultiTexCoord2i under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord2iARB(GLenum target,
-                          GLint s,
-                          GLint t);
-
-/**
- * glMultiTexCoord2ivARB: glMultiTexCoord2iv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord2ivARB(GLenum target,
-                           const GLint *v);
-
-/**
- * glMultiTexCoord2fARB: glMultiTexCoord2f under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord2fARB(GLenum target,
-                          GLfloat s,
-                          GLfloat t);
-
-/**
- * glMultiTexCoord2fvARB: glMultiTexCoord2fv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord2fvARB(GLenum target,
-                           const GLfloat *v);
-
-/**
- * glMultiTexCoord2dARB: glMultiTexCoord2d under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord2dARB(GLenum target,
-                          GLdouble s,
-                          GLdouble t);
-
-/**
- * glMultiTexCoord2dvARB: glMultiTexCoord2dv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord2dvARB(GLenum target,
-                           const GLdouble *v);
-
-/**
- * glMultiTexCoord3sARB: glMultiTexCoord3s under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord3sARB(GLenum target,
-                          GLshort s,
-                          GLshort t,
-                          GLshort r);
-
-/**
- * glMultiTexCoord3svARB: glMultiTexCoord3sv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord3svARB(GLenum target,
-                           const GLshort *v);
-
-/**
- * glMultiTexCoord3iARB: glMultiTexCoord3i under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord3iARB(GLenum target,
-                          GLint s,
-                          GLint t,
-                          GLint r);
-
-/**
- * glMultiTexCoord3ivARB: glMultiTexCoord3iv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord3ivARB(GLenum target,
-                           const GLint *v);
-
-/**
- * glMultiTexCoord3fARB: glMultiTexCoord3f under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord3fARB(GLenum target,
-                          GLfloat s,
-                          GLfloat t,
-                          GLfloat r);
-
-/**
- * glMultiTexCoord3fvARB: glMultiTexCoord3fv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord3fvARB(GLenum target,
-                           const GLfloat *v);
-
-/**
- * glMultiTexCoord3dARB: glMultiTexCoord3d under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord3dARB(GLenum target,
-                          GLdouble s,
-                          GLdouble t,
-                          GLdouble r);
-
-/**
- * glMultiTexCoord3dvARB: glMultiTexCoord3dv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord3dvARB(GLenum target,
-                           const GLdouble *v);
-
-/**
- * glMultiTexCoord4sARB: glMultiTexCoord4s under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord4sARB(GLenum target,
-                          GLshort s,
-                          GLshort t,
-                          GLshort r,
-                          GLshort q);
-
-/**
- * glMultiTexCoord4svARB: glMultiTexCoord4sv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord4svARB(GLenum target,
-                           const GLshort *v);
-
-/**
- * glMultiTexCoord4iARB: glMultiTexCoord4i under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord4iARB(GLenum target,
-                          GLint s,
-                          GLint t,
-                          GLint r,
-                          GLint q);
-
-/**
- * glMultiTexCoord4ivARB: glMultiTexCoord4iv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord4ivARB(GLenum target,
-                           const GLint *v);
-
-/**
- * glMultiTexCoord4fARB: glMultiTexCoord4f under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord4fARB(GLenum target,
-                          GLfloat s,
-                          GLfloat t,
-                          GLfloat r,
-                          GLfloat q);
-
-/**
- * glMultiTexCoord4fvARB: glMultiTexCoord4fv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord4fvARB(GLenum target,
-                           const GLfloat *v);
-
-/**
- * glMultiTexCoord4dARB: glMultiTexCoord4d under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord4dARB(GLenum target,
-                          GLdouble s,
-                          GLdouble t,
-                          GLdouble r,
-                          GLdouble q);
-
-/**
- * glMultiTexCoord4dvARB: glMultiTexCoord4dv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiTexCoord4dvARB(GLenum target,
-                           const GLdouble *v);
-
-/**
- * glPointParameterfARB: glPointParameterf under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glPointParameterfARB(GLenum pname,
-                          GLfloat param);
-
-/**
- * glPointParameterfvARB: glPointParameterfv under its ARB extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glPointParameterfvARB(GLenum pname,
-                           const GLfloat *params);
-
-/**
- * glDrawRangeElementsEXT: glDrawRangeElements under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glDrawRangeElementsEXT(GLenum mode,
-                            GLuint start,
-                            GLuint end,
-                            GLsizei count,
-                            GLenum type,
-                            const void *indices);
-
-/**
- * glMultiDrawArraysEXT: glMultiDrawArrays under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiDrawArraysEXT(GLenum mode,
-                          const GLint *first,
-                          const GLsizei *count,
-                          GLsizei primcount);
-
-/**
- * glMultiDrawElementsEXT: glMultiDrawElements under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glMultiDrawElementsEXT(GLenum mode,
-                            const GLsizei *count,
-                            GLenum type,
-                            const void *const *indices,
-                            GLsizei primcount);
-
-/**
- * glSecondaryColor3bEXT: glSecondaryColor3b under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3bEXT(GLbyte red,
-                           GLbyte green,
-                           GLbyte blue);
-
-/**
- * glSecondaryColor3bvEXT: glSecondaryColor3bv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3bvEXT(const GLbyte *v);
-
-/**
- * glSecondaryColor3sEXT: glSecondaryColor3s under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3sEXT(GLshort red,
-                           GLshort green,
-                           GLshort blue);
-
-/**
- * glSecondaryColor3svEXT: glSecondaryColor3sv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3svEXT(const GLshort *v);
-
-/**
- * glSecondaryColor3iEXT: glSecondaryColor3i under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3iEXT(GLint red,
-                           GLint green,
-                           GLint blue);
-
-/**
- * glSecondaryColor3ivEXT: glSecondaryColor3iv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3ivEXT(const GLint *v);
-
-/**
- * glSecondaryColor3fEXT: glSecondaryColor3f under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3fEXT(GLfloat red,
-                           GLfloat green,
-                           GLfloat blue);
-
-/**
- * glSecondaryColor3fvEXT: glSecondaryColor3fv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3fvEXT(const GLfloat *v);
-
-/**
- * glSecondaryColor3dEXT: glSecondaryColor3d under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3dEXT(GLdouble red,
-                           GLdouble green,
-                           GLdouble blue);
-
-/**
- * glSecondaryColor3dvEXT: glSecondaryColor3dv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3dvEXT(const GLdouble *v);
-
-/**
- * glSecondaryColor3ubEXT: glSecondaryColor3ub under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3ubEXT(GLubyte red,
-                            GLubyte green,
-                            GLubyte blue);
-
-/**
- * glSecondaryColor3ubvEXT: glSecondaryColor3ubv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3ubvEXT(const GLubyte *v);
-
-/**
- * glSecondaryColor3usEXT: glSecondaryColor3us under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3usEXT(GLushort red,
-                            GLushort green,
-                            GLushort blue);
-
-/**
- * glSecondaryColor3usvEXT: glSecondaryColor3usv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3usvEXT(const GLushort *v);
-
-/**
- * glSecondaryColor3uiEXT: glSecondaryColor3ui under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3uiEXT(GLuint red,
-                            GLuint green,
-                            GLuint blue);
-
-/**
- * glSecondaryColor3uivEXT: glSecondaryColor3uiv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColor3uivEXT(const GLuint *v);
-
-/**
- * glSecondaryColorPointerEXT: glSecondaryColorPointer under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glSecondaryColorPointerEXT(GLint size,
-                                GLenum type,
-                                GLsizei stride,
-                                const void *pointer);
-
-/**
- * glFogCoordfEXT: glFogCoordf under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI void glFogCoordfEXT(GLfloat coord);
-
-/**
- * glFogCoordfvEXT: glFogCoordfv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI void glFogCoordfvEXT(const GLfloat *v);
-
-/**
- * glFogCoorddEXT: glFogCoordd under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI void glFogCoorddEXT(GLdouble coord);
-
-/**
- * glFogCoorddvEXT: glFogCoorddv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI void glFogCoorddvEXT(const GLdouble *v);
-
-/**
- * glFogCoordPointerEXT: glFogCoordPointer under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glFogCoordPointerEXT(GLenum type,
-                          GLsizei stride,
-                          const void *pointer);
-
-/**
- * glPointParameterfEXT: glPointParameterf under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glPointParameterfEXT(GLenum pname,
-                          GLfloat param);
-
-/**
- * glPointParameterfvEXT: glPointParameterfv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glPointParameterfvEXT(GLenum pname,
-                           const GLfloat *params);
-
-/**
- * glArrayElementEXT: glArrayElement under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glArrayElementEXT(GLint i);
-
-/**
- * glDrawArraysEXT: glDrawArrays under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI void glDrawArraysEXT(GLenum mode, GLint first, GLsizei count);
-
-/**
- * glGetPointervEXT: glGetPointerv under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glGetPointervEXT(GLenum pname,
-                      void **params);
-
-/**
- * glBlendColorEXT: glBlendColor under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI void glBlendColorEXT(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
-
-/**
- * glBlendEquationEXT: glBlendEquation under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glBlendEquationEXT(GLenum mode);
-
-/**
- * glBlendFuncSeparateEXT: glBlendFuncSeparate under its EXT extension name, which Mesa's libOSMesa also exports.
- */
-GLAPI
-void glBlendFuncSeparateEXT(GLenum sfactor_rgb,
-                            GLenum dfactor_rgb,
-                            GLenum sfactor_alpha,
-                            GLenum dfactor_alpha);
-
-/**
  * glVertexPointerEXT (EXT_vertex_array): glVertexPointer; `count` is ignored (no error even when negative, as
  * Mesa).
  */
@@ -5764,6 +5149,650 @@ GLAPI
 void glEdgeFlagPointerEXT(GLsizei stride,
                           GLsizei count,
                           const GLboolean *pointer);
+
+/**
+ * glBlendColorEXT (GL_EXT_blend_color): glBlendColor under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glBlendColorEXT(GLclampf red,
+                     GLclampf green,
+                     GLclampf blue,
+                     GLclampf alpha);
+
+/**
+ * glBlendEquationEXT (GL_EXT_blend_minmax): glBlendEquation under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glBlendEquationEXT(GLenum mode);
+
+/**
+ * glCopyTexSubImage3DEXT (GL_EXT_copy_texture): glCopyTexSubImage3D under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glCopyTexSubImage3DEXT(GLenum target,
+                            GLint level,
+                            GLint xoffset,
+                            GLint yoffset,
+                            GLint zoffset,
+                            GLint x,
+                            GLint y,
+                            GLsizei width,
+                            GLsizei height);
+
+/**
+ * glBindTextureEXT (GL_EXT_texture_object): glBindTexture under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glBindTextureEXT(GLenum target,
+                      GLuint texture);
+
+/**
+ * glPrioritizeTexturesEXT (GL_EXT_texture_object): glPrioritizeTextures under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glPrioritizeTexturesEXT(GLsizei n,
+                             const GLuint *textures,
+                             const GLclampf *priorities);
+
+/**
+ * glArrayElementEXT (GL_EXT_vertex_array): glArrayElement under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glArrayElementEXT(GLint i);
+
+/**
+ * glDrawArraysEXT (GL_EXT_vertex_array): glDrawArrays under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glDrawArraysEXT(GLenum mode,
+                     GLint first,
+                     GLsizei count);
+
+/**
+ * glGetPointervEXT (GL_EXT_vertex_array): glGetPointerv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glGetPointervEXT(GLenum pname,
+                      void **params);
+
+/**
+ * glTexSubImage3DEXT (GL_EXT_texture3D): glTexSubImage3D under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glTexSubImage3DEXT(GLenum target,
+                        GLint level,
+                        GLint xoffset,
+                        GLint yoffset,
+                        GLint zoffset,
+                        GLsizei width,
+                        GLsizei height,
+                        GLsizei depth,
+                        GLenum format,
+                        GLenum type,
+                        const void *pixels);
+
+/**
+ * glPointParameterfARB (GL_ARB_point_parameters): glPointParameterf under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glPointParameterfARB(GLenum pname,
+                          GLfloat param);
+
+/**
+ * glPointParameterfvARB (GL_ARB_point_parameters): glPointParameterfv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glPointParameterfvARB(GLenum pname,
+                           const GLfloat *params);
+
+/**
+ * glDrawRangeElementsEXT (GL_EXT_draw_range_elements): glDrawRangeElements under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glDrawRangeElementsEXT(GLenum mode,
+                            GLuint start,
+                            GLuint end,
+                            GLsizei count,
+                            GLenum type,
+                            const void *indices);
+
+/**
+ * glPointParameterfEXT (GL_EXT_point_parameters): glPointParameterf under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glPointParameterfEXT(GLenum pname,
+                          GLfloat param);
+
+/**
+ * glPointParameterfvEXT (GL_EXT_point_parameters): glPointParameterfv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glPointParameterfvEXT(GLenum pname,
+                           const GLfloat *params);
+
+/**
+ * glActiveTextureARB (GL_ARB_multitexture): glActiveTexture under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glActiveTextureARB(GLenum texture);
+
+/**
+ * glClientActiveTextureARB (GL_ARB_multitexture): glClientActiveTexture under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glClientActiveTextureARB(GLenum texture);
+
+/**
+ * glMultiTexCoord1sARB (GL_ARB_multitexture): glMultiTexCoord1s under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord1sARB(GLenum target,
+                          GLshort s);
+
+/**
+ * glMultiTexCoord1svARB (GL_ARB_multitexture): glMultiTexCoord1sv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord1svARB(GLenum target,
+                           const GLshort *v);
+
+/**
+ * glMultiTexCoord1iARB (GL_ARB_multitexture): glMultiTexCoord1i under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord1iARB(GLenum target,
+                          GLint s);
+
+/**
+ * glMultiTexCoord1ivARB (GL_ARB_multitexture): glMultiTexCoord1iv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord1ivARB(GLenum target,
+                           const GLint *v);
+
+/**
+ * glMultiTexCoord1fARB (GL_ARB_multitexture): glMultiTexCoord1f under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord1fARB(GLenum target,
+                          GLfloat s);
+
+/**
+ * glMultiTexCoord1fvARB (GL_ARB_multitexture): glMultiTexCoord1fv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord1fvARB(GLenum target,
+                           const GLfloat *v);
+
+/**
+ * glMultiTexCoord1dARB (GL_ARB_multitexture): glMultiTexCoord1d under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord1dARB(GLenum target,
+                          GLdouble s);
+
+/**
+ * glMultiTexCoord1dvARB (GL_ARB_multitexture): glMultiTexCoord1dv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord1dvARB(GLenum target,
+                           const GLdouble *v);
+
+/**
+ * glMultiTexCoord2sARB (GL_ARB_multitexture): glMultiTexCoord2s under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord2sARB(GLenum target,
+                          GLshort s,
+                          GLshort t);
+
+/**
+ * glMultiTexCoord2svARB (GL_ARB_multitexture): glMultiTexCoord2sv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord2svARB(GLenum target,
+                           const GLshort *v);
+
+/**
+ * glMultiTexCoord2iARB (GL_ARB_multitexture): glMultiTexCoord2i under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord2iARB(GLenum target,
+                          GLint s,
+                          GLint t);
+
+/**
+ * glMultiTexCoord2ivARB (GL_ARB_multitexture): glMultiTexCoord2iv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord2ivARB(GLenum target,
+                           const GLint *v);
+
+/**
+ * glMultiTexCoord2fARB (GL_ARB_multitexture): glMultiTexCoord2f under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord2fARB(GLenum target,
+                          GLfloat s,
+                          GLfloat t);
+
+/**
+ * glMultiTexCoord2fvARB (GL_ARB_multitexture): glMultiTexCoord2fv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord2fvARB(GLenum target,
+                           const GLfloat *v);
+
+/**
+ * glMultiTexCoord2dARB (GL_ARB_multitexture): glMultiTexCoord2d under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord2dARB(GLenum target,
+                          GLdouble s,
+                          GLdouble t);
+
+/**
+ * glMultiTexCoord2dvARB (GL_ARB_multitexture): glMultiTexCoord2dv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord2dvARB(GLenum target,
+                           const GLdouble *v);
+
+/**
+ * glMultiTexCoord3sARB (GL_ARB_multitexture): glMultiTexCoord3s under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord3sARB(GLenum target,
+                          GLshort s,
+                          GLshort t,
+                          GLshort r);
+
+/**
+ * glMultiTexCoord3svARB (GL_ARB_multitexture): glMultiTexCoord3sv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord3svARB(GLenum target,
+                           const GLshort *v);
+
+/**
+ * glMultiTexCoord3iARB (GL_ARB_multitexture): glMultiTexCoord3i under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord3iARB(GLenum target,
+                          GLint s,
+                          GLint t,
+                          GLint r);
+
+/**
+ * glMultiTexCoord3ivARB (GL_ARB_multitexture): glMultiTexCoord3iv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord3ivARB(GLenum target,
+                           const GLint *v);
+
+/**
+ * glMultiTexCoord3fARB (GL_ARB_multitexture): glMultiTexCoord3f under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord3fARB(GLenum target,
+                          GLfloat s,
+                          GLfloat t,
+                          GLfloat r);
+
+/**
+ * glMultiTexCoord3fvARB (GL_ARB_multitexture): glMultiTexCoord3fv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord3fvARB(GLenum target,
+                           const GLfloat *v);
+
+/**
+ * glMultiTexCoord3dARB (GL_ARB_multitexture): glMultiTexCoord3d under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord3dARB(GLenum target,
+                          GLdouble s,
+                          GLdouble t,
+                          GLdouble r);
+
+/**
+ * glMultiTexCoord3dvARB (GL_ARB_multitexture): glMultiTexCoord3dv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord3dvARB(GLenum target,
+                           const GLdouble *v);
+
+/**
+ * glMultiTexCoord4sARB (GL_ARB_multitexture): glMultiTexCoord4s under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord4sARB(GLenum target,
+                          GLshort s,
+                          GLshort t,
+                          GLshort r,
+                          GLshort q);
+
+/**
+ * glMultiTexCoord4svARB (GL_ARB_multitexture): glMultiTexCoord4sv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord4svARB(GLenum target,
+                           const GLshort *v);
+
+/**
+ * glMultiTexCoord4iARB (GL_ARB_multitexture): glMultiTexCoord4i under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord4iARB(GLenum target,
+                          GLint s,
+                          GLint t,
+                          GLint r,
+                          GLint q);
+
+/**
+ * glMultiTexCoord4ivARB (GL_ARB_multitexture): glMultiTexCoord4iv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord4ivARB(GLenum target,
+                           const GLint *v);
+
+/**
+ * glMultiTexCoord4fARB (GL_ARB_multitexture): glMultiTexCoord4f under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord4fARB(GLenum target,
+                          GLfloat s,
+                          GLfloat t,
+                          GLfloat r,
+                          GLfloat q);
+
+/**
+ * glMultiTexCoord4fvARB (GL_ARB_multitexture): glMultiTexCoord4fv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord4fvARB(GLenum target,
+                           const GLfloat *v);
+
+/**
+ * glMultiTexCoord4dARB (GL_ARB_multitexture): glMultiTexCoord4d under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord4dARB(GLenum target,
+                          GLdouble s,
+                          GLdouble t,
+                          GLdouble r,
+                          GLdouble q);
+
+/**
+ * glMultiTexCoord4dvARB (GL_ARB_multitexture): glMultiTexCoord4dv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiTexCoord4dvARB(GLenum target,
+                           const GLdouble *v);
+
+/**
+ * glBlendFuncSeparateEXT (GL_EXT_blend_func_separate): glBlendFuncSeparate under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glBlendFuncSeparateEXT(GLenum sfactor_rgb,
+                            GLenum dfactor_rgb,
+                            GLenum sfactor_alpha,
+                            GLenum dfactor_alpha);
+
+/**
+ * glFogCoordfEXT (GL_EXT_fog_coord): glFogCoordf under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glFogCoordfEXT(GLfloat coord);
+
+/**
+ * glFogCoordfvEXT (GL_EXT_fog_coord): glFogCoordfv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glFogCoordfvEXT(const GLfloat *v);
+
+/**
+ * glFogCoorddEXT (GL_EXT_fog_coord): glFogCoordd under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glFogCoorddEXT(GLdouble coord);
+
+/**
+ * glFogCoorddvEXT (GL_EXT_fog_coord): glFogCoorddv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glFogCoorddvEXT(const GLdouble *v);
+
+/**
+ * glFogCoordPointerEXT (GL_EXT_fog_coord): glFogCoordPointer under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glFogCoordPointerEXT(GLenum type,
+                          GLsizei stride,
+                          const void *pointer);
+
+/**
+ * glMultiDrawArraysEXT (GL_EXT_multi_draw_arrays): glMultiDrawArrays under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiDrawArraysEXT(GLenum mode,
+                          const GLint *first,
+                          const GLsizei *count,
+                          GLsizei primcount);
+
+/**
+ * glMultiDrawElementsEXT (GL_EXT_multi_draw_arrays): glMultiDrawElements under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glMultiDrawElementsEXT(GLenum mode,
+                            const GLsizei *count,
+                            GLenum type,
+                            const void *const *indices,
+                            GLsizei primcount);
+
+/**
+ * glSecondaryColor3bEXT (GL_EXT_secondary_color): glSecondaryColor3b under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3bEXT(GLbyte red,
+                           GLbyte green,
+                           GLbyte blue);
+
+/**
+ * glSecondaryColor3bvEXT (GL_EXT_secondary_color): glSecondaryColor3bv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3bvEXT(const GLbyte *v);
+
+/**
+ * glSecondaryColor3sEXT (GL_EXT_secondary_color): glSecondaryColor3s under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3sEXT(GLshort red,
+                           GLshort green,
+                           GLshort blue);
+
+/**
+ * glSecondaryColor3svEXT (GL_EXT_secondary_color): glSecondaryColor3sv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3svEXT(const GLshort *v);
+
+/**
+ * glSecondaryColor3iEXT (GL_EXT_secondary_color): glSecondaryColor3i under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3iEXT(GLint red,
+                           GLint green,
+                           GLint blue);
+
+/**
+ * glSecondaryColor3ivEXT (GL_EXT_secondary_color): glSecondaryColor3iv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3ivEXT(const GLint *v);
+
+/**
+ * glSecondaryColor3fEXT (GL_EXT_secondary_color): glSecondaryColor3f under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3fEXT(GLfloat red,
+                           GLfloat green,
+                           GLfloat blue);
+
+/**
+ * glSecondaryColor3fvEXT (GL_EXT_secondary_color): glSecondaryColor3fv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3fvEXT(const GLfloat *v);
+
+/**
+ * glSecondaryColor3dEXT (GL_EXT_secondary_color): glSecondaryColor3d under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3dEXT(GLdouble red,
+                           GLdouble green,
+                           GLdouble blue);
+
+/**
+ * glSecondaryColor3dvEXT (GL_EXT_secondary_color): glSecondaryColor3dv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3dvEXT(const GLdouble *v);
+
+/**
+ * glSecondaryColor3ubEXT (GL_EXT_secondary_color): glSecondaryColor3ub under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3ubEXT(GLubyte red,
+                            GLubyte green,
+                            GLubyte blue);
+
+/**
+ * glSecondaryColor3ubvEXT (GL_EXT_secondary_color): glSecondaryColor3ubv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3ubvEXT(const GLubyte *v);
+
+/**
+ * glSecondaryColor3usEXT (GL_EXT_secondary_color): glSecondaryColor3us under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3usEXT(GLushort red,
+                            GLushort green,
+                            GLushort blue);
+
+/**
+ * glSecondaryColor3usvEXT (GL_EXT_secondary_color): glSecondaryColor3usv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3usvEXT(const GLushort *v);
+
+/**
+ * glSecondaryColor3uiEXT (GL_EXT_secondary_color): glSecondaryColor3ui under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3uiEXT(GLuint red,
+                            GLuint green,
+                            GLuint blue);
+
+/**
+ * glSecondaryColor3uivEXT (GL_EXT_secondary_color): glSecondaryColor3uiv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColor3uivEXT(const GLuint *v);
+
+/**
+ * glSecondaryColorPointerEXT (GL_EXT_secondary_color): glSecondaryColorPointer under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glSecondaryColorPointerEXT(GLint size,
+                                GLenum type,
+                                GLsizei stride,
+                                const void *pointer);
+
+/**
+ * glBindBufferARB (GL_ARB_vertex_buffer_object): glBindBuffer under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glBindBufferARB(GLenum target,
+                     GLuint buffer);
+
+/**
+ * glDeleteBuffersARB (GL_ARB_vertex_buffer_object): glDeleteBuffers under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glDeleteBuffersARB(GLsizei n,
+                        const GLuint *buffers);
+
+/**
+ * glGenBuffersARB (GL_ARB_vertex_buffer_object): glGenBuffers under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glGenBuffersARB(GLsizei n,
+                     GLuint *buffers);
+
+/**
+ * glIsBufferARB (GL_ARB_vertex_buffer_object): glIsBuffer under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+GLboolean glIsBufferARB(GLuint buffer);
+
+/**
+ * glBufferDataARB (GL_ARB_vertex_buffer_object): glBufferData under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glBufferDataARB(GLenum target,
+                     GLsizeiptr size,
+                     const void *data,
+                     GLenum usage);
+
+/**
+ * glBufferSubDataARB (GL_ARB_vertex_buffer_object): glBufferSubData under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glBufferSubDataARB(GLenum target,
+                        GLintptr offset,
+                        GLsizeiptr size,
+                        const void *data);
+
+/**
+ * glGetBufferSubDataARB (GL_ARB_vertex_buffer_object): glGetBufferSubData under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glGetBufferSubDataARB(GLenum target,
+                           GLintptr offset,
+                           GLsizeiptr size,
+                           void *data);
+
+/**
+ * glMapBufferARB (GL_ARB_vertex_buffer_object): glMapBuffer under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void *glMapBufferARB(GLenum target,
+                     GLenum access);
+
+/**
+ * glUnmapBufferARB (GL_ARB_vertex_buffer_object): glUnmapBuffer under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+GLboolean glUnmapBufferARB(GLenum target);
+
+/**
+ * glGetBufferParameterivARB (GL_ARB_vertex_buffer_object): glGetBufferParameteriv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glGetBufferParameterivARB(GLenum target,
+                               GLenum pname,
+                               GLint *params);
+
+/**
+ * glGetBufferPointervARB (GL_ARB_vertex_buffer_object): glGetBufferPointerv under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI
+void glGetBufferPointervARB(GLenum target,
+                            GLenum pname,
+                            void **params);
 
 #ifdef __cplusplus
 }  // extern "C"

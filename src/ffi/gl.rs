@@ -2987,24 +2987,6 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
     })
 }
 
-/// glTexSubImage3DEXT: glTexSubImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, r#type: GLenum, pixels: *const c_void) {
-    unsafe { glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels) }
-}
-
-/// glCopyTexSubImage3DEXT: glCopyTexSubImage3D under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glCopyTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    unsafe { glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height) }
-}
-
-/// glPrioritizeTexturesEXT: glPrioritizeTextures under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glPrioritizeTexturesEXT(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
-    unsafe { glPrioritizeTextures(n, textures, priorities) }
-}
-
 /// glTexImage3DEXT (EXT_texture3D): glTexImage3D, with the internal format as the GLenum EXT_texture3D's
 /// prototype declares (glext.h).
 /// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glTexImage3D.xml>.
@@ -3387,487 +3369,7 @@ pub unsafe extern "C" fn glGetMapiv(target: GLenum, query: GLenum, v: *mut GLint
     })
 }
 
-// ----- extension names (EXT_blend_color, EXT_blend_minmax, EXT_blend_func_separate, ARB_vertex_buffer_object, ARB_multitexture, EXT_draw_range_elements, EXT_multi_draw_arrays, EXT_secondary_color, EXT_fog_coord, ARB/EXT_point_parameters, EXT_vertex_array) 
-
-/// glGenBuffersARB: glGenBuffers under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glGenBuffersARB(n: GLsizei, buffers: *mut GLuint) {
-    unsafe { glGenBuffers(n, buffers) }
-}
-
-/// glBindBufferARB: glBindBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glBindBufferARB(target: GLenum, buffer: GLuint) {
-    unsafe { glBindBuffer(target, buffer) }
-}
-
-/// glBufferDataARB: glBufferData under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glBufferDataARB(target: GLenum, size: GLsizeiptr, data: *const c_void, usage: GLenum) {
-    unsafe { glBufferData(target, size, data, usage) }
-}
-
-/// glBufferSubDataARB: glBufferSubData under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glBufferSubDataARB(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *const c_void) {
-    unsafe { glBufferSubData(target, offset, size, data) }
-}
-
-/// glGetBufferSubDataARB: glGetBufferSubData under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glGetBufferSubDataARB(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut c_void) {
-    unsafe { glGetBufferSubData(target, offset, size, data) }
-}
-
-/// glMapBufferARB: glMapBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMapBufferARB(target: GLenum, access: GLenum) -> *mut c_void {
-    unsafe { glMapBuffer(target, access) }
-}
-
-/// glUnmapBufferARB: glUnmapBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glUnmapBufferARB(target: GLenum) -> GLboolean {
-    unsafe { glUnmapBuffer(target) }
-}
-
-/// glDeleteBuffersARB: glDeleteBuffers under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glDeleteBuffersARB(n: GLsizei, buffers: *const GLuint) {
-    unsafe { glDeleteBuffers(n, buffers) }
-}
-
-/// glIsBufferARB: glIsBuffer under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glIsBufferARB(buffer: GLuint) -> GLboolean {
-    unsafe { glIsBuffer(buffer) }
-}
-
-/// glGetBufferParameterivARB: glGetBufferParameteriv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glGetBufferParameterivARB(target: GLenum, pname: GLenum, params: *mut GLint) {
-    unsafe { glGetBufferParameteriv(target, pname, params) }
-}
-
-/// glGetBufferPointervARB: glGetBufferPointerv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glGetBufferPointervARB(target: GLenum, pname: GLenum, params: *mut *mut c_void) {
-    unsafe { glGetBufferPointerv(target, pname, params) }
-}
-
-/// glClientActiveTextureARB: glClientActiveTexture under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glClientActiveTextureARB(texture: GLenum) {
-    unsafe { glClientActiveTexture(texture) }
-}
-
-/// glActiveTextureARB: glActiveTexture under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glActiveTextureARB(texture: GLenum) {
-    unsafe { glActiveTexture(texture) }
-}
-
-/// glMultiTexCoord1sARB: glMultiTexCoord1s under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1sARB(target: GLenum, s: GLshort) {
-    unsafe { glMultiTexCoord1s(target, s) }
-}
-
-/// glMultiTexCoord1svARB: glMultiTexCoord1sv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord1svARB(target: GLenum, v: *const GLshort) {
-    unsafe { glMultiTexCoord1sv(target, v) }
-}
-
-/// glMultiTexCoord1iARB: glMultiTexCoord1i under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1iARB(target: GLenum, s: GLint) {
-    unsafe { glMultiTexCoord1i(target, s) }
-}
-
-/// glMultiTexCoord1ivARB: glMultiTexCoord1iv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord1ivARB(target: GLenum, v: *const GLint) {
-    unsafe { glMultiTexCoord1iv(target, v) }
-}
-
-/// glMultiTexCoord1fARB: glMultiTexCoord1f under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1fARB(target: GLenum, s: GLfloat) {
-    unsafe { glMultiTexCoord1f(target, s) }
-}
-
-/// glMultiTexCoord1fvARB: glMultiTexCoord1fv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord1fvARB(target: GLenum, v: *const GLfloat) {
-    unsafe { glMultiTexCoord1fv(target, v) }
-}
-
-/// glMultiTexCoord1dARB: glMultiTexCoord1d under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1dARB(target: GLenum, s: GLdouble) {
-    unsafe { glMultiTexCoord1d(target, s) }
-}
-
-/// glMultiTexCoord1dvARB: glMultiTexCoord1dv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord1dvARB(target: GLenum, v: *const GLdouble) {
-    unsafe { glMultiTexCoord1dv(target, v) }
-}
-
-/// glMultiTexCoord2sARB: glMultiTexCoord2s under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2sARB(target: GLenum, s: GLshort, t: GLshort) {
-    unsafe { glMultiTexCoord2s(target, s, t) }
-}
-
-/// glMultiTexCoord2svARB: glMultiTexCoord2sv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord2svARB(target: GLenum, v: *const GLshort) {
-    unsafe { glMultiTexCoord2sv(target, v) }
-}
-
-/// glMultiTexCoord2iARB: glMultiTexCoord2i under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2iARB(target: GLenum, s: GLint, t: GLint) {
-    unsafe { glMultiTexCoord2i(target, s, t) }
-}
-
-/// glMultiTexCoord2ivARB: glMultiTexCoord2iv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord2ivARB(target: GLenum, v: *const GLint) {
-    unsafe { glMultiTexCoord2iv(target, v) }
-}
-
-/// glMultiTexCoord2fARB: glMultiTexCoord2f under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2fARB(target: GLenum, s: GLfloat, t: GLfloat) {
-    unsafe { glMultiTexCoord2f(target, s, t) }
-}
-
-/// glMultiTexCoord2fvARB: glMultiTexCoord2fv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord2fvARB(target: GLenum, v: *const GLfloat) {
-    unsafe { glMultiTexCoord2fv(target, v) }
-}
-
-/// glMultiTexCoord2dARB: glMultiTexCoord2d under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2dARB(target: GLenum, s: GLdouble, t: GLdouble) {
-    unsafe { glMultiTexCoord2d(target, s, t) }
-}
-
-/// glMultiTexCoord2dvARB: glMultiTexCoord2dv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord2dvARB(target: GLenum, v: *const GLdouble) {
-    unsafe { glMultiTexCoord2dv(target, v) }
-}
-
-/// glMultiTexCoord3sARB: glMultiTexCoord3s under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3sARB(target: GLenum, s: GLshort, t: GLshort, r: GLshort) {
-    unsafe { glMultiTexCoord3s(target, s, t, r) }
-}
-
-/// glMultiTexCoord3svARB: glMultiTexCoord3sv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord3svARB(target: GLenum, v: *const GLshort) {
-    unsafe { glMultiTexCoord3sv(target, v) }
-}
-
-/// glMultiTexCoord3iARB: glMultiTexCoord3i under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3iARB(target: GLenum, s: GLint, t: GLint, r: GLint) {
-    unsafe { glMultiTexCoord3i(target, s, t, r) }
-}
-
-/// glMultiTexCoord3ivARB: glMultiTexCoord3iv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord3ivARB(target: GLenum, v: *const GLint) {
-    unsafe { glMultiTexCoord3iv(target, v) }
-}
-
-/// glMultiTexCoord3fARB: glMultiTexCoord3f under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3fARB(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat) {
-    unsafe { glMultiTexCoord3f(target, s, t, r) }
-}
-
-/// glMultiTexCoord3fvARB: glMultiTexCoord3fv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord3fvARB(target: GLenum, v: *const GLfloat) {
-    unsafe { glMultiTexCoord3fv(target, v) }
-}
-
-/// glMultiTexCoord3dARB: glMultiTexCoord3d under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3dARB(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble) {
-    unsafe { glMultiTexCoord3d(target, s, t, r) }
-}
-
-/// glMultiTexCoord3dvARB: glMultiTexCoord3dv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord3dvARB(target: GLenum, v: *const GLdouble) {
-    unsafe { glMultiTexCoord3dv(target, v) }
-}
-
-/// glMultiTexCoord4sARB: glMultiTexCoord4s under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4sARB(target: GLenum, s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
-    unsafe { glMultiTexCoord4s(target, s, t, r, q) }
-}
-
-/// glMultiTexCoord4svARB: glMultiTexCoord4sv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord4svARB(target: GLenum, v: *const GLshort) {
-    unsafe { glMultiTexCoord4sv(target, v) }
-}
-
-/// glMultiTexCoord4iARB: glMultiTexCoord4i under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4iARB(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint) {
-    unsafe { glMultiTexCoord4i(target, s, t, r, q) }
-}
-
-/// glMultiTexCoord4ivARB: glMultiTexCoord4iv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord4ivARB(target: GLenum, v: *const GLint) {
-    unsafe { glMultiTexCoord4iv(target, v) }
-}
-
-/// glMultiTexCoord4fARB: glMultiTexCoord4f under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4fARB(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
-    unsafe { glMultiTexCoord4f(target, s, t, r, q) }
-}
-
-/// glMultiTexCoord4fvARB: glMultiTexCoord4fv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord4fvARB(target: GLenum, v: *const GLfloat) {
-    unsafe { glMultiTexCoord4fv(target, v) }
-}
-
-/// glMultiTexCoord4dARB: glMultiTexCoord4d under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4dARB(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
-    unsafe { glMultiTexCoord4d(target, s, t, r, q) }
-}
-
-/// glMultiTexCoord4dvARB: glMultiTexCoord4dv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiTexCoord4dvARB(target: GLenum, v: *const GLdouble) {
-    unsafe { glMultiTexCoord4dv(target, v) }
-}
-
-/// glPointParameterfARB: glPointParameterf under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glPointParameterfARB(pname: GLenum, param: GLfloat) {
-    unsafe { glPointParameterf(pname, param) }
-}
-
-/// glPointParameterfvARB: glPointParameterfv under its ARB extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glPointParameterfvARB(pname: GLenum, params: *const GLfloat) {
-    unsafe { glPointParameterfv(pname, params) }
-}
-
-/// glDrawRangeElementsEXT: glDrawRangeElements under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glDrawRangeElementsEXT(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, r#type: GLenum, indices: *const c_void) {
-    unsafe { glDrawRangeElements(mode, start, end, count, r#type, indices) }
-}
-
-/// glMultiDrawArraysEXT: glMultiDrawArrays under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiDrawArraysEXT(mode: GLenum, first: *const GLint, count: *const GLsizei, primcount: GLsizei) {
-    unsafe { glMultiDrawArrays(mode, first, count, primcount) }
-}
-
-/// glMultiDrawElementsEXT: glMultiDrawElements under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glMultiDrawElementsEXT(mode: GLenum, count: *const GLsizei, r#type: GLenum, indices: *const *const c_void, primcount: GLsizei) {
-    unsafe { glMultiDrawElements(mode, count, r#type, indices, primcount) }
-}
-
-/// glSecondaryColor3bEXT: glSecondaryColor3b under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glSecondaryColor3bEXT(red: GLbyte, green: GLbyte, blue: GLbyte) {
-    unsafe { glSecondaryColor3b(red, green, blue) }
-}
-
-/// glSecondaryColor3bvEXT: glSecondaryColor3bv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glSecondaryColor3bvEXT(v: *const GLbyte) {
-    unsafe { glSecondaryColor3bv(v) }
-}
-
-/// glSecondaryColor3sEXT: glSecondaryColor3s under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glSecondaryColor3sEXT(red: GLshort, green: GLshort, blue: GLshort) {
-    unsafe { glSecondaryColor3s(red, green, blue) }
-}
-
-/// glSecondaryColor3svEXT: glSecondaryColor3sv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glSecondaryColor3svEXT(v: *const GLshort) {
-    unsafe { glSecondaryColor3sv(v) }
-}
-
-/// glSecondaryColor3iEXT: glSecondaryColor3i under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glSecondaryColor3iEXT(red: GLint, green: GLint, blue: GLint) {
-    unsafe { glSecondaryColor3i(red, green, blue) }
-}
-
-/// glSecondaryColor3ivEXT: glSecondaryColor3iv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glSecondaryColor3ivEXT(v: *const GLint) {
-    unsafe { glSecondaryColor3iv(v) }
-}
-
-/// glSecondaryColor3fEXT: glSecondaryColor3f under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glSecondaryColor3fEXT(red: GLfloat, green: GLfloat, blue: GLfloat) {
-    unsafe { glSecondaryColor3f(red, green, blue) }
-}
-
-/// glSecondaryColor3fvEXT: glSecondaryColor3fv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glSecondaryColor3fvEXT(v: *const GLfloat) {
-    unsafe { glSecondaryColor3fv(v) }
-}
-
-/// glSecondaryColor3dEXT: glSecondaryColor3d under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glSecondaryColor3dEXT(red: GLdouble, green: GLdouble, blue: GLdouble) {
-    unsafe { glSecondaryColor3d(red, green, blue) }
-}
-
-/// glSecondaryColor3dvEXT: glSecondaryColor3dv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glSecondaryColor3dvEXT(v: *const GLdouble) {
-    unsafe { glSecondaryColor3dv(v) }
-}
-
-/// glSecondaryColor3ubEXT: glSecondaryColor3ub under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glSecondaryColor3ubEXT(red: GLubyte, green: GLubyte, blue: GLubyte) {
-    unsafe { glSecondaryColor3ub(red, green, blue) }
-}
-
-/// glSecondaryColor3ubvEXT: glSecondaryColor3ubv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glSecondaryColor3ubvEXT(v: *const GLubyte) {
-    unsafe { glSecondaryColor3ubv(v) }
-}
-
-/// glSecondaryColor3usEXT: glSecondaryColor3us under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glSecondaryColor3usEXT(red: GLushort, green: GLushort, blue: GLushort) {
-    unsafe { glSecondaryColor3us(red, green, blue) }
-}
-
-/// glSecondaryColor3usvEXT: glSecondaryColor3usv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glSecondaryColor3usvEXT(v: *const GLushort) {
-    unsafe { glSecondaryColor3usv(v) }
-}
-
-/// glSecondaryColor3uiEXT: glSecondaryColor3ui under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glSecondaryColor3uiEXT(red: GLuint, green: GLuint, blue: GLuint) {
-    unsafe { glSecondaryColor3ui(red, green, blue) }
-}
-
-/// glSecondaryColor3uivEXT: glSecondaryColor3uiv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glSecondaryColor3uivEXT(v: *const GLuint) {
-    unsafe { glSecondaryColor3uiv(v) }
-}
-
-/// glSecondaryColorPointerEXT: glSecondaryColorPointer under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glSecondaryColorPointerEXT(size: GLint, r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
-    unsafe { glSecondaryColorPointer(size, r#type, stride, pointer) }
-}
-
-/// glFogCoordfEXT: glFogCoordf under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glFogCoordfEXT(coord: GLfloat) {
-    unsafe { glFogCoordf(coord) }
-}
-
-/// glFogCoordfvEXT: glFogCoordfv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glFogCoordfvEXT(v: *const GLfloat) {
-    unsafe { glFogCoordfv(v) }
-}
-
-/// glFogCoorddEXT: glFogCoordd under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glFogCoorddEXT(coord: GLdouble) {
-    unsafe { glFogCoordd(coord) }
-}
-
-/// glFogCoorddvEXT: glFogCoorddv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glFogCoorddvEXT(v: *const GLdouble) {
-    unsafe { glFogCoorddv(v) }
-}
-
-/// glFogCoordPointerEXT: glFogCoordPointer under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glFogCoordPointerEXT(r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
-    unsafe { glFogCoordPointer(r#type, stride, pointer) }
-}
-
-/// glPointParameterfEXT: glPointParameterf under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glPointParameterfEXT(pname: GLenum, param: GLfloat) {
-    unsafe { glPointParameterf(pname, param) }
-}
-
-/// glPointParameterfvEXT: glPointParameterfv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glPointParameterfvEXT(pname: GLenum, params: *const GLfloat) {
-    unsafe { glPointParameterfv(pname, params) }
-}
-
-/// glArrayElementEXT: glArrayElement under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glArrayElementEXT(i: GLint) {
-    unsafe { glArrayElement(i) }
-}
-
-/// glDrawArraysEXT: glDrawArrays under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glDrawArraysEXT(mode: GLenum, first: GLint, count: GLsizei) {
-    unsafe { glDrawArrays(mode, first, count) }
-}
-
-/// glGetPointervEXT: glGetPointerv under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn glGetPointervEXT(pname: GLenum, params: *mut *mut c_void) {
-    unsafe { glGetPointerv(pname, params) }
-}
-
-/// glBlendColorEXT: glBlendColor under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glBlendColorEXT(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    unsafe { glBlendColor(red, green, blue, alpha) }
-}
-
-/// glBlendEquationEXT: glBlendEquation under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glBlendEquationEXT(mode: GLenum) {
-    unsafe { glBlendEquation(mode) }
-}
-
-/// glBlendFuncSeparateEXT: glBlendFuncSeparate under its EXT extension name, which Mesa's libOSMesa also exports.
-#[unsafe(no_mangle)]
-pub extern "C" fn glBlendFuncSeparateEXT(sfactor_rgb: GLenum, dfactor_rgb: GLenum, sfactor_alpha: GLenum, dfactor_alpha: GLenum) {
-    unsafe { glBlendFuncSeparate(sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha) }
-}
+// ----- EXT_vertex_array's pointer functions (the extension names of core functions: the last section) --------------
 
 /// glVertexPointerEXT (EXT_vertex_array): glVertexPointer; `count` is ignored (no error even when negative, as
 /// Mesa).
@@ -3926,4 +3428,510 @@ pub unsafe extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, p
         let _ = count;
         c.array_pointer(ArrayKind::EdgeFlag, 1, GL_UNSIGNED_BYTE, stride, pointer as usize)
     })
+}
+
+// ----- extension names and GL_EXTENSIONS (the ARB/EXT names of GL 1.0-1.5 functions that Mesa's libOSMesa exports) -
+
+/// glBlendColorEXT (GL_EXT_blend_color): glBlendColor under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendColorEXT(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    unsafe { glBlendColor(red, green, blue, alpha) }
+}
+
+/// glBlendEquationEXT (GL_EXT_blend_minmax): glBlendEquation under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquationEXT(mode: GLenum) {
+    unsafe { glBlendEquation(mode) }
+}
+
+/// glCopyTexSubImage3DEXT (GL_EXT_copy_texture): glCopyTexSubImage3D under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    unsafe { glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height) }
+}
+
+/// glBindTextureEXT (GL_EXT_texture_object): glBindTexture under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBindTextureEXT(target: GLenum, texture: GLuint) {
+    unsafe { glBindTexture(target, texture) }
+}
+
+/// glPrioritizeTexturesEXT (GL_EXT_texture_object): glPrioritizeTextures under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPrioritizeTexturesEXT(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
+    unsafe { glPrioritizeTextures(n, textures, priorities) }
+}
+
+/// glArrayElementEXT (GL_EXT_vertex_array): glArrayElement under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glArrayElementEXT(i: GLint) {
+    unsafe { glArrayElement(i) }
+}
+
+/// glDrawArraysEXT (GL_EXT_vertex_array): glDrawArrays under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawArraysEXT(mode: GLenum, first: GLint, count: GLsizei) {
+    unsafe { glDrawArrays(mode, first, count) }
+}
+
+/// glGetPointervEXT (GL_EXT_vertex_array): glGetPointerv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPointervEXT(pname: GLenum, params: *mut *mut c_void) {
+    unsafe { glGetPointerv(pname, params) }
+}
+
+/// glTexSubImage3DEXT (GL_EXT_texture3D): glTexSubImage3D under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    unsafe { glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels) }
+}
+
+/// glPointParameterfARB (GL_ARB_point_parameters): glPointParameterf under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPointParameterfARB(pname: GLenum, param: GLfloat) {
+    unsafe { glPointParameterf(pname, param) }
+}
+
+/// glPointParameterfvARB (GL_ARB_point_parameters): glPointParameterfv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameterfvARB(pname: GLenum, params: *const GLfloat) {
+    unsafe { glPointParameterfv(pname, params) }
+}
+
+/// glDrawRangeElementsEXT (GL_EXT_draw_range_elements): glDrawRangeElements under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawRangeElementsEXT(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, r#type: GLenum, indices: *const c_void) {
+    unsafe { glDrawRangeElements(mode, start, end, count, r#type, indices) }
+}
+
+/// glPointParameterfEXT (GL_EXT_point_parameters): glPointParameterf under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPointParameterfEXT(pname: GLenum, param: GLfloat) {
+    unsafe { glPointParameterf(pname, param) }
+}
+
+/// glPointParameterfvEXT (GL_EXT_point_parameters): glPointParameterfv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPointParameterfvEXT(pname: GLenum, params: *const GLfloat) {
+    unsafe { glPointParameterfv(pname, params) }
+}
+
+/// glActiveTextureARB (GL_ARB_multitexture): glActiveTexture under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glActiveTextureARB(texture: GLenum) {
+    unsafe { glActiveTexture(texture) }
+}
+
+/// glClientActiveTextureARB (GL_ARB_multitexture): glClientActiveTexture under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClientActiveTextureARB(texture: GLenum) {
+    unsafe { glClientActiveTexture(texture) }
+}
+
+/// glMultiTexCoord1sARB (GL_ARB_multitexture): glMultiTexCoord1s under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1sARB(target: GLenum, s: GLshort) {
+    unsafe { glMultiTexCoord1s(target, s) }
+}
+
+/// glMultiTexCoord1svARB (GL_ARB_multitexture): glMultiTexCoord1sv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1svARB(target: GLenum, v: *const GLshort) {
+    unsafe { glMultiTexCoord1sv(target, v) }
+}
+
+/// glMultiTexCoord1iARB (GL_ARB_multitexture): glMultiTexCoord1i under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1iARB(target: GLenum, s: GLint) {
+    unsafe { glMultiTexCoord1i(target, s) }
+}
+
+/// glMultiTexCoord1ivARB (GL_ARB_multitexture): glMultiTexCoord1iv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1ivARB(target: GLenum, v: *const GLint) {
+    unsafe { glMultiTexCoord1iv(target, v) }
+}
+
+/// glMultiTexCoord1fARB (GL_ARB_multitexture): glMultiTexCoord1f under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1fARB(target: GLenum, s: GLfloat) {
+    unsafe { glMultiTexCoord1f(target, s) }
+}
+
+/// glMultiTexCoord1fvARB (GL_ARB_multitexture): glMultiTexCoord1fv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1fvARB(target: GLenum, v: *const GLfloat) {
+    unsafe { glMultiTexCoord1fv(target, v) }
+}
+
+/// glMultiTexCoord1dARB (GL_ARB_multitexture): glMultiTexCoord1d under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord1dARB(target: GLenum, s: GLdouble) {
+    unsafe { glMultiTexCoord1d(target, s) }
+}
+
+/// glMultiTexCoord1dvARB (GL_ARB_multitexture): glMultiTexCoord1dv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord1dvARB(target: GLenum, v: *const GLdouble) {
+    unsafe { glMultiTexCoord1dv(target, v) }
+}
+
+/// glMultiTexCoord2sARB (GL_ARB_multitexture): glMultiTexCoord2s under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2sARB(target: GLenum, s: GLshort, t: GLshort) {
+    unsafe { glMultiTexCoord2s(target, s, t) }
+}
+
+/// glMultiTexCoord2svARB (GL_ARB_multitexture): glMultiTexCoord2sv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2svARB(target: GLenum, v: *const GLshort) {
+    unsafe { glMultiTexCoord2sv(target, v) }
+}
+
+/// glMultiTexCoord2iARB (GL_ARB_multitexture): glMultiTexCoord2i under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2iARB(target: GLenum, s: GLint, t: GLint) {
+    unsafe { glMultiTexCoord2i(target, s, t) }
+}
+
+/// glMultiTexCoord2ivARB (GL_ARB_multitexture): glMultiTexCoord2iv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2ivARB(target: GLenum, v: *const GLint) {
+    unsafe { glMultiTexCoord2iv(target, v) }
+}
+
+/// glMultiTexCoord2fARB (GL_ARB_multitexture): glMultiTexCoord2f under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2fARB(target: GLenum, s: GLfloat, t: GLfloat) {
+    unsafe { glMultiTexCoord2f(target, s, t) }
+}
+
+/// glMultiTexCoord2fvARB (GL_ARB_multitexture): glMultiTexCoord2fv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2fvARB(target: GLenum, v: *const GLfloat) {
+    unsafe { glMultiTexCoord2fv(target, v) }
+}
+
+/// glMultiTexCoord2dARB (GL_ARB_multitexture): glMultiTexCoord2d under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord2dARB(target: GLenum, s: GLdouble, t: GLdouble) {
+    unsafe { glMultiTexCoord2d(target, s, t) }
+}
+
+/// glMultiTexCoord2dvARB (GL_ARB_multitexture): glMultiTexCoord2dv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord2dvARB(target: GLenum, v: *const GLdouble) {
+    unsafe { glMultiTexCoord2dv(target, v) }
+}
+
+/// glMultiTexCoord3sARB (GL_ARB_multitexture): glMultiTexCoord3s under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3sARB(target: GLenum, s: GLshort, t: GLshort, r: GLshort) {
+    unsafe { glMultiTexCoord3s(target, s, t, r) }
+}
+
+/// glMultiTexCoord3svARB (GL_ARB_multitexture): glMultiTexCoord3sv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3svARB(target: GLenum, v: *const GLshort) {
+    unsafe { glMultiTexCoord3sv(target, v) }
+}
+
+/// glMultiTexCoord3iARB (GL_ARB_multitexture): glMultiTexCoord3i under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3iARB(target: GLenum, s: GLint, t: GLint, r: GLint) {
+    unsafe { glMultiTexCoord3i(target, s, t, r) }
+}
+
+/// glMultiTexCoord3ivARB (GL_ARB_multitexture): glMultiTexCoord3iv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3ivARB(target: GLenum, v: *const GLint) {
+    unsafe { glMultiTexCoord3iv(target, v) }
+}
+
+/// glMultiTexCoord3fARB (GL_ARB_multitexture): glMultiTexCoord3f under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3fARB(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat) {
+    unsafe { glMultiTexCoord3f(target, s, t, r) }
+}
+
+/// glMultiTexCoord3fvARB (GL_ARB_multitexture): glMultiTexCoord3fv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3fvARB(target: GLenum, v: *const GLfloat) {
+    unsafe { glMultiTexCoord3fv(target, v) }
+}
+
+/// glMultiTexCoord3dARB (GL_ARB_multitexture): glMultiTexCoord3d under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord3dARB(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble) {
+    unsafe { glMultiTexCoord3d(target, s, t, r) }
+}
+
+/// glMultiTexCoord3dvARB (GL_ARB_multitexture): glMultiTexCoord3dv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord3dvARB(target: GLenum, v: *const GLdouble) {
+    unsafe { glMultiTexCoord3dv(target, v) }
+}
+
+/// glMultiTexCoord4sARB (GL_ARB_multitexture): glMultiTexCoord4s under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4sARB(target: GLenum, s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
+    unsafe { glMultiTexCoord4s(target, s, t, r, q) }
+}
+
+/// glMultiTexCoord4svARB (GL_ARB_multitexture): glMultiTexCoord4sv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4svARB(target: GLenum, v: *const GLshort) {
+    unsafe { glMultiTexCoord4sv(target, v) }
+}
+
+/// glMultiTexCoord4iARB (GL_ARB_multitexture): glMultiTexCoord4i under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4iARB(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint) {
+    unsafe { glMultiTexCoord4i(target, s, t, r, q) }
+}
+
+/// glMultiTexCoord4ivARB (GL_ARB_multitexture): glMultiTexCoord4iv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4ivARB(target: GLenum, v: *const GLint) {
+    unsafe { glMultiTexCoord4iv(target, v) }
+}
+
+/// glMultiTexCoord4fARB (GL_ARB_multitexture): glMultiTexCoord4f under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4fARB(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+    unsafe { glMultiTexCoord4f(target, s, t, r, q) }
+}
+
+/// glMultiTexCoord4fvARB (GL_ARB_multitexture): glMultiTexCoord4fv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4fvARB(target: GLenum, v: *const GLfloat) {
+    unsafe { glMultiTexCoord4fv(target, v) }
+}
+
+/// glMultiTexCoord4dARB (GL_ARB_multitexture): glMultiTexCoord4d under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMultiTexCoord4dARB(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
+    unsafe { glMultiTexCoord4d(target, s, t, r, q) }
+}
+
+/// glMultiTexCoord4dvARB (GL_ARB_multitexture): glMultiTexCoord4dv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiTexCoord4dvARB(target: GLenum, v: *const GLdouble) {
+    unsafe { glMultiTexCoord4dv(target, v) }
+}
+
+/// glBlendFuncSeparateEXT (GL_EXT_blend_func_separate): glBlendFuncSeparate under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFuncSeparateEXT(sfactor_rgb: GLenum, dfactor_rgb: GLenum, sfactor_alpha: GLenum, dfactor_alpha: GLenum) {
+    unsafe { glBlendFuncSeparate(sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha) }
+}
+
+/// glFogCoordfEXT (GL_EXT_fog_coord): glFogCoordf under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogCoordfEXT(coord: GLfloat) {
+    unsafe { glFogCoordf(coord) }
+}
+
+/// glFogCoordfvEXT (GL_EXT_fog_coord): glFogCoordfv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogCoordfvEXT(v: *const GLfloat) {
+    unsafe { glFogCoordfv(v) }
+}
+
+/// glFogCoorddEXT (GL_EXT_fog_coord): glFogCoordd under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogCoorddEXT(coord: GLdouble) {
+    unsafe { glFogCoordd(coord) }
+}
+
+/// glFogCoorddvEXT (GL_EXT_fog_coord): glFogCoorddv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogCoorddvEXT(v: *const GLdouble) {
+    unsafe { glFogCoorddv(v) }
+}
+
+/// glFogCoordPointerEXT (GL_EXT_fog_coord): glFogCoordPointer under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogCoordPointerEXT(r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
+    unsafe { glFogCoordPointer(r#type, stride, pointer) }
+}
+
+/// glMultiDrawArraysEXT (GL_EXT_multi_draw_arrays): glMultiDrawArrays under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiDrawArraysEXT(mode: GLenum, first: *const GLint, count: *const GLsizei, primcount: GLsizei) {
+    unsafe { glMultiDrawArrays(mode, first, count, primcount) }
+}
+
+/// glMultiDrawElementsEXT (GL_EXT_multi_draw_arrays): glMultiDrawElements under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiDrawElementsEXT(mode: GLenum, count: *const GLsizei, r#type: GLenum, indices: *const *const c_void, primcount: GLsizei) {
+    unsafe { glMultiDrawElements(mode, count, r#type, indices, primcount) }
+}
+
+/// glSecondaryColor3bEXT (GL_EXT_secondary_color): glSecondaryColor3b under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3bEXT(red: GLbyte, green: GLbyte, blue: GLbyte) {
+    unsafe { glSecondaryColor3b(red, green, blue) }
+}
+
+/// glSecondaryColor3bvEXT (GL_EXT_secondary_color): glSecondaryColor3bv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3bvEXT(v: *const GLbyte) {
+    unsafe { glSecondaryColor3bv(v) }
+}
+
+/// glSecondaryColor3sEXT (GL_EXT_secondary_color): glSecondaryColor3s under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3sEXT(red: GLshort, green: GLshort, blue: GLshort) {
+    unsafe { glSecondaryColor3s(red, green, blue) }
+}
+
+/// glSecondaryColor3svEXT (GL_EXT_secondary_color): glSecondaryColor3sv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3svEXT(v: *const GLshort) {
+    unsafe { glSecondaryColor3sv(v) }
+}
+
+/// glSecondaryColor3iEXT (GL_EXT_secondary_color): glSecondaryColor3i under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3iEXT(red: GLint, green: GLint, blue: GLint) {
+    unsafe { glSecondaryColor3i(red, green, blue) }
+}
+
+/// glSecondaryColor3ivEXT (GL_EXT_secondary_color): glSecondaryColor3iv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3ivEXT(v: *const GLint) {
+    unsafe { glSecondaryColor3iv(v) }
+}
+
+/// glSecondaryColor3fEXT (GL_EXT_secondary_color): glSecondaryColor3f under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3fEXT(red: GLfloat, green: GLfloat, blue: GLfloat) {
+    unsafe { glSecondaryColor3f(red, green, blue) }
+}
+
+/// glSecondaryColor3fvEXT (GL_EXT_secondary_color): glSecondaryColor3fv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3fvEXT(v: *const GLfloat) {
+    unsafe { glSecondaryColor3fv(v) }
+}
+
+/// glSecondaryColor3dEXT (GL_EXT_secondary_color): glSecondaryColor3d under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3dEXT(red: GLdouble, green: GLdouble, blue: GLdouble) {
+    unsafe { glSecondaryColor3d(red, green, blue) }
+}
+
+/// glSecondaryColor3dvEXT (GL_EXT_secondary_color): glSecondaryColor3dv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3dvEXT(v: *const GLdouble) {
+    unsafe { glSecondaryColor3dv(v) }
+}
+
+/// glSecondaryColor3ubEXT (GL_EXT_secondary_color): glSecondaryColor3ub under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3ubEXT(red: GLubyte, green: GLubyte, blue: GLubyte) {
+    unsafe { glSecondaryColor3ub(red, green, blue) }
+}
+
+/// glSecondaryColor3ubvEXT (GL_EXT_secondary_color): glSecondaryColor3ubv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3ubvEXT(v: *const GLubyte) {
+    unsafe { glSecondaryColor3ubv(v) }
+}
+
+/// glSecondaryColor3usEXT (GL_EXT_secondary_color): glSecondaryColor3us under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3usEXT(red: GLushort, green: GLushort, blue: GLushort) {
+    unsafe { glSecondaryColor3us(red, green, blue) }
+}
+
+/// glSecondaryColor3usvEXT (GL_EXT_secondary_color): glSecondaryColor3usv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3usvEXT(v: *const GLushort) {
+    unsafe { glSecondaryColor3usv(v) }
+}
+
+/// glSecondaryColor3uiEXT (GL_EXT_secondary_color): glSecondaryColor3ui under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3uiEXT(red: GLuint, green: GLuint, blue: GLuint) {
+    unsafe { glSecondaryColor3ui(red, green, blue) }
+}
+
+/// glSecondaryColor3uivEXT (GL_EXT_secondary_color): glSecondaryColor3uiv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3uivEXT(v: *const GLuint) {
+    unsafe { glSecondaryColor3uiv(v) }
+}
+
+/// glSecondaryColorPointerEXT (GL_EXT_secondary_color): glSecondaryColorPointer under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColorPointerEXT(size: GLint, r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
+    unsafe { glSecondaryColorPointer(size, r#type, stride, pointer) }
+}
+
+/// glBindBufferARB (GL_ARB_vertex_buffer_object): glBindBuffer under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBindBufferARB(target: GLenum, buffer: GLuint) {
+    unsafe { glBindBuffer(target, buffer) }
+}
+
+/// glDeleteBuffersARB (GL_ARB_vertex_buffer_object): glDeleteBuffers under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDeleteBuffersARB(n: GLsizei, buffers: *const GLuint) {
+    unsafe { glDeleteBuffers(n, buffers) }
+}
+
+/// glGenBuffersARB (GL_ARB_vertex_buffer_object): glGenBuffers under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGenBuffersARB(n: GLsizei, buffers: *mut GLuint) {
+    unsafe { glGenBuffers(n, buffers) }
+}
+
+/// glIsBufferARB (GL_ARB_vertex_buffer_object): glIsBuffer under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsBufferARB(buffer: GLuint) -> GLboolean {
+    unsafe { glIsBuffer(buffer) }
+}
+
+/// glBufferDataARB (GL_ARB_vertex_buffer_object): glBufferData under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBufferDataARB(target: GLenum, size: GLsizeiptr, data: *const c_void, usage: GLenum) {
+    unsafe { glBufferData(target, size, data, usage) }
+}
+
+/// glBufferSubDataARB (GL_ARB_vertex_buffer_object): glBufferSubData under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBufferSubDataARB(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *const c_void) {
+    unsafe { glBufferSubData(target, offset, size, data) }
+}
+
+/// glGetBufferSubDataARB (GL_ARB_vertex_buffer_object): glGetBufferSubData under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBufferSubDataARB(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut c_void) {
+    unsafe { glGetBufferSubData(target, offset, size, data) }
+}
+
+/// glMapBufferARB (GL_ARB_vertex_buffer_object): glMapBuffer under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapBufferARB(target: GLenum, access: GLenum) -> *mut c_void {
+    unsafe { glMapBuffer(target, access) }
+}
+
+/// glUnmapBufferARB (GL_ARB_vertex_buffer_object): glUnmapBuffer under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glUnmapBufferARB(target: GLenum) -> GLboolean {
+    unsafe { glUnmapBuffer(target) }
+}
+
+/// glGetBufferParameterivARB (GL_ARB_vertex_buffer_object): glGetBufferParameteriv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBufferParameterivARB(target: GLenum, pname: GLenum, params: *mut GLint) {
+    unsafe { glGetBufferParameteriv(target, pname, params) }
+}
+
+/// glGetBufferPointervARB (GL_ARB_vertex_buffer_object): glGetBufferPointerv under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBufferPointervARB(target: GLenum, pname: GLenum, params: *mut *mut c_void) {
+    unsafe { glGetBufferPointerv(target, pname, params) }
 }

@@ -1360,9 +1360,6 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glCopyTexSubImage2D", begin: false, call: glCopyTexSubImage2D },
     EntryPoint { name: "glCopyTexSubImage3D", begin: false, call: glCopyTexSubImage3D },
     EntryPoint { name: "glGetTexImage", begin: false, call: glGetTexImage },
-    EntryPoint { name: "glTexSubImage3DEXT", begin: false, call: glTexSubImage3DEXT },
-    EntryPoint { name: "glCopyTexSubImage3DEXT", begin: false, call: glCopyTexSubImage3DEXT },
-    EntryPoint { name: "glPrioritizeTexturesEXT", begin: false, call: glPrioritizeTexturesEXT },
     EntryPoint { name: "glTexImage3DEXT", begin: false, call: glTexImage3DEXT },
     EntryPoint { name: "glTexEnvf", begin: false, call: glTexEnvf },
     EntryPoint { name: "glTexEnvfv", begin: false, call: glTexEnvfv },
@@ -1406,19 +1403,28 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glGetMapfv", begin: false, call: glGetMapfv },
     EntryPoint { name: "glGetMapdv", begin: false, call: glGetMapdv },
     EntryPoint { name: "glGetMapiv", begin: false, call: glGetMapiv },
-    EntryPoint { name: "glGenBuffersARB", begin: false, call: glGenBuffersARB },
-    EntryPoint { name: "glBindBufferARB", begin: false, call: glBindBufferARB },
-    EntryPoint { name: "glBufferDataARB", begin: false, call: glBufferDataARB },
-    EntryPoint { name: "glBufferSubDataARB", begin: false, call: glBufferSubDataARB },
-    EntryPoint { name: "glGetBufferSubDataARB", begin: false, call: glGetBufferSubDataARB },
-    EntryPoint { name: "glMapBufferARB", begin: false, call: glMapBufferARB },
-    EntryPoint { name: "glUnmapBufferARB", begin: false, call: glUnmapBufferARB },
-    EntryPoint { name: "glDeleteBuffersARB", begin: false, call: glDeleteBuffersARB },
-    EntryPoint { name: "glIsBufferARB", begin: false, call: glIsBufferARB },
-    EntryPoint { name: "glGetBufferParameterivARB", begin: false, call: glGetBufferParameterivARB },
-    EntryPoint { name: "glGetBufferPointervARB", begin: false, call: glGetBufferPointervARB },
-    EntryPoint { name: "glClientActiveTextureARB", begin: false, call: glClientActiveTextureARB },
+    EntryPoint { name: "glVertexPointerEXT", begin: false, call: glVertexPointerEXT },
+    EntryPoint { name: "glNormalPointerEXT", begin: false, call: glNormalPointerEXT },
+    EntryPoint { name: "glColorPointerEXT", begin: false, call: glColorPointerEXT },
+    EntryPoint { name: "glIndexPointerEXT", begin: false, call: glIndexPointerEXT },
+    EntryPoint { name: "glTexCoordPointerEXT", begin: false, call: glTexCoordPointerEXT },
+    EntryPoint { name: "glEdgeFlagPointerEXT", begin: false, call: glEdgeFlagPointerEXT },
+    EntryPoint { name: "glBlendColorEXT", begin: false, call: glBlendColorEXT },
+    EntryPoint { name: "glBlendEquationEXT", begin: false, call: glBlendEquationEXT },
+    EntryPoint { name: "glCopyTexSubImage3DEXT", begin: false, call: glCopyTexSubImage3DEXT },
+    EntryPoint { name: "glBindTextureEXT", begin: false, call: glBindTextureEXT },
+    EntryPoint { name: "glPrioritizeTexturesEXT", begin: false, call: glPrioritizeTexturesEXT },
+    EntryPoint { name: "glArrayElementEXT", begin: false, call: glArrayElementEXT },
+    EntryPoint { name: "glDrawArraysEXT", begin: false, call: glDrawArraysEXT },
+    EntryPoint { name: "glGetPointervEXT", begin: false, call: glGetPointervEXT },
+    EntryPoint { name: "glTexSubImage3DEXT", begin: false, call: glTexSubImage3DEXT },
+    EntryPoint { name: "glPointParameterfARB", begin: false, call: glPointParameterfARB },
+    EntryPoint { name: "glPointParameterfvARB", begin: false, call: glPointParameterfvARB },
+    EntryPoint { name: "glDrawRangeElementsEXT", begin: false, call: glDrawRangeElementsEXT },
+    EntryPoint { name: "glPointParameterfEXT", begin: false, call: glPointParameterfEXT },
+    EntryPoint { name: "glPointParameterfvEXT", begin: false, call: glPointParameterfvEXT },
     EntryPoint { name: "glActiveTextureARB", begin: false, call: glActiveTextureARB },
+    EntryPoint { name: "glClientActiveTextureARB", begin: false, call: glClientActiveTextureARB },
     EntryPoint { name: "glMultiTexCoord1sARB", begin: false, call: glMultiTexCoord1sARB },
     EntryPoint { name: "glMultiTexCoord1svARB", begin: false, call: glMultiTexCoord1svARB },
     EntryPoint { name: "glMultiTexCoord1iARB", begin: false, call: glMultiTexCoord1iARB },
@@ -1451,9 +1457,12 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glMultiTexCoord4fvARB", begin: false, call: glMultiTexCoord4fvARB },
     EntryPoint { name: "glMultiTexCoord4dARB", begin: false, call: glMultiTexCoord4dARB },
     EntryPoint { name: "glMultiTexCoord4dvARB", begin: false, call: glMultiTexCoord4dvARB },
-    EntryPoint { name: "glPointParameterfARB", begin: false, call: glPointParameterfARB },
-    EntryPoint { name: "glPointParameterfvARB", begin: false, call: glPointParameterfvARB },
-    EntryPoint { name: "glDrawRangeElementsEXT", begin: false, call: glDrawRangeElementsEXT },
+    EntryPoint { name: "glBlendFuncSeparateEXT", begin: false, call: glBlendFuncSeparateEXT },
+    EntryPoint { name: "glFogCoordfEXT", begin: false, call: glFogCoordfEXT },
+    EntryPoint { name: "glFogCoordfvEXT", begin: false, call: glFogCoordfvEXT },
+    EntryPoint { name: "glFogCoorddEXT", begin: false, call: glFogCoorddEXT },
+    EntryPoint { name: "glFogCoorddvEXT", begin: false, call: glFogCoorddvEXT },
+    EntryPoint { name: "glFogCoordPointerEXT", begin: false, call: glFogCoordPointerEXT },
     EntryPoint { name: "glMultiDrawArraysEXT", begin: false, call: glMultiDrawArraysEXT },
     EntryPoint { name: "glMultiDrawElementsEXT", begin: false, call: glMultiDrawElementsEXT },
     EntryPoint { name: "glSecondaryColor3bEXT", begin: false, call: glSecondaryColor3bEXT },
@@ -1473,25 +1482,17 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glSecondaryColor3uiEXT", begin: false, call: glSecondaryColor3uiEXT },
     EntryPoint { name: "glSecondaryColor3uivEXT", begin: false, call: glSecondaryColor3uivEXT },
     EntryPoint { name: "glSecondaryColorPointerEXT", begin: false, call: glSecondaryColorPointerEXT },
-    EntryPoint { name: "glFogCoordfEXT", begin: false, call: glFogCoordfEXT },
-    EntryPoint { name: "glFogCoordfvEXT", begin: false, call: glFogCoordfvEXT },
-    EntryPoint { name: "glFogCoorddEXT", begin: false, call: glFogCoorddEXT },
-    EntryPoint { name: "glFogCoorddvEXT", begin: false, call: glFogCoorddvEXT },
-    EntryPoint { name: "glFogCoordPointerEXT", begin: false, call: glFogCoordPointerEXT },
-    EntryPoint { name: "glPointParameterfEXT", begin: false, call: glPointParameterfEXT },
-    EntryPoint { name: "glPointParameterfvEXT", begin: false, call: glPointParameterfvEXT },
-    EntryPoint { name: "glArrayElementEXT", begin: false, call: glArrayElementEXT },
-    EntryPoint { name: "glDrawArraysEXT", begin: false, call: glDrawArraysEXT },
-    EntryPoint { name: "glGetPointervEXT", begin: false, call: glGetPointervEXT },
-    EntryPoint { name: "glBlendColorEXT", begin: false, call: glBlendColorEXT },
-    EntryPoint { name: "glBlendEquationEXT", begin: false, call: glBlendEquationEXT },
-    EntryPoint { name: "glBlendFuncSeparateEXT", begin: false, call: glBlendFuncSeparateEXT },
-    EntryPoint { name: "glVertexPointerEXT", begin: false, call: glVertexPointerEXT },
-    EntryPoint { name: "glNormalPointerEXT", begin: false, call: glNormalPointerEXT },
-    EntryPoint { name: "glColorPointerEXT", begin: false, call: glColorPointerEXT },
-    EntryPoint { name: "glIndexPointerEXT", begin: false, call: glIndexPointerEXT },
-    EntryPoint { name: "glTexCoordPointerEXT", begin: false, call: glTexCoordPointerEXT },
-    EntryPoint { name: "glEdgeFlagPointerEXT", begin: false, call: glEdgeFlagPointerEXT },
+    EntryPoint { name: "glBindBufferARB", begin: false, call: glBindBufferARB },
+    EntryPoint { name: "glDeleteBuffersARB", begin: false, call: glDeleteBuffersARB },
+    EntryPoint { name: "glGenBuffersARB", begin: false, call: glGenBuffersARB },
+    EntryPoint { name: "glIsBufferARB", begin: false, call: glIsBufferARB },
+    EntryPoint { name: "glBufferDataARB", begin: false, call: glBufferDataARB },
+    EntryPoint { name: "glBufferSubDataARB", begin: false, call: glBufferSubDataARB },
+    EntryPoint { name: "glGetBufferSubDataARB", begin: false, call: glGetBufferSubDataARB },
+    EntryPoint { name: "glMapBufferARB", begin: false, call: glMapBufferARB },
+    EntryPoint { name: "glUnmapBufferARB", begin: false, call: glUnmapBufferARB },
+    EntryPoint { name: "glGetBufferParameterivARB", begin: false, call: glGetBufferParameterivARB },
+    EntryPoint { name: "glGetBufferPointervARB", begin: false, call: glGetBufferPointervARB },
     EntryPoint { name: "gluPerspective", begin: false, call: gluPerspective },
     EntryPoint { name: "gluLookAt", begin: false, call: gluLookAt },
     EntryPoint { name: "gluOrtho2D", begin: false, call: gluOrtho2D },
@@ -6619,77 +6620,6 @@ pub fn glGetTexImage(fz: &mut Fuzz) {
     }
 }
 
-pub fn glTexSubImage3DEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let target: GLenum = fz.gl_enum();
-        let level: GLint = fz.gl_int();
-        let xoffset: GLint = fz.gl_int();
-        let yoffset: GLint = fz.gl_int();
-        let zoffset: GLint = fz.gl_int();
-        let width: GLsizei = fz.gl_int();
-        let height: GLsizei = fz.gl_int();
-        let depth: GLsizei = fz.gl_int();
-        let format: GLenum = fz.gl_enum();
-        let r#type: GLenum = fz.gl_enum();
-        let len_: i128 = { tex_unpack_bytes(3, width, height, depth, format, r#type) } as i128;
-        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
-            attempt += 1;
-            continue;
-        };
-        let pixels_ptr = pixels.ptr() as *const c_void;
-        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, zoffset={:?}, width={:?}, height={:?}, depth={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels.describe());
-        let r = fz.call("glTexSubImage3DEXT", &args, || unsafe { softgl::ffi::gl::glTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels_ptr) });
-        fz.check("glTexSubImage3DEXT", "pixels", &pixels, &args);
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glCopyTexSubImage3DEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let target: GLenum = fz.gl_enum();
-        let level: GLint = fz.gl_int();
-        let xoffset: GLint = fz.gl_int();
-        let yoffset: GLint = fz.gl_int();
-        let zoffset: GLint = fz.gl_int();
-        let x: GLint = fz.gl_int();
-        let y: GLint = fz.gl_int();
-        let width: GLsizei = fz.gl_int();
-        let height: GLsizei = fz.gl_int();
-        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, zoffset={:?}, x={:?}, y={:?}, width={:?}, height={:?}", target, level, xoffset, yoffset, zoffset, x, y, width, height);
-        let r = fz.call("glCopyTexSubImage3DEXT", &args, || unsafe { softgl::ffi::gl::glCopyTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, x, y, width, height) });
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glPrioritizeTexturesEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let n: GLsizei = fz.gl_int();
-        let len_: i128 = { n } as i128;
-        let Some(mut textures) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
-            attempt += 1;
-            continue;
-        };
-        let len_: i128 = { n } as i128;
-        let Some(mut priorities) = fz.buffer::<GLclampf>(attempt, len_, Fuzz::gl_float) else {
-            attempt += 1;
-            continue;
-        };
-        let textures_ptr = textures.ptr() as *const GLuint;
-        let priorities_ptr = priorities.ptr() as *const GLclampf;
-        let args = || format!("n={:?}, textures={:?}, priorities={:?}", n, textures.describe(), priorities.describe());
-        let r = fz.call("glPrioritizeTexturesEXT", &args, || unsafe { softgl::ffi::gl::glPrioritizeTexturesEXT(n, textures_ptr, priorities_ptr) });
-        fz.check("glPrioritizeTexturesEXT", "textures", &textures, &args);
-        fz.check("glPrioritizeTexturesEXT", "priorities", &priorities, &args);
-        let _ = r;
-        return;
-    }
-}
-
 pub fn glTexImage3DEXT(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
@@ -7389,178 +7319,212 @@ pub fn glGetMapiv(fz: &mut Fuzz) {
     }
 }
 
-pub fn glGenBuffersARB(fz: &mut Fuzz) {
+pub fn glVertexPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("size={:?}, r#type={:?}, stride={:?}, count={:?}, pointer={:?}", size, r#type, stride, count, pointer.describe());
+        let r = fz.call("glVertexPointerEXT", &args, || unsafe { softgl::ffi::gl::glVertexPointerEXT(size, r#type, stride, count, pointer_ptr) });
+        fz.check("glVertexPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glNormalPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("r#type={:?}, stride={:?}, count={:?}, pointer={:?}", r#type, stride, count, pointer.describe());
+        let r = fz.call("glNormalPointerEXT", &args, || unsafe { softgl::ffi::gl::glNormalPointerEXT(r#type, stride, count, pointer_ptr) });
+        fz.check("glNormalPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glColorPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("size={:?}, r#type={:?}, stride={:?}, count={:?}, pointer={:?}", size, r#type, stride, count, pointer.describe());
+        let r = fz.call("glColorPointerEXT", &args, || unsafe { softgl::ffi::gl::glColorPointerEXT(size, r#type, stride, count, pointer_ptr) });
+        fz.check("glColorPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glIndexPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("r#type={:?}, stride={:?}, count={:?}, pointer={:?}", r#type, stride, count, pointer.describe());
+        let r = fz.call("glIndexPointerEXT", &args, || unsafe { softgl::ffi::gl::glIndexPointerEXT(r#type, stride, count, pointer_ptr) });
+        fz.check("glIndexPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glTexCoordPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let size: GLint = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("size={:?}, r#type={:?}, stride={:?}, count={:?}, pointer={:?}", size, r#type, stride, count, pointer.describe());
+        let r = fz.call("glTexCoordPointerEXT", &args, || unsafe { softgl::ffi::gl::glTexCoordPointerEXT(size, r#type, stride, count, pointer_ptr) });
+        fz.check("glTexCoordPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glEdgeFlagPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let stride: GLsizei = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const GLboolean;
+        let args = || format!("stride={:?}, count={:?}, pointer={:?}", stride, count, pointer.describe());
+        let r = fz.call("glEdgeFlagPointerEXT", &args, || unsafe { softgl::ffi::gl::glEdgeFlagPointerEXT(stride, count, pointer_ptr) });
+        fz.check("glEdgeFlagPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBlendColorEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let red: GLclampf = fz.gl_float();
+        let green: GLclampf = fz.gl_float();
+        let blue: GLclampf = fz.gl_float();
+        let alpha: GLclampf = fz.gl_float();
+        let args = || format!("red={:?}, green={:?}, blue={:?}, alpha={:?}", red, green, blue, alpha);
+        let r = fz.call("glBlendColorEXT", &args, || unsafe { softgl::ffi::gl::glBlendColorEXT(red, green, blue, alpha) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBlendEquationEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let args = || format!("mode={:?}", mode);
+        let r = fz.call("glBlendEquationEXT", &args, || unsafe { softgl::ffi::gl::glBlendEquationEXT(mode) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glCopyTexSubImage3DEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let zoffset: GLint = fz.gl_int();
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, zoffset={:?}, x={:?}, y={:?}, width={:?}, height={:?}", target, level, xoffset, yoffset, zoffset, x, y, width, height);
+        let r = fz.call("glCopyTexSubImage3DEXT", &args, || unsafe { softgl::ffi::gl::glCopyTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, x, y, width, height) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBindTextureEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let texture: GLuint = fz.gl_uint();
+        let args = || format!("target={:?}, texture={:?}", target, texture);
+        let r = fz.call("glBindTextureEXT", &args, || unsafe { softgl::ffi::gl::glBindTextureEXT(target, texture) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPrioritizeTexturesEXT(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
         let n: GLsizei = fz.gl_int();
         let len_: i128 = { n } as i128;
-        let Some(mut buffers) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+        let Some(mut textures) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
             attempt += 1;
             continue;
         };
-        let buffers_ptr = buffers.ptr() as *mut GLuint;
-        let args = || format!("n={:?}, buffers={:?}", n, buffers.describe());
-        let r = fz.call("glGenBuffersARB", &args, || unsafe { softgl::ffi::gl::glGenBuffersARB(n, buffers_ptr) });
-        fz.check("glGenBuffersARB", "buffers", &buffers, &args);
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glBindBufferARB(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let target: GLenum = fz.gl_enum();
-        let buffer: GLuint = fz.gl_uint();
-        let args = || format!("target={:?}, buffer={:?}", target, buffer);
-        let r = fz.call("glBindBufferARB", &args, || unsafe { softgl::ffi::gl::glBindBufferARB(target, buffer) });
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glBufferDataARB(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let target: GLenum = fz.gl_enum();
-        let size: GLsizeiptr = fz.gl_intptr();
-        let usage: GLenum = fz.gl_enum();
-        let len_: i128 = { size } as i128;
-        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
-            attempt += 1;
-            continue;
-        };
-        if !(size <= 1 << 16) {
-            attempt += 1;
-            if attempt > 8 {
-                return;
-            }
-            continue;
-        }
-        let data_ptr = data.ptr() as *const c_void;
-        let args = || format!("target={:?}, size={:?}, data={:?}, usage={:?}", target, size, data.describe(), usage);
-        let r = fz.call("glBufferDataARB", &args, || unsafe { softgl::ffi::gl::glBufferDataARB(target, size, data_ptr, usage) });
-        fz.check("glBufferDataARB", "data", &data, &args);
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glBufferSubDataARB(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let target: GLenum = fz.gl_enum();
-        let offset: GLintptr = fz.gl_intptr();
-        let size: GLsizeiptr = fz.gl_intptr();
-        let len_: i128 = { size } as i128;
-        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
-            attempt += 1;
-            continue;
-        };
-        let data_ptr = data.ptr() as *const c_void;
-        let args = || format!("target={:?}, offset={:?}, size={:?}, data={:?}", target, offset, size, data.describe());
-        let r = fz.call("glBufferSubDataARB", &args, || unsafe { softgl::ffi::gl::glBufferSubDataARB(target, offset, size, data_ptr) });
-        fz.check("glBufferSubDataARB", "data", &data, &args);
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glGetBufferSubDataARB(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let target: GLenum = fz.gl_enum();
-        let offset: GLintptr = fz.gl_intptr();
-        let size: GLsizeiptr = fz.gl_intptr();
-        let len_: i128 = { size } as i128;
-        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
-            attempt += 1;
-            continue;
-        };
-        let data_ptr = data.ptr() as *mut c_void;
-        let args = || format!("target={:?}, offset={:?}, size={:?}, data={:?}", target, offset, size, data.describe());
-        let r = fz.call("glGetBufferSubDataARB", &args, || unsafe { softgl::ffi::gl::glGetBufferSubDataARB(target, offset, size, data_ptr) });
-        fz.check("glGetBufferSubDataARB", "data", &data, &args);
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glMapBufferARB(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let target: GLenum = fz.gl_enum();
-        let access: GLenum = fz.gl_enum();
-        let args = || format!("target={:?}, access={:?}", target, access);
-        let r = fz.call("glMapBufferARB", &args, || unsafe { softgl::ffi::gl::glMapBufferARB(target, access) });
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glUnmapBufferARB(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let target: GLenum = fz.gl_enum();
-        let args = || format!("target={:?}", target);
-        let r = fz.call("glUnmapBufferARB", &args, || unsafe { softgl::ffi::gl::glUnmapBufferARB(target) });
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glDeleteBuffersARB(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let n: GLsizei = fz.gl_int();
         let len_: i128 = { n } as i128;
-        let Some(mut buffers) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+        let Some(mut priorities) = fz.buffer::<GLclampf>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
-        let buffers_ptr = buffers.ptr() as *const GLuint;
-        let args = || format!("n={:?}, buffers={:?}", n, buffers.describe());
-        let r = fz.call("glDeleteBuffersARB", &args, || unsafe { softgl::ffi::gl::glDeleteBuffersARB(n, buffers_ptr) });
-        fz.check("glDeleteBuffersARB", "buffers", &buffers, &args);
+        let textures_ptr = textures.ptr() as *const GLuint;
+        let priorities_ptr = priorities.ptr() as *const GLclampf;
+        let args = || format!("n={:?}, textures={:?}, priorities={:?}", n, textures.describe(), priorities.describe());
+        let r = fz.call("glPrioritizeTexturesEXT", &args, || unsafe { softgl::ffi::gl::glPrioritizeTexturesEXT(n, textures_ptr, priorities_ptr) });
+        fz.check("glPrioritizeTexturesEXT", "textures", &textures, &args);
+        fz.check("glPrioritizeTexturesEXT", "priorities", &priorities, &args);
         let _ = r;
         return;
     }
 }
 
-pub fn glIsBufferARB(fz: &mut Fuzz) {
+pub fn glArrayElementEXT(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let buffer: GLuint = fz.gl_uint();
-        let args = || format!("buffer={:?}", buffer);
-        let r = fz.call("glIsBufferARB", &args, || unsafe { softgl::ffi::gl::glIsBufferARB(buffer) });
+        let i: GLint = fz.gl_int();
+        let args = || format!("i={:?}", i);
+        let r = fz.call("glArrayElementEXT", &args, || unsafe { softgl::ffi::gl::glArrayElementEXT(i) });
         let _ = r;
         return;
     }
 }
 
-pub fn glGetBufferParameterivARB(fz: &mut Fuzz) {
+pub fn glDrawArraysEXT(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let target: GLenum = fz.gl_enum();
-        let pname: GLenum = fz.gl_enum();
-        let len_: i128 = { 1 } as i128;
-        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
-            attempt += 1;
-            continue;
-        };
-        let params_ptr = params.ptr() as *mut GLint;
-        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
-        let r = fz.call("glGetBufferParameterivARB", &args, || unsafe { softgl::ffi::gl::glGetBufferParameterivARB(target, pname, params_ptr) });
-        fz.check("glGetBufferParameterivARB", "params", &params, &args);
+        let mode: GLenum = fz.gl_enum();
+        let first: GLint = fz.gl_int();
+        let count: GLsizei = fz.gl_int();
+        let args = || format!("mode={:?}, first={:?}, count={:?}", mode, first, count);
+        let r = fz.call("glDrawArraysEXT", &args, || unsafe { softgl::ffi::gl::glDrawArraysEXT(mode, first, count) });
         let _ = r;
         return;
     }
 }
 
-pub fn glGetBufferPointervARB(fz: &mut Fuzz) {
+pub fn glGetPointervEXT(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let target: GLenum = fz.gl_enum();
         let pname: GLenum = fz.gl_enum();
         let len_: i128 = { 1 } as i128;
         let Some(mut params) = fz.buffer::<*mut c_void>(attempt, len_, Fuzz::null_ptr) else {
@@ -7568,20 +7532,118 @@ pub fn glGetBufferPointervARB(fz: &mut Fuzz) {
             continue;
         };
         let params_ptr = params.ptr() as *mut *mut c_void;
-        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
-        let r = fz.call("glGetBufferPointervARB", &args, || unsafe { softgl::ffi::gl::glGetBufferPointervARB(target, pname, params_ptr) });
-        fz.check("glGetBufferPointervARB", "params", &params, &args);
+        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
+        let r = fz.call("glGetPointervEXT", &args, || unsafe { softgl::ffi::gl::glGetPointervEXT(pname, params_ptr) });
+        fz.check("glGetPointervEXT", "params", &params, &args);
         let _ = r;
         return;
     }
 }
 
-pub fn glClientActiveTextureARB(fz: &mut Fuzz) {
+pub fn glTexSubImage3DEXT(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let texture: GLenum = fz.gl_enum();
-        let args = || format!("texture={:?}", texture);
-        let r = fz.call("glClientActiveTextureARB", &args, || unsafe { softgl::ffi::gl::glClientActiveTextureARB(texture) });
+        let target: GLenum = fz.gl_enum();
+        let level: GLint = fz.gl_int();
+        let xoffset: GLint = fz.gl_int();
+        let yoffset: GLint = fz.gl_int();
+        let zoffset: GLint = fz.gl_int();
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let depth: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { tex_unpack_bytes(3, width, height, depth, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("target={:?}, level={:?}, xoffset={:?}, yoffset={:?}, zoffset={:?}, width={:?}, height={:?}, depth={:?}, format={:?}, r#type={:?}, pixels={:?}", target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels.describe());
+        let r = fz.call("glTexSubImage3DEXT", &args, || unsafe { softgl::ffi::gl::glTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels_ptr) });
+        fz.check("glTexSubImage3DEXT", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameterfARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLfloat = fz.gl_float();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glPointParameterfARB", &args, || unsafe { softgl::ffi::gl::glPointParameterfARB(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameterfvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 3 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLfloat;
+        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
+        let r = fz.call("glPointParameterfvARB", &args, || unsafe { softgl::ffi::gl::glPointParameterfvARB(pname, params_ptr) });
+        fz.check("glPointParameterfvARB", "params", &params, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDrawRangeElementsEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let mode: GLenum = fz.gl_enum();
+        let start: GLuint = fz.gl_uint();
+        let end: GLuint = fz.gl_uint();
+        let count: GLsizei = fz.gl_int();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { count as i128 * index_type_bytes(r#type) } as i128;
+        let Some(mut indices) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let indices_ptr = indices.ptr() as *const c_void;
+        let args = || format!("mode={:?}, start={:?}, end={:?}, count={:?}, r#type={:?}, indices={:?}", mode, start, end, count, r#type, indices.describe());
+        let r = fz.call("glDrawRangeElementsEXT", &args, || unsafe { softgl::ffi::gl::glDrawRangeElementsEXT(mode, start, end, count, r#type, indices_ptr) });
+        fz.check("glDrawRangeElementsEXT", "indices", &indices, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameterfEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLfloat = fz.gl_float();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glPointParameterfEXT", &args, || unsafe { softgl::ffi::gl::glPointParameterfEXT(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPointParameterfvEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let len_: i128 = { 3 } as i128;
+        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let params_ptr = params.ptr() as *const GLfloat;
+        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
+        let r = fz.call("glPointParameterfvEXT", &args, || unsafe { softgl::ffi::gl::glPointParameterfvEXT(pname, params_ptr) });
+        fz.check("glPointParameterfvEXT", "params", &params, &args);
         let _ = r;
         return;
     }
@@ -7593,6 +7655,17 @@ pub fn glActiveTextureARB(fz: &mut Fuzz) {
         let texture: GLenum = fz.gl_enum();
         let args = || format!("texture={:?}", texture);
         let r = fz.call("glActiveTextureARB", &args, || unsafe { softgl::ffi::gl::glActiveTextureARB(texture) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glClientActiveTextureARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let texture: GLenum = fz.gl_enum();
+        let args = || format!("texture={:?}", texture);
+        let r = fz.call("glClientActiveTextureARB", &args, || unsafe { softgl::ffi::gl::glClientActiveTextureARB(texture) });
         let _ = r;
         return;
     }
@@ -8102,53 +8175,86 @@ pub fn glMultiTexCoord4dvARB(fz: &mut Fuzz) {
     }
 }
 
-pub fn glPointParameterfARB(fz: &mut Fuzz) {
+pub fn glBlendFuncSeparateEXT(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let pname: GLenum = fz.gl_enum();
-        let param: GLfloat = fz.gl_float();
-        let args = || format!("pname={:?}, param={:?}", pname, param);
-        let r = fz.call("glPointParameterfARB", &args, || unsafe { softgl::ffi::gl::glPointParameterfARB(pname, param) });
+        let sfactor_rgb: GLenum = fz.gl_enum();
+        let dfactor_rgb: GLenum = fz.gl_enum();
+        let sfactor_alpha: GLenum = fz.gl_enum();
+        let dfactor_alpha: GLenum = fz.gl_enum();
+        let args = || format!("sfactor_rgb={:?}, dfactor_rgb={:?}, sfactor_alpha={:?}, dfactor_alpha={:?}", sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha);
+        let r = fz.call("glBlendFuncSeparateEXT", &args, || unsafe { softgl::ffi::gl::glBlendFuncSeparateEXT(sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha) });
         let _ = r;
         return;
     }
 }
 
-pub fn glPointParameterfvARB(fz: &mut Fuzz) {
+pub fn glFogCoordfEXT(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let pname: GLenum = fz.gl_enum();
-        let len_: i128 = { 3 } as i128;
-        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+        let coord: GLfloat = fz.gl_float();
+        let args = || format!("coord={:?}", coord);
+        let r = fz.call("glFogCoordfEXT", &args, || unsafe { softgl::ffi::gl::glFogCoordfEXT(coord) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoordfvEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
             attempt += 1;
             continue;
         };
-        let params_ptr = params.ptr() as *const GLfloat;
-        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
-        let r = fz.call("glPointParameterfvARB", &args, || unsafe { softgl::ffi::gl::glPointParameterfvARB(pname, params_ptr) });
-        fz.check("glPointParameterfvARB", "params", &params, &args);
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glFogCoordfvEXT", &args, || unsafe { softgl::ffi::gl::glFogCoordfvEXT(v_ptr) });
+        fz.check("glFogCoordfvEXT", "v", &v, &args);
         let _ = r;
         return;
     }
 }
 
-pub fn glDrawRangeElementsEXT(fz: &mut Fuzz) {
+pub fn glFogCoorddEXT(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let mode: GLenum = fz.gl_enum();
-        let start: GLuint = fz.gl_uint();
-        let end: GLuint = fz.gl_uint();
-        let count: GLsizei = fz.gl_int();
+        let coord: GLdouble = fz.gl_double();
+        let args = || format!("coord={:?}", coord);
+        let r = fz.call("glFogCoorddEXT", &args, || unsafe { softgl::ffi::gl::glFogCoorddEXT(coord) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoorddvEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glFogCoorddvEXT", &args, || unsafe { softgl::ffi::gl::glFogCoorddvEXT(v_ptr) });
+        fz.check("glFogCoorddvEXT", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glFogCoordPointerEXT(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
         let r#type: GLenum = fz.gl_enum();
-        let len_: i128 = { count as i128 * index_type_bytes(r#type) } as i128;
-        let Some(mut indices) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
-            attempt += 1;
-            continue;
-        };
-        let indices_ptr = indices.ptr() as *const c_void;
-        let args = || format!("mode={:?}, start={:?}, end={:?}, count={:?}, r#type={:?}, indices={:?}", mode, start, end, count, r#type, indices.describe());
-        let r = fz.call("glDrawRangeElementsEXT", &args, || unsafe { softgl::ffi::gl::glDrawRangeElementsEXT(mode, start, end, count, r#type, indices_ptr) });
-        fz.check("glDrawRangeElementsEXT", "indices", &indices, &args);
+        let stride: GLsizei = fz.gl_int();
+        let mut pointer = fz.retained();
+        let pointer_ptr = pointer.ptr() as *const c_void;
+        let args = || format!("r#type={:?}, stride={:?}, pointer={:?}", r#type, stride, pointer.describe());
+        let r = fz.call("glFogCoordPointerEXT", &args, || unsafe { softgl::ffi::gl::glFogCoordPointerEXT(r#type, stride, pointer_ptr) });
+        fz.check("glFogCoordPointerEXT", "pointer", &pointer, &args);
         let _ = r;
         return;
     }
@@ -8463,134 +8569,178 @@ pub fn glSecondaryColorPointerEXT(fz: &mut Fuzz) {
     }
 }
 
-pub fn glFogCoordfEXT(fz: &mut Fuzz) {
+pub fn glBindBufferARB(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let coord: GLfloat = fz.gl_float();
-        let args = || format!("coord={:?}", coord);
-        let r = fz.call("glFogCoordfEXT", &args, || unsafe { softgl::ffi::gl::glFogCoordfEXT(coord) });
+        let target: GLenum = fz.gl_enum();
+        let buffer: GLuint = fz.gl_uint();
+        let args = || format!("target={:?}, buffer={:?}", target, buffer);
+        let r = fz.call("glBindBufferARB", &args, || unsafe { softgl::ffi::gl::glBindBufferARB(target, buffer) });
         let _ = r;
         return;
     }
 }
 
-pub fn glFogCoordfvEXT(fz: &mut Fuzz) {
+pub fn glDeleteBuffersARB(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let len_: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut buffers) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
             attempt += 1;
             continue;
         };
-        let v_ptr = v.ptr() as *const GLfloat;
-        let args = || format!("v={:?}", v.describe());
-        let r = fz.call("glFogCoordfvEXT", &args, || unsafe { softgl::ffi::gl::glFogCoordfvEXT(v_ptr) });
-        fz.check("glFogCoordfvEXT", "v", &v, &args);
+        let buffers_ptr = buffers.ptr() as *const GLuint;
+        let args = || format!("n={:?}, buffers={:?}", n, buffers.describe());
+        let r = fz.call("glDeleteBuffersARB", &args, || unsafe { softgl::ffi::gl::glDeleteBuffersARB(n, buffers_ptr) });
+        fz.check("glDeleteBuffersARB", "buffers", &buffers, &args);
         let _ = r;
         return;
     }
 }
 
-pub fn glFogCoorddEXT(fz: &mut Fuzz) {
+pub fn glGenBuffersARB(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let coord: GLdouble = fz.gl_double();
-        let args = || format!("coord={:?}", coord);
-        let r = fz.call("glFogCoorddEXT", &args, || unsafe { softgl::ffi::gl::glFogCoorddEXT(coord) });
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glFogCoorddvEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let len_: i128 = { 1 } as i128;
-        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+        let n: GLsizei = fz.gl_int();
+        let len_: i128 = { n } as i128;
+        let Some(mut buffers) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
             attempt += 1;
             continue;
         };
-        let v_ptr = v.ptr() as *const GLdouble;
-        let args = || format!("v={:?}", v.describe());
-        let r = fz.call("glFogCoorddvEXT", &args, || unsafe { softgl::ffi::gl::glFogCoorddvEXT(v_ptr) });
-        fz.check("glFogCoorddvEXT", "v", &v, &args);
+        let buffers_ptr = buffers.ptr() as *mut GLuint;
+        let args = || format!("n={:?}, buffers={:?}", n, buffers.describe());
+        let r = fz.call("glGenBuffersARB", &args, || unsafe { softgl::ffi::gl::glGenBuffersARB(n, buffers_ptr) });
+        fz.check("glGenBuffersARB", "buffers", &buffers, &args);
         let _ = r;
         return;
     }
 }
 
-pub fn glFogCoordPointerEXT(fz: &mut Fuzz) {
+pub fn glIsBufferARB(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let r#type: GLenum = fz.gl_enum();
-        let stride: GLsizei = fz.gl_int();
-        let mut pointer = fz.retained();
-        let pointer_ptr = pointer.ptr() as *const c_void;
-        let args = || format!("r#type={:?}, stride={:?}, pointer={:?}", r#type, stride, pointer.describe());
-        let r = fz.call("glFogCoordPointerEXT", &args, || unsafe { softgl::ffi::gl::glFogCoordPointerEXT(r#type, stride, pointer_ptr) });
-        fz.check("glFogCoordPointerEXT", "pointer", &pointer, &args);
+        let buffer: GLuint = fz.gl_uint();
+        let args = || format!("buffer={:?}", buffer);
+        let r = fz.call("glIsBufferARB", &args, || unsafe { softgl::ffi::gl::glIsBufferARB(buffer) });
         let _ = r;
         return;
     }
 }
 
-pub fn glPointParameterfEXT(fz: &mut Fuzz) {
+pub fn glBufferDataARB(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
+        let target: GLenum = fz.gl_enum();
+        let size: GLsizeiptr = fz.gl_intptr();
+        let usage: GLenum = fz.gl_enum();
+        let len_: i128 = { size } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        if !(size <= 1 << 16) {
+            attempt += 1;
+            if attempt > 8 {
+                return;
+            }
+            continue;
+        }
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, size={:?}, data={:?}, usage={:?}", target, size, data.describe(), usage);
+        let r = fz.call("glBufferDataARB", &args, || unsafe { softgl::ffi::gl::glBufferDataARB(target, size, data_ptr, usage) });
+        fz.check("glBufferDataARB", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBufferSubDataARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let offset: GLintptr = fz.gl_intptr();
+        let size: GLsizeiptr = fz.gl_intptr();
+        let len_: i128 = { size } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let data_ptr = data.ptr() as *const c_void;
+        let args = || format!("target={:?}, offset={:?}, size={:?}, data={:?}", target, offset, size, data.describe());
+        let r = fz.call("glBufferSubDataARB", &args, || unsafe { softgl::ffi::gl::glBufferSubDataARB(target, offset, size, data_ptr) });
+        fz.check("glBufferSubDataARB", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetBufferSubDataARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let offset: GLintptr = fz.gl_intptr();
+        let size: GLsizeiptr = fz.gl_intptr();
+        let len_: i128 = { size } as i128;
+        let Some(mut data) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let data_ptr = data.ptr() as *mut c_void;
+        let args = || format!("target={:?}, offset={:?}, size={:?}, data={:?}", target, offset, size, data.describe());
+        let r = fz.call("glGetBufferSubDataARB", &args, || unsafe { softgl::ffi::gl::glGetBufferSubDataARB(target, offset, size, data_ptr) });
+        fz.check("glGetBufferSubDataARB", "data", &data, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glMapBufferARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let access: GLenum = fz.gl_enum();
+        let args = || format!("target={:?}, access={:?}", target, access);
+        let r = fz.call("glMapBufferARB", &args, || unsafe { softgl::ffi::gl::glMapBufferARB(target, access) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glUnmapBufferARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
+        let args = || format!("target={:?}", target);
+        let r = fz.call("glUnmapBufferARB", &args, || unsafe { softgl::ffi::gl::glUnmapBufferARB(target) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetBufferParameterivARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let target: GLenum = fz.gl_enum();
         let pname: GLenum = fz.gl_enum();
-        let param: GLfloat = fz.gl_float();
-        let args = || format!("pname={:?}, param={:?}", pname, param);
-        let r = fz.call("glPointParameterfEXT", &args, || unsafe { softgl::ffi::gl::glPointParameterfEXT(pname, param) });
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glPointParameterfvEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let pname: GLenum = fz.gl_enum();
-        let len_: i128 = { 3 } as i128;
-        let Some(mut params) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+        let len_: i128 = { 1 } as i128;
+        let Some(mut params) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
             attempt += 1;
             continue;
         };
-        let params_ptr = params.ptr() as *const GLfloat;
-        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
-        let r = fz.call("glPointParameterfvEXT", &args, || unsafe { softgl::ffi::gl::glPointParameterfvEXT(pname, params_ptr) });
-        fz.check("glPointParameterfvEXT", "params", &params, &args);
+        let params_ptr = params.ptr() as *mut GLint;
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetBufferParameterivARB", &args, || unsafe { softgl::ffi::gl::glGetBufferParameterivARB(target, pname, params_ptr) });
+        fz.check("glGetBufferParameterivARB", "params", &params, &args);
         let _ = r;
         return;
     }
 }
 
-pub fn glArrayElementEXT(fz: &mut Fuzz) {
+pub fn glGetBufferPointervARB(fz: &mut Fuzz) {
     let mut attempt = 0u32;
     loop {
-        let i: GLint = fz.gl_int();
-        let args = || format!("i={:?}", i);
-        let r = fz.call("glArrayElementEXT", &args, || unsafe { softgl::ffi::gl::glArrayElementEXT(i) });
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glDrawArraysEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let mode: GLenum = fz.gl_enum();
-        let first: GLint = fz.gl_int();
-        let count: GLsizei = fz.gl_int();
-        let args = || format!("mode={:?}, first={:?}, count={:?}", mode, first, count);
-        let r = fz.call("glDrawArraysEXT", &args, || unsafe { softgl::ffi::gl::glDrawArraysEXT(mode, first, count) });
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glGetPointervEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
+        let target: GLenum = fz.gl_enum();
         let pname: GLenum = fz.gl_enum();
         let len_: i128 = { 1 } as i128;
         let Some(mut params) = fz.buffer::<*mut c_void>(attempt, len_, Fuzz::null_ptr) else {
@@ -8598,146 +8748,9 @@ pub fn glGetPointervEXT(fz: &mut Fuzz) {
             continue;
         };
         let params_ptr = params.ptr() as *mut *mut c_void;
-        let args = || format!("pname={:?}, params={:?}", pname, params.describe());
-        let r = fz.call("glGetPointervEXT", &args, || unsafe { softgl::ffi::gl::glGetPointervEXT(pname, params_ptr) });
-        fz.check("glGetPointervEXT", "params", &params, &args);
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glBlendColorEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let red: GLclampf = fz.gl_float();
-        let green: GLclampf = fz.gl_float();
-        let blue: GLclampf = fz.gl_float();
-        let alpha: GLclampf = fz.gl_float();
-        let args = || format!("red={:?}, green={:?}, blue={:?}, alpha={:?}", red, green, blue, alpha);
-        let r = fz.call("glBlendColorEXT", &args, || unsafe { softgl::ffi::gl::glBlendColorEXT(red, green, blue, alpha) });
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glBlendEquationEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let mode: GLenum = fz.gl_enum();
-        let args = || format!("mode={:?}", mode);
-        let r = fz.call("glBlendEquationEXT", &args, || unsafe { softgl::ffi::gl::glBlendEquationEXT(mode) });
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glBlendFuncSeparateEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let sfactor_rgb: GLenum = fz.gl_enum();
-        let dfactor_rgb: GLenum = fz.gl_enum();
-        let sfactor_alpha: GLenum = fz.gl_enum();
-        let dfactor_alpha: GLenum = fz.gl_enum();
-        let args = || format!("sfactor_rgb={:?}, dfactor_rgb={:?}, sfactor_alpha={:?}, dfactor_alpha={:?}", sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha);
-        let r = fz.call("glBlendFuncSeparateEXT", &args, || unsafe { softgl::ffi::gl::glBlendFuncSeparateEXT(sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha) });
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glVertexPointerEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let size: GLint = fz.gl_int();
-        let r#type: GLenum = fz.gl_enum();
-        let stride: GLsizei = fz.gl_int();
-        let count: GLsizei = fz.gl_int();
-        let mut pointer = fz.retained();
-        let pointer_ptr = pointer.ptr() as *const c_void;
-        let args = || format!("size={:?}, r#type={:?}, stride={:?}, count={:?}, pointer={:?}", size, r#type, stride, count, pointer.describe());
-        let r = fz.call("glVertexPointerEXT", &args, || unsafe { softgl::ffi::gl::glVertexPointerEXT(size, r#type, stride, count, pointer_ptr) });
-        fz.check("glVertexPointerEXT", "pointer", &pointer, &args);
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glNormalPointerEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let r#type: GLenum = fz.gl_enum();
-        let stride: GLsizei = fz.gl_int();
-        let count: GLsizei = fz.gl_int();
-        let mut pointer = fz.retained();
-        let pointer_ptr = pointer.ptr() as *const c_void;
-        let args = || format!("r#type={:?}, stride={:?}, count={:?}, pointer={:?}", r#type, stride, count, pointer.describe());
-        let r = fz.call("glNormalPointerEXT", &args, || unsafe { softgl::ffi::gl::glNormalPointerEXT(r#type, stride, count, pointer_ptr) });
-        fz.check("glNormalPointerEXT", "pointer", &pointer, &args);
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glColorPointerEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let size: GLint = fz.gl_int();
-        let r#type: GLenum = fz.gl_enum();
-        let stride: GLsizei = fz.gl_int();
-        let count: GLsizei = fz.gl_int();
-        let mut pointer = fz.retained();
-        let pointer_ptr = pointer.ptr() as *const c_void;
-        let args = || format!("size={:?}, r#type={:?}, stride={:?}, count={:?}, pointer={:?}", size, r#type, stride, count, pointer.describe());
-        let r = fz.call("glColorPointerEXT", &args, || unsafe { softgl::ffi::gl::glColorPointerEXT(size, r#type, stride, count, pointer_ptr) });
-        fz.check("glColorPointerEXT", "pointer", &pointer, &args);
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glIndexPointerEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let r#type: GLenum = fz.gl_enum();
-        let stride: GLsizei = fz.gl_int();
-        let count: GLsizei = fz.gl_int();
-        let mut pointer = fz.retained();
-        let pointer_ptr = pointer.ptr() as *const c_void;
-        let args = || format!("r#type={:?}, stride={:?}, count={:?}, pointer={:?}", r#type, stride, count, pointer.describe());
-        let r = fz.call("glIndexPointerEXT", &args, || unsafe { softgl::ffi::gl::glIndexPointerEXT(r#type, stride, count, pointer_ptr) });
-        fz.check("glIndexPointerEXT", "pointer", &pointer, &args);
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glTexCoordPointerEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let size: GLint = fz.gl_int();
-        let r#type: GLenum = fz.gl_enum();
-        let stride: GLsizei = fz.gl_int();
-        let count: GLsizei = fz.gl_int();
-        let mut pointer = fz.retained();
-        let pointer_ptr = pointer.ptr() as *const c_void;
-        let args = || format!("size={:?}, r#type={:?}, stride={:?}, count={:?}, pointer={:?}", size, r#type, stride, count, pointer.describe());
-        let r = fz.call("glTexCoordPointerEXT", &args, || unsafe { softgl::ffi::gl::glTexCoordPointerEXT(size, r#type, stride, count, pointer_ptr) });
-        fz.check("glTexCoordPointerEXT", "pointer", &pointer, &args);
-        let _ = r;
-        return;
-    }
-}
-
-pub fn glEdgeFlagPointerEXT(fz: &mut Fuzz) {
-    let mut attempt = 0u32;
-    loop {
-        let stride: GLsizei = fz.gl_int();
-        let count: GLsizei = fz.gl_int();
-        let mut pointer = fz.retained();
-        let pointer_ptr = pointer.ptr() as *const GLboolean;
-        let args = || format!("stride={:?}, count={:?}, pointer={:?}", stride, count, pointer.describe());
-        let r = fz.call("glEdgeFlagPointerEXT", &args, || unsafe { softgl::ffi::gl::glEdgeFlagPointerEXT(stride, count, pointer_ptr) });
-        fz.check("glEdgeFlagPointerEXT", "pointer", &pointer, &args);
+        let args = || format!("target={:?}, pname={:?}, params={:?}", target, pname, params.describe());
+        let r = fz.call("glGetBufferPointervARB", &args, || unsafe { softgl::ffi::gl::glGetBufferPointervARB(target, pname, params_ptr) });
+        fz.check("glGetBufferPointervARB", "params", &params, &args);
         let _ = r;
         return;
     }
