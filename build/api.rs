@@ -131,7 +131,10 @@ enum Item {
     Entry(Entry),
     /// An `alias` row's name and the entry point it forwards to, until `resolve_aliases` makes it an `Entry`
     /// (or drops it while its target is not in the table yet).
-    Alias { name: String, target: String },
+    Alias {
+        name: String,
+        target: String,
+    },
 }
 
 #[derive(Debug, Default)]
@@ -423,7 +426,9 @@ fn resolve_aliases(t: &mut Table, mesa: &Mesa) {
         };
         let args: Vec<&str> = e.params.iter().map(|p| p.name.as_str()).collect();
         let alias = Entry {
-            doc: vec![format!("{name} ({ext}): {target} under its extension name, which Mesa's libOSMesa exports too.")],
+            doc: vec![format!(
+                "{name} ({ext}): {target} under its extension name, which Mesa's libOSMesa exports too."
+            )],
             name,
             params: e.params.clone(),
             ret: e.ret.clone(),

@@ -1,7 +1,10 @@
 //! The command table's promises: every `extern "C"` function of `src/ffi/` is in OSMesaGetProcAddress's table
-//! (generated from `src/api.table`, which also generates them), every name in that table is exported, and CONFORMANCE.md has a row for each.
+//! (generated from `src/api.table`, which also generates them), every name in that table is exported, and
+//! CONFORMANCE.md has a row for each; and the checked list: every GL 1.0-1.5, GLU 1.3 and OSMesa entry point of
+//! Mesa's libraries and every ARB/EXT name of one (build/mesa_api.txt, scripts/mesa_api.py) is exported, but
+//! those `STILL_MISSING` says, and GL_EXTENSIONS lists no extension whose entry points are not all exported.
 
-use softgl::ffi::procs::{EXPORTS, lookup};
+use softgl::ffi::procs::{EXPORTS, EXTENSIONS, PENDING_ALIASES, PENDING_EXTENSIONS, lookup};
 
 fn extern_fns() -> Vec<String> {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/src/ffi");
@@ -46,4 +49,288 @@ fn conformance_lists_every_export() {
         .collect();
     let missing: Vec<&&str> = EXPORTS.iter().filter(|n| !rows.iter().any(|r| r == *n)).collect();
     assert!(missing.is_empty(), "CONFORMANCE.md has no row for {missing:?}");
+}
+
+#[path = "../build/mesa.rs"]
+mod mesa;
+use mesa::Mesa;
+
+fn mesa() -> Mesa {
+    Mesa::read(concat!(env!("CARGO_MANIFEST_DIR"), "/build/mesa_api.txt"))
+}
+
+/// The entry points of Mesa's libOSMesa and libGLU (build/mesa_api.txt) that softgl does not export yet. The list
+/// can only shrink: the test fails on a missing name not listed here, and on a listed name that is exported.
+const STILL_MISSING: &[&str] = &[
+    "glRenderMode",                 // issue 13, in progress
+    "glRasterPos2d",                // issue 13, in progress
+    "glRasterPos2f",                // issue 13, in progress
+    "glRasterPos2i",                // issue 13, in progress
+    "glRasterPos2s",                // issue 13, in progress
+    "glRasterPos3d",                // issue 13, in progress
+    "glRasterPos3f",                // issue 13, in progress
+    "glRasterPos3i",                // issue 13, in progress
+    "glRasterPos3s",                // issue 13, in progress
+    "glRasterPos4d",                // issue 13, in progress
+    "glRasterPos4f",                // issue 13, in progress
+    "glRasterPos4i",                // issue 13, in progress
+    "glRasterPos4s",                // issue 13, in progress
+    "glRasterPos2dv",               // issue 13, in progress
+    "glRasterPos2fv",               // issue 13, in progress
+    "glRasterPos2iv",               // issue 13, in progress
+    "glRasterPos2sv",               // issue 13, in progress
+    "glRasterPos3dv",               // issue 13, in progress
+    "glRasterPos3fv",               // issue 13, in progress
+    "glRasterPos3iv",               // issue 13, in progress
+    "glRasterPos3sv",               // issue 13, in progress
+    "glRasterPos4dv",               // issue 13, in progress
+    "glRasterPos4fv",               // issue 13, in progress
+    "glRasterPos4iv",               // issue 13, in progress
+    "glRasterPos4sv",               // issue 13, in progress
+    "glPixelZoom",                  // issue 13, in progress
+    "glPixelTransferf",             // issue 13, in progress
+    "glPixelTransferi",             // issue 13, in progress
+    "glPixelMapfv",                 // issue 13, in progress
+    "glPixelMapuiv",                // issue 13, in progress
+    "glPixelMapusv",                // issue 13, in progress
+    "glGetPixelMapfv",              // issue 13, in progress
+    "glGetPixelMapuiv",             // issue 13, in progress
+    "glGetPixelMapusv",             // issue 13, in progress
+    "glBitmap",                     // issue 13, in progress
+    "glDrawPixels",                 // issue 13, in progress
+    "glCopyPixels",                 // issue 13, in progress
+    "glFeedbackBuffer",             // issue 13, in progress
+    "glPassThrough",                // issue 13, in progress
+    "glSelectBuffer",               // issue 13, in progress
+    "glInitNames",                  // issue 13, in progress
+    "glLoadName",                   // issue 13, in progress
+    "glPushName",                   // issue 13, in progress
+    "glPopName",                    // issue 13, in progress
+    "glColorTable",                 // issue 13, in progress
+    "glColorSubTable",              // issue 13, in progress
+    "glColorTableParameteriv",      // issue 13, in progress
+    "glColorTableParameterfv",      // issue 13, in progress
+    "glCopyColorSubTable",          // issue 13, in progress
+    "glCopyColorTable",             // issue 13, in progress
+    "glGetColorTable",              // issue 13, in progress
+    "glGetColorTableParameterfv",   // issue 13, in progress
+    "glGetColorTableParameteriv",   // issue 13, in progress
+    "glHistogram",                  // issue 13, in progress
+    "glResetHistogram",             // issue 13, in progress
+    "glGetHistogram",               // issue 13, in progress
+    "glGetHistogramParameterfv",    // issue 13, in progress
+    "glGetHistogramParameteriv",    // issue 13, in progress
+    "glMinmax",                     // issue 13, in progress
+    "glResetMinmax",                // issue 13, in progress
+    "glGetMinmax",                  // issue 13, in progress
+    "glGetMinmaxParameterfv",       // issue 13, in progress
+    "glGetMinmaxParameteriv",       // issue 13, in progress
+    "glConvolutionFilter1D",        // issue 13, in progress
+    "glConvolutionFilter2D",        // issue 13, in progress
+    "glConvolutionParameterf",      // issue 13, in progress
+    "glConvolutionParameterfv",     // issue 13, in progress
+    "glConvolutionParameteri",      // issue 13, in progress
+    "glConvolutionParameteriv",     // issue 13, in progress
+    "glCopyConvolutionFilter1D",    // issue 13, in progress
+    "glCopyConvolutionFilter2D",    // issue 13, in progress
+    "glGetConvolutionFilter",       // issue 13, in progress
+    "glGetConvolutionParameterfv",  // issue 13, in progress
+    "glGetConvolutionParameteriv",  // issue 13, in progress
+    "glSeparableFilter2D",          // issue 13, in progress
+    "glGetSeparableFilter",         // issue 13, in progress
+    "glCompressedTexImage1D",       // issue 13, in progress
+    "glCompressedTexImage2D",       // issue 13, in progress
+    "glCompressedTexImage3D",       // issue 13, in progress
+    "glCompressedTexSubImage1D",    // issue 13, in progress
+    "glCompressedTexSubImage2D",    // issue 13, in progress
+    "glCompressedTexSubImage3D",    // issue 13, in progress
+    "glGetCompressedTexImage",      // issue 13, in progress
+    "glLoadTransposeMatrixd",       // issue 13, in progress
+    "glLoadTransposeMatrixf",       // issue 13, in progress
+    "glMultTransposeMatrixd",       // issue 13, in progress
+    "glMultTransposeMatrixf",       // issue 13, in progress
+    "glSampleCoverage",             // issue 13, in progress
+    "glWindowPos2d",                // issue 13, in progress
+    "glWindowPos2dv",               // issue 13, in progress
+    "glWindowPos2f",                // issue 13, in progress
+    "glWindowPos2fv",               // issue 13, in progress
+    "glWindowPos2i",                // issue 13, in progress
+    "glWindowPos2iv",               // issue 13, in progress
+    "glWindowPos2s",                // issue 13, in progress
+    "glWindowPos2sv",               // issue 13, in progress
+    "glWindowPos3d",                // issue 13, in progress
+    "glWindowPos3dv",               // issue 13, in progress
+    "glWindowPos3f",                // issue 13, in progress
+    "glWindowPos3fv",               // issue 13, in progress
+    "glWindowPos3i",                // issue 13, in progress
+    "glWindowPos3iv",               // issue 13, in progress
+    "glWindowPos3s",                // issue 13, in progress
+    "glWindowPos3sv",               // issue 13, in progress
+    "glGenQueries",                 // issue 13, in progress
+    "glDeleteQueries",              // issue 13, in progress
+    "glIsQuery",                    // issue 13, in progress
+    "glBeginQuery",                 // issue 13, in progress
+    "glEndQuery",                   // issue 13, in progress
+    "glGetQueryiv",                 // issue 13, in progress
+    "glGetQueryObjectiv",           // issue 13, in progress
+    "glGetQueryObjectuiv",          // issue 13, in progress
+    "glCompressedTexImage1DARB",    // issue 13, in progress
+    "glCompressedTexImage2DARB",    // issue 13, in progress
+    "glCompressedTexImage3DARB",    // issue 13, in progress
+    "glCompressedTexSubImage1DARB", // issue 13, in progress
+    "glCompressedTexSubImage2DARB", // issue 13, in progress
+    "glCompressedTexSubImage3DARB", // issue 13, in progress
+    "glGetCompressedTexImageARB",   // issue 13, in progress
+    "glLoadTransposeMatrixdARB",    // issue 13, in progress
+    "glLoadTransposeMatrixfARB",    // issue 13, in progress
+    "glMultTransposeMatrixdARB",    // issue 13, in progress
+    "glMultTransposeMatrixfARB",    // issue 13, in progress
+    "glSampleCoverageARB",          // issue 13, in progress
+    "glWindowPos2dARB",             // issue 13, in progress
+    "glWindowPos2dvARB",            // issue 13, in progress
+    "glWindowPos2fARB",             // issue 13, in progress
+    "glWindowPos2fvARB",            // issue 13, in progress
+    "glWindowPos2iARB",             // issue 13, in progress
+    "glWindowPos2ivARB",            // issue 13, in progress
+    "glWindowPos2sARB",             // issue 13, in progress
+    "glWindowPos2svARB",            // issue 13, in progress
+    "glWindowPos3dARB",             // issue 13, in progress
+    "glWindowPos3dvARB",            // issue 13, in progress
+    "glWindowPos3fARB",             // issue 13, in progress
+    "glWindowPos3fvARB",            // issue 13, in progress
+    "glWindowPos3iARB",             // issue 13, in progress
+    "glWindowPos3ivARB",            // issue 13, in progress
+    "glWindowPos3sARB",             // issue 13, in progress
+    "glWindowPos3svARB",            // issue 13, in progress
+    "glGenQueriesARB",              // issue 13, in progress
+    "glDeleteQueriesARB",           // issue 13, in progress
+    "glIsQueryARB",                 // issue 13, in progress
+    "glBeginQueryARB",              // issue 13, in progress
+    "glEndQueryARB",                // issue 13, in progress
+    "glGetQueryivARB",              // issue 13, in progress
+    "glGetQueryObjectivARB",        // issue 13, in progress
+    "glGetQueryObjectuivARB",       // issue 13, in progress
+    "OSMesaColorClamp",             // issue 13, in progress
+    "OSMesaPostprocess",            // issue 13, in progress
+];
+
+/// Every GL 1.0-1.5 entry point of Mesa's libOSMesa, every ARB/EXT name of one (the aliases and EXT_vertex_array's
+/// pointer functions: 127), every GLU 1.3 entry point of Mesa's libGLU and every OSMesa entry point.
+fn mesa_names(m: &Mesa) -> Vec<&str> {
+    let mut v: Vec<&str> = m.gl.iter().map(|g| g.0.as_str()).collect();
+    v.extend(m.aliases.iter().map(|a| a.0.as_str()));
+    v.extend(m.extfns.iter().map(|a| a.0.as_str()));
+    v.extend(m.glu.iter().map(String::as_str));
+    v.extend(m.osmesa.iter().map(String::as_str));
+    v
+}
+
+#[test]
+fn every_entry_point_of_mesa_is_exported_but_those_still_missing() {
+    let m = mesa();
+    // The list as scripts/mesa_api.py wrote it from Mesa 22.3.6 and Mesa GLU 9.0.2.
+    assert_eq!((m.gl.len(), m.aliases.len() + m.extfns.len(), m.glu.len(), m.osmesa.len()), (484, 127, 59, 13));
+    let names = mesa_names(&m);
+    let missing: Vec<&str> = names.iter().copied().filter(|n| !EXPORTS.contains(n)).collect();
+    let unlisted: Vec<&&str> = missing.iter().filter(|n| !STILL_MISSING.contains(n)).collect();
+    assert!(unlisted.is_empty(), "not exported: {unlisted:?}");
+    let done: Vec<&&str> = STILL_MISSING.iter().filter(|n| !missing.contains(n)).collect();
+    assert!(done.is_empty(), "exported now, or not Mesa's: remove from STILL_MISSING: {done:?}");
+    // Besides the list and the extensions' entry points (glLockArraysEXT, ...), softgl exports one GL 2.0 function,
+    // which Mesa's libOSMesa exports too.
+    let extra: Vec<&str> =
+        EXPORTS.iter().copied().filter(|n| !names.contains(n) && m.extension_of(n).is_none()).collect();
+    assert_eq!(extra, ["glBlendEquationSeparate"], "exported by softgl beyond Mesa's GL 1.0-1.5 and GLU 1.3");
+}
+
+/// CONFORMANCE.md's rows with status `missing` name exactly the entry points STILL_MISSING names.
+#[test]
+fn conformance_says_what_is_missing() {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/CONFORMANCE.md")).unwrap();
+    let mut rows: Vec<String> = doc
+        .lines()
+        .filter_map(|l| l.strip_prefix("| `")?.split_once("` | missing |").map(|(name, _)| name.to_string()))
+        .flat_map(|p| expand(&p))
+        .collect();
+    let mut listed: Vec<String> = STILL_MISSING.iter().map(|s| s.to_string()).collect();
+    rows.sort();
+    listed.sort();
+    let only_doc: Vec<&String> = rows.iter().filter(|r| !listed.contains(r)).collect();
+    let only_list: Vec<&String> = listed.iter().filter(|r| !rows.contains(r)).collect();
+    assert!(
+        only_doc.is_empty() && only_list.is_empty(),
+        "CONFORMANCE.md says missing: {only_doc:?}; STILL_MISSING also: {only_list:?}"
+    );
+}
+
+#[test]
+fn aliases_wait_only_for_their_target() {
+    let m = mesa();
+    for (alias, target) in PENDING_ALIASES {
+        assert!(!EXPORTS.contains(target), "{alias} waits for {target}, which is exported");
+        assert!(STILL_MISSING.contains(target), "{alias} waits for {target}, which is not in STILL_MISSING");
+    }
+    // Every alias of Mesa's whose target is exported is exported too (an alias row for each).
+    for (alias, target, _) in &m.aliases {
+        assert_eq!(EXPORTS.contains(&alias.as_str()), EXPORTS.contains(&target.as_str()), "{alias} and {target}");
+    }
+}
+
+#[test]
+fn extensions_listed_have_every_entry_point() {
+    let m = mesa();
+    let listed = EXTENSIONS.to_str().unwrap();
+    assert_eq!(softgl::EXTENSIONS_STRING, EXTENSIONS);
+    for x in listed.split(' ') {
+        let missing: Vec<&String> = m.entry_points(x).iter().filter(|n| !EXPORTS.contains(&n.as_str())).collect();
+        assert!(missing.is_empty(), "GL_EXTENSIONS lists {x}, whose {missing:?} softgl does not export");
+        assert!(!PENDING_EXTENSIONS.iter().any(|p| p.0 == x));
+    }
+    for (x, n) in PENDING_EXTENSIONS {
+        assert!(!listed.split(' ').any(|l| l == *x) && !EXPORTS.contains(n), "{x} waits for {n}");
+    }
+    // The extensions of the names programs call are listed: the ARB/EXT names' extensions.
+    for x in [
+        "GL_ARB_multitexture",
+        "GL_EXT_texture_object",
+        "GL_EXT_texture3D",
+        "GL_EXT_blend_color",
+        "GL_EXT_blend_minmax",
+        "GL_EXT_blend_func_separate",
+        "GL_EXT_fog_coord",
+        "GL_EXT_secondary_color",
+        "GL_ARB_point_parameters",
+        "GL_EXT_multi_draw_arrays",
+        "GL_ARB_vertex_buffer_object",
+        "GL_EXT_draw_range_elements",
+        "GL_EXT_vertex_array",
+        "GL_EXT_compiled_vertex_array",
+    ] {
+        assert!(listed.split(' ').any(|l| l == x), "{x} is not listed");
+    }
+}
+
+/// The names the built library really exports (`nm -D` of target/<profile>/deps/libsoftgl.so, which `cargo test`
+/// builds for the integration tests), against the table's.
+#[test]
+fn the_cdylib_exports_the_table() {
+    let exe = std::env::current_exe().unwrap();
+    let deps = exe.parent().unwrap();
+    let lib = [deps.to_path_buf(), deps.parent().unwrap().to_path_buf()]
+        .into_iter()
+        .map(|d| d.join("libsoftgl.so"))
+        .find(|p| p.exists())
+        .expect("libsoftgl.so next to the test (crate-type cdylib)");
+    let out = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(&lib).output().expect("run nm");
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let syms: Vec<&str> = text.lines().filter_map(|l| l.split_whitespace().nth(2)).collect();
+    let absent: Vec<&&str> = EXPORTS.iter().filter(|n| !syms.contains(n)).collect();
+    assert!(absent.is_empty(), "{} does not export {absent:?}", lib.display());
+    let api: Vec<&&str> = syms
+        .iter()
+        .filter(|s| s.starts_with("gl") || s.starts_with("OSMesa"))
+        .filter(|s| !EXPORTS.contains(s))
+        .collect();
+    assert!(api.is_empty(), "exported but not in the table: {api:?}");
 }
