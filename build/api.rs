@@ -1,5 +1,5 @@
 //! The command table (`src/api.table`) and what is generated from it: the GL entry points (`src/ffi/gl.rs`),
-//! the recorded command type (`src/command.rs`), OSMesaGetProcAddress's table (`src/ffi/procs.rs`) and the fuzz
+//! the recorded command type (`src/command.rs`), OSMesaGetProcAddress's table and GL_EXTENSIONS (`src/ffi/procs.rs`) and the fuzz
 //! driver (`tests/fuzz/driver.rs`, run by `tests/fuzz.rs`). The outputs are plain Rust, committed, written only
 //! when their content changes (CI checks them as it checks the headers), and cbindgen reads the entry points
 //! from them.
@@ -25,9 +25,15 @@
 //!     any) before the components: ARGS are the component names, {V} stands for
 //!     the array of the components as given ([x, y] or the values read from `v`); a count `_4` means four
 //!     components and no count in the names (the `v` variants' pointer is annotated with the count)
+//! alias NAME = TARGET            (brace patterns of as many names, in the same order)
 //! alias SUFFIX PATTERN ..
-//!     the entry points the brace patterns name (declared above), each also under its name with SUFFIX (ARB,
-//!     EXT: the extension names Mesa exports), forwarding to it
+//!     extension names of entry points: each NAME (or each name the patterns give, with SUFFIX: ARB, EXT)
+//!     exported as a function with TARGET's signature that calls it, anywhere in the table; each must be an alias
+//!     Mesa's libOSMesa exports at TARGET's address (build/mesa_api.txt), and one whose TARGET no row declares
+//!     is left out until it is (`procs::PENDING_ALIASES`)
+//! extension GL_NAME
+//!     an extension softgl implements: GL_EXTENSIONS (`procs::EXTENSIONS`, in the rows' order) lists it once every
+//!     entry point of it that Mesa's libOSMesa exports (build/mesa_api.txt) is exported
 //! extern module glName(p: CType, ..) [-> CType] [where EXPR] => BODY
 //!     a GLU or OSMesa entry point (module `glu` or `osmesa`), generated into ffi/module_entry.rs with its doc
 //!     comment: BODY calls the function of ffi/module.rs that does the work; `where EXPR` is a precondition beyond
@@ -408,11 +414,17 @@ fn resolve_aliases(t: &mut Table, mesa: &Mesa) {
             _ => None,
         })
         .collect();
+    let mut aliased: Vec<String> = Vec::new();
     for item in items {
         let Item::Alias { name, target } = item else {
             t.items.push(item);
             continue;
         };
+        // The same alias written twice (in two sections, by two branches) is one.
+        if aliased.contains(&name) {
+            continue;
+        }
+        aliased.push(name.clone());
         let Some((_, _, ext)) = mesa.aliases.iter().find(|a| a.0 == name && a.1 == target) else {
             panic!("api.table: alias {name} = {target}: Mesa's libOSMesa exports no such alias (build/mesa_api.txt)")
         };
