@@ -97,7 +97,7 @@ fn bindings(
 
 fn write_header(out: &str, text: &[u8]) {
     let path = Path::new(out);
-    if std::fs::read(path).ok().as_deref() != Some(&text[..]) {
+    if std::fs::read(path).ok().as_deref() != Some(text) {
         std::fs::create_dir_all(path.parent().expect("header path has a parent")).expect("create include/GL");
         std::fs::write(path, text).expect("write header");
     }

@@ -151,7 +151,8 @@ pub fn gl_headers(notice: &str, preamble: &str, cbindgen: &str, enums_rs: &str, 
     block(&mut gl, "GL_ARB_multitexture", &ext_names("GL_ARB_multitexture"), false, true);
     gl.push_str("#endif /* GL_ARB_multitexture */\n\n");
     gl.push_str(CPP_CLOSE);
-    gl.push_str("\n#include <GL/glext.h>\n\n#endif /* __gl_h_ */\n");
+    // As Mesa's gl.h: GL_GLEXT_LEGACY keeps glext.h out.
+    gl.push_str("\n#if !defined(GL_GLEXT_LEGACY)\n#include <GL/glext.h>\n#endif\n\n#endif /* __gl_h_ */\n");
 
     let mut ext = String::new();
     writeln!(ext, "{notice}\n\n#ifndef __glext_h_\n#define __glext_h_ 1\n").unwrap();

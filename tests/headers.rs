@@ -146,6 +146,19 @@ fn a_program_compiles_strictly_with_and_without_glext_prototypes() {
     }
 }
 
+/// glext.h included first (it includes gl.h for the types), and gl.h with GL_GLEXT_LEGACY (no glext.h: no GL 1.4).
+#[test]
+fn glext_h_first_and_gl_glext_legacy() {
+    let dir = scratch("order");
+    let inc = include_arg();
+    let args = [STRICT, &["-std=c99", inc.as_str(), "-DGL_GLEXT_PROTOTYPES"]].concat();
+    let src = "#include <GL/glext.h>\nPFNGLBINDBUFFERPROC p = glBindBuffer;\nint f(void) { return GL_ARRAY_BUFFER + GL_TEXTURE0; }\n";
+    compile(&dir, "first.c", src, &args).unwrap_or_else(|e| panic!("glext.h first:\n{e}"));
+    let legacy = [&args[..], &["-DGL_GLEXT_LEGACY"]].concat();
+    let src = "#include <GL/gl.h>\n#ifdef GL_ARRAY_BUFFER\n#error glext.h included\n#endif\nint f(void) { return GL_TEXTURE0; }\n";
+    compile(&dir, "legacy.c", src, &legacy).unwrap_or_else(|e| panic!("GL_GLEXT_LEGACY:\n{e}"));
+}
+
 #[test]
 fn without_glext_prototypes_gl_1_4_is_not_declared() {
     let dir = scratch("no_prototypes");

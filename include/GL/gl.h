@@ -3480,6 +3480,8 @@ GLAPI void GLAPIENTRY glMultiTexCoord4svARB(GLenum target, const GLshort *v);
 }
 #endif
 
+#if !defined(GL_GLEXT_LEGACY)
 #include <GL/glext.h>
+#endif
 
 #endif /* __gl_h_ */
