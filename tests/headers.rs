@@ -2,7 +2,8 @@
 //! C and C++, with and without GL_GLEXT_PROTOTYPES (GL 1.4, 1.5 and the extension prototypes only with it, the
 //! PFNGL…PROC typedefs always, each equal to its prototype's type); every GL 1.0–1.5 constant of Mesa's headers
 //! (build/mesa_api.txt) and every GLU_* constant has the value the system's `<GL/gl.h>`, `<GL/glext.h>` and
-//! `<GL/glu.h>` (Mesa 22.3.6, GLU 9.0.2) give it.
+//! `<GL/glu.h>` (Mesa 22.3.6, GLU 9.0.2) give it; and the extensions GL_EXTENSIONS lists are named, and ordered, as
+//! Mesa's OSMesa lists them.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -282,4 +283,36 @@ fn every_glu_constant_has_mesas_value() {
     let dir = scratch("glu_values");
     let values = system_values(&dir, "#include <GL/glu.h>", &names);
     assert_values(&dir, "#include <GL/glu.h>", &values);
+}
+
+/// Mesa's GL_EXTENSIONS (OSMesa with llvmpipe) names every extension of the table's `extension` rows but softgl's
+/// GL_WIN_phong_shading (the listed ones and those waiting for entry points), and the rows follow Mesa's order.
+#[test]
+fn extensions_are_named_and_ordered_as_mesa_lists_them() {
+    let dir = scratch("mesa_extensions");
+    let src = "#include <GL/osmesa.h>\n#include <stdio.h>\n#include <stdlib.h>\nint main(void) {\n\
+               OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);\n\
+               void *b = malloc(16 * 16 * 4);\n\
+               if (!c || !OSMesaMakeCurrent(c, b, GL_UNSIGNED_BYTE, 16, 16)) return 1;\n\
+               printf(\"%s\\n\", (const char *)glGetString(GL_EXTENSIONS));\n\
+               OSMesaDestroyContext(c);\n free(b);\n return 0;\n}\n";
+    let c = dir.join("mesa_extensions.c");
+    std::fs::write(&c, src).unwrap();
+    let exe = dir.join("mesa_extensions");
+    let out = Command::new(cc()).arg(&c).arg("-o").arg(&exe).arg("-lOSMesa").output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new(&exe).output().unwrap();
+    assert!(out.status.success());
+    let mesa = String::from_utf8(out.stdout).unwrap();
+    let mesa: Vec<&str> = mesa.split_whitespace().collect();
+    let ours = softgl::EXTENSIONS_STRING.to_str().unwrap();
+    let mut rows: Vec<&str> = ours.split(' ').collect();
+    rows.extend(softgl::ffi::procs::PENDING_EXTENSIONS.iter().map(|p| p.0));
+    let mut at: Vec<usize> = Vec::new();
+    for x in rows.iter().filter(|x| **x != "GL_WIN_phong_shading") {
+        at.push(mesa.iter().position(|m| m == x).unwrap_or_else(|| panic!("Mesa does not list {x}")));
+    }
+    // The listed ones in Mesa's order (those still waiting are checked for their names only).
+    let listed = ours.split(' ').filter(|x| *x != "GL_WIN_phong_shading").count();
+    assert!(at[..listed].windows(2).all(|w| w[0] < w[1]), "GL_EXTENSIONS is not in Mesa's order: {ours}");
 }
