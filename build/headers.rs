@@ -175,10 +175,16 @@ pub fn gl_headers(notice: &str, preamble: &str, cbindgen: &str, enums_rs: &str, 
     }
     let rest: Vec<&str> = order.iter().map(String::as_str).filter(|n| !placed.contains(n)).collect();
     if !rest.is_empty() {
+        // (Of later GL versions: as glext.h declares them, with typedefs, prototypes under GL_GLEXT_PROTOTYPES.)
         ext.push_str("\n/* ----- softgl's other entry points */\n\n");
+        for n in &rest {
+            pfn(&mut ext, n, &protos[*n]);
+        }
+        ext.push_str("\n#ifdef GL_GLEXT_PROTOTYPES\n");
         for n in &rest {
             prototype(&mut ext, n, &protos[*n]);
         }
+        ext.push_str("#endif /* GL_GLEXT_PROTOTYPES */\n");
     }
     ext.push('\n');
     ext.push_str(CPP_CLOSE);

@@ -1535,12 +1535,16 @@ GLAPI void GLAPIENTRY glUnlockArraysEXT(void);
 
 /* ----- softgl's other entry points */
 
+typedef void (APIENTRYP PFNGLBLENDEQUATIONSEPARATEPROC) (GLenum mode_rgb, GLenum mode_alpha);
+
+#ifdef GL_GLEXT_PROTOTYPES
 /**
  * glBlendEquationSeparate (GL 2.0, which Mesa's libOSMesa exports): the colour and the alpha equations.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBlendEquationSeparate.xml>.
  */
 GLAPI void GLAPIENTRY glBlendEquationSeparate(GLenum mode_rgb, GLenum mode_alpha);
 
+#endif /* GL_GLEXT_PROTOTYPES */
 
 #ifdef __cplusplus
 }
