@@ -437,10 +437,13 @@ fn resolve_aliases(t: &mut Table, mesa: &Mesa) {
             continue;
         };
         let args: Vec<&str> = e.params.iter().map(|p| p.name.as_str()).collect();
+        let mut doc =
+            vec![format!("{name} ({ext}): {target} under its extension name, which Mesa's libOSMesa exports too.")];
+        if e.params.iter().any(|p| p.ty.starts_with('*')) {
+            doc.extend([String::new(), "# Safety".to_string(), format!("As {target}'s.")]);
+        }
         let alias = Entry {
-            doc: vec![format!(
-                "{name} ({ext}): {target} under its extension name, which Mesa's libOSMesa exports too."
-            )],
+            doc,
             name,
             params: e.params.clone(),
             ret: e.ret.clone(),

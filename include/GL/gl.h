@@ -3321,6 +3321,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord1dARB(GLenum target, GLdouble s);
 
 /**
  * glMultiTexCoord1dvARB (GL_ARB_multitexture): glMultiTexCoord1dv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord1dv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord1dvARB(GLenum target, const GLdouble *v);
 
@@ -3331,6 +3334,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord1fARB(GLenum target, GLfloat s);
 
 /**
  * glMultiTexCoord1fvARB (GL_ARB_multitexture): glMultiTexCoord1fv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord1fv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord1fvARB(GLenum target, const GLfloat *v);
 
@@ -3341,6 +3347,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord1iARB(GLenum target, GLint s);
 
 /**
  * glMultiTexCoord1ivARB (GL_ARB_multitexture): glMultiTexCoord1iv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord1iv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord1ivARB(GLenum target, const GLint *v);
 
@@ -3351,6 +3360,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord1sARB(GLenum target, GLshort s);
 
 /**
  * glMultiTexCoord1svARB (GL_ARB_multitexture): glMultiTexCoord1sv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord1sv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord1svARB(GLenum target, const GLshort *v);
 
@@ -3361,6 +3373,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord2dARB(GLenum target, GLdouble s, GLdouble t
 
 /**
  * glMultiTexCoord2dvARB (GL_ARB_multitexture): glMultiTexCoord2dv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord2dv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord2dvARB(GLenum target, const GLdouble *v);
 
@@ -3371,6 +3386,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord2fARB(GLenum target, GLfloat s, GLfloat t);
 
 /**
  * glMultiTexCoord2fvARB (GL_ARB_multitexture): glMultiTexCoord2fv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord2fv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord2fvARB(GLenum target, const GLfloat *v);
 
@@ -3381,6 +3399,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord2iARB(GLenum target, GLint s, GLint t);
 
 /**
  * glMultiTexCoord2ivARB (GL_ARB_multitexture): glMultiTexCoord2iv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord2iv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord2ivARB(GLenum target, const GLint *v);
 
@@ -3391,6 +3412,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord2sARB(GLenum target, GLshort s, GLshort t);
 
 /**
  * glMultiTexCoord2svARB (GL_ARB_multitexture): glMultiTexCoord2sv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord2sv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord2svARB(GLenum target, const GLshort *v);
 
@@ -3401,6 +3425,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord3dARB(GLenum target, GLdouble s, GLdouble t
 
 /**
  * glMultiTexCoord3dvARB (GL_ARB_multitexture): glMultiTexCoord3dv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord3dv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord3dvARB(GLenum target, const GLdouble *v);
 
@@ -3411,6 +3438,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord3fARB(GLenum target, GLfloat s, GLfloat t, 
 
 /**
  * glMultiTexCoord3fvARB (GL_ARB_multitexture): glMultiTexCoord3fv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord3fv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord3fvARB(GLenum target, const GLfloat *v);
 
@@ -3421,6 +3451,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord3iARB(GLenum target, GLint s, GLint t, GLin
 
 /**
  * glMultiTexCoord3ivARB (GL_ARB_multitexture): glMultiTexCoord3iv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord3iv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord3ivARB(GLenum target, const GLint *v);
 
@@ -3431,6 +3464,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord3sARB(GLenum target, GLshort s, GLshort t, 
 
 /**
  * glMultiTexCoord3svARB (GL_ARB_multitexture): glMultiTexCoord3sv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord3sv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord3svARB(GLenum target, const GLshort *v);
 
@@ -3441,6 +3477,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord4dARB(GLenum target, GLdouble s, GLdouble t
 
 /**
  * glMultiTexCoord4dvARB (GL_ARB_multitexture): glMultiTexCoord4dv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord4dv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord4dvARB(GLenum target, const GLdouble *v);
 
@@ -3451,6 +3490,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord4fARB(GLenum target, GLfloat s, GLfloat t, 
 
 /**
  * glMultiTexCoord4fvARB (GL_ARB_multitexture): glMultiTexCoord4fv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord4fv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord4fvARB(GLenum target, const GLfloat *v);
 
@@ -3461,6 +3503,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord4iARB(GLenum target, GLint s, GLint t, GLin
 
 /**
  * glMultiTexCoord4ivARB (GL_ARB_multitexture): glMultiTexCoord4iv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord4iv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord4ivARB(GLenum target, const GLint *v);
 
@@ -3471,6 +3516,9 @@ GLAPI void GLAPIENTRY glMultiTexCoord4sARB(GLenum target, GLshort s, GLshort t, 
 
 /**
  * glMultiTexCoord4svARB (GL_ARB_multitexture): glMultiTexCoord4sv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiTexCoord4sv's.
  */
 GLAPI void GLAPIENTRY glMultiTexCoord4svARB(GLenum target, const GLshort *v);
 

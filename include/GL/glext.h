@@ -523,6 +523,9 @@ GLAPI void GLAPIENTRY glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const 
 
 /**
  * glGetPointervEXT (GL_EXT_vertex_array): glGetPointerv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glGetPointerv's.
  */
 GLAPI void GLAPIENTRY glGetPointervEXT(GLenum pname, void **params);
 
@@ -573,6 +576,9 @@ GLAPI void GLAPIENTRY glBindTextureEXT(GLenum target, GLuint texture);
 
 /**
  * glPrioritizeTexturesEXT (GL_EXT_texture_object): glPrioritizeTextures under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glPrioritizeTextures's.
  */
 GLAPI void GLAPIENTRY glPrioritizeTexturesEXT(GLsizei n, const GLuint *textures, const GLclampf *priorities);
 
@@ -592,6 +598,9 @@ typedef void (APIENTRYP PFNGLDRAWRANGEELEMENTSEXTPROC) (GLenum mode, GLuint star
 #ifdef GL_GLEXT_PROTOTYPES
 /**
  * glDrawRangeElementsEXT (GL_EXT_draw_range_elements): glDrawRangeElements under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glDrawRangeElements's.
  */
 GLAPI void GLAPIENTRY glDrawRangeElementsEXT(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void *indices);
 
@@ -626,6 +635,9 @@ GLAPI void GLAPIENTRY glTexImage3DEXT(GLenum target, GLint level, GLenum interna
 
 /**
  * glTexSubImage3DEXT (GL_EXT_texture3D): glTexSubImage3D under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glTexSubImage3D's.
  */
 GLAPI void GLAPIENTRY glTexSubImage3DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void *pixels);
 
@@ -770,11 +782,17 @@ typedef void (APIENTRYP PFNGLMULTIDRAWELEMENTSEXTPROC) (GLenum mode, const GLsiz
 #ifdef GL_GLEXT_PROTOTYPES
 /**
  * glMultiDrawArraysEXT (GL_EXT_multi_draw_arrays): glMultiDrawArrays under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiDrawArrays's.
  */
 GLAPI void GLAPIENTRY glMultiDrawArraysEXT(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
 
 /**
  * glMultiDrawElementsEXT (GL_EXT_multi_draw_arrays): glMultiDrawElements under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glMultiDrawElements's.
  */
 GLAPI void GLAPIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei *count, GLenum type, const void *const *indices, GLsizei primcount);
 
@@ -802,6 +820,9 @@ GLAPI void GLAPIENTRY glPointParameterfARB(GLenum pname, GLfloat param);
 
 /**
  * glPointParameterfvARB (GL_ARB_point_parameters): glPointParameterfv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glPointParameterfv's.
  */
 GLAPI void GLAPIENTRY glPointParameterfvARB(GLenum pname, const GLfloat *params);
 
@@ -829,6 +850,9 @@ GLAPI void GLAPIENTRY glPointParameterfEXT(GLenum pname, GLfloat param);
 
 /**
  * glPointParameterfvEXT (GL_EXT_point_parameters): glPointParameterfv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glPointParameterfv's.
  */
 GLAPI void GLAPIENTRY glPointParameterfvEXT(GLenum pname, const GLfloat *params);
 
@@ -863,6 +887,9 @@ GLAPI void GLAPIENTRY glFogCoordfEXT(GLfloat coord);
 
 /**
  * glFogCoordfvEXT (GL_EXT_fog_coord): glFogCoordfv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glFogCoordfv's.
  */
 GLAPI void GLAPIENTRY glFogCoordfvEXT(const GLfloat *v);
 
@@ -873,11 +900,17 @@ GLAPI void GLAPIENTRY glFogCoorddEXT(GLdouble coord);
 
 /**
  * glFogCoorddvEXT (GL_EXT_fog_coord): glFogCoorddv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glFogCoorddv's.
  */
 GLAPI void GLAPIENTRY glFogCoorddvEXT(const GLdouble *v);
 
 /**
  * glFogCoordPointerEXT (GL_EXT_fog_coord): glFogCoordPointer under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glFogCoordPointer's.
  */
 GLAPI void GLAPIENTRY glFogCoordPointerEXT(GLenum type, GLsizei stride, const void *pointer);
 
@@ -923,6 +956,9 @@ GLAPI void GLAPIENTRY glSecondaryColor3bEXT(GLbyte red, GLbyte green, GLbyte blu
 
 /**
  * glSecondaryColor3bvEXT (GL_EXT_secondary_color): glSecondaryColor3bv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glSecondaryColor3bv's.
  */
 GLAPI void GLAPIENTRY glSecondaryColor3bvEXT(const GLbyte *v);
 
@@ -933,6 +969,9 @@ GLAPI void GLAPIENTRY glSecondaryColor3dEXT(GLdouble red, GLdouble green, GLdoub
 
 /**
  * glSecondaryColor3dvEXT (GL_EXT_secondary_color): glSecondaryColor3dv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glSecondaryColor3dv's.
  */
 GLAPI void GLAPIENTRY glSecondaryColor3dvEXT(const GLdouble *v);
 
@@ -943,6 +982,9 @@ GLAPI void GLAPIENTRY glSecondaryColor3fEXT(GLfloat red, GLfloat green, GLfloat 
 
 /**
  * glSecondaryColor3fvEXT (GL_EXT_secondary_color): glSecondaryColor3fv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glSecondaryColor3fv's.
  */
 GLAPI void GLAPIENTRY glSecondaryColor3fvEXT(const GLfloat *v);
 
@@ -953,6 +995,9 @@ GLAPI void GLAPIENTRY glSecondaryColor3iEXT(GLint red, GLint green, GLint blue);
 
 /**
  * glSecondaryColor3ivEXT (GL_EXT_secondary_color): glSecondaryColor3iv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glSecondaryColor3iv's.
  */
 GLAPI void GLAPIENTRY glSecondaryColor3ivEXT(const GLint *v);
 
@@ -963,6 +1008,9 @@ GLAPI void GLAPIENTRY glSecondaryColor3sEXT(GLshort red, GLshort green, GLshort 
 
 /**
  * glSecondaryColor3svEXT (GL_EXT_secondary_color): glSecondaryColor3sv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glSecondaryColor3sv's.
  */
 GLAPI void GLAPIENTRY glSecondaryColor3svEXT(const GLshort *v);
 
@@ -973,6 +1021,9 @@ GLAPI void GLAPIENTRY glSecondaryColor3ubEXT(GLubyte red, GLubyte green, GLubyte
 
 /**
  * glSecondaryColor3ubvEXT (GL_EXT_secondary_color): glSecondaryColor3ubv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glSecondaryColor3ubv's.
  */
 GLAPI void GLAPIENTRY glSecondaryColor3ubvEXT(const GLubyte *v);
 
@@ -983,6 +1034,9 @@ GLAPI void GLAPIENTRY glSecondaryColor3uiEXT(GLuint red, GLuint green, GLuint bl
 
 /**
  * glSecondaryColor3uivEXT (GL_EXT_secondary_color): glSecondaryColor3uiv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glSecondaryColor3uiv's.
  */
 GLAPI void GLAPIENTRY glSecondaryColor3uivEXT(const GLuint *v);
 
@@ -993,11 +1047,17 @@ GLAPI void GLAPIENTRY glSecondaryColor3usEXT(GLushort red, GLushort green, GLush
 
 /**
  * glSecondaryColor3usvEXT (GL_EXT_secondary_color): glSecondaryColor3usv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glSecondaryColor3usv's.
  */
 GLAPI void GLAPIENTRY glSecondaryColor3usvEXT(const GLushort *v);
 
 /**
  * glSecondaryColorPointerEXT (GL_EXT_secondary_color): glSecondaryColorPointer under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glSecondaryColorPointer's.
  */
 GLAPI void GLAPIENTRY glSecondaryColorPointerEXT(GLint size, GLenum type, GLsizei stride, const void *pointer);
 
@@ -1080,11 +1140,17 @@ GLAPI void GLAPIENTRY glBindBufferARB(GLenum target, GLuint buffer);
 
 /**
  * glDeleteBuffersARB (GL_ARB_vertex_buffer_object): glDeleteBuffers under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glDeleteBuffers's.
  */
 GLAPI void GLAPIENTRY glDeleteBuffersARB(GLsizei n, const GLuint *buffers);
 
 /**
  * glGenBuffersARB (GL_ARB_vertex_buffer_object): glGenBuffers under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glGenBuffers's.
  */
 GLAPI void GLAPIENTRY glGenBuffersARB(GLsizei n, GLuint *buffers);
 
@@ -1095,16 +1161,25 @@ GLAPI GLboolean GLAPIENTRY glIsBufferARB(GLuint buffer);
 
 /**
  * glBufferDataARB (GL_ARB_vertex_buffer_object): glBufferData under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glBufferData's.
  */
 GLAPI void GLAPIENTRY glBufferDataARB(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
 
 /**
  * glBufferSubDataARB (GL_ARB_vertex_buffer_object): glBufferSubData under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glBufferSubData's.
  */
 GLAPI void GLAPIENTRY glBufferSubDataARB(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
 
 /**
  * glGetBufferSubDataARB (GL_ARB_vertex_buffer_object): glGetBufferSubData under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glGetBufferSubData's.
  */
 GLAPI void GLAPIENTRY glGetBufferSubDataARB(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
 
@@ -1120,11 +1195,17 @@ GLAPI GLboolean GLAPIENTRY glUnmapBufferARB(GLenum target);
 
 /**
  * glGetBufferParameterivARB (GL_ARB_vertex_buffer_object): glGetBufferParameteriv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glGetBufferParameteriv's.
  */
 GLAPI void GLAPIENTRY glGetBufferParameterivARB(GLenum target, GLenum pname, GLint *params);
 
 /**
  * glGetBufferPointervARB (GL_ARB_vertex_buffer_object): glGetBufferPointerv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glGetBufferPointerv's.
  */
 GLAPI void GLAPIENTRY glGetBufferPointervARB(GLenum target, GLenum pname, void **params);
 

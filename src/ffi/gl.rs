@@ -3457,6 +3457,9 @@ pub extern "C" fn glBindTextureEXT(target: GLenum, texture: GLuint) {
 }
 
 /// glPrioritizeTexturesEXT (GL_EXT_texture_object): glPrioritizeTextures under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glPrioritizeTextures's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPrioritizeTexturesEXT(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
     unsafe { glPrioritizeTextures(n, textures, priorities) }
@@ -3475,12 +3478,18 @@ pub extern "C" fn glDrawArraysEXT(mode: GLenum, first: GLint, count: GLsizei) {
 }
 
 /// glGetPointervEXT (GL_EXT_vertex_array): glGetPointerv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glGetPointerv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetPointervEXT(pname: GLenum, params: *mut *mut c_void) {
     unsafe { glGetPointerv(pname, params) }
 }
 
 /// glTexSubImage3DEXT (GL_EXT_texture3D): glTexSubImage3D under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glTexSubImage3D's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, r#type: GLenum, pixels: *const c_void) {
     unsafe { glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, r#type, pixels) }
@@ -3493,12 +3502,18 @@ pub extern "C" fn glPointParameterfARB(pname: GLenum, param: GLfloat) {
 }
 
 /// glPointParameterfvARB (GL_ARB_point_parameters): glPointParameterfv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glPointParameterfv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPointParameterfvARB(pname: GLenum, params: *const GLfloat) {
     unsafe { glPointParameterfv(pname, params) }
 }
 
 /// glDrawRangeElementsEXT (GL_EXT_draw_range_elements): glDrawRangeElements under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glDrawRangeElements's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glDrawRangeElementsEXT(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, r#type: GLenum, indices: *const c_void) {
     unsafe { glDrawRangeElements(mode, start, end, count, r#type, indices) }
@@ -3511,6 +3526,9 @@ pub extern "C" fn glPointParameterfEXT(pname: GLenum, param: GLfloat) {
 }
 
 /// glPointParameterfvEXT (GL_EXT_point_parameters): glPointParameterfv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glPointParameterfv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glPointParameterfvEXT(pname: GLenum, params: *const GLfloat) {
     unsafe { glPointParameterfv(pname, params) }
@@ -3535,6 +3553,9 @@ pub extern "C" fn glMultiTexCoord1sARB(target: GLenum, s: GLshort) {
 }
 
 /// glMultiTexCoord1svARB (GL_ARB_multitexture): glMultiTexCoord1sv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord1sv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord1svARB(target: GLenum, v: *const GLshort) {
     unsafe { glMultiTexCoord1sv(target, v) }
@@ -3547,6 +3568,9 @@ pub extern "C" fn glMultiTexCoord1iARB(target: GLenum, s: GLint) {
 }
 
 /// glMultiTexCoord1ivARB (GL_ARB_multitexture): glMultiTexCoord1iv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord1iv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord1ivARB(target: GLenum, v: *const GLint) {
     unsafe { glMultiTexCoord1iv(target, v) }
@@ -3559,6 +3583,9 @@ pub extern "C" fn glMultiTexCoord1fARB(target: GLenum, s: GLfloat) {
 }
 
 /// glMultiTexCoord1fvARB (GL_ARB_multitexture): glMultiTexCoord1fv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord1fv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord1fvARB(target: GLenum, v: *const GLfloat) {
     unsafe { glMultiTexCoord1fv(target, v) }
@@ -3571,6 +3598,9 @@ pub extern "C" fn glMultiTexCoord1dARB(target: GLenum, s: GLdouble) {
 }
 
 /// glMultiTexCoord1dvARB (GL_ARB_multitexture): glMultiTexCoord1dv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord1dv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord1dvARB(target: GLenum, v: *const GLdouble) {
     unsafe { glMultiTexCoord1dv(target, v) }
@@ -3583,6 +3613,9 @@ pub extern "C" fn glMultiTexCoord2sARB(target: GLenum, s: GLshort, t: GLshort) {
 }
 
 /// glMultiTexCoord2svARB (GL_ARB_multitexture): glMultiTexCoord2sv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord2sv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord2svARB(target: GLenum, v: *const GLshort) {
     unsafe { glMultiTexCoord2sv(target, v) }
@@ -3595,6 +3628,9 @@ pub extern "C" fn glMultiTexCoord2iARB(target: GLenum, s: GLint, t: GLint) {
 }
 
 /// glMultiTexCoord2ivARB (GL_ARB_multitexture): glMultiTexCoord2iv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord2iv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord2ivARB(target: GLenum, v: *const GLint) {
     unsafe { glMultiTexCoord2iv(target, v) }
@@ -3607,6 +3643,9 @@ pub extern "C" fn glMultiTexCoord2fARB(target: GLenum, s: GLfloat, t: GLfloat) {
 }
 
 /// glMultiTexCoord2fvARB (GL_ARB_multitexture): glMultiTexCoord2fv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord2fv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord2fvARB(target: GLenum, v: *const GLfloat) {
     unsafe { glMultiTexCoord2fv(target, v) }
@@ -3619,6 +3658,9 @@ pub extern "C" fn glMultiTexCoord2dARB(target: GLenum, s: GLdouble, t: GLdouble)
 }
 
 /// glMultiTexCoord2dvARB (GL_ARB_multitexture): glMultiTexCoord2dv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord2dv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord2dvARB(target: GLenum, v: *const GLdouble) {
     unsafe { glMultiTexCoord2dv(target, v) }
@@ -3631,6 +3673,9 @@ pub extern "C" fn glMultiTexCoord3sARB(target: GLenum, s: GLshort, t: GLshort, r
 }
 
 /// glMultiTexCoord3svARB (GL_ARB_multitexture): glMultiTexCoord3sv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord3sv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord3svARB(target: GLenum, v: *const GLshort) {
     unsafe { glMultiTexCoord3sv(target, v) }
@@ -3643,6 +3688,9 @@ pub extern "C" fn glMultiTexCoord3iARB(target: GLenum, s: GLint, t: GLint, r: GL
 }
 
 /// glMultiTexCoord3ivARB (GL_ARB_multitexture): glMultiTexCoord3iv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord3iv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord3ivARB(target: GLenum, v: *const GLint) {
     unsafe { glMultiTexCoord3iv(target, v) }
@@ -3655,6 +3703,9 @@ pub extern "C" fn glMultiTexCoord3fARB(target: GLenum, s: GLfloat, t: GLfloat, r
 }
 
 /// glMultiTexCoord3fvARB (GL_ARB_multitexture): glMultiTexCoord3fv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord3fv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord3fvARB(target: GLenum, v: *const GLfloat) {
     unsafe { glMultiTexCoord3fv(target, v) }
@@ -3667,6 +3718,9 @@ pub extern "C" fn glMultiTexCoord3dARB(target: GLenum, s: GLdouble, t: GLdouble,
 }
 
 /// glMultiTexCoord3dvARB (GL_ARB_multitexture): glMultiTexCoord3dv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord3dv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord3dvARB(target: GLenum, v: *const GLdouble) {
     unsafe { glMultiTexCoord3dv(target, v) }
@@ -3679,6 +3733,9 @@ pub extern "C" fn glMultiTexCoord4sARB(target: GLenum, s: GLshort, t: GLshort, r
 }
 
 /// glMultiTexCoord4svARB (GL_ARB_multitexture): glMultiTexCoord4sv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord4sv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord4svARB(target: GLenum, v: *const GLshort) {
     unsafe { glMultiTexCoord4sv(target, v) }
@@ -3691,6 +3748,9 @@ pub extern "C" fn glMultiTexCoord4iARB(target: GLenum, s: GLint, t: GLint, r: GL
 }
 
 /// glMultiTexCoord4ivARB (GL_ARB_multitexture): glMultiTexCoord4iv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord4iv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord4ivARB(target: GLenum, v: *const GLint) {
     unsafe { glMultiTexCoord4iv(target, v) }
@@ -3703,6 +3763,9 @@ pub extern "C" fn glMultiTexCoord4fARB(target: GLenum, s: GLfloat, t: GLfloat, r
 }
 
 /// glMultiTexCoord4fvARB (GL_ARB_multitexture): glMultiTexCoord4fv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord4fv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord4fvARB(target: GLenum, v: *const GLfloat) {
     unsafe { glMultiTexCoord4fv(target, v) }
@@ -3715,6 +3778,9 @@ pub extern "C" fn glMultiTexCoord4dARB(target: GLenum, s: GLdouble, t: GLdouble,
 }
 
 /// glMultiTexCoord4dvARB (GL_ARB_multitexture): glMultiTexCoord4dv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiTexCoord4dv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord4dvARB(target: GLenum, v: *const GLdouble) {
     unsafe { glMultiTexCoord4dv(target, v) }
@@ -3733,6 +3799,9 @@ pub extern "C" fn glFogCoordfEXT(coord: GLfloat) {
 }
 
 /// glFogCoordfvEXT (GL_EXT_fog_coord): glFogCoordfv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glFogCoordfv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glFogCoordfvEXT(v: *const GLfloat) {
     unsafe { glFogCoordfv(v) }
@@ -3745,24 +3814,36 @@ pub extern "C" fn glFogCoorddEXT(coord: GLdouble) {
 }
 
 /// glFogCoorddvEXT (GL_EXT_fog_coord): glFogCoorddv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glFogCoorddv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glFogCoorddvEXT(v: *const GLdouble) {
     unsafe { glFogCoorddv(v) }
 }
 
 /// glFogCoordPointerEXT (GL_EXT_fog_coord): glFogCoordPointer under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glFogCoordPointer's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glFogCoordPointerEXT(r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
     unsafe { glFogCoordPointer(r#type, stride, pointer) }
 }
 
 /// glMultiDrawArraysEXT (GL_EXT_multi_draw_arrays): glMultiDrawArrays under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiDrawArrays's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiDrawArraysEXT(mode: GLenum, first: *const GLint, count: *const GLsizei, primcount: GLsizei) {
     unsafe { glMultiDrawArrays(mode, first, count, primcount) }
 }
 
 /// glMultiDrawElementsEXT (GL_EXT_multi_draw_arrays): glMultiDrawElements under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glMultiDrawElements's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiDrawElementsEXT(mode: GLenum, count: *const GLsizei, r#type: GLenum, indices: *const *const c_void, primcount: GLsizei) {
     unsafe { glMultiDrawElements(mode, count, r#type, indices, primcount) }
@@ -3775,6 +3856,9 @@ pub extern "C" fn glSecondaryColor3bEXT(red: GLbyte, green: GLbyte, blue: GLbyte
 }
 
 /// glSecondaryColor3bvEXT (GL_EXT_secondary_color): glSecondaryColor3bv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glSecondaryColor3bv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3bvEXT(v: *const GLbyte) {
     unsafe { glSecondaryColor3bv(v) }
@@ -3787,6 +3871,9 @@ pub extern "C" fn glSecondaryColor3sEXT(red: GLshort, green: GLshort, blue: GLsh
 }
 
 /// glSecondaryColor3svEXT (GL_EXT_secondary_color): glSecondaryColor3sv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glSecondaryColor3sv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3svEXT(v: *const GLshort) {
     unsafe { glSecondaryColor3sv(v) }
@@ -3799,6 +3886,9 @@ pub extern "C" fn glSecondaryColor3iEXT(red: GLint, green: GLint, blue: GLint) {
 }
 
 /// glSecondaryColor3ivEXT (GL_EXT_secondary_color): glSecondaryColor3iv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glSecondaryColor3iv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3ivEXT(v: *const GLint) {
     unsafe { glSecondaryColor3iv(v) }
@@ -3811,6 +3901,9 @@ pub extern "C" fn glSecondaryColor3fEXT(red: GLfloat, green: GLfloat, blue: GLfl
 }
 
 /// glSecondaryColor3fvEXT (GL_EXT_secondary_color): glSecondaryColor3fv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glSecondaryColor3fv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3fvEXT(v: *const GLfloat) {
     unsafe { glSecondaryColor3fv(v) }
@@ -3823,6 +3916,9 @@ pub extern "C" fn glSecondaryColor3dEXT(red: GLdouble, green: GLdouble, blue: GL
 }
 
 /// glSecondaryColor3dvEXT (GL_EXT_secondary_color): glSecondaryColor3dv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glSecondaryColor3dv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3dvEXT(v: *const GLdouble) {
     unsafe { glSecondaryColor3dv(v) }
@@ -3835,6 +3931,9 @@ pub extern "C" fn glSecondaryColor3ubEXT(red: GLubyte, green: GLubyte, blue: GLu
 }
 
 /// glSecondaryColor3ubvEXT (GL_EXT_secondary_color): glSecondaryColor3ubv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glSecondaryColor3ubv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3ubvEXT(v: *const GLubyte) {
     unsafe { glSecondaryColor3ubv(v) }
@@ -3847,6 +3946,9 @@ pub extern "C" fn glSecondaryColor3usEXT(red: GLushort, green: GLushort, blue: G
 }
 
 /// glSecondaryColor3usvEXT (GL_EXT_secondary_color): glSecondaryColor3usv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glSecondaryColor3usv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3usvEXT(v: *const GLushort) {
     unsafe { glSecondaryColor3usv(v) }
@@ -3859,12 +3961,18 @@ pub extern "C" fn glSecondaryColor3uiEXT(red: GLuint, green: GLuint, blue: GLuin
 }
 
 /// glSecondaryColor3uivEXT (GL_EXT_secondary_color): glSecondaryColor3uiv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glSecondaryColor3uiv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3uivEXT(v: *const GLuint) {
     unsafe { glSecondaryColor3uiv(v) }
 }
 
 /// glSecondaryColorPointerEXT (GL_EXT_secondary_color): glSecondaryColorPointer under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glSecondaryColorPointer's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColorPointerEXT(size: GLint, r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
     unsafe { glSecondaryColorPointer(size, r#type, stride, pointer) }
@@ -3877,12 +3985,18 @@ pub extern "C" fn glBindBufferARB(target: GLenum, buffer: GLuint) {
 }
 
 /// glDeleteBuffersARB (GL_ARB_vertex_buffer_object): glDeleteBuffers under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glDeleteBuffers's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glDeleteBuffersARB(n: GLsizei, buffers: *const GLuint) {
     unsafe { glDeleteBuffers(n, buffers) }
 }
 
 /// glGenBuffersARB (GL_ARB_vertex_buffer_object): glGenBuffers under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glGenBuffers's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGenBuffersARB(n: GLsizei, buffers: *mut GLuint) {
     unsafe { glGenBuffers(n, buffers) }
@@ -3895,18 +4009,27 @@ pub extern "C" fn glIsBufferARB(buffer: GLuint) -> GLboolean {
 }
 
 /// glBufferDataARB (GL_ARB_vertex_buffer_object): glBufferData under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glBufferData's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glBufferDataARB(target: GLenum, size: GLsizeiptr, data: *const c_void, usage: GLenum) {
     unsafe { glBufferData(target, size, data, usage) }
 }
 
 /// glBufferSubDataARB (GL_ARB_vertex_buffer_object): glBufferSubData under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glBufferSubData's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glBufferSubDataARB(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *const c_void) {
     unsafe { glBufferSubData(target, offset, size, data) }
 }
 
 /// glGetBufferSubDataARB (GL_ARB_vertex_buffer_object): glGetBufferSubData under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glGetBufferSubData's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetBufferSubDataARB(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut c_void) {
     unsafe { glGetBufferSubData(target, offset, size, data) }
@@ -3925,12 +4048,18 @@ pub extern "C" fn glUnmapBufferARB(target: GLenum) -> GLboolean {
 }
 
 /// glGetBufferParameterivARB (GL_ARB_vertex_buffer_object): glGetBufferParameteriv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glGetBufferParameteriv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetBufferParameterivARB(target: GLenum, pname: GLenum, params: *mut GLint) {
     unsafe { glGetBufferParameteriv(target, pname, params) }
 }
 
 /// glGetBufferPointervARB (GL_ARB_vertex_buffer_object): glGetBufferPointerv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glGetBufferPointerv's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetBufferPointervARB(target: GLenum, pname: GLenum, params: *mut *mut c_void) {
     unsafe { glGetBufferPointerv(target, pname, params) }
