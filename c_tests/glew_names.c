@@ -1,8 +1,9 @@
 /* glew_names: a program written against a GLEW-style loader, which fills its function pointers from
  * OSMesaGetProcAddress by the ARB/EXT names of GL 1.2-1.5 functions and calls through them: every alias softgl
  * exports is found (the ones still waiting for their core function are checked by tests/exports.rs), and calls
- * through the pointers (multitexture, blending, fog coordinates, secondary colours, point parameters, buffer
- * objects, texture objects, 3D textures, draw range elements) set the state glGet reads back and draw an image.
+ * through the pointers (multitexture, blending, fog coordinates, secondary colours, point parameters, window
+ * positions, buffer objects, texture objects, 3D textures, draw range elements) set the state glGet reads back
+ * and draw an image.
  * softgl-test: max-diff=0 coverage=0 */
 #define GL_GLEXT_PROTOTYPES
 #include "common.h"
@@ -31,10 +32,13 @@ static const char *const names[] = {
     "glSecondaryColor3dEXT", "glSecondaryColor3dvEXT", "glSecondaryColor3fEXT", "glSecondaryColor3fvEXT",
     "glSecondaryColor3iEXT", "glSecondaryColor3ivEXT", "glSecondaryColor3sEXT", "glSecondaryColor3svEXT",
     "glSecondaryColor3ubEXT", "glSecondaryColor3ubvEXT", "glSecondaryColor3uiEXT", "glSecondaryColor3uivEXT",
-    "glSecondaryColor3usEXT", "glSecondaryColor3usvEXT", "glSecondaryColorPointerEXT", "glBindBufferARB",
-    "glDeleteBuffersARB", "glGenBuffersARB", "glIsBufferARB", "glBufferDataARB", "glBufferSubDataARB",
-    "glGetBufferSubDataARB", "glMapBufferARB", "glUnmapBufferARB", "glGetBufferParameterivARB",
-    "glGetBufferPointervARB",
+    "glSecondaryColor3usEXT", "glSecondaryColor3usvEXT", "glSecondaryColorPointerEXT", "glWindowPos2dARB",
+    "glWindowPos2dvARB", "glWindowPos2fARB", "glWindowPos2fvARB", "glWindowPos2iARB", "glWindowPos2ivARB",
+    "glWindowPos2sARB", "glWindowPos2svARB", "glWindowPos3dARB", "glWindowPos3dvARB", "glWindowPos3fARB",
+    "glWindowPos3fvARB", "glWindowPos3iARB", "glWindowPos3ivARB", "glWindowPos3sARB", "glWindowPos3svARB",
+    "glBindBufferARB", "glDeleteBuffersARB", "glGenBuffersARB", "glIsBufferARB", "glBufferDataARB",
+    "glBufferSubDataARB", "glGetBufferSubDataARB", "glMapBufferARB", "glUnmapBufferARB",
+    "glGetBufferParameterivARB", "glGetBufferPointervARB",
 };
 
 int main(int argc, char **argv)
@@ -77,6 +81,7 @@ int main(int argc, char **argv)
     void (*bindTexture)(GLenum, GLuint) = PROC(void (*)(GLenum, GLuint), "glBindTextureEXT");
     PFNGLTEXIMAGE3DEXTPROC texImage3D = PROC(PFNGLTEXIMAGE3DEXTPROC, "glTexImage3DEXT");
     PFNGLTEXSUBIMAGE3DEXTPROC texSubImage3D = PROC(PFNGLTEXSUBIMAGE3DEXTPROC, "glTexSubImage3DEXT");
+    PFNGLWINDOWPOS3FARBPROC windowPos3f = PROC(PFNGLWINDOWPOS3FARBPROC, "glWindowPos3fARB");
 
     activeTexture(GL_TEXTURE1_ARB);
     glGetIntegerv(GL_ACTIVE_TEXTURE_ARB, iv);
@@ -117,6 +122,10 @@ int main(int argc, char **argv)
     pointParameterf(GL_POINT_SIZE_MIN_ARB, 0.0f);
     fv[0] = 1.0f, fv[1] = 0.0f, fv[2] = 0.0f;
     pointParameterfv(GL_DISTANCE_ATTENUATION_EXT, fv);
+
+    windowPos3f(5.0f, 7.0f, 0.5f);
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, fv);
+    sg_text(OUT, "window position %g %g %g %g\n", fv[0], fv[1], fv[2], fv[3]);
 
     genBuffers(1, &buf);
     bindBuffer(GL_ARRAY_BUFFER_ARB, buf);

@@ -63,41 +63,6 @@ fn mesa() -> Mesa {
 /// can only shrink: the test fails on a missing name not listed here, and on a listed name that is exported.
 const STILL_MISSING: &[&str] = &[
     "glRenderMode",                 // issue 13, in progress
-    "glRasterPos2d",                // issue 13, in progress
-    "glRasterPos2f",                // issue 13, in progress
-    "glRasterPos2i",                // issue 13, in progress
-    "glRasterPos2s",                // issue 13, in progress
-    "glRasterPos3d",                // issue 13, in progress
-    "glRasterPos3f",                // issue 13, in progress
-    "glRasterPos3i",                // issue 13, in progress
-    "glRasterPos3s",                // issue 13, in progress
-    "glRasterPos4d",                // issue 13, in progress
-    "glRasterPos4f",                // issue 13, in progress
-    "glRasterPos4i",                // issue 13, in progress
-    "glRasterPos4s",                // issue 13, in progress
-    "glRasterPos2dv",               // issue 13, in progress
-    "glRasterPos2fv",               // issue 13, in progress
-    "glRasterPos2iv",               // issue 13, in progress
-    "glRasterPos2sv",               // issue 13, in progress
-    "glRasterPos3dv",               // issue 13, in progress
-    "glRasterPos3fv",               // issue 13, in progress
-    "glRasterPos3iv",               // issue 13, in progress
-    "glRasterPos3sv",               // issue 13, in progress
-    "glRasterPos4dv",               // issue 13, in progress
-    "glRasterPos4fv",               // issue 13, in progress
-    "glRasterPos4iv",               // issue 13, in progress
-    "glRasterPos4sv",               // issue 13, in progress
-    "glPixelZoom",                  // issue 13, in progress
-    "glPixelTransferf",             // issue 13, in progress
-    "glPixelTransferi",             // issue 13, in progress
-    "glPixelMapfv",                 // issue 13, in progress
-    "glPixelMapuiv",                // issue 13, in progress
-    "glPixelMapusv",                // issue 13, in progress
-    "glGetPixelMapfv",              // issue 13, in progress
-    "glGetPixelMapuiv",             // issue 13, in progress
-    "glGetPixelMapusv",             // issue 13, in progress
-    "glBitmap",                     // issue 13, in progress
-    "glDrawPixels",                 // issue 13, in progress
     "glCopyPixels",                 // issue 13, in progress
     "glFeedbackBuffer",             // issue 13, in progress
     "glPassThrough",                // issue 13, in progress
@@ -150,22 +115,6 @@ const STILL_MISSING: &[&str] = &[
     "glMultTransposeMatrixd",       // issue 13, in progress
     "glMultTransposeMatrixf",       // issue 13, in progress
     "glSampleCoverage",             // issue 13, in progress
-    "glWindowPos2d",                // issue 13, in progress
-    "glWindowPos2dv",               // issue 13, in progress
-    "glWindowPos2f",                // issue 13, in progress
-    "glWindowPos2fv",               // issue 13, in progress
-    "glWindowPos2i",                // issue 13, in progress
-    "glWindowPos2iv",               // issue 13, in progress
-    "glWindowPos2s",                // issue 13, in progress
-    "glWindowPos2sv",               // issue 13, in progress
-    "glWindowPos3d",                // issue 13, in progress
-    "glWindowPos3dv",               // issue 13, in progress
-    "glWindowPos3f",                // issue 13, in progress
-    "glWindowPos3fv",               // issue 13, in progress
-    "glWindowPos3i",                // issue 13, in progress
-    "glWindowPos3iv",               // issue 13, in progress
-    "glWindowPos3s",                // issue 13, in progress
-    "glWindowPos3sv",               // issue 13, in progress
     "glGenQueries",                 // issue 13, in progress
     "glDeleteQueries",              // issue 13, in progress
     "glIsQuery",                    // issue 13, in progress
@@ -186,22 +135,6 @@ const STILL_MISSING: &[&str] = &[
     "glMultTransposeMatrixdARB",    // issue 13, in progress
     "glMultTransposeMatrixfARB",    // issue 13, in progress
     "glSampleCoverageARB",          // issue 13, in progress
-    "glWindowPos2dARB",             // issue 13, in progress
-    "glWindowPos2dvARB",            // issue 13, in progress
-    "glWindowPos2fARB",             // issue 13, in progress
-    "glWindowPos2fvARB",            // issue 13, in progress
-    "glWindowPos2iARB",             // issue 13, in progress
-    "glWindowPos2ivARB",            // issue 13, in progress
-    "glWindowPos2sARB",             // issue 13, in progress
-    "glWindowPos2svARB",            // issue 13, in progress
-    "glWindowPos3dARB",             // issue 13, in progress
-    "glWindowPos3dvARB",            // issue 13, in progress
-    "glWindowPos3fARB",             // issue 13, in progress
-    "glWindowPos3fvARB",            // issue 13, in progress
-    "glWindowPos3iARB",             // issue 13, in progress
-    "glWindowPos3ivARB",            // issue 13, in progress
-    "glWindowPos3sARB",             // issue 13, in progress
-    "glWindowPos3svARB",            // issue 13, in progress
     "glGenQueriesARB",              // issue 13, in progress
     "glDeleteQueriesARB",           // issue 13, in progress
     "glIsQueryARB",                 // issue 13, in progress

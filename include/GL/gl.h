@@ -1916,6 +1916,210 @@ GLAPI void GLAPIENTRY glTexCoord4iv(const GLint *v);
 GLAPI void GLAPIENTRY glTexCoord4sv(const GLshort *v);
 
 /**
+ * glRasterPos2d: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos2d(GLdouble x, GLdouble y);
+
+/**
+ * glRasterPos2f: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos2f(GLfloat x, GLfloat y);
+
+/**
+ * glRasterPos2i: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos2i(GLint x, GLint y);
+
+/**
+ * glRasterPos2s: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos2s(GLshort x, GLshort y);
+
+/**
+ * glRasterPos3d: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos3d(GLdouble x, GLdouble y, GLdouble z);
+
+/**
+ * glRasterPos3f: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos3f(GLfloat x, GLfloat y, GLfloat z);
+
+/**
+ * glRasterPos3i: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos3i(GLint x, GLint y, GLint z);
+
+/**
+ * glRasterPos3s: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos3s(GLshort x, GLshort y, GLshort z);
+
+/**
+ * glRasterPos4d: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+
+/**
+ * glRasterPos4f: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+
+/**
+ * glRasterPos4i: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos4i(GLint x, GLint y, GLint z, GLint w);
+
+/**
+ * glRasterPos4s: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+ * lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+ * glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+ */
+GLAPI void GLAPIENTRY glRasterPos4s(GLshort x, GLshort y, GLshort z, GLshort w);
+
+/**
+ * glRasterPos2dv: as glRasterPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos2dv(const GLdouble *v);
+
+/**
+ * glRasterPos2fv: as glRasterPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos2fv(const GLfloat *v);
+
+/**
+ * glRasterPos2iv: as glRasterPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos2iv(const GLint *v);
+
+/**
+ * glRasterPos2sv: as glRasterPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos2sv(const GLshort *v);
+
+/**
+ * glRasterPos3dv: as glRasterPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos3dv(const GLdouble *v);
+
+/**
+ * glRasterPos3fv: as glRasterPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos3fv(const GLfloat *v);
+
+/**
+ * glRasterPos3iv: as glRasterPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos3iv(const GLint *v);
+
+/**
+ * glRasterPos3sv: as glRasterPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos3sv(const GLshort *v);
+
+/**
+ * glRasterPos4dv: as glRasterPos4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos4dv(const GLdouble *v);
+
+/**
+ * glRasterPos4fv: as glRasterPos4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos4fv(const GLfloat *v);
+
+/**
+ * glRasterPos4iv: as glRasterPos4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos4iv(const GLint *v);
+
+/**
+ * glRasterPos4sv: as glRasterPos4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 4 readable values.
+ */
+GLAPI void GLAPIENTRY glRasterPos4sv(const GLshort *v);
+
+/**
  * glRectd: the rectangle with corners (x1, y1, x2, y2) in the plane z = 0, drawn as glBegin(GL_QUADS) with
  * (x1, y1), (x2, y1), (x2, y2), (x1, y2), as Mesa does; GL_INVALID_OPERATION between glBegin and glEnd.
  *
@@ -2165,6 +2369,12 @@ GLAPI void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint *params);
 GLAPI void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode);
 
 /**
+ * glPixelZoom: the zoom factors of glDrawPixels and glCopyPixels (negative: mirrored).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelZoom.xml>.
+ */
+GLAPI void GLAPIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor);
+
+/**
  * glPixelStoref: as glPixelStorei with the value rounded to the nearest integer.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelStore.xml>.
  */
@@ -2177,6 +2387,71 @@ GLAPI void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param);
 GLAPI void GLAPIENTRY glPixelStorei(GLenum pname, GLint param);
 
 /**
+ * glPixelTransferf: sets a pixel transfer mode (GL 1.5 §3.6.3): GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT,
+ * GL_INDEX_OFFSET (truncated), GL_{RED,GREEN,BLUE,ALPHA,DEPTH}_{SCALE,BIAS}; GL_INVALID_ENUM otherwise.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+ */
+GLAPI void GLAPIENTRY glPixelTransferf(GLenum pname, GLfloat param);
+
+/**
+ * glPixelTransferi: as glPixelTransferf with the value converted to float.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+ */
+GLAPI void GLAPIENTRY glPixelTransferi(GLenum pname, GLint param);
+
+/**
+ * glPixelMapfv: map `map` takes the `mapsize` values at `values` (GL 1.5 §3.6.3; errors as Mesa: the size
+ * first, GL_INVALID_VALUE outside [1, 256] or not a power of two for S_TO_S and I_TO_R .. I_TO_A, then
+ * GL_INVALID_ENUM for another map). A null `values` is GL_INVALID_VALUE.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+ */
+GLAPI void GLAPIENTRY glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
+
+/**
+ * glPixelMapuiv: as glPixelMapfv; the index maps (I_TO_I, S_TO_S) take the values as they are, the colour maps
+ * v / (2³² − 1).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+ */
+GLAPI void GLAPIENTRY glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
+
+/**
+ * glPixelMapusv: as glPixelMapfv; the index maps take the values as they are, the colour maps v / 65535.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+ */
+GLAPI void GLAPIENTRY glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
+
+/**
+ * glGetPixelMapfv: the values of map `map` (`values` must hold GL_PIXEL_MAP_*_SIZE of them, at most 256).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+ */
+GLAPI void GLAPIENTRY glGetPixelMapfv(GLenum map, GLfloat *values);
+
+/**
+ * glGetPixelMapuiv: as glGetPixelMapfv, the colour maps' values as v · (2³² − 1) truncated, the index maps'
+ * as integers (Mesa returns S_TO_S's float bits there; softgl the values).
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+ */
+GLAPI void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint *values);
+
+/**
+ * glGetPixelMapusv: as glGetPixelMapfv, the colour maps' values as rint(v · 65535), the index maps' as integers
+ * clamped to [0, 65535].
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+ */
+GLAPI void GLAPIENTRY glGetPixelMapusv(GLenum map, GLushort *values);
+
+/**
+ * glBitmap: draws the `width` × `height` bitmap at `bitmap` (laid out by the GL_UNPACK_* modes: rows from a
+ * byte boundary, GL_UNPACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS in bits, _LSB_FIRST) with its origin
+ * (`xorig`, `yorig`) at the raster position, then moves the raster position by (`xmove`, `ymove`) (GL 1.5
+ * §3.7). A null `bitmap`, or one wider or taller than 16384 (llvmpipe's largest texture, past which Mesa draws
+ * nothing), draws nothing but still moves. GL_INVALID_VALUE for a negative size; nothing at all with an invalid
+ * raster position. Display lists keep the bits unpacked at compile time.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBitmap.xml>.
+ */
+GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap);
+
+/**
  * glReadPixels: formats GL_RGBA, GL_RGB, GL_BGRA, GL_BGR, GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_LUMINANCE,
  * GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX; types GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
  * GL_UNSIGNED_INT, GL_INT, GL_FLOAT; laid out by the GL_PACK_* parameters. `pixels` must hold the whole
@@ -2185,6 +2460,17 @@ GLAPI void GLAPIENTRY glPixelStorei(GLenum pname, GLint param);
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glReadPixels.xml>.
  */
 GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, void *pixels);
+
+/**
+ * glDrawPixels: draws the `width` × `height` image at `pixels` (laid out by the GL_UNPACK_* modes) at the raster
+ * position through the pixel transfer and zoom (GL 1.5 §3.6.4, §3.6.5): colour formats (and colour indices,
+ * through the I_TO_* maps) as fragments with the raster depth, GL_DEPTH_COMPONENT as fragments with that depth
+ * and the raster colour, GL_STENCIL_INDEX written to the stencil buffer. A null `pixels`, or a side past 16384
+ * (where Mesa draws a part), draws nothing and gives GL_OUT_OF_MEMORY, as Mesa for a null image. Errors as
+ * Mesa's (`Context::draw_pixels`). Display lists keep the pixels read at compile time.
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawPixels.xml>.
+ */
+GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels);
 
 /**
  * glStencilFunc: one of the eight comparisons, the reference (clamped to [0, 255] when used and queried) and

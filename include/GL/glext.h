@@ -85,6 +85,22 @@ typedef void (APIENTRYP PFNGLSECONDARYCOLOR3UIVPROC) (const GLuint *v);
 typedef void (APIENTRYP PFNGLSECONDARYCOLOR3USPROC) (GLushort red, GLushort green, GLushort blue);
 typedef void (APIENTRYP PFNGLSECONDARYCOLOR3USVPROC) (const GLushort *v);
 typedef void (APIENTRYP PFNGLSECONDARYCOLORPOINTERPROC) (GLint size, GLenum type, GLsizei stride, const void *pointer);
+typedef void (APIENTRYP PFNGLWINDOWPOS2DPROC) (GLdouble x, GLdouble y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2DVPROC) (const GLdouble *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS2FPROC) (GLfloat x, GLfloat y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2FVPROC) (const GLfloat *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS2IPROC) (GLint x, GLint y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2IVPROC) (const GLint *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS2SPROC) (GLshort x, GLshort y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2SVPROC) (const GLshort *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3DPROC) (GLdouble x, GLdouble y, GLdouble z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3DVPROC) (const GLdouble *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3FPROC) (GLfloat x, GLfloat y, GLfloat z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3FVPROC) (const GLfloat *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3IPROC) (GLint x, GLint y, GLint z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3IVPROC) (const GLint *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3SPROC) (GLshort x, GLshort y, GLshort z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3SVPROC) (const GLshort *v);
 
 #ifdef GL_GLEXT_PROTOTYPES
 /**
@@ -300,6 +316,142 @@ GLAPI void GLAPIENTRY glSecondaryColor3usv(const GLushort *v);
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glSecondaryColorPointer.xml>.
  */
 GLAPI void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void *pointer);
+
+/**
+ * glWindowPos2d: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI void GLAPIENTRY glWindowPos2d(GLdouble x, GLdouble y);
+
+/**
+ * glWindowPos2dv: as glWindowPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void GLAPIENTRY glWindowPos2dv(const GLdouble *v);
+
+/**
+ * glWindowPos2f: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI void GLAPIENTRY glWindowPos2f(GLfloat x, GLfloat y);
+
+/**
+ * glWindowPos2fv: as glWindowPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void GLAPIENTRY glWindowPos2fv(const GLfloat *v);
+
+/**
+ * glWindowPos2i: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI void GLAPIENTRY glWindowPos2i(GLint x, GLint y);
+
+/**
+ * glWindowPos2iv: as glWindowPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void GLAPIENTRY glWindowPos2iv(const GLint *v);
+
+/**
+ * glWindowPos2s: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI void GLAPIENTRY glWindowPos2s(GLshort x, GLshort y);
+
+/**
+ * glWindowPos2sv: as glWindowPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 2 readable values.
+ */
+GLAPI void GLAPIENTRY glWindowPos2sv(const GLshort *v);
+
+/**
+ * glWindowPos3d: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI void GLAPIENTRY glWindowPos3d(GLdouble x, GLdouble y, GLdouble z);
+
+/**
+ * glWindowPos3dv: as glWindowPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void GLAPIENTRY glWindowPos3dv(const GLdouble *v);
+
+/**
+ * glWindowPos3f: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI void GLAPIENTRY glWindowPos3f(GLfloat x, GLfloat y, GLfloat z);
+
+/**
+ * glWindowPos3fv: as glWindowPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void GLAPIENTRY glWindowPos3fv(const GLfloat *v);
+
+/**
+ * glWindowPos3i: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI void GLAPIENTRY glWindowPos3i(GLint x, GLint y, GLint z);
+
+/**
+ * glWindowPos3iv: as glWindowPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void GLAPIENTRY glWindowPos3iv(const GLint *v);
+
+/**
+ * glWindowPos3s: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+ * [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+ * GL_INVALID_OPERATION between glBegin and glEnd.
+ *
+ * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+ */
+GLAPI void GLAPIENTRY glWindowPos3s(GLshort x, GLshort y, GLshort z);
+
+/**
+ * glWindowPos3sv: as glWindowPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+ *
+ * # Safety
+ * `v` must be null or point to 3 readable values.
+ */
+GLAPI void GLAPIENTRY glWindowPos3sv(const GLshort *v);
 
 #endif /* GL_GLEXT_PROTOTYPES */
 #endif /* GL_VERSION_1_4 */
@@ -1069,6 +1221,130 @@ GLAPI void GLAPIENTRY glSecondaryColorPointerEXT(GLint size, GLenum type, GLsize
 
 /* ----- GL_ARB_window_pos */
 
+
+typedef void (APIENTRYP PFNGLWINDOWPOS2DARBPROC) (GLdouble x, GLdouble y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2DVARBPROC) (const GLdouble *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS2FARBPROC) (GLfloat x, GLfloat y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2FVARBPROC) (const GLfloat *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS2IARBPROC) (GLint x, GLint y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2IVARBPROC) (const GLint *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS2SARBPROC) (GLshort x, GLshort y);
+typedef void (APIENTRYP PFNGLWINDOWPOS2SVARBPROC) (const GLshort *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3DARBPROC) (GLdouble x, GLdouble y, GLdouble z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3DVARBPROC) (const GLdouble *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3FARBPROC) (GLfloat x, GLfloat y, GLfloat z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3FVARBPROC) (const GLfloat *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3IARBPROC) (GLint x, GLint y, GLint z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3IVARBPROC) (const GLint *v);
+typedef void (APIENTRYP PFNGLWINDOWPOS3SARBPROC) (GLshort x, GLshort y, GLshort z);
+typedef void (APIENTRYP PFNGLWINDOWPOS3SVARBPROC) (const GLshort *v);
+
+#ifdef GL_GLEXT_PROTOTYPES
+/**
+ * glWindowPos2dARB (GL_ARB_window_pos): glWindowPos2d under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI void GLAPIENTRY glWindowPos2dARB(GLdouble x, GLdouble y);
+
+/**
+ * glWindowPos2dvARB (GL_ARB_window_pos): glWindowPos2dv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glWindowPos2dv's.
+ */
+GLAPI void GLAPIENTRY glWindowPos2dvARB(const GLdouble *v);
+
+/**
+ * glWindowPos2fARB (GL_ARB_window_pos): glWindowPos2f under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI void GLAPIENTRY glWindowPos2fARB(GLfloat x, GLfloat y);
+
+/**
+ * glWindowPos2fvARB (GL_ARB_window_pos): glWindowPos2fv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glWindowPos2fv's.
+ */
+GLAPI void GLAPIENTRY glWindowPos2fvARB(const GLfloat *v);
+
+/**
+ * glWindowPos2iARB (GL_ARB_window_pos): glWindowPos2i under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI void GLAPIENTRY glWindowPos2iARB(GLint x, GLint y);
+
+/**
+ * glWindowPos2ivARB (GL_ARB_window_pos): glWindowPos2iv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glWindowPos2iv's.
+ */
+GLAPI void GLAPIENTRY glWindowPos2ivARB(const GLint *v);
+
+/**
+ * glWindowPos2sARB (GL_ARB_window_pos): glWindowPos2s under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI void GLAPIENTRY glWindowPos2sARB(GLshort x, GLshort y);
+
+/**
+ * glWindowPos2svARB (GL_ARB_window_pos): glWindowPos2sv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glWindowPos2sv's.
+ */
+GLAPI void GLAPIENTRY glWindowPos2svARB(const GLshort *v);
+
+/**
+ * glWindowPos3dARB (GL_ARB_window_pos): glWindowPos3d under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI void GLAPIENTRY glWindowPos3dARB(GLdouble x, GLdouble y, GLdouble z);
+
+/**
+ * glWindowPos3dvARB (GL_ARB_window_pos): glWindowPos3dv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glWindowPos3dv's.
+ */
+GLAPI void GLAPIENTRY glWindowPos3dvARB(const GLdouble *v);
+
+/**
+ * glWindowPos3fARB (GL_ARB_window_pos): glWindowPos3f under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI void GLAPIENTRY glWindowPos3fARB(GLfloat x, GLfloat y, GLfloat z);
+
+/**
+ * glWindowPos3fvARB (GL_ARB_window_pos): glWindowPos3fv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glWindowPos3fv's.
+ */
+GLAPI void GLAPIENTRY glWindowPos3fvARB(const GLfloat *v);
+
+/**
+ * glWindowPos3iARB (GL_ARB_window_pos): glWindowPos3i under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI void GLAPIENTRY glWindowPos3iARB(GLint x, GLint y, GLint z);
+
+/**
+ * glWindowPos3ivARB (GL_ARB_window_pos): glWindowPos3iv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glWindowPos3iv's.
+ */
+GLAPI void GLAPIENTRY glWindowPos3ivARB(const GLint *v);
+
+/**
+ * glWindowPos3sARB (GL_ARB_window_pos): glWindowPos3s under its extension name, which Mesa's libOSMesa exports too.
+ */
+GLAPI void GLAPIENTRY glWindowPos3sARB(GLshort x, GLshort y, GLshort z);
+
+/**
+ * glWindowPos3svARB (GL_ARB_window_pos): glWindowPos3sv under its extension name, which Mesa's libOSMesa exports too.
+ *
+ * # Safety
+ * As glWindowPos3sv's.
+ */
+GLAPI void GLAPIENTRY glWindowPos3svARB(const GLshort *v);
+
+#endif /* GL_GLEXT_PROTOTYPES */
 #endif /* GL_ARB_window_pos */
 
 #ifndef GL_ARB_occlusion_query
@@ -1603,6 +1879,7 @@ GLAPI void GLAPIENTRY glUnlockArraysEXT(void);
 
 /* ----- softgl's other constants (of GL 2.0 and later, and extensions Mesa's headers name elsewhere) */
 
+#define GL_CURRENT_RASTER_SECONDARY_COLOR 0x845F
 #define GL_INT_2_10_10_10_REV 0x8D9F
 #define GL_MAX_TEXTURE_COORDS 0x8871
 #define GL_MAX_TEXTURE_IMAGE_UNITS 0x8872

@@ -1952,6 +1952,510 @@ pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
     cmd(|c| c.pixel_store(pname, v))
 }
 
+// ----- raster position and pixel rectangles (GL 1.5 §2.13, §3.6, §3.7, §4.3): src/context/pixels.rs ----------------
+
+/// glBitmap: draws the `width` × `height` bitmap at `bitmap` (laid out by the GL_UNPACK_* modes: rows from a
+/// byte boundary, GL_UNPACK_ALIGNMENT, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS in bits, _LSB_FIRST) with its origin
+/// (`xorig`, `yorig`) at the raster position, then moves the raster position by (`xmove`, `ymove`) (GL 1.5
+/// §3.7). A null `bitmap`, or one wider or taller than 16384 (llvmpipe's largest texture, past which Mesa draws
+/// nothing), draws nothing but still moves. GL_INVALID_VALUE for a negative size; nothing at all with an invalid
+/// raster position. Display lists keep the bits unpacked at compile time.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glBitmap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBitmap(width: GLsizei, height: GLsizei, xorig: GLfloat, yorig: GLfloat, xmove: GLfloat, ymove: GLfloat, bitmap: *const GLubyte) {
+    with_current(|os| {
+        let store = os.ctx.state().pixel_store.unpack;
+        let layout = crate::pixels::bitmap_layout(&store, width, height).filter(|l| l.extent > 0 && width <= 16384 && height <= 16384);
+        // SAFETY: the caller provides the bitmap the unpack modes describe, or null.
+        let bits = layout.and_then(|l| unsafe { byte_slice(bitmap as *const c_void, l.extent as isize) }.map(|s| crate::pixels::unpack_bitmap(&l, store.lsb_first, s).into()));
+        let args = crate::context::pixels::BitmapArgs { size: [width, height], origin: [xorig, yorig], moves: [xmove, ymove], bits };
+        os.ctx.submit_decoded(Ok(crate::command::Command::Bitmap(Box::new(args))), false);
+    })
+}
+
+/// glDrawPixels: draws the `width` × `height` image at `pixels` (laid out by the GL_UNPACK_* modes) at the raster
+/// position through the pixel transfer and zoom (GL 1.5 §3.6.4, §3.6.5): colour formats (and colour indices,
+/// through the I_TO_* maps) as fragments with the raster depth, GL_DEPTH_COMPONENT as fragments with that depth
+/// and the raster colour, GL_STENCIL_INDEX written to the stencil buffer. A null `pixels`, or a side past 16384
+/// (where Mesa draws a part), draws nothing and gives GL_OUT_OF_MEMORY, as Mesa for a null image. Errors as
+/// Mesa's (`Context::draw_pixels`). Display lists keep the pixels read at compile time.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glDrawPixels.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, r#type: GLenum, pixels: *const c_void) {
+    with_current(|os| {
+        let store = os.ctx.state().pixel_store.unpack;
+        let data = crate::pixels::read_client_image(&store, width, height, format, r#type, |extent| {
+            // SAFETY: the caller provides the image the unpack modes describe, or null.
+            unsafe { byte_slice(pixels, extent as isize) }
+        });
+        let args = crate::context::pixels::DrawPixelsArgs { size: [width, height], format, ty: r#type, pixels: data };
+        os.ctx.submit_decoded(Ok(crate::command::Command::DrawPixels(Box::new(args))), false);
+    })
+}
+
+/// glPixelTransferf: sets a pixel transfer mode (GL 1.5 §3.6.3): GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT,
+/// GL_INDEX_OFFSET (truncated), GL_{RED,GREEN,BLUE,ALPHA,DEPTH}_{SCALE,BIAS}; GL_INVALID_ENUM otherwise.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelTransferf(pname: GLenum, param: GLfloat) {
+    submit::<false>(|| Ok(Command::PixelTransfer(pname, param)), |ctx| { let a0: &u32 = &(pname); let a1: &f32 = &(param); ctx.pixel_transfer(*a0, *a1) })
+}
+
+/// glPixelTransferi: as glPixelTransferf with the value converted to float.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelTransfer.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelTransferi(pname: GLenum, param: GLint) {
+    submit::<false>(|| Ok(Command::PixelTransfer(pname, param as f32)), |ctx| { let a0: &u32 = &(pname); let a1: &f32 = &(param as f32); ctx.pixel_transfer(*a0, *a1) })
+}
+
+/// glPixelZoom: the zoom factors of glDrawPixels and glCopyPixels (negative: mirrored).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelZoom.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
+    submit::<false>(|| Ok(Command::PixelZoom(xfactor, yfactor)), |ctx| { let a0: &f32 = &(xfactor); let a1: &f32 = &(yfactor); ctx.pixel_zoom(*a0, *a1) })
+}
+
+/// glPixelMapfv: map `map` takes the `mapsize` values at `values` (GL 1.5 §3.6.3; errors as Mesa: the size
+/// first, GL_INVALID_VALUE outside [1, 256] or not a power of two for S_TO_S and I_TO_R .. I_TO_A, then
+/// GL_INVALID_ENUM for another map). A null `values` is GL_INVALID_VALUE.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *const GLfloat) {
+    submit::<false>(|| Ok(Command::PixelMap(map, unsafe { pixel_map_values(mapsize, values, |v| v) }?)), |ctx| { let a0: &u32 = &(map); let a1: &Vec<f32> = &(unsafe { pixel_map_values(mapsize, values, |v| v) }?); ctx.pixel_map(*a0, a1) })
+}
+
+/// glPixelMapuiv: as glPixelMapfv; the index maps (I_TO_I, S_TO_S) take the values as they are, the colour maps
+/// v / (2³² − 1).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
+    submit::<false>(|| Ok(Command::PixelMap(map, unsafe { pixel_map_values(mapsize, values, |v: GLuint| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 4294967295.0) }) }?)), |ctx| { let a0: &u32 = &(map); let a1: &Vec<f32> = &(unsafe { pixel_map_values(mapsize, values, |v: GLuint| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 4294967295.0) }) }?); ctx.pixel_map(*a0, a1) })
+}
+
+/// glPixelMapusv: as glPixelMapfv; the index maps take the values as they are, the colour maps v / 65535.
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
+    submit::<false>(|| Ok(Command::PixelMap(map, unsafe { pixel_map_values(mapsize, values, |v: GLushort| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 65535.0) }) }?)), |ctx| { let a0: &u32 = &(map); let a1: &Vec<f32> = &(unsafe { pixel_map_values(mapsize, values, |v: GLushort| if index_map(map) { v as f32 } else { v as f32 * (1.0 / 65535.0) }) }?); ctx.pixel_map(*a0, a1) })
+}
+
+/// glGetPixelMapfv: the values of map `map` (`values` must hold GL_PIXEL_MAP_*_SIZE of them, at most 256).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapfv(map: GLenum, values: *mut GLfloat) {
+    cmd(|c| {
+        let v = c.get_pixel_map(map)?;
+        // SAFETY: the caller provides room for the map's values, or null.
+        unsafe { write_values(values, v.into_iter()) }
+    })
+}
+
+/// glGetPixelMapuiv: as glGetPixelMapfv, the colour maps' values as v · (2³² − 1) truncated, the index maps'
+/// as integers (Mesa returns S_TO_S's float bits there; softgl the values).
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapuiv(map: GLenum, values: *mut GLuint) {
+    cmd(|c| {
+        let v = c.get_pixel_map(map)?;
+        let v: Vec<GLuint> = v.iter().map(|&x| if index_map(map) { x as GLuint } else { (x as f64 * 4294967295.0) as GLuint }).collect();
+        // SAFETY: the caller provides room for the map's values, or null.
+        unsafe { write_values(values, v.into_iter()) }
+    })
+}
+
+/// glGetPixelMapusv: as glGetPixelMapfv, the colour maps' values as rint(v · 65535), the index maps' as integers
+/// clamped to [0, 65535].
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetPixelMap.xml>.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
+    cmd(|c| {
+        let v = c.get_pixel_map(map)?;
+        let v: Vec<GLushort> = v.iter().map(|&x| if index_map(map) { x.clamp(0.0, 65535.0) as GLushort } else { (x * 65535.0).round() as GLushort }).collect();
+        // SAFETY: the caller provides room for the map's values, or null.
+        unsafe { write_values(values, v.into_iter()) }
+    })
+}
+
+/// glRasterPos2s: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2s(x: GLshort, y: GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2sv: as glRasterPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLshort, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLshort, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2i: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2i(x: GLint, y: GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2iv: as glRasterPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLint, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLint, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2f: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2f(x: GLfloat, y: GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2fv: as glRasterPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2d: the current raster position becomes (x, y) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2d(x: GLdouble, y: GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos2dv: as glRasterPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3s: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3sv: as glRasterPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLshort, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLshort, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3i: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3i(x: GLint, y: GLint, z: GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3iv: as glRasterPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLint, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLint, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3f: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3fv: as glRasterPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3d: the current raster position becomes (x, y, z) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos3dv: as glRasterPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4s: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4sv: as glRasterPos4s, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLshort, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLshort, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4i: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4i(x: GLint, y: GLint, z: GLint, w: GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4iv: as glRasterPos4i, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLint, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLint, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4f: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4fv: as glRasterPos4f, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLfloat, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLfloat, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4d: the current raster position becomes (x, y, z, w) (z = 0 and w = 1 where not given), transformed, clipped,
+/// lit and textured as a vertex (GL 1.5 §2.13); clipped, it is invalid. GL_INVALID_OPERATION between glBegin and
+/// glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glRasterPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex([x, y, z, w]).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex([x, y, z, w]).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glRasterPos4dv: as glRasterPos4d, from `v`, which must hold 4 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 4 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::RasterPos(vertex(unsafe { read_array::<GLdouble, 4>(v) }?).as_vec4())), |ctx| { let a0: &Vec4 = &(vertex(unsafe { read_array::<GLdouble, 4>(v) }?).as_vec4()); ctx.raster_pos(*a0) })
+}
+
+/// glWindowPos2s: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2s(x: GLshort, y: GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2sv: as glWindowPos2s, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLshort, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLshort, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2i: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2i(x: GLint, y: GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2iv: as glWindowPos2i, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLint, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLint, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2f: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2f(x: GLfloat, y: GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2fv: as glWindowPos2f, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLfloat, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2d: the current raster position becomes the window position (x, y) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2d(x: GLdouble, y: GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos2dv: as glWindowPos2d, from `v`, which must hold 2 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 2 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLdouble, 2>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3s: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3sv: as glWindowPos3s, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3sv(v: *const GLshort) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLshort, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLshort, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3i: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3i(x: GLint, y: GLint, z: GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3iv: as glWindowPos3i, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3iv(v: *const GLint) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLint, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLint, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3f: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3fv: as glWindowPos3f, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3fv(v: *const GLfloat) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLfloat, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3d: the current raster position becomes the window position (x, y, z) (z = 0 where not given; z maps
+/// [0, 1] into the depth range), always valid, with the current colours and texture coordinates (GL 1.4 §2.13).
+/// GL_INVALID_OPERATION between glBegin and glEnd.
+///
+/// See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glWindowPos.xml>.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex([x, y, z]).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex([x, y, z]).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
+/// glWindowPos3dv: as glWindowPos3d, from `v`, which must hold 3 values (null: GL_INVALID_VALUE).
+///
+/// # Safety
+/// `v` must be null or point to 3 readable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3dv(v: *const GLdouble) {
+    submit::<false>(|| Ok(Command::WindowPos(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).truncate().as_vec3())), |ctx| { let a0: &Vec3 = &(vertex(unsafe { read_array::<GLdouble, 3>(v) }?).truncate().as_vec3()); ctx.window_pos(*a0) })
+}
+
 // ----- queries (GL 1.5 §6) -----------------------------------------------------------------------------------------
 
 /// glGetError: the first error recorded since the last call, then GL_NO_ERROR. Between glBegin and glEnd it
@@ -3976,6 +4480,126 @@ pub unsafe extern "C" fn glSecondaryColor3uivEXT(v: *const GLuint) {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColorPointerEXT(size: GLint, r#type: GLenum, stride: GLsizei, pointer: *const c_void) {
     unsafe { glSecondaryColorPointer(size, r#type, stride, pointer) }
+}
+
+/// glWindowPos2sARB (GL_ARB_window_pos): glWindowPos2s under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2sARB(x: GLshort, y: GLshort) {
+    unsafe { glWindowPos2s(x, y) }
+}
+
+/// glWindowPos2svARB (GL_ARB_window_pos): glWindowPos2sv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glWindowPos2sv's.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2svARB(v: *const GLshort) {
+    unsafe { glWindowPos2sv(v) }
+}
+
+/// glWindowPos2iARB (GL_ARB_window_pos): glWindowPos2i under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2iARB(x: GLint, y: GLint) {
+    unsafe { glWindowPos2i(x, y) }
+}
+
+/// glWindowPos2ivARB (GL_ARB_window_pos): glWindowPos2iv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glWindowPos2iv's.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2ivARB(v: *const GLint) {
+    unsafe { glWindowPos2iv(v) }
+}
+
+/// glWindowPos2fARB (GL_ARB_window_pos): glWindowPos2f under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2fARB(x: GLfloat, y: GLfloat) {
+    unsafe { glWindowPos2f(x, y) }
+}
+
+/// glWindowPos2fvARB (GL_ARB_window_pos): glWindowPos2fv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glWindowPos2fv's.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2fvARB(v: *const GLfloat) {
+    unsafe { glWindowPos2fv(v) }
+}
+
+/// glWindowPos2dARB (GL_ARB_window_pos): glWindowPos2d under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2dARB(x: GLdouble, y: GLdouble) {
+    unsafe { glWindowPos2d(x, y) }
+}
+
+/// glWindowPos2dvARB (GL_ARB_window_pos): glWindowPos2dv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glWindowPos2dv's.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2dvARB(v: *const GLdouble) {
+    unsafe { glWindowPos2dv(v) }
+}
+
+/// glWindowPos3sARB (GL_ARB_window_pos): glWindowPos3s under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3sARB(x: GLshort, y: GLshort, z: GLshort) {
+    unsafe { glWindowPos3s(x, y, z) }
+}
+
+/// glWindowPos3svARB (GL_ARB_window_pos): glWindowPos3sv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glWindowPos3sv's.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3svARB(v: *const GLshort) {
+    unsafe { glWindowPos3sv(v) }
+}
+
+/// glWindowPos3iARB (GL_ARB_window_pos): glWindowPos3i under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3iARB(x: GLint, y: GLint, z: GLint) {
+    unsafe { glWindowPos3i(x, y, z) }
+}
+
+/// glWindowPos3ivARB (GL_ARB_window_pos): glWindowPos3iv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glWindowPos3iv's.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3ivARB(v: *const GLint) {
+    unsafe { glWindowPos3iv(v) }
+}
+
+/// glWindowPos3fARB (GL_ARB_window_pos): glWindowPos3f under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3fARB(x: GLfloat, y: GLfloat, z: GLfloat) {
+    unsafe { glWindowPos3f(x, y, z) }
+}
+
+/// glWindowPos3fvARB (GL_ARB_window_pos): glWindowPos3fv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glWindowPos3fv's.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3fvARB(v: *const GLfloat) {
+    unsafe { glWindowPos3fv(v) }
+}
+
+/// glWindowPos3dARB (GL_ARB_window_pos): glWindowPos3d under its extension name, which Mesa's libOSMesa exports too.
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3dARB(x: GLdouble, y: GLdouble, z: GLdouble) {
+    unsafe { glWindowPos3d(x, y, z) }
+}
+
+/// glWindowPos3dvARB (GL_ARB_window_pos): glWindowPos3dv under its extension name, which Mesa's libOSMesa exports too.
+///
+/// # Safety
+/// As glWindowPos3dv's.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3dvARB(v: *const GLdouble) {
+    unsafe { glWindowPos3dv(v) }
 }
 
 /// glBindBufferARB (GL_ARB_vertex_buffer_object): glBindBuffer under its extension name, which Mesa's libOSMesa exports too.

@@ -329,6 +329,7 @@ pub const ENUMS: &[u32] = &[
     GL_CURRENT_RASTER_POSITION,
     GL_CURRENT_RASTER_TEXTURE_COORDS,
     GL_CURRENT_RASTER_POSITION_VALID,
+    GL_CURRENT_RASTER_SECONDARY_COLOR,
     GL_CURRENT_TEXTURE_COORDS,
     GL_INDEX_CLEAR_VALUE,
     GL_INDEX_MODE,
@@ -1255,6 +1256,57 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glHint", begin: false, call: glHint },
     EntryPoint { name: "glPixelStorei", begin: false, call: glPixelStorei },
     EntryPoint { name: "glPixelStoref", begin: false, call: glPixelStoref },
+    EntryPoint { name: "glBitmap", begin: false, call: glBitmap },
+    EntryPoint { name: "glDrawPixels", begin: false, call: glDrawPixels },
+    EntryPoint { name: "glPixelTransferf", begin: false, call: glPixelTransferf },
+    EntryPoint { name: "glPixelTransferi", begin: false, call: glPixelTransferi },
+    EntryPoint { name: "glPixelZoom", begin: false, call: glPixelZoom },
+    EntryPoint { name: "glPixelMapfv", begin: false, call: glPixelMapfv },
+    EntryPoint { name: "glPixelMapuiv", begin: false, call: glPixelMapuiv },
+    EntryPoint { name: "glPixelMapusv", begin: false, call: glPixelMapusv },
+    EntryPoint { name: "glGetPixelMapfv", begin: false, call: glGetPixelMapfv },
+    EntryPoint { name: "glGetPixelMapuiv", begin: false, call: glGetPixelMapuiv },
+    EntryPoint { name: "glGetPixelMapusv", begin: false, call: glGetPixelMapusv },
+    EntryPoint { name: "glRasterPos2s", begin: false, call: glRasterPos2s },
+    EntryPoint { name: "glRasterPos2sv", begin: false, call: glRasterPos2sv },
+    EntryPoint { name: "glRasterPos2i", begin: false, call: glRasterPos2i },
+    EntryPoint { name: "glRasterPos2iv", begin: false, call: glRasterPos2iv },
+    EntryPoint { name: "glRasterPos2f", begin: false, call: glRasterPos2f },
+    EntryPoint { name: "glRasterPos2fv", begin: false, call: glRasterPos2fv },
+    EntryPoint { name: "glRasterPos2d", begin: false, call: glRasterPos2d },
+    EntryPoint { name: "glRasterPos2dv", begin: false, call: glRasterPos2dv },
+    EntryPoint { name: "glRasterPos3s", begin: false, call: glRasterPos3s },
+    EntryPoint { name: "glRasterPos3sv", begin: false, call: glRasterPos3sv },
+    EntryPoint { name: "glRasterPos3i", begin: false, call: glRasterPos3i },
+    EntryPoint { name: "glRasterPos3iv", begin: false, call: glRasterPos3iv },
+    EntryPoint { name: "glRasterPos3f", begin: false, call: glRasterPos3f },
+    EntryPoint { name: "glRasterPos3fv", begin: false, call: glRasterPos3fv },
+    EntryPoint { name: "glRasterPos3d", begin: false, call: glRasterPos3d },
+    EntryPoint { name: "glRasterPos3dv", begin: false, call: glRasterPos3dv },
+    EntryPoint { name: "glRasterPos4s", begin: false, call: glRasterPos4s },
+    EntryPoint { name: "glRasterPos4sv", begin: false, call: glRasterPos4sv },
+    EntryPoint { name: "glRasterPos4i", begin: false, call: glRasterPos4i },
+    EntryPoint { name: "glRasterPos4iv", begin: false, call: glRasterPos4iv },
+    EntryPoint { name: "glRasterPos4f", begin: false, call: glRasterPos4f },
+    EntryPoint { name: "glRasterPos4fv", begin: false, call: glRasterPos4fv },
+    EntryPoint { name: "glRasterPos4d", begin: false, call: glRasterPos4d },
+    EntryPoint { name: "glRasterPos4dv", begin: false, call: glRasterPos4dv },
+    EntryPoint { name: "glWindowPos2s", begin: false, call: glWindowPos2s },
+    EntryPoint { name: "glWindowPos2sv", begin: false, call: glWindowPos2sv },
+    EntryPoint { name: "glWindowPos2i", begin: false, call: glWindowPos2i },
+    EntryPoint { name: "glWindowPos2iv", begin: false, call: glWindowPos2iv },
+    EntryPoint { name: "glWindowPos2f", begin: false, call: glWindowPos2f },
+    EntryPoint { name: "glWindowPos2fv", begin: false, call: glWindowPos2fv },
+    EntryPoint { name: "glWindowPos2d", begin: false, call: glWindowPos2d },
+    EntryPoint { name: "glWindowPos2dv", begin: false, call: glWindowPos2dv },
+    EntryPoint { name: "glWindowPos3s", begin: false, call: glWindowPos3s },
+    EntryPoint { name: "glWindowPos3sv", begin: false, call: glWindowPos3sv },
+    EntryPoint { name: "glWindowPos3i", begin: false, call: glWindowPos3i },
+    EntryPoint { name: "glWindowPos3iv", begin: false, call: glWindowPos3iv },
+    EntryPoint { name: "glWindowPos3f", begin: false, call: glWindowPos3f },
+    EntryPoint { name: "glWindowPos3fv", begin: false, call: glWindowPos3fv },
+    EntryPoint { name: "glWindowPos3d", begin: false, call: glWindowPos3d },
+    EntryPoint { name: "glWindowPos3dv", begin: false, call: glWindowPos3dv },
     EntryPoint { name: "glGetError", begin: false, call: glGetError },
     EntryPoint { name: "glGetBooleanv", begin: false, call: glGetBooleanv },
     EntryPoint { name: "glGetIntegerv", begin: false, call: glGetIntegerv },
@@ -1482,6 +1534,22 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "glSecondaryColor3uiEXT", begin: false, call: glSecondaryColor3uiEXT },
     EntryPoint { name: "glSecondaryColor3uivEXT", begin: false, call: glSecondaryColor3uivEXT },
     EntryPoint { name: "glSecondaryColorPointerEXT", begin: false, call: glSecondaryColorPointerEXT },
+    EntryPoint { name: "glWindowPos2sARB", begin: false, call: glWindowPos2sARB },
+    EntryPoint { name: "glWindowPos2svARB", begin: false, call: glWindowPos2svARB },
+    EntryPoint { name: "glWindowPos2iARB", begin: false, call: glWindowPos2iARB },
+    EntryPoint { name: "glWindowPos2ivARB", begin: false, call: glWindowPos2ivARB },
+    EntryPoint { name: "glWindowPos2fARB", begin: false, call: glWindowPos2fARB },
+    EntryPoint { name: "glWindowPos2fvARB", begin: false, call: glWindowPos2fvARB },
+    EntryPoint { name: "glWindowPos2dARB", begin: false, call: glWindowPos2dARB },
+    EntryPoint { name: "glWindowPos2dvARB", begin: false, call: glWindowPos2dvARB },
+    EntryPoint { name: "glWindowPos3sARB", begin: false, call: glWindowPos3sARB },
+    EntryPoint { name: "glWindowPos3svARB", begin: false, call: glWindowPos3svARB },
+    EntryPoint { name: "glWindowPos3iARB", begin: false, call: glWindowPos3iARB },
+    EntryPoint { name: "glWindowPos3ivARB", begin: false, call: glWindowPos3ivARB },
+    EntryPoint { name: "glWindowPos3fARB", begin: false, call: glWindowPos3fARB },
+    EntryPoint { name: "glWindowPos3fvARB", begin: false, call: glWindowPos3fvARB },
+    EntryPoint { name: "glWindowPos3dARB", begin: false, call: glWindowPos3dARB },
+    EntryPoint { name: "glWindowPos3dvARB", begin: false, call: glWindowPos3dvARB },
     EntryPoint { name: "glBindBufferARB", begin: false, call: glBindBufferARB },
     EntryPoint { name: "glDeleteBuffersARB", begin: false, call: glDeleteBuffersARB },
     EntryPoint { name: "glGenBuffersARB", begin: false, call: glGenBuffersARB },
@@ -4890,6 +4958,793 @@ pub fn glPixelStoref(fz: &mut Fuzz) {
         let param: GLfloat = fz.gl_float();
         let args = || format!("pname={:?}, param={:?}", pname, param);
         let r = fz.call("glPixelStoref", &args, || unsafe { softgl::ffi::gl::glPixelStoref(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glBitmap(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let xorig: GLfloat = fz.gl_float();
+        let yorig: GLfloat = fz.gl_float();
+        let xmove: GLfloat = fz.gl_float();
+        let ymove: GLfloat = fz.gl_float();
+        let len_: i128 = { bitmap_bytes(width, height) } as i128;
+        let Some(mut bitmap) = fz.buffer::<GLubyte>(attempt, len_, Fuzz::gl_ubyte) else {
+            attempt += 1;
+            continue;
+        };
+        let bitmap_ptr = bitmap.ptr() as *const GLubyte;
+        let args = || format!("width={:?}, height={:?}, xorig={:?}, yorig={:?}, xmove={:?}, ymove={:?}, bitmap={:?}", width, height, xorig, yorig, xmove, ymove, bitmap.describe());
+        let r = fz.call("glBitmap", &args, || unsafe { softgl::ffi::gl::glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap_ptr) });
+        fz.check("glBitmap", "bitmap", &bitmap, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glDrawPixels(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let width: GLsizei = fz.gl_int();
+        let height: GLsizei = fz.gl_int();
+        let format: GLenum = fz.gl_enum();
+        let r#type: GLenum = fz.gl_enum();
+        let len_: i128 = { draw_pixels_bytes(width, height, format, r#type) } as i128;
+        let Some(mut pixels) = fz.buffer::<u8>(attempt, len_, Fuzz::byte) else {
+            attempt += 1;
+            continue;
+        };
+        let pixels_ptr = pixels.ptr() as *const c_void;
+        let args = || format!("width={:?}, height={:?}, format={:?}, r#type={:?}, pixels={:?}", width, height, format, r#type, pixels.describe());
+        let r = fz.call("glDrawPixels", &args, || unsafe { softgl::ffi::gl::glDrawPixels(width, height, format, r#type, pixels_ptr) });
+        fz.check("glDrawPixels", "pixels", &pixels, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelTransferf(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLfloat = fz.gl_float();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glPixelTransferf", &args, || unsafe { softgl::ffi::gl::glPixelTransferf(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelTransferi(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let pname: GLenum = fz.gl_enum();
+        let param: GLint = fz.gl_int();
+        let args = || format!("pname={:?}, param={:?}", pname, param);
+        let r = fz.call("glPixelTransferi", &args, || unsafe { softgl::ffi::gl::glPixelTransferi(pname, param) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelZoom(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let xfactor: GLfloat = fz.gl_float();
+        let yfactor: GLfloat = fz.gl_float();
+        let args = || format!("xfactor={:?}, yfactor={:?}", xfactor, yfactor);
+        let r = fz.call("glPixelZoom", &args, || unsafe { softgl::ffi::gl::glPixelZoom(xfactor, yfactor) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelMapfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let mapsize: GLsizei = fz.gl_int();
+        let len_: i128 = { mapsize } as i128;
+        let Some(mut values) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *const GLfloat;
+        let args = || format!("map={:?}, mapsize={:?}, values={:?}", map, mapsize, values.describe());
+        let r = fz.call("glPixelMapfv", &args, || unsafe { softgl::ffi::gl::glPixelMapfv(map, mapsize, values_ptr) });
+        fz.check("glPixelMapfv", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelMapuiv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let mapsize: GLsizei = fz.gl_int();
+        let len_: i128 = { mapsize } as i128;
+        let Some(mut values) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *const GLuint;
+        let args = || format!("map={:?}, mapsize={:?}, values={:?}", map, mapsize, values.describe());
+        let r = fz.call("glPixelMapuiv", &args, || unsafe { softgl::ffi::gl::glPixelMapuiv(map, mapsize, values_ptr) });
+        fz.check("glPixelMapuiv", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glPixelMapusv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let mapsize: GLsizei = fz.gl_int();
+        let len_: i128 = { mapsize } as i128;
+        let Some(mut values) = fz.buffer::<GLushort>(attempt, len_, Fuzz::gl_ushort) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *const GLushort;
+        let args = || format!("map={:?}, mapsize={:?}, values={:?}", map, mapsize, values.describe());
+        let r = fz.call("glPixelMapusv", &args, || unsafe { softgl::ffi::gl::glPixelMapusv(map, mapsize, values_ptr) });
+        fz.check("glPixelMapusv", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetPixelMapfv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let len_: i128 = { 256 } as i128;
+        let Some(mut values) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *mut GLfloat;
+        let args = || format!("map={:?}, values={:?}", map, values.describe());
+        let r = fz.call("glGetPixelMapfv", &args, || unsafe { softgl::ffi::gl::glGetPixelMapfv(map, values_ptr) });
+        fz.check("glGetPixelMapfv", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetPixelMapuiv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let len_: i128 = { 256 } as i128;
+        let Some(mut values) = fz.buffer::<GLuint>(attempt, len_, Fuzz::gl_uint) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *mut GLuint;
+        let args = || format!("map={:?}, values={:?}", map, values.describe());
+        let r = fz.call("glGetPixelMapuiv", &args, || unsafe { softgl::ffi::gl::glGetPixelMapuiv(map, values_ptr) });
+        fz.check("glGetPixelMapuiv", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glGetPixelMapusv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let map: GLenum = fz.gl_enum();
+        let len_: i128 = { 256 } as i128;
+        let Some(mut values) = fz.buffer::<GLushort>(attempt, len_, Fuzz::gl_ushort) else {
+            attempt += 1;
+            continue;
+        };
+        let values_ptr = values.ptr() as *mut GLushort;
+        let args = || format!("map={:?}, values={:?}", map, values.describe());
+        let r = fz.call("glGetPixelMapusv", &args, || unsafe { softgl::ffi::gl::glGetPixelMapusv(map, values_ptr) });
+        fz.check("glGetPixelMapusv", "values", &values, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glRasterPos2s", &args, || unsafe { softgl::ffi::gl::glRasterPos2s(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos2sv", &args, || unsafe { softgl::ffi::gl::glRasterPos2sv(v_ptr) });
+        fz.check("glRasterPos2sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glRasterPos2i", &args, || unsafe { softgl::ffi::gl::glRasterPos2i(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos2iv", &args, || unsafe { softgl::ffi::gl::glRasterPos2iv(v_ptr) });
+        fz.check("glRasterPos2iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glRasterPos2f", &args, || unsafe { softgl::ffi::gl::glRasterPos2f(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos2fv", &args, || unsafe { softgl::ffi::gl::glRasterPos2fv(v_ptr) });
+        fz.check("glRasterPos2fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glRasterPos2d", &args, || unsafe { softgl::ffi::gl::glRasterPos2d(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos2dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos2dv", &args, || unsafe { softgl::ffi::gl::glRasterPos2dv(v_ptr) });
+        fz.check("glRasterPos2dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let z: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glRasterPos3s", &args, || unsafe { softgl::ffi::gl::glRasterPos3s(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos3sv", &args, || unsafe { softgl::ffi::gl::glRasterPos3sv(v_ptr) });
+        fz.check("glRasterPos3sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let z: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glRasterPos3i", &args, || unsafe { softgl::ffi::gl::glRasterPos3i(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos3iv", &args, || unsafe { softgl::ffi::gl::glRasterPos3iv(v_ptr) });
+        fz.check("glRasterPos3iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let z: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glRasterPos3f", &args, || unsafe { softgl::ffi::gl::glRasterPos3f(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos3fv", &args, || unsafe { softgl::ffi::gl::glRasterPos3fv(v_ptr) });
+        fz.check("glRasterPos3fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let z: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glRasterPos3d", &args, || unsafe { softgl::ffi::gl::glRasterPos3d(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos3dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos3dv", &args, || unsafe { softgl::ffi::gl::glRasterPos3dv(v_ptr) });
+        fz.check("glRasterPos3dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let z: GLshort = fz.gl_short();
+        let w: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}, z={:?}, w={:?}", x, y, z, w);
+        let r = fz.call("glRasterPos4s", &args, || unsafe { softgl::ffi::gl::glRasterPos4s(x, y, z, w) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos4sv", &args, || unsafe { softgl::ffi::gl::glRasterPos4sv(v_ptr) });
+        fz.check("glRasterPos4sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let z: GLint = fz.gl_int();
+        let w: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}, z={:?}, w={:?}", x, y, z, w);
+        let r = fz.call("glRasterPos4i", &args, || unsafe { softgl::ffi::gl::glRasterPos4i(x, y, z, w) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos4iv", &args, || unsafe { softgl::ffi::gl::glRasterPos4iv(v_ptr) });
+        fz.check("glRasterPos4iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let z: GLfloat = fz.gl_float();
+        let w: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}, z={:?}, w={:?}", x, y, z, w);
+        let r = fz.call("glRasterPos4f", &args, || unsafe { softgl::ffi::gl::glRasterPos4f(x, y, z, w) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos4fv", &args, || unsafe { softgl::ffi::gl::glRasterPos4fv(v_ptr) });
+        fz.check("glRasterPos4fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let z: GLdouble = fz.gl_double();
+        let w: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}, z={:?}, w={:?}", x, y, z, w);
+        let r = fz.call("glRasterPos4d", &args, || unsafe { softgl::ffi::gl::glRasterPos4d(x, y, z, w) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glRasterPos4dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 4 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glRasterPos4dv", &args, || unsafe { softgl::ffi::gl::glRasterPos4dv(v_ptr) });
+        fz.check("glRasterPos4dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2s", &args, || unsafe { softgl::ffi::gl::glWindowPos2s(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2sv", &args, || unsafe { softgl::ffi::gl::glWindowPos2sv(v_ptr) });
+        fz.check("glWindowPos2sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2i", &args, || unsafe { softgl::ffi::gl::glWindowPos2i(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2iv", &args, || unsafe { softgl::ffi::gl::glWindowPos2iv(v_ptr) });
+        fz.check("glWindowPos2iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2f", &args, || unsafe { softgl::ffi::gl::glWindowPos2f(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2fv", &args, || unsafe { softgl::ffi::gl::glWindowPos2fv(v_ptr) });
+        fz.check("glWindowPos2fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2d", &args, || unsafe { softgl::ffi::gl::glWindowPos2d(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2dv", &args, || unsafe { softgl::ffi::gl::glWindowPos2dv(v_ptr) });
+        fz.check("glWindowPos2dv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3s(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let z: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3s", &args, || unsafe { softgl::ffi::gl::glWindowPos3s(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3sv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3sv", &args, || unsafe { softgl::ffi::gl::glWindowPos3sv(v_ptr) });
+        fz.check("glWindowPos3sv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3i(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let z: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3i", &args, || unsafe { softgl::ffi::gl::glWindowPos3i(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3iv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3iv", &args, || unsafe { softgl::ffi::gl::glWindowPos3iv(v_ptr) });
+        fz.check("glWindowPos3iv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3f(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let z: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3f", &args, || unsafe { softgl::ffi::gl::glWindowPos3f(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3fv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3fv", &args, || unsafe { softgl::ffi::gl::glWindowPos3fv(v_ptr) });
+        fz.check("glWindowPos3fv", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3d(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let z: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3d", &args, || unsafe { softgl::ffi::gl::glWindowPos3d(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3dv(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3dv", &args, || unsafe { softgl::ffi::gl::glWindowPos3dv(v_ptr) });
+        fz.check("glWindowPos3dv", "v", &v, &args);
         let _ = r;
         return;
     }
@@ -8564,6 +9419,242 @@ pub fn glSecondaryColorPointerEXT(fz: &mut Fuzz) {
         let args = || format!("size={:?}, r#type={:?}, stride={:?}, pointer={:?}", size, r#type, stride, pointer.describe());
         let r = fz.call("glSecondaryColorPointerEXT", &args, || unsafe { softgl::ffi::gl::glSecondaryColorPointerEXT(size, r#type, stride, pointer_ptr) });
         fz.check("glSecondaryColorPointerEXT", "pointer", &pointer, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2sARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2sARB", &args, || unsafe { softgl::ffi::gl::glWindowPos2sARB(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2svARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2svARB", &args, || unsafe { softgl::ffi::gl::glWindowPos2svARB(v_ptr) });
+        fz.check("glWindowPos2svARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2iARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2iARB", &args, || unsafe { softgl::ffi::gl::glWindowPos2iARB(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2ivARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2ivARB", &args, || unsafe { softgl::ffi::gl::glWindowPos2ivARB(v_ptr) });
+        fz.check("glWindowPos2ivARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2fARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2fARB", &args, || unsafe { softgl::ffi::gl::glWindowPos2fARB(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2fvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2fvARB", &args, || unsafe { softgl::ffi::gl::glWindowPos2fvARB(v_ptr) });
+        fz.check("glWindowPos2fvARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2dARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}", x, y);
+        let r = fz.call("glWindowPos2dARB", &args, || unsafe { softgl::ffi::gl::glWindowPos2dARB(x, y) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos2dvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 2 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos2dvARB", &args, || unsafe { softgl::ffi::gl::glWindowPos2dvARB(v_ptr) });
+        fz.check("glWindowPos2dvARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3sARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLshort = fz.gl_short();
+        let y: GLshort = fz.gl_short();
+        let z: GLshort = fz.gl_short();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3sARB", &args, || unsafe { softgl::ffi::gl::glWindowPos3sARB(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3svARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLshort>(attempt, len_, Fuzz::gl_short) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLshort;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3svARB", &args, || unsafe { softgl::ffi::gl::glWindowPos3svARB(v_ptr) });
+        fz.check("glWindowPos3svARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3iARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLint = fz.gl_int();
+        let y: GLint = fz.gl_int();
+        let z: GLint = fz.gl_int();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3iARB", &args, || unsafe { softgl::ffi::gl::glWindowPos3iARB(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3ivARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLint>(attempt, len_, Fuzz::gl_int) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLint;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3ivARB", &args, || unsafe { softgl::ffi::gl::glWindowPos3ivARB(v_ptr) });
+        fz.check("glWindowPos3ivARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3fARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLfloat = fz.gl_float();
+        let y: GLfloat = fz.gl_float();
+        let z: GLfloat = fz.gl_float();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3fARB", &args, || unsafe { softgl::ffi::gl::glWindowPos3fARB(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3fvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLfloat>(attempt, len_, Fuzz::gl_float) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLfloat;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3fvARB", &args, || unsafe { softgl::ffi::gl::glWindowPos3fvARB(v_ptr) });
+        fz.check("glWindowPos3fvARB", "v", &v, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3dARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let x: GLdouble = fz.gl_double();
+        let y: GLdouble = fz.gl_double();
+        let z: GLdouble = fz.gl_double();
+        let args = || format!("x={:?}, y={:?}, z={:?}", x, y, z);
+        let r = fz.call("glWindowPos3dARB", &args, || unsafe { softgl::ffi::gl::glWindowPos3dARB(x, y, z) });
+        let _ = r;
+        return;
+    }
+}
+
+pub fn glWindowPos3dvARB(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let len_: i128 = { 3 } as i128;
+        let Some(mut v) = fz.buffer::<GLdouble>(attempt, len_, Fuzz::gl_double) else {
+            attempt += 1;
+            continue;
+        };
+        let v_ptr = v.ptr() as *const GLdouble;
+        let args = || format!("v={:?}", v.describe());
+        let r = fz.call("glWindowPos3dvARB", &args, || unsafe { softgl::ffi::gl::glWindowPos3dvARB(v_ptr) });
+        fz.check("glWindowPos3dvARB", "v", &v, &args);
         let _ = r;
         return;
     }
