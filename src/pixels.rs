@@ -138,8 +138,8 @@ pub fn image_depths(ty: u32, tight: &[u8], n: usize) -> Vec<f32> {
 pub fn transfer_colors(mode: &PixelModeAttrib, maps: &PixelMaps, colors: &mut [[f32; 4]], clamp: bool) {
     let scaled = mode.scale != [1.0; 4] || mode.bias != [0.0; 4];
     for c in colors.iter_mut() {
-        for ch in 0..4 {
-            let mut v = c[ch];
+        for (ch, out) in c.iter_mut().enumerate() {
+            let mut v = *out;
             if scaled {
                 v = v.mul_add(mode.scale[ch], mode.bias[ch]);
             }
@@ -148,7 +148,7 @@ pub fn transfer_colors(mode: &PixelModeAttrib, maps: &PixelMaps, colors: &mut [[
                 let i = (v.clamp(0.0, 1.0) * (map.len() - 1) as f32).round_ties_even() as usize;
                 v = map[i.min(map.len() - 1)];
             }
-            c[ch] = if clamp { v.clamp(0.0, 1.0) } else { v };
+            *out = if clamp { v.clamp(0.0, 1.0) } else { v };
         }
     }
 }

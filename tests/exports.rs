@@ -62,15 +62,6 @@ fn mesa() -> Mesa {
 /// The entry points of Mesa's libOSMesa and libGLU (build/mesa_api.txt) that softgl does not export yet. The list
 /// can only shrink: the test fails on a missing name not listed here, and on a listed name that is exported.
 const STILL_MISSING: &[&str] = &[
-    "glRenderMode",                 // issue 13, in progress
-    "glCopyPixels",                 // issue 13, in progress
-    "glFeedbackBuffer",             // issue 13, in progress
-    "glPassThrough",                // issue 13, in progress
-    "glSelectBuffer",               // issue 13, in progress
-    "glInitNames",                  // issue 13, in progress
-    "glLoadName",                   // issue 13, in progress
-    "glPushName",                   // issue 13, in progress
-    "glPopName",                    // issue 13, in progress
     "glColorTable",                 // issue 13, in progress
     "glColorSubTable",              // issue 13, in progress
     "glColorTableParameteriv",      // issue 13, in progress

@@ -336,7 +336,7 @@ impl<C: ColorStorage> Context<C> {
     pub fn pixel_map(&mut self, map: u32, values: &[f32]) -> Result<(), GlError> {
         self.command(Dirty::NONE, |c| {
             let n = values.len();
-            if n < 1 || n > crate::state::MAX_PIXEL_MAP_TABLE {
+            if !(1..=crate::state::MAX_PIXEL_MAP_TABLE).contains(&n) {
                 return Err(GlError::InvalidValue);
             }
             if (GL_PIXEL_MAP_S_TO_S..=GL_PIXEL_MAP_I_TO_A).contains(&map) && !n.is_power_of_two() {
@@ -542,6 +542,7 @@ impl<C: ColorStorage> Context<C> {
 
     /// Draws a `w` × `h` source image `data` at window pixel (x, y) under the pixel zoom (`zoomed`; `invert`
     /// for glCopyPixels' texture).
+    #[allow(clippy::too_many_arguments)]
     fn draw_zoomed(&mut self, x: i64, y: i64, w: usize, h: usize, data: PixelData, r: &RasterPos, invert: bool) {
         let Some((bbox, index)) = self.zoomed(x, y, w, h, invert) else { return };
         let fh = self.fb.height() as i64;

@@ -944,68 +944,6 @@ pub fn color_at(s: &Setup, i: f32, j: f32) -> Vec4 {
     c
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn snap_rounds_half_to_even() {
-        let mut rng = crate::test_rng::Rng(7);
-        let specials = [0.5f32, 0.5 + 1.0 / 512.0, 0.5 - 1.0 / 512.0, 0.5 + 3.0 / 512.0, -4.5, 1e6 + 0.25, 4194303.5];
-        let randoms = (0..100_000).map(|k| {
-            let bits = rng.next() as u32;
-            // Every exponent, and many odd multiples of half a sub-pixel step.
-            if k % 2 == 0 { f32::from_bits(bits) } else { (bits as i32 >> 8) as f32 / 512.0 }
-        });
-        for v in specials.into_iter().chain(randoms).chain([f32::NAN, f32::INFINITY, 4.2e6, -4.2e6, 1e30]) {
-            let f = ((v - 0.5) * ONE_F).round_ties_even();
-            let want = if f.abs() < LIMIT { Some(f as i64) } else { None };
-            assert_eq!(snap(v), want, "{v:e}");
-        }
-    }
-
-    use glam::Vec3;
-
-    fn wv(x: f32, y: f32) -> WindowVertex<8> {
-        let color = Vec4::new(x / 10.0, y / 10.0, 0.0, 1.0);
-        let mut attrs = [Vec4::ZERO; 8];
-        (attrs[COLOR], attrs[crate::plan::slots::BACK_COLOR], attrs[NORMAL]) = (color, color, Vec4::Z);
-        WindowVertex { window: Vec3::new(x, y, 0.5), oow: 1.0, attrs, z64: 0.5 }
-    }
-
-    #[test]
-    fn planes_reproduce_vertex_values() {
-        let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
-        let s = snap_triangle([&a, &b, &c]).unwrap();
-        let mut out = Vec::new();
-        let params = Params { bounds: [0, 0, 16, 16], perspective: true, separate: false, vary: None, precise: false };
-        let t = triangle(&s, [&a, &b, &c], None, &params, &mut out).unwrap();
-        for v in [a, b, c] {
-            // Pixel index i samples at window x = i + 0.5.
-            let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);
-            assert!((col - v.attrs[COLOR]).abs().max_element() < 1e-5);
-        }
-    }
-
-    #[test]
-    fn degenerate_and_nan_triangles_are_dropped() {
-        let (a, b, c) = (wv(1.0, 1.0), wv(2.0, 2.0), wv(3.0, 3.0));
-        assert_eq!(snap_triangle([&a, &b, &c]).unwrap().area, 0);
-        let n = wv(f32::NAN, 1.0);
-        assert!(snap_triangle([&a, &b, &n]).is_none());
-    }
-
-    #[test]
-    fn point_sizes_round_like_llvmpipe() {
-        let v = wv(5.0, 5.0);
-        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [5, 4, 6, 5]);
-        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 4, 6, 6]);
-        // 2.5 rounds down to 2, 3 is odd-sized around the centre pixel.
-        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 4, 6, 6]);
-        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 3, 7, 6]);
-    }
-}
-
 /// The source pixel of each window pixel of a `size` image drawn as Mesa's state tracker draws glDrawPixels'
 /// quad: the window rectangle from (x0, y0) to (x1, y1) (GL window coordinates, y up; x1 = x0 + width · zoom_x,
 /// y1 = y0 + height · zoom_y) through clip coordinates (x / fb · 2 − 1, in f32 as the state tracker computes
@@ -1072,4 +1010,66 @@ pub fn quad_samples(
         }
     }
     Some((bbox, index))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn snap_rounds_half_to_even() {
+        let mut rng = crate::test_rng::Rng(7);
+        let specials = [0.5f32, 0.5 + 1.0 / 512.0, 0.5 - 1.0 / 512.0, 0.5 + 3.0 / 512.0, -4.5, 1e6 + 0.25, 4194303.5];
+        let randoms = (0..100_000).map(|k| {
+            let bits = rng.next() as u32;
+            // Every exponent, and many odd multiples of half a sub-pixel step.
+            if k % 2 == 0 { f32::from_bits(bits) } else { (bits as i32 >> 8) as f32 / 512.0 }
+        });
+        for v in specials.into_iter().chain(randoms).chain([f32::NAN, f32::INFINITY, 4.2e6, -4.2e6, 1e30]) {
+            let f = ((v - 0.5) * ONE_F).round_ties_even();
+            let want = if f.abs() < LIMIT { Some(f as i64) } else { None };
+            assert_eq!(snap(v), want, "{v:e}");
+        }
+    }
+
+    use glam::Vec3;
+
+    fn wv(x: f32, y: f32) -> WindowVertex<8> {
+        let color = Vec4::new(x / 10.0, y / 10.0, 0.0, 1.0);
+        let mut attrs = [Vec4::ZERO; 8];
+        (attrs[COLOR], attrs[crate::plan::slots::BACK_COLOR], attrs[NORMAL]) = (color, color, Vec4::Z);
+        WindowVertex { window: Vec3::new(x, y, 0.5), oow: 1.0, attrs, z64: 0.5 }
+    }
+
+    #[test]
+    fn planes_reproduce_vertex_values() {
+        let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
+        let s = snap_triangle([&a, &b, &c]).unwrap();
+        let mut out = Vec::new();
+        let params = Params { bounds: [0, 0, 16, 16], perspective: true, separate: false, vary: None, precise: false };
+        let t = triangle(&s, [&a, &b, &c], None, &params, &mut out).unwrap();
+        for v in [a, b, c] {
+            // Pixel index i samples at window x = i + 0.5.
+            let col = color_at(t, v.window.x - 0.5, v.window.y - 0.5);
+            assert!((col - v.attrs[COLOR]).abs().max_element() < 1e-5);
+        }
+    }
+
+    #[test]
+    fn degenerate_and_nan_triangles_are_dropped() {
+        let (a, b, c) = (wv(1.0, 1.0), wv(2.0, 2.0), wv(3.0, 3.0));
+        assert_eq!(snap_triangle([&a, &b, &c]).unwrap().area, 0);
+        let n = wv(f32::NAN, 1.0);
+        assert!(snap_triangle([&a, &b, &n]).is_none());
+    }
+
+    #[test]
+    fn point_sizes_round_like_llvmpipe() {
+        let v = wv(5.0, 5.0);
+        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [5, 4, 6, 5]);
+        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 4, 6, 6]);
+        // 2.5 rounds down to 2, 3 is odd-sized around the centre pixel.
+        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 3, 7, 6]);
+    }
 }
