@@ -134,8 +134,6 @@ const STILL_MISSING: &[&str] = &[
     "glGetQueryivARB",              // issue 13, in progress
     "glGetQueryObjectivARB",        // issue 13, in progress
     "glGetQueryObjectuivARB",       // issue 13, in progress
-    "OSMesaColorClamp",             // issue 13, in progress
-    "OSMesaPostprocess",            // issue 13, in progress
 ];
 
 /// Every GL 1.0-1.5 entry point of Mesa's libOSMesa, every ARB/EXT name of one (the aliases and EXT_vertex_array's

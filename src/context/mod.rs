@@ -278,6 +278,22 @@ impl<C: ColorStorage> Context<C> {
         &self.fb
     }
 
+    /// Sets the colour channels `zero` (R, G, B) of every pixel to 0: OSMesaPostprocess's pp_nored, pp_nogreen
+    /// and pp_noblue filters, which Mesa's OSMesa runs over the colour buffer each time it hands the image over.
+    pub fn zero_channels(&mut self, zero: [bool; 3]) {
+        self.flush_raster();
+        if !zero.contains(&true) {
+            return;
+        }
+        for p in self.fb.color.as_mut() {
+            for ch in 0..3 {
+                if zero[ch] {
+                    p[ch] = 0;
+                }
+            }
+        }
+    }
+
     /// Copies the image into a caller's buffer in `layout`, rows `row_length` pixels apart (at least the width),
     /// row 0 at the bottom when `y_up` (as OSMesa writes its buffer on glFinish).
     ///

@@ -63,6 +63,13 @@ pub struct OsContext {
     pub y_up: bool,
     /// The copy OSMesaGetDepthBuffer hands out; valid until the next call.
     pub depth_snapshot: Vec<u8>,
+    /// OSMesaPostprocess's enable values, by filter (`osmesa::PP_FILTERS`).
+    pub pp_enabled: [u32; 6],
+    /// The filters in effect: those enabled before the context was first made current (Mesa builds its
+    /// post-processing chain then, once); None before that.
+    pub pp_active: Option<[bool; 6]>,
+    /// OSMesaColorClamp's setting (colours are clamped on an 8-bit buffer either way).
+    pub color_clamp: bool,
 }
 
 impl OsContext {
@@ -86,6 +93,9 @@ impl OsContext {
         // format and stays valid while it is bound. The pitch only grows past the width by OSMESA_ROW_LENGTH,
         // which the caller sets knowing its buffer.
         let dst = unsafe { std::slice::from_raw_parts_mut(b.ptr, len) };
+        if let Some(pp) = self.pp_active {
+            self.ctx.zero_channels([pp[2], pp[1], pp[0]]);
+        }
         self.ctx.framebuffer().write_to(dst, layout, pitch, self.y_up);
     }
 }

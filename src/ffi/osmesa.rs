@@ -142,6 +142,9 @@ fn create(
             row_length: 0,
             y_up: true,
             depth_snapshot: Vec::new(),
+            pp_enabled: [0; 6],
+            pp_active: None,
+            color_clamp: true,
         });
         let p = Box::into_raw(os);
         registry(|r| r.insert(p as usize, None));
@@ -294,8 +297,40 @@ pub(crate) fn OSMesaMakeCurrent_impl(
         registry(|r| r.insert(p as usize, None));
         return GL_FALSE as GLboolean;
     }
+    // Mesa builds the post-processing chain at the first OSMesaMakeCurrent after a filter is enabled, once.
+    if os.pp_active.is_none() && os.pp_enabled.iter().any(|&e| e != 0) {
+        os.pp_active = Some(os.pp_enabled.map(|e| e != 0));
+    }
     set_current_ptr(p);
     GL_TRUE as GLboolean
+}
+
+/// OSMesaPostprocess's filters, in Mesa's order (postprocess/filters.h): the three channel filters, which softgl
+/// runs, then the cel shading and the two MLAA filters, which it accepts and does not run (CONFORMANCE.md).
+pub const PP_FILTERS: [&str; 6] =
+    ["pp_noblue", "pp_nogreen", "pp_nored", "pp_celshade", "pp_jimenezmlaa", "pp_jimenezmlaa_color"];
+
+/// OSMesaPostprocess: records `enable_value` for the filter named `filter` (an unknown name, a null name or a
+/// null or dead context: nothing). It takes effect at the context's first OSMesaMakeCurrent, as in Mesa.
+///
+/// # Safety
+/// `filter` must be null or a NUL-terminated string.
+pub(crate) unsafe fn OSMesaPostprocess_impl(osmesa: OSMesaContext, filter: *const c_char, enable_value: u32) {
+    if osmesa.is_null() || filter.is_null() || !registry(|r| r.contains_key(&(osmesa as usize))) {
+        return;
+    }
+    // SAFETY: as the caller guarantees.
+    let name = unsafe { std::ffi::CStr::from_ptr(filter) };
+    let Some(i) = PP_FILTERS.iter().position(|f| f.as_bytes() == name.to_bytes()) else { return };
+    // SAFETY: a registered context lives until OSMesaDestroyContext; its owner thread (or none) uses it, and the
+    // program calls this before making it current, as Mesa requires.
+    unsafe { (*(osmesa as *mut OsContext)).pp_enabled[i] = enable_value };
+}
+
+/// OSMesaColorClamp: whether fragment colours are clamped (Mesa: GL_CLAMP_FRAGMENT_COLOR TRUE or
+/// FIXED_ONLY); the 8-bit colour buffer clamps them either way, so only the setting is kept.
+pub(crate) fn OSMesaColorClamp_impl(enable: GLboolean) {
+    with_current(|os| os.color_clamp = enable != 0);
 }
 
 /// Flushes and releases this thread's current context, if any.

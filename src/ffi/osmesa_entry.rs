@@ -67,6 +67,25 @@ pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
     OSMesaGetCurrentContext_impl()
 }
 
+/// Enables post-processing filter `filter` with `enable_value` (non-zero: on) for context `osmesa`, from its first
+/// OSMesaMakeCurrent on, as Mesa: "pp_nored", "pp_nogreen", "pp_noblue" zero that channel of the colour buffer
+/// each time the image is handed over (glFlush, glFinish); "pp_celshade", "pp_jimenezmlaa" and
+/// "pp_jimenezmlaa_color" are accepted and not run. Other names, a null name or context: nothing.
+///
+/// # Safety
+/// `filter` must be null or a NUL-terminated string.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaPostprocess(osmesa: OSMesaContext, filter: *const c_char, enable_value: GLuint) {
+    unsafe { OSMesaPostprocess_impl(osmesa, filter, enable_value) }
+}
+
+/// Sets whether fragment colours are clamped in the current context (Mesa's GL_CLAMP_FRAGMENT_COLOR); with the
+/// 8-bit colour buffer they are clamped either way, so nothing drawn changes.
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaColorClamp(enable: GLboolean) {
+    OSMesaColorClamp_impl(enable)
+}
+
 /// Sets OSMESA_ROW_LENGTH (pixels between rows of the caller's buffer; 0 means the width) or OSMESA_Y_UP (non-zero:
 /// row 0 is the bottom, the default) for the current context. Other names and negative lengths are ignored.
 #[unsafe(no_mangle)]

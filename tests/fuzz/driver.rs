@@ -1635,6 +1635,8 @@ pub const ENTRY_POINTS: &[EntryPoint] = &[
     EntryPoint { name: "OSMesaDestroyContext", begin: false, call: OSMesaDestroyContext },
     EntryPoint { name: "OSMesaMakeCurrent", begin: false, call: OSMesaMakeCurrent },
     EntryPoint { name: "OSMesaGetCurrentContext", begin: false, call: OSMesaGetCurrentContext },
+    EntryPoint { name: "OSMesaPostprocess", begin: false, call: OSMesaPostprocess },
+    EntryPoint { name: "OSMesaColorClamp", begin: false, call: OSMesaColorClamp },
     EntryPoint { name: "OSMesaPixelStore", begin: false, call: OSMesaPixelStore },
     EntryPoint { name: "OSMesaGetIntegerv", begin: false, call: OSMesaGetIntegerv },
     EntryPoint { name: "OSMesaGetDepthBuffer", begin: false, call: OSMesaGetDepthBuffer },
@@ -11189,6 +11191,32 @@ pub fn OSMesaGetCurrentContext(fz: &mut Fuzz) {
         let args = String::new;
         let r = fz.call("OSMesaGetCurrentContext", &args, || unsafe { softgl::ffi::osmesa::OSMesaGetCurrentContext() });
         fz.created(r);
+        return;
+    }
+}
+
+pub fn OSMesaPostprocess(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let osmesa: OSMesaContext = fz.context();
+        let enable_value: GLuint = fz.gl_uint();
+        let mut filter = fz.c_string_arg();
+        let filter_ptr = filter.ptr() as *const c_char;
+        let args = || format!("osmesa={:?}, filter={:?}, enable_value={:?}", osmesa, filter.describe(), enable_value);
+        let r = fz.call("OSMesaPostprocess", &args, || unsafe { softgl::ffi::osmesa::OSMesaPostprocess(osmesa, filter_ptr, enable_value) });
+        fz.check("OSMesaPostprocess", "filter", &filter, &args);
+        let _ = r;
+        return;
+    }
+}
+
+pub fn OSMesaColorClamp(fz: &mut Fuzz) {
+    let mut attempt = 0u32;
+    loop {
+        let enable: GLboolean = fz.gl_boolean();
+        let args = || format!("enable={:?}", enable);
+        let r = fz.call("OSMesaColorClamp", &args, || unsafe { softgl::ffi::osmesa::OSMesaColorClamp(enable) });
+        let _ = r;
         return;
     }
 }
