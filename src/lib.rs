@@ -58,7 +58,7 @@ pub mod ffi;
 
 /// GL_VERSION: the GL version softgl targets, then its own version (CONFORMANCE.md lists what of GL 1.1 is
 /// still missing).
-pub const VERSION_STRING: &std::ffi::CStr = c"1.1 softgl 0.1.0";
+pub const VERSION_STRING: &std::ffi::CStr = c"1.5 softgl 0.1.0";
 
 /// GL_EXTENSIONS: the extensions softgl implements, each listed only once every entry point of it that Mesa's
 /// libOSMesa exports is exported (glActiveTextureARB and the rest for GL_ARB_multitexture): generated from the

@@ -846,7 +846,7 @@ GLAPI GLint GLAPIENTRY glRenderMode(GLenum mode);
 GLAPI GLenum GLAPIENTRY glGetError(void);
 
 /**
- * glGetString: GL_VENDOR, GL_RENDERER, GL_VERSION ("1.1 softgl X.Y.Z") or GL_EXTENSIONS; a static string owned
+ * glGetString: GL_VENDOR, GL_RENDERER, GL_VERSION ("1.5 softgl X.Y.Z") or GL_EXTENSIONS; a static string owned
  * by softgl, or NULL (GL_INVALID_ENUM) for another name and with no current context.
  * See <https://registry.khronos.org/OpenGL-Refpages/gl2.1/xhtml/glGetString.xml>.
  */
