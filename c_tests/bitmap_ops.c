@@ -24,8 +24,6 @@ static void glyph(float x, float y)
 int main(int argc, char **argv)
 {
     static unsigned char buf[W * H * 4];
-    static unsigned char stencil[W * H], img[W * H * 4];
-    static GLuint depth[W * H];
     OSMesaContext ctx;
     int i;
     sg_init(argc, argv);
@@ -116,15 +114,7 @@ int main(int argc, char **argv)
     glyph(48.0f, 38.0f);
     glDisable(GL_LIGHTING);
     sg_snapshot(N, W, H);
-    glReadPixels(0, 0, W, H, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil);
-    glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);
-    for (i = 0; i < W * H; i++) {
-        img[4 * i] = (unsigned char)(stencil[i] * 100);
-        img[4 * i + 1] = (unsigned char)(depth[i] >> 24);
-        img[4 * i + 2] = (unsigned char)(depth[i] >> 16);
-        img[4 * i + 3] = 255;
-    }
-    sg_write_image_ex("bitmap_ops_depth_stencil", W, H, img, 0, 0);
+    sg_snapshot_depth_stencil("bitmap_ops_depth_stencil", W, H, 100);
     OSMesaDestroyContext(ctx);
     return 0;
 }

@@ -104,6 +104,33 @@ static SG_UNUSED void sg_snapshot(const char *name, int w, int h)
     free(px);
 }
 
+/* Reads the w x h stencil and depth buffers at (0,0) and writes them as DIR/NAME.pam: red the stencil index times
+ * `stencil_scale`, green and blue the top 16 bits of the depth (GL_UNSIGNED_INT), alpha 255. */
+static SG_UNUSED void sg_snapshot_depth_stencil(const char *name, int w, int h, int stencil_scale)
+{
+    size_t n = (size_t)w * (size_t)h, i;
+    unsigned char *st = (unsigned char *)malloc(n), *img = (unsigned char *)malloc(4 * n);
+    GLuint *z = (GLuint *)malloc(4 * n);
+    GLint align = 4;
+    if (!st || !img || !z)
+        sg_fail("out of memory");
+    glGetIntegerv(GL_PACK_ALIGNMENT, &align);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z);
+    glPixelStorei(GL_PACK_ALIGNMENT, align);
+    for (i = 0; i < n; i++) {
+        img[4 * i] = (unsigned char)(st[i] * stencil_scale);
+        img[4 * i + 1] = (unsigned char)(z[i] >> 24);
+        img[4 * i + 2] = (unsigned char)(z[i] >> 16);
+        img[4 * i + 3] = 255;
+    }
+    sg_write_image_ex(name, w, h, img, 0, 0);
+    free(st);
+    free(img);
+    free(z);
+}
+
 /* Window coordinates as object coordinates: an orthographic projection of [0, w] x [0, h] (depth [-1, 1]) and an
  * identity modelview, the matrix mode left at GL_MODELVIEW. */
 static SG_UNUSED void sg_ortho_pixels(int w, int h)

@@ -10,8 +10,7 @@
 
 int main(int argc, char **argv)
 {
-    static unsigned char buf[W * H * 4], stencil[W * H], img[W * H * 4];
-    static GLuint zbuf[W * H];
+    static unsigned char buf[W * H * 4];
     OSMesaContext ctx;
     int i;
     sg_init(argc, argv);
@@ -102,15 +101,7 @@ int main(int argc, char **argv)
     glEnd();
     sg_err(N, "in glBegin");
     sg_snapshot(N, W, H);
-    glReadPixels(0, 0, W, H, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil);
-    glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, zbuf);
-    for (i = 0; i < W * H; i++) {
-        img[4 * i] = (unsigned char)(stencil[i] * 40);
-        img[4 * i + 1] = (unsigned char)(zbuf[i] >> 24);
-        img[4 * i + 2] = (unsigned char)(zbuf[i] >> 16);
-        img[4 * i + 3] = 255;
-    }
-    sg_write_image_ex("copypixels_depth_stencil", W, H, img, 0, 0);
+    sg_snapshot_depth_stencil("copypixels_depth_stencil", W, H, 40);
     OSMesaDestroyContext(ctx);
     return 0;
 }

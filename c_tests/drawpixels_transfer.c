@@ -16,8 +16,7 @@ static GLfloat depth[8 * 6];
 
 int main(int argc, char **argv)
 {
-    static unsigned char buf[W * H * 4], stencil[W * H], img[W * H * 4];
-    static GLuint zbuf[W * H];
+    static unsigned char buf[W * H * 4];
     OSMesaContext ctx;
     int i;
     GLfloat v[16];
@@ -156,15 +155,7 @@ int main(int argc, char **argv)
     glGetIntegerv(GL_MAX_PIXEL_MAP_TABLE, &n);
     sg_ints(N, "max table", &n, 1);
     sg_snapshot(N, W, H);
-    glReadPixels(0, 0, W, H, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil);
-    glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, zbuf);
-    for (i = 0; i < W * H; i++) {
-        img[4 * i] = stencil[i];
-        img[4 * i + 1] = (unsigned char)(zbuf[i] >> 24);
-        img[4 * i + 2] = (unsigned char)(zbuf[i] >> 16);
-        img[4 * i + 3] = 255;
-    }
-    sg_write_image_ex("drawpixels_transfer_depth_stencil", W, H, img, 0, 0);
+    sg_snapshot_depth_stencil("drawpixels_transfer_depth_stencil", W, H, 1);
     OSMesaDestroyContext(ctx);
     return 0;
 }
