@@ -529,6 +529,160 @@ static void fog_mirror_glass(void)
     save("fog_mirror_glass");
 }
 
+/* A 5x7 raster font of the characters the labels use (rows top first, 5 bits each, drawn with glBitmap from the
+ * bottom row: `font_list` + character is each one's display list, as the OpenGL Programming Guide's font.c). */
+static GLuint font_list;
+
+static void make_font(void)
+{
+    static const struct { char c; unsigned char rows[7]; } glyphs[] = {
+        {'0', {14, 17, 19, 21, 25, 17, 14}}, {'1', {4, 12, 4, 4, 4, 4, 14}},  {'2', {14, 17, 1, 2, 4, 8, 31}},
+        {'3', {30, 1, 1, 14, 1, 1, 30}},     {'4', {2, 6, 10, 18, 31, 2, 2}}, {'5', {31, 16, 30, 1, 1, 17, 14}},
+        {'6', {6, 8, 16, 30, 17, 17, 14}},   {'7', {31, 1, 2, 4, 8, 8, 8}},   {'8', {14, 17, 17, 14, 17, 17, 14}},
+        {'9', {14, 17, 17, 15, 1, 2, 12}},   {'P', {30, 17, 17, 30, 16, 16, 16}}, {'I', {14, 4, 4, 4, 4, 4, 14}},
+        {'C', {14, 17, 16, 16, 16, 17, 14}}, {'K', {17, 18, 20, 24, 20, 18, 17}}, {'E', {31, 16, 16, 30, 16, 16, 31}},
+        {'D', {28, 18, 17, 17, 17, 18, 28}}, {'U', {17, 17, 17, 17, 17, 17, 14}}, {'B', {30, 17, 17, 30, 17, 17, 30}},
+        {'X', {17, 17, 10, 4, 10, 17, 17}},  {'Y', {17, 17, 10, 4, 4, 4, 4}},     {'Z', {31, 1, 2, 4, 8, 16, 31}},
+        {'O', {14, 17, 17, 17, 17, 17, 14}}, {'M', {17, 27, 21, 21, 17, 17, 17}}, {'=', {0, 0, 31, 0, 31, 0, 0}},
+        {' ', {0, 0, 0, 0, 0, 0, 0}},
+    };
+    unsigned i, r;
+    font_list = glGenLists(128);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (i = 0; i < sizeof glyphs / sizeof glyphs[0]; i++) {
+        GLubyte bits[7];
+        for (r = 0; r < 7; r++)
+            bits[r] = (GLubyte)(glyphs[i].rows[6 - r] << 3);
+        glNewList(font_list + (GLuint)glyphs[i].c, GL_COMPILE);
+        glBitmap(5, 7, 0.0f, 0.0f, 6.0f, 0.0f, bits);
+        glEndList();
+    }
+}
+
+static void text(const char *s)
+{
+    glListBase(font_list);
+    glCallLists((GLsizei)strlen(s), GL_UNSIGNED_BYTE, (const GLubyte *)s);
+}
+
+/* Six lit cubes, each named for selection and labelled with glBitmap text at its projected top; a pick with
+ * gluPickMatrix in GL_SELECT mode finds the nearest cube under a point, which is drawn highlighted; a zoomed
+ * glDrawPixels inset of a checker image and a glCopyPixels magnifier of the window around the picked point. */
+static void labels_and_picking(void)
+{
+    static const GLfloat pos[6][3] = {{-3.0f, 0.0f, 0.0f}, {-1.0f, 0.6f, -1.5f}, {1.2f, -0.4f, 0.5f},
+                                      {3.0f, 0.3f, -1.0f}, {-0.6f, -1.8f, 1.5f}, {1.6f, 1.6f, -2.5f}};
+    static GLubyte checker[16][16][3];
+    GLuint hits[64];
+    GLint viewport[4], n, i, picked = -1;
+    GLuint best = 0xFFFFFFFFu;
+    GLfloat light[4] = {0.4f, 0.8f, 1.0f, 0.0f};
+    char label[32];
+    int pass;
+    for (i = 0; i < 256; i++) {
+        GLubyte c = (GLubyte)(((i / 16) / 4 + (i % 16) / 4) % 2 ? 230 : 40);
+        checker[i / 16][i % 16][0] = c;
+        checker[i / 16][i % 16][1] = (GLubyte)(c / 2 + 60);
+        checker[i / 16][i % 16][2] = (GLubyte)(255 - c / 2);
+    }
+    make_font();
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    /* pass 0 picks at (200, 130) in GL_SELECT mode; pass 1 draws */
+    for (pass = 0; pass < 2; pass++) {
+        if (pass == 0) {
+            glSelectBuffer(64, hits);
+            glRenderMode(GL_SELECT);
+            glInitNames();
+            glPushName(0);
+        } else {
+            begin_frame();
+        }
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        if (pass == 0)
+            gluPickMatrix(200.0, 130.0, 4.0, 4.0, viewport);
+        gluPerspective(45.0, (double)W / H, 1.0, 30.0);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        gluLookAt(0.0, 2.5, 9.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        glEnable(GL_COLOR_MATERIAL);
+        glLightfv(GL_LIGHT0, GL_POSITION, light);
+        for (i = 0; i < 6; i++) {
+            glLoadName((GLuint)i + 1);
+            glPushMatrix();
+            glTranslatef(pos[i][0], pos[i][1], pos[i][2]);
+            glRotatef(25.0f * (float)i, 0.3f, 1.0f, 0.2f);
+            glScalef(0.6f, 0.6f, 0.6f);
+            cube();
+            glPopMatrix();
+        }
+        glDisable(GL_COLOR_MATERIAL);
+        glDisable(GL_LIGHTING);
+        if (pass == 1 && picked >= 0) {
+            /* the picked cube outlined */
+            glPushMatrix();
+            glTranslatef(pos[picked][0], pos[picked][1], pos[picked][2]);
+            glRotatef(25.0f * (float)picked, 0.3f, 1.0f, 0.2f);
+            glScalef(0.62f, 0.62f, 0.62f);
+            glLineWidth(2.0f);
+            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+            glColor3f(1.0f, 0.85f, 0.2f);
+            glBegin(GL_QUADS);
+            glVertex3f(-1, -1, 1); glVertex3f(1, -1, 1); glVertex3f(1, 1, 1); glVertex3f(-1, 1, 1);
+            glVertex3f(-1, -1, -1); glVertex3f(-1, 1, -1); glVertex3f(1, 1, -1); glVertex3f(1, -1, -1);
+            glEnd();
+            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+            glLineWidth(1.0f);
+            glPopMatrix();
+        }
+        if (pass == 0) {
+            /* the nearest hit (smallest minimum depth) */
+            GLuint *h = hits;
+            n = glRenderMode(GL_RENDER);
+            for (i = 0; i < n; i++) {
+                if (h[0] >= 1 && h[1] < best) {
+                    best = h[1];
+                    picked = (GLint)h[3 + h[0] - 1] - 1;
+                }
+                h += 3 + h[0];
+            }
+            continue;
+        }
+        /* labels at the cubes' tops, in the scene's depth */
+        glColor3f(1.0f, 1.0f, 1.0f);
+        for (i = 0; i < 6; i++) {
+            glRasterPos3f(pos[i][0] - 0.2f, pos[i][1] + 1.1f, pos[i][2]);
+            snprintf(label, sizeof label, "CUBE %d", (int)i + 1);
+            text(label);
+        }
+    }
+    glDisable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, W, 0.0, H, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glColor3f(1.0f, 0.85f, 0.2f);
+    glRasterPos2i(8, H - 14);
+    snprintf(label, sizeof label, "PICKED %d", (int)picked + 1);
+    text(label);
+    /* an inset: the checker zoomed 3x, and a 2x magnifier of the window's centre */
+    glPixelZoom(3.0f, 3.0f);
+    glRasterPos2i(W - 56, 8);
+    glDrawPixels(16, 16, GL_RGB, GL_UNSIGNED_BYTE, checker);
+    glPixelZoom(2.0f, 2.0f);
+    glRasterPos2i(8, 8);
+    glCopyPixels(185, 115, 30, 30, GL_COLOR);
+    glPixelZoom(1.0f, 1.0f);
+    glColor3f(0.7f, 0.7f, 0.7f);
+    glRasterPos2i(8, 72);
+    text("ZOOM 2X");
+    glEnable(GL_DEPTH_TEST);
+    save("labels_and_picking");
+}
+
 int main(int argc, char **argv)
 {
     OSMesaContext ctx;
@@ -544,6 +698,7 @@ int main(int argc, char **argv)
     light_types();
     gouraud_vs_phong();
     fog_mirror_glass();
+    labels_and_picking();
     cubes540("cubes540_1_wireframe", 0);
     cubes540("cubes540_2_hidden_surfaces", 1);
     cubes540("cubes540_3_flat", 2);
