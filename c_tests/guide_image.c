@@ -1,6 +1,6 @@
 /* guide_image: a program in the style of the OpenGL Programming Guide's image.c and imaging demos: a 64x64
  * checkerboard image drawn with glDrawPixels, copied with glCopyPixels at the places a mouse "motion" would put it
- * under glPixelZoom factors (1, 2, 0.4, -1, 1.6, -0.8), an RGB photograph-like gradient drawn with a colour scale,
+ * under glPixelZoom factors (1, 2, 0.5, -1, 1.5, -0.75, 0.4, 1.6; some of them reaching past the window), an RGB photograph-like gradient drawn with a colour scale,
  * a glReadPixels of a region written back elsewhere with glDrawPixels, and the image blended over the scene.
  * softgl-test: max-diff=0 coverage=0 */
 #include "common.h"
@@ -18,10 +18,12 @@ static GLubyte region[32 * 32 * 4];
 int main(int argc, char **argv)
 {
     static unsigned char buf[W * H * 4];
-    /* (The fractional factors, 2/5, 8/5 and 4/5, put no pixel centre exactly on a boundary between two source
-     * pixels; at such centres softgl does not yet take llvmpipe's choice at every position, CONFORMANCE.md.) */
-    static const float zooms[][2] = {{1, 1}, {2, 2}, {0.4f, 0.4f}, {-1, 1}, {1.6f, 1.6f}, {1, -0.8f}};
-    static const int motion[][2] = {{70, 10}, {120, 60}, {10, 120}, {200, 120}, {130, 120}, {20, 100}};
+    /* (The zooms 0.5, 1.5 and -0.75 put pixel centres exactly on boundaries between source pixels, where the
+     * quad llvmpipe draws, clipped to the window here, decides; 0.4 and 1.6 never do.) */
+    static const float zooms[][2] = {{1, 1},      {2, 2},       {0.5f, 0.5f}, {-1, 1},
+                                     {1.5f, 1.5f}, {1, -0.75f}, {0.4f, 0.4f}, {1.6f, 1.6f}};
+    static const int motion[][2] = {{70, 10},  {120, 60}, {10, 120}, {200, 120},
+                                    {130, 120}, {20, 100}, {90, 150}, {230, 20}};
     OSMesaContext ctx;
     int i, j;
     sg_init(argc, argv);

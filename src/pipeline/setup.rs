@@ -949,8 +949,9 @@ pub fn color_at(s: &Setup, i: f32, j: f32) -> Vec4 {
 /// y1 = y0 + height · zoom_y) through clip coordinates (x / fb · 2 − 1, in f32 as the state tracker computes
 /// them) and llvmpipe's inverted viewport, drawn as a fan of two triangles with texture coordinates (0, 1),
 /// (1, 1), (1, 0), (0, 0) at (x0, y1), (x1, y1), (x1, y0), (x0, y0) (t the other way round, `invert`, for
-/// glCopyPixels, whose texture Mesa copies from the y-down framebuffer top row first), set up and interpolated as
-/// llvmpipe does (`triangle`), each covered pixel taking texel (⌊s · width⌋, ⌊t · height⌋) clamped to the image
+/// glCopyPixels, whose texture Mesa copies from the y-down framebuffer top row first), clipped to the view volume
+/// where it reaches past the window (as gallium's draw module clips it), set up and interpolated as llvmpipe does
+/// (`triangle`), each covered pixel taking texel (⌊s · width⌋, ⌊t · height⌋) clamped to the image
 /// (nearest filtering, CLAMP_TO_EDGE; the texel row counted from the top when inverted). Returns the covered pixels' box within `bounds` (y-down) and, for each pixel of it,
 /// row by row, its source pixel's index (row · width + column), `u32::MAX` where no triangle covers it.
 pub fn quad_samples(
@@ -983,9 +984,49 @@ pub fn quad_samples(
         precise: false,
     };
     let mut setups = Vec::new();
-    for t in [[&v[0], &v[1], &v[2]], [&v[0], &v[2], &v[3]]] {
-        if let Some(s) = snap_triangle(t).filter(|s| s.area != 0) {
-            triangle(&s, t, None, &params, &mut setups);
+    // A quad reaching past the window: gallium's draw module clips it to the view volume (as `clip.rs` clips the
+    // pipeline's triangles: the clipper's new vertices mapped to the window with separate multiplies and adds)
+    // and draws each clipped triangle as a fan around its first vertex.
+    let corner = |k: usize| {
+        let [cx, cy] = [[x0, y1], [x1, y1], [x1, y0], [x0, y0]][k];
+        let clip = Vec4::new(cx / fw * 2.0 - 1.0, cy / fh * 2.0 - 1.0, 0.0, 1.0);
+        super::clip::ClipVertex { clip, win: v[k], code: super::clip::outcode(clip) as u16, ..Default::default() }
+    };
+    let clipped: [super::clip::ClipVertex<4>; 4] = std::array::from_fn(corner);
+    let (mut verts, mut out, mut tmp) = (Vec::new(), Vec::new(), Vec::new());
+    for t in [[0usize, 1, 2], [0, 2, 3]] {
+        let mask = t.iter().fold(0u16, |m, &k| m | clipped[k].code);
+        if mask == 0 {
+            let tri = [&v[t[0]], &v[t[1]], &v[t[2]]];
+            if let Some(s) = snap_triangle(tri).filter(|s| s.area != 0) {
+                triangle(&s, tri, None, &params, &mut setups);
+            }
+            continue;
+        }
+        verts.clear();
+        verts.extend(t.iter().map(|&k| clipped[k]));
+        let input = [(0, true), (1, true), (2, true)];
+        let user = crate::plan::UserClip::default();
+        let slots = crate::plan::slots::Slots { live: 1 };
+        let precision = crate::config::Precision::Single;
+        if !super::clip::clip_polygon(&mut verts, &input, mask, &user, precision, slots, &mut out, &mut tmp) {
+            continue;
+        }
+        let window = |i: u32| {
+            let cv = &verts[i as usize];
+            if i < 3 {
+                return cv.win;
+            }
+            let oow = 1.0 / cv.clip.w;
+            let (x, y) = ((cv.clip.x * oow) * (fw * 0.5) + fw * 0.5, (cv.clip.y * oow) * (fh * -0.5) + fh * 0.5);
+            WindowVertex { window: Vec3::new(x, y, 0.0), oow, ..cv.win }
+        };
+        for k in 2..out.len() {
+            let w = [window(out[k - 1].0), window(out[k].0), window(out[0].0)];
+            let tri = [&w[0], &w[1], &w[2]];
+            if let Some(s) = snap_triangle(tri).filter(|s| s.area != 0) {
+                triangle(&s, tri, None, &params, &mut setups);
+            }
         }
     }
     let mut bbox = [i32::MAX, i32::MAX, i32::MIN, i32::MIN];
