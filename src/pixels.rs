@@ -7,7 +7,7 @@
 use crate::enums::*;
 use crate::error::GlError;
 use crate::state::{PixelMaps, PixelModeAttrib, PixelStore};
-use crate::teximage::ClientLayout;
+use crate::teximage::{ClientLayout, packed_components};
 
 /// The layout of a `width` × `height` bitmap (GL_COLOR_INDEX / GL_BITMAP) under `store`, None when a size is
 /// negative or the extent does not fit.
@@ -76,27 +76,9 @@ pub fn image_colors(format: u32, ty: u32, tight: &[u8], n: usize) -> Result<Vec<
     Ok(out)
 }
 
-/// The components of a packed pixel type (3 or 4), 0 for the others.
-fn packed_components(ty: u32) -> usize {
-    match ty {
-        GL_UNSIGNED_BYTE_3_3_2 | GL_UNSIGNED_BYTE_2_3_3_REV | GL_UNSIGNED_SHORT_5_6_5 | GL_UNSIGNED_SHORT_5_6_5_REV => {
-            3
-        }
-        GL_UNSIGNED_SHORT_4_4_4_4
-        | GL_UNSIGNED_SHORT_4_4_4_4_REV
-        | GL_UNSIGNED_SHORT_5_5_5_1
-        | GL_UNSIGNED_SHORT_1_5_5_5_REV
-        | GL_UNSIGNED_INT_8_8_8_8
-        | GL_UNSIGNED_INT_8_8_8_8_REV
-        | GL_UNSIGNED_INT_10_10_10_2
-        | GL_UNSIGNED_INT_2_10_10_10_REV => 4,
-        _ => 0,
-    }
-}
-
 /// The integer values of `n` tightly packed client indices (GL_COLOR_INDEX, GL_STENCIL_INDEX) of type `ty`:
 /// integers as they are, floats rounded to the nearest integer (Mesa's `IROUND`), GL_BITMAP's bits (held one
-/// byte each, 0 or 1, in the tight form `tight_bitmap` makes).
+/// byte each, 0 or 1, in the tight form `read_client_image` makes).
 pub fn image_indices(ty: u32, tight: &[u8], n: usize) -> Vec<i64> {
     let get = |k: usize, size: usize| -> Option<&[u8]> { tight.get(k * size..(k + 1) * size) };
     (0..n)
@@ -171,17 +153,17 @@ pub fn index_colors(mode: &PixelModeAttrib, maps: &PixelMaps, indices: &[i64]) -
 /// The stencil transfer (GL 1.5 §3.6.5): shift and offset, then under GL_MAP_STENCIL the S_TO_S map (entry
 /// index & (size − 1)); the result's low 8 bits.
 pub fn transfer_stencil(mode: &PixelModeAttrib, maps: &PixelMaps, indices: &[i64]) -> Vec<u8> {
-    indices
-        .iter()
-        .map(|&i| {
-            let mut i = shift_offset(mode, i);
-            if mode.map_stencil {
-                let map = &maps.maps[1];
-                i = map[(i & (map.len() as i64 - 1)) as usize] as i64;
-            }
-            i as u8
-        })
-        .collect()
+    indices.iter().map(|&i| transfer_stencil_index(mode, maps, i)).collect()
+}
+
+/// `transfer_stencil` of one index.
+pub fn transfer_stencil_index(mode: &PixelModeAttrib, maps: &PixelMaps, i: i64) -> u8 {
+    let mut i = shift_offset(mode, i);
+    if mode.map_stencil {
+        let map = &maps.maps[1];
+        i = map[(i & (map.len() as i64 - 1)) as usize] as i64;
+    }
+    i as u8
 }
 
 /// The depth transfer: d · scale + bias, clamped to [0, 1].

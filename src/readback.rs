@@ -253,7 +253,7 @@ pub fn read_with<C: ColorStorage>(
                 // Stencil indices are integers (GL 1.5 §4.3.2): stored as they are, as Mesa's
                 // _mesa_pack_stencil_span does (GL_BYTE keeps the low seven bits; GL_FLOAT the value).
                 let v = match stencil {
-                    Some(t) => crate::pixels::transfer_stencil(t.mode, t.maps, &[fb.stencil[i] as i64])[0] as u32,
+                    Some(t) => crate::pixels::transfer_stencil_index(t.mode, t.maps, fb.stencil[i] as i64) as u32,
                     None => fb.stencil[i] as u32,
                 };
                 let bits = match layout.ty {

@@ -566,6 +566,15 @@ pub fn check_format_type(format: u32, ty: u32) -> Result<(), GlError> {
     }
 }
 
+/// The components of a packed pixel type (3 or 4: GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_INT_8_8_8_8, ...), 0 for
+/// the other types.
+pub fn packed_components(ty: u32) -> usize {
+    match ctype(ty) {
+        Some(CType::Packed(p)) => p.n,
+        _ => 0,
+    }
+}
+
 /// The bytes of one client pixel of `format` / `ty` (0 for GL_BITMAP); None when the pair is invalid.
 pub fn pixel_bytes(format: u32, ty: u32) -> Option<usize> {
     check_format_type(format, ty).ok()?;

@@ -13,17 +13,12 @@
 use super::select::RasterToken;
 use super::*;
 use crate::pipeline::setup::{self, PixelData, PixelRect};
-use crate::pipeline::transform::clamp_color;
+use crate::pipeline::transform::{clamp_color, transform_point};
 use crate::pipeline::{lighting, texgen};
 use crate::plan::texgen::TexGenPlan;
 use crate::state::RasterPos;
 use crate::state::select::RenderMode;
 use crate::state::texture::MAX_TEXTURE_UNITS;
-
-/// `m · v` as Mesa's TRANSFORM_POINT writes it: each row summed left to right, in f32 without fused operations.
-fn transform(m: &Mat4, v: Vec4) -> Vec4 {
-    crate::pipeline::transform::transform_point(m, v)
-}
 
 impl<C: ColorStorage> Context<C> {
     /// glRasterPos: the current raster position becomes the object position `v` transformed, clipped, lit and
@@ -60,8 +55,9 @@ impl<C: ColorStorage> Context<C> {
     fn compute_raster_pos(&self, v: Vec4) -> Option<RasterPos> {
         let s = &self.state;
         let m = &s.matrices;
-        let eye = transform(m.modelview.top(), v);
-        let clip = transform(m.projection.top(), eye);
+        // As Mesa's TRANSFORM_POINT: each row summed left to right, in f32 without fused operations.
+        let eye = transform_point(m.modelview.top(), v);
+        let clip = transform_point(m.projection.top(), eye);
         // The view volume: z first, then x and y (Mesa's order; a NaN passes, as in Mesa).
         if clip.z < -clip.w || clip.z > clip.w {
             return None;
@@ -70,11 +66,9 @@ impl<C: ColorStorage> Context<C> {
             return None;
         }
         let plan = self.plan.as_ref().expect("updated");
-        let u = &plan.user_clip;
-        for (i, p) in u.planes.iter().enumerate() {
-            if u.mask & (1 << i) != 0 && clip.x * p.x + clip.y * p.y + clip.z * p.z + clip.w * p.w < 0.0 {
-                return None;
-            }
+        // The user planes as the clipper tests vertices (plane · clip < 0, summed left to right, as Mesa's).
+        if crate::pipeline::clip::user_outcode(clip, &plan.user_clip) != 0 {
+            return None;
         }
         let d = if clip.w == 0.0 { 1.0 } else { 1.0 / clip.w };
         let ndc = clip.truncate() * d;
@@ -99,17 +93,21 @@ impl<C: ColorStorage> Context<C> {
             }
             None => (clamp_color(cur.color), clamp_color(cur.secondary_color)),
         };
+        // The eye-space normal texture generation reads, formed once for every unit that generates.
+        let mut normal = None;
         let mut tex_coords = cur.tex_coords;
         for (unit, tc) in tex_coords.iter_mut().enumerate().take(MAX_TEXTURE_UNITS) {
             let plan_gen = TexGenPlan::new(&s.texture.units[unit].texgen);
             if plan_gen.active() {
-                let inv = m.modelview.current_inverse();
-                let rescale =
-                    crate::plan::lighting::rescale_factor(s.transform.rescale_normal, &glam::Mat3::from_mat4(inv));
-                let n = texgen::eye_normal(&inv, cur.normal, s.transform.normalize, rescale);
+                let n = *normal.get_or_insert_with(|| {
+                    let inv = m.modelview.current_inverse();
+                    let rescale =
+                        crate::plan::lighting::rescale_factor(s.transform.rescale_normal, &glam::Mat3::from_mat4(inv));
+                    texgen::eye_normal(&inv, cur.normal, s.transform.normalize, rescale)
+                });
                 *tc = texgen::generate(&plan_gen, v, eye, n, *tc);
             }
-            *tc = transform(m.texture[unit].top(), *tc);
+            *tc = transform_point(m.texture[unit].top(), *tc);
         }
         Some(RasterPos {
             position: window.extend(clip.w),
@@ -254,11 +252,7 @@ impl<C: ColorStorage> Context<C> {
         let tex: Vec<Vec4> =
             plan.texture.as_ref().map_or(Vec::new(), |t| t.units.iter().map(|u| r.tex_coords[u.unit]).collect());
         let params = crate::pipeline::setup::Params::of(&plan);
-        let bbox = [x0 as i32, j0 as i32, x1 as i32, j1 as i32];
-        let z = r.position.z;
-        let Some(s) = setup::pixel_rect(&params, bbox, z, r.color, r.secondary, r.distance, &tex, pixels) else {
-            return;
-        };
+        let s = setup::pixel_rect(&params, pixels, r.position.z, r.color, r.secondary, r.distance, &tex);
         let bins = &mut self.scratch.bins;
         let start = bins.len();
         bins.setups().push(s);
@@ -525,10 +519,11 @@ impl<C: ColorStorage> Context<C> {
             let corners = [x, y, x + w as f32 * zx, y + h as f32 * zy];
             return setup::quad_samples(corners, [fw, fh], [w, h], b, invert);
         }
-        let (fw, fh) = (fw as i64, fh as i64);
+        let fh = fh as i64;
+        // (The maps stay inside the plan's bounds, so inside the framebuffer.)
         let (x0, cols) = crate::pixels::zoom_map(x as f64, zx as f64, w, b[0] as i64, b[2] as i64);
         let (gy0, rows) = crate::pixels::zoom_map(y as f64, zy as f64, h, fh - b[3] as i64, fh - b[1] as i64);
-        if cols.is_empty() || rows.is_empty() || x0 < 0 || x0 + cols.len() as i64 > fw {
+        if cols.is_empty() || rows.is_empty() {
             return None;
         }
         let (j0, j1) = (fh - (gy0 + rows.len() as i64), fh - gy0);

@@ -244,44 +244,28 @@ impl PixelRect {
     }
 }
 
-/// A pixel rectangle's primitive: the pixels of `rect` ([x0, y0, x1, y1) in y-down rows) inside the plan's
-/// bounds, each fragment at window depth `z` (the raster position's, through the [−1, 1] clip depth of
+/// A pixel rectangle's primitive: the pixels `pixels` covers (its box: `origin` and the maps' lengths, inside the
+/// plan's bounds), each fragment at window depth `z` (the raster position's, through the [−1, 1] clip depth of
 /// Mesa's quad), with the raster position's `color` and `secondary` colour, fog coordinate `distance` and
-/// texture coordinates `tex` (of each unit, constant over the rectangle), and the per-pixel `pixels`; None when
-/// nothing of it is inside the bounds. `pixels.origin` is set to the clipped box's corner (its maps must cover
-/// `rect` from `rect`'s corner).
-#[allow(clippy::too_many_arguments)]
+/// texture coordinates `tex` (of each unit, constant over the rectangle).
 pub fn pixel_rect(
     params: &Params,
-    rect: [i32; 4],
+    pixels: PixelRect,
     z: f32,
     color: Vec4,
     secondary: Vec4,
     distance: f32,
     tex: &[Vec4],
-    mut pixels: PixelRect,
-) -> Option<Setup> {
-    let b = params.bounds;
-    let bbox = [rect[0].max(b[0]), rect[1].max(b[1]), rect[2].min(b[2]), rect[3].min(b[3])];
-    if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
-        return None;
-    }
-    // Drop the map entries of the columns and rows cut off.
-    let (dx, dy) = ((bbox[0] - rect[0]) as usize, (bbox[1] - rect[1]) as usize);
-    if dx > 0 {
-        pixels.cols = pixels.cols[dx..].into();
-    }
-    if dy > 0 {
-        pixels.rows = pixels.rows[dy..].into();
-    }
-    pixels.origin = [bbox[0], bbox[1]];
+) -> Setup {
+    let [x0, y0] = pixels.origin;
+    let bbox = [x0, y0, x0 + pixels.cols.len() as i32, y0 + pixels.rows.len() as i32];
     let z = (z * 2.0 - 1.0) * 0.5 + 0.5;
     let c = Plane::constant;
     let vary = params.vary.map(|g| {
         let tex = (0..g.tex as usize).map(|k| tex.get(k).copied().unwrap_or(Vec4::W).to_array().map(c)).collect();
         Box::new(Varyings { oow: None, fog: c(distance), tex })
     });
-    Some(Setup {
+    Setup {
         edges: [Edge::default(); 4],
         n_edges: 0,
         bbox,
@@ -294,7 +278,7 @@ pub fn pixel_rect(
         vary,
         z_offset: 0.0,
         filled: false,
-    })
+    }
 }
 
 /// Which of gallium's draw-module antialiasing shaders a triangle's fragments run (the stage appended to the
