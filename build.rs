@@ -3,12 +3,16 @@
 //! `src/ffi/gl.rs` and the constants of Mesa's headers (`build/mesa_api.txt`) and `src/enums.rs`, laid out in
 //! Mesa's blocks by build/headers.rs; `glu.h` and `osmesa.h` with cbindgen from their entry points in `src/ffi/`
 //! and `src/glu/enums.rs`. A header is written only when its content changes, so the committed copies stay
-//! byte-identical to a fresh generation (CI checks this with `git diff --exit-code include`).
+//! byte-identical to a fresh generation (CI checks this with `git diff --exit-code include`). Last, the library's
+//! names: the core's soname and the compatibility libraries libOSMesa.so.8, libGL.so.1, libGLU.so.1 and
+//! libglut.so.3.12 in `target/<profile>/lib/` (build/compat.rs).
 
 use std::path::Path;
 
 #[path = "build/api.rs"]
 mod api;
+#[path = "build/compat.rs"]
+mod compat;
 #[path = "build/headers.rs"]
 mod headers;
 
@@ -110,6 +114,8 @@ fn main() {
         "build/pattern.rs",
         "build/mesa.rs",
         "build/headers.rs",
+        "build/compat.rs",
+        "src/ffi",
         "build/mesa_api.txt",
         "src/api.table",
         "src/enums.rs",
@@ -142,4 +148,5 @@ fn main() {
         None,
         &[],
     );
+    compat::generate("src/ffi");
 }

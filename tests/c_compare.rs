@@ -12,6 +12,9 @@
 //!   written in the program's header.
 //! * Text (`*.txt`) must match exactly, line by line.
 //! * The softgl side must exit 0 within 60 s; a crash, a timeout or a non-zero exit fails the program.
+//! * Prebuilt binaries: the OSMesa build is run a second time, unchanged, with `LD_LIBRARY_PATH` pointing at
+//!   `target/<profile>/lib` (softgl's libOSMesa.so.8, libGLU.so.1, ...: build/compat.rs), and must write files
+//!   byte-identical to the softgl build's.
 //!
 //! Environment:
 //! * `SOFTGL_CTEST=substring` runs only the programs whose name contains it.
@@ -42,6 +45,9 @@ const INSTALL_HINT: &str = "OSMesa not found: run `sudo apt-get install libosmes
 enum Side {
     Softgl,
     Osmesa,
+    /// The OSMesa build run unchanged on softgl: `LD_LIBRARY_PATH` at `target/<profile>/lib`, where the build
+    /// puts softgl's libOSMesa.so.8 and libGLU.so.1 (build/compat.rs).
+    Prebuilt,
 }
 
 impl Side {
@@ -49,6 +55,7 @@ impl Side {
         match self {
             Side::Softgl => "softgl",
             Side::Osmesa => "osmesa",
+            Side::Prebuilt => "prebuilt",
         }
     }
 }
@@ -328,9 +335,14 @@ fn run(env: &Env, bin: &Path, name: &str, side: Side) -> Result<PathBuf, String>
     let stdout = fs::File::create(&stdout_path).map_err(|e| e.to_string())?;
     let stderr = fs::File::create(&stderr_path).map_err(|e| e.to_string())?;
 
-    // Without cargo's LD_LIBRARY_PATH, so that the rpath picks the library this test run built.
-    let mut child = Command::new(bin)
-        .env_remove("LD_LIBRARY_PATH")
+    // Without cargo's LD_LIBRARY_PATH, so that the rpath picks the library this test run built (or, for the
+    // prebuilt run, softgl's compatibility names in place of Mesa's).
+    let mut cmd = Command::new(bin);
+    match side {
+        Side::Prebuilt => cmd.env("LD_LIBRARY_PATH", env.profile_dir.join("lib")),
+        _ => cmd.env_remove("LD_LIBRARY_PATH"),
+    };
+    let mut child = cmd
         .arg(&out_dir)
         .stdin(Stdio::null())
         .stdout(stdout)
@@ -399,7 +411,29 @@ fn run_program(env: &Env, src: &Path) -> Outcome {
         }
     };
     compare_dirs(env, &name, tol, &osmesa_out, &softgl_out, &mut outcome);
+    if !env.self_mode {
+        // The binary built against Mesa, run on softgl, must write exactly what the softgl build wrote.
+        match run(env, &osmesa_bin, &name, Side::Prebuilt) {
+            Ok(prebuilt_out) => compare_identical(&softgl_out, &prebuilt_out, &mut outcome),
+            Err(e) => outcome.problems.push(e),
+        }
+    }
     outcome
+}
+
+/// Files that must be byte-identical: the prebuilt run's against the softgl build's.
+fn compare_identical(softgl: &Path, prebuilt: &Path, outcome: &mut Outcome) {
+    let (a, b) = (file_names(softgl), file_names(prebuilt));
+    if a != b {
+        outcome.problems.push(format!("prebuilt run wrote {b:?}, the softgl build {a:?}"));
+    }
+    for f in a.intersection(&b) {
+        if fs::read(softgl.join(f)).ok() != fs::read(prebuilt.join(f)).ok() {
+            outcome
+                .problems
+                .push(format!("{f}: the OSMesa build run on softgl's libOSMesa.so.8 differs from the softgl build"));
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------------------------------------------

@@ -1,0 +1,127 @@
+//! The library's names (build/compat.rs): the core's soname, the compatibility libraries libOSMesa.so.8,
+//! libGL.so.1, libGLU.so.1 and libglut.so.3.12 in `target/<profile>/lib/` (ELF filters of the core), the symbols
+//! each serves, and that a process loading all of them holds one core (`library_names/one_core.c`).
+//! Uses the C compiler and binutils' readelf and nm, which the C comparison suite needs too.
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const NAMES: [(&str, &[&str]); 4] = [
+    ("libOSMesa.so.8", &["OSMesa", "gl"]),
+    ("libGL.so.1", &["gl"]),
+    ("libGLU.so.1", &["glu"]),
+    ("libglut.so.3.12", &["glut"]),
+];
+
+/// target/<profile>, from this test's executable (target/<profile>/deps/library_names-HASH).
+fn profile_dir() -> PathBuf {
+    let exe = std::env::current_exe().expect("current_exe");
+    exe.parent().and_then(Path::parent).expect("test executable in target/<profile>/deps").to_path_buf()
+}
+
+fn tool(program: &str, args: &[&str], path: &Path) -> String {
+    let out =
+        Command::new(program).args(args).arg(path).output().unwrap_or_else(|e| {
+            panic!("cannot run {program} (install binutils: `sudo apt-get install binutils`): {e}")
+        });
+    assert!(
+        out.status.success(),
+        "{program} {args:?} {} failed: {}",
+        path.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// The `[value]` of every dynamic-section line of `tag` (SONAME, NEEDED, FILTER, RUNPATH).
+fn dynamic(path: &Path, tag: &str) -> Vec<String> {
+    tool("readelf", &["-d", "-W"], path)
+        .lines()
+        .filter(|l| l.contains(&format!("({tag})")))
+        .filter_map(|l| Some(l[l.find('[')? + 1..l.rfind(']')?].to_string()))
+        .collect()
+}
+
+fn defined_symbols(path: &Path) -> BTreeSet<String> {
+    tool("nm", &["-D", "--defined-only"], path)
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2).map(str::to_string))
+        .filter(|s| !matches!(s.as_str(), "_edata" | "_end" | "__bss_start" | "softgl_filter_stand_in"))
+        .collect()
+}
+
+fn family(name: &str) -> &'static str {
+    ["glut", "glu", "OSMesa", "gl"].into_iter().find(|p| name.starts_with(p)).unwrap_or("")
+}
+
+#[test]
+fn each_name_is_a_filter_of_the_core_with_its_soname() {
+    let dir = profile_dir();
+    let core = dir.join("deps").join("libsoftgl.so");
+    assert_eq!(dynamic(&core, "SONAME"), ["libsoftgl.so.0"], "the core's soname");
+    let lib = dir.join("lib");
+    let link = std::fs::canonicalize(lib.join("libsoftgl.so.0")).expect("target/<profile>/lib/libsoftgl.so.0");
+    assert_eq!(link, std::fs::canonicalize(&core).unwrap(), "lib/libsoftgl.so.0 is the fresh core");
+    for (name, _) in NAMES {
+        let path = lib.join(name);
+        assert!(path.exists(), "{} missing: build.rs (build/compat.rs) writes it", path.display());
+        assert_eq!(dynamic(&path, "SONAME"), [name], "{name}'s soname");
+        assert_eq!(dynamic(&path, "FILTER"), ["libsoftgl.so.0"], "{name} filters the core");
+        assert_eq!(dynamic(&path, "RUNPATH"), ["$ORIGIN"], "{name} finds the core beside it");
+    }
+}
+
+#[test]
+fn each_name_serves_the_core_symbols_of_its_families() {
+    let dir = profile_dir();
+    let core = defined_symbols(&dir.join("deps").join("libsoftgl.so"));
+    for (name, families) in NAMES {
+        let served = defined_symbols(&dir.join("lib").join(name));
+        let expected: BTreeSet<String> = core.iter().filter(|s| families.contains(&family(s))).cloned().collect();
+        assert_eq!(served, expected, "{name} serves exactly the core's {families:?} symbols");
+    }
+    // Every GLU 1.3 entry point of Mesa's libGLU.so.1 is in softgl's (Mesa's GLU is installed for the
+    // comparison suite, which fails with the install hint without it).
+    let mesa = Path::new("/usr/lib/x86_64-linux-gnu/libGLU.so.1");
+    if mesa.exists() {
+        let ours = defined_symbols(&dir.join("lib").join("libGLU.so.1"));
+        let missing: Vec<String> = defined_symbols(mesa).difference(&ours).cloned().collect();
+        assert!(missing.is_empty(), "libGLU.so.1 lacks Mesa's {missing:?}");
+    }
+}
+
+#[test]
+fn all_names_in_one_process_are_one_core() {
+    let dir = profile_dir();
+    let crate_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
+    let out_dir = dir.join("library_names");
+    std::fs::create_dir_all(&out_dir).unwrap();
+    let bin = out_dir.join("one_core");
+    let lib = dir.join("lib");
+    let out = Command::new(&cc)
+        .arg(crate_dir.join("tests/library_names/one_core.c"))
+        .arg(format!("-I{}", crate_dir.join("include").display()))
+        .arg("-o")
+        .arg(&bin)
+        .arg(format!("-L{}", lib.display()))
+        .args(["-Wl,--no-as-needed", "-l:libOSMesa.so.8", "-l:libGL.so.1", "-l:libGLU.so.1", "-ldl"])
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {cc} (install gcc): {e}"));
+    assert!(out.status.success(), "build failed: {}", String::from_utf8_lossy(&out.stderr));
+    let needed = dynamic(&bin, "NEEDED");
+    for name in ["libOSMesa.so.8", "libGL.so.1", "libGLU.so.1"] {
+        assert!(needed.iter().any(|n| n == name), "the program needs {name}: {needed:?}");
+    }
+    let run = Command::new(&bin).env("LD_LIBRARY_PATH", &lib).output().expect("run one_core");
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    println!("{stdout}");
+    assert!(
+        run.status.success(),
+        "one_core failed ({}):\n{stdout}{}",
+        run.status,
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert_eq!(stdout.lines().filter(|l| l.starts_with("ok ")).count(), 14, "every check ran:\n{stdout}");
+}
