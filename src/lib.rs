@@ -24,6 +24,11 @@
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
+/// README.md's Rust quick start, compiled and run as a doc test (`scripts/readme.sh` runs its other blocks).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
+
 // Generated from the command table (build/api.rs), not formatted by rustfmt.
 #[rustfmt::skip]
 pub mod command;

@@ -24,6 +24,8 @@
 //! * `SOFTGL_CTEST_STATS=1` prints every image's figures (max, over-1 share, only-one, PSNR), passing or not.
 //!
 //! A failing image writes `target/c_tests/failures/NAME_IMAGE.png`: OSMesa | difference (amplified) | softgl.
+//! Every run writes `target/c_tests/report/index.html`: each program with its status, its figures and the three
+//! panels of each of its images (beside it in `report/`), so the state of conformance is seen at a glance.
 
 use softgl::image::Image;
 use std::collections::{BTreeMap, BTreeSet};
@@ -85,6 +87,8 @@ struct Tolerance {
 /// What comparing one program's outputs found.
 #[derive(Default)]
 struct Outcome {
+    /// The tolerance the program declares.
+    tolerance: Option<Tolerance>,
     /// Build or run problems (compile error, crash, timeout, non-zero exit, missing files).
     problems: Vec<String>,
     /// Per-image results: (image name, stats, pass).
@@ -184,7 +188,9 @@ fn c_programs_match_osmesa() {
             }
         }
     }
+    let report_path = write_report(&env, &results, filter.is_empty());
     println!("\n{} programs, {} passed, {} failed", results.len(), results.len() - failed.len(), failed.len());
+    println!("report: {}", report_path.display());
     if !failed.is_empty() {
         println!("\n{report}");
     }
@@ -388,7 +394,7 @@ fn describe_status(status: &std::process::ExitStatus) -> String {
 fn run_program(env: &Env, src: &Path) -> Outcome {
     let name = stem(src);
     let tol = tolerance(src);
-    let mut outcome = Outcome::default();
+    let mut outcome = Outcome { tolerance: Some(tol), ..Outcome::default() };
 
     let osmesa_bin = compile(env, src, Side::Osmesa);
     let softgl_bin = compile(env, src, Side::Softgl);
@@ -481,13 +487,18 @@ fn compare_dirs(env: &Env, name: &str, tol: Tolerance, osmesa: &Path, softgl: &P
                     let ok = st.max_diff <= tol.max_diff
                         && st.only_one <= tol.coverage
                         && tol.psnr.is_none_or(|p| st.psnr >= p);
+                    // Every image's three panels go into the report; a failing one's also into failures/.
+                    let panels = ia.three_panel(&ib);
+                    let mut paths = vec![report_png(env, name, image)];
                     if !ok {
-                        let path = failure_png(env, name, image);
+                        paths.push(failure_png(env, name, image));
+                    }
+                    for path in paths {
                         let written = fs::create_dir_all(path.parent().unwrap())
                             .map_err(|e| e.to_string())
-                            .and_then(|_| ia.three_panel(&ib).write_png(&path));
+                            .and_then(|_| panels.write_png(&path));
                         if let Err(e) = written {
-                            outcome.problems.push(format!("{f}: cannot write failure image: {e}"));
+                            outcome.problems.push(format!("{f}: cannot write {}: {e}", path.display()));
                         }
                     }
                     outcome.images.push((image.to_string(), st, ok));
@@ -514,20 +525,25 @@ fn compare_dirs(env: &Env, name: &str, tol: Tolerance, osmesa: &Path, softgl: &P
     }
 }
 
-/// Deletes the failure images of the programs about to run (all of them when no filter is set), so that the folder
+/// Deletes the failure and report images of the programs about to run (all of them when no filter is set), so that the folder
 /// only ever shows the failures of the latest run.
 fn remove_old_failure_images(env: &Env, programs: &[PathBuf], all: bool) {
-    let dir = env.target_dir.join("c_tests").join("failures");
-    let Ok(entries) = fs::read_dir(&dir) else {
-        return;
-    };
     let names: Vec<String> = programs.iter().map(|p| format!("{}_", stem(p))).collect();
-    for e in entries.filter_map(|e| e.ok()) {
-        let file = e.file_name().to_string_lossy().into_owned();
-        if file.ends_with(".png") && (all || names.iter().any(|n| file.starts_with(n.as_str()))) {
-            let _ = fs::remove_file(e.path());
+    for sub in ["failures", "report"] {
+        let Ok(entries) = fs::read_dir(env.target_dir.join("c_tests").join(sub)) else {
+            continue;
+        };
+        for e in entries.filter_map(|e| e.ok()) {
+            let file = e.file_name().to_string_lossy().into_owned();
+            if file.ends_with(".png") && (all || names.iter().any(|n| file.starts_with(n.as_str()))) {
+                let _ = fs::remove_file(e.path());
+            }
         }
     }
+}
+
+fn report_png(env: &Env, name: &str, image: &str) -> PathBuf {
+    env.target_dir.join("c_tests").join("report").join(format!("{name}_{image}.png"))
 }
 
 fn failure_png(env: &Env, name: &str, image: &str) -> PathBuf {
@@ -636,4 +652,101 @@ fn summary_line(name: &str, o: &Outcome) -> String {
         parts.push(o.problems[0].lines().next().unwrap_or("").to_string());
     }
     format!("{name:<22} {:<48} {verdict}", parts.join("  "))
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// The HTML report
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// Writes `target/c_tests/report/index.html` for `results`: a summary, then a section per program (failing
+/// ones first) with its declared tolerance, its problems and text differences, and a row per image with its
+/// figures and its three panels. With a filter (`all` false) the page says which programs it covers.
+fn write_report(env: &Env, results: &BTreeMap<String, Outcome>, all: bool) -> PathBuf {
+    let dir = env.target_dir.join("c_tests").join("report");
+    let _ = fs::create_dir_all(&dir);
+    let failed = results.values().filter(|o| !o.passed()).count();
+    let identical =
+        results.values().filter(|o| o.passed() && o.images.iter().all(|(_, st, _)| st.max_diff == 0)).count();
+    let mut h = String::new();
+    let _ = write!(
+        h,
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>softgl vs OSMesa: the C comparison suite</title>\n\
+         <style>body{{font-family:sans-serif;margin:1em 2em}} table{{border-collapse:collapse}} \
+         td,th{{border-bottom:1px solid #ccc;padding:2px 8px;text-align:left;vertical-align:top}} \
+         .PASS{{color:#070}} .FAIL{{color:#b00;font-weight:bold}} pre{{background:#f4f4f4;padding:4px}} \
+         img{{image-rendering:pixelated;max-width:100%}} nav a{{margin-right:6px}}</style></head><body>\n\
+         <h1>softgl vs OSMesa 22.3.6: the C comparison suite</h1>\n\
+         <p>{} programs{}: {} passed ({} of them with every image bit-identical), {} failed. Each program is built \
+         against softgl and against the system's OSMesa and GLU; the OSMesa build also runs on softgl's \
+         libOSMesa.so.8 and must write what the softgl build wrote. Images: OSMesa | difference (amplified) | \
+         softgl. Figures: the largest channel difference over pixels covered on both sides, the share of pixels \
+         more than 1 apart, pixels covered on only one side, PSNR.</p>\n<nav>",
+        results.len(),
+        if all { "" } else { " (a filtered run: SOFTGL_CTEST)" },
+        results.len() - failed,
+        identical,
+        failed
+    );
+    let mut order: Vec<(&String, &Outcome)> = results.iter().collect();
+    order.sort_by_key(|(name, o)| (o.passed(), name.as_str()));
+    for (name, o) in &order {
+        let verdict = if o.passed() { "PASS" } else { "FAIL" };
+        let _ = write!(h, "<a class=\"{verdict}\" href=\"#{name}\">{name}</a>");
+    }
+    h.push_str("</nav>\n");
+    for (name, o) in &order {
+        let verdict = if o.passed() { "PASS" } else { "FAIL" };
+        let _ = write!(h, "<h2 id=\"{name}\"><span class=\"{verdict}\">{verdict}</span> {name}</h2>\n<p>");
+        if let Some(t) = o.tolerance {
+            let _ = write!(h, "declared tolerance: max-diff {}, coverage {}", t.max_diff, t.coverage);
+            if let Some(p) = t.psnr {
+                let _ = write!(h, ", psnr ≥ {p}");
+            }
+            h.push_str(". ");
+        }
+        if o.text_ok + o.text_diffs.len() > 0 {
+            let _ = write!(h, "text files: {} identical, {} differ.", o.text_ok, o.text_diffs.len());
+        }
+        h.push_str("</p>\n");
+        for p in &o.problems {
+            let _ = writeln!(h, "<pre class=\"FAIL\">{}</pre>", html_escape(p));
+        }
+        for (file, diff) in &o.text_diffs {
+            let _ = writeln!(
+                h,
+                "<p>{} differs (- OSMesa, + softgl):</p><pre>{}</pre>",
+                html_escape(file),
+                html_escape(diff)
+            );
+        }
+        if !o.images.is_empty() {
+            h.push_str("<table><tr><th>image</th><th>max</th><th>&gt;1 LSB</th><th>only one</th><th>PSNR</th><th>OSMesa | difference | softgl</th></tr>\n");
+            for (image, st, ok) in &o.images {
+                let file = format!("{name}_{image}.png");
+                let psnr = if st.psnr.is_finite() { format!("{:.1} dB", st.psnr) } else { "identical".to_string() };
+                let _ = writeln!(
+                    h,
+                    "<tr><td class=\"{}\">{}</td><td>{}</td><td>{:.3}%</td><td>{}</td><td>{psnr}</td>\
+                     <td><img loading=\"lazy\" src=\"{}\" alt=\"{}\"></td></tr>",
+                    if *ok { "PASS" } else { "FAIL" },
+                    html_escape(image),
+                    st.max_diff,
+                    percent(st.over1, st.pixels),
+                    st.only_one,
+                    html_escape(&file),
+                    html_escape(image)
+                );
+            }
+            h.push_str("</table>\n");
+        }
+    }
+    h.push_str("</body></html>\n");
+    let path = dir.join("index.html");
+    if let Err(e) = fs::write(&path, h) {
+        println!("cannot write {}: {e}", path.display());
+    }
+    path
 }
