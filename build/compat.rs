@@ -120,6 +120,7 @@ pub fn generate(ffi_dir: &str) {
     let _ = std::fs::create_dir_all(profile_dir.join("deps"));
     symlink("libsoftgl.so", &profile_dir.join("deps").join(CORE_SONAME));
     symlink("../deps/libsoftgl.so", &lib_dir.join(CORE_SONAME));
+    symlink(CORE_SONAME, &lib_dir.join("libsoftgl.so"));
     let exports = exports(ffi_dir);
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
     for (lib, families) in LIBRARIES {
@@ -135,6 +136,10 @@ pub fn generate(ffi_dir: &str) {
             .arg(format!("-Wl,--filter={CORE_SONAME}"))
             .arg("-Wl,-rpath,$ORIGIN")
             .status();
+        // The unversioned name too: `-L target/<profile>/lib -lOSMesa` links against it, and PyOpenGL on Linux
+        // dlopens `libOSMesa.so` before any versioned name (where Mesa's development package installs one, the
+        // directory on LD_LIBRARY_PATH must have it first).
+        symlink(lib, &lib_dir.join(format!("{}.so", lib.split(".so").next().unwrap_or(lib))));
         match status {
             Ok(s) if s.success() => {}
             Ok(s) => println!("cargo:warning=softgl: {cc} failed ({s}) building {}", target.display()),

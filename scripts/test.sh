@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Runs every softgl test on a fresh machine: installs what the tests need (a C compiler, Mesa's OSMesa and GLU,
-# which the C programs are compared against) when it is missing and apt-get can be used, then runs the unit tests,
-# the doc tests and the live comparison with OSMesa, and checks that the committed headers and the files generated
-# from the command table equal a fresh generation.
+# Runs every softgl test on a fresh machine: installs what the tests need when it is missing and apt-get can be used
+# (a C compiler, Mesa's OSMesa and GLU, which the C programs are compared against; pkg-config for README's lines;
+# Xvfb and freeglut, the reference of the GLUT comparison; PyOpenGL from the Python package index), then runs the
+# unit tests, the doc tests and the live comparisons, checks that the committed headers and the files generated
+# from the command table equal a fresh generation, and runs README.md's code blocks (scripts/readme.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,6 +11,9 @@ need=()
 command -v cc >/dev/null 2>&1 || need+=(gcc libc6-dev)
 [ -f /usr/include/GL/osmesa.h ] || need+=(libosmesa6-dev)
 [ -f /usr/include/GL/glu.h ] || need+=(libglu1-mesa-dev)
+command -v pkg-config >/dev/null 2>&1 || need+=(pkg-config)
+command -v xvfb-run >/dev/null 2>&1 || need+=(xvfb xauth)
+[ -f /usr/include/GL/freeglut.h ] || need+=(freeglut3-dev)
 if [ ${#need[@]} -gt 0 ]; then
   sudo=""
   if [ "$(id -u)" != 0 ]; then
@@ -24,6 +28,12 @@ if [ ${#need[@]} -gt 0 ]; then
   fi
 fi
 
+if ! python3 -c "import OpenGL" >/dev/null 2>&1; then
+  echo "test.sh: installing PyOpenGL"
+  python3 -m pip install --quiet PyOpenGL ||
+    echo "test.sh: cannot pip install PyOpenGL; the PyOpenGL test will fail and say so" >&2
+fi
+
 cargo build --all-targets
 if git rev-parse --git-dir >/dev/null 2>&1; then
   # The headers and the files generated from the command table (build/api.rs) must equal a fresh generation.
@@ -36,3 +46,4 @@ if git rev-parse --git-dir >/dev/null 2>&1; then
 fi
 cargo test --all-targets
 cargo test --doc
+bash scripts/readme.sh
