@@ -10,23 +10,26 @@
 #
 # cargo-c's `cargo cinstall` installs a Rust C library with its soname and a .pc file, but cannot make the
 # compatibility names, so this script does the whole install. SOFTGL_PROFILE=debug installs the debug build
-# (for quick tests); the default is the release build.
+# (for quick tests); the default is the release build. SOFTGL_NO_BUILD=1 installs what is built without running
+# cargo (tests/library_names.rs, which runs inside cargo test).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 prefix=${1:-/usr/local}
 profile=${SOFTGL_PROFILE:-release}
 case "$profile" in
-  release) cargo build --release --lib ;;
-  debug) cargo build --lib ;;
+  release) build_args=(--release --lib) ;;
+  debug) build_args=(--lib) ;;
   *) echo "install.sh: SOFTGL_PROFILE must be release or debug" >&2; exit 2 ;;
 esac
+[ -n "${SOFTGL_NO_BUILD:-}" ] || cargo build "${build_args[@]}"
 version=$(sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -1)
 build=target/$profile
 mkdir -p "$prefix/lib/pkgconfig" "$prefix/include/GL"
 prefix=$(cd "$prefix" && pwd)
 lib=$prefix/lib
 
-install -m 755 "$build/libsoftgl.so" "$lib/libsoftgl.so.$version"
+# deps/ holds the latest build of the core (cargo test updates it without copying it up to target/<profile>).
+install -m 755 "$build/deps/libsoftgl.so" "$lib/libsoftgl.so.$version"
 ln -sf "libsoftgl.so.$version" "$lib/libsoftgl.so.0"
 ln -sf libsoftgl.so.0 "$lib/libsoftgl.so"
 for name in libOSMesa.so.8 libGL.so.1 libGLU.so.1 libglut.so.3.12; do

@@ -125,3 +125,63 @@ fn all_names_in_one_process_are_one_core() {
     );
     assert_eq!(stdout.lines().filter(|l| l.starts_with("ok ")).count(), 14, "every check ran:\n{stdout}");
 }
+
+#[test]
+fn an_install_prefix_builds_programs_with_pkg_config() {
+    let dir = profile_dir();
+    let crate_dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let prefix = dir.join("library_names").join("prefix");
+    let _ = std::fs::remove_dir_all(&prefix);
+    let profile = dir.file_name().unwrap().to_string_lossy().into_owned();
+    let out = Command::new("bash")
+        .arg(crate_dir.join("scripts/install.sh"))
+        .arg(&prefix)
+        .env("SOFTGL_PROFILE", if profile == "release" { "release" } else { "debug" })
+        .env("SOFTGL_NO_BUILD", "1")
+        .output()
+        .expect("run scripts/install.sh");
+    assert!(out.status.success(), "install.sh failed: {}", String::from_utf8_lossy(&out.stderr));
+    for header in ["gl.h", "glext.h", "glu.h", "osmesa.h"] {
+        assert!(prefix.join("include/GL").join(header).exists(), "GL/{header} installed");
+    }
+    let pc_path = prefix.join("lib/pkgconfig");
+    let pkg_config = |args: &[&str]| -> String {
+        let out = Command::new("pkg-config")
+            .args(args)
+            .env("PKG_CONFIG_PATH", &pc_path)
+            .output()
+            .unwrap_or_else(|e| panic!("cannot run pkg-config (`sudo apt-get install pkg-config`): {e}"));
+        assert!(out.status.success(), "pkg-config {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8_lossy(&out.stdout).trim().to_string()
+    };
+    for (name, version, lib) in [
+        ("softgl", env!("CARGO_PKG_VERSION"), "-lsoftgl"),
+        ("osmesa", "8.0.0", "-lOSMesa"),
+        ("gl", "1.2", "-lGL"),
+        ("glu", "9.0.2", "-lGLU"),
+        ("glut", "3.4.0", "-lglut"),
+    ] {
+        assert_eq!(pkg_config(&["--modversion", name]), version, "{name}.pc's version");
+        let flags = pkg_config(&["--cflags", "--libs", name]);
+        assert!(
+            flags.contains(lib) && flags.contains(&format!("-I{}", prefix.join("include").display())),
+            "{name}: {flags}"
+        );
+    }
+    // one_core.c built with the flags of osmesa, gl and glu (the program links all three) runs on the prefix.
+    let flags = pkg_config(&["--cflags", "--libs", "osmesa", "gl", "glu"]);
+    let bin = dir.join("library_names").join("one_core_pc");
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
+    let out = Command::new(&cc)
+        .arg(crate_dir.join("tests/library_names/one_core.c"))
+        .arg("-o")
+        .arg(&bin)
+        .arg("-Wl,--no-as-needed")
+        .args(flags.split_whitespace())
+        .arg("-ldl")
+        .output()
+        .expect("run cc");
+    assert!(out.status.success(), "build with pkg-config flags failed: {}", String::from_utf8_lossy(&out.stderr));
+    let run = Command::new(&bin).env("LD_LIBRARY_PATH", prefix.join("lib")).output().expect("run one_core_pc");
+    assert!(run.status.success(), "one_core_pc on the prefix failed:\n{}", String::from_utf8_lossy(&run.stdout));
+}
