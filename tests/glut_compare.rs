@@ -141,7 +141,11 @@ fn glut_programs_match_freeglut() {
             println!("---- {name} ----\n{}", o.problems.join("\n"));
         }
     }
-    assert!(failed.is_empty(), "GLUT programs failing: {}", failed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", "));
+    assert!(
+        failed.is_empty(),
+        "GLUT programs failing: {}",
+        failed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+    );
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -247,7 +251,8 @@ fn parse_spec(src: &Path) -> Result<Spec, String> {
         if let Some(i) = line.find("glut-test-mask:") {
             let rest = line[i + "glut-test-mask:".len()..].trim();
             let (rect, reason) = rest.split_once(' ').ok_or(format!("mask without a reason: {line}"))?;
-            let v: Vec<usize> = rect.split(',').map(|x| x.parse().map_err(|_| format!("bad mask {line}"))).collect::<Result<_, _>>()?;
+            let v: Vec<usize> =
+                rect.split(',').map(|x| x.parse().map_err(|_| format!("bad mask {line}"))).collect::<Result<_, _>>()?;
             if v.len() != 4 || reason.trim().is_empty() {
                 return Err(format!("bad mask (X,Y,W,H REASON): {line}"));
             }
@@ -430,10 +435,9 @@ fn compare_frames(env: &Env, name: &str, spec: &Spec, fg: &Path, sg: &Path, outc
             }
         };
         if (ia.width, ia.height) != (ib.width, ib.height) {
-            outcome.problems.push(format!(
-                "{f}: {}x{} (freeglut) vs {}x{} (softgl)",
-                ia.width, ia.height, ib.width, ib.height
-            ));
+            outcome
+                .problems
+                .push(format!("{f}: {}x{} (freeglut) vs {}x{} (softgl)", ia.width, ia.height, ib.width, ib.height));
             continue;
         }
         let mut ib_masked = ib.clone();

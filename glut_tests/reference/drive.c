@@ -28,6 +28,7 @@
 #define _GNU_SOURCE
 #include <GL/freeglut.h>
 #include <GL/gl.h>
+#include <GL/glx.h>
 #include <dlfcn.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -94,7 +95,7 @@ typedef struct {
     void (*visibility)(int);
     void (*window_status)(int);
     void (*entry)(int);
-} Window;
+} GWin;
 
 typedef struct {
     char *label;
@@ -121,7 +122,7 @@ typedef struct {
     char text[96];
 } Event;
 
-static Window windows[MAX_WINDOWS];
+static GWin windows[MAX_WINDOWS];
 static int nwindows;
 static Menu menus[MAX_MENUS];
 static int nmenus, current_menu;
@@ -145,13 +146,13 @@ static int action_on_close = GLUT_ACTION_EXIT;
 static long iteration;
 static int loop_started, configured;
 
-static Window *window_by_id(int id) {
+static GWin *window_by_id(int id) {
     for (int i = 0; i < nwindows; i++)
         if (windows[i].id == id && windows[i].alive) return &windows[i];
     return NULL;
 }
 
-static Window *current_window(void) { return window_by_id(get_glutGetWindow()()); }
+static GWin *current_window(void) { return window_by_id(get_glutGetWindow()()); }
 
 static Menu *menu_by_id(int id) {
     for (int i = 0; i < nmenus; i++)
@@ -274,7 +275,7 @@ static void write_png(FILE *f, int w, int h, const unsigned char *rgba) {
     free(z);
 }
 
-static void write_frame(Window *win, const unsigned char *rgba_bottom_up, int w, int h) {
+static void write_frame(GWin *win, const unsigned char *rgba_bottom_up, int w, int h) {
     char path[4096];
     size_t n = 0;
     for (const char *p = output_pattern; *p && n < sizeof path - 16; p++) {
@@ -307,7 +308,7 @@ static void write_frame(Window *win, const unsigned char *rgba_bottom_up, int w,
 }
 
 /* Reads the current window's `buffer` (GL_BACK or GL_FRONT) without disturbing the program's GL state. */
-static void capture(Window *win, GLenum buffer) {
+static void capture(GWin *win, GLenum buffer) {
     int w = get_glutGet()(GLUT_WINDOW_WIDTH), h = get_glutGet()(GLUT_WINDOW_HEIGHT);
     if (w <= 0 || h <= 0) return;
     unsigned char *px = malloc((size_t)w * h * 4);
@@ -337,7 +338,7 @@ static void capture(Window *win, GLenum buffer) {
 /* ---- windows --------------------------------------------------------------------------------------------------- */
 
 static void noop_display(void) {
-    Window *w = current_window();
+    GWin *w = current_window();
     if (w) w->exposed = 1;
 }
 static void noop_reshape(int w, int h) { (void)w; (void)h; }
@@ -345,7 +346,7 @@ static void noop_reshape(int w, int h) { (void)w; (void)h; }
 static int add_window(int id, int w, int h) {
     configure();
     if (nwindows == MAX_WINDOWS) die("too many windows", NULL);
-    Window *win = &windows[nwindows++];
+    GWin *win = &windows[nwindows++];
     memset(win, 0, sizeof *win);
     win->id = id;
     win->alive = 1;
@@ -368,7 +369,7 @@ int glutCreateSubWindow(int parent, int x, int y, int w, int h) {
 }
 
 void glutDestroyWindow(int id) {
-    Window *w = window_by_id(id);
+    GWin *w = window_by_id(id);
     if (w) w->alive = 0;
     get_glutDestroyWindow()(id);
 }
@@ -381,7 +382,7 @@ typedef void (*MouseFn)(int, int, int, int);
 typedef void (*IntFn)(int);
 #define SETTER(name, field, type) \
     void name(type fn) {              \
-        Window *w = current_window(); \
+        GWin *w = current_window(); \
         if (w) w->field = fn;         \
     }
 SETTER(glutDisplayFunc, display, VoidFn)
@@ -408,17 +409,17 @@ void glutTimerFunc(unsigned int msecs, void (*fn)(int), int value) {
 }
 
 void glutPostRedisplay(void) {
-    Window *w = current_window();
+    GWin *w = current_window();
     if (w) w->redisplay = 1;
 }
 
 void glutPostWindowRedisplay(int id) {
-    Window *w = window_by_id(id);
+    GWin *w = window_by_id(id);
     if (w) w->redisplay = 1;
 }
 
 void glutSwapBuffers(void) {
-    Window *w = current_window();
+    GWin *w = current_window();
     if (w && w->double_buffered) {
         glFinish();
         capture(w, GL_BACK);
@@ -501,20 +502,20 @@ static int button_index(int button) {
 }
 
 void glutAttachMenu(int button) {
-    Window *w = current_window();
+    GWin *w = current_window();
     int b = button_index(button);
     if (w && b >= 0 && menu_by_id(current_menu)) w->menu[b] = current_menu;
 }
 
 void glutDetachMenu(int button) {
-    Window *w = current_window();
+    GWin *w = current_window();
     int b = button_index(button);
     if (w && b >= 0) w->menu[b] = 0;
 }
 
 /* ---- the loop -------------------------------------------------------------------------------------------------- */
 
-static void make_current(Window *w) { get_glutSetWindow()(w->id); }
+static void make_current(GWin *w) { get_glutSetWindow()(w->id); }
 
 /* Lets freeglut handle its X events, keeping the current window. */
 static void pump(void) {
@@ -544,7 +545,7 @@ static void wait_mapped(void) {
     }
 }
 
-static void do_reshape(Window *w) {
+static void do_reshape(GWin *w) {
     make_current(w);
     if (w->reshape)
         w->reshape(w->width, w->height);
@@ -553,7 +554,7 @@ static void do_reshape(Window *w) {
 }
 
 /* The X window must really have the new size before anything is drawn into it. */
-static void resize(Window *w, int width, int height) {
+static void resize(GWin *w, int width, int height) {
     make_current(w);
     get_glutReshapeWindow()(width, height);
     double start = now_s();
@@ -566,6 +567,15 @@ static void resize(Window *w, int width, int height) {
     }
     w->width = width;
     w->height = height;
+    /* Mesa's GLX learns a drawable's new size when it validates it; for the front buffer of a single-buffered
+       window that may be later than the next glReadPixels. Rebinding the context makes it look now. */
+    Display *dpy = glXGetCurrentDisplay();
+    GLXDrawable drawable = glXGetCurrentDrawable();
+    GLXContext ctx = glXGetCurrentContext();
+    if (dpy && drawable && ctx) {
+        glXMakeCurrent(dpy, None, NULL);
+        glXMakeCurrent(dpy, drawable, ctx);
+    }
 }
 
 static int special_code(const char *name) {
@@ -597,13 +607,13 @@ static int strip_modifiers(char *s) {
     }
 }
 
-static Window *first_window(void) {
+static GWin *first_window(void) {
     for (int i = 0; i < nwindows; i++)
         if (windows[i].alive) return &windows[i];
     return NULL;
 }
 
-static void choose_menu(Window *w, int button, const char *path) {
+static void choose_menu(GWin *w, int button, const char *path) {
     int b = button_index(button);
     Menu *m = b >= 0 ? menu_by_id(w->menu[b]) : NULL;
     if (!m) return;
@@ -642,7 +652,7 @@ static void choose_menu(Window *w, int button, const char *path) {
 static void deliver(const char *text) {
     char ev[96];
     snprintf(ev, sizeof ev, "%s", text);
-    Window *w = NULL;
+    GWin *w = NULL;
     char *at = strrchr(ev, '@');
     if (at && at != ev) {
         w = window_by_id(atoi(at + 1));
@@ -731,7 +741,7 @@ static void run_timers(void) {
     memmove(timers, timers + due, (size_t)(ntimers - due) * sizeof(Timer));
     ntimers -= due;
     for (int i = 0; i < due; i++) {
-        Window *w = window_by_id(now[i].window);
+        GWin *w = window_by_id(now[i].window);
         if (w) make_current(w);
         now[i].fn(now[i].value);
     }
@@ -748,7 +758,7 @@ static int iterate(void) {
     pump();
     if (iteration == 0)
         for (int i = 0; i < nwindows; i++) {
-            Window *w = &windows[i];
+            GWin *w = &windows[i];
             if (!w->alive) continue;
             do_reshape(w);
             make_current(w);
@@ -765,7 +775,7 @@ static int iterate(void) {
     if (!leave_loop) run_timers();
     if (!leave_loop && idle) idle();
     for (int i = 0; i < nwindows && !leave_loop; i++) {
-        Window *w = &windows[i];
+        GWin *w = &windows[i];
         if (!w->alive || !w->redisplay) continue;
         w->redisplay = 0;
         make_current(w);
