@@ -4,7 +4,8 @@
 own ctypes buffer, PyOpenGL's dispatch-layer make_current) twice, switching between the two contexts; in the first
 a GLU tessellator whose begin/vertex/end/combine callbacks are Python functions fills a concave star with a hole,
 flat-shaded with smooth-shaded glBegin/glEnd strips and lines around it; in the second a gluOrtho2D scene of
-stippled lines, wide points and a glBitmap; each read back with glReadPixels and through OffscreenContext.read.
+stippled lines, wide points and a glBitmap; each read back with glReadPixels and through OffscreenContext.read; then
+OSMesaCreateContext with OSMesaPixelStore (a wider row length, rows top first) and OSMesaColorClamp.
 """
 import ctypes
 import math
@@ -147,4 +148,32 @@ out.pam("star_offscreen_read", W, H, ctypes.string_at(ctypes.addressof(first.rea
 second.release()
 first.release()
 out.value("released_current", bool(mesa.OSMesaGetCurrentContext()))
+
+# --- a third context, made the plain way: OSMesaCreateContext, a buffer with a row length wider than the image,
+# rows top first (OSMESA_Y_UP 0), OSMesaColorClamp. ----------------------------------------------------------------
+third = mesa.OSMesaCreateContext(mesa.OSMESA_RGBA, None)
+TW, TH, ROW = 40, 30, 48
+tbuf = (ctypes.c_ubyte * (ROW * TH * 4))()
+assert mesa.OSMesaMakeCurrent(third, tbuf, GL.GL_UNSIGNED_BYTE, TW, TH)
+mesa.OSMesaPixelStore(mesa.OSMESA_ROW_LENGTH, ROW)
+mesa.OSMesaPixelStore(mesa.OSMESA_Y_UP, 0)
+mesa.OSMesaColorClamp(GL.GL_TRUE)
+out.value("third", mesa.OSMesaGetIntegerv(mesa.OSMESA_ROW_LENGTH), mesa.OSMesaGetIntegerv(mesa.OSMESA_Y_UP),
+          mesa.OSMesaGetIntegerv(mesa.OSMESA_WIDTH), common.flat(GL.glGetIntegerv(GL.GL_DEPTH_BITS)))
+GL.glClearColor(0.0, 0.3, 0.0, 1.0)
+GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+GL.glBegin(GL.GL_TRIANGLES)
+GL.glColor3f(1.0, 0.0, 0.0)
+GL.glVertex2f(-0.9, -0.9)
+GL.glColor3f(0.0, 0.0, 1.0)
+GL.glVertex2f(0.9, -0.9)
+GL.glColor3f(1.0, 1.0, 1.0)
+GL.glVertex2f(0.0, 0.9)
+GL.glEnd()
+GL.glFinish()
+raw = ctypes.string_at(ctypes.addressof(tbuf), ROW * TH * 4)
+rows = b"".join(raw[y * ROW * 4:y * ROW * 4 + TW * 4] for y in range(TH))
+out.pam("third_buffer_top_down", TW, TH, rows, bottom_up=False)
+out.value("third_padding_untouched", all(b == 0 for y in range(TH) for b in raw[y * ROW * 4 + TW * 4:(y + 1) * ROW * 4]))
+mesa.OSMesaDestroyContext(third)
 out.close()
