@@ -18,8 +18,9 @@
 //! a directory holding only `libOSMesa.so.8` loses to the system's `libOSMesa.so` (Mesa), so the link directory
 //! here names both.
 //!
-//! PyOpenGL is installed with `python3 -m pip install --user PyOpenGL` when `import OpenGL` fails; the test fails
-//! with an install hint when that does not work either. `PYTHON` overrides the interpreter (default `python3`).
+//! PyOpenGL is installed with `python3 -m pip install --user --upgrade PyOpenGL` when PyOpenGL 4's modules do not
+//! import (Debian's python3-opengl is 3.1, without `OpenGL.osmesa.offscreen`); the test fails with an install hint
+//! when that does not work either. `PYTHON` overrides the interpreter (default `python3`).
 
 use softgl::image::Image;
 use std::collections::BTreeSet;
@@ -29,8 +30,9 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 const TIMEOUT: Duration = Duration::from_secs(60);
-const INSTALL_HINT: &str = "PyOpenGL is needed: `python3 -m pip install --user PyOpenGL` (or `sudo apt-get install \
-                            python3-opengl`); Mesa's OSMesa: `sudo apt-get install libosmesa6 libglu1-mesa`";
+const INSTALL_HINT: &str = "PyOpenGL 4 is needed: `python3 -m pip install --user --upgrade PyOpenGL` (pip itself: \
+                            `sudo apt-get install python3-pip`), and Mesa's OSMesa and GLU: `sudo apt-get install \
+                            libosmesa6 libglu1-mesa`";
 
 struct Env {
     python: String,
@@ -146,11 +148,13 @@ fn find_env() -> Env {
     Env { python, crate_dir, work, failures: target_dir.join("pyopengl").join("failures"), softgl_path }
 }
 
-/// `import OpenGL` must work; installs PyOpenGL with pip (`--user`) when it does not.
+/// PyOpenGL 4 (the scenes use its `OpenGL.osmesa.offscreen`) must import on the osmesa platform; installs or
+/// upgrades it with pip (`--user`) when it does not.
 fn ensure_pyopengl(python: &str) {
     let importable = || {
         Command::new(python)
-            .args(["-c", "import OpenGL, OpenGL.platform.ctypesloader"])
+            .args(["-c", "import OpenGL.GL, OpenGL.GLU, OpenGL.osmesa.offscreen"])
+            .env("PYOPENGL_PLATFORM", "osmesa")
             .stdout(Stdio::null())
             .stderr(Stdio::null())
             .status()
@@ -159,10 +163,13 @@ fn ensure_pyopengl(python: &str) {
     if importable() {
         return;
     }
-    eprintln!("pyopengl: PyOpenGL missing, running `{python} -m pip install --user PyOpenGL`");
+    eprintln!("pyopengl: PyOpenGL 4 missing, running `{python} -m pip install --user --upgrade PyOpenGL`");
     let mut log = String::new();
     for extra in [&[][..], &["--break-system-packages"][..]] {
-        match Command::new(python).args(["-m", "pip", "install", "--user", "--quiet", "PyOpenGL"]).args(extra).output()
+        match Command::new(python)
+            .args(["-m", "pip", "install", "--user", "--upgrade", "--quiet", "PyOpenGL"])
+            .args(extra)
+            .output()
         {
             Ok(out) => log.push_str(&String::from_utf8_lossy(&out.stderr)),
             Err(e) => log.push_str(&format!("cannot run pip: {e}\n")),
