@@ -10,7 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-static int main_menu, colour_menu, shape_menu, left_menu;
+static int main_menu, colour_menu, shape_menu, left_menu, swatch;
 static int shape = 0, wire = 0, colour = 0;
 static float scale = 1.0f;
 
@@ -36,11 +36,21 @@ static void display(void)
     glutSwapBuffers();
 }
 
+/* A subwindow made after the menus, showing the colour: freeglut gives each menu a window id, so it is not 2. */
+static void swatch_display(void)
+{
+    static const GLfloat colours[3][3] = {{0.9f, 0.2f, 0.2f}, {0.2f, 0.9f, 0.3f}, {0.3f, 0.4f, 1.0f}};
+    glClearColor(colours[colour][0], colours[colour][1], colours[colour][2], 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glutSwapBuffers();
+}
+
 static void colour_chosen(int value)
 {
-    printf("colour menu %d value %d\n", glutGetMenu() == colour_menu, value);
+    printf("colour menu %d value %d window %d\n", glutGetMenu() == colour_menu, value, glutGetWindow());
     colour = value;
     glutPostRedisplay();
+    glutPostWindowRedisplay(swatch);
 }
 
 static void shape_chosen(int value)
@@ -128,6 +138,10 @@ int main(int argc, char **argv)
     glutMenuStatusFunc(status);
     glutDisplayFunc(display);
     glutReshapeFunc(reshape);
+    int main_window = glutGetWindow();
+    swatch = glutCreateSubWindow(main_window, 4, 4, 16, 16);
+    glutDisplayFunc(swatch_display);
+    printf("main window %d swatch %d\n", main_window, swatch);
     glutMainLoop();
     return 0;
 }

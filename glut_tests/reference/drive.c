@@ -16,8 +16,9 @@
  *  - glutPostRedisplay, glutPostWindowRedisplay, glutTimerFunc, glutIdleFunc, glutGet(GLUT_ELAPSED_TIME) (the
  *    scripted clock), glutGetModifiers (the scripted modifiers), glutLeaveMainLoop, glutSetOption (to see
  *    GLUT_ACTION_ON_WINDOW_CLOSE), glutGet(GLUT_MENU_NUM_ITEMS).
- *  - the menu functions: a model of the menus (ids from 1, entries, submenus, attachments per window and button),
- *    so that `menu:` events call the right callback with glutGetMenu answering that menu; no X menu is made.
+ *  - the menu functions: a model of the menus (entries, submenus, attachments per window and button), so that
+ *    `menu:` events call the right callback with glutGetMenu answering that menu. Each menu is also created (never
+ *    filled nor attached) in freeglut, for its id and because freeglut gives every menu a window id.
  *  - glutSwapBuffers: for a double-buffered window, the back buffer is read (glReadPixels) before the real swap;
  *    the display callback of a single-buffered window: the front buffer is read after it returns (glFinish first).
  * Frames are written to SOFTGL_GLUT_OUTPUT (`%w` window id, `%f` frame number per window, 4 digits; `.pam` writes
@@ -72,6 +73,8 @@ REAL(void, glutSwapBuffers, (void))
 REAL(void, glutMainLoopEvent, (void))
 REAL(void, glutReshapeWindow, (int, int))
 REAL(void, glutSetOption, (GLenum, int))
+REAL(int, glutCreateMenu, (void (*)(int)))
+REAL(void, glutDestroyMenu, (int))
 
 /* ---- the model ------------------------------------------------------------------------------------------------- */
 
@@ -380,10 +383,18 @@ typedef void (*KeyFn)(unsigned char, int, int);
 typedef void (*SpecialFn)(int, int, int);
 typedef void (*MouseFn)(int, int, int, int);
 typedef void (*IntFn)(int);
-#define SETTER(name, field, type) \
-    void name(type fn) {              \
-        GWin *w = current_window(); \
-        if (w) w->field = fn;         \
+/* A window freeglut made for itself (each menu's) gets its callbacks from freeglut's code through these same
+   public names: those go to freeglut. */
+#define SETTER(name, field, type)                           \
+    void name(type fn) {                                    \
+        static void (*real_fn)(type);                       \
+        GWin *w = current_window();                         \
+        if (w) {                                            \
+            w->field = fn;                                  \
+            return;                                         \
+        }                                                   \
+        if (!real_fn) real_fn = (void (*)(type))real(#name); \
+        real_fn(fn);                                        \
     }
 SETTER(glutDisplayFunc, display, VoidFn)
 SETTER(glutReshapeFunc, reshape, SizeFn)
@@ -447,11 +458,18 @@ void glutSetOption(GLenum what, int value) {
 
 /* ---- menus ----------------------------------------------------------------------------------------------------- */
 
+static void noop_menu(int value) { (void)value; }
+
 int glutCreateMenu(void (*callback)(int)) {
     if (nmenus == MAX_MENUS) die("too many menus", NULL);
+    /* freeglut's own menu, never attached, gives the id (and takes the window id freeglut gives each menu's
+       window, so that windows created later get freeglut's ids). */
+    int cur = get_glutGetWindow()();
+    int id = get_glutCreateMenu()(noop_menu);
+    if (cur && window_by_id(cur) && get_glutGetWindow()() != cur) get_glutSetWindow()(cur);
     Menu *m = &menus[nmenus++];
     memset(m, 0, sizeof *m);
-    m->id = nmenus;
+    m->id = id;
     m->alive = 1;
     m->callback = callback;
     current_menu = m->id;
@@ -460,7 +478,10 @@ int glutCreateMenu(void (*callback)(int)) {
 
 void glutDestroyMenu(int id) {
     Menu *m = menu_by_id(id);
-    if (m) m->alive = 0;
+    if (m) {
+        m->alive = 0;
+        get_glutDestroyMenu()(id);
+    }
     if (current_menu == id) current_menu = 0;
 }
 
