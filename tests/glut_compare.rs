@@ -19,7 +19,8 @@
 //! printed. No program needs one today.
 //!
 //! Environment: `SOFTGL_GLUT_TEST=substring` runs only the programs whose name contains it; `SOFTGL_GLUT_SELF=1`
-//! builds both sides against freeglut (checks that every program is deterministic under the shim); `CC` overrides the
+//! builds both sides against freeglut (checks that every program is deterministic under the shim);
+//! `SOFTGL_GLUT_LIBDIR=DIR` links the softgl side against DIR/libsoftgl.so instead of this build's; `CC` overrides the
 //! compiler. Needs Xvfb, freeglut and Mesa's GLX driver: `sudo apt-get install xvfb libglut-dev libgl1-mesa-dri`
 //! (`freeglut3-dev` names libglut-dev on Debian 12).
 
@@ -192,10 +193,13 @@ fn find_env() -> (Env, Xvfb) {
         .expect("run cc");
     assert!(out.status.success(), "cannot build {}:\n{}", src.display(), String::from_utf8_lossy(&out.stderr));
 
-    let lib_dir = [deps_dir.clone(), profile_dir.clone()]
-        .into_iter()
-        .find(|d| d.join("libsoftgl.so").exists())
-        .unwrap_or_else(|| deps_dir.clone());
+    let lib_dir = match std::env::var_os("SOFTGL_GLUT_LIBDIR") {
+        Some(dir) => PathBuf::from(dir),
+        None => [deps_dir.clone(), profile_dir.clone()]
+            .into_iter()
+            .find(|d| d.join("libsoftgl.so").exists())
+            .unwrap_or_else(|| deps_dir.clone()),
+    };
     assert!(self_mode || lib_dir.join("libsoftgl.so").exists(), "libsoftgl.so not found in {}", lib_dir.display());
 
     let (xvfb, display) = start_xvfb();

@@ -447,7 +447,13 @@ int glutGet(GLenum what) {
     return get_glutGet()(what);
 }
 
-int glutGetModifiers(void) { return in_event ? modifiers : 0; }
+/* Outside a scripted key, special or mouse callback freeglut's own answer (a warning and -1). */
+int glutGetModifiers(void) {
+    static int (*real_fn)(void);
+    if (in_event) return modifiers;
+    if (!real_fn) real_fn = (int (*)(void))real("glutGetModifiers");
+    return real_fn();
+}
 
 void glutLeaveMainLoop(void) { leave_loop = 1; }
 
