@@ -37,6 +37,8 @@ const INSTALL_HINT: &str = "PyOpenGL 4 is needed: `python3 -m pip install --user
 struct Env {
     python: String,
     crate_dir: PathBuf,
+    /// target/ (libraries of this build live under it, wherever CARGO_TARGET_DIR puts it).
+    target_dir: PathBuf,
     /// target/<profile>/pyopengl: outputs and the link directory.
     work: PathBuf,
     /// target/pyopengl/failures.
@@ -144,8 +146,15 @@ fn find_env() -> Env {
         std::os::unix::fs::symlink(&target, links.join(name))
             .unwrap_or_else(|e| panic!("symlink {} -> {}: {e}", links.join(name).display(), target.display()));
     }
-    let softgl_path = format!("{}:{}", links.display(), lib_dir.display());
-    Env { python, crate_dir, work, failures: target_dir.join("pyopengl").join("failures"), softgl_path }
+    // The core under its soname too, for compatibility libraries that are ELF filters naming it (found through
+    // LD_LIBRARY_PATH: their $ORIGIN is this directory when loaded through these links).
+    for name in ["libsoftgl.so", "libsoftgl.so.0"] {
+        std::os::unix::fs::symlink(lib_dir.join("libsoftgl.so"), links.join(name))
+            .unwrap_or_else(|e| panic!("symlink {}: {e}", links.join(name).display()));
+    }
+    let softgl_path = format!("{}:{}:{}", links.display(), lib_dir.display(), profile_dir.display());
+    let failures = target_dir.join("pyopengl").join("failures");
+    Env { python, crate_dir, target_dir, work, failures, softgl_path }
 }
 
 /// PyOpenGL 4 (the scenes use its `OpenGL.osmesa.offscreen`) must import on the osmesa platform; installs or
@@ -248,8 +257,8 @@ fn compare(env: &Env, name: &str, mesa: &Path, softgl: &Path) -> Vec<String> {
     if !a.contains("values.txt") {
         problems.push("the Mesa run wrote no values.txt".to_string());
     }
-    problems.extend(check_info(&mesa.join("info.txt"), Side::Mesa));
-    problems.extend(check_info(&softgl.join("info.txt"), Side::Softgl));
+    problems.extend(check_info(env, &mesa.join("info.txt"), Side::Mesa));
+    problems.extend(check_info(env, &softgl.join("info.txt"), Side::Softgl));
     for f in a.intersection(&b) {
         let (pa, pb) = (mesa.join(f), softgl.join(f));
         if let Some(image) = f.strip_suffix(".pam") {
@@ -294,8 +303,10 @@ fn compare(env: &Env, name: &str, mesa: &Path, softgl: &Path) -> Vec<String> {
     problems
 }
 
-/// info.txt must exist, name a GL version, and show the implementation the side is meant to use.
-fn check_info(path: &Path, side: Side) -> Vec<String> {
+/// info.txt must exist, name a GL version, and show the implementation the side is meant to use: on the softgl side
+/// only libraries of this build (libsoftgl, or its compatibility libraries under Mesa's names), on the Mesa side
+/// Mesa's libOSMesa and no libsoftgl.
+fn check_info(env: &Env, path: &Path, side: Side) -> Vec<String> {
     let Ok(text) = fs::read_to_string(path) else {
         return vec![format!("{}: no info.txt", side.name())];
     };
@@ -305,8 +316,12 @@ fn check_info(path: &Path, side: Side) -> Vec<String> {
         problems.push(format!("{}: GL_VERSION {version:?} does not start with a number", side.name()));
     }
     let libs: Vec<&str> = text.lines().filter_map(|l| l.strip_prefix("lib ")).collect();
+    let ours = |l: &str| Path::new(l).starts_with(&env.crate_dir) || Path::new(l).starts_with(&env.target_dir);
     let softgl = libs.iter().any(|l| l.contains("softgl"));
-    let mesa: Vec<&&str> = libs.iter().filter(|l| l.contains("libOSMesa.so") || l.contains("libGLU.so")).collect();
+    let mesa: Vec<&&str> = libs
+        .iter()
+        .filter(|l| !ours(l) && (l.contains("libOSMesa.so") || l.contains("libGLU.so") || l.contains("libGL.so")))
+        .collect();
     match side {
         Side::Softgl if !softgl || !mesa.is_empty() => problems.push(format!(
             "softgl run: PyOpenGL did not load softgl alone (mapped: {}); LD_LIBRARY_PATH was not honoured",
