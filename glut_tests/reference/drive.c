@@ -1,7 +1,14 @@
 /*
  * drive.c: the freeglut side of tests/glut_compare.rs. An LD_PRELOAD shim that makes an unmodified freeglut program
- * follow softgl's headless GLUT main-loop contract (/work/shared notes; ARCHITECTURE/README of softgl's GLUT), so that
- * the same program gives the same frames, with the same names, under freeglut + Xvfb as under softgl's GLUT.
+ * follow the main-loop contract of softgl's headless GLUT (SOFTGL_GLUT_FRAMES / _TICK_MS / _OUTPUT / _EVENTS, the
+ * iteration order and the event syntax, as softgl's GLUT documents them), so that the same program gives the same
+ * frames, with the same names, under freeglut + Xvfb as under softgl's GLUT.
+ *
+ * Choices where the contract leaves room, the same as softgl's GLUT: the timers run in an iteration are those due
+ * when the timer step starts (one a timer registers waits for the next iteration); key, special and menu-status
+ * callbacks get the last scripted pointer position in that window (0,0 before any); every frame captured in the
+ * iteration that reaches SOFTGL_GLUT_FRAMES is written. A scripted reshape resizes the X window and waits until
+ * freeglut reports the new size, then rebinds the context so that Mesa sees it.
  *
  * Built by the test as `cc -shared -fPIC drive.c -o libglut_drive.so -ldl -lGL`; the real freeglut entry points
  * are reached with dlsym(RTLD_NEXT, ...). What it takes over:
@@ -24,7 +31,9 @@
  * Frames are written to SOFTGL_GLUT_OUTPUT (`%w` window id, `%f` frame number per window, 4 digits; `.pam` writes
  * PAM, anything else PNG with stored deflate blocks), rows top first, RGBA.
  *
- * Written for softgl; no code taken from freeglut (whose behaviour it works around, read from its documentation).
+ * Written for softgl; no code taken from freeglut (whose behaviour it works around, read from its documentation and
+ * seen under Xvfb: e.g. freeglut sets the callbacks of its menu windows through the public glut*Func names, which
+ * this shim passes on for windows it does not know).
  */
 #define _GNU_SOURCE
 #include <GL/freeglut.h>
