@@ -1,7 +1,8 @@
 /*
  * single_reshape.c: a single-buffered window (GLUT_SINGLE, glFlush, no glutSwapBuffers) in the style of the OpenGL
  * Programming Guide's first example, whose reshape callback keeps the square square with gluOrtho2D; two reshape
- * events redraw it at new sizes. Each frame is the front buffer after the display callback returns.
+ * events redraw it at new sizes. Each frame is the front buffer after the display callback returns. The window status
+ * callback prints the state it is given at the start.
  *
  * glut-test: frames=10 events=1:reshape:200,100;2:reshape:90,160
  */
@@ -41,6 +42,11 @@ static void reshape(int w, int h)
     glLoadIdentity();
 }
 
+static void window_status(int state)
+{
+    printf("window status %d\n", state);
+}
+
 int main(int argc, char **argv)
 {
     glutInit(&argc, argv);
@@ -51,6 +57,7 @@ int main(int argc, char **argv)
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glutDisplayFunc(display);
     glutReshapeFunc(reshape);
+    glutWindowStatusFunc(window_status);
     glutMainLoop();
     return 0;
 }
