@@ -360,7 +360,12 @@ fn run(env: &Env, bin: &Path, name: &str, spec: &Spec, side: Side) -> Result<(Pa
     if !status.success() {
         let err = fs::read_to_string(&stderr_path).unwrap_or_default();
         let tail: Vec<&str> = err.lines().rev().take(12).collect::<Vec<_>>().into_iter().rev().collect();
-        return Err(format!("{} run failed ({status}):\n  {}", side.name(), tail.join("\n  ")));
+        let hint = if side == Side::Freeglut && (err.contains("GLX") || err.contains("display")) {
+            format!("\n  {INSTALL_HINT}")
+        } else {
+            String::new()
+        };
+        return Err(format!("{} run failed ({status}):\n  {}{hint}", side.name(), tail.join("\n  ")));
     }
     Ok((out_dir, fs::read_to_string(&stdout_path).unwrap_or_default()))
 }
