@@ -636,14 +636,13 @@ impl<C: ColorStorage> Context<C> {
     /// order `self.elements` gives (relative to `lo`; empty: in order). The caller has checked the arguments and
     /// that no list is compiled.
     fn draw_vertices(&mut self, mode: Primitive, lo: usize, hi: usize, mem: &dyn ClientMemory) {
+        // An array draw is a batch of its own, begun under the current materials (a glMaterial just before it
+        // applies, GL 1.5 §2.8).
+        self.start_vertices();
         let Some(src) = Sources::new(&self.state.arrays, lo, hi, &self.buffers, mem) else { return };
         if src.vertex.is_none() {
             return;
         }
-        self.verts.clear();
-        self.verts64.clear();
-        self.extras.clear();
-        self.keep_extras = self.wants_extras();
         let mut extras = self.keep_extras.then_some(&mut self.extras);
         for i in lo..=hi {
             let x = extras.as_deref_mut();
@@ -805,16 +804,12 @@ impl<C: ColorStorage> Context<C> {
             return;
         }
         // Sparse: gather the distinct vertices (in order of first use) and index those.
+        self.start_batch();
         let Some(src) = Sources::new(&self.state.arrays, lo as usize, hi as usize, &self.buffers, mem) else { return };
         if src.vertex.is_none() {
             return;
         }
         let mut slot = std::collections::HashMap::with_capacity(part.len());
-        self.verts.clear();
-        self.verts64.clear();
-        self.extras.clear();
-        self.keep_extras = self.wants_extras();
-        self.elements.clear();
         let mut extras = self.keep_extras.then_some(&mut self.extras);
         for &i in part {
             let n = *slot.entry(i).or_insert_with(|| {

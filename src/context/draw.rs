@@ -123,11 +123,17 @@ impl<C: ColorStorage> Context<C> {
 
     /// Empties the vertex batch; the next one starts with the current materials.
     pub(super) fn start_batch(&mut self) {
+        self.elements.clear();
+        self.start_vertices();
+    }
+
+    /// Empties the batch's vertices, extras and material events but not its element list (an array draw sets
+    /// that first); the batch starts with the current materials.
+    pub(super) fn start_vertices(&mut self) {
         self.verts.clear();
         self.verts64.clear();
         self.reset_extras();
         self.events.clear();
-        self.elements.clear();
         self.batch_materials = self.state.lighting.materials;
     }
 
