@@ -1,7 +1,7 @@
 //! PyOpenGL on softgl: the Python programs in `tests/python/` (every `*.py` but the `pyogl_` helpers) render lit
 //! scenes through PyOpenGL's `osmesa` platform (`PYOPENGL_PLATFORM=osmesa`), once against Mesa's OSMesa (the
-//! system's libOSMesa.so.8 and libGLU.so.1) and once against softgl (`LD_LIBRARY_PATH` first naming a directory of
-//! softgl's libraries under every name PyOpenGL tries), and the files each run writes are compared:
+//! system's libOSMesa.so.8 and libGLU.so.1) and once against softgl (`LD_LIBRARY_PATH` naming `target/<profile>/lib`, the
+//! build's directory of softgl's library names, as README tells users), and the files each run writes are compared:
 //!
 //! * `*.pam` images strictly: the same size, the same coverage (no pixel that is background on one side only) and
 //!   every channel within 1 LSB (`softgl::image::Image::diff`, as `tests/c_compare.rs`); a failing image writes
@@ -15,8 +15,8 @@
 //! and `libGLU.so`, then `libGLU.so.9` ..., for GLU; `OSMesaGetCurrentContext` is its current-context test,
 //! `OSMesaGetProcAddress` its route for names the library does not export and for extension entry points, and
 //! `glGetString(GL_EXTENSIONS)` its extension check. The unversioned names matter: with libosmesa6-dev installed,
-//! a directory holding only `libOSMesa.so.8` loses to the system's `libOSMesa.so` (Mesa), so the link directory
-//! here names both.
+//! a directory holding only `libOSMesa.so.8` loses to the system's `libOSMesa.so` (Mesa), so the build's
+//! directory has both.
 //!
 //! PyOpenGL is installed with `python3 -m pip install --user --upgrade PyOpenGL` when PyOpenGL 4's modules do not
 //! import (Debian's python3-opengl is 3.1, without `OpenGL.osmesa.offscreen`); the test fails with an install hint
@@ -119,40 +119,15 @@ fn find_env() -> Env {
     }
     ensure_pyopengl(&python);
 
-    // The cdylib `cargo test` built (deps/, as tests/c_compare.rs explains), else target/<profile>/.
-    let lib_dir = [deps_dir.clone(), profile_dir.clone()]
-        .into_iter()
-        .find(|d| d.join("libsoftgl.so").exists())
-        .unwrap_or_else(|| panic!("libsoftgl.so not found in {} or {}", deps_dir.display(), profile_dir.display()));
     let work = profile_dir.join("pyopengl");
-    let links = work.join("lib");
-    let _ = fs::remove_dir_all(&links);
-    fs::create_dir_all(&links).expect("create the link directory");
-    // Every name PyOpenGL's loader tries first (the unversioned ones) and the sonames, each pointing at softgl's
-    // compatibility library of that name when the build made one, else at libsoftgl.so itself (glibc maps one
-    // inode once, so all of them are the same core).
-    for (name, soname) in [
-        ("libOSMesa.so", "libOSMesa.so.8"),
-        ("libOSMesa.so.8", "libOSMesa.so.8"),
-        ("libGL.so", "libGL.so.1"),
-        ("libGL.so.1", "libGL.so.1"),
-        ("libGLU.so", "libGLU.so.1"),
-        ("libGLU.so.1", "libGLU.so.1"),
-    ] {
-        let target = [lib_dir.join(soname), profile_dir.join(soname)]
-            .into_iter()
-            .find(|p| p.exists())
-            .unwrap_or_else(|| lib_dir.join("libsoftgl.so"));
-        std::os::unix::fs::symlink(&target, links.join(name))
-            .unwrap_or_else(|e| panic!("symlink {} -> {}: {e}", links.join(name).display(), target.display()));
+    // The build's directory of library names (build/compat.rs): libOSMesa.so(.8), libGL.so(.1), libGLU.so(.1),
+    // the filters of the core, and libsoftgl.so.0, the core `cargo test` built; what README tells users to put
+    // on LD_LIBRARY_PATH. It has the unversioned names PyOpenGL's loader tries first.
+    let links = profile_dir.join("lib");
+    for name in ["libOSMesa.so", "libOSMesa.so.8", "libGLU.so", "libGLU.so.1", "libsoftgl.so.0"] {
+        assert!(links.join(name).exists(), "{} missing: build.rs writes it", links.join(name).display());
     }
-    // The core under its soname too, for compatibility libraries that are ELF filters naming it (found through
-    // LD_LIBRARY_PATH: their $ORIGIN is this directory when loaded through these links).
-    for name in ["libsoftgl.so", "libsoftgl.so.0"] {
-        std::os::unix::fs::symlink(lib_dir.join("libsoftgl.so"), links.join(name))
-            .unwrap_or_else(|e| panic!("symlink {}: {e}", links.join(name).display()));
-    }
-    let softgl_path = format!("{}:{}:{}", links.display(), lib_dir.display(), profile_dir.display());
+    let softgl_path = links.display().to_string();
     let failures = target_dir.join("pyopengl").join("failures");
     Env { python, crate_dir, target_dir, work, failures, softgl_path }
 }
