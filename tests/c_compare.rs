@@ -24,8 +24,12 @@
 //! * `SOFTGL_CTEST_STATS=1` prints every image's figures (max, over-1 share, only-one, PSNR), passing or not.
 //!
 //! A failing image writes `target/c_tests/failures/NAME_IMAGE.png`: OSMesa | difference (amplified) | softgl.
-//! Every run writes `target/c_tests/report/index.html`: each program with its status, its figures and the three
-//! panels of each of its images (beside it in `report/`), so the state of conformance is seen at a glance.
+//! Every run writes its section of the HTML report `target/report/index.html` (tests/report/mod.rs): each
+//! program with its status, its figures and the three panels of each of its images, so the state of conformance
+//! is seen at a glance.
+
+#[path = "report/mod.rs"]
+mod report;
 
 use softgl::image::Image;
 use std::collections::{BTreeMap, BTreeSet};
@@ -188,7 +192,7 @@ fn c_programs_match_osmesa() {
             }
         }
     }
-    let report_path = write_report(&env, &results, filter.is_empty());
+    let report_path = write_report(&env, &results, &filter);
     println!("\n{} programs, {} passed, {} failed", results.len(), results.len() - failed.len(), failed.len());
     println!("report: {}", report_path.display());
     if !failed.is_empty() {
@@ -529,8 +533,8 @@ fn compare_dirs(env: &Env, name: &str, tol: Tolerance, osmesa: &Path, softgl: &P
 /// only ever shows the failures of the latest run.
 fn remove_old_failure_images(env: &Env, programs: &[PathBuf], all: bool) {
     let names: Vec<String> = programs.iter().map(|p| format!("{}_", stem(p))).collect();
-    for sub in ["failures", "report"] {
-        let Ok(entries) = fs::read_dir(env.target_dir.join("c_tests").join(sub)) else {
+    for dir in [env.target_dir.join("c_tests").join("failures"), report::dir(&env.target_dir).join("c_tests")] {
+        let Ok(entries) = fs::read_dir(dir) else {
             continue;
         };
         for e in entries.filter_map(|e| e.ok()) {
@@ -543,7 +547,7 @@ fn remove_old_failure_images(env: &Env, programs: &[PathBuf], all: bool) {
 }
 
 fn report_png(env: &Env, name: &str, image: &str) -> PathBuf {
-    env.target_dir.join("c_tests").join("report").join(format!("{name}_{image}.png"))
+    report::dir(&env.target_dir).join("c_tests").join(format!("{name}_{image}.png"))
 }
 
 fn failure_png(env: &Env, name: &str, image: &str) -> PathBuf {
@@ -654,99 +658,51 @@ fn summary_line(name: &str, o: &Outcome) -> String {
     format!("{name:<22} {:<48} {verdict}", parts.join("  "))
 }
 
-// ---------------------------------------------------------------------------------------------------------------
-// The HTML report
-
-fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
-}
-
-/// Writes `target/c_tests/report/index.html` for `results`: a summary, then a section per program (failing
-/// ones first) with its declared tolerance, its problems and text differences, and a row per image with its
-/// figures and its three panels. With a filter (`all` false) the page says which programs it covers.
-fn write_report(env: &Env, results: &BTreeMap<String, Outcome>, all: bool) -> PathBuf {
-    let dir = env.target_dir.join("c_tests").join("report");
-    let _ = fs::create_dir_all(&dir);
-    let failed = results.values().filter(|o| !o.passed()).count();
-    let identical =
-        results.values().filter(|o| o.passed() && o.images.iter().all(|(_, st, _)| st.max_diff == 0)).count();
-    let mut h = String::new();
-    let _ = write!(
-        h,
-        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>softgl vs OSMesa: the C comparison suite</title>\n\
-         <style>body{{font-family:sans-serif;margin:1em 2em}} table{{border-collapse:collapse}} \
-         td,th{{border-bottom:1px solid #ccc;padding:2px 8px;text-align:left;vertical-align:top}} \
-         .PASS{{color:#070}} .FAIL{{color:#b00;font-weight:bold}} pre{{background:#f4f4f4;padding:4px}} \
-         img{{image-rendering:pixelated;max-width:100%}} nav a{{margin-right:6px}}</style></head><body>\n\
-         <h1>softgl vs OSMesa 22.3.6: the C comparison suite</h1>\n\
-         <p>{} programs{}: {} passed ({} of them with every image bit-identical), {} failed. Each program is built \
-         against softgl and against the system's OSMesa and GLU; the OSMesa build also runs on softgl's \
-         libOSMesa.so.8 and must write what the softgl build wrote. Images: OSMesa | difference (amplified) | \
-         softgl. Figures: the largest channel difference over pixels covered on both sides, the share of pixels \
-         more than 1 apart, pixels covered on only one side, PSNR.</p>\n<nav>",
-        results.len(),
-        if all { "" } else { " (a filtered run: SOFTGL_CTEST)" },
-        results.len() - failed,
-        identical,
-        failed
-    );
-    let mut order: Vec<(&String, &Outcome)> = results.iter().collect();
-    order.sort_by_key(|(name, o)| (o.passed(), name.as_str()));
-    for (name, o) in &order {
-        let verdict = if o.passed() { "PASS" } else { "FAIL" };
-        let _ = write!(h, "<a class=\"{verdict}\" href=\"#{name}\">{name}</a>");
-    }
-    h.push_str("</nav>\n");
-    for (name, o) in &order {
-        let verdict = if o.passed() { "PASS" } else { "FAIL" };
-        let _ = write!(h, "<h2 id=\"{name}\"><span class=\"{verdict}\">{verdict}</span> {name}</h2>\n<p>");
-        if let Some(t) = o.tolerance {
-            let _ = write!(h, "declared tolerance: max-diff {}, coverage {}", t.max_diff, t.coverage);
-            if let Some(p) = t.psnr {
-                let _ = write!(h, ", psnr ≥ {p}");
+/// This run's section of the HTML report (tests/report/mod.rs).
+fn write_report(env: &Env, results: &BTreeMap<String, Outcome>, filter: &str) -> PathBuf {
+    let programs: Vec<report::Program> = results
+        .iter()
+        .map(|(name, o)| {
+            let mut notes = Vec::new();
+            if let Some(t) = o.tolerance {
+                let psnr = t.psnr.map(|p| format!(", psnr ≥ {p} dB")).unwrap_or_default();
+                notes.push(format!("declared tolerance: max-diff {}, coverage {}{psnr}", t.max_diff, t.coverage));
             }
-            h.push_str(". ");
-        }
-        if o.text_ok + o.text_diffs.len() > 0 {
-            let _ = write!(h, "text files: {} identical, {} differ.", o.text_ok, o.text_diffs.len());
-        }
-        h.push_str("</p>\n");
-        for p in &o.problems {
-            let _ = writeln!(h, "<pre class=\"FAIL\">{}</pre>", html_escape(p));
-        }
-        for (file, diff) in &o.text_diffs {
-            let _ = writeln!(
-                h,
-                "<p>{} differs (- OSMesa, + softgl):</p><pre>{}</pre>",
-                html_escape(file),
-                html_escape(diff)
-            );
-        }
-        if !o.images.is_empty() {
-            h.push_str("<table><tr><th>image</th><th>max</th><th>&gt;1 LSB</th><th>only one</th><th>PSNR</th><th>OSMesa | difference | softgl</th></tr>\n");
-            for (image, st, ok) in &o.images {
-                let file = format!("{name}_{image}.png");
-                let psnr = if st.psnr.is_finite() { format!("{:.1} dB", st.psnr) } else { "identical".to_string() };
-                let _ = writeln!(
-                    h,
-                    "<tr><td class=\"{}\">{}</td><td>{}</td><td>{:.3}%</td><td>{}</td><td>{psnr}</td>\
-                     <td><img loading=\"lazy\" src=\"{}\" alt=\"{}\"></td></tr>",
-                    if *ok { "PASS" } else { "FAIL" },
-                    html_escape(image),
-                    st.max_diff,
-                    percent(st.over1, st.pixels),
-                    st.only_one,
-                    html_escape(&file),
-                    html_escape(image)
-                );
+            if o.text_ok + o.text_diffs.len() > 0 {
+                notes.push(format!("text files: {} identical, {} differ", o.text_ok, o.text_diffs.len()));
             }
-            h.push_str("</table>\n");
-        }
-    }
-    h.push_str("</body></html>\n");
-    let path = dir.join("index.html");
-    if let Err(e) = fs::write(&path, h) {
-        println!("cannot write {}: {e}", path.display());
-    }
-    path
+            report::Program {
+                name: name.clone(),
+                passed: o.passed(),
+                notes,
+                problems: o.problems.clone(),
+                text_diffs: o.text_diffs.clone(),
+                images: o
+                    .images
+                    .iter()
+                    .map(|(image, st, ok)| report::ImageRow {
+                        name: image.clone(),
+                        ok: *ok,
+                        max: st.max_diff,
+                        over1_percent: percent(st.over1, st.pixels),
+                        only_one: st.only_one,
+                        psnr: st.psnr,
+                        png: format!("{name}_{image}.png"),
+                    })
+                    .collect(),
+            }
+        })
+        .collect();
+    report::write_section(
+        &env.target_dir,
+        "c_tests",
+        &if filter.is_empty() {
+            "C programs against Mesa 22.3.6's OSMesa (c_tests/)".to_string()
+        } else {
+            format!("C programs against Mesa 22.3.6's OSMesa (c_tests/, only those matching SOFTGL_CTEST={filter})")
+        },
+        "Each program is built against softgl and against the system's OSMesa and GLU; the OSMesa build also runs \
+         on softgl's libOSMesa.so.8 and must write what the softgl build wrote. Reference: OSMesa (llvmpipe).",
+        &programs,
+    )
 }

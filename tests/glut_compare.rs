@@ -24,6 +24,9 @@
 //! compiler. Needs Xvfb, freeglut and Mesa's GLX driver: `sudo apt-get install xvfb libglut-dev libgl1-mesa-dri`
 //! (`freeglut3-dev` names libglut-dev on Debian 12).
 
+#[path = "report/mod.rs"]
+mod report;
+
 use softgl::image::Image;
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
@@ -61,6 +64,10 @@ struct Env {
     work: PathBuf,
     /// target/glut_tests/failures.
     failures: PathBuf,
+    /// target/, which holds the HTML report (tests/report/mod.rs).
+    target_dir: PathBuf,
+    /// The report's directory of this suite's images.
+    report_images: PathBuf,
     lib_dir: PathBuf,
     shim: PathBuf,
     display: String,
@@ -79,6 +86,8 @@ struct Spec {
 
 #[derive(Default)]
 struct Outcome {
+    /// The report's rows of the frames (three panels written into the report's glut_tests/).
+    rows: Vec<report::ImageRow>,
     problems: Vec<String>,
     /// (frame file, max, only-one, over1 share).
     frames: Vec<(String, u8, usize, f64)>,
@@ -100,15 +109,20 @@ fn glut_programs_match_freeglut() {
     let (env, _xvfb) = find_env();
     let dir = env.crate_dir.join("glut_tests");
     let filter = std::env::var("SOFTGL_GLUT_TEST").unwrap_or_default();
+    // The gallery's GLUT figures (examples/c/glut_*.c) are checked here too.
+    let gallery = env.crate_dir.join("examples").join("c");
     let mut programs: Vec<PathBuf> = fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("cannot read {}: {e}", dir.display()))
+        .chain(fs::read_dir(&gallery).unwrap_or_else(|e| panic!("cannot read {}: {e}", gallery.display())))
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "c") && stem(p).contains(&filter))
+        .filter(|p| p.parent() == Some(dir.as_path()) || stem(p).starts_with("glut_"))
         .collect();
     programs.sort();
     assert!(!programs.is_empty(), "no glut_tests/*.c program matches {filter:?}");
     if filter.is_empty() {
         let _ = fs::remove_dir_all(&env.failures);
+        let _ = report::image_dir(&env.target_dir, "glut_tests", true);
     }
     if env.self_mode {
         println!("SOFTGL_GLUT_SELF=1: both sides are built against freeglut and run under Xvfb");
@@ -128,8 +142,8 @@ fn glut_programs_match_freeglut() {
             });
         }
     });
-    let results = results.into_inner().unwrap();
-    let failed: Vec<&String> = results.iter().filter(|(_, o)| !o.problems.is_empty()).map(|(n, _)| n).collect();
+    let mut results = results.into_inner().unwrap();
+    let failed: Vec<String> = results.iter().filter(|(_, o)| !o.problems.is_empty()).map(|(n, _)| n.clone()).collect();
     println!(
         "\n{} programs, {} passed, {} failed ({:.1} s)",
         results.len(),
@@ -142,11 +156,30 @@ fn glut_programs_match_freeglut() {
             println!("---- {name} ----\n{}", o.problems.join("\n"));
         }
     }
-    assert!(
-        failed.is_empty(),
-        "GLUT programs failing: {}",
-        failed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+    let programs: Vec<report::Program> = results
+        .iter_mut()
+        .map(|(name, o)| report::Program {
+            name: name.clone(),
+            passed: o.problems.is_empty(),
+            notes: o.notes.clone(),
+            problems: o.problems.clone(),
+            text_diffs: Vec::new(),
+            images: std::mem::take(&mut o.rows),
+        })
+        .collect();
+    let page = report::write_section(
+        &env.target_dir,
+        "glut_tests",
+        &format!(
+            "GLUT programs against freeglut 3.4 with Mesa's llvmpipe under Xvfb (glut_tests/, examples/c/glut_*.c){}",
+            if filter.is_empty() { String::new() } else { format!(", only those matching SOFTGL_GLUT_TEST={filter}") }
+        ),
+        "Each program runs on softgl's headless GLUT and on freeglut (with the reference shim \
+         glut_tests/reference/drive.c), on the same scripted clock and events; every frame is compared.",
+        &programs,
     );
+    println!("report: {}", page.display());
+    assert!(failed.is_empty(), "GLUT programs failing: {}", failed.join(", "));
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -208,6 +241,8 @@ fn find_env() -> (Env, Xvfb) {
         crate_dir,
         work,
         failures: target_dir.join("glut_tests").join("failures"),
+        report_images: report::image_dir(&target_dir, "glut_tests", false),
+        target_dir,
         lib_dir,
         shim,
         display,
@@ -460,6 +495,18 @@ fn compare_frames(env: &Env, name: &str, spec: &Spec, fg: &Path, sg: &Path, outc
         }
         let d = ia.diff(&ib_masked).expect("same size");
         outcome.frames.push((f.clone(), d.max, d.only_one, d.over1));
+        let frame = f.trim_end_matches(".pam");
+        let png = format!("{name}_{frame}.png");
+        let _ = ia.three_panel(&ib).write_png(&env.report_images.join(&png));
+        outcome.rows.push(report::ImageRow {
+            name: frame.to_string(),
+            ok: d.max <= 1 && d.only_one == 0,
+            max: d.max as u32,
+            over1_percent: 100.0 * d.over1,
+            only_one: d.only_one as u64,
+            psnr: d.psnr,
+            png,
+        });
         if d.max > 1 || d.only_one > 0 {
             let frame = f.trim_end_matches(".pam");
             let png = env.failures.join(format!("{name}_{frame}.png"));
