@@ -21,6 +21,7 @@ use super::Context;
 use super::draw::BATCH;
 use crate::command::Command;
 use crate::context::buffers::Buffers;
+use crate::context::lists::VertexBlock;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::ColorStorage;
@@ -629,7 +630,13 @@ impl<C: ColorStorage> Context<C> {
         } else {
             Vec::new()
         };
-        self.submit_all(std::iter::once(Command::Begin(mode)).chain(cmds).chain([Command::End]));
+        let cmds: Vec<Command> = std::iter::once(Command::Begin(mode)).chain(cmds).chain([Command::End]).collect();
+        // As a vertex block that leaves the current values alone when it runs (Mesa's vbo_save compiles array
+        // draws so); the commands themselves when a block cannot hold them.
+        match VertexBlock::compile_array_draw(&cmds) {
+            Some(b) => self.submit_decoded(Ok(Command::Block(std::sync::Arc::new(b))), true),
+            None => self.submit_all(cmds),
+        }
     }
 
     /// Draws the vertices of elements `lo..=hi` of the arrays (read from `mem`), the primitives taking them in the
@@ -644,6 +651,8 @@ impl<C: ColorStorage> Context<C> {
         self.verts64.clear();
         self.extras.clear();
         self.keep_extras = self.wants_extras();
+        // The materials of now, as glBegin takes them: glMaterial since the last draw changed only the state.
+        self.batch_materials = self.state.lighting.materials;
         let mut extras = self.keep_extras.then_some(&mut self.extras);
         for i in lo..=hi {
             let x = extras.as_deref_mut();
@@ -815,6 +824,7 @@ impl<C: ColorStorage> Context<C> {
         self.extras.clear();
         self.keep_extras = self.wants_extras();
         self.elements.clear();
+        self.batch_materials = self.state.lighting.materials;
         let mut extras = self.keep_extras.then_some(&mut self.extras);
         for &i in part {
             let n = *slot.entry(i).or_insert_with(|| {

@@ -88,6 +88,9 @@ pub struct VertexBlock {
     last_normal: Option<Vec3>,
     /// The secondary colours, fog and texture coordinates, if the block sets any (`Batch::extras`).
     extras: Option<Box<BlockExtras>>,
+    /// The block is an array draw's (glDrawArrays, glDrawElements, ... compiled): it leaves every current value
+    /// as it was, as Mesa's vbo_save replays compiled array draws (`no_current_update`).
+    keep_current: bool,
 }
 
 /// A vertex block's `VertexExtra` records: what its glSecondaryColor, glFogCoord, glTexCoord and glMultiTexCoord
@@ -202,6 +205,7 @@ impl VertexBlock {
             last_color: None,
             last_normal: None,
             extras: None,
+            keep_current: false,
         };
         let (mut color, mut normal) = (Vec4::ONE, Vec3::Z);
         let mut x =
@@ -252,6 +256,16 @@ impl VertexBlock {
             x.own = x.own.map(|o| o.min(n));
             b.extras = Some(Box::new(x));
         }
+        Some(b)
+    }
+}
+
+impl VertexBlock {
+    /// The block of an array draw compiled as `cmds` (Begin, the elements' attribute and vertex commands, End),
+    /// which leaves the current values unchanged when it runs; None when a block cannot hold them.
+    pub(crate) fn compile_array_draw(cmds: &[Command]) -> Option<VertexBlock> {
+        let mut b = VertexBlock::compile(cmds)?;
+        b.keep_current = true;
         Some(b)
     }
 }
@@ -660,6 +674,7 @@ impl<C: ColorStorage> Context<C> {
     /// came from: no glBegin open, the current edge flag true, no colour material tracking the block's colours.
     /// Otherwise the commands are replayed one by one.
     pub(crate) fn replay_block(&mut self, b: &VertexBlock) -> Result<(), GlError> {
+        let saved = b.keep_current.then_some(self.state.current);
         let fast = self.begin.is_none()
             && self.state.current.edge_flag
             && !(self.state.lighting.color_material.enabled && b.last_color.is_some());
@@ -682,6 +697,11 @@ impl<C: ColorStorage> Context<C> {
         } else {
             self.begin(b.mode)?;
             self.append_block(b);
+        }
+        if let Some(saved) = saved {
+            let r = self.end();
+            self.state.current = saved;
+            return r;
         }
         if let Some(c) = b.last_color {
             self.color(c);
