@@ -43,6 +43,9 @@
 //! freeglut's pointers were recorded with it), drawing the shape. freeglut's glutSetOption(GLUT_GEOMETRY_VISUALIZE_
 //! NORMALS) and its GL 2.0 attribute path (glutSetVertexAttribCoord3 ...) are not part of this interface.
 
+// The polyhedra's tables keep freeglut's decimals, which Rust rounds to f32 as freeglut's C compiler does.
+#![allow(clippy::excessive_precision)]
+
 use super::teaset;
 use crate::context::Context;
 use crate::context::arrays::SliceMemory;
@@ -231,8 +234,9 @@ pub fn geometry(shape: &Shape, solid: bool) -> Option<Geometry> {
     }
 }
 
-/// Issues the client-array calls of freeglut's `fghDrawGeometrySolid11` / `fghDrawGeometryWire11`.
-fn emit<C: ColorStorage>(ctx: &mut Context<C>, g: &Geometry) {
+/// Draws a [`Geometry`] with the client-array calls of freeglut's `fghDrawGeometrySolid11` /
+/// `fghDrawGeometryWire11` (what [`draw`] does with the shape's).
+pub fn emit<C: ColorStorage>(ctx: &mut Context<C>, g: &Geometry) {
     // One block of client memory: vertices, normals, texture coordinates, then the indices.
     let floats = g.vertices.len() + g.normals.len() + g.texcoords.as_ref().map_or(0, Vec::len);
     let (indices, loops): (&[u16], &[u16]) = match &g.draws {
@@ -562,11 +566,12 @@ fn torus(inner: f32, outer: f32, sides: i32, rings: i32, solid: bool) -> Option<
     for j in 0..rings as usize {
         for i in 0..sides as usize {
             let d = outer + cphi[i] * inner;
-            put(&mut v, &mut n, [cpsi[j] * d, spsi[j] * d, sphi[i] * inner], [
-                cpsi[j] * cphi[i],
-                spsi[j] * cphi[i],
-                sphi[i],
-            ]);
+            put(
+                &mut v,
+                &mut n,
+                [cpsi[j] * d, spsi[j] * d, sphi[i] * inner],
+                [cpsi[j] * cphi[i], spsi[j] * cphi[i], sphi[i]],
+            );
         }
     }
     let draws = if solid {
@@ -583,7 +588,12 @@ fn torus(inner: f32, outer: f32, sides: i32, rings: i32, solid: bool) -> Option<
     } else {
         let ring: Vec<u16> = (0..ri).flat_map(|j| (0..si).map(move |i| ix(j * si + i))).collect();
         let side: Vec<u16> = (0..si).flat_map(|i| (0..ri).map(move |j| ix(j * si + i))).collect();
-        Draws::Elements { mode: GL_LINE_LOOP, indices: ring, per_part: sides as usize, loops: Some((side, rings as usize)) }
+        Draws::Elements {
+            mode: GL_LINE_LOOP,
+            indices: ring,
+            per_part: sides as usize,
+            loops: Some((side, rings as usize)),
+        }
     };
     Some(Geometry { vertices: v, normals: n, texcoords: None, draws })
 }
@@ -649,8 +659,11 @@ fn sponge(levels: i32, offset: [f64; 3], scale: f32, solid: bool) -> Option<Geom
     let mut v = Vec::with_capacity(tetrahedra * 36);
     let mut n = Vec::with_capacity(tetrahedra * 36);
     sponge_tetrahedra(levels, offset, scale, &mut v, &mut n);
-    let draws =
-        if solid { Draws::Triangles } else { Draws::ArrayParts { mode: GL_LINE_LOOP, parts: tetrahedra * 4, per_part: 3 } };
+    let draws = if solid {
+        Draws::Triangles
+    } else {
+        Draws::ArrayParts { mode: GL_LINE_LOOP, parts: tetrahedra * 4, per_part: 3 }
+    };
     Some(Geometry { vertices: v, normals: n, texcoords: None, draws })
 }
 
@@ -972,7 +985,14 @@ const ICOSAHEDRON: Polyhedron = Polyhedron {
 const R3: f32 = 0.577_350_269_189;
 
 const OCTAHEDRON: Polyhedron = Polyhedron {
-    vertices: &[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]],
+    vertices: &[
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [-1.0, 0.0, 0.0],
+        [0.0, -1.0, 0.0],
+        [0.0, 0.0, -1.0],
+    ],
     normals: &[
         [R3, R3, R3],
         [R3, R3, -R3],
@@ -988,6 +1008,7 @@ const OCTAHEDRON: Polyhedron = Polyhedron {
 };
 
 /// √2/2 and √2/4, as freeglut writes them.
+#[allow(clippy::approx_constant)] // freeglut's decimal, kept as written
 const S2: f32 = 0.707_106_781_187;
 const S4: f32 = 0.353_553_390_594;
 
@@ -1023,8 +1044,8 @@ const RHOMBIC_DODECAHEDRON: Polyhedron = Polyhedron {
         [S4, -S4, -0.5],
     ],
     faces: &[
-        0, 1, 5, 2, 0, 2, 6, 3, 0, 3, 7, 4, 0, 4, 8, 1, 5, 10, 6, 2, 6, 11, 7, 3, 7, 12, 8, 4, 8, 9, 5, 1, 5, 9, 13, 10,
-        6, 10, 13, 11, 7, 11, 13, 12, 8, 12, 13, 9,
+        0, 1, 5, 2, 0, 2, 6, 3, 0, 3, 7, 4, 0, 4, 8, 1, 5, 10, 6, 2, 6, 11, 7, 3, 7, 12, 8, 4, 8, 9, 5, 1, 5, 9, 13,
+        10, 6, 10, 13, 11, 7, 11, 13, 12, 8, 12, 13, 9,
     ],
     edges: 4,
 };
