@@ -394,3 +394,104 @@ fn compiled_shapes_leave_the_current_values_as_they_were() {
     }
     OSMesaDestroyContext(ctx);
 }
+
+/// Renders `f` into a fresh 128×128 context after `setup(1)` and returns the image.
+fn render(f: impl FnOnce()) -> Vec<u8> {
+    let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, null_mut());
+    let mut buf = vec![0u8; (W * H * 4) as usize];
+    assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, W, H), 1);
+    setup(1);
+    f();
+    glFinish();
+    OSMesaDestroyContext(ctx);
+    buf
+}
+
+fn draw_current(shape: Shape, solid: bool) {
+    softgl::ffi::gl(|c| {
+        draw(c, &shape, solid);
+        Ok(())
+    });
+}
+
+#[test]
+fn bound_buffer_objects_do_not_change_the_shape_and_stay_bound() {
+    let cube = Shape::Cube { size: 1.5 };
+    let plain = render(|| draw_current(cube, true));
+    let bound = render(|| {
+        let mut names = [0u32; 2];
+        unsafe { glGenBuffers(2, names.as_mut_ptr()) };
+        glBindBuffer(GL_ARRAY_BUFFER, names[0]);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, names[1]);
+        draw_current(cube, true);
+        let mut b = [0i32; 2];
+        unsafe {
+            glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &mut b[0]);
+            glGetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &mut b[1]);
+        }
+        assert_eq!(b, [names[0] as i32, names[1] as i32]);
+        assert_eq!(glGetError(), GL_NO_ERROR);
+    });
+    assert_eq!(diff(&plain, &bound), (0, 0));
+    assert!(plain.chunks(4).any(|p| p != &plain[..4]), "the cube is drawn");
+}
+
+#[test]
+fn shapes_between_begin_and_end_draw_nothing_and_raise_invalid_operation() {
+    let empty = render(|| {});
+    let inside = render(|| {
+        glBegin(GL_TRIANGLES);
+        draw_current(Shape::Teapot { size: 1.0 }, true);
+        draw_current(Shape::Sphere { radius: 1.0, slices: 8, stacks: 8 }, false);
+        glEnd();
+        assert_eq!(glGetError(), GL_INVALID_OPERATION);
+        assert_eq!(glGetError(), GL_NO_ERROR);
+    });
+    assert_eq!(diff(&empty, &inside), (0, 0));
+}
+
+#[test]
+fn hostile_arguments_return_at_once() {
+    let start = std::time::Instant::now();
+    let image = render(|| {
+        use Shape::*;
+        let nan = f64::NAN;
+        for s in [
+            Sphere { radius: 1.0, slices: i32::MAX, stacks: i32::MAX },
+            Sphere { radius: 1.0, slices: i32::MIN, stacks: 3 },
+            Sphere { radius: nan, slices: 5, stacks: 5 },
+            Cone { base: 1.0, height: 1.0, slices: -5, stacks: 3 },
+            Cone { base: 1.0, height: 1.0, slices: 3, stacks: i32::MAX },
+            Cone { base: 0.0, height: 0.0, slices: 3, stacks: 2 },
+            Cylinder { radius: 1.0, height: 1.0, slices: 1 << 16, stacks: 1 << 16 },
+            Cylinder { radius: f64::INFINITY, height: nan, slices: 4, stacks: 2 },
+            Torus { inner: 1.0, outer: 1.0, sides: i32::MAX, rings: i32::MAX },
+            Torus { inner: nan, outer: 1.0, sides: 3, rings: 3 },
+            SierpinskiSponge { levels: i32::MAX, offset: [0.0; 3], scale: 1.0 },
+            SierpinskiSponge { levels: i32::MIN, offset: [nan; 3], scale: nan },
+            Cube { size: f64::INFINITY },
+            // Within the vertex bound, past the draw-call bound: a million strips or loops.
+            Sphere { radius: 1.0, slices: 1, stacks: 1_000_000 },
+            Torus { inner: 0.2, outer: 1.0, sides: 2, rings: 500_000 },
+        ] {
+            draw_current(s, true);
+            draw_current(s, false);
+        }
+        assert_eq!(glGetError(), GL_NO_ERROR);
+    });
+    assert_eq!(image.len(), (W * H * 4) as usize);
+    assert!(start.elapsed().as_secs() < 20, "took {:?}", start.elapsed());
+}
+
+#[test]
+fn the_deepest_sponge_softgl_draws_is_drawn() {
+    let levels = softgl::glut::shapes::MAX_SPONGE_LEVELS;
+    let s = Shape::SierpinskiSponge { levels, offset: [0.0; 3], scale: 1.5 };
+    let start = std::time::Instant::now();
+    let solid = render(|| draw_current(s, true));
+    assert!(solid.chunks(4).any(|p| p != &solid[..4]));
+    let deeper =
+        render(|| draw_current(Shape::SierpinskiSponge { levels: levels + 1, offset: [0.0; 3], scale: 1.5 }, true));
+    assert!(deeper.chunks(4).all(|p| p == &deeper[..4]), "deeper than the bound: nothing");
+    eprintln!("sponge level {levels}: {:?}", start.elapsed());
+}

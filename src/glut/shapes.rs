@@ -34,8 +34,9 @@
 //! slices == 0 or stacks < 2, a cone or cylinder with slices == 0 or stacks < 1, a torus with sides or rings < 2, a
 //! sponge with levels < 0; zero sizes draw the degenerate primitives freeglut draws. Where freeglut's is not
 //! (negative slices: it under-allocates and writes past its buffers) or would exhaust memory, softgl draws
-//! nothing: negative slices, more than [`MAX_VERTICES`] vertices or [`MAX_INDICES`] indices in one shape, and a
-//! sponge deeper than [`MAX_SPONGE_LEVELS`] (freeglut's vertex count overflows `int` from level 14 on).
+//! nothing: negative slices, more than [`MAX_VERTICES`] vertices, [`MAX_INDICES`] indices or [`MAX_DRAWS`] draw
+//! calls in one shape, and a sponge deeper than [`MAX_SPONGE_LEVELS`] (freeglut's vertex count overflows `int`
+//! from level 14 on).
 //!
 //! Deviation: freeglut passes its client pointers even when a buffer object is bound to GL_ARRAY_BUFFER or
 //! GL_ELEMENT_ARRAY_BUFFER, so that the driver reads the bound buffer at those addresses; softgl unbinds them
@@ -58,6 +59,9 @@ use std::sync::OnceLock;
 pub const MAX_VERTICES: i64 = 1 << 20;
 /// The largest index count softgl draws in one shape; a larger shape draws nothing.
 pub const MAX_INDICES: i64 = 1 << 22;
+/// The most draw calls (glDrawArrays / glDrawElements) softgl makes for one shape; a shape that needs more draws
+/// nothing (the deepest sponge's wire form makes 4^8·4 = 262 144).
+pub const MAX_DRAWS: i64 = 1 << 18;
 /// The deepest Sierpinski sponge softgl draws (4^8 tetrahedra, 786 432 vertices); a deeper one draws nothing.
 pub const MAX_SPONGE_LEVELS: i32 = 8;
 
@@ -323,9 +327,9 @@ pub fn emit<C: ColorStorage>(ctx: &mut Context<C>, g: &Geometry) {
     }
 }
 
-/// Whether a shape of `vertices` vertices and `indices` indices is within softgl's bounds.
-fn bounded(vertices: i64, indices: i64) -> bool {
-    vertices <= MAX_VERTICES && indices <= MAX_INDICES
+/// Whether a shape of `vertices` vertices, `indices` indices and `draws` draw calls is within softgl's bounds.
+fn bounded(vertices: i64, indices: i64, draws: i64) -> bool {
+    vertices <= MAX_VERTICES && indices <= MAX_INDICES && draws <= MAX_DRAWS
 }
 
 /// freeglut's `fghCircleTable`: `|n| + 1` sines and cosines (see the module's doc).
@@ -369,7 +373,7 @@ fn sphere(radius: f32, slices: i32, stacks: i32, solid: bool) -> Option<Geometry
     let (sl, st) = (slices as i64, stacks as i64);
     let n_vert = sl * (st - 1) + 2;
     let n_idx = if solid { (sl + 1) * 2 * st } else { sl * (st + 1) + sl * (st - 1) };
-    if !bounded(n_vert, n_idx) {
+    if !bounded(n_vert, n_idx, if solid { st } else { sl + st - 1 }) {
         return None;
     }
     let (sin1, cos1) = circle_table(-slices, false);
@@ -467,7 +471,7 @@ fn cone(base: f32, height: f32, slices: i32, stacks: i32, solid: bool) -> Option
     let (sl, st) = (slices as i64, stacks as i64);
     let n_vert = sl * (st + 2) + 1;
     let n_idx = if solid { (sl + 1) * 2 * (st + 1) } else { sl * st + sl * 2 };
-    if !bounded(n_vert, n_idx) {
+    if !bounded(n_vert, n_idx, st + 1) {
         return None;
     }
     let (sin, cos) = circle_table(-slices, false);
@@ -507,7 +511,7 @@ fn cylinder(radius: f32, height: f32, slices: i32, stacks: i32, solid: bool) -> 
     let (sl, st) = (slices as i64, stacks as i64);
     let n_vert = sl * (st + 3) + 2;
     let n_idx = if solid { (sl + 1) * 2 * (st + 2) } else { sl * (st + 1) + sl * 2 };
-    if !bounded(n_vert, n_idx) {
+    if !bounded(n_vert, n_idx, st + 2) {
         return None;
     }
     let (sin, cos) = circle_table(-slices, false);
@@ -556,7 +560,7 @@ fn torus(inner: f32, outer: f32, sides: i32, rings: i32, solid: bool) -> Option<
     let (si, ri) = (sides as i64, rings as i64);
     let n_vert = si * ri;
     let n_idx = if solid { (ri + 1) * 2 * si } else { 2 * si * ri };
-    if !bounded(n_vert, n_idx) {
+    if !bounded(n_vert, n_idx, if solid { si } else { ri + si }) {
         return None;
     }
     let (spsi, cpsi) = circle_table(rings, false);
@@ -1089,6 +1093,10 @@ mod tests {
         assert!(geometry(&Shape::Cone { base: 1.0, height: 1.0, slices: 4, stacks: 0 }, true).is_none());
         assert!(geometry(&Shape::Cylinder { radius: 1.0, height: 1.0, slices: i32::MAX, stacks: 2 }, true).is_none());
         assert!(geometry(&Shape::Torus { inner: 1.0, outer: 2.0, sides: 1, rings: 4 }, true).is_none());
+        // Few vertices, but a million strips (and loops): past the draw-call bound.
+        assert!(geometry(&Shape::Sphere { radius: 1.0, slices: 1, stacks: 1_000_000 }, true).is_none());
+        assert!(geometry(&Shape::Sphere { radius: 1.0, slices: 1, stacks: 1_000_000 }, false).is_none());
+        assert!(geometry(&Shape::Sphere { radius: 1.0, slices: 1, stacks: 100_000 }, true).is_some());
         let s = |levels| Shape::SierpinskiSponge { levels, offset: [0.0; 3], scale: 1.0 };
         assert!(geometry(&s(-1), true).is_none());
         assert!(geometry(&s(MAX_SPONGE_LEVELS + 1), true).is_none());
