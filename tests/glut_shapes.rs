@@ -1,7 +1,8 @@
 //! softgl's GLUT shapes (`softgl::glut::shapes`) against freeglut 3.4 on Mesa's llvmpipe, pixel for pixel.
 //!
-//! `glut_tests/shapes_check/shapes_check.c` draws every shape, solid and wire, in six modes (unlit; lit smooth;
-//! lit flat; lit from a display list; lit and textured; unlit as polygon-mode lines) with real freeglut under
+//! `glut_tests/shapes_check/shapes_check.c` draws every shape, solid and wire, in seven modes (unlit; lit smooth;
+//! lit flat; lit from a display list; lit and textured; unlit as polygon-mode lines; unlit while compiled with
+//! GL_COMPILE_AND_EXECUTE) with real freeglut under
 //! Xvfb, and writes each back buffer and the GL state after each draw (the client arrays' enables, the current
 //! normal and texture coordinate, the error). This test builds and runs it, then makes the same calls through
 //! softgl's C entry points on an OSMesa context, the shapes through `softgl::glut::shapes::draw`, and compares
@@ -18,7 +19,7 @@ use std::ptr::null_mut;
 
 const W: i32 = 128;
 const H: i32 = 128;
-const MODES: i32 = 6;
+const MODES: i32 = 7;
 const SPONGE_OFFSET: [f64; 3] = [0.1, -0.05, 0.0];
 
 /// The C program's table, in its order: name, the scale applied before drawing, the shapes drawn.
@@ -52,6 +53,20 @@ fn shapes() -> Vec<(&'static str, f32, Vec<Shape>)> {
                 sponge(-1, 1.0),
                 Cube { size: 0.0 },
                 Sphere { radius: 1.0, slices: 1, stacks: 3 },
+            ],
+        ),
+        // More than 65535 vertices: the GLushort indices wrap, as freeglut's.
+        ("sphere_wrap", 1.0, vec![Sphere { radius: 1.2, slices: 300, stacks: 300 }]),
+        (
+            "odd",
+            1.0,
+            vec![
+                Cone { base: 0.6, height: -1.5, slices: 7, stacks: 2 },
+                Torus { inner: 1.0, outer: 0.5, sides: 5, rings: 7 },
+                Cube { size: -1.0 },
+                Cylinder { radius: 0.5, height: -1.0, slices: 6, stacks: 1 },
+                Teapot { size: 0.0 },
+                Teacup { size: -1.0 },
             ],
         ),
     ]
@@ -198,16 +213,30 @@ fn run_freeglut(target: Target, out: &Path) -> Vec<Vec<String>> {
     state.lines().map(|l| l.split(' ').map(str::to_string).collect()).collect()
 }
 
-/// The cases where softgl's core (not its shapes: freeglut's own calls on softgl give the same pixels, which the
-/// test checks) differs from Mesa's llvmpipe, with the number of pixels: lit, textured lines of the teaset and
-/// the torus, and one lit textured sphere pixel off by one.
-const CORE_DEVIATIONS: [(&str, usize); 6] = [
-    ("sphere_solid_4", 1),
-    ("torus_wire_4", 1),
-    ("teapot_wire_4", 4),
-    ("teapot_b_wire_4", 3),
-    ("teacup_wire_4", 3),
-    ("teaspoon_wire_4", 3),
+/// The cases where softgl's core (not its shapes: freeglut's own calls on softgl give the same pixels and state,
+/// which the test checks) differs from Mesa's llvmpipe: the number of pixels, and whether the state differs.
+/// * Lit, textured lines (the teaset's, the torus's, the 300 × 300 sphere's wire forms) and three lit pixels off
+///   by one.
+/// * Under GL_COMPILE_AND_EXECUTE Mesa leaves current the attributes of a line loop's FIRST vertex (its vbo_save
+///   closes the loop with a copy of the first vertex), softgl those of the last: the current normal after the
+///   wire shapes whose last draw is a loop of vertices with different normals (see
+///   `glut_tests/shapes_check/line_loop_current.c`).
+const CORE_DEVIATIONS: [(&str, usize, bool); 15] = [
+    ("sphere_solid_4", 1, false),
+    ("torus_wire_4", 1, false),
+    ("teapot_wire_4", 4, false),
+    ("teapot_b_wire_4", 3, false),
+    ("teacup_wire_4", 3, false),
+    ("teaspoon_wire_4", 3, false),
+    ("sphere_wrap_wire_4", 15, false),
+    ("odd_solid_1", 1, false),
+    ("odd_solid_3", 1, false),
+    ("sphere_wire_6", 0, true),
+    ("sphere_thin_wire_6", 0, true),
+    ("cone_wire_6", 0, true),
+    ("torus_wire_6", 0, true),
+    ("cylinder_wire_6", 0, true),
+    ("sphere_wrap_wire_6", 0, true),
 ];
 
 /// The pixels of two images that differ, and the largest channel difference.
@@ -270,6 +299,10 @@ fn glut_shapes_equal_freeglut_on_llvmpipe() {
                     glEndList();
                     glNormal3f(-0.3, 0.5, 0.7);
                     glCallList(1);
+                } else if mode == 6 {
+                    glNewList(1, GL_COMPILE_AND_EXECUTE);
+                    draw_all();
+                    glEndList();
                 } else {
                     draw_all();
                 }
@@ -296,12 +329,15 @@ fn glut_shapes_equal_freeglut_on_llvmpipe() {
                     if states[2] { "" } else { " STATE" },
                 );
                 // Exactly freeglut's calls: the same pixels and state as freeglut on softgl.
-                let mut ok = d_own.0 == 0 && states.iter().all(|&s| s);
-                // Mesa's pixels, but for the core's known deviations (which freeglut on softgl shows as well).
-                let allowed = CORE_DEVIATIONS.iter().find(|(n, _)| *n == case_name).map_or(0, |d| d.1);
-                ok &= d_osm.0 <= allowed && (allowed == 0 || diff(&own_img, &osm_img) == d_osm);
+                let mut ok = d_own.0 == 0 && states[0];
+                // Mesa's pixels and state, but for the core's known deviations (which freeglut on softgl shows as
+                // well, as the line above checks).
+                let (allowed, state_differs) =
+                    CORE_DEVIATIONS.iter().find(|d| d.0 == case_name).map_or((0, false), |d| (d.1, d.2));
+                ok &= d_osm.0 <= allowed && (states[1] || state_differs);
                 // GLX's pixels too, where Mesa's two paths agree.
-                ok &= d_glx.0 <= allowed || diff(&osm_img, &glx_img).0 > 0 && d_osm.0 <= allowed;
+                ok &= d_glx.0 <= allowed || diff(&osm_img, &glx_img).0 > 0;
+                ok &= states[2] || state_differs;
                 if !ok {
                     failures.push(case_name.clone());
                 }

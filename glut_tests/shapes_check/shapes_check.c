@@ -1,6 +1,6 @@
 /* shapes_check.c: the reference half of tests/glut_shapes.rs. Draws every GLUT shape of freeglut, solid and wire,
- * in six modes (unlit; lit smooth; lit flat; lit from a display list; lit and textured; unlit as polygon-mode
- * lines), each from the same known state, and writes for each case the back buffer (glReadPixels before any
+ * in seven modes (unlit; lit smooth; lit flat; lit from a display list; lit and textured; unlit as
+ * polygon-mode lines; unlit while compiled with GL_COMPILE_AND_EXECUTE), each from the same known state, and writes for each case the back buffer (glReadPixels before any
  * glutSwapBuffers, GL_RGBA bytes, bottom row first) to OUTDIR/NAME.rgba and one line of GL state after the draw
  * to OUTDIR/state.txt. tests/glut_shapes.rs makes the same calls through softgl and compares.
  *
@@ -15,7 +15,7 @@
 
 #define W 128
 #define H 128
-#define MODES 6
+#define MODES 7
 
 static const char *outdir;
 static FILE *state;
@@ -48,13 +48,20 @@ SHAPE(degenerate, 1.0,
       (glutWireSphere(1.0, 0, 5), glutWireCone(1.0, 1.0, 5, 0), glutWireTorus(0.2, 1.0, 1, 5),
        glutWireSierpinskiSponge(-1, sponge_offset, 1.0), glutWireCube(0.0), glutWireSphere(1.0, 1, 3)))
 
+SHAPE(sphere_wrap, 1.0, glutSolidSphere(1.2, 300, 300), glutWireSphere(1.2, 300, 300))
+SHAPE(odd, 1.0,
+      (glutSolidCone(0.6, -1.5, 7, 2), glutSolidTorus(1.0, 0.5, 5, 7), glutSolidCube(-1.0),
+       glutSolidCylinder(0.5, -1.0, 6, 1), glutSolidTeapot(0.0), glutSolidTeacup(-1.0)),
+      (glutWireCone(0.6, -1.5, 7, 2), glutWireTorus(1.0, 0.5, 5, 7), glutWireCube(-1.0),
+       glutWireCylinder(0.5, -1.0, 6, 1), glutWireTeapot(0.0), glutWireTeacup(-1.0)))
+
 struct shape { const char *name; float scale; void (*solid)(void); void (*wire)(void); };
 #define ROW(name, scale) { #name, scale, solid_##name, wire_##name }
 static const struct shape shapes[] = {
     ROW(sphere, 1.0f), ROW(sphere_thin, 1.0f), ROW(cube, 1.0f), ROW(cone, 1.0f), ROW(torus, 1.0f),
     ROW(dodecahedron, 1.0f), ROW(octahedron, 1.5f), ROW(tetrahedron, 1.5f), ROW(icosahedron, 1.5f),
     ROW(rhombic, 1.5f), ROW(sponge, 1.0f), ROW(cylinder, 1.0f), ROW(teapot, 1.0f), ROW(teapot_b, 1.0f),
-    ROW(teacup, 1.0f), ROW(teaspoon, 1.0f), ROW(degenerate, 1.0f),
+    ROW(teacup, 1.0f), ROW(teaspoon, 1.0f), ROW(degenerate, 1.0f), ROW(sphere_wrap, 1.0f), ROW(odd, 1.0f),
 };
 
 static void setup(int mode)
@@ -160,6 +167,10 @@ static void display(void)
                     glEndList();
                     glNormal3f(-0.3f, 0.5f, 0.7f);
                     glCallList(1);
+                } else if (mode == 6) {
+                    glNewList(1, GL_COMPILE_AND_EXECUTE);
+                    draw();
+                    glEndList();
                 } else {
                     draw();
                 }

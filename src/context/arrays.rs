@@ -21,7 +21,6 @@ use super::Context;
 use super::draw::BATCH;
 use crate::command::Command;
 use crate::context::buffers::Buffers;
-use crate::context::lists::VertexBlock;
 use crate::enums::*;
 use crate::error::GlError;
 use crate::framebuffer::ColorStorage;
@@ -630,13 +629,7 @@ impl<C: ColorStorage> Context<C> {
         } else {
             Vec::new()
         };
-        let cmds: Vec<Command> = std::iter::once(Command::Begin(mode)).chain(cmds).chain([Command::End]).collect();
-        // As a vertex block that leaves the current values alone when it runs (Mesa's vbo_save compiles array
-        // draws so); the commands themselves when a block cannot hold them.
-        match VertexBlock::compile_array_draw(&cmds) {
-            Some(b) => self.submit_decoded(Ok(Command::Block(std::sync::Arc::new(b))), true),
-            None => self.submit_all(cmds),
-        }
+        self.compile_array_draw(std::iter::once(Command::Begin(mode)).chain(cmds).chain([Command::End]).collect());
     }
 
     /// Draws the vertices of elements `lo..=hi` of the arrays (read from `mem`), the primitives taking them in the

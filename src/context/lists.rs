@@ -669,6 +669,37 @@ impl<C: ColorStorage> Context<C> {
             || self.lists.reserved.range(..=name).next_back().is_some_and(|(_, &b)| b >= name)
     }
 
+    /// Compiles an array draw made into `cmds` (Begin, the elements' attribute and vertex commands, End) into
+    /// the list being compiled: as a vertex block that leaves the current values alone when the list runs (Mesa's
+    /// vbo_save compiles array draws so), or as the commands when a block cannot hold them. Under
+    /// GL_COMPILE_AND_EXECUTE the commands also run now, one by one, setting the current values as Mesa's
+    /// execution of the compiled elements does.
+    pub(crate) fn compile_array_draw(&mut self, cmds: Vec<Command>) {
+        let Some(mode) = self.lists.compiling.as_ref().map(|c| c.mode) else { return };
+        match VertexBlock::compile_array_draw(&cmds) {
+            Some(b) => {
+                let Some(c) = &mut self.lists.compiling else { return };
+                if c.commands.try_reserve(1).is_err() {
+                    let _ = self.record::<()>(Err(GlError::OutOfMemory));
+                    return;
+                }
+                c.commands.push(Command::Block(Arc::new(b)));
+                if mode == ListMode::CompileAndExecute {
+                    for cmd in cmds {
+                        let r = cmd.execute(self);
+                        let _ = self.record(r);
+                    }
+                }
+            }
+            None => {
+                for cmd in cmds {
+                    let begin_ok = cmd.begin_ok();
+                    self.submit_decoded(Ok(cmd), begin_ok);
+                }
+            }
+        }
+    }
+
     /// Replays a vertex block: the records are appended as they are (the attributes the block has not set yet at
     /// a vertex being the current ones, `VertexBlock::append`) when nothing can tell them from the commands they
     /// came from: no glBegin open, the current edge flag true, no colour material tracking the block's colours.
