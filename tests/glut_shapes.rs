@@ -2,7 +2,7 @@
 //!
 //! `glut_tests/shapes_check/shapes_check.c` draws every shape, solid and wire, in seven modes (unlit; lit smooth;
 //! lit flat; lit from a display list; lit and textured; unlit as polygon-mode lines; unlit while compiled with
-//! GL_COMPILE_AND_EXECUTE) with real freeglut under
+//! GL_COMPILE_AND_EXECUTE; unlit with a colour array the program left enabled) with real freeglut under
 //! Xvfb, and writes each back buffer and the GL state after each draw (the client arrays' enables, the current
 //! normal and texture coordinate, the error). This test builds and runs it, then makes the same calls through
 //! softgl's C entry points on an OSMesa context, the shapes through `softgl::glut::shapes::draw`, and compares
@@ -19,7 +19,7 @@ use std::ptr::null_mut;
 
 const W: i32 = 128;
 const H: i32 = 128;
-const MODES: i32 = 7;
+const MODES: i32 = 8;
 const SPONGE_OFFSET: [f64; 3] = [0.1, -0.05, 0.0];
 
 /// The C program's table, in its order: name, the scale applied before drawing, the shapes drawn.
@@ -124,6 +124,21 @@ fn setup(mode: i32) {
         glDisable(GL_TEXTURE_2D);
     }
     glPolygonMode(GL_FRONT_AND_BACK, if mode == 5 { GL_LINE } else { GL_FILL });
+    if mode == 7 {
+        static COLORS: std::sync::OnceLock<Vec<f32>> = std::sync::OnceLock::new();
+        let colors = COLORS.get_or_init(|| {
+            (0..100_000u32)
+                .flat_map(|i| {
+                    let c = |k: u32| ((i * k) % 256) as f32 / 255.0;
+                    [c(37), c(91), c(13), 1.0]
+                })
+                .collect()
+        });
+        unsafe { glColorPointer(4, GL_FLOAT, 0, colors.as_ptr().cast()) };
+        glEnableClientState(GL_COLOR_ARRAY);
+    } else {
+        glDisableClientState(GL_COLOR_ARRAY);
+    }
     glNormal3f(0.1, 0.2, 0.3);
     glTexCoord2f(0.3, 0.6);
     glEnableClientState(GL_VERTEX_ARRAY);
@@ -288,7 +303,8 @@ fn glut_shapes_equal_freeglut_on_llvmpipe() {
                 let draw_all = || {
                     softgl::ffi::gl(|c| {
                         for s in &list {
-                            draw(c, s, solid);
+                            // As GLUT's C entry points call it: other enabled arrays from the program's memory.
+                            softgl::glut::shapes::draw_with(c, s, solid, &softgl::ffi::ProgramMemory);
                         }
                         Ok(())
                     })

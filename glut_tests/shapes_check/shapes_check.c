@@ -1,6 +1,6 @@
 /* shapes_check.c: the reference half of tests/glut_shapes.rs. Draws every GLUT shape of freeglut, solid and wire,
  * in seven modes (unlit; lit smooth; lit flat; lit from a display list; lit and textured; unlit as
- * polygon-mode lines; unlit while compiled with GL_COMPILE_AND_EXECUTE), each from the same known state, and writes for each case the back buffer (glReadPixels before any
+ * polygon-mode lines; unlit while compiled with GL_COMPILE_AND_EXECUTE; unlit with a colour array enabled), each from the same known state, and writes for each case the back buffer (glReadPixels before any
  * glutSwapBuffers, GL_RGBA bytes, bottom row first) to OUTDIR/NAME.rgba and one line of GL state after the draw
  * to OUTDIR/state.txt. tests/glut_shapes.rs makes the same calls through softgl and compares.
  *
@@ -15,7 +15,8 @@
 
 #define W 128
 #define H 128
-#define MODES 7
+#define MODES 8
+#define COLORS 100000
 
 static const char *outdir;
 static FILE *state;
@@ -117,6 +118,20 @@ static void setup(int mode)
         glDisable(GL_TEXTURE_2D);
     }
     glPolygonMode(GL_FRONT_AND_BACK, mode == 5 ? GL_LINE : GL_FILL);
+    /* Mode 7: a colour array the program left enabled colours the shape (freeglut leaves it alone). */
+    if (mode == 7) {
+        static GLfloat colors[COLORS * 4];
+        for (i = 0; i < COLORS; i++) {
+            colors[4 * i + 0] = (float)((i * 37) % 256) / 255.0f;
+            colors[4 * i + 1] = (float)((i * 91) % 256) / 255.0f;
+            colors[4 * i + 2] = (float)((i * 13) % 256) / 255.0f;
+            colors[4 * i + 3] = 1.0f;
+        }
+        glColorPointer(4, GL_FLOAT, 0, colors);
+        glEnableClientState(GL_COLOR_ARRAY);
+    } else {
+        glDisableClientState(GL_COLOR_ARRAY);
+    }
     /* The current normal and texture coordinate, and a vertex array enabled before: freeglut leaves the first
      * two as they are (array draws) and the array disabled. */
     glNormal3f(0.1f, 0.2f, 0.3f);

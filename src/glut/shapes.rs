@@ -49,7 +49,7 @@
 
 use super::teaset;
 use crate::context::Context;
-use crate::context::arrays::SliceMemory;
+use crate::context::arrays::{ClientMemory, NoClientMemory};
 use crate::enums::*;
 use crate::framebuffer::ColorStorage;
 use crate::state::arrays::ArrayKind;
@@ -164,9 +164,38 @@ pub enum Shape {
 /// assert!(ctx.framebuffer().color.iter().any(|&p| p == [255; 4])); // white where the sphere covers
 /// draw(&mut ctx, &Shape::Sphere { radius: 0.9, slices: 0, stacks: 6 }, true); // nothing, as freeglut
 /// ```
+///
+/// Client arrays the program left enabled besides freeglut's (colours, secondary colours, fog coordinates, another
+/// unit's texture coordinates, ...) are read, as freeglut's draws read them, from no memory: the draw then draws
+/// nothing, unless they are in buffer objects. [`draw_with`] reads them from the program's memory.
 pub fn draw<C: ColorStorage>(ctx: &mut Context<C>, shape: &Shape, solid: bool) {
+    draw_with(ctx, shape, solid, &NoClientMemory);
+}
+
+/// [`draw`], reading any other client array the program left enabled from `memory`, as freeglut's draws read
+/// them (GLUT's C entry points pass `softgl::ffi::ProgramMemory`, so that such an array colours the shape as it
+/// does with freeglut).
+pub fn draw_with<C: ColorStorage>(ctx: &mut Context<C>, shape: &Shape, solid: bool, memory: &dyn ClientMemory) {
     if let Some(g) = geometry(shape, solid) {
-        emit(ctx, &g);
+        emit(ctx, &g, memory);
+    }
+}
+
+/// The memory of a shape's draws: its own arrays (at the address of `bytes`), and the program's (`other`) for
+/// every other pointer.
+struct ShapeMemory<'a> {
+    bytes: &'a [u8],
+    other: &'a dyn ClientMemory,
+}
+
+impl ClientMemory for ShapeMemory<'_> {
+    fn bytes(&self, base: usize, at: usize, len: usize) -> Option<&[u8]> {
+        let own = self.bytes.as_ptr() as usize;
+        if (own..own + self.bytes.len()).contains(&base) {
+            let start = (base - own).checked_add(at)?;
+            return self.bytes.get(start..start.checked_add(len)?);
+        }
+        self.other.bytes(base, at, len)
     }
 }
 
@@ -239,8 +268,8 @@ pub fn geometry(shape: &Shape, solid: bool) -> Option<Geometry> {
 }
 
 /// Draws a [`Geometry`] with the client-array calls of freeglut's `fghDrawGeometrySolid11` /
-/// `fghDrawGeometryWire11` (what [`draw`] does with the shape's).
-pub fn emit<C: ColorStorage>(ctx: &mut Context<C>, g: &Geometry) {
+/// `fghDrawGeometryWire11` (what [`draw_with`] does with the shape's); other enabled arrays are read from `memory`.
+pub fn emit<C: ColorStorage>(ctx: &mut Context<C>, g: &Geometry, memory: &dyn ClientMemory) {
     // One block of client memory: vertices, normals, texture coordinates, then the indices.
     let floats = g.vertices.len() + g.normals.len() + g.texcoords.as_ref().map_or(0, Vec::len);
     let (indices, loops): (&[u16], &[u16]) = match &g.draws {
@@ -260,7 +289,11 @@ pub fn emit<C: ColorStorage>(ctx: &mut Context<C>, g: &Geometry) {
     mem.extend(indices.iter().flat_map(|i| i.to_ne_bytes()));
     let loops_at = mem.len();
     mem.extend(loops.iter().flat_map(|i| i.to_ne_bytes()));
-    let mem = SliceMemory(&mem);
+    // The pointers are the addresses of the arrays, which no other array of the program can have.
+    let own = mem.as_ptr() as usize;
+    let [vertex_at, normal_at, texcoord_at, indices_at, loops_at] =
+        [vertex_at, normal_at, texcoord_at, indices_at, loops_at].map(|a| own + a);
+    let mem = ShapeMemory { bytes: &mem, other: memory };
 
     // The pointers must name this memory, not a bound buffer object (see the module's doc).
     let (array_buffer, element_buffer) = {
