@@ -8,9 +8,12 @@
 //! glEnableClientState(GL_VERTEX_ARRAY, GL_NORMAL_ARRAY[, GL_TEXTURE_COORD_ARRAY]), glVertexPointer(3, GL_FLOAT, 0),
 //! glNormalPointer(GL_FLOAT, 0)[, glTexCoordPointer(2, GL_FLOAT, 0)], the draws, then glDisableClientState of the
 //! same arrays. So, as with freeglut: those arrays are left disabled (also when they were enabled before), the
-//! current normal and texture coordinate are unchanged by the draw (array draws do not change them in Mesa), the
-//! pointers' size, type and stride are left as freeglut sets them, and nothing else changes (no matrix, no enable,
-//! no glFrontFace: freeglut 3.4's teapot sets none of them).
+//! current normal and texture coordinate are unchanged by the draw (array draws do not change them in Mesa; nor
+//! does a list holding them when called, while GL_COMPILE_AND_EXECUTE sets them as the elements' commands would,
+//! as Mesa), the pointers' size, type and stride are left as freeglut sets them, and nothing else changes (no
+//! matrix, no enable, no glFrontFace: freeglut 3.4's teapot sets none of them). Other client arrays the program
+//! left enabled (a colour array, ...) are read by the draws as freeglut's read them, from the memory given to
+//! [`draw_with`] (GLUT's C entry points give the program's).
 //!
 //! How freeglut computes the geometry, which this module follows operation by operation:
 //! * Vertices and normals are f32. A circle table of `n` samples (`fghCircleTable`; a negative `n` runs the circle
@@ -40,9 +43,13 @@
 //!
 //! Deviation: freeglut passes its client pointers even when a buffer object is bound to GL_ARRAY_BUFFER or
 //! GL_ELEMENT_ARRAY_BUFFER, so that the driver reads the bound buffer at those addresses; softgl unbinds them
-//! around its draws (and restores them, and leaves the pointers null offsets into the buffer bound at the time, as
-//! freeglut's pointers were recorded with it), drawing the shape. freeglut's glutSetOption(GLUT_GEOMETRY_VISUALIZE_
-//! NORMALS) and its GL 2.0 attribute path (glutSetVertexAttribCoord3 ...) are not part of this interface.
+//! around its draws (and restores them), drawing the shape; the pointers are left null (freeglut's point at its
+//! freed or static arrays), recorded with the buffer bound at the time as freeglut's are. freeglut's
+//! glutSetOption(GLUT_GEOMETRY_VISUALIZE_NORMALS) and its GL 2.0 attribute path (glutSetVertexAttribCoord3 ...)
+//! are not part of this interface.
+//!
+//! Checked by `tests/glut_shapes.rs` against freeglut itself (`glut_tests/shapes_check/shapes_check.c`) on Mesa's
+//! llvmpipe (GLX under Xvfb and OSMesa) and on libsoftgl: every shape, solid and wire, in eight modes.
 
 // The polyhedra's tables keep freeglut's decimals, which Rust rounds to f32 as freeglut's C compiler does.
 #![allow(clippy::excessive_precision)]
