@@ -629,7 +629,7 @@ impl<C: ColorStorage> Context<C> {
         } else {
             Vec::new()
         };
-        self.submit_all(std::iter::once(Command::Begin(mode)).chain(cmds).chain([Command::End]));
+        self.compile_array_draw(std::iter::once(Command::Begin(mode)).chain(cmds).chain([Command::End]).collect());
     }
 
     /// Draws the vertices of elements `lo..=hi` of the arrays (read from `mem`), the primitives taking them in the

@@ -88,6 +88,9 @@ pub struct VertexBlock {
     last_normal: Option<Vec3>,
     /// The secondary colours, fog and texture coordinates, if the block sets any (`Batch::extras`).
     extras: Option<Box<BlockExtras>>,
+    /// The block is an array draw's (glDrawArrays, glDrawElements, ... compiled): it leaves every current value
+    /// as it was, as Mesa's vbo_save replays compiled array draws (`no_current_update`).
+    keep_current: bool,
 }
 
 /// A vertex block's `VertexExtra` records: what its glSecondaryColor, glFogCoord, glTexCoord and glMultiTexCoord
@@ -202,6 +205,7 @@ impl VertexBlock {
             last_color: None,
             last_normal: None,
             extras: None,
+            keep_current: false,
         };
         let (mut color, mut normal) = (Vec4::ONE, Vec3::Z);
         let mut x =
@@ -252,6 +256,16 @@ impl VertexBlock {
             x.own = x.own.map(|o| o.min(n));
             b.extras = Some(Box::new(x));
         }
+        Some(b)
+    }
+}
+
+impl VertexBlock {
+    /// The block of an array draw compiled as `cmds` (Begin, the elements' attribute and vertex commands, End),
+    /// which leaves the current values unchanged when it runs; None when a block cannot hold them.
+    pub(crate) fn compile_array_draw(cmds: &[Command]) -> Option<VertexBlock> {
+        let mut b = VertexBlock::compile(cmds)?;
+        b.keep_current = true;
         Some(b)
     }
 }
@@ -655,11 +669,43 @@ impl<C: ColorStorage> Context<C> {
             || self.lists.reserved.range(..=name).next_back().is_some_and(|(_, &b)| b >= name)
     }
 
+    /// Compiles an array draw made into `cmds` (Begin, the elements' attribute and vertex commands, End) into
+    /// the list being compiled: as a vertex block that leaves the current values alone when the list runs (Mesa's
+    /// vbo_save compiles array draws so), or as the commands when a block cannot hold them. Under
+    /// GL_COMPILE_AND_EXECUTE the commands also run now, one by one, setting the current values as Mesa's
+    /// execution of the compiled elements does.
+    pub(crate) fn compile_array_draw(&mut self, cmds: Vec<Command>) {
+        let Some(mode) = self.lists.compiling.as_ref().map(|c| c.mode) else { return };
+        match VertexBlock::compile_array_draw(&cmds) {
+            Some(b) => {
+                let Some(c) = &mut self.lists.compiling else { return };
+                if c.commands.try_reserve(1).is_err() {
+                    let _ = self.record::<()>(Err(GlError::OutOfMemory));
+                    return;
+                }
+                c.commands.push(Command::Block(Arc::new(b)));
+                if mode == ListMode::CompileAndExecute {
+                    for cmd in cmds {
+                        let r = cmd.execute(self);
+                        let _ = self.record(r);
+                    }
+                }
+            }
+            None => {
+                for cmd in cmds {
+                    let begin_ok = cmd.begin_ok();
+                    self.submit_decoded(Ok(cmd), begin_ok);
+                }
+            }
+        }
+    }
+
     /// Replays a vertex block: the records are appended as they are (the attributes the block has not set yet at
     /// a vertex being the current ones, `VertexBlock::append`) when nothing can tell them from the commands they
     /// came from: no glBegin open, the current edge flag true, no colour material tracking the block's colours.
     /// Otherwise the commands are replayed one by one.
     pub(crate) fn replay_block(&mut self, b: &VertexBlock) -> Result<(), GlError> {
+        let saved = b.keep_current.then_some(self.state.current);
         let fast = self.begin.is_none()
             && self.state.current.edge_flag
             && !(self.state.lighting.color_material.enabled && b.last_color.is_some());
@@ -682,6 +728,11 @@ impl<C: ColorStorage> Context<C> {
         } else {
             self.begin(b.mode)?;
             self.append_block(b);
+        }
+        if let Some(saved) = saved {
+            let r = self.end();
+            self.state.current = saved;
+            return r;
         }
         if let Some(c) = b.last_color {
             self.color(c);
