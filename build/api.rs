@@ -35,10 +35,13 @@
 //!     an extension softgl implements: GL_EXTENSIONS (`procs::EXTENSIONS`, in the rows' order) lists it once every
 //!     entry point of it that Mesa's libOSMesa exports (build/mesa_api.txt) is exported
 //! extern module glName(p: CType, ..) [-> CType] [where EXPR] => BODY
-//!     a GLU or OSMesa entry point (module `glu` or `osmesa`), generated into ffi/module_entry.rs with its doc
+//!     a GLU, OSMesa or GLUT entry point (module `glu`, `osmesa` or `glut`), generated into ffi/module_entry.rs
+//!     with its doc
 //!     comment: BODY calls the function of ffi/module.rs that does the work; `where EXPR` is a precondition beyond
 //!     pointer sizes that a caller must meet (a Rust bool over the parameters and the fuzz driver `fz`): the
-//!     driver draws again until it holds
+//!     driver draws again until it holds. GLUT's entry points are left out of OSMesaGetProcAddress's table and
+//!     of the fuzz driver (glutMainLoop exits the process, and they call the program back); glut_entry.rs
+//!     gets its own table for glutGetProcAddress
 //! ```
 //!
 //! Every pointer parameter (and every OSMesaContext handle) carries a size annotation after its type, in
@@ -650,6 +653,18 @@ fn entry_rs(t: &Table, module: &str) -> String {
         writeln!(s, "    {}", e.body).unwrap();
         s.push_str("}\n");
     }
+    if module == "glut" {
+        s.push_str("\n/// Every GLUT entry point, in the table's order.\npub const GLUT_EXPORTS: &[&str] = &[\n");
+        for e in t.externs.iter().filter(|e| e.module == module) {
+            writeln!(s, "    \"{}\",", e.name).unwrap();
+        }
+        s.push_str("];\n\n/// The address of the GLUT entry point `name` (glutGetProcAddress), or None.\n");
+        s.push_str("pub fn lookup(name: &str) -> Option<*const ()> {\n    Some(match name {\n");
+        for e in t.externs.iter().filter(|e| e.module == module) {
+            writeln!(s, "        \"{0}\" => {0} as *const (),", e.name).unwrap();
+        }
+        s.push_str("        _ => return None,\n    })\n}\n");
+    }
     s
 }
 
@@ -677,7 +692,8 @@ fn procs_rs(t: &Table, mesa: &Mesa) -> String {
             names.push(("gl".to_string(), e.name.clone()));
         }
     }
-    names.extend(t.externs.iter().map(|e| (e.module.clone(), e.name.clone())));
+    // GLUT's entry points are not OSMesa's: glutGetProcAddress finds them (ffi/glut_entry.rs's own table).
+    names.extend(t.externs.iter().filter(|e| e.module != "glut").map(|e| (e.module.clone(), e.name.clone())));
     let (listed, pending) = extensions(t, mesa, &names);
     s.push_str(
         "/// GL_EXTENSIONS: the table's `extension` rows whose entry points (those of the extension's header block\n\
@@ -894,7 +910,7 @@ fn fuzz_rs(t: &Table, enums: &str) -> String {
     // The object and callback types of the hand-written entry points, from their modules.
     let mut objects: Vec<ObjectKind> = Vec::new();
     let mut types: Vec<String> = Vec::new();
-    for e in &t.externs {
+    for e in t.externs.iter().filter(|e| e.module != "glut") {
         for p in &e.params {
             let ty = if let Some(k) = object_kind(p) {
                 if !objects.contains(&k) {
@@ -935,7 +951,7 @@ fn fuzz_rs(t: &Table, enums: &str) -> String {
             writeln!(s, "    EntryPoint {{ name: \"{0}\", begin: {1}, call: {0} }},", e.name, begin_of(e)).unwrap();
         }
     }
-    for e in &t.externs {
+    for e in t.externs.iter().filter(|e| e.module != "glut") {
         writeln!(s, "    EntryPoint {{ name: \"{0}\", begin: false, call: {0} }},", e.name).unwrap();
     }
     s.push_str("];\n");
@@ -953,7 +969,8 @@ fn fuzz_rs(t: &Table, enums: &str) -> String {
             fuzz_fn(&mut s, "gl", &e.name, &e.params, &e.ret, &e.guard, &objects);
         }
     }
-    for e in &t.externs {
+    // GLUT is not fuzzed: glutMainLoop exits the process and its entry points call the program back.
+    for e in t.externs.iter().filter(|e| e.module != "glut") {
         fuzz_fn(&mut s, &e.module, &e.name, &e.params, &e.ret, &e.guard, &objects);
     }
     s
@@ -987,6 +1004,7 @@ pub fn generate(table: &str) {
     write_if_changed("src/ffi/procs.rs", &procs_rs(&t, &mesa));
     write_if_changed("src/ffi/glu_entry.rs", &entry_rs(&t, "glu"));
     write_if_changed("src/ffi/osmesa_entry.rs", &entry_rs(&t, "osmesa"));
+    write_if_changed("src/ffi/glut_entry.rs", &entry_rs(&t, "glut"));
     let mut enums = std::fs::read_to_string("src/enums.rs").expect("read src/enums.rs");
     enums += &std::fs::read_to_string("src/glu/enums.rs").expect("read src/glu/enums.rs");
     write_if_changed("tests/fuzz/driver.rs", &fuzz_rs(&t, &enums));

@@ -33,6 +33,7 @@ pub mod enums;
 pub mod error;
 pub mod framebuffer;
 pub mod glu;
+pub mod glut;
 pub mod image;
 // Hidden from the docs: an internal, public only for the integration tests and benchmarks.
 #[doc(hidden)]

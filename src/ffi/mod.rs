@@ -21,6 +21,10 @@ pub mod glu;
 // Generated from the command table (build/api.rs), not formatted by rustfmt.
 #[rustfmt::skip]
 mod glu_entry;
+pub mod glut;
+// Generated from the command table (build/api.rs), not formatted by rustfmt.
+#[rustfmt::skip]
+pub mod glut_entry;
 pub mod osmesa;
 // Generated from the command table (build/api.rs), not formatted by rustfmt.
 #[rustfmt::skip]
