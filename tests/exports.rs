@@ -2,7 +2,8 @@
 //! (generated from `src/api.table`, which also generates them), every name in that table is exported, and
 //! CONFORMANCE.md has a row for each; and the checked list: every GL 1.0-1.5, GLU 1.3 and OSMesa entry point of
 //! Mesa's libraries and every ARB/EXT name of one (build/mesa_api.txt, scripts/mesa_api.py) is exported, but
-//! those `STILL_MISSING` says, and GL_EXTENSIONS lists no extension whose entry points are not all exported.
+//! those `STILL_MISSING` says, and GL_EXTENSIONS lists no extension whose entry points are not all exported. GLUT's
+//! entry points have their own table (glutGetProcAddress's) and rows.
 
 use softgl::ffi::procs::{EXPORTS, EXTENSIONS, PENDING_ALIASES, PENDING_EXTENSIONS, lookup};
 
@@ -32,6 +33,29 @@ fn every_extern_fn_is_in_the_table_and_every_name_resolves() {
     assert!(unresolved.is_empty(), "names GetProcAddress does not resolve: {unresolved:?}");
     assert_eq!(fns.len(), EXPORTS.len(), "the table names a function twice, or one that is not exported");
     assert!(lookup("glNoSuchFunction").is_none());
+}
+
+/// GLUT's entry points: every `extern "C"` function of ffi/glut_entry.rs is in its own table (glutGetProcAddress
+/// resolves it), none is in OSMesaGetProcAddress's, and CONFORMANCE.md has a row for each.
+#[test]
+fn glut_entry_points_are_listed() {
+    use softgl::ffi::glut_entry::{GLUT_EXPORTS, lookup as glut_lookup};
+    let src = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/src/ffi/glut_entry.rs")).unwrap();
+    let fns: Vec<String> = src
+        .lines()
+        .filter_map(|l| l.split("extern \"C\" fn ").nth(1))
+        .map(|r| r.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect())
+        .collect();
+    assert_eq!(fns.len(), GLUT_EXPORTS.len());
+    assert!(fns.iter().all(|n| GLUT_EXPORTS.contains(&n.as_str()) && glut_lookup(n).is_some()));
+    assert!(fns.iter().all(|n| lookup(n).is_none()), "a GLUT name in OSMesaGetProcAddress's table");
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/CONFORMANCE.md")).unwrap();
+    let missing: Vec<&String> = fns.iter().filter(|n| !doc.contains(&format!("| `{n}` |"))).collect();
+    assert!(missing.is_empty(), "CONFORMANCE.md has no row for {missing:?}");
+    // The font handles of freeglut's Unix header are exported data.
+    for f in ["glutStrokeRoman", "glutBitmap8By13", "glutBitmapHelvetica18"] {
+        assert!(glut_lookup(f).is_none(), "{f} is data, not a function");
+    }
 }
 
 #[path = "../build/pattern.rs"]
@@ -176,10 +200,18 @@ fn the_cdylib_exports_the_table() {
     let syms: Vec<&str> = text.lines().filter_map(|l| l.split_whitespace().nth(2)).collect();
     let absent: Vec<&&str> = EXPORTS.iter().filter(|n| !syms.contains(n)).collect();
     assert!(absent.is_empty(), "{} does not export {absent:?}", lib.display());
+    // GLUT's functions are in their own table, and its nine font handles are data.
+    use softgl::ffi::glut_entry::GLUT_EXPORTS;
+    let fonts = ["glutStrokeRoman", "glutStrokeMonoRoman", "glutBitmap9By15", "glutBitmap8By13"];
+    let fonts2 = ["glutBitmapTimesRoman10", "glutBitmapTimesRoman24", "glutBitmapHelvetica10"];
+    let fonts3 = ["glutBitmapHelvetica12", "glutBitmapHelvetica18"];
+    let data: Vec<&str> = fonts.into_iter().chain(fonts2).chain(fonts3).collect();
+    let absent: Vec<&&str> = GLUT_EXPORTS.iter().chain(&data).filter(|n| !syms.contains(n)).collect();
+    assert!(absent.is_empty(), "{} does not export {absent:?}", lib.display());
     let api: Vec<&&str> = syms
         .iter()
         .filter(|s| s.starts_with("gl") || s.starts_with("OSMesa"))
-        .filter(|s| !EXPORTS.contains(s))
+        .filter(|s| !EXPORTS.contains(s) && !GLUT_EXPORTS.contains(s) && !data.contains(s))
         .collect();
     assert!(api.is_empty(), "exported but not in the table: {api:?}");
 }

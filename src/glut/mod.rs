@@ -453,6 +453,8 @@ impl Glut {
     pub fn create_menu(&mut self, f: Option<IntFn>) -> i32 {
         let id = self.next_menu;
         self.next_menu += 1;
+        // freeglut gives each menu a window of its own, which takes the next window id.
+        self.next_window += 1;
         self.menus.insert(id, Menu { callback: f, ..Default::default() });
         self.current_menu = Some(id);
         id
