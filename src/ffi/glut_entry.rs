@@ -876,7 +876,7 @@ pub unsafe extern "C" fn glutStrokeLengthf(font: *mut c_void, string: *const c_u
     unsafe { glutStrokeLengthf_impl(font, string) }
 }
 
-/// glutStrokeHeight (freeglut): 119.05, GLUT's line spacing for both stroke fonts.
+/// glutStrokeHeight (freeglut): 152.381 for both stroke fonts, as freeglut 3.4 (GLUT 3.7's header said 119.05).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> GLfloat {

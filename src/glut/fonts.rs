@@ -158,10 +158,28 @@ mod tests {
         let t = Font::TimesRoman24.bitmap().unwrap();
         assert_eq!((t.height, t.width(32), t.width(33)), (29, 6, 8));
         assert_eq!(Font::Helvetica18.bitmap().unwrap().height, 23);
+        let t10 = Font::TimesRoman10.bitmap().unwrap();
+        assert_eq!((t10.height, t10.length(b"Hello\nWorld!!")), (14, 34));
         for font in Font::ALL.iter().filter_map(|f| f.bitmap()) {
             for (w, rows) in font.glyphs {
                 assert_eq!(rows.len(), (*w as usize).div_ceil(8) * font.height as usize);
             }
         }
+    }
+
+    #[test]
+    fn stroke_metrics_are_freeglut_s() {
+        // freeglut 3.4 under Xvfb: glutStrokeHeight 152.381, mono advances 104.762, glutStrokeLengthf of
+        // "Hello\nWorld!!" 733.334 in mono; 'A' in mono: the apex at (52.381, 100), the feet at 14.286 and 90.476.
+        let m = Font::StrokeMonoRoman.stroke().unwrap();
+        assert_eq!((m.height, m.width(65), m.width(31), m.width(128)), (152.381, 104.762, 0.0, 0.0));
+        assert!((m.length(b"Hello\nWorld!!") - 733.334).abs() < 1e-3);
+        assert_eq!(m.glyph(65).unwrap().strips[0], &[(52.381, 100.0), (14.286, 0.0)]);
+        assert_eq!(m.glyph(65).unwrap().strips[1], &[(52.381, 100.0), (90.476, 0.0)]);
+        let r = Font::StrokeRoman.stroke().unwrap();
+        assert_eq!((r.height, r.width(32)), (152.381, 104.762));
+        // Roman's spacing approximates GLUT's table: 'm' closely (freeglut 123.962), 'A' less (80.4905: GLUT
+        // spaces diagonal sides tighter than Hershey's bounds).
+        assert!((r.width(109) - 123.962).abs() < 1.0 && (r.width(65) - 80.4905).abs() < 14.0);
     }
 }
