@@ -13,8 +13,13 @@ unsafe extern "C" fn mouse(_: i32, _: i32, _: i32, _: i32) {}
 
 #[test]
 fn settings_parse() {
-    let s = Script::parse(Some("3"), Some("20"), Some("out/%w-%f.pam"), Some("0:key:a;2:mouse:left:down:10,20+shift+ctrl@2"))
-        .unwrap();
+    let s = Script::parse(
+        Some("3"),
+        Some("20"),
+        Some("out/%w-%f.pam"),
+        Some("0:key:a;2:mouse:left:down:10,20+shift+ctrl@2"),
+    )
+    .unwrap();
     assert_eq!((s.frames, s.tick_ms), (3, 20));
     assert_eq!(s.path(2, 7), "out/2-0007.pam");
     assert_eq!(s.events.len(), 2);
@@ -38,7 +43,15 @@ fn every_event_kind_parses_and_bad_ones_do_not() {
     assert_eq!(e[3].event, Event::Special { key: GLUT_KEY_PAGE_DOWN, up: true, mods: 0 });
     assert_eq!(e[6].event, Event::Menu { button: Button::Right, path: vec![2, 1] });
     assert_eq!(e[7].event, Event::Reshape { w: 64, h: 32 });
-    for bad in ["x:key:a", "1:key:ab", "1:special:F13", "1:mouse:left:sideways:1,2", "1:menu:left:0", "1:reshape:0,5", "1:nothing:1"] {
+    for bad in [
+        "x:key:a",
+        "1:key:ab",
+        "1:special:F13",
+        "1:mouse:left:sideways:1,2",
+        "1:menu:left:0",
+        "1:reshape:0,5",
+        "1:nothing:1",
+    ] {
         assert!(parse_events(bad).is_err(), "{bad} parsed");
     }
 }
@@ -63,7 +76,8 @@ fn name(a: &Action) -> String {
 fn the_loop_follows_the_contract() {
     let mut g = Glut::default();
     g.init_size = (100, 80);
-    g.script = Script::parse(Some("3"), Some("40"), None, Some("1:key:q+shift;1:menu:right:2;2:reshape:50,60")).unwrap();
+    g.script =
+        Script::parse(Some("3"), Some("40"), None, Some("1:key:q+shift;1:menu:right:2;2:reshape:50,60")).unwrap();
     let w = g.create_window("a", None, None);
     {
         let cb = &mut g.windows.get_mut(&w).unwrap().callbacks;

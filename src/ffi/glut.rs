@@ -132,7 +132,8 @@ unsafe fn bytes<'a>(p: *const c_uchar) -> &'a [u8] {
 /// Creates window `id`'s context for `mode` and size, and makes it current.
 fn create_context(id: i32, mode: u32, w: i32, h: i32) {
     let b = glut::buffers(mode);
-    let ctx = super::osmesa::OSMesaCreateContextExt_impl(OSMESA_RGBA, b.depth, b.stencil, b.accum, std::ptr::null_mut());
+    let ctx =
+        super::osmesa::OSMesaCreateContextExt_impl(OSMESA_RGBA, b.depth, b.stencil, b.accum, std::ptr::null_mut());
     if ctx.is_null() {
         fg_error("ERROR:  Unable to create an OpenGL rendering context.");
     }
@@ -145,6 +146,13 @@ fn create_context(id: i32, mode: u32, w: i32, h: i32) {
 fn make_current(id: i32) {
     CONTEXTS.with(|c| {
         if let Some(wc) = c.borrow_mut().get_mut(&id) {
+            // Already current and bound to this buffer (binding again would copy the image out for nothing).
+            let bound = super::with_current(|os| {
+                os.buffer.as_ref().is_some_and(|b| b.ptr == wc.buf.as_mut_ptr() && b.width == wc.w as usize)
+            });
+            if std::ptr::eq(super::current_ptr() as *const c_void, wc.ctx as *const c_void) && bound {
+                return;
+            }
             let _ = super::osmesa::OSMesaMakeCurrent_impl(
                 wc.ctx,
                 wc.buf.as_mut_ptr() as *mut c_void,
@@ -158,14 +166,17 @@ fn make_current(id: i32) {
 
 /// Resizes window `id`'s buffer (the context keeps its state) and leaves the current window's context current.
 fn resize_context(id: i32, w: i32, h: i32) {
-    CONTEXTS.with(|c| {
-        if let Some(wc) = c.borrow_mut().get_mut(&id) {
+    // The old buffer stays alive until the context is bound to the new one: binding first copies the image to the
+    // buffer the context had.
+    let old = CONTEXTS.with(|c| {
+        c.borrow_mut().get_mut(&id).map(|wc| {
             wc.w = w.max(1);
             wc.h = h.max(1);
-            wc.buf = vec![0u8; wc.w as usize * wc.h as usize * 4];
-        }
+            std::mem::replace(&mut wc.buf, vec![0u8; wc.w as usize * wc.h as usize * 4])
+        })
     });
     make_current(id);
+    drop(old);
 }
 
 fn destroy_context(id: i32) {
@@ -261,7 +272,11 @@ pub(crate) unsafe fn glutInit_impl(pargc: *mut c_int, argv: *mut *mut c_char) {
             "-display" | "-geometry" => {
                 if i + 1 >= strs.len() {
                     with(|g| g.program = strs.first().cloned().unwrap_or_default());
-                    fg_error(&format!("{} parameter must be followed by {}", strs[i], if strs[i] == "-display" { "display name" } else { "geometry spec" }));
+                    fg_error(&format!(
+                        "{} parameter must be followed by {}",
+                        strs[i],
+                        if strs[i] == "-display" { "display name" } else { "geometry spec" }
+                    ));
                 }
                 if strs[i] == "-geometry" {
                     geometry = Some(strs[i + 1].clone());
@@ -276,6 +291,10 @@ pub(crate) unsafe fn glutInit_impl(pargc: *mut c_int, argv: *mut *mut c_char) {
             }
             _ => i += 1,
         }
+    }
+    with(|g| g.program = strs.first().cloned().unwrap_or_default());
+    if strs.iter().skip(1).any(|a| a == "-direct") && strs.iter().skip(1).any(|a| a == "-indirect") {
+        fg_error("parameters ambiguity, -direct and -indirect cannot be both specified");
     }
     if !pargc.is_null() && !argv.is_null() {
         let kept: Vec<*mut c_char> = args.iter().zip(&keep).filter(|(_, k)| **k).map(|(a, _)| *a).collect();
@@ -452,9 +471,8 @@ pub(crate) fn glutMainLoop_impl() {
     check_windows_for_loop();
     with(|g| g.single_step = false);
     run_loop();
-    let (leave, action) = with(|g| {
-        (g.lp.leave, g.options.get(&GLUT_ACTION_ON_WINDOW_CLOSE).copied().unwrap_or(GLUT_ACTION_EXIT))
-    });
+    let (leave, action) =
+        with(|g| (g.lp.leave, g.options.get(&GLUT_ACTION_ON_WINDOW_CLOSE).copied().unwrap_or(GLUT_ACTION_EXIT)));
     if leave || action != GLUT_ACTION_EXIT {
         with(|g| g.lp.leave = false);
         return;
@@ -1253,12 +1271,14 @@ fn font_of(p: *mut c_void) -> Option<Font> {
     if let Some(i) = own.iter().position(|&o| o == a) {
         return Some(Font::ALL[i]);
     }
-    FONT_SYMBOLS.iter().position(|s| {
-        // SAFETY: dlsym with RTLD_DEFAULT and a NUL-terminated name only looks the symbol up.
-        let d = unsafe { libc::dlsym(libc::RTLD_DEFAULT, s.as_ptr()) };
-        d as usize == a
-    })
-    .map(|i| Font::ALL[i])
+    FONT_SYMBOLS
+        .iter()
+        .position(|s| {
+            // SAFETY: dlsym with RTLD_DEFAULT and a NUL-terminated name only looks the symbol up.
+            let d = unsafe { libc::dlsym(libc::RTLD_DEFAULT, s.as_ptr()) };
+            d as usize == a
+        })
+        .map(|i| Font::ALL[i])
 }
 
 fn bitmap_font(p: *mut c_void, name: &str) -> Option<&'static crate::glut::fonts::BitmapFont> {

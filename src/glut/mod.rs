@@ -360,7 +360,8 @@ impl Glut {
                 (px.max(0), py.max(0), self.init_size.0.max(1), self.init_size.1.max(1))
             }
         };
-        let mode = parent.and_then(|p| self.windows.get(&p)).map_or(self.init_mode, |p| p.mode);
+        // freeglut creates every window, subwindows too, with the current initial display mode.
+        let mode = self.init_mode;
         let win = Window {
             id,
             parent,

@@ -1,0 +1,246 @@
+//! softgl's headless GLUT from C: the programs of glut_tests/smoke/ built with softgl's headers (include/GL/
+//! freeglut.h, generated) against libsoftgl.so and run with scripted SOFTGL_GLUT_* settings; their callbacks'
+//! order, glutGet answers, font metrics and frames are checked against the contract and against what freeglut
+//! 3.4 printed under Xvfb (glut_tests/smoke/fonts_freeglut.txt, from the same fonts.c built with -lglut).
+
+use softgl::image::Image;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The directory of the libsoftgl.so `cargo test` built.
+fn lib_dir() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let deps = exe.parent().unwrap();
+    [deps.to_path_buf(), deps.parent().unwrap().to_path_buf()]
+        .into_iter()
+        .find(|d| d.join("libsoftgl.so").exists())
+        .expect("libsoftgl.so next to the test (crate-type cdylib)")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let dir = exe.parent().unwrap().parent().unwrap().join("glut_c_test").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Builds the C file `src` into `dir/prog` against softgl's headers and library.
+fn build(dir: &Path, src: &Path) -> PathBuf {
+    let exe = dir.join("prog");
+    let lib = lib_dir();
+    let out = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-Wno-unused-parameter", "-O1"])
+        .arg(format!("-I{}", root().join("include").display()))
+        .arg(src)
+        .arg("-o")
+        .arg(&exe)
+        .arg(format!("-L{}", lib.display()))
+        .arg(format!("-Wl,-rpath,{}", lib.display()))
+        .arg("-lsoftgl")
+        .output()
+        .expect("run cc (install gcc: apt-get install gcc)");
+    assert!(out.status.success(), "cc {}: {}", src.display(), String::from_utf8_lossy(&out.stderr));
+    exe
+}
+
+fn run(exe: &Path, dir: &Path, args: &[&str], env: &[(&str, String)]) -> Output {
+    let mut c = Command::new(exe);
+    c.current_dir(dir).args(args);
+    // The program finds libsoftgl.so by its rpath (cargo's LD_LIBRARY_PATH may name other builds of it).
+    c.env_remove("LD_LIBRARY_PATH");
+    for k in ["SOFTGL_GLUT_FRAMES", "SOFTGL_GLUT_TICK_MS", "SOFTGL_GLUT_OUTPUT", "SOFTGL_GLUT_EVENTS"] {
+        c.env_remove(k);
+    }
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    c.output().expect("run the program")
+}
+
+const EVENTS: &str = "1:key:a+shift;1:special:F1;2:mouse:left:down:5,6+ctrl;2:motion:7,8;2:mouse:left:up:7,8;\
+                      3:passive:1,2;3:key:z@4;3:keyup:b;4:menu:right:2/2;4:reshape:32,24";
+
+/// What events.c prints for EVENTS with a 20 ms tick: derived from the contract (CONFORMANCE.md, GLUT).
+const EXPECTED: &str = "menus 1 2
+windows 1 4
+0 reshape 1 64x48
+0 status 1 1
+0 entry 1 1
+0 idle
+0 display 1
+0 display 4
+20 key 1 a 0,0 mods 1
+20 special 1 0,0 mods 0
+20 idle
+20 display 1
+40 mouse 0 0 5,6 mods 2
+40 motion 7,8
+40 mouse 0 1 7,8 mods 0
+40 timer 1 win 1
+40 idle
+40 display 1
+60 passive 1,2
+60 keyup b 1,2
+80 menustatus 1 1,2
+80 menu 1 value 12
+80 menustatus 0 1,2
+80 reshape 1 32x24
+80 timer 2 win 1
+80 display 1
+120 timer 3 win 1
+";
+
+#[test]
+fn scripted_events_reach_the_callbacks_in_the_contracts_order() {
+    let dir = scratch("events");
+    let exe = build(&dir, &root().join("glut_tests/smoke/events.c"));
+    let env = [
+        ("SOFTGL_GLUT_FRAMES", "6".to_string()),
+        ("SOFTGL_GLUT_TICK_MS", "20".to_string()),
+        ("SOFTGL_GLUT_OUTPUT", "ev_%w_%f.pam".to_string()),
+        ("SOFTGL_GLUT_EVENTS", EVENTS.to_string()),
+    ];
+    let out = run(&exe, &dir, &[], &env);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(String::from_utf8_lossy(&out.stdout), EXPECTED);
+    // Four frames of the double-buffered window (swaps), one of the single-buffered subwindow (display returned):
+    // five, fewer than asked, so the loop ended when nothing more could happen.
+    for (f, w, h) in [("ev_1_0000.pam", 64, 48), ("ev_1_0003.pam", 32, 24)] {
+        let img = Image::read_pam(&dir.join(f)).unwrap();
+        assert_eq!((img.width, img.height), (w, h), "{f}");
+        // glClearColor(0, 0.5, 1, 1) without GLUT_ALPHA: alpha reads 255.
+        assert!(img.rgba.chunks(4).all(|p| p == [0, 128, 255, 255]), "{f}");
+    }
+    let sub = Image::read_pam(&dir.join("ev_4_0000.pam")).unwrap();
+    assert_eq!((sub.width, sub.height, sub.pixel(3, 3)), (16, 8, [255, 0, 0, 255]));
+    assert!(!dir.join("ev_1_0004.pam").exists());
+}
+
+#[test]
+fn bitmap_font_metrics_are_freeglut_s_and_frames_equal_read_pixels() {
+    let dir = scratch("fonts");
+    let exe = build(&dir, &root().join("glut_tests/smoke/fonts.c"));
+    let env = [
+        ("SOFTGL_GLUT_FRAMES", "7".to_string()),
+        ("SOFTGL_GLUT_OUTPUT", "f_%w_%f.pam".to_string()),
+        ("SMOKE_CAPTURE", "own_%d.pam".to_string()),
+    ];
+    let out = run(&exe, &dir, &[], &env);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let freeglut = std::fs::read_to_string(root().join("glut_tests/smoke/fonts_freeglut.txt")).unwrap();
+    assert_eq!(String::from_utf8_lossy(&out.stdout), freeglut);
+    for i in 0..7 {
+        let own = Image::read_pam(&dir.join(format!("own_{i}.pam"))).unwrap();
+        let frame = Image::read_pam(&dir.join(format!("f_1_{i:04}.pam"))).unwrap();
+        assert_eq!(own, frame, "frame {i}: the captured frame is what glReadPixels reads");
+        // Text was drawn: the glyph colour (1, 1, 0.5) is there.
+        assert!(own.rgba.chunks(4).any(|p| p == [255, 255, 128, 255]), "frame {i} has no text");
+    }
+}
+
+/// A C program of `body` (inside main, after the includes) built and run with no arguments.
+fn program(name: &str, body: &str) -> Output {
+    let dir = scratch(name);
+    let src = dir.join("p.c");
+    let text = format!(
+        "#include <GL/freeglut.h>\n#include <stdio.h>\nstatic void d(void) {{}}\nint main(int argc, char **argv) {{\n{body}\nreturn 3;\n}}\n"
+    );
+    std::fs::write(&src, text).unwrap();
+    let exe = build(&dir, &src);
+    run(&exe, &dir, &[], &[("SOFTGL_GLUT_OUTPUT", "x_%w_%f.pam".to_string())])
+}
+
+#[test]
+fn freeglut_s_fatal_errors_print_its_message_and_exit_1() {
+    let cases = [
+        (
+            "noinit",
+            "(void)argc; (void)argv; (void)d; glutCreateWindow(\"x\");",
+            "Function <glutCreateWindow> called without first calling 'glutInit'.",
+        ),
+        (
+            "nodisplay",
+            "(void)d; glutInit(&argc, argv); glutCreateWindow(\"x\"); glutMainLoop();",
+            "ERROR:  No display callback registered for window 1",
+        ),
+        (
+            "nowindow",
+            "(void)d; glutInit(&argc, argv); glutMainLoop();",
+            "ERROR:  glutMainLoop called with no windows created.",
+        ),
+        (
+            "noredisplay",
+            "(void)d; glutInit(&argc, argv); glutPostRedisplay();",
+            "Function <glutPostRedisplay> called with no current window defined.",
+        ),
+        (
+            "twice",
+            "(void)d; glutInit(&argc, argv); glutInit(&argc, argv);",
+            "illegal glutInit() reinitialization attempt",
+        ),
+    ];
+    for (name, body, msg) in cases {
+        let out = program(name, body);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{name}: {err}");
+        assert!(err.starts_with("freeglut ") && err.contains(msg), "{name}: {err}");
+    }
+}
+
+#[test]
+fn harmless_bad_calls_are_warnings_or_no_ops() {
+    let body = "glutInit(&argc, argv);
+        glutSetWindow(7); printf(\"%d\\n\", glutGetWindow());
+        glutDisplayFunc(d);
+        printf(\"%d %d\\n\", glutGet(GLUT_WINDOW_WIDTH), glutGetModifiers());
+        printf(\"%d\\n\", glutCreateSubWindow(9, 0, 0, 10, 10));
+        glutDestroyWindow(5); glutAddMenuEntry(\"x\", 1); glutAttachMenu(GLUT_LEFT_BUTTON);
+        glutBitmapCharacter((void *)0x1234, 65);
+        printf(\"%d\\n\", glutBitmapWidth(GLUT_STROKE_ROMAN, 65));
+        printf(\"%d %d\\n\", glutGet(GLUT_INIT_STATE), glutGet(GLUT_ELAPSED_TIME));
+        glutCreateWindow(\"w\"); glutDisplayFunc(d);
+        glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_CONTINUE_EXECUTION);
+        glutMainLoop();
+        printf(\"returned %d\\n\", glutGetWindow());
+        return 0;";
+    let out = program("harmless", body);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    assert_eq!(String::from_utf8_lossy(&out.stdout), "0\n0 0\n0\n0\n1 0\nreturned 1\n");
+    for w in [
+        "glutSetWindow(): window ID 7 not found!",
+        "glutGetModifiers() called outside an input callback",
+        "glutBitmapCharacter: bitmap font 0x00001234 not found",
+        "glutBitmapWidth: bitmap font",
+    ] {
+        assert!(err.contains(w), "no warning {w:?} in {err}");
+    }
+}
+
+#[test]
+fn glut_init_removes_the_x_options() {
+    let body = "int i; (void)d; glutInit(&argc, argv);
+        for (i = 0; i < argc; i++) printf(\"[%s]\", i ? argv[i] : \"prog\");
+        printf(\" %d %d %d %d\\n\", glutGet(GLUT_INIT_WINDOW_WIDTH), glutGet(GLUT_INIT_WINDOW_HEIGHT),
+               glutGet(GLUT_INIT_WINDOW_X), glutGet(GLUT_INIT_WINDOW_Y));
+        return 0;";
+    let dir = scratch("argv");
+    let src = dir.join("p.c");
+    std::fs::write(&src, format!("#include <GL/glut.h>\n#include <stdio.h>\nstatic void d(void) {{}}\nint main(int argc, char **argv) {{\n{body}\n}}\n")).unwrap();
+    let exe = build(&dir, &src);
+    // (freeglut 3.4 under Xvfb prints the same for these arguments without -display, which it would open.)
+    let args = ["a", "-display", ":9", "-geometry", "200x100+5+6", "-iconic", "b", "-direct", "-gldebug", "-sync", "c"];
+    let out = run(&exe, &dir, &args, &[]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(String::from_utf8_lossy(&out.stdout), "[prog][a][b][c] 200 100 5 6\n");
+    // freeglut's fatal error for both -direct and -indirect.
+    let out = run(&exe, &dir, &["-direct", "-indirect"], &[]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err} {}", String::from_utf8_lossy(&out.stdout));
+    assert!(err.contains("): parameters ambiguity, -direct and -indirect cannot be both specified"), "{err}");
+}
