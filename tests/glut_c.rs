@@ -143,6 +143,31 @@ fn bitmap_font_metrics_are_freeglut_s_and_frames_equal_read_pixels() {
     }
 }
 
+/// glutGet, glutDeviceGet and glutLayerGet of three display modes answer what freeglut 3.4 answered under Xvfb
+/// (glut_tests/smoke/gets_freeglut.txt), but for the X visual id (GLUT_WINDOW_FORMAT_ID: 0) and freeglut's
+/// joystick and spaceball figures, which come from no device (softgl: 0), and freeglut's spaceball warning.
+#[test]
+fn glut_get_answers_as_freeglut_under_xvfb() {
+    let dir = scratch("gets");
+    let exe = build(&dir, &root().join("glut_tests/smoke/gets.c"));
+    let out = run(&exe, &dir, &[], &[]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+    let normal = |t: &str| -> Vec<String> {
+        t.lines()
+            .filter(|l| !l.contains("fgInitialiseSpaceball") && !l.trim().is_empty())
+            .map(|l| {
+                l.split_whitespace()
+                    .filter(|w| !["format=", "sbb=", "ownjoy=", "jb=", "jaxes="].iter().any(|p| w.starts_with(p)))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            })
+            .collect()
+    };
+    let freeglut = std::fs::read_to_string(root().join("glut_tests/smoke/gets_freeglut.txt")).unwrap();
+    assert_eq!(normal(&String::from_utf8_lossy(&out.stdout)), normal(&freeglut));
+}
+
 /// A C program of `body` (inside main, after the includes) built and run with no arguments.
 fn program(name: &str, body: &str) -> Output {
     let dir = scratch(name);

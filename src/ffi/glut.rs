@@ -137,6 +137,18 @@ fn create_context(id: i32, mode: u32, w: i32, h: i32) {
     if ctx.is_null() {
         fg_error("ERROR:  Unable to create an OpenGL rendering context.");
     }
+    if b.depth == 32 {
+        // OSMesa offers at most 24 depth bits; llvmpipe's visual under Xvfb for GLUT_DEPTH without GLUT_STENCIL has
+        // 32 (GLX sorts the deeper buffer first), which softgl's core also has.
+        // SAFETY: `ctx` was just created, is registered and is current in no thread: nothing else refers to it.
+        let os = unsafe { &mut *(ctx as *mut super::OsContext) };
+        os.ctx = crate::Context::new(crate::ContextConfig {
+            depth_bits: 32,
+            stencil_bits: 0,
+            accum_bits: b.accum as u32,
+            precision: super::osmesa::precision_for(None),
+        });
+    }
     let buf = vec![0u8; (w.max(1) as usize) * (h.max(1) as usize) * 4];
     CONTEXTS.with(|c| c.borrow_mut().insert(id, WinCtx { ctx, buf, w, h }));
     make_current(id);
@@ -1061,16 +1073,18 @@ pub(crate) fn glutGet_impl(query: GLenum) -> c_int {
         return with(|g| g.initialised as c_int);
     }
     if q == GLUT_ELAPSED_TIME {
-        return with(|g| g.get(q, None));
+        return with(|g| g.get(q, None)).unwrap_or(0);
     }
     need_init("glutGet");
     let has_window = with(|g| g.current.is_some());
     let bits = has_window.then(context_bits);
-    let v = with(|g| g.get(q, bits));
-    if v == -1 && q != GLUT_INIT_WINDOW_X && q != GLUT_INIT_WINDOW_Y {
-        fg_warning(&format!("glutGet(): missing enum handle {q}"));
+    match with(|g| g.get(q, bits)) {
+        Some(v) => v,
+        None => {
+            fg_warning(&format!("glutGet(): missing enum handle {q}"));
+            -1
+        }
     }
-    v
 }
 
 pub(crate) fn glutDeviceGet_impl(query: GLenum) -> c_int {

@@ -74,7 +74,7 @@ fn layout_of(format: u32) -> Option<ColorLayout> {
 /// Creates a context; NULL for an unknown format or out-of-range bit counts.
 /// The precision of the vertex path for a new context: `requested` (the attribute) if given, else the environment
 /// variable SOFTGL_PRECISION (`64`/`f64`/`double` or `32`/`f32`/`single`), else f32.
-fn precision_for(requested: Option<Precision>) -> Precision {
+pub(crate) fn precision_for(requested: Option<Precision>) -> Precision {
     requested.unwrap_or_else(|| match std::env::var("SOFTGL_PRECISION").as_deref() {
         Ok("64" | "f64" | "double") => Precision::Double,
         _ => Precision::Single,
