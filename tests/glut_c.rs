@@ -168,6 +168,37 @@ fn glut_get_answers_as_freeglut_under_xvfb() {
     assert_eq!(normal(&String::from_utf8_lossy(&out.stdout)), normal(&freeglut));
 }
 
+/// A PNG file's RGBA pixels, rows top first.
+fn read_png(path: &Path) -> Image {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!((info.color_type, info.bit_depth), (png::ColorType::Rgba, png::BitDepth::Eight));
+    buf.truncate(info.buffer_size());
+    Image { width: info.width as usize, height: info.height as usize, rgba: buf }
+}
+
+/// scene.c's two frames equal freeglut 3.4 + llvmpipe's under Xvfb (captured by the program with glReadPixels
+/// there: glut_tests/smoke/scene_freeglut_*.png), and glDrawBuffer/glReadBuffer(GL_BACK) work as there.
+#[test]
+fn a_scene_gives_freeglut_s_pixels() {
+    let dir = scratch("scene");
+    let exe = build(&dir, &root().join("glut_tests/smoke/scene.c"));
+    let env = [("SOFTGL_GLUT_FRAMES", "2".to_string()), ("SOFTGL_GLUT_OUTPUT", "scene_%w_%f.png".to_string())];
+    let out = run(&exe, &dir, &[], &env);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = "frame 0 draw 0x405 read 0x405 depth 32 error 0x0\nframe 1 draw 0x405 read 0x405 depth 32 error 0x0\n";
+    assert_eq!(String::from_utf8_lossy(&out.stdout), text);
+    for f in 0..2 {
+        let ours = read_png(&dir.join(format!("scene_1_{f:04}.png")));
+        let theirs = read_png(&root().join(format!("glut_tests/smoke/scene_freeglut_{f}.png")));
+        assert_eq!((ours.width, ours.height), (theirs.width, theirs.height));
+        let differ = ours.rgba.chunks(4).zip(theirs.rgba.chunks(4)).filter(|(a, b)| a != b).count();
+        assert_eq!(differ, 0, "frame {f}: {differ} pixels differ from freeglut's");
+    }
+}
+
 /// A C program of `body` (inside main, after the includes) built and run with no arguments.
 fn program(name: &str, body: &str) -> Output {
     let dir = scratch(name);
@@ -245,6 +276,40 @@ fn harmless_bad_calls_are_warnings_or_no_ops() {
     ] {
         assert!(err.contains(w), "no warning {w:?} in {err}");
     }
+}
+
+#[test]
+fn destroyed_windows_and_glut_main_loop_event() {
+    let body = "static int w1, w2; (void)d;
+        glutInit(&argc, argv);
+        glutInitDisplayMode(GLUT_RGB | GLUT_SINGLE);
+        w1 = glutCreateWindow(\"1\"); glutDisplayFunc(disp); glutCloseFunc(closed);
+        w2 = glutCreateWindow(\"2\"); glutDisplayFunc(disp); glutCloseFunc(closed);
+        glutMainLoopEvent(); printf(\"after event %d\\n\", glutGetWindow());
+        glutMainLoopEvent(); printf(\"after event\\n\");
+        glutPostWindowRedisplay(w1); glutMainLoopEvent();
+        glutLeaveMainLoop(); glutMainLoop(); printf(\"returned\\n\");
+        glutDestroyWindow(w1); printf(\"done %d %d\\n\", glutGetWindow(), w2);
+        return 0;";
+    let dir = scratch("destroy");
+    let src = dir.join("p.c");
+    let head = "#include <GL/freeglut.h>\n#include <stdio.h>\nstatic void d(void) {}
+        static void closed(void) { printf(\"close %d\\n\", glutGetWindow()); }
+        static void disp(void) {
+            printf(\"display %d t=%d\\n\", glutGetWindow(), glutGet(GLUT_ELAPSED_TIME));
+            if (glutGetWindow() == 2) glutDestroyWindow(2);
+        }\n";
+    std::fs::write(&src, format!("{head}int main(int argc, char **argv) {{\n{body}\n}}\n")).unwrap();
+    let exe = build(&dir, &src);
+    let out = run(&exe, &dir, &[], &[("SOFTGL_GLUT_FRAMES", "10".to_string())]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // Iteration 0: both displays (window 2 destroys itself: its close callback); iteration 1: nothing posted;
+    // iteration 2 (80 ms): window 1's posted redisplay; then glutMainLoop returns at once (glutLeaveMainLoop).
+    let want = "display 1 t=0\ndisplay 2 t=0\nclose 2\nafter event 0\nafter event\ndisplay 1 t=80\nreturned\nclose 1\ndone 0 2\n";
+    assert_eq!(String::from_utf8_lossy(&out.stdout), want);
+    // Window 1's two frames; none from window 2, gone when its display callback returned.
+    assert!(dir.join("glut_1_0000.png").exists() && dir.join("glut_1_0001.png").exists());
+    assert!(!dir.join("glut_2_0000.png").exists());
 }
 
 #[test]

@@ -381,8 +381,27 @@ pub(crate) fn glutInitWarningFunc_impl(callback: GlutErrorFn) {
 
 // ----- the main loop --------------------------------------------------------------------------------------
 
-/// Calls one action's callback.
+/// The window an action is for (None: none, or the window current when it was queued).
+fn action_window(a: &Action) -> Option<i32> {
+    match *a {
+        Action::Reshape { window, .. }
+        | Action::Key { window, .. }
+        | Action::Mouse { window, .. }
+        | Action::Int2 { window, .. }
+        | Action::Menu { window, .. }
+        | Action::Display { window, .. }
+        | Action::Resize { window, .. } => Some(window),
+        Action::Int { .. } | Action::Int3 { .. } | Action::Idle { .. } => None,
+    }
+}
+
+/// Calls one action's callback (none when a callback before it destroyed the action's window).
 fn run(a: Action) {
+    if let Some(w) = action_window(&a)
+        && !with(|g| g.windows.contains_key(&w))
+    {
+        return;
+    }
     let mods = |m: Option<i32>| with(|g| g.modifiers = m);
     match a {
         Action::Resize { window, w, h } => {
@@ -500,6 +519,17 @@ pub(crate) fn glutMainLoopEvent_impl() {
     with(|g| g.single_step = true);
     run_loop();
     with(|g| g.single_step = false);
+    // A program that drives the loop itself ends as glutMainLoop would once the script's frames are captured.
+    let (done, frames, action) = with(|g| {
+        (
+            matches!(g.lp.phase, glut::script::Phase::Done),
+            g.frames_captured >= g.script.frames,
+            g.options.get(&GLUT_ACTION_ON_WINDOW_CLOSE).copied().unwrap_or(GLUT_ACTION_EXIT),
+        )
+    });
+    if done && frames && action == GLUT_ACTION_EXIT {
+        std::process::exit(0)
+    }
 }
 
 pub(crate) fn glutLeaveMainLoop_impl() {

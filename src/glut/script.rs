@@ -465,7 +465,9 @@ impl Glut {
                         || !self.timers.is_empty()
                         || pending_events
                         || self.windows.values().any(|w| (w.redisplay && w.visible) || w.pending_size.is_some());
-                    if frames_done || self.lp.leave || !can_happen || self.windows.is_empty() {
+                    // (glutMainLoopEvent's iterations go on when nothing is pending: the program drives them.)
+                    let idle_end = !can_happen && !self.single_step;
+                    if frames_done || self.lp.leave || idle_end || self.windows.is_empty() {
                         self.lp.phase = Phase::Done;
                         return None;
                     }
