@@ -643,14 +643,23 @@ fn entry_header(s: &mut String, doc: &[String], name: &str, params: &[Param], re
 fn entry_rs(t: &Table, module: &str) -> String {
     let mut s = String::new();
     writeln!(s, "//! The {module} entry points. {NOTICE}\n//!\n//! Each calls the function of `ffi/{module}.rs` that does the work.\n").unwrap();
-    s.push_str("#![allow(non_snake_case, unused_imports, unused_unsafe, clippy::missing_safety_doc, clippy::too_many_arguments)]\n\n");
+    s.push_str("#![allow(non_snake_case, unused_imports, unused_unsafe, clippy::missing_safety_doc, clippy::too_many_arguments)]\n");
+    if module == "glut" {
+        s.push_str("#![allow(clippy::redundant_closure)]\n");
+    }
+    s.push('\n');
     writeln!(s, "use super::{module}::*;\nuse super::types::*;\nuse libc::{{c_char, c_int, c_void}};").unwrap();
     for e in t.externs.iter().filter(|e| e.module == module) {
         // Unsafe to call from Rust exactly when the function doing the work is (its contract is the caller's).
         let unsafe_ = e.body.trim_start().starts_with("unsafe");
         entry_header(&mut s, &e.doc, &e.name, &e.params, &e.ret, unsafe_);
         assert!(!e.body.is_empty(), "api.table: extern {} has no body (=> the function that does the work)", e.name);
-        writeln!(s, "    {}", e.body).unwrap();
+        if module == "glut" {
+            // GLUT's entry points catch panics themselves (GLU's and OSMesa's functions do it inside).
+            writeln!(s, "    guard(|| {})", e.body).unwrap();
+        } else {
+            writeln!(s, "    {}", e.body).unwrap();
+        }
         s.push_str("}\n");
     }
     if module == "glut" {

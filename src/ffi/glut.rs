@@ -46,6 +46,42 @@ pub type GlutErrorFn = Option<unsafe extern "C" fn(*const c_char, *mut c_void)>;
 /// glutGetProcAddress's result.
 pub type GLUTproc = Option<unsafe extern "C" fn()>;
 
+/// What an entry point returns when a panic was caught: 0, NULL, nothing.
+pub trait Fallback {
+    /// The value.
+    fn fallback() -> Self;
+}
+
+impl Fallback for () {
+    fn fallback() -> Self {}
+}
+impl Fallback for c_int {
+    fn fallback() -> Self {
+        0
+    }
+}
+impl Fallback for GLfloat {
+    fn fallback() -> Self {
+        0.0
+    }
+}
+impl<T> Fallback for Option<T> {
+    fn fallback() -> Self {
+        None
+    }
+}
+impl<T> Fallback for *mut T {
+    fn fallback() -> Self {
+        std::ptr::null_mut()
+    }
+}
+
+/// Runs an entry point's body, catching a panic (no panic crosses the C boundary): the GLUT state is left as it
+/// was at the panic and the entry point returns its fallback.
+pub fn guard<R: Fallback>(f: impl FnOnce() -> R) -> R {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or_else(|_| R::fallback())
+}
+
 /// A window's context and the buffer it is bound to.
 struct WinCtx {
     ctx: OSMesaContext,

@@ -3,6 +3,7 @@
 //! Each calls the function of `ffi/glut.rs` that does the work.
 
 #![allow(non_snake_case, unused_imports, unused_unsafe, clippy::missing_safety_doc, clippy::too_many_arguments)]
+#![allow(clippy::redundant_closure)]
 
 use super::glut::*;
 use super::types::*;
@@ -12,1043 +13,1043 @@ use libc::{c_char, c_int, c_void};
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutInit(pargc: *mut c_int, argv: *mut *mut c_char) {
-    unsafe { glutInit_impl(pargc, argv) }
+    guard(|| unsafe { glutInit_impl(pargc, argv) })
 }
 
 /// glutInitWindowPosition: the position of windows created next (negative: the window system's choice, 0).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitWindowPosition(x: c_int, y: c_int) {
-    glutInitWindowPosition_impl(x, y)
+    guard(|| glutInitWindowPosition_impl(x, y))
 }
 
 /// glutInitWindowSize: the size of windows created next (default 300x300).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitWindowSize(width: c_int, height: c_int) {
-    glutInitWindowSize_impl(width, height)
+    guard(|| glutInitWindowSize_impl(width, height))
 }
 
 /// glutInitDisplayMode: the buffers of windows created next (GLUT_DOUBLE, GLUT_DEPTH: 24 bits, GLUT_STENCIL: 8, GLUT_ACCUM: 16, GLUT_ALPHA).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitDisplayMode(mode: c_uint) {
-    glutInitDisplayMode_impl(mode)
+    guard(|| glutInitDisplayMode_impl(mode))
 }
 
 /// glutInitDisplayString: the display mode from freeglut's words (rgba, double, depth, stencil, acc, alpha, ...; comparators ignored).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutInitDisplayString(displayMode: *const c_char) {
-    unsafe { glutInitDisplayString_impl(displayMode) }
+    guard(|| unsafe { glutInitDisplayString_impl(displayMode) })
 }
 
 /// glutInitContextVersion (freeglut): recorded for glutGet; softgl's contexts are GL 1.5.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextVersion(majorVersion: c_int, minorVersion: c_int) {
-    glutInitContextVersion_impl(majorVersion, minorVersion)
+    guard(|| glutInitContextVersion_impl(majorVersion, minorVersion))
 }
 
 /// glutInitContextFlags (freeglut): recorded, no effect.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextFlags(flags: c_int) {
-    glutInitContextFlags_impl(flags)
+    guard(|| glutInitContextFlags_impl(flags))
 }
 
 /// glutInitContextProfile (freeglut): recorded, no effect.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextProfile(profile: c_int) {
-    glutInitContextProfile_impl(profile)
+    guard(|| glutInitContextProfile_impl(profile))
 }
 
 /// glutInitErrorFunc (freeglut): accepted; errors are printed as freeglut prints them.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitErrorFunc(callback: GlutErrorFn) {
-    glutInitErrorFunc_impl(callback)
+    guard(|| glutInitErrorFunc_impl(callback))
 }
 
 /// glutInitWarningFunc (freeglut): accepted; warnings are printed as freeglut prints them.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitWarningFunc(callback: GlutErrorFn) {
-    glutInitWarningFunc_impl(callback)
+    guard(|| glutInitWarningFunc_impl(callback))
 }
 
 /// glutMainLoop: runs the headless loop of the SOFTGL_GLUT_* script (CONFORMANCE.md), then exits the process with status 0, or returns when glutLeaveMainLoop was called or GLUT_ACTION_ON_WINDOW_CLOSE is GLUT_ACTION_CONTINUE_EXECUTION or GLUT_ACTION_GLUTMAINLOOP_RETURNS.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMainLoop() {
-    glutMainLoop_impl()
+    guard(|| glutMainLoop_impl())
 }
 
 /// glutMainLoopEvent (freeglut): runs one iteration of the loop.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMainLoopEvent() {
-    glutMainLoopEvent_impl()
+    guard(|| glutMainLoopEvent_impl())
 }
 
 /// glutLeaveMainLoop (freeglut): the loop ends after the current step; glutMainLoop returns.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutLeaveMainLoop() {
-    glutLeaveMainLoop_impl()
+    guard(|| glutLeaveMainLoop_impl())
 }
 
 /// glutExit (freeglut): destroys every window and menu; GLUT is uninitialised.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutExit() {
-    glutExit_impl()
+    guard(|| glutExit_impl())
 }
 
 /// glutCreateWindow: a top-level window of the initial size, position and mode, with its own context (made current); returns its id (1, 2, ...).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
-    unsafe { glutCreateWindow_impl(title) }
+    guard(|| unsafe { glutCreateWindow_impl(title) })
 }
 
 /// glutCreateSubWindow: a subwindow of `window` (its own context and frames); 0 and freeglut's error for a bad parent.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCreateSubWindow(window: c_int, x: c_int, y: c_int, width: c_int, height: c_int) -> c_int {
-    glutCreateSubWindow_impl(window, x, y, width, height)
+    guard(|| glutCreateSubWindow_impl(window, x, y, width, height))
 }
 
 /// glutDestroyWindow: destroys the window and its subwindows (close callbacks called); a bad id is freeglut's warning.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDestroyWindow(window: c_int) {
-    glutDestroyWindow_impl(window)
+    guard(|| glutDestroyWindow_impl(window))
 }
 
 /// glutSetWindow: makes the window and its context current; a bad id is freeglut's warning.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetWindow(window: c_int) {
-    glutSetWindow_impl(window)
+    guard(|| glutSetWindow_impl(window))
 }
 
 /// glutGetWindow: the current window's id, 0 for none.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetWindow() -> c_int {
-    glutGetWindow_impl()
+    guard(|| glutGetWindow_impl())
 }
 
 /// glutSetWindowTitle: recorded.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutSetWindowTitle(title: *const c_char) {
-    unsafe { glutSetWindowTitle_impl(title) }
+    guard(|| unsafe { glutSetWindowTitle_impl(title) })
 }
 
 /// glutSetIconTitle: recorded.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutSetIconTitle(title: *const c_char) {
-    unsafe { glutSetIconTitle_impl(title) }
+    guard(|| unsafe { glutSetIconTitle_impl(title) })
 }
 
 /// glutReshapeWindow: the size changes at the next loop iteration (resize, reshape callback, redisplay).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutReshapeWindow(width: c_int, height: c_int) {
-    glutReshapeWindow_impl(width, height)
+    guard(|| glutReshapeWindow_impl(width, height))
 }
 
 /// glutPositionWindow: the position changes (glutGet(GLUT_WINDOW_X/Y)).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPositionWindow(x: c_int, y: c_int) {
-    glutPositionWindow_impl(x, y)
+    guard(|| glutPositionWindow_impl(x, y))
 }
 
 /// glutShowWindow: the window is displayed again.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutShowWindow() {
-    glutShowWindow_impl()
+    guard(|| glutShowWindow_impl())
 }
 
 /// glutHideWindow: the window is not displayed until shown.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutHideWindow() {
-    glutHideWindow_impl()
+    guard(|| glutHideWindow_impl())
 }
 
 /// glutIconifyWindow: as glutHideWindow.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutIconifyWindow() {
-    glutIconifyWindow_impl()
+    guard(|| glutIconifyWindow_impl())
 }
 
 /// glutPushWindow: accepted (no stacking order headless).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPushWindow() {
-    glutPushWindow_impl()
+    guard(|| glutPushWindow_impl())
 }
 
 /// glutPopWindow: accepted (no stacking order headless).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPopWindow() {
-    glutPopWindow_impl()
+    guard(|| glutPopWindow_impl())
 }
 
 /// glutFullScreen: the window takes the screen's size (1024x768) at the next iteration.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutFullScreen() {
-    glutFullScreen_impl()
+    guard(|| glutFullScreen_impl())
 }
 
 /// glutFullScreenToggle (freeglut): full screen, or back to the size before.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutFullScreenToggle() {
-    glutFullScreenToggle_impl()
+    guard(|| glutFullScreenToggle_impl())
 }
 
 /// glutLeaveFullScreen (freeglut): back to the size before glutFullScreen.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutLeaveFullScreen() {
-    glutLeaveFullScreen_impl()
+    guard(|| glutLeaveFullScreen_impl())
 }
 
 /// glutPostRedisplay: posts a redisplay of the current window.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPostRedisplay() {
-    glutPostRedisplay_impl()
+    guard(|| glutPostRedisplay_impl())
 }
 
 /// glutPostWindowRedisplay: posts a redisplay of `window`.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPostWindowRedisplay(window: c_int) {
-    glutPostWindowRedisplay_impl(window)
+    guard(|| glutPostWindowRedisplay_impl(window))
 }
 
 /// glutSwapBuffers: glFlush, and a double-buffered window's frame is captured (the contract's output pattern).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSwapBuffers() {
-    glutSwapBuffers_impl()
+    guard(|| glutSwapBuffers_impl())
 }
 
 /// glutGetWindowData (freeglut): the current window's user pointer.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetWindowData() -> *mut c_void {
-    glutGetWindowData_impl()
+    guard(|| glutGetWindowData_impl())
 }
 
 /// glutSetWindowData (freeglut): sets the current window's user pointer.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetWindowData(data: *mut c_void) {
-    glutSetWindowData_impl(data)
+    guard(|| glutSetWindowData_impl(data))
 }
 
 /// glutWarpPointer: the pointer position keyboard callbacks report.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWarpPointer(x: c_int, y: c_int) {
-    glutWarpPointer_impl(x, y)
+    guard(|| glutWarpPointer_impl(x, y))
 }
 
 /// glutSetCursor: recorded (glutGet(GLUT_WINDOW_CURSOR)).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetCursor(cursor: c_int) {
-    glutSetCursor_impl(cursor)
+    guard(|| glutSetCursor_impl(cursor))
 }
 
 /// glutEstablishOverlay: freeglut's 'not implemented' no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutEstablishOverlay() {
-    glutEstablishOverlay_impl()
+    guard(|| glutEstablishOverlay_impl())
 }
 
 /// glutRemoveOverlay: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutRemoveOverlay() {
-    glutRemoveOverlay_impl()
+    guard(|| glutRemoveOverlay_impl())
 }
 
 /// glutUseLayer: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutUseLayer(layer: GLenum) {
-    glutUseLayer_impl(layer)
+    guard(|| glutUseLayer_impl(layer))
 }
 
 /// glutPostOverlayRedisplay: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPostOverlayRedisplay() {
-    glutPostOverlayRedisplay_impl()
+    guard(|| glutPostOverlayRedisplay_impl())
 }
 
 /// glutPostWindowOverlayRedisplay: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPostWindowOverlayRedisplay(window: c_int) {
-    glutPostWindowOverlayRedisplay_impl(window)
+    guard(|| glutPostWindowOverlayRedisplay_impl(window))
 }
 
 /// glutShowOverlay: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutShowOverlay() {
-    glutShowOverlay_impl()
+    guard(|| glutShowOverlay_impl())
 }
 
 /// glutHideOverlay: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutHideOverlay() {
-    glutHideOverlay_impl()
+    guard(|| glutHideOverlay_impl())
 }
 
 /// glutSetColor: no-op (no colour-index windows).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetColor(color: c_int, red: GLfloat, green: GLfloat, blue: GLfloat) {
-    glutSetColor_impl(color, red, green, blue)
+    guard(|| glutSetColor_impl(color, red, green, blue))
 }
 
 /// glutGetColor: -1.0 (no colour-index windows).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetColor(color: c_int, component: c_int) -> GLfloat {
-    glutGetColor_impl(color, component)
+    guard(|| glutGetColor_impl(color, component))
 }
 
 /// glutCopyColormap: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCopyColormap(window: c_int) {
-    glutCopyColormap_impl(window)
+    guard(|| glutCopyColormap_impl(window))
 }
 
 /// glutCreateMenu: a menu with the callback, made current; returns its id (1, 2, ...).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCreateMenu(callback: GlutIntFn) -> c_int {
-    glutCreateMenu_impl(callback)
+    guard(|| glutCreateMenu_impl(callback))
 }
 
 /// glutDestroyMenu: destroys the menu (detached from windows and parent menus).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDestroyMenu(menu: c_int) {
-    glutDestroyMenu_impl(menu)
+    guard(|| glutDestroyMenu_impl(menu))
 }
 
 /// glutGetMenu: the current menu, 0 for none.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetMenu() -> c_int {
-    glutGetMenu_impl()
+    guard(|| glutGetMenu_impl())
 }
 
 /// glutSetMenu: makes the menu current; a bad id is ignored.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetMenu(menu: c_int) {
-    glutSetMenu_impl(menu)
+    guard(|| glutSetMenu_impl(menu))
 }
 
 /// glutAddMenuEntry: appends an entry to the current menu.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutAddMenuEntry(label: *const c_char, value: c_int) {
-    unsafe { glutAddMenuEntry_impl(label, value) }
+    guard(|| unsafe { glutAddMenuEntry_impl(label, value) })
 }
 
 /// glutAddSubMenu: appends a submenu to the current menu.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutAddSubMenu(label: *const c_char, subMenu: c_int) {
-    unsafe { glutAddSubMenu_impl(label, subMenu) }
+    guard(|| unsafe { glutAddSubMenu_impl(label, subMenu) })
 }
 
 /// glutChangeToMenuEntry: item (1-based) becomes an entry.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutChangeToMenuEntry(item: c_int, label: *const c_char, value: c_int) {
-    unsafe { glutChangeToMenuEntry_impl(item, label, value) }
+    guard(|| unsafe { glutChangeToMenuEntry_impl(item, label, value) })
 }
 
 /// glutChangeToSubMenu: item (1-based) becomes a submenu.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutChangeToSubMenu(item: c_int, label: *const c_char, subMenu: c_int) {
-    unsafe { glutChangeToSubMenu_impl(item, label, subMenu) }
+    guard(|| unsafe { glutChangeToSubMenu_impl(item, label, subMenu) })
 }
 
 /// glutRemoveMenuItem: removes item (1-based).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutRemoveMenuItem(item: c_int) {
-    glutRemoveMenuItem_impl(item)
+    guard(|| glutRemoveMenuItem_impl(item))
 }
 
 /// glutAttachMenu: attaches the current menu to a button of the current window.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutAttachMenu(button: c_int) {
-    glutAttachMenu_impl(button)
+    guard(|| glutAttachMenu_impl(button))
 }
 
 /// glutDetachMenu: detaches the button's menu.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDetachMenu(button: c_int) {
-    glutDetachMenu_impl(button)
+    guard(|| glutDetachMenu_impl(button))
 }
 
 /// glutGetMenuData (freeglut): the current menu's user pointer.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetMenuData() -> *mut c_void {
-    glutGetMenuData_impl()
+    guard(|| glutGetMenuData_impl())
 }
 
 /// glutSetMenuData (freeglut): sets the current menu's user pointer.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetMenuData(data: *mut c_void) {
-    glutSetMenuData_impl(data)
+    guard(|| glutSetMenuData_impl(data))
 }
 
 /// glutSetMenuFont (freeglut): accepted (menus are not drawn).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetMenuFont(menuID: c_int, font: *mut c_void) {
-    glutSetMenuFont_impl(menuID, font)
+    guard(|| glutSetMenuFont_impl(menuID, font))
 }
 
 /// glutDisplayFunc: the current window's display callback (NULL is freeglut's fatal error).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDisplayFunc(callback: GlutVoidFn) {
-    glutDisplayFunc_impl(callback)
+    guard(|| glutDisplayFunc_impl(callback))
 }
 
 /// glutReshapeFunc: the reshape callback (NULL: glViewport(0, 0, w, h)).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutReshapeFunc(callback: GlutInt2Fn) {
-    glutReshapeFunc_impl(callback)
+    guard(|| glutReshapeFunc_impl(callback))
 }
 
 /// glutKeyboardFunc: the keyboard callback.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardFunc(callback: GlutKeyFn) {
-    glutKeyboardFunc_impl(callback)
+    guard(|| glutKeyboardFunc_impl(callback))
 }
 
 /// glutKeyboardUpFunc: the key release callback.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardUpFunc(callback: GlutKeyFn) {
-    glutKeyboardUpFunc_impl(callback)
+    guard(|| glutKeyboardUpFunc_impl(callback))
 }
 
 /// glutSpecialFunc: the special key callback.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialFunc(callback: GlutInt3Fn) {
-    glutSpecialFunc_impl(callback)
+    guard(|| glutSpecialFunc_impl(callback))
 }
 
 /// glutSpecialUpFunc: the special key release callback.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialUpFunc(callback: GlutInt3Fn) {
-    glutSpecialUpFunc_impl(callback)
+    guard(|| glutSpecialUpFunc_impl(callback))
 }
 
 /// glutMouseFunc: the mouse button callback.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMouseFunc(callback: GlutInt4Fn) {
-    glutMouseFunc_impl(callback)
+    guard(|| glutMouseFunc_impl(callback))
 }
 
 /// glutMotionFunc: the drag callback.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMotionFunc(callback: GlutInt2Fn) {
-    glutMotionFunc_impl(callback)
+    guard(|| glutMotionFunc_impl(callback))
 }
 
 /// glutPassiveMotionFunc: the passive motion callback.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPassiveMotionFunc(callback: GlutInt2Fn) {
-    glutPassiveMotionFunc_impl(callback)
+    guard(|| glutPassiveMotionFunc_impl(callback))
 }
 
 /// glutVisibilityFunc: the visibility callback (GLUT_VISIBLE at the loop's start).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVisibilityFunc(callback: GlutIntFn) {
-    glutVisibilityFunc_impl(callback)
+    guard(|| glutVisibilityFunc_impl(callback))
 }
 
 /// glutWindowStatusFunc: the window status callback (GLUT_FULLY_RETAINED at the loop's start).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWindowStatusFunc(callback: GlutIntFn) {
-    glutWindowStatusFunc_impl(callback)
+    guard(|| glutWindowStatusFunc_impl(callback))
 }
 
 /// glutEntryFunc: the entry callback (GLUT_ENTERED at the loop's start).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutEntryFunc(callback: GlutIntFn) {
-    glutEntryFunc_impl(callback)
+    guard(|| glutEntryFunc_impl(callback))
 }
 
 /// glutTimerFunc: a timer due `time` ms from now on the loop's clock (NULL: freeglut's warning).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutTimerFunc(time: c_uint, callback: GlutIntFn, value: c_int) {
-    glutTimerFunc_impl(time, callback, value)
+    guard(|| glutTimerFunc_impl(time, callback, value))
 }
 
 /// glutIdleFunc: the idle callback (global).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutIdleFunc(callback: GlutVoidFn) {
-    glutIdleFunc_impl(callback)
+    guard(|| glutIdleFunc_impl(callback))
 }
 
 /// glutMenuStatusFunc: called with GLUT_MENU_IN_USE / NOT_IN_USE and the pointer around a scripted menu choice.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMenuStatusFunc(callback: GlutInt3Fn) {
-    glutMenuStatusFunc_impl(callback)
+    guard(|| glutMenuStatusFunc_impl(callback))
 }
 
 /// glutMenuStateFunc: as glutMenuStatusFunc without the position.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMenuStateFunc(callback: GlutIntFn) {
-    glutMenuStateFunc_impl(callback)
+    guard(|| glutMenuStateFunc_impl(callback))
 }
 
 /// glutOverlayDisplayFunc: recorded, never called (no overlays).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutOverlayDisplayFunc(callback: GlutVoidFn) {
-    glutOverlayDisplayFunc_impl(callback)
+    guard(|| glutOverlayDisplayFunc_impl(callback))
 }
 
 /// glutCloseFunc (freeglut): called when the window is destroyed.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCloseFunc(callback: GlutVoidFn) {
-    glutCloseFunc_impl(callback)
+    guard(|| glutCloseFunc_impl(callback))
 }
 
 /// glutWMCloseFunc (freeglut): glutCloseFunc.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWMCloseFunc(callback: GlutVoidFn) {
-    glutWMCloseFunc_impl(callback)
+    guard(|| glutWMCloseFunc_impl(callback))
 }
 
 /// glutMenuDestroyFunc (freeglut): called when the current menu is destroyed.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMenuDestroyFunc(callback: GlutVoidFn) {
-    glutMenuDestroyFunc_impl(callback)
+    guard(|| glutMenuDestroyFunc_impl(callback))
 }
 
 /// glutMouseWheelFunc (freeglut): recorded (the script has no wheel events).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMouseWheelFunc(callback: GlutInt4Fn) {
-    glutMouseWheelFunc_impl(callback)
+    guard(|| glutMouseWheelFunc_impl(callback))
 }
 
 /// glutPositionFunc (freeglut): called when glutPositionWindow moves the window.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPositionFunc(callback: GlutInt2Fn) {
-    glutPositionFunc_impl(callback)
+    guard(|| glutPositionFunc_impl(callback))
 }
 
 /// glutSpaceballMotionFunc: accepted, never called (no spaceball).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpaceballMotionFunc(callback: GlutInt3Fn) {
-    glutSpaceballMotionFunc_impl(callback)
+    guard(|| glutSpaceballMotionFunc_impl(callback))
 }
 
 /// glutSpaceballRotateFunc: accepted, never called.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpaceballRotateFunc(callback: GlutInt3Fn) {
-    glutSpaceballRotateFunc_impl(callback)
+    guard(|| glutSpaceballRotateFunc_impl(callback))
 }
 
 /// glutSpaceballButtonFunc: accepted, never called.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpaceballButtonFunc(callback: GlutInt2Fn) {
-    glutSpaceballButtonFunc_impl(callback)
+    guard(|| glutSpaceballButtonFunc_impl(callback))
 }
 
 /// glutButtonBoxFunc: accepted, never called.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutButtonBoxFunc(callback: GlutInt2Fn) {
-    glutButtonBoxFunc_impl(callback)
+    guard(|| glutButtonBoxFunc_impl(callback))
 }
 
 /// glutDialsFunc: accepted, never called.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDialsFunc(callback: GlutInt2Fn) {
-    glutDialsFunc_impl(callback)
+    guard(|| glutDialsFunc_impl(callback))
 }
 
 /// glutTabletMotionFunc: accepted, never called.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutTabletMotionFunc(callback: GlutInt2Fn) {
-    glutTabletMotionFunc_impl(callback)
+    guard(|| glutTabletMotionFunc_impl(callback))
 }
 
 /// glutTabletButtonFunc: accepted, never called.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutTabletButtonFunc(callback: GlutInt4Fn) {
-    glutTabletButtonFunc_impl(callback)
+    guard(|| glutTabletButtonFunc_impl(callback))
 }
 
 /// glutJoystickFunc: accepted, never called (no joystick).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutJoystickFunc(callback: GlutJoystickFn, pollInterval: c_int) {
-    glutJoystickFunc_impl(callback, pollInterval)
+    guard(|| glutJoystickFunc_impl(callback, pollInterval))
 }
 
 /// glutForceJoystickFunc: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutForceJoystickFunc() {
-    glutForceJoystickFunc_impl()
+    guard(|| glutForceJoystickFunc_impl())
 }
 
 /// glutGet: window geometry, the current context's buffer sizes, the screen (1024x768, as Xvfb's), GLUT_ELAPSED_TIME on the loop's clock, the GLUT_INIT_* values, GLUT_VERSION 30400, ...; -1 and freeglut's warning for an unknown query.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGet(query: GLenum) -> c_int {
-    glutGet_impl(query)
+    guard(|| glutGet_impl(query))
 }
 
 /// glutDeviceGet: a keyboard and a three-button mouse.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDeviceGet(query: GLenum) -> c_int {
-    glutDeviceGet_impl(query)
+    guard(|| glutDeviceGet_impl(query))
 }
 
 /// glutGetModifiers: the scripted event's modifiers inside an input callback; 0 and freeglut's warning outside.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetModifiers() -> c_int {
-    glutGetModifiers_impl()
+    guard(|| glutGetModifiers_impl())
 }
 
 /// glutLayerGet: no overlays (GLUT_LAYER_IN_USE is GLUT_NORMAL).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutLayerGet(query: GLenum) -> c_int {
-    glutLayerGet_impl(query)
+    guard(|| glutLayerGet_impl(query))
 }
 
 /// glutExtensionSupported: whether GL_EXTENSIONS of the current context lists the name (0 without a window).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutExtensionSupported(extension: *const c_char) -> c_int {
-    unsafe { glutExtensionSupported_impl(extension) }
+    guard(|| unsafe { glutExtensionSupported_impl(extension) })
 }
 
 /// glutGetProcAddress (freeglut): a GLUT entry point, else a GL entry point (OSMesaGetProcAddress), else NULL.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutGetProcAddress(procName: *const c_char) -> GLUTproc {
-    unsafe { glutGetProcAddress_impl(procName) }
+    guard(|| unsafe { glutGetProcAddress_impl(procName) })
 }
 
 /// glutReportErrors: prints the current context's GL errors as freeglut does ('GL error: ...').
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutReportErrors() {
-    glutReportErrors_impl()
+    guard(|| glutReportErrors_impl())
 }
 
 /// glutSetOption (freeglut): GLUT_ACTION_ON_WINDOW_CLOSE and the other options glutGet reads back.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetOption(option_flag: GLenum, value: c_int) {
-    glutSetOption_impl(option_flag, value)
+    guard(|| glutSetOption_impl(option_flag, value))
 }
 
 /// glutGetModeValues (freeglut): no multisample modes: NULL, *size = 0.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutGetModeValues(mode: GLenum, size: *mut c_int) -> *mut c_int {
-    unsafe { glutGetModeValues_impl(mode, size) }
+    guard(|| unsafe { glutGetModeValues_impl(mode, size) })
 }
 
 /// glutIgnoreKeyRepeat: recorded (scripted keys never repeat).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutIgnoreKeyRepeat(ignore: c_int) {
-    glutIgnoreKeyRepeat_impl(ignore)
+    guard(|| glutIgnoreKeyRepeat_impl(ignore))
 }
 
 /// glutSetKeyRepeat: recorded.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetKeyRepeat(repeatMode: c_int) {
-    glutSetKeyRepeat_impl(repeatMode)
+    guard(|| glutSetKeyRepeat_impl(repeatMode))
 }
 
 /// glutGameModeString: the size of the game mode window (WxH[:bpp][@hz]).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutGameModeString(string: *const c_char) {
-    unsafe { glutGameModeString_impl(string) }
+    guard(|| unsafe { glutGameModeString_impl(string) })
 }
 
 /// glutEnterGameMode: a window of the game mode size at (0, 0); returns its id.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutEnterGameMode() -> c_int {
-    glutEnterGameMode_impl()
+    guard(|| glutEnterGameMode_impl())
 }
 
 /// glutLeaveGameMode: destroys the game mode window.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutLeaveGameMode() {
-    glutLeaveGameMode_impl()
+    guard(|| glutLeaveGameMode_impl())
 }
 
 /// glutGameModeGet: the game mode's size, 24 bits, 60 Hz, whether it is active.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGameModeGet(query: GLenum) -> c_int {
-    glutGameModeGet_impl(query)
+    guard(|| glutGameModeGet_impl(query))
 }
 
 /// glutVideoResizeGet: 0 (no video resizing).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVideoResizeGet(query: GLenum) -> c_int {
-    glutVideoResizeGet_impl(query)
+    guard(|| glutVideoResizeGet_impl(query))
 }
 
 /// glutSetupVideoResizing: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetupVideoResizing() {
-    glutSetupVideoResizing_impl()
+    guard(|| glutSetupVideoResizing_impl())
 }
 
 /// glutStopVideoResizing: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutStopVideoResizing() {
-    glutStopVideoResizing_impl()
+    guard(|| glutStopVideoResizing_impl())
 }
 
 /// glutVideoResize: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVideoResize(x: c_int, y: c_int, width: c_int, height: c_int) {
-    glutVideoResize_impl(x, y, width, height)
+    guard(|| glutVideoResize_impl(x, y, width, height))
 }
 
 /// glutVideoPan: no-op.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVideoPan(x: c_int, y: c_int, width: c_int, height: c_int) {
-    glutVideoPan_impl(x, y, width, height)
+    guard(|| glutVideoPan_impl(x, y, width, height))
 }
 
 /// glutBitmapCharacter: draws the glyph with glBitmap as freeglut does (pixel-store state saved, set to the defaults with alignment 1, restored); characters outside 1..255 are ignored.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutBitmapCharacter(font: *mut c_void, character: c_int) {
-    glutBitmapCharacter_impl(font, character)
+    guard(|| glutBitmapCharacter_impl(font, character))
 }
 
 /// glutBitmapString (freeglut): the characters with glBitmap; '\n' moves back to the line's start and down by the font's height.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutBitmapString(font: *mut c_void, string: *const c_uchar) {
-    unsafe { glutBitmapString_impl(font, string) }
+    guard(|| unsafe { glutBitmapString_impl(font, string) })
 }
 
 /// glutBitmapWidth: the glyph's advance (0 outside 1..255).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutBitmapWidth(font: *mut c_void, character: c_int) -> c_int {
-    glutBitmapWidth_impl(font, character)
+    guard(|| glutBitmapWidth_impl(font, character))
 }
 
 /// glutBitmapLength: the widest line's width in pixels.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutBitmapLength(font: *mut c_void, string: *const c_uchar) -> c_int {
-    unsafe { glutBitmapLength_impl(font, string) }
+    guard(|| unsafe { glutBitmapLength_impl(font, string) })
 }
 
 /// glutBitmapHeight (freeglut): the font's height.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutBitmapHeight(font: *mut c_void) -> c_int {
-    glutBitmapHeight_impl(font)
+    guard(|| glutBitmapHeight_impl(font))
 }
 
 /// glutStrokeCharacter: the glyph's GL_LINE_STRIPs, then glTranslatef(advance, 0, 0).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutStrokeCharacter(font: *mut c_void, character: c_int) {
-    glutStrokeCharacter_impl(font, character)
+    guard(|| glutStrokeCharacter_impl(font, character))
 }
 
 /// glutStrokeString (freeglut): the glyphs; '\n' translates back and down by the font's height.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutStrokeString(font: *mut c_void, string: *const c_uchar) {
-    unsafe { glutStrokeString_impl(font, string) }
+    guard(|| unsafe { glutStrokeString_impl(font, string) })
 }
 
 /// glutStrokeWidth: the advance rounded (freeglut: (int)(w + 0.5)).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutStrokeWidth(font: *mut c_void, character: c_int) -> c_int {
-    glutStrokeWidth_impl(font, character)
+    guard(|| glutStrokeWidth_impl(font, character))
 }
 
 /// glutStrokeWidthf (freeglut): the advance.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutStrokeWidthf(font: *mut c_void, character: c_int) -> GLfloat {
-    glutStrokeWidthf_impl(font, character)
+    guard(|| glutStrokeWidthf_impl(font, character))
 }
 
 /// glutStrokeLength: the widest line, rounded.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uchar) -> c_int {
-    unsafe { glutStrokeLength_impl(font, string) }
+    guard(|| unsafe { glutStrokeLength_impl(font, string) })
 }
 
 /// glutStrokeLengthf (freeglut): the widest line.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutStrokeLengthf(font: *mut c_void, string: *const c_uchar) -> GLfloat {
-    unsafe { glutStrokeLengthf_impl(font, string) }
+    guard(|| unsafe { glutStrokeLengthf_impl(font, string) })
 }
 
 /// glutStrokeHeight (freeglut): 152.381 for both stroke fonts, as freeglut 3.4 (GLUT 3.7's header said 119.05).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> GLfloat {
-    glutStrokeHeight_impl(font)
+    guard(|| glutStrokeHeight_impl(font))
 }
 
 /// glutSolidSphere: draws GLUT's sphere (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidSphere(radius: GLdouble, slices: GLint, stacks: GLint) {
-    shape_impl(Shape::Sphere { radius, slices, stacks }, true)
+    guard(|| shape_impl(Shape::Sphere { radius, slices, stacks }, true))
 }
 
 /// glutWireSphere: draws GLUT's sphere (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireSphere(radius: GLdouble, slices: GLint, stacks: GLint) {
-    shape_impl(Shape::Sphere { radius, slices, stacks }, false)
+    guard(|| shape_impl(Shape::Sphere { radius, slices, stacks }, false))
 }
 
 /// glutSolidCube: draws GLUT's cube (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidCube(size: GLdouble) {
-    shape_impl(Shape::Cube { size }, true)
+    guard(|| shape_impl(Shape::Cube { size }, true))
 }
 
 /// glutWireCube: draws GLUT's cube (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireCube(size: GLdouble) {
-    shape_impl(Shape::Cube { size }, false)
+    guard(|| shape_impl(Shape::Cube { size }, false))
 }
 
 /// glutSolidCone: draws GLUT's cone (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidCone(base: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
-    shape_impl(Shape::Cone { base, height, slices, stacks }, true)
+    guard(|| shape_impl(Shape::Cone { base, height, slices, stacks }, true))
 }
 
 /// glutWireCone: draws GLUT's cone (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireCone(base: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
-    shape_impl(Shape::Cone { base, height, slices, stacks }, false)
+    guard(|| shape_impl(Shape::Cone { base, height, slices, stacks }, false))
 }
 
 /// glutSolidTorus: draws GLUT's torus (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidTorus(innerRadius: GLdouble, outerRadius: GLdouble, sides: GLint, rings: GLint) {
-    shape_impl(Shape::Torus { inner: innerRadius, outer: outerRadius, sides, rings }, true)
+    guard(|| shape_impl(Shape::Torus { inner: innerRadius, outer: outerRadius, sides, rings }, true))
 }
 
 /// glutWireTorus: draws GLUT's torus (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireTorus(innerRadius: GLdouble, outerRadius: GLdouble, sides: GLint, rings: GLint) {
-    shape_impl(Shape::Torus { inner: innerRadius, outer: outerRadius, sides, rings }, false)
+    guard(|| shape_impl(Shape::Torus { inner: innerRadius, outer: outerRadius, sides, rings }, false))
 }
 
 /// glutSolidDodecahedron: draws GLUT's dodecahedron (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidDodecahedron() {
-    shape_impl(Shape::Dodecahedron, true)
+    guard(|| shape_impl(Shape::Dodecahedron, true))
 }
 
 /// glutWireDodecahedron: draws GLUT's dodecahedron (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireDodecahedron() {
-    shape_impl(Shape::Dodecahedron, false)
+    guard(|| shape_impl(Shape::Dodecahedron, false))
 }
 
 /// glutSolidOctahedron: draws GLUT's octahedron (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidOctahedron() {
-    shape_impl(Shape::Octahedron, true)
+    guard(|| shape_impl(Shape::Octahedron, true))
 }
 
 /// glutWireOctahedron: draws GLUT's octahedron (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireOctahedron() {
-    shape_impl(Shape::Octahedron, false)
+    guard(|| shape_impl(Shape::Octahedron, false))
 }
 
 /// glutSolidTetrahedron: draws GLUT's tetrahedron (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidTetrahedron() {
-    shape_impl(Shape::Tetrahedron, true)
+    guard(|| shape_impl(Shape::Tetrahedron, true))
 }
 
 /// glutWireTetrahedron: draws GLUT's tetrahedron (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireTetrahedron() {
-    shape_impl(Shape::Tetrahedron, false)
+    guard(|| shape_impl(Shape::Tetrahedron, false))
 }
 
 /// glutSolidIcosahedron: draws GLUT's icosahedron (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidIcosahedron() {
-    shape_impl(Shape::Icosahedron, true)
+    guard(|| shape_impl(Shape::Icosahedron, true))
 }
 
 /// glutWireIcosahedron: draws GLUT's icosahedron (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireIcosahedron() {
-    shape_impl(Shape::Icosahedron, false)
+    guard(|| shape_impl(Shape::Icosahedron, false))
 }
 
 /// glutSolidRhombicDodecahedron: draws GLUT's rhombicdodecahedron (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidRhombicDodecahedron() {
-    shape_impl(Shape::RhombicDodecahedron, true)
+    guard(|| shape_impl(Shape::RhombicDodecahedron, true))
 }
 
 /// glutWireRhombicDodecahedron: draws GLUT's rhombicdodecahedron (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireRhombicDodecahedron() {
-    shape_impl(Shape::RhombicDodecahedron, false)
+    guard(|| shape_impl(Shape::RhombicDodecahedron, false))
 }
 
 /// glutSolidSierpinskiSponge: draws GLUT's sierpinskisponge (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutSolidSierpinskiSponge(num_levels: c_int, offset: *const GLdouble, scale: GLdouble) {
-    unsafe { sponge_impl(num_levels, offset, scale, true) }
+    guard(|| unsafe { sponge_impl(num_levels, offset, scale, true) })
 }
 
 /// glutWireSierpinskiSponge: draws GLUT's sierpinskisponge (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glutWireSierpinskiSponge(num_levels: c_int, offset: *const GLdouble, scale: GLdouble) {
-    unsafe { sponge_impl(num_levels, offset, scale, false) }
+    guard(|| unsafe { sponge_impl(num_levels, offset, scale, false) })
 }
 
 /// glutSolidCylinder: draws GLUT's cylinder (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidCylinder(radius: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
-    shape_impl(Shape::Cylinder { radius, height, slices, stacks }, true)
+    guard(|| shape_impl(Shape::Cylinder { radius, height, slices, stacks }, true))
 }
 
 /// glutWireCylinder: draws GLUT's cylinder (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireCylinder(radius: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
-    shape_impl(Shape::Cylinder { radius, height, slices, stacks }, false)
+    guard(|| shape_impl(Shape::Cylinder { radius, height, slices, stacks }, false))
 }
 
 /// glutSolidTeapot: draws GLUT's teapot (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidTeapot(size: GLdouble) {
-    shape_impl(Shape::Teapot { size }, true)
+    guard(|| shape_impl(Shape::Teapot { size }, true))
 }
 
 /// glutWireTeapot: draws GLUT's teapot (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireTeapot(size: GLdouble) {
-    shape_impl(Shape::Teapot { size }, false)
+    guard(|| shape_impl(Shape::Teapot { size }, false))
 }
 
 /// glutSolidTeacup: draws GLUT's teacup (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidTeacup(size: GLdouble) {
-    shape_impl(Shape::Teacup { size }, true)
+    guard(|| shape_impl(Shape::Teacup { size }, true))
 }
 
 /// glutWireTeacup: draws GLUT's teacup (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireTeacup(size: GLdouble) {
-    shape_impl(Shape::Teacup { size }, false)
+    guard(|| shape_impl(Shape::Teacup { size }, false))
 }
 
 /// glutSolidTeaspoon: draws GLUT's teaspoon (solid) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSolidTeaspoon(size: GLdouble) {
-    shape_impl(Shape::Teaspoon { size }, true)
+    guard(|| shape_impl(Shape::Teaspoon { size }, true))
 }
 
 /// glutWireTeaspoon: draws GLUT's teaspoon (wire) on the current context (src/glut/shapes.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWireTeaspoon(size: GLdouble) {
-    shape_impl(Shape::Teaspoon { size }, false)
+    guard(|| shape_impl(Shape::Teaspoon { size }, false))
 }
 
 /// Every GLUT entry point, in the table's order.
