@@ -545,7 +545,7 @@ void glutInitWindowPosition(int x,
 GLAPI void glutInitWindowSize(int width, int height);
 
 /**
- * glutInitDisplayMode: the buffers of windows created next (GLUT_DOUBLE, GLUT_DEPTH: 24 bits, GLUT_STENCIL: 8, GLUT_ACCUM: 16, GLUT_ALPHA).
+ * glutInitDisplayMode: the buffers of windows created next (GLUT_DOUBLE; GLUT_DEPTH: 32 bits, 24 with GLUT_STENCIL, as llvmpipe's visuals under Xvfb; GLUT_STENCIL: 8; GLUT_ACCUM: 16; GLUT_ALPHA).
  * See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
  */
 GLAPI
@@ -1106,10 +1106,11 @@ GLAPI
 int glutGet(GLenum query);
 
 /**
- * glutDeviceGet: a keyboard and a three-button mouse.
+ * glutDeviceGet: a keyboard and Xvfb's 10-button pointer, as freeglut reports them under Xvfb; no other devices.
  * See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
  */
-GLAPI int glutDeviceGet(GLenum query);
+GLAPI
+int glutDeviceGet(GLenum query);
 
 /**
  * glutGetModifiers: the scripted event's modifiers inside an input callback; 0 and freeglut's warning outside.

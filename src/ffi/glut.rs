@@ -1351,14 +1351,15 @@ fn font_of(p: *mut c_void) -> Option<Font> {
     if let Some(i) = own.iter().position(|&o| o == a) {
         return Some(Font::ALL[i]);
     }
-    FONT_SYMBOLS
-        .iter()
-        .position(|s| {
+    // The addresses the program sees (its copies, when its references are copy-relocated), looked up once.
+    static SEEN: std::sync::OnceLock<[usize; 9]> = std::sync::OnceLock::new();
+    let seen = SEEN.get_or_init(|| {
+        FONT_SYMBOLS.map(|s| {
             // SAFETY: dlsym with RTLD_DEFAULT and a NUL-terminated name only looks the symbol up.
-            let d = unsafe { libc::dlsym(libc::RTLD_DEFAULT, s.as_ptr()) };
-            d as usize == a
+            unsafe { libc::dlsym(libc::RTLD_DEFAULT, s.as_ptr()) as usize }
         })
-        .map(|i| Font::ALL[i])
+    });
+    seen.iter().position(|&d| d == a).map(|i| Font::ALL[i])
 }
 
 fn bitmap_font(p: *mut c_void, name: &str) -> Option<&'static crate::glut::fonts::BitmapFont> {

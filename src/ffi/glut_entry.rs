@@ -30,7 +30,7 @@ pub extern "C" fn glutInitWindowSize(width: c_int, height: c_int) {
     guard(|| glutInitWindowSize_impl(width, height))
 }
 
-/// glutInitDisplayMode: the buffers of windows created next (GLUT_DOUBLE, GLUT_DEPTH: 24 bits, GLUT_STENCIL: 8, GLUT_ACCUM: 16, GLUT_ALPHA).
+/// glutInitDisplayMode: the buffers of windows created next (GLUT_DOUBLE; GLUT_DEPTH: 32 bits, 24 with GLUT_STENCIL, as llvmpipe's visuals under Xvfb; GLUT_STENCIL: 8; GLUT_ACCUM: 16; GLUT_ALPHA).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitDisplayMode(mode: c_uint) {
@@ -667,7 +667,7 @@ pub extern "C" fn glutGet(query: GLenum) -> c_int {
     guard(|| glutGet_impl(query))
 }
 
-/// glutDeviceGet: a keyboard and a three-button mouse.
+/// glutDeviceGet: a keyboard and Xvfb's 10-button pointer, as freeglut reports them under Xvfb; no other devices.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutDeviceGet(query: GLenum) -> c_int {
