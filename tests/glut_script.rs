@@ -159,3 +159,38 @@ fn idle_and_leave() {
     }
     assert_eq!((idles, g.lp.iter), (5, 4));
 }
+
+#[test]
+fn program_reshapes_and_moves_take_effect_at_the_next_iteration() {
+    let mut g = Glut::default();
+    g.script.frames = 2;
+    let w = g.create_window("a", None, None);
+    {
+        let cb = &mut g.windows.get_mut(&w).unwrap().callbacks;
+        cb.display = Some(v);
+        cb.reshape = Some(i2);
+        cb.position = Some(i2);
+    }
+    let mut seen = Vec::new();
+    while let Some(a) = g.next_action() {
+        seen.push(format!("t{}:{}", g.clock_ms, name(&a)));
+        if let Action::Display { window, .. } = a {
+            g.next_frame_path(window);
+            // The display callback calls glutReshapeWindow(40, 30) and glutPositionWindow(5, 6) once.
+            let win = g.windows.get_mut(&window).unwrap();
+            if win.w == 300 {
+                win.pending_size = Some((40, 30));
+                (win.x, win.y, win.pending_position) = (5, 6, true);
+            }
+        }
+    }
+    let want = [
+        "t0:reshape1:300x300",
+        "t0:display1",
+        "t40:resize1:40x30",
+        "t40:reshape1:40x30",
+        "t40:int2:5,6",
+        "t40:display1",
+    ];
+    assert_eq!(seen, want);
+}

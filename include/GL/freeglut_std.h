@@ -1039,10 +1039,11 @@ GLAPI void glutMenuDestroyFunc(GlutVoidFn callback);
 GLAPI void glutMouseWheelFunc(GlutInt4Fn callback);
 
 /**
- * glutPositionFunc (freeglut): called when glutPositionWindow moves the window.
+ * glutPositionFunc (freeglut): called with the new position at the loop iteration after glutPositionWindow.
  * See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
  */
-GLAPI void glutPositionFunc(GlutInt2Fn callback);
+GLAPI
+void glutPositionFunc(GlutInt2Fn callback);
 
 /**
  * glutSpaceballMotionFunc: accepted, never called (no spaceball).

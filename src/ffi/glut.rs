@@ -687,6 +687,7 @@ pub(crate) fn glutPositionWindow_impl(x: c_int, y: c_int) {
         if let Some(w) = g.window_mut() {
             w.x = x;
             w.y = y;
+            w.pending_position = true;
         }
     });
 }
@@ -1101,8 +1102,7 @@ pub(crate) fn glutMouseWheelFunc_impl(callback: GlutInt4Fn) {
 }
 
 pub(crate) fn glutPositionFunc_impl(callback: GlutInt2Fn) {
-    let _ = current_for("glutPositionFunc");
-    let _ = callback;
+    window_callback!("glutPositionFunc", position, callback)
 }
 
 pub(crate) fn glutSpaceballMotionFunc_impl(callback: GlutInt3Fn) {

@@ -590,7 +590,7 @@ pub extern "C" fn glutMouseWheelFunc(callback: GlutInt4Fn) {
     guard(|| glutMouseWheelFunc_impl(callback))
 }
 
-/// glutPositionFunc (freeglut): called when glutPositionWindow moves the window.
+/// glutPositionFunc (freeglut): called with the new position at the loop iteration after glutPositionWindow.
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPositionFunc(callback: GlutInt2Fn) {

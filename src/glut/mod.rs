@@ -60,6 +60,7 @@ pub struct Callbacks {
     pub window_status: Option<IntFn>,
     pub close: Option<VoidFn>,
     pub mouse_wheel: Option<MouseFn>,
+    pub position: Option<Int2Fn>,
     pub overlay_display: Option<VoidFn>,
 }
 
@@ -82,6 +83,8 @@ pub struct Window {
     pub h: i32,
     /// A size asked for by glutReshapeWindow / glutFullScreen, applied at the next loop iteration.
     pub pending_size: Option<(i32, i32)>,
+    /// glutPositionWindow moved it: the position callback is due at the next loop iteration.
+    pub pending_position: bool,
     /// The display mode it was created with.
     pub mode: u32,
     /// Its title.
@@ -377,6 +380,7 @@ impl Glut {
             w,
             h,
             pending_size: None,
+            pending_position: false,
             mode,
             title: title.to_string(),
             callbacks: Callbacks::default(),
