@@ -194,3 +194,46 @@ fn program_reshapes_and_moves_take_effect_at_the_next_iteration() {
     ];
     assert_eq!(seen, want);
 }
+
+#[test]
+fn hidden_windows_are_not_displayed_and_hear_of_it() {
+    let mut g = Glut::default();
+    g.script.frames = 3;
+    let w = g.create_window("a", None, None);
+    {
+        let cb = &mut g.windows.get_mut(&w).unwrap().callbacks;
+        cb.display = Some(v);
+        cb.visibility = Some(i1);
+    }
+    g.add_timer(40, i1, 7);
+    g.add_timer(80, i1, 8);
+    let mut seen = Vec::new();
+    while let Some(a) = g.next_action() {
+        seen.push(format!("t{}:{}", g.clock_ms, name(&a)));
+        let win = g.windows.get_mut(&w).unwrap();
+        match a {
+            Action::Display { window, .. } => {
+                g.next_frame_path(window);
+            }
+            // Timer 7 calls glutHideWindow and glutPostRedisplay; timer 8 glutShowWindow (as src/ffi/glut.rs).
+            Action::Int { value: 7, .. } => {
+                (win.visible, win.pending_visibility, win.redisplay) = (false, Some(false), true);
+            }
+            Action::Int { value: 8, .. } => win.pending_visibility = Some(true),
+            _ => {}
+        }
+    }
+    // 40: hidden, the posted redisplay waits; 80: visibility GLUT_NOT_VISIBLE (0), the show asked; 120: GLUT_VISIBLE
+    // (1) and the display.
+    let want = [
+        "t0:reshape1:300x300",
+        "t0:int1:1",
+        "t0:display1",
+        "t40:int1:7",
+        "t80:int1:0",
+        "t80:int1:8",
+        "t120:int1:1",
+        "t120:display1",
+    ];
+    assert_eq!(seen, want);
+}

@@ -677,16 +677,18 @@ void glutReshapeWindow(int width,
 GLAPI void glutPositionWindow(int x, int y);
 
 /**
- * glutShowWindow: the window is displayed again.
+ * glutShowWindow: the window is shown at the next iteration (visibility GLUT_VISIBLE, window status GLUT_FULLY_RETAINED, a redisplay).
  * See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
  */
-GLAPI void glutShowWindow(void);
+GLAPI
+void glutShowWindow(void);
 
 /**
- * glutHideWindow: the window is not displayed until shown.
+ * glutHideWindow: the window is not displayed from now until shown (at the next iteration: visibility GLUT_NOT_VISIBLE, window status GLUT_HIDDEN).
  * See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
  */
-GLAPI void glutHideWindow(void);
+GLAPI
+void glutHideWindow(void);
 
 /**
  * glutIconifyWindow: as glutHideWindow.

@@ -696,10 +696,13 @@ fn set_visible(name: &str, v: bool) {
     need_window(name);
     with(|g| {
         if let Some(w) = g.window_mut() {
-            if v && !w.visible {
-                w.redisplay = true;
+            // Hiding is at once (no more displays); showing at the next iteration, with a redisplay.
+            if v != w.visible || w.pending_visibility.is_some() {
+                w.pending_visibility = Some(v);
             }
-            w.visible = v;
+            if !v {
+                w.visible = false;
+            }
         }
     });
 }

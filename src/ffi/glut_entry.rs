@@ -170,14 +170,14 @@ pub extern "C" fn glutPositionWindow(x: c_int, y: c_int) {
     guard(|| glutPositionWindow_impl(x, y))
 }
 
-/// glutShowWindow: the window is displayed again.
+/// glutShowWindow: the window is shown at the next iteration (visibility GLUT_VISIBLE, window status GLUT_FULLY_RETAINED, a redisplay).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutShowWindow() {
     guard(|| glutShowWindow_impl())
 }
 
-/// glutHideWindow: the window is not displayed until shown.
+/// glutHideWindow: the window is not displayed from now until shown (at the next iteration: visibility GLUT_NOT_VISIBLE, window status GLUT_HIDDEN).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutHideWindow() {

@@ -85,6 +85,10 @@ pub struct Window {
     pub pending_size: Option<(i32, i32)>,
     /// glutPositionWindow moved it: the position callback is due at the next loop iteration.
     pub pending_position: bool,
+    /// glutShowWindow / glutHideWindow changed its visibility (Some(shown)): its visibility and window status
+    /// callbacks are due at the next loop iteration, and a shown window becomes visible then, with a redisplay
+    /// (a hidden one is not displayed from the glutHideWindow on).
+    pub pending_visibility: Option<bool>,
     /// The display mode it was created with.
     pub mode: u32,
     /// Its title.
@@ -381,6 +385,7 @@ impl Glut {
             h,
             pending_size: None,
             pending_position: false,
+            pending_visibility: None,
             mode,
             title: title.to_string(),
             callbacks: Callbacks::default(),

@@ -464,10 +464,12 @@ impl Glut {
                     let can_happen = self.idle.is_some()
                         || !self.timers.is_empty()
                         || pending_events
-                        || self
-                            .windows
-                            .values()
-                            .any(|w| (w.redisplay && w.visible) || w.pending_size.is_some() || w.pending_position);
+                        || self.windows.values().any(|w| {
+                            (w.redisplay && w.visible)
+                                || w.pending_size.is_some()
+                                || w.pending_position
+                                || w.pending_visibility.is_some()
+                        });
                     // (glutMainLoopEvent's iterations go on when nothing is pending: the program drives them.)
                     let idle_end = !can_happen && !self.single_step;
                     if frames_done || self.lp.leave || idle_end || self.windows.is_empty() {
@@ -497,14 +499,30 @@ impl Glut {
         due.into_iter().map(|(_, s)| s).collect()
     }
 
-    /// The size changes and moves the program asked for since the last iteration: resize, reshape and redisplay;
-    /// the position callback.
+    /// The size changes, shows, hides and moves the program asked for since the last iteration: resize, reshape
+    /// and redisplay; visibility and window status; the position callback.
     fn queue_pending_reshapes(&mut self) {
         let ids: Vec<i32> = self.windows.iter().filter(|(_, w)| w.pending_size.is_some()).map(|(i, _)| *i).collect();
         for id in ids {
             let w = self.windows.get_mut(&id).expect("listed");
             let (nw, nh) = w.pending_size.take().expect("listed");
             self.resize(id, nw, nh);
+        }
+        for (id, w) in self.windows.iter_mut().filter(|(_, w)| w.pending_visibility.is_some()) {
+            let shown = w.pending_visibility.take() == Some(true);
+            if shown {
+                w.visible = true;
+                w.redisplay = true;
+            }
+            let window = Some(*id);
+            if let Some(f) = w.callbacks.visibility {
+                let value = if shown { GLUT_VISIBLE } else { GLUT_NOT_VISIBLE };
+                self.lp.queue.push_back(Action::Int { window, f, value });
+            }
+            if let Some(f) = w.callbacks.window_status {
+                let value = if shown { GLUT_FULLY_RETAINED } else { GLUT_HIDDEN };
+                self.lp.queue.push_back(Action::Int { window, f, value });
+            }
         }
         for (id, w) in self.windows.iter_mut().filter(|(_, w)| w.pending_position) {
             w.pending_position = false;
