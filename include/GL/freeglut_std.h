@@ -1261,10 +1261,12 @@ GLAPI int glutBitmapLength(void *font, const unsigned char *string);
 GLAPI int glutBitmapHeight(void *font);
 
 /**
- * glutStrokeCharacter: the glyph's GL_LINE_STRIPs, then glTranslatef(advance, 0, 0).
+ * glutStrokeCharacter: the glyph's GL_LINE_STRIPs (each followed by its points as GL_POINTS with GLUT_STROKE_FONT_DRAW_JOIN_DOTS set), then glTranslatef(advance, 0, 0).
  * See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
  */
-GLAPI void glutStrokeCharacter(void *font, int character);
+GLAPI
+void glutStrokeCharacter(void *font,
+                         int character);
 
 /**
  * glutStrokeString (freeglut): the glyphs; '\n' translates back and down by the font's height.

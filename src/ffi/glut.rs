@@ -1459,13 +1459,17 @@ pub(crate) fn glutBitmapHeight_impl(font: *mut c_void) -> c_int {
     bitmap_font(font, "glutBitmapHeight").map_or(0, |f| f.height)
 }
 
-fn draw_stroke(g: &crate::glut::fonts::StrokeGlyph) {
+/// A stroke glyph: each strip a GL_LINE_STRIP (followed by its points as GL_POINTS when `dots`, freeglut's
+/// GLUT_STROKE_FONT_DRAW_JOIN_DOTS for glutStrokeCharacter), then the advance.
+fn draw_stroke(g: &crate::glut::fonts::StrokeGlyph, dots: bool) {
     for strip in g.strips {
-        super::gl::glBegin(crate::enums::GL_LINE_STRIP);
-        for &(x, y) in *strip {
-            super::gl::glVertex2f(x, y);
+        for mode in [crate::enums::GL_LINE_STRIP, crate::enums::GL_POINTS].into_iter().take(1 + dots as usize) {
+            super::gl::glBegin(mode);
+            for &(x, y) in *strip {
+                super::gl::glVertex2f(x, y);
+            }
+            super::gl::glEnd();
         }
-        super::gl::glEnd();
     }
     super::gl::glTranslatef(g.advance, 0.0, 0.0);
 }
@@ -1473,8 +1477,9 @@ fn draw_stroke(g: &crate::glut::fonts::StrokeGlyph) {
 pub(crate) fn glutStrokeCharacter_impl(font: *mut c_void, character: c_int) {
     need_init("glutStrokeCharacter");
     let Some(f) = stroke_font(font, "glutStrokeCharacter") else { return };
+    let dots = with(|g| g.options.get(&GLUT_STROKE_FONT_DRAW_JOIN_DOTS).is_some_and(|&v| v != 0));
     if let Some(g) = f.glyph(character) {
-        draw_stroke(g);
+        draw_stroke(g, dots);
     }
 }
 
@@ -1492,7 +1497,7 @@ pub(crate) unsafe fn glutStrokeString_impl(font: *mut c_void, string: *const c_u
             super::gl::glTranslatef(-length, -f.height, 0.0);
             length = 0.0;
         } else if let Some(g) = f.glyph(c as i32) {
-            draw_stroke(g);
+            draw_stroke(g, false);
             length += g.advance;
         }
     }

@@ -835,7 +835,7 @@ pub extern "C" fn glutBitmapHeight(font: *mut c_void) -> c_int {
     guard(|| glutBitmapHeight_impl(font))
 }
 
-/// glutStrokeCharacter: the glyph's GL_LINE_STRIPs, then glTranslatef(advance, 0, 0).
+/// glutStrokeCharacter: the glyph's GL_LINE_STRIPs (each followed by its points as GL_POINTS with GLUT_STROKE_FONT_DRAW_JOIN_DOTS set), then glTranslatef(advance, 0, 0).
 /// See <https://www.opengl.org/resources/libraries/glut/spec3/spec3.html> and freeglut 3.4.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutStrokeCharacter(font: *mut c_void, character: c_int) {
