@@ -334,3 +334,33 @@ fn glut_init_removes_the_x_options() {
     assert_eq!(out.status.code(), Some(1), "{err} {}", String::from_utf8_lossy(&out.stdout));
     assert!(err.contains("): parameters ambiguity, -direct and -indirect cannot be both specified"), "{err}");
 }
+
+/// softgl's GLUT headers compile strictly in C++ too, and GLUT 3.7's and freeglut's names all resolve.
+#[test]
+fn the_headers_compile_in_cpp() {
+    let dir = scratch("cpp");
+    let src = dir.join("p.cpp");
+    let text = "#include <GL/glut.h>\n#include <GL/freeglut.h>\n#include <GL/freeglut_ext.h>\n\
+        static void menu(int) {}\nstatic void key(unsigned char, int, int) {}\n\
+        int main(int argc, char **argv) {\n glutInit(&argc, argv);\n glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);\n\
+        glutCreateWindow(\"x\");\n glutKeyboardFunc(key);\n glutCreateMenu(menu);\n\
+        glutBitmapCharacter(GLUT_BITMAP_HELVETICA_12, 'a');\n glutStrokeCharacter(GLUT_STROKE_ROMAN, 'a');\n\
+        glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);\n\
+        return glutGet(GLUT_VERSION) == 30400 && FREEGLUT && GLUT_API_VERSION == 4 ? 0 : 1;\n}\n";
+    std::fs::write(&src, text).unwrap();
+    let lib = lib_dir();
+    let out = Command::new("c++")
+        .args(["-Wall", "-Wextra", "-Werror", "-pedantic"])
+        .arg(format!("-I{}", root().join("include").display()))
+        .arg(&src)
+        .arg("-o")
+        .arg(dir.join("prog"))
+        .arg(format!("-L{}", lib.display()))
+        .arg(format!("-Wl,-rpath,{}", lib.display()))
+        .arg("-lsoftgl")
+        .output()
+        .expect("run c++ (install g++: apt-get install g++)");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = run(&dir.join("prog"), &dir, &[], &[]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+}
