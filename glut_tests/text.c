@@ -4,6 +4,8 @@
  * reports are printed. The window has an alpha plane (GLUT_ALPHA), cleared to half alpha.
  *
  * glut-test: frames=1
+ * glut-test-mask: 0,150,140,50 the GLUT_STROKE_ROMAN word: softgl's Roman strokes are the public-domain Hershey data with spacing fitted to GLUT's, not freeglut's own table
+ * glut-test-line-differs: roman: GLUT_STROKE_ROMAN's advances come from that fitted spacing (within 6.4 units on average)
  */
 #include <GL/freeglut.h>
 #include <stdio.h>

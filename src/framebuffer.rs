@@ -162,6 +162,9 @@ pub struct Framebuffer<C = Vec<[u8; 4]>> {
     pub accum: Vec<[i16; 4]>,
     stencil_bits: u32,
     accum_bits: u32,
+    /// A 32-bit depth buffer with llvmpipe's Z32_UNORM arithmetic (f32 depth, `fragment::depth_z32_llvmpipe`), as
+    /// a GLX visual with 32 depth bits has; otherwise 32 bits are softgl's exact depth (f64).
+    llvmpipe_depth32: bool,
 }
 
 impl Framebuffer {
@@ -221,7 +224,7 @@ impl Framebuffer {
     pub fn resize(&mut self, width: usize, height: usize) -> bool {
         if width != self.width || height != self.height {
             match Framebuffer::try_with_planes(width, height, self.planes()) {
-                Some(fb) => *self = fb,
+                Some(fb) => *self = Framebuffer { llvmpipe_depth32: self.llvmpipe_depth32, ..fb },
                 None => return false,
             }
         }
@@ -279,6 +282,7 @@ impl<C: ColorStorage> Framebuffer<C> {
             accum: plane(planes.accum_bits, n)?,
             stencil_bits: if planes.stencil_bits > 0 { 8 } else { 0 },
             accum_bits: if planes.accum_bits > 0 { 16 } else { 0 },
+            llvmpipe_depth32: false,
         })
     }
 }
@@ -369,6 +373,18 @@ impl<C: ColorStorage> Framebuffer<C> {
     /// ```
     pub fn accum_bits(&self) -> u32 {
         self.accum_bits
+    }
+
+    /// Whether a 32-bit depth buffer follows llvmpipe's Z32_UNORM arithmetic (`set_llvmpipe_depth32`).
+    pub fn llvmpipe_depth32(&self) -> bool {
+        self.llvmpipe_depth32 && self.depth_bits == 32
+    }
+
+    /// Makes a 32-bit depth buffer follow llvmpipe's Z32_UNORM arithmetic (the depth interpolated in f32 and
+    /// converted as llvmpipe converts it, the clear value truncated as util_pack_z does) instead of softgl's exact
+    /// f64 depth: what a GLX visual with 32 depth bits has, for headless GLUT (freeglut under Xvfb gets one).
+    pub fn set_llvmpipe_depth32(&mut self, on: bool) {
+        self.llvmpipe_depth32 = on;
     }
 
     /// The bits of the planes besides colour.

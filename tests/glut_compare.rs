@@ -7,7 +7,11 @@
 //! * against softgl (`cc prog.c -I include -L <lib> -lsoftgl -lm`: libsoftgl exports the glut* entry points too),
 //!   run without a display;
 //!
-//! both with the same `SOFTGL_GLUT_FRAMES`, `SOFTGL_GLUT_TICK_MS` and `SOFTGL_GLUT_EVENTS`, taken from the program's
+//! * and the freeglut build once more, unchanged and without a display, with `LD_LIBRARY_PATH` at
+//!   `target/<profile>/lib` (softgl's libglut.so.3.12, libGL.so.1, libGLU.so.1): a prebuilt GLUT binary on softgl,
+//!   which must print and write exactly what the softgl build did;
+//!
+//! all with the same `SOFTGL_GLUT_FRAMES`, `SOFTGL_GLUT_TICK_MS` and `SOFTGL_GLUT_EVENTS`, taken from the program's
 //! `glut-test:` comment line (`frames=N tick=T events=ITER:EVENT;...`), and `SOFTGL_GLUT_OUTPUT` naming a fresh
 //! directory (`glut_%w_%f.pam`). The two runs must exit 0, print the same standard output, and write the same frames
 //! (names, so the same count per window), each compared strictly: the same size, no pixel that is background on one
@@ -16,7 +20,11 @@
 //!
 //! A program may declare, on a `glut-test-mask: X,Y,W,H REASON` line (window pixels, top-left origin; repeatable), a
 //! rectangle that the two cannot match for the stated reason; it is left out of the comparison and the reason is
-//! printed. No program needs one today.
+//! printed. Likewise a `glut-test-line-differs: PREFIX REASON` line leaves the standard output lines that begin
+//! with PREFIX out of the comparison. Only `text.c` needs them: softgl's GLUT_STROKE_ROMAN is drawn from the
+//! public-domain Hershey data with spacing fitted to GLUT's (freeglut's own spacing table is not public-domain
+//! data), so its advances and the pixels of its strokes differ; the bitmap fonts and the mono stroke font are
+//! compared.
 //!
 //! Environment: `SOFTGL_GLUT_TEST=substring` runs only the programs whose name contains it; `SOFTGL_GLUT_SELF=1`
 //! builds both sides against freeglut (checks that every program is deterministic under the shim);
@@ -46,6 +54,9 @@ const INSTALL_HINT: &str = "Xvfb and freeglut are needed: `sudo apt-get install 
 enum Side {
     Freeglut,
     Softgl,
+    /// The freeglut build run unchanged on softgl, without a display: `LD_LIBRARY_PATH` at
+    /// `target/<profile>/lib`, where the build puts softgl's libglut.so.3.12, libGL.so.1 and libGLU.so.1.
+    Prebuilt,
 }
 
 impl Side {
@@ -53,6 +64,7 @@ impl Side {
         match self {
             Side::Freeglut => "freeglut",
             Side::Softgl => "softgl",
+            Side::Prebuilt => "prebuilt",
         }
     }
 }
@@ -62,6 +74,8 @@ struct Env {
     crate_dir: PathBuf,
     /// target/<profile>/glut_tests: binaries, the shim, outputs.
     work: PathBuf,
+    /// target/<profile>, whose lib/ holds softgl's library names.
+    profile_dir: PathBuf,
     /// target/glut_tests/failures.
     failures: PathBuf,
     /// target/, which holds the HTML report (tests/report/mod.rs).
@@ -82,6 +96,8 @@ struct Spec {
     events: String,
     /// (x, y, w, h, reason).
     masks: Vec<(usize, usize, usize, usize, String)>,
+    /// Standard output lines, by their first word, that the two cannot print alike: (prefix, reason).
+    line_differs: Vec<(String, String)>,
 }
 
 #[derive(Default)]
@@ -240,6 +256,7 @@ fn find_env() -> (Env, Xvfb) {
         cc,
         crate_dir,
         work,
+        profile_dir: profile_dir.clone(),
         failures: target_dir.join("glut_tests").join("failures"),
         report_images: report::image_dir(&target_dir, "glut_tests", false),
         target_dir,
@@ -287,7 +304,11 @@ fn parse_spec(src: &Path) -> Result<Spec, String> {
     let text = fs::read_to_string(src).map_err(|e| format!("{}: {e}", src.display()))?;
     let mut spec = Spec::default();
     for line in text.lines() {
-        if let Some(i) = line.find("glut-test-mask:") {
+        if let Some(i) = line.find("glut-test-line-differs:") {
+            let rest = line[i + "glut-test-line-differs:".len()..].trim();
+            let (prefix, reason) = rest.split_once(' ').ok_or(format!("line-differs without a reason: {line}"))?;
+            spec.line_differs.push((prefix.to_string(), reason.trim().to_string()));
+        } else if let Some(i) = line.find("glut-test-mask:") {
             let rest = line[i + "glut-test-mask:".len()..].trim();
             let (rect, reason) = rest.split_once(' ').ok_or(format!("mask without a reason: {line}"))?;
             let v: Vec<usize> =
@@ -373,10 +394,13 @@ fn run(env: &Env, bin: &Path, name: &str, spec: &Spec, side: Side) -> Result<(Pa
     if !spec.events.is_empty() {
         cmd.env("SOFTGL_GLUT_EVENTS", &spec.events);
     }
-    if side == Side::Freeglut || env.self_mode {
+    if side == Side::Freeglut || (env.self_mode && side == Side::Softgl) {
         cmd.env("DISPLAY", &env.display).env("LD_PRELOAD", &env.shim);
     } else {
         cmd.env_remove("DISPLAY");
+    }
+    if side == Side::Prebuilt {
+        cmd.env("LD_LIBRARY_PATH", env.profile_dir.join("lib"));
     }
     let mut child = cmd.spawn().map_err(|e| format!("{}: cannot start: {e}", side.name()))?;
     let start = Instant::now();
@@ -439,10 +463,45 @@ fn run_program(env: &Env, src: &Path) -> Outcome {
             return outcome;
         }
     };
+    // Lines a `glut-test-line-differs:` declaration names are left out, with its reason noted.
+    let keep = |out: &str| -> String {
+        out.lines()
+            .filter(|l| !spec.line_differs.iter().any(|(prefix, _)| l.starts_with(prefix.as_str())))
+            .map(|l| format!("{l}\n"))
+            .collect()
+    };
+    for (prefix, reason) in &spec.line_differs {
+        outcome.notes.push(format!("output lines \"{prefix}...\" not compared: {reason}"));
+    }
+    let sg_out_full = sg_out.clone();
+    let (fg_out, sg_out) = (keep(&fg_out), keep(&sg_out));
     if fg_out != sg_out {
         outcome.problems.push(format!("standard output differs:\n  freeglut: {fg_out:?}\n  softgl:   {sg_out:?}"));
     }
     compare_frames(env, &name, &spec, &fg_dir, &sg_dir, &mut outcome);
+    if !env.self_mode {
+        // The binary built against freeglut, run headless on softgl's libglut.so.3.12, must print and write
+        // exactly what the softgl build did.
+        match run(env, &fg_bin, &name, &spec, Side::Prebuilt) {
+            Ok((pb_dir, pb_out)) => {
+                if pb_out != sg_out_full {
+                    outcome
+                        .problems
+                        .push(format!("prebuilt: standard output {pb_out:?} differs from the softgl build's"));
+                }
+                let (a, b) = (names(&sg_dir), names(&pb_dir));
+                if a != b {
+                    outcome.problems.push(format!("prebuilt: wrote {b:?}, the softgl build {a:?}"));
+                }
+                for f in a.intersection(&b) {
+                    if fs::read(sg_dir.join(f)).ok() != fs::read(pb_dir.join(f)).ok() {
+                        outcome.problems.push(format!("prebuilt: {f} differs from the softgl build's"));
+                    }
+                }
+            }
+            Err(e) => outcome.problems.push(format!("prebuilt: {e}")),
+        }
+    }
     outcome
 }
 

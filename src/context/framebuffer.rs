@@ -38,8 +38,15 @@ impl<C: ColorStorage> Context<C> {
         let color = (mask.contains(ClearMask::COLOR) && !s.color_buffer.draw_buffer.is_none())
             .then(|| (pipeline::fragment::to_unorm8(s.color_buffer.clear_value), s.color_buffer.writemask));
         let max = self.fb.depth_max();
-        let depth = (mask.contains(ClearMask::DEPTH) && s.depth.writemask)
-            .then(|| pipeline::fragment::depth_to_fixed(s.depth.clear_value as f32, max));
+        let llvmpipe32 = self.fb.llvmpipe_depth32();
+        let depth = (mask.contains(ClearMask::DEPTH) && s.depth.writemask).then(|| {
+            if llvmpipe32 {
+                // util_pack_z for Z32_UNORM: the clear depth times 2^32 − 1 in double, truncated.
+                (s.depth.clear_value.clamp(0.0, 1.0) * u32::MAX as f64) as u32
+            } else {
+                pipeline::fragment::depth_to_fixed(s.depth.clear_value as f32, max)
+            }
+        });
         let (stencil, stencil_mask) = (s.stencil.clear_value as u8, s.stencil.writemask as u8);
         let accum = s.accum.clear_value.to_array().map(crate::framebuffer::float_to_short);
         self.fb.clear(rect, color, depth);

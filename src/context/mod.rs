@@ -147,6 +147,14 @@ impl Context {
         c
     }
 
+    /// Makes a 32-bit depth buffer follow llvmpipe's Z32_UNORM arithmetic instead of softgl's exact f64 depth
+    /// (`Framebuffer::set_llvmpipe_depth32`): headless GLUT's contexts for GLUT_DEPTH, as freeglut's GLX visual.
+    pub fn set_llvmpipe_depth32(&mut self, on: bool) {
+        self.flush_raster();
+        self.fb.set_llvmpipe_depth32(on);
+        self.dirty = Dirty::ALL;
+    }
+
     /// Gives the framebuffer a new size. The first call also sets the viewport and scissor box to the whole
     /// buffer, as Mesa does at a context's first MakeCurrent.
     ///

@@ -184,6 +184,8 @@ fn create_context(id: i32, mode: u32, w: i32, h: i32) {
             accum_bits: b.accum as u32,
             precision: super::osmesa::precision_for(None),
         });
+        // With llvmpipe's Z32_UNORM arithmetic, as that visual's depth buffer.
+        os.ctx.set_llvmpipe_depth32(true);
     }
     let buf = vec![0u8; (w.max(1) as usize) * (h.max(1) as usize) * 4];
     CONTEXTS.with(|c| c.borrow_mut().insert(id, WinCtx { ctx, buf, w, h }));

@@ -63,6 +63,16 @@ pub fn depth_to_fixed(z: f32, max: u32) -> u32 {
     if max <= 0xFF_FFFF { depth_f32(z, max as f32) } else { rint_u32(saturate(z) as f64 * max as f64) }
 }
 
+/// A depth as llvmpipe stores it in a Z32_UNORM buffer (gallivm's `lp_build_clamped_float_to_unsigned_norm` for
+/// 32 bits, wider than f32 holds): v = trunc(clamp(z, 0, 1) · 2^31) as a signed integer (2^31, from z = 1,
+/// overflows to 0x80000000 as cvttps2dq gives), then 2v − (v >> 31), so that 0 and 1 map to 0 and 2^32 − 1.
+#[inline(always)]
+pub fn depth_z32_llvmpipe(z: f32) -> u32 {
+    let p = saturate(z) * 2147483648.0;
+    let v = if p >= 2147483648.0 { 0x8000_0000 } else { p as u32 };
+    (v << 1).wrapping_sub(v >> 31)
+}
+
 /// rint(v) for v in [0, 2^32): v + 2^52 holds v rounded to an integer (ties to even) in its low 32 bits.
 #[inline(always)]
 fn rint_u32(v: f64) -> u32 {
@@ -548,7 +558,8 @@ fn group<D: DepthTest>(
             let max = depth.max as f32;
             std::array::from_fn(|k| depth_f32(z_at(k), max))
         } else {
-            std::array::from_fn(|k| depth_to_fixed(z_at(k), depth.max))
+            // A 32-bit buffer without the f64 plane: llvmpipe's Z32_UNORM (Framebuffer::llvmpipe_depth32).
+            std::array::from_fn(|k| depth_z32_llvmpipe(z_at(k)))
         };
         // A whole vector is read and written back where the band has room past the span (the lanes past it are
         // written back unchanged); only at the band's very end are the `n` pixels copied one by one.
@@ -1071,6 +1082,24 @@ mod tests {
         assert_eq!(depth_to_fixed(1.0, 0xFF_FFFF), 0xFF_FFFF);
         assert_eq!(depth_to_fixed(f32::NAN, 0xFF_FFFF), 0);
         assert_eq!(depth_to_fixed(0.5, 0xFFFF_FFFF), 0x8000_0000);
+    }
+
+    /// llvmpipe's Z32_UNORM conversion: the ends exact, 2·trunc(z·2^31) between, monotonic.
+    #[test]
+    fn z32_as_llvmpipe() {
+        assert_eq!(depth_z32_llvmpipe(0.0), 0);
+        assert_eq!(depth_z32_llvmpipe(1.0), u32::MAX);
+        assert_eq!(depth_z32_llvmpipe(2.0), u32::MAX);
+        assert_eq!(depth_z32_llvmpipe(f32::NAN), 0);
+        assert_eq!(depth_z32_llvmpipe(0.5), 0x8000_0000);
+        assert_eq!(depth_z32_llvmpipe(0.1), 2 * (0.1f32 * 2147483648.0) as u32);
+        let (mut v, mut last) = (0.999f32, 0);
+        while v < 1.0 {
+            let d = depth_z32_llvmpipe(v);
+            assert!(d > last && d % 2 == 0, "{v}: {d}");
+            last = d;
+            v = f32::from_bits(v.to_bits() + 1);
+        }
     }
 
     /// The bit tricks equal rint(clamp(v)·max) computed the plain way, on a dense sweep of [−0.1, 1.1].

@@ -444,7 +444,7 @@ impl Plan {
             self.vp_translate = Vec3::new(vp.x as f32 + half_w, fb_h - (vp.y as f32 + half_h), n + half_d);
             let precise = match (m.projection.top64(), m.modelview.top64()) {
                 (Some(p), Some(mv)) => Some((Precision::Double, *p * *mv)),
-                _ => (fb.depth_bits() == 32)
+                _ => (fb.depth_bits() == 32 && !fb.llvmpipe_depth32())
                     .then(|| (Precision::Single, m.projection.top().as_dmat4() * m.modelview.top().as_dmat4())),
             };
             self.precise = precise.map(|(precision, mvp)| {
