@@ -1,6 +1,7 @@
 //! The main job: renders the figures of `examples/c/scenes.c` through softgl's C ABI into `gallery/*.png`, plus a
 //! contact sheet. When Mesa's OSMesa is installed, the same program is built against it too, and each figure gets
-//! a three-panel comparison (OSMesa | difference | softgl) and a line of figures.
+//! a three-panel comparison (OSMesa | difference | softgl) and a line of figures. The GLUT programs
+//! `examples/c/glut_*.c` run on softgl's headless GLUT, each writing its first frame as a figure.
 //!
 //! Run: `cargo run --release --example gallery`
 
@@ -21,6 +22,36 @@ fn run(bin: &Path, dir: &Path) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!("{} failed: {}", bin.display(), String::from_utf8_lossy(&o.stderr)))
+    }
+}
+
+/// `examples/c/glut_*.c`, sorted.
+fn glut_programs(root: &Path) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root.join("examples/c"))
+        .expect("read examples/c")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.file_name().and_then(|n| n.to_str()).is_some_and(|n| n.starts_with("glut_") && n.ends_with(".c")))
+        .collect();
+    v.sort();
+    v
+}
+
+/// Builds a GLUT program against softgl (libsoftgl has GLUT) and runs it on the headless GLUT, which writes its
+/// first frame to `sdir/NAME.pam` (the SOFTGL_GLUT_* environment).
+fn run_glut(src: &Path, work: &Path, sdir: &Path, args: &[String]) -> Result<(), String> {
+    let name = src.file_stem().and_then(|n| n.to_str()).expect("a file name");
+    let bin = work.join(format!("{name}_softgl"));
+    compile(src, &bin, args).map_err(|e| format!("building {name}.c against softgl failed:\n{e}"))?;
+    let o = Command::new(&bin)
+        .env_remove("LD_LIBRARY_PATH")
+        .env("SOFTGL_GLUT_FRAMES", "1")
+        .env("SOFTGL_GLUT_OUTPUT", sdir.join(format!("{name}.pam")))
+        .output()
+        .map_err(|e| e.to_string())?;
+    if o.status.success() && sdir.join(format!("{name}.pam")).exists() {
+        Ok(())
+    } else {
+        Err(format!("{name} failed ({}): {}", o.status, String::from_utf8_lossy(&o.stderr)))
     }
 }
 
@@ -55,6 +86,13 @@ fn main() {
         std::process::exit(1);
     }
 
+    for glut in glut_programs(&root) {
+        if let Err(e) = run_glut(&glut, &work, &sdir, &args) {
+            eprintln!("gallery: {e}");
+            std::process::exit(1);
+        }
+    }
+
     let mut names: Vec<String> = std::fs::read_dir(&sdir)
         .expect("read renders")
         .filter_map(|e| e.ok()?.file_name().into_string().ok()?.strip_suffix(".pam").map(str::to_string))
@@ -66,8 +104,9 @@ fn main() {
         let png = out.join(format!("{name}.png"));
         img.write_png(&png).expect("write png");
         let mut line = format!("{name:<18} {}", png.display());
-        if osmesa {
-            let reference = Image::read_pam(&odir.join(format!("{name}.pam"))).expect("read OSMesa render");
+        let reference_path = odir.join(format!("{name}.pam"));
+        if osmesa && reference_path.exists() {
+            let reference = Image::read_pam(&reference_path).expect("read OSMesa render");
             match reference.diff(&img) {
                 Some(d) => {
                     line += &format!(

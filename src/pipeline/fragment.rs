@@ -1096,7 +1096,7 @@ mod tests {
         let (mut v, mut last) = (0.999f32, 0);
         while v < 1.0 {
             let d = depth_z32_llvmpipe(v);
-            assert!(d > last && d % 2 == 0, "{v}: {d}");
+            assert!(d > last && d.is_multiple_of(2), "{v}: {d}");
             last = d;
             v = f32::from_bits(v.to_bits() + 1);
         }
