@@ -58,7 +58,7 @@ while IFS='|' read -r kind name lineno; do
         cp "$body" "$body.run"
       fi
       # Files the block writes in the repository (outputs of the quick starts) are removed afterwards.
-      for f in prog prog_pc prog_mesa triangle.ppm sphere.ppm; do made+=("$f"); done
+      for f in prog prog_pc prog_mesa triangle.ppm sphere.ppm spin spin_freeglut spin_000{0,1,2,3}.png; do made+=("$f"); done
       echo "readme.sh: README.md:$lineno: running"
       sed 's/^/    /' "$body.run"
       if ! HOME="$scratch/home" bash -euo pipefail "$body.run"; then
@@ -71,7 +71,7 @@ while IFS='|' read -r kind name lineno; do
     *) echo "readme.sh: README.md:$lineno: unknown block language $kind" >&2; exit 1 ;;
   esac
 done <"$scratch/blocks"
-for f in triangle.ppm sphere.ppm; do
+for f in triangle.ppm sphere.ppm spin_0003.png; do
   [ -s "$root/$f" ] || { echo "readme.sh: the quick starts did not write $f" >&2; exit 1; }
 done
 echo "readme.sh: $ran shell blocks of README.md ran"
