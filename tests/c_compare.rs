@@ -24,12 +24,12 @@
 //! * `SOFTGL_CTEST_STATS=1` prints every image's figures (max, over-1 share, only-one, PSNR), passing or not.
 //!
 //! A failing image writes `target/c_tests/failures/NAME_IMAGE.png`: OSMesa | difference (amplified) | softgl.
-//! Every run writes its section of the HTML report `target/report/index.html` (tests/report/mod.rs): each
+//! Every run writes its section of the HTML report `target/report/index.html` (tests/suite/mod.rs): each
 //! program with its status, its figures and the three panels of each of its images, so the state of conformance
 //! is seen at a glance.
 
-#[path = "report/mod.rs"]
-mod report;
+#[path = "suite/mod.rs"]
+mod suite;
 
 use softgl::image::Image;
 use std::collections::{BTreeMap, BTreeSet};
@@ -39,7 +39,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 const TIMEOUT: Duration = Duration::from_secs(60);
 const WORKERS: usize = 2;
@@ -359,19 +359,7 @@ fn run(env: &Env, bin: &Path, name: &str, side: Side) -> Result<PathBuf, String>
         .stderr(stderr)
         .spawn()
         .map_err(|e| format!("{} run failed to start: {e}", side.dir_name()))?;
-    let start = Instant::now();
-    let status = loop {
-        match child.try_wait() {
-            Ok(Some(status)) => break status,
-            Ok(None) if start.elapsed() > TIMEOUT => {
-                let _ = child.kill();
-                let _ = child.wait();
-                return Err(format!("{} run timed out after {} s", side.dir_name(), TIMEOUT.as_secs()));
-            }
-            Ok(None) => std::thread::sleep(Duration::from_millis(5)),
-            Err(e) => return Err(format!("{} run: wait failed: {e}", side.dir_name())),
-        }
-    };
+    let status = suite::wait(&mut child, TIMEOUT, side.dir_name())?;
     if !status.success() {
         let err = fs::read_to_string(&stderr_path).unwrap_or_default();
         let tail: Vec<&str> = err.lines().rev().take(20).collect();
@@ -533,7 +521,7 @@ fn compare_dirs(env: &Env, name: &str, tol: Tolerance, osmesa: &Path, softgl: &P
 /// only ever shows the failures of the latest run.
 fn remove_old_failure_images(env: &Env, programs: &[PathBuf], all: bool) {
     let names: Vec<String> = programs.iter().map(|p| format!("{}_", stem(p))).collect();
-    for dir in [env.target_dir.join("c_tests").join("failures"), report::dir(&env.target_dir).join("c_tests")] {
+    for dir in [env.target_dir.join("c_tests").join("failures"), suite::dir(&env.target_dir).join("c_tests")] {
         let Ok(entries) = fs::read_dir(dir) else {
             continue;
         };
@@ -547,7 +535,7 @@ fn remove_old_failure_images(env: &Env, programs: &[PathBuf], all: bool) {
 }
 
 fn report_png(env: &Env, name: &str, image: &str) -> PathBuf {
-    report::dir(&env.target_dir).join("c_tests").join(format!("{name}_{image}.png"))
+    suite::dir(&env.target_dir).join("c_tests").join(format!("{name}_{image}.png"))
 }
 
 fn failure_png(env: &Env, name: &str, image: &str) -> PathBuf {
@@ -658,9 +646,9 @@ fn summary_line(name: &str, o: &Outcome) -> String {
     format!("{name:<22} {:<48} {verdict}", parts.join("  "))
 }
 
-/// This run's section of the HTML report (tests/report/mod.rs).
+/// This run's section of the HTML report (tests/suite/mod.rs).
 fn write_report(env: &Env, results: &BTreeMap<String, Outcome>, filter: &str) -> PathBuf {
-    let programs: Vec<report::Program> = results
+    let programs: Vec<suite::Program> = results
         .iter()
         .map(|(name, o)| {
             let mut notes = Vec::new();
@@ -671,7 +659,7 @@ fn write_report(env: &Env, results: &BTreeMap<String, Outcome>, filter: &str) ->
             if o.text_ok + o.text_diffs.len() > 0 {
                 notes.push(format!("text files: {} identical, {} differ", o.text_ok, o.text_diffs.len()));
             }
-            report::Program {
+            suite::Program {
                 name: name.clone(),
                 passed: o.passed(),
                 notes,
@@ -680,7 +668,7 @@ fn write_report(env: &Env, results: &BTreeMap<String, Outcome>, filter: &str) ->
                 images: o
                     .images
                     .iter()
-                    .map(|(image, st, ok)| report::ImageRow {
+                    .map(|(image, st, ok)| suite::ImageRow {
                         name: image.clone(),
                         ok: *ok,
                         max: st.max_diff,
@@ -693,7 +681,7 @@ fn write_report(env: &Env, results: &BTreeMap<String, Outcome>, filter: &str) ->
             }
         })
         .collect();
-    report::write_section(
+    suite::write_section(
         &env.target_dir,
         "c_tests",
         &if filter.is_empty() {

@@ -32,8 +32,8 @@
 //! compiler. Needs Xvfb, freeglut and Mesa's GLX driver: `sudo apt-get install xvfb libglut-dev libgl1-mesa-dri`
 //! (`freeglut3-dev` names libglut-dev on Debian 12).
 
-#[path = "report/mod.rs"]
-mod report;
+#[path = "suite/mod.rs"]
+mod suite;
 
 use softgl::image::Image;
 use std::collections::{BTreeMap, BTreeSet};
@@ -78,7 +78,7 @@ struct Env {
     profile_dir: PathBuf,
     /// target/glut_tests/failures.
     failures: PathBuf,
-    /// target/, which holds the HTML report (tests/report/mod.rs).
+    /// target/, which holds the HTML report (tests/suite/mod.rs).
     target_dir: PathBuf,
     /// The report's directory of this suite's images.
     report_images: PathBuf,
@@ -103,7 +103,7 @@ struct Spec {
 #[derive(Default)]
 struct Outcome {
     /// The report's rows of the frames (three panels written into the report's glut_tests/).
-    rows: Vec<report::ImageRow>,
+    rows: Vec<suite::ImageRow>,
     problems: Vec<String>,
     /// (frame file, max, only-one, over1 share).
     frames: Vec<(String, u8, usize, f64)>,
@@ -138,7 +138,7 @@ fn glut_programs_match_freeglut() {
     assert!(!programs.is_empty(), "no glut_tests/*.c program matches {filter:?}");
     if filter.is_empty() {
         let _ = fs::remove_dir_all(&env.failures);
-        let _ = report::image_dir(&env.target_dir, "glut_tests", true);
+        let _ = suite::image_dir(&env.target_dir, "glut_tests", true);
     }
     if env.self_mode {
         println!("SOFTGL_GLUT_SELF=1: both sides are built against freeglut and run under Xvfb");
@@ -172,9 +172,9 @@ fn glut_programs_match_freeglut() {
             println!("---- {name} ----\n{}", o.problems.join("\n"));
         }
     }
-    let programs: Vec<report::Program> = results
+    let programs: Vec<suite::Program> = results
         .iter_mut()
-        .map(|(name, o)| report::Program {
+        .map(|(name, o)| suite::Program {
             name: name.clone(),
             passed: o.problems.is_empty(),
             notes: o.notes.clone(),
@@ -183,7 +183,7 @@ fn glut_programs_match_freeglut() {
             images: std::mem::take(&mut o.rows),
         })
         .collect();
-    let page = report::write_section(
+    let page = suite::write_section(
         &env.target_dir,
         "glut_tests",
         &format!(
@@ -258,7 +258,7 @@ fn find_env() -> (Env, Xvfb) {
         work,
         profile_dir: profile_dir.clone(),
         failures: target_dir.join("glut_tests").join("failures"),
-        report_images: report::image_dir(&target_dir, "glut_tests", false),
+        report_images: suite::image_dir(&target_dir, "glut_tests", false),
         target_dir,
         lib_dir,
         shim,
@@ -403,19 +403,7 @@ fn run(env: &Env, bin: &Path, name: &str, spec: &Spec, side: Side) -> Result<(Pa
         cmd.env("LD_LIBRARY_PATH", env.profile_dir.join("lib"));
     }
     let mut child = cmd.spawn().map_err(|e| format!("{}: cannot start: {e}", side.name()))?;
-    let start = Instant::now();
-    let status = loop {
-        match child.try_wait() {
-            Ok(Some(s)) => break s,
-            Ok(None) if start.elapsed() > TIMEOUT => {
-                let _ = child.kill();
-                let _ = child.wait();
-                return Err(format!("{} run timed out after {} s", side.name(), TIMEOUT.as_secs()));
-            }
-            Ok(None) => std::thread::sleep(Duration::from_millis(5)),
-            Err(e) => return Err(format!("{}: wait failed: {e}", side.name())),
-        }
-    };
+    let status = suite::wait(&mut child, TIMEOUT, side.name())?;
     if !status.success() {
         let err = fs::read_to_string(&stderr_path).unwrap_or_default();
         let tail: Vec<&str> = err.lines().rev().take(12).collect::<Vec<_>>().into_iter().rev().collect();
@@ -557,7 +545,7 @@ fn compare_frames(env: &Env, name: &str, spec: &Spec, fg: &Path, sg: &Path, outc
         let frame = f.trim_end_matches(".pam");
         let png = format!("{name}_{frame}.png");
         let _ = ia.three_panel(&ib).write_png(&env.report_images.join(&png));
-        outcome.rows.push(report::ImageRow {
+        outcome.rows.push(suite::ImageRow {
             name: frame.to_string(),
             ok: d.max <= 1 && d.only_one == 0,
             max: d.max as u32,

@@ -22,12 +22,15 @@
 //! import (Debian's python3-opengl is 3.1, without `OpenGL.osmesa.offscreen`); the test fails with an install hint
 //! when that does not work either. `PYTHON` overrides the interpreter (default `python3`).
 
+#[path = "suite/mod.rs"]
+mod suite;
+
 use softgl::image::Image;
 use std::collections::BTreeSet;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 const TIMEOUT: Duration = Duration::from_secs(60);
 const INSTALL_HINT: &str = "PyOpenGL 4 is needed: `python3 -m pip install --user --upgrade PyOpenGL` (pip itself: \
@@ -78,6 +81,8 @@ fn pyopengl_scenes_match_mesa() {
     let _ = fs::remove_dir_all(&env.failures);
 
     let mut failed = Vec::new();
+    let mut programs = Vec::new();
+    let _ = suite::image_dir(&env.target_dir, "pyopengl", true);
     for script in &scripts {
         let name = script.file_stem().unwrap().to_string_lossy().into_owned();
         let (mesa, softgl) = std::thread::scope(|s| {
@@ -85,10 +90,19 @@ fn pyopengl_scenes_match_mesa() {
             let g = s.spawn(|| run(&env, script, &name, Side::Softgl));
             (m.join().unwrap(), g.join().unwrap())
         });
+        let mut rows = Vec::new();
         let problems = match (mesa, softgl) {
-            (Ok(a), Ok(b)) => compare(&env, &name, &a, &b),
+            (Ok(a), Ok(b)) => compare(&env, &name, &a, &b, &mut rows),
             (a, b) => a.err().into_iter().chain(b.err()).collect(),
         };
+        programs.push(suite::Program {
+            name: name.clone(),
+            passed: problems.is_empty(),
+            notes: vec![format!("tests/python/{name}.py")],
+            problems: problems.clone(),
+            text_diffs: Vec::new(),
+            images: rows,
+        });
         if problems.is_empty() {
             println!("{name:<24} PASS");
         } else {
@@ -96,6 +110,15 @@ fn pyopengl_scenes_match_mesa() {
             failed.push(name);
         }
     }
+    let page = suite::write_section(
+        &env.target_dir,
+        "pyopengl",
+        "Python programs through PyOpenGL's OSMesa platform, against Mesa (tests/python/)",
+        "Each script runs once on Mesa's libOSMesa and libGLU and once with LD_LIBRARY_PATH at softgl's library \
+         names; images and printed values are compared.",
+        &programs,
+    );
+    println!("report: {}", page.display());
     println!("\n{} scenes, {} passed, {} failed", scripts.len(), scripts.len() - failed.len(), failed.len());
     assert!(failed.is_empty(), "PyOpenGL scenes failing: {}", failed.join(", "));
 }
@@ -188,19 +211,7 @@ fn run(env: &Env, script: &Path, name: &str, side: Side) -> Result<PathBuf, Stri
         Side::Softgl => cmd.env("LD_LIBRARY_PATH", &env.softgl_path),
     };
     let mut child = cmd.spawn().map_err(|e| format!("{}: cannot start {}: {e}", side.name(), env.python))?;
-    let start = Instant::now();
-    let status = loop {
-        match child.try_wait() {
-            Ok(Some(s)) => break s,
-            Ok(None) if start.elapsed() > TIMEOUT => {
-                let _ = child.kill();
-                let _ = child.wait();
-                return Err(format!("{}: timed out after {} s", side.name(), TIMEOUT.as_secs()));
-            }
-            Ok(None) => std::thread::sleep(Duration::from_millis(10)),
-            Err(e) => return Err(format!("{}: wait failed: {e}", side.name())),
-        }
-    };
+    let status = suite::wait(&mut child, TIMEOUT, side.name())?;
     if !status.success() {
         let err = fs::read_to_string(&stderr_path).unwrap_or_default();
         let hint = if side == Side::Mesa && err.contains("Unable to load OpenGL library") {
@@ -223,7 +234,7 @@ fn names(dir: &Path) -> BTreeSet<String> {
         .unwrap_or_default()
 }
 
-fn compare(env: &Env, name: &str, mesa: &Path, softgl: &Path) -> Vec<String> {
+fn compare(env: &Env, name: &str, mesa: &Path, softgl: &Path, rows: &mut Vec<suite::ImageRow>) -> Vec<String> {
     let mut problems = Vec::new();
     let (a, b) = (names(mesa), names(softgl));
     for f in a.symmetric_difference(&b) {
@@ -250,6 +261,17 @@ fn compare(env: &Env, name: &str, mesa: &Path, softgl: &Path) -> Vec<String> {
                 continue;
             };
             println!("  {name}/{image}: max={} only-one={} over1={:.3}%", d.max, d.only_one, 100.0 * d.over1);
+            let png = format!("{name}_{image}.png");
+            let _ = ia.three_panel(&ib).write_png(&suite::dir(&env.target_dir).join("pyopengl").join(&png));
+            rows.push(suite::ImageRow {
+                name: image.to_string(),
+                ok: d.max <= 1 && d.only_one == 0,
+                max: d.max as u32,
+                over1_percent: 100.0 * d.over1,
+                only_one: d.only_one as u64,
+                psnr: d.psnr,
+                png,
+            });
             if d.max > 1 || d.only_one > 0 {
                 let png = env.failures.join(format!("{name}_{image}.png"));
                 let _ = fs::create_dir_all(&env.failures);

@@ -1,15 +1,35 @@
-//! The HTML report of the comparison suites: `target/report/index.html`, one page listing every comparison program
+//! What the comparison suites share (tests/c_compare.rs, glut_compare.rs, pyopengl.rs): running a program with a
+//! time limit, and the HTML report of the comparison suites: `target/report/index.html`, one page listing every comparison program
 //! (the C programs against OSMesa, the GLUT programs against freeglut, the PyOpenGL scripts against Mesa) with its
 //! status, its figures and the three panels (reference | difference | softgl) of each image, which sit beside it
 //! in `target/report/SUITE/`. Each suite writes its section (`target/report/SUITE.section.html`) when it runs and
 //! then rebuilds the page from every section present, so the page shows the latest run of each suite.
-//! Test files that use it say `#[path = "report/mod.rs"] mod report;`.
+//! Test files that use it say `#[path = "suite/mod.rs"] mod suite;`.
 
 #![allow(dead_code)]
 
 use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
+use std::process::{Child, ExitStatus};
+use std::time::{Duration, Instant};
+
+/// Waits for `child`, killing it after `limit`; `who` names it in the errors.
+pub fn wait(child: &mut Child, limit: Duration, who: &str) -> Result<ExitStatus, String> {
+    let start = Instant::now();
+    loop {
+        match child.try_wait() {
+            Ok(Some(status)) => return Ok(status),
+            Ok(None) if start.elapsed() > limit => {
+                let _ = child.kill();
+                let _ = child.wait();
+                return Err(format!("{who} run timed out after {} s", limit.as_secs()));
+            }
+            Ok(None) => std::thread::sleep(Duration::from_millis(5)),
+            Err(e) => return Err(format!("{who} run: wait failed: {e}")),
+        }
+    }
+}
 
 /// One compared image.
 pub struct ImageRow {
