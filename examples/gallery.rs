@@ -25,6 +25,56 @@ fn run(bin: &Path, dir: &Path) -> Result<(), String> {
     }
 }
 
+/// `sheet` with `figures` below it, each scaled down (by area averaging) to the sheet's width less the gaps: the
+/// GLUT figures are larger than the grid's cells.
+fn with_wide_figures(sheet: Image, figures: &[Image], gap: usize) -> Image {
+    let width = sheet.width;
+    let inner = width.saturating_sub(2 * gap).max(1);
+    let scaled: Vec<Image> = figures.iter().map(|f| fit_width(f, inner)).collect();
+    let height = sheet.height + scaled.iter().map(|f| f.height + gap).sum::<usize>();
+    let mut out = Image { width, height, rgba: vec![255; width * height * 4] };
+    out.rgba[..sheet.rgba.len()].copy_from_slice(&sheet.rgba);
+    let mut y0 = sheet.height;
+    for f in &scaled {
+        for y in 0..f.height {
+            let i = ((y0 + y) * width + gap) * 4;
+            out.rgba[i..i + f.width * 4].copy_from_slice(&f.rgba[y * f.width * 4..(y + 1) * f.width * 4]);
+        }
+        y0 += f.height + gap;
+    }
+    out
+}
+
+/// `img` scaled to `width` (never up), each output pixel the average of the source pixels its area covers.
+fn fit_width(img: &Image, width: usize) -> Image {
+    if img.width <= width {
+        return img.clone();
+    }
+    let k = img.width as f64 / width as f64;
+    let height = ((img.height as f64 / k).round() as usize).max(1);
+    let mut rgba = vec![0u8; width * height * 4];
+    for y in 0..height {
+        let (y0, y1) = ((y as f64 * k) as usize, (((y + 1) as f64 * k) as usize).clamp(y + 1, img.height));
+        for x in 0..width {
+            let (x0, x1) = ((x as f64 * k) as usize, (((x + 1) as f64 * k) as usize).clamp(x + 1, img.width));
+            let mut sum = [0u32; 4];
+            for sy in y0.min(img.height - 1)..y1 {
+                for sx in x0.min(img.width - 1)..x1 {
+                    let p = img.pixel(sx, sy);
+                    for c in 0..4 {
+                        sum[c] += p[c] as u32;
+                    }
+                }
+            }
+            let n = ((y1 - y0.min(img.height - 1)) * (x1 - x0.min(img.width - 1))).max(1) as u32;
+            for c in 0..4 {
+                rgba[(y * width + x) * 4 + c] = ((sum[c] + n / 2) / n) as u8;
+            }
+        }
+    }
+    Image { width, height, rgba }
+}
+
 /// `examples/c/glut_*.c`, sorted.
 fn glut_programs(root: &Path) -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(root.join("examples/c"))
@@ -98,7 +148,7 @@ fn main() {
         .filter_map(|e| e.ok()?.file_name().into_string().ok()?.strip_suffix(".pam").map(str::to_string))
         .collect();
     names.sort();
-    let mut sheet = Vec::new();
+    let (mut sheet, mut wide) = (Vec::new(), Vec::new());
     for name in &names {
         let img = Image::read_pam(&sdir.join(format!("{name}.pam"))).expect("read render");
         let png = out.join(format!("{name}.png"));
@@ -122,10 +172,10 @@ fn main() {
             }
         }
         println!("{line}");
-        sheet.push(img);
+        if name.starts_with("glut_") { wide.push(img) } else { sheet.push(img) }
     }
     let contact = out.join("contact_sheet.png");
-    Image::contact_sheet(&sheet, 2, 8).write_png(&contact).expect("write contact sheet");
+    with_wide_figures(Image::contact_sheet(&sheet, 2, 8), &wide, 8).write_png(&contact).expect("write contact sheet");
     println!(
         "contact sheet: {}  ({} figures in {:.1} s)",
         contact.display(),
