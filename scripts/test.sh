@@ -39,8 +39,8 @@ fi
 cargo build --all-targets
 if git rev-parse --git-dir >/dev/null 2>&1; then
   # The headers and the files generated from the command table (build/api.rs) must equal a fresh generation.
-  generated=(include src/ffi/gl.rs src/ffi/glu_entry.rs src/ffi/osmesa_entry.rs src/ffi/glut_entry.rs src/ffi/procs.rs src/command.rs
-    tests/fuzz/driver.rs)
+  generated=(include src/ffi/gl.rs src/ffi/glu_entry.rs src/ffi/osmesa_entry.rs src/ffi/glut_entry.rs src/ffi/procs.rs
+    src/command.rs tests/fuzz/driver.rs)
   if ! git diff --exit-code --stat -- "${generated[@]}"; then
     echo "test.sh: ${generated[*]} differ from a fresh generation by build.rs: commit the regenerated files" >&2
     exit 1
