@@ -5,7 +5,7 @@
 #   PREFIX/lib/libOSMesa.so.8, libGL.so.1,    the names programs built against Mesa and freeglut look for: ELF
 #     libGLU.so.1, libglut.so.3.12            filters that load the one core (build/compat.rs), with the
 #                                             unversioned names for -lOSMesa, -lGL, -lGLU, -lglut
-#   PREFIX/include/GL/*.h                     gl.h, glext.h, glu.h, osmesa.h, and glut.h, freeglut*.h once GLUT is built
+#   PREFIX/include/GL/*.h                     gl.h, glext.h, glu.h, osmesa.h, glut.h, freeglut.h, freeglut_std.h, freeglut_ext.h
 #   PREFIX/lib/pkgconfig/{softgl,osmesa,gl,glu,glut}.pc
 #
 # cargo-c's `cargo cinstall` installs a Rust C library with its soname and a .pc file, but cannot make the

@@ -141,7 +141,7 @@ fn an_install_prefix_builds_programs_with_pkg_config() {
         .output()
         .expect("run scripts/install.sh");
     assert!(out.status.success(), "install.sh failed: {}", String::from_utf8_lossy(&out.stderr));
-    for header in ["gl.h", "glext.h", "glu.h", "osmesa.h"] {
+    for header in ["gl.h", "glext.h", "glu.h", "osmesa.h", "glut.h", "freeglut.h", "freeglut_std.h", "freeglut_ext.h"] {
         assert!(prefix.join("include/GL").join(header).exists(), "GL/{header} installed");
     }
     let pc_path = prefix.join("lib/pkgconfig");
