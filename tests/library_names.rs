@@ -184,4 +184,31 @@ fn an_install_prefix_builds_programs_with_pkg_config() {
     assert!(out.status.success(), "build with pkg-config flags failed: {}", String::from_utf8_lossy(&out.stderr));
     let run = Command::new(&bin).env("LD_LIBRARY_PATH", prefix.join("lib")).output().expect("run one_core_pc");
     assert!(run.status.success(), "one_core_pc on the prefix failed:\n{}", String::from_utf8_lossy(&run.stdout));
+
+    // A GLUT program built with glut's, gl's and glu's flags runs headless on the prefix and writes its frames.
+    let flags = pkg_config(&["--cflags", "--libs", "glut", "gl", "glu"]);
+    let bin = dir.join("library_names").join("anim_timer_pc");
+    let out = Command::new(&cc)
+        .arg(crate_dir.join("glut_tests/anim_timer.c"))
+        .arg("-o")
+        .arg(&bin)
+        .args(flags.split_whitespace())
+        .arg("-lm")
+        .output()
+        .expect("run cc");
+    assert!(out.status.success(), "GLUT build with pkg-config flags failed: {}", String::from_utf8_lossy(&out.stderr));
+    let frames = dir.join("library_names").join("frames");
+    let _ = std::fs::remove_dir_all(&frames);
+    std::fs::create_dir_all(&frames).unwrap();
+    let run = Command::new(&bin)
+        .env("LD_LIBRARY_PATH", prefix.join("lib"))
+        .env_remove("DISPLAY")
+        .env("SOFTGL_GLUT_FRAMES", "2")
+        .env("SOFTGL_GLUT_OUTPUT", frames.join("f_%w_%f.pam"))
+        .output()
+        .expect("run anim_timer_pc");
+    assert!(run.status.success(), "anim_timer_pc failed: {}", String::from_utf8_lossy(&run.stderr));
+    for f in ["f_1_0000.pam", "f_1_0001.pam"] {
+        assert!(frames.join(f).exists(), "the GLUT program wrote {f}");
+    }
 }
