@@ -544,16 +544,7 @@ fn compare_frames(env: &Env, name: &str, spec: &Spec, fg: &Path, sg: &Path, outc
         outcome.frames.push((f.clone(), d.max, d.only_one, d.over1));
         let frame = f.trim_end_matches(".pam");
         let png = format!("{name}_{frame}.png");
-        let _ = ia.three_panel(&ib).write_png(&env.report_images.join(&png));
-        outcome.rows.push(suite::ImageRow {
-            name: frame.to_string(),
-            ok: d.max <= 1 && d.only_one == 0,
-            max: d.max as u32,
-            over1_percent: 100.0 * d.over1,
-            only_one: d.only_one as u64,
-            psnr: d.psnr,
-            png,
-        });
+        outcome.rows.push(suite::ImageRow::strict(frame, &ia, &ib, &d, &env.report_images, png));
         if d.max > 1 || d.only_one > 0 {
             let frame = f.trim_end_matches(".pam");
             let png = env.failures.join(format!("{name}_{frame}.png"));

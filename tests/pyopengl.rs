@@ -261,17 +261,8 @@ fn compare(env: &Env, name: &str, mesa: &Path, softgl: &Path, rows: &mut Vec<sui
                 continue;
             };
             println!("  {name}/{image}: max={} only-one={} over1={:.3}%", d.max, d.only_one, 100.0 * d.over1);
-            let png = format!("{name}_{image}.png");
-            let _ = ia.three_panel(&ib).write_png(&suite::dir(&env.target_dir).join("pyopengl").join(&png));
-            rows.push(suite::ImageRow {
-                name: image.to_string(),
-                ok: d.max <= 1 && d.only_one == 0,
-                max: d.max as u32,
-                over1_percent: 100.0 * d.over1,
-                only_one: d.only_one as u64,
-                psnr: d.psnr,
-                png,
-            });
+            let (png, dir) = (format!("{name}_{image}.png"), suite::dir(&env.target_dir).join("pyopengl"));
+            rows.push(suite::ImageRow::strict(image, &ia, &ib, &d, &dir, png));
             if d.max > 1 || d.only_one > 0 {
                 let png = env.failures.join(format!("{name}_{image}.png"));
                 let _ = fs::create_dir_all(&env.failures);

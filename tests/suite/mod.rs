@@ -8,6 +8,7 @@
 
 #![allow(dead_code)]
 
+use softgl::image::{Diff, Image};
 use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -45,6 +46,23 @@ pub struct ImageRow {
     pub psnr: f64,
     /// The three panels' file, relative to the suite's image directory.
     pub png: String,
+}
+
+impl ImageRow {
+    /// The row of an image compared strictly (every channel within 1 LSB, the same coverage), with its three
+    /// panels (`reference` | difference | `softgl`) written to `dir/png`.
+    pub fn strict(name: &str, reference: &Image, softgl: &Image, d: &Diff, dir: &Path, png: String) -> ImageRow {
+        let _ = reference.three_panel(softgl).write_png(&dir.join(&png));
+        ImageRow {
+            name: name.to_string(),
+            ok: d.max <= 1 && d.only_one == 0,
+            max: d.max as u32,
+            over1_percent: 100.0 * d.over1,
+            only_one: d.only_one as u64,
+            psnr: d.psnr,
+            png,
+        }
+    }
 }
 
 /// One comparison program.
