@@ -32,7 +32,7 @@
 mod suite;
 
 use softgl::image::Image;
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -412,40 +412,23 @@ fn run_program(env: &Env, src: &Path) -> Outcome {
     if !env.self_mode {
         // The binary built against Mesa, run on softgl, must write exactly what the softgl build wrote.
         match run(env, &osmesa_bin, &name, Side::Prebuilt) {
-            Ok(prebuilt_out) => compare_identical(&softgl_out, &prebuilt_out, &mut outcome),
+            Ok(prebuilt_out) => outcome.problems.extend(suite::identical_files(
+                &softgl_out,
+                &prebuilt_out,
+                "the OSMesa build run on softgl's libOSMesa.so.8",
+            )),
             Err(e) => outcome.problems.push(e),
         }
     }
     outcome
 }
 
-/// Files that must be byte-identical: the prebuilt run's against the softgl build's.
-fn compare_identical(softgl: &Path, prebuilt: &Path, outcome: &mut Outcome) {
-    let (a, b) = (file_names(softgl), file_names(prebuilt));
-    if a != b {
-        outcome.problems.push(format!("prebuilt run wrote {b:?}, the softgl build {a:?}"));
-    }
-    for f in a.intersection(&b) {
-        if fs::read(softgl.join(f)).ok() != fs::read(prebuilt.join(f)).ok() {
-            outcome
-                .problems
-                .push(format!("{f}: the OSMesa build run on softgl's libOSMesa.so.8 differs from the softgl build"));
-        }
-    }
-}
-
 // ---------------------------------------------------------------------------------------------------------------
 // Comparison
 
-fn file_names(dir: &Path) -> BTreeSet<String> {
-    fs::read_dir(dir)
-        .map(|rd| rd.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).collect())
-        .unwrap_or_default()
-}
-
 fn compare_dirs(env: &Env, name: &str, tol: Tolerance, osmesa: &Path, softgl: &Path, outcome: &mut Outcome) {
-    let a = file_names(osmesa);
-    let b = file_names(softgl);
+    let a = suite::file_names(osmesa);
+    let b = suite::file_names(softgl);
     if a.is_empty() {
         outcome.problems.push("the OSMesa run wrote no output file".to_string());
     }

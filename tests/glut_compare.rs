@@ -36,7 +36,7 @@
 mod suite;
 
 use softgl::image::Image;
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeMap;
 use std::fs;
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -477,15 +477,11 @@ fn run_program(env: &Env, src: &Path) -> Outcome {
                         .problems
                         .push(format!("prebuilt: standard output {pb_out:?} differs from the softgl build's"));
                 }
-                let (a, b) = (names(&sg_dir), names(&pb_dir));
-                if a != b {
-                    outcome.problems.push(format!("prebuilt: wrote {b:?}, the softgl build {a:?}"));
-                }
-                for f in a.intersection(&b) {
-                    if fs::read(sg_dir.join(f)).ok() != fs::read(pb_dir.join(f)).ok() {
-                        outcome.problems.push(format!("prebuilt: {f} differs from the softgl build's"));
-                    }
-                }
+                outcome.problems.extend(suite::identical_files(
+                    &sg_dir,
+                    &pb_dir,
+                    "the freeglut build run on softgl's libglut.so.3.12",
+                ));
             }
             Err(e) => outcome.problems.push(format!("prebuilt: {e}")),
         }
@@ -496,14 +492,8 @@ fn run_program(env: &Env, src: &Path) -> Outcome {
 // ---------------------------------------------------------------------------------------------------------------
 // Comparison
 
-fn names(dir: &Path) -> BTreeSet<String> {
-    fs::read_dir(dir)
-        .map(|rd| rd.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).collect())
-        .unwrap_or_default()
-}
-
 fn compare_frames(env: &Env, name: &str, spec: &Spec, fg: &Path, sg: &Path, outcome: &mut Outcome) {
-    let (a, b) = (names(fg), names(sg));
+    let (a, b) = (suite::file_names(fg), suite::file_names(sg));
     if a.is_empty() {
         outcome.problems.push("the freeglut run wrote no frame".to_string());
     }

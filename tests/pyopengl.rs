@@ -26,7 +26,6 @@
 mod suite;
 
 use softgl::image::Image;
-use std::collections::BTreeSet;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -228,15 +227,9 @@ fn run(env: &Env, script: &Path, name: &str, side: Side) -> Result<PathBuf, Stri
 // ---------------------------------------------------------------------------------------------------------------
 // Comparing
 
-fn names(dir: &Path) -> BTreeSet<String> {
-    fs::read_dir(dir)
-        .map(|rd| rd.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).collect())
-        .unwrap_or_default()
-}
-
 fn compare(env: &Env, name: &str, mesa: &Path, softgl: &Path, rows: &mut Vec<suite::ImageRow>) -> Vec<String> {
     let mut problems = Vec::new();
-    let (a, b) = (names(mesa), names(softgl));
+    let (a, b) = (suite::file_names(mesa), suite::file_names(softgl));
     for f in a.symmetric_difference(&b) {
         problems.push(format!("{f}: written by one side only"));
     }

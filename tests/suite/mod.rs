@@ -32,6 +32,29 @@ pub fn wait(child: &mut Child, limit: Duration, who: &str) -> Result<ExitStatus,
     }
 }
 
+/// The file names in `dir` (none when it cannot be read).
+pub fn file_names(dir: &Path) -> std::collections::BTreeSet<String> {
+    fs::read_dir(dir)
+        .map(|rd| rd.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).collect())
+        .unwrap_or_default()
+}
+
+/// What differs between the files a prebuilt binary's run wrote (`prebuilt`) and the softgl build's (`softgl`),
+/// which must be the same names with the same bytes: one line per difference, `what` naming the prebuilt run.
+pub fn identical_files(softgl: &Path, prebuilt: &Path, what: &str) -> Vec<String> {
+    let (a, b) = (file_names(softgl), file_names(prebuilt));
+    let mut problems = Vec::new();
+    if a != b {
+        problems.push(format!("{what} wrote {b:?}, the softgl build {a:?}"));
+    }
+    for f in a.intersection(&b) {
+        if fs::read(softgl.join(f)).ok() != fs::read(prebuilt.join(f)).ok() {
+            problems.push(format!("{f}: {what} differs from the softgl build"));
+        }
+    }
+    problems
+}
+
 /// One compared image.
 pub struct ImageRow {
     pub name: String,
