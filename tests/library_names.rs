@@ -81,14 +81,16 @@ fn each_name_serves_the_core_symbols_of_its_families() {
         let expected: BTreeSet<String> = core.iter().filter(|s| families.contains(&family(s))).cloned().collect();
         assert_eq!(served, expected, "{name} serves exactly the core's {families:?} symbols");
     }
-    // Every GLU 1.3 entry point of Mesa's libGLU.so.1 is in softgl's (Mesa's GLU is installed for the
-    // comparison suite, which fails with the install hint without it).
-    let mesa = Path::new("/usr/lib/x86_64-linux-gnu/libGLU.so.1");
-    if mesa.exists() {
-        let ours = defined_symbols(&dir.join("lib").join("libGLU.so.1"));
-        let missing: Vec<String> = defined_symbols(mesa).difference(&ours).cloned().collect();
-        assert!(missing.is_empty(), "libGLU.so.1 lacks Mesa's {missing:?}");
-    }
+    // Every GLU 1.3 entry point of Mesa's libGLU.so.1 is in softgl's (Mesa's GLU is needed by the comparison
+    // suites too; without it this fails with the install hint).
+    let mesa = ["/usr/lib/x86_64-linux-gnu/libGLU.so.1", "/usr/lib64/libGLU.so.1", "/usr/lib/libGLU.so.1"]
+        .map(Path::new)
+        .into_iter()
+        .find(|p| p.exists())
+        .expect("Mesa's libGLU.so.1 not found: `sudo apt-get install libglu1-mesa-dev` (the test command does it)");
+    let ours = defined_symbols(&dir.join("lib").join("libGLU.so.1"));
+    let missing: Vec<String> = defined_symbols(mesa).difference(&ours).cloned().collect();
+    assert!(missing.is_empty(), "libGLU.so.1 lacks Mesa's {missing:?}");
 }
 
 #[test]
