@@ -73,6 +73,14 @@ pub fn depth_z32_llvmpipe(z: f32) -> u32 {
     (v << 1).wrapping_sub(v >> 31)
 }
 
+/// `depth_z32_llvmpipe` of each lane; cold and not inlined: only headless GLUT's 32-bit buffers take it, and
+/// inlined into every kernel it cost the 24-bit fill scene 8% more instructions.
+#[cold]
+#[inline(never)]
+fn depth_z32_lanes(z: [f32; LANES]) -> [u32; LANES] {
+    z.map(depth_z32_llvmpipe)
+}
+
 /// rint(v) for v in [0, 2^32): v + 2^52 holds v rounded to an integer (ties to even) in its low 32 bits.
 #[inline(always)]
 fn rint_u32(v: f64) -> u32 {
@@ -558,8 +566,9 @@ fn group<D: DepthTest>(
             let max = depth.max as f32;
             std::array::from_fn(|k| depth_f32(z_at(k), max))
         } else {
-            // A 32-bit buffer without the f64 plane: llvmpipe's Z32_UNORM (Framebuffer::llvmpipe_depth32).
-            std::array::from_fn(|k| depth_z32_llvmpipe(z_at(k)))
+            // A 32-bit buffer without the f64 plane: llvmpipe's Z32_UNORM (Framebuffer::llvmpipe_depth32), out of
+            // line so that the kernels' code for the usual buffers stays as it was.
+            depth_z32_lanes(std::array::from_fn(|k| z_at(k)))
         };
         // A whole vector is read and written back where the band has room past the span (the lanes past it are
         // written back unchanged); only at the band's very end are the `n` pixels copied one by one.
