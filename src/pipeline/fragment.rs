@@ -568,7 +568,7 @@ fn group<D: DepthTest>(
         } else {
             // A 32-bit buffer without the f64 plane: llvmpipe's Z32_UNORM (Framebuffer::llvmpipe_depth32), out of
             // line so that the kernels' code for the usual buffers stays as it was.
-            depth_z32_lanes(std::array::from_fn(|k| z_at(k)))
+            depth_z32_lanes(std::array::from_fn(&z_at))
         };
         // A whole vector is read and written back where the band has room past the span (the lanes past it are
         // written back unchanged); only at the band's very end are the `n` pixels copied one by one.
