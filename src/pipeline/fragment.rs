@@ -110,8 +110,9 @@ pub type SpanFn = fn(&FragState, &mut Band, &Setup);
 /// the best instructions the CPU has (`simd::with_best_cpu`, whose detection std caches; same results either way).
 pub fn kernel(key: FragKey) -> SpanFn {
     // Smooth points and lines are rare and costly anyway: their runs take the general kernel, as do the alpha test
-    // and the colour ops other than "over" blending; so do primitives drawn while an occlusion query counts.
-    if key.smooth || key.alpha || key.count {
+    // and the colour ops other than "over" blending; so do primitives drawn while an occlusion query counts, and
+    // into a Z32_UNORM depth buffer.
+    if key.smooth || key.alpha || key.count || key.unorm32 {
         return general;
     }
     match key.texture {
@@ -278,6 +279,11 @@ trait DepthTest: Copy {
     fn count(self) -> bool {
         false
     }
+    /// Whether the depth buffer may take llvmpipe's Z32_UNORM conversion (`DepthPlan::unorm32`, read at run
+    /// time): the general kernel only.
+    fn unorm32(self) -> bool {
+        false
+    }
 }
 
 /// The comparison with GLenum `D` compiled in (0: no test), whether the offset (`O`), stipple (`S`) and stencil
@@ -395,6 +401,10 @@ impl DepthTest for Runtime {
     #[inline(always)]
     fn count(self) -> bool {
         self.9
+    }
+    #[inline(always)]
+    fn unorm32(self) -> bool {
+        true
     }
 }
 
@@ -562,13 +572,13 @@ fn group<D: DepthTest>(
                 let v = if d.offset() { v + off as f64 } else { v };
                 rint_u32(if v > 0.0 { v.min(1.0) } else { 0.0 } * max)
             })
-        } else if depth.max <= 0xFF_FFFF {
+        } else if d.unorm32() && depth.unorm32 {
+            // A 32-bit buffer without the f64 plane: llvmpipe's Z32_UNORM (Framebuffer::llvmpipe_depth32), in the
+            // general kernel only (`FragKey::unorm32`) and out of line there.
+            depth_z32_lanes(std::array::from_fn(&z_at))
+        } else {
             let max = depth.max as f32;
             std::array::from_fn(|k| depth_f32(z_at(k), max))
-        } else {
-            // A 32-bit buffer without the f64 plane: llvmpipe's Z32_UNORM (Framebuffer::llvmpipe_depth32), out of
-            // line so that the kernels' code for the usual buffers stays as it was.
-            depth_z32_lanes(std::array::from_fn(&z_at))
         };
         // A whole vector is read and written back where the band has room past the span (the lanes past it are
         // written back unchanged); only at the band's very end are the `n` pixels copied one by one.

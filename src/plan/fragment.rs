@@ -85,6 +85,9 @@ pub struct DepthPlan {
     pub write: bool,
     /// 2^bits - 1 of the depth buffer.
     pub max: u32,
+    /// The 32-bit buffer stores llvmpipe's Z32_UNORM conversion of the f32 depth
+    /// (`Framebuffer::llvmpipe_depth32`, headless GLUT's buffers): only the general kernel has it.
+    pub unorm32: bool,
 }
 
 /// What the fragment stage does with a primitive's fragments: the per-fragment state in force when it was drawn.
@@ -181,7 +184,7 @@ impl FragState {
     /// # use softgl::plan::{ColorOpKey, DepthPlan, FragState};
     /// # use softgl::CompareFunc;
     /// let f = FragState {
-    ///     depth: DepthPlan { func: Some(CompareFunc::Less), write: true, max: 0xFF_FFFF },
+    ///     depth: DepthPlan { func: Some(CompareFunc::Less), write: true, max: 0xFF_FFFF, unorm32: false },
     ///     color_mask: None,
     ///     color_write: true,
     ///     offset: false,
@@ -219,6 +222,7 @@ impl FragState {
                 None => TexKey::Other,
             }),
             count: self.count.is_some(),
+            unorm32: self.depth.unorm32,
         }
     }
 }
@@ -249,6 +253,9 @@ pub struct FragKey {
     pub texture: Option<TexKey>,
     /// An occlusion query counts the passing fragments (kernels: the general one).
     pub count: bool,
+    /// The depth buffer takes llvmpipe's Z32_UNORM conversion (`DepthPlan::unorm32`; kernels: the general one,
+    /// so that the specialised kernels carry no code for it).
+    pub unorm32: bool,
 }
 
 /// The texturing part of the kernel key.

@@ -380,7 +380,7 @@ impl Plan {
             flat: false,
             perspective: true,
             frag: FragState {
-                depth: DepthPlan { func: None, write: false, max: 0 },
+                depth: DepthPlan { func: None, write: false, max: 0, unorm32: false },
                 color_mask: None,
                 color_write: true,
                 offset: false,
@@ -614,6 +614,7 @@ impl Plan {
                     func: if depth_on { Some(state.depth.func) } else { None },
                     write: depth_on && state.depth.writemask,
                     max: fb.depth_max(),
+                    unorm32: fb.depth_bits() == 32 && fb.llvmpipe_depth32(),
                 },
                 color_mask: if mask == [true; 4] { None } else { Some(mask) },
                 color_write: mask.iter().any(|&b| b),
