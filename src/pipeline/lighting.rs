@@ -394,6 +394,42 @@ fn eye_normal(plan: &LightPlan, n: Vec3) -> Vec3 {
     if plan.normalize { normalize(e) } else { e }
 }
 
+/// `eye_normal` of eight vertices' normals, lane by lane the same operations (glam's `Mat3 * Vec3`:
+/// (x·n.x + y·n.y) + z·n.z per row; `normalize`: v · (1/√(v·v))), as vector instructions over the lanes.
+#[inline(always)]
+fn eye_normals8(plan: &LightPlan, group: &[Vertex]) -> V8 {
+    let mut n = V8::default();
+    for (j, v) in group.iter().take(W).enumerate() {
+        (n.x[j], n.y[j], n.z[j]) = (v.normal.x, v.normal.y, v.normal.z);
+    }
+    let m = &plan.normal_matrix;
+    let row = |a: Vec3| f8(|j| a.x * n.x[j] + a.y * n.y[j] + a.z * n.z[j]);
+    let mut e = V8 {
+        x: row(Vec3::new(m.x_axis.x, m.y_axis.x, m.z_axis.x)),
+        y: row(Vec3::new(m.x_axis.y, m.y_axis.y, m.z_axis.y)),
+        z: row(Vec3::new(m.x_axis.z, m.y_axis.z, m.z_axis.z)),
+    };
+    if plan.rescale != 1.0 {
+        e = e.scale(&[plan.rescale; W]);
+    }
+    if plan.normalize { e.normalize() } else { e }
+}
+
+/// The eye positions (x, y, z) / w of eight vertices: `transform_point` by the modelview and the division, lane
+/// by lane the same operations, as vector instructions over the lanes.
+#[inline(always)]
+fn eye_positions8(mv: &glam::Mat4, group: &[Vertex]) -> V8 {
+    let mut o = [[0.0f32; W]; 4];
+    for (j, v) in group.iter().take(W).enumerate() {
+        (o[0][j], o[1][j], o[2][j], o[3][j]) = (v.object.x, v.object.y, v.object.z, v.object.w);
+    }
+    let (c0, c1, c2, c3) = (mv.x_axis, mv.y_axis, mv.z_axis, mv.w_axis);
+    let row = |a: f32, b: f32, c: f32, d: f32| f8(|j| a * o[0][j] + b * o[1][j] + c * o[2][j] + d * o[3][j]);
+    let w = row(c0.w, c1.w, c2.w, c3.w);
+    let (x, y, z) = (row(c0.x, c1.x, c2.x, c3.x), row(c0.y, c1.y, c2.y, c3.y), row(c0.z, c1.z, c2.z, c3.z));
+    V8 { x: f8(|j| x[j] / w[j]), y: f8(|j| y[j] / w[j]), z: f8(|j| z[j] / w[j]) }
+}
+
 /// Lights the batch: writes the front (and, two-sided, back) colours of `out[i]` for `verts[i]`, starting from
 /// `materials` and applying `events` at their vertices.
 pub fn run<const N: usize>(
@@ -471,19 +507,22 @@ pub fn run_range<const N: usize>(
             && events.get(next_event).is_none_or(|e| e.at as usize >= i + W)
             && (plan.color_material.is_none() || verts[k + 1..k + W].iter().all(|u| u.color == v.color));
         if wide {
-            let n: [Vec3; W] = std::array::from_fn(|j| eye_normal(plan, verts[k + j].normal));
-            let eye: [Vec3; W] = if plan.path == Path::General || phong {
-                std::array::from_fn(|j| eye_at(k + j, &verts[k + j]))
+            let group = &verts[k..k + W];
+            let n8 = eye_normals8(plan, group);
+            let eye8 = if plan.path == Path::General || phong {
+                match plan.modelview64 {
+                    Some(_) => V8::from_fn(|j| eye_at(k + j, &group[j])),
+                    None => eye_positions8(&plan.modelview, group),
+                }
             } else {
-                [Vec3::ZERO; W]
+                V8::default()
             };
-            let (n8, eye8) = (V8::from_fn(|j| n[j]), V8::from_fn(|j| eye[j]));
             let (pri, sec) = shade8(plan, &products[0], &n8, &eye8);
             let back = (sides == 2).then(|| shade8(plan, &products[1], &n8.neg(), &eye8));
             for (j, o) in out[k..k + W].iter_mut().enumerate() {
                 if phong {
-                    o.win.attrs[EYE] = eye[j].extend(0.0);
-                    o.win.attrs[NORMAL] = n[j].extend(0.0);
+                    o.win.attrs[EYE] = eye8.lane(j).extend(0.0);
+                    o.win.attrs[NORMAL] = n8.lane(j).extend(0.0);
                 }
                 (o.win.attrs[COLOR], o.win.attrs[SPEC]) = finish(&products[0], pri.lane(j), sec.lane(j));
                 (o.win.attrs[BACK_COLOR], o.win.attrs[BACK_SPEC]) = match &back {
