@@ -1,9 +1,12 @@
-//! The benchmark: renders the scenes of `examples/c/bench.c` at 1024x768 through softgl's C ABI and through Mesa's
-//! OSMesa (llvmpipe, and softpipe), in the same run, alternating, several runs each; prints the median ms/frame,
-//! the ratio to llvmpipe, and for every setting the error against llvmpipe's image and, for the scenes made of
-//! spheres and planes, against an exact f64 ray-cast reference (max channel difference, share of pixels over
-//! 1 LSB, PSNR). Writes the table to `target/bench/BENCHMARKS.table.md` and a plot of error
-//! against time (one point per setting per scene) to `target/bench/tradeoff.png`.
+//! The benchmark: renders the scenes of `examples/c/bench.c` at 1024x768 through softgl's C ABI, through Mesa's
+//! OSMesa (llvmpipe with all threads and with one, and softpipe) and through TinyGL, in the same run, alternating,
+//! several runs each; prints the median ms/frame, the ratios to llvmpipe's and to TinyGL's time on the same scene,
+//! for every setting the error against llvmpipe's image and, for the scenes made of spheres and planes, against
+//! an exact f64 ray-cast reference (max channel difference, share of pixels over 1 LSB, PSNR), and the median peak
+//! resident set of the runs. Writes the table to `target/bench/BENCHMARKS.table.md` and its rows to
+//! `target/bench/results.csv`; `-- --sweeps` instead measures how the time grows with the work (triangles per
+//! frame, resolution, lights) for softgl, llvmpipe and TinyGL into `target/bench/sweeps.csv`. The plots of both are
+//! drawn by `cargo run --release --example bench_plots`.
 //!
 //! The display-list scenes draw the same geometry as their immediate twins: mesh200k_list is mesh200k's mesh
 //! compiled once into a list, small1000_list calls a list of a small mesh 1000 times where small1000 issues the
@@ -11,20 +14,28 @@
 //! many as immediate), mesh200k_elements with glDrawElements over the shared vertices (each referenced by up to
 //! six triangles), mesh200k_vbo the same from buffer objects. spheres_stencil is spheres seen through a stencil
 //! mask of 96 discs (GL_EQUAL, GL_KEEP), written each frame with colour writes off; spheres_blend the spheres half
-//! transparent (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, depth writes off); spotfloor_fog the floor in linear fog. tex_fill is fill's quads textured (a 256×256 RGBA texture, GL_LINEAR,
-//! GL_MODULATE), tex_mesh mesh200k_elements with texture coordinates and a mipmapped texture
-//! (GL_LINEAR_MIPMAP_LINEAR, GL_MODULATE over the lighting).
+//! transparent (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, depth writes off); spotfloor_fog the floor in linear fog.
+//! tex_fill is fill's quads textured (a 256×256 RGBA texture, GL_LINEAR, GL_MODULATE), tex_mesh mesh200k_elements
+//! with texture coordinates and a mipmapped texture (GL_LINEAR_MIPMAP_LINEAR, GL_MODULATE over the lighting).
+//! batches10k is 10,000 glBegin/glEnd batches of 2–4 unlit triangles each, a 100×100 grid of small widgets in
+//! pixel coordinates with the depth test off, as GUIs and plotters draw.
 //!
-//! Run: `cargo run --release --example bench` (`-- --quick` for one run of each).
+//! TinyGL (built from `../shared/anchors/tinygl`, or `$SOFTGL_TINYGL`, into `target/bench/tinygl/` with its own
+//! flags) cannot render some scenes: bench.c's `tinygl_notes` says which and why, and which it draws as the
+//! nearest equivalent; the table lists them under it. The peak resident set is the child's own VmHWM (read from
+//! /proc at its end): the `ru_maxrss` of getrusage or wait4 would also hold this process's resident set at the
+//! spawn, which the child's address space had before its execve.
+//!
+//! Run: `cargo run --release --example bench` (`-- --quick` for one run of each; `-- --sweeps [--quick]`).
 
 mod support;
 
-use softgl::image::Image;
+use softgl::image::{Diff, Image};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use support::{compile, lib_dir, softgl_args};
 
-const SCENES: [&str; 16] = [
+const SCENES: [&str; 17] = [
     "cubes540",
     "spheres",
     "spheres_stencil",
@@ -41,6 +52,7 @@ const SCENES: [&str; 16] = [
     "tex_mesh",
     "small1000",
     "small1000_list",
+    "batches10k",
 ];
 
 /// One way of rendering: a binary, its extra argument and environment.
@@ -51,24 +63,54 @@ struct Setting {
     env: Vec<(&'static str, &'static str)>,
 }
 
-/// Runs `frames` frames of `scene`; returns the frame times (ms) after the first and the image.
-fn run(s: &Setting, scene: &str, frames: usize, out: &Path) -> Result<(Vec<f64>, Image), String> {
+/// What one run of a scene gave: the frame times (ms) after the first, the image (when asked for) and the
+/// child's peak resident set in KiB.
+struct Outcome {
+    times: Vec<f64>,
+    image: Option<Image>,
+    rss_kib: Option<f64>,
+}
+
+/// Runs `frames` frames of `scene` with `env` added to the setting's; None when the library cannot render the
+/// scene (bench.c exits 3 after "n/a REASON").
+fn run(
+    s: &Setting,
+    scene: &str,
+    frames: usize,
+    out: &Path,
+    env: &[(&str, String)],
+    want_image: bool,
+) -> Result<Option<Outcome>, String> {
     // Without cargo's LD_LIBRARY_PATH, so that the binary's rpath picks the libsoftgl.so this run built.
     let o = Command::new(&s.bin)
         .env_remove("LD_LIBRARY_PATH")
         .args([scene, &frames.to_string(), out.to_str().unwrap(), s.arg])
         .envs(s.env.iter().copied())
+        .envs(env.iter().map(|(k, v)| (*k, v.as_str())))
         .output()
         .map_err(|e| e.to_string())?;
-    if !o.status.success() {
-        return Err(format!("{} {scene}: {}", s.name, String::from_utf8_lossy(&o.stderr)));
+    if o.status.code() == Some(3) {
+        return Ok(None);
     }
-    let times = String::from_utf8_lossy(&o.stdout)
-        .lines()
-        .filter_map(|l| l.split_whitespace().nth(2)?.parse().ok())
-        .skip(1)
-        .collect();
-    Ok((times, Image::read_pam(out)?))
+    if !o.status.success() {
+        return Err(format!("{} {scene}: {} {}", s.name, o.status, String::from_utf8_lossy(&o.stderr)));
+    }
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let mut times = Vec::new();
+    let mut rss_kib = None;
+    for l in stdout.lines() {
+        let w: Vec<&str> = l.split_whitespace().collect();
+        match w.as_slice() {
+            ["frame", _, ms, "ms"] => times.extend(ms.parse::<f64>().ok()),
+            ["peak_rss_kib", k] => rss_kib = k.parse().ok(),
+            _ => {}
+        }
+    }
+    if !times.is_empty() {
+        times.remove(0);
+    }
+    let image = if want_image { Some(Image::read_pam(out)?) } else { None };
+    Ok(Some(Outcome { times, image, rss_kib }))
 }
 
 /// The exact reference of a scene made of spheres and planes: each pixel centre's ray is cast against the true
@@ -161,97 +203,77 @@ fn exact(scene: &str) -> Option<Image> {
     Some(img)
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
+fn median(v: &[f64]) -> f64 {
+    let mut v = v.to_vec();
     v.sort_by(f64::total_cmp);
     if v.is_empty() { f64::NAN } else { v[v.len() / 2] }
 }
 
-/// A 3×5 pixel font for the plot's labels: each glyph is 5 rows of 3 bits (MSB left).
-fn glyph(c: char) -> [u8; 5] {
-    match c {
-        '0' => [7, 5, 5, 5, 7],
-        '1' => [2, 6, 2, 2, 7],
-        '2' => [7, 1, 7, 4, 7],
-        '3' => [7, 1, 7, 1, 7],
-        '4' => [5, 5, 7, 1, 1],
-        '5' => [7, 4, 7, 1, 7],
-        '6' => [7, 4, 7, 5, 7],
-        '8' => [7, 5, 7, 5, 7],
-        'a' => [0, 7, 1, 7, 7],
-        'b' => [4, 4, 7, 5, 7],
-        'c' => [0, 7, 4, 4, 7],
-        'd' => [1, 1, 7, 5, 7],
-        'e' => [0, 7, 7, 4, 7],
-        'f' => [3, 4, 6, 4, 4],
-        'h' => [4, 4, 7, 5, 5],
-        'i' => [2, 0, 2, 2, 2],
-        'k' => [4, 5, 6, 5, 5],
-        'l' => [6, 2, 2, 2, 7],
-        'm' => [0, 7, 7, 5, 5],
-        'n' => [0, 6, 5, 5, 5],
-        'o' => [0, 7, 5, 5, 7],
-        'p' => [0, 7, 5, 7, 4],
-        'r' => [0, 7, 4, 4, 4],
-        's' => [0, 7, 6, 1, 7],
-        't' => [4, 7, 4, 4, 3],
-        'u' => [0, 5, 5, 5, 7],
-        'v' => [0, 5, 5, 5, 2],
-        'x' => [0, 5, 2, 2, 5],
-        'B' => [6, 5, 6, 5, 6],
-        'N' => [5, 7, 7, 7, 5],
-        'P' => [7, 5, 7, 4, 4],
-        'R' => [6, 5, 6, 5, 5],
-        'S' => [7, 4, 7, 1, 7],
-        '/' => [1, 1, 2, 4, 4],
-        '-' => [0, 0, 7, 0, 0],
-        _ => [0; 5],
+/// TinyGL's library, built with its own flags by the anchor's build.sh into `work/tinygl/` when missing, and its
+/// include directory; None (with the reason printed) when the anchor or the build is missing.
+fn tinygl(root: &Path, work: &Path) -> Option<(PathBuf, PathBuf)> {
+    let anchor = std::env::var_os("SOFTGL_TINYGL").map_or_else(|| root.join("../shared/anchors/tinygl"), PathBuf::from);
+    let out = work.join("tinygl");
+    let lib = out.join("libTinyGL.a");
+    if !lib.exists() {
+        if !anchor.join("build.sh").exists() {
+            println!("bench: no TinyGL at {} (set SOFTGL_TINYGL): no TinyGL rows", anchor.display());
+            return None;
+        }
+        let ok = Command::new("bash").arg(anchor.join("build.sh")).arg(&out).output().map(|o| o.status.success());
+        if ok.ok() != Some(true) || !lib.exists() {
+            println!("bench: building TinyGL with {} failed: no TinyGL rows", anchor.join("build.sh").display());
+            return None;
+        }
+    }
+    Some((lib, anchor.join("include")))
+}
+
+/// `v` with `digits` decimals, or "" when it is not a number (an n/a field of the CSV).
+fn num(v: f64, digits: usize) -> String {
+    if v.is_nan() { String::new() } else { format!("{v:.digits$}") }
+}
+
+/// A PSNR for the table (∞) or the CSV (inf).
+fn psnr(p: f64, csv: bool) -> String {
+    match p {
+        p if p.is_infinite() => (if csv { "inf" } else { "∞" }).into(),
+        p if p.is_nan() => String::new(),
+        p => format!("{p:.2}"),
     }
 }
 
-/// Writes `text` with its top-left corner at (x, y), each font pixel drawn `scale`×`scale`.
-fn text(img: &mut Image, x: i64, y: i64, text: &str, scale: i64, c: [u8; 4]) {
-    for (k, ch) in text.chars().enumerate() {
-        for (row, bits) in glyph(ch).iter().enumerate() {
-            for col in 0..3 {
-                if bits & (4 >> col) != 0 {
-                    let (px, py) = (x + (k as i64 * 4 + col) * scale, y + row as i64 * scale);
-                    for dy in 0..scale {
-                        for dx in 0..scale {
-                            mark(img, px + dx, py + dy, 0, c);
-                        }
-                    }
-                }
-            }
-        }
-    }
-}
-
-/// Draws a filled square marker.
-fn mark(img: &mut Image, x: i64, y: i64, r: i64, c: [u8; 4]) {
-    for yy in y - r..=y + r {
-        for xx in x - r..=x + r {
-            if xx >= 0 && yy >= 0 && (xx as usize) < img.width && (yy as usize) < img.height {
-                let i = (yy as usize * img.width + xx as usize) * 4;
-                img.rgba[i..i + 4].copy_from_slice(&c);
-            }
-        }
+/// The table's and the CSV's fields of an error: max, > 1 LSB, PSNR.
+fn err_fields(d: Option<Diff>) -> ([String; 3], [String; 3]) {
+    match d {
+        Some(d) => (
+            [d.max.to_string(), format!("{:.3}%", d.over1 * 100.0), psnr(d.psnr, false)],
+            [d.max.to_string(), format!("{:.4}", d.over1 * 100.0), psnr(d.psnr, true)],
+        ),
+        None => (["–".into(), "–".into(), "–".into()], [String::new(), String::new(), String::new()]),
     }
 }
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
+    let sweeps = std::env::args().any(|a| a == "--sweeps");
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let work = root.join("target/bench");
     std::fs::create_dir_all(&work).expect("create target/bench");
     let lib = lib_dir();
     let src = root.join("examples/c/bench.c");
-    let (sbin, obin) = (work.join("bench_softgl"), work.join("bench_osmesa"));
+    let (sbin, obin, tbin) = (work.join("bench_softgl"), work.join("bench_osmesa"), work.join("bench_tinygl"));
     let sargs = softgl_args(&root, &lib);
     compile(&src, &sbin, &sargs).unwrap_or_else(|e| panic!("building bench.c against softgl: {e}"));
     let osmesa = compile(&src, &obin, &["-lOSMesa".into(), "-lGLU".into(), "-lm".into()]).is_ok();
     if !osmesa {
         println!("bench: OSMesa not found (apt-get install libosmesa6-dev libglu1-mesa-dev): softgl only");
     }
+    let tiny = tinygl(&root, &work).is_some_and(|(tlib, include)| {
+        let args =
+            ["-DBENCH_TINYGL".into(), format!("-I{}", include.display()), tlib.display().to_string(), "-lm".into()];
+        compile(&src, &tbin, &args).map_err(|e| println!("bench: building bench.c against TinyGL: {e}")).is_ok()
+    });
     let mut settings = vec![
         Setting { name: "softgl", bin: sbin.clone(), arg: "nicest", env: vec![] },
         Setting { name: "softgl fastest-hint", bin: sbin.clone(), arg: "fastest", env: vec![] },
@@ -262,6 +284,10 @@ fn main() {
     ];
     if osmesa {
         settings.insert(0, Setting { name: "llvmpipe", bin: obin.clone(), arg: "nicest", env: vec![] });
+        settings.insert(
+            1,
+            Setting { name: "llvmpipe 1 thread", bin: obin.clone(), arg: "nicest", env: vec![("LP_NUM_THREADS", "1")] },
+        );
         settings.push(Setting {
             name: "softpipe",
             bin: obin.clone(),
@@ -269,128 +295,212 @@ fn main() {
             env: vec![("GALLIUM_DRIVER", "softpipe")],
         });
     }
+    if tiny {
+        settings.push(Setting { name: "TinyGL", bin: tbin.clone(), arg: "nicest", env: vec![] });
+    }
+    if sweeps {
+        let keep = ["softgl", "llvmpipe", "TinyGL"];
+        settings.retain(|s| keep.contains(&s.name));
+        run_sweeps(&settings, &work, quick);
+        println!("plots: cargo run --release --example bench_plots");
+        return;
+    }
+    let notes: Vec<(String, String, String)> = if tiny {
+        let o = Command::new(&tbin).arg("--notes").output().expect("bench_tinygl --notes");
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .filter_map(|l| {
+                let mut f = l.splitn(3, '\t');
+                Some((f.next()?.to_string(), f.next()?.to_string(), f.next()?.to_string()))
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
     let (runs, frames) = if quick { (1, 3) } else { (5, 6) };
+    let index = |name: &str| settings.iter().position(|s| s.name == name);
+    let (llvmpipe, tinygl_k) = (index("llvmpipe"), index("TinyGL"));
     let mut table = String::new();
     table.push_str(
-        "| scene | setting | ms/frame (median) | × llvmpipe time | max diff | > 1 LSB | PSNR dB | vs exact: max | > 1 LSB | PSNR dB |\n",
+        "| scene | setting | ms/frame (median) | × llvmpipe | × TinyGL | max diff | > 1 LSB | PSNR dB | vs exact: max | > 1 LSB | PSNR dB | peak RSS MiB |\n",
     );
-    table.push_str("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-    // (scene index, setting index, ms, psnr) for the plot.
-    let mut points = Vec::new();
-    for (si, scene) in SCENES.iter().enumerate() {
+    table.push_str("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    let mut csv = String::from(
+        "scene,setting,ms,x_llvmpipe,x_tinygl,max,over1_pct,psnr_db,exact_max,exact_over1_pct,exact_psnr_db,peak_rss_kib\n",
+    );
+    for scene in SCENES {
         let mut times: Vec<Vec<f64>> = vec![Vec::new(); settings.len()];
+        let mut rss: Vec<Vec<f64>> = vec![Vec::new(); settings.len()];
         let mut images: Vec<Option<Image>> = vec![None; settings.len()];
+        let mut na = vec![false; settings.len()];
         for _ in 0..runs {
             // Alternate the settings within each run so that load drifts hit them alike.
             for (k, s) in settings.iter().enumerate() {
+                if na[k] {
+                    continue;
+                }
                 let out = work.join(format!("{scene}_{k}.pam"));
                 let f = if s.name == "softpipe" { frames.min(3) } else { frames };
-                match run(s, scene, f, &out) {
-                    Ok((t, img)) => {
-                        times[k].push(median(t));
-                        images[k] = Some(img);
+                match run(s, scene, f, &out, &[], true) {
+                    Ok(Some(o)) => {
+                        times[k].push(median(&o.times));
+                        rss[k].extend(o.rss_kib);
+                        images[k] = o.image;
                     }
+                    Ok(None) => na[k] = true,
                     Err(e) => eprintln!("bench: {e}"),
                 }
             }
         }
-        let reference = if osmesa { images[0].clone() } else { None };
+        let reference = llvmpipe.and_then(|k| images[k].clone());
         let truth = exact(scene);
-        let base = if osmesa { median(times[0].clone()) } else { f64::NAN };
+        let base = llvmpipe.map_or(f64::NAN, |k| median(&times[k]));
+        let tbase = tinygl_k.map_or(f64::NAN, |k| median(&times[k]));
         for (k, s) in settings.iter().enumerate() {
-            let ms = median(times[k].clone());
-            let (max, over, psnr) = match (&reference, &images[k]) {
-                (Some(r), Some(i)) => r.diff(i).map_or((String::from("size"), String::new(), f64::NAN), |d| {
-                    (d.max.to_string(), format!("{:.3}%", d.over1 * 100.0), d.psnr)
-                }),
-                _ => ("n/a".into(), "n/a".into(), f64::NAN),
-            };
-            let fmt_psnr = |p: f64| if p.is_infinite() { "∞".to_string() } else { format!("{p:.1}") };
-            let psnr_s = fmt_psnr(psnr);
-            let exact_diff = match (&truth, &images[k]) {
-                (Some(t), Some(i)) => t.diff(i),
+            let ms = median(&times[k]);
+            let mib = median(&rss[k]) / 1024.0;
+            let diff = |r: &Option<Image>| match (r, &images[k]) {
+                (Some(r), Some(i)) => r.diff(i),
                 _ => None,
             };
-            let vs_exact = exact_diff.map_or("– | – | –".to_string(), |d| {
-                format!("{} | {:.2}% | {}", d.max, d.over1 * 100.0, fmt_psnr(d.psnr))
-            });
-            let line = format!(
-                "| {scene} | {} | {ms:.1} | {:.2} | {max} | {over} | {psnr_s} | {vs_exact} |\n",
-                s.name,
-                ms / base
-            );
+            let (llvm_t, llvm_c) = err_fields(diff(&reference));
+            let (exact_t, exact_c) = err_fields(diff(&truth));
+            let line = if na[k] {
+                format!("| {scene} | {} | n/a | – | – | – | – | – | – | – | – | – |\n", s.name)
+            } else {
+                let ratio =
+                    |b: f64| if b.is_nan() || ms.is_nan() { "–".to_string() } else { format!("{:.2}", ms / b) };
+                format!(
+                    "| {scene} | {} | {ms:.1} | {} | {} | {} | {} | {mib:.1} |\n",
+                    s.name,
+                    ratio(base),
+                    ratio(tbase),
+                    llvm_t.join(" | "),
+                    exact_t.join(" | "),
+                )
+            };
             print!("{line}");
             table.push_str(&line);
-            // The plot shows the error against the exact image where there is one, else against llvmpipe.
-            points.push((si, k, ms, exact_diff.map_or(psnr, |d| d.psnr)));
+            csv.push_str(&format!(
+                "{scene},{},{},{},{},{},{},{}\n",
+                s.name,
+                num(ms, 3),
+                num(ms / base, 3),
+                num(ms / tbase, 3),
+                llvm_c.join(","),
+                exact_c.join(","),
+                num(median(&rss[k]), 0),
+            ));
+        }
+    }
+    if !notes.is_empty() {
+        table.push_str("\nTinyGL:\n");
+        println!("\nTinyGL:");
+        for (kind, scene, text) in &notes {
+            let line = if kind == "n/a" {
+                format!("* {scene}: n/a: {text}")
+            } else {
+                format!("* {scene}: nearest equivalent: {text}")
+            };
+            println!("{line}");
+            table.push_str(&line);
+            table.push('\n');
         }
     }
     let table_path = work.join("BENCHMARKS.table.md");
     std::fs::write(&table_path, &table).expect("write table");
-
-    // The plot: x = log10(ms) over [0, 3] (1 ms .. 1 s), y = PSNR clipped to [20, 100] dB (∞ drawn at the top).
-    let (w, h) = (640usize, 400usize);
-    let mut plot = Image { width: w, height: h, rgba: [255, 255, 255, 255].repeat(w * h) };
-    for x in 40..w - 10 {
-        mark(&mut plot, x as i64, (h - 30) as i64, 0, [0, 0, 0, 255]);
-    }
-    for y in 10..h - 30 {
-        mark(&mut plot, 40, y as i64, 0, [0, 0, 0, 255]);
-    }
-    // Decade ticks at 1, 10, 100, 1000 ms; PSNR ticks every 20 dB.
-    let black = [0, 0, 0, 255];
-    for (d, label) in ["1", "10", "100", "1000"].iter().enumerate() {
-        let x = 40 + (d as f64 / 3.0 * (w - 60) as f64) as i64;
-        mark(&mut plot, x, (h - 26) as i64, 2, black);
-        text(&mut plot, x - 4 * label.len() as i64, (h - 20) as i64, label, 2, black);
-    }
-    text(&mut plot, (w / 2 - 40) as i64, (h - 10) as i64 - 2, "ms/frame", 1, black);
-    for db in [20, 40, 60, 80, 100] {
-        let y = (h - 30) as i64 - ((db - 20) as f64 / 80.0 * (h - 50) as f64) as i64;
-        mark(&mut plot, 37, y, 1, black);
-        text(&mut plot, 2, y - 4, &db.to_string(), 2, black);
-    }
-    text(&mut plot, 2, 2, "PSNR dB", 1, black);
-    let scene_colors = [
-        [220, 50, 47, 255],
-        [38, 139, 210, 255],
-        [133, 153, 0, 255],
-        [211, 54, 130, 255],
-        [42, 161, 152, 255],
-        [108, 113, 196, 255],
-        [203, 75, 22, 255],
-        [88, 110, 117, 255],
-        [181, 137, 0, 255],
-        [108, 54, 190, 255],
-        [0, 128, 64, 255],
-        [160, 160, 40, 255],
-        [40, 40, 40, 255],
-        [230, 120, 190, 255],
-        [120, 60, 20, 255],
-        [0, 90, 160, 255],
-    ];
-    for &(si, k, ms, psnr) in &points {
-        if !ms.is_finite() || ms <= 0.0 {
-            continue;
-        }
-        let x = 40.0 + (ms.log10().clamp(0.0, 3.0) / 3.0) * (w - 60) as f64;
-        let p = if psnr.is_nan() { 20.0 } else { psnr.clamp(20.0, 100.0) };
-        let y = (h - 30) as f64 - (p - 20.0) / 80.0 * (h - 50) as f64;
-        // Marker size tells the setting apart: bigger for softgl's settings.
-        mark(&mut plot, x as i64, y as i64, 2 + k as i64, scene_colors[si % scene_colors.len()]);
-    }
+    let csv_path = work.join("results.csv");
+    std::fs::write(&csv_path, &csv).expect("write results.csv");
     for scene in ["spheres", "spotfloor"] {
         if let Some(t) = exact(scene) {
             t.write_png(&work.join(format!("{scene}_exact.png"))).expect("write exact image");
         }
     }
-    // Legend: one colour per scene.
-    for (si, name) in SCENES.iter().enumerate() {
-        let y = 20 + si as i64 * 14;
-        mark(&mut plot, (w - 120) as i64, y + 4, 3, scene_colors[si % scene_colors.len()]);
-        text(&mut plot, (w - 110) as i64, y, name, 2, black);
+    println!("\ntable: {}\nresults: {}", table_path.display(), csv_path.display());
+    println!("plots: cargo run --release --example bench_plots");
+}
+
+/// One point of a sweep: the scene bench.c draws, the value on the x axis, the environment that sets it, and the
+/// frames of each run (fewer where a frame is long).
+struct Point {
+    sweep: &'static str,
+    scene: &'static str,
+    x: u64,
+    env: Vec<(&'static str, String)>,
+    frames: usize,
+}
+
+/// The sweeps: time and peak resident set against triangles per frame (10² … 10⁷, mesh200k's lit two-light
+/// surface drawn immediately), resolution (fill at 256² … 4096²) and enabled positional lights (0 … 8 on
+/// mesh200k's surface), for each of `backends` alternating, several runs, medians; into `work/sweeps.csv`.
+fn run_sweeps(backends: &[Setting], work: &Path, quick: bool) {
+    let mut points = Vec::new();
+    for e in 2..=7u32 {
+        let n = 10u64.pow(e);
+        let frames = match e {
+            ..=5 => 8,
+            6 => 4,
+            _ => 2,
+        };
+        points.push(Point {
+            sweep: "triangles",
+            scene: "sweep_triangles",
+            x: n,
+            env: vec![("BENCH_N", n.to_string())],
+            frames,
+        });
     }
-    let plot_path = work.join("tradeoff.png");
-    plot.write_png(&plot_path).expect("write plot");
-    println!("\ntable: {}\nplot: {}", table_path.display(), plot_path.display());
+    for side in [256u64, 512, 1024, 2048, 4096] {
+        let frames = match side {
+            ..=1024 => 8,
+            2048 => 4,
+            _ => 3,
+        };
+        points.push(Point {
+            sweep: "resolution",
+            scene: "fill",
+            x: side,
+            env: vec![("BENCH_SIZE", format!("{side}x{side}"))],
+            frames,
+        });
+    }
+    for n in 0..=8u64 {
+        points.push(Point {
+            sweep: "lights",
+            scene: "sweep_lights",
+            x: n,
+            env: vec![("BENCH_N", n.to_string())],
+            frames: 6,
+        });
+    }
+    let runs = if quick { 1 } else { 3 };
+    let mut csv = String::from("sweep,backend,x,ms,peak_rss_kib\n");
+    let csv_path = work.join("sweeps.csv");
+    let out = work.join("sweep.pam");
+    for p in &points {
+        let frames = if quick { p.frames.min(3) } else { p.frames };
+        let mut times: Vec<Vec<f64>> = vec![Vec::new(); backends.len()];
+        let mut rss: Vec<Vec<f64>> = vec![Vec::new(); backends.len()];
+        for _ in 0..runs {
+            for (k, s) in backends.iter().enumerate() {
+                match run(s, p.scene, frames, &out, &p.env, false) {
+                    Ok(Some(o)) => {
+                        times[k].push(median(&o.times));
+                        rss[k].extend(o.rss_kib);
+                    }
+                    Ok(None) => {}
+                    Err(e) => eprintln!("bench: {e}"),
+                }
+            }
+        }
+        for (k, s) in backends.iter().enumerate() {
+            let (ms, kib) = (median(&times[k]), median(&rss[k]));
+            println!("{} {} x={}: {ms:.2} ms, {:.1} MiB", p.sweep, s.name, p.x, kib / 1024.0);
+            csv.push_str(&format!("{},{},{},{},{}\n", p.sweep, s.name, p.x, num(ms, 3), num(kib, 0)));
+        }
+        // Written after every point, so that an interrupted sweep keeps what it measured.
+        std::fs::write(&csv_path, &csv).expect("write sweeps.csv");
+    }
+    let _ = std::fs::remove_file(&out);
+    println!("\nsweeps: {}", csv_path.display());
 }

@@ -1,27 +1,127 @@
-/* bench.c: the benchmark scenes, rendered at 1024x768 through the standard OpenGL 1.1 / GLU / OSMesa API.
- * Usage: bench SCENE FRAMES OUT.pam [nicest|fastest|phong]
+/* bench.c: the benchmark scenes, rendered through the standard OpenGL 1.1 / GLU / OSMesa API (or TinyGL's).
+ * Usage: bench SCENE FRAMES OUT.pam [nicest|fastest|phong]      bench --notes
  *   SCENE: cubes540 | spheres | spheres_stencil | spheres_blend | spotfloor | spotfloor_fog | fill | mesh200k |
- *          mesh200k_list | mesh200k_arrays |
- *          mesh200k_elements | mesh200k_vbo | tex_fill | tex_mesh | small1000 | small1000_list
- * Prints one line per frame: "frame N ms", then writes the last frame to OUT.pam (top row first).
- * Built against softgl and against Mesa's OSMesa by examples/bench.rs. */
-#define _POSIX_C_SOURCE 199309L
+ *          mesh200k_list | mesh200k_arrays | mesh200k_elements | mesh200k_vbo | tex_fill | tex_mesh |
+ *          small1000 | small1000_list | batches10k        (the table's scenes, at 1024x768)
+ *          sweep_triangles | sweep_lights                  (the sweeps' scenes; the resolution sweep draws fill)
+ *   Environment: BENCH_SIZE=WxH (default 1024x768) sizes the window; BENCH_N is sweep_triangles' triangles per
+ *   frame (default 200000) and sweep_lights' number of positional lights (0..8, default 2).
+ * Prints one line per frame: "frame N ms", writes the last frame to OUT.pam (top row first), then prints
+ * "peak_rss_kib K", the program's peak resident set (VmHWM; see peak_rss_kib()).
+ * Exits 3 after printing "n/a REASON" for a scene the library cannot render (TinyGL's build: see tinygl_notes).
+ * `--notes` prints the TinyGL notes, one "n/a|approx<TAB>SCENE<TAB>TEXT" line each.
+ * Built against softgl, against Mesa's OSMesa, and with -DBENCH_TINYGL against TinyGL by examples/bench.rs. */
+#define _XOPEN_SOURCE 600
+#ifdef BENCH_TINYGL
+#include <GL/gl.h>
+#include <zbuffer.h>
+#else
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glu.h>
 #include <GL/osmesa.h>
+#endif
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include "pam.h"
 
-#define W 1024
-#define H 768
+/* The window's size: 1024x768 but in the resolution sweep (BENCH_SIZE). */
+static int W = 1024, H = 768;
 
-static unsigned char buf[W * H * 4];
+/* The RGBA bytes of the window, row 0 at the bottom (OSMESA_Y_UP). */
+static unsigned char *buf;
+
+/* How TinyGL differs on each scene (printed by `bench --notes`, and by bench.rs beside the table). "n/a": TinyGL
+ * cannot render the scene and its row stays empty rather than timing another workload; "approx": it draws the
+ * nearest equivalent and the error columns show the difference. */
+static const struct tinygl_note {
+    const char *kind, *scene, *text;
+} tinygl_notes[] = {
+    {"n/a", "spheres_stencil", "no stencil buffer (no glStencilFunc, glStencilOp, glColorMask)"},
+    {"n/a", "spotfloor_fog", "no fog (TinyGL's glFog* are empty stubs, commented out of its gl.h)"},
+    {"n/a", "mesh200k_vbo",
+     "no element-array buffer objects (glBindBuffer takes GL_ARRAY_BUFFER only; its buffers feed "
+     "glBindBufferAsArray, without offsets into an interleaved buffer)"},
+    {"n/a", "tex_mesh", "no mipmaps (one texture level: GL_LINEAR_MIPMAP_LINEAR is not there) and no glDrawElements"},
+    {"approx", "tex_fill",
+     "point sampling (TinyGL ignores GL_LINEAR) of the same texels, uploaded as GL_RGB (its only format)"},
+    {"approx", "mesh200k_elements",
+     "glArrayElement over the indices between glBegin/glEnd, GL 1.1's definition of glDrawElements (TinyGL has "
+     "none)"},
+    {"approx", "spheres_blend",
+     "no destination alpha: its alpha is 255 where Mesa stores the blended alpha (191), which the max and "
+     "> 1 LSB columns count"},
+};
+
+#ifdef BENCH_TINYGL
+/* TinyGL has no GLU and no glOrtho: the three the scenes use, from their reference pages' matrices. */
+static void gluPerspective(double fovy, double aspect, double znear, double zfar)
+{
+    double f = 1.0 / tan(fovy * 3.14159265358979323846 / 360.0);
+    GLfloat m[16] = {0};
+    m[0] = (GLfloat)(f / aspect);
+    m[5] = (GLfloat)f;
+    m[10] = (GLfloat)((zfar + znear) / (znear - zfar));
+    m[11] = -1.0f;
+    m[14] = (GLfloat)(2.0 * zfar * znear / (znear - zfar));
+    glMultMatrixf(m);
+}
+
+static void gluLookAt(double ex, double ey, double ez, double cx, double cy, double cz, double ux, double uy,
+                      double uz)
+{
+    double f[3], s[3], u[3], n;
+    GLfloat m[16] = {0};
+    f[0] = cx - ex; f[1] = cy - ey; f[2] = cz - ez;
+    n = sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    f[0] /= n; f[1] /= n; f[2] /= n;
+    n = sqrt(ux * ux + uy * uy + uz * uz);
+    ux /= n; uy /= n; uz /= n;
+    /* s = f x up, u = s/|s| x f */
+    s[0] = f[1] * uz - f[2] * uy; s[1] = f[2] * ux - f[0] * uz; s[2] = f[0] * uy - f[1] * ux;
+    n = sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    s[0] /= n; s[1] /= n; s[2] /= n;
+    u[0] = s[1] * f[2] - s[2] * f[1]; u[1] = s[2] * f[0] - s[0] * f[2]; u[2] = s[0] * f[1] - s[1] * f[0];
+    /* Rows s, u, -f (column-major storage). */
+    m[0] = (GLfloat)s[0]; m[4] = (GLfloat)s[1]; m[8] = (GLfloat)s[2];
+    m[1] = (GLfloat)u[0]; m[5] = (GLfloat)u[1]; m[9] = (GLfloat)u[2];
+    m[2] = (GLfloat)-f[0]; m[6] = (GLfloat)-f[1]; m[10] = (GLfloat)-f[2];
+    m[15] = 1.0f;
+    glMultMatrixf(m);
+    glTranslatef((GLfloat)-ex, (GLfloat)-ey, (GLfloat)-ez);
+}
+
+static void ortho(double l, double r, double b, double t, double n, double f)
+{
+    GLfloat m[16] = {0};
+    m[0] = (GLfloat)(2.0 / (r - l));
+    m[5] = (GLfloat)(2.0 / (t - b));
+    m[10] = (GLfloat)(-2.0 / (f - n));
+    m[12] = (GLfloat)(-(r + l) / (r - l));
+    m[13] = (GLfloat)(-(t + b) / (t - b));
+    m[14] = (GLfloat)(-(f + n) / (f - n));
+    m[15] = 1.0f;
+    glMultMatrixf(m);
+}
+
+/* TinyGL reads an array's stride as the floats between elements, not the bytes from one element to the next. */
+#define STRIDE(bytes, size) ((bytes) / 4 - (size))
+
+/* TinyGL's own frame buffer (0x00RRGGBB, top row first), copied into buf by save(). */
+static PIXEL *tinygl_pixels;
+#else
+#define STRIDE(bytes, size) (bytes)
+
+static void ortho(double l, double r, double b, double t, double n, double f)
+{
+    glOrtho(l, r, b, t, n, f);
+}
+#endif
 
 static double now_ms(void)
 {
@@ -32,6 +132,19 @@ static double now_ms(void)
 
 static void save(const char *path)
 {
+#ifdef BENCH_TINYGL
+    int x, y;
+    /* TinyGL's rows run top first; buf's bottom first, as OSMesa's, so that write_pam gives the same orientation. */
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++) {
+            PIXEL p = tinygl_pixels[(size_t)y * (size_t)W + (size_t)x];
+            unsigned char *o = buf + ((size_t)(H - 1 - y) * (size_t)W + (size_t)x) * 4;
+            o[0] = (unsigned char)GET_RED(p);
+            o[1] = (unsigned char)GET_GREEN(p);
+            o[2] = (unsigned char)GET_BLUE(p);
+            o[3] = 255; /* TinyGL stores no alpha */
+        }
+#endif
     if (write_pam(path, buf, W, H))
         exit(2);
 }
@@ -58,6 +171,10 @@ static void material(float r, float g, float b, float spec, float shininess)
     glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, d);
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, s);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
+#ifdef BENCH_TINYGL
+    /* TinyGL computes specular light only when asked to: where the material has some. */
+    glSetEnableSpecular(spec > 0.0f ? GL_TRUE : GL_FALSE);
+#endif
 }
 
 static void perspective_view(double ex, double ey, double ez)
@@ -134,6 +251,7 @@ static void spheres(void)
         }
 }
 
+#ifndef BENCH_TINYGL /* see tinygl_notes */
 /* The spheres seen through a stencil mask (GL_EQUAL, GL_KEEP): a 12 x 8 grid of discs written to the stencil
  * buffer with colour writes off, as a program masks a view (a window, a portal, a mirror). */
 static void spheres_stencil(void)
@@ -143,7 +261,7 @@ static void spheres_stencil(void)
     glClear(GL_STENCIL_BUFFER_BIT);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    glOrtho(0.0, 12.0, 0.0, 8.0, -1.0, 1.0);
+    ortho(0.0, 12.0, 0.0, 8.0, -1.0, 1.0);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glEnable(GL_STENCIL_TEST);
@@ -168,6 +286,8 @@ static void spheres_stencil(void)
     spheres();
     glDisable(GL_STENCIL_TEST);
 }
+#endif
+
 
 /* The spheres half transparent: diffuse alpha 0.5, blended GL_SRC_ALPHA / GL_ONE_MINUS_SRC_ALPHA with a read-only
  * depth buffer, as the Programming Guide draws transparent objects. */
@@ -185,6 +305,7 @@ static void spheres_blend(void)
 
 static void spotfloor(void);
 
+#ifndef BENCH_TINYGL /* see tinygl_notes */
 /* spotfloor in linear fog towards the background colour (depth cueing from the eye distance). */
 static void spotfloor_fog(void)
 {
@@ -197,6 +318,8 @@ static void spotfloor_fog(void)
     spotfloor();
     glDisable(GL_FOG);
 }
+#endif
+
 
 /* A 200 x 200 floor lit by an attenuated spot light. */
 static void spotfloor(void)
@@ -265,6 +388,16 @@ static GLuint bench_texture(int mipmapped)
         }
         glGenTextures(1, &tex[mipmapped]);
         glBindTexture(GL_TEXTURE_2D, tex[mipmapped]);
+#ifdef BENCH_TINYGL
+        {
+            /* TinyGL takes GL_RGB only: the same texels without their alpha (255 throughout). */
+            static unsigned char rgb[256 * 256 * 3];
+            for (i = 0; i < 256 * 256; i++)
+                memcpy(rgb + 3 * i, img + 4 * i, 3);
+            glTexImage2D(GL_TEXTURE_2D, 0, 3, 256, 256, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        }
+#else
         if (mipmapped) {
             gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA, 256, 256, GL_RGBA, GL_UNSIGNED_BYTE, img);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
@@ -272,6 +405,7 @@ static GLuint bench_texture(int mipmapped)
             glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 256, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         }
+#endif
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     }
     glBindTexture(GL_TEXTURE_2D, tex[mipmapped]);
@@ -417,8 +551,8 @@ static void mesh200k_arrays(void)
     mesh_arrays_build();
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
-    glNormalPointer(GL_FLOAT, 24, mesh_flat[0]);
-    glVertexPointer(3, GL_FLOAT, 24, mesh_flat[0] + 3);
+    glNormalPointer(GL_FLOAT, STRIDE(24, 3), mesh_flat[0]);
+    glVertexPointer(3, GL_FLOAT, STRIDE(24, 3), mesh_flat[0] + 3);
     glDrawArrays(GL_TRIANGLES, 0, MNX * MNY * 6);
 }
 
@@ -429,11 +563,23 @@ static void mesh200k_elements(void)
     mesh_arrays_build();
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
-    glNormalPointer(GL_FLOAT, 24, mesh_v[0]);
-    glVertexPointer(3, GL_FLOAT, 24, mesh_v[0] + 3);
+    glNormalPointer(GL_FLOAT, STRIDE(24, 3), mesh_v[0]);
+    glVertexPointer(3, GL_FLOAT, STRIDE(24, 3), mesh_v[0] + 3);
+#ifdef BENCH_TINYGL
+    {
+        /* TinyGL has no glDrawElements: GL 1.1's definition of it (see tinygl_notes). */
+        int k;
+        glBegin(GL_TRIANGLES);
+        for (k = 0; k < MNX * MNY * 6; k++)
+            glArrayElement((GLint)mesh_i[k]);
+        glEnd();
+    }
+#else
     glDrawElements(GL_TRIANGLES, MNX * MNY * 6, GL_UNSIGNED_INT, mesh_i);
+#endif
 }
 
+#ifndef BENCH_TINYGL /* see tinygl_notes */
 /* mesh200k_elements with the vertices and indices in buffer objects, uploaded at the first frame. */
 static void mesh200k_vbo(void)
 {
@@ -453,7 +599,10 @@ static void mesh200k_vbo(void)
     }
     glDrawElements(GL_TRIANGLES, MNX * MNY * 6, GL_UNSIGNED_INT, (const GLvoid *)0);
 }
+#endif
 
+
+#ifndef BENCH_TINYGL /* see tinygl_notes */
 /* mesh200k_elements textured: the shared vertices with texture coordinates from their x and z (the 256×256
  * texture repeated 6 times across the mesh), mipmapped (GL_LINEAR_MIPMAP_LINEAR), GL_MODULATE over the lighting. */
 static void tex_mesh(void)
@@ -474,11 +623,13 @@ static void tex_mesh(void)
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    glNormalPointer(GL_FLOAT, 24, mesh_v[0]);
-    glVertexPointer(3, GL_FLOAT, 24, mesh_v[0] + 3);
+    glNormalPointer(GL_FLOAT, STRIDE(24, 3), mesh_v[0]);
+    glVertexPointer(3, GL_FLOAT, STRIDE(24, 3), mesh_v[0] + 3);
     glTexCoordPointer(2, GL_FLOAT, 0, t[0]);
     glDrawElements(GL_TRIANGLES, MNX * MNY * 6, GL_UNSIGNED_INT, mesh_i);
 }
+#endif
+
 
 /* 1000 small meshes (16 x 16 cells, 512 triangles each) in a 40 x 25 grid, each with its own modelview. */
 static void small1000_draw(GLuint list)
@@ -516,36 +667,189 @@ static void small1000_list(void)
     small1000_draw(list);
 }
 
+/* 10,000 glBegin/glEnd batches of 2-4 triangles, as GUIs and plotters draw: a 100 x 100 grid of small widgets
+ * over the window in pixel coordinates (glOrtho), unlit, the depth test off. Each widget is one batch: a quad of
+ * two triangles with per-vertex colours, then 0, 1 or 2 marker triangles in a colour set by glColor in the batch. */
+static void batches10k(void)
+{
+    int i, j;
+    glDisable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    ortho(0.0, (double)W, 0.0, (double)H, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    for (j = 0; j < 100; j++)
+        for (i = 0; i < 100; i++) {
+            float x0 = (float)W * (float)i / 100.0f + 1.0f, x1 = (float)W * (float)(i + 1) / 100.0f - 1.0f;
+            float y0 = (float)H * (float)j / 100.0f + 1.0f, y1 = (float)H * (float)(j + 1) / 100.0f - 1.0f;
+            float xm = 0.5f * (x0 + x1), ym = 0.5f * (y0 + y1);
+            float t = (float)i / 99.0f, u = (float)j / 99.0f;
+            int markers = (i + 2 * j) % 3;
+            glBegin(GL_TRIANGLES);
+            glColor3f(0.2f + 0.6f * t, 0.3f, 0.8f - 0.6f * u);
+            glVertex2f(x0, y0);
+            glColor3f(0.9f, 0.3f + 0.5f * u, 0.2f);
+            glVertex2f(x1, y0);
+            glColor3f(0.1f, 0.8f, 0.4f + 0.5f * t);
+            glVertex2f(x1, y1);
+            glColor3f(0.2f + 0.6f * t, 0.3f, 0.8f - 0.6f * u);
+            glVertex2f(x0, y0);
+            glColor3f(0.1f, 0.8f, 0.4f + 0.5f * t);
+            glVertex2f(x1, y1);
+            glColor3f(0.7f, 0.7f * u, 0.9f);
+            glVertex2f(x0, y1);
+            if (markers > 0) {
+                glColor3f(1.0f, 1.0f, 0.3f * (float)markers);
+                glVertex2f(xm, y0 + 1.5f);
+                glVertex2f(x1 - 1.5f, ym);
+                glVertex2f(xm, y1 - 1.5f);
+            }
+            if (markers > 1) {
+                glVertex2f(xm, y0 + 1.5f);
+                glVertex2f(xm, y1 - 1.5f);
+                glVertex2f(x0 + 1.5f, ym);
+            }
+            glEnd();
+        }
+}
+
+/* BENCH_N, else `fallback`. */
+static long bench_n(long fallback)
+{
+    const char *e = getenv("BENCH_N");
+    return e && *e ? atol(e) : fallback;
+}
+
+/* The triangles sweep: mesh200k's lit two-light surface with BENCH_N triangles (2 x nx x ny, the grid as near
+ * square as BENCH_N / 2's divisors allow), drawn immediately as mesh200k is. */
+static void sweep_triangles(void)
+{
+    long half = bench_n(200000) / 2, ny = 1, d;
+    if (half < 1)
+        half = 1;
+    for (d = 1; d * d <= half; d++)
+        if (half % d == 0)
+            ny = d;
+    mesh_setup();
+    ripple((int)(half / ny), (int)ny);
+}
+
+/* The lights sweep: mesh200k's surface lit by BENCH_N (0..8) positional lights around it, specular on. */
+static void sweep_lights(void)
+{
+    int k, n = (int)bench_n(2);
+    perspective_view(0.0, 7.0, 9.0);
+    glEnable(GL_LIGHTING);
+    for (k = 0; k < n && k < 8; k++) {
+        float a = 6.2831853f * (float)k / 8.0f;
+        light(GL_LIGHT0 + k, 5.0f * cosf(a), 3.0f, 5.0f * sinf(a), 1.0f, 0.2f + 0.2f * cosf(a),
+              0.2f + 0.2f * cosf(a + 2.1f), 0.2f + 0.2f * cosf(a + 4.2f));
+    }
+    material(0.7f, 0.6f, 0.5f, 0.5f, 30.0f);
+    ripple(320, 312);
+}
+
+/* The peak resident set of this program, in KiB: /proc/self/status's VmHWM, the high-water mark of its own memory
+ * map. getrusage's ru_maxrss (and so wait4's) is no use here: it also keeps the peak of the map the process had
+ * before its execve, which for a child spawned by vfork or posix_spawn (as Rust's Command does) is the parent's.
+ * ru_maxrss only where there is no /proc. */
+static long peak_rss_kib(void)
+{
+    char line[256];
+    long kib = -1;
+    FILE *f = fopen("/proc/self/status", "r");
+    if (f) {
+        while (kib < 0 && fgets(line, sizeof line, f))
+            if (sscanf(line, "VmHWM: %ld", &kib) != 1)
+                kib = -1;
+        fclose(f);
+    }
+    if (kib < 0) {
+        struct rusage ru;
+        getrusage(RUSAGE_SELF, &ru);
+        kib = ru.ru_maxrss;
+    }
+    return kib;
+}
+
+static const struct scene_entry {
+    const char *name;
+    void (*draw)(void);
+} scene_list[] = {
+    {"cubes540", cubes540},
+    {"spheres", spheres},
+    {"spheres_blend", spheres_blend},
+    {"spotfloor", spotfloor},
+    {"fill", fill},
+    {"mesh200k", mesh200k},
+    {"mesh200k_list", mesh200k_list},
+    {"mesh200k_arrays", mesh200k_arrays},
+    {"mesh200k_elements", mesh200k_elements},
+    {"tex_fill", tex_fill},
+    {"small1000", small1000},
+    {"small1000_list", small1000_list},
+    {"batches10k", batches10k},
+    {"sweep_triangles", sweep_triangles},
+    {"sweep_lights", sweep_lights},
+#ifndef BENCH_TINYGL
+    {"spheres_stencil", spheres_stencil},
+    {"spotfloor_fog", spotfloor_fog},
+    {"mesh200k_vbo", mesh200k_vbo},
+    {"tex_mesh", tex_mesh},
+#endif
+};
+
 int main(int argc, char **argv)
 {
-    OSMesaContext ctx;
     int frames, f;
+    size_t k;
+    const char *size = getenv("BENCH_SIZE");
     void (*scene)(void) = NULL;
+#ifdef BENCH_TINYGL
+    ZBuffer *zb;
+#else
+    OSMesaContext ctx;
+#endif
+    if (argc > 1 && !strcmp(argv[1], "--notes")) {
+        for (k = 0; k < sizeof tinygl_notes / sizeof tinygl_notes[0]; k++)
+            printf("%s\t%s\t%s\n", tinygl_notes[k].kind, tinygl_notes[k].scene, tinygl_notes[k].text);
+        return 0;
+    }
     if (argc < 4) {
-        fprintf(stderr, "usage: bench SCENE FRAMES OUT.pam [nicest|fastest]\n");
+        fprintf(stderr, "usage: bench SCENE FRAMES OUT.pam [nicest|fastest|phong]\n");
         return 2;
     }
-    if (!strcmp(argv[1], "cubes540")) scene = cubes540;
-    else if (!strcmp(argv[1], "spheres")) scene = spheres;
-    else if (!strcmp(argv[1], "spheres_stencil")) scene = spheres_stencil;
-    else if (!strcmp(argv[1], "spheres_blend")) scene = spheres_blend;
-    else if (!strcmp(argv[1], "spotfloor")) scene = spotfloor;
-    else if (!strcmp(argv[1], "spotfloor_fog")) scene = spotfloor_fog;
-    else if (!strcmp(argv[1], "fill")) scene = fill;
-    else if (!strcmp(argv[1], "mesh200k")) scene = mesh200k;
-    else if (!strcmp(argv[1], "mesh200k_list")) scene = mesh200k_list;
-    else if (!strcmp(argv[1], "mesh200k_arrays")) scene = mesh200k_arrays;
-    else if (!strcmp(argv[1], "mesh200k_elements")) scene = mesh200k_elements;
-    else if (!strcmp(argv[1], "mesh200k_vbo")) scene = mesh200k_vbo;
-    else if (!strcmp(argv[1], "tex_fill")) scene = tex_fill;
-    else if (!strcmp(argv[1], "tex_mesh")) scene = tex_mesh;
-    else if (!strcmp(argv[1], "small1000")) scene = small1000;
-    else if (!strcmp(argv[1], "small1000_list")) scene = small1000_list;
+#ifdef BENCH_TINYGL
+    for (k = 0; k < sizeof tinygl_notes / sizeof tinygl_notes[0]; k++)
+        if (!strcmp(tinygl_notes[k].kind, "n/a") && !strcmp(tinygl_notes[k].scene, argv[1])) {
+            printf("n/a %s\n", tinygl_notes[k].text);
+            return 3;
+        }
+#endif
+    for (k = 0; k < sizeof scene_list / sizeof scene_list[0]; k++)
+        if (!strcmp(argv[1], scene_list[k].name))
+            scene = scene_list[k].draw;
     if (!scene) { fprintf(stderr, "unknown scene %s\n", argv[1]); return 2; }
+    if (size && *size && (sscanf(size, "%dx%d", &W, &H) != 2 || W < 4 || H < 1 || W % 4)) {
+        fprintf(stderr, "BENCH_SIZE=%s: want WxH, W a multiple of 4\n", size);
+        return 2;
+    }
     frames = atoi(argv[2]);
+    buf = calloc((size_t)W * (size_t)H, 4);
+#ifdef BENCH_TINYGL
+    tinygl_pixels = calloc((size_t)W * (size_t)H, sizeof(PIXEL));
+    zb = buf && tinygl_pixels ? ZB_open(W, H, ZB_MODE_RGBA, tinygl_pixels) : NULL;
+    if (!zb) { fprintf(stderr, "no context\n"); return 2; }
+    glInit(zb);
+#else
     /* A stencil buffer only for the scenes that use one (both libraries then store depth and stencil). */
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, strstr(argv[1], "stencil") ? 8 : 0, 0, NULL);
-    if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) { fprintf(stderr, "no context\n"); return 2; }
+    if (!buf || !ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) {
+        fprintf(stderr, "no context\n");
+        return 2;
+    }
+#endif
     if (argc > 4 && !strcmp(argv[4], "fastest"))
         glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST);
     /* Per-pixel lighting (GL_WIN_phong_shading, 0x80EA) for the smooth scenes; cubes540 stays flat. */
@@ -563,6 +867,14 @@ int main(int argc, char **argv)
         fflush(stdout);
     }
     save(argv[3]);
+    printf("peak_rss_kib %ld\n", peak_rss_kib());
+#ifdef BENCH_TINYGL
+    glClose();
+    ZB_close(zb);
+    free(tinygl_pixels);
+#else
     OSMesaDestroyContext(ctx);
+#endif
+    free(buf);
     return 0;
 }
