@@ -54,8 +54,8 @@ static const struct tinygl_note {
      "glArrayElement over the indices between glBegin/glEnd, GL 1.1's definition of glDrawElements (TinyGL has "
      "none)"},
     {"approx", "spheres_blend",
-     "no destination alpha: its alpha is 255 where Mesa stores the blended alpha (191), which the max and "
-     "> 1 LSB columns count"},
+     "no destination alpha: its alpha is 255 where Mesa stores the blended alpha, which the max and > 1 LSB "
+     "columns count"},
 };
 
 #ifdef BENCH_TINYGL
