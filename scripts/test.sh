@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Runs every softgl test on a fresh machine: installs what the tests need when it is missing and apt-get can be used
-# (a C compiler, Mesa's OSMesa and GLU, which the C programs are compared against; pkg-config for README's lines;
-# Xvfb and freeglut, the reference of the GLUT comparison; PyOpenGL from the Python package index), then runs the
-# unit tests, the doc tests and the live comparisons, checks that the committed headers and the files generated
-# from the command table equal a fresh generation, and runs README.md's code blocks (scripts/readme.sh).
+# Runs every softgl test on a fresh machine: installs what the tests need when it is missing and apt-get can be used (a
+# C compiler, Mesa's OSMesa and GLU, which the C programs are compared against; pkg-config for README's lines; Xvfb and
+# freeglut, the reference of the GLUT comparison; DejaVu Sans, the text of the benchmark's plots; PyOpenGL from the
+# Python package index), then runs the unit tests, the doc tests and the live comparisons, checks that the committed
+# headers and the files generated from the command table equal a fresh generation, and runs README.md's code blocks
+# (scripts/readme.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,6 +12,7 @@ need=()
 command -v cc >/dev/null 2>&1 || need+=(gcc libc6-dev)
 [ -f /usr/include/GL/osmesa.h ] || need+=(libosmesa6-dev)
 [ -f /usr/include/GL/glu.h ] || need+=(libglu1-mesa-dev)
+[ -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || need+=(fonts-dejavu-core)
 command -v pkg-config >/dev/null 2>&1 || need+=(pkg-config)
 command -v xvfb-run >/dev/null 2>&1 || need+=(xvfb xauth)
 [ -f /usr/include/GL/freeglut.h ] || need+=(freeglut3-dev)
