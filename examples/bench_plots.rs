@@ -95,7 +95,7 @@ fn tradeoff(csv: &Csv) -> Result<Vec<TradeoffPanel>, String> {
     Ok(panels)
 }
 
-/// The series of one sweep: one per back end, in the order they first appear, points sorted by x.
+/// The series of one sweep: one per back end (softgl, llvmpipe, TinyGL first), points sorted by x.
 fn sweep(csv: &Csv, which: &str) -> Result<Vec<Series>, String> {
     let (sw, backend, x, ms) = (csv.col("sweep")?, csv.col("backend")?, csv.col("x")?, csv.col("ms")?);
     let mut out: Vec<Series> = Vec::new();
@@ -114,6 +114,9 @@ fn sweep(csv: &Csv, which: &str) -> Result<Vec<Series>, String> {
     for s in &mut out {
         s.points.sort_by(|a, b| a.0.total_cmp(&b.0));
     }
+    // The legend in the same order in every plot: softgl, llvmpipe, TinyGL, then any other.
+    let rank = |n: &str| ["softgl", "llvmpipe", "TinyGL"].iter().position(|&b| b == n).unwrap_or(3);
+    out.sort_by_key(|s| rank(&s.name));
     if out.is_empty() {
         return Err(format!("{}: no rows of the {which} sweep", csv.path.display()));
     }
@@ -163,7 +166,7 @@ fn main() {
         (
             "triangles",
             "cost_triangles.png",
-            "Frame time against triangles per frame (mesh scene)",
+            "Frame time against triangles per frame (lit mesh, two lights, immediate mode)",
             "triangles per frame (log)",
             XAxis::LogPowers,
         ),
@@ -174,7 +177,13 @@ fn main() {
             "pixels per frame (log scale; ticks at side × side)",
             XAxis::LogSquares,
         ),
-        ("lights", "cost_lights.png", "Frame time against enabled lights", "enabled lights", XAxis::Linear),
+        (
+            "lights",
+            "cost_lights.png",
+            "Frame time against enabled positional lights (mesh200k's surface)",
+            "enabled lights",
+            XAxis::Linear,
+        ),
     ];
     match Csv::read(&bench.join("sweeps.csv"), "cargo run --release --example bench -- --sweeps") {
         Ok(csv) => {

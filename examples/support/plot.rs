@@ -264,8 +264,8 @@ pub struct TradeoffPanel {
 /// above, at `PSNR_INF`.
 const PSNR_LO: f64 = 10.0;
 const PSNR_HI: f64 = 115.0;
-const PSNR_INF: f64 = 125.0;
-const PSNR_TOP: f64 = 132.0;
+const PSNR_INF: f64 = 131.0;
+const PSNR_TOP: f64 = 147.0;
 
 /// Draws the time/error trade-off as small multiples: one panel per scene in a grid of `cols` columns, x = ms
 /// per frame (log, each panel its own range), y = PSNR dB (shared range, ∞ in a top band labelled "identical"),
@@ -328,7 +328,8 @@ fn overlaps(a: Rect, b: Rect) -> bool {
 
 /// One scene's panel: its points, each labelled where the label overlaps no other label or marker if it can.
 fn draw_panel(area: &DrawingArea<BitMapBackend, Shift>, panel: &TradeoffPanel) -> Result<(), String> {
-    let (xlo, xhi) = log_range(panel.points.iter().map(|p| p.ms), 1.6).unwrap_or((1.0, 1000.0));
+    // Room on the right for the slowest point's label.
+    let (xlo, xhi) = log_range(panel.points.iter().map(|p| p.ms), 1.5).map_or((1.0, 1000.0), |(lo, hi)| (lo, hi * 1.5));
     let mut chart = ChartBuilder::on(area)
         .caption(
             format!("{} (PSNR vs {})", panel.scene, panel.against),
@@ -344,8 +345,8 @@ fn draw_panel(area: &DrawingArea<BitMapBackend, Shift>, panel: &TradeoffPanel) -
         .configure_mesh()
         .x_desc("ms per frame (log)")
         .y_desc("PSNR dB")
-        .y_labels(8)
         .x_label_formatter(&|v| ms_label(*v))
+        .y_labels(8)
         .y_label_formatter(&|v| if *v > PSNR_HI { String::new() } else { format!("{v:.0}") })
         .label_style(("sans-serif", 14))
         .axis_desc_style(("sans-serif", 15))
@@ -359,11 +360,14 @@ fn draw_panel(area: &DrawingArea<BitMapBackend, Shift>, panel: &TradeoffPanel) -
             RGBColor(235, 235, 235).filled(),
         )))
         .map_err(err)?;
+    let band_font = ("sans-serif", 13).into_font();
+    let band_at = chart.backend_coord(&(xlo * 1.05, PSNR_TOP - 1.0));
+    let band_size = area.estimate_text_size("identical (∞)", &TextStyle::from(band_font.clone())).map_err(err)?;
     chart
         .draw_series(std::iter::once(Text::new(
             "identical (∞)",
             (xlo * 1.05, PSNR_TOP - 1.0),
-            ("sans-serif", 13).into_font().color(&RGBColor(90, 90, 90)),
+            band_font.color(&RGBColor(90, 90, 90)),
         )))
         .map_err(err)?;
     let y_of = |p: f64| if p.is_infinite() { PSNR_INF } else { p.clamp(PSNR_LO, PSNR_HI) };
@@ -371,6 +375,7 @@ fn draw_panel(area: &DrawingArea<BitMapBackend, Shift>, panel: &TradeoffPanel) -
     // Markers first; their boxes are obstacles for the labels.
     let pix: Vec<(i32, i32)> = pts.iter().map(|p| chart.backend_coord(&(p.ms, y_of(p.psnr)))).collect();
     let mut taken: Vec<Rect> = pix.iter().map(|&(x, y)| (x - 5, y - 5, x + 5, y + 5)).collect();
+    taken.push((band_at.0, band_at.1, band_at.0 + band_size.0 as i32, band_at.1 + band_size.1 as i32));
     chart
         .draw_series(
             pts.iter().map(|p| Circle::new((p.ms, y_of(p.psnr)), 5, PALETTE[p.setting % PALETTE.len()].filled())),
@@ -388,7 +393,7 @@ fn draw_panel(area: &DrawingArea<BitMapBackend, Shift>, panel: &TradeoffPanel) -
         let (tw, th) = (tw as i32, th as i32);
         // Candidate top-left corners: right, left, above, below, then diagonals and further out.
         let mut cands = Vec::new();
-        for d in [0, 1, 2, 3] {
+        for d in 0..6 {
             let s = d * (th + 1);
             cands.extend([
                 (px + 8, py - th / 2 - s),
