@@ -79,7 +79,8 @@ pub struct VertexBlock {
     /// The vertex records; those before `own_color` take the colour current when the block runs (no glColor in
     /// the block precedes them), likewise for normals.
     verts: Vec<Vertex>,
-    /// The positions as given (the f64 vertex path).
+    /// The positions as given (the f64 vertex path), or empty when every one is exactly its f32 record's
+    /// (glVertex*f, and most glVertex*d): 32 bytes a vertex saved, with the same positions on replay.
     pos64: Vec<DVec4>,
     own_color: usize,
     own_normal: usize,
@@ -142,6 +143,11 @@ impl VertexBlock {
         self.verts.len()
     }
 
+    /// Vertex `i`'s position as given.
+    fn position64(&self, i: usize) -> DVec4 {
+        self.pos64.get(i).copied().unwrap_or_else(|| self.verts[i].object.as_dvec4())
+    }
+
     /// Appends the records of the block's vertices `range` as glVertex calls would make them, the attributes
     /// the block has not set yet at a vertex taking the values current in `cur`: to `verts`, their positions as
     /// given to `verts64` (the f64 vertex path) and their extras to `extras` (a batch that records them).
@@ -164,7 +170,11 @@ impl VertexBlock {
             v.normal = cur.normal;
         }
         if let Some(p) = verts64 {
-            p.extend_from_slice(&self.pos64[range.clone()]);
+            if self.pos64.is_empty() {
+                p.extend(self.verts[range.clone()].iter().map(|v| v.object.as_dvec4()));
+            } else {
+                p.extend_from_slice(&self.pos64[range.clone()]);
+            }
         }
         if let Some(out) = extras {
             let cur = VertexExtra::current(cur);
@@ -196,9 +206,11 @@ impl VertexBlock {
         let (Command::Begin(mode), Some(Command::End)) = (cmds.first()?, cmds.last()) else {
             return None;
         };
+        // The records are allocated once at their final size: a list holds them for its lifetime.
+        let count = cmds.iter().filter(|c| matches!(c, Command::Vertex(_))).count();
         let mut b = VertexBlock {
             mode: *mode,
-            verts: Vec::new(),
+            verts: Vec::with_capacity(count),
             pos64: Vec::new(),
             own_color: usize::MAX,
             own_normal: usize::MAX,
@@ -208,8 +220,12 @@ impl VertexBlock {
             keep_current: false,
         };
         let (mut color, mut normal) = (Vec4::ONE, Vec3::Z);
-        let mut x =
-            BlockExtras { recs: Vec::new(), own: [usize::MAX; EXTRA_ATTRS], sets: 0, last: VertexExtra::default() };
+        let mut x = BlockExtras {
+            recs: Vec::with_capacity(count),
+            own: [usize::MAX; EXTRA_ATTRS],
+            sets: 0,
+            last: VertexExtra::default(),
+        };
         let set = |x: &mut BlockExtras, a: usize, n: usize| {
             x.sets |= 1 << a;
             x.own[a] = x.own[a].min(n);
@@ -248,6 +264,11 @@ impl VertexBlock {
                 }
                 _ => return None,
             }
+        }
+        if b.verts.iter().zip(&b.pos64).all(|(v, p)| v.object.as_dvec4() == *p) {
+            b.pos64 = Vec::new();
+        } else {
+            b.pos64.shrink_to_fit();
         }
         let n = b.verts.len();
         b.own_color = b.own_color.min(n);
@@ -723,7 +744,7 @@ impl<C: ColorStorage> Context<C> {
                         x.recs[i].store_attr(&mut self.state.current, a);
                     }
                 }
-                self.vertex(b.pos64[i]);
+                self.vertex(b.position64(i));
             }
         } else {
             self.begin(b.mode)?;
@@ -800,7 +821,10 @@ mod tests {
             }
             cmds.extend(attrs);
             if i < n {
-                cmds.push(Command::Vertex(DVec4::new(f(&mut next) as f64, f(&mut next) as f64, 0.0, 1.0)));
+                // Odd seeds give positions that f32 does not hold (the block keeps them in f64), even seeds
+                // positions it holds exactly (the block keeps its f32 records only).
+                let nudge = if seed % 2 == 1 && i == n / 2 { 1e-9 } else { 0.0 };
+                cmds.push(Command::Vertex(DVec4::new(f(&mut next) as f64 + nudge, f(&mut next) as f64, 0.0, 1.0)));
             }
         }
         cmds.push(Command::End);
@@ -845,6 +869,7 @@ mod tests {
         for seed in 0..400u64 {
             let cmds = run(seed, modes[seed as usize % modes.len()]);
             let b = VertexBlock::compile(&cmds).expect("a run of vertex commands compiles");
+            assert_eq!(b.pos64.is_empty(), seed % 2 == 0, "seed {seed}");
             blocks += 1;
             with_extras += b.extras.is_some() as u32;
             for state in 0..32u32 {
