@@ -511,6 +511,19 @@ fn bbox_of(p: &[(i64, i64)], bounds: [i32; 4]) -> Option<[i32; 4]> {
     Some(b.map(|v| v as i32))
 }
 
+/// Whether a triangle whose candidate pixels `bbox` are few covers any of them: each pixel tested against the
+/// edges as the rasterizer tests it (`rasterize::row_span`: every edge function > 0), so that a tiny triangle
+/// that covers no pixel centre (most of a distant dense mesh's) costs no planes, no bin entry and no kernel call.
+/// Larger boxes answer true without testing: they almost always cover pixels, and the rasterizer finds out.
+#[inline]
+fn covers_a_pixel(edges: &[Edge], bbox: [i32; 4]) -> bool {
+    let [x0, y0, x1, y1] = bbox;
+    if (x1 - x0) as i64 * (y1 - y0) as i64 > 16 {
+        return true;
+    }
+    (y0..y1).any(|j| (x0..x1).any(|i| edges.iter().all(|e| e.dx * i as i64 + e.dy * j as i64 + e.c > 0)))
+}
+
 /// The result of snapping a triangle: fixed-point positions and twice the signed area (> 0: counter-clockwise
 /// in GL's window coordinates).
 pub struct Snapped {
@@ -613,6 +626,9 @@ pub fn triangle<'o, const N: usize>(
     let bbox = bbox_of(&p, bounds)?;
     let mut edges = [Edge::default(); 4];
     edges_of(&p, &mut edges);
+    if !covers_a_pixel(&edges[..3], bbox) {
+        return None;
+    }
     let tp = TriPlanes::new(v);
     let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
     let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
