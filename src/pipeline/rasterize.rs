@@ -181,9 +181,20 @@ impl Bins {
     }
 }
 
-/// The pixels [lo, hi) of row `j` inside all `edges`, within [x0, x1).
+/// The pixels [lo, hi) of row `j` inside all `edges`, within [x0, x1). A row of at most `NARROW` candidate
+/// pixels tests each of them (a few multiply-adds, where solving takes a 64-bit division per edge, tens of cycles
+/// each); wider rows are solved. The covered pixels of a row are one run (the interior is convex), so both give
+/// the same span.
 #[inline(always)]
 fn row_span(edges: &[Edge], j: i32, x0: i32, x1: i32) -> (i32, i32) {
+    const NARROW: i32 = 4;
+    if x1 - x0 <= NARROW {
+        let b: [i64; 4] = std::array::from_fn(|k| edges.get(k).map_or(1, |e| e.dy * j as i64 + e.c));
+        let inside = |i: i32| edges.iter().zip(&b).all(|(e, &b)| e.dx * i as i64 + b > 0);
+        let Some(lo) = (x0..x1).find(|&i| inside(i)) else { return (0, 0) };
+        let hi = (lo + 1..x1).find(|&i| !inside(i)).unwrap_or(x1);
+        return (lo, hi);
+    }
     let (mut lo, mut hi) = (x0 as i64, x1 as i64);
     for e in edges {
         // E(i) = dx·i + b > 0.
@@ -255,11 +266,16 @@ mod tests {
         };
         for _ in 0..2000 {
             let edges: Vec<Edge> = (0..3).map(|_| Edge { dx: next(), dy: next(), c: next() * 50 }).collect();
-            for j in -5..5 {
-                let (lo, hi) = row_span(&edges, j, -20, 20);
-                for i in -20..20 {
-                    let inside = edges.iter().all(|e| eval(e, i, j) > 0);
-                    assert_eq!(inside, i >= lo && i < hi, "edges {edges:?} row {j} pixel {i}");
+            // The whole range (solved) and narrow ones (tested pixel by pixel).
+            let x = (next() % 20) as i32;
+            for (x0, x1) in [(-20, 20), (x, x + 1), (x, x + 3), (x - 1, x + 3)] {
+                for j in -5..5 {
+                    let (lo, hi) = row_span(&edges, j, x0, x1);
+                    assert!(lo >= hi || (x0 <= lo && hi <= x1), "span [{lo}, {hi}) outside [{x0}, {x1})");
+                    for i in x0..x1 {
+                        let inside = edges.iter().all(|e| eval(e, i, j) > 0);
+                        assert_eq!(inside, i >= lo && i < hi, "edges {edges:?} row {j} pixel {i} in [{x0}, {x1})");
+                    }
                 }
             }
         }
