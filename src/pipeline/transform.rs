@@ -51,7 +51,15 @@ pub fn run_range<const N: usize>(
 ) {
     // Tested once per range rather than per vertex.
     let reads_extras = plan.color_sum || plan.fog.is_some() || plan.texture.is_some();
-    for (k, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate() {
+    // The common case, eight vertices at a time: f32 positions, nothing read besides position and colour.
+    let mut done = 0;
+    if plan.precise.is_none() && plan.point_attenuation.is_none() && !reads_extras && plan.user_clip.mask == 0 {
+        for (v, o) in verts.chunks_exact(W).zip(out.chunks_exact_mut(W)) {
+            run8(plan, v, o);
+        }
+        done = verts.len() / W * W;
+    }
+    for (k, (v, o)) in verts.iter().zip(out.iter_mut()).enumerate().skip(done) {
         let color = clamp_color(v.color);
         // The position as given under `Precision::Double`.
         let mut object64 = None;
@@ -88,6 +96,63 @@ pub fn run_range<const N: usize>(
         let (window, oow, z64) = super::viewport::place(plan, clip, clip64);
         let code = super::clip::outcode_all(clip, &plan.user_clip);
         *o = ClipVertex { clip, clip64, win: WindowVertex { window, oow, attrs, z64 }, code };
+    }
+}
+
+/// The lanes of `run8`.
+const W: usize = 8;
+
+/// `run_range`'s records for eight vertices without f64 positions, point attenuation, extras or user clip
+/// planes: each lane the same operations as the scalar path (`transform_point`'s row sums left to right, the
+/// viewport's fused multiply-adds, `outcode`'s comparisons, `clamp_color`), written over the lanes so that they
+/// compile to vector instructions.
+#[inline(always)]
+fn run8<const N: usize>(plan: &Plan, verts: &[Vertex], out: &mut [ClipVertex<N>]) {
+    let mut o = [[0.0f32; W]; 4];
+    for (k, v) in verts.iter().take(W).enumerate() {
+        (o[0][k], o[1][k], o[2][k], o[3][k]) = (v.object.x, v.object.y, v.object.z, v.object.w);
+    }
+    let m = &plan.mvp;
+    let (c0, c1, c2, c3) = (m.x_axis, m.y_axis, m.z_axis, m.w_axis);
+    let row = |a: f32, b: f32, c: f32, d: f32| {
+        let mut r = [0.0f32; W];
+        for k in 0..W {
+            r[k] = a * o[0][k] + b * o[1][k] + c * o[2][k] + d * o[3][k];
+        }
+        r
+    };
+    let (x, y, z, w) = (
+        row(c0.x, c1.x, c2.x, c3.x),
+        row(c0.y, c1.y, c2.y, c3.y),
+        row(c0.z, c1.z, c2.z, c3.z),
+        row(c0.w, c1.w, c2.w, c3.w),
+    );
+    let (sc, tr) = (plan.vp_scale, plan.vp_translate);
+    let (mut oow, mut win, mut code) = ([0.0f32; W], [[0.0f32; W]; 3], [0u16; W]);
+    for k in 0..W {
+        oow[k] = 1.0 / w[k];
+        win[0][k] = (x[k] * oow[k]).mul_add(sc.x, tr.x);
+        win[1][k] = (y[k] * oow[k]).mul_add(sc.y, tr.y);
+        win[2][k] = (z[k] * oow[k]).mul_add(sc.z, tr.z);
+        // `clip::outcode`: a bit per plane the position is outside of (NaN: outside).
+        let d = [w[k] - x[k], x[k] + w[k], w[k] - y[k], y[k] + w[k], z[k] + w[k], w[k] - z[k]];
+        let mut c = 0u16;
+        for (i, d) in d.iter().enumerate() {
+            c |= if *d >= 0.0 { 0 } else { 1 << i };
+        }
+        code[k] = c;
+    }
+    for (k, (v, r)) in verts.iter().zip(out.iter_mut()).enumerate() {
+        let color = clamp_color(v.color);
+        let mut attrs = [Vec4::ZERO; N];
+        attrs[COLOR] = color;
+        attrs[BACK_COLOR] = color;
+        *r = ClipVertex {
+            clip: Vec4::new(x[k], y[k], z[k], w[k]),
+            clip64: DVec4::ZERO,
+            win: WindowVertex { window: Vec3::new(win[0][k], win[1][k], win[2][k]), oow: oow[k], attrs, z64: 0.0 },
+            code: code[k],
+        };
     }
 }
 
@@ -146,5 +211,51 @@ mod tests {
         assert_eq!(transform_point(&m, v), m * v);
         let c = clamp_color(Vec4::new(f32::NAN, 2.0, -1.0, 0.25));
         assert_eq!(c, Vec4::new(0.0, 1.0, 0.0, 0.25));
+    }
+
+    /// The eight-vertex path gives each vertex the bits of the one-vertex path (a range of one vertex takes it),
+    /// for random matrices and positions, some outside the view volume, behind the eye, at w = 0 or NaN.
+    #[test]
+    fn eight_lanes_equal_one_vertex_at_a_time() {
+        use crate::framebuffer::Framebuffer;
+        use crate::state::State;
+        use crate::state::texture::TextureNames;
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut f = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % 20001) as f32 / 5000.0 - 2.0
+        };
+        let (state, fb) = (State::new(64, 48), Framebuffer::new(64, 48, 24));
+        for round in 0..50 {
+            let mut plan = Plan::build(&state, &fb, &TextureNames::default());
+            plan.mvp = Mat4::from_cols_array(&std::array::from_fn(|_| f()));
+            (plan.vp_scale, plan.vp_translate) = (Vec3::new(32.0, -24.0, 0.5), Vec3::new(32.0, 24.0, 0.5));
+            let verts: Vec<Vertex> = (0..21)
+                .map(|k| Vertex {
+                    object: match (round + k) % 11 {
+                        0 => Vec4::new(f(), f(), f(), 0.0),
+                        1 => Vec4::new(f32::NAN, f(), f(), 1.0),
+                        _ => Vec4::new(f(), f(), f(), 1.0),
+                    },
+                    color: Vec4::new(f(), f(), f(), f()),
+                    normal: Vec3::Z,
+                    edge: true,
+                })
+                .collect();
+            let mut wide = vec![ClipVertex::<4>::default(); verts.len()];
+            run_range(&plan, &verts, &[], &[], 0, &mut wide);
+            for (k, v) in verts.iter().enumerate() {
+                let mut one = [ClipVertex::<4>::default()];
+                run_range(&plan, std::slice::from_ref(v), &[], &[], k, &mut one);
+                let bits = |c: &ClipVertex<4>| {
+                    let w = &c.win;
+                    let f = [c.clip.to_array(), [w.window.x, w.window.y, w.window.z, w.oow], w.attrs[COLOR].to_array()];
+                    (f.map(|a| a.map(f32::to_bits)), w.attrs[BACK_COLOR].to_array().map(f32::to_bits), c.code)
+                };
+                assert_eq!(bits(&wide[k]), bits(&one[0]), "round {round}, vertex {k}");
+            }
+        }
     }
 }
