@@ -68,6 +68,68 @@ impl Products {
     }
 }
 
+/// The light × material products as `shade8` reads them, lane by lane: the same in every lane (`Products`, one
+/// material for the eight vertices) or each lane its own (`Products8`, colour material tracking eight colours).
+pub trait LaneProducts {
+    /// e_cm + a_cm·a_cs in each lane.
+    fn base(&self) -> V8;
+    /// Light `i`'s a_cm·a_cli, d_cm·d_cli, s_cm·s_cli in each lane.
+    fn term(&self, i: usize) -> (V8, V8, V8);
+    /// s_rm, which the lanes share (colour material never tracks it).
+    fn shininess(&self) -> f32;
+}
+
+impl LaneProducts for Products {
+    #[inline(always)]
+    fn base(&self) -> V8 {
+        V8::splat(self.base)
+    }
+    #[inline(always)]
+    fn term(&self, i: usize) -> (V8, V8, V8) {
+        let (a, d, s) = self.terms[i];
+        (V8::splat(a), V8::splat(d), V8::splat(s))
+    }
+    #[inline(always)]
+    fn shininess(&self) -> f32 {
+        self.shininess
+    }
+}
+
+/// Eight lanes' `Products`, one array per component (the lanes' materials differ only in what colour material
+/// tracks, so their shininess is one).
+pub struct Products8 {
+    base: V8,
+    shininess: f32,
+    terms: [(V8, V8, V8); MAX_LIGHTS],
+}
+
+impl Products8 {
+    /// The products of the lanes `p`, for the plan's lights.
+    #[inline(always)]
+    fn of(plan: &LightPlan, p: &[Products; W]) -> Products8 {
+        let mut terms = [(V8::default(), V8::default(), V8::default()); MAX_LIGHTS];
+        for (i, t) in terms.iter_mut().enumerate().take(plan.lights.len()) {
+            *t = (V8::from_fn(|k| p[k].terms[i].0), V8::from_fn(|k| p[k].terms[i].1), V8::from_fn(|k| p[k].terms[i].2));
+        }
+        Products8 { base: V8::from_fn(|k| p[k].base), shininess: p[0].shininess, terms }
+    }
+}
+
+impl LaneProducts for Products8 {
+    #[inline(always)]
+    fn base(&self) -> V8 {
+        self.base
+    }
+    #[inline(always)]
+    fn term(&self, i: usize) -> (V8, V8, V8) {
+        self.terms[i]
+    }
+    #[inline(always)]
+    fn shininess(&self) -> f32 {
+        self.shininess
+    }
+}
+
 /// The lit colours of one face: primary (RGBA) and secondary (RGB, alpha 0), both clamped.
 #[inline]
 fn shade(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> (Vec4, Vec4) {
@@ -288,11 +350,12 @@ fn scaled8(v: &V8, factor: &F8) -> V8 {
 /// operation, with the per-vertex branches as masks. Returns the unclamped primary and secondary sums (`finish`
 /// clamps them). Always inlined, so that it takes the instructions of the kernel it runs in (`ffi::cpu`).
 #[inline(always)]
-pub fn shade8(plan: &LightPlan, p: &Products, n: &V8, eye: &V8) -> (V8, V8) {
-    let mut pri = V8::splat(p.base);
+pub fn shade8<P: LaneProducts>(plan: &LightPlan, p: &P, n: &V8, eye: &V8) -> (V8, V8) {
+    let mut pri = p.base();
     let mut sec = V8::splat(Vec3::ZERO);
     let viewer = if plan.local_viewer { eye.neg().normalize() } else { V8::splat(Vec3::Z) };
-    for (l, &(amb, dif, spe)) in plan.lights.iter().zip(&p.terms) {
+    for (i, l) in plan.lights.iter().enumerate() {
+        let (amb, dif, spe) = p.term(i);
         let directional = l.position.w == 0.0;
         let (vp, mut factor) = if directional {
             (V8::splat(l.direction), [1.0; W])
@@ -317,8 +380,11 @@ pub fn shade8(plan: &LightPlan, p: &Products, n: &V8, eye: &V8) -> (V8, V8) {
         }
         let ndotl = n.dot(&vp);
         let m = f8(|k| ndotl[k].max(0.0));
-        let mut term =
-            V8 { x: f8(|k| amb.x + dif.x * m[k]), y: f8(|k| amb.y + dif.y * m[k]), z: f8(|k| amb.z + dif.z * m[k]) };
+        let mut term = V8 {
+            x: f8(|k| amb.x[k] + dif.x[k] * m[k]),
+            y: f8(|k| amb.y[k] + dif.y[k] * m[k]),
+            z: f8(|k| amb.z[k] + dif.z[k] * m[k]),
+        };
         let specular: [bool; W] = std::array::from_fn(|k| lit[k] && ndotl[k] > 0.0);
         if specular.contains(&true) {
             // A directional light seen by an infinite viewer has the constant ĥ (`shade` computes the same bits).
@@ -327,13 +393,13 @@ pub fn shade8(plan: &LightPlan, p: &Products, n: &V8, eye: &V8) -> (V8, V8) {
             } else {
                 vp.zip(&viewer, |a, b| a + b).normalize()
             };
-            let spec = if p.shininess == 0.0 {
+            let spec = if p.shininess() == 0.0 {
                 [1.0; W]
             } else {
                 let nh = n.dot(&h);
-                pow_lanes(f8(|k| nh[k].max(0.0)), p.shininess)
+                pow_lanes(f8(|k| nh[k].max(0.0)), p.shininess())
             };
-            let s = V8::splat(spe).scale(&spec);
+            let s = spe.scale(&spec);
             if plan.separate_specular {
                 sec.add_where(&scaled8(&s, &factor), &specular);
             } else {
@@ -502,11 +568,56 @@ pub fn run_range<const N: usize>(
                 products[f] = Products::new(plan, &mats[f]);
             }
         }
-        // Eight vertices at once (`shade8`, the same bits) when nothing changes the material among them.
-        let wide = k + W <= verts.len()
-            && events.get(next_event).is_none_or(|e| e.at as usize >= i + W)
-            && (plan.color_material.is_none() || verts[k + 1..k + W].iter().all(|u| u.color == v.color));
-        if wide {
+        // Eight vertices at once (`shade8`, the same bits) when no glMaterial call falls among them; with one
+        // material for the eight, or, under colour material tracking colours that differ, each lane's own.
+        let wide = k + W <= verts.len() && events.get(next_event).is_none_or(|e| e.at as usize >= i + W);
+        let tracking =
+            plan.color_material.is_some() && verts[k + 1..(k + W).min(verts.len())].iter().any(|u| u.color != v.color);
+        if wide
+            && tracking
+            && let Some(cm) = &plan.color_material
+        {
+            let group = &verts[k..k + W];
+            // Each lane's materials as the scalar loop would track them, from the materials before the group
+            // (tracking overwrites the same attributes whatever they held).
+            let mut lanes = [[products[0]; W], [products[1]; W]];
+            let mut m = mats;
+            for (j, u) in group.iter().enumerate() {
+                m = mats;
+                cm.track(u.color, &mut m);
+                for f in 0..sides {
+                    lanes[f][j] = Products::new(plan, &m[f]);
+                }
+            }
+            let n8 = eye_normals8(plan, group);
+            let eye8 = if plan.path == Path::General || phong {
+                match plan.modelview64 {
+                    Some(_) => V8::from_fn(|j| eye_at(k + j, &group[j])),
+                    None => eye_positions8(&plan.modelview, group),
+                }
+            } else {
+                V8::default()
+            };
+            let (pri, sec) = shade8(plan, &Products8::of(plan, &lanes[0]), &n8, &eye8);
+            let back = (sides == 2).then(|| shade8(plan, &Products8::of(plan, &lanes[1]), &n8.neg(), &eye8));
+            for (j, o) in out[k..k + W].iter_mut().enumerate() {
+                if phong {
+                    o.win.attrs[EYE] = eye8.lane(j).extend(0.0);
+                    o.win.attrs[NORMAL] = n8.lane(j).extend(0.0);
+                }
+                (o.win.attrs[COLOR], o.win.attrs[SPEC]) = finish(&lanes[0][j], pri.lane(j), sec.lane(j));
+                (o.win.attrs[BACK_COLOR], o.win.attrs[BACK_SPEC]) = match &back {
+                    Some((bp, bs)) => finish(&lanes[1][j], bp.lane(j), bs.lane(j)),
+                    None => (o.win.attrs[COLOR], o.win.attrs[SPEC]),
+                };
+            }
+            // The state the scalar loop leaves: the last lane's materials and products.
+            (mats, tracked) = (m, Some(group[W - 1].color));
+            products = [lanes[0][W - 1], lanes[1][W - 1]];
+            k += W;
+            continue;
+        }
+        if wide && !tracking {
             let group = &verts[k..k + W];
             let n8 = eye_normals8(plan, group);
             let eye8 = if plan.path == Path::General || phong {
@@ -701,6 +812,51 @@ mod tests {
             run(&fast, &verts, &[], &s.lighting.materials, &[], false, &mut a);
             run(&general, &verts, &[], &s.lighting.materials, &[], false, &mut b);
             assert_eq!(a, b, "round {round}");
+        }
+    }
+
+    /// Colour material tracking a colour that changes from vertex to vertex: the eight-lane path (each lane its
+    /// own products) gives every vertex the bits of lighting it alone, for each tracked attribute and face, with
+    /// positional and spot lights, two-sided or not, runs of equal colours among changing ones.
+    #[test]
+    fn tracked_colours_in_eight_lanes_equal_one_vertex_at_a_time() {
+        use crate::state::Face;
+        use crate::state::lighting::{ColorMaterial, ColorMaterialMode};
+        let mut rng = Rng(0x5851_F42D_4C95_7F2D);
+        let modes = [
+            ColorMaterialMode::AmbientAndDiffuse,
+            ColorMaterialMode::Diffuse,
+            ColorMaterialMode::Ambient,
+            ColorMaterialMode::Specular,
+            ColorMaterialMode::Emission,
+        ];
+        let faces = [Face::FrontAndBack, Face::Front, Face::Back];
+        for round in 0..120 {
+            let mut s = random_state(&mut rng, 1 + round % 3);
+            s.lighting.lights[0].position = rng.v3().extend(1.0);
+            if round % 2 == 0 {
+                s.lighting.lights[0].spot_cutoff = 60.0;
+            }
+            s.lighting.color_material = ColorMaterial { face: faces[round % 3], mode: modes[round % 5], enabled: true };
+            let plan = LightPlan::build(&s).unwrap();
+            assert!(plan.color_material.is_some());
+            let mut colour = rng.c();
+            let verts: Vec<Vertex> = (0..27)
+                .map(|k| {
+                    if k % 5 != 4 {
+                        colour = rng.c();
+                    }
+                    Vertex { object: rng.v3().extend(1.0), color: colour, normal: rng.v3(), edge: true }
+                })
+                .collect();
+            let blank = ClipVertex::<4>::default();
+            let mut all = vec![blank; verts.len()];
+            run(&plan, &verts, &[], &s.lighting.materials, &[], false, &mut all);
+            for (k, v) in verts.iter().enumerate() {
+                let mut one = [blank];
+                run_range(&plan, std::slice::from_ref(v), &[], k, &s.lighting.materials, &[], false, &mut one);
+                assert_eq!(all[k], one[0], "round {round}, vertex {k}");
+            }
         }
     }
 
