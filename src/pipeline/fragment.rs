@@ -1062,7 +1062,7 @@ fn texture_fast<const X: u8>(
             }
             let quad = [corner(vary, p, &x0, y0), corner(vary, p, &x1, y0), corner(vary, p, &x0, y0 + 1.0)];
             let Some(u) = t.units.first() else { return };
-            super::sample::fast_mipmapped(&u.sampler, live, &s, &tc, &quad)
+            super::sample::fast_mipmapped(f, &u.sampler, live, &s, &tc, &quad)
         }
     };
     for (ch, v) in c.iter_mut().enumerate() {

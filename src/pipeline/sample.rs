@@ -645,12 +645,284 @@ impl Sampler {
     }
 }
 
-/// A 2D sampler on the 8-bit path (`Sampler::aos`, not a cube map) sampled with a LOD, for the fast kernels'
-/// mipmapped form: each lane's (s, t) (times 1/q) and the projected (s, t) of its quad's top-left, top-right and
-/// bottom-left pixels (`quad`), from which the LOD comes as `sample_quad` computes it (`rho`, `lod`); the
-/// filtered texels packed (R in the low byte) of the `live` lanes (0 in the others).
+/// Fragments the fast kernels sample at once (one AVX register of f32 lanes).
+pub const FAST_LANES: usize = 8;
+
+/// One value per lane of the fast kernels.
+type Lanes<T> = [T; FAST_LANES];
+
+/// `lerp8x4` on packed RGBA: per channel ((256 − w)·a + w·b + 128) >> 8, which is `lerp8`'s
+/// a + ((w·(b − a) + 128) >> 8) (both are ⌊(256·a + w·(b − a) + 128) / 256⌋, in [0, 255]), two channels in
+/// the 16-bit halves of each of two words (no half can carry: at most 255·256 + 128). With w = 0 it is a.
+#[inline(always)]
+fn lerp8_packed(w: u32, a: u32, b: u32) -> u32 {
+    let iw = 256 - w;
+    let rb = (((a & 0x00FF_00FF) * iw + (b & 0x00FF_00FF) * w + 0x0080_0080) >> 8) & 0x00FF_00FF;
+    let ag = (((a >> 8) & 0x00FF_00FF) * iw + ((b >> 8) & 0x00FF_00FF) * w + 0x0080_0080) & 0xFF00_FF00;
+    rb | ag
+}
+
+/// `cvtt` of `f32::floor` (`ifloor`; the library floor is one instruction where the fast kernels run, and
+/// equals `floor`).
+#[inline(always)]
+fn ifloor_fast(x: f32) -> i32 {
+    cvtt(x.floor())
+}
+
+/// `cvt_round` with the library's rounding (one instruction where the fast kernels run; the same integer).
+#[inline(always)]
+fn cvt_round_fast(x: f32) -> i32 {
+    cvtt(x.round_ties_even())
+}
+
+/// One axis of one level per lane: its size, as a float, and the 8-bit LINEAR scale `(size << 8) as f32`.
+#[derive(Clone, Copy)]
+struct FastAxis {
+    len: Lanes<i32>,
+    len_f: Lanes<f32>,
+    scale: Lanes<f32>,
+}
+
+impl FastAxis {
+    /// Every lane's level the base level's `base` shifted right by the lane's level (at least 1), as the sampler's
+    /// levels are (`FastTexture::levels`). The sizes are below 2^23 (`FastTexture::new`), so `len << 8` is exact
+    /// in i32 and as a float equals `wrap_linear_aos`'s `((len as u32) << 8) as f32`.
+    #[inline(always)]
+    fn shifted(base: i32, level: &Lanes<u32>) -> FastAxis {
+        let mut a = FastAxis { len: [0; FAST_LANES], len_f: [0.0; FAST_LANES], scale: [0.0; FAST_LANES] };
+        for k in 0..FAST_LANES {
+            let l = base.wrapping_shr(level[k]).max(1);
+            a.len[k] = l;
+            a.len_f[k] = l as f32;
+            a.scale[k] = (l << 8) as f32;
+        }
+        a
+    }
+}
+
+/// `wrap_nearest_aos` of every lane's `c` on axis `a`, with the wrap mode and the power-of-two flag as
+/// constants in each arm (so that each arm's loop is vector code), then clamped into the level as `index`
+/// clamps.
+#[inline(always)]
+fn lanes_nearest(c: &Lanes<f32>, a: &FastAxis, pot: bool, wrap: Wrap) -> Lanes<i32> {
+    let mut i = [0i32; FAST_LANES];
+    match (wrap, pot) {
+        (Wrap::Repeat, true) => {
+            for k in 0..FAST_LANES {
+                i[k] = ifloor_fast(c[k] * a.len_f[k]) & (a.len[k] - 1);
+            }
+        }
+        (Wrap::Repeat, false) => {
+            for k in 0..FAST_LANES {
+                let f = min_sse(c[k] - c[k].floor(), ONE_MINUS);
+                i[k] = cvtt(f * a.len_f[k]);
+            }
+        }
+        _ => {
+            for k in 0..FAST_LANES {
+                i[k] = ifloor_fast(c[k] * a.len_f[k]);
+            }
+        }
+    }
+    for k in 0..FAST_LANES {
+        i[k] = i[k].max(0).min(a.len[k] - 1);
+    }
+    i
+}
+
+/// `wrap_linear_aos` of every lane's `c` on axis `a`: the two indices (inside the level) and the weight, as
+/// `lanes_nearest`.
+#[inline(always)]
+fn lanes_linear(c: &Lanes<f32>, a: &FastAxis, pot: bool, wrap: Wrap) -> [Lanes<i32>; 3] {
+    let (mut i0, mut i1, mut w) = ([0i32; FAST_LANES], [0i32; FAST_LANES], [0i32; FAST_LANES]);
+    match (wrap, pot) {
+        (Wrap::Repeat, true) => {
+            for k in 0..FAST_LANES {
+                let last = a.len[k] - 1;
+                let v = cvt_round_fast(c[k] * a.scale[k]).wrapping_add(-128);
+                let i = (v >> 8) & last;
+                (i0[k], i1[k], w[k]) = (i, if i != last { i + 1 } else { 0 }, v & 255);
+            }
+        }
+        (Wrap::Repeat, false) => {
+            for k in 0..FAST_LANES {
+                let last = a.len[k] - 1;
+                let v = cvt_round_fast((c[k] - c[k].floor()) * a.len_f[k] * 256.0).wrapping_add(-128);
+                let i = v >> 8;
+                let i = if i < 0 { last } else { i };
+                let i = i.min(last);
+                (i0[k], i1[k], w[k]) = (i, if i != last { i + 1 } else { 0 }, v & 255);
+            }
+        }
+        _ => {
+            for k in 0..FAST_LANES {
+                let last = a.len[k] - 1;
+                let v = cvt_round_fast(c[k] * a.scale[k]).wrapping_add(-128);
+                let ipart = v >> 8;
+                let inside = ipart >= 0 && ipart < last;
+                let i = if ipart >= 0 { ipart } else { 0 };
+                let i = if ipart < last { i } else { last };
+                (i0[k], i1[k], w[k]) = (i, i + inside as i32, v & 255);
+            }
+        }
+    }
+    [i0, i1, w]
+}
+
+/// The texel indices y · width + x of every lane (0 for the lanes not `live`, so that every fetch is of the
+/// image).
+#[inline(always)]
+fn lanes_index(live: &Lanes<bool>, x: &Lanes<i32>, y: &Lanes<i32>, width: &Lanes<i32>) -> Lanes<u32> {
+    let mut i = [0u32; FAST_LANES];
+    for k in 0..FAST_LANES {
+        let v = (y[k] as u32).wrapping_mul(width[k] as u32).wrapping_add(x[k] as u32);
+        i[k] = if live[k] { v } else { 0 };
+    }
+    i
+}
+
+/// The texel at `i` of `texels`, packed (R in the low byte); 0 outside (as `texel_u8`: never, for the indices
+/// the wraps give on a whole image).
+#[inline(always)]
+fn texel_at(texels: &[[u8; 4]], i: u32) -> u32 {
+    match texels.get(i as usize) {
+        Some(v) => u32::from_le_bytes(*v),
+        None => 0,
+    }
+}
+
+/// The texels at `i` per lane of one image (a plain loop of loads: the indices are vector code before it).
+#[inline(always)]
+fn gather(texels: &[[u8; 4]], i: &Lanes<u32>) -> Lanes<u32> {
+    let mut out = [0u32; FAST_LANES];
+    for k in 0..FAST_LANES {
+        out[k] = texel_at(texels, i[k]);
+    }
+    out
+}
+
+/// The 8-bit texels of level `l` of `f` (`FastTexture::levels`: they are 8-bit; empty past the last level).
+#[inline(always)]
+fn level_texels(f: &FastTexture, l: u32) -> &[[u8; 4]] {
+    if let Some(img) = f.levels.get(l as usize)
+        && let Texels::Unorm8(t) = &img.texels
+    {
+        return t;
+    }
+    &[]
+}
+
+/// The bilinear filter of the packed texels t00 (x0, y0), t01 (x1, y0), t10 (x0, y1), t11 (x1, y1) by the
+/// weights wx, wy, lane by lane (`lerp8x4` in x, then in y).
+#[inline(always)]
+fn lanes_bilinear(t: &[Lanes<u32>; 4], wx: &Lanes<i32>, wy: &Lanes<i32>) -> Lanes<u32> {
+    let mut out = [0u32; FAST_LANES];
+    for k in 0..FAST_LANES {
+        let (wx, wy) = (wx[k] as u32, wy[k] as u32);
+        let row0 = lerp8_packed(wx, t[0][k], t[1][k]);
+        let row1 = lerp8_packed(wx, t[2][k], t[3][k]);
+        out[k] = lerp8_packed(wy, row0, row1);
+    }
+    out
+}
+
+/// A `FastTexture`'s GL_NEAREST samples at (s, t) per lane (already times 1/q), from its `texels`: what
+/// `sample_quad` gives for a pixel of such a sampler (the 8-bit path on level 0, no LOD), packed, before the
+/// conversion to floats; the texels of the lanes not `live` are unspecified. Lane by lane over arrays, so that
+/// the coordinates and indices are vector code and only the loads are per lane.
+#[inline(always)]
+pub fn fast_nearest(
+    f: &FastTexture,
+    texels: &[[u8; 4]],
+    live: &[bool; FAST_LANES],
+    s: &[f32; FAST_LANES],
+    t: &[f32; FAST_LANES],
+) -> [u32; FAST_LANES] {
+    let base = [0u32; FAST_LANES];
+    let (ax, ay) = (FastAxis::shifted(f.size[0], &base), FastAxis::shifted(f.size[1], &base));
+    let x = lanes_nearest(s, &ax, f.pot[0], f.wrap[0]);
+    let y = lanes_nearest(t, &ay, f.pot[1], f.wrap[1]);
+    gather(texels, &lanes_index(live, &x, &y, &ax.len))
+}
+
+/// A `FastTexture`'s GL_LINEAR samples, as `fast_nearest`: the 8-bit path's bilinear filter.
+#[inline(always)]
+pub fn fast_linear(
+    f: &FastTexture,
+    texels: &[[u8; 4]],
+    live: &[bool; FAST_LANES],
+    s: &[f32; FAST_LANES],
+    t: &[f32; FAST_LANES],
+) -> [u32; FAST_LANES] {
+    let base = [0u32; FAST_LANES];
+    let (ax, ay) = (FastAxis::shifted(f.size[0], &base), FastAxis::shifted(f.size[1], &base));
+    let [x0, x1, wx] = lanes_linear(s, &ax, f.pot[0], f.wrap[0]);
+    let [y0, y1, wy] = lanes_linear(t, &ay, f.pot[1], f.wrap[1]);
+    let w = &ax.len;
+    let t = [
+        gather(texels, &lanes_index(live, &x0, &y0, w)),
+        gather(texels, &lanes_index(live, &x1, &y0, w)),
+        gather(texels, &lanes_index(live, &x0, &y1, w)),
+        gather(texels, &lanes_index(live, &x1, &y1, w)),
+    ];
+    lanes_bilinear(&t, &wx, &wy)
+}
+
+/// The image filter of a `FastTexture` on each lane's `level` (`Sampler::filter_aos` for such a sampler): the
+/// indices and weights as vector code, then the `live` lanes' texels fetched from their own level's image.
+#[inline(always)]
+fn fast_level(
+    f: &FastTexture,
+    filter: Filter,
+    live: &Lanes<bool>,
+    level: &Lanes<u32>,
+    s: &Lanes<f32>,
+    t: &Lanes<f32>,
+) -> Lanes<u32> {
+    let (ax, ay) = (FastAxis::shifted(f.size[0], level), FastAxis::shifted(f.size[1], level));
+    let mut out = [0u32; FAST_LANES];
+    if filter == Filter::Nearest {
+        let x = lanes_nearest(s, &ax, f.pot[0], f.wrap[0]);
+        let y = lanes_nearest(t, &ay, f.pot[1], f.wrap[1]);
+        let i = lanes_index(live, &x, &y, &ax.len);
+        for k in 0..FAST_LANES {
+            if live[k] {
+                let texels = level_texels(f, level[k]);
+                out[k] = texel_at(texels, i[k]);
+            }
+        }
+        return out;
+    }
+    let [x0, x1, wx] = lanes_linear(s, &ax, f.pot[0], f.wrap[0]);
+    let [y0, y1, wy] = lanes_linear(t, &ay, f.pot[1], f.wrap[1]);
+    let w = &ax.len;
+    let i = [
+        lanes_index(live, &x0, &y0, w),
+        lanes_index(live, &x1, &y0, w),
+        lanes_index(live, &x0, &y1, w),
+        lanes_index(live, &x1, &y1, w),
+    ];
+    let mut t = [[0u32; FAST_LANES]; 4];
+    for k in 0..FAST_LANES {
+        if live[k] {
+            let texels = level_texels(f, level[k]);
+            for c in 0..4 {
+                t[c][k] = texel_at(texels, i[c][k]);
+            }
+        }
+    }
+    lanes_bilinear(&t, &wx, &wy)
+}
+
+/// A `FastTexture` with a mipmap filter (its sampler `sm`: 2D, the 8-bit path, one image filter for both)
+/// sampled with a LOD, for the fast kernels' mipmapped form: each lane's (s, t) (times 1/q) and the projected
+/// (s, t) of its quad's top-left, top-right and bottom-left pixels (`quad`), from which the LOD comes as
+/// `sample_quad` computes it (`Sampler::rho`, `lod`, `levels_for`, `sample_aos`: the same operations, lane by
+/// lane as vector code, the flags of the sampler's LOD state being the same for every lane); the filtered texels
+/// packed (R in the low byte) of the `live` lanes (unspecified in the others).
 #[inline(always)]
 pub fn fast_mipmapped(
+    f: &FastTexture,
     sm: &Sampler,
     live: &[bool; FAST_LANES],
     s: &[f32; FAST_LANES],
@@ -664,129 +936,89 @@ pub fn fast_mipmapped(
         let d = |c: usize, a: usize| (quad[c][a][k] - quad[0][a][k]) * size[a];
         rho[k] = max_sse(sq(d(1, 0)) + sq(d(1, 1)), sq(d(2, 0)) + sq(d(2, 1)));
     }
-    let mut out = [0u32; FAST_LANES];
-    for k in 0..FAST_LANES {
-        if !live[k] {
-            continue;
+    // `Sampler::lod` with ρ²: the integer part and the fraction of each lane's LOD.
+    let (mut ipart, mut fpart) = ([0i32; FAST_LANES], [0.0f32; FAST_LANES]);
+    let shortcut = !sm.bias_non_zero && !sm.apply_max_lod && !sm.apply_min_lod && sm.mip_filter != MipFilter::Linear;
+    if !sm.min_max_lod_equal && shortcut {
+        for k in 0..FAST_LANES {
+            ipart[k] = exponent(rho[k], 1) >> 1;
         }
-        let (minified, ipart, fpart) = sm.lod(rho[k], true);
-        let p = Pixel { c: [s[k], t[k], 0.0], face: 0, reference: 0.0 };
-        out[k] = u32::from_le_bytes(sm.sample_aos(&p, minified, ipart, fpart));
-    }
-    out
-}
-
-/// Fragments the fast kernels sample at once (one AVX register of f32 lanes).
-pub const FAST_LANES: usize = 8;
-
-/// `lerp8x4` on packed RGBA: per channel ((256 − w)·a + w·b + 128) >> 8, which is `lerp8`'s
-/// a + ((w·(b − a) + 128) >> 8) (both are ⌊(256·a + w·(b − a) + 128) / 256⌋, in [0, 255]), two channels in
-/// the 16-bit halves of each of two words (no half can carry: at most 255·256 + 128).
-#[inline(always)]
-fn lerp8_packed(w: u32, a: u32, b: u32) -> u32 {
-    let iw = 256 - w;
-    let rb = (((a & 0x00FF_00FF) * iw + (b & 0x00FF_00FF) * w + 0x0080_0080) >> 8) & 0x00FF_00FF;
-    let ag = (((a >> 8) & 0x00FF_00FF) * iw + ((b >> 8) & 0x00FF_00FF) * w + 0x0080_0080) & 0xFF00_FF00;
-    rb | ag
-}
-
-/// The texels of a `FastTexture` at (x, y) per lane, each coordinate clamped into the image as `index` clamps
-/// (so every index is inside `texels`, which holds the whole image: `FastTexture::new`), packed (R in the low
-/// byte).
-#[inline(always)]
-fn fast_fetch(
-    f: &FastTexture,
-    texels: &[[u8; 4]],
-    live: &[bool; FAST_LANES],
-    x: &[i32; FAST_LANES],
-    y: &[i32; FAST_LANES],
-) -> [u32; FAST_LANES] {
-    let mut out = [0u32; FAST_LANES];
-    let Some(last) = texels.len().checked_sub(1) else { return out };
-    let (w, h) = (f.size[0], f.size[1]);
-    for k in 0..FAST_LANES {
-        if !live[k] {
-            continue;
-        }
-        let i = y[k].max(0).min(h - 1) as usize * w as usize + x[k].max(0).min(w - 1) as usize;
-        out[k] = u32::from_le_bytes(texels[i.min(last)]);
-    }
-    out
-}
-
-/// Axis `$a` of every lane's coordinate `$c` through the scalar wrap function `$wrap` (`wrap_nearest_aos`,
-/// `wrap_linear_aos`) of the `FastTexture` `$f`, with the wrap mode and whether the size is a power of two as
-/// constants in each arm: the function is inlined, so each arm's loop is that mode's arithmetic alone, as vector
-/// code. (A macro, not a function taking the wrap as a closure: such a closure is not always inlined into the
-/// kernel.)
-macro_rules! fast_axis {
-    ($f:expr, $c:expr, $a:expr, $wrap:ident) => {{
-        let (f, c, a) = ($f, $c, $a);
-        let (len, len_f) = (f.size[a], f.size_f[a]);
-        let mut i = [Default::default(); FAST_LANES];
-        match (f.wrap[a], f.pot[a]) {
-            (Wrap::Repeat, true) => {
-                for k in 0..FAST_LANES {
-                    i[k] = $wrap(c[k], len, len_f, true, Wrap::Repeat);
+    } else {
+        let mut lod = [sm.min_lod; FAST_LANES];
+        if !sm.min_max_lod_equal {
+            for k in 0..FAST_LANES {
+                let r = rho[k];
+                let m = f32::from_bits((r.to_bits() & 0x007f_ffff) | 0x3f80_0000);
+                let mut l = (exponent(r, -1) as f32 + m) * 0.5;
+                if sm.bias_non_zero {
+                    l += sm.lod_bias;
                 }
-            }
-            (Wrap::Repeat, false) => {
-                for k in 0..FAST_LANES {
-                    i[k] = $wrap(c[k], len, len_f, false, Wrap::Repeat);
+                if sm.apply_max_lod {
+                    l = min_sse(l, sm.max_lod);
                 }
-            }
-            _ => {
-                for k in 0..FAST_LANES {
-                    i[k] = $wrap(c[k], len, len_f, false, Wrap::ClampToEdge);
+                if sm.apply_min_lod {
+                    l = max_sse(l, sm.min_lod);
                 }
+                lod[k] = l;
             }
         }
-        i
-    }};
-}
-
-/// A `FastTexture`'s GL_NEAREST samples at (s, t) per lane (already times 1/q), from its `texels`: what
-/// `sample_quad` gives for a pixel of such a sampler (the 8-bit path on level 0, no LOD), packed, before the
-/// conversion to floats; the texels of the lanes not `live` are left 0. Lane by lane over arrays, so that the
-/// coordinates are vector code.
-#[inline(always)]
-pub fn fast_nearest(
-    f: &FastTexture,
-    texels: &[[u8; 4]],
-    live: &[bool; FAST_LANES],
-    s: &[f32; FAST_LANES],
-    t: &[f32; FAST_LANES],
-) -> [u32; FAST_LANES] {
-    let x: [i32; FAST_LANES] = fast_axis!(f, s, 0, wrap_nearest_aos);
-    let y: [i32; FAST_LANES] = fast_axis!(f, t, 1, wrap_nearest_aos);
-    fast_fetch(f, texels, live, &x, &y)
-}
-
-/// A `FastTexture`'s GL_LINEAR samples, as `fast_nearest`: the 8-bit path's bilinear filter.
-#[inline(always)]
-pub fn fast_linear(
-    f: &FastTexture,
-    texels: &[[u8; 4]],
-    live: &[bool; FAST_LANES],
-    s: &[f32; FAST_LANES],
-    t: &[f32; FAST_LANES],
-) -> [u32; FAST_LANES] {
-    let x: [(i32, i32, i32); FAST_LANES] = fast_axis!(f, s, 0, wrap_linear_aos);
-    let y: [(i32, i32, i32); FAST_LANES] = fast_axis!(f, t, 1, wrap_linear_aos);
-    let (mut x0, mut x1, mut y0, mut y1) = ([0; FAST_LANES], [0; FAST_LANES], [0; FAST_LANES], [0; FAST_LANES]);
-    for k in 0..FAST_LANES {
-        (x0[k], x1[k], y0[k], y1[k]) = (x[k].0, x[k].1, y[k].0, y[k].1);
+        match sm.mip_filter {
+            MipFilter::Linear => {
+                for k in 0..FAST_LANES {
+                    let fl = lod[k].floor();
+                    (ipart[k], fpart[k]) = (cvtt(fl), lod[k] - fl);
+                }
+            }
+            MipFilter::Nearest => {
+                for k in 0..FAST_LANES {
+                    ipart[k] = cvt_round_fast(lod[k]);
+                }
+            }
+            MipFilter::None => {}
+        }
     }
-    let t00 = fast_fetch(f, texels, live, &x0, &y0);
-    let t01 = fast_fetch(f, texels, live, &x1, &y0);
-    let t10 = fast_fetch(f, texels, live, &x0, &y1);
-    let t11 = fast_fetch(f, texels, live, &x1, &y1);
+    // `levels_for` and `sample_aos`'s blend: the two levels and the 8-bit weight of the second (0 when the
+    // second is not blended in, which `lerp8_packed` then leaves out exactly).
+    let last = sm.levels.len() as i32 - 1;
+    let (mut l0, mut l1, mut w8) = ([0u32; FAST_LANES], [0u32; FAST_LANES], [0u32; FAST_LANES]);
+    match sm.mip_filter {
+        MipFilter::None => {}
+        MipFilter::Nearest => {
+            for k in 0..FAST_LANES {
+                l0[k] = ipart[k].min(last).max(0) as u32;
+            }
+        }
+        MipFilter::Linear => {
+            for k in 0..FAST_LANES {
+                let (mut a, mut b, mut w) = (ipart[k], ipart[k].wrapping_add(1), fpart[k]);
+                let low = a < 0;
+                a = if low { 0 } else { a };
+                b = if low { 0 } else { b };
+                w = if low { 0.0 } else { w };
+                let high = a >= last;
+                a = if high { last } else { a };
+                b = if high { last } else { b };
+                w = if high { 0.0 } else { w };
+                l0[k] = a as u32;
+                l1[k] = b as u32;
+                let w = if w > 0.0 { cvtt(w * 256.0) } else { 0 };
+                w8[k] = w.max(0) as u32;
+            }
+        }
+    }
+    let filter = sm.min_filter;
+    let c0 = fast_level(f, filter, live, &l0, s, t);
+    let mut blend = [false; FAST_LANES];
+    for k in 0..FAST_LANES {
+        blend[k] = live[k] && w8[k] > 0;
+    }
+    if !blend.contains(&true) {
+        return c0;
+    }
+    let c1 = fast_level(f, filter, &blend, &l1, s, t);
     let mut out = [0u32; FAST_LANES];
     for k in 0..FAST_LANES {
-        let (wx, wy) = (x[k].2 as u32, y[k].2 as u32);
-        let row0 = lerp8_packed(wx, t00[k], t01[k]);
-        let row1 = lerp8_packed(wx, t10[k], t11[k]);
-        out[k] = lerp8_packed(wy, row0, row1);
+        out[k] = lerp8_packed(w8[k], c0[k], c1[k]);
     }
     out
 }

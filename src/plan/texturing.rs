@@ -122,6 +122,9 @@ pub struct FastTexture {
     pub wrap: [Wrap; 2],
     /// The base level's image, whose texels are `Texels::Unorm8`.
     pub image: Arc<TexImage>,
+    /// Every level's image (the sampler's levels, the base first: level l is the base's size shifted right by l,
+    /// at least 1), each `Texels::Unorm8` and whole; the mipmapped kernel reads them.
+    pub levels: Vec<Arc<TexImage>>,
 }
 
 impl FastTexture {
@@ -142,6 +145,22 @@ impl FastTexture {
         if !whole || !s.wrap[0].is_simple() || !s.wrap[1].is_simple() {
             return None;
         }
+        // The kernels compute indices and the 8-bit path's scale (size · 256) in 32-bit lanes.
+        let [w, h] = [level.size[0], level.size[1]];
+        if w >= 1 << 23 || h >= 1 << 23 || (w as u64) * (h as u64) >= 1 << 31 {
+            return None;
+        }
+        let mut levels = Vec::with_capacity(s.levels.len());
+        for l in &s.levels {
+            let img = l.faces.first()?;
+            let n = (l.size[0] as usize) * (l.size[1] as usize);
+            let shift = levels.len();
+            let shifted = |a: usize| (level.size[a] >> shift).max(1) == l.size[a];
+            match &img.texels {
+                Texels::Unorm8(t) if t.len() >= n && shifted(0) && shifted(1) => levels.push(img.clone()),
+                _ => return None,
+            }
+        }
         if env.scale != [1.0, 1.0] {
             return None;
         }
@@ -155,6 +174,7 @@ impl FastTexture {
             pot: [s.pot[0], s.pot[1]],
             wrap: [s.wrap[0], s.wrap[1]],
             image,
+            levels,
         })
     }
 
