@@ -1048,8 +1048,8 @@ fn texture_fast<const X: u8>(
     let Some(p) = vary.tex.first() else { return };
     let [s, tc] = corner(vary, p, fi, fj);
     let texel = match X {
-        TEX_NEAREST => super::sample::fast_nearest(f, f.texels(), live, &s, &tc),
-        TEX_LINEAR => super::sample::fast_linear(f, f.texels(), live, &s, &tc),
+        TEX_NEAREST => super::sample::fast_nearest(f, f.texels(), &s, &tc),
+        TEX_LINEAR => super::sample::fast_linear(f, f.texels(), &s, &tc),
         _ => {
             // The projected coordinates of each lane's quad's top-left, top-right and bottom-left pixels, for
             // its LOD.

@@ -700,28 +700,70 @@ impl FastAxis {
     }
 }
 
+/// 1.5 · 2^23: added to |x| < 2^22, the float adder rounds x to an integer (to nearest-even), which is then
+/// the low bits of the sum.
+const MAGIC: f32 = 12582912.0;
+
+/// `cvt_round` of |x| < 2^22 by the float adder (`MAGIC`): vector code, where LLVM makes a saturating
+/// conversion (`as i32`) lane by lane.
+#[inline(always)]
+fn round_small(x: f32) -> i32 {
+    ((x + MAGIC).to_bits() as i32).wrapping_sub(0x4B40_0000)
+}
+
+/// `ifloor` of |x| < 2^22, as `round_small`.
+#[inline(always)]
+fn floor_small(x: f32) -> i32 {
+    let r = (x + MAGIC) - MAGIC;
+    let i = round_small(x);
+    if r > x { i - 1 } else { i }
+}
+
+/// Whether every lane is below 2^22 in magnitude (not NaN): `round_small` and `floor_small` hold.
+#[inline(always)]
+fn all_small(x: &Lanes<f32>) -> bool {
+    let mut ok = true;
+    for v in x {
+        ok &= v.abs() < 4194304.0;
+    }
+    ok
+}
+
 /// `wrap_nearest_aos` of every lane's `c` on axis `a`, with the wrap mode and the power-of-two flag as
 /// constants in each arm (so that each arm's loop is vector code), then clamped into the level as `index`
 /// clamps.
 #[inline(always)]
 fn lanes_nearest(c: &Lanes<f32>, a: &FastAxis, pot: bool, wrap: Wrap) -> Lanes<i32> {
+    let npot_repeat = wrap == Wrap::Repeat && !pot;
+    // The scaled coordinate, then its floor (REPEAT on a non-power-of-two size: its truncation, the same for
+    // the fraction's product, which is not negative).
+    let mut x = [0.0f32; FAST_LANES];
+    if npot_repeat {
+        for k in 0..FAST_LANES {
+            x[k] = min_sse(c[k] - c[k].floor(), ONE_MINUS) * a.len_f[k];
+        }
+    } else {
+        for k in 0..FAST_LANES {
+            x[k] = c[k] * a.len_f[k];
+        }
+    }
     let mut i = [0i32; FAST_LANES];
-    match (wrap, pot) {
-        (Wrap::Repeat, true) => {
-            for k in 0..FAST_LANES {
-                i[k] = ifloor_fast(c[k] * a.len_f[k]) & (a.len[k] - 1);
-            }
+    if all_small(&x) {
+        for k in 0..FAST_LANES {
+            i[k] = floor_small(x[k]);
         }
-        (Wrap::Repeat, false) => {
-            for k in 0..FAST_LANES {
-                let f = min_sse(c[k] - c[k].floor(), ONE_MINUS);
-                i[k] = cvtt(f * a.len_f[k]);
-            }
+    } else if npot_repeat {
+        for k in 0..FAST_LANES {
+            i[k] = cvtt(x[k]);
         }
-        _ => {
-            for k in 0..FAST_LANES {
-                i[k] = ifloor_fast(c[k] * a.len_f[k]);
-            }
+    } else {
+        for k in 0..FAST_LANES {
+            i[k] = ifloor_fast(x[k]);
+        }
+    }
+    if wrap == Wrap::Repeat && pot {
+        for k in 0..FAST_LANES {
+            i[k] &= a.len[k] - 1;
         }
     }
     for k in 0..FAST_LANES {
@@ -734,49 +776,67 @@ fn lanes_nearest(c: &Lanes<f32>, a: &FastAxis, pot: bool, wrap: Wrap) -> Lanes<i
 /// `lanes_nearest`.
 #[inline(always)]
 fn lanes_linear(c: &Lanes<f32>, a: &FastAxis, pot: bool, wrap: Wrap) -> [Lanes<i32>; 3] {
+    let npot_repeat = wrap == Wrap::Repeat && !pot;
+    // The coordinate in 24.8 fixed point, rounded, minus half a texel.
+    let mut x = [0.0f32; FAST_LANES];
+    if npot_repeat {
+        for k in 0..FAST_LANES {
+            x[k] = (c[k] - c[k].floor()) * a.len_f[k] * 256.0;
+        }
+    } else {
+        for k in 0..FAST_LANES {
+            x[k] = c[k] * a.scale[k];
+        }
+    }
+    let mut v = [0i32; FAST_LANES];
+    if all_small(&x) {
+        for k in 0..FAST_LANES {
+            v[k] = round_small(x[k]).wrapping_add(-128);
+        }
+    } else {
+        for k in 0..FAST_LANES {
+            v[k] = cvt_round_fast(x[k]).wrapping_add(-128);
+        }
+    }
     let (mut i0, mut i1, mut w) = ([0i32; FAST_LANES], [0i32; FAST_LANES], [0i32; FAST_LANES]);
     match (wrap, pot) {
         (Wrap::Repeat, true) => {
             for k in 0..FAST_LANES {
                 let last = a.len[k] - 1;
-                let v = cvt_round_fast(c[k] * a.scale[k]).wrapping_add(-128);
-                let i = (v >> 8) & last;
-                (i0[k], i1[k], w[k]) = (i, if i != last { i + 1 } else { 0 }, v & 255);
+                let i = (v[k] >> 8) & last;
+                (i0[k], i1[k], w[k]) = (i, if i != last { i + 1 } else { 0 }, v[k] & 255);
             }
         }
         (Wrap::Repeat, false) => {
             for k in 0..FAST_LANES {
                 let last = a.len[k] - 1;
-                let v = cvt_round_fast((c[k] - c[k].floor()) * a.len_f[k] * 256.0).wrapping_add(-128);
-                let i = v >> 8;
+                let i = v[k] >> 8;
                 let i = if i < 0 { last } else { i };
                 let i = i.min(last);
-                (i0[k], i1[k], w[k]) = (i, if i != last { i + 1 } else { 0 }, v & 255);
+                (i0[k], i1[k], w[k]) = (i, if i != last { i + 1 } else { 0 }, v[k] & 255);
             }
         }
         _ => {
             for k in 0..FAST_LANES {
                 let last = a.len[k] - 1;
-                let v = cvt_round_fast(c[k] * a.scale[k]).wrapping_add(-128);
-                let ipart = v >> 8;
+                let ipart = v[k] >> 8;
                 let inside = ipart >= 0 && ipart < last;
                 let i = if ipart >= 0 { ipart } else { 0 };
                 let i = if ipart < last { i } else { last };
-                (i0[k], i1[k], w[k]) = (i, i + inside as i32, v & 255);
+                (i0[k], i1[k], w[k]) = (i, i + inside as i32, v[k] & 255);
             }
         }
     }
     [i0, i1, w]
 }
 
-/// The texel indices y · width + x of every lane (0 for the lanes not `live`, so that every fetch is of the
-/// image).
+/// The texel indices y · width + x of every lane (inside the level for the wraps' indices, also in the lanes
+/// not covered: their texels are fetched or not as the caller decides).
 #[inline(always)]
-fn lanes_index(live: &Lanes<bool>, x: &Lanes<i32>, y: &Lanes<i32>, width: &Lanes<i32>) -> Lanes<u32> {
+fn lanes_index(x: &Lanes<i32>, y: &Lanes<i32>, width: &Lanes<i32>) -> Lanes<u32> {
     let mut i = [0u32; FAST_LANES];
     for k in 0..FAST_LANES {
-        let v = (y[k] as u32).wrapping_mul(width[k] as u32).wrapping_add(x[k] as u32);
-        i[k] = if live[k] { v } else { 0 };
+        i[k] = (y[k] as u32).wrapping_mul(width[k] as u32).wrapping_add(x[k] as u32);
     }
     i
 }
@@ -828,13 +888,13 @@ fn lanes_bilinear(t: &[Lanes<u32>; 4], wx: &Lanes<i32>, wy: &Lanes<i32>) -> Lane
 
 /// A `FastTexture`'s GL_NEAREST samples at (s, t) per lane (already times 1/q), from its `texels`: what
 /// `sample_quad` gives for a pixel of such a sampler (the 8-bit path on level 0, no LOD), packed, before the
-/// conversion to floats; the texels of the lanes not `live` are unspecified. Lane by lane over arrays, so that
-/// the coordinates and indices are vector code and only the loads are per lane.
+/// conversion to floats. Every lane is sampled (a lane not covered has coordinates too, and the wraps give
+/// indices inside the image whatever they are): lane by lane over arrays, so that the coordinates and indices
+/// are vector code and only the loads are per lane.
 #[inline(always)]
 pub fn fast_nearest(
     f: &FastTexture,
     texels: &[[u8; 4]],
-    live: &[bool; FAST_LANES],
     s: &[f32; FAST_LANES],
     t: &[f32; FAST_LANES],
 ) -> [u32; FAST_LANES] {
@@ -842,7 +902,7 @@ pub fn fast_nearest(
     let (ax, ay) = (FastAxis::shifted(f.size[0], &base), FastAxis::shifted(f.size[1], &base));
     let x = lanes_nearest(s, &ax, f.pot[0], f.wrap[0]);
     let y = lanes_nearest(t, &ay, f.pot[1], f.wrap[1]);
-    gather(texels, &lanes_index(live, &x, &y, &ax.len))
+    gather(texels, &lanes_index(&x, &y, &ax.len))
 }
 
 /// A `FastTexture`'s GL_LINEAR samples, as `fast_nearest`: the 8-bit path's bilinear filter.
@@ -850,7 +910,6 @@ pub fn fast_nearest(
 pub fn fast_linear(
     f: &FastTexture,
     texels: &[[u8; 4]],
-    live: &[bool; FAST_LANES],
     s: &[f32; FAST_LANES],
     t: &[f32; FAST_LANES],
 ) -> [u32; FAST_LANES] {
@@ -860,10 +919,10 @@ pub fn fast_linear(
     let [y0, y1, wy] = lanes_linear(t, &ay, f.pot[1], f.wrap[1]);
     let w = &ax.len;
     let t = [
-        gather(texels, &lanes_index(live, &x0, &y0, w)),
-        gather(texels, &lanes_index(live, &x1, &y0, w)),
-        gather(texels, &lanes_index(live, &x0, &y1, w)),
-        gather(texels, &lanes_index(live, &x1, &y1, w)),
+        gather(texels, &lanes_index(&x0, &y0, w)),
+        gather(texels, &lanes_index(&x1, &y0, w)),
+        gather(texels, &lanes_index(&x0, &y1, w)),
+        gather(texels, &lanes_index(&x1, &y1, w)),
     ];
     lanes_bilinear(&t, &wx, &wy)
 }
@@ -884,7 +943,7 @@ fn fast_level(
     if filter == Filter::Nearest {
         let x = lanes_nearest(s, &ax, f.pot[0], f.wrap[0]);
         let y = lanes_nearest(t, &ay, f.pot[1], f.wrap[1]);
-        let i = lanes_index(live, &x, &y, &ax.len);
+        let i = lanes_index(&x, &y, &ax.len);
         for k in 0..FAST_LANES {
             if live[k] {
                 let texels = level_texels(f, level[k]);
@@ -896,12 +955,7 @@ fn fast_level(
     let [x0, x1, wx] = lanes_linear(s, &ax, f.pot[0], f.wrap[0]);
     let [y0, y1, wy] = lanes_linear(t, &ay, f.pot[1], f.wrap[1]);
     let w = &ax.len;
-    let i = [
-        lanes_index(live, &x0, &y0, w),
-        lanes_index(live, &x1, &y0, w),
-        lanes_index(live, &x0, &y1, w),
-        lanes_index(live, &x1, &y1, w),
-    ];
+    let i = [lanes_index(&x0, &y0, w), lanes_index(&x1, &y0, w), lanes_index(&x0, &y1, w), lanes_index(&x1, &y1, w)];
     let mut t = [[0u32; FAST_LANES]; 4];
     for k in 0..FAST_LANES {
         if live[k] {
@@ -964,14 +1018,22 @@ pub fn fast_mipmapped(
         }
         match sm.mip_filter {
             MipFilter::Linear => {
+                let small = all_small(&lod);
                 for k in 0..FAST_LANES {
                     let fl = lod[k].floor();
-                    (ipart[k], fpart[k]) = (cvtt(fl), lod[k] - fl);
+                    fpart[k] = lod[k] - fl;
+                    ipart[k] = if small { floor_small(lod[k]) } else { cvtt(fl) };
                 }
             }
             MipFilter::Nearest => {
-                for k in 0..FAST_LANES {
-                    ipart[k] = cvt_round_fast(lod[k]);
+                if all_small(&lod) {
+                    for k in 0..FAST_LANES {
+                        ipart[k] = round_small(lod[k]);
+                    }
+                } else {
+                    for k in 0..FAST_LANES {
+                        ipart[k] = cvt_round_fast(lod[k]);
+                    }
                 }
             }
             MipFilter::None => {}
@@ -1001,8 +1063,8 @@ pub fn fast_mipmapped(
                 w = if high { 0.0 } else { w };
                 l0[k] = a as u32;
                 l1[k] = b as u32;
-                let w = if w > 0.0 { cvtt(w * 256.0) } else { 0 };
-                w8[k] = w.max(0) as u32;
+                // w ∈ (0, 1) when positive: its product's truncation is its floor.
+                w8[k] = if w > 0.0 { floor_small(w * 256.0).max(0) as u32 } else { 0 };
             }
         }
     }
