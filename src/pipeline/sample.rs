@@ -851,12 +851,15 @@ fn texel_at(texels: &[[u8; 4]], i: u32) -> u32 {
     }
 }
 
-/// The texels at `i` per lane of one image (a plain loop of loads: the indices are vector code before it).
+/// The texels at `i` per lane of one image (a plain loop of loads: the indices are vector code before it),
+/// each index clamped to the last texel (a no-op for the wraps' indices on a whole image, and a load without
+/// a branch); 0 for an empty image.
 #[inline(always)]
 fn gather(texels: &[[u8; 4]], i: &Lanes<u32>) -> Lanes<u32> {
     let mut out = [0u32; FAST_LANES];
+    let Some(last) = texels.len().checked_sub(1) else { return out };
     for k in 0..FAST_LANES {
-        out[k] = texel_at(texels, i[k]);
+        out[k] = u32::from_le_bytes(texels[(i[k] as usize).min(last)]);
     }
     out
 }
