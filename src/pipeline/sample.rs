@@ -688,6 +688,7 @@ impl FastAxis {
     /// levels are (`FastTexture::levels`). The sizes are below 2^23 (`FastTexture::new`), so `len << 8` is exact
     /// in i32 and as a float equals `wrap_linear_aos`'s `((len as u32) << 8) as f32`.
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // (Indexed loops: the form LLVM vectorizes here.)
     fn shifted(base: i32, level: &Lanes<u32>) -> FastAxis {
         let mut a = FastAxis { len: [0; FAST_LANES], len_f: [0.0; FAST_LANES], scale: [0.0; FAST_LANES] };
         for k in 0..FAST_LANES {
@@ -733,6 +734,7 @@ fn all_small(x: &Lanes<f32>) -> bool {
 /// constants in each arm (so that each arm's loop is vector code), then clamped into the level as `index`
 /// clamps.
 #[inline(always)]
+#[allow(clippy::needless_range_loop)] // (Indexed loops: the form LLVM vectorizes here.)
 fn lanes_nearest(c: &Lanes<f32>, a: &FastAxis, pot: bool, wrap: Wrap) -> Lanes<i32> {
     let npot_repeat = wrap == Wrap::Repeat && !pot;
     // The scaled coordinate, then its floor (REPEAT on a non-power-of-two size: its truncation, the same for
