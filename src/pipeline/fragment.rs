@@ -1048,8 +1048,8 @@ fn texture_fast<const X: u8>(
     let Some(p) = vary.tex.first() else { return };
     let [s, tc] = corner(vary, p, fi, fj);
     let texel = match X {
-        TEX_NEAREST => super::sample::fast_nearest(f, f.texels(), live, &s, &tc),
-        TEX_LINEAR => super::sample::fast_linear(f, f.texels(), live, &s, &tc),
+        TEX_NEAREST => super::sample::fast_nearest(f, f.texels(), &s, &tc),
+        TEX_LINEAR => super::sample::fast_linear(f, f.texels(), &s, &tc),
         _ => {
             // The projected coordinates of each lane's quad's top-left, top-right and bottom-left pixels, for
             // its LOD.
@@ -1062,7 +1062,7 @@ fn texture_fast<const X: u8>(
             }
             let quad = [corner(vary, p, &x0, y0), corner(vary, p, &x1, y0), corner(vary, p, &x0, y0 + 1.0)];
             let Some(u) = t.units.first() else { return };
-            super::sample::fast_mipmapped(&u.sampler, live, &s, &tc, &quad)
+            super::sample::fast_mipmapped(f, &u.sampler, live, &s, &tc, &quad)
         }
     };
     for (ch, v) in c.iter_mut().enumerate() {
