@@ -183,8 +183,14 @@ fn shade(plan: &LightPlan, p: &Products, n: Vec3, eye: Vec3) -> (Vec4, Vec4) {
 /// The clamped primary (with the diffuse alpha) and secondary colours from the sums `pri` and `sec`.
 #[inline(always)]
 pub fn finish(p: &Products, pri: Vec3, sec: Vec3) -> (Vec4, Vec4) {
+    finish_alpha(p.alpha, pri, sec)
+}
+
+/// `finish` with the diffuse alpha given.
+#[inline(always)]
+fn finish_alpha(alpha: f32, pri: Vec3, sec: Vec3) -> (Vec4, Vec4) {
     (
-        Vec4::new(saturate(pri.x), saturate(pri.y), saturate(pri.z), saturate(p.alpha)),
+        Vec4::new(saturate(pri.x), saturate(pri.y), saturate(pri.z), saturate(alpha)),
         Vec4::new(saturate(sec.x), saturate(sec.y), saturate(sec.z), 0.0),
     )
 }
@@ -571,53 +577,7 @@ pub fn run_range<const N: usize>(
         // Eight vertices at once (`shade8`, the same bits) when no glMaterial call falls among them; with one
         // material for the eight, or, under colour material tracking colours that differ, each lane's own.
         let wide = k + W <= verts.len() && events.get(next_event).is_none_or(|e| e.at as usize >= i + W);
-        let tracking =
-            plan.color_material.is_some() && verts[k + 1..(k + W).min(verts.len())].iter().any(|u| u.color != v.color);
-        if wide
-            && tracking
-            && let Some(cm) = &plan.color_material
-        {
-            let group = &verts[k..k + W];
-            // Each lane's materials as the scalar loop would track them, from the materials before the group
-            // (tracking overwrites the same attributes whatever they held).
-            let mut lanes = [[products[0]; W], [products[1]; W]];
-            let mut m = mats;
-            for (j, u) in group.iter().enumerate() {
-                m = mats;
-                cm.track(u.color, &mut m);
-                for f in 0..sides {
-                    lanes[f][j] = Products::new(plan, &m[f]);
-                }
-            }
-            let n8 = eye_normals8(plan, group);
-            let eye8 = if plan.path == Path::General || phong {
-                match plan.modelview64 {
-                    Some(_) => V8::from_fn(|j| eye_at(k + j, &group[j])),
-                    None => eye_positions8(&plan.modelview, group),
-                }
-            } else {
-                V8::default()
-            };
-            let (pri, sec) = shade8(plan, &Products8::of(plan, &lanes[0]), &n8, &eye8);
-            let back = (sides == 2).then(|| shade8(plan, &Products8::of(plan, &lanes[1]), &n8.neg(), &eye8));
-            for (j, o) in out[k..k + W].iter_mut().enumerate() {
-                if phong {
-                    o.win.attrs[EYE] = eye8.lane(j).extend(0.0);
-                    o.win.attrs[NORMAL] = n8.lane(j).extend(0.0);
-                }
-                (o.win.attrs[COLOR], o.win.attrs[SPEC]) = finish(&lanes[0][j], pri.lane(j), sec.lane(j));
-                (o.win.attrs[BACK_COLOR], o.win.attrs[BACK_SPEC]) = match &back {
-                    Some((bp, bs)) => finish(&lanes[1][j], bp.lane(j), bs.lane(j)),
-                    None => (o.win.attrs[COLOR], o.win.attrs[SPEC]),
-                };
-            }
-            // The state the scalar loop leaves: the last lane's materials and products.
-            (mats, tracked) = (m, Some(group[W - 1].color));
-            products = [lanes[0][W - 1], lanes[1][W - 1]];
-            k += W;
-            continue;
-        }
-        if wide && !tracking {
+        if wide {
             let group = &verts[k..k + W];
             let n8 = eye_normals8(plan, group);
             let eye8 = if plan.path == Path::General || phong {
@@ -628,16 +588,44 @@ pub fn run_range<const N: usize>(
             } else {
                 V8::default()
             };
-            let (pri, sec) = shade8(plan, &products[0], &n8, &eye8);
-            let back = (sides == 2).then(|| shade8(plan, &products[1], &n8.neg(), &eye8));
+            // The sums of each face and each lane's diffuse alpha ([front, back]): from one material's products,
+            // or, when colour material tracks colours that differ, each lane's own, formed as the scalar loop
+            // would track them from the materials before the group (tracking overwrites the same attributes
+            // whatever they held); the loop then goes on with the last lane's.
+            let ((pri, sec), back, alpha) = match &plan.color_material {
+                Some(cm) if group[1..].iter().any(|u| u.color != v.color) => {
+                    let mut lanes = [[products[0]; W], [products[1]; W]];
+                    for (j, u) in group.iter().enumerate() {
+                        let mut m = mats;
+                        cm.track(u.color, &mut m);
+                        for f in 0..sides {
+                            lanes[f][j] = Products::new(plan, &m[f]);
+                        }
+                    }
+                    let last = group[W - 1].color;
+                    cm.track(last, &mut mats);
+                    tracked = Some(last);
+                    products = [lanes[0][W - 1], lanes[1][W - 1]];
+                    (
+                        shade8(plan, &Products8::of(plan, &lanes[0]), &n8, &eye8),
+                        (sides == 2).then(|| shade8(plan, &Products8::of(plan, &lanes[1]), &n8.neg(), &eye8)),
+                        [lanes[0].map(|p| p.alpha), lanes[1].map(|p| p.alpha)],
+                    )
+                }
+                _ => (
+                    shade8(plan, &products[0], &n8, &eye8),
+                    (sides == 2).then(|| shade8(plan, &products[1], &n8.neg(), &eye8)),
+                    [[products[0].alpha; W], [products[1].alpha; W]],
+                ),
+            };
             for (j, o) in out[k..k + W].iter_mut().enumerate() {
                 if phong {
                     o.win.attrs[EYE] = eye8.lane(j).extend(0.0);
                     o.win.attrs[NORMAL] = n8.lane(j).extend(0.0);
                 }
-                (o.win.attrs[COLOR], o.win.attrs[SPEC]) = finish(&products[0], pri.lane(j), sec.lane(j));
+                (o.win.attrs[COLOR], o.win.attrs[SPEC]) = finish_alpha(alpha[0][j], pri.lane(j), sec.lane(j));
                 (o.win.attrs[BACK_COLOR], o.win.attrs[BACK_SPEC]) = match &back {
-                    Some((bp, bs)) => finish(&products[1], bp.lane(j), bs.lane(j)),
+                    Some((bp, bs)) => finish_alpha(alpha[1][j], bp.lane(j), bs.lane(j)),
                     None => (o.win.attrs[COLOR], o.win.attrs[SPEC]),
                 };
             }
