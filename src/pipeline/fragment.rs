@@ -876,11 +876,14 @@ fn colors(
     let mut out = [0u32; LANES];
     if let (Some((x, t)), Some(vary)) = (texturing, s.vary.as_deref()) {
         // Texturing needs all four channels of the primary colour at once.
-        // (A loop rather than `array::from_fn`, whose closure is not always inlined into the kernel: outside it,
-        // each plane's fused multiply-add is a library call.)
+        // (Loops and matches rather than `array::from_fn` or `Option::map_or_else`, whose closures are not always
+        // inlined into the kernel: outside it, each plane's fused multiply-add is a library call.)
         let mut c = [[0.0f32; LANES]; 4];
         for (ch, v) in c.iter_mut().enumerate() {
-            *v = image.map_or_else(|| primary(s, ch, fi, fj, &w), |m| m[ch]);
+            *v = match image {
+                Some(m) => m[ch],
+                None => primary(s, ch, fi, fj, &w),
+            };
         }
         apply_texture(x, t, vary, fi, fj, live, &mut c);
         for (ch, v) in c.iter_mut().enumerate() {
@@ -889,7 +892,10 @@ fn colors(
     } else {
         // One channel at a time, start to finish.
         for ch in 0..4 {
-            let mut v = image.map_or_else(|| primary(s, ch, fi, fj, &w), |m| m[ch]);
+            let mut v = match image {
+                Some(m) => m[ch],
+                None => primary(s, ch, fi, fj, &w),
+            };
             out_channel(s, ch, &mut v, fi, fj, &w, coverage, fog, &mut out);
         }
     }
