@@ -113,12 +113,14 @@ pub fn registry<R>(f: impl FnOnce(&mut HashMap<usize, Option<ThreadId>>) -> R) -
     f(guard.get_or_insert_with(HashMap::new))
 }
 
-/// Releases this thread's current context when the thread exits.
-struct Current(Cell<*mut OsContext>);
+/// Releases this thread's current context in the registry when the thread exits. It is a thread-local of its
+/// own, touched only when a context is made current, so that reading the current pointer (`CURRENT`, with no
+/// destructor) costs no check of a destructor's state on every GL call.
+struct ReleaseOnExit;
 
-impl Drop for Current {
+impl Drop for ReleaseOnExit {
     fn drop(&mut self) {
-        let p = self.0.get();
+        let p = CURRENT.with(|c| c.replace(std::ptr::null_mut()));
         if !p.is_null() {
             registry(|r| {
                 if let Some(owner) = r.get_mut(&(p as usize)) {
@@ -130,17 +132,22 @@ impl Drop for Current {
 }
 
 thread_local! {
-    static CURRENT: Current = const { Current(Cell::new(std::ptr::null_mut())) };
+    static CURRENT: Cell<*mut OsContext> = const { Cell::new(std::ptr::null_mut()) };
+    static RELEASE: ReleaseOnExit = const { ReleaseOnExit };
 }
 
 /// This thread's current context pointer (null if none).
+#[inline(always)]
 pub fn current_ptr() -> *mut OsContext {
-    CURRENT.try_with(|c| c.0.get()).unwrap_or(std::ptr::null_mut())
+    CURRENT.with(Cell::get)
 }
 
-/// Sets this thread's current context pointer.
+/// Sets this thread's current context pointer. A context is made current only while the thread's release on exit
+/// can still be registered (not from another thread-local's destructor after it ran).
 pub fn set_current_ptr(p: *mut OsContext) {
-    let _ = CURRENT.try_with(|c| c.0.set(p));
+    if p.is_null() || RELEASE.try_with(|_| ()).is_ok() {
+        CURRENT.with(|c| c.set(p));
+    }
 }
 
 /// Runs `f` on the current OSMesa context, catching panics; returns `R::default()` without a context.
