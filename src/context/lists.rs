@@ -69,9 +69,9 @@ impl From<ListMode> for u32 {
 }
 
 /// A glBegin … glEnd run of a display list that holds only glVertex and the vertex attributes (glColor,
-/// glNormal, glTexCoord, glMultiTexCoord, glSecondaryColor, glFogCoord), compiled at glEndList into the vertex
+/// glNormal, glTexCoord, glMultiTexCoord, glSecondaryColor, glFogCoord), compiled at its glEnd into the vertex
 /// records the commands would make, so that it replays as one append instead of a command per attribute.
-// Hidden from the docs: made by glEndList only, public because `Command::Block` carries it.
+// Hidden from the docs: made by list compilation only, public because `Command::Block` carries it.
 #[doc(hidden)]
 #[derive(Debug, PartialEq)]
 pub struct VertexBlock {
@@ -220,13 +220,16 @@ impl VertexBlock {
             keep_current: false,
         };
         let (mut color, mut normal) = (Vec4::ONE, Vec3::Z);
-        let mut x = BlockExtras {
-            recs: Vec::with_capacity(count),
-            own: [usize::MAX; EXTRA_ATTRS],
-            sets: 0,
-            last: VertexExtra::default(),
-        };
+        // The extras' records and the f64 positions are made only once a command needs them (the vertices before
+        // take the placeholder, and their f32 positions), so that a block without them allocates and writes
+        // nothing for them while it is compiled.
+        let mut x =
+            BlockExtras { recs: Vec::new(), own: [usize::MAX; EXTRA_ATTRS], sets: 0, last: VertexExtra::default() };
         let set = |x: &mut BlockExtras, a: usize, n: usize| {
+            if x.sets == 0 {
+                x.recs.reserve_exact(count);
+                x.recs.resize(n, VertexExtra::default());
+            }
             x.sets |= 1 << a;
             x.own[a] = x.own[a].min(n);
         };
@@ -258,17 +261,21 @@ impl VertexBlock {
                     set(&mut x, 1, n);
                 }
                 Command::Vertex(p) => {
-                    b.verts.push(Vertex { object: p.as_vec4(), color, normal, edge: true });
-                    b.pos64.push(*p);
-                    x.recs.push(x.last);
+                    let object = p.as_vec4();
+                    if !b.pos64.is_empty() || object.as_dvec4() != *p {
+                        if b.pos64.is_empty() {
+                            b.pos64.reserve_exact(count);
+                            b.pos64.extend(b.verts.iter().map(|v| v.object.as_dvec4()));
+                        }
+                        b.pos64.push(*p);
+                    }
+                    b.verts.push(Vertex { object, color, normal, edge: true });
+                    if x.sets != 0 {
+                        x.recs.push(x.last);
+                    }
                 }
                 _ => return None,
             }
-        }
-        if b.verts.iter().zip(&b.pos64).all(|(v, p)| v.object.as_dvec4() == *p) {
-            b.pos64 = Vec::new();
-        } else {
-            b.pos64.shrink_to_fit();
         }
         let n = b.verts.len();
         b.own_color = b.own_color.min(n);
@@ -291,32 +298,38 @@ impl VertexBlock {
     }
 }
 
-/// Replaces each glBegin … glEnd run of `cmds` that a `VertexBlock` can hold by that block.
-fn compile_blocks(cmds: Vec<Command>) -> Vec<Command> {
-    let mut out = Vec::with_capacity(cmds.len());
-    let mut i = 0;
-    while i < cmds.len() {
-        if matches!(cmds[i], Command::Begin(_))
-            && let Some(len) = cmds[i + 1..].iter().position(|c| !block_command(c)).map(|p| p + 2)
-            && let Some(b) = VertexBlock::compile(&cmds[i..i + len])
-            && b.verts.len() >= 3
-        {
-            out.push(Command::Block(Arc::new(b)));
-            i += len;
-            continue;
-        }
-        out.push(cmds[i].clone());
-        i += 1;
-    }
-    out
-}
-
 /// The list being compiled.
 #[derive(Debug)]
 struct Compiling {
     name: u32,
     mode: ListMode,
     commands: Vec<Command>,
+    /// Where the open glBegin … glEnd run that a `VertexBlock` may hold starts in `commands` (its glBegin),
+    /// while only `block_command`s have followed it.
+    open: Option<usize>,
+}
+
+impl Compiling {
+    /// Appends `cmd` (room for it is reserved): a glEnd closing a run that a `VertexBlock` can hold (of at
+    /// least three vertices) replaces the run by the block there and then, so that a list never holds more
+    /// than one run as commands.
+    fn push(&mut self, cmd: Command) {
+        let (begin, end, block) = (matches!(cmd, Command::Begin(_)), matches!(cmd, Command::End), block_command(&cmd));
+        self.commands.push(cmd);
+        if begin {
+            self.open = Some(self.commands.len() - 1);
+        } else if !block {
+            let open = self.open.take();
+            if end
+                && let Some(i) = open
+                && let Some(b) = VertexBlock::compile(&self.commands[i..])
+                && b.verts.len() >= 3
+            {
+                self.commands.truncate(i);
+                self.commands.push(Command::Block(Arc::new(b)));
+            }
+        }
+    }
 }
 
 /// A context's display lists.
@@ -397,10 +410,10 @@ impl<C: ColorStorage> Context<C> {
             let cmd = decoded.unwrap_or_else(|e| Command::Error(e, begin_ok));
             c.commands.try_reserve(1).map_err(|_| GlError::OutOfMemory)?;
             if c.mode == ListMode::Compile {
-                c.commands.push(cmd);
+                c.push(cmd);
                 return Ok(());
             }
-            c.commands.push(cmd.clone());
+            c.push(cmd.clone());
             return cmd.execute(self);
         }
         if !begin_ok && self.begin.is_some() {
@@ -445,7 +458,7 @@ impl<C: ColorStorage> Context<C> {
         } else if self.lists.compiling.is_some() {
             Err(GlError::InvalidOperation)
         } else {
-            self.lists.compiling = Some(Compiling { name, mode, commands: Vec::new() });
+            self.lists.compiling = Some(Compiling { name, mode, commands: Vec::new(), open: None });
             Ok(())
         };
         self.record(r)
@@ -468,7 +481,7 @@ impl<C: ColorStorage> Context<C> {
         let Some(c) = self.lists.compiling.take() else {
             return self.record(Err(GlError::InvalidOperation));
         };
-        self.lists.table.insert(c.name, compile_blocks(c.commands).into());
+        self.lists.table.insert(c.name, c.commands.into());
         self.lists.max_name = self.lists.max_name.max(c.name);
         Ok(())
     }
@@ -704,7 +717,7 @@ impl<C: ColorStorage> Context<C> {
                     let _ = self.record::<()>(Err(GlError::OutOfMemory));
                     return;
                 }
-                c.commands.push(Command::Block(Arc::new(b)));
+                c.push(Command::Block(Arc::new(b)));
                 if mode == ListMode::CompileAndExecute {
                     for cmd in cmds {
                         let r = cmd.execute(self);
@@ -875,7 +888,7 @@ mod tests {
             for state in 0..32u32 {
                 let precision = if state & 1 != 0 { Precision::Double } else { Precision::Single };
                 let make = || context(precision, state & 2 != 0, state & 4 != 0, state & 8 != 0, state & 16 != 0);
-                // The list as glEndList compiles it (a block), and the same commands replayed one by one.
+                // The list as compilation makes it (a block), and the same commands replayed one by one.
                 let (mut fast, mut slow) = (make(), make());
                 fast.new_list(1, ListMode::Compile).unwrap();
                 for c in &cmds {
