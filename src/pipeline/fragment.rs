@@ -709,7 +709,8 @@ fn color_op<D: DepthTest>(d: D, plan: &FragState, c: &mut [u32; LANES], px: &[u3
 
 /// The stencil ops after the depth test: the lanes that passed the stencil test (`live`) take the depth-pass or
 /// the depth-fail op by `pass`, and every lane that reached the stencil test (`tested`) writes its index back to
-/// `out` (the `n` indices from the group's first pixel).
+/// `out` (the `n` indices from the group's first pixel); nothing is written when no op can change an index
+/// (GL_KEEP, or a zero write mask: a stencil mask only read, the common case).
 #[inline(always)]
 fn stencil_ops(
     st: &crate::plan::StencilPlan,
@@ -719,6 +720,9 @@ fn stencil_ops(
     index: &mut [u8; LANES],
     out: &mut [u8],
 ) {
+    if !st.writes() {
+        return;
+    }
     for k in 0..LANES {
         if live[k] {
             index[k] = st.update(if pass[k] { 2 } else { 1 }, index[k]);

@@ -36,6 +36,13 @@ impl StencilPlan {
         let new = self.ops[k].apply(stored, self.reference);
         (new & self.write_mask) | (stored & !self.write_mask)
     }
+
+    /// Whether any op can change a stored index (one is not GL_KEEP and the write mask has a bit): otherwise the
+    /// stencil buffer is only read.
+    #[inline(always)]
+    pub fn writes(&self) -> bool {
+        self.write_mask != 0 && self.ops.iter().any(|&o| o != StencilOp::Keep)
+    }
 }
 
 /// The fog stage (GL 1.5 §3.10) as Mesa's fragment shader computes it from its optimized fog parameters
@@ -304,4 +311,29 @@ pub fn color_op(cb: &ColorBufferAttrib) -> Option<ColorOp> {
     };
     let copies = plan.src == [One; 2] && plan.dst == [Zero; 2] && plan.eq == [BlendEquation::Add; 2];
     (!copies).then_some(ColorOp::Blend(plan))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::StencilPlan;
+    use crate::state::{CompareFunc, StencilOp};
+
+    /// A plan that `writes` nothing leaves every stored index as it is under each of its ops, so that the
+    /// fragment stage may skip writing the indices back; and one that writes changes some index.
+    #[test]
+    fn a_plan_that_writes_nothing_changes_no_index() {
+        use StencilOp::*;
+        let ops = [Keep, Zero, Replace, Incr, Decr, Invert, IncrWrap, DecrWrap];
+        for (i, write_mask) in [0u8, 1, 0x80, 0xFF].into_iter().cycle().take(8 * 8 * 8 * 4).enumerate() {
+            let st = StencilPlan {
+                func: CompareFunc::Always,
+                reference: 0x5A,
+                value_mask: 0xFF,
+                write_mask,
+                ops: [ops[i / 4 % 8], ops[i / 32 % 8], ops[i / 256 % 8]],
+            };
+            let changes = (0..3).any(|k| (0..=255u8).any(|s| st.update(k, s) != s));
+            assert_eq!(st.writes(), changes, "{st:?}");
+        }
+    }
 }
