@@ -890,18 +890,27 @@ fn colors(
             };
         }
         apply_texture(x, t, vary, fi, fj, live, &mut c);
-        for (ch, v) in c.iter_mut().enumerate() {
-            out_channel(s, ch, v, fi, fj, &w, coverage, fog, &mut out);
-        }
+        let [r, g, b, a] = &mut c;
+        out_channel::<0>(s, r, fi, fj, &w, coverage, fog, &mut out);
+        out_channel::<1>(s, g, fi, fj, &w, coverage, fog, &mut out);
+        out_channel::<2>(s, b, fi, fj, &w, coverage, fog, &mut out);
+        out_channel::<3>(s, a, fi, fj, &w, coverage, fog, &mut out);
     } else {
-        // One channel at a time, start to finish.
-        for ch in 0..4 {
-            let mut v = match image {
-                Some(m) => m[ch],
-                None => primary(s, ch, fi, fj, &w),
-            };
-            out_channel(s, ch, &mut v, fi, fj, &w, coverage, fog, &mut out);
+        // One channel at a time, start to finish (written out, so that each channel's stages are chosen when the
+        // kernel is compiled).
+        macro_rules! channel {
+            ($ch:literal) => {{
+                let mut v = match image {
+                    Some(m) => m[$ch],
+                    None => primary(s, $ch, fi, fj, &w),
+                };
+                out_channel::<$ch>(s, &mut v, fi, fj, &w, coverage, fog, &mut out);
+            }};
         }
+        channel!(0);
+        channel!(1);
+        channel!(2);
+        channel!(3);
     }
     out
 }
@@ -922,13 +931,12 @@ fn primary(s: &Setup, ch: usize, fi: &[f32; LANES], fj: f32, w: &[f32; LANES]) -
     v
 }
 
-/// The rest of channel `ch` after texturing: the secondary colour added, the alpha times `coverage`, the fog
-/// blend, and the conversion into byte `ch` of `out`.
+/// The rest of channel `CH` after texturing: the secondary colour added, the alpha times `coverage`, the fog
+/// blend, and the conversion into byte `CH` of `out`.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn out_channel(
+fn out_channel<const CH: usize>(
     s: &Setup,
-    ch: usize,
     v: &mut [f32; LANES],
     fi: &[f32; LANES],
     fj: f32,
@@ -937,6 +945,7 @@ fn out_channel(
     fog: Option<&([f32; LANES], [f32; 3])>,
     out: &mut [u32; LANES],
 ) {
+    let ch = CH;
     let persp = s.oow.is_some();
     if let (Some(sp), true) = (&s.spec, ch < 3) {
         let sp = sp[ch];
