@@ -630,20 +630,30 @@ fn group<D: DepthTest>(
             Some(c) => c,
             None => shade(d, plan, s, &fi, fj, &live, coverage.map(|_| &factor), image.as_ref()),
         };
-        // As for depth: whole vectors where the band has room.
-        let m = if base + LANES <= fb.color.len() { LANES } else { n };
-        let out = &mut fb.color[base..base + m];
+        // As for depth: whole vectors read and written where the band has room (a constant count, so that they
+        // are vector loads and stores), the `n` pixels one by one at the band's very end.
+        let whole = base + LANES <= fb.color.len();
         let mut px = [0u32; LANES];
-        for k in 0..m {
-            px[k] = u32::from_le_bytes(out[k]);
+        if whole {
+            let out: &[[u8; 4]; LANES] = fb.color[base..base + LANES].try_into().unwrap();
+            px = out.map(u32::from_le_bytes);
+        } else {
+            for (p, o) in px.iter_mut().zip(&fb.color[base..base + n]) {
+                *p = u32::from_le_bytes(*o);
+            }
         }
         // ----- blending or the logic op (GL 1.5 §4.1.8, §4.1.10), then the colour mask.
         color_op(d, plan, &mut c, &px);
         for k in 0..LANES {
             px[k] = if live[k] { (c[k] & write) | (px[k] & !write) } else { px[k] };
         }
-        for k in 0..m {
-            out[k] = px[k].to_le_bytes();
+        if whole {
+            let out: &mut [[u8; 4]; LANES] = (&mut fb.color[base..base + LANES]).try_into().unwrap();
+            *out = px.map(u32::to_le_bytes);
+        } else {
+            for (o, p) in fb.color[base..base + n].iter_mut().zip(px) {
+                *o = p.to_le_bytes();
+            }
         }
     }
 }
