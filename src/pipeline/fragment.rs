@@ -87,12 +87,18 @@ fn rint_u32(v: f64) -> u32 {
     ((v + 4503599627370496.0).to_bits() & 0xFFFF_FFFF) as u32
 }
 
-/// rint(clamp(z, 0, 1) · max) for max < 2^24, the product in f32: the product widened to f64 plus 2^52 holds
-/// the product rounded to an integer (ties to even) in its low mantissa bits, which are read off without a
-/// float-to-integer conversion (Rust's saturating `as` would be a scalar compare and move per lane).
+/// rint(clamp(z, 0, 1) · max) for max < 2^24, the product p in f32 and no float-to-integer conversion (Rust's
+/// saturating `as` would be a scalar compare and move per lane), nor any f64 (whose 4-lane vectors, mixed with
+/// the 8-lane ones, the compiler splits the lanes for): below 2^23, p + 2^23 rounds p to an integer (ties to
+/// even; 2^23 is even) and lies in [2^23, 2^24], where consecutive f32 are one apart, so its bit pattern less
+/// 2^23's is the integer; from 2^23 on, p is an integer already and its bit pattern less 2^23's is p − 2^23.
 #[inline(always)]
 fn depth_f32(z: f32, max: f32) -> u32 {
-    rint_u32((saturate(z) * max) as f64)
+    const TWO23: f32 = 8388608.0;
+    let p = saturate(z) * max;
+    let big = p >= TWO23;
+    let r = (if big { p } else { p + TWO23 }).to_bits().wrapping_sub(TWO23.to_bits());
+    if big { r + 0x80_0000 } else { r }
 }
 
 /// Pixels shaded together: one AVX register of f32 lanes.
@@ -449,7 +455,43 @@ fn primitive_body<D: DepthTest>(d: D, plan: &FragState, fb: &mut Band, s: &Setup
             i += LANES as i32;
         }
         if i < i1 {
-            group(d, plan, fb, s, row + i as usize, i, j as f32, (i1 - i) as usize, write, stipple);
+            let (base, n) = (row + i as usize, (i1 - i) as usize);
+            // At the band's very end (the last pixels of its bottom row) no whole vector fits: with the depth test,
+            // the pixels are copied to a band of one vector and back, so that `group` always reads and writes whole
+            // depth vectors (and is inlined here once, whichever band it works on).
+            let fits = !d.enabled() || base + LANES <= fb.color.len();
+            let has = (!fb.depth.is_empty(), !fb.stencil.is_empty());
+            let mut color = [[0u8; 4]; LANES];
+            let mut depth = [0u32; LANES];
+            let mut stencil = [0u8; LANES];
+            let (mut end, at) = if fits {
+                (Band { color: &mut *fb.color, depth: &mut *fb.depth, stencil: &mut *fb.stencil, ..*fb }, base)
+            } else {
+                color[..n].copy_from_slice(&fb.color[base..base + n]);
+                if has.0 {
+                    depth[..n].copy_from_slice(&fb.depth[base..base + n]);
+                }
+                if has.1 {
+                    stencil[..n].copy_from_slice(&fb.stencil[base..base + n]);
+                }
+                let band = Band {
+                    color: &mut color,
+                    depth: if has.0 { &mut depth } else { &mut [] },
+                    stencil: if has.1 { &mut stencil } else { &mut [] },
+                    ..*fb
+                };
+                (band, 0)
+            };
+            group(d, plan, &mut end, s, at, i, j as f32, n, write, stipple);
+            if !fits {
+                fb.color[base..base + n].copy_from_slice(&color[..n]);
+                if has.0 {
+                    fb.depth[base..base + n].copy_from_slice(&depth[..n]);
+                }
+                if has.1 {
+                    fb.stencil[base..base + n].copy_from_slice(&stencil[..n]);
+                }
+            }
         }
     }
 }
@@ -580,15 +622,9 @@ fn group<D: DepthTest>(
             let max = depth.max as f32;
             std::array::from_fn(|k| depth_f32(z_at(k), max))
         };
-        // A whole vector is read and written back where the band has room past the span (the lanes past it are
-        // written back unchanged); only at the band's very end are the `n` pixels copied one by one.
-        let whole = base + LANES <= fb.depth.len();
-        let mut stored = [0u32; LANES];
-        if whole {
-            stored.copy_from_slice(&fb.depth[base..base + LANES]);
-        } else {
-            stored[..n].copy_from_slice(&fb.depth[base..base + n]);
-        }
+        // A whole vector is read and written back (the lanes past the span unchanged): the band has room past it
+        // (`primitive_body`).
+        let mut stored: [u32; LANES] = fb.depth[base..base + LANES].try_into().unwrap();
         if let Some(st) = stencil {
             let pass: [bool; LANES] = std::array::from_fn(|k| d.passes(z[k], stored[k]));
             stencil_ops(st, &live, &pass, &tested, &mut index, &mut fb.stencil[base..base + n]);
@@ -607,11 +643,7 @@ fn group<D: DepthTest>(
             for k in 0..LANES {
                 stored[k] = if live[k] { z[k] } else { stored[k] };
             }
-            if whole {
-                fb.depth[base..base + LANES].copy_from_slice(&stored);
-            } else {
-                fb.depth[base..base + n].copy_from_slice(&stored[..n]);
-            }
+            fb.depth[base..base + LANES].copy_from_slice(&stored);
         }
     } else if let Some(st) = stencil {
         // No depth test: the stencil test's survivors take the pass op.
@@ -631,8 +663,9 @@ fn group<D: DepthTest>(
             None => shade(d, plan, s, &fi, fj, &live, coverage.map(|_| &factor), image.as_ref()),
         };
         // As for depth: whole vectors read and written where the band has room (a constant count, so that they
-        // are vector loads and stores), the `n` pixels one by one at the band's very end.
-        let whole = base + LANES <= fb.color.len();
+        // are vector loads and stores; always with the depth test, `primitive_body`), the `n` pixels one by one at
+        // the band's very end without it.
+        let whole = d.enabled() || base + LANES <= fb.color.len();
         let mut px = [0u32; LANES];
         if whole {
             let out: &[[u8; 4]; LANES] = fb.color[base..base + LANES].try_into().unwrap();
@@ -1167,11 +1200,15 @@ mod tests {
                 assert_eq!(rint_u32(x), x.round_ties_even() as u32, "rint_u32({x})");
             }
         }
-        // Every f32 in [0.5, 1] near the top of the 24-bit range, where f32 spacing is at most one unit.
-        let mut v = 0.9999f32;
-        while v <= 1.0 {
-            assert_eq!(depth_f32(v, 16777215.0), (v * 16777215.0).round_ties_even() as u32);
-            v = f32::from_bits(v.to_bits() + 1);
+        // Every f32 near the top of the 24-bit range, where f32 spacing is at most one unit, and around a half,
+        // where the product crosses 2^23 (0.5 · (2^24 − 1) = 2^23 − 0.5 rounds to 2^23).
+        for (lo, hi) in [(0.9999f32, 1.0f32), (0.49999, 0.50001)] {
+            let mut v = lo;
+            while v <= hi {
+                assert_eq!(depth_f32(v, 16777215.0), (v * 16777215.0).round_ties_even() as u32, "depth24({v})");
+                v = f32::from_bits(v.to_bits() + 1);
+            }
         }
+        assert_eq!(depth_f32(0.5, 16777215.0), 1 << 23);
     }
 }
