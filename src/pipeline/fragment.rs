@@ -496,7 +496,8 @@ fn primitive_body<D: DepthTest>(d: D, plan: &FragState, fb: &mut Band, s: &Setup
     }
 }
 
-/// The `n` ≤ `LANES` fragments at columns i, i + 1, .. of row `fj`, whose pixels start at `base` in the band.
+/// The `n` ≤ `LANES` fragments at columns i, i + 1, .. of row `fj`, whose pixels start at `base` in the band;
+/// with the depth test the band holds `LANES` pixels from `base` (`primitive_body` sees to it).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn group<D: DepthTest>(
