@@ -92,7 +92,7 @@ pub struct Context<C: ColorStorage = Vec<[u8; 4]>> {
     queue: Vec<pipeline::Queued>,
     queued: usize,
     /// Emptied vertex and set-up lists, for the next batches.
-    spare: Vec<(Vec<Vertex>, Vec<pipeline::setup::Setup>)>,
+    spare: Vec<(Vec<Vertex>, pipeline::setup::Setups)>,
     /// Display lists.
     lists: lists::Lists,
     /// Buffer objects.

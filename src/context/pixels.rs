@@ -252,10 +252,10 @@ impl<C: ColorStorage> Context<C> {
         let tex: Vec<Vec4> =
             plan.texture.as_ref().map_or(Vec::new(), |t| t.units.iter().map(|u| r.tex_coords[u.unit]).collect());
         let params = crate::pipeline::setup::Params::of(&plan);
-        let s = setup::pixel_rect(&params, pixels, r.position.z, r.color, r.secondary, r.distance, &tex);
+        let (s, vary) = setup::pixel_rect(&params, pixels, r.position.z, r.color, r.secondary, r.distance, &tex);
         let bins = &mut self.scratch.bins;
         let start = bins.len();
-        bins.setups().push(s);
+        bins.setups().push(s, vary);
         bins.commit_general(start, &plan.frag);
         if bins.full() {
             bins.flush(&mut self.fb);

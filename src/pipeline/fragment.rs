@@ -107,7 +107,24 @@ const LANES: usize = 8;
 /// A kernel: processes the fragments of a primitive drawn with the fragment state given, in the rows of the band
 /// (`rasterize::Cover` walks its rows inside the kernel, so that the per-primitive work is paid once per band,
 /// not once per row).
-pub type SpanFn = fn(&FragState, &mut Band, &Setup);
+pub type SpanFn = fn(&FragState, &mut Band, Prim);
+
+/// A primitive as the kernels take it: its set-up record (which it dereferences to) and its generic planes
+/// (`Setups::varyings`).
+#[derive(Clone, Copy)]
+pub struct Prim<'a> {
+    /// The set-up record.
+    pub setup: &'a Setup,
+    /// Its fog and texture coordinates' planes, when it has any.
+    pub vary: Option<&'a Varyings>,
+}
+
+impl std::ops::Deref for Prim<'_> {
+    type Target = Setup;
+    fn deref(&self) -> &Setup {
+        self.setup
+    }
+}
 
 /// The kernel for `key` (looked up once per run of primitives with one fragment state): a kernel with
 /// the key's state compiled in as constants, so that the per-pixel loop has no branch on it, or the general
@@ -231,7 +248,7 @@ fn by_depth<const O: bool, const S: bool, const C: u8, const T: bool, const F: u
 fn fast<const DEPTH: u32, const O: bool, const S: bool, const C: u8, const T: bool, const F: u8, const X: u8>(
     f: &FragState,
     fb: &mut Band,
-    s: &Setup,
+    s: Prim,
 ) {
     crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S, C, T, F, X>, f, fb, s })
 }
@@ -239,7 +256,7 @@ fn fast<const DEPTH: u32, const O: bool, const S: bool, const C: u8, const T: bo
 /// The general kernel: the same stages over the same 8-lane arrays as the specialised kernels, reading every
 /// choice from the state at run time. It serves any fragment state; `tests/kernels.rs` checks that each
 /// specialised kernel gives the same bytes.
-pub fn general(f: &FragState, fb: &mut Band, s: &Setup) {
+pub fn general(f: &FragState, fb: &mut Band, s: Prim) {
     let stages = Runtime(
         f.depth.func,
         f.offset,
@@ -419,14 +436,14 @@ struct Span<'a, 'b, D: DepthTest> {
     depth: D,
     f: &'a FragState,
     fb: &'a mut Band<'b>,
-    s: &'a Setup,
+    s: Prim<'a>,
 }
 
 impl<D: DepthTest> crate::simd::Kernel for Span<'_, '_, D> {
     type Output = ();
     #[inline(always)]
     fn run(self) {
-        primitive_body(self.depth, self.f, self.fb, self.s)
+        primitive_body(self.depth, self.f, self.fb, &self.s)
     }
 }
 
@@ -436,7 +453,7 @@ impl<D: DepthTest> crate::simd::Kernel for Span<'_, '_, D> {
 /// with a constant count, so that its loads, tests, blends and stores are whole vectors; the last, partial group
 /// takes the same code with its count.
 #[inline(always)]
-fn primitive_body<D: DepthTest>(d: D, plan: &FragState, fb: &mut Band, s: &Setup) {
+fn primitive_body<D: DepthTest>(d: D, plan: &FragState, fb: &mut Band, s: &Prim) {
     // The bits of a pixel that glColorMask lets through.
     let write = match plan.color_mask {
         None => u32::MAX,
@@ -504,7 +521,7 @@ fn group<D: DepthTest>(
     d: D,
     plan: &FragState,
     fb: &mut Band,
-    s: &Setup,
+    s: &Prim,
     base: usize,
     i: i32,
     fj: f32,
@@ -700,7 +717,7 @@ fn group<D: DepthTest>(
 fn shade<D: DepthTest>(
     d: D,
     plan: &FragState,
-    s: &Setup,
+    s: &Prim,
     fi: &[f32; LANES],
     fj: f32,
     live: &[bool; LANES],
@@ -788,7 +805,7 @@ fn stencil_ops(
 #[inline(always)]
 fn phong_colors(
     texturing: Option<(u8, &TextureRef)>,
-    s: &Setup,
+    s: &Prim,
     ph: &super::setup::PhongSetup,
     fi: &[f32; LANES],
     fj: f32,
@@ -815,7 +832,7 @@ fn phong_colors(
         }
         secondary[k] = sc;
     }
-    if let (Some((x, t)), Some(vary)) = (texturing, s.vary.as_deref()) {
+    if let (Some((x, t)), Some(vary)) = (texturing, s.vary) {
         apply_texture(x, t, vary, fi, fj, live, &mut c);
     }
     std::array::from_fn(|k| {
@@ -855,12 +872,12 @@ fn apply_texture(
 fn fog_factors<D: DepthTest>(
     d: D,
     plan: &FragState,
-    s: &Setup,
+    s: &Prim,
     fi: &[f32; LANES],
     fj: f32,
 ) -> Option<([f32; LANES], [f32; 3])> {
     let mode = d.fog()?;
-    let (p, fs) = (plan.fog.as_ref()?, s.vary.as_deref()?);
+    let (p, fs) = (plan.fog.as_ref()?, s.vary?);
     let mut c = [0.0f32; LANES];
     for k in 0..LANES {
         c[k] = fs.fog_at(fi[k], fj);
@@ -907,7 +924,7 @@ fn fog_blend(v: &mut [f32; LANES], fog: &([f32; LANES], [f32; 3]), ch: usize) {
 #[inline(always)]
 fn colors(
     texturing: Option<(u8, &TextureRef)>,
-    s: &Setup,
+    s: &Prim,
     fi: &[f32; LANES],
     fj: f32,
     live: &[bool; LANES],
@@ -922,7 +939,7 @@ fn colors(
         }
     }
     let mut out = [0u32; LANES];
-    if let (Some((x, t)), Some(vary)) = (texturing, s.vary.as_deref()) {
+    if let (Some((x, t)), Some(vary)) = (texturing, s.vary) {
         // Texturing needs all four channels of the primary colour at once.
         // (Loops and matches rather than `array::from_fn` or `Option::map_or_else`, whose closures are not always
         // inlined into the kernel: outside it, each plane's fused multiply-add is a library call.)
@@ -1108,7 +1125,7 @@ fn texture_fast<const X: u8>(
     live: &[bool; LANES],
     c: &mut [[f32; LANES]; 4],
 ) {
-    let Some(p) = vary.tex.first() else { return };
+    let Some(p) = vary.unit(0) else { return };
     let [s, tc] = corner(vary, p, fi, fj);
     let texel = match X {
         TEX_NEAREST => super::sample::fast_nearest(f, f.texels(), &s, &tc),

@@ -33,7 +33,7 @@ use crate::state::lighting::Material;
 use crate::state::{PolygonMode, Primitive};
 use assembly::Prim;
 use clip::ClipVertex;
-use setup::{FlatColors, Setup};
+use setup::{FlatColors, Setups};
 use sink::{PrimitiveSink, Rasterizer};
 use viewport::WindowVertex;
 
@@ -162,7 +162,7 @@ pub struct Queued {
     pub indexed: bool,
     /// Its set-up primitives, between `draw_queued`'s setup and binning (a list kept from batch to batch, so
     /// that its memory is not given back and asked for again).
-    pub out: Vec<Setup>,
+    pub out: Setups,
 }
 
 /// Draws queued batches (each too small to be worth splitting across cores): the batches are transformed, lit,
@@ -259,17 +259,17 @@ fn draw_with<const N: usize>(
     // The line stipple counter runs on from primitive to primitive, so stippled batches are set up in one run.
     if prims.len() > 2 * SETUP_CHUNK && plan.line_stipple.is_none() {
         use rayon::prelude::*;
-        let lists: Vec<Vec<Setup>> = prims
-            .par_chunks(SETUP_CHUNK)
-            .map(|prims| {
-                let mut out = Vec::with_capacity(prims.len() * 2);
-                let mut work = Work::default();
-                set_up(plan, batch, clip, prims, &mut work, &mut Rasterizer::new(plan, &mut out));
-                out
-            })
-            .collect();
+        // The lists are the bins' spare ones (their memory kept from frame to frame), and go back to them.
+        let mut lists: Vec<Setups> = (0..prims.len().div_ceil(SETUP_CHUNK)).map(|_| bins.spare_list()).collect();
+        prims.par_chunks(SETUP_CHUNK).zip(lists.par_iter_mut()).for_each(|(prims, out)| {
+            let mut work = Work::default();
+            // Room for every primitive clipped into two, so that the list does not grow while set up into.
+            out.prims.reserve(prims.len() * 2);
+            set_up(plan, batch, clip, prims, &mut work, &mut Rasterizer::new(plan, out));
+        });
         for mut list in lists {
             bins.append(&mut list, &plan.frag);
+            bins.recycle(list);
         }
     } else {
         // Set up straight into the bins' list.

@@ -7,7 +7,7 @@
 //! glReadPixels, glClear, a read of the framebuffer) or the bins grow large.
 
 use super::fragment::{self, Band, FragState};
-use super::setup::{Edge, Setup};
+use super::setup::{Edge, Setup, Setups};
 use crate::framebuffer::{ColorStorage, Framebuffer};
 use rayon::prelude::*;
 
@@ -22,12 +22,12 @@ pub const TILE: i32 = 64;
 /// whole sequence; `starts[k]` is the index of segment k's first.
 #[derive(Debug, Default)]
 pub struct Bins {
-    segments: Vec<Vec<Setup>>,
+    segments: Vec<Setups>,
     starts: Vec<u32>,
     /// Whether the last segment may still grow (lent by `setups`, not handed over by `append`).
     open: bool,
     /// Emptied segments, whose memory the next segments reuse.
-    spare: Vec<Vec<Setup>>,
+    spare: Vec<Setups>,
     /// The fragment states, once per run of primitives drawn with the same one: (index of the run's first
     /// primitive, state, the span function its key selects, whether that is the general kernel), in primitive
     /// order (not one copy per primitive).
@@ -48,7 +48,7 @@ const MAX_BINNED: usize = 1 << 16;
 impl Bins {
     /// Adds the primitives of `setups` (moved in as a segment, leaving `setups` an empty list), in order, all
     /// drawn with `f`.
-    pub fn append(&mut self, setups: &mut Vec<Setup>, f: &FragState) {
+    pub fn append(&mut self, setups: &mut Setups, f: &FragState) {
         if setups.is_empty() {
             return;
         }
@@ -66,8 +66,21 @@ impl Bins {
         self.commit(start, f);
     }
 
+    /// An empty list to set up into and hand to `append`: a spare one (its memory kept), or a new one.
+    pub fn spare_list(&mut self) -> Setups {
+        self.spare.pop().unwrap_or_default()
+    }
+
+    /// Keeps the memory of an emptied list (`append` leaves one) for `spare_list`.
+    pub fn recycle(&mut self, mut list: Setups) {
+        if list.prims.capacity() > 0 {
+            list.clear();
+            self.spare.push(list);
+        }
+    }
+
     /// The list primitives can be set up into directly (no move afterwards); `commit` then bins them.
-    pub fn setups(&mut self) -> &mut Vec<Setup> {
+    pub fn setups(&mut self) -> &mut Setups {
         if !self.open {
             self.starts.push(self.len() as u32);
             self.segments.push(self.spare.pop().unwrap_or_default());
@@ -100,7 +113,7 @@ impl Bins {
         }
         let base = *self.starts.last().expect("a segment") as usize;
         let seg = self.segments.last().expect("a segment");
-        for (k, s) in seg.iter().enumerate().skip(start - base) {
+        for (k, s) in seg.prims.iter().enumerate().skip(start - base) {
             let b = s.bbox;
             let (b0, b1) = ((b[1] / TILE) as usize, ((b[3] - 1) / TILE) as usize);
             if self.bands.len() <= b1 {
@@ -114,7 +127,7 @@ impl Bins {
 
     /// How many primitives wait.
     pub fn len(&self) -> usize {
-        self.starts.last().map_or(0, |&s| s as usize + self.segments.last().map_or(0, Vec::len))
+        self.starts.last().map_or(0, |&s| s as usize + self.segments.last().map_or(0, Setups::len))
     }
 
     /// Whether nothing waits.
@@ -160,7 +173,9 @@ impl Bins {
                     next_seg = starts.get(seg + 1).copied().unwrap_or(u32::MAX);
                 }
                 let (_, f, kernel, _) = &runs[run];
-                kernel(f, &mut band, &segments[seg][(p - starts[seg]) as usize]);
+                let list = &segments[seg];
+                let s = &list.prims[(p - starts[seg]) as usize];
+                kernel(f, &mut band, fragment::Prim { setup: s, vary: list.varyings(s) });
             }
         });
         self.reset();

@@ -81,8 +81,9 @@ pub struct Setup {
     /// or line. Boxed, as few primitives have it.
     pub extra: Option<Box<Extra>>,
     /// The fog and texture coordinates' planes under GL_FOG (`FragState::fog`) or texturing
-    /// (`FragState::texture`). Boxed, so that other primitives pay a pointer for them.
-    pub vary: Option<Box<Varyings>>,
+    /// (`FragState::texture`): their index in the list's `Setups::vary` (beside the records, so that other
+    /// primitives pay a few bytes for them, and those that have them no allocation of their own).
+    pub vary: Option<u32>,
     /// The polygon offset added to each fragment's depth when the fragment state says so (`FragState::offset`;
     /// 0 for lines and points).
     pub z_offset: f32,
@@ -90,9 +91,70 @@ pub struct Setup {
     pub filled: bool,
 }
 
-// The record every primitive's setup writes and the bins keep: 288 bytes (280 before the generics' pointer; the offset,
+// The record every primitive's setup writes and the bins keep: 288 bytes (280 before the generics' index; the offset,
 // stipple and coverage fields took the room `n_edges` gave up).
 const _: () = assert!(std::mem::size_of::<Setup>() == 288);
+
+/// Set-up primitives in order, and the generic planes (`Varyings`) that those with any refer to by index
+/// (`Setup::vary`): the list the sinks set up into and the bins keep as a segment. Its two vectors' memory is
+/// kept from list to list, so that setting up a primitive allocates nothing.
+#[derive(Debug, Default)]
+pub struct Setups {
+    /// The primitives.
+    pub prims: Vec<Setup>,
+    /// The generic planes of the primitives that have them.
+    pub vary: Vec<Varyings>,
+}
+
+impl Setups {
+    /// How many primitives.
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.prims.len()
+    }
+
+    /// Whether there is none.
+    pub fn is_empty(&self) -> bool {
+        self.prims.is_empty()
+    }
+
+    /// Empties the list, keeping its memory.
+    pub fn clear(&mut self) {
+        self.prims.clear();
+        self.vary.clear();
+    }
+
+    /// Appends `s` with its generic planes `vary` and returns it (inlined, so that `s` is built in place).
+    #[inline(always)]
+    pub fn push(&mut self, mut s: Setup, vary: Option<Varyings>) -> &mut Setup {
+        s.vary = vary.map(|v| {
+            self.vary.push(v);
+            (self.vary.len() - 1) as u32
+        });
+        self.prims.push(s);
+        self.prims.last_mut().expect("just pushed")
+    }
+
+    /// The generic planes of `s`, one of this list's primitives.
+    #[inline(always)]
+    pub fn varyings(&self, s: &Setup) -> Option<&Varyings> {
+        s.vary.and_then(|k| self.vary.get(k as usize))
+    }
+
+    /// Moves the primitives of `other` onto the end of this list (their generic planes with them), leaving it
+    /// empty.
+    pub fn append(&mut self, other: &mut Setups) {
+        if other.vary.is_empty() {
+            return self.prims.append(&mut other.prims);
+        }
+        let base = self.vary.len() as u32;
+        self.prims.extend(other.prims.drain(..).map(|mut s| {
+            s.vary = s.vary.map(|k| k + base);
+            s
+        }));
+        self.vary.append(&mut other.vary);
+    }
+}
 
 /// Which generic attributes a primitive's fragments interpolate beyond the colours: the fog coordinate (GL_FOG)
 /// and the texture coordinates of the texturing units (`plan::texturing::TexturePlan`: `tex` units from slot
@@ -129,11 +191,34 @@ pub struct Varyings {
     pub oow: Option<Plane>,
     /// The fog coordinate (times 1/w when perspective-correct), under GL_FOG (GL 1.5 §3.10).
     pub fog: Plane,
-    /// Each texturing unit's s, t, r, q (times 1/w when perspective-correct; GL 1.5 §3.8).
-    pub tex: Vec<[Plane; 4]>,
+    /// How many texturing units' coordinates there are (`tex0` and then `more`).
+    pub units: u8,
+    /// The first unit's s, t, r, q (times 1/w when perspective-correct; GL 1.5 §3.8), kept inline so that one
+    /// texturing unit costs no allocation beyond the box.
+    pub tex0: [Plane; 4],
+    /// The other units' (multitexturing).
+    pub more: Vec<[Plane; 4]>,
 }
 
 impl Varyings {
+    /// Varyings with the texture coordinates' planes `tex` (one array per unit).
+    fn new(oow: Option<Plane>, fog: Plane, mut tex: impl Iterator<Item = [Plane; 4]>) -> Varyings {
+        let tex0 = tex.next();
+        let more: Vec<[Plane; 4]> = tex.collect();
+        let units = tex0.map_or(0, |_| 1 + more.len() as u8);
+        Varyings { oow, fog, units, tex0: tex0.unwrap_or_default(), more }
+    }
+
+    /// Unit `k`'s planes, when it has coordinates.
+    #[inline(always)]
+    pub fn unit(&self, k: usize) -> Option<&[Plane; 4]> {
+        match k {
+            _ if k >= self.units as usize => None,
+            0 => Some(&self.tex0),
+            _ => self.more.get(k - 1),
+        }
+    }
+
     /// 1 / (1/w) at pixel (i, j), or 1 when affine.
     #[inline(always)]
     pub fn w_at(&self, i: f32, j: f32) -> f32 {
@@ -156,7 +241,7 @@ impl Varyings {
     /// Unit `k`'s interpolated (s, t, r, q) at pixel (i, j), with `w` = `w_at(i, j)`.
     #[inline(always)]
     pub fn tex_at(&self, k: usize, i: f32, j: f32, w: f32) -> [f32; 4] {
-        let p = &self.tex[k];
+        let Some(p) = self.unit(k) else { return [0.0, 0.0, 0.0, 1.0] };
         if self.oow.is_some() {
             std::array::from_fn(|c| p[c].at(i, j) * w)
         } else {
@@ -172,13 +257,13 @@ fn varyings<const V: usize, const N: usize>(
     perspective: bool,
     g: Option<Generics>,
     plane: impl Fn([f32; V]) -> Plane,
-) -> Option<Box<Varyings>> {
+) -> Option<Varyings> {
     let g = g?;
     let w: [f32; V] = std::array::from_fn(|k| if perspective { v[k].oow } else { 1.0 });
     let fit = |slot: usize, c: usize| plane(std::array::from_fn(|k| v[k].attrs[slot][c] * w[k]));
     let fog = if g.fog { fit(FOG, 0) } else { Plane::default() };
-    let tex = (0..g.tex as usize).map(|k| std::array::from_fn(|c| fit(g.tex_base as usize + k, c))).collect();
-    Some(Box::new(Varyings { oow: perspective.then(|| plane(w)), fog, tex }))
+    let tex = (0..g.tex as usize).map(|k| std::array::from_fn(|c| fit(g.tex_base as usize + k, c)));
+    Some(Varyings::new(perspective.then(|| plane(w)), fog, tex))
 }
 
 /// What a primitive's fragments compute beyond the colour planes (`Setup::extra`).
@@ -256,16 +341,16 @@ pub fn pixel_rect(
     secondary: Vec4,
     distance: f32,
     tex: &[Vec4],
-) -> Setup {
+) -> (Setup, Option<Varyings>) {
     let [x0, y0] = pixels.origin;
     let bbox = [x0, y0, x0 + pixels.cols.len() as i32, y0 + pixels.rows.len() as i32];
     let z = (z * 2.0 - 1.0) * 0.5 + 0.5;
     let c = Plane::constant;
     let vary = params.vary.map(|g| {
-        let tex = (0..g.tex as usize).map(|k| tex.get(k).copied().unwrap_or(Vec4::W).to_array().map(c)).collect();
-        Box::new(Varyings { oow: None, fog: c(distance), tex })
+        let tex = (0..g.tex as usize).map(|k| tex.get(k).copied().unwrap_or(Vec4::W).to_array().map(c));
+        Varyings::new(None, c(distance), tex)
     });
-    Setup {
+    let s = Setup {
         edges: [Edge::default(); 4],
         n_edges: 0,
         bbox,
@@ -275,10 +360,11 @@ pub fn pixel_rect(
         spec: params.separate.then(|| [c(secondary.x), c(secondary.y), c(secondary.z)]),
         z64: params.precise.then_some(Plane64 { a00: z as f64, dadx: 0.0, dady: 0.0 }),
         extra: Some(Box::new(Extra::Pixels(pixels))),
-        vary,
+        vary: None,
         z_offset: 0.0,
         filled: false,
-    }
+    };
+    (s, vary)
 }
 
 /// Which of gallium's draw-module antialiasing shaders a triangle's fragments run (the stage appended to the
@@ -615,7 +701,7 @@ pub fn triangle<'o, const N: usize>(
     v: [&WindowVertex<N>; 3],
     flat: Option<FlatColors>,
     params: &Params,
-    out: &'o mut Vec<Setup>,
+    out: &'o mut Setups,
 ) -> Option<&'o mut Setup> {
     let Params { bounds, perspective, separate, vary, precise } = *params;
     let (mut p, mut v) = (s.p, v);
@@ -633,10 +719,10 @@ pub fn triangle<'o, const N: usize>(
     let z = tp.plane([v[0].window.z, v[1].window.z, v[2].window.z]);
     let (oow, color, spec) = color_planes(v, perspective, flat, separate, |a| tp.plane(a));
     let z64 = precise.then(|| Plane64::through(v));
-    let vary = varyings(v, perspective, vary, |a| tp.plane(a));
     let extra = None;
-    out.push(Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, extra, vary, z_offset: 0.0, filled: true });
-    out.last_mut()
+    let vary_planes = varyings(v, perspective, vary, |a| tp.plane(a));
+    let s = Setup { edges, n_edges: 3, bbox, z, oow, color, spec, z64, extra, vary: None, z_offset: 0.0, filled: true };
+    Some(out.push(s, vary_planes))
 }
 
 /// Sets up one triangle of a smooth point's or line's rectangle (`pipeline::smooth`) onto the end of `out`, as
@@ -649,7 +735,7 @@ pub fn coverage_triangle<const N: usize>(
     kind: CoverageKind,
     flat: Option<FlatColors>,
     params: &Params,
-    out: &mut Vec<Setup>,
+    out: &mut Setups,
 ) {
     let Some(s) = snap_triangle(v) else { return };
     if s.area == 0 {
@@ -725,7 +811,7 @@ pub fn line<const N: usize>(
     separate: bool,
     vary: Option<Generics>,
     precise: bool,
-) -> Option<Setup> {
+) -> Option<(Setup, Option<Varyings>)> {
     let (x1, y1, x2, y2) = (a.window.x, a.window.y, b.window.x, b.window.y);
     let dx = x1 - x2;
     let dy = y1 - y2;
@@ -875,7 +961,21 @@ pub fn line<const N: usize>(
         Plane64 { a00: a.z64 - dadx * x0 - dady * y0, dadx, dady }
     });
     let vary = varyings([a, b], perspective, vary, |v| plane(v[0], v[1]));
-    Some(Setup { edges, n_edges: 4, bbox, z, oow, color, spec, z64, extra: None, vary, z_offset: 0.0, filled: false })
+    let s = Setup {
+        edges,
+        n_edges: 4,
+        bbox,
+        z,
+        oow,
+        color,
+        spec,
+        z64,
+        extra: None,
+        vary: None,
+        z_offset: 0.0,
+        filled: false,
+    };
+    Some((s, vary))
 }
 
 /// Sets up a point of `size` pixels as the square of the rounded size (llvmpipe's legacy points: the size rounds
@@ -888,7 +988,7 @@ pub fn point<const N: usize>(
     vary: Option<Generics>,
     precise: bool,
     perspective: bool,
-) -> Option<Setup> {
+) -> Option<(Setup, Option<Varyings>)> {
     let size = size.min(crate::state::MAX_POINT_LINE_SIZE);
     let w = ((iround(size * ONE_F)? + 127) >> SUBPIXEL_BITS).max(1);
     let x = iround(v.window.x * ONE_F)?;
@@ -909,7 +1009,7 @@ pub fn point<const N: usize>(
     // Perspective-correct colours are set up as c/w and multiplied back by w per fragment, as llvmpipe's
     // point setup and fragment shader do (the round trip can move a colour by one step).
     let w = if perspective { v.oow } else { 1.0 };
-    Some(Setup {
+    let s = Setup {
         edges: [Edge::default(); 4],
         n_edges: 0,
         bbox: b.map(|v| v as i32),
@@ -919,10 +1019,11 @@ pub fn point<const N: usize>(
         spec: separate.then(|| [0, 1, 2].map(|i| Plane::constant(v.attrs[SPEC][i] * w))),
         z64: precise.then_some(Plane64 { a00: v.z64, dadx: 0.0, dady: 0.0 }),
         extra: None,
-        vary: varyings([v], perspective, vary, |a| Plane::constant(a[0])),
+        vary: None,
         z_offset: 0.0,
         filled: false,
-    })
+    };
+    Some((s, varyings([v], perspective, vary, |a| Plane::constant(a[0]))))
 }
 
 /// The colour at pixel (i, j): the primary colour, plus the secondary one when it is separate (the colour sum
@@ -983,7 +1084,7 @@ pub fn quad_samples(
         vary: Some(Generics { fog: false, tex_base: 0, tex: 1 }),
         precise: false,
     };
-    let mut setups = Vec::new();
+    let mut setups = Setups::default();
     // A quad reaching past the window: gallium's draw module clips it to the view volume (as `clip.rs` clips the
     // pipeline's triangles: the clipper's new vertices mapped to the window with separate multiplies and adds)
     // and draws each clipped triangle as a fan around its first vertex.
@@ -1030,7 +1131,7 @@ pub fn quad_samples(
         }
     }
     let mut bbox = [i32::MAX, i32::MAX, i32::MIN, i32::MIN];
-    for s in &setups {
+    for s in &setups.prims {
         bbox = [bbox[0].min(s.bbox[0]), bbox[1].min(s.bbox[1]), bbox[2].max(s.bbox[2]), bbox[3].max(s.bbox[3])];
     }
     if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
@@ -1039,8 +1140,8 @@ pub fn quad_samples(
     let bw = (bbox[2] - bbox[0]) as usize;
     let mut index = vec![u32::MAX; bw * (bbox[3] - bbox[1]) as usize];
     let texel = |c: f32, n: usize| ((c * n as f32).floor().max(0.0) as usize).min(n - 1);
-    for s in &setups {
-        let vary = s.vary.as_deref()?;
+    for s in &setups.prims {
+        let vary = setups.varyings(s)?;
         for (j, i0, i1) in super::rasterize::Cover::new(s, bbox[1], bbox[3]) {
             for i in i0..i1 {
                 let [sc, tc, _, _] = vary.tex_at(0, i as f32, j as f32, 1.0);
@@ -1082,11 +1183,39 @@ mod tests {
         WindowVertex { window: Vec3::new(x, y, 0.5), oow: 1.0, attrs, z64: 0.5 }
     }
 
+    /// Appending a list moves its primitives' generic planes with them: each primitive still finds its own, in
+    /// a list that had some before (copied, the indices rebased) and in one without.
+    #[test]
+    fn appended_primitives_keep_their_varyings() {
+        let fogged = |fog: f32| {
+            let s = Setup { bbox: [0, 0, 1, 1], ..Default::default() };
+            (s, Some(Varyings::new(None, Plane::constant(fog), [[Plane::constant(fog + 0.5); 4]].into_iter())))
+        };
+        let mut a = Setups::default();
+        for (s, v) in [fogged(1.0), (Setup::default(), None), fogged(2.0)] {
+            a.push(s, v);
+        }
+        let mut b = Setups::default();
+        for (s, v) in [fogged(3.0), (Setup::default(), None), fogged(4.0)] {
+            b.push(s, v);
+        }
+        let mut plain = Setups::default();
+        plain.push(Setup::default(), None);
+        a.append(&mut b);
+        a.append(&mut plain);
+        assert!(b.is_empty() && b.vary.is_empty() && plain.is_empty());
+        let fogs: Vec<Option<f32>> = a.prims.iter().map(|s| a.varyings(s).map(|v| v.fog.a00)).collect();
+        assert_eq!(fogs, [Some(1.0), None, Some(2.0), Some(3.0), None, Some(4.0), None]);
+        let t: Vec<f32> = a.prims.iter().filter_map(|s| a.varyings(s)).map(|v| v.tex_at(0, 0.0, 0.0, 1.0)[0]).collect();
+        assert_eq!(t, [1.5, 2.5, 3.5, 4.5]);
+        assert!(a.varyings(&a.prims[0]).unwrap().unit(1).is_none());
+    }
+
     #[test]
     fn planes_reproduce_vertex_values() {
         let (a, b, c) = (wv(1.0, 1.0), wv(9.0, 2.0), wv(3.0, 8.0));
         let s = snap_triangle([&a, &b, &c]).unwrap();
-        let mut out = Vec::new();
+        let mut out = Setups::default();
         let params = Params { bounds: [0, 0, 16, 16], perspective: true, separate: false, vary: None, precise: false };
         let t = triangle(&s, [&a, &b, &c], None, &params, &mut out).unwrap();
         for v in [a, b, c] {
@@ -1107,10 +1236,10 @@ mod tests {
     #[test]
     fn point_sizes_round_like_llvmpipe() {
         let v = wv(5.0, 5.0);
-        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [5, 4, 6, 5]);
-        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 1.0, [0, 0, 16, 16], false, None, false, false).unwrap().0.bbox, [5, 4, 6, 5]);
+        assert_eq!(point(&v, 2.0, [0, 0, 16, 16], false, None, false, false).unwrap().0.bbox, [4, 4, 6, 6]);
         // 2.5 rounds down to 2, 3 is odd-sized around the centre pixel.
-        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 4, 6, 6]);
-        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, None, false, false).unwrap().bbox, [4, 3, 7, 6]);
+        assert_eq!(point(&v, 2.5, [0, 0, 16, 16], false, None, false, false).unwrap().0.bbox, [4, 4, 6, 6]);
+        assert_eq!(point(&v, 3.0, [0, 0, 16, 16], false, None, false, false).unwrap().0.bbox, [4, 3, 7, 6]);
     }
 }

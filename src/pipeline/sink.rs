@@ -6,7 +6,7 @@
 //! the sink, so each is compiled for it (no dynamic dispatch on the rasterizer's path).
 
 use super::lighting::Products;
-use super::setup::{self, FlatColors, Params, Setup, Snapped};
+use super::setup::{self, FlatColors, Params, Setups, Snapped};
 use super::smooth;
 use super::viewport::WindowVertex;
 use crate::plan::Plan;
@@ -54,14 +54,14 @@ pub trait PrimitiveSink {
 
 /// The rasterizer's sink: each primitive is set up (`setup`) onto the end of a list for the bins.
 pub struct Rasterizer<'a> {
-    out: &'a mut Vec<Setup>,
+    out: &'a mut Setups,
     /// The plan's setup parameters, taken once.
     params: Params,
 }
 
 impl<'a> Rasterizer<'a> {
     /// The sink that sets up the primitives of batches drawn under `plan` onto `out`.
-    pub fn new(plan: &Plan, out: &'a mut Vec<Setup>) -> Rasterizer<'a> {
+    pub fn new(plan: &Plan, out: &'a mut Setups) -> Rasterizer<'a> {
         Rasterizer { out, params: Params::of(plan) }
     }
 }
@@ -77,8 +77,8 @@ impl PrimitiveSink for Rasterizer<'_> {
         }
         let perspective = plan.perspective && !plan.flat;
         let Params { bounds, separate, vary, precise, .. } = self.params;
-        if let Some(s) = setup::point(v, size, bounds, separate, vary, precise, perspective) {
-            self.out.push(s);
+        if let Some((s, vary)) = setup::point(v, size, bounds, separate, vary, precise, perspective) {
+            self.out.push(s, vary);
         }
     }
 
@@ -94,8 +94,9 @@ impl PrimitiveSink for Rasterizer<'_> {
             return smooth::line(plan, a, b, flat, self.out);
         }
         let Params { bounds, perspective, separate, vary, precise } = self.params;
-        if let Some(s) = setup::line(a, b, plan.line_width, bounds, perspective, flat, separate, vary, precise) {
-            self.out.push(s);
+        if let Some((s, vary)) = setup::line(a, b, plan.line_width, bounds, perspective, flat, separate, vary, precise)
+        {
+            self.out.push(s, vary);
         }
     }
 

@@ -24,14 +24,14 @@
 //! The triangles are set up as filled triangles (`setup::coverage_triangle`), so their fill rule, planes and
 //! perspective-correct colours are llvmpipe's.
 
-use super::setup::{self, CoverageKind, FlatColors, Setup};
+use super::setup::{self, CoverageKind, FlatColors, Setups};
 use super::viewport::WindowVertex;
 use crate::plan::Plan;
 use crate::plan::slots::{COLOR, SPEC};
 use glam::Vec4;
 
 /// The two triangles of a smooth point at `v` of radius `radius`, onto `out`.
-pub fn point<const N: usize>(plan: &Plan, v: &WindowVertex<N>, radius: f32, out: &mut Vec<Setup>) {
+pub fn point<const N: usize>(plan: &Plan, v: &WindowVertex<N>, radius: f32, out: &mut Setups) {
     let k = 1.0 / radius;
     let k = 1.0 - 2.0 * k + k * k;
     let corner = |dx: f32, dy: f32| {
@@ -60,7 +60,7 @@ pub fn line<const N: usize>(
     a: &WindowVertex<N>,
     b: &WindowVertex<N>,
     flat: Option<FlatColors>,
-    out: &mut Vec<Setup>,
+    out: &mut Setups,
 ) {
     let width = plan.line_width.clamp(1.0, crate::state::MAX_POINT_LINE_SIZE);
     let hw = if width <= 1.0 { 1.0 } else { 0.5 * width + 0.5 };
@@ -98,7 +98,7 @@ fn triangle<const N: usize>(
     q: [&(WindowVertex<N>, Vec4); 3],
     kind: CoverageKind,
     flat: Option<FlatColors>,
-    out: &mut Vec<Setup>,
+    out: &mut Setups,
 ) {
     let v = q.map(|c| &c.0);
     let tex = q.map(|c| c.1);
@@ -119,9 +119,9 @@ mod tests {
     }
 
     /// The coverage of every fragment of a primitive's triangles: (pixel, alpha factor, kept).
-    fn coverage(out: &[Setup]) -> Vec<((i32, i32), f32, bool)> {
+    fn coverage(out: &Setups) -> Vec<((i32, i32), f32, bool)> {
         let mut px = Vec::new();
-        for s in out {
+        for s in &out.prims {
             let Some(setup::Extra::Coverage(c)) = s.extra.as_deref() else { panic!("no coverage") };
             for j in s.bbox[1]..s.bbox[3] {
                 for i in s.bbox[0]..s.bbox[2] {
@@ -142,7 +142,7 @@ mod tests {
     #[test]
     fn smooth_point_coverage() {
         let plan = Plan::build(&State::new(16, 16), &Framebuffer::new(16, 16, 24), &Default::default());
-        let mut out = Vec::new();
+        let mut out = Setups::default();
         point(&plan, &at(8.0, 8.0), point_radius(7.0, false), &mut out);
         let px = coverage(&out);
         assert_eq!(px.len(), 49);
@@ -158,7 +158,7 @@ mod tests {
     #[test]
     fn smooth_line_coverage() {
         let plan = Plan::build(&State::new(16, 12), &Framebuffer::new(16, 12, 24), &Default::default());
-        let mut out = Vec::new();
+        let mut out = Setups::default();
         line(&plan, &at(2.0, 6.0), &at(14.0, 6.0), None, &mut out);
         let px = coverage(&out);
         assert!(px.iter().all(|p| p.2 && (p.0.1 == 5 || p.0.1 == 6)));
