@@ -506,6 +506,39 @@ mod tests {
         }
     }
 
+    /// Small batches past the queue's limit, with state changes and a glClear between them, draw the image that
+    /// rasterizing each batch at once draws: the queued batches reach the bins in order, before the clear.
+    #[test]
+    fn launched_queues_draw_in_order() {
+        let draw = |at_once: bool| {
+            let mut c = Context::with_size(ContextConfig::default(), 48, 40);
+            let mut r = Rng(7);
+            for k in 0..3 * QUEUE_MAX / 9 {
+                if k == QUEUE_MAX / 3 {
+                    c.clear(crate::state::ClearMask::COLOR).unwrap();
+                }
+                if k % 700 == 0 {
+                    let on = k % 1400 == 0;
+                    let _ = c.submit(Command::Enable(Capability::Blend, on));
+                }
+                c.begin(Primitive::Triangles).unwrap();
+                for _ in 0..9 {
+                    c.color(Vec4::new(r.f().abs(), r.f().abs(), r.f().abs(), 0.5));
+                    c.vertex(DVec4::new(r.f() as f64, r.f() as f64, 0.0, 1.0));
+                }
+                c.end().unwrap();
+                if at_once {
+                    c.flush_raster();
+                }
+            }
+            c.flush_raster();
+            c.fb.color.clone()
+        };
+        let (queued, at_once) = (draw(false), draw(true));
+        assert!(queued.iter().any(|p| *p != [0; 4]), "something is drawn");
+        assert!(queued == at_once, "the queued batches' image differs from drawing each batch at once");
+    }
+
     /// After any sequence of commands, the plan the dirty bits keep up to date equals one built from scratch.
     #[test]
     fn updated_plans_equal_built_plans() {
