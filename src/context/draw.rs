@@ -509,7 +509,7 @@ mod tests {
     /// Small batches past the queue's limit, with state changes and a glClear between them, draw the image that
     /// rasterizing each batch at once draws: the queued batches reach the bins in order, before the clear.
     #[test]
-    fn launched_queues_draw_in_order() {
+    fn queued_batches_draw_in_order() {
         let draw = |at_once: bool| {
             let mut c = Context::with_size(ContextConfig::default(), 48, 40);
             let mut r = Rng(7);

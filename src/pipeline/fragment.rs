@@ -107,19 +107,19 @@ const LANES: usize = 8;
 /// A kernel: processes the fragments of a primitive drawn with the fragment state given, in the rows of the band
 /// (`rasterize::Cover` walks its rows inside the kernel, so that the per-primitive work is paid once per band,
 /// not once per row).
-pub type SpanFn = fn(&FragState, &mut Band, Prim);
+pub type SpanFn = fn(&FragState, &mut Band, SetupRef);
 
-/// A primitive as the kernels take it: its set-up record (which it dereferences to) and its generic planes
-/// (`Setups::varyings`).
+/// A set-up primitive as the kernels take it (named apart from `assembly::Prim`, the vertex indices of a
+/// primitive before set-up): its record (which it dereferences to) and its generic planes (`Setups::varyings`).
 #[derive(Clone, Copy)]
-pub struct Prim<'a> {
+pub struct SetupRef<'a> {
     /// The set-up record.
     pub setup: &'a Setup,
     /// Its fog and texture coordinates' planes, when it has any.
     pub vary: Option<&'a Varyings>,
 }
 
-impl std::ops::Deref for Prim<'_> {
+impl std::ops::Deref for SetupRef<'_> {
     type Target = Setup;
     fn deref(&self) -> &Setup {
         self.setup
@@ -248,7 +248,7 @@ fn by_depth<const O: bool, const S: bool, const C: u8, const T: bool, const F: u
 fn fast<const DEPTH: u32, const O: bool, const S: bool, const C: u8, const T: bool, const F: u8, const X: u8>(
     f: &FragState,
     fb: &mut Band,
-    s: Prim,
+    s: SetupRef,
 ) {
     crate::simd::with_best_cpu(Span { depth: Fixed::<DEPTH, O, S, C, T, F, X>, f, fb, s })
 }
@@ -256,7 +256,7 @@ fn fast<const DEPTH: u32, const O: bool, const S: bool, const C: u8, const T: bo
 /// The general kernel: the same stages over the same 8-lane arrays as the specialised kernels, reading every
 /// choice from the state at run time. It serves any fragment state; `tests/kernels.rs` checks that each
 /// specialised kernel gives the same bytes.
-pub fn general(f: &FragState, fb: &mut Band, s: Prim) {
+pub fn general(f: &FragState, fb: &mut Band, s: SetupRef) {
     let stages = Runtime(
         f.depth.func,
         f.offset,
@@ -436,7 +436,7 @@ struct Span<'a, 'b, D: DepthTest> {
     depth: D,
     f: &'a FragState,
     fb: &'a mut Band<'b>,
-    s: Prim<'a>,
+    s: SetupRef<'a>,
 }
 
 impl<D: DepthTest> crate::simd::Kernel for Span<'_, '_, D> {
@@ -453,7 +453,7 @@ impl<D: DepthTest> crate::simd::Kernel for Span<'_, '_, D> {
 /// with a constant count, so that its loads, tests, blends and stores are whole vectors; the last, partial group
 /// takes the same code with its count.
 #[inline(always)]
-fn primitive_body<D: DepthTest>(d: D, plan: &FragState, fb: &mut Band, s: &Prim) {
+fn primitive_body<D: DepthTest>(d: D, plan: &FragState, fb: &mut Band, s: &SetupRef) {
     // The bits of a pixel that glColorMask lets through.
     let write = match plan.color_mask {
         None => u32::MAX,
@@ -521,7 +521,7 @@ fn group<D: DepthTest>(
     d: D,
     plan: &FragState,
     fb: &mut Band,
-    s: &Prim,
+    s: &SetupRef,
     base: usize,
     i: i32,
     fj: f32,
@@ -717,7 +717,7 @@ fn group<D: DepthTest>(
 fn shade<D: DepthTest>(
     d: D,
     plan: &FragState,
-    s: &Prim,
+    s: &SetupRef,
     fi: &[f32; LANES],
     fj: f32,
     live: &[bool; LANES],
@@ -805,7 +805,7 @@ fn stencil_ops(
 #[inline(always)]
 fn phong_colors(
     texturing: Option<(u8, &TextureRef)>,
-    s: &Prim,
+    s: &SetupRef,
     ph: &super::setup::PhongSetup,
     fi: &[f32; LANES],
     fj: f32,
@@ -872,7 +872,7 @@ fn apply_texture(
 fn fog_factors<D: DepthTest>(
     d: D,
     plan: &FragState,
-    s: &Prim,
+    s: &SetupRef,
     fi: &[f32; LANES],
     fj: f32,
 ) -> Option<([f32; LANES], [f32; 3])> {
@@ -924,7 +924,7 @@ fn fog_blend(v: &mut [f32; LANES], fog: &([f32; LANES], [f32; 3]), ch: usize) {
 #[inline(always)]
 fn colors(
     texturing: Option<(u8, &TextureRef)>,
-    s: &Prim,
+    s: &SetupRef,
     fi: &[f32; LANES],
     fj: f32,
     live: &[bool; LANES],

@@ -175,7 +175,7 @@ impl Bins {
                 let (_, f, kernel, _) = &runs[run];
                 let list = &segments[seg];
                 let s = &list.prims[(p - starts[seg]) as usize];
-                kernel(f, &mut band, fragment::Prim { setup: s, vary: list.varyings(s) });
+                kernel(f, &mut band, fragment::SetupRef { setup: s, vary: list.varyings(s) });
             }
         });
         self.reset();

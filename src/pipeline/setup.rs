@@ -194,7 +194,7 @@ pub struct Varyings {
     /// How many texturing units' coordinates there are (`tex0` and then `more`).
     pub units: u8,
     /// The first unit's s, t, r, q (times 1/w when perspective-correct; GL 1.5 §3.8), kept inline so that one
-    /// texturing unit costs no allocation beyond the box.
+    /// texturing unit costs no allocation.
     pub tex0: [Plane; 4],
     /// The other units' (multitexturing).
     pub more: Vec<[Plane; 4]>,
