@@ -1,7 +1,8 @@
 //! Primitives and vertex attributes (GL 1.5 §2.6, §2.7) and the scheduler that sends them through the
 //! pipeline: vertices gather in a batch, a batch of fewer than `QUEUE_BELOW` vertices waits in a queue drawn on all
-//! cores, a large one is drawn at once, and rasterization is deferred to the bins. glBegin/glEnd, display-list
-//! vertex blocks, and later vertex arrays and evaluators all feed the same batch.
+//! cores (set up while the program goes on, `Context::launch_queue`), a large one is drawn at once, and
+//! rasterization is deferred to the bins. glBegin/glEnd, display-list vertex blocks, and later vertex arrays and
+//! evaluators all feed the same batch.
 
 use super::*;
 use crate::state::select::RenderMode;
@@ -15,6 +16,10 @@ const QUEUE_BELOW: usize = 2048;
 
 /// The queue is drawn when it holds this many vertices.
 const QUEUE_MAX: usize = 16384;
+
+/// A full queue being set up on the pool (`Context::launch_queue`): its batches come back with their set-up
+/// primitives, or with the panic that stopped them.
+pub(super) type InFlight = std::sync::mpsc::Receiver<std::thread::Result<Vec<pipeline::Queued>>>;
 
 impl<C: ColorStorage> Context<C> {
     /// Rasterizes the primitives waiting in the bins (softgl defers rasterization to draw many primitives in
@@ -49,19 +54,71 @@ impl<C: ColorStorage> Context<C> {
         self.draw_queue();
     }
 
-    /// Draws the batches waiting in the queue into the bins (rasterizing the bins when they are full).
+    /// Draws the batches waiting in the queue into the bins (rasterizing the bins when they are full): first those
+    /// in flight (`launch_queue`), then those queued since, so that the bins take them in the order they were
+    /// drawn.
     pub(super) fn draw_queue(&mut self) {
+        self.join_queue();
         if self.queue.is_empty() {
             return;
         }
         pipeline::draw_queued(&mut self.queue, &mut self.scratch.bins);
-        // Keep the vertex and primitive lists for the next batches.
-        for q in self.queue.drain(..) {
+        let queue = std::mem::take(&mut self.queue);
+        self.recycle_queue(queue);
+        self.queued = 0;
+    }
+
+    /// Takes the full queue off to be transformed, lit and set up on the pool while the program goes on
+    /// calling (and filling the next queue); its primitives go to the bins at the next `draw_queue`, which waits
+    /// for them. Only one queue is in flight at a time, so the program runs at most a queue ahead of the
+    /// pipeline.
+    fn launch_queue(&mut self) {
+        self.join_queue();
+        // On one of the pool's own threads (a Rust program drawing from a rayon task), waiting for the job could
+        // block the thread that would run it: the queue is drawn at once instead.
+        if rayon::current_thread_index().is_some() {
+            return self.draw_queue();
+        }
+        let mut queue = std::mem::replace(&mut self.queue, std::mem::take(&mut self.queue_spare));
+        self.queued = 0;
+        let (send, recv) = std::sync::mpsc::sync_channel(1);
+        rayon::spawn(move || {
+            let done = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| pipeline::set_up_queued(&mut queue)));
+            // Nobody waits when the context was dropped meanwhile; the queue goes with the job.
+            let _ = send.send(done.map(|()| queue));
+        });
+        self.in_flight = Some(recv);
+    }
+
+    /// Waits for the queue in flight, if any, and bins its primitives (a panic in its set-up goes on here, on
+    /// the context's thread, as it would have drawn at once).
+    fn join_queue(&mut self) {
+        let Some(recv) = self.in_flight.take() else {
+            return;
+        };
+        // The job always sends (its panics are caught), so a closed channel cannot happen; were it to, the
+        // queue's primitives would be lost, not the context.
+        let Ok(done) = recv.recv() else {
+            return;
+        };
+        let mut queue = done.unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        pipeline::bin_queued(&mut queue, &mut self.scratch.bins);
+        self.recycle_queue(queue);
+    }
+
+    /// Keeps the vertex and set-up lists of drawn batches for the next ones, and the emptied queue's own list;
+    /// rasterizes the bins when they are full.
+    fn recycle_queue(&mut self, mut queue: Vec<pipeline::Queued>) {
+        for q in queue.drain(..) {
             let mut v = q.verts;
             v.clear();
             self.spare.push((v, q.out));
         }
-        self.queued = 0;
+        if self.queue.capacity() == 0 {
+            self.queue = queue;
+        } else {
+            self.queue_spare = queue;
+        }
         if self.scratch.bins.full() {
             self.scratch.bins.flush(&mut self.fb);
         }
@@ -202,7 +259,7 @@ impl<C: ColorStorage> Context<C> {
             self.queued += q.verts.len();
             self.queue.push(q);
             if self.queued >= QUEUE_MAX {
-                self.draw_queue();
+                self.launch_queue();
             }
             return;
         }
@@ -507,7 +564,8 @@ mod tests {
     }
 
     /// Small batches past the queue's limit, with state changes and a glClear between them, draw the image that
-    /// rasterizing each batch at once draws: the queued batches reach the bins in order, before the clear.
+    /// rasterizing each batch at once draws: the queued batches (three full queues, set up on the pool while the
+    /// next fill) reach the bins in order, before the clear.
     #[test]
     fn queued_batches_draw_in_order() {
         let draw = |at_once: bool| {
@@ -537,6 +595,9 @@ mod tests {
         let (queued, at_once) = (draw(false), draw(true));
         assert!(queued.iter().any(|p| *p != [0; 4]), "something is drawn");
         assert!(queued == at_once, "the queued batches' image differs from drawing each batch at once");
+        // Drawn from a task of a one-thread pool, the full queues cannot wait for that thread: they draw at once.
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a pool");
+        assert!(pool.install(|| draw(false)) == at_once, "drawing inside a pool's task differs");
     }
 
     /// After any sequence of commands, the plan the dirty bits keep up to date equals one built from scratch.

@@ -91,6 +91,10 @@ pub struct Context<C: ColorStorage = Vec<[u8; 4]>> {
     /// Small batches waiting to be drawn together (`draw_queue`), and how many vertices they hold.
     queue: Vec<pipeline::Queued>,
     queued: usize,
+    /// The full queue taken off to be set up on the pool while the program goes on (`launch_queue`), and the
+    /// emptied list of the one before it (kept so that the next queue does not grow anew).
+    in_flight: Option<draw::InFlight>,
+    queue_spare: Vec<pipeline::Queued>,
     /// Emptied vertex and set-up lists, for the next batches.
     spare: Vec<(Vec<Vertex>, pipeline::setup::Setups)>,
     /// Display lists.
@@ -260,6 +264,8 @@ impl<C: ColorStorage> Context<C> {
             textures_seen: 0,
             queue: Vec::new(),
             queued: 0,
+            in_flight: None,
+            queue_spare: Vec::new(),
             spare: Vec::new(),
             lists: lists::Lists::default(),
             buffers: buffers::Buffers::default(),

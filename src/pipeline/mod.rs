@@ -165,10 +165,16 @@ pub struct Queued {
     pub out: Setups,
 }
 
-/// Draws queued batches (each too small to be worth splitting across cores): the batches are transformed, lit,
-/// assembled and set up in parallel, one per core at a time, and their primitives go to `bins` in queue order,
-/// so the bins are the same as drawing them one by one.
+/// Draws queued batches (each too small to be worth splitting across cores): `set_up_queued`, then
+/// `bin_queued`.
 pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
+    set_up_queued(queue);
+    bin_queued(queue, bins);
+}
+
+/// Transforms, lights, assembles and sets up queued batches into their `out` lists, in parallel, one batch per
+/// core at a time.
+pub fn set_up_queued(queue: &mut [Queued]) {
     use rayon::prelude::*;
     queue.par_iter_mut().for_each_init(Records::default, |records, q| {
         let batch = Batch {
@@ -184,6 +190,11 @@ pub fn draw_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
         q.out.clear();
         records.draw_into(&q.plan, &batch, &mut Rasterizer::new(&q.plan, &mut q.out));
     });
+}
+
+/// Hands the set-up primitives of queued batches to `bins` in queue order, so that the bins are the same as
+/// drawing the batches one by one.
+pub fn bin_queued(queue: &mut [Queued], bins: &mut rasterize::Bins) {
     for q in queue {
         bins.append(&mut q.out, &q.plan.frag);
     }
