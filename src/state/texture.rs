@@ -337,7 +337,8 @@ pub struct TexEnv {
     /// GL_RGB_SCALE and GL_ALPHA_SCALE (1; 1, 2 or 4).
     pub scale: [f32; 2],
     /// GL_COORD_REPLACE (glTexEnv(GL_POINT_SPRITE, ...), ARB_point_sprite; false). Mesa keeps it in the point
-    /// group (GL_POINT_BIT); here it sits with the unit's environment.
+    /// group (GL_POINT_BIT); here it sits with the unit's environment, and GL_POINT_BIT saves it too
+    /// (`SavedAttrib::coord_replace`).
     pub coord_replace: bool,
 }
 
