@@ -96,7 +96,6 @@ fn texture_environment_matches_llvmpipe() {
                     source: [[n(6), n(7), n(8), GL_CONSTANT], [n(9), n(10), n(11), GL_CONSTANT]],
                     operand: [[n(12), n(13), n(14), GL_SRC_ALPHA], [n(15), n(16), n(17), GL_SRC_ALPHA]],
                     scale: [n(18) as f32, n(19) as f32],
-                    coord_replace: false,
                 };
                 units.push(UnitCfg { enabled: n(1) != 0, format: n(2), env });
                 if units.len() == expected_units {

@@ -80,7 +80,7 @@ impl<C: ColorStorage> Context<C> {
             let before = c.state.texture;
             c.state.pop_attrib()?;
             if mask & crate::enums::GL_TEXTURE_BIT != 0 {
-                c.texture_group_popped(&before, mask, objects.unwrap_or_default());
+                c.texture_group_popped(&before, objects.unwrap_or_default());
             }
             Ok(())
         })
@@ -90,13 +90,11 @@ impl<C: ColorStorage> Context<C> {
     /// command changed anything since the push (Mesa's `PopAttribState`), nothing; otherwise the objects still
     /// there take their saved parameters back and the fixed-function units at or above the count of units used
     /// at the push (`TextureAttrib::units_used`, below which alone the push saved the LOD biases) get a bias of 0
-    /// (the attribute node's never-written value). The units past the fixed-function ones keep their bias,
-    /// GL_COORD_REPLACE stays unless GL_POINT_BIT was popped too (Mesa keeps it in the point group), and the
-    /// counts are the current ones.
+    /// (the attribute node's never-written value). The units past the fixed-function ones keep their bias, and the
+    /// counts are the current ones (GL_COORD_REPLACE is the point group's: `PointAttrib::coord_replace`).
     fn texture_group_popped(
         &mut self,
         before: &crate::state::texture::TextureAttrib,
-        mask: u32,
         objects: Vec<(u32, crate::state::texture::Target, crate::state::texture::TexParams)>,
     ) {
         use crate::state::texture::MAX_TEXTURE_UNITS;
@@ -105,17 +103,9 @@ impl<C: ColorStorage> Context<C> {
         let changed = before.changes != tex.changes || {
             // Commands outside the texture files (glEnable, glActiveTexture) change the group without counting.
             let mut b = *before;
-            for (bu, u) in b.units.iter_mut().zip(&tex.units) {
-                bu.env.coord_replace = u.env.coord_replace;
-            }
             (b.units_used, b.changes) = (tex.units_used, tex.changes);
             b != *tex
         };
-        if mask & crate::enums::GL_POINT_BIT == 0 {
-            for (u, b) in tex.units.iter_mut().zip(&before.units) {
-                u.env.coord_replace = b.env.coord_replace;
-            }
-        }
         tex.units_used = before.units_used;
         tex.changes = before.changes.wrapping_add(changed as u64);
         if !changed {
@@ -222,7 +212,7 @@ mod tests {
         c.tex_env(crate::context::texenv::GL_POINT_SPRITE, crate::context::texenv::GL_COORD_REPLACE, [1.0; 4]).unwrap();
         c.pop_attrib().unwrap();
         assert_eq!(bias(&mut c), 0.0, "changed (and changed back): the unsaved bias is 0");
-        assert!(c.state().texture.units[0].env.coord_replace);
+        assert!(c.state().point.coord_replace[0]);
         c.bind_texture(GL_TEXTURE_2D, 3).unwrap();
         c.tex_env(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, [1.5, 0.0, 0.0, 0.0]).unwrap();
         c.push_attrib(GL_TEXTURE_BIT).unwrap();

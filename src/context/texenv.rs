@@ -18,7 +18,7 @@ use crate::plan::texenv::{
     GL_COMBINE4_NV, GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT, GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI,
     GL_MODULATE_SUBTRACT_ATI, GL_REPLACE_EXT,
 };
-use crate::state::texture::{MAX_TEXTURE_UNITS, TexEnv, TexUnit};
+use crate::state::texture::{MAX_TEXTURE_UNITS, TexEnv};
 
 /// GL_POINT_SPRITE (ARB_point_sprite, GL 2.0), a glTexEnv target.
 pub const GL_POINT_SPRITE: u32 = 0x8861;
@@ -145,14 +145,6 @@ fn set_env(env: &mut TexEnv, pname: u32, e: u32, v: [f32; 4]) -> Result<(), GlEr
     Ok(())
 }
 
-/// Whether a command changed the unit's state (what Mesa's `FLUSH_VERTICES(..., GL_TEXTURE_BIT)` flags for
-/// glPopAttrib; GL_COORD_REPLACE is the point group's).
-fn unit_changed(before: &TexUnit, after: &TexUnit) -> bool {
-    let mut b = *before;
-    b.env.coord_replace = after.env.coord_replace;
-    b != *after
-}
-
 impl<C: ColorStorage> Context<C> {
     // ----- texture environment (GL 1.5 §3.8.13) ------------------------------------------------------------------
 
@@ -186,12 +178,13 @@ impl<C: ColorStorage> Context<C> {
                 GL_TEXTURE_ENV => {}
                 GL_TEXTURE_FILTER_CONTROL if pname == GL_TEXTURE_LOD_BIAS => {
                     unit.lod_bias = v[0];
-                    c.state.texture.note_change(unit_changed(&before, c.state.texture.unit()));
+                    c.state.texture.note_change(before != *c.state.texture.unit());
                     return Ok(());
                 }
                 GL_POINT_SPRITE if pname == GL_COORD_REPLACE && !fixed => return Err(GlError::InvalidOperation),
+                // The point group's, not the unit's (state/mod.rs: `PointAttrib::coord_replace`).
                 GL_POINT_SPRITE if pname == GL_COORD_REPLACE => {
-                    unit.env.coord_replace = match v[0] as i32 {
+                    c.state.point.coord_replace[c.state.texture.active] = match v[0] as i32 {
                         0 => false,
                         1 => true,
                         _ => return Err(GlError::InvalidValue),
@@ -201,7 +194,7 @@ impl<C: ColorStorage> Context<C> {
                 _ => return Err(GlError::InvalidEnum),
             }
             let r = set_env(&mut unit.env, pname, e, v);
-            c.state.texture.note_change(unit_changed(&before, c.state.texture.unit()));
+            c.state.texture.note_change(before != *c.state.texture.unit());
             r
         })
     }
@@ -225,7 +218,7 @@ impl<C: ColorStorage> Context<C> {
                 }
                 GL_POINT_SPRITE if pname == GL_COORD_REPLACE && !fixed => return Err(GlError::InvalidOperation),
                 GL_POINT_SPRITE if pname == GL_COORD_REPLACE => {
-                    return Ok(TexValue::one(env.coord_replace as u8 as f64));
+                    return Ok(TexValue::one(c.state.point.coord_replace[c.state.texture.active] as u8 as f64));
                 }
                 _ => return Err(GlError::InvalidEnum),
             }
@@ -305,7 +298,7 @@ impl<C: ColorStorage> Context<C> {
                 }
                 _ => return Err(GlError::InvalidEnum),
             }
-            c.state.texture.note_change(unit_changed(&before, c.state.texture.unit()));
+            c.state.texture.note_change(before != *c.state.texture.unit());
             Ok(())
         })
     }

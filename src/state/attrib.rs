@@ -9,8 +9,8 @@
 //!   as Mesa's `gl_enable_attrib` gathers them.
 //! * Light positions and spot directions come back as stored, in eye coordinates, not transformed again by the
 //!   modelview current at the pop (Mesa restores `EyePosition` directly).
-//! * GL_POINT_BIT also saves each unit's GL_COORD_REPLACE, which softgl keeps with the unit's environment and Mesa
-//!   in its point group (`gl_point_attrib::CoordReplace`).
+//! * Each unit's GL_COORD_REPLACE is in the point group (`PointAttrib::coord_replace`), as Mesa's
+//!   `gl_point_attrib::CoordReplace`: GL_POINT_BIT saves it, GL_TEXTURE_BIT does not.
 //! * The matrices and their stacks, the pixel store modes (client state) and the stacks themselves are in no server
 //!   group and are left alone.
 //! * With GL_COLOR_MATERIAL enabled after a pop of GL_CURRENT_BIT, GL_LIGHTING_BIT or GL_ENABLE_BIT, the tracked
@@ -124,9 +124,6 @@ macro_rules! server_groups {
             /// target, parameters): the objects live in the share group, so `Context::push_attrib` fills this and
             /// `Context::pop_attrib` restores it (Mesa's attrib.c saves them with the texture group).
             pub texture_objects: Option<Vec<(u32, super::texture::Target, super::texture::TexParams)>>,
-            /// Under GL_POINT_BIT, each unit's GL_COORD_REPLACE (ARB_point_sprite's point state, kept here with the
-            /// unit's environment).
-            pub coord_replace: Option<[bool; super::texture::MAX_TEXTURE_UNITS + 1]>,
         }
 
         impl SavedAttrib {
@@ -137,7 +134,6 @@ macro_rules! server_groups {
                     $( $field: (mask & $bit != 0).then(|| s.$field.clone()), )*
                     enable: (mask & GL_ENABLE_BIT != 0).then(|| EnableAttrib::gather(s)),
                     texture_objects: None,
-                    coord_replace: (mask & GL_POINT_BIT != 0).then(|| s.texture.units.map(|u| u.env.coord_replace)),
                 }
             }
 
@@ -146,11 +142,6 @@ macro_rules! server_groups {
                 $( if let Some(g) = self.$field { s.$field = g; } )*
                 if let Some(e) = self.enable {
                     e.restore(s);
-                }
-                if let Some(c) = self.coord_replace {
-                    for (u, c) in s.texture.units.iter_mut().zip(c) {
-                        u.env.coord_replace = c;
-                    }
                 }
             }
         }

@@ -948,6 +948,9 @@ pub struct PointAttrib {
     pub distance_attenuation: [f32; 3],
     /// GL_POINT_SMOOTH (glEnable).
     pub smooth: bool,
+    /// Each fixed-function unit's GL_COORD_REPLACE (glTexEnv(GL_POINT_SPRITE, ...), ARB_point_sprite; false): set
+    /// through the texture environment, but state of the point group, as Mesa's `gl_point_attrib::CoordReplace`.
+    pub coord_replace: [bool; texture::MAX_TEXTURE_UNITS],
 }
 
 impl Default for PointAttrib {
@@ -959,6 +962,7 @@ impl Default for PointAttrib {
             fade_threshold: 1.0,
             distance_attenuation: [1.0, 0.0, 0.0],
             smooth: false,
+            coord_replace: [false; texture::MAX_TEXTURE_UNITS],
         }
     }
 }

@@ -336,10 +336,6 @@ pub struct TexEnv {
     pub operand: [[u32; 4]; 2],
     /// GL_RGB_SCALE and GL_ALPHA_SCALE (1; 1, 2 or 4).
     pub scale: [f32; 2],
-    /// GL_COORD_REPLACE (glTexEnv(GL_POINT_SPRITE, ...), ARB_point_sprite; false). Mesa keeps it in the point
-    /// group (GL_POINT_BIT); here it sits with the unit's environment, and GL_POINT_BIT saves it too
-    /// (`SavedAttrib::coord_replace`).
-    pub coord_replace: bool,
 }
 
 impl Default for TexEnv {
@@ -351,7 +347,6 @@ impl Default for TexEnv {
             source: [[GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT, GL_CONSTANT]; 2],
             operand: [[GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA, GL_SRC_ALPHA], [GL_SRC_ALPHA; 4]],
             scale: [1.0; 2],
-            coord_replace: false,
         }
     }
 }
